@@ -1,0 +1,1 @@
+//! Aircraft files: loading, validation and the kernel parameter array.

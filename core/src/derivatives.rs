@@ -1,0 +1,1 @@
+//! Dimensional stability derivatives, derivative tables and linear models.

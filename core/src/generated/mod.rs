@@ -1,0 +1,1 @@
+//! Generated kernels (placeholder until the first `scripts/regen`).

@@ -1,0 +1,43 @@
+//! # flightgen
+//!
+//! Fast, allocation-free flight-dynamics kernels with exact Jacobians, and the
+//! analysis built on them.
+//!
+//! The equations of motion are derived symbolically with CasADi (`derive/`),
+//! exported as a straight-line JSON IR (`ir/`), and turned into Rust by
+//! `flightgen-codegen`. The result lives in [`generated`]: one flat function per
+//! kernel, generic over [`Real`], taking fixed-size arrays and writing into
+//! caller-provided outputs. Those kernels never allocate and never panic, and
+//! they build without `std`.
+//!
+//! Above the kernels, with the default `std` feature, sit the typed structs
+//! (state, inputs, parameters), the hand-written references the kernels are
+//! tested against, and the analysis: trim, linearization and modes.
+//!
+//! Every convention (axes, angles, signs, units, array layouts) is written
+//! down in `docs/conventions.md`.
+#![cfg_attr(not(feature = "std"), no_std)]
+#![deny(missing_docs)]
+
+mod real;
+pub use real::Real;
+
+#[rustfmt::skip]
+pub mod generated;
+
+#[cfg(feature = "std")]
+pub mod sparse;
+#[cfg(feature = "std")]
+pub mod rigid_body;
+#[cfg(feature = "std")]
+pub mod reference;
+#[cfg(feature = "std")]
+pub mod aircraft;
+#[cfg(feature = "std")]
+pub mod derivatives;
+#[cfg(feature = "std")]
+pub mod modes;
+#[cfg(feature = "std")]
+pub mod trim;
+#[cfg(feature = "std")]
+pub mod linearize;

@@ -1,0 +1,1 @@
+//! Linearization at trim in body and stability axes.

@@ -1,0 +1,1 @@
+//! Eigenvalues, labelled flight modes and mode shapes.

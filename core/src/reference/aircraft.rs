@@ -1,0 +1,1 @@
+//! Hand-written nonlinear aircraft model.

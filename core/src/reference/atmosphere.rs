@@ -1,0 +1,1 @@
+//! Hand-written U.S. Standard Atmosphere 1976.

@@ -1,0 +1,1 @@
+//! Closed-form dimensional stability derivatives from dimensionless coefficients.

@@ -1,0 +1,1 @@
+//! Typed layer over the rigid-body kernels.

@@ -1,0 +1,1 @@
+//! Compressed-column sparsity and scattering kernel outputs into dense nalgebra matrices.

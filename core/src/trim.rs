@@ -1,0 +1,1 @@
+//! Trim: steady wings-level flight.
