@@ -1,0 +1,153 @@
+"""The registry of exported kernels: one IR file each in ir/<name>.json.
+
+A kernel is a model (symbols + expressions) plus the outputs taken from it:
+the state derivative, and its Jacobians by automatic differentiation
+(casadi.jacobian), which keep their sparsity.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+import casadi as ca
+
+from . import rigid_body
+from .ir_export import ArgumentInfo
+
+FUNCTION_OPTIONS: dict[str, bool] = {"live_variables": False, "cse": True}
+
+
+@dataclass(frozen=True)
+class Model:
+    """Symbolic inputs (x, u, p) of a model and the expressions derived from them."""
+
+    x: ca.SX
+    u: ca.SX
+    p: ca.SX
+    outputs: dict[str, ca.SX]
+
+
+@dataclass(frozen=True)
+class Kernel:
+    name: str
+    doc: str
+    source: str
+    inputs: tuple[ArgumentInfo, ...]
+    outputs: tuple[ArgumentInfo, ...]
+    model: Callable[[], Model]
+
+    def build(self) -> ca.Function:
+        model = self.model()
+        symbols = {"x": model.x, "u": model.u, "p": model.p}
+        return ca.Function(
+            self.name,
+            [symbols[info.name] for info in self.inputs],
+            [model.outputs[info.name] for info in self.outputs],
+            [info.name for info in self.inputs],
+            [info.name for info in self.outputs],
+            FUNCTION_OPTIONS,
+        )
+
+
+def with_jacobians(x: ca.SX, u: ca.SX, p: ca.SX, xdot: ca.SX, **extra: ca.SX) -> Model:
+    return Model(x, u, p, {
+        "xdot": xdot,
+        "dxdot_dx": ca.jacobian(xdot, x),
+        "dxdot_du": ca.jacobian(xdot, u),
+        **extra,
+    })
+
+
+# --- argument descriptions ---------------------------------------------------
+
+STATE = ArgumentInfo("x", "state", rigid_body.STATE_NAMES, rigid_body.STATE_UNITS)
+XDOT = ArgumentInfo("xdot", "state derivative", rigid_body.STATE_NAMES, rigid_body.STATE_DERIVATIVE_UNITS)
+DXDOT_DX = ArgumentInfo(
+    "dxdot_dx", "Jacobian of the state derivative with respect to the state",
+    rigid_body.STATE_NAMES, (), rigid_body.STATE_NAMES,
+)
+
+
+def dxdot_du(control_names: tuple[str, ...]) -> ArgumentInfo:
+    return ArgumentInfo(
+        "dxdot_du", "Jacobian of the state derivative with respect to the input",
+        rigid_body.STATE_NAMES, (), control_names,
+    )
+
+
+RIGID_BODY_INPUT = ArgumentInfo(
+    "u", "body-axis aerodynamic plus propulsive force and moment",
+    rigid_body.FORCE_MOMENT_NAMES, rigid_body.FORCE_MOMENT_UNITS,
+)
+RIGID_BODY_PARAMETERS = ArgumentInfo(
+    "p", "mass, gravity and inertia (left/right symmetry: Ixy = Iyz = 0)",
+    rigid_body.SYMMETRIC_PARAMETER_NAMES, rigid_body.SYMMETRIC_PARAMETER_UNITS,
+)
+FULL_TENSOR_PARAMETERS = ArgumentInfo(
+    "p", "mass, gravity and full inertia tensor",
+    rigid_body.FULL_TENSOR_PARAMETER_NAMES, rigid_body.FULL_TENSOR_PARAMETER_UNITS,
+)
+RIGID_BODY_DXDOT_DU = dxdot_du(rigid_body.FORCE_MOMENT_NAMES)
+
+
+# --- models ------------------------------------------------------------------
+
+def rigid_body_model(full_tensor: bool) -> Model:
+    x = ca.SX.sym("x", 12)
+    u = ca.SX.sym("u", 6)
+    p = ca.SX.sym("p", 8 if full_tensor else 6)
+    unpack = rigid_body.full_tensor_parameters if full_tensor else rigid_body.symmetric_parameters
+    mass, g, inertia = unpack(p)
+    xdot = rigid_body.state_derivative(x, u[0:3], u[3:6], mass, g, inertia)
+    return with_jacobians(x, u, p, xdot)
+
+
+def symmetric_rigid_body() -> Model:
+    return rigid_body_model(full_tensor=False)
+
+
+def full_tensor_rigid_body() -> Model:
+    return rigid_body_model(full_tensor=True)
+
+
+# --- registry ----------------------------------------------------------------
+
+RIGID_BODY_SOURCE = "derive/flightgen_derive/rigid_body.py"
+RIGID_BODY_INPUTS = (STATE, RIGID_BODY_INPUT, RIGID_BODY_PARAMETERS)
+FULL_TENSOR_INPUTS = (STATE, RIGID_BODY_INPUT, FULL_TENSOR_PARAMETERS)
+
+KERNELS: tuple[Kernel, ...] = (
+    Kernel(
+        "rigid_body_xdot",
+        "State derivative of the rigid-body equations of motion (section 4.1).",
+        RIGID_BODY_SOURCE, RIGID_BODY_INPUTS, (XDOT,), symmetric_rigid_body,
+    ),
+    Kernel(
+        "rigid_body_dxdot_dx",
+        "Jacobian of the rigid-body state derivative with respect to the state (section 4.1).",
+        RIGID_BODY_SOURCE, RIGID_BODY_INPUTS, (DXDOT_DX,), symmetric_rigid_body,
+    ),
+    Kernel(
+        "rigid_body_dxdot_du",
+        "Jacobian of the rigid-body state derivative with respect to force and moment (section 4.1).",
+        RIGID_BODY_SOURCE, RIGID_BODY_INPUTS, (RIGID_BODY_DXDOT_DU,), symmetric_rigid_body,
+    ),
+    Kernel(
+        "rigid_body_fused",
+        "Rigid-body state derivative and both Jacobians in one pass (section 4.1).",
+        RIGID_BODY_SOURCE, RIGID_BODY_INPUTS, (XDOT, DXDOT_DX, RIGID_BODY_DXDOT_DU), symmetric_rigid_body,
+    ),
+    Kernel(
+        "rigid_body_full_tensor_xdot",
+        "State derivative of the rigid-body equations of motion with a full inertia tensor (section 4.1).",
+        RIGID_BODY_SOURCE, FULL_TENSOR_INPUTS, (XDOT,), full_tensor_rigid_body,
+    ),
+    Kernel(
+        "rigid_body_full_tensor_fused",
+        "Rigid-body state derivative and both Jacobians with a full inertia tensor, in one pass (section 4.1).",
+        RIGID_BODY_SOURCE, FULL_TENSOR_INPUTS, (XDOT, DXDOT_DX, RIGID_BODY_DXDOT_DU), full_tensor_rigid_body,
+    ),
+)
+
+KERNELS_BY_NAME: dict[str, Kernel] = {kernel.name: kernel for kernel in KERNELS}

@@ -1,0 +1,26 @@
+"""Random, physically sensible inputs for each kernel, chosen by its argument labels."""
+
+from __future__ import annotations
+
+import random
+
+from flightgen_derive.kernels import Kernel
+
+from . import support
+
+
+def random_inputs(kernel: Kernel, rng: random.Random) -> list[list[float]]:
+    arguments: list[list[float]] = []
+    for info in kernel.inputs:
+        labels = info.row_labels
+        if info.name == "x":
+            arguments.append(support.rigid_body_state(rng))
+        elif labels == ("X", "Y", "Z", "L", "M", "N"):
+            arguments.append(support.rigid_body_input(rng))
+        elif labels == ("m", "g", "Ix", "Iy", "Iz", "Ixz"):
+            arguments.append(support.symmetric_parameters(rng))
+        elif labels == ("m", "g", "Ix", "Iy", "Iz", "Ixy", "Iyz", "Ixz"):
+            arguments.append(support.full_tensor_parameters(rng))
+        else:
+            raise AssertionError(f"{kernel.name}: no random points for input {info.name!r} {labels}")
+    return arguments
