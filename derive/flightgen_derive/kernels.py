@@ -12,7 +12,7 @@ from typing import Callable
 
 import casadi as ca
 
-from . import rigid_body
+from . import aircraft, rigid_body
 from .ir_export import ArgumentInfo
 
 FUNCTION_OPTIONS: dict[str, bool] = {"live_variables": False, "cse": True}
@@ -90,6 +90,19 @@ FULL_TENSOR_PARAMETERS = ArgumentInfo(
 )
 RIGID_BODY_DXDOT_DU = dxdot_du(rigid_body.FORCE_MOMENT_NAMES)
 
+AIRCRAFT_CONTROLS = ArgumentInfo(
+    "u", "controls: elevator, aileron, rudder, throttle", aircraft.CONTROL_NAMES, aircraft.CONTROL_UNITS,
+)
+AIRCRAFT_PARAMETERS = ArgumentInfo(
+    "p", "mass, inertia, geometry, propulsion and aerodynamic derivatives",
+    aircraft.PARAMETER_NAMES, aircraft.PARAMETER_UNITS,
+)
+AIRCRAFT_DXDOT_DU = dxdot_du(aircraft.CONTROL_NAMES)
+AIR_DATA = ArgumentInfo(
+    "y", "air data, coefficients, thrust, α̇ and body-axis total force and moment (including thrust)",
+    tuple(name for name, _ in aircraft.AIR_DATA_OUTPUTS), tuple(unit for _, unit in aircraft.AIR_DATA_OUTPUTS),
+)
+
 
 # --- models ------------------------------------------------------------------
 
@@ -111,11 +124,19 @@ def full_tensor_rigid_body() -> Model:
     return rigid_body_model(full_tensor=True)
 
 
+def aircraft_with_symbols() -> Model:
+    x, u, p = ca.SX.sym("x", 12), ca.SX.sym("u", 4), ca.SX.sym("p", len(aircraft.PARAMETERS))
+    model = aircraft.aircraft_model(x, u, p)
+    return with_jacobians(x, u, p, model.xdot, y=model.air_data_vector())
+
+
 # --- registry ----------------------------------------------------------------
 
 RIGID_BODY_SOURCE = "derive/flightgen_derive/rigid_body.py"
 RIGID_BODY_INPUTS = (STATE, RIGID_BODY_INPUT, RIGID_BODY_PARAMETERS)
 FULL_TENSOR_INPUTS = (STATE, RIGID_BODY_INPUT, FULL_TENSOR_PARAMETERS)
+AIRCRAFT_SOURCE = "derive/flightgen_derive/aircraft.py"
+AIRCRAFT_INPUTS = (STATE, AIRCRAFT_CONTROLS, AIRCRAFT_PARAMETERS)
 
 KERNELS: tuple[Kernel, ...] = (
     Kernel(
@@ -147,6 +168,31 @@ KERNELS: tuple[Kernel, ...] = (
         "rigid_body_full_tensor_fused",
         "Rigid-body state derivative and both Jacobians with a full inertia tensor, in one pass (section 4.1).",
         RIGID_BODY_SOURCE, FULL_TENSOR_INPUTS, (XDOT, DXDOT_DX, RIGID_BODY_DXDOT_DU), full_tensor_rigid_body,
+    ),
+    Kernel(
+        "aircraft_xdot",
+        "State derivative of the aircraft: aerodynamics, thrust and the rigid-body equations, exact alpha-dot.",
+        AIRCRAFT_SOURCE, AIRCRAFT_INPUTS, (XDOT,), aircraft_with_symbols,
+    ),
+    Kernel(
+        "aircraft_dxdot_dx",
+        "Jacobian of the aircraft state derivative with respect to the state.",
+        AIRCRAFT_SOURCE, AIRCRAFT_INPUTS, (DXDOT_DX,), aircraft_with_symbols,
+    ),
+    Kernel(
+        "aircraft_dxdot_du",
+        "Jacobian of the aircraft state derivative with respect to the controls.",
+        AIRCRAFT_SOURCE, AIRCRAFT_INPUTS, (AIRCRAFT_DXDOT_DU,), aircraft_with_symbols,
+    ),
+    Kernel(
+        "aircraft_fused",
+        "Aircraft state derivative and both Jacobians in one pass.",
+        AIRCRAFT_SOURCE, AIRCRAFT_INPUTS, (XDOT, DXDOT_DX, AIRCRAFT_DXDOT_DU), aircraft_with_symbols,
+    ),
+    Kernel(
+        "aircraft_air_data",
+        "Aircraft air data, aerodynamic coefficients, thrust, alpha-dot and total body-axis force and moment.",
+        AIRCRAFT_SOURCE, AIRCRAFT_INPUTS, (AIR_DATA,), aircraft_with_symbols,
     ),
 )
 

@@ -13,8 +13,13 @@ def random_inputs(kernel: Kernel, rng: random.Random) -> list[list[float]]:
     arguments: list[list[float]] = []
     for info in kernel.inputs:
         labels = info.row_labels
+        aircraft = kernel.name.startswith("aircraft")
         if info.name == "x":
-            arguments.append(support.rigid_body_state(rng))
+            arguments.append(support.aircraft_state(rng) if aircraft else support.rigid_body_state(rng))
+        elif labels == ("de", "da", "dr", "dt"):
+            arguments.append(support.aircraft_controls(rng))
+        elif len(labels) == 44:
+            arguments.append(support.aircraft_parameters(rng))
         elif labels == ("X", "Y", "Z", "L", "M", "N"):
             arguments.append(support.rigid_body_input(rng))
         elif labels == ("m", "g", "Ix", "Iy", "Iz", "Ixz"):

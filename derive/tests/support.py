@@ -55,12 +55,33 @@ def full_tensor_parameters(rng: random.Random) -> list[float]:
     return [m, g, ix, iy, iz, ixy, iyz, ixz]
 
 
-def max_relative_error(actual: Sequence[float], expected: Sequence[float]) -> float:
-    """Largest |a − e| / max(|e|, scale), with scale the vector's largest
-    magnitude times 1e-3 so that entries near zero do not dominate."""
-    scale = max((abs(e) for e in expected), default=0.0) * 1e-3
-    worst = 0.0
-    for a, e in zip(actual, expected, strict=True):
-        denominator = max(abs(e), scale, 1e-300)
-        worst = max(worst, abs(a - e) / denominator)
-    return worst
+# A generic jet transport-like aircraft, in the order of docs/conventions.md;
+# tests perturb every value by up to ±30 % so that no coefficient is special.
+NOMINAL_AIRCRAFT: tuple[float, ...] = (
+    12_000.0, 9.80665, 2.5e4, 1.2e5, 1.4e5, 2.0e3,      # mass, g, ix, iy, iz, ixz
+    50.0, 3.0, 18.0,                                     # s_ref, c_bar, b_span
+    6.0e4, 0.7, 0.3,                                     # thrust_max, exponent, z offset
+    0.5,                                                 # mach_ref
+    0.2, 5.0, 0.1, 5.0, 2.0, 0.4,                        # lift
+    0.02, 0.05, 0.1, 0.01,                               # drag
+    0.02, -0.8, -0.05, -15.0, -5.0, -1.2,                # pitch
+    -0.8, 0.05, 0.3, 0.02, 0.2,                          # side force
+    -0.1, -0.4, 0.1, 0.15, 0.01,                         # roll
+    0.12, -0.03, -0.2, -0.01, -0.08,                     # yaw
+)
+
+
+def aircraft_parameters(rng: random.Random) -> list[float]:
+    values = [value * rng.uniform(0.7, 1.3) for value in NOMINAL_AIRCRAFT]
+    values[1] = NOMINAL_AIRCRAFT[1]
+    return values
+
+
+def aircraft_state(rng: random.Random) -> list[float]:
+    # All three atmosphere layers and both continuations (below 0, above 32 km).
+    return uniform(rng, [(60, 250), (-20, 20), (-25, 35), (-1, 1), (-1, 1), (-1, 1),
+                         (-1.5, 1.5), (-1.2, 1.2), (-3, 3), (-1e4, 1e4), (-1e4, 1e4), (-36_000, 400)])
+
+
+def aircraft_controls(rng: random.Random) -> list[float]:
+    return uniform(rng, [(-0.3, 0.3), (-0.3, 0.3), (-0.3, 0.3), (0.0, 1.0)])

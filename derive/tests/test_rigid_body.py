@@ -12,7 +12,7 @@ from flightgen_derive import frames, rigid_body
 from flightgen_derive.kernels import KERNELS_BY_NAME
 
 from .support import (
-    evaluate, full_tensor_parameters, max_relative_error, rigid_body_input,
+    evaluate, full_tensor_parameters, rigid_body_input,
     rigid_body_state, symmetric_parameters,
 )
 
@@ -44,8 +44,7 @@ def scalar_state_derivative(x: list[float], f: list[float], prm: list[float]) ->
     p_dot = (iz * l + ixz * n) / gamma
     r_dot = (ixz * l + ix * n) / gamma
     q_dot = (M - (ix - iz) * r * p - ixz * (p ** 2 - r ** 2)) / iy
-    sphi, cphi, sth, cth, spsi, cpsi = (math.sin(phi), math.cos(phi), math.sin(theta),
-                                        math.cos(theta), math.sin(psi), math.cos(psi))
+    sphi, cphi, cth = math.sin(phi), math.cos(phi), math.cos(theta)
     phi_dot = p + (q * sphi + r * cphi) * math.tan(theta)
     theta_dot = q * cphi - r * sphi
     psi_dot = (q * sphi + r * cphi) / cth
@@ -115,18 +114,20 @@ class VectorFormTest(unittest.TestCase):
         l = u[3] - (iz - iy) * omega[1] * omega[2] + ixz * omega[0] * omega[1]
         n = u[5] - (iy - ix) * omega[0] * omega[1] - ixz * omega[1] * omega[2]
         gamma = ix * iz - ixz ** 2
-        # The p_dot numerator times Γ and q̇ times Iy are polynomials: compare exactly.
-        difference = ca.vertcat(
-            omega_dot[0] * gamma - (iz * l + ixz * n),
-            omega_dot[2] * gamma - (ixz * l + ix * n),
-            omega_dot[1] * iy - (u[4] - (ix - iz) * omega[2] * omega[0] - ixz * (omega[0] ** 2 - omega[2] ** 2)),
+        # ṗ Γ, ṙ Γ and q̇ Iy against the hand-solved numerators.
+        solved = ca.vertcat(omega_dot[0] * gamma, omega_dot[2] * gamma, omega_dot[1] * iy)
+        by_hand = ca.vertcat(
+            iz * l + ixz * n,
+            ixz * l + ix * n,
+            u[4] - (ix - iz) * omega[2] * omega[0] - ixz * (omega[0] ** 2 - omega[2] ** 2),
         )
-        f = ca.Function("difference", [x, u, p], [difference])
+        f = ca.Function("numerators", [x, u, p], [solved, by_hand])
         rng = random.Random(3)
         for _ in range(POINTS):
             x0, u0, p0 = rigid_body_state(rng), rigid_body_input(rng), symmetric_parameters(rng)
-            for value in evaluate(f, x0, u0, p0)[0]:
-                self.assertLessEqual(abs(value), 1e-14 * 1e5 * 5e4)
+            actual, expected = evaluate(f, x0, u0, p0)
+            norm = max(map(abs, expected))
+            self.assertLessEqual(max(abs(a - e) for a, e in zip(actual, expected)) / norm, 1e-14)
         # Structurally, the pitch equation does not involve Ix Iz − Ixz².
         self.assertFalse(ca.depends_on(omega_dot[1], u[3]))
         self.assertFalse(ca.depends_on(omega_dot[1], u[5]))
