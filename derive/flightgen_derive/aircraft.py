@@ -10,6 +10,7 @@ exactly (Cramer's rule); q̇ then uses the solved α̇.
 from __future__ import annotations
 
 from dataclasses import dataclass, fields
+from typing import TypeVar
 
 import casadi as ca
 
@@ -42,6 +43,8 @@ PARAMETERS: tuple[tuple[str, str], ...] = (
 PARAMETER_NAMES: tuple[str, ...] = tuple(name for name, _ in PARAMETERS)
 PARAMETER_UNITS: tuple[str, ...] = tuple(unit for _, unit in PARAMETERS)
 
+Group = TypeVar("Group", Geometry, Propulsion, CoefficientDerivatives)
+
 AIR_DATA_OUTPUTS: tuple[tuple[str, str], ...] = (
     ("V", "m/s"), ("alpha", "rad"), ("beta", "rad"), ("h", "m"), ("mach", "–"),
     ("qbar", "Pa"), ("rho", "kg/m³"), ("a", "m/s"),
@@ -66,16 +69,17 @@ class AircraftParameters:
             raise ValueError(f"aircraft parameters: {p.numel()} given, {len(PARAMETERS)} expected")
         named = {name: p[index] for index, name in enumerate(PARAMETER_NAMES)}
 
-        def build(cls: type) -> object:
-            return cls(**{field.name: named[field.name] for field in fields(cls)})
+        def build(group: type[Group]) -> Group:
+            # Field names are the parameter names, so the table is the single source of the order.
+            return group(**{field.name: named[field.name] for field in fields(group)})
 
         return AircraftParameters(
             mass=named["mass"],
             g=named["g"],
             inertia=rigid_body.InertiaTensor.symmetric(named["ix"], named["iy"], named["iz"], named["ixz"]),
-            geometry=build(Geometry),  # type: ignore[arg-type]
-            propulsion=build(Propulsion),  # type: ignore[arg-type]
-            derivatives=build(CoefficientDerivatives),  # type: ignore[arg-type]
+            geometry=build(Geometry),
+            propulsion=build(Propulsion),
+            derivatives=build(CoefficientDerivatives),
         )
 
 

@@ -6,6 +6,7 @@ from __future__ import annotations
 import math
 import random
 import unittest
+from typing import Iterator
 
 import casadi as ca
 
@@ -25,13 +26,17 @@ def alpha_dot_of(x: list[float], xdot: list[float]) -> float:
 
 
 class AircraftTest(unittest.TestCase):
+    xdot: ca.Function
+    air_data: ca.Function
+    rigid_body: ca.Function
+
     @classmethod
     def setUpClass(cls) -> None:
         cls.xdot = KERNELS_BY_NAME["aircraft_xdot"].build()
         cls.air_data = KERNELS_BY_NAME["aircraft_air_data"].build()
         cls.rigid_body = KERNELS_BY_NAME["rigid_body_xdot"].build()
 
-    def points(self, seed: int):  # type: ignore[no-untyped-def]
+    def points(self, seed: int) -> Iterator[tuple[list[float], list[float], list[float]]]:
         rng = random.Random(seed)
         for _ in range(POINTS):
             yield aircraft_state(rng), aircraft_controls(rng), aircraft_parameters(rng)
