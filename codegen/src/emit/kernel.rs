@@ -1,0 +1,252 @@
+//! One kernel module: pattern constants and one flat function.
+//!
+//! The function body is straight-line code in three blocks: the loads of
+//! every input nonzero the outputs need, in argument and nonzero order; one
+//! `let` per operation, in the graph's order; the stores of every output
+//! nonzero, in output and nonzero order. Constants are written inline where
+//! they are used.
+
+use proc_macro2::{Ident, Literal, Span, TokenStream};
+use quote::{format_ident, quote, ToTokens};
+
+use super::names::LocalNames;
+use super::{docs, expr, format_sections, kernel_header, literal};
+use crate::graph::{Graph, Node, Part, ValueId};
+use crate::ir::{Argument, Ir};
+use crate::stats::KernelStats;
+use crate::{CodegenError, Options};
+
+/// The complete source of the kernel module of `ir` (displayed as `ir_file`).
+pub(crate) fn kernel_source(
+    ir: &Ir,
+    graph: &Graph,
+    stats: &KernelStats,
+    options: &Options,
+    ir_file: &str,
+    ir_sha256: &str,
+) -> Result<String, CodegenError> {
+    let runtime: syn::Path = syn::parse_str(&options.runtime_path).map_err(|_| {
+        CodegenError::invalid(
+            "",
+            None,
+            format!(
+                "runtime path {:?} is not a Rust path (such as `crate` or `flightgen`)",
+                options.runtime_path
+            ),
+        )
+    })?;
+
+    let order = emission_order(graph);
+    let names = LocalNames::assign(ir, graph, &order);
+    let local = |value: ValueId| -> TokenStream {
+        match graph.node(value) {
+            Node::Const(constant) => literal::constant(*constant),
+            _ => ident(names.get(value).unwrap_or("_")).into_token_stream(),
+        }
+    };
+
+    let mut statements = Vec::with_capacity(order.len());
+    for &value in &order {
+        let name = ident(names.get(value).unwrap_or("_"));
+        let statement = match *graph.node(value) {
+            Node::Input { arg, nz } => {
+                let input = ident(&ir.inputs[arg].name);
+                let nz = Literal::usize_unsuffixed(nz);
+                quote!(let #name = #input[#nz];)
+            }
+            Node::Unary(op, a) => {
+                let expression = expr::unary(op, &local(a));
+                quote!(let #name = #expression;)
+            }
+            Node::Binary(op, a, b) => {
+                let expression = expr::binary(op, &local(a), &local(b));
+                quote!(let #name = #expression;)
+            }
+            Node::SinCos(a) => {
+                let (sin, cos) = pair_names(graph, &names, value);
+                let a = local(a);
+                quote!(let (#sin, #cos) = #a.sin_cos();)
+            }
+            Node::Const(_) | Node::SinCosPart(..) => continue,
+        };
+        statements.push(statement);
+    }
+    for (output, values) in ir.outputs.iter().zip(&graph.outputs) {
+        let output_name = ident(&output.name);
+        for (nz, &value) in values.iter().enumerate() {
+            let nz = Literal::usize_unsuffixed(nz);
+            let value = local(value);
+            statements.push(quote!(#output_name[#nz] = #value;));
+        }
+    }
+
+    let parameters = ir.inputs.iter().map(|input| {
+        let (name, nnz) = (
+            ident(&input.name),
+            Literal::usize_unsuffixed(input.sparsity.nnz()),
+        );
+        quote!(#name: &[T; #nnz])
+    });
+    let results = ir.outputs.iter().map(|output| {
+        let (name, nnz) = (
+            ident(&output.name),
+            Literal::usize_unsuffixed(output.sparsity.nnz()),
+        );
+        quote!(#name: &mut [T; #nnz])
+    });
+    let constants = ir.inputs.iter().chain(&ir.outputs).map(pattern_constants);
+
+    // Generated code trips lints written for hand-written code: long
+    // functions, many similar names, exact float comparisons (CasADi's
+    // relational ops), `x - x` when the IR has it, float literals that look
+    // like π, long exact literals, argument names that are not snake case.
+    let mut allowed = quote! {
+        clippy::all,
+        clippy::pedantic,
+        clippy::nursery,
+        clippy::excessive_precision,
+        clippy::approx_constant,
+        non_snake_case,
+    };
+    if has_unused_argument(ir, graph) {
+        allowed.extend(quote!(unused_variables,));
+    }
+
+    let module_doc = docs::attributes(&docs::module(ir, ir_file, &options.regen_command), true);
+    let function_doc = docs::attributes(&docs::function(ir, stats), false);
+    let kernel = ident(&ir.name);
+    let mut sections = vec![quote! {
+        #module_doc
+        #![allow(#allowed)]
+    }];
+    sections.extend(constants);
+    sections.push(quote! {
+        #function_doc
+        #[inline]
+        pub fn #kernel<T: #runtime::Real>(#(#parameters,)* #(#results),*) {
+            #(#statements)*
+        }
+    });
+    let header = kernel_header(ir_file, ir_sha256, &options.regen_command);
+    Ok(header + &format_sections(&sections, ir_file)?)
+}
+
+/// Loads first (by argument, then nonzero), then everything else in graph
+/// order. Loads depend on nothing, so hoisting them keeps the order valid.
+fn emission_order(graph: &Graph) -> Vec<ValueId> {
+    let mut loads: Vec<(usize, usize, ValueId)> = graph
+        .nodes()
+        .filter_map(|(value, node)| match *node {
+            Node::Input { arg, nz } => Some((arg, nz, value)),
+            _ => None,
+        })
+        .collect();
+    loads.sort();
+    let rest = graph
+        .nodes()
+        .filter(|(_, node)| !matches!(node, Node::Input { .. }))
+        .map(|(value, _)| value);
+    loads
+        .into_iter()
+        .map(|(_, _, value)| value)
+        .chain(rest)
+        .collect()
+}
+
+/// The names bound by a `sin_cos` pair: its two parts, or `_` for a part no
+/// one reads.
+fn pair_names(graph: &Graph, names: &LocalNames, pair: ValueId) -> (Ident, Ident) {
+    let part_name = |wanted: Part| {
+        graph
+            .nodes()
+            .find(|(_, node)| **node == Node::SinCosPart(pair, wanted))
+            .and_then(|(value, _)| names.get(value))
+            .map_or_else(|| Ident::new("_", Span::call_site()), ident)
+    };
+    (part_name(Part::Sin), part_name(Part::Cos))
+}
+
+/// Whether some argument is never read or written (an input none of whose
+/// nonzeros is needed, or an argument with no nonzeros at all).
+fn has_unused_argument(ir: &Ir, graph: &Graph) -> bool {
+    let mut read = vec![false; ir.inputs.len()];
+    for (_, node) in graph.nodes() {
+        if let Node::Input { arg, .. } = *node {
+            read[arg] = true;
+        }
+    }
+    read.contains(&false) || ir.outputs.iter().any(|output| output.sparsity.nnz() == 0)
+}
+
+/// `X_NROW`, `X_NCOL`, `X_NNZ`, `X_COLIND`, `X_ROW` and the label constants
+/// of one argument.
+fn pattern_constants(argument: &Argument) -> TokenStream {
+    let prefix = argument.name.to_ascii_uppercase();
+    let name = |suffix: &str| format_ident!("{}_{}", prefix, suffix);
+    let of = format!("`{}`", argument.name);
+    let doc = |text: String| quote!(#[doc = #text]);
+    let sparsity = &argument.sparsity;
+    let number = |n: u64| Literal::u64_unsuffixed(n);
+
+    let (nrow, ncol, nnz) = (
+        number(sparsity.nrow),
+        number(sparsity.ncol),
+        Literal::usize_unsuffixed(sparsity.nnz()),
+    );
+    let colind_len = Literal::usize_unsuffixed(sparsity.colind.len());
+    let colind = sparsity.colind.iter().map(|&n| number(n));
+    let row = sparsity.row.iter().map(|&n| number(n));
+    let (nrow_name, ncol_name, nnz_name, colind_name, row_name) = (
+        name("NROW"),
+        name("NCOL"),
+        name("NNZ"),
+        name("COLIND"),
+        name("ROW"),
+    );
+    let (nrow_doc, ncol_doc, nnz_doc) = (
+        doc(format!(" Number of rows of {of}.")),
+        doc(format!(" Number of columns of {of}.")),
+        doc(format!(
+            " Number of structural nonzeros of {of}: the length of its array."
+        )),
+    );
+    let colind_doc = doc(format!(
+        " Column pointers of {of} (CCS): column `j` holds nonzeros `COLIND[j]..COLIND[j + 1]`."
+    ));
+    let row_doc = doc(format!(" Row of each nonzero of {of} (CCS)."));
+    let mut tokens = quote! {
+        #nrow_doc
+        pub const #nrow_name: usize = #nrow;
+        #ncol_doc
+        pub const #ncol_name: usize = #ncol;
+        #nnz_doc
+        pub const #nnz_name: usize = #nnz;
+        #colind_doc
+        pub const #colind_name: [usize; #colind_len] = [#(#colind),*];
+        #row_doc
+        pub const #row_name: [usize; #nnz] = [#(#row),*];
+    };
+    for (labels, suffix, what) in [
+        (&argument.row_labels, "ROW_LABELS", "Label of each row"),
+        (&argument.row_units, "ROW_UNITS", "Unit of each row"),
+        (&argument.col_labels, "COL_LABELS", "Label of each column"),
+    ] {
+        if !labels.is_empty() {
+            let (constant, len, text) = (
+                name(suffix),
+                Literal::usize_unsuffixed(labels.len()),
+                doc(format!(" {what} of {of}.")),
+            );
+            tokens.extend(quote! {
+                #text
+                pub const #constant: [&str; #len] = [#(#labels),*];
+            });
+        }
+    }
+    tokens
+}
+
+/// An identifier that codegen has made sure is valid.
+fn ident(name: &str) -> Ident {
+    Ident::new(name, Span::call_site())
+}

@@ -1,0 +1,153 @@
+//! Optimization passes over the SSA [`Graph`].
+//!
+//! Each pass is a function `&Graph -> Graph` in its own module, and
+//! [`PIPELINE`] lists them in the order they run. A new pass (real branches
+//! for `if_else_zero`, sinking code into branches, rewriting `sin(atan2(y, x))`
+//! into `y / hypot(x, y)`, ...) is one more module and one more line here.
+//!
+//! Every pass is deterministic: passes walk nodes in order and key their maps
+//! with `BTreeMap`, so no hash-map iteration order can reach the output.
+//! Every pass also keeps the program's meaning bit for bit, for every input
+//! (the unit tests check this with a reference interpreter).
+
+use crate::graph::Graph;
+
+mod constant_folding;
+mod dead_code;
+mod sin_cos;
+mod value_numbering;
+
+/// A graph transformation.
+type Pass = fn(&Graph) -> Graph;
+
+/// The passes, in order.
+const PIPELINE: &[Pass] = &[
+    value_numbering::run,
+    constant_folding::run,
+    // Folding can make distinct expressions equal (`2 * 3` and `6`).
+    value_numbering::run,
+    // Before pairing, so a dead `sin` does not turn its `cos` into a `sin_cos`.
+    dead_code::run,
+    sin_cos::run,
+    dead_code::run,
+];
+
+/// Runs every pass of [`PIPELINE`].
+pub(crate) fn optimize(graph: &Graph) -> Graph {
+    PIPELINE
+        .iter()
+        .fold(graph.clone(), |graph, pass| pass(&graph))
+}
+
+#[cfg(test)]
+pub(crate) mod testing {
+    //! Helpers shared by the pass tests.
+
+    use crate::graph::{evaluate::evaluate, Graph};
+
+    /// Inputs that exercise signs, zeros, infinities and NaN.
+    const SAMPLES: &[f64] = &[
+        0.0,
+        -0.0,
+        1.0,
+        -2.5,
+        0.75,
+        3.0,
+        1e300,
+        -1e-300,
+        f64::INFINITY,
+        f64::NAN,
+    ];
+
+    /// Asserts that `before` and `after` compute the same bits (any NaN
+    /// equal to any NaN) on a spread of inputs. `shape[arg]` is the nnz.
+    pub(crate) fn assert_same_meaning(before: &Graph, after: &Graph, shape: &[usize]) {
+        assert_agree(before, after, shape, |a, b| a.to_bits() == b.to_bits());
+    }
+
+    /// Like [`assert_same_meaning`], but `0.0` and `-0.0` count as equal.
+    pub(crate) fn assert_same_value(before: &Graph, after: &Graph, shape: &[usize]) {
+        assert_agree(before, after, shape, |a, b| a == b);
+    }
+
+    fn assert_agree(
+        before: &Graph,
+        after: &Graph,
+        shape: &[usize],
+        equal: impl Fn(f64, f64) -> bool,
+    ) {
+        for offset in 0..SAMPLES.len() {
+            let inputs: Vec<Vec<f64>> = shape
+                .iter()
+                .enumerate()
+                .map(|(arg, &nnz)| {
+                    (0..nnz)
+                        .map(|nz| SAMPLES[(offset + 3 * arg + nz) % SAMPLES.len()])
+                        .collect()
+                })
+                .collect();
+            let expected = evaluate(before, &inputs);
+            let actual = evaluate(after, &inputs);
+            let same = expected
+                .iter()
+                .flatten()
+                .zip(actual.iter().flatten())
+                .all(|(a, b)| equal(*a, *b) || (a.is_nan() && b.is_nan()));
+            assert!(same, "inputs {inputs:?}: {expected:?} != {actual:?}");
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::graph::{Node, ValueId};
+    use crate::ir::Constant;
+    use crate::op::{BinaryOp, UnaryOp};
+
+    #[test]
+    fn pipeline_optimizes_and_keeps_meaning() {
+        let mut graph = Graph::default();
+        let x = graph.push(Node::Input { arg: 0, nz: 0 });
+        let y = graph.push(Node::Input { arg: 0, nz: 1 });
+        let two = graph.push(Node::Const(Constant::from_f64(2.0)));
+        let three = graph.push(Node::Const(Constant::from_f64(3.0)));
+        let six = graph.push(Node::Binary(BinaryOp::Mul, two, three));
+        let a = graph.push(Node::Binary(BinaryOp::Mul, x, six));
+        let b = graph.push(Node::Binary(BinaryOp::Mul, six, x));
+        let sin = graph.push(Node::Unary(UnaryOp::Sin, a));
+        let cos = graph.push(Node::Unary(UnaryOp::Cos, b));
+        let sum = graph.push(Node::Binary(BinaryOp::Add, sin, cos));
+        let _dead = graph.push(Node::Unary(UnaryOp::Tan, y));
+        graph.outputs = vec![vec![sum, y]];
+
+        let optimized = optimize(&graph);
+        testing::assert_same_meaning(&graph, &optimized, &[2]);
+        let nodes: Vec<Node> = optimized.nodes().map(|(_, node)| *node).collect();
+        assert_eq!(
+            nodes,
+            [
+                Node::Input { arg: 0, nz: 0 },
+                Node::Input { arg: 0, nz: 1 },
+                Node::Const(Constant::from_f64(6.0)),
+                Node::Binary(BinaryOp::Mul, ValueId(0), ValueId(2)),
+                Node::SinCos(ValueId(3)),
+                Node::SinCosPart(ValueId(4), crate::graph::Part::Sin),
+                Node::SinCosPart(ValueId(4), crate::graph::Part::Cos),
+                Node::Binary(BinaryOp::Add, ValueId(5), ValueId(6)),
+            ]
+        );
+        assert_eq!(optimized.outputs, [vec![ValueId(7), ValueId(1)]]);
+    }
+
+    #[test]
+    fn pipeline_is_deterministic() {
+        let mut graph = Graph::default();
+        let x = graph.push(Node::Input { arg: 0, nz: 0 });
+        let s = graph.push(Node::Unary(UnaryOp::Sin, x));
+        let c = graph.push(Node::Unary(UnaryOp::Cos, x));
+        let p = graph.push(Node::Binary(BinaryOp::Mul, c, s));
+        graph.outputs = vec![vec![p]];
+        assert_eq!(optimize(&graph), optimize(&graph));
+    }
+}
