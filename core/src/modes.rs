@@ -1,1 +1,342 @@
 //! Eigenvalues, labelled flight modes and mode shapes.
+//!
+//! The 4×4 longitudinal model (Δu, Δw, Δq, Δθ) has the short period (the
+//! faster pair) and the phugoid (the slower pair); the lateral model
+//! (Δv, Δp, Δr, Δφ) has the roll subsidence (the faster real root), the spiral
+//! (the slower real root) and the dutch roll (the complex pair).
+//!
+//! A pair can split into two real roots (a heavily damped short period, a
+//! phugoid at low speed, an unstable dutch roll): the labels then go by the
+//! size of the roots, and the pair is reported as [`ModePair::Aperiodic`].
+//! When roll and spiral merge into a complex pair (the "lateral phugoid") the
+//! classical labels no longer apply and [`lateral_modes`] returns an error.
+
+use nalgebra::{Complex, Matrix4, Vector4};
+use std::f64::consts::{LN_2, PI};
+use std::fmt;
+
+/// Names of the longitudinal states, in model order.
+pub const LONGITUDINAL_STATE_NAMES: [&str; 4] = ["u", "w", "q", "theta"];
+/// Names of the lateral states, in model order.
+pub const LATERAL_STATE_NAMES: [&str; 4] = ["v", "p", "r", "phi"];
+
+/// Imaginary parts below this fraction of the largest |λ| are rounding, not
+/// oscillation: such roots are treated as real.
+const RELATIVE_IMAGINARY_TOLERANCE: f64 = 1e-12;
+
+/// The classical flight modes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ModeKind {
+    /// Fast longitudinal pitching mode.
+    ShortPeriod,
+    /// Slow longitudinal speed–height exchange.
+    Phugoid,
+    /// Fast lateral real root: roll-rate damping.
+    RollSubsidence,
+    /// Slow lateral real root: heading and bank divergence or convergence.
+    Spiral,
+    /// Lateral yawing–rolling oscillation.
+    DutchRoll,
+}
+
+/// How fast the amplitude of a mode changes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum AmplitudeTime {
+    /// Stable (Re λ < 0): time for the amplitude to halve, ln2/|Re λ|, s.
+    Half(f64),
+    /// Unstable (Re λ > 0): time for the amplitude to double, ln2/Re λ, s.
+    Double(f64),
+    /// Neutrally stable (Re λ = 0).
+    Neutral,
+}
+
+/// An eigenvector normalised so that its largest component has magnitude 1
+/// and phase 0.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ModeShape {
+    /// The normalised eigenvector, in model state order (SI units per state).
+    pub vector: Vector4<Complex<f64>>,
+    /// |component|, –, relative to the largest.
+    pub magnitude: [f64; 4],
+    /// arg(component), degrees, in (−180, 180], relative to the largest.
+    pub phase_deg: [f64; 4],
+}
+
+/// One mode: one real root, or one complex-conjugate pair (described by the
+/// root with positive imaginary part).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Mode {
+    /// Which mode.
+    pub kind: ModeKind,
+    /// The eigenvalue λ, 1/s (for a pair, the one with Im λ > 0).
+    pub eigenvalue: Complex<f64>,
+    /// Undamped natural frequency ωn = |λ|, rad/s.
+    pub natural_frequency: f64,
+    /// Damping ratio ζ = −Re λ / |λ|, –. For a real root, +1 (stable) or −1
+    /// (unstable); 0 for λ = 0.
+    pub damping_ratio: f64,
+    /// Period of the oscillation 2π/Im λ, s; `None` for a real root.
+    pub period: Option<f64>,
+    /// Time to half or double amplitude.
+    pub amplitude_time: AmplitudeTime,
+    /// Mode shape (eigenvector).
+    pub shape: ModeShape,
+}
+
+impl Mode {
+    /// True for a complex pair.
+    pub fn is_oscillatory(&self) -> bool {
+        self.period.is_some()
+    }
+}
+
+/// A mode that is normally one complex pair, but may have split into two real
+/// roots.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ModePair {
+    /// The normal case: one complex-conjugate pair.
+    Oscillatory(Mode),
+    /// The pair has split into two real roots, larger |λ| first.
+    Aperiodic([Mode; 2]),
+}
+
+impl ModePair {
+    /// The mode (oscillatory) or both real modes (aperiodic).
+    pub fn modes(&self) -> &[Mode] {
+        match self {
+            ModePair::Oscillatory(mode) => core::slice::from_ref(mode),
+            ModePair::Aperiodic(modes) => modes,
+        }
+    }
+
+    /// The oscillatory mode, if the pair has not split.
+    pub fn oscillatory(&self) -> Option<&Mode> {
+        match self {
+            ModePair::Oscillatory(mode) => Some(mode),
+            ModePair::Aperiodic(_) => None,
+        }
+    }
+}
+
+/// The longitudinal modes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LongitudinalModes {
+    /// The faster pair of roots.
+    pub short_period: ModePair,
+    /// The slower pair of roots.
+    pub phugoid: ModePair,
+}
+
+/// The lateral-directional modes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LateralModes {
+    /// The faster real root.
+    pub roll_subsidence: Mode,
+    /// The slower real root.
+    pub spiral: Mode,
+    /// The complex pair (or, if it has split, the two middle real roots).
+    pub dutch_roll: ModePair,
+}
+
+/// Why the roots could not be labelled.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ModesError {
+    /// The matrix has a NaN or infinite entry.
+    NotFinite,
+    /// One complex pair lies between two real roots in magnitude, so neither
+    /// "short period = faster pair" nor "phugoid = slower pair" decides.
+    AmbiguousLongitudinal {
+        /// The four eigenvalues.
+        eigenvalues: [Complex<f64>; 4],
+    },
+    /// Lateral roots form two complex pairs: roll and spiral have coupled into
+    /// an oscillation, and the classical labels do not apply.
+    CoupledRollSpiral {
+        /// The four eigenvalues.
+        eigenvalues: [Complex<f64>; 4],
+    },
+    /// The roots fit none of the recognised patterns (not expected for a
+    /// real matrix; reported rather than panicking).
+    Unclassifiable {
+        /// The four eigenvalues.
+        eigenvalues: [Complex<f64>; 4],
+    },
+}
+
+impl fmt::Display for ModesError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ModesError::NotFinite => write!(f, "the system matrix has a NaN or infinite entry"),
+            ModesError::AmbiguousLongitudinal { eigenvalues } => write!(
+                f,
+                "longitudinal roots {eigenvalues:?}: the complex pair lies between the real roots, so short period and phugoid cannot be told apart"
+            ),
+            ModesError::CoupledRollSpiral { eigenvalues } => write!(
+                f,
+                "lateral roots {eigenvalues:?} form two complex pairs: roll and spiral have coupled into an oscillation"
+            ),
+            ModesError::Unclassifiable { eigenvalues } => {
+                write!(f, "lateral roots {eigenvalues:?} cannot be labelled")
+            }
+        }
+    }
+}
+
+impl std::error::Error for ModesError {}
+
+/// The four eigenvalues of `a` (real Schur decomposition). Complex roots come in
+/// exact conjugate pairs; roots whose imaginary part is rounding are made real.
+pub fn eigenvalues(a: &Matrix4<f64>) -> [Complex<f64>; 4] {
+    let roots = a.complex_eigenvalues();
+    let scale = roots.iter().map(|root| root.norm()).fold(0.0, f64::max);
+    core::array::from_fn(|i| {
+        let root = roots[i];
+        if root.im.abs() <= RELATIVE_IMAGINARY_TOLERANCE * scale {
+            Complex::new(root.re, 0.0)
+        } else {
+            root
+        }
+    })
+}
+
+/// The eigenvector of `a` for eigenvalue `lambda`: the right singular vector of
+/// the smallest singular value of A − λI, normalised so that its largest
+/// component is 1 at phase 0.
+pub fn mode_shape(a: &Matrix4<f64>, lambda: Complex<f64>) -> ModeShape {
+    let shifted: Matrix4<Complex<f64>> =
+        a.map(|entry| Complex::new(entry, 0.0)) - Matrix4::<Complex<f64>>::identity() * lambda;
+    let svd = shifted.svd(false, true);
+    let smallest = svd.singular_values.imin();
+    // Rows of Vᴴ are the conjugated right singular vectors.
+    let v_t = svd.v_t.unwrap_or_else(Matrix4::identity);
+    let raw: Vector4<Complex<f64>> = v_t.row(smallest).transpose().map(|c| c.conj());
+    let largest = (0..4).fold(0, |best, i| {
+        if raw[i].norm() > raw[best].norm() {
+            i
+        } else {
+            best
+        }
+    });
+    let vector = raw / raw[largest];
+    ModeShape {
+        vector,
+        magnitude: core::array::from_fn(|i| vector[i].norm()),
+        phase_deg: core::array::from_fn(|i| {
+            if i == largest {
+                0.0
+            } else {
+                vector[i].arg().to_degrees()
+            }
+        }),
+    }
+}
+
+/// Frequency, damping, period, amplitude time and shape of the mode with
+/// eigenvalue `lambda` of `a`.
+pub fn describe_mode(kind: ModeKind, a: &Matrix4<f64>, lambda: Complex<f64>) -> Mode {
+    let natural_frequency = lambda.norm();
+    let damping_ratio = if natural_frequency > 0.0 {
+        -lambda.re / natural_frequency
+    } else {
+        0.0
+    };
+    let period = (lambda.im != 0.0).then(|| 2.0 * PI / lambda.im.abs());
+    let amplitude_time = if lambda.re < 0.0 {
+        AmplitudeTime::Half(LN_2 / -lambda.re)
+    } else if lambda.re > 0.0 {
+        AmplitudeTime::Double(LN_2 / lambda.re)
+    } else {
+        AmplitudeTime::Neutral
+    };
+    Mode {
+        kind,
+        eigenvalue: lambda,
+        natural_frequency,
+        damping_ratio,
+        period,
+        amplitude_time,
+        shape: mode_shape(a, lambda),
+    }
+}
+
+/// The roots split into complex pairs (one root each, Im > 0) and real roots,
+/// each list sorted by |λ|, largest first.
+fn pairs_and_reals(roots: &[Complex<f64>; 4]) -> (Vec<Complex<f64>>, Vec<Complex<f64>>) {
+    let by_size_descending = |a: &Complex<f64>, b: &Complex<f64>| b.norm().total_cmp(&a.norm());
+    let mut pairs: Vec<Complex<f64>> = roots.iter().copied().filter(|root| root.im > 0.0).collect();
+    let mut reals: Vec<Complex<f64>> = roots
+        .iter()
+        .copied()
+        .filter(|root| root.im == 0.0)
+        .collect();
+    pairs.sort_by(by_size_descending);
+    reals.sort_by(by_size_descending);
+    (pairs, reals)
+}
+
+fn aperiodic(
+    kind: ModeKind,
+    a: &Matrix4<f64>,
+    larger: Complex<f64>,
+    smaller: Complex<f64>,
+) -> ModePair {
+    ModePair::Aperiodic([
+        describe_mode(kind, a, larger),
+        describe_mode(kind, a, smaller),
+    ])
+}
+
+/// Labelled longitudinal modes of `a` (x = Δu, Δw, Δq, Δθ).
+pub fn longitudinal_modes(a: &Matrix4<f64>) -> Result<LongitudinalModes, ModesError> {
+    if a.iter().any(|entry| !entry.is_finite()) {
+        return Err(ModesError::NotFinite);
+    }
+    let roots = eigenvalues(a);
+    let (pairs, reals) = pairs_and_reals(&roots);
+    let oscillatory = |kind, lambda| ModePair::Oscillatory(describe_mode(kind, a, lambda));
+    use ModeKind::{Phugoid, ShortPeriod};
+    let (short_period, phugoid) = match (pairs.as_slice(), reals.as_slice()) {
+        ([fast, slow], []) => (oscillatory(ShortPeriod, *fast), oscillatory(Phugoid, *slow)),
+        ([pair], [r1, r2]) if pair.norm() >= r1.norm() => (
+            oscillatory(ShortPeriod, *pair),
+            aperiodic(Phugoid, a, *r1, *r2),
+        ),
+        ([pair], [r1, r2]) if pair.norm() <= r2.norm() => (
+            aperiodic(ShortPeriod, a, *r1, *r2),
+            oscillatory(Phugoid, *pair),
+        ),
+        ([], [r1, r2, r3, r4]) => (
+            aperiodic(ShortPeriod, a, *r1, *r2),
+            aperiodic(Phugoid, a, *r3, *r4),
+        ),
+        _ => return Err(ModesError::AmbiguousLongitudinal { eigenvalues: roots }),
+    };
+    Ok(LongitudinalModes {
+        short_period,
+        phugoid,
+    })
+}
+
+/// Labelled lateral-directional modes of `a` (x = Δv, Δp, Δr, Δφ).
+pub fn lateral_modes(a: &Matrix4<f64>) -> Result<LateralModes, ModesError> {
+    if a.iter().any(|entry| !entry.is_finite()) {
+        return Err(ModesError::NotFinite);
+    }
+    let roots = eigenvalues(a);
+    let (pairs, reals) = pairs_and_reals(&roots);
+    use ModeKind::{DutchRoll, RollSubsidence, Spiral};
+    match (pairs.as_slice(), reals.as_slice()) {
+        ([pair], [roll, spiral]) => Ok(LateralModes {
+            roll_subsidence: describe_mode(RollSubsidence, a, *roll),
+            spiral: describe_mode(Spiral, a, *spiral),
+            dutch_roll: ModePair::Oscillatory(describe_mode(DutchRoll, a, *pair)),
+        }),
+        ([], [roll, dutch_1, dutch_2, spiral]) => Ok(LateralModes {
+            roll_subsidence: describe_mode(RollSubsidence, a, *roll),
+            spiral: describe_mode(Spiral, a, *spiral),
+            dutch_roll: aperiodic(DutchRoll, a, *dutch_1, *dutch_2),
+        }),
+        ([_, _], []) => Err(ModesError::CoupledRollSpiral { eigenvalues: roots }),
+        _ => Err(ModesError::Unclassifiable { eigenvalues: roots }),
+    }
+}

@@ -1,1 +1,34 @@
 //! Aircraft files: loading, validation and the kernel parameter array.
+//!
+//! Two kinds of model file, both TOML in SI units (documented field by field in
+//! `docs/aircraft-files.md`), told apart by their first line:
+//!
+//! - `kind = "coefficients"`: a nonlinear [`Aircraft`] (mass, geometry, thrust,
+//!   the aerodynamic coefficients of `docs/conventions.md`, limits, a default
+//!   flight condition). [`Aircraft::params`] gives the 44-entry parameter array
+//!   the aircraft kernel takes.
+//! - `kind = "derivatives"`: a linear model as a
+//!   [`DerivativeTable`](crate::derivatives::DerivativeTable) of dimensional
+//!   stability derivatives, optionally written in English units.
+//!
+//! Every rejected file gets an [`AircraftFileError`] naming the file, the field
+//! path (e.g. `mass.ixz`), the line, what is wrong and how to fix it.
+
+mod derivative_file;
+pub mod english_units;
+mod error;
+mod load;
+mod model;
+mod params;
+pub mod shipped;
+pub mod stability_axes;
+mod toml_location;
+mod validate;
+
+pub use derivative_file::UnitSystem;
+pub use error::{AircraftFileError, AircraftFileErrorKind};
+pub use load::{FileKind, ModelFile};
+pub use model::{
+    Aerodynamics, Aircraft, FlightCondition, Geometry, Limits, MassProperties, Thrust,
+};
+pub use params::{PARAM_COUNT, PARAM_NAMES};

@@ -1,0 +1,17 @@
+//! The aircraft files shipped with flightgen (`core/aircraft/`), compiled in so
+//! they are available without a path. Parse them with
+//! [`Aircraft::from_toml_str`](super::Aircraft::from_toml_str) or
+//! [`DerivativeTable::from_toml_str`](crate::derivatives::DerivativeTable::from_toml_str).
+
+/// Boeing 747, coefficient form, Caughey/Heffley & Jewell condition 9
+/// (M 0.8 at 40,000 ft): `core/aircraft/b747.toml`.
+pub const B747: &str = include_str!("../../aircraft/b747.toml");
+
+/// Boeing 747 derivative table, Etkin & Reid, M 0.8 at 40,000 ft, SI units:
+/// `core/aircraft/b747-etkin-m08-40kft.toml`.
+pub const B747_ETKIN_M08_40KFT: &str = include_str!("../../aircraft/b747-etkin-m08-40kft.toml");
+
+/// The same Etkin & Reid longitudinal example in English units:
+/// `core/aircraft/b747-etkin-m08-40kft-english.toml`.
+pub const B747_ETKIN_M08_40KFT_ENGLISH: &str =
+    include_str!("../../aircraft/b747-etkin-m08-40kft-english.toml");
