@@ -174,7 +174,7 @@ fn check_argument_names(
     for (position, (path, argument)) in arguments.iter().enumerate() {
         let location = || Some(Location::Field(format!("{path}.name")));
         for (earlier_path, earlier) in &arguments[..position] {
-            if earlier.name.to_ascii_uppercase() == argument.name.to_ascii_uppercase() {
+            if earlier.name.eq_ignore_ascii_case(&argument.name) {
                 let problem = if earlier.name == argument.name {
                     format!("{:?} is already the name of {earlier_path}", argument.name)
                 } else {
