@@ -101,7 +101,7 @@ pub(crate) mod testing {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::graph::{Node, ValueId};
+    use crate::graph::{evaluate::evaluate, Node, ValueId};
     use crate::ir::Constant;
     use crate::op::{BinaryOp, UnaryOp};
 
@@ -138,6 +138,52 @@ mod tests {
             ]
         );
         assert_eq!(optimized.outputs, [vec![ValueId(7), ValueId(1)]]);
+    }
+
+    /// The passes keep the meaning of every IR file in the repository's `ir/`
+    /// (when derive has produced them), on pseudo-random inputs.
+    #[test]
+    fn pipeline_keeps_meaning_of_repository_ir() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../ir");
+        let Ok(entries) = std::fs::read_dir(&dir) else {
+            return;
+        };
+        let mut paths: Vec<_> = entries.map(|entry| entry.unwrap().path()).collect();
+        paths.sort();
+        for path in paths
+            .iter()
+            .filter(|path| path.extension().is_some_and(|ext| ext == "json"))
+        {
+            let text = std::fs::read_to_string(path).unwrap();
+            let ir = crate::ir::decode(&text, "ir.json").unwrap();
+            let graph = crate::ssa::build(&ir, "ir.json").unwrap();
+            let optimized = optimize(&graph);
+            let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+            for _ in 0..20 {
+                let inputs: Vec<Vec<f64>> = ir
+                    .inputs
+                    .iter()
+                    .map(|input| {
+                        (0..input.sparsity.nnz())
+                            .map(|_| {
+                                state = state
+                                    .wrapping_mul(6_364_136_223_846_793_005)
+                                    .wrapping_add(1);
+                                0.1 + 2.0 * (state >> 11) as f64 / (1u64 << 53) as f64
+                            })
+                            .collect()
+                    })
+                    .collect();
+                let (expected, actual) = (evaluate(&graph, &inputs), evaluate(&optimized, &inputs));
+                for (a, b) in expected.iter().flatten().zip(actual.iter().flatten()) {
+                    assert!(
+                        a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan()),
+                        "{}: {a} != {b}",
+                        path.display()
+                    );
+                }
+            }
+        }
     }
 
     #[test]
