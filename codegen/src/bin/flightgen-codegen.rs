@@ -7,7 +7,7 @@
 //! Exit codes: 0 success; 1 `--check` found differences, or a file operation
 //! failed; 2 invalid input (an IR error, a bad option).
 
-use std::path::PathBuf;
+use std::path::{Component, Path, PathBuf};
 use std::process::ExitCode;
 
 use clap::Parser;
@@ -54,12 +54,7 @@ fn main() -> ExitCode {
 fn run(cli: &Cli) -> Result<ExitCode, CodegenError> {
     let options = Options {
         runtime_path: cli.runtime_path.clone(),
-        ir_display_dir: cli
-            .ir_dir
-            .display()
-            .to_string()
-            .trim_end_matches('/')
-            .to_owned(),
+        ir_display_dir: display_dir(&cli.ir_dir),
         regen_command: cli.regen_command.clone(),
     };
     let kernels = flightgen_codegen::generate_kernels(&cli.ir_dir, &options)?;
@@ -105,6 +100,21 @@ fn run(cli: &Cli) -> Result<ExitCode, CodegenError> {
         }
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// The IR directory as headers show it: `./ir/` and `ir` are both `ir`, so
+/// the generated files do not depend on how the directory was spelled.
+fn display_dir(path: &Path) -> String {
+    let parts: Vec<String> = path
+        .components()
+        .filter(|component| !matches!(component, Component::CurDir))
+        .map(|component| component.as_os_str().to_string_lossy().into_owned())
+        .collect();
+    match parts.as_slice() {
+        [] => ".".to_owned(),
+        [root, rest @ ..] if root == "/" => format!("/{}", rest.join("/")),
+        _ => parts.join("/"),
+    }
 }
 
 /// `kernel | IR instructions | emitted ops | sin_cos pairs`, one row each.

@@ -93,7 +93,7 @@ pub(crate) fn module(ir: &Ir, ir_file: &str, regen_command: &str) -> Vec<String>
     ));
     lines.push(String::new());
     lines.push(format!(
-        "The kernel is [`{}`]. Every argument holds the nonzeros of its sparsity pattern in \
+        "The kernel is [`{0}`](fn@{0}). Every argument holds the nonzeros of its sparsity pattern in \
          compressed-column order; the tables below say which entry each array element is.",
         ir.name
     ));

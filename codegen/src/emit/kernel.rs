@@ -250,3 +250,51 @@ fn pattern_constants(argument: &Argument) -> TokenStream {
 fn ident(name: &str) -> Ident {
     Ident::new(name, Span::call_site())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::op::UnaryOp;
+
+    #[test]
+    fn loads_are_hoisted_in_argument_order() {
+        let mut graph = Graph::default();
+        let b = graph.push(Node::Input { arg: 1, nz: 0 });
+        let neg = graph.push(Node::Unary(UnaryOp::Neg, b));
+        let a1 = graph.push(Node::Input { arg: 0, nz: 1 });
+        let a0 = graph.push(Node::Input { arg: 0, nz: 0 });
+        assert_eq!(emission_order(&graph), [a0, a1, b, neg]);
+    }
+
+    #[test]
+    fn pattern_constants_of_an_argument() {
+        let argument = Argument {
+            name: "m".to_owned(),
+            doc: String::new(),
+            sparsity: crate::ir::Sparsity {
+                nrow: 2,
+                ncol: 2,
+                colind: vec![0, 1, 2],
+                row: vec![1, 0],
+            },
+            row_labels: Vec::new(),
+            row_units: Vec::new(),
+            col_labels: vec!["a".to_owned(), "b".to_owned()],
+        };
+        let file: syn::File = syn::parse2(pattern_constants(&argument)).unwrap();
+        let text = prettyplease::unparse(&file);
+        assert!(
+            text.contains("pub const M_COLIND: [usize; 3] = [0, 1, 2];"),
+            "{text}"
+        );
+        assert!(
+            text.contains("pub const M_ROW: [usize; 2] = [1, 0];"),
+            "{text}"
+        );
+        assert!(
+            text.contains("pub const M_COL_LABELS: [&str; 2] = [\"a\", \"b\"];"),
+            "{text}"
+        );
+        assert!(!text.contains("M_ROW_LABELS"), "{text}");
+    }
+}

@@ -397,3 +397,80 @@ fn describe(value: &Value) -> &'static str {
         Value::Object(_) => "an object",
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const MINIMAL: &str = r#"{"format": "flightgen-ir", "format_version": 1, "name": "k", "doc": "d",
+        "inputs": [{"name": "x", "nrow": 1, "ncol": 1, "colind": [0, 1], "row": [0]}],
+        "outputs": [{"name": "y", "nrow": 1, "ncol": 1, "colind": [0, 1], "row": [0]}],
+        "n_slots": 2, "future_field": {"ignored": true},
+        "instructions": [
+            {"op": "input", "arg": 0, "nz": 0, "out": 0},
+            {"op": "const", "bits": "0x3ff0000000000000", "value": "1.0", "out": 1},
+            {"op": "atan2", "in": [0, 1], "out": 1},
+            {"op": "output", "in": [1], "res": 0, "nz": 0}
+        ]}"#;
+
+    #[test]
+    fn decodes_a_minimal_file() {
+        let ir = decode(MINIMAL, "k.json").unwrap();
+        assert_eq!(ir.name, "k");
+        assert_eq!((ir.casadi_version, ir.source), (None, None));
+        assert_eq!(ir.inputs[0].row_labels, Vec::<String>::new());
+        assert_eq!(ir.inputs[0].doc, "");
+        assert_eq!(
+            ir.instructions,
+            [
+                Instruction::Input {
+                    arg: 0,
+                    nz: 0,
+                    out: 0
+                },
+                Instruction::Const {
+                    value: Constant::from_f64(1.0),
+                    out: 1
+                },
+                Instruction::Binary {
+                    op: crate::op::BinaryOp::Atan2,
+                    lhs: 0,
+                    rhs: 1,
+                    out: 1
+                },
+                Instruction::Output {
+                    slot: 1,
+                    res: 0,
+                    nz: 0
+                },
+            ]
+        );
+    }
+
+    #[test]
+    fn errors_name_the_nested_field() {
+        let broken = MINIMAL.replace(
+            r#""colind": [0, 1], "row": [0]}],
+        "n_slots""#,
+            r#""colind": [0, 1], "row": [1]}],
+        "n_slots""#,
+        );
+        assert_eq!(
+            decode(&broken, "k.json").unwrap_err().to_string(),
+            "k.json: outputs[0].row: entry 0 is 1, not below nrow = 1"
+        );
+    }
+
+    #[test]
+    fn first_error_in_document_order() {
+        // Both the version and an instruction are wrong: the version is reported.
+        let broken = MINIMAL
+            .replace(r#""format_version": 1"#, r#""format_version": 7"#)
+            .replace("atan2", "nope");
+        let error = decode(&broken, "k.json").unwrap_err();
+        assert_eq!(
+            error.location(),
+            Some(&Location::Field("format_version".to_owned()))
+        );
+    }
+}
