@@ -126,7 +126,7 @@ impl DerivativeTable {
             label: file_label,
         };
         expect_kind(&source, FileKind::Derivatives)?;
-        let file: DerivativeFile = toml::from_str(text).map_err(|e| source.from_toml_error(&e))?;
+        let file: DerivativeFile = toml::from_str(text).map_err(|e| source.toml_error(&e))?;
         validate_in_file_units(&file, &source)?;
         let table = to_si(&file);
         validate_in_si(&table, &source)?;

@@ -96,7 +96,7 @@ impl Aircraft {
             label: file_label,
         };
         expect_kind(&source, FileKind::Coefficients)?;
-        let file: CoefficientFile = toml::from_str(text).map_err(|e| source.from_toml_error(&e))?;
+        let file: CoefficientFile = toml::from_str(text).map_err(|e| source.toml_error(&e))?;
         let aircraft = Aircraft {
             name: file.name,
             g: file.g,
@@ -136,7 +136,7 @@ pub(crate) fn read(path: &Path) -> Result<(String, String), AircraftFileError> {
 
 /// The file's `kind`, read from the raw TOML.
 pub(crate) fn file_kind(source: &SourceFile<'_>) -> Result<FileKind, AircraftFileError> {
-    let document = toml::de::DeTable::parse(source.text).map_err(|e| source.from_toml_error(&e))?;
+    let document = toml::de::DeTable::parse(source.text).map_err(|e| source.toml_error(&e))?;
     let Some(kind) = document.get_ref().get("kind") else {
         return Err(AircraftFileError {
             file: source.label.to_owned(),

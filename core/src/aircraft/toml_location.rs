@@ -62,7 +62,7 @@ impl<'a> SourceFile<'a> {
     }
 
     /// Translates a `toml` parse or deserialization error.
-    pub fn from_toml_error(&self, error: &toml::de::Error) -> AircraftFileError {
+    pub fn toml_error(&self, error: &toml::de::Error) -> AircraftFileError {
         let message = error.message();
         let line = error.span().map(|span| self.line_of_offset(span.start));
         let keys = error_keys(error);
@@ -97,7 +97,9 @@ impl<'a> SourceFile<'a> {
                 line,
                 AircraftFileErrorKind::MissingField,
                 format!("required field `{name}` is missing from {section}"),
-                format!("add `{name} = <value>` to {section}; docs/aircraft-files.md lists every field with its unit"),
+                format!(
+                    "add `{name}` to {section}; docs/aircraft-files.md lists every section and field, with units"
+                ),
             );
         }
         if let Some(name) = backticked_after(message, "unknown field ") {

@@ -26,7 +26,8 @@ pub(crate) fn finite(
     ))
 }
 
-/// Requires `value > 0`; `unit` names the expected unit in the fix.
+/// Requires `value > 0`; `unit` names the expected unit in the fix (empty for
+/// dimensionless quantities).
 pub(crate) fn positive(
     source: &SourceFile<'_>,
     path: &str,
@@ -36,15 +37,21 @@ pub(crate) fn positive(
     if value > 0.0 {
         return Ok(());
     }
+    let fix = if unit.is_empty() {
+        "give a positive value".to_owned()
+    } else {
+        format!("give a positive value in {unit}")
+    };
     Err(source.field_error(
         path,
         Kind::NotPositive,
         format!("must be greater than zero, but is {value}"),
-        format!("give a positive value in {unit}"),
+        fix,
     ))
 }
 
-/// Requires `value ≥ 0`; `unit` names the expected unit in the fix.
+/// Requires `value ≥ 0`; `unit` names the expected unit in the fix (empty for
+/// dimensionless quantities).
 pub(crate) fn non_negative(
     source: &SourceFile<'_>,
     path: &str,
@@ -54,11 +61,16 @@ pub(crate) fn non_negative(
     if value >= 0.0 {
         return Ok(());
     }
+    let fix = if unit.is_empty() {
+        "give a value of zero or more".to_owned()
+    } else {
+        format!("give a value of zero or more, in {unit}")
+    };
     Err(source.field_error(
         path,
         Kind::Negative,
         format!("must not be negative, but is {value}"),
-        format!("give a value of zero or more in {unit}"),
+        fix,
     ))
 }
 
@@ -138,7 +150,7 @@ pub(crate) fn inertia(
                 ixz * ixz,
                 ix * iz
             ),
-            "check Ixz (kg·m², body axes); it is usually a small fraction of Ix and Iz",
+            "check Ixz (kg·m²); it is usually a small fraction of Ix and Iz",
         ));
     }
     Ok(())
@@ -194,24 +206,9 @@ pub(crate) fn aircraft(
         aircraft.thrust.max_sea_level,
         "N",
     )?;
-    non_negative(
-        source,
-        "aero.mach_ref",
-        aircraft.aero.mach_ref,
-        "units of Mach",
-    )?;
-    non_negative(
-        source,
-        "aero.c_drag_0",
-        aircraft.aero.c_drag_0,
-        "(dimensionless)",
-    )?;
-    non_negative(
-        source,
-        "aero.c_drag_k",
-        aircraft.aero.c_drag_k,
-        "(dimensionless)",
-    )?;
+    non_negative(source, "aero.mach_ref", aircraft.aero.mach_ref, "")?;
+    non_negative(source, "aero.c_drag_0", aircraft.aero.c_drag_0, "")?;
+    non_negative(source, "aero.c_drag_k", aircraft.aero.c_drag_k, "")?;
 
     limits(aircraft, source)?;
     flight_condition(aircraft, source)
@@ -289,7 +286,7 @@ fn flight_condition(aircraft: &Aircraft, source: &SourceFile<'_>) -> Result<(), 
             "add `speed = <true airspeed, m/s>` or `mach = <Mach number>` to [flight_condition]",
         )),
         (Some(speed), None) => positive(source, "flight_condition.speed", speed, "m/s")?,
-        (None, Some(mach)) => positive(source, "flight_condition.mach", mach, "units of Mach")?,
+        (None, Some(mach)) => positive(source, "flight_condition.mach", mach, "")?,
     }
     radians(source, "flight_condition.gamma", fc.gamma)?;
 
