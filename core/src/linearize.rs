@@ -1,1 +1,197 @@
-//! Linearization at trim in body and stability axes.
+//! Linearization at trim, from the generated (exact) Jacobians.
+//!
+//! In body axes, `A = ∂ẋ/∂x` and `B = ∂ẋ/∂u` at the trim point, straight from
+//! the fused kernel.
+//!
+//! In stability axes the state is re-expressed in axes rotated about y by the
+//! trim angle of attack α0, so that x_s lies along the trim velocity. Near the
+//! trim point this is a change of coordinates `x_s = h(x)`, so the stability
+//! model is the similarity transform `A_s = H A H⁻¹`, `B_s = H B` with
+//! `H = ∂h/∂x`:
+//!
+//! - velocities and rates: `(u_s, w_s) = (u cos α0 + w sin α0, −u sin α0 + w cos α0)`,
+//!   the same for `(p_s, r_s)`; v and q are unchanged;
+//! - attitude: the small rotation that perturbs the body perturbs the stability
+//!   frame by the same vector, re-expressed through α0, which gives
+//!   `Δφ_s = Δφ cos θ0 / cos γ`, `Δθ_s = Δθ`, `Δψ_s = Δψ − Δφ sin α0 / cos γ`;
+//! - positions are unchanged.
+//!
+//! The transform carries the inertia with it: the source text's "re-evaluate
+//! Ix, Iz and Ixz for each equilibrium" is what `H A H⁻¹` does to the moment
+//! equations. `core::reference::stability_derivatives` does the same
+//! explicitly, and the tests hold the two together.
+
+use nalgebra::SMatrix;
+
+use crate::derivatives::StateSpace;
+use crate::generated::aircraft_fused;
+use crate::sparse::{scatter_ccs, Sparsity};
+use crate::trim::TrimPoint;
+
+/// Which axes the velocity, rate and attitude states are expressed in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Axes {
+    /// Body axes, as the kernels use them.
+    Body,
+    /// Stability axes at the trim angle of attack.
+    Stability,
+}
+
+/// State indices of the longitudinal subsystem: (u, w, q, θ).
+pub const LONGITUDINAL_STATES: [usize; 4] = [0, 2, 4, 7];
+/// Control indices of the longitudinal subsystem: (δe, δT).
+pub const LONGITUDINAL_CONTROLS: [usize; 2] = [0, 3];
+/// State indices of the lateral-directional subsystem: (v, p, r, φ).
+pub const LATERAL_STATES: [usize; 4] = [1, 3, 5, 6];
+/// Control indices of the lateral-directional subsystem: (δa, δr).
+pub const LATERAL_CONTROLS: [usize; 2] = [1, 2];
+
+/// The full 12-state linear model `Δẋ = A Δx + B Δu` at a trim point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Linearization {
+    /// Axes of the velocity, rate and attitude states.
+    pub axes: Axes,
+    /// ∂ẋ/∂x, state order of `docs/conventions.md`.
+    pub a: SMatrix<f64, 12, 12>,
+    /// ∂ẋ/∂u, controls (δe, δa, δr, δT).
+    pub b: SMatrix<f64, 12, 4>,
+}
+
+impl Linearization {
+    /// The (u, w, q, θ) block with controls (δe, δT).
+    pub fn longitudinal(&self) -> StateSpace {
+        self.subsystem(&LONGITUDINAL_STATES, &LONGITUDINAL_CONTROLS)
+    }
+
+    /// The (v, p, r, φ) block with controls (δa, δr).
+    pub fn lateral(&self) -> StateSpace {
+        self.subsystem(&LATERAL_STATES, &LATERAL_CONTROLS)
+    }
+
+    fn subsystem(&self, states: &[usize; 4], controls: &[usize; 2]) -> StateSpace {
+        StateSpace {
+            a: SMatrix::from_fn(|i, j| self.a[(states[i], states[j])]),
+            b: Some(SMatrix::from_fn(|i, j| self.b[(states[i], controls[j])])),
+        }
+    }
+
+    /// Largest magnitude among the entries coupling the longitudinal and
+    /// lateral subsystems (both directions, states and controls). Zero, up to
+    /// rounding, at a symmetric equilibrium.
+    pub fn coupling(&self) -> f64 {
+        let mut largest = 0.0_f64;
+        for (rows, cols, controls) in [
+            (&LONGITUDINAL_STATES, &LATERAL_STATES, &LATERAL_CONTROLS),
+            (
+                &LATERAL_STATES,
+                &LONGITUDINAL_STATES,
+                &LONGITUDINAL_CONTROLS,
+            ),
+        ] {
+            for &i in rows {
+                for &j in cols {
+                    largest = largest.max(self.a[(i, j)].abs());
+                }
+                for &j in controls {
+                    largest = largest.max(self.b[(i, j)].abs());
+                }
+            }
+        }
+        largest
+    }
+}
+
+/// `H = ∂x_s/∂x` at a trim with angle of attack `alpha0` and flight-path
+/// angle `gamma` (rad).
+pub fn stability_transform(alpha0: f64, gamma: f64) -> SMatrix<f64, 12, 12> {
+    let (s, c) = alpha0.sin_cos();
+    let theta0 = alpha0 + gamma;
+    let mut h = SMatrix::<f64, 12, 12>::identity();
+    for base in [0, 3] {
+        h[(base, base)] = c;
+        h[(base, base + 2)] = s;
+        h[(base + 2, base)] = -s;
+        h[(base + 2, base + 2)] = c;
+    }
+    h[(6, 6)] = theta0.cos() / gamma.cos();
+    h[(8, 6)] = -s / gamma.cos();
+    h
+}
+
+/// Inverse of [`stability_transform`], written out rather than inverted
+/// numerically.
+pub fn stability_transform_inverse(alpha0: f64, gamma: f64) -> SMatrix<f64, 12, 12> {
+    let (s, c) = alpha0.sin_cos();
+    let theta0 = alpha0 + gamma;
+    let mut h = SMatrix::<f64, 12, 12>::identity();
+    for base in [0, 3] {
+        h[(base, base)] = c;
+        h[(base, base + 2)] = -s;
+        h[(base + 2, base)] = s;
+        h[(base + 2, base + 2)] = c;
+    }
+    // Δφ = Δφ_s cos γ / cos θ0;  Δψ = Δψ_s + Δφ sin α0 / cos γ.
+    h[(6, 6)] = gamma.cos() / theta0.cos();
+    h[(8, 6)] = s / theta0.cos();
+    h
+}
+
+/// ẋ, ∂ẋ/∂x and ∂ẋ/∂u of the aircraft kernel at one point, the Jacobians
+/// scattered into dense matrices.
+pub fn evaluate_jacobians(
+    params: &[f64; 44],
+    state: &[f64; 12],
+    controls: &[f64; 4],
+) -> ([f64; 12], SMatrix<f64, 12, 12>, SMatrix<f64, 12, 4>) {
+    use aircraft_fused::{
+        DXDOT_DU_COLIND, DXDOT_DU_NCOL, DXDOT_DU_NNZ, DXDOT_DU_NROW, DXDOT_DU_ROW, DXDOT_DX_COLIND,
+        DXDOT_DX_NCOL, DXDOT_DX_NNZ, DXDOT_DX_NROW, DXDOT_DX_ROW,
+    };
+    const DXDOT_DX: Sparsity = Sparsity::new(
+        DXDOT_DX_NROW,
+        DXDOT_DX_NCOL,
+        &DXDOT_DX_COLIND,
+        &DXDOT_DX_ROW,
+    );
+    const DXDOT_DU: Sparsity = Sparsity::new(
+        DXDOT_DU_NROW,
+        DXDOT_DU_NCOL,
+        &DXDOT_DU_COLIND,
+        &DXDOT_DU_ROW,
+    );
+    let mut xdot = [0.0; 12];
+    let mut dxdot_dx = [0.0; DXDOT_DX_NNZ];
+    let mut dxdot_du = [0.0; DXDOT_DU_NNZ];
+    aircraft_fused::aircraft_fused(
+        state,
+        controls,
+        params,
+        &mut xdot,
+        &mut dxdot_dx,
+        &mut dxdot_du,
+    );
+    let mut a = SMatrix::<f64, 12, 12>::zeros();
+    let mut b = SMatrix::<f64, 12, 4>::zeros();
+    scatter_ccs(&DXDOT_DX, &dxdot_dx, &mut a);
+    scatter_ccs(&DXDOT_DU, &dxdot_du, &mut b);
+    (xdot, a, b)
+}
+
+/// The exact linear model at `trim` in the chosen axes, for the aircraft
+/// whose kernel parameters are `params`.
+pub fn linearize(params: &[f64; 44], trim: &TrimPoint, axes: Axes) -> Linearization {
+    let (_, a, b) = evaluate_jacobians(params, &trim.state, &trim.controls);
+    match axes {
+        Axes::Body => Linearization { axes, a, b },
+        Axes::Stability => {
+            let gamma = trim.request.gamma;
+            let h = stability_transform(trim.alpha, gamma);
+            let h_inv = stability_transform_inverse(trim.alpha, gamma);
+            Linearization {
+                axes,
+                a: h * a * h_inv,
+                b: h * b,
+            }
+        }
+    }
+}

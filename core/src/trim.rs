@@ -1,1 +1,364 @@
-//! Trim: steady wings-level flight.
+//! Trim: steady, wings-level flight at a given airspeed, altitude and
+//! flight-path angle.
+//!
+//! The unknowns are z = (α, δe, δT). The state is built from them as
+//! `u = V cos α`, `w = V sin α`, `θ = α + γ`, `z_d = −h`, with every other
+//! state and control zero, and the residual is `r(z) = (u̇, ẇ, q̇)` from the
+//! generated aircraft kernel. Newton's method uses the exact Jacobian from the
+//! fused kernel, chained through `∂x/∂z` by hand:
+//! `∂r/∂α = −V sin α ∂r/∂u + V cos α ∂r/∂w + ∂r/∂θ`. The remaining state
+//! derivatives vanish at such a point by symmetry (v̇ = ṗ = ṙ = φ̇ = 0) or are
+//! the intended steady motion (ẋ_N, ż_D).
+//!
+//! Newton solves without bounds, then the solution is checked against the
+//! aircraft's limits, so an impossible trim is reported with what it would
+//! have needed ("throttle 1.31 exceeds 1") rather than as a failure to converge.
+
+use core::fmt;
+
+use nalgebra::{Matrix3, Vector3};
+
+use crate::aircraft::Aircraft;
+use crate::generated::aircraft_xdot;
+use crate::linearize::evaluate_jacobians;
+
+/// Largest `|u̇|`, `|ẇ|` (m/s²) or `|q̇|` (rad/s²) accepted as trimmed.
+pub const RESIDUAL_TOLERANCE: f64 = 1e-10;
+/// Newton iterations before giving up.
+pub const MAX_ITERATIONS: usize = 30;
+/// Altitudes (m) over which the standard-atmosphere model is trusted.
+pub const ALTITUDE_RANGE: (f64, f64) = (-5_000.0, 32_000.0);
+
+/// The flight condition to trim at.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TrimRequest {
+    /// True airspeed V (m/s).
+    pub speed: f64,
+    /// Altitude h = −z_d (m).
+    pub altitude: f64,
+    /// Flight-path angle γ (rad), positive climbing.
+    pub gamma: f64,
+}
+
+/// Bounds the trim must respect (from the aircraft file).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TrimLimits {
+    /// Angle of attack range (rad) over which the aerodynamic model holds.
+    pub alpha: (f64, f64),
+    /// Elevator travel (rad).
+    pub elevator: (f64, f64),
+    /// Throttle range (–), within [0, 1].
+    pub throttle: (f64, f64),
+}
+
+/// A converged trim point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TrimPoint {
+    /// The condition that was asked for.
+    pub request: TrimRequest,
+    /// Angle of attack α (rad).
+    pub alpha: f64,
+    /// Pitch angle θ = α + γ (rad).
+    pub theta: f64,
+    /// Elevator δe (rad).
+    pub elevator: f64,
+    /// Throttle δT (–).
+    pub throttle: f64,
+    /// The full state at trim, in the kernel's order.
+    pub state: [f64; 12],
+    /// The full control vector at trim (δe, δa, δr, δT).
+    pub controls: [f64; 4],
+    /// Largest |u̇|, |ẇ| (m/s²) or |q̇| (rad/s²) at the solution.
+    pub residual: f64,
+    /// Newton iterations taken.
+    pub iterations: usize,
+}
+
+/// Why no trim was returned.
+#[derive(Clone, Debug, PartialEq)]
+pub enum TrimError {
+    /// An input of the request is NaN or infinite.
+    NonFinite {
+        /// Which input.
+        field: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// The airspeed is zero or negative.
+    SpeedNotPositive(f64),
+    /// The altitude is outside [`ALTITUDE_RANGE`].
+    AltitudeOutOfRange(f64),
+    /// |γ| ≥ 90°: not a trimmable flight-path angle.
+    GammaOutOfRange(f64),
+    /// Newton's method did not reach [`RESIDUAL_TOLERANCE`].
+    DidNotConverge {
+        /// Iterations taken.
+        iterations: usize,
+        /// The smallest residual reached.
+        residual: f64,
+    },
+    /// The trim needs an angle of attack outside the aerodynamic model's range.
+    AlphaOutOfRange {
+        /// Required α (rad).
+        alpha: f64,
+        /// Model range (rad).
+        range: (f64, f64),
+    },
+    /// The trim needs more elevator than the aircraft has.
+    ElevatorOutOfRange {
+        /// Required δe (rad).
+        elevator: f64,
+        /// Travel (rad).
+        range: (f64, f64),
+    },
+    /// The trim needs more thrust than the engines give (too fast, too steep
+    /// a climb, or too high), or less than idle (too steep a descent).
+    ThrottleOutOfRange {
+        /// Required δT (–).
+        throttle: f64,
+        /// Available range (–).
+        range: (f64, f64),
+    },
+}
+
+impl fmt::Display for TrimError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let deg = f64::to_degrees;
+        match *self {
+            TrimError::NonFinite { field, value } => {
+                write!(f, "{field} is {value}; it must be a finite number")
+            }
+            TrimError::SpeedNotPositive(v) => {
+                write!(f, "airspeed {v} m/s is not positive")
+            }
+            TrimError::AltitudeOutOfRange(h) => write!(
+                f,
+                "altitude {h} m is outside the standard atmosphere's range {} m to {} m",
+                ALTITUDE_RANGE.0, ALTITUDE_RANGE.1
+            ),
+            TrimError::GammaOutOfRange(g) => write!(
+                f,
+                "flight-path angle {:.3}° is not between -90° and 90°",
+                deg(g)
+            ),
+            TrimError::DidNotConverge {
+                iterations,
+                residual,
+            } => write!(
+                f,
+                "no trim found: Newton's method stalled after {iterations} iterations at residual {residual:.3e} (needs {RESIDUAL_TOLERANCE:e})"
+            ),
+            TrimError::AlphaOutOfRange { alpha, range } => write!(
+                f,
+                "no trim within the aerodynamic model: it needs α = {:.2}°, outside {:.2}°…{:.2}° ({})",
+                deg(alpha),
+                deg(range.0),
+                deg(range.1),
+                if alpha > range.1 {
+                    "too slow or too heavy: beyond stall"
+                } else {
+                    "too fast: negative lift needed"
+                }
+            ),
+            TrimError::ElevatorOutOfRange { elevator, range } => write!(
+                f,
+                "no trim: it needs elevator {:.2}°, outside the travel {:.2}°…{:.2}°",
+                deg(elevator),
+                deg(range.0),
+                deg(range.1)
+            ),
+            TrimError::ThrottleOutOfRange { throttle, range } => write!(
+                f,
+                "no trim: it needs throttle {throttle:.3}, outside {:.3}…{:.3} ({})",
+                range.0,
+                range.1,
+                if throttle > range.1 {
+                    "not enough thrust: too fast, too high or too steep a climb"
+                } else {
+                    "drag too low: too steep a descent even at idle"
+                }
+            ),
+        }
+    }
+}
+
+impl std::error::Error for TrimError {}
+
+/// The state and controls a trim unknown z = (α, δe, δT) stands for.
+fn trim_state(request: &TrimRequest, z: &Vector3<f64>) -> ([f64; 12], [f64; 4]) {
+    let (alpha, elevator, throttle) = (z[0], z[1], z[2]);
+    let (sin_alpha, cos_alpha) = alpha.sin_cos();
+    let mut state = [0.0; 12];
+    state[0] = request.speed * cos_alpha;
+    state[2] = request.speed * sin_alpha;
+    state[7] = alpha + request.gamma;
+    state[11] = -request.altitude;
+    (state, [elevator, 0.0, 0.0, throttle])
+}
+
+const RESIDUAL_ROWS: [usize; 3] = [0, 2, 4];
+
+fn residual(params: &[f64; 44], request: &TrimRequest, z: &Vector3<f64>) -> Vector3<f64> {
+    let (state, controls) = trim_state(request, z);
+    let mut xdot = [0.0; 12];
+    aircraft_xdot(&state, &controls, params, &mut xdot);
+    Vector3::from_fn(|i, _| xdot[RESIDUAL_ROWS[i]])
+}
+
+fn residual_and_jacobian(
+    params: &[f64; 44],
+    request: &TrimRequest,
+    z: &Vector3<f64>,
+) -> (Vector3<f64>, Matrix3<f64>) {
+    let (state, controls) = trim_state(request, z);
+    let (xdot, a, b) = evaluate_jacobians(params, &state, &controls);
+    let (sin_alpha, cos_alpha) = z[0].sin_cos();
+    let r = Vector3::from_fn(|i, _| xdot[RESIDUAL_ROWS[i]]);
+    let j = Matrix3::from_fn(|i, k| {
+        let row = RESIDUAL_ROWS[i];
+        match k {
+            0 => {
+                -request.speed * sin_alpha * a[(row, 0)]
+                    + request.speed * cos_alpha * a[(row, 2)]
+                    + a[(row, 7)]
+            }
+            1 => b[(row, 0)],
+            _ => b[(row, 3)],
+        }
+    });
+    (r, j)
+}
+
+fn check_request(request: &TrimRequest) -> Result<(), TrimError> {
+    for (field, value) in [
+        ("speed", request.speed),
+        ("altitude", request.altitude),
+        ("gamma", request.gamma),
+    ] {
+        if !value.is_finite() {
+            return Err(TrimError::NonFinite { field, value });
+        }
+    }
+    if request.speed <= 0.0 {
+        return Err(TrimError::SpeedNotPositive(request.speed));
+    }
+    if !(ALTITUDE_RANGE.0..=ALTITUDE_RANGE.1).contains(&request.altitude) {
+        return Err(TrimError::AltitudeOutOfRange(request.altitude));
+    }
+    if request.gamma.abs() >= core::f64::consts::FRAC_PI_2 {
+        return Err(TrimError::GammaOutOfRange(request.gamma));
+    }
+    Ok(())
+}
+
+/// Newton steps larger than this (α rad, δe rad, δT) are shortened: far from
+/// the solution the linear model overshoots into meaningless states.
+const MAX_STEP: [f64; 3] = [0.1, 0.2, 0.5];
+
+/// Trims the aircraft whose kernel parameters are `params`.
+///
+/// Returns the trim point, or a [`TrimError`] saying why no trim within the
+/// limits exists. Never returns NaN.
+pub fn trim_params(
+    params: &[f64; 44],
+    limits: &TrimLimits,
+    request: &TrimRequest,
+) -> Result<TrimPoint, TrimError> {
+    check_request(request)?;
+    // A few degrees of α, neutral elevator, half throttle: inside every
+    // sensible aircraft's envelope, and the line search does the rest.
+    let mut z = Vector3::new(0.05, 0.0, 0.5);
+    let mut r = residual(params, request, &z);
+    let mut best = f64::INFINITY;
+    for iteration in 0..=MAX_ITERATIONS {
+        let size = r.amax();
+        if !size.is_finite() {
+            break;
+        }
+        best = best.min(size);
+        if size <= RESIDUAL_TOLERANCE {
+            return finish(limits, request, &z, size, iteration);
+        }
+        if iteration == MAX_ITERATIONS {
+            break;
+        }
+        let (r_here, jacobian) = residual_and_jacobian(params, request, &z);
+        let Some(step) = jacobian.lu().solve(&-r_here) else {
+            break;
+        };
+        let shrink = (0..3)
+            .map(|i| (step[i].abs() / MAX_STEP[i]).max(1.0))
+            .fold(1.0, f64::max);
+        let mut step = step / shrink;
+        // Backtrack until the residual decreases: keeps Newton from
+        // wandering off when started far from the solution.
+        let mut candidate = z + step;
+        let mut r_candidate = residual(params, request, &candidate);
+        for _ in 0..20 {
+            if r_candidate.amax().is_finite() && r_candidate.norm() < r.norm() {
+                break;
+            }
+            step *= 0.5;
+            candidate = z + step;
+            r_candidate = residual(params, request, &candidate);
+        }
+        z = candidate;
+        r = r_candidate;
+    }
+    Err(TrimError::DidNotConverge {
+        iterations: MAX_ITERATIONS,
+        residual: best,
+    })
+}
+
+fn finish(
+    limits: &TrimLimits,
+    request: &TrimRequest,
+    z: &Vector3<f64>,
+    residual: f64,
+    iterations: usize,
+) -> Result<TrimPoint, TrimError> {
+    let (alpha, elevator, throttle) = (z[0], z[1], z[2]);
+    let inside = |value: f64, range: (f64, f64)| range.0 <= value && value <= range.1;
+    if !inside(alpha, limits.alpha) {
+        return Err(TrimError::AlphaOutOfRange {
+            alpha,
+            range: limits.alpha,
+        });
+    }
+    if !inside(throttle, limits.throttle) {
+        return Err(TrimError::ThrottleOutOfRange {
+            throttle,
+            range: limits.throttle,
+        });
+    }
+    if !inside(elevator, limits.elevator) {
+        return Err(TrimError::ElevatorOutOfRange {
+            elevator,
+            range: limits.elevator,
+        });
+    }
+    let (state, controls) = trim_state(request, z);
+    Ok(TrimPoint {
+        request: *request,
+        alpha,
+        theta: state[7],
+        elevator,
+        throttle,
+        state,
+        controls,
+        residual,
+        iterations,
+    })
+}
+
+/// Trims an aircraft loaded from its file, within the limits the file gives.
+pub fn trim(aircraft: &Aircraft, request: &TrimRequest) -> Result<TrimPoint, TrimError> {
+    let limits = &aircraft.limits;
+    let trim_limits = TrimLimits {
+        alpha: (limits.alpha_min, limits.alpha_max),
+        elevator: (limits.elevator_min, limits.elevator_max),
+        throttle: (limits.throttle_min, limits.throttle_max),
+    };
+    trim_params(&aircraft.params(), &trim_limits, request)
+}
