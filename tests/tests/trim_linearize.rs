@@ -233,20 +233,28 @@ fn stability_axis_linearization_equals_the_closed_form_derivatives() {
     }
 }
 
-fn format_state_space(title: &str, model: &StateSpace) -> String {
-    let mut text = format!("{title}\nA =\n");
+/// Entries below 1e-12 of their row's largest are rounding noise, printed as
+/// 0 so that the snapshot does not churn on the last bit.
+fn format_rows<const C: usize>(rows: &SMatrix<f64, 4, C>) -> String {
+    let mut text = String::new();
     for i in 0..4 {
-        let row: Vec<String> = (0..4)
-            .map(|j| format!("{:>15.8e}", model.a[(i, j)]))
+        let scale = rows.row(i).amax();
+        let row: Vec<String> = (0..C)
+            .map(|j| {
+                let value = rows[(i, j)];
+                let shown = if value.abs() <= 1e-12 * scale { 0.0 } else { value };
+                format!("{shown:>15.8e}")
+            })
             .collect();
         text += &format!("  {}\n", row.join(" "));
     }
+    text
+}
+
+fn format_state_space(title: &str, model: &StateSpace) -> String {
+    let mut text = format!("{title}\nA =\n{}", format_rows(&model.a));
     if let Some(b) = model.b {
-        text += "B =\n";
-        for i in 0..4 {
-            let row: Vec<String> = (0..2).map(|j| format!("{:>15.8e}", b[(i, j)])).collect();
-            text += &format!("  {}\n", row.join(" "));
-        }
+        text += &format!("B =\n{}", format_rows(&b));
     }
     text
 }
