@@ -3,7 +3,8 @@
 //! Doc text becomes one `#[doc = "..."]` attribute per line, which
 //! prettyplease prints as `///` or `//!` comments. Each line is kept free of
 //! line breaks and control characters, and starts with a space, so it always
-//! prints as a line comment.
+//! prints as a line comment. Text-direction characters, which rustc refuses in
+//! comments (`text_direction_codepoint_in_comment`), are written as escapes.
 
 use proc_macro2::TokenStream;
 use quote::quote;
@@ -18,7 +19,11 @@ pub(crate) fn attributes(lines: &[String], inner: bool) -> TokenStream {
         .map(|line| {
             let clean: String = line
                 .chars()
-                .map(|c| if c.is_control() { ' ' } else { c })
+                .map(|c| match c {
+                    c if c.is_control() => " ".to_owned(),
+                    c if is_text_direction(c) => c.escape_unicode().to_string(),
+                    c => c.to_string(),
+                })
                 .collect();
             let text = if clean.trim().is_empty() {
                 String::new()
@@ -32,6 +37,11 @@ pub(crate) fn attributes(lines: &[String], inner: bool) -> TokenStream {
             }
         })
         .collect()
+}
+
+/// The Unicode characters that change text direction (rustc's list).
+fn is_text_direction(c: char) -> bool {
+    matches!(c, '\u{061c}' | '\u{200e}' | '\u{200f}' | '\u{202a}'..='\u{202e}' | '\u{2066}'..='\u{2069}')
 }
 
 /// The IR's free text, one entry per line.
@@ -228,6 +238,13 @@ mod tests {
             tokens.to_string(),
             r#"# [doc = " one"] # [doc = ""] # [doc = " / slash and control"]"#
         );
+    }
+
+    #[test]
+    fn text_direction_characters_are_escaped() {
+        let tokens = attributes(&["a\u{202e}b\u{2066}c\u{200b}".to_owned()], true);
+        let printed = prettyplease::unparse(&syn::parse2(tokens).unwrap());
+        assert_eq!(printed, "//! a\\u{202e}b\\u{2066}c\u{200b}\n");
     }
 
     #[test]
