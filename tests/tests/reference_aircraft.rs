@@ -634,3 +634,59 @@ fn trim_point_state_is_an_equilibrium_of_the_reference() {
         assert!(value.abs() < 1e-10, "ẋ[{i}] = {value:e}");
     }
 }
+
+#[test]
+fn closed_form_747_derivatives_agree_with_etkins_table_where_the_data_agree() {
+    // b747.toml (Caughey's condition 9 + Etkin's lateral coefficients) and
+    // Etkin's dimensional table describe the same flight condition. Where the
+    // underlying data are the same, the closed-form derivatives at the trim
+    // point agree with Etkin's to about 1% (the standard atmosphere's
+    // ρ = 0.3027 kg/m³ against Etkin's 0.3045 accounts for most of it). The
+    // speed derivatives (Xu, Zu, Mu) differ more, because Caughey's Mach
+    // derivatives are not Etkin's, and Zẇ has the opposite sign, because
+    // Caughey reversed it.
+    let aircraft = b747();
+    let params = aircraft.params();
+    let c = aircraft.flight_condition;
+    let point = trim(&params, c.true_airspeed(), c.altitude, c.gamma);
+    let ours = stability_derivatives(&params, &point);
+    let etkin = flightgen::derivatives::DerivativeTable::from_toml_str(
+        shipped::B747_ETKIN_M08_40KFT,
+        "etkin",
+    )
+    .unwrap();
+    let (o, e) = (
+        ours.longitudinal.derivatives,
+        etkin.longitudinal.derivatives,
+    );
+    let (ol, el) = (ours.lateral.unwrap(), etkin.lateral.unwrap());
+    let (od, ed) = (ol.derivatives, el.derivatives);
+    for (name, a, b) in [
+        ("Zw", o.z_w, e.z_w),
+        ("Zq", o.z_q, e.z_q),
+        ("Mw", o.m_w, e.m_w),
+        ("Mq", o.m_q, e.m_q),
+        ("Mẇ", o.m_w_dot, e.m_w_dot),
+        ("|Zẇ|", o.z_w_dot.abs(), e.z_w_dot.abs()),
+        ("Yv", od.y_v, ed.y_v),
+        ("Lv", od.l_v, ed.l_v),
+        ("Lp", od.l_p, ed.l_p),
+        ("Lr", od.l_r, ed.l_r),
+        ("Nv", od.n_v, ed.n_v),
+        ("Np", od.n_p, ed.n_p),
+        ("Nr", od.n_r, ed.n_r),
+        ("Ix_s", ol.inertia.ix, el.inertia.ix),
+        ("Iz_s", ol.inertia.iz, el.inertia.iz),
+        ("Ixz_s", ol.inertia.ixz, el.inertia.ixz),
+    ] {
+        let relative = ((a - b) / b).abs();
+        println!("{name}: closed form {a:.4e}, Etkin {b:.4e}, relative {relative:.2e}");
+        // Ixz_s moves fast with α0 (the trim α here is 4.53°, Etkin's 4.6°).
+        let tolerance = if name == "Ixz_s" { 0.03 } else { 0.01 };
+        assert!(relative < tolerance, "{name}: {a} vs {b}");
+    }
+    assert!(
+        o.z_w_dot < 0.0 && e.z_w_dot > 0.0,
+        "Caughey's Zẇ sign correction"
+    );
+}
