@@ -106,12 +106,14 @@ fn climbing_trim_flies_the_requested_flight_path() {
     }
 }
 
+/// (case, request, the error expected, a phrase the message must carry)
+type ImpossibleTrim = (&'static str, TrimRequest, fn(&TrimError) -> bool, &'static str);
+
 #[test]
 fn impossible_trims_say_why() {
     let aircraft = b747();
     let level = default_request(&aircraft);
-    // (case, request, the error expected, a phrase the message must carry)
-    let cases: Vec<(&str, TrimRequest, fn(&TrimError) -> bool, &str)> = vec![
+    let cases: Vec<ImpossibleTrim> = vec![
         (
             "too slow: beyond stall",
             TrimRequest {

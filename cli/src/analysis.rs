@@ -1,0 +1,85 @@
+//! Loading the model file and running the library's analysis on it.
+
+use flightgen::aircraft::{Aircraft, ModelFile};
+use flightgen::derivatives::StateSpace;
+use flightgen::linearize::{linearize, Axes, Linearization};
+use flightgen::trim::{trim, TrimPoint, TrimRequest};
+
+use crate::{ConditionArgs, Failure};
+
+/// The model file named on the command line.
+pub fn load(args: &ConditionArgs) -> Result<ModelFile, Failure> {
+    ModelFile::load(&args.aircraft).map_err(|error| Failure::Input(error.to_string()))
+}
+
+/// A coefficient-form aircraft, or an input error naming what was given.
+pub fn coefficient_aircraft(args: &ConditionArgs) -> Result<Aircraft, Failure> {
+    match load(args)? {
+        ModelFile::Coefficients(aircraft) => Ok(aircraft),
+        ModelFile::Derivatives(_) => Err(Failure::Input(format!(
+            "{} is a derivative table (kind = \"derivatives\"); this command needs a \
+             coefficient-form aircraft (kind = \"coefficients\"). `flightgen modes` takes both.",
+            args.aircraft.display()
+        ))),
+    }
+}
+
+/// The file's default condition with the command line's overrides.
+pub fn request(aircraft: &Aircraft, args: &ConditionArgs) -> TrimRequest {
+    let default = aircraft.flight_condition;
+    let altitude = args.altitude.unwrap_or(default.altitude);
+    let speed = match (args.speed, args.altitude) {
+        (Some(speed), _) => speed,
+        // A Mach-specified default keeps its Mach number at a new altitude.
+        (None, Some(_)) if default.mach.is_some() && default.speed.is_none() => {
+            flightgen::aircraft::FlightCondition {
+                altitude,
+                ..default
+            }
+            .true_airspeed()
+        }
+        _ => default.true_airspeed(),
+    };
+    TrimRequest {
+        speed,
+        altitude,
+        gamma: args.gamma.map_or(default.gamma, f64::to_radians),
+    }
+}
+
+/// Trim at the requested condition.
+pub fn trimmed(aircraft: &Aircraft, args: &ConditionArgs) -> Result<TrimPoint, Failure> {
+    trim(aircraft, &request(aircraft, args)).map_err(|error| Failure::Analysis(error.to_string()))
+}
+
+/// Trim, then linearize.
+pub fn linearized(
+    aircraft: &Aircraft,
+    args: &ConditionArgs,
+    axes: Axes,
+) -> Result<(TrimPoint, Linearization), Failure> {
+    let point = trimmed(aircraft, args)?;
+    Ok((point, linearize(&aircraft.params(), &point, axes)))
+}
+
+/// The longitudinal and (if present) lateral models the modes come from:
+/// stability axes at trim for a coefficient-form aircraft, the table's own
+/// models for a derivative table.
+pub fn subsystems(args: &ConditionArgs) -> Result<(StateSpace, Option<StateSpace>), Failure> {
+    match load(args)? {
+        ModelFile::Coefficients(aircraft) => {
+            let (_, model) = linearized(&aircraft, args, Axes::Stability)?;
+            Ok((model.longitudinal(), Some(model.lateral())))
+        }
+        ModelFile::Derivatives(table) => {
+            if args.speed.is_some() || args.altitude.is_some() || args.gamma.is_some() {
+                return Err(Failure::Input(format!(
+                    "{} is a derivative table, valid only at its own flight condition; \
+                     drop --speed, --altitude and --gamma",
+                    args.aircraft.display()
+                )));
+            }
+            Ok((table.longitudinal_model(), table.lateral_model()))
+        }
+    }
+}
