@@ -26,18 +26,18 @@ pub use real::Real;
 pub mod generated;
 
 #[cfg(feature = "std")]
-pub mod sparse;
-#[cfg(feature = "std")]
-pub mod rigid_body;
-#[cfg(feature = "std")]
-pub mod reference;
-#[cfg(feature = "std")]
 pub mod aircraft;
 #[cfg(feature = "std")]
 pub mod derivatives;
 #[cfg(feature = "std")]
+pub mod linearize;
+#[cfg(feature = "std")]
 pub mod modes;
 #[cfg(feature = "std")]
-pub mod trim;
+pub mod reference;
 #[cfg(feature = "std")]
-pub mod linearize;
+pub mod rigid_body;
+#[cfg(feature = "std")]
+pub mod sparse;
+#[cfg(feature = "std")]
+pub mod trim;

@@ -107,7 +107,12 @@ fn climbing_trim_flies_the_requested_flight_path() {
 }
 
 /// (case, request, the error expected, a phrase the message must carry)
-type ImpossibleTrim = (&'static str, TrimRequest, fn(&TrimError) -> bool, &'static str);
+type ImpossibleTrim = (
+    &'static str,
+    TrimRequest,
+    fn(&TrimError) -> bool,
+    &'static str,
+);
 
 #[test]
 fn impossible_trims_say_why() {
@@ -244,7 +249,11 @@ fn format_rows<const C: usize>(rows: &SMatrix<f64, 4, C>) -> String {
         let row: Vec<String> = (0..C)
             .map(|j| {
                 let value = rows[(i, j)];
-                let shown = if value.abs() <= 1e-12 * scale { 0.0 } else { value };
+                let shown = if value.abs() <= 1e-12 * scale {
+                    0.0
+                } else {
+                    value
+                };
                 format!("{shown:>15.8e}")
             })
             .collect();
