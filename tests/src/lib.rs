@@ -142,6 +142,51 @@ pub mod sample {
             [m, g, ix, iy, iz, ixy, iyz, ixz]
         }
     }
+
+    /// A state anywhere in (and somewhat beyond) a transport's envelope: 60 to
+    /// 320 m/s, α −10°…25°, β ±20°, rates ±1.5 rad/s, any bank and heading, pitch
+    /// up to ±80°, altitude −500 m to 30 km (all three atmosphere layers); and
+    /// controls over their full travel.
+    pub fn aircraft_point(rng: &mut fastrand::Rng) -> ([f64; 12], [f64; 4]) {
+        let mut range = |low: f64, high: f64| low + (high - low) * rng.f64();
+        let speed = range(60.0, 320.0);
+        let alpha = range(-10.0, 25.0).to_radians();
+        let beta = range(-20.0, 20.0).to_radians();
+        let x = [
+            speed * alpha.cos() * beta.cos(),
+            speed * beta.sin(),
+            speed * alpha.sin() * beta.cos(),
+            range(-1.5, 1.5),
+            range(-1.5, 1.5),
+            range(-1.5, 1.5),
+            range(-3.1, 3.1),
+            range(-80.0, 80.0).to_radians(),
+            range(-3.1, 3.1),
+            range(-1e4, 1e4),
+            range(-1e4, 1e4),
+            -range(-500.0, 30_000.0),
+        ];
+        let u = [
+            range(-0.4, 0.4),
+            range(-0.3, 0.3),
+            range(-0.4, 0.4),
+            range(0.0, 1.0),
+        ];
+        (x, u)
+    }
+
+    /// The 747 with every parameter scaled by a random factor in [0.5, 1.5], and
+    /// a thrust line offset and minimum-drag lift the shipped file leaves at
+    /// zero, so that every term of the model is exercised.
+    pub fn perturbed_aircraft(rng: &mut fastrand::Rng, base: &[f64; 44]) -> [f64; 44] {
+        let mut p = *base;
+        for value in p.iter_mut() {
+            *value *= 0.5 + rng.f64();
+        }
+        p[11] = -2.0 + 4.0 * rng.f64();
+        p[21] = 0.2 * rng.f64();
+        p
+    }
 }
 
 /// Element-wise comparison with a stated norm, and labels for the report.

@@ -1,0 +1,289 @@
+//! The summary `scripts/regen` ends with: each generated kernel, its
+//! instruction counts before and after codegen's passes, and its worst
+//! disagreement with the hand-written reference over seeded random points.
+//!
+//! ẋ outputs are compared with the reference (tolerance 1e-12), Jacobian
+//! outputs with central differences of the reference (1e-6), both under the
+//! norm |a − b| ≤ tol·max(1, |b|), with Jacobian columns scaled by the typical
+//! magnitude of their variable. Exits 1 if any kernel is outside a tolerance.
+//! The tests (`cargo test -p flightgen-tests`) are the gate; this is the
+//! one-screen view of the same checks.
+
+use std::collections::BTreeMap;
+use std::process::ExitCode;
+
+use flightgen::aircraft::Aircraft;
+use flightgen::generated as k;
+use flightgen::reference::{aircraft as aircraft_ref, rigid_body as rigid_ref};
+use flightgen::sparse::{scatter_ccs, Sparsity};
+use flightgen_codegen::{generate_kernels, Options};
+use flightgen_tests::compare::scale_columns;
+use flightgen_tests::finite_difference::jacobian;
+use flightgen_tests::repo_root;
+use flightgen_tests::sample::{aircraft_point, perturbed_aircraft, Sampler};
+use nalgebra::SMatrix;
+
+const POINTS: usize = 200;
+const STATE_TOLERANCE: f64 = 1e-12;
+const JACOBIAN_TOLERANCE: f64 = 1e-6;
+/// Typical magnitudes of the states: 100 m/s, 1 rad/s, 1 rad, 1000 m.
+const STATE_SCALE: [f64; 12] = [
+    100.0, 100.0, 100.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1000.0, 1000.0, 1000.0,
+];
+
+/// Worst `|a − b| / max(1, |b|)` over the entries, after scaling both by
+/// `scales` per column (`&[]` for none).
+fn worst(actual: &[f64], expected: &[f64], scales: &[f64]) -> f64 {
+    let (a, b) = if scales.is_empty() {
+        (actual.to_vec(), expected.to_vec())
+    } else {
+        (
+            scale_columns(actual, scales),
+            scale_columns(expected, scales),
+        )
+    };
+    a.iter()
+        .zip(&b)
+        .map(|(a, b)| (a - b).abs() / b.abs().max(1.0))
+        .map(|e| if e.is_nan() { f64::INFINITY } else { e })
+        .fold(0.0, f64::max)
+}
+
+fn dense<const R: usize, const C: usize>(
+    colind: &'static [usize],
+    row: &'static [usize],
+    nonzeros: &[f64],
+) -> SMatrix<f64, R, C> {
+    let mut m = SMatrix::zeros();
+    scatter_ccs(&Sparsity::new(R, C, colind, row), nonzeros, &mut m);
+    m
+}
+
+/// Worst errors of one kernel: of its ẋ against the reference, and of its
+/// Jacobians against finite differences, where it has them.
+#[derive(Default)]
+struct Errors {
+    state: Option<f64>,
+    jacobian: Option<f64>,
+}
+
+#[derive(Default)]
+struct Report(BTreeMap<&'static str, Errors>);
+
+impl Report {
+    fn state(&mut self, kernel: &'static str, error: f64) {
+        let slot = &mut self.0.entry(kernel).or_default().state;
+        *slot = Some(slot.map_or(error, |e: f64| e.max(error)));
+    }
+    fn jacobian(&mut self, kernel: &'static str, error: f64) {
+        let slot = &mut self.0.entry(kernel).or_default().jacobian;
+        *slot = Some(slot.map_or(error, |e: f64| e.max(error)));
+    }
+}
+
+fn measure_rigid_body(report: &mut Report) {
+    let mut rng = fastrand::Rng::with_seed(0x5EED);
+    let mut sample = Sampler::new(move || rng.f64());
+    for _ in 0..POINTS {
+        let x = sample.state();
+        let p = sample.symmetric_params();
+        let largest_inertia = p[2].max(p[3]).max(p[4]);
+        let u = sample.input(p[0], p[1], largest_inertia);
+        let weight = p[0] * p[1];
+        let input_scale = [
+            weight,
+            weight,
+            weight,
+            largest_inertia,
+            largest_inertia,
+            largest_inertia,
+        ];
+        let expected = rigid_ref::state_derivative(&x, &u, &p);
+        let fd_x = jacobian(|x| rigid_ref::state_derivative(x, &u, &p), &x, &STATE_SCALE);
+        let fd_u = jacobian(|u| rigid_ref::state_derivative(&x, u, &p), &u, &input_scale);
+
+        let mut xdot = [0.0; 12];
+        k::rigid_body_xdot(&x, &u, &p, &mut xdot);
+        report.state("rigid_body_xdot", worst(&xdot, &expected, &[]));
+
+        use k::{rigid_body_dxdot_du as du, rigid_body_dxdot_dx as dx, rigid_body_fused as fused};
+        let mut a = [0.0; dx::DXDOT_DX_NNZ];
+        let mut b = [0.0; du::DXDOT_DU_NNZ];
+        k::rigid_body_dxdot_dx(&x, &u, &p, &mut a);
+        k::rigid_body_dxdot_du(&x, &u, &p, &mut b);
+        let a: SMatrix<f64, 12, 12> = dense(&dx::DXDOT_DX_COLIND, &dx::DXDOT_DX_ROW, &a);
+        let b: SMatrix<f64, 12, 6> = dense(&du::DXDOT_DU_COLIND, &du::DXDOT_DU_ROW, &b);
+        report.jacobian(
+            "rigid_body_dxdot_dx",
+            worst(a.as_slice(), &fd_x, &STATE_SCALE),
+        );
+        report.jacobian(
+            "rigid_body_dxdot_du",
+            worst(b.as_slice(), &fd_u, &input_scale),
+        );
+
+        let (mut fx, mut fa, mut fb) = (
+            [0.0; 12],
+            [0.0; fused::DXDOT_DX_NNZ],
+            [0.0; fused::DXDOT_DU_NNZ],
+        );
+        k::rigid_body_fused(&x, &u, &p, &mut fx, &mut fa, &mut fb);
+        let fa: SMatrix<f64, 12, 12> = dense(&fused::DXDOT_DX_COLIND, &fused::DXDOT_DX_ROW, &fa);
+        let fb: SMatrix<f64, 12, 6> = dense(&fused::DXDOT_DU_COLIND, &fused::DXDOT_DU_ROW, &fb);
+        report.state("rigid_body_fused", worst(&fx, &expected, &[]));
+        report.jacobian(
+            "rigid_body_fused",
+            worst(fa.as_slice(), &fd_x, &STATE_SCALE),
+        );
+        report.jacobian(
+            "rigid_body_fused",
+            worst(fb.as_slice(), &fd_u, &input_scale),
+        );
+
+        use k::rigid_body_full_tensor_fused as full;
+        // A vehicle without symmetry, with forces and moments sized for it.
+        let p8 = sample.full_tensor_params();
+        let u = sample.input(p8[0], p8[1], p8[2].max(p8[3]).max(p8[4]));
+        let expected = rigid_ref::state_derivative_full_tensor(&x, &u, &p8);
+        let fd_x = jacobian(
+            |x| rigid_ref::state_derivative_full_tensor(x, &u, &p8),
+            &x,
+            &STATE_SCALE,
+        );
+        let mut xdot = [0.0; 12];
+        k::rigid_body_full_tensor_xdot(&x, &u, &p8, &mut xdot);
+        report.state("rigid_body_full_tensor_xdot", worst(&xdot, &expected, &[]));
+        let (mut fx, mut fa, mut fb) = (
+            [0.0; 12],
+            [0.0; full::DXDOT_DX_NNZ],
+            [0.0; full::DXDOT_DU_NNZ],
+        );
+        k::rigid_body_full_tensor_fused(&x, &u, &p8, &mut fx, &mut fa, &mut fb);
+        let fa: SMatrix<f64, 12, 12> = dense(&full::DXDOT_DX_COLIND, &full::DXDOT_DX_ROW, &fa);
+        report.state("rigid_body_full_tensor_fused", worst(&fx, &expected, &[]));
+        report.jacobian(
+            "rigid_body_full_tensor_fused",
+            worst(fa.as_slice(), &fd_x, &STATE_SCALE),
+        );
+    }
+}
+
+fn measure_aircraft(report: &mut Report) {
+    let base = Aircraft::load(repo_root().join("core/aircraft/b747.toml"))
+        .expect("core/aircraft/b747.toml loads")
+        .params();
+    let mut rng = fastrand::Rng::with_seed(0xA1C);
+    for case in 0..POINTS {
+        let p = if case % 2 == 0 {
+            base
+        } else {
+            perturbed_aircraft(&mut rng, &base)
+        };
+        let (x, u) = aircraft_point(&mut rng);
+        let expected = aircraft_ref::state_derivative(&x, &u, &p);
+        let fd_x = jacobian(
+            |x| aircraft_ref::state_derivative(x, &u, &p),
+            &x,
+            &STATE_SCALE,
+        );
+        let fd_u = jacobian(|u| aircraft_ref::state_derivative(&x, u, &p), &u, &[1.0; 4]);
+
+        let mut xdot = [0.0; 12];
+        k::aircraft_xdot(&x, &u, &p, &mut xdot);
+        report.state("aircraft_xdot", worst(&xdot, &expected, &[]));
+
+        use k::{aircraft_dxdot_du as du, aircraft_dxdot_dx as dx, aircraft_fused as fused};
+        let mut a = [0.0; dx::DXDOT_DX_NNZ];
+        let mut b = [0.0; du::DXDOT_DU_NNZ];
+        k::aircraft_dxdot_dx(&x, &u, &p, &mut a);
+        k::aircraft_dxdot_du(&x, &u, &p, &mut b);
+        let a: SMatrix<f64, 12, 12> = dense(&dx::DXDOT_DX_COLIND, &dx::DXDOT_DX_ROW, &a);
+        let b: SMatrix<f64, 12, 4> = dense(&du::DXDOT_DU_COLIND, &du::DXDOT_DU_ROW, &b);
+        report.jacobian(
+            "aircraft_dxdot_dx",
+            worst(a.as_slice(), &fd_x, &STATE_SCALE),
+        );
+        report.jacobian("aircraft_dxdot_du", worst(b.as_slice(), &fd_u, &[]));
+
+        let (mut fx, mut fa, mut fb) = (
+            [0.0; 12],
+            [0.0; fused::DXDOT_DX_NNZ],
+            [0.0; fused::DXDOT_DU_NNZ],
+        );
+        k::aircraft_fused(&x, &u, &p, &mut fx, &mut fa, &mut fb);
+        let fa: SMatrix<f64, 12, 12> = dense(&fused::DXDOT_DX_COLIND, &fused::DXDOT_DX_ROW, &fa);
+        let fb: SMatrix<f64, 12, 4> = dense(&fused::DXDOT_DU_COLIND, &fused::DXDOT_DU_ROW, &fb);
+        report.state("aircraft_fused", worst(&fx, &expected, &[]));
+        report.jacobian("aircraft_fused", worst(fa.as_slice(), &fd_x, &STATE_SCALE));
+        report.jacobian("aircraft_fused", worst(fb.as_slice(), &fd_u, &[]));
+
+        let mut y = [0.0; 22];
+        k::aircraft_air_data(&x, &u, &p, &mut y);
+        let air = aircraft_ref::air_data(&x);
+        let expected_air = [
+            air.speed_m_s,
+            air.alpha_rad,
+            air.beta_rad,
+            -x[11],
+            air.mach,
+            air.dynamic_pressure_pa,
+            air.density_kg_m3,
+            air.speed_of_sound_m_s,
+        ];
+        report.state("aircraft_air_data", worst(&y[..8], &expected_air, &[]));
+    }
+}
+
+fn cell(error: Option<f64>, tolerance: f64, all_ok: &mut bool) -> String {
+    match error {
+        None => "–".to_string(),
+        Some(e) => {
+            *all_ok &= e <= tolerance;
+            format!("{e:.1e}{}", if e <= tolerance { "" } else { " FAIL" })
+        }
+    }
+}
+
+fn main() -> ExitCode {
+    let generated = match generate_kernels(&repo_root().join("ir"), &Options::default()) {
+        Ok(kernels) => kernels,
+        Err(error) => {
+            eprintln!("error: {error}");
+            return ExitCode::from(2);
+        }
+    };
+    let mut report = Report::default();
+    measure_rigid_body(&mut report);
+    measure_aircraft(&mut report);
+    println!(
+        "{:<30} {:>8} {:>8} {:>7}  {:>16} {:>16}",
+        "kernel", "IR ops", "emitted", "sin_cos", "ẋ vs reference", "∂ vs fin. diff."
+    );
+    let mut all_ok = true;
+    for kernel in &generated {
+        let s = &kernel.stats;
+        let (state, jac) = match report.0.get(kernel.module_name.as_str()) {
+            Some(errors) => (
+                cell(errors.state, STATE_TOLERANCE, &mut all_ok),
+                cell(errors.jacobian, JACOBIAN_TOLERANCE, &mut all_ok),
+            ),
+            None => {
+                all_ok = false;
+                ("no reference".to_string(), "FAIL".to_string())
+            }
+        };
+        println!(
+            "{:<30} {:>8} {:>8} {:>7}  {:>16} {:>16}",
+            kernel.module_name, s.ir_instructions, s.operations, s.sin_cos_pairs, state, jac
+        );
+    }
+    println!(
+        "worst errors over {POINTS} seeded random points per kernel; tolerances {STATE_TOLERANCE:.0e} (ẋ) and {JACOBIAN_TOLERANCE:.0e} (Jacobians)"
+    );
+    if all_ok {
+        ExitCode::SUCCESS
+    } else {
+        eprintln!("error: a kernel disagrees with its reference (FAIL above)");
+        ExitCode::from(1)
+    }
+}
