@@ -266,6 +266,22 @@ pub mod compare {
     }
 }
 
+/// A kernel's CCS nonzeros as a dense matrix, the pattern given by the
+/// generated module's `<NAME>_COLIND` and `<NAME>_ROW` constants.
+pub fn dense_from_ccs<const R: usize, const C: usize>(
+    colind: &'static [usize],
+    row: &'static [usize],
+    nonzeros: &[f64],
+) -> nalgebra::SMatrix<f64, R, C> {
+    let mut matrix = nalgebra::SMatrix::zeros();
+    flightgen::sparse::scatter_ccs(
+        &flightgen::sparse::Sparsity::new(R, C, colind, row),
+        nonzeros,
+        &mut matrix,
+    );
+    matrix
+}
+
 /// Central finite differences, for checking exact Jacobians.
 pub mod finite_difference {
     /// The step for a variable of value `x` and typical magnitude `typical`:

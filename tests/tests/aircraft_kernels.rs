@@ -8,8 +8,8 @@ use flightgen::generated::{
     aircraft_air_data, aircraft_dxdot_du, aircraft_dxdot_dx, aircraft_fused, aircraft_xdot,
 };
 use flightgen::reference::aircraft as reference;
-use flightgen::sparse::{scatter_ccs, Sparsity};
 use flightgen_tests::compare::{assert_close, scale_columns, vector_label};
+use flightgen_tests::dense_from_ccs as dense;
 use flightgen_tests::finite_difference;
 use flightgen_tests::repo_root;
 use flightgen_tests::sample::{
@@ -105,22 +105,6 @@ fn air_data_matches_the_reference() {
     }
 }
 
-fn dense<const R: usize, const C: usize>(
-    nrow: usize,
-    ncol: usize,
-    colind: &'static [usize],
-    row: &'static [usize],
-    nonzeros: &[f64],
-) -> SMatrix<f64, R, C> {
-    let mut matrix = SMatrix::zeros();
-    scatter_ccs(
-        &Sparsity::new(nrow, ncol, colind, row),
-        nonzeros,
-        &mut matrix,
-    );
-    matrix
-}
-
 #[test]
 fn jacobians_match_finite_differences_of_the_reference_and_the_fused_kernel_agrees() {
     use flightgen::generated::aircraft_dxdot_du as du;
@@ -143,8 +127,8 @@ fn jacobians_match_finite_differences_of_the_reference_and_the_fused_kernel_agre
         let mut b_nz = [0.0; du::DXDOT_DU_NNZ];
         aircraft_dxdot_dx(&x, &u, &params, &mut a_nz);
         aircraft_dxdot_du(&x, &u, &params, &mut b_nz);
-        let a: SMatrix<f64, 12, 12> = dense(12, 12, &dx::DXDOT_DX_COLIND, &dx::DXDOT_DX_ROW, &a_nz);
-        let b: SMatrix<f64, 12, 4> = dense(12, 4, &du::DXDOT_DU_COLIND, &du::DXDOT_DU_ROW, &b_nz);
+        let a: SMatrix<f64, 12, 12> = dense(&dx::DXDOT_DX_COLIND, &dx::DXDOT_DX_ROW, &a_nz);
+        let b: SMatrix<f64, 12, 4> = dense(&du::DXDOT_DU_COLIND, &du::DXDOT_DU_ROW, &b_nz);
 
         let fd_a = finite_difference::jacobian(
             |x| reference::state_derivative(x, &u, &params),

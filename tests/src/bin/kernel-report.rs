@@ -15,9 +15,9 @@ use std::process::ExitCode;
 use flightgen::aircraft::Aircraft;
 use flightgen::generated as k;
 use flightgen::reference::{aircraft as aircraft_ref, rigid_body as rigid_ref};
-use flightgen::sparse::{scatter_ccs, Sparsity};
 use flightgen_codegen::{generate_kernels, Options};
 use flightgen_tests::compare::scale_columns;
+use flightgen_tests::dense_from_ccs as dense;
 use flightgen_tests::finite_difference::jacobian;
 use flightgen_tests::repo_root;
 use flightgen_tests::sample::{aircraft_point, perturbed_aircraft, Sampler};
@@ -47,16 +47,6 @@ fn worst(actual: &[f64], expected: &[f64], scales: &[f64]) -> f64 {
         .map(|(a, b)| (a - b).abs() / b.abs().max(1.0))
         .map(|e| if e.is_nan() { f64::INFINITY } else { e })
         .fold(0.0, f64::max)
-}
-
-fn dense<const R: usize, const C: usize>(
-    colind: &'static [usize],
-    row: &'static [usize],
-    nonzeros: &[f64],
-) -> SMatrix<f64, R, C> {
-    let mut m = SMatrix::zeros();
-    scatter_ccs(&Sparsity::new(R, C, colind, row), nonzeros, &mut m);
-    m
 }
 
 /// Worst errors of one kernel: of its ẋ against the reference, and of its
