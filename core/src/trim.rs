@@ -205,16 +205,12 @@ fn residual(params: &[f64; 44], request: &TrimRequest, z: &Vector3<f64>) -> Vect
     Vector3::from_fn(|i, _| xdot[RESIDUAL_ROWS[i]])
 }
 
-fn residual_and_jacobian(
-    params: &[f64; 44],
-    request: &TrimRequest,
-    z: &Vector3<f64>,
-) -> (Vector3<f64>, Matrix3<f64>) {
+/// `∂r/∂z` from the fused kernel's exact Jacobians, chained through `∂x/∂z`.
+fn residual_jacobian(params: &[f64; 44], request: &TrimRequest, z: &Vector3<f64>) -> Matrix3<f64> {
     let (state, controls) = trim_state(request, z);
-    let (xdot, a, b) = evaluate_jacobians(params, &state, &controls);
+    let (_, a, b) = evaluate_jacobians(params, &state, &controls);
     let (sin_alpha, cos_alpha) = z[0].sin_cos();
-    let r = Vector3::from_fn(|i, _| xdot[RESIDUAL_ROWS[i]]);
-    let j = Matrix3::from_fn(|i, k| {
+    Matrix3::from_fn(|i, k| {
         let row = RESIDUAL_ROWS[i];
         match k {
             0 => {
@@ -225,8 +221,7 @@ fn residual_and_jacobian(
             1 => b[(row, 0)],
             _ => b[(row, 3)],
         }
-    });
-    (r, j)
+    })
 }
 
 fn check_request(request: &TrimRequest) -> Result<(), TrimError> {
@@ -282,8 +277,8 @@ pub fn trim_params(
         if iteration == MAX_ITERATIONS {
             break;
         }
-        let (r_here, jacobian) = residual_and_jacobian(params, request, &z);
-        let Some(step) = jacobian.lu().solve(&-r_here) else {
+        let jacobian = residual_jacobian(params, request, &z);
+        let Some(step) = jacobian.lu().solve(&-r) else {
             break;
         };
         let shrink = (0..3)
