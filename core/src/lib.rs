@@ -12,7 +12,8 @@
 //!
 //! Above the kernels, with the default `std` feature, sit the typed structs
 //! (state, inputs, parameters), the hand-written references the kernels are
-//! tested against, and the analysis: trim, linearization and modes.
+//! tested against, and the analysis: trim, linearization, modes and
+//! simulation.
 //!
 //! Every convention (axes, angles, signs, units, array layouts) is written
 //! down in `docs/conventions.md`.
@@ -37,6 +38,8 @@ pub mod modes;
 pub mod reference;
 #[cfg(feature = "std")]
 pub mod rigid_body;
+#[cfg(feature = "std")]
+pub mod simulate;
 #[cfg(feature = "std")]
 pub mod sparse;
 #[cfg(feature = "std")]

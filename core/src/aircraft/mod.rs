@@ -17,13 +17,13 @@
 mod derivative_file;
 pub mod english_units;
 mod error;
-mod load;
+pub(crate) mod load;
 mod model;
 mod params;
 pub mod shipped;
 pub mod stability_axes;
-mod toml_location;
-mod validate;
+pub(crate) mod toml_location;
+pub(crate) mod validate;
 
 pub use derivative_file::UnitSystem;
 pub use error::{AircraftFileError, AircraftFileErrorKind};

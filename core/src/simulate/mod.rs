@@ -1,0 +1,437 @@
+//! Time simulation with the generated kernels: an aircraft file
+//! (`aircraft_xdot`) or a plain rigid body (`rigid_body_xdot`), from an
+//! explicit state or a perturbed trim, under constant, step and doublet
+//! inputs, integrated by fixed-step RK4 or adaptive Dormand–Prince 5(4).
+//!
+//! ```no_run
+//! use flightgen::simulate::{simulate, Options, Scenario};
+//!
+//! let scenario = Scenario::load("core/scenarios/b747-elevator-doublet.toml")?;
+//! let run = simulate(&scenario, &Options { linear: true, ..Options::default() })?;
+//! for sample in &run.samples {
+//!     println!("{} {:?} {:?}", sample.t, sample.state, sample.linear);
+//! }
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
+//! - Samples are exact (not interpolated): the integrators stop on every
+//!   output time and on every input switch time.
+//! - ψ is wrapped to (−π, π] in the samples only; the integration carries the
+//!   continuous angle.
+//! - The run stops with [`SimulationError::Stopped`] (time, state, reason) as
+//!   soon as |θ| exceeds 89.9° ([`THETA_LIMIT_RAD`]) or a state is not finite.
+//!   No sample is ever NaN.
+//! - With [`Options::linear`], the linearized model (body axes, at the trim,
+//!   [`crate::linearize::linearize`]) is integrated from the same
+//!   perturbation under the same inputs: `x_lin(t) = x_trim + ẋ_trim t + Δx(t)`
+//!   with `Δẋ = A Δx + B Δu`. The term `ẋ_trim t` is the steady motion along
+//!   the trim (north and down positions).
+
+mod inputs;
+mod integrate;
+mod scenario;
+
+use core::fmt;
+
+pub use inputs::{inputs_at, InputShape, InputSignal};
+pub use integrate::{Integrator, IntegratorStats};
+pub use scenario::{
+    InitialState, Method, RigidBody, Scenario, Vehicle, AIRCRAFT_CHANNELS, MAX_SAMPLES,
+    RIGID_BODY_CHANNELS, STATE_NAMES, THETA_LIMIT_RAD,
+};
+
+use crate::aircraft::AircraftFileError;
+use crate::generated::{aircraft_air_data, aircraft_xdot, rigid_body_xdot};
+use crate::linearize::{linearize, Axes};
+use crate::trim::{trim, TrimError, TrimPoint};
+use integrate::{StepFailure, Stepper};
+
+/// Choices that override or extend the scenario file.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Options {
+    /// Integration method; `None` uses the file's `integrator.method`.
+    pub method: Option<Method>,
+    /// Also integrate the linearized model (needs a trim start).
+    pub linear: bool,
+}
+
+/// One output sample.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sample {
+    /// Time, s.
+    pub t: f64,
+    /// State (kernel order, SI, rad), ψ wrapped to (−π, π].
+    pub state: [f64; 12],
+    /// Air data (V m/s, α rad, β rad, h m) from `aircraft_air_data`; aircraft only.
+    pub air_data: Option<[f64; 4]>,
+    /// The linear model's state, as `state` (with [`Options::linear`]).
+    pub linear: Option<[f64; 12]>,
+}
+
+/// A finished run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Simulation {
+    /// One sample per output time, from 0 to the duration.
+    pub samples: Vec<Sample>,
+    /// The integrator used.
+    pub integrator: Integrator,
+    /// Work done on the nonlinear model.
+    pub stats: IntegratorStats,
+    /// Work done on the linear model (with [`Options::linear`]).
+    pub linear_stats: Option<IntegratorStats>,
+    /// The trim the run started from (trim starts only).
+    pub trim: Option<TrimPoint>,
+}
+
+/// Why a run stopped early.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StopReason {
+    /// |θ| passed 89.9°: the Euler angles are singular at ±90°.
+    PitchNearVertical,
+    /// A state became NaN or infinite.
+    NonFinite,
+    /// The adaptive integrator could not meet its tolerance with any step
+    /// (a singularity or a discontinuity in the state itself).
+    StepSizeUnderflow,
+}
+
+/// Why no simulation was returned.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SimulationError {
+    /// The scenario cannot be run as asked (bad option combination, missing
+    /// integrator fields): bad input.
+    Scenario(AircraftFileError),
+    /// The trim the scenario starts from does not exist.
+    Trim(TrimError),
+    /// The run stopped early.
+    Stopped {
+        /// Which model: `"nonlinear"` or `"linear"`.
+        model: &'static str,
+        /// Time at which the bad state was reached, s.
+        t: f64,
+        /// The refused state (kernel order, ψ not wrapped).
+        state: [f64; 12],
+        /// Why.
+        reason: StopReason,
+    },
+}
+
+impl fmt::Display for SimulationError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SimulationError::Scenario(error) => write!(f, "{error}"),
+            SimulationError::Trim(error) => write!(f, "the initial trim failed: {error}"),
+            SimulationError::Stopped {
+                model,
+                t,
+                state,
+                reason,
+            } => {
+                let why = match reason {
+                    StopReason::PitchNearVertical => format!(
+                        "θ reached {:.3}°, beyond ±89.9°, where the Euler angles are singular \
+                         (the vehicle is pointing straight up or down)",
+                        state[7].to_degrees()
+                    ),
+                    StopReason::NonFinite => {
+                        let bad: Vec<&str> = STATE_NAMES
+                            .iter()
+                            .zip(state)
+                            .filter(|(_, v)| !v.is_finite())
+                            .map(|(n, _)| *n)
+                            .collect();
+                        format!("the state became non-finite ({})", bad.join(", "))
+                    }
+                    StopReason::StepSizeUnderflow => {
+                        "the adaptive step shrank to nothing without meeting the tolerance \
+                         (a singularity in the equations)"
+                            .to_owned()
+                    }
+                };
+                write!(
+                    f,
+                    "the {model} simulation stopped at t = {t:.6} s: {why}. State: "
+                )?;
+                for (i, (name, value)) in STATE_NAMES.iter().zip(state).enumerate() {
+                    let separator = if i == 0 { "" } else { ", " };
+                    write!(f, "{separator}{name} = {value:.6e}")?;
+                }
+                Ok(())
+            }
+        }
+    }
+}
+
+impl std::error::Error for SimulationError {}
+
+/// Wraps an angle to (−π, π].
+pub fn wrap_angle(angle: f64) -> f64 {
+    use core::f64::consts::{PI, TAU};
+    let wrapped = angle - TAU * ((angle - PI) / TAU).ceil();
+    // Rounding can land a hair below −π; −π itself is outside the interval.
+    if wrapped <= -PI {
+        wrapped + TAU
+    } else {
+        wrapped
+    }
+}
+
+fn output_state(state: &[f64; 12]) -> [f64; 12] {
+    let mut out = *state;
+    out[8] = wrap_angle(out[8]);
+    out
+}
+
+/// The output times and, merged in, the input switch times inside the run:
+/// the ends of the integration segments.
+fn segment_ends(scenario: &Scenario) -> (Vec<f64>, Vec<bool>) {
+    let count = scenario.sample_count();
+    let mut ends: Vec<(f64, bool)> = (0..count)
+        .map(|k| {
+            let t = if k + 1 == count {
+                scenario.duration
+            } else {
+                k as f64 * scenario.output_interval
+            };
+            (t, true)
+        })
+        .collect();
+    for signal in &scenario.inputs {
+        for t in signal.switch_times() {
+            if t > 0.0 && t < scenario.duration {
+                ends.push((t, false));
+            }
+        }
+    }
+    ends.sort_by(|a, b| a.0.total_cmp(&b.0));
+    // A switch within rounding of an output time merges into it.
+    let mut merged: Vec<(f64, bool)> = Vec::with_capacity(ends.len());
+    for (t, is_output) in ends {
+        match merged.last_mut() {
+            Some(last) if (t - last.0).abs() <= 1e-12 * t.abs().max(1.0) => last.1 |= is_output,
+            _ => merged.push((t, is_output)),
+        }
+    }
+    merged.into_iter().unzip()
+}
+
+/// A state and its time (s).
+type TimedState = (f64, [f64; 12]);
+
+/// Integrates one trajectory from `x0` across all segments; `rhs(x, u, xdot)`
+/// with `u` the inputs held over the segment. Returns the state at every
+/// output time.
+fn trajectory<const U: usize>(
+    scenario: &Scenario,
+    integrator: Integrator,
+    model: &'static str,
+    base_inputs: &[f64; U],
+    x0: [f64; 12],
+    check_pitch: bool,
+    mut rhs: impl FnMut(&[f64; 12], &[f64; U], &mut [f64; 12]),
+) -> Result<(Vec<TimedState>, IntegratorStats), SimulationError> {
+    let (ends, is_output) = segment_ends(scenario);
+    let mut stepper = Stepper::new(integrator);
+    let mut x = x0;
+    let mut out = Vec::with_capacity(scenario.sample_count());
+    out.push((0.0, x));
+    let mut accept = |x: &[f64; 12]| {
+        x.iter().all(|v| v.is_finite()) && (!check_pitch || x[7].abs() <= THETA_LIMIT_RAD)
+    };
+    for (i, pair) in ends.windows(2).enumerate() {
+        let (t0, t1) = (pair[0], pair[1]);
+        // Inputs are piecewise constant: their value mid-segment holds over it.
+        let u = inputs_at(base_inputs, &scenario.inputs, 0.5 * (t0 + t1));
+        let mut f = |x: &[f64; 12], xdot: &mut [f64; 12]| rhs(x, &u, xdot);
+        stepper
+            .segment(&mut f, &mut accept, t0, t1, &mut x)
+            .map_err(|failure| match failure {
+                StepFailure::Refused { t, state, .. } => SimulationError::Stopped {
+                    model,
+                    t,
+                    state,
+                    reason: if state.iter().all(|v| v.is_finite()) {
+                        StopReason::PitchNearVertical
+                    } else {
+                        StopReason::NonFinite
+                    },
+                },
+                StepFailure::StepSizeUnderflow {
+                    t,
+                    state,
+                    non_finite,
+                } => SimulationError::Stopped {
+                    model,
+                    t,
+                    state,
+                    reason: if non_finite {
+                        StopReason::NonFinite
+                    } else {
+                        StopReason::StepSizeUnderflow
+                    },
+                },
+            })?;
+        if is_output[i + 1] {
+            out.push((t1, x));
+        }
+    }
+    Ok((out, stepper.stats))
+}
+
+/// Runs a scenario.
+pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, SimulationError> {
+    let method = options.method.unwrap_or(scenario.method);
+    let integrator = scenario
+        .integrator(method)
+        .map_err(SimulationError::Scenario)?;
+    let linear_refusal = |problem: &str, fix: &str| {
+        SimulationError::Scenario(AircraftFileError {
+            file: scenario.file.clone(),
+            field: Some("initial".to_owned()),
+            line: None,
+            kind: crate::aircraft::AircraftFileErrorKind::InvalidValue,
+            problem: problem.to_owned(),
+            fix: fix.to_owned(),
+        })
+    };
+    match &scenario.vehicle {
+        Vehicle::RigidBody(body) => {
+            if options.linear {
+                return Err(linear_refusal(
+                    "the linear model is taken at a trim, and a rigid body has none",
+                    "drop --linear, or simulate an aircraft from `initial.trim`",
+                ));
+            }
+            let InitialState::State(x0) = scenario.initial else {
+                unreachable!("validation allows only explicit starts for rigid bodies")
+            };
+            let params = body.params();
+            let (states, stats) = trajectory(
+                scenario,
+                integrator,
+                "nonlinear",
+                &[0.0; 6],
+                x0,
+                true,
+                |x, u, xdot| rigid_body_xdot(x, u, &params, xdot),
+            )?;
+            Ok(Simulation {
+                samples: states
+                    .iter()
+                    .map(|(t, x)| Sample {
+                        t: *t,
+                        state: output_state(x),
+                        air_data: None,
+                        linear: None,
+                    })
+                    .collect(),
+                integrator,
+                stats,
+                linear_stats: None,
+                trim: None,
+            })
+        }
+        Vehicle::Aircraft { aircraft, .. } => {
+            let params = aircraft.params();
+            let (x0, base, trim_point) = match scenario.initial {
+                InitialState::State(x0) => (x0, [0.0; 4], None),
+                InitialState::Trim {
+                    request,
+                    perturbation,
+                } => {
+                    let point = trim(aircraft, &request).map_err(SimulationError::Trim)?;
+                    let x0: [f64; 12] = core::array::from_fn(|i| point.state[i] + perturbation[i]);
+                    (x0, point.controls, Some(point))
+                }
+            };
+            let (states, stats) = trajectory(
+                scenario,
+                integrator,
+                "nonlinear",
+                &base,
+                x0,
+                true,
+                |x, u, xdot| aircraft_xdot(x, u, &params, xdot),
+            )?;
+            let linear = match (options.linear, &trim_point) {
+                (false, _) => None,
+                (true, None) => {
+                    return Err(linear_refusal(
+                        "the linear model is taken at a trim, but this scenario starts from an explicit `initial.state`",
+                        "start from `initial.trim` with a `perturbation`, or drop --linear",
+                    ))
+                }
+                (true, Some(point)) => {
+                    let model = linearize(&params, point, Axes::Body);
+                    let mut xdot_trim = [0.0; 12];
+                    aircraft_xdot(&point.state, &point.controls, &params, &mut xdot_trim);
+                    let delta0: [f64; 12] = core::array::from_fn(|i| x0[i] - point.state[i]);
+                    let (deltas, linear_stats) = trajectory(
+                        scenario,
+                        integrator,
+                        "linear",
+                        &[0.0; 4],
+                        delta0,
+                        false,
+                        |dx, du, dxdot| {
+                            let dx = nalgebra::SVector::<f64, 12>::from_column_slice(dx);
+                            let du = nalgebra::SVector::<f64, 4>::from_column_slice(du);
+                            let rate = model.a * dx + model.b * du;
+                            dxdot.copy_from_slice(rate.as_slice());
+                        },
+                    )?;
+                    let states: Vec<[f64; 12]> = deltas
+                        .iter()
+                        .map(|(t, dx)| core::array::from_fn(|i| point.state[i] + xdot_trim[i] * t + dx[i]))
+                        .collect();
+                    Some((states, linear_stats))
+                }
+            };
+            let samples = states
+                .iter()
+                .enumerate()
+                .map(|(k, (t, x))| {
+                    let u = inputs_at(&base, &scenario.inputs, *t);
+                    let mut y = [0.0; 22];
+                    aircraft_air_data(x, &u, &params, &mut y);
+                    Sample {
+                        t: *t,
+                        state: output_state(x),
+                        air_data: Some([y[0], y[1], y[2], y[3]]),
+                        linear: linear.as_ref().map(|(states, _)| output_state(&states[k])),
+                    }
+                })
+                .collect();
+            Ok(Simulation {
+                samples,
+                integrator,
+                stats,
+                linear_stats: linear.map(|(_, stats)| stats),
+                trim: trim_point,
+            })
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use core::f64::consts::PI;
+
+    #[test]
+    fn wrap_angle_lands_in_minus_pi_to_pi() {
+        for (angle, expected) in [
+            (0.0, 0.0),
+            (PI, PI),
+            (-PI, PI),
+            (3.0 * PI, PI),
+            (2.0 * PI + 0.5, 0.5),
+            (-2.0 * PI - 0.5, -0.5),
+            (7.0, 7.0 - 2.0 * PI),
+        ] {
+            let wrapped = wrap_angle(angle);
+            assert!((wrapped - expected).abs() < 1e-12, "{angle} → {wrapped}");
+            assert!(wrapped > -PI && wrapped <= PI);
+        }
+    }
+}
