@@ -12,6 +12,7 @@ import argparse
 import os
 import sys
 import tempfile
+import traceback
 from dataclasses import dataclass
 from pathlib import Path
 from typing import NoReturn, Sequence
@@ -109,11 +110,18 @@ def main(argv: Sequence[str]) -> int:
         return 0
 
     selected = [KERNELS_BY_NAME[name] for name in arguments.only] if arguments.only else list(KERNELS)
-    try:
-        exported = [export(kernel) for kernel in selected]
-    except ExportError as error:
-        print(f"{PROGRAM}: error: {error}; nothing written", file=sys.stderr)
-        return EXIT_DIFFERENT
+    exported = []
+    for kernel in selected:
+        try:
+            exported.append(export(kernel))
+        except ExportError as error:
+            print(f"{PROGRAM}: error: {error}; nothing written", file=sys.stderr)
+            return EXIT_DIFFERENT
+        except Exception as error:  # a bug in a kernel's equations: name the kernel
+            traceback.print_exc(file=sys.stderr)
+            print(f"{PROGRAM}: error: building kernel {kernel.name!r} ({kernel.source}) raised "
+                  f"{type(error).__name__}: {error}; nothing written (traceback above)", file=sys.stderr)
+            return EXIT_DIFFERENT
 
     out = Path(arguments.out)
     if out.exists() and not out.is_dir():
