@@ -1,11 +1,12 @@
 # Sourced by scripts/regen and .ci/run: makes sure .venv holds the pinned CasADi.
-# Defines $VENV_PYTHON. Exits 2 with a message saying what to do when it cannot.
+# Defines $VENV_PYTHON. Exits 2 with a message saying what went wrong and what
+# to do when it cannot; it never touches ir/ or core/src/generated/.
 
 repo_root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 VENV_DIR="$repo_root/.venv"
 VENV_PYTHON="$VENV_DIR/bin/python"
 REQUIREMENTS="$repo_root/derive/requirements.txt"
-pinned_casadi=$(sed -n 's/^casadi==\([0-9.]*\).*/\1/p' "$REQUIREMENTS")
+pinned_casadi=$(sed -n 's/^casadi==\([0-9.]*\).*/\1/p' "$REQUIREMENTS" 2>/dev/null)
 
 venv_fail() {
     echo "error: $1" >&2
@@ -13,28 +14,47 @@ venv_fail() {
     exit 2
 }
 
+# Sets $casadi_found to the version of CasADi that .venv's Python imports, or
+# to nothing when the import fails, with its last line of error in
+# $casadi_import_error.
+probe_casadi() {
+    local output
+    if output=$("$VENV_PYTHON" -c 'import casadi; print(casadi.__version__)' 2>&1); then
+        casadi_found=$(printf '%s\n' "$output" | tail -n 1)
+        casadi_import_error=
+    else
+        casadi_found=
+        casadi_import_error=$(printf '%s\n' "$output" | tail -n 1)
+    fi
+}
+
 ensure_venv() {
     [ -n "$pinned_casadi" ] || venv_fail "$REQUIREMENTS does not pin casadi==<version>" \
-        "put a line 'casadi==3.8.2' in $REQUIREMENTS"
+        "put a line 'casadi==3.8.2' in derive/requirements.txt"
     if [ ! -x "$VENV_PYTHON" ]; then
         local base_python=${PYTHON:-python3}
         command -v "$base_python" >/dev/null 2>&1 || venv_fail \
-            "Python not found (looked for '$base_python' on PATH)" \
-            "install Python 3.11, or set PYTHON=/path/to/python3.11"
+            "Python not found (looked for '$base_python' on PATH); nothing was regenerated" \
+            "install Python 3.11 (Debian: apt-get install python3 python3-venv), or set PYTHON=/path/to/python3.11"
         echo "==> creating .venv with $("$base_python" --version 2>&1)"
-        "$base_python" -m venv "$VENV_DIR" || venv_fail "could not create $VENV_DIR" \
-            "install the venv module (Debian: apt-get install python3-venv)"
+        "$base_python" -m venv "$VENV_DIR" || venv_fail "could not create $VENV_DIR with $base_python" \
+            "install the venv module (Debian: apt-get install python3-venv), then rm -rf .venv and rerun"
     fi
-    local found
-    found=$("$VENV_PYTHON" -c 'import casadi; print(casadi.__version__)' 2>/dev/null || true)
-    if [ -z "$found" ]; then
-        echo "==> installing casadi==$pinned_casadi into .venv"
+    "$VENV_PYTHON" -c 'pass' >/dev/null 2>&1 || venv_fail \
+        "$VENV_PYTHON does not run (the Python it was created from may have been removed or upgraded)" \
+        "rm -rf .venv and rerun; it is recreated with the pinned CasADi"
+    probe_casadi
+    if [ -z "$casadi_found" ]; then
+        echo "==> CasADi is not importable in .venv ($casadi_import_error); installing casadi==$pinned_casadi"
         "$VENV_PYTHON" -m pip install --quiet --disable-pip-version-check -r "$REQUIREMENTS" ||
-            venv_fail "pip could not install casadi==$pinned_casadi" \
-                "check network access to PyPI, then rerun"
-        found=$("$VENV_PYTHON" -c 'import casadi; print(casadi.__version__)' 2>/dev/null || true)
+            venv_fail "CasADi is missing from .venv and pip could not install casadi==$pinned_casadi (pip's message is above)" \
+                "check network access to PyPI and rerun, or install it by hand: .venv/bin/python -m pip install -r derive/requirements.txt"
+        probe_casadi
+        [ -n "$casadi_found" ] || venv_fail \
+            "casadi==$pinned_casadi was installed into .venv but does not import: $casadi_import_error" \
+            "rm -rf .venv and rerun; if it persists, run .venv/bin/python -c 'import casadi' to see the whole error"
     fi
-    [ "$found" = "$pinned_casadi" ] || venv_fail \
-        "CasADi $found is installed in .venv, but derive/ is pinned to $pinned_casadi" \
-        "$VENV_PYTHON -m pip install -r derive/requirements.txt   (or: rm -rf .venv)"
+    [ "$casadi_found" = "$pinned_casadi" ] || venv_fail \
+        "CasADi $casadi_found is installed in .venv, but derive/ is pinned to $pinned_casadi (derive/requirements.txt)" \
+        ".venv/bin/python -m pip install -r derive/requirements.txt   (or: rm -rf .venv and rerun)"
 }
