@@ -1,4 +1,5 @@
-//! `flightgen`: trim, linearize and find the modes of an aircraft file.
+//! `flightgen`: trim, linearize and find the modes of an aircraft file,
+//! simulate a scenario, and sweep the modes over a grid of flight conditions.
 //!
 //! Human-readable tables by default, `--json` for machines. Errors go to
 //! stderr; the exit code is 2 for bad input (usage, unreadable or invalid
@@ -6,7 +7,11 @@
 //! labelled).
 
 mod analysis;
+mod output;
+mod plot;
 mod report;
+mod simulate;
+mod sweep;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -17,7 +22,7 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 #[command(
     name = "flightgen",
     version,
-    about = "Trim, linearize and find the modes of an aircraft"
+    about = "Trim, linearize, find the modes of, simulate and sweep an aircraft"
 )]
 struct Cli {
     #[command(subcommand)]
@@ -38,6 +43,65 @@ enum Command {
     },
     /// The five flight modes: short period, phugoid, roll, spiral, dutch roll.
     Modes(ConditionArgs),
+    /// Simulate a scenario file: time histories as CSV, a PNG plot, a summary.
+    Simulate(SimulateArgs),
+    /// Trim, linearize and find the modes over a grid of speeds and altitudes.
+    Sweep(SweepArgs),
+}
+
+/// `flightgen simulate`.
+#[derive(Args)]
+pub struct SimulateArgs {
+    /// Scenario file (TOML; docs/cli.md), e.g. core/scenarios/b747-elevator-doublet.toml.
+    scenario: PathBuf,
+    /// Write the time histories as CSV to PATH (`-` for stdout).
+    #[arg(long, value_name = "PATH")]
+    csv: Option<PathBuf>,
+    /// Draw the time histories into a PNG file.
+    #[arg(long, value_name = "PATH.png")]
+    plot: Option<PathBuf>,
+    /// Print a JSON summary instead of a table.
+    #[arg(long)]
+    json: bool,
+    /// Also integrate the linear model at the trim (trim starts only).
+    #[arg(long)]
+    linear: bool,
+    /// Integration method, overriding the file's `integrator.method`.
+    #[arg(long, value_enum)]
+    integrator: Option<IntegratorArg>,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+pub enum IntegratorArg {
+    /// Fixed-step classical Runge–Kutta (`integrator.step`).
+    Rk4,
+    /// Adaptive Dormand–Prince 5(4) (`integrator.rtol`, `integrator.atol`).
+    Dopri5,
+}
+
+/// `flightgen sweep`.
+#[derive(Args)]
+pub struct SweepArgs {
+    /// Aircraft file (TOML, coefficient form).
+    aircraft: PathBuf,
+    /// True airspeeds, m/s: FIRST:LAST:COUNT, evenly spaced, inclusive.
+    #[arg(long, value_name = "A:B:N", value_parser = sweep::parse_range)]
+    speed: sweep::Range,
+    /// Altitudes, m: FIRST:LAST:COUNT, evenly spaced, inclusive.
+    #[arg(long, value_name = "A:B:N", value_parser = sweep::parse_range)]
+    altitude: sweep::Range,
+    /// Flight-path angle, degrees (climb positive); default: the file's.
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    gamma: Option<f64>,
+    /// Write one row per grid point and mode as CSV to PATH.
+    #[arg(long, value_name = "PATH")]
+    csv: Option<PathBuf>,
+    /// Plot frequency and damping against speed, and the pole map, into a PNG file.
+    #[arg(long, value_name = "PATH.png")]
+    plot: Option<PathBuf>,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    json: bool,
 }
 
 /// The aircraft and the flight condition; each option overrides the file's
@@ -80,6 +144,8 @@ fn main() -> ExitCode {
         Command::Trim(args) => report::trim(args),
         Command::Linearize { condition, axes } => report::linearize(condition, *axes),
         Command::Modes(args) => report::modes(args),
+        Command::Simulate(args) => simulate::run(args),
+        Command::Sweep(args) => sweep::run(args),
     };
     match result {
         Ok(text) => {

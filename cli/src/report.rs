@@ -118,7 +118,7 @@ pub fn linearize(args: &ConditionArgs, axes: AxesArg) -> Result<String, Failure>
     ))
 }
 
-fn mode_name(kind: ModeKind) -> &'static str {
+pub(crate) fn mode_name(kind: ModeKind) -> &'static str {
     match kind {
         ModeKind::ShortPeriod => "short_period",
         ModeKind::Phugoid => "phugoid",
@@ -128,7 +128,7 @@ fn mode_name(kind: ModeKind) -> &'static str {
     }
 }
 
-fn all_modes(
+pub(crate) fn all_modes(
     longitudinal: &StateSpace,
     lateral: Option<&StateSpace>,
 ) -> Result<Vec<(Mode, [&'static str; 4])>, Failure> {

@@ -188,11 +188,9 @@ fn segment_ends(scenario: &Scenario) -> (Vec<f64>, Vec<bool>) {
     let count = scenario.sample_count();
     let mut ends: Vec<(f64, bool)> = (0..count)
         .map(|k| {
-            let t = if k + 1 == count {
-                scenario.duration
-            } else {
-                k as f64 * scenario.output_interval
-            };
+            // duration·k/N rather than k·interval: exact at both ends, and
+            // 0.3 rather than 0.30000000000000004 in the output.
+            let t = scenario.duration * k as f64 / (count - 1) as f64;
             (t, true)
         })
         .collect();

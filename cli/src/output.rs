@@ -1,0 +1,66 @@
+//! Output files, written atomically: into a temporary file in the target's
+//! directory, then renamed over it. A failed run leaves an existing file as
+//! it was, and a reader never sees half a file.
+
+use std::io::Write;
+use std::path::Path;
+
+use crate::Failure;
+
+fn directory_of(path: &Path) -> &Path {
+    match path.parent() {
+        Some(parent) if !parent.as_os_str().is_empty() => parent,
+        _ => Path::new("."),
+    }
+}
+
+fn write_failure(path: &Path, error: impl std::fmt::Display) -> Failure {
+    Failure::Input(format!(
+        "cannot write {}: {error}. Fix: check that the directory exists and is writable",
+        path.display()
+    ))
+}
+
+/// Writes `contents` to `path` atomically.
+pub fn write_atomically(path: &Path, contents: &[u8]) -> Result<(), Failure> {
+    let mut file =
+        tempfile::NamedTempFile::new_in(directory_of(path)).map_err(|e| write_failure(path, e))?;
+    file.write_all(contents)
+        .and_then(|()| file.flush())
+        .map_err(|e| write_failure(path, e))?;
+    readable(file.as_file());
+    file.persist(path)
+        .map_err(|e| write_failure(path, e.error))?;
+    Ok(())
+}
+
+/// Temporary files are created private (0600); an output file is for
+/// reading, like any file the user's tools write (0644).
+fn readable(file: &std::fs::File) {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        // Best effort: a file system without Unix permissions keeps its own.
+        let _ = file.set_permissions(std::fs::Permissions::from_mode(0o644));
+    }
+    #[cfg(not(unix))]
+    let _ = file;
+}
+
+/// Renders a PNG with `draw` (which gets a temporary `.png` path in the
+/// target's directory, so the encoder picks PNG), then renames it to `path`.
+pub fn write_png_atomically(
+    path: &Path,
+    draw: impl FnOnce(&Path) -> Result<(), String>,
+) -> Result<(), Failure> {
+    let file = tempfile::Builder::new()
+        .prefix(".flightgen-plot-")
+        .suffix(".png")
+        .tempfile_in(directory_of(path))
+        .map_err(|e| write_failure(path, e))?;
+    draw(file.path()).map_err(|e| Failure::Analysis(format!("cannot draw the plot: {e}")))?;
+    readable(file.as_file());
+    file.persist(path)
+        .map_err(|e| write_failure(path, e.error))?;
+    Ok(())
+}

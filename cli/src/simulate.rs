@@ -1,0 +1,346 @@
+//! `flightgen simulate`: run a scenario file; CSV, PNG plot, JSON or text
+//! summary.
+
+use std::fmt::Write;
+use std::path::Path;
+
+use flightgen::simulate::{
+    simulate, Integrator, Method, Options, Sample, Scenario, Simulation, SimulationError, Vehicle,
+    STATE_NAMES,
+};
+use serde_json::{json, Map, Value};
+
+use crate::output::{write_atomically, write_png_atomically};
+use crate::plot::{draw_grid, Line, Panel, Stroke, PALETTE};
+use crate::{Failure, IntegratorArg, SimulateArgs};
+
+/// Derived columns of an aircraft run, after the states.
+pub const AIR_DATA_NAMES: [&str; 4] = ["V", "alpha", "beta", "h"];
+
+/// A number for the CSV: shortest round-trip text, in exponent form only
+/// when plain digits would be long.
+fn number(value: f64) -> String {
+    let magnitude = value.abs();
+    if value == 0.0 || (1e-5..1e15).contains(&magnitude) {
+        format!("{value}")
+    } else {
+        format!("{value:e}")
+    }
+}
+
+/// The CSV text: header, then one row per sample.
+pub fn csv(simulation: &Simulation) -> String {
+    let first = &simulation.samples[0];
+    let mut header: Vec<String> = std::iter::once("t".to_owned())
+        .chain(STATE_NAMES.iter().map(|s| s.to_string()))
+        .collect();
+    if first.air_data.is_some() {
+        header.extend(AIR_DATA_NAMES.iter().map(|s| s.to_string()));
+    }
+    if first.linear.is_some() {
+        header.extend(STATE_NAMES.iter().map(|s| format!("lin_{s}")));
+    }
+    let mut text = header.join(",");
+    text.push('\n');
+    for sample in &simulation.samples {
+        let mut row = vec![number(sample.t)];
+        row.extend(sample.state.iter().map(|v| number(*v)));
+        if let Some(air) = sample.air_data {
+            row.extend(air.iter().map(|v| number(*v)));
+        }
+        if let Some(linear) = sample.linear {
+            row.extend(linear.iter().map(|v| number(*v)));
+        }
+        text.push_str(&row.join(","));
+        text.push('\n');
+    }
+    text
+}
+
+fn integrator_json(integrator: &Integrator) -> Value {
+    match integrator {
+        Integrator::Rk4 { step } => json!({"method": "rk4", "step_s": step}),
+        Integrator::Dopri5 { rtol, atol } => {
+            json!({"method": "dopri5", "rtol": rtol, "atol": atol})
+        }
+    }
+}
+
+fn state_json(state: &[f64; 12]) -> Value {
+    let map: Map<String, Value> = STATE_NAMES
+        .iter()
+        .zip(state)
+        .map(|(n, v)| (n.to_string(), json!(v)))
+        .collect();
+    Value::Object(map)
+}
+
+/// V, α, β, h of a linear-model state, by the same formulas as the air-data
+/// kernel (conventions.md, "Air data"), for the plot.
+fn air_data_of(state: &[f64; 12]) -> [f64; 4] {
+    let (u, v, w) = (state[0], state[1], state[2]);
+    let speed = (u * u + v * v + w * w).sqrt();
+    [speed, w.atan2(u), (v / speed).asin(), -state[11]]
+}
+
+/// Runs `flightgen simulate`.
+pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
+    if let Some(plot) = &args.plot {
+        if plot.extension().and_then(|e| e.to_str()) != Some("png") {
+            return Err(Failure::Input(format!(
+                "--plot {} must name a .png file",
+                plot.display()
+            )));
+        }
+    }
+    let scenario =
+        Scenario::load(&args.scenario).map_err(|error| Failure::Input(error.to_string()))?;
+    let options = Options {
+        method: args.integrator.map(|m| match m {
+            IntegratorArg::Rk4 => Method::Rk4,
+            IntegratorArg::Dopri5 => Method::Dopri5,
+        }),
+        linear: args.linear,
+    };
+    let simulation = simulate(&scenario, &options).map_err(|error| match error {
+        SimulationError::Scenario(e) => Failure::Input(e.to_string()),
+        other => Failure::Analysis(other.to_string()),
+    })?;
+
+    let csv_to_stdout = args.csv.as_deref() == Some(Path::new("-"));
+    if let Some(path) = args.csv.as_deref().filter(|_| !csv_to_stdout) {
+        write_atomically(path, csv(&simulation).as_bytes())?;
+    }
+    if let Some(path) = &args.plot {
+        write_png_atomically(path, |temporary| plot(temporary, &scenario, &simulation))?;
+    }
+    if csv_to_stdout {
+        return Ok(csv(&simulation));
+    }
+    let last = simulation.samples.last().expect("at least two samples");
+    if args.json {
+        let vehicle = match scenario.vehicle {
+            Vehicle::Aircraft { .. } => "aircraft",
+            Vehicle::RigidBody(_) => "rigid_body",
+        };
+        let mut summary = json!({
+            "scenario": scenario.name,
+            "file": scenario.file,
+            "vehicle": vehicle,
+            "integrator": integrator_json(&simulation.integrator),
+            "steps": simulation.stats.steps,
+            "rejected_steps": simulation.stats.rejected,
+            "evaluations": simulation.stats.evaluations,
+            "samples": simulation.samples.len(),
+            "duration_s": scenario.duration,
+            "final": {"t": last.t, "state": state_json(&last.state)},
+            "csv": args.csv.as_ref().map(|p| p.display().to_string()),
+            "plot": args.plot.as_ref().map(|p| p.display().to_string()),
+        });
+        if let Some(air) = last.air_data {
+            summary["final"]["air_data"] =
+                json!({"V": air[0], "alpha": air[1], "beta": air[2], "h": air[3]});
+        }
+        if let Some(linear) = last.linear {
+            summary["final"]["linear_state"] = state_json(&linear);
+        }
+        if let Some(trim) = simulation.trim {
+            summary["trim"] = json!({
+                "speed_m_s": trim.request.speed, "altitude_m": trim.request.altitude,
+                "gamma_rad": trim.request.gamma, "alpha_rad": trim.alpha,
+                "elevator_rad": trim.elevator, "throttle": trim.throttle,
+            });
+        }
+        return Ok(format!("{summary:#}\n"));
+    }
+    let mut text = format!("Simulated {} ({})\n", scenario.name, scenario.file);
+    let integrator = match simulation.integrator {
+        Integrator::Rk4 { step } => format!("rk4, step {step} s"),
+        Integrator::Dopri5 { rtol, atol } => format!("dopri5, rtol {rtol:e}, atol {atol:e}"),
+    };
+    let _ = writeln!(text, "  integrator           {integrator}");
+    let _ = writeln!(
+        text,
+        "  steps                {} accepted, {} rejected, {} kernel calls",
+        simulation.stats.steps, simulation.stats.rejected, simulation.stats.evaluations
+    );
+    let _ = writeln!(
+        text,
+        "  samples              {} (every {} s to {} s)",
+        simulation.samples.len(),
+        scenario.output_interval,
+        scenario.duration
+    );
+    let _ = writeln!(text, "  final state at t = {} s:", last.t);
+    for (name, value) in STATE_NAMES.iter().zip(last.state) {
+        let _ = writeln!(text, "    {name:<6} {value:>16.6e}");
+    }
+    if let Some(air) = last.air_data {
+        for (name, value) in AIR_DATA_NAMES.iter().zip(air) {
+            let _ = writeln!(text, "    {name:<6} {value:>16.6e}");
+        }
+    }
+    for (what, path) in [("CSV", &args.csv), ("plot", &args.plot)] {
+        if let Some(path) = path {
+            let _ = writeln!(text, "  {what:<20} {}", path.display());
+        }
+    }
+    Ok(text)
+}
+
+/// The time histories a flight-test engineer looks at first: airspeed,
+/// angle of attack, sideslip, attitude, body rates, altitude (angles in
+/// degrees); the linear model dashed on top when present.
+fn plot(path: &Path, scenario: &Scenario, simulation: &Simulation) -> Result<(), String> {
+    let samples = &simulation.samples;
+    let has_linear = samples[0].linear.is_some();
+    let series = |value: &dyn Fn(&Sample) -> f64| -> Vec<(f64, f64)> {
+        samples.iter().map(|s| (s.t, value(s))).collect()
+    };
+    // Lines: (label, colour index, nonlinear value, linear value).
+    type Value<'a> = Box<dyn Fn(&Sample) -> f64 + 'a>;
+    let line_set = |entries: Vec<(&str, Value<'_>, Option<Value<'_>>)>| -> Vec<Line> {
+        let mut lines = Vec::new();
+        for (i, (label, nonlinear, linear)) in entries.into_iter().enumerate() {
+            lines.push(Line {
+                label: label.to_owned(),
+                colour: PALETTE[i % PALETTE.len()],
+                stroke: Stroke::Solid,
+                points: series(&*nonlinear),
+            });
+            if let Some(linear) = linear {
+                lines.push(Line {
+                    // The title says dashed is linear; the legend names quantities.
+                    label: String::new(),
+                    colour: PALETTE[i % PALETTE.len()],
+                    stroke: Stroke::Dashed,
+                    points: series(&*linear),
+                });
+            }
+        }
+        // A panel of one quantity is named by its title: no legend.
+        if lines.iter().filter(|l| !l.label.is_empty()).count() == 1 {
+            lines.iter_mut().for_each(|l| l.label.clear());
+        }
+        lines
+    };
+    let degrees = |i: usize| -> Value<'_> { Box::new(move |s: &Sample| s.state[i].to_degrees()) };
+    let linear_degrees = |i: usize| -> Option<Value<'_>> {
+        has_linear
+            .then(|| Box::new(move |s: &Sample| s.linear.unwrap()[i].to_degrees()) as Value<'_>)
+    };
+    let panel = |title: &str, y_label: &str, lines: Vec<Line>| Panel {
+        title: title.to_owned(),
+        x_label: "time t (s)".to_owned(),
+        y_label: y_label.to_owned(),
+        lines,
+    };
+    let attitude = panel(
+        "Attitude",
+        "angle (deg)",
+        line_set(vec![
+            ("φ bank", degrees(6), linear_degrees(6)),
+            ("θ pitch", degrees(7), linear_degrees(7)),
+            ("ψ heading", degrees(8), linear_degrees(8)),
+        ]),
+    );
+    let rates = panel(
+        "Body rates",
+        "rate (deg/s)",
+        line_set(vec![
+            ("p roll", degrees(3), linear_degrees(3)),
+            ("q pitch", degrees(4), linear_degrees(4)),
+            ("r yaw", degrees(5), linear_degrees(5)),
+        ]),
+    );
+    // The wrapped heading jumps by 360°: break its lines there instead of
+    // drawing a vertical stroke across the panel.
+    let mut attitude = attitude;
+    for line in attitude
+        .lines
+        .iter_mut()
+        .filter(|l| l.label.starts_with('ψ'))
+    {
+        line.points = break_at_wraps(&line.points);
+    }
+    let panels = match scenario.vehicle {
+        Vehicle::Aircraft { .. } => {
+            let air = |i: usize, scale: f64| -> Value<'_> {
+                Box::new(move |s: &Sample| s.air_data.unwrap()[i] * scale)
+            };
+            let linear_air = |i: usize, scale: f64| -> Option<Value<'_>> {
+                has_linear.then(|| {
+                    Box::new(move |s: &Sample| air_data_of(&s.linear.unwrap())[i] * scale)
+                        as Value<'_>
+                })
+            };
+            let degree = 180.0 / std::f64::consts::PI;
+            vec![
+                panel(
+                    "Airspeed V",
+                    "V (m/s)",
+                    line_set(vec![("V", air(0, 1.0), linear_air(0, 1.0))]),
+                ),
+                panel(
+                    "Angle of attack α",
+                    "α (deg)",
+                    line_set(vec![("α", air(1, degree), linear_air(1, degree))]),
+                ),
+                panel(
+                    "Sideslip β",
+                    "β (deg)",
+                    line_set(vec![("β", air(2, degree), linear_air(2, degree))]),
+                ),
+                attitude,
+                rates,
+                panel(
+                    "Altitude h",
+                    "h (m)",
+                    line_set(vec![("h", air(3, 1.0), linear_air(3, 1.0))]),
+                ),
+            ]
+        }
+        Vehicle::RigidBody(_) => {
+            let value = |i: usize, scale: f64| -> Value<'_> {
+                Box::new(move |s: &Sample| s.state[i] * scale)
+            };
+            vec![
+                rates,
+                attitude,
+                panel(
+                    "Body velocity",
+                    "velocity (m/s)",
+                    line_set(vec![
+                        ("u", value(0, 1.0), None),
+                        ("v", value(1, 1.0), None),
+                        ("w", value(2, 1.0), None),
+                    ]),
+                ),
+                panel(
+                    "Altitude h = −z_d",
+                    "h (m)",
+                    line_set(vec![("h", value(11, -1.0), None)]),
+                ),
+            ]
+        }
+    };
+    let title = if has_linear {
+        format!("{} — solid: nonlinear, dashed: linear", scenario.name)
+    } else {
+        scenario.name.clone()
+    };
+    draw_grid(path, &title, &panels, 2, (640, 300), false)
+}
+
+/// `points` with a non-finite point (a gap) wherever consecutive values jump
+/// by more than 180°.
+fn break_at_wraps(points: &[(f64, f64)]) -> Vec<(f64, f64)> {
+    let mut out = Vec::with_capacity(points.len());
+    for (i, point) in points.iter().enumerate() {
+        if i > 0 && (point.1 - points[i - 1].1).abs() > 180.0 {
+            out.push((point.0, f64::NAN));
+        }
+        out.push(*point);
+    }
+    out
+}
