@@ -11,8 +11,12 @@ use quote::{format_ident, quote, ToTokens};
 
 use super::names::LocalNames;
 use super::{docs, expr, format_sections, kernel_header, literal};
+use std::collections::BTreeMap;
+
 use crate::graph::{Graph, Node, Part, ValueId};
 use crate::ir::{Argument, Ir};
+use crate::op::BinaryOp;
+use crate::passes::branches::{self, Block, Schedule};
 use crate::stats::KernelStats;
 use crate::{CodegenError, Options};
 
@@ -36,7 +40,9 @@ pub(crate) fn kernel_source(
         )
     })?;
 
-    let order = emission_order(graph);
+    let schedule = branches::schedule(graph);
+    let layout = Layout::new(graph, &schedule);
+    let order = layout.order();
     let names = LocalNames::assign(ir, graph, &order);
     let local = |value: ValueId| -> TokenStream {
         match graph.node(value) {
@@ -45,8 +51,7 @@ pub(crate) fn kernel_source(
         }
     };
 
-    let mut statements = Vec::with_capacity(order.len());
-    for &value in &order {
+    let mut statements = layout.statements(Block::Top, &mut |value, inner| {
         let name = ident(names.get(value).unwrap_or("_"));
         let statement = match *graph.node(value) {
             Node::Input { arg, nz } => {
@@ -58,6 +63,13 @@ pub(crate) fn kernel_source(
                 let expression = expr::unary(op, &local(a));
                 quote!(let #name = #expression;)
             }
+            Node::Binary(BinaryOp::IfElseZero, c, y) if schedule.owns_branch(value) => {
+                // A real branch: `y` and everything only it needs are
+                // computed only when `c != 0` (passes/branches.rs).
+                let (c, y) = (local(c), local(y));
+                let inner = inner.unwrap_or_default();
+                quote!(let #name = if #c != T::zero() { #(#inner)* #y } else { T::zero() };)
+            }
             Node::Binary(op, a, b) => {
                 let expression = expr::binary(op, &local(a), &local(b));
                 quote!(let #name = #expression;)
@@ -67,10 +79,10 @@ pub(crate) fn kernel_source(
                 let a = local(a);
                 quote!(let (#sin, #cos) = #a.sin_cos();)
             }
-            Node::Const(_) | Node::SinCosPart(..) => continue,
+            Node::Const(_) | Node::SinCosPart(..) => return None,
         };
-        statements.push(statement);
-    }
+        Some(statement)
+    });
     for (output, values) in ir.outputs.iter().zip(&graph.outputs) {
         let output_name = ident(&output.name);
         for (nz, &value) in values.iter().enumerate() {
@@ -113,7 +125,16 @@ pub(crate) fn kernel_source(
     }
 
     let module_doc = docs::attributes(&docs::module(ir, ir_file, &options.regen_command), true);
-    let function_doc = docs::attributes(&docs::function(ir, stats), false);
+    let mut function_lines = docs::function(ir, stats);
+    if schedule.branch_count() > 0 {
+        function_lines.push(String::new());
+        function_lines.push(format!(
+            "Branches: {} `if_else_zero` emitted as real branches, {} operations sunk into them (computed only when taken).",
+            schedule.branch_count(),
+            schedule.sunk_count()
+        ));
+    }
+    let function_doc = docs::attributes(&function_lines, false);
     let kernel = ident(&ir.name);
     let mut sections = vec![quote! {
         #module_doc
@@ -131,26 +152,111 @@ pub(crate) fn kernel_source(
     Ok(header + &format_sections(&sections, ir_file)?)
 }
 
-/// Loads first (by argument, then nonzero), then everything else in graph
-/// order. Loads depend on nothing, so hoisting them keeps the order valid.
-fn emission_order(graph: &Graph) -> Vec<ValueId> {
-    let mut loads: Vec<(usize, usize, ValueId)> = graph
-        .nodes()
-        .filter_map(|(value, node)| match *node {
-            Node::Input { arg, nz } => Some((arg, nz, value)),
-            _ => None,
-        })
-        .collect();
-    loads.sort();
-    let rest = graph
-        .nodes()
-        .filter(|(_, node)| !matches!(node, Node::Input { .. }))
-        .map(|(value, _)| value);
-    loads
-        .into_iter()
-        .map(|(_, _, value)| value)
-        .chain(rest)
-        .collect()
+/// The blocks of the kernel body and what each holds, in emission order:
+/// at the top level, loads first (by argument, then nonzero; they depend on
+/// nothing, so hoisting them keeps the order valid), then everything else in
+/// graph order; inside a branch, its values in graph order.
+struct Layout {
+    /// The values of each block (constants and `sin_cos` parts are listed
+    /// where they stand, for naming, but have no statement of their own).
+    contents: BTreeMap<Block, Vec<ValueId>>,
+}
+
+impl Layout {
+    fn new(graph: &Graph, schedule: &Schedule) -> Self {
+        let mut loads: Vec<(usize, usize, ValueId)> = graph
+            .nodes()
+            .filter_map(|(value, node)| match *node {
+                Node::Input { arg, nz } => Some((arg, nz, value)),
+                _ => None,
+            })
+            .collect();
+        loads.sort();
+        let mut contents: BTreeMap<Block, Vec<ValueId>> = BTreeMap::new();
+        contents.insert(
+            Block::Top,
+            loads.into_iter().map(|(_, _, value)| value).collect(),
+        );
+        for (value, node) in graph.nodes() {
+            if !matches!(node, Node::Input { .. }) {
+                contents
+                    .entry(schedule.block(value))
+                    .or_default()
+                    .push(value);
+            }
+        }
+        Layout { contents }
+    }
+
+    /// Every value with a statement, in the order the statements appear in
+    /// the text (a branch's contents right after the `let` that owns it).
+    fn order(&self) -> Vec<ValueId> {
+        let mut order = Vec::new();
+        let mut stack: Vec<std::slice::Iter<'_, ValueId>> = vec![self.block(Block::Top).iter()];
+        while let Some(top) = stack.last_mut() {
+            let Some(&value) = top.next() else {
+                stack.pop();
+                continue;
+            };
+            order.push(value);
+            if let Some(inner) = self.contents.get(&Block::Branch(value)) {
+                stack.push(inner.iter());
+            }
+        }
+        order
+    }
+
+    fn block(&self, block: Block) -> &[ValueId] {
+        self.contents.get(&block).map_or(&[], Vec::as_slice)
+    }
+
+    /// The statements of `block`: `statement(value, inner)` makes the
+    /// statement of `value`, given the statements of the branch it owns.
+    /// Walks with an explicit stack, so deep nesting cannot overflow it.
+    fn statements(
+        &self,
+        block: Block,
+        statement: &mut dyn FnMut(ValueId, Option<Vec<TokenStream>>) -> Option<TokenStream>,
+    ) -> Vec<TokenStream> {
+        // Each frame: the values of a block still to emit, what has been
+        // emitted so far, and the owner waiting for this block.
+        struct Frame<'a> {
+            values: std::slice::Iter<'a, ValueId>,
+            done: Vec<TokenStream>,
+            owner: Option<ValueId>,
+        }
+        let mut stack = vec![Frame {
+            values: self.block(block).iter(),
+            done: Vec::new(),
+            owner: None,
+        }];
+        loop {
+            let frame = stack.last_mut().expect("the top frame stays until the end");
+            match frame.values.next() {
+                Some(&value) => {
+                    if let Some(inner) = self.contents.get(&Block::Branch(value)) {
+                        stack.push(Frame {
+                            values: inner.iter(),
+                            done: Vec::new(),
+                            owner: Some(value),
+                        });
+                    } else if let Some(tokens) = statement(value, None) {
+                        frame.done.push(tokens);
+                    }
+                }
+                None => {
+                    let finished = stack.pop().expect("a frame");
+                    let Some(owner) = finished.owner else {
+                        return finished.done;
+                    };
+                    let parent = stack.last_mut().expect("an owner's frame is below it");
+                    if let Some(tokens) = statement(owner, Some(finished.done)) {
+                        parent.done.push(tokens);
+                    }
+                }
+            }
+        }
+    }
 }
 
 /// The names bound by a `sin_cos` pair: its two parts, or `_` for a part no
@@ -263,7 +369,9 @@ mod tests {
         let neg = graph.push(Node::Unary(UnaryOp::Neg, b));
         let a1 = graph.push(Node::Input { arg: 0, nz: 1 });
         let a0 = graph.push(Node::Input { arg: 0, nz: 0 });
-        assert_eq!(emission_order(&graph), [a0, a1, b, neg]);
+        graph.outputs = vec![vec![neg, a0, a1]];
+        let schedule = branches::schedule(&graph);
+        assert_eq!(Layout::new(&graph, &schedule).order(), [a0, a1, b, neg]);
     }
 
     #[test]

@@ -12,6 +12,7 @@
 
 use crate::graph::Graph;
 
+pub(crate) mod branches;
 mod constant_folding;
 mod dead_code;
 mod sin_cos;

@@ -364,6 +364,8 @@ pub const Y_ROW_UNITS: [&str; 22] = [
 /// Operations: 212 — 97 mul, 45 add, 21 div, 17 sub, 8 if_else_zero, 4 neg, 4 sq, 2 constpow, 2 lt, 2 not, 2 sin_cos, 2 sqrt, 1 asin, 1 atan2, 1 cos, 1 exp, 1 pow, 1 twice.
 ///
 /// IR instructions before optimization: 308.
+///
+/// Branches: 4 `if_else_zero` emitted as real branches, 15 operations sunk into them (computed only when taken).
 #[inline]
 pub fn aircraft_air_data<T: crate::Real>(
     x: &[T; 12],
@@ -460,24 +462,40 @@ pub fn aircraft_air_data<T: crate::Real>(
     let w29 = w28 * T::literal(401.874018f64);
     let w30 = w29.sqrt();
     let w31 = w5 / w30;
-    let w32 = w16 / T::literal(288.15f64);
-    let w33 = w32.powf(T::literal(5.255879812716677f64));
-    let w34 = w33 * T::literal(101325.0f64);
-    let w35 = if w14 != T::zero() { w34 } else { T::zero() };
-    let w36 = w12 + T::literal(11000.0f64);
-    let w37 = w36 * T::literal(-9.80665f64);
-    let w38 = w37 / T::literal(62190.00428549999f64);
-    let w39 = -w38;
-    let w40 = w39.exp();
-    let w41 = w40 * T::literal(22632.040095007793f64);
-    let w42 = if w19 != T::zero() { w41 } else { T::zero() };
-    let w43 = w24 / T::literal(216.64999999999998f64);
-    let w44 = w43.powf(T::literal(-34.1632187826584f64));
-    let w45 = w44 * T::literal(5474.877424281044f64);
-    let w46 = if w21 != T::zero() { w45 } else { T::zero() };
-    let w47 = w42 + w46;
-    let w48 = if w18 != T::zero() { w47 } else { T::zero() };
-    let w49 = w35 + w48;
+    let w32 = if w14 != T::zero() {
+        let w33 = w16 / T::literal(288.15f64);
+        let w34 = w33.powf(T::literal(5.255879812716677f64));
+        let w35 = w34 * T::literal(101325.0f64);
+        w35
+    } else {
+        T::zero()
+    };
+    let w36 = if w18 != T::zero() {
+        let w37 = if w19 != T::zero() {
+            let w38 = w12 + T::literal(11000.0f64);
+            let w39 = w38 * T::literal(-9.80665f64);
+            let w40 = w39 / T::literal(62190.00428549999f64);
+            let w41 = -w40;
+            let w42 = w41.exp();
+            let w43 = w42 * T::literal(22632.040095007793f64);
+            w43
+        } else {
+            T::zero()
+        };
+        let w44 = if w21 != T::zero() {
+            let w45 = w24 / T::literal(216.64999999999998f64);
+            let w46 = w45.powf(T::literal(-34.1632187826584f64));
+            let w47 = w46 * T::literal(5474.877424281044f64);
+            w47
+        } else {
+            T::zero()
+        };
+        let w48 = w37 + w44;
+        w48
+    } else {
+        T::zero()
+    };
+    let w49 = w32 + w36;
     let w50 = w28 * T::literal(287.05287f64);
     let w51 = w49 / w50;
     let w52 = w51 * T::literal(0.5f64);

@@ -404,6 +404,8 @@ pub const DXDOT_DX_COL_LABELS: [&str; 12] = [
 /// Operations: 1146 — 617 mul, 176 add, 148 sub, 131 div, 20 neg, 15 if_else_zero, 9 twice, 7 sq, 4 constpow, 4 sin_cos, 3 sqrt, 2 inv, 2 lt, 2 not, 2 pow, 1 asin, 1 atan2, 1 exp, 1 tan.
 ///
 /// IR instructions before optimization: 1336.
+///
+/// Branches: 6 `if_else_zero` emitted as real branches, 27 operations sunk into them (computed only when taken).
 #[inline]
 pub fn aircraft_dxdot_dx<T: crate::Real>(
     x: &[T; 12],
@@ -477,9 +479,13 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     let w5 = w2 * T::literal(-0.0065f64);
     let w6 = T::literal(288.15f64) - w5;
     let w7 = w6 / T::literal(288.15f64);
-    let w8 = w7.powf(T::literal(5.255879812716677f64));
-    let w9 = w8 * T::literal(101325.0f64);
-    let w10 = if w4 != T::zero() { w9 } else { T::zero() };
+    let w8 = if w4 != T::zero() {
+        let w9 = w7.powf(T::literal(5.255879812716677f64));
+        let w10 = w9 * T::literal(101325.0f64);
+        w10
+    } else {
+        T::zero()
+    };
     let w11 = if w4 == T::zero() { T::one() } else { T::zero() };
     let w12 = if w3 < T::literal(20000.0f64) { T::one() } else { T::zero() };
     let w13 = w2 + T::literal(11000.0f64);
@@ -487,26 +493,34 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     let w15 = w14 / T::literal(62190.00428549999f64);
     let w16 = -w15;
     let w17 = w16.exp();
-    let w18 = w17 * T::literal(22632.040095007793f64);
-    let w19 = if w12 != T::zero() { w18 } else { T::zero() };
-    let w20 = if w12 == T::zero() { T::one() } else { T::zero() };
-    let w21 = w2 + T::literal(20000.0f64);
-    let w22 = w21 * T::literal(0.001f64);
-    let w23 = T::literal(216.64999999999998f64) - w22;
-    let w24 = w23 / T::literal(216.64999999999998f64);
-    let w25 = w24.powf(T::literal(-34.1632187826584f64));
-    let w26 = w25 * T::literal(5474.877424281044f64);
-    let w27 = if w20 != T::zero() { w26 } else { T::zero() };
-    let w28 = w19 + w27;
-    let w29 = if w11 != T::zero() { w28 } else { T::zero() };
-    let w30 = w10 + w29;
+    let w18 = if w12 == T::zero() { T::one() } else { T::zero() };
+    let w19 = w2 + T::literal(20000.0f64);
+    let w20 = w19 * T::literal(0.001f64);
+    let w21 = T::literal(216.64999999999998f64) - w20;
+    let w22 = w21 / T::literal(216.64999999999998f64);
+    let w23 = if w11 != T::zero() {
+        let w24 = w17 * T::literal(22632.040095007793f64);
+        let w25 = if w12 != T::zero() { w24 } else { T::zero() };
+        let w26 = if w18 != T::zero() {
+            let w27 = w22.powf(T::literal(-34.1632187826584f64));
+            let w28 = w27 * T::literal(5474.877424281044f64);
+            w28
+        } else {
+            T::zero()
+        };
+        let w29 = w25 + w26;
+        w29
+    } else {
+        T::zero()
+    };
+    let w30 = w8 + w23;
     let w31 = if w4 != T::zero() { w6 } else { T::zero() };
     let w32 = if w12 != T::zero() {
         T::literal(216.64999999999998f64)
     } else {
         T::zero()
     };
-    let w33 = if w20 != T::zero() { w23 } else { T::zero() };
+    let w33 = if w18 != T::zero() { w21 } else { T::zero() };
     let w34 = w32 + w33;
     let w35 = if w11 != T::zero() { w34 } else { T::zero() };
     let w36 = w31 + w35;
@@ -1484,39 +1498,51 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     let w1012 = w1010 + w1011;
     let w1013 = x_w * w762;
     let w1014 = w1012 + w1013;
-    let w1015 = w7.powf(T::literal(4.255879812716677f64));
-    let w1016 = w1015 * T::literal(5.255879812716677f64);
-    let w1017 = T::literal(6356766.0f64) / w1;
-    let w1018 = w2 / w1;
-    let w1019 = w1017 + w1018;
-    let w1020 = w1019 * T::literal(-0.000022557695644629534f64);
-    let w1021 = w1016 * w1020;
-    let w1022 = w1021 * T::literal(101325.0f64);
-    let w1023 = -w1022;
-    let w1024 = if w4 != T::zero() { w1023 } else { T::zero() };
-    let w1025 = w1019 * T::literal(-0.00015768852426798247f64);
-    let w1026 = w17 * w1025;
-    let w1027 = w1026 * T::literal(22632.040095007793f64);
-    let w1028 = -w1027;
-    let w1029 = if w12 != T::zero() { w1028 } else { T::zero() };
-    let w1030 = w24.powf(T::literal(-35.1632187826584f64));
-    let w1031 = w1030 * T::literal(-34.1632187826584f64);
-    let w1032 = w1019 * T::literal(4.615739672282484e-6f64);
-    let w1033 = w1031 * w1032;
-    let w1034 = w1033 * T::literal(5474.877424281044f64);
-    let w1035 = -w1034;
-    let w1036 = if w20 != T::zero() { w1035 } else { T::zero() };
-    let w1037 = w1029 + w1036;
-    let w1038 = if w11 != T::zero() { w1037 } else { T::zero() };
-    let w1039 = w1024 + w1038;
+    let w1015 = T::literal(6356766.0f64) / w1;
+    let w1016 = w2 / w1;
+    let w1017 = w1015 + w1016;
+    let w1018 = if w4 != T::zero() {
+        let w1019 = w7.powf(T::literal(4.255879812716677f64));
+        let w1020 = w1019 * T::literal(5.255879812716677f64);
+        let w1021 = w1017 * T::literal(-0.000022557695644629534f64);
+        let w1022 = w1020 * w1021;
+        let w1023 = w1022 * T::literal(101325.0f64);
+        let w1024 = -w1023;
+        w1024
+    } else {
+        T::zero()
+    };
+    let w1025 = if w11 != T::zero() {
+        let w1026 = w1017 * T::literal(-0.00015768852426798247f64);
+        let w1027 = w17 * w1026;
+        let w1028 = w1027 * T::literal(22632.040095007793f64);
+        let w1029 = -w1028;
+        let w1030 = if w12 != T::zero() { w1029 } else { T::zero() };
+        let w1031 = if w18 != T::zero() {
+            let w1032 = w22.powf(T::literal(-35.1632187826584f64));
+            let w1033 = w1032 * T::literal(-34.1632187826584f64);
+            let w1034 = w1017 * T::literal(4.615739672282484e-6f64);
+            let w1035 = w1033 * w1034;
+            let w1036 = w1035 * T::literal(5474.877424281044f64);
+            let w1037 = -w1036;
+            w1037
+        } else {
+            T::zero()
+        };
+        let w1038 = w1030 + w1031;
+        w1038
+    } else {
+        T::zero()
+    };
+    let w1039 = w1018 + w1025;
     let w1040 = w1039 / w37;
     let w1041 = w38 / w37;
-    let w1042 = w1019 * T::literal(-0.0065f64);
+    let w1042 = w1017 * T::literal(-0.0065f64);
     let w1043 = -w1042;
     let w1044 = if w4 != T::zero() { w1043 } else { T::zero() };
-    let w1045 = w1019 * T::literal(0.001f64);
+    let w1045 = w1017 * T::literal(0.001f64);
     let w1046 = -w1045;
-    let w1047 = if w20 != T::zero() { w1046 } else { T::zero() };
+    let w1047 = if w18 != T::zero() { w1046 } else { T::zero() };
     let w1048 = if w11 != T::zero() { w1047 } else { T::zero() };
     let w1049 = w1044 + w1048;
     let w1050 = w1049 * T::literal(287.05287f64);

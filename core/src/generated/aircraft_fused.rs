@@ -511,6 +511,8 @@ pub const DXDOT_DU_COL_LABELS: [&str; 4] = ["de", "da", "dr", "dt"];
 /// Operations: 1263 — 683 mul, 191 add, 163 sub, 152 div, 20 neg, 15 if_else_zero, 9 twice, 7 sq, 4 constpow, 4 sin_cos, 3 sqrt, 2 inv, 2 lt, 2 not, 2 pow, 1 asin, 1 atan2, 1 exp, 1 tan.
 ///
 /// IR instructions before optimization: 1486.
+///
+/// Branches: 6 `if_else_zero` emitted as real branches, 27 operations sunk into them (computed only when taken).
 #[inline]
 pub fn aircraft_fused<T: crate::Real>(
     x: &[T; 12],
@@ -586,9 +588,13 @@ pub fn aircraft_fused<T: crate::Real>(
     let w5 = w2 * T::literal(-0.0065f64);
     let w6 = T::literal(288.15f64) - w5;
     let w7 = w6 / T::literal(288.15f64);
-    let w8 = w7.powf(T::literal(5.255879812716677f64));
-    let w9 = w8 * T::literal(101325.0f64);
-    let w10 = if w4 != T::zero() { w9 } else { T::zero() };
+    let w8 = if w4 != T::zero() {
+        let w9 = w7.powf(T::literal(5.255879812716677f64));
+        let w10 = w9 * T::literal(101325.0f64);
+        w10
+    } else {
+        T::zero()
+    };
     let w11 = if w4 == T::zero() { T::one() } else { T::zero() };
     let w12 = if w3 < T::literal(20000.0f64) { T::one() } else { T::zero() };
     let w13 = w2 + T::literal(11000.0f64);
@@ -596,26 +602,34 @@ pub fn aircraft_fused<T: crate::Real>(
     let w15 = w14 / T::literal(62190.00428549999f64);
     let w16 = -w15;
     let w17 = w16.exp();
-    let w18 = w17 * T::literal(22632.040095007793f64);
-    let w19 = if w12 != T::zero() { w18 } else { T::zero() };
-    let w20 = if w12 == T::zero() { T::one() } else { T::zero() };
-    let w21 = w2 + T::literal(20000.0f64);
-    let w22 = w21 * T::literal(0.001f64);
-    let w23 = T::literal(216.64999999999998f64) - w22;
-    let w24 = w23 / T::literal(216.64999999999998f64);
-    let w25 = w24.powf(T::literal(-34.1632187826584f64));
-    let w26 = w25 * T::literal(5474.877424281044f64);
-    let w27 = if w20 != T::zero() { w26 } else { T::zero() };
-    let w28 = w19 + w27;
-    let w29 = if w11 != T::zero() { w28 } else { T::zero() };
-    let w30 = w10 + w29;
+    let w18 = if w12 == T::zero() { T::one() } else { T::zero() };
+    let w19 = w2 + T::literal(20000.0f64);
+    let w20 = w19 * T::literal(0.001f64);
+    let w21 = T::literal(216.64999999999998f64) - w20;
+    let w22 = w21 / T::literal(216.64999999999998f64);
+    let w23 = if w11 != T::zero() {
+        let w24 = w17 * T::literal(22632.040095007793f64);
+        let w25 = if w12 != T::zero() { w24 } else { T::zero() };
+        let w26 = if w18 != T::zero() {
+            let w27 = w22.powf(T::literal(-34.1632187826584f64));
+            let w28 = w27 * T::literal(5474.877424281044f64);
+            w28
+        } else {
+            T::zero()
+        };
+        let w29 = w25 + w26;
+        w29
+    } else {
+        T::zero()
+    };
+    let w30 = w8 + w23;
     let w31 = if w4 != T::zero() { w6 } else { T::zero() };
     let w32 = if w12 != T::zero() {
         T::literal(216.64999999999998f64)
     } else {
         T::zero()
     };
-    let w33 = if w20 != T::zero() { w23 } else { T::zero() };
+    let w33 = if w18 != T::zero() { w21 } else { T::zero() };
     let w34 = w32 + w33;
     let w35 = if w11 != T::zero() { w34 } else { T::zero() };
     let w36 = w31 + w35;
@@ -1635,39 +1649,51 @@ pub fn aircraft_fused<T: crate::Real>(
     let w1054 = w276 - w275;
     let w1055 = x_w * w1054;
     let w1056 = w1055 - w274;
-    let w1057 = w7.powf(T::literal(4.255879812716677f64));
-    let w1058 = w1057 * T::literal(5.255879812716677f64);
-    let w1059 = T::literal(6356766.0f64) / w1;
-    let w1060 = w2 / w1;
-    let w1061 = w1059 + w1060;
-    let w1062 = w1061 * T::literal(-0.000022557695644629534f64);
-    let w1063 = w1058 * w1062;
-    let w1064 = w1063 * T::literal(101325.0f64);
-    let w1065 = -w1064;
-    let w1066 = if w4 != T::zero() { w1065 } else { T::zero() };
-    let w1067 = w1061 * T::literal(-0.00015768852426798247f64);
-    let w1068 = w17 * w1067;
-    let w1069 = w1068 * T::literal(22632.040095007793f64);
-    let w1070 = -w1069;
-    let w1071 = if w12 != T::zero() { w1070 } else { T::zero() };
-    let w1072 = w24.powf(T::literal(-35.1632187826584f64));
-    let w1073 = w1072 * T::literal(-34.1632187826584f64);
-    let w1074 = w1061 * T::literal(4.615739672282484e-6f64);
-    let w1075 = w1073 * w1074;
-    let w1076 = w1075 * T::literal(5474.877424281044f64);
-    let w1077 = -w1076;
-    let w1078 = if w20 != T::zero() { w1077 } else { T::zero() };
-    let w1079 = w1071 + w1078;
-    let w1080 = if w11 != T::zero() { w1079 } else { T::zero() };
-    let w1081 = w1066 + w1080;
+    let w1057 = T::literal(6356766.0f64) / w1;
+    let w1058 = w2 / w1;
+    let w1059 = w1057 + w1058;
+    let w1060 = if w4 != T::zero() {
+        let w1061 = w7.powf(T::literal(4.255879812716677f64));
+        let w1062 = w1061 * T::literal(5.255879812716677f64);
+        let w1063 = w1059 * T::literal(-0.000022557695644629534f64);
+        let w1064 = w1062 * w1063;
+        let w1065 = w1064 * T::literal(101325.0f64);
+        let w1066 = -w1065;
+        w1066
+    } else {
+        T::zero()
+    };
+    let w1067 = if w11 != T::zero() {
+        let w1068 = w1059 * T::literal(-0.00015768852426798247f64);
+        let w1069 = w17 * w1068;
+        let w1070 = w1069 * T::literal(22632.040095007793f64);
+        let w1071 = -w1070;
+        let w1072 = if w12 != T::zero() { w1071 } else { T::zero() };
+        let w1073 = if w18 != T::zero() {
+            let w1074 = w22.powf(T::literal(-35.1632187826584f64));
+            let w1075 = w1074 * T::literal(-34.1632187826584f64);
+            let w1076 = w1059 * T::literal(4.615739672282484e-6f64);
+            let w1077 = w1075 * w1076;
+            let w1078 = w1077 * T::literal(5474.877424281044f64);
+            let w1079 = -w1078;
+            w1079
+        } else {
+            T::zero()
+        };
+        let w1080 = w1072 + w1073;
+        w1080
+    } else {
+        T::zero()
+    };
+    let w1081 = w1060 + w1067;
     let w1082 = w1081 / w37;
     let w1083 = w38 / w37;
-    let w1084 = w1061 * T::literal(-0.0065f64);
+    let w1084 = w1059 * T::literal(-0.0065f64);
     let w1085 = -w1084;
     let w1086 = if w4 != T::zero() { w1085 } else { T::zero() };
-    let w1087 = w1061 * T::literal(0.001f64);
+    let w1087 = w1059 * T::literal(0.001f64);
     let w1088 = -w1087;
-    let w1089 = if w20 != T::zero() { w1088 } else { T::zero() };
+    let w1089 = if w18 != T::zero() { w1088 } else { T::zero() };
     let w1090 = if w11 != T::zero() { w1089 } else { T::zero() };
     let w1091 = w1086 + w1090;
     let w1092 = w1091 * T::literal(287.05287f64);

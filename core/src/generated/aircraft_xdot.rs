@@ -332,6 +332,8 @@ pub const XDOT_ROW_UNITS: [&str; 12] = [
 /// Operations: 281 — 138 mul, 53 add, 31 sub, 26 div, 8 if_else_zero, 5 sq, 4 sin_cos, 2 constpow, 2 lt, 2 neg, 2 not, 2 sqrt, 1 asin, 1 atan2, 1 exp, 1 pow, 1 tan, 1 twice.
 ///
 /// IR instructions before optimization: 374.
+///
+/// Branches: 4 `if_else_zero` emitted as real branches, 15 operations sunk into them (computed only when taken).
 #[inline]
 pub fn aircraft_xdot<T: crate::Real>(
     x: &[T; 12],
@@ -404,37 +406,53 @@ pub fn aircraft_xdot<T: crate::Real>(
     let w4 = if w3 < T::literal(11000.0f64) { T::one() } else { T::zero() };
     let w5 = w2 * T::literal(-0.0065f64);
     let w6 = T::literal(288.15f64) - w5;
-    let w7 = w6 / T::literal(288.15f64);
-    let w8 = w7.powf(T::literal(5.255879812716677f64));
-    let w9 = w8 * T::literal(101325.0f64);
-    let w10 = if w4 != T::zero() { w9 } else { T::zero() };
+    let w7 = if w4 != T::zero() {
+        let w8 = w6 / T::literal(288.15f64);
+        let w9 = w8.powf(T::literal(5.255879812716677f64));
+        let w10 = w9 * T::literal(101325.0f64);
+        w10
+    } else {
+        T::zero()
+    };
     let w11 = if w4 == T::zero() { T::one() } else { T::zero() };
     let w12 = if w3 < T::literal(20000.0f64) { T::one() } else { T::zero() };
-    let w13 = w2 + T::literal(11000.0f64);
-    let w14 = w13 * T::literal(-9.80665f64);
-    let w15 = w14 / T::literal(62190.00428549999f64);
-    let w16 = -w15;
-    let w17 = w16.exp();
-    let w18 = w17 * T::literal(22632.040095007793f64);
-    let w19 = if w12 != T::zero() { w18 } else { T::zero() };
-    let w20 = if w12 == T::zero() { T::one() } else { T::zero() };
-    let w21 = w2 + T::literal(20000.0f64);
-    let w22 = w21 * T::literal(0.001f64);
-    let w23 = T::literal(216.64999999999998f64) - w22;
-    let w24 = w23 / T::literal(216.64999999999998f64);
-    let w25 = w24.powf(T::literal(-34.1632187826584f64));
-    let w26 = w25 * T::literal(5474.877424281044f64);
-    let w27 = if w20 != T::zero() { w26 } else { T::zero() };
-    let w28 = w19 + w27;
-    let w29 = if w11 != T::zero() { w28 } else { T::zero() };
-    let w30 = w10 + w29;
+    let w13 = if w12 == T::zero() { T::one() } else { T::zero() };
+    let w14 = w2 + T::literal(20000.0f64);
+    let w15 = w14 * T::literal(0.001f64);
+    let w16 = T::literal(216.64999999999998f64) - w15;
+    let w17 = if w11 != T::zero() {
+        let w18 = if w12 != T::zero() {
+            let w19 = w2 + T::literal(11000.0f64);
+            let w20 = w19 * T::literal(-9.80665f64);
+            let w21 = w20 / T::literal(62190.00428549999f64);
+            let w22 = -w21;
+            let w23 = w22.exp();
+            let w24 = w23 * T::literal(22632.040095007793f64);
+            w24
+        } else {
+            T::zero()
+        };
+        let w25 = if w13 != T::zero() {
+            let w26 = w16 / T::literal(216.64999999999998f64);
+            let w27 = w26.powf(T::literal(-34.1632187826584f64));
+            let w28 = w27 * T::literal(5474.877424281044f64);
+            w28
+        } else {
+            T::zero()
+        };
+        let w29 = w18 + w25;
+        w29
+    } else {
+        T::zero()
+    };
+    let w30 = w7 + w17;
     let w31 = if w4 != T::zero() { w6 } else { T::zero() };
     let w32 = if w12 != T::zero() {
         T::literal(216.64999999999998f64)
     } else {
         T::zero()
     };
-    let w33 = if w20 != T::zero() { w23 } else { T::zero() };
+    let w33 = if w13 != T::zero() { w16 } else { T::zero() };
     let w34 = w32 + w33;
     let w35 = if w11 != T::zero() { w34 } else { T::zero() };
     let w36 = w31 + w35;

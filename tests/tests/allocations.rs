@@ -1,0 +1,169 @@
+//! Allocation-free proof: a counting global allocator, and many calls of every
+//! generated kernel, in f64 and f32, at varied inputs (every atmosphere layer,
+//! so every branch is taken), must allocate nothing.
+//!
+//! The allocator counts only on the thread that asked for counting, so the
+//! test harness's own threads cannot disturb the figure.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use flightgen::generated as g;
+
+struct Counting;
+
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+thread_local! {
+    static COUNTING: Cell<bool> = const { Cell::new(false) };
+}
+
+fn note() {
+    if COUNTING.try_with(Cell::get).unwrap_or(false) {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+    }
+}
+
+// SAFETY: forwards to the system allocator unchanged; only counts.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        note();
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
+        note();
+        unsafe { System.alloc_zeroed(layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        note();
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+/// Allocations made by `f` on this thread.
+fn allocations_during(f: impl FnOnce()) -> usize {
+    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    COUNTING.with(|c| c.set(true));
+    f();
+    COUNTING.with(|c| c.set(false));
+    ALLOCATIONS.load(Ordering::SeqCst) - before
+}
+
+/// Input number `k` of a varied sequence, in `T`: states spread over
+/// velocities, rates, angles and altitudes from below sea level to 30 km.
+fn input<T: flightgen::Real, const N: usize>(k: usize, salt: usize) -> [T; N] {
+    core::array::from_fn(|i| {
+        let t = ((k * 31 + i * 17 + salt * 7) % 97) as f64 / 97.0;
+        let value = match (salt, i) {
+            (0, 0) => 150.0 + 100.0 * t,
+            (0, 11) => 1_000.0 - 31_000.0 * t,
+            (0, _) => t - 0.5,
+            (_, _) => 0.5 + t,
+        };
+        T::literal(value)
+    })
+}
+
+macro_rules! calls {
+    ($t:ty, $n:expr, $($kernel:ident => ($($out:ident),+)),+ $(,)?) => {{
+        // Inputs and outputs are built outside the counted region.
+        let mut total = 0;
+        $(
+            {
+                use g::$kernel as k;
+                let xs: Vec<[$t; k::X_NNZ]> = (0..$n).map(|i| input(i, 0)).collect();
+                let us: Vec<[$t; k::U_NNZ]> = (0..$n).map(|i| input(i, 1)).collect();
+                let ps: Vec<[$t; k::P_NNZ]> = (0..$n).map(|i| input(i, 2)).collect();
+                $(let mut $out = [<$t>::default(); calls!(@nnz k $out)];)+
+                let mut checksum: $t = 0.0;
+                let n = allocations_during(|| {
+                    for i in 0..$n {
+                        k::$kernel(&xs[i], &us[i], &ps[i], $(&mut $out),+);
+                        $(checksum += $out[0];)+
+                    }
+                });
+                std::hint::black_box(checksum);
+                assert_eq!(n, 0, "{} ({}) allocated {n} times", stringify!($kernel), stringify!($t));
+                total += n;
+            }
+        )+
+        total
+    }};
+    (@nnz $k:ident xdot) => { $k::XDOT_NNZ };
+    (@nnz $k:ident dxdot_dx) => { $k::DXDOT_DX_NNZ };
+    (@nnz $k:ident dxdot_du) => { $k::DXDOT_DU_NNZ };
+    (@nnz $k:ident y) => { $k::Y_NNZ };
+}
+
+macro_rules! every_kernel {
+    ($t:ty, $n:expr) => {
+        calls!($t, $n,
+            rigid_body_xdot => (xdot),
+            rigid_body_dxdot_dx => (dxdot_dx),
+            rigid_body_dxdot_du => (dxdot_du),
+            rigid_body_fused => (xdot, dxdot_dx, dxdot_du),
+            rigid_body_full_tensor_xdot => (xdot),
+            rigid_body_full_tensor_fused => (xdot, dxdot_dx, dxdot_du),
+            aircraft_xdot => (xdot),
+            aircraft_dxdot_dx => (dxdot_dx),
+            aircraft_dxdot_du => (dxdot_du),
+            aircraft_fused => (xdot, dxdot_dx, dxdot_du),
+            aircraft_air_data => (y),
+        )
+    };
+}
+
+#[test]
+fn the_counter_counts() {
+    let n = allocations_during(|| {
+        std::hint::black_box(vec![1u8; 16]);
+    });
+    assert_eq!(n, 1);
+}
+
+#[test]
+fn every_generated_kernel_is_allocation_free_in_f64() {
+    assert_eq!(every_kernel!(f64, 2_000), 0);
+}
+
+#[test]
+fn every_generated_kernel_is_allocation_free_in_f32() {
+    assert_eq!(every_kernel!(f32, 2_000), 0);
+}
+
+/// The kernels the tests above call; a new kernel must be added to them.
+const COVERED: &[&str] = &[
+    "aircraft_air_data",
+    "aircraft_dxdot_du",
+    "aircraft_dxdot_dx",
+    "aircraft_fused",
+    "aircraft_xdot",
+    "rigid_body_dxdot_du",
+    "rigid_body_dxdot_dx",
+    "rigid_body_full_tensor_fused",
+    "rigid_body_full_tensor_xdot",
+    "rigid_body_fused",
+    "rigid_body_xdot",
+];
+
+#[test]
+fn every_generated_kernel_is_covered() {
+    let index =
+        std::fs::read_to_string(flightgen_tests::repo_root().join("core/src/generated/mod.rs"))
+            .unwrap();
+    let generated: Vec<&str> = index
+        .lines()
+        .filter_map(|line| line.strip_prefix("pub mod ")?.strip_suffix(';'))
+        .collect();
+    assert_eq!(
+        generated, COVERED,
+        "add the new kernel to every_kernel! in this file"
+    );
+}
