@@ -1,0 +1,424 @@
+//! The real `flightgen` binary's `simulate` and `sweep`: output shape, exit
+//! codes, bad input, and atomic writes.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn repo_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .unwrap()
+        .to_path_buf()
+}
+
+fn flightgen(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_flightgen"))
+        .args(args)
+        .current_dir(repo_root())
+        .output()
+        .expect("flightgen runs")
+}
+
+fn stderr(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stderr).into_owned()
+}
+
+fn stdout_json(output: &Output) -> serde_json::Value {
+    assert!(output.status.success(), "stderr: {}", stderr(output));
+    serde_json::from_slice(&output.stdout).expect("stdout is JSON")
+}
+
+/// A fresh directory for one test's files.
+fn scratch(test: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("flightgen-cli-{test}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+const BRICK: &str = "core/scenarios/nesc-case2-tumbling-brick.toml";
+const DOUBLET: &str = "core/scenarios/b747-elevator-doublet.toml";
+const B747: &str = "core/aircraft/b747.toml";
+const STATES: &str = "t,u,v,w,p,q,r,phi,theta,psi,x_n,y_e,z_d";
+
+fn parse_csv(text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
+    let mut lines = text.lines();
+    let header = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(str::to_owned)
+        .collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|v| v.parse::<f64>().unwrap()).collect())
+        .collect();
+    (header, rows)
+}
+
+#[test]
+fn simulate_rigid_body_csv_has_the_state_columns_and_every_sample() {
+    let dir = scratch("brick-csv");
+    let csv = dir.join("brick.csv");
+    let output = flightgen(&["simulate", BRICK, "--csv", csv.to_str().unwrap()]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let (header, rows) = parse_csv(&std::fs::read_to_string(&csv).unwrap());
+    assert_eq!(header.join(","), STATES, "a rigid body has no air data");
+    assert_eq!(rows.len(), 301, "0 to 30 s every 0.1 s");
+    for (k, row) in rows.iter().enumerate() {
+        assert_eq!(row.len(), 13);
+        assert!(row.iter().all(|v| v.is_finite()));
+        assert!((row[0] - 0.1 * k as f64).abs() < 1e-12);
+        let psi = row[9];
+        assert!(psi > -std::f64::consts::PI && psi <= std::f64::consts::PI);
+    }
+    // p at t = 1 s, deg/s: the NESC reference value 4.2588 (to its digits).
+    assert!((rows[10][4].to_degrees() - 4.2588).abs() <= 0.5e-4);
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn simulate_aircraft_csv_adds_air_data_and_linear_columns() {
+    let output = flightgen(&["simulate", DOUBLET, "--linear", "--csv", "-"]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let (header, rows) = parse_csv(&String::from_utf8_lossy(&output.stdout));
+    let linear: Vec<String> = STATES
+        .split(',')
+        .skip(1)
+        .map(|s| format!("lin_{s}"))
+        .collect();
+    let expected = format!("{STATES},V,alpha,beta,h,{}", linear.join(","));
+    assert_eq!(header.join(","), expected);
+    assert_eq!(rows.len(), 601);
+    for row in &rows {
+        assert_eq!(row.len(), header.len());
+        assert!(row.iter().all(|v| v.is_finite()));
+        // V and h are the states' own: V = |(u, v, w)|, h = −z_d.
+        assert!((row[13] - (row[1].powi(2) + row[2].powi(2) + row[3].powi(2)).sqrt()).abs() < 1e-9);
+        assert_eq!(row[16], -row[12]);
+    }
+    assert_eq!(rows[0][1..13], rows[0][17..29], "same start");
+}
+
+#[test]
+fn simulate_json_summarises_the_run_and_takes_the_integrator_override() {
+    for (method, expected) in [(None, "dopri5"), (Some("rk4"), "rk4")] {
+        let mut args = vec!["simulate", DOUBLET, "--json"];
+        if let Some(method) = method {
+            args.extend(["--integrator", method]);
+        }
+        let value = stdout_json(&flightgen(&args));
+        assert_eq!(value["integrator"]["method"], expected);
+        assert_eq!(value["samples"], 601);
+        assert_eq!(value["vehicle"], "aircraft");
+        assert!(value["steps"].as_u64().unwrap() >= 600);
+        assert_eq!(value["final"]["t"], 60.0);
+        assert!(value["final"]["state"]["theta"]
+            .as_f64()
+            .unwrap()
+            .is_finite());
+        assert!(value["trim"]["throttle"].as_f64().unwrap() > 0.0);
+    }
+}
+
+#[test]
+fn simulate_and_sweep_plots_are_pngs() {
+    let dir = scratch("plots");
+    let simulate_png = dir.join("doublet.png");
+    let sweep_png = dir.join("sweep.png");
+    let output = flightgen(&[
+        "simulate",
+        DOUBLET,
+        "--linear",
+        "--plot",
+        simulate_png.to_str().unwrap(),
+    ]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let output = flightgen(&[
+        "sweep",
+        B747,
+        "--speed",
+        "200:260:3",
+        "--altitude",
+        "10000:12000:2",
+        "--plot",
+        sweep_png.to_str().unwrap(),
+    ]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    for png in [simulate_png, sweep_png] {
+        let bytes = std::fs::read(&png).unwrap();
+        assert!(bytes.starts_with(b"\x89PNG\r\n\x1a\n"), "{}", png.display());
+        assert!(bytes.len() > 10_000, "a real picture, not an empty canvas");
+    }
+    let output = flightgen(&[
+        "simulate",
+        DOUBLET,
+        "--plot",
+        dir.join("plot.jpg").to_str().unwrap(),
+    ]);
+    assert_eq!(output.status.code(), Some(2));
+    assert!(stderr(&output).contains(".png"), "{}", stderr(&output));
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn simulate_bad_input_exits_2_and_names_the_problem() {
+    let dir = scratch("bad-scenario");
+    let missing = flightgen(&["simulate", "no/such/scenario.toml"]);
+    assert_eq!(missing.status.code(), Some(2));
+    assert!(
+        stderr(&missing).contains("no/such/scenario.toml"),
+        "{}",
+        stderr(&missing)
+    );
+
+    let text = std::fs::read_to_string(repo_root().join(DOUBLET)).unwrap();
+    let misspelt = dir.join("misspelt.toml");
+    std::fs::write(
+        &misspelt,
+        text.replace("output_interval", "output_intreval"),
+    )
+    .unwrap();
+    let output = flightgen(&["simulate", misspelt.to_str().unwrap()]);
+    assert_eq!(output.status.code(), Some(2));
+    let message = stderr(&output);
+    assert!(
+        message.contains("misspelt.toml:") && message.contains("output_intreval"),
+        "{message}"
+    );
+
+    let aircraft_as_scenario = flightgen(&["simulate", B747]);
+    assert_eq!(aircraft_as_scenario.status.code(), Some(2));
+    assert!(
+        stderr(&aircraft_as_scenario).contains("scenario"),
+        "{}",
+        stderr(&aircraft_as_scenario)
+    );
+
+    let linear_rigid_body = flightgen(&["simulate", BRICK, "--linear"]);
+    assert_eq!(linear_rigid_body.status.code(), Some(2));
+    assert!(
+        stderr(&linear_rigid_body).contains("trim"),
+        "{}",
+        stderr(&linear_rigid_body)
+    );
+
+    let bad_integrator = flightgen(&["simulate", BRICK, "--integrator", "euler"]);
+    assert_eq!(bad_integrator.status.code(), Some(2));
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// A rigid body pitching up at 1 rad/s from level reaches θ = 89.9° at
+/// t ≈ 1.569 s.
+const LOOPING_BODY: &str = r#"
+kind = "scenario"
+name = "pitching brick"
+duration = 3.0
+output_interval = 0.1
+
+[vehicle]
+rigid_body = { mass = 1.0, g = 0.0, ix = 1.0, iy = 1.0, iz = 1.0, ixz = 0.0 }
+
+[initial]
+state = { u = 0.0, v = 0.0, w = 0.0, p = 0.0, q = 1.0, r = 0.0, phi = 0.0, theta = 0.0, psi = 0.0, x_n = 0.0, y_e = 0.0, z_d = 0.0 }
+
+[integrator]
+method = "rk4"
+step = 0.01
+"#;
+
+#[test]
+fn simulate_stops_at_vertical_pitch_and_leaves_existing_outputs_intact() {
+    let dir = scratch("vertical");
+    let scenario = dir.join("looping.toml");
+    std::fs::write(&scenario, LOOPING_BODY).unwrap();
+    let (csv, png) = (dir.join("out.csv"), dir.join("out.png"));
+    std::fs::write(&csv, "previous results\n").unwrap();
+    std::fs::write(&png, "previous plot\n").unwrap();
+    let output = flightgen(&[
+        "simulate",
+        scenario.to_str().unwrap(),
+        "--csv",
+        csv.to_str().unwrap(),
+        "--plot",
+        png.to_str().unwrap(),
+    ]);
+    assert_eq!(output.status.code(), Some(1), "a failed run, not bad input");
+    let message = stderr(&output);
+    assert!(
+        message.contains("θ") && message.contains("89.9°"),
+        "{message}"
+    );
+    // Stopped on the first RK4 step past 89.9° (1.5691 rad at q = 1 rad/s).
+    assert!(message.contains("t = 1.570000 s"), "{message}");
+    assert_eq!(std::fs::read_to_string(&csv).unwrap(), "previous results\n");
+    assert_eq!(std::fs::read_to_string(&png).unwrap(), "previous plot\n");
+    // No temporary file is left behind.
+    let leftovers: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(leftovers.len(), 3, "{leftovers:?}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn sweep_csv_has_a_row_per_point_and_mode_and_a_reason_for_each_failure() {
+    let dir = scratch("sweep-csv");
+    let csv = dir.join("sweep.csv");
+    // 60 m/s is below the 747's stall at every altitude: those points fail
+    // and the sweep carries on.
+    let output = flightgen(&[
+        "sweep",
+        B747,
+        "--speed",
+        "60:240:2",
+        "--altitude",
+        "8000:12000:2",
+        "--csv",
+        csv.to_str().unwrap(),
+    ]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "speed,altitude,mode,re,im,wn,zeta,period,time_to_half,time_to_double,status,reason"
+    );
+    let rows: Vec<&str> = lines.collect();
+    let failed: Vec<&&str> = rows.iter().filter(|r| r.contains(",no_trim,")).collect();
+    assert_eq!(failed.len(), 2, "one row for each 60 m/s point:\n{text}");
+    assert!(
+        failed
+            .iter()
+            .all(|r| r.starts_with("60,") && r.contains("stall")),
+        "{text}"
+    );
+    let ok = rows.iter().filter(|r| r.contains(",ok,")).count();
+    assert_eq!(
+        ok,
+        2 * 5,
+        "five modes at each of the two 240 m/s points:\n{text}"
+    );
+    assert_eq!(rows.len(), ok + failed.len());
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn sweep_json_lists_every_row() {
+    let value = stdout_json(&flightgen(&[
+        "sweep",
+        B747,
+        "--speed",
+        "230:240:2",
+        "--altitude",
+        "12192:12192:1",
+        "--json",
+    ]));
+    assert_eq!(value["points"], 2);
+    let rows = value["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 10);
+    for row in rows {
+        assert_eq!(row["status"], "ok");
+        let (re, im, wn) = (
+            row["re"].as_f64().unwrap(),
+            row["im"].as_f64().unwrap(),
+            row["wn"].as_f64().unwrap(),
+        );
+        assert!(im >= 0.0 && (wn - re.hypot(im)).abs() <= 1e-12 * wn.max(1.0));
+    }
+}
+
+#[test]
+fn sweep_bad_ranges_and_files_exit_2() {
+    for (range, needle) in [
+        ("150:250", "FIRST:LAST:COUNT"),
+        ("a:250:3", "FIRST"),
+        ("150:250:0", "COUNT"),
+        ("150:250:2.5", "COUNT"),
+        ("250:150:3", "LAST is below FIRST"),
+    ] {
+        let output = flightgen(&[
+            "sweep",
+            B747,
+            "--speed",
+            range,
+            "--altitude",
+            "10000:12000:2",
+        ]);
+        assert_eq!(output.status.code(), Some(2), "{range}");
+        assert!(
+            stderr(&output).contains(needle),
+            "{range}: {}",
+            stderr(&output)
+        );
+    }
+    let missing = flightgen(&[
+        "sweep",
+        "no/such.toml",
+        "--speed",
+        "200:250:2",
+        "--altitude",
+        "10000:12000:2",
+    ]);
+    assert_eq!(missing.status.code(), Some(2));
+    assert!(stderr(&missing).contains("no/such.toml"));
+    let table = flightgen(&[
+        "sweep",
+        "core/aircraft/b747-etkin-m08-40kft.toml",
+        "--speed",
+        "200:250:2",
+        "--altitude",
+        "10000:12000:2",
+    ]);
+    assert_eq!(table.status.code(), Some(2));
+    assert!(stderr(&table).contains("derivative table"));
+}
+
+#[test]
+fn sweep_where_nothing_trims_fails_and_keeps_the_old_csv() {
+    let dir = scratch("sweep-none");
+    let csv = dir.join("sweep.csv");
+    std::fs::write(&csv, "previous\n").unwrap();
+    let output = flightgen(&[
+        "sweep",
+        B747,
+        "--speed",
+        "50:60:2",
+        "--altitude",
+        "10000:12000:2",
+        "--csv",
+        csv.to_str().unwrap(),
+    ]);
+    assert_eq!(output.status.code(), Some(1));
+    assert!(stderr(&output).contains("no point"), "{}", stderr(&output));
+    assert_eq!(std::fs::read_to_string(&csv).unwrap(), "previous\n");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn every_new_subcommand_has_help() {
+    for (command, options) in [
+        (
+            "simulate",
+            &["--csv", "--plot", "--json", "--linear", "--integrator"][..],
+        ),
+        (
+            "sweep",
+            &[
+                "--speed",
+                "--altitude",
+                "--gamma",
+                "--csv",
+                "--plot",
+                "--json",
+            ][..],
+        ),
+    ] {
+        let output = flightgen(&[command, "--help"]);
+        assert!(output.status.success());
+        let text = String::from_utf8_lossy(&output.stdout);
+        for option in options {
+            assert!(text.contains(option), "{command} --help lacks {option}");
+        }
+    }
+}
