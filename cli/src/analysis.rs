@@ -2,7 +2,7 @@
 
 use flightgen::aircraft::{Aircraft, ModelFile};
 use flightgen::derivatives::StateSpace;
-use flightgen::linearize::{linearize, Axes, Linearization};
+use flightgen::linearize::{try_linearize, Axes, Linearization};
 use flightgen::trim::{trim, TrimPoint, TrimRequest};
 
 use crate::{ConditionArgs, Failure};
@@ -59,7 +59,9 @@ pub fn linearized(
     axes: Axes,
 ) -> Result<(TrimPoint, Linearization), Failure> {
     let point = trimmed(aircraft, args)?;
-    Ok((point, linearize(&aircraft.params(), &point, axes)))
+    let model = try_linearize(&aircraft.params(), &point, axes)
+        .map_err(|error| Failure::Analysis(error.to_string()))?;
+    Ok((point, model))
 }
 
 /// The longitudinal and (if present) lateral models the modes come from:

@@ -10,6 +10,15 @@
 //! caller-provided outputs. Those kernels never allocate and never panic, and
 //! they build without `std`.
 //!
+//! The kernels do not check their inputs: they are straight-line IEEE 754
+//! arithmetic, so NaN in gives NaN out (exactly the outputs that depend on a
+//! NaN input are NaN; the others keep their values) and infinities follow
+//! IEEE rules. The analysis functions check instead: [`trim::trim_params`]
+//! rejects non-finite requests, parameters and limits, [`linearize::try_linearize`]
+//! non-finite inputs and models, and [`modes::longitudinal_modes`] and
+//! [`modes::lateral_modes`] non-finite matrices, each with an error that names
+//! the value (`tests/tests/nonfinite_analysis.rs`).
+//!
 //! Above the kernels, with the default `std` feature, sit the typed structs
 //! (state, inputs, parameters), the hand-written references the kernels are
 //! tested against, and the analysis: trim, linearization, modes and

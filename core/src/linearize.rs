@@ -177,8 +177,72 @@ pub fn evaluate_jacobians(
     (xdot, a, b)
 }
 
+/// Why [`try_linearize`] returned no model.
+#[derive(Clone, Debug, PartialEq)]
+pub enum LinearizeError {
+    /// An input is NaN or infinite.
+    NonFiniteInput {
+        /// `parameter`, `state`, `control`, `alpha` or `gamma`.
+        what: &'static str,
+        /// Index in its array (0 for a scalar).
+        index: usize,
+        /// The value.
+        value: f64,
+    },
+    /// The inputs are finite but the model is not (an overflow, or a
+    /// singular stability-axis transform at θ0 = ±90°).
+    NonFiniteModel,
+}
+
+impl core::fmt::Display for LinearizeError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            LinearizeError::NonFiniteInput { what, index, value } => write!(
+                f,
+                "cannot linearize: {what} {index} is {value}; every input must be a finite number"
+            ),
+            LinearizeError::NonFiniteModel => write!(
+                f,
+                "cannot linearize: the linear model has a NaN or infinite entry (the trim point is outside the model's range)"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for LinearizeError {}
+
+/// [`linearize`], with its inputs checked: a NaN or infinite parameter,
+/// state, control, α0 or γ is an error, and so is a model with a non-finite
+/// entry. [`linearize`] itself follows the kernels (NaN in gives NaN out).
+pub fn try_linearize(
+    params: &[f64; 44],
+    trim: &TrimPoint,
+    axes: Axes,
+) -> Result<Linearization, LinearizeError> {
+    let arrays: [(&'static str, &[f64]); 5] = [
+        ("parameter", params),
+        ("state", &trim.state),
+        ("control", &trim.controls),
+        ("alpha", core::slice::from_ref(&trim.alpha)),
+        ("gamma", core::slice::from_ref(&trim.request.gamma)),
+    ];
+    for (what, values) in arrays {
+        if let Some((index, &value)) = values.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            return Err(LinearizeError::NonFiniteInput { what, index, value });
+        }
+    }
+    let model = linearize(params, trim, axes);
+    if model.a.iter().chain(model.b.iter()).all(|v| v.is_finite()) {
+        Ok(model)
+    } else {
+        Err(LinearizeError::NonFiniteModel)
+    }
+}
+
 /// The exact linear model at `trim` in the chosen axes, for the aircraft
-/// whose kernel parameters are `params`.
+/// whose kernel parameters are `params`. Like the kernels it is built on, it
+/// never panics, and a NaN in the inputs gives NaN entries; use
+/// [`try_linearize`] to get an error instead.
 pub fn linearize(params: &[f64; 44], trim: &TrimPoint, axes: Axes) -> Linearization {
     let (_, a, b) = evaluate_jacobians(params, &trim.state, &trim.controls);
     match axes {

@@ -186,7 +186,15 @@ impl std::error::Error for ModesError {}
 
 /// The four eigenvalues of `a` (real Schur decomposition). Complex roots come in
 /// exact conjugate pairs; roots whose imaginary part is rounding are made real.
+///
+/// A matrix with a NaN or infinite entry gives four NaN roots (the
+/// decomposition would otherwise drop the NaN or never converge);
+/// [`longitudinal_modes`] and [`lateral_modes`] report it as
+/// [`ModesError::NotFinite`].
 pub fn eigenvalues(a: &Matrix4<f64>) -> [Complex<f64>; 4] {
+    if !is_finite(a) {
+        return [Complex::new(f64::NAN, f64::NAN); 4];
+    }
     let roots = a.complex_eigenvalues();
     let scale = roots.iter().map(|root| root.norm()).fold(0.0, f64::max);
     core::array::from_fn(|i| {
@@ -202,7 +210,18 @@ pub fn eigenvalues(a: &Matrix4<f64>) -> [Complex<f64>; 4] {
 /// The eigenvector of `a` for eigenvalue `lambda`: the right singular vector of
 /// the smallest singular value of A − λI, normalised so that its largest
 /// component is 1 at phase 0.
+///
+/// A non-finite `a` or `lambda` gives a shape of NaNs (the SVD would never
+/// converge).
 pub fn mode_shape(a: &Matrix4<f64>, lambda: Complex<f64>) -> ModeShape {
+    if !is_finite(a) || !lambda.re.is_finite() || !lambda.im.is_finite() {
+        let nan = Complex::new(f64::NAN, f64::NAN);
+        return ModeShape {
+            vector: Vector4::from_element(nan),
+            magnitude: [f64::NAN; 4],
+            phase_deg: [f64::NAN; 4],
+        };
+    }
     let shifted: Matrix4<Complex<f64>> =
         a.map(|entry| Complex::new(entry, 0.0)) - Matrix4::<Complex<f64>>::identity() * lambda;
     let svd = shifted.svd(false, true);
@@ -229,6 +248,10 @@ pub fn mode_shape(a: &Matrix4<f64>, lambda: Complex<f64>) -> ModeShape {
             }
         }),
     }
+}
+
+fn is_finite(a: &Matrix4<f64>) -> bool {
+    a.iter().all(|entry| entry.is_finite())
 }
 
 /// Frequency, damping, period, amplitude time and shape of the mode with
@@ -288,7 +311,7 @@ fn aperiodic(
 
 /// Labelled longitudinal modes of `a` (x = Δu, Δw, Δq, Δθ).
 pub fn longitudinal_modes(a: &Matrix4<f64>) -> Result<LongitudinalModes, ModesError> {
-    if a.iter().any(|entry| !entry.is_finite()) {
+    if !is_finite(a) {
         return Err(ModesError::NotFinite);
     }
     let roots = eigenvalues(a);
@@ -319,7 +342,7 @@ pub fn longitudinal_modes(a: &Matrix4<f64>) -> Result<LongitudinalModes, ModesEr
 
 /// Labelled lateral-directional modes of `a` (x = Δv, Δp, Δr, Δφ).
 pub fn lateral_modes(a: &Matrix4<f64>) -> Result<LateralModes, ModesError> {
-    if a.iter().any(|entry| !entry.is_finite()) {
+    if !is_finite(a) {
         return Err(ModesError::NotFinite);
     }
     let roots = eigenvalues(a);

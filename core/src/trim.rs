@@ -84,6 +84,20 @@ pub enum TrimError {
         /// Its value.
         value: f64,
     },
+    /// An entry of the aircraft's kernel parameter array is NaN or infinite.
+    NonFiniteParameter {
+        /// Its index in the array (`docs/conventions.md` order).
+        index: usize,
+        /// Its value.
+        value: f64,
+    },
+    /// A bound of [`TrimLimits`] is NaN (an infinite bound is allowed: no limit).
+    NonFiniteLimit {
+        /// Which bound.
+        field: &'static str,
+        /// Its value.
+        value: f64,
+    },
     /// The airspeed is zero or negative.
     SpeedNotPositive(f64),
     /// The altitude is outside [`ALTITUDE_RANGE`].
@@ -127,6 +141,14 @@ impl fmt::Display for TrimError {
         match *self {
             TrimError::NonFinite { field, value } => {
                 write!(f, "{field} is {value}; it must be a finite number")
+            }
+            TrimError::NonFiniteParameter { index, value } => write!(
+                f,
+                "aircraft parameter {index} (`{}`) is {value}; every parameter must be a finite number",
+                crate::aircraft::PARAM_NAMES[index]
+            ),
+            TrimError::NonFiniteLimit { field, value } => {
+                write!(f, "trim limit {field} is {value}; give a number")
             }
             TrimError::SpeedNotPositive(v) => {
                 write!(f, "airspeed {v} m/s is not positive")
@@ -246,6 +268,25 @@ fn check_request(request: &TrimRequest) -> Result<(), TrimError> {
     Ok(())
 }
 
+fn check_params_and_limits(params: &[f64; 44], limits: &TrimLimits) -> Result<(), TrimError> {
+    if let Some((index, &value)) = params.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+        return Err(TrimError::NonFiniteParameter { index, value });
+    }
+    for (field, value) in [
+        ("alpha_min", limits.alpha.0),
+        ("alpha_max", limits.alpha.1),
+        ("elevator_min", limits.elevator.0),
+        ("elevator_max", limits.elevator.1),
+        ("throttle_min", limits.throttle.0),
+        ("throttle_max", limits.throttle.1),
+    ] {
+        if value.is_nan() {
+            return Err(TrimError::NonFiniteLimit { field, value });
+        }
+    }
+    Ok(())
+}
+
 /// Newton steps larger than this (α rad, δe rad, δT) are shortened: far from
 /// the solution the linear model overshoots into meaningless states.
 const MAX_STEP: [f64; 3] = [0.1, 0.2, 0.5];
@@ -253,13 +294,15 @@ const MAX_STEP: [f64; 3] = [0.1, 0.2, 0.5];
 /// Trims the aircraft whose kernel parameters are `params`.
 ///
 /// Returns the trim point, or a [`TrimError`] saying why no trim within the
-/// limits exists. Never returns NaN.
+/// limits exists. Never returns NaN: a NaN or infinite request, parameter or
+/// (NaN) limit is an error before any kernel runs.
 pub fn trim_params(
     params: &[f64; 44],
     limits: &TrimLimits,
     request: &TrimRequest,
 ) -> Result<TrimPoint, TrimError> {
     check_request(request)?;
+    check_params_and_limits(params, limits)?;
     // A few degrees of α, neutral elevator, half throttle: inside every
     // sensible aircraft's envelope, and the line search does the rest.
     let mut z = Vector3::new(0.05, 0.0, 0.5);
