@@ -134,7 +134,7 @@ impl<'a> SourceFile<'a> {
                 line,
                 AircraftFileErrorKind::WrongType,
                 message.to_owned(),
-                "write numbers without quotes (e.g. `ix = 2.4676e7`) and text in quotes".to_owned(),
+                wrong_type_fix(message, keys.rsplit('.').next().unwrap_or("")),
             );
         }
         error(
@@ -171,4 +171,18 @@ fn error_keys(error: &toml::de::Error) -> String {
 fn backticked_after(message: &str, prefix: &str) -> Option<String> {
     let rest = message.strip_prefix(prefix)?.strip_prefix('`')?;
     rest.split_once('`').map(|(name, _)| name.to_owned())
+}
+
+/// The fix for serde's "invalid type: X, expected Y", by what was expected.
+fn wrong_type_fix(message: &str, key: &str) -> String {
+    let expected = message.rsplit("expected ").next().unwrap_or("");
+    if expected.starts_with("struct ") {
+        format!("`{key}` is a section: write it as a `[{key}]` header followed by its fields, one `name = value` per line")
+    } else if expected.contains("string") {
+        format!("write text in quotes (e.g. `{key} = \"text\"`)")
+    } else if expected.starts_with('f') || expected.starts_with('u') || expected.starts_with('i') {
+        "write a single number without quotes (e.g. `ix = 2.4676e7`)".to_owned()
+    } else {
+        "write numbers without quotes (e.g. `ix = 2.4676e7`) and text in quotes".to_owned()
+    }
 }
