@@ -49,7 +49,13 @@ pub fn request(aircraft: &Aircraft, args: &ConditionArgs) -> TrimRequest {
 
 /// Trim at the requested condition.
 pub fn trimmed(aircraft: &Aircraft, args: &ConditionArgs) -> Result<TrimPoint, Failure> {
-    trim(aircraft, &request(aircraft, args)).map_err(|error| Failure::Analysis(error.to_string()))
+    trim(aircraft, &request(aircraft, args)).map_err(|error| {
+        if error.is_invalid_input() {
+            Failure::Input(error.to_string())
+        } else {
+            Failure::Analysis(error.to_string())
+        }
+    })
 }
 
 /// Trim, then linearize.

@@ -79,6 +79,22 @@ fn trim_failures_exit_1_and_bad_files_exit_2() {
     let slow = flightgen(&["trim", B747, "--speed", "60"]);
     assert_eq!(slow.status.code(), Some(1));
     assert!(stderr(&slow).contains("stall"), "{}", stderr(&slow));
+    for bad_request in [
+        ["--speed", "nan"],
+        ["--speed", "-5"],
+        ["--altitude", "90000"],
+        ["--gamma", "95"],
+    ] {
+        let mut args = vec!["trim", B747];
+        args.extend(bad_request);
+        let output = flightgen(&args);
+        assert_eq!(
+            output.status.code(),
+            Some(2),
+            "{bad_request:?}: {}",
+            stderr(&output)
+        );
+    }
     let missing = flightgen(&["trim", "no/such/aircraft.toml"]);
     assert_eq!(missing.status.code(), Some(2));
     assert!(

@@ -135,6 +135,23 @@ pub enum TrimError {
     },
 }
 
+impl TrimError {
+    /// True when the request or the inputs themselves are invalid (not
+    /// finite, not positive, outside the model's altitude or flight-path
+    /// range), as opposed to a valid request that has no trim.
+    pub fn is_invalid_input(&self) -> bool {
+        matches!(
+            self,
+            TrimError::NonFinite { .. }
+                | TrimError::NonFiniteParameter { .. }
+                | TrimError::NonFiniteLimit { .. }
+                | TrimError::SpeedNotPositive(_)
+                | TrimError::AltitudeOutOfRange(_)
+                | TrimError::GammaOutOfRange(_)
+        )
+    }
+}
+
 impl fmt::Display for TrimError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let deg = f64::to_degrees;
