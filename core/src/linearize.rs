@@ -239,6 +239,40 @@ pub fn try_linearize(
     }
 }
 
+/// The rows (and columns) where the stability transform differs from the
+/// identity: the (u, w) and (p, r) rotations through α0, and φ, ψ.
+const TRANSFORMED_PAIRS: [(usize, usize); 3] = [(0, 2), (3, 5), (6, 8)];
+
+/// `h · m` for `h` of [`stability_transform`]'s shape (or its inverse): the
+/// identity outside [`TRANSFORMED_PAIRS`], so only those row pairs are mixed.
+/// A dense 12×12 product would spend ~1,700 multiplications on ten entries.
+fn left_multiply<const C: usize>(
+    h: &SMatrix<f64, 12, 12>,
+    m: &SMatrix<f64, 12, C>,
+) -> SMatrix<f64, 12, C> {
+    let mut out = *m;
+    for (i, k) in TRANSFORMED_PAIRS {
+        for j in 0..C {
+            out[(i, j)] = h[(i, i)] * m[(i, j)] + h[(i, k)] * m[(k, j)];
+            out[(k, j)] = h[(k, i)] * m[(i, j)] + h[(k, k)] * m[(k, j)];
+        }
+    }
+    out
+}
+
+/// `m · h` for `h` of [`stability_transform`]'s shape: only the column pairs
+/// of [`TRANSFORMED_PAIRS`] are mixed.
+fn right_multiply(m: &SMatrix<f64, 12, 12>, h: &SMatrix<f64, 12, 12>) -> SMatrix<f64, 12, 12> {
+    let mut out = *m;
+    for (i, k) in TRANSFORMED_PAIRS {
+        for row in 0..12 {
+            out[(row, i)] = m[(row, i)] * h[(i, i)] + m[(row, k)] * h[(k, i)];
+            out[(row, k)] = m[(row, i)] * h[(i, k)] + m[(row, k)] * h[(k, k)];
+        }
+    }
+    out
+}
+
 /// The exact linear model at `trim` in the chosen axes, for the aircraft
 /// whose kernel parameters are `params`. Like the kernels it is built on, it
 /// never panics, and a NaN in the inputs gives NaN entries; use
@@ -253,9 +287,40 @@ pub fn linearize(params: &[f64; 44], trim: &TrimPoint, axes: Axes) -> Linearizat
             let h_inv = stability_transform_inverse(trim.alpha, gamma);
             Linearization {
                 axes,
-                a: h * a * h_inv,
-                b: h * b,
+                a: left_multiply(&h, &right_multiply(&a, &h_inv)),
+                b: left_multiply(&h, &b),
             }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn structured_products_equal_dense_products_of_the_stability_transform() {
+        let m = SMatrix::<f64, 12, 12>::from_fn(|i, j| ((i * 7 + j * 3) % 11) as f64 - 5.0);
+        let b = SMatrix::<f64, 12, 4>::from_fn(|i, j| ((i * 5 + j) % 7) as f64 - 3.0);
+        for (alpha, gamma) in [(0.08, 0.0), (-0.15, 0.3), (0.3, -0.2)] {
+            let h = stability_transform(alpha, gamma);
+            let h_inv = stability_transform_inverse(alpha, gamma);
+            // Every entry of H outside the transformed pairs is the identity's.
+            for i in 0..12 {
+                for j in 0..12 {
+                    let in_pair = TRANSFORMED_PAIRS
+                        .iter()
+                        .any(|&(a, c)| (i == a || i == c) && (j == a || j == c));
+                    if !in_pair {
+                        let identity = if i == j { 1.0 } else { 0.0 };
+                        assert_eq!(h[(i, j)], identity);
+                        assert_eq!(h_inv[(i, j)], identity);
+                    }
+                }
+            }
+            assert!((left_multiply(&h, &m) - h * m).amax() <= 1e-14 * m.amax());
+            assert!((left_multiply(&h, &b) - h * b).amax() <= 1e-14 * b.amax());
+            assert!((right_multiply(&m, &h_inv) - m * h_inv).amax() <= 1e-13 * m.amax());
         }
     }
 }

@@ -207,12 +207,16 @@ pub fn eigenvalues(a: &Matrix4<f64>) -> [Complex<f64>; 4] {
     })
 }
 
-/// The eigenvector of `a` for eigenvalue `lambda`: the right singular vector of
-/// the smallest singular value of A − λI, normalised so that its largest
-/// component is 1 at phase 0.
+/// The eigenvector of `a` for eigenvalue `lambda`, normalised so that its
+/// largest component is 1 at phase 0.
 ///
-/// A non-finite `a` or `lambda` gives a shape of NaNs (the SVD would never
-/// converge).
+/// For a simple eigenvalue, M = A − λI has rank 3, and since
+/// `M · adj(M) = det(M) I = 0` every column of the adjugate lies in its null
+/// space. The column with the largest norm is taken: it is the one least
+/// spoiled by rounding in λ. Sixteen 3×3 complex determinants, no iteration;
+/// only a repeated eigenvalue falls back to an SVD.
+///
+/// A non-finite `a` or `lambda` gives a shape of NaNs.
 pub fn mode_shape(a: &Matrix4<f64>, lambda: Complex<f64>) -> ModeShape {
     if !is_finite(a) || !lambda.re.is_finite() || !lambda.im.is_finite() {
         let nan = Complex::new(f64::NAN, f64::NAN);
@@ -224,11 +228,17 @@ pub fn mode_shape(a: &Matrix4<f64>, lambda: Complex<f64>) -> ModeShape {
     }
     let shifted: Matrix4<Complex<f64>> =
         a.map(|entry| Complex::new(entry, 0.0)) - Matrix4::<Complex<f64>>::identity() * lambda;
-    let svd = shifted.svd(false, true);
-    let smallest = svd.singular_values.imin();
-    // Rows of Vᴴ are the conjugated right singular vectors.
-    let v_t = svd.v_t.unwrap_or_else(Matrix4::identity);
-    let raw: Vector4<Complex<f64>> = v_t.row(smallest).transpose().map(|c| c.conj());
+    let mut raw = largest_adjugate_column(&shifted);
+    // A repeated eigenvalue leaves M with rank 2 or less and the adjugate
+    // (nearly) zero; the null space is then taken from the SVD instead.
+    let scale = shifted.norm().max(f64::MIN_POSITIVE);
+    if !(raw.norm() > 1e-12 * scale.powi(3)) {
+        let svd = shifted.svd(false, true);
+        let smallest = svd.singular_values.imin();
+        // Rows of Vᴴ are the conjugated right singular vectors.
+        let v_t = svd.v_t.unwrap_or_else(Matrix4::identity);
+        raw = v_t.row(smallest).transpose().map(|c| c.conj());
+    }
     let largest = (0..4).fold(0, |best, i| {
         if raw[i].norm() > raw[best].norm() {
             i
@@ -248,6 +258,41 @@ pub fn mode_shape(a: &Matrix4<f64>, lambda: Complex<f64>) -> ModeShape {
             }
         }),
     }
+}
+
+/// The column of adj(m) with the largest norm. Column j of the adjugate holds
+/// the cofactors of row j of m.
+fn largest_adjugate_column(m: &Matrix4<Complex<f64>>) -> Vector4<Complex<f64>> {
+    let others = |skip: usize| -> [usize; 3] {
+        let mut rest = [0; 3];
+        let mut n = 0;
+        for k in (0..4).filter(|&k| k != skip) {
+            rest[n] = k;
+            n += 1;
+        }
+        rest
+    };
+    let minor = |row: usize, col: usize| {
+        let (r, c) = (others(row), others(col));
+        let e = |i: usize, j: usize| m[(r[i], c[j])];
+        e(0, 0) * (e(1, 1) * e(2, 2) - e(1, 2) * e(2, 1))
+            - e(0, 1) * (e(1, 0) * e(2, 2) - e(1, 2) * e(2, 0))
+            + e(0, 2) * (e(1, 0) * e(2, 1) - e(1, 1) * e(2, 0))
+    };
+    let mut best = Vector4::zeros();
+    let mut best_norm = -1.0;
+    for row in 0..4 {
+        let column = Vector4::from_fn(|col, _| {
+            let sign = if (row + col) % 2 == 0 { 1.0 } else { -1.0 };
+            minor(row, col) * sign
+        });
+        let norm = column.norm_squared();
+        if norm > best_norm {
+            best_norm = norm;
+            best = column;
+        }
+    }
+    best
 }
 
 fn is_finite(a: &Matrix4<f64>) -> bool {
