@@ -232,7 +232,8 @@ pub fn mode_shape(a: &Matrix4<f64>, lambda: Complex<f64>) -> ModeShape {
     // A repeated eigenvalue leaves M with rank 2 or less and the adjugate
     // (nearly) zero; the null space is then taken from the SVD instead.
     let scale = shifted.norm().max(f64::MIN_POSITIVE);
-    if !(raw.norm() > 1e-12 * scale.powi(3)) {
+    let adjugate_is_usable = raw.norm() > 1e-12 * scale.powi(3);
+    if !adjugate_is_usable {
         let svd = shifted.svd(false, true);
         let smallest = svd.singular_values.imin();
         // Rows of Vᴴ are the conjugated right singular vectors.
