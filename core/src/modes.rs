@@ -266,10 +266,8 @@ pub fn mode_shape(a: &Matrix4<f64>, lambda: Complex<f64>) -> ModeShape {
 fn largest_adjugate_column(m: &Matrix4<Complex<f64>>) -> Vector4<Complex<f64>> {
     let others = |skip: usize| -> [usize; 3] {
         let mut rest = [0; 3];
-        let mut n = 0;
-        for k in (0..4).filter(|&k| k != skip) {
+        for (n, k) in (0..4).filter(|&k| k != skip).enumerate() {
             rest[n] = k;
-            n += 1;
         }
         rest
     };
