@@ -40,6 +40,8 @@ pub mod aircraft;
 #[cfg(feature = "std")]
 pub mod derivatives;
 #[cfg(feature = "std")]
+mod eigenvalues;
+#[cfg(feature = "std")]
 pub mod linearize;
 #[cfg(feature = "std")]
 pub mod modes;

@@ -184,7 +184,8 @@ impl fmt::Display for ModesError {
 
 impl std::error::Error for ModesError {}
 
-/// The four eigenvalues of `a` (real Schur decomposition). Complex roots come in
+/// The four eigenvalues of `a` (balanced Hessenberg QR, falling back to a
+/// Schur decomposition should it not converge). Complex roots come in
 /// exact conjugate pairs; roots whose imaginary part is rounding are made real.
 ///
 /// A matrix with a NaN or infinite entry gives four NaN roots (the
@@ -195,7 +196,8 @@ pub fn eigenvalues(a: &Matrix4<f64>) -> [Complex<f64>; 4] {
     if !is_finite(a) {
         return [Complex::new(f64::NAN, f64::NAN); 4];
     }
-    let roots = a.complex_eigenvalues();
+    let roots = crate::eigenvalues::eigenvalues_4x4(a)
+        .unwrap_or_else(|| core::array::from_fn(|i| a.complex_eigenvalues()[i]));
     let scale = roots.iter().map(|root| root.norm()).fold(0.0, f64::max);
     core::array::from_fn(|i| {
         let root = roots[i];
