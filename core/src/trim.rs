@@ -4,9 +4,10 @@
 //! The unknowns are z = (α, δe, δT). The state is built from them as
 //! `u = V cos α`, `w = V sin α`, `θ = α + γ`, `z_d = −h`, with every other
 //! state and control zero, and the residual is `r(z) = (u̇, ẇ, q̇)` from the
-//! generated aircraft kernel. Newton's method uses the exact Jacobian from the
-//! fused kernel, chained through `∂x/∂z` by hand:
-//! `∂r/∂α = −V sin α ∂r/∂u + V cos α ∂r/∂w + ∂r/∂θ`. The remaining state
+//! generated kernel `aircraft_trim`, which also gives the exact Jacobian
+//! `∂r/∂z` by automatic differentiation through that construction
+//! (`derive/flightgen_derive/trim.py`): one small kernel call per Newton step,
+//! instead of the full 12×12 and 12×4 Jacobians. The remaining state
 //! derivatives vanish at such a point by symmetry (v̇ = ṗ = ṙ = φ̇ = 0) or are
 //! the intended steady motion (ẋ_N, ż_D).
 //!
@@ -19,8 +20,7 @@ use core::fmt;
 use nalgebra::{Matrix3, Vector3};
 
 use crate::aircraft::Aircraft;
-use crate::generated::aircraft_xdot;
-use crate::linearize::evaluate_jacobians;
+use crate::generated::aircraft_trim;
 
 /// Largest `|u̇|`, `|ẇ|` (m/s²) or `|q̇|` (rad/s²) accepted as trimmed.
 pub const RESIDUAL_TOLERANCE: f64 = 1e-10;
@@ -235,32 +235,20 @@ fn trim_state(request: &TrimRequest, z: &Vector3<f64>) -> ([f64; 12], [f64; 4]) 
     (state, [elevator, 0.0, 0.0, throttle])
 }
 
-const RESIDUAL_ROWS: [usize; 3] = [0, 2, 4];
-
-fn residual(params: &[f64; 44], request: &TrimRequest, z: &Vector3<f64>) -> Vector3<f64> {
-    let (state, controls) = trim_state(request, z);
-    let mut xdot = [0.0; 12];
-    aircraft_xdot(&state, &controls, params, &mut xdot);
-    Vector3::from_fn(|i, _| xdot[RESIDUAL_ROWS[i]])
-}
-
-/// `∂r/∂z` from the fused kernel's exact Jacobians, chained through `∂x/∂z`.
-fn residual_jacobian(params: &[f64; 44], request: &TrimRequest, z: &Vector3<f64>) -> Matrix3<f64> {
-    let (state, controls) = trim_state(request, z);
-    let (_, a, b) = evaluate_jacobians(params, &state, &controls);
-    let (sin_alpha, cos_alpha) = z[0].sin_cos();
-    Matrix3::from_fn(|i, k| {
-        let row = RESIDUAL_ROWS[i];
-        match k {
-            0 => {
-                -request.speed * sin_alpha * a[(row, 0)]
-                    + request.speed * cos_alpha * a[(row, 2)]
-                    + a[(row, 7)]
-            }
-            1 => b[(row, 0)],
-            _ => b[(row, 3)],
-        }
-    })
+/// The residual r(z) = (u̇, ẇ, q̇) and its Jacobian ∂r/∂z.
+fn residual_and_jacobian(
+    params: &[f64; 44],
+    request: &TrimRequest,
+    z: &Vector3<f64>,
+) -> (Vector3<f64>, Matrix3<f64>) {
+    let condition = [request.speed, request.altitude, request.gamma];
+    let mut r = [0.0; 3];
+    let mut dr_dz = [0.0; aircraft_trim::DR_DZ_NNZ];
+    aircraft_trim::aircraft_trim(&[z[0], z[1], z[2]], &condition, params, &mut r, &mut dr_dz);
+    // Every residual depends on every unknown, so the CCS nonzeros of the
+    // 3×3 Jacobian are its column-major entries (checked at compile time).
+    const _: () = assert!(aircraft_trim::DR_DZ_NNZ == 9);
+    (Vector3::from(r), Matrix3::from_column_slice(&dr_dz))
 }
 
 fn check_request(request: &TrimRequest) -> Result<(), TrimError> {
@@ -323,7 +311,7 @@ pub fn trim_params(
     // A few degrees of α, neutral elevator, half throttle: inside every
     // sensible aircraft's envelope, and the line search does the rest.
     let mut z = Vector3::new(0.05, 0.0, 0.5);
-    let mut r = residual(params, request, &z);
+    let (mut r, mut jacobian) = residual_and_jacobian(params, request, &z);
     let mut best = f64::INFINITY;
     for iteration in 0..=MAX_ITERATIONS {
         let size = r.amax();
@@ -337,7 +325,6 @@ pub fn trim_params(
         if iteration == MAX_ITERATIONS {
             break;
         }
-        let jacobian = residual_jacobian(params, request, &z);
         let Some(step) = jacobian.lu().solve(&-r) else {
             break;
         };
@@ -348,17 +335,17 @@ pub fn trim_params(
         // Backtrack until the residual decreases: keeps Newton from
         // wandering off when started far from the solution.
         let mut candidate = z + step;
-        let mut r_candidate = residual(params, request, &candidate);
+        let mut evaluated = residual_and_jacobian(params, request, &candidate);
         for _ in 0..20 {
-            if r_candidate.amax().is_finite() && r_candidate.norm() < r.norm() {
+            if evaluated.0.amax().is_finite() && evaluated.0.norm() < r.norm() {
                 break;
             }
             step *= 0.5;
             candidate = z + step;
-            r_candidate = residual(params, request, &candidate);
+            evaluated = residual_and_jacobian(params, request, &candidate);
         }
         z = candidate;
-        r = r_candidate;
+        (r, jacobian) = evaluated;
     }
     Err(TrimError::DidNotConverge {
         iterations: MAX_ITERATIONS,

@@ -7,12 +7,12 @@ the state derivative, and its Jacobians by automatic differentiation
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Callable
 
 import casadi as ca
 
-from . import aircraft, rigid_body
+from . import aircraft, rigid_body, trim
 from .ir_export import ArgumentInfo
 
 FUNCTION_OPTIONS: dict[str, bool] = {"live_variables": False, "cse": True}
@@ -26,6 +26,8 @@ class Model:
     u: ca.SX
     p: ca.SX
     outputs: dict[str, ca.SX]
+    # Inputs other than x, u and p, by name (the trim kernel's z and c).
+    other_inputs: dict[str, ca.SX] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -39,7 +41,7 @@ class Kernel:
 
     def build(self) -> ca.Function:
         model = self.model()
-        symbols = {"x": model.x, "u": model.u, "p": model.p}
+        symbols = {"x": model.x, "u": model.u, "p": model.p, **model.other_inputs}
         return ca.Function(
             self.name,
             [symbols[info.name] for info in self.inputs],
@@ -130,6 +132,23 @@ def aircraft_with_symbols() -> Model:
     return with_jacobians(x, u, p, model.xdot, y=model.air_data_vector())
 
 
+TRIM_UNKNOWNS = ArgumentInfo("z", "trim unknowns: angle of attack, elevator, throttle", trim.UNKNOWN_NAMES, trim.UNKNOWN_UNITS)
+TRIM_CONDITION = ArgumentInfo(
+    "c", "flight condition: true airspeed, altitude, flight-path angle", trim.CONDITION_NAMES, trim.CONDITION_UNITS,
+)
+TRIM_RESIDUAL = ArgumentInfo("r", "trim residual (u̇, ẇ, q̇)", trim.RESIDUAL_NAMES, trim.RESIDUAL_UNITS)
+TRIM_JACOBIAN = ArgumentInfo(
+    "dr_dz", "Jacobian of the trim residual with respect to the unknowns", trim.RESIDUAL_NAMES, (), trim.UNKNOWN_NAMES,
+)
+
+
+def aircraft_trim() -> Model:
+    z, c = ca.SX.sym("z", 3), ca.SX.sym("c", 3)
+    p = ca.SX.sym("p", len(aircraft.PARAMETERS))
+    r = trim.trim_residual(z, c, p)
+    return Model(z, c, p, {"r": r, "dr_dz": ca.jacobian(r, z)}, {"z": z, "c": c})
+
+
 # --- registry ----------------------------------------------------------------
 
 RIGID_BODY_SOURCE = "derive/flightgen_derive/rigid_body.py"
@@ -193,6 +212,12 @@ KERNELS: tuple[Kernel, ...] = (
         "aircraft_air_data",
         "Aircraft air data, aerodynamic coefficients, thrust, alpha-dot and total body-axis force and moment.",
         AIRCRAFT_SOURCE, AIRCRAFT_INPUTS, (AIR_DATA,), aircraft_with_symbols,
+    ),
+    Kernel(
+        "aircraft_trim",
+        "Trim residual (u̇, ẇ, q̇) of steady wings-level flight and its Jacobian with respect to (α, δe, δT).",
+        "derive/flightgen_derive/trim.py", (TRIM_UNKNOWNS, TRIM_CONDITION, AIRCRAFT_PARAMETERS),
+        (TRIM_RESIDUAL, TRIM_JACOBIAN), aircraft_trim,
     ),
 )
 

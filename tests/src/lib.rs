@@ -266,6 +266,17 @@ pub mod compare {
     }
 }
 
+/// The state and controls a trim unknown z = (α, δe, δT) and condition
+/// c = (V, h, γ) stand for (docs/conventions.md; core/src/trim.rs).
+pub fn trim_point(z: &[f64; 3], c: &[f64; 3]) -> ([f64; 12], [f64; 4]) {
+    let mut x = [0.0; 12];
+    x[0] = c[0] * z[0].cos();
+    x[2] = c[0] * z[0].sin();
+    x[7] = z[0] + c[2];
+    x[11] = -c[1];
+    (x, [z[1], 0.0, 0.0, z[2]])
+}
+
 /// A kernel's CCS nonzeros as a dense matrix, the pattern given by the
 /// generated module's `<NAME>_COLIND` and `<NAME>_ROW` constants.
 pub fn dense_from_ccs<const R: usize, const C: usize>(

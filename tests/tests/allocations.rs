@@ -65,6 +65,9 @@ fn input<T: flightgen::Real, const N: usize>(k: usize, salt: usize) -> [T; N] {
             (0, 0) => 150.0 + 100.0 * t,
             (0, 11) => 1_000.0 - 31_000.0 * t,
             (0, _) => t - 0.5,
+            // The trim kernel's condition: speed, altitude through every layer.
+            (3, 0) => 150.0 + 100.0 * t,
+            (3, 1) => -500.0 + 31_000.0 * t,
             (_, _) => 0.5 + t,
         };
         T::literal(value)
@@ -128,14 +131,43 @@ fn the_counter_counts() {
     assert_eq!(n, 1);
 }
 
+/// `aircraft_trim` takes (z, c, p) rather than (x, u, p).
+fn trim_kernel_allocations<T: flightgen::Real + Default>(n: usize) -> usize {
+    use g::aircraft_trim as k;
+    let zs: Vec<[T; k::Z_NNZ]> = (0..n).map(|i| input(i, 1)).collect();
+    let cs: Vec<[T; k::C_NNZ]> = (0..n).map(|i| input(i, 3)).collect();
+    let ps: Vec<[T; k::P_NNZ]> = (0..n).map(|i| input(i, 2)).collect();
+    let mut r = [T::default(); k::R_NNZ];
+    let mut dr_dz = [T::default(); k::DR_DZ_NNZ];
+    let mut checksum = T::default();
+    let count = allocations_during(|| {
+        for i in 0..n {
+            k::aircraft_trim(&zs[i], &cs[i], &ps[i], &mut r, &mut dr_dz);
+            checksum = checksum + r[0] + dr_dz[0];
+        }
+    });
+    std::hint::black_box(checksum);
+    count
+}
+
 #[test]
 fn every_generated_kernel_is_allocation_free_in_f64() {
     assert_eq!(every_kernel!(f64, 2_000), 0);
+    assert_eq!(
+        trim_kernel_allocations::<f64>(2_000),
+        0,
+        "aircraft_trim (f64)"
+    );
 }
 
 #[test]
 fn every_generated_kernel_is_allocation_free_in_f32() {
     assert_eq!(every_kernel!(f32, 2_000), 0);
+    assert_eq!(
+        trim_kernel_allocations::<f32>(2_000),
+        0,
+        "aircraft_trim (f32)"
+    );
 }
 
 /// The kernels the tests above call; a new kernel must be added to them.
@@ -144,6 +176,7 @@ const COVERED: &[&str] = &[
     "aircraft_dxdot_du",
     "aircraft_dxdot_dx",
     "aircraft_fused",
+    "aircraft_trim",
     "aircraft_xdot",
     "rigid_body_dxdot_du",
     "rigid_body_dxdot_dx",

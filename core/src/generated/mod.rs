@@ -11,6 +11,7 @@
 //! | [`aircraft_dxdot_du`](mod@aircraft_dxdot_du) | 158 | Jacobian of the aircraft state derivative with respect to the controls. |
 //! | [`aircraft_dxdot_dx`](mod@aircraft_dxdot_dx) | 1146 | Jacobian of the aircraft state derivative with respect to the state. |
 //! | [`aircraft_fused`](mod@aircraft_fused) | 1263 | Aircraft state derivative and both Jacobians in one pass. |
+//! | [`aircraft_trim`](mod@aircraft_trim) | 320 | Trim residual (u̇, ẇ, q̇) of steady wings-level flight and its Jacobian with respect to (α, δe, δT). |
 //! | [`aircraft_xdot`](mod@aircraft_xdot) | 281 | State derivative of the aircraft: aerodynamics, thrust and the rigid-body equations, exact alpha-dot. |
 //! | [`rigid_body_dxdot_du`](mod@rigid_body_dxdot_du) | 8 | Jacobian of the rigid-body state derivative with respect to force and moment (section 4.1). |
 //! | [`rigid_body_dxdot_dx`](mod@rigid_body_dxdot_dx) | 156 | Jacobian of the rigid-body state derivative with respect to the state (section 4.1). |
@@ -23,6 +24,7 @@ pub mod aircraft_air_data;
 pub mod aircraft_dxdot_du;
 pub mod aircraft_dxdot_dx;
 pub mod aircraft_fused;
+pub mod aircraft_trim;
 pub mod aircraft_xdot;
 pub mod rigid_body_dxdot_du;
 pub mod rigid_body_dxdot_dx;
@@ -35,6 +37,7 @@ pub use aircraft_air_data::aircraft_air_data;
 pub use aircraft_dxdot_du::aircraft_dxdot_du;
 pub use aircraft_dxdot_dx::aircraft_dxdot_dx;
 pub use aircraft_fused::aircraft_fused;
+pub use aircraft_trim::aircraft_trim;
 pub use aircraft_xdot::aircraft_xdot;
 pub use rigid_body_dxdot_du::rigid_body_dxdot_du;
 pub use rigid_body_dxdot_dx::rigid_body_dxdot_dx;

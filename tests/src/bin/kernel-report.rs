@@ -21,6 +21,7 @@ use flightgen_tests::dense_from_ccs as dense;
 use flightgen_tests::finite_difference::jacobian;
 use flightgen_tests::repo_root;
 use flightgen_tests::sample::{aircraft_point, perturbed_aircraft, Sampler};
+use flightgen_tests::trim_point;
 use nalgebra::SMatrix;
 
 const POINTS: usize = 200;
@@ -221,6 +222,27 @@ fn measure_aircraft(report: &mut Report) {
             air.speed_of_sound_m_s,
         ];
         report.state("aircraft_air_data", worst(&y[..8], &expected_air, &[]));
+
+        use k::aircraft_trim as trim;
+        let z = [-0.1 + 0.4 * rng.f64(), -0.3 + 0.6 * rng.f64(), rng.f64()];
+        let c = [
+            60.0 + 260.0 * rng.f64(),
+            -500.0 + 30_500.0 * rng.f64(),
+            -0.3 + 0.6 * rng.f64(),
+        ];
+        let residual = |z: &[f64; 3]| {
+            let (x, u) = trim_point(z, &c);
+            let xdot = aircraft_ref::state_derivative(&x, &u, &p);
+            [xdot[0], xdot[2], xdot[4]]
+        };
+        let (mut r, mut dr_dz) = ([0.0; 3], [0.0; trim::DR_DZ_NNZ]);
+        k::aircraft_trim(&z, &c, &p, &mut r, &mut dr_dz);
+        let dr_dz: SMatrix<f64, 3, 3> = dense(&trim::DR_DZ_COLIND, &trim::DR_DZ_ROW, &dr_dz);
+        report.state("aircraft_trim", worst(&r, &residual(&z), &[]));
+        report.jacobian(
+            "aircraft_trim",
+            worst(dr_dz.as_slice(), &jacobian(residual, &z, &[1.0; 3]), &[]),
+        );
     }
 }
 
