@@ -88,6 +88,11 @@ pub struct Options {
     pub ir_display_dir: String,
     /// The command the headers tell people to run (`scripts/regen`).
     pub regen_command: String,
+    /// Divide by a denominator shared by several divisions once, as a
+    /// reciprocal, and multiply by it (on by default). Faster, but results
+    /// can differ from the IR's own evaluation in the last bit; off, the
+    /// kernels compute exactly the bits CasADi does.
+    pub reciprocal_division: bool,
 }
 
 impl Default for Options {
@@ -96,6 +101,7 @@ impl Default for Options {
             runtime_path: "crate".to_owned(),
             ir_display_dir: "ir".to_owned(),
             regen_command: "scripts/regen".to_owned(),
+            reciprocal_division: true,
         }
     }
 }
@@ -135,7 +141,7 @@ pub fn generate_kernel(
     let ir_file = display_path(&options.ir_display_dir, ir_file_name);
     let ir = ir::decode(ir_json, &ir_file)?;
     let graph = ssa::build(&ir, &ir_file)?;
-    let optimized = passes::optimize(&graph);
+    let optimized = passes::optimize_with(&graph, options.reciprocal_division);
     let stats = KernelStats::count(&optimized, ir.instructions.len());
     let source = emit::kernel_source(
         &ir,

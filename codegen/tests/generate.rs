@@ -43,6 +43,16 @@ fn generate(text: &str) -> flightgen_codegen::GeneratedKernel {
         .unwrap_or_else(|error| panic!("{error}"))
 }
 
+/// Like [`generate`], with every division kept as written: for tests of how
+/// each IR op is emitted.
+fn generate_exact(text: &str) -> flightgen_codegen::GeneratedKernel {
+    let options = Options {
+        reciprocal_division: false,
+        ..Options::default()
+    };
+    generate_kernel(text, "test_kernel.json", &options).unwrap_or_else(|error| panic!("{error}"))
+}
+
 /// The function body: the lines between the signature and the closing brace.
 fn body(source: &str) -> Vec<&str> {
     let start = source.find("pub fn ").unwrap();
@@ -334,7 +344,7 @@ fn every_op_is_emitted_with_casadi_semantics() {
         ));
     }
     let lines: Vec<&str> = lines.iter().map(String::as_str).collect();
-    let kernel = generate(&ir(2, n_outputs, &lines));
+    let kernel = generate_exact(&ir(2, n_outputs, &lines));
     let body = body(&kernel.source).join("\n");
     for expected in [
         "let w0 = -x_x0;",

@@ -7,14 +7,18 @@
 //!
 //! Every pass is deterministic: passes walk nodes in order and key their maps
 //! with `BTreeMap`, so no hash-map iteration order can reach the output.
-//! Every pass also keeps the program's meaning bit for bit, for every input
-//! (the unit tests check this with a reference interpreter).
+//! Every pass of [`PIPELINE`] keeps the program's meaning bit for bit, for
+//! every input (the unit tests check this with a reference interpreter). The
+//! one exception, [`reciprocal_division`], runs after them, only when asked
+//! ([`crate::Options::reciprocal_division`]), and is tested against the exact
+//! pipeline to a stated tolerance instead.
 
 use crate::graph::Graph;
 
 pub(crate) mod branches;
 mod constant_folding;
 mod dead_code;
+mod reciprocal_division;
 mod sin_cos;
 mod value_numbering;
 
@@ -33,11 +37,24 @@ const PIPELINE: &[Pass] = &[
     dead_code::run,
 ];
 
-/// Runs every pass of [`PIPELINE`].
+/// Runs every pass of [`PIPELINE`]: the result computes the same bits as
+/// the IR.
 pub(crate) fn optimize(graph: &Graph) -> Graph {
     PIPELINE
         .iter()
         .fold(graph.clone(), |graph, pass| pass(&graph))
+}
+
+/// [`optimize`], then, if `reciprocal_division`, the one rewrite that may
+/// change the last bit ([`reciprocal_division`]), and value numbering again
+/// so that a reciprocal the IR already had is shared.
+pub(crate) fn optimize_with(graph: &Graph, reciprocal_division: bool) -> Graph {
+    let exact = optimize(graph);
+    if reciprocal_division {
+        value_numbering::run(&reciprocal_division::run(&exact))
+    } else {
+        exact
+    }
 }
 
 #[cfg(test)]
@@ -143,6 +160,61 @@ mod tests {
 
     /// The passes keep the meaning of every IR file in the repository's `ir/`
     /// (when derive has produced them), on pseudo-random inputs.
+    /// Random inputs in [0.1, 2.1) for every nonzero of every input of `ir`.
+    fn sample_inputs(ir: &crate::ir::Ir, state: &mut u64) -> Vec<Vec<f64>> {
+        ir.inputs
+            .iter()
+            .map(|input| {
+                (0..input.sparsity.nnz())
+                    .map(|_| {
+                        *state = state
+                            .wrapping_mul(6_364_136_223_846_793_005)
+                            .wrapping_add(1);
+                        0.1 + 2.0 * (*state >> 11) as f64 / (1u64 << 53) as f64
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
+    #[test]
+    fn reciprocal_division_stays_within_rounding_of_the_exact_pipeline() {
+        // Two roundings instead of one per rewritten division: the kernels'
+        // outputs move by a few units in the last place. Held to the 1e-12
+        // (|a − b| ≤ 1e-12·max(1, |b|)) the kernels are held to against the
+        // hand-written references.
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../ir");
+        let Ok(entries) = std::fs::read_dir(&dir) else {
+            return;
+        };
+        let mut paths: Vec<_> = entries.map(|entry| entry.unwrap().path()).collect();
+        paths.sort();
+        let mut rewritten_somewhere = false;
+        for path in paths
+            .iter()
+            .filter(|p| p.extension().is_some_and(|e| e == "json"))
+        {
+            let text = std::fs::read_to_string(path).unwrap();
+            let ir = crate::ir::decode(&text, "ir.json").unwrap();
+            let graph = crate::ssa::build(&ir, "ir.json").unwrap();
+            let (exact, fast) = (optimize_with(&graph, false), optimize_with(&graph, true));
+            rewritten_somewhere |= exact != fast;
+            let mut state = 0x2545_f491_4f6c_dd1d_u64;
+            for _ in 0..20 {
+                let inputs = sample_inputs(&ir, &mut state);
+                let (expected, actual) = (evaluate(&exact, &inputs), evaluate(&fast, &inputs));
+                for (b, a) in expected.iter().flatten().zip(actual.iter().flatten()) {
+                    assert!(
+                        (a - b).abs() <= 1e-12 * b.abs().max(1.0) || (a.is_nan() && b.is_nan()),
+                        "{}: {a} vs exact {b}",
+                        path.display()
+                    );
+                }
+            }
+        }
+        assert!(rewritten_somewhere || paths.is_empty());
+    }
+
     #[test]
     fn pipeline_keeps_meaning_of_repository_ir() {
         let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../ir");

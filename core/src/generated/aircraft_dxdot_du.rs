@@ -317,7 +317,7 @@ pub const DXDOT_DU_COL_LABELS: [&str; 4] = ["de", "da", "dr", "dt"];
 /// Reads `x` (state), `u` (controls: elevator, aileron, rudder, throttle) and `p` (mass, inertia, geometry, propulsion and aerodynamic derivatives); writes `dxdot_du` (Jacobian of the state derivative with respect to the input).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 158 — 72 mul, 30 div, 19 add, 11 sub, 8 if_else_zero, 4 sq, 2 constpow, 2 lt, 2 neg, 2 not, 1 atan2, 1 exp, 1 pow, 1 sin_cos, 1 sqrt, 1 twice.
+/// Operations: 166 — 98 mul, 19 add, 11 sub, 8 if_else_zero, 8 inv, 4 div, 4 sq, 2 constpow, 2 lt, 2 neg, 2 not, 1 atan2, 1 exp, 1 pow, 1 sin_cos, 1 sqrt, 1 twice.
 ///
 /// IR instructions before optimization: 214.
 ///
@@ -356,192 +356,200 @@ pub fn aircraft_dxdot_du<T: crate::Real>(
     let p_c_n_dr = p[43];
     let w0 = x_z_d * T::literal(6356766.0f64);
     let w1 = T::literal(6356766.0f64) - x_z_d;
-    let w2 = w0 / w1;
-    let w3 = -w2;
-    let w4 = if w3 < T::literal(11000.0f64) { T::one() } else { T::zero() };
-    let w5 = w2 * T::literal(-0.0065f64);
-    let w6 = T::literal(288.15f64) - w5;
-    let w7 = if w4 != T::zero() {
-        let w8 = w6 / T::literal(288.15f64);
-        let w9 = w8.powf(T::literal(5.255879812716677f64));
-        let w10 = w9 * T::literal(101325.0f64);
-        w10
+    let w2 = T::one() / w1;
+    let w3 = w0 * w2;
+    let w4 = -w3;
+    let w5 = if w4 < T::literal(11000.0f64) { T::one() } else { T::zero() };
+    let w6 = w3 * T::literal(-0.0065f64);
+    let w7 = T::literal(288.15f64) - w6;
+    let w8 = if w5 != T::zero() {
+        let w9 = w7 / T::literal(288.15f64);
+        let w10 = w9.powf(T::literal(5.255879812716677f64));
+        let w11 = w10 * T::literal(101325.0f64);
+        w11
     } else {
         T::zero()
     };
-    let w11 = if w4 == T::zero() { T::one() } else { T::zero() };
-    let w12 = if w3 < T::literal(20000.0f64) { T::one() } else { T::zero() };
-    let w13 = if w12 == T::zero() { T::one() } else { T::zero() };
-    let w14 = w2 + T::literal(20000.0f64);
-    let w15 = w14 * T::literal(0.001f64);
-    let w16 = T::literal(216.64999999999998f64) - w15;
-    let w17 = if w11 != T::zero() {
-        let w18 = if w12 != T::zero() {
-            let w19 = w2 + T::literal(11000.0f64);
-            let w20 = w19 * T::literal(-9.80665f64);
-            let w21 = w20 / T::literal(62190.00428549999f64);
-            let w22 = -w21;
-            let w23 = w22.exp();
-            let w24 = w23 * T::literal(22632.040095007793f64);
-            w24
+    let w12 = if w5 == T::zero() { T::one() } else { T::zero() };
+    let w13 = if w4 < T::literal(20000.0f64) { T::one() } else { T::zero() };
+    let w14 = if w13 == T::zero() { T::one() } else { T::zero() };
+    let w15 = w3 + T::literal(20000.0f64);
+    let w16 = w15 * T::literal(0.001f64);
+    let w17 = T::literal(216.64999999999998f64) - w16;
+    let w18 = if w12 != T::zero() {
+        let w19 = if w13 != T::zero() {
+            let w20 = w3 + T::literal(11000.0f64);
+            let w21 = w20 * T::literal(-9.80665f64);
+            let w22 = w21 / T::literal(62190.00428549999f64);
+            let w23 = -w22;
+            let w24 = w23.exp();
+            let w25 = w24 * T::literal(22632.040095007793f64);
+            w25
         } else {
             T::zero()
         };
-        let w25 = if w13 != T::zero() {
-            let w26 = w16 / T::literal(216.64999999999998f64);
-            let w27 = w26.powf(T::literal(-34.1632187826584f64));
-            let w28 = w27 * T::literal(5474.877424281044f64);
-            w28
+        let w26 = if w14 != T::zero() {
+            let w27 = w17 / T::literal(216.64999999999998f64);
+            let w28 = w27.powf(T::literal(-34.1632187826584f64));
+            let w29 = w28 * T::literal(5474.877424281044f64);
+            w29
         } else {
             T::zero()
         };
-        let w29 = w18 + w25;
-        w29
+        let w30 = w19 + w26;
+        w30
     } else {
         T::zero()
     };
-    let w30 = w7 + w17;
-    let w31 = if w4 != T::zero() { w6 } else { T::zero() };
-    let w32 = if w12 != T::zero() {
+    let w31 = w8 + w18;
+    let w32 = if w5 != T::zero() { w7 } else { T::zero() };
+    let w33 = if w13 != T::zero() {
         T::literal(216.64999999999998f64)
     } else {
         T::zero()
     };
-    let w33 = if w13 != T::zero() { w16 } else { T::zero() };
-    let w34 = w32 + w33;
-    let w35 = if w11 != T::zero() { w34 } else { T::zero() };
-    let w36 = w31 + w35;
-    let w37 = w36 * T::literal(287.05287f64);
-    let w38 = w30 / w37;
-    let w39 = w38 * T::literal(0.5f64);
-    let w40 = x_u * x_u;
-    let w41 = x_v * x_v;
-    let w42 = w40 + w41;
-    let w43 = x_w * x_w;
+    let w34 = if w14 != T::zero() { w17 } else { T::zero() };
+    let w35 = w33 + w34;
+    let w36 = if w12 != T::zero() { w35 } else { T::zero() };
+    let w37 = w32 + w36;
+    let w38 = w37 * T::literal(287.05287f64);
+    let w39 = T::one() / w38;
+    let w40 = w31 * w39;
+    let w41 = w40 * T::literal(0.5f64);
+    let w42 = x_u * x_u;
+    let w43 = x_v * x_v;
     let w44 = w42 + w43;
-    let w45 = w39 * w44;
-    let w46 = w45 * p_s_ref;
-    let w47 = x_w.atan2(x_u);
-    let (w48, w49) = w47.sin_cos();
-    let w50 = w44.sqrt();
-    let w51 = w50 + w50;
-    let w52 = p_c_bar / w51;
-    let w53 = w40 + w43;
-    let w54 = x_u / w53;
-    let w55 = w52 * w54;
-    let w56 = p_c_lift_alpha_dot * w55;
-    let w57 = w49 * w56;
-    let w58 = w46 * w57;
-    let w59 = w58 / p_mass;
-    let w60 = w59 + T::literal(1.0f64);
-    let w61 = w48 * p_c_lift_de;
-    let w62 = w46 * w61;
-    let w63 = w62 / p_mass;
-    let w64 = w60 * w63;
-    let w65 = w56 * w48;
-    let w66 = w46 * w65;
-    let w67 = w66 / p_mass;
-    let w68 = w49 * p_c_lift_de;
-    let w69 = w46 * w68;
-    let w70 = w69 / p_mass;
-    let w71 = w67 * w70;
-    let w72 = w64 - w71;
-    let w73 = x_w / w53;
-    let w74 = w52 * w73;
-    let w75 = p_c_lift_alpha_dot * w74;
-    let w76 = w48 * w75;
-    let w77 = w46 * w76;
-    let w78 = w77 / p_mass;
-    let w79 = w78 + T::literal(1.0f64);
-    let w80 = w60 * w79;
-    let w81 = w49 * w75;
-    let w82 = w46 * w81;
-    let w83 = w82 / p_mass;
-    let w84 = w67 * w83;
-    let w85 = w80 - w84;
-    let w86 = w72 / w85;
-    let w87 = w63 * w83;
-    let w88 = w70 * w79;
-    let w89 = w87 - w88;
-    let w90 = w89 / w85;
-    let w91 = w46 * p_c_bar;
-    let w92 = x_u * w90;
-    let w93 = x_w * w86;
-    let w94 = w92 - w93;
-    let w95 = w94 / w53;
-    let w96 = w52 * w95;
-    let w97 = p_c_m_alpha_dot * w96;
-    let w98 = w97 + p_c_m_de;
-    let w99 = w91 * w98;
-    let w100 = w99 / p_iy;
-    let w101 = w46 * p_c_y_da;
-    let w102 = w101 / p_mass;
-    let w103 = w46 * p_b_span;
-    let w104 = w49 * p_c_roll_da;
-    let w105 = w48 * p_c_n_da;
-    let w106 = w104 - w105;
-    let w107 = w103 * w106;
-    let w108 = p_iz * w107;
-    let w109 = w48 * p_c_roll_da;
-    let w110 = w49 * p_c_n_da;
-    let w111 = w109 + w110;
-    let w112 = w103 * w111;
-    let w113 = p_ixz * w112;
-    let w114 = w108 + w113;
-    let w115 = p_iz * p_ix;
-    let w116 = p_ixz * p_ixz;
-    let w117 = w115 - w116;
-    let w118 = w114 / w117;
-    let w119 = w112 * p_ix;
-    let w120 = w107 * p_ixz;
-    let w121 = w119 + w120;
-    let w122 = w121 / w117;
-    let w123 = w46 * p_c_y_dr;
-    let w124 = w123 / p_mass;
-    let w125 = w49 * p_c_roll_dr;
-    let w126 = w48 * p_c_n_dr;
-    let w127 = w125 - w126;
-    let w128 = w103 * w127;
-    let w129 = p_iz * w128;
-    let w130 = w48 * p_c_roll_dr;
-    let w131 = w49 * p_c_n_dr;
-    let w132 = w130 + w131;
-    let w133 = w103 * w132;
-    let w134 = p_ixz * w133;
-    let w135 = w129 + w134;
-    let w136 = w135 / w117;
-    let w137 = p_ix * w133;
-    let w138 = p_ixz * w128;
-    let w139 = w137 + w138;
-    let w140 = w139 / w117;
-    let w141 = w38 / T::literal(1.225000018124288f64);
-    let w142 = w141.powf(p_thrust_density_exponent);
-    let w143 = w142 * p_thrust_max;
-    let w144 = w143 / p_mass;
-    let w145 = w60 * w144;
-    let w146 = w145 / w85;
-    let w147 = w83 * w144;
-    let w148 = w147 / w85;
-    let w149 = x_u * w148;
-    let w150 = x_w * w146;
-    let w151 = w149 - w150;
-    let w152 = w151 / w53;
-    let w153 = w52 * w152;
-    let w154 = p_c_m_alpha_dot * w153;
-    let w155 = w91 * w154;
-    let w156 = w143 * p_thrust_z_offset;
-    let w157 = w155 + w156;
-    let w158 = w157 / p_iy;
-    dxdot_du[0] = w86;
-    dxdot_du[1] = w90;
-    dxdot_du[2] = w100;
-    dxdot_du[3] = w102;
-    dxdot_du[4] = w118;
-    dxdot_du[5] = w122;
-    dxdot_du[6] = w124;
-    dxdot_du[7] = w136;
-    dxdot_du[8] = w140;
-    dxdot_du[9] = w146;
-    dxdot_du[10] = w148;
-    dxdot_du[11] = w158;
+    let w45 = x_w * x_w;
+    let w46 = w44 + w45;
+    let w47 = w41 * w46;
+    let w48 = w47 * p_s_ref;
+    let w49 = x_w.atan2(x_u);
+    let (w50, w51) = w49.sin_cos();
+    let w52 = w46.sqrt();
+    let w53 = w52 + w52;
+    let w54 = T::one() / w53;
+    let w55 = p_c_bar * w54;
+    let w56 = w42 + w45;
+    let w57 = T::one() / w56;
+    let w58 = x_u * w57;
+    let w59 = w55 * w58;
+    let w60 = p_c_lift_alpha_dot * w59;
+    let w61 = w51 * w60;
+    let w62 = w48 * w61;
+    let w63 = T::one() / p_mass;
+    let w64 = w62 * w63;
+    let w65 = w64 + T::literal(1.0f64);
+    let w66 = w50 * p_c_lift_de;
+    let w67 = w48 * w66;
+    let w68 = w63 * w67;
+    let w69 = w65 * w68;
+    let w70 = w50 * w60;
+    let w71 = w48 * w70;
+    let w72 = w63 * w71;
+    let w73 = w51 * p_c_lift_de;
+    let w74 = w48 * w73;
+    let w75 = w63 * w74;
+    let w76 = w72 * w75;
+    let w77 = w69 - w76;
+    let w78 = x_w * w57;
+    let w79 = w55 * w78;
+    let w80 = p_c_lift_alpha_dot * w79;
+    let w81 = w50 * w80;
+    let w82 = w48 * w81;
+    let w83 = w63 * w82;
+    let w84 = w83 + T::literal(1.0f64);
+    let w85 = w65 * w84;
+    let w86 = w51 * w80;
+    let w87 = w48 * w86;
+    let w88 = w63 * w87;
+    let w89 = w72 * w88;
+    let w90 = w85 - w89;
+    let w91 = T::one() / w90;
+    let w92 = w77 * w91;
+    let w93 = w68 * w88;
+    let w94 = w75 * w84;
+    let w95 = w93 - w94;
+    let w96 = w91 * w95;
+    let w97 = w48 * p_c_bar;
+    let w98 = x_u * w96;
+    let w99 = x_w * w92;
+    let w100 = w98 - w99;
+    let w101 = w57 * w100;
+    let w102 = w55 * w101;
+    let w103 = p_c_m_alpha_dot * w102;
+    let w104 = w103 + p_c_m_de;
+    let w105 = w97 * w104;
+    let w106 = T::one() / p_iy;
+    let w107 = w105 * w106;
+    let w108 = w48 * p_c_y_da;
+    let w109 = w63 * w108;
+    let w110 = w48 * p_b_span;
+    let w111 = w51 * p_c_roll_da;
+    let w112 = w50 * p_c_n_da;
+    let w113 = w111 - w112;
+    let w114 = w110 * w113;
+    let w115 = p_iz * w114;
+    let w116 = w50 * p_c_roll_da;
+    let w117 = w51 * p_c_n_da;
+    let w118 = w116 + w117;
+    let w119 = w110 * w118;
+    let w120 = p_ixz * w119;
+    let w121 = w115 + w120;
+    let w122 = p_iz * p_ix;
+    let w123 = p_ixz * p_ixz;
+    let w124 = w122 - w123;
+    let w125 = T::one() / w124;
+    let w126 = w121 * w125;
+    let w127 = w119 * p_ix;
+    let w128 = w114 * p_ixz;
+    let w129 = w127 + w128;
+    let w130 = w125 * w129;
+    let w131 = w48 * p_c_y_dr;
+    let w132 = w63 * w131;
+    let w133 = w51 * p_c_roll_dr;
+    let w134 = w50 * p_c_n_dr;
+    let w135 = w133 - w134;
+    let w136 = w110 * w135;
+    let w137 = p_iz * w136;
+    let w138 = w50 * p_c_roll_dr;
+    let w139 = w51 * p_c_n_dr;
+    let w140 = w138 + w139;
+    let w141 = w110 * w140;
+    let w142 = p_ixz * w141;
+    let w143 = w137 + w142;
+    let w144 = w125 * w143;
+    let w145 = p_ix * w141;
+    let w146 = p_ixz * w136;
+    let w147 = w145 + w146;
+    let w148 = w125 * w147;
+    let w149 = w40 / T::literal(1.225000018124288f64);
+    let w150 = w149.powf(p_thrust_density_exponent);
+    let w151 = w150 * p_thrust_max;
+    let w152 = w63 * w151;
+    let w153 = w65 * w152;
+    let w154 = w91 * w153;
+    let w155 = w88 * w152;
+    let w156 = w91 * w155;
+    let w157 = x_u * w156;
+    let w158 = x_w * w154;
+    let w159 = w157 - w158;
+    let w160 = w57 * w159;
+    let w161 = w55 * w160;
+    let w162 = p_c_m_alpha_dot * w161;
+    let w163 = w97 * w162;
+    let w164 = w151 * p_thrust_z_offset;
+    let w165 = w163 + w164;
+    let w166 = w106 * w165;
+    dxdot_du[0] = w92;
+    dxdot_du[1] = w96;
+    dxdot_du[2] = w107;
+    dxdot_du[3] = w109;
+    dxdot_du[4] = w126;
+    dxdot_du[5] = w130;
+    dxdot_du[6] = w132;
+    dxdot_du[7] = w144;
+    dxdot_du[8] = w148;
+    dxdot_du[9] = w154;
+    dxdot_du[10] = w156;
+    dxdot_du[11] = w166;
 }

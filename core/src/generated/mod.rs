@@ -7,18 +7,18 @@
 //!
 //! | kernel | operations | computes |
 //! |---|---:|---|
-//! | [`aircraft_air_data`](mod@aircraft_air_data) | 212 | Aircraft air data, aerodynamic coefficients, thrust, alpha-dot and total body-axis force and moment. |
-//! | [`aircraft_dxdot_du`](mod@aircraft_dxdot_du) | 158 | Jacobian of the aircraft state derivative with respect to the controls. |
-//! | [`aircraft_dxdot_dx`](mod@aircraft_dxdot_dx) | 1146 | Jacobian of the aircraft state derivative with respect to the state. |
-//! | [`aircraft_fused`](mod@aircraft_fused) | 1263 | Aircraft state derivative and both Jacobians in one pass. |
-//! | [`aircraft_trim`](mod@aircraft_trim) | 320 | Trim residual (u̇, ẇ, q̇) of steady wings-level flight and its Jacobian with respect to (α, δe, δT). |
-//! | [`aircraft_xdot`](mod@aircraft_xdot) | 281 | State derivative of the aircraft: aerodynamics, thrust and the rigid-body equations, exact alpha-dot. |
-//! | [`rigid_body_dxdot_du`](mod@rigid_body_dxdot_du) | 8 | Jacobian of the rigid-body state derivative with respect to force and moment (section 4.1). |
-//! | [`rigid_body_dxdot_dx`](mod@rigid_body_dxdot_dx) | 156 | Jacobian of the rigid-body state derivative with respect to the state (section 4.1). |
-//! | [`rigid_body_full_tensor_fused`](mod@rigid_body_full_tensor_fused) | 303 | Rigid-body state derivative and both Jacobians with a full inertia tensor, in one pass (section 4.1). |
-//! | [`rigid_body_full_tensor_xdot`](mod@rigid_body_full_tensor_xdot) | 125 | State derivative of the rigid-body equations of motion with a full inertia tensor (section 4.1). |
-//! | [`rigid_body_fused`](mod@rigid_body_fused) | 210 | Rigid-body state derivative and both Jacobians in one pass (section 4.1). |
-//! | [`rigid_body_xdot`](mod@rigid_body_xdot) | 98 | State derivative of the rigid-body equations of motion (section 4.1). |
+//! | [`aircraft_air_data`](mod@aircraft_air_data) | 220 | Aircraft air data, aerodynamic coefficients, thrust, alpha-dot and total body-axis force and moment. |
+//! | [`aircraft_dxdot_du`](mod@aircraft_dxdot_du) | 166 | Jacobian of the aircraft state derivative with respect to the controls. |
+//! | [`aircraft_dxdot_dx`](mod@aircraft_dxdot_dx) | 1158 | Jacobian of the aircraft state derivative with respect to the state. |
+//! | [`aircraft_fused`](mod@aircraft_fused) | 1275 | Aircraft state derivative and both Jacobians in one pass. |
+//! | [`aircraft_trim`](mod@aircraft_trim) | 328 | Trim residual (u̇, ẇ, q̇) of steady wings-level flight and its Jacobian with respect to (α, δe, δT). |
+//! | [`aircraft_xdot`](mod@aircraft_xdot) | 292 | State derivative of the aircraft: aerodynamics, thrust and the rigid-body equations, exact alpha-dot. |
+//! | [`rigid_body_dxdot_du`](mod@rigid_body_dxdot_du) | 9 | Jacobian of the rigid-body state derivative with respect to force and moment (section 4.1). |
+//! | [`rigid_body_dxdot_dx`](mod@rigid_body_dxdot_dx) | 160 | Jacobian of the rigid-body state derivative with respect to the state (section 4.1). |
+//! | [`rigid_body_full_tensor_fused`](mod@rigid_body_full_tensor_fused) | 307 | Rigid-body state derivative and both Jacobians with a full inertia tensor, in one pass (section 4.1). |
+//! | [`rigid_body_full_tensor_xdot`](mod@rigid_body_full_tensor_xdot) | 129 | State derivative of the rigid-body equations of motion with a full inertia tensor (section 4.1). |
+//! | [`rigid_body_fused`](mod@rigid_body_fused) | 213 | Rigid-body state derivative and both Jacobians in one pass (section 4.1). |
+//! | [`rigid_body_xdot`](mod@rigid_body_xdot) | 102 | State derivative of the rigid-body equations of motion (section 4.1). |
 
 pub mod aircraft_air_data;
 pub mod aircraft_dxdot_du;

@@ -191,7 +191,7 @@ pub const DXDOT_DU_COL_LABELS: [&str; 6] = ["X", "Y", "Z", "L", "M", "N"];
 /// Reads `x` (state), `u` (body-axis aerodynamic plus propulsive force and moment) and `p` (mass, gravity and inertia (left/right symmetry: Ixy = Iyz = 0)); writes `dxdot_du` (Jacobian of the state derivative with respect to the input).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 8 — 3 div, 2 inv, 1 mul, 1 sq, 1 sub.
+/// Operations: 9 — 4 mul, 3 inv, 1 sq, 1 sub.
 ///
 /// IR instructions before optimization: 21.
 #[inline]
@@ -210,16 +210,17 @@ pub fn rigid_body_dxdot_du<T: crate::Real>(
     let w1 = p_iz * p_ix;
     let w2 = p_ixz * p_ixz;
     let w3 = w1 - w2;
-    let w4 = p_iz / w3;
-    let w5 = p_ixz / w3;
-    let w6 = T::one() / p_iy;
-    let w7 = p_ix / w3;
+    let w4 = T::one() / w3;
+    let w5 = p_iz * w4;
+    let w6 = p_ixz * w4;
+    let w7 = T::one() / p_iy;
+    let w8 = p_ix * w4;
     dxdot_du[0] = w0;
     dxdot_du[1] = w0;
     dxdot_du[2] = w0;
-    dxdot_du[3] = w4;
-    dxdot_du[4] = w5;
-    dxdot_du[5] = w6;
-    dxdot_du[6] = w5;
-    dxdot_du[7] = w7;
+    dxdot_du[3] = w5;
+    dxdot_du[4] = w6;
+    dxdot_du[5] = w7;
+    dxdot_du[6] = w6;
+    dxdot_du[7] = w8;
 }
