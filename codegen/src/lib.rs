@@ -88,11 +88,12 @@ pub struct Options {
     pub ir_display_dir: String,
     /// The command the headers tell people to run (`scripts/regen`).
     pub regen_command: String,
-    /// Divide by a denominator shared by several divisions once, as a
-    /// reciprocal, and multiply by it (on by default). Faster, but results
-    /// can differ from the IR's own evaluation in the last bit; off, the
-    /// kernels compute exactly the bits CasADi does.
-    pub reciprocal_division: bool,
+    /// Keep CasADi's bits: skip the rewrites that may move the last bit
+    /// (division as multiplication by a shared reciprocal, `sin`/`cos` of an
+    /// `atan2` as ratios). Off by default: those rewrites are what make the
+    /// aircraft kernels fast, and the kernels then agree with CasADi's own
+    /// evaluation to a few units in the last place instead of exactly.
+    pub exact: bool,
 }
 
 impl Default for Options {
@@ -101,7 +102,7 @@ impl Default for Options {
             runtime_path: "crate".to_owned(),
             ir_display_dir: "ir".to_owned(),
             regen_command: "scripts/regen".to_owned(),
-            reciprocal_division: true,
+            exact: false,
         }
     }
 }
@@ -141,7 +142,7 @@ pub fn generate_kernel(
     let ir_file = display_path(&options.ir_display_dir, ir_file_name);
     let ir = ir::decode(ir_json, &ir_file)?;
     let graph = ssa::build(&ir, &ir_file)?;
-    let optimized = passes::optimize_with(&graph, options.reciprocal_division);
+    let optimized = passes::optimize_with(&graph, options.exact);
     let stats = KernelStats::count(&optimized, ir.instructions.len());
     let source = emit::kernel_source(
         &ir,

@@ -47,7 +47,7 @@ fn generate(text: &str) -> flightgen_codegen::GeneratedKernel {
 /// each IR op is emitted.
 fn generate_exact(text: &str) -> flightgen_codegen::GeneratedKernel {
     let options = Options {
-        reciprocal_division: false,
+        exact: true,
         ..Options::default()
     };
     generate_kernel(text, "test_kernel.json", &options).unwrap_or_else(|error| panic!("{error}"))

@@ -35,11 +35,11 @@ struct Cli {
     /// Print a table of kernels with their instruction and operation counts.
     #[arg(long)]
     summary: bool,
-    /// Keep every division as written, so the kernels compute exactly the
-    /// bits CasADi does (by default a denominator shared by several divisions
-    /// becomes one reciprocal and multiplications: faster, last bit may move).
+    /// Compute exactly the bits CasADi does: skip the rewrites that may move
+    /// the last bit (division by a shared reciprocal, sin/cos of atan2 as
+    /// ratios), which are on by default because they make the kernels faster.
     #[arg(long)]
-    exact_division: bool,
+    exact: bool,
 }
 
 fn main() -> ExitCode {
@@ -61,7 +61,7 @@ fn run(cli: &Cli) -> Result<ExitCode, CodegenError> {
         runtime_path: cli.runtime_path.clone(),
         ir_display_dir: display_dir(&cli.ir_dir),
         regen_command: cli.regen_command.clone(),
-        reciprocal_division: !cli.exact_division,
+        exact: cli.exact,
     };
     let kernels = flightgen_codegen::generate_kernels(&cli.ir_dir, &options)?;
     let files = flightgen_codegen::generated_files(&kernels, &options)?;

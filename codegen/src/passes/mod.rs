@@ -9,17 +9,18 @@
 //! with `BTreeMap`, so no hash-map iteration order can reach the output.
 //! Every pass of [`PIPELINE`] keeps the program's meaning bit for bit, for
 //! every input (the unit tests check this with a reference interpreter). The
-//! one exception, [`reciprocal_division`], runs after them, only when asked
-//! ([`crate::Options::reciprocal_division`]), and is tested against the exact
-//! pipeline to a stated tolerance instead.
+//! exceptions, [`INEXACT`] ([`trig_of_atan2`], [`reciprocal_division`]), run
+//! after them unless [`crate::Options::exact`] asks for CasADi's bits, and are
+//! tested against the exact pipeline to a stated tolerance instead.
 
 use crate::graph::Graph;
 
 pub(crate) mod branches;
 mod constant_folding;
-mod dead_code;
+pub(crate) mod dead_code;
 mod reciprocal_division;
 mod sin_cos;
+mod trig_of_atan2;
 mod value_numbering;
 
 /// A graph transformation.
@@ -45,16 +46,20 @@ pub(crate) fn optimize(graph: &Graph) -> Graph {
         .fold(graph.clone(), |graph, pass| pass(&graph))
 }
 
-/// [`optimize`], then, if `reciprocal_division`, the one rewrite that may
-/// change the last bit ([`reciprocal_division`]), and value numbering again
-/// so that a reciprocal the IR already had is shared.
-pub(crate) fn optimize_with(graph: &Graph, reciprocal_division: bool) -> Graph {
-    let exact = optimize(graph);
-    if reciprocal_division {
-        value_numbering::run(&reciprocal_division::run(&exact))
-    } else {
-        exact
+/// The rewrites that may move the last bit, in order; each is followed by
+/// value numbering (a reciprocal or square the IR already had is shared) and
+/// dead-code removal.
+const INEXACT: &[Pass] = &[trig_of_atan2::run, reciprocal_division::run];
+
+/// [`optimize`], then, unless `exact`, the [`INEXACT`] rewrites.
+pub(crate) fn optimize_with(graph: &Graph, exact: bool) -> Graph {
+    let exact_graph = optimize(graph);
+    if exact {
+        return exact_graph;
     }
+    INEXACT.iter().fold(exact_graph, |graph, pass| {
+        dead_code::run(&value_numbering::run(&pass(&graph)))
+    })
 }
 
 #[cfg(test)]
@@ -178,9 +183,10 @@ mod tests {
     }
 
     #[test]
-    fn reciprocal_division_stays_within_rounding_of_the_exact_pipeline() {
-        // Two roundings instead of one per rewritten division: the kernels'
-        // outputs move by a few units in the last place. Held to the 1e-12
+    fn inexact_rewrites_stay_within_rounding_of_the_exact_pipeline() {
+        // Two roundings instead of one per rewritten division, a few more for
+        // sin/cos of atan2: the kernels' outputs move by a few units in the
+        // last place. Held to the 1e-12
         // (|a − b| ≤ 1e-12·max(1, |b|)) the kernels are held to against the
         // hand-written references.
         let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../ir");
@@ -197,7 +203,7 @@ mod tests {
             let text = std::fs::read_to_string(path).unwrap();
             let ir = crate::ir::decode(&text, "ir.json").unwrap();
             let graph = crate::ssa::build(&ir, "ir.json").unwrap();
-            let (exact, fast) = (optimize_with(&graph, false), optimize_with(&graph, true));
+            let (exact, fast) = (optimize_with(&graph, true), optimize_with(&graph, false));
             rewritten_somewhere |= exact != fast;
             let mut state = 0x2545_f491_4f6c_dd1d_u64;
             for _ in 0..20 {

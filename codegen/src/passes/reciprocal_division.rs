@@ -13,7 +13,7 @@
 //!
 //! The result can differ from `a / d` in the last bit (two roundings instead
 //! of one), so this is the one pass that does not keep meaning bit for bit;
-//! it runs only when [`crate::Options::reciprocal_division`] asks for it.
+//! it runs only when [`crate::Options::exact`] is off.
 
 use std::collections::BTreeMap;
 

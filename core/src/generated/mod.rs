@@ -7,12 +7,12 @@
 //!
 //! | kernel | operations | computes |
 //! |---|---:|---|
-//! | [`aircraft_air_data`](mod@aircraft_air_data) | 220 | Aircraft air data, aerodynamic coefficients, thrust, alpha-dot and total body-axis force and moment. |
-//! | [`aircraft_dxdot_du`](mod@aircraft_dxdot_du) | 166 | Jacobian of the aircraft state derivative with respect to the controls. |
-//! | [`aircraft_dxdot_dx`](mod@aircraft_dxdot_dx) | 1158 | Jacobian of the aircraft state derivative with respect to the state. |
-//! | [`aircraft_fused`](mod@aircraft_fused) | 1275 | Aircraft state derivative and both Jacobians in one pass. |
-//! | [`aircraft_trim`](mod@aircraft_trim) | 328 | Trim residual (u̇, ẇ, q̇) of steady wings-level flight and its Jacobian with respect to (α, δe, δT). |
-//! | [`aircraft_xdot`](mod@aircraft_xdot) | 292 | State derivative of the aircraft: aerodynamics, thrust and the rigid-body equations, exact alpha-dot. |
+//! | [`aircraft_air_data`](mod@aircraft_air_data) | 223 | Aircraft air data, aerodynamic coefficients, thrust, alpha-dot and total body-axis force and moment. |
+//! | [`aircraft_dxdot_du`](mod@aircraft_dxdot_du) | 168 | Jacobian of the aircraft state derivative with respect to the controls. |
+//! | [`aircraft_dxdot_dx`](mod@aircraft_dxdot_dx) | 1161 | Jacobian of the aircraft state derivative with respect to the state. |
+//! | [`aircraft_fused`](mod@aircraft_fused) | 1278 | Aircraft state derivative and both Jacobians in one pass. |
+//! | [`aircraft_trim`](mod@aircraft_trim) | 330 | Trim residual (u̇, ẇ, q̇) of steady wings-level flight and its Jacobian with respect to (α, δe, δT). |
+//! | [`aircraft_xdot`](mod@aircraft_xdot) | 295 | State derivative of the aircraft: aerodynamics, thrust and the rigid-body equations, exact alpha-dot. |
 //! | [`rigid_body_dxdot_du`](mod@rigid_body_dxdot_du) | 9 | Jacobian of the rigid-body state derivative with respect to force and moment (section 4.1). |
 //! | [`rigid_body_dxdot_dx`](mod@rigid_body_dxdot_dx) | 160 | Jacobian of the rigid-body state derivative with respect to the state (section 4.1). |
 //! | [`rigid_body_full_tensor_fused`](mod@rigid_body_full_tensor_fused) | 307 | Rigid-body state derivative and both Jacobians with a full inertia tensor, in one pass (section 4.1). |
