@@ -155,9 +155,9 @@ pub fn reference(kernel: &Kernel, s: &Sample, b: &mut Buffer) -> bool {
 
 /// The kernel's transcendental calls alone, on the sample's own arguments:
 /// the floor no implementation of the same model can go below without
-/// making fewer calls. `all_layers` counts every atmosphere layer's `pow`
-/// and `exp`, as CasADi's `if_else` evaluates them (the generated Rust
-/// evaluates only the layer it is in).
+/// making fewer calls. `all_layers` counts what CasADi's C calls: every
+/// atmosphere layer's `pow` and `exp`, as its `if_else` evaluates them (the
+/// generated Rust evaluates only the layer it is in), and `sin α`, `cos α`.
 #[inline(always)]
 pub fn floor(kernel: &Kernel, s: &Sample, all_layers: bool) -> f64 {
     let x = &s.x;
@@ -178,9 +178,14 @@ pub fn floor(kernel: &Kernel, s: &Sample, all_layers: bool) -> f64 {
             let (u, v, w) = (x[0], x[1], x[2]);
             let speed2 = u * u + v * v + w * w;
             let alpha = black_box(w).atan2(black_box(u));
-            let (sa, ca) = alpha.sin_cos();
             let speed = black_box(speed2).sqrt();
-            sum += sa + ca + speed;
+            sum += alpha + speed;
+            // sin α, cos α: CasADi's C calls them; the generated kernel takes
+            // them as w/√(u²+w²), u/√(u²+w²) (codegen's trig_of_atan2).
+            if all_layers {
+                let (sa, ca) = alpha.sin_cos();
+                sum += sa + ca;
+            }
             // Atmosphere: temperature ratio and the layer's pressure law.
             let h = -x[11];
             let theta_ratio = 1.0 - 2.2557e-5 * h;

@@ -9,7 +9,8 @@
 //! with `BTreeMap`, so no hash-map iteration order can reach the output.
 //! Every pass of [`PIPELINE`] keeps the program's meaning bit for bit, for
 //! every input (the unit tests check this with a reference interpreter). The
-//! exceptions, [`INEXACT`] ([`trig_of_atan2`], [`reciprocal_division`]), run
+//! exceptions, [`INEXACT`] ([`trig_of_atan2`], [`tan_from_sin_cos`],
+//! [`reciprocal_division`]), run
 //! after them unless [`crate::Options::exact`] asks for CasADi's bits, and are
 //! tested against the exact pipeline to a stated tolerance instead.
 
@@ -20,6 +21,7 @@ mod constant_folding;
 pub(crate) mod dead_code;
 mod reciprocal_division;
 mod sin_cos;
+mod tan_from_sin_cos;
 mod trig_of_atan2;
 mod value_numbering;
 
@@ -49,7 +51,12 @@ pub(crate) fn optimize(graph: &Graph) -> Graph {
 /// The rewrites that may move the last bit, in order; each is followed by
 /// value numbering (a reciprocal or square the IR already had is shared) and
 /// dead-code removal.
-const INEXACT: &[Pass] = &[trig_of_atan2::run, reciprocal_division::run];
+const INEXACT: &[Pass] = &[
+    trig_of_atan2::run,
+    tan_from_sin_cos::run,
+    // Last, so that the divisions the others make share reciprocals too.
+    reciprocal_division::run,
+];
 
 /// [`optimize`], then, unless `exact`, the [`INEXACT`] rewrites.
 pub(crate) fn optimize_with(graph: &Graph, exact: bool) -> Graph {

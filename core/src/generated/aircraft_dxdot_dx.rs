@@ -401,7 +401,7 @@ pub const DXDOT_DX_COL_LABELS: [&str; 12] = [
 /// Reads `x` (state), `u` (controls: elevator, aileron, rudder, throttle) and `p` (mass, inertia, geometry, propulsion and aerodynamic derivatives); writes `dxdot_dx` (Jacobian of the state derivative with respect to the state).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 1161 — 746 mul, 176 add, 148 sub, 20 neg, 15 if_else_zero, 15 inv, 9 twice, 7 sq, 4 constpow, 4 div, 4 sqrt, 3 sin_cos, 2 lt, 2 not, 2 pow, 1 asin, 1 atan2, 1 exp, 1 tan.
+/// Operations: 1161 — 747 mul, 176 add, 148 sub, 20 neg, 15 if_else_zero, 15 inv, 9 twice, 7 sq, 4 constpow, 4 div, 4 sqrt, 3 sin_cos, 2 lt, 2 not, 2 pow, 1 asin, 1 atan2, 1 exp.
 ///
 /// IR instructions before optimization: 1336.
 ///
@@ -1362,10 +1362,10 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     let w875 = w873 + w874;
     let w876 = w373 * w875;
     let w877 = -w876;
-    let w878 = x_theta.tan();
-    let w879 = w157 * w878;
-    let w880 = T::one() / w91;
-    let w881 = w157 * w880;
+    let w878 = T::one() / w91;
+    let w879 = w90 * w878;
+    let w880 = w157 * w879;
+    let w881 = w157 * w878;
     let w882 = x_v * w130;
     let w883 = w209 * w882;
     let w884 = p_c_y_p * w782;
@@ -1414,9 +1414,9 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     let w927 = p_ixz * w904;
     let w928 = w926 + w927;
     let w929 = w373 * w928;
-    let w930 = w158 * w878;
+    let w930 = w158 * w879;
     let w931 = -w157;
-    let w932 = w158 * w880;
+    let w932 = w158 * w878;
     let w933 = p_g * w576;
     let w934 = w181 * w933;
     let w935 = w209 * w934;
@@ -1435,12 +1435,12 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     let w948 = x_q * w158;
     let w949 = x_r * w157;
     let w950 = w948 - w949;
-    let w951 = w878 * w950;
+    let w951 = w879 * w950;
     let w952 = x_q * w157;
     let w953 = x_r * w158;
     let w954 = w952 + w953;
     let w955 = -w954;
-    let w956 = w880 * w950;
+    let w956 = w878 * w950;
     let w957 = x_v * w773;
     let w958 = w570 - w569;
     let w959 = x_w * w958;
@@ -1478,8 +1478,8 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     let w991 = w91 * w91;
     let w992 = T::one() / w991;
     let w993 = w954 * w992;
-    let w994 = w880 * w954;
-    let w995 = w880 * w994;
+    let w994 = w878 * w954;
+    let w995 = w878 * w994;
     let w996 = w90 * w995;
     let w997 = w157 * w421;
     let w998 = x_v * w997;
@@ -1699,7 +1699,7 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     dxdot_dx[36] = w862;
     dxdot_dx[37] = w872;
     dxdot_dx[38] = w877;
-    dxdot_dx[39] = w879;
+    dxdot_dx[39] = w880;
     dxdot_dx[40] = w158;
     dxdot_dx[41] = w881;
     dxdot_dx[42] = w883;

@@ -508,7 +508,7 @@ pub const DXDOT_DU_COL_LABELS: [&str; 4] = ["de", "da", "dr", "dt"];
 /// Reads `x` (state), `u` (controls: elevator, aileron, rudder, throttle) and `p` (mass, inertia, geometry, propulsion and aerodynamic derivatives); writes `xdot` (state derivative), `dxdot_dx` (Jacobian of the state derivative with respect to the state) and `dxdot_du` (Jacobian of the state derivative with respect to the input).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 1278 — 833 mul, 191 add, 163 sub, 20 neg, 15 if_else_zero, 15 inv, 9 twice, 7 sq, 4 constpow, 4 div, 4 sqrt, 3 sin_cos, 2 lt, 2 not, 2 pow, 1 asin, 1 atan2, 1 exp, 1 tan.
+/// Operations: 1278 — 834 mul, 191 add, 163 sub, 20 neg, 15 if_else_zero, 15 inv, 9 twice, 7 sq, 4 constpow, 4 div, 4 sqrt, 3 sin_cos, 2 lt, 2 not, 2 pow, 1 asin, 1 atan2, 1 exp.
 ///
 /// IR instructions before optimization: 1486.
 ///
@@ -851,14 +851,14 @@ pub fn aircraft_fused<T: crate::Real>(
     let w254 = x_q * w110;
     let w255 = x_r * w111;
     let w256 = w254 + w255;
-    let w257 = x_theta.tan();
-    let w258 = w256 * w257;
-    let w259 = x_p + w258;
-    let w260 = x_q * w111;
-    let w261 = x_r * w110;
-    let w262 = w260 - w261;
-    let w263 = T::one() / w99;
-    let w264 = w256 * w263;
+    let w257 = T::one() / w99;
+    let w258 = w98 * w257;
+    let w259 = w256 * w258;
+    let w260 = x_p + w259;
+    let w261 = x_q * w111;
+    let w262 = x_r * w110;
+    let w263 = w261 - w262;
+    let w264 = w256 * w257;
     let (w265, w266) = x_psi.sin_cos();
     let w267 = w99 * w266;
     let w268 = x_u * w267;
@@ -1531,8 +1531,8 @@ pub fn aircraft_fused<T: crate::Real>(
     let w935 = w933 + w934;
     let w936 = w223 * w935;
     let w937 = -w936;
-    let w938 = w110 * w257;
-    let w939 = w110 * w263;
+    let w938 = w110 * w258;
+    let w939 = w110 * w257;
     let w940 = x_v * w67;
     let w941 = w139 * w940;
     let w942 = p_c_y_p * w849;
@@ -1581,9 +1581,9 @@ pub fn aircraft_fused<T: crate::Real>(
     let w985 = p_ixz * w962;
     let w986 = w984 + w985;
     let w987 = w223 * w986;
-    let w988 = w111 * w257;
+    let w988 = w111 * w258;
     let w989 = -w110;
-    let w990 = w111 * w263;
+    let w990 = w111 * w257;
     let w991 = w109 * w165;
     let w992 = w139 * w991;
     let w993 = -w992;
@@ -1598,9 +1598,9 @@ pub fn aircraft_fused<T: crate::Real>(
     let w1002 = p_c_m_alpha_dot * w1001;
     let w1003 = w225 * w1002;
     let w1004 = w248 * w1003;
-    let w1005 = w257 * w262;
+    let w1005 = w258 * w263;
     let w1006 = -w256;
-    let w1007 = w262 * w263;
+    let w1007 = w257 * w263;
     let w1008 = x_v * w277;
     let w1009 = w271 - w270;
     let w1010 = x_w * w1009;
@@ -1638,7 +1638,7 @@ pub fn aircraft_fused<T: crate::Real>(
     let w1042 = w99 * w99;
     let w1043 = T::one() / w1042;
     let w1044 = w256 * w1043;
-    let w1045 = w263 * w264;
+    let w1045 = w257 * w264;
     let w1046 = w98 * w1045;
     let w1047 = w110 * w267;
     let w1048 = x_v * w1047;
@@ -1892,8 +1892,8 @@ pub fn aircraft_fused<T: crate::Real>(
     xdot[3] = w224;
     xdot[4] = w249;
     xdot[5] = w253;
-    xdot[6] = w259;
-    xdot[7] = w262;
+    xdot[6] = w260;
+    xdot[7] = w263;
     xdot[8] = w264;
     xdot[9] = w279;
     xdot[10] = w292;

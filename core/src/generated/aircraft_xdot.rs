@@ -329,7 +329,7 @@ pub const XDOT_ROW_UNITS: [&str; 12] = [
 /// Reads `x` (state), `u` (controls: elevator, aileron, rudder, throttle) and `p` (mass, inertia, geometry, propulsion and aerodynamic derivatives); writes `xdot` (state derivative).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 295 — 162 mul, 53 add, 31 sub, 12 inv, 8 if_else_zero, 5 sq, 4 div, 3 sin_cos, 3 sqrt, 2 constpow, 2 lt, 2 neg, 2 not, 1 asin, 1 atan2, 1 exp, 1 pow, 1 tan, 1 twice.
+/// Operations: 295 — 163 mul, 53 add, 31 sub, 12 inv, 8 if_else_zero, 5 sq, 4 div, 3 sin_cos, 3 sqrt, 2 constpow, 2 lt, 2 neg, 2 not, 1 asin, 1 atan2, 1 exp, 1 pow, 1 twice.
 ///
 /// IR instructions before optimization: 374.
 ///
@@ -674,14 +674,14 @@ pub fn aircraft_xdot<T: crate::Real>(
     let w254 = x_q * w110;
     let w255 = x_r * w111;
     let w256 = w254 + w255;
-    let w257 = x_theta.tan();
-    let w258 = w256 * w257;
-    let w259 = x_p + w258;
-    let w260 = x_q * w111;
-    let w261 = x_r * w110;
-    let w262 = w260 - w261;
-    let w263 = T::one() / w99;
-    let w264 = w256 * w263;
+    let w257 = T::one() / w99;
+    let w258 = w98 * w257;
+    let w259 = w256 * w258;
+    let w260 = x_p + w259;
+    let w261 = x_q * w111;
+    let w262 = x_r * w110;
+    let w263 = w261 - w262;
+    let w264 = w256 * w257;
     let (w265, w266) = x_psi.sin_cos();
     let w267 = w99 * w266;
     let w268 = x_u * w267;
@@ -720,8 +720,8 @@ pub fn aircraft_xdot<T: crate::Real>(
     xdot[3] = w224;
     xdot[4] = w249;
     xdot[5] = w253;
-    xdot[6] = w259;
-    xdot[7] = w262;
+    xdot[6] = w260;
+    xdot[7] = w263;
     xdot[8] = w264;
     xdot[9] = w279;
     xdot[10] = w292;

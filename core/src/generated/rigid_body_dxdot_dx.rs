@@ -256,7 +256,7 @@ pub const DXDOT_DX_COL_LABELS: [&str; 12] = [
 /// Reads `x` (state), `u` (body-axis aerodynamic plus propulsive force and moment) and `p` (mass, gravity and inertia (left/right symmetry: Ixy = Iyz = 0)); writes `dxdot_dx` (Jacobian of the state derivative with respect to the state).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 160 — 92 mul, 23 sub, 20 neg, 15 add, 4 inv, 3 sin_cos, 2 sq, 1 tan.
+/// Operations: 160 — 93 mul, 23 sub, 20 neg, 15 add, 4 inv, 3 sin_cos, 2 sq.
 ///
 /// IR instructions before optimization: 249.
 #[inline]
@@ -349,10 +349,10 @@ pub fn rigid_body_dxdot_dx<T: crate::Real>(
     let w69 = w67 + w68;
     let w70 = w39 * w69;
     let w71 = -w70;
-    let w72 = x_theta.tan();
-    let w73 = w9 * w72;
-    let w74 = T::one() / w2;
-    let w75 = w9 * w74;
+    let w72 = T::one() / w2;
+    let w73 = w1 * w72;
+    let w74 = w9 * w73;
+    let w75 = w9 * w72;
     let w76 = -x_u;
     let w77 = x_q * p_iz;
     let w78 = w77 - w31;
@@ -370,21 +370,21 @@ pub fn rigid_body_dxdot_dx<T: crate::Real>(
     let w90 = w88 + w89;
     let w91 = w39 * w90;
     let w92 = -w91;
-    let w93 = w10 * w72;
+    let w93 = w10 * w73;
     let w94 = -w9;
-    let w95 = w10 * w74;
+    let w95 = w10 * w72;
     let w96 = w27 * p_g;
     let w97 = w19 * p_g;
     let w98 = -w97;
     let w99 = x_q * w10;
     let w100 = x_r * w9;
     let w101 = w99 - w100;
-    let w102 = w72 * w101;
+    let w102 = w73 * w101;
     let w103 = x_q * w9;
     let w104 = x_r * w10;
     let w105 = w103 + w104;
     let w106 = -w105;
-    let w107 = w74 * w101;
+    let w107 = w72 * w101;
     let w108 = w23 * x_v;
     let w109 = w13 - w12;
     let w110 = x_w * w109;
@@ -406,8 +406,8 @@ pub fn rigid_body_dxdot_dx<T: crate::Real>(
     let w126 = w2 * w2;
     let w127 = T::one() / w126;
     let w128 = w105 * w127;
-    let w129 = w74 * w105;
-    let w130 = w74 * w129;
+    let w129 = w72 * w105;
+    let w130 = w72 * w129;
     let w131 = w1 * w130;
     let w132 = w5 * w9;
     let w133 = x_v * w132;
@@ -465,7 +465,7 @@ pub fn rigid_body_dxdot_dx<T: crate::Real>(
     dxdot_dx[22] = x_u;
     dxdot_dx[23] = w66;
     dxdot_dx[24] = w71;
-    dxdot_dx[25] = w73;
+    dxdot_dx[25] = w74;
     dxdot_dx[26] = w10;
     dxdot_dx[27] = w75;
     dxdot_dx[28] = x_v;

@@ -367,7 +367,7 @@ pub const DXDOT_DU_COL_LABELS: [&str; 6] = ["X", "Y", "Z", "L", "M", "N"];
 /// Reads `x` (state), `u` (body-axis aerodynamic plus propulsive force and moment) and `p` (mass, gravity and full inertia tensor); writes `xdot` (state derivative), `dxdot_dx` (Jacobian of the state derivative with respect to the state) and `dxdot_du` (Jacobian of the state derivative with respect to the input).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 307 — 177 mul, 48 add, 47 sub, 23 neg, 5 inv, 3 sin_cos, 3 sq, 1 tan.
+/// Operations: 307 — 178 mul, 48 add, 47 sub, 23 neg, 5 inv, 3 sin_cos, 3 sq.
 ///
 /// IR instructions before optimization: 448.
 #[inline]
@@ -491,14 +491,14 @@ pub fn rigid_body_full_tensor_fused<T: crate::Real>(
     let w88 = x_q * w11;
     let w89 = x_r * w12;
     let w90 = w88 + w89;
-    let w91 = x_theta.tan();
-    let w92 = w90 * w91;
-    let w93 = x_p + w92;
-    let w94 = x_q * w12;
-    let w95 = x_r * w11;
-    let w96 = w94 - w95;
-    let w97 = T::one() / w3;
-    let w98 = w90 * w97;
+    let w91 = T::one() / w3;
+    let w92 = w2 * w91;
+    let w93 = w90 * w92;
+    let w94 = x_p + w93;
+    let w95 = x_q * w12;
+    let w96 = x_r * w11;
+    let w97 = w95 - w96;
+    let w98 = w90 * w91;
     let (w99, w100) = x_psi.sin_cos();
     let w101 = w3 * w100;
     let w102 = x_u * w101;
@@ -598,8 +598,8 @@ pub fn rigid_body_full_tensor_fused<T: crate::Real>(
     let w196 = w29 * w195;
     let w197 = -w196;
     let w198 = -w193;
-    let w199 = w11 * w91;
-    let w200 = w11 * w97;
+    let w199 = w11 * w92;
+    let w200 = w11 * w91;
     let w201 = -x_u;
     let w202 = x_q * p_iz;
     let w203 = w42 - w41;
@@ -630,13 +630,13 @@ pub fn rigid_body_full_tensor_fused<T: crate::Real>(
     let w228 = w29 * w227;
     let w229 = -w228;
     let w230 = -w225;
-    let w231 = w12 * w91;
+    let w231 = w12 * w92;
     let w232 = -w11;
-    let w233 = w12 * w97;
+    let w233 = w12 * w91;
     let w234 = -w14;
-    let w235 = w91 * w96;
+    let w235 = w92 * w97;
     let w236 = -w90;
-    let w237 = w96 * w97;
+    let w237 = w91 * w97;
     let w238 = x_v * w111;
     let w239 = w105 - w104;
     let w240 = x_w * w239;
@@ -658,7 +658,7 @@ pub fn rigid_body_full_tensor_fused<T: crate::Real>(
     let w256 = w3 * w3;
     let w257 = T::one() / w256;
     let w258 = w90 * w257;
-    let w259 = w97 * w98;
+    let w259 = w91 * w98;
     let w260 = w2 * w259;
     let w261 = w11 * w101;
     let w262 = x_v * w261;
@@ -715,8 +715,8 @@ pub fn rigid_body_full_tensor_fused<T: crate::Real>(
     xdot[3] = w78;
     xdot[4] = w87;
     xdot[5] = w84;
-    xdot[6] = w93;
-    xdot[7] = w96;
+    xdot[6] = w94;
+    xdot[7] = w97;
     xdot[8] = w98;
     xdot[9] = w113;
     xdot[10] = w126;

@@ -211,7 +211,7 @@ pub const XDOT_ROW_UNITS: [&str; 12] = [
 /// Reads `x` (state), `u` (body-axis aerodynamic plus propulsive force and moment) and `p` (mass, gravity and full inertia tensor); writes `xdot` (state derivative).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 129 — 75 mul, 25 sub, 19 add, 4 inv, 3 sin_cos, 2 sq, 1 tan.
+/// Operations: 129 — 76 mul, 25 sub, 19 add, 4 inv, 3 sin_cos, 2 sq.
 ///
 /// IR instructions before optimization: 166.
 #[inline]
@@ -333,14 +333,14 @@ pub fn rigid_body_full_tensor_xdot<T: crate::Real>(
     let w88 = x_q * w11;
     let w89 = x_r * w12;
     let w90 = w88 + w89;
-    let w91 = x_theta.tan();
-    let w92 = w90 * w91;
-    let w93 = x_p + w92;
-    let w94 = x_q * w12;
-    let w95 = x_r * w11;
-    let w96 = w94 - w95;
-    let w97 = T::one() / w3;
-    let w98 = w90 * w97;
+    let w91 = T::one() / w3;
+    let w92 = w2 * w91;
+    let w93 = w90 * w92;
+    let w94 = x_p + w93;
+    let w95 = x_q * w12;
+    let w96 = x_r * w11;
+    let w97 = w95 - w96;
+    let w98 = w90 * w91;
     let (w99, w100) = x_psi.sin_cos();
     let w101 = w3 * w100;
     let w102 = x_u * w101;
@@ -379,8 +379,8 @@ pub fn rigid_body_full_tensor_xdot<T: crate::Real>(
     xdot[3] = w78;
     xdot[4] = w87;
     xdot[5] = w84;
-    xdot[6] = w93;
-    xdot[7] = w96;
+    xdot[6] = w94;
+    xdot[7] = w97;
     xdot[8] = w98;
     xdot[9] = w113;
     xdot[10] = w126;

@@ -358,7 +358,7 @@ pub const DXDOT_DU_COL_LABELS: [&str; 6] = ["X", "Y", "Z", "L", "M", "N"];
 /// Reads `x` (state), `u` (body-axis aerodynamic plus propulsive force and moment) and `p` (mass, gravity and inertia (left/right symmetry: Ixy = Iyz = 0)); writes `xdot` (state derivative), `dxdot_dx` (Jacobian of the state derivative with respect to the state) and `dxdot_du` (Jacobian of the state derivative with respect to the input).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 213 — 123 mul, 37 sub, 22 add, 20 neg, 5 inv, 3 sin_cos, 2 sq, 1 tan.
+/// Operations: 213 — 124 mul, 37 sub, 22 add, 20 neg, 5 inv, 3 sin_cos, 2 sq.
 ///
 /// IR instructions before optimization: 340.
 #[inline]
@@ -453,14 +453,14 @@ pub fn rigid_body_fused<T: crate::Real>(
     let w61 = x_q * w11;
     let w62 = x_r * w12;
     let w63 = w61 + w62;
-    let w64 = x_theta.tan();
-    let w65 = w63 * w64;
-    let w66 = x_p + w65;
-    let w67 = x_q * w12;
-    let w68 = x_r * w11;
-    let w69 = w67 - w68;
-    let w70 = T::one() / w3;
-    let w71 = w63 * w70;
+    let w64 = T::one() / w3;
+    let w65 = w2 * w64;
+    let w66 = w63 * w65;
+    let w67 = x_p + w66;
+    let w68 = x_q * w12;
+    let w69 = x_r * w11;
+    let w70 = w68 - w69;
+    let w71 = w63 * w64;
     let (w72, w73) = x_psi.sin_cos();
     let w74 = w3 * w73;
     let w75 = x_u * w74;
@@ -529,8 +529,8 @@ pub fn rigid_body_fused<T: crate::Real>(
     let w138 = w136 + w137;
     let w139 = w49 * w138;
     let w140 = -w139;
-    let w141 = w11 * w64;
-    let w142 = w11 * w70;
+    let w141 = w11 * w65;
+    let w142 = w11 * w64;
     let w143 = -x_u;
     let w144 = x_q * p_iz;
     let w145 = w144 - w32;
@@ -548,13 +548,13 @@ pub fn rigid_body_fused<T: crate::Real>(
     let w157 = w155 + w156;
     let w158 = w49 * w157;
     let w159 = -w158;
-    let w160 = w12 * w64;
+    let w160 = w12 * w65;
     let w161 = -w11;
-    let w162 = w12 * w70;
+    let w162 = w12 * w64;
     let w163 = -w14;
-    let w164 = w64 * w69;
+    let w164 = w65 * w70;
     let w165 = -w63;
-    let w166 = w69 * w70;
+    let w166 = w64 * w70;
     let w167 = x_v * w84;
     let w168 = w78 - w77;
     let w169 = x_w * w168;
@@ -576,7 +576,7 @@ pub fn rigid_body_fused<T: crate::Real>(
     let w185 = w3 * w3;
     let w186 = T::one() / w185;
     let w187 = w63 * w186;
-    let w188 = w70 * w71;
+    let w188 = w64 * w71;
     let w189 = w2 * w188;
     let w190 = w11 * w74;
     let w191 = x_v * w190;
@@ -610,8 +610,8 @@ pub fn rigid_body_fused<T: crate::Real>(
     xdot[3] = w50;
     xdot[4] = w56;
     xdot[5] = w60;
-    xdot[6] = w66;
-    xdot[7] = w69;
+    xdot[6] = w67;
+    xdot[7] = w70;
     xdot[8] = w71;
     xdot[9] = w86;
     xdot[10] = w99;

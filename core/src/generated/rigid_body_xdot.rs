@@ -207,7 +207,7 @@ pub const XDOT_ROW_UNITS: [&str; 12] = [
 /// Reads `x` (state), `u` (body-axis aerodynamic plus propulsive force and moment) and `p` (mass, gravity and inertia (left/right symmetry: Ixy = Iyz = 0)); writes `xdot` (state derivative).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 102 — 60 mul, 20 sub, 13 add, 4 inv, 3 sin_cos, 1 sq, 1 tan.
+/// Operations: 102 — 61 mul, 20 sub, 13 add, 4 inv, 3 sin_cos, 1 sq.
 ///
 /// IR instructions before optimization: 134.
 #[inline]
@@ -300,14 +300,14 @@ pub fn rigid_body_xdot<T: crate::Real>(
     let w61 = x_q * w11;
     let w62 = x_r * w12;
     let w63 = w61 + w62;
-    let w64 = x_theta.tan();
-    let w65 = w63 * w64;
-    let w66 = x_p + w65;
-    let w67 = x_q * w12;
-    let w68 = x_r * w11;
-    let w69 = w67 - w68;
-    let w70 = T::one() / w3;
-    let w71 = w63 * w70;
+    let w64 = T::one() / w3;
+    let w65 = w2 * w64;
+    let w66 = w63 * w65;
+    let w67 = x_p + w66;
+    let w68 = x_q * w12;
+    let w69 = x_r * w11;
+    let w70 = w68 - w69;
+    let w71 = w63 * w64;
     let (w72, w73) = x_psi.sin_cos();
     let w74 = w3 * w73;
     let w75 = x_u * w74;
@@ -346,8 +346,8 @@ pub fn rigid_body_xdot<T: crate::Real>(
     xdot[3] = w50;
     xdot[4] = w56;
     xdot[5] = w60;
-    xdot[6] = w66;
-    xdot[7] = w69;
+    xdot[6] = w67;
+    xdot[7] = w70;
     xdot[8] = w71;
     xdot[9] = w86;
     xdot[10] = w99;
