@@ -1,0 +1,174 @@
+//! Bad scenario files, shared by the library test
+//! (`tests/tests/simulate_scenarios.rs`) and the real binary's
+//! (`cli/tests/bad_scenarios.rs`): a valid base file and edits that each
+//! break one thing.
+
+use flightgen::aircraft::AircraftFileErrorKind as Kind;
+
+/// A valid scenario: a rigid body given a pitch doublet.
+pub const BODY: &str = r#"kind = "scenario"
+name = "test body"
+duration = 1.0
+output_interval = 0.1
+
+[vehicle]
+rigid_body = { mass = 1.0, g = 9.80665, ix = 1.0, iy = 2.0, iz = 2.5, ixz = 0.0 }
+
+[initial]
+state = { u = 0.0, v = 0.0, w = 0.0, p = 0.0, q = 0.0, r = 0.0, phi = 0.0, theta = 0.0, psi = 0.0, x_n = 0.0, y_e = 0.0, z_d = 0.0 }
+
+[[input]]
+channel = "M"
+shape = "doublet"
+start = 0.2
+width = 0.1
+amplitude = 1.0
+
+[integrator]
+method = "rk4"
+step = 0.01
+"#;
+
+/// (what to replace, with what, expected field, kind, expected line).
+pub const CASES: &[(&str, &str, &str, Kind, Option<usize>)] = &[
+    (
+        "duration = 1.0",
+        "duration = -1.0",
+        "duration",
+        Kind::NotPositive,
+        Some(3),
+    ),
+    (
+        "output_interval = 0.1",
+        "output_interval = 0.3",
+        "output_interval",
+        Kind::InvalidValue,
+        Some(4),
+    ),
+    (
+        "output_interval = 0.1",
+        "output_intervall = 0.1",
+        "output_intervall",
+        Kind::UnknownField,
+        Some(4),
+    ),
+    (
+        "mass = 1.0",
+        "mass = 0.0",
+        "vehicle.rigid_body.mass",
+        Kind::NotPositive,
+        Some(7),
+    ),
+    (
+        "iz = 2.5",
+        "iz = 3.5",
+        "vehicle.rigid_body.iz",
+        Kind::InertiaTriangle,
+        Some(7),
+    ),
+    (
+        "theta = 0.0",
+        "theta = 1.5699",
+        "initial.state.theta",
+        Kind::InvalidValue,
+        Some(10),
+    ),
+    (
+        "p = 0.0, ",
+        "",
+        "initial.state.p",
+        Kind::MissingField,
+        Some(10),
+    ),
+    (
+        "channel = \"M\"",
+        "channel = \"de\"",
+        "input[0].channel",
+        Kind::InvalidValue,
+        Some(13),
+    ),
+    (
+        "shape = \"doublet\"",
+        "shape = \"ramp\"",
+        "input.shape",
+        Kind::InvalidValue,
+        Some(14),
+    ),
+    (
+        "width = 0.1\n",
+        "",
+        "input[0].width",
+        Kind::MissingField,
+        Some(12),
+    ),
+    (
+        "width = 0.1",
+        "width = 0.0",
+        "input[0].width",
+        Kind::NotPositive,
+        Some(16),
+    ),
+    (
+        "start = 0.2",
+        "start = 1.5",
+        "input[0].start",
+        Kind::InvalidValue,
+        Some(15),
+    ),
+    (
+        "step = 0.01",
+        "step = 0.5",
+        "integrator.step",
+        Kind::InvalidValue,
+        Some(21),
+    ),
+    (
+        "step = 0.01",
+        "rtol = 1e-9",
+        "integrator.step",
+        Kind::MissingField,
+        Some(19),
+    ),
+    (
+        "kind = \"scenario\"",
+        "kind = \"coefficients\"",
+        "kind",
+        Kind::WrongFileKind,
+        Some(1),
+    ),
+    (
+        "duration = 1.0",
+        "duration = 0.0",
+        "duration",
+        Kind::NotPositive,
+        Some(3),
+    ),
+    (
+        "step = 0.01",
+        "step = 0.0",
+        "integrator.step",
+        Kind::NotPositive,
+        Some(21),
+    ),
+    (
+        "step = 0.01",
+        "step = -0.01",
+        "integrator.step",
+        Kind::NotPositive,
+        Some(21),
+    ),
+    (
+        "duration = 1.0",
+        "duration = \"long\"",
+        "duration",
+        Kind::WrongType,
+        Some(3),
+    ),
+    (
+        "rigid_body = {",
+        "rocket = {",
+        "vehicle.rocket",
+        Kind::UnknownField,
+        Some(7),
+    ),
+];
