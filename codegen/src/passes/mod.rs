@@ -246,20 +246,7 @@ mod tests {
             let optimized = optimize(&graph);
             let mut state = 0x9e37_79b9_7f4a_7c15_u64;
             for _ in 0..20 {
-                let inputs: Vec<Vec<f64>> = ir
-                    .inputs
-                    .iter()
-                    .map(|input| {
-                        (0..input.sparsity.nnz())
-                            .map(|_| {
-                                state = state
-                                    .wrapping_mul(6_364_136_223_846_793_005)
-                                    .wrapping_add(1);
-                                0.1 + 2.0 * (state >> 11) as f64 / (1u64 << 53) as f64
-                            })
-                            .collect()
-                    })
-                    .collect();
+                let inputs = sample_inputs(&ir, &mut state);
                 let (expected, actual) = (evaluate(&graph, &inputs), evaluate(&optimized, &inputs));
                 for (a, b) in expected.iter().flatten().zip(actual.iter().flatten()) {
                     assert!(
