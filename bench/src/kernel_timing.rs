@@ -1,0 +1,272 @@
+//! The kernels, timed side by side: the generated Rust, CasADi's own C, the
+//! hand-written reference and the floor, interleaved on the same perturbed
+//! samples after every implementation has been checked to agree.
+
+#[cfg(casadi_c)]
+use crate::casadi_c;
+use crate::cases::{self, Buffer, Family, Kernel, Sample, KERNELS};
+use crate::harness::{self, Candidate, Plan};
+use std::hint::black_box;
+
+/// Agreement tolerance between implementations: |a − b| ≤ TOL·max(1, |b|).
+pub const TOL: f64 = 1e-12;
+/// Samples per kernel.
+const SAMPLES: usize = 64;
+
+/// Perturbed states, not trim: rigid body anywhere in a wide envelope; the
+/// aircraft around the 747's cruise (236 m/s, 12,192 m: the isothermal
+/// layer), every state perturbed.
+pub fn samples(family: Family, params: &[f64; 44], rng: &mut fastrand::Rng) -> Vec<Sample> {
+    let mut range = |low: f64, high: f64| low + (high - low) * rng.f64();
+    (0..SAMPLES)
+        .map(|_| match family {
+            Family::RigidBody => Sample {
+                x: [
+                    range(100.0, 250.0),
+                    range(-20.0, 20.0),
+                    range(-30.0, 30.0),
+                    range(-1.0, 1.0),
+                    range(-1.0, 1.0),
+                    range(-1.0, 1.0),
+                    range(-1.2, 1.2),
+                    range(-1.0, 1.0),
+                    range(-3.1, 3.1),
+                    range(-1e4, 1e4),
+                    range(-1e4, 1e4),
+                    range(-1.2e4, -100.0),
+                ],
+                u: vec![
+                    range(-2e5, 2e5),
+                    range(-5e4, 5e4),
+                    range(-3e6, 0.0),
+                    range(-1e6, 1e6),
+                    range(-1e6, 1e6),
+                    range(-1e6, 1e6),
+                ],
+                p: vec![288_773.0, 9.80665, 2.4676e7, 4.4878e7, 6.7384e7, 1.3151e6],
+            },
+            Family::Aircraft => {
+                let speed = range(200.0, 260.0);
+                let (alpha, beta) = (range(0.0, 0.12), range(-0.05, 0.05));
+                Sample {
+                    x: [
+                        speed * alpha.cos() * beta.cos(),
+                        speed * beta.sin(),
+                        speed * alpha.sin() * beta.cos(),
+                        range(-0.1, 0.1),
+                        range(-0.05, 0.05),
+                        range(-0.05, 0.05),
+                        range(-0.4, 0.4),
+                        alpha + range(-0.1, 0.1),
+                        range(-3.1, 3.1),
+                        range(-1e4, 1e4),
+                        range(-1e4, 1e4),
+                        -range(11_300.0, 13_000.0),
+                    ],
+                    u: vec![
+                        range(-0.1, 0.05),
+                        range(-0.05, 0.05),
+                        range(-0.05, 0.05),
+                        range(0.2, 0.8),
+                    ],
+                    p: params.to_vec(),
+                }
+            }
+        })
+        .collect()
+}
+
+pub fn worst_error(expected: &[f64], actual: &[f64]) -> f64 {
+    expected
+        .iter()
+        .zip(actual)
+        .map(|(b, a)| {
+            if a.to_bits() == b.to_bits() {
+                0.0
+            } else {
+                (a - b).abs() / b.abs().max(1.0)
+            }
+        })
+        .fold(0.0, f64::max)
+}
+
+pub fn agree(what: &str, kernel: &Kernel, expected: &[Vec<f64>], actual: &[Vec<f64>]) -> f64 {
+    let worst = expected
+        .iter()
+        .zip(actual)
+        .map(|(e, a)| worst_error(e, a))
+        .fold(0.0, f64::max);
+    assert!(
+        worst <= TOL,
+        "{}: {what} disagrees with the generated kernel: relative error {worst:e} > {TOL:e}",
+        kernel.name
+    );
+    worst
+}
+
+#[derive(Default)]
+pub struct KernelRow {
+    pub generated: f64,
+    pub casadi_c: Option<f64>,
+    pub reference: Option<f64>,
+    pub python: Option<f64>,
+    pub floor: f64,
+    pub floor_all_layers: f64,
+    pub error_c: Option<f64>,
+    pub error_reference: Option<f64>,
+    pub error_python: Option<f64>,
+}
+
+/// Every kernel of [`KERNELS`], timed on the samples of its family; also
+/// returns each kernel's generated outputs, for the comparison with Python.
+pub fn time_all(
+    plan: Plan,
+    rigid_samples: &[Sample],
+    aircraft_samples: &[Sample],
+) -> (Vec<KernelRow>, Vec<Vec<Vec<f64>>>) {
+    let mut rows = Vec::new();
+    let mut generated_outputs = Vec::new();
+    for kernel in KERNELS {
+        let samples = match kernel.family {
+            Family::RigidBody => rigid_samples,
+            Family::Aircraft => aircraft_samples,
+        };
+        let mut row = KernelRow::default();
+        generated_outputs.push(bench_kernel(kernel, samples, plan, &mut row));
+        rows.push(row);
+        eprintln!("  timed {}", kernel.name);
+    }
+    (rows, generated_outputs)
+}
+
+fn bench_kernel(
+    kernel: &Kernel,
+    samples: &[Sample],
+    plan: Plan,
+    row: &mut KernelRow,
+) -> Vec<Vec<f64>> {
+    let n = kernel.total_outputs();
+    let evaluate = |f: &dyn Fn(&Sample, &mut Buffer)| -> Vec<Vec<f64>> {
+        samples
+            .iter()
+            .map(|s| {
+                let mut b = [f64::NAN; 128];
+                f(s, &mut b);
+                b[..n].to_vec()
+            })
+            .collect()
+    };
+    let generated = evaluate(&|s, b| cases::generated(kernel, s, b));
+    if cases::reference(kernel, &samples[0], &mut [0.0; 128]) {
+        let reference = evaluate(&|s, b| {
+            cases::reference(kernel, s, b);
+        });
+        row.error_reference = Some(agree("the reference", kernel, &generated, &reference));
+    }
+    #[cfg(casadi_c)]
+    let c_function = {
+        let function =
+            casadi_c::lookup(kernel.name).expect("C generated for every benchmarked kernel");
+        let mut workspace = casadi_c::Workspace::new();
+        function.check(3, kernel.outputs.len(), &workspace);
+        let c = evaluate(&|s, b| call_c(&function, kernel, s, b, &mut casadi_c::Workspace::new()));
+        row.error_c = Some(agree("CasADi's C", kernel, &generated, &c));
+        black_box(&mut workspace);
+        function
+    };
+
+    let cycle = |calls: usize, f: &mut dyn FnMut(&Sample)| {
+        for k in 0..calls {
+            f(black_box(&samples[k % samples.len()]));
+        }
+    };
+    let mut buffer = [0.0; 128];
+    let mut reference_buffer = [0.0; 128];
+    #[cfg(casadi_c)]
+    let mut c_buffer = [0.0; 128];
+    #[cfg(casadi_c)]
+    let mut workspace = casadi_c::Workspace::new();
+    let mut candidates = vec![
+        Candidate {
+            label: "generated",
+            run: Box::new(|calls| {
+                cycle(calls, &mut |s| {
+                    cases::generated(kernel, s, &mut buffer);
+                    black_box(&mut buffer);
+                })
+            }),
+        },
+        Candidate {
+            label: "floor",
+            run: Box::new(|calls| {
+                cycle(calls, &mut |s| {
+                    black_box(cases::floor(kernel, s, false));
+                })
+            }),
+        },
+        Candidate {
+            label: "floor_all_layers",
+            run: Box::new(|calls| {
+                cycle(calls, &mut |s| {
+                    black_box(cases::floor(kernel, s, true));
+                })
+            }),
+        },
+    ];
+    if row.error_reference.is_some() {
+        candidates.push(Candidate {
+            label: "reference",
+            run: Box::new(|calls| {
+                cycle(calls, &mut |s| {
+                    cases::reference(kernel, s, &mut reference_buffer);
+                    black_box(&mut reference_buffer);
+                })
+            }),
+        });
+    }
+    #[cfg(casadi_c)]
+    candidates.push(Candidate {
+        label: "casadi_c",
+        run: Box::new(|calls| {
+            cycle(calls, &mut |s| {
+                call_c(&c_function, kernel, s, &mut c_buffer, &mut workspace);
+                black_box(&mut c_buffer);
+            })
+        }),
+    });
+    let labels: Vec<&str> = candidates.iter().map(|c| c.label).collect();
+    let figures = harness::measure(plan, &mut candidates);
+    for (label, ns) in labels.into_iter().zip(figures) {
+        match label {
+            "generated" => row.generated = ns,
+            "floor" => row.floor = ns,
+            "floor_all_layers" => row.floor_all_layers = ns,
+            "reference" => row.reference = Some(ns),
+            "casadi_c" => row.casadi_c = Some(ns),
+            _ => unreachable!(),
+        }
+    }
+    generated
+}
+
+#[cfg(casadi_c)]
+#[inline(always)]
+fn call_c(
+    function: &casadi_c::CFunction,
+    kernel: &Kernel,
+    s: &Sample,
+    b: &mut Buffer,
+    w: &mut casadi_c::Workspace,
+) {
+    let (first, rest) = b.split_at_mut(kernel.outputs[0]);
+    if kernel.outputs.len() == 1 {
+        function.call(&[&s.x, &s.u, &s.p], &mut [first], w);
+    } else {
+        let (second, rest) = rest.split_at_mut(kernel.outputs[1]);
+        function.call(
+            &[&s.x, &s.u, &s.p],
+            &mut [first, second, &mut rest[..kernel.outputs[2]]],
+            w,
+        );
+    }
+}
