@@ -16,7 +16,7 @@ mod sweep;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use clap::{Args, Parser, Subcommand, ValueEnum};
+use clap::{Args, CommandFactory, FromArgMatches, Parser, Subcommand, ValueEnum};
 
 #[derive(Parser)]
 #[command(
@@ -85,13 +85,13 @@ pub struct SweepArgs {
     /// Aircraft file (TOML, coefficient form).
     aircraft: PathBuf,
     /// True airspeeds, m/s: FIRST:LAST:COUNT, evenly spaced, inclusive.
-    #[arg(long, value_name = "A:B:N", value_parser = sweep::parse_range)]
+    #[arg(long, value_name = "A:B:N", value_parser = sweep::parse_range, allow_hyphen_values = true)]
     speed: sweep::Range,
-    /// Altitudes, m: FIRST:LAST:COUNT, evenly spaced, inclusive.
-    #[arg(long, value_name = "A:B:N", value_parser = sweep::parse_range)]
+    /// Altitudes, m: FIRST:LAST:COUNT, evenly spaced, inclusive (e.g. -300:0:4).
+    #[arg(long, value_name = "A:B:N", value_parser = sweep::parse_range, allow_hyphen_values = true)]
     altitude: sweep::Range,
-    /// Flight-path angle, degrees (climb positive); default: the file's.
-    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    /// Flight-path angle, degrees (climb positive, e.g. -3); default: the file's flight condition.
+    #[arg(long, value_name = "DEG")]
     gamma: Option<f64>,
     /// Write one row per grid point and mode as CSV to PATH.
     #[arg(long, value_name = "PATH")]
@@ -110,13 +110,15 @@ pub struct SweepArgs {
 struct ConditionArgs {
     /// Aircraft file (TOML): coefficient form, or a derivative table for `modes`.
     aircraft: PathBuf,
-    /// True airspeed, m/s.
+    /// True airspeed, m/s. Default: the file's flight condition (a Mach
+    /// condition keeps its Mach number at a new --altitude).
     #[arg(long, value_name = "M_S")]
     speed: Option<f64>,
-    /// Altitude, m.
+    /// Altitude, m. Default: the file's flight condition.
     #[arg(long, value_name = "M")]
     altitude: Option<f64>,
-    /// Flight-path angle, degrees (climb positive).
+    /// Flight-path angle, degrees (climb positive, e.g. -3). Default: the
+    /// file's flight condition.
     #[arg(long, value_name = "DEG")]
     gamma: Option<f64>,
     /// Print JSON instead of a table.
@@ -138,8 +140,26 @@ pub enum Failure {
     Analysis(String),
 }
 
+/// The command line, with one rule for every option of every subcommand
+/// that takes a value: a negative number is a value (`--gamma -2`), not an
+/// unknown option. Applied here, once, so an option added later gets it too.
+fn command() -> clap::Command {
+    Cli::command().mut_subcommands(|subcommand| {
+        subcommand.mut_args(|arg| {
+            if !arg.is_positional() && arg.get_action().takes_values() {
+                arg.allow_negative_numbers(true)
+            } else {
+                arg
+            }
+        })
+    })
+}
+
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::from_arg_matches(&command().get_matches()) {
+        Ok(cli) => cli,
+        Err(error) => error.exit(),
+    };
     let result = match &cli.command {
         Command::Trim(args) => report::trim(args),
         Command::Linearize { condition, axes } => report::linearize(condition, *axes),

@@ -210,3 +210,54 @@ fn an_invalid_aircraft_file_is_named_in_the_error() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn negative_numbers_are_values_for_every_numeric_option() {
+    // Written the ordinary way, `--gamma -2` is the number −2, not an option.
+    let descent = stdout_json(&flightgen(&["trim", B747, "--gamma", "-2", "--json"]));
+    assert!((descent["gamma_rad"].as_f64().unwrap() + 2f64.to_radians()).abs() < 1e-15);
+    // Below sea level is inside the atmosphere model.
+    let low = stdout_json(&flightgen(&[
+        "trim",
+        B747,
+        "--altitude",
+        "-300",
+        "--speed",
+        "150",
+        "--json",
+    ]));
+    assert_eq!(low["altitude_m"], -300.0);
+    for command in ["linearize", "modes"] {
+        let output = flightgen(&[command, B747, "--gamma", "-1.5", "--json"]);
+        assert!(output.status.success(), "{command}: {}", stderr(&output));
+    }
+    // A negative speed reaches the library's check (exit 2, says why), not
+    // clap's "unexpected argument".
+    let backwards = flightgen(&["trim", B747, "--speed", "-5"]);
+    assert_eq!(backwards.status.code(), Some(2));
+    assert!(
+        stderr(&backwards).contains("not positive") && !stderr(&backwards).contains("unexpected"),
+        "{}",
+        stderr(&backwards)
+    );
+    // Sweep ranges and its γ: a range may start below zero.
+    let sweep = stdout_json(&flightgen(&[
+        "sweep",
+        B747,
+        "--speed",
+        "150:160:2",
+        "--altitude",
+        "-300:0:2",
+        "--gamma",
+        "-1",
+        "--json",
+    ]));
+    assert!((sweep["gamma_rad"].as_f64().unwrap() + 1f64.to_radians()).abs() < 1e-15);
+    let altitudes: Vec<f64> = sweep["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["altitude"].as_f64().unwrap())
+        .collect();
+    assert!(altitudes.contains(&-300.0), "{altitudes:?}");
+}
