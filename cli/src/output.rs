@@ -14,23 +14,43 @@ fn directory_of(path: &Path) -> &Path {
     }
 }
 
-fn write_failure(path: &Path, error: impl std::fmt::Display) -> Failure {
+/// The error names the destination the user gave, never the temporary file
+/// (whose name tempfile's errors carry): the kind of failure, in words, or
+/// the missing directory.
+fn write_failure(path: &Path, error: &std::io::Error) -> Failure {
+    let directory = directory_of(path);
+    if path.is_dir() {
+        return Failure::Input(format!(
+            "cannot write {}: it is a directory. Fix: name a file, e.g. {}",
+            path.display(),
+            path.join("out").display()
+        ));
+    }
+    if !directory.is_dir() {
+        return Failure::Input(format!(
+            "cannot write {}: the directory {} does not exist. Fix: create it, or give a path in an existing directory",
+            path.display(),
+            directory.display()
+        ));
+    }
     Failure::Input(format!(
-        "cannot write {}: {error}. Fix: check that the directory exists and is writable",
-        path.display()
+        "cannot write {}: {}. Fix: check that {} is writable",
+        path.display(),
+        std::io::Error::from(error.kind()),
+        directory.display()
     ))
 }
 
 /// Writes `contents` to `path` atomically.
 pub fn write_atomically(path: &Path, contents: &[u8]) -> Result<(), Failure> {
     let mut file =
-        tempfile::NamedTempFile::new_in(directory_of(path)).map_err(|e| write_failure(path, e))?;
+        tempfile::NamedTempFile::new_in(directory_of(path)).map_err(|e| write_failure(path, &e))?;
     file.write_all(contents)
         .and_then(|()| file.flush())
-        .map_err(|e| write_failure(path, e))?;
+        .map_err(|e| write_failure(path, &e))?;
     readable(file.as_file());
     file.persist(path)
-        .map_err(|e| write_failure(path, e.error))?;
+        .map_err(|e| write_failure(path, &e.error))?;
     Ok(())
 }
 
@@ -57,10 +77,10 @@ pub fn write_png_atomically(
         .prefix(".flightgen-plot-")
         .suffix(".png")
         .tempfile_in(directory_of(path))
-        .map_err(|e| write_failure(path, e))?;
+        .map_err(|e| write_failure(path, &e))?;
     draw(file.path()).map_err(|e| Failure::Analysis(format!("cannot draw the plot: {e}")))?;
     readable(file.as_file());
     file.persist(path)
-        .map_err(|e| write_failure(path, e.error))?;
+        .map_err(|e| write_failure(path, &e.error))?;
     Ok(())
 }

@@ -10,12 +10,28 @@ use flightgen::simulate::{
 };
 use serde_json::{json, Map, Value};
 
+use crate::numbers::{count, significant};
 use crate::output::{write_atomically, write_png_atomically};
 use crate::plot::{draw_grid, Line, Panel, Stroke, PALETTE};
 use crate::{Failure, IntegratorArg, SimulateArgs};
 
 /// Derived columns of an aircraft run, after the states.
 pub const AIR_DATA_NAMES: [&str; 4] = ["V", "alpha", "beta", "h"];
+
+/// Units of the states, from the generated kernel's labels (the same for
+/// the aircraft and the rigid body).
+const STATE_UNITS: [&str; 12] = flightgen::generated::rigid_body_xdot::X_ROW_UNITS;
+
+/// Units of [`AIR_DATA_NAMES`], looked up in the air-data kernel's labels.
+fn air_data_units() -> [&'static str; 4] {
+    use flightgen::generated::aircraft_air_data::{Y_ROW_LABELS, Y_ROW_UNITS};
+    AIR_DATA_NAMES.map(|name| {
+        Y_ROW_LABELS
+            .iter()
+            .position(|label| *label == name)
+            .map_or("?", |i| Y_ROW_UNITS[i])
+    })
+}
 
 /// A number for the CSV: shortest round-trip text, in exponent form only
 /// when plain digits would be long.
@@ -155,30 +171,59 @@ pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
     }
     let mut text = format!("Simulated {} ({})\n", scenario.name, scenario.file);
     let integrator = match simulation.integrator {
-        Integrator::Rk4 { step } => format!("rk4, step {step} s"),
-        Integrator::Dopri5 { rtol, atol } => format!("dopri5, rtol {rtol:e}, atol {atol:e}"),
+        Integrator::Rk4 { step } => format!("rk4, step {} s", significant(step)),
+        Integrator::Dopri5 { rtol, atol } => format!(
+            "dopri5, rtol {}, atol {} (state units)",
+            significant(rtol),
+            significant(atol)
+        ),
     };
     let _ = writeln!(text, "  integrator           {integrator}");
     let _ = writeln!(
         text,
-        "  steps                {} accepted, {} rejected, {} kernel calls",
-        simulation.stats.steps, simulation.stats.rejected, simulation.stats.evaluations
+        "  steps                {} accepted, {} rejected, {}",
+        simulation.stats.steps,
+        simulation.stats.rejected,
+        count(simulation.stats.evaluations, "kernel call", "kernel calls")
     );
     let _ = writeln!(
         text,
-        "  samples              {} (every {} s to {} s)",
+        "  samples              {} (every {} s from 0 to {} s)",
         simulation.samples.len(),
-        scenario.output_interval,
-        scenario.duration
+        significant(scenario.output_interval),
+        significant(scenario.duration)
     );
-    let _ = writeln!(text, "  final state at t = {} s:", last.t);
-    for (name, value) in STATE_NAMES.iter().zip(last.state) {
-        let _ = writeln!(text, "    {name:<6} {value:>16.6e}");
-    }
+    let _ = writeln!(text, "  final state at t = {} s:", significant(last.t));
+    let units = STATE_UNITS.iter().copied();
+    let mut rows: Vec<(&str, f64, &str)> = STATE_NAMES
+        .iter()
+        .copied()
+        .zip(last.state)
+        .zip(units)
+        .map(|((name, value), unit)| (name, value, unit))
+        .collect();
     if let Some(air) = last.air_data {
-        for (name, value) in AIR_DATA_NAMES.iter().zip(air) {
-            let _ = writeln!(text, "    {name:<6} {value:>16.6e}");
-        }
+        rows.extend(
+            AIR_DATA_NAMES
+                .iter()
+                .copied()
+                .zip(air)
+                .zip(air_data_units())
+                .map(|((name, value), unit)| (name, value, unit)),
+        );
+    }
+    for (name, value, unit) in rows {
+        // Angles and rates also in degrees: the unit a pilot reads.
+        let degrees = match unit {
+            "rad" => format!("({}°)", significant(value.to_degrees())),
+            "rad/s" => format!("({}°/s)", significant(value.to_degrees())),
+            _ => String::new(),
+        };
+        let line = format!(
+            "    {name:<6} {:>14} {unit:<6} {degrees}",
+            significant(value)
+        );
+        let _ = writeln!(text, "{}", line.trim_end());
     }
     for (what, path) in [("CSV", &args.csv), ("plot", &args.plot)] {
         if let Some(path) = path {
