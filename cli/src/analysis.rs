@@ -70,14 +70,48 @@ pub fn linearized(
     Ok((point, model))
 }
 
+/// The Mach number at a trim point, from the air-data kernel (its `mach`
+/// output: the standard atmosphere's speed of sound at the trim altitude).
+pub fn mach(aircraft: &Aircraft, point: &TrimPoint) -> f64 {
+    use flightgen::generated::aircraft_air_data::{aircraft_air_data, Y_ROW_LABELS};
+    let mut y = [0.0; Y_ROW_LABELS.len()];
+    aircraft_air_data(&point.state, &point.controls, &aircraft.params(), &mut y);
+    Y_ROW_LABELS
+        .iter()
+        .position(|label| *label == "mach")
+        .map_or(f64::NAN, |i| y[i])
+}
+
+/// Where the models of `flightgen modes` come from.
+pub enum Origin {
+    /// A coefficient-form aircraft, linearized in stability axes at a trim.
+    Trim {
+        /// The aircraft.
+        aircraft: Box<Aircraft>,
+        /// The trim point.
+        point: TrimPoint,
+    },
+    /// A derivative table, at its own reference condition.
+    Table(Box<flightgen::derivatives::DerivativeTable>),
+}
+
 /// The longitudinal and (if present) lateral models the modes come from:
 /// stability axes at trim for a coefficient-form aircraft, the table's own
-/// models for a derivative table.
-pub fn subsystems(args: &ConditionArgs) -> Result<(StateSpace, Option<StateSpace>), Failure> {
+/// models for a derivative table; and where they came from.
+pub fn subsystems(
+    args: &ConditionArgs,
+) -> Result<(StateSpace, Option<StateSpace>, Origin), Failure> {
     match load(args)? {
         ModelFile::Coefficients(aircraft) => {
-            let (_, model) = linearized(&aircraft, args, Axes::Stability)?;
-            Ok((model.longitudinal(), Some(model.lateral())))
+            let (point, model) = linearized(&aircraft, args, Axes::Stability)?;
+            Ok((
+                model.longitudinal(),
+                Some(model.lateral()),
+                Origin::Trim {
+                    aircraft: Box::new(aircraft),
+                    point,
+                },
+            ))
         }
         ModelFile::Derivatives(table) => {
             if args.speed.is_some() || args.altitude.is_some() || args.gamma.is_some() {
@@ -87,7 +121,11 @@ pub fn subsystems(args: &ConditionArgs) -> Result<(StateSpace, Option<StateSpace
                     args.aircraft.display()
                 )));
             }
-            Ok((table.longitudinal_model(), table.lateral_model()))
+            Ok((
+                table.longitudinal_model(),
+                table.lateral_model(),
+                Origin::Table(Box::new(table)),
+            ))
         }
     }
 }

@@ -7,6 +7,7 @@
 //! labelled).
 
 mod analysis;
+mod numbers;
 mod output;
 mod plot;
 mod report;
@@ -93,7 +94,8 @@ pub struct SweepArgs {
     /// Flight-path angle, degrees (climb positive, e.g. -3); default: the file's flight condition.
     #[arg(long, value_name = "DEG")]
     gamma: Option<f64>,
-    /// Write one row per grid point and mode as CSV to PATH.
+    /// Write one row per grid point and mode as CSV to PATH (`-` for
+    /// stdout); the table is then left out of the text output.
     #[arg(long, value_name = "PATH")]
     csv: Option<PathBuf>,
     /// Plot frequency and damping against speed, and the pole map, into a PNG file.

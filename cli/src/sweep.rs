@@ -7,14 +7,14 @@ use std::path::Path;
 
 use flightgen::aircraft::Aircraft;
 use flightgen::linearize::{linearize, Axes};
-use flightgen::modes::AmplitudeTime;
-use flightgen::trim::{trim, TrimRequest};
+use flightgen::trim::{trim, TrimError, TrimRequest};
 use rayon::prelude::*;
 use serde_json::{json, Value};
 
+use crate::numbers::{count, fixed};
 use crate::output::{write_atomically, write_png_atomically};
 use crate::plot::{draw_grid, Line, Panel, Stroke, PALETTE};
-use crate::report::{all_modes, mode_name};
+use crate::report::{all_modes, mode_name, Figures};
 use crate::{Failure, SweepArgs};
 
 /// Most points along one axis of the grid.
@@ -88,31 +88,27 @@ pub struct Row {
     pub speed: f64,
     pub altitude: f64,
     pub mode: Option<&'static str>,
-    pub re: f64,
-    pub im: f64,
-    pub wn: f64,
-    pub zeta: f64,
-    pub period: Option<f64>,
-    pub time_to_half: Option<f64>,
-    pub time_to_double: Option<f64>,
+    /// The mode's figures; `None` for a point without modes.
+    pub figures: Option<Figures>,
     /// `ok`, `no_trim` or `no_modes`.
     pub status: &'static str,
     pub reason: String,
 }
 
-fn point(aircraft: &Aircraft, speed: f64, altitude: f64, gamma: f64) -> Vec<Row> {
+/// The rows of one grid point, or the invalid request it makes (outside the
+/// model's validity: the same rule as `flightgen trim`, exit 2).
+fn point(
+    aircraft: &Aircraft,
+    speed: f64,
+    altitude: f64,
+    gamma: f64,
+) -> Result<Vec<Row>, TrimError> {
     let failed = |status, reason: String| {
         vec![Row {
             speed,
             altitude,
             mode: None,
-            re: f64::NAN,
-            im: f64::NAN,
-            wn: f64::NAN,
-            zeta: f64::NAN,
-            period: None,
-            time_to_half: None,
-            time_to_double: None,
+            figures: None,
             status,
             reason,
         }]
@@ -124,39 +120,27 @@ fn point(aircraft: &Aircraft, speed: f64, altitude: f64, gamma: f64) -> Vec<Row>
     };
     let point = match trim(aircraft, &request) {
         Ok(point) => point,
-        Err(error) => return failed("no_trim", error.to_string()),
+        Err(error) if error.is_invalid_input() => return Err(error),
+        Err(error) => return Ok(failed("no_trim", error.to_string())),
     };
     let model = linearize(&aircraft.params(), &point, Axes::Stability);
     let modes = match all_modes(&model.longitudinal(), Some(&model.lateral())) {
         Ok(modes) => modes,
         Err(Failure::Analysis(reason) | Failure::Input(reason)) => {
-            return failed("no_modes", reason)
+            return Ok(failed("no_modes", reason))
         }
     };
-    modes
+    Ok(modes
         .iter()
-        .map(|(m, _)| {
-            let (half, double) = match m.amplitude_time {
-                AmplitudeTime::Half(t) => (Some(t), None),
-                AmplitudeTime::Double(t) => (None, Some(t)),
-                AmplitudeTime::Neutral => (None, None),
-            };
-            Row {
-                speed,
-                altitude,
-                mode: Some(mode_name(m.kind)),
-                re: m.eigenvalue.re,
-                im: m.eigenvalue.im.abs(),
-                wn: m.natural_frequency,
-                zeta: m.damping_ratio,
-                period: m.period,
-                time_to_half: half,
-                time_to_double: double,
-                status: "ok",
-                reason: String::new(),
-            }
+        .map(|(m, _)| Row {
+            speed,
+            altitude,
+            mode: Some(mode_name(m.kind)),
+            figures: Some(Figures::of(m)),
+            status: "ok",
+            reason: String::new(),
         })
-        .collect()
+        .collect())
 }
 
 /// A CSV field, quoted when it holds a comma, quote or line break.
@@ -172,47 +156,35 @@ fn optional(value: Option<f64>) -> String {
     value.map_or(String::new(), |v| format!("{v}"))
 }
 
-fn finite_or_empty(value: f64) -> String {
-    if value.is_finite() {
-        format!("{value}")
-    } else {
-        String::new()
-    }
-}
-
 /// The CSV header of a sweep.
 pub const CSV_HEADER: &str =
-    "speed,altitude,mode,re,im,wn,zeta,period,time_to_half,time_to_double,status,reason";
+    "speed,altitude,mode,re,im,wn,zeta,period,time_constant,time_to_half,time_to_double,status,reason";
 
 pub fn csv(rows: &[Row]) -> String {
     let mut text = format!("{CSV_HEADER}\n");
     for r in rows {
+        // A point without modes has every figure empty.
+        let f = r.figures;
+        let figure = |get: fn(&Figures) -> Option<f64>| optional(f.as_ref().and_then(get));
         let _ = writeln!(
             text,
-            "{},{},{},{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{}",
             r.speed,
             r.altitude,
             r.mode.unwrap_or(""),
-            finite_or_empty(r.re),
-            finite_or_empty(r.im),
-            finite_or_empty(r.wn),
-            finite_or_empty(r.zeta),
-            optional(r.period),
-            optional(r.time_to_half),
-            optional(r.time_to_double),
+            figure(|f| Some(f.re)),
+            figure(|f| Some(f.im)),
+            figure(|f| f.wn),
+            figure(|f| f.zeta),
+            figure(|f| f.period),
+            figure(|f| f.time_constant),
+            figure(|f| f.time_to_half),
+            figure(|f| f.time_to_double),
             r.status,
             field(&r.reason)
         );
     }
     text
-}
-
-fn json_number(value: f64) -> Value {
-    if value.is_finite() {
-        json!(value)
-    } else {
-        Value::Null
-    }
 }
 
 /// Runs `flightgen sweep`.
@@ -262,27 +234,39 @@ pub fn run(args: &SweepArgs) -> Result<String, Failure> {
     } else {
         indicatif::ProgressBar::hidden()
     };
-    let rows: Vec<Row> = grid
+    let results: Vec<Result<Vec<Row>, TrimError>> = grid
         .par_iter()
         .map(|&(speed, altitude)| {
             let rows = point(&aircraft, speed, altitude, gamma);
             progress.inc(1);
             rows
         })
-        .collect::<Vec<_>>()
-        .into_iter()
-        .flatten()
         .collect();
     progress.finish_and_clear();
+    // A request outside the model's validity is bad input, as in `trim`:
+    // the whole sweep is refused (exit 2) and nothing is written.
+    let mut rows = Vec::new();
+    for (result, (speed, altitude)) in results.into_iter().zip(&grid) {
+        match result {
+            Ok(point_rows) => rows.extend(point_rows),
+            Err(error) => {
+                return Err(Failure::Input(format!(
+                    "the grid point V = {speed} m/s, h = {altitude} m is not a valid request: {error}. \
+                     Fix: keep --speed and --altitude within the model's range"
+                )))
+            }
+        }
+    }
 
-    let trimmed = rows.iter().filter(|r| r.status == "ok").count();
-    if trimmed == 0 {
+    let trimmed = grid.len() - rows.iter().filter(|r| r.status != "ok").count();
+    if rows.iter().all(|r| r.status != "ok") {
         let first = rows.first().map(|r| r.reason.as_str()).unwrap_or("");
         return Err(Failure::Analysis(format!(
             "no point of the grid trimmed (first reason: {first})"
         )));
     }
-    if let Some(path) = &args.csv {
+    let csv_to_stdout = args.csv.as_deref() == Some(Path::new("-"));
+    if let Some(path) = args.csv.as_deref().filter(|_| !csv_to_stdout) {
         write_atomically(path, csv(&rows).as_bytes())?;
     }
     if let Some(path) = &args.plot {
@@ -290,18 +274,24 @@ pub fn run(args: &SweepArgs) -> Result<String, Failure> {
             plot(temporary, &aircraft.name, gamma, args, &rows)
         })?;
     }
+    if csv_to_stdout {
+        return Ok(csv(&rows));
+    }
     if args.json {
         let list: Vec<Value> = rows
             .iter()
             .map(|r| {
-                json!({
-                    "speed": r.speed, "altitude": r.altitude, "mode": r.mode,
-                    "re": json_number(r.re), "im": json_number(r.im),
-                    "wn": json_number(r.wn), "zeta": json_number(r.zeta),
-                    "period": r.period, "time_to_half": r.time_to_half,
-                    "time_to_double": r.time_to_double,
-                    "status": r.status, "reason": r.reason,
-                })
+                let mut entry = r.figures.map(|f| f.json()).unwrap_or_default();
+                for (key, value) in [
+                    ("speed", json!(r.speed)),
+                    ("altitude", json!(r.altitude)),
+                    ("mode", json!(r.mode)),
+                    ("status", json!(r.status)),
+                    ("reason", json!(r.reason)),
+                ] {
+                    entry.insert(key.to_owned(), value);
+                }
+                Value::Object(entry)
             })
             .collect();
         return Ok(format!(
@@ -309,35 +299,25 @@ pub fn run(args: &SweepArgs) -> Result<String, Failure> {
             json!({"aircraft": aircraft.name, "gamma_rad": gamma, "points": grid.len(), "rows": list})
         ));
     }
+    let failed = grid.len() - trimmed;
     let mut text = format!(
-        "Sweep of {} ({}): {} points, {} trimmed\n",
+        "Sweep of {} ({}) at γ = {}°: {}, {} trimmed",
         aircraft.name,
         args.aircraft.display(),
-        grid.len(),
-        grid.len() - rows.iter().filter(|r| r.status != "ok").count()
+        fixed(gamma.to_degrees(), 3),
+        count(grid.len(), "point", "points"),
+        trimmed,
     );
-    let _ = writeln!(
-        text,
-        "  {:>9} {:>9} {:<13} {:>10} {:>8} {:>9}  status",
-        "V (m/s)", "h (m)", "mode", "ωn (rad/s)", "ζ", "period (s)"
-    );
-    for r in &rows {
-        let _ = writeln!(
+    if failed > 0 {
+        let _ = write!(
             text,
-            "  {:>9.2} {:>9.1} {:<13} {:>10.5} {:>8.4} {:>9}  {}{}",
-            r.speed,
-            r.altitude,
-            r.mode.unwrap_or("–"),
-            r.wn,
-            r.zeta,
-            r.period.map_or("–".to_owned(), |p| format!("{p:.2}")),
-            r.status,
-            if r.reason.is_empty() {
-                String::new()
-            } else {
-                format!(": {}", r.reason)
-            }
+            ", {failed} without a trim or modes (status and reason in each row)"
         );
+    }
+    text.push('\n');
+    // With --csv FILE the rows are in the file; stdout has the summary only.
+    if args.csv.is_none() {
+        text.push_str(&table(&rows));
     }
     for (what, path) in [("CSV", &args.csv), ("plot", &args.plot)] {
         if let Some(path) = path {
@@ -345,6 +325,42 @@ pub fn run(args: &SweepArgs) -> Result<String, Failure> {
         }
     }
     Ok(text)
+}
+
+/// The rows as a table for people: real roots show their time constant,
+/// failed points only their status and reason.
+fn table(rows: &[Row]) -> String {
+    let mut text = String::new();
+    let _ = writeln!(
+        text,
+        "  {:>9} {:>9} {:<13} {:>10} {:>7} {:>10} {:>8}  status",
+        "V (m/s)", "h (m)", "mode", "ωn (rad/s)", "ζ", "period (s)", "τ (s)"
+    );
+    for r in rows {
+        let value = |get: fn(&Figures) -> Option<f64>, decimals: usize| {
+            r.figures
+                .as_ref()
+                .and_then(get)
+                .map_or(String::new(), |v| fixed(v, decimals))
+        };
+        let status = if r.reason.is_empty() {
+            r.status.to_owned()
+        } else {
+            format!("{}: {}", r.status, r.reason)
+        };
+        let line = format!(
+            "  {:>9} {:>9} {:<13} {:>10} {:>7} {:>10} {:>8}  {status}",
+            fixed(r.speed, 2),
+            fixed(r.altitude, 1),
+            r.mode.unwrap_or(""),
+            value(|f| f.wn, 5),
+            value(|f| f.zeta, 4),
+            value(|f| f.period, 2),
+            value(|f| f.time_constant, 2),
+        );
+        let _ = writeln!(text, "{line}");
+    }
+    text
 }
 
 const MODES: [(&str, &str); 5] = [
@@ -364,12 +380,20 @@ fn plot(path: &Path, name: &str, gamma: f64, args: &SweepArgs, rows: &[Row]) -> 
     // Oscillatory modes: ωn and ζ. Real modes (ζ = ±1 says nothing): the
     // signed eigenvalue (stability at a glance) and the time constant.
     let oscillatory: [Quantity; 2] = [
-        ("natural frequency", "ωn (rad/s)", |r| r.wn),
-        ("damping ratio", "ζ", |r| r.zeta),
+        ("natural frequency", "ωn (rad/s)", |r| {
+            r.figures.and_then(|f| f.wn).unwrap_or(f64::NAN)
+        }),
+        ("damping ratio", "ζ", |r| {
+            r.figures.and_then(|f| f.zeta).unwrap_or(f64::NAN)
+        }),
     ];
     let real: [Quantity; 2] = [
-        ("eigenvalue", "λ (1/s)", |r| r.re),
-        ("time constant", "1/|λ| (s)", |r| 1.0 / r.re.abs()),
+        ("eigenvalue", "λ (1/s)", |r| {
+            r.figures.map_or(f64::NAN, |f| f.re)
+        }),
+        ("time constant", "τ = 1/|λ| (s)", |r| {
+            r.figures.and_then(|f| f.time_constant).unwrap_or(f64::NAN)
+        }),
     ];
     for (key, title) in MODES {
         let quantities = if matches!(key, "roll" | "spiral") {
@@ -429,11 +453,12 @@ fn plot(path: &Path, name: &str, gamma: f64, args: &SweepArgs, rows: &[Row]) -> 
                 points: rows
                     .iter()
                     .filter(|r| r.mode == Some(key))
-                    .flat_map(|r| {
-                        if r.im > 0.0 {
-                            vec![(r.re, r.im), (r.re, -r.im)]
+                    .filter_map(|r| r.figures)
+                    .flat_map(|f| {
+                        if f.im > 0.0 {
+                            vec![(f.re, f.im), (f.re, -f.im)]
                         } else {
-                            vec![(r.re, 0.0)]
+                            vec![(f.re, 0.0)]
                         }
                     })
                     .collect(),

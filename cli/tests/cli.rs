@@ -153,8 +153,17 @@ fn modes_json_lists_the_five_modes_for_both_file_kinds() {
         for mode in value["modes"].as_array().unwrap() {
             let (re, im) = (mode["re"].as_f64().unwrap(), mode["im"].as_f64().unwrap());
             assert!(im >= 0.0);
-            let wn = mode["wn"].as_f64().unwrap();
-            assert!((wn - re.hypot(im)).abs() <= 1e-12 * wn.max(1.0));
+            if mode["oscillatory"] == true {
+                let wn = mode["wn"].as_f64().unwrap();
+                assert!((wn - re.hypot(im)).abs() <= 1e-12 * wn.max(1.0));
+                assert!(mode["time_constant"].is_null());
+            } else {
+                // A real root: its time constant, not ωn = |λ| and ζ = ±1.
+                assert_eq!(im, 0.0, "{mode}");
+                assert!(mode["wn"].is_null() && mode["zeta"].is_null(), "{mode}");
+                let tau = mode["time_constant"].as_f64().unwrap();
+                assert!((tau * re.abs() - 1.0).abs() <= 1e-12, "{mode}");
+            }
             assert!(mode["shape"]["magnitude"].as_array().unwrap().len() == 4);
         }
     }
@@ -260,4 +269,188 @@ fn negative_numbers_are_values_for_every_numeric_option() {
         .map(|r| r["altitude"].as_f64().unwrap())
         .collect();
     assert!(altitudes.contains(&-300.0), "{altitudes:?}");
+}
+
+#[test]
+fn trim_header_shows_the_condition_actually_trimmed() {
+    let default = flightgen(&["trim", B747]);
+    let text = String::from_utf8_lossy(&default.stdout);
+    let condition = text
+        .lines()
+        .find(|l| l.trim_start().starts_with("condition"))
+        .unwrap_or_else(|| panic!("no condition line in\n{text}"));
+    // Condition 9 of the file is M 0.8 at 12,192 m (40,000 ft).
+    assert!(
+        condition.contains("h 12192.0 m")
+            && condition.contains("M 0.8000")
+            && condition.contains("the file's flight condition"),
+        "{condition}"
+    );
+    let moved = flightgen(&["trim", B747, "--speed", "220", "--altitude", "11000"]);
+    let text = String::from_utf8_lossy(&moved.stdout);
+    let condition = text
+        .lines()
+        .find(|l| l.trim_start().starts_with("condition"))
+        .unwrap_or_else(|| panic!("no condition line in\n{text}"));
+    assert!(
+        condition.contains("V 220.000 m/s")
+            && condition.contains("h 11000.0 m")
+            && condition.contains("speed, altitude from the command line")
+            && !condition.contains("M 0.8000"),
+        "{condition}"
+    );
+    // The Mach number printed is the trimmed one, V / a(h): at 11,000 m
+    // geometric (10,981 m geopotential, T = 216.774 K in the 1976 standard
+    // atmosphere) a = √(1.4 · 287.05287 J/(kg·K) · T) = 295.1536 m/s.
+    let value = stdout_json(&flightgen(&[
+        "trim",
+        B747,
+        "--speed",
+        "220",
+        "--altitude",
+        "11000",
+        "--json",
+    ]));
+    let mach = value["mach"].as_f64().unwrap();
+    assert!((mach - 220.0 / 295.1536).abs() < 1e-6, "M {mach}");
+    assert!(condition.contains(&format!("M {mach:.4}")), "{condition}");
+    assert_eq!(
+        value["from_command_line"],
+        serde_json::json!(["speed", "altitude"])
+    );
+}
+
+#[test]
+fn modes_and_linearize_name_the_aircraft_condition_and_trim_point() {
+    let condition = ["--speed", "220", "--altitude", "11000", "--gamma", "-1"];
+    let with = |command: &str, json: bool| {
+        let mut args = vec![command, B747];
+        args.extend(condition);
+        if json {
+            args.push("--json");
+        }
+        flightgen(&args)
+    };
+    let trim = stdout_json(&with("trim", true));
+    for command in ["modes", "linearize"] {
+        let value = stdout_json(&with(command, true));
+        assert!(
+            value["aircraft"].as_str().unwrap().contains("747"),
+            "{command}"
+        );
+        assert_eq!(value["file"], B747);
+        assert_eq!(value["condition"]["speed_m_s"], 220.0);
+        assert_eq!(value["condition"]["altitude_m"], 11000.0);
+        assert_eq!(value["condition"]["gamma_rad"], trim["gamma_rad"]);
+        assert_eq!(value["condition"]["mach"], trim["mach"]);
+        for key in ["alpha_rad", "theta_rad", "elevator_rad", "throttle"] {
+            assert_eq!(value["trim"][key], trim[key], "{command} {key}");
+        }
+        let output = with(command, false);
+        let text = String::from_utf8_lossy(&output.stdout);
+        let alpha = trim["alpha_rad"].as_f64().unwrap().to_degrees();
+        for needle in [
+            "Boeing 747".to_owned(),
+            "V 220.000 m/s, h 11000.0 m".to_owned(),
+            "γ -1.000°".to_owned(),
+            format!("α {alpha:.4}°"),
+        ] {
+            assert!(
+                text.contains(&needle),
+                "{command}: {needle:?} not in\n{text}"
+            );
+        }
+    }
+    let linear = stdout_json(&with("linearize", true));
+    assert_eq!(linear["layout"]["order"], "row-major");
+    assert_eq!(linear["state_units"].as_array().unwrap().len(), 12);
+    assert_eq!(linear["input_units"].as_array().unwrap().len(), 4);
+}
+
+#[test]
+fn modes_of_a_table_name_its_condition_and_the_modes_it_cannot_give() {
+    let english = "core/aircraft/b747-etkin-m08-40kft-english.toml";
+    let value = stdout_json(&flightgen(&["modes", english, "--json"]));
+    assert!(value["trim"].is_null());
+    // u0 = 774 ft/s [Etkin], in m/s.
+    assert!((value["condition"]["speed_m_s"].as_f64().unwrap() - 774.0 * 0.3048).abs() < 1e-9);
+    let missing: Vec<&str> = value["missing"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(missing, ["roll", "spiral", "dutch_roll"]);
+    assert!(value["missing"][0]["reason"]
+        .as_str()
+        .unwrap()
+        .contains("[lateral]"));
+    let text = String::from_utf8_lossy(&flightgen(&["modes", english]).stdout).into_owned();
+    assert!(
+        text.contains("not computed: roll, spiral, dutch_roll") && text.contains("u0 235.915 m/s"),
+        "{text}"
+    );
+    // A table with a lateral part gives all five and misses none.
+    let si = stdout_json(&flightgen(&[
+        "modes",
+        "core/aircraft/b747-etkin-m08-40kft.toml",
+        "--json",
+    ]));
+    assert_eq!(si["missing"], serde_json::json!([]));
+}
+
+#[test]
+fn real_roots_print_a_time_constant_not_unit_damping() {
+    let output = flightgen(&["modes", B747]);
+    let text = String::from_utf8_lossy(&output.stdout);
+    let value = stdout_json(&flightgen(&["modes", B747, "--json"]));
+    for name in ["roll", "spiral"] {
+        let line = text
+            .lines()
+            .find(|l| l.trim_start().starts_with(name))
+            .unwrap();
+        assert!(!line.contains("1.0000") && !line.contains('±'), "{line}");
+        let mode = value["modes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|m| m["name"] == name)
+            .unwrap();
+        let tau = mode["time_constant"].as_f64().unwrap();
+        assert!(line.contains(&format!(" {tau:.2} ")), "τ {tau} in {line}");
+    }
+}
+
+#[test]
+fn help_says_where_the_default_condition_comes_from() {
+    for command in ["trim", "linearize", "modes"] {
+        let output = flightgen(&[command, "--help"]);
+        let text = String::from_utf8_lossy(&output.stdout);
+        for option in ["--speed", "--altitude", "--gamma"] {
+            let line = text
+                .lines()
+                .find(|l| l.trim_start().starts_with(option))
+                .unwrap();
+            assert!(
+                line.contains("Default: the file's flight condition"),
+                "{command}: {line}"
+            );
+        }
+    }
+}
+
+#[test]
+fn tables_for_people_hide_round_off() {
+    let output = flightgen(&["linearize", B747]);
+    let text = String::from_utf8_lossy(&output.stdout);
+    // At level trim the x_n row's θ entry is V·sin(θ − α) = a few 1e-15 in
+    // the arithmetic, and many entries are −0: both print as 0.
+    assert!(
+        !text.contains("-0.0000e0") && !text.contains("e-15"),
+        "{text}"
+    );
+    let json = stdout_json(&flightgen(&["linearize", B747, "--json"]));
+    // JSON keeps every bit: the round-off is still there.
+    let theta = 7;
+    assert_ne!(json["A"][9][theta].as_f64().unwrap(), 0.0);
 }

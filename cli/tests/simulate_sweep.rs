@@ -282,7 +282,7 @@ fn sweep_csv_has_a_row_per_point_and_mode_and_a_reason_for_each_failure() {
     let mut lines = text.lines();
     assert_eq!(
         lines.next().unwrap(),
-        "speed,altitude,mode,re,im,wn,zeta,period,time_to_half,time_to_double,status,reason"
+        "speed,altitude,mode,re,im,wn,zeta,period,time_constant,time_to_half,time_to_double,status,reason"
     );
     let rows: Vec<&str> = lines.collect();
     let failed: Vec<&&str> = rows.iter().filter(|r| r.contains(",no_trim,")).collect();
@@ -319,12 +319,15 @@ fn sweep_json_lists_every_row() {
     assert_eq!(rows.len(), 10);
     for row in rows {
         assert_eq!(row["status"], "ok");
-        let (re, im, wn) = (
-            row["re"].as_f64().unwrap(),
-            row["im"].as_f64().unwrap(),
-            row["wn"].as_f64().unwrap(),
-        );
-        assert!(im >= 0.0 && (wn - re.hypot(im)).abs() <= 1e-12 * wn.max(1.0));
+        let (re, im) = (row["re"].as_f64().unwrap(), row["im"].as_f64().unwrap());
+        assert!(im >= 0.0);
+        if row["oscillatory"] == true {
+            let wn = row["wn"].as_f64().unwrap();
+            assert!((wn - re.hypot(im)).abs() <= 1e-12 * wn.max(1.0));
+        } else {
+            let tau = row["time_constant"].as_f64().unwrap();
+            assert!(row["wn"].is_null() && (tau * re.abs() - 1.0).abs() <= 1e-12);
+        }
     }
 }
 
@@ -421,4 +424,181 @@ fn every_new_subcommand_has_help() {
             assert!(text.contains(option), "{command} --help lacks {option}");
         }
     }
+}
+
+#[test]
+fn sweep_and_trim_refuse_the_same_invalid_request_with_exit_2() {
+    let trim = flightgen(&["trim", B747, "--speed", "200", "--altitude", "40000"]);
+    assert_eq!(trim.status.code(), Some(2));
+    let dir = scratch("sweep-invalid");
+    let csv = dir.join("sweep.csv");
+    let sweep = flightgen(&[
+        "sweep",
+        B747,
+        "--speed",
+        "200:220:2",
+        "--altitude",
+        "30000:40000:2",
+        "--csv",
+        csv.to_str().unwrap(),
+    ]);
+    assert_eq!(sweep.status.code(), Some(2), "{}", stderr(&sweep));
+    // The same reason as trim's, and the grid point it came from.
+    let reason = stderr(&trim)
+        .trim_start_matches("error: ")
+        .trim()
+        .to_owned();
+    assert!(
+        stderr(&sweep).contains(&reason) && stderr(&sweep).contains("h = 40000 m"),
+        "{}",
+        stderr(&sweep)
+    );
+    assert!(!csv.exists(), "nothing written");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn sweep_rows_without_a_trim_have_empty_fields_and_the_summary_counts_right() {
+    let grid = [
+        "sweep",
+        B747,
+        "--speed",
+        "60:240:2",
+        "--altitude",
+        "12000:12000:1",
+    ];
+    let output = flightgen(&grid);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let text = String::from_utf8_lossy(&output.stdout);
+    assert!(!text.to_lowercase().contains("nan"), "{text}");
+    assert!(
+        text.lines().next().unwrap().contains("2 points, 1 trimmed"),
+        "{text}"
+    );
+    let failed = text.lines().find(|l| l.contains("no_trim")).unwrap();
+    let fields: Vec<&str> = failed.split_whitespace().collect();
+    assert_eq!(&fields[..3], ["60.00", "12000.0", "no_trim:"], "{failed}");
+
+    let mut json_args = grid.to_vec();
+    json_args.push("--json");
+    let value = stdout_json(&flightgen(&json_args));
+    let failed = &value["rows"][0];
+    assert_eq!(failed["status"], "no_trim");
+    for key in ["re", "im", "wn", "zeta", "time_constant"] {
+        assert!(
+            failed.get(key).is_none_or(|v| v.is_null()),
+            "{key}: {failed}"
+        );
+    }
+
+    let one = flightgen(&[
+        "sweep",
+        B747,
+        "--speed",
+        "230:230:1",
+        "--altitude",
+        "12000:12000:1",
+    ]);
+    let text = String::from_utf8_lossy(&one.stdout);
+    assert!(
+        text.lines().next().unwrap().contains("1 point, 1 trimmed"),
+        "{text}"
+    );
+}
+
+#[test]
+fn sweep_csv_to_a_file_keeps_the_rows_out_of_stdout() {
+    let dir = scratch("sweep-quiet");
+    let csv = dir.join("sweep.csv");
+    let output = flightgen(&[
+        "sweep",
+        B747,
+        "--speed",
+        "200:240:3",
+        "--altitude",
+        "10000:12000:2",
+        "--csv",
+        csv.to_str().unwrap(),
+    ]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let text = String::from_utf8_lossy(&output.stdout);
+    assert!(text.contains("6 points, 6 trimmed"), "{text}");
+    assert!(!text.contains("short_period"), "no rows on stdout:\n{text}");
+    assert_eq!(
+        std::fs::read_to_string(&csv).unwrap().lines().count(),
+        1 + 6 * 5
+    );
+    // `--csv -` prints the CSV itself, and only it.
+    let stdout = flightgen(&[
+        "sweep",
+        B747,
+        "--speed",
+        "200:240:3",
+        "--altitude",
+        "10000:12000:2",
+        "--csv",
+        "-",
+    ]);
+    let text = String::from_utf8_lossy(&stdout.stdout);
+    assert!(text.starts_with("speed,altitude,mode,"), "{text}");
+    assert_eq!(text.lines().count(), 1 + 6 * 5);
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn an_unwritable_output_names_the_destination_not_the_temporary_file() {
+    let dir = scratch("unwritable");
+    let missing = dir.join("no-such-dir");
+    for (option, file) in [("--csv", "out.csv"), ("--plot", "out.png")] {
+        let target = missing.join(file);
+        let output = flightgen(&["simulate", DOUBLET, option, target.to_str().unwrap()]);
+        assert_eq!(output.status.code(), Some(2), "{option}");
+        let message = stderr(&output);
+        assert!(
+            message.contains(&format!("cannot write {}", target.display()))
+                && message.contains(&format!(
+                    "the directory {} does not exist",
+                    missing.display()
+                ))
+                && !message.contains(".tmp")
+                && !message.contains(".flightgen-plot-"),
+            "{message}"
+        );
+    }
+    let output = flightgen(&["simulate", DOUBLET, "--csv", dir.to_str().unwrap()]);
+    assert_eq!(output.status.code(), Some(2));
+    assert!(
+        stderr(&output).contains("is a directory"),
+        "{}",
+        stderr(&output)
+    );
+    let leftovers = std::fs::read_dir(&dir).unwrap().count();
+    assert_eq!(leftovers, 0, "no temporary file left behind");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn simulate_summary_gives_units() {
+    let output = flightgen(&["simulate", DOUBLET]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let text = String::from_utf8_lossy(&output.stdout);
+    let unit_of = |name: &str| -> String {
+        let line = text
+            .lines()
+            .find(|l| l.split_whitespace().next() == Some(name))
+            .unwrap_or_else(|| panic!("no {name} in\n{text}"));
+        line.split_whitespace().nth(2).unwrap_or("").to_owned()
+    };
+    for (name, unit) in [
+        ("u", "m/s"),
+        ("q", "rad/s"),
+        ("theta", "rad"),
+        ("z_d", "m"),
+        ("V", "m/s"),
+        ("alpha", "rad"),
+        ("h", "m"),
+    ] {
+        assert_eq!(unit_of(name), unit, "{name}\n{text}");
+    }
+    assert!(text.contains("°)"), "angles also in degrees:\n{text}");
 }
