@@ -13,6 +13,7 @@ mod plot;
 mod report;
 mod simulate;
 mod sweep;
+mod typeset;
 
 use std::path::PathBuf;
 use std::process::ExitCode;

@@ -1,6 +1,8 @@
 //! PNG plots with plotters: a grid of panels, each a few named lines against
 //! a shared x axis. Text uses DejaVu Sans, embedded in the binary
-//! (`cli/assets/`, license alongside), so no system fonts are needed.
+//! (`cli/assets/`, license alongside), so no system fonts are needed, and is
+//! laid out by [`Typeset`]. Legends sit in a row of their own above the
+//! data, so they never cover it.
 
 use std::path::Path;
 use std::sync::Once;
@@ -8,7 +10,11 @@ use std::sync::Once;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-static FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
+use crate::typeset::Typeset;
+
+type Area<'a> = DrawingArea<Typeset<BitMapBackend<'a>>, Shift>;
+
+pub(crate) static FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
 const FONT_NAME: &str = "sans-serif";
 
 fn register_font() {
@@ -66,17 +72,106 @@ fn padded_range(values: impl Iterator<Item = f64>) -> (f64, f64) {
         return (-1.0, 1.0);
     }
     let span = high - low;
-    // A flat line (a state that does not move) gets a visible band around it.
-    let pad = if span <= 1e-9 * low.abs().max(high.abs()).max(1e-12) {
-        0.5 * low.abs().max(1e-3)
-    } else {
-        0.05 * span
-    };
-    (low - pad, high + pad)
+    // A signal that does not move (a span below a billionth of its size, or
+    // of one unit at zero: round-off) gets an axis of ±5%, at least ±1 unit,
+    // around it, not a magnified band of nothing.
+    if span <= 1e-9 * low.abs().max(high.abs()).max(1.0) {
+        let centre = 0.5 * (low + high);
+        let pad = (0.05 * centre.abs()).max(1.0);
+        return (centre - pad, centre + pad);
+    }
+    (low - 0.05 * span, high + 0.05 * span)
 }
 
-fn draw_panel(area: &DrawingArea<BitMapBackend<'_>, Shift>, panel: &Panel) -> Result<(), String> {
+/// Height of one legend row, px.
+const LEGEND_ROW: u32 = 22;
+/// Width of a legend entry's line sample and the gaps around it, px.
+const LEGEND_SAMPLE: i32 = 24;
+const LEGEND_GAP: i32 = 18;
+const LEGEND_FONT: u32 = 14;
+
+/// The labelled lines of a panel, in rows that fit `width` px.
+fn legend_rows<'p>(area: &Area<'_>, panel: &'p Panel, width: i32) -> Vec<Vec<&'p Line>> {
+    let style = TextStyle::from((FONT_NAME, LEGEND_FONT).into_font());
+    let mut rows: Vec<Vec<&Line>> = Vec::new();
+    let mut used = width;
+    for line in panel.lines.iter().filter(|l| !l.label.is_empty()) {
+        let text = area
+            .estimate_text_size(&line.label, &style)
+            .map_or(0, |(w, _)| w as i32);
+        let entry = LEGEND_SAMPLE + 6 + text + LEGEND_GAP;
+        if used + entry > width && !rows.last().is_some_and(Vec::is_empty) {
+            rows.push(Vec::new());
+            used = 0;
+        }
+        used += entry;
+        rows.last_mut().expect("a row").push(line);
+    }
+    rows
+}
+
+/// Draws the legend rows centred in `area`.
+fn draw_legend(area: &Area<'_>, rows: &[Vec<&Line>]) -> Result<(), String> {
     let error = |e: &dyn std::fmt::Display| e.to_string();
+    let style = TextStyle::from((FONT_NAME, LEGEND_FONT).into_font()).pos(
+        plotters::style::text_anchor::Pos::new(
+            plotters::style::text_anchor::HPos::Left,
+            plotters::style::text_anchor::VPos::Center,
+        ),
+    );
+    let width = area.dim_in_pixel().0 as i32;
+    for (r, row) in rows.iter().enumerate() {
+        let widths: Vec<i32> = row
+            .iter()
+            .map(|line| {
+                area.estimate_text_size(&line.label, &style)
+                    .map_or(0, |(w, _)| w as i32)
+            })
+            .collect();
+        let total: i32 = widths.iter().map(|w| LEGEND_SAMPLE + 6 + w).sum::<i32>()
+            + LEGEND_GAP * (row.len() as i32 - 1);
+        let mut x = (width - total).max(0) / 2;
+        let y = (r as u32 * LEGEND_ROW + LEGEND_ROW / 2) as i32;
+        for (line, text_width) in row.iter().zip(widths) {
+            let colour = line.colour;
+            match line.stroke {
+                Stroke::Points => area
+                    .draw(&Circle::new((x + LEGEND_SAMPLE / 2, y), 3, colour.filled()))
+                    .map_err(|e| error(&e))?,
+                Stroke::Solid => area
+                    .draw(&PathElement::new(
+                        vec![(x, y), (x + LEGEND_SAMPLE, y)],
+                        colour.stroke_width(2),
+                    ))
+                    .map_err(|e| error(&e))?,
+                Stroke::Dashed => {
+                    for start in [0, 2 * LEGEND_SAMPLE / 3] {
+                        area.draw(&PathElement::new(
+                            vec![(x + start, y), (x + start + LEGEND_SAMPLE / 3, y)],
+                            colour.stroke_width(2),
+                        ))
+                        .map_err(|e| error(&e))?;
+                    }
+                }
+            }
+            area.draw_text(&line.label, &style, (x + LEGEND_SAMPLE + 6, y))
+                .map_err(|e| error(&e))?;
+            x += LEGEND_SAMPLE + 6 + text_width + LEGEND_GAP;
+        }
+    }
+    Ok(())
+}
+
+/// Draws one panel: its title, `legend_height` px of legend (the same in
+/// every panel of a figure, so the plots line up), then the chart.
+fn draw_panel(area: &Area<'_>, panel: &Panel, legend_height: u32) -> Result<(), String> {
+    let error = |e: &dyn std::fmt::Display| e.to_string();
+    let area = area
+        .titled(&panel.title, (FONT_NAME, 20))
+        .map_err(|e| error(&e))?;
+    let (legend, area) = area.split_vertically(legend_height);
+    let width = legend.dim_in_pixel().0 as i32;
+    draw_legend(&legend, &legend_rows(&legend, panel, width))?;
     let points = || panel.lines.iter().flat_map(|l| l.points.iter());
     let x = padded_range(points().map(|p| p.0));
     let x = if panel.lines.iter().all(|l| l.stroke != Stroke::Points) {
@@ -94,19 +189,13 @@ fn draw_panel(area: &DrawingArea<BitMapBackend<'_>, Shift>, panel: &Panel) -> Re
         x
     };
     let y = padded_range(points().map(|p| p.1));
-    let labelled = panel.lines.iter().filter(|l| !l.label.is_empty()).count();
-    // Room above the data for the legend, so it hides nothing.
-    let y = if labelled > 0 {
-        (y.0, y.1 + (y.1 - y.0) * 0.12 * labelled as f64)
-    } else {
-        y
-    };
     let y_span = y.1 - y.0;
     let x_span = x.1 - x.0;
-    let mut chart = ChartBuilder::on(area)
-        .caption(&panel.title, (FONT_NAME, 20))
+    let mut chart = ChartBuilder::on(&area)
         .margin(8)
-        .x_label_area_size(36)
+        // Room for half the last x tick label, which is centred on the edge.
+        .margin_right(18)
+        .x_label_area_size(40)
         .y_label_area_size(70)
         .build_cartesian_2d(x.0..x.1, y.0..y.1)
         .map_err(|e| error(&e))?;
@@ -134,8 +223,8 @@ fn draw_panel(area: &DrawingArea<BitMapBackend<'_>, Shift>, panel: &Panel) -> Re
             .filter(|run| !run.is_empty())
             .map(<[(f64, f64)]>::to_vec)
             .collect();
-        for (k, run) in runs.into_iter().enumerate() {
-            let series = match line.stroke {
+        for run in runs {
+            match line.stroke {
                 Stroke::Solid => chart
                     .draw_series(LineSeries::new(run, style))
                     .map_err(|e| error(&e))?,
@@ -146,32 +235,7 @@ fn draw_panel(area: &DrawingArea<BitMapBackend<'_>, Shift>, panel: &Panel) -> Re
                     .draw_series(run.into_iter().map(|p| Circle::new(p, 3, colour.filled())))
                     .map_err(|e| error(&e))?,
             };
-            if k == 0 && !line.label.is_empty() {
-                let stroke = line.stroke;
-                series
-                    .label(&line.label)
-                    .legend(move |(x, y)| match stroke {
-                        Stroke::Points => Circle::new((x + 10, y), 3, colour.filled()).into_dyn(),
-                        _ => PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
-                            .into_dyn(),
-                    });
-            }
         }
-    }
-    if labelled > 0 {
-        chart
-            .configure_series_labels()
-            .label_font((FONT_NAME, 14))
-            .background_style(WHITE.mix(0.85))
-            .border_style(RGBColor(190, 190, 190))
-            // Scatter plots (pole maps) crowd the right, near the imaginary axis.
-            .position(if panel.lines.iter().all(|l| l.stroke == Stroke::Points) {
-                SeriesLabelPosition::UpperLeft
-            } else {
-                SeriesLabelPosition::UpperRight
-            })
-            .draw()
-            .map_err(|e| error(&e))?;
     }
     Ok(())
 }
@@ -199,41 +263,66 @@ fn format_tick(value: f64, span: f64) -> String {
 }
 
 /// Draws `panels` in a grid of `columns` columns under `title`, into a PNG
-/// at `path`. A panel may span the whole last row (`wide_last`).
+/// at `path`. The first panel may span the whole first row (`wide_first`).
 pub fn draw_grid(
     path: &Path,
     title: &str,
     panels: &[Panel],
     columns: usize,
     panel_size: (u32, u32),
-    wide_last: bool,
+    wide_first: bool,
 ) -> Result<(), String> {
     register_font();
     let error = |e: &dyn std::fmt::Display| e.to_string();
-    let grid_panels = if wide_last {
-        panels.len() - 1
-    } else {
-        panels.len()
-    };
-    let rows = grid_panels.div_ceil(columns) + usize::from(wide_last);
+    let font = ab_glyph::FontRef::try_from_slice(FONT).map_err(|e| error(&e))?;
+    let grid_panels = panels.len() - usize::from(wide_first);
+    let rows = grid_panels.div_ceil(columns) + usize::from(wide_first);
     let header = 44;
     let size = (
         panel_size.0 * columns as u32,
         panel_size.1 * rows as u32 + header,
     );
-    let root = BitMapBackend::new(path, size).into_drawing_area();
+    let root = Typeset::new(BitMapBackend::new(path, size), font).into_drawing_area();
     root.fill(&WHITE).map_err(|e| error(&e))?;
+    // Every panel reserves the height of the tallest legend.
+    let legend_rows_needed = panels
+        .iter()
+        .map(|panel| legend_rows(&root, panel, panel_size.0 as i32 - 16).len())
+        .max()
+        .unwrap_or(0);
+    let legend_height = LEGEND_ROW * legend_rows_needed as u32;
     let (top, body) = root.split_vertically(header);
     top.titled(title, (FONT_NAME, 24)).map_err(|e| error(&e))?;
     let row_areas = body.split_evenly((rows, 1));
-    for (i, panel) in panels.iter().enumerate().take(grid_panels) {
-        let row = &row_areas[i / columns];
-        let cells = row.split_evenly((1, columns));
-        draw_panel(&cells[i % columns], panel)?;
+    let (wide, gridded) = panels.split_at(usize::from(wide_first));
+    if let Some(panel) = wide.first() {
+        draw_panel(&row_areas[0], panel, legend_height)?;
     }
-    if wide_last {
-        draw_panel(&row_areas[rows - 1], &panels[panels.len() - 1])?;
+    for (i, panel) in gridded.iter().enumerate() {
+        let row = &row_areas[i / columns + usize::from(wide_first)];
+        let cells = row.split_evenly((1, columns));
+        draw_panel(&cells[i % columns], panel, legend_height)?;
     }
     root.present().map_err(|e| error(&e))?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::padded_range;
+
+    #[test]
+    fn a_signal_that_does_not_move_gets_a_readable_axis() {
+        assert_eq!(padded_range([0.0; 5].into_iter()), (-1.0, 1.0));
+        // Round-off around zero is still "does not move".
+        assert_eq!(
+            padded_range([1e-17, -2e-17].into_iter()).1
+                - padded_range([1e-17, -2e-17].into_iter()).0,
+            2.0
+        );
+        let (low, high) = padded_range([236.0; 3].into_iter());
+        assert!((low - 224.2).abs() < 1e-9 && (high - 247.8).abs() < 1e-9);
+        // A signal that moves is padded by 5% of its span.
+        assert_eq!(padded_range([0.0, 10.0].into_iter()), (-0.5, 10.5));
+    }
 }

@@ -369,12 +369,96 @@ fn plot(path: &Path, scenario: &Scenario, simulation: &Simulation) -> Result<(),
             ]
         }
     };
+    // The inputs that drive the run, first: the cause above its effects.
+    let inputs = input_panels(scenario, simulation);
+    let wide_first = inputs.len() == 1;
+    let panels: Vec<Panel> = inputs.into_iter().chain(panels).collect();
     let title = if has_linear {
         format!("{} — solid: nonlinear, dashed: linear", scenario.name)
     } else {
         scenario.name.clone()
     };
-    draw_grid(path, &title, &panels, 2, (640, 300), false)
+    draw_grid(path, &title, &panels, 2, (640, 300), wide_first)
+}
+
+/// How each input channel is plotted: label, and the factor from its SI
+/// unit to the plotted one.
+fn channel_label(vehicle: &Vehicle, channel: usize) -> (&'static str, &'static str, f64) {
+    match vehicle {
+        Vehicle::Aircraft { .. } => [
+            ("δe elevator", "control (deg)", 180.0 / std::f64::consts::PI),
+            ("δa aileron", "control (deg)", 180.0 / std::f64::consts::PI),
+            ("δr rudder", "control (deg)", 180.0 / std::f64::consts::PI),
+            ("δT throttle", "throttle δT (–)", 1.0),
+        ][channel],
+        Vehicle::RigidBody(_) => [
+            ("X", "force (N)", 1.0),
+            ("Y", "force (N)", 1.0),
+            ("Z", "force (N)", 1.0),
+            ("L", "moment (N·m)", 1.0),
+            ("M", "moment (N·m)", 1.0),
+            ("N", "moment (N·m)", 1.0),
+        ][channel],
+    }
+}
+
+/// One panel per unit of the driven input channels (total value: trim plus
+/// the scenario's inputs), drawn as exact steps at the switch times.
+fn input_panels(scenario: &Scenario, simulation: &Simulation) -> Vec<Panel> {
+    let base: Vec<f64> = match (&scenario.vehicle, &simulation.trim) {
+        (Vehicle::Aircraft { .. }, Some(trim)) => trim.controls.to_vec(),
+        (Vehicle::Aircraft { .. }, None) => vec![0.0; 4],
+        (Vehicle::RigidBody(_), _) => vec![0.0; 6],
+    };
+    let mut channels: Vec<usize> = scenario.inputs.iter().map(|s| s.channel).collect();
+    channels.sort_unstable();
+    channels.dedup();
+    let end = simulation.samples.last().map_or(0.0, |s| s.t);
+    let mut panels: Vec<Panel> = Vec::new();
+    for (i, &channel) in channels.iter().enumerate() {
+        let (label, y_label, scale) = channel_label(&scenario.vehicle, channel);
+        let value = |t: f64| {
+            let total: f64 = base[channel]
+                + scenario
+                    .inputs
+                    .iter()
+                    .filter(|s| s.channel == channel)
+                    .map(|s| s.value_at(t))
+                    .sum::<f64>();
+            total * scale
+        };
+        let mut switches: Vec<f64> = scenario
+            .inputs
+            .iter()
+            .filter(|s| s.channel == channel)
+            .flat_map(|s| s.switch_times())
+            .filter(|t| *t > 0.0 && *t < end)
+            .collect();
+        switches.sort_by(f64::total_cmp);
+        let mut points = vec![(0.0, value(0.0))];
+        for t in switches {
+            let before = points.last().expect("a point").1;
+            points.push((t, before));
+            points.push((t, value(t)));
+        }
+        points.push((end, value(end)));
+        let line = Line {
+            label: label.to_owned(),
+            colour: PALETTE[i % PALETTE.len()],
+            stroke: Stroke::Solid,
+            points,
+        };
+        match panels.iter_mut().find(|p| p.y_label == y_label) {
+            Some(panel) => panel.lines.push(line),
+            None => panels.push(Panel {
+                title: "Inputs".to_owned(),
+                x_label: "time t (s)".to_owned(),
+                y_label: y_label.to_owned(),
+                lines: vec![line],
+            }),
+        }
+    }
+    panels
 }
 
 /// `points` with a non-finite point (a gap) wherever consecutive values jump

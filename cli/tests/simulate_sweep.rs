@@ -602,3 +602,43 @@ fn simulate_summary_gives_units() {
     }
     assert!(text.contains("°)"), "angles also in degrees:\n{text}");
 }
+
+/// Width and height of a PNG, from its IHDR chunk.
+fn png_size(path: &Path) -> (u32, u32) {
+    let bytes = std::fs::read(path).unwrap();
+    assert!(
+        bytes.starts_with(b"\x89PNG\r\n\x1a\n"),
+        "{}",
+        path.display()
+    );
+    let word = |at: usize| u32::from_be_bytes(bytes[at..at + 4].try_into().unwrap());
+    (word(16), word(20))
+}
+
+#[test]
+fn the_doublet_plot_shows_the_input_that_drives_it() {
+    let dir = scratch("input-panel");
+    // The same run without its doublet: no input, no input panel.
+    let text = std::fs::read_to_string(repo_root().join(DOUBLET)).unwrap();
+    let without = text.split("[[input]]").next().unwrap().to_owned()
+        + &text[text.find("[integrator]").unwrap()..];
+    let aircraft = repo_root().join("core/aircraft/b747.toml");
+    let without = without.replace("../aircraft/b747.toml", aircraft.to_str().unwrap());
+    let quiet = dir.join("quiet.toml");
+    std::fs::write(&quiet, without).unwrap();
+    let (with_png, without_png) = (dir.join("doublet.png"), dir.join("quiet.png"));
+    for (scenario, png) in [
+        (DOUBLET, &with_png),
+        (quiet.to_str().unwrap(), &without_png),
+    ] {
+        let output = flightgen(&["simulate", scenario, "--plot", png.to_str().unwrap()]);
+        assert!(output.status.success(), "{}", stderr(&output));
+    }
+    let (with, without) = (png_size(&with_png), png_size(&without_png));
+    assert_eq!(with.0, without.0);
+    assert!(
+        with.1 > without.1,
+        "an input panel adds a row: {with:?} vs {without:?}"
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
