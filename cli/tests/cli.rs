@@ -454,3 +454,38 @@ fn tables_for_people_hide_round_off() {
     let theta = 7;
     assert_ne!(json["A"][9][theta].as_f64().unwrap(), 0.0);
 }
+
+#[test]
+fn documented_commands_write_their_outputs_under_target() {
+    // Copied into a shell from a fresh clone, the examples must leave the
+    // work tree clean: every output path is under target/ (git-ignored).
+    for doc in ["README.md", "docs/cli.md"] {
+        let text = std::fs::read_to_string(repo_root().join(doc)).unwrap();
+        let mut outputs = 0;
+        // Commands to run are in ```sh blocks (```text blocks are transcripts
+        // of failing runs, which write nothing).
+        let mut in_sh = false;
+        let commands = text.lines().filter(|line| {
+            if line.starts_with("```") {
+                in_sh = *line == "```sh";
+                return false;
+            }
+            in_sh && line.contains("flightgen")
+        });
+        for line in commands {
+            let words: Vec<&str> = line.split_whitespace().collect();
+            for pair in words.windows(2) {
+                if matches!(pair[0], "--csv" | "--plot") && !pair[1].contains("PATH") {
+                    outputs += 1;
+                    assert!(
+                        pair[1] == "-" || pair[1].starts_with("target/"),
+                        "{doc}: `{} {}` writes into the work tree:\n{line}",
+                        pair[0],
+                        pair[1]
+                    );
+                }
+            }
+        }
+        assert!(outputs >= 4, "{doc}: the examples were found ({outputs})");
+    }
+}
