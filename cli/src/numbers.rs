@@ -41,18 +41,29 @@ pub fn significant(value: f64) -> String {
     }
 }
 
-/// Entries of a matrix smaller than this fraction of its largest entry are
-/// the rounding of a zero (for example V·sin(θ − α) at level trim, a few
-/// 1e-15 against entries of order 100), and print as `0`.
-const MATRIX_ROUND_OFF: f64 = 1e-12;
+/// Entries of a matrix or vector smaller than this fraction of its largest
+/// entry (of the same unit) are the rounding of a zero (for example
+/// V·sin(θ − α) at level trim, a few 1e-15 against entries of order 100),
+/// and print as `0`.
+const ROUND_OFF: f64 = 1e-12;
 
 /// One entry of a matrix whose largest magnitude is `scale`, in the
 /// `-3.2359e-3` form, or `0`.
 pub fn matrix_entry(value: f64, scale: f64) -> String {
-    if value.abs() <= MATRIX_ROUND_OFF * scale {
+    if value.abs() <= ROUND_OFF * scale {
         "0".to_owned()
     } else {
         format!("{value:.4e}")
+    }
+}
+
+/// [`significant`], or `0` for the round-off of a zero among values whose
+/// largest magnitude is `scale`.
+pub fn significant_among(value: f64, scale: f64) -> String {
+    if value.abs() <= ROUND_OFF * scale {
+        "0".to_owned()
+    } else {
+        significant(value)
     }
 }
 
@@ -86,6 +97,8 @@ mod tests {
         assert_eq!(matrix_entry(-3.5527e-15, 236.0), "0");
         assert_eq!(matrix_entry(-0.0, 236.0), "0");
         assert_eq!(matrix_entry(5.8489e-7, 236.0), "5.8489e-7");
+        assert_eq!(significant_among(-9.695e-11, 4731.0), "0");
+        assert_eq!(significant_among(5.67e-7, 0.08), "5.67e-7");
         assert_eq!(count(1_usize, "point", "points"), "1 point");
         assert_eq!(count(0_u64, "point", "points"), "0 points");
     }

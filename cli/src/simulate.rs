@@ -10,7 +10,7 @@ use flightgen::simulate::{
 };
 use serde_json::{json, Map, Value};
 
-use crate::numbers::{count, significant};
+use crate::numbers::{count, fixed, significant, significant_among};
 use crate::output::{write_atomically, write_png_atomically};
 use crate::plot::{draw_grid, Line, Panel, Stroke, PALETTE};
 use crate::{Failure, IntegratorArg, SimulateArgs};
@@ -178,6 +178,19 @@ pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
             significant(atol)
         ),
     };
+    if let Some(trim) = &simulation.trim {
+        let request = trim.request;
+        let _ = writeln!(
+            text,
+            "  start                trim at V {} m/s, h {} m, γ {}°: α {}°, δe {}°, δT {}",
+            fixed(request.speed, 3),
+            fixed(request.altitude, 1),
+            fixed(request.gamma.to_degrees(), 3),
+            fixed(trim.alpha.to_degrees(), 4),
+            fixed(trim.elevator.to_degrees(), 4),
+            fixed(trim.throttle, 4)
+        );
+    }
     let _ = writeln!(text, "  integrator           {integrator}");
     let _ = writeln!(
         text,
@@ -212,17 +225,25 @@ pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
                 .map(|((name, value), unit)| (name, value, unit)),
         );
     }
-    for (name, value, unit) in rows {
+    // The round-off of a zero, judged against the states of the same unit.
+    let scale = |unit: &str| {
+        rows.iter()
+            .filter(|(_, _, u)| *u == unit)
+            .fold(0.0, |m: f64, (_, v, _)| m.max(v.abs()))
+    };
+    let rows: Vec<(&str, f64, &str, String)> = rows
+        .iter()
+        .map(|&(name, value, unit)| (name, value, unit, significant_among(value, scale(unit))))
+        .collect();
+    for (name, value, unit, shown) in rows {
         // Angles and rates also in degrees: the unit a pilot reads.
         let degrees = match unit {
             "rad" => format!("({}°)", significant(value.to_degrees())),
             "rad/s" => format!("({}°/s)", significant(value.to_degrees())),
             _ => String::new(),
         };
-        let line = format!(
-            "    {name:<6} {:>14} {unit:<6} {degrees}",
-            significant(value)
-        );
+        let degrees = if shown == "0" { String::new() } else { degrees };
+        let line = format!("    {name:<6} {shown:>14} {unit:<6} {degrees}");
         let _ = writeln!(text, "{}", line.trim_end());
     }
     for (what, path) in [("CSV", &args.csv), ("plot", &args.plot)] {

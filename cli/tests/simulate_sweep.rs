@@ -601,6 +601,22 @@ fn simulate_summary_gives_units() {
         assert_eq!(unit_of(name), unit, "{name}\n{text}");
     }
     assert!(text.contains("°)"), "angles also in degrees:\n{text}");
+    // The run starts from a trim, and says which.
+    assert!(
+        text.contains("start                trim at V 236.056 m/s, h 12192.0 m"),
+        "{text}"
+    );
+    // The brick falls straight down: its north and east positions are the
+    // round-off of zero against the 4 km it fell, and print as 0.
+    let brick = flightgen(&["simulate", BRICK]);
+    let text = String::from_utf8_lossy(&brick.stdout);
+    for name in ["x_n", "y_e"] {
+        let line = text
+            .lines()
+            .find(|l| l.split_whitespace().next() == Some(name))
+            .unwrap();
+        assert_eq!(line.split_whitespace().nth(1), Some("0"), "{line}");
+    }
 }
 
 /// Width and height of a PNG, from its IHDR chunk.
