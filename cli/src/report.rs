@@ -82,7 +82,10 @@ fn trim_header(
     point: &TrimPoint,
     with_trim: bool,
 ) -> String {
-    let mut text = format!("{title} {} ({})\n", aircraft.name, args.aircraft.display());
+    // The file's name for the aircraft may mention the condition its data
+    // came from; the condition line is the one computed here.
+    let mut text = format!("{title} {}\n", args.aircraft.display());
+    let _ = writeln!(text, "  {:<20} {}", "aircraft", aircraft.name);
     let _ = writeln!(
         text,
         "  {:<20} {}",
@@ -146,7 +149,13 @@ pub fn trim(args: &ConditionArgs) -> Result<String, Failure> {
         ("pitch θ", deg(t.theta)),
         ("elevator δe", deg(t.elevator)),
         ("throttle δT", fixed(t.throttle, 4)),
-        ("residual", format!("{:.2e}", t.residual)),
+        (
+            "residual",
+            format!(
+                "{:.2e} (largest of |u̇|, |ẇ| in m/s², |q̇| in rad/s²)",
+                t.residual
+            ),
+        ),
         ("iterations", t.iterations.to_string()),
     ];
     for (name, value) in rows {
@@ -392,7 +401,8 @@ pub fn modes(args: &ConditionArgs) -> Result<String, Failure> {
                 + "  stability axes at the trim\n"
         }
         Origin::Table(table) => format!(
-            "Modes of {} ({file})\n  {:<20} its reference condition: u0 {} m/s, ρ {} kg/m³, θ0 {}° (stability axes)\n",
+            "Modes of {file}\n  {:<20} {}\n  {:<20} its reference condition: u0 {} m/s, ρ {} kg/m³, θ0 {}° (stability axes)\n",
+            "aircraft",
             table.name,
             "condition",
             fixed(table.condition.u0, 3),
