@@ -312,21 +312,25 @@ impl Figures {
 
     /// The JSON fields (null where a figure does not apply).
     pub(crate) fn json(&self) -> serde_json::Map<String, Value> {
-        let mut map = serde_json::Map::new();
-        for (key, value) in [
-            ("re", json!(self.re)),
-            ("im", json!(self.im)),
-            ("oscillatory", json!(self.wn.is_some())),
-            ("wn", json!(self.wn)),
-            ("zeta", json!(self.zeta)),
-            ("period", json!(self.period)),
-            ("time_constant", json!(self.time_constant)),
-            ("time_to_half", json!(self.time_to_half)),
-            ("time_to_double", json!(self.time_to_double)),
-        ] {
-            map.insert(key.to_owned(), value);
-        }
-        map
+        fields(json!({
+            "re": self.re,
+            "im": self.im,
+            "oscillatory": self.wn.is_some(),
+            "wn": self.wn,
+            "zeta": self.zeta,
+            "period": self.period,
+            "time_constant": self.time_constant,
+            "time_to_half": self.time_to_half,
+            "time_to_double": self.time_to_double,
+        }))
+    }
+}
+
+/// The fields of a JSON object (none for any other value).
+pub(crate) fn fields(value: Value) -> serde_json::Map<String, Value> {
+    match value {
+        Value::Object(map) => map,
+        _ => serde_json::Map::new(),
     }
 }
 

@@ -14,7 +14,7 @@ use serde_json::{json, Value};
 use crate::numbers::{count, fixed};
 use crate::output::{write_atomically, write_png_atomically};
 use crate::plot::{draw_grid, Line, Panel, Stroke, PALETTE};
-use crate::report::{all_modes, mode_name, Figures};
+use crate::report::{all_modes, fields, mode_name, Figures};
 use crate::{Failure, SweepArgs};
 
 /// Most points along one axis of the grid.
@@ -282,15 +282,10 @@ pub fn run(args: &SweepArgs) -> Result<String, Failure> {
             .iter()
             .map(|r| {
                 let mut entry = r.figures.map(|f| f.json()).unwrap_or_default();
-                for (key, value) in [
-                    ("speed", json!(r.speed)),
-                    ("altitude", json!(r.altitude)),
-                    ("mode", json!(r.mode)),
-                    ("status", json!(r.status)),
-                    ("reason", json!(r.reason)),
-                ] {
-                    entry.insert(key.to_owned(), value);
-                }
+                entry.extend(fields(json!({
+                    "speed": r.speed, "altitude": r.altitude, "mode": r.mode,
+                    "status": r.status, "reason": r.reason,
+                })));
                 Value::Object(entry)
             })
             .collect();

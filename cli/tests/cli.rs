@@ -273,12 +273,14 @@ fn negative_numbers_are_values_for_every_numeric_option() {
 
 #[test]
 fn trim_header_shows_the_condition_actually_trimmed() {
-    let default = flightgen(&["trim", B747]);
-    let text = String::from_utf8_lossy(&default.stdout);
-    let condition = text
-        .lines()
-        .find(|l| l.trim_start().starts_with("condition"))
-        .unwrap_or_else(|| panic!("no condition line in\n{text}"));
+    let condition_line = |output: &Output| -> String {
+        let text = String::from_utf8_lossy(&output.stdout);
+        text.lines()
+            .find(|l| l.trim_start().starts_with("condition"))
+            .unwrap_or_else(|| panic!("no condition line in\n{text}"))
+            .to_owned()
+    };
+    let condition = condition_line(&flightgen(&["trim", B747]));
     // Condition 9 of the file is M 0.8 at 12,192 m (40,000 ft).
     assert!(
         condition.contains("h 12192.0 m")
@@ -286,12 +288,14 @@ fn trim_header_shows_the_condition_actually_trimmed() {
             && condition.contains("the file's flight condition"),
         "{condition}"
     );
-    let moved = flightgen(&["trim", B747, "--speed", "220", "--altitude", "11000"]);
-    let text = String::from_utf8_lossy(&moved.stdout);
-    let condition = text
-        .lines()
-        .find(|l| l.trim_start().starts_with("condition"))
-        .unwrap_or_else(|| panic!("no condition line in\n{text}"));
+    let condition = condition_line(&flightgen(&[
+        "trim",
+        B747,
+        "--speed",
+        "220",
+        "--altitude",
+        "11000",
+    ]));
     assert!(
         condition.contains("V 220.000 m/s")
             && condition.contains("h 11000.0 m")

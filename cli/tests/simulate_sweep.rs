@@ -261,22 +261,29 @@ fn simulate_stops_at_vertical_pitch_and_leaves_existing_outputs_intact() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
-#[test]
-fn sweep_csv_has_a_row_per_point_and_mode_and_a_reason_for_each_failure() {
-    let dir = scratch("sweep-csv");
+/// `flightgen sweep` of the 747 over `speed` × `altitude`, the CSV into
+/// `dir`: the run and the CSV's path.
+fn sweep_to_csv(dir: &Path, speed: &str, altitude: &str) -> (Output, PathBuf) {
     let csv = dir.join("sweep.csv");
-    // 60 m/s is below the 747's stall at every altitude: those points fail
-    // and the sweep carries on.
     let output = flightgen(&[
         "sweep",
         B747,
         "--speed",
-        "60:240:2",
+        speed,
         "--altitude",
-        "8000:12000:2",
+        altitude,
         "--csv",
         csv.to_str().unwrap(),
     ]);
+    (output, csv)
+}
+
+#[test]
+fn sweep_csv_has_a_row_per_point_and_mode_and_a_reason_for_each_failure() {
+    let dir = scratch("sweep-csv");
+    // 60 m/s is below the 747's stall at every altitude: those points fail
+    // and the sweep carries on.
+    let (output, csv) = sweep_to_csv(&dir, "60:240:2", "8000:12000:2");
     assert!(output.status.success(), "{}", stderr(&output));
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
@@ -509,17 +516,7 @@ fn sweep_rows_without_a_trim_have_empty_fields_and_the_summary_counts_right() {
 #[test]
 fn sweep_csv_to_a_file_keeps_the_rows_out_of_stdout() {
     let dir = scratch("sweep-quiet");
-    let csv = dir.join("sweep.csv");
-    let output = flightgen(&[
-        "sweep",
-        B747,
-        "--speed",
-        "200:240:3",
-        "--altitude",
-        "10000:12000:2",
-        "--csv",
-        csv.to_str().unwrap(),
-    ]);
+    let (output, csv) = sweep_to_csv(&dir, "200:240:3", "10000:12000:2");
     assert!(output.status.success(), "{}", stderr(&output));
     let text = String::from_utf8_lossy(&output.stdout);
     assert!(text.contains("6 points, 6 trimmed"), "{text}");
