@@ -438,17 +438,7 @@ fn sweep_and_trim_refuse_the_same_invalid_request_with_exit_2() {
     let trim = flightgen(&["trim", B747, "--speed", "200", "--altitude", "40000"]);
     assert_eq!(trim.status.code(), Some(2));
     let dir = scratch("sweep-invalid");
-    let csv = dir.join("sweep.csv");
-    let sweep = flightgen(&[
-        "sweep",
-        B747,
-        "--speed",
-        "200:220:2",
-        "--altitude",
-        "30000:40000:2",
-        "--csv",
-        csv.to_str().unwrap(),
-    ]);
+    let (sweep, csv) = sweep_to_csv(&dir, "200:220:2", "30000:40000:2");
     assert_eq!(sweep.status.code(), Some(2), "{}", stderr(&sweep));
     // The same reason as trim's, and the grid point it came from.
     let reason = stderr(&trim)
