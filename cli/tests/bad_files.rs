@@ -1,14 +1,11 @@
-//! Every bad model file of the shared table (`tests/tests/bad_model_files/`,
+//! Every bad model file of the shared table (`tests/src/bad_model_files.rs`,
 //! also checked against the library in `tests/tests/aircraft_files.rs`) given
 //! to the real `flightgen` binary: exit code 2, stderr is exactly the
 //! library's message (file, line, field, problem, fix) after `error: `, and
 //! nothing panics.
 
-#[path = "../../tests/tests/bad_model_files/mod.rs"]
-mod bad_model_files;
-
-use bad_model_files::{apply, BadFile, BAD_AIRCRAFT_FILES, BAD_DERIVATIVE_FILES};
 use flightgen::aircraft::{shipped, ModelFile};
+use flightgen_tests::bad_model_files::{apply, BadFile, BAD_AIRCRAFT_FILES, BAD_DERIVATIVE_FILES};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 

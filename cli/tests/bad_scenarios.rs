@@ -1,14 +1,11 @@
 //! Every bad scenario file of the shared table
-//! (`tests/tests/bad_scenario_files/`, also checked against the library in
+//! (`tests/src/bad_scenario_files.rs`, also checked against the library in
 //! `tests/tests/simulate_scenarios.rs`) given to the real `flightgen simulate`:
 //! exit code 2, stderr is exactly the library's message after `error: `,
 //! nothing on stdout, no output file, and nothing panics.
 
-#[path = "../../tests/tests/bad_scenario_files/mod.rs"]
-mod bad_scenario_files;
-
-use bad_scenario_files::{BODY, CASES};
 use flightgen::simulate::Scenario;
+use flightgen_tests::bad_scenario_files::{BODY, CASES};
 use std::path::Path;
 use std::process::Command;
 

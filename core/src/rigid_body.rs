@@ -248,35 +248,20 @@ impl fmt::Display for ParamsError {
 
 impl std::error::Error for ParamsError {}
 
-/// Checks what the symmetric and the full-tensor parameters share: `named`
-/// lists every parameter for the finiteness check.
-fn check_common(
-    named: &[(&'static str, f64)],
-    mass: f64,
-    gravity: f64,
-    [ix, iy, iz]: [f64; 3],
-) -> Result<(), ParamsError> {
-    if let Some(&(name, _)) = named.iter().find(|(_, value)| !value.is_finite()) {
-        return Err(ParamsError::NotFinite(name));
-    }
-    if mass <= 0.0 {
-        return Err(ParamsError::NonPositiveMass);
-    }
-    if gravity < 0.0 {
-        return Err(ParamsError::NegativeGravity);
-    }
-    for (name, moment) in [("Ix", ix), ("Iy", iy), ("Iz", iz)] {
-        if moment <= 0.0 {
-            return Err(ParamsError::NonPositiveInertia(name));
+/// Checks what the symmetric and the full-tensor parameters share, with the
+/// rules aircraft and scenario files use: `params` in kernel order, `names`
+/// its names.
+fn check_common(params: &[f64], names: &[&'static str]) -> Result<(), ParamsError> {
+    use crate::aircraft::Reason;
+    crate::aircraft::validate::rigid_body(params).map_err(|(index, broken)| {
+        match (broken.reason, index) {
+            (Reason::NotFinite, _) => ParamsError::NotFinite(names[index]),
+            (Reason::NotPositive, 0) => ParamsError::NonPositiveMass,
+            (Reason::Negative, _) => ParamsError::NegativeGravity,
+            (Reason::NotPositive, _) => ParamsError::NonPositiveInertia(names[index]),
+            _ => ParamsError::TriangleInequality,
         }
-    }
-    // A flat body meets the inequality with equality, and the rounded sum can
-    // then fall an ulp or two short: allow that much.
-    let slack = 4.0 * f64::EPSILON * (ix + iy + iz);
-    if ix + iy + slack < iz || iy + iz + slack < ix || iz + ix + slack < iy {
-        return Err(ParamsError::TriangleInequality);
-    }
-    Ok(())
+    })
 }
 
 /// Mass properties of a vehicle with left/right symmetry (`Ixy = Iyz = 0`),
@@ -306,18 +291,9 @@ impl RigidBodyParams {
         iz: f64,
         ixz: f64,
     ) -> Result<Self, ParamsError> {
-        let named = [
-            ("m", mass),
-            ("g", gravity),
-            ("Ix", ix),
-            ("Iy", iy),
-            ("Iz", iz),
-            ("Ixz", ixz),
-        ];
-        check_common(&named, mass, gravity, [ix, iy, iz])?;
-        if ix * iz - ixz * ixz <= 0.0 {
-            return Err(ParamsError::NotPositiveDefinite);
-        }
+        check_common(&[mass, gravity, ix, iy, iz, ixz], &PARAM_NAMES)?;
+        crate::aircraft::validate::inertia_product_xz(ix, iz, ixz)
+            .map_err(|_| ParamsError::NotPositiveDefinite)?;
         Ok(Self {
             mass,
             gravity,
@@ -429,17 +405,10 @@ impl FullInertiaParams {
         iyz: f64,
         ixz: f64,
     ) -> Result<Self, ParamsError> {
-        let named = [
-            ("m", mass),
-            ("g", gravity),
-            ("Ix", ix),
-            ("Iy", iy),
-            ("Iz", iz),
-            ("Ixy", ixy),
-            ("Iyz", iyz),
-            ("Ixz", ixz),
-        ];
-        check_common(&named, mass, gravity, [ix, iy, iz])?;
+        check_common(
+            &[mass, gravity, ix, iy, iz, ixy, iyz, ixz],
+            &FULL_INERTIA_PARAM_NAMES,
+        )?;
         let minor2 = ix * iy - ixy * ixy;
         let det = ix * (iy * iz - iyz * iyz)
             - ixy * (ixy * iz + iyz * ixz)

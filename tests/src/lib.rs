@@ -7,6 +7,9 @@
 
 use std::path::{Path, PathBuf};
 
+pub mod bad_model_files;
+pub mod bad_scenario_files;
+
 /// The repository root (integration tests run with the working directory at
 /// `tests/`).
 pub fn repo_root() -> PathBuf {

@@ -3,9 +3,7 @@
 //! field path, line, problem, fix).
 
 use flightgen::aircraft::shipped;
-use flightgen::aircraft::{
-    Aircraft, AircraftFileError, AircraftFileErrorKind as Kind, ModelFile, PARAM_NAMES,
-};
+use flightgen::aircraft::{Aircraft, AircraftFileError, ModelFile, Reason, PARAM_NAMES};
 use flightgen::derivatives::DerivativeTable;
 use flightgen::reference::aircraft::aero_coefficients;
 use std::path::PathBuf;
@@ -128,15 +126,13 @@ fn fixture_with_true_airspeed_loads() {
 
 // ---------------------------------------------------------------- bad files
 
-mod bad_model_files;
-
-use bad_model_files::{
+use flightgen_tests::bad_model_files::{
     apply, line_of, BadFile, Edit::Replace, Line, BAD_AIRCRAFT_FILES, BAD_DERIVATIVE_FILES,
 };
 
 fn check(case: &BadFile, text: &str, error: &AircraftFileError, label: &str) {
     let name = case.name;
-    assert_eq!(error.kind, case.kind, "{name}: {error}");
+    assert_eq!(error.reason, case.reason, "{name}: {error}");
     assert_eq!(error.file, label, "{name}");
     assert_eq!(error.field.as_deref(), case.field, "{name}: {error}");
     let expected_line = match case.line {
@@ -210,7 +206,7 @@ fn english_units_errors_name_english_units() {
         &[Replace("iy = ", "iy = -3.31e7")],
     );
     let error = DerivativeTable::from_toml_str(&text, "english.toml").unwrap_err();
-    assert_eq!(error.kind, Kind::NotPositive);
+    assert_eq!(error.reason, Reason::NotPositive);
     assert_eq!(error.field.as_deref(), Some("longitudinal.iy"));
     assert!(error.fix.contains("slug·ft²"), "{error}");
 }
@@ -219,13 +215,13 @@ fn english_units_errors_name_english_units() {
 fn errors_from_files_on_disk_name_the_path() {
     let path = fixture("missing-mass-section.toml");
     let error = Aircraft::load(&path).unwrap_err();
-    assert_eq!(error.kind, Kind::MissingField);
+    assert_eq!(error.reason, Reason::MissingField);
     assert_eq!(error.field.as_deref(), Some("mass"));
     assert_eq!(error.file, path.display().to_string());
 
     let path = fixture("bad-syntax.toml");
     let error = ModelFile::load(&path).unwrap_err();
-    assert_eq!(error.kind, Kind::Syntax);
+    assert_eq!(error.reason, Reason::Syntax);
     assert_eq!(error.line, Some(4));
     assert!(
         error
@@ -236,7 +232,7 @@ fn errors_from_files_on_disk_name_the_path() {
 
     let path = fixture("does-not-exist.toml");
     let error = Aircraft::load(&path).unwrap_err();
-    assert_eq!(error.kind, Kind::Unreadable);
+    assert_eq!(error.reason, Reason::Unreadable);
     assert_eq!(error.field, None);
     assert!(error.problem.contains("cannot read the file"), "{error}");
 }

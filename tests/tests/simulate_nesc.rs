@@ -52,13 +52,16 @@ fn scenario_holds_the_brick_in_si_units() {
         0.006211019 * KG_M2_PER_SLUG_FT2,
         0.007194665 * KG_M2_PER_SLUG_FT2,
     ];
-    for (value, expected) in [body.mass, body.ix, body.iy, body.iz].iter().zip(expected) {
+    for (value, expected) in [body.mass(), body.ix(), body.iy(), body.iz()]
+        .iter()
+        .zip(expected)
+    {
         assert!(
             (value - expected).abs() <= 1e-15 * expected,
             "{value} vs {expected}"
         );
     }
-    assert_eq!(body.ixz, 0.0);
+    assert_eq!(body.ixz(), 0.0);
 }
 
 #[test]
@@ -126,9 +129,9 @@ fn kinetic_energy_and_angular_momentum_are_conserved() {
     for method in [Method::Dopri5, Method::Rk4] {
         let simulation = run(method);
         let invariants = |s: &[f64; 12]| {
-            let (hx, hy, hz) = (body.ix * s[3], body.iy * s[4], body.iz * s[5]);
+            let (hx, hy, hz) = (body.ix() * s[3], body.iy() * s[4], body.iz() * s[5]);
             (
-                0.5 * (body.ix * s[3] * s[3] + body.iy * s[4] * s[4] + body.iz * s[5] * s[5]),
+                0.5 * (body.ix() * s[3] * s[3] + body.iy() * s[4] * s[4] + body.iz() * s[5] * s[5]),
                 (hx * hx + hy * hy + hz * hz).sqrt(),
             )
         };

@@ -1,13 +1,11 @@
 //! Bad scenario files, each with its own error: the field, the line, the
-//! kind of problem. And the simulation's stop on a non-finite state.
+//! reason. And the simulation's stop on a non-finite state.
 
 use std::path::{Path, PathBuf};
 
-mod bad_scenario_files;
-
-use bad_scenario_files::{BODY, CASES};
-use flightgen::aircraft::AircraftFileErrorKind as Kind;
+use flightgen::aircraft::Reason;
 use flightgen::simulate::{simulate, Options, Scenario, SimulationError, StopReason};
+use flightgen_tests::bad_scenario_files::{BODY, CASES};
 
 fn scenarios() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../core/scenarios")
@@ -37,13 +35,13 @@ fn the_base_scenario_is_valid_and_runs() {
 }
 
 #[test]
-fn each_bad_scenario_names_its_field_line_and_kind() {
-    for &(from, to, field, kind, line) in CASES {
+fn each_bad_scenario_names_its_field_line_and_reason() {
+    for &(from, to, field, reason, line) in CASES {
         assert!(BODY.contains(from), "{from}");
         let text = BODY.replacen(from, to, 1);
         let error = load(&text).expect_err(to);
         assert_eq!(error.field.as_deref(), Some(field), "{to}: {error}");
-        assert_eq!(error.kind, kind, "{to}: {error}");
+        assert_eq!(error.reason, reason, "{to}: {error}");
         assert_eq!(error.line, line, "{to}: {error}");
         assert!(!error.fix.is_empty());
     }
@@ -55,9 +53,9 @@ fn vehicle_and_initial_need_exactly_one_choice() {
         "[vehicle]\n",
         "[vehicle]\naircraft = \"../aircraft/b747.toml\"\n",
     );
-    assert_eq!(load(&both).unwrap_err().kind, Kind::ExactlyOneOf);
+    assert_eq!(load(&both).unwrap_err().reason, Reason::ExactlyOneOf);
     let trim_body = BODY.replace("[initial]\n", "[initial]\ntrim = {}\n");
-    assert_eq!(load(&trim_body).unwrap_err().kind, Kind::ExactlyOneOf);
+    assert_eq!(load(&trim_body).unwrap_err().reason, Reason::ExactlyOneOf);
     let rigid_trim = BODY
         .replace("state = {", "nostate = {")
         .replace("[initial]\n", "[initial]\ntrim = {}\n");
@@ -76,7 +74,7 @@ fn a_missing_aircraft_file_is_named_relative_to_the_scenario() {
         "aircraft = \"no-such-aircraft.toml\"",
     );
     let error = load(&text).unwrap_err();
-    assert_eq!(error.kind, Kind::Unreadable);
+    assert_eq!(error.reason, Reason::Unreadable);
     assert!(
         error.file.ends_with("scenarios/no-such-aircraft.toml"),
         "{}",

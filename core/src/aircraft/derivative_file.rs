@@ -3,11 +3,11 @@
 //! [`DerivativeTable`] in SI units; see `docs/aircraft-files.md` for the format.
 
 use super::english_units::Dimension::{self, *};
-use super::error::{AircraftFileError, AircraftFileErrorKind as Kind};
+use super::error::{AircraftFileError, Reason};
 use super::load::{expect_kind, read, FileKind};
 use super::model::Geometry;
-use super::toml_location::SourceFile;
-use super::validate;
+use super::toml_location::TomlFile;
+use super::validate::{self, positive, radians};
 use crate::derivatives::{
     DerivativeTable, LateralControlDerivatives, LateralDerivatives, LateralInertia, LateralTable,
     LongitudinalControlDerivatives, LongitudinalDerivatives, LongitudinalTable, ReferenceCondition,
@@ -121,15 +121,15 @@ impl DerivativeTable {
     /// Parses, validates and converts to SI a derivative-table file
     /// (`kind = "derivatives"`); `file_label` names the file in errors.
     pub fn from_toml_str(text: &str, file_label: &str) -> Result<Self, AircraftFileError> {
-        let source = SourceFile {
-            text,
-            label: file_label,
-        };
-        expect_kind(&source, FileKind::Derivatives)?;
-        let file: DerivativeFile = toml::from_str(text).map_err(|e| source.toml_error(&e))?;
-        validate_in_file_units(&file, &source)?;
-        let table = to_si(&file);
-        validate_in_si(&table, &source)?;
+        Self::from_file(&TomlFile::parse(text, file_label)?)
+    }
+
+    pub(super) fn from_file(file: &TomlFile<'_>) -> Result<Self, AircraftFileError> {
+        expect_kind(file, FileKind::Derivatives)?;
+        let raw: DerivativeFile = file.deserialize()?;
+        validate_in_file_units(&raw, file)?;
+        let table = to_si(&raw);
+        validate_in_si(&table, file)?;
         Ok(table)
     }
 
@@ -225,79 +225,65 @@ fn fields(file: &DerivativeFile) -> Vec<(String, f64)> {
 
 /// Rules that do not depend on the unit system.
 fn validate_in_file_units(
-    file: &DerivativeFile,
-    source: &SourceFile<'_>,
+    raw: &DerivativeFile,
+    file: &TomlFile<'_>,
 ) -> Result<(), AircraftFileError> {
-    for (path, value) in fields(file) {
-        validate::finite(source, &path, value)?;
-    }
-    let c = &file.flight_condition;
-    let (speed_unit, mass_unit, weight_unit, length_unit, inertia_unit) = match file.units {
+    let numbers = fields(raw);
+    validate::all_finite(
+        file,
+        numbers.iter().map(|(path, value)| (path.as_str(), *value)),
+    )?;
+    let c = &raw.flight_condition;
+    let (speed_unit, mass_unit, weight_unit, length_unit, inertia_unit) = match raw.units {
         UnitSystem::Si => ("m/s", "kg", "N", "m", "kg·m²"),
         UnitSystem::English => ("ft/s", "slug", "lbf", "ft", "slug·ft²"),
     };
-    validate::positive(source, "flight_condition.u0", c.u0, speed_unit)?;
-    validate::positive(
-        source,
+    file.check("flight_condition.u0", positive(c.u0, speed_unit))?;
+    file.check(
         "flight_condition.rho",
-        c.rho,
-        "kg/m³ (slug/ft³ for English units)",
+        positive(c.rho, "kg/m³ (slug/ft³ for English units)"),
     )?;
-    validate::radians(source, "flight_condition.theta0", c.theta0)?;
-    validate::positive(
-        source,
+    file.check("flight_condition.theta0", radians(c.theta0))?;
+    file.check(
         "flight_condition.g",
-        c.g,
-        "m/s² (ft/s² for English units)",
+        positive(c.g, "m/s² (ft/s² for English units)"),
     )?;
-    match (c.mass, c.weight) {
-        (Some(_), Some(_)) => {
-            return Err(source.field_error(
-                "flight_condition.weight",
-                Kind::ExactlyOneOf,
-                "both `mass` and `weight` are given; the flight condition needs exactly one",
-                "keep either `mass` or `weight` (mass = weight / g) and delete the other",
-            ))
-        }
-        (None, None) => {
-            return Err(source.field_error(
-                "flight_condition.mass",
-                Kind::ExactlyOneOf,
-                "neither `mass` nor `weight` is given; the flight condition needs exactly one",
-                format!(
-                "add `mass = <{mass_unit}>` or `weight = <{weight_unit}>` to [flight_condition]"
-            ),
-            ))
-        }
-        (Some(mass), None) => validate::positive(source, "flight_condition.mass", mass, mass_unit)?,
-        (None, Some(weight)) => {
-            validate::positive(source, "flight_condition.weight", weight, weight_unit)?
-        }
+    validate::exactly_one_of(
+        file,
+        "the flight condition",
+        ("flight_condition.mass", c.mass),
+        ("flight_condition.weight", c.weight),
+        "`mass` or `weight` (mass = weight / g)",
+        &format!("add `mass = <{mass_unit}>` or `weight = <{weight_unit}>` to [flight_condition]"),
+    )?;
+    if let Some(mass) = c.mass {
+        file.check("flight_condition.mass", positive(mass, mass_unit))?;
     }
-    validate::positive(
-        source,
+    if let Some(weight) = c.weight {
+        file.check("flight_condition.weight", positive(weight, weight_unit))?;
+    }
+    let geometry = &raw.geometry;
+    file.check(
         "geometry.s_ref",
-        file.geometry.s_ref,
-        &format!("{length_unit}²"),
+        positive(geometry.s_ref, &format!("{length_unit}²")),
     )?;
-    validate::positive(source, "geometry.c_bar", file.geometry.c_bar, length_unit)?;
-    validate::positive(source, "geometry.b_span", file.geometry.b_span, length_unit)?;
-    validate::positive(
-        source,
+    file.check("geometry.c_bar", positive(geometry.c_bar, length_unit))?;
+    file.check("geometry.b_span", positive(geometry.b_span, length_unit))?;
+    file.check(
         "longitudinal.iy",
-        file.longitudinal.iy,
-        inertia_unit,
+        positive(raw.longitudinal.iy, inertia_unit),
     )?;
-    if let Some(lateral) = &file.lateral {
+    if let Some(lateral) = &raw.lateral {
         validate::inertia(
-            source,
+            file,
             ["lateral.ix", "longitudinal.iy", "lateral.iz", "lateral.ixz"],
-            [lateral.ix, file.longitudinal.iy, lateral.iz, lateral.ixz],
+            [lateral.ix, raw.longitudinal.iy, lateral.iz, lateral.ixz],
+            inertia_unit,
         )?;
-    } else if file.lateral_controls.is_some() {
-        return Err(source.field_error(
+    } else if raw.lateral_controls.is_some() {
+        return Err(file.field_error(
             "lateral_controls",
-            Kind::MissingField,
+            Reason::MissingField,
             "[lateral_controls] is given but [lateral] is not; control derivatives need the lateral table (and its inertia)",
             "add a [lateral] section, or delete [lateral_controls]",
         ));
@@ -306,15 +292,12 @@ fn validate_in_file_units(
 }
 
 /// Rules on the converted table.
-fn validate_in_si(
-    table: &DerivativeTable,
-    source: &SourceFile<'_>,
-) -> Result<(), AircraftFileError> {
+fn validate_in_si(table: &DerivativeTable, file: &TomlFile<'_>) -> Result<(), AircraftFileError> {
     let z_w_dot = table.longitudinal.derivatives.z_w_dot;
     if table.condition.mass - z_w_dot <= 0.0 {
-        return Err(source.field_error(
+        return Err(file.field_error(
             "longitudinal.z_w_dot",
-            Kind::Singular,
+            Reason::Singular,
             format!(
                 "m − Zẇ = {} kg is not positive, so the ẇ equation cannot be solved",
                 table.condition.mass - z_w_dot

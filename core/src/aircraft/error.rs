@@ -1,16 +1,20 @@
-//! The one error type of every model file (coefficient aircraft files and
-//! derivative tables): which file, which field, which line, what is wrong and how
-//! to fix it.
+//! The one error type of every input file (coefficient aircraft files,
+//! derivative tables, scenarios): which file, which field, which line, what is
+//! wrong and how to fix it.
 
+use std::error::Error;
 use std::fmt;
+use std::sync::Arc;
 
-/// Which rule a model file broke. Lets callers and tests match on the kind of
-/// problem without parsing the message.
+/// Why a file was rejected. Lets callers and tests match on the problem
+/// without parsing the message.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum AircraftFileErrorKind {
-    /// The file could not be read from disk.
+pub enum Reason {
+    /// The file could not be read from disk; the I/O error is the
+    /// [`source`](Error::source).
     Unreadable,
-    /// The text is not valid TOML.
+    /// The text is not valid TOML; the `toml` crate's error is the
+    /// [`source`](Error::source).
     Syntax,
     /// A required field is absent.
     MissingField,
@@ -20,8 +24,8 @@ pub enum AircraftFileErrorKind {
     WrongType,
     /// A field has a value outside its fixed set (e.g. `units = "metric"`).
     InvalidValue,
-    /// The file is of the other kind (`kind = "derivatives"` given to the
-    /// coefficient loader, or the reverse).
+    /// The file's `kind` is not the one expected (`kind = "derivatives"`
+    /// given to the coefficient loader, or the reverse).
     WrongFileKind,
     /// A number is NaN or infinite.
     NotFinite,
@@ -50,26 +54,89 @@ pub enum AircraftFileErrorKind {
     Singular,
 }
 
-/// Why a model file was rejected, with enough context to fix it.
+/// Why a file was rejected, with enough context to fix it.
 ///
-/// `Display` renders `file:line: field `path`: problem. Fix: ...`.
-#[derive(Clone, Debug, PartialEq, Eq)]
+/// `Display` renders `file:line: field `path`: problem. Fix: ...`. An error
+/// caused by another one (an I/O or TOML syntax error) returns it from
+/// [`Error::source`].
+#[derive(Clone, Debug)]
 pub struct AircraftFileError {
     /// The file's label: its path when loaded from disk, else the label passed
     /// to `from_toml_str`.
     pub file: String,
-    /// Dotted path of the field at fault, e.g. `mass.ixz`; `None` when the
-    /// problem is not in one field (unreadable file, TOML syntax).
+    /// Dotted path of the field at fault, e.g. `mass.ixz` or `input[2].width`;
+    /// `None` when the problem is not in one field (unreadable file, TOML
+    /// syntax).
     pub field: Option<String>,
     /// 1-based line number, where the TOML text gives one.
     pub line: Option<usize>,
     /// Which rule was broken.
-    pub kind: AircraftFileErrorKind,
+    pub reason: Reason,
     /// What is wrong, as a sentence.
     pub problem: String,
     /// How to fix it, as a sentence.
     pub fix: String,
+    cause: Option<Arc<dyn Error + Send + Sync>>,
 }
+
+impl AircraftFileError {
+    /// An error about `field` of `file` (no line known, no underlying cause).
+    pub fn new(
+        file: impl Into<String>,
+        field: Option<String>,
+        reason: Reason,
+        problem: impl Into<String>,
+        fix: impl Into<String>,
+    ) -> Self {
+        Self {
+            file: file.into(),
+            field,
+            line: None,
+            reason,
+            problem: problem.into(),
+            fix: fix.into(),
+            cause: None,
+        }
+    }
+
+    /// The same error, pointing at `line`.
+    pub(crate) fn at_line(self, line: Option<usize>) -> Self {
+        Self { line, ..self }
+    }
+
+    /// The same error, caused by `cause`.
+    pub(crate) fn caused_by(self, cause: impl Error + Send + Sync + 'static) -> Self {
+        Self {
+            cause: Some(Arc::new(cause)),
+            ..self
+        }
+    }
+}
+
+/// Equal when they say the same thing; causes compare by their message (an
+/// `io::Error` has no equality of its own).
+impl PartialEq for AircraftFileError {
+    fn eq(&self, other: &Self) -> bool {
+        let cause = |e: &Self| e.cause.as_ref().map(ToString::to_string);
+        (
+            &self.file,
+            &self.field,
+            self.line,
+            self.reason,
+            &self.problem,
+            &self.fix,
+        ) == (
+            &other.file,
+            &other.field,
+            other.line,
+            other.reason,
+            &other.problem,
+            &other.fix,
+        ) && cause(self) == cause(other)
+    }
+}
+
+impl Eq for AircraftFileError {}
 
 impl fmt::Display for AircraftFileError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -85,4 +152,10 @@ impl fmt::Display for AircraftFileError {
     }
 }
 
-impl std::error::Error for AircraftFileError {}
+impl Error for AircraftFileError {
+    fn source(&self) -> Option<&(dyn Error + 'static)> {
+        self.cause
+            .as_deref()
+            .map(|cause| cause as &(dyn Error + 'static))
+    }
+}

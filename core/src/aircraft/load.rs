@@ -6,11 +6,11 @@
 //! of the wrong kind gets one clear error instead of a list of "unknown field"
 //! complaints about the other format's sections.
 
-use super::error::{AircraftFileError, AircraftFileErrorKind as Kind};
+use super::error::{AircraftFileError, Reason};
 use super::model::{
     Aerodynamics, Aircraft, FlightCondition, Geometry, Limits, MassProperties, Thrust,
 };
-use super::toml_location::SourceFile;
+use super::toml_location::TomlFile;
 use super::validate;
 use crate::derivatives::DerivativeTable;
 use serde::Deserialize;
@@ -50,17 +50,10 @@ impl ModelFile {
     /// Parses and validates a model file of either kind; `file_label` names it
     /// in errors.
     pub fn from_toml_str(text: &str, file_label: &str) -> Result<Self, AircraftFileError> {
-        let source = SourceFile {
-            text,
-            label: file_label,
-        };
-        match file_kind(&source)? {
-            FileKind::Coefficients => {
-                Aircraft::from_toml_str(text, file_label).map(ModelFile::Coefficients)
-            }
-            FileKind::Derivatives => {
-                DerivativeTable::from_toml_str(text, file_label).map(ModelFile::Derivatives)
-            }
+        let file = TomlFile::parse(text, file_label)?;
+        match file_kind(&file)? {
+            FileKind::Coefficients => Aircraft::from_file(&file).map(ModelFile::Coefficients),
+            FileKind::Derivatives => DerivativeTable::from_file(&file).map(ModelFile::Derivatives),
         }
     }
 
@@ -91,23 +84,23 @@ impl Aircraft {
     /// Parses and validates a coefficient-form aircraft file
     /// (`kind = "coefficients"`); `file_label` names the file in errors.
     pub fn from_toml_str(text: &str, file_label: &str) -> Result<Self, AircraftFileError> {
-        let source = SourceFile {
-            text,
-            label: file_label,
-        };
-        expect_kind(&source, FileKind::Coefficients)?;
-        let file: CoefficientFile = toml::from_str(text).map_err(|e| source.toml_error(&e))?;
+        Self::from_file(&TomlFile::parse(text, file_label)?)
+    }
+
+    fn from_file(file: &TomlFile<'_>) -> Result<Self, AircraftFileError> {
+        expect_kind(file, FileKind::Coefficients)?;
+        let raw: CoefficientFile = file.deserialize()?;
         let aircraft = Aircraft {
-            name: file.name,
-            g: file.g,
-            mass: file.mass,
-            geometry: file.geometry,
-            thrust: file.thrust,
-            aero: file.aero,
-            limits: file.limits,
-            flight_condition: file.flight_condition,
+            name: raw.name,
+            g: raw.g,
+            mass: raw.mass,
+            geometry: raw.geometry,
+            thrust: raw.thrust,
+            aero: raw.aero,
+            limits: raw.limits,
+            flight_condition: raw.flight_condition,
         };
-        validate::aircraft(&aircraft, &source)?;
+        validate::aircraft(&aircraft, file)?;
         Ok(aircraft)
     }
 
@@ -123,57 +116,49 @@ pub(crate) fn read(path: &Path) -> Result<(String, String), AircraftFileError> {
     let label = path.display().to_string();
     match std::fs::read_to_string(path) {
         Ok(text) => Ok((text, label)),
-        Err(error) => Err(AircraftFileError {
-            file: label,
-            field: None,
-            line: None,
-            kind: Kind::Unreadable,
-            problem: format!("cannot read the file: {error}"),
-            fix: "check the path and the file's permissions".to_owned(),
-        }),
+        Err(error) => Err(AircraftFileError::new(
+            label,
+            None,
+            Reason::Unreadable,
+            format!("cannot read the file ({})", error.kind()),
+            "check the path and the file's permissions",
+        )
+        .caused_by(error)),
     }
 }
 
-/// The file's `kind`, read from the raw TOML.
-pub(crate) fn file_kind(source: &SourceFile<'_>) -> Result<FileKind, AircraftFileError> {
-    let document = toml::de::DeTable::parse(source.text).map_err(|e| source.toml_error(&e))?;
-    let Some(kind) = document.get_ref().get("kind") else {
-        return Err(AircraftFileError {
-            file: source.label.to_owned(),
-            field: Some("kind".to_owned()),
-            line: None,
-            kind: Kind::MissingField,
-            problem: "the file does not say what it holds: required top-level field `kind` is missing".to_owned(),
-            fix: "add `kind = \"coefficients\"` (an aircraft) or `kind = \"derivatives\"` (a derivative table) as the first line".to_owned(),
-        });
+/// The file's `kind`, read from the TOML tree before anything else.
+pub(crate) fn file_kind(file: &TomlFile<'_>) -> Result<FileKind, AircraftFileError> {
+    let Some(kind) = file.top_level("kind") else {
+        return Err(AircraftFileError::new(
+            file.label,
+            Some("kind".to_owned()),
+            Reason::MissingField,
+            "the file does not say what it holds: required top-level field `kind` is missing",
+            "add `kind = \"coefficients\"` (an aircraft) or `kind = \"derivatives\"` (a derivative table) as the first line",
+        ));
     };
-    match kind.get_ref().as_str() {
+    match kind.as_str() {
         Some("coefficients") => Ok(FileKind::Coefficients),
         Some("derivatives") => Ok(FileKind::Derivatives),
-        Some(other) => Err(source.field_error(
+        Some(other) => Err(file.field_error(
             "kind",
-            Kind::InvalidValue,
+            Reason::InvalidValue,
             format!("`{other}` is not a kind of model file"),
             "write `kind = \"coefficients\"` or `kind = \"derivatives\"`",
         )),
-        None => Err(source.field_error(
+        None => Err(file.field_error(
             "kind",
-            Kind::WrongType,
-            format!(
-                "`kind` must be a string, but is a {}",
-                kind.get_ref().type_str()
-            ),
+            Reason::WrongType,
+            format!("`kind` must be a string, but is a {}", kind.type_str()),
             "write `kind = \"coefficients\"` or `kind = \"derivatives\"` (with quotes)",
         )),
     }
 }
 
 /// Fails unless the file is of kind `wanted`.
-pub(crate) fn expect_kind(
-    source: &SourceFile<'_>,
-    wanted: FileKind,
-) -> Result<(), AircraftFileError> {
-    let found = file_kind(source)?;
+pub(crate) fn expect_kind(file: &TomlFile<'_>, wanted: FileKind) -> Result<(), AircraftFileError> {
+    let found = file_kind(file)?;
     if found == wanted {
         return Ok(());
     }
@@ -181,9 +166,9 @@ pub(crate) fn expect_kind(
         FileKind::Coefficients => "Aircraft::load",
         FileKind::Derivatives => "DerivativeTable::load",
     };
-    Err(source.field_error(
+    Err(file.field_error(
         "kind",
-        Kind::WrongFileKind,
+        Reason::WrongFileKind,
         format!(
             "this is a `{}` file, but a `{}` file was expected",
             found.as_str(),

@@ -26,7 +26,7 @@ pub(crate) mod toml_location;
 pub(crate) mod validate;
 
 pub use derivative_file::UnitSystem;
-pub use error::{AircraftFileError, AircraftFileErrorKind};
+pub use error::{AircraftFileError, Reason};
 pub use load::{FileKind, ModelFile};
 pub use model::{
     Aerodynamics, Aircraft, FlightCondition, Geometry, Limits, MassProperties, Thrust,

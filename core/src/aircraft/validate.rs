@@ -1,63 +1,76 @@
-//! Physical validation of a parsed aircraft file. Each rule has its own error
-//! kind and message, so a bad file says exactly what is wrong with it.
+//! The physical rules, each written once: a rule takes values and says what
+//! is wrong with them ([`Broken`]), without knowing where they came from.
+//! Aircraft files, derivative tables and scenarios tie a broken rule to a
+//! field with [`TomlFile::check`]; [`crate::rigid_body`]'s typed parameters
+//! use the same rules. The rest of this module is the aircraft file's own
+//! validation.
 
-use super::error::{AircraftFileError, AircraftFileErrorKind as Kind};
+use super::error::{AircraftFileError, Reason};
 use super::model::Aircraft;
-use super::toml_location::SourceFile;
+use super::toml_location::TomlFile;
 
 /// Largest magnitude accepted for an angle in radians. Anything above 90° in
 /// these fields is far more likely to be degrees written by mistake.
 const LARGEST_PLAUSIBLE_ANGLE_RAD: f64 = core::f64::consts::FRAC_PI_2;
 
+/// A broken rule, before it is tied to a field of a file.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Broken {
+    /// Which rule.
+    pub reason: Reason,
+    /// What is wrong, as a sentence.
+    pub problem: String,
+    /// How to fix it, as a sentence.
+    pub fix: String,
+}
+
+/// The outcome of a rule.
+pub(crate) type Rule = Result<(), Broken>;
+
+fn broken(reason: Reason, problem: impl Into<String>, fix: impl Into<String>) -> Rule {
+    Err(Broken {
+        reason,
+        problem: problem.into(),
+        fix: fix.into(),
+    })
+}
+
+/// "in kg" for the fix of a quantity in `unit`; nothing for a dimensionless one.
+fn in_unit(unit: &str) -> String {
+    if unit.is_empty() {
+        String::new()
+    } else {
+        format!(" in {unit}")
+    }
+}
+
 /// Rejects NaN and infinities (TOML accepts `nan` and `inf`).
-pub(crate) fn finite(
-    source: &SourceFile<'_>,
-    path: &str,
-    value: f64,
-) -> Result<(), AircraftFileError> {
+pub(crate) fn finite(value: f64) -> Rule {
     if value.is_finite() {
         return Ok(());
     }
-    Err(source.field_error(
-        path,
-        Kind::NotFinite,
+    broken(
+        Reason::NotFinite,
         format!("the value is {value}, but every number must be finite"),
         "replace it with a finite number (TOML's `nan` and `inf` are not allowed)",
-    ))
+    )
 }
 
 /// Requires `value > 0`; `unit` names the expected unit in the fix (empty for
 /// dimensionless quantities).
-pub(crate) fn positive(
-    source: &SourceFile<'_>,
-    path: &str,
-    value: f64,
-    unit: &str,
-) -> Result<(), AircraftFileError> {
+pub(crate) fn positive(value: f64, unit: &str) -> Rule {
     if value > 0.0 {
         return Ok(());
     }
-    let fix = if unit.is_empty() {
-        "give a positive value".to_owned()
-    } else {
-        format!("give a positive value in {unit}")
-    };
-    Err(source.field_error(
-        path,
-        Kind::NotPositive,
+    broken(
+        Reason::NotPositive,
         format!("must be greater than zero, but is {value}"),
-        fix,
-    ))
+        format!("give a positive value{}", in_unit(unit)),
+    )
 }
 
-/// Requires `value ≥ 0`; `unit` names the expected unit in the fix (empty for
-/// dimensionless quantities).
-pub(crate) fn non_negative(
-    source: &SourceFile<'_>,
-    path: &str,
-    value: f64,
-    unit: &str,
-) -> Result<(), AircraftFileError> {
+/// Requires `value ≥ 0`; `unit` as for [`positive`].
+pub(crate) fn non_negative(value: f64, unit: &str) -> Rule {
     if value >= 0.0 {
         return Ok(());
     }
@@ -66,229 +79,296 @@ pub(crate) fn non_negative(
     } else {
         format!("give a value of zero or more, in {unit}")
     };
-    Err(source.field_error(
-        path,
-        Kind::Negative,
+    broken(
+        Reason::Negative,
         format!("must not be negative, but is {value}"),
         fix,
-    ))
+    )
 }
 
-/// Requires `min < max` for a pair of limits.
-fn ordered(
-    source: &SourceFile<'_>,
-    min_path: &str,
-    min: f64,
-    max_path: &str,
-    max: f64,
-) -> Result<(), AircraftFileError> {
+/// Requires `min < max` for a pair of limits named `min_name`, `max_name`.
+pub(crate) fn ordered(min_name: &str, min: f64, max_name: &str, max: f64) -> Rule {
     if min < max {
         return Ok(());
     }
-    Err(source.field_error(
-        min_path,
-        Kind::LimitsInverted,
-        format!("lower limit {min} is not below the upper limit `{max_path}` = {max}"),
-        format!("make `{min_path}` smaller than `{max_path}` (swap them if they were entered the wrong way round)"),
-    ))
+    broken(
+        Reason::LimitsInverted,
+        format!("lower limit {min} is not below the upper limit `{max_name}` = {max}"),
+        format!("make `{min_name}` smaller than `{max_name}` (swap them if they were entered the wrong way round)"),
+    )
 }
 
 /// Rejects angles that can only be degrees.
-pub(crate) fn radians(
-    source: &SourceFile<'_>,
-    path: &str,
-    value: f64,
-) -> Result<(), AircraftFileError> {
+pub(crate) fn radians(value: f64) -> Rule {
     if value.abs() <= LARGEST_PLAUSIBLE_ANGLE_RAD {
         return Ok(());
     }
-    Err(source.field_error(
-        path,
-        Kind::AngleLooksLikeDegrees,
-        format!("{value} rad is more than 90°; angles in model files are in radians, and this looks like degrees"),
+    broken(
+        Reason::AngleLooksLikeDegrees,
+        format!("{value} rad is more than 90°; angles in input files are in radians, and this looks like degrees"),
         format!("write the angle in radians ({value}° = {:.6} rad)", value.to_radians()),
-    ))
+    )
 }
 
-/// Mass properties that a real body can have: positive moments of inertia, the
-/// triangle inequalities, and Ix·Iz > Ixz² (positive-definite x–z block).
-///
-/// `paths` are the file paths of Ix, Iy, Iz and Ixz, in that order.
-pub(crate) fn inertia(
-    source: &SourceFile<'_>,
-    paths: [&str; 4],
-    [ix, iy, iz, ixz]: [f64; 4],
-) -> Result<(), AircraftFileError> {
-    let [ix_path, iy_path, iz_path, ixz_path] = paths;
-    for (path, value) in [(ix_path, ix), (iy_path, iy), (iz_path, iz)] {
-        positive(source, path, value, "kg·m²")?;
+/// Requires a throttle setting within 0…1.
+pub(crate) fn throttle(value: f64) -> Rule {
+    if (0.0..=1.0).contains(&value) {
+        return Ok(());
     }
-    // Each moment is a sum of two of ∫x², ∫y², ∫z², so no one moment can
-    // exceed the sum of the other two.
-    for (path, label, largest, others, other_labels) in [
-        (iz_path, "Iz", iz, ix + iy, "Ix + Iy"),
-        (ix_path, "Ix", ix, iy + iz, "Iy + Iz"),
-        (iy_path, "Iy", iy, iz + ix, "Iz + Ix"),
+    broken(
+        Reason::ThrottleOutOfRange,
+        format!("throttle {value} is outside 0…1 (δT is a fraction of maximum thrust)"),
+        "give throttle limits between 0 and 1, e.g. throttle_min = 0.0, throttle_max = 1.0",
+    )
+}
+
+/// The triangle inequalities of the principal-axis moments `[Ix, Iy, Iz]`
+/// (kg·m²): each is a sum of two of ∫x², ∫y², ∫z², so none can exceed the sum
+/// of the other two. On failure, the index (0 = Ix) of the moment that does.
+pub(crate) fn inertia_triangle([ix, iy, iz]: [f64; 3]) -> Result<(), (usize, Broken)> {
+    // A flat body meets the inequality with equality, and the rounded sum can
+    // then fall an ulp or two short: allow that much.
+    let slack = 4.0 * f64::EPSILON * (ix + iy + iz);
+    for (index, label, largest, others, other_labels) in [
+        (2, "Iz", iz, ix + iy, "Ix + Iy"),
+        (0, "Ix", ix, iy + iz, "Iy + Iz"),
+        (1, "Iy", iy, iz + ix, "Iz + Ix"),
     ] {
-        if largest > others {
-            return Err(source.field_error(
-                path,
-                Kind::InertiaTriangle,
+        if largest > others + slack {
+            return broken(
+                Reason::InertiaTriangle,
                 format!(
                     "{label} = {largest} exceeds {other_labels} = {others}; no real mass distribution has these moments of inertia"
                 ),
                 "check the moments of inertia (kg·m²); one of them is probably mistyped",
-            ));
+            )
+            .map_err(|broken| (index, broken));
         }
-    }
-    if ix * iz <= ixz * ixz {
-        return Err(source.field_error(
-            ixz_path,
-            Kind::InertiaProduct,
-            format!(
-                "Ixz² = {:.6e} is not below Ix·Iz = {:.6e}, so the inertia tensor is not positive definite",
-                ixz * ixz,
-                ix * iz
-            ),
-            "check Ixz (kg·m²); it is usually a small fraction of Ix and Iz",
-        ));
     }
     Ok(())
 }
 
-/// All the physical rules of a coefficient-form aircraft file.
-pub(crate) fn aircraft(
-    aircraft: &Aircraft,
-    source: &SourceFile<'_>,
-) -> Result<(), AircraftFileError> {
-    let params = aircraft.params();
-    for (path, value) in Aircraft::param_file_paths().iter().zip(params) {
-        finite(source, path, value)?;
+/// Ix·Iz > Ixz²: the x–z block of the inertia tensor is positive definite, so
+/// the roll and yaw equations can be solved.
+pub(crate) fn inertia_product_xz(ix: f64, iz: f64, ixz: f64) -> Rule {
+    if ix * iz > ixz * ixz {
+        return Ok(());
     }
+    broken(
+        Reason::InertiaProduct,
+        format!(
+            "Ixz² = {:.6e} is not below Ix·Iz = {:.6e}, so the inertia tensor is not positive definite",
+            ixz * ixz,
+            ix * iz
+        ),
+        "check Ixz (kg·m²); it is usually a small fraction of Ix and Iz",
+    )
+}
+
+/// Principal-axis moments `[Ix, Iy, Iz]` that a real body can have, in
+/// `unit`: each positive, and the triangle inequalities. On failure, the
+/// index (0 = Ix) of the moment at fault.
+pub(crate) fn principal_moments(moments: [f64; 3], unit: &str) -> Result<(), (usize, Broken)> {
+    for (index, value) in moments.into_iter().enumerate() {
+        positive(value, unit).map_err(|broken| (index, broken))?;
+    }
+    inertia_triangle(moments)
+}
+
+/// The parameters of a rigid body in kernel order, `[m, g, Ix, Iy, Iz, …]`
+/// in SI units: every entry finite (products of inertia included), `m > 0`,
+/// `g ≥ 0`, and [`principal_moments`]. On failure, the index of the entry at
+/// fault. [`crate::rigid_body`]'s typed parameters and scenario files'
+/// rigid bodies both check with this.
+pub(crate) fn rigid_body(params: &[f64]) -> Result<(), (usize, Broken)> {
+    for (index, value) in params.iter().enumerate() {
+        finite(*value).map_err(|broken| (index, broken))?;
+    }
+    let &[mass, gravity, ix, iy, iz, ..] = params else {
+        unreachable!("a rigid body has at least m, g, Ix, Iy, Iz")
+    };
+    positive(mass, "kg").map_err(|broken| (0, broken))?;
+    non_negative(gravity, "m/s²").map_err(|broken| (1, broken))?;
+    principal_moments([ix, iy, iz], "kg·m²").map_err(|(index, broken)| (index + 2, broken))
+}
+
+/// Mass properties that a real body can have: [`principal_moments`] and
+/// Ix·Iz > Ixz². `paths` are the file paths of Ix, Iy, Iz and Ixz, in that
+/// order; `unit` is the unit the file gives them in.
+pub(crate) fn inertia(
+    file: &TomlFile<'_>,
+    paths: [&str; 4],
+    [ix, iy, iz, ixz]: [f64; 4],
+    unit: &str,
+) -> Result<(), AircraftFileError> {
+    if let Err((index, broken)) = principal_moments([ix, iy, iz], unit) {
+        return file.check(paths[index], Err(broken));
+    }
+    file.check(paths[3], inertia_product_xz(ix, iz, ixz))
+}
+
+/// Every value of `fields` (path, value) finite.
+pub(crate) fn all_finite<'p>(
+    file: &TomlFile<'_>,
+    fields: impl IntoIterator<Item = (&'p str, f64)>,
+) -> Result<(), AircraftFileError> {
+    fields
+        .into_iter()
+        .try_for_each(|(path, value)| file.check(path, finite(value)))
+}
+
+/// Exactly one of two alternative fields at paths `a` and `b` of
+/// `section`: both given is an error at `b`, neither at `a`. `keep` names
+/// the two for the fix of both, `add` is the fix of neither.
+pub(crate) fn exactly_one_of<T>(
+    file: &TomlFile<'_>,
+    section: &str,
+    (a, a_value): (&'static str, Option<T>),
+    (b, b_value): (&'static str, Option<T>),
+    keep: &str,
+    add: &str,
+) -> Result<(), AircraftFileError> {
+    let name = |path: &'static str| path.rsplit('.').next().unwrap_or(path);
+    let (path, problem, fix) = match (&a_value, &b_value) {
+        (Some(_), None) | (None, Some(_)) => return Ok(()),
+        (Some(_), Some(_)) => (
+            b,
+            format!(
+                "both `{}` and `{}` are given; {section} needs exactly one",
+                name(a),
+                name(b)
+            ),
+            format!("keep either {keep} and delete the other"),
+        ),
+        (None, None) => (
+            a,
+            format!(
+                "neither `{}` nor `{}` is given; {section} needs exactly one",
+                name(a),
+                name(b)
+            ),
+            add.to_owned(),
+        ),
+    };
+    Err(file.field_error(path, Reason::ExactlyOneOf, problem, fix))
+}
+
+/// All the physical rules of a coefficient-form aircraft file.
+pub(crate) fn aircraft(aircraft: &Aircraft, file: &TomlFile<'_>) -> Result<(), AircraftFileError> {
     let l = &aircraft.limits;
     let fc = &aircraft.flight_condition;
     let optional = |value: Option<f64>| value.unwrap_or(0.0);
-    for (path, value) in [
-        ("limits.alpha_min", l.alpha_min),
-        ("limits.alpha_max", l.alpha_max),
-        ("limits.elevator_min", l.elevator_min),
-        ("limits.elevator_max", l.elevator_max),
-        ("limits.aileron_min", l.aileron_min),
-        ("limits.aileron_max", l.aileron_max),
-        ("limits.rudder_min", l.rudder_min),
-        ("limits.rudder_max", l.rudder_max),
-        ("limits.throttle_min", l.throttle_min),
-        ("limits.throttle_max", l.throttle_max),
-        ("limits.speed_min", optional(l.speed_min)),
-        ("limits.speed_max", optional(l.speed_max)),
-        ("flight_condition.altitude", fc.altitude),
-        ("flight_condition.speed", optional(fc.speed)),
-        ("flight_condition.mach", optional(fc.mach)),
-        ("flight_condition.gamma", fc.gamma),
-    ] {
-        finite(source, path, value)?;
-    }
+    let param_paths = Aircraft::param_file_paths();
+    all_finite(
+        file,
+        param_paths
+            .iter()
+            .map(String::as_str)
+            .zip(aircraft.params()),
+    )?;
+    all_finite(
+        file,
+        [
+            ("limits.alpha_min", l.alpha_min),
+            ("limits.alpha_max", l.alpha_max),
+            ("limits.elevator_min", l.elevator_min),
+            ("limits.elevator_max", l.elevator_max),
+            ("limits.aileron_min", l.aileron_min),
+            ("limits.aileron_max", l.aileron_max),
+            ("limits.rudder_min", l.rudder_min),
+            ("limits.rudder_max", l.rudder_max),
+            ("limits.throttle_min", l.throttle_min),
+            ("limits.throttle_max", l.throttle_max),
+            ("limits.speed_min", optional(l.speed_min)),
+            ("limits.speed_max", optional(l.speed_max)),
+            ("flight_condition.altitude", fc.altitude),
+            ("flight_condition.speed", optional(fc.speed)),
+            ("flight_condition.mach", optional(fc.mach)),
+            ("flight_condition.gamma", fc.gamma),
+        ],
+    )?;
 
-    positive(source, "mass.mass", aircraft.mass.mass, "kg")?;
-    positive(source, "g", aircraft.g, "m/s²")?;
     let m = &aircraft.mass;
+    file.check("mass.mass", positive(m.mass, "kg"))?;
+    file.check("g", positive(aircraft.g, "m/s²"))?;
     inertia(
-        source,
+        file,
         ["mass.ix", "mass.iy", "mass.iz", "mass.ixz"],
         [m.ix, m.iy, m.iz, m.ixz],
+        "kg·m²",
     )?;
-    positive(source, "geometry.s_ref", aircraft.geometry.s_ref, "m²")?;
-    positive(source, "geometry.c_bar", aircraft.geometry.c_bar, "m")?;
-    positive(source, "geometry.b_span", aircraft.geometry.b_span, "m")?;
-    non_negative(
-        source,
+    let geometry = &aircraft.geometry;
+    file.check("geometry.s_ref", positive(geometry.s_ref, "m²"))?;
+    file.check("geometry.c_bar", positive(geometry.c_bar, "m"))?;
+    file.check("geometry.b_span", positive(geometry.b_span, "m"))?;
+    file.check(
         "thrust.max_sea_level",
-        aircraft.thrust.max_sea_level,
-        "N",
+        non_negative(aircraft.thrust.max_sea_level, "N"),
     )?;
-    non_negative(source, "aero.mach_ref", aircraft.aero.mach_ref, "")?;
-    non_negative(source, "aero.c_drag_0", aircraft.aero.c_drag_0, "")?;
-    non_negative(source, "aero.c_drag_k", aircraft.aero.c_drag_k, "")?;
+    let aero = &aircraft.aero;
+    file.check("aero.mach_ref", non_negative(aero.mach_ref, ""))?;
+    file.check("aero.c_drag_0", non_negative(aero.c_drag_0, ""))?;
+    file.check("aero.c_drag_k", non_negative(aero.c_drag_k, ""))?;
 
-    limits(aircraft, source)?;
-    flight_condition(aircraft, source)
+    limits(aircraft, file)?;
+    flight_condition(aircraft, file)
 }
 
 /// `[limits]`: radians, ordered pairs, throttle within 0…1, positive speeds.
-fn limits(aircraft: &Aircraft, source: &SourceFile<'_>) -> Result<(), AircraftFileError> {
+fn limits(aircraft: &Aircraft, file: &TomlFile<'_>) -> Result<(), AircraftFileError> {
     let l = &aircraft.limits;
-    let angle_pairs = [
+    let pair = |min_path: &str, min: f64, max_path: &str, max: f64| {
+        file.check(min_path, ordered(min_path, min, max_path, max))
+    };
+    for (name, min, max) in [
         ("alpha", l.alpha_min, l.alpha_max),
         ("elevator", l.elevator_min, l.elevator_max),
         ("aileron", l.aileron_min, l.aileron_max),
         ("rudder", l.rudder_min, l.rudder_max),
-    ];
-    for (name, min, max) in angle_pairs {
-        let (min_path, max_path) = (format!("limits.{name}_min"), format!("limits.{name}_max"));
-        radians(source, &min_path, min)?;
-        radians(source, &max_path, max)?;
-        ordered(source, &min_path, min, &max_path, max)?;
-    }
-    for (path, value) in [
-        ("limits.throttle_min", l.throttle_min),
-        ("limits.throttle_max", l.throttle_max),
     ] {
-        if !(0.0..=1.0).contains(&value) {
-            return Err(source.field_error(
-                path,
-                Kind::ThrottleOutOfRange,
-                format!("throttle {value} is outside 0…1 (δT is a fraction of maximum thrust)"),
-                "give throttle limits between 0 and 1, e.g. throttle_min = 0.0, throttle_max = 1.0",
-            ));
-        }
+        let (min_path, max_path) = (format!("limits.{name}_min"), format!("limits.{name}_max"));
+        file.check(&min_path, radians(min))?;
+        file.check(&max_path, radians(max))?;
+        pair(&min_path, min, &max_path, max)?;
     }
-    ordered(
-        source,
+    file.check("limits.throttle_min", throttle(l.throttle_min))?;
+    file.check("limits.throttle_max", throttle(l.throttle_max))?;
+    pair(
         "limits.throttle_min",
         l.throttle_min,
         "limits.throttle_max",
         l.throttle_max,
     )?;
     if let Some(speed_min) = l.speed_min {
-        positive(source, "limits.speed_min", speed_min, "m/s")?;
+        file.check("limits.speed_min", positive(speed_min, "m/s"))?;
     }
     if let Some(speed_max) = l.speed_max {
-        positive(source, "limits.speed_max", speed_max, "m/s")?;
+        file.check("limits.speed_max", positive(speed_max, "m/s"))?;
     }
     if let (Some(speed_min), Some(speed_max)) = (l.speed_min, l.speed_max) {
-        ordered(
-            source,
-            "limits.speed_min",
-            speed_min,
-            "limits.speed_max",
-            speed_max,
-        )?;
+        pair("limits.speed_min", speed_min, "limits.speed_max", speed_max)?;
     }
     Ok(())
 }
 
 /// `[flight_condition]`: exactly one of speed or Mach, positive, within limits.
-fn flight_condition(aircraft: &Aircraft, source: &SourceFile<'_>) -> Result<(), AircraftFileError> {
+fn flight_condition(aircraft: &Aircraft, file: &TomlFile<'_>) -> Result<(), AircraftFileError> {
     let fc = &aircraft.flight_condition;
-    match (fc.speed, fc.mach) {
-        (Some(_), Some(_)) => {
-            return Err(source.field_error(
-                "flight_condition.mach",
-                Kind::ExactlyOneOf,
-                "both `speed` and `mach` are given; the flight condition needs exactly one",
-                "keep either `speed` (true airspeed, m/s) or `mach`, and delete the other",
-            ))
-        }
-        (None, None) => return Err(source.field_error(
-            "flight_condition.speed",
-            Kind::ExactlyOneOf,
-            "neither `speed` nor `mach` is given; the flight condition needs exactly one",
-            "add `speed = <true airspeed, m/s>` or `mach = <Mach number>` to [flight_condition]",
-        )),
-        (Some(speed), None) => positive(source, "flight_condition.speed", speed, "m/s")?,
-        (None, Some(mach)) => positive(source, "flight_condition.mach", mach, "")?,
+    exactly_one_of(
+        file,
+        "the flight condition",
+        ("flight_condition.speed", fc.speed),
+        ("flight_condition.mach", fc.mach),
+        "`speed` (true airspeed, m/s) or `mach`,",
+        "add `speed = <true airspeed, m/s>` or `mach = <Mach number>` to [flight_condition]",
+    )?;
+    if let Some(speed) = fc.speed {
+        file.check("flight_condition.speed", positive(speed, "m/s"))?;
     }
-    radians(source, "flight_condition.gamma", fc.gamma)?;
+    if let Some(mach) = fc.mach {
+        file.check("flight_condition.mach", positive(mach, ""))?;
+    }
+    file.check("flight_condition.gamma", radians(fc.gamma))?;
 
     let speed = fc.true_airspeed();
     let l = &aircraft.limits;
@@ -300,9 +380,9 @@ fn flight_condition(aircraft: &Aircraft, source: &SourceFile<'_>) -> Result<(), 
         } else {
             "flight_condition.mach"
         };
-        return Err(source.field_error(
+        return Err(file.field_error(
             path,
-            Kind::OutsideLimits,
+            Reason::OutsideLimits,
             format!(
                 "the flight condition's true airspeed {speed:.2} m/s is outside limits.speed_min…speed_max ({}…{} m/s)",
                 l.speed_min.map_or("-".to_owned(), |v| v.to_string()),

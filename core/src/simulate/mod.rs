@@ -36,8 +36,8 @@ use core::fmt;
 pub use inputs::{inputs_at, InputShape, InputSignal};
 pub use integrate::{Integrator, IntegratorStats};
 pub use scenario::{
-    InitialState, Method, RigidBody, Scenario, Vehicle, AIRCRAFT_CHANNELS, MAX_SAMPLES,
-    RIGID_BODY_CHANNELS, STATE_NAMES, THETA_LIMIT_RAD,
+    InitialState, Method, Scenario, Vehicle, AIRCRAFT_CHANNELS, MAX_SAMPLES, RIGID_BODY_CHANNELS,
+    STATE_NAMES, THETA_LIMIT_RAD,
 };
 
 use crate::aircraft::AircraftFileError;
@@ -283,14 +283,13 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
         .integrator(method)
         .map_err(SimulationError::Scenario)?;
     let linear_refusal = |problem: &str, fix: &str| {
-        SimulationError::Scenario(AircraftFileError {
-            file: scenario.file.clone(),
-            field: Some("initial".to_owned()),
-            line: None,
-            kind: crate::aircraft::AircraftFileErrorKind::InvalidValue,
-            problem: problem.to_owned(),
-            fix: fix.to_owned(),
-        })
+        SimulationError::Scenario(AircraftFileError::new(
+            scenario.file.clone(),
+            Some("initial".to_owned()),
+            crate::aircraft::Reason::InvalidValue,
+            problem,
+            fix,
+        ))
     };
     match &scenario.vehicle {
         Vehicle::RigidBody(body) => {
@@ -303,7 +302,7 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
             let InitialState::State(x0) = scenario.initial else {
                 unreachable!("validation allows only explicit starts for rigid bodies")
             };
-            let params = body.params();
+            let params = body.to_array();
             let (states, stats) = trajectory(
                 scenario,
                 integrator,

@@ -8,14 +8,13 @@
 use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
-use toml::de::{DeTable, DeValue};
 
 use super::inputs::{InputShape, InputSignal};
 use super::integrate::Integrator;
-use crate::aircraft::toml_location::SourceFile;
-use crate::aircraft::{
-    validate, Aircraft, AircraftFileError, AircraftFileErrorKind as Kind, ModelFile,
-};
+use crate::aircraft::toml_location::TomlFile;
+use crate::aircraft::validate::{self, finite, positive, radians, Broken};
+use crate::aircraft::{Aircraft, AircraftFileError, ModelFile, Reason};
+use crate::rigid_body::RigidBodyParams;
 use crate::trim::TrimRequest;
 
 /// Names of the 12 states, in the kernels' order; also the scenario file's
@@ -35,32 +34,6 @@ pub const THETA_LIMIT_RAD: f64 = 89.9 * core::f64::consts::PI / 180.0;
 /// from filling the disk).
 pub const MAX_SAMPLES: usize = 10_000_000;
 
-/// A rigid body with left/right symmetry and no aerodynamics: the
-/// `rigid_body_xdot` kernel's parameters.
-#[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct RigidBody {
-    /// Mass m, kg.
-    pub mass: f64,
-    /// Gravitational acceleration, m/s² (0 for no gravity).
-    pub g: f64,
-    /// Ix = ∫(y² + z²) dm, body axes, kg·m².
-    pub ix: f64,
-    /// Iy, kg·m².
-    pub iy: f64,
-    /// Iz, kg·m².
-    pub iz: f64,
-    /// Ixz = ∫ x z dm (positive integral), kg·m².
-    pub ixz: f64,
-}
-
-impl RigidBody {
-    /// The kernel's parameter array (m, g, Ix, Iy, Iz, Ixz).
-    pub fn params(&self) -> [f64; 6] {
-        [self.mass, self.g, self.ix, self.iy, self.iz, self.ixz]
-    }
-}
-
 /// What is simulated.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Vehicle {
@@ -71,8 +44,9 @@ pub enum Vehicle {
         /// The loaded aircraft.
         aircraft: Box<Aircraft>,
     },
-    /// A rigid body without aerodynamics.
-    RigidBody(RigidBody),
+    /// A rigid body with left/right symmetry and no aerodynamics: the
+    /// `rigid_body_xdot` kernel's parameters.
+    RigidBody(RigidBodyParams),
 }
 
 /// Where the simulation starts.
@@ -141,14 +115,10 @@ impl Scenario {
         file_label: &str,
         directory: &Path,
     ) -> Result<Self, AircraftFileError> {
-        let source = SourceFile {
-            text,
-            label: file_label,
-        };
-        let locate = Locator { text, file_label };
-        check_kind(&source, &locate)?;
-        let file: ScenarioFile = toml::from_str(text).map_err(|e| source.toml_error(&e))?;
-        build(file, &source, &locate, directory)
+        let file = TomlFile::parse(text, file_label)?;
+        check_kind(&file)?;
+        let raw: ScenarioFile = file.deserialize()?;
+        build(raw, &file, directory)
     }
 
     /// The integrator for `method` (the file's own, or a command-line
@@ -190,7 +160,28 @@ struct VehicleSection {
     #[serde(default)]
     aircraft: Option<String>,
     #[serde(default)]
-    rigid_body: Option<RigidBody>,
+    rigid_body: Option<RigidBodySection>,
+}
+
+/// `vehicle.rigid_body`, in the kernel's parameter order.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RigidBodySection {
+    mass: f64,
+    g: f64,
+    ix: f64,
+    iy: f64,
+    iz: f64,
+    ixz: f64,
+}
+
+impl RigidBodySection {
+    /// Field names, in the order of [`Self::params`].
+    const FIELDS: [&'static str; 6] = ["mass", "g", "ix", "iy", "iz", "ixz"];
+
+    fn params(&self) -> [f64; 6] {
+        [self.mass, self.g, self.ix, self.iy, self.iz, self.ixz]
+    }
 }
 
 #[derive(Deserialize)]
@@ -301,130 +292,95 @@ struct InputSection {
 }
 
 // ---------------------------------------------------------------------------
-// Locating fields, including array entries (`input[2].width`).
-
-struct Locator<'a> {
-    text: &'a str,
-    file_label: &'a str,
-}
-
-impl Locator<'_> {
-    /// 1-based line of the value at `path`, or of the deepest part of it
-    /// that exists.
-    fn line_of(&self, path: &str) -> Option<usize> {
-        let document = DeTable::parse(self.text).ok()?;
-        let mut table: &DeTable<'_> = document.get_ref();
-        let mut best = None;
-        for part in path.split('.') {
-            let (key, index) = match part.split_once('[') {
-                Some((key, rest)) => (key, rest.trim_end_matches(']').parse::<usize>().ok()),
-                None => (part, None),
-            };
-            let Some(mut value) = table.get(key) else {
-                break;
-            };
-            best = Some(value.span().start);
-            if let Some(index) = index {
-                let Some(entry) = value.get_ref().get(index) else {
-                    break;
-                };
-                value = entry;
-                best = Some(value.span().start);
-            }
-            match value.get_ref() {
-                DeValue::Table(inner) => table = inner,
-                _ => break,
-            }
-        }
-        let offset: usize = best?;
-        Some(
-            self.text[..offset.min(self.text.len())]
-                .matches('\n')
-                .count()
-                + 1,
-        )
-    }
-
-    fn error(
-        &self,
-        path: &str,
-        kind: Kind,
-        problem: impl Into<String>,
-        fix: impl Into<String>,
-    ) -> AircraftFileError {
-        AircraftFileError {
-            file: self.file_label.to_owned(),
-            field: Some(path.to_owned()),
-            line: self.line_of(path),
-            kind,
-            problem: problem.into(),
-            fix: fix.into(),
-        }
-    }
-}
-
-// ---------------------------------------------------------------------------
 // Validation.
 
-fn check_kind(source: &SourceFile<'_>, locate: &Locator<'_>) -> Result<(), AircraftFileError> {
-    let document = DeTable::parse(source.text).map_err(|e| source.toml_error(&e))?;
-    let Some(kind) = document.get_ref().get("kind") else {
-        return Err(AircraftFileError {
-            file: source.label.to_owned(),
-            field: Some("kind".to_owned()),
-            line: None,
-            kind: Kind::MissingField,
-            problem: "required top-level field `kind` is missing".to_owned(),
-            fix: "add `kind = \"scenario\"` as the first line".to_owned(),
-        });
+fn check_kind(file: &TomlFile<'_>) -> Result<(), AircraftFileError> {
+    let Some(kind) = file.top_level("kind") else {
+        return Err(AircraftFileError::new(
+            file.label,
+            Some("kind".to_owned()),
+            Reason::MissingField,
+            "required top-level field `kind` is missing",
+            "add `kind = \"scenario\"` as the first line",
+        ));
     };
-    match kind.get_ref().as_str() {
+    match kind.as_str() {
         Some("scenario") => Ok(()),
-        Some(model @ ("coefficients" | "derivatives")) => Err(locate.error(
+        Some(model @ ("coefficients" | "derivatives")) => Err(file.field_error(
             "kind",
-            Kind::WrongFileKind,
+            Reason::WrongFileKind,
             format!("this is a `{model}` model file, but a scenario file was expected"),
-            "write a scenario file (`kind = \"scenario\"`) that names this file in `[vehicle] aircraft = \"...\"`; docs/cli.md shows one",
+            "write a scenario file (`kind = \"scenario\"`) that names this file in `[vehicle] aircraft = \"...\"`",
         )),
-        _ => Err(locate.error(
+        _ => Err(file.field_error(
             "kind",
-            Kind::InvalidValue,
+            Reason::InvalidValue,
             "`kind` must be \"scenario\"",
             "write `kind = \"scenario\"` (with quotes) as the first line",
         )),
     }
 }
 
+/// The scenario from its checked parts.
 fn build(
-    file: ScenarioFile,
-    source: &SourceFile<'_>,
-    locate: &Locator<'_>,
+    raw: ScenarioFile,
+    file: &TomlFile<'_>,
     directory: &Path,
 ) -> Result<Scenario, AircraftFileError> {
-    // Times.
-    for (path, value) in [
-        ("duration", file.duration),
-        ("output_interval", file.output_interval),
-    ] {
-        validate::finite(source, path, value)?;
-        validate::positive(source, path, value, "s")?;
+    check_times(raw.duration, raw.output_interval, file)?;
+    let vehicle = vehicle(&raw.vehicle, file, directory)?;
+    let initial = initial_state(&raw.initial, &vehicle, file)?;
+    let channels: &[&str] = match vehicle {
+        Vehicle::Aircraft { .. } => &AIRCRAFT_CHANNELS,
+        Vehicle::RigidBody(_) => &RIGID_BODY_CHANNELS,
+    };
+    let inputs = raw
+        .input
+        .iter()
+        .enumerate()
+        .map(|(index, input)| input_signal(file, index, input, channels, raw.duration))
+        .collect::<Result<_, _>>()?;
+    let (rk4, dopri5) = integrators(&raw.integrator, raw.output_interval, file)?;
+    Ok(Scenario {
+        file: file.label.to_owned(),
+        name: raw.name,
+        vehicle,
+        initial,
+        inputs,
+        duration: raw.duration,
+        output_interval: raw.output_interval,
+        method: raw.integrator.method,
+        rk4,
+        dopri5,
+    })
+}
+
+/// `duration` and `output_interval`: positive, a whole number of intervals,
+/// not too many samples.
+fn check_times(
+    duration: f64,
+    output_interval: f64,
+    file: &TomlFile<'_>,
+) -> Result<(), AircraftFileError> {
+    for (path, value) in [("duration", duration), ("output_interval", output_interval)] {
+        file.check(path, finite(value))?;
+        file.check(path, positive(value, "s"))?;
     }
-    let intervals = file.duration / file.output_interval;
+    let intervals = duration / output_interval;
     if (intervals - intervals.round()).abs() > 1e-9 * intervals.max(1.0) {
-        return Err(locate.error(
+        return Err(file.field_error(
             "output_interval",
-            Kind::InvalidValue,
+            Reason::InvalidValue,
             format!(
-                "duration {} s is not a whole number of output intervals of {} s ({intervals:.6} of them)",
-                file.duration, file.output_interval
+                "duration {duration} s is not a whole number of output intervals of {output_interval} s ({intervals:.6} of them)"
             ),
             "choose an output_interval that divides the duration (e.g. 0.1 s for 30 s)",
         ));
     }
     if intervals.round() + 1.0 > MAX_SAMPLES as f64 {
-        return Err(locate.error(
+        return Err(file.field_error(
             "output_interval",
-            Kind::InvalidValue,
+            Reason::InvalidValue,
             format!(
                 "{} output samples are more than the {MAX_SAMPLES} allowed",
                 intervals.round() + 1.0
@@ -432,231 +388,266 @@ fn build(
             "use a longer output_interval or a shorter duration",
         ));
     }
+    Ok(())
+}
 
-    // Vehicle.
-    let vehicle = match (&file.vehicle.aircraft, &file.vehicle.rigid_body) {
-        (Some(relative), None) => {
-            let path = directory.join(relative);
-            match ModelFile::load(&path)? {
-                ModelFile::Coefficients(aircraft) => Vehicle::Aircraft {
-                    path,
-                    aircraft: Box::new(aircraft),
-                },
-                ModelFile::Derivatives(_) => {
-                    return Err(locate.error(
-                        "vehicle.aircraft",
-                        Kind::WrongFileKind,
-                        format!("{} is a derivative table (a linear model), which cannot be simulated nonlinearly", path.display()),
-                        "name a coefficient-form aircraft file (kind = \"coefficients\"), e.g. core/aircraft/b747.toml",
-                    ))
-                }
-            }
-        }
-        (None, Some(body)) => {
-            let paths =
-                ["mass", "g", "ix", "iy", "iz", "ixz"].map(|f| format!("vehicle.rigid_body.{f}"));
-            for (path, value) in paths.iter().zip(body.params()) {
-                validate::finite(source, path, value)?;
-            }
-            validate::positive(source, &paths[0], body.mass, "kg")?;
-            validate::non_negative(source, &paths[1], body.g, "m/s²")?;
-            validate::inertia(
-                source,
-                [&paths[2], &paths[3], &paths[4], &paths[5]],
-                [body.ix, body.iy, body.iz, body.ixz],
-            )?;
-            Vehicle::RigidBody(*body)
-        }
-        (some_aircraft, _) => {
-            let both = some_aircraft.is_some();
-            return Err(locate.error(
-                "vehicle",
-                Kind::ExactlyOneOf,
-                if both {
-                    "[vehicle] gives both `aircraft` and `rigid_body`".to_owned()
-                } else {
-                    "[vehicle] gives neither `aircraft` nor `rigid_body`".to_owned()
-                },
-                "give exactly one: `aircraft = \"path/to/aircraft.toml\"` (relative to this file) or `rigid_body = { mass = …, g = …, ix = …, iy = …, iz = …, ixz = … }`",
-            ));
-        }
-    };
+/// `[vehicle]`: exactly one of an aircraft file and a rigid body.
+fn vehicle(
+    section: &VehicleSection,
+    file: &TomlFile<'_>,
+    directory: &Path,
+) -> Result<Vehicle, AircraftFileError> {
+    match (&section.aircraft, &section.rigid_body) {
+        (Some(relative), None) => aircraft_vehicle(&directory.join(relative), file),
+        (None, Some(body)) => rigid_body(body, file).map(Vehicle::RigidBody),
+        (aircraft, _) => Err(file.field_error(
+            "vehicle",
+            Reason::ExactlyOneOf,
+            if aircraft.is_some() {
+                "[vehicle] gives both `aircraft` and `rigid_body`"
+            } else {
+                "[vehicle] gives neither `aircraft` nor `rigid_body`"
+            },
+            "give exactly one: `aircraft = \"path/to/aircraft.toml\"` (relative to this file) or `rigid_body = { mass = …, g = …, ix = …, iy = …, iz = …, ixz = … }`",
+        )),
+    }
+}
 
-    // Initial state.
-    let initial = match (&file.initial.state, &file.initial.trim) {
-        (Some(state), None) => {
-            if file.initial.perturbation.is_some() {
-                return Err(locate.error(
-                    "initial.perturbation",
-                    Kind::InvalidValue,
-                    "a perturbation applies to a trim start, but this file gives an explicit `initial.state`",
-                    "add the perturbation to `initial.state` itself, or start from `initial.trim`",
-                ));
-            }
-            let state = state.array();
-            for (name, value) in STATE_NAMES.iter().zip(state) {
-                validate::finite(source, &format!("initial.state.{name}"), value)?;
-            }
-            theta_in_range(locate, "initial.state.theta", state[7])?;
-            InitialState::State(state)
-        }
-        (None, Some(trim)) => {
-            let Vehicle::Aircraft { aircraft, .. } = &vehicle else {
-                return Err(locate.error(
-                    "initial.trim",
-                    Kind::InvalidValue,
-                    "a rigid body has no aerodynamics and so no trim",
-                    "start a rigid body from an explicit `initial.state = { u = …, …, z_d = … }`",
-                ));
-            };
-            for (name, value) in [
-                ("speed", trim.speed),
-                ("altitude", trim.altitude),
-                ("gamma", trim.gamma),
-            ] {
-                if let Some(value) = value {
-                    validate::finite(source, &format!("initial.trim.{name}"), value)?;
-                }
-            }
-            if let Some(speed) = trim.speed {
-                validate::positive(source, "initial.trim.speed", speed, "m/s")?;
-            }
-            if let Some(gamma) = trim.gamma {
-                validate::radians(source, "initial.trim.gamma", gamma)?;
-            }
-            let perturbation = file
-                .initial
-                .perturbation
-                .as_ref()
-                .map(PartialState::array)
-                .unwrap_or_default();
-            for (name, value) in STATE_NAMES.iter().zip(perturbation) {
-                validate::finite(source, &format!("initial.perturbation.{name}"), value)?;
-            }
-            InitialState::Trim {
-                request: trim_request(aircraft, trim),
-                perturbation,
-            }
-        }
-        (state, _) => {
-            return Err(locate.error(
-                "initial",
-                Kind::ExactlyOneOf,
-                if state.is_some() {
-                    "[initial] gives both `state` and `trim`"
-                } else {
-                    "[initial] gives neither `state` nor `trim`"
-                },
-                "give exactly one: `state = { u = …, …, z_d = … }` (all 12 states, SI, rad) or `trim = {}` (the aircraft file's flight condition; may set speed, altitude, gamma) with an optional `perturbation`",
-            ));
-        }
-    };
+/// `vehicle.aircraft`: a coefficient-form aircraft file at `path`.
+fn aircraft_vehicle(path: &Path, file: &TomlFile<'_>) -> Result<Vehicle, AircraftFileError> {
+    match ModelFile::load(path)? {
+        ModelFile::Coefficients(aircraft) => Ok(Vehicle::Aircraft {
+            path: path.to_owned(),
+            aircraft: Box::new(aircraft),
+        }),
+        ModelFile::Derivatives(_) => Err(file.field_error(
+            "vehicle.aircraft",
+            Reason::WrongFileKind,
+            format!(
+                "{} is a derivative table (a linear model), which cannot be simulated nonlinearly",
+                path.display()
+            ),
+            "name a coefficient-form aircraft file (kind = \"coefficients\")",
+        )),
+    }
+}
 
-    // Inputs.
-    let channels: &[&str] = match vehicle {
-        Vehicle::Aircraft { .. } => &AIRCRAFT_CHANNELS,
-        Vehicle::RigidBody(_) => &RIGID_BODY_CHANNELS,
-    };
-    let mut inputs = Vec::with_capacity(file.input.len());
-    for (i, input) in file.input.iter().enumerate() {
-        inputs.push(input_signal(locate, i, input, channels, file.duration)?);
-    }
-
-    // Integrator.
-    let integrator = &file.integrator;
-    let section_line = locate.line_of("integrator");
-    let missing = |field: &str, method: &str| AircraftFileError {
-        file: locate.file_label.to_owned(),
-        field: Some(format!("integrator.{field}")),
-        line: section_line,
-        kind: Kind::MissingField,
-        problem: format!(
-            "the {method} integrator needs `integrator.{field}`, which the file does not give"
-        ),
-        fix: match field {
-            "step" => "add `step = 0.01` (s; at most output_interval) to [integrator]".to_owned(),
-            _ => "add `rtol = 1e-9` and `atol = 1e-9` to [integrator]".to_owned(),
-        },
-    };
-    if let Some(step) = integrator.step {
-        validate::finite(source, "integrator.step", step)?;
-        validate::positive(source, "integrator.step", step, "s")?;
-        if step > file.output_interval {
-            return Err(locate.error(
-                "integrator.step",
-                Kind::InvalidValue,
-                format!(
-                    "the RK4 step {step} s is longer than the output interval {} s",
-                    file.output_interval
-                ),
-                "make the step at most the output interval (steps end on every output time anyway)",
-            ));
-        }
-    }
-    for (name, value) in [("rtol", integrator.rtol), ("atol", integrator.atol)] {
-        if let Some(value) = value {
-            validate::finite(source, &format!("integrator.{name}"), value)?;
-            validate::positive(source, &format!("integrator.{name}"), value, "")?;
-        }
-    }
-    if let Some(rtol) = integrator.rtol {
-        // Below about 100 ulp no step can meet the tolerance.
-        if rtol < 100.0 * f64::EPSILON {
-            return Err(locate.error(
-                "integrator.rtol",
-                Kind::InvalidValue,
-                format!(
-                    "rtol = {rtol:e} is below what double precision can deliver (about 2.2e-14)"
-                ),
-                "use rtol ≥ 1e-13; 1e-9 to 1e-12 is plenty for flight dynamics",
-            ));
-        }
-    }
-    let rk4 = integrator
-        .step
-        .map(|step| Integrator::Rk4 { step })
-        .ok_or_else(|| missing("step", "rk4"));
-    let dopri5 = match (integrator.rtol, integrator.atol) {
-        (Some(rtol), Some(atol)) => Ok(Integrator::Dopri5 { rtol, atol }),
-        (None, _) => Err(missing("rtol", "dopri5")),
-        (_, None) => Err(missing("atol", "dopri5")),
-    };
-    match integrator.method {
-        Method::Rk4 => {
-            rk4.clone()?;
-        }
-        Method::Dopri5 => {
-            dopri5.clone()?;
-        }
-    }
-
-    Ok(Scenario {
-        file: locate.file_label.to_owned(),
-        name: file.name,
-        vehicle,
-        initial,
-        inputs,
-        duration: file.duration,
-        output_interval: file.output_interval,
-        method: integrator.method,
-        rk4,
-        dopri5,
+/// `vehicle.rigid_body`, checked by the rules of [`RigidBodyParams`].
+fn rigid_body(
+    body: &RigidBodySection,
+    file: &TomlFile<'_>,
+) -> Result<RigidBodyParams, AircraftFileError> {
+    let path = |index: usize| format!("vehicle.rigid_body.{}", RigidBodySection::FIELDS[index]);
+    let params = body.params();
+    validate::rigid_body(&params).map_err(|(index, broken)| at(file, &path(index), broken))?;
+    file.check(
+        &path(5),
+        validate::inertia_product_xz(body.ix, body.iz, body.ixz),
+    )?;
+    RigidBodyParams::from_array(params).map_err(|error| {
+        file.field_error(
+            "vehicle.rigid_body",
+            Reason::InvalidValue,
+            error.to_string(),
+            "check the mass properties",
+        )
     })
 }
 
-fn theta_in_range(locate: &Locator<'_>, path: &str, theta: f64) -> Result<(), AircraftFileError> {
+/// `broken`, tied to the field at `path`.
+fn at(file: &TomlFile<'_>, path: &str, broken: Broken) -> AircraftFileError {
+    file.field_error(path, broken.reason, broken.problem, broken.fix)
+}
+
+/// `[initial]`: exactly one of an explicit state and a trim.
+fn initial_state(
+    section: &InitialSection,
+    vehicle: &Vehicle,
+    file: &TomlFile<'_>,
+) -> Result<InitialState, AircraftFileError> {
+    match (&section.state, &section.trim) {
+        (Some(state), None) => explicit_state(state, section.perturbation.is_some(), file),
+        (None, Some(trim)) => trim_start(
+            trim,
+            section.perturbation.as_ref(),
+            vehicle,
+            file,
+        ),
+        (state, _) => Err(file.field_error(
+            "initial",
+            Reason::ExactlyOneOf,
+            if state.is_some() {
+                "[initial] gives both `state` and `trim`"
+            } else {
+                "[initial] gives neither `state` nor `trim`"
+            },
+            "give exactly one: `state = { u = …, …, z_d = … }` (all 12 states, SI, rad) or `trim = {}` (the aircraft file's flight condition; may set speed, altitude, gamma) with an optional `perturbation`",
+        )),
+    }
+}
+
+/// `initial.state`: finite, θ away from ±90°, and no perturbation beside it.
+fn explicit_state(
+    state: &FullState,
+    perturbed: bool,
+    file: &TomlFile<'_>,
+) -> Result<InitialState, AircraftFileError> {
+    if perturbed {
+        return Err(file.field_error(
+            "initial.perturbation",
+            Reason::InvalidValue,
+            "a perturbation applies to a trim start, but this file gives an explicit `initial.state`",
+            "add the perturbation to `initial.state` itself, or start from `initial.trim`",
+        ));
+    }
+    let state = state.array();
+    for (name, value) in STATE_NAMES.iter().zip(state) {
+        file.check(&format!("initial.state.{name}"), finite(value))?;
+    }
+    file.check("initial.state.theta", theta_in_range(state[7]))?;
+    Ok(InitialState::State(state))
+}
+
+/// `initial.trim` (an aircraft only) and its optional perturbation.
+fn trim_start(
+    trim: &TrimSection,
+    perturbation: Option<&PartialState>,
+    vehicle: &Vehicle,
+    file: &TomlFile<'_>,
+) -> Result<InitialState, AircraftFileError> {
+    let Vehicle::Aircraft { aircraft, .. } = vehicle else {
+        return Err(file.field_error(
+            "initial.trim",
+            Reason::InvalidValue,
+            "a rigid body has no aerodynamics and so no trim",
+            "start a rigid body from an explicit `initial.state = { u = …, …, z_d = … }`",
+        ));
+    };
+    for (name, value) in [
+        ("speed", trim.speed),
+        ("altitude", trim.altitude),
+        ("gamma", trim.gamma),
+    ] {
+        if let Some(value) = value {
+            file.check(&format!("initial.trim.{name}"), finite(value))?;
+        }
+    }
+    if let Some(speed) = trim.speed {
+        file.check("initial.trim.speed", positive(speed, "m/s"))?;
+    }
+    if let Some(gamma) = trim.gamma {
+        file.check("initial.trim.gamma", radians(gamma))?;
+    }
+    let perturbation = perturbation.map(PartialState::array).unwrap_or_default();
+    for (name, value) in STATE_NAMES.iter().zip(perturbation) {
+        file.check(&format!("initial.perturbation.{name}"), finite(value))?;
+    }
+    Ok(InitialState::Trim {
+        request: trim_request(aircraft, trim),
+        perturbation,
+    })
+}
+
+/// The integrators the file's `[integrator]` section makes possible (each
+/// an error naming what it lacks), after checking the method it names has
+/// what it needs.
+#[allow(clippy::type_complexity)] // one Result per method, as `Scenario` keeps them
+fn integrators(
+    section: &IntegratorSection,
+    output_interval: f64,
+    file: &TomlFile<'_>,
+) -> Result<
+    (
+        Result<Integrator, AircraftFileError>,
+        Result<Integrator, AircraftFileError>,
+    ),
+    AircraftFileError,
+> {
+    check_integrator_values(section, output_interval, file)?;
+    let missing = |field: &str, method: &str, fix: &str| {
+        file.field_error(
+            &format!("integrator.{field}"),
+            Reason::MissingField,
+            format!(
+                "the {method} integrator needs `integrator.{field}`, which the file does not give"
+            ),
+            fix,
+        )
+    };
+    let tolerances = "add `rtol = 1e-9` and `atol = 1e-9` to [integrator]";
+    let rk4 = section
+        .step
+        .map(|step| Integrator::Rk4 { step })
+        .ok_or_else(|| {
+            missing(
+                "step",
+                "rk4",
+                "add `step = 0.01` (s; at most output_interval) to [integrator]",
+            )
+        });
+    let dopri5 = match (section.rtol, section.atol) {
+        (Some(rtol), Some(atol)) => Ok(Integrator::Dopri5 { rtol, atol }),
+        (None, _) => Err(missing("rtol", "dopri5", tolerances)),
+        (_, None) => Err(missing("atol", "dopri5", tolerances)),
+    };
+    match section.method {
+        Method::Rk4 => rk4.clone().map(drop)?,
+        Method::Dopri5 => dopri5.clone().map(drop)?,
+    }
+    Ok((rk4, dopri5))
+}
+
+/// The values `[integrator]` gives: a positive step no longer than the output
+/// interval, positive tolerances, and an rtol double precision can meet.
+fn check_integrator_values(
+    section: &IntegratorSection,
+    output_interval: f64,
+    file: &TomlFile<'_>,
+) -> Result<(), AircraftFileError> {
+    for (path, value) in [
+        ("integrator.step", section.step),
+        ("integrator.rtol", section.rtol),
+        ("integrator.atol", section.atol),
+    ] {
+        if let Some(value) = value {
+            file.check(path, finite(value))?;
+            let unit = if path == "integrator.step" { "s" } else { "" };
+            file.check(path, positive(value, unit))?;
+        }
+    }
+    if let Some(step) = section.step.filter(|step| *step > output_interval) {
+        return Err(file.field_error(
+            "integrator.step",
+            Reason::InvalidValue,
+            format!("the RK4 step {step} s is longer than the output interval {output_interval} s"),
+            "make the step at most the output interval (steps end on every output time anyway)",
+        ));
+    }
+    // Below about 100 ulp no step can meet the tolerance.
+    if let Some(rtol) = section.rtol.filter(|rtol| *rtol < 100.0 * f64::EPSILON) {
+        return Err(file.field_error(
+            "integrator.rtol",
+            Reason::InvalidValue,
+            format!("rtol = {rtol:e} is below what double precision can deliver (about 2.2e-14)"),
+            "use rtol ≥ 1e-13; 1e-9 to 1e-12 is plenty for flight dynamics",
+        ));
+    }
+    Ok(())
+}
+
+/// |θ| within [`THETA_LIMIT_RAD`], where the Euler kinematics stay regular.
+fn theta_in_range(theta: f64) -> Result<(), Broken> {
     if theta.abs() <= THETA_LIMIT_RAD {
         return Ok(());
     }
-    Err(locate.error(
-        path,
-        Kind::InvalidValue,
-        format!(
+    Err(Broken {
+        reason: Reason::InvalidValue,
+        problem: format!(
             "θ = {theta} rad ({:.3}°) is beyond ±89.9°, where the Euler angles are singular",
             theta.to_degrees()
         ),
-        "give θ in radians, within ±1.5691 rad (±89.9°)",
-    ))
+        fix: "give θ in radians, within ±1.5691 rad (±89.9°)".to_owned(),
+    })
 }
 
 /// The file's trim section over the aircraft's default condition. As on the
@@ -680,8 +671,10 @@ fn trim_request(aircraft: &Aircraft, trim: &TrimSection) -> TrimRequest {
     }
 }
 
+/// One `[[input]]` entry: a channel of the vehicle, and the times its shape
+/// needs (and only those), inside the run.
 fn input_signal(
-    locate: &Locator<'_>,
+    file: &TomlFile<'_>,
     index: usize,
     input: &InputSection,
     channels: &[&str],
@@ -689,14 +682,14 @@ fn input_signal(
 ) -> Result<InputSignal, AircraftFileError> {
     let path = |field: &str| format!("input[{index}].{field}");
     let Some(channel) = channels.iter().position(|c| *c == input.channel) else {
-        let vehicle = if channels.len() == 4 {
+        let vehicle = if channels.len() == AIRCRAFT_CHANNELS.len() {
             "an aircraft"
         } else {
             "a rigid body"
         };
-        return Err(locate.error(
+        return Err(file.field_error(
             &path("channel"),
-            Kind::InvalidValue,
+            Reason::InvalidValue,
             format!("`{}` is not an input channel of {vehicle}", input.channel),
             format!(
                 "use one of {}",
@@ -708,33 +701,21 @@ fn input_signal(
             ),
         ));
     };
-    let finite = |field: &str, value: f64| {
-        if value.is_finite() {
-            Ok(())
-        } else {
-            Err(locate.error(
-                &path(field),
-                Kind::NotFinite,
-                format!("the value is {value}, but every number must be finite"),
-                "replace it with a finite number",
-            ))
-        }
-    };
-    finite("amplitude", input.amplitude)?;
+    file.check(&path("amplitude"), finite(input.amplitude))?;
     let needs = |field: &str, value: Option<f64>, shape: &str| {
         value.ok_or_else(|| {
-            locate.error(
+            file.field_error(
                 &path(field),
-                Kind::MissingField,
+                Reason::MissingField,
                 format!("a {shape} input needs `{field}` (s), which this entry does not give"),
                 format!("add `{field} = …` (s) to this [[input]] entry"),
             )
         })
     };
     let forbids = |field: &str, value: Option<f64>, shape: &str| match value {
-        Some(_) => Err(locate.error(
+        Some(_) => Err(file.field_error(
             &path(field),
-            Kind::InvalidValue,
+            Reason::InvalidValue,
             format!("a {shape} input has no `{field}`"),
             format!("remove `{field}`, or change `shape`"),
         )),
@@ -758,26 +739,19 @@ fn input_signal(
         },
     };
     if let InputShape::Step { start } | InputShape::Doublet { start, .. } = shape {
-        finite("start", start)?;
+        file.check(&path("start"), finite(start))?;
         if !(0.0..duration).contains(&start) {
-            return Err(locate.error(
+            return Err(file.field_error(
                 &path("start"),
-                Kind::InvalidValue,
+                Reason::InvalidValue,
                 format!("start = {start} s is outside the run (0 to {duration} s)"),
                 "give a start time from 0 up to the duration, in seconds",
             ));
         }
     }
     if let InputShape::Doublet { width, .. } = shape {
-        finite("width", width)?;
-        if width <= 0.0 {
-            return Err(locate.error(
-                &path("width"),
-                Kind::NotPositive,
-                format!("must be greater than zero, but is {width}"),
-                "give the length of each half of the doublet, in seconds",
-            ));
-        }
+        file.check(&path("width"), finite(width))?;
+        file.check(&path("width"), positive(width, "s"))?;
     }
     Ok(InputSignal {
         channel,

@@ -1,9 +1,8 @@
-//! Bad scenario files, shared by the library test
-//! (`tests/tests/simulate_scenarios.rs`) and the real binary's
-//! (`cli/tests/bad_scenarios.rs`): a valid base file and edits that each
-//! break one thing.
+//! Bad scenario files: a valid base file and edits that each break one
+//! thing. Checked against the library by `tests/tests/simulate_scenarios.rs`
+//! and against the real binary by `cli/tests/bad_scenarios.rs`.
 
-use flightgen::aircraft::AircraftFileErrorKind as Kind;
+use flightgen::aircraft::Reason;
 
 /// A valid scenario: a rigid body given a pitch doublet.
 pub const BODY: &str = r#"kind = "scenario"
@@ -29,146 +28,146 @@ method = "rk4"
 step = 0.01
 "#;
 
-/// (what to replace, with what, expected field, kind, expected line).
-pub const CASES: &[(&str, &str, &str, Kind, Option<usize>)] = &[
+/// (what to replace, with what, expected field, reason, expected line).
+pub const CASES: &[(&str, &str, &str, Reason, Option<usize>)] = &[
     (
         "duration = 1.0",
         "duration = -1.0",
         "duration",
-        Kind::NotPositive,
+        Reason::NotPositive,
         Some(3),
     ),
     (
         "output_interval = 0.1",
         "output_interval = 0.3",
         "output_interval",
-        Kind::InvalidValue,
+        Reason::InvalidValue,
         Some(4),
     ),
     (
         "output_interval = 0.1",
         "output_intervall = 0.1",
         "output_intervall",
-        Kind::UnknownField,
+        Reason::UnknownField,
         Some(4),
     ),
     (
         "mass = 1.0",
         "mass = 0.0",
         "vehicle.rigid_body.mass",
-        Kind::NotPositive,
+        Reason::NotPositive,
         Some(7),
     ),
     (
         "iz = 2.5",
         "iz = 3.5",
         "vehicle.rigid_body.iz",
-        Kind::InertiaTriangle,
+        Reason::InertiaTriangle,
         Some(7),
     ),
     (
         "theta = 0.0",
         "theta = 1.5699",
         "initial.state.theta",
-        Kind::InvalidValue,
+        Reason::InvalidValue,
         Some(10),
     ),
     (
         "p = 0.0, ",
         "",
         "initial.state.p",
-        Kind::MissingField,
+        Reason::MissingField,
         Some(10),
     ),
     (
         "channel = \"M\"",
         "channel = \"de\"",
         "input[0].channel",
-        Kind::InvalidValue,
+        Reason::InvalidValue,
         Some(13),
     ),
     (
         "shape = \"doublet\"",
         "shape = \"ramp\"",
-        "input.shape",
-        Kind::InvalidValue,
+        "input[0].shape",
+        Reason::InvalidValue,
         Some(14),
     ),
     (
         "width = 0.1\n",
         "",
         "input[0].width",
-        Kind::MissingField,
+        Reason::MissingField,
         Some(12),
     ),
     (
         "width = 0.1",
         "width = 0.0",
         "input[0].width",
-        Kind::NotPositive,
+        Reason::NotPositive,
         Some(16),
     ),
     (
         "start = 0.2",
         "start = 1.5",
         "input[0].start",
-        Kind::InvalidValue,
+        Reason::InvalidValue,
         Some(15),
     ),
     (
         "step = 0.01",
         "step = 0.5",
         "integrator.step",
-        Kind::InvalidValue,
+        Reason::InvalidValue,
         Some(21),
     ),
     (
         "step = 0.01",
         "rtol = 1e-9",
         "integrator.step",
-        Kind::MissingField,
+        Reason::MissingField,
         Some(19),
     ),
     (
         "kind = \"scenario\"",
         "kind = \"coefficients\"",
         "kind",
-        Kind::WrongFileKind,
+        Reason::WrongFileKind,
         Some(1),
     ),
     (
         "duration = 1.0",
         "duration = 0.0",
         "duration",
-        Kind::NotPositive,
+        Reason::NotPositive,
         Some(3),
     ),
     (
         "step = 0.01",
         "step = 0.0",
         "integrator.step",
-        Kind::NotPositive,
+        Reason::NotPositive,
         Some(21),
     ),
     (
         "step = 0.01",
         "step = -0.01",
         "integrator.step",
-        Kind::NotPositive,
+        Reason::NotPositive,
         Some(21),
     ),
     (
         "duration = 1.0",
         "duration = \"long\"",
         "duration",
-        Kind::WrongType,
+        Reason::WrongType,
         Some(3),
     ),
     (
         "rigid_body = {",
         "rocket = {",
         "vehicle.rocket",
-        Kind::UnknownField,
+        Reason::UnknownField,
         Some(7),
     ),
 ];

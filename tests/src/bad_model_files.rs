@@ -1,12 +1,10 @@
 //! The table of bad model files: each case is an edit of a shipped file and
-//! the error it must get. Shared by `tests/tests/aircraft_files.rs` (the
-//! library's error: kind, file, field, line, problem, fix) and
-//! `cli/tests/bad_files.rs` (the real binary: exit code 2, the same message
-//! on stderr, no panic), which includes this file with `#[path]`.
+//! the error it must get. Checked against the library by
+//! `tests/tests/aircraft_files.rs` (reason, file, field, line, problem, fix)
+//! and against the real binary by `cli/tests/bad_files.rs` (exit code 2, the
+//! same message on stderr, no panic).
 
-#![allow(dead_code)] // each includer uses a different part
-
-use flightgen::aircraft::AircraftFileErrorKind as Kind;
+use flightgen::aircraft::Reason;
 
 /// How a bad file is made from a good one.
 pub enum Edit {
@@ -30,11 +28,17 @@ pub enum Line {
     None,
 }
 
+/// One bad file and the error it must get.
 pub struct BadFile {
+    /// What is wrong, in a few words; unique within its table.
     pub name: &'static str,
+    /// How the bad file is made from the good one.
     pub edits: &'static [Edit],
-    pub kind: Kind,
+    /// The reason the error must give.
+    pub reason: Reason,
+    /// The field path the error must name.
     pub field: Option<&'static str>,
+    /// Where the error must point.
     pub line: Line,
     /// A phrase the problem must contain.
     pub problem: &'static str,
@@ -42,6 +46,7 @@ pub struct BadFile {
     pub fix: &'static str,
 }
 
+/// `base` with `edits` applied, in order.
 pub fn apply(base: &str, edits: &[Edit]) -> String {
     let mut lines: Vec<String> = base.lines().map(str::to_owned).collect();
     let find = |lines: &[String], prefix: &str| {
@@ -73,17 +78,19 @@ pub fn apply(base: &str, edits: &[Edit]) -> String {
     lines.join("\n") + "\n"
 }
 
+/// The 1-based line of the first line of `text` starting with `prefix`.
 pub fn line_of(text: &str, prefix: &str) -> usize {
     text.lines().position(|l| l.starts_with(prefix)).unwrap() + 1
 }
 
 use Edit::{Delete, DeleteBlock, InsertAfter, Replace};
 
+/// Edits of the shipped 747 coefficient file.
 pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "syntax error",
         edits: &[Replace("ix = ", "ix = 2.4e7 2.5e7")],
-        kind: Kind::Syntax,
+        reason: Reason::Syntax,
         field: None,
         line: Line::At("ix = "),
         problem: "not valid TOML",
@@ -92,7 +99,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "missing field",
         edits: &[Delete("ixz = ")],
-        kind: Kind::MissingField,
+        reason: Reason::MissingField,
         field: Some("mass.ixz"),
         line: Line::At("[mass]"),
         problem: "required field `ixz` is missing from [mass]",
@@ -101,7 +108,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "missing section",
         edits: &[DeleteBlock("[thrust]", "[aero]")],
-        kind: Kind::MissingField,
+        reason: Reason::MissingField,
         field: Some("thrust"),
         line: Line::None,
         problem: "required field `thrust` is missing from the top level",
@@ -110,7 +117,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "unknown field (misspelt)",
         edits: &[Replace("ixz = ", "ixx = 1315143.409851")],
-        kind: Kind::UnknownField,
+        reason: Reason::UnknownField,
         field: Some("mass.ixx"),
         line: Line::At("ixx = "),
         problem: "unknown field `ixx` in [mass]",
@@ -119,7 +126,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "unknown top-level field",
         edits: &[InsertAfter("g = ", "mach_number = 0.8")],
-        kind: Kind::UnknownField,
+        reason: Reason::UnknownField,
         field: Some("mach_number"),
         line: Line::At("mach_number"),
         problem: "unknown field `mach_number` in the top level",
@@ -128,7 +135,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "number written as a string",
         edits: &[Replace("iy = ", "iy = \"4.4877e7\"")],
-        kind: Kind::WrongType,
+        reason: Reason::WrongType,
         field: Some("mass.iy"),
         line: Line::At("iy = "),
         problem: "invalid type: string",
@@ -137,7 +144,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "missing kind",
         edits: &[Delete("kind = ")],
-        kind: Kind::MissingField,
+        reason: Reason::MissingField,
         field: Some("kind"),
         line: Line::None,
         problem: "`kind` is missing",
@@ -146,7 +153,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "unknown kind",
         edits: &[Replace("kind = ", "kind = \"aircraft\"")],
-        kind: Kind::InvalidValue,
+        reason: Reason::InvalidValue,
         field: Some("kind"),
         line: Line::At("kind = "),
         problem: "`aircraft` is not a kind of model file",
@@ -155,7 +162,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "derivative table given to the aircraft loader",
         edits: &[Replace("kind = ", "kind = \"derivatives\"")],
-        kind: Kind::WrongFileKind,
+        reason: Reason::WrongFileKind,
         field: Some("kind"),
         line: Line::At("kind = "),
         problem: "this is a `derivatives` file, but a `coefficients` file was expected",
@@ -164,7 +171,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "NaN",
         edits: &[Replace("c_m_q = ", "c_m_q = nan")],
-        kind: Kind::NotFinite,
+        reason: Reason::NotFinite,
         field: Some("aero.c_m_q"),
         line: Line::At("c_m_q = "),
         problem: "NaN",
@@ -173,7 +180,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "infinity",
         edits: &[Replace("max_sea_level = ", "max_sea_level = inf")],
-        kind: Kind::NotFinite,
+        reason: Reason::NotFinite,
         field: Some("thrust.max_sea_level"),
         line: Line::At("max_sea_level = "),
         problem: "inf",
@@ -182,7 +189,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "negative mass",
         edits: &[Replace("mass = ", "mass = -288773.2")],
-        kind: Kind::NotPositive,
+        reason: Reason::NotPositive,
         field: Some("mass.mass"),
         line: Line::At("mass = "),
         problem: "must be greater than zero, but is -288773.2",
@@ -191,7 +198,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "zero moment of inertia",
         edits: &[Replace("ix = ", "ix = 0.0")],
-        kind: Kind::NotPositive,
+        reason: Reason::NotPositive,
         field: Some("mass.ix"),
         line: Line::At("ix = "),
         problem: "must be greater than zero, but is 0",
@@ -200,7 +207,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "inertia triangle inequality",
         edits: &[Replace("iz = ", "iz = 8.0e7")],
-        kind: Kind::InertiaTriangle,
+        reason: Reason::InertiaTriangle,
         field: Some("mass.iz"),
         line: Line::At("iz = "),
         problem: "Iz = 80000000 exceeds Ix + Iy",
@@ -209,7 +216,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "product of inertia too large",
         edits: &[Replace("ixz = ", "ixz = 5.0e7")],
-        kind: Kind::InertiaProduct,
+        reason: Reason::InertiaProduct,
         field: Some("mass.ixz"),
         line: Line::At("ixz = "),
         problem: "is not below Ix·Iz",
@@ -218,7 +225,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "zero wing area",
         edits: &[Replace("s_ref = ", "s_ref = 0.0")],
-        kind: Kind::NotPositive,
+        reason: Reason::NotPositive,
         field: Some("geometry.s_ref"),
         line: Line::At("s_ref = "),
         problem: "greater than zero",
@@ -227,7 +234,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "zero gravity",
         edits: &[Replace("g = ", "g = 0.0")],
-        kind: Kind::NotPositive,
+        reason: Reason::NotPositive,
         field: Some("g"),
         line: Line::At("g = "),
         problem: "greater than zero",
@@ -236,7 +243,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "negative thrust",
         edits: &[Replace("max_sea_level = ", "max_sea_level = -888000.0")],
-        kind: Kind::Negative,
+        reason: Reason::Negative,
         field: Some("thrust.max_sea_level"),
         line: Line::At("max_sea_level = "),
         problem: "must not be negative",
@@ -245,7 +252,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "negative induced-drag factor",
         edits: &[Replace("c_drag_k = ", "c_drag_k = -0.065")],
-        kind: Kind::Negative,
+        reason: Reason::Negative,
         field: Some("aero.c_drag_k"),
         line: Line::At("c_drag_k = "),
         problem: "must not be negative",
@@ -254,7 +261,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "elevator limits inverted",
         edits: &[Replace("elevator_min = ", "elevator_min = 0.5")],
-        kind: Kind::LimitsInverted,
+        reason: Reason::LimitsInverted,
         field: Some("limits.elevator_min"),
         line: Line::At("elevator_min = "),
         problem: "lower limit 0.5 is not below the upper limit `limits.elevator_max`",
@@ -263,7 +270,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "equal rudder limits",
         edits: &[Replace("rudder_min = ", "rudder_min = 0.5235987755982988")],
-        kind: Kind::LimitsInverted,
+        reason: Reason::LimitsInverted,
         field: Some("limits.rudder_min"),
         line: Line::At("rudder_min = "),
         problem: "is not below the upper limit `limits.rudder_max`",
@@ -272,7 +279,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "speed limits inverted",
         edits: &[Replace("speed_min = ", "speed_min = 400.0")],
-        kind: Kind::LimitsInverted,
+        reason: Reason::LimitsInverted,
         field: Some("limits.speed_min"),
         line: Line::At("speed_min = "),
         problem: "lower limit 400",
@@ -281,7 +288,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "throttle above one",
         edits: &[Replace("throttle_max = ", "throttle_max = 1.5")],
-        kind: Kind::ThrottleOutOfRange,
+        reason: Reason::ThrottleOutOfRange,
         field: Some("limits.throttle_max"),
         line: Line::At("throttle_max = "),
         problem: "throttle 1.5 is outside 0…1",
@@ -290,7 +297,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "negative throttle",
         edits: &[Replace("throttle_min = ", "throttle_min = -0.1")],
-        kind: Kind::ThrottleOutOfRange,
+        reason: Reason::ThrottleOutOfRange,
         field: Some("limits.throttle_min"),
         line: Line::At("throttle_min = "),
         problem: "throttle -0.1 is outside 0…1",
@@ -299,7 +306,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "angle in degrees",
         edits: &[Replace("alpha_max = ", "alpha_max = 20.0")],
-        kind: Kind::AngleLooksLikeDegrees,
+        reason: Reason::AngleLooksLikeDegrees,
         field: Some("limits.alpha_max"),
         line: Line::At("alpha_max = "),
         problem: "looks like degrees",
@@ -308,7 +315,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "speed and Mach both given",
         edits: &[InsertAfter("mach = ", "speed = 236.0")],
-        kind: Kind::ExactlyOneOf,
+        reason: Reason::ExactlyOneOf,
         field: Some("flight_condition.mach"),
         line: Line::At("mach = "),
         problem: "both `speed` and `mach`",
@@ -317,7 +324,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "neither speed nor Mach",
         edits: &[Delete("mach = ")],
-        kind: Kind::ExactlyOneOf,
+        reason: Reason::ExactlyOneOf,
         field: Some("flight_condition.speed"),
         line: Line::At("[flight_condition]"),
         problem: "neither `speed` nor `mach`",
@@ -326,7 +333,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "flight condition outside the speed limits",
         edits: &[Replace("speed_max = ", "speed_max = 200.0")],
-        kind: Kind::OutsideLimits,
+        reason: Reason::OutsideLimits,
         field: Some("flight_condition.mach"),
         line: Line::At("mach = "),
         problem: "outside limits.speed_min…speed_max (60…200 m/s)",
@@ -337,7 +344,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "unterminated string",
         edits: &[Replace("name = ", "name = \"Boeing 747")],
-        kind: Kind::Syntax,
+        reason: Reason::Syntax,
         field: None,
         line: Line::At("name = "),
         problem: "not valid TOML",
@@ -346,7 +353,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "unclosed table header",
         edits: &[Replace("[geometry]", "[geometry")],
-        kind: Kind::Syntax,
+        reason: Reason::Syntax,
         field: None,
         line: Line::At("[geometry"),
         problem: "not valid TOML",
@@ -355,7 +362,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "duplicate key",
         edits: &[InsertAfter("ix = ", "ix = 2.5e7")],
-        kind: Kind::Syntax,
+        reason: Reason::Syntax,
         field: None,
         line: Line::At("ix = 2.5e7"),
         problem: "duplicate key",
@@ -364,7 +371,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "duplicate section",
         edits: &[InsertAfter("speed_max = ", "[mass] # again")],
-        kind: Kind::Syntax,
+        reason: Reason::Syntax,
         field: None,
         line: Line::At("[mass] # again"),
         problem: "duplicate key",
@@ -373,7 +380,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "decimal comma",
         edits: &[Replace("g = ", "g = 9,80665")],
-        kind: Kind::Syntax,
+        reason: Reason::Syntax,
         field: None,
         line: Line::At("g = "),
         problem: "not valid TOML",
@@ -382,7 +389,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "boolean for a number",
         edits: &[Replace("c_bar = ", "c_bar = true")],
-        kind: Kind::WrongType,
+        reason: Reason::WrongType,
         field: Some("geometry.c_bar"),
         line: Line::At("c_bar = "),
         problem: "invalid type: boolean",
@@ -391,7 +398,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "array for a number",
         edits: &[Replace("c_m_alpha = ", "c_m_alpha = [-1.033]")],
-        kind: Kind::WrongType,
+        reason: Reason::WrongType,
         field: Some("aero.c_m_alpha"),
         line: Line::At("c_m_alpha = "),
         problem: "invalid type: sequence",
@@ -400,7 +407,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "number for the name",
         edits: &[Replace("name = ", "name = 747")],
-        kind: Kind::WrongType,
+        reason: Reason::WrongType,
         field: Some("name"),
         line: Line::At("name = "),
         problem: "invalid type: integer",
@@ -412,7 +419,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
             DeleteBlock("[thrust]", "[aero]"),
             InsertAfter("g = ", "thrust = 888000.0"),
         ],
-        kind: Kind::WrongType,
+        reason: Reason::WrongType,
         field: Some("thrust"),
         line: Line::At("thrust = "),
         problem: "invalid type: floating point",
@@ -421,7 +428,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "zero mass",
         edits: &[Replace("mass = ", "mass = 0.0")],
-        kind: Kind::NotPositive,
+        reason: Reason::NotPositive,
         field: Some("mass.mass"),
         line: Line::At("mass = "),
         problem: "must be greater than zero, but is 0",
@@ -430,7 +437,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "negative moment of inertia",
         edits: &[Replace("iy = ", "iy = -44877574.08873")],
-        kind: Kind::NotPositive,
+        reason: Reason::NotPositive,
         field: Some("mass.iy"),
         line: Line::At("iy = "),
         problem: "must be greater than zero, but is -44877574.08873",
@@ -439,7 +446,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "negative infinity",
         edits: &[Replace("c_lift_alpha = ", "c_lift_alpha = -inf")],
-        kind: Kind::NotFinite,
+        reason: Reason::NotFinite,
         field: Some("aero.c_lift_alpha"),
         line: Line::At("c_lift_alpha = "),
         problem: "-inf",
@@ -448,7 +455,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "NaN in the flight condition",
         edits: &[Replace("altitude = ", "altitude = nan")],
-        kind: Kind::NotFinite,
+        reason: Reason::NotFinite,
         field: Some("flight_condition.altitude"),
         line: Line::At("altitude = "),
         problem: "NaN",
@@ -457,7 +464,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "alpha limits inverted",
         edits: &[Replace("alpha_max = ", "alpha_max = -0.2")],
-        kind: Kind::LimitsInverted,
+        reason: Reason::LimitsInverted,
         field: Some("limits.alpha_min"),
         line: Line::At("alpha_min = "),
         problem: "is not below the upper limit `limits.alpha_max`",
@@ -466,7 +473,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "unknown section",
         edits: &[InsertAfter("speed_max = ", "[engines]")],
-        kind: Kind::UnknownField,
+        reason: Reason::UnknownField,
         field: Some("engines"),
         line: Line::At("[engines]"),
         problem: "unknown field `engines`",
@@ -475,7 +482,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     BadFile {
         name: "unknown vehicle kind",
         edits: &[Replace("kind = ", "kind = \"rocket\"")],
-        kind: Kind::InvalidValue,
+        reason: Reason::InvalidValue,
         field: Some("kind"),
         line: Line::At("kind = "),
         problem: "`rocket` is not a kind of model file",
@@ -488,7 +495,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
             DeleteBlock("[flight_condition]", "gamma = "),
             Delete("gamma = "),
         ],
-        kind: Kind::MissingField,
+        reason: Reason::MissingField,
         field: Some("kind"),
         line: Line::None,
         problem: "`kind` is missing",
@@ -496,11 +503,12 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
     },
 ];
 
+/// Edits of the shipped Etkin & Reid 747 derivative table (SI units).
 pub const BAD_DERIVATIVE_FILES: &[BadFile] = &[
     BadFile {
         name: "unknown unit system",
         edits: &[Replace("units = ", "units = \"metric\"")],
-        kind: Kind::InvalidValue,
+        reason: Reason::InvalidValue,
         field: Some("units"),
         line: Line::At("units = "),
         problem: "`metric` is not an allowed value",
@@ -509,7 +517,7 @@ pub const BAD_DERIVATIVE_FILES: &[BadFile] = &[
     BadFile {
         name: "mass and weight both given",
         edits: &[InsertAfter("weight = ", "mass = 288660.0")],
-        kind: Kind::ExactlyOneOf,
+        reason: Reason::ExactlyOneOf,
         field: Some("flight_condition.weight"),
         line: Line::At("weight = "),
         problem: "both `mass` and `weight`",
@@ -518,7 +526,7 @@ pub const BAD_DERIVATIVE_FILES: &[BadFile] = &[
     BadFile {
         name: "m minus Zwdot not positive",
         edits: &[Replace("z_w_dot = ", "z_w_dot = 3.0e5")],
-        kind: Kind::Singular,
+        reason: Reason::Singular,
         field: Some("longitudinal.z_w_dot"),
         line: Line::At("z_w_dot = "),
         problem: "m − Zẇ",
@@ -527,7 +535,7 @@ pub const BAD_DERIVATIVE_FILES: &[BadFile] = &[
     BadFile {
         name: "stability-axis product of inertia too large",
         edits: &[Replace("ixz = ", "ixz = -0.5e8")],
-        kind: Kind::InertiaProduct,
+        reason: Reason::InertiaProduct,
         field: Some("lateral.ixz"),
         line: Line::At("ixz = "),
         problem: "is not below Ix·Iz",
@@ -536,7 +544,7 @@ pub const BAD_DERIVATIVE_FILES: &[BadFile] = &[
     BadFile {
         name: "missing lateral derivative",
         edits: &[Delete("n_r = ")],
-        kind: Kind::MissingField,
+        reason: Reason::MissingField,
         field: Some("lateral.n_r"),
         line: Line::At("[lateral]"),
         problem: "`n_r` is missing from [lateral]",
@@ -545,7 +553,7 @@ pub const BAD_DERIVATIVE_FILES: &[BadFile] = &[
     BadFile {
         name: "lateral controls without lateral table",
         edits: &[DeleteBlock("[lateral]", "[lateral_controls]")],
-        kind: Kind::MissingField,
+        reason: Reason::MissingField,
         field: Some("lateral_controls"),
         line: Line::At("[lateral_controls]"),
         problem: "[lateral_controls] is given but [lateral] is not",
@@ -554,7 +562,7 @@ pub const BAD_DERIVATIVE_FILES: &[BadFile] = &[
     BadFile {
         name: "negative speed",
         edits: &[Replace("u0 = ", "u0 = -235.9")],
-        kind: Kind::NotPositive,
+        reason: Reason::NotPositive,
         field: Some("flight_condition.u0"),
         line: Line::At("u0 = "),
         problem: "greater than zero",
@@ -563,7 +571,7 @@ pub const BAD_DERIVATIVE_FILES: &[BadFile] = &[
     BadFile {
         name: "coefficient file given to the derivative loader",
         edits: &[Replace("kind = ", "kind = \"coefficients\"")],
-        kind: Kind::WrongFileKind,
+        reason: Reason::WrongFileKind,
         field: Some("kind"),
         line: Line::At("kind = "),
         problem: "a `derivatives` file was expected",
