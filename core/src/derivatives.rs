@@ -67,19 +67,64 @@ impl ReferenceCondition {
         self.mass * self.g / (self.dynamic_pressure() * self.s_ref)
     }
 
-    /// ½ ρ u0 S, kg/s: the scale of the force-per-velocity derivatives.
-    fn half_rho_u0_s(&self) -> f64 {
-        0.5 * self.rho * self.u0 * self.s_ref
+    /// The scales of the longitudinal derivatives (reference length c̄).
+    fn longitudinal_scales(&self) -> Scales {
+        Scales::new(self, self.c_bar)
     }
 
-    /// ¼ ρ u0 S, kg/s: with one length, the scale of the rate derivatives.
-    fn quarter_rho_u0_s(&self) -> f64 {
-        0.25 * self.rho * self.u0 * self.s_ref
+    /// The scales of the lateral derivatives (reference length b).
+    fn lateral_scales(&self) -> Scales {
+        Scales::new(self, self.b_span)
     }
 
-    /// ¼ ρ S, kg/m: with one length, the scale of the ẇ derivatives.
-    fn quarter_rho_s(&self) -> f64 {
-        0.25 * self.rho * self.s_ref
+    /// The equilibrium parts of Xu and Zu, N·s/m (see
+    /// [`LongitudinalDerivatives::to_dimensionless`]).
+    fn equilibrium_u_terms(&self) -> (f64, f64) {
+        let (sin_theta0, cos_theta0) = self.theta0.sin_cos();
+        let weight_term = 2.0 * self.mass * self.g / self.u0;
+        (weight_term * sin_theta0, -weight_term * cos_theta0)
+    }
+}
+
+/// What a dimensionless derivative is multiplied by to give the dimensional
+/// one (Etkin & Reid Tables 4.4 and 4.5), for one reference length ℓ: c̄ for
+/// the longitudinal derivatives, b for the lateral ones. Moments carry one
+/// more ℓ than forces.
+struct Scales {
+    /// ½ρu0S, kg/s: force per velocity (Xu, Xw, Zu, Zw, Yv).
+    force_per_velocity: f64,
+    /// ½ρu0Sℓ, kg·m/s: moment per velocity (Mu, Mw, Lv, Nv).
+    moment_per_velocity: f64,
+    /// ¼ρu0Sℓ, kg·m/s: force per rate (Xq, Zq, Yp, Yr).
+    force_per_rate: f64,
+    /// ¼ρu0Sℓ², kg·m²/s: moment per rate (Mq, Lp, Lr, Np, Nr).
+    moment_per_rate: f64,
+    /// ¼ρSℓ, kg: force per ẇ (Xẇ, Zẇ).
+    force_per_acceleration: f64,
+    /// ¼ρSℓ², kg·m: moment per ẇ (Mẇ).
+    moment_per_acceleration: f64,
+    /// q̄S, N: force per unit control.
+    control_force: f64,
+    /// q̄Sℓ, N·m: moment per unit control.
+    control_moment: f64,
+}
+
+impl Scales {
+    fn new(c: &ReferenceCondition, length: f64) -> Self {
+        let force_per_velocity = 0.5 * c.rho * c.u0 * c.s_ref;
+        let force_per_rate = 0.25 * c.rho * c.u0 * c.s_ref * length;
+        let force_per_acceleration = 0.25 * c.rho * c.s_ref * length;
+        let control_force = c.dynamic_pressure() * c.s_ref;
+        Self {
+            force_per_velocity,
+            moment_per_velocity: force_per_velocity * length,
+            force_per_rate,
+            moment_per_rate: force_per_rate * length,
+            force_per_acceleration,
+            moment_per_acceleration: force_per_acceleration * length,
+            control_force,
+            control_moment: control_force * length,
+        }
     }
 }
 
@@ -415,32 +460,27 @@ pub struct DimensionlessLateralControls {
 }
 
 impl LongitudinalDerivatives {
-    /// Dimensionless form (Etkin & Reid Table 4.4, inverted). The u
-    /// derivatives remove the equilibrium terms `ρ u0 S Cw0 sinθ0` (X) and
-    /// `−ρ u0 S Cw0 cosθ0` (Z), i.e. `±2 m g (sin|cos)θ0 / u0`, which come from
-    /// differentiating ½ρV² at equilibrium.
+    /// Dimensionless form (Etkin & Reid Table 4.4, inverted). Cxu and Czu
+    /// leave out the equilibrium parts of Xu and Zu, `ρ u0 S Cw0 sinθ0` and
+    /// `−ρ u0 S Cw0 cosθ0` (that is `2 m g sinθ0 / u0` and
+    /// `−2 m g cosθ0 / u0`), which come from differentiating ½ρV² at
+    /// equilibrium.
     pub fn to_dimensionless(&self, c: &ReferenceCondition) -> DimensionlessLongitudinal {
-        let (sin_theta0, cos_theta0) = c.theta0.sin_cos();
-        let weight_term = 2.0 * c.mass * c.g / c.u0;
-        let force = c.half_rho_u0_s();
-        let moment = force * c.c_bar;
-        let force_rate = c.quarter_rho_u0_s() * c.c_bar;
-        let moment_rate = force_rate * c.c_bar;
-        let force_accel = c.quarter_rho_s() * c.c_bar;
-        let moment_accel = force_accel * c.c_bar;
+        let s = c.longitudinal_scales();
+        let (x_u_equilibrium, z_u_equilibrium) = c.equilibrium_u_terms();
         DimensionlessLongitudinal {
-            c_x_u: (self.x_u - weight_term * sin_theta0) / force,
-            c_x_alpha: self.x_w / force,
-            c_x_q: self.x_q / force_rate,
-            c_x_alpha_dot: self.x_w_dot / force_accel,
-            c_z_u: (self.z_u + weight_term * cos_theta0) / force,
-            c_z_alpha: self.z_w / force,
-            c_z_q: self.z_q / force_rate,
-            c_z_alpha_dot: self.z_w_dot / force_accel,
-            c_m_u: self.m_u / moment,
-            c_m_alpha: self.m_w / moment,
-            c_m_q: self.m_q / moment_rate,
-            c_m_alpha_dot: self.m_w_dot / moment_accel,
+            c_x_u: (self.x_u - x_u_equilibrium) / s.force_per_velocity,
+            c_x_alpha: self.x_w / s.force_per_velocity,
+            c_x_q: self.x_q / s.force_per_rate,
+            c_x_alpha_dot: self.x_w_dot / s.force_per_acceleration,
+            c_z_u: (self.z_u - z_u_equilibrium) / s.force_per_velocity,
+            c_z_alpha: self.z_w / s.force_per_velocity,
+            c_z_q: self.z_q / s.force_per_rate,
+            c_z_alpha_dot: self.z_w_dot / s.force_per_acceleration,
+            c_m_u: self.m_u / s.moment_per_velocity,
+            c_m_alpha: self.m_w / s.moment_per_velocity,
+            c_m_q: self.m_q / s.moment_per_rate,
+            c_m_alpha_dot: self.m_w_dot / s.moment_per_acceleration,
         }
     }
 }
@@ -449,27 +489,21 @@ impl DimensionlessLongitudinal {
     /// Dimensional form (Etkin & Reid Table 4.4): e.g. Xu = ρu0S Cw0 sinθ0 +
     /// ½ρu0S Cxu, Zẇ = ¼ρSc̄ Czα̇, Mq = ¼ρu0Sc̄² Cmq.
     pub fn to_dimensional(&self, c: &ReferenceCondition) -> LongitudinalDerivatives {
-        let (sin_theta0, cos_theta0) = c.theta0.sin_cos();
-        let weight_term = 2.0 * c.mass * c.g / c.u0;
-        let force = c.half_rho_u0_s();
-        let moment = force * c.c_bar;
-        let force_rate = c.quarter_rho_u0_s() * c.c_bar;
-        let moment_rate = force_rate * c.c_bar;
-        let force_accel = c.quarter_rho_s() * c.c_bar;
-        let moment_accel = force_accel * c.c_bar;
+        let s = c.longitudinal_scales();
+        let (x_u_equilibrium, z_u_equilibrium) = c.equilibrium_u_terms();
         LongitudinalDerivatives {
-            x_u: weight_term * sin_theta0 + force * self.c_x_u,
-            x_w: force * self.c_x_alpha,
-            x_q: force_rate * self.c_x_q,
-            x_w_dot: force_accel * self.c_x_alpha_dot,
-            z_u: -weight_term * cos_theta0 + force * self.c_z_u,
-            z_w: force * self.c_z_alpha,
-            z_q: force_rate * self.c_z_q,
-            z_w_dot: force_accel * self.c_z_alpha_dot,
-            m_u: moment * self.c_m_u,
-            m_w: moment * self.c_m_alpha,
-            m_q: moment_rate * self.c_m_q,
-            m_w_dot: moment_accel * self.c_m_alpha_dot,
+            x_u: x_u_equilibrium + s.force_per_velocity * self.c_x_u,
+            x_w: s.force_per_velocity * self.c_x_alpha,
+            x_q: s.force_per_rate * self.c_x_q,
+            x_w_dot: s.force_per_acceleration * self.c_x_alpha_dot,
+            z_u: z_u_equilibrium + s.force_per_velocity * self.c_z_u,
+            z_w: s.force_per_velocity * self.c_z_alpha,
+            z_q: s.force_per_rate * self.c_z_q,
+            z_w_dot: s.force_per_acceleration * self.c_z_alpha_dot,
+            m_u: s.moment_per_velocity * self.c_m_u,
+            m_w: s.moment_per_velocity * self.c_m_alpha,
+            m_q: s.moment_per_rate * self.c_m_q,
+            m_w_dot: s.moment_per_acceleration * self.c_m_alpha_dot,
         }
     }
 }
@@ -477,15 +511,14 @@ impl DimensionlessLongitudinal {
 impl LongitudinalControlDerivatives {
     /// Dimensionless form: forces over q̄S, moments over q̄Sc̄.
     pub fn to_dimensionless(&self, c: &ReferenceCondition) -> DimensionlessLongitudinalControls {
-        let force = c.dynamic_pressure() * c.s_ref;
-        let moment = force * c.c_bar;
+        let s = c.longitudinal_scales();
         DimensionlessLongitudinalControls {
-            c_x_de: self.x_de / force,
-            c_z_de: self.z_de / force,
-            c_m_de: self.m_de / moment,
-            c_x_dt: self.x_dt / force,
-            c_z_dt: self.z_dt / force,
-            c_m_dt: self.m_dt / moment,
+            c_x_de: self.x_de / s.control_force,
+            c_z_de: self.z_de / s.control_force,
+            c_m_de: self.m_de / s.control_moment,
+            c_x_dt: self.x_dt / s.control_force,
+            c_z_dt: self.z_dt / s.control_force,
+            c_m_dt: self.m_dt / s.control_moment,
         }
     }
 }
@@ -493,15 +526,14 @@ impl LongitudinalControlDerivatives {
 impl DimensionlessLongitudinalControls {
     /// Dimensional form: forces times q̄S, moments times q̄Sc̄.
     pub fn to_dimensional(&self, c: &ReferenceCondition) -> LongitudinalControlDerivatives {
-        let force = c.dynamic_pressure() * c.s_ref;
-        let moment = force * c.c_bar;
+        let s = c.longitudinal_scales();
         LongitudinalControlDerivatives {
-            x_de: force * self.c_x_de,
-            z_de: force * self.c_z_de,
-            m_de: moment * self.c_m_de,
-            x_dt: force * self.c_x_dt,
-            z_dt: force * self.c_z_dt,
-            m_dt: moment * self.c_m_dt,
+            x_de: s.control_force * self.c_x_de,
+            z_de: s.control_force * self.c_z_de,
+            m_de: s.control_moment * self.c_m_de,
+            x_dt: s.control_force * self.c_x_dt,
+            z_dt: s.control_force * self.c_z_dt,
+            m_dt: s.control_moment * self.c_m_dt,
         }
     }
 }
@@ -509,20 +541,17 @@ impl DimensionlessLongitudinalControls {
 impl LateralDerivatives {
     /// Dimensionless form (Etkin & Reid Table 4.5, inverted).
     pub fn to_dimensionless(&self, c: &ReferenceCondition) -> DimensionlessLateral {
-        let force = c.half_rho_u0_s();
-        let moment = force * c.b_span;
-        let force_rate = c.quarter_rho_u0_s() * c.b_span;
-        let moment_rate = force_rate * c.b_span;
+        let s = c.lateral_scales();
         DimensionlessLateral {
-            c_y_beta: self.y_v / force,
-            c_y_p: self.y_p / force_rate,
-            c_y_r: self.y_r / force_rate,
-            c_l_beta: self.l_v / moment,
-            c_l_p: self.l_p / moment_rate,
-            c_l_r: self.l_r / moment_rate,
-            c_n_beta: self.n_v / moment,
-            c_n_p: self.n_p / moment_rate,
-            c_n_r: self.n_r / moment_rate,
+            c_y_beta: self.y_v / s.force_per_velocity,
+            c_y_p: self.y_p / s.force_per_rate,
+            c_y_r: self.y_r / s.force_per_rate,
+            c_l_beta: self.l_v / s.moment_per_velocity,
+            c_l_p: self.l_p / s.moment_per_rate,
+            c_l_r: self.l_r / s.moment_per_rate,
+            c_n_beta: self.n_v / s.moment_per_velocity,
+            c_n_p: self.n_p / s.moment_per_rate,
+            c_n_r: self.n_r / s.moment_per_rate,
         }
     }
 }
@@ -531,20 +560,17 @@ impl DimensionlessLateral {
     /// Dimensional form (Etkin & Reid Table 4.5): Yv = ½ρu0S CYβ,
     /// Lv = ½ρu0Sb Clβ, Yp = ¼ρu0Sb CYp, Lp = ¼ρu0Sb² Clp, and so on.
     pub fn to_dimensional(&self, c: &ReferenceCondition) -> LateralDerivatives {
-        let force = c.half_rho_u0_s();
-        let moment = force * c.b_span;
-        let force_rate = c.quarter_rho_u0_s() * c.b_span;
-        let moment_rate = force_rate * c.b_span;
+        let s = c.lateral_scales();
         LateralDerivatives {
-            y_v: force * self.c_y_beta,
-            y_p: force_rate * self.c_y_p,
-            y_r: force_rate * self.c_y_r,
-            l_v: moment * self.c_l_beta,
-            l_p: moment_rate * self.c_l_p,
-            l_r: moment_rate * self.c_l_r,
-            n_v: moment * self.c_n_beta,
-            n_p: moment_rate * self.c_n_p,
-            n_r: moment_rate * self.c_n_r,
+            y_v: s.force_per_velocity * self.c_y_beta,
+            y_p: s.force_per_rate * self.c_y_p,
+            y_r: s.force_per_rate * self.c_y_r,
+            l_v: s.moment_per_velocity * self.c_l_beta,
+            l_p: s.moment_per_rate * self.c_l_p,
+            l_r: s.moment_per_rate * self.c_l_r,
+            n_v: s.moment_per_velocity * self.c_n_beta,
+            n_p: s.moment_per_rate * self.c_n_p,
+            n_r: s.moment_per_rate * self.c_n_r,
         }
     }
 }
@@ -552,15 +578,14 @@ impl DimensionlessLateral {
 impl LateralControlDerivatives {
     /// Dimensionless form: side force over q̄S, moments over q̄Sb.
     pub fn to_dimensionless(&self, c: &ReferenceCondition) -> DimensionlessLateralControls {
-        let force = c.dynamic_pressure() * c.s_ref;
-        let moment = force * c.b_span;
+        let s = c.lateral_scales();
         DimensionlessLateralControls {
-            c_y_da: self.y_da / force,
-            c_y_dr: self.y_dr / force,
-            c_l_da: self.l_da / moment,
-            c_l_dr: self.l_dr / moment,
-            c_n_da: self.n_da / moment,
-            c_n_dr: self.n_dr / moment,
+            c_y_da: self.y_da / s.control_force,
+            c_y_dr: self.y_dr / s.control_force,
+            c_l_da: self.l_da / s.control_moment,
+            c_l_dr: self.l_dr / s.control_moment,
+            c_n_da: self.n_da / s.control_moment,
+            c_n_dr: self.n_dr / s.control_moment,
         }
     }
 }
@@ -568,15 +593,14 @@ impl LateralControlDerivatives {
 impl DimensionlessLateralControls {
     /// Dimensional form: side force times q̄S, moments times q̄Sb.
     pub fn to_dimensional(&self, c: &ReferenceCondition) -> LateralControlDerivatives {
-        let force = c.dynamic_pressure() * c.s_ref;
-        let moment = force * c.b_span;
+        let s = c.lateral_scales();
         LateralControlDerivatives {
-            y_da: force * self.c_y_da,
-            y_dr: force * self.c_y_dr,
-            l_da: moment * self.c_l_da,
-            l_dr: moment * self.c_l_dr,
-            n_da: moment * self.c_n_da,
-            n_dr: moment * self.c_n_dr,
+            y_da: s.control_force * self.c_y_da,
+            y_dr: s.control_force * self.c_y_dr,
+            l_da: s.control_moment * self.c_l_da,
+            l_dr: s.control_moment * self.c_l_dr,
+            n_da: s.control_moment * self.c_n_da,
+            n_dr: s.control_moment * self.c_n_dr,
         }
     }
 }

@@ -248,20 +248,23 @@ impl fmt::Display for ParamsError {
 
 impl std::error::Error for ParamsError {}
 
-/// Checks what the symmetric and the full-tensor parameters share, with the
-/// rules aircraft and scenario files use: `params` in kernel order, `names`
-/// its names.
-fn check_common(params: &[f64], names: &[&'static str]) -> Result<(), ParamsError> {
+/// The [`ParamsError`] for a rule of `crate::aircraft::validate` (the rules
+/// aircraft and scenario files are checked with) that the parameter at
+/// `index` broke; `names` are the parameters' names.
+fn params_error(
+    index: usize,
+    reason: crate::aircraft::Reason,
+    names: &[&'static str],
+) -> ParamsError {
     use crate::aircraft::Reason;
-    crate::aircraft::validate::rigid_body(params).map_err(|(index, broken)| {
-        match (broken.reason, index) {
-            (Reason::NotFinite, _) => ParamsError::NotFinite(names[index]),
-            (Reason::NotPositive, 0) => ParamsError::NonPositiveMass,
-            (Reason::Negative, _) => ParamsError::NegativeGravity,
-            (Reason::NotPositive, _) => ParamsError::NonPositiveInertia(names[index]),
-            _ => ParamsError::TriangleInequality,
-        }
-    })
+    match (reason, index) {
+        (Reason::NotFinite, _) => ParamsError::NotFinite(names[index]),
+        (Reason::NotPositive, 0) => ParamsError::NonPositiveMass,
+        (Reason::Negative, _) => ParamsError::NegativeGravity,
+        (Reason::NotPositive, _) => ParamsError::NonPositiveInertia(names[index]),
+        (Reason::InertiaTriangle, _) => ParamsError::TriangleInequality,
+        _ => ParamsError::NotPositiveDefinite,
+    }
 }
 
 /// Mass properties of a vehicle with left/right symmetry (`Ixy = Iyz = 0`),
@@ -291,9 +294,9 @@ impl RigidBodyParams {
         iz: f64,
         ixz: f64,
     ) -> Result<Self, ParamsError> {
-        check_common(&[mass, gravity, ix, iy, iz, ixz], &PARAM_NAMES)?;
-        crate::aircraft::validate::inertia_product_xz(ix, iz, ixz)
-            .map_err(|_| ParamsError::NotPositiveDefinite)?;
+        let params = [mass, gravity, ix, iy, iz, ixz];
+        crate::aircraft::validate::symmetric_rigid_body(&params)
+            .map_err(|(index, broken)| params_error(index, broken.reason, &PARAM_NAMES))?;
         Ok(Self {
             mass,
             gravity,
@@ -405,10 +408,10 @@ impl FullInertiaParams {
         iyz: f64,
         ixz: f64,
     ) -> Result<Self, ParamsError> {
-        check_common(
-            &[mass, gravity, ix, iy, iz, ixy, iyz, ixz],
-            &FULL_INERTIA_PARAM_NAMES,
-        )?;
+        crate::aircraft::validate::rigid_body(&[mass, gravity, ix, iy, iz, ixy, iyz, ixz])
+            .map_err(|(index, broken)| {
+                params_error(index, broken.reason, &FULL_INERTIA_PARAM_NAMES)
+            })?;
         let minor2 = ix * iy - ixy * ixy;
         let det = ix * (iy * iz - iyz * iyz)
             - ixy * (ixy * iz + iyz * ixz)

@@ -98,7 +98,12 @@ impl<'a> TomlFile<'a> {
 
     /// The outcome of a rule of [`super::validate`] for the value at `path`.
     pub fn check(&self, path: &str, rule: Result<(), Broken>) -> Result<(), AircraftFileError> {
-        rule.map_err(|broken| self.field_error(path, broken.reason, broken.problem, broken.fix))
+        rule.map_err(|broken| self.rule_error(path, broken))
+    }
+
+    /// A broken rule of [`super::validate`], tied to the value at `path`.
+    pub fn rule_error(&self, path: &str, broken: Broken) -> AircraftFileError {
+        self.field_error(path, broken.reason, broken.problem, broken.fix)
     }
 
     /// Deserializes the whole file into `T`.

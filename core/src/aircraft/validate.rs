@@ -192,6 +192,13 @@ pub(crate) fn rigid_body(params: &[f64]) -> Result<(), (usize, Broken)> {
     principal_moments([ix, iy, iz], "kg·m²").map_err(|(index, broken)| (index + 2, broken))
 }
 
+/// [`rigid_body`] for a body with left/right symmetry, `[m, g, Ix, Iy, Iz,
+/// Ixz]`, and Ix·Iz > Ixz² ([`inertia_product_xz`]).
+pub(crate) fn symmetric_rigid_body(params: &[f64; 6]) -> Result<(), (usize, Broken)> {
+    rigid_body(params)?;
+    inertia_product_xz(params[2], params[4], params[5]).map_err(|broken| (5, broken))
+}
+
 /// Mass properties that a real body can have: [`principal_moments`] and
 /// Ix·Iz > Ixz². `paths` are the file paths of Ix, Iy, Iz and Ixz, in that
 /// order; `unit` is the unit the file gives them in.
@@ -201,9 +208,8 @@ pub(crate) fn inertia(
     [ix, iy, iz, ixz]: [f64; 4],
     unit: &str,
 ) -> Result<(), AircraftFileError> {
-    if let Err((index, broken)) = principal_moments([ix, iy, iz], unit) {
-        return file.check(paths[index], Err(broken));
-    }
+    principal_moments([ix, iy, iz], unit)
+        .map_err(|(index, broken)| file.rule_error(paths[index], broken))?;
     file.check(paths[3], inertia_product_xz(ix, iz, ixz))
 }
 

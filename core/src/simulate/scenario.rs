@@ -437,13 +437,12 @@ fn rigid_body(
     body: &RigidBodySection,
     file: &TomlFile<'_>,
 ) -> Result<RigidBodyParams, AircraftFileError> {
-    let path = |index: usize| format!("vehicle.rigid_body.{}", RigidBodySection::FIELDS[index]);
     let params = body.params();
-    validate::rigid_body(&params).map_err(|(index, broken)| at(file, &path(index), broken))?;
-    file.check(
-        &path(5),
-        validate::inertia_product_xz(body.ix, body.iz, body.ixz),
-    )?;
+    let field_error =
+        |path: &str, broken| file.rule_error(&format!("vehicle.rigid_body.{path}"), broken);
+    validate::symmetric_rigid_body(&params)
+        .map_err(|(index, broken)| field_error(RigidBodySection::FIELDS[index], broken))?;
+    // The same rules again, so this cannot fail; no panic if it ever does.
     RigidBodyParams::from_array(params).map_err(|error| {
         file.field_error(
             "vehicle.rigid_body",
@@ -452,11 +451,6 @@ fn rigid_body(
             "check the mass properties",
         )
     })
-}
-
-/// `broken`, tied to the field at `path`.
-fn at(file: &TomlFile<'_>, path: &str, broken: Broken) -> AircraftFileError {
-    file.field_error(path, broken.reason, broken.problem, broken.fix)
 }
 
 /// `[initial]`: exactly one of an explicit state and a trim.
