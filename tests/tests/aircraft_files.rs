@@ -6,7 +6,10 @@ use flightgen::aircraft::shipped;
 use flightgen::aircraft::{Aircraft, AircraftFileError, ModelFile, Reason, PARAM_NAMES};
 use flightgen::derivatives::DerivativeTable;
 use flightgen::reference::aircraft::aero_coefficients;
-use std::path::PathBuf;
+use flightgen::rigid_body::{ParamsError, RigidBodyParams};
+use flightgen::simulate::Scenario;
+use flightgen_tests::bad_scenario_files::BODY;
+use std::path::{Path, PathBuf};
 
 fn fixture(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -235,4 +238,79 @@ fn errors_from_files_on_disk_name_the_path() {
     assert_eq!(error.reason, Reason::Unreadable);
     assert_eq!(error.field, None);
     assert!(error.problem.contains("cannot read the file"), "{error}");
+}
+
+#[test]
+fn errors_caused_by_other_errors_return_them_as_source() {
+    use std::error::Error;
+    let error = Aircraft::load(fixture("does-not-exist.toml")).unwrap_err();
+    let io = error
+        .source()
+        .and_then(|source| source.downcast_ref::<std::io::Error>())
+        .expect("an unreadable file's error has the io::Error as its source");
+    assert_eq!(io.kind(), std::io::ErrorKind::NotFound);
+
+    let error = ModelFile::load(fixture("bad-syntax.toml")).unwrap_err();
+    let toml = error
+        .source()
+        .expect("a syntax error has the toml error as its source")
+        .to_string();
+    let message = error.problem.strip_prefix("not valid TOML: ").unwrap();
+    assert!(toml.contains(message), "{toml} lacks {message}");
+
+    // A broken rule is not caused by another error.
+    let text = apply(shipped::B747, &[Replace("mass = ", "mass = 0.0")]);
+    let error = Aircraft::from_toml_str(&text, "zero-mass.toml").unwrap_err();
+    assert!(error.source().is_none(), "{error}");
+}
+
+/// A flat body (all mass in one plane) meets a triangle inequality with
+/// equality, and its rounded sum can fall an ulp short: aircraft files,
+/// scenario files and the typed rigid-body parameters share one rule, so
+/// they accept and reject the same bodies.
+#[test]
+fn every_loader_applies_the_same_inertia_triangle_rule() {
+    // Decimal Ix + Iy = Iz exactly, but the double sum is below Iz.
+    let (ix, iy, iz) = (24642294.4_f64, 44185906.3_f64, 68828200.7_f64);
+    assert!(ix + iy < iz);
+    let aircraft = |iz: f64| {
+        let text: String = shipped::B747
+            .lines()
+            .map(|line| match line.split_once(" = ") {
+                Some(("ix", _)) => format!("ix = {ix}\n"),
+                Some(("iy", _)) => format!("iy = {iy}\n"),
+                Some(("iz", _)) => format!("iz = {iz}\n"),
+                _ => format!("{line}\n"),
+            })
+            .collect();
+        Aircraft::from_toml_str(&text, "flat.toml").map(drop)
+    };
+    let (small_ix, small_iy, small_iz) = (0.1_f64, 0.7_f64, 0.8_f64);
+    assert!(small_ix + small_iy < small_iz);
+    let scenario = |iz: f64| {
+        let text = BODY.replace(
+            "ix = 1.0, iy = 2.0, iz = 2.5",
+            &format!("ix = {small_ix}, iy = {small_iy}, iz = {iz}"),
+        );
+        Scenario::from_toml_str(&text, "flat.toml", Path::new(".")).map(drop)
+    };
+    let typed = |iz: f64| RigidBodyParams::new(1.0, 9.81, small_ix, small_iy, iz, 0.0);
+
+    assert_eq!(aircraft(iz), Ok(()));
+    assert_eq!(scenario(small_iz), Ok(()));
+    assert!(typed(small_iz).is_ok());
+    // A part in 10¹² more is a real violation, for all three.
+    let too_large = 1.0 + 1e-12;
+    assert_eq!(
+        aircraft(iz * too_large).unwrap_err().reason,
+        Reason::InertiaTriangle
+    );
+    assert_eq!(
+        scenario(small_iz * too_large).unwrap_err().reason,
+        Reason::InertiaTriangle
+    );
+    assert_eq!(
+        typed(small_iz * too_large),
+        Err(ParamsError::TriangleInequality)
+    );
 }
