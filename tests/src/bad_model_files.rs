@@ -79,8 +79,9 @@ pub fn apply(base: &str, edits: &[Edit]) -> String {
 }
 
 /// The 1-based line of the first line of `text` starting with `prefix`.
-pub fn line_of(text: &str, prefix: &str) -> usize {
-    text.lines().position(|l| l.starts_with(prefix)).unwrap() + 1
+pub fn line_of(text: &str, prefix: &str) -> u32 {
+    let index = text.lines().position(|l| l.starts_with(prefix)).unwrap();
+    u32::try_from(index).unwrap() + 1
 }
 
 use Edit::{Delete, DeleteBlock, InsertAfter, Replace};

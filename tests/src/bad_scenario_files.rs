@@ -29,7 +29,7 @@ step = 0.01
 "#;
 
 /// (what to replace, with what, expected field, reason, expected line).
-pub const CASES: &[(&str, &str, &str, Reason, Option<usize>)] = &[
+pub const CASES: &[(&str, &str, &str, Reason, Option<u32>)] = &[
     (
         "duration = 1.0",
         "duration = -1.0",

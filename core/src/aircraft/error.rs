@@ -68,16 +68,21 @@ pub struct AircraftFileError {
     /// `None` when the problem is not in one field (unreadable file, TOML
     /// syntax).
     pub field: Option<String>,
-    /// 1-based line number, where the TOML text gives one.
-    pub line: Option<usize>,
+    /// 1-based line number, where the TOML text gives one. (`u32` keeps the
+    /// error small enough to return by value everywhere.)
+    pub line: Option<u32>,
     /// Which rule was broken.
     pub reason: Reason,
     /// What is wrong, as a sentence.
     pub problem: String,
     /// How to fix it, as a sentence.
     pub fix: String,
-    cause: Option<Arc<dyn Error + Send + Sync>>,
+    cause: Option<Arc<Cause>>,
 }
+
+/// What caused an error; boxed behind the `Arc` so the error stays small
+/// (one thin pointer).
+type Cause = Box<dyn Error + Send + Sync>;
 
 impl AircraftFileError {
     /// An error about `field` of `file` (no line known, no underlying cause).
@@ -100,14 +105,14 @@ impl AircraftFileError {
     }
 
     /// The same error, pointing at `line`.
-    pub(crate) fn at_line(self, line: Option<usize>) -> Self {
+    pub(crate) fn at_line(self, line: Option<u32>) -> Self {
         Self { line, ..self }
     }
 
     /// The same error, caused by `cause`.
     pub(crate) fn caused_by(self, cause: impl Error + Send + Sync + 'static) -> Self {
         Self {
-            cause: Some(Arc::new(cause)),
+            cause: Some(Arc::new(Box::new(cause))),
             ..self
         }
     }
@@ -156,6 +161,6 @@ impl Error for AircraftFileError {
     fn source(&self) -> Option<&(dyn Error + 'static)> {
         self.cause
             .as_deref()
-            .map(|cause| cause as &(dyn Error + 'static))
+            .map(|cause| &**cause as &(dyn Error + 'static))
     }
 }

@@ -120,10 +120,20 @@ pub(crate) fn read(path: &Path) -> Result<(String, String), AircraftFileError> {
             label,
             None,
             Reason::Unreadable,
-            format!("cannot read the file ({})", error.kind()),
+            format!("cannot read the file ({})", io_problem(error.kind())),
             "check the path and the file's permissions",
         )
         .caused_by(error)),
+    }
+}
+
+/// What an I/O error kind means for a file someone named, in a few words
+/// (the error itself is the source).
+fn io_problem(kind: std::io::ErrorKind) -> String {
+    match kind {
+        std::io::ErrorKind::NotFound => "no such file".to_owned(),
+        std::io::ErrorKind::PermissionDenied => "permission denied".to_owned(),
+        other => other.to_string(),
     }
 }
 

@@ -56,7 +56,7 @@ impl<'a> TomlFile<'a> {
     /// value itself is absent, the line of the deepest table on the path that
     /// exists, so a missing field points at its section header; `None` when
     /// not even the first key exists.
-    pub fn line_of(&self, path: &str) -> Option<usize> {
+    pub fn line_of(&self, path: &str) -> Option<u32> {
         let mut table: &DeTable<'_> = self.root.get_ref();
         let mut best: Option<usize> = None;
         'parts: for part in path.split('.') {
@@ -163,13 +163,14 @@ impl<'a> TomlFile<'a> {
     }
 }
 
-/// 1-based line of byte `offset` of `text`.
-fn line_of_offset(text: &str, offset: usize) -> usize {
-    text.as_bytes()[..offset.min(text.len())]
+/// 1-based line of byte `offset` of `text` (saturating: no file has 2³²
+/// lines).
+fn line_of_offset(text: &str, offset: usize) -> u32 {
+    let newlines = text.as_bytes()[..offset.min(text.len())]
         .iter()
         .filter(|b| **b == b'\n')
-        .count()
-        + 1
+        .count();
+    u32::try_from(newlines).map_or(u32::MAX, |n| n.saturating_add(1))
 }
 
 /// `key` inside the table at `path`.
