@@ -140,9 +140,8 @@ fn io_problem(kind: std::io::ErrorKind) -> String {
 /// The file's `kind`, read from the TOML tree before anything else.
 pub(crate) fn file_kind(file: &TomlFile<'_>) -> Result<FileKind, AircraftFileError> {
     let Some(kind) = file.top_level("kind") else {
-        return Err(AircraftFileError::new(
-            file.label,
-            Some("kind".to_owned()),
+        return Err(file.field_error(
+            "kind",
             Reason::MissingField,
             "the file does not say what it holds: required top-level field `kind` is missing",
             "add `kind = \"coefficients\"` (an aircraft) or `kind = \"derivatives\"` (a derivative table) as the first line",

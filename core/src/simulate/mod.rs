@@ -162,7 +162,16 @@ impl fmt::Display for SimulationError {
     }
 }
 
-impl std::error::Error for SimulationError {}
+impl std::error::Error for SimulationError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            // Displayed as the scenario error itself, so its cause is ours.
+            SimulationError::Scenario(error) => error.source(),
+            SimulationError::Trim(error) => Some(error),
+            SimulationError::Stopped { .. } => None,
+        }
+    }
+}
 
 /// Wraps an angle to (−π, π].
 pub fn wrap_angle(angle: f64) -> f64 {

@@ -296,9 +296,8 @@ struct InputSection {
 
 fn check_kind(file: &TomlFile<'_>) -> Result<(), AircraftFileError> {
     let Some(kind) = file.top_level("kind") else {
-        return Err(AircraftFileError::new(
-            file.label,
-            Some("kind".to_owned()),
+        return Err(file.field_error(
+            "kind",
             Reason::MissingField,
             "required top-level field `kind` is missing",
             "add `kind = \"scenario\"` as the first line",
@@ -665,8 +664,8 @@ fn trim_request(aircraft: &Aircraft, trim: &TrimSection) -> TrimRequest {
     }
 }
 
-/// One `[[input]]` entry: a channel of the vehicle, and the times its shape
-/// needs (and only those), inside the run.
+/// One `[[input]]` entry: a channel of the vehicle, a finite amplitude, and
+/// a shape.
 fn input_signal(
     file: &TomlFile<'_>,
     index: usize,
@@ -674,28 +673,48 @@ fn input_signal(
     channels: &[&str],
     duration: f64,
 ) -> Result<InputSignal, AircraftFileError> {
-    let path = |field: &str| format!("input[{index}].{field}");
-    let Some(channel) = channels.iter().position(|c| *c == input.channel) else {
+    let path = format!("input[{index}]");
+    let channel = input_channel(file, &path, &input.channel, channels)?;
+    file.check(&format!("{path}.amplitude"), finite(input.amplitude))?;
+    Ok(InputSignal {
+        channel,
+        shape: input_shape(file, &path, input, duration)?,
+        amplitude: input.amplitude,
+    })
+}
+
+/// The index of `name` among the vehicle's `channels`.
+fn input_channel(
+    file: &TomlFile<'_>,
+    entry: &str,
+    name: &str,
+    channels: &[&str],
+) -> Result<usize, AircraftFileError> {
+    channels.iter().position(|c| *c == name).ok_or_else(|| {
         let vehicle = if channels.len() == AIRCRAFT_CHANNELS.len() {
             "an aircraft"
         } else {
             "a rigid body"
         };
-        return Err(file.field_error(
-            &path("channel"),
+        let quoted: Vec<String> = channels.iter().map(|c| format!("\"{c}\"")).collect();
+        file.field_error(
+            &format!("{entry}.channel"),
             Reason::InvalidValue,
-            format!("`{}` is not an input channel of {vehicle}", input.channel),
-            format!(
-                "use one of {}",
-                channels
-                    .iter()
-                    .map(|c| format!("\"{c}\""))
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            ),
-        ));
-    };
-    file.check(&path("amplitude"), finite(input.amplitude))?;
+            format!("`{name}` is not an input channel of {vehicle}"),
+            format!("use one of {}", quoted.join(", ")),
+        )
+    })
+}
+
+/// The entry's shape, with the times it needs (and only those), inside the
+/// run.
+fn input_shape(
+    file: &TomlFile<'_>,
+    entry: &str,
+    input: &InputSection,
+    duration: f64,
+) -> Result<InputShape, AircraftFileError> {
+    let path = |field: &str| format!("{entry}.{field}");
     let needs = |field: &str, value: Option<f64>, shape: &str| {
         value.ok_or_else(|| {
             file.field_error(
@@ -747,9 +766,5 @@ fn input_signal(
         file.check(&path("width"), finite(width))?;
         file.check(&path("width"), positive(width, "s"))?;
     }
-    Ok(InputSignal {
-        channel,
-        shape,
-        amplitude: input.amplitude,
-    })
+    Ok(shape)
 }
