@@ -6,7 +6,7 @@ use super::english_units::Dimension::{self, *};
 use super::error::{AircraftFileError, Reason};
 use super::load::{expect_kind, read, FileKind};
 use super::model::Geometry;
-use super::toml_location::TomlFile;
+use super::toml_file::TomlFile;
 use super::validate::{self, positive, radians};
 use crate::derivatives::{
     DerivativeTable, LateralControlDerivatives, LateralDerivatives, LateralInertia, LateralTable,

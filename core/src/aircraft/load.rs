@@ -10,7 +10,7 @@ use super::error::{AircraftFileError, Reason};
 use super::model::{
     Aerodynamics, Aircraft, FlightCondition, Geometry, Limits, MassProperties, Thrust,
 };
-use super::toml_location::TomlFile;
+use super::toml_file::TomlFile;
 use super::validate;
 use crate::derivatives::DerivativeTable;
 use serde::Deserialize;

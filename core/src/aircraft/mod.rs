@@ -22,7 +22,7 @@ mod model;
 mod params;
 pub mod shipped;
 pub mod stability_axes;
-pub(crate) mod toml_location;
+pub(crate) mod toml_file;
 pub(crate) mod validate;
 
 pub use derivative_file::UnitSystem;

@@ -7,7 +7,7 @@
 
 use super::error::{AircraftFileError, Reason};
 use super::model::Aircraft;
-use super::toml_location::TomlFile;
+use super::toml_file::TomlFile;
 
 /// Largest magnitude accepted for an angle in radians. Anything above 90° in
 /// these fields is far more likely to be degrees written by mistake.

@@ -11,7 +11,7 @@ use serde::Deserialize;
 
 use super::inputs::{InputShape, InputSignal};
 use super::integrate::Integrator;
-use crate::aircraft::toml_location::TomlFile;
+use crate::aircraft::toml_file::TomlFile;
 use crate::aircraft::validate::{self, finite, positive, radians, Broken};
 use crate::aircraft::{Aircraft, AircraftFileError, ModelFile, Reason};
 use crate::rigid_body::RigidBodyParams;

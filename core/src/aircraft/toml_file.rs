@@ -251,7 +251,7 @@ enum Problem {
 /// A deserialization problem and the path of the value it arose in (set by
 /// the innermost [`Node`] it passes through).
 #[derive(Debug)]
-pub(crate) struct DeError {
+struct DeError {
     path: Option<String>,
     problem: Problem,
 }
