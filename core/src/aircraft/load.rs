@@ -129,8 +129,8 @@ pub(crate) fn read(path: &Path) -> Result<(String, String), AircraftFileError> {
 
 /// What an I/O error kind means for a file someone named, in a few words
 /// (the error itself is the source).
-fn io_problem(kind: std::io::ErrorKind) -> String {
-    match kind {
+fn io_problem(cause: std::io::ErrorKind) -> String {
+    match cause {
         std::io::ErrorKind::NotFound => "no such file".to_owned(),
         std::io::ErrorKind::PermissionDenied => "permission denied".to_owned(),
         other => other.to_string(),

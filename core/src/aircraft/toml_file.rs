@@ -220,11 +220,11 @@ impl Wanted {
 
     fn fix(&self, key: &str) -> String {
         match self {
-            Wanted::Number => "write a single number without quotes (e.g. `ix = 2.4676e7`)".to_owned(),
+            Wanted::Number => format!("write a single number without quotes (e.g. `{key} = 12.5`)"),
             Wanted::Text => format!("write text in quotes (e.g. `{key} = \"text\"`)"),
             Wanted::Section => format!("`{key}` is a section: write it as a `[{key}]` header followed by its fields, one `name = value` per line"),
             Wanted::List => format!("write `[[{key}]]` entries, one per item"),
-            Wanted::Described(_) => "write numbers without quotes (e.g. `ix = 2.4676e7`) and text in quotes".to_owned(),
+            Wanted::Described(_) => format!("write numbers without quotes (e.g. `{key} = 12.5`) and text in quotes"),
         }
     }
 }
