@@ -595,3 +595,71 @@ impl<'de, 'a, 'i> de::SeqAccess<'de> for Items<'a, 'i> {
         .map(Some)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde::Deserialize;
+
+    #[derive(Debug, Deserialize, PartialEq)]
+    #[serde(deny_unknown_fields)]
+    struct Doc {
+        x: f64,
+        #[serde(default)]
+        list: Vec<Entry>,
+    }
+
+    #[derive(Debug, Deserialize, PartialEq)]
+    #[serde(deny_unknown_fields)]
+    struct Entry {
+        y: f64,
+    }
+
+    fn read(text: &str) -> Result<Doc, AircraftFileError> {
+        TomlFile::parse(text, "t.toml")?.deserialize()
+    }
+
+    #[test]
+    fn integers_in_any_radix_are_numbers() {
+        assert_eq!(read("x = 9").unwrap().x, 9.0);
+        assert_eq!(read("x = 0x10").unwrap().x, 16.0);
+        assert_eq!(read("x = -1_000").unwrap().x, -1000.0);
+        assert!(read("x = nan").unwrap().x.is_nan());
+        assert_eq!(read("x = -inf").unwrap().x, f64::NEG_INFINITY);
+    }
+
+    #[test]
+    fn an_overflowing_float_is_an_error_not_infinity() {
+        let error = read("x = 1e400").unwrap_err();
+        assert_eq!(error.field.as_deref(), Some("x"));
+        assert_eq!(error.line, Some(1));
+        assert!(error.problem.contains("outside the range"), "{error}");
+    }
+
+    #[test]
+    fn errors_inside_array_entries_name_the_entry_and_its_line() {
+        let text = "x = 1.0\n[[list]]\ny = 1.0\n[[list]]\ny = \"two\"\n[[list]]\nz = 3.0\n";
+        let error = read(text).unwrap_err();
+        assert_eq!(error.reason, Reason::WrongType);
+        assert_eq!(error.field.as_deref(), Some("list[1].y"));
+        assert_eq!(error.line, Some(5));
+        let text = "x = 1.0\n[[list]]\ny = 1.0\n[[list]]\n\nz = 3.0\n";
+        let error = read(text).unwrap_err();
+        assert_eq!(error.reason, Reason::UnknownField);
+        assert_eq!(error.field.as_deref(), Some("list[1].z"));
+        assert_eq!(error.line, Some(6));
+        assert!(error.fix.contains("accepts `y`"), "{error}");
+        // A missing field points at its entry's header.
+        let error = read("x = 1.0\n[[list]]\n").unwrap_err();
+        assert_eq!(error.field.as_deref(), Some("list[0].y"));
+        assert_eq!(error.line, Some(2));
+    }
+
+    #[test]
+    fn a_date_where_a_number_belongs_is_a_type_error() {
+        let error = read("x = 1979-05-27").unwrap_err();
+        assert_eq!(error.reason, Reason::WrongType);
+        assert_eq!(error.field.as_deref(), Some("x"));
+        assert!(error.problem.contains("expected a number"), "{error}");
+    }
+}
