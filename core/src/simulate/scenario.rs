@@ -94,8 +94,8 @@ pub struct Scenario {
     pub output_interval: f64,
     /// The method `integrator.method` names.
     pub method: Method,
-    rk4: Result<Integrator, AircraftFileError>,
-    dopri5: Result<Integrator, AircraftFileError>,
+    rk4: MaybeIntegrator,
+    dopri5: MaybeIntegrator,
 }
 
 impl Scenario {
@@ -541,21 +541,16 @@ fn trim_start(
     })
 }
 
-/// The integrators the file's `[integrator]` section makes possible (each
-/// an error naming what it lacks), after checking the method it names has
-/// what it needs.
-#[allow(clippy::type_complexity)] // one Result per method, as `Scenario` keeps them
+/// An integrator a scenario can run with, or why not (the field it lacks).
+type MaybeIntegrator = Result<Integrator, AircraftFileError>;
+
+/// The RK4 and Dormand–Prince integrators the file's `[integrator]` section
+/// makes possible, after checking the method it names has what it needs.
 fn integrators(
     section: &IntegratorSection,
     output_interval: f64,
     file: &TomlFile<'_>,
-) -> Result<
-    (
-        Result<Integrator, AircraftFileError>,
-        Result<Integrator, AircraftFileError>,
-    ),
-    AircraftFileError,
-> {
+) -> Result<(MaybeIntegrator, MaybeIntegrator), AircraftFileError> {
     check_integrator_values(section, output_interval, file)?;
     let missing = |field: &str, method: &str, fix: &str| {
         file.field_error(
