@@ -22,11 +22,11 @@ mod model;
 mod params;
 pub mod shipped;
 pub mod stability_axes;
-pub(crate) mod toml_location;
+pub(crate) mod toml_file;
 pub(crate) mod validate;
 
 pub use derivative_file::UnitSystem;
-pub use error::{AircraftFileError, AircraftFileErrorKind};
+pub use error::{AircraftFileError, Reason};
 pub use load::{FileKind, ModelFile};
 pub use model::{
     Aerodynamics, Aircraft, FlightCondition, Geometry, Limits, MassProperties, Thrust,

@@ -36,8 +36,8 @@ use core::fmt;
 pub use inputs::{inputs_at, InputShape, InputSignal};
 pub use integrate::{Integrator, IntegratorStats};
 pub use scenario::{
-    InitialState, Method, RigidBody, Scenario, Vehicle, AIRCRAFT_CHANNELS, MAX_SAMPLES,
-    RIGID_BODY_CHANNELS, STATE_NAMES, THETA_LIMIT_RAD,
+    InitialState, Method, Scenario, Vehicle, AIRCRAFT_CHANNELS, MAX_SAMPLES, RIGID_BODY_CHANNELS,
+    STATE_NAMES, THETA_LIMIT_RAD,
 };
 
 use crate::aircraft::AircraftFileError;
@@ -162,7 +162,16 @@ impl fmt::Display for SimulationError {
     }
 }
 
-impl std::error::Error for SimulationError {}
+impl std::error::Error for SimulationError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            // Displayed as the scenario error itself, so its cause is ours.
+            SimulationError::Scenario(error) => error.source(),
+            SimulationError::Trim(error) => Some(error),
+            SimulationError::Stopped { .. } => None,
+        }
+    }
+}
 
 /// Wraps an angle to (−π, π].
 pub fn wrap_angle(angle: f64) -> f64 {
@@ -283,14 +292,13 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
         .integrator(method)
         .map_err(SimulationError::Scenario)?;
     let linear_refusal = |problem: &str, fix: &str| {
-        SimulationError::Scenario(AircraftFileError {
-            file: scenario.file.clone(),
-            field: Some("initial".to_owned()),
-            line: None,
-            kind: crate::aircraft::AircraftFileErrorKind::InvalidValue,
-            problem: problem.to_owned(),
-            fix: fix.to_owned(),
-        })
+        SimulationError::Scenario(AircraftFileError::new(
+            scenario.file.clone(),
+            Some("initial".to_owned()),
+            crate::aircraft::Reason::InvalidValue,
+            problem,
+            fix,
+        ))
     };
     match &scenario.vehicle {
         Vehicle::RigidBody(body) => {
@@ -303,7 +311,7 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
             let InitialState::State(x0) = scenario.initial else {
                 unreachable!("validation allows only explicit starts for rigid bodies")
             };
-            let params = body.params();
+            let params = body.to_array();
             let (states, stats) = trajectory(
                 scenario,
                 integrator,
