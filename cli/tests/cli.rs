@@ -493,3 +493,58 @@ fn documented_commands_write_their_outputs_under_target() {
         assert!(outputs >= 4, "{doc}: the examples were found ({outputs})");
     }
 }
+
+#[test]
+fn a_failed_trim_says_which_physical_limit_and_the_numbers() {
+    // (request, what the message must say): never only the solver's state.
+    let cases: [(&[&str], &[&str]); 3] = [
+        (
+            &["--speed", "200", "--altitude", "30000"],
+            &[
+                "lift coefficient",
+                "q̄ = 368 Pa",
+                "at most CL",
+                "fly faster or lower",
+            ],
+        ),
+        (
+            &["--speed", "150", "--altitude", "12000"],
+            &["kN of thrust", "full throttle", "too slow"],
+        ),
+        (
+            &["--speed", "60"],
+            &["α_max = 20.00°", "CL =", "beyond stall"],
+        ),
+    ];
+    for (request, phrases) in cases {
+        let mut args = vec!["trim", B747];
+        args.extend(request);
+        let output = flightgen(&args);
+        assert_eq!(output.status.code(), Some(1), "{request:?}");
+        let message = stderr(&output);
+        assert!(!message.contains("Newton"), "{request:?}: {message}");
+        for phrase in phrases {
+            assert!(
+                message.contains(phrase),
+                "{request:?}: {phrase:?} in {message}"
+            );
+        }
+    }
+    // The same reason in a sweep row.
+    let sweep = flightgen(&[
+        "sweep",
+        B747,
+        "--speed",
+        "150:230:2",
+        "--altitude",
+        "12000:12000:1",
+        "--csv",
+        "-",
+    ]);
+    let text = String::from_utf8_lossy(&sweep.stdout);
+    let row = text
+        .lines()
+        .find(|l| l.starts_with("150,"))
+        .expect("the 150 m/s row");
+    assert!(row.contains("no_trim") && row.contains("too slow"), "{row}");
+}

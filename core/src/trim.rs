@@ -13,7 +13,10 @@
 //!
 //! Newton solves without bounds, then the solution is checked against the
 //! aircraft's limits, so an impossible trim is reported with what it would
-//! have needed ("throttle 1.31 exceeds 1") rather than as a failure to converge.
+//! have needed rather than as a failure to converge. The `diagnosis` module
+//! puts that in flight terms: the lift coefficient needed against what the
+//! model gives within its α range, the thrust needed against what the engines
+//! give, and whether to fly faster, slower, lower or less steeply.
 
 use core::fmt;
 
@@ -21,6 +24,8 @@ use nalgebra::{Matrix3, Vector3};
 
 use crate::aircraft::Aircraft;
 use crate::generated::aircraft_trim;
+
+mod diagnosis;
 
 /// Largest `|u̇|`, `|ẇ|` (m/s²) or `|q̇|` (rad/s²) accepted as trimmed.
 pub const RESIDUAL_TOLERANCE: f64 = 1e-10;
@@ -104,12 +109,30 @@ pub enum TrimError {
     AltitudeOutOfRange(f64),
     /// |γ| ≥ 90°: not a trimmable flight-path angle.
     GammaOutOfRange(f64),
-    /// Newton's method did not reach [`RESIDUAL_TOLERANCE`].
+    /// Steady flight needs a lift coefficient W cos γ / (q̄ S) beyond what
+    /// the aerodynamic model gives anywhere within its α range and the
+    /// elevator travel (so Newton's method found no root).
+    LiftOutOfReach {
+        /// The lift coefficient needed (–).
+        lift_coefficient: f64,
+        /// The lowest and highest CL at the α and elevator limits (–).
+        available: (f64, f64),
+        /// Dynamic pressure q̄ (Pa).
+        dynamic_pressure: f64,
+        /// The model's α range (rad).
+        alpha_range: (f64, f64),
+    },
+    /// Newton's method did not reach [`RESIDUAL_TOLERANCE`], although the
+    /// lift needed is within the model's reach.
     DidNotConverge {
         /// Iterations taken.
         iterations: usize,
         /// The smallest residual reached.
         residual: f64,
+        /// The lift coefficient needed, W cos γ / (q̄ S) (–).
+        lift_coefficient: f64,
+        /// The lowest and highest CL at the α and elevator limits (–).
+        available: (f64, f64),
     },
     /// The trim needs an angle of attack outside the aerodynamic model's range.
     AlphaOutOfRange {
@@ -117,6 +140,10 @@ pub enum TrimError {
         alpha: f64,
         /// Model range (rad).
         range: (f64, f64),
+        /// CL at the required α (–).
+        lift_coefficient: f64,
+        /// CL at the α limit crossed, same elevator and Mach (–).
+        lift_at_limit: f64,
     },
     /// The trim needs more elevator than the aircraft has.
     ElevatorOutOfRange {
@@ -125,14 +152,59 @@ pub enum TrimError {
         /// Travel (rad).
         range: (f64, f64),
     },
-    /// The trim needs more thrust than the engines give (too fast, too steep
-    /// a climb, or too high), or less than idle (too steep a descent).
+    /// The trim needs more thrust than the engines give, or less than idle.
     ThrottleOutOfRange {
         /// Required δT (–).
         throttle: f64,
         /// Available range (–).
         range: (f64, f64),
+        /// Thrust the trim needs (N).
+        thrust: f64,
+        /// Thrust at the ends of the throttle range, at this condition (N).
+        thrust_range: (f64, f64),
+        /// Which way the condition would have to change.
+        shortfall: ThrustShortfall,
     },
+}
+
+/// Why the thrust does not fit, found by trimming the neighbouring
+/// conditions without bounds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ThrustShortfall {
+    /// Flying faster needs less thrust (induced drag dominates).
+    TooSlow,
+    /// Flying slower needs less thrust (profile drag dominates).
+    TooFast,
+    /// Neither faster nor slower needs less thrust: the engines are too weak
+    /// at this altitude for any speed.
+    TooHigh,
+    /// The same speed and altitude trim in level flight.
+    ClimbTooSteep,
+    /// Less than idle thrust is needed while descending.
+    DescentTooSteep,
+    /// Less than idle thrust is needed without descending.
+    IdleTooHigh,
+}
+
+impl ThrustShortfall {
+    fn advice(self) -> &'static str {
+        match self {
+            ThrustShortfall::TooSlow => "too slow: flying faster needs less thrust",
+            ThrustShortfall::TooFast => "too fast: flying slower needs less thrust",
+            ThrustShortfall::TooHigh => {
+                "too high: the engines are too weak at this altitude at any speed; fly lower"
+            }
+            ThrustShortfall::ClimbTooSteep => {
+                "too steep a climb: this speed and altitude trim in level flight"
+            }
+            ThrustShortfall::DescentTooSteep => {
+                "too steep a descent: the drag is lower than idle thrust"
+            }
+            ThrustShortfall::IdleTooHigh => {
+                "idle thrust is higher than the drag: fly faster or descend"
+            }
+        }
+    }
 }
 
 impl TrimError {
@@ -180,25 +252,57 @@ impl fmt::Display for TrimError {
                 "flight-path angle {:.3}° is not between -90° and 90°",
                 deg(g)
             ),
+            TrimError::LiftOutOfReach {
+                lift_coefficient,
+                available,
+                dynamic_pressure,
+                alpha_range,
+            } => {
+                let (limit, bound, advice) = if lift_coefficient > available.1 {
+                    (available.1, "at most", "too slow for this altitude, or too high for this speed: fly faster or lower")
+                } else {
+                    (available.0, "at least", "too fast for this altitude: fly slower or higher")
+                };
+                write!(
+                    f,
+                    "no trim: steady flight needs a lift coefficient CL = W cos γ / (q̄ S) = {lift_coefficient:.3} at q̄ = {dynamic_pressure:.0} Pa, \
+                     but the model gives {bound} CL {limit:.3} within α {:.2}°…{:.2}° and the elevator travel ({advice})",
+                    deg(alpha_range.0),
+                    deg(alpha_range.1),
+                )
+            }
             TrimError::DidNotConverge {
                 iterations,
                 residual,
+                lift_coefficient,
+                available,
             } => write!(
                 f,
-                "no trim found: Newton's method stalled after {iterations} iterations at residual {residual:.3e} (needs {RESIDUAL_TOLERANCE:e})"
+                "no trim found, although the lift coefficient needed, {lift_coefficient:.3}, is within the model's \
+                 CL {:.3}…{:.3}: Newton's method stalled after {iterations} iterations at residual {residual:.3e} \
+                 (needs {RESIDUAL_TOLERANCE:e}); check that the elevator can balance the pitching moment (c_m_*) \
+                 and that the thrust model is sound",
+                available.0, available.1
             ),
-            TrimError::AlphaOutOfRange { alpha, range } => write!(
-                f,
-                "no trim within the aerodynamic model: it needs α = {:.2}°, outside {:.2}°…{:.2}° ({})",
-                deg(alpha),
-                deg(range.0),
-                deg(range.1),
-                if alpha > range.1 {
-                    "too slow or too heavy: beyond stall"
+            TrimError::AlphaOutOfRange {
+                alpha,
+                range,
+                lift_coefficient,
+                lift_at_limit,
+            } => {
+                let (which, limit, advice) = if alpha > range.1 {
+                    ("α_max", range.1, "too slow for this altitude, or too heavy: beyond stall")
                 } else {
-                    "too fast: negative lift needed"
-                }
-            ),
+                    ("α_min", range.0, "too fast: negative lift needed")
+                };
+                write!(
+                    f,
+                    "no trim within the aerodynamic model: it needs α = {:.2}° for CL = {lift_coefficient:.3}, \
+                     but the model ends at {which} = {:.2}°, where CL = {lift_at_limit:.3} ({advice})",
+                    deg(alpha),
+                    deg(limit),
+                )
+            }
             TrimError::ElevatorOutOfRange { elevator, range } => write!(
                 f,
                 "no trim: it needs elevator {:.2}°, outside the travel {:.2}°…{:.2}°",
@@ -206,17 +310,26 @@ impl fmt::Display for TrimError {
                 deg(range.0),
                 deg(range.1)
             ),
-            TrimError::ThrottleOutOfRange { throttle, range } => write!(
-                f,
-                "no trim: it needs throttle {throttle:.3}, outside {:.3}…{:.3} ({})",
-                range.0,
-                range.1,
-                if throttle > range.1 {
-                    "not enough thrust: too fast, too high or too steep a climb"
+            TrimError::ThrottleOutOfRange {
+                throttle,
+                range,
+                thrust,
+                thrust_range,
+                shortfall,
+            } => {
+                let (end, available, setting) = if throttle > range.1 {
+                    ("full throttle", thrust_range.1, range.1)
                 } else {
-                    "drag too low: too steep a descent even at idle"
-                }
-            ),
+                    ("idle", thrust_range.0, range.0)
+                };
+                write!(
+                    f,
+                    "no trim: it needs {:.1} kN of thrust (throttle {throttle:.3}), but {end} ({setting:.3}) gives {:.1} kN here ({})",
+                    thrust / 1e3,
+                    available / 1e3,
+                    shortfall.advice()
+                )
+            }
         }
     }
 }
@@ -296,21 +409,15 @@ fn check_params_and_limits(params: &[f64; 44], limits: &TrimLimits) -> Result<()
 /// the solution the linear model overshoots into meaningless states.
 const MAX_STEP: [f64; 3] = [0.1, 0.2, 0.5];
 
-/// Trims the aircraft whose kernel parameters are `params`.
-///
-/// Returns the trim point, or a [`TrimError`] saying why no trim within the
-/// limits exists. Never returns NaN: a NaN or infinite request, parameter or
-/// (NaN) limit is an error before any kernel runs.
-pub fn trim_params(
+/// Newton's method on r(z) = 0 from `z`, without bounds: the root, its
+/// residual and the iterations taken, or the iterations and the smallest
+/// residual reached.
+fn newton(
     params: &[f64; 44],
-    limits: &TrimLimits,
     request: &TrimRequest,
-) -> Result<TrimPoint, TrimError> {
-    check_request(request)?;
-    check_params_and_limits(params, limits)?;
-    // A few degrees of α, neutral elevator, half throttle: inside every
-    // sensible aircraft's envelope, and the line search does the rest.
-    let mut z = Vector3::new(0.05, 0.0, 0.5);
+    start: Vector3<f64>,
+) -> Result<(Vector3<f64>, f64, usize), (usize, f64)> {
+    let mut z = start;
     let (mut r, mut jacobian) = residual_and_jacobian(params, request, &z);
     let mut best = f64::INFINITY;
     for iteration in 0..=MAX_ITERATIONS {
@@ -320,7 +427,7 @@ pub fn trim_params(
         }
         best = best.min(size);
         if size <= RESIDUAL_TOLERANCE {
-            return finish(limits, request, &z, size, iteration);
+            return Ok((z, size, iteration));
         }
         if iteration == MAX_ITERATIONS {
             break;
@@ -347,13 +454,34 @@ pub fn trim_params(
         z = candidate;
         (r, jacobian) = evaluated;
     }
-    Err(TrimError::DidNotConverge {
-        iterations: MAX_ITERATIONS,
-        residual: best,
-    })
+    Err((MAX_ITERATIONS, best))
+}
+
+/// Trims the aircraft whose kernel parameters are `params`.
+///
+/// Returns the trim point, or a [`TrimError`] saying why no trim within the
+/// limits exists, in flight terms (the lift or thrust needed against what is
+/// available). Never returns NaN: a NaN or infinite request, parameter or
+/// (NaN) limit is an error before any kernel runs.
+pub fn trim_params(
+    params: &[f64; 44],
+    limits: &TrimLimits,
+    request: &TrimRequest,
+) -> Result<TrimPoint, TrimError> {
+    check_request(request)?;
+    check_params_and_limits(params, limits)?;
+    // A few degrees of α, neutral elevator, half throttle: inside every
+    // sensible aircraft's envelope, and the line search does the rest.
+    match newton(params, request, Vector3::new(0.05, 0.0, 0.5)) {
+        Ok((z, residual, iterations)) => finish(params, limits, request, &z, residual, iterations),
+        Err((iterations, residual)) => Err(diagnosis::no_root(
+            params, limits, request, iterations, residual,
+        )),
+    }
 }
 
 fn finish(
+    params: &[f64; 44],
     limits: &TrimLimits,
     request: &TrimRequest,
     z: &Vector3<f64>,
@@ -363,16 +491,10 @@ fn finish(
     let (alpha, elevator, throttle) = (z[0], z[1], z[2]);
     let inside = |value: f64, range: (f64, f64)| range.0 <= value && value <= range.1;
     if !inside(alpha, limits.alpha) {
-        return Err(TrimError::AlphaOutOfRange {
-            alpha,
-            range: limits.alpha,
-        });
+        return Err(diagnosis::alpha_out_of_range(params, limits, request, z));
     }
     if !inside(throttle, limits.throttle) {
-        return Err(TrimError::ThrottleOutOfRange {
-            throttle,
-            range: limits.throttle,
-        });
+        return Err(diagnosis::throttle_out_of_range(params, limits, request, z));
     }
     if !inside(elevator, limits.elevator) {
         return Err(TrimError::ElevatorOutOfRange {

@@ -125,7 +125,7 @@ fn impossible_trims_say_why() {
                 speed: 90.0,
                 ..level
             },
-            |e| matches!(e, TrimError::AlphaOutOfRange { alpha, range } if alpha > &range.1),
+            |e| matches!(e, TrimError::AlphaOutOfRange { alpha, range, .. } if alpha > &range.1),
             "stall",
         ),
         (
@@ -135,7 +135,7 @@ fn impossible_trims_say_why() {
                 ..level
             },
             |e| matches!(e, TrimError::ThrottleOutOfRange { throttle, .. } if *throttle > 1.0),
-            "not enough thrust",
+            "too steep a climb",
         ),
         (
             "too steep a descent",
