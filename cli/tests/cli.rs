@@ -548,3 +548,47 @@ fn a_failed_trim_says_which_physical_limit_and_the_numbers() {
         .expect("the 150 m/s row");
     assert!(row.contains("no_trim") && row.contains("too slow"), "{row}");
 }
+
+#[test]
+fn the_wrong_file_for_the_subcommand_gets_the_right_hint_both_ways() {
+    let scenario = "core/scenarios/b747-elevator-doublet.toml";
+    for subcommand in ["trim", "linearize", "modes"] {
+        let output = flightgen(&[subcommand, scenario]);
+        assert_eq!(output.status.code(), Some(2), "{subcommand}");
+        let message = stderr(&output);
+        assert!(
+            message.contains("this is a scenario file") && message.contains("flightgen simulate"),
+            "{subcommand}: {message}"
+        );
+        assert!(!message.contains("write `kind"), "{subcommand}: {message}");
+    }
+    let sweep = flightgen(&[
+        "sweep",
+        scenario,
+        "--speed",
+        "200:220:2",
+        "--altitude",
+        "12000:12000:1",
+    ]);
+    assert!(
+        stderr(&sweep).contains("flightgen simulate"),
+        "{}",
+        stderr(&sweep)
+    );
+
+    let aircraft = flightgen(&["simulate", B747]);
+    assert_eq!(aircraft.status.code(), Some(2));
+    let message = stderr(&aircraft);
+    for phrase in [
+        "this is an aircraft file",
+        "`flightgen trim`, `linearize`, `modes` and `sweep` take it",
+    ] {
+        assert!(message.contains(phrase), "{phrase:?} in {message}");
+    }
+    let table = flightgen(&["simulate", "core/aircraft/b747-etkin-m08-40kft.toml"]);
+    assert!(
+        stderr(&table).contains("`flightgen modes` takes it"),
+        "{}",
+        stderr(&table)
+    );
+}

@@ -150,6 +150,12 @@ pub(crate) fn file_kind(file: &TomlFile<'_>) -> Result<FileKind, AircraftFileErr
     match kind.as_str() {
         Some("coefficients") => Ok(FileKind::Coefficients),
         Some("derivatives") => Ok(FileKind::Derivatives),
+        Some("scenario") => Err(file.field_error(
+            "kind",
+            Reason::WrongFileKind,
+            "this is a scenario file (`kind = \"scenario\"`: a simulation to run), not an aircraft or derivative-table file",
+            "run it with `flightgen simulate` (in Rust, `simulate::Scenario::load`); this command takes the aircraft file the scenario names in `vehicle.aircraft`",
+        )),
         Some(other) => Err(file.field_error(
             "kind",
             Reason::InvalidValue,

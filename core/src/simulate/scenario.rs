@@ -305,11 +305,17 @@ fn check_kind(file: &TomlFile<'_>) -> Result<(), AircraftFileError> {
     };
     match kind.as_str() {
         Some("scenario") => Ok(()),
-        Some(model @ ("coefficients" | "derivatives")) => Err(file.field_error(
+        Some("coefficients") => Err(file.field_error(
             "kind",
             Reason::WrongFileKind,
-            format!("this is a `{model}` model file, but a scenario file was expected"),
-            "write a scenario file (`kind = \"scenario\"`) that names this file in `[vehicle] aircraft = \"...\"`",
+            "this is an aircraft file (`kind = \"coefficients\"`), not a scenario file",
+            "`flightgen trim`, `linearize`, `modes` and `sweep` take it; to simulate it, write a scenario file (`kind = \"scenario\"`) that names it in `[vehicle] aircraft = \"...\"`",
+        )),
+        Some("derivatives") => Err(file.field_error(
+            "kind",
+            Reason::WrongFileKind,
+            "this is a derivative table (`kind = \"derivatives\"`, a linear model), not a scenario file",
+            "`flightgen modes` takes it; a scenario simulates a coefficient-form aircraft (`kind = \"coefficients\"`), named in `[vehicle] aircraft = \"...\"`",
         )),
         _ => Err(file.field_error(
             "kind",
