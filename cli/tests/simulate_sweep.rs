@@ -645,3 +645,42 @@ fn the_doublet_plot_shows_the_input_that_drives_it() {
     );
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn a_moved_scenario_names_the_field_and_the_rule_and_may_name_a_shipped_aircraft() {
+    let dir = scratch("moved-scenario");
+    let original =
+        std::fs::read_to_string(repo_root().join("core/scenarios/b747-elevator-doublet.toml"))
+            .unwrap();
+    let moved = dir.join("doublet.toml");
+    std::fs::write(&moved, &original).unwrap();
+    let output = flightgen(&["simulate", moved.to_str().unwrap(), "--json"]);
+    assert_eq!(output.status.code(), Some(2));
+    let message = stderr(&output);
+    for phrase in [
+        "field `vehicle.aircraft`",
+        "relative to this scenario file's folder",
+        "no such file",
+        "`b747`",
+    ] {
+        assert!(message.contains(phrase), "{phrase:?} in {message}");
+    }
+
+    let shipped = dir.join("shipped.toml");
+    let by_name = original.replace("\"../aircraft/b747.toml\"", "\"b747\"");
+    assert_ne!(by_name, original, "the scenario names its aircraft by path");
+    std::fs::write(&shipped, by_name).unwrap();
+    let from_name = stdout_json(&flightgen(&[
+        "simulate",
+        shipped.to_str().unwrap(),
+        "--json",
+    ]));
+    let from_path = stdout_json(&flightgen(&[
+        "simulate",
+        "core/scenarios/b747-elevator-doublet.toml",
+        "--json",
+    ]));
+    // The shipped aircraft is the file: the same run, sample for sample.
+    assert!(from_name["final"]["state"].is_object(), "{from_name}");
+    assert_eq!(from_name["final"], from_path["final"]);
+}

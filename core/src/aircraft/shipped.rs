@@ -15,3 +15,19 @@ pub const B747_ETKIN_M08_40KFT: &str = include_str!("../../aircraft/b747-etkin-m
 /// `core/aircraft/b747-etkin-m08-40kft-english.toml`.
 pub const B747_ETKIN_M08_40KFT_ENGLISH: &str =
     include_str!("../../aircraft/b747-etkin-m08-40kft-english.toml");
+
+/// Every shipped file by name: its file name without `.toml`, as a scenario's
+/// `vehicle.aircraft` may give it (`aircraft = "b747"`), and its text.
+pub const FILES: [(&str, &str); 3] = [
+    ("b747", B747),
+    ("b747-etkin-m08-40kft", B747_ETKIN_M08_40KFT),
+    ("b747-etkin-m08-40kft-english", B747_ETKIN_M08_40KFT_ENGLISH),
+];
+
+/// The text of the shipped file called `name` (see [`FILES`]).
+pub fn named(name: &str) -> Option<&'static str> {
+    FILES
+        .iter()
+        .find(|(file, _)| *file == name)
+        .map(|(_, text)| *text)
+}

@@ -13,7 +13,7 @@ use super::inputs::{InputShape, InputSignal};
 use super::integrate::Integrator;
 use crate::aircraft::toml_file::TomlFile;
 use crate::aircraft::validate::{self, finite, positive, radians, Broken};
-use crate::aircraft::{Aircraft, AircraftFileError, ModelFile, Reason};
+use crate::aircraft::{shipped, Aircraft, AircraftFileError, ModelFile, Reason};
 use crate::rigid_body::RigidBodyParams;
 use crate::trim::TrimRequest;
 
@@ -39,7 +39,8 @@ pub const MAX_SAMPLES: usize = 10_000_000;
 pub enum Vehicle {
     /// A coefficient-form aircraft file.
     Aircraft {
-        /// The file's path (resolved against the scenario file's directory).
+        /// The file's path (resolved against the scenario file's directory),
+        /// or the name of the shipped aircraft.
         path: PathBuf,
         /// The loaded aircraft.
         aircraft: Box<Aircraft>,
@@ -403,7 +404,7 @@ fn vehicle(
     directory: &Path,
 ) -> Result<Vehicle, AircraftFileError> {
     match (&section.aircraft, &section.rigid_body) {
-        (Some(relative), None) => aircraft_vehicle(&directory.join(relative), file),
+        (Some(name), None) => aircraft_vehicle(name, file, directory),
         (None, Some(body)) => rigid_body(body, file).map(Vehicle::RigidBody),
         (aircraft, _) => Err(file.field_error(
             "vehicle",
@@ -413,16 +414,50 @@ fn vehicle(
             } else {
                 "[vehicle] gives neither `aircraft` nor `rigid_body`"
             },
-            "give exactly one: `aircraft = \"path/to/aircraft.toml\"` (relative to this file) or `rigid_body = { mass = …, g = …, ix = …, iy = …, iz = …, ixz = … }`",
+            "give exactly one: `aircraft = \"path/to/aircraft.toml\"` (relative to this scenario file's folder) or `aircraft = \"b747\"` (a shipped aircraft) or `rigid_body = { mass = …, g = …, ix = …, iy = …, iz = …, ixz = … }`",
         )),
     }
 }
 
-/// `vehicle.aircraft`: a coefficient-form aircraft file at `path`.
-fn aircraft_vehicle(path: &Path, file: &TomlFile<'_>) -> Result<Vehicle, AircraftFileError> {
-    match ModelFile::load(path)? {
+/// `vehicle.aircraft`: the name of a shipped aircraft, or the path of a
+/// coefficient-form aircraft file relative to the scenario file's folder
+/// (so that a scenario and its aircraft move together).
+fn aircraft_vehicle(
+    name: &str,
+    file: &TomlFile<'_>,
+    directory: &Path,
+) -> Result<Vehicle, AircraftFileError> {
+    let (model, path) = match shipped::named(name) {
+        Some(text) => (ModelFile::from_toml_str(text, name)?, PathBuf::from(name)),
+        None => {
+            let path = directory.join(name);
+            let model = ModelFile::load(&path).map_err(|error| {
+                if error.reason != Reason::Unreadable {
+                    return error;
+                }
+                let names: Vec<String> =
+                    shipped::FILES.iter().map(|(name, _)| format!("`{name}`")).collect();
+                file.field_error(
+                    "vehicle.aircraft",
+                    Reason::Unreadable,
+                    format!(
+                        "`{name}` is relative to this scenario file's folder, here {}: {}",
+                        path.display(),
+                        error.problem
+                    ),
+                    format!(
+                        "give the path from the scenario file's folder to the aircraft file, or the name of a shipped aircraft ({})",
+                        names.join(", ")
+                    ),
+                )
+                .caused_by(error)
+            })?;
+            (model, path)
+        }
+    };
+    match model {
         ModelFile::Coefficients(aircraft) => Ok(Vehicle::Aircraft {
-            path: path.to_owned(),
+            path,
             aircraft: Box::new(aircraft),
         }),
         ModelFile::Derivatives(_) => Err(file.field_error(
