@@ -1,6 +1,8 @@
 //! Loading the model file and running the library's analysis on it.
 
-use flightgen::aircraft::{Aircraft, ModelFile};
+use std::path::Path;
+
+use flightgen::aircraft::{Aircraft, ModelFile, Outside};
 use flightgen::derivatives::StateSpace;
 use flightgen::linearize::{try_linearize, Axes, Linearization};
 use flightgen::trim::{trim, TrimPoint, TrimRequest};
@@ -47,15 +49,51 @@ pub fn request(aircraft: &Aircraft, args: &ConditionArgs) -> TrimRequest {
     }
 }
 
-/// Trim at the requested condition.
+/// The warnings a request outside the file's declared envelope carries
+/// when the file allows it (`limits.outside = "warn"`); with `"error"`, the
+/// default, such a request is bad input.
+pub fn envelope(
+    aircraft: &Aircraft,
+    file: &Path,
+    request: &TrimRequest,
+) -> Result<Vec<String>, Failure> {
+    let Some(why) = aircraft.limits.speed_outside(request.speed) else {
+        return Ok(Vec::new());
+    };
+    match aircraft.limits.outside {
+        Outside::Error => Err(Failure::Input(format!(
+            "{}: {why}, and the file refuses requests outside it (`limits.outside = \"error\"`, the default). \
+             Fix: ask for a speed inside the envelope, or set `outside = \"warn\"` in the file's [limits] to compute it with a warning",
+            file.display()
+        ))),
+        Outside::Warn => Ok(vec![format!(
+            "{}: {why}; computed anyway (`limits.outside = \"warn\"`), but the model may not hold there",
+            file.display()
+        )]),
+    }
+}
+
+/// Prints each warning on stderr.
+fn print_warnings(warnings: &[String]) {
+    for warning in warnings {
+        eprintln!("warning: {warning}");
+    }
+}
+
+/// Trim at the requested condition, within the file's envelope (a warning
+/// on stderr for a request outside it that the file allows).
 pub fn trimmed(aircraft: &Aircraft, args: &ConditionArgs) -> Result<TrimPoint, Failure> {
-    trim(aircraft, &request(aircraft, args)).map_err(|error| {
+    let request = request(aircraft, args);
+    // An invalid request (not finite, not positive) says so first; then the
+    // envelope, so that a refused request is bad input even where it has no trim.
+    let result = trim(aircraft, &request);
+    if let Err(error) = &result {
         if error.is_invalid_input() {
-            Failure::Input(error.to_string())
-        } else {
-            Failure::Analysis(error.to_string())
+            return Err(Failure::Input(error.to_string()));
         }
-    })
+    }
+    print_warnings(&envelope(aircraft, &args.aircraft, &request)?);
+    result.map_err(|error| Failure::Analysis(error.to_string()))
 }
 
 /// Trim, then linearize.

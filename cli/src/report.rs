@@ -14,7 +14,9 @@ use flightgen::modes::{
 use flightgen::trim::TrimPoint;
 use serde_json::{json, Value};
 
-use crate::analysis::{coefficient_aircraft, linearized, mach, subsystems, trimmed, Origin};
+use crate::analysis::{
+    coefficient_aircraft, envelope, linearized, mach, subsystems, trimmed, Origin,
+};
 use crate::numbers::{fixed, matrix_entry, significant};
 use crate::{AxesArg, ConditionArgs, Failure};
 
@@ -98,9 +100,16 @@ fn trim_header(
     text
 }
 
+/// The warnings of a trimmed request (outside an envelope the file allows
+/// to be left), for the JSON; stderr has them already.
+fn warnings(aircraft: &Aircraft, args: &ConditionArgs, point: &TrimPoint) -> Vec<String> {
+    envelope(aircraft, &args.aircraft, &point.request).unwrap_or_default()
+}
+
 /// The condition and trim point as JSON, for `linearize` and `modes`.
 fn trim_context_json(aircraft: &Aircraft, args: &ConditionArgs, point: &TrimPoint) -> Value {
     json!({
+        "warnings": warnings(aircraft, args, point),
         "aircraft": aircraft.name,
         "file": args.aircraft.display().to_string(),
         "condition": {
@@ -140,6 +149,7 @@ pub fn trim(args: &ConditionArgs) -> Result<String, Failure> {
             "throttle": t.throttle,
             "residual": t.residual,
             "iterations": t.iterations,
+            "warnings": warnings(&aircraft, args, &t),
         })));
     }
     let mut text = trim_header("Trim of", &aircraft, args, &t, false);
@@ -390,6 +400,7 @@ pub fn modes(args: &ConditionArgs) -> Result<String, Failure> {
                     "theta0_rad": table.condition.theta0,
                 },
                 "trim": Value::Null,
+                "warnings": [],
             }),
         };
         value["modes"] = json!(list);

@@ -228,6 +228,20 @@ pub fn run(args: &SweepArgs) -> Result<String, Failure> {
         .into_iter()
         .flat_map(|h| args.speed.values().into_iter().map(move |v| (v, h)))
         .collect();
+    // The envelope, as in `trim`: a grid point outside it refuses the sweep
+    // or warns (once per speed), as the file says.
+    let mut warnings: Vec<String> = Vec::new();
+    for speed in args.speed.values() {
+        let request = TrimRequest {
+            speed,
+            altitude: aircraft.flight_condition.altitude,
+            gamma,
+        };
+        for warning in crate::analysis::envelope(&aircraft, &args.aircraft, &request)? {
+            eprintln!("warning: {warning}");
+            warnings.push(warning);
+        }
+    }
 
     let progress = if std::io::stderr().is_terminal() {
         indicatif::ProgressBar::new(grid.len() as u64)
@@ -291,7 +305,7 @@ pub fn run(args: &SweepArgs) -> Result<String, Failure> {
             .collect();
         return Ok(format!(
             "{:#}\n",
-            json!({"aircraft": aircraft.name, "gamma_rad": gamma, "points": grid.len(), "rows": list})
+            json!({"aircraft": aircraft.name, "gamma_rad": gamma, "points": grid.len(), "warnings": warnings, "rows": list})
         ));
     }
     let failed = grid.len() - trimmed;

@@ -592,3 +592,66 @@ fn the_wrong_file_for_the_subcommand_gets_the_right_hint_both_ways() {
         stderr(&table)
     );
 }
+
+/// The shipped 747 with `[limits] outside = "warn"` written into a scratch copy.
+fn b747_that_warns(test: &str) -> PathBuf {
+    let text = std::fs::read_to_string(repo_root().join(B747)).unwrap();
+    let warn = text.replace("[limits]\n", "[limits]\noutside = \"warn\"\n");
+    assert_ne!(warn, text);
+    let dir = std::env::temp_dir().join(format!("flightgen-cli-{test}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("b747-warn.toml");
+    std::fs::write(&path, warn).unwrap();
+    path
+}
+
+#[test]
+fn the_files_envelope_is_enforced_or_warned_about_as_the_file_says() {
+    // b747.toml declares speed_min = 60, speed_max = 300 m/s and leaves
+    // `outside` at its default, "error".
+    let condition = ["--speed", "301"];
+    let sweep = ["--speed", "290:301:2", "--altitude", "12000:12000:1"];
+    for (subcommand, request) in [
+        ("trim", &condition[..]),
+        ("linearize", &condition[..]),
+        ("modes", &condition[..]),
+        ("sweep", &sweep[..]),
+    ] {
+        let mut args = vec![subcommand, B747];
+        args.extend(request);
+        let refused = flightgen(&args);
+        assert_eq!(refused.status.code(), Some(2), "{subcommand}");
+        assert!(refused.stdout.is_empty(), "{subcommand}");
+        let message = stderr(&refused);
+        for phrase in [
+            "V = 301 m/s is above speed_max = 300 m/s",
+            "outside = \"warn\"",
+        ] {
+            assert!(
+                message.contains(phrase),
+                "{subcommand}: {phrase:?} in {message}"
+            );
+        }
+
+        let warns = b747_that_warns(subcommand);
+        let mut args = vec![subcommand, warns.to_str().unwrap()];
+        args.extend(request);
+        args.push("--json");
+        let output = flightgen(&args);
+        let value = stdout_json(&output);
+        let warnings = value["warnings"].as_array().expect("a warnings list");
+        assert_eq!(warnings.len(), 1, "{subcommand}: {value}");
+        let warning = warnings[0].as_str().unwrap();
+        assert!(
+            warning.contains("above speed_max = 300 m/s"),
+            "{subcommand}: {warning}"
+        );
+        assert!(
+            stderr(&output).contains(&format!("warning: {warning}")),
+            "{subcommand}"
+        );
+    }
+    // Inside the envelope: no warnings.
+    let inside = stdout_json(&flightgen(&["trim", B747, "--speed", "300", "--json"]));
+    assert_eq!(inside["warnings"], serde_json::json!([]));
+}

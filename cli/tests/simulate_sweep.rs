@@ -393,7 +393,7 @@ fn sweep_where_nothing_trims_fails_and_keeps_the_old_csv() {
         "sweep",
         B747,
         "--speed",
-        "50:60:2",
+        "60:70:2",
         "--altitude",
         "10000:12000:2",
         "--csv",

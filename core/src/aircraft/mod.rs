@@ -29,6 +29,6 @@ pub use derivative_file::UnitSystem;
 pub use error::{AircraftFileError, Reason};
 pub use load::{FileKind, ModelFile};
 pub use model::{
-    Aerodynamics, Aircraft, FlightCondition, Geometry, Limits, MassProperties, Thrust,
+    Aerodynamics, Aircraft, FlightCondition, Geometry, Limits, MassProperties, Outside, Thrust,
 };
 pub use params::{PARAM_COUNT, PARAM_NAMES};

@@ -170,6 +170,43 @@ pub struct Limits {
     /// Highest true airspeed, m/s (optional).
     #[serde(default)]
     pub speed_max: Option<f64>,
+    /// What a requested condition outside `speed_min`…`speed_max` gets.
+    #[serde(default)]
+    pub outside: Outside,
+}
+
+/// `limits.outside`: what a requested flight condition outside the declared
+/// envelope gets, as the file's author chose.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Outside {
+    /// Refused as bad input (the default: the model was not meant for it).
+    #[default]
+    Error,
+    /// Computed, and the result carries a warning.
+    Warn,
+}
+
+impl Limits {
+    /// Why the true airspeed `speed` (m/s) is outside `speed_min`…`speed_max`,
+    /// as a sentence, or `None` inside (or with no speed limits).
+    pub fn speed_outside(&self, speed: f64) -> Option<String> {
+        let bound = |v: Option<f64>| v.map_or("–".to_owned(), |v| v.to_string());
+        let envelope = format!(
+            "the envelope `limits.speed_min`…`speed_max` is {}…{} m/s",
+            bound(self.speed_min),
+            bound(self.speed_max)
+        );
+        if let Some(min) = self.speed_min.filter(|&min| speed < min) {
+            Some(format!(
+                "V = {speed} m/s is below speed_min = {min} m/s ({envelope})"
+            ))
+        } else {
+            self.speed_max
+                .filter(|&max| speed > max)
+                .map(|max| format!("V = {speed} m/s is above speed_max = {max} m/s ({envelope})"))
+        }
+    }
 }
 
 /// `[flight_condition]`: a default steady flight condition. Give the speed as

@@ -378,9 +378,7 @@ fn flight_condition(aircraft: &Aircraft, file: &TomlFile<'_>) -> Result<(), Airc
 
     let speed = fc.true_airspeed();
     let l = &aircraft.limits;
-    let below = l.speed_min.is_some_and(|min| speed < min);
-    let above = l.speed_max.is_some_and(|max| speed > max);
-    if below || above {
+    if l.speed_outside(speed).is_some() {
         let path = if fc.speed.is_some() {
             "flight_condition.speed"
         } else {
