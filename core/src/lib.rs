@@ -55,3 +55,9 @@ pub mod simulate;
 pub mod sparse;
 #[cfg(feature = "std")]
 pub mod trim;
+
+// The README's Rust examples, compiled and run by `cargo test --doc`; only
+// under doctest, so the crate's documentation does not carry the README.
+#[cfg(all(doctest, feature = "std"))]
+#[doc = include_str!("../../README.md")]
+mod readme {}
