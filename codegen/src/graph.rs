@@ -169,84 +169,16 @@ pub(crate) mod evaluate {
     //! A reference interpreter, so tests can check that passes keep meaning.
 
     use super::{Graph, Node, Part};
-    use crate::op::{BinaryOp, UnaryOp};
 
     /// Runs the graph on `inputs[arg][nz]`, giving `outputs[res][nz]`.
     pub(crate) fn evaluate(graph: &Graph, inputs: &[Vec<f64>]) -> Vec<Vec<f64>> {
-        let truth = |b: bool| if b { 1.0 } else { 0.0 };
         let mut values: Vec<f64> = Vec::with_capacity(graph.len());
         for (_, node) in graph.nodes() {
             let value = match *node {
                 Node::Input { arg, nz } => inputs[arg][nz],
                 Node::Const(constant) => constant.value(),
-                Node::Unary(op, a) => {
-                    let a = values[a.0];
-                    match op {
-                        UnaryOp::Neg => -a,
-                        UnaryOp::Twice => a + a,
-                        UnaryOp::Sq => a * a,
-                        UnaryOp::Inv => 1.0 / a,
-                        UnaryOp::Sqrt => a.sqrt(),
-                        UnaryOp::Exp => a.exp(),
-                        UnaryOp::Log => a.ln(),
-                        UnaryOp::Log1p => a.ln_1p(),
-                        UnaryOp::Expm1 => a.exp_m1(),
-                        UnaryOp::Sin => a.sin(),
-                        UnaryOp::Cos => a.cos(),
-                        UnaryOp::Tan => a.tan(),
-                        UnaryOp::Asin => a.asin(),
-                        UnaryOp::Acos => a.acos(),
-                        UnaryOp::Atan => a.atan(),
-                        UnaryOp::Sinh => a.sinh(),
-                        UnaryOp::Cosh => a.cosh(),
-                        UnaryOp::Tanh => a.tanh(),
-                        UnaryOp::Asinh => a.asinh(),
-                        UnaryOp::Acosh => a.acosh(),
-                        UnaryOp::Atanh => a.atanh(),
-                        UnaryOp::Fabs => a.abs(),
-                        UnaryOp::Floor => a.floor(),
-                        UnaryOp::Ceil => a.ceil(),
-                        UnaryOp::Sign => {
-                            if a < 0.0 {
-                                -1.0
-                            } else if a > 0.0 {
-                                1.0
-                            } else {
-                                a
-                            }
-                        }
-                        UnaryOp::Not => truth(a == 0.0),
-                    }
-                }
-                Node::Binary(op, a, b) => {
-                    let (a, b) = (values[a.0], values[b.0]);
-                    match op {
-                        BinaryOp::Add => a + b,
-                        BinaryOp::Sub => a - b,
-                        BinaryOp::Mul => a * b,
-                        BinaryOp::Div => a / b,
-                        BinaryOp::Pow | BinaryOp::ConstPow => a.powf(b),
-                        BinaryOp::Atan2 => a.atan2(b),
-                        BinaryOp::Copysign => a.copysign(b),
-                        BinaryOp::Fmin => a.min(b),
-                        BinaryOp::Fmax => a.max(b),
-                        BinaryOp::Fmod => a % b,
-                        BinaryOp::Hypot => a.hypot(b),
-                        BinaryOp::Lt => truth(a < b),
-                        BinaryOp::Le => truth(a <= b),
-                        BinaryOp::Eq => truth(a == b),
-                        BinaryOp::Ne => truth(a != b),
-                        BinaryOp::And => truth(a != 0.0 && b != 0.0),
-                        BinaryOp::Or => truth(a != 0.0 || b != 0.0),
-                        BinaryOp::IfElseZero => {
-                            if a != 0.0 {
-                                b
-                            } else {
-                                0.0
-                            }
-                        }
-                    }
-                }
+                Node::Unary(op, a) => op.eval(values[a.0]),
+                Node::Binary(op, a, b) => op.eval(values[a.0], values[b.0]),
                 // The pair's own slot is never read as a number; keep the
                 // argument there so the parts can find it.
                 Node::SinCos(a) => values[a.0],

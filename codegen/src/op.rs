@@ -93,12 +93,117 @@ ops! {
     }
 }
 
+/// CasADi's truth: 1 for true, 0 for false.
+fn truth(b: bool) -> f64 {
+    if b {
+        1.0
+    } else {
+        0.0
+    }
+}
+
+impl UnaryOp {
+    /// What the op computes in `f64`, with CasADi's meaning: the one
+    /// statement of it, shared by the reference interpreter and constant
+    /// folding (the emitter's Rust for each op is in `emit/expr.rs`).
+    /// Truth follows C: a value is true when it is not zero, so NaN is true.
+    pub(crate) fn eval(self, a: f64) -> f64 {
+        use UnaryOp::*;
+        match self {
+            Neg => -a,
+            Twice => a + a,
+            Sq => a * a,
+            Inv => 1.0 / a,
+            Sqrt => a.sqrt(),
+            Exp => a.exp(),
+            Log => a.ln(),
+            Log1p => a.ln_1p(),
+            Expm1 => a.exp_m1(),
+            Sin => a.sin(),
+            Cos => a.cos(),
+            Tan => a.tan(),
+            Asin => a.asin(),
+            Acos => a.acos(),
+            Atan => a.atan(),
+            Sinh => a.sinh(),
+            Cosh => a.cosh(),
+            Tanh => a.tanh(),
+            Asinh => a.asinh(),
+            Acosh => a.acosh(),
+            Atanh => a.atanh(),
+            Fabs => a.abs(),
+            Floor => a.floor(),
+            Ceil => a.ceil(),
+            // `x<0?-1:x>0?1:x`: keeps ±0 and NaN.
+            Sign => {
+                if a < 0.0 {
+                    -1.0
+                } else if a > 0.0 {
+                    1.0
+                } else {
+                    a
+                }
+            }
+            Not => truth(a == 0.0),
+        }
+    }
+
+    /// Whether IEEE 754 defines the result exactly (correctly rounded), so
+    /// that [`UnaryOp::eval`] gives the bits the kernel computes in `f64` on
+    /// every machine. Math-library functions are not: their last bit
+    /// depends on the library.
+    pub(crate) fn is_correctly_rounded(self) -> bool {
+        use UnaryOp::*;
+        matches!(self, Neg | Twice | Sq | Inv | Sqrt | Fabs)
+    }
+}
+
 impl BinaryOp {
     /// Whether `op(a, b)` equals `op(b, a)`, so that value numbering may put
     /// the operands in a canonical order.
     pub(crate) fn is_commutative(self) -> bool {
         use BinaryOp::*;
         matches!(self, Add | Mul | Fmin | Fmax | Eq | Ne | And | Or | Hypot)
+    }
+
+    /// What the op computes in `f64`, with CasADi's meaning; see
+    /// [`UnaryOp::eval`]. `if_else_zero(c, y)` is `c != 0 ? y : 0`.
+    pub(crate) fn eval(self, a: f64, b: f64) -> f64 {
+        use BinaryOp::*;
+        match self {
+            Add => a + b,
+            Sub => a - b,
+            Mul => a * b,
+            Div => a / b,
+            Pow | ConstPow => a.powf(b),
+            Atan2 => a.atan2(b),
+            Copysign => a.copysign(b),
+            Fmin => a.min(b),
+            Fmax => a.max(b),
+            // Rust's `%` on floats is C's `fmod`.
+            Fmod => a % b,
+            Hypot => a.hypot(b),
+            Lt => truth(a < b),
+            Le => truth(a <= b),
+            Eq => truth(a == b),
+            Ne => truth(a != b),
+            And => truth(a != 0.0 && b != 0.0),
+            Or => truth(a != 0.0 || b != 0.0),
+            IfElseZero => {
+                if a != 0.0 {
+                    b
+                } else {
+                    0.0
+                }
+            }
+        }
+    }
+
+    /// Whether IEEE 754 defines the result exactly; see
+    /// [`UnaryOp::is_correctly_rounded`].
+    pub(crate) fn is_correctly_rounded(self) -> bool {
+        use BinaryOp::*;
+        matches!(self, Add | Sub | Mul | Div)
     }
 }
 

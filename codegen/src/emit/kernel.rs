@@ -13,10 +13,10 @@ use super::names::LocalNames;
 use super::{docs, expr, format_sections, kernel_header, literal};
 use std::collections::BTreeMap;
 
+use super::schedule::{self, Block, Schedule};
 use crate::graph::{Graph, Node, Part, ValueId};
 use crate::ir::{Argument, Ir};
 use crate::op::BinaryOp;
-use crate::passes::branches::{self, Block, Schedule};
 use crate::stats::KernelStats;
 use crate::{CodegenError, Options};
 
@@ -40,7 +40,7 @@ pub(crate) fn kernel_source(
         )
     })?;
 
-    let schedule = branches::schedule(graph);
+    let schedule = schedule::build(graph);
     let layout = Layout::new(graph, &schedule);
     let order = layout.order();
     let names = LocalNames::assign(ir, graph, &order);
@@ -65,7 +65,7 @@ pub(crate) fn kernel_source(
             }
             Node::Binary(BinaryOp::IfElseZero, c, y) if schedule.owns_branch(value) => {
                 // A real branch: `y` and everything only it needs are
-                // computed only when `c != 0` (passes/branches.rs).
+                // computed only when `c != 0` (emit/schedule.rs).
                 let (c, y) = (local(c), local(y));
                 let inner = inner.unwrap_or_default();
                 quote!(let #name = if #c != T::zero() { #(#inner)* #y } else { T::zero() };)
@@ -370,7 +370,7 @@ mod tests {
         let a1 = graph.push(Node::Input { arg: 0, nz: 1 });
         let a0 = graph.push(Node::Input { arg: 0, nz: 0 });
         graph.outputs = vec![vec![neg, a0, a1]];
-        let schedule = branches::schedule(&graph);
+        let schedule = schedule::build(&graph);
         assert_eq!(Layout::new(&graph, &schedule).order(), [a0, a1, b, neg]);
     }
 

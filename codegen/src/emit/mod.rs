@@ -11,6 +11,7 @@ mod kernel;
 mod literal;
 mod module_index;
 mod names;
+mod schedule;
 
 pub(crate) use kernel::kernel_source;
 pub(crate) use module_index::module_index_source;

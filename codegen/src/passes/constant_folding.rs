@@ -1,7 +1,9 @@
 //! Constant folding of exact IEEE-754 arithmetic.
 //!
-//! Only ops whose result IEEE-754 defines exactly (correctly rounded) are
-//! folded: `add sub mul div neg twice sq inv sqrt fabs`. Folding them gives
+//! Only ops whose result IEEE-754 defines exactly (correctly rounded,
+//! `is_correctly_rounded` in `op.rs`: `add sub mul div neg twice sq inv sqrt
+//! fabs`) are folded, with the same `eval` the reference interpreter uses.
+//! Folding them gives
 //! the bits the kernel would compute at run time in `f64`, on every machine.
 //! Transcendental functions (`sin`, `exp`, `pow`, ...) are never folded: their
 //! last bit depends on the math library, and folding would make generated
@@ -15,8 +17,6 @@
 
 use crate::graph::{Graph, Node};
 use crate::ir::Constant;
-use crate::op::{BinaryOp, UnaryOp};
-
 /// Replaces exact arithmetic on constants by its result.
 pub(crate) fn run(graph: &Graph) -> Graph {
     graph.rebuild(|new, _, node| match fold(new, node) {
@@ -29,27 +29,9 @@ pub(crate) fn run(graph: &Graph) -> Graph {
 /// with a non-NaN result.
 fn fold(graph: &Graph, node: Node) -> Option<Constant> {
     let result = match node {
-        Node::Unary(op, a) => {
-            let a = graph.constant(a)?.value();
-            match op {
-                UnaryOp::Neg => -a,
-                UnaryOp::Twice => a + a,
-                UnaryOp::Sq => a * a,
-                UnaryOp::Inv => 1.0 / a,
-                UnaryOp::Sqrt => a.sqrt(),
-                UnaryOp::Fabs => a.abs(),
-                _ => return None,
-            }
-        }
-        Node::Binary(op, a, b) => {
-            let (a, b) = (graph.constant(a)?.value(), graph.constant(b)?.value());
-            match op {
-                BinaryOp::Add => a + b,
-                BinaryOp::Sub => a - b,
-                BinaryOp::Mul => a * b,
-                BinaryOp::Div => a / b,
-                _ => return None,
-            }
+        Node::Unary(op, a) if op.is_correctly_rounded() => op.eval(graph.constant(a)?.value()),
+        Node::Binary(op, a, b) if op.is_correctly_rounded() => {
+            op.eval(graph.constant(a)?.value(), graph.constant(b)?.value())
         }
         _ => return None,
     };
@@ -60,6 +42,7 @@ fn fold(graph: &Graph, node: Node) -> Option<Constant> {
 mod tests {
     use super::*;
     use crate::graph::ValueId;
+    use crate::op::{BinaryOp, UnaryOp};
     use crate::passes::testing::assert_same_meaning;
 
     fn constant(graph: &mut Graph, value: f64) -> ValueId {

@@ -16,7 +16,6 @@
 
 use crate::graph::Graph;
 
-pub(crate) mod branches;
 mod constant_folding;
 pub(crate) mod dead_code;
 mod reciprocal_division;

@@ -1,15 +1,17 @@
-//! Real branches for `if_else_zero`, with code sinking.
+//! The emitter's schedule: where in the kernel body each value is computed,
+//! with real branches for `if_else_zero` and code sunk into them.
 //!
-//! `if_else_zero(c, y)` is `c != 0 ? y : 0`. CasADi's own C (and the flat
+//! `if_else_zero(c, y)` is `c != 0 ? y : 0`. CasADi's own C (and a flat
 //! kernel) computes `y` whatever `c` is; the atmosphere's layers, selected
-//! with `if_else`, then cost a `pow` or an `exp` each on every call. This
-//! pass schedules the graph into a tree of blocks instead: each
+//! with `if_else`, then cost a `pow` or an `exp` each on every call. The
+//! emitter lays the body out as a tree of blocks instead: each
 //! `if_else_zero` may own a *branch*, and every value used only to compute
 //! that branch's `y` is sunk into it, so it is computed only when `c != 0`.
 //!
-//! It does not change the graph, only where the emitter puts each node, so
-//! it keeps the meaning bit for bit: every value is a pure function of its
-//! operands, and a value sunk into a branch is read only inside it.
+//! This is not a pass: it does not change the graph, only where the emitter
+//! puts each node, so it keeps the meaning bit for bit (every value is a
+//! pure function of its operands, and a value sunk into a branch is read
+//! only inside it). It runs on the graph the passes produced.
 //!
 //! The rules:
 //! - A value's block is the innermost block that holds all its uses, where
@@ -77,7 +79,7 @@ impl Schedule {
 }
 
 /// Schedules `graph` into blocks.
-pub(crate) fn schedule(graph: &Graph) -> Schedule {
+pub(crate) fn build(graph: &Graph) -> Schedule {
     // First every if_else_zero is a candidate; then candidates with nothing
     // worth skipping are dissolved and the blocks computed again. Dissolving
     // only ever moves values outwards, so one round settles it.
@@ -317,7 +319,7 @@ mod tests {
     #[test]
     fn sinks_a_pow_into_its_branch() {
         let (graph, pow, select) = atmosphere_like();
-        let schedule = schedule(&graph);
+        let schedule = build(&graph);
         assert!(schedule.owns_branch(select));
         assert_eq!(schedule.block(pow), Block::Branch(select));
         assert_eq!(schedule.block(select), Block::Top);
@@ -341,7 +343,7 @@ mod tests {
         let last = *graph.outputs[0].last().unwrap();
         let outside = graph.push(Node::Binary(BinaryOp::Add, last, pow));
         graph.outputs = vec![vec![outside]];
-        let schedule = schedule(&graph);
+        let schedule = build(&graph);
         assert_eq!(schedule.block(pow), Block::Top);
         assert!(
             !schedule.owns_branch(select),
@@ -366,7 +368,7 @@ mod tests {
             let text = std::fs::read_to_string(path).unwrap();
             let ir = crate::ir::decode(&text, "ir.json").unwrap();
             let graph = crate::passes::optimize(&crate::ssa::build(&ir, "ir.json").unwrap());
-            let schedule = schedule(&graph);
+            let schedule = build(&graph);
             // Altitudes in every layer of the atmosphere (z_d is x[11]).
             for z_d in [-500.0, -5_000.0, -12_000.0, -15_000.0, -25_000.0, 1_000.0] {
                 let inputs: Vec<Vec<f64>> = ir
