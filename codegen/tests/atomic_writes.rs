@@ -19,7 +19,7 @@ use std::fs;
 use std::path::Path;
 use std::process::{Command, Output};
 
-const FIXTURE: &str = include_str!("../../tests/fixtures/ir/small_kernel.json");
+const FIXTURE: &str = include_str!("fixtures/ir/small_kernel.json");
 
 /// An IR dir with the fixture and an out dir generated from it; then the
 /// fixture's doc is changed so the next run must rewrite the kernel file.

@@ -4,7 +4,7 @@ use std::fs;
 use std::path::Path;
 use std::process::{Command, Output};
 
-const FIXTURE: &str = include_str!("../../tests/fixtures/ir/small_kernel.json");
+const FIXTURE: &str = include_str!("fixtures/ir/small_kernel.json");
 
 /// A scratch directory with `ir/small_kernel.json` and an empty `out/`.
 fn workspace() -> tempfile::TempDir {

@@ -51,7 +51,7 @@ fn seed_corpus_runs_through_the_fuzz_harness() {
 #[test]
 fn repository_ir_and_fixtures_run_through_the_fuzz_harness() {
     let mut paths = files(&repo().join("ir"));
-    paths.extend(files(&repo().join("tests/fixtures/ir")));
+    paths.extend(files(&repo().join("codegen/tests/fixtures/ir")));
     assert!(paths.len() >= 10, "{paths:?}");
     for path in paths {
         let outcome = check_ir_bytes(&std::fs::read(&path).unwrap());

@@ -2,10 +2,10 @@
 
 use flightgen_codegen::{generate_all, generate_kernel, ErrorKind, Options};
 
-const FIXTURE: &str = include_str!("../../tests/fixtures/ir/small_kernel.json");
+const FIXTURE: &str = include_str!("fixtures/ir/small_kernel.json");
 
 fn fixture_dir() -> std::path::PathBuf {
-    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/fixtures/ir")
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/ir")
 }
 
 /// An IR file with inputs `x` (n nonzeros, labelled `x0`, `x1`, ...) and

@@ -1,6 +1,6 @@
 //! Property tests: valid IR files mutated at random never make codegen panic.
 //!
-//! Each case takes one valid IR file (`tests/fixtures/ir/small_kernel.json`
+//! Each case takes one valid IR file (`codegen/tests/fixtures/ir/small_kernel.json`
 //! or one of the smaller files of `ir/`), applies a few random mutations and
 //! runs `generate_kernel` on the result. The property is the contract of
 //! `codegen/README.md` ("Robustness"): codegen returns either
@@ -26,7 +26,7 @@
 //!
 //! A failing case is shrunk and printed by proptest; no regression file is
 //! written (the workspace keeps none), so copy the printed case into a test in
-//! `tests/tests/malformed_ir.rs` when one is found.
+//! `codegen/tests/malformed_ir.rs` when one is found.
 
 use flightgen_codegen::{generate_kernel, ErrorKind, Options};
 use proptest::prelude::*;
@@ -39,7 +39,7 @@ use serde_json::{json, Value};
 const SEEDS: &[(&str, &str)] = &[
     (
         "small_kernel.json",
-        include_str!("../../tests/fixtures/ir/small_kernel.json"),
+        include_str!("fixtures/ir/small_kernel.json"),
     ),
     (
         "rigid_body_dxdot_du.json",

@@ -355,19 +355,8 @@ mod tests {
     /// read, and the scheduled evaluation equals the flat one.
     #[test]
     fn repository_ir_schedules_are_valid() {
-        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../ir");
-        let Ok(entries) = std::fs::read_dir(&dir) else {
-            return;
-        };
-        let mut paths: Vec<_> = entries.map(|entry| entry.unwrap().path()).collect();
-        paths.sort();
-        for path in paths
-            .iter()
-            .filter(|path| path.extension().is_some_and(|ext| ext == "json"))
-        {
-            let text = std::fs::read_to_string(path).unwrap();
-            let ir = crate::ir::decode(&text, "ir.json").unwrap();
-            let graph = crate::passes::optimize(&crate::ssa::build(&ir, "ir.json").unwrap());
+        for (_, ir, graph) in crate::passes::testing::repository_ir() {
+            let graph = crate::passes::optimize(&graph);
             let schedule = build(&graph);
             // Altitudes in every layer of the atmosphere (z_d is x[11]).
             for z_d in [-500.0, -5_000.0, -12_000.0, -15_000.0, -25_000.0, 1_000.0] {

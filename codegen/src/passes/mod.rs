@@ -74,6 +74,70 @@ pub(crate) mod testing {
 
     use crate::graph::{evaluate::evaluate, Graph};
 
+    /// Every IR file of the repository's `ir/`, sorted by path, decoded and
+    /// built into its graph. Panics when `ir/` is missing or holds no IR
+    /// file: the tests that loop over it must not pass by checking nothing.
+    pub(crate) fn repository_ir() -> Vec<(std::path::PathBuf, crate::ir::Ir, Graph)> {
+        ir_in(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../ir"))
+    }
+
+    /// [`repository_ir`] of the directory `dir`.
+    fn ir_in(dir: &std::path::Path) -> Vec<(std::path::PathBuf, crate::ir::Ir, Graph)> {
+        let entries = std::fs::read_dir(dir)
+            .unwrap_or_else(|error| panic!("{}: {error} (run scripts/regen)", dir.display()));
+        let mut paths: Vec<_> = entries
+            .map(|entry| entry.unwrap().path())
+            .filter(|path| path.extension().is_some_and(|ext| ext == "json"))
+            .collect();
+        paths.sort();
+        assert!(
+            !paths.is_empty(),
+            "{}: no IR files (run scripts/regen)",
+            dir.display()
+        );
+        paths
+            .into_iter()
+            .map(|path| {
+                let text = std::fs::read_to_string(&path).unwrap();
+                let ir = crate::ir::decode(&text, "ir.json").unwrap();
+                let graph = crate::ssa::build(&ir, "ir.json").unwrap();
+                (path, ir, graph)
+            })
+            .collect()
+    }
+
+    /// Random inputs in [0.1, 2.1) for every nonzero of every input of `ir`.
+    pub(crate) fn sample_inputs(ir: &crate::ir::Ir, state: &mut u64) -> Vec<Vec<f64>> {
+        ir.inputs
+            .iter()
+            .map(|input| {
+                (0..input.sparsity.nnz())
+                    .map(|_| {
+                        *state = state
+                            .wrapping_mul(6_364_136_223_846_793_005)
+                            .wrapping_add(1);
+                        0.1 + 2.0 * (*state >> 11) as f64 / (1u64 << 53) as f64
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
+    #[test]
+    #[should_panic(expected = "no IR files")]
+    fn an_empty_ir_directory_fails() {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::write(dir.path().join("notes.txt"), "not IR").unwrap();
+        ir_in(dir.path());
+    }
+
+    #[test]
+    #[should_panic(expected = "run scripts/regen")]
+    fn a_missing_ir_directory_fails() {
+        let dir = tempfile::tempdir().unwrap();
+        ir_in(&dir.path().join("ir"));
+    }
+
     /// Inputs that exercise signs, zeros, infinities and NaN.
     const SAMPLES: &[f64] = &[
         0.0,
@@ -129,6 +193,7 @@ pub(crate) mod testing {
 
 #[cfg(test)]
 mod tests {
+    use super::testing::{repository_ir, sample_inputs};
     use super::*;
     use crate::graph::{evaluate::evaluate, Node, ValueId};
     use crate::ir::Constant;
@@ -169,25 +234,6 @@ mod tests {
         assert_eq!(optimized.outputs, [vec![ValueId(7), ValueId(1)]]);
     }
 
-    /// The passes keep the meaning of every IR file in the repository's `ir/`
-    /// (when derive has produced them), on pseudo-random inputs.
-    /// Random inputs in [0.1, 2.1) for every nonzero of every input of `ir`.
-    fn sample_inputs(ir: &crate::ir::Ir, state: &mut u64) -> Vec<Vec<f64>> {
-        ir.inputs
-            .iter()
-            .map(|input| {
-                (0..input.sparsity.nnz())
-                    .map(|_| {
-                        *state = state
-                            .wrapping_mul(6_364_136_223_846_793_005)
-                            .wrapping_add(1);
-                        0.1 + 2.0 * (*state >> 11) as f64 / (1u64 << 53) as f64
-                    })
-                    .collect()
-            })
-            .collect()
-    }
-
     #[test]
     fn inexact_rewrites_stay_within_rounding_of_the_exact_pipeline() {
         // Two roundings instead of one per rewritten division, a few more for
@@ -195,20 +241,8 @@ mod tests {
         // last place. Held to the 1e-12
         // (|a − b| ≤ 1e-12·max(1, |b|)) the kernels are held to against the
         // hand-written references.
-        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../ir");
-        let Ok(entries) = std::fs::read_dir(&dir) else {
-            return;
-        };
-        let mut paths: Vec<_> = entries.map(|entry| entry.unwrap().path()).collect();
-        paths.sort();
         let mut rewritten_somewhere = false;
-        for path in paths
-            .iter()
-            .filter(|p| p.extension().is_some_and(|e| e == "json"))
-        {
-            let text = std::fs::read_to_string(path).unwrap();
-            let ir = crate::ir::decode(&text, "ir.json").unwrap();
-            let graph = crate::ssa::build(&ir, "ir.json").unwrap();
+        for (path, ir, graph) in repository_ir() {
             let (exact, fast) = (optimize_with(&graph, true), optimize_with(&graph, false));
             rewritten_somewhere |= exact != fast;
             let mut state = 0x2545_f491_4f6c_dd1d_u64;
@@ -224,24 +258,14 @@ mod tests {
                 }
             }
         }
-        assert!(rewritten_somewhere || paths.is_empty());
+        assert!(rewritten_somewhere);
     }
 
+    /// The passes keep the meaning of every IR file in the repository's
+    /// `ir/`, on pseudo-random inputs.
     #[test]
     fn pipeline_keeps_meaning_of_repository_ir() {
-        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../ir");
-        let Ok(entries) = std::fs::read_dir(&dir) else {
-            return;
-        };
-        let mut paths: Vec<_> = entries.map(|entry| entry.unwrap().path()).collect();
-        paths.sort();
-        for path in paths
-            .iter()
-            .filter(|path| path.extension().is_some_and(|ext| ext == "json"))
-        {
-            let text = std::fs::read_to_string(path).unwrap();
-            let ir = crate::ir::decode(&text, "ir.json").unwrap();
-            let graph = crate::ssa::build(&ir, "ir.json").unwrap();
+        for (path, ir, graph) in repository_ir() {
             let optimized = optimize(&graph);
             let mut state = 0x9e37_79b9_7f4a_7c15_u64;
             for _ in 0..20 {

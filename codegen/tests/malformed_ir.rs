@@ -1,6 +1,6 @@
 //! Every way codegen rejects an IR file, one test each.
 //!
-//! Each malformed input is the valid fixture `tests/fixtures/ir/small_kernel.json`
+//! Each malformed input is the valid fixture `codegen/tests/fixtures/ir/small_kernel.json`
 //! with one thing broken, and each test asserts the whole error text: the file,
 //! the instruction (index and op) or field, and the problem. The fixture is:
 //!
@@ -16,7 +16,7 @@
 use flightgen_codegen::{generate_kernel, ErrorKind, Options};
 use serde_json::{json, Value};
 
-const FIXTURE: &str = include_str!("../fixtures/ir/small_kernel.json");
+const FIXTURE: &str = include_str!("fixtures/ir/small_kernel.json");
 const FILE: &str = "small_kernel.json";
 
 fn fixture() -> Value {
