@@ -1,6 +1,11 @@
 //! The checked-in kernels are what codegen makes of the checked-in IR, byte
 //! for byte: nobody edited `core/src/generated/` by hand, and nobody changed
 //! `ir/` or codegen without regenerating.
+//!
+//! The checked-in file is the one reviewed copy of each kernel (`git diff`
+//! shows a regenerated kernel's change). When one is stale, this test prints
+//! the unified diff from the checked-in file to what codegen makes now, and
+//! names the fix, `scripts/regen`, as rust-analyzer's sourcegen tests do.
 
 use std::collections::BTreeSet;
 use std::fs;
@@ -16,24 +21,13 @@ fn fresh_kernels() -> Vec<GeneratedFile> {
         .unwrap_or_else(|error| panic!("codegen failed on {}: {error}", ir_dir.display()))
 }
 
-/// The first line where `checked_in` and `fresh` differ, for the report.
-fn first_difference(checked_in: &str, fresh: &str) -> String {
-    let mut checked_in_lines = checked_in.lines();
-    let mut fresh_lines = fresh.lines();
-    for line in 1.. {
-        match (checked_in_lines.next(), fresh_lines.next()) {
-            (Some(a), Some(b)) if a == b => continue,
-            (None, None) => break,
-            (a, b) => {
-                return format!(
-                    "first difference at line {line}:\n    checked in: {}\n    codegen:    {}",
-                    a.unwrap_or("<end of file>"),
-                    b.unwrap_or("<end of file>")
-                )
-            }
-        }
-    }
-    "the files differ only in their final newline".to_owned()
+/// The unified diff from the checked-in `path` to what codegen makes.
+fn unified_diff(path: &str, checked_in: &str, fresh: &str) -> String {
+    similar::TextDiff::from_lines(checked_in, fresh)
+        .unified_diff()
+        .context_radius(3)
+        .header(&format!("{path} (checked in)"), &format!("{path} (codegen)"))
+        .to_string()
 }
 
 #[test]
@@ -46,11 +40,11 @@ fn checked_in_kernels_are_what_codegen_makes_of_the_checked_in_ir() {
         let path = dir.join(&file.file_name);
         match fs::read_to_string(&path) {
             Ok(checked_in) if checked_in == file.contents => {}
-            Ok(checked_in) => problems.push(format!(
-                "{GENERATED_DIR}/{} is stale: {}",
-                file.file_name,
-                first_difference(&checked_in, &file.contents)
-            )),
+            Ok(checked_in) => {
+                let path = format!("{GENERATED_DIR}/{}", file.file_name);
+                let diff = unified_diff(&path, &checked_in, &file.contents);
+                problems.push(format!("{path} is stale:\n{diff}"));
+            }
             Err(error) => problems.push(format!(
                 "{GENERATED_DIR}/{} is missing ({error})",
                 file.file_name
@@ -71,7 +65,7 @@ fn checked_in_kernels_are_what_codegen_makes_of_the_checked_in_ir() {
 
     assert!(
         problems.is_empty(),
-        "{}\nrun `scripts/regen` and commit the result",
+        "{}\nFix: run `scripts/regen` and commit the result",
         problems.join("\n")
     );
 }
@@ -94,4 +88,13 @@ fn codegen_produces_the_rigid_body_kernels_and_a_module_file() {
             "codegen did not produce {kernel}: {names:?}"
         );
     }
+}
+
+#[test]
+fn a_stale_file_shows_as_a_unified_diff() {
+    let diff = unified_diff("k.rs", "a\nb\nc\n", "a\nB\nc\n");
+    assert_eq!(
+        diff,
+        "--- k.rs (checked in)\n+++ k.rs (codegen)\n@@ -1,3 +1,3 @@\n a\n-b\n+B\n c\n"
+    );
 }
