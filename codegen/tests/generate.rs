@@ -145,9 +145,10 @@ fn fixture_kernel_shape() {
             "let w4 = b_gain * w1;",
             "let w5 = w3 - a_beta;",
             "let w6 = a_beta + b_gain;",
-            "y[0] = w5;",
-            "y[1] = w4;",
-            "y[2] = w6;",
+            // A labelled matrix not named `d<f>_d<x>`: its entries by label.
+            "y[0] = w5; // [first, left]",
+            "y[1] = w4; // [third, left]",
+            "y[2] = w6; // [second, right]",
         ]
     );
     assert_eq!(kernel.stats.ir_instructions, 15);
@@ -357,8 +358,8 @@ fn every_op_is_emitted_with_casadi_semantics() {
         "let w8 = x_x0.exp_m1();",
         "let (w9, w10) = x_x0.sin_cos();",
         "let w21 = x_x0.abs();",
-        "let w24 = if x_x0 < T::zero() {\n-T::one()\n} else if x_x0 > T::zero() {\nT::one()\n} else {\nx_x0\n};",
-        "let w25 = if x_x0 == T::zero() { T::one() } else { T::zero() };",
+        "let w24 = if x_x0 < T::zero() {\nT::literal(-1.0f64)\n} else if x_x0 > T::zero() {\nT::one()\n} else {\nx_x0\n};",
+        "let w25 = x_x0 == T::zero();",
         "let w26 = x_x0 + x_x1;",
         "let w30 = x_x0.powf(x_x1);",
         "let w31 = x_x0.powf(x_x1);",
@@ -368,13 +369,16 @@ fn every_op_is_emitted_with_casadi_semantics() {
         "let w35 = x_x0.max(x_x1);",
         "let w36 = x_x0 % x_x1;",
         "let w37 = x_x0.hypot(x_x1);",
-        "let w38 = if x_x0 < x_x1 { T::one() } else { T::zero() };",
-        "let w39 = if x_x0 <= x_x1 { T::one() } else { T::zero() };",
-        "let w40 = if x_x0 == x_x1 { T::one() } else { T::zero() };",
-        "let w41 = if x_x0 != x_x1 { T::one() } else { T::zero() };",
-        "let w42 = if x_x0 != T::zero() && x_x1 != T::zero() { T::one() } else { T::zero() };",
-        "let w43 = if x_x0 != T::zero() || x_x1 != T::zero() { T::one() } else { T::zero() };",
+        "let w38 = x_x0 < x_x1;",
+        "let w39 = x_x0 <= x_x1;",
+        "let w40 = x_x0 == x_x1;",
+        "let w41 = x_x0 != x_x1;",
+        "let w42 = x_x0 != T::zero() && x_x1 != T::zero();",
+        "let w43 = x_x0 != T::zero() || x_x1 != T::zero();",
         "let w44 = if x_x0 != T::zero() { x_x1 } else { T::zero() };",
+        // Conditions are `bool`; stored as numbers, they convert explicitly.
+        "y[25] = if w25 { T::one() } else { T::zero() };",
+        "y[38] = if w38 { T::one() } else { T::zero() };",
     ] {
         assert!(body.contains(expected), "missing {expected:?} in\n{body}");
     }

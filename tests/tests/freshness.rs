@@ -26,7 +26,10 @@ fn unified_diff(path: &str, checked_in: &str, fresh: &str) -> String {
     similar::TextDiff::from_lines(checked_in, fresh)
         .unified_diff()
         .context_radius(3)
-        .header(&format!("{path} (checked in)"), &format!("{path} (codegen)"))
+        .header(
+            &format!("{path} (checked in)"),
+            &format!("{path} (codegen)"),
+        )
         .to_string()
 }
 

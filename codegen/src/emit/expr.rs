@@ -1,27 +1,111 @@
-//! The Rust expression of each op, with CasADi's meaning.
+//! The Rust expression of each op, with CasADi's meaning: the one table from
+//! ops to Rust (`op.rs` has their meaning as `f64` arithmetic).
 //!
-//! Operands are always atoms (a local name or a `T::literal(..)` call), so no
-//! expression here needs parentheses around its operands. Relational and
-//! logical ops yield `T::one()` or `T::zero()`, as CasADi's yield 1 or 0.
-//! Truth follows C: a value is true when it is not zero, so NaN is true.
+//! Operands are always atoms (a local name, `T::one()`, `T::literal(..)`),
+//! so no expression here needs parentheses around its operands. Relational
+//! and logical ops yield `bool`, where CasADi's yield 1 or 0: an
+//! [`Operand`] knows which it holds, a condition reads a `bool` as it is and
+//! a number as `x != 0` (truth follows C, so NaN is true), and a number
+//! reads a `bool` through an explicit `if b { T::one() } else { T::zero() }`.
 
 use proc_macro2::TokenStream;
 use quote::quote;
 
+use super::literal;
 use crate::op::{BinaryOp, UnaryOp};
 
+/// A value as an expression reads it: an atom, and whether it is a `bool`.
+#[derive(Clone, Debug)]
+pub(crate) struct Operand {
+    atom: TokenStream,
+    is_bool: bool,
+}
+
+impl Operand {
+    /// A `T` value.
+    pub(crate) fn number(atom: TokenStream) -> Self {
+        Operand {
+            atom,
+            is_bool: false,
+        }
+    }
+
+    /// A `bool` value.
+    pub(crate) fn truth(atom: TokenStream) -> Self {
+        Operand {
+            atom,
+            is_bool: true,
+        }
+    }
+
+    /// The value as a `T` expression on its own (a `let`, a store, the tail
+    /// of a block).
+    pub(crate) fn value(&self) -> TokenStream {
+        let atom = &self.atom;
+        if self.is_bool {
+            let (one, zero) = (literal::one(), literal::zero());
+            quote!(if #atom { #one } else { #zero })
+        } else {
+            atom.clone()
+        }
+    }
+
+    /// The value as an operand of a `T` operation: an atom.
+    fn number_atom(&self) -> TokenStream {
+        if self.is_bool {
+            let value = self.value();
+            quote!((#value))
+        } else {
+            self.atom.clone()
+        }
+    }
+
+    /// The value as a condition: C's truth (`x != 0`) of a number.
+    pub(crate) fn condition(&self) -> TokenStream {
+        let atom = &self.atom;
+        if self.is_bool {
+            atom.clone()
+        } else {
+            let zero = literal::zero();
+            quote!(#atom != #zero)
+        }
+    }
+}
+
+/// Whether `op` yields a `bool` in the emitted code.
+pub(crate) fn unary_is_bool(op: UnaryOp) -> bool {
+    op == UnaryOp::Not
+}
+
+/// Whether `op` yields a `bool` in the emitted code.
+pub(crate) fn binary_is_bool(op: BinaryOp) -> bool {
+    use BinaryOp::*;
+    matches!(op, Lt | Le | Eq | Ne | And | Or)
+}
+
 /// `op(a)`.
-pub(crate) fn unary(op: UnaryOp, a: &TokenStream) -> TokenStream {
+pub(crate) fn unary(op: UnaryOp, a: &Operand) -> TokenStream {
+    if op == UnaryOp::Not {
+        return if a.is_bool {
+            let a = &a.atom;
+            quote!(!#a)
+        } else {
+            let (a, zero) = (&a.atom, literal::zero());
+            quote!(#a == #zero)
+        };
+    }
+    let a = a.number_atom();
     let method = |name: &str| {
         let name = proc_macro2::Ident::new(name, proc_macro2::Span::call_site());
         quote!(#a.#name())
     };
+    let (one, zero) = (literal::one(), literal::zero());
     match op {
         UnaryOp::Neg => quote!(-#a),
         // CasADi prints `2.*x`; `x + x` is the same value, exactly.
         UnaryOp::Twice => quote!(#a + #a),
         UnaryOp::Sq => quote!(#a * #a),
-        UnaryOp::Inv => quote!(T::one() / #a),
+        UnaryOp::Inv => quote!(#one / #a),
         UnaryOp::Sqrt => method("sqrt"),
         UnaryOp::Exp => method("exp"),
         UnaryOp::Log => method("ln"),
@@ -43,16 +127,34 @@ pub(crate) fn unary(op: UnaryOp, a: &TokenStream) -> TokenStream {
         UnaryOp::Floor => method("floor"),
         UnaryOp::Ceil => method("ceil"),
         // `x<0?-1:x>0?1:x`: keeps ±0 and NaN.
-        UnaryOp::Sign => quote! {
-            if #a < T::zero() { -T::one() } else if #a > T::zero() { T::one() } else { #a }
-        },
-        UnaryOp::Not => quote!(if #a == T::zero() { T::one() } else { T::zero() }),
+        UnaryOp::Sign => {
+            let minus_one = literal::constant(crate::ir::Constant::from_f64(-1.0));
+            quote! {
+                if #a < #zero { #minus_one } else if #a > #zero { #one } else { #a }
+            }
+        }
+        UnaryOp::Not => unreachable!("handled above"),
     }
 }
 
 /// `op(a, b)`.
-pub(crate) fn binary(op: BinaryOp, a: &TokenStream, b: &TokenStream) -> TokenStream {
-    let truth = |condition: TokenStream| quote!(if #condition { T::one() } else { T::zero() });
+pub(crate) fn binary(op: BinaryOp, a: &Operand, b: &Operand) -> TokenStream {
+    match op {
+        BinaryOp::And => {
+            let (a, b) = (a.condition(), b.condition());
+            return quote!(#a && #b);
+        }
+        BinaryOp::Or => {
+            let (a, b) = (a.condition(), b.condition());
+            return quote!(#a || #b);
+        }
+        BinaryOp::IfElseZero => {
+            let (c, y, zero) = (a.condition(), b.value(), literal::zero());
+            return quote!(if #c { #y } else { #zero });
+        }
+        _ => {}
+    }
+    let (a, b) = (a.number_atom(), b.number_atom());
     match op {
         BinaryOp::Add => quote!(#a + #b),
         BinaryOp::Sub => quote!(#a - #b),
@@ -66,13 +168,11 @@ pub(crate) fn binary(op: BinaryOp, a: &TokenStream, b: &TokenStream) -> TokenStr
         // Rust's `%` on floats is C's `fmod`.
         BinaryOp::Fmod => quote!(#a % #b),
         BinaryOp::Hypot => quote!(#a.hypot(#b)),
-        BinaryOp::Lt => truth(quote!(#a < #b)),
-        BinaryOp::Le => truth(quote!(#a <= #b)),
-        BinaryOp::Eq => truth(quote!(#a == #b)),
-        BinaryOp::Ne => truth(quote!(#a != #b)),
-        BinaryOp::And => truth(quote!(#a != T::zero() && #b != T::zero())),
-        BinaryOp::Or => truth(quote!(#a != T::zero() || #b != T::zero())),
-        BinaryOp::IfElseZero => quote!(if #a != T::zero() { #b } else { T::zero() }),
+        BinaryOp::Lt => quote!(#a < #b),
+        BinaryOp::Le => quote!(#a <= #b),
+        BinaryOp::Eq => quote!(#a == #b),
+        BinaryOp::Ne => quote!(#a != #b),
+        BinaryOp::And | BinaryOp::Or | BinaryOp::IfElseZero => unreachable!("handled above"),
     }
 }
 
@@ -80,23 +180,34 @@ pub(crate) fn binary(op: BinaryOp, a: &TokenStream, b: &TokenStream) -> TokenStr
 mod tests {
     use super::*;
 
-    /// Every expression must parse as a Rust expression.
+    fn number(tokens: TokenStream) -> Operand {
+        Operand::number(tokens)
+    }
+
+    /// Every expression must parse as a Rust expression, whatever its
+    /// operands hold.
     #[test]
     fn every_op_is_an_expression() {
-        let (a, b) = (quote!(w1), quote!(T::literal(-2.0f64)));
-        for &op in UnaryOp::ALL {
-            syn::parse2::<syn::Expr>(unary(op, &a)).unwrap();
-            syn::parse2::<syn::Expr>(unary(op, &b)).unwrap();
-        }
-        for &op in BinaryOp::ALL {
-            syn::parse2::<syn::Expr>(binary(op, &a, &b)).unwrap();
-            syn::parse2::<syn::Expr>(binary(op, &b, &a)).unwrap();
+        let operands = [
+            number(quote!(w1)),
+            number(quote!(T::literal(-2.0f64))),
+            Operand::truth(quote!(w2)),
+        ];
+        for a in &operands {
+            for &op in UnaryOp::ALL {
+                syn::parse2::<syn::Expr>(unary(op, a)).unwrap();
+            }
+            for b in &operands {
+                for &op in BinaryOp::ALL {
+                    syn::parse2::<syn::Expr>(binary(op, a, b)).unwrap();
+                }
+            }
         }
     }
 
     #[test]
     fn casadi_forms() {
-        let (a, b) = (quote!(a), quote!(b));
+        let (a, b) = (number(quote!(a)), number(quote!(b)));
         assert_eq!(unary(UnaryOp::Twice, &a).to_string(), "a + a");
         assert_eq!(unary(UnaryOp::Inv, &a).to_string(), "T :: one () / a");
         assert_eq!(unary(UnaryOp::Log, &a).to_string(), "a . ln ()");
@@ -105,6 +216,32 @@ mod tests {
         assert_eq!(
             binary(BinaryOp::IfElseZero, &a, &b).to_string(),
             "if a != T :: zero () { b } else { T :: zero () }"
+        );
+    }
+
+    #[test]
+    fn conditions_are_bool() {
+        let (a, b) = (number(quote!(a)), number(quote!(b)));
+        let c = Operand::truth(quote!(c));
+        assert_eq!(binary(BinaryOp::Lt, &a, &b).to_string(), "a < b");
+        assert_eq!(unary(UnaryOp::Not, &c).to_string(), "! c");
+        assert_eq!(unary(UnaryOp::Not, &a).to_string(), "a == T :: zero ()");
+        assert_eq!(
+            binary(BinaryOp::And, &c, &a).to_string(),
+            "c && a != T :: zero ()"
+        );
+        assert_eq!(
+            binary(BinaryOp::IfElseZero, &c, &b).to_string(),
+            "if c { b } else { T :: zero () }"
+        );
+        // A truth used as a number converts explicitly.
+        assert_eq!(
+            binary(BinaryOp::Mul, &c, &b).to_string(),
+            "(if c { T :: one () } else { T :: zero () }) * b"
+        );
+        assert_eq!(
+            binary(BinaryOp::IfElseZero, &a, &c).to_string(),
+            "if a != T :: zero () { if c { T :: one () } else { T :: zero () } } else { T :: zero () }"
         );
     }
 }

@@ -9,6 +9,7 @@
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote, ToTokens};
 
+use super::expr::Operand;
 use super::names::LocalNames;
 use super::{docs, expr, format_sections, kernel_header, literal};
 use std::collections::BTreeMap;
@@ -44,10 +45,13 @@ pub(crate) fn kernel_source(
     let layout = Layout::new(graph, &schedule);
     let order = layout.order();
     let names = LocalNames::assign(ir, graph, &order);
-    let local = |value: ValueId| -> TokenStream {
-        match graph.node(value) {
-            Node::Const(constant) => literal::constant(*constant),
-            _ => ident(names.get(value).unwrap_or("_")).into_token_stream(),
+    let local = |value: ValueId| -> Operand {
+        let atom = || ident(names.get(value).unwrap_or("_")).into_token_stream();
+        match *graph.node(value) {
+            Node::Const(constant) => Operand::number(literal::constant(constant)),
+            Node::Unary(op, _) if expr::unary_is_bool(op) => Operand::truth(atom()),
+            Node::Binary(op, ..) if expr::binary_is_bool(op) => Operand::truth(atom()),
+            _ => Operand::number(atom()),
         }
     };
 
@@ -66,9 +70,9 @@ pub(crate) fn kernel_source(
             Node::Binary(BinaryOp::IfElseZero, c, y) if schedule.owns_branch(value) => {
                 // A real branch: `y` and everything only it needs are
                 // computed only when `c != 0` (emit/schedule.rs).
-                let (c, y) = (local(c), local(y));
+                let (c, y, zero) = (local(c).condition(), local(y).value(), literal::zero());
                 let inner = inner.unwrap_or_default();
-                quote!(let #name = if #c != T::zero() { #(#inner)* #y } else { T::zero() };)
+                quote!(let #name = if #c { #(#inner)* #y } else { #zero };)
             }
             Node::Binary(op, a, b) => {
                 let expression = expr::binary(op, &local(a), &local(b));
@@ -76,7 +80,7 @@ pub(crate) fn kernel_source(
             }
             Node::SinCos(a) => {
                 let (sin, cos) = pair_names(graph, &names, value);
-                let a = local(a);
+                let a = local(a).value();
                 quote!(let (#sin, #cos) = #a.sin_cos();)
             }
             Node::Const(_) | Node::SinCosPart(..) => return None,
@@ -87,7 +91,7 @@ pub(crate) fn kernel_source(
         let output_name = ident(&output.name);
         for (nz, &value) in values.iter().enumerate() {
             let nz = Literal::usize_unsuffixed(nz);
-            let value = local(value);
+            let value = local(value).value();
             statements.push(quote!(#output_name[#nz] = #value;));
         }
     }
@@ -149,7 +153,101 @@ pub(crate) fn kernel_source(
         }
     });
     let header = kernel_header(ir_file, ir_sha256, &options.regen_command);
-    Ok(header + &format_sections(&sections, ir_file)?)
+    let source = label_jacobian_stores(ir, &format_sections(&sections, ir_file)?, ir_file)?;
+    Ok(header + &source)
+}
+
+/// What an entry of `output` is, for the comment on its store, when
+/// `output` is a Jacobian: a matrix whose rows and columns are labelled.
+/// derive names the Jacobian of `f` with respect to the input `x` `df_dx`
+/// (`dxdot_dx`, `dr_dz`); its rows are labelled as `f`'s, its columns as
+/// `x`'s, so entry (`u`, `w`) of `dxdot_dx` is `∂xdot[u]/∂x[w]`. Any other
+/// labelled matrix gets `[row, column]`.
+fn entry_labels(ir: &Ir, output: &Argument) -> Option<Vec<String>> {
+    if output.sparsity.ncol < 2 || output.row_labels.is_empty() || output.col_labels.is_empty() {
+        return None;
+    }
+    let of_and_wrt = output
+        .name
+        .strip_prefix('d')
+        .and_then(|rest| rest.rsplit_once("_d"))
+        .filter(|(of, wrt)| !of.is_empty() && ir.inputs.iter().any(|input| input.name == *wrt));
+    let labels = output
+        .sparsity
+        .entries()
+        .map(|(row, column)| {
+            fn label(labels: &[String], index: u64) -> &str {
+                usize::try_from(index)
+                    .ok()
+                    .and_then(|index| labels.get(index))
+                    .map_or("?", String::as_str)
+            }
+            let (row, column) = (
+                label(&output.row_labels, row),
+                label(&output.col_labels, column),
+            );
+            match of_and_wrt {
+                Some((of, wrt)) => format!("∂{of}[{row}]/∂{wrt}[{column}]"),
+                None => format!("[{row}, {column}]"),
+            }
+        })
+        .collect();
+    Some(labels)
+}
+
+/// `source` with a trailing comment on every store into a Jacobian output
+/// saying which entry it fills (see [`entry_labels`]). prettyplease prints
+/// no comments, so they are added to its text: each store is one line,
+/// `<output>[<nz>] = <atom>;`, and no other line of the body starts with an
+/// output's name.
+fn label_jacobian_stores(ir: &Ir, source: &str, ir_file: &str) -> Result<String, CodegenError> {
+    let labelled: Vec<(&str, Vec<String>)> = ir
+        .outputs
+        .iter()
+        .filter_map(|output| Some((output.name.as_str(), entry_labels(ir, output)?)))
+        .collect();
+    if labelled.is_empty() {
+        return Ok(source.to_owned());
+    }
+    let mut annotated = 0;
+    let mut text = String::with_capacity(source.len() + source.len() / 4);
+    for line in source.lines() {
+        text.push_str(line);
+        let store = line.trim_start();
+        for (name, labels) in &labelled {
+            let Some(rest) = store
+                .strip_prefix(name)
+                .and_then(|rest| rest.strip_prefix('['))
+            else {
+                continue;
+            };
+            let Some((nz, assignment)) = rest.split_once(']') else {
+                continue;
+            };
+            if let (Ok(nz), true) = (
+                nz.parse::<usize>(),
+                assignment.starts_with(" = ") && assignment.ends_with(';'),
+            ) {
+                if let Some(label) = labels.get(nz) {
+                    text.push_str(" // ");
+                    text.push_str(label);
+                    annotated += 1;
+                }
+            }
+        }
+        text.push('\n');
+    }
+    let expected: usize = labelled.iter().map(|(_, labels)| labels.len()).sum();
+    if annotated != expected {
+        return Err(CodegenError::internal(
+            ir_file,
+            format!("labelled {annotated} of the {expected} Jacobian stores"),
+        ));
+    }
+    syn::parse_file(&text).map_err(|error| {
+        CodegenError::internal(ir_file, format!("labelled code does not parse: {error}"))
+    })?;
+    Ok(text)
 }
 
 /// The blocks of the kernel body and what each holds, in emission order:
@@ -372,6 +470,32 @@ mod tests {
         graph.outputs = vec![vec![neg, a0, a1]];
         let schedule = schedule::build(&graph);
         assert_eq!(Layout::new(&graph, &schedule).order(), [a0, a1, b, neg]);
+    }
+
+    #[test]
+    fn jacobian_entries_are_named_by_what_they_differentiate() {
+        let json = r#"{"format": "flightgen-ir", "format_version": 1, "name": "k", "doc": "",
+            "inputs": [{"name": "x", "nrow": 2, "ncol": 1, "colind": [0, 2], "row": [0, 1],
+                        "row_labels": ["u", "w"]}],
+            "outputs": [{"name": "df_dx", "nrow": 2, "ncol": 2, "colind": [0, 1, 3], "row": [1, 0, 1],
+                         "row_labels": ["a", "b"], "col_labels": ["u", "w"]},
+                        {"name": "dg_dy", "nrow": 1, "ncol": 2, "colind": [0, 1, 2], "row": [0, 0],
+                         "row_labels": ["c"], "col_labels": ["u", "w"]},
+                        {"name": "df", "nrow": 2, "ncol": 1, "colind": [0, 2], "row": [0, 1],
+                         "row_labels": ["a", "b"]}],
+            "n_slots": 0, "instructions": []}"#;
+        let ir = crate::ir::decode(json, "k.json").unwrap();
+        assert_eq!(
+            entry_labels(&ir, &ir.outputs[0]).unwrap(),
+            ["∂f[b]/∂x[u]", "∂f[a]/∂x[w]", "∂f[b]/∂x[w]"]
+        );
+        // `y` is not an input: the entries are named by their labels only.
+        assert_eq!(
+            entry_labels(&ir, &ir.outputs[1]).unwrap(),
+            ["[c, u]", "[c, w]"]
+        );
+        // A column vector is not a Jacobian.
+        assert_eq!(entry_labels(&ir, &ir.outputs[2]), None);
     }
 
     #[test]

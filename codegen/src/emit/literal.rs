@@ -1,4 +1,6 @@
-//! Constants as Rust tokens: `T::literal(1.5f64)`.
+//! Constants as Rust tokens: `T::literal(1.5f64)`, and `T::one()` and
+//! `T::zero()` for 1 and +0, so each constant has one spelling whether the
+//! IR or the emitter brings it in.
 //!
 //! Finite constants are written as the shortest decimal that round-trips
 //! (Rust's float formatting), plain for moderate magnitudes and in exponent
@@ -14,10 +16,26 @@ use quote::quote;
 
 use crate::ir::Constant;
 
+/// `T::one()`.
+pub(crate) fn one() -> TokenStream {
+    quote!(T::one())
+}
+
+/// `T::zero()`: +0.
+pub(crate) fn zero() -> TokenStream {
+    quote!(T::zero())
+}
+
 /// The expression for `constant` in a kernel generic over `T: Real`.
 pub(crate) fn constant(constant: Constant) -> TokenStream {
     let value = constant.value();
     let is_minus_zero = value == 0.0 && value.is_sign_negative();
+    if constant.bits() == 1f64.to_bits() {
+        return one();
+    }
+    if constant.bits() == 0f64.to_bits() {
+        return zero();
+    }
     if value.is_finite() && !is_minus_zero {
         if let Some(magnitude) = decimal(value.abs()) {
             return if value < 0.0 {
@@ -74,7 +92,7 @@ mod tests {
         assert_eq!(text(1.5), "T :: literal (1.5f64)");
         assert_eq!(text(-1.5), "T :: literal (- 1.5f64)");
         assert_eq!(text(2.0), "T :: literal (2.0f64)");
-        assert_eq!(text(0.0), "T :: literal (0.0f64)");
+        assert_eq!(text(-1.0), "T :: literal (- 1.0f64)");
         assert_eq!(text(0.1), "T :: literal (0.1f64)");
         assert_eq!(text(9.80665), "T :: literal (9.80665f64)");
         assert_eq!(text(1e-5), "T :: literal (0.00001f64)");
@@ -87,6 +105,14 @@ mod tests {
             text(std::f64::consts::PI),
             "T :: literal (3.141592653589793f64)"
         );
+    }
+
+    #[test]
+    fn one_and_zero_have_one_spelling() {
+        assert_eq!(text(1.0), "T :: one ()");
+        assert_eq!(text(0.0), "T :: zero ()");
+        assert_eq!(one().to_string(), "T :: one ()");
+        assert_eq!(zero().to_string(), "T :: zero ()");
     }
 
     #[test]

@@ -442,30 +442,26 @@ pub fn aircraft_air_data<T: crate::Real>(
     let w13 = T::one() / w12;
     let w14 = w11 * w13;
     let w15 = -w14;
-    let w16 = if w15 < T::literal(11000.0f64) { T::one() } else { T::zero() };
+    let w16 = w15 < T::literal(11000.0f64);
     let w17 = w14 * T::literal(-0.0065f64);
     let w18 = T::literal(288.15f64) - w17;
-    let w19 = if w16 != T::zero() { w18 } else { T::zero() };
-    let w20 = if w16 == T::zero() { T::one() } else { T::zero() };
-    let w21 = if w15 < T::literal(20000.0f64) { T::one() } else { T::zero() };
-    let w22 = if w21 != T::zero() {
-        T::literal(216.64999999999998f64)
-    } else {
-        T::zero()
-    };
-    let w23 = if w21 == T::zero() { T::one() } else { T::zero() };
+    let w19 = if w16 { w18 } else { T::zero() };
+    let w20 = !w16;
+    let w21 = w15 < T::literal(20000.0f64);
+    let w22 = if w21 { T::literal(216.64999999999998f64) } else { T::zero() };
+    let w23 = !w21;
     let w24 = w14 + T::literal(20000.0f64);
     let w25 = w24 * T::literal(0.001f64);
     let w26 = T::literal(216.64999999999998f64) - w25;
-    let w27 = if w23 != T::zero() { w26 } else { T::zero() };
+    let w27 = if w23 { w26 } else { T::zero() };
     let w28 = w22 + w27;
-    let w29 = if w20 != T::zero() { w28 } else { T::zero() };
+    let w29 = if w20 { w28 } else { T::zero() };
     let w30 = w19 + w29;
     let w31 = w30 * T::literal(401.874018f64);
     let w32 = w31.sqrt();
     let w33 = T::one() / w32;
     let w34 = w5 * w33;
-    let w35 = if w16 != T::zero() {
+    let w35 = if w16 {
         let w36 = w18 / T::literal(288.15f64);
         let w37 = w36.powf(T::literal(5.255879812716677f64));
         let w38 = w37 * T::literal(101325.0f64);
@@ -473,8 +469,8 @@ pub fn aircraft_air_data<T: crate::Real>(
     } else {
         T::zero()
     };
-    let w39 = if w20 != T::zero() {
-        let w40 = if w21 != T::zero() {
+    let w39 = if w20 {
+        let w40 = if w21 {
             let w41 = w14 + T::literal(11000.0f64);
             let w42 = w41 * T::literal(-9.80665f64);
             let w43 = w42 / T::literal(62190.00428549999f64);
@@ -485,7 +481,7 @@ pub fn aircraft_air_data<T: crate::Real>(
         } else {
             T::zero()
         };
-        let w47 = if w23 != T::zero() {
+        let w47 = if w23 {
             let w48 = w26 / T::literal(216.64999999999998f64);
             let w49 = w48.powf(T::literal(-34.1632187826584f64));
             let w50 = w49 * T::literal(5474.877424281044f64);
@@ -529,7 +525,7 @@ pub fn aircraft_air_data<T: crate::Real>(
     let w80 = w69 * w79;
     let w81 = T::one() / p_mass;
     let w82 = w80 * w81;
-    let w83 = w82 + T::literal(1.0f64);
+    let w83 = w82 + T::one();
     let w84 = x_phi.cos();
     let (w85, w86) = x_theta.sin_cos();
     let w87 = w84 * w86;
@@ -580,7 +576,7 @@ pub fn aircraft_air_data<T: crate::Real>(
     let w132 = w74 * w131;
     let w133 = w69 * w132;
     let w134 = w81 * w133;
-    let w135 = w134 + T::literal(1.0f64);
+    let w135 = w134 + T::one();
     let w136 = w83 * w135;
     let w137 = w73 * w131;
     let w138 = w69 * w137;

@@ -359,10 +359,10 @@ pub fn aircraft_dxdot_du<T: crate::Real>(
     let w2 = T::one() / w1;
     let w3 = w0 * w2;
     let w4 = -w3;
-    let w5 = if w4 < T::literal(11000.0f64) { T::one() } else { T::zero() };
+    let w5 = w4 < T::literal(11000.0f64);
     let w6 = w3 * T::literal(-0.0065f64);
     let w7 = T::literal(288.15f64) - w6;
-    let w8 = if w5 != T::zero() {
+    let w8 = if w5 {
         let w9 = w7 / T::literal(288.15f64);
         let w10 = w9.powf(T::literal(5.255879812716677f64));
         let w11 = w10 * T::literal(101325.0f64);
@@ -370,14 +370,14 @@ pub fn aircraft_dxdot_du<T: crate::Real>(
     } else {
         T::zero()
     };
-    let w12 = if w5 == T::zero() { T::one() } else { T::zero() };
-    let w13 = if w4 < T::literal(20000.0f64) { T::one() } else { T::zero() };
-    let w14 = if w13 == T::zero() { T::one() } else { T::zero() };
+    let w12 = !w5;
+    let w13 = w4 < T::literal(20000.0f64);
+    let w14 = !w13;
     let w15 = w3 + T::literal(20000.0f64);
     let w16 = w15 * T::literal(0.001f64);
     let w17 = T::literal(216.64999999999998f64) - w16;
-    let w18 = if w12 != T::zero() {
-        let w19 = if w13 != T::zero() {
+    let w18 = if w12 {
+        let w19 = if w13 {
             let w20 = w3 + T::literal(11000.0f64);
             let w21 = w20 * T::literal(-9.80665f64);
             let w22 = w21 / T::literal(62190.00428549999f64);
@@ -388,7 +388,7 @@ pub fn aircraft_dxdot_du<T: crate::Real>(
         } else {
             T::zero()
         };
-        let w26 = if w14 != T::zero() {
+        let w26 = if w14 {
             let w27 = w17 / T::literal(216.64999999999998f64);
             let w28 = w27.powf(T::literal(-34.1632187826584f64));
             let w29 = w28 * T::literal(5474.877424281044f64);
@@ -402,15 +402,11 @@ pub fn aircraft_dxdot_du<T: crate::Real>(
         T::zero()
     };
     let w31 = w8 + w18;
-    let w32 = if w5 != T::zero() { w7 } else { T::zero() };
-    let w33 = if w13 != T::zero() {
-        T::literal(216.64999999999998f64)
-    } else {
-        T::zero()
-    };
-    let w34 = if w14 != T::zero() { w17 } else { T::zero() };
+    let w32 = if w5 { w7 } else { T::zero() };
+    let w33 = if w13 { T::literal(216.64999999999998f64) } else { T::zero() };
+    let w34 = if w14 { w17 } else { T::zero() };
     let w35 = w33 + w34;
-    let w36 = if w12 != T::zero() { w35 } else { T::zero() };
+    let w36 = if w12 { w35 } else { T::zero() };
     let w37 = w32 + w36;
     let w38 = w37 * T::literal(287.05287f64);
     let w39 = T::one() / w38;
@@ -440,7 +436,7 @@ pub fn aircraft_dxdot_du<T: crate::Real>(
     let w63 = w48 * w62;
     let w64 = T::one() / p_mass;
     let w65 = w63 * w64;
-    let w66 = w65 + T::literal(1.0f64);
+    let w66 = w65 + T::one();
     let w67 = w52 * p_c_lift_de;
     let w68 = w48 * w67;
     let w69 = w64 * w68;
@@ -459,7 +455,7 @@ pub fn aircraft_dxdot_du<T: crate::Real>(
     let w82 = w52 * w81;
     let w83 = w48 * w82;
     let w84 = w64 * w83;
-    let w85 = w84 + T::literal(1.0f64);
+    let w85 = w84 + T::one();
     let w86 = w66 * w85;
     let w87 = w53 * w81;
     let w88 = w48 * w87;
@@ -542,16 +538,16 @@ pub fn aircraft_dxdot_du<T: crate::Real>(
     let w165 = w152 * p_thrust_z_offset;
     let w166 = w164 + w165;
     let w167 = w107 * w166;
-    dxdot_du[0] = w93;
-    dxdot_du[1] = w97;
-    dxdot_du[2] = w108;
-    dxdot_du[3] = w110;
-    dxdot_du[4] = w127;
-    dxdot_du[5] = w131;
-    dxdot_du[6] = w133;
-    dxdot_du[7] = w145;
-    dxdot_du[8] = w149;
-    dxdot_du[9] = w155;
-    dxdot_du[10] = w157;
-    dxdot_du[11] = w167;
+    dxdot_du[0] = w93; // ∂xdot[u]/∂u[de]
+    dxdot_du[1] = w97; // ∂xdot[w]/∂u[de]
+    dxdot_du[2] = w108; // ∂xdot[q]/∂u[de]
+    dxdot_du[3] = w110; // ∂xdot[v]/∂u[da]
+    dxdot_du[4] = w127; // ∂xdot[p]/∂u[da]
+    dxdot_du[5] = w131; // ∂xdot[r]/∂u[da]
+    dxdot_du[6] = w133; // ∂xdot[v]/∂u[dr]
+    dxdot_du[7] = w145; // ∂xdot[p]/∂u[dr]
+    dxdot_du[8] = w149; // ∂xdot[r]/∂u[dr]
+    dxdot_du[9] = w155; // ∂xdot[u]/∂u[dt]
+    dxdot_du[10] = w157; // ∂xdot[w]/∂u[dt]
+    dxdot_du[11] = w167; // ∂xdot[q]/∂u[dt]
 }

@@ -476,33 +476,33 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     let w2 = T::one() / w1;
     let w3 = w0 * w2;
     let w4 = -w3;
-    let w5 = if w4 < T::literal(11000.0f64) { T::one() } else { T::zero() };
+    let w5 = w4 < T::literal(11000.0f64);
     let w6 = w3 * T::literal(-0.0065f64);
     let w7 = T::literal(288.15f64) - w6;
     let w8 = w7 / T::literal(288.15f64);
-    let w9 = if w5 != T::zero() {
+    let w9 = if w5 {
         let w10 = w8.powf(T::literal(5.255879812716677f64));
         let w11 = w10 * T::literal(101325.0f64);
         w11
     } else {
         T::zero()
     };
-    let w12 = if w5 == T::zero() { T::one() } else { T::zero() };
-    let w13 = if w4 < T::literal(20000.0f64) { T::one() } else { T::zero() };
+    let w12 = !w5;
+    let w13 = w4 < T::literal(20000.0f64);
     let w14 = w3 + T::literal(11000.0f64);
     let w15 = w14 * T::literal(-9.80665f64);
     let w16 = w15 / T::literal(62190.00428549999f64);
     let w17 = -w16;
     let w18 = w17.exp();
-    let w19 = if w13 == T::zero() { T::one() } else { T::zero() };
+    let w19 = !w13;
     let w20 = w3 + T::literal(20000.0f64);
     let w21 = w20 * T::literal(0.001f64);
     let w22 = T::literal(216.64999999999998f64) - w21;
     let w23 = w22 / T::literal(216.64999999999998f64);
-    let w24 = if w12 != T::zero() {
+    let w24 = if w12 {
         let w25 = w18 * T::literal(22632.040095007793f64);
-        let w26 = if w13 != T::zero() { w25 } else { T::zero() };
-        let w27 = if w19 != T::zero() {
+        let w26 = if w13 { w25 } else { T::zero() };
+        let w27 = if w19 {
             let w28 = w23.powf(T::literal(-34.1632187826584f64));
             let w29 = w28 * T::literal(5474.877424281044f64);
             w29
@@ -515,15 +515,11 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
         T::zero()
     };
     let w31 = w9 + w24;
-    let w32 = if w5 != T::zero() { w7 } else { T::zero() };
-    let w33 = if w13 != T::zero() {
-        T::literal(216.64999999999998f64)
-    } else {
-        T::zero()
-    };
-    let w34 = if w19 != T::zero() { w22 } else { T::zero() };
+    let w32 = if w5 { w7 } else { T::zero() };
+    let w33 = if w13 { T::literal(216.64999999999998f64) } else { T::zero() };
+    let w34 = if w19 { w22 } else { T::zero() };
     let w35 = w33 + w34;
-    let w36 = if w12 != T::zero() { w35 } else { T::zero() };
+    let w36 = if w12 { w35 } else { T::zero() };
     let w37 = w32 + w36;
     let w38 = w37 * T::literal(287.05287f64);
     let w39 = T::one() / w38;
@@ -616,7 +612,7 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     let w127 = w97 * w126;
     let w128 = w48 * w102;
     let w129 = w88 * w128;
-    let w130 = w129 + T::literal(1.0f64);
+    let w130 = w129 + T::one();
     let w131 = w81 * w105;
     let w132 = w55 * w116;
     let w133 = p_c_lift_mach * w132;
@@ -687,7 +683,7 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     let w199 = w71 * w198;
     let w200 = w48 * w199;
     let w201 = w88 * w200;
-    let w202 = w201 + T::literal(1.0f64);
+    let w202 = w201 + T::one();
     let w203 = w130 * w202;
     let w204 = w72 * w198;
     let w205 = w48 * w204;
@@ -763,7 +759,7 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     let w275 = w115 * w245;
     let w276 = w116 * w275;
     let w277 = w245 * w245;
-    let w278 = T::literal(1.0f64) - w277;
+    let w278 = T::one() - w277;
     let w279 = w278.sqrt();
     let w280 = T::one() / w279;
     let w281 = w276 * w280;
@@ -1515,7 +1511,7 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     let w1028 = w2 * T::literal(6356766.0f64);
     let w1029 = w2 * w3;
     let w1030 = w1028 + w1029;
-    let w1031 = if w5 != T::zero() {
+    let w1031 = if w5 {
         let w1032 = w8.powf(T::literal(4.255879812716677f64));
         let w1033 = w1032 * T::literal(5.255879812716677f64);
         let w1034 = w1030 * T::literal(-0.000022557695644629534f64);
@@ -1526,13 +1522,13 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     } else {
         T::zero()
     };
-    let w1038 = if w12 != T::zero() {
+    let w1038 = if w12 {
         let w1039 = w1030 * T::literal(-0.00015768852426798247f64);
         let w1040 = w18 * w1039;
         let w1041 = w1040 * T::literal(22632.040095007793f64);
         let w1042 = -w1041;
-        let w1043 = if w13 != T::zero() { w1042 } else { T::zero() };
-        let w1044 = if w19 != T::zero() {
+        let w1043 = if w13 { w1042 } else { T::zero() };
+        let w1044 = if w19 {
             let w1045 = w23.powf(T::literal(-35.1632187826584f64));
             let w1046 = w1045 * T::literal(-34.1632187826584f64);
             let w1047 = w1030 * T::literal(4.615739672282484e-6f64);
@@ -1553,11 +1549,11 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     let w1054 = w39 * w40;
     let w1055 = w1030 * T::literal(-0.0065f64);
     let w1056 = -w1055;
-    let w1057 = if w5 != T::zero() { w1056 } else { T::zero() };
+    let w1057 = if w5 { w1056 } else { T::zero() };
     let w1058 = w1030 * T::literal(0.001f64);
     let w1059 = -w1058;
-    let w1060 = if w19 != T::zero() { w1059 } else { T::zero() };
-    let w1061 = if w12 != T::zero() { w1060 } else { T::zero() };
+    let w1060 = if w19 { w1059 } else { T::zero() };
+    let w1061 = if w12 { w1060 } else { T::zero() };
     let w1062 = w1057 + w1061;
     let w1063 = w1062 * T::literal(287.05287f64);
     let w1064 = w1054 * w1063;
@@ -1585,7 +1581,7 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     let w1086 = w1084 - w1085;
     let w1087 = w48 * w1086;
     let w1088 = w1072 + w1087;
-    let w1089 = p_thrust_density_exponent - T::literal(1.0f64);
+    let w1089 = p_thrust_density_exponent - T::one();
     let w1090 = w84.powf(w1089);
     let w1091 = p_thrust_density_exponent * w1090;
     let w1092 = w1065 * T::literal(0.8163265185344188f64);
@@ -1660,82 +1656,82 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     let w1161 = p_ixz * w1139;
     let w1162 = w1160 + w1161;
     let w1163 = w373 * w1162;
-    dxdot_dx[0] = w244;
-    dxdot_dx[1] = w295;
-    dxdot_dx[2] = w310;
-    dxdot_dx[3] = w374;
-    dxdot_dx[4] = w414;
-    dxdot_dx[5] = w418;
-    dxdot_dx[6] = w421;
-    dxdot_dx[7] = w422;
-    dxdot_dx[8] = w423;
-    dxdot_dx[9] = w494;
-    dxdot_dx[10] = w509;
-    dxdot_dx[11] = w519;
-    dxdot_dx[12] = w546;
-    dxdot_dx[13] = w563;
-    dxdot_dx[14] = w567;
-    dxdot_dx[15] = w571;
-    dxdot_dx[16] = w575;
-    dxdot_dx[17] = w576;
-    dxdot_dx[18] = w674;
-    dxdot_dx[19] = w699;
-    dxdot_dx[20] = w709;
-    dxdot_dx[21] = w744;
-    dxdot_dx[22] = w766;
-    dxdot_dx[23] = w770;
-    dxdot_dx[24] = w773;
-    dxdot_dx[25] = w776;
-    dxdot_dx[26] = w159;
-    dxdot_dx[27] = w779;
-    dxdot_dx[28] = w787;
-    dxdot_dx[29] = w790;
-    dxdot_dx[30] = w814;
-    dxdot_dx[31] = w829;
-    dxdot_dx[32] = w833;
-    dxdot_dx[33] = T::literal(1.0f64);
-    dxdot_dx[34] = w846;
-    dxdot_dx[35] = w850;
-    dxdot_dx[36] = w862;
-    dxdot_dx[37] = w872;
-    dxdot_dx[38] = w877;
-    dxdot_dx[39] = w880;
-    dxdot_dx[40] = w158;
-    dxdot_dx[41] = w881;
-    dxdot_dx[42] = w883;
-    dxdot_dx[43] = w889;
-    dxdot_dx[44] = w891;
-    dxdot_dx[45] = w913;
-    dxdot_dx[46] = w925;
-    dxdot_dx[47] = w929;
-    dxdot_dx[48] = w930;
-    dxdot_dx[49] = w931;
-    dxdot_dx[50] = w932;
-    dxdot_dx[51] = w936;
-    dxdot_dx[52] = w160;
-    dxdot_dx[53] = w939;
-    dxdot_dx[54] = w947;
-    dxdot_dx[55] = w951;
-    dxdot_dx[56] = w955;
-    dxdot_dx[57] = w956;
-    dxdot_dx[58] = w960;
-    dxdot_dx[59] = w963;
-    dxdot_dx[60] = w966;
-    dxdot_dx[61] = w974;
-    dxdot_dx[62] = w977;
-    dxdot_dx[63] = w982;
-    dxdot_dx[64] = w990;
-    dxdot_dx[65] = w993;
-    dxdot_dx[66] = w996;
-    dxdot_dx[67] = w1003;
-    dxdot_dx[68] = w1010;
-    dxdot_dx[69] = w1016;
-    dxdot_dx[70] = w1022;
-    dxdot_dx[71] = w1027;
-    dxdot_dx[72] = w1125;
-    dxdot_dx[73] = w1127;
-    dxdot_dx[74] = w1137;
-    dxdot_dx[75] = w1144;
-    dxdot_dx[76] = w1159;
-    dxdot_dx[77] = w1163;
+    dxdot_dx[0] = w244; // ∂xdot[u]/∂x[u]
+    dxdot_dx[1] = w295; // ∂xdot[v]/∂x[u]
+    dxdot_dx[2] = w310; // ∂xdot[w]/∂x[u]
+    dxdot_dx[3] = w374; // ∂xdot[p]/∂x[u]
+    dxdot_dx[4] = w414; // ∂xdot[q]/∂x[u]
+    dxdot_dx[5] = w418; // ∂xdot[r]/∂x[u]
+    dxdot_dx[6] = w421; // ∂xdot[x_n]/∂x[u]
+    dxdot_dx[7] = w422; // ∂xdot[y_e]/∂x[u]
+    dxdot_dx[8] = w423; // ∂xdot[z_d]/∂x[u]
+    dxdot_dx[9] = w494; // ∂xdot[u]/∂x[v]
+    dxdot_dx[10] = w509; // ∂xdot[v]/∂x[v]
+    dxdot_dx[11] = w519; // ∂xdot[w]/∂x[v]
+    dxdot_dx[12] = w546; // ∂xdot[p]/∂x[v]
+    dxdot_dx[13] = w563; // ∂xdot[q]/∂x[v]
+    dxdot_dx[14] = w567; // ∂xdot[r]/∂x[v]
+    dxdot_dx[15] = w571; // ∂xdot[x_n]/∂x[v]
+    dxdot_dx[16] = w575; // ∂xdot[y_e]/∂x[v]
+    dxdot_dx[17] = w576; // ∂xdot[z_d]/∂x[v]
+    dxdot_dx[18] = w674; // ∂xdot[u]/∂x[w]
+    dxdot_dx[19] = w699; // ∂xdot[v]/∂x[w]
+    dxdot_dx[20] = w709; // ∂xdot[w]/∂x[w]
+    dxdot_dx[21] = w744; // ∂xdot[p]/∂x[w]
+    dxdot_dx[22] = w766; // ∂xdot[q]/∂x[w]
+    dxdot_dx[23] = w770; // ∂xdot[r]/∂x[w]
+    dxdot_dx[24] = w773; // ∂xdot[x_n]/∂x[w]
+    dxdot_dx[25] = w776; // ∂xdot[y_e]/∂x[w]
+    dxdot_dx[26] = w159; // ∂xdot[z_d]/∂x[w]
+    dxdot_dx[27] = w779; // ∂xdot[u]/∂x[p]
+    dxdot_dx[28] = w787; // ∂xdot[v]/∂x[p]
+    dxdot_dx[29] = w790; // ∂xdot[w]/∂x[p]
+    dxdot_dx[30] = w814; // ∂xdot[p]/∂x[p]
+    dxdot_dx[31] = w829; // ∂xdot[q]/∂x[p]
+    dxdot_dx[32] = w833; // ∂xdot[r]/∂x[p]
+    dxdot_dx[33] = T::one(); // ∂xdot[phi]/∂x[p]
+    dxdot_dx[34] = w846; // ∂xdot[u]/∂x[q]
+    dxdot_dx[35] = w850; // ∂xdot[w]/∂x[q]
+    dxdot_dx[36] = w862; // ∂xdot[p]/∂x[q]
+    dxdot_dx[37] = w872; // ∂xdot[q]/∂x[q]
+    dxdot_dx[38] = w877; // ∂xdot[r]/∂x[q]
+    dxdot_dx[39] = w880; // ∂xdot[phi]/∂x[q]
+    dxdot_dx[40] = w158; // ∂xdot[theta]/∂x[q]
+    dxdot_dx[41] = w881; // ∂xdot[psi]/∂x[q]
+    dxdot_dx[42] = w883; // ∂xdot[u]/∂x[r]
+    dxdot_dx[43] = w889; // ∂xdot[v]/∂x[r]
+    dxdot_dx[44] = w891; // ∂xdot[w]/∂x[r]
+    dxdot_dx[45] = w913; // ∂xdot[p]/∂x[r]
+    dxdot_dx[46] = w925; // ∂xdot[q]/∂x[r]
+    dxdot_dx[47] = w929; // ∂xdot[r]/∂x[r]
+    dxdot_dx[48] = w930; // ∂xdot[phi]/∂x[r]
+    dxdot_dx[49] = w931; // ∂xdot[theta]/∂x[r]
+    dxdot_dx[50] = w932; // ∂xdot[psi]/∂x[r]
+    dxdot_dx[51] = w936; // ∂xdot[u]/∂x[phi]
+    dxdot_dx[52] = w160; // ∂xdot[v]/∂x[phi]
+    dxdot_dx[53] = w939; // ∂xdot[w]/∂x[phi]
+    dxdot_dx[54] = w947; // ∂xdot[q]/∂x[phi]
+    dxdot_dx[55] = w951; // ∂xdot[phi]/∂x[phi]
+    dxdot_dx[56] = w955; // ∂xdot[theta]/∂x[phi]
+    dxdot_dx[57] = w956; // ∂xdot[psi]/∂x[phi]
+    dxdot_dx[58] = w960; // ∂xdot[x_n]/∂x[phi]
+    dxdot_dx[59] = w963; // ∂xdot[y_e]/∂x[phi]
+    dxdot_dx[60] = w966; // ∂xdot[z_d]/∂x[phi]
+    dxdot_dx[61] = w974; // ∂xdot[u]/∂x[theta]
+    dxdot_dx[62] = w977; // ∂xdot[v]/∂x[theta]
+    dxdot_dx[63] = w982; // ∂xdot[w]/∂x[theta]
+    dxdot_dx[64] = w990; // ∂xdot[q]/∂x[theta]
+    dxdot_dx[65] = w993; // ∂xdot[phi]/∂x[theta]
+    dxdot_dx[66] = w996; // ∂xdot[psi]/∂x[theta]
+    dxdot_dx[67] = w1003; // ∂xdot[x_n]/∂x[theta]
+    dxdot_dx[68] = w1010; // ∂xdot[y_e]/∂x[theta]
+    dxdot_dx[69] = w1016; // ∂xdot[z_d]/∂x[theta]
+    dxdot_dx[70] = w1022; // ∂xdot[x_n]/∂x[psi]
+    dxdot_dx[71] = w1027; // ∂xdot[y_e]/∂x[psi]
+    dxdot_dx[72] = w1125; // ∂xdot[u]/∂x[z_d]
+    dxdot_dx[73] = w1127; // ∂xdot[v]/∂x[z_d]
+    dxdot_dx[74] = w1137; // ∂xdot[w]/∂x[z_d]
+    dxdot_dx[75] = w1144; // ∂xdot[p]/∂x[z_d]
+    dxdot_dx[76] = w1159; // ∂xdot[q]/∂x[z_d]
+    dxdot_dx[77] = w1163; // ∂xdot[r]/∂x[z_d]
 }

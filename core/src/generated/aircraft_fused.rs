@@ -585,33 +585,33 @@ pub fn aircraft_fused<T: crate::Real>(
     let w2 = T::one() / w1;
     let w3 = w0 * w2;
     let w4 = -w3;
-    let w5 = if w4 < T::literal(11000.0f64) { T::one() } else { T::zero() };
+    let w5 = w4 < T::literal(11000.0f64);
     let w6 = w3 * T::literal(-0.0065f64);
     let w7 = T::literal(288.15f64) - w6;
     let w8 = w7 / T::literal(288.15f64);
-    let w9 = if w5 != T::zero() {
+    let w9 = if w5 {
         let w10 = w8.powf(T::literal(5.255879812716677f64));
         let w11 = w10 * T::literal(101325.0f64);
         w11
     } else {
         T::zero()
     };
-    let w12 = if w5 == T::zero() { T::one() } else { T::zero() };
-    let w13 = if w4 < T::literal(20000.0f64) { T::one() } else { T::zero() };
+    let w12 = !w5;
+    let w13 = w4 < T::literal(20000.0f64);
     let w14 = w3 + T::literal(11000.0f64);
     let w15 = w14 * T::literal(-9.80665f64);
     let w16 = w15 / T::literal(62190.00428549999f64);
     let w17 = -w16;
     let w18 = w17.exp();
-    let w19 = if w13 == T::zero() { T::one() } else { T::zero() };
+    let w19 = !w13;
     let w20 = w3 + T::literal(20000.0f64);
     let w21 = w20 * T::literal(0.001f64);
     let w22 = T::literal(216.64999999999998f64) - w21;
     let w23 = w22 / T::literal(216.64999999999998f64);
-    let w24 = if w12 != T::zero() {
+    let w24 = if w12 {
         let w25 = w18 * T::literal(22632.040095007793f64);
-        let w26 = if w13 != T::zero() { w25 } else { T::zero() };
-        let w27 = if w19 != T::zero() {
+        let w26 = if w13 { w25 } else { T::zero() };
+        let w27 = if w19 {
             let w28 = w23.powf(T::literal(-34.1632187826584f64));
             let w29 = w28 * T::literal(5474.877424281044f64);
             w29
@@ -624,15 +624,11 @@ pub fn aircraft_fused<T: crate::Real>(
         T::zero()
     };
     let w31 = w9 + w24;
-    let w32 = if w5 != T::zero() { w7 } else { T::zero() };
-    let w33 = if w13 != T::zero() {
-        T::literal(216.64999999999998f64)
-    } else {
-        T::zero()
-    };
-    let w34 = if w19 != T::zero() { w22 } else { T::zero() };
+    let w32 = if w5 { w7 } else { T::zero() };
+    let w33 = if w13 { T::literal(216.64999999999998f64) } else { T::zero() };
+    let w34 = if w19 { w22 } else { T::zero() };
     let w35 = w33 + w34;
-    let w36 = if w12 != T::zero() { w35 } else { T::zero() };
+    let w36 = if w12 { w35 } else { T::zero() };
     let w37 = w32 + w36;
     let w38 = w37 * T::literal(287.05287f64);
     let w39 = T::one() / w38;
@@ -663,7 +659,7 @@ pub fn aircraft_fused<T: crate::Real>(
     let w64 = w48 * w63;
     let w65 = T::one() / p_mass;
     let w66 = w64 * w65;
-    let w67 = w66 + T::literal(1.0f64);
+    let w67 = w66 + T::one();
     let w68 = w49 * p_c_lift_alpha;
     let w69 = p_c_lift_0 + w68;
     let w70 = w37 * T::literal(401.874018f64);
@@ -726,7 +722,7 @@ pub fn aircraft_fused<T: crate::Real>(
     let w129 = w53 * w128;
     let w130 = w48 * w129;
     let w131 = w65 * w130;
-    let w132 = w131 + T::literal(1.0f64);
+    let w132 = w131 + T::one();
     let w133 = w67 * w132;
     let w134 = w54 * w128;
     let w135 = w48 * w134;
@@ -1007,7 +1003,7 @@ pub fn aircraft_fused<T: crate::Real>(
     let w411 = w141 * w142;
     let w412 = w309 * w411;
     let w413 = w142 * w142;
-    let w414 = T::literal(1.0f64) - w413;
+    let w414 = T::one() - w413;
     let w415 = w414.sqrt();
     let w416 = T::one() / w415;
     let w417 = w412 * w416;
@@ -1666,7 +1662,7 @@ pub fn aircraft_fused<T: crate::Real>(
     let w1070 = w2 * T::literal(6356766.0f64);
     let w1071 = w2 * w3;
     let w1072 = w1070 + w1071;
-    let w1073 = if w5 != T::zero() {
+    let w1073 = if w5 {
         let w1074 = w8.powf(T::literal(4.255879812716677f64));
         let w1075 = w1074 * T::literal(5.255879812716677f64);
         let w1076 = w1072 * T::literal(-0.000022557695644629534f64);
@@ -1677,13 +1673,13 @@ pub fn aircraft_fused<T: crate::Real>(
     } else {
         T::zero()
     };
-    let w1080 = if w12 != T::zero() {
+    let w1080 = if w12 {
         let w1081 = w1072 * T::literal(-0.00015768852426798247f64);
         let w1082 = w18 * w1081;
         let w1083 = w1082 * T::literal(22632.040095007793f64);
         let w1084 = -w1083;
-        let w1085 = if w13 != T::zero() { w1084 } else { T::zero() };
-        let w1086 = if w19 != T::zero() {
+        let w1085 = if w13 { w1084 } else { T::zero() };
+        let w1086 = if w19 {
             let w1087 = w23.powf(T::literal(-35.1632187826584f64));
             let w1088 = w1087 * T::literal(-34.1632187826584f64);
             let w1089 = w1072 * T::literal(4.615739672282484e-6f64);
@@ -1704,11 +1700,11 @@ pub fn aircraft_fused<T: crate::Real>(
     let w1096 = w39 * w40;
     let w1097 = w1072 * T::literal(-0.0065f64);
     let w1098 = -w1097;
-    let w1099 = if w5 != T::zero() { w1098 } else { T::zero() };
+    let w1099 = if w5 { w1098 } else { T::zero() };
     let w1100 = w1072 * T::literal(0.001f64);
     let w1101 = -w1100;
-    let w1102 = if w19 != T::zero() { w1101 } else { T::zero() };
-    let w1103 = if w12 != T::zero() { w1102 } else { T::zero() };
+    let w1102 = if w19 { w1101 } else { T::zero() };
+    let w1103 = if w12 { w1102 } else { T::zero() };
     let w1104 = w1099 + w1103;
     let w1105 = w1104 * T::literal(287.05287f64);
     let w1106 = w1096 * w1105;
@@ -1736,7 +1732,7 @@ pub fn aircraft_fused<T: crate::Real>(
     let w1128 = w1126 - w1127;
     let w1129 = w48 * w1128;
     let w1130 = w1114 + w1129;
-    let w1131 = p_thrust_density_exponent - T::literal(1.0f64);
+    let w1131 = p_thrust_density_exponent - T::one();
     let w1132 = w93.powf(w1131);
     let w1133 = p_thrust_density_exponent * w1132;
     let w1134 = w1107 * T::literal(0.8163265185344188f64);
@@ -1898,94 +1894,94 @@ pub fn aircraft_fused<T: crate::Real>(
     xdot[9] = w279;
     xdot[10] = w292;
     xdot[11] = w297;
-    dxdot_dx[0] = w400;
-    dxdot_dx[1] = w431;
-    dxdot_dx[2] = w442;
-    dxdot_dx[3] = w477;
-    dxdot_dx[4] = w500;
-    dxdot_dx[5] = w504;
-    dxdot_dx[6] = w267;
-    dxdot_dx[7] = w280;
-    dxdot_dx[8] = w505;
-    dxdot_dx[9] = w576;
-    dxdot_dx[10] = w591;
-    dxdot_dx[11] = w601;
-    dxdot_dx[12] = w628;
-    dxdot_dx[13] = w645;
-    dxdot_dx[14] = w649;
-    dxdot_dx[15] = w272;
-    dxdot_dx[16] = w285;
-    dxdot_dx[17] = w164;
-    dxdot_dx[18] = w747;
-    dxdot_dx[19] = w772;
-    dxdot_dx[20] = w782;
-    dxdot_dx[21] = w817;
-    dxdot_dx[22] = w839;
-    dxdot_dx[23] = w843;
-    dxdot_dx[24] = w277;
-    dxdot_dx[25] = w290;
-    dxdot_dx[26] = w112;
-    dxdot_dx[27] = w846;
-    dxdot_dx[28] = w854;
-    dxdot_dx[29] = w857;
-    dxdot_dx[30] = w880;
-    dxdot_dx[31] = w892;
-    dxdot_dx[32] = w896;
-    dxdot_dx[33] = T::literal(1.0f64);
-    dxdot_dx[34] = w909;
-    dxdot_dx[35] = w913;
-    dxdot_dx[36] = w922;
-    dxdot_dx[37] = w932;
-    dxdot_dx[38] = w937;
-    dxdot_dx[39] = w938;
-    dxdot_dx[40] = w111;
-    dxdot_dx[41] = w939;
-    dxdot_dx[42] = w941;
-    dxdot_dx[43] = w947;
-    dxdot_dx[44] = w949;
-    dxdot_dx[45] = w971;
-    dxdot_dx[46] = w983;
-    dxdot_dx[47] = w987;
-    dxdot_dx[48] = w988;
-    dxdot_dx[49] = w989;
-    dxdot_dx[50] = w990;
-    dxdot_dx[51] = w993;
-    dxdot_dx[52] = w113;
-    dxdot_dx[53] = w996;
-    dxdot_dx[54] = w1004;
-    dxdot_dx[55] = w1005;
-    dxdot_dx[56] = w1006;
-    dxdot_dx[57] = w1007;
-    dxdot_dx[58] = w1011;
-    dxdot_dx[59] = w1014;
-    dxdot_dx[60] = w1017;
-    dxdot_dx[61] = w1025;
-    dxdot_dx[62] = w1028;
-    dxdot_dx[63] = w1033;
-    dxdot_dx[64] = w1041;
-    dxdot_dx[65] = w1044;
-    dxdot_dx[66] = w1046;
-    dxdot_dx[67] = w1053;
-    dxdot_dx[68] = w1060;
-    dxdot_dx[69] = w1066;
-    dxdot_dx[70] = w1069;
-    dxdot_dx[71] = w279;
-    dxdot_dx[72] = w1167;
-    dxdot_dx[73] = w1169;
-    dxdot_dx[74] = w1179;
-    dxdot_dx[75] = w1186;
-    dxdot_dx[76] = w1201;
-    dxdot_dx[77] = w1205;
-    dxdot_du[0] = w1215;
-    dxdot_du[1] = w1219;
-    dxdot_du[2] = w1228;
-    dxdot_du[3] = w1230;
-    dxdot_du[4] = w1242;
-    dxdot_du[5] = w1246;
-    dxdot_du[6] = w1248;
-    dxdot_du[7] = w1260;
-    dxdot_du[8] = w1264;
-    dxdot_du[9] = w1268;
-    dxdot_du[10] = w1270;
-    dxdot_du[11] = w1280;
+    dxdot_dx[0] = w400; // ∂xdot[u]/∂x[u]
+    dxdot_dx[1] = w431; // ∂xdot[v]/∂x[u]
+    dxdot_dx[2] = w442; // ∂xdot[w]/∂x[u]
+    dxdot_dx[3] = w477; // ∂xdot[p]/∂x[u]
+    dxdot_dx[4] = w500; // ∂xdot[q]/∂x[u]
+    dxdot_dx[5] = w504; // ∂xdot[r]/∂x[u]
+    dxdot_dx[6] = w267; // ∂xdot[x_n]/∂x[u]
+    dxdot_dx[7] = w280; // ∂xdot[y_e]/∂x[u]
+    dxdot_dx[8] = w505; // ∂xdot[z_d]/∂x[u]
+    dxdot_dx[9] = w576; // ∂xdot[u]/∂x[v]
+    dxdot_dx[10] = w591; // ∂xdot[v]/∂x[v]
+    dxdot_dx[11] = w601; // ∂xdot[w]/∂x[v]
+    dxdot_dx[12] = w628; // ∂xdot[p]/∂x[v]
+    dxdot_dx[13] = w645; // ∂xdot[q]/∂x[v]
+    dxdot_dx[14] = w649; // ∂xdot[r]/∂x[v]
+    dxdot_dx[15] = w272; // ∂xdot[x_n]/∂x[v]
+    dxdot_dx[16] = w285; // ∂xdot[y_e]/∂x[v]
+    dxdot_dx[17] = w164; // ∂xdot[z_d]/∂x[v]
+    dxdot_dx[18] = w747; // ∂xdot[u]/∂x[w]
+    dxdot_dx[19] = w772; // ∂xdot[v]/∂x[w]
+    dxdot_dx[20] = w782; // ∂xdot[w]/∂x[w]
+    dxdot_dx[21] = w817; // ∂xdot[p]/∂x[w]
+    dxdot_dx[22] = w839; // ∂xdot[q]/∂x[w]
+    dxdot_dx[23] = w843; // ∂xdot[r]/∂x[w]
+    dxdot_dx[24] = w277; // ∂xdot[x_n]/∂x[w]
+    dxdot_dx[25] = w290; // ∂xdot[y_e]/∂x[w]
+    dxdot_dx[26] = w112; // ∂xdot[z_d]/∂x[w]
+    dxdot_dx[27] = w846; // ∂xdot[u]/∂x[p]
+    dxdot_dx[28] = w854; // ∂xdot[v]/∂x[p]
+    dxdot_dx[29] = w857; // ∂xdot[w]/∂x[p]
+    dxdot_dx[30] = w880; // ∂xdot[p]/∂x[p]
+    dxdot_dx[31] = w892; // ∂xdot[q]/∂x[p]
+    dxdot_dx[32] = w896; // ∂xdot[r]/∂x[p]
+    dxdot_dx[33] = T::one(); // ∂xdot[phi]/∂x[p]
+    dxdot_dx[34] = w909; // ∂xdot[u]/∂x[q]
+    dxdot_dx[35] = w913; // ∂xdot[w]/∂x[q]
+    dxdot_dx[36] = w922; // ∂xdot[p]/∂x[q]
+    dxdot_dx[37] = w932; // ∂xdot[q]/∂x[q]
+    dxdot_dx[38] = w937; // ∂xdot[r]/∂x[q]
+    dxdot_dx[39] = w938; // ∂xdot[phi]/∂x[q]
+    dxdot_dx[40] = w111; // ∂xdot[theta]/∂x[q]
+    dxdot_dx[41] = w939; // ∂xdot[psi]/∂x[q]
+    dxdot_dx[42] = w941; // ∂xdot[u]/∂x[r]
+    dxdot_dx[43] = w947; // ∂xdot[v]/∂x[r]
+    dxdot_dx[44] = w949; // ∂xdot[w]/∂x[r]
+    dxdot_dx[45] = w971; // ∂xdot[p]/∂x[r]
+    dxdot_dx[46] = w983; // ∂xdot[q]/∂x[r]
+    dxdot_dx[47] = w987; // ∂xdot[r]/∂x[r]
+    dxdot_dx[48] = w988; // ∂xdot[phi]/∂x[r]
+    dxdot_dx[49] = w989; // ∂xdot[theta]/∂x[r]
+    dxdot_dx[50] = w990; // ∂xdot[psi]/∂x[r]
+    dxdot_dx[51] = w993; // ∂xdot[u]/∂x[phi]
+    dxdot_dx[52] = w113; // ∂xdot[v]/∂x[phi]
+    dxdot_dx[53] = w996; // ∂xdot[w]/∂x[phi]
+    dxdot_dx[54] = w1004; // ∂xdot[q]/∂x[phi]
+    dxdot_dx[55] = w1005; // ∂xdot[phi]/∂x[phi]
+    dxdot_dx[56] = w1006; // ∂xdot[theta]/∂x[phi]
+    dxdot_dx[57] = w1007; // ∂xdot[psi]/∂x[phi]
+    dxdot_dx[58] = w1011; // ∂xdot[x_n]/∂x[phi]
+    dxdot_dx[59] = w1014; // ∂xdot[y_e]/∂x[phi]
+    dxdot_dx[60] = w1017; // ∂xdot[z_d]/∂x[phi]
+    dxdot_dx[61] = w1025; // ∂xdot[u]/∂x[theta]
+    dxdot_dx[62] = w1028; // ∂xdot[v]/∂x[theta]
+    dxdot_dx[63] = w1033; // ∂xdot[w]/∂x[theta]
+    dxdot_dx[64] = w1041; // ∂xdot[q]/∂x[theta]
+    dxdot_dx[65] = w1044; // ∂xdot[phi]/∂x[theta]
+    dxdot_dx[66] = w1046; // ∂xdot[psi]/∂x[theta]
+    dxdot_dx[67] = w1053; // ∂xdot[x_n]/∂x[theta]
+    dxdot_dx[68] = w1060; // ∂xdot[y_e]/∂x[theta]
+    dxdot_dx[69] = w1066; // ∂xdot[z_d]/∂x[theta]
+    dxdot_dx[70] = w1069; // ∂xdot[x_n]/∂x[psi]
+    dxdot_dx[71] = w279; // ∂xdot[y_e]/∂x[psi]
+    dxdot_dx[72] = w1167; // ∂xdot[u]/∂x[z_d]
+    dxdot_dx[73] = w1169; // ∂xdot[v]/∂x[z_d]
+    dxdot_dx[74] = w1179; // ∂xdot[w]/∂x[z_d]
+    dxdot_dx[75] = w1186; // ∂xdot[p]/∂x[z_d]
+    dxdot_dx[76] = w1201; // ∂xdot[q]/∂x[z_d]
+    dxdot_dx[77] = w1205; // ∂xdot[r]/∂x[z_d]
+    dxdot_du[0] = w1215; // ∂xdot[u]/∂u[de]
+    dxdot_du[1] = w1219; // ∂xdot[w]/∂u[de]
+    dxdot_du[2] = w1228; // ∂xdot[q]/∂u[de]
+    dxdot_du[3] = w1230; // ∂xdot[v]/∂u[da]
+    dxdot_du[4] = w1242; // ∂xdot[p]/∂u[da]
+    dxdot_du[5] = w1246; // ∂xdot[r]/∂u[da]
+    dxdot_du[6] = w1248; // ∂xdot[v]/∂u[dr]
+    dxdot_du[7] = w1260; // ∂xdot[p]/∂u[dr]
+    dxdot_du[8] = w1264; // ∂xdot[r]/∂u[dr]
+    dxdot_du[9] = w1268; // ∂xdot[u]/∂u[dt]
+    dxdot_du[10] = w1270; // ∂xdot[w]/∂u[dt]
+    dxdot_du[11] = w1280; // ∂xdot[q]/∂u[dt]
 }

@@ -335,10 +335,10 @@ pub fn aircraft_trim<T: crate::Real>(
     let w1 = c_h + T::literal(6356766.0f64);
     let w2 = T::one() / w1;
     let w3 = w0 * w2;
-    let w4 = if w3 < T::literal(11000.0f64) { T::one() } else { T::zero() };
+    let w4 = w3 < T::literal(11000.0f64);
     let w5 = w3 * T::literal(-0.0065f64);
     let w6 = w5 + T::literal(288.15f64);
-    let w7 = if w4 != T::zero() {
+    let w7 = if w4 {
         let w8 = w6 / T::literal(288.15f64);
         let w9 = w8.powf(T::literal(5.255879812716677f64));
         let w10 = w9 * T::literal(101325.0f64);
@@ -346,14 +346,14 @@ pub fn aircraft_trim<T: crate::Real>(
     } else {
         T::zero()
     };
-    let w11 = if w4 == T::zero() { T::one() } else { T::zero() };
-    let w12 = if w3 < T::literal(20000.0f64) { T::one() } else { T::zero() };
-    let w13 = if w12 == T::zero() { T::one() } else { T::zero() };
+    let w11 = !w4;
+    let w12 = w3 < T::literal(20000.0f64);
+    let w13 = !w12;
     let w14 = w3 - T::literal(20000.0f64);
     let w15 = w14 * T::literal(0.001f64);
     let w16 = w15 + T::literal(216.64999999999998f64);
-    let w17 = if w11 != T::zero() {
-        let w18 = if w12 != T::zero() {
+    let w17 = if w11 {
+        let w18 = if w12 {
             let w19 = w3 - T::literal(11000.0f64);
             let w20 = w19 * T::literal(-9.80665f64);
             let w21 = w20 / T::literal(62190.00428549999f64);
@@ -363,7 +363,7 @@ pub fn aircraft_trim<T: crate::Real>(
         } else {
             T::zero()
         };
-        let w24 = if w13 != T::zero() {
+        let w24 = if w13 {
             let w25 = w16 / T::literal(216.64999999999998f64);
             let w26 = w25.powf(T::literal(-34.1632187826584f64));
             let w27 = w26 * T::literal(5474.877424281044f64);
@@ -377,15 +377,11 @@ pub fn aircraft_trim<T: crate::Real>(
         T::zero()
     };
     let w29 = w7 + w17;
-    let w30 = if w4 != T::zero() { w6 } else { T::zero() };
-    let w31 = if w12 != T::zero() {
-        T::literal(216.64999999999998f64)
-    } else {
-        T::zero()
-    };
-    let w32 = if w13 != T::zero() { w16 } else { T::zero() };
+    let w30 = if w4 { w6 } else { T::zero() };
+    let w31 = if w12 { T::literal(216.64999999999998f64) } else { T::zero() };
+    let w32 = if w13 { w16 } else { T::zero() };
     let w33 = w31 + w32;
-    let w34 = if w11 != T::zero() { w33 } else { T::zero() };
+    let w34 = if w11 { w33 } else { T::zero() };
     let w35 = w30 + w34;
     let w36 = w35 * T::literal(287.05287f64);
     let w37 = T::one() / w36;
@@ -415,7 +411,7 @@ pub fn aircraft_trim<T: crate::Real>(
     let w62 = w48 * w61;
     let w63 = T::one() / p_mass;
     let w64 = w62 * w63;
-    let w65 = w64 + T::literal(1.0f64);
+    let w65 = w64 + T::one();
     let w66 = w49 * p_c_lift_alpha;
     let w67 = p_c_lift_0 + w66;
     let w68 = w35 * T::literal(401.874018f64);
@@ -466,7 +462,7 @@ pub fn aircraft_trim<T: crate::Real>(
     let w114 = w52 * w113;
     let w115 = w48 * w114;
     let w116 = w63 * w115;
-    let w117 = w116 + T::literal(1.0f64);
+    let w117 = w116 + T::one();
     let w118 = w65 * w117;
     let w119 = w53 * w113;
     let w120 = w48 * w119;
@@ -684,13 +680,13 @@ pub fn aircraft_trim<T: crate::Real>(
     r[0] = w125;
     r[1] = w129;
     r[2] = w148;
-    dr_dz[0] = w257;
-    dr_dz[1] = w268;
-    dr_dz[2] = w292;
-    dr_dz[3] = w302;
-    dr_dz[4] = w306;
-    dr_dz[5] = w315;
-    dr_dz[6] = w319;
-    dr_dz[7] = w321;
-    dr_dz[8] = w331;
+    dr_dz[0] = w257; // ∂r[u_dot]/∂z[alpha]
+    dr_dz[1] = w268; // ∂r[w_dot]/∂z[alpha]
+    dr_dz[2] = w292; // ∂r[q_dot]/∂z[alpha]
+    dr_dz[3] = w302; // ∂r[u_dot]/∂z[de]
+    dr_dz[4] = w306; // ∂r[w_dot]/∂z[de]
+    dr_dz[5] = w315; // ∂r[q_dot]/∂z[de]
+    dr_dz[6] = w319; // ∂r[u_dot]/∂z[dt]
+    dr_dz[7] = w321; // ∂r[w_dot]/∂z[dt]
+    dr_dz[8] = w331; // ∂r[q_dot]/∂z[dt]
 }

@@ -404,10 +404,10 @@ pub fn aircraft_xdot<T: crate::Real>(
     let w2 = T::one() / w1;
     let w3 = w0 * w2;
     let w4 = -w3;
-    let w5 = if w4 < T::literal(11000.0f64) { T::one() } else { T::zero() };
+    let w5 = w4 < T::literal(11000.0f64);
     let w6 = w3 * T::literal(-0.0065f64);
     let w7 = T::literal(288.15f64) - w6;
-    let w8 = if w5 != T::zero() {
+    let w8 = if w5 {
         let w9 = w7 / T::literal(288.15f64);
         let w10 = w9.powf(T::literal(5.255879812716677f64));
         let w11 = w10 * T::literal(101325.0f64);
@@ -415,14 +415,14 @@ pub fn aircraft_xdot<T: crate::Real>(
     } else {
         T::zero()
     };
-    let w12 = if w5 == T::zero() { T::one() } else { T::zero() };
-    let w13 = if w4 < T::literal(20000.0f64) { T::one() } else { T::zero() };
-    let w14 = if w13 == T::zero() { T::one() } else { T::zero() };
+    let w12 = !w5;
+    let w13 = w4 < T::literal(20000.0f64);
+    let w14 = !w13;
     let w15 = w3 + T::literal(20000.0f64);
     let w16 = w15 * T::literal(0.001f64);
     let w17 = T::literal(216.64999999999998f64) - w16;
-    let w18 = if w12 != T::zero() {
-        let w19 = if w13 != T::zero() {
+    let w18 = if w12 {
+        let w19 = if w13 {
             let w20 = w3 + T::literal(11000.0f64);
             let w21 = w20 * T::literal(-9.80665f64);
             let w22 = w21 / T::literal(62190.00428549999f64);
@@ -433,7 +433,7 @@ pub fn aircraft_xdot<T: crate::Real>(
         } else {
             T::zero()
         };
-        let w26 = if w14 != T::zero() {
+        let w26 = if w14 {
             let w27 = w17 / T::literal(216.64999999999998f64);
             let w28 = w27.powf(T::literal(-34.1632187826584f64));
             let w29 = w28 * T::literal(5474.877424281044f64);
@@ -447,15 +447,11 @@ pub fn aircraft_xdot<T: crate::Real>(
         T::zero()
     };
     let w31 = w8 + w18;
-    let w32 = if w5 != T::zero() { w7 } else { T::zero() };
-    let w33 = if w13 != T::zero() {
-        T::literal(216.64999999999998f64)
-    } else {
-        T::zero()
-    };
-    let w34 = if w14 != T::zero() { w17 } else { T::zero() };
+    let w32 = if w5 { w7 } else { T::zero() };
+    let w33 = if w13 { T::literal(216.64999999999998f64) } else { T::zero() };
+    let w34 = if w14 { w17 } else { T::zero() };
     let w35 = w33 + w34;
-    let w36 = if w12 != T::zero() { w35 } else { T::zero() };
+    let w36 = if w12 { w35 } else { T::zero() };
     let w37 = w32 + w36;
     let w38 = w37 * T::literal(287.05287f64);
     let w39 = T::one() / w38;
@@ -486,7 +482,7 @@ pub fn aircraft_xdot<T: crate::Real>(
     let w64 = w48 * w63;
     let w65 = T::one() / p_mass;
     let w66 = w64 * w65;
-    let w67 = w66 + T::literal(1.0f64);
+    let w67 = w66 + T::one();
     let w68 = w49 * p_c_lift_alpha;
     let w69 = p_c_lift_0 + w68;
     let w70 = w37 * T::literal(401.874018f64);
@@ -549,7 +545,7 @@ pub fn aircraft_xdot<T: crate::Real>(
     let w129 = w53 * w128;
     let w130 = w48 * w129;
     let w131 = w65 * w130;
-    let w132 = w131 + T::literal(1.0f64);
+    let w132 = w131 + T::one();
     let w133 = w67 * w132;
     let w134 = w54 * w128;
     let w135 = w48 * w134;

@@ -215,12 +215,12 @@ pub fn rigid_body_dxdot_du<T: crate::Real>(
     let w6 = p_ixz * w4;
     let w7 = T::one() / p_iy;
     let w8 = p_ix * w4;
-    dxdot_du[0] = w0;
-    dxdot_du[1] = w0;
-    dxdot_du[2] = w0;
-    dxdot_du[3] = w5;
-    dxdot_du[4] = w6;
-    dxdot_du[5] = w7;
-    dxdot_du[6] = w6;
-    dxdot_du[7] = w8;
+    dxdot_du[0] = w0; // ∂xdot[u]/∂u[X]
+    dxdot_du[1] = w0; // ∂xdot[v]/∂u[Y]
+    dxdot_du[2] = w0; // ∂xdot[w]/∂u[Z]
+    dxdot_du[3] = w5; // ∂xdot[p]/∂u[L]
+    dxdot_du[4] = w6; // ∂xdot[r]/∂u[L]
+    dxdot_du[5] = w7; // ∂xdot[q]/∂u[M]
+    dxdot_du[6] = w6; // ∂xdot[p]/∂u[N]
+    dxdot_du[7] = w8; // ∂xdot[r]/∂u[N]
 }
