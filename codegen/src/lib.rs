@@ -18,14 +18,15 @@
 //! 2. **SSA** (`ssa`): CasADi's slot program (slots may be reused) becomes a
 //!    graph of values, checking slot liveness, input and output indices, and
 //!    that every output nonzero is written exactly once.
-//! 3. **Passes** (`passes`): value numbering (with commutative operands in a
-//!    canonical order), constant folding of exact IEEE arithmetic, pairing of
-//!    `sin`/`cos` of one argument into `sin_cos`, dead-code removal. Each is
-//!    a `&Graph -> Graph` function in its own module; new passes slot into
-//!    `passes::PIPELINE`.
-//! 4. **Emit** (`emit`): tokens built with `quote!`, parsed with
-//!    `syn::parse2::<syn::File>` (the syntax check), printed with
-//!    `prettyplease::unparse`, and prefixed with the `@generated` header.
+//! 3. **Passes** (`passes`): `&Graph -> Graph` functions, each in its own
+//!    module, run in the order of one registry; [`pass_list`] (printed by
+//!    `flightgen-codegen --list-passes`) is the list, with what each does and
+//!    which may move the last bit ([`Options::exact`] skips those).
+//! 4. **Emit** (`emit`): a schedule (`emit/schedule.rs`) places each value
+//!    at the top level or in the real branch of an `if_else_zero`; tokens are
+//!    built with `quote!`, parsed with `syn::parse2::<syn::File>` (the syntax
+//!    check), printed with `prettyplease::unparse`, and prefixed with the
+//!    `@generated` header.
 //!
 //! ## Determinism
 //!
@@ -54,8 +55,10 @@
 //! pub fn rigid_body_xdot<T: crate::Real>(x: &[T; 12], u: &[T; 6], p: &[T; 6], xdot: &mut [T; 12]) {
 //!     let x_u = x[0];                       // loads, named after row labels
 //!     let (w0, w1) = x_phi.sin_cos();       // one let per operation
-//!     let w2 = w0 * T::literal(1.5f64);     // constants inline, exact
+//!     let w2 = w0 * T::literal(1.5f64);     // constants inline, exact; 1 and 0 as T::one(), T::zero()
+//!     let w3 = x_z_d < T::zero();           // conditions are bool
 //!     xdot[0] = w2;                         // stores, in CCS order
+//!     // a Jacobian's stores say which entry they fill: dxdot_dx[2] = w9; // ∂xdot[w]/∂x[u]
 //! }
 //! ```
 
@@ -89,10 +92,9 @@ pub struct Options {
     /// The command the headers tell people to run (`scripts/regen`).
     pub regen_command: String,
     /// Keep CasADi's bits: skip the rewrites that may move the last bit
-    /// (division as multiplication by a shared reciprocal, `sin`/`cos` of an
-    /// `atan2` as ratios). Off by default: those rewrites are what make the
-    /// aircraft kernels fast, and the kernels then agree with CasADi's own
-    /// evaluation to a few units in the last place instead of exactly.
+    /// (listed by [`pass_list`]). Off by default: those rewrites are what make
+    /// the aircraft kernels fast, and the kernels then agree with CasADi's
+    /// own evaluation to a few units in the last place instead of exactly.
     pub exact: bool,
 }
 
@@ -105,6 +107,19 @@ impl Default for Options {
             exact: false,
         }
     }
+}
+
+/// Every optimization pass in the order it runs, with what it does, and
+/// which ones [`Options::exact`] skips: the one statement of the pass list
+/// (`flightgen-codegen --list-passes` prints it).
+pub fn pass_list() -> String {
+    passes::describe()
+}
+
+/// The names of the rewrites that may move the last bit, in order: the
+/// ones [`Options::exact`] skips.
+pub fn inexact_rewrites() -> Vec<&'static str> {
+    passes::inexact_names()
 }
 
 /// One generated kernel module.

@@ -188,3 +188,23 @@ fn summary_prints_a_table() {
     let kernel = fs::read_to_string(dir.path().join("out/small_kernel.rs")).unwrap();
     assert!(kernel.contains("<T: flightgen::Real>"));
 }
+
+#[test]
+fn list_passes_prints_the_registry_and_the_exact_help_names_its_rewrites() {
+    let list = Command::new(env!("CARGO_BIN_EXE_flightgen-codegen"))
+        .arg("--list-passes")
+        .output()
+        .unwrap();
+    assert!(list.status.success(), "{}", stderr(&list));
+    let list = String::from_utf8(list.stdout).unwrap();
+    assert_eq!(list, flightgen_codegen::pass_list());
+    let help = Command::new(env!("CARGO_BIN_EXE_flightgen-codegen"))
+        .arg("--help")
+        .output()
+        .unwrap();
+    let help = String::from_utf8(help.stdout).unwrap();
+    for rewrite in flightgen_codegen::inexact_rewrites() {
+        assert!(list.contains(rewrite), "{rewrite} missing from\n{list}");
+        assert!(help.contains(rewrite), "{rewrite} missing from\n{help}");
+    }
+}

@@ -10,7 +10,7 @@
 use std::path::{Component, Path, PathBuf};
 use std::process::ExitCode;
 
-use clap::Parser;
+use clap::{CommandFactory, Parser};
 use flightgen_codegen::{sync, CodegenError, ErrorKind, GeneratedKernel, Options};
 
 /// Generate Rust kernels from flightgen IR files.
@@ -18,11 +18,11 @@ use flightgen_codegen::{sync, CodegenError, ErrorKind, GeneratedKernel, Options}
 #[command(version, about)]
 struct Cli {
     /// Directory of IR files (`*.json`).
-    #[arg(long, value_name = "DIR")]
-    ir_dir: PathBuf,
+    #[arg(long, value_name = "DIR", required_unless_present = "list_passes")]
+    ir_dir: Option<PathBuf>,
     /// Directory of the generated modules (one `.rs` per kernel, plus `mod.rs`).
-    #[arg(long, value_name = "DIR")]
-    out_dir: PathBuf,
+    #[arg(long, value_name = "DIR", required_unless_present = "list_passes")]
+    out_dir: Option<PathBuf>,
     /// Write nothing; exit 1 if any generated file is missing, stale or extra.
     #[arg(long)]
     check: bool,
@@ -35,11 +35,22 @@ struct Cli {
     /// Print a table of kernels with their instruction and operation counts.
     #[arg(long)]
     summary: bool,
-    /// Compute exactly the bits CasADi does: skip the rewrites that may move
-    /// the last bit (division by a shared reciprocal, sin/cos of atan2 as
-    /// ratios), which are on by default because they make the kernels faster.
-    #[arg(long)]
+    #[arg(long, help = exact_help())]
     exact: bool,
+    /// Print every optimization pass in order, with what it does, and exit.
+    #[arg(long)]
+    list_passes: bool,
+}
+
+/// The `--exact` help, naming the rewrites from the pass registry.
+fn exact_help() -> String {
+    let rewrites = flightgen_codegen::inexact_rewrites();
+    format!(
+        "Compute exactly the bits CasADi does: skip the {} rewrites that may move the last bit ({}), \
+         which are on by default because they make the kernels faster; --list-passes says what each does",
+        rewrites.len(),
+        rewrites.join(", ")
+    )
 }
 
 fn main() -> ExitCode {
@@ -57,29 +68,45 @@ fn main() -> ExitCode {
 }
 
 fn run(cli: &Cli) -> Result<ExitCode, CodegenError> {
+    if cli.list_passes {
+        print!("{}", flightgen_codegen::pass_list());
+        return Ok(ExitCode::SUCCESS);
+    }
+    let (Some(ir_dir), Some(out_dir)) = (&cli.ir_dir, &cli.out_dir) else {
+        // clap's `required_unless_present` already rejects this (exit 2).
+        Cli::command()
+            .error(
+                clap::error::ErrorKind::MissingRequiredArgument,
+                "--ir-dir and --out-dir are required",
+            )
+            .exit()
+    };
     let options = Options {
         runtime_path: cli.runtime_path.clone(),
-        ir_display_dir: display_dir(&cli.ir_dir),
+        ir_display_dir: display_dir(ir_dir),
         regen_command: cli.regen_command.clone(),
         exact: cli.exact,
     };
-    let kernels = flightgen_codegen::generate_kernels(&cli.ir_dir, &options)?;
+    let kernels = flightgen_codegen::generate_kernels(ir_dir, &options)?;
     let files = flightgen_codegen::generated_files(&kernels, &options)?;
-    let changes = sync::plan(&cli.out_dir, &files)?;
+    let changes = sync::plan(out_dir, &files)?;
 
     if cli.summary {
         print_summary(&kernels);
     }
-    let out_dir = cli.out_dir.display();
+    let shown_out_dir = out_dir.display();
     if cli.check {
         if changes.is_empty() {
-            eprintln!("{out_dir}: {} generated files are up to date", files.len());
+            eprintln!(
+                "{shown_out_dir}: {} generated files are up to date",
+                files.len()
+            );
             return Ok(ExitCode::SUCCESS);
         }
         for change in &changes {
             eprintln!(
                 "{}: {}",
-                cli.out_dir.join(change.file_name()).display(),
+                out_dir.join(change.file_name()).display(),
                 change.problem()
             );
         }
@@ -89,9 +116,12 @@ fn run(cli: &Cli) -> Result<ExitCode, CodegenError> {
         );
         return Ok(ExitCode::from(1));
     }
-    sync::apply(&cli.out_dir, &changes)?;
+    sync::apply(out_dir, &changes)?;
     if changes.is_empty() {
-        eprintln!("{out_dir}: {} generated files, all up to date", files.len());
+        eprintln!(
+            "{shown_out_dir}: {} generated files, all up to date",
+            files.len()
+        );
     } else {
         for change in &changes {
             let action = match change {
@@ -99,10 +129,7 @@ fn run(cli: &Cli) -> Result<ExitCode, CodegenError> {
                 sync::Change::Update(_) => "updated",
                 sync::Change::Remove(_) => "removed",
             };
-            eprintln!(
-                "{action} {}",
-                cli.out_dir.join(change.file_name()).display()
-            );
+            eprintln!("{action} {}", out_dir.join(change.file_name()).display());
         }
     }
     Ok(ExitCode::SUCCESS)

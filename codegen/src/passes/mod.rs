@@ -1,18 +1,18 @@
-//! Optimization passes over the SSA [`Graph`].
+//! Optimization passes over the SSA [`Graph`], and their registry.
 //!
-//! Each pass is a function `&Graph -> Graph` in its own module, and
-//! [`PIPELINE`] lists them in the order they run. A new pass (real branches
-//! for `if_else_zero`, sinking code into branches, rewriting `sin(atan2(y, x))`
-//! into `y / hypot(x, y)`, ...) is one more module and one more line here.
+//! Each pass is a function `&Graph -> Graph` in its own module, registered
+//! with a name and a one-line summary in [`PIPELINE`] (the passes that keep
+//! the program's meaning bit for bit) or [`INEXACT`] (the rewrites that may
+//! move the last bit, skipped when [`crate::Options::exact`] asks for
+//! CasADi's bits). The registry is the one list of passes: [`describe`]
+//! prints it for `flightgen-codegen --list-passes` and the `--exact` help,
+//! and the docs link there. A new pass is one more module and one more entry.
 //!
 //! Every pass is deterministic: passes walk nodes in order and key their maps
 //! with `BTreeMap`, so no hash-map iteration order can reach the output.
-//! Every pass of [`PIPELINE`] keeps the program's meaning bit for bit, for
-//! every input (the unit tests check this with a reference interpreter). The
-//! exceptions, [`INEXACT`] ([`trig_of_atan2`], [`tan_from_sin_cos`],
-//! [`reciprocal_division`]), run
-//! after them unless [`crate::Options::exact`] asks for CasADi's bits, and are
-//! tested against the exact pipeline to a stated tolerance instead.
+//! The passes of [`PIPELINE`] are checked with a reference interpreter to
+//! keep every output bit on every repository IR file; those of [`INEXACT`]
+//! are checked against the exact pipeline to 1e-12 instead.
 
 use crate::graph::Graph;
 
@@ -24,19 +24,69 @@ mod tan_from_sin_cos;
 mod trig_of_atan2;
 mod value_numbering;
 
-/// A graph transformation.
-type Pass = fn(&Graph) -> Graph;
+/// A graph transformation, as the registry lists it.
+pub(crate) struct Pass {
+    /// Its module under `passes/`.
+    name: &'static str,
+    /// What it does, in one line.
+    summary: &'static str,
+    run: fn(&Graph) -> Graph,
+}
 
-/// The passes, in order.
+/// The passes that keep the meaning bit for bit, in order.
 const PIPELINE: &[Pass] = &[
-    value_numbering::run,
-    constant_folding::run,
-    // Folding can make distinct expressions equal (`2 * 3` and `6`).
-    value_numbering::run,
-    // Before pairing, so a dead `sin` does not turn its `cos` into a `sin_cos`.
-    dead_code::run,
-    sin_cos::run,
-    dead_code::run,
+    Pass {
+        name: "value_numbering",
+        summary: "common subexpressions, commutative operands in a canonical order",
+        run: value_numbering::run,
+    },
+    Pass {
+        name: "constant_folding",
+        summary: "exact (correctly rounded) arithmetic on constants",
+        run: constant_folding::run,
+    },
+    Pass {
+        name: "value_numbering",
+        summary: "again: folding can make distinct expressions equal (`2 * 3` and `6`)",
+        run: value_numbering::run,
+    },
+    Pass {
+        name: "dead_code",
+        summary: "before pairing, so a dead `sin` does not turn its `cos` into a `sin_cos`",
+        run: dead_code::run,
+    },
+    Pass {
+        name: "sin_cos",
+        summary: "`sin` and `cos` of one argument as one `sin_cos` call",
+        run: sin_cos::run,
+    },
+    Pass {
+        name: "dead_code",
+        summary: "removes what no output needs",
+        run: dead_code::run,
+    },
+];
+
+/// The rewrites that may move the last bit, in order; each is followed by
+/// value numbering (a reciprocal or square the IR already had is shared) and
+/// dead-code removal.
+const INEXACT: &[Pass] = &[
+    Pass {
+        name: "trig_of_atan2",
+        summary: "`sin`/`cos` of `atan2(y, x)` as `y/√(x²+y²)`, `x/√(x²+y²)`",
+        run: trig_of_atan2::run,
+    },
+    Pass {
+        name: "tan_from_sin_cos",
+        summary: "`tan t` as `sin t / cos t` where `sin_cos(t)` is already computed",
+        run: tan_from_sin_cos::run,
+    },
+    Pass {
+        // Last, so that the divisions the others make share reciprocals too.
+        name: "reciprocal_division",
+        summary: "`a / d` as `a * r`, one `r = 1/d` per non-constant denominator",
+        run: reciprocal_division::run,
+    },
 ];
 
 /// Runs every pass of [`PIPELINE`]: the result computes the same bits as
@@ -44,18 +94,8 @@ const PIPELINE: &[Pass] = &[
 pub(crate) fn optimize(graph: &Graph) -> Graph {
     PIPELINE
         .iter()
-        .fold(graph.clone(), |graph, pass| pass(&graph))
+        .fold(graph.clone(), |graph, pass| (pass.run)(&graph))
 }
-
-/// The rewrites that may move the last bit, in order; each is followed by
-/// value numbering (a reciprocal or square the IR already had is shared) and
-/// dead-code removal.
-const INEXACT: &[Pass] = &[
-    trig_of_atan2::run,
-    tan_from_sin_cos::run,
-    // Last, so that the divisions the others make share reciprocals too.
-    reciprocal_division::run,
-];
 
 /// [`optimize`], then, unless `exact`, the [`INEXACT`] rewrites.
 pub(crate) fn optimize_with(graph: &Graph, exact: bool) -> Graph {
@@ -64,8 +104,47 @@ pub(crate) fn optimize_with(graph: &Graph, exact: bool) -> Graph {
         return exact_graph;
     }
     INEXACT.iter().fold(exact_graph, |graph, pass| {
-        dead_code::run(&value_numbering::run(&pass(&graph)))
+        dead_code::run(&value_numbering::run(&(pass.run)(&graph)))
     })
+}
+
+/// The names of the [`INEXACT`] rewrites, in order.
+pub(crate) fn inexact_names() -> Vec<&'static str> {
+    INEXACT.iter().map(|pass| pass.name).collect()
+}
+
+/// The registry as text: every pass in order, with its summary.
+pub(crate) fn describe() -> String {
+    let width = PIPELINE
+        .iter()
+        .chain(INEXACT)
+        .map(|pass| pass.name.len())
+        .max()
+        .unwrap_or(0);
+    let mut text =
+        String::from("Passes that keep CasADi's bits, in order (codegen/src/passes/):\n");
+    let line = |text: &mut String, number: usize, pass: &Pass| {
+        text.push_str(&format!(
+            "  {number}. {:<width$}  {}\n",
+            pass.name, pass.summary
+        ));
+    };
+    for (index, pass) in PIPELINE.iter().enumerate() {
+        line(&mut text, index + 1, pass);
+    }
+    text.push_str(&format!(
+        "Then {} rewrites that may move the last bit (skipped with --exact), in order, \
+         each followed by value_numbering and dead_code:\n",
+        INEXACT.len()
+    ));
+    for (index, pass) in INEXACT.iter().enumerate() {
+        line(&mut text, PIPELINE.len() + index + 1, pass);
+    }
+    text.push_str(
+        "Then the emitter's schedule (codegen/src/emit/schedule.rs) sinks the code only an \
+         if_else_zero needs into a real branch: it changes where values are computed, not what.\n",
+    );
+    text
 }
 
 #[cfg(test)]
@@ -280,6 +359,27 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn the_registry_lists_every_pass_in_order() {
+        let text = describe();
+        let names: Vec<&str> = PIPELINE.iter().chain(INEXACT).map(|p| p.name).collect();
+        let mut from = 0;
+        for name in names {
+            let at = text[from..]
+                .find(&format!(". {name} "))
+                .unwrap_or_else(|| panic!("{name} missing or out of order in\n{text}"));
+            from += at + 1;
+        }
+        assert_eq!(
+            inexact_names(),
+            ["trig_of_atan2", "tan_from_sin_cos", "reciprocal_division"]
+        );
+        assert!(
+            text.contains("Then 3 rewrites that may move the last bit"),
+            "{text}"
+        );
     }
 
     #[test]
