@@ -12,7 +12,7 @@ from typing import Callable
 
 import casadi as ca
 
-from . import aircraft, rigid_body, trim
+from . import aircraft, earth, rigid_body, trim
 from .ir_export import ArgumentInfo
 
 FUNCTION_OPTIONS: dict[str, bool] = {"live_variables": False, "cse": True}
@@ -149,6 +149,89 @@ def aircraft_trim() -> Model:
     return Model(z, c, p, {"r": r, "dr_dz": ca.jacobian(r, z)}, {"z": z, "c": c})
 
 
+# --- round Earths (earth.py) -------------------------------------------------
+
+EARTH_SOURCE = "derive/flightgen_derive/earth.py"
+EARTH_STATE = ArgumentInfo("x", "state: ECEF position, Earth-relative velocity (ECEF axes), q_BE, inertial body rates",
+                           earth.STATE_NAMES, earth.STATE_UNITS)
+EARTH_XDOT = ArgumentInfo("xdot", "state derivative", earth.STATE_NAMES, earth.STATE_DERIVATIVE_UNITS)
+EARTH_DXDOT_DX = ArgumentInfo(
+    "dxdot_dx", "Jacobian of the state derivative with respect to the state",
+    earth.STATE_NAMES, (), earth.STATE_NAMES,
+)
+EARTH_DXDOT_DU = ArgumentInfo(
+    "dxdot_du", "Jacobian of the state derivative with respect to force and moment",
+    earth.STATE_NAMES, (), rigid_body.FORCE_MOMENT_NAMES,
+)
+EARTH_INPUT = ArgumentInfo(
+    "u", "body-axis force (aerodynamic plus propulsive, no gravitation) and moment about the centre of mass",
+    rigid_body.FORCE_MOMENT_NAMES, rigid_body.FORCE_MOMENT_UNITS,
+)
+EARTH_PARAMETERS = ArgumentInfo("p", "mass and full inertia tensor", earth.PARAMETER_NAMES, earth.PARAMETER_UNITS)
+EARTH_WIND = ArgumentInfo("w", "wind: the air mass's velocity with respect to the Earth, NED axes",
+                          earth.WIND_NAMES, earth.WIND_UNITS)
+EARTH_OUTPUTS = ArgumentInfo(
+    "y", "geodetic position, NED velocity, Euler angles, Earth-relative body rates, air data, gravitation, |q|",
+    tuple(name for name, _ in earth.OUTPUTS), tuple(unit for _, unit in earth.OUTPUTS),
+)
+EARTH_GEODETIC = ArgumentInfo(
+    "g", "geodetic initial condition: position, NED velocity, Euler angles w.r.t. NED, inertial body rates",
+    earth.GEODETIC_STATE_NAMES, earth.GEODETIC_STATE_UNITS,
+)
+EARTH_STATE_OUT = ArgumentInfo("x", "state", earth.STATE_NAMES, earth.STATE_UNITS)
+EARTH_INPUTS = (EARTH_STATE, EARTH_INPUT, EARTH_PARAMETERS)
+
+
+def earth_dynamics(planet: earth.Planet) -> Callable[[], Model]:
+    def model() -> Model:
+        x, u, p = ca.SX.sym("x", 13), ca.SX.sym("u", 6), ca.SX.sym("p", 7)
+        mass, inertia = earth.inertia_from_parameters(p)
+        return with_jacobians(x, u, p, earth.state_derivative(planet, x, u[0:3], u[3:6], mass, inertia))
+    return model
+
+
+def earth_outputs(planet: earth.Planet) -> Callable[[], Model]:
+    def model() -> Model:
+        x, w = ca.SX.sym("x", 13), ca.SX.sym("w", 3)
+        return Model(x, w, ca.SX(0, 1), {"y": earth.outputs(planet, x, w)}, {"w": w})
+    return model
+
+
+def earth_initial_state(planet: earth.Planet) -> Callable[[], Model]:
+    def model() -> Model:
+        g = ca.SX.sym("g", 12)
+        return Model(g, ca.SX(0, 1), ca.SX(0, 1), {"x": earth.state_from_geodetic(planet, g)}, {"g": g})
+    return model
+
+
+EARTH_TITLES = {
+    "sphere": "non-rotating sphere, 1/R² gravitation",
+    "rotating_sphere": "rotating sphere, 1/R² gravitation",
+    "wgs84": "rotating WGS-84 ellipsoid, J2 gravitation",
+}
+
+
+def earth_kernels(planet: earth.Planet) -> tuple[Kernel, ...]:
+    title, name = EARTH_TITLES[planet.name], f"earth_{planet.name}"
+    kernels = [
+        Kernel(f"{name}_xdot", f"State derivative of the 6-DOF equations over a {title}.",
+               EARTH_SOURCE, EARTH_INPUTS, (EARTH_XDOT,), earth_dynamics(planet)),
+        Kernel(f"{name}_fused", f"State derivative and both Jacobians over a {title}, in one pass.",
+               EARTH_SOURCE, EARTH_INPUTS, (EARTH_XDOT, EARTH_DXDOT_DX, EARTH_DXDOT_DU), earth_dynamics(planet)),
+        Kernel(f"{name}_outputs", f"Geodetic position, Euler angles and air data over a {title}.",
+               EARTH_SOURCE, (EARTH_STATE, EARTH_WIND), (EARTH_OUTPUTS,), earth_outputs(planet)),
+    ]
+    # The initial state does not depend on the rotation rate.
+    if planet.rotation_rate == 0.0 or not planet.is_sphere:
+        shape = "sphere" if planet.is_sphere else "WGS-84 ellipsoid"
+        kernels.append(Kernel(f"{name}_state_from_geodetic", f"State of a geodetic initial condition over a {shape}.",
+                              EARTH_SOURCE, (EARTH_GEODETIC,), (EARTH_STATE_OUT,), earth_initial_state(planet)))
+    return tuple(kernels)
+
+
+EARTH_KERNELS: tuple[Kernel, ...] = tuple(kernel for planet in earth.PLANETS for kernel in earth_kernels(planet))
+
+
 # --- registry ----------------------------------------------------------------
 
 RIGID_BODY_SOURCE = "derive/flightgen_derive/rigid_body.py"
@@ -219,6 +302,8 @@ KERNELS: tuple[Kernel, ...] = (
         "derive/flightgen_derive/trim.py", (TRIM_UNKNOWNS, TRIM_CONDITION, AIRCRAFT_PARAMETERS),
         (TRIM_RESIDUAL, TRIM_JACOBIAN), aircraft_trim,
     ),
+    *EARTH_KERNELS,
 )
 
 KERNELS_BY_NAME: dict[str, Kernel] = {kernel.name: kernel for kernel in KERNELS}
+

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import random
 
+from flightgen_derive import earth
 from flightgen_derive.kernels import Kernel
 
 from . import support
@@ -14,7 +15,15 @@ def random_inputs(kernel: Kernel, rng: random.Random) -> list[list[float]]:
     for info in kernel.inputs:
         labels = info.row_labels
         aircraft = kernel.name.startswith("aircraft")
-        if info.name == "x":
+        if labels == earth.STATE_NAMES:
+            arguments.append(support.earth_state(rng))
+        elif labels == earth.PARAMETER_NAMES:
+            arguments.append(support.earth_parameters(rng))
+        elif labels == earth.WIND_NAMES:
+            arguments.append(support.uniform(rng, [(-40, 40)] * 3))
+        elif labels == earth.GEODETIC_STATE_NAMES:
+            arguments.append(support.geodetic_state(rng))
+        elif info.name == "x":
             arguments.append(support.aircraft_state(rng) if aircraft else support.rigid_body_state(rng))
         elif labels == ("de", "da", "dr", "dt"):
             arguments.append(support.aircraft_controls(rng))

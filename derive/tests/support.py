@@ -37,6 +37,37 @@ def rigid_body_state(rng: random.Random) -> list[float]:
                          (-3, 3), (-1.3, 1.3), (-3, 3), (-1e4, 1e4), (-1e4, 1e4), (-1e4, 100)])
 
 
+def geodetic_state(rng: random.Random) -> list[float]:
+    """(lat, lon, h, v_NED, Euler angles, inertial body rates): anywhere on
+    the globe, from below sea level to low orbit, any attitude."""
+    return uniform(rng, [(-1.57, 1.57), (-3.14, 3.14), (-500, 1e6), (-300, 300), (-300, 300), (-300, 300),
+                         (-3.1, 3.1), (-1.5, 1.5), (-3.1, 3.1), (-2, 2), (-2, 2), (-2, 2)])
+
+
+def earth_state(rng: random.Random) -> list[float]:
+    """ECEF position and velocity, a quaternion of norm within 1e-3 of 1 (so
+    that the norm-keeping term is exercised), body rates. Below 30 km: the
+    output kernels evaluate every atmosphere layer (if_else), and the lowest
+    layer's power law has a real value only below 44 km, and a sphere's
+    altitude differs from WGS-84's by up to 22 km."""
+    lat, lon, h = rng.uniform(-1.5, 1.5), rng.uniform(-3.1, 3.1), rng.uniform(-500, 3e4)
+    # WGS-84 (a, e²), so that h is the geodetic altitude on every Earth model.
+    a, e2 = 6_378_137.0, 6.69437999014e-3
+    normal = a / math.sqrt(1 - e2 * math.sin(lat) ** 2)
+    position = [(normal + h) * math.cos(lat) * math.cos(lon), (normal + h) * math.cos(lat) * math.sin(lon),
+                (normal * (1 - e2) + h) * math.sin(lat)]
+    quaternion = [rng.gauss(0, 1) for _ in range(4)]
+    scale = rng.uniform(0.999, 1.001) / math.sqrt(sum(c * c for c in quaternion))
+    return [*position, *uniform(rng, [(-300, 300)] * 3), *(c * scale for c in quaternion),
+            *uniform(rng, [(-2, 2)] * 3)]
+
+
+def earth_parameters(rng: random.Random) -> list[float]:
+    """(m, Ix, Iy, Iz, Ixy, Iyz, Ixz) of a positive definite full tensor."""
+    m, _, ix, iy, iz, ixy, iyz, ixz = full_tensor_parameters(rng)
+    return [m, ix, iy, iz, ixy, iyz, ixz]
+
+
 def rigid_body_input(rng: random.Random) -> list[float]:
     return uniform(rng, [(-1e5, 1e5)] * 3 + [(-1e5, 1e5)] * 3)
 
