@@ -119,7 +119,64 @@ macro_rules! every_kernel {
             aircraft_dxdot_du => (dxdot_du),
             aircraft_fused => (xdot, dxdot_dx, dxdot_du),
             aircraft_air_data => (y),
+            earth_sphere_xdot => (xdot),
+            earth_sphere_fused => (xdot, dxdot_dx, dxdot_du),
+            earth_rotating_sphere_xdot => (xdot),
+            earth_rotating_sphere_fused => (xdot, dxdot_dx, dxdot_du),
+            earth_wgs84_xdot => (xdot),
+            earth_wgs84_fused => (xdot, dxdot_dx, dxdot_du),
         )
+    };
+}
+
+/// The round-Earth output kernels take (x, w), the initial-state kernels (g).
+macro_rules! earth_one_and_two_input_kernels {
+    ($t:ty, $n:expr, outputs: $($outputs:ident),+; initial: $($initial:ident),+) => {{
+        let mut total = 0;
+        $(
+            {
+                use g::$outputs as k;
+                let xs: Vec<[$t; k::X_NNZ]> = (0..$n).map(|i| input(i, 0)).collect();
+                let ws: Vec<[$t; k::W_NNZ]> = (0..$n).map(|i| input(i, 1)).collect();
+                let mut y = [<$t>::default(); k::Y_NNZ];
+                let mut checksum: $t = 0.0;
+                let n = allocations_during(|| {
+                    for i in 0..$n {
+                        k::$outputs(&xs[i], &ws[i], &mut y);
+                        checksum += y[0];
+                    }
+                });
+                std::hint::black_box(checksum);
+                assert_eq!(n, 0, "{} ({}) allocated {n} times", stringify!($outputs), stringify!($t));
+                total += n;
+            }
+        )+
+        $(
+            {
+                use g::$initial as k;
+                let gs: Vec<[$t; k::G_NNZ]> = (0..$n).map(|i| input(i, 1)).collect();
+                let mut x = [<$t>::default(); k::X_NNZ];
+                let mut checksum: $t = 0.0;
+                let n = allocations_during(|| {
+                    for g in &gs {
+                        k::$initial(g, &mut x);
+                        checksum += x[0];
+                    }
+                });
+                std::hint::black_box(checksum);
+                assert_eq!(n, 0, "{} ({}) allocated {n} times", stringify!($initial), stringify!($t));
+                total += n;
+            }
+        )+
+        total
+    }};
+}
+
+macro_rules! every_earth_kernel {
+    ($t:ty, $n:expr) => {
+        earth_one_and_two_input_kernels!($t, $n,
+            outputs: earth_sphere_outputs, earth_rotating_sphere_outputs, earth_wgs84_outputs;
+            initial: earth_sphere_state_from_geodetic, earth_wgs84_state_from_geodetic)
     };
 }
 
@@ -153,6 +210,7 @@ fn trim_kernel_allocations<T: flightgen::Real + Default>(n: usize) -> usize {
 #[test]
 fn every_generated_kernel_is_allocation_free_in_f64() {
     assert_eq!(every_kernel!(f64, 2_000), 0);
+    assert_eq!(every_earth_kernel!(f64, 2_000), 0);
     assert_eq!(
         trim_kernel_allocations::<f64>(2_000),
         0,
@@ -163,6 +221,7 @@ fn every_generated_kernel_is_allocation_free_in_f64() {
 #[test]
 fn every_generated_kernel_is_allocation_free_in_f32() {
     assert_eq!(every_kernel!(f32, 2_000), 0);
+    assert_eq!(every_earth_kernel!(f32, 2_000), 0);
     assert_eq!(
         trim_kernel_allocations::<f32>(2_000),
         0,
@@ -178,6 +237,17 @@ const COVERED: &[&str] = &[
     "aircraft_fused",
     "aircraft_trim",
     "aircraft_xdot",
+    "earth_rotating_sphere_fused",
+    "earth_rotating_sphere_outputs",
+    "earth_rotating_sphere_xdot",
+    "earth_sphere_fused",
+    "earth_sphere_outputs",
+    "earth_sphere_state_from_geodetic",
+    "earth_sphere_xdot",
+    "earth_wgs84_fused",
+    "earth_wgs84_outputs",
+    "earth_wgs84_state_from_geodetic",
+    "earth_wgs84_xdot",
     "rigid_body_dxdot_du",
     "rigid_body_dxdot_dx",
     "rigid_body_full_tensor_fused",

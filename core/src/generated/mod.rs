@@ -13,6 +13,17 @@
 //! | [`aircraft_fused`](mod@aircraft_fused) | 1278 | Aircraft state derivative and both Jacobians in one pass. |
 //! | [`aircraft_trim`](mod@aircraft_trim) | 330 | Trim residual (u̇, ẇ, q̇) of steady wings-level flight and its Jacobian with respect to (α, δe, δT). |
 //! | [`aircraft_xdot`](mod@aircraft_xdot) | 295 | State derivative of the aircraft: aerodynamics, thrust and the rigid-body equations, exact alpha-dot. |
+//! | [`earth_rotating_sphere_fused`](mod@earth_rotating_sphere_fused) | 671 | State derivative and both Jacobians over a rotating sphere, 1/R² gravitation, in one pass. |
+//! | [`earth_rotating_sphere_outputs`](mod@earth_rotating_sphere_outputs) | 209 | Geodetic position, Euler angles and air data over a rotating sphere, 1/R² gravitation. |
+//! | [`earth_rotating_sphere_xdot`](mod@earth_rotating_sphere_xdot) | 186 | State derivative of the 6-DOF equations over a rotating sphere, 1/R² gravitation. |
+//! | [`earth_sphere_fused`](mod@earth_sphere_fused) | 535 | State derivative and both Jacobians over a non-rotating sphere, 1/R² gravitation, in one pass. |
+//! | [`earth_sphere_outputs`](mod@earth_sphere_outputs) | 203 | Geodetic position, Euler angles and air data over a non-rotating sphere, 1/R² gravitation. |
+//! | [`earth_sphere_state_from_geodetic`](mod@earth_sphere_state_from_geodetic) | 86 | State of a geodetic initial condition over a sphere. |
+//! | [`earth_sphere_xdot`](mod@earth_sphere_xdot) | 170 | State derivative of the 6-DOF equations over a non-rotating sphere, 1/R² gravitation. |
+//! | [`earth_wgs84_fused`](mod@earth_wgs84_fused) | 743 | State derivative and both Jacobians over a rotating WGS-84 ellipsoid, J2 gravitation, in one pass. |
+//! | [`earth_wgs84_outputs`](mod@earth_wgs84_outputs) | 270 | Geodetic position, Euler angles and air data over a rotating WGS-84 ellipsoid, J2 gravitation. |
+//! | [`earth_wgs84_state_from_geodetic`](mod@earth_wgs84_state_from_geodetic) | 94 | State of a geodetic initial condition over a WGS-84 ellipsoid. |
+//! | [`earth_wgs84_xdot`](mod@earth_wgs84_xdot) | 199 | State derivative of the 6-DOF equations over a rotating WGS-84 ellipsoid, J2 gravitation. |
 //! | [`rigid_body_dxdot_du`](mod@rigid_body_dxdot_du) | 9 | Jacobian of the rigid-body state derivative with respect to force and moment (section 4.1). |
 //! | [`rigid_body_dxdot_dx`](mod@rigid_body_dxdot_dx) | 160 | Jacobian of the rigid-body state derivative with respect to the state (section 4.1). |
 //! | [`rigid_body_full_tensor_fused`](mod@rigid_body_full_tensor_fused) | 307 | Rigid-body state derivative and both Jacobians with a full inertia tensor, in one pass (section 4.1). |
@@ -26,6 +37,17 @@ pub mod aircraft_dxdot_dx;
 pub mod aircraft_fused;
 pub mod aircraft_trim;
 pub mod aircraft_xdot;
+pub mod earth_rotating_sphere_fused;
+pub mod earth_rotating_sphere_outputs;
+pub mod earth_rotating_sphere_xdot;
+pub mod earth_sphere_fused;
+pub mod earth_sphere_outputs;
+pub mod earth_sphere_state_from_geodetic;
+pub mod earth_sphere_xdot;
+pub mod earth_wgs84_fused;
+pub mod earth_wgs84_outputs;
+pub mod earth_wgs84_state_from_geodetic;
+pub mod earth_wgs84_xdot;
 pub mod rigid_body_dxdot_du;
 pub mod rigid_body_dxdot_dx;
 pub mod rigid_body_full_tensor_fused;
@@ -39,6 +61,17 @@ pub use aircraft_dxdot_dx::aircraft_dxdot_dx;
 pub use aircraft_fused::aircraft_fused;
 pub use aircraft_trim::aircraft_trim;
 pub use aircraft_xdot::aircraft_xdot;
+pub use earth_rotating_sphere_fused::earth_rotating_sphere_fused;
+pub use earth_rotating_sphere_outputs::earth_rotating_sphere_outputs;
+pub use earth_rotating_sphere_xdot::earth_rotating_sphere_xdot;
+pub use earth_sphere_fused::earth_sphere_fused;
+pub use earth_sphere_outputs::earth_sphere_outputs;
+pub use earth_sphere_state_from_geodetic::earth_sphere_state_from_geodetic;
+pub use earth_sphere_xdot::earth_sphere_xdot;
+pub use earth_wgs84_fused::earth_wgs84_fused;
+pub use earth_wgs84_outputs::earth_wgs84_outputs;
+pub use earth_wgs84_state_from_geodetic::earth_wgs84_state_from_geodetic;
+pub use earth_wgs84_xdot::earth_wgs84_xdot;
 pub use rigid_body_dxdot_du::rigid_body_dxdot_du;
 pub use rigid_body_dxdot_dx::rigid_body_dxdot_dx;
 pub use rigid_body_full_tensor_fused::rigid_body_full_tensor_fused;
