@@ -16,6 +16,8 @@ pub fn repo_root() -> PathBuf {
         .to_path_buf()
 }
 
+pub mod earth_reference;
+
 /// Random vehicles, states and inputs for the rigid-body tests.
 pub mod sample {
     use std::f64::consts::PI;
