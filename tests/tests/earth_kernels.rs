@@ -13,10 +13,18 @@
 //!    1 rad/s; force m · 10 m/s², moment the largest inertia · 1 rad/s²), so
 //!    that gravity-gradient entries of 1e-6 /s² are checked as entries of 1;
 //! 3. in a physics check against the NASA NESC reference data checked in under
-//!    tests/data/nesc/: check case 1 (a dragless sphere dropped from 30,000 ft
-//!    over the rotating WGS-84 Earth) integrated here by classical RK4 on the
-//!    generated ẋ must lie, at every whole second, inside the range the
-//!    published simulators span, widened by the margins of `CASE_1_MARGINS`.
+//!    tests/data/nesc/: check cases 1–10 (dropped and launched spheres,
+//!    tumbling bricks, over the non-rotating and rotating sphere and the
+//!    WGS-84 ellipsoid, in still air, a steady wind and a shear), each
+//!    integrated here by classical RK4 at 0.01 s on the generated ẋ, with the
+//!    vehicle's drag or damping computed from the generated output kernel,
+//!    must lie at every whole second inside the range the published
+//!    simulators span, widened by the margins of `MARGINS`, for every
+//!    published quantity: ECEF position, NED velocity, geodetic altitude,
+//!    latitude, longitude, gravitation, Euler angles, inertial body rates,
+//!    altitude rate and the air data.
+
+use std::f64::consts::{FRAC_PI_2, PI};
 
 use flightgen::generated::{
     earth_rotating_sphere_fused, earth_rotating_sphere_outputs, earth_rotating_sphere_xdot,
@@ -114,7 +122,7 @@ fn random_state<F: FnMut() -> f64>(s: &mut Sampler<F>, planet: &Planet) -> [f64;
     let r = reference::ecef_from_geodetic(
         planet,
         s.range(-1.56, 1.56),
-        s.range(-3.14, 3.14),
+        s.range(-PI, PI),
         s.range(-500.0, 30_000.0),
     );
     loop {
@@ -237,15 +245,15 @@ fn initial_state_matches_reference() {
         let mut s = sampler(0xea47_0200 + index as u64);
         for _ in 0..CASES {
             let g = [
-                s.range(-1.57, 1.57),
-                s.range(-3.14, 3.14),
+                s.range(-FRAC_PI_2, FRAC_PI_2),
+                s.range(-PI, PI),
                 s.range(-500.0, 1e6),
                 s.range(-300.0, 300.0),
                 s.range(-300.0, 300.0),
                 s.range(-300.0, 300.0),
-                s.range(-3.14, 3.14),
-                s.range(-1.57, 1.57),
-                s.range(-3.14, 3.14),
+                s.range(-PI, PI),
+                s.range(-FRAC_PI_2, FRAC_PI_2),
+                s.range(-PI, PI),
                 s.range(-2.0, 2.0),
                 s.range(-2.0, 2.0),
                 s.range(-2.0, 2.0),
@@ -359,7 +367,7 @@ fn scatter<const N: usize>(colind: &[usize], row: &[usize], nonzeros: &[f64]) ->
     dense
 }
 
-// --- the NESC check: case 1 ---------------------------------------------------
+// --- the NESC check cases -----------------------------------------------------
 
 /// One simulator's whole-second rows: column name → 31 values.
 struct Reference {
@@ -406,6 +414,21 @@ fn read_case(directory: &str) -> Vec<Reference> {
         .collect()
 }
 
+// Units of the NESC files.
+const SLUG_FT3: f64 = 14.593_902_937_206_364 / (FEET * FEET * FEET); // kg/m³
+const LBF_FT2: f64 = 4.448_221_615_260_5 / (FEET * FEET); // Pa
+const KNOT: f64 = 1852.0 / 3600.0; // m/s
+const RANKINE: f64 = 5.0 / 9.0; // K
+
+/// Angles whose published values may differ from ours by whole turns.
+const ANGLES: [&str; 5] = [
+    "longitude_deg",
+    "latitude_deg",
+    "eulerAngle_deg_Yaw",
+    "eulerAngle_deg_Pitch",
+    "eulerAngle_deg_Roll",
+];
+
 /// The NESC columns computed from a state and its outputs, in the files' units.
 fn nesc_columns(x: &[f64; 13], y: &[f64; 24]) -> Vec<(&'static str, f64)> {
     let deg = f64::to_degrees;
@@ -427,34 +450,130 @@ fn nesc_columns(x: &[f64; 13], y: &[f64; 24]) -> Vec<(&'static str, f64)> {
         ("bodyAngularRateWrtEi_deg_s_Pitch", deg(x[11])),
         ("bodyAngularRateWrtEi_deg_s_Yaw", deg(x[12])),
         ("altitudeRateWrtMsl_ft_min", -y[5] / FEET * 60.0),
+        ("speedOfSound_ft_s", y[19] / FEET),
+        ("airDensity_slug_ft3", y[18] / SLUG_FT3),
+        ("ambientPressure_lbf_ft2", y[17] / LBF_FT2),
+        ("ambientTemperature_dgR", y[16] / RANKINE),
+        ("mach", y[20]),
+        ("dynamicPressure_lbf_ft2", y[21] / LBF_FT2),
+        ("trueAirspeed_nmi_h", y[15] / KNOT),
     ]
 }
 
 /// Margins by which the simulators' range is widened, per quantity, in the
-/// files' units. They cover what the simulators themselves differ in below
-/// their spread (the rotation rate 7.292115e-5 against 7.2921130e-5 rad/s,
-/// GM, J2 to 1e-9 relative), and the files' own rounding; each is
-/// far below what a wrong term would move the quantity in 30 s (the drop is
-/// 14,401 ft and 960 ft/s; the Coriolis drift 2.1 ft/s east; the Earth turns
-/// the local frame by 0.125°).
-const CASE_1_MARGINS: &[(&str, f64)] = &[
-    ("gePosition_ft_", 0.01),
-    ("feVelocity_ft_s_", 1e-4),
-    ("altitudeMsl_ft", 0.01),
-    ("longitude_deg", 1e-9),
-    ("latitude_deg", 1e-9),
-    ("localGravity_ft_s2", 1e-7),
-    ("eulerAngle_deg_", 1e-6),
-    ("bodyAngularRateWrtEi_deg_s_", 1e-9),
-    ("altitudeRateWrtMsl_ft_min", 0.01),
+/// files' units: a fixed part, plus a part for what the simulators' air data
+/// differ in.
+///
+/// The fixed part covers what the simulators differ in below their spread
+/// (the rotation rate 7.292115e-5 against 7.2921130e-5 rad/s, GM and J2 to
+/// 1e-9 relative, foot conversions 3.28084 against 1/0.3048) and the files'
+/// own rounding; each is far below what a wrong term would move the quantity
+/// in 30 s (in case 1 the drop is 14,401 ft and 960 ft/s, the Coriolis drift
+/// 2.1 ft/s east, the Earth turns the local frame by 0.125°).
+///
+/// The air data depend on each simulator's own US 1976 implementation (its
+/// sea-level density 1.225 against p0/(R T0) = 1.2249991 kg/m³, its
+/// geopotential radius), which `AIR_DATA_RELATIVE` bounds. Through the drag
+/// and the damping that relative difference moves the motion by that fraction
+/// of what the air forces did to it, so the margin adds
+/// `AIR_DATA_RELATIVE` times the air-force effect accumulated along our own
+/// run (`AirEffect`): ∫|f| dt for velocities, ∫∫|f| dt² for positions, and
+/// the same of the aerodynamic angular acceleration for rates and angles.
+/// In the launched cases 9 and 10 drag takes ~1,000 ft/s off the speed, so
+/// this is ~0.01 ft/s, still far below the Coriolis effect there (4 ft/s).
+const MARGINS: &[(&str, Margin)] = &[
+    ("gePosition_ft_", Margin::Absolute(0.01, Effect::Distance)),
+    ("feVelocity_ft_s_", Margin::Absolute(1e-4, Effect::Speed)),
+    ("altitudeMsl_ft", Margin::Absolute(0.01, Effect::Distance)),
+    ("longitude_deg", Margin::Absolute(1e-9, Effect::Arc)),
+    ("latitude_deg", Margin::Absolute(1e-9, Effect::Arc)),
+    ("localGravity_ft_s2", Margin::Absolute(1e-7, Effect::None)),
+    ("eulerAngle_deg_", Margin::Absolute(1e-6, Effect::Angle)),
+    (
+        "bodyAngularRateWrtEi_deg_s_",
+        Margin::Absolute(1e-9, Effect::Rate),
+    ),
+    (
+        "altitudeRateWrtMsl_ft_min",
+        Margin::Absolute(0.01, Effect::SpeedPerMinute),
+    ),
+    ("speedOfSound_ft_s", Margin::Relative(AIR_DATA_RELATIVE)),
+    ("airDensity_slug_ft3", Margin::Relative(AIR_DATA_RELATIVE)),
+    (
+        "ambientPressure_lbf_ft2",
+        Margin::Relative(AIR_DATA_RELATIVE),
+    ),
+    (
+        "ambientTemperature_dgR",
+        Margin::Relative(AIR_DATA_RELATIVE),
+    ),
+    ("mach", Margin::Relative(AIR_DATA_RELATIVE)),
+    (
+        "dynamicPressure_lbf_ft2",
+        Margin::Relative(AIR_DATA_RELATIVE),
+    ),
+    ("trueAirspeed_nmi_h", Margin::Relative(AIR_DATA_RELATIVE)),
 ];
 
-fn margin(name: &str) -> f64 {
-    CASE_1_MARGINS
+/// Relative difference allowed between US 1976 implementations.
+const AIR_DATA_RELATIVE: f64 = 1e-5;
+
+#[derive(Clone, Copy)]
+enum Margin {
+    /// A fixed margin plus `AIR_DATA_RELATIVE` times an accumulated air effect.
+    Absolute(f64, Effect),
+    /// Of the largest magnitude published at that second.
+    Relative(f64),
+}
+
+/// Which accumulated air-force effect a quantity is subject to.
+#[derive(Clone, Copy)]
+enum Effect {
+    None,
+    Speed,
+    SpeedPerMinute,
+    Distance,
+    Arc,
+    Rate,
+    Angle,
+}
+
+/// The air forces' accumulated effect along a run, SI.
+#[derive(Clone, Copy, Default)]
+struct AirEffect {
+    /// ∫|f_aero| dt, m/s.
+    speed: f64,
+    /// ∫∫|f_aero| dt², m.
+    distance: f64,
+    /// ∫|ω̇_aero| dt, rad/s.
+    rate: f64,
+    /// ∫∫|ω̇_aero| dt², rad.
+    angle: f64,
+}
+
+fn margin(name: &str, published: &[f64], air: &AirEffect) -> f64 {
+    let largest = published.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let earth_radius_ft = reference::WGS84.equatorial_radius_m / FEET;
+    match MARGINS
         .iter()
         .find(|(prefix, _)| name.starts_with(prefix))
         .map(|(_, m)| *m)
         .unwrap_or_else(|| panic!("no margin stated for {name}"))
+    {
+        Margin::Absolute(fixed, effect) => {
+            let accumulated = match effect {
+                Effect::None => 0.0,
+                Effect::Speed => air.speed / FEET,
+                Effect::SpeedPerMinute => air.speed / FEET * 60.0,
+                Effect::Distance => air.distance / FEET,
+                Effect::Arc => (air.distance / FEET / earth_radius_ft).to_degrees(),
+                Effect::Rate => air.rate.to_degrees(),
+                Effect::Angle => air.angle.to_degrees(),
+            };
+            fixed + AIR_DATA_RELATIVE * accumulated
+        }
+        Margin::Relative(m) => m * largest,
+    }
 }
 
 /// The spacing of doubles at `value` (> 0).
@@ -474,58 +593,184 @@ fn rk4(f: impl Fn(&[f64; 13]) -> [f64; 13], x: &[f64; 13], h: f64) -> [f64; 13] 
     core::array::from_fn(|i| x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]))
 }
 
-#[test]
-fn nesc_case_1_dragless_sphere_stays_inside_the_simulators_range() {
-    let simulators = read_case("Atmos_01_DroppedSphere");
-    assert_eq!(simulators.len(), 6, "case 1 has six simulators");
-    // tests/data/nesc/cases.toml, case 1: 30,000 ft over (0°, 0°), at rest
-    // with respect to the Earth, level, no inertial rotation; no force but
-    // gravitation (the cannonball's mass and inertia; any would do).
+/// The vehicles of tests/data/nesc/cases.toml, SI.
+#[derive(Clone, Copy)]
+enum Vehicle {
+    /// No force but gravitation, no moment.
+    Inert {
+        mass_slug: f64,
+        inertia_slug_ft2: [f64; 3],
+    },
+    /// The brick with its damping derivatives (per radian of p b/2V, q c/2V, r b/2V).
+    DampedBrick,
+    /// The cannonball: constant drag coefficient.
+    Cannonball,
+}
+
+const SLUG: f64 = 14.593_902_937_206_364; // kg
+const SLUG_FT2: f64 = SLUG * FEET * FEET; // kg·m²
+const BRICK_MASS_SLUG: f64 = 0.155_404_754;
+const BRICK_INERTIA_SLUG_FT2: [f64; 3] = [0.001_894_22, 0.006_211_019, 0.007_194_665];
+const CANNONBALL_MASS_SLUG: f64 = 1.0;
+const CANNONBALL_INERTIA_SLUG_FT2: [f64; 3] = [3.6, 3.6, 3.6];
+
+impl Vehicle {
+    fn parameters(self) -> [f64; 7] {
+        let (m, i) = match self {
+            Vehicle::Inert {
+                mass_slug,
+                inertia_slug_ft2,
+            } => (mass_slug, inertia_slug_ft2),
+            Vehicle::DampedBrick => (BRICK_MASS_SLUG, BRICK_INERTIA_SLUG_FT2),
+            Vehicle::Cannonball => (CANNONBALL_MASS_SLUG, CANNONBALL_INERTIA_SLUG_FT2),
+        };
+        [
+            m * SLUG,
+            i[0] * SLUG_FT2,
+            i[1] * SLUG_FT2,
+            i[2] * SLUG_FT2,
+            0.0,
+            0.0,
+            0.0,
+        ]
+    }
+
+    /// Body-axis force and moment from the outputs y. Written as ρ V (…)
+    /// rather than q̄ (…)/V, so that they are finite (zero) at rest.
+    fn force_moment(self, y: &[f64; 24]) -> [f64; 6] {
+        let (density, airspeed) = (y[18], y[15]);
+        match self {
+            Vehicle::Inert { .. } => [0.0; 6],
+            Vehicle::DampedBrick => {
+                // brick_aero.dml: S = 0.22222 ft², b = 0.33333 ft, c = 0.66667 ft,
+                // Clp = Cmq = Cnr = −1; damping on the Earth-relative rates
+                // (docs/conventions.md "Round Earths").
+                let (s, b, c) = (0.22222 * FEET * FEET, 0.33333 * FEET, 0.66667 * FEET);
+                let k = 0.25 * density * airspeed * s;
+                [
+                    0.0,
+                    0.0,
+                    0.0,
+                    -k * b * b * y[9],
+                    -k * c * c * y[10],
+                    -k * b * b * y[11],
+                ]
+            }
+            Vehicle::Cannonball => {
+                // cannonball_aero.dml: S = 0.1963495 ft², CD = 0.1.
+                let k = -0.5 * density * airspeed * 0.196_349_5 * FEET * FEET * 0.1;
+                [k * y[12], k * y[13], k * y[14], 0.0, 0.0, 0.0]
+            }
+        }
+    }
+}
+
+#[derive(Clone, Copy)]
+enum Wind {
+    Still,
+    /// NED, ft/s.
+    Steady([f64; 3]),
+    /// East wind linear in geodetic altitude through (30,000 ft, 70 ft/s)
+    /// and (0 ft, −20 ft/s).
+    Shear,
+}
+
+impl Wind {
+    fn at(self, altitude_m: f64) -> [f64; 3] {
+        match self {
+            Wind::Still => [0.0; 3],
+            Wind::Steady(w) => w.map(|c| c * FEET),
+            Wind::Shear => {
+                let h_ft = altitude_m / FEET;
+                [0.0, (-20.0 + 90.0 * h_ft / 30_000.0) * FEET, 0.0]
+            }
+        }
+    }
+}
+
+struct Case {
+    directory: &'static str,
+    model: usize,
+    vehicle: Vehicle,
+    wind: Wind,
+    /// Latitude, longitude (deg), altitude (ft), v_NED (ft/s), Euler ψ θ φ
+    /// (deg), inertial body rates (deg/s), as in cases.toml.
+    altitude_ft: f64,
+    velocity_ned_ft_s: [f64; 3],
+    euler_psi_theta_phi_deg: [f64; 3],
+    inertial_rate_deg_s: [f64; 3],
+}
+
+/// Outputs at a state, with the wind at its altitude (h does not depend on
+/// the wind, so a first pass without wind gives it).
+fn outputs_with_wind(model: &Model, wind: Wind, x: &[f64; 13]) -> [f64; 24] {
+    let mut y = [0.0; 24];
+    (model.outputs)(x, &[0.0; 3], &mut y);
+    let w = wind.at(y[2]);
+    (model.outputs)(x, &w, &mut y);
+    y
+}
+
+/// Integrates a case by RK4 at 0.01 s and returns every excursion outside the
+/// simulators' widened range, and the number of values checked.
+fn run_case(case: &Case) -> (Vec<String>, usize) {
+    let model = &MODELS[case.model];
+    let simulators = read_case(case.directory);
+    let [psi, theta, phi] = case.euler_psi_theta_phi_deg.map(f64::to_radians);
+    let [p, q, r] = case.inertial_rate_deg_s.map(f64::to_radians);
+    let v = case.velocity_ned_ft_s.map(|c| c * FEET);
     let g = [
         0.0,
         0.0,
-        30_000.0 * FEET,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-    ];
-    let p = [
-        14.593_902_937,
-        4.880_944_7,
-        4.880_944_7,
-        4.880_944_7,
-        0.0,
-        0.0,
-        0.0,
+        case.altitude_ft * FEET,
+        v[0],
+        v[1],
+        v[2],
+        phi,
+        theta,
+        psi,
+        p,
+        q,
+        r,
     ];
     let mut x = [0.0; 13];
-    earth_wgs84_state_from_geodetic(&g, &mut x);
+    (model.initial)(&g, &mut x);
+    let parameters = case.vehicle.parameters();
     let xdot = |x: &[f64; 13]| {
+        let u = case
+            .vehicle
+            .force_moment(&outputs_with_wind(model, case.wind, x));
         let mut d = [0.0; 13];
-        earth_wgs84_xdot(x, &[0.0; 6], &p, &mut d);
+        (model.xdot)(x, &u, &parameters, &mut d);
         d
     };
-    // 0.01 s: RK4's error is O(h⁴) of a motion whose every derivative is of
-    // order g; at this step it is below 1e-9 ft over the 30 s.
-    let step = 0.01;
+    // 0.01 s: RK4's error is O(h⁴) of motions whose derivatives are of order
+    // g and of the tumbling rates (≤ 0.6 rad/s); far below the margins.
+    let (step, steps_per_second) = (0.01, 100);
+    let mut outside = Vec::new();
     let mut checked = 0;
-    let mut worst: Vec<(String, f64)> = Vec::new();
+    let mut air = AirEffect::default();
     for second in 0..=30 {
         if second > 0 {
-            for _ in 0..100 {
+            for _ in 0..steps_per_second {
+                let u = case
+                    .vehicle
+                    .force_moment(&outputs_with_wind(model, case.wind, &x));
+                let force = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt() / parameters[0];
+                let angular = (0..3)
+                    .map(|i| (u[3 + i] / parameters[1 + i]).powi(2))
+                    .sum::<f64>()
+                    .sqrt();
+                air.speed += force * step;
+                air.distance += air.speed * step;
+                air.rate += angular * step;
+                air.angle += air.rate * step;
                 x = rk4(xdot, &x, step);
             }
         }
-        let mut y = [0.0; 24];
-        earth_wgs84_outputs(&x, &[0.0; 3], &mut y);
+        let y = outputs_with_wind(model, case.wind, &x);
         for (name, value) in nesc_columns(&x, &y) {
-            let published: Vec<f64> = simulators
+            let mut published: Vec<f64> = simulators
                 .iter()
                 .filter_map(|sim| sim.columns.iter().find(|(n, _)| n == name))
                 .map(|(_, values)| values[second])
@@ -533,29 +778,202 @@ fn nesc_case_1_dragless_sphere_stays_inside_the_simulators_range() {
             if published.is_empty() {
                 continue;
             }
-            let low = published.iter().cloned().fold(f64::INFINITY, f64::min) - margin(name);
-            let high = published.iter().cloned().fold(f64::NEG_INFINITY, f64::max) + margin(name);
-            let excursion = (low - value).max(value - high).max(0.0);
-            worst.push((
-                format!("{name} at {second} s: {value} not in [{low}, {high}]"),
-                excursion,
-            ));
+            if ANGLES.contains(&name) {
+                for angle in &mut published {
+                    *angle = value + (*angle - value + 180.0).rem_euclid(360.0) - 180.0;
+                }
+            }
+            let widen = margin(name, &published, &air);
+            let low = published.iter().cloned().fold(f64::INFINITY, f64::min) - widen;
+            let high = published.iter().cloned().fold(f64::NEG_INFINITY, f64::max) + widen;
+            if !(low..=high).contains(&value) {
+                let excess = (low - value).max(value - high);
+                outside.push(format!(
+                    "{}: {name} at {second} s is {value}, outside [{low}, {high}] by {excess:e}",
+                    case.directory
+                ));
+            }
             checked += 1;
         }
     }
-    let outside: Vec<&String> = worst
-        .iter()
-        .filter(|(_, e)| *e > 0.0)
-        .map(|(m, _)| m)
-        .collect();
+    (outside, checked)
+}
+
+fn assert_inside(case: &Case, columns: usize) {
+    let (outside, checked) = run_case(case);
     assert!(
         outside.is_empty(),
         "outside the simulators' range:\n{}",
-        outside
-            .iter()
-            .map(|s| s.as_str())
-            .collect::<Vec<_>>()
-            .join("\n")
+        outside.join("\n")
     );
-    assert_eq!(checked, 31 * 17, "every quantity at every second");
+    assert_eq!(
+        checked,
+        31 * columns,
+        "{}: every quantity at every second",
+        case.directory
+    );
+}
+
+const AT_REST: [f64; 3] = [0.0; 3];
+const LEVEL_NORTH: [f64; 3] = [0.0; 3];
+const DROP_ALTITUDE_FT: f64 = 30_000.0;
+const TUMBLE_DEG_S: [f64; 3] = [10.0, 20.0, 30.0];
+
+#[test]
+fn nesc_case_1_dragless_sphere() {
+    // The cannonball's mass and inertia; any would do.
+    let vehicle = Vehicle::Inert {
+        mass_slug: 1.0,
+        inertia_slug_ft2: [3.6; 3],
+    };
+    let case = Case {
+        directory: "Atmos_01_DroppedSphere",
+        model: 2,
+        vehicle,
+        wind: Wind::Still,
+        altitude_ft: DROP_ALTITUDE_FT,
+        velocity_ned_ft_s: AT_REST,
+        euler_psi_theta_phi_deg: LEVEL_NORTH,
+        inertial_rate_deg_s: [0.0; 3],
+    };
+    assert_inside(&case, 24);
+}
+
+const BRICK: Vehicle = Vehicle::Inert {
+    mass_slug: BRICK_MASS_SLUG,
+    inertia_slug_ft2: BRICK_INERTIA_SLUG_FT2,
+};
+
+#[test]
+fn nesc_case_2_tumbling_brick_without_damping() {
+    assert_inside(
+        &Case {
+            directory: "Atmos_02_TumblingBrickNoDamping",
+            model: 2,
+            vehicle: BRICK,
+            wind: Wind::Still,
+            altitude_ft: DROP_ALTITUDE_FT,
+            velocity_ned_ft_s: AT_REST,
+            euler_psi_theta_phi_deg: LEVEL_NORTH,
+            inertial_rate_deg_s: TUMBLE_DEG_S,
+        },
+        24,
+    );
+}
+
+#[test]
+fn nesc_case_3_tumbling_brick_with_damping() {
+    assert_inside(
+        &Case {
+            directory: "Atmos_03_TumblingBrickDamping",
+            model: 2,
+            vehicle: Vehicle::DampedBrick,
+            wind: Wind::Still,
+            altitude_ft: DROP_ALTITUDE_FT,
+            velocity_ned_ft_s: AT_REST,
+            euler_psi_theta_phi_deg: LEVEL_NORTH,
+            inertial_rate_deg_s: TUMBLE_DEG_S,
+        },
+        24,
+    );
+}
+
+/// Cases 4 to 8: the cannonball dropped from 30,000 ft.
+fn dropped_cannonball(directory: &'static str, model: usize, rates: [f64; 3], wind: Wind) -> Case {
+    Case {
+        directory,
+        model,
+        vehicle: Vehicle::Cannonball,
+        wind,
+        altitude_ft: DROP_ALTITUDE_FT,
+        velocity_ned_ft_s: AT_REST,
+        euler_psi_theta_phi_deg: LEVEL_NORTH,
+        inertial_rate_deg_s: rates,
+    }
+}
+
+#[test]
+fn nesc_case_4_sphere_over_a_non_rotating_round_earth() {
+    let case = dropped_cannonball(
+        "Atmos_04_DroppedSphereRoundNonRotation",
+        0,
+        TUMBLE_DEG_S,
+        Wind::Still,
+    );
+    assert_inside(&case, 24);
+}
+
+#[test]
+fn nesc_case_5_sphere_over_a_rotating_round_earth() {
+    let case = dropped_cannonball(
+        "Atmos_05_DroppedSphereRoundRotation",
+        1,
+        TUMBLE_DEG_S,
+        Wind::Still,
+    );
+    assert_inside(&case, 24);
+}
+
+#[test]
+fn nesc_case_6_sphere_over_the_wgs84_ellipsoid() {
+    let case = dropped_cannonball(
+        "Atmos_06_DroppedSphereEllipsoidalNoWind",
+        2,
+        [0.0; 3],
+        Wind::Still,
+    );
+    assert_inside(&case, 24);
+}
+
+#[test]
+fn nesc_case_7_sphere_in_a_steady_wind() {
+    let wind = Wind::Steady([0.0, 20.0, 0.0]);
+    let case = dropped_cannonball("Atmos_07_DroppedSphereSteadyWind", 2, [0.0; 3], wind);
+    assert_inside(&case, 24);
+}
+
+#[test]
+fn nesc_case_8_sphere_in_a_wind_shear() {
+    let case = dropped_cannonball(
+        "Atmos_08_DroppedSphere2DWindShear",
+        2,
+        [0.0; 3],
+        Wind::Shear,
+    );
+    assert_inside(&case, 24);
+}
+
+/// Cases 9 and 10: the cannonball fired from sea level at 1,000 ft/s up and
+/// 1,000 ft/s east or north, not rotating with respect to the Earth.
+fn launched_cannonball(directory: &'static str, velocity: [f64; 3], psi_deg: f64) -> Case {
+    // ω_BE = 0 means ω_BI = C_BE Ω: level, heading ψ at the equator, the
+    // Earth's rate (north) is (cos ψ, −sin ψ, 0) ω_E in body axes.
+    let earth_rate_deg_s = reference::WGS84.rotation_rate_rad_s.to_degrees();
+    let psi = psi_deg.to_radians();
+    Case {
+        directory,
+        model: 2,
+        vehicle: Vehicle::Cannonball,
+        wind: Wind::Still,
+        altitude_ft: 0.0,
+        velocity_ned_ft_s: velocity,
+        euler_psi_theta_phi_deg: [psi_deg, 0.0, 0.0],
+        inertial_rate_deg_s: [
+            earth_rate_deg_s * psi.cos(),
+            -earth_rate_deg_s * psi.sin(),
+            0.0,
+        ],
+    }
+}
+
+#[test]
+fn nesc_case_9_eastward_cannonball() {
+    let case = launched_cannonball("Atmos_09_EastwardCannonball", [0.0, 1000.0, -1000.0], 90.0);
+    assert_inside(&case, 24);
+}
+
+#[test]
+fn nesc_case_10_northward_cannonball() {
+    let case = launched_cannonball("Atmos_10_NorthwardCannonball", [1000.0, 0.0, -1000.0], 0.0);
+    assert_inside(&case, 24);
 }
