@@ -338,3 +338,80 @@ pub fn state_from_geodetic(planet: &Planet, g: &[f64; 12]) -> (V3, V3, M3) {
         matmul(&body_from_ned(phi, theta, psi), &c_ne),
     )
 }
+
+/// Random points for the round-Earth checks (tests/tests/earth_kernels.rs and
+/// the kernel report), from a source of uniform numbers in `[0, 1)`.
+pub mod sample {
+    use super::{ecef_from_geodetic, outputs, Planet};
+    use crate::sample::Sampler;
+    use std::f64::consts::PI;
+
+    /// A state anywhere on the globe up to 30 km (every atmosphere layer),
+    /// any velocity up to 300 m/s, any attitude with |θ| < 89° (the
+    /// reference's asin Euler angles lose digits beyond), a quaternion of norm
+    /// within 1e-3 of 1 (so the norm-keeping term is exercised), rates up to
+    /// 2 rad/s.
+    pub fn state<F: FnMut() -> f64>(s: &mut Sampler<F>, planet: &Planet) -> [f64; 13] {
+        let r = ecef_from_geodetic(
+            planet,
+            s.range(-1.56, 1.56),
+            s.range(-PI, PI),
+            s.range(-500.0, 30_000.0),
+        );
+        loop {
+            let mut q = [
+                s.range(-1.0, 1.0),
+                s.range(-1.0, 1.0),
+                s.range(-1.0, 1.0),
+                s.range(-1.0, 1.0),
+            ];
+            let n = q.iter().map(|c| c * c).sum::<f64>().sqrt();
+            let scale = s.range(0.999, 1.001) / n;
+            q.iter_mut().for_each(|c| *c *= scale);
+            let x = [
+                r[0],
+                r[1],
+                r[2],
+                s.range(-300.0, 300.0),
+                s.range(-300.0, 300.0),
+                s.range(-300.0, 300.0),
+                q[0],
+                q[1],
+                q[2],
+                q[3],
+                s.range(-2.0, 2.0),
+                s.range(-2.0, 2.0),
+                s.range(-2.0, 2.0),
+            ];
+            if outputs(planet, &x, &[0.0; 3])[7].abs() < 89f64.to_radians() {
+                return x;
+            }
+        }
+    }
+
+    /// (m, Ix, Iy, Iz, Ixy, Iyz, Ixz) of a physically possible body.
+    pub fn parameters<F: FnMut() -> f64>(s: &mut Sampler<F>) -> [f64; 7] {
+        let [m, _, ix, iy, iz, ixy, iyz, ixz] = s.full_tensor_params();
+        [m, ix, iy, iz, ixy, iyz, ixz]
+    }
+
+    /// Force and moment of the size the body's weight and inertia make
+    /// interesting.
+    pub fn input<F: FnMut() -> f64>(s: &mut Sampler<F>, p: &[f64; 7]) -> [f64; 6] {
+        s.input(p[0], 9.8, p[1].max(p[2]).max(p[3]))
+    }
+
+    /// Typical sizes of the state variables for Jacobian columns: position
+    /// 1e6 m, velocity 100 m/s, quaternion 1, rate 1 rad/s.
+    pub const STATE_SCALES: [f64; 13] = [
+        1e6, 1e6, 1e6, 100.0, 100.0, 100.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0,
+    ];
+
+    /// Typical sizes of the inputs: the weight m · 10 m/s² for forces, the
+    /// largest inertia · 1 rad/s² for moments.
+    pub fn input_scales(p: &[f64; 7]) -> [f64; 6] {
+        let force = p[0] * 10.0;
+        let moment = p[1].max(p[2]).max(p[3]);
+        [force, force, force, moment, moment, moment]
+    }
+}

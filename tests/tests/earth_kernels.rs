@@ -114,57 +114,10 @@ fn sampler(seed: u64) -> Sampler<impl FnMut() -> f64> {
     Sampler::new(move || rng.f64())
 }
 
-/// A state anywhere on the globe up to 30 km (every atmosphere layer), any
-/// velocity up to 300 m/s, any attitude with |θ| < 89° (the reference's asin
-/// Euler angles lose digits beyond), a quaternion of norm within 1e-3 of 1
-/// (so the norm-keeping term is exercised), rates up to 2 rad/s.
-fn random_state<F: FnMut() -> f64>(s: &mut Sampler<F>, planet: &Planet) -> [f64; 13] {
-    let r = reference::ecef_from_geodetic(
-        planet,
-        s.range(-1.56, 1.56),
-        s.range(-PI, PI),
-        s.range(-500.0, 30_000.0),
-    );
-    loop {
-        let mut q = [
-            s.range(-1.0, 1.0),
-            s.range(-1.0, 1.0),
-            s.range(-1.0, 1.0),
-            s.range(-1.0, 1.0),
-        ];
-        let n = q.iter().map(|c| c * c).sum::<f64>().sqrt();
-        let scale = s.range(0.999, 1.001) / n;
-        q.iter_mut().for_each(|c| *c *= scale);
-        let x = [
-            r[0],
-            r[1],
-            r[2],
-            s.range(-300.0, 300.0),
-            s.range(-300.0, 300.0),
-            s.range(-300.0, 300.0),
-            q[0],
-            q[1],
-            q[2],
-            q[3],
-            s.range(-2.0, 2.0),
-            s.range(-2.0, 2.0),
-            s.range(-2.0, 2.0),
-        ];
-        if reference::outputs(planet, &x, &[0.0; 3])[7].abs() < 89f64.to_radians() {
-            return x;
-        }
-    }
-}
-
-/// (m, Ix, Iy, Iz, Ixy, Iyz, Ixz) of a physically possible body.
-fn random_parameters<F: FnMut() -> f64>(s: &mut Sampler<F>) -> [f64; 7] {
-    let [m, _, ix, iy, iz, ixy, iyz, ixz] = s.full_tensor_params();
-    [m, ix, iy, iz, ixy, iyz, ixz]
-}
-
-fn random_input<F: FnMut() -> f64>(s: &mut Sampler<F>, p: &[f64; 7]) -> [f64; 6] {
-    s.input(p[0], 9.8, p[1].max(p[2]).max(p[3]))
-}
+use flightgen_tests::earth_reference::sample::{
+    input as random_input, input_scales, parameters as random_parameters, state as random_state,
+    STATE_SCALES,
+};
 
 fn label(names: &'static [&'static str]) -> impl Fn(usize) -> String {
     move |i| format!("[{}]", names[i])
@@ -301,11 +254,6 @@ fn fused_kernels_give_the_xdot_kernels_values_bit_for_bit() {
     }
 }
 
-/// Typical sizes of the state variables (module documentation, item 2).
-const STATE_SCALES: [f64; 13] = [
-    1e6, 1e6, 1e6, 100.0, 100.0, 100.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0,
-];
-
 #[test]
 fn jacobians_match_central_differences_of_the_reference() {
     use earth_wgs84_fused as k;
@@ -318,11 +266,7 @@ fn jacobians_match_central_differences_of_the_reference() {
             let (_, dense_dx, dense_du) = fused(&x, &u, &p);
             let f_x = |x: &[f64; 13]| reference::state_derivative(&model.planet, x, &u, &p);
             let f_u = |u: &[f64; 6]| reference::state_derivative(&model.planet, &x, u, &p);
-            let input_scales = {
-                let force = p[0] * 10.0;
-                let moment = p[1].max(p[2]).max(p[3]);
-                [force, force, force, moment, moment, moment]
-            };
+            let input_scales = input_scales(&p);
             let what = format!("earth_{} at {x:?}", model.name);
             let diff_x = finite_difference::jacobian(f_x, &x, &STATE_SCALES);
             assert_close(

@@ -246,6 +246,131 @@ fn measure_aircraft(report: &mut Report) {
     }
 }
 
+/// The round-Earth kernels, as tests/tests/earth_kernels.rs checks them:
+/// outputs with angles modulo 2π and the geodetic altitude, a difference of
+/// Earth-radius-sized terms, within 8 ulp of |r| (counted as agreement);
+/// the initial state by its position, velocity, rates and rotation matrix.
+fn measure_earth(report: &mut Report) {
+    use flightgen_tests::earth_reference::{self as earth_ref, sample as earth_sample};
+    macro_rules! planet {
+        ($planet:expr, $xdot:ident, $fused:ident, $outputs:ident, $initial:ident, $seed:expr) => {{
+            let planet = $planet;
+            let mut rng = fastrand::Rng::with_seed($seed);
+            let mut sample = Sampler::new(move || rng.f64());
+            for _ in 0..POINTS {
+                let x = earth_sample::state(&mut sample, &planet);
+                let p = earth_sample::parameters(&mut sample);
+                let u = earth_sample::input(&mut sample, &p);
+                let expected = earth_ref::state_derivative(&planet, &x, &u, &p);
+                let mut xdot = [0.0; 13];
+                k::$xdot(&x, &u, &p, &mut xdot);
+                report.state(stringify!($xdot), worst(&xdot, &expected, &[]));
+
+                use k::$fused as fused;
+                let (mut fx, mut fa, mut fb) = (
+                    [0.0; 13],
+                    [0.0; fused::DXDOT_DX_NNZ],
+                    [0.0; fused::DXDOT_DU_NNZ],
+                );
+                k::$fused(&x, &u, &p, &mut fx, &mut fa, &mut fb);
+                let fa: SMatrix<f64, 13, 13> =
+                    dense(&fused::DXDOT_DX_COLIND, &fused::DXDOT_DX_ROW, &fa);
+                let fb: SMatrix<f64, 13, 6> =
+                    dense(&fused::DXDOT_DU_COLIND, &fused::DXDOT_DU_ROW, &fb);
+                let scales_u = earth_sample::input_scales(&p);
+                let fd_x = jacobian(
+                    |x| earth_ref::state_derivative(&planet, x, &u, &p),
+                    &x,
+                    &earth_sample::STATE_SCALES,
+                );
+                let fd_u = jacobian(
+                    |u| earth_ref::state_derivative(&planet, &x, u, &p),
+                    &u,
+                    &scales_u,
+                );
+                report.state(stringify!($fused), worst(&fx, &expected, &[]));
+                report.jacobian(
+                    stringify!($fused),
+                    worst(fa.as_slice(), &fd_x, &earth_sample::STATE_SCALES),
+                );
+                report.jacobian(stringify!($fused), worst(fb.as_slice(), &fd_u, &scales_u));
+
+                let wind = [
+                    sample.range(-40.0, 40.0),
+                    sample.range(-40.0, 40.0),
+                    sample.range(-10.0, 10.0),
+                ];
+                let mut y = [0.0; 24];
+                k::$outputs(&x, &wind, &mut y);
+                let expected_y = earth_ref::outputs(&planet, &x, &wind);
+                for i in [1, 6, 8] {
+                    let turn = 2.0 * std::f64::consts::PI;
+                    y[i] = expected_y[i] + (y[i] - expected_y[i] + turn / 2.0).rem_euclid(turn)
+                        - turn / 2.0;
+                }
+                let radius = x[0].hypot(x[1]).hypot(x[2]);
+                let ulp = f64::from_bits(radius.to_bits() + 1) - radius;
+                if (y[2] - expected_y[2]).abs() <= 8.0 * ulp {
+                    y[2] = expected_y[2];
+                }
+                report.state(stringify!($outputs), worst(&y, &expected_y, &[]));
+
+                let g: [f64; 12] = core::array::from_fn(|i| match i {
+                    0 => sample.range(-1.57, 1.57),
+                    2 => sample.range(-500.0, 1e6),
+                    3..=5 => sample.range(-300.0, 300.0),
+                    7 => sample.range(-1.57, 1.57),
+                    9.. => sample.range(-2.0, 2.0),
+                    _ => sample.range(-std::f64::consts::PI, std::f64::consts::PI),
+                });
+                let mut x0 = [0.0; 13];
+                k::$initial(&g, &mut x0);
+                let (position, velocity, c_be) = earth_ref::state_from_geodetic(&planet, &g);
+                let rotated =
+                    earth_ref::transpose(&earth_ref::ecef_from_body(&[x0[6], x0[7], x0[8], x0[9]]));
+                let actual: Vec<f64> = x0[0..6]
+                    .iter()
+                    .chain(&x0[10..13])
+                    .chain(rotated.as_flattened())
+                    .copied()
+                    .collect();
+                let wanted: Vec<f64> = position
+                    .iter()
+                    .chain(&velocity)
+                    .chain(&g[9..12])
+                    .chain(c_be.as_flattened())
+                    .copied()
+                    .collect();
+                report.state(stringify!($initial), worst(&actual, &wanted, &[]));
+            }
+        }};
+    }
+    planet!(
+        earth_ref::SPHERE,
+        earth_sphere_xdot,
+        earth_sphere_fused,
+        earth_sphere_outputs,
+        earth_sphere_state_from_geodetic,
+        0xEA01
+    );
+    planet!(
+        earth_ref::ROTATING_SPHERE,
+        earth_rotating_sphere_xdot,
+        earth_rotating_sphere_fused,
+        earth_rotating_sphere_outputs,
+        earth_sphere_state_from_geodetic,
+        0xEA02
+    );
+    planet!(
+        earth_ref::WGS84,
+        earth_wgs84_xdot,
+        earth_wgs84_fused,
+        earth_wgs84_outputs,
+        earth_wgs84_state_from_geodetic,
+        0xEA03
+    );
+}
+
 fn cell(error: Option<f64>, tolerance: f64, all_ok: &mut bool) -> String {
     match error {
         None => "–".to_string(),
@@ -267,6 +392,7 @@ fn main() -> ExitCode {
     let mut report = Report::default();
     measure_rigid_body(&mut report);
     measure_aircraft(&mut report);
+    measure_earth(&mut report);
     println!(
         "{:<30} {:>8} {:>8} {:>7}  {:>16} {:>16}",
         "kernel", "IR ops", "emitted", "sin_cos", "ẋ vs reference", "∂ vs fin. diff."
