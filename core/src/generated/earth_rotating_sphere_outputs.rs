@@ -392,26 +392,22 @@ pub fn earth_rotating_sphere_outputs<T: crate::Real>(
     let w152 = w9 + T::literal(6356766.0f64);
     let w153 = T::one() / w152;
     let w154 = w151 * w153;
-    let w155 = if w154 < T::literal(11000.0f64) { T::one() } else { T::zero() };
+    let w155 = w154 < T::literal(11000.0f64);
     let w156 = w154 * T::literal(-0.0065f64);
     let w157 = w156 + T::literal(288.15f64);
-    let w158 = if w155 != T::zero() { w157 } else { T::zero() };
-    let w159 = if w155 == T::zero() { T::one() } else { T::zero() };
-    let w160 = if w154 < T::literal(20000.0f64) { T::one() } else { T::zero() };
-    let w161 = if w160 != T::zero() {
-        T::literal(216.64999999999998f64)
-    } else {
-        T::zero()
-    };
-    let w162 = if w160 == T::zero() { T::one() } else { T::zero() };
+    let w158 = if w155 { w157 } else { T::zero() };
+    let w159 = !w155;
+    let w160 = w154 < T::literal(20000.0f64);
+    let w161 = if w160 { T::literal(216.64999999999998f64) } else { T::zero() };
+    let w162 = !w160;
     let w163 = w154 - T::literal(20000.0f64);
     let w164 = w163 * T::literal(0.001f64);
     let w165 = w164 + T::literal(216.64999999999998f64);
-    let w166 = if w162 != T::zero() { w165 } else { T::zero() };
+    let w166 = if w162 { w165 } else { T::zero() };
     let w167 = w161 + w166;
-    let w168 = if w159 != T::zero() { w167 } else { T::zero() };
+    let w168 = if w159 { w167 } else { T::zero() };
     let w169 = w158 + w168;
-    let w170 = if w155 != T::zero() {
+    let w170 = if w155 {
         let w171 = w157 / T::literal(288.15f64);
         let w172 = w171.powf(T::literal(5.255879812716677f64));
         let w173 = w172 * T::literal(101325.0f64);
@@ -419,8 +415,8 @@ pub fn earth_rotating_sphere_outputs<T: crate::Real>(
     } else {
         T::zero()
     };
-    let w174 = if w159 != T::zero() {
-        let w175 = if w160 != T::zero() {
+    let w174 = if w159 {
+        let w175 = if w160 {
             let w176 = w154 - T::literal(11000.0f64);
             let w177 = w176 * T::literal(-9.80665f64);
             let w178 = w177 / T::literal(62190.00428549999f64);
@@ -430,7 +426,7 @@ pub fn earth_rotating_sphere_outputs<T: crate::Real>(
         } else {
             T::zero()
         };
-        let w181 = if w162 != T::zero() {
+        let w181 = if w162 {
             let w182 = w165 / T::literal(216.64999999999998f64);
             let w183 = w182.powf(T::literal(-34.1632187826584f64));
             let w184 = w183 * T::literal(5474.877424281044f64);

@@ -337,7 +337,7 @@ pub fn earth_rotating_sphere_xdot<T: crate::Real>(
     let w83 = w26 * w82;
     let w84 = x_z * w36;
     let w85 = w83 - w84;
-    let w86 = T::literal(1.0f64) - w8;
+    let w86 = T::one() - w8;
     let w87 = w86 * T::literal(0.5f64);
     let w88 = x_q0 * w87;
     let w89 = w71 * T::literal(0.00007292115f64);

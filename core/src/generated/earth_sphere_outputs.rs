@@ -382,26 +382,22 @@ pub fn earth_sphere_outputs<T: crate::Real>(x: &[T; 13], w: &[T; 3], y: &mut [T;
     let w146 = w9 + T::literal(6356766.0f64);
     let w147 = T::one() / w146;
     let w148 = w145 * w147;
-    let w149 = if w148 < T::literal(11000.0f64) { T::one() } else { T::zero() };
+    let w149 = w148 < T::literal(11000.0f64);
     let w150 = w148 * T::literal(-0.0065f64);
     let w151 = w150 + T::literal(288.15f64);
-    let w152 = if w149 != T::zero() { w151 } else { T::zero() };
-    let w153 = if w149 == T::zero() { T::one() } else { T::zero() };
-    let w154 = if w148 < T::literal(20000.0f64) { T::one() } else { T::zero() };
-    let w155 = if w154 != T::zero() {
-        T::literal(216.64999999999998f64)
-    } else {
-        T::zero()
-    };
-    let w156 = if w154 == T::zero() { T::one() } else { T::zero() };
+    let w152 = if w149 { w151 } else { T::zero() };
+    let w153 = !w149;
+    let w154 = w148 < T::literal(20000.0f64);
+    let w155 = if w154 { T::literal(216.64999999999998f64) } else { T::zero() };
+    let w156 = !w154;
     let w157 = w148 - T::literal(20000.0f64);
     let w158 = w157 * T::literal(0.001f64);
     let w159 = w158 + T::literal(216.64999999999998f64);
-    let w160 = if w156 != T::zero() { w159 } else { T::zero() };
+    let w160 = if w156 { w159 } else { T::zero() };
     let w161 = w155 + w160;
-    let w162 = if w153 != T::zero() { w161 } else { T::zero() };
+    let w162 = if w153 { w161 } else { T::zero() };
     let w163 = w152 + w162;
-    let w164 = if w149 != T::zero() {
+    let w164 = if w149 {
         let w165 = w151 / T::literal(288.15f64);
         let w166 = w165.powf(T::literal(5.255879812716677f64));
         let w167 = w166 * T::literal(101325.0f64);
@@ -409,8 +405,8 @@ pub fn earth_sphere_outputs<T: crate::Real>(x: &[T; 13], w: &[T; 3], y: &mut [T;
     } else {
         T::zero()
     };
-    let w168 = if w153 != T::zero() {
-        let w169 = if w154 != T::zero() {
+    let w168 = if w153 {
+        let w169 = if w154 {
             let w170 = w148 - T::literal(11000.0f64);
             let w171 = w170 * T::literal(-9.80665f64);
             let w172 = w171 / T::literal(62190.00428549999f64);
@@ -420,7 +416,7 @@ pub fn earth_sphere_outputs<T: crate::Real>(x: &[T; 13], w: &[T; 3], y: &mut [T;
         } else {
             T::zero()
         };
-        let w175 = if w156 != T::zero() {
+        let w175 = if w156 {
             let w176 = w159 / T::literal(216.64999999999998f64);
             let w177 = w176.powf(T::literal(-34.1632187826584f64));
             let w178 = w177 * T::literal(5474.877424281044f64);

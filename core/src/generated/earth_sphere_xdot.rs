@@ -327,7 +327,7 @@ pub fn earth_sphere_xdot<T: crate::Real>(
     let w73 = w26 * w72;
     let w74 = x_z * w36;
     let w75 = w73 - w74;
-    let w76 = T::literal(1.0f64) - w8;
+    let w76 = T::one() - w8;
     let w77 = w76 * T::literal(0.5f64);
     let w78 = x_q0 * w77;
     let w79 = x_q1 * x_p;

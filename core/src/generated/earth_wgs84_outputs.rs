@@ -250,13 +250,13 @@ pub fn earth_wgs84_outputs<T: crate::Real>(x: &[T; 13], w: &[T; 3], y: &mut [T; 
     let w14 = w13 * T::literal(4.0f64);
     let w15 = T::one() / w14;
     let w16 = w11 * w15;
-    let w17 = w16 + T::literal(1.0f64);
+    let w17 = w16 + T::one();
     let w18 = w16 + T::literal(2.0f64);
     let w19 = w16 * w18;
     let w20 = w19.sqrt();
     let w21 = w17 + w20;
     let w22 = w21.powf(T::literal(0.3333333333333333f64));
-    let w23 = w22 + T::literal(1.0f64);
+    let w23 = w22 + T::one();
     let w24 = T::one() / w22;
     let w25 = w23 + w24;
     let w26 = w9 * w25;
@@ -281,7 +281,7 @@ pub fn earth_wgs84_outputs<T: crate::Real>(x: &[T; 13], w: &[T; 3], y: &mut [T; 
     let w45 = w42 * w44;
     let w46 = x_z.atan2(w45);
     let w47 = x_y.atan2(x_x);
-    let w48 = w43 - T::literal(1.0f64);
+    let w48 = w43 - T::one();
     let w49 = T::one() / w40;
     let w50 = w48 * w49;
     let w51 = w45 * w45;
@@ -434,26 +434,22 @@ pub fn earth_wgs84_outputs<T: crate::Real>(x: &[T; 13], w: &[T; 3], y: &mut [T; 
     let w198 = w55 + T::literal(6356766.0f64);
     let w199 = T::one() / w198;
     let w200 = w197 * w199;
-    let w201 = if w200 < T::literal(11000.0f64) { T::one() } else { T::zero() };
+    let w201 = w200 < T::literal(11000.0f64);
     let w202 = w200 * T::literal(-0.0065f64);
     let w203 = w202 + T::literal(288.15f64);
-    let w204 = if w201 != T::zero() { w203 } else { T::zero() };
-    let w205 = if w201 == T::zero() { T::one() } else { T::zero() };
-    let w206 = if w200 < T::literal(20000.0f64) { T::one() } else { T::zero() };
-    let w207 = if w206 != T::zero() {
-        T::literal(216.64999999999998f64)
-    } else {
-        T::zero()
-    };
-    let w208 = if w206 == T::zero() { T::one() } else { T::zero() };
+    let w204 = if w201 { w203 } else { T::zero() };
+    let w205 = !w201;
+    let w206 = w200 < T::literal(20000.0f64);
+    let w207 = if w206 { T::literal(216.64999999999998f64) } else { T::zero() };
+    let w208 = !w206;
     let w209 = w200 - T::literal(20000.0f64);
     let w210 = w209 * T::literal(0.001f64);
     let w211 = w210 + T::literal(216.64999999999998f64);
-    let w212 = if w208 != T::zero() { w211 } else { T::zero() };
+    let w212 = if w208 { w211 } else { T::zero() };
     let w213 = w207 + w212;
-    let w214 = if w205 != T::zero() { w213 } else { T::zero() };
+    let w214 = if w205 { w213 } else { T::zero() };
     let w215 = w204 + w214;
-    let w216 = if w201 != T::zero() {
+    let w216 = if w201 {
         let w217 = w203 / T::literal(288.15f64);
         let w218 = w217.powf(T::literal(5.255879812716677f64));
         let w219 = w218 * T::literal(101325.0f64);
@@ -461,8 +457,8 @@ pub fn earth_wgs84_outputs<T: crate::Real>(x: &[T; 13], w: &[T; 3], y: &mut [T; 
     } else {
         T::zero()
     };
-    let w220 = if w205 != T::zero() {
-        let w221 = if w206 != T::zero() {
+    let w220 = if w205 {
+        let w221 = if w206 {
             let w222 = w200 - T::literal(11000.0f64);
             let w223 = w222 * T::literal(-9.80665f64);
             let w224 = w223 / T::literal(62190.00428549999f64);
@@ -472,7 +468,7 @@ pub fn earth_wgs84_outputs<T: crate::Real>(x: &[T; 13], w: &[T; 3], y: &mut [T; 
         } else {
             T::zero()
         };
-        let w227 = if w208 != T::zero() {
+        let w227 = if w208 {
             let w228 = w211 / T::literal(216.64999999999998f64);
             let w229 = w228.powf(T::literal(-34.1632187826584f64));
             let w230 = w229 * T::literal(5474.877424281044f64);
@@ -504,9 +500,9 @@ pub fn earth_wgs84_outputs<T: crate::Real>(x: &[T; 13], w: &[T; 3], y: &mut [T; 
     let w248 = w247 * T::literal(66063097365.03994f64);
     let w249 = w52 * w247;
     let w250 = w249 * T::literal(5.0f64);
-    let w251 = T::literal(1.0f64) - w250;
+    let w251 = T::one() - w250;
     let w252 = w248 * w251;
-    let w253 = w252 + T::literal(1.0f64);
+    let w253 = w252 + T::one();
     let w254 = x_x * w253;
     let w255 = w246 * w254;
     let w256 = w255 * w255;
@@ -516,7 +512,7 @@ pub fn earth_wgs84_outputs<T: crate::Real>(x: &[T; 13], w: &[T; 3], y: &mut [T; 
     let w260 = w256 + w259;
     let w261 = T::literal(3.0f64) - w250;
     let w262 = w248 * w261;
-    let w263 = w262 + T::literal(1.0f64);
+    let w263 = w262 + T::one();
     let w264 = x_z * w263;
     let w265 = w246 * w264;
     let w266 = w265 * w265;

@@ -167,7 +167,7 @@ pub fn earth_wgs84_state_from_geodetic<T: crate::Real>(g: &[T; 12], x: &mut [T; 
     let (w0, w1) = g_lat.sin_cos();
     let w2 = w0 * w0;
     let w3 = w2 * T::literal(0.0066943799901413165f64);
-    let w4 = T::literal(1.0f64) - w3;
+    let w4 = T::one() - w3;
     let w5 = w4.sqrt();
     let w6 = T::one() / w5;
     let w7 = w6 * T::literal(6378137.0f64);

@@ -292,9 +292,9 @@ pub fn earth_wgs84_xdot<T: crate::Real>(
     let w38 = w37 * T::literal(66063097365.03994f64);
     let w39 = w31 * w37;
     let w40 = w39 * T::literal(5.0f64);
-    let w41 = T::literal(1.0f64) - w40;
+    let w41 = T::one() - w40;
     let w42 = w38 * w41;
-    let w43 = w42 + T::literal(1.0f64);
+    let w43 = w42 + T::one();
     let w44 = x_x * w43;
     let w45 = w36 * w44;
     let w46 = w27 - w45;
@@ -346,11 +346,11 @@ pub fn earth_wgs84_xdot<T: crate::Real>(
     let w92 = w26 * w91;
     let w93 = T::literal(3.0f64) - w40;
     let w94 = w38 * w93;
-    let w95 = w94 + T::literal(1.0f64);
+    let w95 = w94 + T::one();
     let w96 = x_z * w95;
     let w97 = w36 * w96;
     let w98 = w92 - w97;
-    let w99 = T::literal(1.0f64) - w8;
+    let w99 = T::one() - w8;
     let w100 = w99 * T::literal(0.5f64);
     let w101 = x_q0 * w100;
     let w102 = w80 * T::literal(0.00007292115f64);
