@@ -75,10 +75,23 @@ fn a_missing_aircraft_file_is_named_relative_to_the_scenario() {
     );
     let error = load(&text).unwrap_err();
     assert_eq!(error.reason, Reason::Unreadable);
+    // The scenario's field is at fault; the message gives the rule and the
+    // path it led to, and the aircraft file's own error is the source.
+    assert_eq!(error.field.as_deref(), Some("vehicle.aircraft"));
     assert!(
-        error.file.ends_with("scenarios/no-such-aircraft.toml"),
+        error
+            .problem
+            .contains("relative to this scenario file's folder")
+            && error.problem.contains("scenarios/no-such-aircraft.toml"),
         "{}",
-        error.file
+        error.problem
+    );
+    let source = std::error::Error::source(&error).expect("the unreadable file's error");
+    assert!(
+        source
+            .to_string()
+            .ends_with("Fix: check the path and the file's permissions"),
+        "{source}"
     );
 }
 

@@ -78,20 +78,39 @@ fn thin_air_needs_more_lift_than_the_model_gives() {
     );
 }
 
-#[test]
-fn slow_and_high_is_too_slow_not_too_fast() {
-    // The sweep row the issue quotes: 150 m/s at 12 km.
+/// At `altitude`, the speed `from` (m/s) has no trim for want of thrust,
+/// the diagnosis says `expected`, and it is right: speeds in `trims` include
+/// one that trims, speeds in `none` (the other way) include none. Returns
+/// the message.
+fn assert_way_out(
+    altitude: f64,
+    from: f64,
+    expected: ThrustShortfall,
+    trims: (u32, u32),
+    none: (u32, u32),
+) -> String {
     let aircraft = b747();
-    let request = level(150.0, 12_000.0);
+    let request = level(from, altitude);
     let (throttle, thrust, thrust_range, shortfall) = throttle_error(&aircraft, &request);
-    assert_eq!(shortfall, ThrustShortfall::TooSlow);
+    assert_eq!(shortfall, expected, "{request:?}");
     // Thrust is linear in throttle: needed = δT × full thrust, to round-off.
     assert!((thrust - throttle * thrust_range.1).abs() <= 1e-12 * thrust);
     assert!(thrust > thrust_range.1);
-    // Right: faster speeds trim at this altitude, slower ones do not.
-    assert!(!trimmed_speeds(&aircraft, 12_000.0, (152, 300)).is_empty());
-    assert!(trimmed_speeds(&aircraft, 12_000.0, (80, 148)).is_empty());
-    let message = trim(&aircraft, &request).unwrap_err().to_string();
+    assert!(!trimmed_speeds(&aircraft, altitude, trims).is_empty());
+    assert!(trimmed_speeds(&aircraft, altitude, none).is_empty());
+    trim(&aircraft, &request).unwrap_err().to_string()
+}
+
+#[test]
+fn slow_and_high_is_too_slow_not_too_fast() {
+    // The sweep row the issue quotes: 150 m/s at 12 km.
+    let message = assert_way_out(
+        12_000.0,
+        150.0,
+        ThrustShortfall::TooSlow,
+        (152, 300),
+        (80, 148),
+    );
     assert!(
         message.contains("too slow") && message.contains("kN"),
         "{message}"
@@ -100,12 +119,14 @@ fn slow_and_high_is_too_slow_not_too_fast() {
 
 #[test]
 fn fast_is_too_fast_when_slower_trims() {
-    let aircraft = b747();
-    let request = level(400.0, 12_192.0);
-    let (_, _, _, shortfall) = throttle_error(&aircraft, &request);
-    assert_eq!(shortfall, ThrustShortfall::TooFast);
-    assert!(!trimmed_speeds(&aircraft, 12_192.0, (200, 398)).is_empty());
-    assert!(trimmed_speeds(&aircraft, 12_192.0, (402, 500)).is_empty());
+    let message = assert_way_out(
+        12_192.0,
+        400.0,
+        ThrustShortfall::TooFast,
+        (200, 398),
+        (402, 500),
+    );
+    assert!(message.contains("too fast"), "{message}");
 }
 
 #[test]
