@@ -19,13 +19,13 @@ pub struct Outcome {
 }
 
 /// Trim, body- and stability-axis linearization, and both sets of modes.
-pub fn analyse(aircraft: &Aircraft, params: &[f64; 44], request: &TrimRequest) -> Option<Outcome> {
+pub fn analyse(aircraft: &Aircraft, request: &TrimRequest) -> Option<Outcome> {
     let point = trim(aircraft, request).ok()?;
-    let model = linearize(params, &point, Axes::Stability);
+    let model = linearize(aircraft, &point, Axes::Stability);
     let longitudinal = longitudinal_modes(&model.longitudinal().a).ok()?;
     let lateral = lateral_modes(&model.lateral().a).ok()?;
     std::hint::black_box((&longitudinal, &lateral));
-    let body = linearize(params, &point, Axes::Body);
+    let body = linearize(aircraft, &point, Axes::Body);
     let mut eigenvalues = [(0.0, 0.0); 8];
     for (slot, lambda) in eigenvalues.iter_mut().zip(
         flightgen::modes::eigenvalues(&body.longitudinal().a)
@@ -45,15 +45,11 @@ pub fn analyse(aircraft: &Aircraft, params: &[f64; 44], request: &TrimRequest) -
 }
 
 /// Only what the timed figure does: trim, stability-axis linearization, modes.
-pub fn trim_linearize_modes(
-    aircraft: &Aircraft,
-    params: &[f64; 44],
-    request: &TrimRequest,
-) -> bool {
+pub fn trim_linearize_modes(aircraft: &Aircraft, request: &TrimRequest) -> bool {
     let Ok(point) = trim(aircraft, request) else {
         return false;
     };
-    let model = linearize(params, &point, Axes::Stability);
+    let model = linearize(aircraft, &point, Axes::Stability);
     let longitudinal = longitudinal_modes(&model.longitudinal().a);
     let lateral = lateral_modes(&model.lateral().a);
     std::hint::black_box((&longitudinal, &lateral));
@@ -77,8 +73,8 @@ pub fn sweep_grid(n: usize) -> Vec<TrimRequest> {
 }
 
 /// Runs the sweep on the rayon pool; returns how many conditions trimmed.
-pub fn sweep(aircraft: &Aircraft, params: &[f64; 44], grid: &[TrimRequest]) -> usize {
+pub fn sweep(aircraft: &Aircraft, grid: &[TrimRequest]) -> usize {
     grid.par_iter()
-        .filter(|request| trim_linearize_modes(aircraft, params, request))
+        .filter(|request| trim_linearize_modes(aircraft, request))
         .count()
 }

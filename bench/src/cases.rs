@@ -2,7 +2,7 @@
 //! the floor) of each, as functions of one sample writing one flat buffer.
 
 use flightgen::generated as g;
-use flightgen::reference;
+use flightgen_tests::reference;
 use std::hint::black_box;
 
 /// Every output of a kernel, concatenated (largest: aircraft fused, 102).

@@ -356,14 +356,14 @@ fn main() {
 
     // One condition, then the sweep.
     let (one_ns, ok) = harness::once(if args.quick { 201 } else { 2001 }, || {
-        analysis::trim_linearize_modes(&aircraft, &params, black_box(&CONDITION))
+        analysis::trim_linearize_modes(&aircraft, black_box(&CONDITION))
     });
     assert!(ok, "the 747 trims at the benchmark condition");
-    let outcome = analysis::analyse(&aircraft, &params, &CONDITION).expect("trims");
+    let outcome = analysis::analyse(&aircraft, &CONDITION).expect("trims");
     let grid = analysis::sweep_grid(SWEEP);
     let threads = rayon::current_num_threads();
     let (sweep_ns, trimmed) = harness::once(if args.quick { 3 } else { 7 }, || {
-        analysis::sweep(&aircraft, &params, &grid)
+        analysis::sweep(&aircraft, &grid)
     });
     eprintln!("  timed trim, linearization, modes and the sweep");
 

@@ -65,7 +65,7 @@ pub fn linearized(
     axes: Axes,
 ) -> Result<(TrimPoint, Linearization), Failure> {
     let point = trimmed(aircraft, args)?;
-    let model = try_linearize(&aircraft.params(), &point, axes)
+    let model = try_linearize(aircraft, &point, axes)
         .map_err(|error| Failure::Analysis(error.to_string()))?;
     Ok((point, model))
 }

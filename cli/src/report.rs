@@ -3,6 +3,7 @@
 use std::fmt::Write;
 
 use flightgen::derivatives::StateSpace;
+use flightgen::layout::{CONTROL_NAMES, STATE_NAMES};
 use flightgen::linearize::Axes;
 use flightgen::modes::{
     lateral_modes, longitudinal_modes, AmplitudeTime, Mode, ModeKind, LATERAL_STATE_NAMES,
@@ -12,11 +13,6 @@ use serde_json::{json, Value};
 
 use crate::analysis::{coefficient_aircraft, linearized, subsystems, trimmed};
 use crate::{AxesArg, ConditionArgs, Failure};
-
-const STATE_NAMES: [&str; 12] = [
-    "u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "x_n", "y_e", "z_d",
-];
-const CONTROL_NAMES: [&str; 4] = ["de", "da", "dr", "dt"];
 
 fn json_text(value: &Value) -> String {
     format!("{value:#}\n")

@@ -4,18 +4,16 @@
 use std::fmt::Write;
 use std::path::Path;
 
+use flightgen::layout::STATE_NAMES;
 use flightgen::simulate::{
     simulate, Integrator, Method, Options, Sample, Scenario, Simulation, SimulationError, Vehicle,
-    STATE_NAMES,
+    SAMPLE_AIR_DATA_NAMES,
 };
 use serde_json::{json, Map, Value};
 
 use crate::output::{write_atomically, write_png_atomically};
 use crate::plot::{draw_grid, Line, Panel, Stroke, PALETTE};
 use crate::{Failure, IntegratorArg, SimulateArgs};
-
-/// Derived columns of an aircraft run, after the states.
-pub const AIR_DATA_NAMES: [&str; 4] = ["V", "alpha", "beta", "h"];
 
 /// A number for the CSV: shortest round-trip text, in exponent form only
 /// when plain digits would be long.
@@ -35,7 +33,7 @@ pub fn csv(simulation: &Simulation) -> String {
         .chain(STATE_NAMES.iter().map(|s| s.to_string()))
         .collect();
     if first.air_data.is_some() {
-        header.extend(AIR_DATA_NAMES.iter().map(|s| s.to_string()));
+        header.extend(SAMPLE_AIR_DATA_NAMES.iter().map(|s| s.to_string()));
     }
     if first.linear.is_some() {
         header.extend(STATE_NAMES.iter().map(|s| format!("lin_{s}")));
@@ -176,7 +174,7 @@ pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
         let _ = writeln!(text, "    {name:<6} {value:>16.6e}");
     }
     if let Some(air) = last.air_data {
-        for (name, value) in AIR_DATA_NAMES.iter().zip(air) {
+        for (name, value) in SAMPLE_AIR_DATA_NAMES.iter().zip(air) {
             let _ = writeln!(text, "    {name:<6} {value:>16.6e}");
         }
     }

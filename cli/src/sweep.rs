@@ -126,7 +126,7 @@ fn point(aircraft: &Aircraft, speed: f64, altitude: f64, gamma: f64) -> Vec<Row>
         Ok(point) => point,
         Err(error) => return failed("no_trim", error.to_string()),
     };
-    let model = linearize(&aircraft.params(), &point, Axes::Stability);
+    let model = linearize(aircraft, &point, Axes::Stability);
     let modes = match all_modes(&model.longitudinal(), Some(&model.lateral())) {
         Ok(modes) => modes,
         Err(Failure::Analysis(reason) | Failure::Input(reason)) => {

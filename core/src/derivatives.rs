@@ -5,7 +5,7 @@
 //! stability derivatives (Xu = ∂X/∂u, …) in stability axes. It comes from a
 //! `kind = "derivatives"` file (see `docs/aircraft-files.md`) or from the
 //! closed-form derivatives of a coefficient-form aircraft
-//! ([`crate::reference::stability_derivatives`]); both go through the same
+//! (in the tests, `flightgen_tests::reference::stability_derivatives`); both go through the same
 //! state-space assembly here.
 //!
 //! The small-perturbation equations are Etkin & Reid's (*Dynamics of Flight*,

@@ -19,13 +19,16 @@
 //! [`modes::lateral_modes`] non-finite matrices, each with an error that names
 //! the value (`tests/tests/nonfinite_analysis.rs`).
 //!
-//! Above the kernels, with the default `std` feature, sit the typed structs
-//! (state, inputs, parameters), the hand-written references the kernels are
-//! tested against, and the analysis: trim, linearization, modes and
-//! simulation.
+//! [`layout`] names every entry of every kernel array, with its unit, from the
+//! generated kernels themselves. Above the kernels, with the default `std`
+//! feature, sit the typed structs (state, inputs, parameters), the standard
+//! atmosphere and frame rotations the analysis needs, and the analysis: trim,
+//! linearization, modes and simulation. The hand-written references the
+//! kernels are tested against are not part of the library: they live with the
+//! tests (crate `flightgen-tests`).
 //!
 //! Every convention (axes, angles, signs, units, array layouts) is written
-//! down in `docs/conventions.md`.
+//! down in `docs/conventions.md` of the repository.
 #![cfg_attr(not(feature = "std"), no_std)]
 #![deny(missing_docs)]
 
@@ -34,19 +37,22 @@ pub use real::Real;
 
 #[rustfmt::skip]
 pub mod generated;
+pub mod layout;
 
 #[cfg(feature = "std")]
 pub mod aircraft;
+#[cfg(feature = "std")]
+pub mod atmosphere;
 #[cfg(feature = "std")]
 pub mod derivatives;
 #[cfg(feature = "std")]
 mod eigenvalues;
 #[cfg(feature = "std")]
+pub mod frames;
+#[cfg(feature = "std")]
 pub mod linearize;
 #[cfg(feature = "std")]
 pub mod modes;
-#[cfg(feature = "std")]
-pub mod reference;
 #[cfg(feature = "std")]
 pub mod rigid_body;
 #[cfg(feature = "std")]

@@ -18,13 +18,16 @@
 //!
 //! The transform carries the inertia with it: the source text's "re-evaluate
 //! Ix, Iz and Ixz for each equilibrium" is what `H A H⁻¹` does to the moment
-//! equations. `core::reference::stability_derivatives` does the same
+//! equations. The tests' closed-form stability derivatives
+//! (`flightgen_tests::reference::stability_derivatives`) do the same
 //! explicitly, and the tests hold the two together.
 
 use nalgebra::SMatrix;
 
+use crate::aircraft::Aircraft;
 use crate::derivatives::StateSpace;
 use crate::generated::aircraft_fused;
+use crate::layout::{control_index as c, state_index as s, CONTROL_LEN, STATE_LEN};
 use crate::sparse::{scatter_ccs, Sparsity};
 use crate::trim::TrimPoint;
 
@@ -38,23 +41,24 @@ pub enum Axes {
 }
 
 /// State indices of the longitudinal subsystem: (u, w, q, θ).
-pub const LONGITUDINAL_STATES: [usize; 4] = [0, 2, 4, 7];
+pub const LONGITUDINAL_STATES: [usize; 4] = [s::U, s::W, s::Q, s::THETA];
 /// Control indices of the longitudinal subsystem: (δe, δT).
-pub const LONGITUDINAL_CONTROLS: [usize; 2] = [0, 3];
+pub const LONGITUDINAL_CONTROLS: [usize; 2] = [c::ELEVATOR, c::THROTTLE];
 /// State indices of the lateral-directional subsystem: (v, p, r, φ).
-pub const LATERAL_STATES: [usize; 4] = [1, 3, 5, 6];
+pub const LATERAL_STATES: [usize; 4] = [s::V, s::P, s::R, s::PHI];
 /// Control indices of the lateral-directional subsystem: (δa, δr).
-pub const LATERAL_CONTROLS: [usize; 2] = [1, 2];
+pub const LATERAL_CONTROLS: [usize; 2] = [c::AILERON, c::RUDDER];
 
-/// The full 12-state linear model `Δẋ = A Δx + B Δu` at a trim point.
+/// The full linear model `Δẋ = A Δx + B Δu` at a trim point.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Linearization {
     /// Axes of the velocity, rate and attitude states.
     pub axes: Axes,
-    /// ∂ẋ/∂x, state order of `docs/conventions.md`.
-    pub a: SMatrix<f64, 12, 12>,
-    /// ∂ẋ/∂u, controls (δe, δa, δr, δT).
-    pub b: SMatrix<f64, 12, 4>,
+    /// ∂ẋ/∂x, rows and columns in the order of
+    /// [`STATE_NAMES`](crate::layout::STATE_NAMES).
+    pub a: SMatrix<f64, STATE_LEN, STATE_LEN>,
+    /// ∂ẋ/∂u, columns in the order of [`CONTROL_NAMES`](crate::layout::CONTROL_NAMES).
+    pub b: SMatrix<f64, STATE_LEN, CONTROL_LEN>,
 }
 
 impl Linearization {
@@ -101,48 +105,55 @@ impl Linearization {
     }
 }
 
+/// The (x, z) component pairs that rotate through α0: velocity and rate.
+const ROTATED_PAIRS: [(usize, usize); 2] = [(s::U, s::W), (s::P, s::R)];
+
 /// `H = ∂x_s/∂x` at a trim with angle of attack `alpha0` and flight-path
 /// angle `gamma` (rad).
-pub fn stability_transform(alpha0: f64, gamma: f64) -> SMatrix<f64, 12, 12> {
-    let (s, c) = alpha0.sin_cos();
+pub fn stability_transform(alpha0: f64, gamma: f64) -> SMatrix<f64, STATE_LEN, STATE_LEN> {
+    let (sin, cos) = alpha0.sin_cos();
     let theta0 = alpha0 + gamma;
-    let mut h = SMatrix::<f64, 12, 12>::identity();
-    for base in [0, 3] {
-        h[(base, base)] = c;
-        h[(base, base + 2)] = s;
-        h[(base + 2, base)] = -s;
-        h[(base + 2, base + 2)] = c;
+    let mut h = SMatrix::<f64, STATE_LEN, STATE_LEN>::identity();
+    for (x, z) in ROTATED_PAIRS {
+        h[(x, x)] = cos;
+        h[(x, z)] = sin;
+        h[(z, x)] = -sin;
+        h[(z, z)] = cos;
     }
-    h[(6, 6)] = theta0.cos() / gamma.cos();
-    h[(8, 6)] = -s / gamma.cos();
+    h[(s::PHI, s::PHI)] = theta0.cos() / gamma.cos();
+    h[(s::PSI, s::PHI)] = -sin / gamma.cos();
     h
 }
 
 /// Inverse of [`stability_transform`], written out rather than inverted
 /// numerically.
-pub fn stability_transform_inverse(alpha0: f64, gamma: f64) -> SMatrix<f64, 12, 12> {
-    let (s, c) = alpha0.sin_cos();
+pub fn stability_transform_inverse(alpha0: f64, gamma: f64) -> SMatrix<f64, STATE_LEN, STATE_LEN> {
+    let (sin, cos) = alpha0.sin_cos();
     let theta0 = alpha0 + gamma;
-    let mut h = SMatrix::<f64, 12, 12>::identity();
-    for base in [0, 3] {
-        h[(base, base)] = c;
-        h[(base, base + 2)] = -s;
-        h[(base + 2, base)] = s;
-        h[(base + 2, base + 2)] = c;
+    let mut h = SMatrix::<f64, STATE_LEN, STATE_LEN>::identity();
+    for (x, z) in ROTATED_PAIRS {
+        h[(x, x)] = cos;
+        h[(x, z)] = -sin;
+        h[(z, x)] = sin;
+        h[(z, z)] = cos;
     }
     // Δφ = Δφ_s cos γ / cos θ0;  Δψ = Δψ_s + Δφ sin α0 / cos γ.
-    h[(6, 6)] = gamma.cos() / theta0.cos();
-    h[(8, 6)] = s / theta0.cos();
+    h[(s::PHI, s::PHI)] = gamma.cos() / theta0.cos();
+    h[(s::PSI, s::PHI)] = sin / theta0.cos();
     h
 }
 
 /// ẋ, ∂ẋ/∂x and ∂ẋ/∂u of the aircraft kernel at one point, the Jacobians
 /// scattered into dense matrices.
 pub fn evaluate_jacobians(
-    params: &[f64; 44],
-    state: &[f64; 12],
-    controls: &[f64; 4],
-) -> ([f64; 12], SMatrix<f64, 12, 12>, SMatrix<f64, 12, 4>) {
+    aircraft: &Aircraft,
+    state: &[f64; STATE_LEN],
+    controls: &[f64; CONTROL_LEN],
+) -> (
+    [f64; STATE_LEN],
+    SMatrix<f64, STATE_LEN, STATE_LEN>,
+    SMatrix<f64, STATE_LEN, CONTROL_LEN>,
+) {
     use aircraft_fused::{
         DXDOT_DU_COLIND, DXDOT_DU_NCOL, DXDOT_DU_NNZ, DXDOT_DU_NROW, DXDOT_DU_ROW, DXDOT_DX_COLIND,
         DXDOT_DX_NCOL, DXDOT_DX_NNZ, DXDOT_DX_NROW, DXDOT_DX_ROW,
@@ -159,19 +170,19 @@ pub fn evaluate_jacobians(
         &DXDOT_DU_COLIND,
         &DXDOT_DU_ROW,
     );
-    let mut xdot = [0.0; 12];
+    let mut xdot = [0.0; STATE_LEN];
     let mut dxdot_dx = [0.0; DXDOT_DX_NNZ];
     let mut dxdot_du = [0.0; DXDOT_DU_NNZ];
     aircraft_fused::aircraft_fused(
         state,
         controls,
-        params,
+        &aircraft.params(),
         &mut xdot,
         &mut dxdot_dx,
         &mut dxdot_du,
     );
-    let mut a = SMatrix::<f64, 12, 12>::zeros();
-    let mut b = SMatrix::<f64, 12, 4>::zeros();
+    let mut a = SMatrix::<f64, STATE_LEN, STATE_LEN>::zeros();
+    let mut b = SMatrix::<f64, STATE_LEN, CONTROL_LEN>::zeros();
     scatter_ccs(&DXDOT_DX, &dxdot_dx, &mut a);
     scatter_ccs(&DXDOT_DU, &dxdot_du, &mut b);
     (xdot, a, b)
@@ -184,7 +195,8 @@ pub enum LinearizeError {
     NonFiniteInput {
         /// `parameter`, `state`, `control`, `alpha` or `gamma`.
         what: &'static str,
-        /// Index in its array (0 for a scalar).
+        /// Index in its array (0 for a scalar); a parameter's index is as in
+        /// [`AIRCRAFT_PARAM_NAMES`](crate::layout::AIRCRAFT_PARAM_NAMES).
         index: usize,
         /// The value.
         value: f64,
@@ -215,12 +227,12 @@ impl std::error::Error for LinearizeError {}
 /// state, control, α0 or γ is an error, and so is a model with a non-finite
 /// entry. [`linearize`] itself follows the kernels (NaN in gives NaN out).
 pub fn try_linearize(
-    params: &[f64; 44],
+    aircraft: &Aircraft,
     trim: &TrimPoint,
     axes: Axes,
 ) -> Result<Linearization, LinearizeError> {
     let arrays: [(&'static str, &[f64]); 5] = [
-        ("parameter", params),
+        ("parameter", &aircraft.params()),
         ("state", &trim.state),
         ("control", &trim.controls),
         ("alpha", core::slice::from_ref(&trim.alpha)),
@@ -231,7 +243,7 @@ pub fn try_linearize(
             return Err(LinearizeError::NonFiniteInput { what, index, value });
         }
     }
-    let model = linearize(params, trim, axes);
+    let model = linearize(aircraft, trim, axes);
     if model.a.iter().chain(model.b.iter()).all(|v| v.is_finite()) {
         Ok(model)
     } else {
@@ -241,15 +253,16 @@ pub fn try_linearize(
 
 /// The rows (and columns) where the stability transform differs from the
 /// identity: the (u, w) and (p, r) rotations through α0, and φ, ψ.
-const TRANSFORMED_PAIRS: [(usize, usize); 3] = [(0, 2), (3, 5), (6, 8)];
+const TRANSFORMED_PAIRS: [(usize, usize); 3] =
+    [ROTATED_PAIRS[0], ROTATED_PAIRS[1], (s::PHI, s::PSI)];
 
 /// `h · m` for `h` of [`stability_transform`]'s shape (or its inverse): the
 /// identity outside [`TRANSFORMED_PAIRS`], so only those row pairs are mixed.
 /// A dense 12×12 product would spend ~1,700 multiplications on ten entries.
 fn left_multiply<const C: usize>(
-    h: &SMatrix<f64, 12, 12>,
-    m: &SMatrix<f64, 12, C>,
-) -> SMatrix<f64, 12, C> {
+    h: &SMatrix<f64, STATE_LEN, STATE_LEN>,
+    m: &SMatrix<f64, STATE_LEN, C>,
+) -> SMatrix<f64, STATE_LEN, C> {
     let mut out = *m;
     for (i, k) in TRANSFORMED_PAIRS {
         for j in 0..C {
@@ -262,10 +275,13 @@ fn left_multiply<const C: usize>(
 
 /// `m · h` for `h` of [`stability_transform`]'s shape: only the column pairs
 /// of [`TRANSFORMED_PAIRS`] are mixed.
-fn right_multiply(m: &SMatrix<f64, 12, 12>, h: &SMatrix<f64, 12, 12>) -> SMatrix<f64, 12, 12> {
+fn right_multiply(
+    m: &SMatrix<f64, STATE_LEN, STATE_LEN>,
+    h: &SMatrix<f64, STATE_LEN, STATE_LEN>,
+) -> SMatrix<f64, STATE_LEN, STATE_LEN> {
     let mut out = *m;
     for (i, k) in TRANSFORMED_PAIRS {
-        for row in 0..12 {
+        for row in 0..STATE_LEN {
             out[(row, i)] = m[(row, i)] * h[(i, i)] + m[(row, k)] * h[(k, i)];
             out[(row, k)] = m[(row, i)] * h[(i, k)] + m[(row, k)] * h[(k, k)];
         }
@@ -273,12 +289,11 @@ fn right_multiply(m: &SMatrix<f64, 12, 12>, h: &SMatrix<f64, 12, 12>) -> SMatrix
     out
 }
 
-/// The exact linear model at `trim` in the chosen axes, for the aircraft
-/// whose kernel parameters are `params`. Like the kernels it is built on, it
-/// never panics, and a NaN in the inputs gives NaN entries; use
-/// [`try_linearize`] to get an error instead.
-pub fn linearize(params: &[f64; 44], trim: &TrimPoint, axes: Axes) -> Linearization {
-    let (_, a, b) = evaluate_jacobians(params, &trim.state, &trim.controls);
+/// The exact linear model of `aircraft` at `trim` in the chosen axes. Like
+/// the kernels it is built on, it never panics, and a NaN in the inputs gives
+/// NaN entries; use [`try_linearize`] to get an error instead.
+pub fn linearize(aircraft: &Aircraft, trim: &TrimPoint, axes: Axes) -> Linearization {
+    let (_, a, b) = evaluate_jacobians(aircraft, &trim.state, &trim.controls);
     match axes {
         Axes::Body => Linearization { axes, a, b },
         Axes::Stability => {
@@ -300,14 +315,17 @@ mod tests {
 
     #[test]
     fn structured_products_equal_dense_products_of_the_stability_transform() {
-        let m = SMatrix::<f64, 12, 12>::from_fn(|i, j| ((i * 7 + j * 3) % 11) as f64 - 5.0);
-        let b = SMatrix::<f64, 12, 4>::from_fn(|i, j| ((i * 5 + j) % 7) as f64 - 3.0);
+        let m = SMatrix::<f64, STATE_LEN, STATE_LEN>::from_fn(|i, j| {
+            ((i * 7 + j * 3) % 11) as f64 - 5.0
+        });
+        let b =
+            SMatrix::<f64, STATE_LEN, CONTROL_LEN>::from_fn(|i, j| ((i * 5 + j) % 7) as f64 - 3.0);
         for (alpha, gamma) in [(0.08, 0.0), (-0.15, 0.3), (0.3, -0.2)] {
             let h = stability_transform(alpha, gamma);
             let h_inv = stability_transform_inverse(alpha, gamma);
             // Every entry of H outside the transformed pairs is the identity's.
-            for i in 0..12 {
-                for j in 0..12 {
+            for i in 0..STATE_LEN {
+                for j in 0..STATE_LEN {
                     let in_pair = TRANSFORMED_PAIRS
                         .iter()
                         .any(|&(a, c)| (i == a || i == c) && (j == a || j == c));

@@ -15,10 +15,22 @@ use nalgebra::{Complex, Matrix4, Vector4};
 use std::f64::consts::{LN_2, PI};
 use std::fmt;
 
+use crate::layout::STATE_NAMES;
+use crate::linearize::{LATERAL_STATES, LONGITUDINAL_STATES};
+
 /// Names of the longitudinal states, in model order.
-pub const LONGITUDINAL_STATE_NAMES: [&str; 4] = ["u", "w", "q", "theta"];
+pub const LONGITUDINAL_STATE_NAMES: [&str; 4] = names(LONGITUDINAL_STATES);
 /// Names of the lateral states, in model order.
-pub const LATERAL_STATE_NAMES: [&str; 4] = ["v", "p", "r", "phi"];
+pub const LATERAL_STATE_NAMES: [&str; 4] = names(LATERAL_STATES);
+
+const fn names(states: [usize; 4]) -> [&'static str; 4] {
+    [
+        STATE_NAMES[states[0]],
+        STATE_NAMES[states[1]],
+        STATE_NAMES[states[2]],
+        STATE_NAMES[states[3]],
+    ]
+}
 
 /// Imaginary parts below this fraction of the largest |λ| are rounding, not
 /// oscillation: such roots are treated as real.

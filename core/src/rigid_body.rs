@@ -1,7 +1,7 @@
 //! Typed layer over the rigid-body kernels.
 //!
 //! The generated kernels in [`crate::generated`] exchange flat arrays in the
-//! orders of `docs/conventions.md`. This module names those entries
+//! orders of [`crate::layout`]. This module names those entries
 //! ([`State`], [`ForcesMoments`]), checks the parameters once
 //! ([`RigidBodyParams`], [`FullInertiaParams`]) and turns the kernels'
 //! compressed-column Jacobians into dense nalgebra matrices.
@@ -13,73 +13,11 @@ use nalgebra::SMatrix;
 use crate::generated::{
     rigid_body_full_tensor_fused, rigid_body_full_tensor_xdot, rigid_body_fused, rigid_body_xdot,
 };
+use crate::layout::{
+    FORCE_MOMENT_LEN, FULL_INERTIA_PARAM_LEN, FULL_INERTIA_PARAM_NAMES, RIGID_BODY_PARAM_LEN,
+    RIGID_BODY_PARAM_NAMES, STATE_LEN,
+};
 use crate::sparse::{scatter_ccs, Sparsity};
-
-/// Length of the state array.
-pub const STATE_LEN: usize = 12;
-/// Length of the force-and-moment input array.
-pub const INPUT_LEN: usize = 6;
-
-/// State names, in array order (as in `docs/conventions.md` and the IR labels).
-pub const STATE_NAMES: [&str; STATE_LEN] = [
-    "u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "x_n", "y_e", "z_d",
-];
-/// State units, in array order.
-pub const STATE_UNITS: [&str; STATE_LEN] = [
-    "m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s", "rad", "rad", "rad", "m", "m", "m",
-];
-/// Input names, in array order: body-axis force and moment.
-pub const INPUT_NAMES: [&str; INPUT_LEN] = ["X", "Y", "Z", "L", "M", "N"];
-/// Input units, in array order.
-pub const INPUT_UNITS: [&str; INPUT_LEN] = ["N", "N", "N", "N·m", "N·m", "N·m"];
-/// Parameter names of the symmetric-vehicle kernels, in array order.
-pub const PARAM_NAMES: [&str; 6] = ["m", "g", "Ix", "Iy", "Iz", "Ixz"];
-/// Parameter names of the full-tensor kernels, in array order.
-pub const FULL_INERTIA_PARAM_NAMES: [&str; 8] = ["m", "g", "Ix", "Iy", "Iz", "Ixy", "Iyz", "Ixz"];
-
-/// Indices into the state array, for reading Jacobian entries by name.
-pub mod state_index {
-    /// u, m/s.
-    pub const U: usize = 0;
-    /// v, m/s.
-    pub const V: usize = 1;
-    /// w, m/s.
-    pub const W: usize = 2;
-    /// p, rad/s.
-    pub const P: usize = 3;
-    /// q, rad/s.
-    pub const Q: usize = 4;
-    /// r, rad/s.
-    pub const R: usize = 5;
-    /// φ, rad.
-    pub const PHI: usize = 6;
-    /// θ, rad.
-    pub const THETA: usize = 7;
-    /// ψ, rad.
-    pub const PSI: usize = 8;
-    /// x_N, m.
-    pub const X_N: usize = 9;
-    /// y_E, m.
-    pub const Y_E: usize = 10;
-    /// z_D, m.
-    pub const Z_D: usize = 11;
-}
-
-/// Indices into the force-and-moment input array.
-pub mod input_index {
-    /// X, N.
-    pub const X: usize = 0;
-    /// Y, N.
-    pub const Y: usize = 1;
-    /// Z, N.
-    pub const Z: usize = 2;
-    /// L, N·m.
-    pub const L: usize = 3;
-    /// M, N·m.
-    pub const M: usize = 4;
-    /// N, N·m.
-    pub const N: usize = 5;
-}
 
 /// The rigid-body state: body-axis velocity and rates, Euler angles, position
 /// in flat-earth north-east-down axes.
@@ -115,7 +53,7 @@ pub struct State {
 }
 
 impl State {
-    /// From an array in the order of [`STATE_NAMES`].
+    /// From an array in the order of [`STATE_NAMES`](crate::layout::STATE_NAMES).
     pub const fn from_array(x: [f64; STATE_LEN]) -> Self {
         let [u, v, w, p, q, r, phi, theta, psi, x_n, y_e, z_d] = x;
         Self {
@@ -134,7 +72,7 @@ impl State {
         }
     }
 
-    /// To an array in the order of [`STATE_NAMES`].
+    /// To an array in the order of [`STATE_NAMES`](crate::layout::STATE_NAMES).
     pub const fn to_array(&self) -> [f64; STATE_LEN] {
         [
             self.u, self.v, self.w, self.p, self.q, self.r, self.phi, self.theta, self.psi,
@@ -174,8 +112,8 @@ pub struct ForcesMoments {
 }
 
 impl ForcesMoments {
-    /// From an array in the order of [`INPUT_NAMES`].
-    pub const fn from_array(u: [f64; INPUT_LEN]) -> Self {
+    /// From an array in the order of [`FORCE_MOMENT_NAMES`](crate::layout::FORCE_MOMENT_NAMES).
+    pub const fn from_array(u: [f64; FORCE_MOMENT_LEN]) -> Self {
         let [x_force, y_force, z_force, rolling_moment, pitching_moment, yawing_moment] = u;
         Self {
             x_force,
@@ -187,8 +125,8 @@ impl ForcesMoments {
         }
     }
 
-    /// To an array in the order of [`INPUT_NAMES`].
-    pub const fn to_array(&self) -> [f64; INPUT_LEN] {
+    /// To an array in the order of [`FORCE_MOMENT_NAMES`](crate::layout::FORCE_MOMENT_NAMES).
+    pub const fn to_array(&self) -> [f64; FORCE_MOMENT_LEN] {
         [
             self.x_force,
             self.y_force,
@@ -200,13 +138,13 @@ impl ForcesMoments {
     }
 }
 
-impl From<[f64; INPUT_LEN]> for ForcesMoments {
-    fn from(u: [f64; INPUT_LEN]) -> Self {
+impl From<[f64; FORCE_MOMENT_LEN]> for ForcesMoments {
+    fn from(u: [f64; FORCE_MOMENT_LEN]) -> Self {
         Self::from_array(u)
     }
 }
 
-impl From<ForcesMoments> for [f64; INPUT_LEN] {
+impl From<ForcesMoments> for [f64; FORCE_MOMENT_LEN] {
     fn from(forces: ForcesMoments) -> Self {
         forces.to_array()
     }
@@ -215,13 +153,13 @@ impl From<ForcesMoments> for [f64; INPUT_LEN] {
 /// Why a set of mass properties was rejected.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum ParamsError {
-    /// A parameter is NaN or infinite; the name is as in [`PARAM_NAMES`].
+    /// A parameter is NaN or infinite; the name is as in [`RIGID_BODY_PARAM_NAMES`].
     NotFinite(&'static str),
     /// The mass is not positive.
     NonPositiveMass,
     /// Gravity is negative.
     NegativeGravity,
-    /// A moment of inertia is not positive; the name is as in [`PARAM_NAMES`].
+    /// A moment of inertia is not positive; the name is as in [`RIGID_BODY_PARAM_NAMES`].
     NonPositiveInertia(&'static str),
     /// A moment of inertia exceeds the sum of the other two, which no mass
     /// distribution allows (`Ix + Iy − Iz = 2∫z² dm ≥ 0`, and so on).
@@ -247,6 +185,11 @@ impl fmt::Display for ParamsError {
 }
 
 impl std::error::Error for ParamsError {}
+
+/// Each parameter beside its kernel name, for the finiteness check.
+fn named<const N: usize>(names: &[&'static str; N], values: [f64; N]) -> [(&'static str, f64); N] {
+    core::array::from_fn(|i| (names[i], values[i]))
+}
 
 /// Checks what the symmetric and the full-tensor parameters share: `named`
 /// lists every parameter for the finiteness check.
@@ -306,15 +249,13 @@ impl RigidBodyParams {
         iz: f64,
         ixz: f64,
     ) -> Result<Self, ParamsError> {
-        let named = [
-            ("m", mass),
-            ("g", gravity),
-            ("Ix", ix),
-            ("Iy", iy),
-            ("Iz", iz),
-            ("Ixz", ixz),
-        ];
-        check_common(&named, mass, gravity, [ix, iy, iz])?;
+        let values = [mass, gravity, ix, iy, iz, ixz];
+        check_common(
+            &named(&RIGID_BODY_PARAM_NAMES, values),
+            mass,
+            gravity,
+            [ix, iy, iz],
+        )?;
         if ix * iz - ixz * ixz <= 0.0 {
             return Err(ParamsError::NotPositiveDefinite);
         }
@@ -328,15 +269,15 @@ impl RigidBodyParams {
         })
     }
 
-    /// From an array in the order of [`PARAM_NAMES`], with the checks of
+    /// From an array in the order of [`RIGID_BODY_PARAM_NAMES`], with the checks of
     /// [`RigidBodyParams::new`].
-    pub fn from_array(p: [f64; 6]) -> Result<Self, ParamsError> {
+    pub fn from_array(p: [f64; RIGID_BODY_PARAM_LEN]) -> Result<Self, ParamsError> {
         let [mass, gravity, ix, iy, iz, ixz] = p;
         Self::new(mass, gravity, ix, iy, iz, ixz)
     }
 
-    /// The kernels' parameter array, in the order of [`PARAM_NAMES`].
-    pub const fn to_array(&self) -> [f64; 6] {
+    /// The kernels' parameter array, in the order of [`RIGID_BODY_PARAM_NAMES`].
+    pub const fn to_array(&self) -> [f64; RIGID_BODY_PARAM_LEN] {
         [self.mass, self.gravity, self.ix, self.iy, self.iz, self.ixz]
     }
 
@@ -429,17 +370,13 @@ impl FullInertiaParams {
         iyz: f64,
         ixz: f64,
     ) -> Result<Self, ParamsError> {
-        let named = [
-            ("m", mass),
-            ("g", gravity),
-            ("Ix", ix),
-            ("Iy", iy),
-            ("Iz", iz),
-            ("Ixy", ixy),
-            ("Iyz", iyz),
-            ("Ixz", ixz),
-        ];
-        check_common(&named, mass, gravity, [ix, iy, iz])?;
+        let values = [mass, gravity, ix, iy, iz, ixy, iyz, ixz];
+        check_common(
+            &named(&FULL_INERTIA_PARAM_NAMES, values),
+            mass,
+            gravity,
+            [ix, iy, iz],
+        )?;
         let minor2 = ix * iy - ixy * ixy;
         let det = ix * (iy * iz - iyz * iyz)
             - ixy * (ixy * iz + iyz * ixz)
@@ -461,13 +398,13 @@ impl FullInertiaParams {
 
     /// From an array in the order of [`FULL_INERTIA_PARAM_NAMES`], with the
     /// checks of [`FullInertiaParams::new`].
-    pub fn from_array(p: [f64; 8]) -> Result<Self, ParamsError> {
+    pub fn from_array(p: [f64; FULL_INERTIA_PARAM_LEN]) -> Result<Self, ParamsError> {
         let [mass, gravity, ix, iy, iz, ixy, iyz, ixz] = p;
         Self::new(mass, gravity, ix, iy, iz, ixy, iyz, ixz)
     }
 
     /// The kernels' parameter array, in the order of [`FULL_INERTIA_PARAM_NAMES`].
-    pub const fn to_array(&self) -> [f64; 8] {
+    pub const fn to_array(&self) -> [f64; FULL_INERTIA_PARAM_LEN] {
         [
             self.mass,
             self.gravity,
@@ -572,11 +509,11 @@ impl From<RigidBodyParams> for FullInertiaParams {
 pub struct Jacobians {
     /// ẋ, each field in its unit per second.
     pub state_derivative: State,
-    /// ∂ẋ/∂x, rows and columns in the order of [`STATE_NAMES`].
+    /// ∂ẋ/∂x, rows and columns in the order of [`STATE_NAMES`](crate::layout::STATE_NAMES).
     pub dxdot_dx: SMatrix<f64, STATE_LEN, STATE_LEN>,
-    /// ∂ẋ/∂u, rows in the order of [`STATE_NAMES`], columns in the order of
-    /// [`INPUT_NAMES`].
-    pub dxdot_du: SMatrix<f64, STATE_LEN, INPUT_LEN>,
+    /// ∂ẋ/∂u, rows in the order of [`STATE_NAMES`](crate::layout::STATE_NAMES), columns in the order of
+    /// [`FORCE_MOMENT_NAMES`](crate::layout::FORCE_MOMENT_NAMES).
+    pub dxdot_du: SMatrix<f64, STATE_LEN, FORCE_MOMENT_LEN>,
 }
 
 impl Jacobians {
@@ -658,9 +595,7 @@ mod tests {
             (forces.z_force, forces.rolling_moment, forces.yawing_moment),
             (3.0, 4.0, 6.0)
         );
-        assert_eq!(<[f64; 6]>::from(forces), u);
-        assert_eq!(STATE_NAMES[state_index::THETA], "theta");
-        assert_eq!(INPUT_NAMES[input_index::M], "M");
+        assert_eq!(<[f64; RIGID_BODY_PARAM_LEN]>::from(forces), u);
     }
 
     #[test]

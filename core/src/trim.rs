@@ -13,7 +13,8 @@
 //!
 //! Newton solves without bounds, then the solution is checked against the
 //! aircraft's limits, so an impossible trim is reported with what it would
-//! have needed ("throttle 1.31 exceeds 1") rather than as a failure to converge.
+//! have needed ([`TrimError::ThrottleOutOfRange`] and its siblings carry the
+//! value and the range) rather than as a failure to converge.
 
 use core::fmt;
 
@@ -21,6 +22,9 @@ use nalgebra::{Matrix3, Vector3};
 
 use crate::aircraft::Aircraft;
 use crate::generated::aircraft_trim;
+use crate::layout::{
+    control_index, state_index, AIRCRAFT_PARAM_LEN, AIRCRAFT_PARAM_NAMES, CONTROL_LEN, STATE_LEN,
+};
 
 /// Largest `|u̇|`, `|ẇ|` (m/s²) or `|q̇|` (rad/s²) accepted as trimmed.
 pub const RESIDUAL_TOLERANCE: f64 = 1e-10;
@@ -64,10 +68,12 @@ pub struct TrimPoint {
     pub elevator: f64,
     /// Throttle δT (–).
     pub throttle: f64,
-    /// The full state at trim, in the kernel's order.
-    pub state: [f64; 12],
-    /// The full control vector at trim (δe, δa, δr, δT).
-    pub controls: [f64; 4],
+    /// The full state at trim, in the order of
+    /// [`STATE_NAMES`](crate::layout::STATE_NAMES).
+    pub state: [f64; STATE_LEN],
+    /// The full control vector at trim, in the order of
+    /// [`CONTROL_NAMES`](crate::layout::CONTROL_NAMES).
+    pub controls: [f64; CONTROL_LEN],
     /// Largest |u̇|, |ẇ| (m/s²) or |q̇| (rad/s²) at the solution.
     pub residual: f64,
     /// Newton iterations taken.
@@ -86,7 +92,8 @@ pub enum TrimError {
     },
     /// An entry of the aircraft's kernel parameter array is NaN or infinite.
     NonFiniteParameter {
-        /// Its index in the array (`docs/conventions.md` order).
+        /// Its index in the array, as in
+        /// [`AIRCRAFT_PARAM_NAMES`](crate::layout::AIRCRAFT_PARAM_NAMES).
         index: usize,
         /// Its value.
         value: f64,
@@ -162,7 +169,7 @@ impl fmt::Display for TrimError {
             TrimError::NonFiniteParameter { index, value } => write!(
                 f,
                 "aircraft parameter {index} (`{}`) is {value}; every parameter must be a finite number",
-                crate::aircraft::PARAM_NAMES[index]
+                AIRCRAFT_PARAM_NAMES[index]
             ),
             TrimError::NonFiniteLimit { field, value } => {
                 write!(f, "trim limit {field} is {value}; give a number")
@@ -224,20 +231,24 @@ impl fmt::Display for TrimError {
 impl std::error::Error for TrimError {}
 
 /// The state and controls a trim unknown z = (α, δe, δT) stands for.
-fn trim_state(request: &TrimRequest, z: &Vector3<f64>) -> ([f64; 12], [f64; 4]) {
+fn trim_state(request: &TrimRequest, z: &Vector3<f64>) -> ([f64; STATE_LEN], [f64; CONTROL_LEN]) {
+    use state_index as s;
     let (alpha, elevator, throttle) = (z[0], z[1], z[2]);
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let mut state = [0.0; 12];
-    state[0] = request.speed * cos_alpha;
-    state[2] = request.speed * sin_alpha;
-    state[7] = alpha + request.gamma;
-    state[11] = -request.altitude;
-    (state, [elevator, 0.0, 0.0, throttle])
+    let mut state = [0.0; STATE_LEN];
+    state[s::U] = request.speed * cos_alpha;
+    state[s::W] = request.speed * sin_alpha;
+    state[s::THETA] = alpha + request.gamma;
+    state[s::Z_D] = -request.altitude;
+    let mut controls = [0.0; CONTROL_LEN];
+    controls[control_index::ELEVATOR] = elevator;
+    controls[control_index::THROTTLE] = throttle;
+    (state, controls)
 }
 
 /// The residual r(z) = (u̇, ẇ, q̇) and its Jacobian ∂r/∂z.
 fn residual_and_jacobian(
-    params: &[f64; 44],
+    params: &[f64; AIRCRAFT_PARAM_LEN],
     request: &TrimRequest,
     z: &Vector3<f64>,
 ) -> (Vector3<f64>, Matrix3<f64>) {
@@ -273,7 +284,10 @@ fn check_request(request: &TrimRequest) -> Result<(), TrimError> {
     Ok(())
 }
 
-fn check_params_and_limits(params: &[f64; 44], limits: &TrimLimits) -> Result<(), TrimError> {
+fn check_params_and_limits(
+    params: &[f64; AIRCRAFT_PARAM_LEN],
+    limits: &TrimLimits,
+) -> Result<(), TrimError> {
     if let Some((index, &value)) = params.iter().enumerate().find(|(_, v)| !v.is_finite()) {
         return Err(TrimError::NonFiniteParameter { index, value });
     }
@@ -296,16 +310,17 @@ fn check_params_and_limits(params: &[f64; 44], limits: &TrimLimits) -> Result<()
 /// the solution the linear model overshoots into meaningless states.
 const MAX_STEP: [f64; 3] = [0.1, 0.2, 0.5];
 
-/// Trims the aircraft whose kernel parameters are `params`.
+/// Trims `aircraft` within `limits` instead of the limits its file gives.
 ///
 /// Returns the trim point, or a [`TrimError`] saying why no trim within the
 /// limits exists. Never returns NaN: a NaN or infinite request, parameter or
 /// (NaN) limit is an error before any kernel runs.
-pub fn trim_params(
-    params: &[f64; 44],
+pub fn trim_with_limits(
+    aircraft: &Aircraft,
     limits: &TrimLimits,
     request: &TrimRequest,
 ) -> Result<TrimPoint, TrimError> {
+    let params = &aircraft.params();
     check_request(request)?;
     check_params_and_limits(params, limits)?;
     // A few degrees of α, neutral elevator, half throttle: inside every
@@ -384,7 +399,7 @@ fn finish(
     Ok(TrimPoint {
         request: *request,
         alpha,
-        theta: state[7],
+        theta: state[state_index::THETA],
         elevator,
         throttle,
         state,
@@ -402,5 +417,5 @@ pub fn trim(aircraft: &Aircraft, request: &TrimRequest) -> Result<TrimPoint, Tri
         elevator: (limits.elevator_min, limits.elevator_max),
         throttle: (limits.throttle_min, limits.throttle_max),
     };
-    trim_params(&aircraft.params(), &trim_limits, request)
+    trim_with_limits(aircraft, &trim_limits, request)
 }

@@ -1,11 +1,13 @@
-//! Workspace tests: shared helpers.
+//! Workspace tests: shared helpers, and the hand-written references
+//! ([`reference`]) the generated kernels are tested against.
 //!
 //! The helpers take their randomness from the caller (a closure returning
 //! uniform numbers in `[0, 1)`, in the tests `fastrand::Rng` with a fixed seed),
-//! so that every test file names its own seed and this crate needs no
-//! dependency beyond flightgen.
+//! so that every test file names its own seed.
 
 use std::path::{Path, PathBuf};
+
+pub mod reference;
 
 /// The repository root (integration tests run with the working directory at
 /// `tests/`).

@@ -3,11 +3,10 @@
 //! field path, line, problem, fix).
 
 use flightgen::aircraft::shipped;
-use flightgen::aircraft::{
-    Aircraft, AircraftFileError, AircraftFileErrorKind as Kind, ModelFile, PARAM_NAMES,
-};
+use flightgen::aircraft::{Aircraft, AircraftFileError, AircraftFileErrorKind as Kind, ModelFile};
 use flightgen::derivatives::DerivativeTable;
-use flightgen::reference::aircraft::aero_coefficients;
+use flightgen::layout::AIRCRAFT_PARAM_NAMES as PARAM_NAMES;
+use flightgen_tests::reference::aircraft::aero_coefficients;
 use std::path::PathBuf;
 
 fn fixture(name: &str) -> PathBuf {
@@ -108,8 +107,9 @@ fn shipped_747_reproduces_caughey_condition_9() {
         / (2.0 * h);
     assert!((dcd - 0.425).abs() < 1e-7, "CDα = {dcd}");
     // Level flight at condition 9 needs CL = W/(q̄S) ≈ 0.66 (b747.md's sanity check).
-    let air =
-        flightgen::reference::atmosphere::standard_atmosphere(aircraft.flight_condition.altitude);
+    let air = flightgen_tests::reference::atmosphere::standard_atmosphere(
+        aircraft.flight_condition.altitude,
+    );
     let cl_needed = aircraft.mass.mass * aircraft.g
         / (0.5 * air.density_kg_m3 * speed * speed * aircraft.geometry.s_ref);
     assert!((cl_needed - 0.66).abs() < 0.01, "CL needed {cl_needed}");

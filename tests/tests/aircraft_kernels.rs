@@ -1,16 +1,16 @@
 //! The generated aircraft kernels against the hand-written aircraft reference
-//! (`flightgen::reference::aircraft`, written from docs/conventions.md) and
+//! (`flightgen_tests::reference::aircraft`, written from docs/conventions.md) and
 //! against central finite differences of that reference.
 
 use flightgen::aircraft::Aircraft;
-use flightgen::generated::aircraft_air_data::Y_ROW_LABELS;
 use flightgen::generated::{
     aircraft_air_data, aircraft_dxdot_du, aircraft_dxdot_dx, aircraft_fused, aircraft_xdot,
 };
-use flightgen::reference::aircraft as reference;
+use flightgen::layout::{AIRCRAFT_PARAM_LEN, AIR_DATA_LEN, AIR_DATA_NAMES, STATE_NAMES};
 use flightgen_tests::compare::{assert_close, scale_columns, vector_label};
 use flightgen_tests::dense_from_ccs as dense;
 use flightgen_tests::finite_difference;
+use flightgen_tests::reference::aircraft as reference;
 use flightgen_tests::repo_root;
 use flightgen_tests::sample::{
     aircraft_point as random_point, perturbed_aircraft as random_params,
@@ -18,11 +18,7 @@ use flightgen_tests::sample::{
 use flightgen_tests::trim_point;
 use nalgebra::SMatrix;
 
-const STATE_NAMES: [&str; 12] = [
-    "u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "x_n", "y_e", "z_d",
-];
-
-fn b747_params() -> [f64; 44] {
+fn b747_params() -> [f64; AIRCRAFT_PARAM_LEN] {
     Aircraft::load(repo_root().join("core/aircraft/b747.toml"))
         .expect("b747.toml loads")
         .params()
@@ -63,10 +59,10 @@ fn state_derivative_matches_the_reference_at_random_points() {
 fn air_data_matches_the_reference() {
     let base = b747_params();
     let mut rng = fastrand::Rng::with_seed(0xA1D);
-    let index = |label: &str| Y_ROW_LABELS.iter().position(|l| *l == label).unwrap();
+    let index = |label: &str| AIR_DATA_NAMES.iter().position(|l| *l == label).unwrap();
     for case in 0..500 {
         let (x, u) = random_point(&mut rng);
-        let mut y = [0.0; 22];
+        let mut y = [0.0; AIR_DATA_LEN];
         aircraft_air_data(&x, &u, &base, &mut y);
         let air = reference::air_data(&x);
         let xdot = reference::state_derivative(&x, &u, &base);
@@ -102,6 +98,26 @@ fn air_data_matches_the_reference() {
             &values,
             STATE_DERIVATIVE_TOLERANCE,
             vector_label(&names),
+        );
+    }
+}
+
+/// The library's atmosphere (`flightgen::atmosphere`, the generated kernel
+/// with the aircraft's other inputs zero) is the hand-written one, in every
+/// layer and beyond the model's range on both sides; same norm as ẋ.
+#[test]
+fn library_atmosphere_matches_the_reference() {
+    let mut altitudes: Vec<f64> = (-50..=400).map(|k| 100.0 * f64::from(k)).collect();
+    altitudes.extend([10_999.9, 11_000.1, 20_000.0, 20_019.0, 32_161.9]);
+    for h in altitudes {
+        let library = flightgen::atmosphere::standard_atmosphere(h);
+        let hand = flightgen_tests::reference::atmosphere::standard_atmosphere(h);
+        assert_close(
+            &format!("h = {h} m"),
+            &[library.density_kg_m3, library.speed_of_sound_m_s],
+            &[hand.density_kg_m3, hand.speed_of_sound_m_s],
+            STATE_DERIVATIVE_TOLERANCE,
+            vector_label(&["rho", "a"]),
         );
     }
 }

@@ -9,7 +9,7 @@ use flightgen::modes::{
     eigenvalues, lateral_modes, longitudinal_modes, AmplitudeTime, Mode, ModeKind, ModePair,
     ModesError,
 };
-use flightgen::reference::stability_derivatives::{stability_derivatives, TrimPoint};
+use flightgen_tests::reference::stability_derivatives::{stability_derivatives, TrimPoint};
 use nalgebra::{Complex, Matrix4};
 use std::f64::consts::{LN_2, PI};
 

@@ -12,7 +12,7 @@ use flightgen::linearize::{linearize, try_linearize, Axes, LinearizeError};
 use flightgen::modes::{
     describe_mode, eigenvalues, lateral_modes, longitudinal_modes, mode_shape, ModeKind, ModesError,
 };
-use flightgen::trim::{trim, trim_params, TrimError, TrimLimits, TrimPoint, TrimRequest};
+use flightgen::trim::{trim, trim_with_limits, TrimError, TrimLimits, TrimPoint, TrimRequest};
 use nalgebra::{Complex, Matrix4};
 use std::sync::mpsc;
 use std::time::Duration;
@@ -184,9 +184,9 @@ fn trim_rejects_a_non_finite_parameter_naming_it() {
         throttle: (aircraft.limits.throttle_min, aircraft.limits.throttle_max),
     };
     for value in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
-        let mut p = aircraft.params();
-        p[0] = value;
-        let error = trim_params(&p, &limits, &point.request).unwrap_err();
+        let mut bad = aircraft.clone();
+        bad.mass.mass = value;
+        let error = trim_with_limits(&bad, &limits, &point.request).unwrap_err();
         assert!(
             matches!(error, TrimError::NonFiniteParameter { index: 0, value: v } if v.to_bits() == value.to_bits()),
             "{error:?}"
@@ -200,7 +200,7 @@ fn trim_rejects_a_non_finite_parameter_naming_it() {
     }
     let mut nan_limit = limits;
     nan_limit.throttle.1 = f64::NAN;
-    let error = trim_params(&aircraft.params(), &nan_limit, &point.request).unwrap_err();
+    let error = trim_with_limits(&aircraft, &nan_limit, &point.request).unwrap_err();
     assert!(
         matches!(error, TrimError::NonFiniteLimit { field: "throttle_max", value } if value.is_nan())
     );
@@ -211,7 +211,7 @@ fn trim_rejects_a_non_finite_parameter_naming_it() {
     // An infinite bound is no bound: the trim still succeeds.
     let mut open = limits;
     open.alpha = (f64::NEG_INFINITY, f64::INFINITY);
-    assert!(trim_params(&aircraft.params(), &open, &point.request).is_ok());
+    assert!(trim_with_limits(&aircraft, &open, &point.request).is_ok());
 }
 
 #[test]
@@ -251,12 +251,12 @@ fn trim_rejects_every_non_finite_request_field() {
 #[test]
 fn try_linearize_rejects_non_finite_inputs_and_models() {
     let (aircraft, point) = b747_trim();
-    let p = aircraft.params();
-    assert!(try_linearize(&p, &point, Axes::Stability).is_ok());
+    let p = &aircraft;
+    assert!(try_linearize(p, &point, Axes::Stability).is_ok());
 
     let mut bad = point;
     bad.state[4] = f64::NAN;
-    let error = try_linearize(&p, &bad, Axes::Body).unwrap_err();
+    let error = try_linearize(p, &bad, Axes::Body).unwrap_err();
     assert!(matches!(
         error,
         LinearizeError::NonFiniteInput {
@@ -270,23 +270,24 @@ fn try_linearize_rejects_non_finite_inputs_and_models() {
         "cannot linearize: state 4 is NaN; every input must be a finite number"
     );
     // linearize itself follows the kernels: no panic, NaN entries.
-    let model = linearize(&p, &bad, Axes::Body);
+    let model = linearize(p, &bad, Axes::Body);
     assert!(model.a.iter().any(|v| v.is_nan()));
 
     let mut bad = point;
     bad.controls[3] = f64::INFINITY;
     assert!(matches!(
-        try_linearize(&p, &bad, Axes::Body),
+        try_linearize(p, &bad, Axes::Body),
         Err(LinearizeError::NonFiniteInput {
             what: "control",
             index: 3,
             ..
         })
     ));
-    let mut bad_params = p;
-    bad_params[43] = f64::NAN;
+    // The last parameter, c_n_dr (AIRCRAFT_PARAM_NAMES[43]).
+    let mut bad_aircraft = aircraft.clone();
+    bad_aircraft.aero.c_n_dr = f64::NAN;
     assert!(matches!(
-        try_linearize(&bad_params, &point, Axes::Body),
+        try_linearize(&bad_aircraft, &point, Axes::Body),
         Err(LinearizeError::NonFiniteInput {
             what: "parameter",
             index: 43,
@@ -296,7 +297,7 @@ fn try_linearize_rejects_non_finite_inputs_and_models() {
     let mut bad = point;
     bad.alpha = f64::NAN;
     assert!(matches!(
-        try_linearize(&p, &bad, Axes::Stability),
+        try_linearize(p, &bad, Axes::Stability),
         Err(LinearizeError::NonFiniteInput { what: "alpha", .. })
     ));
 
@@ -305,7 +306,7 @@ fn try_linearize_rejects_non_finite_inputs_and_models() {
     let mut absurd = point;
     absurd.state[0] = 1e200;
     assert_eq!(
-        try_linearize(&p, &absurd, Axes::Body).unwrap_err(),
+        try_linearize(p, &absurd, Axes::Body).unwrap_err(),
         LinearizeError::NonFiniteModel
     );
 }
@@ -315,7 +316,7 @@ fn try_linearize_rejects_non_finite_inputs_and_models() {
 #[test]
 fn modes_of_non_finite_matrices_are_errors() {
     let (aircraft, point) = b747_trim();
-    let model = linearize(&aircraft.params(), &point, Axes::Stability);
+    let model = linearize(&aircraft, &point, Axes::Stability);
     let (long, lat) = (model.longitudinal().a, model.lateral().a);
     for value in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
         for (i, j) in [(0, 0), (1, 2), (3, 3)] {

@@ -8,10 +8,10 @@
 //! that every structural non-zero is exercised and no printed value is the
 //! rounding noise of a cancellation.
 
-use flightgen::rigid_body::{
-    ForcesMoments, FullInertiaParams, Jacobians, RigidBodyParams, State, FULL_INERTIA_PARAM_NAMES,
-    INPUT_NAMES, PARAM_NAMES, STATE_NAMES,
+use flightgen::layout::{
+    FORCE_MOMENT_NAMES, FULL_INERTIA_PARAM_NAMES, RIGID_BODY_PARAM_NAMES, STATE_NAMES,
 };
+use flightgen::rigid_body::{ForcesMoments, FullInertiaParams, Jacobians, RigidBodyParams, State};
 use flightgen_tests::format;
 
 /// A business jet with a sizeable Ixz (kg, m/s², kg·m²).
@@ -58,7 +58,7 @@ fn describe(
     [
         format::vector("parameters", params_names, params),
         format::vector("state x", &STATE_NAMES, &x),
-        format::vector("input u", &INPUT_NAMES, &u),
+        format::vector("input u", &FORCE_MOMENT_NAMES, &u),
         format::vector("xdot", &STATE_NAMES, &jacobians.state_derivative.to_array()),
         format::matrix(
             "dxdot_dx (row / column)",
@@ -69,7 +69,7 @@ fn describe(
         format::matrix(
             "dxdot_du (row / column)",
             &STATE_NAMES,
-            &INPUT_NAMES,
+            &FORCE_MOMENT_NAMES,
             jacobians.dxdot_du.as_slice(),
         ),
     ]
@@ -79,7 +79,12 @@ fn describe(
 fn symmetric(point: ([f64; 12], [f64; 6])) -> String {
     let params = business_jet();
     let jacobians = params.jacobians(&State::from(point.0), &ForcesMoments::from(point.1));
-    describe(&PARAM_NAMES, &params.to_array(), point, &jacobians)
+    describe(
+        &RIGID_BODY_PARAM_NAMES,
+        &params.to_array(),
+        point,
+        &jacobians,
+    )
 }
 
 #[test]

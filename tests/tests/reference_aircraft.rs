@@ -4,18 +4,16 @@
 //! nonlinear model written in stability axes.
 
 use flightgen::aircraft::shipped;
-use flightgen::aircraft::stability_axes::{
-    body_state_from_stability, stability_axis_inertia, stability_axis_state_derivative,
-    stability_from_body,
-};
 use flightgen::aircraft::Aircraft;
-use flightgen::reference::aircraft::{
-    alpha_dot_rad_s, forces_and_moments, state_derivative, PARAM_COUNT,
+use flightgen::frames::{body_state_from_stability, stability_axis_inertia, stability_from_body};
+use flightgen::layout::AIRCRAFT_PARAM_LEN;
+use flightgen_tests::reference::aircraft::{
+    alpha_dot_rad_s, forces_and_moments, stability_axis_state_derivative, state_derivative,
 };
-use flightgen::reference::atmosphere::{
+use flightgen_tests::reference::atmosphere::{
     geopotential_altitude_m, standard_atmosphere, EARTH_RADIUS_M,
 };
-use flightgen::reference::stability_derivatives::{stability_derivatives, TrimPoint};
+use flightgen_tests::reference::stability_derivatives::{stability_derivatives, TrimPoint};
 use nalgebra::{Matrix3, Matrix4, Matrix4x2, Vector3};
 
 // ---------------------------------------------------------------- atmosphere
@@ -127,7 +125,7 @@ fn b747() -> Aircraft {
 
 /// A variant of the 747 in which every coefficient is non-zero and the thrust
 /// line is offset, so that no term of the model hides behind a zero.
-fn b747_all_terms() -> [f64; PARAM_COUNT] {
+fn b747_all_terms() -> [f64; AIRCRAFT_PARAM_LEN] {
     let mut p = b747().params();
     p[11] = 1.5; // thrust_z_offset, m
     p[21] = 0.1; // c_lift_min_drag
@@ -226,7 +224,7 @@ fn alpha_dot_terms_matter_so_the_implicit_test_is_not_vacuous() {
 
 /// Steady straight flight at `speed`, `altitude`, flight-path angle `gamma`:
 /// Newton on (α, δe, δT) with θ = α + γ, driving u̇, ẇ, q̇ to zero.
-fn trim(params: &[f64; PARAM_COUNT], speed: f64, altitude: f64, gamma: f64) -> TrimPoint {
+fn trim(params: &[f64; AIRCRAFT_PARAM_LEN], speed: f64, altitude: f64, gamma: f64) -> TrimPoint {
     let point = |z: &Vector3<f64>| TrimPoint {
         speed,
         alpha: z[0],
@@ -275,7 +273,7 @@ fn stability_state(point: &TrimPoint) -> [f64; 12] {
 /// Forces and moments in stability axes, [X_s, Y, Z_s, L_s, M, N_s], at
 /// stability-axis state `x_s`, with α̇ given.
 fn stability_forces(
-    params: &[f64; PARAM_COUNT],
+    params: &[f64; AIRCRAFT_PARAM_LEN],
     point: &TrimPoint,
     x_s: &[f64; 12],
     controls: &[f64; 4],
@@ -297,7 +295,7 @@ enum Perturb {
 }
 
 fn force_derivative(
-    params: &[f64; PARAM_COUNT],
+    params: &[f64; AIRCRAFT_PARAM_LEN],
     point: &TrimPoint,
     what: Perturb,
     step: f64,
@@ -330,7 +328,10 @@ fn assert_derivative(name: &str, closed: f64, fd: f64, floor: f64) -> f64 {
     relative
 }
 
-fn check_closed_form_against_finite_differences(params: &[f64; PARAM_COUNT], point: &TrimPoint) {
+fn check_closed_form_against_finite_differences(
+    params: &[f64; AIRCRAFT_PARAM_LEN],
+    point: &TrimPoint,
+) {
     let table = stability_derivatives(params, point);
     let lon = table.longitudinal.derivatives;
     let lon_k = table.longitudinal.controls.unwrap();
@@ -427,7 +428,7 @@ fn check_closed_form_against_finite_differences(params: &[f64; PARAM_COUNT], poi
 /// Jacobian of the stability-axis model at the trim point, longitudinal and
 /// lateral 4×4 blocks and their control columns.
 fn finite_difference_models(
-    params: &[f64; PARAM_COUNT],
+    params: &[f64; AIRCRAFT_PARAM_LEN],
     point: &TrimPoint,
 ) -> (Matrix4<f64>, Matrix4x2<f64>, Matrix4<f64>, Matrix4x2<f64>) {
     let x0 = stability_state(point);
@@ -512,7 +513,10 @@ fn assert_matrix_matches<const C: usize>(
     worst
 }
 
-fn check_linear_models_against_finite_differences(params: &[f64; PARAM_COUNT], point: &TrimPoint) {
+fn check_linear_models_against_finite_differences(
+    params: &[f64; AIRCRAFT_PARAM_LEN],
+    point: &TrimPoint,
+) {
     let table = stability_derivatives(params, point);
     let lon = table.longitudinal_model();
     let lat = table.lateral_model().unwrap();

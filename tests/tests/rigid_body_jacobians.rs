@@ -28,14 +28,15 @@ use flightgen::generated::{
     rigid_body_fused::{self as fused, rigid_body_fused},
     rigid_body_xdot::rigid_body_xdot,
 };
-use flightgen::reference::rigid_body::{self as reference, LongitudinalEquilibrium};
+use flightgen::layout::{FORCE_MOMENT_NAMES, STATE_NAMES};
 use flightgen::rigid_body::{
     RigidBodyParams, FULL_TENSOR_FUSED_DXDOT_DU, FULL_TENSOR_FUSED_DXDOT_DX, FUSED_DXDOT_DU,
-    FUSED_DXDOT_DX, INPUT_NAMES, STATE_NAMES,
+    FUSED_DXDOT_DX,
 };
 use flightgen::sparse::{scatter_ccs, Sparsity};
 use flightgen_tests::compare::{assert_close, matrix_label, scale_columns};
 use flightgen_tests::finite_difference;
+use flightgen_tests::reference::rigid_body::{self as reference, LongitudinalEquilibrium};
 use flightgen_tests::sample::Sampler;
 use nalgebra::SMatrix;
 
@@ -219,7 +220,7 @@ fn symmetric_jacobians_match_central_differences_of_the_reference() {
             du.as_slice(),
             &difference_du,
             &DXDOT_DU_PATTERN,
-            &INPUT_NAMES,
+            &FORCE_MOMENT_NAMES,
             &input_scales(&p),
         );
         for (ever, now) in ever_nonzero_dx.iter_mut().zip(nonzero_dx) {
@@ -239,7 +240,7 @@ fn symmetric_jacobians_match_central_differences_of_the_reference() {
         "dxdot_du",
         &ever_nonzero_du,
         &DXDOT_DU_PATTERN,
-        &INPUT_NAMES,
+        &FORCE_MOMENT_NAMES,
     );
 }
 
@@ -283,7 +284,7 @@ fn full_tensor_jacobians_match_central_differences_of_the_reference() {
             dense_du.as_slice(),
             &difference_du,
             &FULL_TENSOR_FUSED_DXDOT_DU,
-            &INPUT_NAMES,
+            &FORCE_MOMENT_NAMES,
             &input_scales(&p),
         );
     }
@@ -347,7 +348,7 @@ fn jacobians_at_steady_flight_equal_the_hand_written_small_perturbation_matrices
             &scale_columns(du.as_slice(), &input_scales(&p)),
             &scale_columns(hand.b.as_slice(), &input_scales(&p)),
             SMALL_PERTURBATION_TOLERANCE,
-            matrix_label(&STATE_NAMES, &INPUT_NAMES),
+            matrix_label(&STATE_NAMES, &FORCE_MOMENT_NAMES),
         );
 
         // And it is an equilibrium: the kernel's ẋ vanishes except for the
@@ -390,7 +391,7 @@ fn hand_written_small_perturbation_matrices_match_differences_of_the_reference()
             &scale_columns(hand.b.as_slice(), &input_scales(&p)),
             &scale_columns(&difference_b, &input_scales(&p)),
             DIFFERENCE_TOLERANCE,
-            matrix_label(&STATE_NAMES, &INPUT_NAMES),
+            matrix_label(&STATE_NAMES, &FORCE_MOMENT_NAMES),
         );
     }
 }

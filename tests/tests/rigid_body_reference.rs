@@ -1,5 +1,5 @@
 //! The generated rigid-body kernels against the hand-written reference
-//! (`flightgen::reference::rigid_body`), at random states far outside a
+//! (`flightgen_tests::reference::rigid_body`), at random states far outside a
 //! normal flight envelope: Ixz ≠ 0, rates up to 5 rad/s, |θ| up to 80°.
 //!
 //! Norm: entry by entry, `|kernel − reference| ≤ 1e-12 · max(1, |reference|)`
@@ -14,15 +14,15 @@ use flightgen::generated::{
     rigid_body_fused::{self as fused, rigid_body_fused},
     rigid_body_xdot::rigid_body_xdot,
 };
-use flightgen::reference::rigid_body as reference;
+use flightgen::layout::STATE_NAMES;
 use flightgen::rigid_body::{
-    ForcesMoments, FullInertiaParams, RigidBodyParams, State, FULL_INERTIA_PARAM_NAMES,
-    FULL_TENSOR_FUSED_DXDOT_DU, FULL_TENSOR_FUSED_DXDOT_DX, FUSED_DXDOT_DU, FUSED_DXDOT_DX,
-    INPUT_NAMES, INPUT_UNITS, PARAM_NAMES, STATE_NAMES, STATE_UNITS,
+    ForcesMoments, FullInertiaParams, RigidBodyParams, State, FULL_TENSOR_FUSED_DXDOT_DU,
+    FULL_TENSOR_FUSED_DXDOT_DX, FUSED_DXDOT_DU, FUSED_DXDOT_DX,
 };
 use flightgen::sparse::scatter_ccs;
 use flightgen_tests::compare::{assert_close, vector_label};
 use flightgen_tests::finite_difference;
+use flightgen_tests::reference::rigid_body as reference;
 use flightgen_tests::sample::Sampler;
 use nalgebra::SMatrix;
 
@@ -223,24 +223,4 @@ fn typed_layer_returns_exactly_what_the_kernels_compute() {
         assert_eq!(jacobians.dxdot_dx, dense_dx);
         assert_eq!(jacobians.dxdot_du, dense_du);
     }
-}
-
-/// The typed layer's names and orders are the IR's: a reordering on either
-/// side would silently swap fields.
-#[test]
-fn typed_layer_names_are_the_kernels_labels() {
-    assert_eq!(STATE_NAMES, fused::X_ROW_LABELS);
-    assert_eq!(STATE_UNITS, fused::X_ROW_UNITS);
-    assert_eq!(INPUT_NAMES, fused::U_ROW_LABELS);
-    assert_eq!(INPUT_UNITS, fused::U_ROW_UNITS);
-    assert_eq!(PARAM_NAMES, fused::P_ROW_LABELS);
-    assert_eq!(STATE_NAMES, fused::XDOT_ROW_LABELS);
-    assert_eq!(STATE_NAMES, fused::DXDOT_DX_ROW_LABELS);
-    assert_eq!(STATE_NAMES, fused::DXDOT_DX_COL_LABELS);
-    assert_eq!(INPUT_NAMES, fused::DXDOT_DU_COL_LABELS);
-    assert_eq!(STATE_NAMES, full_tensor_fused::X_ROW_LABELS);
-    assert_eq!(INPUT_NAMES, full_tensor_fused::U_ROW_LABELS);
-    assert_eq!(FULL_INERTIA_PARAM_NAMES, full_tensor_fused::P_ROW_LABELS);
-    assert_eq!(STATE_NAMES, full_tensor_fused::DXDOT_DX_COL_LABELS);
-    assert_eq!(INPUT_NAMES, full_tensor_fused::DXDOT_DU_COL_LABELS);
 }

@@ -9,8 +9,10 @@ use flightgen::linearize::{
     linearize, stability_transform, stability_transform_inverse, Axes, Linearization,
 };
 use flightgen::modes::{lateral_modes, longitudinal_modes, Mode};
-use flightgen::reference::stability_derivatives::{stability_derivatives, TrimPoint as RefPoint};
 use flightgen::trim::{trim, TrimError, TrimPoint, TrimRequest, RESIDUAL_TOLERANCE};
+use flightgen_tests::reference::stability_derivatives::{
+    stability_derivatives, TrimPoint as RefPoint,
+};
 use flightgen_tests::repo_root;
 use nalgebra::{Matrix4, SMatrix, Vector3};
 
@@ -225,7 +227,7 @@ fn stability_axis_linearization_equals_the_closed_form_derivatives() {
     let params = aircraft.params();
     for request in conditions(&aircraft) {
         let t = trim(&aircraft, &request).expect("trims");
-        let exact = linearize(&params, &t, Axes::Stability);
+        let exact = linearize(&aircraft, &t, Axes::Stability);
         let table = stability_derivatives(&params, &reference_point(&t));
         let (long, lat) = (table.longitudinal_model(), table.lateral_model().unwrap());
         assert_matrices_close("A_long", &exact.longitudinal().a, &long.a, 1e-9);
@@ -275,7 +277,7 @@ fn snapshot_of_the_condition_9_linear_model_both_ways() {
     let aircraft = b747();
     let params = aircraft.params();
     let t = trim(&aircraft, &default_request(&aircraft)).unwrap();
-    let exact = linearize(&params, &t, Axes::Stability);
+    let exact = linearize(&aircraft, &t, Axes::Stability);
     let table = stability_derivatives(&params, &reference_point(&t));
     let text = [
         format!(
@@ -309,7 +311,7 @@ fn longitudinal_and_lateral_blocks_decouple_at_a_symmetric_trim() {
     for request in conditions(&aircraft) {
         let t = trim(&aircraft, &request).unwrap();
         for axes in [Axes::Body, Axes::Stability] {
-            let model: Linearization = linearize(&aircraft.params(), &t, axes);
+            let model: Linearization = linearize(&aircraft, &t, axes);
             let largest = model.a.amax().max(model.b.amax());
             assert!(
                 model.coupling() <= 1e-14 * largest,
@@ -335,8 +337,8 @@ fn stability_transform_is_inverted_exactly_and_aligns_x_with_the_velocity() {
         // A similarity transform keeps the eigenvalues. The 4×4 blocks are
         // compared: the 12×12 has a triple zero root (ψ, x_N, y_E) whose
         // neighbours are ill-conditioned.
-        let body = linearize(&aircraft.params(), &t, Axes::Body);
-        let stability = linearize(&aircraft.params(), &t, Axes::Stability);
+        let body = linearize(&aircraft, &t, Axes::Body);
+        let stability = linearize(&aircraft, &t, Axes::Stability);
         for (b, s) in [
             (body.longitudinal().a, stability.longitudinal().a),
             (body.lateral().a, stability.lateral().a),
@@ -358,7 +360,7 @@ fn body_axis_linearization_matches_finite_differences_of_the_kernel() {
     let aircraft = b747();
     let params = aircraft.params();
     let t = trim(&aircraft, &default_request(&aircraft)).unwrap();
-    let exact = linearize(&params, &t, Axes::Body);
+    let exact = linearize(&aircraft, &t, Axes::Body);
     let f = |x: &[f64; 12], u: &[f64; 4]| {
         let mut xdot = [0.0; 12];
         aircraft_xdot(x, u, &params, &mut xdot);
@@ -410,7 +412,7 @@ fn coefficient_form_and_derivative_table_747_have_the_same_modes() {
     // 0.3016 kg/m³, and only the coefficient file has Mach derivatives.
     let aircraft = b747();
     let t = trim(&aircraft, &default_request(&aircraft)).unwrap();
-    let exact = linearize(&aircraft.params(), &t, Axes::Stability);
+    let exact = linearize(&aircraft, &t, Axes::Stability);
     let table = DerivativeTable::load(repo_root().join("core/aircraft/b747-etkin-m08-40kft.toml"))
         .expect("Etkin table loads");
     let ours = modes_of(&exact.longitudinal().a, &exact.lateral().a);

@@ -5,8 +5,9 @@
 //!
 //! - `kind = "coefficients"`: a nonlinear [`Aircraft`] (mass, geometry, thrust,
 //!   the aerodynamic coefficients of `docs/conventions.md`, limits, a default
-//!   flight condition). [`Aircraft::params`] gives the 44-entry parameter array
-//!   the aircraft kernel takes.
+//!   flight condition). [`Aircraft::params`] gives the parameter array the
+//!   aircraft kernels take, in the order of
+//!   [`AIRCRAFT_PARAM_NAMES`](crate::layout::AIRCRAFT_PARAM_NAMES).
 //! - `kind = "derivatives"`: a linear model as a
 //!   [`DerivativeTable`](crate::derivatives::DerivativeTable) of dimensional
 //!   stability derivatives, optionally written in English units.
@@ -21,7 +22,6 @@ pub(crate) mod load;
 mod model;
 mod params;
 pub mod shipped;
-pub mod stability_axes;
 pub(crate) mod toml_location;
 pub(crate) mod validate;
 
@@ -31,4 +31,3 @@ pub use load::{FileKind, ModelFile};
 pub use model::{
     Aerodynamics, Aircraft, FlightCondition, Geometry, Limits, MassProperties, Thrust,
 };
-pub use params::{PARAM_COUNT, PARAM_NAMES};

@@ -196,8 +196,7 @@ impl FlightCondition {
         match (self.speed, self.mach) {
             (Some(speed), _) => speed,
             (None, Some(mach)) => {
-                mach * crate::reference::atmosphere::standard_atmosphere(self.altitude)
-                    .speed_of_sound_m_s
+                mach * crate::atmosphere::standard_atmosphere(self.altitude).speed_of_sound_m_s
             }
             // Validation guarantees one of the two; NaN keeps a hand-built,
             // invalid condition from passing silently.

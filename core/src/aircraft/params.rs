@@ -1,62 +1,13 @@
-//! The 44-entry aircraft parameter array of `docs/conventions.md`
-//! ("Aircraft parameters"): the contract with the generated aircraft kernel.
+//! The aircraft kernels' parameter array: the contract with the generated
+//! aircraft kernels, whose names and order are
+//! [`AIRCRAFT_PARAM_NAMES`](crate::layout::AIRCRAFT_PARAM_NAMES).
 
 use super::model::Aircraft;
-
-/// Length of the aircraft parameter array.
-pub const PARAM_COUNT: usize = 44;
-
-/// Names of the parameter array's entries, in array order (conventions.md).
-pub const PARAM_NAMES: [&str; PARAM_COUNT] = [
-    "mass",
-    "g",
-    "ix",
-    "iy",
-    "iz",
-    "ixz",
-    "s_ref",
-    "c_bar",
-    "b_span",
-    "thrust_max",
-    "thrust_density_exponent",
-    "thrust_z_offset",
-    "mach_ref",
-    "c_lift_0",
-    "c_lift_alpha",
-    "c_lift_mach",
-    "c_lift_q",
-    "c_lift_alpha_dot",
-    "c_lift_de",
-    "c_drag_0",
-    "c_drag_k",
-    "c_lift_min_drag",
-    "c_drag_mach",
-    "c_m_0",
-    "c_m_alpha",
-    "c_m_mach",
-    "c_m_q",
-    "c_m_alpha_dot",
-    "c_m_de",
-    "c_y_beta",
-    "c_y_p",
-    "c_y_r",
-    "c_y_da",
-    "c_y_dr",
-    "c_roll_beta",
-    "c_roll_p",
-    "c_roll_r",
-    "c_roll_da",
-    "c_roll_dr",
-    "c_n_beta",
-    "c_n_p",
-    "c_n_r",
-    "c_n_da",
-    "c_n_dr",
-];
+use crate::layout::{AIRCRAFT_PARAM_LEN, AIRCRAFT_PARAM_NAMES};
 
 impl Aircraft {
-    /// The parameter array, SI units, in the order of [`PARAM_NAMES`].
-    pub fn params(&self) -> [f64; PARAM_COUNT] {
+    /// The parameter array, SI units, in the order of [`AIRCRAFT_PARAM_NAMES`].
+    pub fn params(&self) -> [f64; AIRCRAFT_PARAM_LEN] {
         let (m, geo, t, a) = (&self.mass, &self.geometry, &self.thrust, &self.aero);
         [
             m.mass,
@@ -108,9 +59,9 @@ impl Aircraft {
 
     /// The file path (e.g. `mass.ixz`, `aero.c_m_q`) of each parameter-array
     /// entry, in array order; `g` is top-level.
-    pub fn param_file_paths() -> [String; PARAM_COUNT] {
+    pub fn param_file_paths() -> [String; AIRCRAFT_PARAM_LEN] {
         core::array::from_fn(|index| {
-            let name = PARAM_NAMES[index];
+            let name = AIRCRAFT_PARAM_NAMES[index];
             match index {
                 0 => "mass.mass".to_owned(),
                 1 => "g".to_owned(),

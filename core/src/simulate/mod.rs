@@ -36,15 +36,27 @@ use core::fmt;
 pub use inputs::{inputs_at, InputShape, InputSignal};
 pub use integrate::{Integrator, IntegratorStats};
 pub use scenario::{
-    InitialState, Method, RigidBody, Scenario, Vehicle, AIRCRAFT_CHANNELS, MAX_SAMPLES,
-    RIGID_BODY_CHANNELS, STATE_NAMES, THETA_LIMIT_RAD,
+    InitialState, Method, RigidBody, Scenario, Vehicle, MAX_SAMPLES, THETA_LIMIT_RAD,
 };
 
 use crate::aircraft::AircraftFileError;
 use crate::generated::{aircraft_air_data, aircraft_xdot, rigid_body_xdot};
+use crate::layout::{
+    state_index, AIR_DATA_LEN, AIR_DATA_NAMES, CONTROL_LEN, FORCE_MOMENT_LEN, STATE_LEN,
+    STATE_NAMES,
+};
 use crate::linearize::{linearize, Axes};
 use crate::trim::{trim, TrimError, TrimPoint};
 use integrate::{StepFailure, Stepper};
+
+/// Names of [`Sample::air_data`]'s entries: the first four outputs of
+/// `aircraft_air_data` ([`AIR_DATA_NAMES`]).
+pub const SAMPLE_AIR_DATA_NAMES: [&str; 4] = [
+    AIR_DATA_NAMES[0],
+    AIR_DATA_NAMES[1],
+    AIR_DATA_NAMES[2],
+    AIR_DATA_NAMES[3],
+];
 
 /// Choices that override or extend the scenario file.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -61,11 +73,12 @@ pub struct Sample {
     /// Time, s.
     pub t: f64,
     /// State (kernel order, SI, rad), ψ wrapped to (−π, π].
-    pub state: [f64; 12],
-    /// Air data (V m/s, α rad, β rad, h m) from `aircraft_air_data`; aircraft only.
-    pub air_data: Option<[f64; 4]>,
+    pub state: [f64; STATE_LEN],
+    /// Air data from `aircraft_air_data`, named by [`SAMPLE_AIR_DATA_NAMES`]
+    /// (V m/s, α rad, β rad, h m); aircraft only.
+    pub air_data: Option<[f64; SAMPLE_AIR_DATA_NAMES.len()]>,
     /// The linear model's state, as `state` (with [`Options::linear`]).
-    pub linear: Option<[f64; 12]>,
+    pub linear: Option<[f64; STATE_LEN]>,
 }
 
 /// A finished run.
@@ -110,7 +123,7 @@ pub enum SimulationError {
         /// Time at which the bad state was reached, s.
         t: f64,
         /// The refused state (kernel order, ψ not wrapped).
-        state: [f64; 12],
+        state: [f64; STATE_LEN],
         /// Why.
         reason: StopReason,
     },
@@ -131,7 +144,7 @@ impl fmt::Display for SimulationError {
                     StopReason::PitchNearVertical => format!(
                         "θ reached {:.3}°, beyond ±89.9°, where the Euler angles are singular \
                          (the vehicle is pointing straight up or down)",
-                        state[7].to_degrees()
+                        state[state_index::THETA].to_degrees()
                     ),
                     StopReason::NonFinite => {
                         let bad: Vec<&str> = STATE_NAMES
@@ -176,7 +189,7 @@ pub fn wrap_angle(angle: f64) -> f64 {
     }
 }
 
-fn output_state(state: &[f64; 12]) -> [f64; 12] {
+fn output_state(state: &[f64; STATE_LEN]) -> [f64; STATE_LEN] {
     let mut out = *state;
     out[8] = wrap_angle(out[8]);
     out
@@ -214,7 +227,7 @@ fn segment_ends(scenario: &Scenario) -> (Vec<f64>, Vec<bool>) {
 }
 
 /// A state and its time (s).
-type TimedState = (f64, [f64; 12]);
+type TimedState = (f64, [f64; STATE_LEN]);
 
 /// Integrates one trajectory from `x0` across all segments; `rhs(x, u, xdot)`
 /// with `u` the inputs held over the segment. Returns the state at every
@@ -224,23 +237,23 @@ fn trajectory<const U: usize>(
     integrator: Integrator,
     model: &'static str,
     base_inputs: &[f64; U],
-    x0: [f64; 12],
+    x0: [f64; STATE_LEN],
     check_pitch: bool,
-    mut rhs: impl FnMut(&[f64; 12], &[f64; U], &mut [f64; 12]),
+    mut rhs: impl FnMut(&[f64; STATE_LEN], &[f64; U], &mut [f64; STATE_LEN]),
 ) -> Result<(Vec<TimedState>, IntegratorStats), SimulationError> {
     let (ends, is_output) = segment_ends(scenario);
     let mut stepper = Stepper::new(integrator);
     let mut x = x0;
     let mut out = Vec::with_capacity(scenario.sample_count());
     out.push((0.0, x));
-    let mut accept = |x: &[f64; 12]| {
+    let mut accept = |x: &[f64; STATE_LEN]| {
         x.iter().all(|v| v.is_finite()) && (!check_pitch || x[7].abs() <= THETA_LIMIT_RAD)
     };
     for (i, pair) in ends.windows(2).enumerate() {
         let (t0, t1) = (pair[0], pair[1]);
         // Inputs are piecewise constant: their value mid-segment holds over it.
         let u = inputs_at(base_inputs, &scenario.inputs, 0.5 * (t0 + t1));
-        let mut f = |x: &[f64; 12], xdot: &mut [f64; 12]| rhs(x, &u, xdot);
+        let mut f = |x: &[f64; STATE_LEN], xdot: &mut [f64; STATE_LEN]| rhs(x, &u, xdot);
         stepper
             .segment(&mut f, &mut accept, t0, t1, &mut x)
             .map_err(|failure| match failure {
@@ -308,7 +321,7 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
                 scenario,
                 integrator,
                 "nonlinear",
-                &[0.0; 6],
+                &[0.0; FORCE_MOMENT_LEN],
                 x0,
                 true,
                 |x, u, xdot| rigid_body_xdot(x, u, &params, xdot),
@@ -332,13 +345,14 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
         Vehicle::Aircraft { aircraft, .. } => {
             let params = aircraft.params();
             let (x0, base, trim_point) = match scenario.initial {
-                InitialState::State(x0) => (x0, [0.0; 4], None),
+                InitialState::State(x0) => (x0, [0.0; CONTROL_LEN], None),
                 InitialState::Trim {
                     request,
                     perturbation,
                 } => {
                     let point = trim(aircraft, &request).map_err(SimulationError::Trim)?;
-                    let x0: [f64; 12] = core::array::from_fn(|i| point.state[i] + perturbation[i]);
+                    let x0: [f64; STATE_LEN] =
+                        core::array::from_fn(|i| point.state[i] + perturbation[i]);
                     (x0, point.controls, Some(point))
                 }
             };
@@ -360,25 +374,25 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
                     ))
                 }
                 (true, Some(point)) => {
-                    let model = linearize(&params, point, Axes::Body);
-                    let mut xdot_trim = [0.0; 12];
+                    let model = linearize(aircraft, point, Axes::Body);
+                    let mut xdot_trim = [0.0; STATE_LEN];
                     aircraft_xdot(&point.state, &point.controls, &params, &mut xdot_trim);
-                    let delta0: [f64; 12] = core::array::from_fn(|i| x0[i] - point.state[i]);
+                    let delta0: [f64; STATE_LEN] = core::array::from_fn(|i| x0[i] - point.state[i]);
                     let (deltas, linear_stats) = trajectory(
                         scenario,
                         integrator,
                         "linear",
-                        &[0.0; 4],
+                        &[0.0; CONTROL_LEN],
                         delta0,
                         false,
                         |dx, du, dxdot| {
-                            let dx = nalgebra::SVector::<f64, 12>::from_column_slice(dx);
-                            let du = nalgebra::SVector::<f64, 4>::from_column_slice(du);
+                            let dx = nalgebra::SVector::<f64, STATE_LEN>::from_column_slice(dx);
+                            let du = nalgebra::SVector::<f64, CONTROL_LEN>::from_column_slice(du);
                             let rate = model.a * dx + model.b * du;
                             dxdot.copy_from_slice(rate.as_slice());
                         },
                     )?;
-                    let states: Vec<[f64; 12]> = deltas
+                    let states: Vec<[f64; STATE_LEN]> = deltas
                         .iter()
                         .map(|(t, dx)| core::array::from_fn(|i| point.state[i] + xdot_trim[i] * t + dx[i]))
                         .collect();
@@ -390,12 +404,12 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
                 .enumerate()
                 .map(|(k, (t, x))| {
                     let u = inputs_at(&base, &scenario.inputs, *t);
-                    let mut y = [0.0; 22];
+                    let mut y = [0.0; AIR_DATA_LEN];
                     aircraft_air_data(x, &u, &params, &mut y);
                     Sample {
                         t: *t,
                         state: output_state(x),
-                        air_data: Some([y[0], y[1], y[2], y[3]]),
+                        air_data: Some(core::array::from_fn(|i| y[i])),
                         linear: linear.as_ref().map(|(states, _)| output_state(&states[k])),
                     }
                 })

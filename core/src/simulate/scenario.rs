@@ -16,17 +16,10 @@ use crate::aircraft::toml_location::SourceFile;
 use crate::aircraft::{
     validate, Aircraft, AircraftFileError, AircraftFileErrorKind as Kind, ModelFile,
 };
+// The state names are also the field names of `initial.state` and
+// `initial.perturbation`; the input channels are the kernels' input names.
+use crate::layout::{CONTROL_NAMES, FORCE_MOMENT_NAMES, STATE_NAMES};
 use crate::trim::TrimRequest;
-
-/// Names of the 12 states, in the kernels' order; also the scenario file's
-/// field names in `initial.state` and `initial.perturbation`.
-pub const STATE_NAMES: [&str; 12] = [
-    "u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "x_n", "y_e", "z_d",
-];
-/// Input channels of an aircraft: elevator, aileron, rudder (rad), throttle (–).
-pub const AIRCRAFT_CHANNELS: [&str; 4] = ["de", "da", "dr", "dt"];
-/// Input channels of a rigid body: body-axis force (N) and moment (N·m).
-pub const RIGID_BODY_CHANNELS: [&str; 6] = ["X", "Y", "Z", "L", "M", "N"];
 
 /// Largest |θ| (rad) the simulation accepts: 89.9°. The Euler kinematics
 /// divide by cos θ, so nearer ±90° the attitude is meaningless.
@@ -384,7 +377,7 @@ fn check_kind(source: &SourceFile<'_>, locate: &Locator<'_>) -> Result<(), Aircr
             "kind",
             Kind::WrongFileKind,
             format!("this is a `{model}` model file, but a scenario file was expected"),
-            "write a scenario file (`kind = \"scenario\"`) that names this file in `[vehicle] aircraft = \"...\"`; docs/cli.md shows one",
+            "write a scenario file (`kind = \"scenario\"`) that names this file in `[vehicle] aircraft = \"...\"`",
         )),
         _ => Err(locate.error(
             "kind",
@@ -447,7 +440,7 @@ fn build(
                         "vehicle.aircraft",
                         Kind::WrongFileKind,
                         format!("{} is a derivative table (a linear model), which cannot be simulated nonlinearly", path.display()),
-                        "name a coefficient-form aircraft file (kind = \"coefficients\"), e.g. core/aircraft/b747.toml",
+                        "name a coefficient-form aircraft file (kind = \"coefficients\")",
                     ))
                 }
             }
@@ -554,8 +547,8 @@ fn build(
 
     // Inputs.
     let channels: &[&str] = match vehicle {
-        Vehicle::Aircraft { .. } => &AIRCRAFT_CHANNELS,
-        Vehicle::RigidBody(_) => &RIGID_BODY_CHANNELS,
+        Vehicle::Aircraft { .. } => &CONTROL_NAMES,
+        Vehicle::RigidBody(_) => &FORCE_MOMENT_NAMES,
     };
     let mut inputs = Vec::with_capacity(file.input.len());
     for (i, input) in file.input.iter().enumerate() {

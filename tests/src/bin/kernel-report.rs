@@ -14,11 +14,11 @@ use std::process::ExitCode;
 
 use flightgen::aircraft::Aircraft;
 use flightgen::generated as k;
-use flightgen::reference::{aircraft as aircraft_ref, rigid_body as rigid_ref};
 use flightgen_codegen::{generate_kernels, Options};
 use flightgen_tests::compare::scale_columns;
 use flightgen_tests::dense_from_ccs as dense;
 use flightgen_tests::finite_difference::jacobian;
+use flightgen_tests::reference::{aircraft as aircraft_ref, rigid_body as rigid_ref};
 use flightgen_tests::repo_root;
 use flightgen_tests::sample::{aircraft_point, perturbed_aircraft, Sampler};
 use flightgen_tests::trim_point;

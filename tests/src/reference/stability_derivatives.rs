@@ -22,13 +22,14 @@
 //! is the model's Jacobian when the point is an equilibrium (u̇ = ẇ = q̇ = 0);
 //! only then is α̇ zero there, which Etkin's equations assume.
 
-use super::aircraft::PARAM_COUNT;
-use super::atmosphere::{standard_atmosphere, SEA_LEVEL_DENSITY_KG_M3};
-use crate::aircraft::stability_axes::stability_axis_inertia;
-use crate::derivatives::{
+use flightgen::derivatives::{
     DerivativeTable, LateralControlDerivatives, LateralDerivatives, LateralTable,
     LongitudinalControlDerivatives, LongitudinalDerivatives, LongitudinalTable, ReferenceCondition,
 };
+use flightgen::frames::stability_axis_inertia;
+use flightgen::layout::AIRCRAFT_PARAM_LEN;
+
+use super::atmosphere::{standard_atmosphere, SEA_LEVEL_DENSITY_KG_M3};
 
 /// A symmetric, wings-level flight condition (normally a trim point): no
 /// sideslip, no rates, no bank, neutral aileron and rudder.
@@ -70,7 +71,10 @@ impl TrimPoint {
 
 /// Closed-form stability-axis derivative table of the aircraft with parameter
 /// array `params` (conventions.md order) at `point`.
-pub fn stability_derivatives(params: &[f64; PARAM_COUNT], point: &TrimPoint) -> DerivativeTable {
+pub fn stability_derivatives(
+    params: &[f64; AIRCRAFT_PARAM_LEN],
+    point: &TrimPoint,
+) -> DerivativeTable {
     let [mass, g, ix, iy, iz, ixz, s, c_bar, b, thrust_max, density_exponent, z_thrust, mach_ref, ..] =
         *params;
     let [c_lift_0, c_lift_alpha, c_lift_mach, c_lift_q, c_lift_alpha_dot, c_lift_de] = [

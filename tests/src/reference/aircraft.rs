@@ -9,14 +9,10 @@
 //! in α̇, so the two force equations become a 2×2 linear system in (u̇, ẇ), solved
 //! here by Cramer's rule; q̇ then uses the solved α̇.
 
-use super::atmosphere::{standard_atmosphere, SEA_LEVEL_DENSITY_KG_M3};
+use flightgen::frames::{body_state_from_stability, stability_from_body};
+use flightgen::layout::{AIRCRAFT_PARAM_LEN, CONTROL_LEN, STATE_LEN};
 
-/// Length of the state array (as the rigid body).
-pub const STATE_COUNT: usize = 12;
-/// Length of the control array (δe, δa, δr, δT).
-pub const CONTROL_COUNT: usize = 4;
-/// Length of the aircraft parameter array.
-pub const PARAM_COUNT: usize = 44;
+use super::atmosphere::{standard_atmosphere, SEA_LEVEL_DENSITY_KG_M3};
 
 /// The 44 parameters under their names, so the equations below read like the
 /// conventions page rather than like array arithmetic.
@@ -68,7 +64,7 @@ struct Params {
 }
 
 impl Params {
-    fn new(p: &[f64; PARAM_COUNT]) -> Self {
+    fn new(p: &[f64; AIRCRAFT_PARAM_LEN]) -> Self {
         Params {
             mass: p[0],
             g: p[1],
@@ -138,7 +134,7 @@ pub struct AirData {
 }
 
 /// Air data of state `x` (conventions: "Air data", "Atmosphere").
-pub fn air_data(x: &[f64; STATE_COUNT]) -> AirData {
+pub fn air_data(x: &[f64; STATE_LEN]) -> AirData {
     let (u, v, w) = (x[0], x[1], x[2]);
     let atmosphere = standard_atmosphere(-x[11]);
     let speed = (u * u + v * v + w * w).sqrt();
@@ -175,9 +171,9 @@ pub struct AeroCoefficients {
 /// α̇ is an argument, not computed here, because it depends on u̇ and ẇ: see
 /// [`state_derivative`].
 pub fn aero_coefficients(
-    x: &[f64; STATE_COUNT],
-    u: &[f64; CONTROL_COUNT],
-    params: &[f64; PARAM_COUNT],
+    x: &[f64; STATE_LEN],
+    u: &[f64; CONTROL_LEN],
+    params: &[f64; AIRCRAFT_PARAM_LEN],
     alpha_dot_rad_s: f64,
 ) -> AeroCoefficients {
     let p = Params::new(params);
@@ -235,7 +231,7 @@ pub fn aero_coefficients(
 }
 
 /// Thrust T = δT T_max (ρ/ρ0)^n along body x, N.
-pub fn thrust_n(throttle: f64, density_kg_m3: f64, params: &[f64; PARAM_COUNT]) -> f64 {
+pub fn thrust_n(throttle: f64, density_kg_m3: f64, params: &[f64; AIRCRAFT_PARAM_LEN]) -> f64 {
     let p = Params::new(params);
     throttle
         * p.thrust_max
@@ -245,9 +241,9 @@ pub fn thrust_n(throttle: f64, density_kg_m3: f64, params: &[f64; PARAM_COUNT]) 
 /// Net aerodynamic plus propulsive force and moment in body axes,
 /// `[X, Y, Z, L, M, N]` (N, N·m), at a given α̇ (rad/s).
 pub fn forces_and_moments(
-    x: &[f64; STATE_COUNT],
-    u: &[f64; CONTROL_COUNT],
-    params: &[f64; PARAM_COUNT],
+    x: &[f64; STATE_LEN],
+    u: &[f64; CONTROL_LEN],
+    params: &[f64; AIRCRAFT_PARAM_LEN],
     alpha_dot_rad_s: f64,
 ) -> [f64; 6] {
     let p = Params::new(params);
@@ -267,17 +263,17 @@ pub fn forces_and_moments(
 }
 
 /// α̇ = (u ẇ − w u̇)/(u² + w²), rad/s, from the state and the body accelerations.
-pub fn alpha_dot_rad_s(x: &[f64; STATE_COUNT], u_dot: f64, w_dot: f64) -> f64 {
+pub fn alpha_dot_rad_s(x: &[f64; STATE_LEN], u_dot: f64, w_dot: f64) -> f64 {
     let (u, w) = (x[0], x[2]);
     (u * w_dot - w * u_dot) / (u * u + w * w)
 }
 
 /// State derivative ẋ of the aircraft (12 states, conventions order).
 pub fn state_derivative(
-    x: &[f64; STATE_COUNT],
-    u: &[f64; CONTROL_COUNT],
-    params: &[f64; PARAM_COUNT],
-) -> [f64; STATE_COUNT] {
+    x: &[f64; STATE_LEN],
+    u: &[f64; CONTROL_LEN],
+    params: &[f64; AIRCRAFT_PARAM_LEN],
+) -> [f64; STATE_LEN] {
     let p = Params::new(params);
     let (vel_u, vel_v, vel_w) = (x[0], x[1], x[2]);
     let (roll_rate, pitch_rate, yaw_rate) = (x[3], x[4], x[5]);
@@ -372,5 +368,42 @@ pub fn state_derivative(
         earth_velocity(0),
         earth_velocity(1),
         earth_velocity(2),
+    ]
+}
+
+/// The hand-written model written in stability axes at α0: the time
+/// derivative of a stability-axis state (see
+/// [`body_state_from_stability`](flightgen::frames::body_state_from_stability)).
+///
+/// Velocity and rate derivatives rotate back by α0 (the stability frame is
+/// fixed to the body); the stability-axis Euler angles obey the same 3-2-1
+/// kinematics with the stability-axis rates (p_s, q, r_s). Its Jacobian at an
+/// equilibrium is what stability-axis derivative tables describe.
+pub fn stability_axis_state_derivative(
+    x_s: &[f64; STATE_LEN],
+    controls: &[f64; CONTROL_LEN],
+    params: &[f64; AIRCRAFT_PARAM_LEN],
+    alpha0: f64,
+) -> [f64; STATE_LEN] {
+    let body = body_state_from_stability(x_s, alpha0);
+    let xdot = state_derivative(&body, controls, params);
+    let (u_dot_s, w_dot_s) = stability_from_body(xdot[0], xdot[2], alpha0);
+    let (p_dot_s, r_dot_s) = stability_from_body(xdot[3], xdot[5], alpha0);
+    let (p_s, q, r_s) = (x_s[3], x_s[4], x_s[5]);
+    let (sin_phi, cos_phi) = x_s[6].sin_cos();
+    let (sin_theta, cos_theta) = x_s[7].sin_cos();
+    [
+        u_dot_s,
+        xdot[1],
+        w_dot_s,
+        p_dot_s,
+        xdot[4],
+        r_dot_s,
+        p_s + (q * sin_phi + r_s * cos_phi) * sin_theta / cos_theta,
+        q * cos_phi - r_s * sin_phi,
+        (q * sin_phi + r_s * cos_phi) / cos_theta,
+        xdot[9],
+        xdot[10],
+        xdot[11],
     ]
 }

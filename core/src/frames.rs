@@ -1,10 +1,10 @@
-//! Stability axes: body axes rotated about y by the equilibrium angle of attack
-//! α0 (conventions.md, "Frames"). The inertia is re-evaluated for each α0, and
-//! the nonlinear model can be written in these axes so that its Jacobian is
-//! directly comparable with stability-axis derivative tables.
+//! Frames: stability axes, the body axes rotated about y by the equilibrium
+//! angle of attack α0 (`docs/conventions.md`, "Frames"), and the 3-2-1 Euler
+//! rotation from earth axes. The inertia is re-evaluated for each α0, and a
+//! state can be carried between the two sets of axes.
 
 use crate::derivatives::LateralInertia;
-use crate::reference::aircraft::{state_derivative, CONTROL_COUNT, PARAM_COUNT, STATE_COUNT};
+use crate::layout::{state_index as s, STATE_LEN};
 
 /// Stability-axis components (x_s, z_s) of a vector with body components
 /// (x, z): x_s = x cosα0 + z sinα0, z_s = −x sinα0 + z cosα0.
@@ -39,7 +39,7 @@ pub fn stability_axis_inertia(ix: f64, iz: f64, ixz: f64, alpha0: f64) -> Latera
 }
 
 /// Rotation matrix from earth to frame components for 3-2-1 Euler angles
-/// (conventions.md, L_BE).
+/// (`docs/conventions.md`, L_BE).
 fn earth_to_frame(phi: f64, theta: f64, psi: f64) -> [[f64; 3]; 3] {
     let (sf, cf) = phi.sin_cos();
     let (st, ct) = theta.sin_cos();
@@ -57,10 +57,10 @@ fn earth_to_frame(phi: f64, theta: f64, psi: f64) -> [[f64; 3]; 3] {
 /// Velocities and rates rotate by α0. The Euler angles do not simply shift
 /// (θ = θ_s + α0 holds only wings level), so they are recovered from
 /// L_BE = R_y(α0) L_SE.
-pub fn body_state_from_stability(x_s: &[f64; STATE_COUNT], alpha0: f64) -> [f64; STATE_COUNT] {
-    let (u, w) = body_from_stability(x_s[0], x_s[2], alpha0);
-    let (p, r) = body_from_stability(x_s[3], x_s[5], alpha0);
-    let l_se = earth_to_frame(x_s[6], x_s[7], x_s[8]);
+pub fn body_state_from_stability(x_s: &[f64; STATE_LEN], alpha0: f64) -> [f64; STATE_LEN] {
+    let (u, w) = body_from_stability(x_s[s::U], x_s[s::W], alpha0);
+    let (p, r) = body_from_stability(x_s[s::P], x_s[s::R], alpha0);
+    let l_se = earth_to_frame(x_s[s::PHI], x_s[s::THETA], x_s[s::PSI]);
     // Body components from stability components: rows of the body_from_stability rotation.
     let (sin_a, cos_a) = alpha0.sin_cos();
     let l_bs = [[cos_a, 0.0, -sin_a], [0.0, 1.0, 0.0], [sin_a, 0.0, cos_a]];
@@ -68,43 +68,8 @@ pub fn body_state_from_stability(x_s: &[f64; STATE_COUNT], alpha0: f64) -> [f64;
     let theta = (-l_be(0, 2)).asin();
     let phi = l_be(1, 2).atan2(l_be(2, 2));
     let psi = l_be(0, 1).atan2(l_be(0, 0));
-    [
-        u, x_s[1], w, p, x_s[4], r, phi, theta, psi, x_s[9], x_s[10], x_s[11],
-    ]
-}
-
-/// The hand-written nonlinear model written in stability axes at α0: the time
-/// derivative of a stability-axis state (see [`body_state_from_stability`]).
-///
-/// Velocity and rate derivatives rotate back by α0 (the stability frame is
-/// fixed to the body); the stability-axis Euler angles obey the same 3-2-1
-/// kinematics with the stability-axis rates (p_s, q, r_s). Its Jacobian at an
-/// equilibrium is what stability-axis derivative tables describe.
-pub fn stability_axis_state_derivative(
-    x_s: &[f64; STATE_COUNT],
-    controls: &[f64; CONTROL_COUNT],
-    params: &[f64; PARAM_COUNT],
-    alpha0: f64,
-) -> [f64; STATE_COUNT] {
-    let body = body_state_from_stability(x_s, alpha0);
-    let xdot = state_derivative(&body, controls, params);
-    let (u_dot_s, w_dot_s) = stability_from_body(xdot[0], xdot[2], alpha0);
-    let (p_dot_s, r_dot_s) = stability_from_body(xdot[3], xdot[5], alpha0);
-    let (p_s, q, r_s) = (x_s[3], x_s[4], x_s[5]);
-    let (sin_phi, cos_phi) = x_s[6].sin_cos();
-    let (sin_theta, cos_theta) = x_s[7].sin_cos();
-    [
-        u_dot_s,
-        xdot[1],
-        w_dot_s,
-        p_dot_s,
-        xdot[4],
-        r_dot_s,
-        p_s + (q * sin_phi + r_s * cos_phi) * sin_theta / cos_theta,
-        q * cos_phi - r_s * sin_phi,
-        (q * sin_phi + r_s * cos_phi) / cos_theta,
-        xdot[9],
-        xdot[10],
-        xdot[11],
-    ]
+    let mut x = *x_s;
+    (x[s::U], x[s::W], x[s::P], x[s::R]) = (u, w, p, r);
+    (x[s::PHI], x[s::THETA], x[s::PSI]) = (phi, theta, psi);
+    x
 }
