@@ -5,7 +5,7 @@
 use flightgen::aircraft::shipped;
 use flightgen::aircraft::{Aircraft, AircraftFileError, AircraftFileErrorKind as Kind, ModelFile};
 use flightgen::derivatives::DerivativeTable;
-use flightgen::layout::AIRCRAFT_PARAM_NAMES as PARAM_NAMES;
+use flightgen::layout::AIRCRAFT_PARAM_NAMES;
 use flightgen_tests::reference::aircraft::aero_coefficients;
 use std::path::PathBuf;
 
@@ -50,14 +50,19 @@ fn param_names_follow_conventions_md() {
         .take_while(|line| line.starts_with('|'))
         .map(|line| line.split('|').nth(2).unwrap().trim())
         .collect();
-    assert_eq!(names, PARAM_NAMES.to_vec());
+    assert_eq!(names, AIRCRAFT_PARAM_NAMES.to_vec());
 }
 
 #[test]
 fn params_are_in_conventions_order() {
     let aircraft = Aircraft::from_toml_str(shipped::B747, "b747.toml").unwrap();
     let p = aircraft.params();
-    let index = |name: &str| PARAM_NAMES.iter().position(|n| *n == name).unwrap();
+    let index = |name: &str| {
+        AIRCRAFT_PARAM_NAMES
+            .iter()
+            .position(|n| *n == name)
+            .unwrap()
+    };
     assert_eq!(p[index("mass")], aircraft.mass.mass);
     assert_eq!(p[index("g")], aircraft.g);
     assert_eq!(p[index("ixz")], aircraft.mass.ixz);
@@ -70,7 +75,10 @@ fn params_are_in_conventions_order() {
     assert_eq!(p[index("c_roll_p")], -0.3297);
     assert_eq!(p[index("c_n_dr")], -0.1257);
     // Every entry's file path names the same quantity.
-    for (name, path) in PARAM_NAMES.iter().zip(Aircraft::param_file_paths()) {
+    for (name, path) in AIRCRAFT_PARAM_NAMES
+        .iter()
+        .zip(Aircraft::param_file_paths())
+    {
         let last = path.rsplit('.').next().unwrap();
         let expected = match *name {
             "thrust_max" => "max_sea_level",
