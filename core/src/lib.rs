@@ -13,7 +13,7 @@
 //! The kernels do not check their inputs: they are straight-line IEEE 754
 //! arithmetic, so NaN in gives NaN out (exactly the outputs that depend on a
 //! NaN input are NaN; the others keep their values) and infinities follow
-//! IEEE rules. The analysis functions check instead: [`trim::trim_params`]
+//! IEEE rules. The analysis functions check instead: [`trim::trim_with_limits`]
 //! rejects non-finite requests, parameters and limits, [`linearize::try_linearize`]
 //! non-finite inputs and models, and [`modes::longitudinal_modes`] and
 //! [`modes::lateral_modes`] non-finite matrices, each with an error that names

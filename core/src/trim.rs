@@ -93,7 +93,7 @@ pub enum TrimError {
     /// An entry of the aircraft's kernel parameter array is NaN or infinite.
     NonFiniteParameter {
         /// Its index in the array, as in
-        /// [`AIRCRAFT_PARAM_NAMES`](crate::layout::AIRCRAFT_PARAM_NAMES).
+        /// [`AIRCRAFT_PARAM_NAMES`].
         index: usize,
         /// Its value.
         value: f64,
