@@ -1,5 +1,5 @@
 //! Workspace tests: shared helpers, and the hand-written references
-//! ([`reference`]) the generated kernels are tested against.
+//! ([`reference`](mod@reference)) the generated kernels are tested against.
 //!
 //! The helpers take their randomness from the caller (a closure returning
 //! uniform numbers in `[0, 1)`, in the tests `fastrand::Rng` with a fixed seed),

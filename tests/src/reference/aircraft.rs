@@ -373,7 +373,7 @@ pub fn state_derivative(
 
 /// The hand-written model written in stability axes at α0: the time
 /// derivative of a stability-axis state (see
-/// [`body_state_from_stability`](flightgen::frames::body_state_from_stability)).
+/// [`body_state_from_stability`]).
 ///
 /// Velocity and rate derivatives rotate back by α0 (the stability frame is
 /// fixed to the body); the stability-axis Euler angles obey the same 3-2-1
