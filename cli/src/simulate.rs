@@ -4,13 +4,14 @@
 use std::fmt::Write;
 use std::path::Path;
 
-use flightgen::layout::STATE_NAMES;
+use flightgen::layout::{STATE_NAMES, STATE_UNITS};
 use flightgen::simulate::{
     simulate, Integrator, Method, Options, Sample, Scenario, Simulation, SimulationError, Vehicle,
-    SAMPLE_AIR_DATA_NAMES,
+    SAMPLE_AIR_DATA_NAMES, SAMPLE_AIR_DATA_UNITS,
 };
 use serde_json::{json, Map, Value};
 
+use crate::numbers::{count, fixed, significant, significant_among};
 use crate::output::{write_atomically, write_png_atomically};
 use crate::plot::{draw_grid, Line, Panel, Stroke, PALETTE};
 use crate::{Failure, IntegratorArg, SimulateArgs};
@@ -153,30 +154,80 @@ pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
     }
     let mut text = format!("Simulated {} ({})\n", scenario.name, scenario.file);
     let integrator = match simulation.integrator {
-        Integrator::Rk4 { step } => format!("rk4, step {step} s"),
-        Integrator::Dopri5 { rtol, atol } => format!("dopri5, rtol {rtol:e}, atol {atol:e}"),
+        Integrator::Rk4 { step } => format!("rk4, step {} s", significant(step)),
+        Integrator::Dopri5 { rtol, atol } => format!(
+            "dopri5, rtol {}, atol {} (state units)",
+            significant(rtol),
+            significant(atol)
+        ),
     };
+    if let Some(trim) = &simulation.trim {
+        let request = trim.request;
+        let _ = writeln!(
+            text,
+            "  start                trim at V {} m/s, h {} m, γ {}°: α {}°, δe {}°, δT {}",
+            fixed(request.speed, 3),
+            fixed(request.altitude, 1),
+            fixed(request.gamma.to_degrees(), 3),
+            fixed(trim.alpha.to_degrees(), 4),
+            fixed(trim.elevator.to_degrees(), 4),
+            fixed(trim.throttle, 4)
+        );
+    }
     let _ = writeln!(text, "  integrator           {integrator}");
     let _ = writeln!(
         text,
-        "  steps                {} accepted, {} rejected, {} kernel calls",
-        simulation.stats.steps, simulation.stats.rejected, simulation.stats.evaluations
+        "  steps                {} accepted, {} rejected, {}",
+        simulation.stats.steps,
+        simulation.stats.rejected,
+        count(simulation.stats.evaluations, "kernel call", "kernel calls")
     );
     let _ = writeln!(
         text,
-        "  samples              {} (every {} s to {} s)",
+        "  samples              {} (every {} s from 0 to {} s)",
         simulation.samples.len(),
-        scenario.output_interval,
-        scenario.duration
+        significant(scenario.output_interval),
+        significant(scenario.duration)
     );
-    let _ = writeln!(text, "  final state at t = {} s:", last.t);
-    for (name, value) in STATE_NAMES.iter().zip(last.state) {
-        let _ = writeln!(text, "    {name:<6} {value:>16.6e}");
-    }
+    let _ = writeln!(text, "  final state at t = {} s:", significant(last.t));
+    let units = STATE_UNITS.iter().copied();
+    let mut rows: Vec<(&str, f64, &str)> = STATE_NAMES
+        .iter()
+        .copied()
+        .zip(last.state)
+        .zip(units)
+        .map(|((name, value), unit)| (name, value, unit))
+        .collect();
     if let Some(air) = last.air_data {
-        for (name, value) in SAMPLE_AIR_DATA_NAMES.iter().zip(air) {
-            let _ = writeln!(text, "    {name:<6} {value:>16.6e}");
-        }
+        rows.extend(
+            SAMPLE_AIR_DATA_NAMES
+                .iter()
+                .copied()
+                .zip(air)
+                .zip(SAMPLE_AIR_DATA_UNITS)
+                .map(|((name, value), unit)| (name, value, unit)),
+        );
+    }
+    // The round-off of a zero, judged against the states of the same unit.
+    let scale = |unit: &str| {
+        rows.iter()
+            .filter(|(_, _, u)| *u == unit)
+            .fold(0.0, |m: f64, (_, v, _)| m.max(v.abs()))
+    };
+    let rows: Vec<(&str, f64, &str, String)> = rows
+        .iter()
+        .map(|&(name, value, unit)| (name, value, unit, significant_among(value, scale(unit))))
+        .collect();
+    for (name, value, unit, shown) in rows {
+        // Angles and rates also in degrees: the unit a pilot reads.
+        let degrees = match unit {
+            "rad" => format!("({}°)", significant(value.to_degrees())),
+            "rad/s" => format!("({}°/s)", significant(value.to_degrees())),
+            _ => String::new(),
+        };
+        let degrees = if shown == "0" { String::new() } else { degrees };
+        let line = format!("    {name:<6} {shown:>14} {unit:<6} {degrees}");
+        let _ = writeln!(text, "{}", line.trim_end());
     }
     for (what, path) in [("CSV", &args.csv), ("plot", &args.plot)] {
         if let Some(path) = path {
@@ -322,12 +373,96 @@ fn plot(path: &Path, scenario: &Scenario, simulation: &Simulation) -> Result<(),
             ]
         }
     };
+    // The inputs that drive the run, first: the cause above its effects.
+    let inputs = input_panels(scenario, simulation);
+    let wide_first = inputs.len() == 1;
+    let panels: Vec<Panel> = inputs.into_iter().chain(panels).collect();
     let title = if has_linear {
         format!("{} — solid: nonlinear, dashed: linear", scenario.name)
     } else {
         scenario.name.clone()
     };
-    draw_grid(path, &title, &panels, 2, (640, 300), false)
+    draw_grid(path, &title, &panels, 2, (640, 300), wide_first)
+}
+
+/// How each input channel is plotted: label, and the factor from its SI
+/// unit to the plotted one.
+fn channel_label(vehicle: &Vehicle, channel: usize) -> (&'static str, &'static str, f64) {
+    match vehicle {
+        Vehicle::Aircraft { .. } => [
+            ("δe elevator", "control (deg)", 180.0 / std::f64::consts::PI),
+            ("δa aileron", "control (deg)", 180.0 / std::f64::consts::PI),
+            ("δr rudder", "control (deg)", 180.0 / std::f64::consts::PI),
+            ("δT throttle", "throttle δT (–)", 1.0),
+        ][channel],
+        Vehicle::RigidBody(_) => [
+            ("X", "force (N)", 1.0),
+            ("Y", "force (N)", 1.0),
+            ("Z", "force (N)", 1.0),
+            ("L", "moment (N·m)", 1.0),
+            ("M", "moment (N·m)", 1.0),
+            ("N", "moment (N·m)", 1.0),
+        ][channel],
+    }
+}
+
+/// One panel per unit of the driven input channels (total value: trim plus
+/// the scenario's inputs), drawn as exact steps at the switch times.
+fn input_panels(scenario: &Scenario, simulation: &Simulation) -> Vec<Panel> {
+    let base: Vec<f64> = match (&scenario.vehicle, &simulation.trim) {
+        (Vehicle::Aircraft { .. }, Some(trim)) => trim.controls.to_vec(),
+        (Vehicle::Aircraft { .. }, None) => vec![0.0; 4],
+        (Vehicle::RigidBody(_), _) => vec![0.0; 6],
+    };
+    let mut channels: Vec<usize> = scenario.inputs.iter().map(|s| s.channel).collect();
+    channels.sort_unstable();
+    channels.dedup();
+    let end = simulation.samples.last().map_or(0.0, |s| s.t);
+    let mut panels: Vec<Panel> = Vec::new();
+    for (i, &channel) in channels.iter().enumerate() {
+        let (label, y_label, scale) = channel_label(&scenario.vehicle, channel);
+        let value = |t: f64| {
+            let total: f64 = base[channel]
+                + scenario
+                    .inputs
+                    .iter()
+                    .filter(|s| s.channel == channel)
+                    .map(|s| s.value_at(t))
+                    .sum::<f64>();
+            total * scale
+        };
+        let mut switches: Vec<f64> = scenario
+            .inputs
+            .iter()
+            .filter(|s| s.channel == channel)
+            .flat_map(|s| s.switch_times())
+            .filter(|t| *t > 0.0 && *t < end)
+            .collect();
+        switches.sort_by(f64::total_cmp);
+        let mut points = vec![(0.0, value(0.0))];
+        for t in switches {
+            let before = points.last().expect("a point").1;
+            points.push((t, before));
+            points.push((t, value(t)));
+        }
+        points.push((end, value(end)));
+        let line = Line {
+            label: label.to_owned(),
+            colour: PALETTE[i % PALETTE.len()],
+            stroke: Stroke::Solid,
+            points,
+        };
+        match panels.iter_mut().find(|p| p.y_label == y_label) {
+            Some(panel) => panel.lines.push(line),
+            None => panels.push(Panel {
+                title: "Inputs".to_owned(),
+                x_label: "time t (s)".to_owned(),
+                y_label: y_label.to_owned(),
+                lines: vec![line],
+            }),
+        }
+    }
+    panels
 }
 
 /// `points` with a non-finite point (a gap) wherever consecutive values jump

@@ -153,8 +153,17 @@ fn modes_json_lists_the_five_modes_for_both_file_kinds() {
         for mode in value["modes"].as_array().unwrap() {
             let (re, im) = (mode["re"].as_f64().unwrap(), mode["im"].as_f64().unwrap());
             assert!(im >= 0.0);
-            let wn = mode["wn"].as_f64().unwrap();
-            assert!((wn - re.hypot(im)).abs() <= 1e-12 * wn.max(1.0));
+            if mode["oscillatory"] == true {
+                let wn = mode["wn"].as_f64().unwrap();
+                assert!((wn - re.hypot(im)).abs() <= 1e-12 * wn.max(1.0));
+                assert!(mode["time_constant"].is_null());
+            } else {
+                // A real root: its time constant, not ωn = |λ| and ζ = ±1.
+                assert_eq!(im, 0.0, "{mode}");
+                assert!(mode["wn"].is_null() && mode["zeta"].is_null(), "{mode}");
+                let tau = mode["time_constant"].as_f64().unwrap();
+                assert!((tau * re.abs() - 1.0).abs() <= 1e-12, "{mode}");
+            }
             assert!(mode["shape"]["magnitude"].as_array().unwrap().len() == 4);
         }
     }
@@ -209,4 +218,278 @@ fn an_invalid_aircraft_file_is_named_in_the_error() {
         );
     }
     std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn negative_numbers_are_values_for_every_numeric_option() {
+    // Written the ordinary way, `--gamma -2` is the number −2, not an option.
+    let descent = stdout_json(&flightgen(&["trim", B747, "--gamma", "-2", "--json"]));
+    assert!((descent["gamma_rad"].as_f64().unwrap() + 2f64.to_radians()).abs() < 1e-15);
+    // Below sea level is inside the atmosphere model.
+    let low = stdout_json(&flightgen(&[
+        "trim",
+        B747,
+        "--altitude",
+        "-300",
+        "--speed",
+        "150",
+        "--json",
+    ]));
+    assert_eq!(low["altitude_m"], -300.0);
+    for command in ["linearize", "modes"] {
+        let output = flightgen(&[command, B747, "--gamma", "-1.5", "--json"]);
+        assert!(output.status.success(), "{command}: {}", stderr(&output));
+    }
+    // A negative speed reaches the library's check (exit 2, says why), not
+    // clap's "unexpected argument".
+    let backwards = flightgen(&["trim", B747, "--speed", "-5"]);
+    assert_eq!(backwards.status.code(), Some(2));
+    assert!(
+        stderr(&backwards).contains("not positive") && !stderr(&backwards).contains("unexpected"),
+        "{}",
+        stderr(&backwards)
+    );
+    // Sweep ranges and its γ: a range may start below zero.
+    let sweep = stdout_json(&flightgen(&[
+        "sweep",
+        B747,
+        "--speed",
+        "150:160:2",
+        "--altitude",
+        "-300:0:2",
+        "--gamma",
+        "-1",
+        "--json",
+    ]));
+    assert!((sweep["gamma_rad"].as_f64().unwrap() + 1f64.to_radians()).abs() < 1e-15);
+    let altitudes: Vec<f64> = sweep["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["altitude"].as_f64().unwrap())
+        .collect();
+    assert!(altitudes.contains(&-300.0), "{altitudes:?}");
+}
+
+#[test]
+fn trim_header_shows_the_condition_actually_trimmed() {
+    let condition_line = |output: &Output| -> String {
+        let text = String::from_utf8_lossy(&output.stdout);
+        text.lines()
+            .find(|l| l.trim_start().starts_with("condition"))
+            .unwrap_or_else(|| panic!("no condition line in\n{text}"))
+            .to_owned()
+    };
+    let condition = condition_line(&flightgen(&["trim", B747]));
+    // Condition 9 of the file is M 0.8 at 12,192 m (40,000 ft).
+    assert!(
+        condition.contains("h 12192.0 m")
+            && condition.contains("M 0.8000")
+            && condition.contains("the file's flight condition"),
+        "{condition}"
+    );
+    let condition = condition_line(&flightgen(&[
+        "trim",
+        B747,
+        "--speed",
+        "220",
+        "--altitude",
+        "11000",
+    ]));
+    assert!(
+        condition.contains("V 220.000 m/s")
+            && condition.contains("h 11000.0 m")
+            && condition.contains("speed, altitude from the command line")
+            && !condition.contains("M 0.8000"),
+        "{condition}"
+    );
+    // The Mach number printed is the trimmed one, V / a(h): at 11,000 m
+    // geometric (10,981 m geopotential, T = 216.774 K in the 1976 standard
+    // atmosphere) a = √(1.4 · 287.05287 J/(kg·K) · T) = 295.1536 m/s.
+    let value = stdout_json(&flightgen(&[
+        "trim",
+        B747,
+        "--speed",
+        "220",
+        "--altitude",
+        "11000",
+        "--json",
+    ]));
+    let mach = value["mach"].as_f64().unwrap();
+    assert!((mach - 220.0 / 295.1536).abs() < 1e-6, "M {mach}");
+    assert!(condition.contains(&format!("M {mach:.4}")), "{condition}");
+    assert_eq!(
+        value["from_command_line"],
+        serde_json::json!(["speed", "altitude"])
+    );
+}
+
+#[test]
+fn modes_and_linearize_name_the_aircraft_condition_and_trim_point() {
+    let condition = ["--speed", "220", "--altitude", "11000", "--gamma", "-1"];
+    let with = |command: &str, json: bool| {
+        let mut args = vec![command, B747];
+        args.extend(condition);
+        if json {
+            args.push("--json");
+        }
+        flightgen(&args)
+    };
+    let trim = stdout_json(&with("trim", true));
+    for command in ["modes", "linearize"] {
+        let value = stdout_json(&with(command, true));
+        assert!(
+            value["aircraft"].as_str().unwrap().contains("747"),
+            "{command}"
+        );
+        assert_eq!(value["file"], B747);
+        assert_eq!(value["condition"]["speed_m_s"], 220.0);
+        assert_eq!(value["condition"]["altitude_m"], 11000.0);
+        assert_eq!(value["condition"]["gamma_rad"], trim["gamma_rad"]);
+        assert_eq!(value["condition"]["mach"], trim["mach"]);
+        for key in ["alpha_rad", "theta_rad", "elevator_rad", "throttle"] {
+            assert_eq!(value["trim"][key], trim[key], "{command} {key}");
+        }
+        let output = with(command, false);
+        let text = String::from_utf8_lossy(&output.stdout);
+        let alpha = trim["alpha_rad"].as_f64().unwrap().to_degrees();
+        for needle in [
+            "Boeing 747".to_owned(),
+            "V 220.000 m/s, h 11000.0 m".to_owned(),
+            "γ -1.000°".to_owned(),
+            format!("α {alpha:.4}°"),
+        ] {
+            assert!(
+                text.contains(&needle),
+                "{command}: {needle:?} not in\n{text}"
+            );
+        }
+    }
+    let linear = stdout_json(&with("linearize", true));
+    assert_eq!(linear["layout"]["order"], "row-major");
+    assert_eq!(linear["state_units"].as_array().unwrap().len(), 12);
+    assert_eq!(linear["input_units"].as_array().unwrap().len(), 4);
+}
+
+#[test]
+fn modes_of_a_table_name_its_condition_and_the_modes_it_cannot_give() {
+    let english = "core/aircraft/b747-etkin-m08-40kft-english.toml";
+    let value = stdout_json(&flightgen(&["modes", english, "--json"]));
+    assert!(value["trim"].is_null());
+    // u0 = 774 ft/s [Etkin], in m/s.
+    assert!((value["condition"]["speed_m_s"].as_f64().unwrap() - 774.0 * 0.3048).abs() < 1e-9);
+    let missing: Vec<&str> = value["missing"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(missing, ["roll", "spiral", "dutch_roll"]);
+    assert!(value["missing"][0]["reason"]
+        .as_str()
+        .unwrap()
+        .contains("[lateral]"));
+    let text = String::from_utf8_lossy(&flightgen(&["modes", english]).stdout).into_owned();
+    assert!(
+        text.contains("not computed: roll, spiral, dutch_roll") && text.contains("u0 235.915 m/s"),
+        "{text}"
+    );
+    // A table with a lateral part gives all five and misses none.
+    let si = stdout_json(&flightgen(&[
+        "modes",
+        "core/aircraft/b747-etkin-m08-40kft.toml",
+        "--json",
+    ]));
+    assert_eq!(si["missing"], serde_json::json!([]));
+}
+
+#[test]
+fn real_roots_print_a_time_constant_not_unit_damping() {
+    let output = flightgen(&["modes", B747]);
+    let text = String::from_utf8_lossy(&output.stdout);
+    let value = stdout_json(&flightgen(&["modes", B747, "--json"]));
+    for name in ["roll", "spiral"] {
+        let line = text
+            .lines()
+            .find(|l| l.trim_start().starts_with(name))
+            .unwrap();
+        assert!(!line.contains("1.0000") && !line.contains('±'), "{line}");
+        let mode = value["modes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|m| m["name"] == name)
+            .unwrap();
+        let tau = mode["time_constant"].as_f64().unwrap();
+        assert!(line.contains(&format!(" {tau:.2} ")), "τ {tau} in {line}");
+    }
+}
+
+#[test]
+fn help_says_where_the_default_condition_comes_from() {
+    for command in ["trim", "linearize", "modes"] {
+        let output = flightgen(&[command, "--help"]);
+        let text = String::from_utf8_lossy(&output.stdout);
+        for option in ["--speed", "--altitude", "--gamma"] {
+            let line = text
+                .lines()
+                .find(|l| l.trim_start().starts_with(option))
+                .unwrap();
+            assert!(
+                line.contains("Default: the file's flight condition"),
+                "{command}: {line}"
+            );
+        }
+    }
+}
+
+#[test]
+fn tables_for_people_hide_round_off() {
+    let output = flightgen(&["linearize", B747]);
+    let text = String::from_utf8_lossy(&output.stdout);
+    // At level trim the x_n row's θ entry is V·sin(θ − α) = a few 1e-15 in
+    // the arithmetic, and many entries are −0: both print as 0.
+    assert!(
+        !text.contains("-0.0000e0") && !text.contains("e-15"),
+        "{text}"
+    );
+    let json = stdout_json(&flightgen(&["linearize", B747, "--json"]));
+    // JSON keeps every bit: the round-off is still there.
+    let theta = 7;
+    assert_ne!(json["A"][9][theta].as_f64().unwrap(), 0.0);
+}
+
+#[test]
+fn documented_commands_write_their_outputs_under_target() {
+    // Copied into a shell from a fresh clone, the examples must leave the
+    // work tree clean: every output path is under target/ (git-ignored).
+    for doc in ["README.md", "docs/cli.md"] {
+        let text = std::fs::read_to_string(repo_root().join(doc)).unwrap();
+        let mut outputs = 0;
+        // Commands to run are in ```sh blocks (```text blocks are transcripts
+        // of failing runs, which write nothing).
+        let mut in_sh = false;
+        let commands = text.lines().filter(|line| {
+            if line.starts_with("```") {
+                in_sh = *line == "```sh";
+                return false;
+            }
+            in_sh && line.contains("flightgen")
+        });
+        for line in commands {
+            let words: Vec<&str> = line.split_whitespace().collect();
+            for pair in words.windows(2) {
+                if matches!(pair[0], "--csv" | "--plot") && !pair[1].contains("PATH") {
+                    outputs += 1;
+                    assert!(
+                        pair[1] == "-" || pair[1].starts_with("target/"),
+                        "{doc}: `{} {}` writes into the work tree:\n{line}",
+                        pair[0],
+                        pair[1]
+                    );
+                }
+            }
+        }
+        assert!(outputs >= 4, "{doc}: the examples were found ({outputs})");
+    }
 }

@@ -186,40 +186,23 @@ impl fmt::Display for ParamsError {
 
 impl std::error::Error for ParamsError {}
 
-/// Each parameter beside its kernel name, for the finiteness check.
-fn named<const N: usize>(names: &[&'static str; N], values: [f64; N]) -> [(&'static str, f64); N] {
-    core::array::from_fn(|i| (names[i], values[i]))
-}
-
-/// Checks what the symmetric and the full-tensor parameters share: `named`
-/// lists every parameter for the finiteness check.
-fn check_common(
-    named: &[(&'static str, f64)],
-    mass: f64,
-    gravity: f64,
-    [ix, iy, iz]: [f64; 3],
-) -> Result<(), ParamsError> {
-    if let Some(&(name, _)) = named.iter().find(|(_, value)| !value.is_finite()) {
-        return Err(ParamsError::NotFinite(name));
+/// The [`ParamsError`] for a rule of `crate::aircraft::validate` (the rules
+/// aircraft and scenario files are checked with) that the parameter at
+/// `index` broke; `names` are the parameters' names.
+fn params_error(
+    index: usize,
+    reason: crate::aircraft::Reason,
+    names: &[&'static str],
+) -> ParamsError {
+    use crate::aircraft::Reason;
+    match (reason, index) {
+        (Reason::NotFinite, _) => ParamsError::NotFinite(names[index]),
+        (Reason::NotPositive, 0) => ParamsError::NonPositiveMass,
+        (Reason::Negative, _) => ParamsError::NegativeGravity,
+        (Reason::NotPositive, _) => ParamsError::NonPositiveInertia(names[index]),
+        (Reason::InertiaTriangle, _) => ParamsError::TriangleInequality,
+        _ => ParamsError::NotPositiveDefinite,
     }
-    if mass <= 0.0 {
-        return Err(ParamsError::NonPositiveMass);
-    }
-    if gravity < 0.0 {
-        return Err(ParamsError::NegativeGravity);
-    }
-    for (name, moment) in [("Ix", ix), ("Iy", iy), ("Iz", iz)] {
-        if moment <= 0.0 {
-            return Err(ParamsError::NonPositiveInertia(name));
-        }
-    }
-    // A flat body meets the inequality with equality, and the rounded sum can
-    // then fall an ulp or two short: allow that much.
-    let slack = 4.0 * f64::EPSILON * (ix + iy + iz);
-    if ix + iy + slack < iz || iy + iz + slack < ix || iz + ix + slack < iy {
-        return Err(ParamsError::TriangleInequality);
-    }
-    Ok(())
 }
 
 /// Mass properties of a vehicle with left/right symmetry (`Ixy = Iyz = 0`),
@@ -249,16 +232,10 @@ impl RigidBodyParams {
         iz: f64,
         ixz: f64,
     ) -> Result<Self, ParamsError> {
-        let values = [mass, gravity, ix, iy, iz, ixz];
-        check_common(
-            &named(&RIGID_BODY_PARAM_NAMES, values),
-            mass,
-            gravity,
-            [ix, iy, iz],
-        )?;
-        if ix * iz - ixz * ixz <= 0.0 {
-            return Err(ParamsError::NotPositiveDefinite);
-        }
+        let params = [mass, gravity, ix, iy, iz, ixz];
+        crate::aircraft::validate::symmetric_rigid_body(&params).map_err(|(index, broken)| {
+            params_error(index, broken.reason, &RIGID_BODY_PARAM_NAMES)
+        })?;
         Ok(Self {
             mass,
             gravity,
@@ -370,13 +347,10 @@ impl FullInertiaParams {
         iyz: f64,
         ixz: f64,
     ) -> Result<Self, ParamsError> {
-        let values = [mass, gravity, ix, iy, iz, ixy, iyz, ixz];
-        check_common(
-            &named(&FULL_INERTIA_PARAM_NAMES, values),
-            mass,
-            gravity,
-            [ix, iy, iz],
-        )?;
+        crate::aircraft::validate::rigid_body(&[mass, gravity, ix, iy, iz, ixy, iyz, ixz])
+            .map_err(|(index, broken)| {
+                params_error(index, broken.reason, &FULL_INERTIA_PARAM_NAMES)
+            })?;
         let minor2 = ix * iy - ixy * ixy;
         let det = ix * (iy * iz - iyz * iyz)
             - ixy * (ixy * iz + iyz * ixz)
@@ -595,7 +569,7 @@ mod tests {
             (forces.z_force, forces.rolling_moment, forces.yawing_moment),
             (3.0, 4.0, 6.0)
         );
-        assert_eq!(<[f64; RIGID_BODY_PARAM_LEN]>::from(forces), u);
+        assert_eq!(<[f64; 6]>::from(forces), u);
     }
 
     #[test]

@@ -7,6 +7,8 @@
 
 use std::path::{Path, PathBuf};
 
+pub mod bad_model_files;
+pub mod bad_scenario_files;
 pub mod reference;
 
 /// The repository root (integration tests run with the working directory at
@@ -17,6 +19,8 @@ pub fn repo_root() -> PathBuf {
         .expect("tests/ has a parent")
         .to_path_buf()
 }
+
+pub mod earth_reference;
 
 /// Random vehicles, states and inputs for the rigid-body tests.
 pub mod sample {

@@ -3,11 +3,14 @@
 //! field path, line, problem, fix).
 
 use flightgen::aircraft::shipped;
-use flightgen::aircraft::{Aircraft, AircraftFileError, AircraftFileErrorKind as Kind, ModelFile};
+use flightgen::aircraft::{Aircraft, AircraftFileError, ModelFile, Reason};
 use flightgen::derivatives::DerivativeTable;
 use flightgen::layout::AIRCRAFT_PARAM_NAMES;
+use flightgen::rigid_body::{ParamsError, RigidBodyParams};
+use flightgen::simulate::Scenario;
+use flightgen_tests::bad_scenario_files::BODY;
 use flightgen_tests::reference::aircraft::aero_coefficients;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 fn fixture(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -136,15 +139,13 @@ fn fixture_with_true_airspeed_loads() {
 
 // ---------------------------------------------------------------- bad files
 
-mod bad_model_files;
-
-use bad_model_files::{
+use flightgen_tests::bad_model_files::{
     apply, line_of, BadFile, Edit::Replace, Line, BAD_AIRCRAFT_FILES, BAD_DERIVATIVE_FILES,
 };
 
 fn check(case: &BadFile, text: &str, error: &AircraftFileError, label: &str) {
     let name = case.name;
-    assert_eq!(error.kind, case.kind, "{name}: {error}");
+    assert_eq!(error.reason, case.reason, "{name}: {error}");
     assert_eq!(error.file, label, "{name}");
     assert_eq!(error.field.as_deref(), case.field, "{name}: {error}");
     let expected_line = match case.line {
@@ -218,7 +219,7 @@ fn english_units_errors_name_english_units() {
         &[Replace("iy = ", "iy = -3.31e7")],
     );
     let error = DerivativeTable::from_toml_str(&text, "english.toml").unwrap_err();
-    assert_eq!(error.kind, Kind::NotPositive);
+    assert_eq!(error.reason, Reason::NotPositive);
     assert_eq!(error.field.as_deref(), Some("longitudinal.iy"));
     assert!(error.fix.contains("slug·ft²"), "{error}");
 }
@@ -227,13 +228,13 @@ fn english_units_errors_name_english_units() {
 fn errors_from_files_on_disk_name_the_path() {
     let path = fixture("missing-mass-section.toml");
     let error = Aircraft::load(&path).unwrap_err();
-    assert_eq!(error.kind, Kind::MissingField);
+    assert_eq!(error.reason, Reason::MissingField);
     assert_eq!(error.field.as_deref(), Some("mass"));
     assert_eq!(error.file, path.display().to_string());
 
     let path = fixture("bad-syntax.toml");
     let error = ModelFile::load(&path).unwrap_err();
-    assert_eq!(error.kind, Kind::Syntax);
+    assert_eq!(error.reason, Reason::Syntax);
     assert_eq!(error.line, Some(4));
     assert!(
         error
@@ -244,7 +245,82 @@ fn errors_from_files_on_disk_name_the_path() {
 
     let path = fixture("does-not-exist.toml");
     let error = Aircraft::load(&path).unwrap_err();
-    assert_eq!(error.kind, Kind::Unreadable);
+    assert_eq!(error.reason, Reason::Unreadable);
     assert_eq!(error.field, None);
     assert!(error.problem.contains("cannot read the file"), "{error}");
+}
+
+#[test]
+fn errors_caused_by_other_errors_return_them_as_source() {
+    use std::error::Error;
+    let error = Aircraft::load(fixture("does-not-exist.toml")).unwrap_err();
+    let io = error
+        .source()
+        .and_then(|source| source.downcast_ref::<std::io::Error>())
+        .expect("an unreadable file's error has the io::Error as its source");
+    assert_eq!(io.kind(), std::io::ErrorKind::NotFound);
+
+    let error = ModelFile::load(fixture("bad-syntax.toml")).unwrap_err();
+    let toml = error
+        .source()
+        .expect("a syntax error has the toml error as its source")
+        .to_string();
+    let message = error.problem.strip_prefix("not valid TOML: ").unwrap();
+    assert!(toml.contains(message), "{toml} lacks {message}");
+
+    // A broken rule is not caused by another error.
+    let text = apply(shipped::B747, &[Replace("mass = ", "mass = 0.0")]);
+    let error = Aircraft::from_toml_str(&text, "zero-mass.toml").unwrap_err();
+    assert!(error.source().is_none(), "{error}");
+}
+
+/// A flat body (all mass in one plane) meets a triangle inequality with
+/// equality, and its rounded sum can fall an ulp short: aircraft files,
+/// scenario files and the typed rigid-body parameters share one rule, so
+/// they accept and reject the same bodies.
+#[test]
+fn every_loader_applies_the_same_inertia_triangle_rule() {
+    // Decimal Ix + Iy = Iz exactly, but the double sum is below Iz.
+    let (ix, iy, iz) = (24642294.4_f64, 44185906.3_f64, 68828200.7_f64);
+    assert!(ix + iy < iz);
+    let aircraft = |iz: f64| {
+        let text: String = shipped::B747
+            .lines()
+            .map(|line| match line.split_once(" = ") {
+                Some(("ix", _)) => format!("ix = {ix}\n"),
+                Some(("iy", _)) => format!("iy = {iy}\n"),
+                Some(("iz", _)) => format!("iz = {iz}\n"),
+                _ => format!("{line}\n"),
+            })
+            .collect();
+        Aircraft::from_toml_str(&text, "flat.toml").map(drop)
+    };
+    let (small_ix, small_iy, small_iz) = (0.1_f64, 0.7_f64, 0.8_f64);
+    assert!(small_ix + small_iy < small_iz);
+    let scenario = |iz: f64| {
+        let text = BODY.replace(
+            "ix = 1.0, iy = 2.0, iz = 2.5",
+            &format!("ix = {small_ix}, iy = {small_iy}, iz = {iz}"),
+        );
+        Scenario::from_toml_str(&text, "flat.toml", Path::new(".")).map(drop)
+    };
+    let typed = |iz: f64| RigidBodyParams::new(1.0, 9.81, small_ix, small_iy, iz, 0.0);
+
+    assert_eq!(aircraft(iz), Ok(()));
+    assert_eq!(scenario(small_iz), Ok(()));
+    assert!(typed(small_iz).is_ok());
+    // A part in 10¹² more is a real violation, for all three.
+    let too_large = 1.0 + 1e-12;
+    assert_eq!(
+        aircraft(iz * too_large).unwrap_err().reason,
+        Reason::InertiaTriangle
+    );
+    assert_eq!(
+        scenario(small_iz * too_large).unwrap_err().reason,
+        Reason::InertiaTriangle
+    );
+    assert_eq!(
+        typed(small_iz * too_large),
+        Err(ParamsError::TriangleInequality)
+    );
 }

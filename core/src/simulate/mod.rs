@@ -35,15 +35,13 @@ use core::fmt;
 
 pub use inputs::{inputs_at, InputShape, InputSignal};
 pub use integrate::{Integrator, IntegratorStats};
-pub use scenario::{
-    InitialState, Method, RigidBody, Scenario, Vehicle, MAX_SAMPLES, THETA_LIMIT_RAD,
-};
+pub use scenario::{InitialState, Method, Scenario, Vehicle, MAX_SAMPLES, THETA_LIMIT_RAD};
 
 use crate::aircraft::AircraftFileError;
 use crate::generated::{aircraft_air_data, aircraft_xdot, rigid_body_xdot};
 use crate::layout::{
-    state_index, AIR_DATA_LEN, AIR_DATA_NAMES, CONTROL_LEN, FORCE_MOMENT_LEN, STATE_LEN,
-    STATE_NAMES,
+    state_index, AIR_DATA_LEN, AIR_DATA_NAMES, AIR_DATA_UNITS, CONTROL_LEN, FORCE_MOMENT_LEN,
+    STATE_LEN, STATE_NAMES,
 };
 use crate::linearize::{linearize, Axes};
 use crate::trim::{trim, TrimError, TrimPoint};
@@ -56,6 +54,13 @@ pub const SAMPLE_AIR_DATA_NAMES: [&str; 4] = [
     AIR_DATA_NAMES[1],
     AIR_DATA_NAMES[2],
     AIR_DATA_NAMES[3],
+];
+/// Units of [`Sample::air_data`]'s entries, as [`SAMPLE_AIR_DATA_NAMES`].
+pub const SAMPLE_AIR_DATA_UNITS: [&str; 4] = [
+    AIR_DATA_UNITS[0],
+    AIR_DATA_UNITS[1],
+    AIR_DATA_UNITS[2],
+    AIR_DATA_UNITS[3],
 ];
 
 /// Choices that override or extend the scenario file.
@@ -175,7 +180,16 @@ impl fmt::Display for SimulationError {
     }
 }
 
-impl std::error::Error for SimulationError {}
+impl std::error::Error for SimulationError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            // Displayed as the scenario error itself, so its cause is ours.
+            SimulationError::Scenario(error) => error.source(),
+            SimulationError::Trim(error) => Some(error),
+            SimulationError::Stopped { .. } => None,
+        }
+    }
+}
 
 /// Wraps an angle to (−π, π].
 pub fn wrap_angle(angle: f64) -> f64 {
@@ -296,14 +310,13 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
         .integrator(method)
         .map_err(SimulationError::Scenario)?;
     let linear_refusal = |problem: &str, fix: &str| {
-        SimulationError::Scenario(AircraftFileError {
-            file: scenario.file.clone(),
-            field: Some("initial".to_owned()),
-            line: None,
-            kind: crate::aircraft::AircraftFileErrorKind::InvalidValue,
-            problem: problem.to_owned(),
-            fix: fix.to_owned(),
-        })
+        SimulationError::Scenario(AircraftFileError::new(
+            scenario.file.clone(),
+            Some("initial".to_owned()),
+            crate::aircraft::Reason::InvalidValue,
+            problem,
+            fix,
+        ))
     };
     match &scenario.vehicle {
         Vehicle::RigidBody(body) => {
@@ -316,7 +329,7 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
             let InitialState::State(x0) = scenario.initial else {
                 unreachable!("validation allows only explicit starts for rigid bodies")
             };
-            let params = body.params();
+            let params = body.to_array();
             let (states, stats) = trajectory(
                 scenario,
                 integrator,

@@ -1,0 +1,173 @@
+//! Bad scenario files: a valid base file and edits that each break one
+//! thing. Checked against the library by `tests/tests/simulate_scenarios.rs`
+//! and against the real binary by `cli/tests/bad_scenarios.rs`.
+
+use flightgen::aircraft::Reason;
+
+/// A valid scenario: a rigid body given a pitch doublet.
+pub const BODY: &str = r#"kind = "scenario"
+name = "test body"
+duration = 1.0
+output_interval = 0.1
+
+[vehicle]
+rigid_body = { mass = 1.0, g = 9.80665, ix = 1.0, iy = 2.0, iz = 2.5, ixz = 0.0 }
+
+[initial]
+state = { u = 0.0, v = 0.0, w = 0.0, p = 0.0, q = 0.0, r = 0.0, phi = 0.0, theta = 0.0, psi = 0.0, x_n = 0.0, y_e = 0.0, z_d = 0.0 }
+
+[[input]]
+channel = "M"
+shape = "doublet"
+start = 0.2
+width = 0.1
+amplitude = 1.0
+
+[integrator]
+method = "rk4"
+step = 0.01
+"#;
+
+/// (what to replace, with what, expected field, reason, expected line).
+pub const CASES: &[(&str, &str, &str, Reason, Option<u32>)] = &[
+    (
+        "duration = 1.0",
+        "duration = -1.0",
+        "duration",
+        Reason::NotPositive,
+        Some(3),
+    ),
+    (
+        "output_interval = 0.1",
+        "output_interval = 0.3",
+        "output_interval",
+        Reason::InvalidValue,
+        Some(4),
+    ),
+    (
+        "output_interval = 0.1",
+        "output_intervall = 0.1",
+        "output_intervall",
+        Reason::UnknownField,
+        Some(4),
+    ),
+    (
+        "mass = 1.0",
+        "mass = 0.0",
+        "vehicle.rigid_body.mass",
+        Reason::NotPositive,
+        Some(7),
+    ),
+    (
+        "iz = 2.5",
+        "iz = 3.5",
+        "vehicle.rigid_body.iz",
+        Reason::InertiaTriangle,
+        Some(7),
+    ),
+    (
+        "theta = 0.0",
+        "theta = 1.5699",
+        "initial.state.theta",
+        Reason::InvalidValue,
+        Some(10),
+    ),
+    (
+        "p = 0.0, ",
+        "",
+        "initial.state.p",
+        Reason::MissingField,
+        Some(10),
+    ),
+    (
+        "channel = \"M\"",
+        "channel = \"de\"",
+        "input[0].channel",
+        Reason::InvalidValue,
+        Some(13),
+    ),
+    (
+        "shape = \"doublet\"",
+        "shape = \"ramp\"",
+        "input[0].shape",
+        Reason::InvalidValue,
+        Some(14),
+    ),
+    (
+        "width = 0.1\n",
+        "",
+        "input[0].width",
+        Reason::MissingField,
+        Some(12),
+    ),
+    (
+        "width = 0.1",
+        "width = 0.0",
+        "input[0].width",
+        Reason::NotPositive,
+        Some(16),
+    ),
+    (
+        "start = 0.2",
+        "start = 1.5",
+        "input[0].start",
+        Reason::InvalidValue,
+        Some(15),
+    ),
+    (
+        "step = 0.01",
+        "step = 0.5",
+        "integrator.step",
+        Reason::InvalidValue,
+        Some(21),
+    ),
+    (
+        "step = 0.01",
+        "rtol = 1e-9",
+        "integrator.step",
+        Reason::MissingField,
+        Some(19),
+    ),
+    (
+        "kind = \"scenario\"",
+        "kind = \"coefficients\"",
+        "kind",
+        Reason::WrongFileKind,
+        Some(1),
+    ),
+    (
+        "duration = 1.0",
+        "duration = 0.0",
+        "duration",
+        Reason::NotPositive,
+        Some(3),
+    ),
+    (
+        "step = 0.01",
+        "step = 0.0",
+        "integrator.step",
+        Reason::NotPositive,
+        Some(21),
+    ),
+    (
+        "step = 0.01",
+        "step = -0.01",
+        "integrator.step",
+        Reason::NotPositive,
+        Some(21),
+    ),
+    (
+        "duration = 1.0",
+        "duration = \"long\"",
+        "duration",
+        Reason::WrongType,
+        Some(3),
+    ),
+    (
+        "rigid_body = {",
+        "rocket = {",
+        "vehicle.rocket",
+        Reason::UnknownField,
+        Some(7),
+    ),
+];
