@@ -123,7 +123,7 @@ fn point(
         Err(error) if error.is_invalid_input() => return Err(error),
         Err(error) => return Ok(failed("no_trim", error.to_string())),
     };
-    let model = linearize(&aircraft.params(), &point, Axes::Stability);
+    let model = linearize(aircraft, &point, Axes::Stability);
     let modes = match all_modes(&model.longitudinal(), Some(&model.lateral())) {
         Ok(modes) => modes,
         Err(Failure::Analysis(reason) | Failure::Input(reason)) => {

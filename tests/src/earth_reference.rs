@@ -17,7 +17,7 @@
 //! Ix, Iy, Iz, Ixy, Iyz, Ixz (kg·m²). Input u (6): body-axis force (N) and moment
 //! (N·m), gravitation excluded.
 
-use flightgen::reference::atmosphere::standard_atmosphere;
+use crate::reference::atmosphere::standard_atmosphere;
 
 /// A planet: an ellipsoid of revolution (a sphere when f = 0) rotating about z.
 #[derive(Clone, Copy, Debug)]

@@ -3,12 +3,13 @@
 //! field path, line, problem, fix).
 
 use flightgen::aircraft::shipped;
-use flightgen::aircraft::{Aircraft, AircraftFileError, ModelFile, Reason, PARAM_NAMES};
+use flightgen::aircraft::{Aircraft, AircraftFileError, ModelFile, Reason};
 use flightgen::derivatives::DerivativeTable;
-use flightgen::reference::aircraft::aero_coefficients;
+use flightgen::layout::AIRCRAFT_PARAM_NAMES;
 use flightgen::rigid_body::{ParamsError, RigidBodyParams};
 use flightgen::simulate::Scenario;
 use flightgen_tests::bad_scenario_files::BODY;
+use flightgen_tests::reference::aircraft::aero_coefficients;
 use std::path::{Path, PathBuf};
 
 fn fixture(name: &str) -> PathBuf {
@@ -52,14 +53,19 @@ fn param_names_follow_conventions_md() {
         .take_while(|line| line.starts_with('|'))
         .map(|line| line.split('|').nth(2).unwrap().trim())
         .collect();
-    assert_eq!(names, PARAM_NAMES.to_vec());
+    assert_eq!(names, AIRCRAFT_PARAM_NAMES.to_vec());
 }
 
 #[test]
 fn params_are_in_conventions_order() {
     let aircraft = Aircraft::from_toml_str(shipped::B747, "b747.toml").unwrap();
     let p = aircraft.params();
-    let index = |name: &str| PARAM_NAMES.iter().position(|n| *n == name).unwrap();
+    let index = |name: &str| {
+        AIRCRAFT_PARAM_NAMES
+            .iter()
+            .position(|n| *n == name)
+            .unwrap()
+    };
     assert_eq!(p[index("mass")], aircraft.mass.mass);
     assert_eq!(p[index("g")], aircraft.g);
     assert_eq!(p[index("ixz")], aircraft.mass.ixz);
@@ -72,7 +78,10 @@ fn params_are_in_conventions_order() {
     assert_eq!(p[index("c_roll_p")], -0.3297);
     assert_eq!(p[index("c_n_dr")], -0.1257);
     // Every entry's file path names the same quantity.
-    for (name, path) in PARAM_NAMES.iter().zip(Aircraft::param_file_paths()) {
+    for (name, path) in AIRCRAFT_PARAM_NAMES
+        .iter()
+        .zip(Aircraft::param_file_paths())
+    {
         let last = path.rsplit('.').next().unwrap();
         let expected = match *name {
             "thrust_max" => "max_sea_level",
@@ -109,8 +118,9 @@ fn shipped_747_reproduces_caughey_condition_9() {
         / (2.0 * h);
     assert!((dcd - 0.425).abs() < 1e-7, "CDα = {dcd}");
     // Level flight at condition 9 needs CL = W/(q̄S) ≈ 0.66 (b747.md's sanity check).
-    let air =
-        flightgen::reference::atmosphere::standard_atmosphere(aircraft.flight_condition.altitude);
+    let air = flightgen_tests::reference::atmosphere::standard_atmosphere(
+        aircraft.flight_condition.altitude,
+    );
     let cl_needed = aircraft.mass.mass * aircraft.g
         / (0.5 * air.density_kg_m3 * speed * speed * aircraft.geometry.s_ref);
     assert!((cl_needed - 0.66).abs() < 0.01, "CL needed {cl_needed}");

@@ -7,51 +7,31 @@
 
 use nalgebra::Vector3;
 
+use crate::layout::{
+    index_of, AIRCRAFT_PARAM_LEN, AIRCRAFT_PARAM_NAMES, AIR_DATA_LEN, AIR_DATA_NAMES,
+};
+
 use super::{newton, trim_state, ThrustShortfall, TrimError, TrimLimits, TrimRequest};
-use crate::generated::aircraft_air_data::{aircraft_air_data, P_ROW_LABELS, Y_NNZ, Y_ROW_LABELS};
+use crate::generated::aircraft_air_data::aircraft_air_data;
 
-const fn same(a: &str, b: &str) -> bool {
-    let (a, b) = (a.as_bytes(), b.as_bytes());
-    if a.len() != b.len() {
-        return false;
-    }
-    let mut i = 0;
-    while i < a.len() {
-        if a[i] != b[i] {
-            return false;
-        }
-        i += 1;
-    }
-    true
-}
-
-/// The index of `label` in the kernel's `labels`; a label the kernel does not
-/// have fails the build, since these are evaluated as constants.
-const fn index(labels: &[&str], label: &str) -> usize {
-    let mut i = 0;
-    while i < labels.len() {
-        if same(labels[i], label) {
-            return i;
-        }
-        i += 1;
-    }
-    panic!("the generated kernel has no such label")
-}
-
-const QBAR: usize = index(&Y_ROW_LABELS, "qbar");
-const CL: usize = index(&Y_ROW_LABELS, "CL");
-const THRUST: usize = index(&Y_ROW_LABELS, "thrust");
-const ALPHA_DOT: usize = index(&Y_ROW_LABELS, "alpha_dot");
-const C_LIFT_ALPHA_DOT: usize = index(&P_ROW_LABELS, "c_lift_alpha_dot");
-const C_BAR: usize = index(&P_ROW_LABELS, "c_bar");
-const MASS: usize = index(&P_ROW_LABELS, "mass");
-const G: usize = index(&P_ROW_LABELS, "g");
-const S_REF: usize = index(&P_ROW_LABELS, "s_ref");
+const QBAR: usize = index_of(&AIR_DATA_NAMES, "qbar");
+const CL: usize = index_of(&AIR_DATA_NAMES, "CL");
+const THRUST: usize = index_of(&AIR_DATA_NAMES, "thrust");
+const ALPHA_DOT: usize = index_of(&AIR_DATA_NAMES, "alpha_dot");
+const C_LIFT_ALPHA_DOT: usize = index_of(&AIRCRAFT_PARAM_NAMES, "c_lift_alpha_dot");
+const C_BAR: usize = index_of(&AIRCRAFT_PARAM_NAMES, "c_bar");
+const MASS: usize = index_of(&AIRCRAFT_PARAM_NAMES, "mass");
+const G: usize = index_of(&AIRCRAFT_PARAM_NAMES, "g");
+const S_REF: usize = index_of(&AIRCRAFT_PARAM_NAMES, "s_ref");
 
 /// The air-data kernel's outputs at the trim state for z = (α, δe, δT).
-fn air_data(params: &[f64; 44], request: &TrimRequest, z: [f64; 3]) -> [f64; Y_NNZ] {
+fn air_data(
+    params: &[f64; AIRCRAFT_PARAM_LEN],
+    request: &TrimRequest,
+    z: [f64; 3],
+) -> [f64; AIR_DATA_LEN] {
     let (state, controls) = trim_state(request, &Vector3::from(z));
-    let mut y = [0.0; Y_NNZ];
+    let mut y = [0.0; AIR_DATA_LEN];
     aircraft_air_data(&state, &controls, params, &mut y);
     y
 }
@@ -59,7 +39,7 @@ fn air_data(params: &[f64; 44], request: &TrimRequest, z: [f64; 3]) -> [f64; Y_N
 /// CL of steady flight at z = (α, δe, δT): the kernel's CL without its α̇
 /// term, since away from a trim the kernel's α̇ is that of the unbalanced
 /// aircraft, which steady flight does not have.
-fn steady_lift(params: &[f64; 44], request: &TrimRequest, z: [f64; 3]) -> f64 {
+fn steady_lift(params: &[f64; AIRCRAFT_PARAM_LEN], request: &TrimRequest, z: [f64; 3]) -> f64 {
     let y = air_data(params, request, z);
     let alpha_dot_hat = y[ALPHA_DOT] * params[C_BAR] / (2.0 * request.speed);
     y[CL] - params[C_LIFT_ALPHA_DOT] * alpha_dot_hat
@@ -67,7 +47,7 @@ fn steady_lift(params: &[f64; 44], request: &TrimRequest, z: [f64; 3]) -> f64 {
 
 /// The lift coefficient steady flight at `request` needs, W cos γ / (q̄ S)
 /// (thrust's share of the lift left out), and q̄ (Pa).
-fn lift_needed(params: &[f64; 44], request: &TrimRequest) -> (f64, f64) {
+fn lift_needed(params: &[f64; AIRCRAFT_PARAM_LEN], request: &TrimRequest) -> (f64, f64) {
     let qbar = air_data(params, request, [0.0; 3])[QBAR];
     let weight = params[MASS] * params[G];
     (weight * request.gamma.cos() / (qbar * params[S_REF]), qbar)
@@ -76,7 +56,11 @@ fn lift_needed(params: &[f64; 44], request: &TrimRequest) -> (f64, f64) {
 /// The lowest and highest CL the model gives at the α and elevator limits
 /// (CL is linear in both, so the extremes are at the corners). An unbounded
 /// α is taken to ±90°, beyond which the model means nothing.
-fn lift_range(params: &[f64; 44], limits: &TrimLimits, request: &TrimRequest) -> (f64, f64) {
+fn lift_range(
+    params: &[f64; AIRCRAFT_PARAM_LEN],
+    limits: &TrimLimits,
+    request: &TrimRequest,
+) -> (f64, f64) {
     let right_angle = core::f64::consts::FRAC_PI_2;
     let alphas = [
         limits.alpha.0.max(-right_angle),
@@ -96,7 +80,7 @@ fn lift_range(params: &[f64; 44], limits: &TrimLimits, request: &TrimRequest) ->
 /// (the usual case: too slow for the altitude), or, if not, the solver's
 /// state with the lift figures that rule lift out.
 pub(super) fn no_root(
-    params: &[f64; 44],
+    params: &[f64; AIRCRAFT_PARAM_LEN],
     limits: &TrimLimits,
     request: &TrimRequest,
     iterations: usize,
@@ -123,7 +107,7 @@ pub(super) fn no_root(
 /// The trim needs α outside the model's range: the CL at the solution and
 /// at the limit it crosses (same elevator and throttle).
 pub(super) fn alpha_out_of_range(
-    params: &[f64; 44],
+    params: &[f64; AIRCRAFT_PARAM_LEN],
     limits: &TrimLimits,
     request: &TrimRequest,
     z: &Vector3<f64>,
@@ -145,7 +129,7 @@ pub(super) fn alpha_out_of_range(
 /// The trim needs a throttle outside its range: the thrust needed and
 /// available (N), and which way the condition would have to change.
 pub(super) fn throttle_out_of_range(
-    params: &[f64; 44],
+    params: &[f64; AIRCRAFT_PARAM_LEN],
     limits: &TrimLimits,
     request: &TrimRequest,
     z: &Vector3<f64>,
@@ -198,7 +182,7 @@ const SPEED_STEPS: usize = 50;
 /// fits, turns back up (the bottom of the drag curve), leaves the α range
 /// or the trims end.
 fn speed_way_out(
-    params: &[f64; 44],
+    params: &[f64; AIRCRAFT_PARAM_LEN],
     limits: &TrimLimits,
     request: &TrimRequest,
     start: &Vector3<f64>,
