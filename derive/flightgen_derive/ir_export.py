@@ -1,8 +1,9 @@
-"""casadi.Function (SX) → flightgen IR (ARCHITECTURE.md, format version 1) → JSON text.
+"""casadi.Function (SX) → flightgen IR (ARCHITECTURE.md, format version 2) → JSON text.
 
 The IR is a contract with codegen/, so this module is strict: it refuses any
 op that codegen does not support instead of exporting something codegen would
-have to guess about.
+have to guess about. The only `OP_CALL`s it accepts are those of the tables in
+a `tables.Registry` and their first-order derivatives (`tables.py`).
 """
 
 from __future__ import annotations
@@ -15,8 +16,17 @@ from typing import Any, Sequence
 
 import casadi as ca
 
+from .tables import REGISTRY, Registry, Table
+
 FORMAT = "flightgen-ir"
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2
+
+# CasADi 3.8.2's names of the first-order derivative Functions of a Function
+# `<name>` (measured; derive/README.md "Tables"): ca.jacobian calls
+# fwd1_wrap_<name>(x, out, seed) = ∇T·seed, ca.gradient calls
+# adj1_wrap_<name>(x, out, seed) = seed·∇T.
+FORWARD_PREFIX = "fwd1_wrap_"
+ADJOINT_PREFIX = "adj1_wrap_"
 
 # Arity of every op codegen supports (ARCHITECTURE.md, "Supported ops").
 # input, output and const carry their operands in other fields.
@@ -98,12 +108,107 @@ def _argument_ir(kernel: str, info: ArgumentInfo, sparsity: ca.Sparsity) -> dict
     }
 
 
-def _instruction_ir(function: ca.Function, kernel: str, k: int) -> dict[str, Any]:
+class _Calls:
+    """Maps the OP_CALLs of one function to table instructions, collecting the
+    tables used (first use first) and handing out fresh slots after CasADi's."""
+
+    def __init__(self, function: ca.Function, kernel: str, registry: Registry) -> None:
+        self.function = function
+        self.kernel = kernel
+        self.registry = registry
+        self.next_slot = int(function.sz_w())
+        self.used: dict[str, Table] = {}
+        self._instructions: list[ca.SX] | None = None
+
+    def new_slot(self) -> int:
+        self.next_slot += 1
+        return self.next_slot - 1
+
+    def callee(self, k: int) -> ca.Function:
+        if self._instructions is None:
+            self._instructions = self.function.instructions_sx()
+        return self._instructions[k].which_function()
+
+    def instructions(self, k: int) -> list[dict[str, Any]]:
+        callee = self.callee(k)
+        name, kind = callee.name(), callee.class_name()
+        where = f"{self.kernel}: instruction {k} (call)"
+        table_name = name
+        for prefix in (FORWARD_PREFIX, ADJOINT_PREFIX):
+            if name.startswith(prefix):
+                table_name = name[len(prefix):]
+        table = self.registry.get(table_name)
+        if table is None or (table_name == name) != (kind == "LinearInterpolant"):
+            raise ExportError(
+                f"{where}: calls {name!r} ({kind}), which is neither a table declared with "
+                f"flightgen_derive.tables nor its first-order derivative ({FORWARD_PREFIX}<table>, "
+                f"{ADJOINT_PREFIX}<table>); inline the function or declare the table")
+        self.used.setdefault(table.name, table)
+        dims = len(table.axes)
+        reads = [int(i) for i in self.function.instruction_input(k)]
+        writes = [int(i) for i in self.function.instruction_output(k)]
+        in_nnz = [callee.sparsity_in(i).nnz() for i in range(callee.n_in())]
+        out_nnz = [callee.sparsity_out(i).nnz() for i in range(callee.n_out())]
+        if name == table_name:
+            expected_in, expected_out = [dims], [1]
+        elif name.startswith(FORWARD_PREFIX):
+            expected_in, expected_out = [dims, 0, dims], [1]
+        else:
+            expected_in, expected_out = [dims, 0, 1], [dims]
+        if in_nnz != expected_in or out_nnz != expected_out or len(reads) != sum(in_nnz) or len(writes) != sum(out_nnz):
+            raise ExportError(f"{where}: {name!r} takes nonzeros {in_nnz} and gives {out_nnz}, expected "
+                              f"{expected_in} and {expected_out} for the {dims}-D table {table.name!r}")
+        args = reads[:dims]
+        if name == table_name:
+            return [{"op": "table", "table": table.name, "in": args, "out": writes[0]}]
+
+        def slope(axis: int) -> tuple[dict[str, Any], int]:
+            out = self.new_slot()
+            return {"op": "table_slope", "table": table.name, "axis": axis, "in": args, "out": out}, out
+
+        program: list[dict[str, Any]] = []
+        if name.startswith(ADJOINT_PREFIX):
+            seed = reads[dims]
+            for axis in range(dims):
+                instruction, out = slope(axis)
+                program += [instruction, {"op": "mul", "in": [out, seed], "out": writes[axis]}]
+            return program
+        # Forward: Σ_axis slope_axis · seed_axis, summed in axis order like
+        # CasADi's product of the 1 × dims Jacobian with the seed.
+        total: int | None = None
+        for axis in range(dims):
+            instruction, out = slope(axis)
+            product = writes[0] if dims == 1 else self.new_slot()
+            program += [instruction, {"op": "mul", "in": [out, reads[dims + axis]], "out": product}]
+            if total is None:
+                total = product
+            else:
+                result = writes[0] if axis == dims - 1 else self.new_slot()
+                program.append({"op": "add", "in": [total, product], "out": result})
+                total = result
+        return program
+
+
+def table_ir(table: Table) -> dict[str, Any]:
+    """A table as the IR stores it: every number as its exact bit pattern."""
+    return {
+        "name": table.name,
+        "doc": table.doc,
+        "source": table.source,
+        "unit": table.unit,
+        "edge": table.edge,
+        "axes": [{"name": axis.name, "unit": axis.unit, "breakpoints": [float_to_bits(b) for b in axis.breakpoints]}
+                 for axis in table.axes],
+        "values": [float_to_bits(v) for v in table.values],
+    }
+
+
+def _instruction_ir(function: ca.Function, kernel: str, k: int, calls: _Calls) -> list[dict[str, Any]]:
     code = function.instruction_id(k)
     op = OP_NAMES.get(code, f"<unknown op code {code}>")
     where = f"{kernel}: instruction {k} ({op})"
     if op == "call":
-        raise ExportError(f"{where}: calls another function; build the kernel without OP_CALL (inline it)")
+        return calls.instructions(k)
     if op == "parameter":
         raise ExportError(f"{where}: reads a free symbol; every symbol must be a kernel input")
     if op not in SUPPORTED_OPS:
@@ -111,16 +216,16 @@ def _instruction_ir(function: ca.Function, kernel: str, k: int) -> dict[str, Any
     reads = [int(i) for i in function.instruction_input(k)]
     writes = [int(i) for i in function.instruction_output(k)]
     if op == "input":
-        return {"op": op, "arg": reads[0], "nz": reads[1], "out": writes[0]}
+        return [{"op": op, "arg": reads[0], "nz": reads[1], "out": writes[0]}]
     if op == "output":
-        return {"op": op, "in": [reads[0]], "res": writes[0], "nz": writes[1]}
+        return [{"op": op, "in": [reads[0]], "res": writes[0], "nz": writes[1]}]
     if op == "const":
         value = float(function.instruction_constant(k))
-        return {"op": op, "bits": float_to_bits(value), "value": repr(value), "out": writes[0]}
+        return [{"op": op, "bits": float_to_bits(value), "value": repr(value), "out": writes[0]}]
     expected_arity = 1 if op in UNARY_OPS else 2
     if len(reads) != expected_arity or len(writes) != 1:
         raise ExportError(f"{where}: reads {reads}, writes {writes}; expected {expected_arity} operand(s) and one result")
-    return {"op": op, "in": reads, "out": writes[0]}
+    return [{"op": op, "in": reads, "out": writes[0]}]
 
 
 def _check_single_assignment(kernel: str, instructions: Sequence[dict[str, Any]], n_slots: int) -> None:
@@ -161,8 +266,10 @@ def function_to_ir(
     source: str,
     inputs: Sequence[ArgumentInfo],
     outputs: Sequence[ArgumentInfo],
+    registry: Registry = REGISTRY,
 ) -> dict[str, Any]:
-    """The IR dict of an SX function, with keys in the order they are written."""
+    """The IR dict of an SX function, with keys in the order they are written.
+    Calls of tables in `registry` become table instructions."""
     if not function.is_a("SXFunction"):
         raise ExportError(f"{name}: only SX functions have a straight-line algorithm (got {function.class_name()})")
     if len(inputs) != function.n_in() or len(outputs) != function.n_out():
@@ -176,8 +283,9 @@ def function_to_ir(
     for i, info in enumerate(outputs):
         if function.name_out(i) != info.name:
             raise ExportError(f"{name}: output {i} is {function.name_out(i)!r}, described as {info.name!r}")
-    instructions = [_instruction_ir(function, name, k) for k in range(function.n_instructions())]
-    n_slots = int(function.sz_w())
+    calls = _Calls(function, name, registry)
+    instructions = [i for k in range(function.n_instructions()) for i in _instruction_ir(function, name, k, calls)]
+    n_slots = calls.next_slot
     _check_single_assignment(name, instructions, n_slots)
     _check_outputs_complete(name, function, instructions)
     return {
@@ -190,6 +298,7 @@ def function_to_ir(
         "inputs": [_argument_ir(name, info, function.sparsity_in(i)) for i, info in enumerate(inputs)],
         "outputs": [_argument_ir(name, info, function.sparsity_out(i)) for i, info in enumerate(outputs)],
         "n_slots": n_slots,
+        "tables": [table_ir(table) for table in calls.used.values()],
         "instructions": instructions,
     }
 
@@ -215,7 +324,7 @@ def ir_to_json(ir: dict[str, Any]) -> str:
     order of the dict, trailing newline. The same IR always gives the same text."""
     lines = []
     for key, value in ir.items():
-        if key in ("inputs", "outputs"):
+        if key in ("inputs", "outputs", "tables"):
             text = _list_json([_argument_json(argument, "    ") for argument in value], "  ")
         elif key == "instructions":
             text = _list_json([f"    {_inline(instruction)}" for instruction in value], "  ")

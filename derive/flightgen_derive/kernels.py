@@ -12,7 +12,7 @@ from typing import Callable
 
 import casadi as ca
 
-from . import aircraft, rigid_body, trim
+from . import aircraft, rigid_body, table_example, tables, trim
 from .ir_export import ArgumentInfo
 
 FUNCTION_OPTIONS: dict[str, bool] = {"live_variables": False, "cse": True}
@@ -149,6 +149,53 @@ def aircraft_trim() -> Model:
     return Model(z, c, p, {"r": r, "dr_dz": ca.jacobian(r, z)}, {"z": z, "c": c})
 
 
+TABLE_EXAMPLE_INPUT = ArgumentInfo(
+    "x", "angle of attack, sideslip, aileron, geopotential altitude, Mach number, engine power",
+    table_example.INPUT_NAMES, table_example.INPUT_UNITS,
+)
+TABLE_EXAMPLE_OUTPUT = ArgumentInfo(
+    "y", "table lookups: CZ0(α), DLDA(α, β), CL(α, β), T(h), thrust(h, M, power), Cl + DLDA·δa/20°",
+    table_example.OUTPUT_NAMES, table_example.OUTPUT_UNITS,
+)
+TABLE_EXAMPLE_JACOBIAN = ArgumentInfo(
+    "dy_dx", "Jacobian of the table lookups with respect to x",
+    table_example.OUTPUT_NAMES, (), table_example.INPUT_NAMES,
+)
+TABLE_EXAMPLE_GRADIENT = ArgumentInfo(
+    "dcroll_dx", "gradient of the rolling-moment coefficient Cl + DLDA·δa/20° (reverse mode)",
+    table_example.INPUT_NAMES, (),
+)
+
+
+def table_lookup_kernel(name: str) -> Kernel:
+    """`table_<name>`: one table's value and slopes, in the table's own units.
+    CasADi's evaluation of these is the exactness reference
+    (tests/data/tables/, written by flightgen_derive.table_samples)."""
+    table = tables.load(name)
+    labels = tuple(axis.name for axis in table.axes)
+    inputs = ArgumentInfo("x", "the table's arguments", labels, tuple(axis.unit for axis in table.axes))
+    outputs = ArgumentInfo(
+        "y", f"{table.doc}: value, then its slope along each argument",
+        (name, *(f"d{name}_d{label}" for label in labels)),
+        (table.unit, *(f"{table.unit}/{axis.unit}" for axis in table.axes)),
+    )
+
+    def model() -> Model:
+        x = ca.SX.sym("x", len(table.axes))
+        return Model(x, ca.SX(0, 1), ca.SX(0, 1), {"y": table_example.lookup_with_slopes(table, x)})
+
+    return Kernel(f"table_{name}", f"The table {name!r} ({table.doc}) and its slopes.",
+                  TABLE_EXAMPLE_SOURCE, (inputs,), (outputs,), model)
+
+
+def table_example_model() -> Model:
+    x = ca.SX.sym("x", len(table_example.INPUT_NAMES))
+    y = table_example.outputs(x, table_example.ExampleTables.load())
+    return Model(x, ca.SX(0, 1), ca.SX(0, 1), {
+        "y": y, "dy_dx": ca.jacobian(y, x), "dcroll_dx": ca.gradient(y[-1], x),
+    })
+
+
 # --- registry ----------------------------------------------------------------
 
 RIGID_BODY_SOURCE = "derive/flightgen_derive/rigid_body.py"
@@ -156,6 +203,7 @@ RIGID_BODY_INPUTS = (STATE, RIGID_BODY_INPUT, RIGID_BODY_PARAMETERS)
 FULL_TENSOR_INPUTS = (STATE, RIGID_BODY_INPUT, FULL_TENSOR_PARAMETERS)
 AIRCRAFT_SOURCE = "derive/flightgen_derive/aircraft.py"
 AIRCRAFT_INPUTS = (STATE, AIRCRAFT_CONTROLS, AIRCRAFT_PARAMETERS)
+TABLE_EXAMPLE_SOURCE = "derive/flightgen_derive/table_example.py"
 
 KERNELS: tuple[Kernel, ...] = (
     Kernel(
@@ -219,6 +267,22 @@ KERNELS: tuple[Kernel, ...] = (
         "derive/flightgen_derive/trim.py", (TRIM_UNKNOWNS, TRIM_CONDITION, AIRCRAFT_PARAMETERS),
         (TRIM_RESIDUAL, TRIM_JACOBIAN), aircraft_trim,
     ),
+    Kernel(
+        "table_example",
+        "Table lookups of the example model: a 1-D, 2-D and 3-D table, uniform and not, both edge rules.",
+        TABLE_EXAMPLE_SOURCE, (TABLE_EXAMPLE_INPUT,), (TABLE_EXAMPLE_OUTPUT,), table_example_model,
+    ),
+    Kernel(
+        "table_example_jacobian",
+        "Jacobian of the example model's table lookups (forward mode).",
+        TABLE_EXAMPLE_SOURCE, (TABLE_EXAMPLE_INPUT,), (TABLE_EXAMPLE_JACOBIAN,), table_example_model,
+    ),
+    Kernel(
+        "table_example_gradient",
+        "Gradient of the example model's rolling-moment coefficient (reverse mode).",
+        TABLE_EXAMPLE_SOURCE, (TABLE_EXAMPLE_INPUT,), (TABLE_EXAMPLE_GRADIENT,), table_example_model,
+    ),
+    *(table_lookup_kernel(name) for name in table_example.TABLE_NAMES),
 )
 
 KERNELS_BY_NAME: dict[str, Kernel] = {kernel.name: kernel for kernel in KERNELS}

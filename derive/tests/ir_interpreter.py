@@ -9,7 +9,7 @@ from __future__ import annotations
 import math
 from typing import Any, Callable, Sequence
 
-from flightgen_derive.ir_export import constant_value
+from flightgen_derive.ir_export import bits_to_float, constant_value
 
 
 def _divide(a: float, b: float) -> float:
@@ -50,8 +50,74 @@ BINARY: dict[str, Callable[[float, float], float]] = {
 }
 
 
+def _cell(points: Sequence[float], x: float) -> int:
+    """The cell of x: the last k ≤ n − 2 with points[k] ≤ x, else 0."""
+    k = 0
+    for j in range(1, len(points) - 1):
+        if points[j] <= x:
+            k = j
+    return k
+
+
+def _corners(dims: int) -> list[tuple[int, ...]]:
+    """Corners of a cell, first axis fastest (CasADi's casadi_flip order)."""
+    return [tuple((c >> i) & 1 for i in range(dims)) for c in range(2 ** dims)]
+
+
+def table_lookup(table: dict[str, Any], arguments: Sequence[float]) -> tuple[float, list[float]]:
+    """Value and slopes of an IR table (ARCHITECTURE.md "Tables"), computed as
+    CasADi's casadi_interpn and casadi_interpn_grad do."""
+    grids = [[bits_to_float(b) for b in axis["breakpoints"]] for axis in table["axes"]]
+    values = [bits_to_float(b) for b in table["values"]]
+    dims = len(grids)
+    points = list(arguments)
+    outside = [False] * dims
+    if table["edge"] == "clamp":
+        for i, (g, x) in enumerate(zip(grids, arguments)):
+            outside[i] = x < g[0] or x > g[-1]
+            points[i] = x if math.isnan(x) else min(max(x, g[0]), g[-1])
+    cells = [_cell(g, x) for g, x in zip(grids, points)]
+    alpha = [_divide(x - g[k], g[k + 1] - g[k]) for g, x, k in zip(grids, points, cells)]
+
+    def corner_value(corner: tuple[int, ...]) -> float:
+        index, stride = 0, 1
+        for i in range(dims):
+            index += (cells[i] + corner[i]) * stride
+            stride *= len(grids[i])
+        return values[index]
+
+    value = 0.0
+    grad = [0.0] * dims
+    for corner in _corners(dims):
+        weight = 1.0
+        prefix = []
+        for i in range(dims):
+            prefix.append(weight)
+            weight *= alpha[i] if corner[i] else 1 - alpha[i]
+        v = corner_value(corner)
+        value += weight * v
+        for i in reversed(range(dims)):
+            if corner[i]:
+                grad[i] += v * prefix[i]
+                v *= alpha[i]
+            else:
+                grad[i] -= v * prefix[i]
+                v *= 1 - alpha[i]
+    slopes = []
+    for i in range(dims):
+        g, k = grids[i], cells[i]
+        slope = _divide(grad[i], g[k + 1] - g[k])
+        if math.isnan(arguments[i]):
+            slope = math.nan
+        elif outside[i]:
+            slope = 0.0
+        slopes.append(slope)
+    return value, slopes
+
+
 def run(ir: dict[str, Any], inputs: Sequence[Sequence[float]]) -> list[list[float]]:
     """Execute the instruction list; inputs and results are CCS nonzeros."""
+    tables = {table["name"]: table for table in ir["tables"]}
     slots: list[float | None] = [None] * ir["n_slots"]
     results: list[list[float | None]] = [[None] * len(output["row"]) for output in ir["outputs"]]
 
@@ -72,6 +138,9 @@ def run(ir: dict[str, Any], inputs: Sequence[Sequence[float]]) -> list[list[floa
             target[instruction["nz"]] = read(instruction["in"][0])
         elif op == "const":
             slots[instruction["out"]] = constant_value(instruction)
+        elif op in ("table", "table_slope"):
+            value, slopes = table_lookup(tables[instruction["table"]], [read(slot) for slot in instruction["in"]])
+            slots[instruction["out"]] = value if op == "table" else slopes[instruction["axis"]]
         elif op in UNARY:
             slots[instruction["out"]] = UNARY[op](read(instruction["in"][0]))
         elif op in BINARY:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import random
 
+from flightgen_derive import table_samples, tables
 from flightgen_derive.kernels import Kernel
 
 from . import support
@@ -11,6 +12,10 @@ from . import support
 
 def random_inputs(kernel: Kernel, rng: random.Random) -> list[list[float]]:
     arguments: list[list[float]] = []
+    if kernel.name.startswith("table_example"):
+        return [table_samples.example_points(1, rng)[0]]
+    if kernel.name.startswith("table_"):
+        return [table_samples.table_points(tables.load(kernel.name[len("table_"):]), 1, rng)[0]]
     for info in kernel.inputs:
         labels = info.row_labels
         aircraft = kernel.name.startswith("aircraft")

@@ -125,7 +125,7 @@ class FormatTest(unittest.TestCase):
         self.assertTrue(first.endswith("}\n") and not first.endswith("\n\n"))
         ir = json.loads(first)
         self.assertEqual(list(ir), ["format", "format_version", "name", "doc", "casadi_version", "source",
-                                    "inputs", "outputs", "n_slots", "instructions"])
+                                    "inputs", "outputs", "n_slots", "tables", "instructions"])
         self.assertEqual(ir["casadi_version"], ca.__version__)
         lines = first.splitlines()
         instruction_lines = [line for line in lines if line.startswith('    {"op": ')]
