@@ -10,8 +10,11 @@
 //! keeps the order (and so the emitted code) deterministic, and makes
 //! "operands come first" hold by construction.
 
+use std::sync::Arc;
+
 use crate::ir::Constant;
 use crate::op::{BinaryOp, UnaryOp};
+use crate::table::{Table, TablePart, MAX_DIMENSIONS};
 
 /// A value: the index of the node that defines it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -42,17 +45,57 @@ pub(crate) enum Node {
     SinCos(ValueId),
     /// The sine or cosine of a [`Node::SinCos`].
     SinCosPart(ValueId, Part),
+    /// A lookup of table `table` (an index into [`Graph::tables`]) at
+    /// `args`: value and slopes, computed together. Not a number itself:
+    /// read only through the [`Node::TablePart`]s that follow it.
+    Lookup(usize, Args),
+    /// The value or a slope of a [`Node::Lookup`].
+    TablePart(ValueId, TablePart),
+}
+
+/// The arguments of a [`Node::Lookup`], one per axis of its table.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub(crate) struct Args {
+    len: u8,
+    values: [ValueId; MAX_DIMENSIONS],
+}
+
+impl Args {
+    /// The arguments `values` (1 to [`MAX_DIMENSIONS`] of them).
+    pub(crate) fn new(values: &[ValueId]) -> Self {
+        debug_assert!((1..=MAX_DIMENSIONS).contains(&values.len()));
+        let mut padded = [ValueId(0); MAX_DIMENSIONS];
+        padded[..values.len()].copy_from_slice(values);
+        Args {
+            len: values.len() as u8,
+            values: padded,
+        }
+    }
+
+    /// The arguments, in axis order.
+    pub(crate) fn as_slice(&self) -> &[ValueId] {
+        &self.values[..usize::from(self.len)]
+    }
 }
 
 impl Node {
     /// The values this node reads, in order.
     pub(crate) fn operands(&self) -> impl Iterator<Item = ValueId> {
-        let (first, second) = match *self {
-            Node::Input { .. } | Node::Const(_) => (None, None),
-            Node::Unary(_, a) | Node::SinCos(a) | Node::SinCosPart(a, _) => (Some(a), None),
-            Node::Binary(_, a, b) => (Some(a), Some(b)),
-        };
-        first.into_iter().chain(second)
+        let mut operands = [None; MAX_DIMENSIONS];
+        match *self {
+            Node::Input { .. } | Node::Const(_) => {}
+            Node::Unary(_, a)
+            | Node::SinCos(a)
+            | Node::SinCosPart(a, _)
+            | Node::TablePart(a, _) => operands[0] = Some(a),
+            Node::Binary(_, a, b) => operands[..2].copy_from_slice(&[Some(a), Some(b)]),
+            Node::Lookup(_, args) => {
+                for (slot, &arg) in operands.iter_mut().zip(args.as_slice()) {
+                    *slot = Some(arg);
+                }
+            }
+        }
+        operands.into_iter().flatten()
     }
 
     /// The same node reading `map(operand)` instead of each operand.
@@ -66,6 +109,11 @@ impl Node {
             }
             Node::SinCos(a) => Node::SinCos(map(a)),
             Node::SinCosPart(a, part) => Node::SinCosPart(map(a), part),
+            Node::Lookup(table, args) => {
+                let mapped: Vec<ValueId> = args.as_slice().iter().map(|&a| map(a)).collect();
+                Node::Lookup(table, Args::new(&mapped))
+            }
+            Node::TablePart(a, part) => Node::TablePart(map(a), part),
         }
     }
 }
@@ -76,9 +124,19 @@ pub(crate) struct Graph {
     nodes: Vec<Node>,
     /// `outputs[res][nz]`: the value stored in nonzero `nz` of output `res`.
     pub outputs: Vec<Vec<ValueId>>,
+    /// The tables [`Node::Lookup`]s read, as the IR declares them.
+    pub tables: Arc<[Table]>,
 }
 
 impl Graph {
+    /// An empty graph whose lookups read `tables`.
+    pub(crate) fn with_tables(tables: Vec<Table>) -> Self {
+        Graph {
+            tables: tables.into(),
+            ..Graph::default()
+        }
+    }
+
     /// Appends a node whose operands are already in the graph.
     pub(crate) fn push(&mut self, node: Node) -> ValueId {
         debug_assert!(node.operands().all(|operand| operand.0 < self.nodes.len()));
@@ -128,6 +186,7 @@ impl Graph {
         let mut new = Graph {
             nodes: Vec::with_capacity(self.nodes.len()),
             outputs: Vec::new(),
+            tables: Arc::clone(&self.tables),
         };
         let mut translated: Vec<ValueId> = Vec::with_capacity(self.nodes.len());
         for (old, node) in self.nodes() {
@@ -148,6 +207,7 @@ impl Graph {
         let mut new = Graph {
             nodes: Vec::new(),
             outputs: Vec::new(),
+            tables: Arc::clone(&self.tables),
         };
         let mut translated = vec![ValueId(usize::MAX); self.nodes.len()];
         for (old, node) in self.nodes() {
@@ -168,7 +228,7 @@ impl Graph {
 pub(crate) mod evaluate {
     //! A reference interpreter, so tests can check that passes keep meaning.
 
-    use super::{Graph, Node, Part};
+    use super::{Graph, Node, Part, TablePart};
 
     /// Runs the graph on `inputs[arg][nz]`, giving `outputs[res][nz]`.
     pub(crate) fn evaluate(graph: &Graph, inputs: &[Vec<f64>]) -> Vec<Vec<f64>> {
@@ -184,6 +244,19 @@ pub(crate) mod evaluate {
                 Node::SinCos(a) => values[a.0],
                 Node::SinCosPart(pair, Part::Sin) => values[pair.0].sin(),
                 Node::SinCosPart(pair, Part::Cos) => values[pair.0].cos(),
+                // Like a pair: the lookup's slot is never read as a number.
+                Node::Lookup(..) => f64::NAN,
+                Node::TablePart(lookup, part) => {
+                    let Node::Lookup(table, args) = *graph.node(lookup) else {
+                        unreachable!("a table part reads a lookup")
+                    };
+                    let arguments: Vec<f64> = args.as_slice().iter().map(|a| values[a.0]).collect();
+                    let (value, slopes) = graph.tables[table].evaluate(&arguments);
+                    match part {
+                        TablePart::Value => value,
+                        TablePart::Slope(axis) => slopes[usize::from(axis)],
+                    }
+                }
             };
             values.push(value);
         }

@@ -1,7 +1,7 @@
 //! # flightgen-codegen
 //!
 //! Turns flightgen's JSON IR of CasADi SX functions (`ir/*.json`, format
-//! version 1, specified in `ARCHITECTURE.md`) into flat, allocation-free Rust
+//! version 2, specified in `ARCHITECTURE.md`) into flat, allocation-free Rust
 //! kernels (`core/src/generated/*.rs`).
 //!
 //! ## Pipeline
@@ -70,6 +70,7 @@ mod passes;
 mod ssa;
 mod stats;
 pub mod sync;
+mod table;
 
 use std::path::Path;
 

@@ -13,12 +13,12 @@
 use std::collections::BTreeMap;
 
 use crate::error::{CodegenError, Location};
-use crate::graph::{Graph, Node, ValueId};
+use crate::graph::{Args, Graph, Node, ValueId};
 use crate::ir::{Instruction, Ir, Slot};
 
 /// Builds the graph of `ir`; `file` is the name used in errors.
 pub(crate) fn build(ir: &Ir, file: &str) -> Result<Graph, CodegenError> {
-    let mut graph = Graph::default();
+    let mut graph = Graph::with_tables(ir.tables.clone());
     let mut slots: BTreeMap<Slot, ValueId> = BTreeMap::new();
     // For each output nonzero: its value and the instruction that stored it.
     let mut stored: Vec<Vec<Option<(ValueId, usize)>>> = ir
@@ -123,6 +123,22 @@ pub(crate) fn build(ir: &Ir, file: &str) -> Result<Graph, CodegenError> {
                 let (lhs, rhs) = (read(lhs)?, read(rhs)?);
                 (check_write(out)?, graph.push(Node::Binary(op, lhs, rhs)))
             }
+            Instruction::Table {
+                table,
+                part,
+                ref args,
+                out,
+            } => {
+                let args = args
+                    .iter()
+                    .map(|&slot| read(slot))
+                    .collect::<Result<Vec<_>, _>>()?;
+                let out = check_write(out)?;
+                // One lookup per instruction here; value numbering merges
+                // the lookups of one table at the same arguments.
+                let lookup = graph.push(Node::Lookup(table, Args::new(&args)));
+                (out, graph.push(Node::TablePart(lookup, part)))
+            }
         };
         slots.insert(out, value);
     }
@@ -163,7 +179,7 @@ mod tests {
 
     fn ir(instructions: &str, n_slots: u64) -> Ir {
         let json = format!(
-            r#"{{"format": "flightgen-ir", "format_version": 1, "name": "k", "doc": "",
+            r#"{{"format": "flightgen-ir", "format_version": 2, "name": "k", "doc": "", "tables": [],
             "inputs": [{{"name": "x", "nrow": 2, "ncol": 1, "colind": [0, 2], "row": [0, 1]}}],
             "outputs": [{{"name": "y", "nrow": 2, "ncol": 1, "colind": [0, 2], "row": [0, 1]}}],
             "n_slots": {n_slots}, "instructions": [{instructions}]}}"#

@@ -28,7 +28,11 @@ impl KernelStats {
                 Node::Unary(op, _) => op.name(),
                 Node::Binary(op, ..) => op.name(),
                 Node::SinCos(_) => "sin_cos",
-                Node::Input { .. } | Node::Const(_) | Node::SinCosPart(..) => continue,
+                Node::Lookup(..) => "table",
+                Node::Input { .. }
+                | Node::Const(_)
+                | Node::SinCosPart(..)
+                | Node::TablePart(..) => continue,
             };
             *op_counts.entry(name).or_default() += 1;
         }

@@ -17,7 +17,7 @@ fn ir(n: usize, outputs: usize, instructions: &[&str]) -> String {
     let out_rows: Vec<String> = (0..outputs).map(|i| i.to_string()).collect();
     format!(
         r#"{{
-  "format": "flightgen-ir", "format_version": 1, "name": "test_kernel", "doc": "Test kernel.",
+  "format": "flightgen-ir", "format_version": 2, "name": "test_kernel", "doc": "Test kernel.",
   "inputs": [
     {{"name": "x", "doc": "state", "nrow": {n}, "ncol": 1, "colind": [0, {n}], "row": [{rows}], "row_labels": [{labels}]}},
     {{"name": "p", "doc": "", "nrow": 1, "ncol": 1, "colind": [0, 1], "row": [0]}}

@@ -283,8 +283,8 @@ fn missing_format() {
 #[test]
 fn unsupported_format_version() {
     assert_rejected(
-        |ir| ir["format_version"] = json!(2),
-        "format_version: unsupported version 2: this flightgen-codegen reads version 1",
+        |ir| ir["format_version"] = json!(1),
+        "format_version: unsupported version 1: this flightgen-codegen reads version 2",
     );
 }
 

@@ -9,7 +9,8 @@
 //! - an `InvalidInput` error that names the file and says something (never
 //!   an `Internal` error, never a panic).
 //!
-//! Mutations: truncation of the text at any byte, byte-level corruption,
+//! Mutations: truncation of the text at any byte, table declarations and
+//! lookups (`mutated_tables_never_panic`), byte-level corruption,
 //! swapped and unknown op names, out-of-range and negative indices, values of
 //! the wrong JSON type anywhere in the tree, huge sizes (`n_slots`, `nrow`,
 //! `ncol` up to `u64::MAX` and beyond), deleted and duplicated fields and
@@ -57,7 +58,18 @@ const SEEDS: &[(&str, &str)] = &[
         "aircraft_air_data.json",
         include_str!("../../ir/aircraft_air_data.json"),
     ),
+    (
+        "small_table.json",
+        include_str!("fixtures/tables/small_table.json"),
+    ),
+    (
+        "table_thrust.json",
+        include_str!("../../ir/table_thrust.json"),
+    ),
 ];
+
+/// The seeds with tables, for [`TableMutation`]s.
+const TABLE_SEEDS: &[usize] = &[5, 6];
 
 /// Op names a mutation may put in place of another: every supported op, and
 /// a few that are not (wrong case, empty, CasADi ops codegen does not know).
@@ -492,8 +504,180 @@ fn json_nested_far_beyond_the_recursion_limit_is_an_error() {
     }
 }
 
+/// A mutation of a table declaration or of a lookup.
+#[derive(Clone, Debug)]
+enum TableMutation {
+    /// Swap two breakpoints of an axis (unsorted, or equal when the same).
+    SwapBreakpoints {
+        axis: usize,
+        first: usize,
+        second: usize,
+    },
+    /// Keep only the first `keep` values or breakpoints.
+    Truncate { axis: Option<usize>, keep: usize },
+    /// Set one number (a value, or a breakpoint of an axis) to these bits.
+    SetNumber {
+        axis: Option<usize>,
+        index: usize,
+        bits: u64,
+    },
+    /// Repeat an axis `times` times (huge sizes: the product of the axes
+    /// then overflows or needs far more values than there are).
+    RepeatAxis { axis: usize, times: usize },
+    /// A breakpoint list of `len` copies of increasing numbers.
+    LongAxis { axis: usize, len: usize },
+    /// Set the edge rule.
+    Edge(&'static str),
+    /// Point a lookup at another table name, or change its axis.
+    Lookup {
+        instruction: usize,
+        table: &'static str,
+        axis: u64,
+    },
+}
+
+fn table_mutation() -> impl Strategy<Value = TableMutation> {
+    let bits = prop_oneof![
+        Just(f64::NAN.to_bits()),
+        Just(f64::INFINITY.to_bits()),
+        Just(f64::NEG_INFINITY.to_bits()),
+        Just(f64::MAX.to_bits()),
+        Just((-0.0f64).to_bits()),
+        Just(1u64),
+        any::<u64>(),
+    ];
+    let selector = any::<usize>();
+    prop_oneof![
+        (selector, selector, selector).prop_map(|(axis, first, second)| {
+            TableMutation::SwapBreakpoints {
+                axis,
+                first,
+                second,
+            }
+        }),
+        (proptest::option::of(selector), 0usize..8)
+            .prop_map(|(axis, keep)| TableMutation::Truncate { axis, keep }),
+        (proptest::option::of(selector), selector, bits)
+            .prop_map(|(axis, index, bits)| TableMutation::SetNumber { axis, index, bits }),
+        (selector, 2usize..80).prop_map(|(axis, times)| TableMutation::RepeatAxis { axis, times }),
+        (selector, 0usize..5_000).prop_map(|(axis, len)| TableMutation::LongAxis { axis, len }),
+        proptest::sample::select(&["linear", "clamp", "nearest", "", "Linear"][..])
+            .prop_map(TableMutation::Edge),
+        (
+            selector,
+            proptest::sample::select(&["t", "u", "thrust", "nope", "fn", ""][..]),
+            0u64..5
+        )
+            .prop_map(|(instruction, table, axis)| TableMutation::Lookup {
+                instruction,
+                table,
+                axis
+            }),
+    ]
+}
+
+/// The values of `table`, or the breakpoints of one of its `n_axes` axes.
+fn numbers(table: &mut Value, axis: Option<usize>, n_axes: usize) -> Option<&mut Vec<Value>> {
+    match axis {
+        Some(axis) => table["axes"][axis % n_axes]["breakpoints"].as_array_mut(),
+        None => table["values"].as_array_mut(),
+    }
+}
+
+/// Applies table mutations to the first table (and the lookups) of `ir`.
+fn mutate_tables(ir: &Value, mutations: &[TableMutation]) -> String {
+    let mut ir = ir.clone();
+    for mutation in mutations {
+        let table = &mut ir["tables"][0];
+        let n_axes = table["axes"].as_array().map_or(0, Vec::len).max(1);
+        match *mutation {
+            TableMutation::SwapBreakpoints {
+                axis,
+                first,
+                second,
+            } => {
+                if let Some(points) = numbers(table, Some(axis), n_axes) {
+                    let n = points.len();
+                    if n > 0 {
+                        points.swap(first % n, second % n);
+                    }
+                }
+            }
+            TableMutation::Truncate { axis, keep } => {
+                if let Some(list) = numbers(table, axis, n_axes) {
+                    list.truncate(keep);
+                }
+            }
+            TableMutation::SetNumber { axis, index, bits } => {
+                if let Some(list) = numbers(table, axis, n_axes) {
+                    if !list.is_empty() {
+                        let n = list.len();
+                        list[index % n] = json!(format!("0x{bits:016x}"));
+                    }
+                }
+            }
+            TableMutation::RepeatAxis { axis, times } => {
+                if let Some(axes) = table["axes"].as_array_mut() {
+                    let copy = axes[axis % n_axes].clone();
+                    axes.extend(std::iter::repeat(copy).take(times));
+                }
+            }
+            TableMutation::LongAxis { axis, len } => {
+                let points: Vec<Value> = (0..len)
+                    .map(|i| json!(format!("0x{:016x}", (i as f64).to_bits())))
+                    .collect();
+                table["axes"][axis % n_axes]["breakpoints"] = Value::Array(points);
+            }
+            TableMutation::Edge(edge) => table["edge"] = json!(edge),
+            TableMutation::Lookup {
+                instruction,
+                table: name,
+                axis,
+            } => {
+                let instructions = ir["instructions"].as_array_mut().unwrap();
+                let lookups: Vec<usize> = (0..instructions.len())
+                    .filter(|&k| {
+                        instructions[k]["op"]
+                            .as_str()
+                            .is_some_and(|op| op.starts_with("table"))
+                    })
+                    .collect();
+                if !lookups.is_empty() {
+                    let target = &mut instructions[lookups[instruction % lookups.len()]];
+                    target["table"] = json!(name);
+                    if target["op"] == "table_slope" {
+                        target["axis"] = json!(axis);
+                    }
+                }
+            }
+        }
+    }
+    serde_json::to_string_pretty(&ir).unwrap()
+}
+
 proptest! {
     #![proptest_config(config())]
+
+    /// Table IR mutated (unsorted or repeated breakpoints, truncated values
+    /// or axes, NaN, infinities and arbitrary bits, huge sizes, unknown edge
+    /// rules, lookups of other tables or axes): valid Rust or an error, and
+    /// an error about a table names it or the instruction.
+    #[test]
+    fn mutated_tables_never_panic(
+        which in 0..TABLE_SEEDS.len(),
+        mutations in proptest::collection::vec(table_mutation(), 1..4),
+    ) {
+        let (name, ir) = seed(TABLE_SEEDS[which]);
+        let text = mutate_tables(&ir, &mutations);
+        check_outcome(&text, name)?;
+        if let Err(error) = generate_kernel(&text, name, &Options::default()) {
+            let message = error.to_string();
+            prop_assert!(
+                message.contains("table") || message.contains("instruction"),
+                "{}", message
+            );
+        }
+    }
 
     #[test]
     fn mutated_ir_never_panics(

@@ -102,10 +102,15 @@ class Table:
         points = [ca.SX(a) for a in arguments]
         if self.edge == "clamp":
             # CasADi's linear interpolant always extrapolates; clamping the
-            # argument first gives the clamp rule, and AD of fmin/fmax gives
-            # slope 0 strictly outside (and the inner slope on the edge).
-            points = [ca.fmin(ca.fmax(p, a.breakpoints[0]), a.breakpoints[-1]) for p, a in zip(points, self.axes)]
+            # argument first gives the clamp rule, and AD of the if_else gives
+            # slope 0 strictly outside (the inner slope on the edge). Not
+            # fmin/fmax: fmax(NaN, low) is low, and NaN must stay NaN.
+            points = [_clamp(p, a.breakpoints[0], a.breakpoints[-1]) for p, a in zip(points, self.axes)]
         return function(ca.vertcat(*points))
+
+
+def _clamp(x: ca.SX, low: float, high: float) -> ca.SX:
+    return ca.if_else(x < low, low, ca.if_else(x > high, high, x))
 
 
 def interpolant(table: Table) -> ca.Function:

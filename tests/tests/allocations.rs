@@ -68,6 +68,8 @@ fn input<T: flightgen::Real, const N: usize>(k: usize, salt: usize) -> [T; N] {
             // The trim kernel's condition: speed, altitude through every layer.
             (3, 0) => 150.0 + 100.0 * t,
             (3, 1) => -500.0 + 31_000.0 * t,
+            // Table arguments: inside the grids and beyond both edges.
+            (4, _) => 600.0 * t - 200.0,
             (_, _) => 0.5 + t,
         };
         T::literal(value)
@@ -121,6 +123,46 @@ macro_rules! every_kernel {
             aircraft_air_data => (y),
         )
     };
+}
+
+/// The table kernels take only `x` and write one output `y`.
+macro_rules! table_kernels {
+    ($t:ty, $n:expr) => {{
+        let mut total = 0;
+        table_kernels!(@each $t, $n, total,
+            table_cz0, table_dlda, table_cl, table_temperature, table_thrust,
+            table_example, table_example_jacobian, table_example_gradient);
+        total
+    }};
+    (@each $t:ty, $n:expr, $total:ident, $($kernel:ident),+) => {
+        $(
+            {
+                use g::$kernel as k;
+                let xs: Vec<[$t; k::X_NNZ]> = (0..$n).map(|i| input(i, 4)).collect();
+                let mut out = [<$t>::default(); table_kernels!(@out k $kernel)];
+                let mut checksum: $t = 0.0;
+                let n = allocations_during(|| {
+                    for x in &xs {
+                        table_kernels!(@call k $kernel x out);
+                        checksum += out[0];
+                    }
+                });
+                std::hint::black_box(checksum);
+                assert_eq!(n, 0, "{} ({}) allocated {n} times", stringify!($kernel), stringify!($t));
+                $total += n;
+            }
+        )+
+    };
+    (@out $k:ident table_example_jacobian) => { $k::DY_DX_NNZ };
+    (@out $k:ident table_example_gradient) => { $k::DCROLL_DX_NNZ };
+    (@out $k:ident $other:ident) => { $k::Y_NNZ };
+    (@call $k:ident $kernel:ident $x:ident $out:ident) => { $k::$kernel($x, &mut $out) };
+}
+
+#[test]
+fn table_kernels_are_allocation_free() {
+    assert_eq!(table_kernels!(f64, 2_000), 0);
+    assert_eq!(table_kernels!(f32, 2_000), 0);
 }
 
 #[test]
@@ -184,6 +226,14 @@ const COVERED: &[&str] = &[
     "rigid_body_full_tensor_xdot",
     "rigid_body_fused",
     "rigid_body_xdot",
+    "table_cl",
+    "table_cz0",
+    "table_dlda",
+    "table_example",
+    "table_example_gradient",
+    "table_example_jacobian",
+    "table_temperature",
+    "table_thrust",
 ];
 
 #[test]

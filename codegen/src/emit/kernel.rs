@@ -79,7 +79,17 @@ pub(crate) fn kernel_source(
                 let a = local(a);
                 quote!(let (#sin, #cos) = #a.sin_cos();)
             }
-            Node::Const(_) | Node::SinCosPart(..) => return None,
+            Node::Lookup(table, args) => {
+                let (value_name, slope_names) = super::table::part_names(graph, value, |part| {
+                    names
+                        .get(part)
+                        .map_or_else(|| Ident::new("_", Span::call_site()), ident)
+                });
+                let function = super::table::function_path(&graph.tables[table]);
+                let args = args.as_slice().iter().map(|&a| local(a));
+                quote!(let (#value_name, [#(#slope_names),*]) = #function(#(#args),*);)
+            }
+            Node::Const(_) | Node::SinCosPart(..) | Node::TablePart(..) => return None,
         };
         Some(statement)
     });
@@ -141,6 +151,9 @@ pub(crate) fn kernel_source(
         #![allow(#allowed)]
     }];
     sections.extend(constants);
+    if !graph.tables.is_empty() {
+        sections.push(super::table::tables_module(graph, &runtime));
+    }
     sections.push(quote! {
         #function_doc
         #[inline]

@@ -12,6 +12,7 @@ mod literal;
 mod module_index;
 mod names;
 mod schedule;
+mod table;
 
 pub(crate) use kernel::kernel_source;
 pub(crate) use module_index::module_index_source;

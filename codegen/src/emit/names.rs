@@ -59,7 +59,7 @@ impl LocalNames {
         for &value in order {
             if matches!(
                 graph.node(value),
-                Node::Unary(..) | Node::Binary(..) | Node::SinCosPart(..)
+                Node::Unary(..) | Node::Binary(..) | Node::SinCosPart(..) | Node::TablePart(..)
             ) {
                 names[value.0] = Some(claim(&mut taken, format!("w{next}")));
                 next += 1;
@@ -142,7 +142,7 @@ mod tests {
 
     fn names_for(inputs: &str) -> Vec<String> {
         let json = format!(
-            r#"{{"format": "flightgen-ir", "format_version": 1, "name": "k", "doc": "",
+            r#"{{"format": "flightgen-ir", "format_version": 2, "name": "k", "doc": "",
             "inputs": [{inputs}], "outputs": [], "n_slots": 0, "instructions": []}}"#
         );
         let ir = crate::ir::decode(&json, "k.json").unwrap();

@@ -171,10 +171,10 @@ fn assign(graph: &Graph, owns: &[bool]) -> Vec<Block> {
             }
         }
     }
-    // The parts of a sin_cos are emitted by its statement.
+    // The parts of a sin_cos or a lookup are emitted by its statement.
     let mut block: Vec<Block> = block.into_iter().map(|b| b.unwrap_or(Block::Top)).collect();
     for (value, node) in graph.nodes() {
-        if let Node::SinCosPart(pair, _) = *node {
+        if let Node::SinCosPart(pair, _) | Node::TablePart(pair, _) = *node {
             block[value.0] = block[pair.0];
         }
     }
@@ -223,8 +223,8 @@ fn is_expensive(node: &Node) -> bool {
                 | BinaryOp::Fmod
                 | BinaryOp::Hypot
         ),
-        Node::SinCos(_) => true,
-        Node::Input { .. } | Node::Const(_) | Node::SinCosPart(..) => false,
+        Node::SinCos(_) | Node::Lookup(..) => true,
+        Node::Input { .. } | Node::Const(_) | Node::SinCosPart(..) | Node::TablePart(..) => false,
     }
 }
 

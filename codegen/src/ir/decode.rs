@@ -16,6 +16,7 @@ use super::{Argument, Constant, Instruction, Ir, Sparsity, FORMAT, FORMAT_VERSIO
 use crate::error::{CodegenError, Location};
 use crate::ir::is_rust_identifier;
 use crate::op::{IrOp, OpNameError};
+use crate::table::{Table, TablePart};
 
 /// Parses and checks the IR text of `file` (the name used in errors).
 pub(crate) fn decode(json: &str, file: &str) -> Result<Ir, CodegenError> {
@@ -58,11 +59,16 @@ pub(crate) fn decode(json: &str, file: &str) -> Result<Ir, CodegenError> {
     check_argument_names(file, &inputs, &outputs)?;
 
     let n_slots: u64 = top.required("n_slots")?;
+    // Absent means no tables (derive always writes the field).
+    let tables = match top.map.get("tables") {
+        None => Vec::new(),
+        Some(_) => crate::table::decode_tables(file, top.array("tables")?)?,
+    };
     let instructions = top
         .array("instructions")?
         .iter()
         .enumerate()
-        .map(|(index, instruction)| decode_instruction(file, index, instruction))
+        .map(|(index, instruction)| decode_instruction(file, index, instruction, &tables))
         .collect::<Result<_, _>>()?;
 
     Ok(Ir {
@@ -73,6 +79,7 @@ pub(crate) fn decode(json: &str, file: &str) -> Result<Ir, CodegenError> {
         inputs,
         outputs,
         n_slots,
+        tables,
         instructions,
     })
 }
@@ -209,6 +216,7 @@ fn decode_instruction(
     file: &str,
     index: usize,
     instruction: &Value,
+    tables: &[Table],
 ) -> Result<Instruction, CodegenError> {
     let Value::Object(fields) = instruction else {
         return Err(CodegenError::invalid(
@@ -219,6 +227,17 @@ fn decode_instruction(
     };
     let unnamed = Fields::new(file, fields, Place::Instruction { index, op: None });
     let op_name: String = unnamed.required("op")?;
+    if op_name == "table" || op_name == "table_slope" {
+        let fields = Fields::new(
+            file,
+            fields,
+            Place::Instruction {
+                index,
+                op: Some(op_name),
+            },
+        );
+        return decode_table_instruction(&fields, tables);
+    }
     let op = IrOp::from_name(&op_name).map_err(|error| match error {
         OpNameError::Unknown => unnamed.error(format!("unknown op {op_name:?}")),
         OpNameError::Unsupported => CodegenError::invalid(
@@ -299,6 +318,48 @@ fn decode_instruction(
         },
     };
     Ok(instruction)
+}
+
+/// A `table` or `table_slope` instruction: the table must be declared in
+/// `tables`, `in` must list one slot per axis, `axis` must be one of them.
+fn decode_table_instruction(
+    fields: &Fields<'_>,
+    tables: &[Table],
+) -> Result<Instruction, CodegenError> {
+    let name: String = fields.required("table")?;
+    let Some(table) = tables.iter().position(|table| table.name == name) else {
+        return Err(fields.error(format!(
+            "looks up table {name:?}, which \"tables\" does not declare"
+        )));
+    };
+    let dims = tables[table].axes.len();
+    let args: Vec<u64> = fields.required("in")?;
+    if args.len() != dims {
+        return Err(fields.error(format!(
+            "table {name:?} has {dims} axes, but \"in\" lists {} slots",
+            args.len()
+        )));
+    }
+    let is_slope = matches!(fields.map.get("op"), Some(Value::String(op)) if op == "table_slope");
+    let part = if is_slope {
+        let axis: u64 = fields.required("axis")?;
+        match u8::try_from(axis) {
+            Ok(axis) if usize::from(axis) < dims => TablePart::Slope(axis),
+            _ => {
+                return Err(fields.error(format!(
+                    "axis {axis} is out of range: table {name:?} has {dims} axes"
+                )))
+            }
+        }
+    } else {
+        TablePart::Value
+    };
+    Ok(Instruction::Table {
+        table,
+        part,
+        args,
+        out: fields.required("out")?,
+    })
 }
 
 /// Where a JSON object sits, for error messages.
@@ -402,10 +463,10 @@ fn describe(value: &Value) -> &'static str {
 mod tests {
     use super::*;
 
-    const MINIMAL: &str = r#"{"format": "flightgen-ir", "format_version": 1, "name": "k", "doc": "d",
+    const MINIMAL: &str = r#"{"format": "flightgen-ir", "format_version": 2, "name": "k", "doc": "d",
         "inputs": [{"name": "x", "nrow": 1, "ncol": 1, "colind": [0, 1], "row": [0]}],
         "outputs": [{"name": "y", "nrow": 1, "ncol": 1, "colind": [0, 1], "row": [0]}],
-        "n_slots": 2, "future_field": {"ignored": true},
+        "n_slots": 2, "tables": [], "future_field": {"ignored": true},
         "instructions": [
             {"op": "input", "arg": 0, "nz": 0, "out": 0},
             {"op": "const", "bits": "0x3ff0000000000000", "value": "1.0", "out": 1},
@@ -465,7 +526,7 @@ mod tests {
     fn first_error_in_document_order() {
         // Both the version and an instruction are wrong: the version is reported.
         let broken = MINIMAL
-            .replace(r#""format_version": 1"#, r#""format_version": 7"#)
+            .replace(r#""format_version": 2"#, r#""format_version": 7"#)
             .replace("atan2", "nope");
         let error = decode(&broken, "k.json").unwrap_err();
         assert_eq!(

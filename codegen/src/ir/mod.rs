@@ -1,4 +1,4 @@
-//! The IR (format version 1, ARCHITECTURE.md) as typed Rust values.
+//! The IR (format version 2, ARCHITECTURE.md) as typed Rust values.
 //!
 //! [`decode`] turns JSON text into an [`Ir`], checking everything that can be
 //! checked one field at a time: JSON syntax and types, the format and
@@ -18,12 +18,13 @@ pub(crate) use identifier::is_rust_identifier;
 pub(crate) use sparsity::Sparsity;
 
 use crate::op::{BinaryOp, UnaryOp};
+use crate::table::{Table, TablePart};
 
 /// The `format` field every IR file carries.
 pub(crate) const FORMAT: &str = "flightgen-ir";
 
 /// The only `format_version` this codegen reads.
-pub(crate) const FORMAT_VERSION: u64 = 1;
+pub(crate) const FORMAT_VERSION: u64 = 2;
 
 /// One IR file.
 #[derive(Clone, Debug)]
@@ -42,6 +43,8 @@ pub(crate) struct Ir {
     pub outputs: Vec<Argument>,
     /// Number of work slots; every slot index is below it.
     pub n_slots: u64,
+    /// The tables the program looks up, each once.
+    pub tables: Vec<Table>,
     /// The straight-line program.
     pub instructions: Vec<Instruction>,
 }
@@ -90,6 +93,14 @@ pub(crate) enum Instruction {
         rhs: Slot,
         out: Slot,
     },
+    /// `out = part of tables[table] at args` (`table` or `table_slope`);
+    /// `args` has one slot per axis of the table.
+    Table {
+        table: usize,
+        part: TablePart,
+        args: Vec<Slot>,
+        out: Slot,
+    },
 }
 
 impl Instruction {
@@ -102,6 +113,11 @@ impl Instruction {
             Instruction::Assign { .. } => "assign",
             Instruction::Unary { op, .. } => op.name(),
             Instruction::Binary { op, .. } => op.name(),
+            Instruction::Table {
+                part: TablePart::Value,
+                ..
+            } => "table",
+            Instruction::Table { .. } => "table_slope",
         }
     }
 }

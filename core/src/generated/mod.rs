@@ -19,6 +19,14 @@
 //! | [`rigid_body_full_tensor_xdot`](mod@rigid_body_full_tensor_xdot) | 129 | State derivative of the rigid-body equations of motion with a full inertia tensor (section 4.1). |
 //! | [`rigid_body_fused`](mod@rigid_body_fused) | 213 | Rigid-body state derivative and both Jacobians in one pass (section 4.1). |
 //! | [`rigid_body_xdot`](mod@rigid_body_xdot) | 102 | State derivative of the rigid-body equations of motion (section 4.1). |
+//! | [`table_cl`](mod@table_cl) | 7 | The table 'cl' (F-16 rolling-moment coefficient, odd in beta) and its slopes. |
+//! | [`table_cz0`](mod@table_cz0) | 2 | The table 'cz0' (F-16 Z-force coefficient at zero sideslip and elevator) and its slopes. |
+//! | [`table_dlda`](mod@table_dlda) | 7 | The table 'dlda' (F-16 rolling-moment coefficient due to aileron, per ail/20) and its slopes. |
+//! | [`table_example`](mod@table_example) | 37 | Table lookups of the example model: a 1-D, 2-D and 3-D table, uniform and not, both edge rules. |
+//! | [`table_example_gradient`](mod@table_example_gradient) | 15 | Gradient of the example model's rolling-moment coefficient (reverse mode). |
+//! | [`table_example_jacobian`](mod@table_example_jacobian) | 79 | Jacobian of the example model's table lookups (forward mode). |
+//! | [`table_temperature`](mod@table_temperature) | 2 | The table 'temperature' (Standard-atmosphere temperature) and its slopes. |
+//! | [`table_thrust`](mod@table_thrust) | 34 | The table 'thrust' (F-16 engine thrust) and its slopes. |
 
 pub mod aircraft_air_data;
 pub mod aircraft_dxdot_du;
@@ -32,6 +40,14 @@ pub mod rigid_body_full_tensor_fused;
 pub mod rigid_body_full_tensor_xdot;
 pub mod rigid_body_fused;
 pub mod rigid_body_xdot;
+pub mod table_cl;
+pub mod table_cz0;
+pub mod table_dlda;
+pub mod table_example;
+pub mod table_example_gradient;
+pub mod table_example_jacobian;
+pub mod table_temperature;
+pub mod table_thrust;
 
 pub use aircraft_air_data::aircraft_air_data;
 pub use aircraft_dxdot_du::aircraft_dxdot_du;
@@ -45,3 +61,11 @@ pub use rigid_body_full_tensor_fused::rigid_body_full_tensor_fused;
 pub use rigid_body_full_tensor_xdot::rigid_body_full_tensor_xdot;
 pub use rigid_body_fused::rigid_body_fused;
 pub use rigid_body_xdot::rigid_body_xdot;
+pub use table_cl::table_cl;
+pub use table_cz0::table_cz0;
+pub use table_dlda::table_dlda;
+pub use table_example::table_example;
+pub use table_example_gradient::table_example_gradient;
+pub use table_example_jacobian::table_example_jacobian;
+pub use table_temperature::table_temperature;
+pub use table_thrust::table_thrust;

@@ -1,0 +1,360 @@
+//! Tables in the kernel module: each table once, as `const` arrays with one
+//! `#[inline(always)]` lookup function that gives the value and every slope
+//! from one cell fetch. The kernel calls it once per distinct (table,
+//! arguments) pair (value numbering merges the rest); the parts nobody reads
+//! are bound to `_`, and the compiler drops their arithmetic after inlining.
+//!
+//! The cell along a uniform axis is `floor((x − x₀)/h)` clamped to the grid,
+//! then checked against the cell's two breakpoints (one comparison each, no
+//! branch), so a point exactly on a breakpoint is in the cell to its right as
+//! in CasADi. A non-uniform axis uses a branch-free binary search unrolled to
+//! ⌈log₂(cells)⌉ selects. Neither allocates or indexes out of bounds: every
+//! index is clamped to the grid, and NaN lands in cell 0 (the value and
+//! slopes are NaN anyway).
+
+use proc_macro2::{Ident, Literal, Span, TokenStream};
+use quote::{format_ident, quote};
+
+use crate::graph::{Graph, Node, ValueId};
+use crate::table::{Axis, Edge, Table, TablePart};
+
+/// The path the kernel calls for `table`'s lookup.
+pub(super) fn function_path(table: &Table) -> TokenStream {
+    let name = Ident::new(&table.name, Span::call_site());
+    quote!(tables::#name::lookup)
+}
+
+/// The names the parts of `lookup` bind: the value, then each slope, or `_`
+/// for a part no one reads.
+pub(super) fn part_names(
+    graph: &Graph,
+    lookup: ValueId,
+    name: impl Fn(ValueId) -> Ident,
+) -> (Ident, Vec<Ident>) {
+    let Node::Lookup(table, _) = *graph.node(lookup) else {
+        unreachable!("part_names is called for lookups")
+    };
+    let dims = graph.tables[table].axes.len();
+    let find = |wanted: TablePart| {
+        graph
+            .nodes()
+            .find(|(_, node)| **node == Node::TablePart(lookup, wanted))
+            .map_or_else(
+                || Ident::new("_", Span::call_site()),
+                |(value, _)| name(value),
+            )
+    };
+    let slopes = (0..dims)
+        .map(|axis| find(TablePart::Slope(axis as u8)))
+        .collect();
+    (find(TablePart::Value), slopes)
+}
+
+/// `mod tables { … }` with every table some lookup of `graph` reads.
+pub(super) fn tables_module(graph: &Graph, runtime: &syn::Path) -> TokenStream {
+    let mut used = vec![false; graph.tables.len()];
+    for (_, node) in graph.nodes() {
+        if let Node::Lookup(table, _) = *node {
+            used[table] = true;
+        }
+    }
+    let modules = graph
+        .tables
+        .iter()
+        .zip(used)
+        .filter(|(_, used)| *used)
+        .map(|(table, _)| table_module(table, runtime));
+    quote! {
+        /// The tables this kernel looks up, each once (ARCHITECTURE.md, "Tables").
+        mod tables {
+            #(#modules)*
+        }
+    }
+}
+
+/// An `f64` literal of a finite number (tables hold only finite numbers).
+fn number(value: f64) -> TokenStream {
+    let literal = Literal::f64_suffixed(value.abs());
+    if value.is_sign_negative() {
+        quote!(-#literal)
+    } else {
+        quote!(#literal)
+    }
+}
+
+fn usize_literal(n: usize) -> Literal {
+    Literal::usize_unsuffixed(n)
+}
+
+fn table_module(table: &Table, runtime: &syn::Path) -> TokenStream {
+    let name = Ident::new(&table.name, Span::call_site());
+    let dims = table.axes.len();
+    let shape: Vec<usize> = table.axes.iter().map(|a| a.breakpoints.len()).collect();
+
+    let mut doc = vec![format!(
+        " `{}`: {} [{}]. Source: {}.",
+        table.name, table.doc, table.unit, table.source
+    )];
+    doc.push(String::new());
+    for (i, axis) in table.axes.iter().enumerate() {
+        doc.push(format!(
+            " Axis {i}: `{}` [{}], {} breakpoints, {}.",
+            axis.name,
+            axis.unit,
+            axis.breakpoints.len(),
+            if axis.uniform().is_some() {
+                "uniform (O(1) index)"
+            } else {
+                "non-uniform (branch-free binary search)"
+            }
+        ));
+    }
+    doc.push(format!(
+        " Edge rule: {} (ARCHITECTURE.md, \"Tables\").",
+        table.edge.name()
+    ));
+    let doc = doc.iter().map(|line| quote!(#[doc = #line]));
+
+    let mut items = Vec::new();
+    for (i, axis) in table.axes.iter().enumerate() {
+        let grid = format_ident!("GRID_{}", i);
+        let n = usize_literal(axis.breakpoints.len());
+        let points = axis.points().map(number);
+        items.push(quote!(const #grid: [f64; #n] = [#(#points),*];));
+    }
+    let total = usize_literal(table.values.len());
+    let values = table.values.iter().map(|v| number(v.value()));
+    items.push(quote!(const VALUES: [f64; #total] = [#(#values),*];));
+
+    let mut body = Vec::new();
+    for (i, axis) in table.axes.iter().enumerate() {
+        body.extend(axis_cell(i, axis, table.edge));
+    }
+    // The cell's first corner, then the other corners by their offsets.
+    let mut stride = 1;
+    let mut base_terms = Vec::new();
+    let mut strides = Vec::new();
+    for (i, &n) in shape.iter().enumerate() {
+        let k = format_ident!("k{}", i);
+        let s = usize_literal(stride);
+        base_terms.push(quote!(#k * #s));
+        strides.push(stride);
+        stride *= n;
+    }
+    body.push(quote!(let base = #(#base_terms)+*;));
+    for corner in 0..(1usize << dims) {
+        let offset: usize = (0..dims)
+            .filter(|&i| corner >> i & 1 == 1)
+            .map(|i| strides[i])
+            .sum();
+        let c = format_ident!("c{}", corner);
+        let offset = usize_literal(offset);
+        body.push(quote!(let #c = T::literal(VALUES[base + #offset]);));
+    }
+    let (value, slopes) = interpolate(dims, &mut body);
+    for (i, slope) in slopes.iter().enumerate() {
+        let x = format_ident!("x{}", i);
+        let s = format_ident!("slope{}", i);
+        let statement = match table.edge {
+            Edge::Linear => quote! {
+                let #s = if #x.is_nan() { #x } else { #slope };
+            },
+            Edge::Clamp => {
+                let outside = format_ident!("outside{}", i);
+                quote! {
+                    let #s = if #x.is_nan() { #x } else if #outside { T::zero() } else { #slope };
+                }
+            }
+        };
+        body.push(statement);
+    }
+    let parameters = (0..dims).map(|i| {
+        let x = format_ident!("x{}", i);
+        quote!(#x: T)
+    });
+    let slope_names = (0..dims).map(|i| format_ident!("slope{}", i));
+    let dims_literal = usize_literal(dims);
+    let function_doc = format!(
+        " The value and the slope along each axis at ({}), in [{}] and [{}] per unit of each axis.",
+        (0..dims)
+            .map(|i| format!("x{i}"))
+            .collect::<Vec<_>>()
+            .join(", "),
+        table.unit,
+        table.unit
+    );
+    quote! {
+        #(#doc)*
+        pub(super) mod #name {
+            #(#items)*
+            #[doc = #function_doc]
+            #[inline(always)]
+            pub(crate) fn lookup<T: #runtime::Real>(#(#parameters),*) -> (T, [T; #dims_literal]) {
+                #(#body)*
+                (#value, [#(#slope_names),*])
+            }
+        }
+    }
+}
+
+/// `k<i>` (the cell), `a<i>` (the fraction of it) and `r<i>` (its width)
+/// along axis `i`; for a clamped table also the clamped argument and
+/// `outside<i>`.
+fn axis_cell(i: usize, axis: &Axis, edge: Edge) -> Vec<TokenStream> {
+    let (x, k, a, r) = (
+        format_ident!("x{}", i),
+        format_ident!("k{}", i),
+        format_ident!("a{}", i),
+        format_ident!("r{}", i),
+    );
+    let grid = format_ident!("GRID_{}", i);
+    let n = axis.breakpoints.len();
+    let last_cell = usize_literal(n - 2);
+    let last_point = usize_literal(n - 1);
+    let mut statements = Vec::new();
+    // The point the cell is found for: the argument, or it clamped.
+    let point = format_ident!("p{}", i);
+    match edge {
+        Edge::Linear => statements.push(quote!(let #point = #x;)),
+        Edge::Clamp => {
+            let outside = format_ident!("outside{}", i);
+            statements.push(quote! {
+                let (low, high) = (T::literal(#grid[0]), T::literal(#grid[#last_point]));
+                let #outside = #x < low || #x > high;
+                // NaN stays NaN (f64::max would turn it into `low`).
+                let #point = if #x < low { low } else if #x > high { high } else { #x };
+            });
+        }
+    }
+    match axis.uniform() {
+        Some((first, inverse)) => {
+            let (first, inverse) = (number(first), number(inverse));
+            let last_cell_float = number((n - 2) as f64);
+            statements.push(quote! {
+                let #k = ((#point - T::literal(#first)) * T::literal(#inverse))
+                    .floor()
+                    .max(T::zero())
+                    .min(T::literal(#last_cell_float))
+                    .to_usize()
+                    .unwrap_or(0)
+                    .min(#last_cell);
+                // Rounding can put a point next to a breakpoint one cell off;
+                // one comparison with each end of the cell corrects it.
+                let #k = #k - usize::from((#k > 0) & (#point < T::literal(#grid[#k])));
+                let #k = (#k + usize::from((#k < #last_cell) & (#point >= T::literal(#grid[#k + 1])))).min(#last_cell);
+            });
+        }
+        None => {
+            statements.push(quote!(let #k = 0usize;));
+            let mut size = n - 1;
+            while size > 1 {
+                let half = usize_literal(size / 2);
+                statements.push(quote! {
+                    let #k = if #point >= T::literal(#grid[#k + #half]) { #k + #half } else { #k };
+                });
+                size -= size / 2;
+            }
+            statements.push(quote!(let #k = #k.min(#last_cell);));
+        }
+    }
+    // CasADi divides by the cell's width, here too: a multiplication by its
+    // inverse would move the fraction by an ulp, and slopes (differences of
+    // larger values) by up to ε·|values|/|slope| relative.
+    let lower = format_ident!("lower{}", i);
+    statements.push(quote! {
+        let #lower = T::literal(#grid[#k]);
+        let #r = T::literal(#grid[#k + 1]) - #lower;
+        let #a = (#point - #lower) / #r;
+    });
+    statements
+}
+
+/// The value and the slopes from the corners `c<corner>` (bit `i` of
+/// `corner` set: the cell's upper breakpoint along axis `i`), in CasADi's
+/// order of operations (`casadi_interpn`, `casadi_interpn_grad`): corners in
+/// turn, first axis fastest; each corner's weight a product along the axes
+/// in order; its terms of the gradient from the last axis down; the sums
+/// divided by the cell widths. Slopes are differences of values often far
+/// larger, so any other order would round them differently, by up to
+/// ε·|values|/|slope| relative; this one computes CasADi's bits.
+fn interpolate(dims: usize, body: &mut Vec<TokenStream>) -> (Ident, Vec<Ident>) {
+    let weight = |i: usize, upper: bool| {
+        if upper {
+            format_ident!("a{}", i)
+        } else {
+            format_ident!("b{}", i)
+        }
+    };
+    for i in 0..dims {
+        let (a, b) = (format_ident!("a{}", i), format_ident!("b{}", i));
+        body.push(quote!(let #b = T::one() - #a;));
+    }
+    let mut value: Option<Ident> = None;
+    let mut grad: Vec<Option<Ident>> = vec![None; dims];
+    for corner in 0..(1usize << dims) {
+        let upper = |i: usize| corner >> i & 1 == 1;
+        let c = format_ident!("c{}", corner);
+        // prefix[i]: the product of the weights along axes below i (None: 1).
+        let mut prefix: Vec<Option<Ident>> = Vec::with_capacity(dims);
+        let mut product: Option<Ident> = None;
+        for i in 0..dims {
+            prefix.push(product.clone());
+            let w = weight(i, upper(i));
+            product = Some(match product {
+                None => w,
+                Some(p) => {
+                    let next = format_ident!("w{}_{}", corner, i);
+                    body.push(quote!(let #next = #p * #w;));
+                    next
+                }
+            });
+        }
+        let term = format_ident!("t{}", corner);
+        let total = format_ident!("value{}", corner);
+        let product = product.expect("at least one axis");
+        body.push(quote!(let #term = #product * #c;));
+        body.push(match &value {
+            None => quote!(let #total = #term;),
+            Some(previous) => quote!(let #total = #previous + #term;),
+        });
+        value = Some(total);
+        // The gradient terms: v starts at the corner value and takes each
+        // axis' weight after that axis' term, from the last axis down.
+        let mut v = c.clone();
+        for i in (0..dims).rev() {
+            let term = match &prefix[i] {
+                None => v.clone(),
+                Some(p) => {
+                    let term = format_ident!("g{}_{}", corner, i);
+                    body.push(quote!(let #term = #v * #p;));
+                    term
+                }
+            };
+            let next = format_ident!("grad{}_{}", corner, i);
+            body.push(match (&grad[i], upper(i)) {
+                (None, true) => quote!(let #next = #term;),
+                (None, false) => quote!(let #next = -#term;),
+                (Some(previous), true) => quote!(let #next = #previous + #term;),
+                (Some(previous), false) => quote!(let #next = #previous - #term;),
+            });
+            grad[i] = Some(next);
+            if i > 0 {
+                let w = weight(i, upper(i));
+                let scaled = format_ident!("v{}_{}", corner, i);
+                body.push(quote!(let #scaled = #v * #w;));
+                v = scaled;
+            }
+        }
+    }
+    let slopes = grad
+        .into_iter()
+        .enumerate()
+        .map(|(i, g)| {
+            let (g, r) = (g.expect("every axis has terms"), format_ident!("r{}", i));
+            let slope = format_ident!("s{}", i);
+            body.push(quote!(let #slope = #g / #r;));
+            slope
+        })
+        .collect();
+    (value.expect("at least one corner"), slopes)
+}
