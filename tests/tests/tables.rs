@@ -1,15 +1,13 @@
-//! Table kernels against CasADi's own evaluation of the same functions.
-//!
-//! `tests/data/tables/<kernel>.txt` holds CasADi 3.8.2's results at points
-//! inside every grid, beyond every edge, exactly on every breakpoint and one
-//! ulp either side of it (written by `derive/flightgen_derive/table_samples.py`
-//! through `scripts/regen`, checked for staleness by `scripts/regen --check`),
-//! so these tests need no Python.
+//! Table kernels against CasADi's own evaluation of the same functions
+//! (`flightgen_tests::table_samples`: points inside every grid, beyond every
+//! edge, exactly on every breakpoint and one ulp either side of it), finite
+//! differences, NaN and extreme arguments; and the snapshot of a table
+//! kernel's source.
 
 use std::fs;
 
 use flightgen::generated as g;
-use flightgen_tests::repo_root;
+use flightgen_tests::{repo_root, table_samples};
 
 /// `|a − b| ≤ TOLERANCE · max(1, |b|)`. The lookups do CasADi's arithmetic
 /// in CasADi's order (codegen/src/emit/table.rs), so they agree to the bit;
@@ -17,58 +15,19 @@ use flightgen_tests::repo_root;
 /// default rewrites (ARCHITECTURE.md), which may move the last bit.
 const TOLERANCE: f64 = 1e-14;
 
-/// Points and CasADi's results of one kernel.
-struct Samples {
-    inputs: usize,
-    rows: Vec<Vec<f64>>,
-}
-
-fn samples(kernel: &str) -> Samples {
-    let path = repo_root().join(format!("tests/data/tables/{kernel}.txt"));
-    let text = fs::read_to_string(&path)
-        .unwrap_or_else(|error| panic!("{}: {error} (run scripts/regen)", path.display()));
-    let mut lines = text.lines().filter(|line| !line.starts_with('#'));
-    let header: Vec<&str> = lines.next().expect("a header line").split(' ').collect();
-    let (inputs, outputs): (usize, usize) = match header.as_slice() {
-        ["inputs", n, "outputs", m] => (n.parse().unwrap(), m.parse().unwrap()),
-        _ => panic!("{}: bad header {header:?}", path.display()),
-    };
-    let rows: Vec<Vec<f64>> = lines
-        .map(|line| {
-            let row: Vec<f64> = line
-                .split(' ')
-                .map(|word| f64::from_bits(u64::from_str_radix(word, 16).unwrap()))
-                .collect();
-            assert_eq!(row.len(), inputs + outputs, "{}: {line}", path.display());
-            row
-        })
-        .collect();
-    Samples { inputs, rows }
-}
-
-/// Runs `kernel` at every sample point and compares with CasADi; returns the
-/// number of points and the worst error in units of the tolerance norm.
+/// Runs `kernel` at every sample point and asserts agreement with CasADi;
+/// returns the number of points and the worst error.
 fn compare<const N: usize, const M: usize>(
     name: &str,
     kernel: impl Fn(&[f64; N], &mut [f64; M]),
 ) -> (usize, f64) {
-    let samples = samples(name);
-    assert_eq!(samples.inputs, N, "{name}: inputs");
-    let mut worst: f64 = 0.0;
-    for row in &samples.rows {
-        let x: [f64; N] = row[..N].try_into().unwrap();
-        let mut y = [f64::NAN; M];
-        kernel(&x, &mut y);
-        for (k, (&actual, &expected)) in y.iter().zip(&row[N..]).enumerate() {
-            let error = (actual - expected).abs() / expected.abs().max(1.0);
-            assert!(
-                error <= TOLERANCE,
-                "{name} at {x:?}: output {k} is {actual:e}, CasADi gives {expected:e} (error {error:e})"
-            );
-            worst = worst.max(error);
-        }
-    }
-    (samples.rows.len(), worst)
+    let (points, worst) = table_samples::compare(name, kernel);
+    let (x, k, actual, expected, error) = worst.expect("samples");
+    assert!(
+        error <= TOLERANCE,
+        "{name} at {x:?}: output {k} is {actual:e}, CasADi gives {expected:e} (error {error:e})"
+    );
+    (points, error)
 }
 
 #[test]

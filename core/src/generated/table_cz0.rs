@@ -67,13 +67,14 @@ pub const Y_ROW_LABELS: [&str; 2] = ["cz0", "dcz0_dalpha"];
 pub const Y_ROW_UNITS: [&str; 2] = ["–", "–/deg"];
 
 /// The tables this kernel looks up, each once (ARCHITECTURE.md, "Tables").
-mod tables {
+pub mod tables {
     /// `cz0`: F-16 Z-force coefficient at zero sideslip and elevator [–]. Source: Stevens, Lewis & Johnson, Aircraft Control and Simulation, 3rd ed. (2015), Appendix A, A.3 (function CZ).
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod cz0 {
-        const GRID_0: [f64; 12] = [
+    pub mod cz0 {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -87,7 +88,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             0.77f64,
             0.241f64,
             -0.1f64,
@@ -103,18 +105,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -147,7 +148,7 @@ mod tables {
 pub fn table_cz0<T: crate::Real>(x: &[T; 1], y: &mut [T; 2]) {
     let x_alpha = x[0];
     let (w0, [w1]) = tables::cz0::lookup(x_alpha);
-    let w2 = w1 * T::literal(1.0f64);
+    let w2 = w1 * T::one();
     y[0] = w0;
     y[1] = w2;
 }

@@ -81,14 +81,15 @@ pub const DCROLL_DX_ROW_LABELS: [&str; 6] = [
 ];
 
 /// The tables this kernel looks up, each once (ARCHITECTURE.md, "Tables").
-mod tables {
+pub mod tables {
     /// `dlda`: F-16 rolling-moment coefficient due to aileron, per ail/20 [–]. Source: Stevens, Lewis & Johnson, Aircraft Control and Simulation, 3rd ed. (2015), Appendix A, A.7 (function DLDA).
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Axis 1: `beta` [deg], 7 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod dlda {
-        const GRID_0: [f64; 12] = [
+    pub mod dlda {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -102,8 +103,10 @@ mod tables {
             40f64,
             45f64,
         ];
-        const GRID_1: [f64; 7] = [-30f64, -20f64, -10f64, 0f64, 10f64, 20f64, 30f64];
-        const VALUES: [f64; 84] = [
+        /// Breakpoints of axis 1, `beta` [deg].
+        pub const GRID_1: [f64; 7] = [-30f64, -20f64, -10f64, 0f64, 10f64, 20f64, 30f64];
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 84] = [
             -0.041f64,
             -0.052f64,
             -0.053f64,
@@ -191,32 +194,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(5f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(5);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 5) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(5);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 5) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(5);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -267,8 +268,9 @@ mod tables {
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Axis 1: `beta` [deg], 13 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod cl {
-        const GRID_0: [f64; 12] = [
+    pub mod cl {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -282,7 +284,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const GRID_1: [f64; 13] = [
+        /// Breakpoints of axis 1, `beta` [deg].
+        pub const GRID_1: [f64; 13] = [
             -30f64,
             -25f64,
             -20f64,
@@ -297,7 +300,8 @@ mod tables {
             25f64,
             30f64,
         ];
-        const VALUES: [f64; 156] = [
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 156] = [
             -0.009f64,
             0.011f64,
             0.023f64,
@@ -457,32 +461,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(11f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(11);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 11) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(11);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 11) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(11);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -551,8 +553,8 @@ pub fn table_example_gradient<T: crate::Real>(x: &[T; 6], dcroll_dx: &mut [T; 6]
     let w5 = w3 * w4;
     let w7 = w3 * w6;
     let (_, [w8, w10]) = tables::cl::lookup(w0, w1);
-    let w9 = w8 * T::literal(1.0f64);
-    let w11 = w10 * T::literal(1.0f64);
+    let w9 = w8 * T::one();
+    let w11 = w10 * T::one();
     let w12 = w5 + w9;
     let w13 = w12 * T::literal(57.29577951308232f64);
     let w14 = w7 + w11;
@@ -561,7 +563,7 @@ pub fn table_example_gradient<T: crate::Real>(x: &[T; 6], dcroll_dx: &mut [T; 6]
     dcroll_dx[0] = w13;
     dcroll_dx[1] = w15;
     dcroll_dx[2] = w17;
-    dcroll_dx[3] = T::literal(0.0f64);
-    dcroll_dx[4] = T::literal(0.0f64);
-    dcroll_dx[5] = T::literal(0.0f64);
+    dcroll_dx[3] = T::zero();
+    dcroll_dx[4] = T::zero();
+    dcroll_dx[5] = T::zero();
 }

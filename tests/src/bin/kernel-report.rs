@@ -19,9 +19,9 @@ use flightgen_codegen::{generate_kernels, Options};
 use flightgen_tests::compare::scale_columns;
 use flightgen_tests::dense_from_ccs as dense;
 use flightgen_tests::finite_difference::jacobian;
-use flightgen_tests::repo_root;
 use flightgen_tests::sample::{aircraft_point, perturbed_aircraft, Sampler};
 use flightgen_tests::trim_point;
+use flightgen_tests::{repo_root, table_samples};
 use nalgebra::SMatrix;
 
 const POINTS: usize = 200;
@@ -246,6 +246,53 @@ fn measure_aircraft(report: &mut Report) {
     }
 }
 
+/// The table kernels: against CasADi's own evaluation (their reference;
+/// `tests/data/tables/`, the same samples as `tests/tests/tables.rs`).
+fn measure_tables(report: &mut Report) {
+    let mut note = |name: &'static str,
+                    (_, worst): (usize, Option<table_samples::Disagreement>)| {
+        report.state(name, worst.map_or(f64::INFINITY, |w| w.4));
+    };
+    note(
+        "table_cz0",
+        table_samples::compare("table_cz0", k::table_cz0::table_cz0),
+    );
+    note(
+        "table_dlda",
+        table_samples::compare("table_dlda", k::table_dlda::table_dlda),
+    );
+    note(
+        "table_cl",
+        table_samples::compare("table_cl", k::table_cl::table_cl),
+    );
+    note(
+        "table_temperature",
+        table_samples::compare("table_temperature", k::table_temperature::table_temperature),
+    );
+    note(
+        "table_thrust",
+        table_samples::compare("table_thrust", k::table_thrust::table_thrust),
+    );
+    note(
+        "table_example",
+        table_samples::compare("table_example", k::table_example::table_example),
+    );
+    note(
+        "table_example_jacobian",
+        table_samples::compare(
+            "table_example_jacobian",
+            k::table_example_jacobian::table_example_jacobian,
+        ),
+    );
+    note(
+        "table_example_gradient",
+        table_samples::compare(
+            "table_example_gradient",
+            k::table_example_gradient::table_example_gradient,
+        ),
+    );
+}
+
 fn cell(error: Option<f64>, tolerance: f64, all_ok: &mut bool) -> String {
     match error {
         None => "–".to_string(),
@@ -267,6 +314,7 @@ fn main() -> ExitCode {
     let mut report = Report::default();
     measure_rigid_body(&mut report);
     measure_aircraft(&mut report);
+    measure_tables(&mut report);
     println!(
         "{:<30} {:>8} {:>8} {:>7}  {:>16} {:>16}",
         "kernel", "IR ops", "emitted", "sin_cos", "ẋ vs reference", "∂ vs fin. diff."
@@ -292,6 +340,7 @@ fn main() -> ExitCode {
     println!(
         "worst errors over {POINTS} seeded random points per kernel; tolerances {STATE_TOLERANCE:.0e} (ẋ) and {JACOBIAN_TOLERANCE:.0e} (Jacobians)"
     );
+    println!("table_*: every output against CasADi's own evaluation at the samples of tests/data/tables/");
     if all_ok {
         ExitCode::SUCCESS
     } else {
