@@ -225,7 +225,7 @@ fn decode_table(file: &str, index: usize, value: &Value) -> Result<Table, Codege
         }
         if let Some(k) = breakpoints
             .windows(2)
-            .position(|pair| !(pair[0].value() < pair[1].value()))
+            .position(|pair| pair[0].value() >= pair[1].value())
         {
             return Err(at(
                 &field,
