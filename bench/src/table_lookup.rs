@@ -9,6 +9,7 @@ use crate::harness::{self, Candidate, Plan};
 use flightgen::generated::table_dlda as k;
 use serde_json::{json, Value};
 use std::hint::black_box;
+use std::time::Instant;
 
 /// Random points per round.
 const POINTS: usize = 4096;
@@ -130,7 +131,14 @@ pub fn time(plan: Plan) -> Value {
     let ns = harness::measure(plan, &mut candidates);
     let figure = |label: &str| labels.iter().position(|l| *l == label).map(|i| ns[i]);
     let generated_ns = figure("generated").expect("timed");
-    let ratio = |label: &str| figure(label).map(|other| generated_ns / other);
+    // The ratios: the median over many short rounds of the ratio within a
+    // round, each round timing every candidate back to back on the same
+    // points. On a shared machine a round is rarely disturbed for one
+    // candidate only, so this is steadier than a ratio of medians.
+    let (ratios, short_ns) = round_ratios(plan, &mut candidates);
+    let position = |label: &str| labels.iter().position(|l| *l == label);
+    let ratio = |label: &str| position(label).map(|i| ratios[i]);
+    let short = |label: &str| position(label).map(|i| short_ns[i]);
     json!({
         "table": "dlda (F-16 DLDA(α, β), 12 × 7), value and both slopes",
         "points": POINTS,
@@ -139,9 +147,41 @@ pub fn time(plan: Plan) -> Value {
             "hand_written": figure("hand_written"),
             "casadi_c": figure("casadi_c"),
         },
+        "ns_short_rounds": {
+            "generated": short("generated"),
+            "hand_written": short("hand_written"),
+            "casadi_c": short("casadi_c"),
+        },
+        // Medians of per-round ratios (`round_ratios`).
         "generated_over_hand_written": ratio("hand_written"),
         "generated_over_casadi_c": ratio("casadi_c"),
     })
+}
+
+/// Short rounds: the median over rounds of (time of candidate 0) / (time of
+/// candidate i), and the median ns per call of each.
+fn round_ratios(plan: Plan, candidates: &mut [Candidate<'_>]) -> (Vec<f64>, Vec<f64>) {
+    let rounds = if plan.rounds > 5 { 401 } else { 41 };
+    let calls = 2 * POINTS;
+    let mut ratios = vec![Vec::with_capacity(rounds); candidates.len()];
+    let mut per_call = vec![Vec::with_capacity(rounds); candidates.len()];
+    let mut times = vec![0.0; candidates.len()];
+    for round in 0..rounds {
+        for k in 0..candidates.len() {
+            let index = (k + round) % candidates.len();
+            let start = Instant::now();
+            (candidates[index].run)(calls);
+            times[index] = start.elapsed().as_nanos() as f64;
+        }
+        for (i, time) in times.iter().enumerate() {
+            ratios[i].push(times[0] / time);
+            per_call[i].push(time / calls as f64);
+        }
+    }
+    (
+        ratios.into_iter().map(harness::median).collect(),
+        per_call.into_iter().map(harness::median).collect(),
+    )
 }
 
 /// The lines `scripts/bench` prints for the lookup.
@@ -164,8 +204,19 @@ pub fn print(entry: &Value) {
         ns("hand_written"),
         ns("casadi_c")
     );
+    let short = |key: &str| {
+        entry["ns_short_rounds"][key]
+            .as_f64()
+            .map_or_else(|| "n/a".to_owned(), |v| format!("{v:.1} ns"))
+    };
     println!(
-        "  generated / hand-written {} (target ≤ 1.2×)   generated / CasADi C {} (target ≤ 0.2×)",
+        "  short rounds: generated {}   hand-written {}   CasADi C {}",
+        short("generated"),
+        short("hand_written"),
+        short("casadi_c")
+    );
+    println!(
+        "  generated / hand-written {} (target ≤ 1.2×)   generated / CasADi C {} (target ≤ 0.2×), medians of per-round ratios",
         ratio("generated_over_hand_written"),
         ratio("generated_over_casadi_c")
     );

@@ -71,6 +71,19 @@ impl Axis {
     }
 }
 
+impl Axis {
+    /// The spacing, if every cell has exactly the same width (bit for bit,
+    /// as computed: `b[k + 1] − b[k]`).
+    pub(crate) fn exact_step(&self) -> Option<f64> {
+        let points: Vec<f64> = self.points().collect();
+        let step = points[1] - points[0];
+        points
+            .windows(2)
+            .all(|pair| (pair[1] - pair[0]).to_bits() == step.to_bits())
+            .then_some(step)
+    }
+}
+
 /// A table, as declared in the IR's `tables`.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub(crate) struct Table {

@@ -10,9 +10,10 @@ use flightgen::generated as g;
 use flightgen_tests::{repo_root, table_samples};
 
 /// `|a − b| ≤ TOLERANCE · max(1, |b|)`. The lookups do CasADi's arithmetic
-/// in CasADi's order (codegen/src/emit/table.rs), so they agree to the bit;
-/// the example model's own arithmetic around them goes through codegen's
-/// default rewrites (ARCHITECTURE.md), which may move the last bit.
+/// in CasADi's order (codegen/src/emit/table.rs), but for slopes multiplied
+/// by 1/h where CasADi divides by h, so values agree to the bit and slopes to
+/// an ulp; the example model's own arithmetic around them goes through
+/// codegen's default rewrites (ARCHITECTURE.md), which may move the last bit.
 const TOLERANCE: f64 = 1e-14;
 
 /// Runs `kernel` at every sample point and asserts agreement with CasADi;

@@ -141,6 +141,25 @@ fn table_module(table: &Table, runtime: &syn::Path) -> TokenStream {
     for (i, axis) in table.axes.iter().enumerate() {
         body.extend(axis_cell(i, axis, table.edge));
     }
+    // What the slope along each axis is divided by: the cell width as CasADi
+    // divides, or, where every cell has exactly the same width, a
+    // multiplication by its inverse (within an ulp of CasADi's slope, and a
+    // division fewer: the lookup's most expensive instruction).
+    let scales: Vec<TokenStream> = table
+        .axes
+        .iter()
+        .enumerate()
+        .map(|(i, axis)| {
+            let r = format_ident!("r{}", i);
+            match axis.exact_step() {
+                Some(step) => {
+                    let inverse = number(1.0 / step);
+                    quote!(* T::literal(#inverse))
+                }
+                None => quote!(/ #r),
+            }
+        })
+        .collect();
     // The cell's first corner, then the other corners by their offsets.
     let mut stride = 1;
     let mut base_terms = Vec::new();
@@ -162,7 +181,7 @@ fn table_module(table: &Table, runtime: &syn::Path) -> TokenStream {
         let offset = usize_literal(offset);
         body.push(quote!(let #c = T::literal(VALUES[base + #offset]);));
     }
-    let (value, slopes) = interpolate(dims, &mut body);
+    let (value, slopes) = interpolate(dims, &scales, &mut body);
     for (i, slope) in slopes.iter().enumerate() {
         let x = format_ident!("x{}", i);
         let s = format_ident!("slope{}", i);
@@ -288,10 +307,15 @@ fn axis_cell(i: usize, axis: &Axis, edge: Edge) -> Vec<TokenStream> {
 /// order of operations (`casadi_interpn`, `casadi_interpn_grad`): corners in
 /// turn, first axis fastest; each corner's weight a product along the axes
 /// in order; its terms of the gradient from the last axis down; the sums
-/// divided by the cell widths. Slopes are differences of values often far
-/// larger, so any other order would round them differently, by up to
-/// ε·|values|/|slope| relative; this one computes CasADi's bits.
-fn interpolate(dims: usize, body: &mut Vec<TokenStream>) -> (Ident, Vec<Ident>) {
+/// scaled by `scales` (divided by the cell widths). Slopes are differences of
+/// values often far larger, so any other order would round them differently,
+/// by up to ε·|values|/|slope| relative; this one computes CasADi's bits
+/// (but for the last one where a width is applied as its inverse).
+fn interpolate(
+    dims: usize,
+    scales: &[TokenStream],
+    body: &mut Vec<TokenStream>,
+) -> (Ident, Vec<Ident>) {
     let weight = |i: usize, upper: bool| {
         if upper {
             format_ident!("a{}", i)
@@ -364,9 +388,9 @@ fn interpolate(dims: usize, body: &mut Vec<TokenStream>) -> (Ident, Vec<Ident>) 
         .into_iter()
         .enumerate()
         .map(|(i, g)| {
-            let (g, r) = (g.expect("every axis has terms"), format_ident!("r{}", i));
+            let (g, scale) = (g.expect("every axis has terms"), &scales[i]);
             let slope = format_ident!("s{}", i);
-            body.push(quote!(let #slope = #g / #r;));
+            body.push(quote!(let #slope = #g #scale;));
             slope
         })
         .collect();

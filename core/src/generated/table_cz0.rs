@@ -129,7 +129,7 @@ pub mod tables {
             let t1 = a0 * c1;
             let value1 = value0 + t1;
             let grad1_0 = grad0_0 + c1;
-            let s0 = grad1_0 / r0;
+            let s0 = grad1_0 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             (value1, [slope0])
         }

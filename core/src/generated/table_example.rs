@@ -145,7 +145,7 @@ pub mod tables {
             let t1 = a0 * c1;
             let value1 = value0 + t1;
             let grad1_0 = grad0_0 + c1;
-            let s0 = grad1_0 / r0;
+            let s0 = grad1_0 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             (value1, [slope0])
         }
@@ -324,8 +324,8 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
-            let s1 = grad3_1 / r1;
+            let s0 = grad3_0 * T::literal(0.2f64);
+            let s1 = grad3_1 * T::literal(0.1f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
             (value3, [slope0, slope1])
@@ -591,8 +591,8 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
-            let s1 = grad3_1 / r1;
+            let s0 = grad3_0 * T::literal(0.2f64);
+            let s1 = grad3_1 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
             (value3, [slope0, slope1])
@@ -907,9 +907,9 @@ pub mod tables {
             let grad7_1 = grad6_1 + g7_1;
             let v7_1 = v7_2 * a1;
             let grad7_0 = grad6_0 + v7_1;
-            let s0 = grad7_0 / r0;
+            let s0 = grad7_0 * T::literal(0.0001f64);
             let s1 = grad7_1 / r1;
-            let s2 = grad7_2 / r2;
+            let s2 = grad7_2 * T::literal(0.02f64);
             let slope0 = if x0.is_nan() {
                 x0
             } else if outside0 {

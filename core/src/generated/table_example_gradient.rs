@@ -256,8 +256,8 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
-            let s1 = grad3_1 / r1;
+            let s0 = grad3_0 * T::literal(0.2f64);
+            let s1 = grad3_1 * T::literal(0.1f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
             (value3, [slope0, slope1])
@@ -523,8 +523,8 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
-            let s1 = grad3_1 / r1;
+            let s0 = grad3_0 * T::literal(0.2f64);
+            let s1 = grad3_1 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
             (value3, [slope0, slope1])

@@ -351,9 +351,9 @@ pub mod tables {
             let grad7_1 = grad6_1 + g7_1;
             let v7_1 = v7_2 * a1;
             let grad7_0 = grad6_0 + v7_1;
-            let s0 = grad7_0 / r0;
+            let s0 = grad7_0 * T::literal(0.0001f64);
             let s1 = grad7_1 / r1;
-            let s2 = grad7_2 / r2;
+            let s2 = grad7_2 * T::literal(0.02f64);
             let slope0 = if x0.is_nan() {
                 x0
             } else if outside0 {
