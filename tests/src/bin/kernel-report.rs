@@ -249,47 +249,21 @@ fn measure_aircraft(report: &mut Report) {
 /// The table kernels: against CasADi's own evaluation (their reference;
 /// `tests/data/tables/`, the same samples as `tests/tests/tables.rs`).
 fn measure_tables(report: &mut Report) {
-    let mut note = |name: &'static str,
-                    (_, worst): (usize, Option<table_samples::Disagreement>)| {
-        report.state(name, worst.map_or(f64::INFINITY, |w| w.4));
-    };
-    note(
-        "table_cz0",
-        table_samples::compare("table_cz0", k::table_cz0::table_cz0),
-    );
-    note(
-        "table_dlda",
-        table_samples::compare("table_dlda", k::table_dlda::table_dlda),
-    );
-    note(
-        "table_cl",
-        table_samples::compare("table_cl", k::table_cl::table_cl),
-    );
-    note(
-        "table_temperature",
-        table_samples::compare("table_temperature", k::table_temperature::table_temperature),
-    );
-    note(
-        "table_thrust",
-        table_samples::compare("table_thrust", k::table_thrust::table_thrust),
-    );
-    note(
-        "table_example",
-        table_samples::compare("table_example", k::table_example::table_example),
-    );
-    note(
-        "table_example_jacobian",
-        table_samples::compare(
-            "table_example_jacobian",
-            k::table_example_jacobian::table_example_jacobian,
-        ),
-    );
-    note(
-        "table_example_gradient",
-        table_samples::compare(
-            "table_example_gradient",
-            k::table_example_gradient::table_example_gradient,
-        ),
+    macro_rules! against_samples {
+        ($($kernel:ident),+) => {$(
+            let (_, worst) = table_samples::compare(stringify!($kernel), k::$kernel::$kernel);
+            report.state(stringify!($kernel), worst.map_or(f64::INFINITY, |w| w.4));
+        )+};
+    }
+    against_samples!(
+        table_cz0,
+        table_dlda,
+        table_cl,
+        table_temperature,
+        table_thrust,
+        table_example,
+        table_example_jacobian,
+        table_example_gradient
     );
 }
 
