@@ -21,6 +21,7 @@ mod kernel_timing;
 mod python;
 mod report;
 mod synthetic;
+mod table_lookup;
 
 use cases::Family;
 use clap::Parser;
@@ -109,10 +110,15 @@ fn main() {
     });
     let codegen = codegen_timing::time_codegen(&root, !args.no_compile);
 
-    let report = report::to_json(&rows, one_ns, &sweep, python.as_ref(), &codegen);
+    let table = table_lookup::time(plan);
+    eprintln!("  timed the table lookup");
+
+    let mut report = report::to_json(&rows, one_ns, &sweep, python.as_ref(), &codegen);
+    report["table_lookup"] = table;
     if args.json {
         println!("{}", serde_json::to_string_pretty(&report).unwrap());
     } else {
         report::print_table(&report);
+        table_lookup::print(&report["table_lookup"]);
     }
 }

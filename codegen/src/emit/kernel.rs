@@ -83,7 +83,17 @@ pub(crate) fn kernel_source(
                 let a = local(a).value();
                 quote!(let (#sin, #cos) = #a.sin_cos();)
             }
-            Node::Const(_) | Node::SinCosPart(..) => return None,
+            Node::Lookup(table, args) => {
+                let (value_name, slope_names) = super::table::part_names(graph, value, |part| {
+                    names
+                        .get(part)
+                        .map_or_else(|| Ident::new("_", Span::call_site()), ident)
+                });
+                let function = super::table::function_path(&graph.tables[table]);
+                let args = args.as_slice().iter().map(|&a| local(a).value());
+                quote!(let (#value_name, [#(#slope_names),*]) = #function(#(#args),*);)
+            }
+            Node::Const(_) | Node::SinCosPart(..) | Node::TablePart(..) => return None,
         };
         Some(statement)
     });
@@ -145,6 +155,9 @@ pub(crate) fn kernel_source(
         #![allow(#allowed)]
     }];
     sections.extend(constants);
+    if !graph.tables.is_empty() {
+        sections.push(super::table::tables_module(graph, &runtime));
+    }
     sections.push(quote! {
         #function_doc
         #[inline]
@@ -474,7 +487,7 @@ mod tests {
 
     #[test]
     fn jacobian_entries_are_named_by_what_they_differentiate() {
-        let json = r#"{"format": "flightgen-ir", "format_version": 1, "name": "k", "doc": "",
+        let json = r#"{"format": "flightgen-ir", "format_version": 2, "name": "k", "doc": "",
             "inputs": [{"name": "x", "nrow": 2, "ncol": 1, "colind": [0, 2], "row": [0, 1],
                         "row_labels": ["u", "w"]}],
             "outputs": [{"name": "df_dx", "nrow": 2, "ncol": 2, "colind": [0, 1, 3], "row": [1, 0, 1],
