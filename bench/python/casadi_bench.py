@@ -35,6 +35,8 @@ BENCHMARKED = (
     "rigid_body_xdot", "rigid_body_dxdot_dx", "rigid_body_dxdot_du", "rigid_body_fused",
     "aircraft_xdot", "aircraft_dxdot_dx", "aircraft_dxdot_du", "aircraft_fused",
 )
+# Compiled to C for the table lookup benchmark (bench/src/table_lookup.rs), not timed from Python.
+C_ONLY = ("table_dlda",)
 
 
 def generate_c(directory: str) -> None:
@@ -45,11 +47,11 @@ def generate_c(directory: str) -> None:
     cwd = os.getcwd()
     os.chdir(out)
     try:
-        for name in BENCHMARKED:
+        for name in BENCHMARKED + C_ONLY:
             KERNELS_BY_NAME[name].build().generate(f"{name}.c", {"with_header": False})
     finally:
         os.chdir(cwd)
-    print(f"CasADi {ca.__version__} C for {len(BENCHMARKED)} kernels in {out}")
+    print(f"CasADi {ca.__version__} C for {len(BENCHMARKED + C_ONLY)} kernels in {out}")
 
 
 def timed(calls_per_round: int, rounds: int, run) -> float:

@@ -19,9 +19,9 @@ use flightgen_tests::compare::scale_columns;
 use flightgen_tests::dense_from_ccs as dense;
 use flightgen_tests::finite_difference::jacobian;
 use flightgen_tests::reference::{aircraft as aircraft_ref, rigid_body as rigid_ref};
-use flightgen_tests::repo_root;
 use flightgen_tests::sample::{aircraft_point, perturbed_aircraft, Sampler};
 use flightgen_tests::trim_point;
+use flightgen_tests::{repo_root, table_samples};
 use nalgebra::SMatrix;
 
 const POINTS: usize = 200;
@@ -371,6 +371,27 @@ fn measure_earth(report: &mut Report) {
     );
 }
 
+/// The table kernels: against CasADi's own evaluation (their reference;
+/// `tests/data/tables/`, the same samples as `tests/tests/tables.rs`).
+fn measure_tables(report: &mut Report) {
+    macro_rules! against_samples {
+        ($($kernel:ident),+) => {$(
+            let (_, worst) = table_samples::compare(stringify!($kernel), k::$kernel::$kernel);
+            report.state(stringify!($kernel), worst.map_or(f64::INFINITY, |w| w.4));
+        )+};
+    }
+    against_samples!(
+        table_cz0,
+        table_dlda,
+        table_cl,
+        table_temperature,
+        table_thrust,
+        table_example,
+        table_example_jacobian,
+        table_example_gradient
+    );
+}
+
 fn cell(error: Option<f64>, tolerance: f64, all_ok: &mut bool) -> String {
     match error {
         None => "–".to_string(),
@@ -393,6 +414,7 @@ fn main() -> ExitCode {
     measure_rigid_body(&mut report);
     measure_aircraft(&mut report);
     measure_earth(&mut report);
+    measure_tables(&mut report);
     println!(
         "{:<30} {:>8} {:>8} {:>7}  {:>16} {:>16}",
         "kernel", "IR ops", "emitted", "sin_cos", "ẋ vs reference", "∂ vs fin. diff."
@@ -418,6 +440,7 @@ fn main() -> ExitCode {
     println!(
         "worst errors over {POINTS} seeded random points per kernel; tolerances {STATE_TOLERANCE:.0e} (ẋ) and {JACOBIAN_TOLERANCE:.0e} (Jacobians)"
     );
+    println!("table_*: every output against CasADi's own evaluation at the samples of tests/data/tables/");
     if all_ok {
         ExitCode::SUCCESS
     } else {
