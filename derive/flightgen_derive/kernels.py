@@ -12,7 +12,7 @@ from typing import Callable
 
 import casadi as ca
 
-from . import aircraft, rigid_body, table_example, tables, trim
+from . import aircraft, f16, rigid_body, table_example, tables, trim
 from .ir_export import ArgumentInfo
 
 FUNCTION_OPTIONS: dict[str, bool] = {"live_variables": False, "cse": True}
@@ -196,6 +196,28 @@ def table_example_model() -> Model:
     })
 
 
+F16_STATE = ArgumentInfo("x", "body-axis state and engine power", f16.STATE_NAMES, f16.STATE_UNITS)
+F16_XDOT = ArgumentInfo("xdot", "state derivative", f16.STATE_NAMES, f16.STATE_DERIVATIVE_UNITS)
+F16_CONTROLS = ArgumentInfo(
+    "u", "controls: throttle, elevator, aileron, rudder (Stevens & Lewis signs)", f16.CONTROL_NAMES, f16.CONTROL_UNITS,
+)
+F16_PARAMETERS = ArgumentInfo(
+    "p", "mass, gravity, inertia, geometry, moment references, engine angular momentum",
+    f16.PARAMETER_NAMES, f16.PARAMETER_UNITS,
+)
+F16_DXDOT_DX = ArgumentInfo(
+    "dxdot_dx", "Jacobian of the state derivative with respect to the state", f16.STATE_NAMES, (), f16.STATE_NAMES,
+)
+F16_DXDOT_DU = ArgumentInfo(
+    "dxdot_du", "Jacobian of the state derivative with respect to the controls", f16.STATE_NAMES, (), f16.CONTROL_NAMES,
+)
+
+
+def f16_model() -> Model:
+    x, u, p = ca.SX.sym("x", 13), ca.SX.sym("u", 4), ca.SX.sym("p", len(f16.PARAMETERS))
+    return with_jacobians(x, u, p, f16.state_derivative(x, u, p, f16.Tables.load()))
+
+
 # --- registry ----------------------------------------------------------------
 
 RIGID_BODY_SOURCE = "derive/flightgen_derive/rigid_body.py"
@@ -204,6 +226,8 @@ FULL_TENSOR_INPUTS = (STATE, RIGID_BODY_INPUT, FULL_TENSOR_PARAMETERS)
 AIRCRAFT_SOURCE = "derive/flightgen_derive/aircraft.py"
 AIRCRAFT_INPUTS = (STATE, AIRCRAFT_CONTROLS, AIRCRAFT_PARAMETERS)
 TABLE_EXAMPLE_SOURCE = "derive/flightgen_derive/table_example.py"
+F16_SOURCE = "derive/flightgen_derive/f16.py"
+F16_INPUTS = (F16_STATE, F16_CONTROLS, F16_PARAMETERS)
 
 KERNELS: tuple[Kernel, ...] = (
     Kernel(
@@ -283,6 +307,26 @@ KERNELS: tuple[Kernel, ...] = (
         TABLE_EXAMPLE_SOURCE, (TABLE_EXAMPLE_INPUT,), (TABLE_EXAMPLE_GRADIENT,), table_example_model,
     ),
     *(table_lookup_kernel(name) for name in table_example.TABLE_NAMES),
+    Kernel(
+        "f16_xdot",
+        "State derivative of the Stevens & Lewis F-16 (subroutine F): tables, engine lag, rigid body.",
+        F16_SOURCE, F16_INPUTS, (F16_XDOT,), f16_model,
+    ),
+    Kernel(
+        "f16_dxdot_dx",
+        "Jacobian of the F-16 state derivative with respect to the state.",
+        F16_SOURCE, F16_INPUTS, (F16_DXDOT_DX,), f16_model,
+    ),
+    Kernel(
+        "f16_dxdot_du",
+        "Jacobian of the F-16 state derivative with respect to the controls.",
+        F16_SOURCE, F16_INPUTS, (F16_DXDOT_DU,), f16_model,
+    ),
+    Kernel(
+        "f16_fused",
+        "F-16 state derivative and both Jacobians in one pass.",
+        F16_SOURCE, F16_INPUTS, (F16_XDOT, F16_DXDOT_DX, F16_DXDOT_DU), f16_model,
+    ),
 )
 
 KERNELS_BY_NAME: dict[str, Kernel] = {kernel.name: kernel for kernel in KERNELS}

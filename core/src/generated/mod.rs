@@ -13,6 +13,10 @@
 //! | [`aircraft_fused`](mod@aircraft_fused) | 1278 | Aircraft state derivative and both Jacobians in one pass. |
 //! | [`aircraft_trim`](mod@aircraft_trim) | 330 | Trim residual (u̇, ẇ, q̇) of steady wings-level flight and its Jacobian with respect to (α, δe, δT). |
 //! | [`aircraft_xdot`](mod@aircraft_xdot) | 295 | State derivative of the aircraft: aerodynamics, thrust and the rigid-body equations, exact alpha-dot. |
+//! | [`f16_dxdot_du`](mod@f16_dxdot_du) | 273 | Jacobian of the F-16 state derivative with respect to the controls. |
+//! | [`f16_dxdot_dx`](mod@f16_dxdot_dx) | 988 | Jacobian of the F-16 state derivative with respect to the state. |
+//! | [`f16_fused`](mod@f16_fused) | 1144 | F-16 state derivative and both Jacobians in one pass. |
+//! | [`f16_xdot`](mod@f16_xdot) | 279 | State derivative of the Stevens & Lewis F-16 (subroutine F): tables, engine lag, rigid body. |
 //! | [`rigid_body_dxdot_du`](mod@rigid_body_dxdot_du) | 9 | Jacobian of the rigid-body state derivative with respect to force and moment (section 4.1). |
 //! | [`rigid_body_dxdot_dx`](mod@rigid_body_dxdot_dx) | 160 | Jacobian of the rigid-body state derivative with respect to the state (section 4.1). |
 //! | [`rigid_body_full_tensor_fused`](mod@rigid_body_full_tensor_fused) | 307 | Rigid-body state derivative and both Jacobians with a full inertia tensor, in one pass (section 4.1). |
@@ -34,6 +38,10 @@ pub mod aircraft_dxdot_dx;
 pub mod aircraft_fused;
 pub mod aircraft_trim;
 pub mod aircraft_xdot;
+pub mod f16_dxdot_du;
+pub mod f16_dxdot_dx;
+pub mod f16_fused;
+pub mod f16_xdot;
 pub mod rigid_body_dxdot_du;
 pub mod rigid_body_dxdot_dx;
 pub mod rigid_body_full_tensor_fused;
@@ -55,6 +63,10 @@ pub use aircraft_dxdot_dx::aircraft_dxdot_dx;
 pub use aircraft_fused::aircraft_fused;
 pub use aircraft_trim::aircraft_trim;
 pub use aircraft_xdot::aircraft_xdot;
+pub use f16_dxdot_du::f16_dxdot_du;
+pub use f16_dxdot_dx::f16_dxdot_dx;
+pub use f16_fused::f16_fused;
+pub use f16_xdot::f16_xdot;
 pub use rigid_body_dxdot_du::rigid_body_dxdot_du;
 pub use rigid_body_dxdot_dx::rigid_body_dxdot_dx;
 pub use rigid_body_full_tensor_fused::rigid_body_full_tensor_fused;
