@@ -368,3 +368,5 @@ pub mod format {
         text
     }
 }
+
+pub mod f16_reference;

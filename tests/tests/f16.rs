@@ -1,0 +1,495 @@
+//! The generated Stevens & Lewis F-16 kernels against the hand-written
+//! reference of subroutine F (`flightgen_tests::f16_reference`, book units and
+//! state), central finite differences of that reference, and the book's own
+//! check values: Table 3.5-2 (one evaluation of F) and Table 3.6-2 (16 level
+//! trims). Book: Stevens, Lewis & Johnson, *Aircraft Control and Simulation*,
+//! 3rd ed. (2015), Appendix A and pp. 185, 193.
+
+use flightgen::generated::{f16_dxdot_du, f16_dxdot_dx, f16_fused, f16_xdot};
+use flightgen_tests::compare::{assert_close, scale_columns, vector_label};
+use flightgen_tests::dense_from_ccs as dense;
+use flightgen_tests::f16_reference::{self as reference, units::METRES_PER_FOOT as FT, Tables};
+use flightgen_tests::finite_difference;
+use nalgebra::{SMatrix, SVector};
+
+const STATE_NAMES: [&str; 13] = [
+    "u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "x_n", "y_e", "z_d", "power",
+];
+/// The book's state, for its check values.
+const BOOK_STATE_NAMES: [&str; 13] = [
+    "VT", "alpha", "beta", "phi", "theta", "psi", "P", "Q", "R", "N", "E", "h", "POW",
+];
+
+/// ẋ tolerance: kernel and reference are two evaluation orders (and two
+/// unit systems) of the same formulas; 1e-12 under |a − b| ≤ tol·max(1, |b|).
+const STATE_DERIVATIVE_TOLERANCE: f64 = 1e-12;
+/// Jacobian against central differences of the reference (step ε^(1/3) of
+/// each variable's typical magnitude); truncation and rounding leave ~1e-9.
+const FINITE_DIFFERENCE_TOLERANCE: f64 = 1e-6;
+
+/// The book's state (VT ft/s, α, β, φ, θ, ψ, P, Q, R, N, E, h ft, POW) from
+/// the kernel's SI body-axis state.
+fn book_state(x: &[f64; 13]) -> [f64; 13] {
+    let [u, v, w] = [x[0], x[1], x[2]];
+    let speed = (u * u + v * v + w * w).sqrt();
+    [
+        speed / FT,
+        w.atan2(u),
+        (v / speed).asin(),
+        x[6],
+        x[7],
+        x[8],
+        x[3],
+        x[4],
+        x[5],
+        x[9] / FT,
+        x[10] / FT,
+        -x[11] / FT,
+        x[12],
+    ]
+}
+
+/// The kernel's SI body-axis state from the book's.
+fn body_state(b: &[f64; 13]) -> [f64; 13] {
+    let [vt, alpha, beta] = [b[0] * FT, b[1], b[2]];
+    [
+        vt * alpha.cos() * beta.cos(),
+        vt * beta.sin(),
+        vt * alpha.sin() * beta.cos(),
+        b[6],
+        b[7],
+        b[8],
+        b[3],
+        b[4],
+        b[5],
+        b[9] * FT,
+        b[10] * FT,
+        -b[11] * FT,
+        b[12],
+    ]
+}
+
+/// The book's controls (throttle, el, ail, rdr in degrees) from the kernel's (rad).
+fn book_controls(u: &[f64; 4]) -> [f64; 4] {
+    [
+        u[0],
+        u[1].to_degrees(),
+        u[2].to_degrees(),
+        u[3].to_degrees(),
+    ]
+}
+
+/// The reference's ẋ in the kernel's SI body-axis form: (U̇, V̇, Ẇ) are the
+/// accelerations subroutine F computes on its way to V̇T, α̇, β̇.
+fn reference_xdot(t: &Tables, x: &[f64; 13], u: &[f64; 4], xcg: f64) -> [f64; 13] {
+    let f = reference::subroutine_f(t, &book_state(x), &book_controls(u), xcg);
+    let [ud, vd, wd] = f.body_acceleration;
+    let d = f.xdot;
+    [
+        ud * FT,
+        vd * FT,
+        wd * FT,
+        d[6],
+        d[7],
+        d[8],
+        d[3],
+        d[4],
+        d[5],
+        d[9] * FT,
+        d[10] * FT,
+        -d[11] * FT,
+        d[12],
+    ]
+}
+
+/// The book's ẋ (V̇T, α̇, β̇, …) from the kernel's body-axis ẋ, by the book's
+/// own formulas for V̇T, α̇ and β̇.
+fn book_derivative(x: &[f64; 13], xdot: &[f64; 13]) -> [f64; 13] {
+    let [u, v, w] = [x[0], x[1], x[2]];
+    let [ud, vd, wd] = [xdot[0], xdot[1], xdot[2]];
+    let speed = (u * u + v * v + w * w).sqrt();
+    let uw = u * u + w * w;
+    let speed_dot = (u * ud + v * vd + w * wd) / speed;
+    let beta_cos = uw.sqrt() / speed;
+    [
+        speed_dot / FT,
+        (u * wd - w * ud) / uw,
+        (speed * vd - v * speed_dot) * beta_cos / uw,
+        xdot[6],
+        xdot[7],
+        xdot[8],
+        xdot[3],
+        xdot[4],
+        xdot[5],
+        xdot[9] / FT,
+        xdot[10] / FT,
+        -xdot[11] / FT,
+        xdot[12],
+    ]
+}
+
+fn generated_xdot(x: &[f64; 13], u: &[f64; 4], xcg: f64) -> [f64; 13] {
+    let mut xdot = [f64::NAN; 13];
+    f16_xdot(x, u, &reference::kernel_parameters(xcg), &mut xdot);
+    xdot
+}
+
+/// A point anywhere in the tables and beyond every edge of them: α −30…70°,
+/// β ±45°, every surface beyond its travel, 20 to 450 m/s (Mach up to 1.3,
+/// beyond the thrust tables), altitude −4 km (below the tables' 0 ft and the
+/// book's own −10 000 ft index limit) to 20 km (beyond 50 000 ft, both sides
+/// of the ADC's 35 000 ft), power −5…105 %, throttle −0.05…1.05, xcg 0.2…0.5.
+fn random_point(rng: &mut fastrand::Rng) -> ([f64; 13], [f64; 4], f64) {
+    let mut range = |low: f64, high: f64| low + (high - low) * rng.f64();
+    let book = [
+        range(20.0, 450.0) / FT,
+        range(-30.0, 70.0).to_radians(),
+        range(-45.0, 45.0).to_radians(),
+        range(-3.1, 3.1),
+        range(-80.0, 80.0).to_radians(),
+        range(-3.1, 3.1),
+        range(-2.0, 2.0),
+        range(-2.0, 2.0),
+        range(-2.0, 2.0),
+        range(-1e4, 1e4) / FT,
+        range(-1e4, 1e4) / FT,
+        range(-4000.0, 20_000.0) / FT,
+        range(-5.0, 105.0),
+    ];
+    let u = [
+        range(-0.05, 1.05),
+        range(-30.0, 30.0).to_radians(),
+        range(-25.0, 25.0).to_radians(),
+        range(-35.0, 35.0).to_radians(),
+    ];
+    (body_state(&book), u, range(0.2, 0.5))
+}
+
+#[test]
+fn state_derivative_equals_the_reference_across_and_beyond_the_tables() {
+    let tables = Tables::load();
+    let mut rng = fastrand::Rng::with_seed(0xF16);
+    for case in 0..4000 {
+        let (x, u, xcg) = random_point(&mut rng);
+        assert_close(
+            &format!("case {case} ẋ at x = {x:?}, u = {u:?}, xcg = {xcg}"),
+            &generated_xdot(&x, &u, xcg),
+            &reference_xdot(&tables, &x, &u, xcg),
+            STATE_DERIVATIVE_TOLERANCE,
+            vector_label(&STATE_NAMES),
+        );
+    }
+}
+
+/// True when `value` is within `margin` of `k · spacing` for some integer k.
+fn near_multiple(value: f64, spacing: f64, margin: f64) -> bool {
+    let r = value / spacing;
+    (r - r.round()).abs() * spacing < margin
+}
+
+/// True when a central difference at this point could straddle a kink of the
+/// model: a breakpoint of any table, or a threshold of the engine or ADC.
+/// There the one-sided slopes differ and a central difference is neither.
+fn near_a_kink(x: &[f64; 13], u: &[f64; 4]) -> bool {
+    let b = book_state(x);
+    let c = book_controls(u);
+    let (alpha, beta) = (b[1].to_degrees(), b[2].to_degrees());
+    let (altitude, power, throttle) = (b[11], b[12], c[0]);
+    let (mach, _) = reference::adc(b[0], altitude);
+    let commanded = reference::tgear(throttle);
+    let target = match (commanded >= 50.0, power >= 50.0) {
+        (true, false) => 60.0,
+        (false, true) => 40.0,
+        _ => commanded,
+    };
+    let change = target - power;
+    near_multiple(alpha, 5.0, 0.05)
+        || near_multiple(beta, 5.0, 0.05)
+        || near_multiple(c[1], 12.0, 0.01)
+        || near_multiple(mach, 0.2, 1e-4)
+        || near_multiple(altitude, 10_000.0, 10.0)
+        || (altitude - 35_000.0).abs() < 10.0
+        || (power - 50.0).abs() < 0.01
+        || (throttle - 0.77).abs() < 1e-3
+        || (commanded - 50.0).abs() < 0.1
+        || (change - 25.0).abs() < 0.01
+        || (change - 50.0).abs() < 0.01
+}
+
+#[test]
+fn jacobians_equal_finite_differences_of_the_reference_and_the_fused_kernel_agrees() {
+    use flightgen::generated::f16_dxdot_du as du;
+    use flightgen::generated::f16_dxdot_dx as dx;
+    let tables = Tables::load();
+    let mut rng = fastrand::Rng::with_seed(0xF16D);
+    // Typical magnitudes: 100 m/s, 1 rad/s, 1 rad, 1000 m, 50 %; per-unit controls.
+    let state_scale = [
+        100.0, 100.0, 100.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1000.0, 1000.0, 1000.0, 50.0,
+    ];
+    let control_scale = [1.0; 4];
+    let mut checked = 0;
+    while checked < 500 {
+        let (x, u, xcg) = random_point(&mut rng);
+        if near_a_kink(&x, &u) {
+            continue;
+        }
+        checked += 1;
+        let p = reference::kernel_parameters(xcg);
+        let mut a_nz = [0.0; dx::DXDOT_DX_NNZ];
+        let mut b_nz = [0.0; du::DXDOT_DU_NNZ];
+        f16_dxdot_dx(&x, &u, &p, &mut a_nz);
+        f16_dxdot_du(&x, &u, &p, &mut b_nz);
+        let a: SMatrix<f64, 13, 13> = dense(&dx::DXDOT_DX_COLIND, &dx::DXDOT_DX_ROW, &a_nz);
+        let b: SMatrix<f64, 13, 4> = dense(&du::DXDOT_DU_COLIND, &du::DXDOT_DU_ROW, &b_nz);
+        let fd_a =
+            finite_difference::jacobian(|x| reference_xdot(&tables, x, &u, xcg), &x, &state_scale);
+        let fd_b = finite_difference::jacobian(
+            |u| reference_xdot(&tables, &x, u, xcg),
+            &u,
+            &control_scale,
+        );
+        let label = |i: usize| format!("[{}, col {}]", STATE_NAMES[i % 13], i / 13);
+        assert_close(
+            &format!("∂ẋ/∂x at x = {x:?}, u = {u:?}"),
+            &scale_columns(a.as_slice(), &state_scale),
+            &scale_columns(&fd_a, &state_scale),
+            FINITE_DIFFERENCE_TOLERANCE,
+            label,
+        );
+        assert_close(
+            &format!("∂ẋ/∂u at x = {x:?}, u = {u:?}"),
+            b.as_slice(),
+            &fd_b,
+            FINITE_DIFFERENCE_TOLERANCE,
+            label,
+        );
+
+        // One fused pass gives exactly what the three separate kernels give.
+        let (mut xdot, mut fused_a, mut fused_b) =
+            ([0.0; 13], [0.0; dx::DXDOT_DX_NNZ], [0.0; du::DXDOT_DU_NNZ]);
+        f16_fused(&x, &u, &p, &mut xdot, &mut fused_a, &mut fused_b);
+        assert_eq!(xdot, generated_xdot(&x, &u, xcg));
+        assert_eq!(fused_a, a_nz);
+        assert_eq!(fused_b, b_nz);
+    }
+}
+
+// --- Table 3.5-2 ------------------------------------------------------------
+
+/// Table 3.5-2 (3rd ed., p. 185): xcg = 0.4, the book's state and controls
+/// (throttle, el, ail, rdr in degrees), and the book's ẋ.
+const CHECK_XCG: f64 = 0.4;
+const CHECK_STATE: [f64; 13] = [
+    500.0, 0.5, -0.2, -1.0, 1.0, -1.0, 0.7, -0.8, 0.9, 1000.0, 900.0, 10000.0, 90.0,
+];
+const CHECK_CONTROLS: [f64; 4] = [0.9, 20.0, -15.0, -20.0];
+const CHECK_XDOT: [f64; 13] = [
+    -75.23724, -0.8813491, -0.4759990, 2.505734, 0.3250820, 2.145926, 12.62679, 0.9649671,
+    0.5809759, 342.4439, -266.7707, 248.1241, -58.68999,
+];
+/// Relative. The book computed its table with inertia constants rounded to
+/// four digits (c1…c9); with the exact inertia this model uses, Ṗ differs by
+/// 2.0e-4 (the data's own analysis, and what we get); every other derivative
+/// agrees to 7e-5 or better.
+const CHECK_TOLERANCE: f64 = 3e-4;
+
+fn relative_errors(actual: &[f64; 13]) -> [f64; 13] {
+    std::array::from_fn(|i| ((actual[i] - CHECK_XDOT[i]) / CHECK_XDOT[i]).abs())
+}
+
+fn assert_table_3_5_2(what: &str, actual: &[f64; 13]) -> f64 {
+    let errors = relative_errors(actual);
+    for (i, error) in errors.iter().enumerate() {
+        assert!(
+            *error <= CHECK_TOLERANCE,
+            "{what}: {} is {}, the book gives {} (relative error {error:e} > {CHECK_TOLERANCE:e})",
+            BOOK_STATE_NAMES[i],
+            actual[i],
+            CHECK_XDOT[i]
+        );
+    }
+    errors.iter().copied().fold(0.0, f64::max)
+}
+
+#[test]
+fn table_3_5_2_all_thirteen_derivatives() {
+    let x = body_state(&CHECK_STATE);
+    let u = [
+        CHECK_CONTROLS[0],
+        CHECK_CONTROLS[1].to_radians(),
+        CHECK_CONTROLS[2].to_radians(),
+        CHECK_CONTROLS[3].to_radians(),
+    ];
+    let generated = book_derivative(&x, &generated_xdot(&x, &u, CHECK_XCG));
+    let worst = assert_table_3_5_2("generated f16_xdot", &generated);
+    let tables = Tables::load();
+    let direct = reference::subroutine_f(&tables, &CHECK_STATE, &CHECK_CONTROLS, CHECK_XCG).xdot;
+    assert_table_3_5_2("reference subroutine F", &direct);
+    // The figure the docs state: the exact-inertia model's distance from the book.
+    assert!(
+        (1.9e-4..=2.1e-4).contains(&worst),
+        "worst relative error {worst:e}: docs/conventions.md states 2.0e-4 (in Ṗ)"
+    );
+    assert_eq!(relative_errors(&generated)[6], worst, "the worst is Ṗ");
+}
+
+// --- Table 3.6-2 ------------------------------------------------------------
+
+/// Table 3.6-2 (3rd ed., p. 193): steady wings-level flight at sea level,
+/// xcg = 0.35: VT (ft/s), then throttle, α (deg) and elevator (deg) as
+/// printed. Each must match to half a unit of its last printed digit.
+const TRIMS: [(f64, &str, &str, &str); 16] = [
+    (130.0, "0.816", "45.6", "20.1"),
+    (140.0, "0.736", "40.3", "-1.36"),
+    (150.0, "0.619", "34.6", "0.173"),
+    (170.0, "0.464", "27.2", "0.621"),
+    (200.0, "0.287", "19.7", "0.723"),
+    (260.0, "0.148", "11.6", "-0.09"),
+    (300.0, "0.122", "8.49", "-0.591"),
+    (350.0, "0.107", "5.87", "-0.539"),
+    (400.0, "0.108", "4.16", "-0.591"),
+    (440.0, "0.113", "3.19", "-0.671"),
+    (500.0, "0.137", "2.14", "-0.756"),
+    (540.0, "0.16", "1.63", "-0.798"),
+    (600.0, "0.2", "1.04", "-0.846"),
+    (640.0, "0.23", "0.742", "-0.871"),
+    (700.0, "0.282", "0.382", "-0.9"),
+    (800.0, "0.378", "-0.045", "-0.943"),
+];
+const TRIM_XCG: f64 = 0.35;
+/// Residual of the Newton solve, in the kernel's units (m/s², rad/s², %/s).
+const TRIM_RESIDUAL: f64 = 1e-10;
+
+/// Half a unit in the last printed digit of `printed`.
+fn half_last_digit(printed: &str) -> f64 {
+    let decimals = printed.split('.').nth(1).map_or(0, str::len);
+    0.5 * 10f64.powi(-(decimals as i32))
+}
+
+/// The state and controls of level wings-level flight at `speed` (m/s), sea
+/// level, for the unknowns z = (throttle, α, elevator rad, power %): θ = α.
+fn level_flight(speed: f64, z: &[f64; 4]) -> ([f64; 13], [f64; 4]) {
+    let mut x = [0.0; 13];
+    x[0] = speed * z[1].cos();
+    x[2] = speed * z[1].sin();
+    x[7] = z[1];
+    x[12] = z[3];
+    (x, [z[0], z[2], 0.0, 0.0])
+}
+
+/// Newton on the generated fused kernel: residual (u̇, ẇ, q̇, POẆ) in
+/// (throttle, α, elevator, power), Jacobian by the chain rule through
+/// `level_flight`. The engine is in equilibrium when POẆ = 0, so the power is
+/// an unknown rather than the test's own TGEAR.
+fn trim_level(speed: f64, mut z: [f64; 4]) -> ([f64; 4], f64) {
+    use flightgen::generated::f16_dxdot_du as du;
+    use flightgen::generated::f16_dxdot_dx as dx;
+    let p = reference::kernel_parameters(TRIM_XCG);
+    let rows = [0, 2, 4, 12];
+    let mut norm = f64::INFINITY;
+    for _ in 0..50 {
+        let (x, u) = level_flight(speed, &z);
+        let (mut xdot, mut a_nz, mut b_nz) =
+            ([0.0; 13], [0.0; dx::DXDOT_DX_NNZ], [0.0; du::DXDOT_DU_NNZ]);
+        f16_fused(&x, &u, &p, &mut xdot, &mut a_nz, &mut b_nz);
+        let a: SMatrix<f64, 13, 13> = dense(&dx::DXDOT_DX_COLIND, &dx::DXDOT_DX_ROW, &a_nz);
+        let b: SMatrix<f64, 13, 4> = dense(&du::DXDOT_DU_COLIND, &du::DXDOT_DU_ROW, &b_nz);
+        let residual = SVector::<f64, 4>::from_fn(|i, _| xdot[rows[i]]);
+        norm = residual.amax();
+        if norm <= TRIM_RESIDUAL {
+            return (z, norm);
+        }
+        let mut jacobian = SMatrix::<f64, 4, 4>::zeros();
+        for (i, &row) in rows.iter().enumerate() {
+            jacobian[(i, 0)] = b[(row, 0)];
+            jacobian[(i, 1)] =
+                -speed * z[1].sin() * a[(row, 0)] + speed * z[1].cos() * a[(row, 2)] + a[(row, 7)];
+            jacobian[(i, 2)] = b[(row, 1)];
+            jacobian[(i, 3)] = a[(row, 12)];
+        }
+        let step = jacobian
+            .lu()
+            .solve(&residual)
+            .expect("a regular trim Jacobian");
+        for k in 0..4 {
+            z[k] -= step[k];
+        }
+    }
+    panic!("no trim at {speed} m/s: residual {norm:e} after 50 Newton steps, z = {z:?}");
+}
+
+#[test]
+fn table_3_6_2_all_sixteen_level_trims() {
+    // From the fastest down, each trim starting from the one before.
+    let mut z = [0.38, 0.0, -0.9f64.to_radians(), 64.94 * 0.38];
+    for &(speed_fts, throttle, alpha, elevator) in TRIMS.iter().rev() {
+        let (solution, residual) = trim_level(speed_fts * FT, z);
+        z = solution;
+        let got = [z[0], z[1].to_degrees(), z[2].to_degrees()];
+        for (name, value, printed) in [
+            ("throttle", got[0], throttle),
+            ("alpha (deg)", got[1], alpha),
+            ("elevator (deg)", got[2], elevator),
+        ] {
+            let book: f64 = printed.parse().unwrap();
+            assert!(
+                (value - book).abs() <= half_last_digit(printed),
+                "{speed_fts} ft/s: {name} is {value}, the book prints {printed} (residual {residual:e})"
+            );
+        }
+        // POẆ = rate·(command − power) with a rate of at least 0.1 1/s, so a
+        // residual of 1e-10 %/s leaves the power within 1e-9 % of the command.
+        let commanded = reference::tgear(z[0]);
+        assert!(
+            (z[3] - commanded).abs() <= 1e-9,
+            "{speed_fts} ft/s: power {} is not the commanded {commanded}",
+            z[3]
+        );
+        println!(
+            "{speed_fts:>5} ft/s: throttle {:.5}, alpha {:.4} deg, elevator {:.4} deg",
+            got[0], got[1], got[2]
+        );
+    }
+}
+
+/// At β = 0 the rolling and yawing moments have the slopes of the tables'
+/// first |β| segment (odd extension); sign(β)·T(|β|) under AD would give 0.
+/// The reference's central difference across β = 0 sees the true slope,
+/// since the tables are linear on −5° ≤ β ≤ 5°.
+#[test]
+fn rolling_and_yawing_moment_slopes_at_zero_sideslip_are_the_tables() {
+    use flightgen::generated::f16_dxdot_dx as dx;
+    let tables = Tables::load();
+    let p = reference::kernel_parameters(TRIM_XCG);
+    for alpha_deg in [-7.0, 2.0, 12.0, 22.0, 33.0, 42.0] {
+        let alpha = f64::to_radians(alpha_deg);
+        let speed = 150.0;
+        let mut x = [0.0; 13];
+        x[0] = speed * alpha.cos();
+        x[2] = speed * alpha.sin();
+        x[7] = alpha;
+        x[11] = -1000.0;
+        x[12] = 30.0;
+        let u = [0.4, 0.0, 0.0, 0.0];
+        let mut a_nz = [0.0; dx::DXDOT_DX_NNZ];
+        f16_dxdot_dx(&x, &u, &p, &mut a_nz);
+        let a: SMatrix<f64, 13, 13> = dense(&dx::DXDOT_DX_COLIND, &dx::DXDOT_DX_ROW, &a_nz);
+        let fd = finite_difference::jacobian(
+            |x| reference_xdot(&tables, x, &u, TRIM_XCG),
+            &x,
+            &[100.0; 13],
+        );
+        for (row, name) in [(3, "∂ṗ/∂v"), (5, "∂ṙ/∂v")] {
+            let slope = a[(row, 1)];
+            let expected = fd[13 + row];
+            assert!(
+                slope.abs() > 1e-4,
+                "α = {alpha_deg}°: {name} = {slope:e} vanishes"
+            );
+            assert!(
+                (slope - expected).abs() <= FINITE_DIFFERENCE_TOLERANCE * expected.abs().max(1.0),
+                "α = {alpha_deg}°: {name} = {slope:e}, the reference's central difference {expected:e}"
+            );
+        }
+    }
+}
