@@ -289,8 +289,8 @@ const CHECK_XDOT: [f64; 13] = [
 ];
 /// Relative. The book computed its table with inertia constants rounded to
 /// four digits (c1…c9); with the exact inertia this model uses, Ṗ differs by
-/// 2.0e-4 (the data's own analysis, and what we get); every other derivative
-/// agrees to 7e-5 or better.
+/// 2.0e-4 (the data's own analysis, and what we get), Ṙ by 1.0e-4, Q̇ by
+/// 6.5e-5, every other derivative by less than 3e-7.
 const CHECK_TOLERANCE: f64 = 3e-4;
 
 fn relative_errors(actual: &[f64; 13]) -> [f64; 13] {
