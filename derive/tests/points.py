@@ -14,6 +14,8 @@ def random_inputs(kernel: Kernel, rng: random.Random) -> list[list[float]]:
     arguments: list[list[float]] = []
     if kernel.name.startswith("table_example"):
         return [table_samples.example_points(1, rng)[0]]
+    if kernel.name.startswith("f16_"):
+        return support.f16_point(rng)
     if kernel.name.startswith("table_"):
         return [table_samples.table_points(tables.load(kernel.name[len("table_"):]), 1, rng)[0]]
     for info in kernel.inputs:

@@ -85,3 +85,36 @@ def aircraft_state(rng: random.Random) -> list[float]:
 
 def aircraft_controls(rng: random.Random) -> list[float]:
     return uniform(rng, [(-0.3, 0.3), (-0.3, 0.3), (-0.3, 0.3), (0.0, 1.0)])
+
+
+def f16_point(rng: random.Random) -> list[list[float]]:
+    """State, controls and parameters of the F-16 strictly inside table cells
+    (a tenth of a cell or more from every breakpoint, and away from the
+    engine's and the ADC's thresholds), so that a central difference sees one
+    linear piece of every table; the cells run beyond every table's edge."""
+    from flightgen_derive import f16
+
+    def inside(spacing: float, first_cell: int, last_cell: int) -> float:
+        return spacing * (rng.randint(first_cell, last_cell) + rng.uniform(0.1, 0.9))
+
+    symbol = ca.SX.sym("s")
+    gearing = ca.Function("tgear", [symbol], [f16.throttle_gearing(symbol)])
+    while True:
+        altitude = inside(10_000.0, -1, 5) * f16.BookUnits.METRE_PER_FOOT
+        power = rng.choice([rng.uniform(2.0, 48.0), rng.uniform(52.0, 98.0)])
+        throttle = rng.choice([rng.uniform(0.0, 0.75), rng.uniform(0.79, 1.0)])
+        commanded = float(gearing(throttle))
+        target = {(True, False): 60.0, (False, True): 40.0}.get((commanded >= 50.0, power >= 50.0), commanded)
+        near_tropopause = abs(altitude - f16.Atmosphere.TROPOPAUSE) < 300.0
+        if not near_tropopause and min(abs(target - power - 25.0), abs(target - power - 50.0)) > 1.0:
+            break
+    a = f16.Atmosphere
+    tfac = 1.0 - a.LAPSE * altitude
+    temperature = a.T_ABOVE_TROPOPAUSE if altitude >= a.TROPOPAUSE else a.T0 * tfac
+    speed = inside(0.2, 0, 6) * math.sqrt(a.GAMMA * a.GAS_CONSTANT * temperature)
+    alpha, beta = math.radians(inside(5.0, -3, 10)), math.radians(inside(5.0, -8, 7))
+    x = [speed * math.cos(alpha) * math.cos(beta), speed * math.sin(beta), speed * math.sin(alpha) * math.cos(beta),
+         *uniform(rng, [(-1, 1)] * 3 + [(-1.5, 1.5), (-1.2, 1.2), (-3, 3), (-1e4, 1e4), (-1e4, 1e4)]),
+         -altitude, power]
+    u = [throttle, math.radians(inside(12.0, -3, 2)), *(math.radians(d) for d in uniform(rng, [(-25, 25), (-35, 35)]))]
+    return [x, u, f16.BOOK.parameters(rng.uniform(0.25, 0.45))]

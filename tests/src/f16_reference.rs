@@ -211,18 +211,23 @@ fn step_toward(d: f64) -> i32 {
     }
 }
 
-/// The α index of every aero table: `S = 0.2*ALPHA; K = INT(S)` clamped to
-/// −1..8, `DA = S − K`, `L = K + INT(SIGN(1.1, DA))`.
+/// The book's index into a table along one argument: `K = INT(S)` clamped
+/// to `low..=high`, `DA = S − K`, `L = K + INT(SIGN(1.1, DA))`; the value is
+/// then `A(K) + |DA| (A(L) − A(K))`.
+fn index(s: f64, low: i32, high: i32) -> (i32, i32, f64) {
+    let k = int(s).clamp(low, high);
+    let d = s - f64::from(k);
+    (k, k + step_toward(d), d)
+}
+
+/// The α index of every aero table: `S = 0.2*ALPHA`, K clamped to −1..8.
 fn alpha_index(alpha_deg: f64) -> (i32, i32, f64) {
-    let s = 0.2 * alpha_deg;
-    let k = int(s).clamp(-1, 8);
-    let da = s - f64::from(k);
-    (k, k + step_toward(da), da)
+    index(0.2 * alpha_deg, -1, 8)
 }
 
 /// `A(K) + |DA| (A(L) − A(K))` along α, then `V + (W − V) |DB|` along the
 /// second index (M, N, DB): the book's bilinear form.
-fn bilinear(grid: &Grid, alpha_deg: f64, m: i32, n: i32, db: f64, j_offset: i32) -> f64 {
+fn bilinear(grid: &Grid, alpha_deg: f64, (m, n, db): (i32, i32, f64), j_offset: i32) -> f64 {
     let (k, l, da) = alpha_index(alpha_deg);
     let t = grid.at(k, 2, m, j_offset);
     let u = grid.at(k, 2, n, j_offset);
@@ -243,10 +248,7 @@ pub fn damp(t: &Tables, alpha_deg: f64) -> [f64; 9] {
 
 /// CX(α, el) and CM(α, el): `S = EL/12; M = INT(S)` clamped to −1..1.
 fn by_elevator(grid: &Grid, alpha_deg: f64, elevator_deg: f64) -> f64 {
-    let s = elevator_deg / 12.0;
-    let m = int(s).clamp(-1, 1);
-    let de = s - f64::from(m);
-    bilinear(grid, alpha_deg, m, m + step_toward(de), de, 2)
+    bilinear(grid, alpha_deg, index(elevator_deg / 12.0, -1, 1), 2)
 }
 
 pub fn cx(t: &Tables, alpha_deg: f64, elevator_deg: f64) -> f64 {
@@ -271,10 +273,7 @@ pub fn cz(t: &Tables, alpha_deg: f64, beta_deg: f64, elevator_deg: f64) -> f64 {
 /// CL and CN: the table over |β| (`S = .2*ABS(BETA); M = INT(S)`, 0 → 1,
 /// ≥ 6 → 5), times `SIGN(1., BETA)` (+1 at β = 0).
 fn odd_in_beta(grid: &Grid, alpha_deg: f64, beta_deg: f64) -> f64 {
-    let s = 0.2 * beta_deg.abs();
-    let m = int(s).clamp(1, 5);
-    let db = s - f64::from(m);
-    let value = bilinear(grid, alpha_deg, m, m + step_toward(db), db, 0);
+    let value = bilinear(grid, alpha_deg, index(0.2 * beta_deg.abs(), 1, 5), 0);
     if beta_deg >= 0.0 {
         value
     } else {
@@ -295,10 +294,7 @@ pub fn cn(t: &Tables, alpha_deg: f64, beta_deg: f64) -> f64 {
 /// here every M ≤ −3 maps to −2 (AeroBenchVVPython's fix), which extends
 /// the end segment linearly like every other edge.
 fn by_signed_beta(grid: &Grid, alpha_deg: f64, beta_deg: f64) -> f64 {
-    let s = 0.1 * beta_deg;
-    let m = int(s).clamp(-2, 2);
-    let db = s - f64::from(m);
-    bilinear(grid, alpha_deg, m, m + step_toward(db), db, 3)
+    bilinear(grid, alpha_deg, index(0.1 * beta_deg, -2, 2), 3)
 }
 
 pub fn dlda(t: &Tables, alpha_deg: f64, beta_deg: f64) -> f64 {
