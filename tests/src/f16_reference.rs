@@ -510,3 +510,148 @@ pub fn subroutine_f(t: &Tables, x: &[f64; 13], u: &[f64; 4], xcg: f64) -> Deriva
         body_acceleration: [udot, vdot, wdot],
     }
 }
+
+// --- the kernels' SI body-axis form ------------------------------------------
+
+use units::METRES_PER_FOOT;
+
+/// The book's state (VT ft/s, α, β, φ, θ, ψ, P, Q, R, N, E, h ft, POW) from
+/// the kernel's SI body-axis state.
+pub fn book_state(x: &[f64; 13]) -> [f64; 13] {
+    let [u, v, w] = [x[0], x[1], x[2]];
+    let speed = (u * u + v * v + w * w).sqrt();
+    [
+        speed / METRES_PER_FOOT,
+        w.atan2(u),
+        (v / speed).asin(),
+        x[6],
+        x[7],
+        x[8],
+        x[3],
+        x[4],
+        x[5],
+        x[9] / METRES_PER_FOOT,
+        x[10] / METRES_PER_FOOT,
+        -x[11] / METRES_PER_FOOT,
+        x[12],
+    ]
+}
+
+/// The kernel's SI body-axis state from the book's.
+pub fn body_state(b: &[f64; 13]) -> [f64; 13] {
+    let [vt, alpha, beta] = [b[0] * METRES_PER_FOOT, b[1], b[2]];
+    [
+        vt * alpha.cos() * beta.cos(),
+        vt * beta.sin(),
+        vt * alpha.sin() * beta.cos(),
+        b[6],
+        b[7],
+        b[8],
+        b[3],
+        b[4],
+        b[5],
+        b[9] * METRES_PER_FOOT,
+        b[10] * METRES_PER_FOOT,
+        -b[11] * METRES_PER_FOOT,
+        b[12],
+    ]
+}
+
+/// The book's controls (throttle, el, ail, rdr in degrees) from the kernel's (rad).
+pub fn book_controls(u: &[f64; 4]) -> [f64; 4] {
+    [
+        u[0],
+        u[1].to_degrees(),
+        u[2].to_degrees(),
+        u[3].to_degrees(),
+    ]
+}
+
+/// The reference's ẋ in the kernel's SI body-axis form: (U̇, V̇, Ẇ) are the
+/// accelerations subroutine F computes on its way to V̇T, α̇, β̇.
+pub fn reference_xdot(t: &Tables, x: &[f64; 13], u: &[f64; 4], xcg: f64) -> [f64; 13] {
+    let f = subroutine_f(t, &book_state(x), &book_controls(u), xcg);
+    let [ud, vd, wd] = f.body_acceleration;
+    let d = f.xdot;
+    [
+        ud * METRES_PER_FOOT,
+        vd * METRES_PER_FOOT,
+        wd * METRES_PER_FOOT,
+        d[6],
+        d[7],
+        d[8],
+        d[3],
+        d[4],
+        d[5],
+        d[9] * METRES_PER_FOOT,
+        d[10] * METRES_PER_FOOT,
+        -d[11] * METRES_PER_FOOT,
+        d[12],
+    ]
+}
+
+/// A point anywhere in the tables and beyond every edge of them: α −30…70°,
+/// β ±45°, every surface beyond its travel, 20 to 450 m/s (Mach up to 1.3,
+/// beyond the thrust tables), altitude −4 km (below the tables' 0 ft and the
+/// book's own −10 000 ft index limit) to 20 km (beyond 50 000 ft, both sides
+/// of the ADC's 35 000 ft), power −5…105 %, throttle −0.05…1.05, xcg 0.2…0.5.
+pub fn random_point(rng: &mut fastrand::Rng) -> ([f64; 13], [f64; 4], f64) {
+    let mut range = |low: f64, high: f64| low + (high - low) * rng.f64();
+    let book = [
+        range(20.0, 450.0) / METRES_PER_FOOT,
+        range(-30.0, 70.0).to_radians(),
+        range(-45.0, 45.0).to_radians(),
+        range(-3.1, 3.1),
+        range(-80.0, 80.0).to_radians(),
+        range(-3.1, 3.1),
+        range(-2.0, 2.0),
+        range(-2.0, 2.0),
+        range(-2.0, 2.0),
+        range(-1e4, 1e4) / METRES_PER_FOOT,
+        range(-1e4, 1e4) / METRES_PER_FOOT,
+        range(-4000.0, 20_000.0) / METRES_PER_FOOT,
+        range(-5.0, 105.0),
+    ];
+    let u = [
+        range(-0.05, 1.05),
+        range(-30.0, 30.0).to_radians(),
+        range(-25.0, 25.0).to_radians(),
+        range(-35.0, 35.0).to_radians(),
+    ];
+    (body_state(&book), u, range(0.2, 0.5))
+}
+
+/// True when `value` is within `margin` of `k · spacing` for some integer k.
+fn near_multiple(value: f64, spacing: f64, margin: f64) -> bool {
+    let r = value / spacing;
+    (r - r.round()).abs() * spacing < margin
+}
+
+/// True when a central difference at this point could straddle a kink of the
+/// model: a breakpoint of any table, or a threshold of the engine or ADC.
+/// There the one-sided slopes differ and a central difference is neither.
+pub fn near_a_kink(x: &[f64; 13], u: &[f64; 4]) -> bool {
+    let b = book_state(x);
+    let c = book_controls(u);
+    let (alpha, beta) = (b[1].to_degrees(), b[2].to_degrees());
+    let (altitude, power, throttle) = (b[11], b[12], c[0]);
+    let (mach, _) = adc(b[0], altitude);
+    let commanded = tgear(throttle);
+    let target = match (commanded >= 50.0, power >= 50.0) {
+        (true, false) => 60.0,
+        (false, true) => 40.0,
+        _ => commanded,
+    };
+    let change = target - power;
+    near_multiple(alpha, 5.0, 0.05)
+        || near_multiple(beta, 5.0, 0.05)
+        || near_multiple(c[1], 12.0, 0.01)
+        || near_multiple(mach, 0.2, 1e-4)
+        || near_multiple(altitude, 10_000.0, 10.0)
+        || (altitude - 35_000.0).abs() < 10.0
+        || (power - 50.0).abs() < 0.01
+        || (throttle - 0.77).abs() < 1e-3
+        || (commanded - 50.0).abs() < 0.1
+        || (change - 25.0).abs() < 0.01
+        || (change - 50.0).abs() < 0.01
+}

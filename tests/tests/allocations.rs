@@ -121,6 +121,10 @@ macro_rules! every_kernel {
             aircraft_dxdot_du => (dxdot_du),
             aircraft_fused => (xdot, dxdot_dx, dxdot_du),
             aircraft_air_data => (y),
+            f16_xdot => (xdot),
+            f16_dxdot_dx => (dxdot_dx),
+            f16_dxdot_du => (dxdot_du),
+            f16_fused => (xdot, dxdot_dx, dxdot_du),
         )
     };
 }
@@ -220,6 +224,10 @@ const COVERED: &[&str] = &[
     "aircraft_fused",
     "aircraft_trim",
     "aircraft_xdot",
+    "f16_dxdot_du",
+    "f16_dxdot_dx",
+    "f16_fused",
+    "f16_xdot",
     "rigid_body_dxdot_du",
     "rigid_body_dxdot_dx",
     "rigid_body_full_tensor_fused",

@@ -8,7 +8,10 @@
 use flightgen::generated::{f16_dxdot_du, f16_dxdot_dx, f16_fused, f16_xdot};
 use flightgen_tests::compare::{assert_close, scale_columns, vector_label};
 use flightgen_tests::dense_from_ccs as dense;
-use flightgen_tests::f16_reference::{self as reference, units::METRES_PER_FOOT as FT, Tables};
+use flightgen_tests::f16_reference::{
+    self as reference, body_state, near_a_kink, random_point, reference_xdot,
+    units::METRES_PER_FOOT as FT, Tables,
+};
 use flightgen_tests::finite_difference;
 use nalgebra::{SMatrix, SVector};
 
@@ -26,81 +29,6 @@ const STATE_DERIVATIVE_TOLERANCE: f64 = 1e-12;
 /// Jacobian against central differences of the reference (step ε^(1/3) of
 /// each variable's typical magnitude); truncation and rounding leave ~1e-9.
 const FINITE_DIFFERENCE_TOLERANCE: f64 = 1e-6;
-
-/// The book's state (VT ft/s, α, β, φ, θ, ψ, P, Q, R, N, E, h ft, POW) from
-/// the kernel's SI body-axis state.
-fn book_state(x: &[f64; 13]) -> [f64; 13] {
-    let [u, v, w] = [x[0], x[1], x[2]];
-    let speed = (u * u + v * v + w * w).sqrt();
-    [
-        speed / FT,
-        w.atan2(u),
-        (v / speed).asin(),
-        x[6],
-        x[7],
-        x[8],
-        x[3],
-        x[4],
-        x[5],
-        x[9] / FT,
-        x[10] / FT,
-        -x[11] / FT,
-        x[12],
-    ]
-}
-
-/// The kernel's SI body-axis state from the book's.
-fn body_state(b: &[f64; 13]) -> [f64; 13] {
-    let [vt, alpha, beta] = [b[0] * FT, b[1], b[2]];
-    [
-        vt * alpha.cos() * beta.cos(),
-        vt * beta.sin(),
-        vt * alpha.sin() * beta.cos(),
-        b[6],
-        b[7],
-        b[8],
-        b[3],
-        b[4],
-        b[5],
-        b[9] * FT,
-        b[10] * FT,
-        -b[11] * FT,
-        b[12],
-    ]
-}
-
-/// The book's controls (throttle, el, ail, rdr in degrees) from the kernel's (rad).
-fn book_controls(u: &[f64; 4]) -> [f64; 4] {
-    [
-        u[0],
-        u[1].to_degrees(),
-        u[2].to_degrees(),
-        u[3].to_degrees(),
-    ]
-}
-
-/// The reference's ẋ in the kernel's SI body-axis form: (U̇, V̇, Ẇ) are the
-/// accelerations subroutine F computes on its way to V̇T, α̇, β̇.
-fn reference_xdot(t: &Tables, x: &[f64; 13], u: &[f64; 4], xcg: f64) -> [f64; 13] {
-    let f = reference::subroutine_f(t, &book_state(x), &book_controls(u), xcg);
-    let [ud, vd, wd] = f.body_acceleration;
-    let d = f.xdot;
-    [
-        ud * FT,
-        vd * FT,
-        wd * FT,
-        d[6],
-        d[7],
-        d[8],
-        d[3],
-        d[4],
-        d[5],
-        d[9] * FT,
-        d[10] * FT,
-        -d[11] * FT,
-        d[12],
-    ]
-}
 
 /// The book's ẋ (V̇T, α̇, β̇, …) from the kernel's body-axis ẋ, by the book's
 /// own formulas for V̇T, α̇ and β̇.
@@ -134,37 +62,6 @@ fn generated_xdot(x: &[f64; 13], u: &[f64; 4], xcg: f64) -> [f64; 13] {
     xdot
 }
 
-/// A point anywhere in the tables and beyond every edge of them: α −30…70°,
-/// β ±45°, every surface beyond its travel, 20 to 450 m/s (Mach up to 1.3,
-/// beyond the thrust tables), altitude −4 km (below the tables' 0 ft and the
-/// book's own −10 000 ft index limit) to 20 km (beyond 50 000 ft, both sides
-/// of the ADC's 35 000 ft), power −5…105 %, throttle −0.05…1.05, xcg 0.2…0.5.
-fn random_point(rng: &mut fastrand::Rng) -> ([f64; 13], [f64; 4], f64) {
-    let mut range = |low: f64, high: f64| low + (high - low) * rng.f64();
-    let book = [
-        range(20.0, 450.0) / FT,
-        range(-30.0, 70.0).to_radians(),
-        range(-45.0, 45.0).to_radians(),
-        range(-3.1, 3.1),
-        range(-80.0, 80.0).to_radians(),
-        range(-3.1, 3.1),
-        range(-2.0, 2.0),
-        range(-2.0, 2.0),
-        range(-2.0, 2.0),
-        range(-1e4, 1e4) / FT,
-        range(-1e4, 1e4) / FT,
-        range(-4000.0, 20_000.0) / FT,
-        range(-5.0, 105.0),
-    ];
-    let u = [
-        range(-0.05, 1.05),
-        range(-30.0, 30.0).to_radians(),
-        range(-25.0, 25.0).to_radians(),
-        range(-35.0, 35.0).to_radians(),
-    ];
-    (body_state(&book), u, range(0.2, 0.5))
-}
-
 #[test]
 fn state_derivative_equals_the_reference_across_and_beyond_the_tables() {
     let tables = Tables::load();
@@ -179,41 +76,6 @@ fn state_derivative_equals_the_reference_across_and_beyond_the_tables() {
             vector_label(&STATE_NAMES),
         );
     }
-}
-
-/// True when `value` is within `margin` of `k · spacing` for some integer k.
-fn near_multiple(value: f64, spacing: f64, margin: f64) -> bool {
-    let r = value / spacing;
-    (r - r.round()).abs() * spacing < margin
-}
-
-/// True when a central difference at this point could straddle a kink of the
-/// model: a breakpoint of any table, or a threshold of the engine or ADC.
-/// There the one-sided slopes differ and a central difference is neither.
-fn near_a_kink(x: &[f64; 13], u: &[f64; 4]) -> bool {
-    let b = book_state(x);
-    let c = book_controls(u);
-    let (alpha, beta) = (b[1].to_degrees(), b[2].to_degrees());
-    let (altitude, power, throttle) = (b[11], b[12], c[0]);
-    let (mach, _) = reference::adc(b[0], altitude);
-    let commanded = reference::tgear(throttle);
-    let target = match (commanded >= 50.0, power >= 50.0) {
-        (true, false) => 60.0,
-        (false, true) => 40.0,
-        _ => commanded,
-    };
-    let change = target - power;
-    near_multiple(alpha, 5.0, 0.05)
-        || near_multiple(beta, 5.0, 0.05)
-        || near_multiple(c[1], 12.0, 0.01)
-        || near_multiple(mach, 0.2, 1e-4)
-        || near_multiple(altitude, 10_000.0, 10.0)
-        || (altitude - 35_000.0).abs() < 10.0
-        || (power - 50.0).abs() < 0.01
-        || (throttle - 0.77).abs() < 1e-3
-        || (commanded - 50.0).abs() < 0.1
-        || (change - 25.0).abs() < 0.01
-        || (change - 50.0).abs() < 0.01
 }
 
 #[test]

@@ -246,6 +246,51 @@ fn measure_aircraft(report: &mut Report) {
     }
 }
 
+fn measure_f16(report: &mut Report) {
+    use flightgen_tests::f16_reference::{self as f16, Tables};
+    use k::{f16_dxdot_du as du, f16_dxdot_dx as dx, f16_fused as fused};
+    /// 100 m/s, 1 rad/s, 1 rad, 1000 m, 50 % power.
+    const SCALE: [f64; 13] = [
+        100.0, 100.0, 100.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1000.0, 1000.0, 1000.0, 50.0,
+    ];
+    let tables = Tables::load();
+    let mut rng = fastrand::Rng::with_seed(0xF16);
+    for _ in 0..POINTS {
+        let (x, u, xcg) = f16::random_point(&mut rng);
+        let p = f16::kernel_parameters(xcg);
+        let expected = f16::reference_xdot(&tables, &x, &u, xcg);
+        let mut xdot = [0.0; 13];
+        k::f16_xdot(&x, &u, &p, &mut xdot);
+        report.state("f16_xdot", worst(&xdot, &expected, &[]));
+        let (mut fx, mut fa, mut fb) = (
+            [0.0; 13],
+            [0.0; fused::DXDOT_DX_NNZ],
+            [0.0; fused::DXDOT_DU_NNZ],
+        );
+        k::f16_fused(&x, &u, &p, &mut fx, &mut fa, &mut fb);
+        report.state("f16_fused", worst(&fx, &expected, &[]));
+        // Central differences only off the tables' breakpoints and the engine's
+        // thresholds, where the one-sided slopes differ.
+        if f16::near_a_kink(&x, &u) {
+            continue;
+        }
+        let fd_x = jacobian(|x| f16::reference_xdot(&tables, x, &u, xcg), &x, &SCALE);
+        let fd_u = jacobian(|u| f16::reference_xdot(&tables, &x, u, xcg), &u, &[1.0; 4]);
+        let mut a = [0.0; dx::DXDOT_DX_NNZ];
+        let mut b = [0.0; du::DXDOT_DU_NNZ];
+        k::f16_dxdot_dx(&x, &u, &p, &mut a);
+        k::f16_dxdot_du(&x, &u, &p, &mut b);
+        let a: SMatrix<f64, 13, 13> = dense(&dx::DXDOT_DX_COLIND, &dx::DXDOT_DX_ROW, &a);
+        let b: SMatrix<f64, 13, 4> = dense(&du::DXDOT_DU_COLIND, &du::DXDOT_DU_ROW, &b);
+        report.jacobian("f16_dxdot_dx", worst(a.as_slice(), &fd_x, &SCALE));
+        report.jacobian("f16_dxdot_du", worst(b.as_slice(), &fd_u, &[]));
+        let fa: SMatrix<f64, 13, 13> = dense(&fused::DXDOT_DX_COLIND, &fused::DXDOT_DX_ROW, &fa);
+        let fb: SMatrix<f64, 13, 4> = dense(&fused::DXDOT_DU_COLIND, &fused::DXDOT_DU_ROW, &fb);
+        report.jacobian("f16_fused", worst(fa.as_slice(), &fd_x, &SCALE));
+        report.jacobian("f16_fused", worst(fb.as_slice(), &fd_u, &[]));
+    }
+}
+
 fn cell(error: Option<f64>, tolerance: f64, all_ok: &mut bool) -> String {
     match error {
         None => "–".to_string(),
@@ -267,6 +312,7 @@ fn main() -> ExitCode {
     let mut report = Report::default();
     measure_rigid_body(&mut report);
     measure_aircraft(&mut report);
+    measure_f16(&mut report);
     println!(
         "{:<30} {:>8} {:>8} {:>7}  {:>16} {:>16}",
         "kernel", "IR ops", "emitted", "sin_cos", "ẋ vs reference", "∂ vs fin. diff."
