@@ -369,4 +369,43 @@ pub mod format {
     }
 }
 
+/// CasADi's own evaluation of the table kernels, `tests/data/tables/<kernel>.txt`
+/// (written by `derive/flightgen_derive/table_samples.py` through
+/// `scripts/regen`): the exactness reference of the table tests and of
+/// `kernel-report`.
+pub mod table_samples {
+    use std::fs;
+
+    /// Points and CasADi's results of one kernel: each row is the kernel's
+    /// `inputs` arguments followed by its outputs.
+    pub struct Samples {
+        pub inputs: usize,
+        pub rows: Vec<Vec<f64>>,
+    }
+
+    /// The samples of `kernel`.
+    pub fn load(kernel: &str) -> Samples {
+        let path = crate::repo_root().join(format!("tests/data/tables/{kernel}.txt"));
+        let text = fs::read_to_string(&path)
+            .unwrap_or_else(|error| panic!("{}: {error} (run scripts/regen)", path.display()));
+        let mut lines = text.lines().filter(|line| !line.starts_with('#'));
+        let header: Vec<&str> = lines.next().expect("a header line").split(' ').collect();
+        let (inputs, outputs): (usize, usize) = match header.as_slice() {
+            ["inputs", n, "outputs", m] => (n.parse().unwrap(), m.parse().unwrap()),
+            _ => panic!("{}: bad header {header:?}", path.display()),
+        };
+        let rows: Vec<Vec<f64>> = lines
+            .map(|line| {
+                let row: Vec<f64> = line
+                    .split(' ')
+                    .map(|word| f64::from_bits(u64::from_str_radix(word, 16).unwrap()))
+                    .collect();
+                assert_eq!(row.len(), inputs + outputs, "{}: {line}", path.display());
+                row
+            })
+            .collect();
+        Samples { inputs, rows }
+    }
+}
+
 pub mod f16_reference;

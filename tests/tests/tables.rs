@@ -10,41 +10,13 @@ use std::fs;
 
 use flightgen::generated as g;
 use flightgen_tests::repo_root;
+use flightgen_tests::table_samples::load as samples;
 
 /// `|a − b| ≤ TOLERANCE · max(1, |b|)`. The lookups do CasADi's arithmetic
 /// in CasADi's order (codegen/src/emit/table.rs), so they agree to the bit;
 /// the example model's own arithmetic around them goes through codegen's
 /// default rewrites (ARCHITECTURE.md), which may move the last bit.
 const TOLERANCE: f64 = 1e-14;
-
-/// Points and CasADi's results of one kernel.
-struct Samples {
-    inputs: usize,
-    rows: Vec<Vec<f64>>,
-}
-
-fn samples(kernel: &str) -> Samples {
-    let path = repo_root().join(format!("tests/data/tables/{kernel}.txt"));
-    let text = fs::read_to_string(&path)
-        .unwrap_or_else(|error| panic!("{}: {error} (run scripts/regen)", path.display()));
-    let mut lines = text.lines().filter(|line| !line.starts_with('#'));
-    let header: Vec<&str> = lines.next().expect("a header line").split(' ').collect();
-    let (inputs, outputs): (usize, usize) = match header.as_slice() {
-        ["inputs", n, "outputs", m] => (n.parse().unwrap(), m.parse().unwrap()),
-        _ => panic!("{}: bad header {header:?}", path.display()),
-    };
-    let rows: Vec<Vec<f64>> = lines
-        .map(|line| {
-            let row: Vec<f64> = line
-                .split(' ')
-                .map(|word| f64::from_bits(u64::from_str_radix(word, 16).unwrap()))
-                .collect();
-            assert_eq!(row.len(), inputs + outputs, "{}: {line}", path.display());
-            row
-        })
-        .collect();
-    Samples { inputs, rows }
-}
 
 /// Runs `kernel` at every sample point and compares with CasADi; returns the
 /// number of points and the worst error in units of the tolerance norm.

@@ -2,7 +2,8 @@
 //! instruction counts before and after codegen's passes, and its worst
 //! disagreement with the hand-written reference over seeded random points.
 //!
-//! ẋ outputs are compared with the reference (tolerance 1e-12), Jacobian
+//! ẋ outputs are compared with the reference (tolerance 1e-12; for the table
+//! kernels, CasADi's own evaluation in tests/data/tables/), Jacobian
 //! outputs with central differences of the reference (1e-6), both under the
 //! norm |a − b| ≤ tol·max(1, |b|), with Jacobian columns scaled by the typical
 //! magnitude of their variable. Exits 1 if any kernel is outside a tolerance.
@@ -291,6 +292,54 @@ fn measure_f16(report: &mut Report) {
     }
 }
 
+/// Worst error of a table kernel at every point of CasADi's samples (its
+/// values and slopes; CasADi's evaluation is the tables' exactness reference).
+fn table_worst<const N: usize, const M: usize>(
+    name: &str,
+    kernel: impl Fn(&[f64; N], &mut [f64; M]),
+) -> f64 {
+    let samples = flightgen_tests::table_samples::load(name);
+    assert_eq!(samples.inputs, N, "{name}: inputs");
+    samples
+        .rows
+        .iter()
+        .map(|row| {
+            let x: [f64; N] = row[..N].try_into().expect("N inputs");
+            let mut y = [f64::NAN; M];
+            kernel(&x, &mut y);
+            worst(&y, &row[N..], &[])
+        })
+        .fold(0.0, f64::max)
+}
+
+fn measure_tables(report: &mut Report) {
+    let results = [
+        ("table_cz0", table_worst("table_cz0", k::table_cz0)),
+        ("table_dlda", table_worst("table_dlda", k::table_dlda)),
+        ("table_cl", table_worst("table_cl", k::table_cl)),
+        (
+            "table_temperature",
+            table_worst("table_temperature", k::table_temperature),
+        ),
+        ("table_thrust", table_worst("table_thrust", k::table_thrust)),
+        (
+            "table_example",
+            table_worst("table_example", k::table_example),
+        ),
+        (
+            "table_example_jacobian",
+            table_worst("table_example_jacobian", k::table_example_jacobian),
+        ),
+        (
+            "table_example_gradient",
+            table_worst("table_example_gradient", k::table_example_gradient),
+        ),
+    ];
+    for (name, error) in results {
+        report.state(name, error);
+    }
+}
+
 fn cell(error: Option<f64>, tolerance: f64, all_ok: &mut bool) -> String {
     match error {
         None => "–".to_string(),
@@ -313,6 +362,7 @@ fn main() -> ExitCode {
     measure_rigid_body(&mut report);
     measure_aircraft(&mut report);
     measure_f16(&mut report);
+    measure_tables(&mut report);
     println!(
         "{:<30} {:>8} {:>8} {:>7}  {:>16} {:>16}",
         "kernel", "IR ops", "emitted", "sin_cos", "ẋ vs reference", "∂ vs fin. diff."
