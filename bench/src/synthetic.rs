@@ -62,7 +62,7 @@ pub fn ir(n: usize, seed: u64) -> String {
     format!(
         r#"{{
   "format": "flightgen-ir",
-  "format_version": 1,
+  "format_version": 2,
   "name": "synthetic",
   "doc": "Synthetic program for the codegen scaling benchmark.",
   "casadi_version": "3.8.2",

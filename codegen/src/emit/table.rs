@@ -66,7 +66,7 @@ pub(super) fn tables_module(graph: &Graph, runtime: &syn::Path) -> TokenStream {
         .map(|(table, _)| table_module(table, runtime));
     quote! {
         /// The tables this kernel looks up, each once (ARCHITECTURE.md, "Tables").
-        mod tables {
+        pub mod tables {
             #(#modules)*
         }
     }
@@ -120,11 +120,22 @@ fn table_module(table: &Table, runtime: &syn::Path) -> TokenStream {
         let grid = format_ident!("GRID_{}", i);
         let n = usize_literal(axis.breakpoints.len());
         let points = axis.points().map(number);
-        items.push(quote!(const #grid: [f64; #n] = [#(#points),*];));
+        let grid_doc = format!(" Breakpoints of axis {i}, `{}` [{}].", axis.name, axis.unit);
+        items.push(quote! {
+            #[doc = #grid_doc]
+            pub const #grid: [f64; #n] = [#(#points),*];
+        });
     }
     let total = usize_literal(table.values.len());
     let values = table.values.iter().map(|v| number(v.value()));
-    items.push(quote!(const VALUES: [f64; #total] = [#(#values),*];));
+    let values_doc = format!(
+        " Values [{}], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.",
+        table.unit
+    );
+    items.push(quote! {
+        #[doc = #values_doc]
+        pub const VALUES: [f64; #total] = [#(#values),*];
+    });
 
     let mut body = Vec::new();
     for (i, axis) in table.axes.iter().enumerate() {
@@ -185,11 +196,11 @@ fn table_module(table: &Table, runtime: &syn::Path) -> TokenStream {
     );
     quote! {
         #(#doc)*
-        pub(super) mod #name {
+        pub mod #name {
             #(#items)*
             #[doc = #function_doc]
             #[inline(always)]
-            pub(crate) fn lookup<T: #runtime::Real>(#(#parameters),*) -> (T, [T; #dims_literal]) {
+            pub fn lookup<T: #runtime::Real>(#(#parameters),*) -> (T, [T; #dims_literal]) {
                 #(#body)*
                 (#value, [#(#slope_names),*])
             }
@@ -231,17 +242,20 @@ fn axis_cell(i: usize, axis: &Axis, edge: Edge) -> Vec<TokenStream> {
             let (first, inverse) = (number(first), number(inverse));
             let last_cell_float = number((n - 2) as f64);
             statements.push(quote! {
+                // Clamped to [0, last cell] first, so truncation is floor,
+                // NaN becomes 0 and the conversion always succeeds.
                 let #k = ((#point - T::literal(#first)) * T::literal(#inverse))
-                    .floor()
                     .max(T::zero())
                     .min(T::literal(#last_cell_float))
                     .to_usize()
                     .unwrap_or(0)
                     .min(#last_cell);
                 // Rounding can put a point next to a breakpoint one cell off;
-                // one comparison with each end of the cell corrects it.
-                let #k = #k - usize::from((#k > 0) & (#point < T::literal(#grid[#k])));
-                let #k = (#k + usize::from((#k < #last_cell) & (#point >= T::literal(#grid[#k + 1])))).min(#last_cell);
+                // comparing it with both ends of that cell (at most one
+                // comparison holds) puts it in CasADi's cell.
+                let below = (#k > 0) & (#point < T::literal(#grid[#k]));
+                let above = (#k < #last_cell) & (#point >= T::literal(#grid[#k + 1]));
+                let #k = (#k + usize::from(above) - usize::from(below)).min(#last_cell);
             });
         }
         None => {

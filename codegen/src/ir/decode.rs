@@ -227,28 +227,22 @@ fn decode_instruction(
     };
     let unnamed = Fields::new(file, fields, Place::Instruction { index, op: None });
     let op_name: String = unnamed.required("op")?;
-    if op_name == "table" || op_name == "table_slope" {
-        let fields = Fields::new(
-            file,
-            fields,
-            Place::Instruction {
-                index,
-                op: Some(op_name),
-            },
-        );
-        return decode_table_instruction(&fields, tables);
-    }
-    let op = IrOp::from_name(&op_name).map_err(|error| match error {
-        OpNameError::Unknown => unnamed.error(format!("unknown op {op_name:?}")),
-        OpNameError::Unsupported => CodegenError::invalid(
-            file,
-            Some(Location::Instruction {
-                index,
-                op: Some(op_name.clone()),
-            }),
-            "op is known to CasADi but not supported by the flightgen IR",
-        ),
-    })?;
+    let is_table = op_name == "table" || op_name == "table_slope";
+    let op = if is_table {
+        None
+    } else {
+        Some(IrOp::from_name(&op_name).map_err(|error| match error {
+            OpNameError::Unknown => unnamed.error(format!("unknown op {op_name:?}")),
+            OpNameError::Unsupported => CodegenError::invalid(
+                file,
+                Some(Location::Instruction {
+                    index,
+                    op: Some(op_name.clone()),
+                }),
+                "op is known to CasADi but not supported by the flightgen IR",
+            ),
+        })?)
+    };
     let fields = Fields::new(
         file,
         fields,
@@ -257,6 +251,9 @@ fn decode_instruction(
             op: Some(op_name),
         },
     );
+    let Some(op) = op else {
+        return decode_table_instruction(&fields, tables);
+    };
 
     let operands: Vec<u64> = if op.arity() == 0 {
         fields.optional("in")?.unwrap_or_default()

@@ -69,14 +69,15 @@ pub const Y_ROW_LABELS: [&str; 3] = ["cl", "dcl_dalpha", "dcl_dbeta"];
 pub const Y_ROW_UNITS: [&str; 3] = ["–", "–/deg", "–/deg"];
 
 /// The tables this kernel looks up, each once (ARCHITECTURE.md, "Tables").
-mod tables {
+pub mod tables {
     /// `cl`: F-16 rolling-moment coefficient, odd in beta [–]. Source: Stevens, Lewis & Johnson, Aircraft Control and Simulation, 3rd ed. (2015), Appendix A, A.5 (function CL).
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Axis 1: `beta` [deg], 13 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod cl {
-        const GRID_0: [f64; 12] = [
+    pub mod cl {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -90,7 +91,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const GRID_1: [f64; 13] = [
+        /// Breakpoints of axis 1, `beta` [deg].
+        pub const GRID_1: [f64; 13] = [
             -30f64,
             -25f64,
             -20f64,
@@ -105,7 +107,8 @@ mod tables {
             25f64,
             30f64,
         ];
-        const VALUES: [f64; 156] = [
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 156] = [
             -0.009f64,
             0.011f64,
             0.023f64,
@@ -265,32 +268,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(11f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(11);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 11) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(11);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 11) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(11);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -351,11 +352,11 @@ pub fn table_cl<T: crate::Real>(x: &[T; 2], y: &mut [T; 3]) {
     let x_alpha = x[0];
     let x_beta = x[1];
     let (w0, [w1, w3]) = tables::cl::lookup(x_alpha, x_beta);
-    let w2 = w1 * T::literal(1.0f64);
-    let w4 = w3 * T::literal(0.0f64);
+    let w2 = w1 * T::one();
+    let w4 = w3 * T::zero();
     let w5 = w2 + w4;
-    let w6 = w1 * T::literal(0.0f64);
-    let w7 = w3 * T::literal(1.0f64);
+    let w6 = w1 * T::zero();
+    let w7 = w3 * T::one();
     let w8 = w6 + w7;
     y[0] = w0;
     y[1] = w5;

@@ -83,13 +83,14 @@ pub const Y_ROW_LABELS: [&str; 6] = [
 pub const Y_ROW_UNITS: [&str; 6] = ["–", "–", "–", "K", "N", "–"];
 
 /// The tables this kernel looks up, each once (ARCHITECTURE.md, "Tables").
-mod tables {
+pub mod tables {
     /// `cz0`: F-16 Z-force coefficient at zero sideslip and elevator [–]. Source: Stevens, Lewis & Johnson, Aircraft Control and Simulation, 3rd ed. (2015), Appendix A, A.3 (function CZ).
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod cz0 {
-        const GRID_0: [f64; 12] = [
+    pub mod cz0 {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -103,7 +104,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             0.77f64,
             0.241f64,
             -0.1f64,
@@ -119,18 +121,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -154,8 +155,9 @@ mod tables {
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Axis 1: `beta` [deg], 7 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod dlda {
-        const GRID_0: [f64; 12] = [
+    pub mod dlda {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -169,8 +171,10 @@ mod tables {
             40f64,
             45f64,
         ];
-        const GRID_1: [f64; 7] = [-30f64, -20f64, -10f64, 0f64, 10f64, 20f64, 30f64];
-        const VALUES: [f64; 84] = [
+        /// Breakpoints of axis 1, `beta` [deg].
+        pub const GRID_1: [f64; 7] = [-30f64, -20f64, -10f64, 0f64, 10f64, 20f64, 30f64];
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 84] = [
             -0.041f64,
             -0.052f64,
             -0.053f64,
@@ -258,32 +262,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(5f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(5);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 5) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(5);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 5) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(5);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -334,8 +336,9 @@ mod tables {
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Axis 1: `beta` [deg], 13 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod cl {
-        const GRID_0: [f64; 12] = [
+    pub mod cl {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -349,7 +352,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const GRID_1: [f64; 13] = [
+        /// Breakpoints of axis 1, `beta` [deg].
+        pub const GRID_1: [f64; 13] = [
             -30f64,
             -25f64,
             -20f64,
@@ -364,7 +368,8 @@ mod tables {
             25f64,
             30f64,
         ];
-        const VALUES: [f64; 156] = [
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 156] = [
             -0.009f64,
             0.011f64,
             0.023f64,
@@ -524,32 +529,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(11f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(11);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 11) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(11);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 11) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(11);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -599,12 +602,14 @@ mod tables {
     ///
     /// Axis 0: `altitude` [m], 4 breakpoints, non-uniform (branch-free binary search).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod temperature {
-        const GRID_0: [f64; 4] = [0f64, 11000f64, 20000f64, 32000f64];
-        const VALUES: [f64; 4] = [288.15f64, 216.65f64, 216.65f64, 228.65f64];
+    pub mod temperature {
+        /// Breakpoints of axis 0, `altitude` [m].
+        pub const GRID_0: [f64; 4] = [0f64, 11000f64, 20000f64, 32000f64];
+        /// Values [K], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 4] = [288.15f64, 216.65f64, 216.65f64, 228.65f64];
         /// The value and the slope along each axis at (x0), in [K] and [K] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = 0usize;
             let k0 = if p0 >= T::literal(GRID_0[k0 + 1]) { k0 + 1 } else { k0 };
@@ -634,13 +639,17 @@ mod tables {
     /// Axis 1: `mach` [–], 6 breakpoints, uniform (O(1) index).
     /// Axis 2: `power` [%], 3 breakpoints, uniform (O(1) index).
     /// Edge rule: clamp (ARCHITECTURE.md, "Tables").
-    pub(super) mod thrust {
-        const GRID_0: [f64; 6] = [
+    pub mod thrust {
+        /// Breakpoints of axis 0, `altitude` [ft].
+        pub const GRID_0: [f64; 6] = [
             0f64, 10000f64, 20000f64, 30000f64, 40000f64, 50000f64,
         ];
-        const GRID_1: [f64; 6] = [0f64, 0.2f64, 0.4f64, 0.6f64, 0.8f64, 1f64];
-        const GRID_2: [f64; 3] = [0f64, 50f64, 100f64];
-        const VALUES: [f64; 108] = [
+        /// Breakpoints of axis 1, `mach` [–].
+        pub const GRID_1: [f64; 6] = [0f64, 0.2f64, 0.4f64, 0.6f64, 0.8f64, 1f64];
+        /// Breakpoints of axis 2, `power` [%].
+        pub const GRID_2: [f64; 3] = [0f64, 50f64, 100f64];
+        /// Values [lbf], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 108] = [
             1060f64,
             670f64,
             880f64,
@@ -752,20 +761,19 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1, x2), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T, x2: T) -> (T, [T; 3]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T, x2: T) -> (T, [T; 3]) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
             let k0 = ((p0 - T::literal(0f64)) * T::literal(0.0001f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(4f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(4);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 4) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(4);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 4) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(4);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -773,15 +781,14 @@ mod tables {
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
             let k1 = ((p1 - T::literal(0f64)) * T::literal(5f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(4f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(4);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 4) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(4);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 4) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(4);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -789,15 +796,14 @@ mod tables {
             let outside2 = x2 < low || x2 > high;
             let p2 = if x2 < low { low } else if x2 > high { high } else { x2 };
             let k2 = ((p2 - T::literal(0f64)) * T::literal(0.02f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(1f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(1);
-            let k2 = k2 - usize::from((k2 > 0) & (p2 < T::literal(GRID_2[k2])));
-            let k2 = (k2 + usize::from((k2 < 1) & (p2 >= T::literal(GRID_2[k2 + 1]))))
-                .min(1);
+            let below = (k2 > 0) & (p2 < T::literal(GRID_2[k2]));
+            let above = (k2 < 1) & (p2 >= T::literal(GRID_2[k2 + 1]));
+            let k2 = (k2 + usize::from(above) - usize::from(below)).min(1);
             let lower2 = T::literal(GRID_2[k2]);
             let r2 = T::literal(GRID_2[k2 + 1]) - lower2;
             let a2 = (p2 - lower2) / r2;
@@ -953,30 +959,30 @@ pub fn table_example<T: crate::Real>(x: &[T; 6], y: &mut [T; 6]) {
     let (w4, [_, _]) = tables::cl::lookup(w0, w2);
     let (w5, [_]) = tables::temperature::lookup(x_h);
     let w6 = x_h / T::literal(0.3048f64);
-    let w7 = if w6 < T::literal(0.0f64) { T::one() } else { T::zero() };
-    let w8 = if w7 == T::zero() { T::one() } else { T::zero() };
-    let w9 = if T::literal(50000.0f64) < w6 { T::one() } else { T::zero() };
-    let w10 = if w9 != T::zero() { T::literal(50000.0f64) } else { T::zero() };
-    let w11 = if w9 == T::zero() { T::one() } else { T::zero() };
-    let w12 = if w11 != T::zero() { w6 } else { T::zero() };
+    let w7 = w6 < T::zero();
+    let w8 = !w7;
+    let w9 = T::literal(50000.0f64) < w6;
+    let w10 = if w9 { T::literal(50000.0f64) } else { T::zero() };
+    let w11 = !w9;
+    let w12 = if w11 { w6 } else { T::zero() };
     let w13 = w10 + w12;
-    let w14 = if w8 != T::zero() { w13 } else { T::zero() };
-    let w15 = if x_mach < T::literal(0.0f64) { T::one() } else { T::zero() };
-    let w16 = if w15 == T::zero() { T::one() } else { T::zero() };
-    let w17 = if T::literal(1.0f64) < x_mach { T::one() } else { T::zero() };
-    let w18 = if w17 != T::zero() { T::literal(1.0f64) } else { T::zero() };
-    let w19 = if w17 == T::zero() { T::one() } else { T::zero() };
-    let w20 = if w19 != T::zero() { x_mach } else { T::zero() };
+    let w14 = if w8 { w13 } else { T::zero() };
+    let w15 = x_mach < T::zero();
+    let w16 = !w15;
+    let w17 = T::one() < x_mach;
+    let w18 = if w17 { T::one() } else { T::zero() };
+    let w19 = !w17;
+    let w20 = if w19 { x_mach } else { T::zero() };
     let w21 = w18 + w20;
-    let w22 = if w16 != T::zero() { w21 } else { T::zero() };
-    let w23 = if x_power < T::literal(0.0f64) { T::one() } else { T::zero() };
-    let w24 = if w23 == T::zero() { T::one() } else { T::zero() };
-    let w25 = if T::literal(100.0f64) < x_power { T::one() } else { T::zero() };
-    let w26 = if w25 != T::zero() { T::literal(100.0f64) } else { T::zero() };
-    let w27 = if w25 == T::zero() { T::one() } else { T::zero() };
-    let w28 = if w27 != T::zero() { x_power } else { T::zero() };
+    let w22 = if w16 { w21 } else { T::zero() };
+    let w23 = x_power < T::zero();
+    let w24 = !w23;
+    let w25 = T::literal(100.0f64) < x_power;
+    let w26 = if w25 { T::literal(100.0f64) } else { T::zero() };
+    let w27 = !w25;
+    let w28 = if w27 { x_power } else { T::zero() };
     let w29 = w26 + w28;
-    let w30 = if w24 != T::zero() { w29 } else { T::zero() };
+    let w30 = if w24 { w29 } else { T::zero() };
     let (w31, [_, _, _]) = tables::thrust::lookup(w14, w22, w30);
     let w32 = w31 * T::literal(4.4482216152605f64);
     let w33 = x_da * T::literal(57.29577951308232f64);

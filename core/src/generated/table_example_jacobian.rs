@@ -89,13 +89,14 @@ pub const DY_DX_ROW_LABELS: [&str; 6] = [
 pub const DY_DX_COL_LABELS: [&str; 6] = ["alpha", "beta", "da", "h", "mach", "power"];
 
 /// The tables this kernel looks up, each once (ARCHITECTURE.md, "Tables").
-mod tables {
+pub mod tables {
     /// `cz0`: F-16 Z-force coefficient at zero sideslip and elevator [–]. Source: Stevens, Lewis & Johnson, Aircraft Control and Simulation, 3rd ed. (2015), Appendix A, A.3 (function CZ).
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod cz0 {
-        const GRID_0: [f64; 12] = [
+    pub mod cz0 {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -109,7 +110,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             0.77f64,
             0.241f64,
             -0.1f64,
@@ -125,18 +127,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -160,8 +161,9 @@ mod tables {
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Axis 1: `beta` [deg], 7 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod dlda {
-        const GRID_0: [f64; 12] = [
+    pub mod dlda {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -175,8 +177,10 @@ mod tables {
             40f64,
             45f64,
         ];
-        const GRID_1: [f64; 7] = [-30f64, -20f64, -10f64, 0f64, 10f64, 20f64, 30f64];
-        const VALUES: [f64; 84] = [
+        /// Breakpoints of axis 1, `beta` [deg].
+        pub const GRID_1: [f64; 7] = [-30f64, -20f64, -10f64, 0f64, 10f64, 20f64, 30f64];
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 84] = [
             -0.041f64,
             -0.052f64,
             -0.053f64,
@@ -264,32 +268,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(5f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(5);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 5) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(5);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 5) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(5);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -340,8 +342,9 @@ mod tables {
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Axis 1: `beta` [deg], 13 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod cl {
-        const GRID_0: [f64; 12] = [
+    pub mod cl {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -355,7 +358,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const GRID_1: [f64; 13] = [
+        /// Breakpoints of axis 1, `beta` [deg].
+        pub const GRID_1: [f64; 13] = [
             -30f64,
             -25f64,
             -20f64,
@@ -370,7 +374,8 @@ mod tables {
             25f64,
             30f64,
         ];
-        const VALUES: [f64; 156] = [
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 156] = [
             -0.009f64,
             0.011f64,
             0.023f64,
@@ -530,32 +535,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(11f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(11);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 11) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(11);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 11) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(11);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -605,12 +608,14 @@ mod tables {
     ///
     /// Axis 0: `altitude` [m], 4 breakpoints, non-uniform (branch-free binary search).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod temperature {
-        const GRID_0: [f64; 4] = [0f64, 11000f64, 20000f64, 32000f64];
-        const VALUES: [f64; 4] = [288.15f64, 216.65f64, 216.65f64, 228.65f64];
+    pub mod temperature {
+        /// Breakpoints of axis 0, `altitude` [m].
+        pub const GRID_0: [f64; 4] = [0f64, 11000f64, 20000f64, 32000f64];
+        /// Values [K], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 4] = [288.15f64, 216.65f64, 216.65f64, 228.65f64];
         /// The value and the slope along each axis at (x0), in [K] and [K] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = 0usize;
             let k0 = if p0 >= T::literal(GRID_0[k0 + 1]) { k0 + 1 } else { k0 };
@@ -640,13 +645,17 @@ mod tables {
     /// Axis 1: `mach` [–], 6 breakpoints, uniform (O(1) index).
     /// Axis 2: `power` [%], 3 breakpoints, uniform (O(1) index).
     /// Edge rule: clamp (ARCHITECTURE.md, "Tables").
-    pub(super) mod thrust {
-        const GRID_0: [f64; 6] = [
+    pub mod thrust {
+        /// Breakpoints of axis 0, `altitude` [ft].
+        pub const GRID_0: [f64; 6] = [
             0f64, 10000f64, 20000f64, 30000f64, 40000f64, 50000f64,
         ];
-        const GRID_1: [f64; 6] = [0f64, 0.2f64, 0.4f64, 0.6f64, 0.8f64, 1f64];
-        const GRID_2: [f64; 3] = [0f64, 50f64, 100f64];
-        const VALUES: [f64; 108] = [
+        /// Breakpoints of axis 1, `mach` [–].
+        pub const GRID_1: [f64; 6] = [0f64, 0.2f64, 0.4f64, 0.6f64, 0.8f64, 1f64];
+        /// Breakpoints of axis 2, `power` [%].
+        pub const GRID_2: [f64; 3] = [0f64, 50f64, 100f64];
+        /// Values [lbf], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 108] = [
             1060f64,
             670f64,
             880f64,
@@ -758,20 +767,19 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1, x2), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T, x2: T) -> (T, [T; 3]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T, x2: T) -> (T, [T; 3]) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
             let k0 = ((p0 - T::literal(0f64)) * T::literal(0.0001f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(4f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(4);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 4) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(4);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 4) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(4);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -779,15 +787,14 @@ mod tables {
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
             let k1 = ((p1 - T::literal(0f64)) * T::literal(5f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(4f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(4);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 4) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(4);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 4) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(4);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -795,15 +802,14 @@ mod tables {
             let outside2 = x2 < low || x2 > high;
             let p2 = if x2 < low { low } else if x2 > high { high } else { x2 };
             let k2 = ((p2 - T::literal(0f64)) * T::literal(0.02f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(1f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(1);
-            let k2 = k2 - usize::from((k2 > 0) & (p2 < T::literal(GRID_2[k2])));
-            let k2 = (k2 + usize::from((k2 < 1) & (p2 >= T::literal(GRID_2[k2 + 1]))))
-                .min(1);
+            let below = (k2 > 0) & (p2 < T::literal(GRID_2[k2]));
+            let above = (k2 < 1) & (p2 >= T::literal(GRID_2[k2 + 1]));
+            let k2 = (k2 + usize::from(above) - usize::from(below)).min(1);
             let lower2 = T::literal(GRID_2[k2]);
             let r2 = T::literal(GRID_2[k2 + 1]) - lower2;
             let a2 = (p2 - lower2) / r2;
@@ -958,20 +964,20 @@ pub fn table_example_jacobian<T: crate::Real>(x: &[T; 6], dy_dx: &mut [T; 12]) {
     let w3 = x_beta * T::literal(57.29577951308232f64);
     let (w29, [w4, w6]) = tables::dlda::lookup(w0, w3);
     let w5 = w4 * T::literal(57.29577951308232f64);
-    let w7 = w6 * T::literal(0.0f64);
+    let w7 = w6 * T::zero();
     let w8 = w5 + w7;
     let (_, [w9, w11]) = tables::cl::lookup(w0, w3);
     let w10 = w9 * T::literal(57.29577951308232f64);
-    let w12 = w11 * T::literal(0.0f64);
+    let w12 = w11 * T::zero();
     let w13 = w10 + w12;
     let w14 = x_da * T::literal(57.29577951308232f64);
     let w15 = w14 / T::literal(20.0f64);
     let w16 = w8 * w15;
     let w17 = w13 + w16;
-    let w18 = w4 * T::literal(0.0f64);
+    let w18 = w4 * T::zero();
     let w19 = w6 * T::literal(57.29577951308232f64);
     let w20 = w18 + w19;
-    let w21 = w9 * T::literal(0.0f64);
+    let w21 = w9 * T::zero();
     let w22 = w11 * T::literal(57.29577951308232f64);
     let w23 = w21 + w22;
     let w24 = w15 * w20;
@@ -983,68 +989,64 @@ pub fn table_example_jacobian<T: crate::Real>(x: &[T; 6], dy_dx: &mut [T; 12]) {
     let w31 = w28 + w30;
     let w32 = w26 + w31;
     let (_, [w33]) = tables::temperature::lookup(x_h);
-    let w34 = w33 * T::literal(1.0f64);
+    let w34 = w33 * T::one();
     let w35 = x_h / T::literal(0.3048f64);
-    let w36 = if w35 < T::literal(0.0f64) { T::one() } else { T::zero() };
-    let w37 = if w36 == T::zero() { T::one() } else { T::zero() };
-    let w38 = if T::literal(50000.0f64) < w35 { T::one() } else { T::zero() };
-    let w39 = if w38 != T::zero() { T::literal(50000.0f64) } else { T::zero() };
-    let w40 = if w38 == T::zero() { T::one() } else { T::zero() };
-    let w41 = if w40 != T::zero() { w35 } else { T::zero() };
+    let w36 = w35 < T::zero();
+    let w37 = !w36;
+    let w38 = T::literal(50000.0f64) < w35;
+    let w39 = if w38 { T::literal(50000.0f64) } else { T::zero() };
+    let w40 = !w38;
+    let w41 = if w40 { w35 } else { T::zero() };
     let w42 = w39 + w41;
-    let w43 = if w37 != T::zero() { w42 } else { T::zero() };
-    let w44 = if x_mach < T::literal(0.0f64) { T::one() } else { T::zero() };
-    let w45 = if w44 == T::zero() { T::one() } else { T::zero() };
-    let w46 = if T::literal(1.0f64) < x_mach { T::one() } else { T::zero() };
-    let w47 = if w46 != T::zero() { T::literal(1.0f64) } else { T::zero() };
-    let w48 = if w46 == T::zero() { T::one() } else { T::zero() };
-    let w49 = if w48 != T::zero() { x_mach } else { T::zero() };
+    let w43 = if w37 { w42 } else { T::zero() };
+    let w44 = x_mach < T::zero();
+    let w45 = !w44;
+    let w46 = T::one() < x_mach;
+    let w47 = if w46 { T::one() } else { T::zero() };
+    let w48 = !w46;
+    let w49 = if w48 { x_mach } else { T::zero() };
     let w50 = w47 + w49;
-    let w51 = if w45 != T::zero() { w50 } else { T::zero() };
-    let w52 = if x_power < T::literal(0.0f64) { T::one() } else { T::zero() };
-    let w53 = if w52 == T::zero() { T::one() } else { T::zero() };
-    let w54 = if T::literal(100.0f64) < x_power { T::one() } else { T::zero() };
-    let w55 = if w54 != T::zero() { T::literal(100.0f64) } else { T::zero() };
-    let w56 = if w54 == T::zero() { T::one() } else { T::zero() };
-    let w57 = if w56 != T::zero() { x_power } else { T::zero() };
+    let w51 = if w45 { w50 } else { T::zero() };
+    let w52 = x_power < T::zero();
+    let w53 = !w52;
+    let w54 = T::literal(100.0f64) < x_power;
+    let w55 = if w54 { T::literal(100.0f64) } else { T::zero() };
+    let w56 = !w54;
+    let w57 = if w56 { x_power } else { T::zero() };
     let w58 = w55 + w57;
-    let w59 = if w53 != T::zero() { w58 } else { T::zero() };
-    let w60 = if w40 != T::zero() {
-        T::literal(3.280839895013123f64)
-    } else {
-        T::zero()
-    };
-    let w61 = if w37 != T::zero() { w60 } else { T::zero() };
+    let w59 = if w53 { w58 } else { T::zero() };
+    let w60 = if w40 { T::literal(3.280839895013123f64) } else { T::zero() };
+    let w61 = if w37 { w60 } else { T::zero() };
     let (_, [w62, w64, w67]) = tables::thrust::lookup(w43, w51, w59);
     let w63 = w61 * w62;
-    let w65 = w64 * T::literal(0.0f64);
+    let w65 = w64 * T::zero();
     let w66 = w63 + w65;
-    let w68 = w67 * T::literal(0.0f64);
+    let w68 = w67 * T::zero();
     let w69 = w66 + w68;
     let w70 = w69 * T::literal(4.4482216152605f64);
-    let w71 = if w48 != T::zero() { T::literal(1.0f64) } else { T::zero() };
-    let w72 = if w45 != T::zero() { w71 } else { T::zero() };
-    let w73 = w62 * T::literal(0.0f64);
+    let w71 = if w48 { T::one() } else { T::zero() };
+    let w72 = if w45 { w71 } else { T::zero() };
+    let w73 = w62 * T::zero();
     let w74 = w64 * w72;
     let w75 = w73 + w74;
     let w76 = w68 + w75;
     let w77 = w76 * T::literal(4.4482216152605f64);
-    let w78 = if w56 != T::zero() { T::literal(1.0f64) } else { T::zero() };
-    let w79 = if w53 != T::zero() { w78 } else { T::zero() };
+    let w78 = if w56 { T::one() } else { T::zero() };
+    let w79 = if w53 { w78 } else { T::zero() };
     let w80 = w65 + w73;
     let w81 = w67 * w79;
     let w82 = w80 + w81;
     let w83 = w82 * T::literal(4.4482216152605f64);
-    dy_dx[0] = w2;
-    dy_dx[1] = w8;
-    dy_dx[2] = w13;
-    dy_dx[3] = w17;
-    dy_dx[4] = w20;
-    dy_dx[5] = w23;
-    dy_dx[6] = w25;
-    dy_dx[7] = w32;
-    dy_dx[8] = w34;
-    dy_dx[9] = w70;
-    dy_dx[10] = w77;
-    dy_dx[11] = w83;
+    dy_dx[0] = w2; // ∂y[cz0]/∂x[alpha]
+    dy_dx[1] = w8; // ∂y[dlda]/∂x[alpha]
+    dy_dx[2] = w13; // ∂y[cl]/∂x[alpha]
+    dy_dx[3] = w17; // ∂y[c_roll]/∂x[alpha]
+    dy_dx[4] = w20; // ∂y[dlda]/∂x[beta]
+    dy_dx[5] = w23; // ∂y[cl]/∂x[beta]
+    dy_dx[6] = w25; // ∂y[c_roll]/∂x[beta]
+    dy_dx[7] = w32; // ∂y[c_roll]/∂x[da]
+    dy_dx[8] = w34; // ∂y[temperature]/∂x[h]
+    dy_dx[9] = w70; // ∂y[thrust]/∂x[h]
+    dy_dx[10] = w77; // ∂y[thrust]/∂x[mach]
+    dy_dx[11] = w83; // ∂y[thrust]/∂x[power]
 }

@@ -67,17 +67,19 @@ pub const Y_ROW_LABELS: [&str; 2] = ["temperature", "dtemperature_daltitude"];
 pub const Y_ROW_UNITS: [&str; 2] = ["K", "K/m"];
 
 /// The tables this kernel looks up, each once (ARCHITECTURE.md, "Tables").
-mod tables {
+pub mod tables {
     /// `temperature`: Standard-atmosphere temperature [K]. Source: U.S. Standard Atmosphere, 1976 (NOAA-S/T 76-1562), Table 4: base altitudes and temperatures of the layers.
     ///
     /// Axis 0: `altitude` [m], 4 breakpoints, non-uniform (branch-free binary search).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod temperature {
-        const GRID_0: [f64; 4] = [0f64, 11000f64, 20000f64, 32000f64];
-        const VALUES: [f64; 4] = [288.15f64, 216.65f64, 216.65f64, 228.65f64];
+    pub mod temperature {
+        /// Breakpoints of axis 0, `altitude` [m].
+        pub const GRID_0: [f64; 4] = [0f64, 11000f64, 20000f64, 32000f64];
+        /// Values [K], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 4] = [288.15f64, 216.65f64, 216.65f64, 228.65f64];
         /// The value and the slope along each axis at (x0), in [K] and [K] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = 0usize;
             let k0 = if p0 >= T::literal(GRID_0[k0 + 1]) { k0 + 1 } else { k0 };
@@ -115,7 +117,7 @@ mod tables {
 pub fn table_temperature<T: crate::Real>(x: &[T; 1], y: &mut [T; 2]) {
     let x_altitude = x[0];
     let (w0, [w1]) = tables::temperature::lookup(x_altitude);
-    let w2 = w1 * T::literal(1.0f64);
+    let w2 = w1 * T::one();
     y[0] = w0;
     y[1] = w2;
 }

@@ -76,20 +76,24 @@ pub const Y_ROW_LABELS: [&str; 4] = [
 pub const Y_ROW_UNITS: [&str; 4] = ["lbf", "lbf/ft", "lbf/–", "lbf/%"];
 
 /// The tables this kernel looks up, each once (ARCHITECTURE.md, "Tables").
-mod tables {
+pub mod tables {
     /// `thrust`: F-16 engine thrust [lbf]. Source: Stevens, Lewis & Johnson, Aircraft Control and Simulation, 3rd ed. (2015), Appendix A, A.11–A.13 (function THRUST).
     ///
     /// Axis 0: `altitude` [ft], 6 breakpoints, uniform (O(1) index).
     /// Axis 1: `mach` [–], 6 breakpoints, uniform (O(1) index).
     /// Axis 2: `power` [%], 3 breakpoints, uniform (O(1) index).
     /// Edge rule: clamp (ARCHITECTURE.md, "Tables").
-    pub(super) mod thrust {
-        const GRID_0: [f64; 6] = [
+    pub mod thrust {
+        /// Breakpoints of axis 0, `altitude` [ft].
+        pub const GRID_0: [f64; 6] = [
             0f64, 10000f64, 20000f64, 30000f64, 40000f64, 50000f64,
         ];
-        const GRID_1: [f64; 6] = [0f64, 0.2f64, 0.4f64, 0.6f64, 0.8f64, 1f64];
-        const GRID_2: [f64; 3] = [0f64, 50f64, 100f64];
-        const VALUES: [f64; 108] = [
+        /// Breakpoints of axis 1, `mach` [–].
+        pub const GRID_1: [f64; 6] = [0f64, 0.2f64, 0.4f64, 0.6f64, 0.8f64, 1f64];
+        /// Breakpoints of axis 2, `power` [%].
+        pub const GRID_2: [f64; 3] = [0f64, 50f64, 100f64];
+        /// Values [lbf], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 108] = [
             1060f64,
             670f64,
             880f64,
@@ -201,20 +205,19 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1, x2), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T, x2: T) -> (T, [T; 3]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T, x2: T) -> (T, [T; 3]) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
             let k0 = ((p0 - T::literal(0f64)) * T::literal(0.0001f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(4f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(4);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 4) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(4);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 4) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(4);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -222,15 +225,14 @@ mod tables {
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
             let k1 = ((p1 - T::literal(0f64)) * T::literal(5f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(4f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(4);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 4) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(4);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 4) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(4);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -238,15 +240,14 @@ mod tables {
             let outside2 = x2 < low || x2 > high;
             let p2 = if x2 < low { low } else if x2 > high { high } else { x2 };
             let k2 = ((p2 - T::literal(0f64)) * T::literal(0.02f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(1f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(1);
-            let k2 = k2 - usize::from((k2 > 0) & (p2 < T::literal(GRID_2[k2])));
-            let k2 = (k2 + usize::from((k2 < 1) & (p2 >= T::literal(GRID_2[k2 + 1]))))
-                .min(1);
+            let below = (k2 > 0) & (p2 < T::literal(GRID_2[k2]));
+            let above = (k2 < 1) & (p2 >= T::literal(GRID_2[k2 + 1]));
+            let k2 = (k2 + usize::from(above) - usize::from(below)).min(1);
             let lower2 = T::literal(GRID_2[k2]);
             let r2 = T::literal(GRID_2[k2 + 1]) - lower2;
             let a2 = (p2 - lower2) / r2;
@@ -392,40 +393,40 @@ pub fn table_thrust<T: crate::Real>(x: &[T; 3], y: &mut [T; 4]) {
     let x_altitude = x[0];
     let x_mach = x[1];
     let x_power = x[2];
-    let w0 = if x_altitude < T::literal(0.0f64) { T::one() } else { T::zero() };
-    let w1 = if w0 == T::zero() { T::one() } else { T::zero() };
-    let w2 = if T::literal(50000.0f64) < x_altitude { T::one() } else { T::zero() };
-    let w3 = if w2 != T::zero() { T::literal(50000.0f64) } else { T::zero() };
-    let w4 = if w2 == T::zero() { T::one() } else { T::zero() };
-    let w5 = if w4 != T::zero() { x_altitude } else { T::zero() };
+    let w0 = x_altitude < T::zero();
+    let w1 = !w0;
+    let w2 = T::literal(50000.0f64) < x_altitude;
+    let w3 = if w2 { T::literal(50000.0f64) } else { T::zero() };
+    let w4 = !w2;
+    let w5 = if w4 { x_altitude } else { T::zero() };
     let w6 = w3 + w5;
-    let w7 = if w1 != T::zero() { w6 } else { T::zero() };
-    let w8 = if x_mach < T::literal(0.0f64) { T::one() } else { T::zero() };
-    let w9 = if w8 == T::zero() { T::one() } else { T::zero() };
-    let w10 = if T::literal(1.0f64) < x_mach { T::one() } else { T::zero() };
-    let w11 = if w10 != T::zero() { T::literal(1.0f64) } else { T::zero() };
-    let w12 = if w10 == T::zero() { T::one() } else { T::zero() };
-    let w13 = if w12 != T::zero() { x_mach } else { T::zero() };
+    let w7 = if w1 { w6 } else { T::zero() };
+    let w8 = x_mach < T::zero();
+    let w9 = !w8;
+    let w10 = T::one() < x_mach;
+    let w11 = if w10 { T::one() } else { T::zero() };
+    let w12 = !w10;
+    let w13 = if w12 { x_mach } else { T::zero() };
     let w14 = w11 + w13;
-    let w15 = if w9 != T::zero() { w14 } else { T::zero() };
-    let w16 = if x_power < T::literal(0.0f64) { T::one() } else { T::zero() };
-    let w17 = if w16 == T::zero() { T::one() } else { T::zero() };
-    let w18 = if T::literal(100.0f64) < x_power { T::one() } else { T::zero() };
-    let w19 = if w18 != T::zero() { T::literal(100.0f64) } else { T::zero() };
-    let w20 = if w18 == T::zero() { T::one() } else { T::zero() };
-    let w21 = if w20 != T::zero() { x_power } else { T::zero() };
+    let w15 = if w9 { w14 } else { T::zero() };
+    let w16 = x_power < T::zero();
+    let w17 = !w16;
+    let w18 = T::literal(100.0f64) < x_power;
+    let w19 = if w18 { T::literal(100.0f64) } else { T::zero() };
+    let w20 = !w18;
+    let w21 = if w20 { x_power } else { T::zero() };
     let w22 = w19 + w21;
-    let w23 = if w17 != T::zero() { w22 } else { T::zero() };
+    let w23 = if w17 { w22 } else { T::zero() };
     let (w24, [w25, w27, w29]) = tables::thrust::lookup(w7, w15, w23);
-    let w26 = w25 * T::literal(1.0f64);
-    let w28 = w27 * T::literal(1.0f64);
-    let w30 = w29 * T::literal(1.0f64);
-    let w31 = if w1 != T::zero() { w26 } else { T::zero() };
-    let w32 = if w4 != T::zero() { w31 } else { T::zero() };
-    let w33 = if w9 != T::zero() { w28 } else { T::zero() };
-    let w34 = if w12 != T::zero() { w33 } else { T::zero() };
-    let w35 = if w17 != T::zero() { w30 } else { T::zero() };
-    let w36 = if w20 != T::zero() { w35 } else { T::zero() };
+    let w26 = w25 * T::one();
+    let w28 = w27 * T::one();
+    let w30 = w29 * T::one();
+    let w31 = if w1 { w26 } else { T::zero() };
+    let w32 = if w4 { w31 } else { T::zero() };
+    let w33 = if w9 { w28 } else { T::zero() };
+    let w34 = if w12 { w33 } else { T::zero() };
+    let w35 = if w17 { w30 } else { T::zero() };
+    let w36 = if w20 { w35 } else { T::zero() };
     y[0] = w24;
     y[1] = w32;
     y[2] = w34;

@@ -2,8 +2,7 @@
 //! instruction counts before and after codegen's passes, and its worst
 //! disagreement with the hand-written reference over seeded random points.
 //!
-//! ẋ outputs are compared with the reference (tolerance 1e-12; for the table
-//! kernels, CasADi's own evaluation in tests/data/tables/), Jacobian
+//! ẋ outputs are compared with the reference (tolerance 1e-12), Jacobian
 //! outputs with central differences of the reference (1e-6), both under the
 //! norm |a − b| ≤ tol·max(1, |b|), with Jacobian columns scaled by the typical
 //! magnitude of their variable. Exits 1 if any kernel is outside a tolerance.
@@ -20,9 +19,9 @@ use flightgen_codegen::{generate_kernels, Options};
 use flightgen_tests::compare::scale_columns;
 use flightgen_tests::dense_from_ccs as dense;
 use flightgen_tests::finite_difference::jacobian;
-use flightgen_tests::repo_root;
 use flightgen_tests::sample::{aircraft_point, perturbed_aircraft, Sampler};
 use flightgen_tests::trim_point;
+use flightgen_tests::{repo_root, table_samples};
 use nalgebra::SMatrix;
 
 const POINTS: usize = 200;
@@ -247,6 +246,8 @@ fn measure_aircraft(report: &mut Report) {
     }
 }
 
+/// The F-16 kernels: against the hand-written subroutine F and its central
+/// differences.
 fn measure_f16(report: &mut Report) {
     use flightgen_tests::f16_reference::{self as f16, Tables};
     use k::{f16_dxdot_du as du, f16_dxdot_dx as dx, f16_fused as fused};
@@ -292,52 +293,51 @@ fn measure_f16(report: &mut Report) {
     }
 }
 
-/// Worst error of a table kernel at every point of CasADi's samples (its
-/// values and slopes; CasADi's evaluation is the tables' exactness reference).
-fn table_worst<const N: usize, const M: usize>(
-    name: &str,
-    kernel: impl Fn(&[f64; N], &mut [f64; M]),
-) -> f64 {
-    let samples = flightgen_tests::table_samples::load(name);
-    assert_eq!(samples.inputs, N, "{name}: inputs");
-    samples
-        .rows
-        .iter()
-        .map(|row| {
-            let x: [f64; N] = row[..N].try_into().expect("N inputs");
-            let mut y = [f64::NAN; M];
-            kernel(&x, &mut y);
-            worst(&y, &row[N..], &[])
-        })
-        .fold(0.0, f64::max)
-}
-
+/// The table kernels: against CasADi's own evaluation (their reference;
+/// `tests/data/tables/`, the same samples as `tests/tests/tables.rs`).
 fn measure_tables(report: &mut Report) {
-    let results = [
-        ("table_cz0", table_worst("table_cz0", k::table_cz0)),
-        ("table_dlda", table_worst("table_dlda", k::table_dlda)),
-        ("table_cl", table_worst("table_cl", k::table_cl)),
-        (
-            "table_temperature",
-            table_worst("table_temperature", k::table_temperature),
-        ),
-        ("table_thrust", table_worst("table_thrust", k::table_thrust)),
-        (
-            "table_example",
-            table_worst("table_example", k::table_example),
-        ),
-        (
+    let mut note = |name: &'static str,
+                    (_, worst): (usize, Option<table_samples::Disagreement>)| {
+        report.state(name, worst.map_or(f64::INFINITY, |w| w.4));
+    };
+    note(
+        "table_cz0",
+        table_samples::compare("table_cz0", k::table_cz0::table_cz0),
+    );
+    note(
+        "table_dlda",
+        table_samples::compare("table_dlda", k::table_dlda::table_dlda),
+    );
+    note(
+        "table_cl",
+        table_samples::compare("table_cl", k::table_cl::table_cl),
+    );
+    note(
+        "table_temperature",
+        table_samples::compare("table_temperature", k::table_temperature::table_temperature),
+    );
+    note(
+        "table_thrust",
+        table_samples::compare("table_thrust", k::table_thrust::table_thrust),
+    );
+    note(
+        "table_example",
+        table_samples::compare("table_example", k::table_example::table_example),
+    );
+    note(
+        "table_example_jacobian",
+        table_samples::compare(
             "table_example_jacobian",
-            table_worst("table_example_jacobian", k::table_example_jacobian),
+            k::table_example_jacobian::table_example_jacobian,
         ),
-        (
+    );
+    note(
+        "table_example_gradient",
+        table_samples::compare(
             "table_example_gradient",
-            table_worst("table_example_gradient", k::table_example_gradient),
+            k::table_example_gradient::table_example_gradient,
         ),
-    ];
-    for (name, error) in results {
-        report.state(name, error);
-    }
+    );
 }
 
 fn cell(error: Option<f64>, tolerance: f64, all_ok: &mut bool) -> String {
@@ -388,6 +388,7 @@ fn main() -> ExitCode {
     println!(
         "worst errors over {POINTS} seeded random points per kernel; tolerances {STATE_TOLERANCE:.0e} (ẋ) and {JACOBIAN_TOLERANCE:.0e} (Jacobians)"
     );
+    println!("table_*: every output against CasADi's own evaluation at the samples of tests/data/tables/");
     if all_ok {
         ExitCode::SUCCESS
     } else {
