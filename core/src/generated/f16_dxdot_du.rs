@@ -215,14 +215,15 @@ pub const DXDOT_DU_ROW_LABELS: [&str; 13] = [
 pub const DXDOT_DU_COL_LABELS: [&str; 4] = ["throttle", "elevator", "aileron", "rudder"];
 
 /// The tables this kernel looks up, each once (ARCHITECTURE.md, "Tables").
-mod tables {
+pub mod tables {
     /// `f16_cx`: F-16 X-force coefficient CX(alpha, el) [–]. Source: Stevens, Lewis & Johnson, Aircraft Control and Simulation, 3rd ed. (2015), Appendix A, A.2 (function CX).
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Axis 1: `el` [deg], 5 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cx {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cx {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -236,8 +237,10 @@ mod tables {
             40f64,
             45f64,
         ];
-        const GRID_1: [f64; 5] = [-24f64, -12f64, 0f64, 12f64, 24f64];
-        const VALUES: [f64; 60] = [
+        /// Breakpoints of axis 1, `el` [deg].
+        pub const GRID_1: [f64; 5] = [-24f64, -12f64, 0f64, 12f64, 24f64];
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 60] = [
             -0.099f64,
             -0.081f64,
             -0.081f64,
@@ -301,32 +304,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(-24f64)) * T::literal(0.08333333333333333f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(3f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(3);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 3) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(3);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 3) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(3);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -376,8 +377,9 @@ mod tables {
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cxq {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cxq {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -391,7 +393,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [1/rad], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             -0.267f64,
             -0.11f64,
             0.308f64,
@@ -407,18 +410,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -442,12 +444,15 @@ mod tables {
     /// Axis 0: `altitude` [ft], 6 breakpoints, uniform (O(1) index).
     /// Axis 1: `mach` [–], 6 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_thrust_idle {
-        const GRID_0: [f64; 6] = [
+    pub mod f16_thrust_idle {
+        /// Breakpoints of axis 0, `altitude` [ft].
+        pub const GRID_0: [f64; 6] = [
             0f64, 10000f64, 20000f64, 30000f64, 40000f64, 50000f64,
         ];
-        const GRID_1: [f64; 6] = [0f64, 0.2f64, 0.4f64, 0.6f64, 0.8f64, 1f64];
-        const VALUES: [f64; 36] = [
+        /// Breakpoints of axis 1, `mach` [–].
+        pub const GRID_1: [f64; 6] = [0f64, 0.2f64, 0.4f64, 0.6f64, 0.8f64, 1f64];
+        /// Values [lbf], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 36] = [
             1060f64,
             670f64,
             880f64,
@@ -487,32 +492,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(0f64)) * T::literal(0.0001f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(4f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(4);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 4) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(4);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 4) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(4);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(0f64)) * T::literal(5f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(4f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(4);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 4) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(4);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 4) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(4);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -563,12 +566,15 @@ mod tables {
     /// Axis 0: `altitude` [ft], 6 breakpoints, uniform (O(1) index).
     /// Axis 1: `mach` [–], 6 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_thrust_mil {
-        const GRID_0: [f64; 6] = [
+    pub mod f16_thrust_mil {
+        /// Breakpoints of axis 0, `altitude` [ft].
+        pub const GRID_0: [f64; 6] = [
             0f64, 10000f64, 20000f64, 30000f64, 40000f64, 50000f64,
         ];
-        const GRID_1: [f64; 6] = [0f64, 0.2f64, 0.4f64, 0.6f64, 0.8f64, 1f64];
-        const VALUES: [f64; 36] = [
+        /// Breakpoints of axis 1, `mach` [–].
+        pub const GRID_1: [f64; 6] = [0f64, 0.2f64, 0.4f64, 0.6f64, 0.8f64, 1f64];
+        /// Values [lbf], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 36] = [
             12680f64, 9150f64, 6200f64, 3950f64, 2450f64, 1400f64, 12680f64, 9150f64,
             6313f64, 4040f64, 2470f64, 1400f64, 12610f64, 9312f64, 6610f64, 4290f64,
             2600f64, 1560f64, 12640f64, 9839f64, 7090f64, 4660f64, 2840f64, 1660f64,
@@ -577,32 +583,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(0f64)) * T::literal(0.0001f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(4f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(4);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 4) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(4);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 4) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(4);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(0f64)) * T::literal(5f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(4f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(4);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 4) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(4);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 4) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(4);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -653,12 +657,15 @@ mod tables {
     /// Axis 0: `altitude` [ft], 6 breakpoints, uniform (O(1) index).
     /// Axis 1: `mach` [–], 6 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_thrust_max {
-        const GRID_0: [f64; 6] = [
+    pub mod f16_thrust_max {
+        /// Breakpoints of axis 0, `altitude` [ft].
+        pub const GRID_0: [f64; 6] = [
             0f64, 10000f64, 20000f64, 30000f64, 40000f64, 50000f64,
         ];
-        const GRID_1: [f64; 6] = [0f64, 0.2f64, 0.4f64, 0.6f64, 0.8f64, 1f64];
-        const VALUES: [f64; 36] = [
+        /// Breakpoints of axis 1, `mach` [–].
+        pub const GRID_1: [f64; 6] = [0f64, 0.2f64, 0.4f64, 0.6f64, 0.8f64, 1f64];
+        /// Values [lbf], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 36] = [
             20000f64, 15000f64, 10800f64, 7000f64, 4000f64, 2500f64, 21420f64, 15700f64,
             11225f64, 7323f64, 4435f64, 2600f64, 22700f64, 16860f64, 12250f64, 8154f64,
             5000f64, 2835f64, 24240f64, 18910f64, 13760f64, 9285f64, 5700f64, 3215f64,
@@ -667,32 +674,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(0f64)) * T::literal(0.0001f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(4f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(4);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 4) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(4);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 4) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(4);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(0f64)) * T::literal(5f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(4f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(4);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 4) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(4);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 4) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(4);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -742,8 +747,9 @@ mod tables {
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cz0 {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cz0 {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -757,7 +763,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             0.77f64,
             0.241f64,
             -0.1f64,
@@ -773,18 +780,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -807,8 +813,9 @@ mod tables {
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_czq {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_czq {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -822,7 +829,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [1/rad], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             -8.8f64,
             -25.8f64,
             -28.9f64,
@@ -838,18 +846,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -873,8 +880,9 @@ mod tables {
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Axis 1: `el` [deg], 5 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cm {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cm {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -888,8 +896,10 @@ mod tables {
             40f64,
             45f64,
         ];
-        const GRID_1: [f64; 5] = [-24f64, -12f64, 0f64, 12f64, 24f64];
-        const VALUES: [f64; 60] = [
+        /// Breakpoints of axis 1, `el` [deg].
+        pub const GRID_1: [f64; 5] = [-24f64, -12f64, 0f64, 12f64, 24f64];
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 60] = [
             0.205f64,
             0.168f64,
             0.186f64,
@@ -953,32 +963,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(-24f64)) * T::literal(0.08333333333333333f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(3f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(3);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 3) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(3);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 3) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(3);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -1028,8 +1036,9 @@ mod tables {
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cmq {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cmq {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -1043,7 +1052,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [1/rad], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             -7.21f64,
             -0.54f64,
             -5.23f64,
@@ -1059,18 +1069,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -1093,8 +1102,9 @@ mod tables {
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cyr {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cyr {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -1108,7 +1118,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [1/rad], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             0.882f64,
             0.852f64,
             0.876f64,
@@ -1124,18 +1135,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -1158,8 +1168,9 @@ mod tables {
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cyp {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cyp {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -1173,7 +1184,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [1/rad], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             -0.108f64,
             -0.108f64,
             -0.188f64,
@@ -1189,18 +1201,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -1224,8 +1235,9 @@ mod tables {
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Axis 1: `beta` [deg], 13 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cl {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cl {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -1239,7 +1251,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const GRID_1: [f64; 13] = [
+        /// Breakpoints of axis 1, `beta` [deg].
+        pub const GRID_1: [f64; 13] = [
             -30f64,
             -25f64,
             -20f64,
@@ -1254,7 +1267,8 @@ mod tables {
             25f64,
             30f64,
         ];
-        const VALUES: [f64; 156] = [
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 156] = [
             -0.009f64,
             0.011f64,
             0.023f64,
@@ -1414,32 +1428,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(11f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(11);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 11) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(11);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 11) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(11);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -1490,8 +1502,9 @@ mod tables {
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Axis 1: `beta` [deg], 7 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_dlda {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_dlda {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -1505,8 +1518,10 @@ mod tables {
             40f64,
             45f64,
         ];
-        const GRID_1: [f64; 7] = [-30f64, -20f64, -10f64, 0f64, 10f64, 20f64, 30f64];
-        const VALUES: [f64; 84] = [
+        /// Breakpoints of axis 1, `beta` [deg].
+        pub const GRID_1: [f64; 7] = [-30f64, -20f64, -10f64, 0f64, 10f64, 20f64, 30f64];
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 84] = [
             -0.041f64,
             -0.052f64,
             -0.053f64,
@@ -1594,32 +1609,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(5f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(5);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 5) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(5);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 5) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(5);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -1670,8 +1683,9 @@ mod tables {
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Axis 1: `beta` [deg], 7 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_dldr {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_dldr {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -1685,8 +1699,10 @@ mod tables {
             40f64,
             45f64,
         ];
-        const GRID_1: [f64; 7] = [-30f64, -20f64, -10f64, 0f64, 10f64, 20f64, 30f64];
-        const VALUES: [f64; 84] = [
+        /// Breakpoints of axis 1, `beta` [deg].
+        pub const GRID_1: [f64; 7] = [-30f64, -20f64, -10f64, 0f64, 10f64, 20f64, 30f64];
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 84] = [
             0.005f64,
             0.017f64,
             0.014f64,
@@ -1774,32 +1790,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(5f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(5);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 5) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(5);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 5) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(5);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -1849,8 +1863,9 @@ mod tables {
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_clr {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_clr {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -1864,7 +1879,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [1/rad], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             -0.126f64,
             -0.026f64,
             0.063f64,
@@ -1880,18 +1896,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -1914,8 +1929,9 @@ mod tables {
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_clp {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_clp {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -1929,7 +1945,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [1/rad], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             -0.36f64,
             -0.359f64,
             -0.443f64,
@@ -1945,18 +1962,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -1980,8 +1996,9 @@ mod tables {
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Axis 1: `beta` [deg], 13 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cn {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cn {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -1995,7 +2012,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const GRID_1: [f64; 13] = [
+        /// Breakpoints of axis 1, `beta` [deg].
+        pub const GRID_1: [f64; 13] = [
             -30f64,
             -25f64,
             -20f64,
@@ -2010,7 +2028,8 @@ mod tables {
             25f64,
             30f64,
         ];
-        const VALUES: [f64; 156] = [
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 156] = [
             -0.079f64,
             -0.09f64,
             -0.106f64,
@@ -2170,32 +2189,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(11f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(11);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 11) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(11);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 11) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(11);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -2246,8 +2263,9 @@ mod tables {
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Axis 1: `beta` [deg], 7 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_dnda {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_dnda {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -2261,8 +2279,10 @@ mod tables {
             40f64,
             45f64,
         ];
-        const GRID_1: [f64; 7] = [-30f64, -20f64, -10f64, 0f64, 10f64, 20f64, 30f64];
-        const VALUES: [f64; 84] = [
+        /// Breakpoints of axis 1, `beta` [deg].
+        pub const GRID_1: [f64; 7] = [-30f64, -20f64, -10f64, 0f64, 10f64, 20f64, 30f64];
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 84] = [
             0.001f64,
             -0.027f64,
             -0.017f64,
@@ -2350,32 +2370,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(5f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(5);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 5) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(5);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 5) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(5);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -2426,8 +2444,9 @@ mod tables {
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Axis 1: `beta` [deg], 7 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_dndr {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_dndr {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -2441,8 +2460,10 @@ mod tables {
             40f64,
             45f64,
         ];
-        const GRID_1: [f64; 7] = [-30f64, -20f64, -10f64, 0f64, 10f64, 20f64, 30f64];
-        const VALUES: [f64; 84] = [
+        /// Breakpoints of axis 1, `beta` [deg].
+        pub const GRID_1: [f64; 7] = [-30f64, -20f64, -10f64, 0f64, 10f64, 20f64, 30f64];
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 84] = [
             -0.018f64,
             -0.052f64,
             -0.052f64,
@@ -2530,32 +2551,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(5f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(5);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 5) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(5);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 5) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(5);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -2605,8 +2624,9 @@ mod tables {
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cnr {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cnr {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -2620,7 +2640,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [1/rad], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             -0.38f64,
             -0.363f64,
             -0.378f64,
@@ -2636,18 +2657,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -2670,8 +2690,9 @@ mod tables {
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cnp {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cnp {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -2685,7 +2706,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [1/rad], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             0.061f64,
             0.052f64,
             0.052f64,
@@ -2701,18 +2723,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -2772,55 +2793,55 @@ pub fn f16_dxdot_du<T: crate::Real>(
     let p_c_bar = p[8];
     let p_xcg_ref = p[9];
     let p_xcg = p[10];
-    let w0 = if T::literal(50.0f64) <= x_power { T::one() } else { T::zero() };
-    let w1 = if w0 == T::zero() { T::one() } else { T::zero() };
-    let w2 = if u_throttle <= T::literal(0.77f64) { T::one() } else { T::zero() };
+    let w0 = T::literal(50.0f64) <= x_power;
+    let w1 = !w0;
+    let w2 = u_throttle <= T::literal(0.77f64);
     let w3 = u_throttle * T::literal(64.94f64);
-    let w4 = if w2 != T::zero() { w3 } else { T::zero() };
-    let w5 = if w2 == T::zero() { T::one() } else { T::zero() };
+    let w4 = if w2 { w3 } else { T::zero() };
+    let w5 = !w2;
     let w6 = u_throttle * T::literal(217.38f64);
     let w7 = w6 - T::literal(117.38f64);
-    let w8 = if w5 != T::zero() { w7 } else { T::zero() };
+    let w8 = if w5 { w7 } else { T::zero() };
     let w9 = w4 + w8;
-    let w10 = if T::literal(50.0f64) <= w9 { T::one() } else { T::zero() };
-    let w11 = if w0 != T::zero() { w9 } else { T::zero() };
-    let w12 = if w1 != T::zero() { T::literal(60.0f64) } else { T::zero() };
+    let w10 = T::literal(50.0f64) <= w9;
+    let w11 = if w0 { w9 } else { T::zero() };
+    let w12 = if w1 { T::literal(60.0f64) } else { T::zero() };
     let w13 = w11 + w12;
-    let w14 = if w10 != T::zero() { w13 } else { T::zero() };
-    let w15 = if w10 == T::zero() { T::one() } else { T::zero() };
-    let w16 = if w0 != T::zero() { T::literal(40.0f64) } else { T::zero() };
-    let w17 = if w1 != T::zero() { w9 } else { T::zero() };
+    let w14 = if w10 { w13 } else { T::zero() };
+    let w15 = !w10;
+    let w16 = if w0 { T::literal(40.0f64) } else { T::zero() };
+    let w17 = if w1 { w9 } else { T::zero() };
     let w18 = w16 + w17;
-    let w19 = if w15 != T::zero() { w18 } else { T::zero() };
+    let w19 = if w15 { w18 } else { T::zero() };
     let w20 = w14 + w19;
     let w21 = w20 - x_power;
-    let w22 = if w21 <= T::literal(25.0f64) { T::one() } else { T::zero() };
-    let w23 = if w22 == T::zero() { T::one() } else { T::zero() };
-    let w24 = if T::literal(50.0f64) <= w21 { T::one() } else { T::zero() };
-    let w25 = if w24 == T::zero() { T::one() } else { T::zero() };
-    let w26 = if w2 != T::zero() { T::literal(64.94f64) } else { T::zero() };
-    let w27 = if w5 != T::zero() { T::literal(217.38f64) } else { T::zero() };
+    let w22 = w21 <= T::literal(25.0f64);
+    let w23 = !w22;
+    let w24 = T::literal(50.0f64) <= w21;
+    let w25 = !w24;
+    let w26 = if w2 { T::literal(64.94f64) } else { T::zero() };
+    let w27 = if w5 { T::literal(217.38f64) } else { T::zero() };
     let w28 = w26 + w27;
-    let w29 = if w0 != T::zero() { w28 } else { T::zero() };
-    let w30 = if w10 != T::zero() { w29 } else { T::zero() };
-    let w31 = if w1 != T::zero() { w28 } else { T::zero() };
-    let w32 = if w15 != T::zero() { w31 } else { T::zero() };
+    let w29 = if w0 { w28 } else { T::zero() };
+    let w30 = if w10 { w29 } else { T::zero() };
+    let w31 = if w1 { w28 } else { T::zero() };
+    let w32 = if w15 { w31 } else { T::zero() };
     let w33 = w30 + w32;
     let w34 = w33 * T::literal(0.036f64);
     let w35 = w21 * w34;
     let w36 = -w35;
-    let w37 = if w25 != T::zero() { w36 } else { T::zero() };
-    let w38 = if w23 != T::zero() { w37 } else { T::zero() };
-    let w39 = if w1 != T::zero() { w38 } else { T::zero() };
-    let w40 = if w0 != T::zero() { T::literal(5.0f64) } else { T::zero() };
-    let w41 = if w1 != T::zero() {
-        let w42 = if w22 != T::zero() { T::literal(1.0f64) } else { T::zero() };
-        let w43 = if w24 != T::zero() { T::literal(0.1f64) } else { T::zero() };
+    let w37 = if w25 { w36 } else { T::zero() };
+    let w38 = if w23 { w37 } else { T::zero() };
+    let w39 = if w1 { w38 } else { T::zero() };
+    let w40 = if w0 { T::literal(5.0f64) } else { T::zero() };
+    let w41 = if w1 {
+        let w42 = if w22 { T::one() } else { T::zero() };
+        let w43 = if w24 { T::literal(0.1f64) } else { T::zero() };
         let w44 = w21 * T::literal(0.036f64);
         let w45 = T::literal(1.9f64) - w44;
-        let w46 = if w25 != T::zero() { w45 } else { T::zero() };
+        let w46 = if w25 { w45 } else { T::zero() };
         let w47 = w43 + w46;
-        let w48 = if w23 != T::zero() { w47 } else { T::zero() };
+        let w48 = if w23 { w47 } else { T::zero() };
         let w49 = w42 + w48;
         w49
     } else {
@@ -2830,7 +2851,7 @@ pub fn f16_dxdot_du<T: crate::Real>(
     let w51 = w33 * w50;
     let w52 = w39 + w51;
     let w53 = x_z_d * T::literal(0.000023064304461942255f64);
-    let w54 = w53 + T::literal(1.0f64);
+    let w54 = w53 + T::one();
     let w55 = w54.powf(T::literal(4.14f64));
     let w56 = w55 * T::literal(0.6125277256603135f64);
     let w57 = x_u * x_u;
@@ -2846,7 +2867,7 @@ pub fn f16_dxdot_du<T: crate::Real>(
     let w67 = w66 * T::literal(57.29577951308232f64);
     let w68 = u_elevator * T::literal(57.29577951308232f64);
     let (_, [w69, w71]) = tables::f16_cx::lookup(w67, w68);
-    let w70 = w69 * T::literal(0.0f64);
+    let w70 = w69 * T::zero();
     let w72 = w71 * T::literal(57.29577951308232f64);
     let w73 = w70 + w72;
     let w74 = p_c_bar * x_q;
@@ -2854,36 +2875,32 @@ pub fn f16_dxdot_du<T: crate::Real>(
     let w76 = w75 * T::literal(0.5f64);
     let w77 = w74 * w76;
     let (_, [w78]) = tables::f16_cxq::lookup(w67);
-    let w79 = w78 * T::literal(0.0f64);
+    let w79 = w78 * T::zero();
     let w80 = w77 * w79;
     let w81 = w73 + w80;
     let w82 = w65 * w81;
-    let w83 = if x_power < T::literal(50.0f64) { T::one() } else { T::zero() };
+    let w83 = x_power < T::literal(50.0f64);
     let w84 = x_z_d / T::literal(0.3048f64);
     let w85 = -w84;
     let w86 = -x_z_d;
-    let w87 = if T::literal(10668.0f64) <= w86 { T::one() } else { T::zero() };
-    let w88 = if w87 != T::zero() {
-        T::literal(216.66666666666669f64)
-    } else {
-        T::zero()
-    };
-    let w89 = if w87 == T::zero() { T::one() } else { T::zero() };
+    let w87 = T::literal(10668.0f64) <= w86;
+    let w88 = if w87 { T::literal(216.66666666666669f64) } else { T::zero() };
+    let w89 = !w87;
     let w90 = w54 * T::literal(288.33333333333337f64);
-    let w91 = if w89 != T::zero() { w90 } else { T::zero() };
+    let w91 = if w89 { w90 } else { T::zero() };
     let w92 = w88 + w91;
     let w93 = w92 * T::literal(401.8127086310399f64);
     let w94 = w93.sqrt();
     let w95 = T::one() / w94;
     let w96 = w62 * w95;
     let (_, [w97, w99]) = tables::f16_thrust_mil::lookup(w85, w96);
-    let w98 = w97 * T::literal(0.0f64);
-    let w100 = w99 * T::literal(0.0f64);
+    let w98 = w97 * T::zero();
+    let w100 = w99 * T::zero();
     let w101 = w98 + w100;
-    let w102 = if w83 != T::zero() {
+    let w102 = if w83 {
         let (_, [w103, w105]) = tables::f16_thrust_idle::lookup(w85, w96);
-        let w104 = w103 * T::literal(0.0f64);
-        let w106 = w105 * T::literal(0.0f64);
+        let w104 = w103 * T::zero();
+        let w106 = w105 * T::zero();
         let w107 = w104 + w106;
         let w108 = w101 - w107;
         let w109 = x_power * w108;
@@ -2893,12 +2910,12 @@ pub fn f16_dxdot_du<T: crate::Real>(
     } else {
         T::zero()
     };
-    let w112 = if w83 == T::zero() { T::one() } else { T::zero() };
-    let w113 = if w112 != T::zero() {
+    let w112 = !w83;
+    let w113 = if w112 {
         let w114 = x_power - T::literal(50.0f64);
         let (_, [w115, w117]) = tables::f16_thrust_max::lookup(w85, w96);
-        let w116 = w115 * T::literal(0.0f64);
-        let w118 = w117 * T::literal(0.0f64);
+        let w116 = w115 * T::zero();
+        let w118 = w117 * T::zero();
         let w119 = w116 + w118;
         let w120 = w119 - w101;
         let w121 = w114 * w120;
@@ -2918,24 +2935,24 @@ pub fn f16_dxdot_du<T: crate::Real>(
     let w131 = w130 * T::literal(57.29577951308232f64);
     let w132 = w131 / T::literal(57.3f64);
     let w133 = w132 * w132;
-    let w134 = T::literal(1.0f64) - w133;
+    let w134 = T::one() - w133;
     let (_, [w135]) = tables::f16_cz0::lookup(w67);
-    let w136 = w135 * T::literal(0.0f64);
+    let w136 = w135 * T::zero();
     let w137 = w134 * w136;
     let w138 = w137 + T::literal(-0.43544792429942564f64);
     let (_, [w139]) = tables::f16_czq::lookup(w67);
-    let w140 = w139 * T::literal(0.0f64);
+    let w140 = w139 * T::zero();
     let w141 = w77 * w140;
     let w142 = w138 + w141;
     let w143 = w65 * w142;
     let w144 = w127 * w143;
     let w145 = w65 * p_c_bar;
     let (_, [w146, w148]) = tables::f16_cm::lookup(w67, w68);
-    let w147 = w146 * T::literal(0.0f64);
+    let w147 = w146 * T::zero();
     let w149 = w148 * T::literal(57.29577951308232f64);
     let w150 = w147 + w149;
     let (_, [w151]) = tables::f16_cmq::lookup(w67);
-    let w152 = w151 * T::literal(0.0f64);
+    let w152 = w151 * T::zero();
     let w153 = w77 * w152;
     let w154 = w150 + w153;
     let w155 = p_xcg_ref - p_xcg;
@@ -2946,10 +2963,10 @@ pub fn f16_dxdot_du<T: crate::Real>(
     let w160 = w158 * w159;
     let w161 = w76 * p_b_span;
     let (_, [w162]) = tables::f16_cyr::lookup(w67);
-    let w163 = w162 * T::literal(0.0f64);
+    let w163 = w162 * T::zero();
     let w164 = x_r * w163;
     let (_, [w165]) = tables::f16_cyp::lookup(w67);
-    let w166 = w165 * T::literal(0.0f64);
+    let w166 = w165 * T::zero();
     let w167 = x_p * w166;
     let w168 = w164 + w167;
     let w169 = w161 * w168;
@@ -2958,14 +2975,14 @@ pub fn f16_dxdot_du<T: crate::Real>(
     let w172 = w127 * w171;
     let w173 = w65 * p_b_span;
     let (_, [w174, w176]) = tables::f16_cl::lookup(w67, w131);
-    let w175 = w174 * T::literal(0.0f64);
-    let w177 = w176 * T::literal(0.0f64);
+    let w175 = w174 * T::zero();
+    let w177 = w176 * T::zero();
     let w178 = w175 + w177;
     let w179 = u_aileron * T::literal(57.29577951308232f64);
     let w180 = w179 / T::literal(20.0f64);
     let (w187, [w181, w183]) = tables::f16_dlda::lookup(w67, w131);
-    let w182 = w181 * T::literal(0.0f64);
-    let w184 = w183 * T::literal(0.0f64);
+    let w182 = w181 * T::zero();
+    let w184 = w183 * T::zero();
     let w185 = w182 + w184;
     let w186 = w180 * w185;
     let w188 = w187 * T::literal(2.8647889756541165f64);
@@ -2974,16 +2991,16 @@ pub fn f16_dxdot_du<T: crate::Real>(
     let w191 = u_rudder * T::literal(57.29577951308232f64);
     let w192 = w191 / T::literal(30.0f64);
     let (w263, [w193, w195]) = tables::f16_dldr::lookup(w67, w131);
-    let w194 = w193 * T::literal(0.0f64);
-    let w196 = w195 * T::literal(0.0f64);
+    let w194 = w193 * T::zero();
+    let w196 = w195 * T::zero();
     let w197 = w194 + w196;
     let w198 = w192 * w197;
     let w199 = w190 + w198;
     let (_, [w200]) = tables::f16_clr::lookup(w67);
-    let w201 = w200 * T::literal(0.0f64);
+    let w201 = w200 * T::zero();
     let w202 = x_r * w201;
     let (_, [w203]) = tables::f16_clp::lookup(w67);
-    let w204 = w203 * T::literal(0.0f64);
+    let w204 = w203 * T::zero();
     let w205 = x_p * w204;
     let w206 = w202 + w205;
     let w207 = w161 * w206;
@@ -2991,28 +3008,28 @@ pub fn f16_dxdot_du<T: crate::Real>(
     let w209 = w173 * w208;
     let w210 = p_iz * w209;
     let (_, [w211, w213]) = tables::f16_cn::lookup(w67, w131);
-    let w212 = w211 * T::literal(0.0f64);
-    let w214 = w213 * T::literal(0.0f64);
+    let w212 = w211 * T::zero();
+    let w214 = w213 * T::zero();
     let w215 = w212 + w214;
     let (w222, [w216, w218]) = tables::f16_dnda::lookup(w67, w131);
-    let w217 = w216 * T::literal(0.0f64);
-    let w219 = w218 * T::literal(0.0f64);
+    let w217 = w216 * T::zero();
+    let w219 = w218 * T::zero();
     let w220 = w217 + w219;
     let w221 = w180 * w220;
     let w223 = w222 * T::literal(2.8647889756541165f64);
     let w224 = w221 + w223;
     let w225 = w215 + w224;
     let (w271, [w226, w228]) = tables::f16_dndr::lookup(w67, w131);
-    let w227 = w226 * T::literal(0.0f64);
-    let w229 = w228 * T::literal(0.0f64);
+    let w227 = w226 * T::zero();
+    let w229 = w228 * T::zero();
     let w230 = w227 + w229;
     let w231 = w192 * w230;
     let w232 = w225 + w231;
     let (_, [w233]) = tables::f16_cnr::lookup(w67);
-    let w234 = w233 * T::literal(0.0f64);
+    let w234 = w233 * T::zero();
     let w235 = x_r * w234;
     let (_, [w236]) = tables::f16_cnp::lookup(w67);
-    let w237 = w236 * T::literal(0.0f64);
+    let w237 = w236 * T::zero();
     let w238 = x_p * w237;
     let w239 = w235 + w238;
     let w240 = w161 * w239;
@@ -3061,14 +3078,14 @@ pub fn f16_dxdot_du<T: crate::Real>(
     let w285 = p_ixz * w268;
     let w286 = w284 + w285;
     let w287 = w253 * w286;
-    dxdot_du[0] = w52;
-    dxdot_du[1] = w128;
-    dxdot_du[2] = w144;
-    dxdot_du[3] = w160;
-    dxdot_du[4] = w172;
-    dxdot_du[5] = w254;
-    dxdot_du[6] = w258;
-    dxdot_du[7] = w261;
-    dxdot_du[8] = w283;
-    dxdot_du[9] = w287;
+    dxdot_du[0] = w52; // ∂xdot[power]/∂u[throttle]
+    dxdot_du[1] = w128; // ∂xdot[u]/∂u[elevator]
+    dxdot_du[2] = w144; // ∂xdot[w]/∂u[elevator]
+    dxdot_du[3] = w160; // ∂xdot[q]/∂u[elevator]
+    dxdot_du[4] = w172; // ∂xdot[v]/∂u[aileron]
+    dxdot_du[5] = w254; // ∂xdot[p]/∂u[aileron]
+    dxdot_du[6] = w258; // ∂xdot[r]/∂u[aileron]
+    dxdot_du[7] = w261; // ∂xdot[v]/∂u[rudder]
+    dxdot_du[8] = w283; // ∂xdot[p]/∂u[rudder]
+    dxdot_du[9] = w287; // ∂xdot[r]/∂u[rudder]
 }

@@ -300,14 +300,15 @@ pub const DXDOT_DX_COL_LABELS: [&str; 13] = [
 ];
 
 /// The tables this kernel looks up, each once (ARCHITECTURE.md, "Tables").
-mod tables {
+pub mod tables {
     /// `f16_cx`: F-16 X-force coefficient CX(alpha, el) [–]. Source: Stevens, Lewis & Johnson, Aircraft Control and Simulation, 3rd ed. (2015), Appendix A, A.2 (function CX).
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Axis 1: `el` [deg], 5 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cx {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cx {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -321,8 +322,10 @@ mod tables {
             40f64,
             45f64,
         ];
-        const GRID_1: [f64; 5] = [-24f64, -12f64, 0f64, 12f64, 24f64];
-        const VALUES: [f64; 60] = [
+        /// Breakpoints of axis 1, `el` [deg].
+        pub const GRID_1: [f64; 5] = [-24f64, -12f64, 0f64, 12f64, 24f64];
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 60] = [
             -0.099f64,
             -0.081f64,
             -0.081f64,
@@ -386,32 +389,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(-24f64)) * T::literal(0.08333333333333333f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(3f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(3);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 3) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(3);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 3) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(3);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -461,8 +462,9 @@ mod tables {
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cxq {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cxq {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -476,7 +478,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [1/rad], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             -0.267f64,
             -0.11f64,
             0.308f64,
@@ -492,18 +495,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -527,12 +529,15 @@ mod tables {
     /// Axis 0: `altitude` [ft], 6 breakpoints, uniform (O(1) index).
     /// Axis 1: `mach` [–], 6 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_thrust_idle {
-        const GRID_0: [f64; 6] = [
+    pub mod f16_thrust_idle {
+        /// Breakpoints of axis 0, `altitude` [ft].
+        pub const GRID_0: [f64; 6] = [
             0f64, 10000f64, 20000f64, 30000f64, 40000f64, 50000f64,
         ];
-        const GRID_1: [f64; 6] = [0f64, 0.2f64, 0.4f64, 0.6f64, 0.8f64, 1f64];
-        const VALUES: [f64; 36] = [
+        /// Breakpoints of axis 1, `mach` [–].
+        pub const GRID_1: [f64; 6] = [0f64, 0.2f64, 0.4f64, 0.6f64, 0.8f64, 1f64];
+        /// Values [lbf], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 36] = [
             1060f64,
             670f64,
             880f64,
@@ -572,32 +577,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(0f64)) * T::literal(0.0001f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(4f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(4);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 4) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(4);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 4) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(4);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(0f64)) * T::literal(5f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(4f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(4);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 4) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(4);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 4) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(4);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -648,12 +651,15 @@ mod tables {
     /// Axis 0: `altitude` [ft], 6 breakpoints, uniform (O(1) index).
     /// Axis 1: `mach` [–], 6 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_thrust_mil {
-        const GRID_0: [f64; 6] = [
+    pub mod f16_thrust_mil {
+        /// Breakpoints of axis 0, `altitude` [ft].
+        pub const GRID_0: [f64; 6] = [
             0f64, 10000f64, 20000f64, 30000f64, 40000f64, 50000f64,
         ];
-        const GRID_1: [f64; 6] = [0f64, 0.2f64, 0.4f64, 0.6f64, 0.8f64, 1f64];
-        const VALUES: [f64; 36] = [
+        /// Breakpoints of axis 1, `mach` [–].
+        pub const GRID_1: [f64; 6] = [0f64, 0.2f64, 0.4f64, 0.6f64, 0.8f64, 1f64];
+        /// Values [lbf], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 36] = [
             12680f64, 9150f64, 6200f64, 3950f64, 2450f64, 1400f64, 12680f64, 9150f64,
             6313f64, 4040f64, 2470f64, 1400f64, 12610f64, 9312f64, 6610f64, 4290f64,
             2600f64, 1560f64, 12640f64, 9839f64, 7090f64, 4660f64, 2840f64, 1660f64,
@@ -662,32 +668,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(0f64)) * T::literal(0.0001f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(4f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(4);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 4) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(4);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 4) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(4);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(0f64)) * T::literal(5f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(4f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(4);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 4) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(4);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 4) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(4);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -738,12 +742,15 @@ mod tables {
     /// Axis 0: `altitude` [ft], 6 breakpoints, uniform (O(1) index).
     /// Axis 1: `mach` [–], 6 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_thrust_max {
-        const GRID_0: [f64; 6] = [
+    pub mod f16_thrust_max {
+        /// Breakpoints of axis 0, `altitude` [ft].
+        pub const GRID_0: [f64; 6] = [
             0f64, 10000f64, 20000f64, 30000f64, 40000f64, 50000f64,
         ];
-        const GRID_1: [f64; 6] = [0f64, 0.2f64, 0.4f64, 0.6f64, 0.8f64, 1f64];
-        const VALUES: [f64; 36] = [
+        /// Breakpoints of axis 1, `mach` [–].
+        pub const GRID_1: [f64; 6] = [0f64, 0.2f64, 0.4f64, 0.6f64, 0.8f64, 1f64];
+        /// Values [lbf], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 36] = [
             20000f64, 15000f64, 10800f64, 7000f64, 4000f64, 2500f64, 21420f64, 15700f64,
             11225f64, 7323f64, 4435f64, 2600f64, 22700f64, 16860f64, 12250f64, 8154f64,
             5000f64, 2835f64, 24240f64, 18910f64, 13760f64, 9285f64, 5700f64, 3215f64,
@@ -752,32 +759,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(0f64)) * T::literal(0.0001f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(4f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(4);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 4) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(4);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 4) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(4);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(0f64)) * T::literal(5f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(4f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(4);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 4) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(4);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 4) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(4);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -827,8 +832,9 @@ mod tables {
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cyr {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cyr {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -842,7 +848,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [1/rad], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             0.882f64,
             0.852f64,
             0.876f64,
@@ -858,18 +865,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -892,8 +898,9 @@ mod tables {
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cyp {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cyp {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -907,7 +914,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [1/rad], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             -0.108f64,
             -0.108f64,
             -0.188f64,
@@ -923,18 +931,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -957,8 +964,9 @@ mod tables {
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cz0 {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cz0 {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -972,7 +980,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             0.77f64,
             0.241f64,
             -0.1f64,
@@ -988,18 +997,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -1022,8 +1030,9 @@ mod tables {
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_czq {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_czq {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -1037,7 +1046,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [1/rad], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             -8.8f64,
             -25.8f64,
             -28.9f64,
@@ -1053,18 +1063,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -1088,8 +1097,9 @@ mod tables {
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Axis 1: `beta` [deg], 13 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cl {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cl {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -1103,7 +1113,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const GRID_1: [f64; 13] = [
+        /// Breakpoints of axis 1, `beta` [deg].
+        pub const GRID_1: [f64; 13] = [
             -30f64,
             -25f64,
             -20f64,
@@ -1118,7 +1129,8 @@ mod tables {
             25f64,
             30f64,
         ];
-        const VALUES: [f64; 156] = [
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 156] = [
             -0.009f64,
             0.011f64,
             0.023f64,
@@ -1278,32 +1290,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(11f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(11);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 11) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(11);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 11) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(11);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -1354,8 +1364,9 @@ mod tables {
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Axis 1: `beta` [deg], 7 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_dlda {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_dlda {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -1369,8 +1380,10 @@ mod tables {
             40f64,
             45f64,
         ];
-        const GRID_1: [f64; 7] = [-30f64, -20f64, -10f64, 0f64, 10f64, 20f64, 30f64];
-        const VALUES: [f64; 84] = [
+        /// Breakpoints of axis 1, `beta` [deg].
+        pub const GRID_1: [f64; 7] = [-30f64, -20f64, -10f64, 0f64, 10f64, 20f64, 30f64];
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 84] = [
             -0.041f64,
             -0.052f64,
             -0.053f64,
@@ -1458,32 +1471,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(5f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(5);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 5) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(5);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 5) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(5);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -1534,8 +1545,9 @@ mod tables {
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Axis 1: `beta` [deg], 7 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_dldr {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_dldr {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -1549,8 +1561,10 @@ mod tables {
             40f64,
             45f64,
         ];
-        const GRID_1: [f64; 7] = [-30f64, -20f64, -10f64, 0f64, 10f64, 20f64, 30f64];
-        const VALUES: [f64; 84] = [
+        /// Breakpoints of axis 1, `beta` [deg].
+        pub const GRID_1: [f64; 7] = [-30f64, -20f64, -10f64, 0f64, 10f64, 20f64, 30f64];
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 84] = [
             0.005f64,
             0.017f64,
             0.014f64,
@@ -1638,32 +1652,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(5f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(5);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 5) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(5);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 5) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(5);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -1713,8 +1725,9 @@ mod tables {
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_clr {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_clr {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -1728,7 +1741,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [1/rad], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             -0.126f64,
             -0.026f64,
             0.063f64,
@@ -1744,18 +1758,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -1778,8 +1791,9 @@ mod tables {
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_clp {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_clp {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -1793,7 +1807,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [1/rad], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             -0.36f64,
             -0.359f64,
             -0.443f64,
@@ -1809,18 +1824,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -1844,8 +1858,9 @@ mod tables {
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Axis 1: `beta` [deg], 13 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cn {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cn {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -1859,7 +1874,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const GRID_1: [f64; 13] = [
+        /// Breakpoints of axis 1, `beta` [deg].
+        pub const GRID_1: [f64; 13] = [
             -30f64,
             -25f64,
             -20f64,
@@ -1874,7 +1890,8 @@ mod tables {
             25f64,
             30f64,
         ];
-        const VALUES: [f64; 156] = [
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 156] = [
             -0.079f64,
             -0.09f64,
             -0.106f64,
@@ -2034,32 +2051,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(11f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(11);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 11) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(11);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 11) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(11);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -2110,8 +2125,9 @@ mod tables {
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Axis 1: `beta` [deg], 7 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_dnda {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_dnda {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -2125,8 +2141,10 @@ mod tables {
             40f64,
             45f64,
         ];
-        const GRID_1: [f64; 7] = [-30f64, -20f64, -10f64, 0f64, 10f64, 20f64, 30f64];
-        const VALUES: [f64; 84] = [
+        /// Breakpoints of axis 1, `beta` [deg].
+        pub const GRID_1: [f64; 7] = [-30f64, -20f64, -10f64, 0f64, 10f64, 20f64, 30f64];
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 84] = [
             0.001f64,
             -0.027f64,
             -0.017f64,
@@ -2214,32 +2232,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(5f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(5);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 5) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(5);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 5) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(5);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -2290,8 +2306,9 @@ mod tables {
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Axis 1: `beta` [deg], 7 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_dndr {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_dndr {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -2305,8 +2322,10 @@ mod tables {
             40f64,
             45f64,
         ];
-        const GRID_1: [f64; 7] = [-30f64, -20f64, -10f64, 0f64, 10f64, 20f64, 30f64];
-        const VALUES: [f64; 84] = [
+        /// Breakpoints of axis 1, `beta` [deg].
+        pub const GRID_1: [f64; 7] = [-30f64, -20f64, -10f64, 0f64, 10f64, 20f64, 30f64];
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 84] = [
             -0.018f64,
             -0.052f64,
             -0.052f64,
@@ -2394,32 +2413,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(5f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(5);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 5) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(5);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 5) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(5);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -2469,8 +2486,9 @@ mod tables {
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cnr {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cnr {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -2484,7 +2502,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [1/rad], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             -0.38f64,
             -0.363f64,
             -0.378f64,
@@ -2500,18 +2519,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -2534,8 +2552,9 @@ mod tables {
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cnp {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cnp {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -2549,7 +2568,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [1/rad], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             0.061f64,
             0.052f64,
             0.052f64,
@@ -2565,18 +2585,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -2600,8 +2619,9 @@ mod tables {
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Axis 1: `el` [deg], 5 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cm {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cm {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -2615,8 +2635,10 @@ mod tables {
             40f64,
             45f64,
         ];
-        const GRID_1: [f64; 5] = [-24f64, -12f64, 0f64, 12f64, 24f64];
-        const VALUES: [f64; 60] = [
+        /// Breakpoints of axis 1, `el` [deg].
+        pub const GRID_1: [f64; 5] = [-24f64, -12f64, 0f64, 12f64, 24f64];
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 60] = [
             0.205f64,
             0.168f64,
             0.186f64,
@@ -2680,32 +2702,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(-24f64)) * T::literal(0.08333333333333333f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(3f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(3);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 3) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(3);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 3) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(3);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -2755,8 +2775,9 @@ mod tables {
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cmq {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cmq {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -2770,7 +2791,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [1/rad], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             -7.21f64,
             -0.54f64,
             -5.23f64,
@@ -2786,18 +2808,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -2880,7 +2901,7 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w15 = w13 * w14;
     let w16 = w3 + w15;
     let w17 = x_z_d * T::literal(0.000023064304461942255f64);
-    let w18 = w17 + T::literal(1.0f64);
+    let w18 = w17 + T::one();
     let w19 = w18.powf(T::literal(4.14f64));
     let w20 = w19 * T::literal(0.6125277256603135f64);
     let w21 = x_u * w11;
@@ -2899,7 +2920,7 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w34 = w33 * T::literal(57.29577951308232f64);
     let w35 = -w34;
     let w37 = w35 * w36;
-    let w39 = w38 * T::literal(0.0f64);
+    let w39 = w38 * T::zero();
     let w40 = w37 + w39;
     let w42 = w35 * w41;
     let w43 = w13 * w42;
@@ -2911,19 +2932,15 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w49 = w40 + w48;
     let w50 = w30 * w49;
     let w51 = w28 + w50;
-    let w52 = if x_power < T::literal(50.0f64) { T::one() } else { T::zero() };
+    let w52 = x_power < T::literal(50.0f64);
     let w53 = x_z_d / T::literal(0.3048f64);
     let w54 = -w53;
     let w55 = -x_z_d;
-    let w56 = if T::literal(10668.0f64) <= w55 { T::one() } else { T::zero() };
-    let w57 = if w56 != T::zero() {
-        T::literal(216.66666666666669f64)
-    } else {
-        T::zero()
-    };
-    let w58 = if w56 == T::zero() { T::one() } else { T::zero() };
+    let w56 = T::literal(10668.0f64) <= w55;
+    let w57 = if w56 { T::literal(216.66666666666669f64) } else { T::zero() };
+    let w58 = !w56;
     let w59 = w18 * T::literal(288.33333333333337f64);
-    let w60 = if w58 != T::zero() { w59 } else { T::zero() };
+    let w60 = if w58 { w59 } else { T::zero() };
     let w61 = w57 + w60;
     let w62 = w61 * T::literal(401.8127086310399f64);
     let w63 = w62.sqrt();
@@ -2931,29 +2948,29 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w65 = w10 * w64;
     let w66 = w21 * w64;
     let (w966, [w67, w69]) = tables::f16_thrust_idle::lookup(w54, w65);
-    let w68 = w67 * T::literal(0.0f64);
+    let w68 = w67 * T::zero();
     let w70 = w66 * w69;
     let w71 = w68 + w70;
     let (w965, [w72, w74]) = tables::f16_thrust_mil::lookup(w54, w65);
-    let w73 = w72 * T::literal(0.0f64);
+    let w73 = w72 * T::zero();
     let w75 = w66 * w74;
     let w76 = w73 + w75;
     let w77 = w76 - w71;
     let w78 = x_power * w77;
     let w79 = w78 * T::literal(0.02f64);
     let w80 = w71 + w79;
-    let w81 = if w52 != T::zero() { w80 } else { T::zero() };
-    let w82 = if w52 == T::zero() { T::one() } else { T::zero() };
+    let w81 = if w52 { w80 } else { T::zero() };
+    let w82 = !w52;
     let w83 = x_power - T::literal(50.0f64);
     let (w972, [w84, w86]) = tables::f16_thrust_max::lookup(w54, w65);
-    let w85 = w84 * T::literal(0.0f64);
+    let w85 = w84 * T::zero();
     let w87 = w66 * w86;
     let w88 = w85 + w87;
     let w89 = w88 - w76;
     let w90 = w83 * w89;
     let w91 = w90 * T::literal(0.02f64);
     let w92 = w76 + w91;
-    let w93 = if w82 != T::zero() { w92 } else { T::zero() };
+    let w93 = if w82 { w92 } else { T::zero() };
     let w94 = w81 + w93;
     let w95 = w94 * T::literal(4.4482216152605f64);
     let w96 = w51 + w95;
@@ -2991,7 +3008,7 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w130 = w11 * w99;
     let w131 = w21 * w130;
     let w132 = w99 * w99;
-    let w133 = T::literal(1.0f64) - w132;
+    let w133 = T::one() - w132;
     let w134 = w133.sqrt();
     let w135 = T::one() / w134;
     let w136 = w131 * w135;
@@ -3005,7 +3022,7 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w144 = w100 * T::literal(57.29577951308232f64);
     let w145 = w144 / T::literal(57.3f64);
     let w146 = w145 * w145;
-    let w147 = T::literal(1.0f64) - w146;
+    let w147 = T::one() - w146;
     let w148 = w143 * w147;
     let w149 = w2 / T::literal(25.0f64);
     let w150 = w149 * T::literal(0.19f64);
@@ -3140,7 +3157,7 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w297 = w295 * w296;
     let w298 = p_c_bar * w30;
     let w300 = w35 * w299;
-    let w302 = w301 * T::literal(0.0f64);
+    let w302 = w301 * T::zero();
     let w303 = w300 + w302;
     let w305 = w35 * w304;
     let w306 = w13 * w305;
@@ -3168,9 +3185,9 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w330 = w328 + w329;
     let w331 = p_s_ref * w330;
     let w332 = w16 * w331;
-    let w333 = w36 * T::literal(0.0f64);
+    let w333 = w36 * T::zero();
     let w334 = w39 + w333;
-    let w335 = w41 * T::literal(0.0f64);
+    let w335 = w41 * T::zero();
     let w336 = w13 * w335;
     let w337 = w44 * w99;
     let w338 = w4 * w337;
@@ -3188,14 +3205,14 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w350 = x_power * w349;
     let w351 = w350 * T::literal(0.02f64);
     let w352 = w346 + w351;
-    let w353 = if w52 != T::zero() { w352 } else { T::zero() };
+    let w353 = if w52 { w352 } else { T::zero() };
     let w354 = w86 * w344;
     let w355 = w85 + w354;
     let w356 = w355 - w348;
     let w357 = w83 * w356;
     let w358 = w357 * T::literal(0.02f64);
     let w359 = w348 + w358;
-    let w360 = if w82 != T::zero() { w359 } else { T::zero() };
+    let w360 = if w82 { w359 } else { T::zero() };
     let w361 = w353 + w360;
     let w362 = w361 * T::literal(4.4482216152605f64);
     let w363 = w343 + w362;
@@ -3206,9 +3223,9 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w368 = w11 - w367;
     let w369 = w135 * w368;
     let w370 = w369 * T::literal(-1.1459155902616465f64);
-    let w371 = w119 * T::literal(0.0f64);
+    let w371 = w119 * T::zero();
     let w372 = x_r * w371;
-    let w373 = w122 * T::literal(0.0f64);
+    let w373 = w122 * T::zero();
     let w374 = x_p * w373;
     let w375 = w372 + w374;
     let w376 = w110 * w375;
@@ -3220,13 +3237,13 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w382 = w366 + w381;
     let w383 = w97 * w382;
     let w384 = w154 * w331;
-    let w385 = w156 * T::literal(0.0f64);
+    let w385 = w156 * T::zero();
     let w386 = w147 * w385;
     let w387 = w369 * T::literal(0.9999263440328503f64);
     let w388 = w159 * w387;
     let w389 = w143 * w388;
     let w390 = w386 - w389;
-    let w391 = w164 * T::literal(0.0f64);
+    let w391 = w164 * T::zero();
     let w392 = w13 * w391;
     let w393 = w152 * w338;
     let w394 = w392 - w393;
@@ -3238,22 +3255,22 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w400 = p_b_span * w331;
     let w401 = w187 * w400;
     let w402 = w369 * T::literal(57.29577951308232f64);
-    let w403 = w193 * T::literal(0.0f64);
+    let w403 = w193 * T::zero();
     let w404 = w195 * w402;
     let w405 = w403 + w404;
-    let w406 = w198 * T::literal(0.0f64);
+    let w406 = w198 * T::zero();
     let w407 = w200 * w402;
     let w408 = w406 + w407;
     let w409 = w103 * w408;
     let w410 = w405 + w409;
-    let w411 = w205 * T::literal(0.0f64);
+    let w411 = w205 * T::zero();
     let w412 = w207 * w402;
     let w413 = w411 + w412;
     let w414 = w107 * w413;
     let w415 = w410 + w414;
-    let w416 = w212 * T::literal(0.0f64);
+    let w416 = w212 * T::zero();
     let w417 = x_r * w416;
-    let w418 = w215 * T::literal(0.0f64);
+    let w418 = w215 * T::zero();
     let w419 = x_p * w418;
     let w420 = w417 + w419;
     let w421 = w110 * w420;
@@ -3264,22 +3281,22 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w426 = w401 + w425;
     let w427 = p_iz * w426;
     let w428 = w245 * w400;
-    let w429 = w247 * T::literal(0.0f64);
+    let w429 = w247 * T::zero();
     let w430 = w249 * w402;
     let w431 = w429 + w430;
-    let w432 = w252 * T::literal(0.0f64);
+    let w432 = w252 * T::zero();
     let w433 = w254 * w402;
     let w434 = w432 + w433;
     let w435 = w103 * w434;
     let w436 = w431 + w435;
-    let w437 = w259 * T::literal(0.0f64);
+    let w437 = w259 * T::zero();
     let w438 = w261 * w402;
     let w439 = w437 + w438;
     let w440 = w107 * w439;
     let w441 = w436 + w440;
-    let w442 = w266 * T::literal(0.0f64);
+    let w442 = w266 * T::zero();
     let w443 = x_r * w442;
-    let w444 = w269 * T::literal(0.0f64);
+    let w444 = w269 * T::zero();
     let w445 = x_p * w444;
     let w446 = w443 + w445;
     let w447 = w110 * w446;
@@ -3297,9 +3314,9 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w459 = w288 * w458;
     let w460 = p_c_bar * w331;
     let w461 = w295 * w460;
-    let w462 = w299 * T::literal(0.0f64);
+    let w462 = w299 * T::zero();
     let w463 = w302 + w462;
-    let w464 = w304 * T::literal(0.0f64);
+    let w464 = w304 * T::zero();
     let w465 = w13 * w464;
     let w466 = w291 * w338;
     let w467 = w465 - w466;
@@ -3352,14 +3369,14 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w515 = x_power * w514;
     let w516 = w515 * T::literal(0.02f64);
     let w517 = w511 + w516;
-    let w518 = if w52 != T::zero() { w517 } else { T::zero() };
+    let w518 = if w52 { w517 } else { T::zero() };
     let w519 = w86 * w509;
     let w520 = w85 + w519;
     let w521 = w520 - w513;
     let w522 = w83 * w521;
     let w523 = w522 * T::literal(0.02f64);
     let w524 = w513 + w523;
-    let w525 = if w82 != T::zero() { w524 } else { T::zero() };
+    let w525 = if w82 { w524 } else { T::zero() };
     let w526 = w518 + w525;
     let w527 = w526 * T::literal(4.4482216152605f64);
     let w528 = w508 + w527;
@@ -3494,13 +3511,13 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w657 = w30 * w656;
     let w658 = w97 * w657;
     let w659 = w658 - x_v;
-    let w660 = w195 * T::literal(0.0f64);
+    let w660 = w195 * T::zero();
     let w661 = w403 + w660;
-    let w662 = w200 * T::literal(0.0f64);
+    let w662 = w200 * T::zero();
     let w663 = w406 + w662;
     let w664 = w103 * w663;
     let w665 = w661 + w664;
-    let w666 = w207 * T::literal(0.0f64);
+    let w666 = w207 * T::zero();
     let w667 = w411 + w666;
     let w668 = w107 * w667;
     let w669 = w665 + w668;
@@ -3512,13 +3529,13 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w675 = x_q * p_ixz;
     let w676 = w674 + w675;
     let w677 = p_iz * w676;
-    let w678 = w249 * T::literal(0.0f64);
+    let w678 = w249 * T::zero();
     let w679 = w429 + w678;
-    let w680 = w254 * T::literal(0.0f64);
+    let w680 = w254 * T::zero();
     let w681 = w432 + w680;
     let w682 = w103 * w681;
     let w683 = w679 + w682;
-    let w684 = w261 * T::literal(0.0f64);
+    let w684 = w261 * T::zero();
     let w685 = w437 + w684;
     let w686 = w107 * w685;
     let w687 = w683 + w686;
@@ -3559,22 +3576,22 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w722 = w336 + w721;
     let w723 = w334 + w722;
     let w724 = w30 * w723;
-    let w725 = w69 * T::literal(0.0f64);
+    let w725 = w69 * T::zero();
     let w726 = w68 + w725;
-    let w727 = w74 * T::literal(0.0f64);
+    let w727 = w74 * T::zero();
     let w728 = w73 + w727;
     let w729 = w728 - w726;
     let w730 = x_power * w729;
     let w731 = w730 * T::literal(0.02f64);
     let w732 = w726 + w731;
-    let w733 = if w52 != T::zero() { w732 } else { T::zero() };
-    let w734 = w86 * T::literal(0.0f64);
+    let w733 = if w52 { w732 } else { T::zero() };
+    let w734 = w86 * T::zero();
     let w735 = w85 + w734;
     let w736 = w735 - w728;
     let w737 = w83 * w736;
     let w738 = w737 * T::literal(0.02f64);
     let w739 = w728 + w738;
-    let w740 = if w82 != T::zero() { w739 } else { T::zero() };
+    let w740 = if w82 { w739 } else { T::zero() };
     let w741 = w733 + w740;
     let w742 = w741 * T::literal(4.4482216152605f64);
     let w743 = w724 + w742;
@@ -3746,7 +3763,7 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w909 = p_s_ref * w908;
     let w910 = w16 * w909;
     let w911 = w790 + w910;
-    let w912 = if w58 != T::zero() {
+    let w912 = if w58 {
         let w913 = w64 * w65;
         let w914 = w63 + w63;
         let w915 = T::one() / w914;
@@ -3767,7 +3784,7 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w926 = x_power * w925;
     let w927 = w926 * T::literal(0.02f64);
     let w928 = w921 + w927;
-    let w929 = if w52 != T::zero() { w928 } else { T::zero() };
+    let w929 = if w52 { w928 } else { T::zero() };
     let w930 = w84 * T::literal(-3.280839895013123f64);
     let w931 = w86 * w912;
     let w932 = w930 + w931;
@@ -3775,7 +3792,7 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w934 = w83 * w933;
     let w935 = w934 * T::literal(0.02f64);
     let w936 = w924 + w935;
-    let w937 = if w82 != T::zero() { w936 } else { T::zero() };
+    let w937 = if w82 { w936 } else { T::zero() };
     let w938 = w929 + w937;
     let w939 = w938 * T::literal(4.4482216152605f64);
     let w940 = w911 + w939;
@@ -3807,130 +3824,130 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w968 = w730 + w967;
     let w969 = w968 * T::literal(0.02f64);
     let w970 = w726 + w969;
-    let w971 = if w52 != T::zero() { w970 } else { T::zero() };
+    let w971 = if w52 { w970 } else { T::zero() };
     let w973 = w972 - w965;
     let w974 = w737 + w973;
     let w975 = w974 * T::literal(0.02f64);
     let w976 = w728 + w975;
-    let w977 = if w82 != T::zero() { w976 } else { T::zero() };
+    let w977 = if w82 { w976 } else { T::zero() };
     let w978 = w971 + w977;
     let w979 = w978 * T::literal(4.4482216152605f64);
     let w980 = w790 + w979;
     let w981 = w97 * w980;
-    let w982 = if T::literal(50.0f64) <= x_power { T::one() } else { T::zero() };
-    let w983 = if w982 == T::zero() { T::one() } else { T::zero() };
-    let w984 = if u_throttle <= T::literal(0.77f64) { T::one() } else { T::zero() };
+    let w982 = T::literal(50.0f64) <= x_power;
+    let w983 = !w982;
+    let w984 = u_throttle <= T::literal(0.77f64);
     let w985 = u_throttle * T::literal(64.94f64);
-    let w986 = if w984 != T::zero() { w985 } else { T::zero() };
-    let w987 = if w984 == T::zero() { T::one() } else { T::zero() };
+    let w986 = if w984 { w985 } else { T::zero() };
+    let w987 = !w984;
     let w988 = u_throttle * T::literal(217.38f64);
     let w989 = w988 - T::literal(117.38f64);
-    let w990 = if w987 != T::zero() { w989 } else { T::zero() };
+    let w990 = if w987 { w989 } else { T::zero() };
     let w991 = w986 + w990;
-    let w992 = if T::literal(50.0f64) <= w991 { T::one() } else { T::zero() };
-    let w993 = if w982 != T::zero() { w991 } else { T::zero() };
-    let w994 = if w983 != T::zero() { T::literal(60.0f64) } else { T::zero() };
+    let w992 = T::literal(50.0f64) <= w991;
+    let w993 = if w982 { w991 } else { T::zero() };
+    let w994 = if w983 { T::literal(60.0f64) } else { T::zero() };
     let w995 = w993 + w994;
-    let w996 = if w992 != T::zero() { w995 } else { T::zero() };
-    let w997 = if w992 == T::zero() { T::one() } else { T::zero() };
-    let w998 = if w982 != T::zero() { T::literal(40.0f64) } else { T::zero() };
-    let w999 = if w983 != T::zero() { w991 } else { T::zero() };
+    let w996 = if w992 { w995 } else { T::zero() };
+    let w997 = !w992;
+    let w998 = if w982 { T::literal(40.0f64) } else { T::zero() };
+    let w999 = if w983 { w991 } else { T::zero() };
     let w1000 = w998 + w999;
-    let w1001 = if w997 != T::zero() { w1000 } else { T::zero() };
+    let w1001 = if w997 { w1000 } else { T::zero() };
     let w1002 = w996 + w1001;
     let w1003 = w1002 - x_power;
-    let w1004 = if w1003 <= T::literal(25.0f64) { T::one() } else { T::zero() };
-    let w1005 = if w1004 == T::zero() { T::one() } else { T::zero() };
-    let w1006 = if T::literal(50.0f64) <= w1003 { T::one() } else { T::zero() };
-    let w1007 = if w1006 == T::zero() { T::one() } else { T::zero() };
+    let w1004 = w1003 <= T::literal(25.0f64);
+    let w1005 = !w1004;
+    let w1006 = T::literal(50.0f64) <= w1003;
+    let w1007 = !w1006;
     let w1008 = w1003 * T::literal(0.036f64);
-    let w1009 = if w1007 != T::zero() { w1008 } else { T::zero() };
-    let w1010 = if w1005 != T::zero() { w1009 } else { T::zero() };
-    let w1011 = if w983 != T::zero() { w1010 } else { T::zero() };
-    let w1012 = if w982 != T::zero() { T::literal(5.0f64) } else { T::zero() };
-    let w1013 = if w1004 != T::zero() { T::literal(1.0f64) } else { T::zero() };
-    let w1014 = if w1006 != T::zero() { T::literal(0.1f64) } else { T::zero() };
+    let w1009 = if w1007 { w1008 } else { T::zero() };
+    let w1010 = if w1005 { w1009 } else { T::zero() };
+    let w1011 = if w983 { w1010 } else { T::zero() };
+    let w1012 = if w982 { T::literal(5.0f64) } else { T::zero() };
+    let w1013 = if w1004 { T::one() } else { T::zero() };
+    let w1014 = if w1006 { T::literal(0.1f64) } else { T::zero() };
     let w1015 = T::literal(1.9f64) - w1008;
-    let w1016 = if w1007 != T::zero() { w1015 } else { T::zero() };
+    let w1016 = if w1007 { w1015 } else { T::zero() };
     let w1017 = w1014 + w1016;
-    let w1018 = if w1005 != T::zero() { w1017 } else { T::zero() };
+    let w1018 = if w1005 { w1017 } else { T::zero() };
     let w1019 = w1013 + w1018;
-    let w1020 = if w983 != T::zero() { w1019 } else { T::zero() };
+    let w1020 = if w983 { w1019 } else { T::zero() };
     let w1021 = w1012 + w1020;
     let w1022 = w1011 - w1021;
-    dxdot_dx[0] = w98;
-    dxdot_dx[1] = w142;
-    dxdot_dx[2] = w173;
-    dxdot_dx[3] = w289;
-    dxdot_dx[4] = w315;
-    dxdot_dx[5] = w319;
-    dxdot_dx[6] = w324;
-    dxdot_dx[7] = w325;
-    dxdot_dx[8] = w326;
-    dxdot_dx[9] = w365;
-    dxdot_dx[10] = w383;
-    dxdot_dx[11] = w399;
-    dxdot_dx[12] = w459;
-    dxdot_dx[13] = w473;
-    dxdot_dx[14] = w477;
-    dxdot_dx[15] = w483;
-    dxdot_dx[16] = w487;
-    dxdot_dx[17] = w488;
-    dxdot_dx[18] = w530;
-    dxdot_dx[19] = w548;
-    dxdot_dx[20] = w563;
-    dxdot_dx[21] = w624;
-    dxdot_dx[22] = w638;
-    dxdot_dx[23] = w642;
-    dxdot_dx[24] = w645;
-    dxdot_dx[25] = w648;
-    dxdot_dx[26] = w649;
-    dxdot_dx[27] = w655;
-    dxdot_dx[28] = w659;
-    dxdot_dx[29] = w703;
-    dxdot_dx[30] = w715;
-    dxdot_dx[31] = w719;
-    dxdot_dx[32] = T::literal(1.0f64);
-    dxdot_dx[33] = w745;
-    dxdot_dx[34] = w751;
-    dxdot_dx[35] = w773;
-    dxdot_dx[36] = w780;
-    dxdot_dx[37] = w784;
-    dxdot_dx[38] = w787;
-    dxdot_dx[39] = w479;
-    dxdot_dx[40] = w788;
-    dxdot_dx[41] = w793;
-    dxdot_dx[42] = w799;
-    dxdot_dx[43] = w821;
-    dxdot_dx[44] = w827;
-    dxdot_dx[45] = w831;
-    dxdot_dx[46] = w832;
-    dxdot_dx[47] = w833;
-    dxdot_dx[48] = w834;
-    dxdot_dx[49] = w838;
-    dxdot_dx[50] = w840;
-    dxdot_dx[51] = w844;
-    dxdot_dx[52] = w848;
-    dxdot_dx[53] = w849;
-    dxdot_dx[54] = w853;
-    dxdot_dx[55] = w856;
-    dxdot_dx[56] = w859;
-    dxdot_dx[57] = w861;
-    dxdot_dx[58] = w864;
-    dxdot_dx[59] = w867;
-    dxdot_dx[60] = w870;
-    dxdot_dx[61] = w873;
-    dxdot_dx[62] = w880;
-    dxdot_dx[63] = w887;
-    dxdot_dx[64] = w893;
-    dxdot_dx[65] = w899;
-    dxdot_dx[66] = w904;
-    dxdot_dx[67] = w941;
-    dxdot_dx[68] = w944;
-    dxdot_dx[69] = w947;
-    dxdot_dx[70] = w956;
-    dxdot_dx[71] = w960;
-    dxdot_dx[72] = w964;
-    dxdot_dx[73] = w981;
-    dxdot_dx[74] = w1022;
+    dxdot_dx[0] = w98; // ∂xdot[u]/∂x[u]
+    dxdot_dx[1] = w142; // ∂xdot[v]/∂x[u]
+    dxdot_dx[2] = w173; // ∂xdot[w]/∂x[u]
+    dxdot_dx[3] = w289; // ∂xdot[p]/∂x[u]
+    dxdot_dx[4] = w315; // ∂xdot[q]/∂x[u]
+    dxdot_dx[5] = w319; // ∂xdot[r]/∂x[u]
+    dxdot_dx[6] = w324; // ∂xdot[x_n]/∂x[u]
+    dxdot_dx[7] = w325; // ∂xdot[y_e]/∂x[u]
+    dxdot_dx[8] = w326; // ∂xdot[z_d]/∂x[u]
+    dxdot_dx[9] = w365; // ∂xdot[u]/∂x[v]
+    dxdot_dx[10] = w383; // ∂xdot[v]/∂x[v]
+    dxdot_dx[11] = w399; // ∂xdot[w]/∂x[v]
+    dxdot_dx[12] = w459; // ∂xdot[p]/∂x[v]
+    dxdot_dx[13] = w473; // ∂xdot[q]/∂x[v]
+    dxdot_dx[14] = w477; // ∂xdot[r]/∂x[v]
+    dxdot_dx[15] = w483; // ∂xdot[x_n]/∂x[v]
+    dxdot_dx[16] = w487; // ∂xdot[y_e]/∂x[v]
+    dxdot_dx[17] = w488; // ∂xdot[z_d]/∂x[v]
+    dxdot_dx[18] = w530; // ∂xdot[u]/∂x[w]
+    dxdot_dx[19] = w548; // ∂xdot[v]/∂x[w]
+    dxdot_dx[20] = w563; // ∂xdot[w]/∂x[w]
+    dxdot_dx[21] = w624; // ∂xdot[p]/∂x[w]
+    dxdot_dx[22] = w638; // ∂xdot[q]/∂x[w]
+    dxdot_dx[23] = w642; // ∂xdot[r]/∂x[w]
+    dxdot_dx[24] = w645; // ∂xdot[x_n]/∂x[w]
+    dxdot_dx[25] = w648; // ∂xdot[y_e]/∂x[w]
+    dxdot_dx[26] = w649; // ∂xdot[z_d]/∂x[w]
+    dxdot_dx[27] = w655; // ∂xdot[v]/∂x[p]
+    dxdot_dx[28] = w659; // ∂xdot[w]/∂x[p]
+    dxdot_dx[29] = w703; // ∂xdot[p]/∂x[p]
+    dxdot_dx[30] = w715; // ∂xdot[q]/∂x[p]
+    dxdot_dx[31] = w719; // ∂xdot[r]/∂x[p]
+    dxdot_dx[32] = T::one(); // ∂xdot[phi]/∂x[p]
+    dxdot_dx[33] = w745; // ∂xdot[u]/∂x[q]
+    dxdot_dx[34] = w751; // ∂xdot[w]/∂x[q]
+    dxdot_dx[35] = w773; // ∂xdot[p]/∂x[q]
+    dxdot_dx[36] = w780; // ∂xdot[q]/∂x[q]
+    dxdot_dx[37] = w784; // ∂xdot[r]/∂x[q]
+    dxdot_dx[38] = w787; // ∂xdot[phi]/∂x[q]
+    dxdot_dx[39] = w479; // ∂xdot[theta]/∂x[q]
+    dxdot_dx[40] = w788; // ∂xdot[psi]/∂x[q]
+    dxdot_dx[41] = w793; // ∂xdot[u]/∂x[r]
+    dxdot_dx[42] = w799; // ∂xdot[v]/∂x[r]
+    dxdot_dx[43] = w821; // ∂xdot[p]/∂x[r]
+    dxdot_dx[44] = w827; // ∂xdot[q]/∂x[r]
+    dxdot_dx[45] = w831; // ∂xdot[r]/∂x[r]
+    dxdot_dx[46] = w832; // ∂xdot[phi]/∂x[r]
+    dxdot_dx[47] = w833; // ∂xdot[theta]/∂x[r]
+    dxdot_dx[48] = w834; // ∂xdot[psi]/∂x[r]
+    dxdot_dx[49] = w838; // ∂xdot[v]/∂x[phi]
+    dxdot_dx[50] = w840; // ∂xdot[w]/∂x[phi]
+    dxdot_dx[51] = w844; // ∂xdot[phi]/∂x[phi]
+    dxdot_dx[52] = w848; // ∂xdot[theta]/∂x[phi]
+    dxdot_dx[53] = w849; // ∂xdot[psi]/∂x[phi]
+    dxdot_dx[54] = w853; // ∂xdot[x_n]/∂x[phi]
+    dxdot_dx[55] = w856; // ∂xdot[y_e]/∂x[phi]
+    dxdot_dx[56] = w859; // ∂xdot[z_d]/∂x[phi]
+    dxdot_dx[57] = w861; // ∂xdot[u]/∂x[theta]
+    dxdot_dx[58] = w864; // ∂xdot[v]/∂x[theta]
+    dxdot_dx[59] = w867; // ∂xdot[w]/∂x[theta]
+    dxdot_dx[60] = w870; // ∂xdot[phi]/∂x[theta]
+    dxdot_dx[61] = w873; // ∂xdot[psi]/∂x[theta]
+    dxdot_dx[62] = w880; // ∂xdot[x_n]/∂x[theta]
+    dxdot_dx[63] = w887; // ∂xdot[y_e]/∂x[theta]
+    dxdot_dx[64] = w893; // ∂xdot[z_d]/∂x[theta]
+    dxdot_dx[65] = w899; // ∂xdot[x_n]/∂x[psi]
+    dxdot_dx[66] = w904; // ∂xdot[y_e]/∂x[psi]
+    dxdot_dx[67] = w941; // ∂xdot[u]/∂x[z_d]
+    dxdot_dx[68] = w944; // ∂xdot[v]/∂x[z_d]
+    dxdot_dx[69] = w947; // ∂xdot[w]/∂x[z_d]
+    dxdot_dx[70] = w956; // ∂xdot[p]/∂x[z_d]
+    dxdot_dx[71] = w960; // ∂xdot[q]/∂x[z_d]
+    dxdot_dx[72] = w964; // ∂xdot[r]/∂x[z_d]
+    dxdot_dx[73] = w981; // ∂xdot[u]/∂x[power]
+    dxdot_dx[74] = w1022; // ∂xdot[power]/∂x[power]
 }

@@ -409,14 +409,15 @@ pub const DXDOT_DU_ROW_LABELS: [&str; 13] = [
 pub const DXDOT_DU_COL_LABELS: [&str; 4] = ["throttle", "elevator", "aileron", "rudder"];
 
 /// The tables this kernel looks up, each once (ARCHITECTURE.md, "Tables").
-mod tables {
+pub mod tables {
     /// `f16_cx`: F-16 X-force coefficient CX(alpha, el) [–]. Source: Stevens, Lewis & Johnson, Aircraft Control and Simulation, 3rd ed. (2015), Appendix A, A.2 (function CX).
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Axis 1: `el` [deg], 5 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cx {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cx {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -430,8 +431,10 @@ mod tables {
             40f64,
             45f64,
         ];
-        const GRID_1: [f64; 5] = [-24f64, -12f64, 0f64, 12f64, 24f64];
-        const VALUES: [f64; 60] = [
+        /// Breakpoints of axis 1, `el` [deg].
+        pub const GRID_1: [f64; 5] = [-24f64, -12f64, 0f64, 12f64, 24f64];
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 60] = [
             -0.099f64,
             -0.081f64,
             -0.081f64,
@@ -495,32 +498,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(-24f64)) * T::literal(0.08333333333333333f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(3f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(3);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 3) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(3);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 3) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(3);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -570,8 +571,9 @@ mod tables {
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cxq {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cxq {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -585,7 +587,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [1/rad], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             -0.267f64,
             -0.11f64,
             0.308f64,
@@ -601,18 +604,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -636,12 +638,15 @@ mod tables {
     /// Axis 0: `altitude` [ft], 6 breakpoints, uniform (O(1) index).
     /// Axis 1: `mach` [–], 6 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_thrust_idle {
-        const GRID_0: [f64; 6] = [
+    pub mod f16_thrust_idle {
+        /// Breakpoints of axis 0, `altitude` [ft].
+        pub const GRID_0: [f64; 6] = [
             0f64, 10000f64, 20000f64, 30000f64, 40000f64, 50000f64,
         ];
-        const GRID_1: [f64; 6] = [0f64, 0.2f64, 0.4f64, 0.6f64, 0.8f64, 1f64];
-        const VALUES: [f64; 36] = [
+        /// Breakpoints of axis 1, `mach` [–].
+        pub const GRID_1: [f64; 6] = [0f64, 0.2f64, 0.4f64, 0.6f64, 0.8f64, 1f64];
+        /// Values [lbf], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 36] = [
             1060f64,
             670f64,
             880f64,
@@ -681,32 +686,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(0f64)) * T::literal(0.0001f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(4f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(4);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 4) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(4);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 4) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(4);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(0f64)) * T::literal(5f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(4f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(4);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 4) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(4);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 4) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(4);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -757,12 +760,15 @@ mod tables {
     /// Axis 0: `altitude` [ft], 6 breakpoints, uniform (O(1) index).
     /// Axis 1: `mach` [–], 6 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_thrust_mil {
-        const GRID_0: [f64; 6] = [
+    pub mod f16_thrust_mil {
+        /// Breakpoints of axis 0, `altitude` [ft].
+        pub const GRID_0: [f64; 6] = [
             0f64, 10000f64, 20000f64, 30000f64, 40000f64, 50000f64,
         ];
-        const GRID_1: [f64; 6] = [0f64, 0.2f64, 0.4f64, 0.6f64, 0.8f64, 1f64];
-        const VALUES: [f64; 36] = [
+        /// Breakpoints of axis 1, `mach` [–].
+        pub const GRID_1: [f64; 6] = [0f64, 0.2f64, 0.4f64, 0.6f64, 0.8f64, 1f64];
+        /// Values [lbf], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 36] = [
             12680f64, 9150f64, 6200f64, 3950f64, 2450f64, 1400f64, 12680f64, 9150f64,
             6313f64, 4040f64, 2470f64, 1400f64, 12610f64, 9312f64, 6610f64, 4290f64,
             2600f64, 1560f64, 12640f64, 9839f64, 7090f64, 4660f64, 2840f64, 1660f64,
@@ -771,32 +777,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(0f64)) * T::literal(0.0001f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(4f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(4);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 4) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(4);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 4) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(4);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(0f64)) * T::literal(5f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(4f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(4);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 4) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(4);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 4) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(4);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -847,12 +851,15 @@ mod tables {
     /// Axis 0: `altitude` [ft], 6 breakpoints, uniform (O(1) index).
     /// Axis 1: `mach` [–], 6 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_thrust_max {
-        const GRID_0: [f64; 6] = [
+    pub mod f16_thrust_max {
+        /// Breakpoints of axis 0, `altitude` [ft].
+        pub const GRID_0: [f64; 6] = [
             0f64, 10000f64, 20000f64, 30000f64, 40000f64, 50000f64,
         ];
-        const GRID_1: [f64; 6] = [0f64, 0.2f64, 0.4f64, 0.6f64, 0.8f64, 1f64];
-        const VALUES: [f64; 36] = [
+        /// Breakpoints of axis 1, `mach` [–].
+        pub const GRID_1: [f64; 6] = [0f64, 0.2f64, 0.4f64, 0.6f64, 0.8f64, 1f64];
+        /// Values [lbf], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 36] = [
             20000f64, 15000f64, 10800f64, 7000f64, 4000f64, 2500f64, 21420f64, 15700f64,
             11225f64, 7323f64, 4435f64, 2600f64, 22700f64, 16860f64, 12250f64, 8154f64,
             5000f64, 2835f64, 24240f64, 18910f64, 13760f64, 9285f64, 5700f64, 3215f64,
@@ -861,32 +868,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(0f64)) * T::literal(0.0001f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(4f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(4);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 4) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(4);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 4) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(4);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(0f64)) * T::literal(5f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(4f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(4);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 4) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(4);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 4) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(4);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -936,8 +941,9 @@ mod tables {
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cyr {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cyr {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -951,7 +957,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [1/rad], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             0.882f64,
             0.852f64,
             0.876f64,
@@ -967,18 +974,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -1001,8 +1007,9 @@ mod tables {
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cyp {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cyp {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -1016,7 +1023,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [1/rad], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             -0.108f64,
             -0.108f64,
             -0.188f64,
@@ -1032,18 +1040,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -1066,8 +1073,9 @@ mod tables {
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cz0 {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cz0 {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -1081,7 +1089,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             0.77f64,
             0.241f64,
             -0.1f64,
@@ -1097,18 +1106,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -1131,8 +1139,9 @@ mod tables {
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_czq {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_czq {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -1146,7 +1155,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [1/rad], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             -8.8f64,
             -25.8f64,
             -28.9f64,
@@ -1162,18 +1172,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -1197,8 +1206,9 @@ mod tables {
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Axis 1: `beta` [deg], 13 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cl {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cl {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -1212,7 +1222,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const GRID_1: [f64; 13] = [
+        /// Breakpoints of axis 1, `beta` [deg].
+        pub const GRID_1: [f64; 13] = [
             -30f64,
             -25f64,
             -20f64,
@@ -1227,7 +1238,8 @@ mod tables {
             25f64,
             30f64,
         ];
-        const VALUES: [f64; 156] = [
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 156] = [
             -0.009f64,
             0.011f64,
             0.023f64,
@@ -1387,32 +1399,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(11f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(11);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 11) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(11);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 11) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(11);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -1463,8 +1473,9 @@ mod tables {
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Axis 1: `beta` [deg], 7 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_dlda {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_dlda {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -1478,8 +1489,10 @@ mod tables {
             40f64,
             45f64,
         ];
-        const GRID_1: [f64; 7] = [-30f64, -20f64, -10f64, 0f64, 10f64, 20f64, 30f64];
-        const VALUES: [f64; 84] = [
+        /// Breakpoints of axis 1, `beta` [deg].
+        pub const GRID_1: [f64; 7] = [-30f64, -20f64, -10f64, 0f64, 10f64, 20f64, 30f64];
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 84] = [
             -0.041f64,
             -0.052f64,
             -0.053f64,
@@ -1567,32 +1580,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(5f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(5);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 5) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(5);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 5) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(5);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -1643,8 +1654,9 @@ mod tables {
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Axis 1: `beta` [deg], 7 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_dldr {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_dldr {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -1658,8 +1670,10 @@ mod tables {
             40f64,
             45f64,
         ];
-        const GRID_1: [f64; 7] = [-30f64, -20f64, -10f64, 0f64, 10f64, 20f64, 30f64];
-        const VALUES: [f64; 84] = [
+        /// Breakpoints of axis 1, `beta` [deg].
+        pub const GRID_1: [f64; 7] = [-30f64, -20f64, -10f64, 0f64, 10f64, 20f64, 30f64];
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 84] = [
             0.005f64,
             0.017f64,
             0.014f64,
@@ -1747,32 +1761,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(5f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(5);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 5) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(5);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 5) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(5);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -1822,8 +1834,9 @@ mod tables {
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_clr {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_clr {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -1837,7 +1850,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [1/rad], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             -0.126f64,
             -0.026f64,
             0.063f64,
@@ -1853,18 +1867,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -1887,8 +1900,9 @@ mod tables {
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_clp {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_clp {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -1902,7 +1916,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [1/rad], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             -0.36f64,
             -0.359f64,
             -0.443f64,
@@ -1918,18 +1933,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -1953,8 +1967,9 @@ mod tables {
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Axis 1: `beta` [deg], 13 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cn {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cn {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -1968,7 +1983,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const GRID_1: [f64; 13] = [
+        /// Breakpoints of axis 1, `beta` [deg].
+        pub const GRID_1: [f64; 13] = [
             -30f64,
             -25f64,
             -20f64,
@@ -1983,7 +1999,8 @@ mod tables {
             25f64,
             30f64,
         ];
-        const VALUES: [f64; 156] = [
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 156] = [
             -0.079f64,
             -0.09f64,
             -0.106f64,
@@ -2143,32 +2160,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(11f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(11);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 11) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(11);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 11) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(11);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -2219,8 +2234,9 @@ mod tables {
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Axis 1: `beta` [deg], 7 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_dnda {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_dnda {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -2234,8 +2250,10 @@ mod tables {
             40f64,
             45f64,
         ];
-        const GRID_1: [f64; 7] = [-30f64, -20f64, -10f64, 0f64, 10f64, 20f64, 30f64];
-        const VALUES: [f64; 84] = [
+        /// Breakpoints of axis 1, `beta` [deg].
+        pub const GRID_1: [f64; 7] = [-30f64, -20f64, -10f64, 0f64, 10f64, 20f64, 30f64];
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 84] = [
             0.001f64,
             -0.027f64,
             -0.017f64,
@@ -2323,32 +2341,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(5f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(5);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 5) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(5);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 5) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(5);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -2399,8 +2415,9 @@ mod tables {
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Axis 1: `beta` [deg], 7 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_dndr {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_dndr {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -2414,8 +2431,10 @@ mod tables {
             40f64,
             45f64,
         ];
-        const GRID_1: [f64; 7] = [-30f64, -20f64, -10f64, 0f64, 10f64, 20f64, 30f64];
-        const VALUES: [f64; 84] = [
+        /// Breakpoints of axis 1, `beta` [deg].
+        pub const GRID_1: [f64; 7] = [-30f64, -20f64, -10f64, 0f64, 10f64, 20f64, 30f64];
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 84] = [
             -0.018f64,
             -0.052f64,
             -0.052f64,
@@ -2503,32 +2522,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(5f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(5);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 5) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(5);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 5) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(5);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -2578,8 +2595,9 @@ mod tables {
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cnr {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cnr {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -2593,7 +2611,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [1/rad], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             -0.38f64,
             -0.363f64,
             -0.378f64,
@@ -2609,18 +2628,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -2643,8 +2661,9 @@ mod tables {
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cnp {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cnp {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -2658,7 +2677,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [1/rad], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             0.061f64,
             0.052f64,
             0.052f64,
@@ -2674,18 +2694,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -2709,8 +2728,9 @@ mod tables {
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Axis 1: `el` [deg], 5 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cm {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cm {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -2724,8 +2744,10 @@ mod tables {
             40f64,
             45f64,
         ];
-        const GRID_1: [f64; 5] = [-24f64, -12f64, 0f64, 12f64, 24f64];
-        const VALUES: [f64; 60] = [
+        /// Breakpoints of axis 1, `el` [deg].
+        pub const GRID_1: [f64; 5] = [-24f64, -12f64, 0f64, 12f64, 24f64];
+        /// Values [–], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 60] = [
             0.205f64,
             0.168f64,
             0.186f64,
@@ -2789,32 +2811,30 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+        pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
             let p1 = x1;
             let k1 = ((p1 - T::literal(-24f64)) * T::literal(0.08333333333333333f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(3f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(3);
-            let k1 = k1 - usize::from((k1 > 0) & (p1 < T::literal(GRID_1[k1])));
-            let k1 = (k1 + usize::from((k1 < 3) & (p1 >= T::literal(GRID_1[k1 + 1]))))
-                .min(3);
+            let below = (k1 > 0) & (p1 < T::literal(GRID_1[k1]));
+            let above = (k1 < 3) & (p1 >= T::literal(GRID_1[k1 + 1]));
+            let k1 = (k1 + usize::from(above) - usize::from(below)).min(3);
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
@@ -2864,8 +2884,9 @@ mod tables {
     ///
     /// Axis 0: `alpha` [deg], 12 breakpoints, uniform (O(1) index).
     /// Edge rule: linear (ARCHITECTURE.md, "Tables").
-    pub(super) mod f16_cmq {
-        const GRID_0: [f64; 12] = [
+    pub mod f16_cmq {
+        /// Breakpoints of axis 0, `alpha` [deg].
+        pub const GRID_0: [f64; 12] = [
             -10f64,
             -5f64,
             0f64,
@@ -2879,7 +2900,8 @@ mod tables {
             40f64,
             45f64,
         ];
-        const VALUES: [f64; 12] = [
+        /// Values [1/rad], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.
+        pub const VALUES: [f64; 12] = [
             -7.21f64,
             -0.54f64,
             -5.23f64,
@@ -2895,18 +2917,17 @@ mod tables {
         ];
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
-        pub(crate) fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+        pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
-                .floor()
                 .max(T::zero())
                 .min(T::literal(10f64))
                 .to_usize()
                 .unwrap_or(0)
                 .min(10);
-            let k0 = k0 - usize::from((k0 > 0) & (p0 < T::literal(GRID_0[k0])));
-            let k0 = (k0 + usize::from((k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]))))
-                .min(10);
+            let below = (k0 > 0) & (p0 < T::literal(GRID_0[k0]));
+            let above = (k0 < 10) & (p0 >= T::literal(GRID_0[k0 + 1]));
+            let k0 = (k0 + usize::from(above) - usize::from(below)).min(10);
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
@@ -2974,7 +2995,7 @@ pub fn f16_fused<T: crate::Real>(
     let p_xcg = p[10];
     let p_engine_momentum = p[11];
     let w0 = x_z_d * T::literal(0.000023064304461942255f64);
-    let w1 = w0 + T::literal(1.0f64);
+    let w1 = w0 + T::one();
     let w2 = w1.powf(T::literal(4.14f64));
     let w3 = w2 * T::literal(0.6125277256603135f64);
     let w4 = x_u * x_u;
@@ -2998,19 +3019,15 @@ pub fn f16_fused<T: crate::Real>(
     let w22 = w20 * w21;
     let w23 = w16 + w22;
     let w24 = w12 * w23;
-    let w25 = if x_power < T::literal(50.0f64) { T::one() } else { T::zero() };
+    let w25 = x_power < T::literal(50.0f64);
     let w26 = x_z_d / T::literal(0.3048f64);
     let w27 = -w26;
     let w28 = -x_z_d;
-    let w29 = if T::literal(10668.0f64) <= w28 { T::one() } else { T::zero() };
-    let w30 = if w29 != T::zero() {
-        T::literal(216.66666666666669f64)
-    } else {
-        T::zero()
-    };
-    let w31 = if w29 == T::zero() { T::one() } else { T::zero() };
+    let w29 = T::literal(10668.0f64) <= w28;
+    let w30 = if w29 { T::literal(216.66666666666669f64) } else { T::zero() };
+    let w31 = !w29;
     let w32 = w1 * T::literal(288.33333333333337f64);
-    let w33 = if w31 != T::zero() { w32 } else { T::zero() };
+    let w33 = if w31 { w32 } else { T::zero() };
     let w34 = w30 + w33;
     let w35 = w34 * T::literal(401.8127086310399f64);
     let w36 = w35.sqrt();
@@ -3022,15 +3039,15 @@ pub fn f16_fused<T: crate::Real>(
     let w42 = x_power * w41;
     let w43 = w42 * T::literal(0.02f64);
     let w44 = w39 + w43;
-    let w45 = if w25 != T::zero() { w44 } else { T::zero() };
-    let w46 = if w25 == T::zero() { T::one() } else { T::zero() };
+    let w45 = if w25 { w44 } else { T::zero() };
+    let w46 = !w25;
     let (w47, [w326, w328]) = tables::f16_thrust_max::lookup(w27, w38);
     let w48 = w47 - w40;
     let w49 = x_power - T::literal(50.0f64);
     let w50 = w48 * w49;
     let w51 = w50 * T::literal(0.02f64);
     let w52 = w40 + w51;
-    let w53 = if w46 != T::zero() { w52 } else { T::zero() };
+    let w53 = if w46 { w52 } else { T::zero() };
     let w54 = w45 + w53;
     let w55 = w54 * T::literal(4.4482216152605f64);
     let w56 = w24 + w55;
@@ -3076,7 +3093,7 @@ pub fn f16_fused<T: crate::Real>(
     let w98 = w68 * T::literal(57.29577951308232f64);
     let w99 = w98 / T::literal(57.3f64);
     let w100 = w99 * w99;
-    let w101 = T::literal(1.0f64) - w100;
+    let w101 = T::one() - w100;
     let w102 = w97 * w101;
     let w103 = w15 / T::literal(25.0f64);
     let w104 = w103 * T::literal(0.19f64);
@@ -3218,42 +3235,42 @@ pub fn f16_fused<T: crate::Real>(
     let w241 = w239 - w240;
     let w242 = x_w * w111;
     let w243 = w241 + w242;
-    let w244 = if T::literal(50.0f64) <= x_power { T::one() } else { T::zero() };
-    let w245 = if w244 != T::zero() { T::literal(5.0f64) } else { T::zero() };
-    let w246 = if w244 == T::zero() { T::one() } else { T::zero() };
-    let w247 = if u_throttle <= T::literal(0.77f64) { T::one() } else { T::zero() };
+    let w244 = T::literal(50.0f64) <= x_power;
+    let w245 = if w244 { T::literal(5.0f64) } else { T::zero() };
+    let w246 = !w244;
+    let w247 = u_throttle <= T::literal(0.77f64);
     let w248 = u_throttle * T::literal(64.94f64);
-    let w249 = if w247 != T::zero() { w248 } else { T::zero() };
-    let w250 = if w247 == T::zero() { T::one() } else { T::zero() };
+    let w249 = if w247 { w248 } else { T::zero() };
+    let w250 = !w247;
     let w251 = u_throttle * T::literal(217.38f64);
     let w252 = w251 - T::literal(117.38f64);
-    let w253 = if w250 != T::zero() { w252 } else { T::zero() };
+    let w253 = if w250 { w252 } else { T::zero() };
     let w254 = w249 + w253;
-    let w255 = if T::literal(50.0f64) <= w254 { T::one() } else { T::zero() };
-    let w256 = if w244 != T::zero() { w254 } else { T::zero() };
-    let w257 = if w246 != T::zero() { T::literal(60.0f64) } else { T::zero() };
+    let w255 = T::literal(50.0f64) <= w254;
+    let w256 = if w244 { w254 } else { T::zero() };
+    let w257 = if w246 { T::literal(60.0f64) } else { T::zero() };
     let w258 = w256 + w257;
-    let w259 = if w255 != T::zero() { w258 } else { T::zero() };
-    let w260 = if w255 == T::zero() { T::one() } else { T::zero() };
-    let w261 = if w244 != T::zero() { T::literal(40.0f64) } else { T::zero() };
-    let w262 = if w246 != T::zero() { w254 } else { T::zero() };
+    let w259 = if w255 { w258 } else { T::zero() };
+    let w260 = !w255;
+    let w261 = if w244 { T::literal(40.0f64) } else { T::zero() };
+    let w262 = if w246 { w254 } else { T::zero() };
     let w263 = w261 + w262;
-    let w264 = if w260 != T::zero() { w263 } else { T::zero() };
+    let w264 = if w260 { w263 } else { T::zero() };
     let w265 = w259 + w264;
     let w266 = w265 - x_power;
-    let w267 = if w266 <= T::literal(25.0f64) { T::one() } else { T::zero() };
-    let w268 = if w267 != T::zero() { T::literal(1.0f64) } else { T::zero() };
-    let w269 = if w267 == T::zero() { T::one() } else { T::zero() };
-    let w270 = if T::literal(50.0f64) <= w266 { T::one() } else { T::zero() };
-    let w271 = if w270 != T::zero() { T::literal(0.1f64) } else { T::zero() };
-    let w272 = if w270 == T::zero() { T::one() } else { T::zero() };
+    let w267 = w266 <= T::literal(25.0f64);
+    let w268 = if w267 { T::one() } else { T::zero() };
+    let w269 = !w267;
+    let w270 = T::literal(50.0f64) <= w266;
+    let w271 = if w270 { T::literal(0.1f64) } else { T::zero() };
+    let w272 = !w270;
     let w273 = w266 * T::literal(0.036f64);
     let w274 = T::literal(1.9f64) - w273;
-    let w275 = if w272 != T::zero() { w274 } else { T::zero() };
+    let w275 = if w272 { w274 } else { T::zero() };
     let w276 = w271 + w275;
-    let w277 = if w269 != T::zero() { w276 } else { T::zero() };
+    let w277 = if w269 { w276 } else { T::zero() };
     let w278 = w268 + w277;
-    let w279 = if w246 != T::zero() { w278 } else { T::zero() };
+    let w279 = if w246 { w278 } else { T::zero() };
     let w280 = w245 + w279;
     let w281 = w266 * w280;
     let w282 = x_u * w18;
@@ -3269,7 +3286,7 @@ pub fn f16_fused<T: crate::Real>(
     let w292 = w291 * T::literal(57.29577951308232f64);
     let w293 = -w292;
     let w295 = w293 * w294;
-    let w297 = w296 * T::literal(0.0f64);
+    let w297 = w296 * T::zero();
     let w298 = w295 + w297;
     let w300 = w293 * w299;
     let w301 = w20 * w300;
@@ -3282,25 +3299,25 @@ pub fn f16_fused<T: crate::Real>(
     let w308 = w12 * w307;
     let w309 = w288 + w308;
     let w310 = w37 * w282;
-    let w312 = w311 * T::literal(0.0f64);
+    let w312 = w311 * T::zero();
     let w314 = w310 * w313;
     let w315 = w312 + w314;
-    let w317 = w316 * T::literal(0.0f64);
+    let w317 = w316 * T::zero();
     let w319 = w310 * w318;
     let w320 = w317 + w319;
     let w321 = w320 - w315;
     let w322 = x_power * w321;
     let w323 = w322 * T::literal(0.02f64);
     let w324 = w315 + w323;
-    let w325 = if w25 != T::zero() { w324 } else { T::zero() };
-    let w327 = w326 * T::literal(0.0f64);
+    let w325 = if w25 { w324 } else { T::zero() };
+    let w327 = w326 * T::zero();
     let w329 = w310 * w328;
     let w330 = w327 + w329;
     let w331 = w330 - w320;
     let w332 = w49 * w331;
     let w333 = w332 * T::literal(0.02f64);
     let w334 = w320 + w333;
-    let w335 = if w46 != T::zero() { w334 } else { T::zero() };
+    let w335 = if w46 { w334 } else { T::zero() };
     let w336 = w325 + w335;
     let w337 = w336 * T::literal(4.4482216152605f64);
     let w338 = w309 + w337;
@@ -3318,7 +3335,7 @@ pub fn f16_fused<T: crate::Real>(
     let w352 = w18 * w67;
     let w353 = w282 * w352;
     let w354 = w67 * w67;
-    let w355 = T::literal(1.0f64) - w354;
+    let w355 = T::one() - w354;
     let w356 = w355.sqrt();
     let w357 = T::one() / w356;
     let w358 = w353 * w357;
@@ -3409,7 +3426,7 @@ pub fn f16_fused<T: crate::Real>(
     let w461 = p_c_bar * w287;
     let w462 = w186 * w461;
     let w464 = w293 * w463;
-    let w466 = w465 * T::literal(0.0f64);
+    let w466 = w465 * T::zero();
     let w467 = w464 + w466;
     let w469 = w293 * w468;
     let w470 = w20 * w469;
@@ -3432,9 +3449,9 @@ pub fn f16_fused<T: crate::Real>(
     let w487 = w485 + w486;
     let w488 = p_s_ref * w487;
     let w489 = w23 * w488;
-    let w490 = w294 * T::literal(0.0f64);
+    let w490 = w294 * T::zero();
     let w491 = w297 + w490;
-    let w492 = w299 * T::literal(0.0f64);
+    let w492 = w299 * T::zero();
     let w493 = w20 * w492;
     let w494 = w67 * w302;
     let w495 = w17 * w494;
@@ -3452,14 +3469,14 @@ pub fn f16_fused<T: crate::Real>(
     let w507 = x_power * w506;
     let w508 = w507 * T::literal(0.02f64);
     let w509 = w503 + w508;
-    let w510 = if w25 != T::zero() { w509 } else { T::zero() };
+    let w510 = if w25 { w509 } else { T::zero() };
     let w511 = w328 * w501;
     let w512 = w327 + w511;
     let w513 = w512 - w505;
     let w514 = w49 * w513;
     let w515 = w514 * T::literal(0.02f64);
     let w516 = w505 + w515;
-    let w517 = if w46 != T::zero() { w516 } else { T::zero() };
+    let w517 = if w46 { w516 } else { T::zero() };
     let w518 = w510 + w517;
     let w519 = w518 * T::literal(4.4482216152605f64);
     let w520 = w500 + w519;
@@ -3470,9 +3487,9 @@ pub fn f16_fused<T: crate::Real>(
     let w525 = w18 - w524;
     let w526 = w357 * w525;
     let w527 = w526 * T::literal(-1.1459155902616465f64);
-    let w528 = w341 * T::literal(0.0f64);
+    let w528 = w341 * T::zero();
     let w529 = x_r * w528;
-    let w530 = w344 * T::literal(0.0f64);
+    let w530 = w344 * T::zero();
     let w531 = x_p * w530;
     let w532 = w529 + w531;
     let w533 = w78 * w532;
@@ -3484,13 +3501,13 @@ pub fn f16_fused<T: crate::Real>(
     let w539 = w523 + w538;
     let w540 = w57 * w539;
     let w541 = w108 * w488;
-    let w542 = w366 * T::literal(0.0f64);
+    let w542 = w366 * T::zero();
     let w543 = w101 * w542;
     let w544 = w526 * T::literal(0.9999263440328503f64);
     let w545 = w369 * w544;
     let w546 = w97 * w545;
     let w547 = w543 - w546;
-    let w548 = w374 * T::literal(0.0f64);
+    let w548 = w374 * T::zero();
     let w549 = w20 * w548;
     let w550 = w106 * w495;
     let w551 = w549 - w550;
@@ -3502,22 +3519,22 @@ pub fn f16_fused<T: crate::Real>(
     let w557 = p_b_span * w488;
     let w558 = w132 * w557;
     let w559 = w526 * T::literal(57.29577951308232f64);
-    let w560 = w388 * T::literal(0.0f64);
+    let w560 = w388 * T::zero();
     let w561 = w390 * w559;
     let w562 = w560 + w561;
-    let w563 = w393 * T::literal(0.0f64);
+    let w563 = w393 * T::zero();
     let w564 = w395 * w559;
     let w565 = w563 + w564;
     let w566 = w71 * w565;
     let w567 = w562 + w566;
-    let w568 = w400 * T::literal(0.0f64);
+    let w568 = w400 * T::zero();
     let w569 = w402 * w559;
     let w570 = w568 + w569;
     let w571 = w75 * w570;
     let w572 = w567 + w571;
-    let w573 = w407 * T::literal(0.0f64);
+    let w573 = w407 * T::zero();
     let w574 = x_r * w573;
-    let w575 = w410 * T::literal(0.0f64);
+    let w575 = w410 * T::zero();
     let w576 = x_p * w575;
     let w577 = w574 + w576;
     let w578 = w78 * w577;
@@ -3528,22 +3545,22 @@ pub fn f16_fused<T: crate::Real>(
     let w583 = w558 + w582;
     let w584 = p_iz * w583;
     let w585 = w162 * w557;
-    let w586 = w422 * T::literal(0.0f64);
+    let w586 = w422 * T::zero();
     let w587 = w424 * w559;
     let w588 = w586 + w587;
-    let w589 = w427 * T::literal(0.0f64);
+    let w589 = w427 * T::zero();
     let w590 = w429 * w559;
     let w591 = w589 + w590;
     let w592 = w71 * w591;
     let w593 = w588 + w592;
-    let w594 = w434 * T::literal(0.0f64);
+    let w594 = w434 * T::zero();
     let w595 = w436 * w559;
     let w596 = w594 + w595;
     let w597 = w75 * w596;
     let w598 = w593 + w597;
-    let w599 = w441 * T::literal(0.0f64);
+    let w599 = w441 * T::zero();
     let w600 = x_r * w599;
-    let w601 = w444 * T::literal(0.0f64);
+    let w601 = w444 * T::zero();
     let w602 = x_p * w601;
     let w603 = w600 + w602;
     let w604 = w78 * w603;
@@ -3561,9 +3578,9 @@ pub fn f16_fused<T: crate::Real>(
     let w616 = w178 * w615;
     let w617 = p_c_bar * w488;
     let w618 = w186 * w617;
-    let w619 = w463 * T::literal(0.0f64);
+    let w619 = w463 * T::zero();
     let w620 = w466 + w619;
-    let w621 = w468 * T::literal(0.0f64);
+    let w621 = w468 * T::zero();
     let w622 = w20 * w621;
     let w623 = w182 * w495;
     let w624 = w622 - w623;
@@ -3606,14 +3623,14 @@ pub fn f16_fused<T: crate::Real>(
     let w661 = x_power * w660;
     let w662 = w661 * T::literal(0.02f64);
     let w663 = w657 + w662;
-    let w664 = if w25 != T::zero() { w663 } else { T::zero() };
+    let w664 = if w25 { w663 } else { T::zero() };
     let w665 = w328 * w655;
     let w666 = w327 + w665;
     let w667 = w666 - w659;
     let w668 = w49 * w667;
     let w669 = w668 * T::literal(0.02f64);
     let w670 = w659 + w669;
-    let w671 = if w46 != T::zero() { w670 } else { T::zero() };
+    let w671 = if w46 { w670 } else { T::zero() };
     let w672 = w664 + w671;
     let w673 = w672 * T::literal(4.4482216152605f64);
     let w674 = w654 + w673;
@@ -3741,13 +3758,13 @@ pub fn f16_fused<T: crate::Real>(
     let w796 = w12 * w795;
     let w797 = w57 * w796;
     let w798 = w797 - x_v;
-    let w799 = w390 * T::literal(0.0f64);
+    let w799 = w390 * T::zero();
     let w800 = w560 + w799;
-    let w801 = w395 * T::literal(0.0f64);
+    let w801 = w395 * T::zero();
     let w802 = w563 + w801;
     let w803 = w71 * w802;
     let w804 = w800 + w803;
-    let w805 = w402 * T::literal(0.0f64);
+    let w805 = w402 * T::zero();
     let w806 = w568 + w805;
     let w807 = w75 * w806;
     let w808 = w804 + w807;
@@ -3759,13 +3776,13 @@ pub fn f16_fused<T: crate::Real>(
     let w814 = x_q * p_ixz;
     let w815 = w813 + w814;
     let w816 = p_iz * w815;
-    let w817 = w424 * T::literal(0.0f64);
+    let w817 = w424 * T::zero();
     let w818 = w586 + w817;
-    let w819 = w429 * T::literal(0.0f64);
+    let w819 = w429 * T::zero();
     let w820 = w589 + w819;
     let w821 = w71 * w820;
     let w822 = w818 + w821;
-    let w823 = w436 * T::literal(0.0f64);
+    let w823 = w436 * T::zero();
     let w824 = w594 + w823;
     let w825 = w75 * w824;
     let w826 = w822 + w825;
@@ -3802,22 +3819,22 @@ pub fn f16_fused<T: crate::Real>(
     let w857 = w493 + w856;
     let w858 = w491 + w857;
     let w859 = w12 * w858;
-    let w860 = w313 * T::literal(0.0f64);
+    let w860 = w313 * T::zero();
     let w861 = w312 + w860;
-    let w862 = w318 * T::literal(0.0f64);
+    let w862 = w318 * T::zero();
     let w863 = w317 + w862;
     let w864 = w863 - w861;
     let w865 = x_power * w864;
     let w866 = w865 * T::literal(0.02f64);
     let w867 = w861 + w866;
-    let w868 = if w25 != T::zero() { w867 } else { T::zero() };
-    let w869 = w328 * T::literal(0.0f64);
+    let w868 = if w25 { w867 } else { T::zero() };
+    let w869 = w328 * T::zero();
     let w870 = w327 + w869;
     let w871 = w870 - w863;
     let w872 = w49 * w871;
     let w873 = w872 * T::literal(0.02f64);
     let w874 = w863 + w873;
-    let w875 = if w46 != T::zero() { w874 } else { T::zero() };
+    let w875 = if w46 { w874 } else { T::zero() };
     let w876 = w868 + w875;
     let w877 = w876 * T::literal(4.4482216152605f64);
     let w878 = w859 + w877;
@@ -3967,7 +3984,7 @@ pub fn f16_fused<T: crate::Real>(
     let w1022 = p_s_ref * w1021;
     let w1023 = w23 * w1022;
     let w1024 = w920 + w1023;
-    let w1025 = if w31 != T::zero() {
+    let w1025 = if w31 {
         let w1026 = w37 * w38;
         let w1027 = w36 + w36;
         let w1028 = T::one() / w1027;
@@ -3988,7 +4005,7 @@ pub fn f16_fused<T: crate::Real>(
     let w1039 = x_power * w1038;
     let w1040 = w1039 * T::literal(0.02f64);
     let w1041 = w1034 + w1040;
-    let w1042 = if w25 != T::zero() { w1041 } else { T::zero() };
+    let w1042 = if w25 { w1041 } else { T::zero() };
     let w1043 = w326 * T::literal(-3.280839895013123f64);
     let w1044 = w328 * w1025;
     let w1045 = w1043 + w1044;
@@ -3996,7 +4013,7 @@ pub fn f16_fused<T: crate::Real>(
     let w1047 = w49 * w1046;
     let w1048 = w1047 * T::literal(0.02f64);
     let w1049 = w1037 + w1048;
-    let w1050 = if w46 != T::zero() { w1049 } else { T::zero() };
+    let w1050 = if w46 { w1049 } else { T::zero() };
     let w1051 = w1042 + w1050;
     let w1052 = w1051 * T::literal(4.4482216152605f64);
     let w1053 = w1024 + w1052;
@@ -4027,33 +4044,33 @@ pub fn f16_fused<T: crate::Real>(
     let w1078 = w41 + w865;
     let w1079 = w1078 * T::literal(0.02f64);
     let w1080 = w861 + w1079;
-    let w1081 = if w25 != T::zero() { w1080 } else { T::zero() };
+    let w1081 = if w25 { w1080 } else { T::zero() };
     let w1082 = w48 + w872;
     let w1083 = w1082 * T::literal(0.02f64);
     let w1084 = w863 + w1083;
-    let w1085 = if w46 != T::zero() { w1084 } else { T::zero() };
+    let w1085 = if w46 { w1084 } else { T::zero() };
     let w1086 = w1081 + w1085;
     let w1087 = w1086 * T::literal(4.4482216152605f64);
     let w1088 = w920 + w1087;
     let w1089 = w57 * w1088;
-    let w1090 = if w272 != T::zero() { w273 } else { T::zero() };
-    let w1091 = if w269 != T::zero() { w1090 } else { T::zero() };
-    let w1092 = if w246 != T::zero() { w1091 } else { T::zero() };
+    let w1090 = if w272 { w273 } else { T::zero() };
+    let w1091 = if w269 { w1090 } else { T::zero() };
+    let w1092 = if w246 { w1091 } else { T::zero() };
     let w1093 = w1092 - w280;
-    let w1094 = if w247 != T::zero() { T::literal(64.94f64) } else { T::zero() };
-    let w1095 = if w250 != T::zero() { T::literal(217.38f64) } else { T::zero() };
+    let w1094 = if w247 { T::literal(64.94f64) } else { T::zero() };
+    let w1095 = if w250 { T::literal(217.38f64) } else { T::zero() };
     let w1096 = w1094 + w1095;
-    let w1097 = if w244 != T::zero() { w1096 } else { T::zero() };
-    let w1098 = if w255 != T::zero() { w1097 } else { T::zero() };
-    let w1099 = if w246 != T::zero() { w1096 } else { T::zero() };
-    let w1100 = if w260 != T::zero() { w1099 } else { T::zero() };
+    let w1097 = if w244 { w1096 } else { T::zero() };
+    let w1098 = if w255 { w1097 } else { T::zero() };
+    let w1099 = if w246 { w1096 } else { T::zero() };
+    let w1100 = if w260 { w1099 } else { T::zero() };
     let w1101 = w1098 + w1100;
     let w1102 = w1101 * T::literal(0.036f64);
     let w1103 = w266 * w1102;
     let w1104 = -w1103;
-    let w1105 = if w272 != T::zero() { w1104 } else { T::zero() };
-    let w1106 = if w269 != T::zero() { w1105 } else { T::zero() };
-    let w1107 = if w246 != T::zero() { w1106 } else { T::zero() };
+    let w1105 = if w272 { w1104 } else { T::zero() };
+    let w1106 = if w269 { w1105 } else { T::zero() };
+    let w1107 = if w246 { w1106 } else { T::zero() };
     let w1108 = w280 * w1101;
     let w1109 = w1107 + w1108;
     let w1110 = w296 * T::literal(57.29577951308232f64);
@@ -4138,89 +4155,89 @@ pub fn f16_fused<T: crate::Real>(
     xdot[10] = w238;
     xdot[11] = w243;
     xdot[12] = w281;
-    dxdot_dx[0] = w339;
-    dxdot_dx[1] = w364;
-    dxdot_dx[2] = w383;
-    dxdot_dx[3] = w460;
-    dxdot_dx[4] = w478;
-    dxdot_dx[5] = w482;
-    dxdot_dx[6] = w213;
-    dxdot_dx[7] = w226;
-    dxdot_dx[8] = w483;
-    dxdot_dx[9] = w522;
-    dxdot_dx[10] = w540;
-    dxdot_dx[11] = w556;
-    dxdot_dx[12] = w616;
-    dxdot_dx[13] = w630;
-    dxdot_dx[14] = w634;
-    dxdot_dx[15] = w218;
-    dxdot_dx[16] = w231;
-    dxdot_dx[17] = w90;
-    dxdot_dx[18] = w676;
-    dxdot_dx[19] = w694;
-    dxdot_dx[20] = w709;
-    dxdot_dx[21] = w770;
-    dxdot_dx[22] = w784;
-    dxdot_dx[23] = w788;
-    dxdot_dx[24] = w223;
-    dxdot_dx[25] = w236;
-    dxdot_dx[26] = w111;
-    dxdot_dx[27] = w794;
-    dxdot_dx[28] = w798;
-    dxdot_dx[29] = w841;
-    dxdot_dx[30] = w850;
-    dxdot_dx[31] = w854;
-    dxdot_dx[32] = T::literal(1.0f64);
-    dxdot_dx[33] = w880;
-    dxdot_dx[34] = w886;
-    dxdot_dx[35] = w905;
-    dxdot_dx[36] = w912;
-    dxdot_dx[37] = w916;
-    dxdot_dx[38] = w917;
-    dxdot_dx[39] = w89;
-    dxdot_dx[40] = w918;
-    dxdot_dx[41] = w923;
-    dxdot_dx[42] = w929;
-    dxdot_dx[43] = w951;
-    dxdot_dx[44] = w957;
-    dxdot_dx[45] = w961;
-    dxdot_dx[46] = w962;
-    dxdot_dx[47] = w963;
-    dxdot_dx[48] = w964;
-    dxdot_dx[49] = w967;
-    dxdot_dx[50] = w968;
-    dxdot_dx[51] = w969;
-    dxdot_dx[52] = w970;
-    dxdot_dx[53] = w971;
-    dxdot_dx[54] = w975;
-    dxdot_dx[55] = w978;
-    dxdot_dx[56] = w981;
-    dxdot_dx[57] = w983;
-    dxdot_dx[58] = w986;
-    dxdot_dx[59] = w989;
-    dxdot_dx[60] = w992;
-    dxdot_dx[61] = w994;
-    dxdot_dx[62] = w1001;
-    dxdot_dx[63] = w1008;
-    dxdot_dx[64] = w1014;
-    dxdot_dx[65] = w1017;
-    dxdot_dx[66] = w225;
-    dxdot_dx[67] = w1054;
-    dxdot_dx[68] = w1057;
-    dxdot_dx[69] = w1060;
-    dxdot_dx[70] = w1069;
-    dxdot_dx[71] = w1073;
-    dxdot_dx[72] = w1077;
-    dxdot_dx[73] = w1089;
-    dxdot_dx[74] = w1093;
-    dxdot_du[0] = w1109;
-    dxdot_du[1] = w1115;
-    dxdot_du[2] = w1119;
-    dxdot_du[3] = w1126;
-    dxdot_du[4] = w1129;
-    dxdot_du[5] = w1149;
-    dxdot_du[6] = w1153;
-    dxdot_du[7] = w1156;
-    dxdot_du[8] = w1174;
-    dxdot_du[9] = w1178;
+    dxdot_dx[0] = w339; // ∂xdot[u]/∂x[u]
+    dxdot_dx[1] = w364; // ∂xdot[v]/∂x[u]
+    dxdot_dx[2] = w383; // ∂xdot[w]/∂x[u]
+    dxdot_dx[3] = w460; // ∂xdot[p]/∂x[u]
+    dxdot_dx[4] = w478; // ∂xdot[q]/∂x[u]
+    dxdot_dx[5] = w482; // ∂xdot[r]/∂x[u]
+    dxdot_dx[6] = w213; // ∂xdot[x_n]/∂x[u]
+    dxdot_dx[7] = w226; // ∂xdot[y_e]/∂x[u]
+    dxdot_dx[8] = w483; // ∂xdot[z_d]/∂x[u]
+    dxdot_dx[9] = w522; // ∂xdot[u]/∂x[v]
+    dxdot_dx[10] = w540; // ∂xdot[v]/∂x[v]
+    dxdot_dx[11] = w556; // ∂xdot[w]/∂x[v]
+    dxdot_dx[12] = w616; // ∂xdot[p]/∂x[v]
+    dxdot_dx[13] = w630; // ∂xdot[q]/∂x[v]
+    dxdot_dx[14] = w634; // ∂xdot[r]/∂x[v]
+    dxdot_dx[15] = w218; // ∂xdot[x_n]/∂x[v]
+    dxdot_dx[16] = w231; // ∂xdot[y_e]/∂x[v]
+    dxdot_dx[17] = w90; // ∂xdot[z_d]/∂x[v]
+    dxdot_dx[18] = w676; // ∂xdot[u]/∂x[w]
+    dxdot_dx[19] = w694; // ∂xdot[v]/∂x[w]
+    dxdot_dx[20] = w709; // ∂xdot[w]/∂x[w]
+    dxdot_dx[21] = w770; // ∂xdot[p]/∂x[w]
+    dxdot_dx[22] = w784; // ∂xdot[q]/∂x[w]
+    dxdot_dx[23] = w788; // ∂xdot[r]/∂x[w]
+    dxdot_dx[24] = w223; // ∂xdot[x_n]/∂x[w]
+    dxdot_dx[25] = w236; // ∂xdot[y_e]/∂x[w]
+    dxdot_dx[26] = w111; // ∂xdot[z_d]/∂x[w]
+    dxdot_dx[27] = w794; // ∂xdot[v]/∂x[p]
+    dxdot_dx[28] = w798; // ∂xdot[w]/∂x[p]
+    dxdot_dx[29] = w841; // ∂xdot[p]/∂x[p]
+    dxdot_dx[30] = w850; // ∂xdot[q]/∂x[p]
+    dxdot_dx[31] = w854; // ∂xdot[r]/∂x[p]
+    dxdot_dx[32] = T::one(); // ∂xdot[phi]/∂x[p]
+    dxdot_dx[33] = w880; // ∂xdot[u]/∂x[q]
+    dxdot_dx[34] = w886; // ∂xdot[w]/∂x[q]
+    dxdot_dx[35] = w905; // ∂xdot[p]/∂x[q]
+    dxdot_dx[36] = w912; // ∂xdot[q]/∂x[q]
+    dxdot_dx[37] = w916; // ∂xdot[r]/∂x[q]
+    dxdot_dx[38] = w917; // ∂xdot[phi]/∂x[q]
+    dxdot_dx[39] = w89; // ∂xdot[theta]/∂x[q]
+    dxdot_dx[40] = w918; // ∂xdot[psi]/∂x[q]
+    dxdot_dx[41] = w923; // ∂xdot[u]/∂x[r]
+    dxdot_dx[42] = w929; // ∂xdot[v]/∂x[r]
+    dxdot_dx[43] = w951; // ∂xdot[p]/∂x[r]
+    dxdot_dx[44] = w957; // ∂xdot[q]/∂x[r]
+    dxdot_dx[45] = w961; // ∂xdot[r]/∂x[r]
+    dxdot_dx[46] = w962; // ∂xdot[phi]/∂x[r]
+    dxdot_dx[47] = w963; // ∂xdot[theta]/∂x[r]
+    dxdot_dx[48] = w964; // ∂xdot[psi]/∂x[r]
+    dxdot_dx[49] = w967; // ∂xdot[v]/∂x[phi]
+    dxdot_dx[50] = w968; // ∂xdot[w]/∂x[phi]
+    dxdot_dx[51] = w969; // ∂xdot[phi]/∂x[phi]
+    dxdot_dx[52] = w970; // ∂xdot[theta]/∂x[phi]
+    dxdot_dx[53] = w971; // ∂xdot[psi]/∂x[phi]
+    dxdot_dx[54] = w975; // ∂xdot[x_n]/∂x[phi]
+    dxdot_dx[55] = w978; // ∂xdot[y_e]/∂x[phi]
+    dxdot_dx[56] = w981; // ∂xdot[z_d]/∂x[phi]
+    dxdot_dx[57] = w983; // ∂xdot[u]/∂x[theta]
+    dxdot_dx[58] = w986; // ∂xdot[v]/∂x[theta]
+    dxdot_dx[59] = w989; // ∂xdot[w]/∂x[theta]
+    dxdot_dx[60] = w992; // ∂xdot[phi]/∂x[theta]
+    dxdot_dx[61] = w994; // ∂xdot[psi]/∂x[theta]
+    dxdot_dx[62] = w1001; // ∂xdot[x_n]/∂x[theta]
+    dxdot_dx[63] = w1008; // ∂xdot[y_e]/∂x[theta]
+    dxdot_dx[64] = w1014; // ∂xdot[z_d]/∂x[theta]
+    dxdot_dx[65] = w1017; // ∂xdot[x_n]/∂x[psi]
+    dxdot_dx[66] = w225; // ∂xdot[y_e]/∂x[psi]
+    dxdot_dx[67] = w1054; // ∂xdot[u]/∂x[z_d]
+    dxdot_dx[68] = w1057; // ∂xdot[v]/∂x[z_d]
+    dxdot_dx[69] = w1060; // ∂xdot[w]/∂x[z_d]
+    dxdot_dx[70] = w1069; // ∂xdot[p]/∂x[z_d]
+    dxdot_dx[71] = w1073; // ∂xdot[q]/∂x[z_d]
+    dxdot_dx[72] = w1077; // ∂xdot[r]/∂x[z_d]
+    dxdot_dx[73] = w1089; // ∂xdot[u]/∂x[power]
+    dxdot_dx[74] = w1093; // ∂xdot[power]/∂x[power]
+    dxdot_du[0] = w1109; // ∂xdot[power]/∂u[throttle]
+    dxdot_du[1] = w1115; // ∂xdot[u]/∂u[elevator]
+    dxdot_du[2] = w1119; // ∂xdot[w]/∂u[elevator]
+    dxdot_du[3] = w1126; // ∂xdot[q]/∂u[elevator]
+    dxdot_du[4] = w1129; // ∂xdot[v]/∂u[aileron]
+    dxdot_du[5] = w1149; // ∂xdot[p]/∂u[aileron]
+    dxdot_du[6] = w1153; // ∂xdot[r]/∂u[aileron]
+    dxdot_du[7] = w1156; // ∂xdot[v]/∂u[rudder]
+    dxdot_du[8] = w1174; // ∂xdot[p]/∂u[rudder]
+    dxdot_du[9] = w1178; // ∂xdot[r]/∂u[rudder]
 }
