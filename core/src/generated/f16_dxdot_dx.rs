@@ -451,8 +451,8 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
-            let s1 = grad3_1 / r1;
+            let s0 = grad3_0 * T::literal(0.2f64);
+            let s1 = grad3_1 * T::literal(0.08333333333333333f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
             (value3, [slope0, slope1])
@@ -519,7 +519,7 @@ pub mod tables {
             let t1 = a0 * c1;
             let value1 = value0 + t1;
             let grad1_0 = grad0_0 + c1;
-            let s0 = grad1_0 / r0;
+            let s0 = grad1_0 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             (value1, [slope0])
         }
@@ -639,7 +639,7 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
+            let s0 = grad3_0 * T::literal(0.0001f64);
             let s1 = grad3_1 / r1;
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
@@ -730,7 +730,7 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
+            let s0 = grad3_0 * T::literal(0.0001f64);
             let s1 = grad3_1 / r1;
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
@@ -821,7 +821,7 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
+            let s0 = grad3_0 * T::literal(0.0001f64);
             let s1 = grad3_1 / r1;
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
@@ -889,7 +889,7 @@ pub mod tables {
             let t1 = a0 * c1;
             let value1 = value0 + t1;
             let grad1_0 = grad0_0 + c1;
-            let s0 = grad1_0 / r0;
+            let s0 = grad1_0 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             (value1, [slope0])
         }
@@ -955,7 +955,7 @@ pub mod tables {
             let t1 = a0 * c1;
             let value1 = value0 + t1;
             let grad1_0 = grad0_0 + c1;
-            let s0 = grad1_0 / r0;
+            let s0 = grad1_0 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             (value1, [slope0])
         }
@@ -1021,7 +1021,7 @@ pub mod tables {
             let t1 = a0 * c1;
             let value1 = value0 + t1;
             let grad1_0 = grad0_0 + c1;
-            let s0 = grad1_0 / r0;
+            let s0 = grad1_0 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             (value1, [slope0])
         }
@@ -1087,7 +1087,7 @@ pub mod tables {
             let t1 = a0 * c1;
             let value1 = value0 + t1;
             let grad1_0 = grad0_0 + c1;
-            let s0 = grad1_0 / r0;
+            let s0 = grad1_0 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             (value1, [slope0])
         }
@@ -1352,8 +1352,8 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
-            let s1 = grad3_1 / r1;
+            let s0 = grad3_0 * T::literal(0.2f64);
+            let s1 = grad3_1 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
             (value3, [slope0, slope1])
@@ -1533,8 +1533,8 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
-            let s1 = grad3_1 / r1;
+            let s0 = grad3_0 * T::literal(0.2f64);
+            let s1 = grad3_1 * T::literal(0.1f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
             (value3, [slope0, slope1])
@@ -1714,8 +1714,8 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
-            let s1 = grad3_1 / r1;
+            let s0 = grad3_0 * T::literal(0.2f64);
+            let s1 = grad3_1 * T::literal(0.1f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
             (value3, [slope0, slope1])
@@ -1782,7 +1782,7 @@ pub mod tables {
             let t1 = a0 * c1;
             let value1 = value0 + t1;
             let grad1_0 = grad0_0 + c1;
-            let s0 = grad1_0 / r0;
+            let s0 = grad1_0 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             (value1, [slope0])
         }
@@ -1848,7 +1848,7 @@ pub mod tables {
             let t1 = a0 * c1;
             let value1 = value0 + t1;
             let grad1_0 = grad0_0 + c1;
-            let s0 = grad1_0 / r0;
+            let s0 = grad1_0 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             (value1, [slope0])
         }
@@ -2113,8 +2113,8 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
-            let s1 = grad3_1 / r1;
+            let s0 = grad3_0 * T::literal(0.2f64);
+            let s1 = grad3_1 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
             (value3, [slope0, slope1])
@@ -2294,8 +2294,8 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
-            let s1 = grad3_1 / r1;
+            let s0 = grad3_0 * T::literal(0.2f64);
+            let s1 = grad3_1 * T::literal(0.1f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
             (value3, [slope0, slope1])
@@ -2475,8 +2475,8 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
-            let s1 = grad3_1 / r1;
+            let s0 = grad3_0 * T::literal(0.2f64);
+            let s1 = grad3_1 * T::literal(0.1f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
             (value3, [slope0, slope1])
@@ -2543,7 +2543,7 @@ pub mod tables {
             let t1 = a0 * c1;
             let value1 = value0 + t1;
             let grad1_0 = grad0_0 + c1;
-            let s0 = grad1_0 / r0;
+            let s0 = grad1_0 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             (value1, [slope0])
         }
@@ -2609,7 +2609,7 @@ pub mod tables {
             let t1 = a0 * c1;
             let value1 = value0 + t1;
             let grad1_0 = grad0_0 + c1;
-            let s0 = grad1_0 / r0;
+            let s0 = grad1_0 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             (value1, [slope0])
         }
@@ -2764,8 +2764,8 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
-            let s1 = grad3_1 / r1;
+            let s0 = grad3_0 * T::literal(0.2f64);
+            let s1 = grad3_1 * T::literal(0.08333333333333333f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
             (value3, [slope0, slope1])
@@ -2832,7 +2832,7 @@ pub mod tables {
             let t1 = a0 * c1;
             let value1 = value0 + t1;
             let grad1_0 = grad0_0 + c1;
-            let s0 = grad1_0 / r0;
+            let s0 = grad1_0 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             (value1, [slope0])
         }

@@ -560,8 +560,8 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
-            let s1 = grad3_1 / r1;
+            let s0 = grad3_0 * T::literal(0.2f64);
+            let s1 = grad3_1 * T::literal(0.08333333333333333f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
             (value3, [slope0, slope1])
@@ -628,7 +628,7 @@ pub mod tables {
             let t1 = a0 * c1;
             let value1 = value0 + t1;
             let grad1_0 = grad0_0 + c1;
-            let s0 = grad1_0 / r0;
+            let s0 = grad1_0 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             (value1, [slope0])
         }
@@ -748,7 +748,7 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
+            let s0 = grad3_0 * T::literal(0.0001f64);
             let s1 = grad3_1 / r1;
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
@@ -839,7 +839,7 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
+            let s0 = grad3_0 * T::literal(0.0001f64);
             let s1 = grad3_1 / r1;
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
@@ -930,7 +930,7 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
+            let s0 = grad3_0 * T::literal(0.0001f64);
             let s1 = grad3_1 / r1;
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
@@ -998,7 +998,7 @@ pub mod tables {
             let t1 = a0 * c1;
             let value1 = value0 + t1;
             let grad1_0 = grad0_0 + c1;
-            let s0 = grad1_0 / r0;
+            let s0 = grad1_0 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             (value1, [slope0])
         }
@@ -1064,7 +1064,7 @@ pub mod tables {
             let t1 = a0 * c1;
             let value1 = value0 + t1;
             let grad1_0 = grad0_0 + c1;
-            let s0 = grad1_0 / r0;
+            let s0 = grad1_0 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             (value1, [slope0])
         }
@@ -1130,7 +1130,7 @@ pub mod tables {
             let t1 = a0 * c1;
             let value1 = value0 + t1;
             let grad1_0 = grad0_0 + c1;
-            let s0 = grad1_0 / r0;
+            let s0 = grad1_0 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             (value1, [slope0])
         }
@@ -1196,7 +1196,7 @@ pub mod tables {
             let t1 = a0 * c1;
             let value1 = value0 + t1;
             let grad1_0 = grad0_0 + c1;
-            let s0 = grad1_0 / r0;
+            let s0 = grad1_0 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             (value1, [slope0])
         }
@@ -1461,8 +1461,8 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
-            let s1 = grad3_1 / r1;
+            let s0 = grad3_0 * T::literal(0.2f64);
+            let s1 = grad3_1 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
             (value3, [slope0, slope1])
@@ -1642,8 +1642,8 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
-            let s1 = grad3_1 / r1;
+            let s0 = grad3_0 * T::literal(0.2f64);
+            let s1 = grad3_1 * T::literal(0.1f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
             (value3, [slope0, slope1])
@@ -1823,8 +1823,8 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
-            let s1 = grad3_1 / r1;
+            let s0 = grad3_0 * T::literal(0.2f64);
+            let s1 = grad3_1 * T::literal(0.1f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
             (value3, [slope0, slope1])
@@ -1891,7 +1891,7 @@ pub mod tables {
             let t1 = a0 * c1;
             let value1 = value0 + t1;
             let grad1_0 = grad0_0 + c1;
-            let s0 = grad1_0 / r0;
+            let s0 = grad1_0 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             (value1, [slope0])
         }
@@ -1957,7 +1957,7 @@ pub mod tables {
             let t1 = a0 * c1;
             let value1 = value0 + t1;
             let grad1_0 = grad0_0 + c1;
-            let s0 = grad1_0 / r0;
+            let s0 = grad1_0 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             (value1, [slope0])
         }
@@ -2222,8 +2222,8 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
-            let s1 = grad3_1 / r1;
+            let s0 = grad3_0 * T::literal(0.2f64);
+            let s1 = grad3_1 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
             (value3, [slope0, slope1])
@@ -2403,8 +2403,8 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
-            let s1 = grad3_1 / r1;
+            let s0 = grad3_0 * T::literal(0.2f64);
+            let s1 = grad3_1 * T::literal(0.1f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
             (value3, [slope0, slope1])
@@ -2584,8 +2584,8 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
-            let s1 = grad3_1 / r1;
+            let s0 = grad3_0 * T::literal(0.2f64);
+            let s1 = grad3_1 * T::literal(0.1f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
             (value3, [slope0, slope1])
@@ -2652,7 +2652,7 @@ pub mod tables {
             let t1 = a0 * c1;
             let value1 = value0 + t1;
             let grad1_0 = grad0_0 + c1;
-            let s0 = grad1_0 / r0;
+            let s0 = grad1_0 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             (value1, [slope0])
         }
@@ -2718,7 +2718,7 @@ pub mod tables {
             let t1 = a0 * c1;
             let value1 = value0 + t1;
             let grad1_0 = grad0_0 + c1;
-            let s0 = grad1_0 / r0;
+            let s0 = grad1_0 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             (value1, [slope0])
         }
@@ -2873,8 +2873,8 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
-            let s1 = grad3_1 / r1;
+            let s0 = grad3_0 * T::literal(0.2f64);
+            let s1 = grad3_1 * T::literal(0.08333333333333333f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
             (value3, [slope0, slope1])
@@ -2941,7 +2941,7 @@ pub mod tables {
             let t1 = a0 * c1;
             let value1 = value0 + t1;
             let grad1_0 = grad0_0 + c1;
-            let s0 = grad1_0 / r0;
+            let s0 = grad1_0 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             (value1, [slope0])
         }

@@ -383,8 +383,8 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
-            let s1 = grad3_1 / r1;
+            let s0 = grad3_0 * T::literal(0.2f64);
+            let s1 = grad3_1 * T::literal(0.08333333333333333f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
             (value3, [slope0, slope1])
@@ -451,7 +451,7 @@ pub mod tables {
             let t1 = a0 * c1;
             let value1 = value0 + t1;
             let grad1_0 = grad0_0 + c1;
-            let s0 = grad1_0 / r0;
+            let s0 = grad1_0 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             (value1, [slope0])
         }
@@ -571,7 +571,7 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
+            let s0 = grad3_0 * T::literal(0.0001f64);
             let s1 = grad3_1 / r1;
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
@@ -662,7 +662,7 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
+            let s0 = grad3_0 * T::literal(0.0001f64);
             let s1 = grad3_1 / r1;
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
@@ -753,7 +753,7 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
+            let s0 = grad3_0 * T::literal(0.0001f64);
             let s1 = grad3_1 / r1;
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
@@ -821,7 +821,7 @@ pub mod tables {
             let t1 = a0 * c1;
             let value1 = value0 + t1;
             let grad1_0 = grad0_0 + c1;
-            let s0 = grad1_0 / r0;
+            let s0 = grad1_0 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             (value1, [slope0])
         }
@@ -887,7 +887,7 @@ pub mod tables {
             let t1 = a0 * c1;
             let value1 = value0 + t1;
             let grad1_0 = grad0_0 + c1;
-            let s0 = grad1_0 / r0;
+            let s0 = grad1_0 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             (value1, [slope0])
         }
@@ -953,7 +953,7 @@ pub mod tables {
             let t1 = a0 * c1;
             let value1 = value0 + t1;
             let grad1_0 = grad0_0 + c1;
-            let s0 = grad1_0 / r0;
+            let s0 = grad1_0 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             (value1, [slope0])
         }
@@ -1019,7 +1019,7 @@ pub mod tables {
             let t1 = a0 * c1;
             let value1 = value0 + t1;
             let grad1_0 = grad0_0 + c1;
-            let s0 = grad1_0 / r0;
+            let s0 = grad1_0 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             (value1, [slope0])
         }
@@ -1284,8 +1284,8 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
-            let s1 = grad3_1 / r1;
+            let s0 = grad3_0 * T::literal(0.2f64);
+            let s1 = grad3_1 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
             (value3, [slope0, slope1])
@@ -1465,8 +1465,8 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
-            let s1 = grad3_1 / r1;
+            let s0 = grad3_0 * T::literal(0.2f64);
+            let s1 = grad3_1 * T::literal(0.1f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
             (value3, [slope0, slope1])
@@ -1646,8 +1646,8 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
-            let s1 = grad3_1 / r1;
+            let s0 = grad3_0 * T::literal(0.2f64);
+            let s1 = grad3_1 * T::literal(0.1f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
             (value3, [slope0, slope1])
@@ -1714,7 +1714,7 @@ pub mod tables {
             let t1 = a0 * c1;
             let value1 = value0 + t1;
             let grad1_0 = grad0_0 + c1;
-            let s0 = grad1_0 / r0;
+            let s0 = grad1_0 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             (value1, [slope0])
         }
@@ -1780,7 +1780,7 @@ pub mod tables {
             let t1 = a0 * c1;
             let value1 = value0 + t1;
             let grad1_0 = grad0_0 + c1;
-            let s0 = grad1_0 / r0;
+            let s0 = grad1_0 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             (value1, [slope0])
         }
@@ -2045,8 +2045,8 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
-            let s1 = grad3_1 / r1;
+            let s0 = grad3_0 * T::literal(0.2f64);
+            let s1 = grad3_1 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
             (value3, [slope0, slope1])
@@ -2226,8 +2226,8 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
-            let s1 = grad3_1 / r1;
+            let s0 = grad3_0 * T::literal(0.2f64);
+            let s1 = grad3_1 * T::literal(0.1f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
             (value3, [slope0, slope1])
@@ -2407,8 +2407,8 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
-            let s1 = grad3_1 / r1;
+            let s0 = grad3_0 * T::literal(0.2f64);
+            let s1 = grad3_1 * T::literal(0.1f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
             (value3, [slope0, slope1])
@@ -2475,7 +2475,7 @@ pub mod tables {
             let t1 = a0 * c1;
             let value1 = value0 + t1;
             let grad1_0 = grad0_0 + c1;
-            let s0 = grad1_0 / r0;
+            let s0 = grad1_0 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             (value1, [slope0])
         }
@@ -2541,7 +2541,7 @@ pub mod tables {
             let t1 = a0 * c1;
             let value1 = value0 + t1;
             let grad1_0 = grad0_0 + c1;
-            let s0 = grad1_0 / r0;
+            let s0 = grad1_0 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             (value1, [slope0])
         }
@@ -2696,8 +2696,8 @@ pub mod tables {
             let grad3_1 = grad2_1 + g3_1;
             let v3_1 = c3 * a1;
             let grad3_0 = grad2_0 + v3_1;
-            let s0 = grad3_0 / r0;
-            let s1 = grad3_1 / r1;
+            let s0 = grad3_0 * T::literal(0.2f64);
+            let s1 = grad3_1 * T::literal(0.08333333333333333f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             let slope1 = if x1.is_nan() { x1 } else { s1 };
             (value3, [slope0, slope1])
@@ -2764,7 +2764,7 @@ pub mod tables {
             let t1 = a0 * c1;
             let value1 = value0 + t1;
             let grad1_0 = grad0_0 + c1;
-            let s0 = grad1_0 / r0;
+            let s0 = grad1_0 * T::literal(0.2f64);
             let slope0 = if x0.is_nan() { x0 } else { s0 };
             (value1, [slope0])
         }
