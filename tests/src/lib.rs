@@ -375,3 +375,5 @@ pub mod format {
         text
     }
 }
+
+pub mod f16_reference;
