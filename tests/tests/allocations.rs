@@ -127,6 +127,10 @@ macro_rules! every_kernel {
             earth_rotating_sphere_fused => (xdot, dxdot_dx, dxdot_du),
             earth_wgs84_xdot => (xdot),
             earth_wgs84_fused => (xdot, dxdot_dx, dxdot_du),
+            f16_xdot => (xdot),
+            f16_dxdot_dx => (dxdot_dx),
+            f16_dxdot_du => (dxdot_du),
+            f16_fused => (xdot, dxdot_dx, dxdot_du),
         )
     };
 }
@@ -290,6 +294,10 @@ const COVERED: &[&str] = &[
     "earth_wgs84_outputs",
     "earth_wgs84_state_from_geodetic",
     "earth_wgs84_xdot",
+    "f16_dxdot_du",
+    "f16_dxdot_dx",
+    "f16_fused",
+    "f16_xdot",
     "rigid_body_dxdot_du",
     "rigid_body_dxdot_dx",
     "rigid_body_full_tensor_fused",
