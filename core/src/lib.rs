@@ -46,6 +46,8 @@ pub mod linearize;
 #[cfg(feature = "std")]
 pub mod modes;
 #[cfg(feature = "std")]
+pub mod nesc;
+#[cfg(feature = "std")]
 pub mod reference;
 #[cfg(feature = "std")]
 pub mod rigid_body;

@@ -20,6 +20,7 @@ pub fn repo_root() -> PathBuf {
 }
 
 pub mod earth_reference;
+pub mod nesc_scenarios;
 
 /// Random vehicles, states and inputs for the rigid-body tests.
 pub mod sample {

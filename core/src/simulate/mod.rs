@@ -27,12 +27,17 @@
 //!   with `Δẋ = A Δx + B Δu`. The term `ẋ_trim t` is the steady motion along
 //!   the trim (north and down positions).
 
+mod earth;
 mod inputs;
 mod integrate;
 mod scenario;
 
 use core::fmt;
 
+pub use earth::{
+    earth_output, simulate_earth, Aerodynamics, Body, Earth, EarthOutputs, EarthSample,
+    EarthSimulation, EarthState, Environment, Wind,
+};
 pub use inputs::{inputs_at, InputShape, InputSignal};
 pub use integrate::{Integrator, IntegratorStats};
 pub use scenario::{
@@ -53,6 +58,9 @@ pub struct Options {
     pub method: Option<Method>,
     /// Also integrate the linearized model (needs a trim start).
     pub linear: bool,
+    /// The Earth to fly over; `None` uses the file's `environment.earth`.
+    /// A round Earth runs by [`simulate_earth`].
+    pub earth: Option<Earth>,
 }
 
 /// One output sample.
@@ -114,6 +122,15 @@ pub enum SimulationError {
         /// Why.
         reason: StopReason,
     },
+    /// A round-Earth run stopped early.
+    EarthStopped {
+        /// Time at which the bad state was reached, s.
+        t: f64,
+        /// The refused state ([`EarthState`] order).
+        state: EarthState,
+        /// Why.
+        reason: StopReason,
+    },
 }
 
 impl fmt::Display for SimulationError {
@@ -158,6 +175,22 @@ impl fmt::Display for SimulationError {
                 }
                 Ok(())
             }
+            SimulationError::EarthStopped { t, state, reason } => {
+                let why = match reason {
+                    StopReason::StepSizeUnderflow => "the adaptive step shrank to nothing",
+                    _ => "the state became non-finite",
+                };
+                write!(
+                    f,
+                    "the round-Earth simulation stopped at t = {t:.6} s: {why}. State: "
+                )?;
+                let names = crate::generated::earth_wgs84_xdot::X_ROW_LABELS;
+                for (i, (name, value)) in names.iter().zip(state).enumerate() {
+                    let separator = if i == 0 { "" } else { ", " };
+                    write!(f, "{separator}{name} = {value:.6e}")?;
+                }
+                Ok(())
+            }
         }
     }
 }
@@ -168,7 +201,7 @@ impl std::error::Error for SimulationError {
             // Displayed as the scenario error itself, so its cause is ours.
             SimulationError::Scenario(error) => error.source(),
             SimulationError::Trim(error) => Some(error),
-            SimulationError::Stopped { .. } => None,
+            SimulationError::Stopped { .. } | SimulationError::EarthStopped { .. } => None,
         }
     }
 }
@@ -285,22 +318,54 @@ fn trajectory<const U: usize>(
     Ok((out, stepper.stats))
 }
 
-/// Runs a scenario.
+/// The scenario cannot run as asked: the field at fault, what is wrong, the fix.
+fn refusal(scenario: &Scenario, field: &str, problem: &str, fix: &str) -> SimulationError {
+    SimulationError::Scenario(AircraftFileError::new(
+        scenario.file.clone(),
+        Some(field.to_owned()),
+        crate::aircraft::Reason::InvalidValue,
+        problem,
+        fix,
+    ))
+}
+
+/// A round-Earth start under a flat-Earth override.
+fn geodetic_on_flat(scenario: &Scenario) -> SimulationError {
+    refusal(
+        scenario,
+        "initial.geodetic",
+        "a geodetic start needs a round Earth",
+        "fly over the file's round Earth (drop the flat-Earth override)",
+    )
+}
+
+/// Runs a scenario over the flat Earth (a round one runs by
+/// [`simulate_earth`]).
 pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, SimulationError> {
     let method = options.method.unwrap_or(scenario.method);
     let integrator = scenario
         .integrator(method)
         .map_err(SimulationError::Scenario)?;
-    let linear_refusal = |problem: &str, fix: &str| {
-        SimulationError::Scenario(AircraftFileError::new(
-            scenario.file.clone(),
-            Some("initial".to_owned()),
-            crate::aircraft::Reason::InvalidValue,
-            problem,
-            fix,
-        ))
-    };
+    let linear_refusal = |problem: &str, fix: &str| refusal(scenario, "initial", problem, fix);
+    let earth = options.earth.unwrap_or(scenario.environment.earth);
+    if earth.is_round() {
+        return Err(refusal(
+            scenario,
+            "environment.earth",
+            &format!(
+                "this scenario flies over the round Earth `{}`, which `simulate_earth` integrates",
+                earth.name()
+            ),
+            "call flightgen::simulate::simulate_earth (the command line does so itself)",
+        ));
+    }
     match &scenario.vehicle {
+        Vehicle::Body(_) => Err(refusal(
+            scenario,
+            "vehicle",
+            "this vehicle flies over a round Earth only",
+            "set `earth = \"wgs84\"` (or another round Earth) under [environment]",
+        )),
         Vehicle::RigidBody(body) => {
             if options.linear {
                 return Err(linear_refusal(
@@ -308,8 +373,10 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
                     "drop --linear, or simulate an aircraft from `initial.trim`",
                 ));
             }
-            let InitialState::State(x0) = scenario.initial else {
-                unreachable!("validation allows only explicit starts for rigid bodies")
+            let x0 = match scenario.initial {
+                InitialState::State(x0) => x0,
+                // Validation allows only explicit and geodetic starts for rigid bodies.
+                _ => return Err(geodetic_on_flat(scenario)),
             };
             let params = body.to_array();
             let (states, stats) = trajectory(
@@ -341,6 +408,7 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
             let params = aircraft.params();
             let (x0, base, trim_point) = match scenario.initial {
                 InitialState::State(x0) => (x0, [0.0; 4], None),
+                InitialState::Geodetic(_) => return Err(geodetic_on_flat(scenario)),
                 InitialState::Trim {
                     request,
                     perturbation,

@@ -9,6 +9,7 @@ use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
 
+use super::earth::{self, Environment};
 use super::inputs::{InputShape, InputSignal};
 use super::integrate::Integrator;
 use crate::aircraft::toml_file::TomlFile;
@@ -47,6 +48,9 @@ pub enum Vehicle {
     /// A rigid body with left/right symmetry and no aerodynamics: the
     /// `rigid_body_xdot` kernel's parameters.
     RigidBody(RigidBodyParams),
+    /// A body flown over a round Earth, with one of the NESC check cases'
+    /// aerodynamic models (`vehicle.inert_body`, `damped_body`, `drag_body`).
+    Body(earth::Body),
 }
 
 /// Where the simulation starts.
@@ -62,6 +66,9 @@ pub enum InitialState {
         /// Added to the trim state.
         perturbation: [f64; 12],
     },
+    /// A round-Earth start, the `earth_*_state_from_geodetic` kernels' input
+    /// (lat, lon, h, v_n, v_e, v_d, φ, θ, ψ, inertial p, q, r; SI, rad).
+    Geodetic([f64; 12]),
 }
 
 /// The integration method a scenario names, or the command line chooses.
@@ -81,6 +88,10 @@ pub struct Scenario {
     pub file: String,
     /// Human-readable name.
     pub name: String,
+    /// Where the scenario's facts come from (the file's `source`), if it says.
+    pub source: Option<String>,
+    /// The Earth and the air.
+    pub environment: Environment,
     /// The vehicle.
     pub vehicle: Vehicle,
     /// The initial condition.
@@ -145,8 +156,12 @@ struct ScenarioFile {
     #[allow(dead_code)] // Checked by `check_kind`; here for deny_unknown_fields.
     kind: String,
     name: String,
+    #[serde(default)]
+    source: Option<String>,
     duration: f64,
     output_interval: f64,
+    #[serde(default)]
+    environment: Option<earth::EnvironmentSection>,
     vehicle: VehicleSection,
     initial: InitialSection,
     integrator: IntegratorSection,
@@ -161,6 +176,12 @@ struct VehicleSection {
     aircraft: Option<String>,
     #[serde(default)]
     rigid_body: Option<RigidBodySection>,
+    #[serde(default)]
+    inert_body: Option<earth::InertBodySection>,
+    #[serde(default)]
+    damped_body: Option<earth::DampedBodySection>,
+    #[serde(default)]
+    drag_body: Option<earth::DragBodySection>,
 }
 
 /// `vehicle.rigid_body`, in the kernel's parameter order.
@@ -193,6 +214,8 @@ struct InitialSection {
     trim: Option<TrimSection>,
     #[serde(default)]
     perturbation: Option<PartialState>,
+    #[serde(default)]
+    geodetic: Option<earth::GeodeticSection>,
 }
 
 #[derive(Deserialize)]
@@ -327,11 +350,12 @@ fn build(
     directory: &Path,
 ) -> Result<Scenario, AircraftFileError> {
     check_times(raw.duration, raw.output_interval, file)?;
+    let environment = earth::environment(raw.environment.as_ref(), file)?;
     let vehicle = vehicle(&raw.vehicle, file, directory)?;
     let initial = initial_state(&raw.initial, &vehicle, file)?;
     let channels: &[&str] = match vehicle {
         Vehicle::Aircraft { .. } => &AIRCRAFT_CHANNELS,
-        Vehicle::RigidBody(_) => &RIGID_BODY_CHANNELS,
+        Vehicle::RigidBody(_) | Vehicle::Body(_) => &RIGID_BODY_CHANNELS,
     };
     let inputs = raw
         .input
@@ -340,9 +364,11 @@ fn build(
         .map(|(index, input)| input_signal(file, index, input, channels, raw.duration))
         .collect::<Result<_, _>>()?;
     let (rk4, dopri5) = integrators(&raw.integrator, raw.output_interval, file)?;
-    Ok(Scenario {
+    let scenario = Scenario {
         file: file.label.to_owned(),
         name: raw.name,
+        source: raw.source,
+        environment,
         vehicle,
         initial,
         inputs,
@@ -351,7 +377,9 @@ fn build(
         method: raw.integrator.method,
         rk4,
         dopri5,
-    })
+    };
+    earth::check(&scenario, file)?;
+    Ok(scenario)
 }
 
 /// `duration` and `output_interval`: positive, a whole number of intervals,
@@ -396,6 +424,17 @@ fn vehicle(
     file: &TomlFile<'_>,
     directory: &Path,
 ) -> Result<Vehicle, AircraftFileError> {
+    let others = section.aircraft.is_some() || section.rigid_body.is_some();
+    let (inert, damped, drag) = (
+        &section.inert_body,
+        &section.damped_body,
+        &section.drag_body,
+    );
+    if let Some(body) =
+        earth::body_vehicle(inert.as_ref(), damped.as_ref(), drag.as_ref(), others, file)?
+    {
+        return Ok(body);
+    }
     match (&section.aircraft, &section.rigid_body) {
         (Some(relative), None) => aircraft_vehicle(&directory.join(relative), file),
         (None, Some(body)) => rigid_body(body, file).map(Vehicle::RigidBody),
@@ -407,7 +446,7 @@ fn vehicle(
             } else {
                 "[vehicle] gives neither `aircraft` nor `rigid_body`"
             },
-            "give exactly one: `aircraft = \"path/to/aircraft.toml\"` (relative to this file) or `rigid_body = { mass = …, g = …, ix = …, iy = …, iz = …, ixz = … }`",
+            "give exactly one: `aircraft = \"path/to/aircraft.toml\"` (relative to this file) or `rigid_body = { mass = …, g = …, ix = …, iy = …, iz = …, ixz = … }` (or, over a round Earth, `inert_body`, `damped_body` or `drag_body`: docs/cli.md)",
         )),
     }
 }
@@ -458,6 +497,11 @@ fn initial_state(
     vehicle: &Vehicle,
     file: &TomlFile<'_>,
 ) -> Result<InitialState, AircraftFileError> {
+    if let Some(geodetic) = &section.geodetic {
+        let others =
+            section.state.is_some() || section.trim.is_some() || section.perturbation.is_some();
+        return earth::geodetic_initial(geodetic, others, file);
+    }
     match (&section.state, &section.trim) {
         (Some(state), None) => explicit_state(state, section.perturbation.is_some(), file),
         (None, Some(trim)) => trim_start(

@@ -1,0 +1,105 @@
+//! Simulation over a round Earth: the sphere, the rotating sphere and the
+//! WGS-84 ellipsoid of `earth_*` kernels (docs/conventions.md, "Round
+//! Earths"), in a steady or sheared wind, with the vehicles of the NASA NESC
+//! check cases (NASA/TM-2015-218675).
+//!
+//! ```no_run
+//! use flightgen::simulate::{simulate_earth, Options, Scenario};
+//!
+//! let scenario = Scenario::load("core/scenarios/nesc/atmos-06.toml")?;
+//! let run = simulate_earth(&scenario, &Options::default())?;
+//! let last = run.samples.last().unwrap();
+//! println!("h = {} m at t = {} s", last.outputs[2], last.t);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
+//! Only the generated kernels are used: `earth_*_state_from_geodetic` for the
+//! start, `earth_*_xdot` for the motion and `earth_*_outputs` for the air
+//! data the aerodynamics read and for every sample.
+
+mod initial;
+mod model;
+mod run;
+mod section;
+mod vehicle;
+mod wind;
+
+pub use model::{earth_output, Earth, EarthOutputs, EarthState};
+pub use run::simulate_earth;
+pub use vehicle::{Aerodynamics, Body};
+pub use wind::Wind;
+
+pub(crate) use section::{
+    body_vehicle, check, environment, geodetic_initial, DampedBodySection, DragBodySection,
+    EnvironmentSection, GeodeticSection, InertBodySection,
+};
+
+use super::{IntegratorStats, Scenario, SimulationError};
+use crate::aircraft::toml_file::TomlFile;
+use crate::aircraft::{AircraftFileError, Reason};
+
+/// A scenario's `[environment]`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Environment {
+    /// The planet.
+    pub earth: Earth,
+    /// The wind (round Earths only).
+    pub wind: Wind,
+}
+
+/// One output sample of a round-Earth run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EarthSample {
+    /// Time, s.
+    pub t: f64,
+    /// The state (the kernels' `x`: ECEF position, Earth-relative velocity,
+    /// q_BE, inertial body rates).
+    pub state: EarthState,
+    /// The output kernel's `y` at the state, in the scenario's wind.
+    pub outputs: EarthOutputs,
+}
+
+/// A finished round-Earth run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EarthSimulation {
+    /// The Earth flown over.
+    pub earth: Earth,
+    /// One sample per output time, from 0 to the duration.
+    pub samples: Vec<EarthSample>,
+    /// The integrator used.
+    pub integrator: super::Integrator,
+    /// Work done.
+    pub stats: IntegratorStats,
+    /// The vehicle's mass properties, the kernels' `p`.
+    pub mass_properties: [f64; 7],
+    /// The vehicle's aerodynamics (what the air did, for margins that scale
+    /// with it).
+    pub aerodynamics: Aerodynamics,
+}
+
+/// A scenario that cannot fly as asked: the field at fault, what is wrong,
+/// the fix. Found when the file is read (with its line) or, under a
+/// command-line override of the Earth, when the run starts.
+pub(crate) struct Refusal {
+    field: &'static str,
+    problem: &'static str,
+    fix: &'static str,
+}
+
+impl Refusal {
+    pub(crate) fn new(field: &'static str, problem: &'static str, fix: &'static str) -> Self {
+        Refusal {
+            field,
+            problem,
+            fix,
+        }
+    }
+
+    pub(crate) fn in_file(self, file: &TomlFile<'_>) -> AircraftFileError {
+        file.field_error(self.field, Reason::InvalidValue, self.problem, self.fix)
+    }
+
+    pub(crate) fn at_run(self, scenario: &Scenario) -> SimulationError {
+        super::refusal(scenario, self.field, self.problem, self.fix)
+    }
+}

@@ -1,0 +1,150 @@
+//! The Earth models a scenario can choose, and the generated kernels of each.
+
+use serde::Deserialize;
+
+use crate::generated::{
+    earth_rotating_sphere_outputs, earth_rotating_sphere_xdot, earth_sphere_outputs,
+    earth_sphere_state_from_geodetic, earth_sphere_xdot, earth_wgs84_outputs,
+    earth_wgs84_state_from_geodetic, earth_wgs84_xdot,
+};
+
+/// `environment.earth`: the planet under the vehicle (docs/conventions.md,
+/// "Round Earths").
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Earth {
+    /// Flat and non-rotating, constant gravity (`rigid_body_xdot`,
+    /// `aircraft_xdot`).
+    #[default]
+    Flat,
+    /// A non-rotating sphere, 1/r² gravitation (`earth_sphere_*`).
+    Sphere,
+    /// The same sphere turning at the WGS-84 rate (`earth_rotating_sphere_*`).
+    RotatingSphere,
+    /// The rotating WGS-84 ellipsoid, J2 gravitation (`earth_wgs84_*`).
+    Wgs84,
+}
+
+/// The round-Earth state: ECEF position, Earth-relative velocity, q_BE,
+/// inertial body rates (the kernels' `x`).
+pub type EarthState = [f64; 13];
+/// The round-Earth outputs (the kernels' `y`).
+pub type EarthOutputs = [f64; 24];
+
+/// The generated kernels of one round Earth.
+#[derive(Clone, Copy)]
+pub(crate) struct Kernels {
+    pub xdot: fn(&EarthState, &[f64; 6], &[f64; 7], &mut EarthState),
+    pub outputs: fn(&EarthState, &[f64; 3], &mut EarthOutputs),
+    pub state_from_geodetic: fn(&[f64; 12], &mut EarthState),
+}
+
+impl Earth {
+    /// The value as a scenario file writes it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Earth::Flat => "flat",
+            Earth::Sphere => "sphere",
+            Earth::RotatingSphere => "rotating-sphere",
+            Earth::Wgs84 => "wgs84",
+        }
+    }
+
+    /// Whether the round-Earth kernels integrate this Earth.
+    pub fn is_round(self) -> bool {
+        self != Earth::Flat
+    }
+
+    /// The kernels of a round Earth; `None` for the flat one.
+    pub(crate) fn kernels(self) -> Option<Kernels> {
+        match self {
+            Earth::Flat => None,
+            Earth::Sphere => Some(Kernels {
+                xdot: earth_sphere_xdot,
+                outputs: earth_sphere_outputs,
+                state_from_geodetic: earth_sphere_state_from_geodetic,
+            }),
+            Earth::RotatingSphere => Some(Kernels {
+                xdot: earth_rotating_sphere_xdot,
+                outputs: earth_rotating_sphere_outputs,
+                // Position, velocity and attitude of a geodetic point do not
+                // depend on the rotation.
+                state_from_geodetic: earth_sphere_state_from_geodetic,
+            }),
+            Earth::Wgs84 => Some(Kernels {
+                xdot: earth_wgs84_xdot,
+                outputs: earth_wgs84_outputs,
+                state_from_geodetic: earth_wgs84_state_from_geodetic,
+            }),
+        }
+    }
+}
+
+/// Index of `label` among the output kernels' row labels (the same for
+/// every round Earth), evaluated at compile time so a renamed output is a
+/// build error rather than a wrong column.
+pub(crate) const fn output_index(label: &str) -> usize {
+    let labels = &earth_wgs84_outputs::Y_ROW_LABELS;
+    let mut i = 0;
+    while i < labels.len() {
+        if str_eq(labels[i], label) {
+            return i;
+        }
+        i += 1;
+    }
+    panic!("no such round-Earth output")
+}
+
+const fn str_eq(a: &str, b: &str) -> bool {
+    let (a, b) = (a.as_bytes(), b.as_bytes());
+    if a.len() != b.len() {
+        return false;
+    }
+    let mut i = 0;
+    while i < a.len() {
+        if a[i] != b[i] {
+            return false;
+        }
+        i += 1;
+    }
+    true
+}
+
+/// Indices into [`EarthOutputs`], by the output kernels' labels.
+pub mod earth_output {
+    use super::output_index;
+    /// Geodetic latitude, rad.
+    pub const LAT: usize = output_index("lat");
+    /// Longitude, rad.
+    pub const LON: usize = output_index("lon");
+    /// Geodetic altitude, m.
+    pub const H: usize = output_index("h");
+    /// North velocity (east and down follow), Earth-relative, m/s.
+    pub const V_N: usize = output_index("v_n");
+    /// Euler bank angle with respect to NED, rad.
+    pub const PHI: usize = output_index("phi");
+    /// Euler pitch angle, rad.
+    pub const THETA: usize = output_index("theta");
+    /// Euler heading, rad.
+    pub const PSI: usize = output_index("psi");
+    /// Roll rate with respect to the Earth (q_e and r_e follow), rad/s.
+    pub const P_E: usize = output_index("p_e");
+    /// Air-relative body velocity u_a (v_a and w_a follow), m/s.
+    pub const U_A: usize = output_index("u_a");
+    /// True airspeed, m/s.
+    pub const AIRSPEED: usize = output_index("airspeed");
+    /// Ambient temperature, K.
+    pub const TEMPERATURE: usize = output_index("temperature");
+    /// Ambient pressure, Pa.
+    pub const PRESSURE: usize = output_index("pressure");
+    /// Air density, kg/m³.
+    pub const DENSITY: usize = output_index("density");
+    /// Speed of sound, m/s.
+    pub const SPEED_OF_SOUND: usize = output_index("speed_of_sound");
+    /// Mach number, –.
+    pub const MACH: usize = output_index("mach");
+    /// Dynamic pressure, Pa.
+    pub const DYNAMIC_PRESSURE: usize = output_index("dynamic_pressure");
+    /// Magnitude of the gravitation, m/s².
+    pub const GRAVITATION: usize = output_index("gravitation");
+}

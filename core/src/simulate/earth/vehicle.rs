@@ -1,0 +1,89 @@
+//! Round-Earth vehicles: mass properties and the NESC check cases'
+//! aerodynamic models, the force and moment computed from the output
+//! kernel's air data.
+//!
+//! Air-relative velocity is the output kernel's (u_a, v_a, w_a), the body's
+//! velocity minus the wind. Damping uses the body's rates relative to the
+//! Earth, ω_BE (**choice**, docs/conventions.md "Round Earths"): the air mass
+//! translates with the wind and does not turn, so these are the air-relative
+//! rates; the shear's own vorticity (∂w/∂h, 3e-3 rad/s in case 8) is left
+//! out, as the NESC simulators leave it out.
+
+use super::model::{earth_output as y, EarthOutputs};
+
+/// A vehicle flown over a round Earth.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Body {
+    /// The kernels' parameters `p`: m, Ix, Iy, Iz, Ixy, Iyz, Ixz (kg, kg·m²).
+    pub mass_properties: [f64; 7],
+    /// The forces and moments of the air.
+    pub aerodynamics: Aerodynamics,
+    /// Where the vehicle's data come from (the file's `source`).
+    pub source: String,
+}
+
+/// The aerodynamic models of the NESC check cases (NASA/TM-2015-218675).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Aerodynamics {
+    /// No aerodynamic force or moment (`vehicle.inert_body`).
+    None,
+    /// Rate damping only, the NESC brick (`vehicle.damped_body`):
+    /// L = q̄ S b Clp p b/(2V), M = q̄ S c Cmq q c/(2V), N = q̄ S b Cnr r b/(2V).
+    Damping {
+        /// Reference area S, m².
+        area: f64,
+        /// Reference span b, m.
+        span: f64,
+        /// Reference chord c, m.
+        chord: f64,
+        /// Roll damping, per radian of p b/(2V).
+        clp: f64,
+        /// Pitch damping, per radian of q c/(2V).
+        cmq: f64,
+        /// Yaw damping, per radian of r b/(2V).
+        cnr: f64,
+    },
+    /// Drag along the air-relative velocity with a constant coefficient, the
+    /// NESC cannonball (`vehicle.drag_body`): F = −q̄ S CD v_a/|v_a|.
+    ConstantDrag {
+        /// Reference area S, m².
+        area: f64,
+        /// Drag coefficient, –.
+        cd: f64,
+    },
+}
+
+impl Aerodynamics {
+    /// Body-axis force (N) and moment (N·m) at the outputs `y`. Written as
+    /// ρ V (…) rather than q̄ (…)/V, so that they are finite (zero) at rest.
+    pub fn force_moment(&self, y: &EarthOutputs) -> [f64; 6] {
+        let (density, airspeed) = (y[y::DENSITY], y[y::AIRSPEED]);
+        match *self {
+            Aerodynamics::None => [0.0; 6],
+            Aerodynamics::Damping {
+                area,
+                span,
+                chord,
+                clp,
+                cmq,
+                cnr,
+            } => {
+                let k = 0.25 * density * airspeed * area;
+                let [p, q, r] = [y[y::P_E], y[y::P_E + 1], y[y::P_E + 2]];
+                [
+                    0.0,
+                    0.0,
+                    0.0,
+                    k * span * span * clp * p,
+                    k * chord * chord * cmq * q,
+                    k * span * span * cnr * r,
+                ]
+            }
+            Aerodynamics::ConstantDrag { area, cd } => {
+                let k = -0.5 * density * airspeed * area * cd;
+                let [u, v, w] = [y[y::U_A], y[y::U_A + 1], y[y::U_A + 2]];
+                [k * u, k * v, k * w, 0.0, 0.0, 0.0]
+            }
+        }
+    }
+}
