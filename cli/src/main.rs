@@ -7,6 +7,8 @@
 //! labelled).
 
 mod analysis;
+mod check_case;
+mod earth_run;
 mod numbers;
 mod output;
 mod plot;
@@ -49,6 +51,23 @@ enum Command {
     Simulate(SimulateArgs),
     /// Trim, linearize and find the modes over a grid of speeds and altitudes.
     Sweep(SweepArgs),
+    /// Check a round-Earth run against the NESC check cases' simulators:
+    /// per column, the worst excursion outside their range, and the margin.
+    CheckCase(CheckCaseArgs),
+}
+
+/// `flightgen check-case`.
+#[derive(Args)]
+pub struct CheckCaseArgs {
+    /// Scenario file of the case, e.g. core/scenarios/nesc/atmos-06.toml.
+    scenario: PathBuf,
+    /// Directory of the simulators' CSV files, e.g.
+    /// tests/data/nesc/Atmos_06_DroppedSphereEllipsoidalNoWind.
+    reference_dir: PathBuf,
+    /// Check this CSV (NESC column names, a `time` column) instead of the
+    /// scenario's own run; the scenario still sets the margins' air share.
+    #[arg(long, value_name = "FILE")]
+    candidate: Option<PathBuf>,
 }
 
 /// `flightgen simulate`.
@@ -71,6 +90,42 @@ pub struct SimulateArgs {
     /// Integration method, overriding the file's `integrator.method`.
     #[arg(long, value_enum)]
     integrator: Option<IntegratorArg>,
+    /// Columns and units of --csv: SI, or the NESC check cases' (round Earths).
+    #[arg(long, value_enum, default_value_t = FormatArg::Si)]
+    format: FormatArg,
+    /// The Earth to fly over, overriding the file's `environment.earth`.
+    #[arg(long, value_enum)]
+    earth: Option<EarthArg>,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum FormatArg {
+    /// SI units, radians; the kernels' state and output names.
+    Si,
+    /// The NESC check cases' column names and units (ft, deg, slug, …).
+    Nesc,
+}
+
+impl FormatArg {
+    /// The value as written on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            FormatArg::Si => "si",
+            FormatArg::Nesc => "nesc",
+        }
+    }
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+pub enum EarthArg {
+    /// Flat and non-rotating.
+    Flat,
+    /// A non-rotating sphere, 1/r² gravitation.
+    Sphere,
+    /// The sphere turning at the WGS-84 rate.
+    RotatingSphere,
+    /// The rotating WGS-84 ellipsoid, J2 gravitation.
+    Wgs84,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -169,6 +224,7 @@ fn main() -> ExitCode {
         Command::Modes(args) => report::modes(args),
         Command::Simulate(args) => simulate::run(args),
         Command::Sweep(args) => sweep::run(args),
+        Command::CheckCase(args) => check_case::run(args),
     };
     match result {
         Ok(text) => {

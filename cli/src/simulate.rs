@@ -5,15 +5,15 @@ use std::fmt::Write;
 use std::path::Path;
 
 use flightgen::simulate::{
-    simulate, Integrator, Method, Options, Sample, Scenario, Simulation, SimulationError, Vehicle,
-    STATE_NAMES,
+    simulate, Earth, Integrator, Method, Options, Sample, Scenario, Simulation, SimulationError,
+    Vehicle, STATE_NAMES,
 };
 use serde_json::{json, Map, Value};
 
 use crate::numbers::{count, fixed, significant, significant_among};
 use crate::output::{write_atomically, write_png_atomically};
 use crate::plot::{draw_grid, Line, Panel, Stroke, PALETTE};
-use crate::{Failure, IntegratorArg, SimulateArgs};
+use crate::{EarthArg, Failure, FormatArg, IntegratorArg, SimulateArgs};
 
 /// Derived columns of an aircraft run, after the states.
 pub const AIR_DATA_NAMES: [&str; 4] = ["V", "alpha", "beta", "h"];
@@ -35,7 +35,7 @@ fn air_data_units() -> [&'static str; 4] {
 
 /// A number for the CSV: shortest round-trip text, in exponent form only
 /// when plain digits would be long.
-fn number(value: f64) -> String {
+pub fn number(value: f64) -> String {
     let magnitude = value.abs();
     if value == 0.0 || (1e-5..1e15).contains(&magnitude) {
         format!("{value}")
@@ -73,7 +73,7 @@ pub fn csv(simulation: &Simulation) -> String {
     text
 }
 
-fn integrator_json(integrator: &Integrator) -> Value {
+pub fn integrator_json(integrator: &Integrator) -> Value {
     match integrator {
         Integrator::Rk4 { step } => json!({"method": "rk4", "step_s": step}),
         Integrator::Dopri5 { rtol, atol } => {
@@ -99,6 +99,18 @@ fn air_data_of(state: &[f64; 12]) -> [f64; 4] {
     [speed, w.atan2(u), (v / speed).asin(), -state[11]]
 }
 
+/// The integrator, in words.
+pub fn integrator_text(integrator: &Integrator) -> String {
+    match *integrator {
+        Integrator::Rk4 { step } => format!("rk4, step {} s", significant(step)),
+        Integrator::Dopri5 { rtol, atol } => format!(
+            "dopri5, rtol {}, atol {} (state units)",
+            significant(rtol),
+            significant(atol)
+        ),
+    }
+}
+
 /// Runs `flightgen simulate`.
 pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
     if let Some(plot) = &args.plot {
@@ -117,7 +129,25 @@ pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
             IntegratorArg::Dopri5 => Method::Dopri5,
         }),
         linear: args.linear,
+        earth: args.earth.map(|earth| match earth {
+            EarthArg::Flat => Earth::Flat,
+            EarthArg::Sphere => Earth::Sphere,
+            EarthArg::RotatingSphere => Earth::RotatingSphere,
+            EarthArg::Wgs84 => Earth::Wgs84,
+        }),
     };
+    if options
+        .earth
+        .unwrap_or(scenario.environment.earth)
+        .is_round()
+    {
+        return crate::earth_run::run(args, &scenario, &options);
+    }
+    if args.format == FormatArg::Nesc {
+        return Err(Failure::Input(
+            "--format nesc writes round-Earth runs, and this scenario flies over the flat Earth. Fix: set `earth = \"wgs84\"` under [environment] (or --earth wgs84), or drop --format".to_owned(),
+        ));
+    }
     let simulation = simulate(&scenario, &options).map_err(|error| match error {
         SimulationError::Scenario(e) => Failure::Input(e.to_string()),
         other => Failure::Analysis(other.to_string()),
@@ -138,6 +168,7 @@ pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
         let vehicle = match scenario.vehicle {
             Vehicle::Aircraft { .. } => "aircraft",
             Vehicle::RigidBody(_) => "rigid_body",
+            Vehicle::Body(_) => "body",
         };
         let mut summary = json!({
             "scenario": scenario.name,
@@ -170,14 +201,7 @@ pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
         return Ok(format!("{summary:#}\n"));
     }
     let mut text = format!("Simulated {} ({})\n", scenario.name, scenario.file);
-    let integrator = match simulation.integrator {
-        Integrator::Rk4 { step } => format!("rk4, step {} s", significant(step)),
-        Integrator::Dopri5 { rtol, atol } => format!(
-            "dopri5, rtol {}, atol {} (state units)",
-            significant(rtol),
-            significant(atol)
-        ),
-    };
+    let integrator = integrator_text(&simulation.integrator);
     if let Some(trim) = &simulation.trim {
         let request = trim.request;
         let _ = writeln!(
@@ -366,7 +390,7 @@ fn plot(path: &Path, scenario: &Scenario, simulation: &Simulation) -> Result<(),
                 ),
             ]
         }
-        Vehicle::RigidBody(_) => {
+        Vehicle::RigidBody(_) | Vehicle::Body(_) => {
             let value = |i: usize, scale: f64| -> Value<'_> {
                 Box::new(move |s: &Sample| s.state[i] * scale)
             };
@@ -412,7 +436,8 @@ fn channel_label(vehicle: &Vehicle, channel: usize) -> (&'static str, &'static s
             ("δr rudder", "control (deg)", 180.0 / std::f64::consts::PI),
             ("δT throttle", "throttle δT (–)", 1.0),
         ][channel],
-        Vehicle::RigidBody(_) => [
+        // A round-Earth body never reaches the flat-Earth plot.
+        Vehicle::RigidBody(_) | Vehicle::Body(_) => [
             ("X", "force (N)", 1.0),
             ("Y", "force (N)", 1.0),
             ("Z", "force (N)", 1.0),
@@ -429,7 +454,7 @@ fn input_panels(scenario: &Scenario, simulation: &Simulation) -> Vec<Panel> {
     let base: Vec<f64> = match (&scenario.vehicle, &simulation.trim) {
         (Vehicle::Aircraft { .. }, Some(trim)) => trim.controls.to_vec(),
         (Vehicle::Aircraft { .. }, None) => vec![0.0; 4],
-        (Vehicle::RigidBody(_), _) => vec![0.0; 6],
+        (Vehicle::RigidBody(_) | Vehicle::Body(_), _) => vec![0.0; 6],
     };
     let mut channels: Vec<usize> = scenario.inputs.iter().map(|s| s.channel).collect();
     channels.sort_unstable();

@@ -19,7 +19,7 @@
 //!    integrated here by classical RK4 at 0.01 s on the generated ẋ, with the
 //!    vehicle's drag or damping computed from the generated output kernel,
 //!    must lie at every whole second inside the range the published
-//!    simulators span, widened by the margins of `MARGINS`, for every
+//!    simulators span, widened by the margins of `flightgen::nesc::MARGINS`, for every
 //!    published quantity: ECEF position, NED velocity, geodetic altitude,
 //!    latitude, longitude, gravitation, Euler angles, inertial body rates,
 //!    altitude rate and the air data.
@@ -31,6 +31,8 @@ use flightgen::generated::{
     earth_sphere_fused, earth_sphere_outputs, earth_sphere_state_from_geodetic, earth_sphere_xdot,
     earth_wgs84_fused, earth_wgs84_outputs, earth_wgs84_state_from_geodetic, earth_wgs84_xdot,
 };
+use flightgen::nesc::{self, AirEffect};
+use flightgen::simulate::EarthSample;
 use flightgen_tests::compare::{assert_close, scale_columns};
 use flightgen_tests::earth_reference::{self as reference, Planet};
 use flightgen_tests::finite_difference;
@@ -358,166 +360,19 @@ fn read_case(directory: &str) -> Vec<Reference> {
         .collect()
 }
 
-// Units of the NESC files.
-const SLUG_FT3: f64 = 14.593_902_937_206_364 / (FEET * FEET * FEET); // kg/m³
-const LBF_FT2: f64 = 4.448_221_615_260_5 / (FEET * FEET); // Pa
-const KNOT: f64 = 1852.0 / 3600.0; // m/s
-const RANKINE: f64 = 5.0 / 9.0; // K
-
-/// Angles whose published values may differ from ours by whole turns.
-const ANGLES: [&str; 5] = [
-    "longitude_deg",
-    "latitude_deg",
-    "eulerAngle_deg_Yaw",
-    "eulerAngle_deg_Pitch",
-    "eulerAngle_deg_Roll",
-];
-
-/// The NESC columns computed from a state and its outputs, in the files' units.
+/// The NESC columns (after `time`) computed from a state and its outputs,
+/// in the files' units.
 fn nesc_columns(x: &[f64; 13], y: &[f64; 24]) -> Vec<(&'static str, f64)> {
-    let deg = f64::to_degrees;
-    vec![
-        ("gePosition_ft_X", x[0] / FEET),
-        ("gePosition_ft_Y", x[1] / FEET),
-        ("gePosition_ft_Z", x[2] / FEET),
-        ("feVelocity_ft_s_X", y[3] / FEET),
-        ("feVelocity_ft_s_Y", y[4] / FEET),
-        ("feVelocity_ft_s_Z", y[5] / FEET),
-        ("altitudeMsl_ft", y[2] / FEET),
-        ("longitude_deg", deg(y[1])),
-        ("latitude_deg", deg(y[0])),
-        ("localGravity_ft_s2", y[22] / FEET),
-        ("eulerAngle_deg_Yaw", deg(y[8])),
-        ("eulerAngle_deg_Pitch", deg(y[7])),
-        ("eulerAngle_deg_Roll", deg(y[6])),
-        ("bodyAngularRateWrtEi_deg_s_Roll", deg(x[10])),
-        ("bodyAngularRateWrtEi_deg_s_Pitch", deg(x[11])),
-        ("bodyAngularRateWrtEi_deg_s_Yaw", deg(x[12])),
-        ("altitudeRateWrtMsl_ft_min", -y[5] / FEET * 60.0),
-        ("speedOfSound_ft_s", y[19] / FEET),
-        ("airDensity_slug_ft3", y[18] / SLUG_FT3),
-        ("ambientPressure_lbf_ft2", y[17] / LBF_FT2),
-        ("ambientTemperature_dgR", y[16] / RANKINE),
-        ("mach", y[20]),
-        ("dynamicPressure_lbf_ft2", y[21] / LBF_FT2),
-        ("trueAirspeed_nmi_h", y[15] / KNOT),
-    ]
-}
-
-/// Margins by which the simulators' range is widened, per quantity, in the
-/// files' units: a fixed part, plus a part for what the simulators' air data
-/// differ in.
-///
-/// The fixed part covers what the simulators differ in below their spread
-/// (the rotation rate 7.292115e-5 against 7.2921130e-5 rad/s, GM and J2 to
-/// 1e-9 relative, foot conversions 3.28084 against 1/0.3048) and the files'
-/// own rounding; each is far below what a wrong term would move the quantity
-/// in 30 s (in case 1 the drop is 14,401 ft and 960 ft/s, the Coriolis drift
-/// 2.1 ft/s east, the Earth turns the local frame by 0.125°).
-///
-/// The air data depend on each simulator's own US 1976 implementation (its
-/// sea-level density 1.225 against p0/(R T0) = 1.2249991 kg/m³, its
-/// geopotential radius), which `AIR_DATA_RELATIVE` bounds. Through the drag
-/// and the damping that relative difference moves the motion by that fraction
-/// of what the air forces did to it, so the margin adds
-/// `AIR_DATA_RELATIVE` times the air-force effect accumulated along our own
-/// run (`AirEffect`): ∫|f| dt for velocities, ∫∫|f| dt² for positions, and
-/// the same of the aerodynamic angular acceleration for rates and angles.
-/// In the launched cases 9 and 10 drag takes ~1,000 ft/s off the speed, so
-/// this is ~0.01 ft/s, still far below the Coriolis effect there (4 ft/s).
-const MARGINS: &[(&str, Margin)] = &[
-    ("gePosition_ft_", Margin::Absolute(0.01, Effect::Distance)),
-    ("feVelocity_ft_s_", Margin::Absolute(1e-4, Effect::Speed)),
-    ("altitudeMsl_ft", Margin::Absolute(0.01, Effect::Distance)),
-    ("longitude_deg", Margin::Absolute(1e-9, Effect::Arc)),
-    ("latitude_deg", Margin::Absolute(1e-9, Effect::Arc)),
-    ("localGravity_ft_s2", Margin::Absolute(1e-7, Effect::None)),
-    ("eulerAngle_deg_", Margin::Absolute(1e-6, Effect::Angle)),
-    (
-        "bodyAngularRateWrtEi_deg_s_",
-        Margin::Absolute(1e-9, Effect::Rate),
-    ),
-    (
-        "altitudeRateWrtMsl_ft_min",
-        Margin::Absolute(0.01, Effect::SpeedPerMinute),
-    ),
-    ("speedOfSound_ft_s", Margin::Relative(AIR_DATA_RELATIVE)),
-    ("airDensity_slug_ft3", Margin::Relative(AIR_DATA_RELATIVE)),
-    (
-        "ambientPressure_lbf_ft2",
-        Margin::Relative(AIR_DATA_RELATIVE),
-    ),
-    (
-        "ambientTemperature_dgR",
-        Margin::Relative(AIR_DATA_RELATIVE),
-    ),
-    ("mach", Margin::Relative(AIR_DATA_RELATIVE)),
-    (
-        "dynamicPressure_lbf_ft2",
-        Margin::Relative(AIR_DATA_RELATIVE),
-    ),
-    ("trueAirspeed_nmi_h", Margin::Relative(AIR_DATA_RELATIVE)),
-];
-
-/// Relative difference allowed between US 1976 implementations.
-const AIR_DATA_RELATIVE: f64 = 1e-5;
-
-#[derive(Clone, Copy)]
-enum Margin {
-    /// A fixed margin plus `AIR_DATA_RELATIVE` times an accumulated air effect.
-    Absolute(f64, Effect),
-    /// Of the largest magnitude published at that second.
-    Relative(f64),
-}
-
-/// Which accumulated air-force effect a quantity is subject to.
-#[derive(Clone, Copy)]
-enum Effect {
-    None,
-    Speed,
-    SpeedPerMinute,
-    Distance,
-    Arc,
-    Rate,
-    Angle,
-}
-
-/// The air forces' accumulated effect along a run, SI.
-#[derive(Clone, Copy, Default)]
-struct AirEffect {
-    /// ∫|f_aero| dt, m/s.
-    speed: f64,
-    /// ∫∫|f_aero| dt², m.
-    distance: f64,
-    /// ∫|ω̇_aero| dt, rad/s.
-    rate: f64,
-    /// ∫∫|ω̇_aero| dt², rad.
-    angle: f64,
-}
-
-fn margin(name: &str, published: &[f64], air: &AirEffect) -> f64 {
-    let largest = published.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    let earth_radius_ft = reference::WGS84.equatorial_radius_m / FEET;
-    match MARGINS
+    let sample = EarthSample {
+        t: 0.0,
+        state: *x,
+        outputs: *y,
+    };
+    nesc::COLUMNS[1..]
         .iter()
-        .find(|(prefix, _)| name.starts_with(prefix))
-        .map(|(_, m)| *m)
-        .unwrap_or_else(|| panic!("no margin stated for {name}"))
-    {
-        Margin::Absolute(fixed, effect) => {
-            let accumulated = match effect {
-                Effect::None => 0.0,
-                Effect::Speed => air.speed / FEET,
-                Effect::SpeedPerMinute => air.speed / FEET * 60.0,
-                Effect::Distance => air.distance / FEET,
-                Effect::Arc => (air.distance / FEET / earth_radius_ft).to_degrees(),
-                Effect::Rate => air.rate.to_degrees(),
-                Effect::Angle => air.angle.to_degrees(),
-            };
-            fixed + AIR_DATA_RELATIVE * accumulated
-        }
-        Margin::Relative(m) => m * largest,
-    }
+        .copied()
+        .zip(nesc::row(&sample)[1..].iter().copied())
+        .collect()
 }
 
 /// The spacing of doubles at `value` (> 0).
@@ -722,12 +577,13 @@ fn run_case(case: &Case) -> (Vec<String>, usize) {
             if published.is_empty() {
                 continue;
             }
-            if ANGLES.contains(&name) {
+            if nesc::ANGLE_COLUMNS.contains(&name) {
                 for angle in &mut published {
                     *angle = value + (*angle - value + 180.0).rem_euclid(360.0) - 180.0;
                 }
             }
-            let widen = margin(name, &published, &air);
+            let widen = nesc::margin(name, &published, &air)
+                .unwrap_or_else(|| panic!("no margin stated for {name}"));
             let low = published.iter().cloned().fold(f64::INFINITY, f64::min) - widen;
             let high = published.iter().cloned().fold(f64::NEG_INFINITY, f64::max) + widen;
             if !(low..=high).contains(&value) {

@@ -33,6 +33,7 @@ fn run(scenario: &Scenario, method: Method, linear: bool) -> Simulation {
         &Options {
             method: Some(method),
             linear,
+            earth: None,
         },
     )
     .unwrap()

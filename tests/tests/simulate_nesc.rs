@@ -36,6 +36,7 @@ fn run(method: Method) -> flightgen::simulate::Simulation {
         &Options {
             method: Some(method),
             linear: false,
+            earth: None,
         },
     )
     .expect("the brick tumbles for 30 s")

@@ -42,7 +42,7 @@ pub struct ColumnCheck {
 impl ColumnCheck {
     /// Inside the widened range at every checked time.
     pub fn passes(&self) -> bool {
-        self.worst.as_ref().is_none_or(Worst::passes)
+        self.worst.as_ref().map_or(true, Worst::passes)
     }
 }
 
@@ -121,7 +121,7 @@ pub fn check(
             if result
                 .worst
                 .as_ref()
-                .is_none_or(|w| ratio(&here) > ratio(w))
+                .map_or(true, |w| ratio(&here) > ratio(w))
             {
                 result.worst = Some(here);
             }

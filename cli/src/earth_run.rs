@@ -1,0 +1,143 @@
+//! `flightgen simulate` over a round Earth: the state and output kernels'
+//! columns in SI (`--format si`) or the NESC check cases' columns and units
+//! (`--format nesc`), and a summary.
+
+use std::fmt::Write;
+use std::path::Path;
+
+use flightgen::generated::earth_wgs84_outputs::{Y_ROW_LABELS, Y_ROW_UNITS};
+use flightgen::generated::earth_wgs84_xdot::X_ROW_LABELS;
+use flightgen::simulate::{simulate_earth, EarthSimulation, Options, Scenario, SimulationError};
+use serde_json::{json, Map, Value};
+
+use crate::numbers::{count, significant};
+use crate::output::write_atomically;
+use crate::simulate::{integrator_json, integrator_text, number};
+use crate::{Failure, FormatArg, SimulateArgs};
+
+/// Runs a scenario over its round Earth, mapping its errors to exit codes.
+pub fn simulation(scenario: &Scenario, options: &Options) -> Result<EarthSimulation, Failure> {
+    simulate_earth(scenario, options).map_err(|error| match error {
+        SimulationError::Scenario(e) => Failure::Input(e.to_string()),
+        other => Failure::Analysis(other.to_string()),
+    })
+}
+
+/// The SI CSV of a round-Earth run: t, the 13 states, the 24 outputs,
+/// named by the generated kernels' labels.
+fn si_csv(run: &EarthSimulation) -> String {
+    let header: Vec<&str> = std::iter::once("t")
+        .chain(X_ROW_LABELS)
+        .chain(Y_ROW_LABELS)
+        .collect();
+    let mut text = header.join(",");
+    text.push('\n');
+    for sample in &run.samples {
+        let row: Vec<String> = std::iter::once(sample.t)
+            .chain(sample.state)
+            .chain(sample.outputs)
+            .map(number)
+            .collect();
+        text.push_str(&row.join(","));
+        text.push('\n');
+    }
+    text
+}
+
+fn csv(run: &EarthSimulation, format: FormatArg) -> String {
+    match format {
+        FormatArg::Si => si_csv(run),
+        FormatArg::Nesc => flightgen::nesc::csv(run),
+    }
+}
+
+/// `flightgen simulate` for a round-Earth scenario.
+pub fn run(args: &SimulateArgs, scenario: &Scenario, options: &Options) -> Result<String, Failure> {
+    if args.plot.is_some() {
+        return Err(Failure::Input(
+            "--plot draws flat-Earth runs only. Fix: drop --plot and plot the --csv columns"
+                .to_owned(),
+        ));
+    }
+    let run = simulation(scenario, options)?;
+    let csv_to_stdout = args.csv.as_deref() == Some(Path::new("-"));
+    if let Some(path) = args.csv.as_deref().filter(|_| !csv_to_stdout) {
+        write_atomically(path, csv(&run, args.format).as_bytes())?;
+    }
+    if csv_to_stdout {
+        return Ok(csv(&run, args.format));
+    }
+    let last = run.samples.last().expect("at least two samples");
+    let named = |labels: &[&str], values: &[f64]| -> Value {
+        let map: Map<String, Value> = labels
+            .iter()
+            .zip(values)
+            .map(|(n, v)| (n.to_string(), json!(v)))
+            .collect();
+        Value::Object(map)
+    };
+    if args.json {
+        let summary = json!({
+            "scenario": scenario.name,
+            "file": scenario.file,
+            "source": scenario.source,
+            "earth": run.earth.name(),
+            "integrator": integrator_json(&run.integrator),
+            "steps": run.stats.steps,
+            "rejected_steps": run.stats.rejected,
+            "evaluations": run.stats.evaluations,
+            "samples": run.samples.len(),
+            "duration_s": scenario.duration,
+            "final": {
+                "t": last.t,
+                "state": named(&X_ROW_LABELS, &last.state),
+                "outputs": named(&Y_ROW_LABELS, &last.outputs),
+            },
+            "csv": args.csv.as_ref().map(|p| p.display().to_string()),
+        });
+        return Ok(format!("{summary:#}\n"));
+    }
+    let mut text = format!("Simulated {} ({})\n", scenario.name, scenario.file);
+    let _ = writeln!(text, "  earth                {}", run.earth.name());
+    let _ = writeln!(
+        text,
+        "  integrator           {}",
+        integrator_text(&run.integrator)
+    );
+    let _ = writeln!(
+        text,
+        "  steps                {} accepted, {} rejected, {}",
+        run.stats.steps,
+        run.stats.rejected,
+        count(run.stats.evaluations, "kernel call", "kernel calls")
+    );
+    let _ = writeln!(
+        text,
+        "  samples              {} (every {} s from 0 to {} s)",
+        run.samples.len(),
+        significant(scenario.output_interval),
+        significant(scenario.duration)
+    );
+    let _ = writeln!(text, "  final outputs at t = {} s:", significant(last.t));
+    for ((name, value), unit) in Y_ROW_LABELS.iter().zip(last.outputs).zip(Y_ROW_UNITS) {
+        let degrees = match unit {
+            "rad" => format!("({}°)", significant(value.to_degrees())),
+            "rad/s" => format!("({}°/s)", significant(value.to_degrees())),
+            _ => String::new(),
+        };
+        let line = format!(
+            "    {name:<16} {:>14} {unit:<6} {degrees}",
+            significant(value)
+        );
+        let _ = writeln!(text, "{}", line.trim_end());
+    }
+    if let Some(path) = &args.csv {
+        let _ = writeln!(
+            text,
+            "  CSV ({})            {}",
+            args.format.name(),
+            path.display()
+        );
+    }
+    Ok(text)
+}

@@ -1,0 +1,164 @@
+//! The real `flightgen` binary on the NESC check cases: `simulate --format
+//! nesc` writes the cases' columns, which `check-case` passes against the
+//! simulators' files; a doctored file fails; bad input exits 2.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn repo_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .unwrap()
+        .to_path_buf()
+}
+
+fn flightgen(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_flightgen"))
+        .args(args)
+        .current_dir(repo_root())
+        .output()
+        .expect("flightgen runs")
+}
+
+fn text(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes).into_owned()
+}
+
+fn scratch(test: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("flightgen-nesc-{test}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+const CASE_6: &str = "core/scenarios/nesc/atmos-06.toml";
+const CASE_6_DATA: &str = "tests/data/nesc/Atmos_06_DroppedSphereEllipsoidalNoWind";
+
+/// simulate --format nesc, then check-case on the file it wrote.
+fn simulate_and_check(
+    test: &str,
+    simulate: &[&str],
+    scenario: &str,
+    data: &str,
+) -> (String, Output) {
+    let out = scratch(test).join("out.csv");
+    let out_text = out.to_str().unwrap();
+    let mut args = vec!["simulate"];
+    args.extend(simulate);
+    args.extend(["--format", "nesc", "--csv", out_text]);
+    let run = flightgen(&args);
+    assert!(run.status.success(), "simulate: {}", text(&run.stderr));
+    let written = std::fs::read_to_string(&out).unwrap();
+    let check = flightgen(&["check-case", scenario, data, "--candidate", out_text]);
+    (written, check)
+}
+
+#[test]
+fn case_6_written_in_nesc_format_passes_check_case() {
+    let (written, check) = simulate_and_check("case6", &[CASE_6], CASE_6, CASE_6_DATA);
+    let header: Vec<&str> = written.lines().next().unwrap().split(',').collect();
+    assert_eq!(header, flightgen::nesc::COLUMNS);
+    assert_eq!(
+        written.lines().count(),
+        302,
+        "a header and a row every 0.1 s for 30 s"
+    );
+    assert!(
+        check.status.success(),
+        "{}{}",
+        text(&check.stdout),
+        text(&check.stderr)
+    );
+    let report = text(&check.stdout);
+    assert_eq!(
+        report.lines().filter(|l| l.ends_with(" pass")).count(),
+        24,
+        "{report}"
+    );
+    assert!(!report.contains("FAIL"));
+}
+
+#[test]
+fn the_flat_case_2_scenario_over_wgs84_passes_case_2() {
+    let scenario = "core/scenarios/nesc-case2-tumbling-brick.toml";
+    let data = "tests/data/nesc/Atmos_02_TumblingBrickNoDamping";
+    let (_, check) = simulate_and_check(
+        "case2",
+        &[scenario, "--earth", "wgs84"],
+        "core/scenarios/nesc/atmos-02.toml",
+        data,
+    );
+    assert!(
+        check.status.success(),
+        "{}{}",
+        text(&check.stdout),
+        text(&check.stderr)
+    );
+}
+
+#[test]
+fn a_doctored_candidate_fails_with_exit_1_naming_the_column() {
+    let dir = scratch("doctored");
+    let (written, _) = simulate_and_check("doctored-run", &[CASE_6], CASE_6, CASE_6_DATA);
+    let column = written
+        .lines()
+        .next()
+        .unwrap()
+        .split(',')
+        .position(|c| c == "altitudeMsl_ft")
+        .unwrap();
+    let doctored: String = written
+        .lines()
+        .enumerate()
+        .map(|(i, line)| {
+            let mut fields: Vec<String> = line.split(',').map(str::to_owned).collect();
+            if i > 0 {
+                // One foot high: 100 times the altitude margin.
+                fields[column] = (fields[column].parse::<f64>().unwrap() + 1.0).to_string();
+            }
+            fields.join(",") + "\n"
+        })
+        .collect();
+    let path = dir.join("doctored.csv");
+    std::fs::write(&path, doctored).unwrap();
+    let check = flightgen(&[
+        "check-case",
+        CASE_6,
+        CASE_6_DATA,
+        "--candidate",
+        path.to_str().unwrap(),
+    ]);
+    assert_eq!(check.status.code(), Some(1), "{}", text(&check.stderr));
+    let report = text(&check.stdout);
+    let line = report
+        .lines()
+        .find(|l| l.trim_start().starts_with("altitudeMsl_ft"))
+        .unwrap();
+    assert!(line.ends_with("FAIL"), "{line}");
+    assert_eq!(report.matches("FAIL").count(), 1, "{report}");
+}
+
+#[test]
+fn bad_input_exits_2() {
+    let missing = flightgen(&["check-case", CASE_6, "tests/data/nesc/no-such-case"]);
+    assert_eq!(missing.status.code(), Some(2));
+    assert!(
+        text(&missing.stderr).contains("no-such-case"),
+        "{}",
+        text(&missing.stderr)
+    );
+    let flat = flightgen(&[
+        "simulate",
+        "core/scenarios/b747-elevator-doublet.toml",
+        "--format",
+        "nesc",
+        "--csv",
+        "-",
+    ]);
+    assert_eq!(flat.status.code(), Some(2));
+    assert!(
+        text(&flat.stderr).contains("--format nesc"),
+        "{}",
+        text(&flat.stderr)
+    );
+}
