@@ -34,6 +34,7 @@ from flightgen_derive.kernels import KERNELS_BY_NAME  # noqa: E402
 BENCHMARKED = (
     "rigid_body_xdot", "rigid_body_dxdot_dx", "rigid_body_dxdot_du", "rigid_body_fused",
     "aircraft_xdot", "aircraft_dxdot_dx", "aircraft_dxdot_du", "aircraft_fused",
+    "earth_wgs84_xdot",
 )
 
 

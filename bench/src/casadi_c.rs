@@ -109,4 +109,5 @@ c_functions! {
     aircraft_dxdot_dx / aircraft_dxdot_dx_work,
     aircraft_dxdot_du / aircraft_dxdot_du_work,
     aircraft_fused / aircraft_fused_work,
+    earth_wgs84_xdot / earth_wgs84_xdot_work,
 }

@@ -7,7 +7,9 @@
 //! subprocess on the same samples), and the floor (the kernel's
 //! transcendental calls alone). Every implementation must agree with the
 //! generated kernel to [`kernel_timing::TOL`] before anything is timed. Then
-//! one trim + linearization + modes, a sweep of 10,000 conditions, and
+//! one trim + linearization + modes, a sweep of 10,000 conditions, the
+//! WGS-84 ẋ kernel beside CasADi's C and the NESC check cases 1–10
+//! simulated end to end, and
 //! codegen times (the repository's IR; synthetic IR up to 100,000
 //! instructions, and the release compile of the largest).
 
@@ -16,6 +18,7 @@ mod analysis;
 mod casadi_c;
 mod cases;
 mod codegen_timing;
+mod earth_timing;
 mod harness;
 mod kernel_timing;
 mod python;
@@ -109,10 +112,14 @@ fn main() {
     });
     let codegen = codegen_timing::time_codegen(&root, !args.no_compile);
 
-    let report = report::to_json(&rows, one_ns, &sweep, python.as_ref(), &codegen);
+    let round_earth = earth_timing::time_all(plan, &root, args.quick, &mut rng);
+
+    let mut report = report::to_json(&rows, one_ns, &sweep, python.as_ref(), &codegen);
+    report["round_earth"] = round_earth;
     if args.json {
         println!("{}", serde_json::to_string_pretty(&report).unwrap());
     } else {
         report::print_table(&report);
+        earth_timing::print(&report["round_earth"]);
     }
 }
