@@ -6,6 +6,7 @@ use std::fmt::Write;
 
 use flightgen::aircraft::Aircraft;
 use flightgen::derivatives::StateSpace;
+use flightgen::layout::{CONTROL_NAMES, STATE_NAMES};
 use flightgen::linearize::Axes;
 use flightgen::modes::{
     lateral_modes, longitudinal_modes, AmplitudeTime, Mode, ModeKind, LATERAL_STATE_NAMES,
@@ -17,11 +18,6 @@ use serde_json::{json, Value};
 use crate::analysis::{coefficient_aircraft, linearized, mach, subsystems, trimmed, Origin};
 use crate::numbers::{fixed, matrix_entry, significant};
 use crate::{AxesArg, ConditionArgs, Failure};
-
-const STATE_NAMES: [&str; 12] = [
-    "u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "x_n", "y_e", "z_d",
-];
-const CONTROL_NAMES: [&str; 4] = ["de", "da", "dr", "dt"];
 
 fn json_text(value: &Value) -> String {
     format!("{value:#}\n")

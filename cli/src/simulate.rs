@@ -4,9 +4,10 @@
 use std::fmt::Write;
 use std::path::Path;
 
+use flightgen::layout::{STATE_NAMES, STATE_UNITS};
 use flightgen::simulate::{
     simulate, Earth, Integrator, Method, Options, Sample, Scenario, Simulation, SimulationError,
-    Vehicle, STATE_NAMES,
+    Vehicle, SAMPLE_AIR_DATA_NAMES, SAMPLE_AIR_DATA_UNITS,
 };
 use serde_json::{json, Map, Value};
 
@@ -14,24 +15,6 @@ use crate::numbers::{count, fixed, significant, significant_among};
 use crate::output::{write_atomically, write_png_atomically};
 use crate::plot::{draw_grid, Line, Panel, Stroke, PALETTE};
 use crate::{EarthArg, Failure, FormatArg, IntegratorArg, SimulateArgs};
-
-/// Derived columns of an aircraft run, after the states.
-pub const AIR_DATA_NAMES: [&str; 4] = ["V", "alpha", "beta", "h"];
-
-/// Units of the states, from the generated kernel's labels (the same for
-/// the aircraft and the rigid body).
-const STATE_UNITS: [&str; 12] = flightgen::generated::rigid_body_xdot::X_ROW_UNITS;
-
-/// Units of [`AIR_DATA_NAMES`], looked up in the air-data kernel's labels.
-fn air_data_units() -> [&'static str; 4] {
-    use flightgen::generated::aircraft_air_data::{Y_ROW_LABELS, Y_ROW_UNITS};
-    AIR_DATA_NAMES.map(|name| {
-        Y_ROW_LABELS
-            .iter()
-            .position(|label| *label == name)
-            .map_or("?", |i| Y_ROW_UNITS[i])
-    })
-}
 
 /// A number for the CSV: shortest round-trip text, in exponent form only
 /// when plain digits would be long.
@@ -51,7 +34,7 @@ pub fn csv(simulation: &Simulation) -> String {
         .chain(STATE_NAMES.iter().map(|s| s.to_string()))
         .collect();
     if first.air_data.is_some() {
-        header.extend(AIR_DATA_NAMES.iter().map(|s| s.to_string()));
+        header.extend(SAMPLE_AIR_DATA_NAMES.iter().map(|s| s.to_string()));
     }
     if first.linear.is_some() {
         header.extend(STATE_NAMES.iter().map(|s| format!("lin_{s}")));
@@ -241,11 +224,11 @@ pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
         .collect();
     if let Some(air) = last.air_data {
         rows.extend(
-            AIR_DATA_NAMES
+            SAMPLE_AIR_DATA_NAMES
                 .iter()
                 .copied()
                 .zip(air)
-                .zip(air_data_units())
+                .zip(SAMPLE_AIR_DATA_UNITS)
                 .map(|((name, value), unit)| (name, value, unit)),
         );
     }

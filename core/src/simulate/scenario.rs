@@ -15,18 +15,11 @@ use super::integrate::Integrator;
 use crate::aircraft::toml_file::TomlFile;
 use crate::aircraft::validate::{self, finite, positive, radians, Broken};
 use crate::aircraft::{Aircraft, AircraftFileError, ModelFile, Reason};
+// The state names are also the field names of `initial.state` and
+// `initial.perturbation`; the input channels are the kernels' input names.
+use crate::layout::{CONTROL_NAMES, FORCE_MOMENT_NAMES, STATE_NAMES};
 use crate::rigid_body::RigidBodyParams;
 use crate::trim::TrimRequest;
-
-/// Names of the 12 states, in the kernels' order; also the scenario file's
-/// field names in `initial.state` and `initial.perturbation`.
-pub const STATE_NAMES: [&str; 12] = [
-    "u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "x_n", "y_e", "z_d",
-];
-/// Input channels of an aircraft: elevator, aileron, rudder (rad), throttle (–).
-pub const AIRCRAFT_CHANNELS: [&str; 4] = ["de", "da", "dr", "dt"];
-/// Input channels of a rigid body: body-axis force (N) and moment (N·m).
-pub const RIGID_BODY_CHANNELS: [&str; 6] = ["X", "Y", "Z", "L", "M", "N"];
 
 /// Largest |θ| (rad) the simulation accepts: 89.9°. The Euler kinematics
 /// divide by cos θ, so nearer ±90° the attitude is meaningless.
@@ -354,8 +347,8 @@ fn build(
     let vehicle = vehicle(&raw.vehicle, file, directory)?;
     let initial = initial_state(&raw.initial, &vehicle, file)?;
     let channels: &[&str] = match vehicle {
-        Vehicle::Aircraft { .. } => &AIRCRAFT_CHANNELS,
-        Vehicle::RigidBody(_) | Vehicle::Body(_) => &RIGID_BODY_CHANNELS,
+        Vehicle::Aircraft { .. } => &CONTROL_NAMES,
+        Vehicle::RigidBody(_) | Vehicle::Body(_) => &FORCE_MOMENT_NAMES,
     };
     let inputs = raw
         .input
@@ -730,7 +723,7 @@ fn input_channel(
     channels: &[&str],
 ) -> Result<usize, AircraftFileError> {
     channels.iter().position(|c| *c == name).ok_or_else(|| {
-        let vehicle = if channels.len() == AIRCRAFT_CHANNELS.len() {
+        let vehicle = if channels.len() == CONTROL_NAMES.len() {
             "an aircraft"
         } else {
             "a rigid body"
