@@ -81,33 +81,9 @@ impl Earth {
 }
 
 /// Index of `label` among the output kernels' row labels (the same for
-/// every round Earth), evaluated at compile time so a renamed output is a
-/// build error rather than a wrong column.
-pub(crate) const fn output_index(label: &str) -> usize {
-    let labels = &earth_wgs84_outputs::Y_ROW_LABELS;
-    let mut i = 0;
-    while i < labels.len() {
-        if str_eq(labels[i], label) {
-            return i;
-        }
-        i += 1;
-    }
-    panic!("no such round-Earth output")
-}
-
-const fn str_eq(a: &str, b: &str) -> bool {
-    let (a, b) = (a.as_bytes(), b.as_bytes());
-    if a.len() != b.len() {
-        return false;
-    }
-    let mut i = 0;
-    while i < a.len() {
-        if a[i] != b[i] {
-            return false;
-        }
-        i += 1;
-    }
-    true
+/// every round Earth), at compile time: a renamed output is a build error.
+const fn output_index(label: &str) -> usize {
+    crate::layout::index_of(&earth_wgs84_outputs::Y_ROW_LABELS, label)
 }
 
 /// Indices into [`EarthOutputs`], by the output kernels' labels.
