@@ -5,7 +5,7 @@
 //! nothing on stdout, no output file, and nothing panics.
 
 use flightgen::simulate::Scenario;
-use flightgen_tests::bad_scenario_files::{BODY, CASES};
+use flightgen_tests::bad_scenario_files::{BASES, CASES};
 use std::path::Path;
 use std::process::Command;
 
@@ -15,10 +15,13 @@ fn every_bad_scenario_exits_2_with_the_library_message_and_writes_nothing() {
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     let mut failures = Vec::new();
-    for (index, &(from, to, field, _, _)) in CASES.iter().enumerate() {
-        assert!(BODY.contains(from), "{from}");
+    let all = BASES
+        .iter()
+        .flat_map(|&(base, cases)| cases.iter().map(move |case| (base, case)));
+    for (index, (base, &(from, to, field, _, _))) in all.enumerate() {
+        assert!(base.contains(from), "{from}");
         let path = dir.join(format!("case-{index}.toml"));
-        std::fs::write(&path, BODY.replacen(from, to, 1)).unwrap();
+        std::fs::write(&path, base.replacen(from, to, 1)).unwrap();
         let expected = match Scenario::load(&path) {
             Err(error) => format!("error: {error}\n"),
             Ok(_) => panic!("{to}: the library accepts the file"),

@@ -171,3 +171,124 @@ pub const CASES: &[(&str, &str, &str, Reason, Option<u32>)] = &[
         Some(7),
     ),
 ];
+
+/// A valid round-Earth scenario: the cannonball dropped in a shear.
+pub const ROUND: &str = r#"kind = "scenario"
+name = "test cannonball"
+duration = 1.0
+output_interval = 0.1
+
+[environment]
+earth = "wgs84"
+wind = { kind = "linear-in-altitude", at = [{ altitude = 9144.0, ned = [0.0, 21.336, 0.0] }, { altitude = 0.0, ned = [0.0, -6.096, 0.0] }] }
+
+[vehicle.drag_body]
+source = "test"
+mass = 14.6
+inertia = { ix = 4.9, iy = 4.9, iz = 4.9, ixy = 0.0, iyz = 0.0, ixz = 0.0 }
+reference_area = 0.018
+cd = 0.1
+
+[initial.geodetic]
+lat = 0.0
+lon = 0.0
+h = 9144.0
+v_n = 0.0
+v_e = 0.0
+v_d = 0.0
+phi = 0.0
+theta = 0.0
+psi = 0.0
+p = 0.0
+q = 0.0
+r = 0.0
+
+[integrator]
+method = "rk4"
+step = 0.01
+"#;
+
+/// Edits of [`ROUND`], as [`CASES`] of [`BODY`].
+pub const ROUND_CASES: &[(&str, &str, &str, Reason, Option<u32>)] = &[
+    (
+        "earth = \"wgs84\"",
+        "earth = \"flat\"",
+        "vehicle.drag_body",
+        Reason::InvalidValue,
+        Some(10),
+    ),
+    (
+        "earth = \"wgs84\"",
+        "earth = \"ellipsoid\"",
+        "environment.earth",
+        Reason::InvalidValue,
+        Some(7),
+    ),
+    (
+        "at = [{ altitude = 9144.0, ned = [0.0, 21.336, 0.0] }, ",
+        "at = [",
+        "environment.wind.at",
+        Reason::InvalidValue,
+        Some(8),
+    ),
+    (
+        "altitude = 0.0,",
+        "altitude = 9144.0,",
+        "environment.wind.at[1].altitude",
+        Reason::InvalidValue,
+        Some(8),
+    ),
+    (
+        "kind = \"linear-in-altitude\"",
+        "kind = \"steady\"",
+        "environment.wind.at",
+        Reason::InvalidValue,
+        Some(8),
+    ),
+    (
+        "mass = 14.6",
+        "mass = -1.0",
+        "vehicle.drag_body.mass",
+        Reason::NotPositive,
+        Some(12),
+    ),
+    (
+        "ixy = 0.0",
+        "ixy = 5.0",
+        "vehicle.drag_body.inertia",
+        Reason::InvalidValue,
+        Some(13),
+    ),
+    (
+        "reference_area = 0.018",
+        "reference_area = 0.0",
+        "vehicle.drag_body.reference_area",
+        Reason::NotPositive,
+        Some(14),
+    ),
+    (
+        "lat = 0.0",
+        "lat = 45.0",
+        "initial.geodetic.lat",
+        Reason::AngleLooksLikeDegrees,
+        Some(18),
+    ),
+    (
+        "[initial.geodetic]\n",
+        "[initial]\ntrim = {}\n\n[initial.geodetic]\n",
+        "initial.geodetic",
+        Reason::ExactlyOneOf,
+        Some(20),
+    ),
+    (
+        "[integrator]\n",
+        "[[input]]\nchannel = \"X\"\nshape = \"constant\"\namplitude = 1.0\n\n[integrator]\n",
+        "input",
+        Reason::InvalidValue,
+        Some(31),
+    ),
+];
+
+/// Each base file with its edits.
+pub const BASES: &[(&str, &[(&str, &str, &str, Reason, Option<u32>)])] =
+    &[(BODY, CASES), (ROUND, ROUND_CASES)];

@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 use flightgen::aircraft::Reason;
 use flightgen::simulate::{simulate, Options, Scenario, SimulationError, StopReason};
-use flightgen_tests::bad_scenario_files::{BODY, CASES};
+use flightgen_tests::bad_scenario_files::{BASES, BODY};
 
 fn scenarios() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../core/scenarios")
@@ -36,14 +36,17 @@ fn the_base_scenario_is_valid_and_runs() {
 
 #[test]
 fn each_bad_scenario_names_its_field_line_and_reason() {
-    for &(from, to, field, reason, line) in CASES {
-        assert!(BODY.contains(from), "{from}");
-        let text = BODY.replacen(from, to, 1);
-        let error = load(&text).expect_err(to);
-        assert_eq!(error.field.as_deref(), Some(field), "{to}: {error}");
-        assert_eq!(error.reason, reason, "{to}: {error}");
-        assert_eq!(error.line, line, "{to}: {error}");
-        assert!(!error.fix.is_empty());
+    for &(base, cases) in BASES {
+        load(base).expect("the base file loads");
+        for &(from, to, field, reason, line) in cases {
+            assert!(base.contains(from), "{from}");
+            let text = base.replacen(from, to, 1);
+            let error = load(&text).expect_err(to);
+            assert_eq!(error.field.as_deref(), Some(field), "{to}: {error}");
+            assert_eq!(error.reason, reason, "{to}: {error}");
+            assert_eq!(error.line, line, "{to}: {error}");
+            assert!(!error.fix.is_empty());
+        }
     }
 }
 
