@@ -10,9 +10,9 @@ use flightgen::generated::earth_wgs84_xdot::X_ROW_LABELS;
 use flightgen::simulate::{simulate_earth, EarthSimulation, Options, Scenario, SimulationError};
 use serde_json::{json, Map, Value};
 
-use crate::numbers::{count, significant};
+use crate::numbers::significant;
 use crate::output::write_atomically;
-use crate::simulate::{integrator_json, integrator_text, number};
+use crate::simulate::{integrator_json, number, run_lines};
 use crate::{Failure, FormatArg, SimulateArgs};
 
 /// Runs a scenario over its round Earth, mapping its errors to exit codes.
@@ -99,24 +99,12 @@ pub fn run(args: &SimulateArgs, scenario: &Scenario, options: &Options) -> Resul
     }
     let mut text = format!("Simulated {} ({})\n", scenario.name, scenario.file);
     let _ = writeln!(text, "  earth                {}", run.earth.name());
-    let _ = writeln!(
-        text,
-        "  integrator           {}",
-        integrator_text(&run.integrator)
-    );
-    let _ = writeln!(
-        text,
-        "  steps                {} accepted, {} rejected, {}",
-        run.stats.steps,
-        run.stats.rejected,
-        count(run.stats.evaluations, "kernel call", "kernel calls")
-    );
-    let _ = writeln!(
-        text,
-        "  samples              {} (every {} s from 0 to {} s)",
+    run_lines(
+        &mut text,
+        &run.integrator,
+        &run.stats,
         run.samples.len(),
-        significant(scenario.output_interval),
-        significant(scenario.duration)
+        scenario,
     );
     let _ = writeln!(text, "  final outputs at t = {} s:", significant(last.t));
     for ((name, value), unit) in Y_ROW_LABELS.iter().zip(last.outputs).zip(Y_ROW_UNITS) {

@@ -6,8 +6,8 @@ use std::path::Path;
 
 use flightgen::layout::{STATE_NAMES, STATE_UNITS};
 use flightgen::simulate::{
-    simulate, Earth, Integrator, Method, Options, Sample, Scenario, Simulation, SimulationError,
-    Vehicle, SAMPLE_AIR_DATA_NAMES, SAMPLE_AIR_DATA_UNITS,
+    simulate, Earth, Integrator, IntegratorStats, Method, Options, Sample, Scenario, Simulation,
+    SimulationError, Vehicle, SAMPLE_AIR_DATA_NAMES, SAMPLE_AIR_DATA_UNITS,
 };
 use serde_json::{json, Map, Value};
 
@@ -92,6 +92,35 @@ pub fn integrator_text(integrator: &Integrator) -> String {
             significant(atol)
         ),
     }
+}
+
+/// The summary's integrator, steps and samples lines, flat or round Earth.
+pub fn run_lines(
+    text: &mut String,
+    integrator: &Integrator,
+    stats: &IntegratorStats,
+    samples: usize,
+    scenario: &Scenario,
+) {
+    let _ = writeln!(
+        text,
+        "  integrator           {}",
+        integrator_text(integrator)
+    );
+    let _ = writeln!(
+        text,
+        "  steps                {} accepted, {} rejected, {}",
+        stats.steps,
+        stats.rejected,
+        count(stats.evaluations, "kernel call", "kernel calls")
+    );
+    let _ = writeln!(
+        text,
+        "  samples              {} (every {} s from 0 to {} s)",
+        samples,
+        significant(scenario.output_interval),
+        significant(scenario.duration)
+    );
 }
 
 /// Runs `flightgen simulate`.
@@ -184,7 +213,6 @@ pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
         return Ok(format!("{summary:#}\n"));
     }
     let mut text = format!("Simulated {} ({})\n", scenario.name, scenario.file);
-    let integrator = integrator_text(&simulation.integrator);
     if let Some(trim) = &simulation.trim {
         let request = trim.request;
         let _ = writeln!(
@@ -198,20 +226,12 @@ pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
             fixed(trim.throttle, 4)
         );
     }
-    let _ = writeln!(text, "  integrator           {integrator}");
-    let _ = writeln!(
-        text,
-        "  steps                {} accepted, {} rejected, {}",
-        simulation.stats.steps,
-        simulation.stats.rejected,
-        count(simulation.stats.evaluations, "kernel call", "kernel calls")
-    );
-    let _ = writeln!(
-        text,
-        "  samples              {} (every {} s from 0 to {} s)",
+    run_lines(
+        &mut text,
+        &simulation.integrator,
+        &simulation.stats,
         simulation.samples.len(),
-        significant(scenario.output_interval),
-        significant(scenario.duration)
+        &scenario,
     );
     let _ = writeln!(text, "  final state at t = {} s:", significant(last.t));
     let units = STATE_UNITS.iter().copied();

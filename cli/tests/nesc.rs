@@ -2,15 +2,10 @@
 //! nesc` writes the cases' columns, which `check-case` passes against the
 //! simulators' files; a doctored file fails; bad input exits 2.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::{Command, Output};
 
-fn repo_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .unwrap()
-        .to_path_buf()
-}
+use flightgen_tests::repo_root;
 
 fn flightgen(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_flightgen"))

@@ -28,8 +28,17 @@ method = "rk4"
 step = 0.01
 "#;
 
-/// (what to replace, with what, expected field, reason, expected line).
-pub const CASES: &[(&str, &str, &str, Reason, Option<u32>)] = &[
+/// One edit: what to replace, with what, the expected field, reason and line.
+pub type Edit = (
+    &'static str,
+    &'static str,
+    &'static str,
+    Reason,
+    Option<u32>,
+);
+
+/// Edits of [`BODY`].
+pub const CASES: &[Edit] = &[
     (
         "duration = 1.0",
         "duration = -1.0",
@@ -209,7 +218,7 @@ step = 0.01
 "#;
 
 /// Edits of [`ROUND`], as [`CASES`] of [`BODY`].
-pub const ROUND_CASES: &[(&str, &str, &str, Reason, Option<u32>)] = &[
+pub const ROUND_CASES: &[Edit] = &[
     (
         "earth = \"wgs84\"",
         "earth = \"flat\"",
@@ -290,5 +299,4 @@ pub const ROUND_CASES: &[(&str, &str, &str, Reason, Option<u32>)] = &[
 ];
 
 /// Each base file with its edits.
-pub const BASES: &[(&str, &[(&str, &str, &str, Reason, Option<u32>)])] =
-    &[(BODY, CASES), (ROUND, ROUND_CASES)];
+pub const BASES: &[(&str, &[Edit])] = &[(BODY, CASES), (ROUND, ROUND_CASES)];

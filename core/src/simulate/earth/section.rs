@@ -60,6 +60,22 @@ struct InertiaSection {
     ixz: f64,
 }
 
+/// What every body kind gives: its source, mass and inertia.
+trait MassSection {
+    fn mass_properties(&self) -> (&str, f64, &InertiaSection);
+}
+
+macro_rules! mass_section {
+    ($($section:ty),*) => {$(
+        impl MassSection for $section {
+            fn mass_properties(&self) -> (&str, f64, &InertiaSection) {
+                (&self.source, self.mass, &self.inertia)
+            }
+        }
+    )*};
+}
+mass_section!(InertBodySection, DampedBodySection, DragBodySection);
+
 /// `vehicle.inert_body`: mass properties and nothing else.
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -237,15 +253,7 @@ pub(crate) fn body_vehicle(
         ));
     }
     let body = if let Some(s) = inert {
-        body(
-            "inert_body",
-            &s.source,
-            s.mass,
-            &s.inertia,
-            Aerodynamics::None,
-            &[],
-            file,
-        )?
+        body("inert_body", s, Aerodynamics::None, &[], file)?
     } else if let Some(s) = damped {
         let aerodynamics = Aerodynamics::Damping {
             area: s.reference_area,
@@ -255,37 +263,22 @@ pub(crate) fn body_vehicle(
             cmq: s.cmq,
             cnr: s.cnr,
         };
-        let lengths = [
+        let fields = [
             ("reference_area", s.reference_area),
             ("span", s.span),
             ("chord", s.chord),
+            ("clp", s.clp),
+            ("cmq", s.cmq),
+            ("cnr", s.cnr),
         ];
-        let values = [("clp", s.clp), ("cmq", s.cmq), ("cnr", s.cnr)];
-        let fields: Vec<_> = lengths.iter().chain(&values).copied().collect();
-        body(
-            "damped_body",
-            &s.source,
-            s.mass,
-            &s.inertia,
-            aerodynamics,
-            &fields,
-            file,
-        )?
+        body("damped_body", s, aerodynamics, &fields, file)?
     } else if let Some(s) = drag {
         let aerodynamics = Aerodynamics::ConstantDrag {
             area: s.reference_area,
             cd: s.cd,
         };
         let fields = [("reference_area", s.reference_area), ("cd", s.cd)];
-        body(
-            "drag_body",
-            &s.source,
-            s.mass,
-            &s.inertia,
-            aerodynamics,
-            &fields,
-            file,
-        )?
+        body("drag_body", s, aerodynamics, &fields, file)?
     } else {
         unreachable!("one kind is given")
     };
@@ -296,15 +289,13 @@ pub(crate) fn body_vehicle(
 /// finite, mass, areas and lengths positive, a physical inertia tensor.
 fn body(
     kind: &str,
-    source: &str,
-    mass: f64,
-    inertia: &InertiaSection,
+    section: &dyn MassSection,
     aerodynamics: Aerodynamics,
     aero_fields: &[(&str, f64)],
     file: &TomlFile<'_>,
 ) -> Result<Body, AircraftFileError> {
     let path = |field: &str| format!("vehicle.{kind}.{field}");
-    let i = inertia;
+    let (source, mass, i) = section.mass_properties();
     let tensor = [
         ("ix", i.ix),
         ("iy", i.iy),
