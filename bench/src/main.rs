@@ -24,6 +24,7 @@ mod kernel_timing;
 mod python;
 mod report;
 mod synthetic;
+mod table_lookup;
 
 use cases::Family;
 use clap::Parser;
@@ -113,13 +114,17 @@ fn main() {
     let codegen = codegen_timing::time_codegen(&root, !args.no_compile);
 
     let round_earth = earth_timing::time_all(plan, &root, args.quick, &mut rng);
+    let table = table_lookup::time(plan);
+    eprintln!("  timed the table lookup");
 
     let mut report = report::to_json(&rows, one_ns, &sweep, python.as_ref(), &codegen);
     report["round_earth"] = round_earth;
+    report["table_lookup"] = table;
     if args.json {
         println!("{}", serde_json::to_string_pretty(&report).unwrap());
     } else {
         report::print_table(&report);
         earth_timing::print(&report["round_earth"]);
+        table_lookup::print(&report["table_lookup"]);
     }
 }

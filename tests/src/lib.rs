@@ -22,6 +22,7 @@ pub fn repo_root() -> PathBuf {
 
 pub mod earth_reference;
 pub mod nesc_scenarios;
+pub mod table_samples;
 
 /// Random vehicles, states and inputs for the rigid-body tests.
 pub mod sample {
