@@ -173,7 +173,7 @@ pub fn print(entry: &Value) {
         let ms = case["ms"].as_f64().unwrap();
         let line = format!(
             "  case {:>2} {:<16} {} {:>5} steps: {:>7.2} ms {}",
-            case["case"],
+            case["case"].as_u64().unwrap(),
             case["earth"].as_str().unwrap(),
             case["integrator"].as_str().unwrap(),
             case["steps"],

@@ -2,6 +2,8 @@
 //! (`aircraft_xdot`) or a plain rigid body (`rigid_body_xdot`), from an
 //! explicit state or a perturbed trim, under constant, step and doublet
 //! inputs, integrated by fixed-step RK4 or adaptive Dormand–Prince 5(4).
+//! Over a round Earth (`[environment] earth`), [`simulate_earth`] flies the
+//! NESC check cases' vehicles on the `earth_*` kernels (module `earth`).
 //!
 //! ```no_run
 //! use flightgen::simulate::{simulate, Options, Scenario};
