@@ -16,8 +16,11 @@
 //!    tests/data/nesc/: check cases 1–10 (dropped and launched spheres,
 //!    tumbling bricks, over the non-rotating and rotating sphere and the
 //!    WGS-84 ellipsoid, in still air, a steady wind and a shear), each
-//!    integrated here by classical RK4 at 0.01 s on the generated ẋ, with the
-//!    vehicle's drag or damping computed from the generated output kernel,
+//!    integrated here by classical RK4 at 0.01 s on the generated ẋ, from the
+//!    start, vehicle and wind of the case's scenario file (written from
+//!    tests/data/nesc/cases.toml), the vehicle's drag or damping
+//!    (`flightgen::simulate::Aerodynamics`) computed from the generated
+//!    output kernel,
 //!    must lie at every whole second inside the range the published
 //!    simulators span, widened by the margins of `flightgen::nesc::MARGINS`, for every
 //!    published quantity: ECEF position, NED velocity, geodetic altitude,
@@ -32,16 +35,18 @@ use flightgen::generated::{
     earth_wgs84_fused, earth_wgs84_outputs, earth_wgs84_state_from_geodetic, earth_wgs84_xdot,
 };
 use flightgen::nesc::{self, AirEffect};
-use flightgen::simulate::EarthSample;
+use flightgen::simulate::{
+    Aerodynamics, Earth, EarthSample, InitialState, Scenario, Vehicle, Wind,
+};
 use flightgen_tests::compare::{assert_close, scale_columns};
 use flightgen_tests::earth_reference::{self as reference, Planet};
 use flightgen_tests::finite_difference;
+use flightgen_tests::nesc_scenarios::{reference_directory, scenario_path};
 use flightgen_tests::sample::Sampler;
 
 const CASES: usize = 1000;
 const TOLERANCE: f64 = 1e-12;
 const DIFFERENCE_TOLERANCE: f64 = 1e-6;
-const FEET: f64 = 0.3048; // m per international foot
 /// Geodetic altitude against the reference, in ulp of |r| (see
 /// `outputs_match_reference`); derive/tests/test_earth.py measures the
 /// closed form within 2.5 ulp of the exact value, the iteration adds its own.
@@ -392,117 +397,46 @@ fn rk4(f: impl Fn(&[f64; 13]) -> [f64; 13], x: &[f64; 13], h: f64) -> [f64; 13] 
     core::array::from_fn(|i| x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]))
 }
 
-/// The vehicles of tests/data/nesc/cases.toml, SI.
-#[derive(Clone, Copy)]
-enum Vehicle {
-    /// No force but gravitation, no moment.
-    Inert {
-        mass_slug: f64,
-        inertia_slug_ft2: [f64; 3],
-    },
-    /// The brick with its damping derivatives (per radian of p b/2V, q c/2V, r b/2V).
-    DampedBrick,
-    /// The cannonball: constant drag coefficient.
-    Cannonball,
-}
-
-const SLUG: f64 = 14.593_902_937_206_364; // kg
-const SLUG_FT2: f64 = SLUG * FEET * FEET; // kg·m²
-const BRICK_MASS_SLUG: f64 = 0.155_404_754;
-const BRICK_INERTIA_SLUG_FT2: [f64; 3] = [0.001_894_22, 0.006_211_019, 0.007_194_665];
-const CANNONBALL_MASS_SLUG: f64 = 1.0;
-const CANNONBALL_INERTIA_SLUG_FT2: [f64; 3] = [3.6, 3.6, 3.6];
-
-impl Vehicle {
-    fn parameters(self) -> [f64; 7] {
-        let (m, i) = match self {
-            Vehicle::Inert {
-                mass_slug,
-                inertia_slug_ft2,
-            } => (mass_slug, inertia_slug_ft2),
-            Vehicle::DampedBrick => (BRICK_MASS_SLUG, BRICK_INERTIA_SLUG_FT2),
-            Vehicle::Cannonball => (CANNONBALL_MASS_SLUG, CANNONBALL_INERTIA_SLUG_FT2),
-        };
-        [
-            m * SLUG,
-            i[0] * SLUG_FT2,
-            i[1] * SLUG_FT2,
-            i[2] * SLUG_FT2,
-            0.0,
-            0.0,
-            0.0,
-        ]
-    }
-
-    /// Body-axis force and moment from the outputs y. Written as ρ V (…)
-    /// rather than q̄ (…)/V, so that they are finite (zero) at rest.
-    fn force_moment(self, y: &[f64; 24]) -> [f64; 6] {
-        let (density, airspeed) = (y[18], y[15]);
-        match self {
-            Vehicle::Inert { .. } => [0.0; 6],
-            Vehicle::DampedBrick => {
-                // brick_aero.dml: S = 0.22222 ft², b = 0.33333 ft, c = 0.66667 ft,
-                // Clp = Cmq = Cnr = −1; damping on the Earth-relative rates
-                // (docs/conventions.md "Round Earths").
-                let (s, b, c) = (0.22222 * FEET * FEET, 0.33333 * FEET, 0.66667 * FEET);
-                let k = 0.25 * density * airspeed * s;
-                [
-                    0.0,
-                    0.0,
-                    0.0,
-                    -k * b * b * y[9],
-                    -k * c * c * y[10],
-                    -k * b * b * y[11],
-                ]
-            }
-            Vehicle::Cannonball => {
-                // cannonball_aero.dml: S = 0.1963495 ft², CD = 0.1.
-                let k = -0.5 * density * airspeed * 0.196_349_5 * FEET * FEET * 0.1;
-                [k * y[12], k * y[13], k * y[14], 0.0, 0.0, 0.0]
-            }
-        }
-    }
-}
-
-#[derive(Clone, Copy)]
-enum Wind {
-    Still,
-    /// NED, ft/s.
-    Steady([f64; 3]),
-    /// East wind linear in geodetic altitude through (30,000 ft, 70 ft/s)
-    /// and (0 ft, −20 ft/s).
-    Shear,
-}
-
-impl Wind {
-    fn at(self, altitude_m: f64) -> [f64; 3] {
-        match self {
-            Wind::Still => [0.0; 3],
-            Wind::Steady(w) => w.map(|c| c * FEET),
-            Wind::Shear => {
-                let h_ft = altitude_m / FEET;
-                [0.0, (-20.0 + 90.0 * h_ft / 30_000.0) * FEET, 0.0]
-            }
-        }
-    }
-}
-
+/// A case's start, vehicle and wind, read from its scenario file
+/// (`core/scenarios/nesc/atmos-NN.toml`, written from tests/data/nesc/cases.toml).
 struct Case {
-    directory: &'static str,
+    directory: String,
     model: usize,
-    vehicle: Vehicle,
+    parameters: [f64; 7],
+    aerodynamics: Aerodynamics,
     wind: Wind,
-    /// Latitude, longitude (deg), altitude (ft), v_NED (ft/s), Euler ψ θ φ
-    /// (deg), inertial body rates (deg/s), as in cases.toml.
-    altitude_ft: f64,
-    velocity_ned_ft_s: [f64; 3],
-    euler_psi_theta_phi_deg: [f64; 3],
-    inertial_rate_deg_s: [f64; 3],
+    /// The `earth_*_state_from_geodetic` input.
+    start: [f64; 12],
+}
+
+fn case(n: u32) -> Case {
+    let path = flightgen_tests::repo_root().join(scenario_path(n));
+    let scenario = Scenario::load(&path).unwrap_or_else(|e| panic!("{e}"));
+    let Vehicle::Body(body) = &scenario.vehicle else {
+        panic!("{}: a round-Earth body", path.display())
+    };
+    let InitialState::Geodetic(start) = scenario.initial else {
+        panic!("{}: a geodetic start", path.display())
+    };
+    let model = match scenario.environment.earth {
+        Earth::Sphere => 0,
+        Earth::RotatingSphere => 1,
+        Earth::Wgs84 => 2,
+        Earth::Flat => panic!("{}: a round Earth", path.display()),
+    };
+    Case {
+        directory: reference_directory(n),
+        model,
+        parameters: body.mass_properties,
+        aerodynamics: body.aerodynamics,
+        wind: scenario.environment.wind,
+        start,
+    }
 }
 
 /// Outputs at a state, with the wind at its altitude (h does not depend on
 /// the wind, so a first pass without wind gives it).
-fn outputs_with_wind(model: &Model, wind: Wind, x: &[f64; 13]) -> [f64; 24] {
+fn outputs_with_wind(model: &Model, wind: &Wind, x: &[f64; 13]) -> [f64; 24] {
     let mut y = [0.0; 24];
     (model.outputs)(x, &[0.0; 3], &mut y);
     let w = wind.at(y[2]);
@@ -514,33 +448,17 @@ fn outputs_with_wind(model: &Model, wind: Wind, x: &[f64; 13]) -> [f64; 24] {
 /// simulators' widened range, and the number of values checked.
 fn run_case(case: &Case) -> (Vec<String>, usize) {
     let model = &MODELS[case.model];
-    let simulators = read_case(case.directory);
-    let [psi, theta, phi] = case.euler_psi_theta_phi_deg.map(f64::to_radians);
-    let [p, q, r] = case.inertial_rate_deg_s.map(f64::to_radians);
-    let v = case.velocity_ned_ft_s.map(|c| c * FEET);
-    let g = [
-        0.0,
-        0.0,
-        case.altitude_ft * FEET,
-        v[0],
-        v[1],
-        v[2],
-        phi,
-        theta,
-        psi,
-        p,
-        q,
-        r,
-    ];
+    let simulators = read_case(&case.directory);
     let mut x = [0.0; 13];
-    (model.initial)(&g, &mut x);
-    let parameters = case.vehicle.parameters();
+    (model.initial)(&case.start, &mut x);
+    let parameters = case.parameters;
+    let force_moment = |x: &[f64; 13]| {
+        case.aerodynamics
+            .force_moment(&outputs_with_wind(model, &case.wind, x))
+    };
     let xdot = |x: &[f64; 13]| {
-        let u = case
-            .vehicle
-            .force_moment(&outputs_with_wind(model, case.wind, x));
         let mut d = [0.0; 13];
-        (model.xdot)(x, &u, &parameters, &mut d);
+        (model.xdot)(x, &force_moment(x), &parameters, &mut d);
         d
     };
     // 0.01 s: RK4's error is O(h⁴) of motions whose derivatives are of order
@@ -552,9 +470,7 @@ fn run_case(case: &Case) -> (Vec<String>, usize) {
     for second in 0..=30 {
         if second > 0 {
             for _ in 0..steps_per_second {
-                let u = case
-                    .vehicle
-                    .force_moment(&outputs_with_wind(model, case.wind, &x));
+                let u = force_moment(&x);
                 let force = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt() / parameters[0];
                 let angular = (0..3)
                     .map(|i| (u[3 + i] / parameters[1 + i]).powi(2))
@@ -567,7 +483,7 @@ fn run_case(case: &Case) -> (Vec<String>, usize) {
                 x = rk4(xdot, &x, step);
             }
         }
-        let y = outputs_with_wind(model, case.wind, &x);
+        let y = outputs_with_wind(model, &case.wind, &x);
         for (name, value) in nesc_columns(&x, &y) {
             let mut published: Vec<f64> = simulators
                 .iter()
@@ -614,166 +530,52 @@ fn assert_inside(case: &Case, columns: usize) {
     );
 }
 
-const AT_REST: [f64; 3] = [0.0; 3];
-const LEVEL_NORTH: [f64; 3] = [0.0; 3];
-const DROP_ALTITUDE_FT: f64 = 30_000.0;
-const TUMBLE_DEG_S: [f64; 3] = [10.0, 20.0, 30.0];
-
 #[test]
 fn nesc_case_1_dragless_sphere() {
-    // The cannonball's mass and inertia; any would do.
-    let vehicle = Vehicle::Inert {
-        mass_slug: 1.0,
-        inertia_slug_ft2: [3.6; 3],
-    };
-    let case = Case {
-        directory: "Atmos_01_DroppedSphere",
-        model: 2,
-        vehicle,
-        wind: Wind::Still,
-        altitude_ft: DROP_ALTITUDE_FT,
-        velocity_ned_ft_s: AT_REST,
-        euler_psi_theta_phi_deg: LEVEL_NORTH,
-        inertial_rate_deg_s: [0.0; 3],
-    };
-    assert_inside(&case, 24);
+    assert_inside(&case(1), 24);
 }
-
-const BRICK: Vehicle = Vehicle::Inert {
-    mass_slug: BRICK_MASS_SLUG,
-    inertia_slug_ft2: BRICK_INERTIA_SLUG_FT2,
-};
 
 #[test]
 fn nesc_case_2_tumbling_brick_without_damping() {
-    assert_inside(
-        &Case {
-            directory: "Atmos_02_TumblingBrickNoDamping",
-            model: 2,
-            vehicle: BRICK,
-            wind: Wind::Still,
-            altitude_ft: DROP_ALTITUDE_FT,
-            velocity_ned_ft_s: AT_REST,
-            euler_psi_theta_phi_deg: LEVEL_NORTH,
-            inertial_rate_deg_s: TUMBLE_DEG_S,
-        },
-        24,
-    );
+    assert_inside(&case(2), 24);
 }
 
 #[test]
 fn nesc_case_3_tumbling_brick_with_damping() {
-    assert_inside(
-        &Case {
-            directory: "Atmos_03_TumblingBrickDamping",
-            model: 2,
-            vehicle: Vehicle::DampedBrick,
-            wind: Wind::Still,
-            altitude_ft: DROP_ALTITUDE_FT,
-            velocity_ned_ft_s: AT_REST,
-            euler_psi_theta_phi_deg: LEVEL_NORTH,
-            inertial_rate_deg_s: TUMBLE_DEG_S,
-        },
-        24,
-    );
-}
-
-/// Cases 4 to 8: the cannonball dropped from 30,000 ft.
-fn dropped_cannonball(directory: &'static str, model: usize, rates: [f64; 3], wind: Wind) -> Case {
-    Case {
-        directory,
-        model,
-        vehicle: Vehicle::Cannonball,
-        wind,
-        altitude_ft: DROP_ALTITUDE_FT,
-        velocity_ned_ft_s: AT_REST,
-        euler_psi_theta_phi_deg: LEVEL_NORTH,
-        inertial_rate_deg_s: rates,
-    }
+    assert_inside(&case(3), 24);
 }
 
 #[test]
 fn nesc_case_4_sphere_over_a_non_rotating_round_earth() {
-    let case = dropped_cannonball(
-        "Atmos_04_DroppedSphereRoundNonRotation",
-        0,
-        TUMBLE_DEG_S,
-        Wind::Still,
-    );
-    assert_inside(&case, 24);
+    assert_inside(&case(4), 24);
 }
 
 #[test]
 fn nesc_case_5_sphere_over_a_rotating_round_earth() {
-    let case = dropped_cannonball(
-        "Atmos_05_DroppedSphereRoundRotation",
-        1,
-        TUMBLE_DEG_S,
-        Wind::Still,
-    );
-    assert_inside(&case, 24);
+    assert_inside(&case(5), 24);
 }
 
 #[test]
 fn nesc_case_6_sphere_over_the_wgs84_ellipsoid() {
-    let case = dropped_cannonball(
-        "Atmos_06_DroppedSphereEllipsoidalNoWind",
-        2,
-        [0.0; 3],
-        Wind::Still,
-    );
-    assert_inside(&case, 24);
+    assert_inside(&case(6), 24);
 }
 
 #[test]
 fn nesc_case_7_sphere_in_a_steady_wind() {
-    let wind = Wind::Steady([0.0, 20.0, 0.0]);
-    let case = dropped_cannonball("Atmos_07_DroppedSphereSteadyWind", 2, [0.0; 3], wind);
-    assert_inside(&case, 24);
+    assert_inside(&case(7), 24);
 }
 
 #[test]
 fn nesc_case_8_sphere_in_a_wind_shear() {
-    let case = dropped_cannonball(
-        "Atmos_08_DroppedSphere2DWindShear",
-        2,
-        [0.0; 3],
-        Wind::Shear,
-    );
-    assert_inside(&case, 24);
-}
-
-/// Cases 9 and 10: the cannonball fired from sea level at 1,000 ft/s up and
-/// 1,000 ft/s east or north, not rotating with respect to the Earth.
-fn launched_cannonball(directory: &'static str, velocity: [f64; 3], psi_deg: f64) -> Case {
-    // ω_BE = 0 means ω_BI = C_BE Ω: level, heading ψ at the equator, the
-    // Earth's rate (north) is (cos ψ, −sin ψ, 0) ω_E in body axes.
-    let earth_rate_deg_s = reference::WGS84.rotation_rate_rad_s.to_degrees();
-    let psi = psi_deg.to_radians();
-    Case {
-        directory,
-        model: 2,
-        vehicle: Vehicle::Cannonball,
-        wind: Wind::Still,
-        altitude_ft: 0.0,
-        velocity_ned_ft_s: velocity,
-        euler_psi_theta_phi_deg: [psi_deg, 0.0, 0.0],
-        inertial_rate_deg_s: [
-            earth_rate_deg_s * psi.cos(),
-            -earth_rate_deg_s * psi.sin(),
-            0.0,
-        ],
-    }
+    assert_inside(&case(8), 24);
 }
 
 #[test]
 fn nesc_case_9_eastward_cannonball() {
-    let case = launched_cannonball("Atmos_09_EastwardCannonball", [0.0, 1000.0, -1000.0], 90.0);
-    assert_inside(&case, 24);
+    assert_inside(&case(9), 24);
 }
 
 #[test]
 fn nesc_case_10_northward_cannonball() {
-    let case = launched_cannonball("Atmos_10_NorthwardCannonball", [1000.0, 0.0, -1000.0], 0.0);
-    assert_inside(&case, 24);
+    assert_inside(&case(10), 24);
 }
