@@ -157,3 +157,23 @@ fn bad_input_exits_2() {
         text(&flat.stderr)
     );
 }
+
+#[test]
+fn si_csv_and_json_of_a_round_earth_run_name_the_kernels_labels() {
+    use flightgen::generated::{earth_wgs84_outputs, earth_wgs84_xdot};
+    let csv = flightgen(&["simulate", CASE_6, "--csv", "-"]);
+    assert!(csv.status.success(), "{}", text(&csv.stderr));
+    let csv = text(&csv.stdout);
+    let expected: Vec<&str> = std::iter::once("t")
+        .chain(earth_wgs84_xdot::X_ROW_LABELS)
+        .chain(earth_wgs84_outputs::Y_ROW_LABELS)
+        .collect();
+    assert_eq!(csv.lines().next().unwrap(), expected.join(","));
+    assert_eq!(csv.lines().count(), 302);
+    let json = flightgen(&["simulate", CASE_6, "--json"]);
+    let value: serde_json::Value = serde_json::from_slice(&json.stdout).expect("JSON");
+    assert_eq!(value["earth"], "wgs84");
+    let h = value["final"]["outputs"]["h"].as_f64().unwrap();
+    // Case 6 falls from 9,144 m to about 4,964 m in 30 s (the simulators: 16,284 ft).
+    assert!((4_900.0..5_000.0).contains(&h), "h = {h}");
+}
