@@ -174,6 +174,6 @@ fn si_csv_and_json_of_a_round_earth_run_name_the_kernels_labels() {
     let value: serde_json::Value = serde_json::from_slice(&json.stdout).expect("JSON");
     assert_eq!(value["earth"], "wgs84");
     let h = value["final"]["outputs"]["h"].as_f64().unwrap();
-    // Case 6 falls from 9,144 m to about 4,964 m in 30 s (the simulators: 16,284 ft).
+    // Case 6 falls from 9,144 m to about 4,964 m in 30 s (sim_01: 16,284.7 ft).
     assert!((4_900.0..5_000.0).contains(&h), "h = {h}");
 }
