@@ -35,8 +35,9 @@ BENCHMARKED = (
     "rigid_body_xdot", "rigid_body_dxdot_dx", "rigid_body_dxdot_du", "rigid_body_fused",
     "aircraft_xdot", "aircraft_dxdot_dx", "aircraft_dxdot_du", "aircraft_fused",
 )
-# Compiled to C for the table lookup benchmark (bench/src/table_lookup.rs), not timed from Python.
-C_ONLY = ("table_dlda",)
+# Compiled to C for the table lookup benchmark (bench/src/table_lookup.rs) and
+# the round Earth's (bench/src/earth_timing.rs), not timed from Python.
+C_ONLY = ("table_dlda", "earth_wgs84_xdot")
 
 
 def generate_c(directory: str) -> None:

@@ -54,6 +54,8 @@ pub mod linearize;
 #[cfg(feature = "std")]
 pub mod modes;
 #[cfg(feature = "std")]
+pub mod nesc;
+#[cfg(feature = "std")]
 pub mod rigid_body;
 #[cfg(feature = "std")]
 pub mod simulate;
