@@ -32,9 +32,10 @@ fn assert_rejected(change: impl FnOnce(&mut Value), expected: &str) {
 #[test]
 fn the_fixture_generates_one_lookup_per_table() {
     let kernel = generate_kernel(FIXTURE, FILE, &Options::default()).unwrap();
-    // Value and both slopes of `t` come from one call, as do those of `u`.
-    assert_eq!(kernel.source.matches("tables::t::lookup(").count(), 1);
-    assert_eq!(kernel.source.matches("tables::u::lookup(").count(), 1);
+    // Value and both slopes of `t` come from one call, as do those of `u`:
+    // one in the scalar kernel, one in the batched body (per lane).
+    assert_eq!(kernel.source.matches("tables::t::lookup(").count(), 2);
+    assert_eq!(kernel.source.matches("tables::u::lookup(").count(), 2);
     assert_eq!(kernel.source.matches("const VALUES").count(), 2);
     assert_eq!(kernel.stats.op_counts.get("table"), Some(&2));
 }

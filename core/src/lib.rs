@@ -32,7 +32,9 @@
 #![cfg_attr(not(feature = "std"), no_std)]
 #![deny(missing_docs)]
 
+pub mod batch;
 mod real;
+pub use batch::{avx2_available, Lanes, Mask};
 pub use real::Real;
 
 #[rustfmt::skip]

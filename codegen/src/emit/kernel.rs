@@ -165,6 +165,9 @@ pub(crate) fn kernel_source(
             #(#statements)*
         }
     });
+    sections.push(super::batch::batched_functions(
+        ir, graph, &schedule, &layout, &names, &runtime,
+    ));
     let header = kernel_header(ir_file, ir_sha256, &options.regen_command);
     let source = label_jacobian_stores(ir, &format_sections(&sections, ir_file)?, ir_file)?;
     Ok(header + &source)
@@ -250,7 +253,11 @@ fn label_jacobian_stores(ir: &Ir, source: &str, ir_file: &str) -> Result<String,
         }
         text.push('\n');
     }
-    let expected: usize = labelled.iter().map(|(_, labels)| labels.len()).sum();
+    // The scalar kernel and the batched body store each entry once.
+    let expected: usize = 2 * labelled
+        .iter()
+        .map(|(_, labels)| labels.len())
+        .sum::<usize>();
     if annotated != expected {
         return Err(CodegenError::internal(
             ir_file,
@@ -267,7 +274,7 @@ fn label_jacobian_stores(ir: &Ir, source: &str, ir_file: &str) -> Result<String,
 /// at the top level, loads first (by argument, then nonzero; they depend on
 /// nothing, so hoisting them keeps the order valid), then everything else in
 /// graph order; inside a branch, its values in graph order.
-struct Layout {
+pub(super) struct Layout {
     /// The values of each block (constants and `sin_cos` parts are listed
     /// where they stand, for naming, but have no statement of their own).
     contents: BTreeMap<Block, Vec<ValueId>>,
@@ -324,7 +331,7 @@ impl Layout {
     /// The statements of `block`: `statement(value, inner)` makes the
     /// statement of `value`, given the statements of the branch it owns.
     /// Walks with an explicit stack, so deep nesting cannot overflow it.
-    fn statements(
+    pub(super) fn statements(
         &self,
         block: Block,
         statement: &mut dyn FnMut(ValueId, Option<Vec<TokenStream>>) -> Option<TokenStream>,
@@ -372,7 +379,7 @@ impl Layout {
 
 /// The names bound by a `sin_cos` pair: its two parts, or `_` for a part no
 /// one reads.
-fn pair_names(graph: &Graph, names: &LocalNames, pair: ValueId) -> (Ident, Ident) {
+pub(super) fn pair_names(graph: &Graph, names: &LocalNames, pair: ValueId) -> (Ident, Ident) {
     let part_name = |wanted: Part| {
         graph
             .nodes()

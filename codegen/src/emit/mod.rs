@@ -5,6 +5,7 @@
 //! and printed with `prettyplease`. prettyplease drops plain comments, so the
 //! `@generated` header is prepended to its output as text.
 
+mod batch;
 mod docs;
 mod expr;
 mod kernel;

@@ -688,3 +688,372 @@ pub fn aircraft_air_data<T: crate::Real>(
     y[20] = w219;
     y[21] = w223;
 }
+
+/// [`aircraft_air_data`] at `N` independent points at once (N = 4 for `f64`, 8 for `f32` fill an AVX2 register).
+///
+/// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
+/// exactly what [`aircraft_air_data`] computes at that point, bit for bit; lanes never
+/// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
+/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+#[inline]
+pub fn aircraft_air_data_batch<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 4],
+    p: &[[T; N]; 44],
+    y: &mut [[T; N]; 22],
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if crate::avx2_available() {
+            unsafe { aircraft_air_data_batch_avx2(x, u, p, y) };
+            return;
+        }
+    }
+    aircraft_air_data_batch_lanes(x, u, p, y);
+}
+/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn aircraft_air_data_batch_avx2<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 4],
+    p: &[[T; N]; 44],
+    y: &mut [[T; N]; 22],
+) {
+    aircraft_air_data_batch_lanes(x, u, p, y);
+}
+/// The body of the batched kernel, inlined into each instruction-set copy.
+#[inline(always)]
+fn aircraft_air_data_batch_lanes<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 4],
+    p: &[[T; N]; 44],
+    y: &mut [[T; N]; 22],
+) {
+    let x_u = crate::Lanes(x[0]);
+    let x_v = crate::Lanes(x[1]);
+    let x_w = crate::Lanes(x[2]);
+    let x_p = crate::Lanes(x[3]);
+    let x_q = crate::Lanes(x[4]);
+    let x_r = crate::Lanes(x[5]);
+    let x_phi = crate::Lanes(x[6]);
+    let x_theta = crate::Lanes(x[7]);
+    let x_z_d = crate::Lanes(x[11]);
+    let u_de = crate::Lanes(u[0]);
+    let u_da = crate::Lanes(u[1]);
+    let u_dr = crate::Lanes(u[2]);
+    let u_dt = crate::Lanes(u[3]);
+    let p_mass = crate::Lanes(p[0]);
+    let p_g = crate::Lanes(p[1]);
+    let p_s_ref = crate::Lanes(p[6]);
+    let p_c_bar = crate::Lanes(p[7]);
+    let p_b_span = crate::Lanes(p[8]);
+    let p_thrust_max = crate::Lanes(p[9]);
+    let p_thrust_density_exponent = crate::Lanes(p[10]);
+    let p_thrust_z_offset = crate::Lanes(p[11]);
+    let p_mach_ref = crate::Lanes(p[12]);
+    let p_c_lift_0 = crate::Lanes(p[13]);
+    let p_c_lift_alpha = crate::Lanes(p[14]);
+    let p_c_lift_mach = crate::Lanes(p[15]);
+    let p_c_lift_q = crate::Lanes(p[16]);
+    let p_c_lift_alpha_dot = crate::Lanes(p[17]);
+    let p_c_lift_de = crate::Lanes(p[18]);
+    let p_c_drag_0 = crate::Lanes(p[19]);
+    let p_c_drag_k = crate::Lanes(p[20]);
+    let p_c_lift_min_drag = crate::Lanes(p[21]);
+    let p_c_drag_mach = crate::Lanes(p[22]);
+    let p_c_m_0 = crate::Lanes(p[23]);
+    let p_c_m_alpha = crate::Lanes(p[24]);
+    let p_c_m_mach = crate::Lanes(p[25]);
+    let p_c_m_q = crate::Lanes(p[26]);
+    let p_c_m_alpha_dot = crate::Lanes(p[27]);
+    let p_c_m_de = crate::Lanes(p[28]);
+    let p_c_y_beta = crate::Lanes(p[29]);
+    let p_c_y_p = crate::Lanes(p[30]);
+    let p_c_y_r = crate::Lanes(p[31]);
+    let p_c_y_da = crate::Lanes(p[32]);
+    let p_c_y_dr = crate::Lanes(p[33]);
+    let p_c_roll_beta = crate::Lanes(p[34]);
+    let p_c_roll_p = crate::Lanes(p[35]);
+    let p_c_roll_r = crate::Lanes(p[36]);
+    let p_c_roll_da = crate::Lanes(p[37]);
+    let p_c_roll_dr = crate::Lanes(p[38]);
+    let p_c_n_beta = crate::Lanes(p[39]);
+    let p_c_n_p = crate::Lanes(p[40]);
+    let p_c_n_r = crate::Lanes(p[41]);
+    let p_c_n_da = crate::Lanes(p[42]);
+    let p_c_n_dr = crate::Lanes(p[43]);
+    let w0 = x_u * x_u;
+    let w1 = x_v * x_v;
+    let w2 = w0 + w1;
+    let w3 = x_w * x_w;
+    let w4 = w2 + w3;
+    let w5 = w4.map(|a| a.sqrt());
+    let w6 = x_w.zip(x_u, |a, b| a.atan2(b));
+    let w7 = crate::Lanes::splat(T::one()) / w5;
+    let w8 = x_v * w7;
+    let w9 = w8.map(|a| a.asin());
+    let w10 = -x_z_d;
+    let w11 = x_z_d * crate::Lanes::splat(T::literal(6356766.0f64));
+    let w12 = crate::Lanes::splat(T::literal(6356766.0f64)) - x_z_d;
+    let w13 = crate::Lanes::splat(T::one()) / w12;
+    let w14 = w11 * w13;
+    let w15 = -w14;
+    let w16 = w15.test(crate::Lanes::splat(T::literal(11000.0f64)), |a, b| a < b);
+    let w17 = w14 * crate::Lanes::splat(T::literal(-0.0065f64));
+    let w18 = crate::Lanes::splat(T::literal(288.15f64)) - w17;
+    let w19 = w16.select(w18, crate::Lanes::splat(T::zero()));
+    let w20 = !w16;
+    let w21 = w15.test(crate::Lanes::splat(T::literal(20000.0f64)), |a, b| a < b);
+    let w22 = w21
+        .select(
+            crate::Lanes::splat(T::literal(216.64999999999998f64)),
+            crate::Lanes::splat(T::zero()),
+        );
+    let w23 = !w21;
+    let w24 = w14 + crate::Lanes::splat(T::literal(20000.0f64));
+    let w25 = w24 * crate::Lanes::splat(T::literal(0.001f64));
+    let w26 = crate::Lanes::splat(T::literal(216.64999999999998f64)) - w25;
+    let w27 = w23.select(w26, crate::Lanes::splat(T::zero()));
+    let w28 = w22 + w27;
+    let w29 = w20.select(w28, crate::Lanes::splat(T::zero()));
+    let w30 = w19 + w29;
+    let w31 = w30 * crate::Lanes::splat(T::literal(401.874018f64));
+    let w32 = w31.map(|a| a.sqrt());
+    let w33 = crate::Lanes::splat(T::one()) / w32;
+    let w34 = w5 * w33;
+    let w35 = if w16.any() {
+        let w36 = w18 / crate::Lanes::splat(T::literal(288.15f64));
+        let w37 = w36
+            .zip(
+                crate::Lanes::splat(T::literal(5.255879812716677f64)),
+                |a, b| a.powf(b),
+            );
+        let w38 = w37 * crate::Lanes::splat(T::literal(101325.0f64));
+        w16.select(w38, crate::Lanes::splat(T::zero()))
+    } else {
+        crate::Lanes::splat(T::zero())
+    };
+    let w39 = if w20.any() {
+        let w40 = if w21.any() {
+            let w41 = w14 + crate::Lanes::splat(T::literal(11000.0f64));
+            let w42 = w41 * crate::Lanes::splat(T::literal(-9.80665f64));
+            let w43 = w42 / crate::Lanes::splat(T::literal(62190.00428549999f64));
+            let w44 = -w43;
+            let w45 = w44.map(|a| a.exp());
+            let w46 = w45 * crate::Lanes::splat(T::literal(22632.040095007793f64));
+            w21.select(w46, crate::Lanes::splat(T::zero()))
+        } else {
+            crate::Lanes::splat(T::zero())
+        };
+        let w47 = if w23.any() {
+            let w48 = w26 / crate::Lanes::splat(T::literal(216.64999999999998f64));
+            let w49 = w48
+                .zip(
+                    crate::Lanes::splat(T::literal(-34.1632187826584f64)),
+                    |a, b| a.powf(b),
+                );
+            let w50 = w49 * crate::Lanes::splat(T::literal(5474.877424281044f64));
+            w23.select(w50, crate::Lanes::splat(T::zero()))
+        } else {
+            crate::Lanes::splat(T::zero())
+        };
+        let w51 = w40 + w47;
+        w20.select(w51, crate::Lanes::splat(T::zero()))
+    } else {
+        crate::Lanes::splat(T::zero())
+    };
+    let w52 = w35 + w39;
+    let w53 = w30 * crate::Lanes::splat(T::literal(287.05287f64));
+    let w54 = crate::Lanes::splat(T::one()) / w53;
+    let w55 = w52 * w54;
+    let w56 = w55 * crate::Lanes::splat(T::literal(0.5f64));
+    let w57 = w4 * w56;
+    let w58 = w6 * p_c_lift_alpha;
+    let w59 = p_c_lift_0 + w58;
+    let w60 = w34 - p_mach_ref;
+    let w61 = p_c_lift_mach * w60;
+    let w62 = w59 + w61;
+    let w63 = w5 + w5;
+    let w64 = crate::Lanes::splat(T::one()) / w63;
+    let w65 = p_c_bar * w64;
+    let w66 = x_q * w65;
+    let w67 = p_c_lift_q * w66;
+    let w68 = w62 + w67;
+    let w69 = w57 * p_s_ref;
+    let w70 = w0 + w3;
+    let w71 = w70.map(|a| a.sqrt());
+    let w72 = crate::Lanes::splat(T::one()) / w71;
+    let w73 = x_w * w72;
+    let w74 = x_u * w72;
+    let w75 = crate::Lanes::splat(T::one()) / w70;
+    let w76 = x_w * w75;
+    let w77 = w65 * w76;
+    let w78 = p_c_lift_alpha_dot * w77;
+    let w79 = w73 * w78;
+    let w80 = w69 * w79;
+    let w81 = crate::Lanes::splat(T::one()) / p_mass;
+    let w82 = w80 * w81;
+    let w83 = w82 + crate::Lanes::splat(T::one());
+    let w84 = x_phi.map(|a| a.cos());
+    let (w85, w86) = x_theta.sin_cos();
+    let w87 = w84 * w86;
+    let w88 = w87 * p_g;
+    let w89 = p_c_lift_de * u_de;
+    let w90 = w68 + w89;
+    let w91 = w74 * w90;
+    let w92 = w62 - p_c_lift_min_drag;
+    let w93 = w92 * w92;
+    let w94 = p_c_drag_k * w93;
+    let w95 = p_c_drag_0 + w94;
+    let w96 = w60 * p_c_drag_mach;
+    let w97 = w95 + w96;
+    let w98 = w73 * w97;
+    let w99 = w91 + w98;
+    let w100 = w69 * w99;
+    let w101 = w81 * w100;
+    let w102 = w88 - w101;
+    let w103 = x_v * x_p;
+    let w104 = x_u * x_q;
+    let w105 = w103 - w104;
+    let w106 = w102 - w105;
+    let w107 = w83 * w106;
+    let w108 = w74 * w78;
+    let w109 = w69 * w108;
+    let w110 = w81 * w109;
+    let w111 = w73 * w90;
+    let w112 = w74 * w97;
+    let w113 = w111 - w112;
+    let w114 = w69 * w113;
+    let w115 = u_dt * p_thrust_max;
+    let w116 = w55 / crate::Lanes::splat(T::literal(1.225000018124288f64));
+    let w117 = w116.zip(p_thrust_density_exponent, |a, b| a.powf(b));
+    let w118 = w115 * w117;
+    let w119 = w114 + w118;
+    let w120 = w81 * w119;
+    let w121 = w85 * p_g;
+    let w122 = w120 - w121;
+    let w123 = x_w * x_q;
+    let w124 = x_v * x_r;
+    let w125 = w123 - w124;
+    let w126 = w122 - w125;
+    let w127 = w110 * w126;
+    let w128 = w107 + w127;
+    let w129 = x_u * w75;
+    let w130 = w65 * w129;
+    let w131 = p_c_lift_alpha_dot * w130;
+    let w132 = w74 * w131;
+    let w133 = w69 * w132;
+    let w134 = w81 * w133;
+    let w135 = w134 + crate::Lanes::splat(T::one());
+    let w136 = w83 * w135;
+    let w137 = w73 * w131;
+    let w138 = w69 * w137;
+    let w139 = w81 * w138;
+    let w140 = w110 * w139;
+    let w141 = w136 - w140;
+    let w142 = crate::Lanes::splat(T::one()) / w141;
+    let w143 = w128 * w142;
+    let w144 = x_u * w143;
+    let w145 = w126 * w135;
+    let w146 = w106 * w139;
+    let w147 = w145 + w146;
+    let w148 = w142 * w147;
+    let w149 = x_w * w148;
+    let w150 = w144 - w149;
+    let w151 = w75 * w150;
+    let w152 = w65 * w151;
+    let w153 = p_c_lift_alpha_dot * w152;
+    let w154 = w68 + w153;
+    let w155 = w89 + w154;
+    let w156 = w6 * p_c_m_alpha;
+    let w157 = p_c_m_0 + w156;
+    let w158 = w60 * p_c_m_mach;
+    let w159 = w157 + w158;
+    let w160 = w66 * p_c_m_q;
+    let w161 = w159 + w160;
+    let w162 = w152 * p_c_m_alpha_dot;
+    let w163 = w161 + w162;
+    let w164 = u_de * p_c_m_de;
+    let w165 = w163 + w164;
+    let w166 = w9 * p_c_y_beta;
+    let w167 = w74 * x_p;
+    let w168 = w73 * x_r;
+    let w169 = w167 + w168;
+    let w170 = w64 * p_b_span;
+    let w171 = w169 * w170;
+    let w172 = p_c_y_p * w171;
+    let w173 = w166 + w172;
+    let w174 = w74 * x_r;
+    let w175 = w73 * x_p;
+    let w176 = w174 - w175;
+    let w177 = w170 * w176;
+    let w178 = p_c_y_r * w177;
+    let w179 = w173 + w178;
+    let w180 = p_c_y_da * u_da;
+    let w181 = w179 + w180;
+    let w182 = p_c_y_dr * u_dr;
+    let w183 = w181 + w182;
+    let w184 = w9 * p_c_roll_beta;
+    let w185 = w171 * p_c_roll_p;
+    let w186 = w184 + w185;
+    let w187 = w177 * p_c_roll_r;
+    let w188 = w186 + w187;
+    let w189 = u_da * p_c_roll_da;
+    let w190 = w188 + w189;
+    let w191 = u_dr * p_c_roll_dr;
+    let w192 = w190 + w191;
+    let w193 = w9 * p_c_n_beta;
+    let w194 = w171 * p_c_n_p;
+    let w195 = w193 + w194;
+    let w196 = w177 * p_c_n_r;
+    let w197 = w195 + w196;
+    let w198 = u_da * p_c_n_da;
+    let w199 = w197 + w198;
+    let w200 = u_dr * p_c_n_dr;
+    let w201 = w199 + w200;
+    let w202 = w73 * w155;
+    let w203 = w202 - w112;
+    let w204 = w69 * w203;
+    let w205 = w118 + w204;
+    let w206 = w69 * w183;
+    let w207 = w74 * w155;
+    let w208 = w98 + w207;
+    let w209 = w69 * w208;
+    let w210 = -w209;
+    let w211 = w69 * p_b_span;
+    let w212 = w74 * w192;
+    let w213 = w73 * w201;
+    let w214 = w212 - w213;
+    let w215 = w211 * w214;
+    let w216 = p_c_bar * w69;
+    let w217 = w165 * w216;
+    let w218 = w118 * p_thrust_z_offset;
+    let w219 = w217 + w218;
+    let w220 = w73 * w192;
+    let w221 = w74 * w201;
+    let w222 = w220 + w221;
+    let w223 = w211 * w222;
+    y[0] = w5.0;
+    y[1] = w6.0;
+    y[2] = w9.0;
+    y[3] = w10.0;
+    y[4] = w34.0;
+    y[5] = w57.0;
+    y[6] = w55.0;
+    y[7] = w32.0;
+    y[8] = w155.0;
+    y[9] = w97.0;
+    y[10] = w165.0;
+    y[11] = w183.0;
+    y[12] = w192.0;
+    y[13] = w201.0;
+    y[14] = w118.0;
+    y[15] = w151.0;
+    y[16] = w205.0;
+    y[17] = w206.0;
+    y[18] = w210.0;
+    y[19] = w215.0;
+    y[20] = w219.0;
+    y[21] = w223.0;
+}

@@ -690,3 +690,448 @@ pub fn aircraft_trim<T: crate::Real>(
     dr_dz[7] = w321; // ∂r[w_dot]/∂z[dt]
     dr_dz[8] = w331; // ∂r[q_dot]/∂z[dt]
 }
+
+/// [`aircraft_trim`] at `N` independent points at once (N = 4 for `f64`, 8 for `f32` fill an AVX2 register).
+///
+/// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
+/// exactly what [`aircraft_trim`] computes at that point, bit for bit; lanes never
+/// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
+/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+#[inline]
+pub fn aircraft_trim_batch<T: crate::Real, const N: usize>(
+    z: &[[T; N]; 3],
+    c: &[[T; N]; 3],
+    p: &[[T; N]; 44],
+    r: &mut [[T; N]; 3],
+    dr_dz: &mut [[T; N]; 9],
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if crate::avx2_available() {
+            unsafe { aircraft_trim_batch_avx2(z, c, p, r, dr_dz) };
+            return;
+        }
+    }
+    aircraft_trim_batch_lanes(z, c, p, r, dr_dz);
+}
+/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn aircraft_trim_batch_avx2<T: crate::Real, const N: usize>(
+    z: &[[T; N]; 3],
+    c: &[[T; N]; 3],
+    p: &[[T; N]; 44],
+    r: &mut [[T; N]; 3],
+    dr_dz: &mut [[T; N]; 9],
+) {
+    aircraft_trim_batch_lanes(z, c, p, r, dr_dz);
+}
+/// The body of the batched kernel, inlined into each instruction-set copy.
+#[inline(always)]
+fn aircraft_trim_batch_lanes<T: crate::Real, const N: usize>(
+    z: &[[T; N]; 3],
+    c: &[[T; N]; 3],
+    p: &[[T; N]; 44],
+    r: &mut [[T; N]; 3],
+    dr_dz: &mut [[T; N]; 9],
+) {
+    let z_alpha = crate::Lanes(z[0]);
+    let z_de = crate::Lanes(z[1]);
+    let z_dt = crate::Lanes(z[2]);
+    let c_v = crate::Lanes(c[0]);
+    let c_h = crate::Lanes(c[1]);
+    let c_gamma = crate::Lanes(c[2]);
+    let p_mass = crate::Lanes(p[0]);
+    let p_g = crate::Lanes(p[1]);
+    let p_iy = crate::Lanes(p[3]);
+    let p_s_ref = crate::Lanes(p[6]);
+    let p_c_bar = crate::Lanes(p[7]);
+    let p_thrust_max = crate::Lanes(p[9]);
+    let p_thrust_density_exponent = crate::Lanes(p[10]);
+    let p_thrust_z_offset = crate::Lanes(p[11]);
+    let p_mach_ref = crate::Lanes(p[12]);
+    let p_c_lift_0 = crate::Lanes(p[13]);
+    let p_c_lift_alpha = crate::Lanes(p[14]);
+    let p_c_lift_mach = crate::Lanes(p[15]);
+    let p_c_lift_alpha_dot = crate::Lanes(p[17]);
+    let p_c_lift_de = crate::Lanes(p[18]);
+    let p_c_drag_0 = crate::Lanes(p[19]);
+    let p_c_drag_k = crate::Lanes(p[20]);
+    let p_c_lift_min_drag = crate::Lanes(p[21]);
+    let p_c_drag_mach = crate::Lanes(p[22]);
+    let p_c_m_0 = crate::Lanes(p[23]);
+    let p_c_m_alpha = crate::Lanes(p[24]);
+    let p_c_m_mach = crate::Lanes(p[25]);
+    let p_c_m_alpha_dot = crate::Lanes(p[27]);
+    let p_c_m_de = crate::Lanes(p[28]);
+    let w0 = c_h * crate::Lanes::splat(T::literal(6356766.0f64));
+    let w1 = c_h + crate::Lanes::splat(T::literal(6356766.0f64));
+    let w2 = crate::Lanes::splat(T::one()) / w1;
+    let w3 = w0 * w2;
+    let w4 = w3.test(crate::Lanes::splat(T::literal(11000.0f64)), |a, b| a < b);
+    let w5 = w3 * crate::Lanes::splat(T::literal(-0.0065f64));
+    let w6 = w5 + crate::Lanes::splat(T::literal(288.15f64));
+    let w7 = if w4.any() {
+        let w8 = w6 / crate::Lanes::splat(T::literal(288.15f64));
+        let w9 = w8
+            .zip(
+                crate::Lanes::splat(T::literal(5.255879812716677f64)),
+                |a, b| a.powf(b),
+            );
+        let w10 = w9 * crate::Lanes::splat(T::literal(101325.0f64));
+        w4.select(w10, crate::Lanes::splat(T::zero()))
+    } else {
+        crate::Lanes::splat(T::zero())
+    };
+    let w11 = !w4;
+    let w12 = w3.test(crate::Lanes::splat(T::literal(20000.0f64)), |a, b| a < b);
+    let w13 = !w12;
+    let w14 = w3 - crate::Lanes::splat(T::literal(20000.0f64));
+    let w15 = w14 * crate::Lanes::splat(T::literal(0.001f64));
+    let w16 = w15 + crate::Lanes::splat(T::literal(216.64999999999998f64));
+    let w17 = if w11.any() {
+        let w18 = if w12.any() {
+            let w19 = w3 - crate::Lanes::splat(T::literal(11000.0f64));
+            let w20 = w19 * crate::Lanes::splat(T::literal(-9.80665f64));
+            let w21 = w20 / crate::Lanes::splat(T::literal(62190.00428549999f64));
+            let w22 = w21.map(|a| a.exp());
+            let w23 = w22 * crate::Lanes::splat(T::literal(22632.040095007793f64));
+            w12.select(w23, crate::Lanes::splat(T::zero()))
+        } else {
+            crate::Lanes::splat(T::zero())
+        };
+        let w24 = if w13.any() {
+            let w25 = w16 / crate::Lanes::splat(T::literal(216.64999999999998f64));
+            let w26 = w25
+                .zip(
+                    crate::Lanes::splat(T::literal(-34.1632187826584f64)),
+                    |a, b| a.powf(b),
+                );
+            let w27 = w26 * crate::Lanes::splat(T::literal(5474.877424281044f64));
+            w13.select(w27, crate::Lanes::splat(T::zero()))
+        } else {
+            crate::Lanes::splat(T::zero())
+        };
+        let w28 = w18 + w24;
+        w11.select(w28, crate::Lanes::splat(T::zero()))
+    } else {
+        crate::Lanes::splat(T::zero())
+    };
+    let w29 = w7 + w17;
+    let w30 = w4.select(w6, crate::Lanes::splat(T::zero()));
+    let w31 = w12
+        .select(
+            crate::Lanes::splat(T::literal(216.64999999999998f64)),
+            crate::Lanes::splat(T::zero()),
+        );
+    let w32 = w13.select(w16, crate::Lanes::splat(T::zero()));
+    let w33 = w31 + w32;
+    let w34 = w11.select(w33, crate::Lanes::splat(T::zero()));
+    let w35 = w30 + w34;
+    let w36 = w35 * crate::Lanes::splat(T::literal(287.05287f64));
+    let w37 = crate::Lanes::splat(T::one()) / w36;
+    let w38 = w29 * w37;
+    let w39 = w38 * crate::Lanes::splat(T::literal(0.5f64));
+    let (w40, w41) = z_alpha.sin_cos();
+    let w42 = c_v * w41;
+    let w43 = w42 * w42;
+    let w44 = c_v * w40;
+    let w45 = w44 * w44;
+    let w46 = w43 + w45;
+    let w47 = w39 * w46;
+    let w48 = w47 * p_s_ref;
+    let w49 = w44.zip(w42, |a, b| a.atan2(b));
+    let w50 = w46.map(|a| a.sqrt());
+    let w51 = crate::Lanes::splat(T::one()) / w50;
+    let w52 = w44 * w51;
+    let w53 = w42 * w51;
+    let w54 = w50 + w50;
+    let w55 = crate::Lanes::splat(T::one()) / w54;
+    let w56 = p_c_bar * w55;
+    let w57 = crate::Lanes::splat(T::one()) / w46;
+    let w58 = w42 * w57;
+    let w59 = w56 * w58;
+    let w60 = p_c_lift_alpha_dot * w59;
+    let w61 = w53 * w60;
+    let w62 = w48 * w61;
+    let w63 = crate::Lanes::splat(T::one()) / p_mass;
+    let w64 = w62 * w63;
+    let w65 = w64 + crate::Lanes::splat(T::one());
+    let w66 = w49 * p_c_lift_alpha;
+    let w67 = p_c_lift_0 + w66;
+    let w68 = w35 * crate::Lanes::splat(T::literal(401.874018f64));
+    let w69 = w68.map(|a| a.sqrt());
+    let w70 = crate::Lanes::splat(T::one()) / w69;
+    let w71 = w50 * w70;
+    let w72 = w71 - p_mach_ref;
+    let w73 = p_c_lift_mach * w72;
+    let w74 = w67 + w73;
+    let w75 = p_c_lift_de * z_de;
+    let w76 = w74 + w75;
+    let w77 = w52 * w76;
+    let w78 = w74 - p_c_lift_min_drag;
+    let w79 = w78 * w78;
+    let w80 = p_c_drag_k * w79;
+    let w81 = p_c_drag_0 + w80;
+    let w82 = w72 * p_c_drag_mach;
+    let w83 = w81 + w82;
+    let w84 = w53 * w83;
+    let w85 = w77 - w84;
+    let w86 = w48 * w85;
+    let w87 = z_dt * p_thrust_max;
+    let w88 = w38 / crate::Lanes::splat(T::literal(1.225000018124288f64));
+    let w89 = w88.zip(p_thrust_density_exponent, |a, b| a.powf(b));
+    let w90 = w87 * w89;
+    let w91 = w86 + w90;
+    let w92 = w63 * w91;
+    let w93 = z_alpha + c_gamma;
+    let (w94, w95) = w93.sin_cos();
+    let w96 = w94 * p_g;
+    let w97 = w92 - w96;
+    let w98 = w65 * w97;
+    let w99 = w52 * w60;
+    let w100 = w48 * w99;
+    let w101 = w63 * w100;
+    let w102 = w95 * p_g;
+    let w103 = w53 * w76;
+    let w104 = w52 * w83;
+    let w105 = w103 + w104;
+    let w106 = w48 * w105;
+    let w107 = w63 * w106;
+    let w108 = w102 - w107;
+    let w109 = w101 * w108;
+    let w110 = w98 + w109;
+    let w111 = w44 * w57;
+    let w112 = w56 * w111;
+    let w113 = p_c_lift_alpha_dot * w112;
+    let w114 = w52 * w113;
+    let w115 = w48 * w114;
+    let w116 = w63 * w115;
+    let w117 = w116 + crate::Lanes::splat(T::one());
+    let w118 = w65 * w117;
+    let w119 = w53 * w113;
+    let w120 = w48 * w119;
+    let w121 = w63 * w120;
+    let w122 = w101 * w121;
+    let w123 = w118 - w122;
+    let w124 = crate::Lanes::splat(T::one()) / w123;
+    let w125 = w110 * w124;
+    let w126 = w108 * w117;
+    let w127 = w97 * w121;
+    let w128 = w126 + w127;
+    let w129 = w124 * w128;
+    let w130 = w48 * p_c_bar;
+    let w131 = w49 * p_c_m_alpha;
+    let w132 = p_c_m_0 + w131;
+    let w133 = w72 * p_c_m_mach;
+    let w134 = w132 + w133;
+    let w135 = w42 * w129;
+    let w136 = w44 * w125;
+    let w137 = w135 - w136;
+    let w138 = w57 * w137;
+    let w139 = w56 * w138;
+    let w140 = p_c_m_alpha_dot * w139;
+    let w141 = w134 + w140;
+    let w142 = z_de * p_c_m_de;
+    let w143 = w141 + w142;
+    let w144 = w130 * w143;
+    let w145 = w90 * p_thrust_z_offset;
+    let w146 = w144 + w145;
+    let w147 = crate::Lanes::splat(T::one()) / p_iy;
+    let w148 = w146 * w147;
+    let w149 = w44 + w44;
+    let w150 = w42 * w149;
+    let w151 = w42 + w42;
+    let w152 = w44 * w151;
+    let w153 = w150 - w152;
+    let w154 = w39 * w153;
+    let w155 = p_s_ref * w154;
+    let w156 = w61 * w155;
+    let w157 = w42 * w58;
+    let w158 = w44 * w111;
+    let w159 = w157 + w158;
+    let w160 = w52 * w159;
+    let w161 = w60 * w160;
+    let w162 = w55 * w56;
+    let w163 = w55 * w153;
+    let w164 = w163 + w163;
+    let w165 = w162 * w164;
+    let w166 = w58 * w165;
+    let w167 = w57 * w58;
+    let w168 = w153 * w167;
+    let w169 = w111 + w168;
+    let w170 = w56 * w169;
+    let w171 = w166 + w170;
+    let w172 = p_c_lift_alpha_dot * w171;
+    let w173 = w53 * w172;
+    let w174 = w161 + w173;
+    let w175 = w48 * w174;
+    let w176 = w156 - w175;
+    let w177 = w63 * w176;
+    let w178 = w97 * w177;
+    let w179 = w85 * w155;
+    let w180 = p_c_lift_alpha * w159;
+    let w181 = w70 * w163;
+    let w182 = p_c_lift_mach * w181;
+    let w183 = w180 + w182;
+    let w184 = w52 * w183;
+    let w185 = w53 * w159;
+    let w186 = w76 * w185;
+    let w187 = w184 + w186;
+    let w188 = w78 + w78;
+    let w189 = w183 * w188;
+    let w190 = p_c_drag_k * w189;
+    let w191 = p_c_drag_mach * w181;
+    let w192 = w190 + w191;
+    let w193 = w53 * w192;
+    let w194 = w83 * w160;
+    let w195 = w193 - w194;
+    let w196 = w187 - w195;
+    let w197 = w48 * w196;
+    let w198 = w179 + w197;
+    let w199 = w63 * w198;
+    let w200 = w199 - w102;
+    let w201 = w65 * w200;
+    let w202 = w178 + w201;
+    let w203 = w99 * w155;
+    let w204 = w60 * w185;
+    let w205 = w52 * w172;
+    let w206 = w204 - w205;
+    let w207 = w48 * w206;
+    let w208 = w203 + w207;
+    let w209 = w63 * w208;
+    let w210 = w108 * w209;
+    let w211 = w105 * w155;
+    let w212 = w53 * w183;
+    let w213 = w76 * w160;
+    let w214 = w212 - w213;
+    let w215 = w52 * w192;
+    let w216 = w83 * w185;
+    let w217 = w215 + w216;
+    let w218 = w214 + w217;
+    let w219 = w48 * w218;
+    let w220 = w211 + w219;
+    let w221 = w63 * w220;
+    let w222 = w96 + w221;
+    let w223 = w101 * w222;
+    let w224 = w210 - w223;
+    let w225 = w202 + w224;
+    let w226 = w124 * w225;
+    let w227 = w124 * w125;
+    let w228 = w114 * w155;
+    let w229 = w113 * w185;
+    let w230 = w57 * w111;
+    let w231 = w153 * w230;
+    let w232 = w58 - w231;
+    let w233 = w56 * w232;
+    let w234 = w111 * w165;
+    let w235 = w233 - w234;
+    let w236 = p_c_lift_alpha_dot * w235;
+    let w237 = w52 * w236;
+    let w238 = w229 + w237;
+    let w239 = w48 * w238;
+    let w240 = w228 + w239;
+    let w241 = w63 * w240;
+    let w242 = w65 * w241;
+    let w243 = w117 * w177;
+    let w244 = w242 + w243;
+    let w245 = w121 * w209;
+    let w246 = w119 * w155;
+    let w247 = w53 * w236;
+    let w248 = w113 * w160;
+    let w249 = w247 - w248;
+    let w250 = w48 * w249;
+    let w251 = w246 + w250;
+    let w252 = w63 * w251;
+    let w253 = w101 * w252;
+    let w254 = w245 + w253;
+    let w255 = w244 - w254;
+    let w256 = w227 * w255;
+    let w257 = w226 - w256;
+    let w258 = w108 * w241;
+    let w259 = w117 * w222;
+    let w260 = w258 - w259;
+    let w261 = w97 * w252;
+    let w262 = w121 * w200;
+    let w263 = w261 + w262;
+    let w264 = w260 + w263;
+    let w265 = w124 * w264;
+    let w266 = w124 * w129;
+    let w267 = w255 * w266;
+    let w268 = w265 - w267;
+    let w269 = p_c_bar * w155;
+    let w270 = w143 * w269;
+    let w271 = p_c_m_alpha * w159;
+    let w272 = p_c_m_mach * w181;
+    let w273 = w271 + w272;
+    let w274 = w42 * w268;
+    let w275 = w44 * w129;
+    let w276 = w274 - w275;
+    let w277 = w42 * w125;
+    let w278 = w44 * w257;
+    let w279 = w277 + w278;
+    let w280 = w276 - w279;
+    let w281 = w57 * w280;
+    let w282 = w57 * w138;
+    let w283 = w153 * w282;
+    let w284 = w281 - w283;
+    let w285 = w56 * w284;
+    let w286 = w138 * w165;
+    let w287 = w285 - w286;
+    let w288 = p_c_m_alpha_dot * w287;
+    let w289 = w273 + w288;
+    let w290 = w130 * w289;
+    let w291 = w270 + w290;
+    let w292 = w147 * w291;
+    let w293 = w52 * p_c_lift_de;
+    let w294 = w48 * w293;
+    let w295 = w63 * w294;
+    let w296 = w65 * w295;
+    let w297 = w53 * p_c_lift_de;
+    let w298 = w48 * w297;
+    let w299 = w63 * w298;
+    let w300 = w101 * w299;
+    let w301 = w296 - w300;
+    let w302 = w124 * w301;
+    let w303 = w121 * w295;
+    let w304 = w117 * w299;
+    let w305 = w303 - w304;
+    let w306 = w124 * w305;
+    let w307 = w42 * w306;
+    let w308 = w44 * w302;
+    let w309 = w307 - w308;
+    let w310 = w57 * w309;
+    let w311 = w56 * w310;
+    let w312 = p_c_m_alpha_dot * w311;
+    let w313 = p_c_m_de + w312;
+    let w314 = w130 * w313;
+    let w315 = w147 * w314;
+    let w316 = p_thrust_max * w89;
+    let w317 = w63 * w316;
+    let w318 = w65 * w317;
+    let w319 = w124 * w318;
+    let w320 = w121 * w317;
+    let w321 = w124 * w320;
+    let w322 = w42 * w321;
+    let w323 = w44 * w319;
+    let w324 = w322 - w323;
+    let w325 = w57 * w324;
+    let w326 = w56 * w325;
+    let w327 = p_c_m_alpha_dot * w326;
+    let w328 = w130 * w327;
+    let w329 = p_thrust_z_offset * w316;
+    let w330 = w328 + w329;
+    let w331 = w147 * w330;
+    r[0] = w125.0;
+    r[1] = w129.0;
+    r[2] = w148.0;
+    dr_dz[0] = w257.0; // ∂r[u_dot]/∂z[alpha]
+    dr_dz[1] = w268.0; // ∂r[w_dot]/∂z[alpha]
+    dr_dz[2] = w292.0; // ∂r[q_dot]/∂z[alpha]
+    dr_dz[3] = w302.0; // ∂r[u_dot]/∂z[de]
+    dr_dz[4] = w306.0; // ∂r[w_dot]/∂z[de]
+    dr_dz[5] = w315.0; // ∂r[q_dot]/∂z[de]
+    dr_dz[6] = w319.0; // ∂r[u_dot]/∂z[dt]
+    dr_dz[7] = w321.0; // ∂r[w_dot]/∂z[dt]
+    dr_dz[8] = w331.0; // ∂r[q_dot]/∂z[dt]
+}

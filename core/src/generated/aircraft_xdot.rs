@@ -723,3 +723,439 @@ pub fn aircraft_xdot<T: crate::Real>(
     xdot[10] = w292;
     xdot[11] = w297;
 }
+
+/// [`aircraft_xdot`] at `N` independent points at once (N = 4 for `f64`, 8 for `f32` fill an AVX2 register).
+///
+/// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
+/// exactly what [`aircraft_xdot`] computes at that point, bit for bit; lanes never
+/// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
+/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+#[inline]
+pub fn aircraft_xdot_batch<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 4],
+    p: &[[T; N]; 44],
+    xdot: &mut [[T; N]; 12],
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if crate::avx2_available() {
+            unsafe { aircraft_xdot_batch_avx2(x, u, p, xdot) };
+            return;
+        }
+    }
+    aircraft_xdot_batch_lanes(x, u, p, xdot);
+}
+/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn aircraft_xdot_batch_avx2<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 4],
+    p: &[[T; N]; 44],
+    xdot: &mut [[T; N]; 12],
+) {
+    aircraft_xdot_batch_lanes(x, u, p, xdot);
+}
+/// The body of the batched kernel, inlined into each instruction-set copy.
+#[inline(always)]
+fn aircraft_xdot_batch_lanes<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 4],
+    p: &[[T; N]; 44],
+    xdot: &mut [[T; N]; 12],
+) {
+    let x_u = crate::Lanes(x[0]);
+    let x_v = crate::Lanes(x[1]);
+    let x_w = crate::Lanes(x[2]);
+    let x_p = crate::Lanes(x[3]);
+    let x_q = crate::Lanes(x[4]);
+    let x_r = crate::Lanes(x[5]);
+    let x_phi = crate::Lanes(x[6]);
+    let x_theta = crate::Lanes(x[7]);
+    let x_psi = crate::Lanes(x[8]);
+    let x_z_d = crate::Lanes(x[11]);
+    let u_de = crate::Lanes(u[0]);
+    let u_da = crate::Lanes(u[1]);
+    let u_dr = crate::Lanes(u[2]);
+    let u_dt = crate::Lanes(u[3]);
+    let p_mass = crate::Lanes(p[0]);
+    let p_g = crate::Lanes(p[1]);
+    let p_ix = crate::Lanes(p[2]);
+    let p_iy = crate::Lanes(p[3]);
+    let p_iz = crate::Lanes(p[4]);
+    let p_ixz = crate::Lanes(p[5]);
+    let p_s_ref = crate::Lanes(p[6]);
+    let p_c_bar = crate::Lanes(p[7]);
+    let p_b_span = crate::Lanes(p[8]);
+    let p_thrust_max = crate::Lanes(p[9]);
+    let p_thrust_density_exponent = crate::Lanes(p[10]);
+    let p_thrust_z_offset = crate::Lanes(p[11]);
+    let p_mach_ref = crate::Lanes(p[12]);
+    let p_c_lift_0 = crate::Lanes(p[13]);
+    let p_c_lift_alpha = crate::Lanes(p[14]);
+    let p_c_lift_mach = crate::Lanes(p[15]);
+    let p_c_lift_q = crate::Lanes(p[16]);
+    let p_c_lift_alpha_dot = crate::Lanes(p[17]);
+    let p_c_lift_de = crate::Lanes(p[18]);
+    let p_c_drag_0 = crate::Lanes(p[19]);
+    let p_c_drag_k = crate::Lanes(p[20]);
+    let p_c_lift_min_drag = crate::Lanes(p[21]);
+    let p_c_drag_mach = crate::Lanes(p[22]);
+    let p_c_m_0 = crate::Lanes(p[23]);
+    let p_c_m_alpha = crate::Lanes(p[24]);
+    let p_c_m_mach = crate::Lanes(p[25]);
+    let p_c_m_q = crate::Lanes(p[26]);
+    let p_c_m_alpha_dot = crate::Lanes(p[27]);
+    let p_c_m_de = crate::Lanes(p[28]);
+    let p_c_y_beta = crate::Lanes(p[29]);
+    let p_c_y_p = crate::Lanes(p[30]);
+    let p_c_y_r = crate::Lanes(p[31]);
+    let p_c_y_da = crate::Lanes(p[32]);
+    let p_c_y_dr = crate::Lanes(p[33]);
+    let p_c_roll_beta = crate::Lanes(p[34]);
+    let p_c_roll_p = crate::Lanes(p[35]);
+    let p_c_roll_r = crate::Lanes(p[36]);
+    let p_c_roll_da = crate::Lanes(p[37]);
+    let p_c_roll_dr = crate::Lanes(p[38]);
+    let p_c_n_beta = crate::Lanes(p[39]);
+    let p_c_n_p = crate::Lanes(p[40]);
+    let p_c_n_r = crate::Lanes(p[41]);
+    let p_c_n_da = crate::Lanes(p[42]);
+    let p_c_n_dr = crate::Lanes(p[43]);
+    let w0 = x_z_d * crate::Lanes::splat(T::literal(6356766.0f64));
+    let w1 = crate::Lanes::splat(T::literal(6356766.0f64)) - x_z_d;
+    let w2 = crate::Lanes::splat(T::one()) / w1;
+    let w3 = w0 * w2;
+    let w4 = -w3;
+    let w5 = w4.test(crate::Lanes::splat(T::literal(11000.0f64)), |a, b| a < b);
+    let w6 = w3 * crate::Lanes::splat(T::literal(-0.0065f64));
+    let w7 = crate::Lanes::splat(T::literal(288.15f64)) - w6;
+    let w8 = if w5.any() {
+        let w9 = w7 / crate::Lanes::splat(T::literal(288.15f64));
+        let w10 = w9
+            .zip(
+                crate::Lanes::splat(T::literal(5.255879812716677f64)),
+                |a, b| a.powf(b),
+            );
+        let w11 = w10 * crate::Lanes::splat(T::literal(101325.0f64));
+        w5.select(w11, crate::Lanes::splat(T::zero()))
+    } else {
+        crate::Lanes::splat(T::zero())
+    };
+    let w12 = !w5;
+    let w13 = w4.test(crate::Lanes::splat(T::literal(20000.0f64)), |a, b| a < b);
+    let w14 = !w13;
+    let w15 = w3 + crate::Lanes::splat(T::literal(20000.0f64));
+    let w16 = w15 * crate::Lanes::splat(T::literal(0.001f64));
+    let w17 = crate::Lanes::splat(T::literal(216.64999999999998f64)) - w16;
+    let w18 = if w12.any() {
+        let w19 = if w13.any() {
+            let w20 = w3 + crate::Lanes::splat(T::literal(11000.0f64));
+            let w21 = w20 * crate::Lanes::splat(T::literal(-9.80665f64));
+            let w22 = w21 / crate::Lanes::splat(T::literal(62190.00428549999f64));
+            let w23 = -w22;
+            let w24 = w23.map(|a| a.exp());
+            let w25 = w24 * crate::Lanes::splat(T::literal(22632.040095007793f64));
+            w13.select(w25, crate::Lanes::splat(T::zero()))
+        } else {
+            crate::Lanes::splat(T::zero())
+        };
+        let w26 = if w14.any() {
+            let w27 = w17 / crate::Lanes::splat(T::literal(216.64999999999998f64));
+            let w28 = w27
+                .zip(
+                    crate::Lanes::splat(T::literal(-34.1632187826584f64)),
+                    |a, b| a.powf(b),
+                );
+            let w29 = w28 * crate::Lanes::splat(T::literal(5474.877424281044f64));
+            w14.select(w29, crate::Lanes::splat(T::zero()))
+        } else {
+            crate::Lanes::splat(T::zero())
+        };
+        let w30 = w19 + w26;
+        w12.select(w30, crate::Lanes::splat(T::zero()))
+    } else {
+        crate::Lanes::splat(T::zero())
+    };
+    let w31 = w8 + w18;
+    let w32 = w5.select(w7, crate::Lanes::splat(T::zero()));
+    let w33 = w13
+        .select(
+            crate::Lanes::splat(T::literal(216.64999999999998f64)),
+            crate::Lanes::splat(T::zero()),
+        );
+    let w34 = w14.select(w17, crate::Lanes::splat(T::zero()));
+    let w35 = w33 + w34;
+    let w36 = w12.select(w35, crate::Lanes::splat(T::zero()));
+    let w37 = w32 + w36;
+    let w38 = w37 * crate::Lanes::splat(T::literal(287.05287f64));
+    let w39 = crate::Lanes::splat(T::one()) / w38;
+    let w40 = w31 * w39;
+    let w41 = w40 * crate::Lanes::splat(T::literal(0.5f64));
+    let w42 = x_u * x_u;
+    let w43 = x_v * x_v;
+    let w44 = w42 + w43;
+    let w45 = x_w * x_w;
+    let w46 = w44 + w45;
+    let w47 = w41 * w46;
+    let w48 = w47 * p_s_ref;
+    let w49 = x_w.zip(x_u, |a, b| a.atan2(b));
+    let w50 = w42 + w45;
+    let w51 = w50.map(|a| a.sqrt());
+    let w52 = crate::Lanes::splat(T::one()) / w51;
+    let w53 = x_w * w52;
+    let w54 = x_u * w52;
+    let w55 = w46.map(|a| a.sqrt());
+    let w56 = w55 + w55;
+    let w57 = crate::Lanes::splat(T::one()) / w56;
+    let w58 = p_c_bar * w57;
+    let w59 = crate::Lanes::splat(T::one()) / w50;
+    let w60 = x_u * w59;
+    let w61 = w58 * w60;
+    let w62 = p_c_lift_alpha_dot * w61;
+    let w63 = w54 * w62;
+    let w64 = w48 * w63;
+    let w65 = crate::Lanes::splat(T::one()) / p_mass;
+    let w66 = w64 * w65;
+    let w67 = w66 + crate::Lanes::splat(T::one());
+    let w68 = w49 * p_c_lift_alpha;
+    let w69 = p_c_lift_0 + w68;
+    let w70 = w37 * crate::Lanes::splat(T::literal(401.874018f64));
+    let w71 = w70.map(|a| a.sqrt());
+    let w72 = crate::Lanes::splat(T::one()) / w71;
+    let w73 = w55 * w72;
+    let w74 = w73 - p_mach_ref;
+    let w75 = p_c_lift_mach * w74;
+    let w76 = w69 + w75;
+    let w77 = w58 * x_q;
+    let w78 = p_c_lift_q * w77;
+    let w79 = w76 + w78;
+    let w80 = p_c_lift_de * u_de;
+    let w81 = w79 + w80;
+    let w82 = w53 * w81;
+    let w83 = w76 - p_c_lift_min_drag;
+    let w84 = w83 * w83;
+    let w85 = p_c_drag_k * w84;
+    let w86 = p_c_drag_0 + w85;
+    let w87 = w74 * p_c_drag_mach;
+    let w88 = w86 + w87;
+    let w89 = w54 * w88;
+    let w90 = w82 - w89;
+    let w91 = w48 * w90;
+    let w92 = u_dt * p_thrust_max;
+    let w93 = w40 / crate::Lanes::splat(T::literal(1.225000018124288f64));
+    let w94 = w93.zip(p_thrust_density_exponent, |a, b| a.powf(b));
+    let w95 = w92 * w94;
+    let w96 = w91 + w95;
+    let w97 = w65 * w96;
+    let (w98, w99) = x_theta.sin_cos();
+    let w100 = w98 * p_g;
+    let w101 = w97 - w100;
+    let w102 = x_w * x_q;
+    let w103 = x_v * x_r;
+    let w104 = w102 - w103;
+    let w105 = w101 - w104;
+    let w106 = w67 * w105;
+    let w107 = w53 * w62;
+    let w108 = w48 * w107;
+    let w109 = w65 * w108;
+    let (w110, w111) = x_phi.sin_cos();
+    let w112 = w99 * w111;
+    let w113 = p_g * w112;
+    let w114 = w54 * w81;
+    let w115 = w53 * w88;
+    let w116 = w114 + w115;
+    let w117 = w48 * w116;
+    let w118 = w65 * w117;
+    let w119 = w113 - w118;
+    let w120 = x_v * x_p;
+    let w121 = x_u * x_q;
+    let w122 = w120 - w121;
+    let w123 = w119 - w122;
+    let w124 = w109 * w123;
+    let w125 = w106 + w124;
+    let w126 = x_w * w59;
+    let w127 = w58 * w126;
+    let w128 = p_c_lift_alpha_dot * w127;
+    let w129 = w53 * w128;
+    let w130 = w48 * w129;
+    let w131 = w65 * w130;
+    let w132 = w131 + crate::Lanes::splat(T::one());
+    let w133 = w67 * w132;
+    let w134 = w54 * w128;
+    let w135 = w48 * w134;
+    let w136 = w65 * w135;
+    let w137 = w109 * w136;
+    let w138 = w133 - w137;
+    let w139 = crate::Lanes::splat(T::one()) / w138;
+    let w140 = w125 * w139;
+    let w141 = crate::Lanes::splat(T::one()) / w55;
+    let w142 = x_v * w141;
+    let w143 = w142.map(|a| a.asin());
+    let w144 = p_c_y_beta * w143;
+    let w145 = w54 * x_p;
+    let w146 = w53 * x_r;
+    let w147 = w145 + w146;
+    let w148 = w57 * p_b_span;
+    let w149 = w147 * w148;
+    let w150 = p_c_y_p * w149;
+    let w151 = w144 + w150;
+    let w152 = w54 * x_r;
+    let w153 = w53 * x_p;
+    let w154 = w152 - w153;
+    let w155 = w148 * w154;
+    let w156 = p_c_y_r * w155;
+    let w157 = w151 + w156;
+    let w158 = p_c_y_da * u_da;
+    let w159 = w157 + w158;
+    let w160 = p_c_y_dr * u_dr;
+    let w161 = w159 + w160;
+    let w162 = w48 * w161;
+    let w163 = w65 * w162;
+    let w164 = w99 * w110;
+    let w165 = p_g * w164;
+    let w166 = w163 + w165;
+    let w167 = x_u * x_r;
+    let w168 = x_w * x_p;
+    let w169 = w167 - w168;
+    let w170 = w166 - w169;
+    let w171 = w123 * w132;
+    let w172 = w105 * w136;
+    let w173 = w171 + w172;
+    let w174 = w139 * w173;
+    let w175 = w48 * p_b_span;
+    let w176 = w143 * p_c_roll_beta;
+    let w177 = w149 * p_c_roll_p;
+    let w178 = w176 + w177;
+    let w179 = w155 * p_c_roll_r;
+    let w180 = w178 + w179;
+    let w181 = u_da * p_c_roll_da;
+    let w182 = w180 + w181;
+    let w183 = u_dr * p_c_roll_dr;
+    let w184 = w182 + w183;
+    let w185 = w54 * w184;
+    let w186 = w143 * p_c_n_beta;
+    let w187 = w149 * p_c_n_p;
+    let w188 = w186 + w187;
+    let w189 = w155 * p_c_n_r;
+    let w190 = w188 + w189;
+    let w191 = u_da * p_c_n_da;
+    let w192 = w190 + w191;
+    let w193 = u_dr * p_c_n_dr;
+    let w194 = w192 + w193;
+    let w195 = w53 * w194;
+    let w196 = w185 - w195;
+    let w197 = w175 * w196;
+    let w198 = x_r * p_iz;
+    let w199 = x_p * p_ixz;
+    let w200 = w198 - w199;
+    let w201 = x_q * w200;
+    let w202 = x_q * p_iy;
+    let w203 = x_r * w202;
+    let w204 = w201 - w203;
+    let w205 = w197 - w204;
+    let w206 = p_iz * w205;
+    let w207 = w53 * w184;
+    let w208 = w54 * w194;
+    let w209 = w207 + w208;
+    let w210 = w175 * w209;
+    let w211 = x_p * w202;
+    let w212 = x_p * p_ix;
+    let w213 = x_r * p_ixz;
+    let w214 = w212 - w213;
+    let w215 = x_q * w214;
+    let w216 = w211 - w215;
+    let w217 = w210 - w216;
+    let w218 = p_ixz * w217;
+    let w219 = w206 + w218;
+    let w220 = p_iz * p_ix;
+    let w221 = p_ixz * p_ixz;
+    let w222 = w220 - w221;
+    let w223 = crate::Lanes::splat(T::one()) / w222;
+    let w224 = w219 * w223;
+    let w225 = w48 * p_c_bar;
+    let w226 = w49 * p_c_m_alpha;
+    let w227 = p_c_m_0 + w226;
+    let w228 = w74 * p_c_m_mach;
+    let w229 = w227 + w228;
+    let w230 = w77 * p_c_m_q;
+    let w231 = w229 + w230;
+    let w232 = x_u * w174;
+    let w233 = x_w * w140;
+    let w234 = w232 - w233;
+    let w235 = w59 * w234;
+    let w236 = w58 * w235;
+    let w237 = p_c_m_alpha_dot * w236;
+    let w238 = w231 + w237;
+    let w239 = u_de * p_c_m_de;
+    let w240 = w238 + w239;
+    let w241 = w225 * w240;
+    let w242 = w95 * p_thrust_z_offset;
+    let w243 = w241 + w242;
+    let w244 = x_r * w214;
+    let w245 = x_p * w200;
+    let w246 = w244 - w245;
+    let w247 = w243 - w246;
+    let w248 = crate::Lanes::splat(T::one()) / p_iy;
+    let w249 = w247 * w248;
+    let w250 = p_ix * w217;
+    let w251 = p_ixz * w205;
+    let w252 = w250 + w251;
+    let w253 = w223 * w252;
+    let w254 = x_q * w110;
+    let w255 = x_r * w111;
+    let w256 = w254 + w255;
+    let w257 = crate::Lanes::splat(T::one()) / w99;
+    let w258 = w98 * w257;
+    let w259 = w256 * w258;
+    let w260 = x_p + w259;
+    let w261 = x_q * w111;
+    let w262 = x_r * w110;
+    let w263 = w261 - w262;
+    let w264 = w256 * w257;
+    let (w265, w266) = x_psi.sin_cos();
+    let w267 = w99 * w266;
+    let w268 = x_u * w267;
+    let w269 = w98 * w266;
+    let w270 = w110 * w269;
+    let w271 = w111 * w265;
+    let w272 = w270 - w271;
+    let w273 = x_v * w272;
+    let w274 = w268 + w273;
+    let w275 = w110 * w265;
+    let w276 = w111 * w269;
+    let w277 = w275 + w276;
+    let w278 = x_w * w277;
+    let w279 = w274 + w278;
+    let w280 = w99 * w265;
+    let w281 = x_u * w280;
+    let w282 = w111 * w266;
+    let w283 = w98 * w265;
+    let w284 = w110 * w283;
+    let w285 = w282 + w284;
+    let w286 = x_v * w285;
+    let w287 = w281 + w286;
+    let w288 = w111 * w283;
+    let w289 = w110 * w266;
+    let w290 = w288 - w289;
+    let w291 = x_w * w290;
+    let w292 = w287 + w291;
+    let w293 = x_v * w164;
+    let w294 = x_u * w98;
+    let w295 = w293 - w294;
+    let w296 = x_w * w112;
+    let w297 = w295 + w296;
+    xdot[0] = w140.0;
+    xdot[1] = w170.0;
+    xdot[2] = w174.0;
+    xdot[3] = w224.0;
+    xdot[4] = w249.0;
+    xdot[5] = w253.0;
+    xdot[6] = w260.0;
+    xdot[7] = w263.0;
+    xdot[8] = w264.0;
+    xdot[9] = w279.0;
+    xdot[10] = w292.0;
+    xdot[11] = w297.0;
+}

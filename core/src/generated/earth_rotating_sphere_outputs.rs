@@ -487,3 +487,320 @@ pub fn earth_rotating_sphere_outputs<T: crate::Real>(
     y[22] = w207;
     y[23] = w208;
 }
+
+/// [`earth_rotating_sphere_outputs`] at `N` independent points at once (N = 4 for `f64`, 8 for `f32` fill an AVX2 register).
+///
+/// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
+/// exactly what [`earth_rotating_sphere_outputs`] computes at that point, bit for bit; lanes never
+/// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
+/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+#[inline]
+pub fn earth_rotating_sphere_outputs_batch<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    w: &[[T; N]; 3],
+    y: &mut [[T; N]; 24],
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if crate::avx2_available() {
+            unsafe { earth_rotating_sphere_outputs_batch_avx2(x, w, y) };
+            return;
+        }
+    }
+    earth_rotating_sphere_outputs_batch_lanes(x, w, y);
+}
+/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn earth_rotating_sphere_outputs_batch_avx2<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    w: &[[T; N]; 3],
+    y: &mut [[T; N]; 24],
+) {
+    earth_rotating_sphere_outputs_batch_lanes(x, w, y);
+}
+/// The body of the batched kernel, inlined into each instruction-set copy.
+#[inline(always)]
+fn earth_rotating_sphere_outputs_batch_lanes<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    w: &[[T; N]; 3],
+    y: &mut [[T; N]; 24],
+) {
+    let x_x = crate::Lanes(x[0]);
+    let x_y = crate::Lanes(x[1]);
+    let x_z = crate::Lanes(x[2]);
+    let x_vx = crate::Lanes(x[3]);
+    let x_vy = crate::Lanes(x[4]);
+    let x_vz = crate::Lanes(x[5]);
+    let x_q0 = crate::Lanes(x[6]);
+    let x_q1 = crate::Lanes(x[7]);
+    let x_q2 = crate::Lanes(x[8]);
+    let x_q3 = crate::Lanes(x[9]);
+    let x_p = crate::Lanes(x[10]);
+    let x_q = crate::Lanes(x[11]);
+    let x_r = crate::Lanes(x[12]);
+    let w_w_n = crate::Lanes(w[0]);
+    let w_w_e = crate::Lanes(w[1]);
+    let w_w_d = crate::Lanes(w[2]);
+    let w0 = x_x * x_x;
+    let w1 = x_y * x_y;
+    let w2 = w0 + w1;
+    let w3 = w2.map(|a| a.sqrt());
+    let w4 = x_z.zip(w3, |a, b| a.atan2(b));
+    let w5 = x_y.zip(x_x, |a, b| a.atan2(b));
+    let w6 = x_z * x_z;
+    let w7 = w2 + w6;
+    let w8 = w7.map(|a| a.sqrt());
+    let w9 = w8 - crate::Lanes::splat(T::literal(6371007.1809f64));
+    let w10 = crate::Lanes::splat(T::one()) / w8;
+    let w11 = w3 * w10;
+    let w12 = w11 * x_vz;
+    let w13 = x_z * w10;
+    let w14 = crate::Lanes::splat(T::one()) / w3;
+    let w15 = x_x * w14;
+    let w16 = w13 * w15;
+    let w17 = w16 * x_vx;
+    let w18 = x_y * w14;
+    let w19 = w13 * w18;
+    let w20 = w19 * x_vy;
+    let w21 = w17 + w20;
+    let w22 = w12 - w21;
+    let w23 = w15 * x_vy;
+    let w24 = x_vx * w18;
+    let w25 = w23 - w24;
+    let w26 = w11 * w15;
+    let w27 = x_vx * w26;
+    let w28 = w11 * w18;
+    let w29 = x_vy * w28;
+    let w30 = w27 + w29;
+    let w31 = x_vz * w13;
+    let w32 = w30 + w31;
+    let w33 = -w32;
+    let w34 = x_q1 * x_q2;
+    let w35 = x_q0 * x_q3;
+    let w36 = w34 - w35;
+    let w37 = w36 + w36;
+    let w38 = x_q0 * x_q0;
+    let w39 = x_q1 * x_q1;
+    let w40 = w38 + w39;
+    let w41 = x_q2 * x_q2;
+    let w42 = w40 + w41;
+    let w43 = x_q3 * x_q3;
+    let w44 = w42 + w43;
+    let w45 = crate::Lanes::splat(T::one()) / w44;
+    let w46 = w37 * w45;
+    let w47 = w26 * w46;
+    let w48 = w38 - w39;
+    let w49 = w41 + w48;
+    let w50 = w49 - w43;
+    let w51 = w45 * w50;
+    let w52 = w28 * w51;
+    let w53 = w47 + w52;
+    let w54 = x_q2 * x_q3;
+    let w55 = x_q1 * x_q0;
+    let w56 = w54 + w55;
+    let w57 = w56 + w56;
+    let w58 = w45 * w57;
+    let w59 = w13 * w58;
+    let w60 = w53 + w59;
+    let w61 = -w60;
+    let w62 = x_q1 * x_q3;
+    let w63 = x_q2 * x_q0;
+    let w64 = w62 + w63;
+    let w65 = w64 + w64;
+    let w66 = w45 * w65;
+    let w67 = w26 * w66;
+    let w68 = w54 - w55;
+    let w69 = w68 + w68;
+    let w70 = w45 * w69;
+    let w71 = w28 * w70;
+    let w72 = w67 + w71;
+    let w73 = w48 - w41;
+    let w74 = w43 + w73;
+    let w75 = w45 * w74;
+    let w76 = w13 * w75;
+    let w77 = w72 + w76;
+    let w78 = -w77;
+    let w79 = w61.zip(w78, |a, b| a.atan2(b));
+    let w80 = w40 - w41;
+    let w81 = w80 - w43;
+    let w82 = w45 * w81;
+    let w83 = w26 * w82;
+    let w84 = w34 + w35;
+    let w85 = w84 + w84;
+    let w86 = w45 * w85;
+    let w87 = w28 * w86;
+    let w88 = w83 + w87;
+    let w89 = w62 - w63;
+    let w90 = w89 + w89;
+    let w91 = w45 * w90;
+    let w92 = w13 * w91;
+    let w93 = w88 + w92;
+    let w94 = w11 * w91;
+    let w95 = w16 * w82;
+    let w96 = w19 * w86;
+    let w97 = w95 + w96;
+    let w98 = w94 - w97;
+    let w99 = w98 * w98;
+    let w100 = w15 * w86;
+    let w101 = w18 * w82;
+    let w102 = w100 - w101;
+    let w103 = w102 * w102;
+    let w104 = w99 + w103;
+    let w105 = w104.map(|a| a.sqrt());
+    let w106 = w93.zip(w105, |a, b| a.atan2(b));
+    let w107 = w102.zip(w98, |a, b| a.atan2(b));
+    let w108 = w91 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w109 = x_p - w108;
+    let w110 = w58 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w111 = x_q - w110;
+    let w112 = w75 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w113 = x_r - w112;
+    let w114 = w16 * w_w_n;
+    let w115 = w18 * w_w_e;
+    let w116 = w114 + w115;
+    let w117 = w26 * w_w_d;
+    let w118 = w116 + w117;
+    let w119 = x_vx + w118;
+    let w120 = w82 * w119;
+    let w121 = w15 * w_w_e;
+    let w122 = w19 * w_w_n;
+    let w123 = w121 - w122;
+    let w124 = w28 * w_w_d;
+    let w125 = w123 - w124;
+    let w126 = x_vy - w125;
+    let w127 = w86 * w126;
+    let w128 = w120 + w127;
+    let w129 = w11 * w_w_n;
+    let w130 = w13 * w_w_d;
+    let w131 = w129 - w130;
+    let w132 = x_vz - w131;
+    let w133 = w91 * w132;
+    let w134 = w128 + w133;
+    let w135 = w46 * w119;
+    let w136 = w51 * w126;
+    let w137 = w135 + w136;
+    let w138 = w58 * w132;
+    let w139 = w137 + w138;
+    let w140 = w66 * w119;
+    let w141 = w70 * w126;
+    let w142 = w140 + w141;
+    let w143 = w75 * w132;
+    let w144 = w142 + w143;
+    let w145 = w134 * w134;
+    let w146 = w139 * w139;
+    let w147 = w145 + w146;
+    let w148 = w144 * w144;
+    let w149 = w147 + w148;
+    let w150 = w149.map(|a| a.sqrt());
+    let w151 = w9 * crate::Lanes::splat(T::literal(6356766.0f64));
+    let w152 = w9 + crate::Lanes::splat(T::literal(6356766.0f64));
+    let w153 = crate::Lanes::splat(T::one()) / w152;
+    let w154 = w151 * w153;
+    let w155 = w154.test(crate::Lanes::splat(T::literal(11000.0f64)), |a, b| a < b);
+    let w156 = w154 * crate::Lanes::splat(T::literal(-0.0065f64));
+    let w157 = w156 + crate::Lanes::splat(T::literal(288.15f64));
+    let w158 = w155.select(w157, crate::Lanes::splat(T::zero()));
+    let w159 = !w155;
+    let w160 = w154.test(crate::Lanes::splat(T::literal(20000.0f64)), |a, b| a < b);
+    let w161 = w160
+        .select(
+            crate::Lanes::splat(T::literal(216.64999999999998f64)),
+            crate::Lanes::splat(T::zero()),
+        );
+    let w162 = !w160;
+    let w163 = w154 - crate::Lanes::splat(T::literal(20000.0f64));
+    let w164 = w163 * crate::Lanes::splat(T::literal(0.001f64));
+    let w165 = w164 + crate::Lanes::splat(T::literal(216.64999999999998f64));
+    let w166 = w162.select(w165, crate::Lanes::splat(T::zero()));
+    let w167 = w161 + w166;
+    let w168 = w159.select(w167, crate::Lanes::splat(T::zero()));
+    let w169 = w158 + w168;
+    let w170 = if w155.any() {
+        let w171 = w157 / crate::Lanes::splat(T::literal(288.15f64));
+        let w172 = w171
+            .zip(
+                crate::Lanes::splat(T::literal(5.255879812716677f64)),
+                |a, b| a.powf(b),
+            );
+        let w173 = w172 * crate::Lanes::splat(T::literal(101325.0f64));
+        w155.select(w173, crate::Lanes::splat(T::zero()))
+    } else {
+        crate::Lanes::splat(T::zero())
+    };
+    let w174 = if w159.any() {
+        let w175 = if w160.any() {
+            let w176 = w154 - crate::Lanes::splat(T::literal(11000.0f64));
+            let w177 = w176 * crate::Lanes::splat(T::literal(-9.80665f64));
+            let w178 = w177 / crate::Lanes::splat(T::literal(62190.00428549999f64));
+            let w179 = w178.map(|a| a.exp());
+            let w180 = w179 * crate::Lanes::splat(T::literal(22632.040095007793f64));
+            w160.select(w180, crate::Lanes::splat(T::zero()))
+        } else {
+            crate::Lanes::splat(T::zero())
+        };
+        let w181 = if w162.any() {
+            let w182 = w165 / crate::Lanes::splat(T::literal(216.64999999999998f64));
+            let w183 = w182
+                .zip(
+                    crate::Lanes::splat(T::literal(-34.1632187826584f64)),
+                    |a, b| a.powf(b),
+                );
+            let w184 = w183 * crate::Lanes::splat(T::literal(5474.877424281044f64));
+            w162.select(w184, crate::Lanes::splat(T::zero()))
+        } else {
+            crate::Lanes::splat(T::zero())
+        };
+        let w185 = w175 + w181;
+        w159.select(w185, crate::Lanes::splat(T::zero()))
+    } else {
+        crate::Lanes::splat(T::zero())
+    };
+    let w186 = w170 + w174;
+    let w187 = w169 * crate::Lanes::splat(T::literal(287.05287f64));
+    let w188 = crate::Lanes::splat(T::one()) / w187;
+    let w189 = w186 * w188;
+    let w190 = w169 * crate::Lanes::splat(T::literal(401.874018f64));
+    let w191 = w190.map(|a| a.sqrt());
+    let w192 = crate::Lanes::splat(T::one()) / w191;
+    let w193 = w150 * w192;
+    let w194 = w189 * crate::Lanes::splat(T::literal(0.5f64));
+    let w195 = w149 * w194;
+    let w196 = w7 * w8;
+    let w197 = crate::Lanes::splat(T::one()) / w196;
+    let w198 = w197 * crate::Lanes::splat(T::literal(398600441800000.0f64));
+    let w199 = x_x * w198;
+    let w200 = w199 * w199;
+    let w201 = x_y * w198;
+    let w202 = w201 * w201;
+    let w203 = w200 + w202;
+    let w204 = x_z * w198;
+    let w205 = w204 * w204;
+    let w206 = w203 + w205;
+    let w207 = w206.map(|a| a.sqrt());
+    let w208 = w44.map(|a| a.sqrt());
+    y[0] = w4.0;
+    y[1] = w5.0;
+    y[2] = w9.0;
+    y[3] = w22.0;
+    y[4] = w25.0;
+    y[5] = w33.0;
+    y[6] = w79.0;
+    y[7] = w106.0;
+    y[8] = w107.0;
+    y[9] = w109.0;
+    y[10] = w111.0;
+    y[11] = w113.0;
+    y[12] = w134.0;
+    y[13] = w139.0;
+    y[14] = w144.0;
+    y[15] = w150.0;
+    y[16] = w169.0;
+    y[17] = w186.0;
+    y[18] = w189.0;
+    y[19] = w191.0;
+    y[20] = w193.0;
+    y[21] = w195.0;
+    y[22] = w207.0;
+    y[23] = w208.0;
+}

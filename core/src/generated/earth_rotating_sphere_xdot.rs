@@ -451,3 +451,271 @@ pub fn earth_rotating_sphere_xdot<T: crate::Real>(
     xdot[11] = w185;
     xdot[12] = w182;
 }
+
+/// [`earth_rotating_sphere_xdot`] at `N` independent points at once (N = 4 for `f64`, 8 for `f32` fill an AVX2 register).
+///
+/// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
+/// exactly what [`earth_rotating_sphere_xdot`] computes at that point, bit for bit; lanes never
+/// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
+/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+#[inline]
+pub fn earth_rotating_sphere_xdot_batch<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 7],
+    xdot: &mut [[T; N]; 13],
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if crate::avx2_available() {
+            unsafe { earth_rotating_sphere_xdot_batch_avx2(x, u, p, xdot) };
+            return;
+        }
+    }
+    earth_rotating_sphere_xdot_batch_lanes(x, u, p, xdot);
+}
+/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn earth_rotating_sphere_xdot_batch_avx2<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 7],
+    xdot: &mut [[T; N]; 13],
+) {
+    earth_rotating_sphere_xdot_batch_lanes(x, u, p, xdot);
+}
+/// The body of the batched kernel, inlined into each instruction-set copy.
+#[inline(always)]
+fn earth_rotating_sphere_xdot_batch_lanes<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 7],
+    xdot: &mut [[T; N]; 13],
+) {
+    let x_x = crate::Lanes(x[0]);
+    let x_y = crate::Lanes(x[1]);
+    let x_z = crate::Lanes(x[2]);
+    let x_vx = crate::Lanes(x[3]);
+    let x_vy = crate::Lanes(x[4]);
+    let x_vz = crate::Lanes(x[5]);
+    let x_q0 = crate::Lanes(x[6]);
+    let x_q1 = crate::Lanes(x[7]);
+    let x_q2 = crate::Lanes(x[8]);
+    let x_q3 = crate::Lanes(x[9]);
+    let x_p = crate::Lanes(x[10]);
+    let x_q = crate::Lanes(x[11]);
+    let x_r = crate::Lanes(x[12]);
+    let u_x = crate::Lanes(u[0]);
+    let u_y = crate::Lanes(u[1]);
+    let u_z = crate::Lanes(u[2]);
+    let u_l = crate::Lanes(u[3]);
+    let u_m = crate::Lanes(u[4]);
+    let u_n = crate::Lanes(u[5]);
+    let p_m = crate::Lanes(p[0]);
+    let p_ix = crate::Lanes(p[1]);
+    let p_iy = crate::Lanes(p[2]);
+    let p_iz = crate::Lanes(p[3]);
+    let p_ixy = crate::Lanes(p[4]);
+    let p_iyz = crate::Lanes(p[5]);
+    let p_ixz = crate::Lanes(p[6]);
+    let w0 = x_q0 * x_q0;
+    let w1 = x_q1 * x_q1;
+    let w2 = w0 + w1;
+    let w3 = x_q2 * x_q2;
+    let w4 = w2 - w3;
+    let w5 = x_q3 * x_q3;
+    let w6 = w4 - w5;
+    let w7 = w2 + w3;
+    let w8 = w5 + w7;
+    let w9 = crate::Lanes::splat(T::one()) / w8;
+    let w10 = w6 * w9;
+    let w11 = w10 * u_x;
+    let w12 = x_q1 * x_q2;
+    let w13 = x_q0 * x_q3;
+    let w14 = w12 - w13;
+    let w15 = w14 + w14;
+    let w16 = w9 * w15;
+    let w17 = w16 * u_y;
+    let w18 = w11 + w17;
+    let w19 = x_q1 * x_q3;
+    let w20 = x_q0 * x_q2;
+    let w21 = w19 + w20;
+    let w22 = w21 + w21;
+    let w23 = w9 * w22;
+    let w24 = w23 * u_z;
+    let w25 = w18 + w24;
+    let w26 = crate::Lanes::splat(T::one()) / p_m;
+    let w27 = w25 * w26;
+    let w28 = x_x * x_x;
+    let w29 = x_y * x_y;
+    let w30 = w28 + w29;
+    let w31 = x_z * x_z;
+    let w32 = w30 + w31;
+    let w33 = w32.map(|a| a.sqrt());
+    let w34 = w32 * w33;
+    let w35 = crate::Lanes::splat(T::one()) / w34;
+    let w36 = w35 * crate::Lanes::splat(T::literal(398600441800000.0f64));
+    let w37 = x_x * w36;
+    let w38 = w27 - w37;
+    let w39 = x_vy * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w40 = -w39;
+    let w41 = w40 + w40;
+    let w42 = w38 - w41;
+    let w43 = x_x * crate::Lanes::splat(T::literal(5.3174941173225e-9f64));
+    let w44 = w42 + w43;
+    let w45 = w12 + w13;
+    let w46 = w45 + w45;
+    let w47 = w9 * w46;
+    let w48 = u_x * w47;
+    let w49 = w0 - w1;
+    let w50 = w3 + w49;
+    let w51 = w50 - w5;
+    let w52 = w9 * w51;
+    let w53 = u_y * w52;
+    let w54 = w48 + w53;
+    let w55 = x_q2 * x_q3;
+    let w56 = x_q0 * x_q1;
+    let w57 = w55 - w56;
+    let w58 = w57 + w57;
+    let w59 = w9 * w58;
+    let w60 = u_z * w59;
+    let w61 = w54 + w60;
+    let w62 = w26 * w61;
+    let w63 = x_y * w36;
+    let w64 = w62 - w63;
+    let w65 = x_vx * crate::Lanes::splat(T::literal(0.0001458423f64));
+    let w66 = w64 - w65;
+    let w67 = x_y * crate::Lanes::splat(T::literal(5.3174941173225e-9f64));
+    let w68 = w66 + w67;
+    let w69 = w19 - w20;
+    let w70 = w69 + w69;
+    let w71 = w9 * w70;
+    let w72 = u_x * w71;
+    let w73 = w55 + w56;
+    let w74 = w73 + w73;
+    let w75 = w9 * w74;
+    let w76 = u_y * w75;
+    let w77 = w72 + w76;
+    let w78 = w49 - w3;
+    let w79 = w5 + w78;
+    let w80 = w9 * w79;
+    let w81 = u_z * w80;
+    let w82 = w77 + w81;
+    let w83 = w26 * w82;
+    let w84 = x_z * w36;
+    let w85 = w83 - w84;
+    let w86 = crate::Lanes::splat(T::one()) - w8;
+    let w87 = w86 * crate::Lanes::splat(T::literal(0.5f64));
+    let w88 = x_q0 * w87;
+    let w89 = w71 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w90 = x_p - w89;
+    let w91 = x_q1 * w90;
+    let w92 = w75 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w93 = x_q - w92;
+    let w94 = x_q2 * w93;
+    let w95 = w91 + w94;
+    let w96 = w80 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w97 = x_r - w96;
+    let w98 = x_q3 * w97;
+    let w99 = w95 + w98;
+    let w100 = w99 * crate::Lanes::splat(T::literal(0.5f64));
+    let w101 = w88 - w100;
+    let w102 = x_q0 * w90;
+    let w103 = x_q2 * w97;
+    let w104 = x_q3 * w93;
+    let w105 = w103 - w104;
+    let w106 = w102 + w105;
+    let w107 = w106 * crate::Lanes::splat(T::literal(0.5f64));
+    let w108 = x_q1 * w87;
+    let w109 = w107 + w108;
+    let w110 = x_q0 * w93;
+    let w111 = x_q3 * w90;
+    let w112 = x_q1 * w97;
+    let w113 = w111 - w112;
+    let w114 = w110 + w113;
+    let w115 = w114 * crate::Lanes::splat(T::literal(0.5f64));
+    let w116 = x_q2 * w87;
+    let w117 = w115 + w116;
+    let w118 = x_q0 * w97;
+    let w119 = x_q1 * w93;
+    let w120 = x_q2 * w90;
+    let w121 = w119 - w120;
+    let w122 = w118 + w121;
+    let w123 = w122 * crate::Lanes::splat(T::literal(0.5f64));
+    let w124 = x_q3 * w87;
+    let w125 = w123 + w124;
+    let w126 = p_iyz * p_iyz;
+    let w127 = crate::Lanes::splat(T::one()) / p_iy;
+    let w128 = w126 * w127;
+    let w129 = p_iz - w128;
+    let w130 = x_r * p_iz;
+    let w131 = x_p * p_ixz;
+    let w132 = x_q * p_iyz;
+    let w133 = w131 + w132;
+    let w134 = w130 - w133;
+    let w135 = x_q * w134;
+    let w136 = x_q * p_iy;
+    let w137 = x_p * p_ixy;
+    let w138 = w136 - w137;
+    let w139 = x_r * p_iyz;
+    let w140 = w138 - w139;
+    let w141 = x_r * w140;
+    let w142 = w135 - w141;
+    let w143 = u_l - w142;
+    let w144 = x_p * p_ix;
+    let w145 = x_q * p_ixy;
+    let w146 = w144 - w145;
+    let w147 = x_r * p_ixz;
+    let w148 = w146 - w147;
+    let w149 = x_r * w148;
+    let w150 = x_p * w134;
+    let w151 = w149 - w150;
+    let w152 = u_m - w151;
+    let w153 = p_ixy * w152;
+    let w154 = w127 * w153;
+    let w155 = w143 + w154;
+    let w156 = w129 * w155;
+    let w157 = p_iyz * p_ixy;
+    let w158 = w127 * w157;
+    let w159 = p_ixz + w158;
+    let w160 = x_p * w140;
+    let w161 = x_q * w148;
+    let w162 = w160 - w161;
+    let w163 = u_n - w162;
+    let w164 = p_iyz * w152;
+    let w165 = w127 * w164;
+    let w166 = w163 + w165;
+    let w167 = w159 * w166;
+    let w168 = w156 + w167;
+    let w169 = p_ixy * p_ixy;
+    let w170 = w127 * w169;
+    let w171 = p_ix - w170;
+    let w172 = w129 * w171;
+    let w173 = w159 * w159;
+    let w174 = w172 - w173;
+    let w175 = crate::Lanes::splat(T::one()) / w174;
+    let w176 = w168 * w175;
+    let w177 = p_ixy * w176;
+    let w178 = w152 + w177;
+    let w179 = w166 * w171;
+    let w180 = w155 * w159;
+    let w181 = w179 + w180;
+    let w182 = w175 * w181;
+    let w183 = p_iyz * w182;
+    let w184 = w178 + w183;
+    let w185 = w127 * w184;
+    xdot[0] = x_vx.0;
+    xdot[1] = x_vy.0;
+    xdot[2] = x_vz.0;
+    xdot[3] = w44.0;
+    xdot[4] = w68.0;
+    xdot[5] = w85.0;
+    xdot[6] = w101.0;
+    xdot[7] = w109.0;
+    xdot[8] = w117.0;
+    xdot[9] = w125.0;
+    xdot[10] = w176.0;
+    xdot[11] = w185.0;
+    xdot[12] = w182.0;
+}

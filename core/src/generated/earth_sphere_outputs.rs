@@ -477,3 +477,314 @@ pub fn earth_sphere_outputs<T: crate::Real>(x: &[T; 13], w: &[T; 3], y: &mut [T;
     y[22] = w201;
     y[23] = w202;
 }
+
+/// [`earth_sphere_outputs`] at `N` independent points at once (N = 4 for `f64`, 8 for `f32` fill an AVX2 register).
+///
+/// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
+/// exactly what [`earth_sphere_outputs`] computes at that point, bit for bit; lanes never
+/// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
+/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+#[inline]
+pub fn earth_sphere_outputs_batch<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    w: &[[T; N]; 3],
+    y: &mut [[T; N]; 24],
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if crate::avx2_available() {
+            unsafe { earth_sphere_outputs_batch_avx2(x, w, y) };
+            return;
+        }
+    }
+    earth_sphere_outputs_batch_lanes(x, w, y);
+}
+/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn earth_sphere_outputs_batch_avx2<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    w: &[[T; N]; 3],
+    y: &mut [[T; N]; 24],
+) {
+    earth_sphere_outputs_batch_lanes(x, w, y);
+}
+/// The body of the batched kernel, inlined into each instruction-set copy.
+#[inline(always)]
+fn earth_sphere_outputs_batch_lanes<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    w: &[[T; N]; 3],
+    y: &mut [[T; N]; 24],
+) {
+    let x_x = crate::Lanes(x[0]);
+    let x_y = crate::Lanes(x[1]);
+    let x_z = crate::Lanes(x[2]);
+    let x_vx = crate::Lanes(x[3]);
+    let x_vy = crate::Lanes(x[4]);
+    let x_vz = crate::Lanes(x[5]);
+    let x_q0 = crate::Lanes(x[6]);
+    let x_q1 = crate::Lanes(x[7]);
+    let x_q2 = crate::Lanes(x[8]);
+    let x_q3 = crate::Lanes(x[9]);
+    let x_p = crate::Lanes(x[10]);
+    let x_q = crate::Lanes(x[11]);
+    let x_r = crate::Lanes(x[12]);
+    let w_w_n = crate::Lanes(w[0]);
+    let w_w_e = crate::Lanes(w[1]);
+    let w_w_d = crate::Lanes(w[2]);
+    let w0 = x_x * x_x;
+    let w1 = x_y * x_y;
+    let w2 = w0 + w1;
+    let w3 = w2.map(|a| a.sqrt());
+    let w4 = x_z.zip(w3, |a, b| a.atan2(b));
+    let w5 = x_y.zip(x_x, |a, b| a.atan2(b));
+    let w6 = x_z * x_z;
+    let w7 = w2 + w6;
+    let w8 = w7.map(|a| a.sqrt());
+    let w9 = w8 - crate::Lanes::splat(T::literal(6371007.1809f64));
+    let w10 = crate::Lanes::splat(T::one()) / w8;
+    let w11 = w3 * w10;
+    let w12 = w11 * x_vz;
+    let w13 = x_z * w10;
+    let w14 = crate::Lanes::splat(T::one()) / w3;
+    let w15 = x_x * w14;
+    let w16 = w13 * w15;
+    let w17 = w16 * x_vx;
+    let w18 = x_y * w14;
+    let w19 = w13 * w18;
+    let w20 = w19 * x_vy;
+    let w21 = w17 + w20;
+    let w22 = w12 - w21;
+    let w23 = w15 * x_vy;
+    let w24 = x_vx * w18;
+    let w25 = w23 - w24;
+    let w26 = w11 * w15;
+    let w27 = x_vx * w26;
+    let w28 = w11 * w18;
+    let w29 = x_vy * w28;
+    let w30 = w27 + w29;
+    let w31 = x_vz * w13;
+    let w32 = w30 + w31;
+    let w33 = -w32;
+    let w34 = x_q1 * x_q2;
+    let w35 = x_q0 * x_q3;
+    let w36 = w34 - w35;
+    let w37 = w36 + w36;
+    let w38 = x_q0 * x_q0;
+    let w39 = x_q1 * x_q1;
+    let w40 = w38 + w39;
+    let w41 = x_q2 * x_q2;
+    let w42 = w40 + w41;
+    let w43 = x_q3 * x_q3;
+    let w44 = w42 + w43;
+    let w45 = crate::Lanes::splat(T::one()) / w44;
+    let w46 = w37 * w45;
+    let w47 = w26 * w46;
+    let w48 = w38 - w39;
+    let w49 = w41 + w48;
+    let w50 = w49 - w43;
+    let w51 = w45 * w50;
+    let w52 = w28 * w51;
+    let w53 = w47 + w52;
+    let w54 = x_q2 * x_q3;
+    let w55 = x_q1 * x_q0;
+    let w56 = w54 + w55;
+    let w57 = w56 + w56;
+    let w58 = w45 * w57;
+    let w59 = w13 * w58;
+    let w60 = w53 + w59;
+    let w61 = -w60;
+    let w62 = x_q1 * x_q3;
+    let w63 = x_q2 * x_q0;
+    let w64 = w62 + w63;
+    let w65 = w64 + w64;
+    let w66 = w45 * w65;
+    let w67 = w26 * w66;
+    let w68 = w54 - w55;
+    let w69 = w68 + w68;
+    let w70 = w45 * w69;
+    let w71 = w28 * w70;
+    let w72 = w67 + w71;
+    let w73 = w48 - w41;
+    let w74 = w43 + w73;
+    let w75 = w45 * w74;
+    let w76 = w13 * w75;
+    let w77 = w72 + w76;
+    let w78 = -w77;
+    let w79 = w61.zip(w78, |a, b| a.atan2(b));
+    let w80 = w40 - w41;
+    let w81 = w80 - w43;
+    let w82 = w45 * w81;
+    let w83 = w26 * w82;
+    let w84 = w34 + w35;
+    let w85 = w84 + w84;
+    let w86 = w45 * w85;
+    let w87 = w28 * w86;
+    let w88 = w83 + w87;
+    let w89 = w62 - w63;
+    let w90 = w89 + w89;
+    let w91 = w45 * w90;
+    let w92 = w13 * w91;
+    let w93 = w88 + w92;
+    let w94 = w11 * w91;
+    let w95 = w16 * w82;
+    let w96 = w19 * w86;
+    let w97 = w95 + w96;
+    let w98 = w94 - w97;
+    let w99 = w98 * w98;
+    let w100 = w15 * w86;
+    let w101 = w18 * w82;
+    let w102 = w100 - w101;
+    let w103 = w102 * w102;
+    let w104 = w99 + w103;
+    let w105 = w104.map(|a| a.sqrt());
+    let w106 = w93.zip(w105, |a, b| a.atan2(b));
+    let w107 = w102.zip(w98, |a, b| a.atan2(b));
+    let w108 = w16 * w_w_n;
+    let w109 = w18 * w_w_e;
+    let w110 = w108 + w109;
+    let w111 = w26 * w_w_d;
+    let w112 = w110 + w111;
+    let w113 = x_vx + w112;
+    let w114 = w82 * w113;
+    let w115 = w15 * w_w_e;
+    let w116 = w19 * w_w_n;
+    let w117 = w115 - w116;
+    let w118 = w28 * w_w_d;
+    let w119 = w117 - w118;
+    let w120 = x_vy - w119;
+    let w121 = w86 * w120;
+    let w122 = w114 + w121;
+    let w123 = w11 * w_w_n;
+    let w124 = w13 * w_w_d;
+    let w125 = w123 - w124;
+    let w126 = x_vz - w125;
+    let w127 = w91 * w126;
+    let w128 = w122 + w127;
+    let w129 = w46 * w113;
+    let w130 = w51 * w120;
+    let w131 = w129 + w130;
+    let w132 = w58 * w126;
+    let w133 = w131 + w132;
+    let w134 = w66 * w113;
+    let w135 = w70 * w120;
+    let w136 = w134 + w135;
+    let w137 = w75 * w126;
+    let w138 = w136 + w137;
+    let w139 = w128 * w128;
+    let w140 = w133 * w133;
+    let w141 = w139 + w140;
+    let w142 = w138 * w138;
+    let w143 = w141 + w142;
+    let w144 = w143.map(|a| a.sqrt());
+    let w145 = w9 * crate::Lanes::splat(T::literal(6356766.0f64));
+    let w146 = w9 + crate::Lanes::splat(T::literal(6356766.0f64));
+    let w147 = crate::Lanes::splat(T::one()) / w146;
+    let w148 = w145 * w147;
+    let w149 = w148.test(crate::Lanes::splat(T::literal(11000.0f64)), |a, b| a < b);
+    let w150 = w148 * crate::Lanes::splat(T::literal(-0.0065f64));
+    let w151 = w150 + crate::Lanes::splat(T::literal(288.15f64));
+    let w152 = w149.select(w151, crate::Lanes::splat(T::zero()));
+    let w153 = !w149;
+    let w154 = w148.test(crate::Lanes::splat(T::literal(20000.0f64)), |a, b| a < b);
+    let w155 = w154
+        .select(
+            crate::Lanes::splat(T::literal(216.64999999999998f64)),
+            crate::Lanes::splat(T::zero()),
+        );
+    let w156 = !w154;
+    let w157 = w148 - crate::Lanes::splat(T::literal(20000.0f64));
+    let w158 = w157 * crate::Lanes::splat(T::literal(0.001f64));
+    let w159 = w158 + crate::Lanes::splat(T::literal(216.64999999999998f64));
+    let w160 = w156.select(w159, crate::Lanes::splat(T::zero()));
+    let w161 = w155 + w160;
+    let w162 = w153.select(w161, crate::Lanes::splat(T::zero()));
+    let w163 = w152 + w162;
+    let w164 = if w149.any() {
+        let w165 = w151 / crate::Lanes::splat(T::literal(288.15f64));
+        let w166 = w165
+            .zip(
+                crate::Lanes::splat(T::literal(5.255879812716677f64)),
+                |a, b| a.powf(b),
+            );
+        let w167 = w166 * crate::Lanes::splat(T::literal(101325.0f64));
+        w149.select(w167, crate::Lanes::splat(T::zero()))
+    } else {
+        crate::Lanes::splat(T::zero())
+    };
+    let w168 = if w153.any() {
+        let w169 = if w154.any() {
+            let w170 = w148 - crate::Lanes::splat(T::literal(11000.0f64));
+            let w171 = w170 * crate::Lanes::splat(T::literal(-9.80665f64));
+            let w172 = w171 / crate::Lanes::splat(T::literal(62190.00428549999f64));
+            let w173 = w172.map(|a| a.exp());
+            let w174 = w173 * crate::Lanes::splat(T::literal(22632.040095007793f64));
+            w154.select(w174, crate::Lanes::splat(T::zero()))
+        } else {
+            crate::Lanes::splat(T::zero())
+        };
+        let w175 = if w156.any() {
+            let w176 = w159 / crate::Lanes::splat(T::literal(216.64999999999998f64));
+            let w177 = w176
+                .zip(
+                    crate::Lanes::splat(T::literal(-34.1632187826584f64)),
+                    |a, b| a.powf(b),
+                );
+            let w178 = w177 * crate::Lanes::splat(T::literal(5474.877424281044f64));
+            w156.select(w178, crate::Lanes::splat(T::zero()))
+        } else {
+            crate::Lanes::splat(T::zero())
+        };
+        let w179 = w169 + w175;
+        w153.select(w179, crate::Lanes::splat(T::zero()))
+    } else {
+        crate::Lanes::splat(T::zero())
+    };
+    let w180 = w164 + w168;
+    let w181 = w163 * crate::Lanes::splat(T::literal(287.05287f64));
+    let w182 = crate::Lanes::splat(T::one()) / w181;
+    let w183 = w180 * w182;
+    let w184 = w163 * crate::Lanes::splat(T::literal(401.874018f64));
+    let w185 = w184.map(|a| a.sqrt());
+    let w186 = crate::Lanes::splat(T::one()) / w185;
+    let w187 = w144 * w186;
+    let w188 = w183 * crate::Lanes::splat(T::literal(0.5f64));
+    let w189 = w143 * w188;
+    let w190 = w7 * w8;
+    let w191 = crate::Lanes::splat(T::one()) / w190;
+    let w192 = w191 * crate::Lanes::splat(T::literal(398600441800000.0f64));
+    let w193 = x_x * w192;
+    let w194 = w193 * w193;
+    let w195 = x_y * w192;
+    let w196 = w195 * w195;
+    let w197 = w194 + w196;
+    let w198 = x_z * w192;
+    let w199 = w198 * w198;
+    let w200 = w197 + w199;
+    let w201 = w200.map(|a| a.sqrt());
+    let w202 = w44.map(|a| a.sqrt());
+    y[0] = w4.0;
+    y[1] = w5.0;
+    y[2] = w9.0;
+    y[3] = w22.0;
+    y[4] = w25.0;
+    y[5] = w33.0;
+    y[6] = w79.0;
+    y[7] = w106.0;
+    y[8] = w107.0;
+    y[9] = x_p.0;
+    y[10] = x_q.0;
+    y[11] = x_r.0;
+    y[12] = w128.0;
+    y[13] = w133.0;
+    y[14] = w138.0;
+    y[15] = w144.0;
+    y[16] = w163.0;
+    y[17] = w180.0;
+    y[18] = w183.0;
+    y[19] = w185.0;
+    y[20] = w187.0;
+    y[21] = w189.0;
+    y[22] = w201.0;
+    y[23] = w202.0;
+}

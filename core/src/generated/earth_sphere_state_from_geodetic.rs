@@ -264,3 +264,151 @@ pub fn earth_sphere_state_from_geodetic<T: crate::Real>(g: &[T; 12], x: &mut [T;
     x[11] = g_q;
     x[12] = g_r;
 }
+
+/// [`earth_sphere_state_from_geodetic`] at `N` independent points at once (N = 4 for `f64`, 8 for `f32` fill an AVX2 register).
+///
+/// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
+/// exactly what [`earth_sphere_state_from_geodetic`] computes at that point, bit for bit; lanes never
+/// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
+/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+#[inline]
+pub fn earth_sphere_state_from_geodetic_batch<T: crate::Real, const N: usize>(
+    g: &[[T; N]; 12],
+    x: &mut [[T; N]; 13],
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if crate::avx2_available() {
+            unsafe { earth_sphere_state_from_geodetic_batch_avx2(g, x) };
+            return;
+        }
+    }
+    earth_sphere_state_from_geodetic_batch_lanes(g, x);
+}
+/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn earth_sphere_state_from_geodetic_batch_avx2<T: crate::Real, const N: usize>(
+    g: &[[T; N]; 12],
+    x: &mut [[T; N]; 13],
+) {
+    earth_sphere_state_from_geodetic_batch_lanes(g, x);
+}
+/// The body of the batched kernel, inlined into each instruction-set copy.
+#[inline(always)]
+fn earth_sphere_state_from_geodetic_batch_lanes<T: crate::Real, const N: usize>(
+    g: &[[T; N]; 12],
+    x: &mut [[T; N]; 13],
+) {
+    let g_lat = crate::Lanes(g[0]);
+    let g_lon = crate::Lanes(g[1]);
+    let g_h = crate::Lanes(g[2]);
+    let g_v_n = crate::Lanes(g[3]);
+    let g_v_e = crate::Lanes(g[4]);
+    let g_v_d = crate::Lanes(g[5]);
+    let g_phi = crate::Lanes(g[6]);
+    let g_theta = crate::Lanes(g[7]);
+    let g_psi = crate::Lanes(g[8]);
+    let g_p = crate::Lanes(g[9]);
+    let g_q = crate::Lanes(g[10]);
+    let g_r = crate::Lanes(g[11]);
+    let w0 = g_h + crate::Lanes::splat(T::literal(6371007.1809f64));
+    let (w1, w2) = g_lat.sin_cos();
+    let w3 = w0 * w2;
+    let (w4, w5) = g_lon.sin_cos();
+    let w6 = w3 * w5;
+    let w7 = w3 * w4;
+    let w8 = w0 * w1;
+    let w9 = w1 * w5;
+    let w10 = w9 * g_v_n;
+    let w11 = w4 * g_v_e;
+    let w12 = w10 + w11;
+    let w13 = w2 * w5;
+    let w14 = w13 * g_v_d;
+    let w15 = w12 + w14;
+    let w16 = -w15;
+    let w17 = w5 * g_v_e;
+    let w18 = w1 * w4;
+    let w19 = g_v_n * w18;
+    let w20 = w17 - w19;
+    let w21 = w2 * w4;
+    let w22 = g_v_d * w21;
+    let w23 = w20 - w22;
+    let w24 = w2 * g_v_n;
+    let w25 = w1 * g_v_d;
+    let w26 = w24 - w25;
+    let w27 = g_lon / crate::Lanes::splat(T::literal(2.0f64));
+    let (w28, w29) = w27.sin_cos();
+    let w30 = g_lat + crate::Lanes::splat(T::literal(1.5707963267948966f64));
+    let w31 = w30 / crate::Lanes::splat(T::literal(2.0f64));
+    let w32 = w31.map(|a| a.cos());
+    let w33 = w29 * w32;
+    let w34 = g_psi / crate::Lanes::splat(T::literal(2.0f64));
+    let (w35, w36) = w34.sin_cos();
+    let w37 = g_theta / crate::Lanes::splat(T::literal(2.0f64));
+    let (w38, w39) = w37.sin_cos();
+    let w40 = g_phi / crate::Lanes::splat(T::literal(2.0f64));
+    let (w41, w42) = w40.sin_cos();
+    let w43 = w39 * w42;
+    let w44 = w36 * w43;
+    let w45 = w38 * w41;
+    let w46 = w35 * w45;
+    let w47 = w44 + w46;
+    let w48 = w33 * w47;
+    let w49 = -w31;
+    let w50 = w49.map(|a| a.sin());
+    let w51 = w29 * w50;
+    let w52 = w38 * w42;
+    let w53 = w36 * w52;
+    let w54 = w39 * w41;
+    let w55 = w35 * w54;
+    let w56 = w53 + w55;
+    let w57 = w51 * w56;
+    let w58 = w28 * w50;
+    let w59 = w36 * w54;
+    let w60 = w35 * w52;
+    let w61 = w59 - w60;
+    let w62 = w58 * w61;
+    let w63 = w57 - w62;
+    let w64 = w28 * w32;
+    let w65 = w35 * w43;
+    let w66 = w36 * w45;
+    let w67 = w65 - w66;
+    let w68 = w64 * w67;
+    let w69 = w63 + w68;
+    let w70 = w48 - w69;
+    let w71 = w33 * w61;
+    let w72 = w47 * w58;
+    let w73 = w71 - w72;
+    let w74 = w51 * w67;
+    let w75 = w56 * w64;
+    let w76 = w74 - w75;
+    let w77 = w73 + w76;
+    let w78 = w33 * w56;
+    let w79 = w47 * w51;
+    let w80 = w78 + w79;
+    let w81 = w61 * w64;
+    let w82 = w58 * w67;
+    let w83 = w81 + w82;
+    let w84 = w80 + w83;
+    let w85 = w33 * w67;
+    let w86 = w47 * w64;
+    let w87 = w85 + w86;
+    let w88 = w56 * w58;
+    let w89 = w51 * w61;
+    let w90 = w88 + w89;
+    let w91 = w87 - w90;
+    x[0] = w6.0;
+    x[1] = w7.0;
+    x[2] = w8.0;
+    x[3] = w16.0;
+    x[4] = w23.0;
+    x[5] = w26.0;
+    x[6] = w70.0;
+    x[7] = w77.0;
+    x[8] = w84.0;
+    x[9] = w91.0;
+    x[10] = g_p.0;
+    x[11] = g_q.0;
+    x[12] = g_r.0;
+}

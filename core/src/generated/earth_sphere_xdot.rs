@@ -435,3 +435,255 @@ pub fn earth_sphere_xdot<T: crate::Real>(
     xdot[11] = w169;
     xdot[12] = w166;
 }
+
+/// [`earth_sphere_xdot`] at `N` independent points at once (N = 4 for `f64`, 8 for `f32` fill an AVX2 register).
+///
+/// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
+/// exactly what [`earth_sphere_xdot`] computes at that point, bit for bit; lanes never
+/// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
+/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+#[inline]
+pub fn earth_sphere_xdot_batch<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 7],
+    xdot: &mut [[T; N]; 13],
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if crate::avx2_available() {
+            unsafe { earth_sphere_xdot_batch_avx2(x, u, p, xdot) };
+            return;
+        }
+    }
+    earth_sphere_xdot_batch_lanes(x, u, p, xdot);
+}
+/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn earth_sphere_xdot_batch_avx2<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 7],
+    xdot: &mut [[T; N]; 13],
+) {
+    earth_sphere_xdot_batch_lanes(x, u, p, xdot);
+}
+/// The body of the batched kernel, inlined into each instruction-set copy.
+#[inline(always)]
+fn earth_sphere_xdot_batch_lanes<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 7],
+    xdot: &mut [[T; N]; 13],
+) {
+    let x_x = crate::Lanes(x[0]);
+    let x_y = crate::Lanes(x[1]);
+    let x_z = crate::Lanes(x[2]);
+    let x_vx = crate::Lanes(x[3]);
+    let x_vy = crate::Lanes(x[4]);
+    let x_vz = crate::Lanes(x[5]);
+    let x_q0 = crate::Lanes(x[6]);
+    let x_q1 = crate::Lanes(x[7]);
+    let x_q2 = crate::Lanes(x[8]);
+    let x_q3 = crate::Lanes(x[9]);
+    let x_p = crate::Lanes(x[10]);
+    let x_q = crate::Lanes(x[11]);
+    let x_r = crate::Lanes(x[12]);
+    let u_x = crate::Lanes(u[0]);
+    let u_y = crate::Lanes(u[1]);
+    let u_z = crate::Lanes(u[2]);
+    let u_l = crate::Lanes(u[3]);
+    let u_m = crate::Lanes(u[4]);
+    let u_n = crate::Lanes(u[5]);
+    let p_m = crate::Lanes(p[0]);
+    let p_ix = crate::Lanes(p[1]);
+    let p_iy = crate::Lanes(p[2]);
+    let p_iz = crate::Lanes(p[3]);
+    let p_ixy = crate::Lanes(p[4]);
+    let p_iyz = crate::Lanes(p[5]);
+    let p_ixz = crate::Lanes(p[6]);
+    let w0 = x_q0 * x_q0;
+    let w1 = x_q1 * x_q1;
+    let w2 = w0 + w1;
+    let w3 = x_q2 * x_q2;
+    let w4 = w2 - w3;
+    let w5 = x_q3 * x_q3;
+    let w6 = w4 - w5;
+    let w7 = w2 + w3;
+    let w8 = w5 + w7;
+    let w9 = crate::Lanes::splat(T::one()) / w8;
+    let w10 = w6 * w9;
+    let w11 = w10 * u_x;
+    let w12 = x_q1 * x_q2;
+    let w13 = x_q0 * x_q3;
+    let w14 = w12 - w13;
+    let w15 = w14 + w14;
+    let w16 = w9 * w15;
+    let w17 = w16 * u_y;
+    let w18 = w11 + w17;
+    let w19 = x_q1 * x_q3;
+    let w20 = x_q0 * x_q2;
+    let w21 = w19 + w20;
+    let w22 = w21 + w21;
+    let w23 = w9 * w22;
+    let w24 = w23 * u_z;
+    let w25 = w18 + w24;
+    let w26 = crate::Lanes::splat(T::one()) / p_m;
+    let w27 = w25 * w26;
+    let w28 = x_x * x_x;
+    let w29 = x_y * x_y;
+    let w30 = w28 + w29;
+    let w31 = x_z * x_z;
+    let w32 = w30 + w31;
+    let w33 = w32.map(|a| a.sqrt());
+    let w34 = w32 * w33;
+    let w35 = crate::Lanes::splat(T::one()) / w34;
+    let w36 = w35 * crate::Lanes::splat(T::literal(398600441800000.0f64));
+    let w37 = x_x * w36;
+    let w38 = w27 - w37;
+    let w39 = w12 + w13;
+    let w40 = w39 + w39;
+    let w41 = w9 * w40;
+    let w42 = u_x * w41;
+    let w43 = w0 - w1;
+    let w44 = w3 + w43;
+    let w45 = w44 - w5;
+    let w46 = w9 * w45;
+    let w47 = u_y * w46;
+    let w48 = w42 + w47;
+    let w49 = x_q2 * x_q3;
+    let w50 = x_q0 * x_q1;
+    let w51 = w49 - w50;
+    let w52 = w51 + w51;
+    let w53 = w9 * w52;
+    let w54 = u_z * w53;
+    let w55 = w48 + w54;
+    let w56 = w26 * w55;
+    let w57 = x_y * w36;
+    let w58 = w56 - w57;
+    let w59 = w19 - w20;
+    let w60 = w59 + w59;
+    let w61 = w9 * w60;
+    let w62 = u_x * w61;
+    let w63 = w49 + w50;
+    let w64 = w63 + w63;
+    let w65 = w9 * w64;
+    let w66 = u_y * w65;
+    let w67 = w62 + w66;
+    let w68 = w43 - w3;
+    let w69 = w5 + w68;
+    let w70 = w9 * w69;
+    let w71 = u_z * w70;
+    let w72 = w67 + w71;
+    let w73 = w26 * w72;
+    let w74 = x_z * w36;
+    let w75 = w73 - w74;
+    let w76 = crate::Lanes::splat(T::one()) - w8;
+    let w77 = w76 * crate::Lanes::splat(T::literal(0.5f64));
+    let w78 = x_q0 * w77;
+    let w79 = x_q1 * x_p;
+    let w80 = x_q2 * x_q;
+    let w81 = w79 + w80;
+    let w82 = x_q3 * x_r;
+    let w83 = w81 + w82;
+    let w84 = w83 * crate::Lanes::splat(T::literal(0.5f64));
+    let w85 = w78 - w84;
+    let w86 = x_q0 * x_p;
+    let w87 = x_q2 * x_r;
+    let w88 = x_q3 * x_q;
+    let w89 = w87 - w88;
+    let w90 = w86 + w89;
+    let w91 = w90 * crate::Lanes::splat(T::literal(0.5f64));
+    let w92 = x_q1 * w77;
+    let w93 = w91 + w92;
+    let w94 = x_q0 * x_q;
+    let w95 = x_q3 * x_p;
+    let w96 = x_q1 * x_r;
+    let w97 = w95 - w96;
+    let w98 = w94 + w97;
+    let w99 = w98 * crate::Lanes::splat(T::literal(0.5f64));
+    let w100 = x_q2 * w77;
+    let w101 = w99 + w100;
+    let w102 = x_q0 * x_r;
+    let w103 = x_q1 * x_q;
+    let w104 = x_q2 * x_p;
+    let w105 = w103 - w104;
+    let w106 = w102 + w105;
+    let w107 = w106 * crate::Lanes::splat(T::literal(0.5f64));
+    let w108 = x_q3 * w77;
+    let w109 = w107 + w108;
+    let w110 = p_iyz * p_iyz;
+    let w111 = crate::Lanes::splat(T::one()) / p_iy;
+    let w112 = w110 * w111;
+    let w113 = p_iz - w112;
+    let w114 = x_r * p_iz;
+    let w115 = x_p * p_ixz;
+    let w116 = x_q * p_iyz;
+    let w117 = w115 + w116;
+    let w118 = w114 - w117;
+    let w119 = x_q * w118;
+    let w120 = x_q * p_iy;
+    let w121 = x_p * p_ixy;
+    let w122 = w120 - w121;
+    let w123 = x_r * p_iyz;
+    let w124 = w122 - w123;
+    let w125 = x_r * w124;
+    let w126 = w119 - w125;
+    let w127 = u_l - w126;
+    let w128 = x_p * p_ix;
+    let w129 = x_q * p_ixy;
+    let w130 = w128 - w129;
+    let w131 = x_r * p_ixz;
+    let w132 = w130 - w131;
+    let w133 = x_r * w132;
+    let w134 = x_p * w118;
+    let w135 = w133 - w134;
+    let w136 = u_m - w135;
+    let w137 = p_ixy * w136;
+    let w138 = w111 * w137;
+    let w139 = w127 + w138;
+    let w140 = w113 * w139;
+    let w141 = p_iyz * p_ixy;
+    let w142 = w111 * w141;
+    let w143 = p_ixz + w142;
+    let w144 = x_p * w124;
+    let w145 = x_q * w132;
+    let w146 = w144 - w145;
+    let w147 = u_n - w146;
+    let w148 = p_iyz * w136;
+    let w149 = w111 * w148;
+    let w150 = w147 + w149;
+    let w151 = w143 * w150;
+    let w152 = w140 + w151;
+    let w153 = p_ixy * p_ixy;
+    let w154 = w111 * w153;
+    let w155 = p_ix - w154;
+    let w156 = w113 * w155;
+    let w157 = w143 * w143;
+    let w158 = w156 - w157;
+    let w159 = crate::Lanes::splat(T::one()) / w158;
+    let w160 = w152 * w159;
+    let w161 = p_ixy * w160;
+    let w162 = w136 + w161;
+    let w163 = w150 * w155;
+    let w164 = w139 * w143;
+    let w165 = w163 + w164;
+    let w166 = w159 * w165;
+    let w167 = p_iyz * w166;
+    let w168 = w162 + w167;
+    let w169 = w111 * w168;
+    xdot[0] = x_vx.0;
+    xdot[1] = x_vy.0;
+    xdot[2] = x_vz.0;
+    xdot[3] = w38.0;
+    xdot[4] = w58.0;
+    xdot[5] = w75.0;
+    xdot[6] = w85.0;
+    xdot[7] = w93.0;
+    xdot[8] = w101.0;
+    xdot[9] = w109.0;
+    xdot[10] = w160.0;
+    xdot[11] = w169.0;
+    xdot[12] = w166.0;
+}

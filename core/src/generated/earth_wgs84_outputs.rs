@@ -544,3 +544,382 @@ pub fn earth_wgs84_outputs<T: crate::Real>(x: &[T; 13], w: &[T; 3], y: &mut [T; 
     y[22] = w268;
     y[23] = w269;
 }
+
+/// [`earth_wgs84_outputs`] at `N` independent points at once (N = 4 for `f64`, 8 for `f32` fill an AVX2 register).
+///
+/// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
+/// exactly what [`earth_wgs84_outputs`] computes at that point, bit for bit; lanes never
+/// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
+/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+#[inline]
+pub fn earth_wgs84_outputs_batch<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    w: &[[T; N]; 3],
+    y: &mut [[T; N]; 24],
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if crate::avx2_available() {
+            unsafe { earth_wgs84_outputs_batch_avx2(x, w, y) };
+            return;
+        }
+    }
+    earth_wgs84_outputs_batch_lanes(x, w, y);
+}
+/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn earth_wgs84_outputs_batch_avx2<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    w: &[[T; N]; 3],
+    y: &mut [[T; N]; 24],
+) {
+    earth_wgs84_outputs_batch_lanes(x, w, y);
+}
+/// The body of the batched kernel, inlined into each instruction-set copy.
+#[inline(always)]
+fn earth_wgs84_outputs_batch_lanes<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    w: &[[T; N]; 3],
+    y: &mut [[T; N]; 24],
+) {
+    let x_x = crate::Lanes(x[0]);
+    let x_y = crate::Lanes(x[1]);
+    let x_z = crate::Lanes(x[2]);
+    let x_vx = crate::Lanes(x[3]);
+    let x_vy = crate::Lanes(x[4]);
+    let x_vz = crate::Lanes(x[5]);
+    let x_q0 = crate::Lanes(x[6]);
+    let x_q1 = crate::Lanes(x[7]);
+    let x_q2 = crate::Lanes(x[8]);
+    let x_q3 = crate::Lanes(x[9]);
+    let x_p = crate::Lanes(x[10]);
+    let x_q = crate::Lanes(x[11]);
+    let x_r = crate::Lanes(x[12]);
+    let w_w_n = crate::Lanes(w[0]);
+    let w_w_e = crate::Lanes(w[1]);
+    let w_w_d = crate::Lanes(w[2]);
+    let w0 = x_x * x_x;
+    let w1 = x_y * x_y;
+    let w2 = w0 + w1;
+    let w3 = w2 / crate::Lanes::splat(T::literal(40680631590769.0f64));
+    let w4 = x_z * crate::Lanes::splat(T::literal(0.9933056200098587f64));
+    let w5 = x_z * w4;
+    let w6 = w5 / crate::Lanes::splat(T::literal(40680631590769.0f64));
+    let w7 = w3 + w6;
+    let w8 = w7 - crate::Lanes::splat(T::literal(0.00004481472345240445f64));
+    let w9 = w8 / crate::Lanes::splat(T::literal(6.0f64));
+    let w10 = w3 * crate::Lanes::splat(T::literal(0.00004481472345240445f64));
+    let w11 = w6 * w10;
+    let w12 = w9 * w9;
+    let w13 = w9 * w12;
+    let w14 = w13 * crate::Lanes::splat(T::literal(4.0f64));
+    let w15 = crate::Lanes::splat(T::one()) / w14;
+    let w16 = w11 * w15;
+    let w17 = w16 + crate::Lanes::splat(T::one());
+    let w18 = w16 + crate::Lanes::splat(T::literal(2.0f64));
+    let w19 = w16 * w18;
+    let w20 = w19.map(|a| a.sqrt());
+    let w21 = w17 + w20;
+    let w22 = w21
+        .zip(crate::Lanes::splat(T::literal(0.3333333333333333f64)), |a, b| a.powf(b));
+    let w23 = w22 + crate::Lanes::splat(T::one());
+    let w24 = crate::Lanes::splat(T::one()) / w22;
+    let w25 = w23 + w24;
+    let w26 = w9 * w25;
+    let w27 = w26 * w26;
+    let w28 = w6 * crate::Lanes::splat(T::literal(0.00004481472345240445f64));
+    let w29 = w27 + w28;
+    let w30 = w29.map(|a| a.sqrt());
+    let w31 = w26 + w30;
+    let w32 = w31 - w6;
+    let w33 = w32 * crate::Lanes::splat(T::literal(0.0066943799901413165f64));
+    let w34 = w30 + w30;
+    let w35 = crate::Lanes::splat(T::one()) / w34;
+    let w36 = w33 * w35;
+    let w37 = w36 * w36;
+    let w38 = w31 + w37;
+    let w39 = w38.map(|a| a.sqrt());
+    let w40 = w39 - w36;
+    let w41 = w2.map(|a| a.sqrt());
+    let w42 = w40 * w41;
+    let w43 = w40 + crate::Lanes::splat(T::literal(0.0066943799901413165f64));
+    let w44 = crate::Lanes::splat(T::one()) / w43;
+    let w45 = w42 * w44;
+    let w46 = x_z.zip(w45, |a, b| a.atan2(b));
+    let w47 = x_y.zip(x_x, |a, b| a.atan2(b));
+    let w48 = w43 - crate::Lanes::splat(T::one());
+    let w49 = crate::Lanes::splat(T::one()) / w40;
+    let w50 = w48 * w49;
+    let w51 = w45 * w45;
+    let w52 = x_z * x_z;
+    let w53 = w51 + w52;
+    let w54 = w53.map(|a| a.sqrt());
+    let w55 = w50 * w54;
+    let w56 = crate::Lanes::splat(T::one()) / w54;
+    let w57 = w45 * w56;
+    let w58 = w57 * x_vz;
+    let w59 = x_z * w56;
+    let w60 = crate::Lanes::splat(T::one()) / w41;
+    let w61 = x_x * w60;
+    let w62 = w59 * w61;
+    let w63 = w62 * x_vx;
+    let w64 = x_y * w60;
+    let w65 = w59 * w64;
+    let w66 = w65 * x_vy;
+    let w67 = w63 + w66;
+    let w68 = w58 - w67;
+    let w69 = w61 * x_vy;
+    let w70 = x_vx * w64;
+    let w71 = w69 - w70;
+    let w72 = w57 * w61;
+    let w73 = x_vx * w72;
+    let w74 = w57 * w64;
+    let w75 = x_vy * w74;
+    let w76 = w73 + w75;
+    let w77 = x_vz * w59;
+    let w78 = w76 + w77;
+    let w79 = -w78;
+    let w80 = x_q1 * x_q2;
+    let w81 = x_q0 * x_q3;
+    let w82 = w80 - w81;
+    let w83 = w82 + w82;
+    let w84 = x_q0 * x_q0;
+    let w85 = x_q1 * x_q1;
+    let w86 = w84 + w85;
+    let w87 = x_q2 * x_q2;
+    let w88 = w86 + w87;
+    let w89 = x_q3 * x_q3;
+    let w90 = w88 + w89;
+    let w91 = crate::Lanes::splat(T::one()) / w90;
+    let w92 = w83 * w91;
+    let w93 = w72 * w92;
+    let w94 = w84 - w85;
+    let w95 = w87 + w94;
+    let w96 = w95 - w89;
+    let w97 = w91 * w96;
+    let w98 = w74 * w97;
+    let w99 = w93 + w98;
+    let w100 = x_q2 * x_q3;
+    let w101 = x_q1 * x_q0;
+    let w102 = w100 + w101;
+    let w103 = w102 + w102;
+    let w104 = w91 * w103;
+    let w105 = w59 * w104;
+    let w106 = w99 + w105;
+    let w107 = -w106;
+    let w108 = x_q1 * x_q3;
+    let w109 = x_q2 * x_q0;
+    let w110 = w108 + w109;
+    let w111 = w110 + w110;
+    let w112 = w91 * w111;
+    let w113 = w72 * w112;
+    let w114 = w100 - w101;
+    let w115 = w114 + w114;
+    let w116 = w91 * w115;
+    let w117 = w74 * w116;
+    let w118 = w113 + w117;
+    let w119 = w94 - w87;
+    let w120 = w89 + w119;
+    let w121 = w91 * w120;
+    let w122 = w59 * w121;
+    let w123 = w118 + w122;
+    let w124 = -w123;
+    let w125 = w107.zip(w124, |a, b| a.atan2(b));
+    let w126 = w86 - w87;
+    let w127 = w126 - w89;
+    let w128 = w91 * w127;
+    let w129 = w72 * w128;
+    let w130 = w80 + w81;
+    let w131 = w130 + w130;
+    let w132 = w91 * w131;
+    let w133 = w74 * w132;
+    let w134 = w129 + w133;
+    let w135 = w108 - w109;
+    let w136 = w135 + w135;
+    let w137 = w91 * w136;
+    let w138 = w59 * w137;
+    let w139 = w134 + w138;
+    let w140 = w57 * w137;
+    let w141 = w62 * w128;
+    let w142 = w65 * w132;
+    let w143 = w141 + w142;
+    let w144 = w140 - w143;
+    let w145 = w144 * w144;
+    let w146 = w61 * w132;
+    let w147 = w64 * w128;
+    let w148 = w146 - w147;
+    let w149 = w148 * w148;
+    let w150 = w145 + w149;
+    let w151 = w150.map(|a| a.sqrt());
+    let w152 = w139.zip(w151, |a, b| a.atan2(b));
+    let w153 = w148.zip(w144, |a, b| a.atan2(b));
+    let w154 = w137 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w155 = x_p - w154;
+    let w156 = w104 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w157 = x_q - w156;
+    let w158 = w121 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w159 = x_r - w158;
+    let w160 = w62 * w_w_n;
+    let w161 = w64 * w_w_e;
+    let w162 = w160 + w161;
+    let w163 = w72 * w_w_d;
+    let w164 = w162 + w163;
+    let w165 = x_vx + w164;
+    let w166 = w128 * w165;
+    let w167 = w61 * w_w_e;
+    let w168 = w65 * w_w_n;
+    let w169 = w167 - w168;
+    let w170 = w74 * w_w_d;
+    let w171 = w169 - w170;
+    let w172 = x_vy - w171;
+    let w173 = w132 * w172;
+    let w174 = w166 + w173;
+    let w175 = w57 * w_w_n;
+    let w176 = w59 * w_w_d;
+    let w177 = w175 - w176;
+    let w178 = x_vz - w177;
+    let w179 = w137 * w178;
+    let w180 = w174 + w179;
+    let w181 = w92 * w165;
+    let w182 = w97 * w172;
+    let w183 = w181 + w182;
+    let w184 = w104 * w178;
+    let w185 = w183 + w184;
+    let w186 = w112 * w165;
+    let w187 = w116 * w172;
+    let w188 = w186 + w187;
+    let w189 = w121 * w178;
+    let w190 = w188 + w189;
+    let w191 = w180 * w180;
+    let w192 = w185 * w185;
+    let w193 = w191 + w192;
+    let w194 = w190 * w190;
+    let w195 = w193 + w194;
+    let w196 = w195.map(|a| a.sqrt());
+    let w197 = w55 * crate::Lanes::splat(T::literal(6356766.0f64));
+    let w198 = w55 + crate::Lanes::splat(T::literal(6356766.0f64));
+    let w199 = crate::Lanes::splat(T::one()) / w198;
+    let w200 = w197 * w199;
+    let w201 = w200.test(crate::Lanes::splat(T::literal(11000.0f64)), |a, b| a < b);
+    let w202 = w200 * crate::Lanes::splat(T::literal(-0.0065f64));
+    let w203 = w202 + crate::Lanes::splat(T::literal(288.15f64));
+    let w204 = w201.select(w203, crate::Lanes::splat(T::zero()));
+    let w205 = !w201;
+    let w206 = w200.test(crate::Lanes::splat(T::literal(20000.0f64)), |a, b| a < b);
+    let w207 = w206
+        .select(
+            crate::Lanes::splat(T::literal(216.64999999999998f64)),
+            crate::Lanes::splat(T::zero()),
+        );
+    let w208 = !w206;
+    let w209 = w200 - crate::Lanes::splat(T::literal(20000.0f64));
+    let w210 = w209 * crate::Lanes::splat(T::literal(0.001f64));
+    let w211 = w210 + crate::Lanes::splat(T::literal(216.64999999999998f64));
+    let w212 = w208.select(w211, crate::Lanes::splat(T::zero()));
+    let w213 = w207 + w212;
+    let w214 = w205.select(w213, crate::Lanes::splat(T::zero()));
+    let w215 = w204 + w214;
+    let w216 = if w201.any() {
+        let w217 = w203 / crate::Lanes::splat(T::literal(288.15f64));
+        let w218 = w217
+            .zip(
+                crate::Lanes::splat(T::literal(5.255879812716677f64)),
+                |a, b| a.powf(b),
+            );
+        let w219 = w218 * crate::Lanes::splat(T::literal(101325.0f64));
+        w201.select(w219, crate::Lanes::splat(T::zero()))
+    } else {
+        crate::Lanes::splat(T::zero())
+    };
+    let w220 = if w205.any() {
+        let w221 = if w206.any() {
+            let w222 = w200 - crate::Lanes::splat(T::literal(11000.0f64));
+            let w223 = w222 * crate::Lanes::splat(T::literal(-9.80665f64));
+            let w224 = w223 / crate::Lanes::splat(T::literal(62190.00428549999f64));
+            let w225 = w224.map(|a| a.exp());
+            let w226 = w225 * crate::Lanes::splat(T::literal(22632.040095007793f64));
+            w206.select(w226, crate::Lanes::splat(T::zero()))
+        } else {
+            crate::Lanes::splat(T::zero())
+        };
+        let w227 = if w208.any() {
+            let w228 = w211 / crate::Lanes::splat(T::literal(216.64999999999998f64));
+            let w229 = w228
+                .zip(
+                    crate::Lanes::splat(T::literal(-34.1632187826584f64)),
+                    |a, b| a.powf(b),
+                );
+            let w230 = w229 * crate::Lanes::splat(T::literal(5474.877424281044f64));
+            w208.select(w230, crate::Lanes::splat(T::zero()))
+        } else {
+            crate::Lanes::splat(T::zero())
+        };
+        let w231 = w221 + w227;
+        w205.select(w231, crate::Lanes::splat(T::zero()))
+    } else {
+        crate::Lanes::splat(T::zero())
+    };
+    let w232 = w216 + w220;
+    let w233 = w215 * crate::Lanes::splat(T::literal(287.05287f64));
+    let w234 = crate::Lanes::splat(T::one()) / w233;
+    let w235 = w232 * w234;
+    let w236 = w215 * crate::Lanes::splat(T::literal(401.874018f64));
+    let w237 = w236.map(|a| a.sqrt());
+    let w238 = crate::Lanes::splat(T::one()) / w237;
+    let w239 = w196 * w238;
+    let w240 = w235 * crate::Lanes::splat(T::literal(0.5f64));
+    let w241 = w195 * w240;
+    let w242 = w2 + w52;
+    let w243 = w242.map(|a| a.sqrt());
+    let w244 = w242 * w243;
+    let w245 = crate::Lanes::splat(T::one()) / w244;
+    let w246 = w245 * crate::Lanes::splat(T::literal(398600441800000.0f64));
+    let w247 = crate::Lanes::splat(T::one()) / w242;
+    let w248 = w247 * crate::Lanes::splat(T::literal(66063097365.03994f64));
+    let w249 = w52 * w247;
+    let w250 = w249 * crate::Lanes::splat(T::literal(5.0f64));
+    let w251 = crate::Lanes::splat(T::one()) - w250;
+    let w252 = w248 * w251;
+    let w253 = w252 + crate::Lanes::splat(T::one());
+    let w254 = x_x * w253;
+    let w255 = w246 * w254;
+    let w256 = w255 * w255;
+    let w257 = x_y * w253;
+    let w258 = w246 * w257;
+    let w259 = w258 * w258;
+    let w260 = w256 + w259;
+    let w261 = crate::Lanes::splat(T::literal(3.0f64)) - w250;
+    let w262 = w248 * w261;
+    let w263 = w262 + crate::Lanes::splat(T::one());
+    let w264 = x_z * w263;
+    let w265 = w246 * w264;
+    let w266 = w265 * w265;
+    let w267 = w260 + w266;
+    let w268 = w267.map(|a| a.sqrt());
+    let w269 = w90.map(|a| a.sqrt());
+    y[0] = w46.0;
+    y[1] = w47.0;
+    y[2] = w55.0;
+    y[3] = w68.0;
+    y[4] = w71.0;
+    y[5] = w79.0;
+    y[6] = w125.0;
+    y[7] = w152.0;
+    y[8] = w153.0;
+    y[9] = w155.0;
+    y[10] = w157.0;
+    y[11] = w159.0;
+    y[12] = w180.0;
+    y[13] = w185.0;
+    y[14] = w190.0;
+    y[15] = w196.0;
+    y[16] = w215.0;
+    y[17] = w232.0;
+    y[18] = w235.0;
+    y[19] = w237.0;
+    y[20] = w239.0;
+    y[21] = w241.0;
+    y[22] = w268.0;
+    y[23] = w269.0;
+}

@@ -272,3 +272,159 @@ pub fn earth_wgs84_state_from_geodetic<T: crate::Real>(g: &[T; 12], x: &mut [T; 
     x[11] = g_q;
     x[12] = g_r;
 }
+
+/// [`earth_wgs84_state_from_geodetic`] at `N` independent points at once (N = 4 for `f64`, 8 for `f32` fill an AVX2 register).
+///
+/// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
+/// exactly what [`earth_wgs84_state_from_geodetic`] computes at that point, bit for bit; lanes never
+/// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
+/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+#[inline]
+pub fn earth_wgs84_state_from_geodetic_batch<T: crate::Real, const N: usize>(
+    g: &[[T; N]; 12],
+    x: &mut [[T; N]; 13],
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if crate::avx2_available() {
+            unsafe { earth_wgs84_state_from_geodetic_batch_avx2(g, x) };
+            return;
+        }
+    }
+    earth_wgs84_state_from_geodetic_batch_lanes(g, x);
+}
+/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn earth_wgs84_state_from_geodetic_batch_avx2<T: crate::Real, const N: usize>(
+    g: &[[T; N]; 12],
+    x: &mut [[T; N]; 13],
+) {
+    earth_wgs84_state_from_geodetic_batch_lanes(g, x);
+}
+/// The body of the batched kernel, inlined into each instruction-set copy.
+#[inline(always)]
+fn earth_wgs84_state_from_geodetic_batch_lanes<T: crate::Real, const N: usize>(
+    g: &[[T; N]; 12],
+    x: &mut [[T; N]; 13],
+) {
+    let g_lat = crate::Lanes(g[0]);
+    let g_lon = crate::Lanes(g[1]);
+    let g_h = crate::Lanes(g[2]);
+    let g_v_n = crate::Lanes(g[3]);
+    let g_v_e = crate::Lanes(g[4]);
+    let g_v_d = crate::Lanes(g[5]);
+    let g_phi = crate::Lanes(g[6]);
+    let g_theta = crate::Lanes(g[7]);
+    let g_psi = crate::Lanes(g[8]);
+    let g_p = crate::Lanes(g[9]);
+    let g_q = crate::Lanes(g[10]);
+    let g_r = crate::Lanes(g[11]);
+    let (w0, w1) = g_lat.sin_cos();
+    let w2 = w0 * w0;
+    let w3 = w2 * crate::Lanes::splat(T::literal(0.0066943799901413165f64));
+    let w4 = crate::Lanes::splat(T::one()) - w3;
+    let w5 = w4.map(|a| a.sqrt());
+    let w6 = crate::Lanes::splat(T::one()) / w5;
+    let w7 = w6 * crate::Lanes::splat(T::literal(6378137.0f64));
+    let w8 = w7 + g_h;
+    let w9 = w1 * w8;
+    let (w10, w11) = g_lon.sin_cos();
+    let w12 = w9 * w11;
+    let w13 = w9 * w10;
+    let w14 = w7 * crate::Lanes::splat(T::literal(0.9933056200098587f64));
+    let w15 = g_h + w14;
+    let w16 = w0 * w15;
+    let w17 = w0 * w11;
+    let w18 = w17 * g_v_n;
+    let w19 = w10 * g_v_e;
+    let w20 = w18 + w19;
+    let w21 = w1 * w11;
+    let w22 = w21 * g_v_d;
+    let w23 = w20 + w22;
+    let w24 = -w23;
+    let w25 = w11 * g_v_e;
+    let w26 = w0 * w10;
+    let w27 = g_v_n * w26;
+    let w28 = w25 - w27;
+    let w29 = w1 * w10;
+    let w30 = g_v_d * w29;
+    let w31 = w28 - w30;
+    let w32 = w1 * g_v_n;
+    let w33 = w0 * g_v_d;
+    let w34 = w32 - w33;
+    let w35 = g_lon / crate::Lanes::splat(T::literal(2.0f64));
+    let (w36, w37) = w35.sin_cos();
+    let w38 = g_lat + crate::Lanes::splat(T::literal(1.5707963267948966f64));
+    let w39 = w38 / crate::Lanes::splat(T::literal(2.0f64));
+    let w40 = w39.map(|a| a.cos());
+    let w41 = w37 * w40;
+    let w42 = g_psi / crate::Lanes::splat(T::literal(2.0f64));
+    let (w43, w44) = w42.sin_cos();
+    let w45 = g_theta / crate::Lanes::splat(T::literal(2.0f64));
+    let (w46, w47) = w45.sin_cos();
+    let w48 = g_phi / crate::Lanes::splat(T::literal(2.0f64));
+    let (w49, w50) = w48.sin_cos();
+    let w51 = w47 * w50;
+    let w52 = w44 * w51;
+    let w53 = w46 * w49;
+    let w54 = w43 * w53;
+    let w55 = w52 + w54;
+    let w56 = w41 * w55;
+    let w57 = -w39;
+    let w58 = w57.map(|a| a.sin());
+    let w59 = w37 * w58;
+    let w60 = w46 * w50;
+    let w61 = w44 * w60;
+    let w62 = w47 * w49;
+    let w63 = w43 * w62;
+    let w64 = w61 + w63;
+    let w65 = w59 * w64;
+    let w66 = w36 * w58;
+    let w67 = w44 * w62;
+    let w68 = w43 * w60;
+    let w69 = w67 - w68;
+    let w70 = w66 * w69;
+    let w71 = w65 - w70;
+    let w72 = w36 * w40;
+    let w73 = w43 * w51;
+    let w74 = w44 * w53;
+    let w75 = w73 - w74;
+    let w76 = w72 * w75;
+    let w77 = w71 + w76;
+    let w78 = w56 - w77;
+    let w79 = w41 * w69;
+    let w80 = w55 * w66;
+    let w81 = w79 - w80;
+    let w82 = w59 * w75;
+    let w83 = w64 * w72;
+    let w84 = w82 - w83;
+    let w85 = w81 + w84;
+    let w86 = w41 * w64;
+    let w87 = w55 * w59;
+    let w88 = w86 + w87;
+    let w89 = w69 * w72;
+    let w90 = w66 * w75;
+    let w91 = w89 + w90;
+    let w92 = w88 + w91;
+    let w93 = w41 * w75;
+    let w94 = w55 * w72;
+    let w95 = w93 + w94;
+    let w96 = w64 * w66;
+    let w97 = w59 * w69;
+    let w98 = w96 + w97;
+    let w99 = w95 - w98;
+    x[0] = w12.0;
+    x[1] = w13.0;
+    x[2] = w16.0;
+    x[3] = w24.0;
+    x[4] = w31.0;
+    x[5] = w34.0;
+    x[6] = w78.0;
+    x[7] = w85.0;
+    x[8] = w92.0;
+    x[9] = w99.0;
+    x[10] = g_p.0;
+    x[11] = g_q.0;
+    x[12] = g_r.0;
+}

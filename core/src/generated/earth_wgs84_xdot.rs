@@ -464,3 +464,284 @@ pub fn earth_wgs84_xdot<T: crate::Real>(
     xdot[11] = w198;
     xdot[12] = w195;
 }
+
+/// [`earth_wgs84_xdot`] at `N` independent points at once (N = 4 for `f64`, 8 for `f32` fill an AVX2 register).
+///
+/// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
+/// exactly what [`earth_wgs84_xdot`] computes at that point, bit for bit; lanes never
+/// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
+/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+#[inline]
+pub fn earth_wgs84_xdot_batch<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 7],
+    xdot: &mut [[T; N]; 13],
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if crate::avx2_available() {
+            unsafe { earth_wgs84_xdot_batch_avx2(x, u, p, xdot) };
+            return;
+        }
+    }
+    earth_wgs84_xdot_batch_lanes(x, u, p, xdot);
+}
+/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn earth_wgs84_xdot_batch_avx2<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 7],
+    xdot: &mut [[T; N]; 13],
+) {
+    earth_wgs84_xdot_batch_lanes(x, u, p, xdot);
+}
+/// The body of the batched kernel, inlined into each instruction-set copy.
+#[inline(always)]
+fn earth_wgs84_xdot_batch_lanes<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 7],
+    xdot: &mut [[T; N]; 13],
+) {
+    let x_x = crate::Lanes(x[0]);
+    let x_y = crate::Lanes(x[1]);
+    let x_z = crate::Lanes(x[2]);
+    let x_vx = crate::Lanes(x[3]);
+    let x_vy = crate::Lanes(x[4]);
+    let x_vz = crate::Lanes(x[5]);
+    let x_q0 = crate::Lanes(x[6]);
+    let x_q1 = crate::Lanes(x[7]);
+    let x_q2 = crate::Lanes(x[8]);
+    let x_q3 = crate::Lanes(x[9]);
+    let x_p = crate::Lanes(x[10]);
+    let x_q = crate::Lanes(x[11]);
+    let x_r = crate::Lanes(x[12]);
+    let u_x = crate::Lanes(u[0]);
+    let u_y = crate::Lanes(u[1]);
+    let u_z = crate::Lanes(u[2]);
+    let u_l = crate::Lanes(u[3]);
+    let u_m = crate::Lanes(u[4]);
+    let u_n = crate::Lanes(u[5]);
+    let p_m = crate::Lanes(p[0]);
+    let p_ix = crate::Lanes(p[1]);
+    let p_iy = crate::Lanes(p[2]);
+    let p_iz = crate::Lanes(p[3]);
+    let p_ixy = crate::Lanes(p[4]);
+    let p_iyz = crate::Lanes(p[5]);
+    let p_ixz = crate::Lanes(p[6]);
+    let w0 = x_q0 * x_q0;
+    let w1 = x_q1 * x_q1;
+    let w2 = w0 + w1;
+    let w3 = x_q2 * x_q2;
+    let w4 = w2 - w3;
+    let w5 = x_q3 * x_q3;
+    let w6 = w4 - w5;
+    let w7 = w2 + w3;
+    let w8 = w5 + w7;
+    let w9 = crate::Lanes::splat(T::one()) / w8;
+    let w10 = w6 * w9;
+    let w11 = w10 * u_x;
+    let w12 = x_q1 * x_q2;
+    let w13 = x_q0 * x_q3;
+    let w14 = w12 - w13;
+    let w15 = w14 + w14;
+    let w16 = w9 * w15;
+    let w17 = w16 * u_y;
+    let w18 = w11 + w17;
+    let w19 = x_q1 * x_q3;
+    let w20 = x_q0 * x_q2;
+    let w21 = w19 + w20;
+    let w22 = w21 + w21;
+    let w23 = w9 * w22;
+    let w24 = w23 * u_z;
+    let w25 = w18 + w24;
+    let w26 = crate::Lanes::splat(T::one()) / p_m;
+    let w27 = w25 * w26;
+    let w28 = x_x * x_x;
+    let w29 = x_y * x_y;
+    let w30 = w28 + w29;
+    let w31 = x_z * x_z;
+    let w32 = w30 + w31;
+    let w33 = w32.map(|a| a.sqrt());
+    let w34 = w32 * w33;
+    let w35 = crate::Lanes::splat(T::one()) / w34;
+    let w36 = w35 * crate::Lanes::splat(T::literal(398600441800000.0f64));
+    let w37 = crate::Lanes::splat(T::one()) / w32;
+    let w38 = w37 * crate::Lanes::splat(T::literal(66063097365.03994f64));
+    let w39 = w31 * w37;
+    let w40 = w39 * crate::Lanes::splat(T::literal(5.0f64));
+    let w41 = crate::Lanes::splat(T::one()) - w40;
+    let w42 = w38 * w41;
+    let w43 = w42 + crate::Lanes::splat(T::one());
+    let w44 = x_x * w43;
+    let w45 = w36 * w44;
+    let w46 = w27 - w45;
+    let w47 = x_vy * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w48 = -w47;
+    let w49 = w48 + w48;
+    let w50 = w46 - w49;
+    let w51 = x_x * crate::Lanes::splat(T::literal(5.3174941173225e-9f64));
+    let w52 = w50 + w51;
+    let w53 = w12 + w13;
+    let w54 = w53 + w53;
+    let w55 = w9 * w54;
+    let w56 = u_x * w55;
+    let w57 = w0 - w1;
+    let w58 = w3 + w57;
+    let w59 = w58 - w5;
+    let w60 = w9 * w59;
+    let w61 = u_y * w60;
+    let w62 = w56 + w61;
+    let w63 = x_q2 * x_q3;
+    let w64 = x_q0 * x_q1;
+    let w65 = w63 - w64;
+    let w66 = w65 + w65;
+    let w67 = w9 * w66;
+    let w68 = u_z * w67;
+    let w69 = w62 + w68;
+    let w70 = w26 * w69;
+    let w71 = x_y * w43;
+    let w72 = w36 * w71;
+    let w73 = w70 - w72;
+    let w74 = x_vx * crate::Lanes::splat(T::literal(0.0001458423f64));
+    let w75 = w73 - w74;
+    let w76 = x_y * crate::Lanes::splat(T::literal(5.3174941173225e-9f64));
+    let w77 = w75 + w76;
+    let w78 = w19 - w20;
+    let w79 = w78 + w78;
+    let w80 = w9 * w79;
+    let w81 = u_x * w80;
+    let w82 = w63 + w64;
+    let w83 = w82 + w82;
+    let w84 = w9 * w83;
+    let w85 = u_y * w84;
+    let w86 = w81 + w85;
+    let w87 = w57 - w3;
+    let w88 = w5 + w87;
+    let w89 = w9 * w88;
+    let w90 = u_z * w89;
+    let w91 = w86 + w90;
+    let w92 = w26 * w91;
+    let w93 = crate::Lanes::splat(T::literal(3.0f64)) - w40;
+    let w94 = w38 * w93;
+    let w95 = w94 + crate::Lanes::splat(T::one());
+    let w96 = x_z * w95;
+    let w97 = w36 * w96;
+    let w98 = w92 - w97;
+    let w99 = crate::Lanes::splat(T::one()) - w8;
+    let w100 = w99 * crate::Lanes::splat(T::literal(0.5f64));
+    let w101 = x_q0 * w100;
+    let w102 = w80 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w103 = x_p - w102;
+    let w104 = x_q1 * w103;
+    let w105 = w84 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w106 = x_q - w105;
+    let w107 = x_q2 * w106;
+    let w108 = w104 + w107;
+    let w109 = w89 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w110 = x_r - w109;
+    let w111 = x_q3 * w110;
+    let w112 = w108 + w111;
+    let w113 = w112 * crate::Lanes::splat(T::literal(0.5f64));
+    let w114 = w101 - w113;
+    let w115 = x_q0 * w103;
+    let w116 = x_q2 * w110;
+    let w117 = x_q3 * w106;
+    let w118 = w116 - w117;
+    let w119 = w115 + w118;
+    let w120 = w119 * crate::Lanes::splat(T::literal(0.5f64));
+    let w121 = x_q1 * w100;
+    let w122 = w120 + w121;
+    let w123 = x_q0 * w106;
+    let w124 = x_q3 * w103;
+    let w125 = x_q1 * w110;
+    let w126 = w124 - w125;
+    let w127 = w123 + w126;
+    let w128 = w127 * crate::Lanes::splat(T::literal(0.5f64));
+    let w129 = x_q2 * w100;
+    let w130 = w128 + w129;
+    let w131 = x_q0 * w110;
+    let w132 = x_q1 * w106;
+    let w133 = x_q2 * w103;
+    let w134 = w132 - w133;
+    let w135 = w131 + w134;
+    let w136 = w135 * crate::Lanes::splat(T::literal(0.5f64));
+    let w137 = x_q3 * w100;
+    let w138 = w136 + w137;
+    let w139 = p_iyz * p_iyz;
+    let w140 = crate::Lanes::splat(T::one()) / p_iy;
+    let w141 = w139 * w140;
+    let w142 = p_iz - w141;
+    let w143 = x_r * p_iz;
+    let w144 = x_p * p_ixz;
+    let w145 = x_q * p_iyz;
+    let w146 = w144 + w145;
+    let w147 = w143 - w146;
+    let w148 = x_q * w147;
+    let w149 = x_q * p_iy;
+    let w150 = x_p * p_ixy;
+    let w151 = w149 - w150;
+    let w152 = x_r * p_iyz;
+    let w153 = w151 - w152;
+    let w154 = x_r * w153;
+    let w155 = w148 - w154;
+    let w156 = u_l - w155;
+    let w157 = x_p * p_ix;
+    let w158 = x_q * p_ixy;
+    let w159 = w157 - w158;
+    let w160 = x_r * p_ixz;
+    let w161 = w159 - w160;
+    let w162 = x_r * w161;
+    let w163 = x_p * w147;
+    let w164 = w162 - w163;
+    let w165 = u_m - w164;
+    let w166 = p_ixy * w165;
+    let w167 = w140 * w166;
+    let w168 = w156 + w167;
+    let w169 = w142 * w168;
+    let w170 = p_iyz * p_ixy;
+    let w171 = w140 * w170;
+    let w172 = p_ixz + w171;
+    let w173 = x_p * w153;
+    let w174 = x_q * w161;
+    let w175 = w173 - w174;
+    let w176 = u_n - w175;
+    let w177 = p_iyz * w165;
+    let w178 = w140 * w177;
+    let w179 = w176 + w178;
+    let w180 = w172 * w179;
+    let w181 = w169 + w180;
+    let w182 = p_ixy * p_ixy;
+    let w183 = w140 * w182;
+    let w184 = p_ix - w183;
+    let w185 = w142 * w184;
+    let w186 = w172 * w172;
+    let w187 = w185 - w186;
+    let w188 = crate::Lanes::splat(T::one()) / w187;
+    let w189 = w181 * w188;
+    let w190 = p_ixy * w189;
+    let w191 = w165 + w190;
+    let w192 = w179 * w184;
+    let w193 = w168 * w172;
+    let w194 = w192 + w193;
+    let w195 = w188 * w194;
+    let w196 = p_iyz * w195;
+    let w197 = w191 + w196;
+    let w198 = w140 * w197;
+    xdot[0] = x_vx.0;
+    xdot[1] = x_vy.0;
+    xdot[2] = x_vz.0;
+    xdot[3] = w52.0;
+    xdot[4] = w77.0;
+    xdot[5] = w98.0;
+    xdot[6] = w114.0;
+    xdot[7] = w122.0;
+    xdot[8] = w130.0;
+    xdot[9] = w138.0;
+    xdot[10] = w189.0;
+    xdot[11] = w198.0;
+    xdot[12] = w195.0;
+}

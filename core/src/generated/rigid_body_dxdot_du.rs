@@ -224,3 +224,68 @@ pub fn rigid_body_dxdot_du<T: crate::Real>(
     dxdot_du[6] = w6; // ∂xdot[p]/∂u[N]
     dxdot_du[7] = w8; // ∂xdot[r]/∂u[N]
 }
+
+/// [`rigid_body_dxdot_du`] at `N` independent points at once (N = 4 for `f64`, 8 for `f32` fill an AVX2 register).
+///
+/// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
+/// exactly what [`rigid_body_dxdot_du`] computes at that point, bit for bit; lanes never
+/// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
+/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+#[inline]
+pub fn rigid_body_dxdot_du_batch<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 6],
+    dxdot_du: &mut [[T; N]; 8],
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if crate::avx2_available() {
+            unsafe { rigid_body_dxdot_du_batch_avx2(x, u, p, dxdot_du) };
+            return;
+        }
+    }
+    rigid_body_dxdot_du_batch_lanes(x, u, p, dxdot_du);
+}
+/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn rigid_body_dxdot_du_batch_avx2<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 6],
+    dxdot_du: &mut [[T; N]; 8],
+) {
+    rigid_body_dxdot_du_batch_lanes(x, u, p, dxdot_du);
+}
+/// The body of the batched kernel, inlined into each instruction-set copy.
+#[inline(always)]
+fn rigid_body_dxdot_du_batch_lanes<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 6],
+    dxdot_du: &mut [[T; N]; 8],
+) {
+    let p_m = crate::Lanes(p[0]);
+    let p_ix = crate::Lanes(p[2]);
+    let p_iy = crate::Lanes(p[3]);
+    let p_iz = crate::Lanes(p[4]);
+    let p_ixz = crate::Lanes(p[5]);
+    let w0 = crate::Lanes::splat(T::one()) / p_m;
+    let w1 = p_iz * p_ix;
+    let w2 = p_ixz * p_ixz;
+    let w3 = w1 - w2;
+    let w4 = crate::Lanes::splat(T::one()) / w3;
+    let w5 = p_iz * w4;
+    let w6 = p_ixz * w4;
+    let w7 = crate::Lanes::splat(T::one()) / p_iy;
+    let w8 = p_ix * w4;
+    dxdot_du[0] = w0.0; // ∂xdot[u]/∂u[X]
+    dxdot_du[1] = w0.0; // ∂xdot[v]/∂u[Y]
+    dxdot_du[2] = w0.0; // ∂xdot[w]/∂u[Z]
+    dxdot_du[3] = w5.0; // ∂xdot[p]/∂u[L]
+    dxdot_du[4] = w6.0; // ∂xdot[r]/∂u[L]
+    dxdot_du[5] = w7.0; // ∂xdot[q]/∂u[M]
+    dxdot_du[6] = w6.0; // ∂xdot[p]/∂u[N]
+    dxdot_du[7] = w8.0; // ∂xdot[r]/∂u[N]
+}

@@ -495,3 +495,274 @@ pub fn rigid_body_dxdot_dx<T: crate::Real>(
     dxdot_dx[52] = w157; // ∂xdot[x_n]/∂x[psi]
     dxdot_dx[53] = w162; // ∂xdot[y_e]/∂x[psi]
 }
+
+/// [`rigid_body_dxdot_dx`] at `N` independent points at once (N = 4 for `f64`, 8 for `f32` fill an AVX2 register).
+///
+/// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
+/// exactly what [`rigid_body_dxdot_dx`] computes at that point, bit for bit; lanes never
+/// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
+/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+#[inline]
+pub fn rigid_body_dxdot_dx_batch<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 6],
+    dxdot_dx: &mut [[T; N]; 54],
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if crate::avx2_available() {
+            unsafe { rigid_body_dxdot_dx_batch_avx2(x, u, p, dxdot_dx) };
+            return;
+        }
+    }
+    rigid_body_dxdot_dx_batch_lanes(x, u, p, dxdot_dx);
+}
+/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn rigid_body_dxdot_dx_batch_avx2<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 6],
+    dxdot_dx: &mut [[T; N]; 54],
+) {
+    rigid_body_dxdot_dx_batch_lanes(x, u, p, dxdot_dx);
+}
+/// The body of the batched kernel, inlined into each instruction-set copy.
+#[inline(always)]
+fn rigid_body_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 6],
+    dxdot_dx: &mut [[T; N]; 54],
+) {
+    let x_u = crate::Lanes(x[0]);
+    let x_v = crate::Lanes(x[1]);
+    let x_w = crate::Lanes(x[2]);
+    let x_p = crate::Lanes(x[3]);
+    let x_q = crate::Lanes(x[4]);
+    let x_r = crate::Lanes(x[5]);
+    let x_phi = crate::Lanes(x[6]);
+    let x_theta = crate::Lanes(x[7]);
+    let x_psi = crate::Lanes(x[8]);
+    let p_g = crate::Lanes(p[1]);
+    let p_ix = crate::Lanes(p[2]);
+    let p_iy = crate::Lanes(p[3]);
+    let p_iz = crate::Lanes(p[4]);
+    let p_ixz = crate::Lanes(p[5]);
+    let w0 = -x_r;
+    let (w1, w2) = x_theta.sin_cos();
+    let (w3, w4) = x_psi.sin_cos();
+    let w5 = w2 * w4;
+    let w6 = w2 * w3;
+    let w7 = -w1;
+    let w8 = -x_p;
+    let (w9, w10) = x_phi.sin_cos();
+    let w11 = w1 * w4;
+    let w12 = w9 * w11;
+    let w13 = w3 * w10;
+    let w14 = w12 - w13;
+    let w15 = w4 * w10;
+    let w16 = w1 * w3;
+    let w17 = w9 * w16;
+    let w18 = w15 + w17;
+    let w19 = w2 * w9;
+    let w20 = -x_q;
+    let w21 = w3 * w9;
+    let w22 = w10 * w11;
+    let w23 = w21 + w22;
+    let w24 = w10 * w16;
+    let w25 = w4 * w9;
+    let w26 = w24 - w25;
+    let w27 = w2 * w10;
+    let w28 = -x_v;
+    let w29 = x_q * p_ixz;
+    let w30 = p_iz * w29;
+    let w31 = x_q * p_iy;
+    let w32 = x_q * p_ix;
+    let w33 = w31 - w32;
+    let w34 = p_ixz * w33;
+    let w35 = w30 - w34;
+    let w36 = p_iz * p_ix;
+    let w37 = p_ixz * p_ixz;
+    let w38 = w36 - w37;
+    let w39 = crate::Lanes::splat(T::one()) / w38;
+    let w40 = w35 * w39;
+    let w41 = x_r * p_ix;
+    let w42 = x_r * p_iz;
+    let w43 = x_p * p_ixz;
+    let w44 = w42 - w43;
+    let w45 = w44 - w43;
+    let w46 = w41 - w45;
+    let w47 = crate::Lanes::splat(T::one()) / p_iy;
+    let w48 = w46 * w47;
+    let w49 = -w48;
+    let w50 = p_ixz * w29;
+    let w51 = p_ix * w33;
+    let w52 = w50 - w51;
+    let w53 = w39 * w52;
+    let w54 = -x_w;
+    let w55 = x_r * p_iy;
+    let w56 = w44 - w55;
+    let w57 = p_iz * w56;
+    let w58 = x_p * p_iy;
+    let w59 = x_p * p_ix;
+    let w60 = x_r * p_ixz;
+    let w61 = w59 - w60;
+    let w62 = w58 - w61;
+    let w63 = p_ixz * w62;
+    let w64 = w57 + w63;
+    let w65 = w39 * w64;
+    let w66 = -w65;
+    let w67 = p_ix * w62;
+    let w68 = p_ixz * w56;
+    let w69 = w67 + w68;
+    let w70 = w39 * w69;
+    let w71 = -w70;
+    let w72 = crate::Lanes::splat(T::one()) / w2;
+    let w73 = w1 * w72;
+    let w74 = w9 * w73;
+    let w75 = w9 * w72;
+    let w76 = -x_u;
+    let w77 = x_q * p_iz;
+    let w78 = w77 - w31;
+    let w79 = p_iz * w78;
+    let w80 = w50 + w79;
+    let w81 = w39 * w80;
+    let w82 = -w81;
+    let w83 = w61 - w60;
+    let w84 = x_p * p_iz;
+    let w85 = w83 - w84;
+    let w86 = w47 * w85;
+    let w87 = -w86;
+    let w88 = w29 * p_ix;
+    let w89 = p_ixz * w78;
+    let w90 = w88 + w89;
+    let w91 = w39 * w90;
+    let w92 = -w91;
+    let w93 = w10 * w73;
+    let w94 = -w9;
+    let w95 = w10 * w72;
+    let w96 = w27 * p_g;
+    let w97 = w19 * p_g;
+    let w98 = -w97;
+    let w99 = x_q * w10;
+    let w100 = x_r * w9;
+    let w101 = w99 - w100;
+    let w102 = w73 * w101;
+    let w103 = x_q * w9;
+    let w104 = x_r * w10;
+    let w105 = w103 + w104;
+    let w106 = -w105;
+    let w107 = w72 * w101;
+    let w108 = w23 * x_v;
+    let w109 = w13 - w12;
+    let w110 = x_w * w109;
+    let w111 = w108 + w110;
+    let w112 = w26 * x_v;
+    let w113 = w18 * x_w;
+    let w114 = w112 - w113;
+    let w115 = w27 * x_v;
+    let w116 = w19 * x_w;
+    let w117 = w115 - w116;
+    let w118 = w2 * p_g;
+    let w119 = -w118;
+    let w120 = w1 * w9;
+    let w121 = p_g * w120;
+    let w122 = -w121;
+    let w123 = w1 * w10;
+    let w124 = p_g * w123;
+    let w125 = -w124;
+    let w126 = w2 * w2;
+    let w127 = crate::Lanes::splat(T::one()) / w126;
+    let w128 = w105 * w127;
+    let w129 = w72 * w105;
+    let w130 = w72 * w129;
+    let w131 = w1 * w130;
+    let w132 = w5 * w9;
+    let w133 = x_v * w132;
+    let w134 = w11 * x_u;
+    let w135 = w133 - w134;
+    let w136 = w5 * w10;
+    let w137 = x_w * w136;
+    let w138 = w135 + w137;
+    let w139 = w6 * w9;
+    let w140 = x_v * w139;
+    let w141 = w16 * x_u;
+    let w142 = w140 - w141;
+    let w143 = w6 * w10;
+    let w144 = x_w * w143;
+    let w145 = w142 + w144;
+    let w146 = x_v * w120;
+    let w147 = w2 * x_u;
+    let w148 = w146 + w147;
+    let w149 = x_w * w123;
+    let w150 = w148 + w149;
+    let w151 = -w150;
+    let w152 = w25 - w24;
+    let w153 = x_w * w152;
+    let w154 = w6 * x_u;
+    let w155 = w18 * x_v;
+    let w156 = w154 + w155;
+    let w157 = w153 - w156;
+    let w158 = w5 * x_u;
+    let w159 = w14 * x_v;
+    let w160 = w158 + w159;
+    let w161 = w23 * x_w;
+    let w162 = w160 + w161;
+    dxdot_dx[0] = w0.0; // ∂xdot[v]/∂x[u]
+    dxdot_dx[1] = x_q.0; // ∂xdot[w]/∂x[u]
+    dxdot_dx[2] = w5.0; // ∂xdot[x_n]/∂x[u]
+    dxdot_dx[3] = w6.0; // ∂xdot[y_e]/∂x[u]
+    dxdot_dx[4] = w7.0; // ∂xdot[z_d]/∂x[u]
+    dxdot_dx[5] = x_r.0; // ∂xdot[u]/∂x[v]
+    dxdot_dx[6] = w8.0; // ∂xdot[w]/∂x[v]
+    dxdot_dx[7] = w14.0; // ∂xdot[x_n]/∂x[v]
+    dxdot_dx[8] = w18.0; // ∂xdot[y_e]/∂x[v]
+    dxdot_dx[9] = w19.0; // ∂xdot[z_d]/∂x[v]
+    dxdot_dx[10] = w20.0; // ∂xdot[u]/∂x[w]
+    dxdot_dx[11] = x_p.0; // ∂xdot[v]/∂x[w]
+    dxdot_dx[12] = w23.0; // ∂xdot[x_n]/∂x[w]
+    dxdot_dx[13] = w26.0; // ∂xdot[y_e]/∂x[w]
+    dxdot_dx[14] = w27.0; // ∂xdot[z_d]/∂x[w]
+    dxdot_dx[15] = x_w.0; // ∂xdot[v]/∂x[p]
+    dxdot_dx[16] = w28.0; // ∂xdot[w]/∂x[p]
+    dxdot_dx[17] = w40.0; // ∂xdot[p]/∂x[p]
+    dxdot_dx[18] = w49.0; // ∂xdot[q]/∂x[p]
+    dxdot_dx[19] = w53.0; // ∂xdot[r]/∂x[p]
+    dxdot_dx[20] = crate::Lanes::splat(T::one()).0; // ∂xdot[phi]/∂x[p]
+    dxdot_dx[21] = w54.0; // ∂xdot[u]/∂x[q]
+    dxdot_dx[22] = x_u.0; // ∂xdot[w]/∂x[q]
+    dxdot_dx[23] = w66.0; // ∂xdot[p]/∂x[q]
+    dxdot_dx[24] = w71.0; // ∂xdot[r]/∂x[q]
+    dxdot_dx[25] = w74.0; // ∂xdot[phi]/∂x[q]
+    dxdot_dx[26] = w10.0; // ∂xdot[theta]/∂x[q]
+    dxdot_dx[27] = w75.0; // ∂xdot[psi]/∂x[q]
+    dxdot_dx[28] = x_v.0; // ∂xdot[u]/∂x[r]
+    dxdot_dx[29] = w76.0; // ∂xdot[v]/∂x[r]
+    dxdot_dx[30] = w82.0; // ∂xdot[p]/∂x[r]
+    dxdot_dx[31] = w87.0; // ∂xdot[q]/∂x[r]
+    dxdot_dx[32] = w92.0; // ∂xdot[r]/∂x[r]
+    dxdot_dx[33] = w93.0; // ∂xdot[phi]/∂x[r]
+    dxdot_dx[34] = w94.0; // ∂xdot[theta]/∂x[r]
+    dxdot_dx[35] = w95.0; // ∂xdot[psi]/∂x[r]
+    dxdot_dx[36] = w96.0; // ∂xdot[v]/∂x[phi]
+    dxdot_dx[37] = w98.0; // ∂xdot[w]/∂x[phi]
+    dxdot_dx[38] = w102.0; // ∂xdot[phi]/∂x[phi]
+    dxdot_dx[39] = w106.0; // ∂xdot[theta]/∂x[phi]
+    dxdot_dx[40] = w107.0; // ∂xdot[psi]/∂x[phi]
+    dxdot_dx[41] = w111.0; // ∂xdot[x_n]/∂x[phi]
+    dxdot_dx[42] = w114.0; // ∂xdot[y_e]/∂x[phi]
+    dxdot_dx[43] = w117.0; // ∂xdot[z_d]/∂x[phi]
+    dxdot_dx[44] = w119.0; // ∂xdot[u]/∂x[theta]
+    dxdot_dx[45] = w122.0; // ∂xdot[v]/∂x[theta]
+    dxdot_dx[46] = w125.0; // ∂xdot[w]/∂x[theta]
+    dxdot_dx[47] = w128.0; // ∂xdot[phi]/∂x[theta]
+    dxdot_dx[48] = w131.0; // ∂xdot[psi]/∂x[theta]
+    dxdot_dx[49] = w138.0; // ∂xdot[x_n]/∂x[theta]
+    dxdot_dx[50] = w145.0; // ∂xdot[y_e]/∂x[theta]
+    dxdot_dx[51] = w151.0; // ∂xdot[z_d]/∂x[theta]
+    dxdot_dx[52] = w157.0; // ∂xdot[x_n]/∂x[psi]
+    dxdot_dx[53] = w162.0; // ∂xdot[y_e]/∂x[psi]
+}

@@ -789,3 +789,470 @@ pub fn rigid_body_full_tensor_fused<T: crate::Real>(
     dxdot_du[10] = w309; // ∂xdot[q]/∂u[N]
     dxdot_du[11] = w306; // ∂xdot[r]/∂u[N]
 }
+
+/// [`rigid_body_full_tensor_fused`] at `N` independent points at once (N = 4 for `f64`, 8 for `f32` fill an AVX2 register).
+///
+/// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
+/// exactly what [`rigid_body_full_tensor_fused`] computes at that point, bit for bit; lanes never
+/// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
+/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+#[inline]
+pub fn rigid_body_full_tensor_fused_batch<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 8],
+    xdot: &mut [[T; N]; 12],
+    dxdot_dx: &mut [[T; N]; 55],
+    dxdot_du: &mut [[T; N]; 12],
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if crate::avx2_available() {
+            unsafe {
+                rigid_body_full_tensor_fused_batch_avx2(
+                    x,
+                    u,
+                    p,
+                    xdot,
+                    dxdot_dx,
+                    dxdot_du,
+                )
+            };
+            return;
+        }
+    }
+    rigid_body_full_tensor_fused_batch_lanes(x, u, p, xdot, dxdot_dx, dxdot_du);
+}
+/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn rigid_body_full_tensor_fused_batch_avx2<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 8],
+    xdot: &mut [[T; N]; 12],
+    dxdot_dx: &mut [[T; N]; 55],
+    dxdot_du: &mut [[T; N]; 12],
+) {
+    rigid_body_full_tensor_fused_batch_lanes(x, u, p, xdot, dxdot_dx, dxdot_du);
+}
+/// The body of the batched kernel, inlined into each instruction-set copy.
+#[inline(always)]
+fn rigid_body_full_tensor_fused_batch_lanes<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 8],
+    xdot: &mut [[T; N]; 12],
+    dxdot_dx: &mut [[T; N]; 55],
+    dxdot_du: &mut [[T; N]; 12],
+) {
+    let x_u = crate::Lanes(x[0]);
+    let x_v = crate::Lanes(x[1]);
+    let x_w = crate::Lanes(x[2]);
+    let x_p = crate::Lanes(x[3]);
+    let x_q = crate::Lanes(x[4]);
+    let x_r = crate::Lanes(x[5]);
+    let x_phi = crate::Lanes(x[6]);
+    let x_theta = crate::Lanes(x[7]);
+    let x_psi = crate::Lanes(x[8]);
+    let u_x = crate::Lanes(u[0]);
+    let u_y = crate::Lanes(u[1]);
+    let u_z = crate::Lanes(u[2]);
+    let u_l = crate::Lanes(u[3]);
+    let u_m = crate::Lanes(u[4]);
+    let u_n = crate::Lanes(u[5]);
+    let p_m = crate::Lanes(p[0]);
+    let p_g = crate::Lanes(p[1]);
+    let p_ix = crate::Lanes(p[2]);
+    let p_iy = crate::Lanes(p[3]);
+    let p_iz = crate::Lanes(p[4]);
+    let p_ixy = crate::Lanes(p[5]);
+    let p_iyz = crate::Lanes(p[6]);
+    let p_ixz = crate::Lanes(p[7]);
+    let w0 = crate::Lanes::splat(T::one()) / p_m;
+    let w1 = u_x * w0;
+    let (w2, w3) = x_theta.sin_cos();
+    let w4 = w2 * p_g;
+    let w5 = w1 - w4;
+    let w6 = x_q * x_w;
+    let w7 = x_r * x_v;
+    let w8 = w6 - w7;
+    let w9 = w5 - w8;
+    let w10 = w0 * u_y;
+    let (w11, w12) = x_phi.sin_cos();
+    let w13 = w3 * w11;
+    let w14 = p_g * w13;
+    let w15 = w10 + w14;
+    let w16 = x_r * x_u;
+    let w17 = x_w * x_p;
+    let w18 = w16 - w17;
+    let w19 = w15 - w18;
+    let w20 = w0 * u_z;
+    let w21 = w3 * w12;
+    let w22 = p_g * w21;
+    let w23 = w20 + w22;
+    let w24 = x_v * x_p;
+    let w25 = x_q * x_u;
+    let w26 = w24 - w25;
+    let w27 = w23 - w26;
+    let w28 = p_iyz * p_iyz;
+    let w29 = crate::Lanes::splat(T::one()) / p_iy;
+    let w30 = w28 * w29;
+    let w31 = p_iz - w30;
+    let w32 = x_r * p_iz;
+    let w33 = x_p * p_ixz;
+    let w34 = x_q * p_iyz;
+    let w35 = w33 + w34;
+    let w36 = w32 - w35;
+    let w37 = x_q * w36;
+    let w38 = x_q * p_iy;
+    let w39 = x_p * p_ixy;
+    let w40 = w38 - w39;
+    let w41 = x_r * p_iyz;
+    let w42 = w40 - w41;
+    let w43 = x_r * w42;
+    let w44 = w37 - w43;
+    let w45 = u_l - w44;
+    let w46 = x_p * p_ix;
+    let w47 = x_q * p_ixy;
+    let w48 = w46 - w47;
+    let w49 = x_r * p_ixz;
+    let w50 = w48 - w49;
+    let w51 = x_r * w50;
+    let w52 = x_p * w36;
+    let w53 = w51 - w52;
+    let w54 = u_m - w53;
+    let w55 = p_ixy * w54;
+    let w56 = w29 * w55;
+    let w57 = w45 + w56;
+    let w58 = w31 * w57;
+    let w59 = p_iyz * p_ixy;
+    let w60 = w29 * w59;
+    let w61 = p_ixz + w60;
+    let w62 = x_p * w42;
+    let w63 = x_q * w50;
+    let w64 = w62 - w63;
+    let w65 = u_n - w64;
+    let w66 = p_iyz * w54;
+    let w67 = w29 * w66;
+    let w68 = w65 + w67;
+    let w69 = w61 * w68;
+    let w70 = w58 + w69;
+    let w71 = p_ixy * p_ixy;
+    let w72 = w29 * w71;
+    let w73 = p_ix - w72;
+    let w74 = w31 * w73;
+    let w75 = w61 * w61;
+    let w76 = w74 - w75;
+    let w77 = crate::Lanes::splat(T::one()) / w76;
+    let w78 = w70 * w77;
+    let w79 = p_ixy * w78;
+    let w80 = w54 + w79;
+    let w81 = w68 * w73;
+    let w82 = w57 * w61;
+    let w83 = w81 + w82;
+    let w84 = w77 * w83;
+    let w85 = p_iyz * w84;
+    let w86 = w80 + w85;
+    let w87 = w29 * w86;
+    let w88 = x_q * w11;
+    let w89 = x_r * w12;
+    let w90 = w88 + w89;
+    let w91 = crate::Lanes::splat(T::one()) / w3;
+    let w92 = w2 * w91;
+    let w93 = w90 * w92;
+    let w94 = x_p + w93;
+    let w95 = x_q * w12;
+    let w96 = x_r * w11;
+    let w97 = w95 - w96;
+    let w98 = w90 * w91;
+    let (w99, w100) = x_psi.sin_cos();
+    let w101 = w3 * w100;
+    let w102 = x_u * w101;
+    let w103 = w2 * w100;
+    let w104 = w11 * w103;
+    let w105 = w12 * w99;
+    let w106 = w104 - w105;
+    let w107 = x_v * w106;
+    let w108 = w102 + w107;
+    let w109 = w11 * w99;
+    let w110 = w12 * w103;
+    let w111 = w109 + w110;
+    let w112 = x_w * w111;
+    let w113 = w108 + w112;
+    let w114 = w3 * w99;
+    let w115 = x_u * w114;
+    let w116 = w12 * w100;
+    let w117 = w2 * w99;
+    let w118 = w11 * w117;
+    let w119 = w116 + w118;
+    let w120 = x_v * w119;
+    let w121 = w115 + w120;
+    let w122 = w12 * w117;
+    let w123 = w11 * w100;
+    let w124 = w122 - w123;
+    let w125 = x_w * w124;
+    let w126 = w121 + w125;
+    let w127 = x_v * w13;
+    let w128 = w2 * x_u;
+    let w129 = w127 - w128;
+    let w130 = x_w * w21;
+    let w131 = w129 + w130;
+    let w132 = -x_r;
+    let w133 = -w2;
+    let w134 = -x_p;
+    let w135 = -x_q;
+    let w136 = -x_v;
+    let w137 = x_r * p_ixy;
+    let w138 = x_q * p_ixz;
+    let w139 = w137 - w138;
+    let w140 = x_r * p_ix;
+    let w141 = w36 - w33;
+    let w142 = w140 - w141;
+    let w143 = p_ixy * w142;
+    let w144 = w29 * w143;
+    let w145 = w139 + w144;
+    let w146 = w31 * w145;
+    let w147 = w42 - w39;
+    let w148 = x_q * p_ix;
+    let w149 = w147 - w148;
+    let w150 = p_iyz * w142;
+    let w151 = w29 * w150;
+    let w152 = w149 + w151;
+    let w153 = w61 * w152;
+    let w154 = w146 + w153;
+    let w155 = w77 * w154;
+    let w156 = -w155;
+    let w157 = p_ixy * w155;
+    let w158 = w142 + w157;
+    let w159 = w73 * w152;
+    let w160 = w61 * w145;
+    let w161 = w159 + w160;
+    let w162 = w77 * w161;
+    let w163 = p_iyz * w162;
+    let w164 = w158 + w163;
+    let w165 = w29 * w164;
+    let w166 = -w165;
+    let w167 = -w162;
+    let w168 = -x_w;
+    let w169 = w36 - w34;
+    let w170 = x_r * p_iy;
+    let w171 = w169 - w170;
+    let w172 = x_p * p_iyz;
+    let w173 = w172 - w137;
+    let w174 = p_ixy * w173;
+    let w175 = w29 * w174;
+    let w176 = w171 + w175;
+    let w177 = w31 * w176;
+    let w178 = x_p * p_iy;
+    let w179 = w50 - w47;
+    let w180 = w178 - w179;
+    let w181 = p_iyz * w173;
+    let w182 = w29 * w181;
+    let w183 = w180 + w182;
+    let w184 = w61 * w183;
+    let w185 = w177 + w184;
+    let w186 = w77 * w185;
+    let w187 = -w186;
+    let w188 = p_ixy * w186;
+    let w189 = w173 + w188;
+    let w190 = w73 * w183;
+    let w191 = w61 * w176;
+    let w192 = w190 + w191;
+    let w193 = w77 * w192;
+    let w194 = p_iyz * w193;
+    let w195 = w189 + w194;
+    let w196 = w29 * w195;
+    let w197 = -w196;
+    let w198 = -w193;
+    let w199 = w11 * w92;
+    let w200 = w11 * w91;
+    let w201 = -x_u;
+    let w202 = x_q * p_iz;
+    let w203 = w42 - w41;
+    let w204 = w202 - w203;
+    let w205 = w50 - w49;
+    let w206 = x_p * p_iz;
+    let w207 = w205 - w206;
+    let w208 = p_ixy * w207;
+    let w209 = w29 * w208;
+    let w210 = w204 + w209;
+    let w211 = w31 * w210;
+    let w212 = w138 - w172;
+    let w213 = p_iyz * w207;
+    let w214 = w29 * w213;
+    let w215 = w212 + w214;
+    let w216 = w61 * w215;
+    let w217 = w211 + w216;
+    let w218 = w77 * w217;
+    let w219 = -w218;
+    let w220 = p_ixy * w218;
+    let w221 = w207 + w220;
+    let w222 = w73 * w215;
+    let w223 = w61 * w210;
+    let w224 = w222 + w223;
+    let w225 = w77 * w224;
+    let w226 = p_iyz * w225;
+    let w227 = w221 + w226;
+    let w228 = w29 * w227;
+    let w229 = -w228;
+    let w230 = -w225;
+    let w231 = w12 * w92;
+    let w232 = -w11;
+    let w233 = w12 * w91;
+    let w234 = -w14;
+    let w235 = w92 * w97;
+    let w236 = -w90;
+    let w237 = w91 * w97;
+    let w238 = x_v * w111;
+    let w239 = w105 - w104;
+    let w240 = x_w * w239;
+    let w241 = w238 + w240;
+    let w242 = x_v * w124;
+    let w243 = x_w * w119;
+    let w244 = w242 - w243;
+    let w245 = x_v * w21;
+    let w246 = x_w * w13;
+    let w247 = w245 - w246;
+    let w248 = w3 * p_g;
+    let w249 = -w248;
+    let w250 = w2 * w11;
+    let w251 = p_g * w250;
+    let w252 = -w251;
+    let w253 = w2 * w12;
+    let w254 = p_g * w253;
+    let w255 = -w254;
+    let w256 = w3 * w3;
+    let w257 = crate::Lanes::splat(T::one()) / w256;
+    let w258 = w90 * w257;
+    let w259 = w91 * w98;
+    let w260 = w2 * w259;
+    let w261 = w11 * w101;
+    let w262 = x_v * w261;
+    let w263 = x_u * w103;
+    let w264 = w262 - w263;
+    let w265 = w12 * w101;
+    let w266 = x_w * w265;
+    let w267 = w264 + w266;
+    let w268 = w11 * w114;
+    let w269 = x_v * w268;
+    let w270 = x_u * w117;
+    let w271 = w269 - w270;
+    let w272 = w12 * w114;
+    let w273 = x_w * w272;
+    let w274 = w271 + w273;
+    let w275 = x_v * w250;
+    let w276 = w3 * x_u;
+    let w277 = w275 + w276;
+    let w278 = x_w * w253;
+    let w279 = w277 + w278;
+    let w280 = -w279;
+    let w281 = w123 - w122;
+    let w282 = x_w * w281;
+    let w283 = w282 - w121;
+    let w284 = w31 * w77;
+    let w285 = p_ixy * w284;
+    let w286 = w61 * w77;
+    let w287 = p_iyz * w286;
+    let w288 = w285 + w287;
+    let w289 = w29 * w288;
+    let w290 = w29 * p_ixy;
+    let w291 = w31 * w290;
+    let w292 = p_iyz * w29;
+    let w293 = w61 * w292;
+    let w294 = w291 + w293;
+    let w295 = w77 * w294;
+    let w296 = p_ixy * w295;
+    let w297 = w296 + crate::Lanes::splat(T::one());
+    let w298 = w73 * w292;
+    let w299 = w61 * w290;
+    let w300 = w298 + w299;
+    let w301 = w77 * w300;
+    let w302 = p_iyz * w301;
+    let w303 = w297 + w302;
+    let w304 = w29 * w303;
+    let w305 = p_ixy * w286;
+    let w306 = w73 * w77;
+    let w307 = p_iyz * w306;
+    let w308 = w305 + w307;
+    let w309 = w29 * w308;
+    xdot[0] = w9.0;
+    xdot[1] = w19.0;
+    xdot[2] = w27.0;
+    xdot[3] = w78.0;
+    xdot[4] = w87.0;
+    xdot[5] = w84.0;
+    xdot[6] = w94.0;
+    xdot[7] = w97.0;
+    xdot[8] = w98.0;
+    xdot[9] = w113.0;
+    xdot[10] = w126.0;
+    xdot[11] = w131.0;
+    dxdot_dx[0] = w132.0; // ∂xdot[v]/∂x[u]
+    dxdot_dx[1] = x_q.0; // ∂xdot[w]/∂x[u]
+    dxdot_dx[2] = w101.0; // ∂xdot[x_n]/∂x[u]
+    dxdot_dx[3] = w114.0; // ∂xdot[y_e]/∂x[u]
+    dxdot_dx[4] = w133.0; // ∂xdot[z_d]/∂x[u]
+    dxdot_dx[5] = x_r.0; // ∂xdot[u]/∂x[v]
+    dxdot_dx[6] = w134.0; // ∂xdot[w]/∂x[v]
+    dxdot_dx[7] = w106.0; // ∂xdot[x_n]/∂x[v]
+    dxdot_dx[8] = w119.0; // ∂xdot[y_e]/∂x[v]
+    dxdot_dx[9] = w13.0; // ∂xdot[z_d]/∂x[v]
+    dxdot_dx[10] = w135.0; // ∂xdot[u]/∂x[w]
+    dxdot_dx[11] = x_p.0; // ∂xdot[v]/∂x[w]
+    dxdot_dx[12] = w111.0; // ∂xdot[x_n]/∂x[w]
+    dxdot_dx[13] = w124.0; // ∂xdot[y_e]/∂x[w]
+    dxdot_dx[14] = w21.0; // ∂xdot[z_d]/∂x[w]
+    dxdot_dx[15] = x_w.0; // ∂xdot[v]/∂x[p]
+    dxdot_dx[16] = w136.0; // ∂xdot[w]/∂x[p]
+    dxdot_dx[17] = w156.0; // ∂xdot[p]/∂x[p]
+    dxdot_dx[18] = w166.0; // ∂xdot[q]/∂x[p]
+    dxdot_dx[19] = w167.0; // ∂xdot[r]/∂x[p]
+    dxdot_dx[20] = crate::Lanes::splat(T::one()).0; // ∂xdot[phi]/∂x[p]
+    dxdot_dx[21] = w168.0; // ∂xdot[u]/∂x[q]
+    dxdot_dx[22] = x_u.0; // ∂xdot[w]/∂x[q]
+    dxdot_dx[23] = w187.0; // ∂xdot[p]/∂x[q]
+    dxdot_dx[24] = w197.0; // ∂xdot[q]/∂x[q]
+    dxdot_dx[25] = w198.0; // ∂xdot[r]/∂x[q]
+    dxdot_dx[26] = w199.0; // ∂xdot[phi]/∂x[q]
+    dxdot_dx[27] = w12.0; // ∂xdot[theta]/∂x[q]
+    dxdot_dx[28] = w200.0; // ∂xdot[psi]/∂x[q]
+    dxdot_dx[29] = x_v.0; // ∂xdot[u]/∂x[r]
+    dxdot_dx[30] = w201.0; // ∂xdot[v]/∂x[r]
+    dxdot_dx[31] = w219.0; // ∂xdot[p]/∂x[r]
+    dxdot_dx[32] = w229.0; // ∂xdot[q]/∂x[r]
+    dxdot_dx[33] = w230.0; // ∂xdot[r]/∂x[r]
+    dxdot_dx[34] = w231.0; // ∂xdot[phi]/∂x[r]
+    dxdot_dx[35] = w232.0; // ∂xdot[theta]/∂x[r]
+    dxdot_dx[36] = w233.0; // ∂xdot[psi]/∂x[r]
+    dxdot_dx[37] = w22.0; // ∂xdot[v]/∂x[phi]
+    dxdot_dx[38] = w234.0; // ∂xdot[w]/∂x[phi]
+    dxdot_dx[39] = w235.0; // ∂xdot[phi]/∂x[phi]
+    dxdot_dx[40] = w236.0; // ∂xdot[theta]/∂x[phi]
+    dxdot_dx[41] = w237.0; // ∂xdot[psi]/∂x[phi]
+    dxdot_dx[42] = w241.0; // ∂xdot[x_n]/∂x[phi]
+    dxdot_dx[43] = w244.0; // ∂xdot[y_e]/∂x[phi]
+    dxdot_dx[44] = w247.0; // ∂xdot[z_d]/∂x[phi]
+    dxdot_dx[45] = w249.0; // ∂xdot[u]/∂x[theta]
+    dxdot_dx[46] = w252.0; // ∂xdot[v]/∂x[theta]
+    dxdot_dx[47] = w255.0; // ∂xdot[w]/∂x[theta]
+    dxdot_dx[48] = w258.0; // ∂xdot[phi]/∂x[theta]
+    dxdot_dx[49] = w260.0; // ∂xdot[psi]/∂x[theta]
+    dxdot_dx[50] = w267.0; // ∂xdot[x_n]/∂x[theta]
+    dxdot_dx[51] = w274.0; // ∂xdot[y_e]/∂x[theta]
+    dxdot_dx[52] = w280.0; // ∂xdot[z_d]/∂x[theta]
+    dxdot_dx[53] = w283.0; // ∂xdot[x_n]/∂x[psi]
+    dxdot_dx[54] = w113.0; // ∂xdot[y_e]/∂x[psi]
+    dxdot_du[0] = w0.0; // ∂xdot[u]/∂u[X]
+    dxdot_du[1] = w0.0; // ∂xdot[v]/∂u[Y]
+    dxdot_du[2] = w0.0; // ∂xdot[w]/∂u[Z]
+    dxdot_du[3] = w284.0; // ∂xdot[p]/∂u[L]
+    dxdot_du[4] = w289.0; // ∂xdot[q]/∂u[L]
+    dxdot_du[5] = w286.0; // ∂xdot[r]/∂u[L]
+    dxdot_du[6] = w295.0; // ∂xdot[p]/∂u[M]
+    dxdot_du[7] = w304.0; // ∂xdot[q]/∂u[M]
+    dxdot_du[8] = w301.0; // ∂xdot[r]/∂u[M]
+    dxdot_du[9] = w286.0; // ∂xdot[p]/∂u[N]
+    dxdot_du[10] = w309.0; // ∂xdot[q]/∂u[N]
+    dxdot_du[11] = w306.0; // ∂xdot[r]/∂u[N]
+}

@@ -386,3 +386,210 @@ pub fn rigid_body_full_tensor_xdot<T: crate::Real>(
     xdot[10] = w126;
     xdot[11] = w131;
 }
+
+/// [`rigid_body_full_tensor_xdot`] at `N` independent points at once (N = 4 for `f64`, 8 for `f32` fill an AVX2 register).
+///
+/// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
+/// exactly what [`rigid_body_full_tensor_xdot`] computes at that point, bit for bit; lanes never
+/// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
+/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+#[inline]
+pub fn rigid_body_full_tensor_xdot_batch<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 8],
+    xdot: &mut [[T; N]; 12],
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if crate::avx2_available() {
+            unsafe { rigid_body_full_tensor_xdot_batch_avx2(x, u, p, xdot) };
+            return;
+        }
+    }
+    rigid_body_full_tensor_xdot_batch_lanes(x, u, p, xdot);
+}
+/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn rigid_body_full_tensor_xdot_batch_avx2<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 8],
+    xdot: &mut [[T; N]; 12],
+) {
+    rigid_body_full_tensor_xdot_batch_lanes(x, u, p, xdot);
+}
+/// The body of the batched kernel, inlined into each instruction-set copy.
+#[inline(always)]
+fn rigid_body_full_tensor_xdot_batch_lanes<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 8],
+    xdot: &mut [[T; N]; 12],
+) {
+    let x_u = crate::Lanes(x[0]);
+    let x_v = crate::Lanes(x[1]);
+    let x_w = crate::Lanes(x[2]);
+    let x_p = crate::Lanes(x[3]);
+    let x_q = crate::Lanes(x[4]);
+    let x_r = crate::Lanes(x[5]);
+    let x_phi = crate::Lanes(x[6]);
+    let x_theta = crate::Lanes(x[7]);
+    let x_psi = crate::Lanes(x[8]);
+    let u_x = crate::Lanes(u[0]);
+    let u_y = crate::Lanes(u[1]);
+    let u_z = crate::Lanes(u[2]);
+    let u_l = crate::Lanes(u[3]);
+    let u_m = crate::Lanes(u[4]);
+    let u_n = crate::Lanes(u[5]);
+    let p_m = crate::Lanes(p[0]);
+    let p_g = crate::Lanes(p[1]);
+    let p_ix = crate::Lanes(p[2]);
+    let p_iy = crate::Lanes(p[3]);
+    let p_iz = crate::Lanes(p[4]);
+    let p_ixy = crate::Lanes(p[5]);
+    let p_iyz = crate::Lanes(p[6]);
+    let p_ixz = crate::Lanes(p[7]);
+    let w0 = crate::Lanes::splat(T::one()) / p_m;
+    let w1 = u_x * w0;
+    let (w2, w3) = x_theta.sin_cos();
+    let w4 = w2 * p_g;
+    let w5 = w1 - w4;
+    let w6 = x_q * x_w;
+    let w7 = x_r * x_v;
+    let w8 = w6 - w7;
+    let w9 = w5 - w8;
+    let w10 = w0 * u_y;
+    let (w11, w12) = x_phi.sin_cos();
+    let w13 = w3 * w11;
+    let w14 = p_g * w13;
+    let w15 = w10 + w14;
+    let w16 = x_r * x_u;
+    let w17 = x_w * x_p;
+    let w18 = w16 - w17;
+    let w19 = w15 - w18;
+    let w20 = w0 * u_z;
+    let w21 = w3 * w12;
+    let w22 = p_g * w21;
+    let w23 = w20 + w22;
+    let w24 = x_v * x_p;
+    let w25 = x_q * x_u;
+    let w26 = w24 - w25;
+    let w27 = w23 - w26;
+    let w28 = p_iyz * p_iyz;
+    let w29 = crate::Lanes::splat(T::one()) / p_iy;
+    let w30 = w28 * w29;
+    let w31 = p_iz - w30;
+    let w32 = x_r * p_iz;
+    let w33 = x_p * p_ixz;
+    let w34 = x_q * p_iyz;
+    let w35 = w33 + w34;
+    let w36 = w32 - w35;
+    let w37 = x_q * w36;
+    let w38 = x_q * p_iy;
+    let w39 = x_p * p_ixy;
+    let w40 = w38 - w39;
+    let w41 = x_r * p_iyz;
+    let w42 = w40 - w41;
+    let w43 = x_r * w42;
+    let w44 = w37 - w43;
+    let w45 = u_l - w44;
+    let w46 = x_p * p_ix;
+    let w47 = x_q * p_ixy;
+    let w48 = w46 - w47;
+    let w49 = x_r * p_ixz;
+    let w50 = w48 - w49;
+    let w51 = x_r * w50;
+    let w52 = x_p * w36;
+    let w53 = w51 - w52;
+    let w54 = u_m - w53;
+    let w55 = p_ixy * w54;
+    let w56 = w29 * w55;
+    let w57 = w45 + w56;
+    let w58 = w31 * w57;
+    let w59 = p_iyz * p_ixy;
+    let w60 = w29 * w59;
+    let w61 = p_ixz + w60;
+    let w62 = x_p * w42;
+    let w63 = x_q * w50;
+    let w64 = w62 - w63;
+    let w65 = u_n - w64;
+    let w66 = p_iyz * w54;
+    let w67 = w29 * w66;
+    let w68 = w65 + w67;
+    let w69 = w61 * w68;
+    let w70 = w58 + w69;
+    let w71 = p_ixy * p_ixy;
+    let w72 = w29 * w71;
+    let w73 = p_ix - w72;
+    let w74 = w31 * w73;
+    let w75 = w61 * w61;
+    let w76 = w74 - w75;
+    let w77 = crate::Lanes::splat(T::one()) / w76;
+    let w78 = w70 * w77;
+    let w79 = p_ixy * w78;
+    let w80 = w54 + w79;
+    let w81 = w68 * w73;
+    let w82 = w57 * w61;
+    let w83 = w81 + w82;
+    let w84 = w77 * w83;
+    let w85 = p_iyz * w84;
+    let w86 = w80 + w85;
+    let w87 = w29 * w86;
+    let w88 = x_q * w11;
+    let w89 = x_r * w12;
+    let w90 = w88 + w89;
+    let w91 = crate::Lanes::splat(T::one()) / w3;
+    let w92 = w2 * w91;
+    let w93 = w90 * w92;
+    let w94 = x_p + w93;
+    let w95 = x_q * w12;
+    let w96 = x_r * w11;
+    let w97 = w95 - w96;
+    let w98 = w90 * w91;
+    let (w99, w100) = x_psi.sin_cos();
+    let w101 = w3 * w100;
+    let w102 = x_u * w101;
+    let w103 = w2 * w100;
+    let w104 = w11 * w103;
+    let w105 = w12 * w99;
+    let w106 = w104 - w105;
+    let w107 = x_v * w106;
+    let w108 = w102 + w107;
+    let w109 = w11 * w99;
+    let w110 = w12 * w103;
+    let w111 = w109 + w110;
+    let w112 = x_w * w111;
+    let w113 = w108 + w112;
+    let w114 = w3 * w99;
+    let w115 = x_u * w114;
+    let w116 = w12 * w100;
+    let w117 = w2 * w99;
+    let w118 = w11 * w117;
+    let w119 = w116 + w118;
+    let w120 = x_v * w119;
+    let w121 = w115 + w120;
+    let w122 = w12 * w117;
+    let w123 = w11 * w100;
+    let w124 = w122 - w123;
+    let w125 = x_w * w124;
+    let w126 = w121 + w125;
+    let w127 = x_v * w13;
+    let w128 = w2 * x_u;
+    let w129 = w127 - w128;
+    let w130 = x_w * w21;
+    let w131 = w129 + w130;
+    xdot[0] = w9.0;
+    xdot[1] = w19.0;
+    xdot[2] = w27.0;
+    xdot[3] = w78.0;
+    xdot[4] = w87.0;
+    xdot[5] = w84.0;
+    xdot[6] = w94.0;
+    xdot[7] = w97.0;
+    xdot[8] = w98.0;
+    xdot[9] = w113.0;
+    xdot[10] = w126.0;
+    xdot[11] = w131.0;
+}

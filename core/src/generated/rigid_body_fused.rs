@@ -679,3 +679,360 @@ pub fn rigid_body_fused<T: crate::Real>(
     dxdot_du[6] = w214; // ∂xdot[p]/∂u[N]
     dxdot_du[7] = w215; // ∂xdot[r]/∂u[N]
 }
+
+/// [`rigid_body_fused`] at `N` independent points at once (N = 4 for `f64`, 8 for `f32` fill an AVX2 register).
+///
+/// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
+/// exactly what [`rigid_body_fused`] computes at that point, bit for bit; lanes never
+/// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
+/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+#[inline]
+pub fn rigid_body_fused_batch<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 6],
+    xdot: &mut [[T; N]; 12],
+    dxdot_dx: &mut [[T; N]; 54],
+    dxdot_du: &mut [[T; N]; 8],
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if crate::avx2_available() {
+            unsafe { rigid_body_fused_batch_avx2(x, u, p, xdot, dxdot_dx, dxdot_du) };
+            return;
+        }
+    }
+    rigid_body_fused_batch_lanes(x, u, p, xdot, dxdot_dx, dxdot_du);
+}
+/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn rigid_body_fused_batch_avx2<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 6],
+    xdot: &mut [[T; N]; 12],
+    dxdot_dx: &mut [[T; N]; 54],
+    dxdot_du: &mut [[T; N]; 8],
+) {
+    rigid_body_fused_batch_lanes(x, u, p, xdot, dxdot_dx, dxdot_du);
+}
+/// The body of the batched kernel, inlined into each instruction-set copy.
+#[inline(always)]
+fn rigid_body_fused_batch_lanes<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 6],
+    xdot: &mut [[T; N]; 12],
+    dxdot_dx: &mut [[T; N]; 54],
+    dxdot_du: &mut [[T; N]; 8],
+) {
+    let x_u = crate::Lanes(x[0]);
+    let x_v = crate::Lanes(x[1]);
+    let x_w = crate::Lanes(x[2]);
+    let x_p = crate::Lanes(x[3]);
+    let x_q = crate::Lanes(x[4]);
+    let x_r = crate::Lanes(x[5]);
+    let x_phi = crate::Lanes(x[6]);
+    let x_theta = crate::Lanes(x[7]);
+    let x_psi = crate::Lanes(x[8]);
+    let u_x = crate::Lanes(u[0]);
+    let u_y = crate::Lanes(u[1]);
+    let u_z = crate::Lanes(u[2]);
+    let u_l = crate::Lanes(u[3]);
+    let u_m = crate::Lanes(u[4]);
+    let u_n = crate::Lanes(u[5]);
+    let p_m = crate::Lanes(p[0]);
+    let p_g = crate::Lanes(p[1]);
+    let p_ix = crate::Lanes(p[2]);
+    let p_iy = crate::Lanes(p[3]);
+    let p_iz = crate::Lanes(p[4]);
+    let p_ixz = crate::Lanes(p[5]);
+    let w0 = crate::Lanes::splat(T::one()) / p_m;
+    let w1 = u_x * w0;
+    let (w2, w3) = x_theta.sin_cos();
+    let w4 = w2 * p_g;
+    let w5 = w1 - w4;
+    let w6 = x_q * x_w;
+    let w7 = x_r * x_v;
+    let w8 = w6 - w7;
+    let w9 = w5 - w8;
+    let w10 = w0 * u_y;
+    let (w11, w12) = x_phi.sin_cos();
+    let w13 = w3 * w11;
+    let w14 = p_g * w13;
+    let w15 = w10 + w14;
+    let w16 = x_r * x_u;
+    let w17 = x_w * x_p;
+    let w18 = w16 - w17;
+    let w19 = w15 - w18;
+    let w20 = w0 * u_z;
+    let w21 = w3 * w12;
+    let w22 = p_g * w21;
+    let w23 = w20 + w22;
+    let w24 = x_v * x_p;
+    let w25 = x_q * x_u;
+    let w26 = w24 - w25;
+    let w27 = w23 - w26;
+    let w28 = x_r * p_iz;
+    let w29 = x_p * p_ixz;
+    let w30 = w28 - w29;
+    let w31 = x_q * w30;
+    let w32 = x_q * p_iy;
+    let w33 = x_r * w32;
+    let w34 = w31 - w33;
+    let w35 = u_l - w34;
+    let w36 = p_iz * w35;
+    let w37 = x_p * w32;
+    let w38 = x_p * p_ix;
+    let w39 = x_r * p_ixz;
+    let w40 = w38 - w39;
+    let w41 = x_q * w40;
+    let w42 = w37 - w41;
+    let w43 = u_n - w42;
+    let w44 = p_ixz * w43;
+    let w45 = w36 + w44;
+    let w46 = p_iz * p_ix;
+    let w47 = p_ixz * p_ixz;
+    let w48 = w46 - w47;
+    let w49 = crate::Lanes::splat(T::one()) / w48;
+    let w50 = w45 * w49;
+    let w51 = x_r * w40;
+    let w52 = x_p * w30;
+    let w53 = w51 - w52;
+    let w54 = u_m - w53;
+    let w55 = crate::Lanes::splat(T::one()) / p_iy;
+    let w56 = w54 * w55;
+    let w57 = p_ix * w43;
+    let w58 = p_ixz * w35;
+    let w59 = w57 + w58;
+    let w60 = w49 * w59;
+    let w61 = x_q * w11;
+    let w62 = x_r * w12;
+    let w63 = w61 + w62;
+    let w64 = crate::Lanes::splat(T::one()) / w3;
+    let w65 = w2 * w64;
+    let w66 = w63 * w65;
+    let w67 = x_p + w66;
+    let w68 = x_q * w12;
+    let w69 = x_r * w11;
+    let w70 = w68 - w69;
+    let w71 = w63 * w64;
+    let (w72, w73) = x_psi.sin_cos();
+    let w74 = w3 * w73;
+    let w75 = x_u * w74;
+    let w76 = w2 * w73;
+    let w77 = w11 * w76;
+    let w78 = w12 * w72;
+    let w79 = w77 - w78;
+    let w80 = x_v * w79;
+    let w81 = w75 + w80;
+    let w82 = w11 * w72;
+    let w83 = w12 * w76;
+    let w84 = w82 + w83;
+    let w85 = x_w * w84;
+    let w86 = w81 + w85;
+    let w87 = w3 * w72;
+    let w88 = x_u * w87;
+    let w89 = w12 * w73;
+    let w90 = w2 * w72;
+    let w91 = w11 * w90;
+    let w92 = w89 + w91;
+    let w93 = x_v * w92;
+    let w94 = w88 + w93;
+    let w95 = w12 * w90;
+    let w96 = w11 * w73;
+    let w97 = w95 - w96;
+    let w98 = x_w * w97;
+    let w99 = w94 + w98;
+    let w100 = x_v * w13;
+    let w101 = w2 * x_u;
+    let w102 = w100 - w101;
+    let w103 = x_w * w21;
+    let w104 = w102 + w103;
+    let w105 = -x_r;
+    let w106 = -w2;
+    let w107 = -x_p;
+    let w108 = -x_q;
+    let w109 = -x_v;
+    let w110 = x_q * p_ixz;
+    let w111 = p_iz * w110;
+    let w112 = x_q * p_ix;
+    let w113 = w32 - w112;
+    let w114 = p_ixz * w113;
+    let w115 = w111 - w114;
+    let w116 = w49 * w115;
+    let w117 = x_r * p_ix;
+    let w118 = w30 - w29;
+    let w119 = w117 - w118;
+    let w120 = w55 * w119;
+    let w121 = -w120;
+    let w122 = p_ixz * w110;
+    let w123 = p_ix * w113;
+    let w124 = w122 - w123;
+    let w125 = w49 * w124;
+    let w126 = -x_w;
+    let w127 = x_r * p_iy;
+    let w128 = w30 - w127;
+    let w129 = p_iz * w128;
+    let w130 = x_p * p_iy;
+    let w131 = w130 - w40;
+    let w132 = p_ixz * w131;
+    let w133 = w129 + w132;
+    let w134 = w49 * w133;
+    let w135 = -w134;
+    let w136 = p_ix * w131;
+    let w137 = p_ixz * w128;
+    let w138 = w136 + w137;
+    let w139 = w49 * w138;
+    let w140 = -w139;
+    let w141 = w11 * w65;
+    let w142 = w11 * w64;
+    let w143 = -x_u;
+    let w144 = x_q * p_iz;
+    let w145 = w144 - w32;
+    let w146 = p_iz * w145;
+    let w147 = w122 + w146;
+    let w148 = w49 * w147;
+    let w149 = -w148;
+    let w150 = w40 - w39;
+    let w151 = x_p * p_iz;
+    let w152 = w150 - w151;
+    let w153 = w55 * w152;
+    let w154 = -w153;
+    let w155 = p_ix * w110;
+    let w156 = p_ixz * w145;
+    let w157 = w155 + w156;
+    let w158 = w49 * w157;
+    let w159 = -w158;
+    let w160 = w12 * w65;
+    let w161 = -w11;
+    let w162 = w12 * w64;
+    let w163 = -w14;
+    let w164 = w65 * w70;
+    let w165 = -w63;
+    let w166 = w64 * w70;
+    let w167 = x_v * w84;
+    let w168 = w78 - w77;
+    let w169 = x_w * w168;
+    let w170 = w167 + w169;
+    let w171 = x_v * w97;
+    let w172 = x_w * w92;
+    let w173 = w171 - w172;
+    let w174 = x_v * w21;
+    let w175 = x_w * w13;
+    let w176 = w174 - w175;
+    let w177 = w3 * p_g;
+    let w178 = -w177;
+    let w179 = w2 * w11;
+    let w180 = p_g * w179;
+    let w181 = -w180;
+    let w182 = w2 * w12;
+    let w183 = p_g * w182;
+    let w184 = -w183;
+    let w185 = w3 * w3;
+    let w186 = crate::Lanes::splat(T::one()) / w185;
+    let w187 = w63 * w186;
+    let w188 = w64 * w71;
+    let w189 = w2 * w188;
+    let w190 = w11 * w74;
+    let w191 = x_v * w190;
+    let w192 = x_u * w76;
+    let w193 = w191 - w192;
+    let w194 = w12 * w74;
+    let w195 = x_w * w194;
+    let w196 = w193 + w195;
+    let w197 = w11 * w87;
+    let w198 = x_v * w197;
+    let w199 = x_u * w90;
+    let w200 = w198 - w199;
+    let w201 = w12 * w87;
+    let w202 = x_w * w201;
+    let w203 = w200 + w202;
+    let w204 = x_v * w179;
+    let w205 = w3 * x_u;
+    let w206 = w204 + w205;
+    let w207 = x_w * w182;
+    let w208 = w206 + w207;
+    let w209 = -w208;
+    let w210 = w96 - w95;
+    let w211 = x_w * w210;
+    let w212 = w211 - w94;
+    let w213 = p_iz * w49;
+    let w214 = p_ixz * w49;
+    let w215 = p_ix * w49;
+    xdot[0] = w9.0;
+    xdot[1] = w19.0;
+    xdot[2] = w27.0;
+    xdot[3] = w50.0;
+    xdot[4] = w56.0;
+    xdot[5] = w60.0;
+    xdot[6] = w67.0;
+    xdot[7] = w70.0;
+    xdot[8] = w71.0;
+    xdot[9] = w86.0;
+    xdot[10] = w99.0;
+    xdot[11] = w104.0;
+    dxdot_dx[0] = w105.0; // ∂xdot[v]/∂x[u]
+    dxdot_dx[1] = x_q.0; // ∂xdot[w]/∂x[u]
+    dxdot_dx[2] = w74.0; // ∂xdot[x_n]/∂x[u]
+    dxdot_dx[3] = w87.0; // ∂xdot[y_e]/∂x[u]
+    dxdot_dx[4] = w106.0; // ∂xdot[z_d]/∂x[u]
+    dxdot_dx[5] = x_r.0; // ∂xdot[u]/∂x[v]
+    dxdot_dx[6] = w107.0; // ∂xdot[w]/∂x[v]
+    dxdot_dx[7] = w79.0; // ∂xdot[x_n]/∂x[v]
+    dxdot_dx[8] = w92.0; // ∂xdot[y_e]/∂x[v]
+    dxdot_dx[9] = w13.0; // ∂xdot[z_d]/∂x[v]
+    dxdot_dx[10] = w108.0; // ∂xdot[u]/∂x[w]
+    dxdot_dx[11] = x_p.0; // ∂xdot[v]/∂x[w]
+    dxdot_dx[12] = w84.0; // ∂xdot[x_n]/∂x[w]
+    dxdot_dx[13] = w97.0; // ∂xdot[y_e]/∂x[w]
+    dxdot_dx[14] = w21.0; // ∂xdot[z_d]/∂x[w]
+    dxdot_dx[15] = x_w.0; // ∂xdot[v]/∂x[p]
+    dxdot_dx[16] = w109.0; // ∂xdot[w]/∂x[p]
+    dxdot_dx[17] = w116.0; // ∂xdot[p]/∂x[p]
+    dxdot_dx[18] = w121.0; // ∂xdot[q]/∂x[p]
+    dxdot_dx[19] = w125.0; // ∂xdot[r]/∂x[p]
+    dxdot_dx[20] = crate::Lanes::splat(T::one()).0; // ∂xdot[phi]/∂x[p]
+    dxdot_dx[21] = w126.0; // ∂xdot[u]/∂x[q]
+    dxdot_dx[22] = x_u.0; // ∂xdot[w]/∂x[q]
+    dxdot_dx[23] = w135.0; // ∂xdot[p]/∂x[q]
+    dxdot_dx[24] = w140.0; // ∂xdot[r]/∂x[q]
+    dxdot_dx[25] = w141.0; // ∂xdot[phi]/∂x[q]
+    dxdot_dx[26] = w12.0; // ∂xdot[theta]/∂x[q]
+    dxdot_dx[27] = w142.0; // ∂xdot[psi]/∂x[q]
+    dxdot_dx[28] = x_v.0; // ∂xdot[u]/∂x[r]
+    dxdot_dx[29] = w143.0; // ∂xdot[v]/∂x[r]
+    dxdot_dx[30] = w149.0; // ∂xdot[p]/∂x[r]
+    dxdot_dx[31] = w154.0; // ∂xdot[q]/∂x[r]
+    dxdot_dx[32] = w159.0; // ∂xdot[r]/∂x[r]
+    dxdot_dx[33] = w160.0; // ∂xdot[phi]/∂x[r]
+    dxdot_dx[34] = w161.0; // ∂xdot[theta]/∂x[r]
+    dxdot_dx[35] = w162.0; // ∂xdot[psi]/∂x[r]
+    dxdot_dx[36] = w22.0; // ∂xdot[v]/∂x[phi]
+    dxdot_dx[37] = w163.0; // ∂xdot[w]/∂x[phi]
+    dxdot_dx[38] = w164.0; // ∂xdot[phi]/∂x[phi]
+    dxdot_dx[39] = w165.0; // ∂xdot[theta]/∂x[phi]
+    dxdot_dx[40] = w166.0; // ∂xdot[psi]/∂x[phi]
+    dxdot_dx[41] = w170.0; // ∂xdot[x_n]/∂x[phi]
+    dxdot_dx[42] = w173.0; // ∂xdot[y_e]/∂x[phi]
+    dxdot_dx[43] = w176.0; // ∂xdot[z_d]/∂x[phi]
+    dxdot_dx[44] = w178.0; // ∂xdot[u]/∂x[theta]
+    dxdot_dx[45] = w181.0; // ∂xdot[v]/∂x[theta]
+    dxdot_dx[46] = w184.0; // ∂xdot[w]/∂x[theta]
+    dxdot_dx[47] = w187.0; // ∂xdot[phi]/∂x[theta]
+    dxdot_dx[48] = w189.0; // ∂xdot[psi]/∂x[theta]
+    dxdot_dx[49] = w196.0; // ∂xdot[x_n]/∂x[theta]
+    dxdot_dx[50] = w203.0; // ∂xdot[y_e]/∂x[theta]
+    dxdot_dx[51] = w209.0; // ∂xdot[z_d]/∂x[theta]
+    dxdot_dx[52] = w212.0; // ∂xdot[x_n]/∂x[psi]
+    dxdot_dx[53] = w86.0; // ∂xdot[y_e]/∂x[psi]
+    dxdot_du[0] = w0.0; // ∂xdot[u]/∂u[X]
+    dxdot_du[1] = w0.0; // ∂xdot[v]/∂u[Y]
+    dxdot_du[2] = w0.0; // ∂xdot[w]/∂u[Z]
+    dxdot_du[3] = w213.0; // ∂xdot[p]/∂u[L]
+    dxdot_du[4] = w214.0; // ∂xdot[r]/∂u[L]
+    dxdot_du[5] = w55.0; // ∂xdot[q]/∂u[M]
+    dxdot_du[6] = w214.0; // ∂xdot[p]/∂u[N]
+    dxdot_du[7] = w215.0; // ∂xdot[r]/∂u[N]
+}

@@ -353,3 +353,181 @@ pub fn rigid_body_xdot<T: crate::Real>(
     xdot[10] = w99;
     xdot[11] = w104;
 }
+
+/// [`rigid_body_xdot`] at `N` independent points at once (N = 4 for `f64`, 8 for `f32` fill an AVX2 register).
+///
+/// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
+/// exactly what [`rigid_body_xdot`] computes at that point, bit for bit; lanes never
+/// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
+/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+#[inline]
+pub fn rigid_body_xdot_batch<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 6],
+    xdot: &mut [[T; N]; 12],
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if crate::avx2_available() {
+            unsafe { rigid_body_xdot_batch_avx2(x, u, p, xdot) };
+            return;
+        }
+    }
+    rigid_body_xdot_batch_lanes(x, u, p, xdot);
+}
+/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn rigid_body_xdot_batch_avx2<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 6],
+    xdot: &mut [[T; N]; 12],
+) {
+    rigid_body_xdot_batch_lanes(x, u, p, xdot);
+}
+/// The body of the batched kernel, inlined into each instruction-set copy.
+#[inline(always)]
+fn rigid_body_xdot_batch_lanes<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 6],
+    xdot: &mut [[T; N]; 12],
+) {
+    let x_u = crate::Lanes(x[0]);
+    let x_v = crate::Lanes(x[1]);
+    let x_w = crate::Lanes(x[2]);
+    let x_p = crate::Lanes(x[3]);
+    let x_q = crate::Lanes(x[4]);
+    let x_r = crate::Lanes(x[5]);
+    let x_phi = crate::Lanes(x[6]);
+    let x_theta = crate::Lanes(x[7]);
+    let x_psi = crate::Lanes(x[8]);
+    let u_x = crate::Lanes(u[0]);
+    let u_y = crate::Lanes(u[1]);
+    let u_z = crate::Lanes(u[2]);
+    let u_l = crate::Lanes(u[3]);
+    let u_m = crate::Lanes(u[4]);
+    let u_n = crate::Lanes(u[5]);
+    let p_m = crate::Lanes(p[0]);
+    let p_g = crate::Lanes(p[1]);
+    let p_ix = crate::Lanes(p[2]);
+    let p_iy = crate::Lanes(p[3]);
+    let p_iz = crate::Lanes(p[4]);
+    let p_ixz = crate::Lanes(p[5]);
+    let w0 = crate::Lanes::splat(T::one()) / p_m;
+    let w1 = u_x * w0;
+    let (w2, w3) = x_theta.sin_cos();
+    let w4 = w2 * p_g;
+    let w5 = w1 - w4;
+    let w6 = x_q * x_w;
+    let w7 = x_r * x_v;
+    let w8 = w6 - w7;
+    let w9 = w5 - w8;
+    let w10 = w0 * u_y;
+    let (w11, w12) = x_phi.sin_cos();
+    let w13 = w3 * w11;
+    let w14 = p_g * w13;
+    let w15 = w10 + w14;
+    let w16 = x_r * x_u;
+    let w17 = x_w * x_p;
+    let w18 = w16 - w17;
+    let w19 = w15 - w18;
+    let w20 = w0 * u_z;
+    let w21 = w3 * w12;
+    let w22 = p_g * w21;
+    let w23 = w20 + w22;
+    let w24 = x_v * x_p;
+    let w25 = x_q * x_u;
+    let w26 = w24 - w25;
+    let w27 = w23 - w26;
+    let w28 = x_r * p_iz;
+    let w29 = x_p * p_ixz;
+    let w30 = w28 - w29;
+    let w31 = x_q * w30;
+    let w32 = x_q * p_iy;
+    let w33 = x_r * w32;
+    let w34 = w31 - w33;
+    let w35 = u_l - w34;
+    let w36 = p_iz * w35;
+    let w37 = x_p * w32;
+    let w38 = x_p * p_ix;
+    let w39 = x_r * p_ixz;
+    let w40 = w38 - w39;
+    let w41 = x_q * w40;
+    let w42 = w37 - w41;
+    let w43 = u_n - w42;
+    let w44 = p_ixz * w43;
+    let w45 = w36 + w44;
+    let w46 = p_iz * p_ix;
+    let w47 = p_ixz * p_ixz;
+    let w48 = w46 - w47;
+    let w49 = crate::Lanes::splat(T::one()) / w48;
+    let w50 = w45 * w49;
+    let w51 = x_r * w40;
+    let w52 = x_p * w30;
+    let w53 = w51 - w52;
+    let w54 = u_m - w53;
+    let w55 = crate::Lanes::splat(T::one()) / p_iy;
+    let w56 = w54 * w55;
+    let w57 = p_ix * w43;
+    let w58 = p_ixz * w35;
+    let w59 = w57 + w58;
+    let w60 = w49 * w59;
+    let w61 = x_q * w11;
+    let w62 = x_r * w12;
+    let w63 = w61 + w62;
+    let w64 = crate::Lanes::splat(T::one()) / w3;
+    let w65 = w2 * w64;
+    let w66 = w63 * w65;
+    let w67 = x_p + w66;
+    let w68 = x_q * w12;
+    let w69 = x_r * w11;
+    let w70 = w68 - w69;
+    let w71 = w63 * w64;
+    let (w72, w73) = x_psi.sin_cos();
+    let w74 = w3 * w73;
+    let w75 = x_u * w74;
+    let w76 = w2 * w73;
+    let w77 = w11 * w76;
+    let w78 = w12 * w72;
+    let w79 = w77 - w78;
+    let w80 = x_v * w79;
+    let w81 = w75 + w80;
+    let w82 = w11 * w72;
+    let w83 = w12 * w76;
+    let w84 = w82 + w83;
+    let w85 = x_w * w84;
+    let w86 = w81 + w85;
+    let w87 = w3 * w72;
+    let w88 = x_u * w87;
+    let w89 = w12 * w73;
+    let w90 = w2 * w72;
+    let w91 = w11 * w90;
+    let w92 = w89 + w91;
+    let w93 = x_v * w92;
+    let w94 = w88 + w93;
+    let w95 = w12 * w90;
+    let w96 = w11 * w73;
+    let w97 = w95 - w96;
+    let w98 = x_w * w97;
+    let w99 = w94 + w98;
+    let w100 = x_v * w13;
+    let w101 = w2 * x_u;
+    let w102 = w100 - w101;
+    let w103 = x_w * w21;
+    let w104 = w102 + w103;
+    xdot[0] = w9.0;
+    xdot[1] = w19.0;
+    xdot[2] = w27.0;
+    xdot[3] = w50.0;
+    xdot[4] = w56.0;
+    xdot[5] = w60.0;
+    xdot[6] = w67.0;
+    xdot[7] = w70.0;
+    xdot[8] = w71.0;
+    xdot[9] = w86.0;
+    xdot[10] = w99.0;
+    xdot[11] = w104.0;
+}

@@ -152,3 +152,45 @@ pub fn table_cz0<T: crate::Real>(x: &[T; 1], y: &mut [T; 2]) {
     y[0] = w0;
     y[1] = w2;
 }
+
+/// [`table_cz0`] at `N` independent points at once (N = 4 for `f64`, 8 for `f32` fill an AVX2 register).
+///
+/// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
+/// exactly what [`table_cz0`] computes at that point, bit for bit; lanes never
+/// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
+/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+#[inline]
+pub fn table_cz0_batch<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 1],
+    y: &mut [[T; N]; 2],
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if crate::avx2_available() {
+            unsafe { table_cz0_batch_avx2(x, y) };
+            return;
+        }
+    }
+    table_cz0_batch_lanes(x, y);
+}
+/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn table_cz0_batch_avx2<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 1],
+    y: &mut [[T; N]; 2],
+) {
+    table_cz0_batch_lanes(x, y);
+}
+/// The body of the batched kernel, inlined into each instruction-set copy.
+#[inline(always)]
+fn table_cz0_batch_lanes<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 1],
+    y: &mut [[T; N]; 2],
+) {
+    let x_alpha = crate::Lanes(x[0]);
+    let (w0, [w1]) = crate::Lanes::lookup([x_alpha], |[a0]| tables::cz0::lookup(a0));
+    let w2 = w1 * crate::Lanes::splat(T::one());
+    y[0] = w0.0;
+    y[1] = w2.0;
+}

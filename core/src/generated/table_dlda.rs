@@ -276,3 +276,55 @@ pub fn table_dlda<T: crate::Real>(x: &[T; 2], y: &mut [T; 3]) {
     y[1] = w5;
     y[2] = w8;
 }
+
+/// [`table_dlda`] at `N` independent points at once (N = 4 for `f64`, 8 for `f32` fill an AVX2 register).
+///
+/// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
+/// exactly what [`table_dlda`] computes at that point, bit for bit; lanes never
+/// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
+/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+#[inline]
+pub fn table_dlda_batch<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 2],
+    y: &mut [[T; N]; 3],
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if crate::avx2_available() {
+            unsafe { table_dlda_batch_avx2(x, y) };
+            return;
+        }
+    }
+    table_dlda_batch_lanes(x, y);
+}
+/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn table_dlda_batch_avx2<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 2],
+    y: &mut [[T; N]; 3],
+) {
+    table_dlda_batch_lanes(x, y);
+}
+/// The body of the batched kernel, inlined into each instruction-set copy.
+#[inline(always)]
+fn table_dlda_batch_lanes<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 2],
+    y: &mut [[T; N]; 3],
+) {
+    let x_alpha = crate::Lanes(x[0]);
+    let x_beta = crate::Lanes(x[1]);
+    let (w0, [w1, w3]) = crate::Lanes::lookup(
+        [x_alpha, x_beta],
+        |[a0, a1]| tables::dlda::lookup(a0, a1),
+    );
+    let w2 = w1 * crate::Lanes::splat(T::one());
+    let w4 = w3 * crate::Lanes::splat(T::zero());
+    let w5 = w2 + w4;
+    let w6 = w1 * crate::Lanes::splat(T::zero());
+    let w7 = w3 * crate::Lanes::splat(T::one());
+    let w8 = w6 + w7;
+    y[0] = w0.0;
+    y[1] = w5.0;
+    y[2] = w8.0;
+}

@@ -567,3 +567,70 @@ pub fn table_example_gradient<T: crate::Real>(x: &[T; 6], dcroll_dx: &mut [T; 6]
     dcroll_dx[4] = T::zero();
     dcroll_dx[5] = T::zero();
 }
+
+/// [`table_example_gradient`] at `N` independent points at once (N = 4 for `f64`, 8 for `f32` fill an AVX2 register).
+///
+/// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
+/// exactly what [`table_example_gradient`] computes at that point, bit for bit; lanes never
+/// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
+/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+#[inline]
+pub fn table_example_gradient_batch<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 6],
+    dcroll_dx: &mut [[T; N]; 6],
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if crate::avx2_available() {
+            unsafe { table_example_gradient_batch_avx2(x, dcroll_dx) };
+            return;
+        }
+    }
+    table_example_gradient_batch_lanes(x, dcroll_dx);
+}
+/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn table_example_gradient_batch_avx2<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 6],
+    dcroll_dx: &mut [[T; N]; 6],
+) {
+    table_example_gradient_batch_lanes(x, dcroll_dx);
+}
+/// The body of the batched kernel, inlined into each instruction-set copy.
+#[inline(always)]
+fn table_example_gradient_batch_lanes<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 6],
+    dcroll_dx: &mut [[T; N]; 6],
+) {
+    let x_alpha = crate::Lanes(x[0]);
+    let x_beta = crate::Lanes(x[1]);
+    let x_da = crate::Lanes(x[2]);
+    let w0 = x_alpha * crate::Lanes::splat(T::literal(57.29577951308232f64));
+    let w1 = x_beta * crate::Lanes::splat(T::literal(57.29577951308232f64));
+    let w2 = x_da * crate::Lanes::splat(T::literal(57.29577951308232f64));
+    let w3 = w2 / crate::Lanes::splat(T::literal(20.0f64));
+    let (w16, [w4, w6]) = crate::Lanes::lookup(
+        [w0, w1],
+        |[a0, a1]| tables::dlda::lookup(a0, a1),
+    );
+    let w5 = w3 * w4;
+    let w7 = w3 * w6;
+    let (_, [w8, w10]) = crate::Lanes::lookup(
+        [w0, w1],
+        |[a0, a1]| tables::cl::lookup(a0, a1),
+    );
+    let w9 = w8 * crate::Lanes::splat(T::one());
+    let w11 = w10 * crate::Lanes::splat(T::one());
+    let w12 = w5 + w9;
+    let w13 = w12 * crate::Lanes::splat(T::literal(57.29577951308232f64));
+    let w14 = w7 + w11;
+    let w15 = w14 * crate::Lanes::splat(T::literal(57.29577951308232f64));
+    let w17 = w16 * crate::Lanes::splat(T::literal(2.8647889756541165f64));
+    dcroll_dx[0] = w13.0;
+    dcroll_dx[1] = w15.0;
+    dcroll_dx[2] = w17.0;
+    dcroll_dx[3] = crate::Lanes::splat(T::zero()).0;
+    dcroll_dx[4] = crate::Lanes::splat(T::zero()).0;
+    dcroll_dx[5] = crate::Lanes::splat(T::zero()).0;
+}

@@ -121,3 +121,48 @@ pub fn table_temperature<T: crate::Real>(x: &[T; 1], y: &mut [T; 2]) {
     y[0] = w0;
     y[1] = w2;
 }
+
+/// [`table_temperature`] at `N` independent points at once (N = 4 for `f64`, 8 for `f32` fill an AVX2 register).
+///
+/// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
+/// exactly what [`table_temperature`] computes at that point, bit for bit; lanes never
+/// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
+/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+#[inline]
+pub fn table_temperature_batch<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 1],
+    y: &mut [[T; N]; 2],
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if crate::avx2_available() {
+            unsafe { table_temperature_batch_avx2(x, y) };
+            return;
+        }
+    }
+    table_temperature_batch_lanes(x, y);
+}
+/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn table_temperature_batch_avx2<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 1],
+    y: &mut [[T; N]; 2],
+) {
+    table_temperature_batch_lanes(x, y);
+}
+/// The body of the batched kernel, inlined into each instruction-set copy.
+#[inline(always)]
+fn table_temperature_batch_lanes<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 1],
+    y: &mut [[T; N]; 2],
+) {
+    let x_altitude = crate::Lanes(x[0]);
+    let (w0, [w1]) = crate::Lanes::lookup(
+        [x_altitude],
+        |[a0]| tables::temperature::lookup(a0),
+    );
+    let w2 = w1 * crate::Lanes::splat(T::one());
+    y[0] = w0.0;
+    y[1] = w2.0;
+}

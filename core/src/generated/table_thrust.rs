@@ -432,3 +432,92 @@ pub fn table_thrust<T: crate::Real>(x: &[T; 3], y: &mut [T; 4]) {
     y[2] = w34;
     y[3] = w36;
 }
+
+/// [`table_thrust`] at `N` independent points at once (N = 4 for `f64`, 8 for `f32` fill an AVX2 register).
+///
+/// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
+/// exactly what [`table_thrust`] computes at that point, bit for bit; lanes never
+/// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
+/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+#[inline]
+pub fn table_thrust_batch<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 3],
+    y: &mut [[T; N]; 4],
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if crate::avx2_available() {
+            unsafe { table_thrust_batch_avx2(x, y) };
+            return;
+        }
+    }
+    table_thrust_batch_lanes(x, y);
+}
+/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn table_thrust_batch_avx2<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 3],
+    y: &mut [[T; N]; 4],
+) {
+    table_thrust_batch_lanes(x, y);
+}
+/// The body of the batched kernel, inlined into each instruction-set copy.
+#[inline(always)]
+fn table_thrust_batch_lanes<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 3],
+    y: &mut [[T; N]; 4],
+) {
+    let x_altitude = crate::Lanes(x[0]);
+    let x_mach = crate::Lanes(x[1]);
+    let x_power = crate::Lanes(x[2]);
+    let w0 = x_altitude.test(crate::Lanes::splat(T::zero()), |a, b| a < b);
+    let w1 = !w0;
+    let w2 = crate::Lanes::splat(T::literal(50000.0f64)).test(x_altitude, |a, b| a < b);
+    let w3 = w2
+        .select(
+            crate::Lanes::splat(T::literal(50000.0f64)),
+            crate::Lanes::splat(T::zero()),
+        );
+    let w4 = !w2;
+    let w5 = w4.select(x_altitude, crate::Lanes::splat(T::zero()));
+    let w6 = w3 + w5;
+    let w7 = w1.select(w6, crate::Lanes::splat(T::zero()));
+    let w8 = x_mach.test(crate::Lanes::splat(T::zero()), |a, b| a < b);
+    let w9 = !w8;
+    let w10 = crate::Lanes::splat(T::one()).test(x_mach, |a, b| a < b);
+    let w11 = w10.select(crate::Lanes::splat(T::one()), crate::Lanes::splat(T::zero()));
+    let w12 = !w10;
+    let w13 = w12.select(x_mach, crate::Lanes::splat(T::zero()));
+    let w14 = w11 + w13;
+    let w15 = w9.select(w14, crate::Lanes::splat(T::zero()));
+    let w16 = x_power.test(crate::Lanes::splat(T::zero()), |a, b| a < b);
+    let w17 = !w16;
+    let w18 = crate::Lanes::splat(T::literal(100.0f64)).test(x_power, |a, b| a < b);
+    let w19 = w18
+        .select(
+            crate::Lanes::splat(T::literal(100.0f64)),
+            crate::Lanes::splat(T::zero()),
+        );
+    let w20 = !w18;
+    let w21 = w20.select(x_power, crate::Lanes::splat(T::zero()));
+    let w22 = w19 + w21;
+    let w23 = w17.select(w22, crate::Lanes::splat(T::zero()));
+    let (w24, [w25, w27, w29]) = crate::Lanes::lookup(
+        [w7, w15, w23],
+        |[a0, a1, a2]| tables::thrust::lookup(a0, a1, a2),
+    );
+    let w26 = w25 * crate::Lanes::splat(T::one());
+    let w28 = w27 * crate::Lanes::splat(T::one());
+    let w30 = w29 * crate::Lanes::splat(T::one());
+    let w31 = w1.select(w26, crate::Lanes::splat(T::zero()));
+    let w32 = w4.select(w31, crate::Lanes::splat(T::zero()));
+    let w33 = w9.select(w28, crate::Lanes::splat(T::zero()));
+    let w34 = w12.select(w33, crate::Lanes::splat(T::zero()));
+    let w35 = w17.select(w30, crate::Lanes::splat(T::zero()));
+    let w36 = w20.select(w35, crate::Lanes::splat(T::zero()));
+    y[0] = w24.0;
+    y[1] = w32.0;
+    y[2] = w34.0;
+    y[3] = w36.0;
+}
