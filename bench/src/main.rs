@@ -12,6 +12,7 @@
 //! instructions, and the release compile of the largest).
 
 mod analysis;
+mod batch_timing;
 #[cfg(casadi_c)]
 mod casadi_c;
 mod cases;
@@ -112,13 +113,17 @@ fn main() {
 
     let table = table_lookup::time(plan);
     eprintln!("  timed the table lookup");
+    let batch = batch_timing::time(plan, &aircraft_samples);
+    eprintln!("  timed the batched kernels");
 
     let mut report = report::to_json(&rows, one_ns, &sweep, python.as_ref(), &codegen);
     report["table_lookup"] = table;
+    report["batch"] = batch;
     if args.json {
         println!("{}", serde_json::to_string_pretty(&report).unwrap());
     } else {
         report::print_table(&report);
         table_lookup::print(&report["table_lookup"]);
+        batch_timing::print(&report["batch"]);
     }
 }

@@ -1,0 +1,205 @@
+//! The batched kernels against the scalar ones, per point, in the same run:
+//! the aircraft ẋ and the fused kernel on the aircraft samples (the scalar
+//! rows' samples), f64 × 4 lanes and f32 × 8 lanes. The lanes are checked
+//! to equal the scalar kernel bit for bit before anything is timed.
+
+use crate::cases::Sample;
+use crate::harness::{self, Candidate, Plan};
+use flightgen::generated::{aircraft_fused as fused, aircraft_xdot as xdot};
+use flightgen::Real;
+use serde_json::{json, Value};
+use std::hint::black_box;
+
+/// One row: ns per point of the batched and of the scalar kernel.
+struct Row {
+    name: &'static str,
+    lanes: usize,
+    batched: f64,
+    scalar: f64,
+}
+
+/// The samples as batches of `N` (structure of arrays), cycling over them.
+fn batches<T: Real, const N: usize>(
+    samples: &[Sample],
+) -> Vec<([[T; N]; 12], [[T; N]; 4], [[T; N]; 44])> {
+    (0..samples.len() / N)
+        .map(|b| {
+            let point = |lane: usize| &samples[b * N + lane];
+            (
+                core::array::from_fn(|i| core::array::from_fn(|lane| T::literal(point(lane).x[i]))),
+                core::array::from_fn(|i| core::array::from_fn(|lane| T::literal(point(lane).u[i]))),
+                core::array::from_fn(|i| core::array::from_fn(|lane| T::literal(point(lane).p[i]))),
+            )
+        })
+        .collect()
+}
+
+fn bits_agree<T: Real>(a: T, b: T) -> bool {
+    (a.is_nan() && b.is_nan()) || (a == b && a.is_sign_negative() == b.is_sign_negative())
+}
+
+/// Times ẋ and fused, batched and scalar, interleaved, in `T` with `N` lanes.
+fn time_type<T: Real + Default, const N: usize>(
+    plan: Plan,
+    samples: &[Sample],
+    rows: &mut Vec<Row>,
+) {
+    let batched = batches::<T, N>(samples);
+    let scalar: Vec<([T; 12], [T; 4], [T; 44])> = batched
+        .iter()
+        .flat_map(|(x, u, p)| {
+            (0..N).map(move |lane| {
+                (
+                    core::array::from_fn(|i| x[i][lane]),
+                    core::array::from_fn(|i| u[i][lane]),
+                    core::array::from_fn(|i| p[i][lane]),
+                )
+            })
+        })
+        .collect();
+
+    // Every lane is the scalar kernel's bits (tests/tests/batched.rs checks
+    // it at 10,000 points; this checks the timed inputs).
+    for (b, (x, u, p)) in batched.iter().enumerate() {
+        let mut out = [[T::zero(); N]; 12];
+        xdot::aircraft_xdot_batch(x, u, p, &mut out);
+        let (mut f, mut fx, mut fu) = (
+            [[T::zero(); N]; 12],
+            [[T::zero(); N]; 78],
+            [[T::zero(); N]; 12],
+        );
+        fused::aircraft_fused_batch(x, u, p, &mut f, &mut fx, &mut fu);
+        for lane in 0..N {
+            let (xs, us, ps) = &scalar[b * N + lane];
+            let mut one = [T::zero(); 12];
+            xdot::aircraft_xdot(xs, us, ps, &mut one);
+            let (mut g, mut gx, mut gu) = ([T::zero(); 12], [T::zero(); 78], [T::zero(); 12]);
+            fused::aircraft_fused(xs, us, ps, &mut g, &mut gx, &mut gu);
+            let same = (0..12).all(|i| {
+                bits_agree(out[i][lane], one[i])
+                    && bits_agree(f[i][lane], g[i])
+                    && bits_agree(fu[i][lane], gu[i])
+            }) && (0..78).all(|i| bits_agree(fx[i][lane], gx[i]));
+            assert!(same, "a batched lane differs from the scalar kernel");
+        }
+    }
+
+    let (nb, ns) = (batched.len(), scalar.len());
+    let mut candidates = vec![
+        Candidate {
+            label: "xdot batched",
+            run: Box::new(|calls| {
+                let mut out = [[T::zero(); N]; 12];
+                for k in 0..calls {
+                    let (x, u, p) = &batched[k % nb];
+                    xdot::aircraft_xdot_batch(black_box(x), black_box(u), black_box(p), &mut out);
+                    black_box(&out);
+                }
+            }),
+        },
+        Candidate {
+            label: "xdot scalar",
+            run: Box::new(|calls| {
+                let mut out = [T::zero(); 12];
+                for k in 0..calls {
+                    let (x, u, p) = &scalar[k % ns];
+                    xdot::aircraft_xdot(black_box(x), black_box(u), black_box(p), &mut out);
+                    black_box(&out);
+                }
+            }),
+        },
+        Candidate {
+            label: "fused batched",
+            run: Box::new(|calls| {
+                let (mut f, mut fx, mut fu) = (
+                    [[T::zero(); N]; 12],
+                    [[T::zero(); N]; 78],
+                    [[T::zero(); N]; 12],
+                );
+                for k in 0..calls {
+                    let (x, u, p) = &batched[k % nb];
+                    fused::aircraft_fused_batch(
+                        black_box(x),
+                        black_box(u),
+                        black_box(p),
+                        &mut f,
+                        &mut fx,
+                        &mut fu,
+                    );
+                    black_box((&f, &fx, &fu));
+                }
+            }),
+        },
+        Candidate {
+            label: "fused scalar",
+            run: Box::new(|calls| {
+                let (mut f, mut fx, mut fu) = ([T::zero(); 12], [T::zero(); 78], [T::zero(); 12]);
+                for k in 0..calls {
+                    let (x, u, p) = &scalar[k % ns];
+                    fused::aircraft_fused(
+                        black_box(x),
+                        black_box(u),
+                        black_box(p),
+                        &mut f,
+                        &mut fx,
+                        &mut fu,
+                    );
+                    black_box((&f, &fx, &fu));
+                }
+            }),
+        },
+    ];
+    let ns_per_call = harness::measure(plan, &mut candidates);
+    let type_name = core::any::type_name::<T>();
+    for (k, name) in [(0, "aircraft_xdot"), (2, "aircraft_fused")] {
+        rows.push(Row {
+            name: if type_name == "f32" {
+                if k == 0 {
+                    "aircraft_xdot (f32)"
+                } else {
+                    "aircraft_fused (f32)"
+                }
+            } else {
+                name
+            },
+            lanes: N,
+            batched: ns_per_call[k] / N as f64,
+            scalar: ns_per_call[k + 1],
+        });
+    }
+}
+
+/// The `"batch"` entries of the report.
+pub fn time(plan: Plan, samples: &[Sample]) -> Value {
+    let mut rows = Vec::new();
+    time_type::<f64, 4>(plan, samples, &mut rows);
+    time_type::<f32, 8>(plan, samples, &mut rows);
+    json!(rows
+        .iter()
+        .map(|row| json!({
+            "name": row.name,
+            "lanes": row.lanes,
+            "ns_per_point": {"batched": row.batched, "scalar": row.scalar},
+            "speedup": row.scalar / row.batched,
+            "avx2": flightgen::avx2_available(),
+        }))
+        .collect::<Vec<_>>())
+}
+
+/// The `"batch"` entries as a table for people.
+pub fn print(batch: &Value) {
+    println!();
+    println!("Batched kernels, ns per point (median of interleaved rounds)");
+    println!("| kernel | lanes | batched | scalar | speedup |");
+    println!("|---|---:|---:|---:|---:|");
+    for row in batch.as_array().into_iter().flatten() {
+        println!(
+            "| {} | {} | {:.1} | {:.1} | {:.2}× |",
+            row["name"].as_str().unwrap_or("?"),
+            row["lanes"],
+            row["ns_per_point"]["batched"].as_f64().unwrap_or(f64::NAN),
+            row["ns_per_point"]["scalar"].as_f64().unwrap_or(f64::NAN),
+            row["speedup"].as_f64().unwrap_or(f64::NAN),
+        );
+    }
+}
