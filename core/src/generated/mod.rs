@@ -24,6 +24,10 @@
 //! | [`earth_wgs84_outputs`](mod@earth_wgs84_outputs) | 270 | Geodetic position, Euler angles and air data over a rotating WGS-84 ellipsoid, J2 gravitation. |
 //! | [`earth_wgs84_state_from_geodetic`](mod@earth_wgs84_state_from_geodetic) | 94 | State of a geodetic initial condition over a WGS-84 ellipsoid. |
 //! | [`earth_wgs84_xdot`](mod@earth_wgs84_xdot) | 199 | State derivative of the 6-DOF equations over a rotating WGS-84 ellipsoid, J2 gravitation. |
+//! | [`f16_dxdot_du`](mod@f16_dxdot_du) | 273 | Jacobian of the F-16 state derivative with respect to the controls. |
+//! | [`f16_dxdot_dx`](mod@f16_dxdot_dx) | 988 | Jacobian of the F-16 state derivative with respect to the state. |
+//! | [`f16_fused`](mod@f16_fused) | 1144 | F-16 state derivative and both Jacobians in one pass. |
+//! | [`f16_xdot`](mod@f16_xdot) | 279 | State derivative of the Stevens & Lewis F-16 (subroutine F): tables, engine lag, rigid body. |
 //! | [`rigid_body_dxdot_du`](mod@rigid_body_dxdot_du) | 9 | Jacobian of the rigid-body state derivative with respect to force and moment (section 4.1). |
 //! | [`rigid_body_dxdot_dx`](mod@rigid_body_dxdot_dx) | 160 | Jacobian of the rigid-body state derivative with respect to the state (section 4.1). |
 //! | [`rigid_body_full_tensor_fused`](mod@rigid_body_full_tensor_fused) | 307 | Rigid-body state derivative and both Jacobians with a full inertia tensor, in one pass (section 4.1). |
@@ -56,6 +60,10 @@ pub mod earth_wgs84_fused;
 pub mod earth_wgs84_outputs;
 pub mod earth_wgs84_state_from_geodetic;
 pub mod earth_wgs84_xdot;
+pub mod f16_dxdot_du;
+pub mod f16_dxdot_dx;
+pub mod f16_fused;
+pub mod f16_xdot;
 pub mod rigid_body_dxdot_du;
 pub mod rigid_body_dxdot_dx;
 pub mod rigid_body_full_tensor_fused;
@@ -88,6 +96,10 @@ pub use earth_wgs84_fused::earth_wgs84_fused;
 pub use earth_wgs84_outputs::earth_wgs84_outputs;
 pub use earth_wgs84_state_from_geodetic::earth_wgs84_state_from_geodetic;
 pub use earth_wgs84_xdot::earth_wgs84_xdot;
+pub use f16_dxdot_du::f16_dxdot_du;
+pub use f16_dxdot_dx::f16_dxdot_dx;
+pub use f16_fused::f16_fused;
+pub use f16_xdot::f16_xdot;
 pub use rigid_body_dxdot_du::rigid_body_dxdot_du;
 pub use rigid_body_dxdot_dx::rigid_body_dxdot_dx;
 pub use rigid_body_full_tensor_fused::rigid_body_full_tensor_fused;
