@@ -196,6 +196,10 @@ macro_rules! every_kernel {
             earth_wgs84_outputs, earth_wgs84_outputs_batch, (x: X_NNZ, w: W_NNZ), (y);
             earth_sphere_state_from_geodetic, earth_sphere_state_from_geodetic_batch, (g: G_NNZ), (x);
             earth_wgs84_state_from_geodetic, earth_wgs84_state_from_geodetic_batch, (g: G_NNZ), (x);
+            f16_xdot, f16_xdot_batch, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot);
+            f16_dxdot_dx, f16_dxdot_dx_batch, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (dxdot_dx);
+            f16_dxdot_du, f16_dxdot_du_batch, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (dxdot_du);
+            f16_fused, f16_fused_batch, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot, dxdot_dx, dxdot_du);
             table_cz0, table_cz0_batch, (x: X_NNZ), (y);
             table_dlda, table_dlda_batch, (x: X_NNZ), (y);
             table_cl, table_cl_batch, (x: X_NNZ), (y);

@@ -3120,3 +3120,428 @@ pub fn f16_xdot<T: crate::Real>(
     xdot[11] = w243;
     xdot[12] = w281;
 }
+
+/// [`f16_xdot`] at `N` independent points at once (N = 4 for `f64`, 8 for `f32` fill an AVX2 register).
+///
+/// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
+/// exactly what [`f16_xdot`] computes at that point, bit for bit; lanes never
+/// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
+/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+#[inline]
+pub fn f16_xdot_batch<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    u: &[[T; N]; 4],
+    p: &[[T; N]; 12],
+    xdot: &mut [[T; N]; 13],
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if crate::avx2_available() {
+            unsafe { f16_xdot_batch_avx2(x, u, p, xdot) };
+            return;
+        }
+    }
+    f16_xdot_batch_lanes(x, u, p, xdot);
+}
+/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn f16_xdot_batch_avx2<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    u: &[[T; N]; 4],
+    p: &[[T; N]; 12],
+    xdot: &mut [[T; N]; 13],
+) {
+    f16_xdot_batch_lanes(x, u, p, xdot);
+}
+/// The body of the batched kernel, inlined into each instruction-set copy.
+#[inline(always)]
+fn f16_xdot_batch_lanes<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    u: &[[T; N]; 4],
+    p: &[[T; N]; 12],
+    xdot: &mut [[T; N]; 13],
+) {
+    let x_u = crate::Lanes(x[0]);
+    let x_v = crate::Lanes(x[1]);
+    let x_w = crate::Lanes(x[2]);
+    let x_p = crate::Lanes(x[3]);
+    let x_q = crate::Lanes(x[4]);
+    let x_r = crate::Lanes(x[5]);
+    let x_phi = crate::Lanes(x[6]);
+    let x_theta = crate::Lanes(x[7]);
+    let x_psi = crate::Lanes(x[8]);
+    let x_z_d = crate::Lanes(x[11]);
+    let x_power = crate::Lanes(x[12]);
+    let u_throttle = crate::Lanes(u[0]);
+    let u_elevator = crate::Lanes(u[1]);
+    let u_aileron = crate::Lanes(u[2]);
+    let u_rudder = crate::Lanes(u[3]);
+    let p_mass = crate::Lanes(p[0]);
+    let p_g = crate::Lanes(p[1]);
+    let p_ix = crate::Lanes(p[2]);
+    let p_iy = crate::Lanes(p[3]);
+    let p_iz = crate::Lanes(p[4]);
+    let p_ixz = crate::Lanes(p[5]);
+    let p_s_ref = crate::Lanes(p[6]);
+    let p_b_span = crate::Lanes(p[7]);
+    let p_c_bar = crate::Lanes(p[8]);
+    let p_xcg_ref = crate::Lanes(p[9]);
+    let p_xcg = crate::Lanes(p[10]);
+    let p_engine_momentum = crate::Lanes(p[11]);
+    let w0 = x_z_d * crate::Lanes::splat(T::literal(0.000023064304461942255f64));
+    let w1 = w0 + crate::Lanes::splat(T::one());
+    let w2 = w1.zip(crate::Lanes::splat(T::literal(4.14f64)), |a, b| a.powf(b));
+    let w3 = w2 * crate::Lanes::splat(T::literal(0.6125277256603135f64));
+    let w4 = x_u * x_u;
+    let w5 = x_v * x_v;
+    let w6 = w4 + w5;
+    let w7 = x_w * x_w;
+    let w8 = w6 + w7;
+    let w9 = w8.map(|a| a.sqrt());
+    let w10 = w3 * w9;
+    let w11 = w9 * w10;
+    let w12 = w11 * p_s_ref;
+    let w13 = x_w.zip(x_u, |a, b| a.atan2(b));
+    let w14 = w13 * crate::Lanes::splat(T::literal(57.29577951308232f64));
+    let w15 = u_elevator * crate::Lanes::splat(T::literal(57.29577951308232f64));
+    let (w16, [_, _]) = crate::Lanes::lookup(
+        [w14, w15],
+        |[a0, a1]| tables::f16_cx::lookup(a0, a1),
+    );
+    let w17 = p_c_bar * x_q;
+    let w18 = crate::Lanes::splat(T::one()) / w9;
+    let w19 = w18 * crate::Lanes::splat(T::literal(0.5f64));
+    let w20 = w17 * w19;
+    let (w21, [_]) = crate::Lanes::lookup([w14], |[a0]| tables::f16_cxq::lookup(a0));
+    let w22 = w20 * w21;
+    let w23 = w16 + w22;
+    let w24 = w12 * w23;
+    let w25 = x_power.test(crate::Lanes::splat(T::literal(50.0f64)), |a, b| a < b);
+    let w26 = x_z_d / crate::Lanes::splat(T::literal(0.3048f64));
+    let w27 = -w26;
+    let w28 = -x_z_d;
+    let w29 = crate::Lanes::splat(T::literal(10668.0f64)).test(w28, |a, b| a <= b);
+    let w30 = w29
+        .select(
+            crate::Lanes::splat(T::literal(216.66666666666669f64)),
+            crate::Lanes::splat(T::zero()),
+        );
+    let w31 = !w29;
+    let w32 = w1 * crate::Lanes::splat(T::literal(288.33333333333337f64));
+    let w33 = w31.select(w32, crate::Lanes::splat(T::zero()));
+    let w34 = w30 + w33;
+    let w35 = w34 * crate::Lanes::splat(T::literal(401.8127086310399f64));
+    let w36 = w35.map(|a| a.sqrt());
+    let w37 = crate::Lanes::splat(T::one()) / w36;
+    let w38 = w9 * w37;
+    let (w39, [_, _]) = crate::Lanes::lookup(
+        [w27, w38],
+        |[a0, a1]| tables::f16_thrust_mil::lookup(a0, a1),
+    );
+    let w40 = if w25.any() {
+        let (w41, [_, _]) = crate::Lanes::lookup(
+            [w27, w38],
+            |[a0, a1]| tables::f16_thrust_idle::lookup(a0, a1),
+        );
+        let w42 = w39 - w41;
+        let w43 = x_power * w42;
+        let w44 = w43 * crate::Lanes::splat(T::literal(0.02f64));
+        let w45 = w41 + w44;
+        w25.select(w45, crate::Lanes::splat(T::zero()))
+    } else {
+        crate::Lanes::splat(T::zero())
+    };
+    let w46 = !w25;
+    let w47 = if w46.any() {
+        let (w48, [_, _]) = crate::Lanes::lookup(
+            [w27, w38],
+            |[a0, a1]| tables::f16_thrust_max::lookup(a0, a1),
+        );
+        let w49 = w48 - w39;
+        let w50 = x_power - crate::Lanes::splat(T::literal(50.0f64));
+        let w51 = w49 * w50;
+        let w52 = w51 * crate::Lanes::splat(T::literal(0.02f64));
+        let w53 = w39 + w52;
+        w46.select(w53, crate::Lanes::splat(T::zero()))
+    } else {
+        crate::Lanes::splat(T::zero())
+    };
+    let w54 = w40 + w47;
+    let w55 = w54 * crate::Lanes::splat(T::literal(4.4482216152605f64));
+    let w56 = w24 + w55;
+    let w57 = crate::Lanes::splat(T::one()) / p_mass;
+    let w58 = w56 * w57;
+    let (w59, w60) = x_theta.sin_cos();
+    let w61 = w59 * p_g;
+    let w62 = w58 - w61;
+    let w63 = x_w * x_q;
+    let w64 = x_v * x_r;
+    let w65 = w63 - w64;
+    let w66 = w62 - w65;
+    let w67 = x_v * w18;
+    let w68 = w67.map(|a| a.asin());
+    let w69 = w68 * crate::Lanes::splat(T::literal(-1.1459155902616465f64));
+    let w70 = u_aileron * crate::Lanes::splat(T::literal(57.29577951308232f64));
+    let w71 = w70 / crate::Lanes::splat(T::literal(20.0f64));
+    let w72 = w71 * crate::Lanes::splat(T::literal(0.021f64));
+    let w73 = w69 + w72;
+    let w74 = u_rudder * crate::Lanes::splat(T::literal(57.29577951308232f64));
+    let w75 = w74 / crate::Lanes::splat(T::literal(30.0f64));
+    let w76 = w75 * crate::Lanes::splat(T::literal(0.086f64));
+    let w77 = w73 + w76;
+    let w78 = w19 * p_b_span;
+    let (w79, [_]) = crate::Lanes::lookup([w14], |[a0]| tables::f16_cyr::lookup(a0));
+    let w80 = x_r * w79;
+    let (w81, [_]) = crate::Lanes::lookup([w14], |[a0]| tables::f16_cyp::lookup(a0));
+    let w82 = w81 * x_p;
+    let w83 = w80 + w82;
+    let w84 = w78 * w83;
+    let w85 = w77 + w84;
+    let w86 = w12 * w85;
+    let w87 = w57 * w86;
+    let (w88, w89) = x_phi.sin_cos();
+    let w90 = w60 * w88;
+    let w91 = p_g * w90;
+    let w92 = w87 + w91;
+    let w93 = x_u * x_r;
+    let w94 = x_w * x_p;
+    let w95 = w93 - w94;
+    let w96 = w92 - w95;
+    let (w97, [_]) = crate::Lanes::lookup([w14], |[a0]| tables::f16_cz0::lookup(a0));
+    let w98 = w68 * crate::Lanes::splat(T::literal(57.29577951308232f64));
+    let w99 = w98 / crate::Lanes::splat(T::literal(57.3f64));
+    let w100 = w99 * w99;
+    let w101 = crate::Lanes::splat(T::one()) - w100;
+    let w102 = w97 * w101;
+    let w103 = w15 / crate::Lanes::splat(T::literal(25.0f64));
+    let w104 = w103 * crate::Lanes::splat(T::literal(0.19f64));
+    let w105 = w102 - w104;
+    let (w106, [_]) = crate::Lanes::lookup([w14], |[a0]| tables::f16_czq::lookup(a0));
+    let w107 = w20 * w106;
+    let w108 = w105 + w107;
+    let w109 = w12 * w108;
+    let w110 = w57 * w109;
+    let w111 = w60 * w89;
+    let w112 = p_g * w111;
+    let w113 = w110 + w112;
+    let w114 = x_v * x_p;
+    let w115 = x_u * x_q;
+    let w116 = w114 - w115;
+    let w117 = w113 - w116;
+    let w118 = w12 * p_b_span;
+    let (w119, [_, _]) = crate::Lanes::lookup(
+        [w14, w98],
+        |[a0, a1]| tables::f16_cl::lookup(a0, a1),
+    );
+    let (w120, [_, _]) = crate::Lanes::lookup(
+        [w14, w98],
+        |[a0, a1]| tables::f16_dlda::lookup(a0, a1),
+    );
+    let w121 = w71 * w120;
+    let w122 = w119 + w121;
+    let (w123, [_, _]) = crate::Lanes::lookup(
+        [w14, w98],
+        |[a0, a1]| tables::f16_dldr::lookup(a0, a1),
+    );
+    let w124 = w75 * w123;
+    let w125 = w122 + w124;
+    let (w126, [_]) = crate::Lanes::lookup([w14], |[a0]| tables::f16_clr::lookup(a0));
+    let w127 = x_r * w126;
+    let (w128, [_]) = crate::Lanes::lookup([w14], |[a0]| tables::f16_clp::lookup(a0));
+    let w129 = x_p * w128;
+    let w130 = w127 + w129;
+    let w131 = w78 * w130;
+    let w132 = w125 + w131;
+    let w133 = w118 * w132;
+    let w134 = x_r * p_iz;
+    let w135 = x_p * p_ixz;
+    let w136 = w134 - w135;
+    let w137 = x_q * w136;
+    let w138 = x_q * p_iy;
+    let w139 = x_r * w138;
+    let w140 = w137 - w139;
+    let w141 = w133 - w140;
+    let w142 = p_iz * w141;
+    let (w143, [_, _]) = crate::Lanes::lookup(
+        [w14, w98],
+        |[a0, a1]| tables::f16_cn::lookup(a0, a1),
+    );
+    let (w144, [_, _]) = crate::Lanes::lookup(
+        [w14, w98],
+        |[a0, a1]| tables::f16_dnda::lookup(a0, a1),
+    );
+    let w145 = w71 * w144;
+    let w146 = w143 + w145;
+    let (w147, [_, _]) = crate::Lanes::lookup(
+        [w14, w98],
+        |[a0, a1]| tables::f16_dndr::lookup(a0, a1),
+    );
+    let w148 = w75 * w147;
+    let w149 = w146 + w148;
+    let (w150, [_]) = crate::Lanes::lookup([w14], |[a0]| tables::f16_cnr::lookup(a0));
+    let w151 = x_r * w150;
+    let (w152, [_]) = crate::Lanes::lookup([w14], |[a0]| tables::f16_cnp::lookup(a0));
+    let w153 = x_p * w152;
+    let w154 = w151 + w153;
+    let w155 = w78 * w154;
+    let w156 = w149 + w155;
+    let w157 = p_xcg_ref - p_xcg;
+    let w158 = w85 * w157;
+    let w159 = p_c_bar * w158;
+    let w160 = crate::Lanes::splat(T::one()) / p_b_span;
+    let w161 = w159 * w160;
+    let w162 = w156 - w161;
+    let w163 = w118 * w162;
+    let w164 = x_q * p_engine_momentum;
+    let w165 = w163 + w164;
+    let w166 = x_p * w138;
+    let w167 = x_p * p_ix;
+    let w168 = x_r * p_ixz;
+    let w169 = w167 - w168;
+    let w170 = x_q * w169;
+    let w171 = w166 - w170;
+    let w172 = w165 - w171;
+    let w173 = p_ixz * w172;
+    let w174 = w142 + w173;
+    let w175 = p_iz * p_ix;
+    let w176 = p_ixz * p_ixz;
+    let w177 = w175 - w176;
+    let w178 = crate::Lanes::splat(T::one()) / w177;
+    let w179 = w174 * w178;
+    let w180 = w12 * p_c_bar;
+    let (w181, [_, _]) = crate::Lanes::lookup(
+        [w14, w15],
+        |[a0, a1]| tables::f16_cm::lookup(a0, a1),
+    );
+    let (w182, [_]) = crate::Lanes::lookup([w14], |[a0]| tables::f16_cmq::lookup(a0));
+    let w183 = w20 * w182;
+    let w184 = w181 + w183;
+    let w185 = w108 * w157;
+    let w186 = w184 + w185;
+    let w187 = w180 * w186;
+    let w188 = x_r * p_engine_momentum;
+    let w189 = w187 - w188;
+    let w190 = x_r * w169;
+    let w191 = x_p * w136;
+    let w192 = w190 - w191;
+    let w193 = w189 - w192;
+    let w194 = crate::Lanes::splat(T::one()) / p_iy;
+    let w195 = w193 * w194;
+    let w196 = p_ix * w172;
+    let w197 = p_ixz * w141;
+    let w198 = w196 + w197;
+    let w199 = w178 * w198;
+    let w200 = x_q * w88;
+    let w201 = x_r * w89;
+    let w202 = w200 + w201;
+    let w203 = crate::Lanes::splat(T::one()) / w60;
+    let w204 = w59 * w203;
+    let w205 = w202 * w204;
+    let w206 = x_p + w205;
+    let w207 = x_q * w89;
+    let w208 = x_r * w88;
+    let w209 = w207 - w208;
+    let w210 = w202 * w203;
+    let (w211, w212) = x_psi.sin_cos();
+    let w213 = w60 * w212;
+    let w214 = x_u * w213;
+    let w215 = w59 * w212;
+    let w216 = w88 * w215;
+    let w217 = w89 * w211;
+    let w218 = w216 - w217;
+    let w219 = x_v * w218;
+    let w220 = w214 + w219;
+    let w221 = w88 * w211;
+    let w222 = w89 * w215;
+    let w223 = w221 + w222;
+    let w224 = x_w * w223;
+    let w225 = w220 + w224;
+    let w226 = w60 * w211;
+    let w227 = x_u * w226;
+    let w228 = w89 * w212;
+    let w229 = w59 * w211;
+    let w230 = w88 * w229;
+    let w231 = w228 + w230;
+    let w232 = x_v * w231;
+    let w233 = w227 + w232;
+    let w234 = w89 * w229;
+    let w235 = w88 * w212;
+    let w236 = w234 - w235;
+    let w237 = x_w * w236;
+    let w238 = w233 + w237;
+    let w239 = x_v * w90;
+    let w240 = x_u * w59;
+    let w241 = w239 - w240;
+    let w242 = x_w * w111;
+    let w243 = w241 + w242;
+    let w244 = crate::Lanes::splat(T::literal(50.0f64)).test(x_power, |a, b| a <= b);
+    let w245 = w244
+        .select(crate::Lanes::splat(T::literal(5.0f64)), crate::Lanes::splat(T::zero()));
+    let w246 = !w244;
+    let w247 = u_throttle.test(crate::Lanes::splat(T::literal(0.77f64)), |a, b| a <= b);
+    let w248 = u_throttle * crate::Lanes::splat(T::literal(64.94f64));
+    let w249 = w247.select(w248, crate::Lanes::splat(T::zero()));
+    let w250 = !w247;
+    let w251 = u_throttle * crate::Lanes::splat(T::literal(217.38f64));
+    let w252 = w251 - crate::Lanes::splat(T::literal(117.38f64));
+    let w253 = w250.select(w252, crate::Lanes::splat(T::zero()));
+    let w254 = w249 + w253;
+    let w255 = crate::Lanes::splat(T::literal(50.0f64)).test(w254, |a, b| a <= b);
+    let w256 = w244.select(w254, crate::Lanes::splat(T::zero()));
+    let w257 = w246
+        .select(
+            crate::Lanes::splat(T::literal(60.0f64)),
+            crate::Lanes::splat(T::zero()),
+        );
+    let w258 = w256 + w257;
+    let w259 = w255.select(w258, crate::Lanes::splat(T::zero()));
+    let w260 = !w255;
+    let w261 = w244
+        .select(
+            crate::Lanes::splat(T::literal(40.0f64)),
+            crate::Lanes::splat(T::zero()),
+        );
+    let w262 = w246.select(w254, crate::Lanes::splat(T::zero()));
+    let w263 = w261 + w262;
+    let w264 = w260.select(w263, crate::Lanes::splat(T::zero()));
+    let w265 = w259 + w264;
+    let w266 = w265 - x_power;
+    let w267 = if w246.any() {
+        let w268 = w266.test(crate::Lanes::splat(T::literal(25.0f64)), |a, b| a <= b);
+        let w269 = w268
+            .select(crate::Lanes::splat(T::one()), crate::Lanes::splat(T::zero()));
+        let w270 = !w268;
+        let w271 = crate::Lanes::splat(T::literal(50.0f64)).test(w266, |a, b| a <= b);
+        let w272 = w271
+            .select(
+                crate::Lanes::splat(T::literal(0.1f64)),
+                crate::Lanes::splat(T::zero()),
+            );
+        let w273 = !w271;
+        let w274 = w266 * crate::Lanes::splat(T::literal(0.036f64));
+        let w275 = crate::Lanes::splat(T::literal(1.9f64)) - w274;
+        let w276 = w273.select(w275, crate::Lanes::splat(T::zero()));
+        let w277 = w272 + w276;
+        let w278 = w270.select(w277, crate::Lanes::splat(T::zero()));
+        let w279 = w269 + w278;
+        w246.select(w279, crate::Lanes::splat(T::zero()))
+    } else {
+        crate::Lanes::splat(T::zero())
+    };
+    let w280 = w245 + w267;
+    let w281 = w266 * w280;
+    xdot[0] = w66.0;
+    xdot[1] = w96.0;
+    xdot[2] = w117.0;
+    xdot[3] = w179.0;
+    xdot[4] = w195.0;
+    xdot[5] = w199.0;
+    xdot[6] = w206.0;
+    xdot[7] = w209.0;
+    xdot[8] = w210.0;
+    xdot[9] = w225.0;
+    xdot[10] = w238.0;
+    xdot[11] = w243.0;
+    xdot[12] = w281.0;
+}
