@@ -328,3 +328,65 @@ fn every_generated_kernel_is_covered() {
         "add the new kernel to every_kernel! in this file"
     );
 }
+
+/// Calls of `$kernel_batch` (x, u, p inputs) over varied batches; the
+/// allocations they made.
+macro_rules! batched_calls {
+    ($t:ty, $n:literal, $batches:expr, $($kernel:ident, $batch:ident => ($($out:ident),+)),+ $(,)?) => {{
+        let mut total = 0;
+        $(
+            {
+                use g::$kernel as k;
+                // Lane j of batch i is input i·N + j: every layer and table
+                // region appears, mixed within batches.
+                let lanes = |salt: usize, i: usize| {
+                    let points: [[$t; 64]; $n] =
+                        core::array::from_fn(|j| input::<$t, 64>(i * $n + j, salt));
+                    points
+                };
+                let xs: Vec<[[$t; $n]; k::X_NNZ]> = (0..$batches)
+                    .map(|i| { let l = lanes(0, i); core::array::from_fn(|nz| core::array::from_fn(|j| l[j][nz])) })
+                    .collect();
+                let us: Vec<[[$t; $n]; k::U_NNZ]> = (0..$batches)
+                    .map(|i| { let l = lanes(1, i); core::array::from_fn(|nz| core::array::from_fn(|j| l[j][nz])) })
+                    .collect();
+                let ps: Vec<[[$t; $n]; k::P_NNZ]> = (0..$batches)
+                    .map(|i| { let l = lanes(2, i); core::array::from_fn(|nz| core::array::from_fn(|j| l[j][nz])) })
+                    .collect();
+                $(let mut $out = [[<$t>::default(); $n]; calls!(@nnz k $out)];)+
+                let mut checksum: $t = 0.0;
+                let n = allocations_during(|| {
+                    for i in 0..$batches {
+                        k::$batch(&xs[i], &us[i], &ps[i], $(&mut $out),+);
+                        $(checksum += $out[0][0];)+
+                    }
+                });
+                std::hint::black_box(checksum);
+                assert_eq!(n, 0, "{} ({}×{}) allocated {n} times", stringify!($batch), stringify!($t), $n);
+                total += n;
+            }
+        )+
+        total
+    }};
+}
+
+macro_rules! batched_kernels {
+    ($t:ty, $n:literal) => {
+        batched_calls!($t, $n, 500,
+            aircraft_xdot, aircraft_xdot_batch => (xdot),
+            aircraft_dxdot_dx, aircraft_dxdot_dx_batch => (dxdot_dx),
+            aircraft_dxdot_du, aircraft_dxdot_du_batch => (dxdot_du),
+            aircraft_fused, aircraft_fused_batch => (xdot, dxdot_dx, dxdot_du),
+            aircraft_air_data, aircraft_air_data_batch => (y),
+            rigid_body_fused, rigid_body_fused_batch => (xdot, dxdot_dx, dxdot_du),
+            earth_wgs84_fused, earth_wgs84_fused_batch => (xdot, dxdot_dx, dxdot_du),
+            f16_fused, f16_fused_batch => (xdot, dxdot_dx, dxdot_du),
+        )
+    };
+}
+
+#[test]
+fn batched_kernels_are_allocation_free() {
+    assert_eq!(batched_kernels!(f64, 4), 0);
+    assert_eq!(batched_kernels!(f32, 8), 0);
+}
