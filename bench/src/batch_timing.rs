@@ -18,10 +18,11 @@ struct Row {
     scalar: f64,
 }
 
+/// One batch of aircraft inputs (x, u, p), structure of arrays.
+type Batch<T, const N: usize> = ([[T; N]; 12], [[T; N]; 4], [[T; N]; 44]);
+
 /// The samples as batches of `N` (structure of arrays), cycling over them.
-fn batches<T: Real, const N: usize>(
-    samples: &[Sample],
-) -> Vec<([[T; N]; 12], [[T; N]; 4], [[T; N]; 44])> {
+fn batches<T: Real, const N: usize>(samples: &[Sample]) -> Vec<Batch<T, N>> {
     (0..samples.len() / N)
         .map(|b| {
             let point = |lane: usize| &samples[b * N + lane];
