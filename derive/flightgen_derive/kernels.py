@@ -13,6 +13,7 @@ from typing import Callable
 import casadi as ca
 
 from . import aircraft, earth, f16, rigid_body, table_example, tables, trim
+from .daveml import manifest as daveml_manifest
 from .ir_export import ArgumentInfo
 
 FUNCTION_OPTIONS: dict[str, bool] = {"live_variables": False, "cse": True}
@@ -301,6 +302,17 @@ def f16_model() -> Model:
     return with_jacobians(x, u, p, f16.state_derivative(x, u, p, f16.Tables.load()))
 
 
+def daveml_kernels() -> tuple[Kernel, ...]:
+    """The kernels of every imported DAVE-ML model (derive/daveml/*/model.toml; docs/daveml.md)."""
+    def model(spec: daveml_manifest.KernelSpec) -> Callable[[], Model]:
+        def build() -> Model:
+            x, outputs = spec.build()
+            return Model(x, ca.SX(0, 1), ca.SX(0, 1), outputs)
+        return build
+    return tuple(Kernel(s.name, s.doc, s.source, s.inputs, s.outputs, model(s))
+                 for s in daveml_manifest.all_kernel_specs())
+
+
 # --- registry ----------------------------------------------------------------
 
 RIGID_BODY_SOURCE = "derive/flightgen_derive/rigid_body.py"
@@ -411,6 +423,7 @@ KERNELS: tuple[Kernel, ...] = (
         "F-16 state derivative and both Jacobians in one pass.",
         F16_SOURCE, F16_INPUTS, (F16_XDOT, F16_DXDOT_DX, F16_DXDOT_DU), f16_model,
     ),
+    *daveml_kernels(),
 )
 
 KERNELS_BY_NAME: dict[str, Kernel] = {kernel.name: kernel for kernel in KERNELS}

@@ -9,12 +9,15 @@ from flightgen_derive import table_samples, tables
 from flightgen_derive.kernels import Kernel
 
 from . import support
+from .daveml_points import daveml_point, is_daveml
 
 
 def random_inputs(kernel: Kernel, rng: random.Random) -> list[list[float]]:
     arguments: list[list[float]] = []
     if kernel.name.startswith("table_example"):
         return [table_samples.example_points(1, rng)[0]]
+    if is_daveml(kernel):
+        return daveml_point(kernel, rng)
     if kernel.name.startswith("f16_"):
         return support.f16_point(rng)
     if kernel.name.startswith("table_"):

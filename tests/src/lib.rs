@@ -20,6 +20,7 @@ pub fn repo_root() -> PathBuf {
         .to_path_buf()
 }
 
+pub mod daveml_check;
 pub mod earth_reference;
 pub mod nesc_scenarios;
 pub mod table_samples;

@@ -13,6 +13,7 @@ A variable's minValue / maxValue limit it (clamped with if_else, NaN stays NaN).
 
 from __future__ import annotations
 
+import hashlib
 import math
 import re
 from dataclasses import dataclass, field
@@ -214,8 +215,15 @@ def _order(variables: list[Variable], functions: dict[str, tables.Function], pat
     return done
 
 
-def load(path: Path, table_prefix: str = "daveml") -> Model:
-    """Read and check one DAVE-ML file (every error is a DavemlError)."""
+def load(path: Path, table_prefix: str | None = None) -> Model:
+    """Read and check one DAVE-ML file (every error is a DavemlError).
+
+    `table_prefix` starts the names of its tables (unique among every table
+    of a kernel); by default it is made from the file's path.
+    """
+    if table_prefix is None:
+        digest = hashlib.sha1(str(path.resolve()).encode()).hexdigest()[:8]
+        table_prefix = _identifier(f"daveml_{path.stem}_{digest}")
     root = parse_file(path)
     root.only(TOP_LEVEL, TOP_LEVEL_DOCUMENTATION)
     header = root.find("fileHeader")

@@ -1,0 +1,164 @@
+"""Import a user's DAVE-ML files as a model of the project (derive/daveml/NAME/).
+
+scripts/import-daveml copies the files and writes model.toml beside them,
+then `scripts/regen` makes the IR, generated kernels and check-data tests.
+
+    scripts/import-daveml NAME FILE.dml... [--outputs [FILE=]VAR,VAR...]... [--replace] [--no-regen]
+
+Nothing is written unless every file reads, every output is known and every
+check-data shot passes in CasADi. Exit codes: 0 done, 1 a shot failed or
+regen failed, 2 bad input (the message names the file, line and element).
+docs/daveml.md describes the workflow; docs/troubleshooting.md lists the errors.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+from typing import NoReturn, Sequence
+
+from .check import run_shots
+from .errors import DavemlError
+from .manifest import MANIFEST, MODEL_DIRECTORY, Imported, ModelFile, Manifest, kernel_name, parse_manifest, read
+from .model import si_unit
+
+PROGRAM = "import-daveml"
+NAME = re.compile(r"[a-z][a-z0-9_-]*\Z")
+EXIT_FAILED, EXIT_USAGE = 1, 2
+REPOSITORY = Path(__file__).resolve().parents[3]
+
+
+class Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> NoReturn:
+        self.exit(EXIT_USAGE, f"{PROGRAM}: error: {message} (see --help)\n")
+
+
+def fail(message: str, code: int = EXIT_USAGE) -> NoReturn:
+    print(f"{PROGRAM}: error: {message}; nothing written", file=sys.stderr)
+    sys.exit(code)
+
+
+def _outputs(specs: Sequence[str], files: Sequence[Path]) -> dict[Path, tuple[str, ...]]:
+    chosen: dict[Path, tuple[str, ...]] = {}
+    for spec in specs:
+        file_part, _, names = spec.rpartition("=")
+        if not file_part:
+            if len(files) != 1:
+                fail(f"--outputs {spec!r} names no file; with several files write FILE=VAR,VAR")
+            target = files[0]
+        else:
+            matches = [f for f in files if f.name == file_part or str(f) == file_part]
+            if len(matches) != 1:
+                fail(f"--outputs {spec!r}: {file_part!r} is not one of the files given")
+            target = matches[0]
+        chosen[target] = tuple(n for n in names.split(",") if n)
+    return chosen
+
+
+def manifest_text(manifest: Manifest, items: Sequence[Imported]) -> str:
+    lines = [
+        f"# Imported DAVE-ML model {manifest.name!r}: written by scripts/import-daveml (docs/daveml.md).",
+        "# Its kernels (inputs and outputs in SI, in this order):",
+    ]
+    for item in items:
+        lines.append(f"#   {item.kernel}(x) -> y" + (f", {item.kernel}_jacobian(x) -> dy_dx" if item.model.inputs else ""))
+        for v in item.model.inputs:
+            lines.append(f"#     x: {v.name} [{si_unit(v).si}] (varID {v.var_id}, {v.units} in the file)")
+        for v in item.outputs:
+            lines.append(f"#     y: {v.name} [{si_unit(v).si}] (varID {v.var_id}, {v.units} in the file)")
+    lines += [f"name = {_toml(manifest.name)}", f"doc = {_toml(manifest.doc)}", f"source = {_toml(manifest.source)}"]
+    for entry in manifest.files:
+        lines += ["", "[[files]]", f"file = {_toml(entry.path.name)}"]
+        if entry.outputs:
+            lines.append("outputs = [" + ", ".join(_toml(o) for o in entry.outputs) + "]")
+    return "\n".join(lines) + "\n"
+
+
+def _toml(text: str) -> str:
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def main(argv: Sequence[str]) -> int:
+    parser = Parser(prog=PROGRAM, description=__doc__.splitlines()[0])
+    parser.add_argument("name", help="the model's name: lower case, digits, _ and -; kernels start with it")
+    parser.add_argument("files", nargs="+", type=Path, metavar="FILE.dml")
+    parser.add_argument("--outputs", action="append", default=[], metavar="[FILE=]VAR,VAR",
+                        help="the outputs of a file (varIDs or names); default: those flagged <isOutput/>")
+    parser.add_argument("--doc", default=None, help="one line saying what the model is")
+    parser.add_argument("--source", default=None, help="where the model comes from (default: the files given)")
+    parser.add_argument("--replace", action="store_true", help="replace an imported model of the same name")
+    parser.add_argument("--no-regen", action="store_true", help="do not run scripts/regen afterwards")
+    parser.add_argument("--models-dir", type=Path, default=MODEL_DIRECTORY, help=argparse.SUPPRESS)
+    arguments = parser.parse_args(argv)
+    if not NAME.match(arguments.name):
+        parser.error(f"NAME {arguments.name!r} must start with a lower-case letter and hold only a-z, 0-9, _ and -")
+    prefix = arguments.name.replace("-", "_")
+    files = [f.resolve() for f in arguments.files]
+    stems = [kernel_name(prefix, f) for f in files]
+    if len(set(stems)) != len(stems):
+        parser.error("two files give the same kernel name (their stems differ only in case or punctuation)")
+    target = arguments.models_dir / arguments.name
+    if target.exists() and not arguments.replace:
+        fail(f"{target} exists: an imported model has that name (pass --replace to replace it)")
+    for f in files:
+        if not f.is_file():
+            fail(f"{f}: no such file")
+    outputs = _outputs(arguments.outputs, files)
+    manifest = Manifest(prefix, arguments.doc or f"imported from {', '.join(f.name for f in files)}",
+                        arguments.source or ", ".join(f.name for f in arguments.files), target,
+                        tuple(ModelFile(f, outputs.get(f, ())) for f in files))
+    if not arguments.replace or not target.exists():
+        from ..kernels import KERNELS_BY_NAME
+        taken = [s for s in stems if s in KERNELS_BY_NAME or f"{s}_jacobian" in KERNELS_BY_NAME]
+        if taken:
+            fail(f"the kernel name {taken[0]!r} is taken; choose another NAME")
+    try:
+        items = read(manifest)
+    except DavemlError as error:
+        fail(str(error))
+    failed = [(item, r) for item in items for r in run_shots(item) if not r.passed]
+    checked = sum(len(item.model.shots) for item in items)
+    if failed:
+        for item, result in failed:
+            print(result.describe(str(item.model.path)), file=sys.stderr)
+        fail(f"{len(failed)} checked outputs of the files' own check data disagree with the import (above)",
+             EXIT_FAILED)
+
+    arguments.models_dir.mkdir(parents=True, exist_ok=True)
+    stage = Path(tempfile.mkdtemp(prefix=f".{arguments.name}.", dir=arguments.models_dir))
+    try:
+        for f in files:
+            shutil.copyfile(f, stage / f.name)
+        staged = Manifest(prefix, manifest.doc, manifest.source, target,
+                          tuple(ModelFile(target / e.path.name, e.outputs) for e in manifest.files))
+        (stage / MANIFEST).write_text(manifest_text(staged, items), encoding="utf-8")
+        parse_manifest(stage / MANIFEST)
+        if target.exists():
+            old = target.with_name(f".{arguments.name}.old")
+            shutil.rmtree(old, ignore_errors=True)
+            os.replace(target, old)
+            os.replace(stage, target)
+            shutil.rmtree(old)
+        else:
+            os.replace(stage, target)
+    except BaseException:
+        shutil.rmtree(stage, ignore_errors=True)
+        raise
+    print(f"imported {arguments.name!r} into {target}: {len(items)} files, {checked} check-data shots pass")
+    for item in items:
+        print(f"  {item.kernel}: {len(item.model.inputs)} inputs -> {len(item.outputs)} outputs, "
+              f"{len(item.model.functions)} tables, {len(item.model.shots)} shots")
+    if arguments.no_regen:
+        print("next: scripts/regen (IR, generated kernels, check-data tests)")
+        return 0
+    return EXIT_FAILED if subprocess.call([str(REPOSITORY / "scripts" / "regen")]) else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
