@@ -23,7 +23,8 @@ pub struct Shot {
 
 fn word(word: &str, path: &str) -> f64 {
     f64::from_bits(
-        u64::from_str_radix(word, 16).unwrap_or_else(|_| panic!("{path}: {word:?} is not 16 hex digits")),
+        u64::from_str_radix(word, 16)
+            .unwrap_or_else(|_| panic!("{path}: {word:?} is not 16 hex digits")),
     )
 }
 
@@ -32,7 +33,8 @@ fn word(word: &str, path: &str) -> f64 {
 pub fn load(kernel: &str) -> Vec<Shot> {
     let path = repo_root().join(format!("tests/data/daveml/{kernel}.txt"));
     let shown = path.display().to_string();
-    let text = fs::read_to_string(&path).unwrap_or_else(|error| panic!("{shown}: {error} (run scripts/regen)"));
+    let text = fs::read_to_string(&path)
+        .unwrap_or_else(|error| panic!("{shown}: {error} (run scripts/regen)"));
     let mut lines = text.lines().filter(|line| !line.starts_with('#'));
     let header: Vec<&str> = lines.next().expect("a header line").split(' ').collect();
     let (n, m): (usize, usize) = match header.as_slice() {
@@ -47,12 +49,20 @@ pub fn load(kernel: &str) -> Vec<Shot> {
             .unwrap_or_else(|| panic!("{shown}: expected 'shot <line> <name>', got {title:?}"));
         let data = lines.next().unwrap_or("");
         let words: Vec<f64> = data.split_whitespace().map(|w| word(w, &shown)).collect();
-        assert_eq!(words.len(), n + 2 * m, "{shown}: shot {name:?}: {} numbers", words.len());
+        assert_eq!(
+            words.len(),
+            n + 2 * m,
+            "{shown}: shot {name:?}: {} numbers",
+            words.len()
+        );
         shots.push(Shot {
             name: name.to_string(),
             line: line.parse().expect("a line number"),
             inputs: words[..n].to_vec(),
-            outputs: words[n..].chunks(2).map(|pair| (pair[0], pair[1])).collect(),
+            outputs: words[n..]
+                .chunks(2)
+                .map(|pair| (pair[0], pair[1]))
+                .collect(),
         });
     }
     shots
@@ -89,7 +99,81 @@ pub fn assert_shots<const N: usize, const M: usize>(
             }
         }
     }
-    assert!(failures.is_empty(), "{name}: {} of {checked} checked outputs fail:\n{}", failures.len(), failures.join("\n"));
-    eprintln!("{name}: {} shots, {checked} outputs within the file's tolerance", shots.len());
+    assert!(
+        failures.is_empty(),
+        "{name}: {} of {checked} checked outputs fail:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
+    eprintln!(
+        "{name}: {} shots, {checked} outputs within the file's tolerance",
+        shots.len()
+    );
     checked
+}
+
+/// The inputs (SI) of every shot of `kernel`, as arrays: for calling the
+/// kernel where allocation is counted.
+pub fn inputs<const N: usize>(kernel: &str) -> Vec<[f64; N]> {
+    load(kernel)
+        .iter()
+        .map(|shot| shot.inputs.as_slice().try_into().expect("N inputs"))
+        .collect()
+}
+
+/// Declares, in the test binary that invokes it, a global allocator that
+/// counts allocations on the counting thread, and
+/// `fn allocations_during(f: impl FnOnce()) -> usize`.
+#[macro_export]
+macro_rules! counting_allocator {
+    () => {
+        struct Counting;
+
+        thread_local! {
+            static COUNTING: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+            static ALLOCATIONS: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+        }
+
+        fn note() {
+            if COUNTING.try_with(std::cell::Cell::get).unwrap_or(false) {
+                let _ = ALLOCATIONS.try_with(|count| count.set(count.get() + 1));
+            }
+        }
+
+        // SAFETY: forwards to the system allocator unchanged; only counts.
+        unsafe impl std::alloc::GlobalAlloc for Counting {
+            unsafe fn alloc(&self, layout: std::alloc::Layout) -> *mut u8 {
+                note();
+                unsafe { std::alloc::System.alloc(layout) }
+            }
+            unsafe fn alloc_zeroed(&self, layout: std::alloc::Layout) -> *mut u8 {
+                note();
+                unsafe { std::alloc::System.alloc_zeroed(layout) }
+            }
+            unsafe fn realloc(
+                &self,
+                ptr: *mut u8,
+                layout: std::alloc::Layout,
+                size: usize,
+            ) -> *mut u8 {
+                note();
+                unsafe { std::alloc::System.realloc(ptr, layout, size) }
+            }
+            unsafe fn dealloc(&self, ptr: *mut u8, layout: std::alloc::Layout) {
+                unsafe { std::alloc::System.dealloc(ptr, layout) }
+            }
+        }
+
+        #[global_allocator]
+        static GLOBAL: Counting = Counting;
+
+        /// Allocations made by `f` on this thread.
+        fn allocations_during(f: impl FnOnce()) -> usize {
+            ALLOCATIONS.with(|count| count.set(0));
+            COUNTING.with(|counting| counting.set(true));
+            f();
+            COUNTING.with(|counting| counting.set(false));
+            ALLOCATIONS.with(std::cell::Cell::get)
+        }
+    };
 }

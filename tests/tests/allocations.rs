@@ -319,9 +319,16 @@ fn every_generated_kernel_is_covered() {
     let index =
         std::fs::read_to_string(flightgen_tests::repo_root().join("core/src/generated/mod.rs"))
             .unwrap();
+    // The kernels of imported DAVE-ML models are proved allocation-free by
+    // their generated tests (tests/tests/daveml_check_*.rs; docs/daveml.md).
+    let imported = |name: &str| {
+        std::fs::read_to_string(flightgen_tests::repo_root().join(format!("ir/{name}.json")))
+            .is_ok_and(|ir| ir.contains("\"source\": \"derive/daveml/"))
+    };
     let generated: Vec<&str> = index
         .lines()
         .filter_map(|line| line.strip_prefix("pub mod ")?.strip_suffix(';'))
+        .filter(|name| !imported(name))
         .collect();
     assert_eq!(
         generated, COVERED,

@@ -6,12 +6,47 @@
 use flightgen::generated as g;
 use flightgen_tests::daveml_check;
 
+flightgen_tests::counting_allocator!();
+
 #[test]
 fn brick_aero_matches_its_check_data() {
     daveml_check::assert_shots("brick_aero", g::brick_aero::brick_aero);
 }
 
 #[test]
+fn brick_aero_allocates_nothing() {
+    let shots = daveml_check::inputs::<{ g::brick_aero::X_NNZ }>("brick_aero");
+    let mut y = [0.0; g::brick_aero::Y_NNZ];
+    let mut checksum = 0.0;
+    let count = allocations_during(|| {
+        for x in &shots {
+            g::brick_aero::brick_aero(x, &mut y);
+            checksum += y[0];
+            let mut dy_dx = [0.0; g::brick_aero_jacobian::DY_DX_NNZ];
+            g::brick_aero_jacobian::brick_aero_jacobian(x, &mut dy_dx);
+            checksum += dy_dx.iter().sum::<f64>();
+        }
+    });
+    std::hint::black_box(checksum);
+    assert_eq!(count, 0, "brick_aero allocated {count} times");
+}
+
+#[test]
 fn brick_inertia_matches_its_check_data() {
     daveml_check::assert_shots("brick_inertia", g::brick_inertia::brick_inertia);
+}
+
+#[test]
+fn brick_inertia_allocates_nothing() {
+    let shots = daveml_check::inputs::<{ g::brick_inertia::X_NNZ }>("brick_inertia");
+    let mut y = [0.0; g::brick_inertia::Y_NNZ];
+    let mut checksum = 0.0;
+    let count = allocations_during(|| {
+        for x in &shots {
+            g::brick_inertia::brick_inertia(x, &mut y);
+            checksum += y[0];
+        }
+    });
+    std::hint::black_box(checksum);
+    assert_eq!(count, 0, "brick_inertia allocated {count} times");
 }

@@ -6,12 +6,47 @@
 use flightgen::generated as g;
 use flightgen_tests::daveml_check;
 
+flightgen_tests::counting_allocator!();
+
 #[test]
 fn cannonball_aero_matches_its_check_data() {
     daveml_check::assert_shots("cannonball_aero", g::cannonball_aero::cannonball_aero);
 }
 
 #[test]
+fn cannonball_aero_allocates_nothing() {
+    let shots = daveml_check::inputs::<{ g::cannonball_aero::X_NNZ }>("cannonball_aero");
+    let mut y = [0.0; g::cannonball_aero::Y_NNZ];
+    let mut checksum = 0.0;
+    let count = allocations_during(|| {
+        for x in &shots {
+            g::cannonball_aero::cannonball_aero(x, &mut y);
+            checksum += y[0];
+        }
+    });
+    std::hint::black_box(checksum);
+    assert_eq!(count, 0, "cannonball_aero allocated {count} times");
+}
+
+#[test]
 fn cannonball_inertia_matches_its_check_data() {
-    daveml_check::assert_shots("cannonball_inertia", g::cannonball_inertia::cannonball_inertia);
+    daveml_check::assert_shots(
+        "cannonball_inertia",
+        g::cannonball_inertia::cannonball_inertia,
+    );
+}
+
+#[test]
+fn cannonball_inertia_allocates_nothing() {
+    let shots = daveml_check::inputs::<{ g::cannonball_inertia::X_NNZ }>("cannonball_inertia");
+    let mut y = [0.0; g::cannonball_inertia::Y_NNZ];
+    let mut checksum = 0.0;
+    let count = allocations_during(|| {
+        for x in &shots {
+            g::cannonball_inertia::cannonball_inertia(x, &mut y);
+            checksum += y[0];
+        }
+    });
+    std::hint::black_box(checksum);
+    assert_eq!(count, 0, "cannonball_inertia allocated {count} times");
 }

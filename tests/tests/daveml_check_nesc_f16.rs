@@ -6,9 +6,29 @@
 use flightgen::generated as g;
 use flightgen_tests::daveml_check;
 
+flightgen_tests::counting_allocator!();
+
 #[test]
 fn nesc_f16_aero_matches_its_check_data() {
     daveml_check::assert_shots("nesc_f16_aero", g::nesc_f16_aero::nesc_f16_aero);
+}
+
+#[test]
+fn nesc_f16_aero_allocates_nothing() {
+    let shots = daveml_check::inputs::<{ g::nesc_f16_aero::X_NNZ }>("nesc_f16_aero");
+    let mut y = [0.0; g::nesc_f16_aero::Y_NNZ];
+    let mut checksum = 0.0;
+    let count = allocations_during(|| {
+        for x in &shots {
+            g::nesc_f16_aero::nesc_f16_aero(x, &mut y);
+            checksum += y[0];
+            let mut dy_dx = [0.0; g::nesc_f16_aero_jacobian::DY_DX_NNZ];
+            g::nesc_f16_aero_jacobian::nesc_f16_aero_jacobian(x, &mut dy_dx);
+            checksum += dy_dx.iter().sum::<f64>();
+        }
+    });
+    std::hint::black_box(checksum);
+    assert_eq!(count, 0, "nesc_f16_aero allocated {count} times");
 }
 
 #[test]
@@ -17,6 +37,42 @@ fn nesc_f16_prop_matches_its_check_data() {
 }
 
 #[test]
+fn nesc_f16_prop_allocates_nothing() {
+    let shots = daveml_check::inputs::<{ g::nesc_f16_prop::X_NNZ }>("nesc_f16_prop");
+    let mut y = [0.0; g::nesc_f16_prop::Y_NNZ];
+    let mut checksum = 0.0;
+    let count = allocations_during(|| {
+        for x in &shots {
+            g::nesc_f16_prop::nesc_f16_prop(x, &mut y);
+            checksum += y[0];
+            let mut dy_dx = [0.0; g::nesc_f16_prop_jacobian::DY_DX_NNZ];
+            g::nesc_f16_prop_jacobian::nesc_f16_prop_jacobian(x, &mut dy_dx);
+            checksum += dy_dx.iter().sum::<f64>();
+        }
+    });
+    std::hint::black_box(checksum);
+    assert_eq!(count, 0, "nesc_f16_prop allocated {count} times");
+}
+
+#[test]
 fn nesc_f16_inertia_matches_its_check_data() {
     daveml_check::assert_shots("nesc_f16_inertia", g::nesc_f16_inertia::nesc_f16_inertia);
+}
+
+#[test]
+fn nesc_f16_inertia_allocates_nothing() {
+    let shots = daveml_check::inputs::<{ g::nesc_f16_inertia::X_NNZ }>("nesc_f16_inertia");
+    let mut y = [0.0; g::nesc_f16_inertia::Y_NNZ];
+    let mut checksum = 0.0;
+    let count = allocations_during(|| {
+        for x in &shots {
+            g::nesc_f16_inertia::nesc_f16_inertia(x, &mut y);
+            checksum += y[0];
+            let mut dy_dx = [0.0; g::nesc_f16_inertia_jacobian::DY_DX_NNZ];
+            g::nesc_f16_inertia_jacobian::nesc_f16_inertia_jacobian(x, &mut dy_dx);
+            checksum += dy_dx.iter().sum::<f64>();
+        }
+    });
+    std::hint::black_box(checksum);
+    assert_eq!(count, 0, "nesc_f16_inertia allocated {count} times");
 }

@@ -13,6 +13,11 @@
 //! | [`aircraft_fused`](mod@aircraft_fused) | 1278 | Aircraft state derivative and both Jacobians in one pass. |
 //! | [`aircraft_trim`](mod@aircraft_trim) | 330 | Trim residual (u̇, ẇ, q̇) of steady wings-level flight and its Jacobian with respect to (α, δe, δT). |
 //! | [`aircraft_xdot`](mod@aircraft_xdot) | 295 | State derivative of the aircraft: aerodynamics, thrust and the rigid-body equations, exact alpha-dot. |
+//! | [`brick_aero`](mod@brick_aero) | 17 | DAVE-ML model NESC brick aerodynamics (the NESC brick of check cases 2 and 3): outputs in SI. |
+//! | [`brick_aero_jacobian`](mod@brick_aero_jacobian) | 27 | Jacobian of the DAVE-ML model NESC brick aerodynamics (the NESC brick of check cases 2 and 3). |
+//! | [`brick_inertia`](mod@brick_inertia) | 0 | DAVE-ML model NESC brick mass properties (the NESC brick of check cases 2 and 3): outputs in SI. |
+//! | [`cannonball_aero`](mod@cannonball_aero) | 0 | DAVE-ML model NESC cannonball aerodynamics (the NESC sphere of check cases 4-10): outputs in SI. |
+//! | [`cannonball_inertia`](mod@cannonball_inertia) | 0 | DAVE-ML model NESC cannonball mass properties (the NESC sphere of check cases 4-10): outputs in SI. |
 //! | [`earth_rotating_sphere_fused`](mod@earth_rotating_sphere_fused) | 671 | State derivative and both Jacobians over a rotating sphere, 1/R² gravitation, in one pass. |
 //! | [`earth_rotating_sphere_outputs`](mod@earth_rotating_sphere_outputs) | 209 | Geodetic position, Euler angles and air data over a rotating sphere, 1/R² gravitation. |
 //! | [`earth_rotating_sphere_xdot`](mod@earth_rotating_sphere_xdot) | 186 | State derivative of the 6-DOF equations over a rotating sphere, 1/R² gravitation. |
@@ -28,6 +33,12 @@
 //! | [`f16_dxdot_dx`](mod@f16_dxdot_dx) | 988 | Jacobian of the F-16 state derivative with respect to the state. |
 //! | [`f16_fused`](mod@f16_fused) | 1144 | F-16 state derivative and both Jacobians in one pass. |
 //! | [`f16_xdot`](mod@f16_xdot) | 279 | State derivative of the Stevens & Lewis F-16 (subroutine F): tables, engine lag, rigid body. |
+//! | [`nesc_f16_aero`](mod@nesc_f16_aero) | 123 | DAVE-ML model NESC F-16 aerodynamics (the NESC F-16 of check cases 11-16): outputs in SI. |
+//! | [`nesc_f16_aero_jacobian`](mod@nesc_f16_aero_jacobian) | 352 | Jacobian of the DAVE-ML model NESC F-16 aerodynamics (the NESC F-16 of check cases 11-16). |
+//! | [`nesc_f16_inertia`](mod@nesc_f16_inertia) | 2 | DAVE-ML model NESC F-16 mass properties (the NESC F-16 of check cases 11-16): outputs in SI. |
+//! | [`nesc_f16_inertia_jacobian`](mod@nesc_f16_inertia_jacobian) | 0 | Jacobian of the DAVE-ML model NESC F-16 mass properties (the NESC F-16 of check cases 11-16). |
+//! | [`nesc_f16_prop`](mod@nesc_f16_prop) | 35 | DAVE-ML model NESC F-16 propulsion (the NESC F-16 of check cases 11-16): outputs in SI. |
+//! | [`nesc_f16_prop_jacobian`](mod@nesc_f16_prop_jacobian) | 54 | Jacobian of the DAVE-ML model NESC F-16 propulsion (the NESC F-16 of check cases 11-16). |
 //! | [`rigid_body_dxdot_du`](mod@rigid_body_dxdot_du) | 9 | Jacobian of the rigid-body state derivative with respect to force and moment (section 4.1). |
 //! | [`rigid_body_dxdot_dx`](mod@rigid_body_dxdot_dx) | 160 | Jacobian of the rigid-body state derivative with respect to the state (section 4.1). |
 //! | [`rigid_body_full_tensor_fused`](mod@rigid_body_full_tensor_fused) | 307 | Rigid-body state derivative and both Jacobians with a full inertia tensor, in one pass (section 4.1). |
@@ -49,6 +60,11 @@ pub mod aircraft_dxdot_dx;
 pub mod aircraft_fused;
 pub mod aircraft_trim;
 pub mod aircraft_xdot;
+pub mod brick_aero;
+pub mod brick_aero_jacobian;
+pub mod brick_inertia;
+pub mod cannonball_aero;
+pub mod cannonball_inertia;
 pub mod earth_rotating_sphere_fused;
 pub mod earth_rotating_sphere_outputs;
 pub mod earth_rotating_sphere_xdot;
@@ -64,6 +80,12 @@ pub mod f16_dxdot_du;
 pub mod f16_dxdot_dx;
 pub mod f16_fused;
 pub mod f16_xdot;
+pub mod nesc_f16_aero;
+pub mod nesc_f16_aero_jacobian;
+pub mod nesc_f16_inertia;
+pub mod nesc_f16_inertia_jacobian;
+pub mod nesc_f16_prop;
+pub mod nesc_f16_prop_jacobian;
 pub mod rigid_body_dxdot_du;
 pub mod rigid_body_dxdot_dx;
 pub mod rigid_body_full_tensor_fused;
@@ -85,6 +107,11 @@ pub use aircraft_dxdot_dx::aircraft_dxdot_dx;
 pub use aircraft_fused::aircraft_fused;
 pub use aircraft_trim::aircraft_trim;
 pub use aircraft_xdot::aircraft_xdot;
+pub use brick_aero::brick_aero;
+pub use brick_aero_jacobian::brick_aero_jacobian;
+pub use brick_inertia::brick_inertia;
+pub use cannonball_aero::cannonball_aero;
+pub use cannonball_inertia::cannonball_inertia;
 pub use earth_rotating_sphere_fused::earth_rotating_sphere_fused;
 pub use earth_rotating_sphere_outputs::earth_rotating_sphere_outputs;
 pub use earth_rotating_sphere_xdot::earth_rotating_sphere_xdot;
@@ -100,6 +127,12 @@ pub use f16_dxdot_du::f16_dxdot_du;
 pub use f16_dxdot_dx::f16_dxdot_dx;
 pub use f16_fused::f16_fused;
 pub use f16_xdot::f16_xdot;
+pub use nesc_f16_aero::nesc_f16_aero;
+pub use nesc_f16_aero_jacobian::nesc_f16_aero_jacobian;
+pub use nesc_f16_inertia::nesc_f16_inertia;
+pub use nesc_f16_inertia_jacobian::nesc_f16_inertia_jacobian;
+pub use nesc_f16_prop::nesc_f16_prop;
+pub use nesc_f16_prop_jacobian::nesc_f16_prop_jacobian;
 pub use rigid_body_dxdot_du::rigid_body_dxdot_du;
 pub use rigid_body_dxdot_dx::rigid_body_dxdot_dx;
 pub use rigid_body_full_tensor_fused::rigid_body_full_tensor_fused;

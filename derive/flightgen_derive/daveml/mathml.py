@@ -149,7 +149,7 @@ def parse_expression(element: Element) -> Expression:
         return _piecewise(element)
     if element.tag == "apply":
         return _apply(element)
-    raise element.error("is not a supported MathML element (see docs/daveml.md, \"MathML\")")
+    raise element.error("is not a supported MathML element (see docs/daveml.md, \"The supported subset\")")
 
 
 def _piecewise(element: Element) -> Piecewise:
@@ -178,7 +178,7 @@ def _operator_name(element: Element) -> str:
             return ATAN2_CSYMBOL
         raise element.error(f"csymbol {element.text.strip()!r} ({url}) is not supported; only atan2 is")
     if element.tag not in OPERATORS or element.children:
-        raise element.error("is not a supported MathML operator (see docs/daveml.md, \"MathML\")")
+        raise element.error("is not a supported MathML operator (see docs/daveml.md, \"The supported subset\")")
     return element.tag
 
 

@@ -18,6 +18,7 @@ from __future__ import annotations
 import argparse
 import math
 import struct
+import subprocess
 import sys
 from pathlib import Path
 from typing import Sequence
@@ -58,6 +59,8 @@ RUST_HEADER = GENERATED_MARK + """ (scripts/regen) — do not edit.
 
 use flightgen::generated as g;
 use flightgen_tests::daveml_check;
+
+flightgen_tests::counting_allocator!();
 """
 
 RUST_TEST = """
@@ -65,15 +68,45 @@ RUST_TEST = """
 fn {kernel}_matches_its_check_data() {{
     daveml_check::assert_shots("{kernel}", g::{kernel}::{kernel});
 }}
+
+#[test]
+fn {kernel}_allocates_nothing() {{
+    let shots = daveml_check::inputs::<{{ g::{kernel}::X_NNZ }}>("{kernel}");
+    let mut y = [0.0; g::{kernel}::Y_NNZ];
+    let mut checksum = 0.0;
+    let count = allocations_during(|| {{
+        for x in &shots {{
+            g::{kernel}::{kernel}(x, &mut y);
+            checksum += y[0];{jacobian}
+        }}
+    }});
+    std::hint::black_box(checksum);
+    assert_eq!(count, 0, "{kernel} allocated {{count}} times");
+}}
 """
+RUST_JACOBIAN = """
+            let mut dy_dx = [0.0; g::{kernel}_jacobian::DY_DX_NNZ];
+            g::{kernel}_jacobian::{kernel}_jacobian(x, &mut dy_dx);
+            checksum += dy_dx.iter().sum::<f64>();"""
+
+
+def rustfmt(text: str) -> str:
+    """The text as `cargo fmt` leaves it, so the file is fresh after formatting."""
+    try:
+        result = subprocess.run(["rustfmt", "--edition", "2021", "--emit", "stdout"], input=text,
+                                capture_output=True, text=True, check=True)
+    except (OSError, subprocess.CalledProcessError) as error:
+        raise RuntimeError(f"rustfmt could not format a generated test: {error}") from None
+    return result.stdout
 
 
 def rust_test(manifest: Manifest, items: Sequence[Imported]) -> str:
     text = RUST_HEADER.format(name=manifest.name, doc=manifest.doc)
     for item in items:
         if item.model.shots:
-            text += RUST_TEST.format(kernel=item.kernel)
-    return text
+            jacobian = RUST_JACOBIAN.format(kernel=item.kernel) if item.model.inputs else ""
+            text += RUST_TEST.format(kernel=item.kernel, jacobian=jacobian)
+    return rustfmt(text)
 
 
 def all_files(data: Path, tests: Path) -> dict[Path, str]:
