@@ -439,6 +439,74 @@ fn measure_tables(report: &mut Report) {
     );
 }
 
+/// The NESC F-16 aerodynamics imported from DAVE-ML: against the hand-written
+/// build-up and central differences, at points kept half a degree off every
+/// breakpoint (a difference across a kink is not a derivative).
+fn measure_daveml(report: &mut Report) {
+    use flightgen_tests::nesc_f16_aero_reference::AeroReference;
+    use k::{nesc_f16_aero as aero, nesc_f16_aero_jacobian as aero_jacobian};
+    let reference = AeroReference::load();
+    let mut rng = fastrand::Rng::with_seed(0xDA7E);
+    let deg = std::f64::consts::PI / 180.0;
+    // Uniform in [low, high) deg, at least 0.5° from every multiple of `step`.
+    let off_grid = |rng: &mut fastrand::Rng, low: f64, high: f64, step: f64| loop {
+        let v = low + (high - low) * rng.f64();
+        if ((v / step).round() * step - v).abs() > 0.5 {
+            return v * deg;
+        }
+    };
+    let value = |x: &[f64; 9]| {
+        let mut y = [0.0; 9];
+        aero::nesc_f16_aero(x, &mut y);
+        y
+    };
+    let scale = [100.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0];
+    for _ in 0..POINTS {
+        let mut uniform = |low: f64, high: f64| low + (high - low) * rng.f64();
+        let (v, p, q, r) = (
+            uniform(50.0, 300.0),
+            uniform(-1.0, 1.0),
+            uniform(-1.0, 1.0),
+            uniform(-1.0, 1.0),
+        );
+        let (ail, rdr) = (uniform(-20.0, 20.0) * deg, uniform(-30.0, 30.0) * deg);
+        let x = [
+            v,
+            off_grid(&mut rng, -9.0, 44.0, 5.0),
+            off_grid(&mut rng, -29.0, 29.0, 5.0),
+            p,
+            q,
+            r,
+            off_grid(&mut rng, -23.0, 23.0, 12.0),
+            ail,
+            rdr,
+        ];
+        report.state(
+            "nesc_f16_aero",
+            worst(&value(&x), &reference.evaluate(&x), &[]),
+        );
+        let mut nonzeros = [0.0; aero_jacobian::DY_DX_NNZ];
+        aero_jacobian::nesc_f16_aero_jacobian(&x, &mut nonzeros);
+        let exact: SMatrix<f64, 9, 9> = dense(
+            &aero_jacobian::DY_DX_COLIND,
+            &aero_jacobian::DY_DX_ROW,
+            &nonzeros,
+        );
+        let fd = jacobian(value, &x, &scale);
+        report.jacobian(
+            "nesc_f16_aero_jacobian",
+            worst(exact.as_slice(), &fd, &scale),
+        );
+    }
+}
+
+/// Kernels of imported DAVE-ML models: their reference is the check data of
+/// their files (tests/tests/daveml_check_*.rs), not measured here.
+fn is_imported(kernel: &str) -> bool {
+    std::fs::read_to_string(repo_root().join(format!("ir/{kernel}.json")))
+        .is_ok_and(|ir| ir.contains("\"source\": \"derive/daveml/"))
+}
+
 fn cell(error: Option<f64>, tolerance: f64, all_ok: &mut bool) -> String {
     match error {
         None => "–".to_string(),
@@ -463,6 +531,7 @@ fn main() -> ExitCode {
     measure_earth(&mut report);
     measure_f16(&mut report);
     measure_tables(&mut report);
+    measure_daveml(&mut report);
     println!(
         "{:<30} {:>8} {:>8} {:>7}  {:>16} {:>16}",
         "kernel", "IR ops", "emitted", "sin_cos", "ẋ vs reference", "∂ vs fin. diff."
@@ -475,6 +544,7 @@ fn main() -> ExitCode {
                 cell(errors.state, STATE_TOLERANCE, &mut all_ok),
                 cell(errors.jacobian, JACOBIAN_TOLERANCE, &mut all_ok),
             ),
+            None if is_imported(&kernel.module_name) => ("check data".to_string(), "–".to_string()),
             None => {
                 all_ok = false;
                 ("no reference".to_string(), "FAIL".to_string())
@@ -489,6 +559,7 @@ fn main() -> ExitCode {
         "worst errors over {POINTS} seeded random points per kernel; tolerances {STATE_TOLERANCE:.0e} (ẋ) and {JACOBIAN_TOLERANCE:.0e} (Jacobians)"
     );
     println!("table_*: every output against CasADi's own evaluation at the samples of tests/data/tables/");
+    println!("check data: an imported DAVE-ML kernel, tested against its file's check data (tests/tests/daveml_check_*.rs)");
     if all_ok {
         ExitCode::SUCCESS
     } else {
