@@ -90,8 +90,8 @@ pub fn assert_shots<const N: usize, const M: usize>(
             }
             checked += 1;
             let error = (y[k] - expected).abs();
-            // `!(error <= tolerance)` so that a NaN result fails.
-            if !(error <= tolerance) {
+            // A NaN result fails: it is not within any tolerance.
+            if error.is_nan() || error > tolerance {
                 failures.push(format!(
                     "line {}: shot {:?}: output {k} is {:e}, the file says {expected:e} ± {tolerance:e}",
                     shot.line, shot.name, y[k]

@@ -17,6 +17,7 @@ use crate::repo_root;
 const FOOT_M: f64 = 0.3048;
 const DEGREES_PER_RADIAN: f64 = 180.0 / std::f64::consts::PI;
 /// The model's own rtd, 180/3.14159265 (not 180/π).
+#[allow(clippy::approx_constant)]
 const RTD: f64 = 180.0 / 3.14159265;
 const CBAR_FT: f64 = 11.32;
 const BSPAN_FT: f64 = 30.0;
