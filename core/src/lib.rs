@@ -64,6 +64,8 @@ pub mod simulate;
 #[cfg(feature = "std")]
 pub mod sparse;
 #[cfg(feature = "std")]
+pub mod sweep;
+#[cfg(feature = "std")]
 pub mod trim;
 
 // The README's Rust examples, compiled and run by `cargo test --doc`; only

@@ -31,6 +31,8 @@ use crate::layout::{control_index as c, state_index as s, CONTROL_LEN, STATE_LEN
 use crate::sparse::{scatter_ccs, Sparsity};
 use crate::trim::TrimPoint;
 
+pub mod batch;
+
 /// Which axes the velocity, rate and attitude states are expressed in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Axes {

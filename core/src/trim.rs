@@ -28,6 +28,7 @@ use crate::layout::{
     control_index, state_index, AIRCRAFT_PARAM_LEN, AIRCRAFT_PARAM_NAMES, CONTROL_LEN, STATE_LEN,
 };
 
+pub mod batch;
 mod diagnosis;
 
 /// Largest `|u̇|`, `|ẇ|` (m/s²) or `|q̇|` (rad/s²) accepted as trimmed.

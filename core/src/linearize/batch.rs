@@ -1,0 +1,100 @@
+//! Linear models at [`LANES`] trim points at once, from the batched fused
+//! kernel `aircraft_fused_batch`.
+//!
+//! Each lane of the batched kernel computes the scalar kernel's bits, and the
+//! change to stability axes is [`super::linearize`]'s own, so each lane's
+//! model equals [`super::linearize`] of that point.
+
+use nalgebra::SMatrix;
+
+use super::{left_multiply, right_multiply, stability_transform, stability_transform_inverse};
+use super::{Axes, Linearization};
+use crate::generated::aircraft_fused;
+use crate::layout::{AIRCRAFT_PARAM_LEN, CONTROL_LEN, STATE_LEN};
+use crate::sparse::{scatter_ccs, Sparsity};
+use crate::trim::TrimPoint;
+
+pub use crate::trim::batch::LANES;
+
+const DXDOT_DX: Sparsity = Sparsity::new(
+    aircraft_fused::DXDOT_DX_NROW,
+    aircraft_fused::DXDOT_DX_NCOL,
+    &aircraft_fused::DXDOT_DX_COLIND,
+    &aircraft_fused::DXDOT_DX_ROW,
+);
+const DXDOT_DU: Sparsity = Sparsity::new(
+    aircraft_fused::DXDOT_DU_NROW,
+    aircraft_fused::DXDOT_DU_NCOL,
+    &aircraft_fused::DXDOT_DU_COLIND,
+    &aircraft_fused::DXDOT_DU_ROW,
+);
+
+/// [`super::linearize`] at up to `LANES` trim points, each with its own kernel
+/// parameters; `None` in, `None` out (a lane without a trim).
+pub fn linearize_lanes(
+    params: &[[f64; AIRCRAFT_PARAM_LEN]; LANES],
+    points: [Option<&TrimPoint>; LANES],
+    axes: Axes,
+) -> [Option<Linearization>; LANES] {
+    if points.iter().all(Option::is_none) {
+        return [None; LANES];
+    }
+    let mut x = [[0.0; LANES]; STATE_LEN];
+    let mut u = [[0.0; LANES]; CONTROL_LEN];
+    let mut p = [[0.0; LANES]; AIRCRAFT_PARAM_LEN];
+    for (k, point) in points.iter().enumerate() {
+        // A lane without a point is evaluated at the first point (finite,
+        // and dropped below).
+        let Some(point) = point.or_else(|| points.iter().flatten().next().copied()) else {
+            continue;
+        };
+        for i in 0..STATE_LEN {
+            x[i][k] = point.state[i];
+        }
+        for i in 0..CONTROL_LEN {
+            u[i][k] = point.controls[i];
+        }
+        for (i, row) in p.iter_mut().enumerate() {
+            row[k] = params[k][i];
+        }
+    }
+    let mut xdot = [[0.0; LANES]; STATE_LEN];
+    let mut dxdot_dx = [[0.0; LANES]; aircraft_fused::DXDOT_DX_NNZ];
+    let mut dxdot_du = [[0.0; LANES]; aircraft_fused::DXDOT_DU_NNZ];
+    aircraft_fused::aircraft_fused_batch(&x, &u, &p, &mut xdot, &mut dxdot_dx, &mut dxdot_du);
+    core::array::from_fn(|k| {
+        let point = points[k]?;
+        let a_nonzeros: [f64; aircraft_fused::DXDOT_DX_NNZ] =
+            core::array::from_fn(|i| dxdot_dx[i][k]);
+        let b_nonzeros: [f64; aircraft_fused::DXDOT_DU_NNZ] =
+            core::array::from_fn(|i| dxdot_du[i][k]);
+        let mut a = SMatrix::<f64, STATE_LEN, STATE_LEN>::zeros();
+        let mut b = SMatrix::<f64, STATE_LEN, CONTROL_LEN>::zeros();
+        scatter_ccs(&DXDOT_DX, &a_nonzeros, &mut a);
+        scatter_ccs(&DXDOT_DU, &b_nonzeros, &mut b);
+        Some(in_axes(a, b, point, axes))
+    })
+}
+
+/// The body-axis model `a`, `b` at `point`, in `axes`: the same change of
+/// coordinates as [`super::linearize`].
+fn in_axes(
+    a: SMatrix<f64, STATE_LEN, STATE_LEN>,
+    b: SMatrix<f64, STATE_LEN, CONTROL_LEN>,
+    point: &TrimPoint,
+    axes: Axes,
+) -> Linearization {
+    match axes {
+        Axes::Body => Linearization { axes, a, b },
+        Axes::Stability => {
+            let gamma = point.request.gamma;
+            let h = stability_transform(point.alpha, gamma);
+            let h_inv = stability_transform_inverse(point.alpha, gamma);
+            Linearization {
+                axes,
+                a: left_multiply(&h, &right_multiply(&a, &h_inv)),
+                b: left_multiply(&h, &b),
+            }
+        }
+    }
+}

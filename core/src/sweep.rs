@@ -1,0 +1,108 @@
+//! Trim, linearization and modes at many flight conditions, on the batched
+//! kernels: the analysis behind `flightgen sweep`.
+//!
+//! The conditions are cut into batches of [`LANES`]; each batch is trimmed by
+//! [`trim::batch::trim_lanes`](crate::trim::batch::trim_lanes) on
+//! `aircraft_trim_batch`, linearized by
+//! [`linearize::batch::linearize_lanes`](crate::linearize::batch::linearize_lanes)
+//! on `aircraft_fused_batch`, and its modes found lane by lane; rayon spreads
+//! the batches over threads. Every point's result equals the scalar
+//! [`trim`](crate::trim::trim), [`linearize`](crate::linearize::linearize)
+//! and [`longitudinal_modes`] / [`lateral_modes`] of that point
+//! (`tests/tests/batched_sweep.rs`).
+//!
+//! ```
+//! use flightgen::aircraft::{shipped, Aircraft};
+//! use flightgen::linearize::Axes;
+//! use flightgen::trim::TrimRequest;
+//!
+//! let aircraft = Aircraft::from_toml_str(shipped::B747, "b747")?;
+//! let requests: Vec<TrimRequest> = (0..8)
+//!     .map(|i| TrimRequest { speed: 200.0 + 10.0 * i as f64, altitude: 10_000.0, gamma: 0.0 })
+//!     .collect();
+//! for point in flightgen::sweep::sweep(&aircraft, &requests, Axes::Stability) {
+//!     let point = point?;
+//!     println!("α = {:.4} rad, δe = {:.4} rad", point.trim.alpha, point.trim.elevator);
+//! }
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+use rayon::prelude::*;
+
+use crate::aircraft::Aircraft;
+use crate::linearize::batch::linearize_lanes;
+use crate::linearize::{Axes, Linearization};
+use crate::modes::{lateral_modes, longitudinal_modes, LateralModes, LongitudinalModes, ModesError};
+use crate::trim::batch::{file_limits, trim_lanes};
+use crate::trim::{TrimError, TrimPoint, TrimRequest};
+
+pub use crate::trim::batch::LANES;
+
+/// Batches handed to one rayon task: enough work per task to hide the
+/// scheduling cost (a batch takes a few microseconds).
+const BATCHES_PER_TASK: usize = 16;
+
+/// The analysis of one condition that trimmed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SweepPoint {
+    /// The trim.
+    pub trim: TrimPoint,
+    /// The linear model there, in the axes asked for.
+    pub model: Linearization,
+    /// The longitudinal modes of `model`, or why they cannot be labelled.
+    pub longitudinal: Result<LongitudinalModes, ModesError>,
+    /// The lateral-directional modes of `model`, or why not.
+    pub lateral: Result<LateralModes, ModesError>,
+}
+
+/// Trims `aircraft` within its file's limits at every request, linearizes
+/// in `axes` and finds the modes, in parallel batches of [`LANES`]. One
+/// result per request, in order; a request that does not trim gives the
+/// scalar trim's error, and never disturbs its neighbours.
+pub fn sweep(
+    aircraft: &Aircraft,
+    requests: &[TrimRequest],
+    axes: Axes,
+) -> Vec<Result<SweepPoint, TrimError>> {
+    requests
+        .par_chunks(LANES * BATCHES_PER_TASK)
+        .flat_map_iter(|task| {
+            task.chunks(LANES)
+                .flat_map(|batch| sweep_batch(aircraft, batch, axes))
+        })
+        .collect()
+}
+
+/// [`sweep`] of at most [`LANES`] requests, on the calling thread.
+pub fn sweep_batch(
+    aircraft: &Aircraft,
+    requests: &[TrimRequest],
+    axes: Axes,
+) -> Vec<Result<SweepPoint, TrimError>> {
+    assert!(requests.len() <= LANES, "at most LANES requests per batch");
+    let Some(first) = requests.first() else {
+        return Vec::new();
+    };
+    let params = [aircraft.params(); LANES];
+    // The padding lanes repeat the first request; their results are dropped.
+    let batch: [TrimRequest; LANES] = core::array::from_fn(|k| *requests.get(k).unwrap_or(first));
+    let trims = trim_lanes(&params, &file_limits(aircraft), &batch);
+    let points = core::array::from_fn(|k| trims[k].as_ref().ok());
+    let models = linearize_lanes(&params, points, axes);
+    trims
+        .iter()
+        .zip(models)
+        .take(requests.len())
+        .map(|(trim, model)| {
+            let trim = trim.clone()?;
+            // `linearize_lanes` gives a model for every lane that trimmed.
+            let model = model.unwrap_or_else(|| crate::linearize::linearize(aircraft, &trim, axes));
+            Ok(SweepPoint {
+                trim,
+                longitudinal: longitudinal_modes(&model.longitudinal().a),
+                lateral: lateral_modes(&model.lateral().a),
+                model,
+            })
+        })
+        .collect()
+}
