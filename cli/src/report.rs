@@ -9,8 +9,8 @@ use flightgen::derivatives::StateSpace;
 use flightgen::layout::{CONTROL_NAMES, STATE_NAMES};
 use flightgen::linearize::Axes;
 use flightgen::modes::{
-    lateral_modes, longitudinal_modes, AmplitudeTime, Mode, ModeKind, LATERAL_STATE_NAMES,
-    LONGITUDINAL_STATE_NAMES,
+    lateral_modes, longitudinal_modes, AmplitudeTime, LateralModes, LongitudinalModes, Mode,
+    ModeKind, LATERAL_STATE_NAMES, LONGITUDINAL_STATE_NAMES,
 };
 use flightgen::trim::TrimPoint;
 use serde_json::{json, Value};
@@ -253,6 +253,18 @@ pub(crate) fn all_modes(
 ) -> Result<Vec<(Mode, [&'static str; 4])>, Failure> {
     let analysis = |e: flightgen::modes::ModesError| Failure::Analysis(e.to_string());
     let long = longitudinal_modes(&longitudinal.a).map_err(analysis)?;
+    let lat = lateral
+        .map(|lateral| lateral_modes(&lateral.a).map_err(analysis))
+        .transpose()?;
+    Ok(mode_list(&long, lat.as_ref()))
+}
+
+/// Every mode, in the order they are reported (short period, phugoid, roll,
+/// spiral, Dutch roll), each with the names of its subsystem's states.
+pub(crate) fn mode_list(
+    long: &LongitudinalModes,
+    lat: Option<&LateralModes>,
+) -> Vec<(Mode, [&'static str; 4])> {
     let mut modes: Vec<(Mode, [&str; 4])> = long
         .short_period
         .modes()
@@ -260,8 +272,7 @@ pub(crate) fn all_modes(
         .chain(long.phugoid.modes())
         .map(|m| (*m, LONGITUDINAL_STATE_NAMES))
         .collect();
-    if let Some(lateral) = lateral {
-        let lat = lateral_modes(&lateral.a).map_err(analysis)?;
+    if let Some(lat) = lat {
         modes.extend(
             [lat.roll_subsidence, lat.spiral]
                 .iter()
@@ -269,7 +280,7 @@ pub(crate) fn all_modes(
                 .map(|m| (*m, LATERAL_STATE_NAMES)),
         );
     }
-    Ok(modes)
+    modes
 }
 
 /// The figures of one mode, as printed and as exported. A real root has a

@@ -1,20 +1,20 @@
 //! `flightgen sweep`: trim, linearize (stability axes) and find the modes at
-//! every point of a speed × altitude grid, in parallel.
+//! every point of a speed × altitude grid, on the batched kernels in
+//! parallel ([`flightgen::sweep`]).
 
 use std::fmt::Write;
 use std::io::IsTerminal;
 use std::path::Path;
 
-use flightgen::aircraft::Aircraft;
-use flightgen::linearize::{linearize, Axes};
-use flightgen::trim::{trim, TrimError, TrimRequest};
-use rayon::prelude::*;
+use flightgen::linearize::Axes;
+use flightgen::sweep::SweepPoint;
+use flightgen::trim::{TrimError, TrimRequest};
 use serde_json::{json, Value};
 
 use crate::numbers::{count, fixed};
 use crate::output::{write_atomically, write_png_atomically};
 use crate::plot::{draw_grid, Line, Panel, Stroke, PALETTE};
-use crate::report::{all_modes, fields, mode_name, Figures};
+use crate::report::{fields, mode_list, mode_name, Figures};
 use crate::{Failure, SweepArgs};
 
 /// Most points along one axis of the grid.
@@ -98,10 +98,9 @@ pub struct Row {
 /// The rows of one grid point, or the invalid request it makes (outside the
 /// model's validity: the same rule as `flightgen trim`, exit 2).
 fn point(
-    aircraft: &Aircraft,
     speed: f64,
     altitude: f64,
-    gamma: f64,
+    analysis: Result<SweepPoint, TrimError>,
 ) -> Result<Vec<Row>, TrimError> {
     let failed = |status, reason: String| {
         vec![Row {
@@ -113,22 +112,14 @@ fn point(
             reason,
         }]
     };
-    let request = TrimRequest {
-        speed,
-        altitude,
-        gamma,
-    };
-    let point = match trim(aircraft, &request) {
+    let point = match analysis {
         Ok(point) => point,
         Err(error) if error.is_invalid_input() => return Err(error),
         Err(error) => return Ok(failed("no_trim", error.to_string())),
     };
-    let model = linearize(aircraft, &point, Axes::Stability);
-    let modes = match all_modes(&model.longitudinal(), Some(&model.lateral())) {
-        Ok(modes) => modes,
-        Err(Failure::Analysis(reason) | Failure::Input(reason)) => {
-            return Ok(failed("no_modes", reason))
-        }
+    let modes = match (&point.longitudinal, &point.lateral) {
+        (Ok(long), Ok(lat)) => mode_list(long, Some(lat)),
+        (Err(error), _) | (_, Err(error)) => return Ok(failed("no_modes", error.to_string())),
     };
     Ok(modes
         .iter()
@@ -243,20 +234,33 @@ pub fn run(args: &SweepArgs) -> Result<String, Failure> {
         }
     }
 
-    let progress = if std::io::stderr().is_terminal() {
+    let requests: Vec<TrimRequest> = grid
+        .iter()
+        .map(|&(speed, altitude)| TrimRequest {
+            speed,
+            altitude,
+            gamma,
+        })
+        .collect();
+    // Batches of grid points, on the batched kernels; a bar on a terminal
+    // for grids that take long enough to watch.
+    let chunk = 4096;
+    let progress = if std::io::stderr().is_terminal() && grid.len() > chunk {
         indicatif::ProgressBar::new(grid.len() as u64)
     } else {
         indicatif::ProgressBar::hidden()
     };
-    let results: Vec<Result<Vec<Row>, TrimError>> = grid
-        .par_iter()
-        .map(|&(speed, altitude)| {
-            let rows = point(&aircraft, speed, altitude, gamma);
-            progress.inc(1);
-            rows
-        })
-        .collect();
+    let mut analyses = Vec::with_capacity(grid.len());
+    for part in requests.chunks(chunk) {
+        analyses.extend(flightgen::sweep::sweep(&aircraft, part, Axes::Stability));
+        progress.inc(part.len() as u64);
+    }
     progress.finish_and_clear();
+    let results: Vec<Result<Vec<Row>, TrimError>> = analyses
+        .into_iter()
+        .zip(&grid)
+        .map(|(analysis, &(speed, altitude))| point(speed, altitude, analysis))
+        .collect();
     // A request outside the model's validity is bad input, as in `trim`:
     // the whole sweep is refused (exit 2) and nothing is written.
     let mut rows = Vec::new();
