@@ -29,9 +29,11 @@
 //!   with `Δẋ = A Δx + B Δu`. The term `ẋ_trim t` is the steady motion along
 //!   the trim (north and down positions).
 
+mod control_limits;
 mod earth;
 mod inputs;
 mod integrate;
+pub mod montecarlo;
 mod scenario;
 
 use core::fmt;
@@ -40,6 +42,7 @@ pub use earth::{
     earth_output, simulate_earth, Aerodynamics, Body, Earth, EarthOutputs, EarthSample,
     EarthSimulation, EarthState, Environment, Wind,
 };
+pub use control_limits::{clamp_controls, control_ranges};
 pub use inputs::{inputs_at, InputShape, InputSignal};
 pub use integrate::{Integrator, IntegratorStats};
 pub use scenario::{InitialState, Method, Scenario, Vehicle, MAX_SAMPLES, THETA_LIMIT_RAD};

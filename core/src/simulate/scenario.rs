@@ -161,6 +161,11 @@ struct ScenarioFile {
     integrator: IntegratorSection,
     #[serde(default)]
     input: Vec<InputSection>,
+    /// Read by `flightgen montecarlo` only (`super::montecarlo::dispersions`);
+    /// a plain simulation flies the nominal scenario.
+    #[serde(default)]
+    #[allow(dead_code)]
+    dispersions: Option<serde::de::IgnoredAny>,
 }
 
 #[derive(Deserialize)]
