@@ -9,6 +9,7 @@
 mod analysis;
 mod check_case;
 mod earth_run;
+mod montecarlo;
 mod numbers;
 mod output;
 mod plot;
@@ -51,6 +52,8 @@ enum Command {
     Simulate(SimulateArgs),
     /// Trim, linearize and find the modes over a grid of speeds and altitudes.
     Sweep(SweepArgs),
+    /// Fly N dispersed copies of a scenario: per-run figures and percentile bands.
+    Montecarlo(montecarlo::MonteCarloArgs),
     /// Check a round-Earth run against the NESC check cases' simulators:
     /// per column, the worst excursion outside their range, and the margin.
     CheckCase(CheckCaseArgs),
@@ -224,6 +227,7 @@ fn main() -> ExitCode {
         Command::Modes(args) => report::modes(args),
         Command::Simulate(args) => simulate::run(args),
         Command::Sweep(args) => sweep::run(args),
+        Command::Montecarlo(args) => montecarlo::run(args),
         Command::CheckCase(args) => check_case::run(args),
     };
     match result {

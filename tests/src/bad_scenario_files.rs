@@ -300,3 +300,140 @@ pub const ROUND_CASES: &[Edit] = &[
 
 /// Each base file with its edits.
 pub const BASES: &[(&str, &[Edit])] = &[(BODY, CASES), (ROUND, ROUND_CASES)];
+
+/// A valid scenario with dispersions: the shipped 747 from trim, a doublet,
+/// RK4. Its `[dispersions]` is read by `flightgen montecarlo` only.
+pub const DISPERSED: &str = r#"kind = "scenario"
+name = "test dispersed aircraft"
+duration = 2.0
+output_interval = 0.5
+
+[vehicle]
+aircraft = "b747"
+
+[initial]
+trim = {}
+
+[[input]]
+channel = "de"
+shape = "doublet"
+start = 0.5
+width = 0.5
+amplitude = 0.01
+
+[integrator]
+method = "rk4"
+step = 0.05
+
+[dispersions.initial]
+speed = { distribution = "gaussian", mean = 0.0, sigma = 2.0 }
+q = { distribution = "uniform", min = -0.01, max = 0.01 }
+
+[dispersions.parameters]
+mass = { distribution = "gaussian", mean = 0.0, sigma = 0.02, relative = true }
+
+[dispersions.wind]
+north = { distribution = "uniform", min = -5.0, max = 5.0 }
+"#;
+
+/// Edits of [`DISPERSED`], each refused by the `[dispersions]` reader.
+pub const DISPERSION_CASES: &[Edit] = &[
+    (
+        "speed = {",
+        "sped = {",
+        "dispersions.initial.sped",
+        Reason::UnknownField,
+        Some(24),
+    ),
+    (
+        "mass = {",
+        "massive = {",
+        "dispersions.parameters.massive",
+        Reason::UnknownField,
+        Some(28),
+    ),
+    (
+        "sigma = 2.0",
+        "sigma = -2.0",
+        "dispersions.initial.speed.sigma",
+        Reason::Negative,
+        Some(24),
+    ),
+    (
+        "sigma = 2.0",
+        "sigma = nan",
+        "dispersions.initial.speed.sigma",
+        Reason::NotFinite,
+        Some(24),
+    ),
+    (
+        "min = -0.01, max = 0.01",
+        "min = 0.01, max = -0.01",
+        "dispersions.initial.q.max",
+        Reason::LimitsInverted,
+        Some(25),
+    ),
+    (
+        "min = -0.01, max = 0.01",
+        "min = -0.01",
+        "dispersions.initial.q",
+        Reason::MissingField,
+        Some(25),
+    ),
+    (
+        "mean = 0.0, sigma = 2.0",
+        "mean = 0.0, sigma = 2.0, min = 1.0",
+        "dispersions.initial.speed.min",
+        Reason::InvalidValue,
+        Some(24),
+    ),
+    (
+        "distribution = \"gaussian\", mean = 0.0, sigma = 2.0",
+        "distribution = \"normal\", mean = 0.0, sigma = 2.0",
+        "dispersions.initial.speed.distribution",
+        Reason::InvalidValue,
+        Some(24),
+    ),
+    (
+        "sigma = 2.0 }",
+        "sigma = 2.0, relative = true }",
+        "dispersions.initial.speed.relative",
+        Reason::InvalidValue,
+        Some(24),
+    ),
+    (
+        "sigma = 2.0 }",
+        "sigma = \"2\" }",
+        "dispersions.initial.speed.sigma",
+        Reason::WrongType,
+        Some(24),
+    ),
+    (
+        "north = {",
+        "up = {",
+        "dispersions.wind.up",
+        Reason::UnknownField,
+        Some(31),
+    ),
+    (
+        "[dispersions.wind]",
+        "[dispersions.gusts]",
+        "dispersions.gusts",
+        Reason::UnknownField,
+        Some(30),
+    ),
+    (
+        "mass = {",
+        "c_lift_min_drag = {",
+        "dispersions.parameters.c_lift_min_drag.relative",
+        Reason::InvalidValue,
+        Some(28),
+    ),
+    (
+        "trim = {}",
+        "state = { u = 236.0, v = 0.0, w = 0.0, p = 0.0, q = 0.0, r = 0.0, phi = 0.0, theta = 0.0, psi = 0.0, x_n = 0.0, y_e = 0.0, z_d = -12000.0 }",
+        "dispersions.initial.speed",
+        Reason::InvalidValue,
+        Some(24),
+    ),
+];
