@@ -124,7 +124,12 @@ pub fn bands_csv(ensemble: &Ensemble) -> String {
         }
     }
     text.push('\n');
-    for ((t, bands), runs) in ensemble.times.iter().zip(&ensemble.bands).zip(&ensemble.counts) {
+    for ((t, bands), runs) in ensemble
+        .times
+        .iter()
+        .zip(&ensemble.bands)
+        .zip(&ensemble.counts)
+    {
         let _ = write!(text, "{t},{runs}");
         for channel in bands {
             for value in channel {
@@ -174,7 +179,11 @@ pub fn run(args: &MonteCarloArgs) -> Result<String, Failure> {
         .iter()
         .all(|r| matches!(r.outcome, Outcome::NoTrim(_)))
     {
-        let first = ensemble.runs.first().map(|r| r.outcome.reason()).unwrap_or_default();
+        let first = ensemble
+            .runs
+            .first()
+            .map(|r| r.outcome.reason())
+            .unwrap_or_default();
         return Err(Failure::Analysis(format!(
             "no run of {} started (first reason: {first})",
             args.scenario.display()
@@ -223,14 +232,24 @@ fn figure_percentiles(ensemble: &Ensemble) -> Vec<(&'static str, [f64; 3])> {
 }
 
 fn status_counts(ensemble: &Ensemble) -> [(&'static str, usize); 4] {
-    let count = |status: &str| ensemble.runs.iter().filter(|r| r.outcome.status() == status).count();
+    let count = |status: &str| {
+        ensemble
+            .runs
+            .iter()
+            .filter(|r| r.outcome.status() == status)
+            .count()
+    };
     [
         ("completed", count("completed")),
         ("no_trim", count("no_trim")),
         ("stopped", count("stopped")),
         (
             "saturated",
-            ensemble.runs.iter().filter(|r| r.saturated.contains(&true)).count(),
+            ensemble
+                .runs
+                .iter()
+                .filter(|r| r.saturated.contains(&true))
+                .count(),
         ),
     ]
 }
@@ -262,7 +281,12 @@ fn summary_json(args: &MonteCarloArgs, mc: &MonteCarlo, ensemble: &Ensemble) -> 
         .collect();
     let figures: serde_json::Map<String, Value> = figure_percentiles(ensemble)
         .into_iter()
-        .map(|(name, p)| (name.to_owned(), json!({"p5": p[0], "p50": p[1], "p95": p[2]})))
+        .map(|(name, p)| {
+            (
+                name.to_owned(),
+                json!({"p5": p[0], "p50": p[1], "p95": p[2]}),
+            )
+        })
         .collect();
     let counts: serde_json::Map<String, Value> = status_counts(ensemble)
         .into_iter()
@@ -325,7 +349,11 @@ fn summary_text(
             );
         }
     }
-    let _ = writeln!(text, "  {:<32} {:>12} {:>12} {:>12}", "outcome", "5 %", "50 %", "95 %");
+    let _ = writeln!(
+        text,
+        "  {:<32} {:>12} {:>12} {:>12}",
+        "outcome", "5 %", "50 %", "95 %"
+    );
     let units = ["rad", "rad/s", "m", "m/s", "m"];
     for ((name, p), unit) in figure_percentiles(ensemble).into_iter().zip(units) {
         let _ = writeln!(
@@ -337,7 +365,11 @@ fn summary_text(
             fixed(p[2], 5)
         );
     }
-    for (what, path) in [("runs CSV", &args.csv), ("bands CSV", &args.bands), ("plot", &args.plot)] {
+    for (what, path) in [
+        ("runs CSV", &args.csv),
+        ("bands CSV", &args.bands),
+        ("plot", &args.plot),
+    ] {
         if let Some(path) = path {
             let _ = writeln!(text, "  {what}: {}", path.display());
         }
@@ -372,7 +404,11 @@ fn plot(path: &Path, mc: &MonteCarlo, ensemble: &Ensemble) -> Result<(), String>
                         String::new()
                     },
                     colour: PALETTE[j % PALETTE.len()],
-                    stroke: if j == 1 { Stroke::Solid } else { Stroke::Dashed },
+                    stroke: if j == 1 {
+                        Stroke::Solid
+                    } else {
+                        Stroke::Dashed
+                    },
                     points: ensemble
                         .times
                         .iter()

@@ -32,7 +32,9 @@ use rayon::prelude::*;
 use crate::aircraft::Aircraft;
 use crate::linearize::batch::linearize_lanes;
 use crate::linearize::{Axes, Linearization};
-use crate::modes::{lateral_modes, longitudinal_modes, LateralModes, LongitudinalModes, ModesError};
+use crate::modes::{
+    lateral_modes, longitudinal_modes, LateralModes, LongitudinalModes, ModesError,
+};
 use crate::trim::batch::{file_limits, trim_lanes};
 use crate::trim::{TrimError, TrimPoint, TrimRequest};
 

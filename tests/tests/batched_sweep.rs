@@ -65,7 +65,11 @@ fn check_against_scalar(aircraft: &Aircraft, requests: &[TrimRequest], axes: Axe
                 }
                 assert_eq!(point.trim.iterations, scalar.iterations, "{at}");
                 for i in 0..12 {
-                    close(&format!("{at}: state {i}"), point.trim.state[i], scalar.state[i]);
+                    close(
+                        &format!("{at}: state {i}"),
+                        point.trim.state[i],
+                        scalar.state[i],
+                    );
                 }
                 (point, scalar)
             }
@@ -79,7 +83,10 @@ fn check_against_scalar(aircraft: &Aircraft, requests: &[TrimRequest], axes: Axe
         for (b, s) in point.model.b.iter().zip(model.b.iter()) {
             close(&format!("{at}: B"), *b, *s);
         }
-        match (&point.longitudinal, longitudinal_modes(&model.longitudinal().a)) {
+        match (
+            &point.longitudinal,
+            longitudinal_modes(&model.longitudinal().a),
+        ) {
             (Ok(b), Ok(s)) => {
                 close_modes(&at, b.short_period.modes(), s.short_period.modes());
                 close_modes(&at, b.phugoid.modes(), s.phugoid.modes());
@@ -89,7 +96,11 @@ fn check_against_scalar(aircraft: &Aircraft, requests: &[TrimRequest], axes: Axe
         }
         match (&point.lateral, lateral_modes(&model.lateral().a)) {
             (Ok(b), Ok(s)) => {
-                close_modes(&at, &[b.roll_subsidence, b.spiral], &[s.roll_subsidence, s.spiral]);
+                close_modes(
+                    &at,
+                    &[b.roll_subsidence, b.spiral],
+                    &[s.roll_subsidence, s.spiral],
+                );
                 close_modes(&at, b.dutch_roll.modes(), s.dutch_roll.modes());
             }
             (Err(b), Err(s)) => assert_eq!(b.to_string(), s.to_string(), "{at}"),
@@ -126,7 +137,10 @@ fn a_sweep_with_points_that_do_not_trim_equals_the_scalar_path_point_by_point() 
     for axes in [Axes::Stability, Axes::Body] {
         let failed = check_against_scalar(&aircraft, &requests, axes);
         // The grid must exercise both outcomes, in mixed batches.
-        assert!(failed >= 10 && failed <= requests.len() - 10, "{failed} failed");
+        assert!(
+            failed >= 10 && failed <= requests.len() - 10,
+            "{failed} failed"
+        );
     }
 }
 
@@ -134,7 +148,11 @@ fn a_sweep_with_points_that_do_not_trim_equals_the_scalar_path_point_by_point() 
 fn climbs_and_descents_equal_the_scalar_path() {
     let aircraft = b747();
     for gamma_deg in [-6.0_f64, -2.0, 3.0, 8.0] {
-        let requests = grid(&[150.0, 200.0, 250.0], &[3_000.0, 9_000.0], gamma_deg.to_radians());
+        let requests = grid(
+            &[150.0, 200.0, 250.0],
+            &[3_000.0, 9_000.0],
+            gamma_deg.to_radians(),
+        );
         check_against_scalar(&aircraft, &requests, Axes::Stability);
     }
 }
@@ -153,9 +171,18 @@ fn a_failing_lane_does_not_change_the_others() {
     };
     let alone = trim(&aircraft, &good).expect("the good condition trims");
     for bad in [
-        TrimRequest { speed: f64::NAN, ..good },
-        TrimRequest { speed: 50.0, ..good },
-        TrimRequest { altitude: 40_000.0, ..good },
+        TrimRequest {
+            speed: f64::NAN,
+            ..good
+        },
+        TrimRequest {
+            speed: 50.0,
+            ..good
+        },
+        TrimRequest {
+            altitude: 40_000.0,
+            ..good
+        },
     ] {
         let mut batch = [good; LANES];
         batch[0] = bad;
@@ -181,5 +208,8 @@ fn an_empty_or_partial_batch_gives_one_result_per_request() {
     };
     let results = sweep_batch(&aircraft, &[one], Axes::Body);
     assert_eq!(results.len(), 1);
-    assert_eq!(results[0].as_ref().unwrap().trim, trim(&aircraft, &one).unwrap());
+    assert_eq!(
+        results[0].as_ref().unwrap().trim,
+        trim(&aircraft, &one).unwrap()
+    );
 }

@@ -38,11 +38,11 @@ mod scenario;
 
 use core::fmt;
 
+pub use control_limits::{clamp_controls, control_ranges};
 pub use earth::{
     earth_output, simulate_earth, Aerodynamics, Body, Earth, EarthOutputs, EarthSample,
     EarthSimulation, EarthState, Environment, Wind,
 };
-pub use control_limits::{clamp_controls, control_ranges};
 pub use inputs::{inputs_at, InputShape, InputSignal};
 pub use integrate::{Integrator, IntegratorStats};
 pub use scenario::{InitialState, Method, Scenario, Vehicle, MAX_SAMPLES, THETA_LIMIT_RAD};

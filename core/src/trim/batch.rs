@@ -242,7 +242,10 @@ pub fn trim_lanes(
 /// [`super::trim`] at every request, `LANES` at a time on the batched kernel
 /// (the last batch padded with copies of its first request, whose results
 /// are dropped). Each result equals the scalar trim's of that request.
-pub fn trim_many(aircraft: &Aircraft, requests: &[TrimRequest]) -> Vec<Result<TrimPoint, TrimError>> {
+pub fn trim_many(
+    aircraft: &Aircraft,
+    requests: &[TrimRequest],
+) -> Vec<Result<TrimPoint, TrimError>> {
     let params = [aircraft.params(); LANES];
     let limits = file_limits(aircraft);
     let mut out = Vec::with_capacity(requests.len());

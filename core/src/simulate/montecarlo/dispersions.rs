@@ -204,19 +204,42 @@ fn build(
                 "disperse the state itself (u, w, z_d, …), or start from `initial.trim`",
             ));
         }
-        let target = if k < 3 { Target::Trim(k) } else { Target::Alpha };
-        entries.push(dispersion(file, &path, entry, INITIAL_EXTRA_UNITS[k], target, false)?);
+        let target = if k < 3 {
+            Target::Trim(k)
+        } else {
+            Target::Alpha
+        };
+        entries.push(dispersion(
+            file,
+            &path,
+            entry,
+            INITIAL_EXTRA_UNITS[k],
+            target,
+            false,
+        )?);
     }
     for (index, name) in STATE_NAMES.iter().enumerate() {
         if let Some(entry) = section.initial.get(*name) {
             let path = format!("dispersions.initial.{name}");
             let target = Target::State(index);
-            entries.push(dispersion(file, &path, entry, STATE_UNITS[index], target, false)?);
+            entries.push(dispersion(
+                file,
+                &path,
+                entry,
+                STATE_UNITS[index],
+                target,
+                false,
+            )?);
         }
     }
     for name in section.parameters.keys() {
         if !AIRCRAFT_PARAM_NAMES.contains(&name.as_str()) {
-            return Err(unknown(file, "parameters", name, AIRCRAFT_PARAM_NAMES.iter()));
+            return Err(unknown(
+                file,
+                "parameters",
+                name,
+                AIRCRAFT_PARAM_NAMES.iter(),
+            ));
         }
     }
     let nominal = aircraft.params();
@@ -231,18 +254,35 @@ fn build(
                 &format!("{path}.relative"),
                 Reason::InvalidValue,
                 format!("`{name}` is 0 in the aircraft, so a relative dispersion would leave it 0"),
-                format!("disperse it absolutely (drop `relative`; values in {})", AIRCRAFT_PARAM_UNITS[index]),
+                format!(
+                    "disperse it absolutely (drop `relative`; values in {})",
+                    AIRCRAFT_PARAM_UNITS[index]
+                ),
             ));
         }
-        let unit = if relative { "–" } else { AIRCRAFT_PARAM_UNITS[index] };
+        let unit = if relative {
+            "–"
+        } else {
+            AIRCRAFT_PARAM_UNITS[index]
+        };
         let target = Target::Parameter { index, relative };
         entries.push(dispersion(file, &path, entry, unit, target, true)?);
     }
     if let Some(wind) = &section.wind {
-        for (index, entry) in [&wind.north, &wind.east, &wind.down].into_iter().enumerate() {
+        for (index, entry) in [&wind.north, &wind.east, &wind.down]
+            .into_iter()
+            .enumerate()
+        {
             if let Some(entry) = entry {
                 let path = format!("dispersions.wind.{}", WIND_NAMES[index]);
-                entries.push(dispersion(file, &path, entry, "m/s", Target::Wind(index), false)?);
+                entries.push(dispersion(
+                    file,
+                    &path,
+                    entry,
+                    "m/s",
+                    Target::Wind(index),
+                    false,
+                )?);
             }
         }
     }
@@ -299,7 +339,10 @@ fn dispersion(
                 &format!("{path}.{field}"),
                 Reason::InvalidValue,
                 format!("a {name} dispersion has no `{field}`"),
-                format!("give `{}` and `{}` only, or change `distribution`", needs[0], needs[1]),
+                format!(
+                    "give `{}` and `{}` only, or change `distribution`",
+                    needs[0], needs[1]
+                ),
             ));
         }
     }
@@ -310,7 +353,10 @@ fn dispersion(
                 path,
                 Reason::MissingField,
                 format!("a {name} dispersion needs `{field}`, which this entry does not give"),
-                format!("write `{{ distribution = \"{name}\", {} = …, {} = … }}`", needs[0], needs[1]),
+                format!(
+                    "write `{{ distribution = \"{name}\", {} = …, {} = … }}`",
+                    needs[0], needs[1]
+                ),
             ));
         };
         file.check(&format!("{path}.{field}"), finite(given))?;

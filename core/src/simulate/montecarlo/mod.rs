@@ -48,8 +48,7 @@ use super::{
 use crate::aircraft::{Aircraft, AircraftFileError, Reason};
 use crate::generated::{aircraft_air_data, aircraft_xdot};
 use crate::layout::{
-    state_index, AIRCRAFT_PARAM_LEN, AIR_DATA_LEN, CONTROL_LEN, STATE_LEN, STATE_NAMES,
-    STATE_UNITS,
+    state_index, AIRCRAFT_PARAM_LEN, AIR_DATA_LEN, CONTROL_LEN, STATE_LEN, STATE_NAMES, STATE_UNITS,
 };
 use crate::trim::batch::{file_limits, trim_lanes};
 use crate::trim::{TrimError, TrimRequest};
@@ -72,7 +71,11 @@ const fn concat(
     let mut out = [""; CHANNEL_LEN];
     let mut i = 0;
     while i < CHANNEL_LEN {
-        out[i] = if i < STATE_LEN { a[i] } else { b[i - STATE_LEN] };
+        out[i] = if i < STATE_LEN {
+            a[i]
+        } else {
+            b[i - STATE_LEN]
+        };
         i += 1;
     }
     out
@@ -259,7 +262,9 @@ impl MonteCarlo {
             ));
         };
         let aircraft = (**aircraft).clone();
-        if scenario.environment.earth.is_round() || matches!(scenario.initial, InitialState::Geodetic(_)) {
+        if scenario.environment.earth.is_round()
+            || matches!(scenario.initial, InitialState::Geodetic(_))
+        {
             return Err(refusal(
                 &scenario,
                 "environment.earth",
@@ -341,7 +346,11 @@ impl MonteCarlo {
                 let mut count = 0;
                 let bands = core::array::from_fn(|c| {
                     column.clear();
-                    column.extend(flown.iter().filter_map(|run| run.samples.get(sample).map(|s| s[c])));
+                    column.extend(
+                        flown
+                            .iter()
+                            .filter_map(|run| run.samples.get(sample).map(|s| s[c])),
+                    );
                     count = column.len();
                     quantiles(&mut column, &PERCENTILES).unwrap_or([f64::NAN; PERCENTILES.len()])
                 });
@@ -416,7 +425,8 @@ impl MonteCarlo {
         use state_index as s;
         let scenario = &self.scenario;
         let limits = &self.aircraft.limits;
-        let mut params: [[f64; AIRCRAFT_PARAM_LEN]; LANES] = core::array::from_fn(|k| setups[k].params);
+        let mut params: [[f64; AIRCRAFT_PARAM_LEN]; LANES] =
+            core::array::from_fn(|k| setups[k].params);
         let mut outcome: [Option<Outcome>; LANES] = Default::default();
         let mut x0 = [[0.0; STATE_LEN]; LANES];
         let mut base = [[0.0; CONTROL_LEN]; LANES];

@@ -40,7 +40,10 @@ mod tests {
 
     #[test]
     fn small_cases_by_hand() {
-        assert_eq!(quantiles(&mut [3.0, 1.0, 2.0], &[0.0, 0.5, 1.0]), Some([1.0, 2.0, 3.0]));
+        assert_eq!(
+            quantiles(&mut [3.0, 1.0, 2.0], &[0.0, 0.5, 1.0]),
+            Some([1.0, 2.0, 3.0])
+        );
         // h = 3 · 0.25 = 0.75 between 1 and 2.
         assert_eq!(quantiles(&mut [4.0, 1.0, 3.0, 2.0], &[0.25]), Some([1.75]));
         assert_eq!(quantiles(&mut [f64::NAN, 5.0], &[0.5]), Some([5.0]));

@@ -126,7 +126,11 @@ mod tests {
     fn splitmix64_matches_the_reference_sequence() {
         // First outputs of Vigna's splitmix64.c from state 1234567.
         let mut rng = SplitMix64::new(1234567);
-        let expected: [u64; 3] = [6457827717110365317, 3203168211198807973, 9817491932198370423];
+        let expected: [u64; 3] = [
+            6457827717110365317,
+            3203168211198807973,
+            9817491932198370423,
+        ];
         for value in expected {
             assert_eq!(rng.next_u64(), value);
         }

@@ -1,0 +1,163 @@
+//! `flightgen montecarlo` as a user runs it: the real binary on the shipped
+//! dispersed scenario and on the bad-dispersion table of
+//! `tests/src/bad_scenario_files.rs`.
+
+use std::ffi::OsStr;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use flightgen::simulate::montecarlo::MonteCarlo;
+use flightgen_tests::bad_scenario_files::{DISPERSED, DISPERSION_CASES};
+
+fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+fn dispersed() -> PathBuf {
+    repo().join("core/scenarios/b747-elevator-doublet-dispersed.toml")
+}
+
+fn flightgen(args: &[&dyn AsRef<OsStr>]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_flightgen"))
+        .arg("montecarlo")
+        .args(args)
+        .output()
+        .expect("flightgen runs")
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+#[test]
+fn montecarlo_writes_runs_bands_plot_and_json() {
+    let dir = scratch("montecarlo-outputs");
+    let (csv, bands, plot) = (
+        dir.join("runs.csv"),
+        dir.join("bands.csv"),
+        dir.join("bands.png"),
+    );
+    let output = flightgen(&[
+        &dispersed(),
+        &"--runs",
+        &"6",
+        &"--seed",
+        &"4",
+        &"--csv",
+        &csv,
+        &"--bands",
+        &bands,
+        &"--plot",
+        &plot,
+        &"--json",
+    ]);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let json: serde_json::Value = serde_json::from_slice(&output.stdout).expect("JSON");
+    assert_eq!(json["runs"], 6);
+    assert_eq!(json["seed"], 4);
+    assert_eq!(json["counts"]["completed"], 6);
+    assert_eq!(json["integrator"]["method"], "rk4");
+    assert_eq!(json["integrator"]["file_method"], "dopri5");
+    assert_eq!(json["dispersions"].as_array().unwrap().len(), 10);
+
+    let runs = std::fs::read_to_string(&csv).unwrap();
+    let lines: Vec<&str> = runs.lines().collect();
+    assert_eq!(lines.len(), 7);
+    assert!(
+        lines[0].starts_with("run,initial.speed,initial.altitude,"),
+        "{}",
+        lines[0]
+    );
+    assert!(lines[0].ends_with(
+        "max_abs_alpha,max_abs_q,min_altitude,final_speed,final_altitude,saturated,status,reason"
+    ));
+    let columns = lines[0].split(',').count();
+    for (i, line) in lines[1..].iter().enumerate() {
+        assert!(line.starts_with(&format!("{i},")), "{line}");
+        assert!(line.ends_with(",completed,"), "{line}");
+        assert_eq!(line.split(',').count(), columns, "{line}");
+    }
+    let bands = std::fs::read_to_string(&bands).unwrap();
+    let lines: Vec<&str> = bands.lines().collect();
+    // 60 s at 0.1 s: 601 samples and a header.
+    assert_eq!(lines.len(), 602);
+    assert!(
+        lines[0].starts_with("t,runs,u_p5,u_p50,u_p95,"),
+        "{}",
+        lines[0]
+    );
+    assert!(lines[1].starts_with("0,6,"));
+    assert!(lines[601].starts_with("60,6,"));
+    let png = std::fs::read(&plot).unwrap();
+    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+}
+
+#[test]
+fn the_same_seed_writes_the_same_file_and_another_seed_another() {
+    let dir = scratch("montecarlo-seeds");
+    let run = |seed: &str, name: &str| {
+        let path = dir.join(name);
+        let output = flightgen(&[
+            &dispersed(),
+            &"--runs",
+            &"5",
+            &"--seed",
+            &seed,
+            &"--csv",
+            &path,
+        ]);
+        assert!(
+            output.status.success(),
+            "{}",
+            String::from_utf8_lossy(&output.stderr)
+        );
+        std::fs::read_to_string(path).unwrap()
+    };
+    let first = run("17", "a.csv");
+    assert_eq!(first, run("17", "b.csv"));
+    assert_ne!(first, run("18", "c.csv"));
+}
+
+#[test]
+fn every_bad_dispersion_exits_2_with_the_library_message_and_writes_nothing() {
+    let dir = scratch("montecarlo-bad");
+    for (index, &(from, to, field, _, _)) in DISPERSION_CASES.iter().enumerate() {
+        let path = dir.join(format!("case-{index}.toml"));
+        std::fs::write(&path, DISPERSED.replacen(from, to, 1)).unwrap();
+        let expected = match MonteCarlo::load(&path) {
+            Err(error) => format!("error: {error}\n"),
+            Ok(_) => panic!("{to}: the library accepts the file"),
+        };
+        let csv = dir.join(format!("case-{index}.csv"));
+        let output = flightgen(&[&path, &"--runs", &"2", &"--csv", &csv]);
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(2), "{to}: {stderr}");
+        assert_eq!(stderr, expected, "{to}");
+        assert!(stderr.contains(field), "{to}: {stderr}");
+        assert!(output.stdout.is_empty(), "{to}");
+        assert!(!csv.exists(), "{to}: wrote {}", csv.display());
+    }
+}
+
+#[test]
+fn bad_options_exit_2() {
+    for args in [
+        vec!["--runs", "0"],
+        vec!["--plot", "bands.svg"],
+        vec!["--runs", "many"],
+    ] {
+        let scenario = dispersed();
+        let mut all: Vec<&dyn AsRef<OsStr>> = vec![&scenario];
+        all.extend(args.iter().map(|a| a as &dyn AsRef<OsStr>));
+        let output = flightgen(&all);
+        assert_eq!(output.status.code(), Some(2), "{args:?}");
+        assert!(output.stdout.is_empty());
+    }
+}
