@@ -250,17 +250,17 @@ pub fn run(args: &SweepArgs) -> Result<String, Failure> {
     } else {
         indicatif::ProgressBar::hidden()
     };
-    let mut analyses = Vec::with_capacity(grid.len());
+    let mut results: Vec<Result<Vec<Row>, TrimError>> = Vec::with_capacity(grid.len());
     for part in requests.chunks(chunk) {
-        analyses.extend(flightgen::sweep::sweep(&aircraft, part, Axes::Stability));
+        results.extend(flightgen::sweep::sweep_map(
+            &aircraft,
+            part,
+            Axes::Stability,
+            |request, analysis| point(request.speed, request.altitude, analysis),
+        ));
         progress.inc(part.len() as u64);
     }
     progress.finish_and_clear();
-    let results: Vec<Result<Vec<Row>, TrimError>> = analyses
-        .into_iter()
-        .zip(&grid)
-        .map(|(analysis, &(speed, altitude))| point(speed, altitude, analysis))
-        .collect();
     // A request outside the model's validity is bad input, as in `trim`:
     // the whole sweep is refused (exit 2) and nothing is written.
     let mut rows = Vec::new();

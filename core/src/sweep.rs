@@ -5,8 +5,9 @@
 //! [`trim::batch::trim_lanes`](crate::trim::batch::trim_lanes) on
 //! `aircraft_trim_batch`, linearized by
 //! [`linearize::batch::linearize_lanes`](crate::linearize::batch::linearize_lanes)
-//! on `aircraft_fused_batch`, and its modes found lane by lane; rayon spreads
-//! the batches over threads. Every point's result equals the scalar
+//! on `aircraft_fused_batch`, and its modes found lane by lane; with the
+//! `parallel` feature rayon spreads the batches over threads (the results are
+//! the same without it). Every point's result equals the scalar
 //! [`trim`](crate::trim::trim), [`linearize`](crate::linearize::linearize)
 //! and [`longitudinal_modes`] / [`lateral_modes`] of that point
 //! (`tests/tests/batched_sweep.rs`).
@@ -27,6 +28,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+#[cfg(feature = "parallel")]
 use rayon::prelude::*;
 
 use crate::aircraft::Aircraft;
@@ -66,13 +68,36 @@ pub fn sweep(
     requests: &[TrimRequest],
     axes: Axes,
 ) -> Vec<Result<SweepPoint, TrimError>> {
-    requests
-        .par_chunks(LANES * BATCHES_PER_TASK)
-        .flat_map_iter(|task| {
-            task.chunks(LANES)
-                .flat_map(|batch| sweep_batch(aircraft, batch, axes))
-        })
-        .collect()
+    sweep_map(aircraft, requests, axes, |_, point| point)
+}
+
+/// [`sweep`], with each point's result passed through `f` (with its
+/// request) on the thread that computed it: keep only what you need of
+/// each point, without moving the full models around.
+pub fn sweep_map<R: Send>(
+    aircraft: &Aircraft,
+    requests: &[TrimRequest],
+    axes: Axes,
+    f: impl Fn(&TrimRequest, Result<SweepPoint, TrimError>) -> R + Sync,
+) -> Vec<R> {
+    let task = |task: &[TrimRequest]| {
+        let mut out = Vec::with_capacity(task.len());
+        for batch in task.chunks(LANES) {
+            let results = sweep_batch(aircraft, batch, axes);
+            out.extend(
+                batch
+                    .iter()
+                    .zip(results)
+                    .map(|(request, point)| f(request, point)),
+            );
+        }
+        out
+    };
+    let size = LANES * BATCHES_PER_TASK;
+    #[cfg(feature = "parallel")]
+    return requests.par_chunks(size).flat_map_iter(task).collect();
+    #[cfg(not(feature = "parallel"))]
+    return requests.chunks(size).flat_map(task).collect();
 }
 
 /// [`sweep`] of at most [`LANES`] requests, on the calling thread.

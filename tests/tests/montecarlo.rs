@@ -6,7 +6,7 @@
 
 use std::path::{Path, PathBuf};
 
-use flightgen::layout::{control_index, state_index, CONTROL_LEN, STATE_LEN};
+use flightgen::layout::{control_index, state_index, CONTROL_LEN};
 use flightgen::simulate::montecarlo::{
     Distribution, MonteCarlo, Outcome, Run, CHANNEL_LEN, PERCENTILES,
 };
@@ -328,7 +328,6 @@ fn a_steady_horizontal_wind_moves_the_ground_track_and_nothing_else() {
             }
         }
     }
-    assert!(STATE_LEN < CHANNEL_LEN);
 }
 
 #[test]

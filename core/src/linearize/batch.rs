@@ -48,11 +48,11 @@ pub fn linearize_lanes(
         let Some(point) = point.or_else(|| points.iter().flatten().next().copied()) else {
             continue;
         };
-        for i in 0..STATE_LEN {
-            x[i][k] = point.state[i];
+        for (row, value) in x.iter_mut().zip(point.state) {
+            row[k] = value;
         }
-        for i in 0..CONTROL_LEN {
-            u[i][k] = point.controls[i];
+        for (row, value) in u.iter_mut().zip(point.controls) {
+            row[k] = value;
         }
         for (i, row) in p.iter_mut().enumerate() {
             row[k] = params[k][i];

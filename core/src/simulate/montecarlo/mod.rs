@@ -15,7 +15,8 @@
 //!   (the same integrator and segments as [`super::simulate`] with
 //!   `--integrator rk4`; a file that names `dopri5` is still flown by RK4),
 //!   [`LANES`] runs at a time through `aircraft_xdot_batch`, batches spread
-//!   over threads by rayon. The controls (trim plus the file's inputs) are
+//!   over threads by rayon with the `parallel` feature (on the calling
+//!   thread without it: the same runs either way). The controls (trim plus the file's inputs) are
 //!   clamped to the aircraft file's position limits ([`clamp_controls`]),
 //!   and a run that was clamped is reported as saturated.
 //! - **Wind** is steady and uniform: the state's u, v, w are then the
@@ -34,6 +35,7 @@ mod random;
 
 use std::path::Path;
 
+#[cfg(feature = "parallel")]
 use rayon::prelude::*;
 
 pub use dispersions::{Dispersion, Dispersions, Target, INITIAL_EXTRA_NAMES, WIND_NAMES};
@@ -328,35 +330,37 @@ impl MonteCarlo {
         progress: &(dyn Fn(usize) + Sync),
     ) -> Ensemble {
         let batches = runs.div_ceil(LANES as u64);
-        let mut flown: Vec<Run> = (0..batches)
-            .into_par_iter()
-            .flat_map_iter(|batch| {
-                let first = batch * LANES as u64;
-                let count = (runs - first).min(LANES as u64) as usize;
-                let flown = self.fly_batch(seed, first, count);
-                progress(count);
-                flown
-            })
-            .collect();
+        let batch = |batch: u64| {
+            let first = batch * LANES as u64;
+            let count = (runs - first).min(LANES as u64) as usize;
+            let flown = self.fly_batch(seed, first, count);
+            progress(count);
+            flown
+        };
+        #[cfg(feature = "parallel")]
+        let mut flown: Vec<Run> = (0..batches).into_par_iter().flat_map_iter(batch).collect();
+        #[cfg(not(feature = "parallel"))]
+        let mut flown: Vec<Run> = (0..batches).flat_map(batch).collect();
         let times = self.times();
-        let (bands, counts): (Vec<_>, Vec<_>) = (0..times.len())
-            .into_par_iter()
-            .map(|sample| {
-                let mut column = Vec::with_capacity(flown.len());
-                let mut count = 0;
-                let bands = core::array::from_fn(|c| {
-                    column.clear();
-                    column.extend(
-                        flown
-                            .iter()
-                            .filter_map(|run| run.samples.get(sample).map(|s| s[c])),
-                    );
-                    count = column.len();
-                    quantiles(&mut column, &PERCENTILES).unwrap_or([f64::NAN; PERCENTILES.len()])
-                });
-                (bands, count)
-            })
-            .unzip();
+        let band = |sample: usize| {
+            let mut column = Vec::with_capacity(flown.len());
+            let mut count = 0;
+            let bands = core::array::from_fn(|c| {
+                column.clear();
+                column.extend(
+                    flown
+                        .iter()
+                        .filter_map(|run| run.samples.get(sample).map(|s| s[c])),
+                );
+                count = column.len();
+                quantiles(&mut column, &PERCENTILES).unwrap_or([f64::NAN; PERCENTILES.len()])
+            });
+            (bands, count)
+        };
+        #[cfg(feature = "parallel")]
+        let (bands, counts): (Vec<_>, Vec<_>) = (0..times.len()).into_par_iter().map(band).unzip();
+        #[cfg(not(feature = "parallel"))]
+        let (bands, counts): (Vec<_>, Vec<_>) = (0..times.len()).map(band).unzip();
         if !keep_samples {
             for run in &mut flown {
                 run.samples = Vec::new();
