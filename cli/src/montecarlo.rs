@@ -19,9 +19,12 @@ use crate::output::{write_atomically, write_png_atomically};
 use crate::plot::{draw_grid, Line, Panel, Stroke, PALETTE};
 use crate::Failure;
 
-/// Most runs one command may ask for (keeps a mistyped count from filling
-/// the memory: each run keeps its samples until the bands are computed).
+/// Most runs one command may ask for.
 pub const MAX_RUNS: u64 = 1_000_000;
+/// Most output samples over all runs: each run keeps its samples (16
+/// numbers each) until the bands are computed, so this bounds the memory
+/// at about 2.6 GB and keeps a mistyped count from exhausting it.
+pub const MAX_SAMPLES: u64 = 20_000_000;
 
 /// `flightgen montecarlo`.
 #[derive(Args)]
@@ -162,6 +165,15 @@ pub fn run(args: &MonteCarloArgs) -> Result<String, Failure> {
         )));
     }
     let mc = MonteCarlo::load(&args.scenario).map_err(|e| Failure::Input(e.to_string()))?;
+    let per_run = mc.scenario.sample_count() as u64;
+    if args.runs.saturating_mul(per_run) > MAX_SAMPLES {
+        return Err(Failure::Input(format!(
+            "--runs {} × {per_run} samples per run is more than the {MAX_SAMPLES} samples allowed; \
+             use at most {} runs, or a longer output_interval",
+            args.runs,
+            MAX_SAMPLES / per_run
+        )));
+    }
     let progress = if std::io::stderr().is_terminal() {
         indicatif::ProgressBar::new(args.runs)
     } else {

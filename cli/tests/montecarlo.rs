@@ -152,6 +152,8 @@ fn bad_options_exit_2() {
         vec!["--runs", "0"],
         vec!["--plot", "bands.svg"],
         vec!["--runs", "many"],
+        // 601 samples per run: above 20,000,000 samples in all.
+        vec!["--runs", "40000"],
     ] {
         let scenario = dispersed();
         let mut all: Vec<&dyn AsRef<OsStr>> = vec![&scenario];
