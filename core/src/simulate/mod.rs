@@ -29,13 +29,16 @@
 //!   with `Δẋ = A Δx + B Δu`. The term `ẋ_trim t` is the steady motion along
 //!   the trim (north and down positions).
 
+mod control_limits;
 mod earth;
 mod inputs;
 mod integrate;
+pub mod montecarlo;
 mod scenario;
 
 use core::fmt;
 
+pub use control_limits::{clamp_controls, control_ranges};
 pub use earth::{
     earth_output, simulate_earth, Aerodynamics, Body, Earth, EarthOutputs, EarthSample,
     EarthSimulation, EarthState, Environment, Wind,
