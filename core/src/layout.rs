@@ -15,6 +15,9 @@ use crate::generated::{
     aircraft_xdot, rigid_body_dxdot_du, rigid_body_dxdot_dx, rigid_body_full_tensor_fused,
     rigid_body_full_tensor_xdot, rigid_body_fused, rigid_body_xdot,
 };
+use crate::generated::{
+    aircraft_trim_steady, f16_dxdot_du, f16_dxdot_dx, f16_fused, f16_trim_steady, f16_xdot,
+};
 
 /// Length of the state array, shared by every vehicle.
 pub const STATE_LEN: usize = rigid_body_fused::X_NROW;
@@ -67,6 +70,25 @@ pub const AIR_DATA_LEN: usize = aircraft_air_data::Y_NROW;
 pub const AIR_DATA_NAMES: [&str; AIR_DATA_LEN] = aircraft_air_data::Y_ROW_LABELS;
 /// Units of the outputs of `aircraft_air_data`, in array order.
 pub const AIR_DATA_UNITS: [&str; AIR_DATA_LEN] = aircraft_air_data::Y_ROW_UNITS;
+
+/// Length of the F-16's state: the 12 shared states, then the engine power.
+pub const F16_STATE_LEN: usize = f16_fused::X_NROW;
+/// F-16 state names, in array order.
+pub const F16_STATE_NAMES: [&str; F16_STATE_LEN] = f16_fused::X_ROW_LABELS;
+/// F-16 state units, in array order.
+pub const F16_STATE_UNITS: [&str; F16_STATE_LEN] = f16_fused::X_ROW_UNITS;
+/// Length of the F-16's control array.
+pub const F16_CONTROL_LEN: usize = f16_fused::U_NROW;
+/// F-16 control names (throttle, elevator, aileron, rudder), in array order.
+pub const F16_CONTROL_NAMES: [&str; F16_CONTROL_LEN] = f16_fused::U_ROW_LABELS;
+/// F-16 control units, in array order.
+pub const F16_CONTROL_UNITS: [&str; F16_CONTROL_LEN] = f16_fused::U_ROW_UNITS;
+/// Length of the F-16 kernels' parameter array.
+pub const F16_PARAM_LEN: usize = f16_fused::P_NROW;
+/// F-16 parameter names, in array order.
+pub const F16_PARAM_NAMES: [&str; F16_PARAM_LEN] = f16_fused::P_ROW_LABELS;
+/// F-16 parameter units, in array order.
+pub const F16_PARAM_UNITS: [&str; F16_PARAM_LEN] = f16_fused::P_ROW_UNITS;
 
 /// Position of `name` in `names`; a name that is not there fails the build
 /// (every use is in a constant).
@@ -141,6 +163,53 @@ pub mod control_index {
     pub const RUDDER: usize = index_of(&CONTROL_NAMES, "dr");
     /// Throttle δT, 0…1.
     pub const THROTTLE: usize = index_of(&CONTROL_NAMES, "dt");
+}
+
+/// Indices into the F-16's control array, by name.
+pub mod f16_control_index {
+    use super::{index_of, F16_CONTROL_NAMES};
+
+    /// Throttle, 0…1.
+    pub const THROTTLE: usize = index_of(&F16_CONTROL_NAMES, "throttle");
+    /// Elevator, rad (Stevens & Lewis sign).
+    pub const ELEVATOR: usize = index_of(&F16_CONTROL_NAMES, "elevator");
+    /// Aileron, rad (Stevens & Lewis sign).
+    pub const AILERON: usize = index_of(&F16_CONTROL_NAMES, "aileron");
+    /// Rudder, rad (Stevens & Lewis sign).
+    pub const RUDDER: usize = index_of(&F16_CONTROL_NAMES, "rudder");
+}
+
+/// Index of the F-16's engine power state (%), after the 12 shared states.
+pub const F16_POWER: usize = index_of(&F16_STATE_NAMES, "power");
+
+/// Indices into the F-16's parameter array, by name.
+pub mod f16_param_index {
+    use super::{index_of, F16_PARAM_NAMES};
+
+    /// Mass, kg.
+    pub const MASS: usize = index_of(&F16_PARAM_NAMES, "mass");
+    /// g, m/s².
+    pub const G: usize = index_of(&F16_PARAM_NAMES, "g");
+    /// Ix, kg·m².
+    pub const IX: usize = index_of(&F16_PARAM_NAMES, "ix");
+    /// Iy, kg·m².
+    pub const IY: usize = index_of(&F16_PARAM_NAMES, "iy");
+    /// Iz, kg·m².
+    pub const IZ: usize = index_of(&F16_PARAM_NAMES, "iz");
+    /// Ixz, kg·m².
+    pub const IXZ: usize = index_of(&F16_PARAM_NAMES, "ixz");
+    /// S, m².
+    pub const S_REF: usize = index_of(&F16_PARAM_NAMES, "s_ref");
+    /// b, m.
+    pub const B_SPAN: usize = index_of(&F16_PARAM_NAMES, "b_span");
+    /// c̄, m.
+    pub const C_BAR: usize = index_of(&F16_PARAM_NAMES, "c_bar");
+    /// Tables' moment reference, fraction of c̄.
+    pub const XCG_REF: usize = index_of(&F16_PARAM_NAMES, "xcg_ref");
+    /// Centre of mass, fraction of c̄.
+    pub const XCG: usize = index_of(&F16_PARAM_NAMES, "xcg");
+    /// Engine angular momentum, kg·m²/s.
+    pub const ENGINE_MOMENTUM: usize = index_of(&F16_PARAM_NAMES, "engine_momentum");
 }
 
 const fn str_eq(a: &str, b: &str) -> bool {
@@ -241,6 +310,15 @@ assert_same! {
     aircraft_air_data::P_ROW_LABELS => AIRCRAFT_PARAM_NAMES;
     aircraft_trim::P_ROW_LABELS => AIRCRAFT_PARAM_NAMES;
     aircraft_trim::P_ROW_UNITS => AIRCRAFT_PARAM_UNITS;
+    aircraft_trim_steady::P_ROW_LABELS => AIRCRAFT_PARAM_NAMES;
+    aircraft_trim_steady::X_TRIM_ROW_LABELS => STATE_NAMES;
+    f16_xdot::X_ROW_LABELS => F16_STATE_NAMES;
+    f16_xdot::U_ROW_LABELS => F16_CONTROL_NAMES;
+    f16_xdot::P_ROW_LABELS => F16_PARAM_NAMES;
+    f16_dxdot_dx::X_ROW_LABELS => F16_STATE_NAMES;
+    f16_dxdot_du::U_ROW_LABELS => F16_CONTROL_NAMES;
+    f16_trim_steady::P_ROW_LABELS => F16_PARAM_NAMES;
+    f16_trim_steady::X_TRIM_ROW_LABELS => F16_STATE_NAMES;
 }
 
 #[cfg(test)]

@@ -65,6 +65,8 @@ pub mod simulate;
 pub mod sparse;
 #[cfg(feature = "std")]
 pub mod trim;
+#[cfg(feature = "std")]
+pub mod vehicle;
 
 // The README's Rust examples, compiled and run by `cargo test --doc`; only
 // under doctest, so the crate's documentation does not carry the README.

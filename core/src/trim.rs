@@ -29,6 +29,7 @@ use crate::layout::{
 };
 
 mod diagnosis;
+pub mod steady;
 
 /// Largest `|u̇|`, `|ẇ|` (m/s²) or `|q̇|` (rad/s²) accepted as trimmed.
 pub const RESIDUAL_TOLERANCE: f64 = 1e-10;
@@ -374,7 +375,7 @@ fn residual_and_jacobian(
     (Vector3::from(r), Matrix3::from_column_slice(&dr_dz))
 }
 
-fn check_request(request: &TrimRequest) -> Result<(), TrimError> {
+pub(crate) fn check_request(request: &TrimRequest) -> Result<(), TrimError> {
     for (field, value) in [
         ("speed", request.speed),
         ("altitude", request.altitude),

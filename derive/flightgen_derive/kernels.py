@@ -149,6 +149,49 @@ def aircraft_trim() -> Model:
     return Model(z, c, p, {"r": r, "dr_dz": ca.jacobian(r, z)}, {"z": z, "c": c})
 
 
+STEADY_CONDITION = ArgumentInfo(
+    "c", "flight condition: true airspeed, altitude, flight-path angle, turn rate, pull-up pitch rate",
+    trim.STEADY_CONDITION_NAMES, trim.STEADY_CONDITION_UNITS,
+)
+
+
+def steady_trim_arguments(unknown_names: tuple[str, ...], unknown_units: tuple[str, ...],
+                          residual_names: tuple[str, ...], residual_units: tuple[str, ...],
+                          state_names: tuple[str, ...], state_units: tuple[str, ...],
+                          what: str) -> tuple[ArgumentInfo, ...]:
+    """(z, r, dr_dz, x_trim) of a vehicle's steady-flight trim kernel."""
+    return (
+        ArgumentInfo("z", f"trim unknowns: {what}", unknown_names, unknown_units),
+        ArgumentInfo("r", "steady-flight residual", residual_names, residual_units),
+        ArgumentInfo("dr_dz", "Jacobian of the residual with respect to the unknowns", residual_names, (), unknown_names),
+        ArgumentInfo("x_trim", "the state the residual was evaluated at (position and heading zero)",
+                     state_names, state_units),
+    )
+
+
+AIRCRAFT_STEADY_UNKNOWNS, AIRCRAFT_STEADY_RESIDUAL, AIRCRAFT_STEADY_JACOBIAN, AIRCRAFT_STEADY_STATE = (
+    steady_trim_arguments(
+        trim.AIRCRAFT_STEADY_UNKNOWN_NAMES, trim.AIRCRAFT_STEADY_UNKNOWN_UNITS,
+        trim.STEADY_RESIDUAL_NAMES, trim.STEADY_RESIDUAL_UNITS,
+        rigid_body.STATE_NAMES, rigid_body.STATE_UNITS,
+        "angle of attack, sideslip, elevator, aileron, rudder, throttle",
+    )
+)
+
+
+def steady_trim_model(residual: Callable[[ca.SX, ca.SX, ca.SX], tuple[ca.SX, ca.SX]], unknowns: int,
+                      parameters: int) -> Model:
+    z, c = ca.SX.sym("z", unknowns), ca.SX.sym("c", len(trim.STEADY_CONDITION_NAMES))
+    p = ca.SX.sym("p", parameters)
+    r, x = residual(z, c, p)
+    return Model(z, c, p, {"r": r, "dr_dz": ca.jacobian(r, z), "x_trim": x}, {"z": z, "c": c})
+
+
+def aircraft_trim_steady() -> Model:
+    return steady_trim_model(trim.aircraft_steady_residual, len(trim.AIRCRAFT_STEADY_UNKNOWN_NAMES),
+                             len(aircraft.PARAMETERS))
+
+
 # --- round Earths (earth.py) -------------------------------------------------
 
 EARTH_SOURCE = "derive/flightgen_derive/earth.py"
@@ -301,6 +344,18 @@ def f16_model() -> Model:
     return with_jacobians(x, u, p, f16.state_derivative(x, u, p, f16.Tables.load()))
 
 
+F16_STEADY_UNKNOWNS, F16_STEADY_RESIDUAL, F16_STEADY_JACOBIAN, F16_STEADY_STATE = steady_trim_arguments(
+    trim.F16_STEADY_UNKNOWN_NAMES, trim.F16_STEADY_UNKNOWN_UNITS,
+    trim.F16_STEADY_RESIDUAL_NAMES, trim.F16_STEADY_RESIDUAL_UNITS,
+    f16.STATE_NAMES, f16.STATE_UNITS,
+    "angle of attack, sideslip, throttle, elevator, aileron, rudder, engine power",
+)
+
+
+def f16_trim_steady() -> Model:
+    return steady_trim_model(trim.f16_steady_residual, len(trim.F16_STEADY_UNKNOWN_NAMES), len(f16.PARAMETERS))
+
+
 # --- registry ----------------------------------------------------------------
 
 RIGID_BODY_SOURCE = "derive/flightgen_derive/rigid_body.py"
@@ -374,6 +429,13 @@ KERNELS: tuple[Kernel, ...] = (
         "derive/flightgen_derive/trim.py", (TRIM_UNKNOWNS, TRIM_CONDITION, AIRCRAFT_PARAMETERS),
         (TRIM_RESIDUAL, TRIM_JACOBIAN), aircraft_trim,
     ),
+    Kernel(
+        "aircraft_trim_steady",
+        "Steady-flight residual (u̇, v̇, ẇ, ṗ, q̇, ṙ) of a climbing, turning or pulling-up aircraft (Stevens & Lewis "
+        "3.6 constraints) and its Jacobian with respect to (α, β, δe, δa, δr, δT).",
+        "derive/flightgen_derive/trim.py", (AIRCRAFT_STEADY_UNKNOWNS, STEADY_CONDITION, AIRCRAFT_PARAMETERS),
+        (AIRCRAFT_STEADY_RESIDUAL, AIRCRAFT_STEADY_JACOBIAN, AIRCRAFT_STEADY_STATE), aircraft_trim_steady,
+    ),
     *EARTH_KERNELS,
     Kernel(
         "table_example",
@@ -410,6 +472,13 @@ KERNELS: tuple[Kernel, ...] = (
         "f16_fused",
         "F-16 state derivative and both Jacobians in one pass.",
         F16_SOURCE, F16_INPUTS, (F16_XDOT, F16_DXDOT_DX, F16_DXDOT_DU), f16_model,
+    ),
+    Kernel(
+        "f16_trim_steady",
+        "Steady-flight residual (u̇, v̇, ẇ, ṗ, q̇, ṙ, power rate) of the F-16 climbing, turning or pulling up "
+        "(Stevens & Lewis 3.6 constraints) and its Jacobian with respect to (α, β, controls, power).",
+        "derive/flightgen_derive/trim.py", (F16_STEADY_UNKNOWNS, STEADY_CONDITION, F16_PARAMETERS),
+        (F16_STEADY_RESIDUAL, F16_STEADY_JACOBIAN, F16_STEADY_STATE), f16_trim_steady,
     ),
 )
 

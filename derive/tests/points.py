@@ -15,6 +15,8 @@ def random_inputs(kernel: Kernel, rng: random.Random) -> list[list[float]]:
     arguments: list[list[float]] = []
     if kernel.name.startswith("table_example"):
         return [table_samples.example_points(1, rng)[0]]
+    if kernel.name.endswith("_trim_steady"):
+        return support.steady_trim_point(kernel, rng)
     if kernel.name.startswith("f16_"):
         return support.f16_point(rng)
     if kernel.name.startswith("table_"):

@@ -149,3 +149,22 @@ def f16_point(rng: random.Random) -> list[list[float]]:
          -altitude, power]
     u = [throttle, math.radians(inside(12.0, -3, 2)), *(math.radians(d) for d in uniform(rng, [(-25, 25), (-35, 35)]))]
     return [x, u, f16.BOOK.parameters(rng.uniform(0.25, 0.45))]
+
+
+def steady_trim_point(kernel, rng: random.Random) -> list[list[float]]:
+    """(z, c, p) of a steady-flight trim kernel: α, β and the controls of a
+    sensible flight (the F-16's engine power, too), a condition that climbs or
+    descends and turns or pulls up, and the vehicle's parameters."""
+    from flightgen_derive import f16
+
+    f16_kernel = kernel.name.startswith("f16_")
+    alpha, beta = rng.uniform(-0.1, 0.5), rng.uniform(-0.1, 0.1)
+    if f16_kernel:
+        z = [alpha, beta, rng.uniform(0.0, 1.0), *(rng.uniform(-0.3, 0.3) for _ in range(3)), rng.uniform(0.0, 100.0)]
+        p = f16.BOOK.parameters(rng.uniform(0.2, 0.45))
+    else:
+        z = [alpha, beta, *(rng.uniform(-0.3, 0.3) for _ in range(3)), rng.uniform(0.0, 1.0)]
+        p = aircraft_parameters(rng)
+    c = [rng.uniform(60.0, 250.0), rng.uniform(0.0, 10_000.0), rng.uniform(-0.2, 0.2),
+         rng.uniform(-0.3, 0.3), rng.uniform(-0.2, 0.2)]
+    return [z, c, p]

@@ -5,7 +5,11 @@
 //! trims). Book: Stevens, Lewis & Johnson, *Aircraft Control and Simulation*,
 //! 3rd ed. (2015), Appendix A and pp. 185, 193.
 
+use flightgen::aircraft::{shipped, F16Aircraft};
 use flightgen::generated::{f16_dxdot_du, f16_dxdot_dx, f16_fused, f16_xdot};
+use flightgen::layout::{f16_control_index, f16_param_index, F16_POWER};
+use flightgen::trim::steady::{trim_steady, SteadyRequest};
+use flightgen::vehicle::F16Vehicle;
 use flightgen_tests::compare::{assert_close, scale_columns, vector_label};
 use flightgen_tests::dense_from_ccs as dense;
 use flightgen_tests::f16_reference::{
@@ -13,7 +17,7 @@ use flightgen_tests::f16_reference::{
     units::METRES_PER_FOOT as FT, Tables,
 };
 use flightgen_tests::finite_difference;
-use nalgebra::{SMatrix, SVector};
+use nalgebra::SMatrix;
 
 const STATE_NAMES: [&str; 13] = [
     "u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "x_n", "y_e", "z_d", "power",
@@ -228,66 +232,38 @@ fn half_last_digit(printed: &str) -> f64 {
     0.5 * 10f64.powi(-(decimals as i32))
 }
 
-/// The state and controls of level wings-level flight at `speed` (m/s), sea
-/// level, for the unknowns z = (throttle, α, elevator rad, power %): θ = α.
-fn level_flight(speed: f64, z: &[f64; 4]) -> ([f64; 13], [f64; 4]) {
-    let mut x = [0.0; 13];
-    x[0] = speed * z[1].cos();
-    x[2] = speed * z[1].sin();
-    x[7] = z[1];
-    x[12] = z[3];
-    (x, [z[0], z[2], 0.0, 0.0])
-}
-
-/// Newton on the generated fused kernel: residual (u̇, ẇ, q̇, POẆ) in
-/// (throttle, α, elevator, power), Jacobian by the chain rule through
-/// `level_flight`. The engine is in equilibrium when POẆ = 0, so the power is
-/// an unknown rather than the test's own TGEAR.
-fn trim_level(speed: f64, mut z: [f64; 4]) -> ([f64; 4], f64) {
-    use flightgen::generated::f16_dxdot_du as du;
-    use flightgen::generated::f16_dxdot_dx as dx;
-    let p = reference::kernel_parameters(TRIM_XCG);
-    let rows = [0, 2, 4, 12];
-    let mut norm = f64::INFINITY;
-    for _ in 0..50 {
-        let (x, u) = level_flight(speed, &z);
-        let (mut xdot, mut a_nz, mut b_nz) =
-            ([0.0; 13], [0.0; dx::DXDOT_DX_NNZ], [0.0; du::DXDOT_DU_NNZ]);
-        f16_fused(&x, &u, &p, &mut xdot, &mut a_nz, &mut b_nz);
-        let a: SMatrix<f64, 13, 13> = dense(&dx::DXDOT_DX_COLIND, &dx::DXDOT_DX_ROW, &a_nz);
-        let b: SMatrix<f64, 13, 4> = dense(&du::DXDOT_DU_COLIND, &du::DXDOT_DU_ROW, &b_nz);
-        let residual = SVector::<f64, 4>::from_fn(|i, _| xdot[rows[i]]);
-        norm = residual.amax();
-        if norm <= TRIM_RESIDUAL {
-            return (z, norm);
-        }
-        let mut jacobian = SMatrix::<f64, 4, 4>::zeros();
-        for (i, &row) in rows.iter().enumerate() {
-            jacobian[(i, 0)] = b[(row, 0)];
-            jacobian[(i, 1)] =
-                -speed * z[1].sin() * a[(row, 0)] + speed * z[1].cos() * a[(row, 2)] + a[(row, 7)];
-            jacobian[(i, 2)] = b[(row, 1)];
-            jacobian[(i, 3)] = a[(row, 12)];
-        }
-        let step = jacobian
-            .lu()
-            .solve(&residual)
-            .expect("a regular trim Jacobian");
-        for k in 0..4 {
-            z[k] -= step[k];
-        }
-    }
-    panic!("no trim at {speed} m/s: residual {norm:e} after 50 Newton steps, z = {z:?}");
+/// The shipped F-16 file as the library's vehicle, at xcg = 0.35 (the file's
+/// default, checked here), with α_max widened from the tables' 45° to 50°:
+/// the book's 130 ft/s trim lies at α = 45.6°, where its tables extrapolate
+/// linearly from their last cell, as the kernels do.
+fn book_trim_vehicle() -> F16Vehicle {
+    let mut vehicle = F16Vehicle::new(
+        F16Aircraft::from_toml_str(shipped::F16, "f16.toml").expect("the shipped F-16 file loads"),
+    );
+    assert_eq!(vehicle.param_array()[f16_param_index::XCG], TRIM_XCG);
+    vehicle.aircraft.limits.alpha_max = 50f64.to_radians();
+    vehicle
 }
 
 #[test]
 fn table_3_6_2_all_sixteen_level_trims() {
-    // From the fastest down, each trim starting from the one before.
-    let mut z = [0.38, 0.0, -0.9f64.to_radians(), 64.94 * 0.38];
+    let vehicle = book_trim_vehicle();
     for &(speed_fts, throttle, alpha, elevator) in TRIMS.iter().rev() {
-        let (solution, residual) = trim_level(speed_fts * FT, z);
-        z = solution;
-        let got = [z[0], z[1].to_degrees(), z[2].to_degrees()];
+        let request = SteadyRequest::straight(speed_fts * FT, 0.0, 0.0);
+        let point = trim_steady(&vehicle, &request)
+            .unwrap_or_else(|error| panic!("{speed_fts} ft/s: no trim: {error}"));
+        assert!(
+            point.residual <= TRIM_RESIDUAL,
+            "{speed_fts} ft/s: residual {:e}",
+            point.residual
+        );
+        let residual = point.residual;
+        let u = point.controls;
+        let got = [
+            u[f16_control_index::THROTTLE],
+            point.alpha.to_degrees(),
+            u[f16_control_index::ELEVATOR].to_degrees(),
+        ];
         for (name, value, printed) in [
             ("throttle", got[0], throttle),
             ("alpha (deg)", got[1], alpha),
@@ -301,12 +277,21 @@ fn table_3_6_2_all_sixteen_level_trims() {
         }
         // POẆ = rate·(command − power) with a rate of at least 0.1 1/s, so a
         // residual of 1e-10 %/s leaves the power within 1e-9 % of the command.
-        let commanded = reference::tgear(z[0]);
+        let commanded = reference::tgear(got[0]);
+        let power = point.state[F16_POWER];
         assert!(
-            (z[3] - commanded).abs() <= 1e-9,
-            "{speed_fts} ft/s: power {} is not the commanded {commanded}",
-            z[3]
+            (power - commanded).abs() <= 1e-9,
+            "{speed_fts} ft/s: power {power} is not the commanded {commanded}"
         );
+        // Wings level and symmetric: no sideslip, bank, rates or lateral controls.
+        for (name, value) in [
+            ("beta", point.beta),
+            ("phi", point.phi()),
+            ("aileron", u[f16_control_index::AILERON]),
+            ("rudder", u[f16_control_index::RUDDER]),
+        ] {
+            assert!(value.abs() <= 1e-9, "{speed_fts} ft/s: {name} = {value:e}");
+        }
         println!(
             "{speed_fts:>5} ft/s: throttle {:.5}, alpha {:.4} deg, elevator {:.4} deg",
             got[0], got[1], got[2]

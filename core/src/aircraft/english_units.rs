@@ -5,10 +5,10 @@
 pub const METRES_PER_FOOT: f64 = 0.3048;
 /// 1 lbf = 4.4482216152605 N (exact: 0.45359237 kg × 9.80665 m/s²).
 pub const NEWTONS_PER_POUND_FORCE: f64 = 4.4482216152605;
-/// 1 slug = 1 lbf·s²/ft = 14.593902937 kg.
-pub const KILOGRAMS_PER_SLUG: f64 = 14.593902937;
-/// 1 slug·ft² = 1.3558179483 kg·m².
-pub const KG_M2_PER_SLUG_FT2: f64 = 1.3558179483;
+/// 1 slug = 1 lbf·s²/ft (exact: about 14.5939029372 kg).
+pub const KILOGRAMS_PER_SLUG: f64 = NEWTONS_PER_POUND_FORCE / METRES_PER_FOOT;
+/// 1 slug·ft² (exact: about 1.35581794833 kg·m²).
+pub const KG_M2_PER_SLUG_FT2: f64 = KILOGRAMS_PER_SLUG * METRES_PER_FOOT * METRES_PER_FOOT;
 
 /// The physical dimension of a derivative-table field, which fixes its
 /// English-to-SI factor. (Angles and throttle fractions need none.)

@@ -7,6 +7,7 @@
 //! complaints about the other format's sections.
 
 use super::error::{AircraftFileError, Reason};
+use super::f16_file::F16Aircraft;
 use super::model::{
     Aerodynamics, Aircraft, FlightCondition, Geometry, Limits, MassProperties, Thrust,
 };
@@ -25,6 +26,8 @@ pub enum FileKind {
     /// `kind = "derivatives"`: a linear model as dimensional stability
     /// derivatives ([`DerivativeTable`]).
     Derivatives,
+    /// `kind = "f16"`: the Stevens & Lewis F-16 ([`F16Aircraft`]).
+    F16,
 }
 
 impl FileKind {
@@ -33,6 +36,7 @@ impl FileKind {
         match self {
             FileKind::Coefficients => "coefficients",
             FileKind::Derivatives => "derivatives",
+            FileKind::F16 => "f16",
         }
     }
 }
@@ -44,6 +48,8 @@ pub enum ModelFile {
     Coefficients(Aircraft),
     /// A dimensional derivative table.
     Derivatives(DerivativeTable),
+    /// The Stevens & Lewis F-16.
+    F16(F16Aircraft),
 }
 
 impl ModelFile {
@@ -54,6 +60,7 @@ impl ModelFile {
         match file_kind(&file)? {
             FileKind::Coefficients => Aircraft::from_file(&file).map(ModelFile::Coefficients),
             FileKind::Derivatives => DerivativeTable::from_file(&file).map(ModelFile::Derivatives),
+            FileKind::F16 => F16Aircraft::from_file(&file).map(ModelFile::F16),
         }
     }
 
@@ -144,12 +151,13 @@ pub(crate) fn file_kind(file: &TomlFile<'_>) -> Result<FileKind, AircraftFileErr
             "kind",
             Reason::MissingField,
             "the file does not say what it holds: required top-level field `kind` is missing",
-            "add `kind = \"coefficients\"` (an aircraft) or `kind = \"derivatives\"` (a derivative table) as the first line",
+            "add `kind = \"coefficients\"` (an aircraft), `kind = \"f16\"` (the Stevens & Lewis F-16) or `kind = \"derivatives\"` (a derivative table) as the first line",
         ));
     };
     match kind.as_str() {
         Some("coefficients") => Ok(FileKind::Coefficients),
         Some("derivatives") => Ok(FileKind::Derivatives),
+        Some("f16") => Ok(FileKind::F16),
         Some("scenario") => Err(file.field_error(
             "kind",
             Reason::WrongFileKind,
@@ -160,13 +168,13 @@ pub(crate) fn file_kind(file: &TomlFile<'_>) -> Result<FileKind, AircraftFileErr
             "kind",
             Reason::InvalidValue,
             format!("`{other}` is not a kind of model file"),
-            "write `kind = \"coefficients\"` or `kind = \"derivatives\"`",
+            "write `kind = \"coefficients\"`, `kind = \"f16\"` or `kind = \"derivatives\"`",
         )),
         None => Err(file.field_error(
             "kind",
             Reason::WrongType,
             format!("`kind` must be a string, but is a {}", kind.type_str()),
-            "write `kind = \"coefficients\"` or `kind = \"derivatives\"` (with quotes)",
+            "write `kind = \"coefficients\"`, `kind = \"f16\"` or `kind = \"derivatives\"` (with quotes)",
         )),
     }
 }
@@ -180,6 +188,7 @@ pub(crate) fn expect_kind(file: &TomlFile<'_>, wanted: FileKind) -> Result<(), A
     let loader = match found {
         FileKind::Coefficients => "Aircraft::load",
         FileKind::Derivatives => "DerivativeTable::load",
+        FileKind::F16 => "F16Aircraft::load",
     };
     Err(file.field_error(
         "kind",
@@ -189,6 +198,6 @@ pub(crate) fn expect_kind(file: &TomlFile<'_>, wanted: FileKind) -> Result<(), A
             found.as_str(),
             wanted.as_str()
         ),
-        format!("load it with {loader}, or with ModelFile::load, which accepts both kinds"),
+        format!("load it with {loader}, or with ModelFile::load, which accepts every kind"),
     ))
 }

@@ -1,6 +1,6 @@
 //! Aircraft files: loading, validation and the kernel parameter array.
 //!
-//! Two kinds of model file, both TOML in SI units (documented field by field in
+//! Three kinds of model file, both TOML in SI units (documented field by field in
 //! `docs/aircraft-files.md`), told apart by their first line:
 //!
 //! - `kind = "coefficients"`: a nonlinear [`Aircraft`] (mass, geometry, thrust,
@@ -8,6 +8,8 @@
 //!   flight condition). [`Aircraft::params`] gives the parameter array the
 //!   aircraft kernels take, in the order of
 //!   [`AIRCRAFT_PARAM_NAMES`](crate::layout::AIRCRAFT_PARAM_NAMES).
+//! - `kind = "f16"`: the Stevens & Lewis F-16 ([`F16Aircraft`]): the
+//!   constants of the table model compiled into the `f16_*` kernels.
 //! - `kind = "derivatives"`: a linear model as a
 //!   [`DerivativeTable`](crate::derivatives::DerivativeTable) of dimensional
 //!   stability derivatives, optionally written in English units.
@@ -18,6 +20,7 @@
 mod derivative_file;
 pub mod english_units;
 mod error;
+mod f16_file;
 pub(crate) mod load;
 mod model;
 mod params;
@@ -27,6 +30,7 @@ pub(crate) mod validate;
 
 pub use derivative_file::UnitSystem;
 pub use error::{AircraftFileError, Reason};
+pub use f16_file::{Engine, F16Aircraft, MomentReference};
 pub use load::{FileKind, ModelFile};
 pub use model::{
     Aerodynamics, Aircraft, FlightCondition, Geometry, Limits, MassProperties, Outside, Thrust,

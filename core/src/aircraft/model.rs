@@ -164,6 +164,15 @@ pub struct Limits {
     pub throttle_min: f64,
     /// Highest throttle δT, within 0…1, –.
     pub throttle_max: f64,
+    /// Fastest elevator motion, rad/s (optional; enforced in simulation).
+    #[serde(default)]
+    pub elevator_rate_max: Option<f64>,
+    /// Fastest aileron motion, rad/s (optional; enforced in simulation).
+    #[serde(default)]
+    pub aileron_rate_max: Option<f64>,
+    /// Fastest rudder motion, rad/s (optional; enforced in simulation).
+    #[serde(default)]
+    pub rudder_rate_max: Option<f64>,
     /// Lowest true airspeed, m/s (optional).
     #[serde(default)]
     pub speed_min: Option<f64>,

@@ -6,7 +6,8 @@
 //! validation.
 
 use super::error::{AircraftFileError, Reason};
-use super::model::Aircraft;
+use super::f16_file::F16Aircraft;
+use super::model::{Aircraft, FlightCondition, Limits};
 use super::toml_file::TomlFile;
 
 /// Largest magnitude accepted for an angle in radians. Anything above 90° in
@@ -261,9 +262,6 @@ pub(crate) fn exactly_one_of<T>(
 
 /// All the physical rules of a coefficient-form aircraft file.
 pub(crate) fn aircraft(aircraft: &Aircraft, file: &TomlFile<'_>) -> Result<(), AircraftFileError> {
-    let l = &aircraft.limits;
-    let fc = &aircraft.flight_condition;
-    let optional = |value: Option<f64>| value.unwrap_or(0.0);
     let param_paths = Aircraft::param_file_paths();
     all_finite(
         file,
@@ -272,27 +270,7 @@ pub(crate) fn aircraft(aircraft: &Aircraft, file: &TomlFile<'_>) -> Result<(), A
             .map(String::as_str)
             .zip(aircraft.params()),
     )?;
-    all_finite(
-        file,
-        [
-            ("limits.alpha_min", l.alpha_min),
-            ("limits.alpha_max", l.alpha_max),
-            ("limits.elevator_min", l.elevator_min),
-            ("limits.elevator_max", l.elevator_max),
-            ("limits.aileron_min", l.aileron_min),
-            ("limits.aileron_max", l.aileron_max),
-            ("limits.rudder_min", l.rudder_min),
-            ("limits.rudder_max", l.rudder_max),
-            ("limits.throttle_min", l.throttle_min),
-            ("limits.throttle_max", l.throttle_max),
-            ("limits.speed_min", optional(l.speed_min)),
-            ("limits.speed_max", optional(l.speed_max)),
-            ("flight_condition.altitude", fc.altitude),
-            ("flight_condition.speed", optional(fc.speed)),
-            ("flight_condition.mach", optional(fc.mach)),
-            ("flight_condition.gamma", fc.gamma),
-        ],
-    )?;
+    limits_and_condition_finite(&aircraft.limits, &aircraft.flight_condition, file)?;
 
     let m = &aircraft.mass;
     file.check("mass.mass", positive(m.mass, "kg"))?;
@@ -316,13 +294,71 @@ pub(crate) fn aircraft(aircraft: &Aircraft, file: &TomlFile<'_>) -> Result<(), A
     file.check("aero.c_drag_0", non_negative(aero.c_drag_0, ""))?;
     file.check("aero.c_drag_k", non_negative(aero.c_drag_k, ""))?;
 
-    limits(aircraft, file)?;
-    flight_condition(aircraft, file)
+    limits(&aircraft.limits, file)?;
+    flight_condition(&aircraft.flight_condition, &aircraft.limits, file)
+}
+
+/// The finite-number check of every `[limits]` and `[flight_condition]` field.
+fn limits_and_condition_finite(
+    l: &Limits,
+    fc: &FlightCondition,
+    file: &TomlFile<'_>,
+) -> Result<(), AircraftFileError> {
+    let optional = |value: Option<f64>| value.unwrap_or(0.0);
+    all_finite(
+        file,
+        [
+            ("limits.alpha_min", l.alpha_min),
+            ("limits.alpha_max", l.alpha_max),
+            ("limits.elevator_min", l.elevator_min),
+            ("limits.elevator_max", l.elevator_max),
+            ("limits.aileron_min", l.aileron_min),
+            ("limits.aileron_max", l.aileron_max),
+            ("limits.rudder_min", l.rudder_min),
+            ("limits.rudder_max", l.rudder_max),
+            ("limits.throttle_min", l.throttle_min),
+            ("limits.throttle_max", l.throttle_max),
+            ("limits.elevator_rate_max", optional(l.elevator_rate_max)),
+            ("limits.aileron_rate_max", optional(l.aileron_rate_max)),
+            ("limits.rudder_rate_max", optional(l.rudder_rate_max)),
+            ("limits.speed_min", optional(l.speed_min)),
+            ("limits.speed_max", optional(l.speed_max)),
+            ("flight_condition.altitude", fc.altitude),
+            ("flight_condition.speed", optional(fc.speed)),
+            ("flight_condition.mach", optional(fc.mach)),
+            ("flight_condition.gamma", fc.gamma),
+        ],
+    )
+}
+
+/// All the physical rules of an F-16 file (`kind = "f16"`).
+pub(crate) fn f16(aircraft: &F16Aircraft, file: &TomlFile<'_>) -> Result<(), AircraftFileError> {
+    all_finite(
+        file,
+        F16Aircraft::param_file_paths()
+            .into_iter()
+            .zip(aircraft.params()),
+    )?;
+    limits_and_condition_finite(&aircraft.limits, &aircraft.flight_condition, file)?;
+    let m = &aircraft.mass;
+    file.check("mass.mass", positive(m.mass, "kg"))?;
+    file.check("g", positive(aircraft.g, "m/s²"))?;
+    inertia(
+        file,
+        ["mass.ix", "mass.iy", "mass.iz", "mass.ixz"],
+        [m.ix, m.iy, m.iz, m.ixz],
+        "kg·m²",
+    )?;
+    let geometry = &aircraft.geometry;
+    file.check("geometry.s_ref", positive(geometry.s_ref, "m²"))?;
+    file.check("geometry.c_bar", positive(geometry.c_bar, "m"))?;
+    file.check("geometry.b_span", positive(geometry.b_span, "m"))?;
+    limits(&aircraft.limits, file)?;
+    flight_condition(&aircraft.flight_condition, &aircraft.limits, file)
 }
 
 /// `[limits]`: radians, ordered pairs, throttle within 0…1, positive speeds.
-fn limits(aircraft: &Aircraft, file: &TomlFile<'_>) -> Result<(), AircraftFileError> {
-    let l = &aircraft.limits;
+fn limits(l: &Limits, file: &TomlFile<'_>) -> Result<(), AircraftFileError> {
     let pair = |min_path: &str, min: f64, max_path: &str, max: f64| {
         file.check(min_path, ordered(min_path, min, max_path, max))
     };
@@ -345,6 +381,15 @@ fn limits(aircraft: &Aircraft, file: &TomlFile<'_>) -> Result<(), AircraftFileEr
         "limits.throttle_max",
         l.throttle_max,
     )?;
+    for (path, rate) in [
+        ("limits.elevator_rate_max", l.elevator_rate_max),
+        ("limits.aileron_rate_max", l.aileron_rate_max),
+        ("limits.rudder_rate_max", l.rudder_rate_max),
+    ] {
+        if let Some(rate) = rate {
+            file.check(path, positive(rate, "rad/s"))?;
+        }
+    }
     if let Some(speed_min) = l.speed_min {
         file.check("limits.speed_min", positive(speed_min, "m/s"))?;
     }
@@ -358,8 +403,11 @@ fn limits(aircraft: &Aircraft, file: &TomlFile<'_>) -> Result<(), AircraftFileEr
 }
 
 /// `[flight_condition]`: exactly one of speed or Mach, positive, within limits.
-fn flight_condition(aircraft: &Aircraft, file: &TomlFile<'_>) -> Result<(), AircraftFileError> {
-    let fc = &aircraft.flight_condition;
+fn flight_condition(
+    fc: &FlightCondition,
+    l: &Limits,
+    file: &TomlFile<'_>,
+) -> Result<(), AircraftFileError> {
     exactly_one_of(
         file,
         "the flight condition",
@@ -377,7 +425,6 @@ fn flight_condition(aircraft: &Aircraft, file: &TomlFile<'_>) -> Result<(), Airc
     file.check("flight_condition.gamma", radians(fc.gamma))?;
 
     let speed = fc.true_airspeed();
-    let l = &aircraft.limits;
     if l.speed_outside(speed).is_some() {
         let path = if fc.speed.is_some() {
             "flight_condition.speed"

@@ -12,6 +12,7 @@
 //! | [`aircraft_dxdot_dx`](mod@aircraft_dxdot_dx) | 1161 | Jacobian of the aircraft state derivative with respect to the state. |
 //! | [`aircraft_fused`](mod@aircraft_fused) | 1278 | Aircraft state derivative and both Jacobians in one pass. |
 //! | [`aircraft_trim`](mod@aircraft_trim) | 330 | Trim residual (u̇, ẇ, q̇) of steady wings-level flight and its Jacobian with respect to (α, δe, δT). |
+//! | [`aircraft_trim_steady`](mod@aircraft_trim_steady) | 1116 | Steady-flight residual (u̇, v̇, ẇ, ṗ, q̇, ṙ) of a climbing, turning or pulling-up aircraft (Stevens & Lewis 3.6 constraints) and its Jacobian with respect to (α, β, δe, δa, δr, δT). |
 //! | [`aircraft_xdot`](mod@aircraft_xdot) | 295 | State derivative of the aircraft: aerodynamics, thrust and the rigid-body equations, exact alpha-dot. |
 //! | [`earth_rotating_sphere_fused`](mod@earth_rotating_sphere_fused) | 671 | State derivative and both Jacobians over a rotating sphere, 1/R² gravitation, in one pass. |
 //! | [`earth_rotating_sphere_outputs`](mod@earth_rotating_sphere_outputs) | 209 | Geodetic position, Euler angles and air data over a rotating sphere, 1/R² gravitation. |
@@ -27,6 +28,7 @@
 //! | [`f16_dxdot_du`](mod@f16_dxdot_du) | 273 | Jacobian of the F-16 state derivative with respect to the controls. |
 //! | [`f16_dxdot_dx`](mod@f16_dxdot_dx) | 988 | Jacobian of the F-16 state derivative with respect to the state. |
 //! | [`f16_fused`](mod@f16_fused) | 1144 | F-16 state derivative and both Jacobians in one pass. |
+//! | [`f16_trim_steady`](mod@f16_trim_steady) | 1130 | Steady-flight residual (u̇, v̇, ẇ, ṗ, q̇, ṙ, power rate) of the F-16 climbing, turning or pulling up (Stevens & Lewis 3.6 constraints) and its Jacobian with respect to (α, β, controls, power). |
 //! | [`f16_xdot`](mod@f16_xdot) | 279 | State derivative of the Stevens & Lewis F-16 (subroutine F): tables, engine lag, rigid body. |
 //! | [`rigid_body_dxdot_du`](mod@rigid_body_dxdot_du) | 9 | Jacobian of the rigid-body state derivative with respect to force and moment (section 4.1). |
 //! | [`rigid_body_dxdot_dx`](mod@rigid_body_dxdot_dx) | 160 | Jacobian of the rigid-body state derivative with respect to the state (section 4.1). |
@@ -48,6 +50,7 @@ pub mod aircraft_dxdot_du;
 pub mod aircraft_dxdot_dx;
 pub mod aircraft_fused;
 pub mod aircraft_trim;
+pub mod aircraft_trim_steady;
 pub mod aircraft_xdot;
 pub mod earth_rotating_sphere_fused;
 pub mod earth_rotating_sphere_outputs;
@@ -63,6 +66,7 @@ pub mod earth_wgs84_xdot;
 pub mod f16_dxdot_du;
 pub mod f16_dxdot_dx;
 pub mod f16_fused;
+pub mod f16_trim_steady;
 pub mod f16_xdot;
 pub mod rigid_body_dxdot_du;
 pub mod rigid_body_dxdot_dx;
@@ -84,6 +88,7 @@ pub use aircraft_dxdot_du::aircraft_dxdot_du;
 pub use aircraft_dxdot_dx::aircraft_dxdot_dx;
 pub use aircraft_fused::aircraft_fused;
 pub use aircraft_trim::aircraft_trim;
+pub use aircraft_trim_steady::aircraft_trim_steady;
 pub use aircraft_xdot::aircraft_xdot;
 pub use earth_rotating_sphere_fused::earth_rotating_sphere_fused;
 pub use earth_rotating_sphere_outputs::earth_rotating_sphere_outputs;
@@ -99,6 +104,7 @@ pub use earth_wgs84_xdot::earth_wgs84_xdot;
 pub use f16_dxdot_du::f16_dxdot_du;
 pub use f16_dxdot_dx::f16_dxdot_dx;
 pub use f16_fused::f16_fused;
+pub use f16_trim_steady::f16_trim_steady;
 pub use f16_xdot::f16_xdot;
 pub use rigid_body_dxdot_du::rigid_body_dxdot_du;
 pub use rigid_body_dxdot_dx::rigid_body_dxdot_dx;

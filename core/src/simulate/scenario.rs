@@ -501,6 +501,15 @@ fn aircraft_vehicle(
             ),
             "name a coefficient-form aircraft file (kind = \"coefficients\")",
         )),
+        ModelFile::F16(_) => Err(file.field_error(
+            "vehicle.aircraft",
+            Reason::WrongFileKind,
+            format!(
+                "{} is the Stevens & Lewis F-16 (kind = \"f16\"), which scenarios cannot fly yet",
+                path.display()
+            ),
+            "trim, linearize and find its modes with `flightgen trim|linearize|modes`; simulate a coefficient-form aircraft",
+        )),
     }
 }
 

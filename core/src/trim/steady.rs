@@ -1,0 +1,421 @@
+//! Steady flight for every vehicle: level, climbing or descending, in a
+//! coordinated turn at a turn rate ψ̇, or at the instant of a pull-up at a
+//! pitch rate — Stevens & Lewis 3rd ed. §3.6 (docs/conventions.md
+//! "Steady-flight trim").
+//!
+//! The unknowns are z = (α, β, the vehicle's controls in its own order, its
+//! extra states); the condition c = (V, h, γ, ψ̇, q_pull) and the
+//! turn-coordination and rate-of-climb constraints fix φ, θ and the body
+//! rates. The generated `<vehicle>_trim_steady` kernel gives the residual
+//! (u̇, v̇, ẇ, ṗ, q̇, ṙ, the extra states' derivatives), its exact Jacobian
+//! and the state; Newton's method with a step limit and a backtracking line
+//! search (the F-16's tables are piecewise linear) solves r(z) = 0 to
+//! [`RESIDUAL_TOLERANCE`]. A turn or pull-up is reached by continuation
+//! from the level trim when Newton does not converge from it directly.
+
+use core::fmt;
+
+use nalgebra::DVector;
+
+use super::{check_request, TrimError, TrimRequest, MAX_ITERATIONS, RESIDUAL_TOLERANCE};
+use crate::layout::state_index as s;
+use crate::vehicle::{ControlRole, Vehicle};
+
+/// A steady flight condition.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SteadyRequest {
+    /// True airspeed V (m/s).
+    pub speed: f64,
+    /// Altitude h = −z_d (m).
+    pub altitude: f64,
+    /// Flight-path angle γ (rad), positive climbing.
+    pub gamma: f64,
+    /// Turn rate ψ̇ (rad/s), positive to the right; 0 for straight flight.
+    pub turn_rate: f64,
+    /// Pull-up pitch rate q (rad/s) with wings level; 0 unless pulling up.
+    /// A turn and a pull-up at once is refused.
+    pub pitch_rate: f64,
+}
+
+impl SteadyRequest {
+    /// Straight flight at `speed`, `altitude` and `gamma`.
+    pub fn straight(speed: f64, altitude: f64, gamma: f64) -> Self {
+        Self {
+            speed,
+            altitude,
+            gamma,
+            turn_rate: 0.0,
+            pitch_rate: 0.0,
+        }
+    }
+
+    fn condition(&self) -> [f64; 5] {
+        [
+            self.speed,
+            self.altitude,
+            self.gamma,
+            self.turn_rate,
+            self.pitch_rate,
+        ]
+    }
+}
+
+/// A converged steady trim of a vehicle with `NX` states and `NU` controls.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SteadyTrim<const NX: usize, const NU: usize> {
+    /// The condition asked for.
+    pub request: SteadyRequest,
+    /// Angle of attack α (rad).
+    pub alpha: f64,
+    /// Sideslip β (rad).
+    pub beta: f64,
+    /// The full state (heading ψ and position zero), vehicle order.
+    pub state: [f64; NX],
+    /// The controls, vehicle order.
+    pub controls: [f64; NU],
+    /// Largest |residual| at the solution (m/s², rad/s², %/s).
+    pub residual: f64,
+    /// Newton iterations taken (all continuation steps together).
+    pub iterations: usize,
+}
+
+impl<const NX: usize, const NU: usize> SteadyTrim<NX, NU> {
+    /// Bank angle φ (rad).
+    pub fn phi(&self) -> f64 {
+        self.state[s::PHI]
+    }
+    /// Pitch angle θ (rad).
+    pub fn theta(&self) -> f64 {
+        self.state[s::THETA]
+    }
+    /// Body rates (p, q, r), rad/s.
+    pub fn rates(&self) -> [f64; 3] {
+        [self.state[s::P], self.state[s::Q], self.state[s::R]]
+    }
+}
+
+/// Why a steady trim was not returned.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SteadyTrimError {
+    /// The speed, altitude or γ is invalid (as for [`super::trim`]).
+    Request(TrimError),
+    /// The turn rate or pitch rate is NaN or infinite.
+    NonFiniteRate {
+        /// Which.
+        field: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// Both a turn rate and a pull-up pitch rate were asked for.
+    TurnAndPullUp {
+        /// ψ̇ (rad/s).
+        turn_rate: f64,
+        /// q (rad/s).
+        pitch_rate: f64,
+    },
+    /// Newton's method did not reach the tolerance.
+    DidNotConverge {
+        /// Iterations taken.
+        iterations: usize,
+        /// Smallest residual reached.
+        residual: f64,
+    },
+    /// The trim needs an angle of attack outside the model's range.
+    AlphaOutOfRange {
+        /// α needed (rad).
+        alpha: f64,
+        /// The model's range (rad).
+        range: (f64, f64),
+    },
+    /// The trim needs a control beyond its travel.
+    ControlOutOfRange {
+        /// The control's name (vehicle's own).
+        control: &'static str,
+        /// Its unit.
+        unit: &'static str,
+        /// The value needed.
+        value: f64,
+        /// Its travel.
+        range: (f64, f64),
+    },
+}
+
+impl SteadyTrimError {
+    /// True for a request that is itself invalid (exit code 2 on the command line).
+    pub fn is_invalid_input(&self) -> bool {
+        match self {
+            SteadyTrimError::Request(error) => error.is_invalid_input(),
+            SteadyTrimError::NonFiniteRate { .. } | SteadyTrimError::TurnAndPullUp { .. } => true,
+            _ => false,
+        }
+    }
+}
+
+impl fmt::Display for SteadyTrimError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let deg = f64::to_degrees;
+        match *self {
+            SteadyTrimError::Request(ref error) => error.fmt(f),
+            SteadyTrimError::NonFiniteRate { field, value } => {
+                write!(f, "{field} is {value}; it must be a finite number")
+            }
+            SteadyTrimError::TurnAndPullUp { turn_rate, pitch_rate } => write!(
+                f,
+                "a turn (turn rate {:.3}°/s) and a pull-up (pitch rate {:.3}°/s) at once is not a steady \
+                 flight this trim solves: give one of the two, the other zero",
+                deg(turn_rate),
+                deg(pitch_rate)
+            ),
+            SteadyTrimError::DidNotConverge { iterations, residual } => write!(
+                f,
+                "no trim found: Newton's method stalled after {iterations} iterations at residual {residual:.3e} \
+                 (needs {RESIDUAL_TOLERANCE:e}); the condition may be outside what the aircraft can fly \
+                 (try a lower turn rate, another speed or altitude)"
+            ),
+            SteadyTrimError::AlphaOutOfRange { alpha, range } => write!(
+                f,
+                "no trim within the aerodynamic model: it needs α = {:.2}°, outside the model's {:.2}°…{:.2}° \
+                 ({})",
+                deg(alpha),
+                deg(range.0),
+                deg(range.1),
+                if alpha > range.1 { "too slow, or too tight a turn" } else { "too fast: negative lift needed" }
+            ),
+            SteadyTrimError::ControlOutOfRange { control, unit, value, range } => {
+                if unit == "rad" {
+                    write!(
+                        f,
+                        "no trim: it needs {control} {:.2}°, outside its travel {:.2}°…{:.2}°",
+                        deg(value),
+                        deg(range.0),
+                        deg(range.1)
+                    )
+                } else {
+                    write!(
+                        f,
+                        "no trim: it needs {control} {value:.3}, outside its range {:.3}…{:.3}",
+                        range.0, range.1
+                    )
+                }
+            }
+        }
+    }
+}
+
+impl std::error::Error for SteadyTrimError {}
+
+/// The largest Newton step (before the line search) for an unknown of `unit`.
+fn max_step(unit: &str) -> f64 {
+    match unit {
+        "rad" => 0.1,
+        "%" => 20.0,
+        _ => 0.2,
+    }
+}
+
+/// Newton on r(z) = 0 at condition `c` from `start`: the root, its residual
+/// and the iterations, or the iterations and the smallest residual.
+fn newton<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
+    vehicle: &V,
+    c: &[f64; 5],
+    start: DVector<f64>,
+) -> Result<(DVector<f64>, f64, usize), (usize, f64)> {
+    let units = vehicle.unknown_units();
+    let mut z = start;
+    let (mut r, mut jacobian, _) = vehicle.steady_residual(&z, c);
+    let mut best = f64::INFINITY;
+    for iteration in 0..=MAX_ITERATIONS * 2 {
+        let size = r.amax();
+        if !size.is_finite() {
+            break;
+        }
+        best = best.min(size);
+        if size <= RESIDUAL_TOLERANCE {
+            return Ok((z, size, iteration));
+        }
+        // A singular Jacobian is a region where a branch makes a residual
+        // independent of an unknown (the F-16's engine below military power
+        // with an afterburner command ignores the throttle): the least-squares
+        // step still moves the unknowns that matter, out of that region.
+        let step = match jacobian.clone().lu().solve(&-&r) {
+            Some(step) => step,
+            None => match jacobian.clone().svd(true, true).solve(&-&r, 1e-12) {
+                Ok(step) => step,
+                Err(_) => break,
+            },
+        };
+        let shrink = (0..z.len())
+            .map(|i| (step[i].abs() / max_step(units[i])).max(1.0))
+            .fold(1.0, f64::max);
+        let mut step = step / shrink;
+        let mut candidate = &z + &step;
+        let mut evaluated = vehicle.steady_residual(&candidate, c);
+        for _ in 0..30 {
+            if evaluated.0.amax().is_finite() && evaluated.0.norm() < r.norm() {
+                break;
+            }
+            step *= 0.5;
+            candidate = &z + &step;
+            evaluated = vehicle.steady_residual(&candidate, c);
+        }
+        z = candidate;
+        (r, jacobian, _) = evaluated;
+    }
+    Err((MAX_ITERATIONS * 2, best))
+}
+
+/// The vehicle's starting guess: a few degrees of α, the controls centred
+/// (throttle at half), each extra state at `extra`.
+fn start<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
+    alpha: f64,
+    extra: f64,
+) -> DVector<f64> {
+    let mut z = DVector::zeros(2 + NU + NX - 12);
+    z[0] = alpha;
+    z[2 + V::control(ControlRole::Throttle)] = 0.5;
+    for i in 2 + NU..z.len() {
+        z[i] = extra;
+    }
+    z
+}
+
+fn check(request: &SteadyRequest) -> Result<(), SteadyTrimError> {
+    check_request(&TrimRequest {
+        speed: request.speed,
+        altitude: request.altitude,
+        gamma: request.gamma,
+    })
+    .map_err(SteadyTrimError::Request)?;
+    for (field, value) in [
+        ("turn rate", request.turn_rate),
+        ("pitch rate", request.pitch_rate),
+    ] {
+        if !value.is_finite() {
+            return Err(SteadyTrimError::NonFiniteRate { field, value });
+        }
+    }
+    if request.turn_rate != 0.0 && request.pitch_rate != 0.0 {
+        return Err(SteadyTrimError::TurnAndPullUp {
+            turn_rate: request.turn_rate,
+            pitch_rate: request.pitch_rate,
+        });
+    }
+    Ok(())
+}
+
+/// Trims `vehicle` in steady flight at `request`, within the limits of its
+/// file (α range, control travel); `guess`, if given, is a starting point
+/// for the unknowns z (e.g. a nearby trim).
+pub fn trim_steady<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
+    vehicle: &V,
+    request: &SteadyRequest,
+) -> Result<SteadyTrim<NX, NU>, SteadyTrimError> {
+    check(request)?;
+    let target = request.condition();
+    let level = SteadyRequest::straight(request.speed, request.altitude, request.gamma).condition();
+    let mut iterations = 0;
+    let mut best = f64::INFINITY;
+    // Level flight first, from a few angles of attack (low speeds trim at
+    // high α, where a start at 3° may stall on the tables' kinks) and, for
+    // an engine state, below and above military power.
+    let mut level_root = None;
+    let starts = [0.05, 0.3, 0.6, 0.8]
+        .into_iter()
+        .flat_map(|alpha| [(alpha, 20.0), (alpha, 60.0)]);
+    for (alpha, extra) in starts {
+        if NX == 12 && extra != 20.0 {
+            continue;
+        }
+        match newton(vehicle, &level, start::<V, NX, NU>(alpha, extra)) {
+            Ok((z, _, n)) => {
+                iterations += n;
+                level_root = Some(z);
+                break;
+            }
+            Err((n, residual)) => {
+                iterations += n;
+                best = best.min(residual);
+            }
+        }
+    }
+    let Some(mut z) = level_root else {
+        return Err(SteadyTrimError::DidNotConverge {
+            iterations,
+            residual: best,
+        });
+    };
+    // Then the turn or pull-up, directly or in ever smaller steps of the rate.
+    if target != level {
+        let mut reached = None;
+        'halving: for steps in [1, 2, 4, 8, 16, 32] {
+            let mut guess = z.clone();
+            for k in 1..=steps {
+                let fraction = k as f64 / steps as f64;
+                let mut c = level;
+                c[3] = target[3] * fraction;
+                c[4] = target[4] * fraction;
+                match newton(vehicle, &c, guess.clone()) {
+                    Ok((root, _, n)) => {
+                        iterations += n;
+                        guess = root;
+                    }
+                    Err((n, residual)) => {
+                        iterations += n;
+                        best = best.min(residual);
+                        continue 'halving;
+                    }
+                }
+            }
+            reached = Some(guess);
+            break;
+        }
+        let Some(root) = reached else {
+            return Err(SteadyTrimError::DidNotConverge {
+                iterations,
+                residual: best,
+            });
+        };
+        z = root;
+    }
+    finish(vehicle, request, &z, iterations)
+}
+
+fn finish<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
+    vehicle: &V,
+    request: &SteadyRequest,
+    z: &DVector<f64>,
+    iterations: usize,
+) -> Result<SteadyTrim<NX, NU>, SteadyTrimError> {
+    let (r, _, state) = vehicle.steady_residual(z, &request.condition());
+    let limits = vehicle.limits();
+    let alpha = z[0];
+    if !(limits.alpha_min..=limits.alpha_max).contains(&alpha) {
+        return Err(SteadyTrimError::AlphaOutOfRange {
+            alpha,
+            range: (limits.alpha_min, limits.alpha_max),
+        });
+    }
+    let mut controls = [0.0; NU];
+    let travel = vehicle.control_limits();
+    for i in 0..NU {
+        controls[i] = z[2 + i];
+        let (low, high) = travel[i];
+        if !(low..=high).contains(&controls[i]) {
+            return Err(SteadyTrimError::ControlOutOfRange {
+                control: V::CONTROL_NAMES[i],
+                unit: V::CONTROL_UNITS[i],
+                value: controls[i],
+                range: travel[i],
+            });
+        }
+    }
+    Ok(SteadyTrim {
+        request: *request,
+        alpha,
+        beta: z[1],
+        state,
+        controls,
+        residual: r.amax(),
+        iterations,
+    })
+}
