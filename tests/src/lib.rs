@@ -10,6 +10,7 @@ use std::path::{Path, PathBuf};
 pub mod bad_model_files;
 pub mod bad_scenario_files;
 pub mod reference;
+pub mod steady_flight;
 
 /// The repository root (integration tests run with the working directory at
 /// `tests/`).

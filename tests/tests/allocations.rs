@@ -234,45 +234,59 @@ fn the_counter_counts() {
     assert_eq!(n, 1);
 }
 
-/// `aircraft_trim` takes (z, c, p) rather than (x, u, p).
-fn trim_kernel_allocations<T: flightgen::Real + Default>(n: usize) -> usize {
-    use g::aircraft_trim as k;
-    let zs: Vec<[T; k::Z_NNZ]> = (0..n).map(|i| input(i, 1)).collect();
-    let cs: Vec<[T; k::C_NNZ]> = (0..n).map(|i| input(i, 3)).collect();
-    let ps: Vec<[T; k::P_NNZ]> = (0..n).map(|i| input(i, 2)).collect();
-    let mut r = [T::default(); k::R_NNZ];
-    let mut dr_dz = [T::default(); k::DR_DZ_NNZ];
-    let mut checksum = T::default();
-    let count = allocations_during(|| {
-        for i in 0..n {
-            k::aircraft_trim(&zs[i], &cs[i], &ps[i], &mut r, &mut dr_dz);
-            checksum = checksum + r[0] + dr_dz[0];
-        }
-    });
-    std::hint::black_box(checksum);
-    count
+/// The trim kernels take (z, c, p) rather than (x, u, p): `aircraft_trim`
+/// writes (r, dr_dz), the steady-flight kernels also x_trim.
+macro_rules! trim_kernel_allocations {
+    ($t:ty, $n:expr, $($kernel:ident => ($($out:ident),+)),+ $(,)?) => {{
+        let mut total = 0;
+        $(
+            {
+                use g::$kernel as k;
+                let zs: Vec<[$t; k::Z_NNZ]> = (0..$n).map(|i| input(i, 1)).collect();
+                let cs: Vec<[$t; k::C_NNZ]> = (0..$n).map(|i| input(i, 3)).collect();
+                let ps: Vec<[$t; k::P_NNZ]> = (0..$n).map(|i| input(i, 2)).collect();
+                $(let mut $out = [<$t>::default(); trim_kernel_allocations!(@nnz k $out)];)+
+                let mut checksum: $t = 0.0;
+                let n = allocations_during(|| {
+                    for i in 0..$n {
+                        k::$kernel(&zs[i], &cs[i], &ps[i], $(&mut $out),+);
+                        $(checksum += $out[0];)+
+                    }
+                });
+                std::hint::black_box(checksum);
+                assert_eq!(n, 0, "{} ({}) allocated {n} times", stringify!($kernel), stringify!($t));
+                total += n;
+            }
+        )+
+        total
+    }};
+    (@nnz $k:ident r) => { $k::R_NNZ };
+    (@nnz $k:ident dr_dz) => { $k::DR_DZ_NNZ };
+    (@nnz $k:ident x_trim) => { $k::X_TRIM_NNZ };
+}
+
+macro_rules! every_trim_kernel {
+    ($t:ty, $n:expr) => {
+        trim_kernel_allocations!($t, $n,
+            aircraft_trim => (r, dr_dz),
+            aircraft_trim_steady => (r, dr_dz, x_trim),
+            f16_trim_steady => (r, dr_dz, x_trim),
+        )
+    };
 }
 
 #[test]
 fn every_generated_kernel_is_allocation_free_in_f64() {
     assert_eq!(every_kernel!(f64, 2_000), 0);
     assert_eq!(every_earth_kernel!(f64, 2_000), 0);
-    assert_eq!(
-        trim_kernel_allocations::<f64>(2_000),
-        0,
-        "aircraft_trim (f64)"
-    );
+    assert_eq!(every_trim_kernel!(f64, 2_000), 0);
 }
 
 #[test]
 fn every_generated_kernel_is_allocation_free_in_f32() {
     assert_eq!(every_kernel!(f32, 2_000), 0);
     assert_eq!(every_earth_kernel!(f32, 2_000), 0);
-    assert_eq!(
-        trim_kernel_allocations::<f32>(2_000),
-        0,
-        "aircraft_trim (f32)"
-    );
+    assert_eq!(every_trim_kernel!(f32, 2_000), 0);
 }
 
 /// The kernels the tests above call; a new kernel must be added to them.
@@ -282,6 +296,7 @@ const COVERED: &[&str] = &[
     "aircraft_dxdot_dx",
     "aircraft_fused",
     "aircraft_trim",
+    "aircraft_trim_steady",
     "aircraft_xdot",
     "earth_rotating_sphere_fused",
     "earth_rotating_sphere_outputs",
@@ -297,6 +312,7 @@ const COVERED: &[&str] = &[
     "f16_dxdot_du",
     "f16_dxdot_dx",
     "f16_fused",
+    "f16_trim_steady",
     "f16_xdot",
     "rigid_body_dxdot_du",
     "rigid_body_dxdot_dx",
