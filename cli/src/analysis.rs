@@ -2,16 +2,51 @@
 
 use std::path::Path;
 
-use flightgen::aircraft::{Aircraft, ModelFile, Outside};
+use flightgen::aircraft::{Aircraft, FlightCondition, Limits, ModelFile, Outside};
 use flightgen::derivatives::StateSpace;
 use flightgen::linearize::{try_linearize, Axes, Linearization};
 use flightgen::trim::{trim, TrimPoint, TrimRequest};
 
 use crate::{ConditionArgs, Failure};
 
-/// The model file named on the command line.
+/// The model file named on the command line, with its `--set` overrides.
 pub fn load(args: &ConditionArgs) -> Result<ModelFile, Failure> {
-    ModelFile::load(&args.aircraft).map_err(|error| Failure::Input(error.to_string()))
+    let mut model =
+        ModelFile::load(&args.aircraft).map_err(|error| Failure::Input(error.to_string()))?;
+    for assignment in &args.set {
+        let names: &[&str] = match &model {
+            ModelFile::Coefficients(_) => &flightgen::layout::AIRCRAFT_PARAM_NAMES,
+            ModelFile::F16(_) => &flightgen::layout::F16_PARAM_NAMES,
+            ModelFile::Derivatives(_) => return Err(Failure::Input(format!(
+                "--set {assignment}: {} is a derivative table, whose values cannot be overridden; \
+                     edit the file or give a coefficient-form or F-16 file",
+                args.aircraft.display()
+            ))),
+        };
+        let bad = |why: String| {
+            Failure::Input(format!(
+                "--set {assignment}: {why}. The parameters of {} are (SI units): {}",
+                args.aircraft.display(),
+                names.join(", ")
+            ))
+        };
+        let (name, value) = assignment
+            .split_once('=')
+            .ok_or_else(|| bad("write NAME=VALUE, e.g. --set xcg=0.30".to_owned()))?;
+        let (name, value) = (name.trim(), value.trim());
+        let value: f64 = value
+            .parse()
+            .ok()
+            .filter(|v: &f64| v.is_finite())
+            .ok_or_else(|| bad(format!("`{value}` is not a finite number")))?;
+        let known = match &mut model {
+            ModelFile::Coefficients(aircraft) => aircraft.set_param(name, value),
+            ModelFile::F16(aircraft) => aircraft.set_param(name, value),
+            ModelFile::Derivatives(_) => None,
+        };
+        known.ok_or_else(|| bad(format!("`{name}` is not a parameter of this aircraft")))?;
+    }
+    Ok(model)
 }
 
 /// A coefficient-form aircraft, or an input error naming what was given.
@@ -20,7 +55,12 @@ pub fn coefficient_aircraft(args: &ConditionArgs) -> Result<Aircraft, Failure> {
         ModelFile::Coefficients(aircraft) => Ok(aircraft),
         ModelFile::Derivatives(_) => Err(Failure::Input(format!(
             "{} is a derivative table (kind = \"derivatives\"); this command needs a \
-             coefficient-form aircraft (kind = \"coefficients\"). `flightgen modes` takes both.",
+             coefficient-form aircraft (kind = \"coefficients\") or the F-16 (kind = \"f16\"). \
+             `flightgen modes` takes all three.",
+            args.aircraft.display()
+        ))),
+        ModelFile::F16(_) => Err(Failure::Input(format!(
+            "{} is the F-16 (kind = \"f16\"), which this command does not take",
             args.aircraft.display()
         ))),
     }
@@ -28,18 +68,21 @@ pub fn coefficient_aircraft(args: &ConditionArgs) -> Result<Aircraft, Failure> {
 
 /// The file's default condition with the command line's overrides.
 pub fn request(aircraft: &Aircraft, args: &ConditionArgs) -> TrimRequest {
-    let default = aircraft.flight_condition;
+    condition_request(&aircraft.flight_condition, args)
+}
+
+/// A file's default condition `default` with the command line's overrides.
+pub fn condition_request(default: &FlightCondition, args: &ConditionArgs) -> TrimRequest {
+    let default = *default;
     let altitude = args.altitude.unwrap_or(default.altitude);
     let speed = match (args.speed, args.altitude) {
         (Some(speed), _) => speed,
         // A Mach-specified default keeps its Mach number at a new altitude.
-        (None, Some(_)) if default.mach.is_some() && default.speed.is_none() => {
-            flightgen::aircraft::FlightCondition {
-                altitude,
-                ..default
-            }
-            .true_airspeed()
+        (None, Some(_)) if default.mach.is_some() && default.speed.is_none() => FlightCondition {
+            altitude,
+            ..default
         }
+        .true_airspeed(),
         _ => default.true_airspeed(),
     };
     TrimRequest {
@@ -57,10 +100,15 @@ pub fn envelope(
     file: &Path,
     request: &TrimRequest,
 ) -> Result<Vec<String>, Failure> {
-    let Some(why) = aircraft.limits.speed_outside(request.speed) else {
+    limits_envelope(&aircraft.limits, file, request.speed)
+}
+
+/// [`envelope`] for any file's `[limits]` at true airspeed `speed` (m/s).
+pub fn limits_envelope(limits: &Limits, file: &Path, speed: f64) -> Result<Vec<String>, Failure> {
+    let Some(why) = limits.speed_outside(speed) else {
         return Ok(Vec::new());
     };
-    match aircraft.limits.outside {
+    match limits.outside {
         Outside::Error => Err(Failure::Input(format!(
             "{}: {why}, and the file refuses requests outside it (`limits.outside = \"error\"`, the default). \
              Fix: ask for a speed inside the envelope, or set `outside = \"warn\"` in the file's [limits] to compute it with a warning",
@@ -74,7 +122,7 @@ pub fn envelope(
 }
 
 /// Prints each warning on stderr.
-fn print_warnings(warnings: &[String]) {
+pub fn print_warnings(warnings: &[String]) {
     for warning in warnings {
         eprintln!("warning: {warning}");
     }
@@ -151,7 +199,18 @@ pub fn subsystems(
                 },
             ))
         }
+        ModelFile::F16(_) => Err(Failure::Input(format!(
+            "{} is the F-16, whose modes come from its own trim (flightgen modes takes it directly)",
+            args.aircraft.display()
+        ))),
         ModelFile::Derivatives(table) => {
+            if args.manoeuvre() || !args.set.is_empty() {
+                return Err(Failure::Input(format!(
+                    "{} is a derivative table, valid only at its own flight condition; \
+                     drop --turn-rate, --pitch-rate and --set",
+                    args.aircraft.display()
+                )));
+            }
             if args.speed.is_some() || args.altitude.is_some() || args.gamma.is_some() {
                 return Err(Failure::Input(format!(
                     "{} is a derivative table, valid only at its own flight condition; \

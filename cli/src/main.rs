@@ -14,6 +14,7 @@ mod output;
 mod plot;
 mod report;
 mod simulate;
+mod steady_report;
 mod sweep;
 mod typeset;
 
@@ -35,7 +36,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Trim for steady wings-level flight: α, θ, δe and δT.
+    /// Trim for steady flight (level, climbing, turning or pulling up): α, β,
+    /// θ, φ, body rates, every control (and the F-16's engine power).
     Trim(ConditionArgs),
     /// Linearize at trim: A and B with state and input names.
     Linearize {
@@ -166,7 +168,8 @@ pub struct SweepArgs {
 /// default condition.
 #[derive(Args)]
 struct ConditionArgs {
-    /// Aircraft file (TOML): coefficient form, or a derivative table for `modes`.
+    /// Aircraft file (TOML): coefficient form, the F-16 (kind = "f16"), or a
+    /// derivative table for `modes`.
     aircraft: PathBuf,
     /// True airspeed, m/s. Default: the file's flight condition (a Mach
     /// condition keeps its Mach number at a new --altitude).
@@ -179,9 +182,28 @@ struct ConditionArgs {
     /// file's flight condition.
     #[arg(long, value_name = "DEG")]
     gamma: Option<f64>,
+    /// Turn rate ψ̇, degrees per second (right positive): a steady
+    /// coordinated turn. Default: 0, straight flight.
+    #[arg(long, value_name = "DEG_S")]
+    turn_rate: Option<f64>,
+    /// Pitch rate q, degrees per second: the instant of a steady wings-level
+    /// pull-up. Default: 0. Not together with --turn-rate.
+    #[arg(long, value_name = "DEG_S")]
+    pitch_rate: Option<f64>,
+    /// Override one parameter of the aircraft file for this run, by its
+    /// kernel parameter name in SI (e.g. --set xcg=0.30); repeatable.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    set: Vec<String>,
     /// Print JSON instead of a table.
     #[arg(long)]
     json: bool,
+}
+
+impl ConditionArgs {
+    /// True when the request is more than straight flight.
+    fn manoeuvre(&self) -> bool {
+        self.turn_rate.is_some_and(|r| r != 0.0) || self.pitch_rate.is_some_and(|r| r != 0.0)
+    }
 }
 
 #[derive(Clone, Copy, ValueEnum)]

@@ -6,7 +6,7 @@ use std::fmt::Write;
 
 use flightgen::aircraft::Aircraft;
 use flightgen::derivatives::StateSpace;
-use flightgen::layout::{CONTROL_NAMES, STATE_NAMES};
+use flightgen::layout::{control_index, state_index, CONTROL_NAMES, STATE_NAMES};
 use flightgen::linearize::Axes;
 use flightgen::modes::{
     lateral_modes, longitudinal_modes, AmplitudeTime, Mode, ModeKind, LATERAL_STATE_NAMES,
@@ -16,7 +16,7 @@ use flightgen::trim::TrimPoint;
 use serde_json::{json, Value};
 
 use crate::analysis::{
-    coefficient_aircraft, envelope, linearized, mach, subsystems, trimmed, Origin,
+    coefficient_aircraft, envelope, linearized, load, mach, subsystems, trimmed, Origin,
 };
 use crate::numbers::{fixed, matrix_entry, significant};
 use crate::{AxesArg, ConditionArgs, Failure};
@@ -126,9 +126,46 @@ fn trim_context_json(aircraft: &Aircraft, args: &ConditionArgs, point: &TrimPoin
     })
 }
 
+/// The F-16 always, and a coefficient-form aircraft in a turn or pull-up,
+/// go through the general trim ([`crate::steady_report`]).
+enum Route {
+    Wingslevel(Aircraft),
+    Steady(flightgen::vehicle::LoadedVehicle),
+}
+
+fn route(args: &ConditionArgs) -> Result<Route, Failure> {
+    use flightgen::aircraft::ModelFile;
+    use flightgen::vehicle::{CoefficientVehicle, F16Vehicle, LoadedVehicle};
+    match load(args)? {
+        ModelFile::F16(aircraft) => {
+            Ok(Route::Steady(LoadedVehicle::F16(F16Vehicle::new(aircraft))))
+        }
+        ModelFile::Coefficients(aircraft) if args.manoeuvre() => Ok(Route::Steady(
+            LoadedVehicle::Coefficients(CoefficientVehicle::new(aircraft)),
+        )),
+        ModelFile::Coefficients(aircraft) => Ok(Route::Wingslevel(aircraft)),
+        ModelFile::Derivatives(_) => coefficient_aircraft(args).map(Route::Wingslevel),
+    }
+}
+
+/// Runs `$f` (a generic function of `steady_report`) on the loaded vehicle.
+macro_rules! on_vehicle {
+    ($vehicle:expr, $f:path, $args:expr) => {
+        match &$vehicle {
+            flightgen::vehicle::LoadedVehicle::F16(v) => $f(v, &v.aircraft.flight_condition, $args),
+            flightgen::vehicle::LoadedVehicle::Coefficients(v) => {
+                $f(v, &v.aircraft.flight_condition, $args)
+            }
+        }
+    };
+}
+
 /// `flightgen trim`.
 pub fn trim(args: &ConditionArgs) -> Result<String, Failure> {
-    let aircraft = coefficient_aircraft(args)?;
+    let aircraft = match route(args)? {
+        Route::Wingslevel(aircraft) => aircraft,
+        Route::Steady(vehicle) => return on_vehicle!(vehicle, crate::steady_report::trim, args),
+    };
     let t = trimmed(&aircraft, args)?;
     if args.json {
         return Ok(json_text(&json!({
@@ -139,9 +176,19 @@ pub fn trim(args: &ConditionArgs) -> Result<String, Failure> {
             "mach": mach(&aircraft, &t),
             "gamma_rad": t.request.gamma,
             "from_command_line": given(args),
+            "set": args.set,
+            "turn_rate_rad_s": 0.0,
+            "pitch_rate_rad_s": 0.0,
             "alpha_rad": t.alpha,
+            "beta_rad": 0.0,
             "theta_rad": t.theta,
+            "phi_rad": t.state[state_index::PHI],
+            "p_rad_s": t.state[state_index::P],
+            "q_rad_s": t.state[state_index::Q],
+            "r_rad_s": t.state[state_index::R],
             "elevator_rad": t.elevator,
+            "aileron_rad": t.controls[control_index::AILERON],
+            "rudder_rad": t.controls[control_index::RUDDER],
             "throttle": t.throttle,
             "residual": t.residual,
             "iterations": t.iterations,
@@ -200,7 +247,19 @@ fn matrix_table<const R: usize, const C: usize>(
 
 /// `flightgen linearize`.
 pub fn linearize(args: &ConditionArgs, axes: AxesArg) -> Result<String, Failure> {
-    let aircraft = coefficient_aircraft(args)?;
+    let aircraft = match route(args)? {
+        Route::Wingslevel(aircraft) => aircraft,
+        Route::Steady(vehicle) => {
+            if matches!(axes, AxesArg::Stability) {
+                return Err(Failure::Input(format!(
+                    "--axes stability is defined for wings-level trims of a coefficient-form aircraft; \
+                     {} at this condition linearizes in body axes: use --axes body",
+                    args.aircraft.display()
+                )));
+            }
+            return on_vehicle!(vehicle, crate::steady_report::linearize, args);
+        }
+    };
     let axes = match axes {
         AxesArg::Body => Axes::Body,
         AxesArg::Stability => Axes::Stability,
@@ -363,6 +422,9 @@ fn missing_modes(origin: &Origin, file: &str) -> Vec<(&'static str, String)> {
 
 /// `flightgen modes`.
 pub fn modes(args: &ConditionArgs) -> Result<String, Failure> {
+    if let Route::Steady(vehicle) = route(args)? {
+        return on_vehicle!(vehicle, crate::steady_report::modes, args);
+    }
     let (longitudinal, lateral, origin) = subsystems(args)?;
     let modes = all_modes(&longitudinal, lateral.as_ref())?;
     let file = args.aircraft.display().to_string();

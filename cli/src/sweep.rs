@@ -217,6 +217,12 @@ pub fn run(args: &SweepArgs) -> Result<String, Failure> {
                 args.aircraft.display()
             )))
         }
+        Ok(flightgen::aircraft::ModelFile::F16(_)) => {
+            return Err(Failure::Input(format!(
+                "{} is the F-16 (kind = \"f16\"); a sweep needs a coefficient-form aircraft (kind = \"coefficients\")",
+                args.aircraft.display()
+            )))
+        }
         Err(error) => return Err(Failure::Input(error.to_string())),
     };
     let gamma = args

@@ -155,8 +155,10 @@ pub struct LateralModes {
 pub enum ModesError {
     /// The matrix has a NaN or infinite entry.
     NotFinite,
-    /// One complex pair lies between two real roots in magnitude, so neither
-    /// "short period = faster pair" nor "phugoid = slower pair" decides.
+    /// One complex pair lies between two stable real roots in magnitude, so
+    /// neither "short period = faster pair" nor "phugoid = slower pair"
+    /// decides (with a divergent real root the real roots are the split short
+    /// period).
     AmbiguousLongitudinal {
         /// The four eigenvalues.
         eigenvalues: [Complex<f64>; 4],
@@ -383,6 +385,14 @@ pub fn longitudinal_modes(a: &Matrix4<f64>) -> Result<LongitudinalModes, ModesEr
             aperiodic(Phugoid, a, *r1, *r2),
         ),
         ([pair], [r1, r2]) if pair.norm() <= r2.norm() => (
+            aperiodic(ShortPeriod, a, *r1, *r2),
+            oscillatory(Phugoid, *pair),
+        ),
+        // A divergent real root with the pair between the real roots: the
+        // short period split by static instability (M_α > 0, as the F-16 at
+        // its aft centres of mass), one root divergent; the slower pair is
+        // then the phugoid.
+        ([pair], [r1, r2]) if r1.re > 0.0 || r2.re > 0.0 => (
             aperiodic(ShortPeriod, a, *r1, *r2),
             oscillatory(Phugoid, *pair),
         ),

@@ -75,14 +75,18 @@ pub trait Vehicle<const NX: usize, const NU: usize> {
     fn param_names(&self) -> &'static [&'static str];
     /// Parameter units, in array order.
     fn param_units(&self) -> &'static [&'static str];
-    /// Sets one parameter by name (`--set xcg=0.30`); `Err` lists nothing, the
-    /// caller has [`Vehicle::param_names`].
-    fn set_param(&mut self, name: &str, value: f64) -> Result<(), ()>;
+    /// Sets one parameter by name (`--set xcg=0.30`) in the vehicle and its
+    /// file's values; `None` when it has no such parameter (the names are
+    /// [`Vehicle::param_names`]).
+    fn set_param(&mut self, name: &str, value: f64) -> Option<()>;
     /// The file's limits (α range, control travel and rates).
     fn limits(&self) -> &Limits;
     /// Gravitational acceleration, m/s² (the model's own g).
     fn gravity(&self) -> f64;
 
+    /// Mach number at (x, u), from the vehicle's air-data kernel (its own
+    /// atmosphere: the standard one, or the F-16 book's ADC).
+    fn mach(&self, x: &[f64; NX], u: &[f64; NU]) -> f64;
     /// ẋ at (x, u).
     fn xdot(&self, x: &[f64; NX], u: &[f64; NU]) -> [f64; NX];
     /// ẋ, ∂ẋ/∂x and ∂ẋ/∂u at (x, u), from the fused kernel.
@@ -147,12 +151,6 @@ fn dense_ccs(
     out
 }
 
-fn set_by_name(names: &[&str], params: &mut [f64], name: &str, value: f64) -> Result<(), ()> {
-    let index = names.iter().position(|n| *n == name).ok_or(())?;
-    params[index] = value;
-    Ok(())
-}
-
 /// The coefficient-form aircraft as a [`Vehicle`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct CoefficientVehicle {
@@ -196,14 +194,23 @@ impl Vehicle<STATE_LEN, CONTROL_LEN> for CoefficientVehicle {
     fn param_units(&self) -> &'static [&'static str] {
         &AIRCRAFT_PARAM_UNITS
     }
-    fn set_param(&mut self, name: &str, value: f64) -> Result<(), ()> {
-        set_by_name(&AIRCRAFT_PARAM_NAMES, &mut self.params, name, value)
+    fn set_param(&mut self, name: &str, value: f64) -> Option<()> {
+        self.aircraft.set_param(name, value)?;
+        self.params = self.aircraft.params();
+        Some(())
     }
     fn limits(&self) -> &Limits {
         &self.aircraft.limits
     }
     fn gravity(&self) -> f64 {
         self.params[crate::layout::index_of(&AIRCRAFT_PARAM_NAMES, "g")]
+    }
+    fn mach(&self, x: &[f64; STATE_LEN], u: &[f64; CONTROL_LEN]) -> f64 {
+        use crate::generated::aircraft_air_data as k;
+        const MACH: usize = crate::layout::index_of(&k::Y_ROW_LABELS, "mach");
+        let mut y = [0.0; k::Y_NNZ];
+        k::aircraft_air_data(x, u, &self.params, &mut y);
+        y[MACH]
     }
     fn xdot(&self, x: &[f64; STATE_LEN], u: &[f64; CONTROL_LEN]) -> [f64; STATE_LEN] {
         let mut xdot = [0.0; STATE_LEN];
@@ -307,14 +314,23 @@ impl Vehicle<F16_STATE_LEN, F16_CONTROL_LEN> for F16Vehicle {
     fn param_units(&self) -> &'static [&'static str] {
         &F16_PARAM_UNITS
     }
-    fn set_param(&mut self, name: &str, value: f64) -> Result<(), ()> {
-        set_by_name(&F16_PARAM_NAMES, &mut self.params, name, value)
+    fn set_param(&mut self, name: &str, value: f64) -> Option<()> {
+        self.aircraft.set_param(name, value)?;
+        self.params = self.aircraft.params();
+        Some(())
     }
     fn limits(&self) -> &Limits {
         &self.aircraft.limits
     }
     fn gravity(&self) -> f64 {
         self.params[crate::layout::f16_param_index::G]
+    }
+    fn mach(&self, x: &[f64; F16_STATE_LEN], u: &[f64; F16_CONTROL_LEN]) -> f64 {
+        use crate::generated::f16_air_data as k;
+        const MACH: usize = crate::layout::index_of(&k::Y_ROW_LABELS, "mach");
+        let mut y = [0.0; k::Y_NNZ];
+        k::f16_air_data(x, u, &self.params, &mut y);
+        y[MACH]
     }
     fn xdot(&self, x: &[f64; F16_STATE_LEN], u: &[f64; F16_CONTROL_LEN]) -> [f64; F16_STATE_LEN] {
         let mut xdot = [0.0; F16_STATE_LEN];
@@ -393,8 +409,8 @@ impl LoadedVehicle {
         }
     }
 
-    /// Sets one parameter by name; `Err` when the vehicle has no such parameter.
-    pub fn set_param(&mut self, name: &str, value: f64) -> Result<(), ()> {
+    /// Sets one parameter by name; `None` when the vehicle has no such parameter.
+    pub fn set_param(&mut self, name: &str, value: f64) -> Option<()> {
         match self {
             LoadedVehicle::Coefficients(v) => v.set_param(name, value),
             LoadedVehicle::F16(v) => v.set_param(name, value),

@@ -294,6 +294,24 @@ def engine_gyroscopic_moment(angular_rate: ca.SX, engine_momentum: ca.SX) -> ca.
     return -ca.cross(angular_rate, ca.vertcat(engine_momentum, 0, 0))
 
 
+# --- air data output -----------------------------------------------------------
+
+AIR_DATA_OUTPUTS: tuple[tuple[str, str], ...] = (
+    ("V", "m/s"), ("alpha", "rad"), ("beta", "rad"), ("h", "m"), ("mach", "–"), ("qbar", "Pa"),
+    ("thrust", "N"), ("power_command", "%"),
+)
+
+
+def air_data_vector(x: ca.SX, u: ca.SX, data: Tables) -> ca.SX:
+    """The book's air data (ADC), the engine's thrust and commanded power, in
+    the order of AIR_DATA_OUTPUTS."""
+    body = rigid_body.RigidBodyState.from_vector(x[0:12])
+    air = air_data(body.velocity, -body.position[2])
+    thrust = engine_thrust(data, x[12], air.altitude, air.mach)
+    return ca.vertcat(air.speed, air.alpha, air.beta, air.altitude, air.mach, air.qbar,
+                      thrust, throttle_gearing(u[0]))
+
+
 # --- subroutine F ------------------------------------------------------------
 
 

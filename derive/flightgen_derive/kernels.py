@@ -339,9 +339,16 @@ F16_DXDOT_DU = ArgumentInfo(
 )
 
 
+F16_AIR_DATA = ArgumentInfo(
+    "y", "the book's air data (ADC), engine thrust and commanded power",
+    tuple(name for name, _ in f16.AIR_DATA_OUTPUTS), tuple(unit for _, unit in f16.AIR_DATA_OUTPUTS),
+)
+
+
 def f16_model() -> Model:
     x, u, p = ca.SX.sym("x", 13), ca.SX.sym("u", 4), ca.SX.sym("p", len(f16.PARAMETERS))
-    return with_jacobians(x, u, p, f16.state_derivative(x, u, p, f16.Tables.load()))
+    data = f16.Tables.load()
+    return with_jacobians(x, u, p, f16.state_derivative(x, u, p, data), y=f16.air_data_vector(x, u, data))
 
 
 F16_STEADY_UNKNOWNS, F16_STEADY_RESIDUAL, F16_STEADY_JACOBIAN, F16_STEADY_STATE = steady_trim_arguments(
@@ -472,6 +479,11 @@ KERNELS: tuple[Kernel, ...] = (
         "f16_fused",
         "F-16 state derivative and both Jacobians in one pass.",
         F16_SOURCE, F16_INPUTS, (F16_XDOT, F16_DXDOT_DX, F16_DXDOT_DU), f16_model,
+    ),
+    Kernel(
+        "f16_air_data",
+        "F-16 air data by the book's ADC (V, α, β, h, Mach, q̄), engine thrust and commanded power.",
+        F16_SOURCE, F16_INPUTS, (F16_AIR_DATA,), f16_model,
     ),
     Kernel(
         "f16_trim_steady",

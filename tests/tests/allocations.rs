@@ -131,6 +131,7 @@ macro_rules! every_kernel {
             f16_dxdot_dx => (dxdot_dx),
             f16_dxdot_du => (dxdot_du),
             f16_fused => (xdot, dxdot_dx, dxdot_du),
+            f16_air_data => (y),
         )
     };
 }
@@ -309,6 +310,7 @@ const COVERED: &[&str] = &[
     "earth_wgs84_outputs",
     "earth_wgs84_state_from_geodetic",
     "earth_wgs84_xdot",
+    "f16_air_data",
     "f16_dxdot_du",
     "f16_dxdot_dx",
     "f16_fused",

@@ -200,6 +200,7 @@ macro_rules! every_kernel {
             f16_dxdot_dx, f16_dxdot_dx_batch, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (dxdot_dx);
             f16_dxdot_du, f16_dxdot_du_batch, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (dxdot_du);
             f16_fused, f16_fused_batch, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot, dxdot_dx, dxdot_du);
+            f16_air_data, f16_air_data_batch, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (y);
             aircraft_trim_steady, aircraft_trim_steady_batch, (z: Z_NNZ, c: C_NNZ, p: P_NNZ), (r, dr_dz, x_trim);
             f16_trim_steady, f16_trim_steady_batch, (z: Z_NNZ, c: C_NNZ, p: P_NNZ), (r, dr_dz, x_trim);
             table_cz0, table_cz0_batch, (x: X_NNZ), (y);

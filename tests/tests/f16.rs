@@ -67,6 +67,39 @@ fn generated_xdot(x: &[f64; 13], u: &[f64; 4], xcg: f64) -> [f64; 13] {
 }
 
 #[test]
+fn air_data_equals_the_reference_adc_and_engine() {
+    use flightgen::generated::f16_air_data::{f16_air_data, Y_NNZ, Y_ROW_LABELS};
+    let tables = Tables::load();
+    let mut rng = fastrand::Rng::with_seed(0xADC);
+    for case in 0..2000 {
+        let (x, u, xcg) = random_point(&mut rng);
+        let mut y = [f64::NAN; Y_NNZ];
+        f16_air_data(&x, &u, &reference::kernel_parameters(xcg), &mut y);
+        let b = reference::book_state(&x);
+        let (mach, qbar_psf) = reference::adc(b[0], b[11]);
+        let thrust_lbf = reference::thrust(&tables, b[12], b[11], mach);
+        let psf = reference::units::NEWTONS_PER_POUND_FORCE / (FT * FT);
+        let expected = [
+            b[0] * FT,
+            b[1],
+            b[2],
+            b[11] * FT,
+            mach,
+            qbar_psf * psf,
+            thrust_lbf * reference::units::NEWTONS_PER_POUND_FORCE,
+            reference::tgear(u[0]),
+        ];
+        assert_close(
+            &format!("case {case} air data at x = {x:?}"),
+            &y,
+            &expected,
+            STATE_DERIVATIVE_TOLERANCE,
+            vector_label(&Y_ROW_LABELS),
+        );
+    }
+}
+
+#[test]
 fn state_derivative_equals_the_reference_across_and_beyond_the_tables() {
     let tables = Tables::load();
     let mut rng = fastrand::Rng::with_seed(0xF16);

@@ -434,6 +434,30 @@ fn a_complex_pair_between_real_roots_is_ambiguous() {
     ));
 }
 
+/// Static instability splits the short period into two real roots, one
+/// divergent, which may straddle the phugoid pair in magnitude (the F-16 at
+/// xcg = 0.35, 502 ft/s: about −1.91 and +0.098 around −0.15 ± 0.12i).
+#[test]
+fn a_divergent_real_root_makes_the_real_roots_the_short_period() {
+    let a = blocks(reals(-1.9, 0.1), pair(-0.15, 0.12));
+    let modes = longitudinal_modes(&a).unwrap();
+    let sp: Vec<f64> = modes
+        .short_period
+        .modes()
+        .iter()
+        .map(|m| m.eigenvalue.re)
+        .collect();
+    assert!(
+        (sp[0] + 1.9).abs() < 1e-12 && (sp[1] - 0.1).abs() < 1e-12,
+        "{sp:?}"
+    );
+    let phugoid = modes
+        .phugoid
+        .oscillatory()
+        .expect("the phugoid stays a pair");
+    assert!((phugoid.eigenvalue.re + 0.15).abs() < 1e-12);
+}
+
 #[test]
 fn a_split_dutch_roll_takes_the_middle_real_roots() {
     let a = blocks(reals(-1.2, -0.4), reals(-0.3, -0.005));

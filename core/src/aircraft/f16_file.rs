@@ -9,7 +9,7 @@ use super::load::{expect_kind, FileKind};
 use super::model::{FlightCondition, Geometry, Limits, MassProperties};
 use super::toml_file::TomlFile;
 use super::validate;
-use crate::layout::{f16_param_index as p, F16_PARAM_LEN};
+use crate::layout::{f16_param_index as p, F16_PARAM_LEN, F16_PARAM_NAMES};
 
 /// The F-16 of Stevens & Lewis, Appendix A, as its file gives it (SI).
 #[derive(Clone, Debug, PartialEq)]
@@ -112,6 +112,30 @@ impl F16Aircraft {
         params[p::XCG] = self.moments.xcg;
         params[p::ENGINE_MOMENTUM] = self.engine.angular_momentum;
         params
+    }
+
+    /// Sets the parameter called `name` (as in
+    /// [`F16_PARAM_NAMES`](crate::layout::F16_PARAM_NAMES), e.g. `xcg`) to
+    /// `value`; `None` when there is no such parameter.
+    pub fn set_param(&mut self, name: &str, value: f64) -> Option<()> {
+        let index = F16_PARAM_NAMES.iter().position(|n| *n == name)?;
+        let field = match index {
+            p::MASS => &mut self.mass.mass,
+            p::G => &mut self.g,
+            p::IX => &mut self.mass.ix,
+            p::IY => &mut self.mass.iy,
+            p::IZ => &mut self.mass.iz,
+            p::IXZ => &mut self.mass.ixz,
+            p::S_REF => &mut self.geometry.s_ref,
+            p::B_SPAN => &mut self.geometry.b_span,
+            p::C_BAR => &mut self.geometry.c_bar,
+            p::XCG_REF => &mut self.moments.xcg_ref,
+            p::XCG => &mut self.moments.xcg,
+            p::ENGINE_MOMENTUM => &mut self.engine.angular_momentum,
+            _ => return None,
+        };
+        *field = value;
+        Some(())
     }
 
     /// The file path of each parameter-array entry (e.g. `mass.ixz`,

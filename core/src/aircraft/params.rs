@@ -57,6 +57,63 @@ impl Aircraft {
         ]
     }
 
+    /// Sets the parameter called `name` (as in [`AIRCRAFT_PARAM_NAMES`]) to
+    /// `value`, for a run with one value of the file overridden; `None` when
+    /// there is no such parameter. The value is not validated: the trim and
+    /// the kernels take any finite number.
+    pub fn set_param(&mut self, name: &str, value: f64) -> Option<()> {
+        let index = AIRCRAFT_PARAM_NAMES.iter().position(|n| *n == name)?;
+        let field = match index {
+            0 => &mut self.mass.mass,
+            1 => &mut self.g,
+            2 => &mut self.mass.ix,
+            3 => &mut self.mass.iy,
+            4 => &mut self.mass.iz,
+            5 => &mut self.mass.ixz,
+            6 => &mut self.geometry.s_ref,
+            7 => &mut self.geometry.c_bar,
+            8 => &mut self.geometry.b_span,
+            9 => &mut self.thrust.max_sea_level,
+            10 => &mut self.thrust.density_exponent,
+            11 => &mut self.thrust.z_offset,
+            12 => &mut self.aero.mach_ref,
+            13 => &mut self.aero.c_lift_0,
+            14 => &mut self.aero.c_lift_alpha,
+            15 => &mut self.aero.c_lift_mach,
+            16 => &mut self.aero.c_lift_q,
+            17 => &mut self.aero.c_lift_alpha_dot,
+            18 => &mut self.aero.c_lift_de,
+            19 => &mut self.aero.c_drag_0,
+            20 => &mut self.aero.c_drag_k,
+            21 => &mut self.aero.c_lift_min_drag,
+            22 => &mut self.aero.c_drag_mach,
+            23 => &mut self.aero.c_m_0,
+            24 => &mut self.aero.c_m_alpha,
+            25 => &mut self.aero.c_m_mach,
+            26 => &mut self.aero.c_m_q,
+            27 => &mut self.aero.c_m_alpha_dot,
+            28 => &mut self.aero.c_m_de,
+            29 => &mut self.aero.c_y_beta,
+            30 => &mut self.aero.c_y_p,
+            31 => &mut self.aero.c_y_r,
+            32 => &mut self.aero.c_y_da,
+            33 => &mut self.aero.c_y_dr,
+            34 => &mut self.aero.c_roll_beta,
+            35 => &mut self.aero.c_roll_p,
+            36 => &mut self.aero.c_roll_r,
+            37 => &mut self.aero.c_roll_da,
+            38 => &mut self.aero.c_roll_dr,
+            39 => &mut self.aero.c_n_beta,
+            40 => &mut self.aero.c_n_p,
+            41 => &mut self.aero.c_n_r,
+            42 => &mut self.aero.c_n_da,
+            43 => &mut self.aero.c_n_dr,
+            _ => return None,
+        };
+        *field = value;
+        Some(())
+    }
+
     /// The file path (e.g. `mass.ixz`, `aero.c_m_q`) of each parameter-array
     /// entry, in array order; `g` is top-level.
     pub fn param_file_paths() -> [String; AIRCRAFT_PARAM_LEN] {

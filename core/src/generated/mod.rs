@@ -25,6 +25,7 @@
 //! | [`earth_wgs84_outputs`](mod@earth_wgs84_outputs) | 270 | Geodetic position, Euler angles and air data over a rotating WGS-84 ellipsoid, J2 gravitation. |
 //! | [`earth_wgs84_state_from_geodetic`](mod@earth_wgs84_state_from_geodetic) | 94 | State of a geodetic initial condition over a WGS-84 ellipsoid. |
 //! | [`earth_wgs84_xdot`](mod@earth_wgs84_xdot) | 199 | State derivative of the 6-DOF equations over a rotating WGS-84 ellipsoid, J2 gravitation. |
+//! | [`f16_air_data`](mod@f16_air_data) | 55 | F-16 air data by the book's ADC (V, α, β, h, Mach, q̄), engine thrust and commanded power. |
 //! | [`f16_dxdot_du`](mod@f16_dxdot_du) | 273 | Jacobian of the F-16 state derivative with respect to the controls. |
 //! | [`f16_dxdot_dx`](mod@f16_dxdot_dx) | 988 | Jacobian of the F-16 state derivative with respect to the state. |
 //! | [`f16_fused`](mod@f16_fused) | 1144 | F-16 state derivative and both Jacobians in one pass. |
@@ -63,6 +64,7 @@ pub mod earth_wgs84_fused;
 pub mod earth_wgs84_outputs;
 pub mod earth_wgs84_state_from_geodetic;
 pub mod earth_wgs84_xdot;
+pub mod f16_air_data;
 pub mod f16_dxdot_du;
 pub mod f16_dxdot_dx;
 pub mod f16_fused;
@@ -101,6 +103,7 @@ pub use earth_wgs84_fused::earth_wgs84_fused;
 pub use earth_wgs84_outputs::earth_wgs84_outputs;
 pub use earth_wgs84_state_from_geodetic::earth_wgs84_state_from_geodetic;
 pub use earth_wgs84_xdot::earth_wgs84_xdot;
+pub use f16_air_data::f16_air_data;
 pub use f16_dxdot_du::f16_dxdot_du;
 pub use f16_dxdot_dx::f16_dxdot_dx;
 pub use f16_fused::f16_fused;
