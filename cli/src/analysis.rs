@@ -17,11 +17,13 @@ pub fn load(args: &ConditionArgs) -> Result<ModelFile, Failure> {
         let names: &[&str] = match &model {
             ModelFile::Coefficients(_) => &flightgen::layout::AIRCRAFT_PARAM_NAMES,
             ModelFile::F16(_) => &flightgen::layout::F16_PARAM_NAMES,
-            ModelFile::Derivatives(_) => return Err(Failure::Input(format!(
+            ModelFile::Derivatives(_) => {
+                return Err(Failure::Input(format!(
                 "--set {assignment}: {} is a derivative table, whose values cannot be overridden; \
                      edit the file or give a coefficient-form or F-16 file",
                 args.aircraft.display()
-            ))),
+            )))
+            }
         };
         let bad = |why: String| {
             Failure::Input(format!(

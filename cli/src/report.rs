@@ -131,6 +131,8 @@ fn trim_context_json(aircraft: &Aircraft, args: &ConditionArgs, point: &TrimPoin
 enum Route {
     Wingslevel(Aircraft),
     Steady(flightgen::vehicle::LoadedVehicle),
+    /// A derivative table: `modes` only.
+    Table,
 }
 
 fn route(args: &ConditionArgs) -> Result<Route, Failure> {
@@ -144,7 +146,7 @@ fn route(args: &ConditionArgs) -> Result<Route, Failure> {
             LoadedVehicle::Coefficients(CoefficientVehicle::new(aircraft)),
         )),
         ModelFile::Coefficients(aircraft) => Ok(Route::Wingslevel(aircraft)),
-        ModelFile::Derivatives(_) => coefficient_aircraft(args).map(Route::Wingslevel),
+        ModelFile::Derivatives(_) => Ok(Route::Table),
     }
 }
 
@@ -165,6 +167,7 @@ pub fn trim(args: &ConditionArgs) -> Result<String, Failure> {
     let aircraft = match route(args)? {
         Route::Wingslevel(aircraft) => aircraft,
         Route::Steady(vehicle) => return on_vehicle!(vehicle, crate::steady_report::trim, args),
+        Route::Table => coefficient_aircraft(args)?,
     };
     let t = trimmed(&aircraft, args)?;
     if args.json {
@@ -259,6 +262,7 @@ pub fn linearize(args: &ConditionArgs, axes: AxesArg) -> Result<String, Failure>
             }
             return on_vehicle!(vehicle, crate::steady_report::linearize, args);
         }
+        Route::Table => coefficient_aircraft(args)?,
     };
     let axes = match axes {
         AxesArg::Body => Axes::Body,
