@@ -5,7 +5,9 @@
 //! nothing panics.
 
 use flightgen::aircraft::{shipped, ModelFile};
-use flightgen_tests::bad_model_files::{apply, BadFile, BAD_AIRCRAFT_FILES, BAD_DERIVATIVE_FILES};
+use flightgen_tests::bad_model_files::{
+    apply, BadFile, BAD_AIRCRAFT_FILES, BAD_DERIVATIVE_FILES, BAD_F16_FILES,
+};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -63,6 +65,12 @@ fn run_cases(base: &str, cases: &[BadFile], subcommand: &str, dir_name: &str) ->
 fn every_bad_aircraft_file_exits_2_with_the_library_message() {
     let ran = run_cases(shipped::B747, BAD_AIRCRAFT_FILES, "trim", "bad-aircraft");
     assert!(ran >= 30, "only {ran} cases");
+}
+
+#[test]
+fn every_bad_f16_file_exits_2_with_the_library_message() {
+    let ran = run_cases(shipped::F16, BAD_F16_FILES, "trim", "bad-f16");
+    assert!(ran >= 8, "only {ran} cases");
 }
 
 #[test]

@@ -3,7 +3,7 @@
 //! field path, line, problem, fix).
 
 use flightgen::aircraft::shipped;
-use flightgen::aircraft::{Aircraft, AircraftFileError, ModelFile, Reason};
+use flightgen::aircraft::{Aircraft, AircraftFileError, F16Aircraft, ModelFile, Reason};
 use flightgen::derivatives::DerivativeTable;
 use flightgen::layout::AIRCRAFT_PARAM_NAMES;
 use flightgen::rigid_body::{ParamsError, RigidBodyParams};
@@ -141,6 +141,7 @@ fn fixture_with_true_airspeed_loads() {
 
 use flightgen_tests::bad_model_files::{
     apply, line_of, BadFile, Edit::Replace, Line, BAD_AIRCRAFT_FILES, BAD_DERIVATIVE_FILES,
+    BAD_F16_FILES,
 };
 
 fn check(case: &BadFile, text: &str, error: &AircraftFileError, label: &str) {
@@ -209,6 +210,103 @@ fn each_bad_derivative_file_gets_its_own_error() {
         let error = DerivativeTable::from_toml_str(&text, &label).expect_err(case.name);
         println!("{error}");
         check(case, &text, &error, &label);
+    }
+}
+
+#[test]
+fn each_bad_f16_file_gets_its_own_error() {
+    for case in BAD_F16_FILES {
+        let text = apply(shipped::F16, case.edits);
+        let label = format!("bad/{}.toml", case.name.replace(' ', "-"));
+        let error = F16Aircraft::from_toml_str(&text, &label).expect_err(case.name);
+        println!("{error}");
+        check(case, &text, &error, &label);
+    }
+    // The wrong loader for the file's kind says which one to use.
+    let error = Aircraft::from_toml_str(shipped::F16, "f16.toml").unwrap_err();
+    assert_eq!(error.reason, Reason::WrongFileKind);
+    assert!(error.fix.contains("F16Aircraft::load"), "{error}");
+}
+
+/// The F-16 file is the book's constants (Appendix A.1, A.4, A.5; the test
+/// oracle `f16_reference::book`, in the book's units) converted exactly, and
+/// its parameter array is the oracle's.
+#[test]
+fn the_f16_file_is_the_books_constants_in_si() {
+    use flightgen_tests::f16_reference::{book, kernel_parameters, units};
+    let file = F16Aircraft::from_toml_str(shipped::F16, "f16.toml").unwrap();
+    let ft = units::METRES_PER_FOOT;
+    let deg = f64::to_radians;
+    let same = |name: &str, got: f64, want: f64| {
+        assert!(
+            (got - want).abs() <= 1e-15 * want.abs(),
+            "{name}: file {got}, book {want}"
+        )
+    };
+    for (name, got, want) in file
+        .params()
+        .iter()
+        .zip(kernel_parameters(0.35))
+        .enumerate()
+        .map(|(i, (got, want))| (flightgen::layout::F16_PARAM_NAMES[i], *got, want))
+    {
+        same(name, got, want);
+    }
+    same(
+        "engine",
+        file.engine.angular_momentum,
+        book::HX * units::KG_M2_PER_SLUG_FT2,
+    );
+    let l = &file.limits;
+    for (name, got, want) in [
+        ("alpha_min", l.alpha_min, deg(-10.0)),
+        ("alpha_max", l.alpha_max, deg(45.0)),
+        ("elevator_max", l.elevator_max, deg(25.0)),
+        ("elevator_min", -l.elevator_min, deg(25.0)),
+        ("aileron_max", l.aileron_max, deg(21.5)),
+        ("aileron_min", -l.aileron_min, deg(21.5)),
+        ("rudder_max", l.rudder_max, deg(30.0)),
+        ("rudder_min", -l.rudder_min, deg(30.0)),
+        ("elevator_rate_max", l.elevator_rate_max.unwrap(), deg(60.0)),
+        ("aileron_rate_max", l.aileron_rate_max.unwrap(), deg(80.0)),
+        ("rudder_rate_max", l.rudder_rate_max.unwrap(), deg(120.0)),
+        ("speed", file.flight_condition.speed.unwrap(), 502.0 * ft),
+    ] {
+        same(name, got, want);
+    }
+    assert_eq!((l.throttle_min, l.throttle_max), (0.0, 1.0));
+    // The library's English-units factors are the exact ones too.
+    use flightgen::aircraft::english_units as e;
+    same("slug", e::KILOGRAMS_PER_SLUG, units::KILOGRAMS_PER_SLUG);
+    same("slug·ft²", e::KG_M2_PER_SLUG_FT2, units::KG_M2_PER_SLUG_FT2);
+    same(
+        "slug, by definition",
+        e::KILOGRAMS_PER_SLUG,
+        0.453_592_37 * 9.806_65 / 0.3048,
+    );
+}
+
+/// `set_param` writes the field that `params()` reads, for every name.
+#[test]
+fn set_param_overrides_exactly_the_named_parameter() {
+    let f16 = F16Aircraft::from_toml_str(shipped::F16, "f16.toml").unwrap();
+    for (i, name) in flightgen::layout::F16_PARAM_NAMES.iter().enumerate() {
+        let mut changed = f16.clone();
+        changed.set_param(name, 1234.5).unwrap();
+        let (before, after) = (f16.params(), changed.params());
+        for j in 0..before.len() {
+            assert_eq!(after[j], if j == i { 1234.5 } else { before[j] }, "{name}");
+        }
+    }
+    assert!(f16.clone().set_param("xcgg", 0.3).is_none());
+    let b747 = Aircraft::from_toml_str(shipped::B747, "b747.toml").unwrap();
+    for (i, name) in flightgen::layout::AIRCRAFT_PARAM_NAMES.iter().enumerate() {
+        let mut changed = b747.clone();
+        changed.set_param(name, 1234.5).unwrap();
+        let (before, after) = (b747.params(), changed.params());
+        for j in 0..before.len() {
+            assert_eq!(after[j], if j == i { 1234.5 } else { before[j] }, "{name}");
+        }
     }
 }
 
