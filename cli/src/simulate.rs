@@ -203,6 +203,16 @@ pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
         if let Some(linear) = last.linear {
             summary["final"]["linear_state"] = state_json(&linear);
         }
+        summary["saturations"] = simulation
+            .saturations
+            .iter()
+            .map(|s| {
+                json!({
+                    "control": s.control, "first_time_s": s.first_time, "duration_s": s.duration,
+                    "worst_command": s.worst_command, "limit": s.limit,
+                })
+            })
+            .collect();
         if let Some(trim) = simulation.trim {
             summary["trim"] = json!({
                 "speed_m_s": trim.request.speed, "altitude_m": trim.request.altitude,
@@ -233,6 +243,17 @@ pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
         simulation.samples.len(),
         &scenario,
     );
+    for s in &simulation.saturations {
+        let _ = writeln!(
+            text,
+            "  saturated            {} held at its limit {} from t = {} s, {} s in all (commanded up to {})",
+            s.control,
+            significant(s.limit),
+            significant(s.first_time),
+            significant(s.duration),
+            significant(s.worst_command)
+        );
+    }
     let _ = writeln!(text, "  final state at t = {} s:", significant(last.t));
     let units = STATE_UNITS.iter().copied();
     let mut rows: Vec<(&str, f64, &str)> = STATE_NAMES

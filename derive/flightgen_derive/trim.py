@@ -1,4 +1,7 @@
-"""Steady, wings-level flight (docs/conventions.md; core/src/trim.rs).
+"""Trim residuals: steady wings-level flight of the coefficient aircraft
+(`aircraft_trim`, core/src/trim.rs), and below it steady flight for every
+vehicle, climbing, turning or pulling up (`<vehicle>_trim_steady`,
+core/src/trim/steady.rs; docs/conventions.md "Steady-flight trim").
 
 The trim unknowns z = (α, δe, δT) and the requested condition
 c = (V, h, γ) fix the whole state: u = V cos α, w = V sin α, θ = α + γ,

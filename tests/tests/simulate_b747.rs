@@ -150,3 +150,44 @@ fn linear_columns_start_at_the_same_state() {
     assert!(beta.abs() < 1e-15);
     assert!((h - trim.request.altitude).abs() < 1e-9);
 }
+
+/// A 30° doublet on the 747 (elevator travel ±25°, trim near 0°): the
+/// elevator is held at its limits during both halves and reported, never
+/// exceeded; a 1° doublet saturates nothing.
+#[test]
+fn a_doublet_beyond_the_elevator_travel_is_clamped_and_reported() {
+    assert!(run(&doublet(1.0), Method::Rk4, false)
+        .saturations
+        .is_empty());
+    let run = run(&doublet(30.0), Method::Rk4, false);
+    let aircraft =
+        flightgen::aircraft::Aircraft::load(scenarios().join("../aircraft/b747.toml")).unwrap();
+    let limit = aircraft.limits.elevator_max;
+    let trim_elevator = run.trim.unwrap().elevator;
+    assert!(
+        trim_elevator + 30f64.to_radians() > limit,
+        "the doublet must exceed the travel"
+    );
+    let [saturation] = run.saturations.as_slice() else {
+        panic!("one saturated control expected: {:?}", run.saturations)
+    };
+    assert_eq!(saturation.control, "de");
+    // The doublet's first half runs from 1 s to 2 s, the second to 3 s;
+    // both are beyond the ±25° travel.
+    assert!((saturation.first_time - 1.0).abs() < 1e-9, "{saturation:?}");
+    assert!((saturation.duration - 2.0).abs() < 1e-9, "{saturation:?}");
+    // Both halves (trim ± 30°) pass a limit; the one further beyond it is
+    // the worst command, held at that limit.
+    let amplitude = 1f64.to_radians() * 30.0;
+    let (up, down) = (trim_elevator + amplitude, trim_elevator - amplitude);
+    let (worst, at) = if up - limit >= aircraft.limits.elevator_min - down {
+        (up, limit)
+    } else {
+        (down, aircraft.limits.elevator_min)
+    };
+    assert_eq!(
+        (saturation.worst_command, saturation.limit),
+        (worst, at),
+        "{saturation:?}"
+    );
+}

@@ -23,6 +23,10 @@
 //! - The run stops with [`SimulationError::Stopped`] (time, state, reason) as
 //!   soon as |θ| exceeds 89.9° ([`THETA_LIMIT_RAD`]) or a state is not finite.
 //!   No sample is ever NaN.
+//! - Every control of an aircraft is held within the position limits of its
+//!   file: a command beyond them is clamped, and [`Simulation::saturations`]
+//!   says which control, from when and for how long. (The linear model is
+//!   integrated unclamped, as a linear model.) Rate limits are not modelled.
 //! - With [`Options::linear`], the linearized model (body axes, at the trim,
 //!   [`crate::linearize::linearize`]) is integrated from the same
 //!   perturbation under the same inputs: `x_lin(t) = x_trim + ẋ_trim t + Δx(t)`
@@ -47,8 +51,8 @@ pub use scenario::{InitialState, Method, Scenario, Vehicle, MAX_SAMPLES, THETA_L
 use crate::aircraft::AircraftFileError;
 use crate::generated::{aircraft_air_data, aircraft_xdot, rigid_body_xdot};
 use crate::layout::{
-    state_index, AIR_DATA_LEN, AIR_DATA_NAMES, AIR_DATA_UNITS, CONTROL_LEN, FORCE_MOMENT_LEN,
-    STATE_LEN, STATE_NAMES,
+    state_index, AIR_DATA_LEN, AIR_DATA_NAMES, AIR_DATA_UNITS, CONTROL_LEN, CONTROL_NAMES,
+    FORCE_MOMENT_LEN, STATE_LEN, STATE_NAMES,
 };
 use crate::linearize::{linearize, Axes};
 use crate::trim::{trim, TrimError, TrimPoint};
@@ -96,6 +100,22 @@ pub struct Sample {
     pub linear: Option<[f64; STATE_LEN]>,
 }
 
+/// A control held at a position limit during a run: the command asked for
+/// more travel than the aircraft file allows, and the control was clamped.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Saturation {
+    /// The control's name (the kernel's input name, e.g. `de`).
+    pub control: &'static str,
+    /// The first time it was clamped, s.
+    pub first_time: f64,
+    /// How long it was clamped in all, s.
+    pub duration: f64,
+    /// The command furthest beyond the limit (kernel unit).
+    pub worst_command: f64,
+    /// The limit it was held at (kernel unit).
+    pub limit: f64,
+}
+
 /// A finished run.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Simulation {
@@ -109,6 +129,9 @@ pub struct Simulation {
     pub linear_stats: Option<IntegratorStats>,
     /// The trim the run started from (trim starts only).
     pub trim: Option<TrimPoint>,
+    /// Each control that reached a position limit of the aircraft file, in
+    /// the order of the controls (aircraft only; never silently exceeded).
+    pub saturations: Vec<Saturation>,
 }
 
 /// Why a run stopped early.
@@ -281,6 +304,7 @@ type TimedState = (f64, [f64; STATE_LEN]);
 /// Integrates one trajectory from `x0` across all segments; `rhs(x, u, xdot)`
 /// with `u` the inputs held over the segment. Returns the state at every
 /// output time.
+#[allow(clippy::too_many_arguments)] // One trajectory's whole setup; a struct would only rename it.
 fn trajectory<const U: usize>(
     scenario: &Scenario,
     integrator: Integrator,
@@ -288,9 +312,12 @@ fn trajectory<const U: usize>(
     base_inputs: &[f64; U],
     x0: [f64; STATE_LEN],
     check_pitch: bool,
+    limits: Option<(&[(f64, f64); U], &[&'static str; U])>,
+    saturations: &mut Vec<Saturation>,
     mut rhs: impl FnMut(&[f64; STATE_LEN], &[f64; U], &mut [f64; STATE_LEN]),
 ) -> Result<(Vec<TimedState>, IntegratorStats), SimulationError> {
     let (ends, is_output) = segment_ends(scenario);
+    let mut held: [Option<Saturation>; U] = [None; U];
     let mut stepper = Stepper::new(integrator);
     let mut x = x0;
     let mut out = Vec::with_capacity(scenario.sample_count());
@@ -301,7 +328,10 @@ fn trajectory<const U: usize>(
     for (i, pair) in ends.windows(2).enumerate() {
         let (t0, t1) = (pair[0], pair[1]);
         // Inputs are piecewise constant: their value mid-segment holds over it.
-        let u = inputs_at(base_inputs, &scenario.inputs, 0.5 * (t0 + t1));
+        let mut u = inputs_at(base_inputs, &scenario.inputs, 0.5 * (t0 + t1));
+        if let Some((travel, names)) = limits {
+            clamp_controls(&mut u, travel, names, t0, t1 - t0, &mut held);
+        }
         let mut f = |x: &[f64; STATE_LEN], xdot: &mut [f64; STATE_LEN]| rhs(x, &u, xdot);
         stepper
             .segment(&mut f, &mut accept, t0, t1, &mut x)
@@ -335,7 +365,43 @@ fn trajectory<const U: usize>(
             out.push((t1, x));
         }
     }
+    saturations.extend(held.into_iter().flatten());
     Ok((out, stepper.stats))
+}
+
+/// Holds each control of `u` within its travel over a segment starting at
+/// `t0` of length `dt`, and records the time it spends held.
+fn clamp_controls<const U: usize>(
+    u: &mut [f64; U],
+    travel: &[(f64, f64); U],
+    names: &[&'static str; U],
+    t0: f64,
+    dt: f64,
+    held: &mut [Option<Saturation>; U],
+) {
+    for i in 0..U {
+        let (low, high) = travel[i];
+        let limit = if u[i] > high {
+            high
+        } else if u[i] < low {
+            low
+        } else {
+            continue;
+        };
+        let record = held[i].get_or_insert(Saturation {
+            control: names[i],
+            first_time: t0,
+            duration: 0.0,
+            worst_command: u[i],
+            limit,
+        });
+        record.duration += dt;
+        if (u[i] - limit).abs() > (record.worst_command - record.limit).abs() {
+            record.worst_command = u[i];
+            record.limit = limit;
+        }
+        u[i] = limit;
+    }
 }
 
 /// The scenario cannot run as asked: the field at fault, what is wrong, the fix.
@@ -406,6 +472,8 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
                 &[0.0; FORCE_MOMENT_LEN],
                 x0,
                 true,
+                None,
+                &mut Vec::new(),
                 |x, u, xdot| rigid_body_xdot(x, u, &params, xdot),
             )?;
             Ok(Simulation {
@@ -422,6 +490,7 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
                 stats,
                 linear_stats: None,
                 trim: None,
+                saturations: Vec::new(),
             })
         }
         Vehicle::Aircraft { aircraft, .. } => {
@@ -439,6 +508,8 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
                     (x0, point.controls, Some(point))
                 }
             };
+            let travel = aircraft_control_limits(aircraft);
+            let mut saturations = Vec::new();
             let (states, stats) = trajectory(
                 scenario,
                 integrator,
@@ -446,6 +517,8 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
                 &base,
                 x0,
                 true,
+                Some((&travel, &CONTROL_NAMES)),
+                &mut saturations,
                 |x, u, xdot| aircraft_xdot(x, u, &params, xdot),
             )?;
             let linear = match (options.linear, &trim_point) {
@@ -468,6 +541,8 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
                         &[0.0; CONTROL_LEN],
                         delta0,
                         false,
+                        None,
+                        &mut Vec::new(),
                         |dx, du, dxdot| {
                             let dx = nalgebra::SVector::<f64, STATE_LEN>::from_column_slice(dx);
                             let du = nalgebra::SVector::<f64, CONTROL_LEN>::from_column_slice(du);
@@ -486,7 +561,10 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
                 .iter()
                 .enumerate()
                 .map(|(k, (t, x))| {
-                    let u = inputs_at(&base, &scenario.inputs, *t);
+                    let mut u = inputs_at(&base, &scenario.inputs, *t);
+                    for (value, (low, high)) in u.iter_mut().zip(travel) {
+                        *value = value.clamp(low, high);
+                    }
                     let mut y = [0.0; AIR_DATA_LEN];
                     aircraft_air_data(x, &u, &params, &mut y);
                     Sample {
@@ -503,9 +581,17 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
                 stats,
                 linear_stats: linear.map(|(_, stats)| stats),
                 trim: trim_point,
+                saturations,
             })
         }
     }
+}
+
+/// The position limits of the aircraft file's controls, in the order of
+/// [`CONTROL_NAMES`].
+fn aircraft_control_limits(aircraft: &crate::aircraft::Aircraft) -> [(f64, f64); CONTROL_LEN] {
+    use crate::vehicle::{CoefficientVehicle, Vehicle};
+    CoefficientVehicle::new(aircraft.clone()).control_limits()
 }
 
 #[cfg(test)]
