@@ -129,7 +129,7 @@ fn trim_context_json(aircraft: &Aircraft, args: &ConditionArgs, point: &TrimPoin
 /// The F-16 always, and a coefficient-form aircraft in a turn or pull-up,
 /// go through the general trim ([`crate::steady_report`]).
 enum Route {
-    Wingslevel(Aircraft),
+    Wingslevel(Box<Aircraft>),
     Steady(flightgen::vehicle::LoadedVehicle),
     /// A derivative table: `modes` only.
     Table,
@@ -139,13 +139,13 @@ fn route(args: &ConditionArgs) -> Result<Route, Failure> {
     use flightgen::aircraft::ModelFile;
     use flightgen::vehicle::{CoefficientVehicle, F16Vehicle, LoadedVehicle};
     match load(args)? {
-        ModelFile::F16(aircraft) => {
-            Ok(Route::Steady(LoadedVehicle::F16(F16Vehicle::new(aircraft))))
-        }
+        ModelFile::F16(aircraft) => Ok(Route::Steady(LoadedVehicle::F16(Box::new(
+            F16Vehicle::new(aircraft),
+        )))),
         ModelFile::Coefficients(aircraft) if args.manoeuvre() => Ok(Route::Steady(
-            LoadedVehicle::Coefficients(CoefficientVehicle::new(aircraft)),
+            LoadedVehicle::Coefficients(Box::new(CoefficientVehicle::new(aircraft))),
         )),
-        ModelFile::Coefficients(aircraft) => Ok(Route::Wingslevel(aircraft)),
+        ModelFile::Coefficients(aircraft) => Ok(Route::Wingslevel(Box::new(aircraft))),
         ModelFile::Derivatives(_) => Ok(Route::Table),
     }
 }
@@ -154,9 +154,11 @@ fn route(args: &ConditionArgs) -> Result<Route, Failure> {
 macro_rules! on_vehicle {
     ($vehicle:expr, $f:path, $args:expr) => {
         match &$vehicle {
-            flightgen::vehicle::LoadedVehicle::F16(v) => $f(v, &v.aircraft.flight_condition, $args),
+            flightgen::vehicle::LoadedVehicle::F16(v) => {
+                $f(v.as_ref(), &v.aircraft.flight_condition, $args)
+            }
             flightgen::vehicle::LoadedVehicle::Coefficients(v) => {
-                $f(v, &v.aircraft.flight_condition, $args)
+                $f(v.as_ref(), &v.aircraft.flight_condition, $args)
             }
         }
     };
@@ -165,7 +167,7 @@ macro_rules! on_vehicle {
 /// `flightgen trim`.
 pub fn trim(args: &ConditionArgs) -> Result<String, Failure> {
     let aircraft = match route(args)? {
-        Route::Wingslevel(aircraft) => aircraft,
+        Route::Wingslevel(aircraft) => *aircraft,
         Route::Steady(vehicle) => return on_vehicle!(vehicle, crate::steady_report::trim, args),
         Route::Table => coefficient_aircraft(args)?,
     };
@@ -251,7 +253,7 @@ fn matrix_table<const R: usize, const C: usize>(
 /// `flightgen linearize`.
 pub fn linearize(args: &ConditionArgs, axes: AxesArg) -> Result<String, Failure> {
     let aircraft = match route(args)? {
-        Route::Wingslevel(aircraft) => aircraft,
+        Route::Wingslevel(aircraft) => *aircraft,
         Route::Steady(vehicle) => {
             if matches!(axes, AxesArg::Stability) {
                 return Err(Failure::Input(format!(

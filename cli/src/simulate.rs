@@ -39,6 +39,9 @@ pub fn csv(simulation: &Simulation) -> String {
     if first.linear.is_some() {
         header.extend(STATE_NAMES.iter().map(|s| format!("lin_{s}")));
     }
+    if first.engine_power.is_some() {
+        header.push(flightgen::layout::F16_STATE_NAMES[flightgen::layout::F16_POWER].to_owned());
+    }
     let mut text = header.join(",");
     text.push('\n');
     for sample in &simulation.samples {
@@ -49,6 +52,9 @@ pub fn csv(simulation: &Simulation) -> String {
         }
         if let Some(linear) = sample.linear {
             row.extend(linear.iter().map(|v| number(*v)));
+        }
+        if let Some(power) = sample.engine_power {
+            row.push(number(power));
         }
         text.push_str(&row.join(","));
         text.push('\n');
@@ -179,6 +185,7 @@ pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
     if args.json {
         let vehicle = match scenario.vehicle {
             Vehicle::Aircraft { .. } => "aircraft",
+            Vehicle::F16 { .. } => "f16",
             Vehicle::RigidBody(_) => "rigid_body",
             Vehicle::Body(_) => "body",
         };
@@ -377,8 +384,8 @@ fn plot(path: &Path, scenario: &Scenario, simulation: &Simulation) -> Result<(),
     {
         line.points = break_at_wraps(&line.points);
     }
-    let panels = match scenario.vehicle {
-        Vehicle::Aircraft { .. } => {
+    let mut panels = match scenario.vehicle {
+        Vehicle::Aircraft { .. } | Vehicle::F16 { .. } => {
             let air = |i: usize, scale: f64| -> Value<'_> {
                 Box::new(move |s: &Sample| s.air_data.unwrap()[i] * scale)
             };
@@ -438,6 +445,25 @@ fn plot(path: &Path, scenario: &Scenario, simulation: &Simulation) -> Result<(),
             ]
         }
     };
+    // The F-16's turn: its ground track, y_E against x_N (m).
+    if matches!(scenario.vehicle, Vehicle::F16 { .. }) {
+        use flightgen::layout::state_index as si;
+        panels.push(Panel {
+            title: "Ground track".to_owned(),
+            x_label: "x_N north (m)".to_owned(),
+            y_label: "y_E east (m)".to_owned(),
+            lines: vec![Line {
+                label: "track".to_owned(),
+                colour: PALETTE[0],
+                stroke: Stroke::Solid,
+                points: simulation
+                    .samples
+                    .iter()
+                    .map(|s| (s.state[si::X_N], s.state[si::Y_E]))
+                    .collect(),
+            }],
+        });
+    }
     // The inputs that drive the run, first: the cause above its effects.
     let inputs = input_panels(scenario, simulation);
     let wide_first = inputs.len() == 1;
@@ -460,6 +486,12 @@ fn channel_label(vehicle: &Vehicle, channel: usize) -> (&'static str, &'static s
             ("δr rudder", "control (deg)", 180.0 / std::f64::consts::PI),
             ("δT throttle", "throttle δT (–)", 1.0),
         ][channel],
+        Vehicle::F16 { .. } => [
+            ("throttle", "throttle (–)", 1.0),
+            ("elevator", "control (deg)", 180.0 / std::f64::consts::PI),
+            ("aileron", "control (deg)", 180.0 / std::f64::consts::PI),
+            ("rudder", "control (deg)", 180.0 / std::f64::consts::PI),
+        ][channel],
         // A round-Earth body never reaches the flat-Earth plot.
         Vehicle::RigidBody(_) | Vehicle::Body(_) => [
             ("X", "force (N)", 1.0),
@@ -478,6 +510,9 @@ fn input_panels(scenario: &Scenario, simulation: &Simulation) -> Vec<Panel> {
     let base: Vec<f64> = match (&scenario.vehicle, &simulation.trim) {
         (Vehicle::Aircraft { .. }, Some(trim)) => trim.controls.to_vec(),
         (Vehicle::Aircraft { .. }, None) => vec![0.0; 4],
+        (Vehicle::F16 { .. }, _) => simulation
+            .steady_trim
+            .map_or(vec![0.0; 4], |trim| trim.controls.to_vec()),
         (Vehicle::RigidBody(_) | Vehicle::Body(_), _) => vec![0.0; 6],
     };
     let mut channels: Vec<usize> = scenario.inputs.iter().map(|s| s.channel).collect();

@@ -395,9 +395,9 @@ impl Vehicle<F16_STATE_LEN, F16_CONTROL_LEN> for F16Vehicle {
 #[derive(Clone, Debug, PartialEq)]
 pub enum LoadedVehicle {
     /// A coefficient-form aircraft (`kind = "coefficients"`).
-    Coefficients(CoefficientVehicle),
+    Coefficients(Box<CoefficientVehicle>),
     /// The Stevens & Lewis F-16 (`kind = "f16"`).
-    F16(F16Vehicle),
+    F16(Box<F16Vehicle>),
 }
 
 impl LoadedVehicle {

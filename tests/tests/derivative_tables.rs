@@ -337,16 +337,21 @@ fn english_file_is_converted_to_si_on_load() {
 }
 
 #[test]
-fn one_loader_tells_the_two_kinds_apart() {
+fn one_loader_tells_the_kinds_apart() {
     match ModelFile::from_toml_str(shipped::B747_ETKIN_M08_40KFT, "etkin").unwrap() {
         ModelFile::Derivatives(table) => assert_eq!(table, si_table()),
-        ModelFile::Coefficients(_) => panic!("a derivative table loaded as coefficients"),
+        _ => panic!("a derivative table loaded as another kind"),
     }
     match ModelFile::from_toml_str(shipped::B747, "b747").unwrap() {
         ModelFile::Coefficients(aircraft) => assert!(aircraft.name.contains("747")),
-        ModelFile::Derivatives(_) => panic!("an aircraft loaded as a derivative table"),
+        _ => panic!("an aircraft loaded as another kind"),
+    }
+    match ModelFile::from_toml_str(shipped::F16, "f16").unwrap() {
+        ModelFile::F16(aircraft) => assert!(aircraft.name.contains("F-16")),
+        _ => panic!("the F-16 loaded as another kind"),
     }
     assert_eq!(FileKind::Derivatives.as_str(), "derivatives");
+    assert_eq!(FileKind::F16.as_str(), "f16");
 }
 
 #[test]

@@ -54,7 +54,9 @@ use crate::layout::{
     state_index, AIR_DATA_LEN, AIR_DATA_NAMES, AIR_DATA_UNITS, CONTROL_LEN, CONTROL_NAMES,
     FORCE_MOMENT_LEN, STATE_LEN, STATE_NAMES,
 };
+use crate::layout::{F16_CONTROL_LEN, F16_STATE_LEN};
 use crate::linearize::{linearize, Axes};
+use crate::trim::steady::{SteadyTrim, SteadyTrimError};
 use crate::trim::{trim, TrimError, TrimPoint};
 use integrate::{StepFailure, Stepper};
 
@@ -98,6 +100,8 @@ pub struct Sample {
     pub air_data: Option<[f64; SAMPLE_AIR_DATA_NAMES.len()]>,
     /// The linear model's state, as `state` (with [`Options::linear`]).
     pub linear: Option<[f64; STATE_LEN]>,
+    /// The F-16's engine power state, % (the 13th state); `None` otherwise.
+    pub engine_power: Option<f64>,
 }
 
 /// A control held at a position limit during a run: the command asked for
@@ -129,6 +133,8 @@ pub struct Simulation {
     pub linear_stats: Option<IntegratorStats>,
     /// The trim the run started from (trim starts only).
     pub trim: Option<TrimPoint>,
+    /// The F-16's steady trim the run started from (its state with ψ = 0).
+    pub steady_trim: Option<SteadyTrim<F16_STATE_LEN, F16_CONTROL_LEN>>,
     /// Each control that reached a position limit of the aircraft file, in
     /// the order of the controls (aircraft only; never silently exceeded).
     pub saturations: Vec<Saturation>,
@@ -154,6 +160,8 @@ pub enum SimulationError {
     Scenario(AircraftFileError),
     /// The trim the scenario starts from does not exist.
     Trim(TrimError),
+    /// The F-16's steady trim the scenario starts from does not exist.
+    SteadyTrim(SteadyTrimError),
     /// The run stopped early.
     Stopped {
         /// Which model: `"nonlinear"` or `"linear"`.
@@ -181,6 +189,7 @@ impl fmt::Display for SimulationError {
         match self {
             SimulationError::Scenario(error) => write!(f, "{error}"),
             SimulationError::Trim(error) => write!(f, "the initial trim failed: {error}"),
+            SimulationError::SteadyTrim(error) => write!(f, "the initial trim failed: {error}"),
             SimulationError::Stopped {
                 model,
                 t,
@@ -244,6 +253,7 @@ impl std::error::Error for SimulationError {
             // Displayed as the scenario error itself, so its cause is ours.
             SimulationError::Scenario(error) => error.source(),
             SimulationError::Trim(error) => Some(error),
+            SimulationError::SteadyTrim(error) => Some(error),
             SimulationError::Stopped { .. } | SimulationError::EarthStopped { .. } => None,
         }
     }
@@ -299,30 +309,34 @@ fn segment_ends(scenario: &Scenario) -> (Vec<f64>, Vec<bool>) {
 }
 
 /// A state and its time (s).
-type TimedState = (f64, [f64; STATE_LEN]);
+type TimedState<const N: usize = STATE_LEN> = (f64, [f64; N]);
+/// Each control's position limits and its name, in control order.
+type ControlLimits<'a, const U: usize> = (&'a [(f64, f64); U], &'a [&'static str; U]);
 
 /// Integrates one trajectory from `x0` across all segments; `rhs(x, u, xdot)`
 /// with `u` the inputs held over the segment. Returns the state at every
 /// output time.
 #[allow(clippy::too_many_arguments)] // One trajectory's whole setup; a struct would only rename it.
-fn trajectory<const U: usize>(
+fn trajectory<const N: usize, const U: usize>(
     scenario: &Scenario,
     integrator: Integrator,
     model: &'static str,
     base_inputs: &[f64; U],
-    x0: [f64; STATE_LEN],
+    x0: [f64; N],
     check_pitch: bool,
-    limits: Option<(&[(f64, f64); U], &[&'static str; U])>,
+    limits: Option<ControlLimits<'_, U>>,
     saturations: &mut Vec<Saturation>,
-    mut rhs: impl FnMut(&[f64; STATE_LEN], &[f64; U], &mut [f64; STATE_LEN]),
-) -> Result<(Vec<TimedState>, IntegratorStats), SimulationError> {
+    mut rhs: impl FnMut(&[f64; N], &[f64; U], &mut [f64; N]),
+) -> Result<(Vec<TimedState<N>>, IntegratorStats), SimulationError> {
+    // The shared 12 states, for the error (an F-16's engine power follows them).
+    let shared = |state: [f64; N]| -> [f64; STATE_LEN] { core::array::from_fn(|i| state[i]) };
     let (ends, is_output) = segment_ends(scenario);
     let mut held: [Option<Saturation>; U] = [None; U];
     let mut stepper = Stepper::new(integrator);
     let mut x = x0;
     let mut out = Vec::with_capacity(scenario.sample_count());
     out.push((0.0, x));
-    let mut accept = |x: &[f64; STATE_LEN]| {
+    let mut accept = |x: &[f64; N]| {
         x.iter().all(|v| v.is_finite()) && (!check_pitch || x[7].abs() <= THETA_LIMIT_RAD)
     };
     for (i, pair) in ends.windows(2).enumerate() {
@@ -332,14 +346,14 @@ fn trajectory<const U: usize>(
         if let Some((travel, names)) = limits {
             clamp_controls(&mut u, travel, names, t0, t1 - t0, &mut held);
         }
-        let mut f = |x: &[f64; STATE_LEN], xdot: &mut [f64; STATE_LEN]| rhs(x, &u, xdot);
+        let mut f = |x: &[f64; N], xdot: &mut [f64; N]| rhs(x, &u, xdot);
         stepper
             .segment(&mut f, &mut accept, t0, t1, &mut x)
             .map_err(|failure| match failure {
                 StepFailure::Refused { t, state, .. } => SimulationError::Stopped {
                     model,
                     t,
-                    state,
+                    state: shared(state),
                     reason: if state.iter().all(|v| v.is_finite()) {
                         StopReason::PitchNearVertical
                     } else {
@@ -353,7 +367,7 @@ fn trajectory<const U: usize>(
                 } => SimulationError::Stopped {
                     model,
                     t,
-                    state,
+                    state: shared(state),
                     reason: if non_finite {
                         StopReason::NonFinite
                     } else {
@@ -484,20 +498,25 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
                         state: output_state(x),
                         air_data: None,
                         linear: None,
+                        engine_power: None,
                     })
                     .collect(),
                 integrator,
                 stats,
                 linear_stats: None,
                 trim: None,
+                steady_trim: None,
                 saturations: Vec::new(),
             })
         }
+        Vehicle::F16 { aircraft, .. } => simulate_f16(scenario, options, integrator, aircraft),
         Vehicle::Aircraft { aircraft, .. } => {
             let params = aircraft.params();
             let (x0, base, trim_point) = match scenario.initial {
                 InitialState::State(x0) => (x0, [0.0; CONTROL_LEN], None),
-                InitialState::Geodetic(_) => return Err(geodetic_on_flat(scenario)),
+                InitialState::Geodetic(_) | InitialState::SteadyTrim { .. } => {
+                    return Err(geodetic_on_flat(scenario))
+                }
                 InitialState::Trim {
                     request,
                     perturbation,
@@ -572,6 +591,7 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
                         state: output_state(x),
                         air_data: Some(core::array::from_fn(|i| y[i])),
                         linear: linear.as_ref().map(|(states, _)| output_state(&states[k])),
+                        engine_power: None,
                     }
                 })
                 .collect();
@@ -581,10 +601,95 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
                 stats,
                 linear_stats: linear.map(|(_, stats)| stats),
                 trim: trim_point,
+                steady_trim: None,
                 saturations,
             })
         }
     }
+}
+
+/// The F-16 over the flat Earth: from its steady trim (computed here, never
+/// from rounded numbers) turned to the scenario's heading, under the
+/// scenario's inputs, its controls held within the file's travel.
+fn simulate_f16(
+    scenario: &Scenario,
+    options: &Options,
+    integrator: Integrator,
+    aircraft: &crate::aircraft::F16Aircraft,
+) -> Result<Simulation, SimulationError> {
+    use crate::generated::{f16_air_data, f16_xdot::f16_xdot};
+    use crate::layout::{F16_CONTROL_NAMES, F16_POWER, F16_STATE_LEN};
+    use crate::vehicle::{F16Vehicle, Vehicle as _};
+    if options.linear {
+        return Err(refusal(
+            scenario,
+            "initial",
+            "the linear model runs beside the coefficient aircraft only, so far",
+            "drop --linear",
+        ));
+    }
+    let vehicle = F16Vehicle::new(aircraft.clone());
+    let (x0, base, point) = match scenario.initial {
+        InitialState::SteadyTrim { request, psi } => {
+            let point = crate::trim::steady::trim_steady(&vehicle, &request)
+                .map_err(SimulationError::SteadyTrim)?;
+            let mut x0 = point.state;
+            x0[state_index::PSI] = psi;
+            (x0, point.controls, Some(point))
+        }
+        InitialState::State(_) => {
+            return Err(refusal(
+                scenario,
+                "initial.state",
+                "the F-16 starts from its trim (it has a 13th state, the engine power)",
+                "use `initial.trim = { … }`",
+            ))
+        }
+        _ => return Err(geodetic_on_flat(scenario)),
+    };
+    let params = *vehicle.param_array();
+    let travel = vehicle.control_limits();
+    let mut saturations = Vec::new();
+    let (states, stats) = trajectory(
+        scenario,
+        integrator,
+        "nonlinear",
+        &base,
+        x0,
+        true,
+        Some((&travel, &F16_CONTROL_NAMES)),
+        &mut saturations,
+        |x, u, xdot| f16_xdot(x, u, &params, xdot),
+    )?;
+    let samples = states
+        .iter()
+        .map(|(t, x)| {
+            let mut u = inputs_at(&base, &scenario.inputs, *t);
+            for (value, (low, high)) in u.iter_mut().zip(travel) {
+                *value = value.clamp(low, high);
+            }
+            let mut y = [0.0; f16_air_data::Y_NNZ];
+            f16_air_data::f16_air_data(x, &u, &params, &mut y);
+            let shared: [f64; STATE_LEN] = core::array::from_fn(|i| x[i]);
+            Sample {
+                t: *t,
+                state: output_state(&shared),
+                air_data: Some(core::array::from_fn(|i| y[i])),
+                linear: None,
+                engine_power: Some(x[F16_POWER]),
+            }
+        })
+        .collect();
+    const _: () = assert!(F16_STATE_LEN == STATE_LEN + 1);
+    Ok(Simulation {
+        samples,
+        integrator,
+        stats,
+        linear_stats: None,
+        trim: None,
+        steady_trim: point,
+        saturations,
+    })
 }
 
 /// The position limits of the aircraft file's controls, in the order of

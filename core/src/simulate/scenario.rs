@@ -14,7 +14,9 @@ use super::inputs::{InputShape, InputSignal};
 use super::integrate::Integrator;
 use crate::aircraft::toml_file::TomlFile;
 use crate::aircraft::validate::{self, finite, positive, radians, Broken};
-use crate::aircraft::{shipped, Aircraft, AircraftFileError, ModelFile, Reason};
+use crate::aircraft::{shipped, Aircraft, AircraftFileError, F16Aircraft, ModelFile, Reason};
+use crate::layout::F16_CONTROL_NAMES;
+use crate::trim::steady::SteadyRequest;
 // The state names are also the field names of `initial.state` and
 // `initial.perturbation`; the input channels are the kernels' input names.
 use crate::layout::{CONTROL_NAMES, FORCE_MOMENT_NAMES, STATE_NAMES};
@@ -39,6 +41,14 @@ pub enum Vehicle {
         /// The loaded aircraft.
         aircraft: Box<Aircraft>,
     },
+    /// The Stevens & Lewis F-16 (`kind = "f16"`), with the overrides of
+    /// `initial.trim.set` applied.
+    F16 {
+        /// The file's path, or the shipped name.
+        path: PathBuf,
+        /// The loaded aircraft.
+        aircraft: Box<F16Aircraft>,
+    },
     /// A rigid body with left/right symmetry and no aerodynamics: the
     /// `rigid_body_xdot` kernel's parameters.
     RigidBody(RigidBodyParams),
@@ -59,6 +69,14 @@ pub enum InitialState {
         request: TrimRequest,
         /// Added to the trim state.
         perturbation: [f64; 12],
+    },
+    /// The F-16's steady trim at `request` (straight, turning or pulling up,
+    /// [`crate::trim::steady`]), turned to the heading `psi` (rad).
+    SteadyTrim {
+        /// The steady flight to trim in.
+        request: SteadyRequest,
+        /// Initial heading ψ, rad.
+        psi: f64,
     },
     /// A round-Earth start, the `earth_*_state_from_geodetic` kernels' input
     /// (lat, lon, h, v_n, v_e, v_d, φ, θ, ψ, inertial p, q, r; SI, rad).
@@ -274,6 +292,18 @@ struct TrimSection {
     altitude: Option<f64>,
     #[serde(default)]
     gamma: Option<f64>,
+    /// Turn rate ψ̇, rad/s (the F-16).
+    #[serde(default)]
+    turn_rate: Option<f64>,
+    /// Pull-up pitch rate, rad/s (the F-16).
+    #[serde(default)]
+    pitch_rate: Option<f64>,
+    /// Initial heading ψ, rad (the F-16).
+    #[serde(default)]
+    psi: Option<f64>,
+    /// Parameter overrides by kernel parameter name, SI (the F-16).
+    #[serde(default)]
+    set: Option<std::collections::BTreeMap<String, f64>>,
 }
 
 #[derive(Deserialize)]
@@ -351,10 +381,11 @@ fn build(
 ) -> Result<Scenario, AircraftFileError> {
     check_times(raw.duration, raw.output_interval, file)?;
     let environment = earth::environment(raw.environment.as_ref(), file)?;
-    let vehicle = vehicle(&raw.vehicle, file, directory)?;
-    let initial = initial_state(&raw.initial, &vehicle, file)?;
+    let mut vehicle = vehicle(&raw.vehicle, file, directory)?;
+    let initial = initial_state(&raw.initial, &mut vehicle, file)?;
     let channels: &[&str] = match vehicle {
         Vehicle::Aircraft { .. } => &CONTROL_NAMES,
+        Vehicle::F16 { .. } => &F16_CONTROL_NAMES,
         Vehicle::RigidBody(_) | Vehicle::Body(_) => &FORCE_MOMENT_NAMES,
     };
     let inputs = raw
@@ -501,15 +532,10 @@ fn aircraft_vehicle(
             ),
             "name a coefficient-form aircraft file (kind = \"coefficients\")",
         )),
-        ModelFile::F16(_) => Err(file.field_error(
-            "vehicle.aircraft",
-            Reason::WrongFileKind,
-            format!(
-                "{} is the Stevens & Lewis F-16 (kind = \"f16\"), which scenarios cannot fly yet",
-                path.display()
-            ),
-            "trim, linearize and find its modes with `flightgen trim|linearize|modes`; simulate a coefficient-form aircraft",
-        )),
+        ModelFile::F16(aircraft) => Ok(Vehicle::F16 {
+            path,
+            aircraft: Box::new(aircraft),
+        }),
     }
 }
 
@@ -537,7 +563,7 @@ fn rigid_body(
 /// `[initial]`: exactly one of an explicit state and a trim.
 fn initial_state(
     section: &InitialSection,
-    vehicle: &Vehicle,
+    vehicle: &mut Vehicle,
     file: &TomlFile<'_>,
 ) -> Result<InitialState, AircraftFileError> {
     if let Some(geodetic) = &section.geodetic {
@@ -592,9 +618,26 @@ fn explicit_state(
 fn trim_start(
     trim: &TrimSection,
     perturbation: Option<&PartialState>,
-    vehicle: &Vehicle,
+    vehicle: &mut Vehicle,
     file: &TomlFile<'_>,
 ) -> Result<InitialState, AircraftFileError> {
+    if let Vehicle::F16 { aircraft, .. } = vehicle {
+        return f16_trim_start(trim, perturbation.is_some(), aircraft, file);
+    }
+    let steady_only = [
+        ("turn_rate", trim.turn_rate.is_some()),
+        ("pitch_rate", trim.pitch_rate.is_some()),
+        ("psi", trim.psi.is_some()),
+        ("set", trim.set.is_some()),
+    ];
+    if let Some((name, _)) = steady_only.iter().find(|(_, given)| *given) {
+        return Err(file.field_error(
+            &format!("initial.trim.{name}"),
+            Reason::InvalidValue,
+            format!("`{name}` is taken for the F-16's steady trim only, so far; this scenario flies a coefficient-form aircraft from its wings-level trim"),
+            "drop it (for a coefficient aircraft's turn, use `flightgen trim --turn-rate`), or fly the F-16",
+        ));
+    }
     let Vehicle::Aircraft { aircraft, .. } = vehicle else {
         return Err(file.field_error(
             "initial.trim",
@@ -625,6 +668,76 @@ fn trim_start(
     Ok(InitialState::Trim {
         request: trim_request(aircraft, trim),
         perturbation,
+    })
+}
+
+/// `initial.trim` of the F-16: a steady trim (speed, altitude, γ, turn or
+/// pitch rate), the heading, and `set` overrides applied to the aircraft.
+fn f16_trim_start(
+    trim: &TrimSection,
+    perturbed: bool,
+    aircraft: &mut F16Aircraft,
+    file: &TomlFile<'_>,
+) -> Result<InitialState, AircraftFileError> {
+    if perturbed {
+        return Err(file.field_error(
+            "initial.perturbation",
+            Reason::InvalidValue,
+            "the F-16's trim start takes no perturbation yet",
+            "drop `initial.perturbation`",
+        ));
+    }
+    for (name, value) in [
+        ("speed", trim.speed),
+        ("altitude", trim.altitude),
+        ("gamma", trim.gamma),
+        ("turn_rate", trim.turn_rate),
+        ("pitch_rate", trim.pitch_rate),
+        ("psi", trim.psi),
+    ] {
+        if let Some(value) = value {
+            file.check(&format!("initial.trim.{name}"), finite(value))?;
+        }
+    }
+    if let Some(speed) = trim.speed {
+        file.check("initial.trim.speed", positive(speed, "m/s"))?;
+    }
+    if let Some(gamma) = trim.gamma {
+        file.check("initial.trim.gamma", radians(gamma))?;
+    }
+    for (name, value) in trim.set.iter().flatten() {
+        let path = format!("initial.trim.set.{name}");
+        file.check(&path, finite(*value))?;
+        if aircraft.set_param(name, *value).is_none() {
+            return Err(file.field_error(
+                &path,
+                Reason::UnknownField,
+                format!("`{name}` is not a parameter of the F-16"),
+                format!(
+                    "use one of {} (SI units)",
+                    crate::layout::F16_PARAM_NAMES.join(", ")
+                ),
+            ));
+        }
+    }
+    let default = aircraft.flight_condition;
+    let altitude = trim.altitude.unwrap_or(default.altitude);
+    let speed = trim.speed.unwrap_or_else(|| {
+        crate::aircraft::FlightCondition {
+            altitude,
+            ..default
+        }
+        .true_airspeed()
+    });
+    Ok(InitialState::SteadyTrim {
+        request: SteadyRequest {
+            speed,
+            altitude,
+            gamma: trim.gamma.unwrap_or(default.gamma),
+            turn_rate: trim.turn_rate.unwrap_or(0.0),
+            pitch_rate: trim.pitch_rate.unwrap_or(0.0),
+        },
+        psi: trim.psi.unwrap_or(0.0),
     })
 }
 

@@ -32,7 +32,7 @@ pub(crate) fn mass_and_air(scenario: &Scenario) -> Result<([f64; 7], Aerodynamic
             ],
             Aerodynamics::None,
         )),
-        Vehicle::Aircraft { .. } => Err(Refusal::new(
+        Vehicle::Aircraft { .. } | Vehicle::F16 { .. } => Err(Refusal::new(
             "vehicle.aircraft",
             "aircraft files fly over the flat Earth only",
             "set `earth = \"flat\"` under [environment] (or drop --earth)",
@@ -57,7 +57,7 @@ pub(crate) fn geodetic_start(scenario: &Scenario) -> Result<[f64; 12], Refusal> 
             "a flat-Earth state with x_n or y_e ≠ 0 has no one place on a round Earth",
             "set x_n = y_e = 0 (the run starts over latitude 0, longitude 0), or give `initial.geodetic`",
         )),
-        InitialState::Trim { .. } => Err(Refusal::new(
+        InitialState::Trim { .. } | InitialState::SteadyTrim { .. } => Err(Refusal::new(
             "initial.trim",
             "trim is on the flat Earth only",
             "give `initial.geodetic` (lat, lon, h, v_n, v_e, v_d, phi, theta, psi, p, q, r)",
