@@ -396,6 +396,25 @@ fn measure_f16(report: &mut Report) {
         );
         k::f16_fused(&x, &u, &p, &mut fx, &mut fa, &mut fb);
         report.state("f16_fused", worst(&fx, &expected, &[]));
+        let mut y = [0.0; k::f16_air_data::Y_NNZ];
+        k::f16_air_data(&x, &u, &p, &mut y);
+        let book = f16::book_state(&x);
+        let (mach, qbar_psf) = f16::adc(book[0], book[11]);
+        let (ft, lbf) = (
+            f16::units::METRES_PER_FOOT,
+            f16::units::NEWTONS_PER_POUND_FORCE,
+        );
+        let expected_air = [
+            book[0] * ft,
+            book[1],
+            book[2],
+            book[11] * ft,
+            mach,
+            qbar_psf * lbf / (ft * ft),
+            f16::thrust(&tables, book[12], book[11], mach) * lbf,
+            f16::tgear(u[0]),
+        ];
+        report.state("f16_air_data", worst(&y, &expected_air, &[]));
         // Central differences only off the tables' breakpoints and the engine's
         // thresholds, where the one-sided slopes differ.
         if f16::near_a_kink(&x, &u) {
@@ -415,6 +434,93 @@ fn measure_f16(report: &mut Report) {
         let fb: SMatrix<f64, 13, 4> = dense(&fused::DXDOT_DU_COLIND, &fused::DXDOT_DU_ROW, &fb);
         report.jacobian("f16_fused", worst(fa.as_slice(), &fd_x, &SCALE));
         report.jacobian("f16_fused", worst(fb.as_slice(), &fd_u, &[]));
+    }
+}
+
+/// The steady-flight trim kernels, as tests/tests/steady_trim.rs checks
+/// them: r and x_trim against the hand-written S&L §3.6 construction and the
+/// vehicles' references; ∂r/∂z against central differences of those.
+fn measure_steady_trim(report: &mut Report) {
+    use flightgen_tests::f16_reference::{self as f16, Tables};
+    use flightgen_tests::steady_flight::body_state;
+    let tables = Tables::load();
+    let b747 = Aircraft::load(repo_root().join("core/aircraft/b747.toml"))
+        .expect("b747.toml loads")
+        .params();
+    let mut rng = fastrand::Rng::with_seed(0x57EAD);
+    for _ in 0..POINTS {
+        let turning = rng.bool();
+        let rate = -0.3 + 0.6 * rng.f64();
+        let c = [
+            60.0 + 190.0 * rng.f64(),
+            10_000.0 * rng.f64(),
+            -0.2 + 0.4 * rng.f64(),
+            if turning { rate } else { 0.0 },
+            if turning { 0.0 } else { rate / 2.0 },
+        ];
+        {
+            use k::aircraft_trim_steady as t;
+            let z: [f64; 6] = core::array::from_fn(|i| match i {
+                0 => -0.1 + 0.4 * rng.f64(),
+                1 => -0.15 + 0.3 * rng.f64(),
+                5 => rng.f64(),
+                _ => -0.3 + 0.6 * rng.f64(),
+            });
+            let residual = |z: &[f64; 6]| {
+                let x = body_state(z[0], z[1], &c, b747[1]);
+                let xdot = aircraft_ref::state_derivative(&x, &[z[2], z[3], z[4], z[5]], &b747);
+                core::array::from_fn::<f64, 6, _>(|i| xdot[i])
+            };
+            let (mut r, mut dr, mut x) =
+                ([0.0; t::R_NNZ], [0.0; t::DR_DZ_NNZ], [0.0; t::X_TRIM_NNZ]);
+            t::aircraft_trim_steady(&z, &c, &b747, &mut r, &mut dr, &mut x);
+            let dr: SMatrix<f64, 6, 6> = dense(&t::DR_DZ_COLIND, &t::DR_DZ_ROW, &dr);
+            report.state("aircraft_trim_steady", worst(&r, &residual(&z), &[]));
+            report.state(
+                "aircraft_trim_steady",
+                worst(&x, &body_state(z[0], z[1], &c, b747[1]), &[]),
+            );
+            report.jacobian(
+                "aircraft_trim_steady",
+                worst(dr.as_slice(), &jacobian(residual, &z, &[1.0; 6]), &[]),
+            );
+        }
+        {
+            use k::f16_trim_steady as t;
+            let xcg = 0.25 + 0.2 * rng.f64();
+            let p = f16::kernel_parameters(xcg);
+            let z = [
+                -0.1 + 0.6 * rng.f64(),
+                -0.15 + 0.3 * rng.f64(),
+                rng.f64(),
+                -0.4 + 0.8 * rng.f64(),
+                -0.35 + 0.7 * rng.f64(),
+                -0.5 + rng.f64(),
+                100.0 * rng.f64(),
+            ];
+            let state = |z: &[f64; 7]| {
+                let body = body_state(z[0], z[1], &c, p[1]);
+                core::array::from_fn::<f64, 13, _>(|i| if i < 12 { body[i] } else { z[6] })
+            };
+            let residual = |z: &[f64; 7]| {
+                let xdot = f16::reference_xdot(&tables, &state(z), &[z[2], z[3], z[4], z[5]], xcg);
+                core::array::from_fn::<f64, 7, _>(|i| xdot[if i < 6 { i } else { 12 }])
+            };
+            let (mut r, mut dr, mut x) =
+                ([0.0; t::R_NNZ], [0.0; t::DR_DZ_NNZ], [0.0; t::X_TRIM_NNZ]);
+            t::f16_trim_steady(&z, &c, &p, &mut r, &mut dr, &mut x);
+            report.state("f16_trim_steady", worst(&r, &residual(&z), &[]));
+            report.state("f16_trim_steady", worst(&x, &state(&z), &[]));
+            if f16::near_a_kink(&state(&z), &[z[2], z[3], z[4], z[5]]) {
+                continue;
+            }
+            let dr: SMatrix<f64, 7, 7> = dense(&t::DR_DZ_COLIND, &t::DR_DZ_ROW, &dr);
+            let scale = [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 100.0];
+            report.jacobian(
+                "f16_trim_steady",
+                worst(dr.as_slice(), &jacobian(residual, &z, &scale), &[]),
+            );
+        }
     }
 }
 
@@ -462,6 +568,7 @@ fn main() -> ExitCode {
     measure_aircraft(&mut report);
     measure_earth(&mut report);
     measure_f16(&mut report);
+    measure_steady_trim(&mut report);
     measure_tables(&mut report);
     println!(
         "{:<30} {:>8} {:>8} {:>7}  {:>16} {:>16}",
