@@ -12,6 +12,7 @@
 //! | [`aircraft_dxdot_dx`](mod@aircraft_dxdot_dx) | 1161 | Jacobian of the aircraft state derivative with respect to the state. |
 //! | [`aircraft_fused`](mod@aircraft_fused) | 1278 | Aircraft state derivative and both Jacobians in one pass. |
 //! | [`aircraft_trim`](mod@aircraft_trim) | 330 | Trim residual (u̇, ẇ, q̇) of steady wings-level flight and its Jacobian with respect to (α, δe, δT). |
+//! | [`aircraft_trim_steady`](mod@aircraft_trim_steady) | 1116 | Steady-flight residual (u̇, v̇, ẇ, ṗ, q̇, ṙ) of a climbing, turning or pulling-up aircraft (Stevens & Lewis 3.6 constraints) and its Jacobian with respect to (α, β, δe, δa, δr, δT). |
 //! | [`aircraft_xdot`](mod@aircraft_xdot) | 295 | State derivative of the aircraft: aerodynamics, thrust and the rigid-body equations, exact alpha-dot. |
 //! | [`brick_aero`](mod@brick_aero) | 17 | DAVE-ML model NESC brick aerodynamics (the NESC brick of check cases 2 and 3): outputs in SI. |
 //! | [`brick_aero_jacobian`](mod@brick_aero_jacobian) | 27 | Jacobian of the DAVE-ML model NESC brick aerodynamics (the NESC brick of check cases 2 and 3). |
@@ -29,9 +30,11 @@
 //! | [`earth_wgs84_outputs`](mod@earth_wgs84_outputs) | 270 | Geodetic position, Euler angles and air data over a rotating WGS-84 ellipsoid, J2 gravitation. |
 //! | [`earth_wgs84_state_from_geodetic`](mod@earth_wgs84_state_from_geodetic) | 94 | State of a geodetic initial condition over a WGS-84 ellipsoid. |
 //! | [`earth_wgs84_xdot`](mod@earth_wgs84_xdot) | 199 | State derivative of the 6-DOF equations over a rotating WGS-84 ellipsoid, J2 gravitation. |
+//! | [`f16_air_data`](mod@f16_air_data) | 55 | F-16 air data by the book's ADC (V, α, β, h, Mach, q̄), engine thrust and commanded power. |
 //! | [`f16_dxdot_du`](mod@f16_dxdot_du) | 273 | Jacobian of the F-16 state derivative with respect to the controls. |
 //! | [`f16_dxdot_dx`](mod@f16_dxdot_dx) | 988 | Jacobian of the F-16 state derivative with respect to the state. |
 //! | [`f16_fused`](mod@f16_fused) | 1144 | F-16 state derivative and both Jacobians in one pass. |
+//! | [`f16_trim_steady`](mod@f16_trim_steady) | 1130 | Steady-flight residual (u̇, v̇, ẇ, ṗ, q̇, ṙ, power rate) of the F-16 climbing, turning or pulling up (Stevens & Lewis 3.6 constraints) and its Jacobian with respect to (α, β, controls, power). |
 //! | [`f16_xdot`](mod@f16_xdot) | 279 | State derivative of the Stevens & Lewis F-16 (subroutine F): tables, engine lag, rigid body. |
 //! | [`nesc_f16_aero`](mod@nesc_f16_aero) | 123 | DAVE-ML model NESC F-16 aerodynamics (the NESC F-16 of check cases 11-16): outputs in SI. |
 //! | [`nesc_f16_aero_jacobian`](mod@nesc_f16_aero_jacobian) | 352 | Jacobian of the DAVE-ML model NESC F-16 aerodynamics (the NESC F-16 of check cases 11-16). |
@@ -59,6 +62,7 @@ pub mod aircraft_dxdot_du;
 pub mod aircraft_dxdot_dx;
 pub mod aircraft_fused;
 pub mod aircraft_trim;
+pub mod aircraft_trim_steady;
 pub mod aircraft_xdot;
 pub mod brick_aero;
 pub mod brick_aero_jacobian;
@@ -76,9 +80,11 @@ pub mod earth_wgs84_fused;
 pub mod earth_wgs84_outputs;
 pub mod earth_wgs84_state_from_geodetic;
 pub mod earth_wgs84_xdot;
+pub mod f16_air_data;
 pub mod f16_dxdot_du;
 pub mod f16_dxdot_dx;
 pub mod f16_fused;
+pub mod f16_trim_steady;
 pub mod f16_xdot;
 pub mod nesc_f16_aero;
 pub mod nesc_f16_aero_jacobian;
@@ -106,6 +112,7 @@ pub use aircraft_dxdot_du::aircraft_dxdot_du;
 pub use aircraft_dxdot_dx::aircraft_dxdot_dx;
 pub use aircraft_fused::aircraft_fused;
 pub use aircraft_trim::aircraft_trim;
+pub use aircraft_trim_steady::aircraft_trim_steady;
 pub use aircraft_xdot::aircraft_xdot;
 pub use brick_aero::brick_aero;
 pub use brick_aero_jacobian::brick_aero_jacobian;
@@ -123,9 +130,11 @@ pub use earth_wgs84_fused::earth_wgs84_fused;
 pub use earth_wgs84_outputs::earth_wgs84_outputs;
 pub use earth_wgs84_state_from_geodetic::earth_wgs84_state_from_geodetic;
 pub use earth_wgs84_xdot::earth_wgs84_xdot;
+pub use f16_air_data::f16_air_data;
 pub use f16_dxdot_du::f16_dxdot_du;
 pub use f16_dxdot_dx::f16_dxdot_dx;
 pub use f16_fused::f16_fused;
+pub use f16_trim_steady::f16_trim_steady;
 pub use f16_xdot::f16_xdot;
 pub use nesc_f16_aero::nesc_f16_aero;
 pub use nesc_f16_aero_jacobian::nesc_f16_aero_jacobian;
