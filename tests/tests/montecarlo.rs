@@ -273,7 +273,7 @@ fn an_elevator_command_beyond_its_travel_is_clamped_and_reported() {
     controls[control_index::ELEVATOR] = limits.elevator_max + 0.1;
     controls[control_index::THROTTLE] = limits.throttle_min - 0.5;
     controls[control_index::RUDDER] = 0.5 * limits.rudder_max;
-    let clamped = clamp_controls(limits, &mut controls);
+    let clamped = clamp_controls(&aircraft, &mut controls);
     assert_eq!(controls[control_index::ELEVATOR], limits.elevator_max);
     assert_eq!(controls[control_index::THROTTLE], limits.throttle_min);
     assert_eq!(controls[control_index::RUDDER], 0.5 * limits.rudder_max);

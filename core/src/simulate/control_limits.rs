@@ -1,28 +1,20 @@
-//! The control position limits of an aircraft file, applied to a control
-//! vector: the one rule every integrator that enforces them uses.
+//! Control travel applied to a control vector: the one clamping rule that
+//! `simulate` and `montecarlo` share.
 
-use crate::aircraft::Limits;
-use crate::layout::{control_index, CONTROL_LEN};
+use crate::aircraft::Aircraft;
+use crate::layout::CONTROL_LEN;
+use crate::vehicle::{CoefficientVehicle, Vehicle};
 
-/// The (lowest, highest) position of each control, in the order of
-/// [`CONTROL_NAMES`](crate::layout::CONTROL_NAMES): rad for the surfaces,
-/// – for the throttle.
-pub fn control_ranges(limits: &Limits) -> [(f64, f64); CONTROL_LEN] {
-    let mut ranges = [(f64::NEG_INFINITY, f64::INFINITY); CONTROL_LEN];
-    ranges[control_index::ELEVATOR] = (limits.elevator_min, limits.elevator_max);
-    ranges[control_index::AILERON] = (limits.aileron_min, limits.aileron_max);
-    ranges[control_index::RUDDER] = (limits.rudder_min, limits.rudder_max);
-    ranges[control_index::THROTTLE] = (limits.throttle_min, limits.throttle_max);
-    ranges
-}
-
-/// Clamps each control of `controls` into its position range of `limits`;
+/// Clamps each control of `controls` into its (lowest, highest) `travel`;
 /// returns which controls were outside it (saturated). A NaN control stays
-/// NaN and does not count as saturated.
-pub fn clamp_controls(limits: &Limits, controls: &mut [f64; CONTROL_LEN]) -> [bool; CONTROL_LEN] {
-    let ranges = control_ranges(limits);
+/// NaN and does not count as saturated, and a NaN bound clamps nothing, so
+/// the rule never panics (unlike `f64::clamp`).
+pub fn clamp_to_travel<const U: usize>(
+    controls: &mut [f64; U],
+    travel: &[(f64, f64); U],
+) -> [bool; U] {
     core::array::from_fn(|i| {
-        let (low, high) = ranges[i];
+        let (low, high) = travel[i];
         let value = controls[i];
         if value < low {
             controls[i] = low;
@@ -34,4 +26,17 @@ pub fn clamp_controls(limits: &Limits, controls: &mut [f64; CONTROL_LEN]) -> [bo
             false
         }
     })
+}
+
+/// The position travel of a coefficient aircraft's controls, in the order of
+/// [`CONTROL_NAMES`](crate::layout::CONTROL_NAMES): rad for the surfaces,
+/// – for the throttle.
+pub fn control_ranges(aircraft: &Aircraft) -> [(f64, f64); CONTROL_LEN] {
+    CoefficientVehicle::new(aircraft.clone()).control_limits()
+}
+
+/// Clamps a coefficient aircraft's controls into the travel of its file
+/// ([`clamp_to_travel`] over [`control_ranges`]).
+pub fn clamp_controls(aircraft: &Aircraft, controls: &mut [f64; CONTROL_LEN]) -> [bool; CONTROL_LEN] {
+    clamp_to_travel(controls, &control_ranges(aircraft))
 }

@@ -42,7 +42,7 @@ mod scenario;
 
 use core::fmt;
 
-pub use control_limits::{clamp_controls, control_ranges};
+pub use control_limits::{clamp_controls, clamp_to_travel, control_ranges};
 pub use earth::{
     earth_output, simulate_earth, Aerodynamics, Body, Earth, EarthOutputs, EarthSample,
     EarthSimulation, EarthState, Environment, Wind,
@@ -347,7 +347,7 @@ fn trajectory<const N: usize, const U: usize>(
         // Inputs are piecewise constant: their value mid-segment holds over it.
         let mut u = inputs_at(base_inputs, &scenario.inputs, 0.5 * (t0 + t1));
         if let Some((travel, names)) = limits {
-            clamp_controls(&mut u, travel, names, t0, t1 - t0, &mut held);
+            hold_within_travel(&mut u, travel, names, t0, t1 - t0, &mut held);
         }
         let mut f = |x: &[f64; N], xdot: &mut [f64; N]| rhs(x, &u, xdot);
         stepper
@@ -388,7 +388,7 @@ fn trajectory<const N: usize, const U: usize>(
 
 /// Holds each control of `u` within its travel over a segment starting at
 /// `t0` of length `dt`, and records the time it spends held.
-fn clamp_controls<const U: usize>(
+fn hold_within_travel<const U: usize>(
     u: &mut [f64; U],
     travel: &[(f64, f64); U],
     names: &[&'static str; U],
@@ -396,28 +396,22 @@ fn clamp_controls<const U: usize>(
     dt: f64,
     held: &mut [Option<Saturation>; U],
 ) {
-    for i in 0..U {
-        let (low, high) = travel[i];
-        let limit = if u[i] > high {
-            high
-        } else if u[i] < low {
-            low
-        } else {
-            continue;
-        };
+    let commanded = *u;
+    let saturated = clamp_to_travel(u, travel);
+    for i in (0..U).filter(|&i| saturated[i]) {
+        let (command, limit) = (commanded[i], u[i]);
         let record = held[i].get_or_insert(Saturation {
             control: names[i],
             first_time: t0,
             duration: 0.0,
-            worst_command: u[i],
+            worst_command: command,
             limit,
         });
         record.duration += dt;
-        if (u[i] - limit).abs() > (record.worst_command - record.limit).abs() {
-            record.worst_command = u[i];
+        if (command - limit).abs() > (record.worst_command - record.limit).abs() {
+            record.worst_command = command;
             record.limit = limit;
         }
-        u[i] = limit;
     }
 }
 
@@ -530,7 +524,7 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
                     (x0, point.controls, Some(point))
                 }
             };
-            let travel = aircraft_control_limits(aircraft);
+            let travel = control_ranges(aircraft);
             let mut saturations = Vec::new();
             let (states, stats) = trajectory(
                 scenario,
@@ -584,9 +578,7 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
                 .enumerate()
                 .map(|(k, (t, x))| {
                     let mut u = inputs_at(&base, &scenario.inputs, *t);
-                    for (value, (low, high)) in u.iter_mut().zip(travel) {
-                        *value = value.clamp(low, high);
-                    }
+                    clamp_to_travel(&mut u, &travel);
                     let mut y = [0.0; AIR_DATA_LEN];
                     aircraft_air_data(x, &u, &params, &mut y);
                     Sample {
@@ -668,9 +660,7 @@ fn simulate_f16(
         .iter()
         .map(|(t, x)| {
             let mut u = inputs_at(&base, &scenario.inputs, *t);
-            for (value, (low, high)) in u.iter_mut().zip(travel) {
-                *value = value.clamp(low, high);
-            }
+            clamp_to_travel(&mut u, &travel);
             let mut y = [0.0; f16_air_data::Y_NNZ];
             f16_air_data::f16_air_data(x, &u, &params, &mut y);
             let shared: [f64; STATE_LEN] = core::array::from_fn(|i| x[i]);
@@ -697,11 +687,6 @@ fn simulate_f16(
 
 /// The position limits of the aircraft file's controls, in the order of
 /// [`CONTROL_NAMES`].
-fn aircraft_control_limits(aircraft: &crate::aircraft::Aircraft) -> [(f64, f64); CONTROL_LEN] {
-    use crate::vehicle::{CoefficientVehicle, Vehicle};
-    CoefficientVehicle::new(aircraft.clone()).control_limits()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -17,7 +17,7 @@
 //!   [`LANES`] runs at a time through `aircraft_xdot_batch`, batches spread
 //!   over threads by rayon with the `parallel` feature (on the calling
 //!   thread without it: the same runs either way). The controls (trim plus the file's inputs) are
-//!   clamped to the aircraft file's position limits ([`clamp_controls`]),
+//!   clamped to the aircraft file's position limits ([`clamp_to_travel`]),
 //!   and a run that was clamped is reported as saturated.
 //! - **Wind** is steady and uniform: the state's u, v, w are then the
 //!   velocity through the air (the kernel's aerodynamics see them, and a
@@ -44,7 +44,7 @@ pub use random::{Distribution, SplitMix64};
 
 use super::integrate::Stepper;
 use super::{
-    clamp_controls, inputs_at, output_state, segment_ends, InitialState, Integrator, Method,
+    clamp_to_travel, control_ranges, inputs_at, output_state, segment_ends, InitialState, Integrator, Method,
     Scenario, StopReason, Vehicle, SAMPLE_AIR_DATA_NAMES, SAMPLE_AIR_DATA_UNITS, THETA_LIMIT_RAD,
 };
 use crate::aircraft::{Aircraft, AircraftFileError, Reason};
@@ -259,8 +259,8 @@ impl MonteCarlo {
             return Err(refusal(
                 &scenario,
                 "vehicle",
-                "montecarlo flies aircraft scenarios, and this one flies a body without an aircraft file",
-                "use `flightgen simulate` for it, or fly an aircraft (`[vehicle] aircraft = \"...\"`)",
+                "montecarlo flies coefficient-form aircraft (`kind = \"coefficients\"`), and this scenario flies another vehicle",
+                "use `flightgen simulate` for it, or fly a coefficient-form aircraft (`[vehicle] aircraft = \"...\"`)",
             ));
         };
         let aircraft = (**aircraft).clone();
@@ -391,7 +391,10 @@ impl MonteCarlo {
                 perturbation,
             } => (Some(request), perturbation),
             InitialState::State(state) => (None, state),
-            InitialState::Geodetic(_) => (None, [0.0; STATE_LEN]),
+            // Refused by `new` (round Earth; the F-16's vehicle).
+            InitialState::Geodetic(_) | InitialState::SteadyTrim { .. } => {
+                (None, [0.0; STATE_LEN])
+            }
         };
         for (entry, &value) in self.dispersions.entries.iter().zip(values) {
             match entry.target {
@@ -428,7 +431,7 @@ impl MonteCarlo {
     fn fly_lanes(&self, setups: &[Setup; LANES]) -> Vec<Run> {
         use state_index as s;
         let scenario = &self.scenario;
-        let limits = &self.aircraft.limits;
+        let travel = control_ranges(&self.aircraft);
         let mut params: [[f64; AIRCRAFT_PARAM_LEN]; LANES] =
             core::array::from_fn(|k| setups[k].params);
         let mut outcome: [Option<Outcome>; LANES] = Default::default();
@@ -450,7 +453,7 @@ impl MonteCarlo {
                     }
                 }
             }
-            InitialState::State(_) | InitialState::Geodetic(_) => {
+            InitialState::State(_) | InitialState::Geodetic(_) | InitialState::SteadyTrim { .. } => {
                 for k in 0..LANES {
                     x0[k] = setups[k].start;
                 }
@@ -508,7 +511,7 @@ impl MonteCarlo {
             let mut clamped = [[false; CONTROL_LEN]; LANES];
             for k in 0..LANES {
                 let mut c = inputs_at(&base[k], &scenario.inputs, t);
-                clamped[k] = clamp_controls(limits, &mut c);
+                clamped[k] = clamp_to_travel(&mut c, &travel);
                 for j in 0..CONTROL_LEN {
                     u[j][k] = c[j];
                 }
