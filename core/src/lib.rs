@@ -34,7 +34,7 @@
 
 pub mod batch;
 mod real;
-pub use batch::{avx2_available, Lanes, Mask};
+pub use batch::{avx2_available, Lane, Lanes, Mask};
 pub use real::Real;
 
 #[rustfmt::skip]

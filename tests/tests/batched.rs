@@ -4,7 +4,9 @@
 //! so each lane must equal the scalar kernel at that point bit for bit (any
 //! NaN equals any NaN: packed and scalar instructions may propagate
 //! different NaN payloads). Checked for every kernel, in f64 × 4 lanes and
-//! f32 × 8 lanes, at 10,000 random points each. Lanes are drawn
+//! f32 × 8 lanes, at 10,000 random points each, in both copies: `k_batch`
+//! (on this machine's AVX registers, `F64x4` and `F32x8`, when it has AVX2)
+//! and `k_batch_portable` (arrays, as on a CPU without). Lanes are drawn
 //! independently, so a batch mixes atmosphere layers (every aircraft kernel
 //! has their branches; the test asserts such mixed batches occur), table
 //! cells and the regions beyond both table edges; one batch in five has a
@@ -95,7 +97,7 @@ fn layer(h: f64) -> u8 {
 /// points from `$sample`; returns the number of batches whose lanes took
 /// different atmosphere layers (per `$layer_of`, a function of a point).
 macro_rules! check {
-    ($t:ty, $n:literal, $kernel:ident, $batch:ident, $sample:expr, $layer_of:expr,
+    ($t:ty, $n:literal, $kernel:ident, $batch:ident, $portable:ident, $sample:expr, $layer_of:expr,
      ($($input:ident),+), ($($output:ident),+)) => {{
         use g::$kernel as k;
         let mut rng = fastrand::Rng::with_seed(0xBA7C4 ^ stringify!($kernel).len() as u64);
@@ -127,18 +129,22 @@ macro_rules! check {
             $(let mut $output: [[$t; $n]; _] = from_fn(|_| [0.0; $n]);)+
             k::$batch($(&$input),+, $(&mut $output),+);
             let batched: Vec<Vec<[$t; $n]>> = vec![$($output.to_vec()),+];
+            k::$portable($(&$input),+, $(&mut $output),+);
+            let portable: Vec<Vec<[$t; $n]>> = vec![$($output.to_vec()),+];
             for lane in 0..$n {
                 $(let $input: [$t; _] = from_fn(|i| $input[i][lane]);)+
                 $(let mut $output: [$t; _] = from_fn(|_| 0.0);)+
                 k::$kernel($(&$input),+, $(&mut $output),+);
                 let scalar: Vec<Vec<$t>> = vec![$($output.to_vec()),+];
-                for (o, (lanes, values)) in batched.iter().zip(&scalar).enumerate() {
-                    for (i, (lanes, &value)) in lanes.iter().zip(values).enumerate() {
-                        assert!(
-                            same(lanes[lane], value),
-                            "{} ({}×{}): output {o}[{i}] lane {lane}: batched {:e}, scalar {:e}, point {:?}",
-                            stringify!($kernel), stringify!($t), $n, lanes[lane], value, points[lane]
-                        );
+                for (copy, outputs) in [("dispatched", &batched), ("portable", &portable)] {
+                    for (o, (lanes, values)) in outputs.iter().zip(&scalar).enumerate() {
+                        for (i, (lanes, &value)) in lanes.iter().zip(values).enumerate() {
+                            assert!(
+                                same(lanes[lane], value),
+                                "{} ({}×{}, {copy}): output {o}[{i}] lane {lane}: batched {:e}, scalar {:e}, point {:?}",
+                                stringify!($kernel), stringify!($t), $n, lanes[lane], value, points[lane]
+                            );
+                        }
                     }
                 }
             }
@@ -149,12 +155,12 @@ macro_rules! check {
 
 /// The kernels checked at [`generic`] points, each with its inputs' sizes.
 macro_rules! generic_kernels {
-    ($t:ty, $n:literal, $none:ident; $($kernel:ident, $batch:ident, ($($input:ident: $size:ident),+), ($($output:ident),+);)+) => {
+    ($t:ty, $n:literal, $none:ident; $($kernel:ident, $batch:ident, $portable:ident, ($($input:ident: $size:ident),+), ($($output:ident),+);)+) => {
         $(
             {
                 use g::$kernel as k;
                 let sizes = [$(k::$size),+];
-                check!($t, $n, $kernel, $batch, |rng: &mut fastrand::Rng| generic(rng, &sizes),
+                check!($t, $n, $kernel, $batch, $portable, |rng: &mut fastrand::Rng| generic(rng, &sizes),
                     $none, ($($input),+), ($($output),+));
             }
         )+
@@ -170,44 +176,44 @@ macro_rules! every_kernel {
         let altitude = |p: &Point| Some(layer(-p[0][11]));
         let none = |_: &Point| None;
         let mut mixed = 0;
-        mixed += check!($t, $n, aircraft_xdot, aircraft_xdot_batch, air, altitude, (x, u, p), (xdot));
-        mixed += check!($t, $n, aircraft_dxdot_dx, aircraft_dxdot_dx_batch, air, altitude, (x, u, p), (dxdot_dx));
-        mixed += check!($t, $n, aircraft_dxdot_du, aircraft_dxdot_du_batch, air, altitude, (x, u, p), (dxdot_du));
-        mixed += check!($t, $n, aircraft_fused, aircraft_fused_batch, air, altitude, (x, u, p), (xdot, dxdot_dx, dxdot_du));
-        mixed += check!($t, $n, aircraft_air_data, aircraft_air_data_batch, air, altitude, (x, u, p), (y));
-        mixed += check!($t, $n, aircraft_trim, aircraft_trim_batch,
+        mixed += check!($t, $n, aircraft_xdot, aircraft_xdot_batch, aircraft_xdot_batch_portable, air, altitude, (x, u, p), (xdot));
+        mixed += check!($t, $n, aircraft_dxdot_dx, aircraft_dxdot_dx_batch, aircraft_dxdot_dx_batch_portable, air, altitude, (x, u, p), (dxdot_dx));
+        mixed += check!($t, $n, aircraft_dxdot_du, aircraft_dxdot_du_batch, aircraft_dxdot_du_batch_portable, air, altitude, (x, u, p), (dxdot_du));
+        mixed += check!($t, $n, aircraft_fused, aircraft_fused_batch, aircraft_fused_batch_portable, air, altitude, (x, u, p), (xdot, dxdot_dx, dxdot_du));
+        mixed += check!($t, $n, aircraft_air_data, aircraft_air_data_batch, aircraft_air_data_batch_portable, air, altitude, (x, u, p), (y));
+        mixed += check!($t, $n, aircraft_trim, aircraft_trim_batch, aircraft_trim_batch_portable,
             |rng: &mut fastrand::Rng| trim(rng, &base), |p: &Point| Some(layer(p[1][1])),
             (z, c, p), (r, dr_dz));
         generic_kernels! { $t, $n, none;
-            rigid_body_xdot, rigid_body_xdot_batch, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot);
-            rigid_body_dxdot_dx, rigid_body_dxdot_dx_batch, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (dxdot_dx);
-            rigid_body_dxdot_du, rigid_body_dxdot_du_batch, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (dxdot_du);
-            rigid_body_fused, rigid_body_fused_batch, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot, dxdot_dx, dxdot_du);
-            rigid_body_full_tensor_xdot, rigid_body_full_tensor_xdot_batch, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot);
-            rigid_body_full_tensor_fused, rigid_body_full_tensor_fused_batch, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot, dxdot_dx, dxdot_du);
-            earth_sphere_xdot, earth_sphere_xdot_batch, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot);
-            earth_sphere_fused, earth_sphere_fused_batch, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot, dxdot_dx, dxdot_du);
-            earth_rotating_sphere_xdot, earth_rotating_sphere_xdot_batch, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot);
-            earth_rotating_sphere_fused, earth_rotating_sphere_fused_batch, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot, dxdot_dx, dxdot_du);
-            earth_wgs84_xdot, earth_wgs84_xdot_batch, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot);
-            earth_wgs84_fused, earth_wgs84_fused_batch, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot, dxdot_dx, dxdot_du);
-            earth_sphere_outputs, earth_sphere_outputs_batch, (x: X_NNZ, w: W_NNZ), (y);
-            earth_rotating_sphere_outputs, earth_rotating_sphere_outputs_batch, (x: X_NNZ, w: W_NNZ), (y);
-            earth_wgs84_outputs, earth_wgs84_outputs_batch, (x: X_NNZ, w: W_NNZ), (y);
-            earth_sphere_state_from_geodetic, earth_sphere_state_from_geodetic_batch, (g: G_NNZ), (x);
-            earth_wgs84_state_from_geodetic, earth_wgs84_state_from_geodetic_batch, (g: G_NNZ), (x);
-            f16_xdot, f16_xdot_batch, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot);
-            f16_dxdot_dx, f16_dxdot_dx_batch, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (dxdot_dx);
-            f16_dxdot_du, f16_dxdot_du_batch, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (dxdot_du);
-            f16_fused, f16_fused_batch, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot, dxdot_dx, dxdot_du);
-            table_cz0, table_cz0_batch, (x: X_NNZ), (y);
-            table_dlda, table_dlda_batch, (x: X_NNZ), (y);
-            table_cl, table_cl_batch, (x: X_NNZ), (y);
-            table_temperature, table_temperature_batch, (x: X_NNZ), (y);
-            table_thrust, table_thrust_batch, (x: X_NNZ), (y);
-            table_example, table_example_batch, (x: X_NNZ), (y);
-            table_example_jacobian, table_example_jacobian_batch, (x: X_NNZ), (dy_dx);
-            table_example_gradient, table_example_gradient_batch, (x: X_NNZ), (dcroll_dx);
+            rigid_body_xdot, rigid_body_xdot_batch, rigid_body_xdot_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot);
+            rigid_body_dxdot_dx, rigid_body_dxdot_dx_batch, rigid_body_dxdot_dx_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (dxdot_dx);
+            rigid_body_dxdot_du, rigid_body_dxdot_du_batch, rigid_body_dxdot_du_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (dxdot_du);
+            rigid_body_fused, rigid_body_fused_batch, rigid_body_fused_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot, dxdot_dx, dxdot_du);
+            rigid_body_full_tensor_xdot, rigid_body_full_tensor_xdot_batch, rigid_body_full_tensor_xdot_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot);
+            rigid_body_full_tensor_fused, rigid_body_full_tensor_fused_batch, rigid_body_full_tensor_fused_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot, dxdot_dx, dxdot_du);
+            earth_sphere_xdot, earth_sphere_xdot_batch, earth_sphere_xdot_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot);
+            earth_sphere_fused, earth_sphere_fused_batch, earth_sphere_fused_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot, dxdot_dx, dxdot_du);
+            earth_rotating_sphere_xdot, earth_rotating_sphere_xdot_batch, earth_rotating_sphere_xdot_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot);
+            earth_rotating_sphere_fused, earth_rotating_sphere_fused_batch, earth_rotating_sphere_fused_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot, dxdot_dx, dxdot_du);
+            earth_wgs84_xdot, earth_wgs84_xdot_batch, earth_wgs84_xdot_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot);
+            earth_wgs84_fused, earth_wgs84_fused_batch, earth_wgs84_fused_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot, dxdot_dx, dxdot_du);
+            earth_sphere_outputs, earth_sphere_outputs_batch, earth_sphere_outputs_batch_portable, (x: X_NNZ, w: W_NNZ), (y);
+            earth_rotating_sphere_outputs, earth_rotating_sphere_outputs_batch, earth_rotating_sphere_outputs_batch_portable, (x: X_NNZ, w: W_NNZ), (y);
+            earth_wgs84_outputs, earth_wgs84_outputs_batch, earth_wgs84_outputs_batch_portable, (x: X_NNZ, w: W_NNZ), (y);
+            earth_sphere_state_from_geodetic, earth_sphere_state_from_geodetic_batch, earth_sphere_state_from_geodetic_batch_portable, (g: G_NNZ), (x);
+            earth_wgs84_state_from_geodetic, earth_wgs84_state_from_geodetic_batch, earth_wgs84_state_from_geodetic_batch_portable, (g: G_NNZ), (x);
+            f16_xdot, f16_xdot_batch, f16_xdot_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot);
+            f16_dxdot_dx, f16_dxdot_dx_batch, f16_dxdot_dx_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (dxdot_dx);
+            f16_dxdot_du, f16_dxdot_du_batch, f16_dxdot_du_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (dxdot_du);
+            f16_fused, f16_fused_batch, f16_fused_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot, dxdot_dx, dxdot_du);
+            table_cz0, table_cz0_batch, table_cz0_batch_portable, (x: X_NNZ), (y);
+            table_dlda, table_dlda_batch, table_dlda_batch_portable, (x: X_NNZ), (y);
+            table_cl, table_cl_batch, table_cl_batch_portable, (x: X_NNZ), (y);
+            table_temperature, table_temperature_batch, table_temperature_batch_portable, (x: X_NNZ), (y);
+            table_thrust, table_thrust_batch, table_thrust_batch_portable, (x: X_NNZ), (y);
+            table_example, table_example_batch, table_example_batch_portable, (x: X_NNZ), (y);
+            table_example_jacobian, table_example_jacobian_batch, table_example_jacobian_batch_portable, (x: X_NNZ), (dy_dx);
+            table_example_gradient, table_example_gradient_batch, table_example_gradient_batch_portable, (x: X_NNZ), (dcroll_dx);
         }
         mixed
     }};

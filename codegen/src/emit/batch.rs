@@ -11,9 +11,12 @@
 //! lanes that do not take it compute values nobody reads, which cannot reach
 //! another lane. Table lookups call the scalar lookup once per lane.
 //!
-//! Three functions: `<k>_batch` (public) chooses, once per call, between
-//! `<k>_batch_avx2` (the body compiled with AVX2 and FMA, on x86-64 when the
-//! CPU has them) and the body as the target builds it, `<k>_batch_lanes`.
+//! The body, `<k>_batch_lanes`, is generic over its lane type `L`
+//! (`flightgen::Lane`), every op an associated function of `L`. `<k>_batch`
+//! (public) chooses, once per call: on x86-64 with AVX2 and FMA, the body on
+//! `F64x4` registers for `f64 × 4`, on `F32x8` for `f32 × 8`, or on arrays
+//! compiled with AVX2 for other shapes; otherwise `<k>_batch_portable`
+//! (public), the body on arrays as the target builds it.
 
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote, ToTokens};
@@ -34,29 +37,28 @@ struct Batched {
     is_mask: bool,
 }
 
-/// What the emitted code spells `Lanes::splat(T::zero())` and friends.
-struct Spelling {
-    lanes: TokenStream,
-}
+/// What the emitted code spells the lane operations: associated functions
+/// of the body's lane type `L` (`L::splat(..)`, `L::less(a, b)`), so the
+/// body is the same text for every lane type.
+struct Spelling;
 
 impl Spelling {
     fn splat(&self, scalar: TokenStream) -> TokenStream {
-        let lanes = &self.lanes;
-        quote!(#lanes::splat(#scalar))
+        quote!(L::splat(#scalar))
     }
 
-    /// The operand as `Lanes`.
+    /// The operand as `L`.
     fn value(&self, operand: &Batched) -> TokenStream {
         let atom = &operand.atom;
         if operand.is_mask {
             let (one, zero) = (self.splat(literal::one()), self.splat(literal::zero()));
-            quote!(#atom.select(#one, #zero))
+            quote!(L::select(#atom, #one, #zero))
         } else {
             atom.clone()
         }
     }
 
-    /// The operand as an atom of a `Lanes` operation.
+    /// The operand as an atom of an `L` operation.
     fn number_atom(&self, operand: &Batched) -> TokenStream {
         let value = self.value(operand);
         if operand.is_mask {
@@ -66,14 +68,14 @@ impl Spelling {
         }
     }
 
-    /// The operand as a `Mask`: C's truth (`x != 0`) of a number.
+    /// The operand as a mask: C's truth (`x != 0`) of a number.
     fn condition(&self, operand: &Batched) -> TokenStream {
         let atom = &operand.atom;
         if operand.is_mask {
             atom.clone()
         } else {
             let zero = self.splat(literal::zero());
-            quote!(#atom.test(#zero, |a, b| a != b))
+            quote!(L::not_equal(#atom, #zero))
         }
     }
 
@@ -81,10 +83,10 @@ impl Spelling {
         if op == UnaryOp::Not {
             return if a.is_mask {
                 let a = &a.atom;
-                quote!(!#a)
+                quote!(L::not(#a))
             } else {
                 let (a, zero) = (&a.atom, self.splat(literal::zero()));
-                quote!(#a.test(#zero, |a, b| a == b))
+                quote!(L::equal(#a, #zero))
             };
         }
         let a = self.number_atom(a);
@@ -96,9 +98,11 @@ impl Spelling {
                 let one = self.splat(literal::one());
                 quote!(#one / #a)
             }
+            // Correctly rounded in every instruction set: the scalar bits.
+            UnaryOp::Sqrt => quote!(L::sqrt(#a)),
             _ => {
                 let scalar = expr::unary(op, &Operand::number(quote!(a)));
-                quote!(#a.map(|a| #scalar))
+                quote!(L::map(#a, |a| #scalar))
             }
         }
     }
@@ -107,11 +111,11 @@ impl Spelling {
         match op {
             BinaryOp::And => {
                 let (a, b) = (self.condition(a), self.condition(b));
-                return quote!(#a & #b);
+                return quote!(L::and(#a, #b));
             }
             BinaryOp::Or => {
                 let (a, b) = (self.condition(a), self.condition(b));
-                return quote!(#a | #b);
+                return quote!(L::or(#a, #b));
             }
             BinaryOp::IfElseZero => {
                 let (c, y, zero) = (
@@ -119,7 +123,7 @@ impl Spelling {
                     self.value(b),
                     self.splat(literal::zero()),
                 );
-                return quote!(#c.select(#y, #zero));
+                return quote!(L::select(#c, #y, #zero));
             }
             _ => {}
         }
@@ -129,14 +133,14 @@ impl Spelling {
             BinaryOp::Sub => quote!(#a - #b),
             BinaryOp::Mul => quote!(#a * #b),
             BinaryOp::Div => quote!(#a / #b),
-            BinaryOp::Lt => quote!(#a.test(#b, |a, b| a < b)),
-            BinaryOp::Le => quote!(#a.test(#b, |a, b| a <= b)),
-            BinaryOp::Eq => quote!(#a.test(#b, |a, b| a == b)),
-            BinaryOp::Ne => quote!(#a.test(#b, |a, b| a != b)),
+            BinaryOp::Lt => quote!(L::less(#a, #b)),
+            BinaryOp::Le => quote!(L::less_eq(#a, #b)),
+            BinaryOp::Eq => quote!(L::equal(#a, #b)),
+            BinaryOp::Ne => quote!(L::not_equal(#a, #b)),
             _ => {
                 let scalar =
                     expr::binary(op, &Operand::number(quote!(a)), &Operand::number(quote!(b)));
-                quote!(#a.zip(#b, |a, b| #scalar))
+                quote!(L::zip(#a, #b, |a, b| #scalar))
             }
         }
     }
@@ -152,10 +156,7 @@ pub(super) fn batched_functions(
     names: &LocalNames,
     runtime: &syn::Path,
 ) -> TokenStream {
-    let spelling = Spelling {
-        lanes: quote!(#runtime::Lanes),
-    };
-    let lanes = &spelling.lanes;
+    let spelling = Spelling;
     let local = |value: ValueId| -> Batched {
         let atom = || ident(names.get(value).unwrap_or("_")).into_token_stream();
         match *graph.node(value) {
@@ -184,7 +185,7 @@ pub(super) fn batched_functions(
             Node::Input { arg, nz } => {
                 let input = ident(&ir.inputs[arg].name);
                 let nz = Literal::usize_unsuffixed(nz);
-                quote!(let #name = #lanes(#input[#nz]);)
+                quote!(let #name = L::load(&#input[#nz]);)
             }
             Node::Unary(op, a) => {
                 let expression = spelling.unary(op, &local(a));
@@ -198,7 +199,7 @@ pub(super) fn batched_functions(
                 let zero = spelling.splat(literal::zero());
                 let inner = inner.unwrap_or_default();
                 quote! {
-                    let #name = if #c.any() { #(#inner)* #c.select(#y, #zero) } else { #zero };
+                    let #name = if L::any(#c) { #(#inner)* L::select(#c, #y, #zero) } else { #zero };
                 }
             }
             Node::Binary(op, a, b) => {
@@ -208,7 +209,7 @@ pub(super) fn batched_functions(
             Node::SinCos(a) => {
                 let (sin, cos) = super::kernel::pair_names(graph, names, value);
                 let a = spelling.value(&local(a));
-                quote!(let (#sin, #cos) = #a.sin_cos();)
+                quote!(let (#sin, #cos) = L::sin_cos(#a);)
             }
             Node::Lookup(table, args) => {
                 let (value_name, slope_names) = super::table::part_names(graph, value, |part| {
@@ -225,7 +226,7 @@ pub(super) fn batched_functions(
                 let params: Vec<Ident> = (0..args.len()).map(|i| format_ident!("a{}", i)).collect();
                 quote! {
                     let (#value_name, [#(#slope_names),*]) =
-                        #lanes::lookup([#(#args),*], |[#(#params),*]| #function(#(#params),*));
+                        L::lookup([#(#args),*], |[#(#params),*]| #function(#(#params),*));
                 }
             }
             Node::Const(_) | Node::SinCosPart(..) | Node::TablePart(..) => return None,
@@ -237,7 +238,7 @@ pub(super) fn batched_functions(
         for (nz, &value) in values.iter().enumerate() {
             let nz = Literal::usize_unsuffixed(nz);
             let value = spelling.number_atom(&local(value));
-            statements.push(quote!(#output_name[#nz] = #value.0;));
+            statements.push(quote!(#output_name[#nz] = L::to_array(#value);));
         }
     }
 
@@ -266,10 +267,53 @@ pub(super) fn batched_functions(
         .map(|argument| ident(&argument.name))
         .collect();
 
+    // The same parameters at one register shape: `&[[f64; 4]; NNZ]`.
+    let shaped = |t: TokenStream, n: usize| -> Vec<TokenStream> {
+        let n = Literal::usize_unsuffixed(n);
+        ir.inputs
+            .iter()
+            .map(|input| (input, quote!(&)))
+            .chain(ir.outputs.iter().map(|output| (output, quote!(&mut))))
+            .map(|(argument, reference)| {
+                let (name, nnz) = (
+                    ident(&argument.name),
+                    Literal::usize_unsuffixed(argument.sparsity.nnz()),
+                );
+                quote!(#name: #reference [[#t; #n]; #nnz])
+            })
+            .collect()
+    };
+    // Each argument reinterpreted at that shape, once the caller has checked
+    // that `[T; N]` is `[t; n]`.
+    let recast = |t: TokenStream, n: usize| -> Vec<TokenStream> {
+        let n = Literal::usize_unsuffixed(n);
+        ir.inputs
+            .iter()
+            .map(|input| (input, false))
+            .chain(ir.outputs.iter().map(|output| (output, true)))
+            .map(|(argument, output)| {
+                let (name, nnz) = (
+                    ident(&argument.name),
+                    Literal::usize_unsuffixed(argument.sparsity.nnz()),
+                );
+                if output {
+                    quote!(&mut *(#name as *mut [[T; N]; #nnz] as *mut [[#t; #n]; #nnz]))
+                } else {
+                    quote!(&*(#name as *const [[T; N]; #nnz] as *const [[#t; #n]; #nnz]))
+                }
+            })
+            .collect()
+    };
+
     let scalar = &ir.name;
     let public = format_ident!("{}_batch", scalar);
+    let portable = format_ident!("{}_batch_portable", scalar);
     let avx2 = format_ident!("{}_batch_avx2", scalar);
+    let f64x4 = format_ident!("{}_batch_f64x4", scalar);
+    let f32x8 = format_ident!("{}_batch_f32x8", scalar);
     let body = format_ident!("{}_batch_lanes", scalar);
+    let (f64x4_parameters, f32x8_parameters) = (shaped(quote!(f64), 4), shaped(quote!(f32), 8));
+    let (f64x4_arguments, f32x8_arguments) = (recast(quote!(f64), 4), recast(quote!(f32), 8));
     let doc = [
         format!(
             " [`{scalar}`] at `N` independent points at once (N = 4 for `f64`, 8 for `f32` fill an AVX2 register)."
@@ -278,12 +322,18 @@ pub(super) fn batched_functions(
         " Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes".to_owned(),
         format!(" exactly what [`{scalar}`] computes at that point, bit for bit; lanes never"),
         " interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).".to_owned(),
-        " Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.".to_owned(),
+        " Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),".to_owned(),
+        format!(" portable code ([`{portable}`]) otherwise."),
     ];
     let doc = doc.iter().map(|line| quote!(#[doc = #line]));
+    let portable_doc = format!(
+        " [`{public}`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`)."
+    );
     let avx2_doc =
-        " The body compiled with AVX2 and FMA enabled; called only when the CPU has both.";
-    let body_doc = " The body of the batched kernel, inlined into each instruction-set copy.";
+        " The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.";
+    let f64x4_doc = " The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.";
+    let f32x8_doc = " The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.";
+    let body_doc = " The body of the batched kernel, inlined into each copy with its lane type.";
     quote! {
         #(#doc)*
         #[inline]
@@ -291,23 +341,53 @@ pub(super) fn batched_functions(
             #[cfg(target_arch = "x86_64")]
             {
                 if #runtime::avx2_available() {
-                    unsafe { #avx2(#(#arguments),*) };
+                    if #runtime::batch::lanes_are::<T, f64, N, 4>() {
+                        // SAFETY: `[T; N]` is `[f64; 4]`, so each cast keeps the
+                        // type and the borrow; the CPU has AVX2 and FMA.
+                        unsafe { #f64x4(#(#f64x4_arguments),*) };
+                    } else if #runtime::batch::lanes_are::<T, f32, N, 8>() {
+                        // SAFETY: as above, with `[f32; 8]`.
+                        unsafe { #f32x8(#(#f32x8_arguments),*) };
+                    } else {
+                        // SAFETY: the CPU has AVX2 and FMA.
+                        unsafe { #avx2(#(#arguments),*) };
+                    }
                     return;
                 }
             }
-            #body(#(#arguments),*);
+            #portable(#(#arguments),*);
+        }
+
+        #[doc = #portable_doc]
+        #[inline]
+        pub fn #portable<T: #runtime::Real, const N: usize>(#(#parameters),*) {
+            #body::<T, N, #runtime::Lanes<T, N>>(#(#arguments),*);
         }
 
         #[doc = #avx2_doc]
         #[cfg(target_arch = "x86_64")]
         #[target_feature(enable = "avx2,fma")]
         fn #avx2<T: #runtime::Real, const N: usize>(#(#parameters),*) {
-            #body(#(#arguments),*);
+            #body::<T, N, #runtime::Lanes<T, N>>(#(#arguments),*);
+        }
+
+        #[doc = #f64x4_doc]
+        #[cfg(target_arch = "x86_64")]
+        #[target_feature(enable = "avx2,fma")]
+        fn #f64x4(#(#f64x4_parameters),*) {
+            #body::<f64, 4, #runtime::batch::F64x4>(#(#arguments),*);
+        }
+
+        #[doc = #f32x8_doc]
+        #[cfg(target_arch = "x86_64")]
+        #[target_feature(enable = "avx2,fma")]
+        fn #f32x8(#(#f32x8_parameters),*) {
+            #body::<f32, 8, #runtime::batch::F32x8>(#(#arguments),*);
         }
 
         #[doc = #body_doc]
         #[inline(always)]
-        fn #body<T: #runtime::Real, const N: usize>(#(#parameters),*) {
+        fn #body<T: #runtime::Real, const N: usize, L: #runtime::Lane<T, N>>(#(#parameters),*) {
             #(#statements)*
         }
     }

@@ -694,7 +694,8 @@ pub fn aircraft_air_data<T: crate::Real>(
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`aircraft_air_data`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`aircraft_air_data_batch_portable`]) otherwise.
 #[inline]
 pub fn aircraft_air_data_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 12],
@@ -705,13 +706,43 @@ pub fn aircraft_air_data_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { aircraft_air_data_batch_avx2(x, u, p, y) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    aircraft_air_data_batch_f64x4(
+                        &*(x as *const [[T; N]; 12] as *const [[f64; 4]; 12]),
+                        &*(u as *const [[T; N]; 4] as *const [[f64; 4]; 4]),
+                        &*(p as *const [[T; N]; 44] as *const [[f64; 4]; 44]),
+                        &mut *(y as *mut [[T; N]; 22] as *mut [[f64; 4]; 22]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    aircraft_air_data_batch_f32x8(
+                        &*(x as *const [[T; N]; 12] as *const [[f32; 8]; 12]),
+                        &*(u as *const [[T; N]; 4] as *const [[f32; 8]; 4]),
+                        &*(p as *const [[T; N]; 44] as *const [[f32; 8]; 44]),
+                        &mut *(y as *mut [[T; N]; 22] as *mut [[f32; 8]; 22]),
+                    )
+                };
+            } else {
+                unsafe { aircraft_air_data_batch_avx2(x, u, p, y) };
+            }
             return;
         }
     }
-    aircraft_air_data_batch_lanes(x, u, p, y);
+    aircraft_air_data_batch_portable(x, u, p, y);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`aircraft_air_data_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn aircraft_air_data_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 4],
+    p: &[[T; N]; 44],
+    y: &mut [[T; N]; 22],
+) {
+    aircraft_air_data_batch_lanes::<T, N, crate::Lanes<T, N>>(x, u, p, y);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn aircraft_air_data_batch_avx2<T: crate::Real, const N: usize>(
@@ -720,154 +751,176 @@ fn aircraft_air_data_batch_avx2<T: crate::Real, const N: usize>(
     p: &[[T; N]; 44],
     y: &mut [[T; N]; 22],
 ) {
-    aircraft_air_data_batch_lanes(x, u, p, y);
+    aircraft_air_data_batch_lanes::<T, N, crate::Lanes<T, N>>(x, u, p, y);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn aircraft_air_data_batch_f64x4(
+    x: &[[f64; 4]; 12],
+    u: &[[f64; 4]; 4],
+    p: &[[f64; 4]; 44],
+    y: &mut [[f64; 4]; 22],
+) {
+    aircraft_air_data_batch_lanes::<f64, 4, crate::batch::F64x4>(x, u, p, y);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn aircraft_air_data_batch_f32x8(
+    x: &[[f32; 8]; 12],
+    u: &[[f32; 8]; 4],
+    p: &[[f32; 8]; 44],
+    y: &mut [[f32; 8]; 22],
+) {
+    aircraft_air_data_batch_lanes::<f32, 8, crate::batch::F32x8>(x, u, p, y);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn aircraft_air_data_batch_lanes<T: crate::Real, const N: usize>(
+fn aircraft_air_data_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     x: &[[T; N]; 12],
     u: &[[T; N]; 4],
     p: &[[T; N]; 44],
     y: &mut [[T; N]; 22],
 ) {
-    let x_u = crate::Lanes(x[0]);
-    let x_v = crate::Lanes(x[1]);
-    let x_w = crate::Lanes(x[2]);
-    let x_p = crate::Lanes(x[3]);
-    let x_q = crate::Lanes(x[4]);
-    let x_r = crate::Lanes(x[5]);
-    let x_phi = crate::Lanes(x[6]);
-    let x_theta = crate::Lanes(x[7]);
-    let x_z_d = crate::Lanes(x[11]);
-    let u_de = crate::Lanes(u[0]);
-    let u_da = crate::Lanes(u[1]);
-    let u_dr = crate::Lanes(u[2]);
-    let u_dt = crate::Lanes(u[3]);
-    let p_mass = crate::Lanes(p[0]);
-    let p_g = crate::Lanes(p[1]);
-    let p_s_ref = crate::Lanes(p[6]);
-    let p_c_bar = crate::Lanes(p[7]);
-    let p_b_span = crate::Lanes(p[8]);
-    let p_thrust_max = crate::Lanes(p[9]);
-    let p_thrust_density_exponent = crate::Lanes(p[10]);
-    let p_thrust_z_offset = crate::Lanes(p[11]);
-    let p_mach_ref = crate::Lanes(p[12]);
-    let p_c_lift_0 = crate::Lanes(p[13]);
-    let p_c_lift_alpha = crate::Lanes(p[14]);
-    let p_c_lift_mach = crate::Lanes(p[15]);
-    let p_c_lift_q = crate::Lanes(p[16]);
-    let p_c_lift_alpha_dot = crate::Lanes(p[17]);
-    let p_c_lift_de = crate::Lanes(p[18]);
-    let p_c_drag_0 = crate::Lanes(p[19]);
-    let p_c_drag_k = crate::Lanes(p[20]);
-    let p_c_lift_min_drag = crate::Lanes(p[21]);
-    let p_c_drag_mach = crate::Lanes(p[22]);
-    let p_c_m_0 = crate::Lanes(p[23]);
-    let p_c_m_alpha = crate::Lanes(p[24]);
-    let p_c_m_mach = crate::Lanes(p[25]);
-    let p_c_m_q = crate::Lanes(p[26]);
-    let p_c_m_alpha_dot = crate::Lanes(p[27]);
-    let p_c_m_de = crate::Lanes(p[28]);
-    let p_c_y_beta = crate::Lanes(p[29]);
-    let p_c_y_p = crate::Lanes(p[30]);
-    let p_c_y_r = crate::Lanes(p[31]);
-    let p_c_y_da = crate::Lanes(p[32]);
-    let p_c_y_dr = crate::Lanes(p[33]);
-    let p_c_roll_beta = crate::Lanes(p[34]);
-    let p_c_roll_p = crate::Lanes(p[35]);
-    let p_c_roll_r = crate::Lanes(p[36]);
-    let p_c_roll_da = crate::Lanes(p[37]);
-    let p_c_roll_dr = crate::Lanes(p[38]);
-    let p_c_n_beta = crate::Lanes(p[39]);
-    let p_c_n_p = crate::Lanes(p[40]);
-    let p_c_n_r = crate::Lanes(p[41]);
-    let p_c_n_da = crate::Lanes(p[42]);
-    let p_c_n_dr = crate::Lanes(p[43]);
+    let x_u = L::load(&x[0]);
+    let x_v = L::load(&x[1]);
+    let x_w = L::load(&x[2]);
+    let x_p = L::load(&x[3]);
+    let x_q = L::load(&x[4]);
+    let x_r = L::load(&x[5]);
+    let x_phi = L::load(&x[6]);
+    let x_theta = L::load(&x[7]);
+    let x_z_d = L::load(&x[11]);
+    let u_de = L::load(&u[0]);
+    let u_da = L::load(&u[1]);
+    let u_dr = L::load(&u[2]);
+    let u_dt = L::load(&u[3]);
+    let p_mass = L::load(&p[0]);
+    let p_g = L::load(&p[1]);
+    let p_s_ref = L::load(&p[6]);
+    let p_c_bar = L::load(&p[7]);
+    let p_b_span = L::load(&p[8]);
+    let p_thrust_max = L::load(&p[9]);
+    let p_thrust_density_exponent = L::load(&p[10]);
+    let p_thrust_z_offset = L::load(&p[11]);
+    let p_mach_ref = L::load(&p[12]);
+    let p_c_lift_0 = L::load(&p[13]);
+    let p_c_lift_alpha = L::load(&p[14]);
+    let p_c_lift_mach = L::load(&p[15]);
+    let p_c_lift_q = L::load(&p[16]);
+    let p_c_lift_alpha_dot = L::load(&p[17]);
+    let p_c_lift_de = L::load(&p[18]);
+    let p_c_drag_0 = L::load(&p[19]);
+    let p_c_drag_k = L::load(&p[20]);
+    let p_c_lift_min_drag = L::load(&p[21]);
+    let p_c_drag_mach = L::load(&p[22]);
+    let p_c_m_0 = L::load(&p[23]);
+    let p_c_m_alpha = L::load(&p[24]);
+    let p_c_m_mach = L::load(&p[25]);
+    let p_c_m_q = L::load(&p[26]);
+    let p_c_m_alpha_dot = L::load(&p[27]);
+    let p_c_m_de = L::load(&p[28]);
+    let p_c_y_beta = L::load(&p[29]);
+    let p_c_y_p = L::load(&p[30]);
+    let p_c_y_r = L::load(&p[31]);
+    let p_c_y_da = L::load(&p[32]);
+    let p_c_y_dr = L::load(&p[33]);
+    let p_c_roll_beta = L::load(&p[34]);
+    let p_c_roll_p = L::load(&p[35]);
+    let p_c_roll_r = L::load(&p[36]);
+    let p_c_roll_da = L::load(&p[37]);
+    let p_c_roll_dr = L::load(&p[38]);
+    let p_c_n_beta = L::load(&p[39]);
+    let p_c_n_p = L::load(&p[40]);
+    let p_c_n_r = L::load(&p[41]);
+    let p_c_n_da = L::load(&p[42]);
+    let p_c_n_dr = L::load(&p[43]);
     let w0 = x_u * x_u;
     let w1 = x_v * x_v;
     let w2 = w0 + w1;
     let w3 = x_w * x_w;
     let w4 = w2 + w3;
-    let w5 = w4.map(|a| a.sqrt());
-    let w6 = x_w.zip(x_u, |a, b| a.atan2(b));
-    let w7 = crate::Lanes::splat(T::one()) / w5;
+    let w5 = L::sqrt(w4);
+    let w6 = L::zip(x_w, x_u, |a, b| a.atan2(b));
+    let w7 = L::splat(T::one()) / w5;
     let w8 = x_v * w7;
-    let w9 = w8.map(|a| a.asin());
+    let w9 = L::map(w8, |a| a.asin());
     let w10 = -x_z_d;
-    let w11 = x_z_d * crate::Lanes::splat(T::literal(6356766.0f64));
-    let w12 = crate::Lanes::splat(T::literal(6356766.0f64)) - x_z_d;
-    let w13 = crate::Lanes::splat(T::one()) / w12;
+    let w11 = x_z_d * L::splat(T::literal(6356766.0f64));
+    let w12 = L::splat(T::literal(6356766.0f64)) - x_z_d;
+    let w13 = L::splat(T::one()) / w12;
     let w14 = w11 * w13;
     let w15 = -w14;
-    let w16 = w15.test(crate::Lanes::splat(T::literal(11000.0f64)), |a, b| a < b);
-    let w17 = w14 * crate::Lanes::splat(T::literal(-0.0065f64));
-    let w18 = crate::Lanes::splat(T::literal(288.15f64)) - w17;
-    let w19 = w16.select(w18, crate::Lanes::splat(T::zero()));
-    let w20 = !w16;
-    let w21 = w15.test(crate::Lanes::splat(T::literal(20000.0f64)), |a, b| a < b);
-    let w22 = w21
-        .select(
-            crate::Lanes::splat(T::literal(216.64999999999998f64)),
-            crate::Lanes::splat(T::zero()),
-        );
-    let w23 = !w21;
-    let w24 = w14 + crate::Lanes::splat(T::literal(20000.0f64));
-    let w25 = w24 * crate::Lanes::splat(T::literal(0.001f64));
-    let w26 = crate::Lanes::splat(T::literal(216.64999999999998f64)) - w25;
-    let w27 = w23.select(w26, crate::Lanes::splat(T::zero()));
+    let w16 = L::less(w15, L::splat(T::literal(11000.0f64)));
+    let w17 = w14 * L::splat(T::literal(-0.0065f64));
+    let w18 = L::splat(T::literal(288.15f64)) - w17;
+    let w19 = L::select(w16, w18, L::splat(T::zero()));
+    let w20 = L::not(w16);
+    let w21 = L::less(w15, L::splat(T::literal(20000.0f64)));
+    let w22 = L::select(
+        w21,
+        L::splat(T::literal(216.64999999999998f64)),
+        L::splat(T::zero()),
+    );
+    let w23 = L::not(w21);
+    let w24 = w14 + L::splat(T::literal(20000.0f64));
+    let w25 = w24 * L::splat(T::literal(0.001f64));
+    let w26 = L::splat(T::literal(216.64999999999998f64)) - w25;
+    let w27 = L::select(w23, w26, L::splat(T::zero()));
     let w28 = w22 + w27;
-    let w29 = w20.select(w28, crate::Lanes::splat(T::zero()));
+    let w29 = L::select(w20, w28, L::splat(T::zero()));
     let w30 = w19 + w29;
-    let w31 = w30 * crate::Lanes::splat(T::literal(401.874018f64));
-    let w32 = w31.map(|a| a.sqrt());
-    let w33 = crate::Lanes::splat(T::one()) / w32;
+    let w31 = w30 * L::splat(T::literal(401.874018f64));
+    let w32 = L::sqrt(w31);
+    let w33 = L::splat(T::one()) / w32;
     let w34 = w5 * w33;
-    let w35 = if w16.any() {
-        let w36 = w18 / crate::Lanes::splat(T::literal(288.15f64));
-        let w37 = w36
-            .zip(
-                crate::Lanes::splat(T::literal(5.255879812716677f64)),
+    let w35 = if L::any(w16) {
+        let w36 = w18 / L::splat(T::literal(288.15f64));
+        let w37 = L::zip(
+            w36,
+            L::splat(T::literal(5.255879812716677f64)),
+            |a, b| a.powf(b),
+        );
+        let w38 = w37 * L::splat(T::literal(101325.0f64));
+        L::select(w16, w38, L::splat(T::zero()))
+    } else {
+        L::splat(T::zero())
+    };
+    let w39 = if L::any(w20) {
+        let w40 = if L::any(w21) {
+            let w41 = w14 + L::splat(T::literal(11000.0f64));
+            let w42 = w41 * L::splat(T::literal(-9.80665f64));
+            let w43 = w42 / L::splat(T::literal(62190.00428549999f64));
+            let w44 = -w43;
+            let w45 = L::map(w44, |a| a.exp());
+            let w46 = w45 * L::splat(T::literal(22632.040095007793f64));
+            L::select(w21, w46, L::splat(T::zero()))
+        } else {
+            L::splat(T::zero())
+        };
+        let w47 = if L::any(w23) {
+            let w48 = w26 / L::splat(T::literal(216.64999999999998f64));
+            let w49 = L::zip(
+                w48,
+                L::splat(T::literal(-34.1632187826584f64)),
                 |a, b| a.powf(b),
             );
-        let w38 = w37 * crate::Lanes::splat(T::literal(101325.0f64));
-        w16.select(w38, crate::Lanes::splat(T::zero()))
-    } else {
-        crate::Lanes::splat(T::zero())
-    };
-    let w39 = if w20.any() {
-        let w40 = if w21.any() {
-            let w41 = w14 + crate::Lanes::splat(T::literal(11000.0f64));
-            let w42 = w41 * crate::Lanes::splat(T::literal(-9.80665f64));
-            let w43 = w42 / crate::Lanes::splat(T::literal(62190.00428549999f64));
-            let w44 = -w43;
-            let w45 = w44.map(|a| a.exp());
-            let w46 = w45 * crate::Lanes::splat(T::literal(22632.040095007793f64));
-            w21.select(w46, crate::Lanes::splat(T::zero()))
+            let w50 = w49 * L::splat(T::literal(5474.877424281044f64));
+            L::select(w23, w50, L::splat(T::zero()))
         } else {
-            crate::Lanes::splat(T::zero())
-        };
-        let w47 = if w23.any() {
-            let w48 = w26 / crate::Lanes::splat(T::literal(216.64999999999998f64));
-            let w49 = w48
-                .zip(
-                    crate::Lanes::splat(T::literal(-34.1632187826584f64)),
-                    |a, b| a.powf(b),
-                );
-            let w50 = w49 * crate::Lanes::splat(T::literal(5474.877424281044f64));
-            w23.select(w50, crate::Lanes::splat(T::zero()))
-        } else {
-            crate::Lanes::splat(T::zero())
+            L::splat(T::zero())
         };
         let w51 = w40 + w47;
-        w20.select(w51, crate::Lanes::splat(T::zero()))
+        L::select(w20, w51, L::splat(T::zero()))
     } else {
-        crate::Lanes::splat(T::zero())
+        L::splat(T::zero())
     };
     let w52 = w35 + w39;
-    let w53 = w30 * crate::Lanes::splat(T::literal(287.05287f64));
-    let w54 = crate::Lanes::splat(T::one()) / w53;
+    let w53 = w30 * L::splat(T::literal(287.05287f64));
+    let w54 = L::splat(T::one()) / w53;
     let w55 = w52 * w54;
-    let w56 = w55 * crate::Lanes::splat(T::literal(0.5f64));
+    let w56 = w55 * L::splat(T::literal(0.5f64));
     let w57 = w4 * w56;
     let w58 = w6 * p_c_lift_alpha;
     let w59 = p_c_lift_0 + w58;
@@ -875,28 +928,28 @@ fn aircraft_air_data_batch_lanes<T: crate::Real, const N: usize>(
     let w61 = p_c_lift_mach * w60;
     let w62 = w59 + w61;
     let w63 = w5 + w5;
-    let w64 = crate::Lanes::splat(T::one()) / w63;
+    let w64 = L::splat(T::one()) / w63;
     let w65 = p_c_bar * w64;
     let w66 = x_q * w65;
     let w67 = p_c_lift_q * w66;
     let w68 = w62 + w67;
     let w69 = w57 * p_s_ref;
     let w70 = w0 + w3;
-    let w71 = w70.map(|a| a.sqrt());
-    let w72 = crate::Lanes::splat(T::one()) / w71;
+    let w71 = L::sqrt(w70);
+    let w72 = L::splat(T::one()) / w71;
     let w73 = x_w * w72;
     let w74 = x_u * w72;
-    let w75 = crate::Lanes::splat(T::one()) / w70;
+    let w75 = L::splat(T::one()) / w70;
     let w76 = x_w * w75;
     let w77 = w65 * w76;
     let w78 = p_c_lift_alpha_dot * w77;
     let w79 = w73 * w78;
     let w80 = w69 * w79;
-    let w81 = crate::Lanes::splat(T::one()) / p_mass;
+    let w81 = L::splat(T::one()) / p_mass;
     let w82 = w80 * w81;
-    let w83 = w82 + crate::Lanes::splat(T::one());
-    let w84 = x_phi.map(|a| a.cos());
-    let (w85, w86) = x_theta.sin_cos();
+    let w83 = w82 + L::splat(T::one());
+    let w84 = L::map(x_phi, |a| a.cos());
+    let (w85, w86) = L::sin_cos(x_theta);
     let w87 = w84 * w86;
     let w88 = w87 * p_g;
     let w89 = p_c_lift_de * u_de;
@@ -926,8 +979,8 @@ fn aircraft_air_data_batch_lanes<T: crate::Real, const N: usize>(
     let w113 = w111 - w112;
     let w114 = w69 * w113;
     let w115 = u_dt * p_thrust_max;
-    let w116 = w55 / crate::Lanes::splat(T::literal(1.225000018124288f64));
-    let w117 = w116.zip(p_thrust_density_exponent, |a, b| a.powf(b));
+    let w116 = w55 / L::splat(T::literal(1.225000018124288f64));
+    let w117 = L::zip(w116, p_thrust_density_exponent, |a, b| a.powf(b));
     let w118 = w115 * w117;
     let w119 = w114 + w118;
     let w120 = w81 * w119;
@@ -945,14 +998,14 @@ fn aircraft_air_data_batch_lanes<T: crate::Real, const N: usize>(
     let w132 = w74 * w131;
     let w133 = w69 * w132;
     let w134 = w81 * w133;
-    let w135 = w134 + crate::Lanes::splat(T::one());
+    let w135 = w134 + L::splat(T::one());
     let w136 = w83 * w135;
     let w137 = w73 * w131;
     let w138 = w69 * w137;
     let w139 = w81 * w138;
     let w140 = w110 * w139;
     let w141 = w136 - w140;
-    let w142 = crate::Lanes::splat(T::one()) / w141;
+    let w142 = L::splat(T::one()) / w141;
     let w143 = w128 * w142;
     let w144 = x_u * w143;
     let w145 = w126 * w135;
@@ -1034,26 +1087,26 @@ fn aircraft_air_data_batch_lanes<T: crate::Real, const N: usize>(
     let w221 = w74 * w201;
     let w222 = w220 + w221;
     let w223 = w211 * w222;
-    y[0] = w5.0;
-    y[1] = w6.0;
-    y[2] = w9.0;
-    y[3] = w10.0;
-    y[4] = w34.0;
-    y[5] = w57.0;
-    y[6] = w55.0;
-    y[7] = w32.0;
-    y[8] = w155.0;
-    y[9] = w97.0;
-    y[10] = w165.0;
-    y[11] = w183.0;
-    y[12] = w192.0;
-    y[13] = w201.0;
-    y[14] = w118.0;
-    y[15] = w151.0;
-    y[16] = w205.0;
-    y[17] = w206.0;
-    y[18] = w210.0;
-    y[19] = w215.0;
-    y[20] = w219.0;
-    y[21] = w223.0;
+    y[0] = L::to_array(w5);
+    y[1] = L::to_array(w6);
+    y[2] = L::to_array(w9);
+    y[3] = L::to_array(w10);
+    y[4] = L::to_array(w34);
+    y[5] = L::to_array(w57);
+    y[6] = L::to_array(w55);
+    y[7] = L::to_array(w32);
+    y[8] = L::to_array(w155);
+    y[9] = L::to_array(w97);
+    y[10] = L::to_array(w165);
+    y[11] = L::to_array(w183);
+    y[12] = L::to_array(w192);
+    y[13] = L::to_array(w201);
+    y[14] = L::to_array(w118);
+    y[15] = L::to_array(w151);
+    y[16] = L::to_array(w205);
+    y[17] = L::to_array(w206);
+    y[18] = L::to_array(w210);
+    y[19] = L::to_array(w215);
+    y[20] = L::to_array(w219);
+    y[21] = L::to_array(w223);
 }

@@ -557,7 +557,8 @@ pub fn aircraft_dxdot_du<T: crate::Real>(
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`aircraft_dxdot_du`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`aircraft_dxdot_du_batch_portable`]) otherwise.
 #[inline]
 pub fn aircraft_dxdot_du_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 12],
@@ -568,13 +569,43 @@ pub fn aircraft_dxdot_du_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { aircraft_dxdot_du_batch_avx2(x, u, p, dxdot_du) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    aircraft_dxdot_du_batch_f64x4(
+                        &*(x as *const [[T; N]; 12] as *const [[f64; 4]; 12]),
+                        &*(u as *const [[T; N]; 4] as *const [[f64; 4]; 4]),
+                        &*(p as *const [[T; N]; 44] as *const [[f64; 4]; 44]),
+                        &mut *(dxdot_du as *mut [[T; N]; 12] as *mut [[f64; 4]; 12]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    aircraft_dxdot_du_batch_f32x8(
+                        &*(x as *const [[T; N]; 12] as *const [[f32; 8]; 12]),
+                        &*(u as *const [[T; N]; 4] as *const [[f32; 8]; 4]),
+                        &*(p as *const [[T; N]; 44] as *const [[f32; 8]; 44]),
+                        &mut *(dxdot_du as *mut [[T; N]; 12] as *mut [[f32; 8]; 12]),
+                    )
+                };
+            } else {
+                unsafe { aircraft_dxdot_du_batch_avx2(x, u, p, dxdot_du) };
+            }
             return;
         }
     }
-    aircraft_dxdot_du_batch_lanes(x, u, p, dxdot_du);
+    aircraft_dxdot_du_batch_portable(x, u, p, dxdot_du);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`aircraft_dxdot_du_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn aircraft_dxdot_du_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 4],
+    p: &[[T; N]; 44],
+    dxdot_du: &mut [[T; N]; 12],
+) {
+    aircraft_dxdot_du_batch_lanes::<T, N, crate::Lanes<T, N>>(x, u, p, dxdot_du);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn aircraft_dxdot_du_batch_avx2<T: crate::Real, const N: usize>(
@@ -583,111 +614,133 @@ fn aircraft_dxdot_du_batch_avx2<T: crate::Real, const N: usize>(
     p: &[[T; N]; 44],
     dxdot_du: &mut [[T; N]; 12],
 ) {
-    aircraft_dxdot_du_batch_lanes(x, u, p, dxdot_du);
+    aircraft_dxdot_du_batch_lanes::<T, N, crate::Lanes<T, N>>(x, u, p, dxdot_du);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn aircraft_dxdot_du_batch_f64x4(
+    x: &[[f64; 4]; 12],
+    u: &[[f64; 4]; 4],
+    p: &[[f64; 4]; 44],
+    dxdot_du: &mut [[f64; 4]; 12],
+) {
+    aircraft_dxdot_du_batch_lanes::<f64, 4, crate::batch::F64x4>(x, u, p, dxdot_du);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn aircraft_dxdot_du_batch_f32x8(
+    x: &[[f32; 8]; 12],
+    u: &[[f32; 8]; 4],
+    p: &[[f32; 8]; 44],
+    dxdot_du: &mut [[f32; 8]; 12],
+) {
+    aircraft_dxdot_du_batch_lanes::<f32, 8, crate::batch::F32x8>(x, u, p, dxdot_du);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn aircraft_dxdot_du_batch_lanes<T: crate::Real, const N: usize>(
+fn aircraft_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     x: &[[T; N]; 12],
     u: &[[T; N]; 4],
     p: &[[T; N]; 44],
     dxdot_du: &mut [[T; N]; 12],
 ) {
-    let x_u = crate::Lanes(x[0]);
-    let x_v = crate::Lanes(x[1]);
-    let x_w = crate::Lanes(x[2]);
-    let x_z_d = crate::Lanes(x[11]);
-    let p_mass = crate::Lanes(p[0]);
-    let p_ix = crate::Lanes(p[2]);
-    let p_iy = crate::Lanes(p[3]);
-    let p_iz = crate::Lanes(p[4]);
-    let p_ixz = crate::Lanes(p[5]);
-    let p_s_ref = crate::Lanes(p[6]);
-    let p_c_bar = crate::Lanes(p[7]);
-    let p_b_span = crate::Lanes(p[8]);
-    let p_thrust_max = crate::Lanes(p[9]);
-    let p_thrust_density_exponent = crate::Lanes(p[10]);
-    let p_thrust_z_offset = crate::Lanes(p[11]);
-    let p_c_lift_alpha_dot = crate::Lanes(p[17]);
-    let p_c_lift_de = crate::Lanes(p[18]);
-    let p_c_m_alpha_dot = crate::Lanes(p[27]);
-    let p_c_m_de = crate::Lanes(p[28]);
-    let p_c_y_da = crate::Lanes(p[32]);
-    let p_c_y_dr = crate::Lanes(p[33]);
-    let p_c_roll_da = crate::Lanes(p[37]);
-    let p_c_roll_dr = crate::Lanes(p[38]);
-    let p_c_n_da = crate::Lanes(p[42]);
-    let p_c_n_dr = crate::Lanes(p[43]);
-    let w0 = x_z_d * crate::Lanes::splat(T::literal(6356766.0f64));
-    let w1 = crate::Lanes::splat(T::literal(6356766.0f64)) - x_z_d;
-    let w2 = crate::Lanes::splat(T::one()) / w1;
+    let x_u = L::load(&x[0]);
+    let x_v = L::load(&x[1]);
+    let x_w = L::load(&x[2]);
+    let x_z_d = L::load(&x[11]);
+    let p_mass = L::load(&p[0]);
+    let p_ix = L::load(&p[2]);
+    let p_iy = L::load(&p[3]);
+    let p_iz = L::load(&p[4]);
+    let p_ixz = L::load(&p[5]);
+    let p_s_ref = L::load(&p[6]);
+    let p_c_bar = L::load(&p[7]);
+    let p_b_span = L::load(&p[8]);
+    let p_thrust_max = L::load(&p[9]);
+    let p_thrust_density_exponent = L::load(&p[10]);
+    let p_thrust_z_offset = L::load(&p[11]);
+    let p_c_lift_alpha_dot = L::load(&p[17]);
+    let p_c_lift_de = L::load(&p[18]);
+    let p_c_m_alpha_dot = L::load(&p[27]);
+    let p_c_m_de = L::load(&p[28]);
+    let p_c_y_da = L::load(&p[32]);
+    let p_c_y_dr = L::load(&p[33]);
+    let p_c_roll_da = L::load(&p[37]);
+    let p_c_roll_dr = L::load(&p[38]);
+    let p_c_n_da = L::load(&p[42]);
+    let p_c_n_dr = L::load(&p[43]);
+    let w0 = x_z_d * L::splat(T::literal(6356766.0f64));
+    let w1 = L::splat(T::literal(6356766.0f64)) - x_z_d;
+    let w2 = L::splat(T::one()) / w1;
     let w3 = w0 * w2;
     let w4 = -w3;
-    let w5 = w4.test(crate::Lanes::splat(T::literal(11000.0f64)), |a, b| a < b);
-    let w6 = w3 * crate::Lanes::splat(T::literal(-0.0065f64));
-    let w7 = crate::Lanes::splat(T::literal(288.15f64)) - w6;
-    let w8 = if w5.any() {
-        let w9 = w7 / crate::Lanes::splat(T::literal(288.15f64));
-        let w10 = w9
-            .zip(
-                crate::Lanes::splat(T::literal(5.255879812716677f64)),
+    let w5 = L::less(w4, L::splat(T::literal(11000.0f64)));
+    let w6 = w3 * L::splat(T::literal(-0.0065f64));
+    let w7 = L::splat(T::literal(288.15f64)) - w6;
+    let w8 = if L::any(w5) {
+        let w9 = w7 / L::splat(T::literal(288.15f64));
+        let w10 = L::zip(
+            w9,
+            L::splat(T::literal(5.255879812716677f64)),
+            |a, b| a.powf(b),
+        );
+        let w11 = w10 * L::splat(T::literal(101325.0f64));
+        L::select(w5, w11, L::splat(T::zero()))
+    } else {
+        L::splat(T::zero())
+    };
+    let w12 = L::not(w5);
+    let w13 = L::less(w4, L::splat(T::literal(20000.0f64)));
+    let w14 = L::not(w13);
+    let w15 = w3 + L::splat(T::literal(20000.0f64));
+    let w16 = w15 * L::splat(T::literal(0.001f64));
+    let w17 = L::splat(T::literal(216.64999999999998f64)) - w16;
+    let w18 = if L::any(w12) {
+        let w19 = if L::any(w13) {
+            let w20 = w3 + L::splat(T::literal(11000.0f64));
+            let w21 = w20 * L::splat(T::literal(-9.80665f64));
+            let w22 = w21 / L::splat(T::literal(62190.00428549999f64));
+            let w23 = -w22;
+            let w24 = L::map(w23, |a| a.exp());
+            let w25 = w24 * L::splat(T::literal(22632.040095007793f64));
+            L::select(w13, w25, L::splat(T::zero()))
+        } else {
+            L::splat(T::zero())
+        };
+        let w26 = if L::any(w14) {
+            let w27 = w17 / L::splat(T::literal(216.64999999999998f64));
+            let w28 = L::zip(
+                w27,
+                L::splat(T::literal(-34.1632187826584f64)),
                 |a, b| a.powf(b),
             );
-        let w11 = w10 * crate::Lanes::splat(T::literal(101325.0f64));
-        w5.select(w11, crate::Lanes::splat(T::zero()))
-    } else {
-        crate::Lanes::splat(T::zero())
-    };
-    let w12 = !w5;
-    let w13 = w4.test(crate::Lanes::splat(T::literal(20000.0f64)), |a, b| a < b);
-    let w14 = !w13;
-    let w15 = w3 + crate::Lanes::splat(T::literal(20000.0f64));
-    let w16 = w15 * crate::Lanes::splat(T::literal(0.001f64));
-    let w17 = crate::Lanes::splat(T::literal(216.64999999999998f64)) - w16;
-    let w18 = if w12.any() {
-        let w19 = if w13.any() {
-            let w20 = w3 + crate::Lanes::splat(T::literal(11000.0f64));
-            let w21 = w20 * crate::Lanes::splat(T::literal(-9.80665f64));
-            let w22 = w21 / crate::Lanes::splat(T::literal(62190.00428549999f64));
-            let w23 = -w22;
-            let w24 = w23.map(|a| a.exp());
-            let w25 = w24 * crate::Lanes::splat(T::literal(22632.040095007793f64));
-            w13.select(w25, crate::Lanes::splat(T::zero()))
+            let w29 = w28 * L::splat(T::literal(5474.877424281044f64));
+            L::select(w14, w29, L::splat(T::zero()))
         } else {
-            crate::Lanes::splat(T::zero())
-        };
-        let w26 = if w14.any() {
-            let w27 = w17 / crate::Lanes::splat(T::literal(216.64999999999998f64));
-            let w28 = w27
-                .zip(
-                    crate::Lanes::splat(T::literal(-34.1632187826584f64)),
-                    |a, b| a.powf(b),
-                );
-            let w29 = w28 * crate::Lanes::splat(T::literal(5474.877424281044f64));
-            w14.select(w29, crate::Lanes::splat(T::zero()))
-        } else {
-            crate::Lanes::splat(T::zero())
+            L::splat(T::zero())
         };
         let w30 = w19 + w26;
-        w12.select(w30, crate::Lanes::splat(T::zero()))
+        L::select(w12, w30, L::splat(T::zero()))
     } else {
-        crate::Lanes::splat(T::zero())
+        L::splat(T::zero())
     };
     let w31 = w8 + w18;
-    let w32 = w5.select(w7, crate::Lanes::splat(T::zero()));
-    let w33 = w13
-        .select(
-            crate::Lanes::splat(T::literal(216.64999999999998f64)),
-            crate::Lanes::splat(T::zero()),
-        );
-    let w34 = w14.select(w17, crate::Lanes::splat(T::zero()));
+    let w32 = L::select(w5, w7, L::splat(T::zero()));
+    let w33 = L::select(
+        w13,
+        L::splat(T::literal(216.64999999999998f64)),
+        L::splat(T::zero()),
+    );
+    let w34 = L::select(w14, w17, L::splat(T::zero()));
     let w35 = w33 + w34;
-    let w36 = w12.select(w35, crate::Lanes::splat(T::zero()));
+    let w36 = L::select(w12, w35, L::splat(T::zero()));
     let w37 = w32 + w36;
-    let w38 = w37 * crate::Lanes::splat(T::literal(287.05287f64));
-    let w39 = crate::Lanes::splat(T::one()) / w38;
+    let w38 = w37 * L::splat(T::literal(287.05287f64));
+    let w39 = L::splat(T::one()) / w38;
     let w40 = w31 * w39;
-    let w41 = w40 * crate::Lanes::splat(T::literal(0.5f64));
+    let w41 = w40 * L::splat(T::literal(0.5f64));
     let w42 = x_u * x_u;
     let w43 = x_v * x_v;
     let w44 = w42 + w43;
@@ -696,23 +749,23 @@ fn aircraft_dxdot_du_batch_lanes<T: crate::Real, const N: usize>(
     let w47 = w41 * w46;
     let w48 = w47 * p_s_ref;
     let w49 = w42 + w45;
-    let w50 = w49.map(|a| a.sqrt());
-    let w51 = crate::Lanes::splat(T::one()) / w50;
+    let w50 = L::sqrt(w49);
+    let w51 = L::splat(T::one()) / w50;
     let w52 = x_w * w51;
     let w53 = x_u * w51;
-    let w54 = w46.map(|a| a.sqrt());
+    let w54 = L::sqrt(w46);
     let w55 = w54 + w54;
-    let w56 = crate::Lanes::splat(T::one()) / w55;
+    let w56 = L::splat(T::one()) / w55;
     let w57 = p_c_bar * w56;
-    let w58 = crate::Lanes::splat(T::one()) / w49;
+    let w58 = L::splat(T::one()) / w49;
     let w59 = x_u * w58;
     let w60 = w57 * w59;
     let w61 = p_c_lift_alpha_dot * w60;
     let w62 = w53 * w61;
     let w63 = w48 * w62;
-    let w64 = crate::Lanes::splat(T::one()) / p_mass;
+    let w64 = L::splat(T::one()) / p_mass;
     let w65 = w63 * w64;
-    let w66 = w65 + crate::Lanes::splat(T::one());
+    let w66 = w65 + L::splat(T::one());
     let w67 = w52 * p_c_lift_de;
     let w68 = w48 * w67;
     let w69 = w64 * w68;
@@ -731,14 +784,14 @@ fn aircraft_dxdot_du_batch_lanes<T: crate::Real, const N: usize>(
     let w82 = w52 * w81;
     let w83 = w48 * w82;
     let w84 = w64 * w83;
-    let w85 = w84 + crate::Lanes::splat(T::one());
+    let w85 = w84 + L::splat(T::one());
     let w86 = w66 * w85;
     let w87 = w53 * w81;
     let w88 = w48 * w87;
     let w89 = w64 * w88;
     let w90 = w73 * w89;
     let w91 = w86 - w90;
-    let w92 = crate::Lanes::splat(T::one()) / w91;
+    let w92 = L::splat(T::one()) / w91;
     let w93 = w78 * w92;
     let w94 = w69 * w89;
     let w95 = w76 * w85;
@@ -753,7 +806,7 @@ fn aircraft_dxdot_du_batch_lanes<T: crate::Real, const N: usize>(
     let w104 = p_c_m_alpha_dot * w103;
     let w105 = w104 + p_c_m_de;
     let w106 = w98 * w105;
-    let w107 = crate::Lanes::splat(T::one()) / p_iy;
+    let w107 = L::splat(T::one()) / p_iy;
     let w108 = w106 * w107;
     let w109 = w48 * p_c_y_da;
     let w110 = w64 * w109;
@@ -772,7 +825,7 @@ fn aircraft_dxdot_du_batch_lanes<T: crate::Real, const N: usize>(
     let w123 = p_iz * p_ix;
     let w124 = p_ixz * p_ixz;
     let w125 = w123 - w124;
-    let w126 = crate::Lanes::splat(T::one()) / w125;
+    let w126 = L::splat(T::one()) / w125;
     let w127 = w122 * w126;
     let w128 = w120 * p_ix;
     let w129 = w115 * p_ixz;
@@ -796,8 +849,8 @@ fn aircraft_dxdot_du_batch_lanes<T: crate::Real, const N: usize>(
     let w147 = p_ixz * w137;
     let w148 = w146 + w147;
     let w149 = w126 * w148;
-    let w150 = w40 / crate::Lanes::splat(T::literal(1.225000018124288f64));
-    let w151 = w150.zip(p_thrust_density_exponent, |a, b| a.powf(b));
+    let w150 = w40 / L::splat(T::literal(1.225000018124288f64));
+    let w151 = L::zip(w150, p_thrust_density_exponent, |a, b| a.powf(b));
     let w152 = w151 * p_thrust_max;
     let w153 = w64 * w152;
     let w154 = w66 * w153;
@@ -814,16 +867,16 @@ fn aircraft_dxdot_du_batch_lanes<T: crate::Real, const N: usize>(
     let w165 = w152 * p_thrust_z_offset;
     let w166 = w164 + w165;
     let w167 = w107 * w166;
-    dxdot_du[0] = w93.0; // ∂xdot[u]/∂u[de]
-    dxdot_du[1] = w97.0; // ∂xdot[w]/∂u[de]
-    dxdot_du[2] = w108.0; // ∂xdot[q]/∂u[de]
-    dxdot_du[3] = w110.0; // ∂xdot[v]/∂u[da]
-    dxdot_du[4] = w127.0; // ∂xdot[p]/∂u[da]
-    dxdot_du[5] = w131.0; // ∂xdot[r]/∂u[da]
-    dxdot_du[6] = w133.0; // ∂xdot[v]/∂u[dr]
-    dxdot_du[7] = w145.0; // ∂xdot[p]/∂u[dr]
-    dxdot_du[8] = w149.0; // ∂xdot[r]/∂u[dr]
-    dxdot_du[9] = w155.0; // ∂xdot[u]/∂u[dt]
-    dxdot_du[10] = w157.0; // ∂xdot[w]/∂u[dt]
-    dxdot_du[11] = w167.0; // ∂xdot[q]/∂u[dt]
+    dxdot_du[0] = L::to_array(w93); // ∂xdot[u]/∂u[de]
+    dxdot_du[1] = L::to_array(w97); // ∂xdot[w]/∂u[de]
+    dxdot_du[2] = L::to_array(w108); // ∂xdot[q]/∂u[de]
+    dxdot_du[3] = L::to_array(w110); // ∂xdot[v]/∂u[da]
+    dxdot_du[4] = L::to_array(w127); // ∂xdot[p]/∂u[da]
+    dxdot_du[5] = L::to_array(w131); // ∂xdot[r]/∂u[da]
+    dxdot_du[6] = L::to_array(w133); // ∂xdot[v]/∂u[dr]
+    dxdot_du[7] = L::to_array(w145); // ∂xdot[p]/∂u[dr]
+    dxdot_du[8] = L::to_array(w149); // ∂xdot[r]/∂u[dr]
+    dxdot_du[9] = L::to_array(w155); // ∂xdot[u]/∂u[dt]
+    dxdot_du[10] = L::to_array(w157); // ∂xdot[w]/∂u[dt]
+    dxdot_du[11] = L::to_array(w167); // ∂xdot[q]/∂u[dt]
 }

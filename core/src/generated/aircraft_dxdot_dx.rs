@@ -1741,7 +1741,8 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`aircraft_dxdot_dx`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`aircraft_dxdot_dx_batch_portable`]) otherwise.
 #[inline]
 pub fn aircraft_dxdot_dx_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 12],
@@ -1752,13 +1753,43 @@ pub fn aircraft_dxdot_dx_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { aircraft_dxdot_dx_batch_avx2(x, u, p, dxdot_dx) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    aircraft_dxdot_dx_batch_f64x4(
+                        &*(x as *const [[T; N]; 12] as *const [[f64; 4]; 12]),
+                        &*(u as *const [[T; N]; 4] as *const [[f64; 4]; 4]),
+                        &*(p as *const [[T; N]; 44] as *const [[f64; 4]; 44]),
+                        &mut *(dxdot_dx as *mut [[T; N]; 78] as *mut [[f64; 4]; 78]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    aircraft_dxdot_dx_batch_f32x8(
+                        &*(x as *const [[T; N]; 12] as *const [[f32; 8]; 12]),
+                        &*(u as *const [[T; N]; 4] as *const [[f32; 8]; 4]),
+                        &*(p as *const [[T; N]; 44] as *const [[f32; 8]; 44]),
+                        &mut *(dxdot_dx as *mut [[T; N]; 78] as *mut [[f32; 8]; 78]),
+                    )
+                };
+            } else {
+                unsafe { aircraft_dxdot_dx_batch_avx2(x, u, p, dxdot_dx) };
+            }
             return;
         }
     }
-    aircraft_dxdot_dx_batch_lanes(x, u, p, dxdot_dx);
+    aircraft_dxdot_dx_batch_portable(x, u, p, dxdot_dx);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`aircraft_dxdot_dx_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn aircraft_dxdot_dx_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 4],
+    p: &[[T; N]; 44],
+    dxdot_dx: &mut [[T; N]; 78],
+) {
+    aircraft_dxdot_dx_batch_lanes::<T, N, crate::Lanes<T, N>>(x, u, p, dxdot_dx);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn aircraft_dxdot_dx_batch_avx2<T: crate::Real, const N: usize>(
@@ -1767,140 +1798,162 @@ fn aircraft_dxdot_dx_batch_avx2<T: crate::Real, const N: usize>(
     p: &[[T; N]; 44],
     dxdot_dx: &mut [[T; N]; 78],
 ) {
-    aircraft_dxdot_dx_batch_lanes(x, u, p, dxdot_dx);
+    aircraft_dxdot_dx_batch_lanes::<T, N, crate::Lanes<T, N>>(x, u, p, dxdot_dx);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn aircraft_dxdot_dx_batch_f64x4(
+    x: &[[f64; 4]; 12],
+    u: &[[f64; 4]; 4],
+    p: &[[f64; 4]; 44],
+    dxdot_dx: &mut [[f64; 4]; 78],
+) {
+    aircraft_dxdot_dx_batch_lanes::<f64, 4, crate::batch::F64x4>(x, u, p, dxdot_dx);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn aircraft_dxdot_dx_batch_f32x8(
+    x: &[[f32; 8]; 12],
+    u: &[[f32; 8]; 4],
+    p: &[[f32; 8]; 44],
+    dxdot_dx: &mut [[f32; 8]; 78],
+) {
+    aircraft_dxdot_dx_batch_lanes::<f32, 8, crate::batch::F32x8>(x, u, p, dxdot_dx);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
+fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     x: &[[T; N]; 12],
     u: &[[T; N]; 4],
     p: &[[T; N]; 44],
     dxdot_dx: &mut [[T; N]; 78],
 ) {
-    let x_u = crate::Lanes(x[0]);
-    let x_v = crate::Lanes(x[1]);
-    let x_w = crate::Lanes(x[2]);
-    let x_p = crate::Lanes(x[3]);
-    let x_q = crate::Lanes(x[4]);
-    let x_r = crate::Lanes(x[5]);
-    let x_phi = crate::Lanes(x[6]);
-    let x_theta = crate::Lanes(x[7]);
-    let x_psi = crate::Lanes(x[8]);
-    let x_z_d = crate::Lanes(x[11]);
-    let u_de = crate::Lanes(u[0]);
-    let u_da = crate::Lanes(u[1]);
-    let u_dr = crate::Lanes(u[2]);
-    let u_dt = crate::Lanes(u[3]);
-    let p_mass = crate::Lanes(p[0]);
-    let p_g = crate::Lanes(p[1]);
-    let p_ix = crate::Lanes(p[2]);
-    let p_iy = crate::Lanes(p[3]);
-    let p_iz = crate::Lanes(p[4]);
-    let p_ixz = crate::Lanes(p[5]);
-    let p_s_ref = crate::Lanes(p[6]);
-    let p_c_bar = crate::Lanes(p[7]);
-    let p_b_span = crate::Lanes(p[8]);
-    let p_thrust_max = crate::Lanes(p[9]);
-    let p_thrust_density_exponent = crate::Lanes(p[10]);
-    let p_thrust_z_offset = crate::Lanes(p[11]);
-    let p_mach_ref = crate::Lanes(p[12]);
-    let p_c_lift_0 = crate::Lanes(p[13]);
-    let p_c_lift_alpha = crate::Lanes(p[14]);
-    let p_c_lift_mach = crate::Lanes(p[15]);
-    let p_c_lift_q = crate::Lanes(p[16]);
-    let p_c_lift_alpha_dot = crate::Lanes(p[17]);
-    let p_c_lift_de = crate::Lanes(p[18]);
-    let p_c_drag_0 = crate::Lanes(p[19]);
-    let p_c_drag_k = crate::Lanes(p[20]);
-    let p_c_lift_min_drag = crate::Lanes(p[21]);
-    let p_c_drag_mach = crate::Lanes(p[22]);
-    let p_c_m_0 = crate::Lanes(p[23]);
-    let p_c_m_alpha = crate::Lanes(p[24]);
-    let p_c_m_mach = crate::Lanes(p[25]);
-    let p_c_m_q = crate::Lanes(p[26]);
-    let p_c_m_alpha_dot = crate::Lanes(p[27]);
-    let p_c_m_de = crate::Lanes(p[28]);
-    let p_c_y_beta = crate::Lanes(p[29]);
-    let p_c_y_p = crate::Lanes(p[30]);
-    let p_c_y_r = crate::Lanes(p[31]);
-    let p_c_y_da = crate::Lanes(p[32]);
-    let p_c_y_dr = crate::Lanes(p[33]);
-    let p_c_roll_beta = crate::Lanes(p[34]);
-    let p_c_roll_p = crate::Lanes(p[35]);
-    let p_c_roll_r = crate::Lanes(p[36]);
-    let p_c_roll_da = crate::Lanes(p[37]);
-    let p_c_roll_dr = crate::Lanes(p[38]);
-    let p_c_n_beta = crate::Lanes(p[39]);
-    let p_c_n_p = crate::Lanes(p[40]);
-    let p_c_n_r = crate::Lanes(p[41]);
-    let p_c_n_da = crate::Lanes(p[42]);
-    let p_c_n_dr = crate::Lanes(p[43]);
-    let w0 = x_z_d * crate::Lanes::splat(T::literal(6356766.0f64));
-    let w1 = crate::Lanes::splat(T::literal(6356766.0f64)) - x_z_d;
-    let w2 = crate::Lanes::splat(T::one()) / w1;
+    let x_u = L::load(&x[0]);
+    let x_v = L::load(&x[1]);
+    let x_w = L::load(&x[2]);
+    let x_p = L::load(&x[3]);
+    let x_q = L::load(&x[4]);
+    let x_r = L::load(&x[5]);
+    let x_phi = L::load(&x[6]);
+    let x_theta = L::load(&x[7]);
+    let x_psi = L::load(&x[8]);
+    let x_z_d = L::load(&x[11]);
+    let u_de = L::load(&u[0]);
+    let u_da = L::load(&u[1]);
+    let u_dr = L::load(&u[2]);
+    let u_dt = L::load(&u[3]);
+    let p_mass = L::load(&p[0]);
+    let p_g = L::load(&p[1]);
+    let p_ix = L::load(&p[2]);
+    let p_iy = L::load(&p[3]);
+    let p_iz = L::load(&p[4]);
+    let p_ixz = L::load(&p[5]);
+    let p_s_ref = L::load(&p[6]);
+    let p_c_bar = L::load(&p[7]);
+    let p_b_span = L::load(&p[8]);
+    let p_thrust_max = L::load(&p[9]);
+    let p_thrust_density_exponent = L::load(&p[10]);
+    let p_thrust_z_offset = L::load(&p[11]);
+    let p_mach_ref = L::load(&p[12]);
+    let p_c_lift_0 = L::load(&p[13]);
+    let p_c_lift_alpha = L::load(&p[14]);
+    let p_c_lift_mach = L::load(&p[15]);
+    let p_c_lift_q = L::load(&p[16]);
+    let p_c_lift_alpha_dot = L::load(&p[17]);
+    let p_c_lift_de = L::load(&p[18]);
+    let p_c_drag_0 = L::load(&p[19]);
+    let p_c_drag_k = L::load(&p[20]);
+    let p_c_lift_min_drag = L::load(&p[21]);
+    let p_c_drag_mach = L::load(&p[22]);
+    let p_c_m_0 = L::load(&p[23]);
+    let p_c_m_alpha = L::load(&p[24]);
+    let p_c_m_mach = L::load(&p[25]);
+    let p_c_m_q = L::load(&p[26]);
+    let p_c_m_alpha_dot = L::load(&p[27]);
+    let p_c_m_de = L::load(&p[28]);
+    let p_c_y_beta = L::load(&p[29]);
+    let p_c_y_p = L::load(&p[30]);
+    let p_c_y_r = L::load(&p[31]);
+    let p_c_y_da = L::load(&p[32]);
+    let p_c_y_dr = L::load(&p[33]);
+    let p_c_roll_beta = L::load(&p[34]);
+    let p_c_roll_p = L::load(&p[35]);
+    let p_c_roll_r = L::load(&p[36]);
+    let p_c_roll_da = L::load(&p[37]);
+    let p_c_roll_dr = L::load(&p[38]);
+    let p_c_n_beta = L::load(&p[39]);
+    let p_c_n_p = L::load(&p[40]);
+    let p_c_n_r = L::load(&p[41]);
+    let p_c_n_da = L::load(&p[42]);
+    let p_c_n_dr = L::load(&p[43]);
+    let w0 = x_z_d * L::splat(T::literal(6356766.0f64));
+    let w1 = L::splat(T::literal(6356766.0f64)) - x_z_d;
+    let w2 = L::splat(T::one()) / w1;
     let w3 = w0 * w2;
     let w4 = -w3;
-    let w5 = w4.test(crate::Lanes::splat(T::literal(11000.0f64)), |a, b| a < b);
-    let w6 = w3 * crate::Lanes::splat(T::literal(-0.0065f64));
-    let w7 = crate::Lanes::splat(T::literal(288.15f64)) - w6;
-    let w8 = w7 / crate::Lanes::splat(T::literal(288.15f64));
-    let w9 = if w5.any() {
-        let w10 = w8
-            .zip(
-                crate::Lanes::splat(T::literal(5.255879812716677f64)),
+    let w5 = L::less(w4, L::splat(T::literal(11000.0f64)));
+    let w6 = w3 * L::splat(T::literal(-0.0065f64));
+    let w7 = L::splat(T::literal(288.15f64)) - w6;
+    let w8 = w7 / L::splat(T::literal(288.15f64));
+    let w9 = if L::any(w5) {
+        let w10 = L::zip(
+            w8,
+            L::splat(T::literal(5.255879812716677f64)),
+            |a, b| a.powf(b),
+        );
+        let w11 = w10 * L::splat(T::literal(101325.0f64));
+        L::select(w5, w11, L::splat(T::zero()))
+    } else {
+        L::splat(T::zero())
+    };
+    let w12 = L::not(w5);
+    let w13 = L::less(w4, L::splat(T::literal(20000.0f64)));
+    let w14 = w3 + L::splat(T::literal(11000.0f64));
+    let w15 = w14 * L::splat(T::literal(-9.80665f64));
+    let w16 = w15 / L::splat(T::literal(62190.00428549999f64));
+    let w17 = -w16;
+    let w18 = L::map(w17, |a| a.exp());
+    let w19 = L::not(w13);
+    let w20 = w3 + L::splat(T::literal(20000.0f64));
+    let w21 = w20 * L::splat(T::literal(0.001f64));
+    let w22 = L::splat(T::literal(216.64999999999998f64)) - w21;
+    let w23 = w22 / L::splat(T::literal(216.64999999999998f64));
+    let w24 = if L::any(w12) {
+        let w25 = w18 * L::splat(T::literal(22632.040095007793f64));
+        let w26 = L::select(w13, w25, L::splat(T::zero()));
+        let w27 = if L::any(w19) {
+            let w28 = L::zip(
+                w23,
+                L::splat(T::literal(-34.1632187826584f64)),
                 |a, b| a.powf(b),
             );
-        let w11 = w10 * crate::Lanes::splat(T::literal(101325.0f64));
-        w5.select(w11, crate::Lanes::splat(T::zero()))
-    } else {
-        crate::Lanes::splat(T::zero())
-    };
-    let w12 = !w5;
-    let w13 = w4.test(crate::Lanes::splat(T::literal(20000.0f64)), |a, b| a < b);
-    let w14 = w3 + crate::Lanes::splat(T::literal(11000.0f64));
-    let w15 = w14 * crate::Lanes::splat(T::literal(-9.80665f64));
-    let w16 = w15 / crate::Lanes::splat(T::literal(62190.00428549999f64));
-    let w17 = -w16;
-    let w18 = w17.map(|a| a.exp());
-    let w19 = !w13;
-    let w20 = w3 + crate::Lanes::splat(T::literal(20000.0f64));
-    let w21 = w20 * crate::Lanes::splat(T::literal(0.001f64));
-    let w22 = crate::Lanes::splat(T::literal(216.64999999999998f64)) - w21;
-    let w23 = w22 / crate::Lanes::splat(T::literal(216.64999999999998f64));
-    let w24 = if w12.any() {
-        let w25 = w18 * crate::Lanes::splat(T::literal(22632.040095007793f64));
-        let w26 = w13.select(w25, crate::Lanes::splat(T::zero()));
-        let w27 = if w19.any() {
-            let w28 = w23
-                .zip(
-                    crate::Lanes::splat(T::literal(-34.1632187826584f64)),
-                    |a, b| a.powf(b),
-                );
-            let w29 = w28 * crate::Lanes::splat(T::literal(5474.877424281044f64));
-            w19.select(w29, crate::Lanes::splat(T::zero()))
+            let w29 = w28 * L::splat(T::literal(5474.877424281044f64));
+            L::select(w19, w29, L::splat(T::zero()))
         } else {
-            crate::Lanes::splat(T::zero())
+            L::splat(T::zero())
         };
         let w30 = w26 + w27;
-        w12.select(w30, crate::Lanes::splat(T::zero()))
+        L::select(w12, w30, L::splat(T::zero()))
     } else {
-        crate::Lanes::splat(T::zero())
+        L::splat(T::zero())
     };
     let w31 = w9 + w24;
-    let w32 = w5.select(w7, crate::Lanes::splat(T::zero()));
-    let w33 = w13
-        .select(
-            crate::Lanes::splat(T::literal(216.64999999999998f64)),
-            crate::Lanes::splat(T::zero()),
-        );
-    let w34 = w19.select(w22, crate::Lanes::splat(T::zero()));
+    let w32 = L::select(w5, w7, L::splat(T::zero()));
+    let w33 = L::select(
+        w13,
+        L::splat(T::literal(216.64999999999998f64)),
+        L::splat(T::zero()),
+    );
+    let w34 = L::select(w19, w22, L::splat(T::zero()));
     let w35 = w33 + w34;
-    let w36 = w12.select(w35, crate::Lanes::splat(T::zero()));
+    let w36 = L::select(w12, w35, L::splat(T::zero()));
     let w37 = w32 + w36;
-    let w38 = w37 * crate::Lanes::splat(T::literal(287.05287f64));
-    let w39 = crate::Lanes::splat(T::one()) / w38;
+    let w38 = w37 * L::splat(T::literal(287.05287f64));
+    let w39 = L::splat(T::one()) / w38;
     let w40 = w31 * w39;
-    let w41 = w40 * crate::Lanes::splat(T::literal(0.5f64));
+    let w41 = w40 * L::splat(T::literal(0.5f64));
     let w42 = x_u * x_u;
     let w43 = x_v * x_v;
     let w44 = w42 + w43;
@@ -1908,19 +1961,19 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w46 = w44 + w45;
     let w47 = w41 * w46;
     let w48 = w47 * p_s_ref;
-    let w49 = x_w.zip(x_u, |a, b| a.atan2(b));
+    let w49 = L::zip(x_w, x_u, |a, b| a.atan2(b));
     let w50 = p_c_lift_alpha * w49;
     let w51 = p_c_lift_0 + w50;
-    let w52 = w46.map(|a| a.sqrt());
-    let w53 = w37 * crate::Lanes::splat(T::literal(401.874018f64));
-    let w54 = w53.map(|a| a.sqrt());
-    let w55 = crate::Lanes::splat(T::one()) / w54;
+    let w52 = L::sqrt(w46);
+    let w53 = w37 * L::splat(T::literal(401.874018f64));
+    let w54 = L::sqrt(w53);
+    let w55 = L::splat(T::one()) / w54;
     let w56 = w52 * w55;
     let w57 = w56 - p_mach_ref;
     let w58 = p_c_lift_mach * w57;
     let w59 = w51 + w58;
     let w60 = w52 + w52;
-    let w61 = crate::Lanes::splat(T::one()) / w60;
+    let w61 = L::splat(T::one()) / w60;
     let w62 = p_c_bar * w61;
     let w63 = x_q * w62;
     let w64 = p_c_lift_q * w63;
@@ -1928,8 +1981,8 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w66 = p_c_lift_de * u_de;
     let w67 = w65 + w66;
     let w68 = w42 + w45;
-    let w69 = w68.map(|a| a.sqrt());
-    let w70 = crate::Lanes::splat(T::one()) / w69;
+    let w69 = L::sqrt(w68);
+    let w70 = L::splat(T::one()) / w69;
     let w71 = x_w * w70;
     let w72 = x_u * w70;
     let w73 = w67 * w71;
@@ -1943,20 +1996,20 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w81 = w73 - w80;
     let w82 = w48 * w81;
     let w83 = u_dt * p_thrust_max;
-    let w84 = w40 / crate::Lanes::splat(T::literal(1.225000018124288f64));
-    let w85 = w84.zip(p_thrust_density_exponent, |a, b| a.powf(b));
+    let w84 = w40 / L::splat(T::literal(1.225000018124288f64));
+    let w85 = L::zip(w84, p_thrust_density_exponent, |a, b| a.powf(b));
     let w86 = w83 * w85;
     let w87 = w82 + w86;
-    let w88 = crate::Lanes::splat(T::one()) / p_mass;
+    let w88 = L::splat(T::one()) / p_mass;
     let w89 = w87 * w88;
-    let (w90, w91) = x_theta.sin_cos();
+    let (w90, w91) = L::sin_cos(x_theta);
     let w92 = w90 * p_g;
     let w93 = w89 - w92;
     let w94 = x_w * x_q;
     let w95 = x_v * x_r;
     let w96 = w94 - w95;
     let w97 = w93 - w96;
-    let w98 = crate::Lanes::splat(T::one()) / w68;
+    let w98 = L::splat(T::one()) / w68;
     let w99 = x_u * w98;
     let w100 = w62 * w99;
     let w101 = p_c_lift_alpha_dot * w100;
@@ -1973,7 +2026,7 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w112 = w98 - w111;
     let w113 = w62 * w112;
     let w114 = w61 * w62;
-    let w115 = crate::Lanes::splat(T::one()) / w52;
+    let w115 = L::splat(T::one()) / w52;
     let w116 = x_u * w115;
     let w117 = w116 + w116;
     let w118 = w114 * w117;
@@ -1988,7 +2041,7 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w127 = w97 * w126;
     let w128 = w48 * w102;
     let w129 = w88 * w128;
-    let w130 = w129 + crate::Lanes::splat(T::one());
+    let w130 = w129 + L::splat(T::one());
     let w131 = w81 * w105;
     let w132 = w55 * w116;
     let w133 = p_c_lift_mach * w132;
@@ -2015,7 +2068,7 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w154 = w88 * w153;
     let w155 = w130 * w154;
     let w156 = w127 + w155;
-    let (w157, w158) = x_phi.sin_cos();
+    let (w157, w158) = L::sin_cos(x_phi);
     let w159 = w91 * w158;
     let w160 = p_g * w159;
     let w161 = w67 * w72;
@@ -2059,14 +2112,14 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w199 = w71 * w198;
     let w200 = w48 * w199;
     let w201 = w88 * w200;
-    let w202 = w201 + crate::Lanes::splat(T::one());
+    let w202 = w201 + L::splat(T::one());
     let w203 = w130 * w202;
     let w204 = w72 * w198;
     let w205 = w48 * w204;
     let w206 = w88 * w205;
     let w207 = w181 * w206;
     let w208 = w203 - w207;
-    let w209 = crate::Lanes::splat(T::one()) / w208;
+    let w209 = L::splat(T::one()) / w208;
     let w210 = w196 * w209;
     let w211 = w97 * w130;
     let w212 = w170 * w181;
@@ -2103,7 +2156,7 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w243 = w215 * w242;
     let w244 = w210 - w243;
     let w245 = x_v * w115;
-    let w246 = w245.map(|a| a.asin());
+    let w246 = L::map(w245, |a| a.asin());
     let w247 = p_c_y_beta * w246;
     let w248 = w72 * x_p;
     let w249 = w71 * x_r;
@@ -2135,9 +2188,9 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w275 = w115 * w245;
     let w276 = w116 * w275;
     let w277 = w245 * w245;
-    let w278 = crate::Lanes::splat(T::one()) - w277;
-    let w279 = w278.map(|a| a.sqrt());
-    let w280 = crate::Lanes::splat(T::one()) / w279;
+    let w278 = L::splat(T::one()) - w277;
+    let w279 = L::sqrt(w278);
+    let w280 = L::splat(T::one()) / w279;
     let w281 = w276 * w280;
     let w282 = p_c_y_beta * w281;
     let w283 = w274 - w282;
@@ -2230,7 +2283,7 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w370 = p_iz * p_ix;
     let w371 = p_ixz * p_ixz;
     let w372 = w370 - w371;
-    let w373 = crate::Lanes::splat(T::one()) / w372;
+    let w373 = L::splat(T::one()) / w372;
     let w374 = w369 * w373;
     let w375 = w49 * p_c_m_alpha;
     let w376 = p_c_m_0 + w375;
@@ -2270,13 +2323,13 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w410 = w397 + w409;
     let w411 = w392 * w410;
     let w412 = w391 + w411;
-    let w413 = crate::Lanes::splat(T::one()) / p_iy;
+    let w413 = L::splat(T::one()) / p_iy;
     let w414 = w412 * w413;
     let w415 = w367 * p_ix;
     let w416 = w353 * p_ixz;
     let w417 = w415 + w416;
     let w418 = w373 * w417;
-    let (w419, w420) = x_psi.sin_cos();
+    let (w419, w420) = L::sin_cos(x_psi);
     let w421 = w91 * w420;
     let w422 = w91 * w419;
     let w423 = -w90;
@@ -2734,7 +2787,7 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w875 = w873 + w874;
     let w876 = w373 * w875;
     let w877 = -w876;
-    let w878 = crate::Lanes::splat(T::one()) / w91;
+    let w878 = L::splat(T::one()) / w91;
     let w879 = w90 * w878;
     let w880 = w157 * w879;
     let w881 = w157 * w878;
@@ -2848,7 +2901,7 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w989 = w392 * w988;
     let w990 = w413 * w989;
     let w991 = w91 * w91;
-    let w992 = crate::Lanes::splat(T::one()) / w991;
+    let w992 = L::splat(T::one()) / w991;
     let w993 = w954 * w992;
     let w994 = w878 * w954;
     let w995 = w878 * w994;
@@ -2884,65 +2937,65 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w1025 = w1023 + w1024;
     let w1026 = x_w * w773;
     let w1027 = w1025 + w1026;
-    let w1028 = w2 * crate::Lanes::splat(T::literal(6356766.0f64));
+    let w1028 = w2 * L::splat(T::literal(6356766.0f64));
     let w1029 = w2 * w3;
     let w1030 = w1028 + w1029;
-    let w1031 = if w5.any() {
-        let w1032 = w8
-            .zip(
-                crate::Lanes::splat(T::literal(4.255879812716677f64)),
+    let w1031 = if L::any(w5) {
+        let w1032 = L::zip(
+            w8,
+            L::splat(T::literal(4.255879812716677f64)),
+            |a, b| a.powf(b),
+        );
+        let w1033 = w1032 * L::splat(T::literal(5.255879812716677f64));
+        let w1034 = w1030 * L::splat(T::literal(-0.000022557695644629534f64));
+        let w1035 = w1033 * w1034;
+        let w1036 = w1035 * L::splat(T::literal(101325.0f64));
+        let w1037 = -w1036;
+        L::select(w5, w1037, L::splat(T::zero()))
+    } else {
+        L::splat(T::zero())
+    };
+    let w1038 = if L::any(w12) {
+        let w1039 = w1030 * L::splat(T::literal(-0.00015768852426798247f64));
+        let w1040 = w18 * w1039;
+        let w1041 = w1040 * L::splat(T::literal(22632.040095007793f64));
+        let w1042 = -w1041;
+        let w1043 = L::select(w13, w1042, L::splat(T::zero()));
+        let w1044 = if L::any(w19) {
+            let w1045 = L::zip(
+                w23,
+                L::splat(T::literal(-35.1632187826584f64)),
                 |a, b| a.powf(b),
             );
-        let w1033 = w1032 * crate::Lanes::splat(T::literal(5.255879812716677f64));
-        let w1034 = w1030 * crate::Lanes::splat(T::literal(-0.000022557695644629534f64));
-        let w1035 = w1033 * w1034;
-        let w1036 = w1035 * crate::Lanes::splat(T::literal(101325.0f64));
-        let w1037 = -w1036;
-        w5.select(w1037, crate::Lanes::splat(T::zero()))
-    } else {
-        crate::Lanes::splat(T::zero())
-    };
-    let w1038 = if w12.any() {
-        let w1039 = w1030 * crate::Lanes::splat(T::literal(-0.00015768852426798247f64));
-        let w1040 = w18 * w1039;
-        let w1041 = w1040 * crate::Lanes::splat(T::literal(22632.040095007793f64));
-        let w1042 = -w1041;
-        let w1043 = w13.select(w1042, crate::Lanes::splat(T::zero()));
-        let w1044 = if w19.any() {
-            let w1045 = w23
-                .zip(
-                    crate::Lanes::splat(T::literal(-35.1632187826584f64)),
-                    |a, b| a.powf(b),
-                );
-            let w1046 = w1045 * crate::Lanes::splat(T::literal(-34.1632187826584f64));
-            let w1047 = w1030 * crate::Lanes::splat(T::literal(4.615739672282484e-6f64));
+            let w1046 = w1045 * L::splat(T::literal(-34.1632187826584f64));
+            let w1047 = w1030 * L::splat(T::literal(4.615739672282484e-6f64));
             let w1048 = w1046 * w1047;
-            let w1049 = w1048 * crate::Lanes::splat(T::literal(5474.877424281044f64));
+            let w1049 = w1048 * L::splat(T::literal(5474.877424281044f64));
             let w1050 = -w1049;
-            w19.select(w1050, crate::Lanes::splat(T::zero()))
+            L::select(w19, w1050, L::splat(T::zero()))
         } else {
-            crate::Lanes::splat(T::zero())
+            L::splat(T::zero())
         };
         let w1051 = w1043 + w1044;
-        w12.select(w1051, crate::Lanes::splat(T::zero()))
+        L::select(w12, w1051, L::splat(T::zero()))
     } else {
-        crate::Lanes::splat(T::zero())
+        L::splat(T::zero())
     };
     let w1052 = w1031 + w1038;
     let w1053 = w39 * w1052;
     let w1054 = w39 * w40;
-    let w1055 = w1030 * crate::Lanes::splat(T::literal(-0.0065f64));
+    let w1055 = w1030 * L::splat(T::literal(-0.0065f64));
     let w1056 = -w1055;
-    let w1057 = w5.select(w1056, crate::Lanes::splat(T::zero()));
-    let w1058 = w1030 * crate::Lanes::splat(T::literal(0.001f64));
+    let w1057 = L::select(w5, w1056, L::splat(T::zero()));
+    let w1058 = w1030 * L::splat(T::literal(0.001f64));
     let w1059 = -w1058;
-    let w1060 = w19.select(w1059, crate::Lanes::splat(T::zero()));
-    let w1061 = w12.select(w1060, crate::Lanes::splat(T::zero()));
+    let w1060 = L::select(w19, w1059, L::splat(T::zero()));
+    let w1061 = L::select(w12, w1060, L::splat(T::zero()));
     let w1062 = w1057 + w1061;
-    let w1063 = w1062 * crate::Lanes::splat(T::literal(287.05287f64));
+    let w1063 = w1062 * L::splat(T::literal(287.05287f64));
     let w1064 = w1054 * w1063;
     let w1065 = w1053 - w1064;
-    let w1066 = w1065 * crate::Lanes::splat(T::literal(0.5f64));
+    let w1066 = w1065 * L::splat(T::literal(0.5f64));
     let w1067 = w46 * w1066;
     let w1068 = p_s_ref * w1067;
     let w1069 = w102 * w1068;
@@ -2950,9 +3003,9 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w1071 = w97 * w1070;
     let w1072 = w81 * w1068;
     let w1073 = w55 * w56;
-    let w1074 = w1062 * crate::Lanes::splat(T::literal(401.874018f64));
+    let w1074 = w1062 * L::splat(T::literal(401.874018f64));
     let w1075 = w54 + w54;
-    let w1076 = crate::Lanes::splat(T::one()) / w1075;
+    let w1076 = L::splat(T::one()) / w1075;
     let w1077 = w1074 * w1076;
     let w1078 = w1073 * w1077;
     let w1079 = p_c_lift_mach * w1078;
@@ -2965,10 +3018,10 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w1086 = w1084 - w1085;
     let w1087 = w48 * w1086;
     let w1088 = w1072 + w1087;
-    let w1089 = p_thrust_density_exponent - crate::Lanes::splat(T::one());
-    let w1090 = w84.zip(w1089, |a, b| a.powf(b));
+    let w1089 = p_thrust_density_exponent - L::splat(T::one());
+    let w1090 = L::zip(w84, w1089, |a, b| a.powf(b));
     let w1091 = p_thrust_density_exponent * w1090;
-    let w1092 = w1065 * crate::Lanes::splat(T::literal(0.8163265185344188f64));
+    let w1092 = w1065 * L::splat(T::literal(0.8163265185344188f64));
     let w1093 = w1091 * w1092;
     let w1094 = w83 * w1093;
     let w1095 = w1088 + w1094;
@@ -3040,82 +3093,82 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w1161 = p_ixz * w1139;
     let w1162 = w1160 + w1161;
     let w1163 = w373 * w1162;
-    dxdot_dx[0] = w244.0; // ∂xdot[u]/∂x[u]
-    dxdot_dx[1] = w295.0; // ∂xdot[v]/∂x[u]
-    dxdot_dx[2] = w310.0; // ∂xdot[w]/∂x[u]
-    dxdot_dx[3] = w374.0; // ∂xdot[p]/∂x[u]
-    dxdot_dx[4] = w414.0; // ∂xdot[q]/∂x[u]
-    dxdot_dx[5] = w418.0; // ∂xdot[r]/∂x[u]
-    dxdot_dx[6] = w421.0; // ∂xdot[x_n]/∂x[u]
-    dxdot_dx[7] = w422.0; // ∂xdot[y_e]/∂x[u]
-    dxdot_dx[8] = w423.0; // ∂xdot[z_d]/∂x[u]
-    dxdot_dx[9] = w494.0; // ∂xdot[u]/∂x[v]
-    dxdot_dx[10] = w509.0; // ∂xdot[v]/∂x[v]
-    dxdot_dx[11] = w519.0; // ∂xdot[w]/∂x[v]
-    dxdot_dx[12] = w546.0; // ∂xdot[p]/∂x[v]
-    dxdot_dx[13] = w563.0; // ∂xdot[q]/∂x[v]
-    dxdot_dx[14] = w567.0; // ∂xdot[r]/∂x[v]
-    dxdot_dx[15] = w571.0; // ∂xdot[x_n]/∂x[v]
-    dxdot_dx[16] = w575.0; // ∂xdot[y_e]/∂x[v]
-    dxdot_dx[17] = w576.0; // ∂xdot[z_d]/∂x[v]
-    dxdot_dx[18] = w674.0; // ∂xdot[u]/∂x[w]
-    dxdot_dx[19] = w699.0; // ∂xdot[v]/∂x[w]
-    dxdot_dx[20] = w709.0; // ∂xdot[w]/∂x[w]
-    dxdot_dx[21] = w744.0; // ∂xdot[p]/∂x[w]
-    dxdot_dx[22] = w766.0; // ∂xdot[q]/∂x[w]
-    dxdot_dx[23] = w770.0; // ∂xdot[r]/∂x[w]
-    dxdot_dx[24] = w773.0; // ∂xdot[x_n]/∂x[w]
-    dxdot_dx[25] = w776.0; // ∂xdot[y_e]/∂x[w]
-    dxdot_dx[26] = w159.0; // ∂xdot[z_d]/∂x[w]
-    dxdot_dx[27] = w779.0; // ∂xdot[u]/∂x[p]
-    dxdot_dx[28] = w787.0; // ∂xdot[v]/∂x[p]
-    dxdot_dx[29] = w790.0; // ∂xdot[w]/∂x[p]
-    dxdot_dx[30] = w814.0; // ∂xdot[p]/∂x[p]
-    dxdot_dx[31] = w829.0; // ∂xdot[q]/∂x[p]
-    dxdot_dx[32] = w833.0; // ∂xdot[r]/∂x[p]
-    dxdot_dx[33] = crate::Lanes::splat(T::one()).0; // ∂xdot[phi]/∂x[p]
-    dxdot_dx[34] = w846.0; // ∂xdot[u]/∂x[q]
-    dxdot_dx[35] = w850.0; // ∂xdot[w]/∂x[q]
-    dxdot_dx[36] = w862.0; // ∂xdot[p]/∂x[q]
-    dxdot_dx[37] = w872.0; // ∂xdot[q]/∂x[q]
-    dxdot_dx[38] = w877.0; // ∂xdot[r]/∂x[q]
-    dxdot_dx[39] = w880.0; // ∂xdot[phi]/∂x[q]
-    dxdot_dx[40] = w158.0; // ∂xdot[theta]/∂x[q]
-    dxdot_dx[41] = w881.0; // ∂xdot[psi]/∂x[q]
-    dxdot_dx[42] = w883.0; // ∂xdot[u]/∂x[r]
-    dxdot_dx[43] = w889.0; // ∂xdot[v]/∂x[r]
-    dxdot_dx[44] = w891.0; // ∂xdot[w]/∂x[r]
-    dxdot_dx[45] = w913.0; // ∂xdot[p]/∂x[r]
-    dxdot_dx[46] = w925.0; // ∂xdot[q]/∂x[r]
-    dxdot_dx[47] = w929.0; // ∂xdot[r]/∂x[r]
-    dxdot_dx[48] = w930.0; // ∂xdot[phi]/∂x[r]
-    dxdot_dx[49] = w931.0; // ∂xdot[theta]/∂x[r]
-    dxdot_dx[50] = w932.0; // ∂xdot[psi]/∂x[r]
-    dxdot_dx[51] = w936.0; // ∂xdot[u]/∂x[phi]
-    dxdot_dx[52] = w160.0; // ∂xdot[v]/∂x[phi]
-    dxdot_dx[53] = w939.0; // ∂xdot[w]/∂x[phi]
-    dxdot_dx[54] = w947.0; // ∂xdot[q]/∂x[phi]
-    dxdot_dx[55] = w951.0; // ∂xdot[phi]/∂x[phi]
-    dxdot_dx[56] = w955.0; // ∂xdot[theta]/∂x[phi]
-    dxdot_dx[57] = w956.0; // ∂xdot[psi]/∂x[phi]
-    dxdot_dx[58] = w960.0; // ∂xdot[x_n]/∂x[phi]
-    dxdot_dx[59] = w963.0; // ∂xdot[y_e]/∂x[phi]
-    dxdot_dx[60] = w966.0; // ∂xdot[z_d]/∂x[phi]
-    dxdot_dx[61] = w974.0; // ∂xdot[u]/∂x[theta]
-    dxdot_dx[62] = w977.0; // ∂xdot[v]/∂x[theta]
-    dxdot_dx[63] = w982.0; // ∂xdot[w]/∂x[theta]
-    dxdot_dx[64] = w990.0; // ∂xdot[q]/∂x[theta]
-    dxdot_dx[65] = w993.0; // ∂xdot[phi]/∂x[theta]
-    dxdot_dx[66] = w996.0; // ∂xdot[psi]/∂x[theta]
-    dxdot_dx[67] = w1003.0; // ∂xdot[x_n]/∂x[theta]
-    dxdot_dx[68] = w1010.0; // ∂xdot[y_e]/∂x[theta]
-    dxdot_dx[69] = w1016.0; // ∂xdot[z_d]/∂x[theta]
-    dxdot_dx[70] = w1022.0; // ∂xdot[x_n]/∂x[psi]
-    dxdot_dx[71] = w1027.0; // ∂xdot[y_e]/∂x[psi]
-    dxdot_dx[72] = w1125.0; // ∂xdot[u]/∂x[z_d]
-    dxdot_dx[73] = w1127.0; // ∂xdot[v]/∂x[z_d]
-    dxdot_dx[74] = w1137.0; // ∂xdot[w]/∂x[z_d]
-    dxdot_dx[75] = w1144.0; // ∂xdot[p]/∂x[z_d]
-    dxdot_dx[76] = w1159.0; // ∂xdot[q]/∂x[z_d]
-    dxdot_dx[77] = w1163.0; // ∂xdot[r]/∂x[z_d]
+    dxdot_dx[0] = L::to_array(w244); // ∂xdot[u]/∂x[u]
+    dxdot_dx[1] = L::to_array(w295); // ∂xdot[v]/∂x[u]
+    dxdot_dx[2] = L::to_array(w310); // ∂xdot[w]/∂x[u]
+    dxdot_dx[3] = L::to_array(w374); // ∂xdot[p]/∂x[u]
+    dxdot_dx[4] = L::to_array(w414); // ∂xdot[q]/∂x[u]
+    dxdot_dx[5] = L::to_array(w418); // ∂xdot[r]/∂x[u]
+    dxdot_dx[6] = L::to_array(w421); // ∂xdot[x_n]/∂x[u]
+    dxdot_dx[7] = L::to_array(w422); // ∂xdot[y_e]/∂x[u]
+    dxdot_dx[8] = L::to_array(w423); // ∂xdot[z_d]/∂x[u]
+    dxdot_dx[9] = L::to_array(w494); // ∂xdot[u]/∂x[v]
+    dxdot_dx[10] = L::to_array(w509); // ∂xdot[v]/∂x[v]
+    dxdot_dx[11] = L::to_array(w519); // ∂xdot[w]/∂x[v]
+    dxdot_dx[12] = L::to_array(w546); // ∂xdot[p]/∂x[v]
+    dxdot_dx[13] = L::to_array(w563); // ∂xdot[q]/∂x[v]
+    dxdot_dx[14] = L::to_array(w567); // ∂xdot[r]/∂x[v]
+    dxdot_dx[15] = L::to_array(w571); // ∂xdot[x_n]/∂x[v]
+    dxdot_dx[16] = L::to_array(w575); // ∂xdot[y_e]/∂x[v]
+    dxdot_dx[17] = L::to_array(w576); // ∂xdot[z_d]/∂x[v]
+    dxdot_dx[18] = L::to_array(w674); // ∂xdot[u]/∂x[w]
+    dxdot_dx[19] = L::to_array(w699); // ∂xdot[v]/∂x[w]
+    dxdot_dx[20] = L::to_array(w709); // ∂xdot[w]/∂x[w]
+    dxdot_dx[21] = L::to_array(w744); // ∂xdot[p]/∂x[w]
+    dxdot_dx[22] = L::to_array(w766); // ∂xdot[q]/∂x[w]
+    dxdot_dx[23] = L::to_array(w770); // ∂xdot[r]/∂x[w]
+    dxdot_dx[24] = L::to_array(w773); // ∂xdot[x_n]/∂x[w]
+    dxdot_dx[25] = L::to_array(w776); // ∂xdot[y_e]/∂x[w]
+    dxdot_dx[26] = L::to_array(w159); // ∂xdot[z_d]/∂x[w]
+    dxdot_dx[27] = L::to_array(w779); // ∂xdot[u]/∂x[p]
+    dxdot_dx[28] = L::to_array(w787); // ∂xdot[v]/∂x[p]
+    dxdot_dx[29] = L::to_array(w790); // ∂xdot[w]/∂x[p]
+    dxdot_dx[30] = L::to_array(w814); // ∂xdot[p]/∂x[p]
+    dxdot_dx[31] = L::to_array(w829); // ∂xdot[q]/∂x[p]
+    dxdot_dx[32] = L::to_array(w833); // ∂xdot[r]/∂x[p]
+    dxdot_dx[33] = L::to_array(L::splat(T::one())); // ∂xdot[phi]/∂x[p]
+    dxdot_dx[34] = L::to_array(w846); // ∂xdot[u]/∂x[q]
+    dxdot_dx[35] = L::to_array(w850); // ∂xdot[w]/∂x[q]
+    dxdot_dx[36] = L::to_array(w862); // ∂xdot[p]/∂x[q]
+    dxdot_dx[37] = L::to_array(w872); // ∂xdot[q]/∂x[q]
+    dxdot_dx[38] = L::to_array(w877); // ∂xdot[r]/∂x[q]
+    dxdot_dx[39] = L::to_array(w880); // ∂xdot[phi]/∂x[q]
+    dxdot_dx[40] = L::to_array(w158); // ∂xdot[theta]/∂x[q]
+    dxdot_dx[41] = L::to_array(w881); // ∂xdot[psi]/∂x[q]
+    dxdot_dx[42] = L::to_array(w883); // ∂xdot[u]/∂x[r]
+    dxdot_dx[43] = L::to_array(w889); // ∂xdot[v]/∂x[r]
+    dxdot_dx[44] = L::to_array(w891); // ∂xdot[w]/∂x[r]
+    dxdot_dx[45] = L::to_array(w913); // ∂xdot[p]/∂x[r]
+    dxdot_dx[46] = L::to_array(w925); // ∂xdot[q]/∂x[r]
+    dxdot_dx[47] = L::to_array(w929); // ∂xdot[r]/∂x[r]
+    dxdot_dx[48] = L::to_array(w930); // ∂xdot[phi]/∂x[r]
+    dxdot_dx[49] = L::to_array(w931); // ∂xdot[theta]/∂x[r]
+    dxdot_dx[50] = L::to_array(w932); // ∂xdot[psi]/∂x[r]
+    dxdot_dx[51] = L::to_array(w936); // ∂xdot[u]/∂x[phi]
+    dxdot_dx[52] = L::to_array(w160); // ∂xdot[v]/∂x[phi]
+    dxdot_dx[53] = L::to_array(w939); // ∂xdot[w]/∂x[phi]
+    dxdot_dx[54] = L::to_array(w947); // ∂xdot[q]/∂x[phi]
+    dxdot_dx[55] = L::to_array(w951); // ∂xdot[phi]/∂x[phi]
+    dxdot_dx[56] = L::to_array(w955); // ∂xdot[theta]/∂x[phi]
+    dxdot_dx[57] = L::to_array(w956); // ∂xdot[psi]/∂x[phi]
+    dxdot_dx[58] = L::to_array(w960); // ∂xdot[x_n]/∂x[phi]
+    dxdot_dx[59] = L::to_array(w963); // ∂xdot[y_e]/∂x[phi]
+    dxdot_dx[60] = L::to_array(w966); // ∂xdot[z_d]/∂x[phi]
+    dxdot_dx[61] = L::to_array(w974); // ∂xdot[u]/∂x[theta]
+    dxdot_dx[62] = L::to_array(w977); // ∂xdot[v]/∂x[theta]
+    dxdot_dx[63] = L::to_array(w982); // ∂xdot[w]/∂x[theta]
+    dxdot_dx[64] = L::to_array(w990); // ∂xdot[q]/∂x[theta]
+    dxdot_dx[65] = L::to_array(w993); // ∂xdot[phi]/∂x[theta]
+    dxdot_dx[66] = L::to_array(w996); // ∂xdot[psi]/∂x[theta]
+    dxdot_dx[67] = L::to_array(w1003); // ∂xdot[x_n]/∂x[theta]
+    dxdot_dx[68] = L::to_array(w1010); // ∂xdot[y_e]/∂x[theta]
+    dxdot_dx[69] = L::to_array(w1016); // ∂xdot[z_d]/∂x[theta]
+    dxdot_dx[70] = L::to_array(w1022); // ∂xdot[x_n]/∂x[psi]
+    dxdot_dx[71] = L::to_array(w1027); // ∂xdot[y_e]/∂x[psi]
+    dxdot_dx[72] = L::to_array(w1125); // ∂xdot[u]/∂x[z_d]
+    dxdot_dx[73] = L::to_array(w1127); // ∂xdot[v]/∂x[z_d]
+    dxdot_dx[74] = L::to_array(w1137); // ∂xdot[w]/∂x[z_d]
+    dxdot_dx[75] = L::to_array(w1144); // ∂xdot[p]/∂x[z_d]
+    dxdot_dx[76] = L::to_array(w1159); // ∂xdot[q]/∂x[z_d]
+    dxdot_dx[77] = L::to_array(w1163); // ∂xdot[r]/∂x[z_d]
 }

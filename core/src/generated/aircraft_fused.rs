@@ -1991,7 +1991,8 @@ pub fn aircraft_fused<T: crate::Real>(
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`aircraft_fused`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`aircraft_fused_batch_portable`]) otherwise.
 #[inline]
 pub fn aircraft_fused_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 12],
@@ -2004,13 +2005,53 @@ pub fn aircraft_fused_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { aircraft_fused_batch_avx2(x, u, p, xdot, dxdot_dx, dxdot_du) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    aircraft_fused_batch_f64x4(
+                        &*(x as *const [[T; N]; 12] as *const [[f64; 4]; 12]),
+                        &*(u as *const [[T; N]; 4] as *const [[f64; 4]; 4]),
+                        &*(p as *const [[T; N]; 44] as *const [[f64; 4]; 44]),
+                        &mut *(xdot as *mut [[T; N]; 12] as *mut [[f64; 4]; 12]),
+                        &mut *(dxdot_dx as *mut [[T; N]; 78] as *mut [[f64; 4]; 78]),
+                        &mut *(dxdot_du as *mut [[T; N]; 12] as *mut [[f64; 4]; 12]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    aircraft_fused_batch_f32x8(
+                        &*(x as *const [[T; N]; 12] as *const [[f32; 8]; 12]),
+                        &*(u as *const [[T; N]; 4] as *const [[f32; 8]; 4]),
+                        &*(p as *const [[T; N]; 44] as *const [[f32; 8]; 44]),
+                        &mut *(xdot as *mut [[T; N]; 12] as *mut [[f32; 8]; 12]),
+                        &mut *(dxdot_dx as *mut [[T; N]; 78] as *mut [[f32; 8]; 78]),
+                        &mut *(dxdot_du as *mut [[T; N]; 12] as *mut [[f32; 8]; 12]),
+                    )
+                };
+            } else {
+                unsafe { aircraft_fused_batch_avx2(x, u, p, xdot, dxdot_dx, dxdot_du) };
+            }
             return;
         }
     }
-    aircraft_fused_batch_lanes(x, u, p, xdot, dxdot_dx, dxdot_du);
+    aircraft_fused_batch_portable(x, u, p, xdot, dxdot_dx, dxdot_du);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`aircraft_fused_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn aircraft_fused_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 4],
+    p: &[[T; N]; 44],
+    xdot: &mut [[T; N]; 12],
+    dxdot_dx: &mut [[T; N]; 78],
+    dxdot_du: &mut [[T; N]; 12],
+) {
+    aircraft_fused_batch_lanes::<
+        T,
+        N,
+        crate::Lanes<T, N>,
+    >(x, u, p, xdot, dxdot_dx, dxdot_du);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn aircraft_fused_batch_avx2<T: crate::Real, const N: usize>(
@@ -2021,11 +2062,49 @@ fn aircraft_fused_batch_avx2<T: crate::Real, const N: usize>(
     dxdot_dx: &mut [[T; N]; 78],
     dxdot_du: &mut [[T; N]; 12],
 ) {
-    aircraft_fused_batch_lanes(x, u, p, xdot, dxdot_dx, dxdot_du);
+    aircraft_fused_batch_lanes::<
+        T,
+        N,
+        crate::Lanes<T, N>,
+    >(x, u, p, xdot, dxdot_dx, dxdot_du);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn aircraft_fused_batch_f64x4(
+    x: &[[f64; 4]; 12],
+    u: &[[f64; 4]; 4],
+    p: &[[f64; 4]; 44],
+    xdot: &mut [[f64; 4]; 12],
+    dxdot_dx: &mut [[f64; 4]; 78],
+    dxdot_du: &mut [[f64; 4]; 12],
+) {
+    aircraft_fused_batch_lanes::<
+        f64,
+        4,
+        crate::batch::F64x4,
+    >(x, u, p, xdot, dxdot_dx, dxdot_du);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn aircraft_fused_batch_f32x8(
+    x: &[[f32; 8]; 12],
+    u: &[[f32; 8]; 4],
+    p: &[[f32; 8]; 44],
+    xdot: &mut [[f32; 8]; 12],
+    dxdot_dx: &mut [[f32; 8]; 78],
+    dxdot_du: &mut [[f32; 8]; 12],
+) {
+    aircraft_fused_batch_lanes::<
+        f32,
+        8,
+        crate::batch::F32x8,
+    >(x, u, p, xdot, dxdot_dx, dxdot_du);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize>(
+fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     x: &[[T; N]; 12],
     u: &[[T; N]; 4],
     p: &[[T; N]; 44],
@@ -2033,130 +2112,130 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize>(
     dxdot_dx: &mut [[T; N]; 78],
     dxdot_du: &mut [[T; N]; 12],
 ) {
-    let x_u = crate::Lanes(x[0]);
-    let x_v = crate::Lanes(x[1]);
-    let x_w = crate::Lanes(x[2]);
-    let x_p = crate::Lanes(x[3]);
-    let x_q = crate::Lanes(x[4]);
-    let x_r = crate::Lanes(x[5]);
-    let x_phi = crate::Lanes(x[6]);
-    let x_theta = crate::Lanes(x[7]);
-    let x_psi = crate::Lanes(x[8]);
-    let x_z_d = crate::Lanes(x[11]);
-    let u_de = crate::Lanes(u[0]);
-    let u_da = crate::Lanes(u[1]);
-    let u_dr = crate::Lanes(u[2]);
-    let u_dt = crate::Lanes(u[3]);
-    let p_mass = crate::Lanes(p[0]);
-    let p_g = crate::Lanes(p[1]);
-    let p_ix = crate::Lanes(p[2]);
-    let p_iy = crate::Lanes(p[3]);
-    let p_iz = crate::Lanes(p[4]);
-    let p_ixz = crate::Lanes(p[5]);
-    let p_s_ref = crate::Lanes(p[6]);
-    let p_c_bar = crate::Lanes(p[7]);
-    let p_b_span = crate::Lanes(p[8]);
-    let p_thrust_max = crate::Lanes(p[9]);
-    let p_thrust_density_exponent = crate::Lanes(p[10]);
-    let p_thrust_z_offset = crate::Lanes(p[11]);
-    let p_mach_ref = crate::Lanes(p[12]);
-    let p_c_lift_0 = crate::Lanes(p[13]);
-    let p_c_lift_alpha = crate::Lanes(p[14]);
-    let p_c_lift_mach = crate::Lanes(p[15]);
-    let p_c_lift_q = crate::Lanes(p[16]);
-    let p_c_lift_alpha_dot = crate::Lanes(p[17]);
-    let p_c_lift_de = crate::Lanes(p[18]);
-    let p_c_drag_0 = crate::Lanes(p[19]);
-    let p_c_drag_k = crate::Lanes(p[20]);
-    let p_c_lift_min_drag = crate::Lanes(p[21]);
-    let p_c_drag_mach = crate::Lanes(p[22]);
-    let p_c_m_0 = crate::Lanes(p[23]);
-    let p_c_m_alpha = crate::Lanes(p[24]);
-    let p_c_m_mach = crate::Lanes(p[25]);
-    let p_c_m_q = crate::Lanes(p[26]);
-    let p_c_m_alpha_dot = crate::Lanes(p[27]);
-    let p_c_m_de = crate::Lanes(p[28]);
-    let p_c_y_beta = crate::Lanes(p[29]);
-    let p_c_y_p = crate::Lanes(p[30]);
-    let p_c_y_r = crate::Lanes(p[31]);
-    let p_c_y_da = crate::Lanes(p[32]);
-    let p_c_y_dr = crate::Lanes(p[33]);
-    let p_c_roll_beta = crate::Lanes(p[34]);
-    let p_c_roll_p = crate::Lanes(p[35]);
-    let p_c_roll_r = crate::Lanes(p[36]);
-    let p_c_roll_da = crate::Lanes(p[37]);
-    let p_c_roll_dr = crate::Lanes(p[38]);
-    let p_c_n_beta = crate::Lanes(p[39]);
-    let p_c_n_p = crate::Lanes(p[40]);
-    let p_c_n_r = crate::Lanes(p[41]);
-    let p_c_n_da = crate::Lanes(p[42]);
-    let p_c_n_dr = crate::Lanes(p[43]);
-    let w0 = x_z_d * crate::Lanes::splat(T::literal(6356766.0f64));
-    let w1 = crate::Lanes::splat(T::literal(6356766.0f64)) - x_z_d;
-    let w2 = crate::Lanes::splat(T::one()) / w1;
+    let x_u = L::load(&x[0]);
+    let x_v = L::load(&x[1]);
+    let x_w = L::load(&x[2]);
+    let x_p = L::load(&x[3]);
+    let x_q = L::load(&x[4]);
+    let x_r = L::load(&x[5]);
+    let x_phi = L::load(&x[6]);
+    let x_theta = L::load(&x[7]);
+    let x_psi = L::load(&x[8]);
+    let x_z_d = L::load(&x[11]);
+    let u_de = L::load(&u[0]);
+    let u_da = L::load(&u[1]);
+    let u_dr = L::load(&u[2]);
+    let u_dt = L::load(&u[3]);
+    let p_mass = L::load(&p[0]);
+    let p_g = L::load(&p[1]);
+    let p_ix = L::load(&p[2]);
+    let p_iy = L::load(&p[3]);
+    let p_iz = L::load(&p[4]);
+    let p_ixz = L::load(&p[5]);
+    let p_s_ref = L::load(&p[6]);
+    let p_c_bar = L::load(&p[7]);
+    let p_b_span = L::load(&p[8]);
+    let p_thrust_max = L::load(&p[9]);
+    let p_thrust_density_exponent = L::load(&p[10]);
+    let p_thrust_z_offset = L::load(&p[11]);
+    let p_mach_ref = L::load(&p[12]);
+    let p_c_lift_0 = L::load(&p[13]);
+    let p_c_lift_alpha = L::load(&p[14]);
+    let p_c_lift_mach = L::load(&p[15]);
+    let p_c_lift_q = L::load(&p[16]);
+    let p_c_lift_alpha_dot = L::load(&p[17]);
+    let p_c_lift_de = L::load(&p[18]);
+    let p_c_drag_0 = L::load(&p[19]);
+    let p_c_drag_k = L::load(&p[20]);
+    let p_c_lift_min_drag = L::load(&p[21]);
+    let p_c_drag_mach = L::load(&p[22]);
+    let p_c_m_0 = L::load(&p[23]);
+    let p_c_m_alpha = L::load(&p[24]);
+    let p_c_m_mach = L::load(&p[25]);
+    let p_c_m_q = L::load(&p[26]);
+    let p_c_m_alpha_dot = L::load(&p[27]);
+    let p_c_m_de = L::load(&p[28]);
+    let p_c_y_beta = L::load(&p[29]);
+    let p_c_y_p = L::load(&p[30]);
+    let p_c_y_r = L::load(&p[31]);
+    let p_c_y_da = L::load(&p[32]);
+    let p_c_y_dr = L::load(&p[33]);
+    let p_c_roll_beta = L::load(&p[34]);
+    let p_c_roll_p = L::load(&p[35]);
+    let p_c_roll_r = L::load(&p[36]);
+    let p_c_roll_da = L::load(&p[37]);
+    let p_c_roll_dr = L::load(&p[38]);
+    let p_c_n_beta = L::load(&p[39]);
+    let p_c_n_p = L::load(&p[40]);
+    let p_c_n_r = L::load(&p[41]);
+    let p_c_n_da = L::load(&p[42]);
+    let p_c_n_dr = L::load(&p[43]);
+    let w0 = x_z_d * L::splat(T::literal(6356766.0f64));
+    let w1 = L::splat(T::literal(6356766.0f64)) - x_z_d;
+    let w2 = L::splat(T::one()) / w1;
     let w3 = w0 * w2;
     let w4 = -w3;
-    let w5 = w4.test(crate::Lanes::splat(T::literal(11000.0f64)), |a, b| a < b);
-    let w6 = w3 * crate::Lanes::splat(T::literal(-0.0065f64));
-    let w7 = crate::Lanes::splat(T::literal(288.15f64)) - w6;
-    let w8 = w7 / crate::Lanes::splat(T::literal(288.15f64));
-    let w9 = if w5.any() {
-        let w10 = w8
-            .zip(
-                crate::Lanes::splat(T::literal(5.255879812716677f64)),
+    let w5 = L::less(w4, L::splat(T::literal(11000.0f64)));
+    let w6 = w3 * L::splat(T::literal(-0.0065f64));
+    let w7 = L::splat(T::literal(288.15f64)) - w6;
+    let w8 = w7 / L::splat(T::literal(288.15f64));
+    let w9 = if L::any(w5) {
+        let w10 = L::zip(
+            w8,
+            L::splat(T::literal(5.255879812716677f64)),
+            |a, b| a.powf(b),
+        );
+        let w11 = w10 * L::splat(T::literal(101325.0f64));
+        L::select(w5, w11, L::splat(T::zero()))
+    } else {
+        L::splat(T::zero())
+    };
+    let w12 = L::not(w5);
+    let w13 = L::less(w4, L::splat(T::literal(20000.0f64)));
+    let w14 = w3 + L::splat(T::literal(11000.0f64));
+    let w15 = w14 * L::splat(T::literal(-9.80665f64));
+    let w16 = w15 / L::splat(T::literal(62190.00428549999f64));
+    let w17 = -w16;
+    let w18 = L::map(w17, |a| a.exp());
+    let w19 = L::not(w13);
+    let w20 = w3 + L::splat(T::literal(20000.0f64));
+    let w21 = w20 * L::splat(T::literal(0.001f64));
+    let w22 = L::splat(T::literal(216.64999999999998f64)) - w21;
+    let w23 = w22 / L::splat(T::literal(216.64999999999998f64));
+    let w24 = if L::any(w12) {
+        let w25 = w18 * L::splat(T::literal(22632.040095007793f64));
+        let w26 = L::select(w13, w25, L::splat(T::zero()));
+        let w27 = if L::any(w19) {
+            let w28 = L::zip(
+                w23,
+                L::splat(T::literal(-34.1632187826584f64)),
                 |a, b| a.powf(b),
             );
-        let w11 = w10 * crate::Lanes::splat(T::literal(101325.0f64));
-        w5.select(w11, crate::Lanes::splat(T::zero()))
-    } else {
-        crate::Lanes::splat(T::zero())
-    };
-    let w12 = !w5;
-    let w13 = w4.test(crate::Lanes::splat(T::literal(20000.0f64)), |a, b| a < b);
-    let w14 = w3 + crate::Lanes::splat(T::literal(11000.0f64));
-    let w15 = w14 * crate::Lanes::splat(T::literal(-9.80665f64));
-    let w16 = w15 / crate::Lanes::splat(T::literal(62190.00428549999f64));
-    let w17 = -w16;
-    let w18 = w17.map(|a| a.exp());
-    let w19 = !w13;
-    let w20 = w3 + crate::Lanes::splat(T::literal(20000.0f64));
-    let w21 = w20 * crate::Lanes::splat(T::literal(0.001f64));
-    let w22 = crate::Lanes::splat(T::literal(216.64999999999998f64)) - w21;
-    let w23 = w22 / crate::Lanes::splat(T::literal(216.64999999999998f64));
-    let w24 = if w12.any() {
-        let w25 = w18 * crate::Lanes::splat(T::literal(22632.040095007793f64));
-        let w26 = w13.select(w25, crate::Lanes::splat(T::zero()));
-        let w27 = if w19.any() {
-            let w28 = w23
-                .zip(
-                    crate::Lanes::splat(T::literal(-34.1632187826584f64)),
-                    |a, b| a.powf(b),
-                );
-            let w29 = w28 * crate::Lanes::splat(T::literal(5474.877424281044f64));
-            w19.select(w29, crate::Lanes::splat(T::zero()))
+            let w29 = w28 * L::splat(T::literal(5474.877424281044f64));
+            L::select(w19, w29, L::splat(T::zero()))
         } else {
-            crate::Lanes::splat(T::zero())
+            L::splat(T::zero())
         };
         let w30 = w26 + w27;
-        w12.select(w30, crate::Lanes::splat(T::zero()))
+        L::select(w12, w30, L::splat(T::zero()))
     } else {
-        crate::Lanes::splat(T::zero())
+        L::splat(T::zero())
     };
     let w31 = w9 + w24;
-    let w32 = w5.select(w7, crate::Lanes::splat(T::zero()));
-    let w33 = w13
-        .select(
-            crate::Lanes::splat(T::literal(216.64999999999998f64)),
-            crate::Lanes::splat(T::zero()),
-        );
-    let w34 = w19.select(w22, crate::Lanes::splat(T::zero()));
+    let w32 = L::select(w5, w7, L::splat(T::zero()));
+    let w33 = L::select(
+        w13,
+        L::splat(T::literal(216.64999999999998f64)),
+        L::splat(T::zero()),
+    );
+    let w34 = L::select(w19, w22, L::splat(T::zero()));
     let w35 = w33 + w34;
-    let w36 = w12.select(w35, crate::Lanes::splat(T::zero()));
+    let w36 = L::select(w12, w35, L::splat(T::zero()));
     let w37 = w32 + w36;
-    let w38 = w37 * crate::Lanes::splat(T::literal(287.05287f64));
-    let w39 = crate::Lanes::splat(T::one()) / w38;
+    let w38 = w37 * L::splat(T::literal(287.05287f64));
+    let w39 = L::splat(T::one()) / w38;
     let w40 = w31 * w39;
-    let w41 = w40 * crate::Lanes::splat(T::literal(0.5f64));
+    let w41 = w40 * L::splat(T::literal(0.5f64));
     let w42 = x_u * x_u;
     let w43 = x_v * x_v;
     let w44 = w42 + w43;
@@ -2164,30 +2243,30 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w46 = w44 + w45;
     let w47 = w41 * w46;
     let w48 = w47 * p_s_ref;
-    let w49 = x_w.zip(x_u, |a, b| a.atan2(b));
+    let w49 = L::zip(x_w, x_u, |a, b| a.atan2(b));
     let w50 = w42 + w45;
-    let w51 = w50.map(|a| a.sqrt());
-    let w52 = crate::Lanes::splat(T::one()) / w51;
+    let w51 = L::sqrt(w50);
+    let w52 = L::splat(T::one()) / w51;
     let w53 = x_w * w52;
     let w54 = x_u * w52;
-    let w55 = w46.map(|a| a.sqrt());
+    let w55 = L::sqrt(w46);
     let w56 = w55 + w55;
-    let w57 = crate::Lanes::splat(T::one()) / w56;
+    let w57 = L::splat(T::one()) / w56;
     let w58 = p_c_bar * w57;
-    let w59 = crate::Lanes::splat(T::one()) / w50;
+    let w59 = L::splat(T::one()) / w50;
     let w60 = x_u * w59;
     let w61 = w58 * w60;
     let w62 = p_c_lift_alpha_dot * w61;
     let w63 = w54 * w62;
     let w64 = w48 * w63;
-    let w65 = crate::Lanes::splat(T::one()) / p_mass;
+    let w65 = L::splat(T::one()) / p_mass;
     let w66 = w64 * w65;
-    let w67 = w66 + crate::Lanes::splat(T::one());
+    let w67 = w66 + L::splat(T::one());
     let w68 = w49 * p_c_lift_alpha;
     let w69 = p_c_lift_0 + w68;
-    let w70 = w37 * crate::Lanes::splat(T::literal(401.874018f64));
-    let w71 = w70.map(|a| a.sqrt());
-    let w72 = crate::Lanes::splat(T::one()) / w71;
+    let w70 = w37 * L::splat(T::literal(401.874018f64));
+    let w71 = L::sqrt(w70);
+    let w72 = L::splat(T::one()) / w71;
     let w73 = w55 * w72;
     let w74 = w73 - p_mach_ref;
     let w75 = p_c_lift_mach * w74;
@@ -2208,12 +2287,12 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w90 = w82 - w89;
     let w91 = w48 * w90;
     let w92 = u_dt * p_thrust_max;
-    let w93 = w40 / crate::Lanes::splat(T::literal(1.225000018124288f64));
-    let w94 = w93.zip(p_thrust_density_exponent, |a, b| a.powf(b));
+    let w93 = w40 / L::splat(T::literal(1.225000018124288f64));
+    let w94 = L::zip(w93, p_thrust_density_exponent, |a, b| a.powf(b));
     let w95 = w92 * w94;
     let w96 = w91 + w95;
     let w97 = w65 * w96;
-    let (w98, w99) = x_theta.sin_cos();
+    let (w98, w99) = L::sin_cos(x_theta);
     let w100 = w98 * p_g;
     let w101 = w97 - w100;
     let w102 = x_w * x_q;
@@ -2224,7 +2303,7 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w107 = w53 * w62;
     let w108 = w48 * w107;
     let w109 = w65 * w108;
-    let (w110, w111) = x_phi.sin_cos();
+    let (w110, w111) = L::sin_cos(x_phi);
     let w112 = w99 * w111;
     let w113 = p_g * w112;
     let w114 = w54 * w81;
@@ -2245,18 +2324,18 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w129 = w53 * w128;
     let w130 = w48 * w129;
     let w131 = w65 * w130;
-    let w132 = w131 + crate::Lanes::splat(T::one());
+    let w132 = w131 + L::splat(T::one());
     let w133 = w67 * w132;
     let w134 = w54 * w128;
     let w135 = w48 * w134;
     let w136 = w65 * w135;
     let w137 = w109 * w136;
     let w138 = w133 - w137;
-    let w139 = crate::Lanes::splat(T::one()) / w138;
+    let w139 = L::splat(T::one()) / w138;
     let w140 = w125 * w139;
-    let w141 = crate::Lanes::splat(T::one()) / w55;
+    let w141 = L::splat(T::one()) / w55;
     let w142 = x_v * w141;
-    let w143 = w142.map(|a| a.asin());
+    let w143 = L::map(w142, |a| a.asin());
     let w144 = p_c_y_beta * w143;
     let w145 = w54 * x_p;
     let w146 = w53 * x_r;
@@ -2336,7 +2415,7 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w220 = p_iz * p_ix;
     let w221 = p_ixz * p_ixz;
     let w222 = w220 - w221;
-    let w223 = crate::Lanes::splat(T::one()) / w222;
+    let w223 = L::splat(T::one()) / w222;
     let w224 = w219 * w223;
     let w225 = w48 * p_c_bar;
     let w226 = w49 * p_c_m_alpha;
@@ -2361,7 +2440,7 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w245 = x_p * w200;
     let w246 = w244 - w245;
     let w247 = w243 - w246;
-    let w248 = crate::Lanes::splat(T::one()) / p_iy;
+    let w248 = L::splat(T::one()) / p_iy;
     let w249 = w247 * w248;
     let w250 = p_ix * w217;
     let w251 = p_ixz * w205;
@@ -2370,7 +2449,7 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w254 = x_q * w110;
     let w255 = x_r * w111;
     let w256 = w254 + w255;
-    let w257 = crate::Lanes::splat(T::one()) / w99;
+    let w257 = L::splat(T::one()) / w99;
     let w258 = w98 * w257;
     let w259 = w256 * w258;
     let w260 = x_p + w259;
@@ -2378,7 +2457,7 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w262 = x_r * w110;
     let w263 = w261 - w262;
     let w264 = w256 * w257;
-    let (w265, w266) = x_psi.sin_cos();
+    let (w265, w266) = L::sin_cos(x_psi);
     let w267 = w99 * w266;
     let w268 = x_u * w267;
     let w269 = w98 * w266;
@@ -2526,9 +2605,9 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w411 = w141 * w142;
     let w412 = w309 * w411;
     let w413 = w142 * w142;
-    let w414 = crate::Lanes::splat(T::one()) - w413;
-    let w415 = w414.map(|a| a.sqrt());
-    let w416 = crate::Lanes::splat(T::one()) / w415;
+    let w414 = L::splat(T::one()) - w413;
+    let w415 = L::sqrt(w414);
+    let w416 = L::splat(T::one()) / w415;
     let w417 = w412 * w416;
     let w418 = p_c_y_beta * w417;
     let w419 = w410 - w418;
@@ -3155,7 +3234,7 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w1040 = w225 * w1039;
     let w1041 = w248 * w1040;
     let w1042 = w99 * w99;
-    let w1043 = crate::Lanes::splat(T::one()) / w1042;
+    let w1043 = L::splat(T::one()) / w1042;
     let w1044 = w256 * w1043;
     let w1045 = w257 * w264;
     let w1046 = w98 * w1045;
@@ -3182,65 +3261,65 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w1067 = w289 - w288;
     let w1068 = x_w * w1067;
     let w1069 = w1068 - w287;
-    let w1070 = w2 * crate::Lanes::splat(T::literal(6356766.0f64));
+    let w1070 = w2 * L::splat(T::literal(6356766.0f64));
     let w1071 = w2 * w3;
     let w1072 = w1070 + w1071;
-    let w1073 = if w5.any() {
-        let w1074 = w8
-            .zip(
-                crate::Lanes::splat(T::literal(4.255879812716677f64)),
+    let w1073 = if L::any(w5) {
+        let w1074 = L::zip(
+            w8,
+            L::splat(T::literal(4.255879812716677f64)),
+            |a, b| a.powf(b),
+        );
+        let w1075 = w1074 * L::splat(T::literal(5.255879812716677f64));
+        let w1076 = w1072 * L::splat(T::literal(-0.000022557695644629534f64));
+        let w1077 = w1075 * w1076;
+        let w1078 = w1077 * L::splat(T::literal(101325.0f64));
+        let w1079 = -w1078;
+        L::select(w5, w1079, L::splat(T::zero()))
+    } else {
+        L::splat(T::zero())
+    };
+    let w1080 = if L::any(w12) {
+        let w1081 = w1072 * L::splat(T::literal(-0.00015768852426798247f64));
+        let w1082 = w18 * w1081;
+        let w1083 = w1082 * L::splat(T::literal(22632.040095007793f64));
+        let w1084 = -w1083;
+        let w1085 = L::select(w13, w1084, L::splat(T::zero()));
+        let w1086 = if L::any(w19) {
+            let w1087 = L::zip(
+                w23,
+                L::splat(T::literal(-35.1632187826584f64)),
                 |a, b| a.powf(b),
             );
-        let w1075 = w1074 * crate::Lanes::splat(T::literal(5.255879812716677f64));
-        let w1076 = w1072 * crate::Lanes::splat(T::literal(-0.000022557695644629534f64));
-        let w1077 = w1075 * w1076;
-        let w1078 = w1077 * crate::Lanes::splat(T::literal(101325.0f64));
-        let w1079 = -w1078;
-        w5.select(w1079, crate::Lanes::splat(T::zero()))
-    } else {
-        crate::Lanes::splat(T::zero())
-    };
-    let w1080 = if w12.any() {
-        let w1081 = w1072 * crate::Lanes::splat(T::literal(-0.00015768852426798247f64));
-        let w1082 = w18 * w1081;
-        let w1083 = w1082 * crate::Lanes::splat(T::literal(22632.040095007793f64));
-        let w1084 = -w1083;
-        let w1085 = w13.select(w1084, crate::Lanes::splat(T::zero()));
-        let w1086 = if w19.any() {
-            let w1087 = w23
-                .zip(
-                    crate::Lanes::splat(T::literal(-35.1632187826584f64)),
-                    |a, b| a.powf(b),
-                );
-            let w1088 = w1087 * crate::Lanes::splat(T::literal(-34.1632187826584f64));
-            let w1089 = w1072 * crate::Lanes::splat(T::literal(4.615739672282484e-6f64));
+            let w1088 = w1087 * L::splat(T::literal(-34.1632187826584f64));
+            let w1089 = w1072 * L::splat(T::literal(4.615739672282484e-6f64));
             let w1090 = w1088 * w1089;
-            let w1091 = w1090 * crate::Lanes::splat(T::literal(5474.877424281044f64));
+            let w1091 = w1090 * L::splat(T::literal(5474.877424281044f64));
             let w1092 = -w1091;
-            w19.select(w1092, crate::Lanes::splat(T::zero()))
+            L::select(w19, w1092, L::splat(T::zero()))
         } else {
-            crate::Lanes::splat(T::zero())
+            L::splat(T::zero())
         };
         let w1093 = w1085 + w1086;
-        w12.select(w1093, crate::Lanes::splat(T::zero()))
+        L::select(w12, w1093, L::splat(T::zero()))
     } else {
-        crate::Lanes::splat(T::zero())
+        L::splat(T::zero())
     };
     let w1094 = w1073 + w1080;
     let w1095 = w39 * w1094;
     let w1096 = w39 * w40;
-    let w1097 = w1072 * crate::Lanes::splat(T::literal(-0.0065f64));
+    let w1097 = w1072 * L::splat(T::literal(-0.0065f64));
     let w1098 = -w1097;
-    let w1099 = w5.select(w1098, crate::Lanes::splat(T::zero()));
-    let w1100 = w1072 * crate::Lanes::splat(T::literal(0.001f64));
+    let w1099 = L::select(w5, w1098, L::splat(T::zero()));
+    let w1100 = w1072 * L::splat(T::literal(0.001f64));
     let w1101 = -w1100;
-    let w1102 = w19.select(w1101, crate::Lanes::splat(T::zero()));
-    let w1103 = w12.select(w1102, crate::Lanes::splat(T::zero()));
+    let w1102 = L::select(w19, w1101, L::splat(T::zero()));
+    let w1103 = L::select(w12, w1102, L::splat(T::zero()));
     let w1104 = w1099 + w1103;
-    let w1105 = w1104 * crate::Lanes::splat(T::literal(287.05287f64));
+    let w1105 = w1104 * L::splat(T::literal(287.05287f64));
     let w1106 = w1096 * w1105;
     let w1107 = w1095 - w1106;
-    let w1108 = w1107 * crate::Lanes::splat(T::literal(0.5f64));
+    let w1108 = w1107 * L::splat(T::literal(0.5f64));
     let w1109 = w46 * w1108;
     let w1110 = p_s_ref * w1109;
     let w1111 = w63 * w1110;
@@ -3248,9 +3327,9 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w1113 = w105 * w1112;
     let w1114 = w90 * w1110;
     let w1115 = w72 * w73;
-    let w1116 = w1104 * crate::Lanes::splat(T::literal(401.874018f64));
+    let w1116 = w1104 * L::splat(T::literal(401.874018f64));
     let w1117 = w71 + w71;
-    let w1118 = crate::Lanes::splat(T::one()) / w1117;
+    let w1118 = L::splat(T::one()) / w1117;
     let w1119 = w1116 * w1118;
     let w1120 = w1115 * w1119;
     let w1121 = p_c_lift_mach * w1120;
@@ -3263,10 +3342,10 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w1128 = w1126 - w1127;
     let w1129 = w48 * w1128;
     let w1130 = w1114 + w1129;
-    let w1131 = p_thrust_density_exponent - crate::Lanes::splat(T::one());
-    let w1132 = w93.zip(w1131, |a, b| a.powf(b));
+    let w1131 = p_thrust_density_exponent - L::splat(T::one());
+    let w1132 = L::zip(w93, w1131, |a, b| a.powf(b));
     let w1133 = p_thrust_density_exponent * w1132;
-    let w1134 = w1107 * crate::Lanes::splat(T::literal(0.8163265185344188f64));
+    let w1134 = w1107 * L::splat(T::literal(0.8163265185344188f64));
     let w1135 = w1133 * w1134;
     let w1136 = w92 * w1135;
     let w1137 = w1130 + w1136;
@@ -3413,106 +3492,106 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w1278 = p_thrust_z_offset * w1265;
     let w1279 = w1277 + w1278;
     let w1280 = w248 * w1279;
-    xdot[0] = w140.0;
-    xdot[1] = w170.0;
-    xdot[2] = w174.0;
-    xdot[3] = w224.0;
-    xdot[4] = w249.0;
-    xdot[5] = w253.0;
-    xdot[6] = w260.0;
-    xdot[7] = w263.0;
-    xdot[8] = w264.0;
-    xdot[9] = w279.0;
-    xdot[10] = w292.0;
-    xdot[11] = w297.0;
-    dxdot_dx[0] = w400.0; // ∂xdot[u]/∂x[u]
-    dxdot_dx[1] = w431.0; // ∂xdot[v]/∂x[u]
-    dxdot_dx[2] = w442.0; // ∂xdot[w]/∂x[u]
-    dxdot_dx[3] = w477.0; // ∂xdot[p]/∂x[u]
-    dxdot_dx[4] = w500.0; // ∂xdot[q]/∂x[u]
-    dxdot_dx[5] = w504.0; // ∂xdot[r]/∂x[u]
-    dxdot_dx[6] = w267.0; // ∂xdot[x_n]/∂x[u]
-    dxdot_dx[7] = w280.0; // ∂xdot[y_e]/∂x[u]
-    dxdot_dx[8] = w505.0; // ∂xdot[z_d]/∂x[u]
-    dxdot_dx[9] = w576.0; // ∂xdot[u]/∂x[v]
-    dxdot_dx[10] = w591.0; // ∂xdot[v]/∂x[v]
-    dxdot_dx[11] = w601.0; // ∂xdot[w]/∂x[v]
-    dxdot_dx[12] = w628.0; // ∂xdot[p]/∂x[v]
-    dxdot_dx[13] = w645.0; // ∂xdot[q]/∂x[v]
-    dxdot_dx[14] = w649.0; // ∂xdot[r]/∂x[v]
-    dxdot_dx[15] = w272.0; // ∂xdot[x_n]/∂x[v]
-    dxdot_dx[16] = w285.0; // ∂xdot[y_e]/∂x[v]
-    dxdot_dx[17] = w164.0; // ∂xdot[z_d]/∂x[v]
-    dxdot_dx[18] = w747.0; // ∂xdot[u]/∂x[w]
-    dxdot_dx[19] = w772.0; // ∂xdot[v]/∂x[w]
-    dxdot_dx[20] = w782.0; // ∂xdot[w]/∂x[w]
-    dxdot_dx[21] = w817.0; // ∂xdot[p]/∂x[w]
-    dxdot_dx[22] = w839.0; // ∂xdot[q]/∂x[w]
-    dxdot_dx[23] = w843.0; // ∂xdot[r]/∂x[w]
-    dxdot_dx[24] = w277.0; // ∂xdot[x_n]/∂x[w]
-    dxdot_dx[25] = w290.0; // ∂xdot[y_e]/∂x[w]
-    dxdot_dx[26] = w112.0; // ∂xdot[z_d]/∂x[w]
-    dxdot_dx[27] = w846.0; // ∂xdot[u]/∂x[p]
-    dxdot_dx[28] = w854.0; // ∂xdot[v]/∂x[p]
-    dxdot_dx[29] = w857.0; // ∂xdot[w]/∂x[p]
-    dxdot_dx[30] = w880.0; // ∂xdot[p]/∂x[p]
-    dxdot_dx[31] = w892.0; // ∂xdot[q]/∂x[p]
-    dxdot_dx[32] = w896.0; // ∂xdot[r]/∂x[p]
-    dxdot_dx[33] = crate::Lanes::splat(T::one()).0; // ∂xdot[phi]/∂x[p]
-    dxdot_dx[34] = w909.0; // ∂xdot[u]/∂x[q]
-    dxdot_dx[35] = w913.0; // ∂xdot[w]/∂x[q]
-    dxdot_dx[36] = w922.0; // ∂xdot[p]/∂x[q]
-    dxdot_dx[37] = w932.0; // ∂xdot[q]/∂x[q]
-    dxdot_dx[38] = w937.0; // ∂xdot[r]/∂x[q]
-    dxdot_dx[39] = w938.0; // ∂xdot[phi]/∂x[q]
-    dxdot_dx[40] = w111.0; // ∂xdot[theta]/∂x[q]
-    dxdot_dx[41] = w939.0; // ∂xdot[psi]/∂x[q]
-    dxdot_dx[42] = w941.0; // ∂xdot[u]/∂x[r]
-    dxdot_dx[43] = w947.0; // ∂xdot[v]/∂x[r]
-    dxdot_dx[44] = w949.0; // ∂xdot[w]/∂x[r]
-    dxdot_dx[45] = w971.0; // ∂xdot[p]/∂x[r]
-    dxdot_dx[46] = w983.0; // ∂xdot[q]/∂x[r]
-    dxdot_dx[47] = w987.0; // ∂xdot[r]/∂x[r]
-    dxdot_dx[48] = w988.0; // ∂xdot[phi]/∂x[r]
-    dxdot_dx[49] = w989.0; // ∂xdot[theta]/∂x[r]
-    dxdot_dx[50] = w990.0; // ∂xdot[psi]/∂x[r]
-    dxdot_dx[51] = w993.0; // ∂xdot[u]/∂x[phi]
-    dxdot_dx[52] = w113.0; // ∂xdot[v]/∂x[phi]
-    dxdot_dx[53] = w996.0; // ∂xdot[w]/∂x[phi]
-    dxdot_dx[54] = w1004.0; // ∂xdot[q]/∂x[phi]
-    dxdot_dx[55] = w1005.0; // ∂xdot[phi]/∂x[phi]
-    dxdot_dx[56] = w1006.0; // ∂xdot[theta]/∂x[phi]
-    dxdot_dx[57] = w1007.0; // ∂xdot[psi]/∂x[phi]
-    dxdot_dx[58] = w1011.0; // ∂xdot[x_n]/∂x[phi]
-    dxdot_dx[59] = w1014.0; // ∂xdot[y_e]/∂x[phi]
-    dxdot_dx[60] = w1017.0; // ∂xdot[z_d]/∂x[phi]
-    dxdot_dx[61] = w1025.0; // ∂xdot[u]/∂x[theta]
-    dxdot_dx[62] = w1028.0; // ∂xdot[v]/∂x[theta]
-    dxdot_dx[63] = w1033.0; // ∂xdot[w]/∂x[theta]
-    dxdot_dx[64] = w1041.0; // ∂xdot[q]/∂x[theta]
-    dxdot_dx[65] = w1044.0; // ∂xdot[phi]/∂x[theta]
-    dxdot_dx[66] = w1046.0; // ∂xdot[psi]/∂x[theta]
-    dxdot_dx[67] = w1053.0; // ∂xdot[x_n]/∂x[theta]
-    dxdot_dx[68] = w1060.0; // ∂xdot[y_e]/∂x[theta]
-    dxdot_dx[69] = w1066.0; // ∂xdot[z_d]/∂x[theta]
-    dxdot_dx[70] = w1069.0; // ∂xdot[x_n]/∂x[psi]
-    dxdot_dx[71] = w279.0; // ∂xdot[y_e]/∂x[psi]
-    dxdot_dx[72] = w1167.0; // ∂xdot[u]/∂x[z_d]
-    dxdot_dx[73] = w1169.0; // ∂xdot[v]/∂x[z_d]
-    dxdot_dx[74] = w1179.0; // ∂xdot[w]/∂x[z_d]
-    dxdot_dx[75] = w1186.0; // ∂xdot[p]/∂x[z_d]
-    dxdot_dx[76] = w1201.0; // ∂xdot[q]/∂x[z_d]
-    dxdot_dx[77] = w1205.0; // ∂xdot[r]/∂x[z_d]
-    dxdot_du[0] = w1215.0; // ∂xdot[u]/∂u[de]
-    dxdot_du[1] = w1219.0; // ∂xdot[w]/∂u[de]
-    dxdot_du[2] = w1228.0; // ∂xdot[q]/∂u[de]
-    dxdot_du[3] = w1230.0; // ∂xdot[v]/∂u[da]
-    dxdot_du[4] = w1242.0; // ∂xdot[p]/∂u[da]
-    dxdot_du[5] = w1246.0; // ∂xdot[r]/∂u[da]
-    dxdot_du[6] = w1248.0; // ∂xdot[v]/∂u[dr]
-    dxdot_du[7] = w1260.0; // ∂xdot[p]/∂u[dr]
-    dxdot_du[8] = w1264.0; // ∂xdot[r]/∂u[dr]
-    dxdot_du[9] = w1268.0; // ∂xdot[u]/∂u[dt]
-    dxdot_du[10] = w1270.0; // ∂xdot[w]/∂u[dt]
-    dxdot_du[11] = w1280.0; // ∂xdot[q]/∂u[dt]
+    xdot[0] = L::to_array(w140);
+    xdot[1] = L::to_array(w170);
+    xdot[2] = L::to_array(w174);
+    xdot[3] = L::to_array(w224);
+    xdot[4] = L::to_array(w249);
+    xdot[5] = L::to_array(w253);
+    xdot[6] = L::to_array(w260);
+    xdot[7] = L::to_array(w263);
+    xdot[8] = L::to_array(w264);
+    xdot[9] = L::to_array(w279);
+    xdot[10] = L::to_array(w292);
+    xdot[11] = L::to_array(w297);
+    dxdot_dx[0] = L::to_array(w400); // ∂xdot[u]/∂x[u]
+    dxdot_dx[1] = L::to_array(w431); // ∂xdot[v]/∂x[u]
+    dxdot_dx[2] = L::to_array(w442); // ∂xdot[w]/∂x[u]
+    dxdot_dx[3] = L::to_array(w477); // ∂xdot[p]/∂x[u]
+    dxdot_dx[4] = L::to_array(w500); // ∂xdot[q]/∂x[u]
+    dxdot_dx[5] = L::to_array(w504); // ∂xdot[r]/∂x[u]
+    dxdot_dx[6] = L::to_array(w267); // ∂xdot[x_n]/∂x[u]
+    dxdot_dx[7] = L::to_array(w280); // ∂xdot[y_e]/∂x[u]
+    dxdot_dx[8] = L::to_array(w505); // ∂xdot[z_d]/∂x[u]
+    dxdot_dx[9] = L::to_array(w576); // ∂xdot[u]/∂x[v]
+    dxdot_dx[10] = L::to_array(w591); // ∂xdot[v]/∂x[v]
+    dxdot_dx[11] = L::to_array(w601); // ∂xdot[w]/∂x[v]
+    dxdot_dx[12] = L::to_array(w628); // ∂xdot[p]/∂x[v]
+    dxdot_dx[13] = L::to_array(w645); // ∂xdot[q]/∂x[v]
+    dxdot_dx[14] = L::to_array(w649); // ∂xdot[r]/∂x[v]
+    dxdot_dx[15] = L::to_array(w272); // ∂xdot[x_n]/∂x[v]
+    dxdot_dx[16] = L::to_array(w285); // ∂xdot[y_e]/∂x[v]
+    dxdot_dx[17] = L::to_array(w164); // ∂xdot[z_d]/∂x[v]
+    dxdot_dx[18] = L::to_array(w747); // ∂xdot[u]/∂x[w]
+    dxdot_dx[19] = L::to_array(w772); // ∂xdot[v]/∂x[w]
+    dxdot_dx[20] = L::to_array(w782); // ∂xdot[w]/∂x[w]
+    dxdot_dx[21] = L::to_array(w817); // ∂xdot[p]/∂x[w]
+    dxdot_dx[22] = L::to_array(w839); // ∂xdot[q]/∂x[w]
+    dxdot_dx[23] = L::to_array(w843); // ∂xdot[r]/∂x[w]
+    dxdot_dx[24] = L::to_array(w277); // ∂xdot[x_n]/∂x[w]
+    dxdot_dx[25] = L::to_array(w290); // ∂xdot[y_e]/∂x[w]
+    dxdot_dx[26] = L::to_array(w112); // ∂xdot[z_d]/∂x[w]
+    dxdot_dx[27] = L::to_array(w846); // ∂xdot[u]/∂x[p]
+    dxdot_dx[28] = L::to_array(w854); // ∂xdot[v]/∂x[p]
+    dxdot_dx[29] = L::to_array(w857); // ∂xdot[w]/∂x[p]
+    dxdot_dx[30] = L::to_array(w880); // ∂xdot[p]/∂x[p]
+    dxdot_dx[31] = L::to_array(w892); // ∂xdot[q]/∂x[p]
+    dxdot_dx[32] = L::to_array(w896); // ∂xdot[r]/∂x[p]
+    dxdot_dx[33] = L::to_array(L::splat(T::one())); // ∂xdot[phi]/∂x[p]
+    dxdot_dx[34] = L::to_array(w909); // ∂xdot[u]/∂x[q]
+    dxdot_dx[35] = L::to_array(w913); // ∂xdot[w]/∂x[q]
+    dxdot_dx[36] = L::to_array(w922); // ∂xdot[p]/∂x[q]
+    dxdot_dx[37] = L::to_array(w932); // ∂xdot[q]/∂x[q]
+    dxdot_dx[38] = L::to_array(w937); // ∂xdot[r]/∂x[q]
+    dxdot_dx[39] = L::to_array(w938); // ∂xdot[phi]/∂x[q]
+    dxdot_dx[40] = L::to_array(w111); // ∂xdot[theta]/∂x[q]
+    dxdot_dx[41] = L::to_array(w939); // ∂xdot[psi]/∂x[q]
+    dxdot_dx[42] = L::to_array(w941); // ∂xdot[u]/∂x[r]
+    dxdot_dx[43] = L::to_array(w947); // ∂xdot[v]/∂x[r]
+    dxdot_dx[44] = L::to_array(w949); // ∂xdot[w]/∂x[r]
+    dxdot_dx[45] = L::to_array(w971); // ∂xdot[p]/∂x[r]
+    dxdot_dx[46] = L::to_array(w983); // ∂xdot[q]/∂x[r]
+    dxdot_dx[47] = L::to_array(w987); // ∂xdot[r]/∂x[r]
+    dxdot_dx[48] = L::to_array(w988); // ∂xdot[phi]/∂x[r]
+    dxdot_dx[49] = L::to_array(w989); // ∂xdot[theta]/∂x[r]
+    dxdot_dx[50] = L::to_array(w990); // ∂xdot[psi]/∂x[r]
+    dxdot_dx[51] = L::to_array(w993); // ∂xdot[u]/∂x[phi]
+    dxdot_dx[52] = L::to_array(w113); // ∂xdot[v]/∂x[phi]
+    dxdot_dx[53] = L::to_array(w996); // ∂xdot[w]/∂x[phi]
+    dxdot_dx[54] = L::to_array(w1004); // ∂xdot[q]/∂x[phi]
+    dxdot_dx[55] = L::to_array(w1005); // ∂xdot[phi]/∂x[phi]
+    dxdot_dx[56] = L::to_array(w1006); // ∂xdot[theta]/∂x[phi]
+    dxdot_dx[57] = L::to_array(w1007); // ∂xdot[psi]/∂x[phi]
+    dxdot_dx[58] = L::to_array(w1011); // ∂xdot[x_n]/∂x[phi]
+    dxdot_dx[59] = L::to_array(w1014); // ∂xdot[y_e]/∂x[phi]
+    dxdot_dx[60] = L::to_array(w1017); // ∂xdot[z_d]/∂x[phi]
+    dxdot_dx[61] = L::to_array(w1025); // ∂xdot[u]/∂x[theta]
+    dxdot_dx[62] = L::to_array(w1028); // ∂xdot[v]/∂x[theta]
+    dxdot_dx[63] = L::to_array(w1033); // ∂xdot[w]/∂x[theta]
+    dxdot_dx[64] = L::to_array(w1041); // ∂xdot[q]/∂x[theta]
+    dxdot_dx[65] = L::to_array(w1044); // ∂xdot[phi]/∂x[theta]
+    dxdot_dx[66] = L::to_array(w1046); // ∂xdot[psi]/∂x[theta]
+    dxdot_dx[67] = L::to_array(w1053); // ∂xdot[x_n]/∂x[theta]
+    dxdot_dx[68] = L::to_array(w1060); // ∂xdot[y_e]/∂x[theta]
+    dxdot_dx[69] = L::to_array(w1066); // ∂xdot[z_d]/∂x[theta]
+    dxdot_dx[70] = L::to_array(w1069); // ∂xdot[x_n]/∂x[psi]
+    dxdot_dx[71] = L::to_array(w279); // ∂xdot[y_e]/∂x[psi]
+    dxdot_dx[72] = L::to_array(w1167); // ∂xdot[u]/∂x[z_d]
+    dxdot_dx[73] = L::to_array(w1169); // ∂xdot[v]/∂x[z_d]
+    dxdot_dx[74] = L::to_array(w1179); // ∂xdot[w]/∂x[z_d]
+    dxdot_dx[75] = L::to_array(w1186); // ∂xdot[p]/∂x[z_d]
+    dxdot_dx[76] = L::to_array(w1201); // ∂xdot[q]/∂x[z_d]
+    dxdot_dx[77] = L::to_array(w1205); // ∂xdot[r]/∂x[z_d]
+    dxdot_du[0] = L::to_array(w1215); // ∂xdot[u]/∂u[de]
+    dxdot_du[1] = L::to_array(w1219); // ∂xdot[w]/∂u[de]
+    dxdot_du[2] = L::to_array(w1228); // ∂xdot[q]/∂u[de]
+    dxdot_du[3] = L::to_array(w1230); // ∂xdot[v]/∂u[da]
+    dxdot_du[4] = L::to_array(w1242); // ∂xdot[p]/∂u[da]
+    dxdot_du[5] = L::to_array(w1246); // ∂xdot[r]/∂u[da]
+    dxdot_du[6] = L::to_array(w1248); // ∂xdot[v]/∂u[dr]
+    dxdot_du[7] = L::to_array(w1260); // ∂xdot[p]/∂u[dr]
+    dxdot_du[8] = L::to_array(w1264); // ∂xdot[r]/∂u[dr]
+    dxdot_du[9] = L::to_array(w1268); // ∂xdot[u]/∂u[dt]
+    dxdot_du[10] = L::to_array(w1270); // ∂xdot[w]/∂u[dt]
+    dxdot_du[11] = L::to_array(w1280); // ∂xdot[q]/∂u[dt]
 }

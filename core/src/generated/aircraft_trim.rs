@@ -696,7 +696,8 @@ pub fn aircraft_trim<T: crate::Real>(
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`aircraft_trim`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`aircraft_trim_batch_portable`]) otherwise.
 #[inline]
 pub fn aircraft_trim_batch<T: crate::Real, const N: usize>(
     z: &[[T; N]; 3],
@@ -708,13 +709,46 @@ pub fn aircraft_trim_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { aircraft_trim_batch_avx2(z, c, p, r, dr_dz) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    aircraft_trim_batch_f64x4(
+                        &*(z as *const [[T; N]; 3] as *const [[f64; 4]; 3]),
+                        &*(c as *const [[T; N]; 3] as *const [[f64; 4]; 3]),
+                        &*(p as *const [[T; N]; 44] as *const [[f64; 4]; 44]),
+                        &mut *(r as *mut [[T; N]; 3] as *mut [[f64; 4]; 3]),
+                        &mut *(dr_dz as *mut [[T; N]; 9] as *mut [[f64; 4]; 9]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    aircraft_trim_batch_f32x8(
+                        &*(z as *const [[T; N]; 3] as *const [[f32; 8]; 3]),
+                        &*(c as *const [[T; N]; 3] as *const [[f32; 8]; 3]),
+                        &*(p as *const [[T; N]; 44] as *const [[f32; 8]; 44]),
+                        &mut *(r as *mut [[T; N]; 3] as *mut [[f32; 8]; 3]),
+                        &mut *(dr_dz as *mut [[T; N]; 9] as *mut [[f32; 8]; 9]),
+                    )
+                };
+            } else {
+                unsafe { aircraft_trim_batch_avx2(z, c, p, r, dr_dz) };
+            }
             return;
         }
     }
-    aircraft_trim_batch_lanes(z, c, p, r, dr_dz);
+    aircraft_trim_batch_portable(z, c, p, r, dr_dz);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`aircraft_trim_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn aircraft_trim_batch_portable<T: crate::Real, const N: usize>(
+    z: &[[T; N]; 3],
+    c: &[[T; N]; 3],
+    p: &[[T; N]; 44],
+    r: &mut [[T; N]; 3],
+    dr_dz: &mut [[T; N]; 9],
+) {
+    aircraft_trim_batch_lanes::<T, N, crate::Lanes<T, N>>(z, c, p, r, dr_dz);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn aircraft_trim_batch_avx2<T: crate::Real, const N: usize>(
@@ -724,115 +758,139 @@ fn aircraft_trim_batch_avx2<T: crate::Real, const N: usize>(
     r: &mut [[T; N]; 3],
     dr_dz: &mut [[T; N]; 9],
 ) {
-    aircraft_trim_batch_lanes(z, c, p, r, dr_dz);
+    aircraft_trim_batch_lanes::<T, N, crate::Lanes<T, N>>(z, c, p, r, dr_dz);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn aircraft_trim_batch_f64x4(
+    z: &[[f64; 4]; 3],
+    c: &[[f64; 4]; 3],
+    p: &[[f64; 4]; 44],
+    r: &mut [[f64; 4]; 3],
+    dr_dz: &mut [[f64; 4]; 9],
+) {
+    aircraft_trim_batch_lanes::<f64, 4, crate::batch::F64x4>(z, c, p, r, dr_dz);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn aircraft_trim_batch_f32x8(
+    z: &[[f32; 8]; 3],
+    c: &[[f32; 8]; 3],
+    p: &[[f32; 8]; 44],
+    r: &mut [[f32; 8]; 3],
+    dr_dz: &mut [[f32; 8]; 9],
+) {
+    aircraft_trim_batch_lanes::<f32, 8, crate::batch::F32x8>(z, c, p, r, dr_dz);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn aircraft_trim_batch_lanes<T: crate::Real, const N: usize>(
+fn aircraft_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     z: &[[T; N]; 3],
     c: &[[T; N]; 3],
     p: &[[T; N]; 44],
     r: &mut [[T; N]; 3],
     dr_dz: &mut [[T; N]; 9],
 ) {
-    let z_alpha = crate::Lanes(z[0]);
-    let z_de = crate::Lanes(z[1]);
-    let z_dt = crate::Lanes(z[2]);
-    let c_v = crate::Lanes(c[0]);
-    let c_h = crate::Lanes(c[1]);
-    let c_gamma = crate::Lanes(c[2]);
-    let p_mass = crate::Lanes(p[0]);
-    let p_g = crate::Lanes(p[1]);
-    let p_iy = crate::Lanes(p[3]);
-    let p_s_ref = crate::Lanes(p[6]);
-    let p_c_bar = crate::Lanes(p[7]);
-    let p_thrust_max = crate::Lanes(p[9]);
-    let p_thrust_density_exponent = crate::Lanes(p[10]);
-    let p_thrust_z_offset = crate::Lanes(p[11]);
-    let p_mach_ref = crate::Lanes(p[12]);
-    let p_c_lift_0 = crate::Lanes(p[13]);
-    let p_c_lift_alpha = crate::Lanes(p[14]);
-    let p_c_lift_mach = crate::Lanes(p[15]);
-    let p_c_lift_alpha_dot = crate::Lanes(p[17]);
-    let p_c_lift_de = crate::Lanes(p[18]);
-    let p_c_drag_0 = crate::Lanes(p[19]);
-    let p_c_drag_k = crate::Lanes(p[20]);
-    let p_c_lift_min_drag = crate::Lanes(p[21]);
-    let p_c_drag_mach = crate::Lanes(p[22]);
-    let p_c_m_0 = crate::Lanes(p[23]);
-    let p_c_m_alpha = crate::Lanes(p[24]);
-    let p_c_m_mach = crate::Lanes(p[25]);
-    let p_c_m_alpha_dot = crate::Lanes(p[27]);
-    let p_c_m_de = crate::Lanes(p[28]);
-    let w0 = c_h * crate::Lanes::splat(T::literal(6356766.0f64));
-    let w1 = c_h + crate::Lanes::splat(T::literal(6356766.0f64));
-    let w2 = crate::Lanes::splat(T::one()) / w1;
+    let z_alpha = L::load(&z[0]);
+    let z_de = L::load(&z[1]);
+    let z_dt = L::load(&z[2]);
+    let c_v = L::load(&c[0]);
+    let c_h = L::load(&c[1]);
+    let c_gamma = L::load(&c[2]);
+    let p_mass = L::load(&p[0]);
+    let p_g = L::load(&p[1]);
+    let p_iy = L::load(&p[3]);
+    let p_s_ref = L::load(&p[6]);
+    let p_c_bar = L::load(&p[7]);
+    let p_thrust_max = L::load(&p[9]);
+    let p_thrust_density_exponent = L::load(&p[10]);
+    let p_thrust_z_offset = L::load(&p[11]);
+    let p_mach_ref = L::load(&p[12]);
+    let p_c_lift_0 = L::load(&p[13]);
+    let p_c_lift_alpha = L::load(&p[14]);
+    let p_c_lift_mach = L::load(&p[15]);
+    let p_c_lift_alpha_dot = L::load(&p[17]);
+    let p_c_lift_de = L::load(&p[18]);
+    let p_c_drag_0 = L::load(&p[19]);
+    let p_c_drag_k = L::load(&p[20]);
+    let p_c_lift_min_drag = L::load(&p[21]);
+    let p_c_drag_mach = L::load(&p[22]);
+    let p_c_m_0 = L::load(&p[23]);
+    let p_c_m_alpha = L::load(&p[24]);
+    let p_c_m_mach = L::load(&p[25]);
+    let p_c_m_alpha_dot = L::load(&p[27]);
+    let p_c_m_de = L::load(&p[28]);
+    let w0 = c_h * L::splat(T::literal(6356766.0f64));
+    let w1 = c_h + L::splat(T::literal(6356766.0f64));
+    let w2 = L::splat(T::one()) / w1;
     let w3 = w0 * w2;
-    let w4 = w3.test(crate::Lanes::splat(T::literal(11000.0f64)), |a, b| a < b);
-    let w5 = w3 * crate::Lanes::splat(T::literal(-0.0065f64));
-    let w6 = w5 + crate::Lanes::splat(T::literal(288.15f64));
-    let w7 = if w4.any() {
-        let w8 = w6 / crate::Lanes::splat(T::literal(288.15f64));
-        let w9 = w8
-            .zip(
-                crate::Lanes::splat(T::literal(5.255879812716677f64)),
+    let w4 = L::less(w3, L::splat(T::literal(11000.0f64)));
+    let w5 = w3 * L::splat(T::literal(-0.0065f64));
+    let w6 = w5 + L::splat(T::literal(288.15f64));
+    let w7 = if L::any(w4) {
+        let w8 = w6 / L::splat(T::literal(288.15f64));
+        let w9 = L::zip(
+            w8,
+            L::splat(T::literal(5.255879812716677f64)),
+            |a, b| a.powf(b),
+        );
+        let w10 = w9 * L::splat(T::literal(101325.0f64));
+        L::select(w4, w10, L::splat(T::zero()))
+    } else {
+        L::splat(T::zero())
+    };
+    let w11 = L::not(w4);
+    let w12 = L::less(w3, L::splat(T::literal(20000.0f64)));
+    let w13 = L::not(w12);
+    let w14 = w3 - L::splat(T::literal(20000.0f64));
+    let w15 = w14 * L::splat(T::literal(0.001f64));
+    let w16 = w15 + L::splat(T::literal(216.64999999999998f64));
+    let w17 = if L::any(w11) {
+        let w18 = if L::any(w12) {
+            let w19 = w3 - L::splat(T::literal(11000.0f64));
+            let w20 = w19 * L::splat(T::literal(-9.80665f64));
+            let w21 = w20 / L::splat(T::literal(62190.00428549999f64));
+            let w22 = L::map(w21, |a| a.exp());
+            let w23 = w22 * L::splat(T::literal(22632.040095007793f64));
+            L::select(w12, w23, L::splat(T::zero()))
+        } else {
+            L::splat(T::zero())
+        };
+        let w24 = if L::any(w13) {
+            let w25 = w16 / L::splat(T::literal(216.64999999999998f64));
+            let w26 = L::zip(
+                w25,
+                L::splat(T::literal(-34.1632187826584f64)),
                 |a, b| a.powf(b),
             );
-        let w10 = w9 * crate::Lanes::splat(T::literal(101325.0f64));
-        w4.select(w10, crate::Lanes::splat(T::zero()))
-    } else {
-        crate::Lanes::splat(T::zero())
-    };
-    let w11 = !w4;
-    let w12 = w3.test(crate::Lanes::splat(T::literal(20000.0f64)), |a, b| a < b);
-    let w13 = !w12;
-    let w14 = w3 - crate::Lanes::splat(T::literal(20000.0f64));
-    let w15 = w14 * crate::Lanes::splat(T::literal(0.001f64));
-    let w16 = w15 + crate::Lanes::splat(T::literal(216.64999999999998f64));
-    let w17 = if w11.any() {
-        let w18 = if w12.any() {
-            let w19 = w3 - crate::Lanes::splat(T::literal(11000.0f64));
-            let w20 = w19 * crate::Lanes::splat(T::literal(-9.80665f64));
-            let w21 = w20 / crate::Lanes::splat(T::literal(62190.00428549999f64));
-            let w22 = w21.map(|a| a.exp());
-            let w23 = w22 * crate::Lanes::splat(T::literal(22632.040095007793f64));
-            w12.select(w23, crate::Lanes::splat(T::zero()))
+            let w27 = w26 * L::splat(T::literal(5474.877424281044f64));
+            L::select(w13, w27, L::splat(T::zero()))
         } else {
-            crate::Lanes::splat(T::zero())
-        };
-        let w24 = if w13.any() {
-            let w25 = w16 / crate::Lanes::splat(T::literal(216.64999999999998f64));
-            let w26 = w25
-                .zip(
-                    crate::Lanes::splat(T::literal(-34.1632187826584f64)),
-                    |a, b| a.powf(b),
-                );
-            let w27 = w26 * crate::Lanes::splat(T::literal(5474.877424281044f64));
-            w13.select(w27, crate::Lanes::splat(T::zero()))
-        } else {
-            crate::Lanes::splat(T::zero())
+            L::splat(T::zero())
         };
         let w28 = w18 + w24;
-        w11.select(w28, crate::Lanes::splat(T::zero()))
+        L::select(w11, w28, L::splat(T::zero()))
     } else {
-        crate::Lanes::splat(T::zero())
+        L::splat(T::zero())
     };
     let w29 = w7 + w17;
-    let w30 = w4.select(w6, crate::Lanes::splat(T::zero()));
-    let w31 = w12
-        .select(
-            crate::Lanes::splat(T::literal(216.64999999999998f64)),
-            crate::Lanes::splat(T::zero()),
-        );
-    let w32 = w13.select(w16, crate::Lanes::splat(T::zero()));
+    let w30 = L::select(w4, w6, L::splat(T::zero()));
+    let w31 = L::select(
+        w12,
+        L::splat(T::literal(216.64999999999998f64)),
+        L::splat(T::zero()),
+    );
+    let w32 = L::select(w13, w16, L::splat(T::zero()));
     let w33 = w31 + w32;
-    let w34 = w11.select(w33, crate::Lanes::splat(T::zero()));
+    let w34 = L::select(w11, w33, L::splat(T::zero()));
     let w35 = w30 + w34;
-    let w36 = w35 * crate::Lanes::splat(T::literal(287.05287f64));
-    let w37 = crate::Lanes::splat(T::one()) / w36;
+    let w36 = w35 * L::splat(T::literal(287.05287f64));
+    let w37 = L::splat(T::one()) / w36;
     let w38 = w29 * w37;
-    let w39 = w38 * crate::Lanes::splat(T::literal(0.5f64));
-    let (w40, w41) = z_alpha.sin_cos();
+    let w39 = w38 * L::splat(T::literal(0.5f64));
+    let (w40, w41) = L::sin_cos(z_alpha);
     let w42 = c_v * w41;
     let w43 = w42 * w42;
     let w44 = c_v * w40;
@@ -840,28 +898,28 @@ fn aircraft_trim_batch_lanes<T: crate::Real, const N: usize>(
     let w46 = w43 + w45;
     let w47 = w39 * w46;
     let w48 = w47 * p_s_ref;
-    let w49 = w44.zip(w42, |a, b| a.atan2(b));
-    let w50 = w46.map(|a| a.sqrt());
-    let w51 = crate::Lanes::splat(T::one()) / w50;
+    let w49 = L::zip(w44, w42, |a, b| a.atan2(b));
+    let w50 = L::sqrt(w46);
+    let w51 = L::splat(T::one()) / w50;
     let w52 = w44 * w51;
     let w53 = w42 * w51;
     let w54 = w50 + w50;
-    let w55 = crate::Lanes::splat(T::one()) / w54;
+    let w55 = L::splat(T::one()) / w54;
     let w56 = p_c_bar * w55;
-    let w57 = crate::Lanes::splat(T::one()) / w46;
+    let w57 = L::splat(T::one()) / w46;
     let w58 = w42 * w57;
     let w59 = w56 * w58;
     let w60 = p_c_lift_alpha_dot * w59;
     let w61 = w53 * w60;
     let w62 = w48 * w61;
-    let w63 = crate::Lanes::splat(T::one()) / p_mass;
+    let w63 = L::splat(T::one()) / p_mass;
     let w64 = w62 * w63;
-    let w65 = w64 + crate::Lanes::splat(T::one());
+    let w65 = w64 + L::splat(T::one());
     let w66 = w49 * p_c_lift_alpha;
     let w67 = p_c_lift_0 + w66;
-    let w68 = w35 * crate::Lanes::splat(T::literal(401.874018f64));
-    let w69 = w68.map(|a| a.sqrt());
-    let w70 = crate::Lanes::splat(T::one()) / w69;
+    let w68 = w35 * L::splat(T::literal(401.874018f64));
+    let w69 = L::sqrt(w68);
+    let w70 = L::splat(T::one()) / w69;
     let w71 = w50 * w70;
     let w72 = w71 - p_mach_ref;
     let w73 = p_c_lift_mach * w72;
@@ -879,13 +937,13 @@ fn aircraft_trim_batch_lanes<T: crate::Real, const N: usize>(
     let w85 = w77 - w84;
     let w86 = w48 * w85;
     let w87 = z_dt * p_thrust_max;
-    let w88 = w38 / crate::Lanes::splat(T::literal(1.225000018124288f64));
-    let w89 = w88.zip(p_thrust_density_exponent, |a, b| a.powf(b));
+    let w88 = w38 / L::splat(T::literal(1.225000018124288f64));
+    let w89 = L::zip(w88, p_thrust_density_exponent, |a, b| a.powf(b));
     let w90 = w87 * w89;
     let w91 = w86 + w90;
     let w92 = w63 * w91;
     let w93 = z_alpha + c_gamma;
-    let (w94, w95) = w93.sin_cos();
+    let (w94, w95) = L::sin_cos(w93);
     let w96 = w94 * p_g;
     let w97 = w92 - w96;
     let w98 = w65 * w97;
@@ -907,14 +965,14 @@ fn aircraft_trim_batch_lanes<T: crate::Real, const N: usize>(
     let w114 = w52 * w113;
     let w115 = w48 * w114;
     let w116 = w63 * w115;
-    let w117 = w116 + crate::Lanes::splat(T::one());
+    let w117 = w116 + L::splat(T::one());
     let w118 = w65 * w117;
     let w119 = w53 * w113;
     let w120 = w48 * w119;
     let w121 = w63 * w120;
     let w122 = w101 * w121;
     let w123 = w118 - w122;
-    let w124 = crate::Lanes::splat(T::one()) / w123;
+    let w124 = L::splat(T::one()) / w123;
     let w125 = w110 * w124;
     let w126 = w108 * w117;
     let w127 = w97 * w121;
@@ -937,7 +995,7 @@ fn aircraft_trim_batch_lanes<T: crate::Real, const N: usize>(
     let w144 = w130 * w143;
     let w145 = w90 * p_thrust_z_offset;
     let w146 = w144 + w145;
-    let w147 = crate::Lanes::splat(T::one()) / p_iy;
+    let w147 = L::splat(T::one()) / p_iy;
     let w148 = w146 * w147;
     let w149 = w44 + w44;
     let w150 = w42 * w149;
@@ -1122,16 +1180,16 @@ fn aircraft_trim_batch_lanes<T: crate::Real, const N: usize>(
     let w329 = p_thrust_z_offset * w316;
     let w330 = w328 + w329;
     let w331 = w147 * w330;
-    r[0] = w125.0;
-    r[1] = w129.0;
-    r[2] = w148.0;
-    dr_dz[0] = w257.0; // ∂r[u_dot]/∂z[alpha]
-    dr_dz[1] = w268.0; // ∂r[w_dot]/∂z[alpha]
-    dr_dz[2] = w292.0; // ∂r[q_dot]/∂z[alpha]
-    dr_dz[3] = w302.0; // ∂r[u_dot]/∂z[de]
-    dr_dz[4] = w306.0; // ∂r[w_dot]/∂z[de]
-    dr_dz[5] = w315.0; // ∂r[q_dot]/∂z[de]
-    dr_dz[6] = w319.0; // ∂r[u_dot]/∂z[dt]
-    dr_dz[7] = w321.0; // ∂r[w_dot]/∂z[dt]
-    dr_dz[8] = w331.0; // ∂r[q_dot]/∂z[dt]
+    r[0] = L::to_array(w125);
+    r[1] = L::to_array(w129);
+    r[2] = L::to_array(w148);
+    dr_dz[0] = L::to_array(w257); // ∂r[u_dot]/∂z[alpha]
+    dr_dz[1] = L::to_array(w268); // ∂r[w_dot]/∂z[alpha]
+    dr_dz[2] = L::to_array(w292); // ∂r[q_dot]/∂z[alpha]
+    dr_dz[3] = L::to_array(w302); // ∂r[u_dot]/∂z[de]
+    dr_dz[4] = L::to_array(w306); // ∂r[w_dot]/∂z[de]
+    dr_dz[5] = L::to_array(w315); // ∂r[q_dot]/∂z[de]
+    dr_dz[6] = L::to_array(w319); // ∂r[u_dot]/∂z[dt]
+    dr_dz[7] = L::to_array(w321); // ∂r[w_dot]/∂z[dt]
+    dr_dz[8] = L::to_array(w331); // ∂r[q_dot]/∂z[dt]
 }

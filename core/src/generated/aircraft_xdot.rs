@@ -729,7 +729,8 @@ pub fn aircraft_xdot<T: crate::Real>(
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`aircraft_xdot`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`aircraft_xdot_batch_portable`]) otherwise.
 #[inline]
 pub fn aircraft_xdot_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 12],
@@ -740,13 +741,43 @@ pub fn aircraft_xdot_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { aircraft_xdot_batch_avx2(x, u, p, xdot) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    aircraft_xdot_batch_f64x4(
+                        &*(x as *const [[T; N]; 12] as *const [[f64; 4]; 12]),
+                        &*(u as *const [[T; N]; 4] as *const [[f64; 4]; 4]),
+                        &*(p as *const [[T; N]; 44] as *const [[f64; 4]; 44]),
+                        &mut *(xdot as *mut [[T; N]; 12] as *mut [[f64; 4]; 12]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    aircraft_xdot_batch_f32x8(
+                        &*(x as *const [[T; N]; 12] as *const [[f32; 8]; 12]),
+                        &*(u as *const [[T; N]; 4] as *const [[f32; 8]; 4]),
+                        &*(p as *const [[T; N]; 44] as *const [[f32; 8]; 44]),
+                        &mut *(xdot as *mut [[T; N]; 12] as *mut [[f32; 8]; 12]),
+                    )
+                };
+            } else {
+                unsafe { aircraft_xdot_batch_avx2(x, u, p, xdot) };
+            }
             return;
         }
     }
-    aircraft_xdot_batch_lanes(x, u, p, xdot);
+    aircraft_xdot_batch_portable(x, u, p, xdot);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`aircraft_xdot_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn aircraft_xdot_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 4],
+    p: &[[T; N]; 44],
+    xdot: &mut [[T; N]; 12],
+) {
+    aircraft_xdot_batch_lanes::<T, N, crate::Lanes<T, N>>(x, u, p, xdot);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn aircraft_xdot_batch_avx2<T: crate::Real, const N: usize>(
@@ -755,144 +786,166 @@ fn aircraft_xdot_batch_avx2<T: crate::Real, const N: usize>(
     p: &[[T; N]; 44],
     xdot: &mut [[T; N]; 12],
 ) {
-    aircraft_xdot_batch_lanes(x, u, p, xdot);
+    aircraft_xdot_batch_lanes::<T, N, crate::Lanes<T, N>>(x, u, p, xdot);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn aircraft_xdot_batch_f64x4(
+    x: &[[f64; 4]; 12],
+    u: &[[f64; 4]; 4],
+    p: &[[f64; 4]; 44],
+    xdot: &mut [[f64; 4]; 12],
+) {
+    aircraft_xdot_batch_lanes::<f64, 4, crate::batch::F64x4>(x, u, p, xdot);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn aircraft_xdot_batch_f32x8(
+    x: &[[f32; 8]; 12],
+    u: &[[f32; 8]; 4],
+    p: &[[f32; 8]; 44],
+    xdot: &mut [[f32; 8]; 12],
+) {
+    aircraft_xdot_batch_lanes::<f32, 8, crate::batch::F32x8>(x, u, p, xdot);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn aircraft_xdot_batch_lanes<T: crate::Real, const N: usize>(
+fn aircraft_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     x: &[[T; N]; 12],
     u: &[[T; N]; 4],
     p: &[[T; N]; 44],
     xdot: &mut [[T; N]; 12],
 ) {
-    let x_u = crate::Lanes(x[0]);
-    let x_v = crate::Lanes(x[1]);
-    let x_w = crate::Lanes(x[2]);
-    let x_p = crate::Lanes(x[3]);
-    let x_q = crate::Lanes(x[4]);
-    let x_r = crate::Lanes(x[5]);
-    let x_phi = crate::Lanes(x[6]);
-    let x_theta = crate::Lanes(x[7]);
-    let x_psi = crate::Lanes(x[8]);
-    let x_z_d = crate::Lanes(x[11]);
-    let u_de = crate::Lanes(u[0]);
-    let u_da = crate::Lanes(u[1]);
-    let u_dr = crate::Lanes(u[2]);
-    let u_dt = crate::Lanes(u[3]);
-    let p_mass = crate::Lanes(p[0]);
-    let p_g = crate::Lanes(p[1]);
-    let p_ix = crate::Lanes(p[2]);
-    let p_iy = crate::Lanes(p[3]);
-    let p_iz = crate::Lanes(p[4]);
-    let p_ixz = crate::Lanes(p[5]);
-    let p_s_ref = crate::Lanes(p[6]);
-    let p_c_bar = crate::Lanes(p[7]);
-    let p_b_span = crate::Lanes(p[8]);
-    let p_thrust_max = crate::Lanes(p[9]);
-    let p_thrust_density_exponent = crate::Lanes(p[10]);
-    let p_thrust_z_offset = crate::Lanes(p[11]);
-    let p_mach_ref = crate::Lanes(p[12]);
-    let p_c_lift_0 = crate::Lanes(p[13]);
-    let p_c_lift_alpha = crate::Lanes(p[14]);
-    let p_c_lift_mach = crate::Lanes(p[15]);
-    let p_c_lift_q = crate::Lanes(p[16]);
-    let p_c_lift_alpha_dot = crate::Lanes(p[17]);
-    let p_c_lift_de = crate::Lanes(p[18]);
-    let p_c_drag_0 = crate::Lanes(p[19]);
-    let p_c_drag_k = crate::Lanes(p[20]);
-    let p_c_lift_min_drag = crate::Lanes(p[21]);
-    let p_c_drag_mach = crate::Lanes(p[22]);
-    let p_c_m_0 = crate::Lanes(p[23]);
-    let p_c_m_alpha = crate::Lanes(p[24]);
-    let p_c_m_mach = crate::Lanes(p[25]);
-    let p_c_m_q = crate::Lanes(p[26]);
-    let p_c_m_alpha_dot = crate::Lanes(p[27]);
-    let p_c_m_de = crate::Lanes(p[28]);
-    let p_c_y_beta = crate::Lanes(p[29]);
-    let p_c_y_p = crate::Lanes(p[30]);
-    let p_c_y_r = crate::Lanes(p[31]);
-    let p_c_y_da = crate::Lanes(p[32]);
-    let p_c_y_dr = crate::Lanes(p[33]);
-    let p_c_roll_beta = crate::Lanes(p[34]);
-    let p_c_roll_p = crate::Lanes(p[35]);
-    let p_c_roll_r = crate::Lanes(p[36]);
-    let p_c_roll_da = crate::Lanes(p[37]);
-    let p_c_roll_dr = crate::Lanes(p[38]);
-    let p_c_n_beta = crate::Lanes(p[39]);
-    let p_c_n_p = crate::Lanes(p[40]);
-    let p_c_n_r = crate::Lanes(p[41]);
-    let p_c_n_da = crate::Lanes(p[42]);
-    let p_c_n_dr = crate::Lanes(p[43]);
-    let w0 = x_z_d * crate::Lanes::splat(T::literal(6356766.0f64));
-    let w1 = crate::Lanes::splat(T::literal(6356766.0f64)) - x_z_d;
-    let w2 = crate::Lanes::splat(T::one()) / w1;
+    let x_u = L::load(&x[0]);
+    let x_v = L::load(&x[1]);
+    let x_w = L::load(&x[2]);
+    let x_p = L::load(&x[3]);
+    let x_q = L::load(&x[4]);
+    let x_r = L::load(&x[5]);
+    let x_phi = L::load(&x[6]);
+    let x_theta = L::load(&x[7]);
+    let x_psi = L::load(&x[8]);
+    let x_z_d = L::load(&x[11]);
+    let u_de = L::load(&u[0]);
+    let u_da = L::load(&u[1]);
+    let u_dr = L::load(&u[2]);
+    let u_dt = L::load(&u[3]);
+    let p_mass = L::load(&p[0]);
+    let p_g = L::load(&p[1]);
+    let p_ix = L::load(&p[2]);
+    let p_iy = L::load(&p[3]);
+    let p_iz = L::load(&p[4]);
+    let p_ixz = L::load(&p[5]);
+    let p_s_ref = L::load(&p[6]);
+    let p_c_bar = L::load(&p[7]);
+    let p_b_span = L::load(&p[8]);
+    let p_thrust_max = L::load(&p[9]);
+    let p_thrust_density_exponent = L::load(&p[10]);
+    let p_thrust_z_offset = L::load(&p[11]);
+    let p_mach_ref = L::load(&p[12]);
+    let p_c_lift_0 = L::load(&p[13]);
+    let p_c_lift_alpha = L::load(&p[14]);
+    let p_c_lift_mach = L::load(&p[15]);
+    let p_c_lift_q = L::load(&p[16]);
+    let p_c_lift_alpha_dot = L::load(&p[17]);
+    let p_c_lift_de = L::load(&p[18]);
+    let p_c_drag_0 = L::load(&p[19]);
+    let p_c_drag_k = L::load(&p[20]);
+    let p_c_lift_min_drag = L::load(&p[21]);
+    let p_c_drag_mach = L::load(&p[22]);
+    let p_c_m_0 = L::load(&p[23]);
+    let p_c_m_alpha = L::load(&p[24]);
+    let p_c_m_mach = L::load(&p[25]);
+    let p_c_m_q = L::load(&p[26]);
+    let p_c_m_alpha_dot = L::load(&p[27]);
+    let p_c_m_de = L::load(&p[28]);
+    let p_c_y_beta = L::load(&p[29]);
+    let p_c_y_p = L::load(&p[30]);
+    let p_c_y_r = L::load(&p[31]);
+    let p_c_y_da = L::load(&p[32]);
+    let p_c_y_dr = L::load(&p[33]);
+    let p_c_roll_beta = L::load(&p[34]);
+    let p_c_roll_p = L::load(&p[35]);
+    let p_c_roll_r = L::load(&p[36]);
+    let p_c_roll_da = L::load(&p[37]);
+    let p_c_roll_dr = L::load(&p[38]);
+    let p_c_n_beta = L::load(&p[39]);
+    let p_c_n_p = L::load(&p[40]);
+    let p_c_n_r = L::load(&p[41]);
+    let p_c_n_da = L::load(&p[42]);
+    let p_c_n_dr = L::load(&p[43]);
+    let w0 = x_z_d * L::splat(T::literal(6356766.0f64));
+    let w1 = L::splat(T::literal(6356766.0f64)) - x_z_d;
+    let w2 = L::splat(T::one()) / w1;
     let w3 = w0 * w2;
     let w4 = -w3;
-    let w5 = w4.test(crate::Lanes::splat(T::literal(11000.0f64)), |a, b| a < b);
-    let w6 = w3 * crate::Lanes::splat(T::literal(-0.0065f64));
-    let w7 = crate::Lanes::splat(T::literal(288.15f64)) - w6;
-    let w8 = if w5.any() {
-        let w9 = w7 / crate::Lanes::splat(T::literal(288.15f64));
-        let w10 = w9
-            .zip(
-                crate::Lanes::splat(T::literal(5.255879812716677f64)),
+    let w5 = L::less(w4, L::splat(T::literal(11000.0f64)));
+    let w6 = w3 * L::splat(T::literal(-0.0065f64));
+    let w7 = L::splat(T::literal(288.15f64)) - w6;
+    let w8 = if L::any(w5) {
+        let w9 = w7 / L::splat(T::literal(288.15f64));
+        let w10 = L::zip(
+            w9,
+            L::splat(T::literal(5.255879812716677f64)),
+            |a, b| a.powf(b),
+        );
+        let w11 = w10 * L::splat(T::literal(101325.0f64));
+        L::select(w5, w11, L::splat(T::zero()))
+    } else {
+        L::splat(T::zero())
+    };
+    let w12 = L::not(w5);
+    let w13 = L::less(w4, L::splat(T::literal(20000.0f64)));
+    let w14 = L::not(w13);
+    let w15 = w3 + L::splat(T::literal(20000.0f64));
+    let w16 = w15 * L::splat(T::literal(0.001f64));
+    let w17 = L::splat(T::literal(216.64999999999998f64)) - w16;
+    let w18 = if L::any(w12) {
+        let w19 = if L::any(w13) {
+            let w20 = w3 + L::splat(T::literal(11000.0f64));
+            let w21 = w20 * L::splat(T::literal(-9.80665f64));
+            let w22 = w21 / L::splat(T::literal(62190.00428549999f64));
+            let w23 = -w22;
+            let w24 = L::map(w23, |a| a.exp());
+            let w25 = w24 * L::splat(T::literal(22632.040095007793f64));
+            L::select(w13, w25, L::splat(T::zero()))
+        } else {
+            L::splat(T::zero())
+        };
+        let w26 = if L::any(w14) {
+            let w27 = w17 / L::splat(T::literal(216.64999999999998f64));
+            let w28 = L::zip(
+                w27,
+                L::splat(T::literal(-34.1632187826584f64)),
                 |a, b| a.powf(b),
             );
-        let w11 = w10 * crate::Lanes::splat(T::literal(101325.0f64));
-        w5.select(w11, crate::Lanes::splat(T::zero()))
-    } else {
-        crate::Lanes::splat(T::zero())
-    };
-    let w12 = !w5;
-    let w13 = w4.test(crate::Lanes::splat(T::literal(20000.0f64)), |a, b| a < b);
-    let w14 = !w13;
-    let w15 = w3 + crate::Lanes::splat(T::literal(20000.0f64));
-    let w16 = w15 * crate::Lanes::splat(T::literal(0.001f64));
-    let w17 = crate::Lanes::splat(T::literal(216.64999999999998f64)) - w16;
-    let w18 = if w12.any() {
-        let w19 = if w13.any() {
-            let w20 = w3 + crate::Lanes::splat(T::literal(11000.0f64));
-            let w21 = w20 * crate::Lanes::splat(T::literal(-9.80665f64));
-            let w22 = w21 / crate::Lanes::splat(T::literal(62190.00428549999f64));
-            let w23 = -w22;
-            let w24 = w23.map(|a| a.exp());
-            let w25 = w24 * crate::Lanes::splat(T::literal(22632.040095007793f64));
-            w13.select(w25, crate::Lanes::splat(T::zero()))
+            let w29 = w28 * L::splat(T::literal(5474.877424281044f64));
+            L::select(w14, w29, L::splat(T::zero()))
         } else {
-            crate::Lanes::splat(T::zero())
-        };
-        let w26 = if w14.any() {
-            let w27 = w17 / crate::Lanes::splat(T::literal(216.64999999999998f64));
-            let w28 = w27
-                .zip(
-                    crate::Lanes::splat(T::literal(-34.1632187826584f64)),
-                    |a, b| a.powf(b),
-                );
-            let w29 = w28 * crate::Lanes::splat(T::literal(5474.877424281044f64));
-            w14.select(w29, crate::Lanes::splat(T::zero()))
-        } else {
-            crate::Lanes::splat(T::zero())
+            L::splat(T::zero())
         };
         let w30 = w19 + w26;
-        w12.select(w30, crate::Lanes::splat(T::zero()))
+        L::select(w12, w30, L::splat(T::zero()))
     } else {
-        crate::Lanes::splat(T::zero())
+        L::splat(T::zero())
     };
     let w31 = w8 + w18;
-    let w32 = w5.select(w7, crate::Lanes::splat(T::zero()));
-    let w33 = w13
-        .select(
-            crate::Lanes::splat(T::literal(216.64999999999998f64)),
-            crate::Lanes::splat(T::zero()),
-        );
-    let w34 = w14.select(w17, crate::Lanes::splat(T::zero()));
+    let w32 = L::select(w5, w7, L::splat(T::zero()));
+    let w33 = L::select(
+        w13,
+        L::splat(T::literal(216.64999999999998f64)),
+        L::splat(T::zero()),
+    );
+    let w34 = L::select(w14, w17, L::splat(T::zero()));
     let w35 = w33 + w34;
-    let w36 = w12.select(w35, crate::Lanes::splat(T::zero()));
+    let w36 = L::select(w12, w35, L::splat(T::zero()));
     let w37 = w32 + w36;
-    let w38 = w37 * crate::Lanes::splat(T::literal(287.05287f64));
-    let w39 = crate::Lanes::splat(T::one()) / w38;
+    let w38 = w37 * L::splat(T::literal(287.05287f64));
+    let w39 = L::splat(T::one()) / w38;
     let w40 = w31 * w39;
-    let w41 = w40 * crate::Lanes::splat(T::literal(0.5f64));
+    let w41 = w40 * L::splat(T::literal(0.5f64));
     let w42 = x_u * x_u;
     let w43 = x_v * x_v;
     let w44 = w42 + w43;
@@ -900,30 +953,30 @@ fn aircraft_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w46 = w44 + w45;
     let w47 = w41 * w46;
     let w48 = w47 * p_s_ref;
-    let w49 = x_w.zip(x_u, |a, b| a.atan2(b));
+    let w49 = L::zip(x_w, x_u, |a, b| a.atan2(b));
     let w50 = w42 + w45;
-    let w51 = w50.map(|a| a.sqrt());
-    let w52 = crate::Lanes::splat(T::one()) / w51;
+    let w51 = L::sqrt(w50);
+    let w52 = L::splat(T::one()) / w51;
     let w53 = x_w * w52;
     let w54 = x_u * w52;
-    let w55 = w46.map(|a| a.sqrt());
+    let w55 = L::sqrt(w46);
     let w56 = w55 + w55;
-    let w57 = crate::Lanes::splat(T::one()) / w56;
+    let w57 = L::splat(T::one()) / w56;
     let w58 = p_c_bar * w57;
-    let w59 = crate::Lanes::splat(T::one()) / w50;
+    let w59 = L::splat(T::one()) / w50;
     let w60 = x_u * w59;
     let w61 = w58 * w60;
     let w62 = p_c_lift_alpha_dot * w61;
     let w63 = w54 * w62;
     let w64 = w48 * w63;
-    let w65 = crate::Lanes::splat(T::one()) / p_mass;
+    let w65 = L::splat(T::one()) / p_mass;
     let w66 = w64 * w65;
-    let w67 = w66 + crate::Lanes::splat(T::one());
+    let w67 = w66 + L::splat(T::one());
     let w68 = w49 * p_c_lift_alpha;
     let w69 = p_c_lift_0 + w68;
-    let w70 = w37 * crate::Lanes::splat(T::literal(401.874018f64));
-    let w71 = w70.map(|a| a.sqrt());
-    let w72 = crate::Lanes::splat(T::one()) / w71;
+    let w70 = w37 * L::splat(T::literal(401.874018f64));
+    let w71 = L::sqrt(w70);
+    let w72 = L::splat(T::one()) / w71;
     let w73 = w55 * w72;
     let w74 = w73 - p_mach_ref;
     let w75 = p_c_lift_mach * w74;
@@ -944,12 +997,12 @@ fn aircraft_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w90 = w82 - w89;
     let w91 = w48 * w90;
     let w92 = u_dt * p_thrust_max;
-    let w93 = w40 / crate::Lanes::splat(T::literal(1.225000018124288f64));
-    let w94 = w93.zip(p_thrust_density_exponent, |a, b| a.powf(b));
+    let w93 = w40 / L::splat(T::literal(1.225000018124288f64));
+    let w94 = L::zip(w93, p_thrust_density_exponent, |a, b| a.powf(b));
     let w95 = w92 * w94;
     let w96 = w91 + w95;
     let w97 = w65 * w96;
-    let (w98, w99) = x_theta.sin_cos();
+    let (w98, w99) = L::sin_cos(x_theta);
     let w100 = w98 * p_g;
     let w101 = w97 - w100;
     let w102 = x_w * x_q;
@@ -960,7 +1013,7 @@ fn aircraft_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w107 = w53 * w62;
     let w108 = w48 * w107;
     let w109 = w65 * w108;
-    let (w110, w111) = x_phi.sin_cos();
+    let (w110, w111) = L::sin_cos(x_phi);
     let w112 = w99 * w111;
     let w113 = p_g * w112;
     let w114 = w54 * w81;
@@ -981,18 +1034,18 @@ fn aircraft_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w129 = w53 * w128;
     let w130 = w48 * w129;
     let w131 = w65 * w130;
-    let w132 = w131 + crate::Lanes::splat(T::one());
+    let w132 = w131 + L::splat(T::one());
     let w133 = w67 * w132;
     let w134 = w54 * w128;
     let w135 = w48 * w134;
     let w136 = w65 * w135;
     let w137 = w109 * w136;
     let w138 = w133 - w137;
-    let w139 = crate::Lanes::splat(T::one()) / w138;
+    let w139 = L::splat(T::one()) / w138;
     let w140 = w125 * w139;
-    let w141 = crate::Lanes::splat(T::one()) / w55;
+    let w141 = L::splat(T::one()) / w55;
     let w142 = x_v * w141;
-    let w143 = w142.map(|a| a.asin());
+    let w143 = L::map(w142, |a| a.asin());
     let w144 = p_c_y_beta * w143;
     let w145 = w54 * x_p;
     let w146 = w53 * x_r;
@@ -1072,7 +1125,7 @@ fn aircraft_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w220 = p_iz * p_ix;
     let w221 = p_ixz * p_ixz;
     let w222 = w220 - w221;
-    let w223 = crate::Lanes::splat(T::one()) / w222;
+    let w223 = L::splat(T::one()) / w222;
     let w224 = w219 * w223;
     let w225 = w48 * p_c_bar;
     let w226 = w49 * p_c_m_alpha;
@@ -1097,7 +1150,7 @@ fn aircraft_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w245 = x_p * w200;
     let w246 = w244 - w245;
     let w247 = w243 - w246;
-    let w248 = crate::Lanes::splat(T::one()) / p_iy;
+    let w248 = L::splat(T::one()) / p_iy;
     let w249 = w247 * w248;
     let w250 = p_ix * w217;
     let w251 = p_ixz * w205;
@@ -1106,7 +1159,7 @@ fn aircraft_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w254 = x_q * w110;
     let w255 = x_r * w111;
     let w256 = w254 + w255;
-    let w257 = crate::Lanes::splat(T::one()) / w99;
+    let w257 = L::splat(T::one()) / w99;
     let w258 = w98 * w257;
     let w259 = w256 * w258;
     let w260 = x_p + w259;
@@ -1114,7 +1167,7 @@ fn aircraft_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w262 = x_r * w110;
     let w263 = w261 - w262;
     let w264 = w256 * w257;
-    let (w265, w266) = x_psi.sin_cos();
+    let (w265, w266) = L::sin_cos(x_psi);
     let w267 = w99 * w266;
     let w268 = x_u * w267;
     let w269 = w98 * w266;
@@ -1146,16 +1199,16 @@ fn aircraft_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w295 = w293 - w294;
     let w296 = x_w * w112;
     let w297 = w295 + w296;
-    xdot[0] = w140.0;
-    xdot[1] = w170.0;
-    xdot[2] = w174.0;
-    xdot[3] = w224.0;
-    xdot[4] = w249.0;
-    xdot[5] = w253.0;
-    xdot[6] = w260.0;
-    xdot[7] = w263.0;
-    xdot[8] = w264.0;
-    xdot[9] = w279.0;
-    xdot[10] = w292.0;
-    xdot[11] = w297.0;
+    xdot[0] = L::to_array(w140);
+    xdot[1] = L::to_array(w170);
+    xdot[2] = L::to_array(w174);
+    xdot[3] = L::to_array(w224);
+    xdot[4] = L::to_array(w249);
+    xdot[5] = L::to_array(w253);
+    xdot[6] = L::to_array(w260);
+    xdot[7] = L::to_array(w263);
+    xdot[8] = L::to_array(w264);
+    xdot[9] = L::to_array(w279);
+    xdot[10] = L::to_array(w292);
+    xdot[11] = L::to_array(w297);
 }

@@ -1200,7 +1200,8 @@ pub fn earth_rotating_sphere_fused<T: crate::Real>(
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`earth_rotating_sphere_fused`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`earth_rotating_sphere_fused_batch_portable`]) otherwise.
 #[inline]
 pub fn earth_rotating_sphere_fused_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 13],
@@ -1213,15 +1214,62 @@ pub fn earth_rotating_sphere_fused_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe {
-                earth_rotating_sphere_fused_batch_avx2(x, u, p, xdot, dxdot_dx, dxdot_du)
-            };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    earth_rotating_sphere_fused_batch_f64x4(
+                        &*(x as *const [[T; N]; 13] as *const [[f64; 4]; 13]),
+                        &*(u as *const [[T; N]; 6] as *const [[f64; 4]; 6]),
+                        &*(p as *const [[T; N]; 7] as *const [[f64; 4]; 7]),
+                        &mut *(xdot as *mut [[T; N]; 13] as *mut [[f64; 4]; 13]),
+                        &mut *(dxdot_dx as *mut [[T; N]; 63] as *mut [[f64; 4]; 63]),
+                        &mut *(dxdot_du as *mut [[T; N]; 18] as *mut [[f64; 4]; 18]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    earth_rotating_sphere_fused_batch_f32x8(
+                        &*(x as *const [[T; N]; 13] as *const [[f32; 8]; 13]),
+                        &*(u as *const [[T; N]; 6] as *const [[f32; 8]; 6]),
+                        &*(p as *const [[T; N]; 7] as *const [[f32; 8]; 7]),
+                        &mut *(xdot as *mut [[T; N]; 13] as *mut [[f32; 8]; 13]),
+                        &mut *(dxdot_dx as *mut [[T; N]; 63] as *mut [[f32; 8]; 63]),
+                        &mut *(dxdot_du as *mut [[T; N]; 18] as *mut [[f32; 8]; 18]),
+                    )
+                };
+            } else {
+                unsafe {
+                    earth_rotating_sphere_fused_batch_avx2(
+                        x,
+                        u,
+                        p,
+                        xdot,
+                        dxdot_dx,
+                        dxdot_du,
+                    )
+                };
+            }
             return;
         }
     }
-    earth_rotating_sphere_fused_batch_lanes(x, u, p, xdot, dxdot_dx, dxdot_du);
+    earth_rotating_sphere_fused_batch_portable(x, u, p, xdot, dxdot_dx, dxdot_du);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`earth_rotating_sphere_fused_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn earth_rotating_sphere_fused_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 7],
+    xdot: &mut [[T; N]; 13],
+    dxdot_dx: &mut [[T; N]; 63],
+    dxdot_du: &mut [[T; N]; 18],
+) {
+    earth_rotating_sphere_fused_batch_lanes::<
+        T,
+        N,
+        crate::Lanes<T, N>,
+    >(x, u, p, xdot, dxdot_dx, dxdot_du);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn earth_rotating_sphere_fused_batch_avx2<T: crate::Real, const N: usize>(
@@ -1232,11 +1280,53 @@ fn earth_rotating_sphere_fused_batch_avx2<T: crate::Real, const N: usize>(
     dxdot_dx: &mut [[T; N]; 63],
     dxdot_du: &mut [[T; N]; 18],
 ) {
-    earth_rotating_sphere_fused_batch_lanes(x, u, p, xdot, dxdot_dx, dxdot_du);
+    earth_rotating_sphere_fused_batch_lanes::<
+        T,
+        N,
+        crate::Lanes<T, N>,
+    >(x, u, p, xdot, dxdot_dx, dxdot_du);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn earth_rotating_sphere_fused_batch_f64x4(
+    x: &[[f64; 4]; 13],
+    u: &[[f64; 4]; 6],
+    p: &[[f64; 4]; 7],
+    xdot: &mut [[f64; 4]; 13],
+    dxdot_dx: &mut [[f64; 4]; 63],
+    dxdot_du: &mut [[f64; 4]; 18],
+) {
+    earth_rotating_sphere_fused_batch_lanes::<
+        f64,
+        4,
+        crate::batch::F64x4,
+    >(x, u, p, xdot, dxdot_dx, dxdot_du);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn earth_rotating_sphere_fused_batch_f32x8(
+    x: &[[f32; 8]; 13],
+    u: &[[f32; 8]; 6],
+    p: &[[f32; 8]; 7],
+    xdot: &mut [[f32; 8]; 13],
+    dxdot_dx: &mut [[f32; 8]; 63],
+    dxdot_du: &mut [[f32; 8]; 18],
+) {
+    earth_rotating_sphere_fused_batch_lanes::<
+        f32,
+        8,
+        crate::batch::F32x8,
+    >(x, u, p, xdot, dxdot_dx, dxdot_du);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn earth_rotating_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
+fn earth_rotating_sphere_fused_batch_lanes<
+    T: crate::Real,
+    const N: usize,
+    L: crate::Lane<T, N>,
+>(
     x: &[[T; N]; 13],
     u: &[[T; N]; 6],
     p: &[[T; N]; 7],
@@ -1244,32 +1334,32 @@ fn earth_rotating_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     dxdot_dx: &mut [[T; N]; 63],
     dxdot_du: &mut [[T; N]; 18],
 ) {
-    let x_x = crate::Lanes(x[0]);
-    let x_y = crate::Lanes(x[1]);
-    let x_z = crate::Lanes(x[2]);
-    let x_vx = crate::Lanes(x[3]);
-    let x_vy = crate::Lanes(x[4]);
-    let x_vz = crate::Lanes(x[5]);
-    let x_q0 = crate::Lanes(x[6]);
-    let x_q1 = crate::Lanes(x[7]);
-    let x_q2 = crate::Lanes(x[8]);
-    let x_q3 = crate::Lanes(x[9]);
-    let x_p = crate::Lanes(x[10]);
-    let x_q = crate::Lanes(x[11]);
-    let x_r = crate::Lanes(x[12]);
-    let u_x = crate::Lanes(u[0]);
-    let u_y = crate::Lanes(u[1]);
-    let u_z = crate::Lanes(u[2]);
-    let u_l = crate::Lanes(u[3]);
-    let u_m = crate::Lanes(u[4]);
-    let u_n = crate::Lanes(u[5]);
-    let p_m = crate::Lanes(p[0]);
-    let p_ix = crate::Lanes(p[1]);
-    let p_iy = crate::Lanes(p[2]);
-    let p_iz = crate::Lanes(p[3]);
-    let p_ixy = crate::Lanes(p[4]);
-    let p_iyz = crate::Lanes(p[5]);
-    let p_ixz = crate::Lanes(p[6]);
+    let x_x = L::load(&x[0]);
+    let x_y = L::load(&x[1]);
+    let x_z = L::load(&x[2]);
+    let x_vx = L::load(&x[3]);
+    let x_vy = L::load(&x[4]);
+    let x_vz = L::load(&x[5]);
+    let x_q0 = L::load(&x[6]);
+    let x_q1 = L::load(&x[7]);
+    let x_q2 = L::load(&x[8]);
+    let x_q3 = L::load(&x[9]);
+    let x_p = L::load(&x[10]);
+    let x_q = L::load(&x[11]);
+    let x_r = L::load(&x[12]);
+    let u_x = L::load(&u[0]);
+    let u_y = L::load(&u[1]);
+    let u_z = L::load(&u[2]);
+    let u_l = L::load(&u[3]);
+    let u_m = L::load(&u[4]);
+    let u_n = L::load(&u[5]);
+    let p_m = L::load(&p[0]);
+    let p_ix = L::load(&p[1]);
+    let p_iy = L::load(&p[2]);
+    let p_iz = L::load(&p[3]);
+    let p_ixy = L::load(&p[4]);
+    let p_iyz = L::load(&p[5]);
+    let p_ixz = L::load(&p[6]);
     let w0 = x_q0 * x_q0;
     let w1 = x_q1 * x_q1;
     let w2 = w0 + w1;
@@ -1279,7 +1369,7 @@ fn earth_rotating_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w6 = w4 - w5;
     let w7 = w2 + w3;
     let w8 = w5 + w7;
-    let w9 = crate::Lanes::splat(T::one()) / w8;
+    let w9 = L::splat(T::one()) / w8;
     let w10 = w6 * w9;
     let w11 = w10 * u_x;
     let w12 = x_q1 * x_q2;
@@ -1296,24 +1386,24 @@ fn earth_rotating_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w23 = w9 * w22;
     let w24 = w23 * u_z;
     let w25 = w18 + w24;
-    let w26 = crate::Lanes::splat(T::one()) / p_m;
+    let w26 = L::splat(T::one()) / p_m;
     let w27 = w25 * w26;
     let w28 = x_x * x_x;
     let w29 = x_y * x_y;
     let w30 = w28 + w29;
     let w31 = x_z * x_z;
     let w32 = w30 + w31;
-    let w33 = w32.map(|a| a.sqrt());
+    let w33 = L::sqrt(w32);
     let w34 = w32 * w33;
-    let w35 = crate::Lanes::splat(T::one()) / w34;
-    let w36 = w35 * crate::Lanes::splat(T::literal(398600441800000.0f64));
+    let w35 = L::splat(T::one()) / w34;
+    let w36 = w35 * L::splat(T::literal(398600441800000.0f64));
     let w37 = x_x * w36;
     let w38 = w27 - w37;
-    let w39 = x_vy * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w39 = x_vy * L::splat(T::literal(0.00007292115f64));
     let w40 = -w39;
     let w41 = w40 + w40;
     let w42 = w38 - w41;
-    let w43 = x_x * crate::Lanes::splat(T::literal(5.3174941173225e-9f64));
+    let w43 = x_x * L::splat(T::literal(5.3174941173225e-9f64));
     let w44 = w42 + w43;
     let w45 = w12 + w13;
     let w46 = w45 + w45;
@@ -1335,9 +1425,9 @@ fn earth_rotating_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w62 = w26 * w61;
     let w63 = x_y * w36;
     let w64 = w62 - w63;
-    let w65 = x_vx * crate::Lanes::splat(T::literal(0.0001458423f64));
+    let w65 = x_vx * L::splat(T::literal(0.0001458423f64));
     let w66 = w64 - w65;
-    let w67 = x_y * crate::Lanes::splat(T::literal(5.3174941173225e-9f64));
+    let w67 = x_y * L::splat(T::literal(5.3174941173225e-9f64));
     let w68 = w66 + w67;
     let w69 = w19 - w20;
     let w70 = w69 + w69;
@@ -1356,28 +1446,28 @@ fn earth_rotating_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w83 = w26 * w82;
     let w84 = x_z * w36;
     let w85 = w83 - w84;
-    let w86 = crate::Lanes::splat(T::one()) - w8;
-    let w87 = w86 * crate::Lanes::splat(T::literal(0.5f64));
+    let w86 = L::splat(T::one()) - w8;
+    let w87 = w86 * L::splat(T::literal(0.5f64));
     let w88 = x_q0 * w87;
-    let w89 = w71 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w89 = w71 * L::splat(T::literal(0.00007292115f64));
     let w90 = x_p - w89;
     let w91 = x_q1 * w90;
-    let w92 = w75 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w92 = w75 * L::splat(T::literal(0.00007292115f64));
     let w93 = x_q - w92;
     let w94 = x_q2 * w93;
     let w95 = w91 + w94;
-    let w96 = w80 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w96 = w80 * L::splat(T::literal(0.00007292115f64));
     let w97 = x_r - w96;
     let w98 = x_q3 * w97;
     let w99 = w95 + w98;
-    let w100 = w99 * crate::Lanes::splat(T::literal(0.5f64));
+    let w100 = w99 * L::splat(T::literal(0.5f64));
     let w101 = w88 - w100;
     let w102 = x_q0 * w90;
     let w103 = x_q2 * w97;
     let w104 = x_q3 * w93;
     let w105 = w103 - w104;
     let w106 = w102 + w105;
-    let w107 = w106 * crate::Lanes::splat(T::literal(0.5f64));
+    let w107 = w106 * L::splat(T::literal(0.5f64));
     let w108 = x_q1 * w87;
     let w109 = w107 + w108;
     let w110 = x_q0 * w93;
@@ -1385,7 +1475,7 @@ fn earth_rotating_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w112 = x_q1 * w97;
     let w113 = w111 - w112;
     let w114 = w110 + w113;
-    let w115 = w114 * crate::Lanes::splat(T::literal(0.5f64));
+    let w115 = w114 * L::splat(T::literal(0.5f64));
     let w116 = x_q2 * w87;
     let w117 = w115 + w116;
     let w118 = x_q0 * w97;
@@ -1393,11 +1483,11 @@ fn earth_rotating_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w120 = x_q2 * w90;
     let w121 = w119 - w120;
     let w122 = w118 + w121;
-    let w123 = w122 * crate::Lanes::splat(T::literal(0.5f64));
+    let w123 = w122 * L::splat(T::literal(0.5f64));
     let w124 = x_q3 * w87;
     let w125 = w123 + w124;
     let w126 = p_iyz * p_iyz;
-    let w127 = crate::Lanes::splat(T::one()) / p_iy;
+    let w127 = L::splat(T::one()) / p_iy;
     let w128 = w126 * w127;
     let w129 = p_iz - w128;
     let w130 = x_r * p_iz;
@@ -1445,7 +1535,7 @@ fn earth_rotating_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w172 = w129 * w171;
     let w173 = w159 * w159;
     let w174 = w172 - w173;
-    let w175 = crate::Lanes::splat(T::one()) / w174;
+    let w175 = L::splat(T::one()) / w174;
     let w176 = w168 * w175;
     let w177 = p_ixy * w176;
     let w178 = w152 + w177;
@@ -1459,14 +1549,14 @@ fn earth_rotating_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w186 = w35 * w36;
     let w187 = x_x + x_x;
     let w188 = w33 * w187;
-    let w189 = crate::Lanes::splat(T::one()) / w33;
+    let w189 = L::splat(T::one()) / w33;
     let w190 = x_x * w189;
     let w191 = w32 * w190;
     let w192 = w188 + w191;
     let w193 = w186 * w192;
     let w194 = x_x * w193;
     let w195 = w36 - w194;
-    let w196 = crate::Lanes::splat(T::literal(5.3174941173225e-9f64)) - w195;
+    let w196 = L::splat(T::literal(5.3174941173225e-9f64)) - w195;
     let w197 = x_y * w193;
     let w198 = x_z * w193;
     let w199 = x_y + x_y;
@@ -1478,7 +1568,7 @@ fn earth_rotating_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w205 = x_x * w204;
     let w206 = x_y * w204;
     let w207 = w36 - w206;
-    let w208 = crate::Lanes::splat(T::literal(5.3174941173225e-9f64)) - w207;
+    let w208 = L::splat(T::literal(5.3174941173225e-9f64)) - w207;
     let w209 = x_z * w204;
     let w210 = x_z + x_z;
     let w211 = w33 * w210;
@@ -1554,15 +1644,15 @@ fn earth_rotating_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w281 = w276 + w280;
     let w282 = w26 * w281;
     let w283 = w87 - w0;
-    let w284 = w268 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w284 = w268 * L::splat(T::literal(0.00007292115f64));
     let w285 = x_q1 * w284;
-    let w286 = w274 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w286 = w274 * L::splat(T::literal(0.00007292115f64));
     let w287 = x_q2 * w286;
     let w288 = w285 + w287;
-    let w289 = w279 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w289 = w279 * L::splat(T::literal(0.00007292115f64));
     let w290 = x_q3 * w289;
     let w291 = w288 + w290;
-    let w292 = w291 * crate::Lanes::splat(T::literal(0.5f64));
+    let w292 = w291 * L::splat(T::literal(0.5f64));
     let w293 = w283 + w292;
     let w294 = x_q0 * w284;
     let w295 = w90 - w294;
@@ -1570,7 +1660,7 @@ fn earth_rotating_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w297 = x_q2 * w289;
     let w298 = w296 - w297;
     let w299 = w295 + w298;
-    let w300 = w299 * crate::Lanes::splat(T::literal(0.5f64));
+    let w300 = w299 * L::splat(T::literal(0.5f64));
     let w301 = w300 - w56;
     let w302 = x_q0 * w286;
     let w303 = w93 - w302;
@@ -1578,7 +1668,7 @@ fn earth_rotating_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w305 = x_q3 * w284;
     let w306 = w304 - w305;
     let w307 = w303 + w306;
-    let w308 = w307 * crate::Lanes::splat(T::literal(0.5f64));
+    let w308 = w307 * L::splat(T::literal(0.5f64));
     let w309 = w308 - w20;
     let w310 = x_q0 * w289;
     let w311 = w97 - w310;
@@ -1586,7 +1676,7 @@ fn earth_rotating_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w313 = x_q1 * w286;
     let w314 = w312 - w313;
     let w315 = w311 + w314;
-    let w316 = w315 * crate::Lanes::splat(T::literal(0.5f64));
+    let w316 = w315 * L::splat(T::literal(0.5f64));
     let w317 = w316 - w13;
     let w318 = w223 * w270;
     let w319 = w271 - w318;
@@ -1627,16 +1717,16 @@ fn earth_rotating_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w354 = u_z * w353;
     let w355 = w351 - w354;
     let w356 = w26 * w355;
-    let w357 = w346 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w357 = w346 * L::splat(T::literal(0.00007292115f64));
     let w358 = x_q1 * w357;
     let w359 = w90 - w358;
-    let w360 = w349 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w360 = w349 * L::splat(T::literal(0.00007292115f64));
     let w361 = x_q2 * w360;
     let w362 = w359 - w361;
-    let w363 = w353 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w363 = w353 * L::splat(T::literal(0.00007292115f64));
     let w364 = x_q3 * w363;
     let w365 = w362 + w364;
-    let w366 = w365 * crate::Lanes::splat(T::literal(0.5f64));
+    let w366 = w365 * L::splat(T::literal(0.5f64));
     let w367 = w56 + w366;
     let w368 = -w367;
     let w369 = x_q2 * w363;
@@ -1644,7 +1734,7 @@ fn earth_rotating_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w371 = w369 + w370;
     let w372 = x_q0 * w357;
     let w373 = w371 - w372;
-    let w374 = w373 * crate::Lanes::splat(T::literal(0.5f64));
+    let w374 = w373 * L::splat(T::literal(0.5f64));
     let w375 = w87 - w1;
     let w376 = w374 + w375;
     let w377 = x_q0 * w360;
@@ -1653,7 +1743,7 @@ fn earth_rotating_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w380 = w97 + w379;
     let w381 = w378 + w380;
     let w382 = w377 + w381;
-    let w383 = w382 * crate::Lanes::splat(T::literal(0.5f64));
+    let w383 = w382 * L::splat(T::literal(0.5f64));
     let w384 = w12 + w383;
     let w385 = -w384;
     let w386 = x_q0 * w363;
@@ -1662,7 +1752,7 @@ fn earth_rotating_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w389 = x_q2 * w357;
     let w390 = w388 + w389;
     let w391 = w386 + w390;
-    let w392 = w391 * crate::Lanes::splat(T::literal(0.5f64));
+    let w392 = w391 * L::splat(T::literal(0.5f64));
     let w393 = w392 - w19;
     let w394 = w230 * w235;
     let w395 = w271 - w394;
@@ -1700,16 +1790,16 @@ fn earth_rotating_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w427 = u_z * w426;
     let w428 = w424 - w427;
     let w429 = w26 * w428;
-    let w430 = w422 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w430 = w422 * L::splat(T::literal(0.00007292115f64));
     let w431 = x_q2 * w430;
     let w432 = w93 - w431;
-    let w433 = w419 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w433 = w419 * L::splat(T::literal(0.00007292115f64));
     let w434 = x_q1 * w433;
     let w435 = w432 - w434;
-    let w436 = w426 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w436 = w426 * L::splat(T::literal(0.00007292115f64));
     let w437 = x_q3 * w436;
     let w438 = w435 + w437;
-    let w439 = w438 * crate::Lanes::splat(T::literal(0.5f64));
+    let w439 = w438 * L::splat(T::literal(0.5f64));
     let w440 = w20 + w439;
     let w441 = -w440;
     let w442 = x_q2 * w436;
@@ -1718,7 +1808,7 @@ fn earth_rotating_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w445 = w443 + w444;
     let w446 = x_q0 * w433;
     let w447 = w445 - w446;
-    let w448 = w447 * crate::Lanes::splat(T::literal(0.5f64));
+    let w448 = w447 * L::splat(T::literal(0.5f64));
     let w449 = w448 - w12;
     let w450 = w87 - w3;
     let w451 = x_q0 * w430;
@@ -1726,7 +1816,7 @@ fn earth_rotating_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w453 = x_q1 * w436;
     let w454 = w452 + w453;
     let w455 = w451 + w454;
-    let w456 = w455 * crate::Lanes::splat(T::literal(0.5f64));
+    let w456 = w455 * L::splat(T::literal(0.5f64));
     let w457 = w450 - w456;
     let w458 = x_q0 * w436;
     let w459 = x_q1 * w430;
@@ -1734,7 +1824,7 @@ fn earth_rotating_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w461 = w90 - w460;
     let w462 = w459 + w461;
     let w463 = w458 - w462;
-    let w464 = w463 * crate::Lanes::splat(T::literal(0.5f64));
+    let w464 = w463 * L::splat(T::literal(0.5f64));
     let w465 = w464 - w55;
     let w466 = w230 * w243;
     let w467 = w339 - w466;
@@ -1772,16 +1862,16 @@ fn earth_rotating_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w499 = u_z * w498;
     let w500 = w496 + w499;
     let w501 = w26 * w500;
-    let w502 = w498 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w502 = w498 * L::splat(T::literal(0.00007292115f64));
     let w503 = x_q3 * w502;
     let w504 = w97 - w503;
-    let w505 = w491 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w505 = w491 * L::splat(T::literal(0.00007292115f64));
     let w506 = x_q1 * w505;
-    let w507 = w494 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w507 = w494 * L::splat(T::literal(0.00007292115f64));
     let w508 = x_q2 * w507;
     let w509 = w506 + w508;
     let w510 = w504 - w509;
-    let w511 = w510 * crate::Lanes::splat(T::literal(0.5f64));
+    let w511 = w510 * L::splat(T::literal(0.5f64));
     let w512 = w13 + w511;
     let w513 = -w512;
     let w514 = x_q0 * w505;
@@ -1790,7 +1880,7 @@ fn earth_rotating_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w517 = w93 - w516;
     let w518 = w515 + w517;
     let w519 = w514 + w518;
-    let w520 = w519 * crate::Lanes::splat(T::literal(0.5f64));
+    let w520 = w519 * L::splat(T::literal(0.5f64));
     let w521 = w19 + w520;
     let w522 = -w521;
     let w523 = x_q3 * w505;
@@ -1799,21 +1889,21 @@ fn earth_rotating_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w526 = w524 + w525;
     let w527 = x_q0 * w507;
     let w528 = w526 - w527;
-    let w529 = w528 * crate::Lanes::splat(T::literal(0.5f64));
+    let w529 = w528 * L::splat(T::literal(0.5f64));
     let w530 = w529 - w55;
     let w531 = x_q2 * w505;
     let w532 = x_q1 * w507;
     let w533 = w531 - w532;
     let w534 = x_q0 * w502;
     let w535 = w533 - w534;
-    let w536 = w535 * crate::Lanes::splat(T::literal(0.5f64));
+    let w536 = w535 * L::splat(T::literal(0.5f64));
     let w537 = w87 - w5;
     let w538 = w536 + w537;
-    let w539 = x_q1 * crate::Lanes::splat(T::literal(0.5f64));
+    let w539 = x_q1 * L::splat(T::literal(0.5f64));
     let w540 = -w539;
-    let w541 = x_q0 * crate::Lanes::splat(T::literal(0.5f64));
-    let w542 = x_q3 * crate::Lanes::splat(T::literal(0.5f64));
-    let w543 = x_q2 * crate::Lanes::splat(T::literal(0.5f64));
+    let w541 = x_q0 * L::splat(T::literal(0.5f64));
+    let w542 = x_q3 * L::splat(T::literal(0.5f64));
+    let w543 = x_q2 * L::splat(T::literal(0.5f64));
     let w544 = -w543;
     let w545 = x_r * p_ixy;
     let w546 = x_q * p_ixz;
@@ -1928,7 +2018,7 @@ fn earth_rotating_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w655 = w652 + w654;
     let w656 = w175 * w655;
     let w657 = p_ixy * w656;
-    let w658 = w657 + crate::Lanes::splat(T::one());
+    let w658 = w657 + L::splat(T::one());
     let w659 = w171 * w653;
     let w660 = w159 * w651;
     let w661 = w659 + w660;
@@ -1941,98 +2031,98 @@ fn earth_rotating_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w668 = p_iyz * w667;
     let w669 = w666 + w668;
     let w670 = w127 * w669;
-    xdot[0] = x_vx.0;
-    xdot[1] = x_vy.0;
-    xdot[2] = x_vz.0;
-    xdot[3] = w44.0;
-    xdot[4] = w68.0;
-    xdot[5] = w85.0;
-    xdot[6] = w101.0;
-    xdot[7] = w109.0;
-    xdot[8] = w117.0;
-    xdot[9] = w125.0;
-    xdot[10] = w176.0;
-    xdot[11] = w185.0;
-    xdot[12] = w182.0;
-    dxdot_dx[0] = w196.0; // ∂xdot[vx]/∂x[x]
-    dxdot_dx[1] = w197.0; // ∂xdot[vy]/∂x[x]
-    dxdot_dx[2] = w198.0; // ∂xdot[vz]/∂x[x]
-    dxdot_dx[3] = w205.0; // ∂xdot[vx]/∂x[y]
-    dxdot_dx[4] = w208.0; // ∂xdot[vy]/∂x[y]
-    dxdot_dx[5] = w209.0; // ∂xdot[vz]/∂x[y]
-    dxdot_dx[6] = w216.0; // ∂xdot[vx]/∂x[z]
-    dxdot_dx[7] = w217.0; // ∂xdot[vy]/∂x[z]
-    dxdot_dx[8] = w220.0; // ∂xdot[vz]/∂x[z]
-    dxdot_dx[9] = crate::Lanes::splat(T::one()).0; // ∂xdot[x]/∂x[vx]
-    dxdot_dx[10] = crate::Lanes::splat(T::literal(-0.0001458423f64)).0; // ∂xdot[vy]/∂x[vx]
-    dxdot_dx[11] = crate::Lanes::splat(T::one()).0; // ∂xdot[y]/∂x[vy]
-    dxdot_dx[12] = crate::Lanes::splat(T::literal(0.0001458423f64)).0; // ∂xdot[vx]/∂x[vy]
-    dxdot_dx[13] = crate::Lanes::splat(T::one()).0; // ∂xdot[z]/∂x[vz]
-    dxdot_dx[14] = w242.0; // ∂xdot[vx]/∂x[q0]
-    dxdot_dx[15] = w262.0; // ∂xdot[vy]/∂x[q0]
-    dxdot_dx[16] = w282.0; // ∂xdot[vz]/∂x[q0]
-    dxdot_dx[17] = w293.0; // ∂xdot[q0]/∂x[q0]
-    dxdot_dx[18] = w301.0; // ∂xdot[q1]/∂x[q0]
-    dxdot_dx[19] = w309.0; // ∂xdot[q2]/∂x[q0]
-    dxdot_dx[20] = w317.0; // ∂xdot[q3]/∂x[q0]
-    dxdot_dx[21] = w329.0; // ∂xdot[vx]/∂x[q1]
-    dxdot_dx[22] = w344.0; // ∂xdot[vy]/∂x[q1]
-    dxdot_dx[23] = w356.0; // ∂xdot[vz]/∂x[q1]
-    dxdot_dx[24] = w368.0; // ∂xdot[q0]/∂x[q1]
-    dxdot_dx[25] = w376.0; // ∂xdot[q1]/∂x[q1]
-    dxdot_dx[26] = w385.0; // ∂xdot[q2]/∂x[q1]
-    dxdot_dx[27] = w393.0; // ∂xdot[q3]/∂x[q1]
-    dxdot_dx[28] = w405.0; // ∂xdot[vx]/∂x[q2]
-    dxdot_dx[29] = w417.0; // ∂xdot[vy]/∂x[q2]
-    dxdot_dx[30] = w429.0; // ∂xdot[vz]/∂x[q2]
-    dxdot_dx[31] = w441.0; // ∂xdot[q0]/∂x[q2]
-    dxdot_dx[32] = w449.0; // ∂xdot[q1]/∂x[q2]
-    dxdot_dx[33] = w457.0; // ∂xdot[q2]/∂x[q2]
-    dxdot_dx[34] = w465.0; // ∂xdot[q3]/∂x[q2]
-    dxdot_dx[35] = w477.0; // ∂xdot[vx]/∂x[q3]
-    dxdot_dx[36] = w489.0; // ∂xdot[vy]/∂x[q3]
-    dxdot_dx[37] = w501.0; // ∂xdot[vz]/∂x[q3]
-    dxdot_dx[38] = w513.0; // ∂xdot[q0]/∂x[q3]
-    dxdot_dx[39] = w522.0; // ∂xdot[q1]/∂x[q3]
-    dxdot_dx[40] = w530.0; // ∂xdot[q2]/∂x[q3]
-    dxdot_dx[41] = w538.0; // ∂xdot[q3]/∂x[q3]
-    dxdot_dx[42] = w540.0; // ∂xdot[q0]/∂x[p]
-    dxdot_dx[43] = w541.0; // ∂xdot[q1]/∂x[p]
-    dxdot_dx[44] = w542.0; // ∂xdot[q2]/∂x[p]
-    dxdot_dx[45] = w544.0; // ∂xdot[q3]/∂x[p]
-    dxdot_dx[46] = w564.0; // ∂xdot[p]/∂x[p]
-    dxdot_dx[47] = w574.0; // ∂xdot[q]/∂x[p]
-    dxdot_dx[48] = w575.0; // ∂xdot[r]/∂x[p]
-    dxdot_dx[49] = w544.0; // ∂xdot[q0]/∂x[q]
-    dxdot_dx[50] = w576.0; // ∂xdot[q1]/∂x[q]
-    dxdot_dx[51] = w541.0; // ∂xdot[q2]/∂x[q]
-    dxdot_dx[52] = w539.0; // ∂xdot[q3]/∂x[q]
-    dxdot_dx[53] = w595.0; // ∂xdot[p]/∂x[q]
-    dxdot_dx[54] = w605.0; // ∂xdot[q]/∂x[q]
-    dxdot_dx[55] = w606.0; // ∂xdot[r]/∂x[q]
-    dxdot_dx[56] = w576.0; // ∂xdot[q0]/∂x[r]
-    dxdot_dx[57] = w543.0; // ∂xdot[q1]/∂x[r]
-    dxdot_dx[58] = w540.0; // ∂xdot[q2]/∂x[r]
-    dxdot_dx[59] = w541.0; // ∂xdot[q3]/∂x[r]
-    dxdot_dx[60] = w624.0; // ∂xdot[p]/∂x[r]
-    dxdot_dx[61] = w634.0; // ∂xdot[q]/∂x[r]
-    dxdot_dx[62] = w635.0; // ∂xdot[r]/∂x[r]
-    dxdot_du[0] = w636.0; // ∂xdot[vx]/∂u[X]
-    dxdot_du[1] = w637.0; // ∂xdot[vy]/∂u[X]
-    dxdot_du[2] = w638.0; // ∂xdot[vz]/∂u[X]
-    dxdot_du[3] = w639.0; // ∂xdot[vx]/∂u[Y]
-    dxdot_du[4] = w640.0; // ∂xdot[vy]/∂u[Y]
-    dxdot_du[5] = w641.0; // ∂xdot[vz]/∂u[Y]
-    dxdot_du[6] = w642.0; // ∂xdot[vx]/∂u[Z]
-    dxdot_du[7] = w643.0; // ∂xdot[vy]/∂u[Z]
-    dxdot_du[8] = w644.0; // ∂xdot[vz]/∂u[Z]
-    dxdot_du[9] = w645.0; // ∂xdot[p]/∂u[L]
-    dxdot_du[10] = w650.0; // ∂xdot[q]/∂u[L]
-    dxdot_du[11] = w647.0; // ∂xdot[r]/∂u[L]
-    dxdot_du[12] = w656.0; // ∂xdot[p]/∂u[M]
-    dxdot_du[13] = w665.0; // ∂xdot[q]/∂u[M]
-    dxdot_du[14] = w662.0; // ∂xdot[r]/∂u[M]
-    dxdot_du[15] = w647.0; // ∂xdot[p]/∂u[N]
-    dxdot_du[16] = w670.0; // ∂xdot[q]/∂u[N]
-    dxdot_du[17] = w667.0; // ∂xdot[r]/∂u[N]
+    xdot[0] = L::to_array(x_vx);
+    xdot[1] = L::to_array(x_vy);
+    xdot[2] = L::to_array(x_vz);
+    xdot[3] = L::to_array(w44);
+    xdot[4] = L::to_array(w68);
+    xdot[5] = L::to_array(w85);
+    xdot[6] = L::to_array(w101);
+    xdot[7] = L::to_array(w109);
+    xdot[8] = L::to_array(w117);
+    xdot[9] = L::to_array(w125);
+    xdot[10] = L::to_array(w176);
+    xdot[11] = L::to_array(w185);
+    xdot[12] = L::to_array(w182);
+    dxdot_dx[0] = L::to_array(w196); // ∂xdot[vx]/∂x[x]
+    dxdot_dx[1] = L::to_array(w197); // ∂xdot[vy]/∂x[x]
+    dxdot_dx[2] = L::to_array(w198); // ∂xdot[vz]/∂x[x]
+    dxdot_dx[3] = L::to_array(w205); // ∂xdot[vx]/∂x[y]
+    dxdot_dx[4] = L::to_array(w208); // ∂xdot[vy]/∂x[y]
+    dxdot_dx[5] = L::to_array(w209); // ∂xdot[vz]/∂x[y]
+    dxdot_dx[6] = L::to_array(w216); // ∂xdot[vx]/∂x[z]
+    dxdot_dx[7] = L::to_array(w217); // ∂xdot[vy]/∂x[z]
+    dxdot_dx[8] = L::to_array(w220); // ∂xdot[vz]/∂x[z]
+    dxdot_dx[9] = L::to_array(L::splat(T::one())); // ∂xdot[x]/∂x[vx]
+    dxdot_dx[10] = L::to_array(L::splat(T::literal(-0.0001458423f64))); // ∂xdot[vy]/∂x[vx]
+    dxdot_dx[11] = L::to_array(L::splat(T::one())); // ∂xdot[y]/∂x[vy]
+    dxdot_dx[12] = L::to_array(L::splat(T::literal(0.0001458423f64))); // ∂xdot[vx]/∂x[vy]
+    dxdot_dx[13] = L::to_array(L::splat(T::one())); // ∂xdot[z]/∂x[vz]
+    dxdot_dx[14] = L::to_array(w242); // ∂xdot[vx]/∂x[q0]
+    dxdot_dx[15] = L::to_array(w262); // ∂xdot[vy]/∂x[q0]
+    dxdot_dx[16] = L::to_array(w282); // ∂xdot[vz]/∂x[q0]
+    dxdot_dx[17] = L::to_array(w293); // ∂xdot[q0]/∂x[q0]
+    dxdot_dx[18] = L::to_array(w301); // ∂xdot[q1]/∂x[q0]
+    dxdot_dx[19] = L::to_array(w309); // ∂xdot[q2]/∂x[q0]
+    dxdot_dx[20] = L::to_array(w317); // ∂xdot[q3]/∂x[q0]
+    dxdot_dx[21] = L::to_array(w329); // ∂xdot[vx]/∂x[q1]
+    dxdot_dx[22] = L::to_array(w344); // ∂xdot[vy]/∂x[q1]
+    dxdot_dx[23] = L::to_array(w356); // ∂xdot[vz]/∂x[q1]
+    dxdot_dx[24] = L::to_array(w368); // ∂xdot[q0]/∂x[q1]
+    dxdot_dx[25] = L::to_array(w376); // ∂xdot[q1]/∂x[q1]
+    dxdot_dx[26] = L::to_array(w385); // ∂xdot[q2]/∂x[q1]
+    dxdot_dx[27] = L::to_array(w393); // ∂xdot[q3]/∂x[q1]
+    dxdot_dx[28] = L::to_array(w405); // ∂xdot[vx]/∂x[q2]
+    dxdot_dx[29] = L::to_array(w417); // ∂xdot[vy]/∂x[q2]
+    dxdot_dx[30] = L::to_array(w429); // ∂xdot[vz]/∂x[q2]
+    dxdot_dx[31] = L::to_array(w441); // ∂xdot[q0]/∂x[q2]
+    dxdot_dx[32] = L::to_array(w449); // ∂xdot[q1]/∂x[q2]
+    dxdot_dx[33] = L::to_array(w457); // ∂xdot[q2]/∂x[q2]
+    dxdot_dx[34] = L::to_array(w465); // ∂xdot[q3]/∂x[q2]
+    dxdot_dx[35] = L::to_array(w477); // ∂xdot[vx]/∂x[q3]
+    dxdot_dx[36] = L::to_array(w489); // ∂xdot[vy]/∂x[q3]
+    dxdot_dx[37] = L::to_array(w501); // ∂xdot[vz]/∂x[q3]
+    dxdot_dx[38] = L::to_array(w513); // ∂xdot[q0]/∂x[q3]
+    dxdot_dx[39] = L::to_array(w522); // ∂xdot[q1]/∂x[q3]
+    dxdot_dx[40] = L::to_array(w530); // ∂xdot[q2]/∂x[q3]
+    dxdot_dx[41] = L::to_array(w538); // ∂xdot[q3]/∂x[q3]
+    dxdot_dx[42] = L::to_array(w540); // ∂xdot[q0]/∂x[p]
+    dxdot_dx[43] = L::to_array(w541); // ∂xdot[q1]/∂x[p]
+    dxdot_dx[44] = L::to_array(w542); // ∂xdot[q2]/∂x[p]
+    dxdot_dx[45] = L::to_array(w544); // ∂xdot[q3]/∂x[p]
+    dxdot_dx[46] = L::to_array(w564); // ∂xdot[p]/∂x[p]
+    dxdot_dx[47] = L::to_array(w574); // ∂xdot[q]/∂x[p]
+    dxdot_dx[48] = L::to_array(w575); // ∂xdot[r]/∂x[p]
+    dxdot_dx[49] = L::to_array(w544); // ∂xdot[q0]/∂x[q]
+    dxdot_dx[50] = L::to_array(w576); // ∂xdot[q1]/∂x[q]
+    dxdot_dx[51] = L::to_array(w541); // ∂xdot[q2]/∂x[q]
+    dxdot_dx[52] = L::to_array(w539); // ∂xdot[q3]/∂x[q]
+    dxdot_dx[53] = L::to_array(w595); // ∂xdot[p]/∂x[q]
+    dxdot_dx[54] = L::to_array(w605); // ∂xdot[q]/∂x[q]
+    dxdot_dx[55] = L::to_array(w606); // ∂xdot[r]/∂x[q]
+    dxdot_dx[56] = L::to_array(w576); // ∂xdot[q0]/∂x[r]
+    dxdot_dx[57] = L::to_array(w543); // ∂xdot[q1]/∂x[r]
+    dxdot_dx[58] = L::to_array(w540); // ∂xdot[q2]/∂x[r]
+    dxdot_dx[59] = L::to_array(w541); // ∂xdot[q3]/∂x[r]
+    dxdot_dx[60] = L::to_array(w624); // ∂xdot[p]/∂x[r]
+    dxdot_dx[61] = L::to_array(w634); // ∂xdot[q]/∂x[r]
+    dxdot_dx[62] = L::to_array(w635); // ∂xdot[r]/∂x[r]
+    dxdot_du[0] = L::to_array(w636); // ∂xdot[vx]/∂u[X]
+    dxdot_du[1] = L::to_array(w637); // ∂xdot[vy]/∂u[X]
+    dxdot_du[2] = L::to_array(w638); // ∂xdot[vz]/∂u[X]
+    dxdot_du[3] = L::to_array(w639); // ∂xdot[vx]/∂u[Y]
+    dxdot_du[4] = L::to_array(w640); // ∂xdot[vy]/∂u[Y]
+    dxdot_du[5] = L::to_array(w641); // ∂xdot[vz]/∂u[Y]
+    dxdot_du[6] = L::to_array(w642); // ∂xdot[vx]/∂u[Z]
+    dxdot_du[7] = L::to_array(w643); // ∂xdot[vy]/∂u[Z]
+    dxdot_du[8] = L::to_array(w644); // ∂xdot[vz]/∂u[Z]
+    dxdot_du[9] = L::to_array(w645); // ∂xdot[p]/∂u[L]
+    dxdot_du[10] = L::to_array(w650); // ∂xdot[q]/∂u[L]
+    dxdot_du[11] = L::to_array(w647); // ∂xdot[r]/∂u[L]
+    dxdot_du[12] = L::to_array(w656); // ∂xdot[p]/∂u[M]
+    dxdot_du[13] = L::to_array(w665); // ∂xdot[q]/∂u[M]
+    dxdot_du[14] = L::to_array(w662); // ∂xdot[r]/∂u[M]
+    dxdot_du[15] = L::to_array(w647); // ∂xdot[p]/∂u[N]
+    dxdot_du[16] = L::to_array(w670); // ∂xdot[q]/∂u[N]
+    dxdot_du[17] = L::to_array(w667); // ∂xdot[r]/∂u[N]
 }

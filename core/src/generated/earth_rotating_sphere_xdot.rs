@@ -457,7 +457,8 @@ pub fn earth_rotating_sphere_xdot<T: crate::Real>(
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`earth_rotating_sphere_xdot`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`earth_rotating_sphere_xdot_batch_portable`]) otherwise.
 #[inline]
 pub fn earth_rotating_sphere_xdot_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 13],
@@ -468,13 +469,43 @@ pub fn earth_rotating_sphere_xdot_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { earth_rotating_sphere_xdot_batch_avx2(x, u, p, xdot) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    earth_rotating_sphere_xdot_batch_f64x4(
+                        &*(x as *const [[T; N]; 13] as *const [[f64; 4]; 13]),
+                        &*(u as *const [[T; N]; 6] as *const [[f64; 4]; 6]),
+                        &*(p as *const [[T; N]; 7] as *const [[f64; 4]; 7]),
+                        &mut *(xdot as *mut [[T; N]; 13] as *mut [[f64; 4]; 13]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    earth_rotating_sphere_xdot_batch_f32x8(
+                        &*(x as *const [[T; N]; 13] as *const [[f32; 8]; 13]),
+                        &*(u as *const [[T; N]; 6] as *const [[f32; 8]; 6]),
+                        &*(p as *const [[T; N]; 7] as *const [[f32; 8]; 7]),
+                        &mut *(xdot as *mut [[T; N]; 13] as *mut [[f32; 8]; 13]),
+                    )
+                };
+            } else {
+                unsafe { earth_rotating_sphere_xdot_batch_avx2(x, u, p, xdot) };
+            }
             return;
         }
     }
-    earth_rotating_sphere_xdot_batch_lanes(x, u, p, xdot);
+    earth_rotating_sphere_xdot_batch_portable(x, u, p, xdot);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`earth_rotating_sphere_xdot_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn earth_rotating_sphere_xdot_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 7],
+    xdot: &mut [[T; N]; 13],
+) {
+    earth_rotating_sphere_xdot_batch_lanes::<T, N, crate::Lanes<T, N>>(x, u, p, xdot);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn earth_rotating_sphere_xdot_batch_avx2<T: crate::Real, const N: usize>(
@@ -483,42 +514,63 @@ fn earth_rotating_sphere_xdot_batch_avx2<T: crate::Real, const N: usize>(
     p: &[[T; N]; 7],
     xdot: &mut [[T; N]; 13],
 ) {
-    earth_rotating_sphere_xdot_batch_lanes(x, u, p, xdot);
+    earth_rotating_sphere_xdot_batch_lanes::<T, N, crate::Lanes<T, N>>(x, u, p, xdot);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
-#[inline(always)]
-fn earth_rotating_sphere_xdot_batch_lanes<T: crate::Real, const N: usize>(
-    x: &[[T; N]; 13],
-    u: &[[T; N]; 6],
-    p: &[[T; N]; 7],
-    xdot: &mut [[T; N]; 13],
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn earth_rotating_sphere_xdot_batch_f64x4(
+    x: &[[f64; 4]; 13],
+    u: &[[f64; 4]; 6],
+    p: &[[f64; 4]; 7],
+    xdot: &mut [[f64; 4]; 13],
 ) {
-    let x_x = crate::Lanes(x[0]);
-    let x_y = crate::Lanes(x[1]);
-    let x_z = crate::Lanes(x[2]);
-    let x_vx = crate::Lanes(x[3]);
-    let x_vy = crate::Lanes(x[4]);
-    let x_vz = crate::Lanes(x[5]);
-    let x_q0 = crate::Lanes(x[6]);
-    let x_q1 = crate::Lanes(x[7]);
-    let x_q2 = crate::Lanes(x[8]);
-    let x_q3 = crate::Lanes(x[9]);
-    let x_p = crate::Lanes(x[10]);
-    let x_q = crate::Lanes(x[11]);
-    let x_r = crate::Lanes(x[12]);
-    let u_x = crate::Lanes(u[0]);
-    let u_y = crate::Lanes(u[1]);
-    let u_z = crate::Lanes(u[2]);
-    let u_l = crate::Lanes(u[3]);
-    let u_m = crate::Lanes(u[4]);
-    let u_n = crate::Lanes(u[5]);
-    let p_m = crate::Lanes(p[0]);
-    let p_ix = crate::Lanes(p[1]);
-    let p_iy = crate::Lanes(p[2]);
-    let p_iz = crate::Lanes(p[3]);
-    let p_ixy = crate::Lanes(p[4]);
-    let p_iyz = crate::Lanes(p[5]);
-    let p_ixz = crate::Lanes(p[6]);
+    earth_rotating_sphere_xdot_batch_lanes::<f64, 4, crate::batch::F64x4>(x, u, p, xdot);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn earth_rotating_sphere_xdot_batch_f32x8(
+    x: &[[f32; 8]; 13],
+    u: &[[f32; 8]; 6],
+    p: &[[f32; 8]; 7],
+    xdot: &mut [[f32; 8]; 13],
+) {
+    earth_rotating_sphere_xdot_batch_lanes::<f32, 8, crate::batch::F32x8>(x, u, p, xdot);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
+#[inline(always)]
+fn earth_rotating_sphere_xdot_batch_lanes<
+    T: crate::Real,
+    const N: usize,
+    L: crate::Lane<T, N>,
+>(x: &[[T; N]; 13], u: &[[T; N]; 6], p: &[[T; N]; 7], xdot: &mut [[T; N]; 13]) {
+    let x_x = L::load(&x[0]);
+    let x_y = L::load(&x[1]);
+    let x_z = L::load(&x[2]);
+    let x_vx = L::load(&x[3]);
+    let x_vy = L::load(&x[4]);
+    let x_vz = L::load(&x[5]);
+    let x_q0 = L::load(&x[6]);
+    let x_q1 = L::load(&x[7]);
+    let x_q2 = L::load(&x[8]);
+    let x_q3 = L::load(&x[9]);
+    let x_p = L::load(&x[10]);
+    let x_q = L::load(&x[11]);
+    let x_r = L::load(&x[12]);
+    let u_x = L::load(&u[0]);
+    let u_y = L::load(&u[1]);
+    let u_z = L::load(&u[2]);
+    let u_l = L::load(&u[3]);
+    let u_m = L::load(&u[4]);
+    let u_n = L::load(&u[5]);
+    let p_m = L::load(&p[0]);
+    let p_ix = L::load(&p[1]);
+    let p_iy = L::load(&p[2]);
+    let p_iz = L::load(&p[3]);
+    let p_ixy = L::load(&p[4]);
+    let p_iyz = L::load(&p[5]);
+    let p_ixz = L::load(&p[6]);
     let w0 = x_q0 * x_q0;
     let w1 = x_q1 * x_q1;
     let w2 = w0 + w1;
@@ -528,7 +580,7 @@ fn earth_rotating_sphere_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w6 = w4 - w5;
     let w7 = w2 + w3;
     let w8 = w5 + w7;
-    let w9 = crate::Lanes::splat(T::one()) / w8;
+    let w9 = L::splat(T::one()) / w8;
     let w10 = w6 * w9;
     let w11 = w10 * u_x;
     let w12 = x_q1 * x_q2;
@@ -545,24 +597,24 @@ fn earth_rotating_sphere_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w23 = w9 * w22;
     let w24 = w23 * u_z;
     let w25 = w18 + w24;
-    let w26 = crate::Lanes::splat(T::one()) / p_m;
+    let w26 = L::splat(T::one()) / p_m;
     let w27 = w25 * w26;
     let w28 = x_x * x_x;
     let w29 = x_y * x_y;
     let w30 = w28 + w29;
     let w31 = x_z * x_z;
     let w32 = w30 + w31;
-    let w33 = w32.map(|a| a.sqrt());
+    let w33 = L::sqrt(w32);
     let w34 = w32 * w33;
-    let w35 = crate::Lanes::splat(T::one()) / w34;
-    let w36 = w35 * crate::Lanes::splat(T::literal(398600441800000.0f64));
+    let w35 = L::splat(T::one()) / w34;
+    let w36 = w35 * L::splat(T::literal(398600441800000.0f64));
     let w37 = x_x * w36;
     let w38 = w27 - w37;
-    let w39 = x_vy * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w39 = x_vy * L::splat(T::literal(0.00007292115f64));
     let w40 = -w39;
     let w41 = w40 + w40;
     let w42 = w38 - w41;
-    let w43 = x_x * crate::Lanes::splat(T::literal(5.3174941173225e-9f64));
+    let w43 = x_x * L::splat(T::literal(5.3174941173225e-9f64));
     let w44 = w42 + w43;
     let w45 = w12 + w13;
     let w46 = w45 + w45;
@@ -584,9 +636,9 @@ fn earth_rotating_sphere_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w62 = w26 * w61;
     let w63 = x_y * w36;
     let w64 = w62 - w63;
-    let w65 = x_vx * crate::Lanes::splat(T::literal(0.0001458423f64));
+    let w65 = x_vx * L::splat(T::literal(0.0001458423f64));
     let w66 = w64 - w65;
-    let w67 = x_y * crate::Lanes::splat(T::literal(5.3174941173225e-9f64));
+    let w67 = x_y * L::splat(T::literal(5.3174941173225e-9f64));
     let w68 = w66 + w67;
     let w69 = w19 - w20;
     let w70 = w69 + w69;
@@ -605,28 +657,28 @@ fn earth_rotating_sphere_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w83 = w26 * w82;
     let w84 = x_z * w36;
     let w85 = w83 - w84;
-    let w86 = crate::Lanes::splat(T::one()) - w8;
-    let w87 = w86 * crate::Lanes::splat(T::literal(0.5f64));
+    let w86 = L::splat(T::one()) - w8;
+    let w87 = w86 * L::splat(T::literal(0.5f64));
     let w88 = x_q0 * w87;
-    let w89 = w71 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w89 = w71 * L::splat(T::literal(0.00007292115f64));
     let w90 = x_p - w89;
     let w91 = x_q1 * w90;
-    let w92 = w75 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w92 = w75 * L::splat(T::literal(0.00007292115f64));
     let w93 = x_q - w92;
     let w94 = x_q2 * w93;
     let w95 = w91 + w94;
-    let w96 = w80 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w96 = w80 * L::splat(T::literal(0.00007292115f64));
     let w97 = x_r - w96;
     let w98 = x_q3 * w97;
     let w99 = w95 + w98;
-    let w100 = w99 * crate::Lanes::splat(T::literal(0.5f64));
+    let w100 = w99 * L::splat(T::literal(0.5f64));
     let w101 = w88 - w100;
     let w102 = x_q0 * w90;
     let w103 = x_q2 * w97;
     let w104 = x_q3 * w93;
     let w105 = w103 - w104;
     let w106 = w102 + w105;
-    let w107 = w106 * crate::Lanes::splat(T::literal(0.5f64));
+    let w107 = w106 * L::splat(T::literal(0.5f64));
     let w108 = x_q1 * w87;
     let w109 = w107 + w108;
     let w110 = x_q0 * w93;
@@ -634,7 +686,7 @@ fn earth_rotating_sphere_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w112 = x_q1 * w97;
     let w113 = w111 - w112;
     let w114 = w110 + w113;
-    let w115 = w114 * crate::Lanes::splat(T::literal(0.5f64));
+    let w115 = w114 * L::splat(T::literal(0.5f64));
     let w116 = x_q2 * w87;
     let w117 = w115 + w116;
     let w118 = x_q0 * w97;
@@ -642,11 +694,11 @@ fn earth_rotating_sphere_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w120 = x_q2 * w90;
     let w121 = w119 - w120;
     let w122 = w118 + w121;
-    let w123 = w122 * crate::Lanes::splat(T::literal(0.5f64));
+    let w123 = w122 * L::splat(T::literal(0.5f64));
     let w124 = x_q3 * w87;
     let w125 = w123 + w124;
     let w126 = p_iyz * p_iyz;
-    let w127 = crate::Lanes::splat(T::one()) / p_iy;
+    let w127 = L::splat(T::one()) / p_iy;
     let w128 = w126 * w127;
     let w129 = p_iz - w128;
     let w130 = x_r * p_iz;
@@ -694,7 +746,7 @@ fn earth_rotating_sphere_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w172 = w129 * w171;
     let w173 = w159 * w159;
     let w174 = w172 - w173;
-    let w175 = crate::Lanes::splat(T::one()) / w174;
+    let w175 = L::splat(T::one()) / w174;
     let w176 = w168 * w175;
     let w177 = p_ixy * w176;
     let w178 = w152 + w177;
@@ -705,17 +757,17 @@ fn earth_rotating_sphere_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w183 = p_iyz * w182;
     let w184 = w178 + w183;
     let w185 = w127 * w184;
-    xdot[0] = x_vx.0;
-    xdot[1] = x_vy.0;
-    xdot[2] = x_vz.0;
-    xdot[3] = w44.0;
-    xdot[4] = w68.0;
-    xdot[5] = w85.0;
-    xdot[6] = w101.0;
-    xdot[7] = w109.0;
-    xdot[8] = w117.0;
-    xdot[9] = w125.0;
-    xdot[10] = w176.0;
-    xdot[11] = w185.0;
-    xdot[12] = w182.0;
+    xdot[0] = L::to_array(x_vx);
+    xdot[1] = L::to_array(x_vy);
+    xdot[2] = L::to_array(x_vz);
+    xdot[3] = L::to_array(w44);
+    xdot[4] = L::to_array(w68);
+    xdot[5] = L::to_array(w85);
+    xdot[6] = L::to_array(w101);
+    xdot[7] = L::to_array(w109);
+    xdot[8] = L::to_array(w117);
+    xdot[9] = L::to_array(w125);
+    xdot[10] = L::to_array(w176);
+    xdot[11] = L::to_array(w185);
+    xdot[12] = L::to_array(w182);
 }

@@ -1060,7 +1060,8 @@ pub fn earth_sphere_fused<T: crate::Real>(
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`earth_sphere_fused`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`earth_sphere_fused_batch_portable`]) otherwise.
 #[inline]
 pub fn earth_sphere_fused_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 13],
@@ -1073,13 +1074,55 @@ pub fn earth_sphere_fused_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { earth_sphere_fused_batch_avx2(x, u, p, xdot, dxdot_dx, dxdot_du) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    earth_sphere_fused_batch_f64x4(
+                        &*(x as *const [[T; N]; 13] as *const [[f64; 4]; 13]),
+                        &*(u as *const [[T; N]; 6] as *const [[f64; 4]; 6]),
+                        &*(p as *const [[T; N]; 7] as *const [[f64; 4]; 7]),
+                        &mut *(xdot as *mut [[T; N]; 13] as *mut [[f64; 4]; 13]),
+                        &mut *(dxdot_dx as *mut [[T; N]; 61] as *mut [[f64; 4]; 61]),
+                        &mut *(dxdot_du as *mut [[T; N]; 18] as *mut [[f64; 4]; 18]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    earth_sphere_fused_batch_f32x8(
+                        &*(x as *const [[T; N]; 13] as *const [[f32; 8]; 13]),
+                        &*(u as *const [[T; N]; 6] as *const [[f32; 8]; 6]),
+                        &*(p as *const [[T; N]; 7] as *const [[f32; 8]; 7]),
+                        &mut *(xdot as *mut [[T; N]; 13] as *mut [[f32; 8]; 13]),
+                        &mut *(dxdot_dx as *mut [[T; N]; 61] as *mut [[f32; 8]; 61]),
+                        &mut *(dxdot_du as *mut [[T; N]; 18] as *mut [[f32; 8]; 18]),
+                    )
+                };
+            } else {
+                unsafe {
+                    earth_sphere_fused_batch_avx2(x, u, p, xdot, dxdot_dx, dxdot_du)
+                };
+            }
             return;
         }
     }
-    earth_sphere_fused_batch_lanes(x, u, p, xdot, dxdot_dx, dxdot_du);
+    earth_sphere_fused_batch_portable(x, u, p, xdot, dxdot_dx, dxdot_du);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`earth_sphere_fused_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn earth_sphere_fused_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 7],
+    xdot: &mut [[T; N]; 13],
+    dxdot_dx: &mut [[T; N]; 61],
+    dxdot_du: &mut [[T; N]; 18],
+) {
+    earth_sphere_fused_batch_lanes::<
+        T,
+        N,
+        crate::Lanes<T, N>,
+    >(x, u, p, xdot, dxdot_dx, dxdot_du);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn earth_sphere_fused_batch_avx2<T: crate::Real, const N: usize>(
@@ -1090,11 +1133,49 @@ fn earth_sphere_fused_batch_avx2<T: crate::Real, const N: usize>(
     dxdot_dx: &mut [[T; N]; 61],
     dxdot_du: &mut [[T; N]; 18],
 ) {
-    earth_sphere_fused_batch_lanes(x, u, p, xdot, dxdot_dx, dxdot_du);
+    earth_sphere_fused_batch_lanes::<
+        T,
+        N,
+        crate::Lanes<T, N>,
+    >(x, u, p, xdot, dxdot_dx, dxdot_du);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn earth_sphere_fused_batch_f64x4(
+    x: &[[f64; 4]; 13],
+    u: &[[f64; 4]; 6],
+    p: &[[f64; 4]; 7],
+    xdot: &mut [[f64; 4]; 13],
+    dxdot_dx: &mut [[f64; 4]; 61],
+    dxdot_du: &mut [[f64; 4]; 18],
+) {
+    earth_sphere_fused_batch_lanes::<
+        f64,
+        4,
+        crate::batch::F64x4,
+    >(x, u, p, xdot, dxdot_dx, dxdot_du);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn earth_sphere_fused_batch_f32x8(
+    x: &[[f32; 8]; 13],
+    u: &[[f32; 8]; 6],
+    p: &[[f32; 8]; 7],
+    xdot: &mut [[f32; 8]; 13],
+    dxdot_dx: &mut [[f32; 8]; 61],
+    dxdot_du: &mut [[f32; 8]; 18],
+) {
+    earth_sphere_fused_batch_lanes::<
+        f32,
+        8,
+        crate::batch::F32x8,
+    >(x, u, p, xdot, dxdot_dx, dxdot_du);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn earth_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
+fn earth_sphere_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     x: &[[T; N]; 13],
     u: &[[T; N]; 6],
     p: &[[T; N]; 7],
@@ -1102,32 +1183,32 @@ fn earth_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     dxdot_dx: &mut [[T; N]; 61],
     dxdot_du: &mut [[T; N]; 18],
 ) {
-    let x_x = crate::Lanes(x[0]);
-    let x_y = crate::Lanes(x[1]);
-    let x_z = crate::Lanes(x[2]);
-    let x_vx = crate::Lanes(x[3]);
-    let x_vy = crate::Lanes(x[4]);
-    let x_vz = crate::Lanes(x[5]);
-    let x_q0 = crate::Lanes(x[6]);
-    let x_q1 = crate::Lanes(x[7]);
-    let x_q2 = crate::Lanes(x[8]);
-    let x_q3 = crate::Lanes(x[9]);
-    let x_p = crate::Lanes(x[10]);
-    let x_q = crate::Lanes(x[11]);
-    let x_r = crate::Lanes(x[12]);
-    let u_x = crate::Lanes(u[0]);
-    let u_y = crate::Lanes(u[1]);
-    let u_z = crate::Lanes(u[2]);
-    let u_l = crate::Lanes(u[3]);
-    let u_m = crate::Lanes(u[4]);
-    let u_n = crate::Lanes(u[5]);
-    let p_m = crate::Lanes(p[0]);
-    let p_ix = crate::Lanes(p[1]);
-    let p_iy = crate::Lanes(p[2]);
-    let p_iz = crate::Lanes(p[3]);
-    let p_ixy = crate::Lanes(p[4]);
-    let p_iyz = crate::Lanes(p[5]);
-    let p_ixz = crate::Lanes(p[6]);
+    let x_x = L::load(&x[0]);
+    let x_y = L::load(&x[1]);
+    let x_z = L::load(&x[2]);
+    let x_vx = L::load(&x[3]);
+    let x_vy = L::load(&x[4]);
+    let x_vz = L::load(&x[5]);
+    let x_q0 = L::load(&x[6]);
+    let x_q1 = L::load(&x[7]);
+    let x_q2 = L::load(&x[8]);
+    let x_q3 = L::load(&x[9]);
+    let x_p = L::load(&x[10]);
+    let x_q = L::load(&x[11]);
+    let x_r = L::load(&x[12]);
+    let u_x = L::load(&u[0]);
+    let u_y = L::load(&u[1]);
+    let u_z = L::load(&u[2]);
+    let u_l = L::load(&u[3]);
+    let u_m = L::load(&u[4]);
+    let u_n = L::load(&u[5]);
+    let p_m = L::load(&p[0]);
+    let p_ix = L::load(&p[1]);
+    let p_iy = L::load(&p[2]);
+    let p_iz = L::load(&p[3]);
+    let p_ixy = L::load(&p[4]);
+    let p_iyz = L::load(&p[5]);
+    let p_ixz = L::load(&p[6]);
     let w0 = x_q0 * x_q0;
     let w1 = x_q1 * x_q1;
     let w2 = w0 + w1;
@@ -1137,7 +1218,7 @@ fn earth_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w6 = w4 - w5;
     let w7 = w2 + w3;
     let w8 = w5 + w7;
-    let w9 = crate::Lanes::splat(T::one()) / w8;
+    let w9 = L::splat(T::one()) / w8;
     let w10 = w6 * w9;
     let w11 = w10 * u_x;
     let w12 = x_q1 * x_q2;
@@ -1154,17 +1235,17 @@ fn earth_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w23 = w9 * w22;
     let w24 = w23 * u_z;
     let w25 = w18 + w24;
-    let w26 = crate::Lanes::splat(T::one()) / p_m;
+    let w26 = L::splat(T::one()) / p_m;
     let w27 = w25 * w26;
     let w28 = x_x * x_x;
     let w29 = x_y * x_y;
     let w30 = w28 + w29;
     let w31 = x_z * x_z;
     let w32 = w30 + w31;
-    let w33 = w32.map(|a| a.sqrt());
+    let w33 = L::sqrt(w32);
     let w34 = w32 * w33;
-    let w35 = crate::Lanes::splat(T::one()) / w34;
-    let w36 = w35 * crate::Lanes::splat(T::literal(398600441800000.0f64));
+    let w35 = L::splat(T::one()) / w34;
+    let w36 = w35 * L::splat(T::literal(398600441800000.0f64));
     let w37 = x_x * w36;
     let w38 = w27 - w37;
     let w39 = w12 + w13;
@@ -1204,22 +1285,22 @@ fn earth_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w73 = w26 * w72;
     let w74 = x_z * w36;
     let w75 = w73 - w74;
-    let w76 = crate::Lanes::splat(T::one()) - w8;
-    let w77 = w76 * crate::Lanes::splat(T::literal(0.5f64));
+    let w76 = L::splat(T::one()) - w8;
+    let w77 = w76 * L::splat(T::literal(0.5f64));
     let w78 = x_q0 * w77;
     let w79 = x_q1 * x_p;
     let w80 = x_q2 * x_q;
     let w81 = w79 + w80;
     let w82 = x_q3 * x_r;
     let w83 = w81 + w82;
-    let w84 = w83 * crate::Lanes::splat(T::literal(0.5f64));
+    let w84 = w83 * L::splat(T::literal(0.5f64));
     let w85 = w78 - w84;
     let w86 = x_q0 * x_p;
     let w87 = x_q2 * x_r;
     let w88 = x_q3 * x_q;
     let w89 = w87 - w88;
     let w90 = w86 + w89;
-    let w91 = w90 * crate::Lanes::splat(T::literal(0.5f64));
+    let w91 = w90 * L::splat(T::literal(0.5f64));
     let w92 = x_q1 * w77;
     let w93 = w91 + w92;
     let w94 = x_q0 * x_q;
@@ -1227,7 +1308,7 @@ fn earth_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w96 = x_q1 * x_r;
     let w97 = w95 - w96;
     let w98 = w94 + w97;
-    let w99 = w98 * crate::Lanes::splat(T::literal(0.5f64));
+    let w99 = w98 * L::splat(T::literal(0.5f64));
     let w100 = x_q2 * w77;
     let w101 = w99 + w100;
     let w102 = x_q0 * x_r;
@@ -1235,11 +1316,11 @@ fn earth_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w104 = x_q2 * x_p;
     let w105 = w103 - w104;
     let w106 = w102 + w105;
-    let w107 = w106 * crate::Lanes::splat(T::literal(0.5f64));
+    let w107 = w106 * L::splat(T::literal(0.5f64));
     let w108 = x_q3 * w77;
     let w109 = w107 + w108;
     let w110 = p_iyz * p_iyz;
-    let w111 = crate::Lanes::splat(T::one()) / p_iy;
+    let w111 = L::splat(T::one()) / p_iy;
     let w112 = w110 * w111;
     let w113 = p_iz - w112;
     let w114 = x_r * p_iz;
@@ -1287,7 +1368,7 @@ fn earth_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w156 = w113 * w155;
     let w157 = w143 * w143;
     let w158 = w156 - w157;
-    let w159 = crate::Lanes::splat(T::one()) / w158;
+    let w159 = L::splat(T::one()) / w158;
     let w160 = w152 * w159;
     let w161 = p_ixy * w160;
     let w162 = w136 + w161;
@@ -1301,7 +1382,7 @@ fn earth_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w170 = w35 * w36;
     let w171 = x_x + x_x;
     let w172 = w33 * w171;
-    let w173 = crate::Lanes::splat(T::one()) / w33;
+    let w173 = L::splat(T::one()) / w33;
     let w174 = x_x * w173;
     let w175 = w32 * w174;
     let w176 = w172 + w175;
@@ -1396,11 +1477,11 @@ fn earth_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w265 = w260 + w264;
     let w266 = w26 * w265;
     let w267 = w77 - w0;
-    let w268 = x_p * crate::Lanes::splat(T::literal(0.5f64));
+    let w268 = x_p * L::splat(T::literal(0.5f64));
     let w269 = w268 - w50;
-    let w270 = x_q * crate::Lanes::splat(T::literal(0.5f64));
+    let w270 = x_q * L::splat(T::literal(0.5f64));
     let w271 = w270 - w20;
-    let w272 = x_r * crate::Lanes::splat(T::literal(0.5f64));
+    let w272 = x_r * L::splat(T::literal(0.5f64));
     let w273 = w272 - w13;
     let w274 = w207 * w254;
     let w275 = w255 - w274;
@@ -1531,11 +1612,11 @@ fn earth_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w400 = -w399;
     let w401 = w268 - w49;
     let w402 = w77 - w5;
-    let w403 = x_q1 * crate::Lanes::splat(T::literal(0.5f64));
+    let w403 = x_q1 * L::splat(T::literal(0.5f64));
     let w404 = -w403;
-    let w405 = x_q0 * crate::Lanes::splat(T::literal(0.5f64));
-    let w406 = x_q3 * crate::Lanes::splat(T::literal(0.5f64));
-    let w407 = x_q2 * crate::Lanes::splat(T::literal(0.5f64));
+    let w405 = x_q0 * L::splat(T::literal(0.5f64));
+    let w406 = x_q3 * L::splat(T::literal(0.5f64));
+    let w407 = x_q2 * L::splat(T::literal(0.5f64));
     let w408 = -w407;
     let w409 = x_r * p_ixy;
     let w410 = x_q * p_ixz;
@@ -1650,7 +1731,7 @@ fn earth_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w519 = w516 + w518;
     let w520 = w159 * w519;
     let w521 = p_ixy * w520;
-    let w522 = w521 + crate::Lanes::splat(T::one());
+    let w522 = w521 + L::splat(T::one());
     let w523 = w155 * w517;
     let w524 = w143 * w515;
     let w525 = w523 + w524;
@@ -1663,96 +1744,96 @@ fn earth_sphere_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w532 = p_iyz * w531;
     let w533 = w530 + w532;
     let w534 = w111 * w533;
-    xdot[0] = x_vx.0;
-    xdot[1] = x_vy.0;
-    xdot[2] = x_vz.0;
-    xdot[3] = w38.0;
-    xdot[4] = w58.0;
-    xdot[5] = w75.0;
-    xdot[6] = w85.0;
-    xdot[7] = w93.0;
-    xdot[8] = w101.0;
-    xdot[9] = w109.0;
-    xdot[10] = w160.0;
-    xdot[11] = w169.0;
-    xdot[12] = w166.0;
-    dxdot_dx[0] = w180.0; // ∂xdot[vx]/∂x[x]
-    dxdot_dx[1] = w181.0; // ∂xdot[vy]/∂x[x]
-    dxdot_dx[2] = w182.0; // ∂xdot[vz]/∂x[x]
-    dxdot_dx[3] = w189.0; // ∂xdot[vx]/∂x[y]
-    dxdot_dx[4] = w192.0; // ∂xdot[vy]/∂x[y]
-    dxdot_dx[5] = w193.0; // ∂xdot[vz]/∂x[y]
-    dxdot_dx[6] = w200.0; // ∂xdot[vx]/∂x[z]
-    dxdot_dx[7] = w201.0; // ∂xdot[vy]/∂x[z]
-    dxdot_dx[8] = w204.0; // ∂xdot[vz]/∂x[z]
-    dxdot_dx[9] = crate::Lanes::splat(T::one()).0; // ∂xdot[x]/∂x[vx]
-    dxdot_dx[10] = crate::Lanes::splat(T::one()).0; // ∂xdot[y]/∂x[vy]
-    dxdot_dx[11] = crate::Lanes::splat(T::one()).0; // ∂xdot[z]/∂x[vz]
-    dxdot_dx[12] = w226.0; // ∂xdot[vx]/∂x[q0]
-    dxdot_dx[13] = w246.0; // ∂xdot[vy]/∂x[q0]
-    dxdot_dx[14] = w266.0; // ∂xdot[vz]/∂x[q0]
-    dxdot_dx[15] = w267.0; // ∂xdot[q0]/∂x[q0]
-    dxdot_dx[16] = w269.0; // ∂xdot[q1]/∂x[q0]
-    dxdot_dx[17] = w271.0; // ∂xdot[q2]/∂x[q0]
-    dxdot_dx[18] = w273.0; // ∂xdot[q3]/∂x[q0]
-    dxdot_dx[19] = w285.0; // ∂xdot[vx]/∂x[q1]
-    dxdot_dx[20] = w300.0; // ∂xdot[vy]/∂x[q1]
-    dxdot_dx[21] = w312.0; // ∂xdot[vz]/∂x[q1]
-    dxdot_dx[22] = w314.0; // ∂xdot[q0]/∂x[q1]
-    dxdot_dx[23] = w315.0; // ∂xdot[q1]/∂x[q1]
-    dxdot_dx[24] = w317.0; // ∂xdot[q2]/∂x[q1]
-    dxdot_dx[25] = w318.0; // ∂xdot[q3]/∂x[q1]
-    dxdot_dx[26] = w330.0; // ∂xdot[vx]/∂x[q2]
-    dxdot_dx[27] = w342.0; // ∂xdot[vy]/∂x[q2]
-    dxdot_dx[28] = w354.0; // ∂xdot[vz]/∂x[q2]
-    dxdot_dx[29] = w356.0; // ∂xdot[q0]/∂x[q2]
-    dxdot_dx[30] = w357.0; // ∂xdot[q1]/∂x[q2]
-    dxdot_dx[31] = w358.0; // ∂xdot[q2]/∂x[q2]
-    dxdot_dx[32] = w360.0; // ∂xdot[q3]/∂x[q2]
-    dxdot_dx[33] = w372.0; // ∂xdot[vx]/∂x[q3]
-    dxdot_dx[34] = w384.0; // ∂xdot[vy]/∂x[q3]
-    dxdot_dx[35] = w396.0; // ∂xdot[vz]/∂x[q3]
-    dxdot_dx[36] = w398.0; // ∂xdot[q0]/∂x[q3]
-    dxdot_dx[37] = w400.0; // ∂xdot[q1]/∂x[q3]
-    dxdot_dx[38] = w401.0; // ∂xdot[q2]/∂x[q3]
-    dxdot_dx[39] = w402.0; // ∂xdot[q3]/∂x[q3]
-    dxdot_dx[40] = w404.0; // ∂xdot[q0]/∂x[p]
-    dxdot_dx[41] = w405.0; // ∂xdot[q1]/∂x[p]
-    dxdot_dx[42] = w406.0; // ∂xdot[q2]/∂x[p]
-    dxdot_dx[43] = w408.0; // ∂xdot[q3]/∂x[p]
-    dxdot_dx[44] = w428.0; // ∂xdot[p]/∂x[p]
-    dxdot_dx[45] = w438.0; // ∂xdot[q]/∂x[p]
-    dxdot_dx[46] = w439.0; // ∂xdot[r]/∂x[p]
-    dxdot_dx[47] = w408.0; // ∂xdot[q0]/∂x[q]
-    dxdot_dx[48] = w440.0; // ∂xdot[q1]/∂x[q]
-    dxdot_dx[49] = w405.0; // ∂xdot[q2]/∂x[q]
-    dxdot_dx[50] = w403.0; // ∂xdot[q3]/∂x[q]
-    dxdot_dx[51] = w459.0; // ∂xdot[p]/∂x[q]
-    dxdot_dx[52] = w469.0; // ∂xdot[q]/∂x[q]
-    dxdot_dx[53] = w470.0; // ∂xdot[r]/∂x[q]
-    dxdot_dx[54] = w440.0; // ∂xdot[q0]/∂x[r]
-    dxdot_dx[55] = w407.0; // ∂xdot[q1]/∂x[r]
-    dxdot_dx[56] = w404.0; // ∂xdot[q2]/∂x[r]
-    dxdot_dx[57] = w405.0; // ∂xdot[q3]/∂x[r]
-    dxdot_dx[58] = w488.0; // ∂xdot[p]/∂x[r]
-    dxdot_dx[59] = w498.0; // ∂xdot[q]/∂x[r]
-    dxdot_dx[60] = w499.0; // ∂xdot[r]/∂x[r]
-    dxdot_du[0] = w500.0; // ∂xdot[vx]/∂u[X]
-    dxdot_du[1] = w501.0; // ∂xdot[vy]/∂u[X]
-    dxdot_du[2] = w502.0; // ∂xdot[vz]/∂u[X]
-    dxdot_du[3] = w503.0; // ∂xdot[vx]/∂u[Y]
-    dxdot_du[4] = w504.0; // ∂xdot[vy]/∂u[Y]
-    dxdot_du[5] = w505.0; // ∂xdot[vz]/∂u[Y]
-    dxdot_du[6] = w506.0; // ∂xdot[vx]/∂u[Z]
-    dxdot_du[7] = w507.0; // ∂xdot[vy]/∂u[Z]
-    dxdot_du[8] = w508.0; // ∂xdot[vz]/∂u[Z]
-    dxdot_du[9] = w509.0; // ∂xdot[p]/∂u[L]
-    dxdot_du[10] = w514.0; // ∂xdot[q]/∂u[L]
-    dxdot_du[11] = w511.0; // ∂xdot[r]/∂u[L]
-    dxdot_du[12] = w520.0; // ∂xdot[p]/∂u[M]
-    dxdot_du[13] = w529.0; // ∂xdot[q]/∂u[M]
-    dxdot_du[14] = w526.0; // ∂xdot[r]/∂u[M]
-    dxdot_du[15] = w511.0; // ∂xdot[p]/∂u[N]
-    dxdot_du[16] = w534.0; // ∂xdot[q]/∂u[N]
-    dxdot_du[17] = w531.0; // ∂xdot[r]/∂u[N]
+    xdot[0] = L::to_array(x_vx);
+    xdot[1] = L::to_array(x_vy);
+    xdot[2] = L::to_array(x_vz);
+    xdot[3] = L::to_array(w38);
+    xdot[4] = L::to_array(w58);
+    xdot[5] = L::to_array(w75);
+    xdot[6] = L::to_array(w85);
+    xdot[7] = L::to_array(w93);
+    xdot[8] = L::to_array(w101);
+    xdot[9] = L::to_array(w109);
+    xdot[10] = L::to_array(w160);
+    xdot[11] = L::to_array(w169);
+    xdot[12] = L::to_array(w166);
+    dxdot_dx[0] = L::to_array(w180); // ∂xdot[vx]/∂x[x]
+    dxdot_dx[1] = L::to_array(w181); // ∂xdot[vy]/∂x[x]
+    dxdot_dx[2] = L::to_array(w182); // ∂xdot[vz]/∂x[x]
+    dxdot_dx[3] = L::to_array(w189); // ∂xdot[vx]/∂x[y]
+    dxdot_dx[4] = L::to_array(w192); // ∂xdot[vy]/∂x[y]
+    dxdot_dx[5] = L::to_array(w193); // ∂xdot[vz]/∂x[y]
+    dxdot_dx[6] = L::to_array(w200); // ∂xdot[vx]/∂x[z]
+    dxdot_dx[7] = L::to_array(w201); // ∂xdot[vy]/∂x[z]
+    dxdot_dx[8] = L::to_array(w204); // ∂xdot[vz]/∂x[z]
+    dxdot_dx[9] = L::to_array(L::splat(T::one())); // ∂xdot[x]/∂x[vx]
+    dxdot_dx[10] = L::to_array(L::splat(T::one())); // ∂xdot[y]/∂x[vy]
+    dxdot_dx[11] = L::to_array(L::splat(T::one())); // ∂xdot[z]/∂x[vz]
+    dxdot_dx[12] = L::to_array(w226); // ∂xdot[vx]/∂x[q0]
+    dxdot_dx[13] = L::to_array(w246); // ∂xdot[vy]/∂x[q0]
+    dxdot_dx[14] = L::to_array(w266); // ∂xdot[vz]/∂x[q0]
+    dxdot_dx[15] = L::to_array(w267); // ∂xdot[q0]/∂x[q0]
+    dxdot_dx[16] = L::to_array(w269); // ∂xdot[q1]/∂x[q0]
+    dxdot_dx[17] = L::to_array(w271); // ∂xdot[q2]/∂x[q0]
+    dxdot_dx[18] = L::to_array(w273); // ∂xdot[q3]/∂x[q0]
+    dxdot_dx[19] = L::to_array(w285); // ∂xdot[vx]/∂x[q1]
+    dxdot_dx[20] = L::to_array(w300); // ∂xdot[vy]/∂x[q1]
+    dxdot_dx[21] = L::to_array(w312); // ∂xdot[vz]/∂x[q1]
+    dxdot_dx[22] = L::to_array(w314); // ∂xdot[q0]/∂x[q1]
+    dxdot_dx[23] = L::to_array(w315); // ∂xdot[q1]/∂x[q1]
+    dxdot_dx[24] = L::to_array(w317); // ∂xdot[q2]/∂x[q1]
+    dxdot_dx[25] = L::to_array(w318); // ∂xdot[q3]/∂x[q1]
+    dxdot_dx[26] = L::to_array(w330); // ∂xdot[vx]/∂x[q2]
+    dxdot_dx[27] = L::to_array(w342); // ∂xdot[vy]/∂x[q2]
+    dxdot_dx[28] = L::to_array(w354); // ∂xdot[vz]/∂x[q2]
+    dxdot_dx[29] = L::to_array(w356); // ∂xdot[q0]/∂x[q2]
+    dxdot_dx[30] = L::to_array(w357); // ∂xdot[q1]/∂x[q2]
+    dxdot_dx[31] = L::to_array(w358); // ∂xdot[q2]/∂x[q2]
+    dxdot_dx[32] = L::to_array(w360); // ∂xdot[q3]/∂x[q2]
+    dxdot_dx[33] = L::to_array(w372); // ∂xdot[vx]/∂x[q3]
+    dxdot_dx[34] = L::to_array(w384); // ∂xdot[vy]/∂x[q3]
+    dxdot_dx[35] = L::to_array(w396); // ∂xdot[vz]/∂x[q3]
+    dxdot_dx[36] = L::to_array(w398); // ∂xdot[q0]/∂x[q3]
+    dxdot_dx[37] = L::to_array(w400); // ∂xdot[q1]/∂x[q3]
+    dxdot_dx[38] = L::to_array(w401); // ∂xdot[q2]/∂x[q3]
+    dxdot_dx[39] = L::to_array(w402); // ∂xdot[q3]/∂x[q3]
+    dxdot_dx[40] = L::to_array(w404); // ∂xdot[q0]/∂x[p]
+    dxdot_dx[41] = L::to_array(w405); // ∂xdot[q1]/∂x[p]
+    dxdot_dx[42] = L::to_array(w406); // ∂xdot[q2]/∂x[p]
+    dxdot_dx[43] = L::to_array(w408); // ∂xdot[q3]/∂x[p]
+    dxdot_dx[44] = L::to_array(w428); // ∂xdot[p]/∂x[p]
+    dxdot_dx[45] = L::to_array(w438); // ∂xdot[q]/∂x[p]
+    dxdot_dx[46] = L::to_array(w439); // ∂xdot[r]/∂x[p]
+    dxdot_dx[47] = L::to_array(w408); // ∂xdot[q0]/∂x[q]
+    dxdot_dx[48] = L::to_array(w440); // ∂xdot[q1]/∂x[q]
+    dxdot_dx[49] = L::to_array(w405); // ∂xdot[q2]/∂x[q]
+    dxdot_dx[50] = L::to_array(w403); // ∂xdot[q3]/∂x[q]
+    dxdot_dx[51] = L::to_array(w459); // ∂xdot[p]/∂x[q]
+    dxdot_dx[52] = L::to_array(w469); // ∂xdot[q]/∂x[q]
+    dxdot_dx[53] = L::to_array(w470); // ∂xdot[r]/∂x[q]
+    dxdot_dx[54] = L::to_array(w440); // ∂xdot[q0]/∂x[r]
+    dxdot_dx[55] = L::to_array(w407); // ∂xdot[q1]/∂x[r]
+    dxdot_dx[56] = L::to_array(w404); // ∂xdot[q2]/∂x[r]
+    dxdot_dx[57] = L::to_array(w405); // ∂xdot[q3]/∂x[r]
+    dxdot_dx[58] = L::to_array(w488); // ∂xdot[p]/∂x[r]
+    dxdot_dx[59] = L::to_array(w498); // ∂xdot[q]/∂x[r]
+    dxdot_dx[60] = L::to_array(w499); // ∂xdot[r]/∂x[r]
+    dxdot_du[0] = L::to_array(w500); // ∂xdot[vx]/∂u[X]
+    dxdot_du[1] = L::to_array(w501); // ∂xdot[vy]/∂u[X]
+    dxdot_du[2] = L::to_array(w502); // ∂xdot[vz]/∂u[X]
+    dxdot_du[3] = L::to_array(w503); // ∂xdot[vx]/∂u[Y]
+    dxdot_du[4] = L::to_array(w504); // ∂xdot[vy]/∂u[Y]
+    dxdot_du[5] = L::to_array(w505); // ∂xdot[vz]/∂u[Y]
+    dxdot_du[6] = L::to_array(w506); // ∂xdot[vx]/∂u[Z]
+    dxdot_du[7] = L::to_array(w507); // ∂xdot[vy]/∂u[Z]
+    dxdot_du[8] = L::to_array(w508); // ∂xdot[vz]/∂u[Z]
+    dxdot_du[9] = L::to_array(w509); // ∂xdot[p]/∂u[L]
+    dxdot_du[10] = L::to_array(w514); // ∂xdot[q]/∂u[L]
+    dxdot_du[11] = L::to_array(w511); // ∂xdot[r]/∂u[L]
+    dxdot_du[12] = L::to_array(w520); // ∂xdot[p]/∂u[M]
+    dxdot_du[13] = L::to_array(w529); // ∂xdot[q]/∂u[M]
+    dxdot_du[14] = L::to_array(w526); // ∂xdot[r]/∂u[M]
+    dxdot_du[15] = L::to_array(w511); // ∂xdot[p]/∂u[N]
+    dxdot_du[16] = L::to_array(w534); // ∂xdot[q]/∂u[N]
+    dxdot_du[17] = L::to_array(w531); // ∂xdot[r]/∂u[N]
 }

@@ -483,7 +483,8 @@ pub fn earth_sphere_outputs<T: crate::Real>(x: &[T; 13], w: &[T; 3], y: &mut [T;
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`earth_sphere_outputs`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`earth_sphere_outputs_batch_portable`]) otherwise.
 #[inline]
 pub fn earth_sphere_outputs_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 13],
@@ -493,13 +494,40 @@ pub fn earth_sphere_outputs_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { earth_sphere_outputs_batch_avx2(x, w, y) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    earth_sphere_outputs_batch_f64x4(
+                        &*(x as *const [[T; N]; 13] as *const [[f64; 4]; 13]),
+                        &*(w as *const [[T; N]; 3] as *const [[f64; 4]; 3]),
+                        &mut *(y as *mut [[T; N]; 24] as *mut [[f64; 4]; 24]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    earth_sphere_outputs_batch_f32x8(
+                        &*(x as *const [[T; N]; 13] as *const [[f32; 8]; 13]),
+                        &*(w as *const [[T; N]; 3] as *const [[f32; 8]; 3]),
+                        &mut *(y as *mut [[T; N]; 24] as *mut [[f32; 8]; 24]),
+                    )
+                };
+            } else {
+                unsafe { earth_sphere_outputs_batch_avx2(x, w, y) };
+            }
             return;
         }
     }
-    earth_sphere_outputs_batch_lanes(x, w, y);
+    earth_sphere_outputs_batch_portable(x, w, y);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`earth_sphere_outputs_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn earth_sphere_outputs_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    w: &[[T; N]; 3],
+    y: &mut [[T; N]; 24],
+) {
+    earth_sphere_outputs_batch_lanes::<T, N, crate::Lanes<T, N>>(x, w, y);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn earth_sphere_outputs_batch_avx2<T: crate::Real, const N: usize>(
@@ -507,46 +535,66 @@ fn earth_sphere_outputs_batch_avx2<T: crate::Real, const N: usize>(
     w: &[[T; N]; 3],
     y: &mut [[T; N]; 24],
 ) {
-    earth_sphere_outputs_batch_lanes(x, w, y);
+    earth_sphere_outputs_batch_lanes::<T, N, crate::Lanes<T, N>>(x, w, y);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
-#[inline(always)]
-fn earth_sphere_outputs_batch_lanes<T: crate::Real, const N: usize>(
-    x: &[[T; N]; 13],
-    w: &[[T; N]; 3],
-    y: &mut [[T; N]; 24],
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn earth_sphere_outputs_batch_f64x4(
+    x: &[[f64; 4]; 13],
+    w: &[[f64; 4]; 3],
+    y: &mut [[f64; 4]; 24],
 ) {
-    let x_x = crate::Lanes(x[0]);
-    let x_y = crate::Lanes(x[1]);
-    let x_z = crate::Lanes(x[2]);
-    let x_vx = crate::Lanes(x[3]);
-    let x_vy = crate::Lanes(x[4]);
-    let x_vz = crate::Lanes(x[5]);
-    let x_q0 = crate::Lanes(x[6]);
-    let x_q1 = crate::Lanes(x[7]);
-    let x_q2 = crate::Lanes(x[8]);
-    let x_q3 = crate::Lanes(x[9]);
-    let x_p = crate::Lanes(x[10]);
-    let x_q = crate::Lanes(x[11]);
-    let x_r = crate::Lanes(x[12]);
-    let w_w_n = crate::Lanes(w[0]);
-    let w_w_e = crate::Lanes(w[1]);
-    let w_w_d = crate::Lanes(w[2]);
+    earth_sphere_outputs_batch_lanes::<f64, 4, crate::batch::F64x4>(x, w, y);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn earth_sphere_outputs_batch_f32x8(
+    x: &[[f32; 8]; 13],
+    w: &[[f32; 8]; 3],
+    y: &mut [[f32; 8]; 24],
+) {
+    earth_sphere_outputs_batch_lanes::<f32, 8, crate::batch::F32x8>(x, w, y);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
+#[inline(always)]
+fn earth_sphere_outputs_batch_lanes<
+    T: crate::Real,
+    const N: usize,
+    L: crate::Lane<T, N>,
+>(x: &[[T; N]; 13], w: &[[T; N]; 3], y: &mut [[T; N]; 24]) {
+    let x_x = L::load(&x[0]);
+    let x_y = L::load(&x[1]);
+    let x_z = L::load(&x[2]);
+    let x_vx = L::load(&x[3]);
+    let x_vy = L::load(&x[4]);
+    let x_vz = L::load(&x[5]);
+    let x_q0 = L::load(&x[6]);
+    let x_q1 = L::load(&x[7]);
+    let x_q2 = L::load(&x[8]);
+    let x_q3 = L::load(&x[9]);
+    let x_p = L::load(&x[10]);
+    let x_q = L::load(&x[11]);
+    let x_r = L::load(&x[12]);
+    let w_w_n = L::load(&w[0]);
+    let w_w_e = L::load(&w[1]);
+    let w_w_d = L::load(&w[2]);
     let w0 = x_x * x_x;
     let w1 = x_y * x_y;
     let w2 = w0 + w1;
-    let w3 = w2.map(|a| a.sqrt());
-    let w4 = x_z.zip(w3, |a, b| a.atan2(b));
-    let w5 = x_y.zip(x_x, |a, b| a.atan2(b));
+    let w3 = L::sqrt(w2);
+    let w4 = L::zip(x_z, w3, |a, b| a.atan2(b));
+    let w5 = L::zip(x_y, x_x, |a, b| a.atan2(b));
     let w6 = x_z * x_z;
     let w7 = w2 + w6;
-    let w8 = w7.map(|a| a.sqrt());
-    let w9 = w8 - crate::Lanes::splat(T::literal(6371007.1809f64));
-    let w10 = crate::Lanes::splat(T::one()) / w8;
+    let w8 = L::sqrt(w7);
+    let w9 = w8 - L::splat(T::literal(6371007.1809f64));
+    let w10 = L::splat(T::one()) / w8;
     let w11 = w3 * w10;
     let w12 = w11 * x_vz;
     let w13 = x_z * w10;
-    let w14 = crate::Lanes::splat(T::one()) / w3;
+    let w14 = L::splat(T::one()) / w3;
     let w15 = x_x * w14;
     let w16 = w13 * w15;
     let w17 = w16 * x_vx;
@@ -577,7 +625,7 @@ fn earth_sphere_outputs_batch_lanes<T: crate::Real, const N: usize>(
     let w42 = w40 + w41;
     let w43 = x_q3 * x_q3;
     let w44 = w42 + w43;
-    let w45 = crate::Lanes::splat(T::one()) / w44;
+    let w45 = L::splat(T::one()) / w44;
     let w46 = w37 * w45;
     let w47 = w26 * w46;
     let w48 = w38 - w39;
@@ -611,7 +659,7 @@ fn earth_sphere_outputs_batch_lanes<T: crate::Real, const N: usize>(
     let w76 = w13 * w75;
     let w77 = w72 + w76;
     let w78 = -w77;
-    let w79 = w61.zip(w78, |a, b| a.atan2(b));
+    let w79 = L::zip(w61, w78, |a, b| a.atan2(b));
     let w80 = w40 - w41;
     let w81 = w80 - w43;
     let w82 = w45 * w81;
@@ -637,9 +685,9 @@ fn earth_sphere_outputs_batch_lanes<T: crate::Real, const N: usize>(
     let w102 = w100 - w101;
     let w103 = w102 * w102;
     let w104 = w99 + w103;
-    let w105 = w104.map(|a| a.sqrt());
-    let w106 = w93.zip(w105, |a, b| a.atan2(b));
-    let w107 = w102.zip(w98, |a, b| a.atan2(b));
+    let w105 = L::sqrt(w104);
+    let w106 = L::zip(w93, w105, |a, b| a.atan2(b));
+    let w107 = L::zip(w102, w98, |a, b| a.atan2(b));
     let w108 = w16 * w_w_n;
     let w109 = w18 * w_w_e;
     let w110 = w108 + w109;
@@ -676,83 +724,83 @@ fn earth_sphere_outputs_batch_lanes<T: crate::Real, const N: usize>(
     let w141 = w139 + w140;
     let w142 = w138 * w138;
     let w143 = w141 + w142;
-    let w144 = w143.map(|a| a.sqrt());
-    let w145 = w9 * crate::Lanes::splat(T::literal(6356766.0f64));
-    let w146 = w9 + crate::Lanes::splat(T::literal(6356766.0f64));
-    let w147 = crate::Lanes::splat(T::one()) / w146;
+    let w144 = L::sqrt(w143);
+    let w145 = w9 * L::splat(T::literal(6356766.0f64));
+    let w146 = w9 + L::splat(T::literal(6356766.0f64));
+    let w147 = L::splat(T::one()) / w146;
     let w148 = w145 * w147;
-    let w149 = w148.test(crate::Lanes::splat(T::literal(11000.0f64)), |a, b| a < b);
-    let w150 = w148 * crate::Lanes::splat(T::literal(-0.0065f64));
-    let w151 = w150 + crate::Lanes::splat(T::literal(288.15f64));
-    let w152 = w149.select(w151, crate::Lanes::splat(T::zero()));
-    let w153 = !w149;
-    let w154 = w148.test(crate::Lanes::splat(T::literal(20000.0f64)), |a, b| a < b);
-    let w155 = w154
-        .select(
-            crate::Lanes::splat(T::literal(216.64999999999998f64)),
-            crate::Lanes::splat(T::zero()),
-        );
-    let w156 = !w154;
-    let w157 = w148 - crate::Lanes::splat(T::literal(20000.0f64));
-    let w158 = w157 * crate::Lanes::splat(T::literal(0.001f64));
-    let w159 = w158 + crate::Lanes::splat(T::literal(216.64999999999998f64));
-    let w160 = w156.select(w159, crate::Lanes::splat(T::zero()));
+    let w149 = L::less(w148, L::splat(T::literal(11000.0f64)));
+    let w150 = w148 * L::splat(T::literal(-0.0065f64));
+    let w151 = w150 + L::splat(T::literal(288.15f64));
+    let w152 = L::select(w149, w151, L::splat(T::zero()));
+    let w153 = L::not(w149);
+    let w154 = L::less(w148, L::splat(T::literal(20000.0f64)));
+    let w155 = L::select(
+        w154,
+        L::splat(T::literal(216.64999999999998f64)),
+        L::splat(T::zero()),
+    );
+    let w156 = L::not(w154);
+    let w157 = w148 - L::splat(T::literal(20000.0f64));
+    let w158 = w157 * L::splat(T::literal(0.001f64));
+    let w159 = w158 + L::splat(T::literal(216.64999999999998f64));
+    let w160 = L::select(w156, w159, L::splat(T::zero()));
     let w161 = w155 + w160;
-    let w162 = w153.select(w161, crate::Lanes::splat(T::zero()));
+    let w162 = L::select(w153, w161, L::splat(T::zero()));
     let w163 = w152 + w162;
-    let w164 = if w149.any() {
-        let w165 = w151 / crate::Lanes::splat(T::literal(288.15f64));
-        let w166 = w165
-            .zip(
-                crate::Lanes::splat(T::literal(5.255879812716677f64)),
+    let w164 = if L::any(w149) {
+        let w165 = w151 / L::splat(T::literal(288.15f64));
+        let w166 = L::zip(
+            w165,
+            L::splat(T::literal(5.255879812716677f64)),
+            |a, b| a.powf(b),
+        );
+        let w167 = w166 * L::splat(T::literal(101325.0f64));
+        L::select(w149, w167, L::splat(T::zero()))
+    } else {
+        L::splat(T::zero())
+    };
+    let w168 = if L::any(w153) {
+        let w169 = if L::any(w154) {
+            let w170 = w148 - L::splat(T::literal(11000.0f64));
+            let w171 = w170 * L::splat(T::literal(-9.80665f64));
+            let w172 = w171 / L::splat(T::literal(62190.00428549999f64));
+            let w173 = L::map(w172, |a| a.exp());
+            let w174 = w173 * L::splat(T::literal(22632.040095007793f64));
+            L::select(w154, w174, L::splat(T::zero()))
+        } else {
+            L::splat(T::zero())
+        };
+        let w175 = if L::any(w156) {
+            let w176 = w159 / L::splat(T::literal(216.64999999999998f64));
+            let w177 = L::zip(
+                w176,
+                L::splat(T::literal(-34.1632187826584f64)),
                 |a, b| a.powf(b),
             );
-        let w167 = w166 * crate::Lanes::splat(T::literal(101325.0f64));
-        w149.select(w167, crate::Lanes::splat(T::zero()))
-    } else {
-        crate::Lanes::splat(T::zero())
-    };
-    let w168 = if w153.any() {
-        let w169 = if w154.any() {
-            let w170 = w148 - crate::Lanes::splat(T::literal(11000.0f64));
-            let w171 = w170 * crate::Lanes::splat(T::literal(-9.80665f64));
-            let w172 = w171 / crate::Lanes::splat(T::literal(62190.00428549999f64));
-            let w173 = w172.map(|a| a.exp());
-            let w174 = w173 * crate::Lanes::splat(T::literal(22632.040095007793f64));
-            w154.select(w174, crate::Lanes::splat(T::zero()))
+            let w178 = w177 * L::splat(T::literal(5474.877424281044f64));
+            L::select(w156, w178, L::splat(T::zero()))
         } else {
-            crate::Lanes::splat(T::zero())
-        };
-        let w175 = if w156.any() {
-            let w176 = w159 / crate::Lanes::splat(T::literal(216.64999999999998f64));
-            let w177 = w176
-                .zip(
-                    crate::Lanes::splat(T::literal(-34.1632187826584f64)),
-                    |a, b| a.powf(b),
-                );
-            let w178 = w177 * crate::Lanes::splat(T::literal(5474.877424281044f64));
-            w156.select(w178, crate::Lanes::splat(T::zero()))
-        } else {
-            crate::Lanes::splat(T::zero())
+            L::splat(T::zero())
         };
         let w179 = w169 + w175;
-        w153.select(w179, crate::Lanes::splat(T::zero()))
+        L::select(w153, w179, L::splat(T::zero()))
     } else {
-        crate::Lanes::splat(T::zero())
+        L::splat(T::zero())
     };
     let w180 = w164 + w168;
-    let w181 = w163 * crate::Lanes::splat(T::literal(287.05287f64));
-    let w182 = crate::Lanes::splat(T::one()) / w181;
+    let w181 = w163 * L::splat(T::literal(287.05287f64));
+    let w182 = L::splat(T::one()) / w181;
     let w183 = w180 * w182;
-    let w184 = w163 * crate::Lanes::splat(T::literal(401.874018f64));
-    let w185 = w184.map(|a| a.sqrt());
-    let w186 = crate::Lanes::splat(T::one()) / w185;
+    let w184 = w163 * L::splat(T::literal(401.874018f64));
+    let w185 = L::sqrt(w184);
+    let w186 = L::splat(T::one()) / w185;
     let w187 = w144 * w186;
-    let w188 = w183 * crate::Lanes::splat(T::literal(0.5f64));
+    let w188 = w183 * L::splat(T::literal(0.5f64));
     let w189 = w143 * w188;
     let w190 = w7 * w8;
-    let w191 = crate::Lanes::splat(T::one()) / w190;
-    let w192 = w191 * crate::Lanes::splat(T::literal(398600441800000.0f64));
+    let w191 = L::splat(T::one()) / w190;
+    let w192 = w191 * L::splat(T::literal(398600441800000.0f64));
     let w193 = x_x * w192;
     let w194 = w193 * w193;
     let w195 = x_y * w192;
@@ -761,30 +809,30 @@ fn earth_sphere_outputs_batch_lanes<T: crate::Real, const N: usize>(
     let w198 = x_z * w192;
     let w199 = w198 * w198;
     let w200 = w197 + w199;
-    let w201 = w200.map(|a| a.sqrt());
-    let w202 = w44.map(|a| a.sqrt());
-    y[0] = w4.0;
-    y[1] = w5.0;
-    y[2] = w9.0;
-    y[3] = w22.0;
-    y[4] = w25.0;
-    y[5] = w33.0;
-    y[6] = w79.0;
-    y[7] = w106.0;
-    y[8] = w107.0;
-    y[9] = x_p.0;
-    y[10] = x_q.0;
-    y[11] = x_r.0;
-    y[12] = w128.0;
-    y[13] = w133.0;
-    y[14] = w138.0;
-    y[15] = w144.0;
-    y[16] = w163.0;
-    y[17] = w180.0;
-    y[18] = w183.0;
-    y[19] = w185.0;
-    y[20] = w187.0;
-    y[21] = w189.0;
-    y[22] = w201.0;
-    y[23] = w202.0;
+    let w201 = L::sqrt(w200);
+    let w202 = L::sqrt(w44);
+    y[0] = L::to_array(w4);
+    y[1] = L::to_array(w5);
+    y[2] = L::to_array(w9);
+    y[3] = L::to_array(w22);
+    y[4] = L::to_array(w25);
+    y[5] = L::to_array(w33);
+    y[6] = L::to_array(w79);
+    y[7] = L::to_array(w106);
+    y[8] = L::to_array(w107);
+    y[9] = L::to_array(x_p);
+    y[10] = L::to_array(x_q);
+    y[11] = L::to_array(x_r);
+    y[12] = L::to_array(w128);
+    y[13] = L::to_array(w133);
+    y[14] = L::to_array(w138);
+    y[15] = L::to_array(w144);
+    y[16] = L::to_array(w163);
+    y[17] = L::to_array(w180);
+    y[18] = L::to_array(w183);
+    y[19] = L::to_array(w185);
+    y[20] = L::to_array(w187);
+    y[21] = L::to_array(w189);
+    y[22] = L::to_array(w201);
+    y[23] = L::to_array(w202);
 }

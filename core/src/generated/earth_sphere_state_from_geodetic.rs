@@ -270,7 +270,8 @@ pub fn earth_sphere_state_from_geodetic<T: crate::Real>(g: &[T; 12], x: &mut [T;
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`earth_sphere_state_from_geodetic`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`earth_sphere_state_from_geodetic_batch_portable`]) otherwise.
 #[inline]
 pub fn earth_sphere_state_from_geodetic_batch<T: crate::Real, const N: usize>(
     g: &[[T; N]; 12],
@@ -279,43 +280,86 @@ pub fn earth_sphere_state_from_geodetic_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { earth_sphere_state_from_geodetic_batch_avx2(g, x) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    earth_sphere_state_from_geodetic_batch_f64x4(
+                        &*(g as *const [[T; N]; 12] as *const [[f64; 4]; 12]),
+                        &mut *(x as *mut [[T; N]; 13] as *mut [[f64; 4]; 13]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    earth_sphere_state_from_geodetic_batch_f32x8(
+                        &*(g as *const [[T; N]; 12] as *const [[f32; 8]; 12]),
+                        &mut *(x as *mut [[T; N]; 13] as *mut [[f32; 8]; 13]),
+                    )
+                };
+            } else {
+                unsafe { earth_sphere_state_from_geodetic_batch_avx2(g, x) };
+            }
             return;
         }
     }
-    earth_sphere_state_from_geodetic_batch_lanes(g, x);
+    earth_sphere_state_from_geodetic_batch_portable(g, x);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`earth_sphere_state_from_geodetic_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn earth_sphere_state_from_geodetic_batch_portable<T: crate::Real, const N: usize>(
+    g: &[[T; N]; 12],
+    x: &mut [[T; N]; 13],
+) {
+    earth_sphere_state_from_geodetic_batch_lanes::<T, N, crate::Lanes<T, N>>(g, x);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn earth_sphere_state_from_geodetic_batch_avx2<T: crate::Real, const N: usize>(
     g: &[[T; N]; 12],
     x: &mut [[T; N]; 13],
 ) {
-    earth_sphere_state_from_geodetic_batch_lanes(g, x);
+    earth_sphere_state_from_geodetic_batch_lanes::<T, N, crate::Lanes<T, N>>(g, x);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
-#[inline(always)]
-fn earth_sphere_state_from_geodetic_batch_lanes<T: crate::Real, const N: usize>(
-    g: &[[T; N]; 12],
-    x: &mut [[T; N]; 13],
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn earth_sphere_state_from_geodetic_batch_f64x4(
+    g: &[[f64; 4]; 12],
+    x: &mut [[f64; 4]; 13],
 ) {
-    let g_lat = crate::Lanes(g[0]);
-    let g_lon = crate::Lanes(g[1]);
-    let g_h = crate::Lanes(g[2]);
-    let g_v_n = crate::Lanes(g[3]);
-    let g_v_e = crate::Lanes(g[4]);
-    let g_v_d = crate::Lanes(g[5]);
-    let g_phi = crate::Lanes(g[6]);
-    let g_theta = crate::Lanes(g[7]);
-    let g_psi = crate::Lanes(g[8]);
-    let g_p = crate::Lanes(g[9]);
-    let g_q = crate::Lanes(g[10]);
-    let g_r = crate::Lanes(g[11]);
-    let w0 = g_h + crate::Lanes::splat(T::literal(6371007.1809f64));
-    let (w1, w2) = g_lat.sin_cos();
+    earth_sphere_state_from_geodetic_batch_lanes::<f64, 4, crate::batch::F64x4>(g, x);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn earth_sphere_state_from_geodetic_batch_f32x8(
+    g: &[[f32; 8]; 12],
+    x: &mut [[f32; 8]; 13],
+) {
+    earth_sphere_state_from_geodetic_batch_lanes::<f32, 8, crate::batch::F32x8>(g, x);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
+#[inline(always)]
+fn earth_sphere_state_from_geodetic_batch_lanes<
+    T: crate::Real,
+    const N: usize,
+    L: crate::Lane<T, N>,
+>(g: &[[T; N]; 12], x: &mut [[T; N]; 13]) {
+    let g_lat = L::load(&g[0]);
+    let g_lon = L::load(&g[1]);
+    let g_h = L::load(&g[2]);
+    let g_v_n = L::load(&g[3]);
+    let g_v_e = L::load(&g[4]);
+    let g_v_d = L::load(&g[5]);
+    let g_phi = L::load(&g[6]);
+    let g_theta = L::load(&g[7]);
+    let g_psi = L::load(&g[8]);
+    let g_p = L::load(&g[9]);
+    let g_q = L::load(&g[10]);
+    let g_r = L::load(&g[11]);
+    let w0 = g_h + L::splat(T::literal(6371007.1809f64));
+    let (w1, w2) = L::sin_cos(g_lat);
     let w3 = w0 * w2;
-    let (w4, w5) = g_lon.sin_cos();
+    let (w4, w5) = L::sin_cos(g_lon);
     let w6 = w3 * w5;
     let w7 = w3 * w4;
     let w8 = w0 * w1;
@@ -337,18 +381,18 @@ fn earth_sphere_state_from_geodetic_batch_lanes<T: crate::Real, const N: usize>(
     let w24 = w2 * g_v_n;
     let w25 = w1 * g_v_d;
     let w26 = w24 - w25;
-    let w27 = g_lon / crate::Lanes::splat(T::literal(2.0f64));
-    let (w28, w29) = w27.sin_cos();
-    let w30 = g_lat + crate::Lanes::splat(T::literal(1.5707963267948966f64));
-    let w31 = w30 / crate::Lanes::splat(T::literal(2.0f64));
-    let w32 = w31.map(|a| a.cos());
+    let w27 = g_lon / L::splat(T::literal(2.0f64));
+    let (w28, w29) = L::sin_cos(w27);
+    let w30 = g_lat + L::splat(T::literal(1.5707963267948966f64));
+    let w31 = w30 / L::splat(T::literal(2.0f64));
+    let w32 = L::map(w31, |a| a.cos());
     let w33 = w29 * w32;
-    let w34 = g_psi / crate::Lanes::splat(T::literal(2.0f64));
-    let (w35, w36) = w34.sin_cos();
-    let w37 = g_theta / crate::Lanes::splat(T::literal(2.0f64));
-    let (w38, w39) = w37.sin_cos();
-    let w40 = g_phi / crate::Lanes::splat(T::literal(2.0f64));
-    let (w41, w42) = w40.sin_cos();
+    let w34 = g_psi / L::splat(T::literal(2.0f64));
+    let (w35, w36) = L::sin_cos(w34);
+    let w37 = g_theta / L::splat(T::literal(2.0f64));
+    let (w38, w39) = L::sin_cos(w37);
+    let w40 = g_phi / L::splat(T::literal(2.0f64));
+    let (w41, w42) = L::sin_cos(w40);
     let w43 = w39 * w42;
     let w44 = w36 * w43;
     let w45 = w38 * w41;
@@ -356,7 +400,7 @@ fn earth_sphere_state_from_geodetic_batch_lanes<T: crate::Real, const N: usize>(
     let w47 = w44 + w46;
     let w48 = w33 * w47;
     let w49 = -w31;
-    let w50 = w49.map(|a| a.sin());
+    let w50 = L::map(w49, |a| a.sin());
     let w51 = w29 * w50;
     let w52 = w38 * w42;
     let w53 = w36 * w52;
@@ -398,17 +442,17 @@ fn earth_sphere_state_from_geodetic_batch_lanes<T: crate::Real, const N: usize>(
     let w89 = w51 * w61;
     let w90 = w88 + w89;
     let w91 = w87 - w90;
-    x[0] = w6.0;
-    x[1] = w7.0;
-    x[2] = w8.0;
-    x[3] = w16.0;
-    x[4] = w23.0;
-    x[5] = w26.0;
-    x[6] = w70.0;
-    x[7] = w77.0;
-    x[8] = w84.0;
-    x[9] = w91.0;
-    x[10] = g_p.0;
-    x[11] = g_q.0;
-    x[12] = g_r.0;
+    x[0] = L::to_array(w6);
+    x[1] = L::to_array(w7);
+    x[2] = L::to_array(w8);
+    x[3] = L::to_array(w16);
+    x[4] = L::to_array(w23);
+    x[5] = L::to_array(w26);
+    x[6] = L::to_array(w70);
+    x[7] = L::to_array(w77);
+    x[8] = L::to_array(w84);
+    x[9] = L::to_array(w91);
+    x[10] = L::to_array(g_p);
+    x[11] = L::to_array(g_q);
+    x[12] = L::to_array(g_r);
 }

@@ -441,7 +441,8 @@ pub fn earth_sphere_xdot<T: crate::Real>(
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`earth_sphere_xdot`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`earth_sphere_xdot_batch_portable`]) otherwise.
 #[inline]
 pub fn earth_sphere_xdot_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 13],
@@ -452,13 +453,43 @@ pub fn earth_sphere_xdot_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { earth_sphere_xdot_batch_avx2(x, u, p, xdot) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    earth_sphere_xdot_batch_f64x4(
+                        &*(x as *const [[T; N]; 13] as *const [[f64; 4]; 13]),
+                        &*(u as *const [[T; N]; 6] as *const [[f64; 4]; 6]),
+                        &*(p as *const [[T; N]; 7] as *const [[f64; 4]; 7]),
+                        &mut *(xdot as *mut [[T; N]; 13] as *mut [[f64; 4]; 13]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    earth_sphere_xdot_batch_f32x8(
+                        &*(x as *const [[T; N]; 13] as *const [[f32; 8]; 13]),
+                        &*(u as *const [[T; N]; 6] as *const [[f32; 8]; 6]),
+                        &*(p as *const [[T; N]; 7] as *const [[f32; 8]; 7]),
+                        &mut *(xdot as *mut [[T; N]; 13] as *mut [[f32; 8]; 13]),
+                    )
+                };
+            } else {
+                unsafe { earth_sphere_xdot_batch_avx2(x, u, p, xdot) };
+            }
             return;
         }
     }
-    earth_sphere_xdot_batch_lanes(x, u, p, xdot);
+    earth_sphere_xdot_batch_portable(x, u, p, xdot);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`earth_sphere_xdot_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn earth_sphere_xdot_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 7],
+    xdot: &mut [[T; N]; 13],
+) {
+    earth_sphere_xdot_batch_lanes::<T, N, crate::Lanes<T, N>>(x, u, p, xdot);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn earth_sphere_xdot_batch_avx2<T: crate::Real, const N: usize>(
@@ -467,42 +498,64 @@ fn earth_sphere_xdot_batch_avx2<T: crate::Real, const N: usize>(
     p: &[[T; N]; 7],
     xdot: &mut [[T; N]; 13],
 ) {
-    earth_sphere_xdot_batch_lanes(x, u, p, xdot);
+    earth_sphere_xdot_batch_lanes::<T, N, crate::Lanes<T, N>>(x, u, p, xdot);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn earth_sphere_xdot_batch_f64x4(
+    x: &[[f64; 4]; 13],
+    u: &[[f64; 4]; 6],
+    p: &[[f64; 4]; 7],
+    xdot: &mut [[f64; 4]; 13],
+) {
+    earth_sphere_xdot_batch_lanes::<f64, 4, crate::batch::F64x4>(x, u, p, xdot);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn earth_sphere_xdot_batch_f32x8(
+    x: &[[f32; 8]; 13],
+    u: &[[f32; 8]; 6],
+    p: &[[f32; 8]; 7],
+    xdot: &mut [[f32; 8]; 13],
+) {
+    earth_sphere_xdot_batch_lanes::<f32, 8, crate::batch::F32x8>(x, u, p, xdot);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn earth_sphere_xdot_batch_lanes<T: crate::Real, const N: usize>(
+fn earth_sphere_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     x: &[[T; N]; 13],
     u: &[[T; N]; 6],
     p: &[[T; N]; 7],
     xdot: &mut [[T; N]; 13],
 ) {
-    let x_x = crate::Lanes(x[0]);
-    let x_y = crate::Lanes(x[1]);
-    let x_z = crate::Lanes(x[2]);
-    let x_vx = crate::Lanes(x[3]);
-    let x_vy = crate::Lanes(x[4]);
-    let x_vz = crate::Lanes(x[5]);
-    let x_q0 = crate::Lanes(x[6]);
-    let x_q1 = crate::Lanes(x[7]);
-    let x_q2 = crate::Lanes(x[8]);
-    let x_q3 = crate::Lanes(x[9]);
-    let x_p = crate::Lanes(x[10]);
-    let x_q = crate::Lanes(x[11]);
-    let x_r = crate::Lanes(x[12]);
-    let u_x = crate::Lanes(u[0]);
-    let u_y = crate::Lanes(u[1]);
-    let u_z = crate::Lanes(u[2]);
-    let u_l = crate::Lanes(u[3]);
-    let u_m = crate::Lanes(u[4]);
-    let u_n = crate::Lanes(u[5]);
-    let p_m = crate::Lanes(p[0]);
-    let p_ix = crate::Lanes(p[1]);
-    let p_iy = crate::Lanes(p[2]);
-    let p_iz = crate::Lanes(p[3]);
-    let p_ixy = crate::Lanes(p[4]);
-    let p_iyz = crate::Lanes(p[5]);
-    let p_ixz = crate::Lanes(p[6]);
+    let x_x = L::load(&x[0]);
+    let x_y = L::load(&x[1]);
+    let x_z = L::load(&x[2]);
+    let x_vx = L::load(&x[3]);
+    let x_vy = L::load(&x[4]);
+    let x_vz = L::load(&x[5]);
+    let x_q0 = L::load(&x[6]);
+    let x_q1 = L::load(&x[7]);
+    let x_q2 = L::load(&x[8]);
+    let x_q3 = L::load(&x[9]);
+    let x_p = L::load(&x[10]);
+    let x_q = L::load(&x[11]);
+    let x_r = L::load(&x[12]);
+    let u_x = L::load(&u[0]);
+    let u_y = L::load(&u[1]);
+    let u_z = L::load(&u[2]);
+    let u_l = L::load(&u[3]);
+    let u_m = L::load(&u[4]);
+    let u_n = L::load(&u[5]);
+    let p_m = L::load(&p[0]);
+    let p_ix = L::load(&p[1]);
+    let p_iy = L::load(&p[2]);
+    let p_iz = L::load(&p[3]);
+    let p_ixy = L::load(&p[4]);
+    let p_iyz = L::load(&p[5]);
+    let p_ixz = L::load(&p[6]);
     let w0 = x_q0 * x_q0;
     let w1 = x_q1 * x_q1;
     let w2 = w0 + w1;
@@ -512,7 +565,7 @@ fn earth_sphere_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w6 = w4 - w5;
     let w7 = w2 + w3;
     let w8 = w5 + w7;
-    let w9 = crate::Lanes::splat(T::one()) / w8;
+    let w9 = L::splat(T::one()) / w8;
     let w10 = w6 * w9;
     let w11 = w10 * u_x;
     let w12 = x_q1 * x_q2;
@@ -529,17 +582,17 @@ fn earth_sphere_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w23 = w9 * w22;
     let w24 = w23 * u_z;
     let w25 = w18 + w24;
-    let w26 = crate::Lanes::splat(T::one()) / p_m;
+    let w26 = L::splat(T::one()) / p_m;
     let w27 = w25 * w26;
     let w28 = x_x * x_x;
     let w29 = x_y * x_y;
     let w30 = w28 + w29;
     let w31 = x_z * x_z;
     let w32 = w30 + w31;
-    let w33 = w32.map(|a| a.sqrt());
+    let w33 = L::sqrt(w32);
     let w34 = w32 * w33;
-    let w35 = crate::Lanes::splat(T::one()) / w34;
-    let w36 = w35 * crate::Lanes::splat(T::literal(398600441800000.0f64));
+    let w35 = L::splat(T::one()) / w34;
+    let w36 = w35 * L::splat(T::literal(398600441800000.0f64));
     let w37 = x_x * w36;
     let w38 = w27 - w37;
     let w39 = w12 + w13;
@@ -579,22 +632,22 @@ fn earth_sphere_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w73 = w26 * w72;
     let w74 = x_z * w36;
     let w75 = w73 - w74;
-    let w76 = crate::Lanes::splat(T::one()) - w8;
-    let w77 = w76 * crate::Lanes::splat(T::literal(0.5f64));
+    let w76 = L::splat(T::one()) - w8;
+    let w77 = w76 * L::splat(T::literal(0.5f64));
     let w78 = x_q0 * w77;
     let w79 = x_q1 * x_p;
     let w80 = x_q2 * x_q;
     let w81 = w79 + w80;
     let w82 = x_q3 * x_r;
     let w83 = w81 + w82;
-    let w84 = w83 * crate::Lanes::splat(T::literal(0.5f64));
+    let w84 = w83 * L::splat(T::literal(0.5f64));
     let w85 = w78 - w84;
     let w86 = x_q0 * x_p;
     let w87 = x_q2 * x_r;
     let w88 = x_q3 * x_q;
     let w89 = w87 - w88;
     let w90 = w86 + w89;
-    let w91 = w90 * crate::Lanes::splat(T::literal(0.5f64));
+    let w91 = w90 * L::splat(T::literal(0.5f64));
     let w92 = x_q1 * w77;
     let w93 = w91 + w92;
     let w94 = x_q0 * x_q;
@@ -602,7 +655,7 @@ fn earth_sphere_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w96 = x_q1 * x_r;
     let w97 = w95 - w96;
     let w98 = w94 + w97;
-    let w99 = w98 * crate::Lanes::splat(T::literal(0.5f64));
+    let w99 = w98 * L::splat(T::literal(0.5f64));
     let w100 = x_q2 * w77;
     let w101 = w99 + w100;
     let w102 = x_q0 * x_r;
@@ -610,11 +663,11 @@ fn earth_sphere_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w104 = x_q2 * x_p;
     let w105 = w103 - w104;
     let w106 = w102 + w105;
-    let w107 = w106 * crate::Lanes::splat(T::literal(0.5f64));
+    let w107 = w106 * L::splat(T::literal(0.5f64));
     let w108 = x_q3 * w77;
     let w109 = w107 + w108;
     let w110 = p_iyz * p_iyz;
-    let w111 = crate::Lanes::splat(T::one()) / p_iy;
+    let w111 = L::splat(T::one()) / p_iy;
     let w112 = w110 * w111;
     let w113 = p_iz - w112;
     let w114 = x_r * p_iz;
@@ -662,7 +715,7 @@ fn earth_sphere_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w156 = w113 * w155;
     let w157 = w143 * w143;
     let w158 = w156 - w157;
-    let w159 = crate::Lanes::splat(T::one()) / w158;
+    let w159 = L::splat(T::one()) / w158;
     let w160 = w152 * w159;
     let w161 = p_ixy * w160;
     let w162 = w136 + w161;
@@ -673,17 +726,17 @@ fn earth_sphere_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w167 = p_iyz * w166;
     let w168 = w162 + w167;
     let w169 = w111 * w168;
-    xdot[0] = x_vx.0;
-    xdot[1] = x_vy.0;
-    xdot[2] = x_vz.0;
-    xdot[3] = w38.0;
-    xdot[4] = w58.0;
-    xdot[5] = w75.0;
-    xdot[6] = w85.0;
-    xdot[7] = w93.0;
-    xdot[8] = w101.0;
-    xdot[9] = w109.0;
-    xdot[10] = w160.0;
-    xdot[11] = w169.0;
-    xdot[12] = w166.0;
+    xdot[0] = L::to_array(x_vx);
+    xdot[1] = L::to_array(x_vy);
+    xdot[2] = L::to_array(x_vz);
+    xdot[3] = L::to_array(w38);
+    xdot[4] = L::to_array(w58);
+    xdot[5] = L::to_array(w75);
+    xdot[6] = L::to_array(w85);
+    xdot[7] = L::to_array(w93);
+    xdot[8] = L::to_array(w101);
+    xdot[9] = L::to_array(w109);
+    xdot[10] = L::to_array(w160);
+    xdot[11] = L::to_array(w169);
+    xdot[12] = L::to_array(w166);
 }

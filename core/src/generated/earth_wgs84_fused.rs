@@ -1272,7 +1272,8 @@ pub fn earth_wgs84_fused<T: crate::Real>(
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`earth_wgs84_fused`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`earth_wgs84_fused_batch_portable`]) otherwise.
 #[inline]
 pub fn earth_wgs84_fused_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 13],
@@ -1285,13 +1286,55 @@ pub fn earth_wgs84_fused_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { earth_wgs84_fused_batch_avx2(x, u, p, xdot, dxdot_dx, dxdot_du) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    earth_wgs84_fused_batch_f64x4(
+                        &*(x as *const [[T; N]; 13] as *const [[f64; 4]; 13]),
+                        &*(u as *const [[T; N]; 6] as *const [[f64; 4]; 6]),
+                        &*(p as *const [[T; N]; 7] as *const [[f64; 4]; 7]),
+                        &mut *(xdot as *mut [[T; N]; 13] as *mut [[f64; 4]; 13]),
+                        &mut *(dxdot_dx as *mut [[T; N]; 63] as *mut [[f64; 4]; 63]),
+                        &mut *(dxdot_du as *mut [[T; N]; 18] as *mut [[f64; 4]; 18]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    earth_wgs84_fused_batch_f32x8(
+                        &*(x as *const [[T; N]; 13] as *const [[f32; 8]; 13]),
+                        &*(u as *const [[T; N]; 6] as *const [[f32; 8]; 6]),
+                        &*(p as *const [[T; N]; 7] as *const [[f32; 8]; 7]),
+                        &mut *(xdot as *mut [[T; N]; 13] as *mut [[f32; 8]; 13]),
+                        &mut *(dxdot_dx as *mut [[T; N]; 63] as *mut [[f32; 8]; 63]),
+                        &mut *(dxdot_du as *mut [[T; N]; 18] as *mut [[f32; 8]; 18]),
+                    )
+                };
+            } else {
+                unsafe {
+                    earth_wgs84_fused_batch_avx2(x, u, p, xdot, dxdot_dx, dxdot_du)
+                };
+            }
             return;
         }
     }
-    earth_wgs84_fused_batch_lanes(x, u, p, xdot, dxdot_dx, dxdot_du);
+    earth_wgs84_fused_batch_portable(x, u, p, xdot, dxdot_dx, dxdot_du);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`earth_wgs84_fused_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn earth_wgs84_fused_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 7],
+    xdot: &mut [[T; N]; 13],
+    dxdot_dx: &mut [[T; N]; 63],
+    dxdot_du: &mut [[T; N]; 18],
+) {
+    earth_wgs84_fused_batch_lanes::<
+        T,
+        N,
+        crate::Lanes<T, N>,
+    >(x, u, p, xdot, dxdot_dx, dxdot_du);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn earth_wgs84_fused_batch_avx2<T: crate::Real, const N: usize>(
@@ -1302,11 +1345,49 @@ fn earth_wgs84_fused_batch_avx2<T: crate::Real, const N: usize>(
     dxdot_dx: &mut [[T; N]; 63],
     dxdot_du: &mut [[T; N]; 18],
 ) {
-    earth_wgs84_fused_batch_lanes(x, u, p, xdot, dxdot_dx, dxdot_du);
+    earth_wgs84_fused_batch_lanes::<
+        T,
+        N,
+        crate::Lanes<T, N>,
+    >(x, u, p, xdot, dxdot_dx, dxdot_du);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn earth_wgs84_fused_batch_f64x4(
+    x: &[[f64; 4]; 13],
+    u: &[[f64; 4]; 6],
+    p: &[[f64; 4]; 7],
+    xdot: &mut [[f64; 4]; 13],
+    dxdot_dx: &mut [[f64; 4]; 63],
+    dxdot_du: &mut [[f64; 4]; 18],
+) {
+    earth_wgs84_fused_batch_lanes::<
+        f64,
+        4,
+        crate::batch::F64x4,
+    >(x, u, p, xdot, dxdot_dx, dxdot_du);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn earth_wgs84_fused_batch_f32x8(
+    x: &[[f32; 8]; 13],
+    u: &[[f32; 8]; 6],
+    p: &[[f32; 8]; 7],
+    xdot: &mut [[f32; 8]; 13],
+    dxdot_dx: &mut [[f32; 8]; 63],
+    dxdot_du: &mut [[f32; 8]; 18],
+) {
+    earth_wgs84_fused_batch_lanes::<
+        f32,
+        8,
+        crate::batch::F32x8,
+    >(x, u, p, xdot, dxdot_dx, dxdot_du);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn earth_wgs84_fused_batch_lanes<T: crate::Real, const N: usize>(
+fn earth_wgs84_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     x: &[[T; N]; 13],
     u: &[[T; N]; 6],
     p: &[[T; N]; 7],
@@ -1314,32 +1395,32 @@ fn earth_wgs84_fused_batch_lanes<T: crate::Real, const N: usize>(
     dxdot_dx: &mut [[T; N]; 63],
     dxdot_du: &mut [[T; N]; 18],
 ) {
-    let x_x = crate::Lanes(x[0]);
-    let x_y = crate::Lanes(x[1]);
-    let x_z = crate::Lanes(x[2]);
-    let x_vx = crate::Lanes(x[3]);
-    let x_vy = crate::Lanes(x[4]);
-    let x_vz = crate::Lanes(x[5]);
-    let x_q0 = crate::Lanes(x[6]);
-    let x_q1 = crate::Lanes(x[7]);
-    let x_q2 = crate::Lanes(x[8]);
-    let x_q3 = crate::Lanes(x[9]);
-    let x_p = crate::Lanes(x[10]);
-    let x_q = crate::Lanes(x[11]);
-    let x_r = crate::Lanes(x[12]);
-    let u_x = crate::Lanes(u[0]);
-    let u_y = crate::Lanes(u[1]);
-    let u_z = crate::Lanes(u[2]);
-    let u_l = crate::Lanes(u[3]);
-    let u_m = crate::Lanes(u[4]);
-    let u_n = crate::Lanes(u[5]);
-    let p_m = crate::Lanes(p[0]);
-    let p_ix = crate::Lanes(p[1]);
-    let p_iy = crate::Lanes(p[2]);
-    let p_iz = crate::Lanes(p[3]);
-    let p_ixy = crate::Lanes(p[4]);
-    let p_iyz = crate::Lanes(p[5]);
-    let p_ixz = crate::Lanes(p[6]);
+    let x_x = L::load(&x[0]);
+    let x_y = L::load(&x[1]);
+    let x_z = L::load(&x[2]);
+    let x_vx = L::load(&x[3]);
+    let x_vy = L::load(&x[4]);
+    let x_vz = L::load(&x[5]);
+    let x_q0 = L::load(&x[6]);
+    let x_q1 = L::load(&x[7]);
+    let x_q2 = L::load(&x[8]);
+    let x_q3 = L::load(&x[9]);
+    let x_p = L::load(&x[10]);
+    let x_q = L::load(&x[11]);
+    let x_r = L::load(&x[12]);
+    let u_x = L::load(&u[0]);
+    let u_y = L::load(&u[1]);
+    let u_z = L::load(&u[2]);
+    let u_l = L::load(&u[3]);
+    let u_m = L::load(&u[4]);
+    let u_n = L::load(&u[5]);
+    let p_m = L::load(&p[0]);
+    let p_ix = L::load(&p[1]);
+    let p_iy = L::load(&p[2]);
+    let p_iz = L::load(&p[3]);
+    let p_ixy = L::load(&p[4]);
+    let p_iyz = L::load(&p[5]);
+    let p_ixz = L::load(&p[6]);
     let w0 = x_q0 * x_q0;
     let w1 = x_q1 * x_q1;
     let w2 = w0 + w1;
@@ -1349,7 +1430,7 @@ fn earth_wgs84_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w6 = w4 - w5;
     let w7 = w2 + w3;
     let w8 = w5 + w7;
-    let w9 = crate::Lanes::splat(T::one()) / w8;
+    let w9 = L::splat(T::one()) / w8;
     let w10 = w6 * w9;
     let w11 = w10 * u_x;
     let w12 = x_q1 * x_q2;
@@ -1366,32 +1447,32 @@ fn earth_wgs84_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w23 = w9 * w22;
     let w24 = w23 * u_z;
     let w25 = w18 + w24;
-    let w26 = crate::Lanes::splat(T::one()) / p_m;
+    let w26 = L::splat(T::one()) / p_m;
     let w27 = w25 * w26;
     let w28 = x_x * x_x;
     let w29 = x_y * x_y;
     let w30 = w28 + w29;
     let w31 = x_z * x_z;
     let w32 = w30 + w31;
-    let w33 = w32.map(|a| a.sqrt());
+    let w33 = L::sqrt(w32);
     let w34 = w32 * w33;
-    let w35 = crate::Lanes::splat(T::one()) / w34;
-    let w36 = w35 * crate::Lanes::splat(T::literal(398600441800000.0f64));
-    let w37 = crate::Lanes::splat(T::one()) / w32;
-    let w38 = w37 * crate::Lanes::splat(T::literal(66063097365.03994f64));
+    let w35 = L::splat(T::one()) / w34;
+    let w36 = w35 * L::splat(T::literal(398600441800000.0f64));
+    let w37 = L::splat(T::one()) / w32;
+    let w38 = w37 * L::splat(T::literal(66063097365.03994f64));
     let w39 = w31 * w37;
-    let w40 = w39 * crate::Lanes::splat(T::literal(5.0f64));
-    let w41 = crate::Lanes::splat(T::one()) - w40;
+    let w40 = w39 * L::splat(T::literal(5.0f64));
+    let w41 = L::splat(T::one()) - w40;
     let w42 = w38 * w41;
-    let w43 = w42 + crate::Lanes::splat(T::one());
+    let w43 = w42 + L::splat(T::one());
     let w44 = x_x * w43;
     let w45 = w36 * w44;
     let w46 = w27 - w45;
-    let w47 = x_vy * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w47 = x_vy * L::splat(T::literal(0.00007292115f64));
     let w48 = -w47;
     let w49 = w48 + w48;
     let w50 = w46 - w49;
-    let w51 = x_x * crate::Lanes::splat(T::literal(5.3174941173225e-9f64));
+    let w51 = x_x * L::splat(T::literal(5.3174941173225e-9f64));
     let w52 = w50 + w51;
     let w53 = w12 + w13;
     let w54 = w53 + w53;
@@ -1414,9 +1495,9 @@ fn earth_wgs84_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w71 = x_y * w43;
     let w72 = w36 * w71;
     let w73 = w70 - w72;
-    let w74 = x_vx * crate::Lanes::splat(T::literal(0.0001458423f64));
+    let w74 = x_vx * L::splat(T::literal(0.0001458423f64));
     let w75 = w73 - w74;
-    let w76 = x_y * crate::Lanes::splat(T::literal(5.3174941173225e-9f64));
+    let w76 = x_y * L::splat(T::literal(5.3174941173225e-9f64));
     let w77 = w75 + w76;
     let w78 = w19 - w20;
     let w79 = w78 + w78;
@@ -1433,34 +1514,34 @@ fn earth_wgs84_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w90 = u_z * w89;
     let w91 = w86 + w90;
     let w92 = w26 * w91;
-    let w93 = crate::Lanes::splat(T::literal(3.0f64)) - w40;
+    let w93 = L::splat(T::literal(3.0f64)) - w40;
     let w94 = w38 * w93;
-    let w95 = w94 + crate::Lanes::splat(T::one());
+    let w95 = w94 + L::splat(T::one());
     let w96 = x_z * w95;
     let w97 = w36 * w96;
     let w98 = w92 - w97;
-    let w99 = crate::Lanes::splat(T::one()) - w8;
-    let w100 = w99 * crate::Lanes::splat(T::literal(0.5f64));
+    let w99 = L::splat(T::one()) - w8;
+    let w100 = w99 * L::splat(T::literal(0.5f64));
     let w101 = x_q0 * w100;
-    let w102 = w80 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w102 = w80 * L::splat(T::literal(0.00007292115f64));
     let w103 = x_p - w102;
     let w104 = x_q1 * w103;
-    let w105 = w84 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w105 = w84 * L::splat(T::literal(0.00007292115f64));
     let w106 = x_q - w105;
     let w107 = x_q2 * w106;
     let w108 = w104 + w107;
-    let w109 = w89 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w109 = w89 * L::splat(T::literal(0.00007292115f64));
     let w110 = x_r - w109;
     let w111 = x_q3 * w110;
     let w112 = w108 + w111;
-    let w113 = w112 * crate::Lanes::splat(T::literal(0.5f64));
+    let w113 = w112 * L::splat(T::literal(0.5f64));
     let w114 = w101 - w113;
     let w115 = x_q0 * w103;
     let w116 = x_q2 * w110;
     let w117 = x_q3 * w106;
     let w118 = w116 - w117;
     let w119 = w115 + w118;
-    let w120 = w119 * crate::Lanes::splat(T::literal(0.5f64));
+    let w120 = w119 * L::splat(T::literal(0.5f64));
     let w121 = x_q1 * w100;
     let w122 = w120 + w121;
     let w123 = x_q0 * w106;
@@ -1468,7 +1549,7 @@ fn earth_wgs84_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w125 = x_q1 * w110;
     let w126 = w124 - w125;
     let w127 = w123 + w126;
-    let w128 = w127 * crate::Lanes::splat(T::literal(0.5f64));
+    let w128 = w127 * L::splat(T::literal(0.5f64));
     let w129 = x_q2 * w100;
     let w130 = w128 + w129;
     let w131 = x_q0 * w110;
@@ -1476,11 +1557,11 @@ fn earth_wgs84_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w133 = x_q2 * w103;
     let w134 = w132 - w133;
     let w135 = w131 + w134;
-    let w136 = w135 * crate::Lanes::splat(T::literal(0.5f64));
+    let w136 = w135 * L::splat(T::literal(0.5f64));
     let w137 = x_q3 * w100;
     let w138 = w136 + w137;
     let w139 = p_iyz * p_iyz;
-    let w140 = crate::Lanes::splat(T::one()) / p_iy;
+    let w140 = L::splat(T::one()) / p_iy;
     let w141 = w139 * w140;
     let w142 = p_iz - w141;
     let w143 = x_r * p_iz;
@@ -1528,7 +1609,7 @@ fn earth_wgs84_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w185 = w142 * w184;
     let w186 = w172 * w172;
     let w187 = w185 - w186;
-    let w188 = crate::Lanes::splat(T::one()) / w187;
+    let w188 = L::splat(T::one()) / w187;
     let w189 = w181 * w188;
     let w190 = p_ixy * w189;
     let w191 = w165 + w190;
@@ -1542,7 +1623,7 @@ fn earth_wgs84_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w199 = w37 * w39;
     let w200 = x_x + x_x;
     let w201 = w199 * w200;
-    let w202 = w201 * crate::Lanes::splat(T::literal(5.0f64));
+    let w202 = w201 * L::splat(T::literal(5.0f64));
     let w203 = w38 * w202;
     let w204 = w37 * w38;
     let w205 = w200 * w204;
@@ -1553,14 +1634,14 @@ fn earth_wgs84_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w210 = w36 * w209;
     let w211 = w35 * w36;
     let w212 = w33 * w200;
-    let w213 = crate::Lanes::splat(T::one()) / w33;
+    let w213 = L::splat(T::one()) / w33;
     let w214 = x_x * w213;
     let w215 = w32 * w214;
     let w216 = w212 + w215;
     let w217 = w211 * w216;
     let w218 = w44 * w217;
     let w219 = w210 - w218;
-    let w220 = crate::Lanes::splat(T::literal(5.3174941173225e-9f64)) - w219;
+    let w220 = L::splat(T::literal(5.3174941173225e-9f64)) - w219;
     let w221 = x_y * w207;
     let w222 = w36 * w221;
     let w223 = w71 * w217;
@@ -1575,7 +1656,7 @@ fn earth_wgs84_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w232 = -w231;
     let w233 = x_y + x_y;
     let w234 = w199 * w233;
-    let w235 = w234 * crate::Lanes::splat(T::literal(5.0f64));
+    let w235 = w234 * L::splat(T::literal(5.0f64));
     let w236 = w38 * w235;
     let w237 = w204 * w233;
     let w238 = w41 * w237;
@@ -1595,7 +1676,7 @@ fn earth_wgs84_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w252 = w36 * w251;
     let w253 = w71 * w246;
     let w254 = w252 - w253;
-    let w255 = crate::Lanes::splat(T::literal(5.3174941173225e-9f64)) - w254;
+    let w255 = L::splat(T::literal(5.3174941173225e-9f64)) - w254;
     let w256 = w93 * w237;
     let w257 = w236 - w256;
     let w258 = x_z * w257;
@@ -1615,7 +1696,7 @@ fn earth_wgs84_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w272 = w37 * w263;
     let w273 = w199 * w263;
     let w274 = w272 - w273;
-    let w275 = w274 * crate::Lanes::splat(T::literal(5.0f64));
+    let w275 = w274 * L::splat(T::literal(5.0f64));
     let w276 = w38 * w275;
     let w277 = w271 + w276;
     let w278 = x_x * w277;
@@ -1696,15 +1777,15 @@ fn earth_wgs84_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w353 = w348 + w352;
     let w354 = w26 * w353;
     let w355 = w100 - w0;
-    let w356 = w340 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w356 = w340 * L::splat(T::literal(0.00007292115f64));
     let w357 = x_q1 * w356;
-    let w358 = w346 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w358 = w346 * L::splat(T::literal(0.00007292115f64));
     let w359 = x_q2 * w358;
     let w360 = w357 + w359;
-    let w361 = w351 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w361 = w351 * L::splat(T::literal(0.00007292115f64));
     let w362 = x_q3 * w361;
     let w363 = w360 + w362;
-    let w364 = w363 * crate::Lanes::splat(T::literal(0.5f64));
+    let w364 = w363 * L::splat(T::literal(0.5f64));
     let w365 = w355 + w364;
     let w366 = x_q0 * w356;
     let w367 = w103 - w366;
@@ -1712,7 +1793,7 @@ fn earth_wgs84_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w369 = x_q2 * w361;
     let w370 = w368 - w369;
     let w371 = w367 + w370;
-    let w372 = w371 * crate::Lanes::splat(T::literal(0.5f64));
+    let w372 = w371 * L::splat(T::literal(0.5f64));
     let w373 = w372 - w64;
     let w374 = x_q0 * w358;
     let w375 = w106 - w374;
@@ -1720,7 +1801,7 @@ fn earth_wgs84_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w377 = x_q3 * w356;
     let w378 = w376 - w377;
     let w379 = w375 + w378;
-    let w380 = w379 * crate::Lanes::splat(T::literal(0.5f64));
+    let w380 = w379 * L::splat(T::literal(0.5f64));
     let w381 = w380 - w20;
     let w382 = x_q0 * w361;
     let w383 = w110 - w382;
@@ -1728,7 +1809,7 @@ fn earth_wgs84_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w385 = x_q1 * w358;
     let w386 = w384 - w385;
     let w387 = w383 + w386;
-    let w388 = w387 * crate::Lanes::splat(T::literal(0.5f64));
+    let w388 = w387 * L::splat(T::literal(0.5f64));
     let w389 = w388 - w13;
     let w390 = w295 * w342;
     let w391 = w343 - w390;
@@ -1769,16 +1850,16 @@ fn earth_wgs84_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w426 = u_z * w425;
     let w427 = w423 - w426;
     let w428 = w26 * w427;
-    let w429 = w418 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w429 = w418 * L::splat(T::literal(0.00007292115f64));
     let w430 = x_q1 * w429;
     let w431 = w103 - w430;
-    let w432 = w421 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w432 = w421 * L::splat(T::literal(0.00007292115f64));
     let w433 = x_q2 * w432;
     let w434 = w431 - w433;
-    let w435 = w425 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w435 = w425 * L::splat(T::literal(0.00007292115f64));
     let w436 = x_q3 * w435;
     let w437 = w434 + w436;
-    let w438 = w437 * crate::Lanes::splat(T::literal(0.5f64));
+    let w438 = w437 * L::splat(T::literal(0.5f64));
     let w439 = w64 + w438;
     let w440 = -w439;
     let w441 = x_q2 * w435;
@@ -1786,7 +1867,7 @@ fn earth_wgs84_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w443 = w441 + w442;
     let w444 = x_q0 * w429;
     let w445 = w443 - w444;
-    let w446 = w445 * crate::Lanes::splat(T::literal(0.5f64));
+    let w446 = w445 * L::splat(T::literal(0.5f64));
     let w447 = w100 - w1;
     let w448 = w446 + w447;
     let w449 = x_q0 * w432;
@@ -1795,7 +1876,7 @@ fn earth_wgs84_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w452 = w110 + w451;
     let w453 = w450 + w452;
     let w454 = w449 + w453;
-    let w455 = w454 * crate::Lanes::splat(T::literal(0.5f64));
+    let w455 = w454 * L::splat(T::literal(0.5f64));
     let w456 = w12 + w455;
     let w457 = -w456;
     let w458 = x_q0 * w435;
@@ -1804,7 +1885,7 @@ fn earth_wgs84_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w461 = x_q2 * w429;
     let w462 = w460 + w461;
     let w463 = w458 + w462;
-    let w464 = w463 * crate::Lanes::splat(T::literal(0.5f64));
+    let w464 = w463 * L::splat(T::literal(0.5f64));
     let w465 = w464 - w19;
     let w466 = w302 * w307;
     let w467 = w343 - w466;
@@ -1842,16 +1923,16 @@ fn earth_wgs84_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w499 = u_z * w498;
     let w500 = w496 - w499;
     let w501 = w26 * w500;
-    let w502 = w494 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w502 = w494 * L::splat(T::literal(0.00007292115f64));
     let w503 = x_q2 * w502;
     let w504 = w106 - w503;
-    let w505 = w491 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w505 = w491 * L::splat(T::literal(0.00007292115f64));
     let w506 = x_q1 * w505;
     let w507 = w504 - w506;
-    let w508 = w498 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w508 = w498 * L::splat(T::literal(0.00007292115f64));
     let w509 = x_q3 * w508;
     let w510 = w507 + w509;
-    let w511 = w510 * crate::Lanes::splat(T::literal(0.5f64));
+    let w511 = w510 * L::splat(T::literal(0.5f64));
     let w512 = w20 + w511;
     let w513 = -w512;
     let w514 = x_q2 * w508;
@@ -1860,7 +1941,7 @@ fn earth_wgs84_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w517 = w515 + w516;
     let w518 = x_q0 * w505;
     let w519 = w517 - w518;
-    let w520 = w519 * crate::Lanes::splat(T::literal(0.5f64));
+    let w520 = w519 * L::splat(T::literal(0.5f64));
     let w521 = w520 - w12;
     let w522 = w100 - w3;
     let w523 = x_q0 * w502;
@@ -1868,7 +1949,7 @@ fn earth_wgs84_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w525 = x_q1 * w508;
     let w526 = w524 + w525;
     let w527 = w523 + w526;
-    let w528 = w527 * crate::Lanes::splat(T::literal(0.5f64));
+    let w528 = w527 * L::splat(T::literal(0.5f64));
     let w529 = w522 - w528;
     let w530 = x_q0 * w508;
     let w531 = x_q1 * w502;
@@ -1876,7 +1957,7 @@ fn earth_wgs84_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w533 = w103 - w532;
     let w534 = w531 + w533;
     let w535 = w530 - w534;
-    let w536 = w535 * crate::Lanes::splat(T::literal(0.5f64));
+    let w536 = w535 * L::splat(T::literal(0.5f64));
     let w537 = w536 - w63;
     let w538 = w302 * w315;
     let w539 = w411 - w538;
@@ -1914,16 +1995,16 @@ fn earth_wgs84_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w571 = u_z * w570;
     let w572 = w568 + w571;
     let w573 = w26 * w572;
-    let w574 = w570 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w574 = w570 * L::splat(T::literal(0.00007292115f64));
     let w575 = x_q3 * w574;
     let w576 = w110 - w575;
-    let w577 = w563 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w577 = w563 * L::splat(T::literal(0.00007292115f64));
     let w578 = x_q1 * w577;
-    let w579 = w566 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w579 = w566 * L::splat(T::literal(0.00007292115f64));
     let w580 = x_q2 * w579;
     let w581 = w578 + w580;
     let w582 = w576 - w581;
-    let w583 = w582 * crate::Lanes::splat(T::literal(0.5f64));
+    let w583 = w582 * L::splat(T::literal(0.5f64));
     let w584 = w13 + w583;
     let w585 = -w584;
     let w586 = x_q0 * w577;
@@ -1932,7 +2013,7 @@ fn earth_wgs84_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w589 = w106 - w588;
     let w590 = w587 + w589;
     let w591 = w586 + w590;
-    let w592 = w591 * crate::Lanes::splat(T::literal(0.5f64));
+    let w592 = w591 * L::splat(T::literal(0.5f64));
     let w593 = w19 + w592;
     let w594 = -w593;
     let w595 = x_q3 * w577;
@@ -1941,21 +2022,21 @@ fn earth_wgs84_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w598 = w596 + w597;
     let w599 = x_q0 * w579;
     let w600 = w598 - w599;
-    let w601 = w600 * crate::Lanes::splat(T::literal(0.5f64));
+    let w601 = w600 * L::splat(T::literal(0.5f64));
     let w602 = w601 - w63;
     let w603 = x_q2 * w577;
     let w604 = x_q1 * w579;
     let w605 = w603 - w604;
     let w606 = x_q0 * w574;
     let w607 = w605 - w606;
-    let w608 = w607 * crate::Lanes::splat(T::literal(0.5f64));
+    let w608 = w607 * L::splat(T::literal(0.5f64));
     let w609 = w100 - w5;
     let w610 = w608 + w609;
-    let w611 = x_q1 * crate::Lanes::splat(T::literal(0.5f64));
+    let w611 = x_q1 * L::splat(T::literal(0.5f64));
     let w612 = -w611;
-    let w613 = x_q0 * crate::Lanes::splat(T::literal(0.5f64));
-    let w614 = x_q3 * crate::Lanes::splat(T::literal(0.5f64));
-    let w615 = x_q2 * crate::Lanes::splat(T::literal(0.5f64));
+    let w613 = x_q0 * L::splat(T::literal(0.5f64));
+    let w614 = x_q3 * L::splat(T::literal(0.5f64));
+    let w615 = x_q2 * L::splat(T::literal(0.5f64));
     let w616 = -w615;
     let w617 = x_r * p_ixy;
     let w618 = x_q * p_ixz;
@@ -2070,7 +2151,7 @@ fn earth_wgs84_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w727 = w724 + w726;
     let w728 = w188 * w727;
     let w729 = p_ixy * w728;
-    let w730 = w729 + crate::Lanes::splat(T::one());
+    let w730 = w729 + L::splat(T::one());
     let w731 = w184 * w725;
     let w732 = w172 * w723;
     let w733 = w731 + w732;
@@ -2083,98 +2164,98 @@ fn earth_wgs84_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w740 = p_iyz * w739;
     let w741 = w738 + w740;
     let w742 = w140 * w741;
-    xdot[0] = x_vx.0;
-    xdot[1] = x_vy.0;
-    xdot[2] = x_vz.0;
-    xdot[3] = w52.0;
-    xdot[4] = w77.0;
-    xdot[5] = w98.0;
-    xdot[6] = w114.0;
-    xdot[7] = w122.0;
-    xdot[8] = w130.0;
-    xdot[9] = w138.0;
-    xdot[10] = w189.0;
-    xdot[11] = w198.0;
-    xdot[12] = w195.0;
-    dxdot_dx[0] = w220.0; // ∂xdot[vx]/∂x[x]
-    dxdot_dx[1] = w225.0; // ∂xdot[vy]/∂x[x]
-    dxdot_dx[2] = w232.0; // ∂xdot[vz]/∂x[x]
-    dxdot_dx[3] = w249.0; // ∂xdot[vx]/∂x[y]
-    dxdot_dx[4] = w255.0; // ∂xdot[vy]/∂x[y]
-    dxdot_dx[5] = w262.0; // ∂xdot[vz]/∂x[y]
-    dxdot_dx[6] = w280.0; // ∂xdot[vx]/∂x[z]
-    dxdot_dx[7] = w284.0; // ∂xdot[vy]/∂x[z]
-    dxdot_dx[8] = w292.0; // ∂xdot[vz]/∂x[z]
-    dxdot_dx[9] = crate::Lanes::splat(T::one()).0; // ∂xdot[x]/∂x[vx]
-    dxdot_dx[10] = crate::Lanes::splat(T::literal(-0.0001458423f64)).0; // ∂xdot[vy]/∂x[vx]
-    dxdot_dx[11] = crate::Lanes::splat(T::one()).0; // ∂xdot[y]/∂x[vy]
-    dxdot_dx[12] = crate::Lanes::splat(T::literal(0.0001458423f64)).0; // ∂xdot[vx]/∂x[vy]
-    dxdot_dx[13] = crate::Lanes::splat(T::one()).0; // ∂xdot[z]/∂x[vz]
-    dxdot_dx[14] = w314.0; // ∂xdot[vx]/∂x[q0]
-    dxdot_dx[15] = w334.0; // ∂xdot[vy]/∂x[q0]
-    dxdot_dx[16] = w354.0; // ∂xdot[vz]/∂x[q0]
-    dxdot_dx[17] = w365.0; // ∂xdot[q0]/∂x[q0]
-    dxdot_dx[18] = w373.0; // ∂xdot[q1]/∂x[q0]
-    dxdot_dx[19] = w381.0; // ∂xdot[q2]/∂x[q0]
-    dxdot_dx[20] = w389.0; // ∂xdot[q3]/∂x[q0]
-    dxdot_dx[21] = w401.0; // ∂xdot[vx]/∂x[q1]
-    dxdot_dx[22] = w416.0; // ∂xdot[vy]/∂x[q1]
-    dxdot_dx[23] = w428.0; // ∂xdot[vz]/∂x[q1]
-    dxdot_dx[24] = w440.0; // ∂xdot[q0]/∂x[q1]
-    dxdot_dx[25] = w448.0; // ∂xdot[q1]/∂x[q1]
-    dxdot_dx[26] = w457.0; // ∂xdot[q2]/∂x[q1]
-    dxdot_dx[27] = w465.0; // ∂xdot[q3]/∂x[q1]
-    dxdot_dx[28] = w477.0; // ∂xdot[vx]/∂x[q2]
-    dxdot_dx[29] = w489.0; // ∂xdot[vy]/∂x[q2]
-    dxdot_dx[30] = w501.0; // ∂xdot[vz]/∂x[q2]
-    dxdot_dx[31] = w513.0; // ∂xdot[q0]/∂x[q2]
-    dxdot_dx[32] = w521.0; // ∂xdot[q1]/∂x[q2]
-    dxdot_dx[33] = w529.0; // ∂xdot[q2]/∂x[q2]
-    dxdot_dx[34] = w537.0; // ∂xdot[q3]/∂x[q2]
-    dxdot_dx[35] = w549.0; // ∂xdot[vx]/∂x[q3]
-    dxdot_dx[36] = w561.0; // ∂xdot[vy]/∂x[q3]
-    dxdot_dx[37] = w573.0; // ∂xdot[vz]/∂x[q3]
-    dxdot_dx[38] = w585.0; // ∂xdot[q0]/∂x[q3]
-    dxdot_dx[39] = w594.0; // ∂xdot[q1]/∂x[q3]
-    dxdot_dx[40] = w602.0; // ∂xdot[q2]/∂x[q3]
-    dxdot_dx[41] = w610.0; // ∂xdot[q3]/∂x[q3]
-    dxdot_dx[42] = w612.0; // ∂xdot[q0]/∂x[p]
-    dxdot_dx[43] = w613.0; // ∂xdot[q1]/∂x[p]
-    dxdot_dx[44] = w614.0; // ∂xdot[q2]/∂x[p]
-    dxdot_dx[45] = w616.0; // ∂xdot[q3]/∂x[p]
-    dxdot_dx[46] = w636.0; // ∂xdot[p]/∂x[p]
-    dxdot_dx[47] = w646.0; // ∂xdot[q]/∂x[p]
-    dxdot_dx[48] = w647.0; // ∂xdot[r]/∂x[p]
-    dxdot_dx[49] = w616.0; // ∂xdot[q0]/∂x[q]
-    dxdot_dx[50] = w648.0; // ∂xdot[q1]/∂x[q]
-    dxdot_dx[51] = w613.0; // ∂xdot[q2]/∂x[q]
-    dxdot_dx[52] = w611.0; // ∂xdot[q3]/∂x[q]
-    dxdot_dx[53] = w667.0; // ∂xdot[p]/∂x[q]
-    dxdot_dx[54] = w677.0; // ∂xdot[q]/∂x[q]
-    dxdot_dx[55] = w678.0; // ∂xdot[r]/∂x[q]
-    dxdot_dx[56] = w648.0; // ∂xdot[q0]/∂x[r]
-    dxdot_dx[57] = w615.0; // ∂xdot[q1]/∂x[r]
-    dxdot_dx[58] = w612.0; // ∂xdot[q2]/∂x[r]
-    dxdot_dx[59] = w613.0; // ∂xdot[q3]/∂x[r]
-    dxdot_dx[60] = w696.0; // ∂xdot[p]/∂x[r]
-    dxdot_dx[61] = w706.0; // ∂xdot[q]/∂x[r]
-    dxdot_dx[62] = w707.0; // ∂xdot[r]/∂x[r]
-    dxdot_du[0] = w708.0; // ∂xdot[vx]/∂u[X]
-    dxdot_du[1] = w709.0; // ∂xdot[vy]/∂u[X]
-    dxdot_du[2] = w710.0; // ∂xdot[vz]/∂u[X]
-    dxdot_du[3] = w711.0; // ∂xdot[vx]/∂u[Y]
-    dxdot_du[4] = w712.0; // ∂xdot[vy]/∂u[Y]
-    dxdot_du[5] = w713.0; // ∂xdot[vz]/∂u[Y]
-    dxdot_du[6] = w714.0; // ∂xdot[vx]/∂u[Z]
-    dxdot_du[7] = w715.0; // ∂xdot[vy]/∂u[Z]
-    dxdot_du[8] = w716.0; // ∂xdot[vz]/∂u[Z]
-    dxdot_du[9] = w717.0; // ∂xdot[p]/∂u[L]
-    dxdot_du[10] = w722.0; // ∂xdot[q]/∂u[L]
-    dxdot_du[11] = w719.0; // ∂xdot[r]/∂u[L]
-    dxdot_du[12] = w728.0; // ∂xdot[p]/∂u[M]
-    dxdot_du[13] = w737.0; // ∂xdot[q]/∂u[M]
-    dxdot_du[14] = w734.0; // ∂xdot[r]/∂u[M]
-    dxdot_du[15] = w719.0; // ∂xdot[p]/∂u[N]
-    dxdot_du[16] = w742.0; // ∂xdot[q]/∂u[N]
-    dxdot_du[17] = w739.0; // ∂xdot[r]/∂u[N]
+    xdot[0] = L::to_array(x_vx);
+    xdot[1] = L::to_array(x_vy);
+    xdot[2] = L::to_array(x_vz);
+    xdot[3] = L::to_array(w52);
+    xdot[4] = L::to_array(w77);
+    xdot[5] = L::to_array(w98);
+    xdot[6] = L::to_array(w114);
+    xdot[7] = L::to_array(w122);
+    xdot[8] = L::to_array(w130);
+    xdot[9] = L::to_array(w138);
+    xdot[10] = L::to_array(w189);
+    xdot[11] = L::to_array(w198);
+    xdot[12] = L::to_array(w195);
+    dxdot_dx[0] = L::to_array(w220); // ∂xdot[vx]/∂x[x]
+    dxdot_dx[1] = L::to_array(w225); // ∂xdot[vy]/∂x[x]
+    dxdot_dx[2] = L::to_array(w232); // ∂xdot[vz]/∂x[x]
+    dxdot_dx[3] = L::to_array(w249); // ∂xdot[vx]/∂x[y]
+    dxdot_dx[4] = L::to_array(w255); // ∂xdot[vy]/∂x[y]
+    dxdot_dx[5] = L::to_array(w262); // ∂xdot[vz]/∂x[y]
+    dxdot_dx[6] = L::to_array(w280); // ∂xdot[vx]/∂x[z]
+    dxdot_dx[7] = L::to_array(w284); // ∂xdot[vy]/∂x[z]
+    dxdot_dx[8] = L::to_array(w292); // ∂xdot[vz]/∂x[z]
+    dxdot_dx[9] = L::to_array(L::splat(T::one())); // ∂xdot[x]/∂x[vx]
+    dxdot_dx[10] = L::to_array(L::splat(T::literal(-0.0001458423f64))); // ∂xdot[vy]/∂x[vx]
+    dxdot_dx[11] = L::to_array(L::splat(T::one())); // ∂xdot[y]/∂x[vy]
+    dxdot_dx[12] = L::to_array(L::splat(T::literal(0.0001458423f64))); // ∂xdot[vx]/∂x[vy]
+    dxdot_dx[13] = L::to_array(L::splat(T::one())); // ∂xdot[z]/∂x[vz]
+    dxdot_dx[14] = L::to_array(w314); // ∂xdot[vx]/∂x[q0]
+    dxdot_dx[15] = L::to_array(w334); // ∂xdot[vy]/∂x[q0]
+    dxdot_dx[16] = L::to_array(w354); // ∂xdot[vz]/∂x[q0]
+    dxdot_dx[17] = L::to_array(w365); // ∂xdot[q0]/∂x[q0]
+    dxdot_dx[18] = L::to_array(w373); // ∂xdot[q1]/∂x[q0]
+    dxdot_dx[19] = L::to_array(w381); // ∂xdot[q2]/∂x[q0]
+    dxdot_dx[20] = L::to_array(w389); // ∂xdot[q3]/∂x[q0]
+    dxdot_dx[21] = L::to_array(w401); // ∂xdot[vx]/∂x[q1]
+    dxdot_dx[22] = L::to_array(w416); // ∂xdot[vy]/∂x[q1]
+    dxdot_dx[23] = L::to_array(w428); // ∂xdot[vz]/∂x[q1]
+    dxdot_dx[24] = L::to_array(w440); // ∂xdot[q0]/∂x[q1]
+    dxdot_dx[25] = L::to_array(w448); // ∂xdot[q1]/∂x[q1]
+    dxdot_dx[26] = L::to_array(w457); // ∂xdot[q2]/∂x[q1]
+    dxdot_dx[27] = L::to_array(w465); // ∂xdot[q3]/∂x[q1]
+    dxdot_dx[28] = L::to_array(w477); // ∂xdot[vx]/∂x[q2]
+    dxdot_dx[29] = L::to_array(w489); // ∂xdot[vy]/∂x[q2]
+    dxdot_dx[30] = L::to_array(w501); // ∂xdot[vz]/∂x[q2]
+    dxdot_dx[31] = L::to_array(w513); // ∂xdot[q0]/∂x[q2]
+    dxdot_dx[32] = L::to_array(w521); // ∂xdot[q1]/∂x[q2]
+    dxdot_dx[33] = L::to_array(w529); // ∂xdot[q2]/∂x[q2]
+    dxdot_dx[34] = L::to_array(w537); // ∂xdot[q3]/∂x[q2]
+    dxdot_dx[35] = L::to_array(w549); // ∂xdot[vx]/∂x[q3]
+    dxdot_dx[36] = L::to_array(w561); // ∂xdot[vy]/∂x[q3]
+    dxdot_dx[37] = L::to_array(w573); // ∂xdot[vz]/∂x[q3]
+    dxdot_dx[38] = L::to_array(w585); // ∂xdot[q0]/∂x[q3]
+    dxdot_dx[39] = L::to_array(w594); // ∂xdot[q1]/∂x[q3]
+    dxdot_dx[40] = L::to_array(w602); // ∂xdot[q2]/∂x[q3]
+    dxdot_dx[41] = L::to_array(w610); // ∂xdot[q3]/∂x[q3]
+    dxdot_dx[42] = L::to_array(w612); // ∂xdot[q0]/∂x[p]
+    dxdot_dx[43] = L::to_array(w613); // ∂xdot[q1]/∂x[p]
+    dxdot_dx[44] = L::to_array(w614); // ∂xdot[q2]/∂x[p]
+    dxdot_dx[45] = L::to_array(w616); // ∂xdot[q3]/∂x[p]
+    dxdot_dx[46] = L::to_array(w636); // ∂xdot[p]/∂x[p]
+    dxdot_dx[47] = L::to_array(w646); // ∂xdot[q]/∂x[p]
+    dxdot_dx[48] = L::to_array(w647); // ∂xdot[r]/∂x[p]
+    dxdot_dx[49] = L::to_array(w616); // ∂xdot[q0]/∂x[q]
+    dxdot_dx[50] = L::to_array(w648); // ∂xdot[q1]/∂x[q]
+    dxdot_dx[51] = L::to_array(w613); // ∂xdot[q2]/∂x[q]
+    dxdot_dx[52] = L::to_array(w611); // ∂xdot[q3]/∂x[q]
+    dxdot_dx[53] = L::to_array(w667); // ∂xdot[p]/∂x[q]
+    dxdot_dx[54] = L::to_array(w677); // ∂xdot[q]/∂x[q]
+    dxdot_dx[55] = L::to_array(w678); // ∂xdot[r]/∂x[q]
+    dxdot_dx[56] = L::to_array(w648); // ∂xdot[q0]/∂x[r]
+    dxdot_dx[57] = L::to_array(w615); // ∂xdot[q1]/∂x[r]
+    dxdot_dx[58] = L::to_array(w612); // ∂xdot[q2]/∂x[r]
+    dxdot_dx[59] = L::to_array(w613); // ∂xdot[q3]/∂x[r]
+    dxdot_dx[60] = L::to_array(w696); // ∂xdot[p]/∂x[r]
+    dxdot_dx[61] = L::to_array(w706); // ∂xdot[q]/∂x[r]
+    dxdot_dx[62] = L::to_array(w707); // ∂xdot[r]/∂x[r]
+    dxdot_du[0] = L::to_array(w708); // ∂xdot[vx]/∂u[X]
+    dxdot_du[1] = L::to_array(w709); // ∂xdot[vy]/∂u[X]
+    dxdot_du[2] = L::to_array(w710); // ∂xdot[vz]/∂u[X]
+    dxdot_du[3] = L::to_array(w711); // ∂xdot[vx]/∂u[Y]
+    dxdot_du[4] = L::to_array(w712); // ∂xdot[vy]/∂u[Y]
+    dxdot_du[5] = L::to_array(w713); // ∂xdot[vz]/∂u[Y]
+    dxdot_du[6] = L::to_array(w714); // ∂xdot[vx]/∂u[Z]
+    dxdot_du[7] = L::to_array(w715); // ∂xdot[vy]/∂u[Z]
+    dxdot_du[8] = L::to_array(w716); // ∂xdot[vz]/∂u[Z]
+    dxdot_du[9] = L::to_array(w717); // ∂xdot[p]/∂u[L]
+    dxdot_du[10] = L::to_array(w722); // ∂xdot[q]/∂u[L]
+    dxdot_du[11] = L::to_array(w719); // ∂xdot[r]/∂u[L]
+    dxdot_du[12] = L::to_array(w728); // ∂xdot[p]/∂u[M]
+    dxdot_du[13] = L::to_array(w737); // ∂xdot[q]/∂u[M]
+    dxdot_du[14] = L::to_array(w734); // ∂xdot[r]/∂u[M]
+    dxdot_du[15] = L::to_array(w719); // ∂xdot[p]/∂u[N]
+    dxdot_du[16] = L::to_array(w742); // ∂xdot[q]/∂u[N]
+    dxdot_du[17] = L::to_array(w739); // ∂xdot[r]/∂u[N]
 }

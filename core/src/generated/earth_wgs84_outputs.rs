@@ -550,7 +550,8 @@ pub fn earth_wgs84_outputs<T: crate::Real>(x: &[T; 13], w: &[T; 3], y: &mut [T; 
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`earth_wgs84_outputs`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`earth_wgs84_outputs_batch_portable`]) otherwise.
 #[inline]
 pub fn earth_wgs84_outputs_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 13],
@@ -560,13 +561,40 @@ pub fn earth_wgs84_outputs_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { earth_wgs84_outputs_batch_avx2(x, w, y) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    earth_wgs84_outputs_batch_f64x4(
+                        &*(x as *const [[T; N]; 13] as *const [[f64; 4]; 13]),
+                        &*(w as *const [[T; N]; 3] as *const [[f64; 4]; 3]),
+                        &mut *(y as *mut [[T; N]; 24] as *mut [[f64; 4]; 24]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    earth_wgs84_outputs_batch_f32x8(
+                        &*(x as *const [[T; N]; 13] as *const [[f32; 8]; 13]),
+                        &*(w as *const [[T; N]; 3] as *const [[f32; 8]; 3]),
+                        &mut *(y as *mut [[T; N]; 24] as *mut [[f32; 8]; 24]),
+                    )
+                };
+            } else {
+                unsafe { earth_wgs84_outputs_batch_avx2(x, w, y) };
+            }
             return;
         }
     }
-    earth_wgs84_outputs_batch_lanes(x, w, y);
+    earth_wgs84_outputs_batch_portable(x, w, y);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`earth_wgs84_outputs_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn earth_wgs84_outputs_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    w: &[[T; N]; 3],
+    y: &mut [[T; N]; 24],
+) {
+    earth_wgs84_outputs_batch_lanes::<T, N, crate::Lanes<T, N>>(x, w, y);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn earth_wgs84_outputs_batch_avx2<T: crate::Real, const N: usize>(
@@ -574,93 +602,112 @@ fn earth_wgs84_outputs_batch_avx2<T: crate::Real, const N: usize>(
     w: &[[T; N]; 3],
     y: &mut [[T; N]; 24],
 ) {
-    earth_wgs84_outputs_batch_lanes(x, w, y);
+    earth_wgs84_outputs_batch_lanes::<T, N, crate::Lanes<T, N>>(x, w, y);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn earth_wgs84_outputs_batch_f64x4(
+    x: &[[f64; 4]; 13],
+    w: &[[f64; 4]; 3],
+    y: &mut [[f64; 4]; 24],
+) {
+    earth_wgs84_outputs_batch_lanes::<f64, 4, crate::batch::F64x4>(x, w, y);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn earth_wgs84_outputs_batch_f32x8(
+    x: &[[f32; 8]; 13],
+    w: &[[f32; 8]; 3],
+    y: &mut [[f32; 8]; 24],
+) {
+    earth_wgs84_outputs_batch_lanes::<f32, 8, crate::batch::F32x8>(x, w, y);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn earth_wgs84_outputs_batch_lanes<T: crate::Real, const N: usize>(
+fn earth_wgs84_outputs_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     x: &[[T; N]; 13],
     w: &[[T; N]; 3],
     y: &mut [[T; N]; 24],
 ) {
-    let x_x = crate::Lanes(x[0]);
-    let x_y = crate::Lanes(x[1]);
-    let x_z = crate::Lanes(x[2]);
-    let x_vx = crate::Lanes(x[3]);
-    let x_vy = crate::Lanes(x[4]);
-    let x_vz = crate::Lanes(x[5]);
-    let x_q0 = crate::Lanes(x[6]);
-    let x_q1 = crate::Lanes(x[7]);
-    let x_q2 = crate::Lanes(x[8]);
-    let x_q3 = crate::Lanes(x[9]);
-    let x_p = crate::Lanes(x[10]);
-    let x_q = crate::Lanes(x[11]);
-    let x_r = crate::Lanes(x[12]);
-    let w_w_n = crate::Lanes(w[0]);
-    let w_w_e = crate::Lanes(w[1]);
-    let w_w_d = crate::Lanes(w[2]);
+    let x_x = L::load(&x[0]);
+    let x_y = L::load(&x[1]);
+    let x_z = L::load(&x[2]);
+    let x_vx = L::load(&x[3]);
+    let x_vy = L::load(&x[4]);
+    let x_vz = L::load(&x[5]);
+    let x_q0 = L::load(&x[6]);
+    let x_q1 = L::load(&x[7]);
+    let x_q2 = L::load(&x[8]);
+    let x_q3 = L::load(&x[9]);
+    let x_p = L::load(&x[10]);
+    let x_q = L::load(&x[11]);
+    let x_r = L::load(&x[12]);
+    let w_w_n = L::load(&w[0]);
+    let w_w_e = L::load(&w[1]);
+    let w_w_d = L::load(&w[2]);
     let w0 = x_x * x_x;
     let w1 = x_y * x_y;
     let w2 = w0 + w1;
-    let w3 = w2 / crate::Lanes::splat(T::literal(40680631590769.0f64));
-    let w4 = x_z * crate::Lanes::splat(T::literal(0.9933056200098587f64));
+    let w3 = w2 / L::splat(T::literal(40680631590769.0f64));
+    let w4 = x_z * L::splat(T::literal(0.9933056200098587f64));
     let w5 = x_z * w4;
-    let w6 = w5 / crate::Lanes::splat(T::literal(40680631590769.0f64));
+    let w6 = w5 / L::splat(T::literal(40680631590769.0f64));
     let w7 = w3 + w6;
-    let w8 = w7 - crate::Lanes::splat(T::literal(0.00004481472345240445f64));
-    let w9 = w8 / crate::Lanes::splat(T::literal(6.0f64));
-    let w10 = w3 * crate::Lanes::splat(T::literal(0.00004481472345240445f64));
+    let w8 = w7 - L::splat(T::literal(0.00004481472345240445f64));
+    let w9 = w8 / L::splat(T::literal(6.0f64));
+    let w10 = w3 * L::splat(T::literal(0.00004481472345240445f64));
     let w11 = w6 * w10;
     let w12 = w9 * w9;
     let w13 = w9 * w12;
-    let w14 = w13 * crate::Lanes::splat(T::literal(4.0f64));
-    let w15 = crate::Lanes::splat(T::one()) / w14;
+    let w14 = w13 * L::splat(T::literal(4.0f64));
+    let w15 = L::splat(T::one()) / w14;
     let w16 = w11 * w15;
-    let w17 = w16 + crate::Lanes::splat(T::one());
-    let w18 = w16 + crate::Lanes::splat(T::literal(2.0f64));
+    let w17 = w16 + L::splat(T::one());
+    let w18 = w16 + L::splat(T::literal(2.0f64));
     let w19 = w16 * w18;
-    let w20 = w19.map(|a| a.sqrt());
+    let w20 = L::sqrt(w19);
     let w21 = w17 + w20;
-    let w22 = w21
-        .zip(crate::Lanes::splat(T::literal(0.3333333333333333f64)), |a, b| a.powf(b));
-    let w23 = w22 + crate::Lanes::splat(T::one());
-    let w24 = crate::Lanes::splat(T::one()) / w22;
+    let w22 = L::zip(w21, L::splat(T::literal(0.3333333333333333f64)), |a, b| a.powf(b));
+    let w23 = w22 + L::splat(T::one());
+    let w24 = L::splat(T::one()) / w22;
     let w25 = w23 + w24;
     let w26 = w9 * w25;
     let w27 = w26 * w26;
-    let w28 = w6 * crate::Lanes::splat(T::literal(0.00004481472345240445f64));
+    let w28 = w6 * L::splat(T::literal(0.00004481472345240445f64));
     let w29 = w27 + w28;
-    let w30 = w29.map(|a| a.sqrt());
+    let w30 = L::sqrt(w29);
     let w31 = w26 + w30;
     let w32 = w31 - w6;
-    let w33 = w32 * crate::Lanes::splat(T::literal(0.0066943799901413165f64));
+    let w33 = w32 * L::splat(T::literal(0.0066943799901413165f64));
     let w34 = w30 + w30;
-    let w35 = crate::Lanes::splat(T::one()) / w34;
+    let w35 = L::splat(T::one()) / w34;
     let w36 = w33 * w35;
     let w37 = w36 * w36;
     let w38 = w31 + w37;
-    let w39 = w38.map(|a| a.sqrt());
+    let w39 = L::sqrt(w38);
     let w40 = w39 - w36;
-    let w41 = w2.map(|a| a.sqrt());
+    let w41 = L::sqrt(w2);
     let w42 = w40 * w41;
-    let w43 = w40 + crate::Lanes::splat(T::literal(0.0066943799901413165f64));
-    let w44 = crate::Lanes::splat(T::one()) / w43;
+    let w43 = w40 + L::splat(T::literal(0.0066943799901413165f64));
+    let w44 = L::splat(T::one()) / w43;
     let w45 = w42 * w44;
-    let w46 = x_z.zip(w45, |a, b| a.atan2(b));
-    let w47 = x_y.zip(x_x, |a, b| a.atan2(b));
-    let w48 = w43 - crate::Lanes::splat(T::one());
-    let w49 = crate::Lanes::splat(T::one()) / w40;
+    let w46 = L::zip(x_z, w45, |a, b| a.atan2(b));
+    let w47 = L::zip(x_y, x_x, |a, b| a.atan2(b));
+    let w48 = w43 - L::splat(T::one());
+    let w49 = L::splat(T::one()) / w40;
     let w50 = w48 * w49;
     let w51 = w45 * w45;
     let w52 = x_z * x_z;
     let w53 = w51 + w52;
-    let w54 = w53.map(|a| a.sqrt());
+    let w54 = L::sqrt(w53);
     let w55 = w50 * w54;
-    let w56 = crate::Lanes::splat(T::one()) / w54;
+    let w56 = L::splat(T::one()) / w54;
     let w57 = w45 * w56;
     let w58 = w57 * x_vz;
     let w59 = x_z * w56;
-    let w60 = crate::Lanes::splat(T::one()) / w41;
+    let w60 = L::splat(T::one()) / w41;
     let w61 = x_x * w60;
     let w62 = w59 * w61;
     let w63 = w62 * x_vx;
@@ -691,7 +738,7 @@ fn earth_wgs84_outputs_batch_lanes<T: crate::Real, const N: usize>(
     let w88 = w86 + w87;
     let w89 = x_q3 * x_q3;
     let w90 = w88 + w89;
-    let w91 = crate::Lanes::splat(T::one()) / w90;
+    let w91 = L::splat(T::one()) / w90;
     let w92 = w83 * w91;
     let w93 = w72 * w92;
     let w94 = w84 - w85;
@@ -725,7 +772,7 @@ fn earth_wgs84_outputs_batch_lanes<T: crate::Real, const N: usize>(
     let w122 = w59 * w121;
     let w123 = w118 + w122;
     let w124 = -w123;
-    let w125 = w107.zip(w124, |a, b| a.atan2(b));
+    let w125 = L::zip(w107, w124, |a, b| a.atan2(b));
     let w126 = w86 - w87;
     let w127 = w126 - w89;
     let w128 = w91 * w127;
@@ -751,14 +798,14 @@ fn earth_wgs84_outputs_batch_lanes<T: crate::Real, const N: usize>(
     let w148 = w146 - w147;
     let w149 = w148 * w148;
     let w150 = w145 + w149;
-    let w151 = w150.map(|a| a.sqrt());
-    let w152 = w139.zip(w151, |a, b| a.atan2(b));
-    let w153 = w148.zip(w144, |a, b| a.atan2(b));
-    let w154 = w137 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w151 = L::sqrt(w150);
+    let w152 = L::zip(w139, w151, |a, b| a.atan2(b));
+    let w153 = L::zip(w148, w144, |a, b| a.atan2(b));
+    let w154 = w137 * L::splat(T::literal(0.00007292115f64));
     let w155 = x_p - w154;
-    let w156 = w104 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w156 = w104 * L::splat(T::literal(0.00007292115f64));
     let w157 = x_q - w156;
-    let w158 = w121 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w158 = w121 * L::splat(T::literal(0.00007292115f64));
     let w159 = x_r - w158;
     let w160 = w62 * w_w_n;
     let w161 = w64 * w_w_e;
@@ -796,92 +843,92 @@ fn earth_wgs84_outputs_batch_lanes<T: crate::Real, const N: usize>(
     let w193 = w191 + w192;
     let w194 = w190 * w190;
     let w195 = w193 + w194;
-    let w196 = w195.map(|a| a.sqrt());
-    let w197 = w55 * crate::Lanes::splat(T::literal(6356766.0f64));
-    let w198 = w55 + crate::Lanes::splat(T::literal(6356766.0f64));
-    let w199 = crate::Lanes::splat(T::one()) / w198;
+    let w196 = L::sqrt(w195);
+    let w197 = w55 * L::splat(T::literal(6356766.0f64));
+    let w198 = w55 + L::splat(T::literal(6356766.0f64));
+    let w199 = L::splat(T::one()) / w198;
     let w200 = w197 * w199;
-    let w201 = w200.test(crate::Lanes::splat(T::literal(11000.0f64)), |a, b| a < b);
-    let w202 = w200 * crate::Lanes::splat(T::literal(-0.0065f64));
-    let w203 = w202 + crate::Lanes::splat(T::literal(288.15f64));
-    let w204 = w201.select(w203, crate::Lanes::splat(T::zero()));
-    let w205 = !w201;
-    let w206 = w200.test(crate::Lanes::splat(T::literal(20000.0f64)), |a, b| a < b);
-    let w207 = w206
-        .select(
-            crate::Lanes::splat(T::literal(216.64999999999998f64)),
-            crate::Lanes::splat(T::zero()),
-        );
-    let w208 = !w206;
-    let w209 = w200 - crate::Lanes::splat(T::literal(20000.0f64));
-    let w210 = w209 * crate::Lanes::splat(T::literal(0.001f64));
-    let w211 = w210 + crate::Lanes::splat(T::literal(216.64999999999998f64));
-    let w212 = w208.select(w211, crate::Lanes::splat(T::zero()));
+    let w201 = L::less(w200, L::splat(T::literal(11000.0f64)));
+    let w202 = w200 * L::splat(T::literal(-0.0065f64));
+    let w203 = w202 + L::splat(T::literal(288.15f64));
+    let w204 = L::select(w201, w203, L::splat(T::zero()));
+    let w205 = L::not(w201);
+    let w206 = L::less(w200, L::splat(T::literal(20000.0f64)));
+    let w207 = L::select(
+        w206,
+        L::splat(T::literal(216.64999999999998f64)),
+        L::splat(T::zero()),
+    );
+    let w208 = L::not(w206);
+    let w209 = w200 - L::splat(T::literal(20000.0f64));
+    let w210 = w209 * L::splat(T::literal(0.001f64));
+    let w211 = w210 + L::splat(T::literal(216.64999999999998f64));
+    let w212 = L::select(w208, w211, L::splat(T::zero()));
     let w213 = w207 + w212;
-    let w214 = w205.select(w213, crate::Lanes::splat(T::zero()));
+    let w214 = L::select(w205, w213, L::splat(T::zero()));
     let w215 = w204 + w214;
-    let w216 = if w201.any() {
-        let w217 = w203 / crate::Lanes::splat(T::literal(288.15f64));
-        let w218 = w217
-            .zip(
-                crate::Lanes::splat(T::literal(5.255879812716677f64)),
+    let w216 = if L::any(w201) {
+        let w217 = w203 / L::splat(T::literal(288.15f64));
+        let w218 = L::zip(
+            w217,
+            L::splat(T::literal(5.255879812716677f64)),
+            |a, b| a.powf(b),
+        );
+        let w219 = w218 * L::splat(T::literal(101325.0f64));
+        L::select(w201, w219, L::splat(T::zero()))
+    } else {
+        L::splat(T::zero())
+    };
+    let w220 = if L::any(w205) {
+        let w221 = if L::any(w206) {
+            let w222 = w200 - L::splat(T::literal(11000.0f64));
+            let w223 = w222 * L::splat(T::literal(-9.80665f64));
+            let w224 = w223 / L::splat(T::literal(62190.00428549999f64));
+            let w225 = L::map(w224, |a| a.exp());
+            let w226 = w225 * L::splat(T::literal(22632.040095007793f64));
+            L::select(w206, w226, L::splat(T::zero()))
+        } else {
+            L::splat(T::zero())
+        };
+        let w227 = if L::any(w208) {
+            let w228 = w211 / L::splat(T::literal(216.64999999999998f64));
+            let w229 = L::zip(
+                w228,
+                L::splat(T::literal(-34.1632187826584f64)),
                 |a, b| a.powf(b),
             );
-        let w219 = w218 * crate::Lanes::splat(T::literal(101325.0f64));
-        w201.select(w219, crate::Lanes::splat(T::zero()))
-    } else {
-        crate::Lanes::splat(T::zero())
-    };
-    let w220 = if w205.any() {
-        let w221 = if w206.any() {
-            let w222 = w200 - crate::Lanes::splat(T::literal(11000.0f64));
-            let w223 = w222 * crate::Lanes::splat(T::literal(-9.80665f64));
-            let w224 = w223 / crate::Lanes::splat(T::literal(62190.00428549999f64));
-            let w225 = w224.map(|a| a.exp());
-            let w226 = w225 * crate::Lanes::splat(T::literal(22632.040095007793f64));
-            w206.select(w226, crate::Lanes::splat(T::zero()))
+            let w230 = w229 * L::splat(T::literal(5474.877424281044f64));
+            L::select(w208, w230, L::splat(T::zero()))
         } else {
-            crate::Lanes::splat(T::zero())
-        };
-        let w227 = if w208.any() {
-            let w228 = w211 / crate::Lanes::splat(T::literal(216.64999999999998f64));
-            let w229 = w228
-                .zip(
-                    crate::Lanes::splat(T::literal(-34.1632187826584f64)),
-                    |a, b| a.powf(b),
-                );
-            let w230 = w229 * crate::Lanes::splat(T::literal(5474.877424281044f64));
-            w208.select(w230, crate::Lanes::splat(T::zero()))
-        } else {
-            crate::Lanes::splat(T::zero())
+            L::splat(T::zero())
         };
         let w231 = w221 + w227;
-        w205.select(w231, crate::Lanes::splat(T::zero()))
+        L::select(w205, w231, L::splat(T::zero()))
     } else {
-        crate::Lanes::splat(T::zero())
+        L::splat(T::zero())
     };
     let w232 = w216 + w220;
-    let w233 = w215 * crate::Lanes::splat(T::literal(287.05287f64));
-    let w234 = crate::Lanes::splat(T::one()) / w233;
+    let w233 = w215 * L::splat(T::literal(287.05287f64));
+    let w234 = L::splat(T::one()) / w233;
     let w235 = w232 * w234;
-    let w236 = w215 * crate::Lanes::splat(T::literal(401.874018f64));
-    let w237 = w236.map(|a| a.sqrt());
-    let w238 = crate::Lanes::splat(T::one()) / w237;
+    let w236 = w215 * L::splat(T::literal(401.874018f64));
+    let w237 = L::sqrt(w236);
+    let w238 = L::splat(T::one()) / w237;
     let w239 = w196 * w238;
-    let w240 = w235 * crate::Lanes::splat(T::literal(0.5f64));
+    let w240 = w235 * L::splat(T::literal(0.5f64));
     let w241 = w195 * w240;
     let w242 = w2 + w52;
-    let w243 = w242.map(|a| a.sqrt());
+    let w243 = L::sqrt(w242);
     let w244 = w242 * w243;
-    let w245 = crate::Lanes::splat(T::one()) / w244;
-    let w246 = w245 * crate::Lanes::splat(T::literal(398600441800000.0f64));
-    let w247 = crate::Lanes::splat(T::one()) / w242;
-    let w248 = w247 * crate::Lanes::splat(T::literal(66063097365.03994f64));
+    let w245 = L::splat(T::one()) / w244;
+    let w246 = w245 * L::splat(T::literal(398600441800000.0f64));
+    let w247 = L::splat(T::one()) / w242;
+    let w248 = w247 * L::splat(T::literal(66063097365.03994f64));
     let w249 = w52 * w247;
-    let w250 = w249 * crate::Lanes::splat(T::literal(5.0f64));
-    let w251 = crate::Lanes::splat(T::one()) - w250;
+    let w250 = w249 * L::splat(T::literal(5.0f64));
+    let w251 = L::splat(T::one()) - w250;
     let w252 = w248 * w251;
-    let w253 = w252 + crate::Lanes::splat(T::one());
+    let w253 = w252 + L::splat(T::one());
     let w254 = x_x * w253;
     let w255 = w246 * w254;
     let w256 = w255 * w255;
@@ -889,37 +936,37 @@ fn earth_wgs84_outputs_batch_lanes<T: crate::Real, const N: usize>(
     let w258 = w246 * w257;
     let w259 = w258 * w258;
     let w260 = w256 + w259;
-    let w261 = crate::Lanes::splat(T::literal(3.0f64)) - w250;
+    let w261 = L::splat(T::literal(3.0f64)) - w250;
     let w262 = w248 * w261;
-    let w263 = w262 + crate::Lanes::splat(T::one());
+    let w263 = w262 + L::splat(T::one());
     let w264 = x_z * w263;
     let w265 = w246 * w264;
     let w266 = w265 * w265;
     let w267 = w260 + w266;
-    let w268 = w267.map(|a| a.sqrt());
-    let w269 = w90.map(|a| a.sqrt());
-    y[0] = w46.0;
-    y[1] = w47.0;
-    y[2] = w55.0;
-    y[3] = w68.0;
-    y[4] = w71.0;
-    y[5] = w79.0;
-    y[6] = w125.0;
-    y[7] = w152.0;
-    y[8] = w153.0;
-    y[9] = w155.0;
-    y[10] = w157.0;
-    y[11] = w159.0;
-    y[12] = w180.0;
-    y[13] = w185.0;
-    y[14] = w190.0;
-    y[15] = w196.0;
-    y[16] = w215.0;
-    y[17] = w232.0;
-    y[18] = w235.0;
-    y[19] = w237.0;
-    y[20] = w239.0;
-    y[21] = w241.0;
-    y[22] = w268.0;
-    y[23] = w269.0;
+    let w268 = L::sqrt(w267);
+    let w269 = L::sqrt(w90);
+    y[0] = L::to_array(w46);
+    y[1] = L::to_array(w47);
+    y[2] = L::to_array(w55);
+    y[3] = L::to_array(w68);
+    y[4] = L::to_array(w71);
+    y[5] = L::to_array(w79);
+    y[6] = L::to_array(w125);
+    y[7] = L::to_array(w152);
+    y[8] = L::to_array(w153);
+    y[9] = L::to_array(w155);
+    y[10] = L::to_array(w157);
+    y[11] = L::to_array(w159);
+    y[12] = L::to_array(w180);
+    y[13] = L::to_array(w185);
+    y[14] = L::to_array(w190);
+    y[15] = L::to_array(w196);
+    y[16] = L::to_array(w215);
+    y[17] = L::to_array(w232);
+    y[18] = L::to_array(w235);
+    y[19] = L::to_array(w237);
+    y[20] = L::to_array(w239);
+    y[21] = L::to_array(w241);
+    y[22] = L::to_array(w268);
+    y[23] = L::to_array(w269);
 }

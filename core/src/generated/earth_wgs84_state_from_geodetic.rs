@@ -278,7 +278,8 @@ pub fn earth_wgs84_state_from_geodetic<T: crate::Real>(g: &[T; 12], x: &mut [T; 
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`earth_wgs84_state_from_geodetic`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`earth_wgs84_state_from_geodetic_batch_portable`]) otherwise.
 #[inline]
 pub fn earth_wgs84_state_from_geodetic_batch<T: crate::Real, const N: usize>(
     g: &[[T; N]; 12],
@@ -287,52 +288,95 @@ pub fn earth_wgs84_state_from_geodetic_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { earth_wgs84_state_from_geodetic_batch_avx2(g, x) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    earth_wgs84_state_from_geodetic_batch_f64x4(
+                        &*(g as *const [[T; N]; 12] as *const [[f64; 4]; 12]),
+                        &mut *(x as *mut [[T; N]; 13] as *mut [[f64; 4]; 13]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    earth_wgs84_state_from_geodetic_batch_f32x8(
+                        &*(g as *const [[T; N]; 12] as *const [[f32; 8]; 12]),
+                        &mut *(x as *mut [[T; N]; 13] as *mut [[f32; 8]; 13]),
+                    )
+                };
+            } else {
+                unsafe { earth_wgs84_state_from_geodetic_batch_avx2(g, x) };
+            }
             return;
         }
     }
-    earth_wgs84_state_from_geodetic_batch_lanes(g, x);
+    earth_wgs84_state_from_geodetic_batch_portable(g, x);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`earth_wgs84_state_from_geodetic_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn earth_wgs84_state_from_geodetic_batch_portable<T: crate::Real, const N: usize>(
+    g: &[[T; N]; 12],
+    x: &mut [[T; N]; 13],
+) {
+    earth_wgs84_state_from_geodetic_batch_lanes::<T, N, crate::Lanes<T, N>>(g, x);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn earth_wgs84_state_from_geodetic_batch_avx2<T: crate::Real, const N: usize>(
     g: &[[T; N]; 12],
     x: &mut [[T; N]; 13],
 ) {
-    earth_wgs84_state_from_geodetic_batch_lanes(g, x);
+    earth_wgs84_state_from_geodetic_batch_lanes::<T, N, crate::Lanes<T, N>>(g, x);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
-#[inline(always)]
-fn earth_wgs84_state_from_geodetic_batch_lanes<T: crate::Real, const N: usize>(
-    g: &[[T; N]; 12],
-    x: &mut [[T; N]; 13],
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn earth_wgs84_state_from_geodetic_batch_f64x4(
+    g: &[[f64; 4]; 12],
+    x: &mut [[f64; 4]; 13],
 ) {
-    let g_lat = crate::Lanes(g[0]);
-    let g_lon = crate::Lanes(g[1]);
-    let g_h = crate::Lanes(g[2]);
-    let g_v_n = crate::Lanes(g[3]);
-    let g_v_e = crate::Lanes(g[4]);
-    let g_v_d = crate::Lanes(g[5]);
-    let g_phi = crate::Lanes(g[6]);
-    let g_theta = crate::Lanes(g[7]);
-    let g_psi = crate::Lanes(g[8]);
-    let g_p = crate::Lanes(g[9]);
-    let g_q = crate::Lanes(g[10]);
-    let g_r = crate::Lanes(g[11]);
-    let (w0, w1) = g_lat.sin_cos();
+    earth_wgs84_state_from_geodetic_batch_lanes::<f64, 4, crate::batch::F64x4>(g, x);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn earth_wgs84_state_from_geodetic_batch_f32x8(
+    g: &[[f32; 8]; 12],
+    x: &mut [[f32; 8]; 13],
+) {
+    earth_wgs84_state_from_geodetic_batch_lanes::<f32, 8, crate::batch::F32x8>(g, x);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
+#[inline(always)]
+fn earth_wgs84_state_from_geodetic_batch_lanes<
+    T: crate::Real,
+    const N: usize,
+    L: crate::Lane<T, N>,
+>(g: &[[T; N]; 12], x: &mut [[T; N]; 13]) {
+    let g_lat = L::load(&g[0]);
+    let g_lon = L::load(&g[1]);
+    let g_h = L::load(&g[2]);
+    let g_v_n = L::load(&g[3]);
+    let g_v_e = L::load(&g[4]);
+    let g_v_d = L::load(&g[5]);
+    let g_phi = L::load(&g[6]);
+    let g_theta = L::load(&g[7]);
+    let g_psi = L::load(&g[8]);
+    let g_p = L::load(&g[9]);
+    let g_q = L::load(&g[10]);
+    let g_r = L::load(&g[11]);
+    let (w0, w1) = L::sin_cos(g_lat);
     let w2 = w0 * w0;
-    let w3 = w2 * crate::Lanes::splat(T::literal(0.0066943799901413165f64));
-    let w4 = crate::Lanes::splat(T::one()) - w3;
-    let w5 = w4.map(|a| a.sqrt());
-    let w6 = crate::Lanes::splat(T::one()) / w5;
-    let w7 = w6 * crate::Lanes::splat(T::literal(6378137.0f64));
+    let w3 = w2 * L::splat(T::literal(0.0066943799901413165f64));
+    let w4 = L::splat(T::one()) - w3;
+    let w5 = L::sqrt(w4);
+    let w6 = L::splat(T::one()) / w5;
+    let w7 = w6 * L::splat(T::literal(6378137.0f64));
     let w8 = w7 + g_h;
     let w9 = w1 * w8;
-    let (w10, w11) = g_lon.sin_cos();
+    let (w10, w11) = L::sin_cos(g_lon);
     let w12 = w9 * w11;
     let w13 = w9 * w10;
-    let w14 = w7 * crate::Lanes::splat(T::literal(0.9933056200098587f64));
+    let w14 = w7 * L::splat(T::literal(0.9933056200098587f64));
     let w15 = g_h + w14;
     let w16 = w0 * w15;
     let w17 = w0 * w11;
@@ -353,18 +397,18 @@ fn earth_wgs84_state_from_geodetic_batch_lanes<T: crate::Real, const N: usize>(
     let w32 = w1 * g_v_n;
     let w33 = w0 * g_v_d;
     let w34 = w32 - w33;
-    let w35 = g_lon / crate::Lanes::splat(T::literal(2.0f64));
-    let (w36, w37) = w35.sin_cos();
-    let w38 = g_lat + crate::Lanes::splat(T::literal(1.5707963267948966f64));
-    let w39 = w38 / crate::Lanes::splat(T::literal(2.0f64));
-    let w40 = w39.map(|a| a.cos());
+    let w35 = g_lon / L::splat(T::literal(2.0f64));
+    let (w36, w37) = L::sin_cos(w35);
+    let w38 = g_lat + L::splat(T::literal(1.5707963267948966f64));
+    let w39 = w38 / L::splat(T::literal(2.0f64));
+    let w40 = L::map(w39, |a| a.cos());
     let w41 = w37 * w40;
-    let w42 = g_psi / crate::Lanes::splat(T::literal(2.0f64));
-    let (w43, w44) = w42.sin_cos();
-    let w45 = g_theta / crate::Lanes::splat(T::literal(2.0f64));
-    let (w46, w47) = w45.sin_cos();
-    let w48 = g_phi / crate::Lanes::splat(T::literal(2.0f64));
-    let (w49, w50) = w48.sin_cos();
+    let w42 = g_psi / L::splat(T::literal(2.0f64));
+    let (w43, w44) = L::sin_cos(w42);
+    let w45 = g_theta / L::splat(T::literal(2.0f64));
+    let (w46, w47) = L::sin_cos(w45);
+    let w48 = g_phi / L::splat(T::literal(2.0f64));
+    let (w49, w50) = L::sin_cos(w48);
     let w51 = w47 * w50;
     let w52 = w44 * w51;
     let w53 = w46 * w49;
@@ -372,7 +416,7 @@ fn earth_wgs84_state_from_geodetic_batch_lanes<T: crate::Real, const N: usize>(
     let w55 = w52 + w54;
     let w56 = w41 * w55;
     let w57 = -w39;
-    let w58 = w57.map(|a| a.sin());
+    let w58 = L::map(w57, |a| a.sin());
     let w59 = w37 * w58;
     let w60 = w46 * w50;
     let w61 = w44 * w60;
@@ -414,17 +458,17 @@ fn earth_wgs84_state_from_geodetic_batch_lanes<T: crate::Real, const N: usize>(
     let w97 = w59 * w69;
     let w98 = w96 + w97;
     let w99 = w95 - w98;
-    x[0] = w12.0;
-    x[1] = w13.0;
-    x[2] = w16.0;
-    x[3] = w24.0;
-    x[4] = w31.0;
-    x[5] = w34.0;
-    x[6] = w78.0;
-    x[7] = w85.0;
-    x[8] = w92.0;
-    x[9] = w99.0;
-    x[10] = g_p.0;
-    x[11] = g_q.0;
-    x[12] = g_r.0;
+    x[0] = L::to_array(w12);
+    x[1] = L::to_array(w13);
+    x[2] = L::to_array(w16);
+    x[3] = L::to_array(w24);
+    x[4] = L::to_array(w31);
+    x[5] = L::to_array(w34);
+    x[6] = L::to_array(w78);
+    x[7] = L::to_array(w85);
+    x[8] = L::to_array(w92);
+    x[9] = L::to_array(w99);
+    x[10] = L::to_array(g_p);
+    x[11] = L::to_array(g_q);
+    x[12] = L::to_array(g_r);
 }

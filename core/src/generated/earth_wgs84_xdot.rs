@@ -470,7 +470,8 @@ pub fn earth_wgs84_xdot<T: crate::Real>(
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`earth_wgs84_xdot`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`earth_wgs84_xdot_batch_portable`]) otherwise.
 #[inline]
 pub fn earth_wgs84_xdot_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 13],
@@ -481,13 +482,43 @@ pub fn earth_wgs84_xdot_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { earth_wgs84_xdot_batch_avx2(x, u, p, xdot) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    earth_wgs84_xdot_batch_f64x4(
+                        &*(x as *const [[T; N]; 13] as *const [[f64; 4]; 13]),
+                        &*(u as *const [[T; N]; 6] as *const [[f64; 4]; 6]),
+                        &*(p as *const [[T; N]; 7] as *const [[f64; 4]; 7]),
+                        &mut *(xdot as *mut [[T; N]; 13] as *mut [[f64; 4]; 13]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    earth_wgs84_xdot_batch_f32x8(
+                        &*(x as *const [[T; N]; 13] as *const [[f32; 8]; 13]),
+                        &*(u as *const [[T; N]; 6] as *const [[f32; 8]; 6]),
+                        &*(p as *const [[T; N]; 7] as *const [[f32; 8]; 7]),
+                        &mut *(xdot as *mut [[T; N]; 13] as *mut [[f32; 8]; 13]),
+                    )
+                };
+            } else {
+                unsafe { earth_wgs84_xdot_batch_avx2(x, u, p, xdot) };
+            }
             return;
         }
     }
-    earth_wgs84_xdot_batch_lanes(x, u, p, xdot);
+    earth_wgs84_xdot_batch_portable(x, u, p, xdot);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`earth_wgs84_xdot_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn earth_wgs84_xdot_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 7],
+    xdot: &mut [[T; N]; 13],
+) {
+    earth_wgs84_xdot_batch_lanes::<T, N, crate::Lanes<T, N>>(x, u, p, xdot);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn earth_wgs84_xdot_batch_avx2<T: crate::Real, const N: usize>(
@@ -496,42 +527,64 @@ fn earth_wgs84_xdot_batch_avx2<T: crate::Real, const N: usize>(
     p: &[[T; N]; 7],
     xdot: &mut [[T; N]; 13],
 ) {
-    earth_wgs84_xdot_batch_lanes(x, u, p, xdot);
+    earth_wgs84_xdot_batch_lanes::<T, N, crate::Lanes<T, N>>(x, u, p, xdot);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn earth_wgs84_xdot_batch_f64x4(
+    x: &[[f64; 4]; 13],
+    u: &[[f64; 4]; 6],
+    p: &[[f64; 4]; 7],
+    xdot: &mut [[f64; 4]; 13],
+) {
+    earth_wgs84_xdot_batch_lanes::<f64, 4, crate::batch::F64x4>(x, u, p, xdot);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn earth_wgs84_xdot_batch_f32x8(
+    x: &[[f32; 8]; 13],
+    u: &[[f32; 8]; 6],
+    p: &[[f32; 8]; 7],
+    xdot: &mut [[f32; 8]; 13],
+) {
+    earth_wgs84_xdot_batch_lanes::<f32, 8, crate::batch::F32x8>(x, u, p, xdot);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn earth_wgs84_xdot_batch_lanes<T: crate::Real, const N: usize>(
+fn earth_wgs84_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     x: &[[T; N]; 13],
     u: &[[T; N]; 6],
     p: &[[T; N]; 7],
     xdot: &mut [[T; N]; 13],
 ) {
-    let x_x = crate::Lanes(x[0]);
-    let x_y = crate::Lanes(x[1]);
-    let x_z = crate::Lanes(x[2]);
-    let x_vx = crate::Lanes(x[3]);
-    let x_vy = crate::Lanes(x[4]);
-    let x_vz = crate::Lanes(x[5]);
-    let x_q0 = crate::Lanes(x[6]);
-    let x_q1 = crate::Lanes(x[7]);
-    let x_q2 = crate::Lanes(x[8]);
-    let x_q3 = crate::Lanes(x[9]);
-    let x_p = crate::Lanes(x[10]);
-    let x_q = crate::Lanes(x[11]);
-    let x_r = crate::Lanes(x[12]);
-    let u_x = crate::Lanes(u[0]);
-    let u_y = crate::Lanes(u[1]);
-    let u_z = crate::Lanes(u[2]);
-    let u_l = crate::Lanes(u[3]);
-    let u_m = crate::Lanes(u[4]);
-    let u_n = crate::Lanes(u[5]);
-    let p_m = crate::Lanes(p[0]);
-    let p_ix = crate::Lanes(p[1]);
-    let p_iy = crate::Lanes(p[2]);
-    let p_iz = crate::Lanes(p[3]);
-    let p_ixy = crate::Lanes(p[4]);
-    let p_iyz = crate::Lanes(p[5]);
-    let p_ixz = crate::Lanes(p[6]);
+    let x_x = L::load(&x[0]);
+    let x_y = L::load(&x[1]);
+    let x_z = L::load(&x[2]);
+    let x_vx = L::load(&x[3]);
+    let x_vy = L::load(&x[4]);
+    let x_vz = L::load(&x[5]);
+    let x_q0 = L::load(&x[6]);
+    let x_q1 = L::load(&x[7]);
+    let x_q2 = L::load(&x[8]);
+    let x_q3 = L::load(&x[9]);
+    let x_p = L::load(&x[10]);
+    let x_q = L::load(&x[11]);
+    let x_r = L::load(&x[12]);
+    let u_x = L::load(&u[0]);
+    let u_y = L::load(&u[1]);
+    let u_z = L::load(&u[2]);
+    let u_l = L::load(&u[3]);
+    let u_m = L::load(&u[4]);
+    let u_n = L::load(&u[5]);
+    let p_m = L::load(&p[0]);
+    let p_ix = L::load(&p[1]);
+    let p_iy = L::load(&p[2]);
+    let p_iz = L::load(&p[3]);
+    let p_ixy = L::load(&p[4]);
+    let p_iyz = L::load(&p[5]);
+    let p_ixz = L::load(&p[6]);
     let w0 = x_q0 * x_q0;
     let w1 = x_q1 * x_q1;
     let w2 = w0 + w1;
@@ -541,7 +594,7 @@ fn earth_wgs84_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w6 = w4 - w5;
     let w7 = w2 + w3;
     let w8 = w5 + w7;
-    let w9 = crate::Lanes::splat(T::one()) / w8;
+    let w9 = L::splat(T::one()) / w8;
     let w10 = w6 * w9;
     let w11 = w10 * u_x;
     let w12 = x_q1 * x_q2;
@@ -558,32 +611,32 @@ fn earth_wgs84_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w23 = w9 * w22;
     let w24 = w23 * u_z;
     let w25 = w18 + w24;
-    let w26 = crate::Lanes::splat(T::one()) / p_m;
+    let w26 = L::splat(T::one()) / p_m;
     let w27 = w25 * w26;
     let w28 = x_x * x_x;
     let w29 = x_y * x_y;
     let w30 = w28 + w29;
     let w31 = x_z * x_z;
     let w32 = w30 + w31;
-    let w33 = w32.map(|a| a.sqrt());
+    let w33 = L::sqrt(w32);
     let w34 = w32 * w33;
-    let w35 = crate::Lanes::splat(T::one()) / w34;
-    let w36 = w35 * crate::Lanes::splat(T::literal(398600441800000.0f64));
-    let w37 = crate::Lanes::splat(T::one()) / w32;
-    let w38 = w37 * crate::Lanes::splat(T::literal(66063097365.03994f64));
+    let w35 = L::splat(T::one()) / w34;
+    let w36 = w35 * L::splat(T::literal(398600441800000.0f64));
+    let w37 = L::splat(T::one()) / w32;
+    let w38 = w37 * L::splat(T::literal(66063097365.03994f64));
     let w39 = w31 * w37;
-    let w40 = w39 * crate::Lanes::splat(T::literal(5.0f64));
-    let w41 = crate::Lanes::splat(T::one()) - w40;
+    let w40 = w39 * L::splat(T::literal(5.0f64));
+    let w41 = L::splat(T::one()) - w40;
     let w42 = w38 * w41;
-    let w43 = w42 + crate::Lanes::splat(T::one());
+    let w43 = w42 + L::splat(T::one());
     let w44 = x_x * w43;
     let w45 = w36 * w44;
     let w46 = w27 - w45;
-    let w47 = x_vy * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w47 = x_vy * L::splat(T::literal(0.00007292115f64));
     let w48 = -w47;
     let w49 = w48 + w48;
     let w50 = w46 - w49;
-    let w51 = x_x * crate::Lanes::splat(T::literal(5.3174941173225e-9f64));
+    let w51 = x_x * L::splat(T::literal(5.3174941173225e-9f64));
     let w52 = w50 + w51;
     let w53 = w12 + w13;
     let w54 = w53 + w53;
@@ -606,9 +659,9 @@ fn earth_wgs84_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w71 = x_y * w43;
     let w72 = w36 * w71;
     let w73 = w70 - w72;
-    let w74 = x_vx * crate::Lanes::splat(T::literal(0.0001458423f64));
+    let w74 = x_vx * L::splat(T::literal(0.0001458423f64));
     let w75 = w73 - w74;
-    let w76 = x_y * crate::Lanes::splat(T::literal(5.3174941173225e-9f64));
+    let w76 = x_y * L::splat(T::literal(5.3174941173225e-9f64));
     let w77 = w75 + w76;
     let w78 = w19 - w20;
     let w79 = w78 + w78;
@@ -625,34 +678,34 @@ fn earth_wgs84_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w90 = u_z * w89;
     let w91 = w86 + w90;
     let w92 = w26 * w91;
-    let w93 = crate::Lanes::splat(T::literal(3.0f64)) - w40;
+    let w93 = L::splat(T::literal(3.0f64)) - w40;
     let w94 = w38 * w93;
-    let w95 = w94 + crate::Lanes::splat(T::one());
+    let w95 = w94 + L::splat(T::one());
     let w96 = x_z * w95;
     let w97 = w36 * w96;
     let w98 = w92 - w97;
-    let w99 = crate::Lanes::splat(T::one()) - w8;
-    let w100 = w99 * crate::Lanes::splat(T::literal(0.5f64));
+    let w99 = L::splat(T::one()) - w8;
+    let w100 = w99 * L::splat(T::literal(0.5f64));
     let w101 = x_q0 * w100;
-    let w102 = w80 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w102 = w80 * L::splat(T::literal(0.00007292115f64));
     let w103 = x_p - w102;
     let w104 = x_q1 * w103;
-    let w105 = w84 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w105 = w84 * L::splat(T::literal(0.00007292115f64));
     let w106 = x_q - w105;
     let w107 = x_q2 * w106;
     let w108 = w104 + w107;
-    let w109 = w89 * crate::Lanes::splat(T::literal(0.00007292115f64));
+    let w109 = w89 * L::splat(T::literal(0.00007292115f64));
     let w110 = x_r - w109;
     let w111 = x_q3 * w110;
     let w112 = w108 + w111;
-    let w113 = w112 * crate::Lanes::splat(T::literal(0.5f64));
+    let w113 = w112 * L::splat(T::literal(0.5f64));
     let w114 = w101 - w113;
     let w115 = x_q0 * w103;
     let w116 = x_q2 * w110;
     let w117 = x_q3 * w106;
     let w118 = w116 - w117;
     let w119 = w115 + w118;
-    let w120 = w119 * crate::Lanes::splat(T::literal(0.5f64));
+    let w120 = w119 * L::splat(T::literal(0.5f64));
     let w121 = x_q1 * w100;
     let w122 = w120 + w121;
     let w123 = x_q0 * w106;
@@ -660,7 +713,7 @@ fn earth_wgs84_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w125 = x_q1 * w110;
     let w126 = w124 - w125;
     let w127 = w123 + w126;
-    let w128 = w127 * crate::Lanes::splat(T::literal(0.5f64));
+    let w128 = w127 * L::splat(T::literal(0.5f64));
     let w129 = x_q2 * w100;
     let w130 = w128 + w129;
     let w131 = x_q0 * w110;
@@ -668,11 +721,11 @@ fn earth_wgs84_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w133 = x_q2 * w103;
     let w134 = w132 - w133;
     let w135 = w131 + w134;
-    let w136 = w135 * crate::Lanes::splat(T::literal(0.5f64));
+    let w136 = w135 * L::splat(T::literal(0.5f64));
     let w137 = x_q3 * w100;
     let w138 = w136 + w137;
     let w139 = p_iyz * p_iyz;
-    let w140 = crate::Lanes::splat(T::one()) / p_iy;
+    let w140 = L::splat(T::one()) / p_iy;
     let w141 = w139 * w140;
     let w142 = p_iz - w141;
     let w143 = x_r * p_iz;
@@ -720,7 +773,7 @@ fn earth_wgs84_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w185 = w142 * w184;
     let w186 = w172 * w172;
     let w187 = w185 - w186;
-    let w188 = crate::Lanes::splat(T::one()) / w187;
+    let w188 = L::splat(T::one()) / w187;
     let w189 = w181 * w188;
     let w190 = p_ixy * w189;
     let w191 = w165 + w190;
@@ -731,17 +784,17 @@ fn earth_wgs84_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w196 = p_iyz * w195;
     let w197 = w191 + w196;
     let w198 = w140 * w197;
-    xdot[0] = x_vx.0;
-    xdot[1] = x_vy.0;
-    xdot[2] = x_vz.0;
-    xdot[3] = w52.0;
-    xdot[4] = w77.0;
-    xdot[5] = w98.0;
-    xdot[6] = w114.0;
-    xdot[7] = w122.0;
-    xdot[8] = w130.0;
-    xdot[9] = w138.0;
-    xdot[10] = w189.0;
-    xdot[11] = w198.0;
-    xdot[12] = w195.0;
+    xdot[0] = L::to_array(x_vx);
+    xdot[1] = L::to_array(x_vy);
+    xdot[2] = L::to_array(x_vz);
+    xdot[3] = L::to_array(w52);
+    xdot[4] = L::to_array(w77);
+    xdot[5] = L::to_array(w98);
+    xdot[6] = L::to_array(w114);
+    xdot[7] = L::to_array(w122);
+    xdot[8] = L::to_array(w130);
+    xdot[9] = L::to_array(w138);
+    xdot[10] = L::to_array(w189);
+    xdot[11] = L::to_array(w198);
+    xdot[12] = L::to_array(w195);
 }

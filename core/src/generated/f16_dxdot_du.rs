@@ -3095,7 +3095,8 @@ pub fn f16_dxdot_du<T: crate::Real>(
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`f16_dxdot_du`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`f16_dxdot_du_batch_portable`]) otherwise.
 #[inline]
 pub fn f16_dxdot_du_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 13],
@@ -3106,13 +3107,43 @@ pub fn f16_dxdot_du_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { f16_dxdot_du_batch_avx2(x, u, p, dxdot_du) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    f16_dxdot_du_batch_f64x4(
+                        &*(x as *const [[T; N]; 13] as *const [[f64; 4]; 13]),
+                        &*(u as *const [[T; N]; 4] as *const [[f64; 4]; 4]),
+                        &*(p as *const [[T; N]; 12] as *const [[f64; 4]; 12]),
+                        &mut *(dxdot_du as *mut [[T; N]; 10] as *mut [[f64; 4]; 10]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    f16_dxdot_du_batch_f32x8(
+                        &*(x as *const [[T; N]; 13] as *const [[f32; 8]; 13]),
+                        &*(u as *const [[T; N]; 4] as *const [[f32; 8]; 4]),
+                        &*(p as *const [[T; N]; 12] as *const [[f32; 8]; 12]),
+                        &mut *(dxdot_du as *mut [[T; N]; 10] as *mut [[f32; 8]; 10]),
+                    )
+                };
+            } else {
+                unsafe { f16_dxdot_du_batch_avx2(x, u, p, dxdot_du) };
+            }
             return;
         }
     }
-    f16_dxdot_du_batch_lanes(x, u, p, dxdot_du);
+    f16_dxdot_du_batch_portable(x, u, p, dxdot_du);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`f16_dxdot_du_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn f16_dxdot_du_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    u: &[[T; N]; 4],
+    p: &[[T; N]; 12],
+    dxdot_du: &mut [[T; N]; 10],
+) {
+    f16_dxdot_du_batch_lanes::<T, N, crate::Lanes<T, N>>(x, u, p, dxdot_du);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn f16_dxdot_du_batch_avx2<T: crate::Real, const N: usize>(
@@ -3121,341 +3152,341 @@ fn f16_dxdot_du_batch_avx2<T: crate::Real, const N: usize>(
     p: &[[T; N]; 12],
     dxdot_du: &mut [[T; N]; 10],
 ) {
-    f16_dxdot_du_batch_lanes(x, u, p, dxdot_du);
+    f16_dxdot_du_batch_lanes::<T, N, crate::Lanes<T, N>>(x, u, p, dxdot_du);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn f16_dxdot_du_batch_f64x4(
+    x: &[[f64; 4]; 13],
+    u: &[[f64; 4]; 4],
+    p: &[[f64; 4]; 12],
+    dxdot_du: &mut [[f64; 4]; 10],
+) {
+    f16_dxdot_du_batch_lanes::<f64, 4, crate::batch::F64x4>(x, u, p, dxdot_du);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn f16_dxdot_du_batch_f32x8(
+    x: &[[f32; 8]; 13],
+    u: &[[f32; 8]; 4],
+    p: &[[f32; 8]; 12],
+    dxdot_du: &mut [[f32; 8]; 10],
+) {
+    f16_dxdot_du_batch_lanes::<f32, 8, crate::batch::F32x8>(x, u, p, dxdot_du);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize>(
+fn f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     x: &[[T; N]; 13],
     u: &[[T; N]; 4],
     p: &[[T; N]; 12],
     dxdot_du: &mut [[T; N]; 10],
 ) {
-    let x_u = crate::Lanes(x[0]);
-    let x_v = crate::Lanes(x[1]);
-    let x_w = crate::Lanes(x[2]);
-    let x_p = crate::Lanes(x[3]);
-    let x_q = crate::Lanes(x[4]);
-    let x_r = crate::Lanes(x[5]);
-    let x_z_d = crate::Lanes(x[11]);
-    let x_power = crate::Lanes(x[12]);
-    let u_throttle = crate::Lanes(u[0]);
-    let u_elevator = crate::Lanes(u[1]);
-    let u_aileron = crate::Lanes(u[2]);
-    let u_rudder = crate::Lanes(u[3]);
-    let p_mass = crate::Lanes(p[0]);
-    let p_ix = crate::Lanes(p[2]);
-    let p_iy = crate::Lanes(p[3]);
-    let p_iz = crate::Lanes(p[4]);
-    let p_ixz = crate::Lanes(p[5]);
-    let p_s_ref = crate::Lanes(p[6]);
-    let p_b_span = crate::Lanes(p[7]);
-    let p_c_bar = crate::Lanes(p[8]);
-    let p_xcg_ref = crate::Lanes(p[9]);
-    let p_xcg = crate::Lanes(p[10]);
-    let w0 = crate::Lanes::splat(T::literal(50.0f64)).test(x_power, |a, b| a <= b);
-    let w1 = !w0;
-    let w2 = u_throttle.test(crate::Lanes::splat(T::literal(0.77f64)), |a, b| a <= b);
-    let w3 = u_throttle * crate::Lanes::splat(T::literal(64.94f64));
-    let w4 = w2.select(w3, crate::Lanes::splat(T::zero()));
-    let w5 = !w2;
-    let w6 = u_throttle * crate::Lanes::splat(T::literal(217.38f64));
-    let w7 = w6 - crate::Lanes::splat(T::literal(117.38f64));
-    let w8 = w5.select(w7, crate::Lanes::splat(T::zero()));
+    let x_u = L::load(&x[0]);
+    let x_v = L::load(&x[1]);
+    let x_w = L::load(&x[2]);
+    let x_p = L::load(&x[3]);
+    let x_q = L::load(&x[4]);
+    let x_r = L::load(&x[5]);
+    let x_z_d = L::load(&x[11]);
+    let x_power = L::load(&x[12]);
+    let u_throttle = L::load(&u[0]);
+    let u_elevator = L::load(&u[1]);
+    let u_aileron = L::load(&u[2]);
+    let u_rudder = L::load(&u[3]);
+    let p_mass = L::load(&p[0]);
+    let p_ix = L::load(&p[2]);
+    let p_iy = L::load(&p[3]);
+    let p_iz = L::load(&p[4]);
+    let p_ixz = L::load(&p[5]);
+    let p_s_ref = L::load(&p[6]);
+    let p_b_span = L::load(&p[7]);
+    let p_c_bar = L::load(&p[8]);
+    let p_xcg_ref = L::load(&p[9]);
+    let p_xcg = L::load(&p[10]);
+    let w0 = L::less_eq(L::splat(T::literal(50.0f64)), x_power);
+    let w1 = L::not(w0);
+    let w2 = L::less_eq(u_throttle, L::splat(T::literal(0.77f64)));
+    let w3 = u_throttle * L::splat(T::literal(64.94f64));
+    let w4 = L::select(w2, w3, L::splat(T::zero()));
+    let w5 = L::not(w2);
+    let w6 = u_throttle * L::splat(T::literal(217.38f64));
+    let w7 = w6 - L::splat(T::literal(117.38f64));
+    let w8 = L::select(w5, w7, L::splat(T::zero()));
     let w9 = w4 + w8;
-    let w10 = crate::Lanes::splat(T::literal(50.0f64)).test(w9, |a, b| a <= b);
-    let w11 = w0.select(w9, crate::Lanes::splat(T::zero()));
-    let w12 = w1
-        .select(
-            crate::Lanes::splat(T::literal(60.0f64)),
-            crate::Lanes::splat(T::zero()),
-        );
+    let w10 = L::less_eq(L::splat(T::literal(50.0f64)), w9);
+    let w11 = L::select(w0, w9, L::splat(T::zero()));
+    let w12 = L::select(w1, L::splat(T::literal(60.0f64)), L::splat(T::zero()));
     let w13 = w11 + w12;
-    let w14 = w10.select(w13, crate::Lanes::splat(T::zero()));
-    let w15 = !w10;
-    let w16 = w0
-        .select(
-            crate::Lanes::splat(T::literal(40.0f64)),
-            crate::Lanes::splat(T::zero()),
-        );
-    let w17 = w1.select(w9, crate::Lanes::splat(T::zero()));
+    let w14 = L::select(w10, w13, L::splat(T::zero()));
+    let w15 = L::not(w10);
+    let w16 = L::select(w0, L::splat(T::literal(40.0f64)), L::splat(T::zero()));
+    let w17 = L::select(w1, w9, L::splat(T::zero()));
     let w18 = w16 + w17;
-    let w19 = w15.select(w18, crate::Lanes::splat(T::zero()));
+    let w19 = L::select(w15, w18, L::splat(T::zero()));
     let w20 = w14 + w19;
     let w21 = w20 - x_power;
-    let w22 = w21.test(crate::Lanes::splat(T::literal(25.0f64)), |a, b| a <= b);
-    let w23 = !w22;
-    let w24 = crate::Lanes::splat(T::literal(50.0f64)).test(w21, |a, b| a <= b);
-    let w25 = !w24;
-    let w26 = w2
-        .select(
-            crate::Lanes::splat(T::literal(64.94f64)),
-            crate::Lanes::splat(T::zero()),
-        );
-    let w27 = w5
-        .select(
-            crate::Lanes::splat(T::literal(217.38f64)),
-            crate::Lanes::splat(T::zero()),
-        );
+    let w22 = L::less_eq(w21, L::splat(T::literal(25.0f64)));
+    let w23 = L::not(w22);
+    let w24 = L::less_eq(L::splat(T::literal(50.0f64)), w21);
+    let w25 = L::not(w24);
+    let w26 = L::select(w2, L::splat(T::literal(64.94f64)), L::splat(T::zero()));
+    let w27 = L::select(w5, L::splat(T::literal(217.38f64)), L::splat(T::zero()));
     let w28 = w26 + w27;
-    let w29 = w0.select(w28, crate::Lanes::splat(T::zero()));
-    let w30 = w10.select(w29, crate::Lanes::splat(T::zero()));
-    let w31 = w1.select(w28, crate::Lanes::splat(T::zero()));
-    let w32 = w15.select(w31, crate::Lanes::splat(T::zero()));
+    let w29 = L::select(w0, w28, L::splat(T::zero()));
+    let w30 = L::select(w10, w29, L::splat(T::zero()));
+    let w31 = L::select(w1, w28, L::splat(T::zero()));
+    let w32 = L::select(w15, w31, L::splat(T::zero()));
     let w33 = w30 + w32;
-    let w34 = w33 * crate::Lanes::splat(T::literal(0.036f64));
+    let w34 = w33 * L::splat(T::literal(0.036f64));
     let w35 = w21 * w34;
     let w36 = -w35;
-    let w37 = w25.select(w36, crate::Lanes::splat(T::zero()));
-    let w38 = w23.select(w37, crate::Lanes::splat(T::zero()));
-    let w39 = w1.select(w38, crate::Lanes::splat(T::zero()));
-    let w40 = w0
-        .select(crate::Lanes::splat(T::literal(5.0f64)), crate::Lanes::splat(T::zero()));
-    let w41 = if w1.any() {
-        let w42 = w22
-            .select(crate::Lanes::splat(T::one()), crate::Lanes::splat(T::zero()));
-        let w43 = w24
-            .select(
-                crate::Lanes::splat(T::literal(0.1f64)),
-                crate::Lanes::splat(T::zero()),
-            );
-        let w44 = w21 * crate::Lanes::splat(T::literal(0.036f64));
-        let w45 = crate::Lanes::splat(T::literal(1.9f64)) - w44;
-        let w46 = w25.select(w45, crate::Lanes::splat(T::zero()));
+    let w37 = L::select(w25, w36, L::splat(T::zero()));
+    let w38 = L::select(w23, w37, L::splat(T::zero()));
+    let w39 = L::select(w1, w38, L::splat(T::zero()));
+    let w40 = L::select(w0, L::splat(T::literal(5.0f64)), L::splat(T::zero()));
+    let w41 = if L::any(w1) {
+        let w42 = L::select(w22, L::splat(T::one()), L::splat(T::zero()));
+        let w43 = L::select(w24, L::splat(T::literal(0.1f64)), L::splat(T::zero()));
+        let w44 = w21 * L::splat(T::literal(0.036f64));
+        let w45 = L::splat(T::literal(1.9f64)) - w44;
+        let w46 = L::select(w25, w45, L::splat(T::zero()));
         let w47 = w43 + w46;
-        let w48 = w23.select(w47, crate::Lanes::splat(T::zero()));
+        let w48 = L::select(w23, w47, L::splat(T::zero()));
         let w49 = w42 + w48;
-        w1.select(w49, crate::Lanes::splat(T::zero()))
+        L::select(w1, w49, L::splat(T::zero()))
     } else {
-        crate::Lanes::splat(T::zero())
+        L::splat(T::zero())
     };
     let w50 = w40 + w41;
     let w51 = w33 * w50;
     let w52 = w39 + w51;
-    let w53 = x_z_d * crate::Lanes::splat(T::literal(0.000023064304461942255f64));
-    let w54 = w53 + crate::Lanes::splat(T::one());
-    let w55 = w54.zip(crate::Lanes::splat(T::literal(4.14f64)), |a, b| a.powf(b));
-    let w56 = w55 * crate::Lanes::splat(T::literal(0.6125277256603135f64));
+    let w53 = x_z_d * L::splat(T::literal(0.000023064304461942255f64));
+    let w54 = w53 + L::splat(T::one());
+    let w55 = L::zip(w54, L::splat(T::literal(4.14f64)), |a, b| a.powf(b));
+    let w56 = w55 * L::splat(T::literal(0.6125277256603135f64));
     let w57 = x_u * x_u;
     let w58 = x_v * x_v;
     let w59 = w57 + w58;
     let w60 = x_w * x_w;
     let w61 = w59 + w60;
-    let w62 = w61.map(|a| a.sqrt());
+    let w62 = L::sqrt(w61);
     let w63 = w56 * w62;
     let w64 = w62 * w63;
     let w65 = w64 * p_s_ref;
-    let w66 = x_w.zip(x_u, |a, b| a.atan2(b));
-    let w67 = w66 * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let w68 = u_elevator * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let (_, [w69, w71]) = crate::Lanes::lookup(
+    let w66 = L::zip(x_w, x_u, |a, b| a.atan2(b));
+    let w67 = w66 * L::splat(T::literal(57.29577951308232f64));
+    let w68 = u_elevator * L::splat(T::literal(57.29577951308232f64));
+    let (_, [w69, w71]) = L::lookup(
         [w67, w68],
         |[a0, a1]| tables::f16_cx::lookup(a0, a1),
     );
-    let w70 = w69 * crate::Lanes::splat(T::zero());
-    let w72 = w71 * crate::Lanes::splat(T::literal(57.29577951308232f64));
+    let w70 = w69 * L::splat(T::zero());
+    let w72 = w71 * L::splat(T::literal(57.29577951308232f64));
     let w73 = w70 + w72;
     let w74 = p_c_bar * x_q;
-    let w75 = crate::Lanes::splat(T::one()) / w62;
-    let w76 = w75 * crate::Lanes::splat(T::literal(0.5f64));
+    let w75 = L::splat(T::one()) / w62;
+    let w76 = w75 * L::splat(T::literal(0.5f64));
     let w77 = w74 * w76;
-    let (_, [w78]) = crate::Lanes::lookup([w67], |[a0]| tables::f16_cxq::lookup(a0));
-    let w79 = w78 * crate::Lanes::splat(T::zero());
+    let (_, [w78]) = L::lookup([w67], |[a0]| tables::f16_cxq::lookup(a0));
+    let w79 = w78 * L::splat(T::zero());
     let w80 = w77 * w79;
     let w81 = w73 + w80;
     let w82 = w65 * w81;
-    let w83 = x_power.test(crate::Lanes::splat(T::literal(50.0f64)), |a, b| a < b);
-    let w84 = x_z_d / crate::Lanes::splat(T::literal(0.3048f64));
+    let w83 = L::less(x_power, L::splat(T::literal(50.0f64)));
+    let w84 = x_z_d / L::splat(T::literal(0.3048f64));
     let w85 = -w84;
     let w86 = -x_z_d;
-    let w87 = crate::Lanes::splat(T::literal(10668.0f64)).test(w86, |a, b| a <= b);
-    let w88 = w87
-        .select(
-            crate::Lanes::splat(T::literal(216.66666666666669f64)),
-            crate::Lanes::splat(T::zero()),
-        );
-    let w89 = !w87;
-    let w90 = w54 * crate::Lanes::splat(T::literal(288.33333333333337f64));
-    let w91 = w89.select(w90, crate::Lanes::splat(T::zero()));
+    let w87 = L::less_eq(L::splat(T::literal(10668.0f64)), w86);
+    let w88 = L::select(
+        w87,
+        L::splat(T::literal(216.66666666666669f64)),
+        L::splat(T::zero()),
+    );
+    let w89 = L::not(w87);
+    let w90 = w54 * L::splat(T::literal(288.33333333333337f64));
+    let w91 = L::select(w89, w90, L::splat(T::zero()));
     let w92 = w88 + w91;
-    let w93 = w92 * crate::Lanes::splat(T::literal(401.8127086310399f64));
-    let w94 = w93.map(|a| a.sqrt());
-    let w95 = crate::Lanes::splat(T::one()) / w94;
+    let w93 = w92 * L::splat(T::literal(401.8127086310399f64));
+    let w94 = L::sqrt(w93);
+    let w95 = L::splat(T::one()) / w94;
     let w96 = w62 * w95;
-    let (_, [w97, w99]) = crate::Lanes::lookup(
+    let (_, [w97, w99]) = L::lookup(
         [w85, w96],
         |[a0, a1]| tables::f16_thrust_mil::lookup(a0, a1),
     );
-    let w98 = w97 * crate::Lanes::splat(T::zero());
-    let w100 = w99 * crate::Lanes::splat(T::zero());
+    let w98 = w97 * L::splat(T::zero());
+    let w100 = w99 * L::splat(T::zero());
     let w101 = w98 + w100;
-    let w102 = if w83.any() {
-        let (_, [w103, w105]) = crate::Lanes::lookup(
+    let w102 = if L::any(w83) {
+        let (_, [w103, w105]) = L::lookup(
             [w85, w96],
             |[a0, a1]| tables::f16_thrust_idle::lookup(a0, a1),
         );
-        let w104 = w103 * crate::Lanes::splat(T::zero());
-        let w106 = w105 * crate::Lanes::splat(T::zero());
+        let w104 = w103 * L::splat(T::zero());
+        let w106 = w105 * L::splat(T::zero());
         let w107 = w104 + w106;
         let w108 = w101 - w107;
         let w109 = x_power * w108;
-        let w110 = w109 * crate::Lanes::splat(T::literal(0.02f64));
+        let w110 = w109 * L::splat(T::literal(0.02f64));
         let w111 = w107 + w110;
-        w83.select(w111, crate::Lanes::splat(T::zero()))
+        L::select(w83, w111, L::splat(T::zero()))
     } else {
-        crate::Lanes::splat(T::zero())
+        L::splat(T::zero())
     };
-    let w112 = !w83;
-    let w113 = if w112.any() {
-        let w114 = x_power - crate::Lanes::splat(T::literal(50.0f64));
-        let (_, [w115, w117]) = crate::Lanes::lookup(
+    let w112 = L::not(w83);
+    let w113 = if L::any(w112) {
+        let w114 = x_power - L::splat(T::literal(50.0f64));
+        let (_, [w115, w117]) = L::lookup(
             [w85, w96],
             |[a0, a1]| tables::f16_thrust_max::lookup(a0, a1),
         );
-        let w116 = w115 * crate::Lanes::splat(T::zero());
-        let w118 = w117 * crate::Lanes::splat(T::zero());
+        let w116 = w115 * L::splat(T::zero());
+        let w118 = w117 * L::splat(T::zero());
         let w119 = w116 + w118;
         let w120 = w119 - w101;
         let w121 = w114 * w120;
-        let w122 = w121 * crate::Lanes::splat(T::literal(0.02f64));
+        let w122 = w121 * L::splat(T::literal(0.02f64));
         let w123 = w101 + w122;
-        w112.select(w123, crate::Lanes::splat(T::zero()))
+        L::select(w112, w123, L::splat(T::zero()))
     } else {
-        crate::Lanes::splat(T::zero())
+        L::splat(T::zero())
     };
     let w124 = w102 + w113;
-    let w125 = w124 * crate::Lanes::splat(T::literal(4.4482216152605f64));
+    let w125 = w124 * L::splat(T::literal(4.4482216152605f64));
     let w126 = w82 + w125;
-    let w127 = crate::Lanes::splat(T::one()) / p_mass;
+    let w127 = L::splat(T::one()) / p_mass;
     let w128 = w126 * w127;
     let w129 = x_v * w75;
-    let w130 = w129.map(|a| a.asin());
-    let w131 = w130 * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let w132 = w131 / crate::Lanes::splat(T::literal(57.3f64));
+    let w130 = L::map(w129, |a| a.asin());
+    let w131 = w130 * L::splat(T::literal(57.29577951308232f64));
+    let w132 = w131 / L::splat(T::literal(57.3f64));
     let w133 = w132 * w132;
-    let w134 = crate::Lanes::splat(T::one()) - w133;
-    let (_, [w135]) = crate::Lanes::lookup([w67], |[a0]| tables::f16_cz0::lookup(a0));
-    let w136 = w135 * crate::Lanes::splat(T::zero());
+    let w134 = L::splat(T::one()) - w133;
+    let (_, [w135]) = L::lookup([w67], |[a0]| tables::f16_cz0::lookup(a0));
+    let w136 = w135 * L::splat(T::zero());
     let w137 = w134 * w136;
-    let w138 = w137 + crate::Lanes::splat(T::literal(-0.43544792429942564f64));
-    let (_, [w139]) = crate::Lanes::lookup([w67], |[a0]| tables::f16_czq::lookup(a0));
-    let w140 = w139 * crate::Lanes::splat(T::zero());
+    let w138 = w137 + L::splat(T::literal(-0.43544792429942564f64));
+    let (_, [w139]) = L::lookup([w67], |[a0]| tables::f16_czq::lookup(a0));
+    let w140 = w139 * L::splat(T::zero());
     let w141 = w77 * w140;
     let w142 = w138 + w141;
     let w143 = w65 * w142;
     let w144 = w127 * w143;
     let w145 = w65 * p_c_bar;
-    let (_, [w146, w148]) = crate::Lanes::lookup(
+    let (_, [w146, w148]) = L::lookup(
         [w67, w68],
         |[a0, a1]| tables::f16_cm::lookup(a0, a1),
     );
-    let w147 = w146 * crate::Lanes::splat(T::zero());
-    let w149 = w148 * crate::Lanes::splat(T::literal(57.29577951308232f64));
+    let w147 = w146 * L::splat(T::zero());
+    let w149 = w148 * L::splat(T::literal(57.29577951308232f64));
     let w150 = w147 + w149;
-    let (_, [w151]) = crate::Lanes::lookup([w67], |[a0]| tables::f16_cmq::lookup(a0));
-    let w152 = w151 * crate::Lanes::splat(T::zero());
+    let (_, [w151]) = L::lookup([w67], |[a0]| tables::f16_cmq::lookup(a0));
+    let w152 = w151 * L::splat(T::zero());
     let w153 = w77 * w152;
     let w154 = w150 + w153;
     let w155 = p_xcg_ref - p_xcg;
     let w156 = w142 * w155;
     let w157 = w154 + w156;
     let w158 = w145 * w157;
-    let w159 = crate::Lanes::splat(T::one()) / p_iy;
+    let w159 = L::splat(T::one()) / p_iy;
     let w160 = w158 * w159;
     let w161 = w76 * p_b_span;
-    let (_, [w162]) = crate::Lanes::lookup([w67], |[a0]| tables::f16_cyr::lookup(a0));
-    let w163 = w162 * crate::Lanes::splat(T::zero());
+    let (_, [w162]) = L::lookup([w67], |[a0]| tables::f16_cyr::lookup(a0));
+    let w163 = w162 * L::splat(T::zero());
     let w164 = x_r * w163;
-    let (_, [w165]) = crate::Lanes::lookup([w67], |[a0]| tables::f16_cyp::lookup(a0));
-    let w166 = w165 * crate::Lanes::splat(T::zero());
+    let (_, [w165]) = L::lookup([w67], |[a0]| tables::f16_cyp::lookup(a0));
+    let w166 = w165 * L::splat(T::zero());
     let w167 = x_p * w166;
     let w168 = w164 + w167;
     let w169 = w161 * w168;
-    let w170 = w169 + crate::Lanes::splat(T::literal(0.06016056848873645f64));
+    let w170 = w169 + L::splat(T::literal(0.06016056848873645f64));
     let w171 = w65 * w170;
     let w172 = w127 * w171;
     let w173 = w65 * p_b_span;
-    let (_, [w174, w176]) = crate::Lanes::lookup(
+    let (_, [w174, w176]) = L::lookup(
         [w67, w131],
         |[a0, a1]| tables::f16_cl::lookup(a0, a1),
     );
-    let w175 = w174 * crate::Lanes::splat(T::zero());
-    let w177 = w176 * crate::Lanes::splat(T::zero());
+    let w175 = w174 * L::splat(T::zero());
+    let w177 = w176 * L::splat(T::zero());
     let w178 = w175 + w177;
-    let w179 = u_aileron * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let w180 = w179 / crate::Lanes::splat(T::literal(20.0f64));
-    let (w187, [w181, w183]) = crate::Lanes::lookup(
+    let w179 = u_aileron * L::splat(T::literal(57.29577951308232f64));
+    let w180 = w179 / L::splat(T::literal(20.0f64));
+    let (w187, [w181, w183]) = L::lookup(
         [w67, w131],
         |[a0, a1]| tables::f16_dlda::lookup(a0, a1),
     );
-    let w182 = w181 * crate::Lanes::splat(T::zero());
-    let w184 = w183 * crate::Lanes::splat(T::zero());
+    let w182 = w181 * L::splat(T::zero());
+    let w184 = w183 * L::splat(T::zero());
     let w185 = w182 + w184;
     let w186 = w180 * w185;
-    let w188 = w187 * crate::Lanes::splat(T::literal(2.8647889756541165f64));
+    let w188 = w187 * L::splat(T::literal(2.8647889756541165f64));
     let w189 = w186 + w188;
     let w190 = w178 + w189;
-    let w191 = u_rudder * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let w192 = w191 / crate::Lanes::splat(T::literal(30.0f64));
-    let (w263, [w193, w195]) = crate::Lanes::lookup(
+    let w191 = u_rudder * L::splat(T::literal(57.29577951308232f64));
+    let w192 = w191 / L::splat(T::literal(30.0f64));
+    let (w263, [w193, w195]) = L::lookup(
         [w67, w131],
         |[a0, a1]| tables::f16_dldr::lookup(a0, a1),
     );
-    let w194 = w193 * crate::Lanes::splat(T::zero());
-    let w196 = w195 * crate::Lanes::splat(T::zero());
+    let w194 = w193 * L::splat(T::zero());
+    let w196 = w195 * L::splat(T::zero());
     let w197 = w194 + w196;
     let w198 = w192 * w197;
     let w199 = w190 + w198;
-    let (_, [w200]) = crate::Lanes::lookup([w67], |[a0]| tables::f16_clr::lookup(a0));
-    let w201 = w200 * crate::Lanes::splat(T::zero());
+    let (_, [w200]) = L::lookup([w67], |[a0]| tables::f16_clr::lookup(a0));
+    let w201 = w200 * L::splat(T::zero());
     let w202 = x_r * w201;
-    let (_, [w203]) = crate::Lanes::lookup([w67], |[a0]| tables::f16_clp::lookup(a0));
-    let w204 = w203 * crate::Lanes::splat(T::zero());
+    let (_, [w203]) = L::lookup([w67], |[a0]| tables::f16_clp::lookup(a0));
+    let w204 = w203 * L::splat(T::zero());
     let w205 = x_p * w204;
     let w206 = w202 + w205;
     let w207 = w161 * w206;
     let w208 = w199 + w207;
     let w209 = w173 * w208;
     let w210 = p_iz * w209;
-    let (_, [w211, w213]) = crate::Lanes::lookup(
+    let (_, [w211, w213]) = L::lookup(
         [w67, w131],
         |[a0, a1]| tables::f16_cn::lookup(a0, a1),
     );
-    let w212 = w211 * crate::Lanes::splat(T::zero());
-    let w214 = w213 * crate::Lanes::splat(T::zero());
+    let w212 = w211 * L::splat(T::zero());
+    let w214 = w213 * L::splat(T::zero());
     let w215 = w212 + w214;
-    let (w222, [w216, w218]) = crate::Lanes::lookup(
+    let (w222, [w216, w218]) = L::lookup(
         [w67, w131],
         |[a0, a1]| tables::f16_dnda::lookup(a0, a1),
     );
-    let w217 = w216 * crate::Lanes::splat(T::zero());
-    let w219 = w218 * crate::Lanes::splat(T::zero());
+    let w217 = w216 * L::splat(T::zero());
+    let w219 = w218 * L::splat(T::zero());
     let w220 = w217 + w219;
     let w221 = w180 * w220;
-    let w223 = w222 * crate::Lanes::splat(T::literal(2.8647889756541165f64));
+    let w223 = w222 * L::splat(T::literal(2.8647889756541165f64));
     let w224 = w221 + w223;
     let w225 = w215 + w224;
-    let (w271, [w226, w228]) = crate::Lanes::lookup(
+    let (w271, [w226, w228]) = L::lookup(
         [w67, w131],
         |[a0, a1]| tables::f16_dndr::lookup(a0, a1),
     );
-    let w227 = w226 * crate::Lanes::splat(T::zero());
-    let w229 = w228 * crate::Lanes::splat(T::zero());
+    let w227 = w226 * L::splat(T::zero());
+    let w229 = w228 * L::splat(T::zero());
     let w230 = w227 + w229;
     let w231 = w192 * w230;
     let w232 = w225 + w231;
-    let (_, [w233]) = crate::Lanes::lookup([w67], |[a0]| tables::f16_cnr::lookup(a0));
-    let w234 = w233 * crate::Lanes::splat(T::zero());
+    let (_, [w233]) = L::lookup([w67], |[a0]| tables::f16_cnr::lookup(a0));
+    let w234 = w233 * L::splat(T::zero());
     let w235 = x_r * w234;
-    let (_, [w236]) = crate::Lanes::lookup([w67], |[a0]| tables::f16_cnp::lookup(a0));
-    let w237 = w236 * crate::Lanes::splat(T::zero());
+    let (_, [w236]) = L::lookup([w67], |[a0]| tables::f16_cnp::lookup(a0));
+    let w237 = w236 * L::splat(T::zero());
     let w238 = x_p * w237;
     let w239 = w235 + w238;
     let w240 = w161 * w239;
     let w241 = w232 + w240;
     let w242 = w155 * w170;
     let w243 = p_c_bar * w242;
-    let w244 = crate::Lanes::splat(T::one()) / p_b_span;
+    let w244 = L::splat(T::one()) / p_b_span;
     let w245 = w243 * w244;
     let w246 = w241 - w245;
     let w247 = w173 * w246;
@@ -3464,24 +3495,24 @@ fn f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize>(
     let w250 = p_iz * p_ix;
     let w251 = p_ixz * p_ixz;
     let w252 = w250 - w251;
-    let w253 = crate::Lanes::splat(T::one()) / w252;
+    let w253 = L::splat(T::one()) / w252;
     let w254 = w249 * w253;
     let w255 = w247 * p_ix;
     let w256 = w209 * p_ixz;
     let w257 = w255 + w256;
     let w258 = w253 * w257;
-    let w259 = w169 + crate::Lanes::splat(T::literal(0.16424790127083597f64));
+    let w259 = w169 + L::splat(T::literal(0.16424790127083597f64));
     let w260 = w65 * w259;
     let w261 = w127 * w260;
     let w262 = w178 + w186;
-    let w264 = w263 * crate::Lanes::splat(T::literal(1.909859317102744f64));
+    let w264 = w263 * L::splat(T::literal(1.909859317102744f64));
     let w265 = w198 + w264;
     let w266 = w262 + w265;
     let w267 = w207 + w266;
     let w268 = w173 * w267;
     let w269 = p_iz * w268;
     let w270 = w215 + w221;
-    let w272 = w271 * crate::Lanes::splat(T::literal(1.909859317102744f64));
+    let w272 = w271 * L::splat(T::literal(1.909859317102744f64));
     let w273 = w231 + w272;
     let w274 = w270 + w273;
     let w275 = w240 + w274;
@@ -3497,14 +3528,14 @@ fn f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize>(
     let w285 = p_ixz * w268;
     let w286 = w284 + w285;
     let w287 = w253 * w286;
-    dxdot_du[0] = w52.0; // ∂xdot[power]/∂u[throttle]
-    dxdot_du[1] = w128.0; // ∂xdot[u]/∂u[elevator]
-    dxdot_du[2] = w144.0; // ∂xdot[w]/∂u[elevator]
-    dxdot_du[3] = w160.0; // ∂xdot[q]/∂u[elevator]
-    dxdot_du[4] = w172.0; // ∂xdot[v]/∂u[aileron]
-    dxdot_du[5] = w254.0; // ∂xdot[p]/∂u[aileron]
-    dxdot_du[6] = w258.0; // ∂xdot[r]/∂u[aileron]
-    dxdot_du[7] = w261.0; // ∂xdot[v]/∂u[rudder]
-    dxdot_du[8] = w283.0; // ∂xdot[p]/∂u[rudder]
-    dxdot_du[9] = w287.0; // ∂xdot[r]/∂u[rudder]
+    dxdot_du[0] = L::to_array(w52); // ∂xdot[power]/∂u[throttle]
+    dxdot_du[1] = L::to_array(w128); // ∂xdot[u]/∂u[elevator]
+    dxdot_du[2] = L::to_array(w144); // ∂xdot[w]/∂u[elevator]
+    dxdot_du[3] = L::to_array(w160); // ∂xdot[q]/∂u[elevator]
+    dxdot_du[4] = L::to_array(w172); // ∂xdot[v]/∂u[aileron]
+    dxdot_du[5] = L::to_array(w254); // ∂xdot[p]/∂u[aileron]
+    dxdot_du[6] = L::to_array(w258); // ∂xdot[r]/∂u[aileron]
+    dxdot_du[7] = L::to_array(w261); // ∂xdot[v]/∂u[rudder]
+    dxdot_du[8] = L::to_array(w283); // ∂xdot[p]/∂u[rudder]
+    dxdot_du[9] = L::to_array(w287); // ∂xdot[r]/∂u[rudder]
 }

@@ -3957,7 +3957,8 @@ pub fn f16_dxdot_dx<T: crate::Real>(
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`f16_dxdot_dx`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`f16_dxdot_dx_batch_portable`]) otherwise.
 #[inline]
 pub fn f16_dxdot_dx_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 13],
@@ -3968,13 +3969,43 @@ pub fn f16_dxdot_dx_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { f16_dxdot_dx_batch_avx2(x, u, p, dxdot_dx) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    f16_dxdot_dx_batch_f64x4(
+                        &*(x as *const [[T; N]; 13] as *const [[f64; 4]; 13]),
+                        &*(u as *const [[T; N]; 4] as *const [[f64; 4]; 4]),
+                        &*(p as *const [[T; N]; 12] as *const [[f64; 4]; 12]),
+                        &mut *(dxdot_dx as *mut [[T; N]; 75] as *mut [[f64; 4]; 75]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    f16_dxdot_dx_batch_f32x8(
+                        &*(x as *const [[T; N]; 13] as *const [[f32; 8]; 13]),
+                        &*(u as *const [[T; N]; 4] as *const [[f32; 8]; 4]),
+                        &*(p as *const [[T; N]; 12] as *const [[f32; 8]; 12]),
+                        &mut *(dxdot_dx as *mut [[T; N]; 75] as *mut [[f32; 8]; 75]),
+                    )
+                };
+            } else {
+                unsafe { f16_dxdot_dx_batch_avx2(x, u, p, dxdot_dx) };
+            }
             return;
         }
     }
-    f16_dxdot_dx_batch_lanes(x, u, p, dxdot_dx);
+    f16_dxdot_dx_batch_portable(x, u, p, dxdot_dx);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`f16_dxdot_dx_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn f16_dxdot_dx_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    u: &[[T; N]; 4],
+    p: &[[T; N]; 12],
+    dxdot_dx: &mut [[T; N]; 75],
+) {
+    f16_dxdot_dx_batch_lanes::<T, N, crate::Lanes<T, N>>(x, u, p, dxdot_dx);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn f16_dxdot_dx_batch_avx2<T: crate::Real, const N: usize>(
@@ -3983,47 +4014,69 @@ fn f16_dxdot_dx_batch_avx2<T: crate::Real, const N: usize>(
     p: &[[T; N]; 12],
     dxdot_dx: &mut [[T; N]; 75],
 ) {
-    f16_dxdot_dx_batch_lanes(x, u, p, dxdot_dx);
+    f16_dxdot_dx_batch_lanes::<T, N, crate::Lanes<T, N>>(x, u, p, dxdot_dx);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn f16_dxdot_dx_batch_f64x4(
+    x: &[[f64; 4]; 13],
+    u: &[[f64; 4]; 4],
+    p: &[[f64; 4]; 12],
+    dxdot_dx: &mut [[f64; 4]; 75],
+) {
+    f16_dxdot_dx_batch_lanes::<f64, 4, crate::batch::F64x4>(x, u, p, dxdot_dx);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn f16_dxdot_dx_batch_f32x8(
+    x: &[[f32; 8]; 13],
+    u: &[[f32; 8]; 4],
+    p: &[[f32; 8]; 12],
+    dxdot_dx: &mut [[f32; 8]; 75],
+) {
+    f16_dxdot_dx_batch_lanes::<f32, 8, crate::batch::F32x8>(x, u, p, dxdot_dx);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
+fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     x: &[[T; N]; 13],
     u: &[[T; N]; 4],
     p: &[[T; N]; 12],
     dxdot_dx: &mut [[T; N]; 75],
 ) {
-    let x_u = crate::Lanes(x[0]);
-    let x_v = crate::Lanes(x[1]);
-    let x_w = crate::Lanes(x[2]);
-    let x_p = crate::Lanes(x[3]);
-    let x_q = crate::Lanes(x[4]);
-    let x_r = crate::Lanes(x[5]);
-    let x_phi = crate::Lanes(x[6]);
-    let x_theta = crate::Lanes(x[7]);
-    let x_psi = crate::Lanes(x[8]);
-    let x_z_d = crate::Lanes(x[11]);
-    let x_power = crate::Lanes(x[12]);
-    let u_throttle = crate::Lanes(u[0]);
-    let u_elevator = crate::Lanes(u[1]);
-    let u_aileron = crate::Lanes(u[2]);
-    let u_rudder = crate::Lanes(u[3]);
-    let p_mass = crate::Lanes(p[0]);
-    let p_g = crate::Lanes(p[1]);
-    let p_ix = crate::Lanes(p[2]);
-    let p_iy = crate::Lanes(p[3]);
-    let p_iz = crate::Lanes(p[4]);
-    let p_ixz = crate::Lanes(p[5]);
-    let p_s_ref = crate::Lanes(p[6]);
-    let p_b_span = crate::Lanes(p[7]);
-    let p_c_bar = crate::Lanes(p[8]);
-    let p_xcg_ref = crate::Lanes(p[9]);
-    let p_xcg = crate::Lanes(p[10]);
-    let p_engine_momentum = crate::Lanes(p[11]);
-    let w0 = x_w.zip(x_u, |a, b| a.atan2(b));
-    let w1 = w0 * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let w2 = u_elevator * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let (w3, [w36, w38]) = crate::Lanes::lookup(
+    let x_u = L::load(&x[0]);
+    let x_v = L::load(&x[1]);
+    let x_w = L::load(&x[2]);
+    let x_p = L::load(&x[3]);
+    let x_q = L::load(&x[4]);
+    let x_r = L::load(&x[5]);
+    let x_phi = L::load(&x[6]);
+    let x_theta = L::load(&x[7]);
+    let x_psi = L::load(&x[8]);
+    let x_z_d = L::load(&x[11]);
+    let x_power = L::load(&x[12]);
+    let u_throttle = L::load(&u[0]);
+    let u_elevator = L::load(&u[1]);
+    let u_aileron = L::load(&u[2]);
+    let u_rudder = L::load(&u[3]);
+    let p_mass = L::load(&p[0]);
+    let p_g = L::load(&p[1]);
+    let p_ix = L::load(&p[2]);
+    let p_iy = L::load(&p[3]);
+    let p_iz = L::load(&p[4]);
+    let p_ixz = L::load(&p[5]);
+    let p_s_ref = L::load(&p[6]);
+    let p_b_span = L::load(&p[7]);
+    let p_c_bar = L::load(&p[8]);
+    let p_xcg_ref = L::load(&p[9]);
+    let p_xcg = L::load(&p[10]);
+    let p_engine_momentum = L::load(&p[11]);
+    let w0 = L::zip(x_w, x_u, |a, b| a.atan2(b));
+    let w1 = w0 * L::splat(T::literal(57.29577951308232f64));
+    let w2 = u_elevator * L::splat(T::literal(57.29577951308232f64));
+    let (w3, [w36, w38]) = L::lookup(
         [w1, w2],
         |[a0, a1]| tables::f16_cx::lookup(a0, a1),
     );
@@ -4033,17 +4086,17 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w7 = w5 + w6;
     let w8 = x_w * x_w;
     let w9 = w7 + w8;
-    let w10 = w9.map(|a| a.sqrt());
-    let w11 = crate::Lanes::splat(T::one()) / w10;
-    let w12 = w11 * crate::Lanes::splat(T::literal(0.5f64));
+    let w10 = L::sqrt(w9);
+    let w11 = L::splat(T::one()) / w10;
+    let w12 = w11 * L::splat(T::literal(0.5f64));
     let w13 = w4 * w12;
-    let (w14, [w41]) = crate::Lanes::lookup([w1], |[a0]| tables::f16_cxq::lookup(a0));
+    let (w14, [w41]) = L::lookup([w1], |[a0]| tables::f16_cxq::lookup(a0));
     let w15 = w13 * w14;
     let w16 = w3 + w15;
-    let w17 = x_z_d * crate::Lanes::splat(T::literal(0.000023064304461942255f64));
-    let w18 = w17 + crate::Lanes::splat(T::one());
-    let w19 = w18.zip(crate::Lanes::splat(T::literal(4.14f64)), |a, b| a.powf(b));
-    let w20 = w19 * crate::Lanes::splat(T::literal(0.6125277256603135f64));
+    let w17 = x_z_d * L::splat(T::literal(0.000023064304461942255f64));
+    let w18 = w17 + L::splat(T::one());
+    let w19 = L::zip(w18, L::splat(T::literal(4.14f64)), |a, b| a.powf(b));
+    let w20 = w19 * L::splat(T::literal(0.6125277256603135f64));
     let w21 = x_u * w11;
     let w22 = w20 * w21;
     let w23 = w10 * w22;
@@ -4055,12 +4108,12 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w29 = w10 * w24;
     let w30 = p_s_ref * w29;
     let w31 = w5 + w8;
-    let w32 = crate::Lanes::splat(T::one()) / w31;
+    let w32 = L::splat(T::one()) / w31;
     let w33 = x_w * w32;
-    let w34 = w33 * crate::Lanes::splat(T::literal(57.29577951308232f64));
+    let w34 = w33 * L::splat(T::literal(57.29577951308232f64));
     let w35 = -w34;
     let w37 = w35 * w36;
-    let w39 = w38 * crate::Lanes::splat(T::zero());
+    let w39 = w38 * L::splat(T::zero());
     let w40 = w37 + w39;
     let w42 = w35 * w41;
     let w43 = w13 * w42;
@@ -4072,78 +4125,78 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w49 = w40 + w48;
     let w50 = w30 * w49;
     let w51 = w28 + w50;
-    let w52 = x_power.test(crate::Lanes::splat(T::literal(50.0f64)), |a, b| a < b);
-    let w53 = x_z_d / crate::Lanes::splat(T::literal(0.3048f64));
+    let w52 = L::less(x_power, L::splat(T::literal(50.0f64)));
+    let w53 = x_z_d / L::splat(T::literal(0.3048f64));
     let w54 = -w53;
     let w55 = -x_z_d;
-    let w56 = crate::Lanes::splat(T::literal(10668.0f64)).test(w55, |a, b| a <= b);
-    let w57 = w56
-        .select(
-            crate::Lanes::splat(T::literal(216.66666666666669f64)),
-            crate::Lanes::splat(T::zero()),
-        );
-    let w58 = !w56;
-    let w59 = w18 * crate::Lanes::splat(T::literal(288.33333333333337f64));
-    let w60 = w58.select(w59, crate::Lanes::splat(T::zero()));
+    let w56 = L::less_eq(L::splat(T::literal(10668.0f64)), w55);
+    let w57 = L::select(
+        w56,
+        L::splat(T::literal(216.66666666666669f64)),
+        L::splat(T::zero()),
+    );
+    let w58 = L::not(w56);
+    let w59 = w18 * L::splat(T::literal(288.33333333333337f64));
+    let w60 = L::select(w58, w59, L::splat(T::zero()));
     let w61 = w57 + w60;
-    let w62 = w61 * crate::Lanes::splat(T::literal(401.8127086310399f64));
-    let w63 = w62.map(|a| a.sqrt());
-    let w64 = crate::Lanes::splat(T::one()) / w63;
+    let w62 = w61 * L::splat(T::literal(401.8127086310399f64));
+    let w63 = L::sqrt(w62);
+    let w64 = L::splat(T::one()) / w63;
     let w65 = w10 * w64;
     let w66 = w21 * w64;
-    let (w966, [w67, w69]) = crate::Lanes::lookup(
+    let (w966, [w67, w69]) = L::lookup(
         [w54, w65],
         |[a0, a1]| tables::f16_thrust_idle::lookup(a0, a1),
     );
-    let w68 = w67 * crate::Lanes::splat(T::zero());
+    let w68 = w67 * L::splat(T::zero());
     let w70 = w66 * w69;
     let w71 = w68 + w70;
-    let (w965, [w72, w74]) = crate::Lanes::lookup(
+    let (w965, [w72, w74]) = L::lookup(
         [w54, w65],
         |[a0, a1]| tables::f16_thrust_mil::lookup(a0, a1),
     );
-    let w73 = w72 * crate::Lanes::splat(T::zero());
+    let w73 = w72 * L::splat(T::zero());
     let w75 = w66 * w74;
     let w76 = w73 + w75;
     let w77 = w76 - w71;
     let w78 = x_power * w77;
-    let w79 = w78 * crate::Lanes::splat(T::literal(0.02f64));
+    let w79 = w78 * L::splat(T::literal(0.02f64));
     let w80 = w71 + w79;
-    let w81 = w52.select(w80, crate::Lanes::splat(T::zero()));
-    let w82 = !w52;
-    let w83 = x_power - crate::Lanes::splat(T::literal(50.0f64));
-    let (w972, [w84, w86]) = crate::Lanes::lookup(
+    let w81 = L::select(w52, w80, L::splat(T::zero()));
+    let w82 = L::not(w52);
+    let w83 = x_power - L::splat(T::literal(50.0f64));
+    let (w972, [w84, w86]) = L::lookup(
         [w54, w65],
         |[a0, a1]| tables::f16_thrust_max::lookup(a0, a1),
     );
-    let w85 = w84 * crate::Lanes::splat(T::zero());
+    let w85 = w84 * L::splat(T::zero());
     let w87 = w66 * w86;
     let w88 = w85 + w87;
     let w89 = w88 - w76;
     let w90 = w83 * w89;
-    let w91 = w90 * crate::Lanes::splat(T::literal(0.02f64));
+    let w91 = w90 * L::splat(T::literal(0.02f64));
     let w92 = w76 + w91;
-    let w93 = w82.select(w92, crate::Lanes::splat(T::zero()));
+    let w93 = L::select(w82, w92, L::splat(T::zero()));
     let w94 = w81 + w93;
-    let w95 = w94 * crate::Lanes::splat(T::literal(4.4482216152605f64));
+    let w95 = w94 * L::splat(T::literal(4.4482216152605f64));
     let w96 = w51 + w95;
-    let w97 = crate::Lanes::splat(T::one()) / p_mass;
+    let w97 = L::splat(T::one()) / p_mass;
     let w98 = w96 * w97;
     let w99 = x_v * w11;
-    let w100 = w99.map(|a| a.asin());
-    let w101 = w100 * crate::Lanes::splat(T::literal(-1.1459155902616465f64));
-    let w102 = u_aileron * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let w103 = w102 / crate::Lanes::splat(T::literal(20.0f64));
-    let w104 = w103 * crate::Lanes::splat(T::literal(0.021f64));
+    let w100 = L::map(w99, |a| a.asin());
+    let w101 = w100 * L::splat(T::literal(-1.1459155902616465f64));
+    let w102 = u_aileron * L::splat(T::literal(57.29577951308232f64));
+    let w103 = w102 / L::splat(T::literal(20.0f64));
+    let w104 = w103 * L::splat(T::literal(0.021f64));
     let w105 = w101 + w104;
-    let w106 = u_rudder * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let w107 = w106 / crate::Lanes::splat(T::literal(30.0f64));
-    let w108 = w107 * crate::Lanes::splat(T::literal(0.086f64));
+    let w106 = u_rudder * L::splat(T::literal(57.29577951308232f64));
+    let w107 = w106 / L::splat(T::literal(30.0f64));
+    let w108 = w107 * L::splat(T::literal(0.086f64));
     let w109 = w105 + w108;
     let w110 = w12 * p_b_span;
-    let (w111, [w119]) = crate::Lanes::lookup([w1], |[a0]| tables::f16_cyr::lookup(a0));
+    let (w111, [w119]) = L::lookup([w1], |[a0]| tables::f16_cyr::lookup(a0));
     let w112 = w111 * x_r;
-    let (w113, [w122]) = crate::Lanes::lookup([w1], |[a0]| tables::f16_cyp::lookup(a0));
+    let (w113, [w122]) = L::lookup([w1], |[a0]| tables::f16_cyp::lookup(a0));
     let w114 = w113 * x_p;
     let w115 = w112 + w114;
     let w116 = w110 * w115;
@@ -4161,33 +4214,33 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w130 = w11 * w99;
     let w131 = w21 * w130;
     let w132 = w99 * w99;
-    let w133 = crate::Lanes::splat(T::one()) - w132;
-    let w134 = w133.map(|a| a.sqrt());
-    let w135 = crate::Lanes::splat(T::one()) / w134;
+    let w133 = L::splat(T::one()) - w132;
+    let w134 = L::sqrt(w133);
+    let w135 = L::splat(T::one()) / w134;
     let w136 = w131 * w135;
-    let w137 = w136 * crate::Lanes::splat(T::literal(-1.1459155902616465f64));
+    let w137 = w136 * L::splat(T::literal(-1.1459155902616465f64));
     let w138 = w129 - w137;
     let w139 = w30 * w138;
     let w140 = w118 + w139;
     let w141 = w97 * w140;
     let w142 = w141 - x_r;
-    let (w143, [w156]) = crate::Lanes::lookup([w1], |[a0]| tables::f16_cz0::lookup(a0));
-    let w144 = w100 * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let w145 = w144 / crate::Lanes::splat(T::literal(57.3f64));
+    let (w143, [w156]) = L::lookup([w1], |[a0]| tables::f16_cz0::lookup(a0));
+    let w144 = w100 * L::splat(T::literal(57.29577951308232f64));
+    let w145 = w144 / L::splat(T::literal(57.3f64));
     let w146 = w145 * w145;
-    let w147 = crate::Lanes::splat(T::one()) - w146;
+    let w147 = L::splat(T::one()) - w146;
     let w148 = w143 * w147;
-    let w149 = w2 / crate::Lanes::splat(T::literal(25.0f64));
-    let w150 = w149 * crate::Lanes::splat(T::literal(0.19f64));
+    let w149 = w2 / L::splat(T::literal(25.0f64));
+    let w150 = w149 * L::splat(T::literal(0.19f64));
     let w151 = w148 - w150;
-    let (w152, [w164]) = crate::Lanes::lookup([w1], |[a0]| tables::f16_czq::lookup(a0));
+    let (w152, [w164]) = L::lookup([w1], |[a0]| tables::f16_czq::lookup(a0));
     let w153 = w13 * w152;
     let w154 = w151 + w153;
     let w155 = w27 * w154;
     let w157 = w35 * w156;
     let w158 = w147 * w157;
     let w159 = w145 + w145;
-    let w160 = w136 * crate::Lanes::splat(T::literal(0.9999263440328503f64));
+    let w160 = w136 * L::splat(T::literal(0.9999263440328503f64));
     let w161 = w159 * w160;
     let w162 = w143 * w161;
     let w163 = w158 + w162;
@@ -4200,25 +4253,25 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w171 = w155 + w170;
     let w172 = w97 * w171;
     let w173 = x_q + w172;
-    let (w174, [w193, w195]) = crate::Lanes::lookup(
+    let (w174, [w193, w195]) = L::lookup(
         [w1, w144],
         |[a0, a1]| tables::f16_cl::lookup(a0, a1),
     );
-    let (w175, [w198, w200]) = crate::Lanes::lookup(
+    let (w175, [w198, w200]) = L::lookup(
         [w1, w144],
         |[a0, a1]| tables::f16_dlda::lookup(a0, a1),
     );
     let w176 = w103 * w175;
     let w177 = w174 + w176;
-    let (w178, [w205, w207]) = crate::Lanes::lookup(
+    let (w178, [w205, w207]) = L::lookup(
         [w1, w144],
         |[a0, a1]| tables::f16_dldr::lookup(a0, a1),
     );
     let w179 = w107 * w178;
     let w180 = w177 + w179;
-    let (w181, [w212]) = crate::Lanes::lookup([w1], |[a0]| tables::f16_clr::lookup(a0));
+    let (w181, [w212]) = L::lookup([w1], |[a0]| tables::f16_clr::lookup(a0));
     let w182 = x_r * w181;
-    let (w183, [w215]) = crate::Lanes::lookup([w1], |[a0]| tables::f16_clp::lookup(a0));
+    let (w183, [w215]) = L::lookup([w1], |[a0]| tables::f16_clp::lookup(a0));
     let w184 = x_p * w183;
     let w185 = w182 + w184;
     let w186 = w110 * w185;
@@ -4226,7 +4279,7 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w188 = w27 * p_b_span;
     let w189 = w187 * w188;
     let w190 = w30 * p_b_span;
-    let w191 = w136 * crate::Lanes::splat(T::literal(57.29577951308232f64));
+    let w191 = w136 * L::splat(T::literal(57.29577951308232f64));
     let w192 = -w191;
     let w194 = w35 * w193;
     let w196 = w192 * w195;
@@ -4253,25 +4306,25 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w223 = w190 * w222;
     let w224 = w189 + w223;
     let w225 = p_iz * w224;
-    let (w226, [w247, w249]) = crate::Lanes::lookup(
+    let (w226, [w247, w249]) = L::lookup(
         [w1, w144],
         |[a0, a1]| tables::f16_cn::lookup(a0, a1),
     );
-    let (w227, [w252, w254]) = crate::Lanes::lookup(
+    let (w227, [w252, w254]) = L::lookup(
         [w1, w144],
         |[a0, a1]| tables::f16_dnda::lookup(a0, a1),
     );
     let w228 = w103 * w227;
     let w229 = w226 + w228;
-    let (w230, [w259, w261]) = crate::Lanes::lookup(
+    let (w230, [w259, w261]) = L::lookup(
         [w1, w144],
         |[a0, a1]| tables::f16_dndr::lookup(a0, a1),
     );
     let w231 = w107 * w230;
     let w232 = w229 + w231;
-    let (w233, [w266]) = crate::Lanes::lookup([w1], |[a0]| tables::f16_cnr::lookup(a0));
+    let (w233, [w266]) = L::lookup([w1], |[a0]| tables::f16_cnr::lookup(a0));
     let w234 = x_r * w233;
-    let (w235, [w269]) = crate::Lanes::lookup([w1], |[a0]| tables::f16_cnp::lookup(a0));
+    let (w235, [w269]) = L::lookup([w1], |[a0]| tables::f16_cnp::lookup(a0));
     let w236 = x_p * w235;
     let w237 = w234 + w236;
     let w238 = w110 * w237;
@@ -4279,7 +4332,7 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w240 = p_xcg_ref - p_xcg;
     let w241 = w117 * w240;
     let w242 = p_c_bar * w241;
-    let w243 = crate::Lanes::splat(T::one()) / p_b_span;
+    let w243 = L::splat(T::one()) / p_b_span;
     let w244 = w242 * w243;
     let w245 = w239 - w244;
     let w246 = w188 * w245;
@@ -4316,13 +4369,13 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w285 = p_iz * p_ix;
     let w286 = p_ixz * p_ixz;
     let w287 = w285 - w286;
-    let w288 = crate::Lanes::splat(T::one()) / w287;
+    let w288 = L::splat(T::one()) / w287;
     let w289 = w284 * w288;
-    let (w290, [w299, w301]) = crate::Lanes::lookup(
+    let (w290, [w299, w301]) = L::lookup(
         [w1, w2],
         |[a0, a1]| tables::f16_cm::lookup(a0, a1),
     );
-    let (w291, [w304]) = crate::Lanes::lookup([w1], |[a0]| tables::f16_cmq::lookup(a0));
+    let (w291, [w304]) = L::lookup([w1], |[a0]| tables::f16_cmq::lookup(a0));
     let w292 = w13 * w291;
     let w293 = w290 + w292;
     let w294 = w154 * w240;
@@ -4331,7 +4384,7 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w297 = w295 * w296;
     let w298 = p_c_bar * w30;
     let w300 = w35 * w299;
-    let w302 = w301 * crate::Lanes::splat(T::zero());
+    let w302 = w301 * L::splat(T::zero());
     let w303 = w300 + w302;
     let w305 = w35 * w304;
     let w306 = w13 * w305;
@@ -4342,14 +4395,14 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w311 = w309 + w310;
     let w312 = w298 * w311;
     let w313 = w297 + w312;
-    let w314 = crate::Lanes::splat(T::one()) / p_iy;
+    let w314 = L::splat(T::one()) / p_iy;
     let w315 = w313 * w314;
     let w316 = w282 * p_ix;
     let w317 = w224 * p_ixz;
     let w318 = w316 + w317;
     let w319 = w288 * w318;
-    let (w320, w321) = x_theta.sin_cos();
-    let (w322, w323) = x_psi.sin_cos();
+    let (w320, w321) = L::sin_cos(x_theta);
+    let (w322, w323) = L::sin_cos(x_psi);
     let w324 = w321 * w323;
     let w325 = w321 * w322;
     let w326 = -w320;
@@ -4359,9 +4412,9 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w330 = w328 + w329;
     let w331 = p_s_ref * w330;
     let w332 = w16 * w331;
-    let w333 = w36 * crate::Lanes::splat(T::zero());
+    let w333 = w36 * L::splat(T::zero());
     let w334 = w39 + w333;
-    let w335 = w41 * crate::Lanes::splat(T::zero());
+    let w335 = w41 * L::splat(T::zero());
     let w336 = w13 * w335;
     let w337 = w44 * w99;
     let w338 = w4 * w337;
@@ -4377,18 +4430,18 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w348 = w73 + w347;
     let w349 = w348 - w346;
     let w350 = x_power * w349;
-    let w351 = w350 * crate::Lanes::splat(T::literal(0.02f64));
+    let w351 = w350 * L::splat(T::literal(0.02f64));
     let w352 = w346 + w351;
-    let w353 = w52.select(w352, crate::Lanes::splat(T::zero()));
+    let w353 = L::select(w52, w352, L::splat(T::zero()));
     let w354 = w86 * w344;
     let w355 = w85 + w354;
     let w356 = w355 - w348;
     let w357 = w83 * w356;
-    let w358 = w357 * crate::Lanes::splat(T::literal(0.02f64));
+    let w358 = w357 * L::splat(T::literal(0.02f64));
     let w359 = w348 + w358;
-    let w360 = w82.select(w359, crate::Lanes::splat(T::zero()));
+    let w360 = L::select(w82, w359, L::splat(T::zero()));
     let w361 = w353 + w360;
-    let w362 = w361 * crate::Lanes::splat(T::literal(4.4482216152605f64));
+    let w362 = w361 * L::splat(T::literal(4.4482216152605f64));
     let w363 = w343 + w362;
     let w364 = w97 * w363;
     let w365 = x_r + w364;
@@ -4396,10 +4449,10 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w367 = w99 * w130;
     let w368 = w11 - w367;
     let w369 = w135 * w368;
-    let w370 = w369 * crate::Lanes::splat(T::literal(-1.1459155902616465f64));
-    let w371 = w119 * crate::Lanes::splat(T::zero());
+    let w370 = w369 * L::splat(T::literal(-1.1459155902616465f64));
+    let w371 = w119 * L::splat(T::zero());
     let w372 = x_r * w371;
-    let w373 = w122 * crate::Lanes::splat(T::zero());
+    let w373 = w122 * L::splat(T::zero());
     let w374 = x_p * w373;
     let w375 = w372 + w374;
     let w376 = w110 * w375;
@@ -4411,13 +4464,13 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w382 = w366 + w381;
     let w383 = w97 * w382;
     let w384 = w154 * w331;
-    let w385 = w156 * crate::Lanes::splat(T::zero());
+    let w385 = w156 * L::splat(T::zero());
     let w386 = w147 * w385;
-    let w387 = w369 * crate::Lanes::splat(T::literal(0.9999263440328503f64));
+    let w387 = w369 * L::splat(T::literal(0.9999263440328503f64));
     let w388 = w159 * w387;
     let w389 = w143 * w388;
     let w390 = w386 - w389;
-    let w391 = w164 * crate::Lanes::splat(T::zero());
+    let w391 = w164 * L::splat(T::zero());
     let w392 = w13 * w391;
     let w393 = w152 * w338;
     let w394 = w392 - w393;
@@ -4428,23 +4481,23 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w399 = w398 - x_p;
     let w400 = p_b_span * w331;
     let w401 = w187 * w400;
-    let w402 = w369 * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let w403 = w193 * crate::Lanes::splat(T::zero());
+    let w402 = w369 * L::splat(T::literal(57.29577951308232f64));
+    let w403 = w193 * L::splat(T::zero());
     let w404 = w195 * w402;
     let w405 = w403 + w404;
-    let w406 = w198 * crate::Lanes::splat(T::zero());
+    let w406 = w198 * L::splat(T::zero());
     let w407 = w200 * w402;
     let w408 = w406 + w407;
     let w409 = w103 * w408;
     let w410 = w405 + w409;
-    let w411 = w205 * crate::Lanes::splat(T::zero());
+    let w411 = w205 * L::splat(T::zero());
     let w412 = w207 * w402;
     let w413 = w411 + w412;
     let w414 = w107 * w413;
     let w415 = w410 + w414;
-    let w416 = w212 * crate::Lanes::splat(T::zero());
+    let w416 = w212 * L::splat(T::zero());
     let w417 = x_r * w416;
-    let w418 = w215 * crate::Lanes::splat(T::zero());
+    let w418 = w215 * L::splat(T::zero());
     let w419 = x_p * w418;
     let w420 = w417 + w419;
     let w421 = w110 * w420;
@@ -4455,22 +4508,22 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w426 = w401 + w425;
     let w427 = p_iz * w426;
     let w428 = w245 * w400;
-    let w429 = w247 * crate::Lanes::splat(T::zero());
+    let w429 = w247 * L::splat(T::zero());
     let w430 = w249 * w402;
     let w431 = w429 + w430;
-    let w432 = w252 * crate::Lanes::splat(T::zero());
+    let w432 = w252 * L::splat(T::zero());
     let w433 = w254 * w402;
     let w434 = w432 + w433;
     let w435 = w103 * w434;
     let w436 = w431 + w435;
-    let w437 = w259 * crate::Lanes::splat(T::zero());
+    let w437 = w259 * L::splat(T::zero());
     let w438 = w261 * w402;
     let w439 = w437 + w438;
     let w440 = w107 * w439;
     let w441 = w436 + w440;
-    let w442 = w266 * crate::Lanes::splat(T::zero());
+    let w442 = w266 * L::splat(T::zero());
     let w443 = x_r * w442;
-    let w444 = w269 * crate::Lanes::splat(T::zero());
+    let w444 = w269 * L::splat(T::zero());
     let w445 = x_p * w444;
     let w446 = w443 + w445;
     let w447 = w110 * w446;
@@ -4488,9 +4541,9 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w459 = w288 * w458;
     let w460 = p_c_bar * w331;
     let w461 = w295 * w460;
-    let w462 = w299 * crate::Lanes::splat(T::zero());
+    let w462 = w299 * L::splat(T::zero());
     let w463 = w302 + w462;
-    let w464 = w304 * crate::Lanes::splat(T::zero());
+    let w464 = w304 * L::splat(T::zero());
     let w465 = w13 * w464;
     let w466 = w291 * w338;
     let w467 = w465 - w466;
@@ -4504,7 +4557,7 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w475 = p_ixz * w426;
     let w476 = w474 + w475;
     let w477 = w288 * w476;
-    let (w478, w479) = x_phi.sin_cos();
+    let (w478, w479) = L::sin_cos(x_phi);
     let w480 = w320 * w323;
     let w481 = w478 * w480;
     let w482 = w322 * w479;
@@ -4522,7 +4575,7 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w494 = p_s_ref * w493;
     let w495 = w16 * w494;
     let w496 = x_u * w32;
-    let w497 = w496 * crate::Lanes::splat(T::literal(57.29577951308232f64));
+    let w497 = w496 * L::splat(T::literal(57.29577951308232f64));
     let w498 = w36 * w497;
     let w499 = w39 + w498;
     let w500 = w41 * w497;
@@ -4541,18 +4594,18 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w513 = w73 + w512;
     let w514 = w513 - w511;
     let w515 = x_power * w514;
-    let w516 = w515 * crate::Lanes::splat(T::literal(0.02f64));
+    let w516 = w515 * L::splat(T::literal(0.02f64));
     let w517 = w511 + w516;
-    let w518 = w52.select(w517, crate::Lanes::splat(T::zero()));
+    let w518 = L::select(w52, w517, L::splat(T::zero()));
     let w519 = w86 * w509;
     let w520 = w85 + w519;
     let w521 = w520 - w513;
     let w522 = w83 * w521;
-    let w523 = w522 * crate::Lanes::splat(T::literal(0.02f64));
+    let w523 = w522 * L::splat(T::literal(0.02f64));
     let w524 = w513 + w523;
-    let w525 = w82.select(w524, crate::Lanes::splat(T::zero()));
+    let w525 = L::select(w82, w524, L::splat(T::zero()));
     let w526 = w518 + w525;
-    let w527 = w526 * crate::Lanes::splat(T::literal(4.4482216152605f64));
+    let w527 = w526 * L::splat(T::literal(4.4482216152605f64));
     let w528 = w508 + w527;
     let w529 = w97 * w528;
     let w530 = w529 - x_q;
@@ -4568,7 +4621,7 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w540 = w537 - w539;
     let w541 = w130 * w489;
     let w542 = w135 * w541;
-    let w543 = w542 * crate::Lanes::splat(T::literal(-1.1459155902616465f64));
+    let w543 = w542 * L::splat(T::literal(-1.1459155902616465f64));
     let w544 = w540 - w543;
     let w545 = w30 * w544;
     let w546 = w531 + w545;
@@ -4577,7 +4630,7 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w549 = w154 * w494;
     let w550 = w156 * w497;
     let w551 = w147 * w550;
-    let w552 = w542 * crate::Lanes::splat(T::literal(0.9999263440328503f64));
+    let w552 = w542 * L::splat(T::literal(0.9999263440328503f64));
     let w553 = w159 * w552;
     let w554 = w143 * w553;
     let w555 = w551 + w554;
@@ -4591,7 +4644,7 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w563 = w97 * w562;
     let w564 = p_b_span * w494;
     let w565 = w187 * w564;
-    let w566 = w542 * crate::Lanes::splat(T::literal(57.29577951308232f64));
+    let w566 = w542 * L::splat(T::literal(57.29577951308232f64));
     let w567 = -w566;
     let w568 = w193 * w497;
     let w569 = w195 * w567;
@@ -4685,13 +4738,13 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w657 = w30 * w656;
     let w658 = w97 * w657;
     let w659 = w658 - x_v;
-    let w660 = w195 * crate::Lanes::splat(T::zero());
+    let w660 = w195 * L::splat(T::zero());
     let w661 = w403 + w660;
-    let w662 = w200 * crate::Lanes::splat(T::zero());
+    let w662 = w200 * L::splat(T::zero());
     let w663 = w406 + w662;
     let w664 = w103 * w663;
     let w665 = w661 + w664;
-    let w666 = w207 * crate::Lanes::splat(T::zero());
+    let w666 = w207 * L::splat(T::zero());
     let w667 = w411 + w666;
     let w668 = w107 * w667;
     let w669 = w665 + w668;
@@ -4703,13 +4756,13 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w675 = x_q * p_ixz;
     let w676 = w674 + w675;
     let w677 = p_iz * w676;
-    let w678 = w249 * crate::Lanes::splat(T::zero());
+    let w678 = w249 * L::splat(T::zero());
     let w679 = w429 + w678;
-    let w680 = w254 * crate::Lanes::splat(T::zero());
+    let w680 = w254 * L::splat(T::zero());
     let w681 = w432 + w680;
     let w682 = w103 * w681;
     let w683 = w679 + w682;
-    let w684 = w261 * crate::Lanes::splat(T::zero());
+    let w684 = w261 * L::splat(T::zero());
     let w685 = w437 + w684;
     let w686 = w107 * w685;
     let w687 = w683 + w686;
@@ -4750,24 +4803,24 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w722 = w336 + w721;
     let w723 = w334 + w722;
     let w724 = w30 * w723;
-    let w725 = w69 * crate::Lanes::splat(T::zero());
+    let w725 = w69 * L::splat(T::zero());
     let w726 = w68 + w725;
-    let w727 = w74 * crate::Lanes::splat(T::zero());
+    let w727 = w74 * L::splat(T::zero());
     let w728 = w73 + w727;
     let w729 = w728 - w726;
     let w730 = x_power * w729;
-    let w731 = w730 * crate::Lanes::splat(T::literal(0.02f64));
+    let w731 = w730 * L::splat(T::literal(0.02f64));
     let w732 = w726 + w731;
-    let w733 = w52.select(w732, crate::Lanes::splat(T::zero()));
-    let w734 = w86 * crate::Lanes::splat(T::zero());
+    let w733 = L::select(w52, w732, L::splat(T::zero()));
+    let w734 = w86 * L::splat(T::zero());
     let w735 = w85 + w734;
     let w736 = w735 - w728;
     let w737 = w83 * w736;
-    let w738 = w737 * crate::Lanes::splat(T::literal(0.02f64));
+    let w738 = w737 * L::splat(T::literal(0.02f64));
     let w739 = w728 + w738;
-    let w740 = w82.select(w739, crate::Lanes::splat(T::zero()));
+    let w740 = L::select(w82, w739, L::splat(T::zero()));
     let w741 = w733 + w740;
-    let w742 = w741 * crate::Lanes::splat(T::literal(4.4482216152605f64));
+    let w742 = w741 * L::splat(T::literal(4.4482216152605f64));
     let w743 = w724 + w742;
     let w744 = w97 * w743;
     let w745 = w744 - x_w;
@@ -4810,7 +4863,7 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w782 = p_ixz * w756;
     let w783 = w781 + w782;
     let w784 = w288 * w783;
-    let w785 = crate::Lanes::splat(T::one()) / w321;
+    let w785 = L::splat(T::one()) / w321;
     let w786 = w320 * w785;
     let w787 = w478 * w786;
     let w788 = w478 * w785;
@@ -4894,7 +4947,7 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w866 = p_g * w865;
     let w867 = w658 - w866;
     let w868 = w321 * w321;
-    let w869 = crate::Lanes::splat(T::one()) / w868;
+    let w869 = L::splat(T::one()) / w868;
     let w870 = w847 * w869;
     let w871 = w785 * w847;
     let w872 = w785 * w871;
@@ -4930,46 +4983,49 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w902 = w900 + w901;
     let w903 = x_w * w645;
     let w904 = w902 + w903;
-    let w905 = w18
-        .zip(crate::Lanes::splat(T::literal(3.1399999999999997f64)), |a, b| a.powf(b));
-    let w906 = w905 * crate::Lanes::splat(T::literal(0.00005848795745788351f64));
+    let w905 = L::zip(
+        w18,
+        L::splat(T::literal(3.1399999999999997f64)),
+        |a, b| a.powf(b),
+    );
+    let w906 = w905 * L::splat(T::literal(0.00005848795745788351f64));
     let w907 = w10 * w906;
     let w908 = w10 * w907;
     let w909 = p_s_ref * w908;
     let w910 = w16 * w909;
     let w911 = w790 + w910;
-    let w912 = if w58.any() {
+    let w912 = if L::any(w58) {
         let w913 = w64 * w65;
         let w914 = w63 + w63;
-        let w915 = crate::Lanes::splat(T::one()) / w914;
-        let w916 = w915 * crate::Lanes::splat(T::literal(2.6721380036635196f64));
+        let w915 = L::splat(T::one()) / w914;
+        let w916 = w915 * L::splat(T::literal(2.6721380036635196f64));
         let w917 = w913 * w916;
         let w918 = -w917;
-        w58.select(w918, crate::Lanes::splat(T::zero()))
+        L::select(w58, w918, L::splat(T::zero()))
     } else {
-        crate::Lanes::splat(T::zero())
+        L::splat(T::zero())
     };
-    let w919 = w67 * crate::Lanes::splat(T::literal(-3.280839895013123f64));
+    let w919 = w67 * L::splat(T::literal(-3.280839895013123f64));
     let w920 = w69 * w912;
     let w921 = w919 + w920;
-    let w922 = w72 * crate::Lanes::splat(T::literal(-3.280839895013123f64));
+    let w922 = w72 * L::splat(T::literal(-3.280839895013123f64));
     let w923 = w74 * w912;
     let w924 = w922 + w923;
     let w925 = w924 - w921;
     let w926 = x_power * w925;
-    let w927 = w926 * crate::Lanes::splat(T::literal(0.02f64));
+    let w927 = w926 * L::splat(T::literal(0.02f64));
     let w928 = w921 + w927;
-    let w929 = w52.select(w928, crate::Lanes::splat(T::zero()));
-    let w930 = w84 * crate::Lanes::splat(T::literal(-3.280839895013123f64));
+    let w929 = L::select(w52, w928, L::splat(T::zero()));
+    let w930 = w84 * L::splat(T::literal(-3.280839895013123f64));
     let w931 = w86 * w912;
     let w932 = w930 + w931;
     let w933 = w932 - w924;
     let w934 = w83 * w933;
-    let w935 = w934 * crate::Lanes::splat(T::literal(0.02f64));
+    let w935 = w934 * L::splat(T::literal(0.02f64));
     let w936 = w924 + w935;
-    let w937 = w82.select(w936, crate::Lanes::splat(T::zero()));
+    let w937 = L::select(w82, w936, L::splat(T::zero()));
     let w938 = w929 + w937;
-    let w939 = w938 * crate::Lanes::splat(T::literal(4.4482216152605f64));
+    let w939 = w938 * L::splat(T::literal(4.4482216152605f64));
     let w940 = w911 + w939;
     let w941 = w97 * w940;
     let w942 = w117 * w909;
@@ -4997,143 +5053,132 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w964 = w288 * w963;
     let w967 = w965 - w966;
     let w968 = w730 + w967;
-    let w969 = w968 * crate::Lanes::splat(T::literal(0.02f64));
+    let w969 = w968 * L::splat(T::literal(0.02f64));
     let w970 = w726 + w969;
-    let w971 = w52.select(w970, crate::Lanes::splat(T::zero()));
+    let w971 = L::select(w52, w970, L::splat(T::zero()));
     let w973 = w972 - w965;
     let w974 = w737 + w973;
-    let w975 = w974 * crate::Lanes::splat(T::literal(0.02f64));
+    let w975 = w974 * L::splat(T::literal(0.02f64));
     let w976 = w728 + w975;
-    let w977 = w82.select(w976, crate::Lanes::splat(T::zero()));
+    let w977 = L::select(w82, w976, L::splat(T::zero()));
     let w978 = w971 + w977;
-    let w979 = w978 * crate::Lanes::splat(T::literal(4.4482216152605f64));
+    let w979 = w978 * L::splat(T::literal(4.4482216152605f64));
     let w980 = w790 + w979;
     let w981 = w97 * w980;
-    let w982 = crate::Lanes::splat(T::literal(50.0f64)).test(x_power, |a, b| a <= b);
-    let w983 = !w982;
-    let w984 = u_throttle.test(crate::Lanes::splat(T::literal(0.77f64)), |a, b| a <= b);
-    let w985 = u_throttle * crate::Lanes::splat(T::literal(64.94f64));
-    let w986 = w984.select(w985, crate::Lanes::splat(T::zero()));
-    let w987 = !w984;
-    let w988 = u_throttle * crate::Lanes::splat(T::literal(217.38f64));
-    let w989 = w988 - crate::Lanes::splat(T::literal(117.38f64));
-    let w990 = w987.select(w989, crate::Lanes::splat(T::zero()));
+    let w982 = L::less_eq(L::splat(T::literal(50.0f64)), x_power);
+    let w983 = L::not(w982);
+    let w984 = L::less_eq(u_throttle, L::splat(T::literal(0.77f64)));
+    let w985 = u_throttle * L::splat(T::literal(64.94f64));
+    let w986 = L::select(w984, w985, L::splat(T::zero()));
+    let w987 = L::not(w984);
+    let w988 = u_throttle * L::splat(T::literal(217.38f64));
+    let w989 = w988 - L::splat(T::literal(117.38f64));
+    let w990 = L::select(w987, w989, L::splat(T::zero()));
     let w991 = w986 + w990;
-    let w992 = crate::Lanes::splat(T::literal(50.0f64)).test(w991, |a, b| a <= b);
-    let w993 = w982.select(w991, crate::Lanes::splat(T::zero()));
-    let w994 = w983
-        .select(
-            crate::Lanes::splat(T::literal(60.0f64)),
-            crate::Lanes::splat(T::zero()),
-        );
+    let w992 = L::less_eq(L::splat(T::literal(50.0f64)), w991);
+    let w993 = L::select(w982, w991, L::splat(T::zero()));
+    let w994 = L::select(w983, L::splat(T::literal(60.0f64)), L::splat(T::zero()));
     let w995 = w993 + w994;
-    let w996 = w992.select(w995, crate::Lanes::splat(T::zero()));
-    let w997 = !w992;
-    let w998 = w982
-        .select(
-            crate::Lanes::splat(T::literal(40.0f64)),
-            crate::Lanes::splat(T::zero()),
-        );
-    let w999 = w983.select(w991, crate::Lanes::splat(T::zero()));
+    let w996 = L::select(w992, w995, L::splat(T::zero()));
+    let w997 = L::not(w992);
+    let w998 = L::select(w982, L::splat(T::literal(40.0f64)), L::splat(T::zero()));
+    let w999 = L::select(w983, w991, L::splat(T::zero()));
     let w1000 = w998 + w999;
-    let w1001 = w997.select(w1000, crate::Lanes::splat(T::zero()));
+    let w1001 = L::select(w997, w1000, L::splat(T::zero()));
     let w1002 = w996 + w1001;
     let w1003 = w1002 - x_power;
-    let w1004 = w1003.test(crate::Lanes::splat(T::literal(25.0f64)), |a, b| a <= b);
-    let w1005 = !w1004;
-    let w1006 = crate::Lanes::splat(T::literal(50.0f64)).test(w1003, |a, b| a <= b);
-    let w1007 = !w1006;
-    let w1008 = w1003 * crate::Lanes::splat(T::literal(0.036f64));
-    let w1009 = w1007.select(w1008, crate::Lanes::splat(T::zero()));
-    let w1010 = w1005.select(w1009, crate::Lanes::splat(T::zero()));
-    let w1011 = w983.select(w1010, crate::Lanes::splat(T::zero()));
-    let w1012 = w982
-        .select(crate::Lanes::splat(T::literal(5.0f64)), crate::Lanes::splat(T::zero()));
-    let w1013 = w1004
-        .select(crate::Lanes::splat(T::one()), crate::Lanes::splat(T::zero()));
-    let w1014 = w1006
-        .select(crate::Lanes::splat(T::literal(0.1f64)), crate::Lanes::splat(T::zero()));
-    let w1015 = crate::Lanes::splat(T::literal(1.9f64)) - w1008;
-    let w1016 = w1007.select(w1015, crate::Lanes::splat(T::zero()));
+    let w1004 = L::less_eq(w1003, L::splat(T::literal(25.0f64)));
+    let w1005 = L::not(w1004);
+    let w1006 = L::less_eq(L::splat(T::literal(50.0f64)), w1003);
+    let w1007 = L::not(w1006);
+    let w1008 = w1003 * L::splat(T::literal(0.036f64));
+    let w1009 = L::select(w1007, w1008, L::splat(T::zero()));
+    let w1010 = L::select(w1005, w1009, L::splat(T::zero()));
+    let w1011 = L::select(w983, w1010, L::splat(T::zero()));
+    let w1012 = L::select(w982, L::splat(T::literal(5.0f64)), L::splat(T::zero()));
+    let w1013 = L::select(w1004, L::splat(T::one()), L::splat(T::zero()));
+    let w1014 = L::select(w1006, L::splat(T::literal(0.1f64)), L::splat(T::zero()));
+    let w1015 = L::splat(T::literal(1.9f64)) - w1008;
+    let w1016 = L::select(w1007, w1015, L::splat(T::zero()));
     let w1017 = w1014 + w1016;
-    let w1018 = w1005.select(w1017, crate::Lanes::splat(T::zero()));
+    let w1018 = L::select(w1005, w1017, L::splat(T::zero()));
     let w1019 = w1013 + w1018;
-    let w1020 = w983.select(w1019, crate::Lanes::splat(T::zero()));
+    let w1020 = L::select(w983, w1019, L::splat(T::zero()));
     let w1021 = w1012 + w1020;
     let w1022 = w1011 - w1021;
-    dxdot_dx[0] = w98.0; // ∂xdot[u]/∂x[u]
-    dxdot_dx[1] = w142.0; // ∂xdot[v]/∂x[u]
-    dxdot_dx[2] = w173.0; // ∂xdot[w]/∂x[u]
-    dxdot_dx[3] = w289.0; // ∂xdot[p]/∂x[u]
-    dxdot_dx[4] = w315.0; // ∂xdot[q]/∂x[u]
-    dxdot_dx[5] = w319.0; // ∂xdot[r]/∂x[u]
-    dxdot_dx[6] = w324.0; // ∂xdot[x_n]/∂x[u]
-    dxdot_dx[7] = w325.0; // ∂xdot[y_e]/∂x[u]
-    dxdot_dx[8] = w326.0; // ∂xdot[z_d]/∂x[u]
-    dxdot_dx[9] = w365.0; // ∂xdot[u]/∂x[v]
-    dxdot_dx[10] = w383.0; // ∂xdot[v]/∂x[v]
-    dxdot_dx[11] = w399.0; // ∂xdot[w]/∂x[v]
-    dxdot_dx[12] = w459.0; // ∂xdot[p]/∂x[v]
-    dxdot_dx[13] = w473.0; // ∂xdot[q]/∂x[v]
-    dxdot_dx[14] = w477.0; // ∂xdot[r]/∂x[v]
-    dxdot_dx[15] = w483.0; // ∂xdot[x_n]/∂x[v]
-    dxdot_dx[16] = w487.0; // ∂xdot[y_e]/∂x[v]
-    dxdot_dx[17] = w488.0; // ∂xdot[z_d]/∂x[v]
-    dxdot_dx[18] = w530.0; // ∂xdot[u]/∂x[w]
-    dxdot_dx[19] = w548.0; // ∂xdot[v]/∂x[w]
-    dxdot_dx[20] = w563.0; // ∂xdot[w]/∂x[w]
-    dxdot_dx[21] = w624.0; // ∂xdot[p]/∂x[w]
-    dxdot_dx[22] = w638.0; // ∂xdot[q]/∂x[w]
-    dxdot_dx[23] = w642.0; // ∂xdot[r]/∂x[w]
-    dxdot_dx[24] = w645.0; // ∂xdot[x_n]/∂x[w]
-    dxdot_dx[25] = w648.0; // ∂xdot[y_e]/∂x[w]
-    dxdot_dx[26] = w649.0; // ∂xdot[z_d]/∂x[w]
-    dxdot_dx[27] = w655.0; // ∂xdot[v]/∂x[p]
-    dxdot_dx[28] = w659.0; // ∂xdot[w]/∂x[p]
-    dxdot_dx[29] = w703.0; // ∂xdot[p]/∂x[p]
-    dxdot_dx[30] = w715.0; // ∂xdot[q]/∂x[p]
-    dxdot_dx[31] = w719.0; // ∂xdot[r]/∂x[p]
-    dxdot_dx[32] = crate::Lanes::splat(T::one()).0; // ∂xdot[phi]/∂x[p]
-    dxdot_dx[33] = w745.0; // ∂xdot[u]/∂x[q]
-    dxdot_dx[34] = w751.0; // ∂xdot[w]/∂x[q]
-    dxdot_dx[35] = w773.0; // ∂xdot[p]/∂x[q]
-    dxdot_dx[36] = w780.0; // ∂xdot[q]/∂x[q]
-    dxdot_dx[37] = w784.0; // ∂xdot[r]/∂x[q]
-    dxdot_dx[38] = w787.0; // ∂xdot[phi]/∂x[q]
-    dxdot_dx[39] = w479.0; // ∂xdot[theta]/∂x[q]
-    dxdot_dx[40] = w788.0; // ∂xdot[psi]/∂x[q]
-    dxdot_dx[41] = w793.0; // ∂xdot[u]/∂x[r]
-    dxdot_dx[42] = w799.0; // ∂xdot[v]/∂x[r]
-    dxdot_dx[43] = w821.0; // ∂xdot[p]/∂x[r]
-    dxdot_dx[44] = w827.0; // ∂xdot[q]/∂x[r]
-    dxdot_dx[45] = w831.0; // ∂xdot[r]/∂x[r]
-    dxdot_dx[46] = w832.0; // ∂xdot[phi]/∂x[r]
-    dxdot_dx[47] = w833.0; // ∂xdot[theta]/∂x[r]
-    dxdot_dx[48] = w834.0; // ∂xdot[psi]/∂x[r]
-    dxdot_dx[49] = w838.0; // ∂xdot[v]/∂x[phi]
-    dxdot_dx[50] = w840.0; // ∂xdot[w]/∂x[phi]
-    dxdot_dx[51] = w844.0; // ∂xdot[phi]/∂x[phi]
-    dxdot_dx[52] = w848.0; // ∂xdot[theta]/∂x[phi]
-    dxdot_dx[53] = w849.0; // ∂xdot[psi]/∂x[phi]
-    dxdot_dx[54] = w853.0; // ∂xdot[x_n]/∂x[phi]
-    dxdot_dx[55] = w856.0; // ∂xdot[y_e]/∂x[phi]
-    dxdot_dx[56] = w859.0; // ∂xdot[z_d]/∂x[phi]
-    dxdot_dx[57] = w861.0; // ∂xdot[u]/∂x[theta]
-    dxdot_dx[58] = w864.0; // ∂xdot[v]/∂x[theta]
-    dxdot_dx[59] = w867.0; // ∂xdot[w]/∂x[theta]
-    dxdot_dx[60] = w870.0; // ∂xdot[phi]/∂x[theta]
-    dxdot_dx[61] = w873.0; // ∂xdot[psi]/∂x[theta]
-    dxdot_dx[62] = w880.0; // ∂xdot[x_n]/∂x[theta]
-    dxdot_dx[63] = w887.0; // ∂xdot[y_e]/∂x[theta]
-    dxdot_dx[64] = w893.0; // ∂xdot[z_d]/∂x[theta]
-    dxdot_dx[65] = w899.0; // ∂xdot[x_n]/∂x[psi]
-    dxdot_dx[66] = w904.0; // ∂xdot[y_e]/∂x[psi]
-    dxdot_dx[67] = w941.0; // ∂xdot[u]/∂x[z_d]
-    dxdot_dx[68] = w944.0; // ∂xdot[v]/∂x[z_d]
-    dxdot_dx[69] = w947.0; // ∂xdot[w]/∂x[z_d]
-    dxdot_dx[70] = w956.0; // ∂xdot[p]/∂x[z_d]
-    dxdot_dx[71] = w960.0; // ∂xdot[q]/∂x[z_d]
-    dxdot_dx[72] = w964.0; // ∂xdot[r]/∂x[z_d]
-    dxdot_dx[73] = w981.0; // ∂xdot[u]/∂x[power]
-    dxdot_dx[74] = w1022.0; // ∂xdot[power]/∂x[power]
+    dxdot_dx[0] = L::to_array(w98); // ∂xdot[u]/∂x[u]
+    dxdot_dx[1] = L::to_array(w142); // ∂xdot[v]/∂x[u]
+    dxdot_dx[2] = L::to_array(w173); // ∂xdot[w]/∂x[u]
+    dxdot_dx[3] = L::to_array(w289); // ∂xdot[p]/∂x[u]
+    dxdot_dx[4] = L::to_array(w315); // ∂xdot[q]/∂x[u]
+    dxdot_dx[5] = L::to_array(w319); // ∂xdot[r]/∂x[u]
+    dxdot_dx[6] = L::to_array(w324); // ∂xdot[x_n]/∂x[u]
+    dxdot_dx[7] = L::to_array(w325); // ∂xdot[y_e]/∂x[u]
+    dxdot_dx[8] = L::to_array(w326); // ∂xdot[z_d]/∂x[u]
+    dxdot_dx[9] = L::to_array(w365); // ∂xdot[u]/∂x[v]
+    dxdot_dx[10] = L::to_array(w383); // ∂xdot[v]/∂x[v]
+    dxdot_dx[11] = L::to_array(w399); // ∂xdot[w]/∂x[v]
+    dxdot_dx[12] = L::to_array(w459); // ∂xdot[p]/∂x[v]
+    dxdot_dx[13] = L::to_array(w473); // ∂xdot[q]/∂x[v]
+    dxdot_dx[14] = L::to_array(w477); // ∂xdot[r]/∂x[v]
+    dxdot_dx[15] = L::to_array(w483); // ∂xdot[x_n]/∂x[v]
+    dxdot_dx[16] = L::to_array(w487); // ∂xdot[y_e]/∂x[v]
+    dxdot_dx[17] = L::to_array(w488); // ∂xdot[z_d]/∂x[v]
+    dxdot_dx[18] = L::to_array(w530); // ∂xdot[u]/∂x[w]
+    dxdot_dx[19] = L::to_array(w548); // ∂xdot[v]/∂x[w]
+    dxdot_dx[20] = L::to_array(w563); // ∂xdot[w]/∂x[w]
+    dxdot_dx[21] = L::to_array(w624); // ∂xdot[p]/∂x[w]
+    dxdot_dx[22] = L::to_array(w638); // ∂xdot[q]/∂x[w]
+    dxdot_dx[23] = L::to_array(w642); // ∂xdot[r]/∂x[w]
+    dxdot_dx[24] = L::to_array(w645); // ∂xdot[x_n]/∂x[w]
+    dxdot_dx[25] = L::to_array(w648); // ∂xdot[y_e]/∂x[w]
+    dxdot_dx[26] = L::to_array(w649); // ∂xdot[z_d]/∂x[w]
+    dxdot_dx[27] = L::to_array(w655); // ∂xdot[v]/∂x[p]
+    dxdot_dx[28] = L::to_array(w659); // ∂xdot[w]/∂x[p]
+    dxdot_dx[29] = L::to_array(w703); // ∂xdot[p]/∂x[p]
+    dxdot_dx[30] = L::to_array(w715); // ∂xdot[q]/∂x[p]
+    dxdot_dx[31] = L::to_array(w719); // ∂xdot[r]/∂x[p]
+    dxdot_dx[32] = L::to_array(L::splat(T::one())); // ∂xdot[phi]/∂x[p]
+    dxdot_dx[33] = L::to_array(w745); // ∂xdot[u]/∂x[q]
+    dxdot_dx[34] = L::to_array(w751); // ∂xdot[w]/∂x[q]
+    dxdot_dx[35] = L::to_array(w773); // ∂xdot[p]/∂x[q]
+    dxdot_dx[36] = L::to_array(w780); // ∂xdot[q]/∂x[q]
+    dxdot_dx[37] = L::to_array(w784); // ∂xdot[r]/∂x[q]
+    dxdot_dx[38] = L::to_array(w787); // ∂xdot[phi]/∂x[q]
+    dxdot_dx[39] = L::to_array(w479); // ∂xdot[theta]/∂x[q]
+    dxdot_dx[40] = L::to_array(w788); // ∂xdot[psi]/∂x[q]
+    dxdot_dx[41] = L::to_array(w793); // ∂xdot[u]/∂x[r]
+    dxdot_dx[42] = L::to_array(w799); // ∂xdot[v]/∂x[r]
+    dxdot_dx[43] = L::to_array(w821); // ∂xdot[p]/∂x[r]
+    dxdot_dx[44] = L::to_array(w827); // ∂xdot[q]/∂x[r]
+    dxdot_dx[45] = L::to_array(w831); // ∂xdot[r]/∂x[r]
+    dxdot_dx[46] = L::to_array(w832); // ∂xdot[phi]/∂x[r]
+    dxdot_dx[47] = L::to_array(w833); // ∂xdot[theta]/∂x[r]
+    dxdot_dx[48] = L::to_array(w834); // ∂xdot[psi]/∂x[r]
+    dxdot_dx[49] = L::to_array(w838); // ∂xdot[v]/∂x[phi]
+    dxdot_dx[50] = L::to_array(w840); // ∂xdot[w]/∂x[phi]
+    dxdot_dx[51] = L::to_array(w844); // ∂xdot[phi]/∂x[phi]
+    dxdot_dx[52] = L::to_array(w848); // ∂xdot[theta]/∂x[phi]
+    dxdot_dx[53] = L::to_array(w849); // ∂xdot[psi]/∂x[phi]
+    dxdot_dx[54] = L::to_array(w853); // ∂xdot[x_n]/∂x[phi]
+    dxdot_dx[55] = L::to_array(w856); // ∂xdot[y_e]/∂x[phi]
+    dxdot_dx[56] = L::to_array(w859); // ∂xdot[z_d]/∂x[phi]
+    dxdot_dx[57] = L::to_array(w861); // ∂xdot[u]/∂x[theta]
+    dxdot_dx[58] = L::to_array(w864); // ∂xdot[v]/∂x[theta]
+    dxdot_dx[59] = L::to_array(w867); // ∂xdot[w]/∂x[theta]
+    dxdot_dx[60] = L::to_array(w870); // ∂xdot[phi]/∂x[theta]
+    dxdot_dx[61] = L::to_array(w873); // ∂xdot[psi]/∂x[theta]
+    dxdot_dx[62] = L::to_array(w880); // ∂xdot[x_n]/∂x[theta]
+    dxdot_dx[63] = L::to_array(w887); // ∂xdot[y_e]/∂x[theta]
+    dxdot_dx[64] = L::to_array(w893); // ∂xdot[z_d]/∂x[theta]
+    dxdot_dx[65] = L::to_array(w899); // ∂xdot[x_n]/∂x[psi]
+    dxdot_dx[66] = L::to_array(w904); // ∂xdot[y_e]/∂x[psi]
+    dxdot_dx[67] = L::to_array(w941); // ∂xdot[u]/∂x[z_d]
+    dxdot_dx[68] = L::to_array(w944); // ∂xdot[v]/∂x[z_d]
+    dxdot_dx[69] = L::to_array(w947); // ∂xdot[w]/∂x[z_d]
+    dxdot_dx[70] = L::to_array(w956); // ∂xdot[p]/∂x[z_d]
+    dxdot_dx[71] = L::to_array(w960); // ∂xdot[q]/∂x[z_d]
+    dxdot_dx[72] = L::to_array(w964); // ∂xdot[r]/∂x[z_d]
+    dxdot_dx[73] = L::to_array(w981); // ∂xdot[u]/∂x[power]
+    dxdot_dx[74] = L::to_array(w1022); // ∂xdot[power]/∂x[power]
 }

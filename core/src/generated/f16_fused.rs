@@ -4247,7 +4247,8 @@ pub fn f16_fused<T: crate::Real>(
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`f16_fused`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`f16_fused_batch_portable`]) otherwise.
 #[inline]
 pub fn f16_fused_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 13],
@@ -4260,13 +4261,49 @@ pub fn f16_fused_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { f16_fused_batch_avx2(x, u, p, xdot, dxdot_dx, dxdot_du) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    f16_fused_batch_f64x4(
+                        &*(x as *const [[T; N]; 13] as *const [[f64; 4]; 13]),
+                        &*(u as *const [[T; N]; 4] as *const [[f64; 4]; 4]),
+                        &*(p as *const [[T; N]; 12] as *const [[f64; 4]; 12]),
+                        &mut *(xdot as *mut [[T; N]; 13] as *mut [[f64; 4]; 13]),
+                        &mut *(dxdot_dx as *mut [[T; N]; 75] as *mut [[f64; 4]; 75]),
+                        &mut *(dxdot_du as *mut [[T; N]; 10] as *mut [[f64; 4]; 10]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    f16_fused_batch_f32x8(
+                        &*(x as *const [[T; N]; 13] as *const [[f32; 8]; 13]),
+                        &*(u as *const [[T; N]; 4] as *const [[f32; 8]; 4]),
+                        &*(p as *const [[T; N]; 12] as *const [[f32; 8]; 12]),
+                        &mut *(xdot as *mut [[T; N]; 13] as *mut [[f32; 8]; 13]),
+                        &mut *(dxdot_dx as *mut [[T; N]; 75] as *mut [[f32; 8]; 75]),
+                        &mut *(dxdot_du as *mut [[T; N]; 10] as *mut [[f32; 8]; 10]),
+                    )
+                };
+            } else {
+                unsafe { f16_fused_batch_avx2(x, u, p, xdot, dxdot_dx, dxdot_du) };
+            }
             return;
         }
     }
-    f16_fused_batch_lanes(x, u, p, xdot, dxdot_dx, dxdot_du);
+    f16_fused_batch_portable(x, u, p, xdot, dxdot_dx, dxdot_du);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`f16_fused_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn f16_fused_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    u: &[[T; N]; 4],
+    p: &[[T; N]; 12],
+    xdot: &mut [[T; N]; 13],
+    dxdot_dx: &mut [[T; N]; 75],
+    dxdot_du: &mut [[T; N]; 10],
+) {
+    f16_fused_batch_lanes::<T, N, crate::Lanes<T, N>>(x, u, p, xdot, dxdot_dx, dxdot_du);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn f16_fused_batch_avx2<T: crate::Real, const N: usize>(
@@ -4277,11 +4314,45 @@ fn f16_fused_batch_avx2<T: crate::Real, const N: usize>(
     dxdot_dx: &mut [[T; N]; 75],
     dxdot_du: &mut [[T; N]; 10],
 ) {
-    f16_fused_batch_lanes(x, u, p, xdot, dxdot_dx, dxdot_du);
+    f16_fused_batch_lanes::<T, N, crate::Lanes<T, N>>(x, u, p, xdot, dxdot_dx, dxdot_du);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn f16_fused_batch_f64x4(
+    x: &[[f64; 4]; 13],
+    u: &[[f64; 4]; 4],
+    p: &[[f64; 4]; 12],
+    xdot: &mut [[f64; 4]; 13],
+    dxdot_dx: &mut [[f64; 4]; 75],
+    dxdot_du: &mut [[f64; 4]; 10],
+) {
+    f16_fused_batch_lanes::<
+        f64,
+        4,
+        crate::batch::F64x4,
+    >(x, u, p, xdot, dxdot_dx, dxdot_du);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn f16_fused_batch_f32x8(
+    x: &[[f32; 8]; 13],
+    u: &[[f32; 8]; 4],
+    p: &[[f32; 8]; 12],
+    xdot: &mut [[f32; 8]; 13],
+    dxdot_dx: &mut [[f32; 8]; 75],
+    dxdot_du: &mut [[f32; 8]; 10],
+) {
+    f16_fused_batch_lanes::<
+        f32,
+        8,
+        crate::batch::F32x8,
+    >(x, u, p, xdot, dxdot_dx, dxdot_du);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
+fn f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     x: &[[T; N]; 13],
     u: &[[T; N]; 4],
     p: &[[T; N]; 12],
@@ -4289,109 +4360,109 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     dxdot_dx: &mut [[T; N]; 75],
     dxdot_du: &mut [[T; N]; 10],
 ) {
-    let x_u = crate::Lanes(x[0]);
-    let x_v = crate::Lanes(x[1]);
-    let x_w = crate::Lanes(x[2]);
-    let x_p = crate::Lanes(x[3]);
-    let x_q = crate::Lanes(x[4]);
-    let x_r = crate::Lanes(x[5]);
-    let x_phi = crate::Lanes(x[6]);
-    let x_theta = crate::Lanes(x[7]);
-    let x_psi = crate::Lanes(x[8]);
-    let x_z_d = crate::Lanes(x[11]);
-    let x_power = crate::Lanes(x[12]);
-    let u_throttle = crate::Lanes(u[0]);
-    let u_elevator = crate::Lanes(u[1]);
-    let u_aileron = crate::Lanes(u[2]);
-    let u_rudder = crate::Lanes(u[3]);
-    let p_mass = crate::Lanes(p[0]);
-    let p_g = crate::Lanes(p[1]);
-    let p_ix = crate::Lanes(p[2]);
-    let p_iy = crate::Lanes(p[3]);
-    let p_iz = crate::Lanes(p[4]);
-    let p_ixz = crate::Lanes(p[5]);
-    let p_s_ref = crate::Lanes(p[6]);
-    let p_b_span = crate::Lanes(p[7]);
-    let p_c_bar = crate::Lanes(p[8]);
-    let p_xcg_ref = crate::Lanes(p[9]);
-    let p_xcg = crate::Lanes(p[10]);
-    let p_engine_momentum = crate::Lanes(p[11]);
-    let w0 = x_z_d * crate::Lanes::splat(T::literal(0.000023064304461942255f64));
-    let w1 = w0 + crate::Lanes::splat(T::one());
-    let w2 = w1.zip(crate::Lanes::splat(T::literal(4.14f64)), |a, b| a.powf(b));
-    let w3 = w2 * crate::Lanes::splat(T::literal(0.6125277256603135f64));
+    let x_u = L::load(&x[0]);
+    let x_v = L::load(&x[1]);
+    let x_w = L::load(&x[2]);
+    let x_p = L::load(&x[3]);
+    let x_q = L::load(&x[4]);
+    let x_r = L::load(&x[5]);
+    let x_phi = L::load(&x[6]);
+    let x_theta = L::load(&x[7]);
+    let x_psi = L::load(&x[8]);
+    let x_z_d = L::load(&x[11]);
+    let x_power = L::load(&x[12]);
+    let u_throttle = L::load(&u[0]);
+    let u_elevator = L::load(&u[1]);
+    let u_aileron = L::load(&u[2]);
+    let u_rudder = L::load(&u[3]);
+    let p_mass = L::load(&p[0]);
+    let p_g = L::load(&p[1]);
+    let p_ix = L::load(&p[2]);
+    let p_iy = L::load(&p[3]);
+    let p_iz = L::load(&p[4]);
+    let p_ixz = L::load(&p[5]);
+    let p_s_ref = L::load(&p[6]);
+    let p_b_span = L::load(&p[7]);
+    let p_c_bar = L::load(&p[8]);
+    let p_xcg_ref = L::load(&p[9]);
+    let p_xcg = L::load(&p[10]);
+    let p_engine_momentum = L::load(&p[11]);
+    let w0 = x_z_d * L::splat(T::literal(0.000023064304461942255f64));
+    let w1 = w0 + L::splat(T::one());
+    let w2 = L::zip(w1, L::splat(T::literal(4.14f64)), |a, b| a.powf(b));
+    let w3 = w2 * L::splat(T::literal(0.6125277256603135f64));
     let w4 = x_u * x_u;
     let w5 = x_v * x_v;
     let w6 = w4 + w5;
     let w7 = x_w * x_w;
     let w8 = w6 + w7;
-    let w9 = w8.map(|a| a.sqrt());
+    let w9 = L::sqrt(w8);
     let w10 = w3 * w9;
     let w11 = w9 * w10;
     let w12 = w11 * p_s_ref;
-    let w13 = x_w.zip(x_u, |a, b| a.atan2(b));
-    let w14 = w13 * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let w15 = u_elevator * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let (w16, [w294, w296]) = crate::Lanes::lookup(
+    let w13 = L::zip(x_w, x_u, |a, b| a.atan2(b));
+    let w14 = w13 * L::splat(T::literal(57.29577951308232f64));
+    let w15 = u_elevator * L::splat(T::literal(57.29577951308232f64));
+    let (w16, [w294, w296]) = L::lookup(
         [w14, w15],
         |[a0, a1]| tables::f16_cx::lookup(a0, a1),
     );
     let w17 = p_c_bar * x_q;
-    let w18 = crate::Lanes::splat(T::one()) / w9;
-    let w19 = w18 * crate::Lanes::splat(T::literal(0.5f64));
+    let w18 = L::splat(T::one()) / w9;
+    let w19 = w18 * L::splat(T::literal(0.5f64));
     let w20 = w17 * w19;
-    let (w21, [w299]) = crate::Lanes::lookup([w14], |[a0]| tables::f16_cxq::lookup(a0));
+    let (w21, [w299]) = L::lookup([w14], |[a0]| tables::f16_cxq::lookup(a0));
     let w22 = w20 * w21;
     let w23 = w16 + w22;
     let w24 = w12 * w23;
-    let w25 = x_power.test(crate::Lanes::splat(T::literal(50.0f64)), |a, b| a < b);
-    let w26 = x_z_d / crate::Lanes::splat(T::literal(0.3048f64));
+    let w25 = L::less(x_power, L::splat(T::literal(50.0f64)));
+    let w26 = x_z_d / L::splat(T::literal(0.3048f64));
     let w27 = -w26;
     let w28 = -x_z_d;
-    let w29 = crate::Lanes::splat(T::literal(10668.0f64)).test(w28, |a, b| a <= b);
-    let w30 = w29
-        .select(
-            crate::Lanes::splat(T::literal(216.66666666666669f64)),
-            crate::Lanes::splat(T::zero()),
-        );
-    let w31 = !w29;
-    let w32 = w1 * crate::Lanes::splat(T::literal(288.33333333333337f64));
-    let w33 = w31.select(w32, crate::Lanes::splat(T::zero()));
+    let w29 = L::less_eq(L::splat(T::literal(10668.0f64)), w28);
+    let w30 = L::select(
+        w29,
+        L::splat(T::literal(216.66666666666669f64)),
+        L::splat(T::zero()),
+    );
+    let w31 = L::not(w29);
+    let w32 = w1 * L::splat(T::literal(288.33333333333337f64));
+    let w33 = L::select(w31, w32, L::splat(T::zero()));
     let w34 = w30 + w33;
-    let w35 = w34 * crate::Lanes::splat(T::literal(401.8127086310399f64));
-    let w36 = w35.map(|a| a.sqrt());
-    let w37 = crate::Lanes::splat(T::one()) / w36;
+    let w35 = w34 * L::splat(T::literal(401.8127086310399f64));
+    let w36 = L::sqrt(w35);
+    let w37 = L::splat(T::one()) / w36;
     let w38 = w9 * w37;
-    let (w39, [w311, w313]) = crate::Lanes::lookup(
+    let (w39, [w311, w313]) = L::lookup(
         [w27, w38],
         |[a0, a1]| tables::f16_thrust_idle::lookup(a0, a1),
     );
-    let (w40, [w316, w318]) = crate::Lanes::lookup(
+    let (w40, [w316, w318]) = L::lookup(
         [w27, w38],
         |[a0, a1]| tables::f16_thrust_mil::lookup(a0, a1),
     );
     let w41 = w40 - w39;
     let w42 = x_power * w41;
-    let w43 = w42 * crate::Lanes::splat(T::literal(0.02f64));
+    let w43 = w42 * L::splat(T::literal(0.02f64));
     let w44 = w39 + w43;
-    let w45 = w25.select(w44, crate::Lanes::splat(T::zero()));
-    let w46 = !w25;
-    let (w47, [w326, w328]) = crate::Lanes::lookup(
+    let w45 = L::select(w25, w44, L::splat(T::zero()));
+    let w46 = L::not(w25);
+    let (w47, [w326, w328]) = L::lookup(
         [w27, w38],
         |[a0, a1]| tables::f16_thrust_max::lookup(a0, a1),
     );
     let w48 = w47 - w40;
-    let w49 = x_power - crate::Lanes::splat(T::literal(50.0f64));
+    let w49 = x_power - L::splat(T::literal(50.0f64));
     let w50 = w48 * w49;
-    let w51 = w50 * crate::Lanes::splat(T::literal(0.02f64));
+    let w51 = w50 * L::splat(T::literal(0.02f64));
     let w52 = w40 + w51;
-    let w53 = w46.select(w52, crate::Lanes::splat(T::zero()));
+    let w53 = L::select(w46, w52, L::splat(T::zero()));
     let w54 = w45 + w53;
-    let w55 = w54 * crate::Lanes::splat(T::literal(4.4482216152605f64));
+    let w55 = w54 * L::splat(T::literal(4.4482216152605f64));
     let w56 = w24 + w55;
-    let w57 = crate::Lanes::splat(T::one()) / p_mass;
+    let w57 = L::splat(T::one()) / p_mass;
     let w58 = w56 * w57;
-    let (w59, w60) = x_theta.sin_cos();
+    let (w59, w60) = L::sin_cos(x_theta);
     let w61 = w59 * p_g;
     let w62 = w58 - w61;
     let w63 = x_w * x_q;
@@ -4399,27 +4470,27 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w65 = w63 - w64;
     let w66 = w62 - w65;
     let w67 = x_v * w18;
-    let w68 = w67.map(|a| a.asin());
-    let w69 = w68 * crate::Lanes::splat(T::literal(-1.1459155902616465f64));
-    let w70 = u_aileron * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let w71 = w70 / crate::Lanes::splat(T::literal(20.0f64));
-    let w72 = w71 * crate::Lanes::splat(T::literal(0.021f64));
+    let w68 = L::map(w67, |a| a.asin());
+    let w69 = w68 * L::splat(T::literal(-1.1459155902616465f64));
+    let w70 = u_aileron * L::splat(T::literal(57.29577951308232f64));
+    let w71 = w70 / L::splat(T::literal(20.0f64));
+    let w72 = w71 * L::splat(T::literal(0.021f64));
     let w73 = w69 + w72;
-    let w74 = u_rudder * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let w75 = w74 / crate::Lanes::splat(T::literal(30.0f64));
-    let w76 = w75 * crate::Lanes::splat(T::literal(0.086f64));
+    let w74 = u_rudder * L::splat(T::literal(57.29577951308232f64));
+    let w75 = w74 / L::splat(T::literal(30.0f64));
+    let w76 = w75 * L::splat(T::literal(0.086f64));
     let w77 = w73 + w76;
     let w78 = w19 * p_b_span;
-    let (w79, [w341]) = crate::Lanes::lookup([w14], |[a0]| tables::f16_cyr::lookup(a0));
+    let (w79, [w341]) = L::lookup([w14], |[a0]| tables::f16_cyr::lookup(a0));
     let w80 = x_r * w79;
-    let (w81, [w344]) = crate::Lanes::lookup([w14], |[a0]| tables::f16_cyp::lookup(a0));
+    let (w81, [w344]) = L::lookup([w14], |[a0]| tables::f16_cyp::lookup(a0));
     let w82 = w81 * x_p;
     let w83 = w80 + w82;
     let w84 = w78 * w83;
     let w85 = w77 + w84;
     let w86 = w12 * w85;
     let w87 = w57 * w86;
-    let (w88, w89) = x_phi.sin_cos();
+    let (w88, w89) = L::sin_cos(x_phi);
     let w90 = w60 * w88;
     let w91 = p_g * w90;
     let w92 = w87 + w91;
@@ -4427,16 +4498,16 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w94 = x_w * x_p;
     let w95 = w93 - w94;
     let w96 = w92 - w95;
-    let (w97, [w366]) = crate::Lanes::lookup([w14], |[a0]| tables::f16_cz0::lookup(a0));
-    let w98 = w68 * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let w99 = w98 / crate::Lanes::splat(T::literal(57.3f64));
+    let (w97, [w366]) = L::lookup([w14], |[a0]| tables::f16_cz0::lookup(a0));
+    let w98 = w68 * L::splat(T::literal(57.29577951308232f64));
+    let w99 = w98 / L::splat(T::literal(57.3f64));
     let w100 = w99 * w99;
-    let w101 = crate::Lanes::splat(T::one()) - w100;
+    let w101 = L::splat(T::one()) - w100;
     let w102 = w97 * w101;
-    let w103 = w15 / crate::Lanes::splat(T::literal(25.0f64));
-    let w104 = w103 * crate::Lanes::splat(T::literal(0.19f64));
+    let w103 = w15 / L::splat(T::literal(25.0f64));
+    let w104 = w103 * L::splat(T::literal(0.19f64));
     let w105 = w102 - w104;
-    let (w106, [w374]) = crate::Lanes::lookup([w14], |[a0]| tables::f16_czq::lookup(a0));
+    let (w106, [w374]) = L::lookup([w14], |[a0]| tables::f16_czq::lookup(a0));
     let w107 = w20 * w106;
     let w108 = w105 + w107;
     let w109 = w12 * w108;
@@ -4449,25 +4520,25 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w116 = w114 - w115;
     let w117 = w113 - w116;
     let w118 = w12 * p_b_span;
-    let (w119, [w388, w390]) = crate::Lanes::lookup(
+    let (w119, [w388, w390]) = L::lookup(
         [w14, w98],
         |[a0, a1]| tables::f16_cl::lookup(a0, a1),
     );
-    let (w120, [w393, w395]) = crate::Lanes::lookup(
+    let (w120, [w393, w395]) = L::lookup(
         [w14, w98],
         |[a0, a1]| tables::f16_dlda::lookup(a0, a1),
     );
     let w121 = w71 * w120;
     let w122 = w119 + w121;
-    let (w123, [w400, w402]) = crate::Lanes::lookup(
+    let (w123, [w400, w402]) = L::lookup(
         [w14, w98],
         |[a0, a1]| tables::f16_dldr::lookup(a0, a1),
     );
     let w124 = w75 * w123;
     let w125 = w122 + w124;
-    let (w126, [w407]) = crate::Lanes::lookup([w14], |[a0]| tables::f16_clr::lookup(a0));
+    let (w126, [w407]) = L::lookup([w14], |[a0]| tables::f16_clr::lookup(a0));
     let w127 = x_r * w126;
-    let (w128, [w410]) = crate::Lanes::lookup([w14], |[a0]| tables::f16_clp::lookup(a0));
+    let (w128, [w410]) = L::lookup([w14], |[a0]| tables::f16_clp::lookup(a0));
     let w129 = x_p * w128;
     let w130 = w127 + w129;
     let w131 = w78 * w130;
@@ -4482,25 +4553,25 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w140 = w137 - w139;
     let w141 = w133 - w140;
     let w142 = p_iz * w141;
-    let (w143, [w422, w424]) = crate::Lanes::lookup(
+    let (w143, [w422, w424]) = L::lookup(
         [w14, w98],
         |[a0, a1]| tables::f16_cn::lookup(a0, a1),
     );
-    let (w144, [w427, w429]) = crate::Lanes::lookup(
+    let (w144, [w427, w429]) = L::lookup(
         [w14, w98],
         |[a0, a1]| tables::f16_dnda::lookup(a0, a1),
     );
     let w145 = w71 * w144;
     let w146 = w143 + w145;
-    let (w147, [w434, w436]) = crate::Lanes::lookup(
+    let (w147, [w434, w436]) = L::lookup(
         [w14, w98],
         |[a0, a1]| tables::f16_dndr::lookup(a0, a1),
     );
     let w148 = w75 * w147;
     let w149 = w146 + w148;
-    let (w150, [w441]) = crate::Lanes::lookup([w14], |[a0]| tables::f16_cnr::lookup(a0));
+    let (w150, [w441]) = L::lookup([w14], |[a0]| tables::f16_cnr::lookup(a0));
     let w151 = x_r * w150;
-    let (w152, [w444]) = crate::Lanes::lookup([w14], |[a0]| tables::f16_cnp::lookup(a0));
+    let (w152, [w444]) = L::lookup([w14], |[a0]| tables::f16_cnp::lookup(a0));
     let w153 = x_p * w152;
     let w154 = w151 + w153;
     let w155 = w78 * w154;
@@ -4508,7 +4579,7 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w157 = p_xcg_ref - p_xcg;
     let w158 = w85 * w157;
     let w159 = p_c_bar * w158;
-    let w160 = crate::Lanes::splat(T::one()) / p_b_span;
+    let w160 = L::splat(T::one()) / p_b_span;
     let w161 = w159 * w160;
     let w162 = w156 - w161;
     let w163 = w118 * w162;
@@ -4526,14 +4597,14 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w175 = p_iz * p_ix;
     let w176 = p_ixz * p_ixz;
     let w177 = w175 - w176;
-    let w178 = crate::Lanes::splat(T::one()) / w177;
+    let w178 = L::splat(T::one()) / w177;
     let w179 = w174 * w178;
     let w180 = w12 * p_c_bar;
-    let (w181, [w463, w465]) = crate::Lanes::lookup(
+    let (w181, [w463, w465]) = L::lookup(
         [w14, w15],
         |[a0, a1]| tables::f16_cm::lookup(a0, a1),
     );
-    let (w182, [w468]) = crate::Lanes::lookup([w14], |[a0]| tables::f16_cmq::lookup(a0));
+    let (w182, [w468]) = L::lookup([w14], |[a0]| tables::f16_cmq::lookup(a0));
     let w183 = w20 * w182;
     let w184 = w181 + w183;
     let w185 = w108 * w157;
@@ -4545,7 +4616,7 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w191 = x_p * w136;
     let w192 = w190 - w191;
     let w193 = w189 - w192;
-    let w194 = crate::Lanes::splat(T::one()) / p_iy;
+    let w194 = L::splat(T::one()) / p_iy;
     let w195 = w193 * w194;
     let w196 = p_ix * w172;
     let w197 = p_ixz * w141;
@@ -4554,7 +4625,7 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w200 = x_q * w88;
     let w201 = x_r * w89;
     let w202 = w200 + w201;
-    let w203 = crate::Lanes::splat(T::one()) / w60;
+    let w203 = L::splat(T::one()) / w60;
     let w204 = w59 * w203;
     let w205 = w202 * w204;
     let w206 = x_p + w205;
@@ -4562,7 +4633,7 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w208 = x_r * w88;
     let w209 = w207 - w208;
     let w210 = w202 * w203;
-    let (w211, w212) = x_psi.sin_cos();
+    let (w211, w212) = L::sin_cos(x_psi);
     let w213 = w60 * w212;
     let w214 = x_u * w213;
     let w215 = w59 * w212;
@@ -4594,53 +4665,42 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w241 = w239 - w240;
     let w242 = x_w * w111;
     let w243 = w241 + w242;
-    let w244 = crate::Lanes::splat(T::literal(50.0f64)).test(x_power, |a, b| a <= b);
-    let w245 = w244
-        .select(crate::Lanes::splat(T::literal(5.0f64)), crate::Lanes::splat(T::zero()));
-    let w246 = !w244;
-    let w247 = u_throttle.test(crate::Lanes::splat(T::literal(0.77f64)), |a, b| a <= b);
-    let w248 = u_throttle * crate::Lanes::splat(T::literal(64.94f64));
-    let w249 = w247.select(w248, crate::Lanes::splat(T::zero()));
-    let w250 = !w247;
-    let w251 = u_throttle * crate::Lanes::splat(T::literal(217.38f64));
-    let w252 = w251 - crate::Lanes::splat(T::literal(117.38f64));
-    let w253 = w250.select(w252, crate::Lanes::splat(T::zero()));
+    let w244 = L::less_eq(L::splat(T::literal(50.0f64)), x_power);
+    let w245 = L::select(w244, L::splat(T::literal(5.0f64)), L::splat(T::zero()));
+    let w246 = L::not(w244);
+    let w247 = L::less_eq(u_throttle, L::splat(T::literal(0.77f64)));
+    let w248 = u_throttle * L::splat(T::literal(64.94f64));
+    let w249 = L::select(w247, w248, L::splat(T::zero()));
+    let w250 = L::not(w247);
+    let w251 = u_throttle * L::splat(T::literal(217.38f64));
+    let w252 = w251 - L::splat(T::literal(117.38f64));
+    let w253 = L::select(w250, w252, L::splat(T::zero()));
     let w254 = w249 + w253;
-    let w255 = crate::Lanes::splat(T::literal(50.0f64)).test(w254, |a, b| a <= b);
-    let w256 = w244.select(w254, crate::Lanes::splat(T::zero()));
-    let w257 = w246
-        .select(
-            crate::Lanes::splat(T::literal(60.0f64)),
-            crate::Lanes::splat(T::zero()),
-        );
+    let w255 = L::less_eq(L::splat(T::literal(50.0f64)), w254);
+    let w256 = L::select(w244, w254, L::splat(T::zero()));
+    let w257 = L::select(w246, L::splat(T::literal(60.0f64)), L::splat(T::zero()));
     let w258 = w256 + w257;
-    let w259 = w255.select(w258, crate::Lanes::splat(T::zero()));
-    let w260 = !w255;
-    let w261 = w244
-        .select(
-            crate::Lanes::splat(T::literal(40.0f64)),
-            crate::Lanes::splat(T::zero()),
-        );
-    let w262 = w246.select(w254, crate::Lanes::splat(T::zero()));
+    let w259 = L::select(w255, w258, L::splat(T::zero()));
+    let w260 = L::not(w255);
+    let w261 = L::select(w244, L::splat(T::literal(40.0f64)), L::splat(T::zero()));
+    let w262 = L::select(w246, w254, L::splat(T::zero()));
     let w263 = w261 + w262;
-    let w264 = w260.select(w263, crate::Lanes::splat(T::zero()));
+    let w264 = L::select(w260, w263, L::splat(T::zero()));
     let w265 = w259 + w264;
     let w266 = w265 - x_power;
-    let w267 = w266.test(crate::Lanes::splat(T::literal(25.0f64)), |a, b| a <= b);
-    let w268 = w267
-        .select(crate::Lanes::splat(T::one()), crate::Lanes::splat(T::zero()));
-    let w269 = !w267;
-    let w270 = crate::Lanes::splat(T::literal(50.0f64)).test(w266, |a, b| a <= b);
-    let w271 = w270
-        .select(crate::Lanes::splat(T::literal(0.1f64)), crate::Lanes::splat(T::zero()));
-    let w272 = !w270;
-    let w273 = w266 * crate::Lanes::splat(T::literal(0.036f64));
-    let w274 = crate::Lanes::splat(T::literal(1.9f64)) - w273;
-    let w275 = w272.select(w274, crate::Lanes::splat(T::zero()));
+    let w267 = L::less_eq(w266, L::splat(T::literal(25.0f64)));
+    let w268 = L::select(w267, L::splat(T::one()), L::splat(T::zero()));
+    let w269 = L::not(w267);
+    let w270 = L::less_eq(L::splat(T::literal(50.0f64)), w266);
+    let w271 = L::select(w270, L::splat(T::literal(0.1f64)), L::splat(T::zero()));
+    let w272 = L::not(w270);
+    let w273 = w266 * L::splat(T::literal(0.036f64));
+    let w274 = L::splat(T::literal(1.9f64)) - w273;
+    let w275 = L::select(w272, w274, L::splat(T::zero()));
     let w276 = w271 + w275;
-    let w277 = w269.select(w276, crate::Lanes::splat(T::zero()));
+    let w277 = L::select(w269, w276, L::splat(T::zero()));
     let w278 = w268 + w277;
-    let w279 = w246.select(w278, crate::Lanes::splat(T::zero()));
+    let w279 = L::select(w246, w278, L::splat(T::zero()));
     let w280 = w245 + w279;
     let w281 = w266 * w280;
     let w282 = x_u * w18;
@@ -4651,12 +4711,12 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w287 = p_s_ref * w286;
     let w288 = w23 * w287;
     let w289 = w4 + w7;
-    let w290 = crate::Lanes::splat(T::one()) / w289;
+    let w290 = L::splat(T::one()) / w289;
     let w291 = x_w * w290;
-    let w292 = w291 * crate::Lanes::splat(T::literal(57.29577951308232f64));
+    let w292 = w291 * L::splat(T::literal(57.29577951308232f64));
     let w293 = -w292;
     let w295 = w293 * w294;
-    let w297 = w296 * crate::Lanes::splat(T::zero());
+    let w297 = w296 * L::splat(T::zero());
     let w298 = w295 + w297;
     let w300 = w293 * w299;
     let w301 = w20 * w300;
@@ -4669,27 +4729,27 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w308 = w12 * w307;
     let w309 = w288 + w308;
     let w310 = w37 * w282;
-    let w312 = w311 * crate::Lanes::splat(T::zero());
+    let w312 = w311 * L::splat(T::zero());
     let w314 = w310 * w313;
     let w315 = w312 + w314;
-    let w317 = w316 * crate::Lanes::splat(T::zero());
+    let w317 = w316 * L::splat(T::zero());
     let w319 = w310 * w318;
     let w320 = w317 + w319;
     let w321 = w320 - w315;
     let w322 = x_power * w321;
-    let w323 = w322 * crate::Lanes::splat(T::literal(0.02f64));
+    let w323 = w322 * L::splat(T::literal(0.02f64));
     let w324 = w315 + w323;
-    let w325 = w25.select(w324, crate::Lanes::splat(T::zero()));
-    let w327 = w326 * crate::Lanes::splat(T::zero());
+    let w325 = L::select(w25, w324, L::splat(T::zero()));
+    let w327 = w326 * L::splat(T::zero());
     let w329 = w310 * w328;
     let w330 = w327 + w329;
     let w331 = w330 - w320;
     let w332 = w49 * w331;
-    let w333 = w332 * crate::Lanes::splat(T::literal(0.02f64));
+    let w333 = w332 * L::splat(T::literal(0.02f64));
     let w334 = w320 + w333;
-    let w335 = w46.select(w334, crate::Lanes::splat(T::zero()));
+    let w335 = L::select(w46, w334, L::splat(T::zero()));
     let w336 = w325 + w335;
-    let w337 = w336 * crate::Lanes::splat(T::literal(4.4482216152605f64));
+    let w337 = w336 * L::splat(T::literal(4.4482216152605f64));
     let w338 = w309 + w337;
     let w339 = w57 * w338;
     let w340 = w85 * w287;
@@ -4705,11 +4765,11 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w352 = w18 * w67;
     let w353 = w282 * w352;
     let w354 = w67 * w67;
-    let w355 = crate::Lanes::splat(T::one()) - w354;
-    let w356 = w355.map(|a| a.sqrt());
-    let w357 = crate::Lanes::splat(T::one()) / w356;
+    let w355 = L::splat(T::one()) - w354;
+    let w356 = L::sqrt(w355);
+    let w357 = L::splat(T::one()) / w356;
     let w358 = w353 * w357;
-    let w359 = w358 * crate::Lanes::splat(T::literal(-1.1459155902616465f64));
+    let w359 = w358 * L::splat(T::literal(-1.1459155902616465f64));
     let w360 = w351 - w359;
     let w361 = w12 * w360;
     let w362 = w340 + w361;
@@ -4719,7 +4779,7 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w367 = w293 * w366;
     let w368 = w101 * w367;
     let w369 = w99 + w99;
-    let w370 = w358 * crate::Lanes::splat(T::literal(0.9999263440328503f64));
+    let w370 = w358 * L::splat(T::literal(0.9999263440328503f64));
     let w371 = w369 * w370;
     let w372 = w97 * w371;
     let w373 = w368 + w372;
@@ -4734,7 +4794,7 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w383 = x_q + w382;
     let w384 = p_b_span * w287;
     let w385 = w132 * w384;
-    let w386 = w358 * crate::Lanes::splat(T::literal(57.29577951308232f64));
+    let w386 = w358 * L::splat(T::literal(57.29577951308232f64));
     let w387 = -w386;
     let w389 = w293 * w388;
     let w391 = w387 * w390;
@@ -4796,7 +4856,7 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w461 = p_c_bar * w287;
     let w462 = w186 * w461;
     let w464 = w293 * w463;
-    let w466 = w465 * crate::Lanes::splat(T::zero());
+    let w466 = w465 * L::splat(T::zero());
     let w467 = w464 + w466;
     let w469 = w293 * w468;
     let w470 = w20 * w469;
@@ -4819,9 +4879,9 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w487 = w485 + w486;
     let w488 = p_s_ref * w487;
     let w489 = w23 * w488;
-    let w490 = w294 * crate::Lanes::splat(T::zero());
+    let w490 = w294 * L::splat(T::zero());
     let w491 = w297 + w490;
-    let w492 = w299 * crate::Lanes::splat(T::zero());
+    let w492 = w299 * L::splat(T::zero());
     let w493 = w20 * w492;
     let w494 = w67 * w302;
     let w495 = w17 * w494;
@@ -4837,18 +4897,18 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w505 = w317 + w504;
     let w506 = w505 - w503;
     let w507 = x_power * w506;
-    let w508 = w507 * crate::Lanes::splat(T::literal(0.02f64));
+    let w508 = w507 * L::splat(T::literal(0.02f64));
     let w509 = w503 + w508;
-    let w510 = w25.select(w509, crate::Lanes::splat(T::zero()));
+    let w510 = L::select(w25, w509, L::splat(T::zero()));
     let w511 = w328 * w501;
     let w512 = w327 + w511;
     let w513 = w512 - w505;
     let w514 = w49 * w513;
-    let w515 = w514 * crate::Lanes::splat(T::literal(0.02f64));
+    let w515 = w514 * L::splat(T::literal(0.02f64));
     let w516 = w505 + w515;
-    let w517 = w46.select(w516, crate::Lanes::splat(T::zero()));
+    let w517 = L::select(w46, w516, L::splat(T::zero()));
     let w518 = w510 + w517;
-    let w519 = w518 * crate::Lanes::splat(T::literal(4.4482216152605f64));
+    let w519 = w518 * L::splat(T::literal(4.4482216152605f64));
     let w520 = w500 + w519;
     let w521 = w57 * w520;
     let w522 = x_r + w521;
@@ -4856,10 +4916,10 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w524 = w67 * w352;
     let w525 = w18 - w524;
     let w526 = w357 * w525;
-    let w527 = w526 * crate::Lanes::splat(T::literal(-1.1459155902616465f64));
-    let w528 = w341 * crate::Lanes::splat(T::zero());
+    let w527 = w526 * L::splat(T::literal(-1.1459155902616465f64));
+    let w528 = w341 * L::splat(T::zero());
     let w529 = x_r * w528;
-    let w530 = w344 * crate::Lanes::splat(T::zero());
+    let w530 = w344 * L::splat(T::zero());
     let w531 = x_p * w530;
     let w532 = w529 + w531;
     let w533 = w78 * w532;
@@ -4871,13 +4931,13 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w539 = w523 + w538;
     let w540 = w57 * w539;
     let w541 = w108 * w488;
-    let w542 = w366 * crate::Lanes::splat(T::zero());
+    let w542 = w366 * L::splat(T::zero());
     let w543 = w101 * w542;
-    let w544 = w526 * crate::Lanes::splat(T::literal(0.9999263440328503f64));
+    let w544 = w526 * L::splat(T::literal(0.9999263440328503f64));
     let w545 = w369 * w544;
     let w546 = w97 * w545;
     let w547 = w543 - w546;
-    let w548 = w374 * crate::Lanes::splat(T::zero());
+    let w548 = w374 * L::splat(T::zero());
     let w549 = w20 * w548;
     let w550 = w106 * w495;
     let w551 = w549 - w550;
@@ -4888,23 +4948,23 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w556 = w555 - x_p;
     let w557 = p_b_span * w488;
     let w558 = w132 * w557;
-    let w559 = w526 * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let w560 = w388 * crate::Lanes::splat(T::zero());
+    let w559 = w526 * L::splat(T::literal(57.29577951308232f64));
+    let w560 = w388 * L::splat(T::zero());
     let w561 = w390 * w559;
     let w562 = w560 + w561;
-    let w563 = w393 * crate::Lanes::splat(T::zero());
+    let w563 = w393 * L::splat(T::zero());
     let w564 = w395 * w559;
     let w565 = w563 + w564;
     let w566 = w71 * w565;
     let w567 = w562 + w566;
-    let w568 = w400 * crate::Lanes::splat(T::zero());
+    let w568 = w400 * L::splat(T::zero());
     let w569 = w402 * w559;
     let w570 = w568 + w569;
     let w571 = w75 * w570;
     let w572 = w567 + w571;
-    let w573 = w407 * crate::Lanes::splat(T::zero());
+    let w573 = w407 * L::splat(T::zero());
     let w574 = x_r * w573;
-    let w575 = w410 * crate::Lanes::splat(T::zero());
+    let w575 = w410 * L::splat(T::zero());
     let w576 = x_p * w575;
     let w577 = w574 + w576;
     let w578 = w78 * w577;
@@ -4915,22 +4975,22 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w583 = w558 + w582;
     let w584 = p_iz * w583;
     let w585 = w162 * w557;
-    let w586 = w422 * crate::Lanes::splat(T::zero());
+    let w586 = w422 * L::splat(T::zero());
     let w587 = w424 * w559;
     let w588 = w586 + w587;
-    let w589 = w427 * crate::Lanes::splat(T::zero());
+    let w589 = w427 * L::splat(T::zero());
     let w590 = w429 * w559;
     let w591 = w589 + w590;
     let w592 = w71 * w591;
     let w593 = w588 + w592;
-    let w594 = w434 * crate::Lanes::splat(T::zero());
+    let w594 = w434 * L::splat(T::zero());
     let w595 = w436 * w559;
     let w596 = w594 + w595;
     let w597 = w75 * w596;
     let w598 = w593 + w597;
-    let w599 = w441 * crate::Lanes::splat(T::zero());
+    let w599 = w441 * L::splat(T::zero());
     let w600 = x_r * w599;
-    let w601 = w444 * crate::Lanes::splat(T::zero());
+    let w601 = w444 * L::splat(T::zero());
     let w602 = x_p * w601;
     let w603 = w600 + w602;
     let w604 = w78 * w603;
@@ -4948,9 +5008,9 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w616 = w178 * w615;
     let w617 = p_c_bar * w488;
     let w618 = w186 * w617;
-    let w619 = w463 * crate::Lanes::splat(T::zero());
+    let w619 = w463 * L::splat(T::zero());
     let w620 = w466 + w619;
-    let w621 = w468 * crate::Lanes::splat(T::zero());
+    let w621 = w468 * L::splat(T::zero());
     let w622 = w20 * w621;
     let w623 = w182 * w495;
     let w624 = w622 - w623;
@@ -4972,7 +5032,7 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w640 = p_s_ref * w639;
     let w641 = w23 * w640;
     let w642 = x_u * w290;
-    let w643 = w642 * crate::Lanes::splat(T::literal(57.29577951308232f64));
+    let w643 = w642 * L::splat(T::literal(57.29577951308232f64));
     let w644 = w294 * w643;
     let w645 = w297 + w644;
     let w646 = w299 * w643;
@@ -4991,18 +5051,18 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w659 = w317 + w658;
     let w660 = w659 - w657;
     let w661 = x_power * w660;
-    let w662 = w661 * crate::Lanes::splat(T::literal(0.02f64));
+    let w662 = w661 * L::splat(T::literal(0.02f64));
     let w663 = w657 + w662;
-    let w664 = w25.select(w663, crate::Lanes::splat(T::zero()));
+    let w664 = L::select(w25, w663, L::splat(T::zero()));
     let w665 = w328 * w655;
     let w666 = w327 + w665;
     let w667 = w666 - w659;
     let w668 = w49 * w667;
-    let w669 = w668 * crate::Lanes::splat(T::literal(0.02f64));
+    let w669 = w668 * L::splat(T::literal(0.02f64));
     let w670 = w659 + w669;
-    let w671 = w46.select(w670, crate::Lanes::splat(T::zero()));
+    let w671 = L::select(w46, w670, L::splat(T::zero()));
     let w672 = w664 + w671;
-    let w673 = w672 * crate::Lanes::splat(T::literal(4.4482216152605f64));
+    let w673 = w672 * L::splat(T::literal(4.4482216152605f64));
     let w674 = w654 + w673;
     let w675 = w57 * w674;
     let w676 = w675 - x_q;
@@ -5018,7 +5078,7 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w686 = w683 - w685;
     let w687 = w352 * w635;
     let w688 = w357 * w687;
-    let w689 = w688 * crate::Lanes::splat(T::literal(-1.1459155902616465f64));
+    let w689 = w688 * L::splat(T::literal(-1.1459155902616465f64));
     let w690 = w686 - w689;
     let w691 = w12 * w690;
     let w692 = w677 + w691;
@@ -5027,7 +5087,7 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w695 = w108 * w640;
     let w696 = w366 * w643;
     let w697 = w101 * w696;
-    let w698 = w688 * crate::Lanes::splat(T::literal(0.9999263440328503f64));
+    let w698 = w688 * L::splat(T::literal(0.9999263440328503f64));
     let w699 = w369 * w698;
     let w700 = w97 * w699;
     let w701 = w697 + w700;
@@ -5041,7 +5101,7 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w709 = w57 * w708;
     let w710 = p_b_span * w640;
     let w711 = w132 * w710;
-    let w712 = w688 * crate::Lanes::splat(T::literal(57.29577951308232f64));
+    let w712 = w688 * L::splat(T::literal(57.29577951308232f64));
     let w713 = -w712;
     let w714 = w388 * w643;
     let w715 = w390 * w713;
@@ -5128,13 +5188,13 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w796 = w12 * w795;
     let w797 = w57 * w796;
     let w798 = w797 - x_v;
-    let w799 = w390 * crate::Lanes::splat(T::zero());
+    let w799 = w390 * L::splat(T::zero());
     let w800 = w560 + w799;
-    let w801 = w395 * crate::Lanes::splat(T::zero());
+    let w801 = w395 * L::splat(T::zero());
     let w802 = w563 + w801;
     let w803 = w71 * w802;
     let w804 = w800 + w803;
-    let w805 = w402 * crate::Lanes::splat(T::zero());
+    let w805 = w402 * L::splat(T::zero());
     let w806 = w568 + w805;
     let w807 = w75 * w806;
     let w808 = w804 + w807;
@@ -5146,13 +5206,13 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w814 = x_q * p_ixz;
     let w815 = w813 + w814;
     let w816 = p_iz * w815;
-    let w817 = w424 * crate::Lanes::splat(T::zero());
+    let w817 = w424 * L::splat(T::zero());
     let w818 = w586 + w817;
-    let w819 = w429 * crate::Lanes::splat(T::zero());
+    let w819 = w429 * L::splat(T::zero());
     let w820 = w589 + w819;
     let w821 = w71 * w820;
     let w822 = w818 + w821;
-    let w823 = w436 * crate::Lanes::splat(T::zero());
+    let w823 = w436 * L::splat(T::zero());
     let w824 = w594 + w823;
     let w825 = w75 * w824;
     let w826 = w822 + w825;
@@ -5189,24 +5249,24 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w857 = w493 + w856;
     let w858 = w491 + w857;
     let w859 = w12 * w858;
-    let w860 = w313 * crate::Lanes::splat(T::zero());
+    let w860 = w313 * L::splat(T::zero());
     let w861 = w312 + w860;
-    let w862 = w318 * crate::Lanes::splat(T::zero());
+    let w862 = w318 * L::splat(T::zero());
     let w863 = w317 + w862;
     let w864 = w863 - w861;
     let w865 = x_power * w864;
-    let w866 = w865 * crate::Lanes::splat(T::literal(0.02f64));
+    let w866 = w865 * L::splat(T::literal(0.02f64));
     let w867 = w861 + w866;
-    let w868 = w25.select(w867, crate::Lanes::splat(T::zero()));
-    let w869 = w328 * crate::Lanes::splat(T::zero());
+    let w868 = L::select(w25, w867, L::splat(T::zero()));
+    let w869 = w328 * L::splat(T::zero());
     let w870 = w327 + w869;
     let w871 = w870 - w863;
     let w872 = w49 * w871;
-    let w873 = w872 * crate::Lanes::splat(T::literal(0.02f64));
+    let w873 = w872 * L::splat(T::literal(0.02f64));
     let w874 = w863 + w873;
-    let w875 = w46.select(w874, crate::Lanes::splat(T::zero()));
+    let w875 = L::select(w46, w874, L::splat(T::zero()));
     let w876 = w868 + w875;
-    let w877 = w876 * crate::Lanes::splat(T::literal(4.4482216152605f64));
+    let w877 = w876 * L::splat(T::literal(4.4482216152605f64));
     let w878 = w859 + w877;
     let w879 = w57 * w878;
     let w880 = w879 - x_w;
@@ -5320,7 +5380,7 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w988 = p_g * w987;
     let w989 = w797 - w988;
     let w990 = w60 * w60;
-    let w991 = crate::Lanes::splat(T::one()) / w990;
+    let w991 = L::splat(T::one()) / w990;
     let w992 = w202 * w991;
     let w993 = w203 * w210;
     let w994 = w59 * w993;
@@ -5347,46 +5407,49 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w1015 = w235 - w234;
     let w1016 = x_w * w1015;
     let w1017 = w1016 - w233;
-    let w1018 = w1
-        .zip(crate::Lanes::splat(T::literal(3.1399999999999997f64)), |a, b| a.powf(b));
-    let w1019 = w1018 * crate::Lanes::splat(T::literal(0.00005848795745788351f64));
+    let w1018 = L::zip(
+        w1,
+        L::splat(T::literal(3.1399999999999997f64)),
+        |a, b| a.powf(b),
+    );
+    let w1019 = w1018 * L::splat(T::literal(0.00005848795745788351f64));
     let w1020 = w9 * w1019;
     let w1021 = w9 * w1020;
     let w1022 = p_s_ref * w1021;
     let w1023 = w23 * w1022;
     let w1024 = w920 + w1023;
-    let w1025 = if w31.any() {
+    let w1025 = if L::any(w31) {
         let w1026 = w37 * w38;
         let w1027 = w36 + w36;
-        let w1028 = crate::Lanes::splat(T::one()) / w1027;
-        let w1029 = w1028 * crate::Lanes::splat(T::literal(2.6721380036635196f64));
+        let w1028 = L::splat(T::one()) / w1027;
+        let w1029 = w1028 * L::splat(T::literal(2.6721380036635196f64));
         let w1030 = w1026 * w1029;
         let w1031 = -w1030;
-        w31.select(w1031, crate::Lanes::splat(T::zero()))
+        L::select(w31, w1031, L::splat(T::zero()))
     } else {
-        crate::Lanes::splat(T::zero())
+        L::splat(T::zero())
     };
-    let w1032 = w311 * crate::Lanes::splat(T::literal(-3.280839895013123f64));
+    let w1032 = w311 * L::splat(T::literal(-3.280839895013123f64));
     let w1033 = w313 * w1025;
     let w1034 = w1032 + w1033;
-    let w1035 = w316 * crate::Lanes::splat(T::literal(-3.280839895013123f64));
+    let w1035 = w316 * L::splat(T::literal(-3.280839895013123f64));
     let w1036 = w318 * w1025;
     let w1037 = w1035 + w1036;
     let w1038 = w1037 - w1034;
     let w1039 = x_power * w1038;
-    let w1040 = w1039 * crate::Lanes::splat(T::literal(0.02f64));
+    let w1040 = w1039 * L::splat(T::literal(0.02f64));
     let w1041 = w1034 + w1040;
-    let w1042 = w25.select(w1041, crate::Lanes::splat(T::zero()));
-    let w1043 = w326 * crate::Lanes::splat(T::literal(-3.280839895013123f64));
+    let w1042 = L::select(w25, w1041, L::splat(T::zero()));
+    let w1043 = w326 * L::splat(T::literal(-3.280839895013123f64));
     let w1044 = w328 * w1025;
     let w1045 = w1043 + w1044;
     let w1046 = w1045 - w1037;
     let w1047 = w49 * w1046;
-    let w1048 = w1047 * crate::Lanes::splat(T::literal(0.02f64));
+    let w1048 = w1047 * L::splat(T::literal(0.02f64));
     let w1049 = w1037 + w1048;
-    let w1050 = w46.select(w1049, crate::Lanes::splat(T::zero()));
+    let w1050 = L::select(w46, w1049, L::splat(T::zero()));
     let w1051 = w1042 + w1050;
-    let w1052 = w1051 * crate::Lanes::splat(T::literal(4.4482216152605f64));
+    let w1052 = w1051 * L::splat(T::literal(4.4482216152605f64));
     let w1053 = w1024 + w1052;
     let w1054 = w57 * w1053;
     let w1055 = w85 * w1022;
@@ -5413,73 +5476,65 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w1076 = w1074 + w1075;
     let w1077 = w178 * w1076;
     let w1078 = w41 + w865;
-    let w1079 = w1078 * crate::Lanes::splat(T::literal(0.02f64));
+    let w1079 = w1078 * L::splat(T::literal(0.02f64));
     let w1080 = w861 + w1079;
-    let w1081 = w25.select(w1080, crate::Lanes::splat(T::zero()));
+    let w1081 = L::select(w25, w1080, L::splat(T::zero()));
     let w1082 = w48 + w872;
-    let w1083 = w1082 * crate::Lanes::splat(T::literal(0.02f64));
+    let w1083 = w1082 * L::splat(T::literal(0.02f64));
     let w1084 = w863 + w1083;
-    let w1085 = w46.select(w1084, crate::Lanes::splat(T::zero()));
+    let w1085 = L::select(w46, w1084, L::splat(T::zero()));
     let w1086 = w1081 + w1085;
-    let w1087 = w1086 * crate::Lanes::splat(T::literal(4.4482216152605f64));
+    let w1087 = w1086 * L::splat(T::literal(4.4482216152605f64));
     let w1088 = w920 + w1087;
     let w1089 = w57 * w1088;
-    let w1090 = w272.select(w273, crate::Lanes::splat(T::zero()));
-    let w1091 = w269.select(w1090, crate::Lanes::splat(T::zero()));
-    let w1092 = w246.select(w1091, crate::Lanes::splat(T::zero()));
+    let w1090 = L::select(w272, w273, L::splat(T::zero()));
+    let w1091 = L::select(w269, w1090, L::splat(T::zero()));
+    let w1092 = L::select(w246, w1091, L::splat(T::zero()));
     let w1093 = w1092 - w280;
-    let w1094 = w247
-        .select(
-            crate::Lanes::splat(T::literal(64.94f64)),
-            crate::Lanes::splat(T::zero()),
-        );
-    let w1095 = w250
-        .select(
-            crate::Lanes::splat(T::literal(217.38f64)),
-            crate::Lanes::splat(T::zero()),
-        );
+    let w1094 = L::select(w247, L::splat(T::literal(64.94f64)), L::splat(T::zero()));
+    let w1095 = L::select(w250, L::splat(T::literal(217.38f64)), L::splat(T::zero()));
     let w1096 = w1094 + w1095;
-    let w1097 = w244.select(w1096, crate::Lanes::splat(T::zero()));
-    let w1098 = w255.select(w1097, crate::Lanes::splat(T::zero()));
-    let w1099 = w246.select(w1096, crate::Lanes::splat(T::zero()));
-    let w1100 = w260.select(w1099, crate::Lanes::splat(T::zero()));
+    let w1097 = L::select(w244, w1096, L::splat(T::zero()));
+    let w1098 = L::select(w255, w1097, L::splat(T::zero()));
+    let w1099 = L::select(w246, w1096, L::splat(T::zero()));
+    let w1100 = L::select(w260, w1099, L::splat(T::zero()));
     let w1101 = w1098 + w1100;
-    let w1102 = w1101 * crate::Lanes::splat(T::literal(0.036f64));
+    let w1102 = w1101 * L::splat(T::literal(0.036f64));
     let w1103 = w266 * w1102;
     let w1104 = -w1103;
-    let w1105 = w272.select(w1104, crate::Lanes::splat(T::zero()));
-    let w1106 = w269.select(w1105, crate::Lanes::splat(T::zero()));
-    let w1107 = w246.select(w1106, crate::Lanes::splat(T::zero()));
+    let w1105 = L::select(w272, w1104, L::splat(T::zero()));
+    let w1106 = L::select(w269, w1105, L::splat(T::zero()));
+    let w1107 = L::select(w246, w1106, L::splat(T::zero()));
     let w1108 = w280 * w1101;
     let w1109 = w1107 + w1108;
-    let w1110 = w296 * crate::Lanes::splat(T::literal(57.29577951308232f64));
+    let w1110 = w296 * L::splat(T::literal(57.29577951308232f64));
     let w1111 = w490 + w1110;
     let w1112 = w493 + w1111;
     let w1113 = w12 * w1112;
     let w1114 = w877 + w1113;
     let w1115 = w57 * w1114;
-    let w1116 = w543 + crate::Lanes::splat(T::literal(-0.43544792429942564f64));
+    let w1116 = w543 + L::splat(T::literal(-0.43544792429942564f64));
     let w1117 = w549 + w1116;
     let w1118 = w12 * w1117;
     let w1119 = w57 * w1118;
-    let w1120 = w465 * crate::Lanes::splat(T::literal(57.29577951308232f64));
+    let w1120 = w465 * L::splat(T::literal(57.29577951308232f64));
     let w1121 = w619 + w1120;
     let w1122 = w622 + w1121;
     let w1123 = w157 * w1117;
     let w1124 = w1122 + w1123;
     let w1125 = w180 * w1124;
     let w1126 = w194 * w1125;
-    let w1127 = w533 + crate::Lanes::splat(T::literal(0.06016056848873645f64));
+    let w1127 = w533 + L::splat(T::literal(0.06016056848873645f64));
     let w1128 = w12 * w1127;
     let w1129 = w57 * w1128;
-    let w1130 = w120 * crate::Lanes::splat(T::literal(2.8647889756541165f64));
+    let w1130 = w120 * L::splat(T::literal(2.8647889756541165f64));
     let w1131 = w803 + w1130;
     let w1132 = w800 + w1131;
     let w1133 = w807 + w1132;
     let w1134 = w578 + w1133;
     let w1135 = w118 * w1134;
     let w1136 = p_iz * w1135;
-    let w1137 = w144 * crate::Lanes::splat(T::literal(2.8647889756541165f64));
+    let w1137 = w144 * L::splat(T::literal(2.8647889756541165f64));
     let w1138 = w821 + w1137;
     let w1139 = w818 + w1138;
     let w1140 = w825 + w1139;
@@ -5496,16 +5551,16 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w1151 = p_ixz * w1135;
     let w1152 = w1150 + w1151;
     let w1153 = w178 * w1152;
-    let w1154 = w533 + crate::Lanes::splat(T::literal(0.16424790127083597f64));
+    let w1154 = w533 + L::splat(T::literal(0.16424790127083597f64));
     let w1155 = w12 * w1154;
     let w1156 = w57 * w1155;
-    let w1157 = w123 * crate::Lanes::splat(T::literal(1.909859317102744f64));
+    let w1157 = w123 * L::splat(T::literal(1.909859317102744f64));
     let w1158 = w807 + w1157;
     let w1159 = w804 + w1158;
     let w1160 = w578 + w1159;
     let w1161 = w118 * w1160;
     let w1162 = p_iz * w1161;
-    let w1163 = w147 * crate::Lanes::splat(T::literal(1.909859317102744f64));
+    let w1163 = w147 * L::splat(T::literal(1.909859317102744f64));
     let w1164 = w825 + w1163;
     let w1165 = w822 + w1164;
     let w1166 = w604 + w1165;
@@ -5521,102 +5576,102 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w1176 = p_ixz * w1161;
     let w1177 = w1175 + w1176;
     let w1178 = w178 * w1177;
-    xdot[0] = w66.0;
-    xdot[1] = w96.0;
-    xdot[2] = w117.0;
-    xdot[3] = w179.0;
-    xdot[4] = w195.0;
-    xdot[5] = w199.0;
-    xdot[6] = w206.0;
-    xdot[7] = w209.0;
-    xdot[8] = w210.0;
-    xdot[9] = w225.0;
-    xdot[10] = w238.0;
-    xdot[11] = w243.0;
-    xdot[12] = w281.0;
-    dxdot_dx[0] = w339.0; // ∂xdot[u]/∂x[u]
-    dxdot_dx[1] = w364.0; // ∂xdot[v]/∂x[u]
-    dxdot_dx[2] = w383.0; // ∂xdot[w]/∂x[u]
-    dxdot_dx[3] = w460.0; // ∂xdot[p]/∂x[u]
-    dxdot_dx[4] = w478.0; // ∂xdot[q]/∂x[u]
-    dxdot_dx[5] = w482.0; // ∂xdot[r]/∂x[u]
-    dxdot_dx[6] = w213.0; // ∂xdot[x_n]/∂x[u]
-    dxdot_dx[7] = w226.0; // ∂xdot[y_e]/∂x[u]
-    dxdot_dx[8] = w483.0; // ∂xdot[z_d]/∂x[u]
-    dxdot_dx[9] = w522.0; // ∂xdot[u]/∂x[v]
-    dxdot_dx[10] = w540.0; // ∂xdot[v]/∂x[v]
-    dxdot_dx[11] = w556.0; // ∂xdot[w]/∂x[v]
-    dxdot_dx[12] = w616.0; // ∂xdot[p]/∂x[v]
-    dxdot_dx[13] = w630.0; // ∂xdot[q]/∂x[v]
-    dxdot_dx[14] = w634.0; // ∂xdot[r]/∂x[v]
-    dxdot_dx[15] = w218.0; // ∂xdot[x_n]/∂x[v]
-    dxdot_dx[16] = w231.0; // ∂xdot[y_e]/∂x[v]
-    dxdot_dx[17] = w90.0; // ∂xdot[z_d]/∂x[v]
-    dxdot_dx[18] = w676.0; // ∂xdot[u]/∂x[w]
-    dxdot_dx[19] = w694.0; // ∂xdot[v]/∂x[w]
-    dxdot_dx[20] = w709.0; // ∂xdot[w]/∂x[w]
-    dxdot_dx[21] = w770.0; // ∂xdot[p]/∂x[w]
-    dxdot_dx[22] = w784.0; // ∂xdot[q]/∂x[w]
-    dxdot_dx[23] = w788.0; // ∂xdot[r]/∂x[w]
-    dxdot_dx[24] = w223.0; // ∂xdot[x_n]/∂x[w]
-    dxdot_dx[25] = w236.0; // ∂xdot[y_e]/∂x[w]
-    dxdot_dx[26] = w111.0; // ∂xdot[z_d]/∂x[w]
-    dxdot_dx[27] = w794.0; // ∂xdot[v]/∂x[p]
-    dxdot_dx[28] = w798.0; // ∂xdot[w]/∂x[p]
-    dxdot_dx[29] = w841.0; // ∂xdot[p]/∂x[p]
-    dxdot_dx[30] = w850.0; // ∂xdot[q]/∂x[p]
-    dxdot_dx[31] = w854.0; // ∂xdot[r]/∂x[p]
-    dxdot_dx[32] = crate::Lanes::splat(T::one()).0; // ∂xdot[phi]/∂x[p]
-    dxdot_dx[33] = w880.0; // ∂xdot[u]/∂x[q]
-    dxdot_dx[34] = w886.0; // ∂xdot[w]/∂x[q]
-    dxdot_dx[35] = w905.0; // ∂xdot[p]/∂x[q]
-    dxdot_dx[36] = w912.0; // ∂xdot[q]/∂x[q]
-    dxdot_dx[37] = w916.0; // ∂xdot[r]/∂x[q]
-    dxdot_dx[38] = w917.0; // ∂xdot[phi]/∂x[q]
-    dxdot_dx[39] = w89.0; // ∂xdot[theta]/∂x[q]
-    dxdot_dx[40] = w918.0; // ∂xdot[psi]/∂x[q]
-    dxdot_dx[41] = w923.0; // ∂xdot[u]/∂x[r]
-    dxdot_dx[42] = w929.0; // ∂xdot[v]/∂x[r]
-    dxdot_dx[43] = w951.0; // ∂xdot[p]/∂x[r]
-    dxdot_dx[44] = w957.0; // ∂xdot[q]/∂x[r]
-    dxdot_dx[45] = w961.0; // ∂xdot[r]/∂x[r]
-    dxdot_dx[46] = w962.0; // ∂xdot[phi]/∂x[r]
-    dxdot_dx[47] = w963.0; // ∂xdot[theta]/∂x[r]
-    dxdot_dx[48] = w964.0; // ∂xdot[psi]/∂x[r]
-    dxdot_dx[49] = w967.0; // ∂xdot[v]/∂x[phi]
-    dxdot_dx[50] = w968.0; // ∂xdot[w]/∂x[phi]
-    dxdot_dx[51] = w969.0; // ∂xdot[phi]/∂x[phi]
-    dxdot_dx[52] = w970.0; // ∂xdot[theta]/∂x[phi]
-    dxdot_dx[53] = w971.0; // ∂xdot[psi]/∂x[phi]
-    dxdot_dx[54] = w975.0; // ∂xdot[x_n]/∂x[phi]
-    dxdot_dx[55] = w978.0; // ∂xdot[y_e]/∂x[phi]
-    dxdot_dx[56] = w981.0; // ∂xdot[z_d]/∂x[phi]
-    dxdot_dx[57] = w983.0; // ∂xdot[u]/∂x[theta]
-    dxdot_dx[58] = w986.0; // ∂xdot[v]/∂x[theta]
-    dxdot_dx[59] = w989.0; // ∂xdot[w]/∂x[theta]
-    dxdot_dx[60] = w992.0; // ∂xdot[phi]/∂x[theta]
-    dxdot_dx[61] = w994.0; // ∂xdot[psi]/∂x[theta]
-    dxdot_dx[62] = w1001.0; // ∂xdot[x_n]/∂x[theta]
-    dxdot_dx[63] = w1008.0; // ∂xdot[y_e]/∂x[theta]
-    dxdot_dx[64] = w1014.0; // ∂xdot[z_d]/∂x[theta]
-    dxdot_dx[65] = w1017.0; // ∂xdot[x_n]/∂x[psi]
-    dxdot_dx[66] = w225.0; // ∂xdot[y_e]/∂x[psi]
-    dxdot_dx[67] = w1054.0; // ∂xdot[u]/∂x[z_d]
-    dxdot_dx[68] = w1057.0; // ∂xdot[v]/∂x[z_d]
-    dxdot_dx[69] = w1060.0; // ∂xdot[w]/∂x[z_d]
-    dxdot_dx[70] = w1069.0; // ∂xdot[p]/∂x[z_d]
-    dxdot_dx[71] = w1073.0; // ∂xdot[q]/∂x[z_d]
-    dxdot_dx[72] = w1077.0; // ∂xdot[r]/∂x[z_d]
-    dxdot_dx[73] = w1089.0; // ∂xdot[u]/∂x[power]
-    dxdot_dx[74] = w1093.0; // ∂xdot[power]/∂x[power]
-    dxdot_du[0] = w1109.0; // ∂xdot[power]/∂u[throttle]
-    dxdot_du[1] = w1115.0; // ∂xdot[u]/∂u[elevator]
-    dxdot_du[2] = w1119.0; // ∂xdot[w]/∂u[elevator]
-    dxdot_du[3] = w1126.0; // ∂xdot[q]/∂u[elevator]
-    dxdot_du[4] = w1129.0; // ∂xdot[v]/∂u[aileron]
-    dxdot_du[5] = w1149.0; // ∂xdot[p]/∂u[aileron]
-    dxdot_du[6] = w1153.0; // ∂xdot[r]/∂u[aileron]
-    dxdot_du[7] = w1156.0; // ∂xdot[v]/∂u[rudder]
-    dxdot_du[8] = w1174.0; // ∂xdot[p]/∂u[rudder]
-    dxdot_du[9] = w1178.0; // ∂xdot[r]/∂u[rudder]
+    xdot[0] = L::to_array(w66);
+    xdot[1] = L::to_array(w96);
+    xdot[2] = L::to_array(w117);
+    xdot[3] = L::to_array(w179);
+    xdot[4] = L::to_array(w195);
+    xdot[5] = L::to_array(w199);
+    xdot[6] = L::to_array(w206);
+    xdot[7] = L::to_array(w209);
+    xdot[8] = L::to_array(w210);
+    xdot[9] = L::to_array(w225);
+    xdot[10] = L::to_array(w238);
+    xdot[11] = L::to_array(w243);
+    xdot[12] = L::to_array(w281);
+    dxdot_dx[0] = L::to_array(w339); // ∂xdot[u]/∂x[u]
+    dxdot_dx[1] = L::to_array(w364); // ∂xdot[v]/∂x[u]
+    dxdot_dx[2] = L::to_array(w383); // ∂xdot[w]/∂x[u]
+    dxdot_dx[3] = L::to_array(w460); // ∂xdot[p]/∂x[u]
+    dxdot_dx[4] = L::to_array(w478); // ∂xdot[q]/∂x[u]
+    dxdot_dx[5] = L::to_array(w482); // ∂xdot[r]/∂x[u]
+    dxdot_dx[6] = L::to_array(w213); // ∂xdot[x_n]/∂x[u]
+    dxdot_dx[7] = L::to_array(w226); // ∂xdot[y_e]/∂x[u]
+    dxdot_dx[8] = L::to_array(w483); // ∂xdot[z_d]/∂x[u]
+    dxdot_dx[9] = L::to_array(w522); // ∂xdot[u]/∂x[v]
+    dxdot_dx[10] = L::to_array(w540); // ∂xdot[v]/∂x[v]
+    dxdot_dx[11] = L::to_array(w556); // ∂xdot[w]/∂x[v]
+    dxdot_dx[12] = L::to_array(w616); // ∂xdot[p]/∂x[v]
+    dxdot_dx[13] = L::to_array(w630); // ∂xdot[q]/∂x[v]
+    dxdot_dx[14] = L::to_array(w634); // ∂xdot[r]/∂x[v]
+    dxdot_dx[15] = L::to_array(w218); // ∂xdot[x_n]/∂x[v]
+    dxdot_dx[16] = L::to_array(w231); // ∂xdot[y_e]/∂x[v]
+    dxdot_dx[17] = L::to_array(w90); // ∂xdot[z_d]/∂x[v]
+    dxdot_dx[18] = L::to_array(w676); // ∂xdot[u]/∂x[w]
+    dxdot_dx[19] = L::to_array(w694); // ∂xdot[v]/∂x[w]
+    dxdot_dx[20] = L::to_array(w709); // ∂xdot[w]/∂x[w]
+    dxdot_dx[21] = L::to_array(w770); // ∂xdot[p]/∂x[w]
+    dxdot_dx[22] = L::to_array(w784); // ∂xdot[q]/∂x[w]
+    dxdot_dx[23] = L::to_array(w788); // ∂xdot[r]/∂x[w]
+    dxdot_dx[24] = L::to_array(w223); // ∂xdot[x_n]/∂x[w]
+    dxdot_dx[25] = L::to_array(w236); // ∂xdot[y_e]/∂x[w]
+    dxdot_dx[26] = L::to_array(w111); // ∂xdot[z_d]/∂x[w]
+    dxdot_dx[27] = L::to_array(w794); // ∂xdot[v]/∂x[p]
+    dxdot_dx[28] = L::to_array(w798); // ∂xdot[w]/∂x[p]
+    dxdot_dx[29] = L::to_array(w841); // ∂xdot[p]/∂x[p]
+    dxdot_dx[30] = L::to_array(w850); // ∂xdot[q]/∂x[p]
+    dxdot_dx[31] = L::to_array(w854); // ∂xdot[r]/∂x[p]
+    dxdot_dx[32] = L::to_array(L::splat(T::one())); // ∂xdot[phi]/∂x[p]
+    dxdot_dx[33] = L::to_array(w880); // ∂xdot[u]/∂x[q]
+    dxdot_dx[34] = L::to_array(w886); // ∂xdot[w]/∂x[q]
+    dxdot_dx[35] = L::to_array(w905); // ∂xdot[p]/∂x[q]
+    dxdot_dx[36] = L::to_array(w912); // ∂xdot[q]/∂x[q]
+    dxdot_dx[37] = L::to_array(w916); // ∂xdot[r]/∂x[q]
+    dxdot_dx[38] = L::to_array(w917); // ∂xdot[phi]/∂x[q]
+    dxdot_dx[39] = L::to_array(w89); // ∂xdot[theta]/∂x[q]
+    dxdot_dx[40] = L::to_array(w918); // ∂xdot[psi]/∂x[q]
+    dxdot_dx[41] = L::to_array(w923); // ∂xdot[u]/∂x[r]
+    dxdot_dx[42] = L::to_array(w929); // ∂xdot[v]/∂x[r]
+    dxdot_dx[43] = L::to_array(w951); // ∂xdot[p]/∂x[r]
+    dxdot_dx[44] = L::to_array(w957); // ∂xdot[q]/∂x[r]
+    dxdot_dx[45] = L::to_array(w961); // ∂xdot[r]/∂x[r]
+    dxdot_dx[46] = L::to_array(w962); // ∂xdot[phi]/∂x[r]
+    dxdot_dx[47] = L::to_array(w963); // ∂xdot[theta]/∂x[r]
+    dxdot_dx[48] = L::to_array(w964); // ∂xdot[psi]/∂x[r]
+    dxdot_dx[49] = L::to_array(w967); // ∂xdot[v]/∂x[phi]
+    dxdot_dx[50] = L::to_array(w968); // ∂xdot[w]/∂x[phi]
+    dxdot_dx[51] = L::to_array(w969); // ∂xdot[phi]/∂x[phi]
+    dxdot_dx[52] = L::to_array(w970); // ∂xdot[theta]/∂x[phi]
+    dxdot_dx[53] = L::to_array(w971); // ∂xdot[psi]/∂x[phi]
+    dxdot_dx[54] = L::to_array(w975); // ∂xdot[x_n]/∂x[phi]
+    dxdot_dx[55] = L::to_array(w978); // ∂xdot[y_e]/∂x[phi]
+    dxdot_dx[56] = L::to_array(w981); // ∂xdot[z_d]/∂x[phi]
+    dxdot_dx[57] = L::to_array(w983); // ∂xdot[u]/∂x[theta]
+    dxdot_dx[58] = L::to_array(w986); // ∂xdot[v]/∂x[theta]
+    dxdot_dx[59] = L::to_array(w989); // ∂xdot[w]/∂x[theta]
+    dxdot_dx[60] = L::to_array(w992); // ∂xdot[phi]/∂x[theta]
+    dxdot_dx[61] = L::to_array(w994); // ∂xdot[psi]/∂x[theta]
+    dxdot_dx[62] = L::to_array(w1001); // ∂xdot[x_n]/∂x[theta]
+    dxdot_dx[63] = L::to_array(w1008); // ∂xdot[y_e]/∂x[theta]
+    dxdot_dx[64] = L::to_array(w1014); // ∂xdot[z_d]/∂x[theta]
+    dxdot_dx[65] = L::to_array(w1017); // ∂xdot[x_n]/∂x[psi]
+    dxdot_dx[66] = L::to_array(w225); // ∂xdot[y_e]/∂x[psi]
+    dxdot_dx[67] = L::to_array(w1054); // ∂xdot[u]/∂x[z_d]
+    dxdot_dx[68] = L::to_array(w1057); // ∂xdot[v]/∂x[z_d]
+    dxdot_dx[69] = L::to_array(w1060); // ∂xdot[w]/∂x[z_d]
+    dxdot_dx[70] = L::to_array(w1069); // ∂xdot[p]/∂x[z_d]
+    dxdot_dx[71] = L::to_array(w1073); // ∂xdot[q]/∂x[z_d]
+    dxdot_dx[72] = L::to_array(w1077); // ∂xdot[r]/∂x[z_d]
+    dxdot_dx[73] = L::to_array(w1089); // ∂xdot[u]/∂x[power]
+    dxdot_dx[74] = L::to_array(w1093); // ∂xdot[power]/∂x[power]
+    dxdot_du[0] = L::to_array(w1109); // ∂xdot[power]/∂u[throttle]
+    dxdot_du[1] = L::to_array(w1115); // ∂xdot[u]/∂u[elevator]
+    dxdot_du[2] = L::to_array(w1119); // ∂xdot[w]/∂u[elevator]
+    dxdot_du[3] = L::to_array(w1126); // ∂xdot[q]/∂u[elevator]
+    dxdot_du[4] = L::to_array(w1129); // ∂xdot[v]/∂u[aileron]
+    dxdot_du[5] = L::to_array(w1149); // ∂xdot[p]/∂u[aileron]
+    dxdot_du[6] = L::to_array(w1153); // ∂xdot[r]/∂u[aileron]
+    dxdot_du[7] = L::to_array(w1156); // ∂xdot[v]/∂u[rudder]
+    dxdot_du[8] = L::to_array(w1174); // ∂xdot[p]/∂u[rudder]
+    dxdot_du[9] = L::to_array(w1178); // ∂xdot[r]/∂u[rudder]
 }

@@ -3126,7 +3126,8 @@ pub fn f16_xdot<T: crate::Real>(
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`f16_xdot`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`f16_xdot_batch_portable`]) otherwise.
 #[inline]
 pub fn f16_xdot_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 13],
@@ -3137,13 +3138,43 @@ pub fn f16_xdot_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { f16_xdot_batch_avx2(x, u, p, xdot) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    f16_xdot_batch_f64x4(
+                        &*(x as *const [[T; N]; 13] as *const [[f64; 4]; 13]),
+                        &*(u as *const [[T; N]; 4] as *const [[f64; 4]; 4]),
+                        &*(p as *const [[T; N]; 12] as *const [[f64; 4]; 12]),
+                        &mut *(xdot as *mut [[T; N]; 13] as *mut [[f64; 4]; 13]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    f16_xdot_batch_f32x8(
+                        &*(x as *const [[T; N]; 13] as *const [[f32; 8]; 13]),
+                        &*(u as *const [[T; N]; 4] as *const [[f32; 8]; 4]),
+                        &*(p as *const [[T; N]; 12] as *const [[f32; 8]; 12]),
+                        &mut *(xdot as *mut [[T; N]; 13] as *mut [[f32; 8]; 13]),
+                    )
+                };
+            } else {
+                unsafe { f16_xdot_batch_avx2(x, u, p, xdot) };
+            }
             return;
         }
     }
-    f16_xdot_batch_lanes(x, u, p, xdot);
+    f16_xdot_batch_portable(x, u, p, xdot);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`f16_xdot_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn f16_xdot_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    u: &[[T; N]; 4],
+    p: &[[T; N]; 12],
+    xdot: &mut [[T; N]; 13],
+) {
+    f16_xdot_batch_lanes::<T, N, crate::Lanes<T, N>>(x, u, p, xdot);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn f16_xdot_batch_avx2<T: crate::Real, const N: usize>(
@@ -3152,127 +3183,146 @@ fn f16_xdot_batch_avx2<T: crate::Real, const N: usize>(
     p: &[[T; N]; 12],
     xdot: &mut [[T; N]; 13],
 ) {
-    f16_xdot_batch_lanes(x, u, p, xdot);
+    f16_xdot_batch_lanes::<T, N, crate::Lanes<T, N>>(x, u, p, xdot);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn f16_xdot_batch_f64x4(
+    x: &[[f64; 4]; 13],
+    u: &[[f64; 4]; 4],
+    p: &[[f64; 4]; 12],
+    xdot: &mut [[f64; 4]; 13],
+) {
+    f16_xdot_batch_lanes::<f64, 4, crate::batch::F64x4>(x, u, p, xdot);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn f16_xdot_batch_f32x8(
+    x: &[[f32; 8]; 13],
+    u: &[[f32; 8]; 4],
+    p: &[[f32; 8]; 12],
+    xdot: &mut [[f32; 8]; 13],
+) {
+    f16_xdot_batch_lanes::<f32, 8, crate::batch::F32x8>(x, u, p, xdot);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn f16_xdot_batch_lanes<T: crate::Real, const N: usize>(
+fn f16_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     x: &[[T; N]; 13],
     u: &[[T; N]; 4],
     p: &[[T; N]; 12],
     xdot: &mut [[T; N]; 13],
 ) {
-    let x_u = crate::Lanes(x[0]);
-    let x_v = crate::Lanes(x[1]);
-    let x_w = crate::Lanes(x[2]);
-    let x_p = crate::Lanes(x[3]);
-    let x_q = crate::Lanes(x[4]);
-    let x_r = crate::Lanes(x[5]);
-    let x_phi = crate::Lanes(x[6]);
-    let x_theta = crate::Lanes(x[7]);
-    let x_psi = crate::Lanes(x[8]);
-    let x_z_d = crate::Lanes(x[11]);
-    let x_power = crate::Lanes(x[12]);
-    let u_throttle = crate::Lanes(u[0]);
-    let u_elevator = crate::Lanes(u[1]);
-    let u_aileron = crate::Lanes(u[2]);
-    let u_rudder = crate::Lanes(u[3]);
-    let p_mass = crate::Lanes(p[0]);
-    let p_g = crate::Lanes(p[1]);
-    let p_ix = crate::Lanes(p[2]);
-    let p_iy = crate::Lanes(p[3]);
-    let p_iz = crate::Lanes(p[4]);
-    let p_ixz = crate::Lanes(p[5]);
-    let p_s_ref = crate::Lanes(p[6]);
-    let p_b_span = crate::Lanes(p[7]);
-    let p_c_bar = crate::Lanes(p[8]);
-    let p_xcg_ref = crate::Lanes(p[9]);
-    let p_xcg = crate::Lanes(p[10]);
-    let p_engine_momentum = crate::Lanes(p[11]);
-    let w0 = x_z_d * crate::Lanes::splat(T::literal(0.000023064304461942255f64));
-    let w1 = w0 + crate::Lanes::splat(T::one());
-    let w2 = w1.zip(crate::Lanes::splat(T::literal(4.14f64)), |a, b| a.powf(b));
-    let w3 = w2 * crate::Lanes::splat(T::literal(0.6125277256603135f64));
+    let x_u = L::load(&x[0]);
+    let x_v = L::load(&x[1]);
+    let x_w = L::load(&x[2]);
+    let x_p = L::load(&x[3]);
+    let x_q = L::load(&x[4]);
+    let x_r = L::load(&x[5]);
+    let x_phi = L::load(&x[6]);
+    let x_theta = L::load(&x[7]);
+    let x_psi = L::load(&x[8]);
+    let x_z_d = L::load(&x[11]);
+    let x_power = L::load(&x[12]);
+    let u_throttle = L::load(&u[0]);
+    let u_elevator = L::load(&u[1]);
+    let u_aileron = L::load(&u[2]);
+    let u_rudder = L::load(&u[3]);
+    let p_mass = L::load(&p[0]);
+    let p_g = L::load(&p[1]);
+    let p_ix = L::load(&p[2]);
+    let p_iy = L::load(&p[3]);
+    let p_iz = L::load(&p[4]);
+    let p_ixz = L::load(&p[5]);
+    let p_s_ref = L::load(&p[6]);
+    let p_b_span = L::load(&p[7]);
+    let p_c_bar = L::load(&p[8]);
+    let p_xcg_ref = L::load(&p[9]);
+    let p_xcg = L::load(&p[10]);
+    let p_engine_momentum = L::load(&p[11]);
+    let w0 = x_z_d * L::splat(T::literal(0.000023064304461942255f64));
+    let w1 = w0 + L::splat(T::one());
+    let w2 = L::zip(w1, L::splat(T::literal(4.14f64)), |a, b| a.powf(b));
+    let w3 = w2 * L::splat(T::literal(0.6125277256603135f64));
     let w4 = x_u * x_u;
     let w5 = x_v * x_v;
     let w6 = w4 + w5;
     let w7 = x_w * x_w;
     let w8 = w6 + w7;
-    let w9 = w8.map(|a| a.sqrt());
+    let w9 = L::sqrt(w8);
     let w10 = w3 * w9;
     let w11 = w9 * w10;
     let w12 = w11 * p_s_ref;
-    let w13 = x_w.zip(x_u, |a, b| a.atan2(b));
-    let w14 = w13 * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let w15 = u_elevator * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let (w16, [_, _]) = crate::Lanes::lookup(
-        [w14, w15],
-        |[a0, a1]| tables::f16_cx::lookup(a0, a1),
-    );
+    let w13 = L::zip(x_w, x_u, |a, b| a.atan2(b));
+    let w14 = w13 * L::splat(T::literal(57.29577951308232f64));
+    let w15 = u_elevator * L::splat(T::literal(57.29577951308232f64));
+    let (w16, [_, _]) = L::lookup([w14, w15], |[a0, a1]| tables::f16_cx::lookup(a0, a1));
     let w17 = p_c_bar * x_q;
-    let w18 = crate::Lanes::splat(T::one()) / w9;
-    let w19 = w18 * crate::Lanes::splat(T::literal(0.5f64));
+    let w18 = L::splat(T::one()) / w9;
+    let w19 = w18 * L::splat(T::literal(0.5f64));
     let w20 = w17 * w19;
-    let (w21, [_]) = crate::Lanes::lookup([w14], |[a0]| tables::f16_cxq::lookup(a0));
+    let (w21, [_]) = L::lookup([w14], |[a0]| tables::f16_cxq::lookup(a0));
     let w22 = w20 * w21;
     let w23 = w16 + w22;
     let w24 = w12 * w23;
-    let w25 = x_power.test(crate::Lanes::splat(T::literal(50.0f64)), |a, b| a < b);
-    let w26 = x_z_d / crate::Lanes::splat(T::literal(0.3048f64));
+    let w25 = L::less(x_power, L::splat(T::literal(50.0f64)));
+    let w26 = x_z_d / L::splat(T::literal(0.3048f64));
     let w27 = -w26;
     let w28 = -x_z_d;
-    let w29 = crate::Lanes::splat(T::literal(10668.0f64)).test(w28, |a, b| a <= b);
-    let w30 = w29
-        .select(
-            crate::Lanes::splat(T::literal(216.66666666666669f64)),
-            crate::Lanes::splat(T::zero()),
-        );
-    let w31 = !w29;
-    let w32 = w1 * crate::Lanes::splat(T::literal(288.33333333333337f64));
-    let w33 = w31.select(w32, crate::Lanes::splat(T::zero()));
+    let w29 = L::less_eq(L::splat(T::literal(10668.0f64)), w28);
+    let w30 = L::select(
+        w29,
+        L::splat(T::literal(216.66666666666669f64)),
+        L::splat(T::zero()),
+    );
+    let w31 = L::not(w29);
+    let w32 = w1 * L::splat(T::literal(288.33333333333337f64));
+    let w33 = L::select(w31, w32, L::splat(T::zero()));
     let w34 = w30 + w33;
-    let w35 = w34 * crate::Lanes::splat(T::literal(401.8127086310399f64));
-    let w36 = w35.map(|a| a.sqrt());
-    let w37 = crate::Lanes::splat(T::one()) / w36;
+    let w35 = w34 * L::splat(T::literal(401.8127086310399f64));
+    let w36 = L::sqrt(w35);
+    let w37 = L::splat(T::one()) / w36;
     let w38 = w9 * w37;
-    let (w39, [_, _]) = crate::Lanes::lookup(
+    let (w39, [_, _]) = L::lookup(
         [w27, w38],
         |[a0, a1]| tables::f16_thrust_mil::lookup(a0, a1),
     );
-    let w40 = if w25.any() {
-        let (w41, [_, _]) = crate::Lanes::lookup(
+    let w40 = if L::any(w25) {
+        let (w41, [_, _]) = L::lookup(
             [w27, w38],
             |[a0, a1]| tables::f16_thrust_idle::lookup(a0, a1),
         );
         let w42 = w39 - w41;
         let w43 = x_power * w42;
-        let w44 = w43 * crate::Lanes::splat(T::literal(0.02f64));
+        let w44 = w43 * L::splat(T::literal(0.02f64));
         let w45 = w41 + w44;
-        w25.select(w45, crate::Lanes::splat(T::zero()))
+        L::select(w25, w45, L::splat(T::zero()))
     } else {
-        crate::Lanes::splat(T::zero())
+        L::splat(T::zero())
     };
-    let w46 = !w25;
-    let w47 = if w46.any() {
-        let (w48, [_, _]) = crate::Lanes::lookup(
+    let w46 = L::not(w25);
+    let w47 = if L::any(w46) {
+        let (w48, [_, _]) = L::lookup(
             [w27, w38],
             |[a0, a1]| tables::f16_thrust_max::lookup(a0, a1),
         );
         let w49 = w48 - w39;
-        let w50 = x_power - crate::Lanes::splat(T::literal(50.0f64));
+        let w50 = x_power - L::splat(T::literal(50.0f64));
         let w51 = w49 * w50;
-        let w52 = w51 * crate::Lanes::splat(T::literal(0.02f64));
+        let w52 = w51 * L::splat(T::literal(0.02f64));
         let w53 = w39 + w52;
-        w46.select(w53, crate::Lanes::splat(T::zero()))
+        L::select(w46, w53, L::splat(T::zero()))
     } else {
-        crate::Lanes::splat(T::zero())
+        L::splat(T::zero())
     };
     let w54 = w40 + w47;
-    let w55 = w54 * crate::Lanes::splat(T::literal(4.4482216152605f64));
+    let w55 = w54 * L::splat(T::literal(4.4482216152605f64));
     let w56 = w24 + w55;
-    let w57 = crate::Lanes::splat(T::one()) / p_mass;
+    let w57 = L::splat(T::one()) / p_mass;
     let w58 = w56 * w57;
-    let (w59, w60) = x_theta.sin_cos();
+    let (w59, w60) = L::sin_cos(x_theta);
     let w61 = w59 * p_g;
     let w62 = w58 - w61;
     let w63 = x_w * x_q;
@@ -3280,27 +3330,27 @@ fn f16_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w65 = w63 - w64;
     let w66 = w62 - w65;
     let w67 = x_v * w18;
-    let w68 = w67.map(|a| a.asin());
-    let w69 = w68 * crate::Lanes::splat(T::literal(-1.1459155902616465f64));
-    let w70 = u_aileron * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let w71 = w70 / crate::Lanes::splat(T::literal(20.0f64));
-    let w72 = w71 * crate::Lanes::splat(T::literal(0.021f64));
+    let w68 = L::map(w67, |a| a.asin());
+    let w69 = w68 * L::splat(T::literal(-1.1459155902616465f64));
+    let w70 = u_aileron * L::splat(T::literal(57.29577951308232f64));
+    let w71 = w70 / L::splat(T::literal(20.0f64));
+    let w72 = w71 * L::splat(T::literal(0.021f64));
     let w73 = w69 + w72;
-    let w74 = u_rudder * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let w75 = w74 / crate::Lanes::splat(T::literal(30.0f64));
-    let w76 = w75 * crate::Lanes::splat(T::literal(0.086f64));
+    let w74 = u_rudder * L::splat(T::literal(57.29577951308232f64));
+    let w75 = w74 / L::splat(T::literal(30.0f64));
+    let w76 = w75 * L::splat(T::literal(0.086f64));
     let w77 = w73 + w76;
     let w78 = w19 * p_b_span;
-    let (w79, [_]) = crate::Lanes::lookup([w14], |[a0]| tables::f16_cyr::lookup(a0));
+    let (w79, [_]) = L::lookup([w14], |[a0]| tables::f16_cyr::lookup(a0));
     let w80 = x_r * w79;
-    let (w81, [_]) = crate::Lanes::lookup([w14], |[a0]| tables::f16_cyp::lookup(a0));
+    let (w81, [_]) = L::lookup([w14], |[a0]| tables::f16_cyp::lookup(a0));
     let w82 = w81 * x_p;
     let w83 = w80 + w82;
     let w84 = w78 * w83;
     let w85 = w77 + w84;
     let w86 = w12 * w85;
     let w87 = w57 * w86;
-    let (w88, w89) = x_phi.sin_cos();
+    let (w88, w89) = L::sin_cos(x_phi);
     let w90 = w60 * w88;
     let w91 = p_g * w90;
     let w92 = w87 + w91;
@@ -3308,16 +3358,16 @@ fn f16_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w94 = x_w * x_p;
     let w95 = w93 - w94;
     let w96 = w92 - w95;
-    let (w97, [_]) = crate::Lanes::lookup([w14], |[a0]| tables::f16_cz0::lookup(a0));
-    let w98 = w68 * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let w99 = w98 / crate::Lanes::splat(T::literal(57.3f64));
+    let (w97, [_]) = L::lookup([w14], |[a0]| tables::f16_cz0::lookup(a0));
+    let w98 = w68 * L::splat(T::literal(57.29577951308232f64));
+    let w99 = w98 / L::splat(T::literal(57.3f64));
     let w100 = w99 * w99;
-    let w101 = crate::Lanes::splat(T::one()) - w100;
+    let w101 = L::splat(T::one()) - w100;
     let w102 = w97 * w101;
-    let w103 = w15 / crate::Lanes::splat(T::literal(25.0f64));
-    let w104 = w103 * crate::Lanes::splat(T::literal(0.19f64));
+    let w103 = w15 / L::splat(T::literal(25.0f64));
+    let w104 = w103 * L::splat(T::literal(0.19f64));
     let w105 = w102 - w104;
-    let (w106, [_]) = crate::Lanes::lookup([w14], |[a0]| tables::f16_czq::lookup(a0));
+    let (w106, [_]) = L::lookup([w14], |[a0]| tables::f16_czq::lookup(a0));
     let w107 = w20 * w106;
     let w108 = w105 + w107;
     let w109 = w12 * w108;
@@ -3330,25 +3380,25 @@ fn f16_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w116 = w114 - w115;
     let w117 = w113 - w116;
     let w118 = w12 * p_b_span;
-    let (w119, [_, _]) = crate::Lanes::lookup(
+    let (w119, [_, _]) = L::lookup(
         [w14, w98],
         |[a0, a1]| tables::f16_cl::lookup(a0, a1),
     );
-    let (w120, [_, _]) = crate::Lanes::lookup(
+    let (w120, [_, _]) = L::lookup(
         [w14, w98],
         |[a0, a1]| tables::f16_dlda::lookup(a0, a1),
     );
     let w121 = w71 * w120;
     let w122 = w119 + w121;
-    let (w123, [_, _]) = crate::Lanes::lookup(
+    let (w123, [_, _]) = L::lookup(
         [w14, w98],
         |[a0, a1]| tables::f16_dldr::lookup(a0, a1),
     );
     let w124 = w75 * w123;
     let w125 = w122 + w124;
-    let (w126, [_]) = crate::Lanes::lookup([w14], |[a0]| tables::f16_clr::lookup(a0));
+    let (w126, [_]) = L::lookup([w14], |[a0]| tables::f16_clr::lookup(a0));
     let w127 = x_r * w126;
-    let (w128, [_]) = crate::Lanes::lookup([w14], |[a0]| tables::f16_clp::lookup(a0));
+    let (w128, [_]) = L::lookup([w14], |[a0]| tables::f16_clp::lookup(a0));
     let w129 = x_p * w128;
     let w130 = w127 + w129;
     let w131 = w78 * w130;
@@ -3363,25 +3413,25 @@ fn f16_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w140 = w137 - w139;
     let w141 = w133 - w140;
     let w142 = p_iz * w141;
-    let (w143, [_, _]) = crate::Lanes::lookup(
+    let (w143, [_, _]) = L::lookup(
         [w14, w98],
         |[a0, a1]| tables::f16_cn::lookup(a0, a1),
     );
-    let (w144, [_, _]) = crate::Lanes::lookup(
+    let (w144, [_, _]) = L::lookup(
         [w14, w98],
         |[a0, a1]| tables::f16_dnda::lookup(a0, a1),
     );
     let w145 = w71 * w144;
     let w146 = w143 + w145;
-    let (w147, [_, _]) = crate::Lanes::lookup(
+    let (w147, [_, _]) = L::lookup(
         [w14, w98],
         |[a0, a1]| tables::f16_dndr::lookup(a0, a1),
     );
     let w148 = w75 * w147;
     let w149 = w146 + w148;
-    let (w150, [_]) = crate::Lanes::lookup([w14], |[a0]| tables::f16_cnr::lookup(a0));
+    let (w150, [_]) = L::lookup([w14], |[a0]| tables::f16_cnr::lookup(a0));
     let w151 = x_r * w150;
-    let (w152, [_]) = crate::Lanes::lookup([w14], |[a0]| tables::f16_cnp::lookup(a0));
+    let (w152, [_]) = L::lookup([w14], |[a0]| tables::f16_cnp::lookup(a0));
     let w153 = x_p * w152;
     let w154 = w151 + w153;
     let w155 = w78 * w154;
@@ -3389,7 +3439,7 @@ fn f16_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w157 = p_xcg_ref - p_xcg;
     let w158 = w85 * w157;
     let w159 = p_c_bar * w158;
-    let w160 = crate::Lanes::splat(T::one()) / p_b_span;
+    let w160 = L::splat(T::one()) / p_b_span;
     let w161 = w159 * w160;
     let w162 = w156 - w161;
     let w163 = w118 * w162;
@@ -3407,14 +3457,14 @@ fn f16_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w175 = p_iz * p_ix;
     let w176 = p_ixz * p_ixz;
     let w177 = w175 - w176;
-    let w178 = crate::Lanes::splat(T::one()) / w177;
+    let w178 = L::splat(T::one()) / w177;
     let w179 = w174 * w178;
     let w180 = w12 * p_c_bar;
-    let (w181, [_, _]) = crate::Lanes::lookup(
+    let (w181, [_, _]) = L::lookup(
         [w14, w15],
         |[a0, a1]| tables::f16_cm::lookup(a0, a1),
     );
-    let (w182, [_]) = crate::Lanes::lookup([w14], |[a0]| tables::f16_cmq::lookup(a0));
+    let (w182, [_]) = L::lookup([w14], |[a0]| tables::f16_cmq::lookup(a0));
     let w183 = w20 * w182;
     let w184 = w181 + w183;
     let w185 = w108 * w157;
@@ -3426,7 +3476,7 @@ fn f16_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w191 = x_p * w136;
     let w192 = w190 - w191;
     let w193 = w189 - w192;
-    let w194 = crate::Lanes::splat(T::one()) / p_iy;
+    let w194 = L::splat(T::one()) / p_iy;
     let w195 = w193 * w194;
     let w196 = p_ix * w172;
     let w197 = p_ixz * w141;
@@ -3435,7 +3485,7 @@ fn f16_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w200 = x_q * w88;
     let w201 = x_r * w89;
     let w202 = w200 + w201;
-    let w203 = crate::Lanes::splat(T::one()) / w60;
+    let w203 = L::splat(T::one()) / w60;
     let w204 = w59 * w203;
     let w205 = w202 * w204;
     let w206 = x_p + w205;
@@ -3443,7 +3493,7 @@ fn f16_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w208 = x_r * w88;
     let w209 = w207 - w208;
     let w210 = w202 * w203;
-    let (w211, w212) = x_psi.sin_cos();
+    let (w211, w212) = L::sin_cos(x_psi);
     let w213 = w60 * w212;
     let w214 = x_u * w213;
     let w215 = w59 * w212;
@@ -3475,73 +3525,59 @@ fn f16_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w241 = w239 - w240;
     let w242 = x_w * w111;
     let w243 = w241 + w242;
-    let w244 = crate::Lanes::splat(T::literal(50.0f64)).test(x_power, |a, b| a <= b);
-    let w245 = w244
-        .select(crate::Lanes::splat(T::literal(5.0f64)), crate::Lanes::splat(T::zero()));
-    let w246 = !w244;
-    let w247 = u_throttle.test(crate::Lanes::splat(T::literal(0.77f64)), |a, b| a <= b);
-    let w248 = u_throttle * crate::Lanes::splat(T::literal(64.94f64));
-    let w249 = w247.select(w248, crate::Lanes::splat(T::zero()));
-    let w250 = !w247;
-    let w251 = u_throttle * crate::Lanes::splat(T::literal(217.38f64));
-    let w252 = w251 - crate::Lanes::splat(T::literal(117.38f64));
-    let w253 = w250.select(w252, crate::Lanes::splat(T::zero()));
+    let w244 = L::less_eq(L::splat(T::literal(50.0f64)), x_power);
+    let w245 = L::select(w244, L::splat(T::literal(5.0f64)), L::splat(T::zero()));
+    let w246 = L::not(w244);
+    let w247 = L::less_eq(u_throttle, L::splat(T::literal(0.77f64)));
+    let w248 = u_throttle * L::splat(T::literal(64.94f64));
+    let w249 = L::select(w247, w248, L::splat(T::zero()));
+    let w250 = L::not(w247);
+    let w251 = u_throttle * L::splat(T::literal(217.38f64));
+    let w252 = w251 - L::splat(T::literal(117.38f64));
+    let w253 = L::select(w250, w252, L::splat(T::zero()));
     let w254 = w249 + w253;
-    let w255 = crate::Lanes::splat(T::literal(50.0f64)).test(w254, |a, b| a <= b);
-    let w256 = w244.select(w254, crate::Lanes::splat(T::zero()));
-    let w257 = w246
-        .select(
-            crate::Lanes::splat(T::literal(60.0f64)),
-            crate::Lanes::splat(T::zero()),
-        );
+    let w255 = L::less_eq(L::splat(T::literal(50.0f64)), w254);
+    let w256 = L::select(w244, w254, L::splat(T::zero()));
+    let w257 = L::select(w246, L::splat(T::literal(60.0f64)), L::splat(T::zero()));
     let w258 = w256 + w257;
-    let w259 = w255.select(w258, crate::Lanes::splat(T::zero()));
-    let w260 = !w255;
-    let w261 = w244
-        .select(
-            crate::Lanes::splat(T::literal(40.0f64)),
-            crate::Lanes::splat(T::zero()),
-        );
-    let w262 = w246.select(w254, crate::Lanes::splat(T::zero()));
+    let w259 = L::select(w255, w258, L::splat(T::zero()));
+    let w260 = L::not(w255);
+    let w261 = L::select(w244, L::splat(T::literal(40.0f64)), L::splat(T::zero()));
+    let w262 = L::select(w246, w254, L::splat(T::zero()));
     let w263 = w261 + w262;
-    let w264 = w260.select(w263, crate::Lanes::splat(T::zero()));
+    let w264 = L::select(w260, w263, L::splat(T::zero()));
     let w265 = w259 + w264;
     let w266 = w265 - x_power;
-    let w267 = if w246.any() {
-        let w268 = w266.test(crate::Lanes::splat(T::literal(25.0f64)), |a, b| a <= b);
-        let w269 = w268
-            .select(crate::Lanes::splat(T::one()), crate::Lanes::splat(T::zero()));
-        let w270 = !w268;
-        let w271 = crate::Lanes::splat(T::literal(50.0f64)).test(w266, |a, b| a <= b);
-        let w272 = w271
-            .select(
-                crate::Lanes::splat(T::literal(0.1f64)),
-                crate::Lanes::splat(T::zero()),
-            );
-        let w273 = !w271;
-        let w274 = w266 * crate::Lanes::splat(T::literal(0.036f64));
-        let w275 = crate::Lanes::splat(T::literal(1.9f64)) - w274;
-        let w276 = w273.select(w275, crate::Lanes::splat(T::zero()));
+    let w267 = if L::any(w246) {
+        let w268 = L::less_eq(w266, L::splat(T::literal(25.0f64)));
+        let w269 = L::select(w268, L::splat(T::one()), L::splat(T::zero()));
+        let w270 = L::not(w268);
+        let w271 = L::less_eq(L::splat(T::literal(50.0f64)), w266);
+        let w272 = L::select(w271, L::splat(T::literal(0.1f64)), L::splat(T::zero()));
+        let w273 = L::not(w271);
+        let w274 = w266 * L::splat(T::literal(0.036f64));
+        let w275 = L::splat(T::literal(1.9f64)) - w274;
+        let w276 = L::select(w273, w275, L::splat(T::zero()));
         let w277 = w272 + w276;
-        let w278 = w270.select(w277, crate::Lanes::splat(T::zero()));
+        let w278 = L::select(w270, w277, L::splat(T::zero()));
         let w279 = w269 + w278;
-        w246.select(w279, crate::Lanes::splat(T::zero()))
+        L::select(w246, w279, L::splat(T::zero()))
     } else {
-        crate::Lanes::splat(T::zero())
+        L::splat(T::zero())
     };
     let w280 = w245 + w267;
     let w281 = w266 * w280;
-    xdot[0] = w66.0;
-    xdot[1] = w96.0;
-    xdot[2] = w117.0;
-    xdot[3] = w179.0;
-    xdot[4] = w195.0;
-    xdot[5] = w199.0;
-    xdot[6] = w206.0;
-    xdot[7] = w209.0;
-    xdot[8] = w210.0;
-    xdot[9] = w225.0;
-    xdot[10] = w238.0;
-    xdot[11] = w243.0;
-    xdot[12] = w281.0;
+    xdot[0] = L::to_array(w66);
+    xdot[1] = L::to_array(w96);
+    xdot[2] = L::to_array(w117);
+    xdot[3] = L::to_array(w179);
+    xdot[4] = L::to_array(w195);
+    xdot[5] = L::to_array(w199);
+    xdot[6] = L::to_array(w206);
+    xdot[7] = L::to_array(w209);
+    xdot[8] = L::to_array(w210);
+    xdot[9] = L::to_array(w225);
+    xdot[10] = L::to_array(w238);
+    xdot[11] = L::to_array(w243);
+    xdot[12] = L::to_array(w281);
 }

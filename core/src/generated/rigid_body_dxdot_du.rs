@@ -230,7 +230,8 @@ pub fn rigid_body_dxdot_du<T: crate::Real>(
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`rigid_body_dxdot_du`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`rigid_body_dxdot_du_batch_portable`]) otherwise.
 #[inline]
 pub fn rigid_body_dxdot_du_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 12],
@@ -241,13 +242,43 @@ pub fn rigid_body_dxdot_du_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { rigid_body_dxdot_du_batch_avx2(x, u, p, dxdot_du) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    rigid_body_dxdot_du_batch_f64x4(
+                        &*(x as *const [[T; N]; 12] as *const [[f64; 4]; 12]),
+                        &*(u as *const [[T; N]; 6] as *const [[f64; 4]; 6]),
+                        &*(p as *const [[T; N]; 6] as *const [[f64; 4]; 6]),
+                        &mut *(dxdot_du as *mut [[T; N]; 8] as *mut [[f64; 4]; 8]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    rigid_body_dxdot_du_batch_f32x8(
+                        &*(x as *const [[T; N]; 12] as *const [[f32; 8]; 12]),
+                        &*(u as *const [[T; N]; 6] as *const [[f32; 8]; 6]),
+                        &*(p as *const [[T; N]; 6] as *const [[f32; 8]; 6]),
+                        &mut *(dxdot_du as *mut [[T; N]; 8] as *mut [[f32; 8]; 8]),
+                    )
+                };
+            } else {
+                unsafe { rigid_body_dxdot_du_batch_avx2(x, u, p, dxdot_du) };
+            }
             return;
         }
     }
-    rigid_body_dxdot_du_batch_lanes(x, u, p, dxdot_du);
+    rigid_body_dxdot_du_batch_portable(x, u, p, dxdot_du);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`rigid_body_dxdot_du_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn rigid_body_dxdot_du_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 6],
+    dxdot_du: &mut [[T; N]; 8],
+) {
+    rigid_body_dxdot_du_batch_lanes::<T, N, crate::Lanes<T, N>>(x, u, p, dxdot_du);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn rigid_body_dxdot_du_batch_avx2<T: crate::Real, const N: usize>(
@@ -256,36 +287,58 @@ fn rigid_body_dxdot_du_batch_avx2<T: crate::Real, const N: usize>(
     p: &[[T; N]; 6],
     dxdot_du: &mut [[T; N]; 8],
 ) {
-    rigid_body_dxdot_du_batch_lanes(x, u, p, dxdot_du);
+    rigid_body_dxdot_du_batch_lanes::<T, N, crate::Lanes<T, N>>(x, u, p, dxdot_du);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn rigid_body_dxdot_du_batch_f64x4(
+    x: &[[f64; 4]; 12],
+    u: &[[f64; 4]; 6],
+    p: &[[f64; 4]; 6],
+    dxdot_du: &mut [[f64; 4]; 8],
+) {
+    rigid_body_dxdot_du_batch_lanes::<f64, 4, crate::batch::F64x4>(x, u, p, dxdot_du);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn rigid_body_dxdot_du_batch_f32x8(
+    x: &[[f32; 8]; 12],
+    u: &[[f32; 8]; 6],
+    p: &[[f32; 8]; 6],
+    dxdot_du: &mut [[f32; 8]; 8],
+) {
+    rigid_body_dxdot_du_batch_lanes::<f32, 8, crate::batch::F32x8>(x, u, p, dxdot_du);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn rigid_body_dxdot_du_batch_lanes<T: crate::Real, const N: usize>(
+fn rigid_body_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     x: &[[T; N]; 12],
     u: &[[T; N]; 6],
     p: &[[T; N]; 6],
     dxdot_du: &mut [[T; N]; 8],
 ) {
-    let p_m = crate::Lanes(p[0]);
-    let p_ix = crate::Lanes(p[2]);
-    let p_iy = crate::Lanes(p[3]);
-    let p_iz = crate::Lanes(p[4]);
-    let p_ixz = crate::Lanes(p[5]);
-    let w0 = crate::Lanes::splat(T::one()) / p_m;
+    let p_m = L::load(&p[0]);
+    let p_ix = L::load(&p[2]);
+    let p_iy = L::load(&p[3]);
+    let p_iz = L::load(&p[4]);
+    let p_ixz = L::load(&p[5]);
+    let w0 = L::splat(T::one()) / p_m;
     let w1 = p_iz * p_ix;
     let w2 = p_ixz * p_ixz;
     let w3 = w1 - w2;
-    let w4 = crate::Lanes::splat(T::one()) / w3;
+    let w4 = L::splat(T::one()) / w3;
     let w5 = p_iz * w4;
     let w6 = p_ixz * w4;
-    let w7 = crate::Lanes::splat(T::one()) / p_iy;
+    let w7 = L::splat(T::one()) / p_iy;
     let w8 = p_ix * w4;
-    dxdot_du[0] = w0.0; // ∂xdot[u]/∂u[X]
-    dxdot_du[1] = w0.0; // ∂xdot[v]/∂u[Y]
-    dxdot_du[2] = w0.0; // ∂xdot[w]/∂u[Z]
-    dxdot_du[3] = w5.0; // ∂xdot[p]/∂u[L]
-    dxdot_du[4] = w6.0; // ∂xdot[r]/∂u[L]
-    dxdot_du[5] = w7.0; // ∂xdot[q]/∂u[M]
-    dxdot_du[6] = w6.0; // ∂xdot[p]/∂u[N]
-    dxdot_du[7] = w8.0; // ∂xdot[r]/∂u[N]
+    dxdot_du[0] = L::to_array(w0); // ∂xdot[u]/∂u[X]
+    dxdot_du[1] = L::to_array(w0); // ∂xdot[v]/∂u[Y]
+    dxdot_du[2] = L::to_array(w0); // ∂xdot[w]/∂u[Z]
+    dxdot_du[3] = L::to_array(w5); // ∂xdot[p]/∂u[L]
+    dxdot_du[4] = L::to_array(w6); // ∂xdot[r]/∂u[L]
+    dxdot_du[5] = L::to_array(w7); // ∂xdot[q]/∂u[M]
+    dxdot_du[6] = L::to_array(w6); // ∂xdot[p]/∂u[N]
+    dxdot_du[7] = L::to_array(w8); // ∂xdot[r]/∂u[N]
 }

@@ -501,7 +501,8 @@ pub fn rigid_body_dxdot_dx<T: crate::Real>(
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`rigid_body_dxdot_dx`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`rigid_body_dxdot_dx_batch_portable`]) otherwise.
 #[inline]
 pub fn rigid_body_dxdot_dx_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 12],
@@ -512,13 +513,43 @@ pub fn rigid_body_dxdot_dx_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { rigid_body_dxdot_dx_batch_avx2(x, u, p, dxdot_dx) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    rigid_body_dxdot_dx_batch_f64x4(
+                        &*(x as *const [[T; N]; 12] as *const [[f64; 4]; 12]),
+                        &*(u as *const [[T; N]; 6] as *const [[f64; 4]; 6]),
+                        &*(p as *const [[T; N]; 6] as *const [[f64; 4]; 6]),
+                        &mut *(dxdot_dx as *mut [[T; N]; 54] as *mut [[f64; 4]; 54]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    rigid_body_dxdot_dx_batch_f32x8(
+                        &*(x as *const [[T; N]; 12] as *const [[f32; 8]; 12]),
+                        &*(u as *const [[T; N]; 6] as *const [[f32; 8]; 6]),
+                        &*(p as *const [[T; N]; 6] as *const [[f32; 8]; 6]),
+                        &mut *(dxdot_dx as *mut [[T; N]; 54] as *mut [[f32; 8]; 54]),
+                    )
+                };
+            } else {
+                unsafe { rigid_body_dxdot_dx_batch_avx2(x, u, p, dxdot_dx) };
+            }
             return;
         }
     }
-    rigid_body_dxdot_dx_batch_lanes(x, u, p, dxdot_dx);
+    rigid_body_dxdot_dx_batch_portable(x, u, p, dxdot_dx);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`rigid_body_dxdot_dx_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn rigid_body_dxdot_dx_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 6],
+    dxdot_dx: &mut [[T; N]; 54],
+) {
+    rigid_body_dxdot_dx_batch_lanes::<T, N, crate::Lanes<T, N>>(x, u, p, dxdot_dx);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn rigid_body_dxdot_dx_batch_avx2<T: crate::Real, const N: usize>(
@@ -527,38 +558,60 @@ fn rigid_body_dxdot_dx_batch_avx2<T: crate::Real, const N: usize>(
     p: &[[T; N]; 6],
     dxdot_dx: &mut [[T; N]; 54],
 ) {
-    rigid_body_dxdot_dx_batch_lanes(x, u, p, dxdot_dx);
+    rigid_body_dxdot_dx_batch_lanes::<T, N, crate::Lanes<T, N>>(x, u, p, dxdot_dx);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn rigid_body_dxdot_dx_batch_f64x4(
+    x: &[[f64; 4]; 12],
+    u: &[[f64; 4]; 6],
+    p: &[[f64; 4]; 6],
+    dxdot_dx: &mut [[f64; 4]; 54],
+) {
+    rigid_body_dxdot_dx_batch_lanes::<f64, 4, crate::batch::F64x4>(x, u, p, dxdot_dx);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn rigid_body_dxdot_dx_batch_f32x8(
+    x: &[[f32; 8]; 12],
+    u: &[[f32; 8]; 6],
+    p: &[[f32; 8]; 6],
+    dxdot_dx: &mut [[f32; 8]; 54],
+) {
+    rigid_body_dxdot_dx_batch_lanes::<f32, 8, crate::batch::F32x8>(x, u, p, dxdot_dx);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn rigid_body_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
+fn rigid_body_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     x: &[[T; N]; 12],
     u: &[[T; N]; 6],
     p: &[[T; N]; 6],
     dxdot_dx: &mut [[T; N]; 54],
 ) {
-    let x_u = crate::Lanes(x[0]);
-    let x_v = crate::Lanes(x[1]);
-    let x_w = crate::Lanes(x[2]);
-    let x_p = crate::Lanes(x[3]);
-    let x_q = crate::Lanes(x[4]);
-    let x_r = crate::Lanes(x[5]);
-    let x_phi = crate::Lanes(x[6]);
-    let x_theta = crate::Lanes(x[7]);
-    let x_psi = crate::Lanes(x[8]);
-    let p_g = crate::Lanes(p[1]);
-    let p_ix = crate::Lanes(p[2]);
-    let p_iy = crate::Lanes(p[3]);
-    let p_iz = crate::Lanes(p[4]);
-    let p_ixz = crate::Lanes(p[5]);
+    let x_u = L::load(&x[0]);
+    let x_v = L::load(&x[1]);
+    let x_w = L::load(&x[2]);
+    let x_p = L::load(&x[3]);
+    let x_q = L::load(&x[4]);
+    let x_r = L::load(&x[5]);
+    let x_phi = L::load(&x[6]);
+    let x_theta = L::load(&x[7]);
+    let x_psi = L::load(&x[8]);
+    let p_g = L::load(&p[1]);
+    let p_ix = L::load(&p[2]);
+    let p_iy = L::load(&p[3]);
+    let p_iz = L::load(&p[4]);
+    let p_ixz = L::load(&p[5]);
     let w0 = -x_r;
-    let (w1, w2) = x_theta.sin_cos();
-    let (w3, w4) = x_psi.sin_cos();
+    let (w1, w2) = L::sin_cos(x_theta);
+    let (w3, w4) = L::sin_cos(x_psi);
     let w5 = w2 * w4;
     let w6 = w2 * w3;
     let w7 = -w1;
     let w8 = -x_p;
-    let (w9, w10) = x_phi.sin_cos();
+    let (w9, w10) = L::sin_cos(x_phi);
     let w11 = w1 * w4;
     let w12 = w9 * w11;
     let w13 = w3 * w10;
@@ -587,7 +640,7 @@ fn rigid_body_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w36 = p_iz * p_ix;
     let w37 = p_ixz * p_ixz;
     let w38 = w36 - w37;
-    let w39 = crate::Lanes::splat(T::one()) / w38;
+    let w39 = L::splat(T::one()) / w38;
     let w40 = w35 * w39;
     let w41 = x_r * p_ix;
     let w42 = x_r * p_iz;
@@ -595,7 +648,7 @@ fn rigid_body_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w44 = w42 - w43;
     let w45 = w44 - w43;
     let w46 = w41 - w45;
-    let w47 = crate::Lanes::splat(T::one()) / p_iy;
+    let w47 = L::splat(T::one()) / p_iy;
     let w48 = w46 * w47;
     let w49 = -w48;
     let w50 = p_ixz * w29;
@@ -620,7 +673,7 @@ fn rigid_body_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w69 = w67 + w68;
     let w70 = w39 * w69;
     let w71 = -w70;
-    let w72 = crate::Lanes::splat(T::one()) / w2;
+    let w72 = L::splat(T::one()) / w2;
     let w73 = w1 * w72;
     let w74 = w9 * w73;
     let w75 = w9 * w72;
@@ -675,7 +728,7 @@ fn rigid_body_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w124 = p_g * w123;
     let w125 = -w124;
     let w126 = w2 * w2;
-    let w127 = crate::Lanes::splat(T::one()) / w126;
+    let w127 = L::splat(T::one()) / w126;
     let w128 = w105 * w127;
     let w129 = w72 * w105;
     let w130 = w72 * w129;
@@ -711,58 +764,58 @@ fn rigid_body_dxdot_dx_batch_lanes<T: crate::Real, const N: usize>(
     let w160 = w158 + w159;
     let w161 = w23 * x_w;
     let w162 = w160 + w161;
-    dxdot_dx[0] = w0.0; // ∂xdot[v]/∂x[u]
-    dxdot_dx[1] = x_q.0; // ∂xdot[w]/∂x[u]
-    dxdot_dx[2] = w5.0; // ∂xdot[x_n]/∂x[u]
-    dxdot_dx[3] = w6.0; // ∂xdot[y_e]/∂x[u]
-    dxdot_dx[4] = w7.0; // ∂xdot[z_d]/∂x[u]
-    dxdot_dx[5] = x_r.0; // ∂xdot[u]/∂x[v]
-    dxdot_dx[6] = w8.0; // ∂xdot[w]/∂x[v]
-    dxdot_dx[7] = w14.0; // ∂xdot[x_n]/∂x[v]
-    dxdot_dx[8] = w18.0; // ∂xdot[y_e]/∂x[v]
-    dxdot_dx[9] = w19.0; // ∂xdot[z_d]/∂x[v]
-    dxdot_dx[10] = w20.0; // ∂xdot[u]/∂x[w]
-    dxdot_dx[11] = x_p.0; // ∂xdot[v]/∂x[w]
-    dxdot_dx[12] = w23.0; // ∂xdot[x_n]/∂x[w]
-    dxdot_dx[13] = w26.0; // ∂xdot[y_e]/∂x[w]
-    dxdot_dx[14] = w27.0; // ∂xdot[z_d]/∂x[w]
-    dxdot_dx[15] = x_w.0; // ∂xdot[v]/∂x[p]
-    dxdot_dx[16] = w28.0; // ∂xdot[w]/∂x[p]
-    dxdot_dx[17] = w40.0; // ∂xdot[p]/∂x[p]
-    dxdot_dx[18] = w49.0; // ∂xdot[q]/∂x[p]
-    dxdot_dx[19] = w53.0; // ∂xdot[r]/∂x[p]
-    dxdot_dx[20] = crate::Lanes::splat(T::one()).0; // ∂xdot[phi]/∂x[p]
-    dxdot_dx[21] = w54.0; // ∂xdot[u]/∂x[q]
-    dxdot_dx[22] = x_u.0; // ∂xdot[w]/∂x[q]
-    dxdot_dx[23] = w66.0; // ∂xdot[p]/∂x[q]
-    dxdot_dx[24] = w71.0; // ∂xdot[r]/∂x[q]
-    dxdot_dx[25] = w74.0; // ∂xdot[phi]/∂x[q]
-    dxdot_dx[26] = w10.0; // ∂xdot[theta]/∂x[q]
-    dxdot_dx[27] = w75.0; // ∂xdot[psi]/∂x[q]
-    dxdot_dx[28] = x_v.0; // ∂xdot[u]/∂x[r]
-    dxdot_dx[29] = w76.0; // ∂xdot[v]/∂x[r]
-    dxdot_dx[30] = w82.0; // ∂xdot[p]/∂x[r]
-    dxdot_dx[31] = w87.0; // ∂xdot[q]/∂x[r]
-    dxdot_dx[32] = w92.0; // ∂xdot[r]/∂x[r]
-    dxdot_dx[33] = w93.0; // ∂xdot[phi]/∂x[r]
-    dxdot_dx[34] = w94.0; // ∂xdot[theta]/∂x[r]
-    dxdot_dx[35] = w95.0; // ∂xdot[psi]/∂x[r]
-    dxdot_dx[36] = w96.0; // ∂xdot[v]/∂x[phi]
-    dxdot_dx[37] = w98.0; // ∂xdot[w]/∂x[phi]
-    dxdot_dx[38] = w102.0; // ∂xdot[phi]/∂x[phi]
-    dxdot_dx[39] = w106.0; // ∂xdot[theta]/∂x[phi]
-    dxdot_dx[40] = w107.0; // ∂xdot[psi]/∂x[phi]
-    dxdot_dx[41] = w111.0; // ∂xdot[x_n]/∂x[phi]
-    dxdot_dx[42] = w114.0; // ∂xdot[y_e]/∂x[phi]
-    dxdot_dx[43] = w117.0; // ∂xdot[z_d]/∂x[phi]
-    dxdot_dx[44] = w119.0; // ∂xdot[u]/∂x[theta]
-    dxdot_dx[45] = w122.0; // ∂xdot[v]/∂x[theta]
-    dxdot_dx[46] = w125.0; // ∂xdot[w]/∂x[theta]
-    dxdot_dx[47] = w128.0; // ∂xdot[phi]/∂x[theta]
-    dxdot_dx[48] = w131.0; // ∂xdot[psi]/∂x[theta]
-    dxdot_dx[49] = w138.0; // ∂xdot[x_n]/∂x[theta]
-    dxdot_dx[50] = w145.0; // ∂xdot[y_e]/∂x[theta]
-    dxdot_dx[51] = w151.0; // ∂xdot[z_d]/∂x[theta]
-    dxdot_dx[52] = w157.0; // ∂xdot[x_n]/∂x[psi]
-    dxdot_dx[53] = w162.0; // ∂xdot[y_e]/∂x[psi]
+    dxdot_dx[0] = L::to_array(w0); // ∂xdot[v]/∂x[u]
+    dxdot_dx[1] = L::to_array(x_q); // ∂xdot[w]/∂x[u]
+    dxdot_dx[2] = L::to_array(w5); // ∂xdot[x_n]/∂x[u]
+    dxdot_dx[3] = L::to_array(w6); // ∂xdot[y_e]/∂x[u]
+    dxdot_dx[4] = L::to_array(w7); // ∂xdot[z_d]/∂x[u]
+    dxdot_dx[5] = L::to_array(x_r); // ∂xdot[u]/∂x[v]
+    dxdot_dx[6] = L::to_array(w8); // ∂xdot[w]/∂x[v]
+    dxdot_dx[7] = L::to_array(w14); // ∂xdot[x_n]/∂x[v]
+    dxdot_dx[8] = L::to_array(w18); // ∂xdot[y_e]/∂x[v]
+    dxdot_dx[9] = L::to_array(w19); // ∂xdot[z_d]/∂x[v]
+    dxdot_dx[10] = L::to_array(w20); // ∂xdot[u]/∂x[w]
+    dxdot_dx[11] = L::to_array(x_p); // ∂xdot[v]/∂x[w]
+    dxdot_dx[12] = L::to_array(w23); // ∂xdot[x_n]/∂x[w]
+    dxdot_dx[13] = L::to_array(w26); // ∂xdot[y_e]/∂x[w]
+    dxdot_dx[14] = L::to_array(w27); // ∂xdot[z_d]/∂x[w]
+    dxdot_dx[15] = L::to_array(x_w); // ∂xdot[v]/∂x[p]
+    dxdot_dx[16] = L::to_array(w28); // ∂xdot[w]/∂x[p]
+    dxdot_dx[17] = L::to_array(w40); // ∂xdot[p]/∂x[p]
+    dxdot_dx[18] = L::to_array(w49); // ∂xdot[q]/∂x[p]
+    dxdot_dx[19] = L::to_array(w53); // ∂xdot[r]/∂x[p]
+    dxdot_dx[20] = L::to_array(L::splat(T::one())); // ∂xdot[phi]/∂x[p]
+    dxdot_dx[21] = L::to_array(w54); // ∂xdot[u]/∂x[q]
+    dxdot_dx[22] = L::to_array(x_u); // ∂xdot[w]/∂x[q]
+    dxdot_dx[23] = L::to_array(w66); // ∂xdot[p]/∂x[q]
+    dxdot_dx[24] = L::to_array(w71); // ∂xdot[r]/∂x[q]
+    dxdot_dx[25] = L::to_array(w74); // ∂xdot[phi]/∂x[q]
+    dxdot_dx[26] = L::to_array(w10); // ∂xdot[theta]/∂x[q]
+    dxdot_dx[27] = L::to_array(w75); // ∂xdot[psi]/∂x[q]
+    dxdot_dx[28] = L::to_array(x_v); // ∂xdot[u]/∂x[r]
+    dxdot_dx[29] = L::to_array(w76); // ∂xdot[v]/∂x[r]
+    dxdot_dx[30] = L::to_array(w82); // ∂xdot[p]/∂x[r]
+    dxdot_dx[31] = L::to_array(w87); // ∂xdot[q]/∂x[r]
+    dxdot_dx[32] = L::to_array(w92); // ∂xdot[r]/∂x[r]
+    dxdot_dx[33] = L::to_array(w93); // ∂xdot[phi]/∂x[r]
+    dxdot_dx[34] = L::to_array(w94); // ∂xdot[theta]/∂x[r]
+    dxdot_dx[35] = L::to_array(w95); // ∂xdot[psi]/∂x[r]
+    dxdot_dx[36] = L::to_array(w96); // ∂xdot[v]/∂x[phi]
+    dxdot_dx[37] = L::to_array(w98); // ∂xdot[w]/∂x[phi]
+    dxdot_dx[38] = L::to_array(w102); // ∂xdot[phi]/∂x[phi]
+    dxdot_dx[39] = L::to_array(w106); // ∂xdot[theta]/∂x[phi]
+    dxdot_dx[40] = L::to_array(w107); // ∂xdot[psi]/∂x[phi]
+    dxdot_dx[41] = L::to_array(w111); // ∂xdot[x_n]/∂x[phi]
+    dxdot_dx[42] = L::to_array(w114); // ∂xdot[y_e]/∂x[phi]
+    dxdot_dx[43] = L::to_array(w117); // ∂xdot[z_d]/∂x[phi]
+    dxdot_dx[44] = L::to_array(w119); // ∂xdot[u]/∂x[theta]
+    dxdot_dx[45] = L::to_array(w122); // ∂xdot[v]/∂x[theta]
+    dxdot_dx[46] = L::to_array(w125); // ∂xdot[w]/∂x[theta]
+    dxdot_dx[47] = L::to_array(w128); // ∂xdot[phi]/∂x[theta]
+    dxdot_dx[48] = L::to_array(w131); // ∂xdot[psi]/∂x[theta]
+    dxdot_dx[49] = L::to_array(w138); // ∂xdot[x_n]/∂x[theta]
+    dxdot_dx[50] = L::to_array(w145); // ∂xdot[y_e]/∂x[theta]
+    dxdot_dx[51] = L::to_array(w151); // ∂xdot[z_d]/∂x[theta]
+    dxdot_dx[52] = L::to_array(w157); // ∂xdot[x_n]/∂x[psi]
+    dxdot_dx[53] = L::to_array(w162); // ∂xdot[y_e]/∂x[psi]
 }

@@ -795,7 +795,8 @@ pub fn rigid_body_full_tensor_fused<T: crate::Real>(
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`rigid_body_full_tensor_fused`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`rigid_body_full_tensor_fused_batch_portable`]) otherwise.
 #[inline]
 pub fn rigid_body_full_tensor_fused_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 12],
@@ -808,22 +809,62 @@ pub fn rigid_body_full_tensor_fused_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe {
-                rigid_body_full_tensor_fused_batch_avx2(
-                    x,
-                    u,
-                    p,
-                    xdot,
-                    dxdot_dx,
-                    dxdot_du,
-                )
-            };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    rigid_body_full_tensor_fused_batch_f64x4(
+                        &*(x as *const [[T; N]; 12] as *const [[f64; 4]; 12]),
+                        &*(u as *const [[T; N]; 6] as *const [[f64; 4]; 6]),
+                        &*(p as *const [[T; N]; 8] as *const [[f64; 4]; 8]),
+                        &mut *(xdot as *mut [[T; N]; 12] as *mut [[f64; 4]; 12]),
+                        &mut *(dxdot_dx as *mut [[T; N]; 55] as *mut [[f64; 4]; 55]),
+                        &mut *(dxdot_du as *mut [[T; N]; 12] as *mut [[f64; 4]; 12]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    rigid_body_full_tensor_fused_batch_f32x8(
+                        &*(x as *const [[T; N]; 12] as *const [[f32; 8]; 12]),
+                        &*(u as *const [[T; N]; 6] as *const [[f32; 8]; 6]),
+                        &*(p as *const [[T; N]; 8] as *const [[f32; 8]; 8]),
+                        &mut *(xdot as *mut [[T; N]; 12] as *mut [[f32; 8]; 12]),
+                        &mut *(dxdot_dx as *mut [[T; N]; 55] as *mut [[f32; 8]; 55]),
+                        &mut *(dxdot_du as *mut [[T; N]; 12] as *mut [[f32; 8]; 12]),
+                    )
+                };
+            } else {
+                unsafe {
+                    rigid_body_full_tensor_fused_batch_avx2(
+                        x,
+                        u,
+                        p,
+                        xdot,
+                        dxdot_dx,
+                        dxdot_du,
+                    )
+                };
+            }
             return;
         }
     }
-    rigid_body_full_tensor_fused_batch_lanes(x, u, p, xdot, dxdot_dx, dxdot_du);
+    rigid_body_full_tensor_fused_batch_portable(x, u, p, xdot, dxdot_dx, dxdot_du);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`rigid_body_full_tensor_fused_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn rigid_body_full_tensor_fused_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 8],
+    xdot: &mut [[T; N]; 12],
+    dxdot_dx: &mut [[T; N]; 55],
+    dxdot_du: &mut [[T; N]; 12],
+) {
+    rigid_body_full_tensor_fused_batch_lanes::<
+        T,
+        N,
+        crate::Lanes<T, N>,
+    >(x, u, p, xdot, dxdot_dx, dxdot_du);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn rigid_body_full_tensor_fused_batch_avx2<T: crate::Real, const N: usize>(
@@ -834,11 +875,53 @@ fn rigid_body_full_tensor_fused_batch_avx2<T: crate::Real, const N: usize>(
     dxdot_dx: &mut [[T; N]; 55],
     dxdot_du: &mut [[T; N]; 12],
 ) {
-    rigid_body_full_tensor_fused_batch_lanes(x, u, p, xdot, dxdot_dx, dxdot_du);
+    rigid_body_full_tensor_fused_batch_lanes::<
+        T,
+        N,
+        crate::Lanes<T, N>,
+    >(x, u, p, xdot, dxdot_dx, dxdot_du);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn rigid_body_full_tensor_fused_batch_f64x4(
+    x: &[[f64; 4]; 12],
+    u: &[[f64; 4]; 6],
+    p: &[[f64; 4]; 8],
+    xdot: &mut [[f64; 4]; 12],
+    dxdot_dx: &mut [[f64; 4]; 55],
+    dxdot_du: &mut [[f64; 4]; 12],
+) {
+    rigid_body_full_tensor_fused_batch_lanes::<
+        f64,
+        4,
+        crate::batch::F64x4,
+    >(x, u, p, xdot, dxdot_dx, dxdot_du);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn rigid_body_full_tensor_fused_batch_f32x8(
+    x: &[[f32; 8]; 12],
+    u: &[[f32; 8]; 6],
+    p: &[[f32; 8]; 8],
+    xdot: &mut [[f32; 8]; 12],
+    dxdot_dx: &mut [[f32; 8]; 55],
+    dxdot_du: &mut [[f32; 8]; 12],
+) {
+    rigid_body_full_tensor_fused_batch_lanes::<
+        f32,
+        8,
+        crate::batch::F32x8,
+    >(x, u, p, xdot, dxdot_dx, dxdot_du);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn rigid_body_full_tensor_fused_batch_lanes<T: crate::Real, const N: usize>(
+fn rigid_body_full_tensor_fused_batch_lanes<
+    T: crate::Real,
+    const N: usize,
+    L: crate::Lane<T, N>,
+>(
     x: &[[T; N]; 12],
     u: &[[T; N]; 6],
     p: &[[T; N]; 8],
@@ -846,32 +929,32 @@ fn rigid_body_full_tensor_fused_batch_lanes<T: crate::Real, const N: usize>(
     dxdot_dx: &mut [[T; N]; 55],
     dxdot_du: &mut [[T; N]; 12],
 ) {
-    let x_u = crate::Lanes(x[0]);
-    let x_v = crate::Lanes(x[1]);
-    let x_w = crate::Lanes(x[2]);
-    let x_p = crate::Lanes(x[3]);
-    let x_q = crate::Lanes(x[4]);
-    let x_r = crate::Lanes(x[5]);
-    let x_phi = crate::Lanes(x[6]);
-    let x_theta = crate::Lanes(x[7]);
-    let x_psi = crate::Lanes(x[8]);
-    let u_x = crate::Lanes(u[0]);
-    let u_y = crate::Lanes(u[1]);
-    let u_z = crate::Lanes(u[2]);
-    let u_l = crate::Lanes(u[3]);
-    let u_m = crate::Lanes(u[4]);
-    let u_n = crate::Lanes(u[5]);
-    let p_m = crate::Lanes(p[0]);
-    let p_g = crate::Lanes(p[1]);
-    let p_ix = crate::Lanes(p[2]);
-    let p_iy = crate::Lanes(p[3]);
-    let p_iz = crate::Lanes(p[4]);
-    let p_ixy = crate::Lanes(p[5]);
-    let p_iyz = crate::Lanes(p[6]);
-    let p_ixz = crate::Lanes(p[7]);
-    let w0 = crate::Lanes::splat(T::one()) / p_m;
+    let x_u = L::load(&x[0]);
+    let x_v = L::load(&x[1]);
+    let x_w = L::load(&x[2]);
+    let x_p = L::load(&x[3]);
+    let x_q = L::load(&x[4]);
+    let x_r = L::load(&x[5]);
+    let x_phi = L::load(&x[6]);
+    let x_theta = L::load(&x[7]);
+    let x_psi = L::load(&x[8]);
+    let u_x = L::load(&u[0]);
+    let u_y = L::load(&u[1]);
+    let u_z = L::load(&u[2]);
+    let u_l = L::load(&u[3]);
+    let u_m = L::load(&u[4]);
+    let u_n = L::load(&u[5]);
+    let p_m = L::load(&p[0]);
+    let p_g = L::load(&p[1]);
+    let p_ix = L::load(&p[2]);
+    let p_iy = L::load(&p[3]);
+    let p_iz = L::load(&p[4]);
+    let p_ixy = L::load(&p[5]);
+    let p_iyz = L::load(&p[6]);
+    let p_ixz = L::load(&p[7]);
+    let w0 = L::splat(T::one()) / p_m;
     let w1 = u_x * w0;
-    let (w2, w3) = x_theta.sin_cos();
+    let (w2, w3) = L::sin_cos(x_theta);
     let w4 = w2 * p_g;
     let w5 = w1 - w4;
     let w6 = x_q * x_w;
@@ -879,7 +962,7 @@ fn rigid_body_full_tensor_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w8 = w6 - w7;
     let w9 = w5 - w8;
     let w10 = w0 * u_y;
-    let (w11, w12) = x_phi.sin_cos();
+    let (w11, w12) = L::sin_cos(x_phi);
     let w13 = w3 * w11;
     let w14 = p_g * w13;
     let w15 = w10 + w14;
@@ -896,7 +979,7 @@ fn rigid_body_full_tensor_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w26 = w24 - w25;
     let w27 = w23 - w26;
     let w28 = p_iyz * p_iyz;
-    let w29 = crate::Lanes::splat(T::one()) / p_iy;
+    let w29 = L::splat(T::one()) / p_iy;
     let w30 = w28 * w29;
     let w31 = p_iz - w30;
     let w32 = x_r * p_iz;
@@ -944,7 +1027,7 @@ fn rigid_body_full_tensor_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w74 = w31 * w73;
     let w75 = w61 * w61;
     let w76 = w74 - w75;
-    let w77 = crate::Lanes::splat(T::one()) / w76;
+    let w77 = L::splat(T::one()) / w76;
     let w78 = w70 * w77;
     let w79 = p_ixy * w78;
     let w80 = w54 + w79;
@@ -958,7 +1041,7 @@ fn rigid_body_full_tensor_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w88 = x_q * w11;
     let w89 = x_r * w12;
     let w90 = w88 + w89;
-    let w91 = crate::Lanes::splat(T::one()) / w3;
+    let w91 = L::splat(T::one()) / w3;
     let w92 = w2 * w91;
     let w93 = w90 * w92;
     let w94 = x_p + w93;
@@ -966,7 +1049,7 @@ fn rigid_body_full_tensor_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w96 = x_r * w11;
     let w97 = w95 - w96;
     let w98 = w90 * w91;
-    let (w99, w100) = x_psi.sin_cos();
+    let (w99, w100) = L::sin_cos(x_psi);
     let w101 = w3 * w100;
     let w102 = x_u * w101;
     let w103 = w2 * w100;
@@ -1123,7 +1206,7 @@ fn rigid_body_full_tensor_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w254 = p_g * w253;
     let w255 = -w254;
     let w256 = w3 * w3;
-    let w257 = crate::Lanes::splat(T::one()) / w256;
+    let w257 = L::splat(T::one()) / w256;
     let w258 = w90 * w257;
     let w259 = w91 * w98;
     let w260 = w2 * w259;
@@ -1163,7 +1246,7 @@ fn rigid_body_full_tensor_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w294 = w291 + w293;
     let w295 = w77 * w294;
     let w296 = p_ixy * w295;
-    let w297 = w296 + crate::Lanes::splat(T::one());
+    let w297 = w296 + L::splat(T::one());
     let w298 = w73 * w292;
     let w299 = w61 * w290;
     let w300 = w298 + w299;
@@ -1176,83 +1259,83 @@ fn rigid_body_full_tensor_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w307 = p_iyz * w306;
     let w308 = w305 + w307;
     let w309 = w29 * w308;
-    xdot[0] = w9.0;
-    xdot[1] = w19.0;
-    xdot[2] = w27.0;
-    xdot[3] = w78.0;
-    xdot[4] = w87.0;
-    xdot[5] = w84.0;
-    xdot[6] = w94.0;
-    xdot[7] = w97.0;
-    xdot[8] = w98.0;
-    xdot[9] = w113.0;
-    xdot[10] = w126.0;
-    xdot[11] = w131.0;
-    dxdot_dx[0] = w132.0; // ∂xdot[v]/∂x[u]
-    dxdot_dx[1] = x_q.0; // ∂xdot[w]/∂x[u]
-    dxdot_dx[2] = w101.0; // ∂xdot[x_n]/∂x[u]
-    dxdot_dx[3] = w114.0; // ∂xdot[y_e]/∂x[u]
-    dxdot_dx[4] = w133.0; // ∂xdot[z_d]/∂x[u]
-    dxdot_dx[5] = x_r.0; // ∂xdot[u]/∂x[v]
-    dxdot_dx[6] = w134.0; // ∂xdot[w]/∂x[v]
-    dxdot_dx[7] = w106.0; // ∂xdot[x_n]/∂x[v]
-    dxdot_dx[8] = w119.0; // ∂xdot[y_e]/∂x[v]
-    dxdot_dx[9] = w13.0; // ∂xdot[z_d]/∂x[v]
-    dxdot_dx[10] = w135.0; // ∂xdot[u]/∂x[w]
-    dxdot_dx[11] = x_p.0; // ∂xdot[v]/∂x[w]
-    dxdot_dx[12] = w111.0; // ∂xdot[x_n]/∂x[w]
-    dxdot_dx[13] = w124.0; // ∂xdot[y_e]/∂x[w]
-    dxdot_dx[14] = w21.0; // ∂xdot[z_d]/∂x[w]
-    dxdot_dx[15] = x_w.0; // ∂xdot[v]/∂x[p]
-    dxdot_dx[16] = w136.0; // ∂xdot[w]/∂x[p]
-    dxdot_dx[17] = w156.0; // ∂xdot[p]/∂x[p]
-    dxdot_dx[18] = w166.0; // ∂xdot[q]/∂x[p]
-    dxdot_dx[19] = w167.0; // ∂xdot[r]/∂x[p]
-    dxdot_dx[20] = crate::Lanes::splat(T::one()).0; // ∂xdot[phi]/∂x[p]
-    dxdot_dx[21] = w168.0; // ∂xdot[u]/∂x[q]
-    dxdot_dx[22] = x_u.0; // ∂xdot[w]/∂x[q]
-    dxdot_dx[23] = w187.0; // ∂xdot[p]/∂x[q]
-    dxdot_dx[24] = w197.0; // ∂xdot[q]/∂x[q]
-    dxdot_dx[25] = w198.0; // ∂xdot[r]/∂x[q]
-    dxdot_dx[26] = w199.0; // ∂xdot[phi]/∂x[q]
-    dxdot_dx[27] = w12.0; // ∂xdot[theta]/∂x[q]
-    dxdot_dx[28] = w200.0; // ∂xdot[psi]/∂x[q]
-    dxdot_dx[29] = x_v.0; // ∂xdot[u]/∂x[r]
-    dxdot_dx[30] = w201.0; // ∂xdot[v]/∂x[r]
-    dxdot_dx[31] = w219.0; // ∂xdot[p]/∂x[r]
-    dxdot_dx[32] = w229.0; // ∂xdot[q]/∂x[r]
-    dxdot_dx[33] = w230.0; // ∂xdot[r]/∂x[r]
-    dxdot_dx[34] = w231.0; // ∂xdot[phi]/∂x[r]
-    dxdot_dx[35] = w232.0; // ∂xdot[theta]/∂x[r]
-    dxdot_dx[36] = w233.0; // ∂xdot[psi]/∂x[r]
-    dxdot_dx[37] = w22.0; // ∂xdot[v]/∂x[phi]
-    dxdot_dx[38] = w234.0; // ∂xdot[w]/∂x[phi]
-    dxdot_dx[39] = w235.0; // ∂xdot[phi]/∂x[phi]
-    dxdot_dx[40] = w236.0; // ∂xdot[theta]/∂x[phi]
-    dxdot_dx[41] = w237.0; // ∂xdot[psi]/∂x[phi]
-    dxdot_dx[42] = w241.0; // ∂xdot[x_n]/∂x[phi]
-    dxdot_dx[43] = w244.0; // ∂xdot[y_e]/∂x[phi]
-    dxdot_dx[44] = w247.0; // ∂xdot[z_d]/∂x[phi]
-    dxdot_dx[45] = w249.0; // ∂xdot[u]/∂x[theta]
-    dxdot_dx[46] = w252.0; // ∂xdot[v]/∂x[theta]
-    dxdot_dx[47] = w255.0; // ∂xdot[w]/∂x[theta]
-    dxdot_dx[48] = w258.0; // ∂xdot[phi]/∂x[theta]
-    dxdot_dx[49] = w260.0; // ∂xdot[psi]/∂x[theta]
-    dxdot_dx[50] = w267.0; // ∂xdot[x_n]/∂x[theta]
-    dxdot_dx[51] = w274.0; // ∂xdot[y_e]/∂x[theta]
-    dxdot_dx[52] = w280.0; // ∂xdot[z_d]/∂x[theta]
-    dxdot_dx[53] = w283.0; // ∂xdot[x_n]/∂x[psi]
-    dxdot_dx[54] = w113.0; // ∂xdot[y_e]/∂x[psi]
-    dxdot_du[0] = w0.0; // ∂xdot[u]/∂u[X]
-    dxdot_du[1] = w0.0; // ∂xdot[v]/∂u[Y]
-    dxdot_du[2] = w0.0; // ∂xdot[w]/∂u[Z]
-    dxdot_du[3] = w284.0; // ∂xdot[p]/∂u[L]
-    dxdot_du[4] = w289.0; // ∂xdot[q]/∂u[L]
-    dxdot_du[5] = w286.0; // ∂xdot[r]/∂u[L]
-    dxdot_du[6] = w295.0; // ∂xdot[p]/∂u[M]
-    dxdot_du[7] = w304.0; // ∂xdot[q]/∂u[M]
-    dxdot_du[8] = w301.0; // ∂xdot[r]/∂u[M]
-    dxdot_du[9] = w286.0; // ∂xdot[p]/∂u[N]
-    dxdot_du[10] = w309.0; // ∂xdot[q]/∂u[N]
-    dxdot_du[11] = w306.0; // ∂xdot[r]/∂u[N]
+    xdot[0] = L::to_array(w9);
+    xdot[1] = L::to_array(w19);
+    xdot[2] = L::to_array(w27);
+    xdot[3] = L::to_array(w78);
+    xdot[4] = L::to_array(w87);
+    xdot[5] = L::to_array(w84);
+    xdot[6] = L::to_array(w94);
+    xdot[7] = L::to_array(w97);
+    xdot[8] = L::to_array(w98);
+    xdot[9] = L::to_array(w113);
+    xdot[10] = L::to_array(w126);
+    xdot[11] = L::to_array(w131);
+    dxdot_dx[0] = L::to_array(w132); // ∂xdot[v]/∂x[u]
+    dxdot_dx[1] = L::to_array(x_q); // ∂xdot[w]/∂x[u]
+    dxdot_dx[2] = L::to_array(w101); // ∂xdot[x_n]/∂x[u]
+    dxdot_dx[3] = L::to_array(w114); // ∂xdot[y_e]/∂x[u]
+    dxdot_dx[4] = L::to_array(w133); // ∂xdot[z_d]/∂x[u]
+    dxdot_dx[5] = L::to_array(x_r); // ∂xdot[u]/∂x[v]
+    dxdot_dx[6] = L::to_array(w134); // ∂xdot[w]/∂x[v]
+    dxdot_dx[7] = L::to_array(w106); // ∂xdot[x_n]/∂x[v]
+    dxdot_dx[8] = L::to_array(w119); // ∂xdot[y_e]/∂x[v]
+    dxdot_dx[9] = L::to_array(w13); // ∂xdot[z_d]/∂x[v]
+    dxdot_dx[10] = L::to_array(w135); // ∂xdot[u]/∂x[w]
+    dxdot_dx[11] = L::to_array(x_p); // ∂xdot[v]/∂x[w]
+    dxdot_dx[12] = L::to_array(w111); // ∂xdot[x_n]/∂x[w]
+    dxdot_dx[13] = L::to_array(w124); // ∂xdot[y_e]/∂x[w]
+    dxdot_dx[14] = L::to_array(w21); // ∂xdot[z_d]/∂x[w]
+    dxdot_dx[15] = L::to_array(x_w); // ∂xdot[v]/∂x[p]
+    dxdot_dx[16] = L::to_array(w136); // ∂xdot[w]/∂x[p]
+    dxdot_dx[17] = L::to_array(w156); // ∂xdot[p]/∂x[p]
+    dxdot_dx[18] = L::to_array(w166); // ∂xdot[q]/∂x[p]
+    dxdot_dx[19] = L::to_array(w167); // ∂xdot[r]/∂x[p]
+    dxdot_dx[20] = L::to_array(L::splat(T::one())); // ∂xdot[phi]/∂x[p]
+    dxdot_dx[21] = L::to_array(w168); // ∂xdot[u]/∂x[q]
+    dxdot_dx[22] = L::to_array(x_u); // ∂xdot[w]/∂x[q]
+    dxdot_dx[23] = L::to_array(w187); // ∂xdot[p]/∂x[q]
+    dxdot_dx[24] = L::to_array(w197); // ∂xdot[q]/∂x[q]
+    dxdot_dx[25] = L::to_array(w198); // ∂xdot[r]/∂x[q]
+    dxdot_dx[26] = L::to_array(w199); // ∂xdot[phi]/∂x[q]
+    dxdot_dx[27] = L::to_array(w12); // ∂xdot[theta]/∂x[q]
+    dxdot_dx[28] = L::to_array(w200); // ∂xdot[psi]/∂x[q]
+    dxdot_dx[29] = L::to_array(x_v); // ∂xdot[u]/∂x[r]
+    dxdot_dx[30] = L::to_array(w201); // ∂xdot[v]/∂x[r]
+    dxdot_dx[31] = L::to_array(w219); // ∂xdot[p]/∂x[r]
+    dxdot_dx[32] = L::to_array(w229); // ∂xdot[q]/∂x[r]
+    dxdot_dx[33] = L::to_array(w230); // ∂xdot[r]/∂x[r]
+    dxdot_dx[34] = L::to_array(w231); // ∂xdot[phi]/∂x[r]
+    dxdot_dx[35] = L::to_array(w232); // ∂xdot[theta]/∂x[r]
+    dxdot_dx[36] = L::to_array(w233); // ∂xdot[psi]/∂x[r]
+    dxdot_dx[37] = L::to_array(w22); // ∂xdot[v]/∂x[phi]
+    dxdot_dx[38] = L::to_array(w234); // ∂xdot[w]/∂x[phi]
+    dxdot_dx[39] = L::to_array(w235); // ∂xdot[phi]/∂x[phi]
+    dxdot_dx[40] = L::to_array(w236); // ∂xdot[theta]/∂x[phi]
+    dxdot_dx[41] = L::to_array(w237); // ∂xdot[psi]/∂x[phi]
+    dxdot_dx[42] = L::to_array(w241); // ∂xdot[x_n]/∂x[phi]
+    dxdot_dx[43] = L::to_array(w244); // ∂xdot[y_e]/∂x[phi]
+    dxdot_dx[44] = L::to_array(w247); // ∂xdot[z_d]/∂x[phi]
+    dxdot_dx[45] = L::to_array(w249); // ∂xdot[u]/∂x[theta]
+    dxdot_dx[46] = L::to_array(w252); // ∂xdot[v]/∂x[theta]
+    dxdot_dx[47] = L::to_array(w255); // ∂xdot[w]/∂x[theta]
+    dxdot_dx[48] = L::to_array(w258); // ∂xdot[phi]/∂x[theta]
+    dxdot_dx[49] = L::to_array(w260); // ∂xdot[psi]/∂x[theta]
+    dxdot_dx[50] = L::to_array(w267); // ∂xdot[x_n]/∂x[theta]
+    dxdot_dx[51] = L::to_array(w274); // ∂xdot[y_e]/∂x[theta]
+    dxdot_dx[52] = L::to_array(w280); // ∂xdot[z_d]/∂x[theta]
+    dxdot_dx[53] = L::to_array(w283); // ∂xdot[x_n]/∂x[psi]
+    dxdot_dx[54] = L::to_array(w113); // ∂xdot[y_e]/∂x[psi]
+    dxdot_du[0] = L::to_array(w0); // ∂xdot[u]/∂u[X]
+    dxdot_du[1] = L::to_array(w0); // ∂xdot[v]/∂u[Y]
+    dxdot_du[2] = L::to_array(w0); // ∂xdot[w]/∂u[Z]
+    dxdot_du[3] = L::to_array(w284); // ∂xdot[p]/∂u[L]
+    dxdot_du[4] = L::to_array(w289); // ∂xdot[q]/∂u[L]
+    dxdot_du[5] = L::to_array(w286); // ∂xdot[r]/∂u[L]
+    dxdot_du[6] = L::to_array(w295); // ∂xdot[p]/∂u[M]
+    dxdot_du[7] = L::to_array(w304); // ∂xdot[q]/∂u[M]
+    dxdot_du[8] = L::to_array(w301); // ∂xdot[r]/∂u[M]
+    dxdot_du[9] = L::to_array(w286); // ∂xdot[p]/∂u[N]
+    dxdot_du[10] = L::to_array(w309); // ∂xdot[q]/∂u[N]
+    dxdot_du[11] = L::to_array(w306); // ∂xdot[r]/∂u[N]
 }

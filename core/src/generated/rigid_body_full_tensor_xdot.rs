@@ -392,7 +392,8 @@ pub fn rigid_body_full_tensor_xdot<T: crate::Real>(
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`rigid_body_full_tensor_xdot`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`rigid_body_full_tensor_xdot_batch_portable`]) otherwise.
 #[inline]
 pub fn rigid_body_full_tensor_xdot_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 12],
@@ -403,13 +404,43 @@ pub fn rigid_body_full_tensor_xdot_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { rigid_body_full_tensor_xdot_batch_avx2(x, u, p, xdot) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    rigid_body_full_tensor_xdot_batch_f64x4(
+                        &*(x as *const [[T; N]; 12] as *const [[f64; 4]; 12]),
+                        &*(u as *const [[T; N]; 6] as *const [[f64; 4]; 6]),
+                        &*(p as *const [[T; N]; 8] as *const [[f64; 4]; 8]),
+                        &mut *(xdot as *mut [[T; N]; 12] as *mut [[f64; 4]; 12]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    rigid_body_full_tensor_xdot_batch_f32x8(
+                        &*(x as *const [[T; N]; 12] as *const [[f32; 8]; 12]),
+                        &*(u as *const [[T; N]; 6] as *const [[f32; 8]; 6]),
+                        &*(p as *const [[T; N]; 8] as *const [[f32; 8]; 8]),
+                        &mut *(xdot as *mut [[T; N]; 12] as *mut [[f32; 8]; 12]),
+                    )
+                };
+            } else {
+                unsafe { rigid_body_full_tensor_xdot_batch_avx2(x, u, p, xdot) };
+            }
             return;
         }
     }
-    rigid_body_full_tensor_xdot_batch_lanes(x, u, p, xdot);
+    rigid_body_full_tensor_xdot_batch_portable(x, u, p, xdot);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`rigid_body_full_tensor_xdot_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn rigid_body_full_tensor_xdot_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 8],
+    xdot: &mut [[T; N]; 12],
+) {
+    rigid_body_full_tensor_xdot_batch_lanes::<T, N, crate::Lanes<T, N>>(x, u, p, xdot);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn rigid_body_full_tensor_xdot_batch_avx2<T: crate::Real, const N: usize>(
@@ -418,42 +449,71 @@ fn rigid_body_full_tensor_xdot_batch_avx2<T: crate::Real, const N: usize>(
     p: &[[T; N]; 8],
     xdot: &mut [[T; N]; 12],
 ) {
-    rigid_body_full_tensor_xdot_batch_lanes(x, u, p, xdot);
+    rigid_body_full_tensor_xdot_batch_lanes::<T, N, crate::Lanes<T, N>>(x, u, p, xdot);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
-#[inline(always)]
-fn rigid_body_full_tensor_xdot_batch_lanes<T: crate::Real, const N: usize>(
-    x: &[[T; N]; 12],
-    u: &[[T; N]; 6],
-    p: &[[T; N]; 8],
-    xdot: &mut [[T; N]; 12],
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn rigid_body_full_tensor_xdot_batch_f64x4(
+    x: &[[f64; 4]; 12],
+    u: &[[f64; 4]; 6],
+    p: &[[f64; 4]; 8],
+    xdot: &mut [[f64; 4]; 12],
 ) {
-    let x_u = crate::Lanes(x[0]);
-    let x_v = crate::Lanes(x[1]);
-    let x_w = crate::Lanes(x[2]);
-    let x_p = crate::Lanes(x[3]);
-    let x_q = crate::Lanes(x[4]);
-    let x_r = crate::Lanes(x[5]);
-    let x_phi = crate::Lanes(x[6]);
-    let x_theta = crate::Lanes(x[7]);
-    let x_psi = crate::Lanes(x[8]);
-    let u_x = crate::Lanes(u[0]);
-    let u_y = crate::Lanes(u[1]);
-    let u_z = crate::Lanes(u[2]);
-    let u_l = crate::Lanes(u[3]);
-    let u_m = crate::Lanes(u[4]);
-    let u_n = crate::Lanes(u[5]);
-    let p_m = crate::Lanes(p[0]);
-    let p_g = crate::Lanes(p[1]);
-    let p_ix = crate::Lanes(p[2]);
-    let p_iy = crate::Lanes(p[3]);
-    let p_iz = crate::Lanes(p[4]);
-    let p_ixy = crate::Lanes(p[5]);
-    let p_iyz = crate::Lanes(p[6]);
-    let p_ixz = crate::Lanes(p[7]);
-    let w0 = crate::Lanes::splat(T::one()) / p_m;
+    rigid_body_full_tensor_xdot_batch_lanes::<
+        f64,
+        4,
+        crate::batch::F64x4,
+    >(x, u, p, xdot);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn rigid_body_full_tensor_xdot_batch_f32x8(
+    x: &[[f32; 8]; 12],
+    u: &[[f32; 8]; 6],
+    p: &[[f32; 8]; 8],
+    xdot: &mut [[f32; 8]; 12],
+) {
+    rigid_body_full_tensor_xdot_batch_lanes::<
+        f32,
+        8,
+        crate::batch::F32x8,
+    >(x, u, p, xdot);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
+#[inline(always)]
+fn rigid_body_full_tensor_xdot_batch_lanes<
+    T: crate::Real,
+    const N: usize,
+    L: crate::Lane<T, N>,
+>(x: &[[T; N]; 12], u: &[[T; N]; 6], p: &[[T; N]; 8], xdot: &mut [[T; N]; 12]) {
+    let x_u = L::load(&x[0]);
+    let x_v = L::load(&x[1]);
+    let x_w = L::load(&x[2]);
+    let x_p = L::load(&x[3]);
+    let x_q = L::load(&x[4]);
+    let x_r = L::load(&x[5]);
+    let x_phi = L::load(&x[6]);
+    let x_theta = L::load(&x[7]);
+    let x_psi = L::load(&x[8]);
+    let u_x = L::load(&u[0]);
+    let u_y = L::load(&u[1]);
+    let u_z = L::load(&u[2]);
+    let u_l = L::load(&u[3]);
+    let u_m = L::load(&u[4]);
+    let u_n = L::load(&u[5]);
+    let p_m = L::load(&p[0]);
+    let p_g = L::load(&p[1]);
+    let p_ix = L::load(&p[2]);
+    let p_iy = L::load(&p[3]);
+    let p_iz = L::load(&p[4]);
+    let p_ixy = L::load(&p[5]);
+    let p_iyz = L::load(&p[6]);
+    let p_ixz = L::load(&p[7]);
+    let w0 = L::splat(T::one()) / p_m;
     let w1 = u_x * w0;
-    let (w2, w3) = x_theta.sin_cos();
+    let (w2, w3) = L::sin_cos(x_theta);
     let w4 = w2 * p_g;
     let w5 = w1 - w4;
     let w6 = x_q * x_w;
@@ -461,7 +521,7 @@ fn rigid_body_full_tensor_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w8 = w6 - w7;
     let w9 = w5 - w8;
     let w10 = w0 * u_y;
-    let (w11, w12) = x_phi.sin_cos();
+    let (w11, w12) = L::sin_cos(x_phi);
     let w13 = w3 * w11;
     let w14 = p_g * w13;
     let w15 = w10 + w14;
@@ -478,7 +538,7 @@ fn rigid_body_full_tensor_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w26 = w24 - w25;
     let w27 = w23 - w26;
     let w28 = p_iyz * p_iyz;
-    let w29 = crate::Lanes::splat(T::one()) / p_iy;
+    let w29 = L::splat(T::one()) / p_iy;
     let w30 = w28 * w29;
     let w31 = p_iz - w30;
     let w32 = x_r * p_iz;
@@ -526,7 +586,7 @@ fn rigid_body_full_tensor_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w74 = w31 * w73;
     let w75 = w61 * w61;
     let w76 = w74 - w75;
-    let w77 = crate::Lanes::splat(T::one()) / w76;
+    let w77 = L::splat(T::one()) / w76;
     let w78 = w70 * w77;
     let w79 = p_ixy * w78;
     let w80 = w54 + w79;
@@ -540,7 +600,7 @@ fn rigid_body_full_tensor_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w88 = x_q * w11;
     let w89 = x_r * w12;
     let w90 = w88 + w89;
-    let w91 = crate::Lanes::splat(T::one()) / w3;
+    let w91 = L::splat(T::one()) / w3;
     let w92 = w2 * w91;
     let w93 = w90 * w92;
     let w94 = x_p + w93;
@@ -548,7 +608,7 @@ fn rigid_body_full_tensor_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w96 = x_r * w11;
     let w97 = w95 - w96;
     let w98 = w90 * w91;
-    let (w99, w100) = x_psi.sin_cos();
+    let (w99, w100) = L::sin_cos(x_psi);
     let w101 = w3 * w100;
     let w102 = x_u * w101;
     let w103 = w2 * w100;
@@ -580,16 +640,16 @@ fn rigid_body_full_tensor_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w129 = w127 - w128;
     let w130 = x_w * w21;
     let w131 = w129 + w130;
-    xdot[0] = w9.0;
-    xdot[1] = w19.0;
-    xdot[2] = w27.0;
-    xdot[3] = w78.0;
-    xdot[4] = w87.0;
-    xdot[5] = w84.0;
-    xdot[6] = w94.0;
-    xdot[7] = w97.0;
-    xdot[8] = w98.0;
-    xdot[9] = w113.0;
-    xdot[10] = w126.0;
-    xdot[11] = w131.0;
+    xdot[0] = L::to_array(w9);
+    xdot[1] = L::to_array(w19);
+    xdot[2] = L::to_array(w27);
+    xdot[3] = L::to_array(w78);
+    xdot[4] = L::to_array(w87);
+    xdot[5] = L::to_array(w84);
+    xdot[6] = L::to_array(w94);
+    xdot[7] = L::to_array(w97);
+    xdot[8] = L::to_array(w98);
+    xdot[9] = L::to_array(w113);
+    xdot[10] = L::to_array(w126);
+    xdot[11] = L::to_array(w131);
 }

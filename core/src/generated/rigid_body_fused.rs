@@ -685,7 +685,8 @@ pub fn rigid_body_fused<T: crate::Real>(
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`rigid_body_fused`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`rigid_body_fused_batch_portable`]) otherwise.
 #[inline]
 pub fn rigid_body_fused_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 12],
@@ -698,13 +699,55 @@ pub fn rigid_body_fused_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { rigid_body_fused_batch_avx2(x, u, p, xdot, dxdot_dx, dxdot_du) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    rigid_body_fused_batch_f64x4(
+                        &*(x as *const [[T; N]; 12] as *const [[f64; 4]; 12]),
+                        &*(u as *const [[T; N]; 6] as *const [[f64; 4]; 6]),
+                        &*(p as *const [[T; N]; 6] as *const [[f64; 4]; 6]),
+                        &mut *(xdot as *mut [[T; N]; 12] as *mut [[f64; 4]; 12]),
+                        &mut *(dxdot_dx as *mut [[T; N]; 54] as *mut [[f64; 4]; 54]),
+                        &mut *(dxdot_du as *mut [[T; N]; 8] as *mut [[f64; 4]; 8]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    rigid_body_fused_batch_f32x8(
+                        &*(x as *const [[T; N]; 12] as *const [[f32; 8]; 12]),
+                        &*(u as *const [[T; N]; 6] as *const [[f32; 8]; 6]),
+                        &*(p as *const [[T; N]; 6] as *const [[f32; 8]; 6]),
+                        &mut *(xdot as *mut [[T; N]; 12] as *mut [[f32; 8]; 12]),
+                        &mut *(dxdot_dx as *mut [[T; N]; 54] as *mut [[f32; 8]; 54]),
+                        &mut *(dxdot_du as *mut [[T; N]; 8] as *mut [[f32; 8]; 8]),
+                    )
+                };
+            } else {
+                unsafe {
+                    rigid_body_fused_batch_avx2(x, u, p, xdot, dxdot_dx, dxdot_du)
+                };
+            }
             return;
         }
     }
-    rigid_body_fused_batch_lanes(x, u, p, xdot, dxdot_dx, dxdot_du);
+    rigid_body_fused_batch_portable(x, u, p, xdot, dxdot_dx, dxdot_du);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`rigid_body_fused_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn rigid_body_fused_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 6],
+    xdot: &mut [[T; N]; 12],
+    dxdot_dx: &mut [[T; N]; 54],
+    dxdot_du: &mut [[T; N]; 8],
+) {
+    rigid_body_fused_batch_lanes::<
+        T,
+        N,
+        crate::Lanes<T, N>,
+    >(x, u, p, xdot, dxdot_dx, dxdot_du);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn rigid_body_fused_batch_avx2<T: crate::Real, const N: usize>(
@@ -715,11 +758,49 @@ fn rigid_body_fused_batch_avx2<T: crate::Real, const N: usize>(
     dxdot_dx: &mut [[T; N]; 54],
     dxdot_du: &mut [[T; N]; 8],
 ) {
-    rigid_body_fused_batch_lanes(x, u, p, xdot, dxdot_dx, dxdot_du);
+    rigid_body_fused_batch_lanes::<
+        T,
+        N,
+        crate::Lanes<T, N>,
+    >(x, u, p, xdot, dxdot_dx, dxdot_du);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn rigid_body_fused_batch_f64x4(
+    x: &[[f64; 4]; 12],
+    u: &[[f64; 4]; 6],
+    p: &[[f64; 4]; 6],
+    xdot: &mut [[f64; 4]; 12],
+    dxdot_dx: &mut [[f64; 4]; 54],
+    dxdot_du: &mut [[f64; 4]; 8],
+) {
+    rigid_body_fused_batch_lanes::<
+        f64,
+        4,
+        crate::batch::F64x4,
+    >(x, u, p, xdot, dxdot_dx, dxdot_du);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn rigid_body_fused_batch_f32x8(
+    x: &[[f32; 8]; 12],
+    u: &[[f32; 8]; 6],
+    p: &[[f32; 8]; 6],
+    xdot: &mut [[f32; 8]; 12],
+    dxdot_dx: &mut [[f32; 8]; 54],
+    dxdot_du: &mut [[f32; 8]; 8],
+) {
+    rigid_body_fused_batch_lanes::<
+        f32,
+        8,
+        crate::batch::F32x8,
+    >(x, u, p, xdot, dxdot_dx, dxdot_du);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn rigid_body_fused_batch_lanes<T: crate::Real, const N: usize>(
+fn rigid_body_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     x: &[[T; N]; 12],
     u: &[[T; N]; 6],
     p: &[[T; N]; 6],
@@ -727,30 +808,30 @@ fn rigid_body_fused_batch_lanes<T: crate::Real, const N: usize>(
     dxdot_dx: &mut [[T; N]; 54],
     dxdot_du: &mut [[T; N]; 8],
 ) {
-    let x_u = crate::Lanes(x[0]);
-    let x_v = crate::Lanes(x[1]);
-    let x_w = crate::Lanes(x[2]);
-    let x_p = crate::Lanes(x[3]);
-    let x_q = crate::Lanes(x[4]);
-    let x_r = crate::Lanes(x[5]);
-    let x_phi = crate::Lanes(x[6]);
-    let x_theta = crate::Lanes(x[7]);
-    let x_psi = crate::Lanes(x[8]);
-    let u_x = crate::Lanes(u[0]);
-    let u_y = crate::Lanes(u[1]);
-    let u_z = crate::Lanes(u[2]);
-    let u_l = crate::Lanes(u[3]);
-    let u_m = crate::Lanes(u[4]);
-    let u_n = crate::Lanes(u[5]);
-    let p_m = crate::Lanes(p[0]);
-    let p_g = crate::Lanes(p[1]);
-    let p_ix = crate::Lanes(p[2]);
-    let p_iy = crate::Lanes(p[3]);
-    let p_iz = crate::Lanes(p[4]);
-    let p_ixz = crate::Lanes(p[5]);
-    let w0 = crate::Lanes::splat(T::one()) / p_m;
+    let x_u = L::load(&x[0]);
+    let x_v = L::load(&x[1]);
+    let x_w = L::load(&x[2]);
+    let x_p = L::load(&x[3]);
+    let x_q = L::load(&x[4]);
+    let x_r = L::load(&x[5]);
+    let x_phi = L::load(&x[6]);
+    let x_theta = L::load(&x[7]);
+    let x_psi = L::load(&x[8]);
+    let u_x = L::load(&u[0]);
+    let u_y = L::load(&u[1]);
+    let u_z = L::load(&u[2]);
+    let u_l = L::load(&u[3]);
+    let u_m = L::load(&u[4]);
+    let u_n = L::load(&u[5]);
+    let p_m = L::load(&p[0]);
+    let p_g = L::load(&p[1]);
+    let p_ix = L::load(&p[2]);
+    let p_iy = L::load(&p[3]);
+    let p_iz = L::load(&p[4]);
+    let p_ixz = L::load(&p[5]);
+    let w0 = L::splat(T::one()) / p_m;
     let w1 = u_x * w0;
-    let (w2, w3) = x_theta.sin_cos();
+    let (w2, w3) = L::sin_cos(x_theta);
     let w4 = w2 * p_g;
     let w5 = w1 - w4;
     let w6 = x_q * x_w;
@@ -758,7 +839,7 @@ fn rigid_body_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w8 = w6 - w7;
     let w9 = w5 - w8;
     let w10 = w0 * u_y;
-    let (w11, w12) = x_phi.sin_cos();
+    let (w11, w12) = L::sin_cos(x_phi);
     let w13 = w3 * w11;
     let w14 = p_g * w13;
     let w15 = w10 + w14;
@@ -795,13 +876,13 @@ fn rigid_body_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w46 = p_iz * p_ix;
     let w47 = p_ixz * p_ixz;
     let w48 = w46 - w47;
-    let w49 = crate::Lanes::splat(T::one()) / w48;
+    let w49 = L::splat(T::one()) / w48;
     let w50 = w45 * w49;
     let w51 = x_r * w40;
     let w52 = x_p * w30;
     let w53 = w51 - w52;
     let w54 = u_m - w53;
-    let w55 = crate::Lanes::splat(T::one()) / p_iy;
+    let w55 = L::splat(T::one()) / p_iy;
     let w56 = w54 * w55;
     let w57 = p_ix * w43;
     let w58 = p_ixz * w35;
@@ -810,7 +891,7 @@ fn rigid_body_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w61 = x_q * w11;
     let w62 = x_r * w12;
     let w63 = w61 + w62;
-    let w64 = crate::Lanes::splat(T::one()) / w3;
+    let w64 = L::splat(T::one()) / w3;
     let w65 = w2 * w64;
     let w66 = w63 * w65;
     let w67 = x_p + w66;
@@ -818,7 +899,7 @@ fn rigid_body_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w69 = x_r * w11;
     let w70 = w68 - w69;
     let w71 = w63 * w64;
-    let (w72, w73) = x_psi.sin_cos();
+    let (w72, w73) = L::sin_cos(x_psi);
     let w74 = w3 * w73;
     let w75 = x_u * w74;
     let w76 = w2 * w73;
@@ -931,7 +1012,7 @@ fn rigid_body_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w183 = p_g * w182;
     let w184 = -w183;
     let w185 = w3 * w3;
-    let w186 = crate::Lanes::splat(T::one()) / w185;
+    let w186 = L::splat(T::one()) / w185;
     let w187 = w63 * w186;
     let w188 = w64 * w71;
     let w189 = w2 * w188;
@@ -961,78 +1042,78 @@ fn rigid_body_fused_batch_lanes<T: crate::Real, const N: usize>(
     let w213 = p_iz * w49;
     let w214 = p_ixz * w49;
     let w215 = p_ix * w49;
-    xdot[0] = w9.0;
-    xdot[1] = w19.0;
-    xdot[2] = w27.0;
-    xdot[3] = w50.0;
-    xdot[4] = w56.0;
-    xdot[5] = w60.0;
-    xdot[6] = w67.0;
-    xdot[7] = w70.0;
-    xdot[8] = w71.0;
-    xdot[9] = w86.0;
-    xdot[10] = w99.0;
-    xdot[11] = w104.0;
-    dxdot_dx[0] = w105.0; // ∂xdot[v]/∂x[u]
-    dxdot_dx[1] = x_q.0; // ∂xdot[w]/∂x[u]
-    dxdot_dx[2] = w74.0; // ∂xdot[x_n]/∂x[u]
-    dxdot_dx[3] = w87.0; // ∂xdot[y_e]/∂x[u]
-    dxdot_dx[4] = w106.0; // ∂xdot[z_d]/∂x[u]
-    dxdot_dx[5] = x_r.0; // ∂xdot[u]/∂x[v]
-    dxdot_dx[6] = w107.0; // ∂xdot[w]/∂x[v]
-    dxdot_dx[7] = w79.0; // ∂xdot[x_n]/∂x[v]
-    dxdot_dx[8] = w92.0; // ∂xdot[y_e]/∂x[v]
-    dxdot_dx[9] = w13.0; // ∂xdot[z_d]/∂x[v]
-    dxdot_dx[10] = w108.0; // ∂xdot[u]/∂x[w]
-    dxdot_dx[11] = x_p.0; // ∂xdot[v]/∂x[w]
-    dxdot_dx[12] = w84.0; // ∂xdot[x_n]/∂x[w]
-    dxdot_dx[13] = w97.0; // ∂xdot[y_e]/∂x[w]
-    dxdot_dx[14] = w21.0; // ∂xdot[z_d]/∂x[w]
-    dxdot_dx[15] = x_w.0; // ∂xdot[v]/∂x[p]
-    dxdot_dx[16] = w109.0; // ∂xdot[w]/∂x[p]
-    dxdot_dx[17] = w116.0; // ∂xdot[p]/∂x[p]
-    dxdot_dx[18] = w121.0; // ∂xdot[q]/∂x[p]
-    dxdot_dx[19] = w125.0; // ∂xdot[r]/∂x[p]
-    dxdot_dx[20] = crate::Lanes::splat(T::one()).0; // ∂xdot[phi]/∂x[p]
-    dxdot_dx[21] = w126.0; // ∂xdot[u]/∂x[q]
-    dxdot_dx[22] = x_u.0; // ∂xdot[w]/∂x[q]
-    dxdot_dx[23] = w135.0; // ∂xdot[p]/∂x[q]
-    dxdot_dx[24] = w140.0; // ∂xdot[r]/∂x[q]
-    dxdot_dx[25] = w141.0; // ∂xdot[phi]/∂x[q]
-    dxdot_dx[26] = w12.0; // ∂xdot[theta]/∂x[q]
-    dxdot_dx[27] = w142.0; // ∂xdot[psi]/∂x[q]
-    dxdot_dx[28] = x_v.0; // ∂xdot[u]/∂x[r]
-    dxdot_dx[29] = w143.0; // ∂xdot[v]/∂x[r]
-    dxdot_dx[30] = w149.0; // ∂xdot[p]/∂x[r]
-    dxdot_dx[31] = w154.0; // ∂xdot[q]/∂x[r]
-    dxdot_dx[32] = w159.0; // ∂xdot[r]/∂x[r]
-    dxdot_dx[33] = w160.0; // ∂xdot[phi]/∂x[r]
-    dxdot_dx[34] = w161.0; // ∂xdot[theta]/∂x[r]
-    dxdot_dx[35] = w162.0; // ∂xdot[psi]/∂x[r]
-    dxdot_dx[36] = w22.0; // ∂xdot[v]/∂x[phi]
-    dxdot_dx[37] = w163.0; // ∂xdot[w]/∂x[phi]
-    dxdot_dx[38] = w164.0; // ∂xdot[phi]/∂x[phi]
-    dxdot_dx[39] = w165.0; // ∂xdot[theta]/∂x[phi]
-    dxdot_dx[40] = w166.0; // ∂xdot[psi]/∂x[phi]
-    dxdot_dx[41] = w170.0; // ∂xdot[x_n]/∂x[phi]
-    dxdot_dx[42] = w173.0; // ∂xdot[y_e]/∂x[phi]
-    dxdot_dx[43] = w176.0; // ∂xdot[z_d]/∂x[phi]
-    dxdot_dx[44] = w178.0; // ∂xdot[u]/∂x[theta]
-    dxdot_dx[45] = w181.0; // ∂xdot[v]/∂x[theta]
-    dxdot_dx[46] = w184.0; // ∂xdot[w]/∂x[theta]
-    dxdot_dx[47] = w187.0; // ∂xdot[phi]/∂x[theta]
-    dxdot_dx[48] = w189.0; // ∂xdot[psi]/∂x[theta]
-    dxdot_dx[49] = w196.0; // ∂xdot[x_n]/∂x[theta]
-    dxdot_dx[50] = w203.0; // ∂xdot[y_e]/∂x[theta]
-    dxdot_dx[51] = w209.0; // ∂xdot[z_d]/∂x[theta]
-    dxdot_dx[52] = w212.0; // ∂xdot[x_n]/∂x[psi]
-    dxdot_dx[53] = w86.0; // ∂xdot[y_e]/∂x[psi]
-    dxdot_du[0] = w0.0; // ∂xdot[u]/∂u[X]
-    dxdot_du[1] = w0.0; // ∂xdot[v]/∂u[Y]
-    dxdot_du[2] = w0.0; // ∂xdot[w]/∂u[Z]
-    dxdot_du[3] = w213.0; // ∂xdot[p]/∂u[L]
-    dxdot_du[4] = w214.0; // ∂xdot[r]/∂u[L]
-    dxdot_du[5] = w55.0; // ∂xdot[q]/∂u[M]
-    dxdot_du[6] = w214.0; // ∂xdot[p]/∂u[N]
-    dxdot_du[7] = w215.0; // ∂xdot[r]/∂u[N]
+    xdot[0] = L::to_array(w9);
+    xdot[1] = L::to_array(w19);
+    xdot[2] = L::to_array(w27);
+    xdot[3] = L::to_array(w50);
+    xdot[4] = L::to_array(w56);
+    xdot[5] = L::to_array(w60);
+    xdot[6] = L::to_array(w67);
+    xdot[7] = L::to_array(w70);
+    xdot[8] = L::to_array(w71);
+    xdot[9] = L::to_array(w86);
+    xdot[10] = L::to_array(w99);
+    xdot[11] = L::to_array(w104);
+    dxdot_dx[0] = L::to_array(w105); // ∂xdot[v]/∂x[u]
+    dxdot_dx[1] = L::to_array(x_q); // ∂xdot[w]/∂x[u]
+    dxdot_dx[2] = L::to_array(w74); // ∂xdot[x_n]/∂x[u]
+    dxdot_dx[3] = L::to_array(w87); // ∂xdot[y_e]/∂x[u]
+    dxdot_dx[4] = L::to_array(w106); // ∂xdot[z_d]/∂x[u]
+    dxdot_dx[5] = L::to_array(x_r); // ∂xdot[u]/∂x[v]
+    dxdot_dx[6] = L::to_array(w107); // ∂xdot[w]/∂x[v]
+    dxdot_dx[7] = L::to_array(w79); // ∂xdot[x_n]/∂x[v]
+    dxdot_dx[8] = L::to_array(w92); // ∂xdot[y_e]/∂x[v]
+    dxdot_dx[9] = L::to_array(w13); // ∂xdot[z_d]/∂x[v]
+    dxdot_dx[10] = L::to_array(w108); // ∂xdot[u]/∂x[w]
+    dxdot_dx[11] = L::to_array(x_p); // ∂xdot[v]/∂x[w]
+    dxdot_dx[12] = L::to_array(w84); // ∂xdot[x_n]/∂x[w]
+    dxdot_dx[13] = L::to_array(w97); // ∂xdot[y_e]/∂x[w]
+    dxdot_dx[14] = L::to_array(w21); // ∂xdot[z_d]/∂x[w]
+    dxdot_dx[15] = L::to_array(x_w); // ∂xdot[v]/∂x[p]
+    dxdot_dx[16] = L::to_array(w109); // ∂xdot[w]/∂x[p]
+    dxdot_dx[17] = L::to_array(w116); // ∂xdot[p]/∂x[p]
+    dxdot_dx[18] = L::to_array(w121); // ∂xdot[q]/∂x[p]
+    dxdot_dx[19] = L::to_array(w125); // ∂xdot[r]/∂x[p]
+    dxdot_dx[20] = L::to_array(L::splat(T::one())); // ∂xdot[phi]/∂x[p]
+    dxdot_dx[21] = L::to_array(w126); // ∂xdot[u]/∂x[q]
+    dxdot_dx[22] = L::to_array(x_u); // ∂xdot[w]/∂x[q]
+    dxdot_dx[23] = L::to_array(w135); // ∂xdot[p]/∂x[q]
+    dxdot_dx[24] = L::to_array(w140); // ∂xdot[r]/∂x[q]
+    dxdot_dx[25] = L::to_array(w141); // ∂xdot[phi]/∂x[q]
+    dxdot_dx[26] = L::to_array(w12); // ∂xdot[theta]/∂x[q]
+    dxdot_dx[27] = L::to_array(w142); // ∂xdot[psi]/∂x[q]
+    dxdot_dx[28] = L::to_array(x_v); // ∂xdot[u]/∂x[r]
+    dxdot_dx[29] = L::to_array(w143); // ∂xdot[v]/∂x[r]
+    dxdot_dx[30] = L::to_array(w149); // ∂xdot[p]/∂x[r]
+    dxdot_dx[31] = L::to_array(w154); // ∂xdot[q]/∂x[r]
+    dxdot_dx[32] = L::to_array(w159); // ∂xdot[r]/∂x[r]
+    dxdot_dx[33] = L::to_array(w160); // ∂xdot[phi]/∂x[r]
+    dxdot_dx[34] = L::to_array(w161); // ∂xdot[theta]/∂x[r]
+    dxdot_dx[35] = L::to_array(w162); // ∂xdot[psi]/∂x[r]
+    dxdot_dx[36] = L::to_array(w22); // ∂xdot[v]/∂x[phi]
+    dxdot_dx[37] = L::to_array(w163); // ∂xdot[w]/∂x[phi]
+    dxdot_dx[38] = L::to_array(w164); // ∂xdot[phi]/∂x[phi]
+    dxdot_dx[39] = L::to_array(w165); // ∂xdot[theta]/∂x[phi]
+    dxdot_dx[40] = L::to_array(w166); // ∂xdot[psi]/∂x[phi]
+    dxdot_dx[41] = L::to_array(w170); // ∂xdot[x_n]/∂x[phi]
+    dxdot_dx[42] = L::to_array(w173); // ∂xdot[y_e]/∂x[phi]
+    dxdot_dx[43] = L::to_array(w176); // ∂xdot[z_d]/∂x[phi]
+    dxdot_dx[44] = L::to_array(w178); // ∂xdot[u]/∂x[theta]
+    dxdot_dx[45] = L::to_array(w181); // ∂xdot[v]/∂x[theta]
+    dxdot_dx[46] = L::to_array(w184); // ∂xdot[w]/∂x[theta]
+    dxdot_dx[47] = L::to_array(w187); // ∂xdot[phi]/∂x[theta]
+    dxdot_dx[48] = L::to_array(w189); // ∂xdot[psi]/∂x[theta]
+    dxdot_dx[49] = L::to_array(w196); // ∂xdot[x_n]/∂x[theta]
+    dxdot_dx[50] = L::to_array(w203); // ∂xdot[y_e]/∂x[theta]
+    dxdot_dx[51] = L::to_array(w209); // ∂xdot[z_d]/∂x[theta]
+    dxdot_dx[52] = L::to_array(w212); // ∂xdot[x_n]/∂x[psi]
+    dxdot_dx[53] = L::to_array(w86); // ∂xdot[y_e]/∂x[psi]
+    dxdot_du[0] = L::to_array(w0); // ∂xdot[u]/∂u[X]
+    dxdot_du[1] = L::to_array(w0); // ∂xdot[v]/∂u[Y]
+    dxdot_du[2] = L::to_array(w0); // ∂xdot[w]/∂u[Z]
+    dxdot_du[3] = L::to_array(w213); // ∂xdot[p]/∂u[L]
+    dxdot_du[4] = L::to_array(w214); // ∂xdot[r]/∂u[L]
+    dxdot_du[5] = L::to_array(w55); // ∂xdot[q]/∂u[M]
+    dxdot_du[6] = L::to_array(w214); // ∂xdot[p]/∂u[N]
+    dxdot_du[7] = L::to_array(w215); // ∂xdot[r]/∂u[N]
 }

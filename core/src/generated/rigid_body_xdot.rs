@@ -359,7 +359,8 @@ pub fn rigid_body_xdot<T: crate::Real>(
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`rigid_body_xdot`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`rigid_body_xdot_batch_portable`]) otherwise.
 #[inline]
 pub fn rigid_body_xdot_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 12],
@@ -370,13 +371,43 @@ pub fn rigid_body_xdot_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { rigid_body_xdot_batch_avx2(x, u, p, xdot) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    rigid_body_xdot_batch_f64x4(
+                        &*(x as *const [[T; N]; 12] as *const [[f64; 4]; 12]),
+                        &*(u as *const [[T; N]; 6] as *const [[f64; 4]; 6]),
+                        &*(p as *const [[T; N]; 6] as *const [[f64; 4]; 6]),
+                        &mut *(xdot as *mut [[T; N]; 12] as *mut [[f64; 4]; 12]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    rigid_body_xdot_batch_f32x8(
+                        &*(x as *const [[T; N]; 12] as *const [[f32; 8]; 12]),
+                        &*(u as *const [[T; N]; 6] as *const [[f32; 8]; 6]),
+                        &*(p as *const [[T; N]; 6] as *const [[f32; 8]; 6]),
+                        &mut *(xdot as *mut [[T; N]; 12] as *mut [[f32; 8]; 12]),
+                    )
+                };
+            } else {
+                unsafe { rigid_body_xdot_batch_avx2(x, u, p, xdot) };
+            }
             return;
         }
     }
-    rigid_body_xdot_batch_lanes(x, u, p, xdot);
+    rigid_body_xdot_batch_portable(x, u, p, xdot);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`rigid_body_xdot_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn rigid_body_xdot_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 12],
+    u: &[[T; N]; 6],
+    p: &[[T; N]; 6],
+    xdot: &mut [[T; N]; 12],
+) {
+    rigid_body_xdot_batch_lanes::<T, N, crate::Lanes<T, N>>(x, u, p, xdot);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn rigid_body_xdot_batch_avx2<T: crate::Real, const N: usize>(
@@ -385,40 +416,62 @@ fn rigid_body_xdot_batch_avx2<T: crate::Real, const N: usize>(
     p: &[[T; N]; 6],
     xdot: &mut [[T; N]; 12],
 ) {
-    rigid_body_xdot_batch_lanes(x, u, p, xdot);
+    rigid_body_xdot_batch_lanes::<T, N, crate::Lanes<T, N>>(x, u, p, xdot);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn rigid_body_xdot_batch_f64x4(
+    x: &[[f64; 4]; 12],
+    u: &[[f64; 4]; 6],
+    p: &[[f64; 4]; 6],
+    xdot: &mut [[f64; 4]; 12],
+) {
+    rigid_body_xdot_batch_lanes::<f64, 4, crate::batch::F64x4>(x, u, p, xdot);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn rigid_body_xdot_batch_f32x8(
+    x: &[[f32; 8]; 12],
+    u: &[[f32; 8]; 6],
+    p: &[[f32; 8]; 6],
+    xdot: &mut [[f32; 8]; 12],
+) {
+    rigid_body_xdot_batch_lanes::<f32, 8, crate::batch::F32x8>(x, u, p, xdot);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn rigid_body_xdot_batch_lanes<T: crate::Real, const N: usize>(
+fn rigid_body_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     x: &[[T; N]; 12],
     u: &[[T; N]; 6],
     p: &[[T; N]; 6],
     xdot: &mut [[T; N]; 12],
 ) {
-    let x_u = crate::Lanes(x[0]);
-    let x_v = crate::Lanes(x[1]);
-    let x_w = crate::Lanes(x[2]);
-    let x_p = crate::Lanes(x[3]);
-    let x_q = crate::Lanes(x[4]);
-    let x_r = crate::Lanes(x[5]);
-    let x_phi = crate::Lanes(x[6]);
-    let x_theta = crate::Lanes(x[7]);
-    let x_psi = crate::Lanes(x[8]);
-    let u_x = crate::Lanes(u[0]);
-    let u_y = crate::Lanes(u[1]);
-    let u_z = crate::Lanes(u[2]);
-    let u_l = crate::Lanes(u[3]);
-    let u_m = crate::Lanes(u[4]);
-    let u_n = crate::Lanes(u[5]);
-    let p_m = crate::Lanes(p[0]);
-    let p_g = crate::Lanes(p[1]);
-    let p_ix = crate::Lanes(p[2]);
-    let p_iy = crate::Lanes(p[3]);
-    let p_iz = crate::Lanes(p[4]);
-    let p_ixz = crate::Lanes(p[5]);
-    let w0 = crate::Lanes::splat(T::one()) / p_m;
+    let x_u = L::load(&x[0]);
+    let x_v = L::load(&x[1]);
+    let x_w = L::load(&x[2]);
+    let x_p = L::load(&x[3]);
+    let x_q = L::load(&x[4]);
+    let x_r = L::load(&x[5]);
+    let x_phi = L::load(&x[6]);
+    let x_theta = L::load(&x[7]);
+    let x_psi = L::load(&x[8]);
+    let u_x = L::load(&u[0]);
+    let u_y = L::load(&u[1]);
+    let u_z = L::load(&u[2]);
+    let u_l = L::load(&u[3]);
+    let u_m = L::load(&u[4]);
+    let u_n = L::load(&u[5]);
+    let p_m = L::load(&p[0]);
+    let p_g = L::load(&p[1]);
+    let p_ix = L::load(&p[2]);
+    let p_iy = L::load(&p[3]);
+    let p_iz = L::load(&p[4]);
+    let p_ixz = L::load(&p[5]);
+    let w0 = L::splat(T::one()) / p_m;
     let w1 = u_x * w0;
-    let (w2, w3) = x_theta.sin_cos();
+    let (w2, w3) = L::sin_cos(x_theta);
     let w4 = w2 * p_g;
     let w5 = w1 - w4;
     let w6 = x_q * x_w;
@@ -426,7 +479,7 @@ fn rigid_body_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w8 = w6 - w7;
     let w9 = w5 - w8;
     let w10 = w0 * u_y;
-    let (w11, w12) = x_phi.sin_cos();
+    let (w11, w12) = L::sin_cos(x_phi);
     let w13 = w3 * w11;
     let w14 = p_g * w13;
     let w15 = w10 + w14;
@@ -463,13 +516,13 @@ fn rigid_body_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w46 = p_iz * p_ix;
     let w47 = p_ixz * p_ixz;
     let w48 = w46 - w47;
-    let w49 = crate::Lanes::splat(T::one()) / w48;
+    let w49 = L::splat(T::one()) / w48;
     let w50 = w45 * w49;
     let w51 = x_r * w40;
     let w52 = x_p * w30;
     let w53 = w51 - w52;
     let w54 = u_m - w53;
-    let w55 = crate::Lanes::splat(T::one()) / p_iy;
+    let w55 = L::splat(T::one()) / p_iy;
     let w56 = w54 * w55;
     let w57 = p_ix * w43;
     let w58 = p_ixz * w35;
@@ -478,7 +531,7 @@ fn rigid_body_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w61 = x_q * w11;
     let w62 = x_r * w12;
     let w63 = w61 + w62;
-    let w64 = crate::Lanes::splat(T::one()) / w3;
+    let w64 = L::splat(T::one()) / w3;
     let w65 = w2 * w64;
     let w66 = w63 * w65;
     let w67 = x_p + w66;
@@ -486,7 +539,7 @@ fn rigid_body_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w69 = x_r * w11;
     let w70 = w68 - w69;
     let w71 = w63 * w64;
-    let (w72, w73) = x_psi.sin_cos();
+    let (w72, w73) = L::sin_cos(x_psi);
     let w74 = w3 * w73;
     let w75 = x_u * w74;
     let w76 = w2 * w73;
@@ -518,16 +571,16 @@ fn rigid_body_xdot_batch_lanes<T: crate::Real, const N: usize>(
     let w102 = w100 - w101;
     let w103 = x_w * w21;
     let w104 = w102 + w103;
-    xdot[0] = w9.0;
-    xdot[1] = w19.0;
-    xdot[2] = w27.0;
-    xdot[3] = w50.0;
-    xdot[4] = w56.0;
-    xdot[5] = w60.0;
-    xdot[6] = w67.0;
-    xdot[7] = w70.0;
-    xdot[8] = w71.0;
-    xdot[9] = w86.0;
-    xdot[10] = w99.0;
-    xdot[11] = w104.0;
+    xdot[0] = L::to_array(w9);
+    xdot[1] = L::to_array(w19);
+    xdot[2] = L::to_array(w27);
+    xdot[3] = L::to_array(w50);
+    xdot[4] = L::to_array(w56);
+    xdot[5] = L::to_array(w60);
+    xdot[6] = L::to_array(w67);
+    xdot[7] = L::to_array(w70);
+    xdot[8] = L::to_array(w71);
+    xdot[9] = L::to_array(w86);
+    xdot[10] = L::to_array(w99);
+    xdot[11] = L::to_array(w104);
 }

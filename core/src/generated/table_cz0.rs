@@ -158,7 +158,8 @@ pub fn table_cz0<T: crate::Real>(x: &[T; 1], y: &mut [T; 2]) {
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`table_cz0`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`table_cz0_batch_portable`]) otherwise.
 #[inline]
 pub fn table_cz0_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 1],
@@ -167,30 +168,66 @@ pub fn table_cz0_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { table_cz0_batch_avx2(x, y) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    table_cz0_batch_f64x4(
+                        &*(x as *const [[T; N]; 1] as *const [[f64; 4]; 1]),
+                        &mut *(y as *mut [[T; N]; 2] as *mut [[f64; 4]; 2]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    table_cz0_batch_f32x8(
+                        &*(x as *const [[T; N]; 1] as *const [[f32; 8]; 1]),
+                        &mut *(y as *mut [[T; N]; 2] as *mut [[f32; 8]; 2]),
+                    )
+                };
+            } else {
+                unsafe { table_cz0_batch_avx2(x, y) };
+            }
             return;
         }
     }
-    table_cz0_batch_lanes(x, y);
+    table_cz0_batch_portable(x, y);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`table_cz0_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn table_cz0_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 1],
+    y: &mut [[T; N]; 2],
+) {
+    table_cz0_batch_lanes::<T, N, crate::Lanes<T, N>>(x, y);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn table_cz0_batch_avx2<T: crate::Real, const N: usize>(
     x: &[[T; N]; 1],
     y: &mut [[T; N]; 2],
 ) {
-    table_cz0_batch_lanes(x, y);
+    table_cz0_batch_lanes::<T, N, crate::Lanes<T, N>>(x, y);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn table_cz0_batch_f64x4(x: &[[f64; 4]; 1], y: &mut [[f64; 4]; 2]) {
+    table_cz0_batch_lanes::<f64, 4, crate::batch::F64x4>(x, y);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn table_cz0_batch_f32x8(x: &[[f32; 8]; 1], y: &mut [[f32; 8]; 2]) {
+    table_cz0_batch_lanes::<f32, 8, crate::batch::F32x8>(x, y);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn table_cz0_batch_lanes<T: crate::Real, const N: usize>(
+fn table_cz0_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     x: &[[T; N]; 1],
     y: &mut [[T; N]; 2],
 ) {
-    let x_alpha = crate::Lanes(x[0]);
-    let (w0, [w1]) = crate::Lanes::lookup([x_alpha], |[a0]| tables::cz0::lookup(a0));
-    let w2 = w1 * crate::Lanes::splat(T::one());
-    y[0] = w0.0;
-    y[1] = w2.0;
+    let x_alpha = L::load(&x[0]);
+    let (w0, [w1]) = L::lookup([x_alpha], |[a0]| tables::cz0::lookup(a0));
+    let w2 = w1 * L::splat(T::one());
+    y[0] = L::to_array(w0);
+    y[1] = L::to_array(w2);
 }

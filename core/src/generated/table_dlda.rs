@@ -282,7 +282,8 @@ pub fn table_dlda<T: crate::Real>(x: &[T; 2], y: &mut [T; 3]) {
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`table_dlda`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`table_dlda_batch_portable`]) otherwise.
 #[inline]
 pub fn table_dlda_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 2],
@@ -291,40 +292,76 @@ pub fn table_dlda_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { table_dlda_batch_avx2(x, y) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    table_dlda_batch_f64x4(
+                        &*(x as *const [[T; N]; 2] as *const [[f64; 4]; 2]),
+                        &mut *(y as *mut [[T; N]; 3] as *mut [[f64; 4]; 3]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    table_dlda_batch_f32x8(
+                        &*(x as *const [[T; N]; 2] as *const [[f32; 8]; 2]),
+                        &mut *(y as *mut [[T; N]; 3] as *mut [[f32; 8]; 3]),
+                    )
+                };
+            } else {
+                unsafe { table_dlda_batch_avx2(x, y) };
+            }
             return;
         }
     }
-    table_dlda_batch_lanes(x, y);
+    table_dlda_batch_portable(x, y);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`table_dlda_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn table_dlda_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 2],
+    y: &mut [[T; N]; 3],
+) {
+    table_dlda_batch_lanes::<T, N, crate::Lanes<T, N>>(x, y);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn table_dlda_batch_avx2<T: crate::Real, const N: usize>(
     x: &[[T; N]; 2],
     y: &mut [[T; N]; 3],
 ) {
-    table_dlda_batch_lanes(x, y);
+    table_dlda_batch_lanes::<T, N, crate::Lanes<T, N>>(x, y);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn table_dlda_batch_f64x4(x: &[[f64; 4]; 2], y: &mut [[f64; 4]; 3]) {
+    table_dlda_batch_lanes::<f64, 4, crate::batch::F64x4>(x, y);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn table_dlda_batch_f32x8(x: &[[f32; 8]; 2], y: &mut [[f32; 8]; 3]) {
+    table_dlda_batch_lanes::<f32, 8, crate::batch::F32x8>(x, y);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn table_dlda_batch_lanes<T: crate::Real, const N: usize>(
+fn table_dlda_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     x: &[[T; N]; 2],
     y: &mut [[T; N]; 3],
 ) {
-    let x_alpha = crate::Lanes(x[0]);
-    let x_beta = crate::Lanes(x[1]);
-    let (w0, [w1, w3]) = crate::Lanes::lookup(
+    let x_alpha = L::load(&x[0]);
+    let x_beta = L::load(&x[1]);
+    let (w0, [w1, w3]) = L::lookup(
         [x_alpha, x_beta],
         |[a0, a1]| tables::dlda::lookup(a0, a1),
     );
-    let w2 = w1 * crate::Lanes::splat(T::one());
-    let w4 = w3 * crate::Lanes::splat(T::zero());
+    let w2 = w1 * L::splat(T::one());
+    let w4 = w3 * L::splat(T::zero());
     let w5 = w2 + w4;
-    let w6 = w1 * crate::Lanes::splat(T::zero());
-    let w7 = w3 * crate::Lanes::splat(T::one());
+    let w6 = w1 * L::splat(T::zero());
+    let w7 = w3 * L::splat(T::one());
     let w8 = w6 + w7;
-    y[0] = w0.0;
-    y[1] = w5.0;
-    y[2] = w8.0;
+    y[0] = L::to_array(w0);
+    y[1] = L::to_array(w5);
+    y[2] = L::to_array(w8);
 }

@@ -1002,7 +1002,8 @@ pub fn table_example<T: crate::Real>(x: &[T; 6], y: &mut [T; 6]) {
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`table_example`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`table_example_batch_portable`]) otherwise.
 #[inline]
 pub fn table_example_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 6],
@@ -1011,91 +1012,113 @@ pub fn table_example_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { table_example_batch_avx2(x, y) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    table_example_batch_f64x4(
+                        &*(x as *const [[T; N]; 6] as *const [[f64; 4]; 6]),
+                        &mut *(y as *mut [[T; N]; 6] as *mut [[f64; 4]; 6]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    table_example_batch_f32x8(
+                        &*(x as *const [[T; N]; 6] as *const [[f32; 8]; 6]),
+                        &mut *(y as *mut [[T; N]; 6] as *mut [[f32; 8]; 6]),
+                    )
+                };
+            } else {
+                unsafe { table_example_batch_avx2(x, y) };
+            }
             return;
         }
     }
-    table_example_batch_lanes(x, y);
+    table_example_batch_portable(x, y);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`table_example_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn table_example_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 6],
+    y: &mut [[T; N]; 6],
+) {
+    table_example_batch_lanes::<T, N, crate::Lanes<T, N>>(x, y);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn table_example_batch_avx2<T: crate::Real, const N: usize>(
     x: &[[T; N]; 6],
     y: &mut [[T; N]; 6],
 ) {
-    table_example_batch_lanes(x, y);
+    table_example_batch_lanes::<T, N, crate::Lanes<T, N>>(x, y);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn table_example_batch_f64x4(x: &[[f64; 4]; 6], y: &mut [[f64; 4]; 6]) {
+    table_example_batch_lanes::<f64, 4, crate::batch::F64x4>(x, y);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn table_example_batch_f32x8(x: &[[f32; 8]; 6], y: &mut [[f32; 8]; 6]) {
+    table_example_batch_lanes::<f32, 8, crate::batch::F32x8>(x, y);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn table_example_batch_lanes<T: crate::Real, const N: usize>(
+fn table_example_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     x: &[[T; N]; 6],
     y: &mut [[T; N]; 6],
 ) {
-    let x_alpha = crate::Lanes(x[0]);
-    let x_beta = crate::Lanes(x[1]);
-    let x_da = crate::Lanes(x[2]);
-    let x_h = crate::Lanes(x[3]);
-    let x_mach = crate::Lanes(x[4]);
-    let x_power = crate::Lanes(x[5]);
-    let w0 = x_alpha * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let (w1, [_]) = crate::Lanes::lookup([w0], |[a0]| tables::cz0::lookup(a0));
-    let w2 = x_beta * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let (w3, [_, _]) = crate::Lanes::lookup(
-        [w0, w2],
-        |[a0, a1]| tables::dlda::lookup(a0, a1),
-    );
-    let (w4, [_, _]) = crate::Lanes::lookup(
-        [w0, w2],
-        |[a0, a1]| tables::cl::lookup(a0, a1),
-    );
-    let (w5, [_]) = crate::Lanes::lookup([x_h], |[a0]| tables::temperature::lookup(a0));
-    let w6 = x_h / crate::Lanes::splat(T::literal(0.3048f64));
-    let w7 = w6.test(crate::Lanes::splat(T::zero()), |a, b| a < b);
-    let w8 = !w7;
-    let w9 = crate::Lanes::splat(T::literal(50000.0f64)).test(w6, |a, b| a < b);
-    let w10 = w9
-        .select(
-            crate::Lanes::splat(T::literal(50000.0f64)),
-            crate::Lanes::splat(T::zero()),
-        );
-    let w11 = !w9;
-    let w12 = w11.select(w6, crate::Lanes::splat(T::zero()));
+    let x_alpha = L::load(&x[0]);
+    let x_beta = L::load(&x[1]);
+    let x_da = L::load(&x[2]);
+    let x_h = L::load(&x[3]);
+    let x_mach = L::load(&x[4]);
+    let x_power = L::load(&x[5]);
+    let w0 = x_alpha * L::splat(T::literal(57.29577951308232f64));
+    let (w1, [_]) = L::lookup([w0], |[a0]| tables::cz0::lookup(a0));
+    let w2 = x_beta * L::splat(T::literal(57.29577951308232f64));
+    let (w3, [_, _]) = L::lookup([w0, w2], |[a0, a1]| tables::dlda::lookup(a0, a1));
+    let (w4, [_, _]) = L::lookup([w0, w2], |[a0, a1]| tables::cl::lookup(a0, a1));
+    let (w5, [_]) = L::lookup([x_h], |[a0]| tables::temperature::lookup(a0));
+    let w6 = x_h / L::splat(T::literal(0.3048f64));
+    let w7 = L::less(w6, L::splat(T::zero()));
+    let w8 = L::not(w7);
+    let w9 = L::less(L::splat(T::literal(50000.0f64)), w6);
+    let w10 = L::select(w9, L::splat(T::literal(50000.0f64)), L::splat(T::zero()));
+    let w11 = L::not(w9);
+    let w12 = L::select(w11, w6, L::splat(T::zero()));
     let w13 = w10 + w12;
-    let w14 = w8.select(w13, crate::Lanes::splat(T::zero()));
-    let w15 = x_mach.test(crate::Lanes::splat(T::zero()), |a, b| a < b);
-    let w16 = !w15;
-    let w17 = crate::Lanes::splat(T::one()).test(x_mach, |a, b| a < b);
-    let w18 = w17.select(crate::Lanes::splat(T::one()), crate::Lanes::splat(T::zero()));
-    let w19 = !w17;
-    let w20 = w19.select(x_mach, crate::Lanes::splat(T::zero()));
+    let w14 = L::select(w8, w13, L::splat(T::zero()));
+    let w15 = L::less(x_mach, L::splat(T::zero()));
+    let w16 = L::not(w15);
+    let w17 = L::less(L::splat(T::one()), x_mach);
+    let w18 = L::select(w17, L::splat(T::one()), L::splat(T::zero()));
+    let w19 = L::not(w17);
+    let w20 = L::select(w19, x_mach, L::splat(T::zero()));
     let w21 = w18 + w20;
-    let w22 = w16.select(w21, crate::Lanes::splat(T::zero()));
-    let w23 = x_power.test(crate::Lanes::splat(T::zero()), |a, b| a < b);
-    let w24 = !w23;
-    let w25 = crate::Lanes::splat(T::literal(100.0f64)).test(x_power, |a, b| a < b);
-    let w26 = w25
-        .select(
-            crate::Lanes::splat(T::literal(100.0f64)),
-            crate::Lanes::splat(T::zero()),
-        );
-    let w27 = !w25;
-    let w28 = w27.select(x_power, crate::Lanes::splat(T::zero()));
+    let w22 = L::select(w16, w21, L::splat(T::zero()));
+    let w23 = L::less(x_power, L::splat(T::zero()));
+    let w24 = L::not(w23);
+    let w25 = L::less(L::splat(T::literal(100.0f64)), x_power);
+    let w26 = L::select(w25, L::splat(T::literal(100.0f64)), L::splat(T::zero()));
+    let w27 = L::not(w25);
+    let w28 = L::select(w27, x_power, L::splat(T::zero()));
     let w29 = w26 + w28;
-    let w30 = w24.select(w29, crate::Lanes::splat(T::zero()));
-    let (w31, [_, _, _]) = crate::Lanes::lookup(
+    let w30 = L::select(w24, w29, L::splat(T::zero()));
+    let (w31, [_, _, _]) = L::lookup(
         [w14, w22, w30],
         |[a0, a1, a2]| tables::thrust::lookup(a0, a1, a2),
     );
-    let w32 = w31 * crate::Lanes::splat(T::literal(4.4482216152605f64));
-    let w33 = x_da * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let w34 = w33 / crate::Lanes::splat(T::literal(20.0f64));
+    let w32 = w31 * L::splat(T::literal(4.4482216152605f64));
+    let w33 = x_da * L::splat(T::literal(57.29577951308232f64));
+    let w34 = w33 / L::splat(T::literal(20.0f64));
     let w35 = w3 * w34;
     let w36 = w4 + w35;
-    y[0] = w1.0;
-    y[1] = w3.0;
-    y[2] = w4.0;
-    y[3] = w5.0;
-    y[4] = w32.0;
-    y[5] = w36.0;
+    y[0] = L::to_array(w1);
+    y[1] = L::to_array(w3);
+    y[2] = L::to_array(w4);
+    y[3] = L::to_array(w5);
+    y[4] = L::to_array(w32);
+    y[5] = L::to_array(w36);
 }

@@ -573,7 +573,8 @@ pub fn table_example_gradient<T: crate::Real>(x: &[T; 6], dcroll_dx: &mut [T; 6]
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`table_example_gradient`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`table_example_gradient_batch_portable`]) otherwise.
 #[inline]
 pub fn table_example_gradient_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 6],
@@ -582,55 +583,86 @@ pub fn table_example_gradient_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { table_example_gradient_batch_avx2(x, dcroll_dx) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    table_example_gradient_batch_f64x4(
+                        &*(x as *const [[T; N]; 6] as *const [[f64; 4]; 6]),
+                        &mut *(dcroll_dx as *mut [[T; N]; 6] as *mut [[f64; 4]; 6]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    table_example_gradient_batch_f32x8(
+                        &*(x as *const [[T; N]; 6] as *const [[f32; 8]; 6]),
+                        &mut *(dcroll_dx as *mut [[T; N]; 6] as *mut [[f32; 8]; 6]),
+                    )
+                };
+            } else {
+                unsafe { table_example_gradient_batch_avx2(x, dcroll_dx) };
+            }
             return;
         }
     }
-    table_example_gradient_batch_lanes(x, dcroll_dx);
+    table_example_gradient_batch_portable(x, dcroll_dx);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`table_example_gradient_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn table_example_gradient_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 6],
+    dcroll_dx: &mut [[T; N]; 6],
+) {
+    table_example_gradient_batch_lanes::<T, N, crate::Lanes<T, N>>(x, dcroll_dx);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn table_example_gradient_batch_avx2<T: crate::Real, const N: usize>(
     x: &[[T; N]; 6],
     dcroll_dx: &mut [[T; N]; 6],
 ) {
-    table_example_gradient_batch_lanes(x, dcroll_dx);
+    table_example_gradient_batch_lanes::<T, N, crate::Lanes<T, N>>(x, dcroll_dx);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn table_example_gradient_batch_f64x4(x: &[[f64; 4]; 6], dcroll_dx: &mut [[f64; 4]; 6]) {
+    table_example_gradient_batch_lanes::<f64, 4, crate::batch::F64x4>(x, dcroll_dx);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn table_example_gradient_batch_f32x8(x: &[[f32; 8]; 6], dcroll_dx: &mut [[f32; 8]; 6]) {
+    table_example_gradient_batch_lanes::<f32, 8, crate::batch::F32x8>(x, dcroll_dx);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn table_example_gradient_batch_lanes<T: crate::Real, const N: usize>(
-    x: &[[T; N]; 6],
-    dcroll_dx: &mut [[T; N]; 6],
-) {
-    let x_alpha = crate::Lanes(x[0]);
-    let x_beta = crate::Lanes(x[1]);
-    let x_da = crate::Lanes(x[2]);
-    let w0 = x_alpha * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let w1 = x_beta * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let w2 = x_da * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let w3 = w2 / crate::Lanes::splat(T::literal(20.0f64));
-    let (w16, [w4, w6]) = crate::Lanes::lookup(
-        [w0, w1],
-        |[a0, a1]| tables::dlda::lookup(a0, a1),
-    );
+fn table_example_gradient_batch_lanes<
+    T: crate::Real,
+    const N: usize,
+    L: crate::Lane<T, N>,
+>(x: &[[T; N]; 6], dcroll_dx: &mut [[T; N]; 6]) {
+    let x_alpha = L::load(&x[0]);
+    let x_beta = L::load(&x[1]);
+    let x_da = L::load(&x[2]);
+    let w0 = x_alpha * L::splat(T::literal(57.29577951308232f64));
+    let w1 = x_beta * L::splat(T::literal(57.29577951308232f64));
+    let w2 = x_da * L::splat(T::literal(57.29577951308232f64));
+    let w3 = w2 / L::splat(T::literal(20.0f64));
+    let (w16, [w4, w6]) = L::lookup([w0, w1], |[a0, a1]| tables::dlda::lookup(a0, a1));
     let w5 = w3 * w4;
     let w7 = w3 * w6;
-    let (_, [w8, w10]) = crate::Lanes::lookup(
-        [w0, w1],
-        |[a0, a1]| tables::cl::lookup(a0, a1),
-    );
-    let w9 = w8 * crate::Lanes::splat(T::one());
-    let w11 = w10 * crate::Lanes::splat(T::one());
+    let (_, [w8, w10]) = L::lookup([w0, w1], |[a0, a1]| tables::cl::lookup(a0, a1));
+    let w9 = w8 * L::splat(T::one());
+    let w11 = w10 * L::splat(T::one());
     let w12 = w5 + w9;
-    let w13 = w12 * crate::Lanes::splat(T::literal(57.29577951308232f64));
+    let w13 = w12 * L::splat(T::literal(57.29577951308232f64));
     let w14 = w7 + w11;
-    let w15 = w14 * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let w17 = w16 * crate::Lanes::splat(T::literal(2.8647889756541165f64));
-    dcroll_dx[0] = w13.0;
-    dcroll_dx[1] = w15.0;
-    dcroll_dx[2] = w17.0;
-    dcroll_dx[3] = crate::Lanes::splat(T::zero()).0;
-    dcroll_dx[4] = crate::Lanes::splat(T::zero()).0;
-    dcroll_dx[5] = crate::Lanes::splat(T::zero()).0;
+    let w15 = w14 * L::splat(T::literal(57.29577951308232f64));
+    let w17 = w16 * L::splat(T::literal(2.8647889756541165f64));
+    dcroll_dx[0] = L::to_array(w13);
+    dcroll_dx[1] = L::to_array(w15);
+    dcroll_dx[2] = L::to_array(w17);
+    dcroll_dx[3] = L::to_array(L::splat(T::zero()));
+    dcroll_dx[4] = L::to_array(L::splat(T::zero()));
+    dcroll_dx[5] = L::to_array(L::splat(T::zero()));
 }

@@ -1056,7 +1056,8 @@ pub fn table_example_jacobian<T: crate::Real>(x: &[T; 6], dy_dx: &mut [T; 12]) {
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`table_example_jacobian`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`table_example_jacobian_batch_portable`]) otherwise.
 #[inline]
 pub fn table_example_jacobian_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 6],
@@ -1065,143 +1066,166 @@ pub fn table_example_jacobian_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { table_example_jacobian_batch_avx2(x, dy_dx) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    table_example_jacobian_batch_f64x4(
+                        &*(x as *const [[T; N]; 6] as *const [[f64; 4]; 6]),
+                        &mut *(dy_dx as *mut [[T; N]; 12] as *mut [[f64; 4]; 12]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    table_example_jacobian_batch_f32x8(
+                        &*(x as *const [[T; N]; 6] as *const [[f32; 8]; 6]),
+                        &mut *(dy_dx as *mut [[T; N]; 12] as *mut [[f32; 8]; 12]),
+                    )
+                };
+            } else {
+                unsafe { table_example_jacobian_batch_avx2(x, dy_dx) };
+            }
             return;
         }
     }
-    table_example_jacobian_batch_lanes(x, dy_dx);
+    table_example_jacobian_batch_portable(x, dy_dx);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`table_example_jacobian_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn table_example_jacobian_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 6],
+    dy_dx: &mut [[T; N]; 12],
+) {
+    table_example_jacobian_batch_lanes::<T, N, crate::Lanes<T, N>>(x, dy_dx);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn table_example_jacobian_batch_avx2<T: crate::Real, const N: usize>(
     x: &[[T; N]; 6],
     dy_dx: &mut [[T; N]; 12],
 ) {
-    table_example_jacobian_batch_lanes(x, dy_dx);
+    table_example_jacobian_batch_lanes::<T, N, crate::Lanes<T, N>>(x, dy_dx);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn table_example_jacobian_batch_f64x4(x: &[[f64; 4]; 6], dy_dx: &mut [[f64; 4]; 12]) {
+    table_example_jacobian_batch_lanes::<f64, 4, crate::batch::F64x4>(x, dy_dx);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn table_example_jacobian_batch_f32x8(x: &[[f32; 8]; 6], dy_dx: &mut [[f32; 8]; 12]) {
+    table_example_jacobian_batch_lanes::<f32, 8, crate::batch::F32x8>(x, dy_dx);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn table_example_jacobian_batch_lanes<T: crate::Real, const N: usize>(
-    x: &[[T; N]; 6],
-    dy_dx: &mut [[T; N]; 12],
-) {
-    let x_alpha = crate::Lanes(x[0]);
-    let x_beta = crate::Lanes(x[1]);
-    let x_da = crate::Lanes(x[2]);
-    let x_h = crate::Lanes(x[3]);
-    let x_mach = crate::Lanes(x[4]);
-    let x_power = crate::Lanes(x[5]);
-    let w0 = x_alpha * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let (_, [w1]) = crate::Lanes::lookup([w0], |[a0]| tables::cz0::lookup(a0));
-    let w2 = w1 * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let w3 = x_beta * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let (w29, [w4, w6]) = crate::Lanes::lookup(
-        [w0, w3],
-        |[a0, a1]| tables::dlda::lookup(a0, a1),
-    );
-    let w5 = w4 * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let w7 = w6 * crate::Lanes::splat(T::zero());
+fn table_example_jacobian_batch_lanes<
+    T: crate::Real,
+    const N: usize,
+    L: crate::Lane<T, N>,
+>(x: &[[T; N]; 6], dy_dx: &mut [[T; N]; 12]) {
+    let x_alpha = L::load(&x[0]);
+    let x_beta = L::load(&x[1]);
+    let x_da = L::load(&x[2]);
+    let x_h = L::load(&x[3]);
+    let x_mach = L::load(&x[4]);
+    let x_power = L::load(&x[5]);
+    let w0 = x_alpha * L::splat(T::literal(57.29577951308232f64));
+    let (_, [w1]) = L::lookup([w0], |[a0]| tables::cz0::lookup(a0));
+    let w2 = w1 * L::splat(T::literal(57.29577951308232f64));
+    let w3 = x_beta * L::splat(T::literal(57.29577951308232f64));
+    let (w29, [w4, w6]) = L::lookup([w0, w3], |[a0, a1]| tables::dlda::lookup(a0, a1));
+    let w5 = w4 * L::splat(T::literal(57.29577951308232f64));
+    let w7 = w6 * L::splat(T::zero());
     let w8 = w5 + w7;
-    let (_, [w9, w11]) = crate::Lanes::lookup(
-        [w0, w3],
-        |[a0, a1]| tables::cl::lookup(a0, a1),
-    );
-    let w10 = w9 * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let w12 = w11 * crate::Lanes::splat(T::zero());
+    let (_, [w9, w11]) = L::lookup([w0, w3], |[a0, a1]| tables::cl::lookup(a0, a1));
+    let w10 = w9 * L::splat(T::literal(57.29577951308232f64));
+    let w12 = w11 * L::splat(T::zero());
     let w13 = w10 + w12;
-    let w14 = x_da * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let w15 = w14 / crate::Lanes::splat(T::literal(20.0f64));
+    let w14 = x_da * L::splat(T::literal(57.29577951308232f64));
+    let w15 = w14 / L::splat(T::literal(20.0f64));
     let w16 = w8 * w15;
     let w17 = w13 + w16;
-    let w18 = w4 * crate::Lanes::splat(T::zero());
-    let w19 = w6 * crate::Lanes::splat(T::literal(57.29577951308232f64));
+    let w18 = w4 * L::splat(T::zero());
+    let w19 = w6 * L::splat(T::literal(57.29577951308232f64));
     let w20 = w18 + w19;
-    let w21 = w9 * crate::Lanes::splat(T::zero());
-    let w22 = w11 * crate::Lanes::splat(T::literal(57.29577951308232f64));
+    let w21 = w9 * L::splat(T::zero());
+    let w22 = w11 * L::splat(T::literal(57.29577951308232f64));
     let w23 = w21 + w22;
     let w24 = w15 * w20;
     let w25 = w23 + w24;
     let w26 = w12 + w21;
     let w27 = w7 + w18;
     let w28 = w15 * w27;
-    let w30 = w29 * crate::Lanes::splat(T::literal(2.8647889756541165f64));
+    let w30 = w29 * L::splat(T::literal(2.8647889756541165f64));
     let w31 = w28 + w30;
     let w32 = w26 + w31;
-    let (_, [w33]) = crate::Lanes::lookup([x_h], |[a0]| tables::temperature::lookup(a0));
-    let w34 = w33 * crate::Lanes::splat(T::one());
-    let w35 = x_h / crate::Lanes::splat(T::literal(0.3048f64));
-    let w36 = w35.test(crate::Lanes::splat(T::zero()), |a, b| a < b);
-    let w37 = !w36;
-    let w38 = crate::Lanes::splat(T::literal(50000.0f64)).test(w35, |a, b| a < b);
-    let w39 = w38
-        .select(
-            crate::Lanes::splat(T::literal(50000.0f64)),
-            crate::Lanes::splat(T::zero()),
-        );
-    let w40 = !w38;
-    let w41 = w40.select(w35, crate::Lanes::splat(T::zero()));
+    let (_, [w33]) = L::lookup([x_h], |[a0]| tables::temperature::lookup(a0));
+    let w34 = w33 * L::splat(T::one());
+    let w35 = x_h / L::splat(T::literal(0.3048f64));
+    let w36 = L::less(w35, L::splat(T::zero()));
+    let w37 = L::not(w36);
+    let w38 = L::less(L::splat(T::literal(50000.0f64)), w35);
+    let w39 = L::select(w38, L::splat(T::literal(50000.0f64)), L::splat(T::zero()));
+    let w40 = L::not(w38);
+    let w41 = L::select(w40, w35, L::splat(T::zero()));
     let w42 = w39 + w41;
-    let w43 = w37.select(w42, crate::Lanes::splat(T::zero()));
-    let w44 = x_mach.test(crate::Lanes::splat(T::zero()), |a, b| a < b);
-    let w45 = !w44;
-    let w46 = crate::Lanes::splat(T::one()).test(x_mach, |a, b| a < b);
-    let w47 = w46.select(crate::Lanes::splat(T::one()), crate::Lanes::splat(T::zero()));
-    let w48 = !w46;
-    let w49 = w48.select(x_mach, crate::Lanes::splat(T::zero()));
+    let w43 = L::select(w37, w42, L::splat(T::zero()));
+    let w44 = L::less(x_mach, L::splat(T::zero()));
+    let w45 = L::not(w44);
+    let w46 = L::less(L::splat(T::one()), x_mach);
+    let w47 = L::select(w46, L::splat(T::one()), L::splat(T::zero()));
+    let w48 = L::not(w46);
+    let w49 = L::select(w48, x_mach, L::splat(T::zero()));
     let w50 = w47 + w49;
-    let w51 = w45.select(w50, crate::Lanes::splat(T::zero()));
-    let w52 = x_power.test(crate::Lanes::splat(T::zero()), |a, b| a < b);
-    let w53 = !w52;
-    let w54 = crate::Lanes::splat(T::literal(100.0f64)).test(x_power, |a, b| a < b);
-    let w55 = w54
-        .select(
-            crate::Lanes::splat(T::literal(100.0f64)),
-            crate::Lanes::splat(T::zero()),
-        );
-    let w56 = !w54;
-    let w57 = w56.select(x_power, crate::Lanes::splat(T::zero()));
+    let w51 = L::select(w45, w50, L::splat(T::zero()));
+    let w52 = L::less(x_power, L::splat(T::zero()));
+    let w53 = L::not(w52);
+    let w54 = L::less(L::splat(T::literal(100.0f64)), x_power);
+    let w55 = L::select(w54, L::splat(T::literal(100.0f64)), L::splat(T::zero()));
+    let w56 = L::not(w54);
+    let w57 = L::select(w56, x_power, L::splat(T::zero()));
     let w58 = w55 + w57;
-    let w59 = w53.select(w58, crate::Lanes::splat(T::zero()));
-    let w60 = w40
-        .select(
-            crate::Lanes::splat(T::literal(3.280839895013123f64)),
-            crate::Lanes::splat(T::zero()),
-        );
-    let w61 = w37.select(w60, crate::Lanes::splat(T::zero()));
-    let (_, [w62, w64, w67]) = crate::Lanes::lookup(
+    let w59 = L::select(w53, w58, L::splat(T::zero()));
+    let w60 = L::select(
+        w40,
+        L::splat(T::literal(3.280839895013123f64)),
+        L::splat(T::zero()),
+    );
+    let w61 = L::select(w37, w60, L::splat(T::zero()));
+    let (_, [w62, w64, w67]) = L::lookup(
         [w43, w51, w59],
         |[a0, a1, a2]| tables::thrust::lookup(a0, a1, a2),
     );
     let w63 = w61 * w62;
-    let w65 = w64 * crate::Lanes::splat(T::zero());
+    let w65 = w64 * L::splat(T::zero());
     let w66 = w63 + w65;
-    let w68 = w67 * crate::Lanes::splat(T::zero());
+    let w68 = w67 * L::splat(T::zero());
     let w69 = w66 + w68;
-    let w70 = w69 * crate::Lanes::splat(T::literal(4.4482216152605f64));
-    let w71 = w48.select(crate::Lanes::splat(T::one()), crate::Lanes::splat(T::zero()));
-    let w72 = w45.select(w71, crate::Lanes::splat(T::zero()));
-    let w73 = w62 * crate::Lanes::splat(T::zero());
+    let w70 = w69 * L::splat(T::literal(4.4482216152605f64));
+    let w71 = L::select(w48, L::splat(T::one()), L::splat(T::zero()));
+    let w72 = L::select(w45, w71, L::splat(T::zero()));
+    let w73 = w62 * L::splat(T::zero());
     let w74 = w64 * w72;
     let w75 = w73 + w74;
     let w76 = w68 + w75;
-    let w77 = w76 * crate::Lanes::splat(T::literal(4.4482216152605f64));
-    let w78 = w56.select(crate::Lanes::splat(T::one()), crate::Lanes::splat(T::zero()));
-    let w79 = w53.select(w78, crate::Lanes::splat(T::zero()));
+    let w77 = w76 * L::splat(T::literal(4.4482216152605f64));
+    let w78 = L::select(w56, L::splat(T::one()), L::splat(T::zero()));
+    let w79 = L::select(w53, w78, L::splat(T::zero()));
     let w80 = w65 + w73;
     let w81 = w67 * w79;
     let w82 = w80 + w81;
-    let w83 = w82 * crate::Lanes::splat(T::literal(4.4482216152605f64));
-    dy_dx[0] = w2.0; // ∂y[cz0]/∂x[alpha]
-    dy_dx[1] = w8.0; // ∂y[dlda]/∂x[alpha]
-    dy_dx[2] = w13.0; // ∂y[cl]/∂x[alpha]
-    dy_dx[3] = w17.0; // ∂y[c_roll]/∂x[alpha]
-    dy_dx[4] = w20.0; // ∂y[dlda]/∂x[beta]
-    dy_dx[5] = w23.0; // ∂y[cl]/∂x[beta]
-    dy_dx[6] = w25.0; // ∂y[c_roll]/∂x[beta]
-    dy_dx[7] = w32.0; // ∂y[c_roll]/∂x[da]
-    dy_dx[8] = w34.0; // ∂y[temperature]/∂x[h]
-    dy_dx[9] = w70.0; // ∂y[thrust]/∂x[h]
-    dy_dx[10] = w77.0; // ∂y[thrust]/∂x[mach]
-    dy_dx[11] = w83.0; // ∂y[thrust]/∂x[power]
+    let w83 = w82 * L::splat(T::literal(4.4482216152605f64));
+    dy_dx[0] = L::to_array(w2); // ∂y[cz0]/∂x[alpha]
+    dy_dx[1] = L::to_array(w8); // ∂y[dlda]/∂x[alpha]
+    dy_dx[2] = L::to_array(w13); // ∂y[cl]/∂x[alpha]
+    dy_dx[3] = L::to_array(w17); // ∂y[c_roll]/∂x[alpha]
+    dy_dx[4] = L::to_array(w20); // ∂y[dlda]/∂x[beta]
+    dy_dx[5] = L::to_array(w23); // ∂y[cl]/∂x[beta]
+    dy_dx[6] = L::to_array(w25); // ∂y[c_roll]/∂x[beta]
+    dy_dx[7] = L::to_array(w32); // ∂y[c_roll]/∂x[da]
+    dy_dx[8] = L::to_array(w34); // ∂y[temperature]/∂x[h]
+    dy_dx[9] = L::to_array(w70); // ∂y[thrust]/∂x[h]
+    dy_dx[10] = L::to_array(w77); // ∂y[thrust]/∂x[mach]
+    dy_dx[11] = L::to_array(w83); // ∂y[thrust]/∂x[power]
 }

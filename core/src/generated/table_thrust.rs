@@ -438,7 +438,8 @@ pub fn table_thrust<T: crate::Real>(x: &[T; 3], y: &mut [T; 4]) {
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`table_thrust`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`table_thrust_batch_portable`]) otherwise.
 #[inline]
 pub fn table_thrust_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 3],
@@ -447,77 +448,105 @@ pub fn table_thrust_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { table_thrust_batch_avx2(x, y) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    table_thrust_batch_f64x4(
+                        &*(x as *const [[T; N]; 3] as *const [[f64; 4]; 3]),
+                        &mut *(y as *mut [[T; N]; 4] as *mut [[f64; 4]; 4]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    table_thrust_batch_f32x8(
+                        &*(x as *const [[T; N]; 3] as *const [[f32; 8]; 3]),
+                        &mut *(y as *mut [[T; N]; 4] as *mut [[f32; 8]; 4]),
+                    )
+                };
+            } else {
+                unsafe { table_thrust_batch_avx2(x, y) };
+            }
             return;
         }
     }
-    table_thrust_batch_lanes(x, y);
+    table_thrust_batch_portable(x, y);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`table_thrust_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn table_thrust_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 3],
+    y: &mut [[T; N]; 4],
+) {
+    table_thrust_batch_lanes::<T, N, crate::Lanes<T, N>>(x, y);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn table_thrust_batch_avx2<T: crate::Real, const N: usize>(
     x: &[[T; N]; 3],
     y: &mut [[T; N]; 4],
 ) {
-    table_thrust_batch_lanes(x, y);
+    table_thrust_batch_lanes::<T, N, crate::Lanes<T, N>>(x, y);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn table_thrust_batch_f64x4(x: &[[f64; 4]; 3], y: &mut [[f64; 4]; 4]) {
+    table_thrust_batch_lanes::<f64, 4, crate::batch::F64x4>(x, y);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn table_thrust_batch_f32x8(x: &[[f32; 8]; 3], y: &mut [[f32; 8]; 4]) {
+    table_thrust_batch_lanes::<f32, 8, crate::batch::F32x8>(x, y);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn table_thrust_batch_lanes<T: crate::Real, const N: usize>(
+fn table_thrust_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     x: &[[T; N]; 3],
     y: &mut [[T; N]; 4],
 ) {
-    let x_altitude = crate::Lanes(x[0]);
-    let x_mach = crate::Lanes(x[1]);
-    let x_power = crate::Lanes(x[2]);
-    let w0 = x_altitude.test(crate::Lanes::splat(T::zero()), |a, b| a < b);
-    let w1 = !w0;
-    let w2 = crate::Lanes::splat(T::literal(50000.0f64)).test(x_altitude, |a, b| a < b);
-    let w3 = w2
-        .select(
-            crate::Lanes::splat(T::literal(50000.0f64)),
-            crate::Lanes::splat(T::zero()),
-        );
-    let w4 = !w2;
-    let w5 = w4.select(x_altitude, crate::Lanes::splat(T::zero()));
+    let x_altitude = L::load(&x[0]);
+    let x_mach = L::load(&x[1]);
+    let x_power = L::load(&x[2]);
+    let w0 = L::less(x_altitude, L::splat(T::zero()));
+    let w1 = L::not(w0);
+    let w2 = L::less(L::splat(T::literal(50000.0f64)), x_altitude);
+    let w3 = L::select(w2, L::splat(T::literal(50000.0f64)), L::splat(T::zero()));
+    let w4 = L::not(w2);
+    let w5 = L::select(w4, x_altitude, L::splat(T::zero()));
     let w6 = w3 + w5;
-    let w7 = w1.select(w6, crate::Lanes::splat(T::zero()));
-    let w8 = x_mach.test(crate::Lanes::splat(T::zero()), |a, b| a < b);
-    let w9 = !w8;
-    let w10 = crate::Lanes::splat(T::one()).test(x_mach, |a, b| a < b);
-    let w11 = w10.select(crate::Lanes::splat(T::one()), crate::Lanes::splat(T::zero()));
-    let w12 = !w10;
-    let w13 = w12.select(x_mach, crate::Lanes::splat(T::zero()));
+    let w7 = L::select(w1, w6, L::splat(T::zero()));
+    let w8 = L::less(x_mach, L::splat(T::zero()));
+    let w9 = L::not(w8);
+    let w10 = L::less(L::splat(T::one()), x_mach);
+    let w11 = L::select(w10, L::splat(T::one()), L::splat(T::zero()));
+    let w12 = L::not(w10);
+    let w13 = L::select(w12, x_mach, L::splat(T::zero()));
     let w14 = w11 + w13;
-    let w15 = w9.select(w14, crate::Lanes::splat(T::zero()));
-    let w16 = x_power.test(crate::Lanes::splat(T::zero()), |a, b| a < b);
-    let w17 = !w16;
-    let w18 = crate::Lanes::splat(T::literal(100.0f64)).test(x_power, |a, b| a < b);
-    let w19 = w18
-        .select(
-            crate::Lanes::splat(T::literal(100.0f64)),
-            crate::Lanes::splat(T::zero()),
-        );
-    let w20 = !w18;
-    let w21 = w20.select(x_power, crate::Lanes::splat(T::zero()));
+    let w15 = L::select(w9, w14, L::splat(T::zero()));
+    let w16 = L::less(x_power, L::splat(T::zero()));
+    let w17 = L::not(w16);
+    let w18 = L::less(L::splat(T::literal(100.0f64)), x_power);
+    let w19 = L::select(w18, L::splat(T::literal(100.0f64)), L::splat(T::zero()));
+    let w20 = L::not(w18);
+    let w21 = L::select(w20, x_power, L::splat(T::zero()));
     let w22 = w19 + w21;
-    let w23 = w17.select(w22, crate::Lanes::splat(T::zero()));
-    let (w24, [w25, w27, w29]) = crate::Lanes::lookup(
+    let w23 = L::select(w17, w22, L::splat(T::zero()));
+    let (w24, [w25, w27, w29]) = L::lookup(
         [w7, w15, w23],
         |[a0, a1, a2]| tables::thrust::lookup(a0, a1, a2),
     );
-    let w26 = w25 * crate::Lanes::splat(T::one());
-    let w28 = w27 * crate::Lanes::splat(T::one());
-    let w30 = w29 * crate::Lanes::splat(T::one());
-    let w31 = w1.select(w26, crate::Lanes::splat(T::zero()));
-    let w32 = w4.select(w31, crate::Lanes::splat(T::zero()));
-    let w33 = w9.select(w28, crate::Lanes::splat(T::zero()));
-    let w34 = w12.select(w33, crate::Lanes::splat(T::zero()));
-    let w35 = w17.select(w30, crate::Lanes::splat(T::zero()));
-    let w36 = w20.select(w35, crate::Lanes::splat(T::zero()));
-    y[0] = w24.0;
-    y[1] = w32.0;
-    y[2] = w34.0;
-    y[3] = w36.0;
+    let w26 = w25 * L::splat(T::one());
+    let w28 = w27 * L::splat(T::one());
+    let w30 = w29 * L::splat(T::one());
+    let w31 = L::select(w1, w26, L::splat(T::zero()));
+    let w32 = L::select(w4, w31, L::splat(T::zero()));
+    let w33 = L::select(w9, w28, L::splat(T::zero()));
+    let w34 = L::select(w12, w33, L::splat(T::zero()));
+    let w35 = L::select(w17, w30, L::splat(T::zero()));
+    let w36 = L::select(w20, w35, L::splat(T::zero()));
+    y[0] = L::to_array(w24);
+    y[1] = L::to_array(w32);
+    y[2] = L::to_array(w34);
+    y[3] = L::to_array(w36);
 }
