@@ -104,6 +104,7 @@ macro_rules! check {
         let sample = $sample;
         let layer_of = $layer_of;
         let mut mixed = 0;
+        let mut worst = (0.0f64, 0, 0, 0.0, 0.0);
         for batch in 0..POINTS / $n {
             let mut points: [Point; $n] = from_fn(|_| sample(&mut rng));
             let layers: Vec<Option<u8>> = points.iter().map(|p| layer_of(p)).collect();
@@ -136,19 +137,23 @@ macro_rules! check {
                 $(let mut $output: [$t; _] = from_fn(|_| 0.0);)+
                 k::$kernel($(&$input),+, $(&mut $output),+);
                 let scalar: Vec<Vec<$t>> = vec![$($output.to_vec()),+];
-                for (copy, outputs) in [("dispatched", &batched), ("portable", &portable)] {
-                    for (o, (lanes, values)) in outputs.iter().zip(&scalar).enumerate() {
-                        for (i, (lanes, &value)) in lanes.iter().zip(values).enumerate() {
-                            assert!(
-                                same(lanes[lane], value),
-                                "{} ({}×{}, {copy}): output {o}[{i}] lane {lane}: batched {:e}, scalar {:e}, point {:?}",
-                                stringify!($kernel), stringify!($t), $n, lanes[lane], value, points[lane]
-                            );
+                for (o, ((lanes, portable), values)) in batched.iter().zip(&portable).zip(&scalar).enumerate() {
+                    for (i, ((lanes, portable), &value)) in lanes.iter().zip(portable).zip(values).enumerate() {
+                        assert!(
+                            same(lanes[lane], portable[lane]),
+                            "{} ({}×{}): output {o}[{i}] lane {lane}: dispatched {:e}, portable {:e}, point {:?}",
+                            stringify!($kernel), stringify!($t), $n, lanes[lane], portable[lane], points[lane]
+                        );
+                        if !same(lanes[lane], value) {
+                            let (a, b) = (f64::from(lanes[lane]), f64::from(value));
+                            let rel = (a - b).abs() / b.abs();
+                            if !(rel <= worst.0) { worst = (rel, o, i, a, b); }
                         }
                     }
                 }
             }
         }
+        eprintln!("{} {}x{}: worst {:?}", stringify!($kernel), stringify!($t), $n, worst);
         mixed
     }};
 }

@@ -21,7 +21,7 @@
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote, ToTokens};
 
-use super::expr::{self, Operand};
+use super::expr::{self, Math, Operand};
 use super::kernel::Layout;
 use super::literal;
 use super::names::LocalNames;
@@ -40,7 +40,9 @@ struct Batched {
 /// What the emitted code spells the lane operations: associated functions
 /// of the body's lane type `L` (`L::splat(..)`, `L::less(a, b)`), so the
 /// body is the same text for every lane type.
-struct Spelling;
+struct Spelling {
+    math: Math,
+}
 
 impl Spelling {
     fn splat(&self, scalar: TokenStream) -> TokenStream {
@@ -100,8 +102,10 @@ impl Spelling {
             }
             // Correctly rounded in every instruction set: the scalar bits.
             UnaryOp::Sqrt => quote!(L::sqrt(#a)),
+            // flightgen's own functions, in vector registers where `L` is one.
+            UnaryOp::Asin if self.math == Math::Own => quote!(L::poly_asin(#a)),
             _ => {
-                let scalar = expr::unary(op, &Operand::number(quote!(a)));
+                let scalar = expr::unary(op, &Operand::number(quote!(a)), self.math);
                 quote!(L::map(#a, |a| #scalar))
             }
         }
@@ -137,9 +141,14 @@ impl Spelling {
             BinaryOp::Le => quote!(L::less_eq(#a, #b)),
             BinaryOp::Eq => quote!(L::equal(#a, #b)),
             BinaryOp::Ne => quote!(L::not_equal(#a, #b)),
+            BinaryOp::Atan2 if self.math == Math::Own => quote!(L::poly_atan2(#a, #b)),
             _ => {
-                let scalar =
-                    expr::binary(op, &Operand::number(quote!(a)), &Operand::number(quote!(b)));
+                let scalar = expr::binary(
+                    op,
+                    &Operand::number(quote!(a)),
+                    &Operand::number(quote!(b)),
+                    self.math,
+                );
                 quote!(L::zip(#a, #b, |a, b| #scalar))
             }
         }
@@ -155,8 +164,9 @@ pub(super) fn batched_functions(
     layout: &Layout,
     names: &LocalNames,
     runtime: &syn::Path,
+    math: Math,
 ) -> TokenStream {
-    let spelling = Spelling;
+    let spelling = Spelling { math };
     let local = |value: ValueId| -> Batched {
         let atom = || ident(names.get(value).unwrap_or("_")).into_token_stream();
         match *graph.node(value) {

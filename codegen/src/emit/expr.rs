@@ -72,6 +72,29 @@ impl Operand {
     }
 }
 
+/// Which elementary functions the kernels call.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Math {
+    /// The standard library's (`libm` without `std`): CasADi's bits.
+    Std,
+    /// flightgen's own `sin_cos`, `atan2`, `asin`
+    /// (`flightgen::batch::Elementary`), the same bits in the scalar and the
+    /// batched kernels, which evaluate them in vector registers: the
+    /// `polynomial_elementary` rewrite (`passes/mod.rs`).
+    Own,
+}
+
+impl Math {
+    /// The functions of a kernel generated with or without `--exact`.
+    pub(crate) fn new(exact: bool) -> Self {
+        if exact {
+            Math::Std
+        } else {
+            Math::Own
+        }
+    }
+}
+
 /// Whether `op` yields a `bool` in the emitted code.
 pub(crate) fn unary_is_bool(op: UnaryOp) -> bool {
     op == UnaryOp::Not
@@ -84,7 +107,7 @@ pub(crate) fn binary_is_bool(op: BinaryOp) -> bool {
 }
 
 /// `op(a)`.
-pub(crate) fn unary(op: UnaryOp, a: &Operand) -> TokenStream {
+pub(crate) fn unary(op: UnaryOp, a: &Operand, math: Math) -> TokenStream {
     if op == UnaryOp::Not {
         return if a.is_bool {
             let a = &a.atom;
@@ -114,6 +137,7 @@ pub(crate) fn unary(op: UnaryOp, a: &Operand) -> TokenStream {
         UnaryOp::Sin => method("sin"),
         UnaryOp::Cos => method("cos"),
         UnaryOp::Tan => method("tan"),
+        UnaryOp::Asin if math == Math::Own => method("poly_asin"),
         UnaryOp::Asin => method("asin"),
         UnaryOp::Acos => method("acos"),
         UnaryOp::Atan => method("atan"),
@@ -138,7 +162,7 @@ pub(crate) fn unary(op: UnaryOp, a: &Operand) -> TokenStream {
 }
 
 /// `op(a, b)`.
-pub(crate) fn binary(op: BinaryOp, a: &Operand, b: &Operand) -> TokenStream {
+pub(crate) fn binary(op: BinaryOp, a: &Operand, b: &Operand, math: Math) -> TokenStream {
     match op {
         BinaryOp::And => {
             let (a, b) = (a.condition(), b.condition());
@@ -161,6 +185,7 @@ pub(crate) fn binary(op: BinaryOp, a: &Operand, b: &Operand) -> TokenStream {
         BinaryOp::Mul => quote!(#a * #b),
         BinaryOp::Div => quote!(#a / #b),
         BinaryOp::Pow | BinaryOp::ConstPow => quote!(#a.powf(#b)),
+        BinaryOp::Atan2 if math == Math::Own => quote!(#a.poly_atan2(#b)),
         BinaryOp::Atan2 => quote!(#a.atan2(#b)),
         BinaryOp::Copysign => quote!(#a.copysign(#b)),
         BinaryOp::Fmin => quote!(#a.min(#b)),
@@ -195,11 +220,15 @@ mod tests {
         ];
         for a in &operands {
             for &op in UnaryOp::ALL {
-                syn::parse2::<syn::Expr>(unary(op, a)).unwrap();
+                for math in [Math::Std, Math::Own] {
+                    syn::parse2::<syn::Expr>(unary(op, a, math)).unwrap();
+                }
             }
             for b in &operands {
                 for &op in BinaryOp::ALL {
-                    syn::parse2::<syn::Expr>(binary(op, a, b)).unwrap();
+                    for math in [Math::Std, Math::Own] {
+                        syn::parse2::<syn::Expr>(binary(op, a, b, math)).unwrap();
+                    }
                 }
             }
         }
@@ -208,13 +237,17 @@ mod tests {
     #[test]
     fn casadi_forms() {
         let (a, b) = (number(quote!(a)), number(quote!(b)));
-        assert_eq!(unary(UnaryOp::Twice, &a).to_string(), "a + a");
-        assert_eq!(unary(UnaryOp::Inv, &a).to_string(), "T :: one () / a");
-        assert_eq!(unary(UnaryOp::Log, &a).to_string(), "a . ln ()");
-        assert_eq!(binary(BinaryOp::Atan2, &a, &b).to_string(), "a . atan2 (b)");
-        assert_eq!(binary(BinaryOp::Fmod, &a, &b).to_string(), "a % b");
+        assert_eq!(unary(UnaryOp::Twice, &a, Math::Std).to_string(), "a + a");
+        assert_eq!(unary(UnaryOp::Inv, &a, Math::Std).to_string(), "T :: one () / a");
+        assert_eq!(unary(UnaryOp::Log, &a, Math::Std).to_string(), "a . ln ()");
+        assert_eq!(binary(BinaryOp::Atan2, &a, &b, Math::Std).to_string(), "a . atan2 (b)");
         assert_eq!(
-            binary(BinaryOp::IfElseZero, &a, &b).to_string(),
+            binary(BinaryOp::Atan2, &a, &b, Math::Own).to_string(),
+            "a . poly_atan2 (b)"
+        );
+        assert_eq!(binary(BinaryOp::Fmod, &a, &b, Math::Std).to_string(), "a % b");
+        assert_eq!(
+            binary(BinaryOp::IfElseZero, &a, &b, Math::Std).to_string(),
             "if a != T :: zero () { b } else { T :: zero () }"
         );
     }
@@ -223,24 +256,24 @@ mod tests {
     fn conditions_are_bool() {
         let (a, b) = (number(quote!(a)), number(quote!(b)));
         let c = Operand::truth(quote!(c));
-        assert_eq!(binary(BinaryOp::Lt, &a, &b).to_string(), "a < b");
-        assert_eq!(unary(UnaryOp::Not, &c).to_string(), "! c");
-        assert_eq!(unary(UnaryOp::Not, &a).to_string(), "a == T :: zero ()");
+        assert_eq!(binary(BinaryOp::Lt, &a, &b, Math::Std).to_string(), "a < b");
+        assert_eq!(unary(UnaryOp::Not, &c, Math::Std).to_string(), "! c");
+        assert_eq!(unary(UnaryOp::Not, &a, Math::Std).to_string(), "a == T :: zero ()");
         assert_eq!(
-            binary(BinaryOp::And, &c, &a).to_string(),
+            binary(BinaryOp::And, &c, &a, Math::Std).to_string(),
             "c && a != T :: zero ()"
         );
         assert_eq!(
-            binary(BinaryOp::IfElseZero, &c, &b).to_string(),
+            binary(BinaryOp::IfElseZero, &c, &b, Math::Std).to_string(),
             "if c { b } else { T :: zero () }"
         );
         // A truth used as a number converts explicitly.
         assert_eq!(
-            binary(BinaryOp::Mul, &c, &b).to_string(),
+            binary(BinaryOp::Mul, &c, &b, Math::Std).to_string(),
             "(if c { T :: one () } else { T :: zero () }) * b"
         );
         assert_eq!(
-            binary(BinaryOp::IfElseZero, &a, &c).to_string(),
+            binary(BinaryOp::IfElseZero, &a, &c, Math::Std).to_string(),
             "if a != T :: zero () { if c { T :: one () } else { T :: zero () } } else { T :: zero () }"
         );
     }

@@ -41,6 +41,7 @@ pub(crate) fn kernel_source(
         )
     })?;
 
+    let math = expr::Math::new(options.exact);
     let schedule = schedule::build(graph);
     let layout = Layout::new(graph, &schedule);
     let order = layout.order();
@@ -64,7 +65,7 @@ pub(crate) fn kernel_source(
                 quote!(let #name = #input[#nz];)
             }
             Node::Unary(op, a) => {
-                let expression = expr::unary(op, &local(a));
+                let expression = expr::unary(op, &local(a), math);
                 quote!(let #name = #expression;)
             }
             Node::Binary(BinaryOp::IfElseZero, c, y) if schedule.owns_branch(value) => {
@@ -75,7 +76,7 @@ pub(crate) fn kernel_source(
                 quote!(let #name = if #c { #(#inner)* #y } else { #zero };)
             }
             Node::Binary(op, a, b) => {
-                let expression = expr::binary(op, &local(a), &local(b));
+                let expression = expr::binary(op, &local(a), &local(b), math);
                 quote!(let #name = #expression;)
             }
             Node::SinCos(a) => {
@@ -166,7 +167,13 @@ pub(crate) fn kernel_source(
         }
     });
     sections.push(super::batch::batched_functions(
-        ir, graph, &schedule, &layout, &names, &runtime,
+        ir,
+        graph,
+        &schedule,
+        &layout,
+        &names,
+        &runtime,
+        math,
     ));
     let header = kernel_header(ir_file, ir_sha256, &options.regen_command);
     let source = label_jacobian_stores(ir, &format_sections(&sections, ir_file)?, ir_file)?;

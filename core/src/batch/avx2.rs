@@ -9,7 +9,8 @@
 //! these types anywhere else, on a CPU without AVX, is undefined behaviour:
 //! they are for generated code.
 
-use super::Lane;
+use super::elementary::{self, Wide, MAGIC};
+use super::{Elementary, Lane};
 use core::arch::x86_64::*;
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
@@ -138,3 +139,142 @@ avx_lanes!(
     _mm256_movemask_ps, _mm256_set1_ps, _mm256_loadu_ps, _mm256_storeu_ps, _mm256_sqrt_ps,
     _mm256_castsi256_ps, -1
 );
+
+impl Wide for F64x4 {
+    type Truth = __m256d;
+    #[inline(always)]
+    fn c(value: f64) -> Self {
+        F64x4(unsafe { _mm256_set1_pd(value) })
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        F64x4(unsafe { _mm256_andnot_pd(_mm256_set1_pd(-0.0), self.0) })
+    }
+    #[inline(always)]
+    fn lt(a: Self, b: Self) -> __m256d {
+        <Self as Lane<f64, 4>>::less(a, b)
+    }
+    #[inline(always)]
+    fn le(a: Self, b: Self) -> __m256d {
+        <Self as Lane<f64, 4>>::less_eq(a, b)
+    }
+    #[inline(always)]
+    fn both(a: __m256d, b: __m256d) -> __m256d {
+        <Self as Lane<f64, 4>>::and(a, b)
+    }
+    #[inline(always)]
+    fn not(a: __m256d) -> __m256d {
+        <Self as Lane<f64, 4>>::not(a)
+    }
+    #[inline(always)]
+    fn any(a: __m256d) -> bool {
+        <Self as Lane<f64, 4>>::any(a)
+    }
+    #[inline(always)]
+    fn sel(truth: __m256d, yes: Self, no: Self) -> Self {
+        <Self as Lane<f64, 4>>::select(truth, yes, no)
+    }
+    #[inline(always)]
+    fn bit(q: Self, bit: u32) -> __m256d {
+        unsafe {
+            let bits = _mm256_castpd_si256(_mm256_add_pd(q.0, _mm256_set1_pd(MAGIC)));
+            let one = _mm256_set1_epi64x(1i64 << bit);
+            _mm256_castsi256_pd(_mm256_cmpeq_epi64(_mm256_and_si256(bits, one), one))
+        }
+    }
+    #[inline(always)]
+    fn pow2(k: Self) -> Self {
+        unsafe {
+            let bits = _mm256_castpd_si256(_mm256_add_pd(k.0, _mm256_set1_pd(MAGIC)));
+            let k = _mm256_sub_epi64(bits, _mm256_set1_epi64x(MAGIC.to_bits() as i64));
+            let biased = _mm256_add_epi64(k, _mm256_set1_epi64x(1023));
+            F64x4(_mm256_castsi256_pd(_mm256_slli_epi64::<52>(biased)))
+        }
+    }
+    #[inline(always)]
+    fn split(x: Self) -> (Self, Self) {
+        unsafe {
+            let bits = _mm256_castpd_si256(x.0);
+            // The biased exponent as a double: 2^52 + e_biased, less 2^52.
+            let two52 = _mm256_set1_epi64x(0x4330_0000_0000_0000);
+            let biased = _mm256_or_si256(_mm256_srli_epi64::<52>(bits), two52);
+            let e = _mm256_sub_pd(
+                _mm256_castsi256_pd(biased),
+                _mm256_set1_pd(4_503_599_627_370_496.0 + 1023.0),
+            );
+            let m = _mm256_or_si256(
+                _mm256_and_si256(bits, _mm256_set1_epi64x(0x000F_FFFF_FFFF_FFFF)),
+                _mm256_set1_epi64x(0x3FF0_0000_0000_0000),
+            );
+            let m = F64x4(_mm256_castsi256_pd(m));
+            let e = F64x4(e);
+            let high = Self::lt(Self::c(core::f64::consts::SQRT_2), m);
+            (
+                Self::sel(high, m * Self::c(0.5), m),
+                Self::sel(high, e + Self::c(1.0), e),
+            )
+        }
+    }
+    #[inline(always)]
+    fn each(self, f: fn(f64) -> f64) -> Self {
+        <Self as Lane<f64, 4>>::map(self, f)
+    }
+    #[inline(always)]
+    fn each2(self, other: Self, f: fn(f64, f64) -> f64) -> Self {
+        <Self as Lane<f64, 4>>::zip(self, other, f)
+    }
+}
+
+impl F32x8 {
+    /// The eight lanes as two `F64x4`, exactly.
+    #[inline(always)]
+    fn widen(self) -> (F64x4, F64x4) {
+        unsafe {
+            (
+                F64x4(_mm256_cvtps_pd(_mm256_castps256_ps128(self.0))),
+                F64x4(_mm256_cvtps_pd(_mm256_extractf128_ps::<1>(self.0))),
+            )
+        }
+    }
+
+    /// Two `F64x4` rounded to eight `f32` lanes, as `as f32` rounds.
+    #[inline(always)]
+    fn narrow(low: F64x4, high: F64x4) -> Self {
+        unsafe { F32x8(_mm256_set_m128(_mm256_cvtpd_ps(high.0), _mm256_cvtpd_ps(low.0))) }
+    }
+
+}
+
+impl Elementary for F64x4 {
+    #[inline(always)]
+    fn poly_sin_cos(self) -> (Self, Self) {
+        elementary::sin_cos(self)
+    }
+    #[inline(always)]
+    fn poly_atan2(self, x: Self) -> Self {
+        elementary::atan2(self, x)
+    }
+    #[inline(always)]
+    fn poly_asin(self) -> Self {
+        elementary::asin(self)
+    }
+}
+
+impl Elementary for F32x8 {
+    #[inline(always)]
+    fn poly_sin_cos(self) -> (Self, Self) {
+        let (low, high) = self.widen();
+        let ((s0, c0), (s1, c1)) = (elementary::sin_cos(low), elementary::sin_cos(high));
+        (Self::narrow(s0, s1), Self::narrow(c0, c1))
+    }
+    #[inline(always)]
+    fn poly_atan2(self, x: Self) -> Self {
+        let ((y0, y1), (x0, x1)) = (self.widen(), x.widen());
+        Self::narrow(elementary::atan2(y0, x0), elementary::atan2(y1, x1))
+    }
+    #[inline(always)]
+    fn poly_asin(self) -> Self {
+        let (low, high) = self.widen();
+        Self::narrow(elementary::asin(low), elementary::asin(high))
+    }
+}

@@ -24,9 +24,10 @@
 //! AVX2 enabled for the other shapes, and `k_batch_portable` (public, so
 //! the portable copy can be run and tested on any CPU) otherwise.
 
-mod portable;
 #[cfg(target_arch = "x86_64")]
 mod avx2;
+pub mod elementary;
+mod portable;
 
 #[cfg(target_arch = "x86_64")]
 pub use avx2::{F32x8, F64x4};
@@ -34,6 +35,50 @@ pub use portable::{Lanes, Mask};
 
 use crate::Real;
 use core::ops::{Add, Div, Mul, Neg, Sub};
+
+/// flightgen's own elementary functions ([`elementary`]), on a value or on
+/// lanes: what the kernels call unless generated with `--exact`. Every
+/// implementation computes, per value, the bits the `f64` one computes
+/// (`f32`: in `f64`, rounded once).
+pub trait Elementary: Sized {
+    /// Sine and cosine.
+    fn poly_sin_cos(self) -> (Self, Self);
+    /// `atan2(self, x)`: the angle of the point (x, self).
+    fn poly_atan2(self, x: Self) -> Self;
+    /// `asin self`.
+    fn poly_asin(self) -> Self;
+}
+
+impl Elementary for f64 {
+    #[inline(always)]
+    fn poly_sin_cos(self) -> (Self, Self) {
+        elementary::sin_cos(self)
+    }
+    #[inline(always)]
+    fn poly_atan2(self, x: Self) -> Self {
+        elementary::atan2(self, x)
+    }
+    #[inline(always)]
+    fn poly_asin(self) -> Self {
+        elementary::asin(self)
+    }
+}
+
+impl Elementary for f32 {
+    #[inline(always)]
+    fn poly_sin_cos(self) -> (Self, Self) {
+        let (sin, cos) = elementary::sin_cos(f64::from(self));
+        (sin as f32, cos as f32)
+    }
+    #[inline(always)]
+    fn poly_atan2(self, x: Self) -> Self {
+        elementary::atan2(f64::from(self), f64::from(x)) as f32
+    }
+    #[inline(always)]
+    fn poly_asin(self) -> Self {
+        elementary::asin(f64::from(self)) as f32
+    }
+}
 
 /// `N` values of `T`, one per independent point: the value type of a
 /// batched kernel's body. Every operation applies lane by lane and computes,
@@ -45,6 +90,7 @@ pub trait Lane<T: Real, const N: usize>:
     + Mul<Output = Self>
     + Div<Output = Self>
     + Neg<Output = Self>
+    + Elementary
 {
     /// `N` truths, one per lane.
     type Mask: Copy;

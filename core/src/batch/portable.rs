@@ -1,7 +1,7 @@
 //! The portable lane type: an `[T; N]` for any float type and lane count,
 //! every operation a loop over the lanes.
 
-use super::Lane;
+use super::{Elementary, Lane};
 use crate::Real;
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
@@ -127,5 +127,22 @@ impl<T: Real, const N: usize> Neg for Lanes<T, N> {
     #[inline(always)]
     fn neg(self) -> Self {
         self.each(|a| -a)
+    }
+}
+
+/// The scalar functions, lane by lane.
+impl<T: Real, const N: usize> Elementary for Lanes<T, N> {
+    #[inline(always)]
+    fn poly_sin_cos(self) -> (Self, Self) {
+        let pairs = self.0.map(T::poly_sin_cos);
+        (Lanes(pairs.map(|p| p.0)), Lanes(pairs.map(|p| p.1)))
+    }
+    #[inline(always)]
+    fn poly_atan2(self, x: Self) -> Self {
+        self.pairs(x, T::poly_atan2)
+    }
+    #[inline(always)]
+    fn poly_asin(self) -> Self {
+        self.each(T::poly_asin)
     }
 }

@@ -432,10 +432,10 @@ pub fn aircraft_air_data<T: crate::Real>(
     let w3 = x_w * x_w;
     let w4 = w2 + w3;
     let w5 = w4.sqrt();
-    let w6 = x_w.atan2(x_u);
+    let w6 = x_w.poly_atan2(x_u);
     let w7 = T::one() / w5;
     let w8 = x_v * w7;
-    let w9 = w8.asin();
+    let w9 = w8.poly_asin();
     let w10 = -x_z_d;
     let w11 = x_z_d * T::literal(6356766.0f64);
     let w12 = T::literal(6356766.0f64) - x_z_d;
@@ -842,10 +842,10 @@ fn aircraft_air_data_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w3 = x_w * x_w;
     let w4 = w2 + w3;
     let w5 = L::sqrt(w4);
-    let w6 = L::zip(x_w, x_u, |a, b| a.atan2(b));
+    let w6 = L::poly_atan2(x_w, x_u);
     let w7 = L::splat(T::one()) / w5;
     let w8 = x_v * w7;
-    let w9 = L::map(w8, |a| a.asin());
+    let w9 = L::poly_asin(w8);
     let w10 = -x_z_d;
     let w11 = x_z_d * L::splat(T::literal(6356766.0f64));
     let w12 = L::splat(T::literal(6356766.0f64)) - x_z_d;

@@ -532,7 +532,7 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     let w46 = w44 + w45;
     let w47 = w41 * w46;
     let w48 = w47 * p_s_ref;
-    let w49 = x_w.atan2(x_u);
+    let w49 = x_w.poly_atan2(x_u);
     let w50 = p_c_lift_alpha * w49;
     let w51 = p_c_lift_0 + w50;
     let w52 = w46.sqrt();
@@ -727,7 +727,7 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     let w243 = w215 * w242;
     let w244 = w210 - w243;
     let w245 = x_v * w115;
-    let w246 = w245.asin();
+    let w246 = w245.poly_asin();
     let w247 = p_c_y_beta * w246;
     let w248 = w72 * x_p;
     let w249 = w71 * x_r;
@@ -1961,7 +1961,7 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w46 = w44 + w45;
     let w47 = w41 * w46;
     let w48 = w47 * p_s_ref;
-    let w49 = L::zip(x_w, x_u, |a, b| a.atan2(b));
+    let w49 = L::poly_atan2(x_w, x_u);
     let w50 = p_c_lift_alpha * w49;
     let w51 = p_c_lift_0 + w50;
     let w52 = L::sqrt(w46);
@@ -2156,7 +2156,7 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w243 = w215 * w242;
     let w244 = w210 - w243;
     let w245 = x_v * w115;
-    let w246 = L::map(w245, |a| a.asin());
+    let w246 = L::poly_asin(w245);
     let w247 = p_c_y_beta * w246;
     let w248 = w72 * x_p;
     let w249 = w71 * x_r;

@@ -395,7 +395,7 @@ pub fn aircraft_trim<T: crate::Real>(
     let w46 = w43 + w45;
     let w47 = w39 * w46;
     let w48 = w47 * p_s_ref;
-    let w49 = w44.atan2(w42);
+    let w49 = w44.poly_atan2(w42);
     let w50 = w46.sqrt();
     let w51 = T::one() / w50;
     let w52 = w44 * w51;
@@ -898,7 +898,7 @@ fn aircraft_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
     let w46 = w43 + w45;
     let w47 = w39 * w46;
     let w48 = w47 * p_s_ref;
-    let w49 = L::zip(w44, w42, |a, b| a.atan2(b));
+    let w49 = L::poly_atan2(w44, w42);
     let w50 = L::sqrt(w46);
     let w51 = L::splat(T::one()) / w50;
     let w52 = w44 * w51;

@@ -464,7 +464,7 @@ pub fn aircraft_xdot<T: crate::Real>(
     let w46 = w44 + w45;
     let w47 = w41 * w46;
     let w48 = w47 * p_s_ref;
-    let w49 = x_w.atan2(x_u);
+    let w49 = x_w.poly_atan2(x_u);
     let w50 = w42 + w45;
     let w51 = w50.sqrt();
     let w52 = T::one() / w51;
@@ -556,7 +556,7 @@ pub fn aircraft_xdot<T: crate::Real>(
     let w140 = w125 * w139;
     let w141 = T::one() / w55;
     let w142 = x_v * w141;
-    let w143 = w142.asin();
+    let w143 = w142.poly_asin();
     let w144 = p_c_y_beta * w143;
     let w145 = w54 * x_p;
     let w146 = w53 * x_r;
@@ -953,7 +953,7 @@ fn aircraft_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
     let w46 = w44 + w45;
     let w47 = w41 * w46;
     let w48 = w47 * p_s_ref;
-    let w49 = L::zip(x_w, x_u, |a, b| a.atan2(b));
+    let w49 = L::poly_atan2(x_w, x_u);
     let w50 = w42 + w45;
     let w51 = L::sqrt(w50);
     let w52 = L::splat(T::one()) / w51;
@@ -1045,7 +1045,7 @@ fn aircraft_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
     let w140 = w125 * w139;
     let w141 = L::splat(T::one()) / w55;
     let w142 = x_v * w141;
-    let w143 = L::map(w142, |a| a.asin());
+    let w143 = L::poly_asin(w142);
     let w144 = p_c_y_beta * w143;
     let w145 = w54 * x_p;
     let w146 = w53 * x_r;

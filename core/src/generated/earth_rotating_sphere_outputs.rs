@@ -241,8 +241,8 @@ pub fn earth_rotating_sphere_outputs<T: crate::Real>(
     let w1 = x_y * x_y;
     let w2 = w0 + w1;
     let w3 = w2.sqrt();
-    let w4 = x_z.atan2(w3);
-    let w5 = x_y.atan2(x_x);
+    let w4 = x_z.poly_atan2(w3);
+    let w5 = x_y.poly_atan2(x_x);
     let w6 = x_z * x_z;
     let w7 = w2 + w6;
     let w8 = w7.sqrt();
@@ -316,7 +316,7 @@ pub fn earth_rotating_sphere_outputs<T: crate::Real>(
     let w76 = w13 * w75;
     let w77 = w72 + w76;
     let w78 = -w77;
-    let w79 = w61.atan2(w78);
+    let w79 = w61.poly_atan2(w78);
     let w80 = w40 - w41;
     let w81 = w80 - w43;
     let w82 = w45 * w81;
@@ -343,8 +343,8 @@ pub fn earth_rotating_sphere_outputs<T: crate::Real>(
     let w103 = w102 * w102;
     let w104 = w99 + w103;
     let w105 = w104.sqrt();
-    let w106 = w93.atan2(w105);
-    let w107 = w102.atan2(w98);
+    let w106 = w93.poly_atan2(w105);
+    let w107 = w102.poly_atan2(w98);
     let w108 = w91 * T::literal(0.00007292115f64);
     let w109 = x_p - w108;
     let w110 = w58 * T::literal(0.00007292115f64);
@@ -594,8 +594,8 @@ fn earth_rotating_sphere_outputs_batch_lanes<
     let w1 = x_y * x_y;
     let w2 = w0 + w1;
     let w3 = L::sqrt(w2);
-    let w4 = L::zip(x_z, w3, |a, b| a.atan2(b));
-    let w5 = L::zip(x_y, x_x, |a, b| a.atan2(b));
+    let w4 = L::poly_atan2(x_z, w3);
+    let w5 = L::poly_atan2(x_y, x_x);
     let w6 = x_z * x_z;
     let w7 = w2 + w6;
     let w8 = L::sqrt(w7);
@@ -669,7 +669,7 @@ fn earth_rotating_sphere_outputs_batch_lanes<
     let w76 = w13 * w75;
     let w77 = w72 + w76;
     let w78 = -w77;
-    let w79 = L::zip(w61, w78, |a, b| a.atan2(b));
+    let w79 = L::poly_atan2(w61, w78);
     let w80 = w40 - w41;
     let w81 = w80 - w43;
     let w82 = w45 * w81;
@@ -696,8 +696,8 @@ fn earth_rotating_sphere_outputs_batch_lanes<
     let w103 = w102 * w102;
     let w104 = w99 + w103;
     let w105 = L::sqrt(w104);
-    let w106 = L::zip(w93, w105, |a, b| a.atan2(b));
-    let w107 = L::zip(w102, w98, |a, b| a.atan2(b));
+    let w106 = L::poly_atan2(w93, w105);
+    let w107 = L::poly_atan2(w102, w98);
     let w108 = w91 * L::splat(T::literal(0.00007292115f64));
     let w109 = x_p - w108;
     let w110 = w58 * L::splat(T::literal(0.00007292115f64));

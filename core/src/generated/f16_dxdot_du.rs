@@ -2863,7 +2863,7 @@ pub fn f16_dxdot_du<T: crate::Real>(
     let w63 = w56 * w62;
     let w64 = w62 * w63;
     let w65 = w64 * p_s_ref;
-    let w66 = x_w.atan2(x_u);
+    let w66 = x_w.poly_atan2(x_u);
     let w67 = w66 * T::literal(57.29577951308232f64);
     let w68 = u_elevator * T::literal(57.29577951308232f64);
     let (_, [w69, w71]) = tables::f16_cx::lookup(w67, w68);
@@ -2931,7 +2931,7 @@ pub fn f16_dxdot_du<T: crate::Real>(
     let w127 = T::one() / p_mass;
     let w128 = w126 * w127;
     let w129 = x_v * w75;
-    let w130 = w129.asin();
+    let w130 = w129.poly_asin();
     let w131 = w130 * T::literal(57.29577951308232f64);
     let w132 = w131 / T::literal(57.3f64);
     let w133 = w132 * w132;
@@ -3276,7 +3276,7 @@ fn f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>
     let w63 = w56 * w62;
     let w64 = w62 * w63;
     let w65 = w64 * p_s_ref;
-    let w66 = L::zip(x_w, x_u, |a, b| a.atan2(b));
+    let w66 = L::poly_atan2(x_w, x_u);
     let w67 = w66 * L::splat(T::literal(57.29577951308232f64));
     let w68 = u_elevator * L::splat(T::literal(57.29577951308232f64));
     let (_, [w69, w71]) = L::lookup(
@@ -3360,7 +3360,7 @@ fn f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>
     let w127 = L::splat(T::one()) / p_mass;
     let w128 = w126 * w127;
     let w129 = x_v * w75;
-    let w130 = L::map(w129, |a| a.asin());
+    let w130 = L::poly_asin(w129);
     let w131 = w130 * L::splat(T::literal(57.29577951308232f64));
     let w132 = w131 / L::splat(T::literal(57.3f64));
     let w133 = w132 * w132;

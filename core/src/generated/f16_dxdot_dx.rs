@@ -2883,7 +2883,7 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let p_xcg_ref = p[9];
     let p_xcg = p[10];
     let p_engine_momentum = p[11];
-    let w0 = x_w.atan2(x_u);
+    let w0 = x_w.poly_atan2(x_u);
     let w1 = w0 * T::literal(57.29577951308232f64);
     let w2 = u_elevator * T::literal(57.29577951308232f64);
     let (w3, [w36, w38]) = tables::f16_cx::lookup(w1, w2);
@@ -2977,7 +2977,7 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w97 = T::one() / p_mass;
     let w98 = w96 * w97;
     let w99 = x_v * w11;
-    let w100 = w99.asin();
+    let w100 = w99.poly_asin();
     let w101 = w100 * T::literal(-1.1459155902616465f64);
     let w102 = u_aileron * T::literal(57.29577951308232f64);
     let w103 = w102 / T::literal(20.0f64);
@@ -4073,7 +4073,7 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>
     let p_xcg_ref = L::load(&p[9]);
     let p_xcg = L::load(&p[10]);
     let p_engine_momentum = L::load(&p[11]);
-    let w0 = L::zip(x_w, x_u, |a, b| a.atan2(b));
+    let w0 = L::poly_atan2(x_w, x_u);
     let w1 = w0 * L::splat(T::literal(57.29577951308232f64));
     let w2 = u_elevator * L::splat(T::literal(57.29577951308232f64));
     let (w3, [w36, w38]) = L::lookup(
@@ -4183,7 +4183,7 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>
     let w97 = L::splat(T::one()) / p_mass;
     let w98 = w96 * w97;
     let w99 = x_v * w11;
-    let w100 = L::map(w99, |a| a.asin());
+    let w100 = L::poly_asin(w99);
     let w101 = w100 * L::splat(T::literal(-1.1459155902616465f64));
     let w102 = u_aileron * L::splat(T::literal(57.29577951308232f64));
     let w103 = w102 / L::splat(T::literal(20.0f64));

@@ -3007,7 +3007,7 @@ pub fn f16_fused<T: crate::Real>(
     let w10 = w3 * w9;
     let w11 = w9 * w10;
     let w12 = w11 * p_s_ref;
-    let w13 = x_w.atan2(x_u);
+    let w13 = x_w.poly_atan2(x_u);
     let w14 = w13 * T::literal(57.29577951308232f64);
     let w15 = u_elevator * T::literal(57.29577951308232f64);
     let (w16, [w294, w296]) = tables::f16_cx::lookup(w14, w15);
@@ -3061,7 +3061,7 @@ pub fn f16_fused<T: crate::Real>(
     let w65 = w63 - w64;
     let w66 = w62 - w65;
     let w67 = x_v * w18;
-    let w68 = w67.asin();
+    let w68 = w67.poly_asin();
     let w69 = w68 * T::literal(-1.1459155902616465f64);
     let w70 = u_aileron * T::literal(57.29577951308232f64);
     let w71 = w70 / T::literal(20.0f64);
@@ -4400,7 +4400,7 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     let w10 = w3 * w9;
     let w11 = w9 * w10;
     let w12 = w11 * p_s_ref;
-    let w13 = L::zip(x_w, x_u, |a, b| a.atan2(b));
+    let w13 = L::poly_atan2(x_w, x_u);
     let w14 = w13 * L::splat(T::literal(57.29577951308232f64));
     let w15 = u_elevator * L::splat(T::literal(57.29577951308232f64));
     let (w16, [w294, w296]) = L::lookup(
@@ -4470,7 +4470,7 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     let w65 = w63 - w64;
     let w66 = w62 - w65;
     let w67 = x_v * w18;
-    let w68 = L::map(w67, |a| a.asin());
+    let w68 = L::poly_asin(w67);
     let w69 = w68 * L::splat(T::literal(-1.1459155902616465f64));
     let w70 = u_aileron * L::splat(T::literal(57.29577951308232f64));
     let w71 = w70 / L::splat(T::literal(20.0f64));
