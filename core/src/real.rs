@@ -12,9 +12,7 @@
 /// [`crate::batch::Elementary`] adds flightgen's own `sin_cos`, `exp`, `pow`,
 /// `atan2` and `asin`, which the kernels call (the same bits in the scalar
 /// and the batched kernels).
-pub trait Real:
-    num_traits::Float + core::fmt::Debug + 'static + crate::batch::Elementary
-{
+pub trait Real: num_traits::Float + core::fmt::Debug + 'static + crate::batch::Elementary {
     /// Converts a constant of the generated code: exact for `f64`, rounded to
     /// nearest for `f32`.
     fn literal(value: f64) -> Self;

@@ -1,6 +1,8 @@
 //! The batched kernels against the scalar ones, lane by lane.
 //!
-//! Each batched op is the scalar op applied in each lane (codegen/src/emit/batch.rs),
+//! Each batched op computes the scalar op's bits in each lane (codegen/src/emit/batch.rs:
+//! IEEE arithmetic and `sqrt` in vector registers, flightgen's own `atan2` and
+//! `asin` the same code in both, the other functions per lane),
 //! so each lane must equal the scalar kernel at that point bit for bit (any
 //! NaN equals any NaN: packed and scalar instructions may propagate
 //! different NaN payloads). Checked for every kernel, in f64 × 4 lanes and
@@ -104,7 +106,6 @@ macro_rules! check {
         let sample = $sample;
         let layer_of = $layer_of;
         let mut mixed = 0;
-        let mut worst = (0.0f64, 0, 0, 0.0, 0.0);
         for batch in 0..POINTS / $n {
             let mut points: [Point; $n] = from_fn(|_| sample(&mut rng));
             let layers: Vec<Option<u8>> = points.iter().map(|p| layer_of(p)).collect();
@@ -144,16 +145,15 @@ macro_rules! check {
                             "{} ({}×{}): output {o}[{i}] lane {lane}: dispatched {:e}, portable {:e}, point {:?}",
                             stringify!($kernel), stringify!($t), $n, lanes[lane], portable[lane], points[lane]
                         );
-                        if !same(lanes[lane], value) {
-                            let (a, b) = (f64::from(lanes[lane]), f64::from(value));
-                            let rel = (a - b).abs() / b.abs();
-                            if !(rel <= worst.0) { worst = (rel, o, i, a, b); }
-                        }
+                        assert!(
+                            same(lanes[lane], value),
+                            "{} ({}×{}): output {o}[{i}] lane {lane}: batched {:e}, scalar {:e}, point {:?}",
+                            stringify!($kernel), stringify!($t), $n, lanes[lane], value, points[lane]
+                        );
                     }
                 }
             }
         }
-        eprintln!("{} {}x{}: worst {:?}", stringify!($kernel), stringify!($t), $n, worst);
         mixed
     }};
 }

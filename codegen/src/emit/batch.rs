@@ -1,11 +1,13 @@
 //! The batched twin of a kernel: the same graph, the same schedule and the
-//! same names, each value a `Lanes<T, N>` (N independent points) instead of
-//! a `T` (ARCHITECTURE.md, "Batched kernels").
+//! same names, each value an `L: Lane<T, N>` (N independent points) instead
+//! of a `T` (ARCHITECTURE.md, "Batched kernels").
 //!
-//! Each op is the scalar kernel's op in every lane: `+ - * /` on `Lanes`,
-//! every other op the scalar expression of `expr.rs` applied lane by lane
-//! (`map`, `zip`), so each lane computes the scalar kernel's bits. Relational
-//! and logical ops yield a `Mask`; `if_else_zero` is a per-lane select. Where
+//! Each op computes the scalar kernel's bits in every lane: `+ - * /`,
+//! `sqrt` and flightgen's own `atan2` and `asin` (`L::poly_atan2`, the same
+//! code as the scalar kernel's `poly_atan2`) as lane operations, every other
+//! op the scalar expression of `expr.rs` applied lane by lane (`L::map`,
+//! `L::zip`). Relational and logical ops yield a mask; `if_else_zero` is a
+//! blend (`L::select`). Where
 //! the scalar kernel has a real branch (`schedule.rs`), the batched one
 //! computes the branch for every lane when some lane takes it, then selects:
 //! lanes that do not take it compute values nobody reads, which cannot reach

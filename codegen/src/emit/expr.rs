@@ -238,14 +238,23 @@ mod tests {
     fn casadi_forms() {
         let (a, b) = (number(quote!(a)), number(quote!(b)));
         assert_eq!(unary(UnaryOp::Twice, &a, Math::Std).to_string(), "a + a");
-        assert_eq!(unary(UnaryOp::Inv, &a, Math::Std).to_string(), "T :: one () / a");
+        assert_eq!(
+            unary(UnaryOp::Inv, &a, Math::Std).to_string(),
+            "T :: one () / a"
+        );
         assert_eq!(unary(UnaryOp::Log, &a, Math::Std).to_string(), "a . ln ()");
-        assert_eq!(binary(BinaryOp::Atan2, &a, &b, Math::Std).to_string(), "a . atan2 (b)");
+        assert_eq!(
+            binary(BinaryOp::Atan2, &a, &b, Math::Std).to_string(),
+            "a . atan2 (b)"
+        );
         assert_eq!(
             binary(BinaryOp::Atan2, &a, &b, Math::Own).to_string(),
             "a . poly_atan2 (b)"
         );
-        assert_eq!(binary(BinaryOp::Fmod, &a, &b, Math::Std).to_string(), "a % b");
+        assert_eq!(
+            binary(BinaryOp::Fmod, &a, &b, Math::Std).to_string(),
+            "a % b"
+        );
         assert_eq!(
             binary(BinaryOp::IfElseZero, &a, &b, Math::Std).to_string(),
             "if a != T :: zero () { b } else { T :: zero () }"
@@ -258,7 +267,10 @@ mod tests {
         let c = Operand::truth(quote!(c));
         assert_eq!(binary(BinaryOp::Lt, &a, &b, Math::Std).to_string(), "a < b");
         assert_eq!(unary(UnaryOp::Not, &c, Math::Std).to_string(), "! c");
-        assert_eq!(unary(UnaryOp::Not, &a, Math::Std).to_string(), "a == T :: zero ()");
+        assert_eq!(
+            unary(UnaryOp::Not, &a, Math::Std).to_string(),
+            "a == T :: zero ()"
+        );
         assert_eq!(
             binary(BinaryOp::And, &c, &a, Math::Std).to_string(),
             "c && a != T :: zero ()"

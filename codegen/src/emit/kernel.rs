@@ -167,13 +167,7 @@ pub(crate) fn kernel_source(
         }
     });
     sections.push(super::batch::batched_functions(
-        ir,
-        graph,
-        &schedule,
-        &layout,
-        &names,
-        &runtime,
-        math,
+        ir, graph, &schedule, &layout, &names, &runtime, math,
     ));
     let header = kernel_header(ir_file, ir_sha256, &options.regen_command);
     let source = label_jacobian_stores(ir, &format_sections(&sections, ir_file)?, ir_file)?;

@@ -89,6 +89,16 @@ const INEXACT: &[Pass] = &[
     },
 ];
 
+/// The rewrite the emitter makes rather than a pass (`emit/expr.rs`,
+/// `expr::Math`): skipped with `--exact` like the [`INEXACT`] passes, its
+/// bound measured by `tests/tests/elementary.rs`.
+const POLYNOMIAL_ELEMENTARY: (&str, &str) = (
+    "polynomial_elementary",
+    "`atan2`, `asin` as flightgen's own fdlibm polynomials (core/src/batch/elementary.rs, \
+     within 2 ulp of the standard library's), the same bits in the scalar and the batched \
+     kernels, which evaluate them in vector registers",
+);
+
 /// Runs every pass of [`PIPELINE`]: the result computes the same bits as
 /// the IR.
 pub(crate) fn optimize(graph: &Graph) -> Graph {
@@ -108,9 +118,14 @@ pub(crate) fn optimize_with(graph: &Graph, exact: bool) -> Graph {
     })
 }
 
-/// The names of the [`INEXACT`] rewrites, in order.
+/// The names of the [`INEXACT`] rewrites, in order, then the emitter's
+/// [`POLYNOMIAL_ELEMENTARY`].
 pub(crate) fn inexact_names() -> Vec<&'static str> {
-    INEXACT.iter().map(|pass| pass.name).collect()
+    INEXACT
+        .iter()
+        .map(|pass| pass.name)
+        .chain([POLYNOMIAL_ELEMENTARY.0])
+        .collect()
 }
 
 /// The registry as text: every pass in order, with its summary.
@@ -119,6 +134,7 @@ pub(crate) fn describe() -> String {
         .iter()
         .chain(INEXACT)
         .map(|pass| pass.name.len())
+        .chain([POLYNOMIAL_ELEMENTARY.0.len()])
         .max()
         .unwrap_or(0);
     let mut text =
@@ -134,12 +150,17 @@ pub(crate) fn describe() -> String {
     }
     text.push_str(&format!(
         "Then {} rewrites that may move the last bit (skipped with --exact), in order, \
-         each followed by value_numbering and dead_code:\n",
-        INEXACT.len()
+         each pass followed by value_numbering and dead_code:\n",
+        INEXACT.len() + 1
     ));
     for (index, pass) in INEXACT.iter().enumerate() {
         line(&mut text, PIPELINE.len() + index + 1, pass);
     }
+    let (name, summary) = POLYNOMIAL_ELEMENTARY;
+    text.push_str(&format!(
+        "  {}. {name:<width$}  {summary} (made by the emitter)\n",
+        PIPELINE.len() + INEXACT.len() + 1
+    ));
     text.push_str(
         "Then the emitter's schedule (codegen/src/emit/schedule.rs) sinks the code only an \
          if_else_zero needs into a real branch: it changes where values are computed, not what.\n",
@@ -374,12 +395,18 @@ mod tests {
         }
         assert_eq!(
             inexact_names(),
-            ["trig_of_atan2", "tan_from_sin_cos", "reciprocal_division"]
+            [
+                "trig_of_atan2",
+                "tan_from_sin_cos",
+                "reciprocal_division",
+                "polynomial_elementary"
+            ]
         );
         assert!(
-            text.contains("Then 3 rewrites that may move the last bit"),
+            text.contains("Then 4 rewrites that may move the last bit"),
             "{text}"
         );
+        assert!(text.contains(". polynomial_elementary "), "{text}");
     }
 
     #[test]

@@ -128,16 +128,48 @@ macro_rules! avx_lanes {
 }
 
 avx_lanes!(
-    F64x4, f64, 4, __m256d, _mm256_add_pd, _mm256_sub_pd, _mm256_mul_pd, _mm256_div_pd,
-    _mm256_xor_pd, _mm256_and_pd, _mm256_or_pd, _mm256_blendv_pd, _mm256_cmp_pd,
-    _mm256_movemask_pd, _mm256_set1_pd, _mm256_loadu_pd, _mm256_storeu_pd, _mm256_sqrt_pd,
-    _mm256_castsi256_pd, -1
+    F64x4,
+    f64,
+    4,
+    __m256d,
+    _mm256_add_pd,
+    _mm256_sub_pd,
+    _mm256_mul_pd,
+    _mm256_div_pd,
+    _mm256_xor_pd,
+    _mm256_and_pd,
+    _mm256_or_pd,
+    _mm256_blendv_pd,
+    _mm256_cmp_pd,
+    _mm256_movemask_pd,
+    _mm256_set1_pd,
+    _mm256_loadu_pd,
+    _mm256_storeu_pd,
+    _mm256_sqrt_pd,
+    _mm256_castsi256_pd,
+    -1
 );
 avx_lanes!(
-    F32x8, f32, 8, __m256, _mm256_add_ps, _mm256_sub_ps, _mm256_mul_ps, _mm256_div_ps,
-    _mm256_xor_ps, _mm256_and_ps, _mm256_or_ps, _mm256_blendv_ps, _mm256_cmp_ps,
-    _mm256_movemask_ps, _mm256_set1_ps, _mm256_loadu_ps, _mm256_storeu_ps, _mm256_sqrt_ps,
-    _mm256_castsi256_ps, -1
+    F32x8,
+    f32,
+    8,
+    __m256,
+    _mm256_add_ps,
+    _mm256_sub_ps,
+    _mm256_mul_ps,
+    _mm256_div_ps,
+    _mm256_xor_ps,
+    _mm256_and_ps,
+    _mm256_or_ps,
+    _mm256_blendv_ps,
+    _mm256_cmp_ps,
+    _mm256_movemask_ps,
+    _mm256_set1_ps,
+    _mm256_loadu_ps,
+    _mm256_storeu_ps,
+    _mm256_sqrt_ps,
+    _mm256_castsi256_ps,
+    -1
 );
 
 impl Wide for F64x4 {
@@ -240,9 +272,13 @@ impl F32x8 {
     /// Two `F64x4` rounded to eight `f32` lanes, as `as f32` rounds.
     #[inline(always)]
     fn narrow(low: F64x4, high: F64x4) -> Self {
-        unsafe { F32x8(_mm256_set_m128(_mm256_cvtpd_ps(high.0), _mm256_cvtpd_ps(low.0))) }
+        unsafe {
+            F32x8(_mm256_set_m128(
+                _mm256_cvtpd_ps(high.0),
+                _mm256_cvtpd_ps(low.0),
+            ))
+        }
     }
-
 }
 
 impl Elementary for F64x4 {

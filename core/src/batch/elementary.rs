@@ -272,7 +272,11 @@ pub fn atan2<W: Wide>(y: W, x: W) -> W {
         W::lt(t, W::c(2.4375)),
     );
     let pick = |a: f64, b: f64, c: f64, d: f64, e: W| {
-        W::sel(r0, W::c(a), W::sel(r1, W::c(b), W::sel(r2, W::c(c), W::sel(r3, W::c(d), e))))
+        W::sel(
+            r0,
+            W::c(a),
+            W::sel(r1, W::c(b), W::sel(r2, W::c(c), W::sel(r3, W::c(d), e))),
+        )
     };
     let one = W::c(1.0);
     let num = W::sel(
@@ -348,8 +352,7 @@ pub fn asin<W: Wide>(x: W) -> W {
         * (W::c(PS[0])
             + z * (W::c(PS[1])
                 + z * (W::c(PS[2]) + z * (W::c(PS[3]) + z * (W::c(PS[4]) + z * W::c(PS[5]))))));
-    let q = W::c(1.0)
-        + z * (W::c(QS[0]) + z * (W::c(QS[1]) + z * (W::c(QS[2]) + z * W::c(QS[3]))));
+    let q = W::c(1.0) + z * (W::c(QS[0]) + z * (W::c(QS[1]) + z * (W::c(QS[2]) + z * W::c(QS[3]))));
     let result = x0 + x0 * (p / q);
     if W::any(W::not(ok)) {
         return W::sel(ok, result, x.each(Float::asin));
@@ -410,10 +413,7 @@ impl Wide for f64 {
         let e = ((bits >> 52) as i32 - 1023) as f64;
         let m = f64::from_bits((bits & 0x000F_FFFF_FFFF_FFFF) | 0x3FF0_0000_0000_0000);
         let high = m > core::f64::consts::SQRT_2;
-        (
-            Self::sel(high, m * 0.5, m),
-            Self::sel(high, e + 1.0, e),
-        )
+        (Self::sel(high, m * 0.5, m), Self::sel(high, e + 1.0, e))
     }
     #[inline(always)]
     fn each(self, f: fn(f64) -> f64) -> Self {
