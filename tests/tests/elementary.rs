@@ -66,7 +66,7 @@ fn sin_and_cos_within_two_eps() {
     assert!(worst <= 2.0, "sin_cos: worst {worst} ε");
     for x in SPECIAL.into_iter().chain([1e5 + 1.0, -3e7]) {
         let (s, c) = e::sin_cos(x);
-        if !(x.abs() <= 1e5) {
+        if x.is_nan() || x.abs() > 1e5 {
             assert!(same(s, x.sin()) && same(c, x.cos()), "sin_cos({x:e})");
         }
     }
@@ -84,7 +84,7 @@ fn exp_within_two_eps() {
     }
     assert!(worst <= 2.0, "exp: worst {worst} ε");
     for x in SPECIAL.into_iter().chain([709.0, -709.0, 745.0]) {
-        if !(x.abs() <= 708.0) {
+        if x.is_nan() || x.abs() > 708.0 {
             assert!(same(e::exp(x), x.exp()), "exp({x:e})");
         }
     }
@@ -114,7 +114,7 @@ fn pow_within_the_error_of_y_ln_x() {
     );
     for x in SPECIAL {
         for y in SPECIAL {
-            if !(x >= f64::MIN_POSITIVE && x < f64::INFINITY && y.abs() < f64::INFINITY) {
+            if !((f64::MIN_POSITIVE..f64::INFINITY).contains(&x) && y.is_finite()) {
                 assert!(same(e::pow(x, y), x.powf(y)), "pow({x:e}, {y:e})");
             }
         }
@@ -153,7 +153,7 @@ fn asin_within_two_eps() {
     }
     assert!(worst <= 2.0, "asin: worst {worst} ε");
     for x in SPECIAL.into_iter().chain([0.75, -0.999, 2.0]) {
-        if !(x.abs() < 0.5) {
+        if x.is_nan() || x.abs() >= 0.5 {
             assert!(same(x.poly_asin(), x.asin()), "asin({x:e})");
         }
     }

@@ -24,6 +24,10 @@
 //! `__sin.c`, `__cos.c`, `__rem_pio2.c`, `exp.c`, `log.c`, `atan.c`,
 //! `atan2.c`, `asin.c`.
 
+// The constants are fdlibm's, digit for digit as published, so they can be
+// checked against the source (some are π/2, π/4, π: the nearest doubles).
+#![allow(clippy::excessive_precision, clippy::approx_constant)]
+
 use core::ops::{Add, Div, Mul, Neg, Sub};
 use num_traits::Float;
 
