@@ -5,7 +5,9 @@
 
 `generate-c` builds the same SX functions derive exports as IR (the kernel
 registry, same options) and writes `f.generate()`'s C into DIR. It is run at
-bench time only; the C is never part of the library.
+bench time only; the C is never part of the library. The F-16 kernels are
+built with their tables in CasADi's own form, plain linear interpolants
+(`f16_casadi.py`), for the C and for the Python timings alike.
 
 `time` reads the samples the Rust bench drew, evaluates every kernel on them
 (for the agreement check), times warm calls from Python, and times trim +
@@ -24,20 +26,30 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "derive"))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import casadi as ca  # noqa: E402
 import numpy as np  # noqa: E402
 
+import f16_casadi  # noqa: E402
 from flightgen_derive import kernels  # noqa: E402
 from flightgen_derive.kernels import KERNELS_BY_NAME  # noqa: E402
 
 BENCHMARKED = (
     "rigid_body_xdot", "rigid_body_dxdot_dx", "rigid_body_dxdot_du", "rigid_body_fused",
     "aircraft_xdot", "aircraft_dxdot_dx", "aircraft_dxdot_du", "aircraft_fused",
+    *f16_casadi.KERNEL_NAMES,
 )
 # Compiled to C for the table lookup benchmark (bench/src/table_lookup.rs) and
 # the round Earth's (bench/src/earth_timing.rs), not timed from Python.
 C_ONLY = ("table_dlda", "earth_wgs84_xdot")
+
+
+def build(name: str) -> ca.Function:
+    """The CasADi Function benchmarked as kernel `name`."""
+    if name in f16_casadi.KERNEL_NAMES:
+        return f16_casadi.build(name)
+    return KERNELS_BY_NAME[name].build()
 
 
 def generate_c(directory: str) -> None:
@@ -49,7 +61,7 @@ def generate_c(directory: str) -> None:
     os.chdir(out)
     try:
         for name in BENCHMARKED + C_ONLY:
-            KERNELS_BY_NAME[name].build().generate(f"{name}.c", {"with_header": False})
+            build(name).generate(f"{name}.c", {"with_header": False})
     finally:
         os.chdir(cwd)
     print(f"CasADi {ca.__version__} C for {len(BENCHMARKED + C_ONLY)} kernels in {out}")
@@ -68,7 +80,7 @@ def timed(calls_per_round: int, rounds: int, run) -> float:
 
 
 def kernel_results(spec: dict, quick: bool) -> dict:
-    function = KERNELS_BY_NAME[spec["name"]].build()
+    function = build(spec["name"])
     samples = [[np.array(a, dtype=float) for a in sample] for sample in spec["samples"]]
     outputs = []
     for x, u, p in samples:

@@ -5,6 +5,7 @@
 
 use crate::cases::Sample;
 use crate::harness::{self, Candidate, Plan};
+use crate::repeat::with_spread;
 use flightgen::generated::{aircraft_fused as fused, aircraft_xdot as xdot};
 use flightgen::Real;
 use serde_json::{json, Value};
@@ -187,20 +188,21 @@ pub fn time(plan: Plan, samples: &[Sample]) -> Value {
         .collect::<Vec<_>>())
 }
 
-/// The `"batch"` entries as a table for people.
-pub fn print(batch: &Value) {
+/// The `"batch"` entries as a table for people; `spread` mirrors `batch`.
+pub fn print(batch: &Value, spread: &Value) {
     println!();
     println!("Batched kernels, ns per point (median of interleaved rounds)");
     println!("| kernel | lanes | batched | scalar | speedup |");
     println!("|---|---:|---:|---:|---:|");
-    for row in batch.as_array().into_iter().flatten() {
+    for (k, row) in batch.as_array().into_iter().flatten().enumerate() {
+        let s = &spread[k];
         println!(
-            "| {} | {} | {:.1} | {:.1} | {:.2}× |",
+            "| {} | {} | {} | {} | {}× |",
             row["name"].as_str().unwrap_or("?"),
             row["lanes"],
-            row["ns_per_point"]["batched"].as_f64().unwrap_or(f64::NAN),
-            row["ns_per_point"]["scalar"].as_f64().unwrap_or(f64::NAN),
-            row["speedup"].as_f64().unwrap_or(f64::NAN),
+            with_spread(&row["ns_per_point"]["batched"], &s["ns_per_point"]["batched"], 1),
+            with_spread(&row["ns_per_point"]["scalar"], &s["ns_per_point"]["scalar"], 1),
+            with_spread(&row["speedup"], &s["speedup"], 2),
         );
     }
 }

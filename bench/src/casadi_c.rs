@@ -109,6 +109,10 @@ c_functions! {
     aircraft_dxdot_dx / aircraft_dxdot_dx_work,
     aircraft_dxdot_du / aircraft_dxdot_du_work,
     aircraft_fused / aircraft_fused_work,
+    f16_xdot / f16_xdot_work,
+    f16_dxdot_dx / f16_dxdot_dx_work,
+    f16_dxdot_du / f16_dxdot_du_work,
+    f16_fused / f16_fused_work,
     earth_wgs84_xdot / earth_wgs84_xdot_work,
     table_dlda / table_dlda_work,
 }

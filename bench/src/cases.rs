@@ -2,8 +2,9 @@
 //! the floor) of each, as functions of one sample writing one flat buffer.
 
 use flightgen::generated as g;
-use flightgen_tests::reference;
+use flightgen_tests::{f16_reference, reference};
 use std::hint::black_box;
+use std::sync::OnceLock;
 
 /// Every output of a kernel, concatenated (largest: aircraft fused, 102).
 pub type Buffer = [f64; 128];
@@ -11,7 +12,7 @@ pub type Buffer = [f64; 128];
 /// One point: state, input and parameters, as slices of the kernel's sizes.
 #[derive(Clone, Debug)]
 pub struct Sample {
-    pub x: [f64; 12],
+    pub x: Vec<f64>,
     pub u: Vec<f64>,
     pub p: Vec<f64>,
 }
@@ -20,6 +21,8 @@ pub struct Sample {
 pub enum Family {
     RigidBody,
     Aircraft,
+    /// The Stevens & Lewis F-16 (13 states, 4 controls, 12 parameters).
+    F16,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -97,6 +100,34 @@ pub const KERNELS: &[Kernel] = &[
             g::aircraft_fused::DXDOT_DU_NNZ,
         ],
     },
+    Kernel {
+        name: "f16_xdot",
+        family: Family::F16,
+        which: Which::Xdot,
+        outputs: &[13],
+    },
+    Kernel {
+        name: "f16_dxdot_dx",
+        family: Family::F16,
+        which: Which::DxdotDx,
+        outputs: &[g::f16_dxdot_dx::DXDOT_DX_NNZ],
+    },
+    Kernel {
+        name: "f16_dxdot_du",
+        family: Family::F16,
+        which: Which::DxdotDu,
+        outputs: &[g::f16_dxdot_du::DXDOT_DU_NNZ],
+    },
+    Kernel {
+        name: "f16_fused",
+        family: Family::F16,
+        which: Which::Fused,
+        outputs: &[
+            13,
+            g::f16_fused::DXDOT_DX_NNZ,
+            g::f16_fused::DXDOT_DU_NNZ,
+        ],
+    },
 ];
 
 impl Kernel {
@@ -119,25 +150,62 @@ fn out<const N: usize>(buffer: &mut [f64], at: usize) -> &mut [f64; N] {
 #[inline(always)]
 pub fn generated(kernel: &Kernel, s: &Sample, b: &mut Buffer) {
     use g::*;
-    let (x, u, p) = (&s.x, &s.u[..], &s.p[..]);
+    let (x, u, p) = (&s.x[..], &s.u[..], &s.p[..]);
     match (kernel.family, kernel.which) {
-        (Family::RigidBody, Which::Xdot) => rigid_body_xdot(x, arr(u), arr(p), out(b, 0)),
-        (Family::RigidBody, Which::DxdotDx) => rigid_body_dxdot_dx(x, arr(u), arr(p), out(b, 0)),
-        (Family::RigidBody, Which::DxdotDu) => rigid_body_dxdot_du(x, arr(u), arr(p), out(b, 0)),
+        (Family::RigidBody, Which::Xdot) => rigid_body_xdot(arr(x), arr(u), arr(p), out(b, 0)),
+        (Family::RigidBody, Which::DxdotDx) => rigid_body_dxdot_dx(arr(x), arr(u), arr(p), out(b, 0)),
+        (Family::RigidBody, Which::DxdotDu) => rigid_body_dxdot_du(arr(x), arr(u), arr(p), out(b, 0)),
         (Family::RigidBody, Which::Fused) => {
             let (xdot, rest) = b.split_at_mut(12);
             let (dx, rest) = rest.split_at_mut(rigid_body_fused::DXDOT_DX_NNZ);
-            rigid_body_fused(x, arr(u), arr(p), out(xdot, 0), out(dx, 0), out(rest, 0))
+            rigid_body_fused(arr(x), arr(u), arr(p), out(xdot, 0), out(dx, 0), out(rest, 0))
         }
-        (Family::Aircraft, Which::Xdot) => aircraft_xdot(x, arr(u), arr(p), out(b, 0)),
-        (Family::Aircraft, Which::DxdotDx) => aircraft_dxdot_dx(x, arr(u), arr(p), out(b, 0)),
-        (Family::Aircraft, Which::DxdotDu) => aircraft_dxdot_du(x, arr(u), arr(p), out(b, 0)),
+        (Family::Aircraft, Which::Xdot) => aircraft_xdot(arr(x), arr(u), arr(p), out(b, 0)),
+        (Family::Aircraft, Which::DxdotDx) => aircraft_dxdot_dx(arr(x), arr(u), arr(p), out(b, 0)),
+        (Family::Aircraft, Which::DxdotDu) => aircraft_dxdot_du(arr(x), arr(u), arr(p), out(b, 0)),
         (Family::Aircraft, Which::Fused) => {
             let (xdot, rest) = b.split_at_mut(12);
             let (dx, rest) = rest.split_at_mut(aircraft_fused::DXDOT_DX_NNZ);
-            aircraft_fused(x, arr(u), arr(p), out(xdot, 0), out(dx, 0), out(rest, 0))
+            aircraft_fused(arr(x), arr(u), arr(p), out(xdot, 0), out(dx, 0), out(rest, 0))
+        }
+        (Family::F16, Which::Xdot) => f16_xdot(arr(x), arr(u), arr(p), out(b, 0)),
+        (Family::F16, Which::DxdotDx) => f16_dxdot_dx(arr(x), arr(u), arr(p), out(b, 0)),
+        (Family::F16, Which::DxdotDu) => f16_dxdot_du(arr(x), arr(u), arr(p), out(b, 0)),
+        (Family::F16, Which::Fused) => {
+            let (xdot, rest) = b.split_at_mut(13);
+            let (dx, rest) = rest.split_at_mut(f16_fused::DXDOT_DX_NNZ);
+            f16_fused(arr(x), arr(u), arr(p), out(xdot, 0), out(dx, 0), out(rest, 0))
         }
     }
+}
+
+/// The F-16 reference's tables, read once from derive/tables/f16/ (before
+/// anything is timed: the agreement check calls the reference first).
+fn f16_tables() -> &'static f16_reference::Tables {
+    static TABLES: OnceLock<f16_reference::Tables> = OnceLock::new();
+    TABLES.get_or_init(f16_reference::Tables::load)
+}
+
+/// Where xcg is in the F-16's parameters, from the generated labels.
+pub const F16_XCG: usize = label_index(&g::f16_xdot::P_ROW_LABELS, "xcg");
+
+/// The position of `name` in `labels`, at compile time.
+const fn label_index(labels: &[&str], name: &str) -> usize {
+    let mut i = 0;
+    while i < labels.len() {
+        let (a, b) = (labels[i].as_bytes(), name.as_bytes());
+        if a.len() == b.len() {
+            let mut k = 0;
+            while k < a.len() && a[k] == b[k] {
+                k += 1;
+            }
+            if k == a.len() {
+                return i;
+            }
+        }
+        i += 1;
+    }
+    panic!("no such label");
 }
 
 /// The hand-written reference (state derivatives only).
@@ -145,11 +213,26 @@ pub fn reference(kernel: &Kernel, s: &Sample, b: &mut Buffer) -> bool {
     if kernel.which != Which::Xdot {
         return false;
     }
-    let xdot = match kernel.family {
-        Family::RigidBody => reference::rigid_body::state_derivative(&s.x, arr(&s.u), arr(&s.p)),
-        Family::Aircraft => reference::aircraft::state_derivative(&s.x, arr(&s.u), arr(&s.p)),
-    };
-    b[..12].copy_from_slice(&xdot);
+    match kernel.family {
+        Family::RigidBody => b[..12].copy_from_slice(&reference::rigid_body::state_derivative(
+            arr(&s.x),
+            arr(&s.u),
+            arr(&s.p),
+        )),
+        Family::Aircraft => b[..12].copy_from_slice(&reference::aircraft::state_derivative(
+            arr(&s.x),
+            arr(&s.u),
+            arr(&s.p),
+        )),
+        // The reference takes the moment reference xcg; the rest of p is the
+        // book's aircraft, which the samples use (kernel_timing::samples).
+        Family::F16 => b[..13].copy_from_slice(&f16_reference::reference_xdot(
+            f16_tables(),
+            arr(&s.x),
+            arr(&s.u),
+            s.p[F16_XCG],
+        )),
+    }
     true
 }
 
@@ -158,6 +241,8 @@ pub fn reference(kernel: &Kernel, s: &Sample, b: &mut Buffer) -> bool {
 /// making fewer calls. `all_layers` counts what CasADi's C calls: every
 /// atmosphere layer's `pow` and `exp`, as its `if_else` evaluates them (the
 /// generated Rust evaluates only the layer it is in), and `sin α`, `cos α`.
+/// For the F-16 (one atmosphere law) it adds the `tan θ` CasADi's C calls.
+/// Table lookups are not transcendental calls and are not in the floor.
 #[inline(always)]
 pub fn floor(kernel: &Kernel, s: &Sample, all_layers: bool) -> f64 {
     let x = &s.x;
@@ -172,6 +257,31 @@ pub fn floor(kernel: &Kernel, s: &Sample, all_layers: bool) -> f64 {
         Family::RigidBody => {
             if kernel.which != Which::DxdotDu {
                 attitude(&mut sum);
+            }
+        }
+        Family::F16 => {
+            let (u, v, w) = (x[0], x[1], x[2]);
+            let speed = black_box(u * u + v * v + w * w).sqrt();
+            sum += speed + black_box(w).atan2(black_box(u)) + black_box(v / speed).asin();
+            // The ADC: ρ ∝ (1 − k h)^4.14 and the speed of sound.
+            let tfac = 1.0 + 2.3e-5 * x[11];
+            sum += black_box(tfac).powf(4.14) + black_box(1.4 * 287.0 * 288.0 * tfac).sqrt();
+            // ∂/∂x: (1 − k h)^3.14 and asin′ = 1/√(1 − (v/V)²).
+            let state_derivative = matches!(kernel.which, Which::DxdotDx | Which::Fused);
+            if state_derivative {
+                sum += black_box(tfac).powf(3.14);
+            }
+            if kernel.which != Which::DxdotDu {
+                if state_derivative {
+                    sum += black_box(1.0 - (v / speed) * (v / speed)).sqrt();
+                }
+                let (a, b) = black_box(x[6]).sin_cos();
+                let (c, d) = black_box(x[7]).sin_cos();
+                let (e, f) = black_box(x[8]).sin_cos();
+                sum += a + b + c + d + e + f;
+                if all_layers {
+                    sum += black_box(x[7]).tan();
+                }
             }
         }
         Family::Aircraft => {

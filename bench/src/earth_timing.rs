@@ -7,6 +7,7 @@ use crate::casadi_c;
 use crate::harness::{self, Candidate, Plan};
 #[cfg(casadi_c)]
 use crate::kernel_timing::{worst_error, TOL};
+use crate::repeat::with_spread;
 use flightgen::generated::{earth_wgs84_state_from_geodetic, earth_wgs84_xdot};
 use flightgen::simulate::{simulate_earth, Options, Scenario};
 use serde_json::{json, Value};
@@ -153,31 +154,28 @@ pub fn time_all(plan: Plan, root: &Path, quick: bool, rng: &mut fastrand::Rng) -
 }
 
 /// The entry as lines for people.
-pub fn print(entry: &Value) {
-    let f = |v: &Value| {
-        v.as_f64()
-            .map_or_else(|| "n/a".to_owned(), |x| format!("{x:.1}"))
-    };
+pub fn print(entry: &Value, spread: &Value) {
     let xdot = &entry["xdot"];
+    let xdot_spread = &spread["xdot"];
     println!();
     println!(
         "earth_wgs84_xdot: generated {} ns, casadi_c {} ns per call (agreement {})",
-        f(&xdot["ns"]["generated"]),
-        f(&xdot["ns"]["casadi_c"]),
+        with_spread(&xdot["ns"]["generated"], &xdot_spread["ns"]["generated"], 1),
+        with_spread(&xdot["ns"]["casadi_c"], &xdot_spread["ns"]["casadi_c"], 1),
         xdot["worst_relative_difference_casadi_c"]
             .as_f64()
             .map_or_else(|| "n/a".to_owned(), |x| format!("{x:.1e}"))
     );
     println!("NESC check cases, 30 s each at a 0.1 s output step (target ≤ {CASE_TARGET_MS} ms):");
-    for case in entry["nesc_cases"].as_array().unwrap() {
+    for (k, case) in entry["nesc_cases"].as_array().unwrap().iter().enumerate() {
         let ms = case["ms"].as_f64().unwrap();
         let line = format!(
-            "  case {:>2} {:<16} {} {:>5} steps: {:>7.2} ms {}",
+            "  case {:>2} {:<16} {} {:>5} steps: {:>7} ms {}",
             case["case"].as_u64().unwrap(),
             case["earth"].as_str().unwrap(),
             case["integrator"].as_str().unwrap(),
             case["steps"],
-            ms,
+            with_spread(&case["ms"], &spread["nesc_cases"][k]["ms"], 2),
             if ms <= CASE_TARGET_MS {
                 ""
             } else {

@@ -6,22 +6,77 @@
 use crate::casadi_c;
 use crate::cases::{self, Buffer, Family, Kernel, Sample, KERNELS};
 use crate::harness::{self, Candidate, Plan};
+use flightgen_tests::f16_reference;
 use std::hint::black_box;
 
 /// Agreement tolerance between implementations: |a − b| ≤ TOL·max(1, |b|).
 pub const TOL: f64 = 1e-12;
 /// Samples per kernel.
 const SAMPLES: usize = 64;
+/// F-16 points checked for agreement beyond the timed samples: anywhere in
+/// the tables and beyond every edge of them (`f16_reference::random_point`),
+/// so that CasADi's extrapolation is checked against the project's.
+const F16_WIDE_CHECKS: usize = 1000;
+
+/// Every family's timed samples, and the extra points checked (not timed).
+pub struct Samples {
+    pub rigid_body: Vec<Sample>,
+    pub aircraft: Vec<Sample>,
+    pub f16: Vec<Sample>,
+    pub f16_wide: Vec<Sample>,
+}
+
+impl Samples {
+    /// Draws every family's samples, the rigid body's and the 747's from
+    /// `rng` (the 747's parameters are `params`), the F-16's from a seed of
+    /// their own.
+    pub fn draw(params: &[f64; 44], rng: &mut fastrand::Rng) -> Self {
+        let mut f16_rng = fastrand::Rng::with_seed(1_616);
+        Samples {
+            rigid_body: samples(Family::RigidBody, params, rng),
+            aircraft: samples(Family::Aircraft, params, rng),
+            f16: samples(Family::F16, params, &mut f16_rng),
+            f16_wide: (0..F16_WIDE_CHECKS)
+                .map(|_| {
+                    let (x, u, xcg) = f16_reference::random_point(&mut f16_rng);
+                    Sample {
+                        x: x.to_vec(),
+                        u: u.to_vec(),
+                        p: f16_reference::kernel_parameters(xcg).to_vec(),
+                    }
+                })
+                .collect(),
+        }
+    }
+
+    /// The timed samples of `family`.
+    pub fn of(&self, family: Family) -> &[Sample] {
+        match family {
+            Family::RigidBody => &self.rigid_body,
+            Family::Aircraft => &self.aircraft,
+            Family::F16 => &self.f16,
+        }
+    }
+
+    /// Points of `family` checked for agreement besides the timed ones.
+    pub fn extra_checks(&self, family: Family) -> &[Sample] {
+        match family {
+            Family::F16 => &self.f16_wide,
+            Family::RigidBody | Family::Aircraft => &[],
+        }
+    }
+}
 
 /// Perturbed states, not trim: rigid body anywhere in a wide envelope; the
 /// aircraft around the 747's cruise (236 m/s, 12,192 m: the isothermal
-/// layer), every state perturbed.
-pub fn samples(family: Family, params: &[f64; 44], rng: &mut fastrand::Rng) -> Vec<Sample> {
+/// layer), every state perturbed; the F-16 over its flight envelope (the
+/// book's aircraft, `f16_reference::kernel_parameters`, at xcg 0.25–0.40).
+fn samples(family: Family, params: &[f64; 44], rng: &mut fastrand::Rng) -> Vec<Sample> {
     let mut range = |low: f64, high: f64| low + (high - low) * rng.f64();
     (0..SAMPLES)
         .map(|_| match family {
             Family::RigidBody => Sample {
-                x: [
+                x: vec![
                     range(100.0, 250.0),
                     range(-20.0, 20.0),
                     range(-30.0, 30.0),
@@ -49,7 +104,7 @@ pub fn samples(family: Family, params: &[f64; 44], rng: &mut fastrand::Rng) -> V
                 let speed = range(200.0, 260.0);
                 let (alpha, beta) = (range(0.0, 0.12), range(-0.05, 0.05));
                 Sample {
-                    x: [
+                    x: vec![
                         speed * alpha.cos() * beta.cos(),
                         speed * beta.sin(),
                         speed * alpha.sin() * beta.cos(),
@@ -72,8 +127,43 @@ pub fn samples(family: Family, params: &[f64; 44], rng: &mut fastrand::Rng) -> V
                     p: params.to_vec(),
                 }
             }
+            Family::F16 => f16_sample(&mut range),
         })
         .collect()
+}
+
+/// One F-16 point: 100–250 m/s, α −5…30° (beyond the tables' 45° never, below
+/// their −10° never: the timed points stay inside the grids), β ±10°, rates
+/// to 0.5 rad/s, φ ±46°, θ = α ± 11°, any heading, sea level to 12 km (both
+/// sides of the ADC's 35,000 ft), power 10–90 % and throttle 0.1–0.95 (both
+/// engine regimes), surfaces within their travel.
+fn f16_sample(range: &mut impl FnMut(f64, f64) -> f64) -> Sample {
+    let speed = range(100.0, 250.0);
+    let (alpha, beta) = (range(-5.0, 30.0).to_radians(), range(-10.0, 10.0).to_radians());
+    Sample {
+        x: vec![
+            speed * alpha.cos() * beta.cos(),
+            speed * beta.sin(),
+            speed * alpha.sin() * beta.cos(),
+            range(-0.5, 0.5),
+            range(-0.5, 0.5),
+            range(-0.5, 0.5),
+            range(-0.8, 0.8),
+            alpha + range(-0.2, 0.2),
+            range(-3.1, 3.1),
+            range(-1e4, 1e4),
+            range(-1e4, 1e4),
+            -range(0.0, 12_000.0),
+            range(10.0, 90.0),
+        ],
+        u: vec![
+            range(0.1, 0.95),
+            range(-20.0, 20.0).to_radians(),
+            range(-15.0, 15.0).to_radians(),
+            range(-20.0, 20.0).to_radians(),
+        ],
+        p: f16_reference::kernel_parameters(range(0.25, 0.40)).to_vec(),
+    }
 }
 
 pub fn worst_error(expected: &[f64], actual: &[f64]) -> f64 {
@@ -119,29 +209,31 @@ pub struct KernelRow {
 
 /// Every kernel of [`KERNELS`], timed on the samples of its family; also
 /// returns each kernel's generated outputs, for the comparison with Python.
-pub fn time_all(
-    plan: Plan,
-    rigid_samples: &[Sample],
-    aircraft_samples: &[Sample],
-) -> (Vec<KernelRow>, Vec<Vec<Vec<f64>>>) {
+pub fn time_all(plan: Plan, samples: &Samples) -> (Vec<KernelRow>, Vec<Vec<Vec<f64>>>) {
     let mut rows = Vec::new();
     let mut generated_outputs = Vec::new();
     for kernel in KERNELS {
-        let samples = match kernel.family {
-            Family::RigidBody => rigid_samples,
-            Family::Aircraft => aircraft_samples,
-        };
         let mut row = KernelRow::default();
-        generated_outputs.push(bench_kernel(kernel, samples, plan, &mut row));
+        generated_outputs.push(bench_kernel(
+            kernel,
+            samples.of(kernel.family),
+            samples.extra_checks(kernel.family),
+            plan,
+            &mut row,
+        ));
         rows.push(row);
         eprintln!("  timed {}", kernel.name);
     }
     (rows, generated_outputs)
 }
 
+/// Checks every implementation against the generated kernel on `samples`
+/// and `checks`, then times them on `samples`; returns the generated
+/// outputs on `samples`.
 fn bench_kernel(
     kernel: &Kernel,
     samples: &[Sample],
+    checks: &[Sample],
     plan: Plan,
     row: &mut KernelRow,
 ) -> Vec<Vec<f64>> {
@@ -149,6 +241,7 @@ fn bench_kernel(
     let evaluate = |f: &dyn Fn(&Sample, &mut Buffer)| -> Vec<Vec<f64>> {
         samples
             .iter()
+            .chain(checks)
             .map(|s| {
                 let mut b = [f64::NAN; 128];
                 f(s, &mut b);
@@ -156,7 +249,7 @@ fn bench_kernel(
             })
             .collect()
     };
-    let generated = evaluate(&|s, b| cases::generated(kernel, s, b));
+    let mut generated = evaluate(&|s, b| cases::generated(kernel, s, b));
     if cases::reference(kernel, &samples[0], &mut [0.0; 128]) {
         let reference = evaluate(&|s, b| {
             cases::reference(kernel, s, b);
@@ -174,6 +267,7 @@ fn bench_kernel(
         black_box(&mut workspace);
         function
     };
+    generated.truncate(samples.len());
 
     let cycle = |calls: usize, f: &mut dyn FnMut(&Sample)| {
         for k in 0..calls {

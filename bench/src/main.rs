@@ -11,7 +11,9 @@
 //! WGS-84 ẋ kernel beside CasADi's C and the NESC check cases 1–10
 //! simulated end to end, and
 //! codegen times (the repository's IR; synthetic IR up to 100,000
-//! instructions, and the release compile of the largest).
+//! instructions, and the release compile of the largest). `--repeat N` runs
+//! all of it N times and reports each figure as the median over the runs,
+//! with its spread (`repeat.rs`).
 
 mod analysis;
 mod batch_timing;
@@ -23,11 +25,11 @@ mod earth_timing;
 mod harness;
 mod kernel_timing;
 mod python;
+mod repeat;
 mod report;
 mod synthetic;
 mod table_lookup;
 
-use cases::Family;
 use clap::Parser;
 use flightgen::aircraft::Aircraft;
 use flightgen::trim::TrimRequest;
@@ -60,6 +62,10 @@ struct Args {
     /// Skip the release compile of the largest synthetic kernel.
     #[arg(long)]
     no_compile: bool,
+    /// Run the whole bench this many times; each figure is the median over
+    /// the runs, with its spread (min–max).
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..))]
+    repeat: u32,
 }
 
 fn repo_root() -> PathBuf {
@@ -71,16 +77,38 @@ fn repo_root() -> PathBuf {
 
 fn main() {
     let args = Args::parse();
+    let runs: Vec<serde_json::Value> = (1..=args.repeat)
+        .map(|run| {
+            if args.repeat > 1 {
+                eprintln!("==> run {run} of {}", args.repeat);
+            }
+            run_once(&args)
+        })
+        .collect();
+    let (mut report, spread) = repeat::combine(&runs);
+    report["runs"] = runs.len().into();
+    report["spread"] = spread;
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&report).unwrap());
+    } else {
+        let spread = &report["spread"];
+        report::print_table(&report, spread);
+        earth_timing::print(&report["round_earth"], &spread["round_earth"]);
+        table_lookup::print(&report["table_lookup"], &spread["table_lookup"]);
+        batch_timing::print(&report["batch"], &spread["batch"]);
+    }
+}
+
+/// One run of the whole bench: its report.
+fn run_once(args: &Args) -> serde_json::Value {
     let plan = Plan::new(args.quick);
     let root = repo_root();
     let aircraft =
         Aircraft::load(root.join("core/aircraft/b747.toml")).expect("the shipped 747 loads");
     let params = aircraft.params();
     let mut rng = fastrand::Rng::with_seed(20_240_605);
-    let rigid_samples = kernel_timing::samples(Family::RigidBody, &params, &mut rng);
-    let aircraft_samples = kernel_timing::samples(Family::Aircraft, &params, &mut rng);
-    let (mut rows, generated_outputs) =
-        kernel_timing::time_all(plan, &rigid_samples, &aircraft_samples);
+    let samples = kernel_timing::Samples::draw(&params, &mut rng);
+    let (mut rows, generated_outputs) = kernel_timing::time_all(plan, &samples);
 
     // One condition, then the sweep.
     let (one_ns, ok) = harness::once(if args.quick { 201 } else { 2001 }, || {
@@ -101,15 +129,8 @@ fn main() {
     eprintln!("  timed trim, linearization, modes and the sweep");
 
     let python = args.python.as_ref().map(|python| {
-        let result = python::run_python(
-            python,
-            &root,
-            args.quick,
-            &rigid_samples,
-            &aircraft_samples,
-            &params,
-            &grid,
-        );
+        let result =
+            python::run_python(python, &root, args.quick, &samples, &params, &grid);
         python::compare(&result, &mut rows, &generated_outputs, &outcome)
     });
     let codegen = codegen_timing::time_codegen(&root, !args.no_compile);
@@ -117,19 +138,12 @@ fn main() {
     let round_earth = earth_timing::time_all(plan, &root, args.quick, &mut rng);
     let table = table_lookup::time(plan);
     eprintln!("  timed the table lookup");
-    let batch = batch_timing::time(plan, &aircraft_samples);
+    let batch = batch_timing::time(plan, &samples.aircraft);
     eprintln!("  timed the batched kernels");
 
     let mut report = report::to_json(&rows, one_ns, &sweep, python.as_ref(), &codegen);
     report["round_earth"] = round_earth;
     report["table_lookup"] = table;
     report["batch"] = batch;
-    if args.json {
-        println!("{}", serde_json::to_string_pretty(&report).unwrap());
-    } else {
-        report::print_table(&report);
-        earth_timing::print(&report["round_earth"]);
-        table_lookup::print(&report["table_lookup"]);
-        batch_timing::print(&report["batch"]);
-    }
+    report
 }

@@ -3,8 +3,8 @@
 //! agree with flightgen's before its figures are reported.
 
 use crate::analysis::Outcome;
-use crate::cases::{Family, Kernel, Sample, KERNELS};
-use crate::kernel_timing::{agree, worst_error, KernelRow};
+use crate::cases::{Kernel, KERNELS};
+use crate::kernel_timing::{agree, worst_error, KernelRow, Samples};
 use crate::CONDITION;
 use flightgen::trim::TrimRequest;
 use serde_json::{json, Value};
@@ -80,8 +80,7 @@ pub fn run_python(
     python: &Path,
     root: &Path,
     quick: bool,
-    rigid: &[Sample],
-    aircraft: &[Sample],
+    samples: &Samples,
     params: &[f64; 44],
     grid: &[TrimRequest],
 ) -> Value {
@@ -90,11 +89,8 @@ pub fn run_python(
     let kernels: Vec<Value> = KERNELS
         .iter()
         .map(|kernel| {
-            let samples = match kernel.family {
-                Family::RigidBody => rigid,
-                Family::Aircraft => aircraft,
-            };
-            json!({"name": kernel.name, "samples": samples.iter().map(|s| json!([s.x.to_vec(), s.u, s.p])).collect::<Vec<_>>()})
+            let samples = samples.of(kernel.family);
+            json!({"name": kernel.name, "samples": samples.iter().map(|s| json!([s.x, s.u, s.p])).collect::<Vec<_>>()})
         })
         .collect();
     let spec = json!({

@@ -4,6 +4,7 @@ use crate::cases::KERNELS;
 use crate::codegen_timing::CodegenTimes;
 use crate::kernel_timing::{KernelRow, TOL};
 use crate::python::PythonAnalysis;
+use crate::repeat::with_spread;
 use serde_json::{json, Value};
 
 /// The sweep's figures.
@@ -36,6 +37,8 @@ pub fn to_json(
                 "casadi_python": row.python,
             },
             "floor_ns": {"generated": row.floor, "all_layers": row.floor_all_layers},
+            // Per run, so that --repeat gives the median of the ratios.
+            "generated_over_casadi_c": row.casadi_c.map(|c| row.generated / c),
             "worst_relative_difference": {
                 "casadi_c": row.error_c,
                 "reference": row.error_reference,
@@ -52,6 +55,8 @@ pub fn to_json(
         },
         "casadi_python_analysis": python.map(|p| json!({
             "trim_linearize_eig_ns": p.figures["trim_linearize_eig_ns"],
+            // CasADi from Python's time over flightgen's, in this run.
+            "speedup": p.figures["trim_linearize_eig_ns"].as_f64().map(|ns| ns / trim_linearize_modes_ns),
             "sweep_seconds": p.figures["sweep_seconds"],
             "sweep_timed_conditions": p.figures["sweep_timed_conditions"],
             "trim_difference": p.trim_difference,
@@ -71,35 +76,42 @@ pub fn to_json(
     })
 }
 
-/// The report as tables for people.
-pub fn print_table(report: &Value) {
-    let f = |v: &Value| {
-        v.as_f64()
-            .map_or_else(|| "n/a".to_owned(), |x| format!("{x:.1}"))
-    };
+/// The report as tables for people; `spread` mirrors `report` with the
+/// `[min, max]` of each figure over the runs (`repeat.rs`).
+pub fn print_table(report: &Value, spread: &Value) {
+    let runs = report["runs"].as_u64().unwrap_or(1);
+    if runs > 1 {
+        println!("median of {runs} runs of the whole bench, (min–max) over the runs");
+    }
     println!("ns per call, median of interleaved rounds; floor = the kernel's transcendental calls alone");
     println!("(generated: the calls it makes; all layers: every atmosphere layer's, as CasADi's if_else evaluates them)");
     println!();
+    let w = if runs > 1 { 22 } else { 10 };
     println!(
-        "{:<22} {:>10} {:>10} {:>10} {:>10} {:>10} {:>12} {:>9}",
+        "{:<22} {:>w$} {:>w$} {:>w$} {:>w$} {:>w$} {:>w$} {:>w$}",
         "kernel", "generated", "casadi_c", "reference", "python", "floor", "floor(all)", "gen/C"
     );
-    for kernel in report["kernels"].as_array().unwrap() {
-        let ns = &kernel["ns"];
-        let ratio = match (ns["generated"].as_f64(), ns["casadi_c"].as_f64()) {
-            (Some(g), Some(c)) => format!("{:.2}", g / c),
-            _ => "n/a".to_owned(),
+    let kernels = report["kernels"].as_array().unwrap();
+    for (k, kernel) in kernels.iter().enumerate() {
+        let s = &spread["kernels"][k];
+        let cell = |path: &[&str], digits: usize| {
+            let (mut v, mut r) = (kernel, s);
+            for key in path {
+                v = &v[*key];
+                r = &r[*key];
+            }
+            with_spread(v, r, digits)
         };
         println!(
-            "{:<22} {:>10} {:>10} {:>10} {:>10} {:>10} {:>12} {:>9}",
+            "{:<22} {:>w$} {:>w$} {:>w$} {:>w$} {:>w$} {:>w$} {:>w$}",
             kernel["name"].as_str().unwrap(),
-            f(&ns["generated"]),
-            f(&ns["casadi_c"]),
-            f(&ns["reference"]),
-            f(&ns["casadi_python"]),
-            f(&kernel["floor_ns"]["generated"]),
-            f(&kernel["floor_ns"]["all_layers"]),
-            ratio,
+            cell(&["ns", "generated"], 1),
+            cell(&["ns", "casadi_c"], 1),
+            cell(&["ns", "reference"], 1),
+            cell(&["ns", "casadi_python"], 0),
+            cell(&["floor_ns", "generated"], 1),
+            cell(&["floor_ns", "all_layers"], 1),
+            cell(&["generated_over_casadi_c"], 2),
         );
     }
     println!();
@@ -107,7 +119,7 @@ pub fn print_table(report: &Value) {
         "agreement with the generated kernel, worst |a − b|/max(1, |b|) (must be ≤ {:e}):",
         TOL
     );
-    for kernel in report["kernels"].as_array().unwrap() {
+    for kernel in kernels {
         let d = &kernel["worst_relative_difference"];
         let e = |v: &Value| {
             v.as_f64()
@@ -123,23 +135,43 @@ pub fn print_table(report: &Value) {
     }
     println!();
     let sweep = &report["sweep"];
+    let micro = |v: &Value| Value::from(v.as_f64().map(|x| x / 1e3));
+    let micro_spread = |v: &Value| {
+        Value::from(
+            v.as_array()
+                .map(|r| r.iter().map(|x| micro(x)).collect::<Vec<_>>()),
+        )
+    };
     println!(
-        "trim + linearization + modes, one condition: {:.2} µs",
-        report["trim_linearize_modes_ns"].as_f64().unwrap() / 1e3
+        "trim + linearization + modes, one condition: {} µs",
+        with_spread(
+            &micro(&report["trim_linearize_modes_ns"]),
+            &micro_spread(&spread["trim_linearize_modes_ns"]),
+            2
+        )
     );
     println!(
-        "sweep of {} conditions ({} trimmed) on {} threads: {:.4} s",
+        "sweep of {} conditions ({} trimmed) on {} threads: {} s",
         sweep["conditions"],
         sweep["trimmed"],
         sweep["threads"],
-        sweep["seconds"].as_f64().unwrap()
+        with_spread(&sweep["seconds"], &spread["sweep"]["seconds"], 4)
     );
     if let Some(python) = report["casadi_python_analysis"].as_object() {
+        let s = &spread["casadi_python_analysis"];
         println!(
-            "CasADi from Python (rootfinder + Jacobian + numpy eig, warm): one condition {:.1} µs; sweep {:.2} s (timed {} conditions, scaled)",
-            python["trim_linearize_eig_ns"].as_f64().unwrap() / 1e3,
-            python["sweep_seconds"].as_f64().unwrap(),
+            "CasADi from Python (rootfinder + Jacobian + numpy eig, warm): one condition {} µs; sweep {} s (timed {} conditions, scaled)",
+            with_spread(
+                &micro(&python["trim_linearize_eig_ns"]),
+                &micro_spread(&s["trim_linearize_eig_ns"]),
+                1
+            ),
+            with_spread(&python["sweep_seconds"], &s["sweep_seconds"], 2),
             python["sweep_timed_conditions"],
+        );
+        println!(
+            "  flightgen is {}× faster for one condition (CasADi's time / flightgen's, per run)",
+            with_spread(&python["speedup"], &s["speedup"], 1)
         );
         println!(
             "  agreement: trim (α, δe, δT) {:.1e}, body-axis eigenvalues {:.1e}",
@@ -149,21 +181,34 @@ pub fn print_table(report: &Value) {
     }
     println!();
     let codegen = &report["codegen"];
+    let codegen_spread = &spread["codegen"];
     println!(
-        "codegen, all {} kernels of ir/: {:.3} s",
+        "codegen, all {} kernels of ir/: {} s",
         codegen["kernels"],
-        codegen["all_kernels_seconds"].as_f64().unwrap()
+        with_spread(
+            &codegen["all_kernels_seconds"],
+            &codegen_spread["all_kernels_seconds"],
+            3
+        )
     );
-    for entry in codegen["synthetic"].as_array().unwrap() {
+    for (k, entry) in codegen["synthetic"].as_array().unwrap().iter().enumerate() {
+        let s = &codegen_spread["synthetic"][k];
         println!(
-            "codegen, synthetic {:>7} instructions: {:.3} s ({:.0} ns/instruction, {} ops emitted)",
+            "codegen, synthetic {:>7} instructions: {} s ({} ns/instruction, {} ops emitted)",
             entry["instructions"],
-            entry["seconds"].as_f64().unwrap(),
-            entry["ns_per_instruction"].as_f64().unwrap(),
+            with_spread(&entry["seconds"], &s["seconds"], 3),
+            with_spread(&entry["ns_per_instruction"], &s["ns_per_instruction"], 0),
             entry["emitted_ops"]
         );
     }
-    if let Some(seconds) = codegen["synthetic_release_compile_seconds"].as_f64() {
-        println!("release compile of the largest synthetic kernel: {seconds:.1} s");
+    if codegen["synthetic_release_compile_seconds"].is_number() {
+        println!(
+            "release compile of the largest synthetic kernel: {} s",
+            with_spread(
+                &codegen["synthetic_release_compile_seconds"],
+                &codegen_spread["synthetic_release_compile_seconds"],
+                1
+            )
+        );
     }
 }

@@ -6,6 +6,7 @@
 //! the same function (its `casadi_interpn` and Jacobian wrappers).
 
 use crate::harness::{self, Candidate, Plan};
+use crate::repeat::with_spread;
 use flightgen::generated::table_dlda as k;
 use serde_json::{json, Value};
 use std::hint::black_box;
@@ -184,36 +185,37 @@ fn round_ratios(plan: Plan, candidates: &mut [Candidate<'_>]) -> (Vec<f64>, Vec<
     )
 }
 
-/// The lines `scripts/bench` prints for the lookup.
-pub fn print(entry: &Value) {
-    let ns = |key: &str| {
-        entry["ns"][key]
-            .as_f64()
-            .map_or_else(|| "n/a".to_owned(), |v| format!("{v:.1} ns"))
+/// The lines `scripts/bench` prints for the lookup; `spread` mirrors `entry`.
+pub fn print(entry: &Value, spread: &Value) {
+    let ns = |group: &str, key: &str| {
+        let text = with_spread(&entry[group][key], &spread[group][key], 1);
+        if text == "n/a" {
+            text
+        } else {
+            format!("{text} ns")
+        }
     };
     let ratio = |key: &str| {
-        entry[key]
-            .as_f64()
-            .map_or_else(|| "n/a".to_owned(), |v| format!("{v:.2}×"))
+        let text = with_spread(&entry[key], &spread[key], 2);
+        if text == "n/a" {
+            text
+        } else {
+            format!("{text}×")
+        }
     };
     println!();
     println!("Table lookup: {}", entry["table"].as_str().unwrap_or(""));
     println!(
         "  generated {}   hand-written {}   CasADi C {}",
-        ns("generated"),
-        ns("hand_written"),
-        ns("casadi_c")
+        ns("ns", "generated"),
+        ns("ns", "hand_written"),
+        ns("ns", "casadi_c")
     );
-    let short = |key: &str| {
-        entry["ns_short_rounds"][key]
-            .as_f64()
-            .map_or_else(|| "n/a".to_owned(), |v| format!("{v:.1} ns"))
-    };
     println!(
         "  short rounds: generated {}   hand-written {}   CasADi C {}",
-        short("generated"),
-        short("hand_written"),
-        short("casadi_c")
+        ns("ns_short_rounds", "generated"),
+        ns("ns_short_rounds", "hand_written"),
+        ns("ns_short_rounds", "casadi_c")
     );
     println!(
         "  generated / hand-written {} (target ≤ 1.2×)   generated / CasADi C {} (target ≤ 0.2×), medians of per-round ratios",
