@@ -200,8 +200,16 @@ pub fn print(batch: &Value, spread: &Value) {
             "| {} | {} | {} | {} | {}× |",
             row["name"].as_str().unwrap_or("?"),
             row["lanes"],
-            with_spread(&row["ns_per_point"]["batched"], &s["ns_per_point"]["batched"], 1),
-            with_spread(&row["ns_per_point"]["scalar"], &s["ns_per_point"]["scalar"], 1),
+            with_spread(
+                &row["ns_per_point"]["batched"],
+                &s["ns_per_point"]["batched"],
+                1
+            ),
+            with_spread(
+                &row["ns_per_point"]["scalar"],
+                &s["ns_per_point"]["scalar"],
+                1
+            ),
             with_spread(&row["speedup"], &s["speedup"], 2),
         );
     }

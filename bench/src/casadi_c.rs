@@ -37,25 +37,44 @@ impl Workspace {
 }
 
 impl CFunction {
-    /// Checks the function's declared work sizes against ours.
+    /// Checks the function's declared work sizes against ours, for [`call`](Self::call).
     pub fn check(&self, n_in: usize, n_out: usize, workspace: &Workspace) {
+        self.check_slots::<ARGS>(n_in, n_out, workspace);
+    }
+
+    /// Checks the function's declared work sizes against ours, with `A`
+    /// argument and result slots ([`call_with`](Self::call_with)).
+    pub fn check_slots<const A: usize>(&self, n_in: usize, n_out: usize, workspace: &Workspace) {
         let (mut sz_arg, mut sz_res, mut sz_iw, mut sz_w) = (0, 0, 0, 0);
         // SAFETY: CasADi's `_work` only writes the four sizes.
         let status = unsafe { (self.work)(&mut sz_arg, &mut sz_res, &mut sz_iw, &mut sz_w) };
         assert_eq!(status, 0);
         assert!(
-            sz_arg as usize <= ARGS && sz_res as usize <= ARGS,
-            "CasADi needs {sz_arg} args"
+            sz_arg as usize <= A && sz_res as usize <= A,
+            "CasADi needs {sz_arg} argument and {sz_res} result slots, more than {A}"
         );
-        assert!(n_in <= ARGS && n_out <= ARGS);
+        assert!(n_in <= A && n_out <= A);
         assert!(sz_iw as usize <= workspace.iw.len() && sz_w as usize <= workspace.w.len());
     }
 
     /// Calls the function on `inputs` writing `outputs`.
     #[inline(always)]
     pub fn call(&self, inputs: &[&[f64]], outputs: &mut [&mut [f64]], workspace: &mut Workspace) {
-        let mut arg = [core::ptr::null::<f64>(); ARGS];
-        let mut res = [core::ptr::null_mut::<f64>(); ARGS];
+        self.call_with::<ARGS>(inputs, outputs, workspace);
+    }
+
+    /// [`call`](Self::call) with `A` argument and result slots: a function
+    /// that calls others (the F-16's interpolants and their Jacobians) uses
+    /// the slots past its own inputs and outputs for the calls' pointers.
+    #[inline(always)]
+    pub fn call_with<const A: usize>(
+        &self,
+        inputs: &[&[f64]],
+        outputs: &mut [&mut [f64]],
+        workspace: &mut Workspace,
+    ) {
+        let mut arg = [core::ptr::null::<f64>(); A];
+        let mut res = [core::ptr::null_mut::<f64>(); A];
         for (slot, input) in arg.iter_mut().zip(inputs) {
             *slot = input.as_ptr();
         }
@@ -64,8 +83,8 @@ impl CFunction {
         }
         // SAFETY: every pointer is valid for the sizes CasADi's sparsity
         // patterns declare (the same as the generated kernels', checked by the
-        // agreement test before timing), and the work arrays are at least as
-        // large as `_work` says (`check`).
+        // agreement test before timing), and the work arrays and the slots
+        // are at least as large as `_work` says (`check_slots`).
         let status = unsafe {
             (self.eval)(
                 arg.as_ptr(),
@@ -79,7 +98,11 @@ impl CFunction {
     }
 }
 
+/// Argument and result slots of [`CFunction::call`].
 const ARGS: usize = 8;
+/// Argument and result slots for the F-16's functions (CasADi 3.8.2 asks
+/// for 9 arguments in ∂ẋ/∂x; checked).
+pub const WIDE_ARGS: usize = 16;
 
 macro_rules! c_functions {
     ($($name:ident / $work:ident),* $(,)?) => {

@@ -122,11 +122,7 @@ pub const KERNELS: &[Kernel] = &[
         name: "f16_fused",
         family: Family::F16,
         which: Which::Fused,
-        outputs: &[
-            13,
-            g::f16_fused::DXDOT_DX_NNZ,
-            g::f16_fused::DXDOT_DU_NNZ,
-        ],
+        outputs: &[13, g::f16_fused::DXDOT_DX_NNZ, g::f16_fused::DXDOT_DU_NNZ],
     },
 ];
 
@@ -153,12 +149,23 @@ pub fn generated(kernel: &Kernel, s: &Sample, b: &mut Buffer) {
     let (x, u, p) = (&s.x[..], &s.u[..], &s.p[..]);
     match (kernel.family, kernel.which) {
         (Family::RigidBody, Which::Xdot) => rigid_body_xdot(arr(x), arr(u), arr(p), out(b, 0)),
-        (Family::RigidBody, Which::DxdotDx) => rigid_body_dxdot_dx(arr(x), arr(u), arr(p), out(b, 0)),
-        (Family::RigidBody, Which::DxdotDu) => rigid_body_dxdot_du(arr(x), arr(u), arr(p), out(b, 0)),
+        (Family::RigidBody, Which::DxdotDx) => {
+            rigid_body_dxdot_dx(arr(x), arr(u), arr(p), out(b, 0))
+        }
+        (Family::RigidBody, Which::DxdotDu) => {
+            rigid_body_dxdot_du(arr(x), arr(u), arr(p), out(b, 0))
+        }
         (Family::RigidBody, Which::Fused) => {
             let (xdot, rest) = b.split_at_mut(12);
             let (dx, rest) = rest.split_at_mut(rigid_body_fused::DXDOT_DX_NNZ);
-            rigid_body_fused(arr(x), arr(u), arr(p), out(xdot, 0), out(dx, 0), out(rest, 0))
+            rigid_body_fused(
+                arr(x),
+                arr(u),
+                arr(p),
+                out(xdot, 0),
+                out(dx, 0),
+                out(rest, 0),
+            )
         }
         (Family::Aircraft, Which::Xdot) => aircraft_xdot(arr(x), arr(u), arr(p), out(b, 0)),
         (Family::Aircraft, Which::DxdotDx) => aircraft_dxdot_dx(arr(x), arr(u), arr(p), out(b, 0)),
@@ -166,7 +173,14 @@ pub fn generated(kernel: &Kernel, s: &Sample, b: &mut Buffer) {
         (Family::Aircraft, Which::Fused) => {
             let (xdot, rest) = b.split_at_mut(12);
             let (dx, rest) = rest.split_at_mut(aircraft_fused::DXDOT_DX_NNZ);
-            aircraft_fused(arr(x), arr(u), arr(p), out(xdot, 0), out(dx, 0), out(rest, 0))
+            aircraft_fused(
+                arr(x),
+                arr(u),
+                arr(p),
+                out(xdot, 0),
+                out(dx, 0),
+                out(rest, 0),
+            )
         }
         (Family::F16, Which::Xdot) => f16_xdot(arr(x), arr(u), arr(p), out(b, 0)),
         (Family::F16, Which::DxdotDx) => f16_dxdot_dx(arr(x), arr(u), arr(p), out(b, 0)),
@@ -174,7 +188,14 @@ pub fn generated(kernel: &Kernel, s: &Sample, b: &mut Buffer) {
         (Family::F16, Which::Fused) => {
             let (xdot, rest) = b.split_at_mut(13);
             let (dx, rest) = rest.split_at_mut(f16_fused::DXDOT_DX_NNZ);
-            f16_fused(arr(x), arr(u), arr(p), out(xdot, 0), out(dx, 0), out(rest, 0))
+            f16_fused(
+                arr(x),
+                arr(u),
+                arr(p),
+                out(xdot, 0),
+                out(dx, 0),
+                out(rest, 0),
+            )
         }
     }
 }
@@ -185,6 +206,9 @@ fn f16_tables() -> &'static f16_reference::Tables {
     static TABLES: OnceLock<f16_reference::Tables> = OnceLock::new();
     TABLES.get_or_init(f16_reference::Tables::load)
 }
+
+/// The F-16 ADC's ρ ∝ (1 − k h)^4.14 (derive's `f16.Atmosphere`), for its floor.
+const F16_DENSITY_EXPONENT: f64 = 4.14;
 
 /// Where xcg is in the F-16's parameters, from the generated labels.
 pub const F16_XCG: usize = label_index(&g::f16_xdot::P_ROW_LABELS, "xcg");
@@ -265,11 +289,12 @@ pub fn floor(kernel: &Kernel, s: &Sample, all_layers: bool) -> f64 {
             sum += speed + black_box(w).atan2(black_box(u)) + black_box(v / speed).asin();
             // The ADC: ρ ∝ (1 − k h)^4.14 and the speed of sound.
             let tfac = 1.0 + 2.3e-5 * x[11];
-            sum += black_box(tfac).powf(4.14) + black_box(1.4 * 287.0 * 288.0 * tfac).sqrt();
+            sum += black_box(tfac).powf(F16_DENSITY_EXPONENT)
+                + black_box(1.4 * 287.0 * 288.0 * tfac).sqrt();
             // ∂/∂x: (1 − k h)^3.14 and asin′ = 1/√(1 − (v/V)²).
             let state_derivative = matches!(kernel.which, Which::DxdotDx | Which::Fused);
             if state_derivative {
-                sum += black_box(tfac).powf(3.14);
+                sum += black_box(tfac).powf(F16_DENSITY_EXPONENT - 1.0);
             }
             if kernel.which != Which::DxdotDu {
                 if state_derivative {

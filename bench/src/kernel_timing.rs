@@ -139,7 +139,10 @@ fn samples(family: Family, params: &[f64; 44], rng: &mut fastrand::Rng) -> Vec<S
 /// engine regimes), surfaces within their travel.
 fn f16_sample(range: &mut impl FnMut(f64, f64) -> f64) -> Sample {
     let speed = range(100.0, 250.0);
-    let (alpha, beta) = (range(-5.0, 30.0).to_radians(), range(-10.0, 10.0).to_radians());
+    let (alpha, beta) = (
+        range(-5.0, 30.0).to_radians(),
+        range(-10.0, 10.0).to_radians(),
+    );
     Sample {
         x: vec![
             speed * alpha.cos() * beta.cos(),
@@ -261,7 +264,14 @@ fn bench_kernel(
         let function =
             casadi_c::lookup(kernel.name).expect("C generated for every benchmarked kernel");
         let mut workspace = casadi_c::Workspace::new();
-        function.check(3, kernel.outputs.len(), &workspace);
+        match kernel.family {
+            Family::RigidBody | Family::Aircraft => {
+                function.check(3, kernel.outputs.len(), &workspace)
+            }
+            Family::F16 => {
+                function.check_slots::<{ casadi_c::WIDE_ARGS }>(3, kernel.outputs.len(), &workspace)
+            }
+        }
         let c = evaluate(&|s, b| call_c(&function, kernel, s, b, &mut casadi_c::Workspace::new()));
         row.error_c = Some(agree("CasADi's C", kernel, &generated, &c));
         black_box(&mut workspace);
@@ -352,15 +362,108 @@ fn call_c(
     b: &mut Buffer,
     w: &mut casadi_c::Workspace,
 ) {
+    // Eight slots for the kernels that call nothing, as before the F-16.
+    match kernel.family {
+        Family::RigidBody | Family::Aircraft => call_c_with::<8>(function, kernel, s, b, w),
+        Family::F16 => call_c_with::<{ casadi_c::WIDE_ARGS }>(function, kernel, s, b, w),
+    }
+}
+
+#[cfg(casadi_c)]
+#[inline(always)]
+fn call_c_with<const A: usize>(
+    function: &casadi_c::CFunction,
+    kernel: &Kernel,
+    s: &Sample,
+    b: &mut Buffer,
+    w: &mut casadi_c::Workspace,
+) {
     let (first, rest) = b.split_at_mut(kernel.outputs[0]);
     if kernel.outputs.len() == 1 {
-        function.call(&[&s.x, &s.u, &s.p], &mut [first], w);
+        function.call_with::<A>(&[&s.x, &s.u, &s.p], &mut [first], w);
     } else {
         let (second, rest) = rest.split_at_mut(kernel.outputs[1]);
-        function.call(
+        function.call_with::<A>(
             &[&s.x, &s.u, &s.p],
             &mut [first, second, &mut rest[..kernel.outputs[2]]],
             w,
+        );
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn f16_points(samples: &Samples) -> Vec<Sample> {
+        samples
+            .of(Family::F16)
+            .iter()
+            .chain(samples.extra_checks(Family::F16))
+            .cloned()
+            .collect()
+    }
+
+    #[test]
+    fn the_f16_kernel_agrees_with_the_reference_on_every_checked_point() {
+        let samples = Samples::draw(&[0.0; 44], &mut fastrand::Rng::with_seed(7));
+        let kernel = KERNELS.iter().find(|k| k.name == "f16_xdot").unwrap();
+        let points = f16_points(&samples);
+        let outputs = |f: &dyn Fn(&Sample, &mut Buffer)| -> Vec<Vec<f64>> {
+            points
+                .iter()
+                .map(|s| {
+                    let mut b = [f64::NAN; 128];
+                    f(s, &mut b);
+                    b[..13].to_vec()
+                })
+                .collect()
+        };
+        let generated = outputs(&|s, b| cases::generated(kernel, s, b));
+        let reference = outputs(&|s, b| {
+            assert!(cases::reference(kernel, s, b));
+        });
+        assert!(agree("the reference", kernel, &generated, &reference) <= TOL);
+    }
+
+    #[test]
+    fn the_f16_points_cover_both_engine_regimes_the_adc_and_the_table_edges() {
+        let samples = Samples::draw(&[0.0; 44], &mut fastrand::Rng::with_seed(7));
+        let timed = samples.of(Family::F16);
+        let power = |s: &Sample| s.x[12];
+        let altitude_ft = |s: &Sample| -s.x[11] / 0.3048;
+        assert!(timed.iter().any(|s| power(s) < 50.0) && timed.iter().any(|s| power(s) > 50.0));
+        assert!(timed.iter().any(|s| altitude_ft(s) < 35_000.0));
+        assert!(timed.iter().any(|s| altitude_ft(s) > 35_000.0));
+        // The wide points reach beyond the α grid's −10° and 45° on both sides.
+        let alpha_deg = |s: &Sample| s.x[2].atan2(s.x[0]).to_degrees();
+        let wide = samples.extra_checks(Family::F16);
+        assert!(wide.iter().any(|s| alpha_deg(s) < -10.0));
+        assert!(wide.iter().any(|s| alpha_deg(s) > 45.0));
+        assert!(samples.extra_checks(Family::Aircraft).is_empty());
+    }
+
+    #[test]
+    fn the_error_is_relative_above_one_and_absolute_below() {
+        // |a − b| / max(1, |b|): relative to 1e6, absolute at 0.25.
+        let relative = worst_error(&[1e6, 0.5], &[1e6 + 1.0, 0.5]);
+        assert!((relative - 1e-6).abs() < 1e-15, "{relative}");
+        let absolute = worst_error(&[0.0, 0.25], &[0.0, 0.25 + 1e-10]);
+        assert!((absolute - 1e-10).abs() < 1e-16, "{absolute}");
+        // The same NaN bits are no difference; different finite values are.
+        assert_eq!(worst_error(&[f64::NAN], &[f64::NAN]), 0.0);
+        assert!(worst_error(&[1.0], &[1.0 + 1e-12]) > 0.0);
+    }
+
+    #[test]
+    #[should_panic(expected = "disagrees with the generated kernel")]
+    fn a_disagreement_beyond_the_tolerance_stops_the_bench() {
+        let kernel = &KERNELS[0];
+        agree(
+            "a test",
+            kernel,
+            &[vec![1.0, 2.0]],
+            &[vec![1.0, 2.0 + 4.0 * TOL]],
         );
     }
 }

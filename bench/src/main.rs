@@ -129,8 +129,7 @@ fn run_once(args: &Args) -> serde_json::Value {
     eprintln!("  timed trim, linearization, modes and the sweep");
 
     let python = args.python.as_ref().map(|python| {
-        let result =
-            python::run_python(python, &root, args.quick, &samples, &params, &grid);
+        let result = python::run_python(python, &root, args.quick, &samples, &params, &grid);
         python::compare(&result, &mut rows, &generated_outputs, &outcome)
     });
     let codegen = codegen_timing::time_codegen(&root, !args.no_compile);

@@ -157,8 +157,14 @@ mod tests {
 
     #[test]
     fn prints_the_spread_only_when_the_figure_moved() {
-        assert_eq!(with_spread(&json!(12.04), &json!([11.0, 13.5]), 1), "12.0 (11.0–13.5)");
-        assert_eq!(with_spread(&json!(12.04), &json!([12.04, 12.04]), 1), "12.0");
+        assert_eq!(
+            with_spread(&json!(12.04), &json!([11.0, 13.5]), 1),
+            "12.0 (11.0–13.5)"
+        );
+        assert_eq!(
+            with_spread(&json!(12.04), &json!([12.04, 12.04]), 1),
+            "12.0"
+        );
         assert_eq!(with_spread(&json!(12.04), &Value::Null, 2), "12.04");
         assert_eq!(with_spread(&Value::Null, &json!([1.0, 2.0]), 1), "n/a");
     }

@@ -139,7 +139,7 @@ pub fn print_table(report: &Value, spread: &Value) {
     let micro_spread = |v: &Value| {
         Value::from(
             v.as_array()
-                .map(|r| r.iter().map(|x| micro(x)).collect::<Vec<_>>()),
+                .map(|r| r.iter().map(&micro).collect::<Vec<_>>()),
         )
     };
     println!(
