@@ -6,22 +6,77 @@
 use crate::casadi_c;
 use crate::cases::{self, Buffer, Family, Kernel, Sample, KERNELS};
 use crate::harness::{self, Candidate, Plan};
+use flightgen_tests::f16_reference;
 use std::hint::black_box;
 
 /// Agreement tolerance between implementations: |a − b| ≤ TOL·max(1, |b|).
 pub const TOL: f64 = 1e-12;
 /// Samples per kernel.
 const SAMPLES: usize = 64;
+/// F-16 points checked for agreement beyond the timed samples: anywhere in
+/// the tables and beyond every edge of them (`f16_reference::random_point`),
+/// so that CasADi's extrapolation is checked against the project's.
+const F16_WIDE_CHECKS: usize = 1000;
+
+/// Every family's timed samples, and the extra points checked (not timed).
+pub struct Samples {
+    pub rigid_body: Vec<Sample>,
+    pub aircraft: Vec<Sample>,
+    pub f16: Vec<Sample>,
+    pub f16_wide: Vec<Sample>,
+}
+
+impl Samples {
+    /// Draws every family's samples, the rigid body's and the 747's from
+    /// `rng` (the 747's parameters are `params`), the F-16's from a seed of
+    /// their own.
+    pub fn draw(params: &[f64; 44], rng: &mut fastrand::Rng) -> Self {
+        let mut f16_rng = fastrand::Rng::with_seed(1_616);
+        Samples {
+            rigid_body: samples(Family::RigidBody, params, rng),
+            aircraft: samples(Family::Aircraft, params, rng),
+            f16: samples(Family::F16, params, &mut f16_rng),
+            f16_wide: (0..F16_WIDE_CHECKS)
+                .map(|_| {
+                    let (x, u, xcg) = f16_reference::random_point(&mut f16_rng);
+                    Sample {
+                        x: x.to_vec(),
+                        u: u.to_vec(),
+                        p: f16_reference::kernel_parameters(xcg).to_vec(),
+                    }
+                })
+                .collect(),
+        }
+    }
+
+    /// The timed samples of `family`.
+    pub fn of(&self, family: Family) -> &[Sample] {
+        match family {
+            Family::RigidBody => &self.rigid_body,
+            Family::Aircraft => &self.aircraft,
+            Family::F16 => &self.f16,
+        }
+    }
+
+    /// Points of `family` checked for agreement besides the timed ones.
+    pub fn extra_checks(&self, family: Family) -> &[Sample] {
+        match family {
+            Family::F16 => &self.f16_wide,
+            Family::RigidBody | Family::Aircraft => &[],
+        }
+    }
+}
 
 /// Perturbed states, not trim: rigid body anywhere in a wide envelope; the
 /// aircraft around the 747's cruise (236 m/s, 12,192 m: the isothermal
-/// layer), every state perturbed.
-pub fn samples(family: Family, params: &[f64; 44], rng: &mut fastrand::Rng) -> Vec<Sample> {
+/// layer), every state perturbed; the F-16 over its flight envelope (the
+/// book's aircraft, `f16_reference::kernel_parameters`, at xcg 0.25–0.40).
+fn samples(family: Family, params: &[f64; 44], rng: &mut fastrand::Rng) -> Vec<Sample> {
     let mut range = |low: f64, high: f64| low + (high - low) * rng.f64();
     (0..SAMPLES)
         .map(|_| match family {
             Family::RigidBody => Sample {
-                x: [
+                x: vec![
                     range(100.0, 250.0),
                     range(-20.0, 20.0),
                     range(-30.0, 30.0),
@@ -49,7 +104,7 @@ pub fn samples(family: Family, params: &[f64; 44], rng: &mut fastrand::Rng) -> V
                 let speed = range(200.0, 260.0);
                 let (alpha, beta) = (range(0.0, 0.12), range(-0.05, 0.05));
                 Sample {
-                    x: [
+                    x: vec![
                         speed * alpha.cos() * beta.cos(),
                         speed * beta.sin(),
                         speed * alpha.sin() * beta.cos(),
@@ -72,8 +127,46 @@ pub fn samples(family: Family, params: &[f64; 44], rng: &mut fastrand::Rng) -> V
                     p: params.to_vec(),
                 }
             }
+            Family::F16 => f16_sample(&mut range),
         })
         .collect()
+}
+
+/// One F-16 point: 100–250 m/s, α −5…30° (beyond the tables' 45° never, below
+/// their −10° never: the timed points stay inside the grids), β ±10°, rates
+/// to 0.5 rad/s, φ ±46°, θ = α ± 11°, any heading, sea level to 12 km (both
+/// sides of the ADC's 35,000 ft), power 10–90 % and throttle 0.1–0.95 (both
+/// engine regimes), surfaces within their travel.
+fn f16_sample(range: &mut impl FnMut(f64, f64) -> f64) -> Sample {
+    let speed = range(100.0, 250.0);
+    let (alpha, beta) = (
+        range(-5.0, 30.0).to_radians(),
+        range(-10.0, 10.0).to_radians(),
+    );
+    Sample {
+        x: vec![
+            speed * alpha.cos() * beta.cos(),
+            speed * beta.sin(),
+            speed * alpha.sin() * beta.cos(),
+            range(-0.5, 0.5),
+            range(-0.5, 0.5),
+            range(-0.5, 0.5),
+            range(-0.8, 0.8),
+            alpha + range(-0.2, 0.2),
+            range(-3.1, 3.1),
+            range(-1e4, 1e4),
+            range(-1e4, 1e4),
+            -range(0.0, 12_000.0),
+            range(10.0, 90.0),
+        ],
+        u: vec![
+            range(0.1, 0.95),
+            range(-20.0, 20.0).to_radians(),
+            range(-15.0, 15.0).to_radians(),
+            range(-20.0, 20.0).to_radians(),
+        ],
+        p: f16_reference::kernel_parameters(range(0.25, 0.40)).to_vec(),
+    }
 }
 
 pub fn worst_error(expected: &[f64], actual: &[f64]) -> f64 {
@@ -119,29 +212,31 @@ pub struct KernelRow {
 
 /// Every kernel of [`KERNELS`], timed on the samples of its family; also
 /// returns each kernel's generated outputs, for the comparison with Python.
-pub fn time_all(
-    plan: Plan,
-    rigid_samples: &[Sample],
-    aircraft_samples: &[Sample],
-) -> (Vec<KernelRow>, Vec<Vec<Vec<f64>>>) {
+pub fn time_all(plan: Plan, samples: &Samples) -> (Vec<KernelRow>, Vec<Vec<Vec<f64>>>) {
     let mut rows = Vec::new();
     let mut generated_outputs = Vec::new();
     for kernel in KERNELS {
-        let samples = match kernel.family {
-            Family::RigidBody => rigid_samples,
-            Family::Aircraft => aircraft_samples,
-        };
         let mut row = KernelRow::default();
-        generated_outputs.push(bench_kernel(kernel, samples, plan, &mut row));
+        generated_outputs.push(bench_kernel(
+            kernel,
+            samples.of(kernel.family),
+            samples.extra_checks(kernel.family),
+            plan,
+            &mut row,
+        ));
         rows.push(row);
         eprintln!("  timed {}", kernel.name);
     }
     (rows, generated_outputs)
 }
 
+/// Checks every implementation against the generated kernel on `samples`
+/// and `checks`, then times them on `samples`; returns the generated
+/// outputs on `samples`.
 fn bench_kernel(
     kernel: &Kernel,
     samples: &[Sample],
+    checks: &[Sample],
     plan: Plan,
     row: &mut KernelRow,
 ) -> Vec<Vec<f64>> {
@@ -149,6 +244,7 @@ fn bench_kernel(
     let evaluate = |f: &dyn Fn(&Sample, &mut Buffer)| -> Vec<Vec<f64>> {
         samples
             .iter()
+            .chain(checks)
             .map(|s| {
                 let mut b = [f64::NAN; 128];
                 f(s, &mut b);
@@ -156,7 +252,7 @@ fn bench_kernel(
             })
             .collect()
     };
-    let generated = evaluate(&|s, b| cases::generated(kernel, s, b));
+    let mut generated = evaluate(&|s, b| cases::generated(kernel, s, b));
     if cases::reference(kernel, &samples[0], &mut [0.0; 128]) {
         let reference = evaluate(&|s, b| {
             cases::reference(kernel, s, b);
@@ -168,12 +264,20 @@ fn bench_kernel(
         let function =
             casadi_c::lookup(kernel.name).expect("C generated for every benchmarked kernel");
         let mut workspace = casadi_c::Workspace::new();
-        function.check(3, kernel.outputs.len(), &workspace);
+        match kernel.family {
+            Family::RigidBody | Family::Aircraft => {
+                function.check(3, kernel.outputs.len(), &workspace)
+            }
+            Family::F16 => {
+                function.check_slots::<{ casadi_c::WIDE_ARGS }>(3, kernel.outputs.len(), &workspace)
+            }
+        }
         let c = evaluate(&|s, b| call_c(&function, kernel, s, b, &mut casadi_c::Workspace::new()));
         row.error_c = Some(agree("CasADi's C", kernel, &generated, &c));
         black_box(&mut workspace);
         function
     };
+    generated.truncate(samples.len());
 
     let cycle = |calls: usize, f: &mut dyn FnMut(&Sample)| {
         for k in 0..calls {
@@ -258,15 +362,108 @@ fn call_c(
     b: &mut Buffer,
     w: &mut casadi_c::Workspace,
 ) {
+    // Eight slots for the kernels that call nothing, as before the F-16.
+    match kernel.family {
+        Family::RigidBody | Family::Aircraft => call_c_with::<8>(function, kernel, s, b, w),
+        Family::F16 => call_c_with::<{ casadi_c::WIDE_ARGS }>(function, kernel, s, b, w),
+    }
+}
+
+#[cfg(casadi_c)]
+#[inline(always)]
+fn call_c_with<const A: usize>(
+    function: &casadi_c::CFunction,
+    kernel: &Kernel,
+    s: &Sample,
+    b: &mut Buffer,
+    w: &mut casadi_c::Workspace,
+) {
     let (first, rest) = b.split_at_mut(kernel.outputs[0]);
     if kernel.outputs.len() == 1 {
-        function.call(&[&s.x, &s.u, &s.p], &mut [first], w);
+        function.call_with::<A>(&[&s.x, &s.u, &s.p], &mut [first], w);
     } else {
         let (second, rest) = rest.split_at_mut(kernel.outputs[1]);
-        function.call(
+        function.call_with::<A>(
             &[&s.x, &s.u, &s.p],
             &mut [first, second, &mut rest[..kernel.outputs[2]]],
             w,
+        );
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn f16_points(samples: &Samples) -> Vec<Sample> {
+        samples
+            .of(Family::F16)
+            .iter()
+            .chain(samples.extra_checks(Family::F16))
+            .cloned()
+            .collect()
+    }
+
+    #[test]
+    fn the_f16_kernel_agrees_with_the_reference_on_every_checked_point() {
+        let samples = Samples::draw(&[0.0; 44], &mut fastrand::Rng::with_seed(7));
+        let kernel = KERNELS.iter().find(|k| k.name == "f16_xdot").unwrap();
+        let points = f16_points(&samples);
+        let outputs = |f: &dyn Fn(&Sample, &mut Buffer)| -> Vec<Vec<f64>> {
+            points
+                .iter()
+                .map(|s| {
+                    let mut b = [f64::NAN; 128];
+                    f(s, &mut b);
+                    b[..13].to_vec()
+                })
+                .collect()
+        };
+        let generated = outputs(&|s, b| cases::generated(kernel, s, b));
+        let reference = outputs(&|s, b| {
+            assert!(cases::reference(kernel, s, b));
+        });
+        assert!(agree("the reference", kernel, &generated, &reference) <= TOL);
+    }
+
+    #[test]
+    fn the_f16_points_cover_both_engine_regimes_the_adc_and_the_table_edges() {
+        let samples = Samples::draw(&[0.0; 44], &mut fastrand::Rng::with_seed(7));
+        let timed = samples.of(Family::F16);
+        let power = |s: &Sample| s.x[12];
+        let altitude_ft = |s: &Sample| -s.x[11] / 0.3048;
+        assert!(timed.iter().any(|s| power(s) < 50.0) && timed.iter().any(|s| power(s) > 50.0));
+        assert!(timed.iter().any(|s| altitude_ft(s) < 35_000.0));
+        assert!(timed.iter().any(|s| altitude_ft(s) > 35_000.0));
+        // The wide points reach beyond the α grid's −10° and 45° on both sides.
+        let alpha_deg = |s: &Sample| s.x[2].atan2(s.x[0]).to_degrees();
+        let wide = samples.extra_checks(Family::F16);
+        assert!(wide.iter().any(|s| alpha_deg(s) < -10.0));
+        assert!(wide.iter().any(|s| alpha_deg(s) > 45.0));
+        assert!(samples.extra_checks(Family::Aircraft).is_empty());
+    }
+
+    #[test]
+    fn the_error_is_relative_above_one_and_absolute_below() {
+        // |a − b| / max(1, |b|): relative to 1e6, absolute at 0.25.
+        let relative = worst_error(&[1e6, 0.5], &[1e6 + 1.0, 0.5]);
+        assert!((relative - 1e-6).abs() < 1e-15, "{relative}");
+        let absolute = worst_error(&[0.0, 0.25], &[0.0, 0.25 + 1e-10]);
+        assert!((absolute - 1e-10).abs() < 1e-16, "{absolute}");
+        // The same NaN bits are no difference; different finite values are.
+        assert_eq!(worst_error(&[f64::NAN], &[f64::NAN]), 0.0);
+        assert!(worst_error(&[1.0], &[1.0 + 1e-12]) > 0.0);
+    }
+
+    #[test]
+    #[should_panic(expected = "disagrees with the generated kernel")]
+    fn a_disagreement_beyond_the_tolerance_stops_the_bench() {
+        let kernel = &KERNELS[0];
+        agree(
+            "a test",
+            kernel,
+            &[vec![1.0, 2.0]],
+            &[vec![1.0, 2.0 + 4.0 * TOL]],
         );
     }
 }
