@@ -534,7 +534,7 @@ pub fn aircraft_trim_steady<T: crate::Real>(
     let w53 = w49 + w52;
     let w54 = w39 * w53;
     let w55 = w54 * p_s_ref;
-    let w56 = w51.atan2(w45);
+    let w56 = w51.poly_atan2(w45);
     let w57 = w46 + w52;
     let w58 = w57.sqrt();
     let w59 = T::one() / w58;
@@ -597,7 +597,7 @@ pub fn aircraft_trim_steady<T: crate::Real>(
     let w116 = w115 + T::one();
     let w117 = w97 * w116;
     let w118 = w113 - w117;
-    let w119 = w112.atan2(w118);
+    let w119 = w112.poly_atan2(w118);
     let w120 = w112 * w112;
     let w121 = w118 * w118;
     let w122 = w120 + w121;
@@ -620,7 +620,7 @@ pub fn aircraft_trim_steady<T: crate::Real>(
     let w139 = w138.sqrt();
     let w140 = w94 * w139;
     let w141 = w133 + w140;
-    let w142 = w141.atan2(w136);
+    let w142 = w141.poly_atan2(w136);
     let w143 = w141 * w141;
     let w144 = w136 * w136;
     let w145 = w143 + w144;
@@ -695,7 +695,7 @@ pub fn aircraft_trim_steady<T: crate::Real>(
     let w214 = w199 * w213;
     let w215 = T::one() / w62;
     let w216 = w47 * w215;
-    let w217 = w216.asin();
+    let w217 = w216.poly_asin();
     let w218 = p_c_y_beta * w217;
     let w219 = w60 * w177;
     let w220 = w61 * w193;
@@ -1645,7 +1645,8 @@ pub fn aircraft_trim_steady<T: crate::Real>(
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`aircraft_trim_steady`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`aircraft_trim_steady_batch_portable`]) otherwise.
 #[inline]
 pub fn aircraft_trim_steady_batch<T: crate::Real, const N: usize>(
     z: &[[T; N]; 6],
@@ -1658,13 +1659,53 @@ pub fn aircraft_trim_steady_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { aircraft_trim_steady_batch_avx2(z, c, p, r, dr_dz, x_trim) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    aircraft_trim_steady_batch_f64x4(
+                        &*(z as *const [[T; N]; 6] as *const [[f64; 4]; 6]),
+                        &*(c as *const [[T; N]; 5] as *const [[f64; 4]; 5]),
+                        &*(p as *const [[T; N]; 44] as *const [[f64; 4]; 44]),
+                        &mut *(r as *mut [[T; N]; 6] as *mut [[f64; 4]; 6]),
+                        &mut *(dr_dz as *mut [[T; N]; 24] as *mut [[f64; 4]; 24]),
+                        &mut *(x_trim as *mut [[T; N]; 12] as *mut [[f64; 4]; 12]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    aircraft_trim_steady_batch_f32x8(
+                        &*(z as *const [[T; N]; 6] as *const [[f32; 8]; 6]),
+                        &*(c as *const [[T; N]; 5] as *const [[f32; 8]; 5]),
+                        &*(p as *const [[T; N]; 44] as *const [[f32; 8]; 44]),
+                        &mut *(r as *mut [[T; N]; 6] as *mut [[f32; 8]; 6]),
+                        &mut *(dr_dz as *mut [[T; N]; 24] as *mut [[f32; 8]; 24]),
+                        &mut *(x_trim as *mut [[T; N]; 12] as *mut [[f32; 8]; 12]),
+                    )
+                };
+            } else {
+                unsafe { aircraft_trim_steady_batch_avx2(z, c, p, r, dr_dz, x_trim) };
+            }
             return;
         }
     }
-    aircraft_trim_steady_batch_lanes(z, c, p, r, dr_dz, x_trim);
+    aircraft_trim_steady_batch_portable(z, c, p, r, dr_dz, x_trim);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`aircraft_trim_steady_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn aircraft_trim_steady_batch_portable<T: crate::Real, const N: usize>(
+    z: &[[T; N]; 6],
+    c: &[[T; N]; 5],
+    p: &[[T; N]; 44],
+    r: &mut [[T; N]; 6],
+    dr_dz: &mut [[T; N]; 24],
+    x_trim: &mut [[T; N]; 12],
+) {
+    aircraft_trim_steady_batch_lanes::<
+        T,
+        N,
+        crate::Lanes<T, N>,
+    >(z, c, p, r, dr_dz, x_trim);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn aircraft_trim_steady_batch_avx2<T: crate::Real, const N: usize>(
@@ -1675,11 +1716,53 @@ fn aircraft_trim_steady_batch_avx2<T: crate::Real, const N: usize>(
     dr_dz: &mut [[T; N]; 24],
     x_trim: &mut [[T; N]; 12],
 ) {
-    aircraft_trim_steady_batch_lanes(z, c, p, r, dr_dz, x_trim);
+    aircraft_trim_steady_batch_lanes::<
+        T,
+        N,
+        crate::Lanes<T, N>,
+    >(z, c, p, r, dr_dz, x_trim);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn aircraft_trim_steady_batch_f64x4(
+    z: &[[f64; 4]; 6],
+    c: &[[f64; 4]; 5],
+    p: &[[f64; 4]; 44],
+    r: &mut [[f64; 4]; 6],
+    dr_dz: &mut [[f64; 4]; 24],
+    x_trim: &mut [[f64; 4]; 12],
+) {
+    aircraft_trim_steady_batch_lanes::<
+        f64,
+        4,
+        crate::batch::F64x4,
+    >(z, c, p, r, dr_dz, x_trim);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn aircraft_trim_steady_batch_f32x8(
+    z: &[[f32; 8]; 6],
+    c: &[[f32; 8]; 5],
+    p: &[[f32; 8]; 44],
+    r: &mut [[f32; 8]; 6],
+    dr_dz: &mut [[f32; 8]; 24],
+    x_trim: &mut [[f32; 8]; 12],
+) {
+    aircraft_trim_steady_batch_lanes::<
+        f32,
+        8,
+        crate::batch::F32x8,
+    >(z, c, p, r, dr_dz, x_trim);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn aircraft_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
+fn aircraft_trim_steady_batch_lanes<
+    T: crate::Real,
+    const N: usize,
+    L: crate::Lane<T, N>,
+>(
     z: &[[T; N]; 6],
     c: &[[T; N]; 5],
     p: &[[T; N]; 44],
@@ -1687,132 +1770,132 @@ fn aircraft_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     dr_dz: &mut [[T; N]; 24],
     x_trim: &mut [[T; N]; 12],
 ) {
-    let z_alpha = crate::Lanes(z[0]);
-    let z_beta = crate::Lanes(z[1]);
-    let z_de = crate::Lanes(z[2]);
-    let z_da = crate::Lanes(z[3]);
-    let z_dr = crate::Lanes(z[4]);
-    let z_dt = crate::Lanes(z[5]);
-    let c_v = crate::Lanes(c[0]);
-    let c_h = crate::Lanes(c[1]);
-    let c_gamma = crate::Lanes(c[2]);
-    let c_psi_dot = crate::Lanes(c[3]);
-    let c_q_pull = crate::Lanes(c[4]);
-    let p_mass = crate::Lanes(p[0]);
-    let p_g = crate::Lanes(p[1]);
-    let p_ix = crate::Lanes(p[2]);
-    let p_iy = crate::Lanes(p[3]);
-    let p_iz = crate::Lanes(p[4]);
-    let p_ixz = crate::Lanes(p[5]);
-    let p_s_ref = crate::Lanes(p[6]);
-    let p_c_bar = crate::Lanes(p[7]);
-    let p_b_span = crate::Lanes(p[8]);
-    let p_thrust_max = crate::Lanes(p[9]);
-    let p_thrust_density_exponent = crate::Lanes(p[10]);
-    let p_thrust_z_offset = crate::Lanes(p[11]);
-    let p_mach_ref = crate::Lanes(p[12]);
-    let p_c_lift_0 = crate::Lanes(p[13]);
-    let p_c_lift_alpha = crate::Lanes(p[14]);
-    let p_c_lift_mach = crate::Lanes(p[15]);
-    let p_c_lift_q = crate::Lanes(p[16]);
-    let p_c_lift_alpha_dot = crate::Lanes(p[17]);
-    let p_c_lift_de = crate::Lanes(p[18]);
-    let p_c_drag_0 = crate::Lanes(p[19]);
-    let p_c_drag_k = crate::Lanes(p[20]);
-    let p_c_lift_min_drag = crate::Lanes(p[21]);
-    let p_c_drag_mach = crate::Lanes(p[22]);
-    let p_c_m_0 = crate::Lanes(p[23]);
-    let p_c_m_alpha = crate::Lanes(p[24]);
-    let p_c_m_mach = crate::Lanes(p[25]);
-    let p_c_m_q = crate::Lanes(p[26]);
-    let p_c_m_alpha_dot = crate::Lanes(p[27]);
-    let p_c_m_de = crate::Lanes(p[28]);
-    let p_c_y_beta = crate::Lanes(p[29]);
-    let p_c_y_p = crate::Lanes(p[30]);
-    let p_c_y_r = crate::Lanes(p[31]);
-    let p_c_y_da = crate::Lanes(p[32]);
-    let p_c_y_dr = crate::Lanes(p[33]);
-    let p_c_roll_beta = crate::Lanes(p[34]);
-    let p_c_roll_p = crate::Lanes(p[35]);
-    let p_c_roll_r = crate::Lanes(p[36]);
-    let p_c_roll_da = crate::Lanes(p[37]);
-    let p_c_roll_dr = crate::Lanes(p[38]);
-    let p_c_n_beta = crate::Lanes(p[39]);
-    let p_c_n_p = crate::Lanes(p[40]);
-    let p_c_n_r = crate::Lanes(p[41]);
-    let p_c_n_da = crate::Lanes(p[42]);
-    let p_c_n_dr = crate::Lanes(p[43]);
-    let w0 = c_h * crate::Lanes::splat(T::literal(6356766.0f64));
-    let w1 = c_h + crate::Lanes::splat(T::literal(6356766.0f64));
-    let w2 = crate::Lanes::splat(T::one()) / w1;
+    let z_alpha = L::load(&z[0]);
+    let z_beta = L::load(&z[1]);
+    let z_de = L::load(&z[2]);
+    let z_da = L::load(&z[3]);
+    let z_dr = L::load(&z[4]);
+    let z_dt = L::load(&z[5]);
+    let c_v = L::load(&c[0]);
+    let c_h = L::load(&c[1]);
+    let c_gamma = L::load(&c[2]);
+    let c_psi_dot = L::load(&c[3]);
+    let c_q_pull = L::load(&c[4]);
+    let p_mass = L::load(&p[0]);
+    let p_g = L::load(&p[1]);
+    let p_ix = L::load(&p[2]);
+    let p_iy = L::load(&p[3]);
+    let p_iz = L::load(&p[4]);
+    let p_ixz = L::load(&p[5]);
+    let p_s_ref = L::load(&p[6]);
+    let p_c_bar = L::load(&p[7]);
+    let p_b_span = L::load(&p[8]);
+    let p_thrust_max = L::load(&p[9]);
+    let p_thrust_density_exponent = L::load(&p[10]);
+    let p_thrust_z_offset = L::load(&p[11]);
+    let p_mach_ref = L::load(&p[12]);
+    let p_c_lift_0 = L::load(&p[13]);
+    let p_c_lift_alpha = L::load(&p[14]);
+    let p_c_lift_mach = L::load(&p[15]);
+    let p_c_lift_q = L::load(&p[16]);
+    let p_c_lift_alpha_dot = L::load(&p[17]);
+    let p_c_lift_de = L::load(&p[18]);
+    let p_c_drag_0 = L::load(&p[19]);
+    let p_c_drag_k = L::load(&p[20]);
+    let p_c_lift_min_drag = L::load(&p[21]);
+    let p_c_drag_mach = L::load(&p[22]);
+    let p_c_m_0 = L::load(&p[23]);
+    let p_c_m_alpha = L::load(&p[24]);
+    let p_c_m_mach = L::load(&p[25]);
+    let p_c_m_q = L::load(&p[26]);
+    let p_c_m_alpha_dot = L::load(&p[27]);
+    let p_c_m_de = L::load(&p[28]);
+    let p_c_y_beta = L::load(&p[29]);
+    let p_c_y_p = L::load(&p[30]);
+    let p_c_y_r = L::load(&p[31]);
+    let p_c_y_da = L::load(&p[32]);
+    let p_c_y_dr = L::load(&p[33]);
+    let p_c_roll_beta = L::load(&p[34]);
+    let p_c_roll_p = L::load(&p[35]);
+    let p_c_roll_r = L::load(&p[36]);
+    let p_c_roll_da = L::load(&p[37]);
+    let p_c_roll_dr = L::load(&p[38]);
+    let p_c_n_beta = L::load(&p[39]);
+    let p_c_n_p = L::load(&p[40]);
+    let p_c_n_r = L::load(&p[41]);
+    let p_c_n_da = L::load(&p[42]);
+    let p_c_n_dr = L::load(&p[43]);
+    let w0 = c_h * L::splat(T::literal(6356766.0f64));
+    let w1 = c_h + L::splat(T::literal(6356766.0f64));
+    let w2 = L::splat(T::one()) / w1;
     let w3 = w0 * w2;
-    let w4 = w3.test(crate::Lanes::splat(T::literal(11000.0f64)), |a, b| a < b);
-    let w5 = w3 * crate::Lanes::splat(T::literal(-0.0065f64));
-    let w6 = w5 + crate::Lanes::splat(T::literal(288.15f64));
-    let w7 = if w4.any() {
-        let w8 = w6 / crate::Lanes::splat(T::literal(288.15f64));
-        let w9 = w8
-            .zip(
-                crate::Lanes::splat(T::literal(5.255879812716677f64)),
+    let w4 = L::less(w3, L::splat(T::literal(11000.0f64)));
+    let w5 = w3 * L::splat(T::literal(-0.0065f64));
+    let w6 = w5 + L::splat(T::literal(288.15f64));
+    let w7 = if L::any(w4) {
+        let w8 = w6 / L::splat(T::literal(288.15f64));
+        let w9 = L::zip(
+            w8,
+            L::splat(T::literal(5.255879812716677f64)),
+            |a, b| a.powf(b),
+        );
+        let w10 = w9 * L::splat(T::literal(101325.0f64));
+        L::select(w4, w10, L::splat(T::zero()))
+    } else {
+        L::splat(T::zero())
+    };
+    let w11 = L::not(w4);
+    let w12 = L::less(w3, L::splat(T::literal(20000.0f64)));
+    let w13 = L::not(w12);
+    let w14 = w3 - L::splat(T::literal(20000.0f64));
+    let w15 = w14 * L::splat(T::literal(0.001f64));
+    let w16 = w15 + L::splat(T::literal(216.64999999999998f64));
+    let w17 = if L::any(w11) {
+        let w18 = if L::any(w12) {
+            let w19 = w3 - L::splat(T::literal(11000.0f64));
+            let w20 = w19 * L::splat(T::literal(-9.80665f64));
+            let w21 = w20 / L::splat(T::literal(62190.00428549999f64));
+            let w22 = L::map(w21, |a| a.exp());
+            let w23 = w22 * L::splat(T::literal(22632.040095007793f64));
+            L::select(w12, w23, L::splat(T::zero()))
+        } else {
+            L::splat(T::zero())
+        };
+        let w24 = if L::any(w13) {
+            let w25 = w16 / L::splat(T::literal(216.64999999999998f64));
+            let w26 = L::zip(
+                w25,
+                L::splat(T::literal(-34.1632187826584f64)),
                 |a, b| a.powf(b),
             );
-        let w10 = w9 * crate::Lanes::splat(T::literal(101325.0f64));
-        w4.select(w10, crate::Lanes::splat(T::zero()))
-    } else {
-        crate::Lanes::splat(T::zero())
-    };
-    let w11 = !w4;
-    let w12 = w3.test(crate::Lanes::splat(T::literal(20000.0f64)), |a, b| a < b);
-    let w13 = !w12;
-    let w14 = w3 - crate::Lanes::splat(T::literal(20000.0f64));
-    let w15 = w14 * crate::Lanes::splat(T::literal(0.001f64));
-    let w16 = w15 + crate::Lanes::splat(T::literal(216.64999999999998f64));
-    let w17 = if w11.any() {
-        let w18 = if w12.any() {
-            let w19 = w3 - crate::Lanes::splat(T::literal(11000.0f64));
-            let w20 = w19 * crate::Lanes::splat(T::literal(-9.80665f64));
-            let w21 = w20 / crate::Lanes::splat(T::literal(62190.00428549999f64));
-            let w22 = w21.map(|a| a.exp());
-            let w23 = w22 * crate::Lanes::splat(T::literal(22632.040095007793f64));
-            w12.select(w23, crate::Lanes::splat(T::zero()))
+            let w27 = w26 * L::splat(T::literal(5474.877424281044f64));
+            L::select(w13, w27, L::splat(T::zero()))
         } else {
-            crate::Lanes::splat(T::zero())
-        };
-        let w24 = if w13.any() {
-            let w25 = w16 / crate::Lanes::splat(T::literal(216.64999999999998f64));
-            let w26 = w25
-                .zip(
-                    crate::Lanes::splat(T::literal(-34.1632187826584f64)),
-                    |a, b| a.powf(b),
-                );
-            let w27 = w26 * crate::Lanes::splat(T::literal(5474.877424281044f64));
-            w13.select(w27, crate::Lanes::splat(T::zero()))
-        } else {
-            crate::Lanes::splat(T::zero())
+            L::splat(T::zero())
         };
         let w28 = w18 + w24;
-        w11.select(w28, crate::Lanes::splat(T::zero()))
+        L::select(w11, w28, L::splat(T::zero()))
     } else {
-        crate::Lanes::splat(T::zero())
+        L::splat(T::zero())
     };
     let w29 = w7 + w17;
-    let w30 = w4.select(w6, crate::Lanes::splat(T::zero()));
-    let w31 = w12
-        .select(
-            crate::Lanes::splat(T::literal(216.64999999999998f64)),
-            crate::Lanes::splat(T::zero()),
-        );
-    let w32 = w13.select(w16, crate::Lanes::splat(T::zero()));
+    let w30 = L::select(w4, w6, L::splat(T::zero()));
+    let w31 = L::select(
+        w12,
+        L::splat(T::literal(216.64999999999998f64)),
+        L::splat(T::zero()),
+    );
+    let w32 = L::select(w13, w16, L::splat(T::zero()));
     let w33 = w31 + w32;
-    let w34 = w11.select(w33, crate::Lanes::splat(T::zero()));
+    let w34 = L::select(w11, w33, L::splat(T::zero()));
     let w35 = w30 + w34;
-    let w36 = w35 * crate::Lanes::splat(T::literal(287.05287f64));
-    let w37 = crate::Lanes::splat(T::one()) / w36;
+    let w36 = w35 * L::splat(T::literal(287.05287f64));
+    let w37 = L::splat(T::one()) / w36;
     let w38 = w29 * w37;
-    let w39 = w38 * crate::Lanes::splat(T::literal(0.5f64));
-    let (w40, w41) = z_alpha.sin_cos();
+    let w39 = w38 * L::splat(T::literal(0.5f64));
+    let (w40, w41) = L::sin_cos(z_alpha);
     let w42 = c_v * w41;
-    let (w43, w44) = z_beta.sin_cos();
+    let (w43, w44) = L::sin_cos(z_beta);
     let w45 = w42 * w44;
     let w46 = w45 * w45;
     let w47 = c_v * w43;
@@ -1824,46 +1907,46 @@ fn aircraft_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w53 = w49 + w52;
     let w54 = w39 * w53;
     let w55 = w54 * p_s_ref;
-    let w56 = w51.zip(w45, |a, b| a.atan2(b));
+    let w56 = L::poly_atan2(w51, w45);
     let w57 = w46 + w52;
-    let w58 = w57.map(|a| a.sqrt());
-    let w59 = crate::Lanes::splat(T::one()) / w58;
+    let w58 = L::sqrt(w57);
+    let w59 = L::splat(T::one()) / w58;
     let w60 = w51 * w59;
     let w61 = w45 * w59;
-    let w62 = w53.map(|a| a.sqrt());
+    let w62 = L::sqrt(w53);
     let w63 = w62 + w62;
-    let w64 = crate::Lanes::splat(T::one()) / w63;
+    let w64 = L::splat(T::one()) / w63;
     let w65 = p_c_bar * w64;
-    let w66 = crate::Lanes::splat(T::one()) / w57;
+    let w66 = L::splat(T::one()) / w57;
     let w67 = w45 * w66;
     let w68 = w65 * w67;
     let w69 = p_c_lift_alpha_dot * w68;
     let w70 = w61 * w69;
     let w71 = w55 * w70;
-    let w72 = crate::Lanes::splat(T::one()) / p_mass;
+    let w72 = L::splat(T::one()) / p_mass;
     let w73 = w71 * w72;
-    let w74 = w73 + crate::Lanes::splat(T::one());
+    let w74 = w73 + L::splat(T::one());
     let w75 = w56 * p_c_lift_alpha;
     let w76 = p_c_lift_0 + w75;
-    let w77 = w35 * crate::Lanes::splat(T::literal(401.874018f64));
-    let w78 = w77.map(|a| a.sqrt());
-    let w79 = crate::Lanes::splat(T::one()) / w78;
+    let w77 = w35 * L::splat(T::literal(401.874018f64));
+    let w78 = L::sqrt(w77);
+    let w79 = L::splat(T::one()) / w78;
     let w80 = w62 * w79;
     let w81 = w80 - p_mach_ref;
     let w82 = p_c_lift_mach * w81;
     let w83 = w76 + w82;
     let w84 = c_v * c_psi_dot;
-    let w85 = crate::Lanes::splat(T::one()) / p_g;
+    let w85 = L::splat(T::one()) / p_g;
     let w86 = w84 * w85;
-    let w87 = crate::Lanes::splat(T::one()) / w41;
+    let w87 = L::splat(T::one()) / w41;
     let w88 = w44 * w87;
     let w89 = w86 * w88;
     let w90 = w40 * w87;
     let w91 = w86 * w90;
     let w92 = w43 * w91;
-    let w93 = crate::Lanes::splat(T::one()) - w92;
-    let w94 = c_gamma.map(|a| a.sin());
-    let w95 = crate::Lanes::splat(T::one()) / w44;
+    let w93 = L::splat(T::one()) - w92;
+    let w94 = L::map(c_gamma, |a| a.sin());
+    let w95 = L::splat(T::one()) / w44;
     let w96 = w94 * w95;
     let w97 = w96 * w96;
     let w98 = w93 - w97;
@@ -1871,28 +1954,28 @@ fn aircraft_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w100 = w86 * w86;
     let w101 = w44 * w44;
     let w102 = w100 * w101;
-    let w103 = w102 + crate::Lanes::splat(T::one());
-    let w104 = crate::Lanes::splat(T::one()) - w97;
+    let w103 = w102 + L::splat(T::one());
+    let w104 = L::splat(T::one()) - w97;
     let w105 = w103 * w104;
     let w106 = w43 * w43;
     let w107 = w100 * w106;
     let w108 = w105 + w107;
-    let w109 = w108.map(|a| a.sqrt());
+    let w109 = L::sqrt(w108);
     let w110 = w99 * w109;
     let w111 = w98 + w110;
     let w112 = w89 * w111;
     let w113 = w93 * w93;
     let w114 = w90 * w90;
     let w115 = w103 * w114;
-    let w116 = w115 + crate::Lanes::splat(T::one());
+    let w116 = w115 + L::splat(T::one());
     let w117 = w97 * w116;
     let w118 = w113 - w117;
-    let w119 = w112.zip(w118, |a, b| a.atan2(b));
+    let w119 = L::poly_atan2(w112, w118);
     let w120 = w112 * w112;
     let w121 = w118 * w118;
     let w122 = w120 + w121;
-    let w123 = w122.map(|a| a.sqrt());
-    let w124 = crate::Lanes::splat(T::one()) / w123;
+    let w123 = L::sqrt(w122);
+    let w124 = L::splat(T::one()) / w123;
     let w125 = w112 * w124;
     let w126 = w118 * w124;
     let w127 = c_psi_dot * w125;
@@ -1907,15 +1990,15 @@ fn aircraft_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w136 = w134 - w135;
     let w137 = w132 * w132;
     let w138 = w136 + w137;
-    let w139 = w138.map(|a| a.sqrt());
+    let w139 = L::sqrt(w138);
     let w140 = w94 * w139;
     let w141 = w133 + w140;
-    let w142 = w141.zip(w136, |a, b| a.atan2(b));
+    let w142 = L::poly_atan2(w141, w136);
     let w143 = w141 * w141;
     let w144 = w136 * w136;
     let w145 = w143 + w144;
-    let w146 = w145.map(|a| a.sqrt());
-    let w147 = crate::Lanes::splat(T::one()) / w146;
+    let w146 = L::sqrt(w145);
+    let w147 = L::splat(T::one()) / w146;
     let w148 = w141 * w147;
     let w149 = w136 * w147;
     let w150 = w127 * w149;
@@ -1936,8 +2019,8 @@ fn aircraft_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w165 = w157 - w164;
     let w166 = w55 * w165;
     let w167 = z_dt * p_thrust_max;
-    let w168 = w38 / crate::Lanes::splat(T::literal(1.225000018124288f64));
-    let w169 = w168.zip(p_thrust_density_exponent, |a, b| a.powf(b));
+    let w168 = w38 / L::splat(T::literal(1.225000018124288f64));
+    let w169 = L::zip(w168, p_thrust_density_exponent, |a, b| a.powf(b));
     let w170 = w167 * w169;
     let w171 = w166 + w170;
     let w172 = w72 * w171;
@@ -1974,18 +2057,18 @@ fn aircraft_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w203 = w60 * w202;
     let w204 = w55 * w203;
     let w205 = w72 * w204;
-    let w206 = w205 + crate::Lanes::splat(T::one());
+    let w206 = w205 + L::splat(T::one());
     let w207 = w74 * w206;
     let w208 = w61 * w202;
     let w209 = w55 * w208;
     let w210 = w72 * w209;
     let w211 = w184 * w210;
     let w212 = w207 - w211;
-    let w213 = crate::Lanes::splat(T::one()) / w212;
+    let w213 = L::splat(T::one()) / w212;
     let w214 = w199 * w213;
-    let w215 = crate::Lanes::splat(T::one()) / w62;
+    let w215 = L::splat(T::one()) / w62;
     let w216 = w47 * w215;
-    let w217 = w216.map(|a| a.asin());
+    let w217 = L::poly_asin(w216);
     let w218 = p_c_y_beta * w217;
     let w219 = w60 * w177;
     let w220 = w61 * w193;
@@ -2065,7 +2148,7 @@ fn aircraft_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w294 = p_iz * p_ix;
     let w295 = p_ixz * p_ixz;
     let w296 = w294 - w295;
-    let w297 = crate::Lanes::splat(T::one()) / w296;
+    let w297 = L::splat(T::one()) / w296;
     let w298 = w293 * w297;
     let w299 = w55 * p_c_bar;
     let w300 = w56 * p_c_m_alpha;
@@ -2090,7 +2173,7 @@ fn aircraft_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w319 = w177 * w287;
     let w320 = w318 - w319;
     let w321 = w317 - w320;
-    let w322 = crate::Lanes::splat(T::one()) / p_iy;
+    let w322 = L::splat(T::one()) / p_iy;
     let w323 = w321 * w322;
     let w324 = p_ix * w291;
     let w325 = p_ixz * w279;
@@ -2131,14 +2214,14 @@ fn aircraft_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w360 = w79 * w342;
     let w361 = p_c_lift_mach * w360;
     let w362 = w359 + w361;
-    let w363 = crate::Lanes::splat(T::one()) / w122;
+    let w363 = L::splat(T::one()) / w122;
     let w364 = w118 * w363;
     let w365 = w87 * w88;
     let w366 = w40 * w365;
     let w367 = w86 * w366;
     let w368 = w111 * w367;
     let w369 = w41 * w41;
-    let w370 = crate::Lanes::splat(T::one()) / w369;
+    let w370 = L::splat(T::one()) / w369;
     let w371 = w96 * w370;
     let w372 = w109 * w371;
     let w373 = w86 * w370;
@@ -2160,7 +2243,7 @@ fn aircraft_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w389 = w126 * w388;
     let w390 = c_psi_dot * w389;
     let w391 = w149 * w390;
-    let w392 = crate::Lanes::splat(T::one()) / w145;
+    let w392 = L::splat(T::one()) / w145;
     let w393 = w136 * w392;
     let w394 = w43 * w389;
     let w395 = w41 * w126;
@@ -2179,7 +2262,7 @@ fn aircraft_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w408 = w402 * w407;
     let w409 = w406 - w408;
     let w410 = w139 + w139;
-    let w411 = crate::Lanes::splat(T::one()) / w410;
+    let w411 = L::splat(T::one()) / w410;
     let w412 = w409 * w411;
     let w413 = w94 * w412;
     let w414 = w404 + w413;
@@ -2307,9 +2390,9 @@ fn aircraft_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w536 = w215 * w216;
     let w537 = w342 * w536;
     let w538 = w216 * w216;
-    let w539 = crate::Lanes::splat(T::one()) - w538;
-    let w540 = w539.map(|a| a.sqrt());
-    let w541 = crate::Lanes::splat(T::one()) / w540;
+    let w539 = L::splat(T::one()) - w538;
+    let w540 = L::sqrt(w539);
+    let w541 = L::splat(T::one()) / w540;
     let w542 = w537 * w541;
     let w543 = p_c_y_beta * w542;
     let w544 = w535 - w543;
@@ -2504,7 +2587,7 @@ fn aircraft_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w733 = w729 + w732;
     let w734 = w725 - w733;
     let w735 = w109 + w109;
-    let w736 = crate::Lanes::splat(T::one()) / w735;
+    let w736 = L::splat(T::one()) / w735;
     let w737 = w734 * w736;
     let w738 = w99 * w737;
     let w739 = w722 + w738;
@@ -2886,46 +2969,46 @@ fn aircraft_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w1115 = w322 * w1114;
     let w1116 = -w193;
     let w1117 = -c_h;
-    r[0] = w214.0;
-    r[1] = w244.0;
-    r[2] = w248.0;
-    r[3] = w298.0;
-    r[4] = w323.0;
-    r[5] = w327.0;
-    dr_dz[0] = w521.0; // ∂r[u_dot]/∂z[alpha]
-    dr_dz[1] = w572.0; // ∂r[v_dot]/∂z[alpha]
-    dr_dz[2] = w583.0; // ∂r[w_dot]/∂z[alpha]
-    dr_dz[3] = w641.0; // ∂r[p_dot]/∂z[alpha]
-    dr_dz[4] = w675.0; // ∂r[q_dot]/∂z[alpha]
-    dr_dz[5] = w679.0; // ∂r[r_dot]/∂z[alpha]
-    dr_dz[6] = w888.0; // ∂r[u_dot]/∂z[beta]
-    dr_dz[7] = w935.0; // ∂r[v_dot]/∂z[beta]
-    dr_dz[8] = w945.0; // ∂r[w_dot]/∂z[beta]
-    dr_dz[9] = w1003.0; // ∂r[p_dot]/∂z[beta]
-    dr_dz[10] = w1036.0; // ∂r[q_dot]/∂z[beta]
-    dr_dz[11] = w1040.0; // ∂r[r_dot]/∂z[beta]
-    dr_dz[12] = w1050.0; // ∂r[u_dot]/∂z[de]
-    dr_dz[13] = w1054.0; // ∂r[w_dot]/∂z[de]
-    dr_dz[14] = w1063.0; // ∂r[q_dot]/∂z[de]
-    dr_dz[15] = w1065.0; // ∂r[v_dot]/∂z[da]
-    dr_dz[16] = w1077.0; // ∂r[p_dot]/∂z[da]
-    dr_dz[17] = w1081.0; // ∂r[r_dot]/∂z[da]
-    dr_dz[18] = w1083.0; // ∂r[v_dot]/∂z[dr]
-    dr_dz[19] = w1095.0; // ∂r[p_dot]/∂z[dr]
-    dr_dz[20] = w1099.0; // ∂r[r_dot]/∂z[dr]
-    dr_dz[21] = w1103.0; // ∂r[u_dot]/∂z[dt]
-    dr_dz[22] = w1105.0; // ∂r[w_dot]/∂z[dt]
-    dr_dz[23] = w1115.0; // ∂r[q_dot]/∂z[dt]
-    x_trim[0] = w45.0;
-    x_trim[1] = w47.0;
-    x_trim[2] = w51.0;
-    x_trim[3] = w1116.0;
-    x_trim[4] = w151.0;
-    x_trim[5] = w177.0;
-    x_trim[6] = w119.0;
-    x_trim[7] = w142.0;
-    x_trim[8] = crate::Lanes::splat(T::zero()).0;
-    x_trim[9] = crate::Lanes::splat(T::zero()).0;
-    x_trim[10] = crate::Lanes::splat(T::zero()).0;
-    x_trim[11] = w1117.0;
+    r[0] = L::to_array(w214);
+    r[1] = L::to_array(w244);
+    r[2] = L::to_array(w248);
+    r[3] = L::to_array(w298);
+    r[4] = L::to_array(w323);
+    r[5] = L::to_array(w327);
+    dr_dz[0] = L::to_array(w521); // ∂r[u_dot]/∂z[alpha]
+    dr_dz[1] = L::to_array(w572); // ∂r[v_dot]/∂z[alpha]
+    dr_dz[2] = L::to_array(w583); // ∂r[w_dot]/∂z[alpha]
+    dr_dz[3] = L::to_array(w641); // ∂r[p_dot]/∂z[alpha]
+    dr_dz[4] = L::to_array(w675); // ∂r[q_dot]/∂z[alpha]
+    dr_dz[5] = L::to_array(w679); // ∂r[r_dot]/∂z[alpha]
+    dr_dz[6] = L::to_array(w888); // ∂r[u_dot]/∂z[beta]
+    dr_dz[7] = L::to_array(w935); // ∂r[v_dot]/∂z[beta]
+    dr_dz[8] = L::to_array(w945); // ∂r[w_dot]/∂z[beta]
+    dr_dz[9] = L::to_array(w1003); // ∂r[p_dot]/∂z[beta]
+    dr_dz[10] = L::to_array(w1036); // ∂r[q_dot]/∂z[beta]
+    dr_dz[11] = L::to_array(w1040); // ∂r[r_dot]/∂z[beta]
+    dr_dz[12] = L::to_array(w1050); // ∂r[u_dot]/∂z[de]
+    dr_dz[13] = L::to_array(w1054); // ∂r[w_dot]/∂z[de]
+    dr_dz[14] = L::to_array(w1063); // ∂r[q_dot]/∂z[de]
+    dr_dz[15] = L::to_array(w1065); // ∂r[v_dot]/∂z[da]
+    dr_dz[16] = L::to_array(w1077); // ∂r[p_dot]/∂z[da]
+    dr_dz[17] = L::to_array(w1081); // ∂r[r_dot]/∂z[da]
+    dr_dz[18] = L::to_array(w1083); // ∂r[v_dot]/∂z[dr]
+    dr_dz[19] = L::to_array(w1095); // ∂r[p_dot]/∂z[dr]
+    dr_dz[20] = L::to_array(w1099); // ∂r[r_dot]/∂z[dr]
+    dr_dz[21] = L::to_array(w1103); // ∂r[u_dot]/∂z[dt]
+    dr_dz[22] = L::to_array(w1105); // ∂r[w_dot]/∂z[dt]
+    dr_dz[23] = L::to_array(w1115); // ∂r[q_dot]/∂z[dt]
+    x_trim[0] = L::to_array(w45);
+    x_trim[1] = L::to_array(w47);
+    x_trim[2] = L::to_array(w51);
+    x_trim[3] = L::to_array(w1116);
+    x_trim[4] = L::to_array(w151);
+    x_trim[5] = L::to_array(w177);
+    x_trim[6] = L::to_array(w119);
+    x_trim[7] = L::to_array(w142);
+    x_trim[8] = L::to_array(L::splat(T::zero()));
+    x_trim[9] = L::to_array(L::splat(T::zero()));
+    x_trim[10] = L::to_array(L::splat(T::zero()));
+    x_trim[11] = L::to_array(w1117);
 }

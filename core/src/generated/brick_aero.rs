@@ -148,7 +148,8 @@ pub fn brick_aero<T: crate::Real>(x: &[T; 4], y: &mut [T; 9]) {
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`brick_aero`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`brick_aero_batch_portable`]) otherwise.
 #[inline]
 pub fn brick_aero_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 4],
@@ -157,56 +158,91 @@ pub fn brick_aero_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { brick_aero_batch_avx2(x, y) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    brick_aero_batch_f64x4(
+                        &*(x as *const [[T; N]; 4] as *const [[f64; 4]; 4]),
+                        &mut *(y as *mut [[T; N]; 9] as *mut [[f64; 4]; 9]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    brick_aero_batch_f32x8(
+                        &*(x as *const [[T; N]; 4] as *const [[f32; 8]; 4]),
+                        &mut *(y as *mut [[T; N]; 9] as *mut [[f32; 8]; 9]),
+                    )
+                };
+            } else {
+                unsafe { brick_aero_batch_avx2(x, y) };
+            }
             return;
         }
     }
-    brick_aero_batch_lanes(x, y);
+    brick_aero_batch_portable(x, y);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`brick_aero_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn brick_aero_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 4],
+    y: &mut [[T; N]; 9],
+) {
+    brick_aero_batch_lanes::<T, N, crate::Lanes<T, N>>(x, y);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn brick_aero_batch_avx2<T: crate::Real, const N: usize>(
     x: &[[T; N]; 4],
     y: &mut [[T; N]; 9],
 ) {
-    brick_aero_batch_lanes(x, y);
+    brick_aero_batch_lanes::<T, N, crate::Lanes<T, N>>(x, y);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn brick_aero_batch_f64x4(x: &[[f64; 4]; 4], y: &mut [[f64; 4]; 9]) {
+    brick_aero_batch_lanes::<f64, 4, crate::batch::F64x4>(x, y);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn brick_aero_batch_f32x8(x: &[[f32; 8]; 4], y: &mut [[f32; 8]; 9]) {
+    brick_aero_batch_lanes::<f32, 8, crate::batch::F32x8>(x, y);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn brick_aero_batch_lanes<T: crate::Real, const N: usize>(
+fn brick_aero_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     x: &[[T; N]; 4],
     y: &mut [[T; N]; 9],
 ) {
-    let x_trueairspeed = crate::Lanes(x[0]);
-    let x_bodyangularrate_roll = crate::Lanes(x[1]);
-    let x_bodyangularrate_pitch = crate::Lanes(x[2]);
-    let x_bodyangularrate_yaw = crate::Lanes(x[3]);
-    let w0 = x_bodyangularrate_roll * crate::Lanes::splat(T::literal(0.33333f64));
-    let w1 = x_trueairspeed / crate::Lanes::splat(T::literal(0.3048f64));
-    let w2 = w1.test(crate::Lanes::splat(T::literal(0.5f64)), |a, b| a < b);
-    let w3 = w2
-        .select(crate::Lanes::splat(T::literal(0.5f64)), crate::Lanes::splat(T::zero()));
-    let w4 = !w2;
-    let w5 = w4.select(w1, crate::Lanes::splat(T::zero()));
+    let x_trueairspeed = L::load(&x[0]);
+    let x_bodyangularrate_roll = L::load(&x[1]);
+    let x_bodyangularrate_pitch = L::load(&x[2]);
+    let x_bodyangularrate_yaw = L::load(&x[3]);
+    let w0 = x_bodyangularrate_roll * L::splat(T::literal(0.33333f64));
+    let w1 = x_trueairspeed / L::splat(T::literal(0.3048f64));
+    let w2 = L::less(w1, L::splat(T::literal(0.5f64)));
+    let w3 = L::select(w2, L::splat(T::literal(0.5f64)), L::splat(T::zero()));
+    let w4 = L::not(w2);
+    let w5 = L::select(w4, w1, L::splat(T::zero()));
     let w6 = w3 + w5;
     let w7 = w6 + w6;
-    let w8 = crate::Lanes::splat(T::one()) / w7;
+    let w8 = L::splat(T::one()) / w7;
     let w9 = w0 * w8;
     let w10 = -w9;
-    let w11 = x_bodyangularrate_pitch * crate::Lanes::splat(T::literal(0.66667f64));
+    let w11 = x_bodyangularrate_pitch * L::splat(T::literal(0.66667f64));
     let w12 = w8 * w11;
     let w13 = -w12;
-    let w14 = x_bodyangularrate_yaw * crate::Lanes::splat(T::literal(0.33333f64));
+    let w14 = x_bodyangularrate_yaw * L::splat(T::literal(0.33333f64));
     let w15 = w8 * w14;
     let w16 = -w15;
-    y[0] = crate::Lanes::splat(T::literal(0.020644913548800003f64)).0;
-    y[1] = crate::Lanes::splat(T::literal(0.101598984f64)).0;
-    y[2] = crate::Lanes::splat(T::literal(0.203201016f64)).0;
-    y[3] = crate::Lanes::splat(T::zero()).0;
-    y[4] = crate::Lanes::splat(T::literal(0.01f64)).0;
-    y[5] = crate::Lanes::splat(T::zero()).0;
-    y[6] = w10.0;
-    y[7] = w13.0;
-    y[8] = w16.0;
+    y[0] = L::to_array(L::splat(T::literal(0.020644913548800003f64)));
+    y[1] = L::to_array(L::splat(T::literal(0.101598984f64)));
+    y[2] = L::to_array(L::splat(T::literal(0.203201016f64)));
+    y[3] = L::to_array(L::splat(T::zero()));
+    y[4] = L::to_array(L::splat(T::literal(0.01f64)));
+    y[5] = L::to_array(L::splat(T::zero()));
+    y[6] = L::to_array(w10);
+    y[7] = L::to_array(w13);
+    y[8] = L::to_array(w16);
 }

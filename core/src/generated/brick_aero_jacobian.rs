@@ -147,7 +147,8 @@ pub fn brick_aero_jacobian<T: crate::Real>(x: &[T; 4], dy_dx: &mut [T; 6]) {
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`brick_aero_jacobian`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`brick_aero_jacobian_batch_portable`]) otherwise.
 #[inline]
 pub fn brick_aero_jacobian_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 4],
@@ -156,63 +157,98 @@ pub fn brick_aero_jacobian_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { brick_aero_jacobian_batch_avx2(x, dy_dx) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    brick_aero_jacobian_batch_f64x4(
+                        &*(x as *const [[T; N]; 4] as *const [[f64; 4]; 4]),
+                        &mut *(dy_dx as *mut [[T; N]; 6] as *mut [[f64; 4]; 6]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    brick_aero_jacobian_batch_f32x8(
+                        &*(x as *const [[T; N]; 4] as *const [[f32; 8]; 4]),
+                        &mut *(dy_dx as *mut [[T; N]; 6] as *mut [[f32; 8]; 6]),
+                    )
+                };
+            } else {
+                unsafe { brick_aero_jacobian_batch_avx2(x, dy_dx) };
+            }
             return;
         }
     }
-    brick_aero_jacobian_batch_lanes(x, dy_dx);
+    brick_aero_jacobian_batch_portable(x, dy_dx);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`brick_aero_jacobian_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn brick_aero_jacobian_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 4],
+    dy_dx: &mut [[T; N]; 6],
+) {
+    brick_aero_jacobian_batch_lanes::<T, N, crate::Lanes<T, N>>(x, dy_dx);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn brick_aero_jacobian_batch_avx2<T: crate::Real, const N: usize>(
     x: &[[T; N]; 4],
     dy_dx: &mut [[T; N]; 6],
 ) {
-    brick_aero_jacobian_batch_lanes(x, dy_dx);
+    brick_aero_jacobian_batch_lanes::<T, N, crate::Lanes<T, N>>(x, dy_dx);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn brick_aero_jacobian_batch_f64x4(x: &[[f64; 4]; 4], dy_dx: &mut [[f64; 4]; 6]) {
+    brick_aero_jacobian_batch_lanes::<f64, 4, crate::batch::F64x4>(x, dy_dx);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn brick_aero_jacobian_batch_f32x8(x: &[[f32; 8]; 4], dy_dx: &mut [[f32; 8]; 6]) {
+    brick_aero_jacobian_batch_lanes::<f32, 8, crate::batch::F32x8>(x, dy_dx);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn brick_aero_jacobian_batch_lanes<T: crate::Real, const N: usize>(
+fn brick_aero_jacobian_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     x: &[[T; N]; 4],
     dy_dx: &mut [[T; N]; 6],
 ) {
-    let x_trueairspeed = crate::Lanes(x[0]);
-    let x_bodyangularrate_roll = crate::Lanes(x[1]);
-    let x_bodyangularrate_pitch = crate::Lanes(x[2]);
-    let x_bodyangularrate_yaw = crate::Lanes(x[3]);
-    let w0 = x_trueairspeed / crate::Lanes::splat(T::literal(0.3048f64));
-    let w1 = w0.test(crate::Lanes::splat(T::literal(0.5f64)), |a, b| a < b);
-    let w2 = !w1;
-    let w3 = x_bodyangularrate_roll * crate::Lanes::splat(T::literal(0.33333f64));
-    let w4 = w1
-        .select(crate::Lanes::splat(T::literal(0.5f64)), crate::Lanes::splat(T::zero()));
-    let w5 = w2.select(w0, crate::Lanes::splat(T::zero()));
+    let x_trueairspeed = L::load(&x[0]);
+    let x_bodyangularrate_roll = L::load(&x[1]);
+    let x_bodyangularrate_pitch = L::load(&x[2]);
+    let x_bodyangularrate_yaw = L::load(&x[3]);
+    let w0 = x_trueairspeed / L::splat(T::literal(0.3048f64));
+    let w1 = L::less(w0, L::splat(T::literal(0.5f64)));
+    let w2 = L::not(w1);
+    let w3 = x_bodyangularrate_roll * L::splat(T::literal(0.33333f64));
+    let w4 = L::select(w1, L::splat(T::literal(0.5f64)), L::splat(T::zero()));
+    let w5 = L::select(w2, w0, L::splat(T::zero()));
     let w6 = w4 + w5;
     let w7 = w6 + w6;
-    let w8 = crate::Lanes::splat(T::one()) / w7;
+    let w8 = L::splat(T::one()) / w7;
     let w9 = w3 * w8;
     let w10 = w8 * w9;
-    let w11 = w10 * crate::Lanes::splat(T::literal(6.561679790026246f64));
-    let w12 = w2.select(w11, crate::Lanes::splat(T::zero()));
-    let w13 = x_bodyangularrate_pitch * crate::Lanes::splat(T::literal(0.66667f64));
+    let w11 = w10 * L::splat(T::literal(6.561679790026246f64));
+    let w12 = L::select(w2, w11, L::splat(T::zero()));
+    let w13 = x_bodyangularrate_pitch * L::splat(T::literal(0.66667f64));
     let w14 = w8 * w13;
     let w15 = w8 * w14;
-    let w16 = w15 * crate::Lanes::splat(T::literal(6.561679790026246f64));
-    let w17 = w2.select(w16, crate::Lanes::splat(T::zero()));
-    let w18 = x_bodyangularrate_yaw * crate::Lanes::splat(T::literal(0.33333f64));
+    let w16 = w15 * L::splat(T::literal(6.561679790026246f64));
+    let w17 = L::select(w2, w16, L::splat(T::zero()));
+    let w18 = x_bodyangularrate_yaw * L::splat(T::literal(0.33333f64));
     let w19 = w8 * w18;
     let w20 = w8 * w19;
-    let w21 = w20 * crate::Lanes::splat(T::literal(6.561679790026246f64));
-    let w22 = w2.select(w21, crate::Lanes::splat(T::zero()));
-    let w23 = w8 * crate::Lanes::splat(T::literal(0.33333f64));
+    let w21 = w20 * L::splat(T::literal(6.561679790026246f64));
+    let w22 = L::select(w2, w21, L::splat(T::zero()));
+    let w23 = w8 * L::splat(T::literal(0.33333f64));
     let w24 = -w23;
-    let w25 = w8 * crate::Lanes::splat(T::literal(0.66667f64));
+    let w25 = w8 * L::splat(T::literal(0.66667f64));
     let w26 = -w25;
-    dy_dx[0] = w12.0; // ∂y[aeroBodyMomentCoefficient_Roll]/∂x[trueAirspeed]
-    dy_dx[1] = w17.0; // ∂y[aeroBodyMomentCoefficient_Pitch]/∂x[trueAirspeed]
-    dy_dx[2] = w22.0; // ∂y[aeroBodyMomentCoefficient_Yaw]/∂x[trueAirspeed]
-    dy_dx[3] = w24.0; // ∂y[aeroBodyMomentCoefficient_Roll]/∂x[bodyAngularRate_Roll]
-    dy_dx[4] = w26.0; // ∂y[aeroBodyMomentCoefficient_Pitch]/∂x[bodyAngularRate_Pitch]
-    dy_dx[5] = w24.0; // ∂y[aeroBodyMomentCoefficient_Yaw]/∂x[bodyAngularRate_Yaw]
+    dy_dx[0] = L::to_array(w12); // ∂y[aeroBodyMomentCoefficient_Roll]/∂x[trueAirspeed]
+    dy_dx[1] = L::to_array(w17); // ∂y[aeroBodyMomentCoefficient_Pitch]/∂x[trueAirspeed]
+    dy_dx[2] = L::to_array(w22); // ∂y[aeroBodyMomentCoefficient_Yaw]/∂x[trueAirspeed]
+    dy_dx[3] = L::to_array(w24); // ∂y[aeroBodyMomentCoefficient_Roll]/∂x[bodyAngularRate_Roll]
+    dy_dx[4] = L::to_array(w26); // ∂y[aeroBodyMomentCoefficient_Pitch]/∂x[bodyAngularRate_Pitch]
+    dy_dx[5] = L::to_array(w24); // ∂y[aeroBodyMomentCoefficient_Yaw]/∂x[bodyAngularRate_Yaw]
 }

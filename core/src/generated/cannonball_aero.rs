@@ -96,7 +96,8 @@ pub fn cannonball_aero<T: crate::Real>(x: &[T; 0], y: &mut [T; 7]) {
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`cannonball_aero`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`cannonball_aero_batch_portable`]) otherwise.
 #[inline]
 pub fn cannonball_aero_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 0],
@@ -105,32 +106,68 @@ pub fn cannonball_aero_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { cannonball_aero_batch_avx2(x, y) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    cannonball_aero_batch_f64x4(
+                        &*(x as *const [[T; N]; 0] as *const [[f64; 4]; 0]),
+                        &mut *(y as *mut [[T; N]; 7] as *mut [[f64; 4]; 7]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    cannonball_aero_batch_f32x8(
+                        &*(x as *const [[T; N]; 0] as *const [[f32; 8]; 0]),
+                        &mut *(y as *mut [[T; N]; 7] as *mut [[f32; 8]; 7]),
+                    )
+                };
+            } else {
+                unsafe { cannonball_aero_batch_avx2(x, y) };
+            }
             return;
         }
     }
-    cannonball_aero_batch_lanes(x, y);
+    cannonball_aero_batch_portable(x, y);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`cannonball_aero_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn cannonball_aero_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 0],
+    y: &mut [[T; N]; 7],
+) {
+    cannonball_aero_batch_lanes::<T, N, crate::Lanes<T, N>>(x, y);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn cannonball_aero_batch_avx2<T: crate::Real, const N: usize>(
     x: &[[T; N]; 0],
     y: &mut [[T; N]; 7],
 ) {
-    cannonball_aero_batch_lanes(x, y);
+    cannonball_aero_batch_lanes::<T, N, crate::Lanes<T, N>>(x, y);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn cannonball_aero_batch_f64x4(x: &[[f64; 4]; 0], y: &mut [[f64; 4]; 7]) {
+    cannonball_aero_batch_lanes::<f64, 4, crate::batch::F64x4>(x, y);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn cannonball_aero_batch_f32x8(x: &[[f32; 8]; 0], y: &mut [[f32; 8]; 7]) {
+    cannonball_aero_batch_lanes::<f32, 8, crate::batch::F32x8>(x, y);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn cannonball_aero_batch_lanes<T: crate::Real, const N: usize>(
+fn cannonball_aero_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     x: &[[T; N]; 0],
     y: &mut [[T; N]; 7],
 ) {
-    y[0] = crate::Lanes::splat(T::literal(0.018241465452480003f64)).0;
-    y[1] = crate::Lanes::splat(T::zero()).0;
-    y[2] = crate::Lanes::splat(T::literal(0.1f64)).0;
-    y[3] = crate::Lanes::splat(T::zero()).0;
-    y[4] = crate::Lanes::splat(T::zero()).0;
-    y[5] = crate::Lanes::splat(T::zero()).0;
-    y[6] = crate::Lanes::splat(T::zero()).0;
+    y[0] = L::to_array(L::splat(T::literal(0.018241465452480003f64)));
+    y[1] = L::to_array(L::splat(T::zero()));
+    y[2] = L::to_array(L::splat(T::literal(0.1f64)));
+    y[3] = L::to_array(L::splat(T::zero()));
+    y[4] = L::to_array(L::splat(T::zero()));
+    y[5] = L::to_array(L::splat(T::zero()));
+    y[6] = L::to_array(L::splat(T::zero()));
 }

@@ -545,10 +545,10 @@ pub fn f16_air_data<T: crate::Real>(
     let w3 = x_w * x_w;
     let w4 = w2 + w3;
     let w5 = w4.sqrt();
-    let w6 = x_w.atan2(x_u);
+    let w6 = x_w.poly_atan2(x_u);
     let w7 = T::one() / w5;
     let w8 = x_v * w7;
-    let w9 = w8.asin();
+    let w9 = w8.poly_asin();
     let w10 = -x_z_d;
     let w11 = T::literal(10668.0f64) <= w10;
     let w12 = if w11 { T::literal(216.66666666666669f64) } else { T::zero() };
@@ -617,7 +617,8 @@ pub fn f16_air_data<T: crate::Real>(
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`f16_air_data`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`f16_air_data_batch_portable`]) otherwise.
 #[inline]
 pub fn f16_air_data_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 13],
@@ -628,13 +629,43 @@ pub fn f16_air_data_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { f16_air_data_batch_avx2(x, u, p, y) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    f16_air_data_batch_f64x4(
+                        &*(x as *const [[T; N]; 13] as *const [[f64; 4]; 13]),
+                        &*(u as *const [[T; N]; 4] as *const [[f64; 4]; 4]),
+                        &*(p as *const [[T; N]; 12] as *const [[f64; 4]; 12]),
+                        &mut *(y as *mut [[T; N]; 8] as *mut [[f64; 4]; 8]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    f16_air_data_batch_f32x8(
+                        &*(x as *const [[T; N]; 13] as *const [[f32; 8]; 13]),
+                        &*(u as *const [[T; N]; 4] as *const [[f32; 8]; 4]),
+                        &*(p as *const [[T; N]; 12] as *const [[f32; 8]; 12]),
+                        &mut *(y as *mut [[T; N]; 8] as *mut [[f32; 8]; 8]),
+                    )
+                };
+            } else {
+                unsafe { f16_air_data_batch_avx2(x, u, p, y) };
+            }
             return;
         }
     }
-    f16_air_data_batch_lanes(x, u, p, y);
+    f16_air_data_batch_portable(x, u, p, y);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`f16_air_data_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn f16_air_data_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 13],
+    u: &[[T; N]; 4],
+    p: &[[T; N]; 12],
+    y: &mut [[T; N]; 8],
+) {
+    f16_air_data_batch_lanes::<T, N, crate::Lanes<T, N>>(x, u, p, y);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn f16_air_data_batch_avx2<T: crate::Real, const N: usize>(
@@ -643,104 +674,126 @@ fn f16_air_data_batch_avx2<T: crate::Real, const N: usize>(
     p: &[[T; N]; 12],
     y: &mut [[T; N]; 8],
 ) {
-    f16_air_data_batch_lanes(x, u, p, y);
+    f16_air_data_batch_lanes::<T, N, crate::Lanes<T, N>>(x, u, p, y);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn f16_air_data_batch_f64x4(
+    x: &[[f64; 4]; 13],
+    u: &[[f64; 4]; 4],
+    p: &[[f64; 4]; 12],
+    y: &mut [[f64; 4]; 8],
+) {
+    f16_air_data_batch_lanes::<f64, 4, crate::batch::F64x4>(x, u, p, y);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn f16_air_data_batch_f32x8(
+    x: &[[f32; 8]; 13],
+    u: &[[f32; 8]; 4],
+    p: &[[f32; 8]; 12],
+    y: &mut [[f32; 8]; 8],
+) {
+    f16_air_data_batch_lanes::<f32, 8, crate::batch::F32x8>(x, u, p, y);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn f16_air_data_batch_lanes<T: crate::Real, const N: usize>(
+fn f16_air_data_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     x: &[[T; N]; 13],
     u: &[[T; N]; 4],
     p: &[[T; N]; 12],
     y: &mut [[T; N]; 8],
 ) {
-    let x_u = crate::Lanes(x[0]);
-    let x_v = crate::Lanes(x[1]);
-    let x_w = crate::Lanes(x[2]);
-    let x_z_d = crate::Lanes(x[11]);
-    let x_power = crate::Lanes(x[12]);
-    let u_throttle = crate::Lanes(u[0]);
+    let x_u = L::load(&x[0]);
+    let x_v = L::load(&x[1]);
+    let x_w = L::load(&x[2]);
+    let x_z_d = L::load(&x[11]);
+    let x_power = L::load(&x[12]);
+    let u_throttle = L::load(&u[0]);
     let w0 = x_u * x_u;
     let w1 = x_v * x_v;
     let w2 = w0 + w1;
     let w3 = x_w * x_w;
     let w4 = w2 + w3;
-    let w5 = w4.map(|a| a.sqrt());
-    let w6 = x_w.zip(x_u, |a, b| a.atan2(b));
-    let w7 = crate::Lanes::splat(T::one()) / w5;
+    let w5 = L::sqrt(w4);
+    let w6 = L::poly_atan2(x_w, x_u);
+    let w7 = L::splat(T::one()) / w5;
     let w8 = x_v * w7;
-    let w9 = w8.map(|a| a.asin());
+    let w9 = L::poly_asin(w8);
     let w10 = -x_z_d;
-    let w11 = crate::Lanes::splat(T::literal(10668.0f64)).test(w10, |a, b| a <= b);
-    let w12 = w11
-        .select(
-            crate::Lanes::splat(T::literal(216.66666666666669f64)),
-            crate::Lanes::splat(T::zero()),
-        );
-    let w13 = !w11;
-    let w14 = x_z_d * crate::Lanes::splat(T::literal(0.000023064304461942255f64));
-    let w15 = w14 + crate::Lanes::splat(T::one());
-    let w16 = w15 * crate::Lanes::splat(T::literal(288.33333333333337f64));
-    let w17 = w13.select(w16, crate::Lanes::splat(T::zero()));
+    let w11 = L::less_eq(L::splat(T::literal(10668.0f64)), w10);
+    let w12 = L::select(
+        w11,
+        L::splat(T::literal(216.66666666666669f64)),
+        L::splat(T::zero()),
+    );
+    let w13 = L::not(w11);
+    let w14 = x_z_d * L::splat(T::literal(0.000023064304461942255f64));
+    let w15 = w14 + L::splat(T::one());
+    let w16 = w15 * L::splat(T::literal(288.33333333333337f64));
+    let w17 = L::select(w13, w16, L::splat(T::zero()));
     let w18 = w12 + w17;
-    let w19 = w18 * crate::Lanes::splat(T::literal(401.8127086310399f64));
-    let w20 = w19.map(|a| a.sqrt());
-    let w21 = crate::Lanes::splat(T::one()) / w20;
+    let w19 = w18 * L::splat(T::literal(401.8127086310399f64));
+    let w20 = L::sqrt(w19);
+    let w21 = L::splat(T::one()) / w20;
     let w22 = w5 * w21;
-    let w23 = w15.zip(crate::Lanes::splat(T::literal(4.14f64)), |a, b| a.powf(b));
-    let w24 = w23 * crate::Lanes::splat(T::literal(0.6125277256603135f64));
+    let w23 = L::zip(w15, L::splat(T::literal(4.14f64)), |a, b| a.powf(b));
+    let w24 = w23 * L::splat(T::literal(0.6125277256603135f64));
     let w25 = w5 * w24;
     let w26 = w5 * w25;
-    let w27 = x_power.test(crate::Lanes::splat(T::literal(50.0f64)), |a, b| a < b);
-    let w28 = x_z_d / crate::Lanes::splat(T::literal(0.3048f64));
+    let w27 = L::less(x_power, L::splat(T::literal(50.0f64)));
+    let w28 = x_z_d / L::splat(T::literal(0.3048f64));
     let w29 = -w28;
-    let (w30, [_, _]) = crate::Lanes::lookup(
+    let (w30, [_, _]) = L::lookup(
         [w29, w22],
         |[a0, a1]| tables::f16_thrust_mil::lookup(a0, a1),
     );
-    let w31 = if w27.any() {
-        let (w32, [_, _]) = crate::Lanes::lookup(
+    let w31 = if L::any(w27) {
+        let (w32, [_, _]) = L::lookup(
             [w29, w22],
             |[a0, a1]| tables::f16_thrust_idle::lookup(a0, a1),
         );
         let w33 = w30 - w32;
         let w34 = x_power * w33;
-        let w35 = w34 * crate::Lanes::splat(T::literal(0.02f64));
+        let w35 = w34 * L::splat(T::literal(0.02f64));
         let w36 = w32 + w35;
-        w27.select(w36, crate::Lanes::splat(T::zero()))
+        L::select(w27, w36, L::splat(T::zero()))
     } else {
-        crate::Lanes::splat(T::zero())
+        L::splat(T::zero())
     };
-    let w37 = !w27;
-    let w38 = if w37.any() {
-        let (w39, [_, _]) = crate::Lanes::lookup(
+    let w37 = L::not(w27);
+    let w38 = if L::any(w37) {
+        let (w39, [_, _]) = L::lookup(
             [w29, w22],
             |[a0, a1]| tables::f16_thrust_max::lookup(a0, a1),
         );
         let w40 = w39 - w30;
-        let w41 = x_power - crate::Lanes::splat(T::literal(50.0f64));
+        let w41 = x_power - L::splat(T::literal(50.0f64));
         let w42 = w40 * w41;
-        let w43 = w42 * crate::Lanes::splat(T::literal(0.02f64));
+        let w43 = w42 * L::splat(T::literal(0.02f64));
         let w44 = w30 + w43;
-        w37.select(w44, crate::Lanes::splat(T::zero()))
+        L::select(w37, w44, L::splat(T::zero()))
     } else {
-        crate::Lanes::splat(T::zero())
+        L::splat(T::zero())
     };
     let w45 = w31 + w38;
-    let w46 = w45 * crate::Lanes::splat(T::literal(4.4482216152605f64));
-    let w47 = u_throttle.test(crate::Lanes::splat(T::literal(0.77f64)), |a, b| a <= b);
-    let w48 = u_throttle * crate::Lanes::splat(T::literal(64.94f64));
-    let w49 = w47.select(w48, crate::Lanes::splat(T::zero()));
-    let w50 = !w47;
-    let w51 = u_throttle * crate::Lanes::splat(T::literal(217.38f64));
-    let w52 = w51 - crate::Lanes::splat(T::literal(117.38f64));
-    let w53 = w50.select(w52, crate::Lanes::splat(T::zero()));
+    let w46 = w45 * L::splat(T::literal(4.4482216152605f64));
+    let w47 = L::less_eq(u_throttle, L::splat(T::literal(0.77f64)));
+    let w48 = u_throttle * L::splat(T::literal(64.94f64));
+    let w49 = L::select(w47, w48, L::splat(T::zero()));
+    let w50 = L::not(w47);
+    let w51 = u_throttle * L::splat(T::literal(217.38f64));
+    let w52 = w51 - L::splat(T::literal(117.38f64));
+    let w53 = L::select(w50, w52, L::splat(T::zero()));
     let w54 = w49 + w53;
-    y[0] = w5.0;
-    y[1] = w6.0;
-    y[2] = w9.0;
-    y[3] = w10.0;
-    y[4] = w22.0;
-    y[5] = w26.0;
-    y[6] = w46.0;
-    y[7] = w54.0;
+    y[0] = L::to_array(w5);
+    y[1] = L::to_array(w6);
+    y[2] = L::to_array(w9);
+    y[3] = L::to_array(w10);
+    y[4] = L::to_array(w22);
+    y[5] = L::to_array(w26);
+    y[6] = L::to_array(w46);
+    y[7] = L::to_array(w54);
 }

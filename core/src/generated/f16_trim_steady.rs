@@ -2916,7 +2916,7 @@ pub fn f16_trim_steady<T: crate::Real>(
     let w19 = w3 * w18;
     let w20 = w18 * w19;
     let w21 = w20 * p_s_ref;
-    let w22 = w15.atan2(w9);
+    let w22 = w15.poly_atan2(w9);
     let w23 = w22 * T::literal(57.29577951308232f64);
     let w24 = z_elevator * T::literal(57.29577951308232f64);
     let (w25, [w334, w336]) = tables::f16_cx::lookup(w23, w24);
@@ -2955,7 +2955,7 @@ pub fn f16_trim_steady<T: crate::Real>(
     let w58 = w57 + T::one();
     let w59 = w39 * w58;
     let w60 = w55 - w59;
-    let w61 = w54.atan2(w60);
+    let w61 = w54.poly_atan2(w60);
     let w62 = w54 * w54;
     let w63 = w60 * w60;
     let w64 = w62 + w63;
@@ -2978,7 +2978,7 @@ pub fn f16_trim_steady<T: crate::Real>(
     let w81 = w80.sqrt();
     let w82 = w36 * w81;
     let w83 = w75 + w82;
-    let w84 = w83.atan2(w78);
+    let w84 = w83.poly_atan2(w78);
     let w85 = w83 * w83;
     let w86 = w78 * w78;
     let w87 = w85 + w86;
@@ -3037,7 +3037,7 @@ pub fn f16_trim_steady<T: crate::Real>(
     let w140 = w136 - w139;
     let w141 = w135 - w140;
     let w142 = w11 * w95;
-    let w143 = w142.asin();
+    let w143 = w142.poly_asin();
     let w144 = w143 * T::literal(-1.1459155902616465f64);
     let w145 = z_aileron * T::literal(57.29577951308232f64);
     let w146 = w145 / T::literal(20.0f64);
@@ -4077,7 +4077,8 @@ pub fn f16_trim_steady<T: crate::Real>(
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`f16_trim_steady`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`f16_trim_steady_batch_portable`]) otherwise.
 #[inline]
 pub fn f16_trim_steady_batch<T: crate::Real, const N: usize>(
     z: &[[T; N]; 7],
@@ -4090,13 +4091,49 @@ pub fn f16_trim_steady_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { f16_trim_steady_batch_avx2(z, c, p, r, dr_dz, x_trim) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    f16_trim_steady_batch_f64x4(
+                        &*(z as *const [[T; N]; 7] as *const [[f64; 4]; 7]),
+                        &*(c as *const [[T; N]; 5] as *const [[f64; 4]; 5]),
+                        &*(p as *const [[T; N]; 12] as *const [[f64; 4]; 12]),
+                        &mut *(r as *mut [[T; N]; 7] as *mut [[f64; 4]; 7]),
+                        &mut *(dr_dz as *mut [[T; N]; 24] as *mut [[f64; 4]; 24]),
+                        &mut *(x_trim as *mut [[T; N]; 13] as *mut [[f64; 4]; 13]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    f16_trim_steady_batch_f32x8(
+                        &*(z as *const [[T; N]; 7] as *const [[f32; 8]; 7]),
+                        &*(c as *const [[T; N]; 5] as *const [[f32; 8]; 5]),
+                        &*(p as *const [[T; N]; 12] as *const [[f32; 8]; 12]),
+                        &mut *(r as *mut [[T; N]; 7] as *mut [[f32; 8]; 7]),
+                        &mut *(dr_dz as *mut [[T; N]; 24] as *mut [[f32; 8]; 24]),
+                        &mut *(x_trim as *mut [[T; N]; 13] as *mut [[f32; 8]; 13]),
+                    )
+                };
+            } else {
+                unsafe { f16_trim_steady_batch_avx2(z, c, p, r, dr_dz, x_trim) };
+            }
             return;
         }
     }
-    f16_trim_steady_batch_lanes(z, c, p, r, dr_dz, x_trim);
+    f16_trim_steady_batch_portable(z, c, p, r, dr_dz, x_trim);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`f16_trim_steady_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn f16_trim_steady_batch_portable<T: crate::Real, const N: usize>(
+    z: &[[T; N]; 7],
+    c: &[[T; N]; 5],
+    p: &[[T; N]; 12],
+    r: &mut [[T; N]; 7],
+    dr_dz: &mut [[T; N]; 24],
+    x_trim: &mut [[T; N]; 13],
+) {
+    f16_trim_steady_batch_lanes::<T, N, crate::Lanes<T, N>>(z, c, p, r, dr_dz, x_trim);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn f16_trim_steady_batch_avx2<T: crate::Real, const N: usize>(
@@ -4107,11 +4144,45 @@ fn f16_trim_steady_batch_avx2<T: crate::Real, const N: usize>(
     dr_dz: &mut [[T; N]; 24],
     x_trim: &mut [[T; N]; 13],
 ) {
-    f16_trim_steady_batch_lanes(z, c, p, r, dr_dz, x_trim);
+    f16_trim_steady_batch_lanes::<T, N, crate::Lanes<T, N>>(z, c, p, r, dr_dz, x_trim);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn f16_trim_steady_batch_f64x4(
+    z: &[[f64; 4]; 7],
+    c: &[[f64; 4]; 5],
+    p: &[[f64; 4]; 12],
+    r: &mut [[f64; 4]; 7],
+    dr_dz: &mut [[f64; 4]; 24],
+    x_trim: &mut [[f64; 4]; 13],
+) {
+    f16_trim_steady_batch_lanes::<
+        f64,
+        4,
+        crate::batch::F64x4,
+    >(z, c, p, r, dr_dz, x_trim);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn f16_trim_steady_batch_f32x8(
+    z: &[[f32; 8]; 7],
+    c: &[[f32; 8]; 5],
+    p: &[[f32; 8]; 12],
+    r: &mut [[f32; 8]; 7],
+    dr_dz: &mut [[f32; 8]; 24],
+    x_trim: &mut [[f32; 8]; 13],
+) {
+    f16_trim_steady_batch_lanes::<
+        f32,
+        8,
+        crate::batch::F32x8,
+    >(z, c, p, r, dr_dz, x_trim);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
+fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     z: &[[T; N]; 7],
     c: &[[T; N]; 5],
     p: &[[T; N]; 12],
@@ -4119,37 +4190,37 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     dr_dz: &mut [[T; N]; 24],
     x_trim: &mut [[T; N]; 13],
 ) {
-    let z_alpha = crate::Lanes(z[0]);
-    let z_beta = crate::Lanes(z[1]);
-    let z_throttle = crate::Lanes(z[2]);
-    let z_elevator = crate::Lanes(z[3]);
-    let z_aileron = crate::Lanes(z[4]);
-    let z_rudder = crate::Lanes(z[5]);
-    let z_power = crate::Lanes(z[6]);
-    let c_v = crate::Lanes(c[0]);
-    let c_h = crate::Lanes(c[1]);
-    let c_gamma = crate::Lanes(c[2]);
-    let c_psi_dot = crate::Lanes(c[3]);
-    let c_q_pull = crate::Lanes(c[4]);
-    let p_mass = crate::Lanes(p[0]);
-    let p_g = crate::Lanes(p[1]);
-    let p_ix = crate::Lanes(p[2]);
-    let p_iy = crate::Lanes(p[3]);
-    let p_iz = crate::Lanes(p[4]);
-    let p_ixz = crate::Lanes(p[5]);
-    let p_s_ref = crate::Lanes(p[6]);
-    let p_b_span = crate::Lanes(p[7]);
-    let p_c_bar = crate::Lanes(p[8]);
-    let p_xcg_ref = crate::Lanes(p[9]);
-    let p_xcg = crate::Lanes(p[10]);
-    let p_engine_momentum = crate::Lanes(p[11]);
-    let w0 = c_h * crate::Lanes::splat(T::literal(0.000023064304461942255f64));
-    let w1 = crate::Lanes::splat(T::one()) - w0;
-    let w2 = w1.zip(crate::Lanes::splat(T::literal(4.14f64)), |a, b| a.powf(b));
-    let w3 = w2 * crate::Lanes::splat(T::literal(0.6125277256603135f64));
-    let (w4, w5) = z_alpha.sin_cos();
+    let z_alpha = L::load(&z[0]);
+    let z_beta = L::load(&z[1]);
+    let z_throttle = L::load(&z[2]);
+    let z_elevator = L::load(&z[3]);
+    let z_aileron = L::load(&z[4]);
+    let z_rudder = L::load(&z[5]);
+    let z_power = L::load(&z[6]);
+    let c_v = L::load(&c[0]);
+    let c_h = L::load(&c[1]);
+    let c_gamma = L::load(&c[2]);
+    let c_psi_dot = L::load(&c[3]);
+    let c_q_pull = L::load(&c[4]);
+    let p_mass = L::load(&p[0]);
+    let p_g = L::load(&p[1]);
+    let p_ix = L::load(&p[2]);
+    let p_iy = L::load(&p[3]);
+    let p_iz = L::load(&p[4]);
+    let p_ixz = L::load(&p[5]);
+    let p_s_ref = L::load(&p[6]);
+    let p_b_span = L::load(&p[7]);
+    let p_c_bar = L::load(&p[8]);
+    let p_xcg_ref = L::load(&p[9]);
+    let p_xcg = L::load(&p[10]);
+    let p_engine_momentum = L::load(&p[11]);
+    let w0 = c_h * L::splat(T::literal(0.000023064304461942255f64));
+    let w1 = L::splat(T::one()) - w0;
+    let w2 = L::zip(w1, L::splat(T::literal(4.14f64)), |a, b| a.powf(b));
+    let w3 = w2 * L::splat(T::literal(0.6125277256603135f64));
+    let (w4, w5) = L::sin_cos(z_alpha);
     let w6 = c_v * w5;
-    let (w7, w8) = z_beta.sin_cos();
+    let (w7, w8) = L::sin_cos(z_beta);
     let w9 = w6 * w8;
     let w10 = w9 * w9;
     let w11 = c_v * w7;
@@ -4159,29 +4230,29 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w15 = w8 * w14;
     let w16 = w15 * w15;
     let w17 = w13 + w16;
-    let w18 = w17.map(|a| a.sqrt());
+    let w18 = L::sqrt(w17);
     let w19 = w3 * w18;
     let w20 = w18 * w19;
     let w21 = w20 * p_s_ref;
-    let w22 = w15.zip(w9, |a, b| a.atan2(b));
-    let w23 = w22 * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let w24 = z_elevator * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let (w25, [w334, w336]) = crate::Lanes::lookup(
+    let w22 = L::poly_atan2(w15, w9);
+    let w23 = w22 * L::splat(T::literal(57.29577951308232f64));
+    let w24 = z_elevator * L::splat(T::literal(57.29577951308232f64));
+    let (w25, [w334, w336]) = L::lookup(
         [w23, w24],
         |[a0, a1]| tables::f16_cx::lookup(a0, a1),
     );
     let w26 = c_v * c_psi_dot;
-    let w27 = crate::Lanes::splat(T::one()) / p_g;
+    let w27 = L::splat(T::one()) / p_g;
     let w28 = w26 * w27;
-    let w29 = crate::Lanes::splat(T::one()) / w5;
+    let w29 = L::splat(T::one()) / w5;
     let w30 = w8 * w29;
     let w31 = w28 * w30;
     let w32 = w4 * w29;
     let w33 = w28 * w32;
     let w34 = w7 * w33;
-    let w35 = crate::Lanes::splat(T::one()) - w34;
-    let w36 = c_gamma.map(|a| a.sin());
-    let w37 = crate::Lanes::splat(T::one()) / w8;
+    let w35 = L::splat(T::one()) - w34;
+    let w36 = L::map(c_gamma, |a| a.sin());
+    let w37 = L::splat(T::one()) / w8;
     let w38 = w36 * w37;
     let w39 = w38 * w38;
     let w40 = w35 - w39;
@@ -4189,28 +4260,28 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w42 = w28 * w28;
     let w43 = w8 * w8;
     let w44 = w42 * w43;
-    let w45 = w44 + crate::Lanes::splat(T::one());
-    let w46 = crate::Lanes::splat(T::one()) - w39;
+    let w45 = w44 + L::splat(T::one());
+    let w46 = L::splat(T::one()) - w39;
     let w47 = w45 * w46;
     let w48 = w7 * w7;
     let w49 = w42 * w48;
     let w50 = w47 + w49;
-    let w51 = w50.map(|a| a.sqrt());
+    let w51 = L::sqrt(w50);
     let w52 = w41 * w51;
     let w53 = w40 + w52;
     let w54 = w31 * w53;
     let w55 = w35 * w35;
     let w56 = w32 * w32;
     let w57 = w45 * w56;
-    let w58 = w57 + crate::Lanes::splat(T::one());
+    let w58 = w57 + L::splat(T::one());
     let w59 = w39 * w58;
     let w60 = w55 - w59;
-    let w61 = w54.zip(w60, |a, b| a.atan2(b));
+    let w61 = L::poly_atan2(w54, w60);
     let w62 = w54 * w54;
     let w63 = w60 * w60;
     let w64 = w62 + w63;
-    let w65 = w64.map(|a| a.sqrt());
-    let w66 = crate::Lanes::splat(T::one()) / w65;
+    let w65 = L::sqrt(w64);
+    let w66 = L::splat(T::one()) / w65;
     let w67 = w54 * w66;
     let w68 = w60 * w66;
     let w69 = c_psi_dot * w67;
@@ -4225,71 +4296,71 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w78 = w76 - w77;
     let w79 = w74 * w74;
     let w80 = w78 + w79;
-    let w81 = w80.map(|a| a.sqrt());
+    let w81 = L::sqrt(w80);
     let w82 = w36 * w81;
     let w83 = w75 + w82;
-    let w84 = w83.zip(w78, |a, b| a.atan2(b));
+    let w84 = L::poly_atan2(w83, w78);
     let w85 = w83 * w83;
     let w86 = w78 * w78;
     let w87 = w85 + w86;
-    let w88 = w87.map(|a| a.sqrt());
-    let w89 = crate::Lanes::splat(T::one()) / w88;
+    let w88 = L::sqrt(w87);
+    let w89 = L::splat(T::one()) / w88;
     let w90 = w83 * w89;
     let w91 = w78 * w89;
     let w92 = w69 * w91;
     let w93 = w92 + c_q_pull;
     let w94 = p_c_bar * w93;
-    let w95 = crate::Lanes::splat(T::one()) / w18;
-    let w96 = w95 * crate::Lanes::splat(T::literal(0.5f64));
+    let w95 = L::splat(T::one()) / w18;
+    let w96 = w95 * L::splat(T::literal(0.5f64));
     let w97 = w94 * w96;
-    let (w98, [w405]) = crate::Lanes::lookup([w23], |[a0]| tables::f16_cxq::lookup(a0));
+    let (w98, [w405]) = L::lookup([w23], |[a0]| tables::f16_cxq::lookup(a0));
     let w99 = w97 * w98;
     let w100 = w25 + w99;
     let w101 = w21 * w100;
-    let w102 = z_power.test(crate::Lanes::splat(T::literal(50.0f64)), |a, b| a < b);
-    let w103 = c_h / crate::Lanes::splat(T::literal(0.3048f64));
-    let w104 = crate::Lanes::splat(T::literal(10668.0f64)).test(c_h, |a, b| a <= b);
-    let w105 = w104
-        .select(
-            crate::Lanes::splat(T::literal(216.66666666666669f64)),
-            crate::Lanes::splat(T::zero()),
-        );
-    let w106 = !w104;
-    let w107 = w1 * crate::Lanes::splat(T::literal(288.33333333333337f64));
-    let w108 = w106.select(w107, crate::Lanes::splat(T::zero()));
+    let w102 = L::less(z_power, L::splat(T::literal(50.0f64)));
+    let w103 = c_h / L::splat(T::literal(0.3048f64));
+    let w104 = L::less_eq(L::splat(T::literal(10668.0f64)), c_h);
+    let w105 = L::select(
+        w104,
+        L::splat(T::literal(216.66666666666669f64)),
+        L::splat(T::zero()),
+    );
+    let w106 = L::not(w104);
+    let w107 = w1 * L::splat(T::literal(288.33333333333337f64));
+    let w108 = L::select(w106, w107, L::splat(T::zero()));
     let w109 = w105 + w108;
-    let w110 = w109 * crate::Lanes::splat(T::literal(401.8127086310399f64));
-    let w111 = w110.map(|a| a.sqrt());
-    let w112 = crate::Lanes::splat(T::one()) / w111;
+    let w110 = w109 * L::splat(T::literal(401.8127086310399f64));
+    let w111 = L::sqrt(w110);
+    let w112 = L::splat(T::one()) / w111;
     let w113 = w18 * w112;
-    let (w114, [w413, w415]) = crate::Lanes::lookup(
+    let (w114, [w413, w415]) = L::lookup(
         [w103, w113],
         |[a0, a1]| tables::f16_thrust_idle::lookup(a0, a1),
     );
-    let (w115, [w418, w420]) = crate::Lanes::lookup(
+    let (w115, [w418, w420]) = L::lookup(
         [w103, w113],
         |[a0, a1]| tables::f16_thrust_mil::lookup(a0, a1),
     );
     let w116 = w115 - w114;
     let w117 = z_power * w116;
-    let w118 = w117 * crate::Lanes::splat(T::literal(0.02f64));
+    let w118 = w117 * L::splat(T::literal(0.02f64));
     let w119 = w114 + w118;
-    let w120 = w102.select(w119, crate::Lanes::splat(T::zero()));
-    let w121 = !w102;
-    let (w122, [w428, w430]) = crate::Lanes::lookup(
+    let w120 = L::select(w102, w119, L::splat(T::zero()));
+    let w121 = L::not(w102);
+    let (w122, [w428, w430]) = L::lookup(
         [w103, w113],
         |[a0, a1]| tables::f16_thrust_max::lookup(a0, a1),
     );
     let w123 = w122 - w115;
-    let w124 = z_power - crate::Lanes::splat(T::literal(50.0f64));
+    let w124 = z_power - L::splat(T::literal(50.0f64));
     let w125 = w123 * w124;
-    let w126 = w125 * crate::Lanes::splat(T::literal(0.02f64));
+    let w126 = w125 * L::splat(T::literal(0.02f64));
     let w127 = w115 + w126;
-    let w128 = w121.select(w127, crate::Lanes::splat(T::zero()));
+    let w128 = L::select(w121, w127, L::splat(T::zero()));
     let w129 = w120 + w128;
-    let w130 = w129 * crate::Lanes::splat(T::literal(4.4482216152605f64));
+    let w130 = w129 * L::splat(T::literal(4.4482216152605f64));
     let w131 = w101 + w130;
-    let w132 = crate::Lanes::splat(T::one()) / p_mass;
+    let w132 = L::splat(T::one()) / p_mass;
     let w133 = w131 * w132;
     let w134 = p_g * w90;
     let w135 = w133 - w134;
@@ -4300,20 +4371,20 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w140 = w136 - w139;
     let w141 = w135 - w140;
     let w142 = w11 * w95;
-    let w143 = w142.map(|a| a.asin());
-    let w144 = w143 * crate::Lanes::splat(T::literal(-1.1459155902616465f64));
-    let w145 = z_aileron * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let w146 = w145 / crate::Lanes::splat(T::literal(20.0f64));
-    let w147 = w146 * crate::Lanes::splat(T::literal(0.021f64));
+    let w143 = L::poly_asin(w142);
+    let w144 = w143 * L::splat(T::literal(-1.1459155902616465f64));
+    let w145 = z_aileron * L::splat(T::literal(57.29577951308232f64));
+    let w146 = w145 / L::splat(T::literal(20.0f64));
+    let w147 = w146 * L::splat(T::literal(0.021f64));
     let w148 = w144 + w147;
-    let w149 = z_rudder * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let w150 = w149 / crate::Lanes::splat(T::literal(30.0f64));
-    let w151 = w150 * crate::Lanes::splat(T::literal(0.086f64));
+    let w149 = z_rudder * L::splat(T::literal(57.29577951308232f64));
+    let w150 = w149 / L::splat(T::literal(30.0f64));
+    let w151 = w150 * L::splat(T::literal(0.086f64));
     let w152 = w148 + w151;
     let w153 = w96 * p_b_span;
-    let (w154, [w455]) = crate::Lanes::lookup([w23], |[a0]| tables::f16_cyr::lookup(a0));
+    let (w154, [w455]) = L::lookup([w23], |[a0]| tables::f16_cyr::lookup(a0));
     let w155 = w138 * w154;
-    let (w156, [w460]) = crate::Lanes::lookup([w23], |[a0]| tables::f16_cyp::lookup(a0));
+    let (w156, [w460]) = L::lookup([w23], |[a0]| tables::f16_cyp::lookup(a0));
     let w157 = c_psi_dot * w90;
     let w158 = w156 * w157;
     let w159 = w155 - w158;
@@ -4328,16 +4399,16 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w168 = w15 * w157;
     let w169 = w167 + w168;
     let w170 = w166 - w169;
-    let (w171, [w497]) = crate::Lanes::lookup([w23], |[a0]| tables::f16_cz0::lookup(a0));
-    let w172 = w143 * crate::Lanes::splat(T::literal(57.29577951308232f64));
-    let w173 = w172 / crate::Lanes::splat(T::literal(57.3f64));
+    let (w171, [w497]) = L::lookup([w23], |[a0]| tables::f16_cz0::lookup(a0));
+    let w172 = w143 * L::splat(T::literal(57.29577951308232f64));
+    let w173 = w172 / L::splat(T::literal(57.3f64));
     let w174 = w173 * w173;
-    let w175 = crate::Lanes::splat(T::one()) - w174;
+    let w175 = L::splat(T::one()) - w174;
     let w176 = w171 * w175;
-    let w177 = w24 / crate::Lanes::splat(T::literal(25.0f64));
-    let w178 = w177 * crate::Lanes::splat(T::literal(0.19f64));
+    let w177 = w24 / L::splat(T::literal(25.0f64));
+    let w178 = w177 * L::splat(T::literal(0.19f64));
     let w179 = w176 - w178;
-    let (w180, [w506]) = crate::Lanes::lookup([w23], |[a0]| tables::f16_czq::lookup(a0));
+    let (w180, [w506]) = L::lookup([w23], |[a0]| tables::f16_czq::lookup(a0));
     let w181 = w97 * w180;
     let w182 = w179 + w181;
     let w183 = w21 * w182;
@@ -4350,25 +4421,25 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w190 = w188 + w189;
     let w191 = w187 + w190;
     let w192 = w21 * p_b_span;
-    let (w193, [w528, w530]) = crate::Lanes::lookup(
+    let (w193, [w528, w530]) = L::lookup(
         [w23, w172],
         |[a0, a1]| tables::f16_cl::lookup(a0, a1),
     );
-    let (w194, [w533, w535]) = crate::Lanes::lookup(
+    let (w194, [w533, w535]) = L::lookup(
         [w23, w172],
         |[a0, a1]| tables::f16_dlda::lookup(a0, a1),
     );
     let w195 = w146 * w194;
     let w196 = w193 + w195;
-    let (w197, [w540, w542]) = crate::Lanes::lookup(
+    let (w197, [w540, w542]) = L::lookup(
         [w23, w172],
         |[a0, a1]| tables::f16_dldr::lookup(a0, a1),
     );
     let w198 = w150 * w197;
     let w199 = w196 + w198;
-    let (w200, [w547]) = crate::Lanes::lookup([w23], |[a0]| tables::f16_clr::lookup(a0));
+    let (w200, [w547]) = L::lookup([w23], |[a0]| tables::f16_clr::lookup(a0));
     let w201 = w138 * w200;
-    let (w202, [w552]) = crate::Lanes::lookup([w23], |[a0]| tables::f16_clp::lookup(a0));
+    let (w202, [w552]) = L::lookup([w23], |[a0]| tables::f16_clp::lookup(a0));
     let w203 = w157 * w202;
     let w204 = w201 - w203;
     let w205 = w153 * w204;
@@ -4383,25 +4454,25 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w214 = w211 - w213;
     let w215 = w207 - w214;
     let w216 = p_iz * w215;
-    let (w217, [w578, w580]) = crate::Lanes::lookup(
+    let (w217, [w578, w580]) = L::lookup(
         [w23, w172],
         |[a0, a1]| tables::f16_cn::lookup(a0, a1),
     );
-    let (w218, [w583, w585]) = crate::Lanes::lookup(
+    let (w218, [w583, w585]) = L::lookup(
         [w23, w172],
         |[a0, a1]| tables::f16_dnda::lookup(a0, a1),
     );
     let w219 = w146 * w218;
     let w220 = w217 + w219;
-    let (w221, [w590, w592]) = crate::Lanes::lookup(
+    let (w221, [w590, w592]) = L::lookup(
         [w23, w172],
         |[a0, a1]| tables::f16_dndr::lookup(a0, a1),
     );
     let w222 = w150 * w221;
     let w223 = w220 + w222;
-    let (w224, [w597]) = crate::Lanes::lookup([w23], |[a0]| tables::f16_cnr::lookup(a0));
+    let (w224, [w597]) = L::lookup([w23], |[a0]| tables::f16_cnr::lookup(a0));
     let w225 = w138 * w224;
-    let (w226, [w602]) = crate::Lanes::lookup([w23], |[a0]| tables::f16_cnp::lookup(a0));
+    let (w226, [w602]) = L::lookup([w23], |[a0]| tables::f16_cnp::lookup(a0));
     let w227 = w157 * w226;
     let w228 = w225 - w227;
     let w229 = w153 * w228;
@@ -4409,7 +4480,7 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w231 = p_xcg_ref - p_xcg;
     let w232 = w161 * w231;
     let w233 = p_c_bar * w232;
-    let w234 = crate::Lanes::splat(T::one()) / p_b_span;
+    let w234 = L::splat(T::one()) / p_b_span;
     let w235 = w233 * w234;
     let w236 = w230 - w235;
     let w237 = w192 * w236;
@@ -4427,14 +4498,14 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w249 = p_iz * p_ix;
     let w250 = p_ixz * p_ixz;
     let w251 = w249 - w250;
-    let w252 = crate::Lanes::splat(T::one()) / w251;
+    let w252 = L::splat(T::one()) / w251;
     let w253 = w248 * w252;
     let w254 = w21 * p_c_bar;
-    let (w255, [w636, w638]) = crate::Lanes::lookup(
+    let (w255, [w636, w638]) = L::lookup(
         [w23, w24],
         |[a0, a1]| tables::f16_cm::lookup(a0, a1),
     );
-    let (w256, [w642]) = crate::Lanes::lookup([w23], |[a0]| tables::f16_cmq::lookup(a0));
+    let (w256, [w642]) = L::lookup([w23], |[a0]| tables::f16_cmq::lookup(a0));
     let w257 = w97 * w256;
     let w258 = w255 + w257;
     let w259 = w182 * w231;
@@ -4446,59 +4517,48 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w265 = w138 * w242;
     let w266 = w264 - w265;
     let w267 = w263 - w266;
-    let w268 = crate::Lanes::splat(T::one()) / p_iy;
+    let w268 = L::splat(T::one()) / p_iy;
     let w269 = w267 * w268;
     let w270 = p_ix * w246;
     let w271 = p_ixz * w215;
     let w272 = w270 + w271;
     let w273 = w252 * w272;
-    let w274 = crate::Lanes::splat(T::literal(50.0f64)).test(z_power, |a, b| a <= b);
-    let w275 = w274
-        .select(crate::Lanes::splat(T::literal(5.0f64)), crate::Lanes::splat(T::zero()));
-    let w276 = !w274;
-    let w277 = z_throttle.test(crate::Lanes::splat(T::literal(0.77f64)), |a, b| a <= b);
-    let w278 = z_throttle * crate::Lanes::splat(T::literal(64.94f64));
-    let w279 = w277.select(w278, crate::Lanes::splat(T::zero()));
-    let w280 = !w277;
-    let w281 = z_throttle * crate::Lanes::splat(T::literal(217.38f64));
-    let w282 = w281 - crate::Lanes::splat(T::literal(117.38f64));
-    let w283 = w280.select(w282, crate::Lanes::splat(T::zero()));
+    let w274 = L::less_eq(L::splat(T::literal(50.0f64)), z_power);
+    let w275 = L::select(w274, L::splat(T::literal(5.0f64)), L::splat(T::zero()));
+    let w276 = L::not(w274);
+    let w277 = L::less_eq(z_throttle, L::splat(T::literal(0.77f64)));
+    let w278 = z_throttle * L::splat(T::literal(64.94f64));
+    let w279 = L::select(w277, w278, L::splat(T::zero()));
+    let w280 = L::not(w277);
+    let w281 = z_throttle * L::splat(T::literal(217.38f64));
+    let w282 = w281 - L::splat(T::literal(117.38f64));
+    let w283 = L::select(w280, w282, L::splat(T::zero()));
     let w284 = w279 + w283;
-    let w285 = crate::Lanes::splat(T::literal(50.0f64)).test(w284, |a, b| a <= b);
-    let w286 = w274.select(w284, crate::Lanes::splat(T::zero()));
-    let w287 = w276
-        .select(
-            crate::Lanes::splat(T::literal(60.0f64)),
-            crate::Lanes::splat(T::zero()),
-        );
+    let w285 = L::less_eq(L::splat(T::literal(50.0f64)), w284);
+    let w286 = L::select(w274, w284, L::splat(T::zero()));
+    let w287 = L::select(w276, L::splat(T::literal(60.0f64)), L::splat(T::zero()));
     let w288 = w286 + w287;
-    let w289 = w285.select(w288, crate::Lanes::splat(T::zero()));
-    let w290 = !w285;
-    let w291 = w274
-        .select(
-            crate::Lanes::splat(T::literal(40.0f64)),
-            crate::Lanes::splat(T::zero()),
-        );
-    let w292 = w276.select(w284, crate::Lanes::splat(T::zero()));
+    let w289 = L::select(w285, w288, L::splat(T::zero()));
+    let w290 = L::not(w285);
+    let w291 = L::select(w274, L::splat(T::literal(40.0f64)), L::splat(T::zero()));
+    let w292 = L::select(w276, w284, L::splat(T::zero()));
     let w293 = w291 + w292;
-    let w294 = w290.select(w293, crate::Lanes::splat(T::zero()));
+    let w294 = L::select(w290, w293, L::splat(T::zero()));
     let w295 = w289 + w294;
     let w296 = w295 - z_power;
-    let w297 = w296.test(crate::Lanes::splat(T::literal(25.0f64)), |a, b| a <= b);
-    let w298 = w297
-        .select(crate::Lanes::splat(T::one()), crate::Lanes::splat(T::zero()));
-    let w299 = !w297;
-    let w300 = crate::Lanes::splat(T::literal(50.0f64)).test(w296, |a, b| a <= b);
-    let w301 = w300
-        .select(crate::Lanes::splat(T::literal(0.1f64)), crate::Lanes::splat(T::zero()));
-    let w302 = !w300;
-    let w303 = w296 * crate::Lanes::splat(T::literal(0.036f64));
-    let w304 = crate::Lanes::splat(T::literal(1.9f64)) - w303;
-    let w305 = w302.select(w304, crate::Lanes::splat(T::zero()));
+    let w297 = L::less_eq(w296, L::splat(T::literal(25.0f64)));
+    let w298 = L::select(w297, L::splat(T::one()), L::splat(T::zero()));
+    let w299 = L::not(w297);
+    let w300 = L::less_eq(L::splat(T::literal(50.0f64)), w296);
+    let w301 = L::select(w300, L::splat(T::literal(0.1f64)), L::splat(T::zero()));
+    let w302 = L::not(w300);
+    let w303 = w296 * L::splat(T::literal(0.036f64));
+    let w304 = L::splat(T::literal(1.9f64)) - w303;
+    let w305 = L::select(w302, w304, L::splat(T::zero()));
     let w306 = w301 + w305;
-    let w307 = w299.select(w306, crate::Lanes::splat(T::zero()));
+    let w307 = L::select(w299, w306, L::splat(T::zero()));
     let w308 = w298 + w307;
-    let w309 = w276.select(w308, crate::Lanes::splat(T::zero()));
+    let w309 = L::select(w276, w308, L::splat(T::zero()));
     let w310 = w275 + w309;
     let w311 = w296 * w310;
     let w312 = w15 + w15;
@@ -4507,7 +4567,7 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w315 = w15 * w314;
     let w316 = w313 - w315;
     let w317 = w18 + w18;
-    let w318 = crate::Lanes::splat(T::one()) / w317;
+    let w318 = L::splat(T::one()) / w317;
     let w319 = w316 * w318;
     let w320 = w3 * w319;
     let w321 = w18 * w320;
@@ -4516,24 +4576,24 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w324 = p_s_ref * w323;
     let w325 = w100 * w324;
     let w326 = w10 + w16;
-    let w327 = crate::Lanes::splat(T::one()) / w326;
+    let w327 = L::splat(T::one()) / w326;
     let w328 = w9 * w327;
     let w329 = w9 * w328;
     let w330 = w15 * w327;
     let w331 = w15 * w330;
     let w332 = w329 + w331;
-    let w333 = w332 * crate::Lanes::splat(T::literal(57.29577951308232f64));
+    let w333 = w332 * L::splat(T::literal(57.29577951308232f64));
     let w335 = w333 * w334;
-    let w337 = w336 * crate::Lanes::splat(T::zero());
+    let w337 = w336 * L::splat(T::zero());
     let w338 = w335 + w337;
-    let w339 = crate::Lanes::splat(T::one()) / w64;
+    let w339 = L::splat(T::one()) / w64;
     let w340 = w60 * w339;
     let w341 = w29 * w30;
     let w342 = w4 * w341;
     let w343 = w28 * w342;
     let w344 = w53 * w343;
     let w345 = w5 * w5;
-    let w346 = crate::Lanes::splat(T::one()) / w345;
+    let w346 = L::splat(T::one()) / w345;
     let w347 = w38 * w346;
     let w348 = w51 * w347;
     let w349 = w28 * w346;
@@ -4555,7 +4615,7 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w365 = w68 * w364;
     let w366 = c_psi_dot * w365;
     let w367 = w91 * w366;
-    let w368 = crate::Lanes::splat(T::one()) / w87;
+    let w368 = L::splat(T::one()) / w87;
     let w369 = w78 * w368;
     let w370 = w7 * w365;
     let w371 = w5 * w68;
@@ -4574,7 +4634,7 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w384 = w378 * w383;
     let w385 = w382 - w384;
     let w386 = w81 + w81;
-    let w387 = crate::Lanes::splat(T::one()) / w386;
+    let w387 = L::splat(T::one()) / w386;
     let w388 = w385 * w387;
     let w389 = w36 * w388;
     let w390 = w380 + w389;
@@ -4599,27 +4659,27 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w410 = w21 * w409;
     let w411 = w325 + w410;
     let w412 = w112 * w319;
-    let w414 = w413 * crate::Lanes::splat(T::zero());
+    let w414 = w413 * L::splat(T::zero());
     let w416 = w412 * w415;
     let w417 = w414 + w416;
-    let w419 = w418 * crate::Lanes::splat(T::zero());
+    let w419 = w418 * L::splat(T::zero());
     let w421 = w412 * w420;
     let w422 = w419 + w421;
     let w423 = w422 - w417;
     let w424 = z_power * w423;
-    let w425 = w424 * crate::Lanes::splat(T::literal(0.02f64));
+    let w425 = w424 * L::splat(T::literal(0.02f64));
     let w426 = w417 + w425;
-    let w427 = w102.select(w426, crate::Lanes::splat(T::zero()));
-    let w429 = w428 * crate::Lanes::splat(T::zero());
+    let w427 = L::select(w102, w426, L::splat(T::zero()));
+    let w429 = w428 * L::splat(T::zero());
     let w431 = w412 * w430;
     let w432 = w429 + w431;
     let w433 = w432 - w422;
     let w434 = w124 * w433;
-    let w435 = w434 * crate::Lanes::splat(T::literal(0.02f64));
+    let w435 = w434 * L::splat(T::literal(0.02f64));
     let w436 = w422 + w435;
-    let w437 = w121.select(w436, crate::Lanes::splat(T::zero()));
+    let w437 = L::select(w121, w436, L::splat(T::zero()));
     let w438 = w427 + w437;
-    let w439 = w438 * crate::Lanes::splat(T::literal(4.4482216152605f64));
+    let w439 = w438 * L::splat(T::literal(4.4482216152605f64));
     let w440 = w411 + w439;
     let w441 = w132 * w440;
     let w442 = w91 * w394;
@@ -4652,11 +4712,11 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w471 = w95 * w142;
     let w472 = w319 * w471;
     let w473 = w142 * w142;
-    let w474 = crate::Lanes::splat(T::one()) - w473;
-    let w475 = w474.map(|a| a.sqrt());
-    let w476 = crate::Lanes::splat(T::one()) / w475;
+    let w474 = L::splat(T::one()) - w473;
+    let w475 = L::sqrt(w474);
+    let w476 = L::splat(T::one()) / w475;
     let w477 = w472 * w476;
-    let w478 = w477 * crate::Lanes::splat(T::literal(-1.1459155902616465f64));
+    let w478 = w477 * L::splat(T::literal(-1.1459155902616465f64));
     let w479 = w470 - w478;
     let w480 = w21 * w479;
     let w481 = w454 + w480;
@@ -4678,7 +4738,7 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w498 = w333 * w497;
     let w499 = w175 * w498;
     let w500 = w173 + w173;
-    let w501 = w477 * crate::Lanes::splat(T::literal(0.9999263440328503f64));
+    let w501 = w477 * L::splat(T::literal(0.9999263440328503f64));
     let w502 = w500 * w501;
     let w503 = w171 * w502;
     let w504 = w499 + w503;
@@ -4702,7 +4762,7 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w523 = w518 + w522;
     let w524 = p_b_span * w324;
     let w525 = w206 * w524;
-    let w526 = w477 * crate::Lanes::splat(T::literal(57.29577951308232f64));
+    let w526 = w477 * L::splat(T::literal(57.29577951308232f64));
     let w527 = -w526;
     let w529 = w333 * w528;
     let w531 = w527 * w530;
@@ -4797,7 +4857,7 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w634 = p_c_bar * w324;
     let w635 = w260 * w634;
     let w637 = w333 * w636;
-    let w639 = w638 * crate::Lanes::splat(T::zero());
+    let w639 = w638 * L::splat(T::zero());
     let w640 = w637 + w639;
     let w641 = w256 * w403;
     let w643 = w333 * w642;
@@ -4842,7 +4902,7 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w682 = w330 * w669;
     let w683 = w328 * w672;
     let w684 = w682 - w683;
-    let w685 = w684 * crate::Lanes::splat(T::literal(57.29577951308232f64));
+    let w685 = w684 * L::splat(T::literal(57.29577951308232f64));
     let w686 = w334 * w685;
     let w687 = w337 + w686;
     let w688 = w37 * w38;
@@ -4862,7 +4922,7 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w702 = w698 + w701;
     let w703 = w694 - w702;
     let w704 = w51 + w51;
-    let w705 = crate::Lanes::splat(T::one()) / w704;
+    let w705 = L::splat(T::one()) / w704;
     let w706 = w703 * w705;
     let w707 = w41 * w706;
     let w708 = w691 + w707;
@@ -4930,18 +4990,18 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w770 = w419 + w769;
     let w771 = w770 - w768;
     let w772 = z_power * w771;
-    let w773 = w772 * crate::Lanes::splat(T::literal(0.02f64));
+    let w773 = w772 * L::splat(T::literal(0.02f64));
     let w774 = w768 + w773;
-    let w775 = w102.select(w774, crate::Lanes::splat(T::zero()));
+    let w775 = L::select(w102, w774, L::splat(T::zero()));
     let w776 = w430 * w766;
     let w777 = w429 + w776;
     let w778 = w777 - w770;
     let w779 = w124 * w778;
-    let w780 = w779 * crate::Lanes::splat(T::literal(0.02f64));
+    let w780 = w779 * L::splat(T::literal(0.02f64));
     let w781 = w770 + w780;
-    let w782 = w121.select(w781, crate::Lanes::splat(T::zero()));
+    let w782 = L::select(w121, w781, L::splat(T::zero()));
     let w783 = w775 + w782;
-    let w784 = w783 * crate::Lanes::splat(T::literal(4.4482216152605f64));
+    let w784 = w783 * L::splat(T::literal(4.4482216152605f64));
     let w785 = w765 + w784;
     let w786 = w132 * w785;
     let w787 = w91 * w750;
@@ -4964,7 +5024,7 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w804 = w471 * w675;
     let w805 = w803 - w804;
     let w806 = w476 * w805;
-    let w807 = w806 * crate::Lanes::splat(T::literal(-1.1459155902616465f64));
+    let w807 = w806 * L::splat(T::literal(-1.1459155902616465f64));
     let w808 = w455 * w685;
     let w809 = w138 * w808;
     let w810 = w154 * w797;
@@ -4999,7 +5059,7 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w839 = w182 * w680;
     let w840 = w497 * w685;
     let w841 = w175 * w840;
-    let w842 = w806 * crate::Lanes::splat(T::literal(0.9999263440328503f64));
+    let w842 = w806 * L::splat(T::literal(0.9999263440328503f64));
     let w843 = w500 * w842;
     let w844 = w171 * w843;
     let w845 = w841 - w844;
@@ -5026,7 +5086,7 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w866 = w858 + w865;
     let w867 = p_b_span * w680;
     let w868 = w206 * w867;
-    let w869 = w806 * crate::Lanes::splat(T::literal(57.29577951308232f64));
+    let w869 = w806 * L::splat(T::literal(57.29577951308232f64));
     let w870 = w528 * w685;
     let w871 = w530 * w869;
     let w872 = w870 + w871;
@@ -5145,126 +5205,118 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w985 = p_ixz * w909;
     let w986 = w984 + w985;
     let w987 = w252 * w986;
-    let w988 = w277
-        .select(
-            crate::Lanes::splat(T::literal(64.94f64)),
-            crate::Lanes::splat(T::zero()),
-        );
-    let w989 = w280
-        .select(
-            crate::Lanes::splat(T::literal(217.38f64)),
-            crate::Lanes::splat(T::zero()),
-        );
+    let w988 = L::select(w277, L::splat(T::literal(64.94f64)), L::splat(T::zero()));
+    let w989 = L::select(w280, L::splat(T::literal(217.38f64)), L::splat(T::zero()));
     let w990 = w988 + w989;
-    let w991 = w274.select(w990, crate::Lanes::splat(T::zero()));
-    let w992 = w285.select(w991, crate::Lanes::splat(T::zero()));
-    let w993 = w276.select(w990, crate::Lanes::splat(T::zero()));
-    let w994 = w290.select(w993, crate::Lanes::splat(T::zero()));
+    let w991 = L::select(w274, w990, L::splat(T::zero()));
+    let w992 = L::select(w285, w991, L::splat(T::zero()));
+    let w993 = L::select(w276, w990, L::splat(T::zero()));
+    let w994 = L::select(w290, w993, L::splat(T::zero()));
     let w995 = w992 + w994;
-    let w996 = w995 * crate::Lanes::splat(T::literal(0.036f64));
+    let w996 = w995 * L::splat(T::literal(0.036f64));
     let w997 = w296 * w996;
     let w998 = -w997;
-    let w999 = w302.select(w998, crate::Lanes::splat(T::zero()));
-    let w1000 = w299.select(w999, crate::Lanes::splat(T::zero()));
-    let w1001 = w276.select(w1000, crate::Lanes::splat(T::zero()));
+    let w999 = L::select(w302, w998, L::splat(T::zero()));
+    let w1000 = L::select(w299, w999, L::splat(T::zero()));
+    let w1001 = L::select(w276, w1000, L::splat(T::zero()));
     let w1002 = w310 * w995;
     let w1003 = w1001 + w1002;
-    let w1004 = w334 * crate::Lanes::splat(T::zero());
-    let w1005 = w336 * crate::Lanes::splat(T::literal(57.29577951308232f64));
+    let w1004 = w334 * L::splat(T::zero());
+    let w1005 = w336 * L::splat(T::literal(57.29577951308232f64));
     let w1006 = w1004 + w1005;
-    let w1007 = w405 * crate::Lanes::splat(T::zero());
+    let w1007 = w405 * L::splat(T::zero());
     let w1008 = w97 * w1007;
     let w1009 = w1006 + w1008;
     let w1010 = w21 * w1009;
-    let w1011 = w415 * crate::Lanes::splat(T::zero());
+    let w1011 = w415 * L::splat(T::zero());
     let w1012 = w414 + w1011;
-    let w1013 = w420 * crate::Lanes::splat(T::zero());
+    let w1013 = w420 * L::splat(T::zero());
     let w1014 = w419 + w1013;
     let w1015 = w1014 - w1012;
     let w1016 = z_power * w1015;
-    let w1017 = w1016 * crate::Lanes::splat(T::literal(0.02f64));
+    let w1017 = w1016 * L::splat(T::literal(0.02f64));
     let w1018 = w1012 + w1017;
-    let w1019 = w102.select(w1018, crate::Lanes::splat(T::zero()));
-    let w1020 = w430 * crate::Lanes::splat(T::zero());
+    let w1019 = L::select(w102, w1018, L::splat(T::zero()));
+    let w1020 = w430 * L::splat(T::zero());
     let w1021 = w429 + w1020;
     let w1022 = w1021 - w1014;
     let w1023 = w124 * w1022;
-    let w1024 = w1023 * crate::Lanes::splat(T::literal(0.02f64));
+    let w1024 = w1023 * L::splat(T::literal(0.02f64));
     let w1025 = w1014 + w1024;
-    let w1026 = w121.select(w1025, crate::Lanes::splat(T::zero()));
+    let w1026 = L::select(w121, w1025, L::splat(T::zero()));
     let w1027 = w1019 + w1026;
-    let w1028 = w1027 * crate::Lanes::splat(T::literal(4.4482216152605f64));
+    let w1028 = w1027 * L::splat(T::literal(4.4482216152605f64));
     let w1029 = w1010 + w1028;
     let w1030 = w132 * w1029;
-    let w1031 = w497 * crate::Lanes::splat(T::zero());
+    let w1031 = w497 * L::splat(T::zero());
     let w1032 = w175 * w1031;
-    let w1033 = w1032 + crate::Lanes::splat(T::literal(-0.43544792429942564f64));
-    let w1034 = w506 * crate::Lanes::splat(T::zero());
+    let w1033 = w1032 + L::splat(T::literal(-0.43544792429942564f64));
+    let w1034 = w506 * L::splat(T::zero());
     let w1035 = w97 * w1034;
     let w1036 = w1033 + w1035;
     let w1037 = w21 * w1036;
     let w1038 = w132 * w1037;
-    let w1039 = w636 * crate::Lanes::splat(T::zero());
-    let w1040 = w638 * crate::Lanes::splat(T::literal(57.29577951308232f64));
+    let w1039 = w636 * L::splat(T::zero());
+    let w1040 = w638 * L::splat(T::literal(57.29577951308232f64));
     let w1041 = w1039 + w1040;
-    let w1042 = w642 * crate::Lanes::splat(T::zero());
+    let w1042 = w642 * L::splat(T::zero());
     let w1043 = w97 * w1042;
     let w1044 = w1041 + w1043;
     let w1045 = w231 * w1036;
     let w1046 = w1044 + w1045;
     let w1047 = w254 * w1046;
     let w1048 = w268 * w1047;
-    let w1049 = w455 * crate::Lanes::splat(T::zero());
+    let w1049 = w455 * L::splat(T::zero());
     let w1050 = w138 * w1049;
-    let w1051 = w460 * crate::Lanes::splat(T::zero());
+    let w1051 = w460 * L::splat(T::zero());
     let w1052 = w157 * w1051;
     let w1053 = w1050 - w1052;
     let w1054 = w153 * w1053;
-    let w1055 = w1054 + crate::Lanes::splat(T::literal(0.06016056848873645f64));
+    let w1055 = w1054 + L::splat(T::literal(0.06016056848873645f64));
     let w1056 = w21 * w1055;
     let w1057 = w132 * w1056;
-    let w1058 = w528 * crate::Lanes::splat(T::zero());
-    let w1059 = w530 * crate::Lanes::splat(T::zero());
+    let w1058 = w528 * L::splat(T::zero());
+    let w1059 = w530 * L::splat(T::zero());
     let w1060 = w1058 + w1059;
-    let w1061 = w533 * crate::Lanes::splat(T::zero());
-    let w1062 = w535 * crate::Lanes::splat(T::zero());
+    let w1061 = w533 * L::splat(T::zero());
+    let w1062 = w535 * L::splat(T::zero());
     let w1063 = w1061 + w1062;
     let w1064 = w146 * w1063;
-    let w1065 = w194 * crate::Lanes::splat(T::literal(2.8647889756541165f64));
+    let w1065 = w194 * L::splat(T::literal(2.8647889756541165f64));
     let w1066 = w1064 + w1065;
     let w1067 = w1060 + w1066;
-    let w1068 = w540 * crate::Lanes::splat(T::zero());
-    let w1069 = w542 * crate::Lanes::splat(T::zero());
+    let w1068 = w540 * L::splat(T::zero());
+    let w1069 = w542 * L::splat(T::zero());
     let w1070 = w1068 + w1069;
     let w1071 = w150 * w1070;
     let w1072 = w1067 + w1071;
-    let w1073 = w547 * crate::Lanes::splat(T::zero());
+    let w1073 = w547 * L::splat(T::zero());
     let w1074 = w138 * w1073;
-    let w1075 = w552 * crate::Lanes::splat(T::zero());
+    let w1075 = w552 * L::splat(T::zero());
     let w1076 = w157 * w1075;
     let w1077 = w1074 - w1076;
     let w1078 = w153 * w1077;
     let w1079 = w1072 + w1078;
     let w1080 = w192 * w1079;
     let w1081 = p_iz * w1080;
-    let w1082 = w578 * crate::Lanes::splat(T::zero());
-    let w1083 = w580 * crate::Lanes::splat(T::zero());
+    let w1082 = w578 * L::splat(T::zero());
+    let w1083 = w580 * L::splat(T::zero());
     let w1084 = w1082 + w1083;
-    let w1085 = w583 * crate::Lanes::splat(T::zero());
-    let w1086 = w585 * crate::Lanes::splat(T::zero());
+    let w1085 = w583 * L::splat(T::zero());
+    let w1086 = w585 * L::splat(T::zero());
     let w1087 = w1085 + w1086;
     let w1088 = w146 * w1087;
-    let w1089 = w218 * crate::Lanes::splat(T::literal(2.8647889756541165f64));
+    let w1089 = w218 * L::splat(T::literal(2.8647889756541165f64));
     let w1090 = w1088 + w1089;
     let w1091 = w1084 + w1090;
-    let w1092 = w590 * crate::Lanes::splat(T::zero());
-    let w1093 = w592 * crate::Lanes::splat(T::zero());
+    let w1092 = w590 * L::splat(T::zero());
+    let w1093 = w592 * L::splat(T::zero());
     let w1094 = w1092 + w1093;
     let w1095 = w150 * w1094;
     let w1096 = w1091 + w1095;
-    let w1097 = w597 * crate::Lanes::splat(T::zero());
+    let w1097 = w597 * L::splat(T::zero());
     let w1098 = w138 * w1097;
-    let w1099 = w602 * crate::Lanes::splat(T::zero());
+    let w1099 = w602 * L::splat(T::zero());
     let w1100 = w157 * w1099;
     let w1101 = w1098 - w1100;
     let w1102 = w153 * w1101;
@@ -5281,18 +5333,18 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w1113 = p_ixz * w1080;
     let w1114 = w1112 + w1113;
     let w1115 = w252 * w1114;
-    let w1116 = w1054 + crate::Lanes::splat(T::literal(0.16424790127083597f64));
+    let w1116 = w1054 + L::splat(T::literal(0.16424790127083597f64));
     let w1117 = w21 * w1116;
     let w1118 = w132 * w1117;
     let w1119 = w1060 + w1064;
-    let w1120 = w197 * crate::Lanes::splat(T::literal(1.909859317102744f64));
+    let w1120 = w197 * L::splat(T::literal(1.909859317102744f64));
     let w1121 = w1071 + w1120;
     let w1122 = w1119 + w1121;
     let w1123 = w1078 + w1122;
     let w1124 = w192 * w1123;
     let w1125 = p_iz * w1124;
     let w1126 = w1084 + w1088;
-    let w1127 = w221 * crate::Lanes::splat(T::literal(1.909859317102744f64));
+    let w1127 = w221 * L::splat(T::literal(1.909859317102744f64));
     let w1128 = w1095 + w1127;
     let w1129 = w1126 + w1128;
     let w1130 = w1102 + w1129;
@@ -5312,65 +5364,65 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize>(
     let w1144 = w1008 + w1143;
     let w1145 = w21 * w1144;
     let w1146 = w116 + w1016;
-    let w1147 = w1146 * crate::Lanes::splat(T::literal(0.02f64));
+    let w1147 = w1146 * L::splat(T::literal(0.02f64));
     let w1148 = w1012 + w1147;
-    let w1149 = w102.select(w1148, crate::Lanes::splat(T::zero()));
+    let w1149 = L::select(w102, w1148, L::splat(T::zero()));
     let w1150 = w123 + w1023;
-    let w1151 = w1150 * crate::Lanes::splat(T::literal(0.02f64));
+    let w1151 = w1150 * L::splat(T::literal(0.02f64));
     let w1152 = w1014 + w1151;
-    let w1153 = w121.select(w1152, crate::Lanes::splat(T::zero()));
+    let w1153 = L::select(w121, w1152, L::splat(T::zero()));
     let w1154 = w1149 + w1153;
-    let w1155 = w1154 * crate::Lanes::splat(T::literal(4.4482216152605f64));
+    let w1155 = w1154 * L::splat(T::literal(4.4482216152605f64));
     let w1156 = w1145 + w1155;
     let w1157 = w132 * w1156;
-    let w1158 = w302.select(w303, crate::Lanes::splat(T::zero()));
-    let w1159 = w299.select(w1158, crate::Lanes::splat(T::zero()));
-    let w1160 = w276.select(w1159, crate::Lanes::splat(T::zero()));
+    let w1158 = L::select(w302, w303, L::splat(T::zero()));
+    let w1159 = L::select(w299, w1158, L::splat(T::zero()));
+    let w1160 = L::select(w276, w1159, L::splat(T::zero()));
     let w1161 = w1160 - w310;
     let w1162 = -w157;
     let w1163 = -c_h;
-    r[0] = w141.0;
-    r[1] = w170.0;
-    r[2] = w191.0;
-    r[3] = w253.0;
-    r[4] = w269.0;
-    r[5] = w273.0;
-    r[6] = w311.0;
-    dr_dz[0] = w453.0; // ∂r[u_dot]/∂z[alpha]
-    dr_dz[1] = w495.0; // ∂r[v_dot]/∂z[alpha]
-    dr_dz[2] = w523.0; // ∂r[w_dot]/∂z[alpha]
-    dr_dz[3] = w633.0; // ∂r[p_dot]/∂z[alpha]
-    dr_dz[4] = w661.0; // ∂r[q_dot]/∂z[alpha]
-    dr_dz[5] = w665.0; // ∂r[r_dot]/∂z[alpha]
-    dr_dz[6] = w801.0; // ∂r[u_dot]/∂z[beta]
-    dr_dz[7] = w838.0; // ∂r[v_dot]/∂z[beta]
-    dr_dz[8] = w866.0; // ∂r[w_dot]/∂z[beta]
-    dr_dz[9] = w959.0; // ∂r[p_dot]/∂z[beta]
-    dr_dz[10] = w983.0; // ∂r[q_dot]/∂z[beta]
-    dr_dz[11] = w987.0; // ∂r[r_dot]/∂z[beta]
-    dr_dz[12] = w1003.0; // ∂r[power_dot]/∂z[throttle]
-    dr_dz[13] = w1030.0; // ∂r[u_dot]/∂z[elevator]
-    dr_dz[14] = w1038.0; // ∂r[w_dot]/∂z[elevator]
-    dr_dz[15] = w1048.0; // ∂r[q_dot]/∂z[elevator]
-    dr_dz[16] = w1057.0; // ∂r[v_dot]/∂z[aileron]
-    dr_dz[17] = w1111.0; // ∂r[p_dot]/∂z[aileron]
-    dr_dz[18] = w1115.0; // ∂r[r_dot]/∂z[aileron]
-    dr_dz[19] = w1118.0; // ∂r[v_dot]/∂z[rudder]
-    dr_dz[20] = w1138.0; // ∂r[p_dot]/∂z[rudder]
-    dr_dz[21] = w1142.0; // ∂r[r_dot]/∂z[rudder]
-    dr_dz[22] = w1157.0; // ∂r[u_dot]/∂z[power]
-    dr_dz[23] = w1161.0; // ∂r[power_dot]/∂z[power]
-    x_trim[0] = w9.0;
-    x_trim[1] = w11.0;
-    x_trim[2] = w15.0;
-    x_trim[3] = w1162.0;
-    x_trim[4] = w93.0;
-    x_trim[5] = w138.0;
-    x_trim[6] = w61.0;
-    x_trim[7] = w84.0;
-    x_trim[8] = crate::Lanes::splat(T::zero()).0;
-    x_trim[9] = crate::Lanes::splat(T::zero()).0;
-    x_trim[10] = crate::Lanes::splat(T::zero()).0;
-    x_trim[11] = w1163.0;
-    x_trim[12] = z_power.0;
+    r[0] = L::to_array(w141);
+    r[1] = L::to_array(w170);
+    r[2] = L::to_array(w191);
+    r[3] = L::to_array(w253);
+    r[4] = L::to_array(w269);
+    r[5] = L::to_array(w273);
+    r[6] = L::to_array(w311);
+    dr_dz[0] = L::to_array(w453); // ∂r[u_dot]/∂z[alpha]
+    dr_dz[1] = L::to_array(w495); // ∂r[v_dot]/∂z[alpha]
+    dr_dz[2] = L::to_array(w523); // ∂r[w_dot]/∂z[alpha]
+    dr_dz[3] = L::to_array(w633); // ∂r[p_dot]/∂z[alpha]
+    dr_dz[4] = L::to_array(w661); // ∂r[q_dot]/∂z[alpha]
+    dr_dz[5] = L::to_array(w665); // ∂r[r_dot]/∂z[alpha]
+    dr_dz[6] = L::to_array(w801); // ∂r[u_dot]/∂z[beta]
+    dr_dz[7] = L::to_array(w838); // ∂r[v_dot]/∂z[beta]
+    dr_dz[8] = L::to_array(w866); // ∂r[w_dot]/∂z[beta]
+    dr_dz[9] = L::to_array(w959); // ∂r[p_dot]/∂z[beta]
+    dr_dz[10] = L::to_array(w983); // ∂r[q_dot]/∂z[beta]
+    dr_dz[11] = L::to_array(w987); // ∂r[r_dot]/∂z[beta]
+    dr_dz[12] = L::to_array(w1003); // ∂r[power_dot]/∂z[throttle]
+    dr_dz[13] = L::to_array(w1030); // ∂r[u_dot]/∂z[elevator]
+    dr_dz[14] = L::to_array(w1038); // ∂r[w_dot]/∂z[elevator]
+    dr_dz[15] = L::to_array(w1048); // ∂r[q_dot]/∂z[elevator]
+    dr_dz[16] = L::to_array(w1057); // ∂r[v_dot]/∂z[aileron]
+    dr_dz[17] = L::to_array(w1111); // ∂r[p_dot]/∂z[aileron]
+    dr_dz[18] = L::to_array(w1115); // ∂r[r_dot]/∂z[aileron]
+    dr_dz[19] = L::to_array(w1118); // ∂r[v_dot]/∂z[rudder]
+    dr_dz[20] = L::to_array(w1138); // ∂r[p_dot]/∂z[rudder]
+    dr_dz[21] = L::to_array(w1142); // ∂r[r_dot]/∂z[rudder]
+    dr_dz[22] = L::to_array(w1157); // ∂r[u_dot]/∂z[power]
+    dr_dz[23] = L::to_array(w1161); // ∂r[power_dot]/∂z[power]
+    x_trim[0] = L::to_array(w9);
+    x_trim[1] = L::to_array(w11);
+    x_trim[2] = L::to_array(w15);
+    x_trim[3] = L::to_array(w1162);
+    x_trim[4] = L::to_array(w93);
+    x_trim[5] = L::to_array(w138);
+    x_trim[6] = L::to_array(w61);
+    x_trim[7] = L::to_array(w84);
+    x_trim[8] = L::to_array(L::splat(T::zero()));
+    x_trim[9] = L::to_array(L::splat(T::zero()));
+    x_trim[10] = L::to_array(L::splat(T::zero()));
+    x_trim[11] = L::to_array(w1163);
+    x_trim[12] = L::to_array(z_power);
 }

@@ -126,7 +126,8 @@ pub fn nesc_f16_inertia<T: crate::Real>(x: &[T; 1], y: &mut [T; 10]) {
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`nesc_f16_inertia`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`nesc_f16_inertia_batch_portable`]) otherwise.
 #[inline]
 pub fn nesc_f16_inertia_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 1],
@@ -135,38 +136,74 @@ pub fn nesc_f16_inertia_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { nesc_f16_inertia_batch_avx2(x, y) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    nesc_f16_inertia_batch_f64x4(
+                        &*(x as *const [[T; N]; 1] as *const [[f64; 4]; 1]),
+                        &mut *(y as *mut [[T; N]; 10] as *mut [[f64; 4]; 10]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    nesc_f16_inertia_batch_f32x8(
+                        &*(x as *const [[T; N]; 1] as *const [[f32; 8]; 1]),
+                        &mut *(y as *mut [[T; N]; 10] as *mut [[f32; 8]; 10]),
+                    )
+                };
+            } else {
+                unsafe { nesc_f16_inertia_batch_avx2(x, y) };
+            }
             return;
         }
     }
-    nesc_f16_inertia_batch_lanes(x, y);
+    nesc_f16_inertia_batch_portable(x, y);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`nesc_f16_inertia_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn nesc_f16_inertia_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 1],
+    y: &mut [[T; N]; 10],
+) {
+    nesc_f16_inertia_batch_lanes::<T, N, crate::Lanes<T, N>>(x, y);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn nesc_f16_inertia_batch_avx2<T: crate::Real, const N: usize>(
     x: &[[T; N]; 1],
     y: &mut [[T; N]; 10],
 ) {
-    nesc_f16_inertia_batch_lanes(x, y);
+    nesc_f16_inertia_batch_lanes::<T, N, crate::Lanes<T, N>>(x, y);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn nesc_f16_inertia_batch_f64x4(x: &[[f64; 4]; 1], y: &mut [[f64; 4]; 10]) {
+    nesc_f16_inertia_batch_lanes::<f64, 4, crate::batch::F64x4>(x, y);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn nesc_f16_inertia_batch_f32x8(x: &[[f32; 8]; 1], y: &mut [[f32; 8]; 10]) {
+    nesc_f16_inertia_batch_lanes::<f32, 8, crate::batch::F32x8>(x, y);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn nesc_f16_inertia_batch_lanes<T: crate::Real, const N: usize>(
+fn nesc_f16_inertia_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     x: &[[T; N]; 1],
     y: &mut [[T; N]; 10],
 ) {
-    let x_vrspositionofcm = crate::Lanes(x[0]);
-    let w0 = crate::Lanes::splat(T::literal(35.0f64)) - x_vrspositionofcm;
-    let w1 = w0 * crate::Lanes::splat(T::literal(0.034503360000000004f64));
-    y[0] = crate::Lanes::splat(T::literal(12874.847237354978f64)).0;
-    y[1] = crate::Lanes::splat(T::literal(75673.62296816878f64)).0;
-    y[2] = crate::Lanes::splat(T::literal(85552.11253971136f64)).0;
-    y[3] = crate::Lanes::splat(T::literal(1331.4132252614352f64)).0;
-    y[4] = crate::Lanes::splat(T::zero()).0;
-    y[5] = crate::Lanes::splat(T::zero()).0;
-    y[6] = crate::Lanes::splat(T::literal(9298.643898518936f64)).0;
-    y[7] = crate::Lanes::splat(T::zero()).0;
-    y[8] = crate::Lanes::splat(T::zero()).0;
-    y[9] = w1.0;
+    let x_vrspositionofcm = L::load(&x[0]);
+    let w0 = L::splat(T::literal(35.0f64)) - x_vrspositionofcm;
+    let w1 = w0 * L::splat(T::literal(0.034503360000000004f64));
+    y[0] = L::to_array(L::splat(T::literal(12874.847237354978f64)));
+    y[1] = L::to_array(L::splat(T::literal(75673.62296816878f64)));
+    y[2] = L::to_array(L::splat(T::literal(85552.11253971136f64)));
+    y[3] = L::to_array(L::splat(T::literal(1331.4132252614352f64)));
+    y[4] = L::to_array(L::splat(T::zero()));
+    y[5] = L::to_array(L::splat(T::zero()));
+    y[6] = L::to_array(L::splat(T::literal(9298.643898518936f64)));
+    y[7] = L::to_array(L::splat(T::zero()));
+    y[8] = L::to_array(L::splat(T::zero()));
+    y[9] = L::to_array(w1);
 }

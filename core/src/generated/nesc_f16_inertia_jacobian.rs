@@ -95,7 +95,8 @@ pub fn nesc_f16_inertia_jacobian<T: crate::Real>(x: &[T; 1], dy_dx: &mut [T; 1])
 /// Structure of arrays: nonzero `i` of point `j` is `x[i][j]`. Each lane computes
 /// exactly what [`nesc_f16_inertia_jacobian`] computes at that point, bit for bit; lanes never
 /// interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).
-/// Uses AVX2 when the CPU has it (detected at run time with `std`), portable code otherwise.
+/// Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),
+/// portable code ([`nesc_f16_inertia_jacobian_batch_portable`]) otherwise.
 #[inline]
 pub fn nesc_f16_inertia_jacobian_batch<T: crate::Real, const N: usize>(
     x: &[[T; N]; 1],
@@ -104,26 +105,63 @@ pub fn nesc_f16_inertia_jacobian_batch<T: crate::Real, const N: usize>(
     #[cfg(target_arch = "x86_64")]
     {
         if crate::avx2_available() {
-            unsafe { nesc_f16_inertia_jacobian_batch_avx2(x, dy_dx) };
+            if crate::batch::lanes_are::<T, f64, N, 4>() {
+                unsafe {
+                    nesc_f16_inertia_jacobian_batch_f64x4(
+                        &*(x as *const [[T; N]; 1] as *const [[f64; 4]; 1]),
+                        &mut *(dy_dx as *mut [[T; N]; 1] as *mut [[f64; 4]; 1]),
+                    )
+                };
+            } else if crate::batch::lanes_are::<T, f32, N, 8>() {
+                unsafe {
+                    nesc_f16_inertia_jacobian_batch_f32x8(
+                        &*(x as *const [[T; N]; 1] as *const [[f32; 8]; 1]),
+                        &mut *(dy_dx as *mut [[T; N]; 1] as *mut [[f32; 8]; 1]),
+                    )
+                };
+            } else {
+                unsafe { nesc_f16_inertia_jacobian_batch_avx2(x, dy_dx) };
+            }
             return;
         }
     }
-    nesc_f16_inertia_jacobian_batch_lanes(x, dy_dx);
+    nesc_f16_inertia_jacobian_batch_portable(x, dy_dx);
 }
-/// The body compiled with AVX2 and FMA enabled; called only when the CPU has both.
+/// [`nesc_f16_inertia_jacobian_batch`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`).
+#[inline]
+pub fn nesc_f16_inertia_jacobian_batch_portable<T: crate::Real, const N: usize>(
+    x: &[[T; N]; 1],
+    dy_dx: &mut [[T; N]; 1],
+) {
+    nesc_f16_inertia_jacobian_batch_lanes::<T, N, crate::Lanes<T, N>>(x, dy_dx);
+}
+/// The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn nesc_f16_inertia_jacobian_batch_avx2<T: crate::Real, const N: usize>(
     x: &[[T; N]; 1],
     dy_dx: &mut [[T; N]; 1],
 ) {
-    nesc_f16_inertia_jacobian_batch_lanes(x, dy_dx);
+    nesc_f16_inertia_jacobian_batch_lanes::<T, N, crate::Lanes<T, N>>(x, dy_dx);
 }
-/// The body of the batched kernel, inlined into each instruction-set copy.
+/// The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn nesc_f16_inertia_jacobian_batch_f64x4(x: &[[f64; 4]; 1], dy_dx: &mut [[f64; 4]; 1]) {
+    nesc_f16_inertia_jacobian_batch_lanes::<f64, 4, crate::batch::F64x4>(x, dy_dx);
+}
+/// The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn nesc_f16_inertia_jacobian_batch_f32x8(x: &[[f32; 8]; 1], dy_dx: &mut [[f32; 8]; 1]) {
+    nesc_f16_inertia_jacobian_batch_lanes::<f32, 8, crate::batch::F32x8>(x, dy_dx);
+}
+/// The body of the batched kernel, inlined into each copy with its lane type.
 #[inline(always)]
-fn nesc_f16_inertia_jacobian_batch_lanes<T: crate::Real, const N: usize>(
-    x: &[[T; N]; 1],
-    dy_dx: &mut [[T; N]; 1],
-) {
-    dy_dx[0] = crate::Lanes::splat(T::literal(-0.034503360000000004f64)).0;
+fn nesc_f16_inertia_jacobian_batch_lanes<
+    T: crate::Real,
+    const N: usize,
+    L: crate::Lane<T, N>,
+>(x: &[[T; N]; 1], dy_dx: &mut [[T; N]; 1]) {
+    dy_dx[0] = L::to_array(L::splat(T::literal(-0.034503360000000004f64)));
 }
