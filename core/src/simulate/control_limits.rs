@@ -37,6 +37,9 @@ pub fn control_ranges(aircraft: &Aircraft) -> [(f64, f64); CONTROL_LEN] {
 
 /// Clamps a coefficient aircraft's controls into the travel of its file
 /// ([`clamp_to_travel`] over [`control_ranges`]).
-pub fn clamp_controls(aircraft: &Aircraft, controls: &mut [f64; CONTROL_LEN]) -> [bool; CONTROL_LEN] {
+pub fn clamp_controls(
+    aircraft: &Aircraft,
+    controls: &mut [f64; CONTROL_LEN],
+) -> [bool; CONTROL_LEN] {
     clamp_to_travel(controls, &control_ranges(aircraft))
 }

@@ -44,8 +44,9 @@ pub use random::{Distribution, SplitMix64};
 
 use super::integrate::Stepper;
 use super::{
-    clamp_to_travel, control_ranges, inputs_at, output_state, segment_ends, InitialState, Integrator, Method,
-    Scenario, StopReason, Vehicle, SAMPLE_AIR_DATA_NAMES, SAMPLE_AIR_DATA_UNITS, THETA_LIMIT_RAD,
+    clamp_to_travel, control_ranges, inputs_at, output_state, segment_ends, InitialState,
+    Integrator, Method, Scenario, StopReason, Vehicle, SAMPLE_AIR_DATA_NAMES,
+    SAMPLE_AIR_DATA_UNITS, THETA_LIMIT_RAD,
 };
 use crate::aircraft::{Aircraft, AircraftFileError, Reason};
 use crate::generated::{aircraft_air_data, aircraft_xdot};
@@ -392,9 +393,7 @@ impl MonteCarlo {
             } => (Some(request), perturbation),
             InitialState::State(state) => (None, state),
             // Refused by `new` (round Earth; the F-16's vehicle).
-            InitialState::Geodetic(_) | InitialState::SteadyTrim { .. } => {
-                (None, [0.0; STATE_LEN])
-            }
+            InitialState::Geodetic(_) | InitialState::SteadyTrim { .. } => (None, [0.0; STATE_LEN]),
         };
         for (entry, &value) in self.dispersions.entries.iter().zip(values) {
             match entry.target {
@@ -453,7 +452,9 @@ impl MonteCarlo {
                     }
                 }
             }
-            InitialState::State(_) | InitialState::Geodetic(_) | InitialState::SteadyTrim { .. } => {
+            InitialState::State(_)
+            | InitialState::Geodetic(_)
+            | InitialState::SteadyTrim { .. } => {
                 for k in 0..LANES {
                     x0[k] = setups[k].start;
                 }
