@@ -12,7 +12,7 @@ from typing import Callable
 
 import casadi as ca
 
-from . import aircraft, earth, f16, rigid_body, table_example, tables, trim
+from . import aircraft, earth, f16, nesc_f16, rigid_body, table_example, tables, trim
 from .daveml import manifest as daveml_manifest
 from .ir_export import ArgumentInfo
 
@@ -313,6 +313,59 @@ def daveml_kernels() -> tuple[Kernel, ...]:
                  for s in daveml_manifest.all_kernel_specs())
 
 
+# --- the NESC F-16 (nesc_f16.py) ---------------------------------------------
+
+NESC_F16_SOURCE = "derive/flightgen_derive/nesc_f16.py"
+NESC_F16_CONTROLS = ArgumentInfo(
+    "u", "controls: throttle (PLA/100 %), elevator (TED +), aileron (+ left roll), rudder (TEL +)",
+    nesc_f16.CONTROL_NAMES, nesc_f16.CONTROL_UNITS,
+)
+NESC_F16_PARAMETERS = ArgumentInfo(
+    "p", "centre of mass (% MAC; moments transferred from 35 %), mass, gravity",
+    nesc_f16.PARAMETER_NAMES, nesc_f16.PARAMETER_UNITS,
+)
+NESC_F16_INPUTS = (STATE, NESC_F16_CONTROLS, NESC_F16_PARAMETERS)
+NESC_F16_DXDOT_DU = dxdot_du(nesc_f16.CONTROL_NAMES)
+NESC_F16_AIR = ArgumentInfo(
+    "x", "air-relative body velocity, body rates relative to the air, altitude, density, speed of sound",
+    nesc_f16.AIR_NAMES, nesc_f16.AIR_UNITS,
+)
+NESC_F16_FORCE_MOMENT = ArgumentInfo(
+    "y", "body-axis aerodynamic plus propulsive force and moment about the centre of mass",
+    rigid_body.FORCE_MOMENT_NAMES, rigid_body.FORCE_MOMENT_UNITS,
+)
+NESC_F16_FORCE_MOMENT_PARAMETERS = ArgumentInfo(
+    "p", "centre of mass (% MAC)", nesc_f16.FORCE_MOMENT_PARAMETER_NAMES, nesc_f16.FORCE_MOMENT_PARAMETER_UNITS,
+)
+
+
+def nesc_f16_model() -> Model:
+    x, u, p = ca.SX.sym("x", 12), ca.SX.sym("u", 4), ca.SX.sym("p", len(nesc_f16.PARAMETERS))
+    return with_jacobians(x, u, p, nesc_f16.state_derivative(x, u, p))
+
+
+def nesc_f16_force_moment_model() -> Model:
+    x, u, p = ca.SX.sym("x", len(nesc_f16.AIR_NAMES)), ca.SX.sym("u", 4), ca.SX.sym("p", 1)
+    return Model(x, u, p, {"y": nesc_f16.earth_force_moment(x, u, p)})
+
+
+NESC_F16_KERNELS: tuple[Kernel, ...] = (
+    Kernel("nesc_f16_xdot",
+           "State derivative of the NESC F-16 (DAVE-ML aero, prop, inertia) on a flat Earth, US 1976 air.",
+           NESC_F16_SOURCE, NESC_F16_INPUTS, (XDOT,), nesc_f16_model),
+    Kernel("nesc_f16_dxdot_dx", "Jacobian of the NESC F-16 state derivative with respect to the state.",
+           NESC_F16_SOURCE, NESC_F16_INPUTS, (DXDOT_DX,), nesc_f16_model),
+    Kernel("nesc_f16_dxdot_du", "Jacobian of the NESC F-16 state derivative with respect to the controls.",
+           NESC_F16_SOURCE, NESC_F16_INPUTS, (NESC_F16_DXDOT_DU,), nesc_f16_model),
+    Kernel("nesc_f16_fused", "NESC F-16 state derivative and both Jacobians in one pass.",
+           NESC_F16_SOURCE, NESC_F16_INPUTS, (XDOT, DXDOT_DX, NESC_F16_DXDOT_DU), nesc_f16_model),
+    Kernel("nesc_f16_force_moment",
+           "NESC F-16 body-axis force and moment about the centre of mass from air data (the round Earth's vehicle).",
+           NESC_F16_SOURCE, (NESC_F16_AIR, NESC_F16_CONTROLS, NESC_F16_FORCE_MOMENT_PARAMETERS),
+           (NESC_F16_FORCE_MOMENT,), nesc_f16_force_moment_model),
+)
+
+
 # --- registry ----------------------------------------------------------------
 
 RIGID_BODY_SOURCE = "derive/flightgen_derive/rigid_body.py"
@@ -424,6 +477,7 @@ KERNELS: tuple[Kernel, ...] = (
         F16_SOURCE, F16_INPUTS, (F16_XDOT, F16_DXDOT_DX, F16_DXDOT_DU), f16_model,
     ),
     *daveml_kernels(),
+    *NESC_F16_KERNELS,
 )
 
 KERNELS_BY_NAME: dict[str, Kernel] = {kernel.name: kernel for kernel in KERNELS}

@@ -18,6 +18,8 @@ def random_inputs(kernel: Kernel, rng: random.Random) -> list[list[float]]:
         return [table_samples.example_points(1, rng)[0]]
     if is_daveml(kernel):
         return daveml_point(kernel, rng)
+    if kernel.name.startswith("nesc_f16_"):
+        return support.nesc_f16_point(kernel.name, rng)
     if kernel.name.startswith("f16_"):
         return support.f16_point(rng)
     if kernel.name.startswith("table_"):

@@ -149,3 +149,37 @@ def f16_point(rng: random.Random) -> list[list[float]]:
          -altitude, power]
     u = [throttle, math.radians(inside(12.0, -3, 2)), *(math.radians(d) for d in uniform(rng, [(-25, 25), (-35, 35)]))]
     return [x, u, f16.BOOK.parameters(rng.uniform(0.25, 0.45))]
+
+
+def nesc_f16_point(kernel_name: str, rng: random.Random) -> list[list[float]]:
+    """Inputs of the NESC F-16 kernels (nesc_f16.py) strictly inside table
+    cells (a tenth of a cell or more from every breakpoint of F16_aero.dml and
+    F16_prop.dml), β ≠ 0 (Cl0 and Cn0 are odd in β), Mach below the
+    propulsion tables' clamp at 1 and away from the US 1976 tropopause, so a
+    central difference sees one smooth piece."""
+    from flightgen_derive import atmosphere, nesc_f16
+
+    def inside(spacing: float, first_cell: int, last_cell: int) -> float:
+        return spacing * (rng.randint(first_cell, last_cell) + rng.uniform(0.1, 0.9))
+
+    foot = 0.3048
+    while True:
+        altitude = inside(10_000.0, 0, 4) * foot
+        if abs(atmosphere.geopotential_altitude(altitude) - 11_000.0) > 300.0:
+            break
+    air = atmosphere.standard_atmosphere(altitude)
+    speed_of_sound = float(air.speed_of_sound)
+    speed = inside(0.2, 0, 4) * speed_of_sound
+    alpha, beta = math.radians(inside(5.0, -2, 10)), math.radians(inside(5.0, -6, 5))
+    velocity = [speed * math.cos(alpha) * math.cos(beta), speed * math.sin(beta),
+                speed * math.sin(alpha) * math.cos(beta)]
+    rates = uniform(rng, [(-1, 1)] * 3)
+    u = [rng.uniform(0.0, 1.0), math.radians(inside(12.0, -2, 1)),
+         *(math.radians(d) for d in uniform(rng, [(-20, 20), (-28, 28)]))]
+    cg = rng.uniform(20.0, 40.0)
+    if kernel_name == "nesc_f16_force_moment":
+        return [[*velocity, *rates, altitude, float(air.density), speed_of_sound], u, [cg]]
+    x = [*velocity, *rates, *uniform(rng, [(-1.5, 1.5), (-1.2, 1.2), (-3, 3), (-1e4, 1e4), (-1e4, 1e4)]), -altitude]
+    mass = 637.1595 * 14.593902937206362 * rng.uniform(0.9, 1.1)
+    assert nesc_f16.PARAMETER_NAMES == ("cg", "mass", "g")
+    return [x, u, [cg, mass, rng.uniform(9.7, 9.9)]]

@@ -23,6 +23,7 @@ pub fn repo_root() -> PathBuf {
 pub mod daveml_check;
 pub mod earth_reference;
 pub mod nesc_f16_aero_reference;
+pub mod nesc_f16_reference;
 pub mod nesc_scenarios;
 pub mod table_samples;
 

@@ -26,7 +26,7 @@ const SREF_FT2: f64 = 300.0;
 const MIN_AIRSPEED_FT_S: f64 = 0.1;
 
 /// A table over one or two breakpoint sets, the last running fastest (DAVE-ML order).
-struct Grid {
+pub(crate) struct Grid {
     axes: Vec<Vec<f64>>,
     values: Vec<f64>,
 }
@@ -49,7 +49,7 @@ impl Grid {
     }
 
     /// Bilinear in (first, second); values[i · n₂ + j].
-    fn at2(&self, first: f64, second: f64) -> f64 {
+    pub(crate) fn at2(&self, first: f64, second: f64) -> f64 {
         let (i, s) = locate(&self.axes[0], first);
         let (j, t) = locate(&self.axes[1], second);
         let n = self.axes[1].len();
@@ -79,7 +79,7 @@ fn after<'a>(text: &'a str, key: &str, open: &str, close: &str) -> &'a str {
     &rest[a..b]
 }
 
-fn grid(text: &str, gt_id: &str) -> Grid {
+pub(crate) fn grid(text: &str, gt_id: &str) -> Grid {
     let table = after(
         text,
         &format!("gtID=\"{gt_id}\">"),

@@ -35,10 +35,15 @@
 //! | [`f16_xdot`](mod@f16_xdot) | 279 | State derivative of the Stevens & Lewis F-16 (subroutine F): tables, engine lag, rigid body. |
 //! | [`nesc_f16_aero`](mod@nesc_f16_aero) | 123 | DAVE-ML model NESC F-16 aerodynamics (the NESC F-16 of check cases 11-16): outputs in SI. |
 //! | [`nesc_f16_aero_jacobian`](mod@nesc_f16_aero_jacobian) | 352 | Jacobian of the DAVE-ML model NESC F-16 aerodynamics (the NESC F-16 of check cases 11-16). |
+//! | [`nesc_f16_dxdot_du`](mod@nesc_f16_dxdot_du) | 337 | Jacobian of the NESC F-16 state derivative with respect to the controls. |
+//! | [`nesc_f16_dxdot_dx`](mod@nesc_f16_dxdot_dx) | 1161 | Jacobian of the NESC F-16 state derivative with respect to the state. |
+//! | [`nesc_f16_force_moment`](mod@nesc_f16_force_moment) | 191 | NESC F-16 body-axis force and moment about the centre of mass from air data (the round Earth's vehicle). |
+//! | [`nesc_f16_fused`](mod@nesc_f16_fused) | 1319 | NESC F-16 state derivative and both Jacobians in one pass. |
 //! | [`nesc_f16_inertia`](mod@nesc_f16_inertia) | 2 | DAVE-ML model NESC F-16 mass properties (the NESC F-16 of check cases 11-16): outputs in SI. |
 //! | [`nesc_f16_inertia_jacobian`](mod@nesc_f16_inertia_jacobian) | 0 | Jacobian of the DAVE-ML model NESC F-16 mass properties (the NESC F-16 of check cases 11-16). |
 //! | [`nesc_f16_prop`](mod@nesc_f16_prop) | 35 | DAVE-ML model NESC F-16 propulsion (the NESC F-16 of check cases 11-16): outputs in SI. |
 //! | [`nesc_f16_prop_jacobian`](mod@nesc_f16_prop_jacobian) | 54 | Jacobian of the DAVE-ML model NESC F-16 propulsion (the NESC F-16 of check cases 11-16). |
+//! | [`nesc_f16_xdot`](mod@nesc_f16_xdot) | 332 | State derivative of the NESC F-16 (DAVE-ML aero, prop, inertia) on a flat Earth, US 1976 air. |
 //! | [`rigid_body_dxdot_du`](mod@rigid_body_dxdot_du) | 9 | Jacobian of the rigid-body state derivative with respect to force and moment (section 4.1). |
 //! | [`rigid_body_dxdot_dx`](mod@rigid_body_dxdot_dx) | 160 | Jacobian of the rigid-body state derivative with respect to the state (section 4.1). |
 //! | [`rigid_body_full_tensor_fused`](mod@rigid_body_full_tensor_fused) | 307 | Rigid-body state derivative and both Jacobians with a full inertia tensor, in one pass (section 4.1). |
@@ -82,10 +87,15 @@ pub mod f16_fused;
 pub mod f16_xdot;
 pub mod nesc_f16_aero;
 pub mod nesc_f16_aero_jacobian;
+pub mod nesc_f16_dxdot_du;
+pub mod nesc_f16_dxdot_dx;
+pub mod nesc_f16_force_moment;
+pub mod nesc_f16_fused;
 pub mod nesc_f16_inertia;
 pub mod nesc_f16_inertia_jacobian;
 pub mod nesc_f16_prop;
 pub mod nesc_f16_prop_jacobian;
+pub mod nesc_f16_xdot;
 pub mod rigid_body_dxdot_du;
 pub mod rigid_body_dxdot_dx;
 pub mod rigid_body_full_tensor_fused;
@@ -129,10 +139,15 @@ pub use f16_fused::f16_fused;
 pub use f16_xdot::f16_xdot;
 pub use nesc_f16_aero::nesc_f16_aero;
 pub use nesc_f16_aero_jacobian::nesc_f16_aero_jacobian;
+pub use nesc_f16_dxdot_du::nesc_f16_dxdot_du;
+pub use nesc_f16_dxdot_dx::nesc_f16_dxdot_dx;
+pub use nesc_f16_force_moment::nesc_f16_force_moment;
+pub use nesc_f16_fused::nesc_f16_fused;
 pub use nesc_f16_inertia::nesc_f16_inertia;
 pub use nesc_f16_inertia_jacobian::nesc_f16_inertia_jacobian;
 pub use nesc_f16_prop::nesc_f16_prop;
 pub use nesc_f16_prop_jacobian::nesc_f16_prop_jacobian;
+pub use nesc_f16_xdot::nesc_f16_xdot;
 pub use rigid_body_dxdot_du::rigid_body_dxdot_du;
 pub use rigid_body_dxdot_dx::rigid_body_dxdot_dx;
 pub use rigid_body_full_tensor_fused::rigid_body_full_tensor_fused;

@@ -19,6 +19,7 @@ from __future__ import annotations
 import math
 import re
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Sequence
 
 import casadi as ca
@@ -218,7 +219,7 @@ def project_table(function: Function, breakpoints: dict[str, Breakpoints], table
     clamped = all(low == s.values[0] and high == s.values[-1] for (low, high), s in zip(low_high, sets))
     try:
         return project_tables.Table(table_name, f"{function.name} ({table.name or table.gt_id})",
-                                    f"{table.element.file}:{table.element.line}", units,
+                                    f"{_repository_relative(table.element.file)}:{table.element.line}", units,
                                     "clamp" if clamped else "linear", axes, table.values)
     except project_tables.TableError as error:
         raise table.element.error(str(error)) from None
@@ -232,3 +233,13 @@ def lookup(function: Function, table: project_tables.Table, breakpoints: dict[st
     limited = [_clamp(x, *_limits(i, breakpoints[b].values))
                for x, i, b in zip(arguments, function.independents, function.table.bp_ids)]
     return table(*reversed(limited))
+
+
+REPOSITORY_ROOT = Path(__file__).resolve().parents[3]
+
+
+def _repository_relative(file: str) -> str:
+    """A file inside the repository by its path from the root, so generated
+    code does not depend on where the checkout is; others as given."""
+    path = Path(file).resolve()
+    return str(path.relative_to(REPOSITORY_ROOT)) if path.is_relative_to(REPOSITORY_ROOT) else file
