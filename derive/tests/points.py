@@ -20,6 +20,8 @@ def random_inputs(kernel: Kernel, rng: random.Random) -> list[list[float]]:
         return daveml_point(kernel, rng)
     if kernel.name.endswith("_trim_steady"):
         return support.steady_trim_point(kernel, rng)
+    if kernel.name.startswith("nesc_f16_"):
+        return support.nesc_f16_point(kernel.name, rng)
     if kernel.name.startswith("f16_"):
         return support.f16_point(rng)
     if kernel.name.startswith("table_"):
