@@ -66,7 +66,8 @@ impl NescF16Reference {
         let lbf = if pla_pct < MILITARY_PLA_PCT {
             idle + (military - idle) * pla_pct / MILITARY_PLA_PCT
         } else {
-            military + (maximum - military) * (pla_pct - MILITARY_PLA_PCT) / (100.0 - MILITARY_PLA_PCT)
+            military
+                + (maximum - military) * (pla_pct - MILITARY_PLA_PCT) / (100.0 - MILITARY_PLA_PCT)
         };
         lbf * POUND_FORCE_N
     }
@@ -104,7 +105,17 @@ impl NescF16Reference {
         let h = -x[11];
         let air = atmosphere::standard_atmosphere(h);
         let fm = self.force_moment(
-            &[x[0], x[1], x[2], x[3], x[4], x[5], h, air.density_kg_m3, air.speed_of_sound_m_s],
+            &[
+                x[0],
+                x[1],
+                x[2],
+                x[3],
+                x[4],
+                x[5],
+                h,
+                air.density_kg_m3,
+                air.speed_of_sound_m_s,
+            ],
             u,
             p[0],
         );

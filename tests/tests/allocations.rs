@@ -132,6 +132,11 @@ macro_rules! every_kernel {
             f16_dxdot_du => (dxdot_du),
             f16_fused => (xdot, dxdot_dx, dxdot_du),
             f16_air_data => (y),
+            nesc_f16_xdot => (xdot),
+            nesc_f16_dxdot_dx => (dxdot_dx),
+            nesc_f16_dxdot_du => (dxdot_du),
+            nesc_f16_fused => (xdot, dxdot_dx, dxdot_du),
+            nesc_f16_force_moment => (y),
         )
     };
 }
@@ -316,6 +321,11 @@ const COVERED: &[&str] = &[
     "f16_fused",
     "f16_trim_steady",
     "f16_xdot",
+    "nesc_f16_dxdot_du",
+    "nesc_f16_dxdot_dx",
+    "nesc_f16_force_moment",
+    "nesc_f16_fused",
+    "nesc_f16_xdot",
     "rigid_body_dxdot_du",
     "rigid_body_dxdot_dx",
     "rigid_body_full_tensor_fused",
@@ -341,7 +351,13 @@ fn every_generated_kernel_is_covered() {
     // their generated tests (tests/tests/daveml_check_*.rs; docs/daveml.md).
     let imported = |name: &str| {
         std::fs::read_to_string(flightgen_tests::repo_root().join(format!("ir/{name}.json")))
-            .is_ok_and(|ir| ir.contains("\"source\": \"derive/daveml/"))
+            // The kernel's own source is the IR's first `source` (its
+            // tables name theirs further down).
+            .is_ok_and(|ir| {
+                ir.split("\"source\": \"")
+                    .nth(1)
+                    .is_some_and(|rest| rest.starts_with("derive/daveml/"))
+            })
     };
     let generated: Vec<&str> = index
         .lines()
@@ -406,6 +422,7 @@ macro_rules! batched_kernels {
             rigid_body_fused, rigid_body_fused_batch => (xdot, dxdot_dx, dxdot_du),
             earth_wgs84_fused, earth_wgs84_fused_batch => (xdot, dxdot_dx, dxdot_du),
             f16_fused, f16_fused_batch => (xdot, dxdot_dx, dxdot_du),
+            nesc_f16_fused, nesc_f16_fused_batch => (xdot, dxdot_dx, dxdot_du),
         )
     };
 }

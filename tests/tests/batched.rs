@@ -212,6 +212,11 @@ macro_rules! every_kernel {
             f16_dxdot_du, f16_dxdot_du_batch, f16_dxdot_du_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (dxdot_du);
             f16_fused, f16_fused_batch, f16_fused_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot, dxdot_dx, dxdot_du);
             f16_air_data, f16_air_data_batch, f16_air_data_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (y);
+            nesc_f16_xdot, nesc_f16_xdot_batch, nesc_f16_xdot_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot);
+            nesc_f16_dxdot_dx, nesc_f16_dxdot_dx_batch, nesc_f16_dxdot_dx_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (dxdot_dx);
+            nesc_f16_dxdot_du, nesc_f16_dxdot_du_batch, nesc_f16_dxdot_du_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (dxdot_du);
+            nesc_f16_fused, nesc_f16_fused_batch, nesc_f16_fused_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot, dxdot_dx, dxdot_du);
+            nesc_f16_force_moment, nesc_f16_force_moment_batch, nesc_f16_force_moment_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (y);
             aircraft_trim_steady, aircraft_trim_steady_batch, aircraft_trim_steady_batch_portable, (z: Z_NNZ, c: C_NNZ, p: P_NNZ), (r, dr_dz, x_trim);
             f16_trim_steady, f16_trim_steady_batch, f16_trim_steady_batch_portable, (z: Z_NNZ, c: C_NNZ, p: P_NNZ), (r, dr_dz, x_trim);
             table_cz0, table_cz0_batch, table_cz0_batch_portable, (x: X_NNZ), (y);

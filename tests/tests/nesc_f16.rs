@@ -63,13 +63,27 @@ fn point(rng: &mut fastrand::Rng) -> ([f64; 12], [f64; 4], [f64; 3]) {
         range(-20.0, 20.0).to_radians(),
         range(-28.0, 28.0).to_radians(),
     ];
-    let p = [range(20.0, 40.0), mass_kg() * range(0.9, 1.1), range(9.7, 9.9)];
+    let p = [
+        range(20.0, 40.0),
+        mass_kg() * range(0.9, 1.1),
+        range(9.7, 9.9),
+    ];
     (x, u, p)
 }
 
 fn air(x: &[f64; 12]) -> [f64; 9] {
     let a = standard_atmosphere(-x[11]);
-    [x[0], x[1], x[2], x[3], x[4], x[5], -x[11], a.density_kg_m3, a.speed_of_sound_m_s]
+    [
+        x[0],
+        x[1],
+        x[2],
+        x[3],
+        x[4],
+        x[5],
+        -x[11],
+        a.density_kg_m3,
+        a.speed_of_sound_m_s,
+    ]
 }
 
 #[test]
@@ -81,9 +95,13 @@ fn state_derivative_and_force_moment_equal_the_reference() {
         let mut xdot = [0.0; 12];
         nesc_f16_xdot(&x, &u, &p, &mut xdot);
         let what = format!("ẋ at x = {x:?}, u = {u:?}, p = {p:?}");
-        assert_close(&what, &xdot, &reference.xdot(&x, &u, &p), VALUE_TOLERANCE, |i| {
-            format!("[{}]", nesc_f16_xdot::XDOT_ROW_LABELS[i])
-        });
+        assert_close(
+            &what,
+            &xdot,
+            &reference.xdot(&x, &u, &p),
+            VALUE_TOLERANCE,
+            |i| format!("[{}]", nesc_f16_xdot::XDOT_ROW_LABELS[i]),
+        );
         let mut fm = [0.0; 6];
         let a = air(&x);
         nesc_f16_force_moment(&a, &u, &[p[0]], &mut fm);
@@ -106,7 +124,9 @@ fn jacobians_equal_central_differences_and_the_fused_kernel_agrees() {
     let reference = NescF16Reference::load();
     let mut rng = fastrand::Rng::with_seed(0x4E5C_D1FF);
     // Typical magnitudes: 100 m/s, 1 rad/s, 1 rad, 1000 m; controls per unit.
-    let state_scale = [100.0, 100.0, 100.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1000.0, 1000.0, 1000.0];
+    let state_scale = [
+        100.0, 100.0, 100.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1000.0, 1000.0, 1000.0,
+    ];
     let control_scale = [1.0; 4];
     for _ in 0..POINTS {
         let (x, u, p) = point(&mut rng);
@@ -118,7 +138,13 @@ fn jacobians_equal_central_differences_and_the_fused_kernel_agrees() {
         let b: SMatrix<f64, 12, 4> = dense(&du::DXDOT_DU_COLIND, &du::DXDOT_DU_ROW, &b_nz);
         let fd_a = finite_difference::jacobian(|x| reference.xdot(x, &u, &p), &x, &state_scale);
         let fd_b = finite_difference::jacobian(|u| reference.xdot(&x, u, &p), &u, &control_scale);
-        let label = |i: usize| format!("[{}, col {}]", nesc_f16_xdot::XDOT_ROW_LABELS[i % 12], i / 12);
+        let label = |i: usize| {
+            format!(
+                "[{}, col {}]",
+                nesc_f16_xdot::XDOT_ROW_LABELS[i % 12],
+                i / 12
+            )
+        };
         assert_close(
             &format!("∂ẋ/∂x at x = {x:?}, u = {u:?}"),
             &scale_columns(a.as_slice(), &state_scale),
