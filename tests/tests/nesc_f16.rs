@@ -89,7 +89,7 @@ fn air(x: &[f64; 12]) -> [f64; 9] {
 #[test]
 fn state_derivative_and_force_moment_equal_the_reference() {
     let reference = NescF16Reference::load();
-    let mut rng = fastrand::Rng::with_seed(0x4E5C_F16);
+    let mut rng = fastrand::Rng::with_seed(0x04E5_CF16);
     for _ in 0..POINTS {
         let (x, u, p) = point(&mut rng);
         let mut xdot = [0.0; 12];
