@@ -65,7 +65,8 @@ pub fn trim_fields<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
     point: &SteadyTrim<NX, NU>,
 ) -> Map<String, Value> {
     let r = point.request;
-    let [p, q, rr] = point.rates();
+    // p = −ψ̇ sin θ is −0 in straight flight; adding +0 prints it as 0.
+    let [p, q, rr] = point.rates().map(|rate| rate + 0.0);
     let mut map = Map::new();
     let mut put = |key: String, value: Value| {
         map.insert(key, value);
