@@ -6,8 +6,8 @@ use std::path::Path;
 
 use flightgen::layout::{STATE_NAMES, STATE_UNITS};
 use flightgen::simulate::{
-    simulate, Earth, Integrator, IntegratorStats, Method, Options, Sample, Scenario, Simulation,
-    SimulationError, Vehicle, SAMPLE_AIR_DATA_NAMES, SAMPLE_AIR_DATA_UNITS,
+    simulate, Earth, Integrator, IntegratorStats, LimitKind, Method, Options, Sample, Scenario,
+    Simulation, SimulationError, Vehicle, SAMPLE_AIR_DATA_NAMES, SAMPLE_AIR_DATA_UNITS,
 };
 use serde_json::{json, Map, Value};
 
@@ -215,8 +215,8 @@ pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
             .iter()
             .map(|s| {
                 json!({
-                    "control": s.control, "first_time_s": s.first_time, "duration_s": s.duration,
-                    "worst_command": s.worst_command, "limit": s.limit,
+                    "control": s.control, "limit_kind": s.kind.name(), "first_time_s": s.first_time,
+                    "duration_s": s.duration, "worst_command": s.worst_command, "limit": s.limit,
                 })
             })
             .collect();
@@ -251,11 +251,14 @@ pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
         &scenario,
     );
     for s in &simulation.saturations {
+        let held = match s.kind {
+            LimitKind::Position => format!("held at its limit {}", significant(s.limit)),
+            LimitKind::Rate => format!("moved at its rate limit {}/s", significant(s.limit)),
+        };
         let _ = writeln!(
             text,
-            "  saturated            {} held at its limit {} from t = {} s, {} s in all (commanded up to {})",
+            "  saturated            {} {held} from t = {} s, {} s in all (commanded up to {})",
             s.control,
-            significant(s.limit),
             significant(s.first_time),
             significant(s.duration),
             significant(s.worst_command)

@@ -368,4 +368,17 @@ fn montecarlo_refuses_what_it_cannot_fly_and_names_the_field() {
     );
     let error = MonteCarlo::from_toml_str(&text, "test.toml", &scenarios()).unwrap_err();
     assert_eq!(error.field.as_deref(), Some("integrator.step"));
+    // An aircraft with a rate limit: `simulate` would ramp that control,
+    // montecarlo cannot yet, so it refuses rather than fly it differently.
+    let directory = std::env::temp_dir().join(format!("flightgen-mc-rate-{}", std::process::id()));
+    std::fs::create_dir_all(&directory).unwrap();
+    let aircraft = flightgen::aircraft::shipped::B747
+        .replace("[limits]\n", "[limits]\nelevator_rate_max = 1.0\n");
+    assert_ne!(aircraft, flightgen::aircraft::shipped::B747);
+    std::fs::write(directory.join("rated.toml"), aircraft).unwrap();
+    let text = DISPERSED.replace("aircraft = \"b747\"", "aircraft = \"rated.toml\"");
+    let error = MonteCarlo::from_toml_str(&text, "test.toml", &directory).unwrap_err();
+    std::fs::remove_dir_all(&directory).unwrap();
+    assert_eq!(error.field.as_deref(), Some("vehicle.aircraft"));
+    assert!(error.to_string().contains("`de` a rate limit"), "{error}");
 }

@@ -99,13 +99,104 @@ fn the_f16_elevator_is_held_within_its_travel() {
         Ok(run) => run,
         Err(error) => panic!("{error}"),
     };
-    let [saturation] = run.saturations.as_slice() else {
+    // Held at 25°, and (A.4's 60°/s) moved there at its rate limit.
+    let [saturation, ramp] = run.saturations.as_slice() else {
         panic!("{:?}", run.saturations)
     };
+    assert_eq!(
+        (saturation.kind, ramp.kind, ramp.control),
+        (
+            flightgen::simulate::LimitKind::Position,
+            flightgen::simulate::LimitKind::Rate,
+            "elevator"
+        )
+    );
     assert_eq!(saturation.control, "elevator");
     assert_eq!(saturation.limit, 25f64.to_radians());
     assert!(
         (saturation.first_time - 1.0).abs() < 1e-9 && (saturation.duration - 1.0).abs() < 1e-9,
         "{saturation:?}"
     );
+}
+
+/// The turn's scenario cut to 3 s with a 5° elevator step at t = 1 s, the
+/// F-16 named by its shipped name.
+fn stepped_turn() -> Scenario {
+    let text = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../core/scenarios/f16-coordinated-turn.toml"),
+    )
+    .unwrap()
+    .replace("duration = 180.0", "duration = 3.0")
+    .replace("output_interval = 0.1", "output_interval = 0.01")
+    .replace("\"../aircraft/f16.toml\"", "\"f16\"")
+        + "\n[[input]]\nchannel = \"elevator\"\nshape = \"step\"\nstart = 1.0\namplitude = 0.08726646259971647\n";
+    Scenario::from_toml_str(&text, "stepped turn", Path::new(".")).unwrap()
+}
+
+#[test]
+fn an_elevator_step_moves_at_the_files_rate_limit_and_is_reported() {
+    use flightgen::layout::F16_CONTROL_NAMES;
+    use flightgen::simulate::LimitKind;
+    let aircraft = F16Aircraft::from_toml_str(shipped::F16, "f16").unwrap();
+    let rate = aircraft
+        .limits
+        .elevator_rate_max
+        .expect("A.4 gives the elevator's rate");
+    let step = 5f64.to_radians();
+    let elevator = F16_CONTROL_NAMES
+        .iter()
+        .position(|&n| n == "elevator")
+        .unwrap();
+    let run = simulate(&stepped_turn(), &Options::default()).unwrap();
+    let trim = run.steady_trim.unwrap().controls[elevator];
+
+    // The position as flown: the trim until 1 s, then a ramp at the rate
+    // limit until it reaches the command (after step/rate s), then held.
+    for sample in &run.samples {
+        let expected = trim + step.min(rate * (sample.t - 1.0).max(0.0));
+        let flown = sample.controls.unwrap()[elevator];
+        assert!(
+            (flown - expected).abs() <= 1e-12,
+            "t = {} s: elevator {flown} rad, expected {expected} rad",
+            sample.t
+        );
+    }
+    let record = run
+        .saturations
+        .iter()
+        .find(|s| s.kind == LimitKind::Rate)
+        .expect("the step is reported as rate-limited");
+    assert_eq!((record.control, record.limit), ("elevator", rate));
+    assert!((record.first_time - 1.0).abs() <= 1e-12);
+    assert!(
+        (record.duration - step / rate).abs() <= 1e-12,
+        "{} s",
+        record.duration
+    );
+    assert!((record.worst_command - (trim + step)).abs() <= 1e-15);
+    assert_eq!(run.saturations.len(), 1, "{:?}", run.saturations);
+}
+
+#[test]
+fn without_a_rate_limit_the_same_step_is_flown_at_once() {
+    // The same run with the rate limit taken out of the file jumps to the
+    // command, so the states differ from the rate-limited run by the ramp.
+    let limited = simulate(&stepped_turn(), &Options::default()).unwrap();
+    let mut scenario = stepped_turn();
+    let flightgen::simulate::Vehicle::F16 { aircraft, .. } = &mut scenario.vehicle else {
+        panic!("an F-16 scenario");
+    };
+    aircraft.limits.elevator_rate_max = None;
+    let free = simulate(&scenario, &Options::default()).unwrap();
+    assert!(free.saturations.is_empty(), "{:?}", free.saturations);
+    let at = |run: &flightgen::simulate::Simulation, t: f64| {
+        run.samples
+            .iter()
+            .find(|s| (s.t - t).abs() < 1e-9)
+            .unwrap()
+            .state[s::Q]
+    };
+    // Before the step, the same run bit for bit; during the ramp, not.
+    assert_eq!(at(&limited, 0.99), at(&free, 0.99));
+    assert!((at(&limited, 1.05) - at(&free, 1.05)).abs() > 1e-6);
 }

@@ -43,3 +43,10 @@ pub fn clamp_controls(
 ) -> [bool; CONTROL_LEN] {
     clamp_to_travel(controls, &control_ranges(aircraft))
 }
+
+/// The rate limits of a coefficient aircraft's controls where its file gives
+/// them (rad/s; none for the throttle), in the order of
+/// [`CONTROL_NAMES`](crate::layout::CONTROL_NAMES).
+pub fn control_rates(aircraft: &Aircraft) -> [Option<f64>; CONTROL_LEN] {
+    CoefficientVehicle::new(aircraft.clone()).control_rate_limits()
+}

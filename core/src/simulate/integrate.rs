@@ -87,6 +87,11 @@ pub(crate) struct Stepper {
 /// Dormand–Prince 5(4) tableau (Dormand & Prince 1980; Hairer, Nørsett &
 /// Wanner, *Solving ODEs I*, table 5.2).
 mod dp {
+    // Stage times as fractions of the step (c2..c5; c6 = c7 = 1).
+    pub const C2: f64 = 1.0 / 5.0;
+    pub const C3: f64 = 3.0 / 10.0;
+    pub const C4: f64 = 4.0 / 5.0;
+    pub const C5: f64 = 8.0 / 9.0;
     pub const A21: f64 = 1.0 / 5.0;
     pub const A31: f64 = 3.0 / 40.0;
     pub const A32: f64 = 9.0 / 40.0;
@@ -152,6 +157,21 @@ impl Stepper {
         t1: f64,
         x: &mut [f64; N],
     ) -> Result<(), StepFailure<N>> {
+        let mut timed = |_: f64, x: &[f64; N], xdot: &mut [f64; N]| f(x, xdot);
+        self.segment_timed(&mut timed, accept, t0, t1, x)
+    }
+
+    /// As [`segment`](Self::segment), with a right-hand side `f(t, x, ẋ)`
+    /// that may depend on time smoothly within the segment (a rate-limited
+    /// control's ramp).
+    pub fn segment_timed<const N: usize>(
+        &mut self,
+        f: &mut impl FnMut(f64, &[f64; N], &mut [f64; N]),
+        accept: &mut impl FnMut(&[f64; N]) -> bool,
+        t0: f64,
+        t1: f64,
+        x: &mut [f64; N],
+    ) -> Result<(), StepFailure<N>> {
         match self.integrator {
             Integrator::Rk4 { step } => self.rk4(f, accept, step, t0, t1, x),
             Integrator::Dopri5 { rtol, atol } => self.dopri5(f, accept, rtol, atol, t0, t1, x),
@@ -160,7 +180,7 @@ impl Stepper {
 
     fn rk4<const N: usize>(
         &mut self,
-        f: &mut impl FnMut(&[f64; N], &mut [f64; N]),
+        f: &mut impl FnMut(f64, &[f64; N], &mut [f64; N]),
         accept: &mut impl FnMut(&[f64; N]) -> bool,
         max_step: f64,
         t0: f64,
@@ -174,10 +194,10 @@ impl Stepper {
         let mut k = [[0.0; N]; 4];
         for i in 0..count as u64 {
             let t = t0 + i as f64 * h;
-            f(x, &mut k[0]);
-            f(&axpy(x, &[(0.5 * h, &k[0])]), &mut k[1]);
-            f(&axpy(x, &[(0.5 * h, &k[1])]), &mut k[2]);
-            f(&axpy(x, &[(h, &k[2])]), &mut k[3]);
+            f(t, x, &mut k[0]);
+            f(t + 0.5 * h, &axpy(x, &[(0.5 * h, &k[0])]), &mut k[1]);
+            f(t + 0.5 * h, &axpy(x, &[(0.5 * h, &k[1])]), &mut k[2]);
+            f(t + h, &axpy(x, &[(h, &k[2])]), &mut k[3]);
             let next = axpy(
                 x,
                 &[
@@ -205,7 +225,7 @@ impl Stepper {
     #[allow(clippy::too_many_arguments)]
     fn dopri5<const N: usize>(
         &mut self,
-        f: &mut impl FnMut(&[f64; N], &mut [f64; N]),
+        f: &mut impl FnMut(f64, &[f64; N], &mut [f64; N]),
         accept: &mut impl FnMut(&[f64; N]) -> bool,
         rtol: f64,
         atol: f64,
@@ -218,12 +238,12 @@ impl Stepper {
         let mut k1 = [0.0; N];
         // The right-hand side changes at a segment boundary, so the
         // first-same-as-last stage is evaluated afresh.
-        f(x, &mut k1);
+        f(t, x, &mut k1);
         self.stats.evaluations += 1;
         let scale = |x: &[f64; N], y: &[f64; N], i: usize| atol + rtol * x[i].abs().max(y[i].abs());
         let mut h = match self.proposed_step {
             Some(h) => h,
-            None => initial_step(f, x, &k1, rtol, atol, t1 - t0, &mut self.stats),
+            None => initial_step(f, t, x, &k1, rtol, atol, t1 - t0, &mut self.stats),
         };
         let mut last_non_finite = false;
         while t < t1 {
@@ -241,12 +261,14 @@ impl Stepper {
             let h_step = if last { t1 - t } else { h };
             let (mut k2, mut k3, mut k4, mut k5, mut k6, mut k7) =
                 ([0.0; N], [0.0; N], [0.0; N], [0.0; N], [0.0; N], [0.0; N]);
-            f(&axpy(x, &[(h_step * A21, &k1)]), &mut k2);
+            f(t + h_step * C2, &axpy(x, &[(h_step * A21, &k1)]), &mut k2);
             f(
+                t + h_step * C3,
                 &axpy(x, &[(h_step * A31, &k1), (h_step * A32, &k2)]),
                 &mut k3,
             );
             f(
+                t + h_step * C4,
                 &axpy(
                     x,
                     &[
@@ -258,6 +280,7 @@ impl Stepper {
                 &mut k4,
             );
             f(
+                t + h_step * C5,
                 &axpy(
                     x,
                     &[
@@ -270,6 +293,7 @@ impl Stepper {
                 &mut k5,
             );
             f(
+                t + h_step * 1.0,
                 &axpy(
                     x,
                     &[
@@ -292,7 +316,7 @@ impl Stepper {
                     (h_step * B6, &k6),
                 ],
             );
-            f(&next, &mut k7);
+            f(t + h_step, &next, &mut k7);
             self.stats.evaluations += 6;
             let mut sum = 0.0;
             for i in 0..N {
@@ -347,8 +371,10 @@ impl Stepper {
 /// I*, section II.4): a step over which an explicit Euler step would change
 /// the state by about 1% of its scale, refined with a second derivative
 /// estimate; never longer than the segment.
+#[allow(clippy::too_many_arguments)] // The state of the first step; a struct would only rename it.
 fn initial_step<const N: usize>(
-    f: &mut impl FnMut(&[f64; N], &mut [f64; N]),
+    f: &mut impl FnMut(f64, &[f64; N], &mut [f64; N]),
+    t: f64,
     x: &[f64; N],
     k1: &[f64; N],
     rtol: f64,
@@ -370,7 +396,7 @@ fn initial_step<const N: usize>(
     }
     .min(span);
     let mut k2 = [0.0; N];
-    f(&axpy(x, &[(h0, k1)]), &mut k2);
+    f(t + h0, &axpy(x, &[(h0, k1)]), &mut k2);
     stats.evaluations += 1;
     let difference: [f64; N] = core::array::from_fn(|i| k2[i] - k1[i]);
     let d2 = norm(&difference) / h0;

@@ -42,7 +42,7 @@ mod scenario;
 
 use core::fmt;
 
-pub use control_limits::{clamp_controls, clamp_to_travel, control_ranges};
+pub use control_limits::{clamp_controls, clamp_to_travel, control_ranges, control_rates};
 pub use earth::{
     earth_output, simulate_earth, Aerodynamics, Body, Earth, EarthOutputs, EarthSample,
     EarthSimulation, EarthState, Environment, Wind,
@@ -105,22 +105,49 @@ pub struct Sample {
     pub linear: Option<[f64; STATE_LEN]>,
     /// The F-16's engine power state, % (the 13th state); `None` otherwise.
     pub engine_power: Option<f64>,
+    /// The controls' positions as flown, after the file's position and rate
+    /// limits (the vehicle's control order and units); aircraft only.
+    pub controls: Option<[f64; CONTROL_LEN]>,
 }
 
-/// A control held at a position limit during a run: the command asked for
-/// more travel than the aircraft file allows, and the control was clamped.
+/// A control held at a limit of the aircraft file during a run: the command
+/// asked for more travel, or a faster move, than the file allows.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Saturation {
     /// The control's name (the kernel's input name, e.g. `de`).
     pub control: &'static str,
-    /// The first time it was clamped, s.
+    /// Which limit held it.
+    pub kind: LimitKind,
+    /// The first time it was held, s.
     pub first_time: f64,
-    /// How long it was clamped in all, s.
+    /// How long it was held in all, s.
     pub duration: f64,
-    /// The command furthest beyond the limit (kernel unit).
+    /// The command furthest beyond the position limit, or the one furthest
+    /// from where the control stood when a rate-limited move began (kernel
+    /// unit).
     pub worst_command: f64,
-    /// The limit it was held at (kernel unit).
+    /// The position limit it was held at (kernel unit), or the rate limit it
+    /// moved at (kernel unit per second).
     pub limit: f64,
+}
+
+/// The limits of [`Saturation`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LimitKind {
+    /// A position limit: the control was clamped.
+    Position,
+    /// A rate limit: the control moved toward its command at its rate.
+    Rate,
+}
+
+impl LimitKind {
+    /// The summary's word for it.
+    pub fn name(self) -> &'static str {
+        match self {
+            LimitKind::Position => "position",
+            LimitKind::Rate => "rate",
+        }
+    }
 }
 
 /// A finished run.
@@ -311,10 +338,37 @@ fn segment_ends(scenario: &Scenario) -> (Vec<f64>, Vec<bool>) {
     merged.into_iter().unzip()
 }
 
-/// A state and its time (s).
-type TimedState<const N: usize = STATE_LEN> = (f64, [f64; N]);
-/// Each control's position limits and its name, in control order.
-type ControlLimits<'a, const U: usize> = (&'a [(f64, f64); U], &'a [&'static str; U]);
+/// A state and its time (s), with the controls' positions as flown.
+type TimedState<const N: usize, const U: usize> = (f64, [f64; N], [f64; U]);
+
+/// Each control's position limits, rate limit (where the file gives one)
+/// and name, in control order.
+#[derive(Clone, Copy)]
+struct ControlLimits<'a, const U: usize> {
+    travel: &'a [(f64, f64); U],
+    rates: &'a [Option<f64>; U],
+    names: &'a [&'static str; U],
+}
+
+/// A rate-limited control's move over one segment: from `from` (at the
+/// segment's start `t0`) toward the command at `rate` (signed), reaching it
+/// at `reach`.
+#[derive(Clone, Copy)]
+struct Ramp {
+    from: f64,
+    rate: f64,
+    t0: f64,
+    reach: f64,
+}
+
+/// The controls at `t` within a segment: each on its ramp until it reaches
+/// its command, then at the command.
+fn position_at<const U: usize>(command: &[f64; U], ramps: &[Option<Ramp>; U], t: f64) -> [f64; U] {
+    core::array::from_fn(|i| match ramps[i] {
+        Some(ramp) if t < ramp.reach => ramp.from + ramp.rate * (t - ramp.t0),
+        _ => command[i],
+    })
+}
 
 /// Integrates one trajectory from `x0` across all segments; `rhs(x, u, xdot)`
 /// with `u` the inputs held over the segment. Returns the state at every
@@ -330,15 +384,20 @@ fn trajectory<const N: usize, const U: usize>(
     limits: Option<ControlLimits<'_, U>>,
     saturations: &mut Vec<Saturation>,
     mut rhs: impl FnMut(&[f64; N], &[f64; U], &mut [f64; N]),
-) -> Result<(Vec<TimedState<N>>, IntegratorStats), SimulationError> {
-    // The shared 12 states, for the error (an F-16's engine power follows them).
-    let shared = |state: [f64; N]| -> [f64; STATE_LEN] { core::array::from_fn(|i| state[i]) };
+) -> Result<(Vec<TimedState<N, U>>, IntegratorStats), SimulationError> {
     let (ends, is_output) = segment_ends(scenario);
     let mut held: [Option<Saturation>; U] = [None; U];
+    let mut ramped: [Option<Saturation>; U] = [None; U];
     let mut stepper = Stepper::new(integrator);
     let mut x = x0;
+    // The controls start at their first command; a rate-limited one then
+    // moves toward each new command at its rate.
+    let mut position = inputs_at(base_inputs, &scenario.inputs, 0.0);
+    if let Some(limits) = limits {
+        clamp_to_travel(&mut position, limits.travel);
+    }
     let mut out = Vec::with_capacity(scenario.sample_count());
-    out.push((0.0, x));
+    out.push((0.0, x, position));
     let mut accept = |x: &[f64; N]| {
         x.iter().all(|v| v.is_finite()) && (!check_pitch || x[7].abs() <= THETA_LIMIT_RAD)
     };
@@ -346,44 +405,115 @@ fn trajectory<const N: usize, const U: usize>(
         let (t0, t1) = (pair[0], pair[1]);
         // Inputs are piecewise constant: their value mid-segment holds over it.
         let mut u = inputs_at(base_inputs, &scenario.inputs, 0.5 * (t0 + t1));
-        if let Some((travel, names)) = limits {
-            hold_within_travel(&mut u, travel, names, t0, t1 - t0, &mut held);
+        let mut ramps: [Option<Ramp>; U] = [None; U];
+        if let Some(limits) = limits {
+            hold_within_travel(&mut u, limits.travel, limits.names, t0, t1 - t0, &mut held);
+            ramps = rate_limited_moves(&u, &position, &limits, t0, t1, &mut ramped);
         }
-        let mut f = |x: &[f64; N], xdot: &mut [f64; N]| rhs(x, &u, xdot);
-        stepper
-            .segment(&mut f, &mut accept, t0, t1, &mut x)
-            .map_err(|failure| match failure {
-                StepFailure::Refused { t, state, .. } => SimulationError::Stopped {
-                    model,
-                    t,
-                    state: shared(state),
-                    reason: if state.iter().all(|v| v.is_finite()) {
-                        StopReason::PitchNearVertical
-                    } else {
-                        StopReason::NonFinite
-                    },
-                },
-                StepFailure::StepSizeUnderflow {
-                    t,
-                    state,
-                    non_finite,
-                } => SimulationError::Stopped {
-                    model,
-                    t,
-                    state: shared(state),
-                    reason: if non_finite {
-                        StopReason::NonFinite
-                    } else {
-                        StopReason::StepSizeUnderflow
-                    },
-                },
-            })?;
+        // Each ramp's end splits the segment, so every piece is smooth.
+        let mut cuts: Vec<f64> = ramps
+            .iter()
+            .flatten()
+            .map(|ramp| ramp.reach)
+            .filter(|&t| t > t0 && t < t1)
+            .collect();
+        cuts.sort_by(f64::total_cmp);
+        cuts.push(t1);
+        let mut start = t0;
+        for end in cuts {
+            let mut f = |t: f64, x: &[f64; N], xdot: &mut [f64; N]| {
+                rhs(x, &position_at(&u, &ramps, t), xdot)
+            };
+            advance(&mut stepper, &mut f, &mut accept, start, end, &mut x, model)?;
+            start = end;
+        }
+        position = position_at(&u, &ramps, t1);
         if is_output[i + 1] {
-            out.push((t1, x));
+            out.push((t1, x, position));
         }
     }
-    saturations.extend(held.into_iter().flatten());
+    saturations.extend(held.into_iter().chain(ramped).flatten());
     Ok((out, stepper.stats))
+}
+
+/// One smooth piece of a segment, with the failure in the simulation's terms.
+fn advance<const N: usize>(
+    stepper: &mut Stepper,
+    f: &mut impl FnMut(f64, &[f64; N], &mut [f64; N]),
+    accept: &mut impl FnMut(&[f64; N]) -> bool,
+    t0: f64,
+    t1: f64,
+    x: &mut [f64; N],
+    model: &'static str,
+) -> Result<(), SimulationError> {
+    // The shared 12 states, for the error (an F-16's engine power follows them).
+    let shared = |state: [f64; N]| -> [f64; STATE_LEN] { core::array::from_fn(|i| state[i]) };
+    stepper
+        .segment_timed(f, accept, t0, t1, x)
+        .map_err(|failure| match failure {
+            StepFailure::Refused { t, state, .. } => SimulationError::Stopped {
+                model,
+                t,
+                state: shared(state),
+                reason: if state.iter().all(|v| v.is_finite()) {
+                    StopReason::PitchNearVertical
+                } else {
+                    StopReason::NonFinite
+                },
+            },
+            StepFailure::StepSizeUnderflow {
+                t,
+                state,
+                non_finite,
+            } => SimulationError::Stopped {
+                model,
+                t,
+                state: shared(state),
+                reason: if non_finite {
+                    StopReason::NonFinite
+                } else {
+                    StopReason::StepSizeUnderflow
+                },
+            },
+        })
+}
+
+/// The rate-limited controls' moves toward the segment's command `u` from
+/// where they stand, recorded in `ramped` as they happen.
+fn rate_limited_moves<const U: usize>(
+    u: &[f64; U],
+    position: &[f64; U],
+    limits: &ControlLimits<'_, U>,
+    t0: f64,
+    t1: f64,
+    ramped: &mut [Option<Saturation>; U],
+) -> [Option<Ramp>; U] {
+    core::array::from_fn(|i| {
+        let rate = limits.rates[i]?;
+        let gap = u[i] - position[i];
+        if !(gap.abs() > 0.0 && rate > 0.0) {
+            return None;
+        }
+        let ramp = Ramp {
+            from: position[i],
+            rate: rate.copysign(gap),
+            t0,
+            reach: t0 + gap.abs() / rate,
+        };
+        let record = ramped[i].get_or_insert(Saturation {
+            control: limits.names[i],
+            kind: LimitKind::Rate,
+            first_time: t0,
+            duration: 0.0,
+            worst_command: u[i],
+            limit: rate,
+        });
+        record.duration += ramp.reach.min(t1) - t0;
+        if gap.abs() > (record.worst_command - position[i]).abs() {
+            record.worst_command = u[i];
+        }
+        Some(ramp)
+    })
 }
 
 /// Holds each control of `u` within its travel over a segment starting at
@@ -402,6 +532,7 @@ fn hold_within_travel<const U: usize>(
         let (command, limit) = (commanded[i], u[i]);
         let record = held[i].get_or_insert(Saturation {
             control: names[i],
+            kind: LimitKind::Position,
             first_time: t0,
             duration: 0.0,
             worst_command: command,
@@ -490,12 +621,13 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
             Ok(Simulation {
                 samples: states
                     .iter()
-                    .map(|(t, x)| Sample {
+                    .map(|(t, x, _)| Sample {
                         t: *t,
                         state: output_state(x),
                         air_data: None,
                         linear: None,
                         engine_power: None,
+                        controls: None,
                     })
                     .collect(),
                 integrator,
@@ -525,6 +657,7 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
                 }
             };
             let travel = control_ranges(aircraft);
+            let rates = control_limits::control_rates(aircraft);
             let mut saturations = Vec::new();
             let (states, stats) = trajectory(
                 scenario,
@@ -533,7 +666,11 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
                 &base,
                 x0,
                 true,
-                Some((&travel, &CONTROL_NAMES)),
+                Some(ControlLimits {
+                    travel: &travel,
+                    rates: &rates,
+                    names: &CONTROL_NAMES,
+                }),
                 &mut saturations,
                 |x, u, xdot| aircraft_xdot(x, u, &params, xdot),
             )?;
@@ -568,7 +705,7 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
                     )?;
                     let states: Vec<[f64; STATE_LEN]> = deltas
                         .iter()
-                        .map(|(t, dx)| core::array::from_fn(|i| point.state[i] + xdot_trim[i] * t + dx[i]))
+                        .map(|(t, dx, _)| core::array::from_fn(|i| point.state[i] + xdot_trim[i] * t + dx[i]))
                         .collect();
                     Some((states, linear_stats))
                 }
@@ -576,17 +713,16 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
             let samples = states
                 .iter()
                 .enumerate()
-                .map(|(k, (t, x))| {
-                    let mut u = inputs_at(&base, &scenario.inputs, *t);
-                    clamp_to_travel(&mut u, &travel);
+                .map(|(k, (t, x, u))| {
                     let mut y = [0.0; AIR_DATA_LEN];
-                    aircraft_air_data(x, &u, &params, &mut y);
+                    aircraft_air_data(x, u, &params, &mut y);
                     Sample {
                         t: *t,
                         state: output_state(x),
                         air_data: Some(core::array::from_fn(|i| y[i])),
                         linear: linear.as_ref().map(|(states, _)| output_state(&states[k])),
                         engine_power: None,
+                        controls: Some(*u),
                     }
                 })
                 .collect();
@@ -644,6 +780,7 @@ fn simulate_f16(
     };
     let params = *vehicle.param_array();
     let travel = vehicle.control_limits();
+    let rates = vehicle.control_rate_limits();
     let mut saturations = Vec::new();
     let (states, stats) = trajectory(
         scenario,
@@ -652,17 +789,19 @@ fn simulate_f16(
         &base,
         x0,
         true,
-        Some((&travel, &F16_CONTROL_NAMES)),
+        Some(ControlLimits {
+            travel: &travel,
+            rates: &rates,
+            names: &F16_CONTROL_NAMES,
+        }),
         &mut saturations,
         |x, u, xdot| f16_xdot(x, u, &params, xdot),
     )?;
     let samples = states
         .iter()
-        .map(|(t, x)| {
-            let mut u = inputs_at(&base, &scenario.inputs, *t);
-            clamp_to_travel(&mut u, &travel);
+        .map(|(t, x, u)| {
             let mut y = [0.0; f16_air_data::Y_NNZ];
-            f16_air_data::f16_air_data(x, &u, &params, &mut y);
+            f16_air_data::f16_air_data(x, u, &params, &mut y);
             let shared: [f64; STATE_LEN] = core::array::from_fn(|i| x[i]);
             Sample {
                 t: *t,
@@ -670,10 +809,12 @@ fn simulate_f16(
                 air_data: Some(core::array::from_fn(|i| y[i])),
                 linear: None,
                 engine_power: Some(x[F16_POWER]),
+                controls: Some(*u),
             }
         })
         .collect();
     const _: () = assert!(F16_STATE_LEN == STATE_LEN + 1);
+    const _: () = assert!(crate::layout::F16_CONTROL_LEN == CONTROL_LEN);
     Ok(Simulation {
         samples,
         integrator,
@@ -685,8 +826,6 @@ fn simulate_f16(
     })
 }
 
-/// The position limits of the aircraft file's controls, in the order of
-/// [`CONTROL_NAMES`].
 #[cfg(test)]
 mod tests {
     use super::*;

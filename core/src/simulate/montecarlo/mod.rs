@@ -44,8 +44,8 @@ pub use random::{Distribution, SplitMix64};
 
 use super::integrate::Stepper;
 use super::{
-    clamp_to_travel, control_ranges, inputs_at, output_state, segment_ends, InitialState,
-    Integrator, Method, Scenario, StopReason, Vehicle, SAMPLE_AIR_DATA_NAMES,
+    clamp_to_travel, control_ranges, control_rates, inputs_at, output_state, segment_ends,
+    InitialState, Integrator, Method, Scenario, StopReason, Vehicle, SAMPLE_AIR_DATA_NAMES,
     SAMPLE_AIR_DATA_UNITS, THETA_LIMIT_RAD,
 };
 use crate::aircraft::{Aircraft, AircraftFileError, Reason};
@@ -265,6 +265,18 @@ impl MonteCarlo {
             ));
         };
         let aircraft = (**aircraft).clone();
+        if let Some(control) = control_rates(&aircraft)
+            .iter()
+            .zip(crate::layout::CONTROL_NAMES)
+            .find_map(|(rate, name)| rate.map(|_| name))
+        {
+            return Err(refusal(
+                &scenario,
+                "vehicle.aircraft",
+                &format!("its aircraft file gives `{control}` a rate limit, which `simulate` models and montecarlo does not yet"),
+                "remove the file's `*_rate_max` limits for the dispersed runs, or fly the scenario with `flightgen simulate`",
+            ));
+        }
         if scenario.environment.earth.is_round()
             || matches!(scenario.initial, InitialState::Geodetic(_))
         {
