@@ -11,7 +11,6 @@
 use nalgebra::{DMatrix, DVector, SMatrix};
 
 use crate::aircraft::{Aircraft, F16Aircraft, Limits};
-use crate::generated::{aircraft_fused, f16_fused};
 use crate::layout::{
     AIRCRAFT_PARAM_LEN, AIRCRAFT_PARAM_NAMES, AIRCRAFT_PARAM_UNITS, CONTROL_LEN, CONTROL_NAMES,
     CONTROL_UNITS, F16_CONTROL_LEN, F16_CONTROL_NAMES, F16_CONTROL_UNITS, F16_PARAM_LEN,
@@ -172,6 +171,75 @@ impl CoefficientVehicle {
     }
 }
 
+/// The methods of a [`Vehicle`] that call its generated kernels: one body for
+/// every vehicle, given the state and control lengths and the kernel modules
+/// (air data with a `mach` output, ẋ, fused, steady trim).
+macro_rules! kernel_methods {
+    ($nx:expr, $nu:expr, $air_data:ident, $xdot:ident, $fused:ident, $steady:ident) => {
+        fn mach(&self, x: &[f64; $nx], u: &[f64; $nu]) -> f64 {
+            use crate::generated::$air_data as k;
+            const MACH: usize = crate::layout::index_of(&k::Y_ROW_LABELS, "mach");
+            let mut y = [0.0; k::Y_NNZ];
+            k::$air_data(x, u, &self.params, &mut y);
+            y[MACH]
+        }
+        fn xdot(&self, x: &[f64; $nx], u: &[f64; $nu]) -> [f64; $nx] {
+            let mut xdot = [0.0; $nx];
+            crate::generated::$xdot::$xdot(x, u, &self.params, &mut xdot);
+            xdot
+        }
+        fn jacobians(
+            &self,
+            x: &[f64; $nx],
+            u: &[f64; $nu],
+        ) -> ([f64; $nx], SMatrix<f64, $nx, $nx>, SMatrix<f64, $nx, $nu>) {
+            use crate::generated::$fused as k;
+            const DX: Sparsity = Sparsity::new(
+                k::DXDOT_DX_NROW,
+                k::DXDOT_DX_NCOL,
+                &k::DXDOT_DX_COLIND,
+                &k::DXDOT_DX_ROW,
+            );
+            const DU: Sparsity = Sparsity::new(
+                k::DXDOT_DU_NROW,
+                k::DXDOT_DU_NCOL,
+                &k::DXDOT_DU_COLIND,
+                &k::DXDOT_DU_ROW,
+            );
+            let mut xdot = [0.0; $nx];
+            let (mut dx, mut du) = ([0.0; k::DXDOT_DX_NNZ], [0.0; k::DXDOT_DU_NNZ]);
+            k::$fused(x, u, &self.params, &mut xdot, &mut dx, &mut du);
+            let (mut a, mut b) = (SMatrix::zeros(), SMatrix::zeros());
+            scatter_ccs(&DX, &dx, &mut a);
+            scatter_ccs(&DU, &du, &mut b);
+            (xdot, a, b)
+        }
+        fn steady_residual(
+            &self,
+            z: &DVector<f64>,
+            c: &[f64; 5],
+        ) -> (DVector<f64>, DMatrix<f64>, [f64; $nx]) {
+            use crate::generated::$steady as k;
+            let mut zz = [0.0; k::Z_NROW];
+            zz.copy_from_slice(z.as_slice());
+            let (mut r, mut dr, mut x) =
+                ([0.0; k::R_NROW], [0.0; k::DR_DZ_NNZ], [0.0; k::X_TRIM_NNZ]);
+            k::$steady(&zz, c, &self.params, &mut r, &mut dr, &mut x);
+            let jac = dense_ccs(
+                k::DR_DZ_NROW,
+                k::DR_DZ_NCOL,
+                &k::DR_DZ_COLIND,
+                &k::DR_DZ_ROW,
+                &dr,
+            );
+            (DVector::from_row_slice(&r), jac, x)
+        }
+        fn unknown_units(&self) -> &'static [&'static str] {
+            &crate::generated::$steady::Z_ROW_UNITS
+        }
+    };
+}
+
 impl Vehicle<STATE_LEN, CONTROL_LEN> for CoefficientVehicle {
     const STATE_NAMES: [&'static str; STATE_LEN] = STATE_NAMES;
     const STATE_UNITS: [&'static str; STATE_LEN] = STATE_UNITS;
@@ -205,70 +273,14 @@ impl Vehicle<STATE_LEN, CONTROL_LEN> for CoefficientVehicle {
     fn gravity(&self) -> f64 {
         self.params[crate::layout::index_of(&AIRCRAFT_PARAM_NAMES, "g")]
     }
-    fn mach(&self, x: &[f64; STATE_LEN], u: &[f64; CONTROL_LEN]) -> f64 {
-        use crate::generated::aircraft_air_data as k;
-        const MACH: usize = crate::layout::index_of(&k::Y_ROW_LABELS, "mach");
-        let mut y = [0.0; k::Y_NNZ];
-        k::aircraft_air_data(x, u, &self.params, &mut y);
-        y[MACH]
-    }
-    fn xdot(&self, x: &[f64; STATE_LEN], u: &[f64; CONTROL_LEN]) -> [f64; STATE_LEN] {
-        let mut xdot = [0.0; STATE_LEN];
-        crate::generated::aircraft_xdot::aircraft_xdot(x, u, &self.params, &mut xdot);
-        xdot
-    }
-    fn jacobians(
-        &self,
-        x: &[f64; STATE_LEN],
-        u: &[f64; CONTROL_LEN],
-    ) -> (
-        [f64; STATE_LEN],
-        SMatrix<f64, STATE_LEN, STATE_LEN>,
-        SMatrix<f64, STATE_LEN, CONTROL_LEN>,
-    ) {
-        use aircraft_fused as k;
-        const DX: Sparsity = Sparsity::new(
-            k::DXDOT_DX_NROW,
-            k::DXDOT_DX_NCOL,
-            &k::DXDOT_DX_COLIND,
-            &k::DXDOT_DX_ROW,
-        );
-        const DU: Sparsity = Sparsity::new(
-            k::DXDOT_DU_NROW,
-            k::DXDOT_DU_NCOL,
-            &k::DXDOT_DU_COLIND,
-            &k::DXDOT_DU_ROW,
-        );
-        let mut xdot = [0.0; STATE_LEN];
-        let (mut dx, mut du) = ([0.0; k::DXDOT_DX_NNZ], [0.0; k::DXDOT_DU_NNZ]);
-        k::aircraft_fused(x, u, &self.params, &mut xdot, &mut dx, &mut du);
-        let (mut a, mut b) = (SMatrix::zeros(), SMatrix::zeros());
-        scatter_ccs(&DX, &dx, &mut a);
-        scatter_ccs(&DU, &du, &mut b);
-        (xdot, a, b)
-    }
-    fn steady_residual(
-        &self,
-        z: &DVector<f64>,
-        c: &[f64; 5],
-    ) -> (DVector<f64>, DMatrix<f64>, [f64; STATE_LEN]) {
-        use crate::generated::aircraft_trim_steady as k;
-        let mut zz = [0.0; k::Z_NROW];
-        zz.copy_from_slice(z.as_slice());
-        let (mut r, mut dr, mut x) = ([0.0; k::R_NROW], [0.0; k::DR_DZ_NNZ], [0.0; k::X_TRIM_NNZ]);
-        k::aircraft_trim_steady(&zz, c, &self.params, &mut r, &mut dr, &mut x);
-        let jac = dense_ccs(
-            k::DR_DZ_NROW,
-            k::DR_DZ_NCOL,
-            &k::DR_DZ_COLIND,
-            &k::DR_DZ_ROW,
-            &dr,
-        );
-        (DVector::from_row_slice(&r), jac, x)
-    }
-    fn unknown_units(&self) -> &'static [&'static str] {
-        &crate::generated::aircraft_trim_steady::Z_ROW_UNITS
-    }
+    kernel_methods!(
+        STATE_LEN,
+        CONTROL_LEN,
+        aircraft_air_data,
+        aircraft_xdot,
+        aircraft_fused,
+        aircraft_trim_steady
+    );
 }
 
 /// The Stevens & Lewis F-16 as a [`Vehicle`].
@@ -325,70 +337,14 @@ impl Vehicle<F16_STATE_LEN, F16_CONTROL_LEN> for F16Vehicle {
     fn gravity(&self) -> f64 {
         self.params[crate::layout::f16_param_index::G]
     }
-    fn mach(&self, x: &[f64; F16_STATE_LEN], u: &[f64; F16_CONTROL_LEN]) -> f64 {
-        use crate::generated::f16_air_data as k;
-        const MACH: usize = crate::layout::index_of(&k::Y_ROW_LABELS, "mach");
-        let mut y = [0.0; k::Y_NNZ];
-        k::f16_air_data(x, u, &self.params, &mut y);
-        y[MACH]
-    }
-    fn xdot(&self, x: &[f64; F16_STATE_LEN], u: &[f64; F16_CONTROL_LEN]) -> [f64; F16_STATE_LEN] {
-        let mut xdot = [0.0; F16_STATE_LEN];
-        crate::generated::f16_xdot::f16_xdot(x, u, &self.params, &mut xdot);
-        xdot
-    }
-    fn jacobians(
-        &self,
-        x: &[f64; F16_STATE_LEN],
-        u: &[f64; F16_CONTROL_LEN],
-    ) -> (
-        [f64; F16_STATE_LEN],
-        SMatrix<f64, F16_STATE_LEN, F16_STATE_LEN>,
-        SMatrix<f64, F16_STATE_LEN, F16_CONTROL_LEN>,
-    ) {
-        use f16_fused as k;
-        const DX: Sparsity = Sparsity::new(
-            k::DXDOT_DX_NROW,
-            k::DXDOT_DX_NCOL,
-            &k::DXDOT_DX_COLIND,
-            &k::DXDOT_DX_ROW,
-        );
-        const DU: Sparsity = Sparsity::new(
-            k::DXDOT_DU_NROW,
-            k::DXDOT_DU_NCOL,
-            &k::DXDOT_DU_COLIND,
-            &k::DXDOT_DU_ROW,
-        );
-        let mut xdot = [0.0; F16_STATE_LEN];
-        let (mut dx, mut du) = ([0.0; k::DXDOT_DX_NNZ], [0.0; k::DXDOT_DU_NNZ]);
-        k::f16_fused(x, u, &self.params, &mut xdot, &mut dx, &mut du);
-        let (mut a, mut b) = (SMatrix::zeros(), SMatrix::zeros());
-        scatter_ccs(&DX, &dx, &mut a);
-        scatter_ccs(&DU, &du, &mut b);
-        (xdot, a, b)
-    }
-    fn steady_residual(
-        &self,
-        z: &DVector<f64>,
-        c: &[f64; 5],
-    ) -> (DVector<f64>, DMatrix<f64>, [f64; F16_STATE_LEN]) {
-        use crate::generated::f16_trim_steady as k;
-        let mut zz = [0.0; k::Z_NROW];
-        zz.copy_from_slice(z.as_slice());
-        let (mut r, mut dr, mut x) = ([0.0; k::R_NROW], [0.0; k::DR_DZ_NNZ], [0.0; k::X_TRIM_NNZ]);
-        k::f16_trim_steady(&zz, c, &self.params, &mut r, &mut dr, &mut x);
-        let jac = dense_ccs(
-            k::DR_DZ_NROW,
-            k::DR_DZ_NCOL,
-            &k::DR_DZ_COLIND,
-            &k::DR_DZ_ROW,
-            &dr,
-        );
-        (DVector::from_row_slice(&r), jac, x)
-    }
-    fn unknown_units(&self) -> &'static [&'static str] {
-        &crate::generated::f16_trim_steady::Z_ROW_UNITS
-    }
+    kernel_methods!(
+        F16_STATE_LEN,
+        F16_CONTROL_LEN,
+        f16_air_data,
+        f16_xdot,
+        f16_fused,
+        f16_trim_steady
+    );
 }
 
 /// A vehicle loaded from any model file that has nonlinear equations.
