@@ -24,6 +24,13 @@ SPEED = 565.6854 * FOOT
 GRAVITY = 32.174 * FOOT
 MASS = 637.1595 * SLUG  # F16_inertia.dml's totalMass
 CG = 25.0
+# What the README's round, rotating Earth adds to the lift this flat Earth
+# needs, relative to the weight: the centripetal V²/R of flight along the
+# curved surface and the vertical Coriolis term 2Ω V_E cos(latitude) of
+# flight with an eastward component (WGS-84 a and Ω; KFFA 36.019167° N,
+# V_E = 400 ft/s). θ, tail and throttle follow the lift needed to first order.
+ROUND_EARTH_LIFT_SHARE = (SPEED**2 / 6_378_137.0
+                          + 2.0 * 7.292115e-5 * 400.0 * FOOT * math.cos(math.radians(36.019167))) / GRAVITY
 
 
 def level_trim(speed: float, altitude: float) -> tuple[float, float, float]:
@@ -49,15 +56,15 @@ class CaseElevenTrimTest(unittest.TestCase):
         stick_pct = 100.0 * math.degrees(elevator) / nesc_f16.STICK_ELEVATOR_DEG
         # Stick: half a unit of the last printed digit (12.96 %).
         self.assertLessEqual(abs(stick_pct - 12.96), 0.005)
-        # θ, tail, throttle: the README trimmed on an oblate rotating Earth
-        # with its own tabular atmosphere, not on this flat Earth; these agree
-        # to 2e-4 of their value, not to half a printed unit (see
-        # docs/daveml.md, "The NESC F-16 as a 6-DOF aircraft").
+        # θ, tail, throttle: the README trimmed on an oblate rotating Earth,
+        # not on this flat Earth, so they agree to the share of the lift that
+        # Earth adds (1.9e-3), not to half a printed unit (docs/daveml.md,
+        # "The NESC F-16 as a 6-DOF aircraft").
         for name, value, printed in (("θ deg", math.degrees(theta), 2.6538),
                                      ("tail deg", math.degrees(elevator), -3.2410),
                                      ("throttle %", 100.0 * throttle * nesc_f16.PLA_PER_THROTTLE / 100.0, 13.9019)):
             with self.subTest(name):
-                self.assertLessEqual(abs(value - printed), 2e-4 * abs(printed), f"{name}: {value}")
+                self.assertLessEqual(abs(value - printed), ROUND_EARTH_LIFT_SHARE * abs(printed), f"{name}: {value}")
 
 
 if __name__ == "__main__":
