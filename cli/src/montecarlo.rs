@@ -434,6 +434,7 @@ fn plot(path: &Path, mc: &MonteCarlo, ensemble: &Ensemble) -> Result<(), String>
                 x_label: "time t (s)".to_owned(),
                 y_label: format!("{label} ({})", CHANNEL_UNITS[c]),
                 lines,
+                equal_scale: false,
             }
         })
         .collect();

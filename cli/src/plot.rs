@@ -59,6 +59,24 @@ pub struct Panel {
     pub x_label: String,
     pub y_label: String,
     pub lines: Vec<Line>,
+    /// One metre (or unit) is as long on both axes: a map, such as a ground
+    /// track, keeps its shape.
+    pub equal_scale: bool,
+}
+
+/// The `x` and `y` ranges widened about their centres so that a unit spans
+/// as many pixels on both axes of a `pixels` (width, height) plot.
+fn equal_scale_ranges(
+    x: (f64, f64),
+    y: (f64, f64),
+    pixels: (f64, f64),
+) -> ((f64, f64), (f64, f64)) {
+    let per_pixel = ((x.1 - x.0) / pixels.0).max((y.1 - y.0) / pixels.1);
+    let around = |(low, high): (f64, f64), pixels: f64| {
+        let (centre, half) = (0.5 * (low + high), 0.5 * per_pixel * pixels);
+        (centre - half, centre + half)
+    };
+    (around(x, pixels.0), around(y, pixels.1))
 }
 
 /// A range that shows every finite point, padded by 5%, never empty.
@@ -189,6 +207,17 @@ fn draw_panel(area: &Area<'_>, panel: &Panel, legend_height: u32) -> Result<(), 
         x
     };
     let y = padded_range(points().map(|p| p.1));
+    let (x, y) = if panel.equal_scale {
+        // The plotting area inside the margins and label areas below.
+        let (width, height) = area.dim_in_pixel();
+        let pixels = (
+            f64::from(width.saturating_sub(8 + 18 + 70).max(1)),
+            f64::from(height.saturating_sub(8 + 8 + 40).max(1)),
+        );
+        equal_scale_ranges(x, y, pixels)
+    } else {
+        (x, y)
+    };
     let y_span = y.1 - y.0;
     let x_span = x.1 - x.0;
     let mut chart = ChartBuilder::on(&area)
@@ -309,7 +338,18 @@ pub fn draw_grid(
 
 #[cfg(test)]
 mod tests {
-    use super::padded_range;
+    use super::{equal_scale_ranges, padded_range};
+
+    #[test]
+    fn an_equal_scale_keeps_a_circle_round() {
+        // A unit circle's box on a 400 × 200 px plot: the x range doubles.
+        let (x, y) = equal_scale_ranges((-1.0, 1.0), (-1.0, 1.0), (400.0, 200.0));
+        assert_eq!((x, y), ((-2.0, 2.0), (-1.0, 1.0)));
+        let per_pixel = |r: (f64, f64), px: f64| (r.1 - r.0) / px;
+        let (x, y) = equal_scale_ranges((0.0, 10.0), (5.0, 6.0), (300.0, 300.0));
+        assert_eq!(per_pixel(x, 300.0), per_pixel(y, 300.0));
+        assert!(x.0 <= 0.0 && x.1 >= 10.0 && y.0 <= 5.0 && y.1 >= 6.0);
+    }
 
     #[test]
     fn a_signal_that_does_not_move_gets_a_readable_axis() {

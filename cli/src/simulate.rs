@@ -358,6 +358,7 @@ fn plot(path: &Path, scenario: &Scenario, simulation: &Simulation) -> Result<(),
         x_label: "time t (s)".to_owned(),
         y_label: y_label.to_owned(),
         lines,
+        equal_scale: false,
     };
     let attitude = panel(
         "Attitude",
@@ -448,13 +449,14 @@ fn plot(path: &Path, scenario: &Scenario, simulation: &Simulation) -> Result<(),
             ]
         }
     };
-    // The F-16's turn: its ground track, y_E against x_N (m).
+    // The F-16's turn: its ground track as a map, north up, east right (m).
     if matches!(scenario.vehicle, Vehicle::F16 { .. }) {
         use flightgen::layout::state_index as si;
         panels.push(Panel {
             title: "Ground track".to_owned(),
-            x_label: "x_N north (m)".to_owned(),
-            y_label: "y_E east (m)".to_owned(),
+            x_label: "y_E east (m)".to_owned(),
+            y_label: "x_N north (m)".to_owned(),
+            equal_scale: true,
             lines: vec![Line {
                 label: "track".to_owned(),
                 colour: PALETTE[0],
@@ -462,7 +464,7 @@ fn plot(path: &Path, scenario: &Scenario, simulation: &Simulation) -> Result<(),
                 points: simulation
                     .samples
                     .iter()
-                    .map(|s| (s.state[si::X_N], s.state[si::Y_E]))
+                    .map(|s| (s.state[si::Y_E], s.state[si::X_N]))
                     .collect(),
             }],
         });
@@ -563,6 +565,7 @@ fn input_panels(scenario: &Scenario, simulation: &Simulation) -> Vec<Panel> {
                 x_label: "time t (s)".to_owned(),
                 y_label: y_label.to_owned(),
                 lines: vec![line],
+                equal_scale: false,
             }),
         }
     }

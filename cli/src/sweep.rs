@@ -457,6 +457,7 @@ fn plot(path: &Path, name: &str, gamma: f64, args: &SweepArgs, rows: &[Row]) -> 
                 x_label: "true airspeed V (m/s)".to_owned(),
                 y_label: label.to_owned(),
                 lines,
+                equal_scale: false,
             });
         }
     }
@@ -488,6 +489,7 @@ fn plot(path: &Path, name: &str, gamma: f64, args: &SweepArgs, rows: &[Row]) -> 
             x_label: "real part (1/s)".to_owned(),
             y_label: "imaginary part (rad/s)".to_owned(),
             lines,
+            equal_scale: false,
         }
     };
     panels.push(pole_map(
