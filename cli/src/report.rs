@@ -222,13 +222,17 @@ pub fn trim(args: &ConditionArgs) -> Result<String, Failure> {
     Ok(text)
 }
 
-fn matrix_rows<const R: usize, const C: usize>(m: &nalgebra::SMatrix<f64, R, C>) -> Vec<Vec<f64>> {
+/// A matrix as JSON rows.
+pub(crate) fn matrix_rows<const R: usize, const C: usize>(
+    m: &nalgebra::SMatrix<f64, R, C>,
+) -> Vec<Vec<f64>> {
     (0..R)
         .map(|i| (0..C).map(|j| m[(i, j)]).collect())
         .collect()
 }
 
-fn matrix_table<const R: usize, const C: usize>(
+/// A matrix as a text table, rows named `<state>dot`, columns by `cols`.
+pub(crate) fn matrix_table<const R: usize, const C: usize>(
     title: &str,
     m: &nalgebra::SMatrix<f64, R, C>,
     rows: &[&str],

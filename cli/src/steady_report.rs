@@ -13,8 +13,8 @@ use nalgebra::SMatrix;
 use serde_json::{json, Map, Value};
 
 use crate::analysis::{condition_request, limits_envelope, print_warnings};
-use crate::numbers::{fixed, matrix_entry};
-use crate::report::{all_modes, mode_name, Figures};
+use crate::numbers::fixed;
+use crate::report::{all_modes, matrix_rows, matrix_table, mode_name, Figures};
 use crate::{ConditionArgs, Failure};
 
 /// The request of the command line: the file's default condition with the
@@ -203,34 +203,6 @@ pub fn trim<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
         let _ = writeln!(text, "  {name:<20} {value}");
     }
     Ok(text)
-}
-
-fn matrix_rows<const R: usize, const C: usize>(m: &SMatrix<f64, R, C>) -> Vec<Vec<f64>> {
-    (0..R)
-        .map(|i| (0..C).map(|j| m[(i, j)]).collect())
-        .collect()
-}
-
-fn matrix_table<const R: usize, const C: usize>(
-    title: &str,
-    m: &SMatrix<f64, R, C>,
-    rows: &[&str],
-    cols: &[&str],
-) -> String {
-    let mut text = format!("{title}\n{:>8}", "");
-    for col in cols {
-        let _ = write!(text, "{col:>12}");
-    }
-    text.push('\n');
-    let scale = m.amax();
-    for (i, row) in rows.iter().enumerate() {
-        let _ = write!(text, "{:>8}", format!("{row}dot"));
-        for j in 0..C {
-            let _ = write!(text, "{:>12}", matrix_entry(m[(i, j)], scale));
-        }
-        text.push('\n');
-    }
-    text
 }
 
 /// `flightgen linearize` through the general trim (body axes).
