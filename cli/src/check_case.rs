@@ -70,7 +70,8 @@ pub fn run(args: &CheckCaseArgs) -> Result<String, Failure> {
     let failing = results.iter().filter(|c| !c.passes()).count();
     let checked = results.iter().filter(|c| c.checked > 0).count();
     if checked == 0 {
-        print!("{text}");
+        // The verdict below is the exit status, whatever the write did.
+        crate::output::print_stdout(&text);
         return Err(Failure::Analysis(format!(
             "no column of {label} was checked: no NESC column names in common with {}, or no rows at common times (within {} s)",
             args.reference_dir.display(),
@@ -78,7 +79,7 @@ pub fn run(args: &CheckCaseArgs) -> Result<String, Failure> {
         )));
     }
     if failing > 0 {
-        print!("{text}");
+        crate::output::print_stdout(&text);
         return Err(Failure::Analysis(format!(
             "{failing} of {checked} columns lie outside the simulators' range plus margin"
         )));

@@ -253,10 +253,8 @@ fn main() -> ExitCode {
         Command::CheckCase(args) => check_case::run(args),
     };
     match result {
-        Ok(text) => {
-            print!("{text}");
-            ExitCode::SUCCESS
-        }
+        Ok(text) if output::print_stdout(&text) => ExitCode::SUCCESS,
+        Ok(_) => ExitCode::from(1),
         Err(Failure::Input(message)) => {
             eprintln!("error: {message}");
             ExitCode::from(2)

@@ -84,3 +84,21 @@ pub fn write_png_atomically(
         .map_err(|e| write_failure(path, &e.error))?;
     Ok(())
 }
+
+/// Writes the report to standard output; false when that failed. A reader
+/// that stops early (`| head`) closes the pipe: that ends the output, not
+/// the run, so it is no failure.
+pub fn print_stdout(text: &str) -> bool {
+    let mut stdout = std::io::stdout().lock();
+    match stdout
+        .write_all(text.as_bytes())
+        .and_then(|()| stdout.flush())
+    {
+        Ok(()) => true,
+        Err(error) if error.kind() == std::io::ErrorKind::BrokenPipe => true,
+        Err(error) => {
+            eprintln!("error: cannot write to standard output: {error}");
+            false
+        }
+    }
+}

@@ -17,10 +17,13 @@ use crate::plot::{draw_grid, Line, Panel, Stroke, PALETTE};
 use crate::{EarthArg, Failure, FormatArg, IntegratorArg, SimulateArgs};
 
 /// A number for the CSV: shortest round-trip text, in exponent form only
-/// when plain digits would be long.
+/// when plain digits would be long. Zero is `0` whatever its sign: a −0
+/// (z_d = −h at sea level) carries no information a reader should see.
 pub fn number(value: f64) -> String {
     let magnitude = value.abs();
-    if value == 0.0 || (1e-5..1e15).contains(&magnitude) {
+    if value == 0.0 {
+        "0".to_owned()
+    } else if (1e-5..1e15).contains(&magnitude) {
         format!("{value}")
     } else {
         format!("{value:e}")

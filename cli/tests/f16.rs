@@ -193,3 +193,42 @@ fn a_747_turn_and_pull_up_trim_through_the_command_line() {
         String::from_utf8_lossy(&output.stderr)
     );
 }
+
+const F16_TURN: &str = "core/scenarios/f16-coordinated-turn.toml";
+
+#[test]
+fn the_turn_csv_writes_zero_without_a_sign() {
+    let output = flightgen(&["simulate", F16_TURN, "--csv", "-"]);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let text = String::from_utf8(output.stdout).unwrap();
+    assert_eq!(
+        text.lines().count(),
+        1 + 1801,
+        "header and 0…180 s every 0.1 s"
+    );
+    // The turn starts at sea level, so z_d = −h = −0 there.
+    let fields: Vec<&str> = text.split([',', '\n']).collect();
+    assert!(fields.contains(&"0"));
+    assert!(!fields.contains(&"-0"), "a zero is written 0");
+}
+
+#[test]
+fn a_reader_that_closes_the_pipe_early_is_no_failure() {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_flightgen"))
+        .args(["simulate", F16_TURN, "--csv", "-"])
+        .current_dir(repo_root())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("flightgen runs");
+    // Closed before the run ends: its write meets a closed pipe (`| head`).
+    drop(child.stdout.take());
+    let output = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(output.status.success(), "{stderr}");
+    assert!(stderr.is_empty(), "nothing to report: {stderr}");
+}
