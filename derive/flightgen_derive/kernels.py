@@ -12,7 +12,7 @@ from typing import Callable
 
 import casadi as ca
 
-from . import aircraft, earth, f16, nesc_f16, rigid_body, table_example, tables, trim
+from . import aircraft, daveml_vehicle, earth, f16, nesc_f16, rigid_body, table_example, tables, trim
 from .daveml import manifest as daveml_manifest
 from .ir_export import ArgumentInfo
 
@@ -375,6 +375,43 @@ def daveml_kernels() -> tuple[Kernel, ...]:
                  for s in daveml_manifest.all_kernel_specs())
 
 
+def daveml_vehicle_kernels() -> tuple[Kernel, ...]:
+    """`<model>_force_moment` of every imported model with a [vehicle] table (daveml_vehicle.py)."""
+    def kernel(c: daveml_vehicle.Composition) -> Kernel:
+        def model() -> Model:
+            x = ca.SX.sym("x", len(daveml_vehicle.AIR_NAMES))
+            u, p = ca.SX.sym("u", len(c.controls)), ca.SX.sym("p", len(c.parameters))
+            y = daveml_vehicle.force_moment(c, x, u, p)
+            return Model(x, u, p, {"y": y, "dy_dx": ca.jacobian(y, x)})
+        controls = ArgumentInfo(
+            "u", f"controls: the inputs of {c.aero.relative} that are not air data, in SI (DAVE-ML varIDs: "
+                 f"{', '.join(v.var_id for v in c.controls) or 'none'})",
+            tuple(v.name for v in c.controls), tuple(daveml_si(v) for v in c.controls))
+        parameters = ArgumentInfo(
+            "p", f"constants and limits of {c.aero.relative} a vehicle file may set, in SI "
+                 "(model.toml vehicle.parameters)",
+            tuple(q.label for q in c.parameters), tuple(daveml_si(q.variable) for q in c.parameters))
+        inputs = (NESC_F16_AIR, controls, parameters)
+        return (
+            Kernel(c.kernel, f"DAVE-ML model {c.model}: body-axis force and moment about the centre of mass "
+                   "from air data (the round Earth's `vehicle.daveml`).", c.source, inputs,
+                   (NESC_F16_FORCE_MOMENT,), model),
+            Kernel(f"{c.kernel}_jacobian", f"Jacobian of the DAVE-ML model {c.model}'s force and moment with "
+                   "respect to the air data.", c.source, inputs, (DAVEML_FORCE_MOMENT_JACOBIAN,), model),
+        )
+    return tuple(k for c in daveml_vehicle.compositions(daveml_manifest.manifests()) for k in kernel(c))
+
+
+DAVEML_FORCE_MOMENT_JACOBIAN = ArgumentInfo(
+    "dy_dx", "Jacobian of the force and moment with respect to the air data",
+    rigid_body.FORCE_MOMENT_NAMES, (), nesc_f16.AIR_NAMES,
+)
+
+
+def daveml_si(variable: daveml_manifest.Variable) -> str:
+    return daveml_manifest.si_unit(variable).si
+
+
 # --- the NESC F-16 (nesc_f16.py) ---------------------------------------------
 
 NESC_F16_SOURCE = "derive/flightgen_derive/nesc_f16.py"
@@ -559,6 +596,7 @@ KERNELS: tuple[Kernel, ...] = (
     ),
     *daveml_kernels(),
     *NESC_F16_KERNELS,
+    *daveml_vehicle_kernels(),
 )
 
 KERNELS_BY_NAME: dict[str, Kernel] = {kernel.name: kernel for kernel in KERNELS}

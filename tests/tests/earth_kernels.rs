@@ -428,7 +428,7 @@ fn case(n: u32) -> Case {
         directory: reference_directory(n),
         model,
         parameters: body.mass_properties,
-        aerodynamics: body.aerodynamics,
+        aerodynamics: body.aerodynamics.clone(),
         wind: scenario.environment.wind,
         start,
     }

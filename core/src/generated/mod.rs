@@ -16,8 +16,12 @@
 //! | [`aircraft_xdot`](mod@aircraft_xdot) | 295 | State derivative of the aircraft: aerodynamics, thrust and the rigid-body equations, exact alpha-dot. |
 //! | [`brick_aero`](mod@brick_aero) | 17 | DAVE-ML model NESC brick aerodynamics (the NESC brick of check cases 2 and 3): outputs in SI. |
 //! | [`brick_aero_jacobian`](mod@brick_aero_jacobian) | 27 | Jacobian of the DAVE-ML model NESC brick aerodynamics (the NESC brick of check cases 2 and 3). |
+//! | [`brick_force_moment`](mod@brick_force_moment) | 40 | DAVE-ML model brick: body-axis force and moment about the centre of mass from air data (the round Earth's `vehicle.daveml`). |
+//! | [`brick_force_moment_jacobian`](mod@brick_force_moment_jacobian) | 172 | Jacobian of the DAVE-ML model brick's force and moment with respect to the air data. |
 //! | [`brick_inertia`](mod@brick_inertia) | 0 | DAVE-ML model NESC brick mass properties (the NESC brick of check cases 2 and 3): outputs in SI. |
 //! | [`cannonball_aero`](mod@cannonball_aero) | 0 | DAVE-ML model NESC cannonball aerodynamics (the NESC sphere of check cases 4-10): outputs in SI. |
+//! | [`cannonball_force_moment`](mod@cannonball_force_moment) | 15 | DAVE-ML model cannonball: body-axis force and moment about the centre of mass from air data (the round Earth's `vehicle.daveml`). |
+//! | [`cannonball_force_moment_jacobian`](mod@cannonball_force_moment_jacobian) | 48 | Jacobian of the DAVE-ML model cannonball's force and moment with respect to the air data. |
 //! | [`cannonball_inertia`](mod@cannonball_inertia) | 0 | DAVE-ML model NESC cannonball mass properties (the NESC sphere of check cases 4-10): outputs in SI. |
 //! | [`earth_rotating_sphere_fused`](mod@earth_rotating_sphere_fused) | 671 | State derivative and both Jacobians over a rotating sphere, 1/R² gravitation, in one pass. |
 //! | [`earth_rotating_sphere_outputs`](mod@earth_rotating_sphere_outputs) | 209 | Geodetic position, Euler angles and air data over a rotating sphere, 1/R² gravitation. |
@@ -71,8 +75,12 @@ pub mod aircraft_trim_steady;
 pub mod aircraft_xdot;
 pub mod brick_aero;
 pub mod brick_aero_jacobian;
+pub mod brick_force_moment;
+pub mod brick_force_moment_jacobian;
 pub mod brick_inertia;
 pub mod cannonball_aero;
+pub mod cannonball_force_moment;
+pub mod cannonball_force_moment_jacobian;
 pub mod cannonball_inertia;
 pub mod earth_rotating_sphere_fused;
 pub mod earth_rotating_sphere_outputs;
@@ -126,8 +134,12 @@ pub use aircraft_trim_steady::aircraft_trim_steady;
 pub use aircraft_xdot::aircraft_xdot;
 pub use brick_aero::brick_aero;
 pub use brick_aero_jacobian::brick_aero_jacobian;
+pub use brick_force_moment::brick_force_moment;
+pub use brick_force_moment_jacobian::brick_force_moment_jacobian;
 pub use brick_inertia::brick_inertia;
 pub use cannonball_aero::cannonball_aero;
+pub use cannonball_force_moment::cannonball_force_moment;
+pub use cannonball_force_moment_jacobian::cannonball_force_moment_jacobian;
 pub use cannonball_inertia::cannonball_inertia;
 pub use earth_rotating_sphere_fused::earth_rotating_sphere_fused;
 pub use earth_rotating_sphere_outputs::earth_rotating_sphere_outputs;

@@ -44,8 +44,9 @@ use core::fmt;
 
 pub use control_limits::{clamp_controls, clamp_to_travel, control_ranges, control_rates};
 pub use earth::{
-    earth_output, simulate_earth, Aerodynamics, Body, Earth, EarthOutputs, EarthSample,
-    EarthSimulation, EarthState, Environment, Wind,
+    daveml_model, daveml_models, earth_output, simulate_earth, Aerodynamics, Body,
+    DavemlAerodynamics, DavemlModel, Earth, EarthOutputs, EarthSample, EarthSimulation, EarthState,
+    Environment, Wind,
 };
 pub use inputs::{inputs_at, InputShape, InputSignal};
 pub use integrate::{Integrator, IntegratorStats};

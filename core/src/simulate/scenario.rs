@@ -199,6 +199,8 @@ struct VehicleSection {
     damped_body: Option<earth::DampedBodySection>,
     #[serde(default)]
     drag_body: Option<earth::DragBodySection>,
+    #[serde(default)]
+    daveml: Option<earth::DavemlSection>,
 }
 
 /// `vehicle.rigid_body`, in the kernel's parameter order.
@@ -461,6 +463,21 @@ fn vehicle(
     directory: &Path,
 ) -> Result<Vehicle, AircraftFileError> {
     let others = section.aircraft.is_some() || section.rigid_body.is_some();
+    if let Some(daveml) = &section.daveml {
+        let more = others
+            || section.inert_body.is_some()
+            || section.damped_body.is_some()
+            || section.drag_body.is_some();
+        if more {
+            return Err(file.field_error(
+                "vehicle",
+                Reason::ExactlyOneOf,
+                "[vehicle] gives `daveml` beside another vehicle",
+                "keep exactly one vehicle",
+            ));
+        }
+        return earth::daveml_vehicle(daveml, file, directory);
+    }
     let (inert, damped, drag) = (
         &section.inert_body,
         &section.damped_body,

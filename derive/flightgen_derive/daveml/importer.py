@@ -3,9 +3,13 @@
 scripts/import-daveml copies the files and writes model.toml beside them,
 then `scripts/regen` makes the IR, generated kernels and check-data tests.
 
-    scripts/import-daveml NAME FILE.dml... [--outputs [FILE=]VAR,VAR...]... [--replace] [--no-regen]
+    scripts/import-daveml NAME FILE.dml... [--outputs [FILE=]VAR,VAR...]... [--parameters VAR,...] [--replace] [--no-regen]
 
-Nothing is written unless every file reads, every output is known and every
+When one file gives aerodynamic coefficients and another the mass
+properties, by their AIAA S-119 names, the model is also composed into a
+force-and-moment kernel (model.toml's [vehicle]; daveml_vehicle.py) and a
+starter vehicle file core/vehicles/NAME.toml is written (not over an
+existing one unless --replace). Nothing is written unless every file reads, every output is known and every
 check-data shot passes in CasADi. Exit codes: 0 done, 1 a shot failed or
 regen failed, 2 bad input (the message names the file, line and element).
 docs/daveml.md describes the workflow; docs/troubleshooting.md lists the errors.
@@ -25,13 +29,15 @@ from typing import NoReturn, Sequence
 
 from .check import run_shots
 from .errors import DavemlError
-from .manifest import MANIFEST, MODEL_DIRECTORY, Imported, ModelFile, Manifest, kernel_name, parse_manifest, read
+from .manifest import (MANIFEST, MODEL_DIRECTORY, Imported, ModelFile, Manifest, VehicleSpec, kernel_name,
+                       parse_manifest, read)
 from .model import si_unit
 
 PROGRAM = "import-daveml"
 NAME = re.compile(r"[a-z][a-z0-9_-]*\Z")
 EXIT_FAILED, EXIT_USAGE = 1, 2
 REPOSITORY = Path(__file__).resolve().parents[3]
+VEHICLE_DIRECTORY = REPOSITORY / "core" / "vehicles"
 
 
 class Parser(argparse.ArgumentParser):
@@ -77,7 +83,35 @@ def manifest_text(manifest: Manifest, items: Sequence[Imported]) -> str:
         lines += ["", "[[files]]", f"file = {_toml(entry.path.name)}"]
         if entry.outputs:
             lines.append("outputs = [" + ", ".join(_toml(o) for o in entry.outputs) + "]")
+    if manifest.vehicle is not None:
+        v = manifest.vehicle
+        lines += ["", "# Composed into the kernel " + f"{manifest.name}_force_moment (docs/daveml.md, \"Flying a model\").",
+                  "[vehicle]", f"aero = {_toml(v.aero.name)}", f"inertia = {_toml(v.inertia.name)}",
+                  "parameters = [" + ", ".join(_toml(p) for p in v.parameters) + "]"]
     return "\n".join(lines) + "\n"
+
+
+def vehicle_spec(manifest: Manifest, items: Sequence[Imported], parameters: tuple[str, ...]) -> VehicleSpec | None:
+    """The [vehicle] of a model that composes (one aero and one inertia file
+    by their outputs' names, and the composition accepts them), else None;
+    why not is printed."""
+    from .. import daveml_vehicle as dv
+    aero = [i for i in items if {v.name for v in i.outputs} <= set(dv.AERO_OUTPUTS)]
+    inertia = [i for i in items if {v.name for v in i.outputs} <= set(dv.INERTIA_OUTPUTS)]
+    if len(aero) != 1 or len(inertia) != 1:
+        print(f"not composed into a vehicle: {len(aero)} files give only aerodynamic coefficients and "
+              f"{len(inertia)} only mass properties (by their S-119 names); one of each is needed")
+        return None
+    spec = VehicleSpec(aero[0].model.path, inertia[0].model.path, parameters, manifest.directory / MANIFEST)
+    try:
+        dv.composition(Manifest(manifest.name, manifest.doc, manifest.source, manifest.directory,
+                                manifest.files, spec))
+    except DavemlError as error:
+        if parameters:
+            fail(str(error))
+        print(f"not composed into a vehicle: {error}")
+        return None
+    return spec
 
 
 def _toml(text: str) -> str:
@@ -92,9 +126,12 @@ def main(argv: Sequence[str]) -> int:
                         help="the outputs of a file (varIDs or names); default: those flagged <isOutput/>")
     parser.add_argument("--doc", default=None, help="one line saying what the model is")
     parser.add_argument("--source", default=None, help="where the model comes from (default: the files given)")
+    parser.add_argument("--parameters", default="", metavar="VAR,VAR",
+                        help="constants of the aero file a vehicle file may set (varIDs or names)")
     parser.add_argument("--replace", action="store_true", help="replace an imported model of the same name")
     parser.add_argument("--no-regen", action="store_true", help="do not run scripts/regen afterwards")
     parser.add_argument("--models-dir", type=Path, default=MODEL_DIRECTORY, help=argparse.SUPPRESS)
+    parser.add_argument("--vehicles-dir", type=Path, default=VEHICLE_DIRECTORY, help=argparse.SUPPRESS)
     arguments = parser.parse_args(argv)
     if not NAME.match(arguments.name):
         parser.error(f"NAME {arguments.name!r} must start with a lower-case letter and hold only a-z, 0-9, _ and -")
@@ -130,13 +167,19 @@ def main(argv: Sequence[str]) -> int:
         fail(f"{len(failed)} checked outputs of the files' own check data disagree with the import (above)",
              EXIT_FAILED)
 
+    parameters = tuple(p for p in arguments.parameters.split(",") if p)
+    vehicle = vehicle_spec(manifest, items, parameters)
+    if parameters and vehicle is None:
+        fail("--parameters is given, but the model does not compose into a vehicle (above)")
     arguments.models_dir.mkdir(parents=True, exist_ok=True)
     stage = Path(tempfile.mkdtemp(prefix=f".{arguments.name}.", dir=arguments.models_dir))
     try:
         for f in files:
             shutil.copyfile(f, stage / f.name)
+        staged_vehicle = None if vehicle is None else VehicleSpec(
+            target / vehicle.aero.name, target / vehicle.inertia.name, vehicle.parameters, target / MANIFEST)
         staged = Manifest(prefix, manifest.doc, manifest.source, target,
-                          tuple(ModelFile(target / e.path.name, e.outputs) for e in manifest.files))
+                          tuple(ModelFile(target / e.path.name, e.outputs) for e in manifest.files), staged_vehicle)
         (stage / MANIFEST).write_text(manifest_text(staged, items), encoding="utf-8")
         parse_manifest(stage / MANIFEST)
         if target.exists():
@@ -151,6 +194,9 @@ def main(argv: Sequence[str]) -> int:
         shutil.rmtree(stage, ignore_errors=True)
         raise
     print(f"imported {arguments.name!r} into {target}: {len(items)} files, {checked} check-data shots pass")
+    if vehicle is not None:
+        write_vehicle_file(parse_manifest(target / MANIFEST), arguments.vehicles_dir, arguments.name,
+                           arguments.replace)
     for item in items:
         print(f"  {item.kernel}: {len(item.model.inputs)} inputs -> {len(item.outputs)} outputs, "
               f"{len(item.model.functions)} tables, {len(item.model.shots)} shots")
@@ -158,6 +204,22 @@ def main(argv: Sequence[str]) -> int:
         print("next: scripts/regen (IR, generated kernels, check-data tests)")
         return 0
     return EXIT_FAILED if subprocess.call([str(REPOSITORY / "scripts" / "regen")]) else 0
+
+
+def write_vehicle_file(manifest: Manifest, directory: Path, name: str, replace: bool) -> None:
+    from .. import daveml_vehicle as dv
+    from ..__main__ import write_atomically
+    from ..daveml_vehicle_file import vehicle_file_text
+    composition = dv.composition(manifest)
+    assert composition is not None
+    path = directory / f"{name}.toml"
+    print(f"  {composition.kernel}: {len(composition.controls)} controls, {len(composition.parameters)} parameters")
+    if path.exists() and not replace:
+        print(f"  kept {path} (it exists; --replace rewrites it)")
+        return
+    directory.mkdir(parents=True, exist_ok=True)
+    write_atomically(path, vehicle_file_text(composition, manifest.doc, manifest.source))
+    print(f"  wrote the starter vehicle file {path}: fly it with [vehicle.daveml] file = \"…\" (docs/daveml.md)")
 
 
 if __name__ == "__main__":

@@ -6,6 +6,10 @@
     [[files]]
     file = "aero.dml"                 # beside model.toml
     outputs = ["cx", "cy"]            # optional: varIDs or names; default the <isOutput/> ones
+    [vehicle]                         # optional: compose a 6-DOF force and moment (daveml_vehicle.py)
+    aero = "aero.dml"                 # the coefficients
+    inertia = "inertia.dml"           # the mass properties (a file without inputs)
+    parameters = ["CD"]               # optional: constants of the aero file a vehicle file may set
 
 Each file becomes the kernel `<name>_<file stem>` (x → y: its inputs in SI,
 its outputs in SI) and, if it has inputs, `<name>_<file stem>_jacobian`
@@ -39,12 +43,23 @@ class ModelFile:
 
 
 @dataclass(frozen=True)
+class VehicleSpec:
+    """model.toml's [vehicle]: which files compose the force-and-moment kernel."""
+
+    aero: Path
+    inertia: Path
+    parameters: tuple[str, ...]
+    manifest: Path
+
+
+@dataclass(frozen=True)
 class Manifest:
     name: str
     doc: str
     source: str
     directory: Path
     files: tuple[ModelFile, ...]
+    vehicle: VehicleSpec | None = None
 
 
 @dataclass(frozen=True)
@@ -76,9 +91,9 @@ def parse_manifest(path: Path) -> Manifest:
         data = tomllib.loads(path.read_text(encoding="utf-8"))
     except (OSError, tomllib.TOMLDecodeError) as error:
         raise fail(str(error)) from None
-    unknown = set(data) - {"name", "doc", "source", "files"}
+    unknown = set(data) - {"name", "doc", "source", "files", "vehicle"}
     if unknown:
-        raise fail(f"unknown field {sorted(unknown)[0]!r} (expected name, doc, source, files)")
+        raise fail(f"unknown field {sorted(unknown)[0]!r} (expected name, doc, source, files, vehicle)")
     for key in ("name", "doc", "source"):
         if not isinstance(data.get(key), str):
             raise fail(f"field {key!r} must be a string")
@@ -94,7 +109,26 @@ def parse_manifest(path: Path) -> Manifest:
         files.append(ModelFile(path.parent / entry["file"], tuple(outputs)))
     if not files:
         raise fail("lists no [[files]]")
-    return Manifest(data["name"], data["doc"], data["source"], path.parent, tuple(files))
+    vehicle = _vehicle(data["vehicle"], path, files, fail) if "vehicle" in data else None
+    return Manifest(data["name"], data["doc"], data["source"], path.parent, tuple(files), vehicle)
+
+
+def _vehicle(table: object, path: Path, files: list[ModelFile], fail: Callable[[str], DavemlError]) -> VehicleSpec:
+    if not isinstance(table, dict) or set(table) - {"aero", "inertia", "parameters"}:
+        raise fail("[vehicle] must be a table with 'aero', 'inertia' (file names of [[files]]) "
+                   "and optionally 'parameters'")
+    listed = {f.path.name for f in files}
+    chosen = []
+    for key in ("aero", "inertia"):
+        name = table.get(key)
+        if not isinstance(name, str) or name not in listed:
+            raise fail(f"vehicle.{key} must name one of the [[files]] ({', '.join(sorted(listed))}); "
+                       f"it is {name!r}")
+        chosen.append(path.parent / name)
+    parameters = table.get("parameters", [])
+    if not isinstance(parameters, list) or not all(isinstance(p, str) for p in parameters):
+        raise fail("vehicle.parameters must be a list of strings (constants of the aero file, by varID or name)")
+    return VehicleSpec(chosen[0], chosen[1], tuple(parameters), path)
 
 
 def kernel_name(manifest_name: str, file: Path) -> str:

@@ -92,31 +92,39 @@ class Model:
             self._tables[key] = tables.project_table(function, self.breakpoints, name, variable.units)
         return self._tables[key]  # type: ignore[return-value]
 
-    def evaluate(self, inputs: dict[str, ca.SX]) -> dict[str, ca.SX]:
-        """Every variable's SX, in the model's units, from the inputs' (by varID)."""
+    def evaluate(self, inputs: dict[str, ca.SX], constants: dict[str, ca.SX] | None = None) -> dict[str, ca.SX]:
+        """Every variable's SX, in the model's units, from the inputs' (by
+        varID); `constants` replace the initialValue of those constants (by
+        varID) and the limits `<varID>.minValue` / `.maxValue`."""
         values: dict[str, ca.SX] = {}
+        constants = constants or {}
         for variable in self.variables.values():
             if variable.kind == "input":
                 value = inputs[variable.var_id]
             elif variable.kind == "constant":
-                value = ca.SX(variable.initial_value)
+                value = constants.get(variable.var_id, ca.SX(variable.initial_value))
             elif variable.kind == "calculation":
                 value = mathml.to_sx(variable.calculation, values)
             else:
                 function = self.functions[variable.var_id]
                 arguments = [values[i.var_id] for i in function.independents]
                 value = tables.lookup(function, self.table(function), self.breakpoints, arguments)
-            if variable.minimum is not None:
-                value = ca.if_else(value < variable.minimum, variable.minimum, value)
-            if variable.maximum is not None:
-                value = ca.if_else(value > variable.maximum, variable.maximum, value)
+            minimum = constants.get(f"{variable.var_id}.minValue", variable.minimum)
+            maximum = constants.get(f"{variable.var_id}.maxValue", variable.maximum)
+            if minimum is not None:
+                value = ca.if_else(value < minimum, minimum, value)
+            if maximum is not None:
+                value = ca.if_else(value > maximum, maximum, value)
             values[variable.var_id] = value
         return values
 
-    def si_outputs(self, x: ca.SX, outputs: Sequence[Variable]) -> ca.SX:
-        """The outputs in SI from the inputs in SI (x, in the order of `inputs`)."""
+    def si_outputs(self, x: ca.SX, outputs: Sequence[Variable],
+                   constants: Sequence[tuple[str, Variable, ca.SX]] = ()) -> ca.SX:
+        """The outputs in SI from the inputs in SI (x, in the order of
+        `inputs`), with `constants` (key as for `evaluate`, its variable, the
+        value in SI) in place of the file's values."""
         native = {v.var_id: x[k] / si_unit(v).factor for k, v in enumerate(self.inputs)}
-        values = self.evaluate(native)
+        values = self.evaluate(native, {key: value / si_unit(v).factor for key, v, value in constants})
         return ca.vertcat(*[values[v.var_id] * si_unit(v).factor for v in outputs])
 
 

@@ -19,7 +19,7 @@ pub(crate) fn mass_and_air(scenario: &Scenario) -> Result<([f64; 7], Aerodynamic
         ));
     }
     match &scenario.vehicle {
-        Vehicle::Body(body) => Ok((body.mass_properties, body.aerodynamics)),
+        Vehicle::Body(body) => Ok((body.mass_properties, body.aerodynamics.clone())),
         Vehicle::RigidBody(body) => Ok((
             [
                 body.mass(),

@@ -17,6 +17,9 @@
 //! start, `earth_*_xdot` for the motion and `earth_*_outputs` for the air
 //! data the aerodynamics read and for every sample.
 
+mod daveml;
+mod daveml_models;
+mod daveml_section;
 mod initial;
 mod model;
 mod run;
@@ -24,11 +27,13 @@ mod section;
 mod vehicle;
 mod wind;
 
+pub use daveml::{daveml_model, daveml_models, DavemlAerodynamics, DavemlModel};
 pub use model::{earth_output, Earth, EarthOutputs, EarthState};
 pub use run::simulate_earth;
 pub use vehicle::{Aerodynamics, Body};
 pub use wind::Wind;
 
+pub(crate) use daveml_section::{daveml_vehicle, DavemlSection};
 pub(crate) use section::{
     body_vehicle, check, environment, geodetic_initial, DampedBodySection, DragBodySection,
     EnvironmentSection, GeodeticSection, InertBodySection,

@@ -51,13 +51,13 @@ struct WindPoint {
 /// `inertia = { … }` of a body, kg·m² (docs/conventions.md, "Inertia").
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-struct InertiaSection {
-    ix: f64,
-    iy: f64,
-    iz: f64,
-    ixy: f64,
-    iyz: f64,
-    ixz: f64,
+pub(super) struct InertiaSection {
+    pub(super) ix: f64,
+    pub(super) iy: f64,
+    pub(super) iz: f64,
+    pub(super) ixy: f64,
+    pub(super) iyz: f64,
+    pub(super) ixz: f64,
 }
 
 /// What every body kind gives: its source, mass and inertia.
@@ -328,7 +328,7 @@ fn body(
 
 /// The tensor [[Ix, −Ixy, −Ixz], [−Ixy, Iy, −Iyz], [−Ixz, −Iyz, Iz]] is
 /// positive definite (Sylvester's criterion), as a real body's is.
-fn positive_definite(i: &InertiaSection) -> Result<(), Broken> {
+pub(super) fn positive_definite(i: &InertiaSection) -> Result<(), Broken> {
     let minor2 = i.ix * i.iy - i.ixy * i.ixy;
     let det = i.ix * (i.iy * i.iz - i.iyz * i.iyz)
         - i.ixy * (i.ixy * i.iz + i.iyz * i.ixz)
@@ -393,6 +393,7 @@ pub(crate) fn check(scenario: &Scenario, file: &TomlFile<'_>) -> Result<(), Airc
             Aerodynamics::None => "inert_body",
             Aerodynamics::Damping { .. } => "damped_body",
             Aerodynamics::ConstantDrag { .. } => "drag_body",
+            Aerodynamics::Daveml(_) => "daveml",
         };
         return Err(needs_round(
             &format!("vehicle.{kind}"),

@@ -9,6 +9,7 @@
 //! rates; the shear's own vorticity (∂w/∂h, 3e-3 rad/s in case 8) is left
 //! out, as the NESC simulators leave it out.
 
+use super::daveml::DavemlAerodynamics;
 use super::model::{earth_output as y, EarthOutputs};
 
 /// A vehicle flown over a round Earth.
@@ -22,8 +23,9 @@ pub struct Body {
     pub source: String,
 }
 
-/// The aerodynamic models of the NESC check cases (NASA/TM-2015-218675).
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// The aerodynamic models of the NESC check cases (NASA/TM-2015-218675),
+/// and an imported DAVE-ML model's.
+#[derive(Clone, Debug, PartialEq)]
 pub enum Aerodynamics {
     /// No aerodynamic force or moment (`vehicle.inert_body`).
     None,
@@ -51,6 +53,9 @@ pub enum Aerodynamics {
         /// Drag coefficient, –.
         cd: f64,
     },
+    /// An imported DAVE-ML model's generated force and moment
+    /// (`vehicle.daveml`, daveml.rs).
+    Daveml(DavemlAerodynamics),
 }
 
 impl Aerodynamics {
@@ -60,6 +65,7 @@ impl Aerodynamics {
         let (density, airspeed) = (y[y::DENSITY], y[y::AIRSPEED]);
         match *self {
             Aerodynamics::None => [0.0; 6],
+            Aerodynamics::Daveml(ref model) => model.force_moment(y),
             Aerodynamics::Damping {
                 area,
                 span,
