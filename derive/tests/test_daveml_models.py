@@ -106,6 +106,10 @@ class ImportWorkflowTest(unittest.TestCase):
                 self.assertIn("check-data shots pass", output)
                 manifest = parse_manifest(models / f"{name}-copy" / "model.toml")
                 self.assertEqual(manifest.name, f"{name}_copy")
+                # Composable: a [vehicle] and a starter vehicle file beside the scratch models.
+                self.assertIsNotNone(manifest.vehicle)
+                starter = Path(scratch) / "vehicles" / f"{name}-copy.toml"
+                self.assertIn(f'model = "{name}_copy"', starter.read_text(encoding="utf-8"))
                 specs = {s.name: s for s in kernel_specs(manifest)}
                 self.assertIn(f"{name}_copy_aero", specs)
                 for item in read(manifest):

@@ -131,7 +131,7 @@ def main(argv: Sequence[str]) -> int:
     parser.add_argument("--replace", action="store_true", help="replace an imported model of the same name")
     parser.add_argument("--no-regen", action="store_true", help="do not run scripts/regen afterwards")
     parser.add_argument("--models-dir", type=Path, default=MODEL_DIRECTORY, help=argparse.SUPPRESS)
-    parser.add_argument("--vehicles-dir", type=Path, default=VEHICLE_DIRECTORY, help=argparse.SUPPRESS)
+    parser.add_argument("--vehicles-dir", type=Path, default=None, help=argparse.SUPPRESS)
     arguments = parser.parse_args(argv)
     if not NAME.match(arguments.name):
         parser.error(f"NAME {arguments.name!r} must start with a lower-case letter and hold only a-z, 0-9, _ and -")
@@ -195,8 +195,11 @@ def main(argv: Sequence[str]) -> int:
         raise
     print(f"imported {arguments.name!r} into {target}: {len(items)} files, {checked} check-data shots pass")
     if vehicle is not None:
-        write_vehicle_file(parse_manifest(target / MANIFEST), arguments.vehicles_dir, arguments.name,
-                           arguments.replace)
+        # Beside a scratch models directory (tests), the project's core/vehicles/ for the project's.
+        vehicles = arguments.vehicles_dir or (
+            VEHICLE_DIRECTORY if arguments.models_dir.resolve() == MODEL_DIRECTORY.resolve()
+            else arguments.models_dir.parent / "vehicles")
+        write_vehicle_file(parse_manifest(target / MANIFEST), vehicles, arguments.name, arguments.replace)
     for item in items:
         print(f"  {item.kernel}: {len(item.model.inputs)} inputs -> {len(item.outputs)} outputs, "
               f"{len(item.model.functions)} tables, {len(item.model.shots)} shots")
