@@ -46,7 +46,7 @@ pub use control_limits::{clamp_controls, clamp_to_travel, control_ranges, contro
 pub use earth::{
     daveml_model, daveml_models, earth_output, simulate_earth, Aerodynamics, Body,
     DavemlAerodynamics, DavemlModel, Earth, EarthOutputs, EarthSample, EarthSimulation, EarthState,
-    Environment, Wind,
+    Environment, ForceMomentKernel, Wind,
 };
 pub use inputs::{inputs_at, InputShape, InputSignal};
 pub use integrate::{Integrator, IntegratorStats};

@@ -9,6 +9,11 @@ use std::fmt;
 use super::daveml_models::MODELS;
 use super::model::{earth_output as y, EarthOutputs};
 
+/// A composed model's force-and-moment kernel on slices: `x` = (u_a, v_a,
+/// w_a m/s, p, q, r rad/s, h m, ρ kg/m³, a m/s), `u`, `p` → `y` = (X, Y,
+/// Z N, L, M, N N·m); false if `u` or `p` has the wrong length.
+pub type ForceMomentKernel = fn(&[f64; 9], &[f64], &[f64], &mut [f64; 6]) -> bool;
+
 /// One composed model: its kernels, labels and units (an entry of the
 /// generated registry).
 pub struct DavemlModel {
@@ -28,10 +33,8 @@ pub struct DavemlModel {
     pub parameter_units: &'static [&'static str],
     /// Their values in the file, SI.
     pub parameter_defaults: &'static [f64],
-    /// The kernel on slices: `x` = (u_a, v_a, w_a m/s, p, q, r rad/s, h m,
-    /// ρ kg/m³, a m/s) → `y` = (X, Y, Z N, L, M, N N·m); false if `u` or
-    /// `p` has the wrong length.
-    pub force_moment: fn(&[f64; 9], &[f64], &[f64], &mut [f64; 6]) -> bool,
+    /// The kernel `kernel`.
+    pub force_moment: ForceMomentKernel,
     /// The inertia file's mass properties as the round-Earth kernels' `p`:
     /// m kg, Ix, Iy, Iz, Ixy, Iyz, Ixz kg·m².
     pub mass_properties: fn() -> [f64; 7],

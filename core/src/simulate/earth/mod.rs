@@ -27,7 +27,7 @@ mod section;
 mod vehicle;
 mod wind;
 
-pub use daveml::{daveml_model, daveml_models, DavemlAerodynamics, DavemlModel};
+pub use daveml::{daveml_model, daveml_models, DavemlAerodynamics, DavemlModel, ForceMomentKernel};
 pub use model::{earth_output, Earth, EarthOutputs, EarthState};
 pub use run::simulate_earth;
 pub use vehicle::{Aerodynamics, Body};
