@@ -101,13 +101,14 @@ class ImportWorkflowTest(unittest.TestCase):
             models = Path(scratch) / "models"
             for name in ("brick", "cannonball"):
                 files = [str(MODEL_DIRECTORY / name / f) for f in ("aero.dml", "inertia.dml")]
-                code, output = run_importer(f"{name}-copy", *files, "--models-dir", str(models), "--no-regen")
+                code, output = run_importer(f"{name}-copy", *files, "--models-dir", str(models), "--no-regen",
+                                            "--parameters", "CD")
                 self.assertEqual(code, 0, output)
                 self.assertIn("check-data shots pass", output)
                 manifest = parse_manifest(models / f"{name}-copy" / "model.toml")
                 self.assertEqual(manifest.name, f"{name}_copy")
                 # Composable: a [vehicle] and a starter vehicle file beside the scratch models.
-                self.assertIsNotNone(manifest.vehicle)
+                self.assertEqual(manifest.vehicle.parameters, ("CD",))
                 starter = Path(scratch) / "vehicles" / f"{name}-copy.toml"
                 self.assertIn(f'model = "{name}_copy"', starter.read_text(encoding="utf-8"))
                 specs = {s.name: s for s in kernel_specs(manifest)}

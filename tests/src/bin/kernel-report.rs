@@ -606,6 +606,63 @@ fn measure_daveml(report: &mut Report) {
     }
 }
 
+/// The composed DAVE-ML vehicles (`<model>_force_moment`) against the NESC
+/// facts' reference (`daveml_vehicle_reference`), their Jacobians against
+/// central differences; as tests/tests/nesc_daveml.rs does.
+fn measure_daveml_vehicles(report: &mut Report) {
+    use flightgen_tests::daveml_vehicle_reference as reference;
+    use k::{brick_force_moment_jacobian as bj, cannonball_force_moment_jacobian as cj};
+    let (brick, (ball, _)) = (reference::brick(), reference::cannonball());
+    let scale = [100.0, 100.0, 100.0, 1.0, 1.0, 1.0, 1000.0, 1.0, 300.0];
+    let mut rng = fastrand::Rng::with_seed(0xDA7E_0B1C);
+    for _ in 0..POINTS {
+        let mut uniform = |low: f64, high: f64| low + (high - low) * rng.f64();
+        let x = [
+            uniform(30.0, 300.0),
+            uniform(-30.0, 30.0),
+            uniform(-60.0, 60.0),
+            uniform(-2.0, 2.0),
+            uniform(-2.0, 2.0),
+            uniform(-2.0, 2.0),
+            uniform(0.0, 15_000.0),
+            uniform(0.2, 1.3),
+            uniform(290.0, 340.0),
+        ];
+        let p = [uniform(0.0, 0.5), -1.0, -0.5, -2.0, 0.1524];
+        let damping = [p[1], p[2], p[3]];
+        let value = |x: &[f64; 9]| {
+            let mut y = [0.0; 6];
+            k::brick_force_moment(x, &[], &p, &mut y);
+            y
+        };
+        let expected = reference::force_moment(&brick, p[0], damping, &x);
+        report.state("brick_force_moment", worst(&value(&x), &expected, &[]));
+        let mut nz = [0.0; bj::DY_DX_NNZ];
+        bj::brick_force_moment_jacobian(&x, &[], &p, &mut nz);
+        let exact: SMatrix<f64, 6, 9> = dense(&bj::DY_DX_COLIND, &bj::DY_DX_ROW, &nz);
+        let fd = jacobian(value, &x, &scale);
+        report.jacobian(
+            "brick_force_moment_jacobian",
+            worst(exact.as_slice(), &fd, &scale),
+        );
+        let value = |x: &[f64; 9]| {
+            let mut y = [0.0; 6];
+            k::cannonball_force_moment(x, &[], &[p[0]], &mut y);
+            y
+        };
+        let expected = reference::force_moment(&ball, p[0], [0.0; 3], &x);
+        report.state("cannonball_force_moment", worst(&value(&x), &expected, &[]));
+        let mut nz = [0.0; cj::DY_DX_NNZ];
+        cj::cannonball_force_moment_jacobian(&x, &[], &[p[0]], &mut nz);
+        let exact: SMatrix<f64, 6, 9> = dense(&cj::DY_DX_COLIND, &cj::DY_DX_ROW, &nz);
+        let fd = jacobian(value, &x, &scale);
+        report.jacobian(
+            "cannonball_force_moment_jacobian",
+            worst(exact.as_slice(), &fd, &scale),
+        );
+    }
+}
+
 /// Kernels of imported DAVE-ML models: their reference is the check data of
 /// their files (tests/tests/daveml_check_*.rs), not measured here.
 fn is_imported(kernel: &str) -> bool {
@@ -639,6 +696,7 @@ fn main() -> ExitCode {
     measure_steady_trim(&mut report);
     measure_tables(&mut report);
     measure_daveml(&mut report);
+    measure_daveml_vehicles(&mut report);
     println!(
         "{:<30} {:>8} {:>8} {:>7}  {:>16} {:>16}",
         "kernel", "IR ops", "emitted", "sin_cos", "ẋ vs reference", "∂ vs fin. diff."
