@@ -17,6 +17,7 @@ pub fn load(args: &ConditionArgs) -> Result<ModelFile, Failure> {
         let names: &[&str] = match &model {
             ModelFile::Coefficients(_) => &flightgen::layout::AIRCRAFT_PARAM_NAMES,
             ModelFile::F16(_) => &flightgen::layout::F16_PARAM_NAMES,
+            ModelFile::NescF16(_) => &flightgen::layout::NESC_F16_PARAM_NAMES,
             ModelFile::Derivatives(_) => {
                 return Err(Failure::Input(format!(
                 "--set {assignment}: {} is a derivative table, whose values cannot be overridden; \
@@ -44,6 +45,7 @@ pub fn load(args: &ConditionArgs) -> Result<ModelFile, Failure> {
         let known = match &mut model {
             ModelFile::Coefficients(aircraft) => aircraft.set_param(name, value),
             ModelFile::F16(aircraft) => aircraft.set_param(name, value),
+            ModelFile::NescF16(aircraft) => aircraft.set_param(name, value),
             ModelFile::Derivatives(_) => None,
         };
         known.ok_or_else(|| bad(format!("`{name}` is not a parameter of this aircraft")))?;
@@ -63,6 +65,10 @@ pub fn coefficient_aircraft(args: &ConditionArgs) -> Result<Aircraft, Failure> {
         ))),
         ModelFile::F16(_) => Err(Failure::Input(format!(
             "{} is the F-16 (kind = \"f16\"), which this command does not take",
+            args.aircraft.display()
+        ))),
+        ModelFile::NescF16(_) => Err(Failure::Input(format!(
+            "{} is the NESC F-16 (kind = \"nesc-f16\"), which this command does not take",
             args.aircraft.display()
         ))),
     }
@@ -201,8 +207,8 @@ pub fn subsystems(
                 },
             ))
         }
-        ModelFile::F16(_) => Err(Failure::Input(format!(
-            "{} is the F-16, whose modes come from its own trim (flightgen modes takes it directly)",
+        ModelFile::F16(_) | ModelFile::NescF16(_) => Err(Failure::Input(format!(
+            "{} is an F-16 table model, whose modes come from its own trim (flightgen modes takes it directly)",
             args.aircraft.display()
         ))),
         ModelFile::Derivatives(table) => {

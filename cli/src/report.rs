@@ -126,7 +126,7 @@ fn trim_context_json(aircraft: &Aircraft, args: &ConditionArgs, point: &TrimPoin
     })
 }
 
-/// The F-16 always, and a coefficient-form aircraft in a turn or pull-up,
+/// Both F-16s always, and a coefficient-form aircraft in a turn or pull-up,
 /// go through the general trim ([`crate::steady_report`]).
 enum Route {
     Wingslevel(Box<Aircraft>),
@@ -137,10 +137,13 @@ enum Route {
 
 fn route(args: &ConditionArgs) -> Result<Route, Failure> {
     use flightgen::aircraft::ModelFile;
-    use flightgen::vehicle::{CoefficientVehicle, F16Vehicle, LoadedVehicle};
+    use flightgen::vehicle::{CoefficientVehicle, F16Vehicle, LoadedVehicle, NescF16Vehicle};
     match load(args)? {
         ModelFile::F16(aircraft) => Ok(Route::Steady(LoadedVehicle::F16(Box::new(
             F16Vehicle::new(aircraft),
+        )))),
+        ModelFile::NescF16(aircraft) => Ok(Route::Steady(LoadedVehicle::NescF16(Box::new(
+            NescF16Vehicle::new(aircraft),
         )))),
         ModelFile::Coefficients(aircraft) if args.manoeuvre() => Ok(Route::Steady(
             LoadedVehicle::Coefficients(Box::new(CoefficientVehicle::new(aircraft))),
@@ -155,6 +158,9 @@ macro_rules! on_vehicle {
     ($vehicle:expr, $f:path, $args:expr) => {
         match &$vehicle {
             flightgen::vehicle::LoadedVehicle::F16(v) => {
+                $f(v.as_ref(), &v.aircraft.flight_condition, $args)
+            }
+            flightgen::vehicle::LoadedVehicle::NescF16(v) => {
                 $f(v.as_ref(), &v.aircraft.flight_condition, $args)
             }
             flightgen::vehicle::LoadedVehicle::Coefficients(v) => {

@@ -208,9 +208,9 @@ pub fn run(args: &SweepArgs) -> Result<String, Failure> {
                 args.aircraft.display()
             )))
         }
-        Ok(flightgen::aircraft::ModelFile::F16(_)) => {
+        Ok(flightgen::aircraft::ModelFile::F16(_) | flightgen::aircraft::ModelFile::NescF16(_)) => {
             return Err(Failure::Input(format!(
-                "{} is the F-16 (kind = \"f16\"); a sweep needs a coefficient-form aircraft (kind = \"coefficients\")",
+                "{} is an F-16 table model (kind = \"f16\" or \"nesc-f16\"); a sweep needs a coefficient-form aircraft (kind = \"coefficients\")",
                 args.aircraft.display()
             )))
         }

@@ -18,6 +18,10 @@ use crate::generated::{
 use crate::generated::{
     aircraft_trim_steady, f16_dxdot_du, f16_dxdot_dx, f16_fused, f16_trim_steady, f16_xdot,
 };
+use crate::generated::{
+    nesc_f16_dxdot_du, nesc_f16_dxdot_dx, nesc_f16_force_moment, nesc_f16_fused,
+    nesc_f16_trim_steady, nesc_f16_xdot,
+};
 
 /// Length of the state array, shared by every vehicle.
 pub const STATE_LEN: usize = rigid_body_fused::X_NROW;
@@ -89,6 +93,19 @@ pub const F16_PARAM_LEN: usize = f16_fused::P_NROW;
 pub const F16_PARAM_NAMES: [&str; F16_PARAM_LEN] = f16_fused::P_ROW_LABELS;
 /// F-16 parameter units, in array order.
 pub const F16_PARAM_UNITS: [&str; F16_PARAM_LEN] = f16_fused::P_ROW_UNITS;
+
+/// Length of the NESC F-16's control array.
+pub const NESC_F16_CONTROL_LEN: usize = nesc_f16_fused::U_NROW;
+/// NESC F-16 control names (throttle, elevator, aileron, rudder), in array order.
+pub const NESC_F16_CONTROL_NAMES: [&str; NESC_F16_CONTROL_LEN] = nesc_f16_fused::U_ROW_LABELS;
+/// NESC F-16 control units, in array order.
+pub const NESC_F16_CONTROL_UNITS: [&str; NESC_F16_CONTROL_LEN] = nesc_f16_fused::U_ROW_UNITS;
+/// Length of the NESC F-16 kernels' parameter array.
+pub const NESC_F16_PARAM_LEN: usize = nesc_f16_fused::P_NROW;
+/// NESC F-16 parameter names (cg, mass, g), in array order.
+pub const NESC_F16_PARAM_NAMES: [&str; NESC_F16_PARAM_LEN] = nesc_f16_fused::P_ROW_LABELS;
+/// NESC F-16 parameter units, in array order.
+pub const NESC_F16_PARAM_UNITS: [&str; NESC_F16_PARAM_LEN] = nesc_f16_fused::P_ROW_UNITS;
 
 /// Position of `name` in `names`; a name that is not there fails the build
 /// (every use is in a constant).
@@ -319,6 +336,20 @@ assert_same! {
     f16_dxdot_du::U_ROW_LABELS => F16_CONTROL_NAMES;
     f16_trim_steady::P_ROW_LABELS => F16_PARAM_NAMES;
     f16_trim_steady::X_TRIM_ROW_LABELS => F16_STATE_NAMES;
+    nesc_f16_fused::X_ROW_LABELS => STATE_NAMES;
+    nesc_f16_fused::X_ROW_UNITS => STATE_UNITS;
+    nesc_f16_fused::XDOT_ROW_LABELS => STATE_NAMES;
+    nesc_f16_xdot::X_ROW_LABELS => STATE_NAMES;
+    nesc_f16_xdot::U_ROW_LABELS => NESC_F16_CONTROL_NAMES;
+    nesc_f16_xdot::P_ROW_LABELS => NESC_F16_PARAM_NAMES;
+    nesc_f16_dxdot_dx::U_ROW_LABELS => NESC_F16_CONTROL_NAMES;
+    nesc_f16_dxdot_dx::P_ROW_LABELS => NESC_F16_PARAM_NAMES;
+    nesc_f16_dxdot_du::U_ROW_LABELS => NESC_F16_CONTROL_NAMES;
+    nesc_f16_dxdot_du::DXDOT_DU_COL_LABELS => NESC_F16_CONTROL_NAMES;
+    nesc_f16_force_moment::U_ROW_LABELS => NESC_F16_CONTROL_NAMES;
+    nesc_f16_trim_steady::P_ROW_LABELS => NESC_F16_PARAM_NAMES;
+    nesc_f16_trim_steady::P_ROW_UNITS => NESC_F16_PARAM_UNITS;
+    nesc_f16_trim_steady::X_TRIM_ROW_LABELS => STATE_NAMES;
 }
 
 #[cfg(test)]

@@ -1,7 +1,8 @@
 //! One interface over the vehicles trim, linearize, modes and simulate work
-//! on: the coefficient-form aircraft (12 states, controls δe, δa, δr, δT) and
+//! on: the coefficient-form aircraft (12 states, controls δe, δa, δr, δT),
 //! the Stevens & Lewis F-16 (13 states: the 12 body-axis states then the
-//! engine power; controls throttle, elevator, aileron, rudder).
+//! engine power; controls throttle, elevator, aileron, rudder) and the NESC
+//! F-16 (12 states; controls throttle, elevator, aileron, rudder).
 //!
 //! [`Vehicle`] is generic over the state and control lengths, so every array
 //! keeps its size; [`LoadedVehicle`] is the enum over the model files that
@@ -10,12 +11,13 @@
 
 use nalgebra::{DMatrix, DVector, SMatrix};
 
-use crate::aircraft::{Aircraft, F16Aircraft, Limits};
+use crate::aircraft::{Aircraft, F16Aircraft, Limits, NescF16Aircraft};
 use crate::layout::{
     AIRCRAFT_PARAM_LEN, AIRCRAFT_PARAM_NAMES, AIRCRAFT_PARAM_UNITS, CONTROL_LEN, CONTROL_NAMES,
     CONTROL_UNITS, F16_CONTROL_LEN, F16_CONTROL_NAMES, F16_CONTROL_UNITS, F16_PARAM_LEN,
-    F16_PARAM_NAMES, F16_PARAM_UNITS, F16_STATE_LEN, F16_STATE_NAMES, F16_STATE_UNITS, STATE_LEN,
-    STATE_NAMES, STATE_UNITS,
+    F16_PARAM_NAMES, F16_PARAM_UNITS, F16_STATE_LEN, F16_STATE_NAMES, F16_STATE_UNITS,
+    NESC_F16_CONTROL_LEN, NESC_F16_CONTROL_NAMES, NESC_F16_CONTROL_UNITS, NESC_F16_PARAM_LEN,
+    NESC_F16_PARAM_NAMES, NESC_F16_PARAM_UNITS, STATE_LEN, STATE_NAMES, STATE_UNITS,
 };
 use crate::sparse::{scatter_ccs, Sparsity};
 
@@ -173,7 +175,8 @@ impl CoefficientVehicle {
 
 /// The methods of a [`Vehicle`] that call its generated kernels: one body for
 /// every vehicle, given the state and control lengths and the kernel modules
-/// (air data with a `mach` output, ẋ, fused, steady trim).
+/// (air data with a `mach` output, if the vehicle has one, ẋ, fused, steady
+/// trim). A vehicle without an air-data kernel writes its own `mach`.
 macro_rules! kernel_methods {
     ($nx:expr, $nu:expr, $air_data:ident, $xdot:ident, $fused:ident, $steady:ident) => {
         fn mach(&self, x: &[f64; $nx], u: &[f64; $nu]) -> f64 {
@@ -183,6 +186,9 @@ macro_rules! kernel_methods {
             k::$air_data(x, u, &self.params, &mut y);
             y[MACH]
         }
+        kernel_methods!($nx, $nu, $xdot, $fused, $steady);
+    };
+    ($nx:expr, $nu:expr, $xdot:ident, $fused:ident, $steady:ident) => {
         fn xdot(&self, x: &[f64; $nx], u: &[f64; $nu]) -> [f64; $nx] {
             let mut xdot = [0.0; $nx];
             crate::generated::$xdot::$xdot(x, u, &self.params, &mut xdot);
@@ -347,6 +353,84 @@ impl Vehicle<F16_STATE_LEN, F16_CONTROL_LEN> for F16Vehicle {
     );
 }
 
+/// The NESC F-16 (the DAVE-ML model of `derive/daveml/nesc-f16/`) as a
+/// [`Vehicle`]: the 12 body-axis states (no engine state), controls throttle,
+/// elevator, aileron, rudder with the model files' signs.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NescF16Vehicle {
+    /// The file it came from.
+    pub aircraft: NescF16Aircraft,
+    params: [f64; NESC_F16_PARAM_LEN],
+}
+
+impl NescF16Vehicle {
+    /// The vehicle of a NESC F-16 file, with the file's parameters.
+    pub fn new(aircraft: NescF16Aircraft) -> Self {
+        let params = aircraft.params();
+        Self { aircraft, params }
+    }
+
+    /// The parameter array (after any [`Vehicle::set_param`]).
+    pub fn param_array(&self) -> &[f64; NESC_F16_PARAM_LEN] {
+        &self.params
+    }
+}
+
+impl Vehicle<STATE_LEN, NESC_F16_CONTROL_LEN> for NescF16Vehicle {
+    const STATE_NAMES: [&'static str; STATE_LEN] = STATE_NAMES;
+    const STATE_UNITS: [&'static str; STATE_LEN] = STATE_UNITS;
+    const CONTROL_NAMES: [&'static str; NESC_F16_CONTROL_LEN] = NESC_F16_CONTROL_NAMES;
+    const CONTROL_UNITS: [&'static str; NESC_F16_CONTROL_LEN] = NESC_F16_CONTROL_UNITS;
+    const ROLE_INDEX: [usize; 4] = {
+        use crate::layout::index_of;
+        let names = &NESC_F16_CONTROL_NAMES;
+        [
+            index_of(names, "elevator"),
+            index_of(names, "aileron"),
+            index_of(names, "rudder"),
+            index_of(names, "throttle"),
+        ]
+    };
+
+    fn name(&self) -> &str {
+        &self.aircraft.name
+    }
+    fn params(&self) -> &[f64] {
+        &self.params
+    }
+    fn param_names(&self) -> &'static [&'static str] {
+        &NESC_F16_PARAM_NAMES
+    }
+    fn param_units(&self) -> &'static [&'static str] {
+        &NESC_F16_PARAM_UNITS
+    }
+    fn set_param(&mut self, name: &str, value: f64) -> Option<()> {
+        self.aircraft.set_param(name, value)?;
+        self.params = self.aircraft.params();
+        Some(())
+    }
+    fn limits(&self) -> &Limits {
+        &self.aircraft.limits
+    }
+    fn gravity(&self) -> f64 {
+        self.params[crate::layout::index_of(&NESC_F16_PARAM_NAMES, "g")]
+    }
+    /// The kernels' own atmosphere (US 1976 at h = −z_d, the one
+    /// [`crate::atmosphere`] evaluates): the model has no air-data kernel.
+    fn mach(&self, x: &[f64; STATE_LEN], _u: &[f64; NESC_F16_CONTROL_LEN]) -> f64 {
+        use crate::layout::state_index as s;
+        let speed = (x[s::U] * x[s::U] + x[s::V] * x[s::V] + x[s::W] * x[s::W]).sqrt();
+        speed / crate::atmosphere::standard_atmosphere(-x[s::Z_D]).speed_of_sound_m_s
+    }
+    kernel_methods!(
+        STATE_LEN,
+        NESC_F16_CONTROL_LEN,
+        nesc_f16_xdot,
+        nesc_f16_fused,
+        nesc_f16_trim_steady
+    );
+}
+
 /// A vehicle loaded from any model file that has nonlinear equations.
 #[derive(Clone, Debug, PartialEq)]
 pub enum LoadedVehicle {
@@ -354,6 +438,8 @@ pub enum LoadedVehicle {
     Coefficients(Box<CoefficientVehicle>),
     /// The Stevens & Lewis F-16 (`kind = "f16"`).
     F16(Box<F16Vehicle>),
+    /// The NESC F-16 (`kind = "nesc-f16"`).
+    NescF16(Box<NescF16Vehicle>),
 }
 
 impl LoadedVehicle {
@@ -362,6 +448,7 @@ impl LoadedVehicle {
         match self {
             LoadedVehicle::Coefficients(v) => v.param_names(),
             LoadedVehicle::F16(v) => v.param_names(),
+            LoadedVehicle::NescF16(v) => v.param_names(),
         }
     }
 
@@ -370,6 +457,7 @@ impl LoadedVehicle {
         match self {
             LoadedVehicle::Coefficients(v) => v.set_param(name, value),
             LoadedVehicle::F16(v) => v.set_param(name, value),
+            LoadedVehicle::NescF16(v) => v.set_param(name, value),
         }
     }
 }

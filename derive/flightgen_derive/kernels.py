@@ -411,6 +411,21 @@ def nesc_f16_force_moment_model() -> Model:
     return Model(x, u, p, {"y": nesc_f16.earth_force_moment(x, u, p)})
 
 
+NESC_F16_STEADY_UNKNOWNS, NESC_F16_STEADY_RESIDUAL, NESC_F16_STEADY_JACOBIAN, NESC_F16_STEADY_STATE = (
+    steady_trim_arguments(
+        trim.NESC_F16_STEADY_UNKNOWN_NAMES, trim.NESC_F16_STEADY_UNKNOWN_UNITS,
+        trim.STEADY_RESIDUAL_NAMES, trim.STEADY_RESIDUAL_UNITS,
+        rigid_body.STATE_NAMES, rigid_body.STATE_UNITS,
+        "angle of attack, sideslip, throttle, elevator, aileron, rudder",
+    )
+)
+
+
+def nesc_f16_trim_steady() -> Model:
+    return steady_trim_model(trim.nesc_f16_steady_residual, len(trim.NESC_F16_STEADY_UNKNOWN_NAMES),
+                             len(nesc_f16.PARAMETERS))
+
+
 NESC_F16_KERNELS: tuple[Kernel, ...] = (
     Kernel("nesc_f16_xdot",
            "State derivative of the NESC F-16 (DAVE-ML aero, prop, inertia) on a flat Earth, US 1976 air.",
@@ -425,6 +440,12 @@ NESC_F16_KERNELS: tuple[Kernel, ...] = (
            "NESC F-16 body-axis force and moment about the centre of mass from air data (the round Earth's vehicle).",
            NESC_F16_SOURCE, (NESC_F16_AIR, NESC_F16_CONTROLS, NESC_F16_FORCE_MOMENT_PARAMETERS),
            (NESC_F16_FORCE_MOMENT,), nesc_f16_force_moment_model),
+    Kernel("nesc_f16_trim_steady",
+           "Steady-flight residual (u̇, v̇, ẇ, ṗ, q̇, ṙ) of the NESC F-16 climbing, turning or pulling up "
+           "(Stevens & Lewis 3.6 constraints) and its Jacobian with respect to (α, β, throttle, elevator, aileron, "
+           "rudder).",
+           "derive/flightgen_derive/trim.py", (NESC_F16_STEADY_UNKNOWNS, STEADY_CONDITION, NESC_F16_PARAMETERS),
+           (NESC_F16_STEADY_RESIDUAL, NESC_F16_STEADY_JACOBIAN, NESC_F16_STEADY_STATE), nesc_f16_trim_steady),
 )
 
 

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import casadi as ca
 
-from . import aircraft, f16
+from . import aircraft, f16, nesc_f16
 from .aircraft import aircraft_model
 
 UNKNOWN_NAMES: tuple[str, ...] = ("alpha", "de", "dt")
@@ -122,6 +122,12 @@ def f16_steady_residual(z: ca.SX, c: ca.SX, p: ca.SX) -> tuple[ca.SX, ca.SX]:
     return ca.vertcat(*(xdot[i] for i in STEADY_RESIDUAL_STATES), xdot[12]), x
 
 
+def nesc_f16_steady_residual(z: ca.SX, c: ca.SX, p: ca.SX) -> tuple[ca.SX, ca.SX]:
+    """The NESC F-16: z = (α, β, throttle, elevator, aileron, rudder); no
+    engine state, so the residual is r = (u̇ … ṙ) alone."""
+    return nesc_f16.steady_residual(z, c, p, steady_body_state)
+
+
 AIRCRAFT_GRAVITY_INDEX: int = aircraft.PARAMETER_NAMES.index("g")
 AIRCRAFT_STEADY_UNKNOWN_NAMES: tuple[str, ...] = ("alpha", "beta", *aircraft.CONTROL_NAMES)
 AIRCRAFT_STEADY_UNKNOWN_UNITS: tuple[str, ...] = ("rad", "rad", *aircraft.CONTROL_UNITS)
@@ -129,3 +135,5 @@ F16_STEADY_UNKNOWN_NAMES: tuple[str, ...] = ("alpha", "beta", *f16.CONTROL_NAMES
 F16_STEADY_UNKNOWN_UNITS: tuple[str, ...] = ("rad", "rad", *f16.CONTROL_UNITS, "%")
 F16_STEADY_RESIDUAL_NAMES: tuple[str, ...] = (*STEADY_RESIDUAL_NAMES, "power_dot")
 F16_STEADY_RESIDUAL_UNITS: tuple[str, ...] = (*STEADY_RESIDUAL_UNITS, "%/s")
+NESC_F16_STEADY_UNKNOWN_NAMES: tuple[str, ...] = ("alpha", "beta", *nesc_f16.CONTROL_NAMES)
+NESC_F16_STEADY_UNKNOWN_UNITS: tuple[str, ...] = ("rad", "rad", *nesc_f16.CONTROL_UNITS)

@@ -159,7 +159,11 @@ def steady_trim_point(kernel, rng: random.Random) -> list[list[float]]:
 
     f16_kernel = kernel.name.startswith("f16_")
     alpha, beta = rng.uniform(-0.1, 0.5), rng.uniform(-0.1, 0.1)
-    if f16_kernel:
+    if kernel.name.startswith("nesc_f16_"):
+        # The NESC F-16 has no engine state; its parameters are (cg % MAC, mass kg, g).
+        z = [alpha, beta, rng.uniform(0.0, 1.0), *(rng.uniform(-0.3, 0.3) for _ in range(3))]
+        p = [rng.uniform(20.0, 40.0), 637.1595 * 14.593902937206362 * rng.uniform(0.9, 1.1), rng.uniform(9.7, 9.9)]
+    elif f16_kernel:
         z = [alpha, beta, rng.uniform(0.0, 1.0), *(rng.uniform(-0.3, 0.3) for _ in range(3)), rng.uniform(0.0, 100.0)]
         p = f16.BOOK.parameters(rng.uniform(0.2, 0.45))
     else:

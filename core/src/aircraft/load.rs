@@ -1,13 +1,14 @@
-//! Reading model files: the `kind` line that tells the two formats apart, the
-//! coefficient-file loader, and [`ModelFile`], which loads either kind.
+//! Reading model files: the `kind` line that tells the formats apart, the
+//! coefficient-file loader, and [`ModelFile`], which loads every kind.
 //!
-//! Every model file starts with `kind = "coefficients"` or
-//! `kind = "derivatives"`. The kind is read first, from the raw TOML, so a file
-//! of the wrong kind gets one clear error instead of a list of "unknown field"
+//! Every model file starts with `kind = "coefficients"`, `kind = "f16"`,
+//! `kind = "nesc-f16"` or `kind = "derivatives"`. The kind is read first,
+//! from the raw TOML, so a file of the wrong kind gets one clear error instead of a list of "unknown field"
 //! complaints about the other format's sections.
 
 use super::error::{AircraftFileError, Reason};
 use super::f16_file::F16Aircraft;
+use super::nesc_f16_file::NescF16Aircraft;
 use super::model::{
     Aerodynamics, Aircraft, FlightCondition, Geometry, Limits, MassProperties, Thrust,
 };
@@ -28,6 +29,9 @@ pub enum FileKind {
     Derivatives,
     /// `kind = "f16"`: the Stevens & Lewis F-16 ([`F16Aircraft`]).
     F16,
+    /// `kind = "nesc-f16"`: the NESC F-16 DAVE-ML model ([`NescF16Aircraft`]).
+    #[serde(rename = "nesc-f16")]
+    NescF16,
 }
 
 impl FileKind {
@@ -37,6 +41,7 @@ impl FileKind {
             FileKind::Coefficients => "coefficients",
             FileKind::Derivatives => "derivatives",
             FileKind::F16 => "f16",
+            FileKind::NescF16 => "nesc-f16",
         }
     }
 }
@@ -50,6 +55,8 @@ pub enum ModelFile {
     Derivatives(DerivativeTable),
     /// The Stevens & Lewis F-16.
     F16(F16Aircraft),
+    /// The NESC F-16.
+    NescF16(NescF16Aircraft),
 }
 
 impl ModelFile {
@@ -61,6 +68,7 @@ impl ModelFile {
             FileKind::Coefficients => Aircraft::from_file(&file).map(ModelFile::Coefficients),
             FileKind::Derivatives => DerivativeTable::from_file(&file).map(ModelFile::Derivatives),
             FileKind::F16 => F16Aircraft::from_file(&file).map(ModelFile::F16),
+            FileKind::NescF16 => NescF16Aircraft::from_file(&file).map(ModelFile::NescF16),
         }
     }
 
@@ -151,13 +159,14 @@ pub(crate) fn file_kind(file: &TomlFile<'_>) -> Result<FileKind, AircraftFileErr
             "kind",
             Reason::MissingField,
             "the file does not say what it holds: required top-level field `kind` is missing",
-            "add `kind = \"coefficients\"` (an aircraft), `kind = \"f16\"` (the Stevens & Lewis F-16) or `kind = \"derivatives\"` (a derivative table) as the first line",
+            "add `kind = \"coefficients\"` (an aircraft), `kind = \"f16\"` (the Stevens & Lewis F-16), `kind = \"nesc-f16\"` (the NESC F-16) or `kind = \"derivatives\"` (a derivative table) as the first line",
         ));
     };
     match kind.as_str() {
         Some("coefficients") => Ok(FileKind::Coefficients),
         Some("derivatives") => Ok(FileKind::Derivatives),
         Some("f16") => Ok(FileKind::F16),
+        Some("nesc-f16") => Ok(FileKind::NescF16),
         Some("scenario") => Err(file.field_error(
             "kind",
             Reason::WrongFileKind,
@@ -168,13 +177,13 @@ pub(crate) fn file_kind(file: &TomlFile<'_>) -> Result<FileKind, AircraftFileErr
             "kind",
             Reason::InvalidValue,
             format!("`{other}` is not a kind of model file"),
-            "write `kind = \"coefficients\"`, `kind = \"f16\"` or `kind = \"derivatives\"`",
+            "write `kind = \"coefficients\"`, `kind = \"f16\"`, `kind = \"nesc-f16\"` or `kind = \"derivatives\"`",
         )),
         None => Err(file.field_error(
             "kind",
             Reason::WrongType,
             format!("`kind` must be a string, but is a {}", kind.type_str()),
-            "write `kind = \"coefficients\"`, `kind = \"f16\"` or `kind = \"derivatives\"` (with quotes)",
+            "write `kind = \"coefficients\"`, `kind = \"f16\"`, `kind = \"nesc-f16\"` or `kind = \"derivatives\"` (with quotes)",
         )),
     }
 }
@@ -189,6 +198,7 @@ pub(crate) fn expect_kind(file: &TomlFile<'_>, wanted: FileKind) -> Result<(), A
         FileKind::Coefficients => "Aircraft::load",
         FileKind::Derivatives => "DerivativeTable::load",
         FileKind::F16 => "F16Aircraft::load",
+        FileKind::NescF16 => "NescF16Aircraft::load",
     };
     Err(file.field_error(
         "kind",

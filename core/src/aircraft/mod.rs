@@ -1,6 +1,6 @@
 //! Aircraft files: loading, validation and the kernel parameter array.
 //!
-//! Three kinds of model file, both TOML in SI units (documented field by field in
+//! Four kinds of model file, all TOML in SI units (documented field by field in
 //! `docs/aircraft-files.md`), told apart by their first line:
 //!
 //! - `kind = "coefficients"`: a nonlinear [`Aircraft`] (mass, geometry, thrust,
@@ -10,6 +10,8 @@
 //!   [`AIRCRAFT_PARAM_NAMES`](crate::layout::AIRCRAFT_PARAM_NAMES).
 //! - `kind = "f16"`: the Stevens & Lewis F-16 ([`F16Aircraft`]): the
 //!   constants of the table model compiled into the `f16_*` kernels.
+//! - `kind = "nesc-f16"`: the NESC F-16 ([`NescF16Aircraft`]): the
+//!   parameters of the DAVE-ML model compiled into the `nesc_f16_*` kernels.
 //! - `kind = "derivatives"`: a linear model as a
 //!   [`DerivativeTable`](crate::derivatives::DerivativeTable) of dimensional
 //!   stability derivatives, optionally written in English units.
@@ -23,6 +25,7 @@ mod error;
 mod f16_file;
 pub(crate) mod load;
 mod model;
+mod nesc_f16_file;
 mod params;
 pub mod shipped;
 pub(crate) mod toml_file;
@@ -32,6 +35,7 @@ pub use derivative_file::UnitSystem;
 pub use error::{AircraftFileError, Reason};
 pub use f16_file::{Engine, F16Aircraft, MomentReference};
 pub use load::{FileKind, ModelFile};
+pub use nesc_f16_file::{NescF16Aircraft, NescF16Mass, NESC_F16_MODEL};
 pub use model::{
     Aerodynamics, Aircraft, FlightCondition, Geometry, Limits, MassProperties, Outside, Thrust,
 };

@@ -8,6 +8,7 @@
 use super::error::{AircraftFileError, Reason};
 use super::f16_file::F16Aircraft;
 use super::model::{Aircraft, FlightCondition, Limits};
+use super::nesc_f16_file::NescF16Aircraft;
 use super::toml_file::TomlFile;
 
 /// Largest magnitude accepted for an angle in radians. Anything above 90° in
@@ -120,6 +121,26 @@ pub(crate) fn throttle(value: f64) -> Rule {
         Reason::ThrottleOutOfRange,
         format!("throttle {value} is outside 0…1 (δT is a fraction of maximum thrust)"),
         "give throttle limits between 0 and 1, e.g. throttle_min = 0.0, throttle_max = 1.0",
+    )
+}
+
+/// Requires a position along the mean aerodynamic chord in % MAC, within
+/// 1…100 %: below 1 it is far more likely a fraction of the chord (as the
+/// Stevens & Lewis F-16 file writes `xcg`) than a centre of mass at the
+/// leading edge.
+pub(crate) fn percent_of_chord(value: f64) -> Rule {
+    if (1.0..=100.0).contains(&value) {
+        return Ok(());
+    }
+    let fix = if (0.0..1.0).contains(&value) {
+        format!("this field is in % MAC, and {value} looks like a fraction of the chord: write {}", 100.0 * value)
+    } else {
+        "give the centre of mass in % MAC aft of the chord's leading edge, e.g. 25.0".to_owned()
+    };
+    broken(
+        Reason::InvalidValue,
+        format!("{value} % MAC is outside 1…100 % of the mean aerodynamic chord"),
+        fix,
     )
 }
 
@@ -353,6 +374,25 @@ pub(crate) fn f16(aircraft: &F16Aircraft, file: &TomlFile<'_>) -> Result<(), Air
     file.check("geometry.s_ref", positive(geometry.s_ref, "m²"))?;
     file.check("geometry.c_bar", positive(geometry.c_bar, "m"))?;
     file.check("geometry.b_span", positive(geometry.b_span, "m"))?;
+    limits(&aircraft.limits, file)?;
+    flight_condition(&aircraft.flight_condition, &aircraft.limits, file)
+}
+
+/// All the physical rules of a NESC F-16 file (`kind = "nesc-f16"`).
+pub(crate) fn nesc_f16(
+    aircraft: &NescF16Aircraft,
+    file: &TomlFile<'_>,
+) -> Result<(), AircraftFileError> {
+    all_finite(
+        file,
+        NescF16Aircraft::param_file_paths()
+            .into_iter()
+            .zip(aircraft.params()),
+    )?;
+    limits_and_condition_finite(&aircraft.limits, &aircraft.flight_condition, file)?;
+    file.check("mass.mass", positive(aircraft.mass.mass, "kg"))?;
+    file.check("mass.cg_pct_mac", percent_of_chord(aircraft.mass.cg_pct_mac))?;
+    file.check("g", positive(aircraft.g, "m/s²"))?;
     limits(&aircraft.limits, file)?;
     flight_condition(&aircraft.flight_condition, &aircraft.limits, file)
 }

@@ -541,6 +541,15 @@ fn aircraft_vehicle(
             path,
             aircraft: Box::new(aircraft),
         }),
+        ModelFile::NescF16(_) => Err(file.field_error(
+            "vehicle.aircraft",
+            Reason::WrongFileKind,
+            format!(
+                "{} is the NESC F-16 (kind = \"nesc-f16\"), which trims, linearizes and gives its modes but is not yet a vehicle the simulator flies",
+                path.display()
+            ),
+            "name a coefficient-form aircraft (kind = \"coefficients\") or the Stevens & Lewis F-16 (kind = \"f16\"); trim it with `flightgen trim`",
+        )),
     }
 }
 
