@@ -6,7 +6,7 @@
 
 use flightgen::aircraft::{shipped, ModelFile};
 use flightgen_tests::bad_model_files::{
-    apply, BadFile, BAD_AIRCRAFT_FILES, BAD_DERIVATIVE_FILES, BAD_F16_FILES,
+    apply, BadFile, BAD_AIRCRAFT_FILES, BAD_DERIVATIVE_FILES, BAD_F16_FILES, BAD_NESC_F16_FILES,
 };
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -70,6 +70,17 @@ fn every_bad_aircraft_file_exits_2_with_the_library_message() {
 #[test]
 fn every_bad_f16_file_exits_2_with_the_library_message() {
     let ran = run_cases(shipped::F16, BAD_F16_FILES, "trim", "bad-f16");
+    assert!(ran >= 8, "only {ran} cases");
+}
+
+#[test]
+fn every_bad_nesc_f16_file_exits_2_with_the_library_message() {
+    let ran = run_cases(
+        shipped::NESC_F16,
+        BAD_NESC_F16_FILES,
+        "trim",
+        "bad-nesc-f16",
+    );
     assert!(ran >= 8, "only {ran} cases");
 }
 

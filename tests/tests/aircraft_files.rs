@@ -3,7 +3,9 @@
 //! field path, line, problem, fix).
 
 use flightgen::aircraft::shipped;
-use flightgen::aircraft::{Aircraft, AircraftFileError, F16Aircraft, ModelFile, Reason};
+use flightgen::aircraft::{
+    Aircraft, AircraftFileError, F16Aircraft, ModelFile, NescF16Aircraft, Reason,
+};
 use flightgen::derivatives::DerivativeTable;
 use flightgen::layout::AIRCRAFT_PARAM_NAMES;
 use flightgen::rigid_body::{ParamsError, RigidBodyParams};
@@ -141,7 +143,7 @@ fn fixture_with_true_airspeed_loads() {
 
 use flightgen_tests::bad_model_files::{
     apply, line_of, BadFile, Edit::Replace, Line, BAD_AIRCRAFT_FILES, BAD_DERIVATIVE_FILES,
-    BAD_F16_FILES,
+    BAD_F16_FILES, BAD_NESC_F16_FILES,
 };
 
 fn check(case: &BadFile, text: &str, error: &AircraftFileError, label: &str) {
@@ -226,6 +228,54 @@ fn each_bad_f16_file_gets_its_own_error() {
     let error = Aircraft::from_toml_str(shipped::F16, "f16.toml").unwrap_err();
     assert_eq!(error.reason, Reason::WrongFileKind);
     assert!(error.fix.contains("F16Aircraft::load"), "{error}");
+}
+
+#[test]
+fn each_bad_nesc_f16_file_gets_its_own_error() {
+    for case in BAD_NESC_F16_FILES {
+        let text = apply(shipped::NESC_F16, case.edits);
+        let label = format!("bad/{}.toml", case.name.replace(' ', "-"));
+        let error = NescF16Aircraft::from_toml_str(&text, &label).expect_err(case.name);
+        println!("{error}");
+        check(case, &text, &error, &label);
+    }
+    // The wrong loader for the file's kind says which one to use.
+    let error = F16Aircraft::from_toml_str(shipped::NESC_F16, "nesc-f16.toml").unwrap_err();
+    assert_eq!(error.reason, Reason::WrongFileKind);
+    assert!(error.fix.contains("NescF16Aircraft::load"), "{error}");
+}
+
+/// The NESC F-16 file's parameters are its sources' values in SI: the mass
+/// of F16_inertia.dml (the reference's `MASS_SLUG`), the README's g and CG.
+#[test]
+fn the_nesc_f16_file_is_its_sources_in_si() {
+    use flightgen::layout::NESC_F16_PARAM_NAMES;
+    use flightgen_tests::nesc_f16_reference::mass_kg;
+    let aircraft = NescF16Aircraft::from_toml_str(shipped::NESC_F16, "nesc-f16.toml").unwrap();
+    assert_eq!(NESC_F16_PARAM_NAMES, ["cg", "mass", "g"]);
+    let [cg, mass, g] = aircraft.params();
+    assert_eq!(cg, 25.0);
+    assert!((mass / mass_kg() - 1.0).abs() < 1e-15, "{mass}");
+    assert!((g / (32.174 * 0.3048) - 1.0).abs() < 1e-15, "{g}");
+    let deg = f64::to_radians;
+    let l = aircraft.limits;
+    for (value, expected) in [
+        (l.alpha_min, deg(-10.0)),
+        (l.alpha_max, deg(45.0)),
+        (l.elevator_max, deg(25.0)),
+        (l.aileron_max, deg(21.5)),
+        (l.rudder_max, deg(30.0)),
+    ] {
+        assert!(
+            (value - expected).abs() < 1e-15,
+            "{value} against {expected}"
+        );
+    }
+    assert_eq!(
+        (l.elevator_min, l.aileron_min, l.rudder_min),
+        (-l.elevator_max, -l.aileron_max, -l.rudder_max)
+    );
+    assert_eq!((l.throttle_min, l.throttle_max), (0.0, 1.0));
 }
 
 /// The F-16 file is the book's constants (Appendix A.1, A.4, A.5; the test

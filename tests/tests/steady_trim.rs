@@ -1,12 +1,12 @@
-//! The general steady-flight trim (Stevens & Lewis 3rd ed. §3.6) for both
-//! vehicles: the generated `*_trim_steady` kernels against the hand-written
+//! The general steady-flight trim (Stevens & Lewis 3rd ed. §3.6) for every
+//! vehicle (the 747, the Stevens & Lewis F-16, the NESC F-16): the generated `*_trim_steady` kernels against the hand-written
 //! construction (`flightgen_tests::steady_flight`) and the vehicles'
 //! references, and ∂r/∂z against central differences; then trims of turns and
 //! pull-ups, checked through the reference equations of motion at the state
 //! they return.
 
 use flightgen::aircraft::{shipped, Aircraft, F16Aircraft};
-use flightgen::generated::{aircraft_trim_steady, f16_trim_steady};
+use flightgen::generated::{aircraft_trim_steady, f16_trim_steady, nesc_f16_trim_steady};
 use flightgen::layout::{f16_control_index, state_index as s, F16_POWER};
 use flightgen::trim::steady::{trim_steady, SteadyRequest, SteadyTrimError};
 use flightgen::vehicle::{CoefficientVehicle, ControlRole, F16Vehicle, Vehicle};
@@ -14,6 +14,7 @@ use flightgen_tests::compare::{assert_close, vector_label};
 use flightgen_tests::dense_from_ccs as dense;
 use flightgen_tests::f16_reference::{self as f16_ref, near_a_kink, reference_xdot, Tables};
 use flightgen_tests::finite_difference;
+use flightgen_tests::nesc_f16_reference::{mass_kg as nesc_f16_mass_kg, NescF16Reference};
 use flightgen_tests::reference::aircraft as aircraft_ref;
 use flightgen_tests::steady_flight;
 use nalgebra::SMatrix;
@@ -453,4 +454,117 @@ fn impossible_requests_get_clear_errors() {
     let error = trim_steady(&b747(), &tight).unwrap_err();
     assert!(!error.is_invalid_input(), "{error}");
     println!("{slow}\n{error}");
+}
+
+/// The NESC F-16's residual (u̇ … ṙ) and state by the references: the
+/// hand-written construction of steady flight and the model's reference.
+fn nesc_f16_reference_residual(
+    reference: &NescF16Reference,
+    z: &[f64; 6],
+    c: &[f64; 5],
+    p: &[f64; 3],
+) -> ([f64; 6], [f64; 12]) {
+    let x = steady_flight::body_state(z[0], z[1], c, p[2]);
+    let xdot = reference.xdot(&x, &[z[2], z[3], z[4], z[5]], p);
+    ([xdot[0], xdot[1], xdot[2], xdot[3], xdot[4], xdot[5]], x)
+}
+
+/// Unknowns, condition and parameters of the NESC F-16 strictly inside every
+/// table cell (a tenth of a cell or more from each breakpoint of aero.dml and
+/// prop.dml, as in tests/tests/nesc_f16.rs), β ≠ 0, Mach below the thrust
+/// tables' clamp at 1, the power lever away from military power (50 %) and
+/// the altitude away from the tropopause, so central differences see one
+/// smooth piece.
+fn nesc_f16_trim_point(rng: &mut fastrand::Rng) -> ([f64; 6], [f64; 5], [f64; 3]) {
+    use flightgen_tests::reference::atmosphere::standard_atmosphere;
+    let mut inside = |spacing: f64, first: i32, last: i32| {
+        let cell = first + ((last - first + 1) as f64 * rng.f64()).floor() as i32;
+        spacing * (f64::from(cell.min(last)) + 0.1 + 0.8 * rng.f64())
+    };
+    let altitude = loop {
+        let h = inside(10_000.0, 0, 3) * 0.3048;
+        let geopotential = 6_356_766.0 * h / (6_356_766.0 + h);
+        if (geopotential - 11_000.0).abs() > 300.0 {
+            break h;
+        }
+    };
+    let speed = inside(0.2, 1, 4) * standard_atmosphere(altitude).speed_of_sound_m_s;
+    let alpha = inside(5.0, -2, 8).to_radians();
+    let beta = inside(5.0, -2, 1).to_radians();
+    let elevator = inside(12.0, -2, 1).to_radians();
+    let throttle = if rng.bool() {
+        0.05 + 0.4 * rng.f64()
+    } else {
+        0.55 + 0.4 * rng.f64()
+    };
+    let turning = rng.bool();
+    let rate = -0.1 + 0.2 * rng.f64();
+    let z = [
+        alpha,
+        beta,
+        throttle,
+        elevator,
+        (-20.0 + 40.0 * rng.f64()).to_radians(),
+        (-28.0 + 56.0 * rng.f64()).to_radians(),
+    ];
+    let c = [
+        speed,
+        altitude,
+        -0.2 + 0.4 * rng.f64(),
+        if turning { rate } else { 0.0 },
+        if turning { 0.0 } else { rate },
+    ];
+    let p = [
+        20.0 + 20.0 * rng.f64(),
+        nesc_f16_mass_kg() * (0.9 + 0.2 * rng.f64()),
+        9.7 + 0.2 * rng.f64(),
+    ];
+    (z, c, p)
+}
+
+#[test]
+fn nesc_f16_trim_kernel_matches_the_references_and_finite_differences() {
+    use nesc_f16_trim_steady as k;
+    let reference = NescF16Reference::load();
+    let mut rng = fastrand::Rng::with_seed(0x4E5C_7123);
+    for case in 0..1000 {
+        let (z, c, p) = nesc_f16_trim_point(&mut rng);
+        let (mut r, mut dr_dz, mut x) =
+            ([0.0; k::R_NNZ], [0.0; k::DR_DZ_NNZ], [0.0; k::X_TRIM_NNZ]);
+        k::nesc_f16_trim_steady(&z, &c, &p, &mut r, &mut dr_dz, &mut x);
+        let (r_ref, x_ref) = nesc_f16_reference_residual(&reference, &z, &c, &p);
+        assert_close(
+            &format!("case {case} x_trim"),
+            &x,
+            &x_ref,
+            KERNEL_TOLERANCE,
+            vector_label(&k::X_TRIM_ROW_LABELS),
+        );
+        assert_close(
+            &format!("case {case} r"),
+            &r,
+            &r_ref,
+            KERNEL_TOLERANCE,
+            vector_label(&k::R_ROW_LABELS),
+        );
+        let difference = finite_difference::jacobian(
+            |z| nesc_f16_reference_residual(&reference, z, &c, &p).0,
+            &z,
+            &[1.0; 6],
+        );
+        let jacobian: SMatrix<f64, 6, 6> = dense(&k::DR_DZ_COLIND, &k::DR_DZ_ROW, &dr_dz);
+        assert_close(
+            &format!("case {case} ∂r/∂z at z = {z:?}, c = {c:?}"),
+            jacobian.as_slice(),
+            &difference,
+            FINITE_DIFFERENCE_TOLERANCE,
+            |i| {
+                format!(
+                    "[{}, {}]",
+                    k::DR_DZ_ROW_LABELS[i % 6],
+                    k::DR_DZ_COL_LABELS[i / 6]
+                )
+            },
+        );
+    }
 }

@@ -8,10 +8,10 @@
 
 use super::error::{AircraftFileError, Reason};
 use super::f16_file::F16Aircraft;
-use super::nesc_f16_file::NescF16Aircraft;
 use super::model::{
     Aerodynamics, Aircraft, FlightCondition, Geometry, Limits, MassProperties, Thrust,
 };
+use super::nesc_f16_file::NescF16Aircraft;
 use super::toml_file::TomlFile;
 use super::validate;
 use crate::derivatives::DerivativeTable;

@@ -35,7 +35,7 @@ pub use derivative_file::UnitSystem;
 pub use error::{AircraftFileError, Reason};
 pub use f16_file::{Engine, F16Aircraft, MomentReference};
 pub use load::{FileKind, ModelFile};
-pub use nesc_f16_file::{NescF16Aircraft, NescF16Mass, NESC_F16_MODEL};
 pub use model::{
     Aerodynamics, Aircraft, FlightCondition, Geometry, Limits, MassProperties, Outside, Thrust,
 };
+pub use nesc_f16_file::{NescF16Aircraft, NescF16Mass, NESC_F16_MODEL};

@@ -133,7 +133,10 @@ pub(crate) fn percent_of_chord(value: f64) -> Rule {
         return Ok(());
     }
     let fix = if (0.0..1.0).contains(&value) {
-        format!("this field is in % MAC, and {value} looks like a fraction of the chord: write {}", 100.0 * value)
+        format!(
+            "this field is in % MAC, and {value} looks like a fraction of the chord: write {}",
+            100.0 * value
+        )
     } else {
         "give the centre of mass in % MAC aft of the chord's leading edge, e.g. 25.0".to_owned()
     };
@@ -391,7 +394,10 @@ pub(crate) fn nesc_f16(
     )?;
     limits_and_condition_finite(&aircraft.limits, &aircraft.flight_condition, file)?;
     file.check("mass.mass", positive(aircraft.mass.mass, "kg"))?;
-    file.check("mass.cg_pct_mac", percent_of_chord(aircraft.mass.cg_pct_mac))?;
+    file.check(
+        "mass.cg_pct_mac",
+        percent_of_chord(aircraft.mass.cg_pct_mac),
+    )?;
     file.check("g", positive(aircraft.g, "m/s²"))?;
     limits(&aircraft.limits, file)?;
     flight_condition(&aircraft.flight_condition, &aircraft.limits, file)
