@@ -169,8 +169,9 @@ fn case_11_modes_are_labelled_and_the_short_period_is_a_stable_pair() {
         short.natural_frequency > 10.0 * phugoid.natural_frequency,
         "short period {short:?}, phugoid {phugoid:?}"
     );
-    // The lateral roots get their labels (at β = 0 they lack the Cl0 and Cn0
-    // slopes in β: docs/daveml.md, "Known limits").
+    // The lateral roots get their labels; their values are not asserted: at
+    // β = 0 the Jacobian lacks the Cl0 and Cn0 slopes in β (docs/daveml.md,
+    // "Known limits").
     assert!(lateral_modes(&block(&a, &LATERAL_STATES)).is_ok());
 }
 
