@@ -340,15 +340,34 @@ mod tests {
         // sin/cos of atan2: the kernels' outputs move by a few units in the
         // last place. Held to the 1e-12
         // (|a − b| ≤ 1e-12·max(1, |b|)) the kernels are held to against the
-        // hand-written references.
+        // hand-written references. That bound holds only where the kernel's
+        // function is well conditioned: the inputs here are drawn in 0.1…2.1
+        // whatever they stand for, and some land where the function itself
+        // amplifies rounding (the steady-trim kernels, whose rate-of-climb
+        // constraint divides by cos²α cos²β − sin²γ, near its zero), so that moving the exact
+        // pipeline's inputs by one unit in the last place moves its outputs
+        // by more than the bound. Such points prove nothing about the
+        // rewrites; they are replaced by the next draw.
         let mut rewritten_somewhere = false;
         for (path, ir, graph) in repository_ir() {
             let (exact, fast) = (optimize_with(&graph, true), optimize_with(&graph, false));
             rewritten_somewhere |= exact != fast;
             let mut state = 0x2545_f491_4f6c_dd1d_u64;
-            for _ in 0..20 {
+            let (mut checked, mut replaced) = (0, 0);
+            while checked < 20 {
                 let inputs = sample_inputs(&ir, &mut state);
-                let (expected, actual) = (evaluate(&exact, &inputs), evaluate(&fast, &inputs));
+                let expected = evaluate(&exact, &inputs);
+                if !well_conditioned(&exact, &inputs, &expected) {
+                    replaced += 1;
+                    assert!(
+                        replaced <= 20,
+                        "{}: most draws are ill-conditioned",
+                        path.display()
+                    );
+                    continue;
+                }
+                checked += 1;
+                let actual = evaluate(&fast, &inputs);
                 for (b, a) in expected.iter().flatten().zip(actual.iter().flatten()) {
                     assert!(
                         (a - b).abs() <= 1e-12 * b.abs().max(1.0) || (a.is_nan() && b.is_nan()),
@@ -359,6 +378,28 @@ mod tests {
             }
         }
         assert!(rewritten_somewhere);
+    }
+
+    /// True when moving each input of `graph` up or down by one unit in the
+    /// last place keeps every output within a tenth of the rewrites' bound
+    /// of `at_inputs` (its outputs at `inputs`).
+    fn well_conditioned(graph: &Graph, inputs: &[Vec<f64>], at_inputs: &[Vec<f64>]) -> bool {
+        [1.0 + f64::EPSILON, 1.0 - f64::EPSILON / 2.0]
+            .iter()
+            .all(|&factor| {
+                let moved: Vec<Vec<f64>> = inputs
+                    .iter()
+                    .map(|input| input.iter().map(|v| v * factor).collect())
+                    .collect();
+                let outputs = evaluate(graph, &moved);
+                outputs
+                    .iter()
+                    .flatten()
+                    .zip(at_inputs.iter().flatten())
+                    .all(|(a, b)| {
+                        (a - b).abs() <= 1e-13 * b.abs().max(1.0) || (a.is_nan() && b.is_nan())
+                    })
+            })
     }
 
     /// The passes keep the meaning of every IR file in the repository's
