@@ -59,8 +59,8 @@ pub fn coefficient_aircraft(args: &ConditionArgs) -> Result<Aircraft, Failure> {
         ModelFile::Coefficients(aircraft) => Ok(aircraft),
         ModelFile::Derivatives(_) => Err(Failure::Input(format!(
             "{} is a derivative table (kind = \"derivatives\"); this command needs a \
-             coefficient-form aircraft (kind = \"coefficients\") or the F-16 (kind = \"f16\"). \
-             `flightgen modes` takes all three.",
+             coefficient-form aircraft (kind = \"coefficients\"), the F-16 (kind = \"f16\") or \
+             the NESC F-16 (kind = \"nesc-f16\"). `flightgen modes` takes all four.",
             args.aircraft.display()
         ))),
         ModelFile::F16(_) => Err(Failure::Input(format!(

@@ -171,8 +171,8 @@ pub struct SweepArgs {
 /// default condition.
 #[derive(Args)]
 struct ConditionArgs {
-    /// Aircraft file (TOML): coefficient form, the F-16 (kind = "f16"), or a
-    /// derivative table for `modes`.
+    /// Aircraft file (TOML): coefficient form, the F-16 (kind = "f16"), the
+    /// NESC F-16 (kind = "nesc-f16"), or a derivative table for `modes`.
     aircraft: PathBuf,
     /// True airspeed, m/s. Default: the file's flight condition (a Mach
     /// condition keeps its Mach number at a new --altitude).
