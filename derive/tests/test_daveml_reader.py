@@ -134,6 +134,21 @@ class MathmlTest(unittest.TestCase):
                         else:
                             self.assertAlmostEqual(actual, expected, delta=1e-14 * max(1.0, abs(expected)))
 
+    def test_an_odd_form_in_abs_keeps_its_slope_at_zero(self) -> None:
+        # x < 0 ? −(2|x|) : 2|x| is 2x: slope 2 on both sides and at 0, where
+        # fabs's AD (sign(0) = 0) would give 0 (docs/daveml.md, `abs`).
+        odd = ("<piecewise><piece><apply><minus/><apply><times/><cn>2</cn><apply><abs/><ci>x</ci></apply></apply></apply>"
+               "<apply><lt/><ci>x</ci><cn>0</cn></apply></piece>"
+               "<otherwise><apply><times/><cn>2</cn><apply><abs/><ci>x</ci></apply></apply></otherwise></piecewise>")
+        with tempfile.TemporaryDirectory() as scratch:
+            model = load_text(one_variable_model(odd), Path(scratch))
+        x = ca.SX.sym("x")
+        y = model.evaluate({"x": x})["y"]
+        slope = ca.Function("slope", [x], [ca.jacobian(y, x)])
+        for point in (-1.0, -1e-300, 0.0, -0.0, 1e-300, 1.0):
+            with self.subTest(x=point):
+                self.assertEqual(float(slope(point)), 2.0)
+
     def test_every_operator_is_covered(self) -> None:
         used = {op for text, _ in self.CASES for op in re.findall(r"<(\w+)/>", text)} | {"atan2"}
         self.assertLessEqual(set(mathml.OPERATORS), used)

@@ -125,12 +125,14 @@ fn jacobian_kernel_equals_finite_differences_off_the_kinks() {
     eprintln!("{checked} points, worst relative error {worst:e}");
 }
 
-/// The file writes Cl0 and Cn0 as `β < 0 ? −T(|β|) : T(|β|)`. Exactly at
-/// β = 0, automatic differentiation of |β| gives sign(0) = 0, so the kernel's
-/// ∂Cl/∂β and ∂Cn/∂β there lack the table's slope (derive/README.md, "the AD
-/// trap"); a hair away they have it. docs/daveml.md states this limit.
+/// The file writes Cl0 and Cn0 as `β < 0 ? −T(|β|) : T(|β|)`. AD of fabs
+/// would give d|β|/dβ = sign(0) = 0 exactly at β = 0 and drop the table's
+/// slope there, where every wings-level trim is (derive/README.md, "the AD
+/// trap"); the reader's `abs` takes the right-hand derivative, so the slope
+/// is the table's on both sides and at 0 (docs/daveml.md, "The supported
+/// subset").
 #[test]
-fn at_zero_sideslip_the_files_form_drops_the_tables_slope() {
+fn at_zero_sideslip_the_files_form_keeps_the_tables_slope() {
     let x0 = [150.0, 5.0 * DEG, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
     let slope = |beta: f64| {
         let mut x = x0;
@@ -141,6 +143,11 @@ fn at_zero_sideslip_the_files_form_drops_the_tables_slope() {
     };
     // Cl0(α = 5°, |β| = 5°) = −0.012 (0 at β = 0): slope −0.012 per 5°.
     let table_slope = -0.012 / (5.0 * DEG);
-    assert!((slope(1e-9) - table_slope).abs() < 1e-9, "{}", slope(1e-9));
-    assert_eq!(slope(0.0), 0.0);
+    for beta in [-1e-9, 0.0, 1e-9] {
+        assert!(
+            (slope(beta) - table_slope).abs() < 1e-9,
+            "β = {beta}: {}",
+            slope(beta)
+        );
+    }
 }

@@ -169,10 +169,45 @@ fn case_11_modes_are_labelled_and_the_short_period_is_a_stable_pair() {
         short.natural_frequency > 10.0 * phugoid.natural_frequency,
         "short period {short:?}, phugoid {phugoid:?}"
     );
-    // The lateral roots get their labels; their values are not asserted: at
-    // β = 0 the Jacobian lacks the Cl0 and Cn0 slopes in β (docs/daveml.md,
-    // "Known limits").
-    assert!(lateral_modes(&block(&a, &LATERAL_STATES)).is_ok());
+    let lateral = lateral_modes(&block(&a, &LATERAL_STATES)).unwrap();
+    let ModePair::Oscillatory(dutch_roll) = lateral.dutch_roll else {
+        panic!("the Dutch roll split: {lateral:?}");
+    };
+    // Weathercock stability (Cn0's slope in β, which a zero AD derivative of
+    // |β| at β = 0 would drop) makes the Dutch roll a damped oscillation.
+    assert!(dutch_roll.eigenvalue.re < 0.0, "{dutch_roll:?}");
+    assert!(lateral.roll_subsidence.eigenvalue.re < -1.0, "{lateral:?}");
+}
+
+/// At the wings-level trim (β = 0, where the file's Cl0 and Cn0 have their
+/// kink in |β|) every column of ∂ẋ/∂x is the state derivative's slope:
+/// central differences of step 1e-6 of the state's scale, to 1e-5 of the
+/// column's largest entry (the differences' truncation error across the
+/// tables' linear cells is zero; their rounding is ~1e-10 of it).
+#[test]
+fn at_the_wings_level_trim_the_jacobian_is_the_slope_on_both_sides_of_zero_sideslip() {
+    let vehicle = vehicle();
+    let trim = case_11(&vehicle);
+    assert_eq!(trim.state[1], 0.0, "β = 0: v = 0 exactly");
+    let (_, a, _) = vehicle.jacobians(&trim.state, &trim.controls);
+    for column in 0..12 {
+        let step = 1e-6 * trim.state[column].abs().max(1.0);
+        let shifted = |delta: f64| {
+            let mut x = trim.state;
+            x[column] += delta;
+            vehicle.xdot(&x, &trim.controls)
+        };
+        let (plus, minus) = (shifted(step), shifted(-step));
+        let scale = (0..12).map(|row| a[(row, column)].abs()).fold(1e-9, f64::max);
+        for row in 0..12 {
+            let difference = (plus[row] - minus[row]) / (2.0 * step);
+            assert!(
+                (a[(row, column)] - difference).abs() <= 1e-5 * scale,
+                "∂ẋ[{row}]/∂x[{column}]: kernel {}, central differences {difference}",
+                a[(row, column)]
+            );
+        }
+    }
 }
 
 #[test]

@@ -40,18 +40,18 @@
 //! | [`f16_fused`](mod@f16_fused) | 1144 | F-16 state derivative and both Jacobians in one pass. |
 //! | [`f16_trim_steady`](mod@f16_trim_steady) | 1130 | Steady-flight residual (u̇, v̇, ẇ, ṗ, q̇, ṙ, power rate) of the F-16 climbing, turning or pulling up (Stevens & Lewis 3.6 constraints) and its Jacobian with respect to (α, β, controls, power). |
 //! | [`f16_xdot`](mod@f16_xdot) | 279 | State derivative of the Stevens & Lewis F-16 (subroutine F): tables, engine lag, rigid body. |
-//! | [`nesc_f16_aero`](mod@nesc_f16_aero) | 123 | DAVE-ML model NESC F-16 aerodynamics (the NESC F-16 of check cases 11-16): outputs in SI. |
-//! | [`nesc_f16_aero_jacobian`](mod@nesc_f16_aero_jacobian) | 352 | Jacobian of the DAVE-ML model NESC F-16 aerodynamics (the NESC F-16 of check cases 11-16). |
-//! | [`nesc_f16_dxdot_du`](mod@nesc_f16_dxdot_du) | 337 | Jacobian of the NESC F-16 state derivative with respect to the controls. |
-//! | [`nesc_f16_dxdot_dx`](mod@nesc_f16_dxdot_dx) | 1161 | Jacobian of the NESC F-16 state derivative with respect to the state. |
-//! | [`nesc_f16_force_moment`](mod@nesc_f16_force_moment) | 191 | NESC F-16 body-axis force and moment about the centre of mass from air data (the round Earth's vehicle). |
-//! | [`nesc_f16_fused`](mod@nesc_f16_fused) | 1319 | NESC F-16 state derivative and both Jacobians in one pass. |
+//! | [`nesc_f16_aero`](mod@nesc_f16_aero) | 129 | DAVE-ML model NESC F-16 aerodynamics (the NESC F-16 of check cases 11-16): outputs in SI. |
+//! | [`nesc_f16_aero_jacobian`](mod@nesc_f16_aero_jacobian) | 360 | Jacobian of the DAVE-ML model NESC F-16 aerodynamics (the NESC F-16 of check cases 11-16). |
+//! | [`nesc_f16_dxdot_du`](mod@nesc_f16_dxdot_du) | 343 | Jacobian of the NESC F-16 state derivative with respect to the controls. |
+//! | [`nesc_f16_dxdot_dx`](mod@nesc_f16_dxdot_dx) | 1174 | Jacobian of the NESC F-16 state derivative with respect to the state. |
+//! | [`nesc_f16_force_moment`](mod@nesc_f16_force_moment) | 197 | NESC F-16 body-axis force and moment about the centre of mass from air data (the round Earth's vehicle). |
+//! | [`nesc_f16_fused`](mod@nesc_f16_fused) | 1332 | NESC F-16 state derivative and both Jacobians in one pass. |
 //! | [`nesc_f16_inertia`](mod@nesc_f16_inertia) | 2 | DAVE-ML model NESC F-16 mass properties (the NESC F-16 of check cases 11-16): outputs in SI. |
 //! | [`nesc_f16_inertia_jacobian`](mod@nesc_f16_inertia_jacobian) | 0 | Jacobian of the DAVE-ML model NESC F-16 mass properties (the NESC F-16 of check cases 11-16). |
 //! | [`nesc_f16_prop`](mod@nesc_f16_prop) | 35 | DAVE-ML model NESC F-16 propulsion (the NESC F-16 of check cases 11-16): outputs in SI. |
 //! | [`nesc_f16_prop_jacobian`](mod@nesc_f16_prop_jacobian) | 54 | Jacobian of the DAVE-ML model NESC F-16 propulsion (the NESC F-16 of check cases 11-16). |
-//! | [`nesc_f16_trim_steady`](mod@nesc_f16_trim_steady) | 1216 | Steady-flight residual (u̇, v̇, ẇ, ṗ, q̇, ṙ) of the NESC F-16 climbing, turning or pulling up (Stevens & Lewis 3.6 constraints) and its Jacobian with respect to (α, β, throttle, elevator, aileron, rudder). |
-//! | [`nesc_f16_xdot`](mod@nesc_f16_xdot) | 332 | State derivative of the NESC F-16 (DAVE-ML aero, prop, inertia) on a flat Earth, US 1976 air. |
+//! | [`nesc_f16_trim_steady`](mod@nesc_f16_trim_steady) | 1227 | Steady-flight residual (u̇, v̇, ẇ, ṗ, q̇, ṙ) of the NESC F-16 climbing, turning or pulling up (Stevens & Lewis 3.6 constraints) and its Jacobian with respect to (α, β, throttle, elevator, aileron, rudder). |
+//! | [`nesc_f16_xdot`](mod@nesc_f16_xdot) | 338 | State derivative of the NESC F-16 (DAVE-ML aero, prop, inertia) on a flat Earth, US 1976 air. |
 //! | [`rigid_body_dxdot_du`](mod@rigid_body_dxdot_du) | 9 | Jacobian of the rigid-body state derivative with respect to force and moment (section 4.1). |
 //! | [`rigid_body_dxdot_dx`](mod@rigid_body_dxdot_dx) | 160 | Jacobian of the rigid-body state derivative with respect to the state (section 4.1). |
 //! | [`rigid_body_full_tensor_fused`](mod@rigid_body_full_tensor_fused) | 307 | Rigid-body state derivative and both Jacobians with a full inertia tensor, in one pass (section 4.1). |

@@ -70,6 +70,15 @@ def _unary(f: Callable[[ca.SX], ca.SX]) -> Callable[[Sequence[ca.SX]], ca.SX]:
     return lambda arguments: f(arguments[0])
 
 
+def _abs(x: ca.SX) -> ca.SX:
+    """|x| with the right-hand derivative at 0 (+1), where fabs's AD gives
+    sign(0) = 0. Odd-symmetric forms such as the NESC F-16's
+    `β < 0 ? −T(|β|) : T(|β|)` then have their table's true slope at β = 0,
+    where trims and linearisations are (docs/daveml.md, "The supported
+    subset"). Same value as fabs everywhere, NaN included."""
+    return ca.if_else(x < 0, -x, x)
+
+
 def _minus(arguments: Sequence[ca.SX]) -> ca.SX:
     return -arguments[0] if len(arguments) == 1 else arguments[0] - arguments[1]
 
@@ -81,7 +90,7 @@ OPERATORS: dict[str, tuple[int, int | None, Callable[[Sequence[ca.SX]], ca.SX]]]
     "minus": (1, 2, _minus),
     "divide": (2, 2, lambda a: a[0] / a[1]),
     "power": (2, 2, lambda a: a[0] ** a[1]),
-    "abs": (1, 1, _unary(ca.fabs)),
+    "abs": (1, 1, _unary(_abs)),
     "sin": (1, 1, _unary(ca.sin)),
     "cos": (1, 1, _unary(ca.cos)),
     "tan": (1, 1, _unary(ca.tan)),
