@@ -12,7 +12,7 @@ from typing import Callable
 
 import casadi as ca
 
-from . import aircraft, earth, f16, nesc_f16, rigid_body, table_example, tables, trim
+from . import aircraft, earth, earth_trim, f16, nesc_f16, rigid_body, table_example, tables, trim
 from .daveml import manifest as daveml_manifest
 from .ir_export import ArgumentInfo
 
@@ -411,6 +411,31 @@ def nesc_f16_force_moment_model() -> Model:
     return Model(x, u, p, {"y": nesc_f16.earth_force_moment(x, u, p)})
 
 
+NESC_F16_TRIM_UNKNOWNS = ArgumentInfo("z", "trim unknowns: pitch angle, throttle, elevator",
+                                      nesc_f16.TRIM_UNKNOWN_NAMES, nesc_f16.TRIM_UNKNOWN_UNITS)
+NESC_F16_TRIM_CONDITION = ArgumentInfo(
+    "c", "flight condition: geodetic position, Earth-relative NED velocity, heading",
+    earth_trim.CONDITION_NAMES, earth_trim.CONDITION_UNITS,
+)
+NESC_F16_TRIM_PARAMETERS = ArgumentInfo(
+    "p", "centre of mass (% MAC), mass", tuple(n for n, _ in nesc_f16.TRIM_PARAMETERS),
+    tuple(u for _, u in nesc_f16.TRIM_PARAMETERS),
+)
+NESC_F16_TRIM_RESIDUAL = ArgumentInfo("r", "steady-flight residual (dV/dt, dv_D/dt, q̇)",
+                                      earth_trim.RESIDUAL_NAMES, earth_trim.RESIDUAL_UNITS)
+NESC_F16_TRIM_JACOBIAN = ArgumentInfo("dr_dz", "Jacobian of the residual with respect to the unknowns",
+                                      earth_trim.RESIDUAL_NAMES, (), nesc_f16.TRIM_UNKNOWN_NAMES)
+NESC_F16_TRIM_STATE = ArgumentInfo("x_trim", "the 13-state the residual was evaluated at",
+                                   earth.STATE_NAMES, earth.STATE_UNITS)
+
+
+def nesc_f16_wgs84_trim_model() -> Model:
+    z, c = ca.SX.sym("z", 3), ca.SX.sym("c", len(earth_trim.CONDITION_NAMES))
+    p = ca.SX.sym("p", len(nesc_f16.TRIM_PARAMETERS))
+    r, x = nesc_f16.wgs84_trim(z, c, p)
+    return Model(z, c, p, {"r": r, "dr_dz": ca.jacobian(r, z), "x_trim": x}, {"z": z, "c": c})
+
+
 NESC_F16_KERNELS: tuple[Kernel, ...] = (
     Kernel("nesc_f16_xdot",
            "State derivative of the NESC F-16 (DAVE-ML aero, prop, inertia) on a flat Earth, US 1976 air.",
@@ -425,6 +450,11 @@ NESC_F16_KERNELS: tuple[Kernel, ...] = (
            "NESC F-16 body-axis force and moment about the centre of mass from air data (the round Earth's vehicle).",
            NESC_F16_SOURCE, (NESC_F16_AIR, NESC_F16_CONTROLS, NESC_F16_FORCE_MOMENT_PARAMETERS),
            (NESC_F16_FORCE_MOMENT,), nesc_f16_force_moment_model),
+    Kernel("nesc_f16_wgs84_trim",
+           "Residual (dV/dt, dv_D/dt, q̇) of the NESC F-16 in wings-level steady flight over WGS-84, its "
+           "Jacobian with respect to (θ, throttle, elevator), and the 13-state (derive/flightgen_derive/earth_trim.py).",
+           NESC_F16_SOURCE, (NESC_F16_TRIM_UNKNOWNS, NESC_F16_TRIM_CONDITION, NESC_F16_TRIM_PARAMETERS),
+           (NESC_F16_TRIM_RESIDUAL, NESC_F16_TRIM_JACOBIAN, NESC_F16_TRIM_STATE), nesc_f16_wgs84_trim_model),
 )
 
 

@@ -33,7 +33,7 @@ from functools import lru_cache
 
 import casadi as ca
 
-from . import atmosphere, rigid_body
+from . import atmosphere, earth, earth_trim, rigid_body
 from .daveml import manifest as daveml_manifest
 
 CONTROL_NAMES: tuple[str, ...] = ("throttle", "elevator", "aileron", "rudder")
@@ -130,3 +130,30 @@ def steady_residual(z: ca.SX, c: ca.SX, p: ca.SX, steady_body_state) -> tuple[ca
     x = steady_body_state(z[0], z[1], c, p[2])
     xdot = state_derivative(x, z[2:6], p)
     return xdot[0:6], x
+
+
+TRIM_UNKNOWN_NAMES: tuple[str, ...] = ("theta", "throttle", "elevator")
+TRIM_UNKNOWN_UNITS: tuple[str, ...] = ("rad", "0…1", "rad")
+TRIM_PARAMETERS: tuple[tuple[str, str], ...] = (("cg", "% MAC"), ("mass", "kg"))
+
+
+def earth_state_derivative(planet: earth.Planet, x: ca.SX, u: ca.SX, cg: ca.SX, mass: ca.SX) -> ca.SX:
+    """ẋ (13, earth.STATE_NAMES) over `planet` in still air: the force and
+    moment from the output kernel's air data (the Earth-relative rates are
+    the air-relative ones), as the round-Earth vehicle `nesc_f16` flies."""
+    y = earth.outputs(planet, x, ca.SX.zeros(3))
+    names = [name for name, _ in earth.OUTPUTS]
+    air = ca.vertcat(*(y[names.index(name)] for name in
+                       ("u_a", "v_a", "w_a", "p_e", "q_e", "r_e", "h", "density", "speed_of_sound")))
+    force, moment = force_moment(air[0:3], air[3:6], air[6], air[7], air[8], u, cg)
+    return earth.state_derivative(planet, x, force, moment, mass, mass_properties(cg).inertia)
+
+
+def wgs84_trim(z: ca.SX, c: ca.SX, p: ca.SX) -> tuple[ca.SX, ca.SX]:
+    """Wings-level steady flight over WGS-84 (earth_trim.py): z = (θ,
+    throttle, elevator), aileron = rudder = 0; c = earth_trim.CONDITION_NAMES;
+    p = (cg % MAC, mass kg). The residual (dV/dt, dv_D/dt, q̇) and x."""
+    planet = earth.WGS84
+    x = earth_trim.level_state(planet, c, z[0])
+    u = ca.vertcat(z[1], z[2], 0, 0)
+    return earth_trim.residual(planet, x, earth_state_derivative(planet, x, u, p[0], p[1])), x

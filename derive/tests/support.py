@@ -198,7 +198,16 @@ def nesc_f16_point(kernel_name: str, rng: random.Random) -> list[list[float]]:
     cg = rng.uniform(20.0, 40.0)
     if kernel_name == "nesc_f16_force_moment":
         return [[*velocity, *rates, altitude, float(air.density), speed_of_sound], u, [cg]]
-    x = [*velocity, *rates, *uniform(rng, [(-1.5, 1.5), (-1.2, 1.2), (-3, 3), (-1e4, 1e4), (-1e4, 1e4)]), -altitude]
     mass = 637.1595 * 14.593902937206362 * rng.uniform(0.9, 1.1)
+    if kernel_name == "nesc_f16_wgs84_trim":
+        # Wings level at heading ψ and θ = α + γ, the velocity of the speed
+        # above along the course ψ + β (so β ≠ 0), climbing or descending a little.
+        psi, gamma = rng.uniform(-3.1, 3.1), rng.uniform(-0.05, 0.05)
+        course = psi + beta
+        v_ned = [speed * math.cos(gamma) * math.cos(course), speed * math.cos(gamma) * math.sin(course),
+                 -speed * math.sin(gamma)]
+        c = [rng.uniform(-1.4, 1.4), rng.uniform(-3.1, 3.1), altitude, *v_ned, psi]
+        return [[alpha + gamma, u[0], u[1]], c, [cg, mass]]
+    x = [*velocity, *rates, *uniform(rng, [(-1.5, 1.5), (-1.2, 1.2), (-3, 3), (-1e4, 1e4), (-1e4, 1e4)]), -altitude]
     assert nesc_f16.PARAMETER_NAMES == ("cg", "mass", "g")
     return [x, u, [cg, mass, rng.uniform(9.7, 9.9)]]

@@ -46,6 +46,7 @@
 //! | [`nesc_f16_inertia_jacobian`](mod@nesc_f16_inertia_jacobian) | 0 | Jacobian of the DAVE-ML model NESC F-16 mass properties (the NESC F-16 of check cases 11-16). |
 //! | [`nesc_f16_prop`](mod@nesc_f16_prop) | 35 | DAVE-ML model NESC F-16 propulsion (the NESC F-16 of check cases 11-16): outputs in SI. |
 //! | [`nesc_f16_prop_jacobian`](mod@nesc_f16_prop_jacobian) | 54 | Jacobian of the DAVE-ML model NESC F-16 propulsion (the NESC F-16 of check cases 11-16). |
+//! | [`nesc_f16_wgs84_trim`](mod@nesc_f16_wgs84_trim) | 1678 | Residual (dV/dt, dv_D/dt, q̇) of the NESC F-16 in wings-level steady flight over WGS-84, its Jacobian with respect to (θ, throttle, elevator), and the 13-state (derive/flightgen_derive/earth_trim.py). |
 //! | [`nesc_f16_xdot`](mod@nesc_f16_xdot) | 332 | State derivative of the NESC F-16 (DAVE-ML aero, prop, inertia) on a flat Earth, US 1976 air. |
 //! | [`rigid_body_dxdot_du`](mod@rigid_body_dxdot_du) | 9 | Jacobian of the rigid-body state derivative with respect to force and moment (section 4.1). |
 //! | [`rigid_body_dxdot_dx`](mod@rigid_body_dxdot_dx) | 160 | Jacobian of the rigid-body state derivative with respect to the state (section 4.1). |
@@ -101,6 +102,7 @@ pub mod nesc_f16_inertia;
 pub mod nesc_f16_inertia_jacobian;
 pub mod nesc_f16_prop;
 pub mod nesc_f16_prop_jacobian;
+pub mod nesc_f16_wgs84_trim;
 pub mod nesc_f16_xdot;
 pub mod rigid_body_dxdot_du;
 pub mod rigid_body_dxdot_dx;
@@ -156,6 +158,7 @@ pub use nesc_f16_inertia::nesc_f16_inertia;
 pub use nesc_f16_inertia_jacobian::nesc_f16_inertia_jacobian;
 pub use nesc_f16_prop::nesc_f16_prop;
 pub use nesc_f16_prop_jacobian::nesc_f16_prop_jacobian;
+pub use nesc_f16_wgs84_trim::nesc_f16_wgs84_trim;
 pub use nesc_f16_xdot::nesc_f16_xdot;
 pub use rigid_body_dxdot_du::rigid_body_dxdot_du;
 pub use rigid_body_dxdot_dx::rigid_body_dxdot_dx;

@@ -44,8 +44,9 @@ use core::fmt;
 
 pub use control_limits::{clamp_controls, clamp_to_travel, control_ranges, control_rates};
 pub use earth::{
-    earth_output, simulate_earth, Aerodynamics, Body, Earth, EarthOutputs, EarthSample,
-    EarthSimulation, EarthState, Environment, Wind,
+    earth_output, simulate_earth, trim_wings_level, Aerodynamics, Body, Earth, EarthOutputs,
+    EarthSample, EarthSimulation, EarthState, Environment, WingsLevelRequest, WingsLevelTrim,
+    WingsLevelTrimError, Wind,
 };
 pub use inputs::{inputs_at, InputShape, InputSignal};
 pub use integrate::{Integrator, IntegratorStats};
@@ -192,6 +193,8 @@ pub enum SimulationError {
     Trim(TrimError),
     /// The F-16's steady trim the scenario starts from does not exist.
     SteadyTrim(SteadyTrimError),
+    /// The NESC F-16's round-Earth trim the scenario starts from does not exist.
+    WingsLevelTrim(earth::WingsLevelTrimError),
     /// The run stopped early.
     Stopped {
         /// Which model: `"nonlinear"` or `"linear"`.
@@ -220,6 +223,9 @@ impl fmt::Display for SimulationError {
             SimulationError::Scenario(error) => write!(f, "{error}"),
             SimulationError::Trim(error) => write!(f, "the initial trim failed: {error}"),
             SimulationError::SteadyTrim(error) => write!(f, "the initial trim failed: {error}"),
+            SimulationError::WingsLevelTrim(error) => {
+                write!(f, "the initial trim failed: {error}")
+            }
             SimulationError::Stopped {
                 model,
                 t,
@@ -284,6 +290,7 @@ impl std::error::Error for SimulationError {
             SimulationError::Scenario(error) => error.source(),
             SimulationError::Trim(error) => Some(error),
             SimulationError::SteadyTrim(error) => Some(error),
+            SimulationError::WingsLevelTrim(error) => Some(error),
             SimulationError::Stopped { .. } | SimulationError::EarthStopped { .. } => None,
         }
     }
@@ -643,9 +650,9 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
             let params = aircraft.params();
             let (x0, base, trim_point) = match scenario.initial {
                 InitialState::State(x0) => (x0, [0.0; CONTROL_LEN], None),
-                InitialState::Geodetic(_) | InitialState::SteadyTrim { .. } => {
-                    return Err(geodetic_on_flat(scenario))
-                }
+                InitialState::Geodetic(_)
+                | InitialState::WingsLevelTrim(_)
+                | InitialState::SteadyTrim { .. } => return Err(geodetic_on_flat(scenario)),
                 InitialState::Trim {
                     request,
                     perturbation,

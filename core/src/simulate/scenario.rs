@@ -81,6 +81,9 @@ pub enum InitialState {
     /// A round-Earth start, the `earth_*_state_from_geodetic` kernels' input
     /// (lat, lon, h, v_n, v_e, v_d, φ, θ, ψ, inertial p, q, r; SI, rad).
     Geodetic([f64; 12]),
+    /// The NESC F-16's wings-level trim over WGS-84 at this condition,
+    /// computed when the run starts ([`super::trim_wings_level`]).
+    WingsLevelTrim(earth::WingsLevelRequest),
 }
 
 /// The integration method a scenario names, or the command line chooses.
@@ -199,6 +202,8 @@ struct VehicleSection {
     damped_body: Option<earth::DampedBodySection>,
     #[serde(default)]
     drag_body: Option<earth::DragBodySection>,
+    #[serde(default)]
+    nesc_f16: Option<earth::NescF16Section>,
 }
 
 /// `vehicle.rigid_body`, in the kernel's parameter order.
@@ -233,6 +238,8 @@ struct InitialSection {
     perturbation: Option<PartialState>,
     #[serde(default)]
     geodetic: Option<earth::GeodeticSection>,
+    #[serde(default)]
+    wings_level_trim: Option<earth::WingsLevelSection>,
 }
 
 #[derive(Deserialize)]
@@ -461,6 +468,12 @@ fn vehicle(
     directory: &Path,
 ) -> Result<Vehicle, AircraftFileError> {
     let others = section.aircraft.is_some() || section.rigid_body.is_some();
+    let bodies = section.inert_body.is_some()
+        || section.damped_body.is_some()
+        || section.drag_body.is_some();
+    if let Some(f16) = earth::nesc_f16_vehicle(section.nesc_f16.as_ref(), others || bodies, file)? {
+        return Ok(f16);
+    }
     let (inert, damped, drag) = (
         &section.inert_body,
         &section.damped_body,
@@ -571,6 +584,13 @@ fn initial_state(
     vehicle: &mut Vehicle,
     file: &TomlFile<'_>,
 ) -> Result<InitialState, AircraftFileError> {
+    if let Some(trim) = &section.wings_level_trim {
+        let others = section.state.is_some()
+            || section.trim.is_some()
+            || section.perturbation.is_some()
+            || section.geodetic.is_some();
+        return earth::wings_level_initial(trim, others, file);
+    }
     if let Some(geodetic) = &section.geodetic {
         let others =
             section.state.is_some() || section.trim.is_some() || section.perturbation.is_some();

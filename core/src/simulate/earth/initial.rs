@@ -2,9 +2,11 @@
 //! aerodynamics, and the geodetic initial condition (the input `g` of the
 //! `earth_*_state_from_geodetic` kernels).
 
+use super::model::{Earth, EarthState, Kernels};
+use super::trim::trim_wings_level;
 use super::vehicle::Aerodynamics;
 use super::Refusal;
-use crate::simulate::{InitialState, Scenario, Vehicle};
+use crate::simulate::{InitialState, Scenario, SimulationError, Vehicle};
 
 /// The kernels' parameters and the aerodynamics of the scenario's vehicle.
 /// A flat-Earth rigid body flies with its mass and inertia (its `g` is the
@@ -57,11 +59,53 @@ pub(crate) fn geodetic_start(scenario: &Scenario) -> Result<[f64; 12], Refusal> 
             "a flat-Earth state with x_n or y_e ≠ 0 has no one place on a round Earth",
             "set x_n = y_e = 0 (the run starts over latitude 0, longitude 0), or give `initial.geodetic`",
         )),
+        InitialState::WingsLevelTrim(_) => Err(Refusal::new(
+            super::nesc_f16::START,
+            "the wings-level trim gives no geodetic start of its own",
+            "give `[vehicle.nesc_f16]` with it (the run trims the NESC F-16)",
+        )),
         InitialState::Trim { .. } | InitialState::SteadyTrim { .. } => Err(Refusal::new(
             "initial.trim",
             "trim is on the flat Earth only",
             "give `initial.geodetic` (lat, lon, h, v_n, v_e, v_d, phi, theta, psi, p, q, r)",
         )),
+    }
+}
+
+/// The state a round-Earth run starts from and the aerodynamics it flies
+/// with: the geodetic start through the Earth's kernel, or, for the NESC
+/// F-16, its wings-level trim over WGS-84 with the controls it found.
+pub(crate) fn start(
+    scenario: &Scenario,
+    earth: Earth,
+    kernels: &Kernels,
+    aerodynamics: Aerodynamics,
+) -> Result<(EarthState, Aerodynamics), SimulationError> {
+    if let Some((field, problem, fix)) =
+        super::nesc_f16::mismatch(&scenario.vehicle, &scenario.initial, earth)
+    {
+        return Err(Refusal::new(field, problem, fix).at_run(scenario));
+    }
+    match (scenario.initial, aerodynamics) {
+        (InitialState::WingsLevelTrim(request), Aerodynamics::NescF16 { cg_pct_mac, .. }) => {
+            let mass = mass_and_air(scenario).map_err(|r| r.at_run(scenario))?.0[0];
+            let trim = trim_wings_level(&request, cg_pct_mac, mass)
+                .map_err(SimulationError::WingsLevelTrim)?;
+            let controls = trim.controls;
+            Ok((
+                trim.state,
+                Aerodynamics::NescF16 {
+                    cg_pct_mac,
+                    controls,
+                },
+            ))
+        }
+        _ => {
+            let g = geodetic_start(scenario).map_err(|r| r.at_run(scenario))?;
+            let mut x = [0.0; 13];
+            (kernels.state_from_geodetic)(&g, &mut x);
+            Ok((x, aerodynamics))
+        }
     }
 }
 

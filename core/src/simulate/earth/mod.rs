@@ -19,16 +19,23 @@
 
 mod initial;
 mod model;
+mod nesc_f16;
 mod run;
 mod section;
+mod trim;
 mod vehicle;
 mod wind;
 
 pub use model::{earth_output, Earth, EarthOutputs, EarthState};
 pub use run::simulate_earth;
+pub use trim::{trim_wings_level, WingsLevelRequest, WingsLevelTrim, WingsLevelTrimError};
 pub use vehicle::{Aerodynamics, Body};
 pub use wind::Wind;
 
+pub(crate) use nesc_f16::{
+    initial as wings_level_initial, vehicle as nesc_f16_vehicle, NescF16Section,
+    WingsLevelSection,
+};
 pub(crate) use section::{
     body_vehicle, check, environment, geodetic_initial, DampedBodySection, DragBodySection,
     EnvironmentSection, GeodeticSection, InertBodySection,

@@ -1,6 +1,5 @@
 //! Integrating a scenario over a round Earth.
 
-use super::initial::geodetic_start;
 use super::model::{earth_output as y, EarthOutputs, EarthState, Kernels};
 use super::wind::Wind;
 use super::{EarthSample, EarthSimulation, Refusal};
@@ -38,11 +37,7 @@ pub fn simulate_earth(
         .map_err(SimulationError::Scenario)?;
     let (parameters, aerodynamics) =
         super::initial::mass_and_air(scenario).map_err(|r| r.at_run(scenario))?;
-    let mut x = [0.0; 13];
-    (kernels.state_from_geodetic)(
-        &geodetic_start(scenario).map_err(|r| r.at_run(scenario))?,
-        &mut x,
-    );
+    let (mut x, aerodynamics) = super::initial::start(scenario, earth, &kernels, aerodynamics)?;
     let wind = scenario.environment.wind;
     let mut rhs = |x: &EarthState, xdot: &mut EarthState| {
         let u = aerodynamics.force_moment(&outputs_in_wind(&kernels, &wind, x));

@@ -8,7 +8,7 @@ use super::initial::{geodetic_start, mass_and_air};
 use super::model::Earth;
 use super::vehicle::{Aerodynamics, Body};
 use super::wind::Wind;
-use super::Environment;
+use super::{Environment, Refusal};
 use crate::aircraft::toml_file::TomlFile;
 use crate::aircraft::validate::{finite, positive, principal_moments, radians, Broken};
 use crate::aircraft::{AircraftFileError, Reason};
@@ -375,9 +375,16 @@ pub(crate) fn geodetic_initial(
 /// the checks of the run itself.
 pub(crate) fn check(scenario: &Scenario, file: &TomlFile<'_>) -> Result<(), AircraftFileError> {
     let environment = scenario.environment;
+    if let Some((field, problem, fix)) =
+        super::nesc_f16::mismatch(&scenario.vehicle, &scenario.initial, environment.earth)
+    {
+        return Err(Refusal::new(field, problem, fix).in_file(file));
+    }
     if environment.earth.is_round() {
         mass_and_air(scenario).map_err(|r| r.in_file(file))?;
-        geodetic_start(scenario).map_err(|r| r.in_file(file))?;
+        if !matches!(scenario.initial, InitialState::WingsLevelTrim(_)) {
+            geodetic_start(scenario).map_err(|r| r.in_file(file))?;
+        }
         return Ok(());
     }
     let needs_round = |path: &str, what: &str| {
@@ -393,6 +400,7 @@ pub(crate) fn check(scenario: &Scenario, file: &TomlFile<'_>) -> Result<(), Airc
             Aerodynamics::None => "inert_body",
             Aerodynamics::Damping { .. } => "damped_body",
             Aerodynamics::ConstantDrag { .. } => "drag_body",
+            Aerodynamics::NescF16 { .. } => super::nesc_f16::KIND,
         };
         return Err(needs_round(
             &format!("vehicle.{kind}"),

@@ -10,6 +10,7 @@
 //! out, as the NESC simulators leave it out.
 
 use super::model::{earth_output as y, EarthOutputs};
+use crate::generated::nesc_f16_force_moment;
 
 /// A vehicle flown over a round Earth.
 #[derive(Clone, Debug, PartialEq)]
@@ -51,7 +52,31 @@ pub enum Aerodynamics {
         /// Drag coefficient, –.
         cd: f64,
     },
+    /// The NESC F-16 (`vehicle.nesc_f16`): the `nesc_f16_force_moment`
+    /// kernel, its controls held where the round-Earth trim left them.
+    NescF16 {
+        /// Centre of mass, % MAC.
+        cg_pct_mac: f64,
+        /// Throttle (0…1), elevator, aileron, rudder (rad): the kernel's `u`.
+        controls: [f64; 4],
+    },
 }
+
+/// The outputs the `nesc_f16_force_moment` kernel reads, in the order of its
+/// `x` (its `X_ROW_LABELS`; a test below checks the names): air-relative body
+/// velocity, the body's rates relative to the air (the Earth's, in still or
+/// steady air), altitude, density, speed of sound.
+const NESC_F16_AIR: [usize; 9] = [
+    y::U_A,
+    y::U_A + 1,
+    y::U_A + 2,
+    y::P_E,
+    y::P_E + 1,
+    y::P_E + 2,
+    y::H,
+    y::DENSITY,
+    y::SPEED_OF_SOUND,
+];
 
 impl Aerodynamics {
     /// Body-axis force (N) and moment (N·m) at the outputs `y`. Written as
@@ -84,6 +109,35 @@ impl Aerodynamics {
                 let [u, v, w] = [y[y::U_A], y[y::U_A + 1], y[y::U_A + 2]];
                 [k * u, k * v, k * w, 0.0, 0.0, 0.0]
             }
+            Aerodynamics::NescF16 {
+                cg_pct_mac,
+                controls,
+            } => {
+                let air = NESC_F16_AIR.map(|i| y[i]);
+                let mut out = [0.0; 6];
+                nesc_f16_force_moment(&air, &controls, &[cg_pct_mac], &mut out);
+                out
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::NESC_F16_AIR;
+    use crate::generated::{earth_wgs84_outputs, nesc_f16_force_moment};
+
+    /// Each air-data input of the force kernel is the output of its name
+    /// (the body rates p, q, r are the outputs p_e, q_e, r_e).
+    #[test]
+    fn nesc_f16_air_data_are_the_outputs_of_their_names() {
+        for (label, &i) in nesc_f16_force_moment::X_ROW_LABELS.iter().zip(&NESC_F16_AIR) {
+            let output = earth_wgs84_outputs::Y_ROW_LABELS[i];
+            let expected = match *label {
+                "p" | "q" | "r" => format!("{label}_e"),
+                other => other.to_owned(),
+            };
+            assert_eq!(output, expected);
         }
     }
 }

@@ -278,7 +278,10 @@ impl MonteCarlo {
             ));
         }
         if scenario.environment.earth.is_round()
-            || matches!(scenario.initial, InitialState::Geodetic(_))
+            || matches!(
+                scenario.initial,
+                InitialState::Geodetic(_) | InitialState::WingsLevelTrim(_)
+            )
         {
             return Err(refusal(
                 &scenario,
@@ -405,7 +408,9 @@ impl MonteCarlo {
             } => (Some(request), perturbation),
             InitialState::State(state) => (None, state),
             // Refused by `new` (round Earth; the F-16's vehicle).
-            InitialState::Geodetic(_) | InitialState::SteadyTrim { .. } => (None, [0.0; STATE_LEN]),
+            InitialState::Geodetic(_)
+            | InitialState::WingsLevelTrim(_)
+            | InitialState::SteadyTrim { .. } => (None, [0.0; STATE_LEN]),
         };
         for (entry, &value) in self.dispersions.entries.iter().zip(values) {
             match entry.target {
@@ -466,6 +471,7 @@ impl MonteCarlo {
             }
             InitialState::State(_)
             | InitialState::Geodetic(_)
+            | InitialState::WingsLevelTrim(_)
             | InitialState::SteadyTrim { .. } => {
                 for k in 0..LANES {
                     x0[k] = setups[k].start;

@@ -1,0 +1,174 @@
+//! The NESC F-16 over WGS-84 (check cases 11 and 12): the scenario file's
+//! `[vehicle.nesc_f16]` and `[initial.wings_level_trim]`, and the start they
+//! make together, the round-Earth trim computed in the run ([`super::trim`]).
+
+use serde::Deserialize;
+
+use super::model::Earth;
+use super::trim::WingsLevelRequest;
+use super::vehicle::{Aerodynamics, Body};
+use crate::aircraft::toml_file::TomlFile;
+use crate::aircraft::validate::{finite, positive, radians, Broken};
+use crate::aircraft::{AircraftFileError, Reason};
+use crate::generated::{nesc_f16_inertia, nesc_f16_wgs84_trim};
+use crate::simulate::{InitialState, Vehicle};
+
+/// `vehicle.nesc_f16`: where the centre of mass is, and the mass.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct NescF16Section {
+    source: String,
+    /// Centre of mass, % of the mean aerodynamic chord.
+    cg_pct_mac: f64,
+    /// Mass, kg.
+    mass: f64,
+}
+
+/// `initial.wings_level_trim`: the `nesc_f16_wgs84_trim` kernel's condition
+/// `c`, field for field (its labels).
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct WingsLevelSection {
+    lat: f64,
+    lon: f64,
+    h: f64,
+    v_n: f64,
+    v_e: f64,
+    v_d: f64,
+    psi: f64,
+}
+
+/// The vehicle's kind as the file writes it.
+pub(crate) const KIND: &str = "nesc_f16";
+/// The start's field as the file writes it.
+pub(crate) const START: &str = "initial.wings_level_trim";
+
+/// `vehicle.nesc_f16`, if given; `others` says whether another vehicle kind
+/// is given too. Mass and centre of mass finite, the mass positive, the
+/// centre of mass on the chord (0…100 % MAC); the inertia is
+/// F16_inertia.dml's (the `nesc_f16_inertia` kernel at that centre of mass).
+pub(crate) fn vehicle(
+    section: Option<&NescF16Section>,
+    others: bool,
+    file: &TomlFile<'_>,
+) -> Result<Option<Vehicle>, AircraftFileError> {
+    let Some(s) = section else {
+        return Ok(None);
+    };
+    if others {
+        return Err(file.field_error(
+            "vehicle",
+            Reason::ExactlyOneOf,
+            "[vehicle] gives `nesc_f16` beside another vehicle",
+            "keep exactly one vehicle",
+        ));
+    }
+    let path = |field: &str| format!("vehicle.{KIND}.{field}");
+    file.check(&path("mass"), finite(s.mass))?;
+    file.check(&path("mass"), positive(s.mass, "kg"))?;
+    file.check(&path("cg_pct_mac"), finite(s.cg_pct_mac))?;
+    file.check(&path("cg_pct_mac"), on_the_chord(s.cg_pct_mac))?;
+    let mut y = [0.0; 10];
+    nesc_f16_inertia::nesc_f16_inertia(&[s.cg_pct_mac], &mut y);
+    let [ix, iy, iz, izx, ixy, iyz, ..] = y;
+    Ok(Some(Vehicle::Body(Body {
+        mass_properties: [s.mass, ix, iy, iz, ixy, iyz, izx],
+        aerodynamics: Aerodynamics::NescF16 {
+            cg_pct_mac: s.cg_pct_mac,
+            controls: [0.0; 4],
+        },
+        source: s.source.clone(),
+    })))
+}
+
+fn on_the_chord(cg: f64) -> Result<(), Broken> {
+    if (0.0..=100.0).contains(&cg) {
+        return Ok(());
+    }
+    Err(Broken {
+        reason: Reason::InvalidValue,
+        problem: format!("{cg} % MAC is off the mean aerodynamic chord"),
+        fix: "give the centre of mass in % MAC, between 0 and 100 (the NESC cases use 25)".to_owned(),
+    })
+}
+
+/// `initial.wings_level_trim`, alone in `[initial]`: finite, latitude within
+/// ±90° (in radians).
+pub(crate) fn initial(
+    s: &WingsLevelSection,
+    others: bool,
+    file: &TomlFile<'_>,
+) -> Result<InitialState, AircraftFileError> {
+    if others {
+        return Err(file.field_error(
+            START,
+            Reason::ExactlyOneOf,
+            "[initial] gives `wings_level_trim` beside another start",
+            "keep `wings_level_trim` alone in [initial] (the NESC F-16's round-Earth trim)",
+        ));
+    }
+    let request = WingsLevelRequest {
+        lat: s.lat,
+        lon: s.lon,
+        h: s.h,
+        v_ned: [s.v_n, s.v_e, s.v_d],
+        psi: s.psi,
+    };
+    for (name, value) in nesc_f16_wgs84_trim::C_ROW_LABELS
+        .iter()
+        .zip(request.condition())
+    {
+        file.check(&format!("{START}.{name}"), finite(value))?;
+    }
+    file.check(&format!("{START}.lat"), radians(s.lat))?;
+    let speed = s.v_n.hypot(s.v_e).hypot(s.v_d);
+    if speed == 0.0 {
+        return Err(file.field_error(
+            &format!("{START}.v_n"),
+            Reason::InvalidValue,
+            "the aircraft is at rest: a wings-level trim needs airspeed",
+            "give the Earth-relative NED velocity (m/s), e.g. v_n = v_e = 121.92",
+        ));
+    }
+    Ok(InitialState::WingsLevelTrim(request))
+}
+
+/// The NESC F-16 and the wings-level trim go together, over WGS-84 (the
+/// trim kernel's Earth): `None` when they do, else the field at fault, what
+/// is wrong and the fix.
+pub(crate) fn mismatch(
+    vehicle: &Vehicle,
+    initial: &InitialState,
+    earth: Earth,
+) -> Option<(&'static str, &'static str, &'static str)> {
+    let is_f16 = matches!(
+        vehicle,
+        Vehicle::Body(Body {
+            aerodynamics: Aerodynamics::NescF16 { .. },
+            ..
+        })
+    );
+    let trims = matches!(initial, InitialState::WingsLevelTrim(_));
+    if is_f16 && !trims {
+        return Some((
+            "initial",
+            "the NESC F-16 starts from its round-Earth trim, and [initial] gives another start",
+            "give `[initial.wings_level_trim]` (lat, lon, h, v_n, v_e, v_d, psi)",
+        ));
+    }
+    if trims && !is_f16 {
+        return Some((
+            START,
+            "the wings-level round-Earth trim is the NESC F-16's, and the vehicle is another",
+            "give `[vehicle.nesc_f16]` (source, cg_pct_mac, mass), or another start",
+        ));
+    }
+    if trims && earth != Earth::Wgs84 {
+        return Some((
+            "environment.earth",
+            "the NESC F-16's trim is over WGS-84 only (the `nesc_f16_wgs84_trim` kernel)",
+            "set `earth = \"wgs84\"` under [environment] (or drop --earth)",
+        ));
+    }
+    None
+}

@@ -1,0 +1,172 @@
+//! The NESC F-16 trimmed in wings-level steady flight over WGS-84 (check
+//! cases 11 and 12; docs/conventions.md, "Round-Earth trim"): Newton on the
+//! generated `nesc_f16_wgs84_trim` kernel's residual and exact Jacobian.
+
+use nalgebra::{Matrix3, Vector3};
+
+use super::model::EarthState;
+use crate::generated::nesc_f16_wgs84_trim as kernel;
+use crate::sparse::{scatter_ccs, Sparsity};
+
+/// The starting guess of z = (θ rad, throttle 0…1, elevator rad): a few
+/// degrees nose up, a fifth of the throttle, a little nose-up tail.
+const START: [f64; 3] = [0.05, 0.2, -0.03];
+/// Largest Newton step per unknown (rad, –, rad): a step that would swing
+/// an angle by more than ~6° or the throttle by more than a fifth is
+/// shortened, so a far start does not jump off the tables.
+const MAX_STEP: [f64; 3] = [0.1, 0.2, 0.1];
+
+const JACOBIAN: Sparsity = Sparsity::new(
+    kernel::DR_DZ_NROW,
+    kernel::DR_DZ_NCOL,
+    &kernel::DR_DZ_COLIND,
+    &kernel::DR_DZ_ROW,
+);
+
+/// The condition a trim is asked for, the kernel's `c`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WingsLevelRequest {
+    /// Geodetic latitude, rad.
+    pub lat: f64,
+    /// Longitude, rad.
+    pub lon: f64,
+    /// Geodetic altitude, m.
+    pub h: f64,
+    /// Earth-relative velocity, NED, m/s.
+    pub v_ned: [f64; 3],
+    /// Heading ψ, rad.
+    pub psi: f64,
+}
+
+impl WingsLevelRequest {
+    /// The kernel's `c`, in its order (`nesc_f16_wgs84_trim::C_ROW_LABELS`).
+    pub fn condition(&self) -> [f64; 7] {
+        let [v_n, v_e, v_d] = self.v_ned;
+        [self.lat, self.lon, self.h, v_n, v_e, v_d, self.psi]
+    }
+}
+
+/// A converged trim.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WingsLevelTrim {
+    /// Pitch angle θ with respect to NED, rad.
+    pub theta: f64,
+    /// The controls held (throttle 0…1, elevator, aileron 0, rudder 0 rad):
+    /// the `nesc_f16_force_moment` kernel's `u`.
+    pub controls: [f64; 4],
+    /// The 13-state the run starts from.
+    pub state: EarthState,
+    /// Largest residual component left, m/s² or rad/s².
+    pub residual: f64,
+    /// Newton steps taken.
+    pub iterations: usize,
+}
+
+impl WingsLevelTrim {
+    /// Largest residual component accepted (m/s² for dV/dt and dv_D/dt, rad/s²
+    /// for q̇): Newton converges quadratically, so a trim meets this in a step
+    /// or two once near, and it is six orders below anything the 180-s runs
+    /// resolve (1e-10 m/s² over 180 s moves a speed by 2e-8 m/s).
+    pub const RESIDUAL_TOLERANCE: f64 = 1e-10;
+    /// Newton steps allowed before the trim is called failed.
+    pub const MAX_ITERATIONS: usize = 50;
+}
+
+/// Why a trim failed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum WingsLevelTrimError {
+    /// A condition value or parameter is not finite.
+    NonFinite,
+    /// Newton stopped above [`WingsLevelTrim::RESIDUAL_TOLERANCE`]: the aircraft cannot fly
+    /// steadily there (e.g. not enough thrust), or the start was too far.
+    NoConvergence {
+        /// The smallest largest-residual-component reached.
+        best: f64,
+    },
+}
+
+impl core::fmt::Display for WingsLevelTrimError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            Self::NonFinite => write!(f, "the trim condition or a parameter is not finite"),
+            Self::NoConvergence { best } => write!(
+                f,
+                "Newton did not bring the residual below {:e} (best {best:e}): \
+                 the F-16 cannot fly steadily, wings level, at this condition",
+                WingsLevelTrim::RESIDUAL_TOLERANCE
+            ),
+        }
+    }
+}
+
+impl std::error::Error for WingsLevelTrimError {}
+
+struct Evaluation {
+    r: Vector3<f64>,
+    jacobian: Matrix3<f64>,
+    state: EarthState,
+}
+
+fn evaluate(z: &Vector3<f64>, c: &[f64; 7], p: &[f64; 2]) -> Evaluation {
+    let (mut r, mut nonzeros, mut state) = ([0.0; 3], [0.0; kernel::DR_DZ_NNZ], [0.0; 13]);
+    kernel::nesc_f16_wgs84_trim(&[z[0], z[1], z[2]], c, p, &mut r, &mut nonzeros, &mut state);
+    let mut jacobian = Matrix3::zeros();
+    scatter_ccs(&JACOBIAN, &nonzeros, &mut jacobian);
+    Evaluation {
+        r: Vector3::from(r),
+        jacobian,
+        state,
+    }
+}
+
+/// Trims the NESC F-16 of centre of mass `cg_pct_mac` (% MAC) and `mass`
+/// (kg) at `request`: unknowns θ, throttle, elevator; aileron and rudder 0.
+pub fn trim_wings_level(
+    request: &WingsLevelRequest,
+    cg_pct_mac: f64,
+    mass: f64,
+) -> Result<WingsLevelTrim, WingsLevelTrimError> {
+    let c = request.condition();
+    let p = [cg_pct_mac, mass];
+    if !c.iter().chain(&p).all(|v| v.is_finite()) {
+        return Err(WingsLevelTrimError::NonFinite);
+    }
+    let mut z = Vector3::from(START);
+    let mut now = evaluate(&z, &c, &p);
+    let mut best = f64::INFINITY;
+    for iteration in 0..=WingsLevelTrim::MAX_ITERATIONS {
+        let size = now.r.amax();
+        if !size.is_finite() {
+            break;
+        }
+        best = best.min(size);
+        if size <= WingsLevelTrim::RESIDUAL_TOLERANCE {
+            return Ok(WingsLevelTrim {
+                theta: z[0],
+                controls: [z[1], z[2], 0.0, 0.0],
+                state: now.state,
+                residual: size,
+                iterations: iteration,
+            });
+        }
+        let Some(step) = now.jacobian.lu().solve(&-now.r) else {
+            break;
+        };
+        let shrink = (0..3)
+            .map(|i| (step[i].abs() / MAX_STEP[i]).max(1.0))
+            .fold(1.0, f64::max);
+        let mut step = step / shrink;
+        // Halve the step until the residual falls (or give up halving).
+        let mut next = evaluate(&(z + step), &c, &p);
+        for _ in 0..30 {
+            if next.r.amax().is_finite() && next.r.norm() < now.r.norm() {
+                break;
+            }
+            step *= 0.5;
+            next = evaluate(&(z + step), &c, &p);
+        }
+        z += step;
+        now = next;
+    }
+    Err(WingsLevelTrimError::NoConvergence { best })
+}
