@@ -11,7 +11,7 @@ use flightgen::nesc::units::KILOGRAMS_PER_SLUG as SLUG;
 use toml::{Table, Value};
 
 /// The cases the scenarios cover.
-pub const CASES: std::ops::RangeInclusive<u32> = 1..=10;
+pub const CASES: std::ops::RangeInclusive<u32> = 1..=12;
 
 /// The scenario file of case `n`, relative to the repository root.
 pub fn scenario_path(n: u32) -> String {
@@ -99,12 +99,21 @@ pub fn scenario(cases: &Table, n: u32) -> String {
         "source = \"NASA/TM-2015-218675, check case {n}; nasa/simupy-flight {}, via tests/data/nesc/cases.toml\"",
         text(case, "src")
     );
-    // cases.toml: every case runs 30 s, its reference rows every 0.1 s.
+    // cases.toml: a case runs 30 s, its reference rows every 0.1 s, unless
+    // it says otherwise.
+    let [duration, interval] = [("duration_s", 30.0), ("output_interval_s", 0.1)]
+        .map(|(key, default)| case.get(key).map_or(default, |_| number(case, key)));
     let _ = writeln!(
         w,
-        "duration = 30.0                     # s\noutput_interval = 0.1               # s"
+        "duration = {}                     # s\noutput_interval = {}               # s",
+        f(duration),
+        f(interval)
     );
     environment(w, case);
+    if text(case, "vehicle") == "nesc_f16" {
+        nesc_f16(w, cases, case);
+        return out;
+    }
     vehicle(w, cases, case);
     initial(w, cases, case);
     let _ = writeln!(
@@ -115,6 +124,52 @@ pub fn scenario(cases: &Table, n: u32) -> String {
          method = \"rk4\"\nstep = 0.01                         # s"
     );
     out
+}
+
+/// `[vehicle.nesc_f16]`, `[initial.wings_level_trim]` and the integrator of
+/// the F-16 cases.
+fn nesc_f16(w: &mut String, cases: &Table, case: &Table) {
+    let data = sub(sub(cases, "vehicle"), "nesc_f16");
+    let mass = number(data, "mass_slug");
+    let _ = writeln!(
+        w,
+        "\n[vehicle.nesc_f16]\nsource = \"{}\"\n\
+         cg_pct_mac = {}\n\
+         mass = {}                 # kg = {mass} slug",
+        text(data, "src"),
+        f(number(data, "cg_pct_mac")),
+        f(mass * SLUG),
+    );
+    let [lat, lon, psi] = ["latitude_deg", "longitude_deg", "heading_deg"].map(|k| number(case, k));
+    let h_ft = number(case, "altitude_ft");
+    let v_ft = triple(case, "velocity_ned_ft_s");
+    let v = v_ft.map(|c| c * FT);
+    let _ = writeln!(
+        w,
+        "\n# Trimmed in the run: wings level, attitude steady relative to NED,\n\
+         # θ, throttle and elevator solved for, aileron = rudder = 0.\n\
+         [initial.wings_level_trim]\n\
+         lat = {}                # rad = {lat} deg, geodetic\n\
+         lon = {}               # rad = {lon} deg\n\
+         h = {}                          # m = {h_ft} ft, geodetic\n\
+         v_n = {}\nv_e = {}\nv_d = {}                        # m/s = {v_ft:?} ft/s (NED, Earth-relative)\n\
+         psi = {}                        # rad = {psi} deg",
+        f(lat.to_radians()),
+        f(lon.to_radians()),
+        f(h_ft * FT),
+        f(v[0]),
+        f(v[1]),
+        f(v[2]),
+        f(psi.to_radians()),
+    );
+    let _ = writeln!(
+        w,
+        "\n[integrator]\n\
+         # RK4 at 0.01 s: the F-16's fastest motion, its short-period pitch mode\n\
+         # (a few rad/s), is far inside RK4's stability limit (2.8 / 0.01 s), and\n\
+         # near trim the motion is slow: its O(h⁴) error is far below the margins.\n\
+         method = \"rk4\"\nstep = 0.01                         # s"
+    );
 }
 
 fn environment(w: &mut String, case: &Table) {

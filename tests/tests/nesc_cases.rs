@@ -1,12 +1,18 @@
-//! NESC atmospheric check cases 1–10 (NASA/TM-2015-218675) through the
+//! NESC atmospheric check cases 1–12 (NASA/TM-2015-218675) through the
 //! library: each `core/scenarios/nesc/atmos-NN.toml`, run by
 //! `simulate_earth`, lies at every second inside the range the published
 //! simulators span (tests/data/nesc/), widened by the per-quantity margins of
-//! `flightgen::nesc::MARGINS`, for every quantity a simulator publishes. Also
-//! the flat-Earth case-2 scenario flown over WGS-84 by the override.
+//! `flightgen::nesc::MARGINS` and the references' own start spread, for every
+//! quantity a simulator publishes. Cases 11 and 12 start from the NESC
+//! F-16's round-Earth trim computed in the run, itself checked against the
+//! simulators' t = 0 pitch angle. Also the flat-Earth case-2 scenario flown
+//! over WGS-84 by the override.
 
-use flightgen::nesc::{check_run, ColumnCheck, Table, COLUMNS};
-use flightgen::simulate::{simulate_earth, Earth, Options, Scenario};
+use flightgen::nesc::{check_run, ColumnCheck, Table, AIR_DATA_RELATIVE, COLUMNS};
+use flightgen::simulate::{
+    simulate_earth, trim_wings_level, Aerodynamics, Earth, EarthSimulation, InitialState, Options,
+    Scenario, Vehicle, WingsLevelTrim,
+};
 use flightgen_tests::nesc_scenarios::{reference_directory, scenario_path};
 use flightgen_tests::repo_root;
 
@@ -17,8 +23,8 @@ fn references(n: u32) -> Vec<Table> {
     Table::read_directory(&directory).expect("the reference files")
 }
 
-/// Every checked column inside, each at all 31 seconds.
-fn assert_inside(what: &str, results: &[ColumnCheck], references: &[Table]) {
+/// Every checked column inside, each at all `seconds` whole seconds.
+fn assert_inside(what: &str, results: &[ColumnCheck], references: &[Table], seconds: usize) {
     let outside: Vec<String> = results
         .iter()
         .filter(|c| !c.passes())
@@ -37,7 +43,7 @@ fn assert_inside(what: &str, results: &[ColumnCheck], references: &[Table]) {
             .map_or(0, |c| c.checked);
         assert_eq!(
             checked,
-            if published { 31 } else { 0 },
+            if published { seconds } else { 0 },
             "{what}: {name} at every second"
         );
     }
@@ -52,7 +58,23 @@ fn case(n: u32) {
         &scenario_path(n),
         &check_run(&run, &references),
         &references,
+        31,
     );
+}
+
+/// Cases 11 and 12: 180 s of the trimmed F-16, samples every second.
+fn f16_case(n: u32) -> EarthSimulation {
+    let scenario = Scenario::load(repo_root().join(scenario_path(n))).expect("the scenario");
+    let run = simulate_earth(&scenario, &Options::default()).expect("the run");
+    assert_eq!(run.samples.len(), 181, "samples every second for 180 s");
+    let references = references(n);
+    assert_inside(
+        &scenario_path(n),
+        &check_run(&run, &references),
+        &references,
+        181,
+    );
+    run
 }
 
 #[test]
@@ -112,6 +134,7 @@ fn flat_case_2_scenario_over_wgs84() {
         "case 2 over wgs84",
         &check_run(&run, &references),
         &references,
+        31,
     );
 }
 
@@ -136,4 +159,125 @@ fn the_wrong_earth_fails_the_check() {
             "{name} passes over the sphere: {failing:?}"
         );
     }
+}
+
+#[test]
+fn case_11_subsonic_f16_trim() {
+    f16_case(11);
+}
+#[test]
+fn case_12_supersonic_f16_trim() {
+    f16_case(12);
+}
+
+/// The published θ at t = 0 of the simulators that trim as the run does
+/// (wings level, attitude steady relative to NED: sim_04 and sim_05), deg.
+fn published_trim_theta(n: u32) -> Vec<f64> {
+    references(n)
+        .iter()
+        .filter(|t| t.file.ends_with("sim_04.csv") || t.file.ends_with("sim_05.csv"))
+        .map(|t| t.row_at(0.0).expect("a t = 0 row")[t.column("eulerAngle_deg_Pitch").unwrap()])
+        .collect()
+}
+
+/// The trim the scenario's run starts from, and its inputs.
+fn scenario_trim(
+    n: u32,
+) -> (
+    WingsLevelTrim,
+    f64,
+    f64,
+    flightgen::simulate::WingsLevelRequest,
+) {
+    let scenario = Scenario::load(repo_root().join(scenario_path(n))).expect("the scenario");
+    let InitialState::WingsLevelTrim(request) = scenario.initial else {
+        panic!("{}: not a wings-level trim start", scenario_path(n));
+    };
+    let Vehicle::Body(body) = &scenario.vehicle else {
+        panic!("not a round-Earth body");
+    };
+    let Aerodynamics::NescF16 { cg_pct_mac, .. } = body.aerodynamics else {
+        panic!("not the NESC F-16");
+    };
+    let mass = body.mass_properties[0];
+    let trim = trim_wings_level(&request, cg_pct_mac, mass).expect("the trim");
+    (trim, cg_pct_mac, mass, request)
+}
+
+/// The trim's θ lies within the span of sim_04's and sim_05's t = 0 pitch
+/// angles (2.0e-4° apart in case 11, 1.1e-6° in case 12), widened by what
+/// the simulators' air data may differ by (AIR_DATA_RELATIVE) does to it: a
+/// relative density change ε scales the lift as a relative weight change −ε
+/// does (the NESC thrust tables do not read the density), so the tolerance
+/// is half the θ difference of trims at mass (1 ± ε) m, derived here from the
+/// model rather than chosen. The residual is below the solver's stated
+/// tolerance, and the run starts from the trim (θ at t = 0 is the trim's).
+fn trim_matches_the_simulators(n: u32) {
+    let (trim, cg, mass, request) = scenario_trim(n);
+    assert!(
+        trim.residual <= WingsLevelTrim::RESIDUAL_TOLERANCE,
+        "residual {:e}",
+        trim.residual
+    );
+    let theta = |m: f64| {
+        trim_wings_level(&request, cg, m)
+            .expect("the trim")
+            .theta
+            .to_degrees()
+    };
+    let tolerance = 0.5
+        * (theta(mass * (1.0 + AIR_DATA_RELATIVE)) - theta(mass * (1.0 - AIR_DATA_RELATIVE))).abs();
+    let published = published_trim_theta(n);
+    assert_eq!(published.len(), 2, "sim_04 and sim_05");
+    let low = published.iter().copied().fold(f64::INFINITY, f64::min);
+    let high = published.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let own = trim.theta.to_degrees();
+    let outside = (low - own).max(own - high).max(0.0);
+    assert!(
+        outside <= tolerance,
+        "case {n}: θ = {own}° is {outside:e}° outside [{low}, {high}]° (tolerance {tolerance:e}°)"
+    );
+    let scenario = Scenario::load(repo_root().join(scenario_path(n))).expect("the scenario");
+    let run = simulate_earth(&scenario, &Options::default()).expect("the run");
+    let start = run.samples[0].outputs[flightgen::simulate::earth_output::THETA];
+    assert!(
+        (start - trim.theta).abs() < 1e-12,
+        "{start} vs {}",
+        trim.theta
+    );
+    let Aerodynamics::NescF16 { controls, .. } = run.aerodynamics else {
+        panic!("not the NESC F-16");
+    };
+    assert_eq!(controls, trim.controls, "the run holds the trim's controls");
+}
+
+#[test]
+fn case_11_trim_matches_the_simulators() {
+    trim_matches_the_simulators(11);
+}
+#[test]
+fn case_12_trim_matches_the_simulators() {
+    trim_matches_the_simulators(12);
+}
+
+/// The F-16 check has teeth: the simupy scripts' 637.26 slug (F16_model.py)
+/// instead of F16_inertia.dml's 637.1595 slug trims 6.4e-4° higher, outside
+/// the simulators' pitch range plus margin.
+#[test]
+fn the_scripts_mass_fails_the_case_11_check() {
+    let mut scenario = Scenario::load(repo_root().join(scenario_path(11))).expect("the scenario");
+    let Vehicle::Body(body) = &mut scenario.vehicle else {
+        panic!("not a round-Earth body");
+    };
+    body.mass_properties[0] = 637.26 * flightgen::nesc::units::KILOGRAMS_PER_SLUG;
+    let run = simulate_earth(&scenario, &Options::default()).expect("the run");
+    let failing: Vec<String> = check_run(&run, &references(11))
+        .into_iter()
+        .filter(|c| !c.passes())
+        .map(|c| c.name)
+        .collect();
+    assert!(
+        failing.iter().any(|f| f == "eulerAngle_deg_Pitch"),
+        "pitch passes with the scripts' mass: {failing:?}"
+    );
 }

@@ -1,7 +1,7 @@
 //! A trajectory against the range the NESC simulators span.
 
 use super::columns::ANGLE_COLUMNS;
-use super::margins::{margin, AirEffect};
+use super::margins::{margin, margin_of, AirEffect, Margin};
 use super::table::Table;
 
 /// The worst point of one column.
@@ -46,9 +46,75 @@ impl ColumnCheck {
     }
 }
 
+/// The column compared to decide which references start as the candidate
+/// does: a trim's bank angle (the NESC F-16 cases' simulators trim wings
+/// level, all but one: sim_02 trims with φ = −0.17°).
+const START_ATTITUDE: &str = "eulerAngle_deg_Roll";
+
+/// The published values of `name` at time `t`, angles unwrapped to lie
+/// within 180° of the candidate's `value`.
+fn published_at<'a>(
+    references: impl IntoIterator<Item = &'a Table>,
+    name: &str,
+    t: f64,
+    value: f64,
+) -> Vec<f64> {
+    let mut published: Vec<f64> = references
+        .into_iter()
+        .filter_map(|table| Some(table.row_at(t)?[table.column(name)?]))
+        .filter(|v| v.is_finite())
+        .collect();
+    if ANGLE_COLUMNS.contains(&name) {
+        for angle in &mut published {
+            *angle = value + (*angle - value + 180.0).rem_euclid(360.0) - 180.0;
+        }
+    }
+    published
+}
+
+/// How far apart the references that start as the candidate does (the same
+/// bank angle within its margin, or no bank angle published) are at the
+/// first time, in column `name`: their own disagreement about the start,
+/// which the motion carries on (a stable mode keeps an initial difference
+/// of that size while it decays, a neutral one keeps it). Zero where every
+/// simulator starts from the same given state (cases 1–10); in the trimmed
+/// F-16 cases, what the trims themselves differ by (their initial inertial
+/// rates: sim_04 leaves out part of the transport rate sim_05 includes).
+pub fn start_spread(candidate: &Table, references: &[Table], name: &str) -> f64 {
+    let Some(t0) = candidate.times().next() else {
+        return 0.0;
+    };
+    let own = |column: &str| {
+        let row = candidate.row_at(t0)?;
+        Some(row[candidate.column(column)?])
+    };
+    let bank_margin = match margin_of(START_ATTITUDE) {
+        Some(Margin::Absolute(fixed, _)) => fixed,
+        _ => 0.0,
+    };
+    let starts_alike = |table: &&Table| match (own(START_ATTITUDE), table.column(START_ATTITUDE)) {
+        (Some(bank), Some(i)) => table
+            .row_at(t0)
+            .is_some_and(|row| (row[i] - bank).abs() <= bank_margin),
+        _ => true,
+    };
+    let Some(value) = own(name) else {
+        return 0.0;
+    };
+    let published = published_at(references.iter().filter(starts_alike), name, t0, value);
+    let low = published.iter().copied().fold(f64::INFINITY, f64::min);
+    let high = published.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    if published.is_empty() {
+        0.0
+    } else {
+        high - low
+    }
+}
+
 /// Every column of `candidate` that has a margin, at every time at which at
 /// least one reference has a row, against the references' range there;
-/// `air(t)` is the air effect accumulated by time t.
+/// `air(t)` is the air effect accumulated by time t. An absolute margin is
+/// widened by the column's [`start_spread`].
 pub fn check(
     candidate: &Table,
     references: &[Table],
@@ -64,36 +130,30 @@ pub fn check(
             worst: None,
         })
         .collect();
+    let spreads: Vec<f64> = results
+        .iter()
+        .map(|r| start_spread(candidate, references, &r.name))
+        .collect();
     for t in candidate.times() {
-        let rows: Vec<(&Table, &[f64])> = references
-            .iter()
-            .filter_map(|table| table.row_at(t).map(|row| (table, row)))
-            .collect();
-        if rows.is_empty() {
+        if !references.iter().any(|table| table.row_at(t).is_some()) {
             continue;
         }
         let Some(own) = candidate.row_at(t) else {
             continue;
         };
         let effect = air(t);
-        for result in &mut results {
+        for (result, spread) in results.iter_mut().zip(&spreads) {
             let value = own[candidate.column(&result.name).unwrap_or_default()];
-            let mut published: Vec<f64> = rows
-                .iter()
-                .filter_map(|(table, row)| table.column(&result.name).map(|i| row[i]))
-                .filter(|v| v.is_finite())
-                .collect();
+            let published = published_at(references, &result.name, t, value);
             if published.is_empty() {
                 continue;
             }
-            if ANGLE_COLUMNS.contains(&result.name.as_str()) {
-                for angle in &mut published {
-                    *angle = value + (*angle - value + 180.0).rem_euclid(360.0) - 180.0;
-                }
-            }
-            let Some(margin) = margin(&result.name, &published, &effect) else {
+            let Some(mut margin) = margin(&result.name, &published, &effect) else {
                 continue;
             };
+            if let Some(Margin::Absolute(..)) = margin_of(&result.name) {
+                margin += spread;
+            }
             let low = published.iter().copied().fold(f64::INFINITY, f64::min);
             let high = published.iter().copied().fold(f64::NEG_INFINITY, f64::max);
             // A non-finite candidate value is as far outside as can be.

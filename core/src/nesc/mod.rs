@@ -9,7 +9,7 @@ mod margins;
 mod table;
 pub mod units;
 
-pub use check::{check, ColumnCheck, Worst};
+pub use check::{check, start_spread, ColumnCheck, Worst};
 pub use columns::{row, ANGLE_COLUMNS, COLUMNS};
 pub use margins::{margin, margin_of, AirEffect, Effect, Margin, AIR_DATA_RELATIVE, MARGINS};
 pub use table::{Table, TIME_MATCH_S};

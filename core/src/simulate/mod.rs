@@ -45,8 +45,8 @@ use core::fmt;
 pub use control_limits::{clamp_controls, clamp_to_travel, control_ranges, control_rates};
 pub use earth::{
     earth_output, simulate_earth, trim_wings_level, Aerodynamics, Body, Earth, EarthOutputs,
-    EarthSample, EarthSimulation, EarthState, Environment, WingsLevelRequest, WingsLevelTrim,
-    WingsLevelTrimError, Wind,
+    EarthSample, EarthSimulation, EarthState, Environment, Wind, WingsLevelRequest, WingsLevelTrim,
+    WingsLevelTrimError,
 };
 pub use inputs::{inputs_at, InputShape, InputSignal};
 pub use integrate::{Integrator, IntegratorStats};

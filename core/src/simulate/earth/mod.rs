@@ -33,8 +33,7 @@ pub use vehicle::{Aerodynamics, Body};
 pub use wind::Wind;
 
 pub(crate) use nesc_f16::{
-    initial as wings_level_initial, vehicle as nesc_f16_vehicle, NescF16Section,
-    WingsLevelSection,
+    initial as wings_level_initial, vehicle as nesc_f16_vehicle, NescF16Section, WingsLevelSection,
 };
 pub(crate) use section::{
     body_vehicle, check, environment, geodetic_initial, DampedBodySection, DragBodySection,

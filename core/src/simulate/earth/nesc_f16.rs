@@ -88,7 +88,8 @@ fn on_the_chord(cg: f64) -> Result<(), Broken> {
     Err(Broken {
         reason: Reason::InvalidValue,
         problem: format!("{cg} % MAC is off the mean aerodynamic chord"),
-        fix: "give the centre of mass in % MAC, between 0 and 100 (the NESC cases use 25)".to_owned(),
+        fix: "give the centre of mass in % MAC, between 0 and 100 (the NESC cases use 25)"
+            .to_owned(),
     })
 }
 

@@ -131,7 +131,10 @@ mod tests {
     /// (the body rates p, q, r are the outputs p_e, q_e, r_e).
     #[test]
     fn nesc_f16_air_data_are_the_outputs_of_their_names() {
-        for (label, &i) in nesc_f16_force_moment::X_ROW_LABELS.iter().zip(&NESC_F16_AIR) {
+        for (label, &i) in nesc_f16_force_moment::X_ROW_LABELS
+            .iter()
+            .zip(&NESC_F16_AIR)
+        {
             let output = earth_wgs84_outputs::Y_ROW_LABELS[i];
             let expected = match *label {
                 "p" | "q" | "r" => format!("{label}_e"),
