@@ -298,8 +298,111 @@ pub const ROUND_CASES: &[Edit] = &[
     ),
 ];
 
+/// A valid NESC F-16 scenario: trimmed wings level over WGS-84 (case 11's
+/// condition, rounded).
+pub const F16: &str = r#"kind = "scenario"
+name = "test F-16"
+duration = 1.0
+output_interval = 0.1
+
+[environment]
+earth = "wgs84"
+
+[vehicle.nesc_f16]
+source = "test"
+cg_pct_mac = 25.0
+mass = 9298.6
+
+[initial.wings_level_trim]
+lat = 0.6287
+lon = -1.3208
+h = 3052.0
+v_n = 121.92
+v_e = 121.92
+v_d = 0.0
+psi = 0.7854
+
+[integrator]
+method = "rk4"
+step = 0.01
+"#;
+
+/// Edits of [`F16`], as [`CASES`] of [`BODY`].
+pub const F16_CASES: &[Edit] = &[
+    (
+        "mass = 9298.6",
+        "mass = -1.0",
+        "vehicle.nesc_f16.mass",
+        Reason::NotPositive,
+        Some(12),
+    ),
+    (
+        "cg_pct_mac = 25.0",
+        "cg_pct_mac = 250.0",
+        "vehicle.nesc_f16.cg_pct_mac",
+        Reason::InvalidValue,
+        Some(11),
+    ),
+    (
+        "cg_pct_mac = 25.0",
+        "cg = 25.0",
+        "vehicle.nesc_f16.cg",
+        Reason::UnknownField,
+        Some(11),
+    ),
+    (
+        "earth = \"wgs84\"",
+        "earth = \"rotating-sphere\"",
+        "environment.earth",
+        Reason::InvalidValue,
+        Some(7),
+    ),
+    (
+        "earth = \"wgs84\"",
+        "earth = \"flat\"",
+        "environment.earth",
+        Reason::InvalidValue,
+        Some(7),
+    ),
+    (
+        "lat = 0.6287",
+        "lat = 36.02",
+        "initial.wings_level_trim.lat",
+        Reason::AngleLooksLikeDegrees,
+        Some(15),
+    ),
+    (
+        "v_n = 121.92\nv_e = 121.92",
+        "v_n = 0.0\nv_e = 0.0",
+        "initial.wings_level_trim.v_n",
+        Reason::InvalidValue,
+        Some(18),
+    ),
+    (
+        "[initial.wings_level_trim]\n",
+        "[initial]\ntrim = {}\n\n[initial.wings_level_trim]\n",
+        "initial.wings_level_trim",
+        Reason::ExactlyOneOf,
+        Some(17),
+    ),
+    (
+        "[vehicle.nesc_f16]\n",
+        "[vehicle]\nrigid_body = { mass = 1.0, g = 9.80665, ix = 1.0, iy = 2.0, iz = 2.5, ixz = 0.0 }\n\n[vehicle.nesc_f16]\n",
+        "vehicle",
+        Reason::ExactlyOneOf,
+        Some(9),
+    ),
+    (
+        "[vehicle.nesc_f16]\nsource = \"test\"\ncg_pct_mac = 25.0\nmass = 9298.6\n",
+        "[vehicle.drag_body]\nsource = \"test\"\nmass = 14.6\ninertia = { ix = 4.9, iy = 4.9, iz = 4.9, ixy = 0.0, iyz = 0.0, ixz = 0.0 }\nreference_area = 0.018\ncd = 0.1\n",
+        "initial.wings_level_trim",
+        Reason::InvalidValue,
+        Some(16),
+    ),
+];
+
 /// Each base file with its edits.
-pub const BASES: &[(&str, &[Edit])] = &[(BODY, CASES), (ROUND, ROUND_CASES)];
+pub const BASES: &[(&str, &[Edit])] = &[(BODY, CASES), (ROUND, ROUND_CASES), (F16, F16_CASES)];
 
 /// A valid scenario with dispersions: the shipped 747 from trim, a doublet,
 /// RK4. Its `[dispersions]` is read by `flightgen montecarlo` only.

@@ -128,3 +128,131 @@ impl NescF16Reference {
 pub fn mass_kg() -> f64 {
     MASS_SLUG * SLUG_KG
 }
+
+/// The NESC F-16 in wings-level steady flight over WGS-84, as the kernel
+/// `nesc_f16_wgs84_trim` states it (docs/conventions.md, "Round-Earth
+/// trim"), written from the equations with the round-Earth reference of
+/// [`crate::earth_reference`]: z = (θ rad, throttle, elevator rad), c = (lat,
+/// lon rad, h m, v_N, v_E, v_D m/s, ψ rad), p = (cg % MAC, mass kg).
+pub mod wgs84_trim {
+    use super::{NescF16Reference, INERTIA_SLUG_FT2, SLUG_FT2_KG_M2};
+    use crate::earth_reference::{
+        body_from_ned, ecef_from_body, outputs, state_derivative, state_from_geodetic, Planet, M3,
+        WGS84,
+    };
+
+    /// (R_N, R_M): the prime-vertical and meridian radii of curvature at
+    /// geodetic latitude `lat`, m (NIMA TR8350.2 eqs. 4-15, 4-16).
+    pub fn radii(planet: &Planet, lat: f64) -> (f64, f64) {
+        let e2 = planet.flattening * (2.0 - planet.flattening);
+        let w = (1.0 - e2 * lat.sin().powi(2)).sqrt();
+        let prime_vertical = planet.equatorial_radius_m / w;
+        (
+            prime_vertical,
+            planet.equatorial_radius_m * (1.0 - e2) / (w * w * w),
+        )
+    }
+
+    /// The inertial body rates of an attitude held steady relative to NED:
+    /// C_BN (ω_EI + ω_NE), with the transport rate of Stevens, Lewis &
+    /// Johnson §1.8 written as the rates of latitude and longitude,
+    /// ω_NE^N = (λ̇ cos φ, −φ̇, −λ̇ sin φ), φ̇ = v_N/(R_M + h), λ̇ = v_E/((R_N + h) cos φ).
+    pub fn rates(c: &[f64; 7], theta: f64) -> [f64; 3] {
+        let [lat, _, h, vn, ve, _, psi] = *c;
+        let (rn, rm) = radii(&WGS84, lat);
+        let lat_rate = vn / (rm + h);
+        let lon_rate = ve / ((rn + h) * lat.cos());
+        let earth = WGS84.rotation_rate_rad_s;
+        let ned = [
+            (earth + lon_rate) * lat.cos(),
+            -lat_rate,
+            -(earth + lon_rate) * lat.sin(),
+        ];
+        let c_bn = body_from_ned(0.0, theta, psi);
+        core::array::from_fn(|i| (0..3).map(|j| c_bn[i][j] * ned[j]).sum())
+    }
+
+    /// A unit quaternion q with R(q) = m (Shepperd's method: from the
+    /// largest of the four squared components).
+    pub fn quaternion_of(m: &M3) -> [f64; 4] {
+        let t = m[0][0] + m[1][1] + m[2][2];
+        let squares = [
+            1.0 + t,
+            1.0 + 2.0 * m[0][0] - t,
+            1.0 + 2.0 * m[1][1] - t,
+            1.0 + 2.0 * m[2][2] - t,
+        ];
+        let k = (0..4)
+            .max_by(|&a, &b| squares[a].total_cmp(&squares[b]))
+            .unwrap_or(0);
+        let s = 2.0 * squares[k].sqrt();
+        let pairs = [
+            m[2][1] - m[1][2],
+            m[0][2] - m[2][0],
+            m[1][0] - m[0][1],
+            m[1][0] + m[0][1],
+            m[0][2] + m[2][0],
+            m[2][1] + m[1][2],
+        ];
+        let [w, x, y, z] = match k {
+            0 => [s / 4.0, pairs[0] / s, pairs[1] / s, pairs[2] / s],
+            1 => [pairs[0] / s, s / 4.0, pairs[3] / s, pairs[4] / s],
+            2 => [pairs[1] / s, pairs[3] / s, s / 4.0, pairs[5] / s],
+            _ => [pairs[2] / s, pairs[4] / s, pairs[5] / s, s / 4.0],
+        };
+        debug_assert!((ecef_from_body(&[w, x, y, z])[0][0] - m[0][0]).abs() < 1e-12);
+        [w, x, y, z]
+    }
+
+    /// The 13-state at z, c: position and velocity of the geodetic point,
+    /// C_BE = C_BN(0, θ, ψ) C_NE as a quaternion, the steady rates.
+    pub fn state(z: &[f64; 3], c: &[f64; 7]) -> [f64; 13] {
+        let [lat, lon, h, vn, ve, vd, psi] = *c;
+        let g = [lat, lon, h, vn, ve, vd, 0.0, z[0], psi, 0.0, 0.0, 0.0];
+        let (r, v, c_be) = state_from_geodetic(&WGS84, &g);
+        let c_eb: M3 = core::array::from_fn(|i| core::array::from_fn(|j| c_be[j][i]));
+        let q = quaternion_of(&c_eb);
+        let w = rates(c, z[0]);
+        [
+            r[0], r[1], r[2], v[0], v[1], v[2], q[0], q[1], q[2], q[3], w[0], w[1], w[2],
+        ]
+    }
+
+    /// The residual (dV/dt, dv_D/dt, q̇) at state x with controls
+    /// (throttle, elevator, 0, 0), still air. dV/dt = v·v̇/|v| (the airspeed
+    /// is |v| in still air); dv_D/dt = d/dt(−n̂·v) = −n̂·v̇ − ṅ̂·v, with n̂ the
+    /// ellipsoid's upward normal turning at φ̇ north and λ̇ cos φ east as the
+    /// aircraft moves: ṅ̂·v = v_N²/(R_M + h) + v_E²/(R_N + h).
+    pub fn residual_at(
+        f16: &NescF16Reference,
+        x: &[f64; 13],
+        throttle: f64,
+        elevator: f64,
+        p: &[f64; 2],
+    ) -> [f64; 3] {
+        let y = outputs(&WGS84, x, &[0.0; 3]);
+        // Output order: lat lon h, v_NED, φ θ ψ, ω_BE, air velocity, V, T, p, ρ, a, …
+        let air = [y[12], y[13], y[14], y[9], y[10], y[11], y[2], y[18], y[19]];
+        let fm = f16.force_moment(&air, &[throttle, elevator, 0.0, 0.0], p[0]);
+        let [ix, iy, iz, ixz] = INERTIA_SLUG_FT2.map(|i| i * SLUG_FT2_KG_M2);
+        let xdot = state_derivative(&WGS84, x, &fm, &[p[1], ix, iy, iz, 0.0, 0.0, ixz]);
+        let v = [x[3], x[4], x[5]];
+        let v_dot = [xdot[3], xdot[4], xdot[5]];
+        let speed = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        let (lat, lon, h) = (y[0], y[1], y[2]);
+        let (vn, ve) = (y[3], y[4]);
+        let up = [lat.cos() * lon.cos(), lat.cos() * lon.sin(), lat.sin()];
+        let (rn, rm) = radii(&WGS84, lat);
+        let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+        [
+            dot(v, v_dot) / speed,
+            -dot(up, v_dot) - (vn * vn / (rm + h) + ve * ve / (rn + h)),
+            xdot[11],
+        ]
+    }
+
+    /// The residual at z, c, p.
+    pub fn residual(f16: &NescF16Reference, z: &[f64; 3], c: &[f64; 7], p: &[f64; 2]) -> [f64; 3] {
+        residual_at(f16, &state(z, c), z[1], z[2], p)
+    }
+}

@@ -277,6 +277,7 @@ macro_rules! every_trim_kernel {
             aircraft_trim => (r, dr_dz),
             aircraft_trim_steady => (r, dr_dz, x_trim),
             f16_trim_steady => (r, dr_dz, x_trim),
+            nesc_f16_wgs84_trim => (r, dr_dz, x_trim),
         )
     };
 }
@@ -325,6 +326,7 @@ const COVERED: &[&str] = &[
     "nesc_f16_dxdot_dx",
     "nesc_f16_force_moment",
     "nesc_f16_fused",
+    "nesc_f16_wgs84_trim",
     "nesc_f16_xdot",
     "rigid_body_dxdot_du",
     "rigid_body_dxdot_dx",

@@ -219,6 +219,7 @@ macro_rules! every_kernel {
             nesc_f16_force_moment, nesc_f16_force_moment_batch, nesc_f16_force_moment_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (y);
             aircraft_trim_steady, aircraft_trim_steady_batch, aircraft_trim_steady_batch_portable, (z: Z_NNZ, c: C_NNZ, p: P_NNZ), (r, dr_dz, x_trim);
             f16_trim_steady, f16_trim_steady_batch, f16_trim_steady_batch_portable, (z: Z_NNZ, c: C_NNZ, p: P_NNZ), (r, dr_dz, x_trim);
+            nesc_f16_wgs84_trim, nesc_f16_wgs84_trim_batch, nesc_f16_wgs84_trim_batch_portable, (z: Z_NNZ, c: C_NNZ, p: P_NNZ), (r, dr_dz, x_trim);
             table_cz0, table_cz0_batch, table_cz0_batch_portable, (x: X_NNZ), (y);
             table_dlda, table_dlda_batch, table_dlda_batch_portable, (x: X_NNZ), (y);
             table_cl, table_cl_batch, table_cl_batch_portable, (x: X_NNZ), (y);

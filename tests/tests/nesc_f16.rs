@@ -167,3 +167,160 @@ fn jacobians_equal_central_differences_and_the_fused_kernel_agrees() {
         assert_eq!((xdot, fused_a, fused_b), (separate, a_nz, b_nz));
     }
 }
+
+mod wgs84_trim {
+    //! `nesc_f16_wgs84_trim` against `nesc_f16_reference::wgs84_trim` and
+    //! central differences of it.
+
+    use super::{assert_close, dense, finite_difference, mass_kg, NescF16Reference, POINTS};
+    use flightgen::generated::nesc_f16_wgs84_trim as k;
+    use flightgen_tests::earth_reference::{ecef_from_body, state_from_geodetic, WGS84};
+    use flightgen_tests::nesc_f16_reference::wgs84_trim as reference;
+    use flightgen_tests::reference::atmosphere::standard_atmosphere;
+    use nalgebra::SMatrix;
+
+    /// Kernel and reference are two forms of the same arithmetic: the
+    /// residual's terms are of order g, so it is compared relative to
+    /// max(10 m/s², |r|) (one part in 1e11: the reference's iterated
+    /// geodetic latitude and its different v_D rate formula).
+    const RESIDUAL_TOLERANCE: f64 = 1e-11;
+    /// The state (position, velocity, C_BE, rates): the same formulas in
+    /// another order, to 1e-12 relative (absolute below 1).
+    const STATE_TOLERANCE: f64 = 1e-12;
+    /// As for the flat-Earth kernels: central differences of a function
+    /// linear in each table cell.
+    const FINITE_DIFFERENCE_TOLERANCE: f64 = 1e-6;
+
+    /// Whether `value` lies at least a tenth of a cell from every multiple
+    /// of `spacing` (the tables' breakpoints).
+    fn inside(value: f64, spacing: f64) -> bool {
+        let fraction = (value / spacing).rem_euclid(1.0);
+        (0.1..=0.9).contains(&fraction)
+    }
+
+    /// (z, c, p) anywhere on the globe up to 40 000 ft, away from the
+    /// tropopause, the course ψ + β off the heading so that β ≠ 0, and the
+    /// state's α, β, Mach and altitude, the elevator and the throttle a
+    /// tenth of a cell or more from the breakpoints of F16_aero.dml and
+    /// F16_prop.dml (α, β every 5°, elevator every 12°, Mach every 0.2,
+    /// altitude every 10 000 ft, PLA's idle–military–maximum joint at 50 %),
+    /// so central differences see one smooth piece.
+    fn point(rng: &mut fastrand::Rng) -> ([f64; 3], [f64; 7], [f64; 2]) {
+        let mut range = |low: f64, high: f64| low + (high - low) * rng.f64();
+        loop {
+            let h = range(0.0, 40_000.0) * 0.3048;
+            let geopotential = 6_356_766.0 * h / (6_356_766.0 + h);
+            let air = standard_atmosphere(h);
+            let speed = range(0.05, 0.95) * air.speed_of_sound_m_s;
+            let (psi, beta, gamma) = (
+                range(-3.1, 3.1),
+                range(-25.0, 25.0).to_radians(),
+                range(-0.05, 0.05),
+            );
+            let theta = range(-5.0, 30.0).to_radians() + gamma;
+            let course = psi + beta;
+            let v = [
+                speed * gamma.cos() * course.cos(),
+                speed * gamma.cos() * course.sin(),
+                -speed * gamma.sin(),
+            ];
+            let c = [range(-1.4, 1.4), range(-3.1, 3.1), h, v[0], v[1], v[2], psi];
+            let throttle = range(0.0, 1.0);
+            let elevator = range(-24.0, 12.0).to_radians();
+            let z = [theta, throttle, elevator];
+            let p = [range(20.0, 40.0), mass_kg() * range(0.9, 1.1)];
+            // The air data of the state the kernel builds.
+            let x = reference::state(&z, &c);
+            let y = flightgen_tests::earth_reference::outputs(&WGS84, &x, &[0.0; 3]);
+            let (ua, va, wa) = (y[12], y[13], y[14]);
+            let alpha = wa.atan2(ua).to_degrees();
+            let beta = (va / y[15]).asin().to_degrees();
+            let smooth = inside(alpha, 5.0)
+                && inside(beta, 5.0)
+                && inside(elevator.to_degrees(), 12.0)
+                && inside(y[20], 0.2)
+                && inside(h / 0.3048, 10_000.0)
+                && (throttle - 0.5).abs() > 0.02
+                && (geopotential - 11_000.0).abs() > 300.0
+                && beta.abs() > 0.1;
+            if smooth {
+                return (z, c, p);
+            }
+        }
+    }
+
+    fn kernel(
+        z: &[f64; 3],
+        c: &[f64; 7],
+        p: &[f64; 2],
+    ) -> ([f64; 3], [f64; k::DR_DZ_NNZ], [f64; 13]) {
+        let (mut r, mut dr, mut x) = ([0.0; 3], [0.0; k::DR_DZ_NNZ], [0.0; 13]);
+        k::nesc_f16_wgs84_trim(z, c, p, &mut r, &mut dr, &mut x);
+        (r, dr, x)
+    }
+
+    #[test]
+    fn residual_and_state_equal_the_reference() {
+        let f16 = NescF16Reference::load();
+        let mut rng = fastrand::Rng::with_seed(0x7815_F16E);
+        for _ in 0..POINTS {
+            let (z, c, p) = point(&mut rng);
+            let (r, _, x) = kernel(&z, &c, &p);
+            let expected = reference::residual(&f16, &z, &c, &p);
+            let scale = expected.iter().fold(10.0_f64, |m, v| m.max(v.abs()));
+            assert_close(
+                &format!("residual at z = {z:?}, c = {c:?}, p = {p:?}"),
+                &r.map(|v| v / scale),
+                &expected.map(|v| v / scale),
+                RESIDUAL_TOLERANCE,
+                |i| format!("[{}]", k::R_ROW_LABELS[i]),
+            );
+            let g = [
+                c[0], c[1], c[2], c[3], c[4], c[5], 0.0, z[0], c[6], 0.0, 0.0, 0.0,
+            ];
+            let (position, velocity, c_be) = state_from_geodetic(&WGS84, &g);
+            let c_eb = ecef_from_body(&[x[6], x[7], x[8], x[9]]);
+            let mut own = x[0..6].to_vec();
+            let mut want = position.to_vec();
+            want.extend_from_slice(&velocity);
+            for i in 0..3 {
+                for j in 0..3 {
+                    own.push(c_eb[j][i]);
+                    want.push(c_be[i][j]);
+                }
+            }
+            own.extend_from_slice(&x[10..13]);
+            want.extend(reference::rates(&c, z[0]));
+            assert_close(
+                &format!("x_trim at z = {z:?}, c = {c:?}"),
+                &own,
+                &want,
+                STATE_TOLERANCE,
+                |i| format!("[{i}]"),
+            );
+        }
+    }
+
+    #[test]
+    fn jacobian_equals_central_differences() {
+        let f16 = NescF16Reference::load();
+        let mut rng = fastrand::Rng::with_seed(0x7815_D1FF);
+        for _ in 0..POINTS {
+            let (z, c, p) = point(&mut rng);
+            let (_, nonzeros, _) = kernel(&z, &c, &p);
+            let jacobian: SMatrix<f64, 3, 3> = dense(&k::DR_DZ_COLIND, &k::DR_DZ_ROW, &nonzeros);
+            let fd = finite_difference::jacobian(
+                |z| reference::residual(&f16, z, &c, &p),
+                &z,
+                &[1.0; 3],
+            );
+            assert_close(
+                &format!("∂r/∂z at z = {z:?}, c = {c:?}, p = {p:?}"),
+                jacobian.as_slice(),
+                &fd,
+                FINITE_DIFFERENCE_TOLERANCE,
+                |i| format!("[{}, {}]", k::R_ROW_LABELS[i % 3], k::Z_ROW_LABELS[i / 3]),
+            );
+        }
+    }
+}
