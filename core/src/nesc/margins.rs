@@ -19,6 +19,21 @@
 //! aerodynamic angular acceleration for rates and angles. In the launched
 //! cases 9 and 10 drag takes ~1,000 ft/s off the speed, so this is
 //! ~0.01 ft/s, still far below the Coriolis effect there (4 ft/s).
+//!
+//! An absolute margin is also widened by the references' start spread
+//! ([`super::start_spread`]): how far apart, at t = 0, the simulators are
+//! that start as the candidate does. In cases 1–10 every simulator starts
+//! from the same given state, so it is zero. In the trimmed F-16 cases 11
+//! and 12 each simulator computes its own start, and sim_04 and sim_05 (the
+//! two that trim wings level, as the run does) differ there by what their
+//! trims differ by: 3.3e-5 deg/s in the inertial roll rate, 7.9e-4 deg/s in
+//! yaw, 2.0e-4° in θ in case 11. The F-16 leaves its lateral axis untrimmed
+//! (the sideways Coriolis force, 2Ω V sin φ = 0.015 m/s² in case 11, is not
+//! balanced), so each run starts with a Dutch-roll transient (period ~2 s,
+//! gone by ~30 s) whose amplitude, 5e-3 deg/s, is set by those start
+//! differences; its rates are where the run comes nearest the range's edge
+//! (up to 1.4e-5 deg/s beyond sim_05's at 1–5 s, inside the spread). After
+//! the transient the run and sim_05 agree in roll and yaw rate to 2e-9 deg/s.
 
 use super::units::feet;
 use crate::simulate::EarthSimulation;
