@@ -7,7 +7,10 @@ use std::path::Path;
 
 use flightgen::generated::earth_wgs84_outputs::{Y_ROW_LABELS, Y_ROW_UNITS};
 use flightgen::generated::earth_wgs84_xdot::X_ROW_LABELS;
-use flightgen::simulate::{simulate_earth, EarthSimulation, Options, Scenario, SimulationError};
+use flightgen::generated::nesc_f16_force_moment;
+use flightgen::simulate::{
+    earth_output, simulate_earth, Aerodynamics, EarthSimulation, Options, Scenario, SimulationError,
+};
 use serde_json::{json, Map, Value};
 
 use crate::numbers::significant;
@@ -51,6 +54,33 @@ fn csv(run: &EarthSimulation, format: FormatArg) -> String {
     }
 }
 
+/// The NESC F-16's trim the run started from: θ (rad, the first sample's)
+/// and the controls it held.
+fn trim_of(run: &EarthSimulation) -> Option<(f64, [f64; 4])> {
+    match run.aerodynamics {
+        Aerodynamics::NescF16 { controls, .. } => {
+            Some((run.samples[0].outputs[earth_output::THETA], controls))
+        }
+        _ => None,
+    }
+}
+
+fn trim_json(run: &EarthSimulation) -> Value {
+    trim_of(run).map_or(
+        Value::Null,
+        |(theta, controls)| json!({ "theta_rad": theta, "controls": named_controls(&controls) }),
+    )
+}
+
+fn named_controls(controls: &[f64; 4]) -> Value {
+    let map: Map<String, Value> = nesc_f16_force_moment::U_ROW_LABELS
+        .iter()
+        .zip(controls)
+        .map(|(n, v)| (n.to_string(), json!(v)))
+        .collect();
+    Value::Object(map)
+}
+
 /// `flightgen simulate` for a round-Earth scenario.
 pub fn run(args: &SimulateArgs, scenario: &Scenario, options: &Options) -> Result<String, Failure> {
     if args.plot.is_some() {
@@ -88,6 +118,7 @@ pub fn run(args: &SimulateArgs, scenario: &Scenario, options: &Options) -> Resul
             "evaluations": run.stats.evaluations,
             "samples": run.samples.len(),
             "duration_s": scenario.duration,
+            "trim": trim_json(&run),
             "final": {
                 "t": last.t,
                 "state": named(&X_ROW_LABELS, &last.state),
@@ -106,6 +137,15 @@ pub fn run(args: &SimulateArgs, scenario: &Scenario, options: &Options) -> Resul
         run.samples.len(),
         scenario,
     );
+    if let Some((theta, [throttle, elevator, ..])) = trim_of(&run) {
+        let _ = writeln!(
+            text,
+            "  trim                 θ {}°, throttle {}, elevator {}° (held; aileron, rudder 0)",
+            significant(theta.to_degrees()),
+            significant(throttle),
+            significant(elevator.to_degrees())
+        );
+    }
     let _ = writeln!(text, "  final outputs at t = {} s:", significant(last.t));
     for ((name, value), unit) in Y_ROW_LABELS.iter().zip(last.outputs).zip(Y_ROW_UNITS) {
         let degrees = match unit {

@@ -48,6 +48,29 @@ fn simulate_and_check(
     (written, check)
 }
 
+/// Case 11, the trimmed NESC F-16: `check-case` trims, flies 180 s and
+/// passes every column the simulators publish.
+#[test]
+fn case_11_f16_trim_passes_check_case() {
+    let check = flightgen(&[
+        "check-case",
+        "core/scenarios/nesc/atmos-11.toml",
+        "tests/data/nesc/Atmos_11_TrimCheckSubsonicF16",
+    ]);
+    assert!(
+        check.status.success(),
+        "{}{}",
+        text(&check.stdout),
+        text(&check.stderr)
+    );
+    let report = text(&check.stdout);
+    assert_eq!(
+        report.lines().filter(|l| l.ends_with(" pass")).count(),
+        24,
+        "{report}"
+    );
+}
+
 #[test]
 fn case_6_written_in_nesc_format_passes_check_case() {
     let (written, check) = simulate_and_check("case6", &[CASE_6], CASE_6, CASE_6_DATA);
