@@ -281,3 +281,22 @@ fn the_scripts_mass_fails_the_case_11_check() {
         "pitch passes with the scripts' mass: {failing:?}"
     );
 }
+
+/// The F-16's trim is over WGS-84 only: a command-line Earth override is
+/// refused, naming the field (bad input, not a failed run).
+#[test]
+fn the_f16_case_refuses_another_earth() {
+    let scenario = Scenario::load(repo_root().join(scenario_path(11))).expect("the scenario");
+    for earth in [Earth::Sphere, Earth::RotatingSphere] {
+        let options = Options {
+            earth: Some(earth),
+            ..Options::default()
+        };
+        match simulate_earth(&scenario, &options) {
+            Err(flightgen::simulate::SimulationError::Scenario(error)) => {
+                assert_eq!(error.field.as_deref(), Some("environment.earth"), "{error}");
+            }
+            other => panic!("{earth:?}: {:?}", other.map(|run| run.samples.len())),
+        }
+    }
+}

@@ -15,6 +15,18 @@ const START: [f64; 3] = [0.05, 0.2, -0.03];
 /// an angle by more than ~6° or the throttle by more than a fifth is
 /// shortened, so a far start does not jump off the tables.
 const MAX_STEP: [f64; 3] = [0.1, 0.2, 0.1];
+/// The controls' travel a trim must lie in: throttle 0…1 (PLA 0…100 %,
+/// where F16_prop.dml's tables end), elevator ±25° (F16_control.dml:
+/// −25° per unit of the pilot's full stick travel, ±1). Newton may find
+/// answers beyond (thrust holding the aircraft up at 150 % PLA): they are
+/// not trims. In the order of z after θ (`Z_ROW_LABELS[1..]`).
+const TRAVEL: [(f64, f64); 2] = [
+    (0.0, 1.0),
+    (
+        -25.0 * core::f64::consts::PI / 180.0,
+        25.0 * core::f64::consts::PI / 180.0,
+    ),
+];
 
 const JACOBIAN: Sparsity = Sparsity::new(
     kernel::DR_DZ_NROW,
@@ -83,6 +95,17 @@ pub enum WingsLevelTrimError {
         /// The smallest largest-residual-component reached.
         best: f64,
     },
+    /// Newton converged with a control beyond its travel.
+    OutsideTravel {
+        /// The control's name (the kernel's label).
+        control: &'static str,
+        /// Its value (throttle 0…1, elevator rad).
+        value: f64,
+        /// The travel.
+        low: f64,
+        /// The travel.
+        high: f64,
+    },
 }
 
 impl core::fmt::Display for WingsLevelTrimError {
@@ -94,6 +117,16 @@ impl core::fmt::Display for WingsLevelTrimError {
                 "Newton did not bring the residual below {:e} (best {best:e}): \
                  the F-16 cannot fly steadily, wings level, at this condition",
                 WingsLevelTrim::RESIDUAL_TOLERANCE
+            ),
+            Self::OutsideTravel {
+                control,
+                value,
+                low,
+                high,
+            } => write!(
+                f,
+                "the only steady flight found needs {control} = {value}, beyond its travel \
+                 {low}…{high}: the F-16 cannot fly steadily, wings level, at this condition"
             ),
         }
     }
@@ -141,6 +174,17 @@ pub fn trim_wings_level(
         }
         best = best.min(size);
         if size <= WingsLevelTrim::RESIDUAL_TOLERANCE {
+            for (k, &(low, high)) in TRAVEL.iter().enumerate() {
+                let (control, value) = (kernel::Z_ROW_LABELS[1 + k], z[1 + k]);
+                if !(low..=high).contains(&value) {
+                    return Err(WingsLevelTrimError::OutsideTravel {
+                        control,
+                        value,
+                        low,
+                        high,
+                    });
+                }
+            }
             return Ok(WingsLevelTrim {
                 theta: z[0],
                 controls: [z[1], z[2], 0.0, 0.0],
@@ -169,4 +213,68 @@ pub fn trim_wings_level(
         now = next;
     }
     Err(WingsLevelTrimError::NoConvergence { best })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const FOOT: f64 = 0.3048;
+
+    /// NESC case 11's condition (tests/data/nesc/cases.toml), SI.
+    fn case_11() -> WingsLevelRequest {
+        WingsLevelRequest {
+            lat: 36.019_166_666_7_f64.to_radians(),
+            lon: (-75.674_444_444_4_f64).to_radians(),
+            h: 10_013.0 * FOOT,
+            v_ned: [400.0 * FOOT, 400.0 * FOOT, 0.0],
+            psi: 45.0_f64.to_radians(),
+        }
+    }
+
+    const MASS_KG: f64 = 9_298.643_898_518_936;
+
+    #[test]
+    fn converges_to_the_tolerance_from_the_fixed_start() {
+        let trim = trim_wings_level(&case_11(), 25.0, MASS_KG).expect("a trim");
+        assert!(trim.residual <= WingsLevelTrim::RESIDUAL_TOLERANCE);
+        assert!(trim.iterations <= 10, "{} steps", trim.iterations);
+        assert_eq!(trim.controls[2..], [0.0, 0.0]);
+        // The kernel's residual at the answer, evaluated afresh.
+        let z = Vector3::new(trim.theta, trim.controls[0], trim.controls[1]);
+        let again = evaluate(&z, &case_11().condition(), &[25.0, MASS_KG]);
+        assert!(again.r.amax() <= WingsLevelTrim::RESIDUAL_TOLERANCE);
+        assert_eq!(again.state, trim.state);
+    }
+
+    #[test]
+    fn a_non_finite_condition_is_refused() {
+        let mut request = case_11();
+        request.h = f64::NAN;
+        assert_eq!(
+            trim_wings_level(&request, 25.0, MASS_KG),
+            Err(WingsLevelTrimError::NonFinite)
+        );
+        assert_eq!(
+            trim_wings_level(&case_11(), 25.0, f64::INFINITY),
+            Err(WingsLevelTrimError::NonFinite)
+        );
+    }
+
+    /// 20 m/s at 10 000 ft: the wings cannot lift the weight; the only
+    /// steady flight Newton finds hangs the aircraft nose-up on a thrust of
+    /// more than full throttle, which is refused.
+    #[test]
+    fn a_condition_the_aircraft_cannot_fly_is_reported() {
+        let mut request = case_11();
+        request.v_ned = [20.0, 0.0, 0.0];
+        request.psi = 0.0;
+        match trim_wings_level(&request, 25.0, MASS_KG) {
+            Err(WingsLevelTrimError::OutsideTravel { control, value, .. }) => {
+                assert_eq!(control, "throttle");
+                assert!(value > 1.0, "{value}");
+            }
+            other => panic!("{other:?}"),
+        }
+    }
 }
