@@ -1,6 +1,6 @@
 //! What a round-Earth run starts from: the vehicle's mass properties and
 //! aerodynamics, and the geodetic initial condition (the input `g` of the
-//! `earth_*_state_from_geodetic` kernels).
+//! `earth_*_state_from_geodetic` kernels) or the NESC F-16's trim.
 
 use super::model::{Earth, EarthState, Kernels};
 use super::trim::trim_wings_level;
@@ -74,11 +74,13 @@ pub(crate) fn geodetic_start(scenario: &Scenario) -> Result<[f64; 12], Refusal> 
 
 /// The state a round-Earth run starts from and the aerodynamics it flies
 /// with: the geodetic start through the Earth's kernel, or, for the NESC
-/// F-16, its wings-level trim over WGS-84 with the controls it found.
+/// F-16 of mass `mass` (kg), its wings-level trim over WGS-84 with the
+/// controls it found.
 pub(crate) fn start(
     scenario: &Scenario,
     earth: Earth,
     kernels: &Kernels,
+    mass: f64,
     aerodynamics: Aerodynamics,
 ) -> Result<(EarthState, Aerodynamics), SimulationError> {
     if let Some((field, problem, fix)) =
@@ -88,7 +90,6 @@ pub(crate) fn start(
     }
     match (scenario.initial, aerodynamics) {
         (InitialState::WingsLevelTrim(request), Aerodynamics::NescF16 { cg_pct_mac, .. }) => {
-            let mass = mass_and_air(scenario).map_err(|r| r.at_run(scenario))?.0[0];
             let trim = trim_wings_level(&request, cg_pct_mac, mass)
                 .map_err(SimulationError::WingsLevelTrim)?;
             let controls = trim.controls;

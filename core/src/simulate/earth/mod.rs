@@ -1,7 +1,8 @@
 //! Simulation over a round Earth: the sphere, the rotating sphere and the
 //! WGS-84 ellipsoid of `earth_*` kernels (docs/conventions.md, "Round
 //! Earths"), in a steady or sheared wind, with the vehicles of the NASA NESC
-//! check cases (NASA/TM-2015-218675).
+//! check cases (NASA/TM-2015-218675), the NESC F-16 from its round-Earth trim
+//! among them.
 //!
 //! ```no_run
 //! use flightgen::simulate::{simulate_earth, Options, Scenario};
@@ -15,7 +16,9 @@
 //!
 //! Only the generated kernels are used: `earth_*_state_from_geodetic` for the
 //! start, `earth_*_xdot` for the motion and `earth_*_outputs` for the air
-//! data the aerodynamics read and for every sample.
+//! data the aerodynamics read and for every sample; for the NESC F-16,
+//! `nesc_f16_wgs84_trim` for the start and `nesc_f16_force_moment` for the
+//! air's force and moment.
 
 mod initial;
 mod model;

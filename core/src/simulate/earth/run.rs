@@ -37,7 +37,8 @@ pub fn simulate_earth(
         .map_err(SimulationError::Scenario)?;
     let (parameters, aerodynamics) =
         super::initial::mass_and_air(scenario).map_err(|r| r.at_run(scenario))?;
-    let (mut x, aerodynamics) = super::initial::start(scenario, earth, &kernels, aerodynamics)?;
+    let (mut x, aerodynamics) =
+        super::initial::start(scenario, earth, &kernels, parameters[0], aerodynamics)?;
     let wind = scenario.environment.wind;
     let mut rhs = |x: &EarthState, xdot: &mut EarthState| {
         let u = aerodynamics.force_moment(&outputs_in_wind(&kernels, &wind, x));
