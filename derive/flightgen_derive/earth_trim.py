@@ -11,8 +11,9 @@ flight over the curved Earth (B. L. Stevens, F. L. Lewis, E. N. Johnson,
     ω_EI^N = ω_E (cos φ, 0, −sin φ),
     ω_NE^N = (v_E / (R_N + h), −v_N / (R_M + h), −v_E tan φ / (R_N + h)),
 
-with the WGS-84 radii of curvature in the prime vertical and the meridian
-(NIMA TR8350.2, 3rd ed., 2000, eqs. 4-15 and 4-16 written with e²)
+with the WGS-84 radii of curvature in the prime vertical (the N of NIMA
+TR8350.2, 3rd ed., 2000, eq. 4-14) and in the meridian (the standard result
+for an ellipsoid of revolution; Stevens, Lewis & Johnson, chapter 1)
 
     R_N = a / √(1 − e² sin² φ),   R_M = a (1 − e²) / (1 − e² sin² φ)^(3/2).
 

@@ -17,8 +17,8 @@ def value(expression: ca.SX) -> list[float]:
 
 class RadiiTest(unittest.TestCase):
     def test_equator_and_pole(self) -> None:
-        """R_N = a, R_M = a (1 − e²) at the equator; both a/√(1 − e²) at the
-        pole (NIMA TR8350.2: b²/a there, b = a √(1 − e²))."""
+        """R_N = a, R_M = a (1 − e²) = b²/a at the equator; both
+        a/√(1 − e²) = a²/b at the pole (b = a √(1 − e²), the polar radius)."""
         a, e2 = earth.WGS84.equatorial_radius, earth.WGS84.eccentricity_squared
         for lat, expected in ((0.0, (a, a * (1 - e2))),
                               (math.pi / 2, (a / math.sqrt(1 - e2), a / math.sqrt(1 - e2)))):

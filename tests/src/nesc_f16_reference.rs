@@ -142,7 +142,8 @@ pub mod wgs84_trim {
     };
 
     /// (R_N, R_M): the prime-vertical and meridian radii of curvature at
-    /// geodetic latitude `lat`, m (NIMA TR8350.2 eqs. 4-15, 4-16).
+    /// geodetic latitude `lat`, m: N = a/W of NIMA TR8350.2 eq. 4-14 and
+    /// M = a (1 − e²)/W³, W = √(1 − e² sin² φ).
     pub fn radii(planet: &Planet, lat: f64) -> (f64, f64) {
         let e2 = planet.flattening * (2.0 - planet.flattening);
         let w = (1.0 - e2 * lat.sin().powi(2)).sqrt();
