@@ -81,6 +81,9 @@ pub enum InitialState {
     /// A round-Earth start, the `earth_*_state_from_geodetic` kernels' input
     /// (lat, lon, h, v_n, v_e, v_d, φ, θ, ψ, inertial p, q, r; SI, rad).
     Geodetic([f64; 12]),
+    /// The NESC F-16's wings-level trim over WGS-84 at this condition,
+    /// computed when the run starts ([`super::trim_wings_level`]).
+    WingsLevelTrim(earth::WingsLevelRequest),
 }
 
 /// The integration method a scenario names, or the command line chooses.
@@ -201,6 +204,7 @@ struct VehicleSection {
     drag_body: Option<earth::DragBodySection>,
     #[serde(default)]
     daveml: Option<earth::DavemlSection>,
+    nesc_f16: Option<earth::NescF16Section>,
 }
 
 /// `vehicle.rigid_body`, in the kernel's parameter order.
@@ -235,6 +239,8 @@ struct InitialSection {
     perturbation: Option<PartialState>,
     #[serde(default)]
     geodetic: Option<earth::GeodeticSection>,
+    #[serde(default)]
+    wings_level_trim: Option<earth::WingsLevelSection>,
 }
 
 #[derive(Deserialize)]
@@ -463,12 +469,11 @@ fn vehicle(
     directory: &Path,
 ) -> Result<Vehicle, AircraftFileError> {
     let others = section.aircraft.is_some() || section.rigid_body.is_some();
+    let bodies = section.inert_body.is_some()
+        || section.damped_body.is_some()
+        || section.drag_body.is_some();
     if let Some(daveml) = &section.daveml {
-        let more = others
-            || section.inert_body.is_some()
-            || section.damped_body.is_some()
-            || section.drag_body.is_some();
-        if more {
+        if others || bodies || section.nesc_f16.is_some() {
             return Err(file.field_error(
                 "vehicle",
                 Reason::ExactlyOneOf,
@@ -477,6 +482,9 @@ fn vehicle(
             ));
         }
         return earth::daveml_vehicle(daveml, file, directory);
+    }
+    if let Some(f16) = earth::nesc_f16_vehicle(section.nesc_f16.as_ref(), others || bodies, file)? {
+        return Ok(f16);
     }
     let (inert, damped, drag) = (
         &section.inert_body,
@@ -597,6 +605,13 @@ fn initial_state(
     vehicle: &mut Vehicle,
     file: &TomlFile<'_>,
 ) -> Result<InitialState, AircraftFileError> {
+    if let Some(trim) = &section.wings_level_trim {
+        let others = section.state.is_some()
+            || section.trim.is_some()
+            || section.perturbation.is_some()
+            || section.geodetic.is_some();
+        return earth::wings_level_initial(trim, others, file);
+    }
     if let Some(geodetic) = &section.geodetic {
         let others =
             section.state.is_some() || section.trim.is_some() || section.perturbation.is_some();

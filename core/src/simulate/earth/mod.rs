@@ -1,7 +1,8 @@
 //! Simulation over a round Earth: the sphere, the rotating sphere and the
 //! WGS-84 ellipsoid of `earth_*` kernels (docs/conventions.md, "Round
 //! Earths"), in a steady or sheared wind, with the vehicles of the NASA NESC
-//! check cases (NASA/TM-2015-218675).
+//! check cases (NASA/TM-2015-218675), the NESC F-16 from its round-Earth trim
+//! among them.
 //!
 //! ```no_run
 //! use flightgen::simulate::{simulate_earth, Options, Scenario};
@@ -15,25 +16,33 @@
 //!
 //! Only the generated kernels are used: `earth_*_state_from_geodetic` for the
 //! start, `earth_*_xdot` for the motion and `earth_*_outputs` for the air
-//! data the aerodynamics read and for every sample.
+//! data the aerodynamics read and for every sample; for the NESC F-16,
+//! `nesc_f16_wgs84_trim` for the start and `nesc_f16_force_moment` for the
+//! air's force and moment.
 
 mod daveml;
 mod daveml_models;
 mod daveml_section;
 mod initial;
 mod model;
+mod nesc_f16;
 mod run;
 mod section;
+mod trim;
 mod vehicle;
 mod wind;
 
 pub use daveml::{daveml_model, daveml_models, DavemlAerodynamics, DavemlModel, ForceMomentKernel};
 pub use model::{earth_output, Earth, EarthOutputs, EarthState};
 pub use run::simulate_earth;
+pub use trim::{trim_wings_level, WingsLevelRequest, WingsLevelTrim, WingsLevelTrimError};
 pub use vehicle::{Aerodynamics, Body};
 pub use wind::Wind;
 
 pub(crate) use daveml_section::{daveml_vehicle, DavemlSection};
+pub(crate) use nesc_f16::{
+    initial as wings_level_initial, vehicle as nesc_f16_vehicle, NescF16Section, WingsLevelSection,
+};
 pub(crate) use section::{
     body_vehicle, check, environment, geodetic_initial, DampedBodySection, DragBodySection,
     EnvironmentSection, GeodeticSection, InertBodySection,
