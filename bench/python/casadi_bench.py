@@ -39,6 +39,10 @@ BENCHMARKED = (
     "rigid_body_xdot", "rigid_body_dxdot_dx", "rigid_body_dxdot_du", "rigid_body_fused",
     "aircraft_xdot", "aircraft_dxdot_dx", "aircraft_dxdot_du", "aircraft_fused",
     *f16_casadi.KERNEL_NAMES,
+    # The NESC F-16 imported from DAVE-ML: derive's own SX functions, whose
+    # tables already are CasADi linear interpolants (docs/performance.md,
+    # "NESC F-16 kernels").
+    "nesc_f16_xdot", "nesc_f16_dxdot_dx", "nesc_f16_dxdot_du", "nesc_f16_fused",
 )
 # Compiled to C for the table lookup benchmark (bench/src/table_lookup.rs) and
 # the round Earth's (bench/src/earth_timing.rs), not timed from Python.

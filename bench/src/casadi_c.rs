@@ -100,8 +100,8 @@ impl CFunction {
 
 /// Argument and result slots of [`CFunction::call`].
 const ARGS: usize = 8;
-/// Argument and result slots for the F-16's functions (CasADi 3.8.2 asks
-/// for 9 arguments in ∂ẋ/∂x; checked).
+/// Argument and result slots for the F-16s' functions (CasADi 3.8.2 asks
+/// for 9 arguments in ∂ẋ/∂x of either; checked).
 pub const WIDE_ARGS: usize = 16;
 
 macro_rules! c_functions {
@@ -136,6 +136,10 @@ c_functions! {
     f16_dxdot_dx / f16_dxdot_dx_work,
     f16_dxdot_du / f16_dxdot_du_work,
     f16_fused / f16_fused_work,
+    nesc_f16_xdot / nesc_f16_xdot_work,
+    nesc_f16_dxdot_dx / nesc_f16_dxdot_dx_work,
+    nesc_f16_dxdot_du / nesc_f16_dxdot_du_work,
+    nesc_f16_fused / nesc_f16_fused_work,
     earth_wgs84_xdot / earth_wgs84_xdot_work,
     table_dlda / table_dlda_work,
 }

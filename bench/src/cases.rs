@@ -2,6 +2,7 @@
 //! the floor) of each, as functions of one sample writing one flat buffer.
 
 use flightgen::generated as g;
+use flightgen_tests::nesc_f16_reference::NescF16Reference;
 use flightgen_tests::{f16_reference, reference};
 use std::hint::black_box;
 use std::sync::OnceLock;
@@ -23,6 +24,9 @@ pub enum Family {
     Aircraft,
     /// The Stevens & Lewis F-16 (13 states, 4 controls, 12 parameters).
     F16,
+    /// The NESC F-16 imported from DAVE-ML (12 states, 4 controls, 3
+    /// parameters; derive/flightgen_derive/nesc_f16.py).
+    NescF16,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -124,6 +128,34 @@ pub const KERNELS: &[Kernel] = &[
         which: Which::Fused,
         outputs: &[13, g::f16_fused::DXDOT_DX_NNZ, g::f16_fused::DXDOT_DU_NNZ],
     },
+    Kernel {
+        name: "nesc_f16_xdot",
+        family: Family::NescF16,
+        which: Which::Xdot,
+        outputs: &[12],
+    },
+    Kernel {
+        name: "nesc_f16_dxdot_dx",
+        family: Family::NescF16,
+        which: Which::DxdotDx,
+        outputs: &[g::nesc_f16_dxdot_dx::DXDOT_DX_NNZ],
+    },
+    Kernel {
+        name: "nesc_f16_dxdot_du",
+        family: Family::NescF16,
+        which: Which::DxdotDu,
+        outputs: &[g::nesc_f16_dxdot_du::DXDOT_DU_NNZ],
+    },
+    Kernel {
+        name: "nesc_f16_fused",
+        family: Family::NescF16,
+        which: Which::Fused,
+        outputs: &[
+            12,
+            g::nesc_f16_fused::DXDOT_DX_NNZ,
+            g::nesc_f16_fused::DXDOT_DU_NNZ,
+        ],
+    },
 ];
 
 impl Kernel {
@@ -197,7 +229,29 @@ pub fn generated(kernel: &Kernel, s: &Sample, b: &mut Buffer) {
                 out(rest, 0),
             )
         }
+        (Family::NescF16, Which::Xdot) => nesc_f16_xdot(arr(x), arr(u), arr(p), out(b, 0)),
+        (Family::NescF16, Which::DxdotDx) => nesc_f16_dxdot_dx(arr(x), arr(u), arr(p), out(b, 0)),
+        (Family::NescF16, Which::DxdotDu) => nesc_f16_dxdot_du(arr(x), arr(u), arr(p), out(b, 0)),
+        (Family::NescF16, Which::Fused) => {
+            let (xdot, rest) = b.split_at_mut(12);
+            let (dx, rest) = rest.split_at_mut(nesc_f16_fused::DXDOT_DX_NNZ);
+            nesc_f16_fused(
+                arr(x),
+                arr(u),
+                arr(p),
+                out(xdot, 0),
+                out(dx, 0),
+                out(rest, 0),
+            )
+        }
     }
+}
+
+/// The NESC F-16 reference, its tables read once from derive/daveml/nesc-f16/
+/// (before anything is timed, like [`f16_tables`]).
+fn nesc_f16_reference() -> &'static NescF16Reference {
+    static REFERENCE: OnceLock<NescF16Reference> = OnceLock::new();
+    REFERENCE.get_or_init(NescF16Reference::load)
 }
 
 /// The F-16 reference's tables, read once from derive/tables/f16/ (before
@@ -256,6 +310,9 @@ pub fn reference(kernel: &Kernel, s: &Sample, b: &mut Buffer) -> bool {
             arr(&s.u),
             s.p[F16_XCG],
         )),
+        Family::NescF16 => {
+            b[..12].copy_from_slice(&nesc_f16_reference().xdot(arr(&s.x), arr(&s.u), arr(&s.p)))
+        }
     }
     true
 }
@@ -321,36 +378,10 @@ pub fn floor(kernel: &Kernel, s: &Sample, all_layers: bool) -> f64 {
                 let (sa, ca) = alpha.sin_cos();
                 sum += sa + ca;
             }
-            // Atmosphere: temperature ratio and the layer's pressure law.
             let h = -x[11];
             let theta_ratio = 1.0 - 2.2557e-5 * h;
             let derivative = kernel.which != Which::Xdot;
-            let per_layer = if derivative && kernel.which != Which::DxdotDu {
-                2
-            } else {
-                1
-            };
-            let layer = if h < 11_000.0 {
-                0
-            } else if h < 20_000.0 {
-                1
-            } else {
-                2
-            };
-            for candidate in 0..3 {
-                if !all_layers && candidate != layer {
-                    continue;
-                }
-                for k in 0..per_layer {
-                    let k = f64::from(k);
-                    sum += match candidate {
-                        0 => black_box(theta_ratio).powf(5.255_879_812_716_677 - k),
-                        1 if k == 0.0 => black_box(-1.577e-4 * (h - 11_000.0)).exp(),
-                        1 => 0.0,
-                        _ => black_box(theta_ratio).powf(-34.163_218_782_658_4 - k),
-                    };
-                }
-            }
+            sum += atmosphere_floor(h, pressure_laws_per_layer(kernel.which), all_layers);
             sum += black_box(0.3 * theta_ratio).powf(black_box(s.p[10]));
             if derivative && kernel.which != Which::DxdotDu {
                 sum += black_box(0.3 * theta_ratio).powf(black_box(s.p[10] - 1.0));
@@ -360,6 +391,71 @@ pub fn floor(kernel: &Kernel, s: &Sample, all_layers: bool) -> f64 {
                 sum += black_box(v / speed).asin() + black_box(288.0 * theta_ratio).sqrt();
                 attitude(&mut sum);
             }
+        }
+        Family::NescF16 => {
+            // The calls of nesc_f16_* (their `Operations:` line) and, with
+            // `all_layers`, of CasADi's C of the same function: α, β and V of
+            // the air data, the US 1976 layer's pressure law, the speed of
+            // sound, and (but in ∂ẋ/∂u) the attitude, asin′'s root in ∂ẋ/∂x.
+            let (u, v, w) = (x[0], x[1], x[2]);
+            let speed = black_box(u * u + v * v + w * w).sqrt();
+            sum += speed + black_box(w).atan2(black_box(u)) + black_box(v / speed).asin();
+            let h = -x[11];
+            sum += atmosphere_floor(h, pressure_laws_per_layer(kernel.which), all_layers);
+            sum += black_box(288.15 - 0.0065 * h.min(11_000.0)).sqrt();
+            if matches!(kernel.which, Which::DxdotDx | Which::Fused) {
+                sum += black_box(1.0 - (v / speed) * (v / speed)).sqrt();
+            }
+            if kernel.which != Which::DxdotDu {
+                let (a, b) = black_box(x[6]).sin_cos();
+                let (c, d) = black_box(x[7]).sin_cos();
+                let (e, f) = black_box(x[8]).sin_cos();
+                sum += a + b + c + d + e + f;
+                if all_layers {
+                    sum += black_box(x[7]).tan();
+                }
+            }
+        }
+    }
+    sum
+}
+
+/// How many pressure-law calls of one atmosphere layer a kernel makes: the
+/// law, and for ∂ẋ/∂x its derivative (one power lower).
+fn pressure_laws_per_layer(which: Which) -> u32 {
+    if matches!(which, Which::DxdotDx | Which::Fused) {
+        2
+    } else {
+        1
+    }
+}
+
+/// The three-layer standard atmosphere's `pow`/`exp` calls at altitude `h`
+/// (m): the layer's own, or every layer's with `all_layers` (CasADi's
+/// `if_else` evaluates both sides).
+#[inline(always)]
+fn atmosphere_floor(h: f64, per_layer: u32, all_layers: bool) -> f64 {
+    let theta_ratio = 1.0 - 2.2557e-5 * h;
+    let layer = if h < 11_000.0 {
+        0
+    } else if h < 20_000.0 {
+        1
+    } else {
+        2
+    };
+    let mut sum = 0.0;
+    for candidate in 0..3 {
+        if !all_layers && candidate != layer {
+            continue;
+        }
+        for k in 0..per_layer {
+            let k = f64::from(k);
+            sum += match candidate {
+                0 => black_box(theta_ratio).powf(5.255_879_812_716_677 - k),
+                1 if k == 0.0 => black_box(-1.577e-4 * (h - 11_000.0)).exp(),
+                1 => 0.0,
+                _ => black_box(theta_ratio).powf(-34.163_218_782_658_4 - k),
+            };
         }
     }
     sum

@@ -6,7 +6,7 @@
 use crate::casadi_c;
 use crate::cases::{self, Buffer, Family, Kernel, Sample, KERNELS};
 use crate::harness::{self, Candidate, Plan};
-use flightgen_tests::f16_reference;
+use flightgen_tests::{f16_reference, nesc_f16_reference};
 use std::hint::black_box;
 
 /// Agreement tolerance between implementations: |a − b| ≤ TOL·max(1, |b|).
@@ -17,6 +17,9 @@ const SAMPLES: usize = 64;
 /// the tables and beyond every edge of them (`f16_reference::random_point`),
 /// so that CasADi's extrapolation is checked against the project's.
 const F16_WIDE_CHECKS: usize = 1000;
+/// The same for the NESC F-16, beyond every clamped edge of its tables
+/// ([`nesc_f16_wide_point`]).
+const NESC_F16_WIDE_CHECKS: usize = 1000;
 
 /// Every family's timed samples, and the extra points checked (not timed).
 pub struct Samples {
@@ -24,14 +27,17 @@ pub struct Samples {
     pub aircraft: Vec<Sample>,
     pub f16: Vec<Sample>,
     pub f16_wide: Vec<Sample>,
+    pub nesc_f16: Vec<Sample>,
+    pub nesc_f16_wide: Vec<Sample>,
 }
 
 impl Samples {
     /// Draws every family's samples, the rigid body's and the 747's from
-    /// `rng` (the 747's parameters are `params`), the F-16's from a seed of
-    /// their own.
+    /// `rng` (the 747's parameters are `params`), each F-16's from a seed of
+    /// its own.
     pub fn draw(params: &[f64; 44], rng: &mut fastrand::Rng) -> Self {
         let mut f16_rng = fastrand::Rng::with_seed(1_616);
+        let mut nesc_rng = fastrand::Rng::with_seed(2_015);
         Samples {
             rigid_body: samples(Family::RigidBody, params, rng),
             aircraft: samples(Family::Aircraft, params, rng),
@@ -46,6 +52,10 @@ impl Samples {
                     }
                 })
                 .collect(),
+            nesc_f16: samples(Family::NescF16, params, &mut nesc_rng),
+            nesc_f16_wide: (0..NESC_F16_WIDE_CHECKS)
+                .map(|_| nesc_f16_wide_point(&mut nesc_rng))
+                .collect(),
         }
     }
 
@@ -55,6 +65,7 @@ impl Samples {
             Family::RigidBody => &self.rigid_body,
             Family::Aircraft => &self.aircraft,
             Family::F16 => &self.f16,
+            Family::NescF16 => &self.nesc_f16,
         }
     }
 
@@ -62,6 +73,7 @@ impl Samples {
     pub fn extra_checks(&self, family: Family) -> &[Sample] {
         match family {
             Family::F16 => &self.f16_wide,
+            Family::NescF16 => &self.nesc_f16_wide,
             Family::RigidBody | Family::Aircraft => &[],
         }
     }
@@ -128,8 +140,81 @@ fn samples(family: Family, params: &[f64; 44], rng: &mut fastrand::Rng) -> Vec<S
                 }
             }
             Family::F16 => f16_sample(&mut range),
+            Family::NescF16 => nesc_f16_sample(&mut range),
         })
         .collect()
+}
+
+/// One NESC F-16 point, the same envelope as [`f16_sample`] (inside every
+/// table: α −5…30° of the −10…45° grid, β ±10° of ±30°, surfaces within
+/// their travel, altitude 0–12 km of the thrust tables' 0–50,000 ft, so on
+/// both sides of the tropopause, Mach 0.3–0.85), throttle 0.1–0.95 (both
+/// thrust regimes, either side of military power's 50 % PLA), centre of
+/// mass 20–40 % MAC, F16_inertia.dml's mass.
+fn nesc_f16_sample(range: &mut impl FnMut(f64, f64) -> f64) -> Sample {
+    let speed = range(100.0, 250.0);
+    let (alpha, beta) = (
+        range(-5.0, 30.0).to_radians(),
+        range(-10.0, 10.0).to_radians(),
+    );
+    Sample {
+        x: vec![
+            speed * alpha.cos() * beta.cos(),
+            speed * beta.sin(),
+            speed * alpha.sin() * beta.cos(),
+            range(-0.5, 0.5),
+            range(-0.5, 0.5),
+            range(-0.5, 0.5),
+            range(-0.8, 0.8),
+            alpha + range(-0.2, 0.2),
+            range(-3.1, 3.1),
+            range(-1e4, 1e4),
+            range(-1e4, 1e4),
+            -range(0.0, 12_000.0),
+        ],
+        u: vec![
+            range(0.1, 0.95),
+            range(-20.0, 20.0).to_radians(),
+            range(-15.0, 15.0).to_radians(),
+            range(-20.0, 20.0).to_radians(),
+        ],
+        p: vec![range(20.0, 40.0), nesc_f16_reference::mass_kg(), 9.80665],
+    }
+}
+
+/// A NESC F-16 point anywhere in its tables and beyond every edge of them
+/// (α −30…80°, β ±50°, surfaces to ±45°, throttle −0.1…1.1, Mach to 1.5,
+/// altitude −1…20 km), for the agreement check of the clamped edges only.
+fn nesc_f16_wide_point(rng: &mut fastrand::Rng) -> Sample {
+    let mut range = |low: f64, high: f64| low + (high - low) * rng.f64();
+    let speed = range(30.0, 450.0);
+    let (alpha, beta) = (
+        range(-30.0, 80.0).to_radians(),
+        range(-50.0, 50.0).to_radians(),
+    );
+    Sample {
+        x: vec![
+            speed * alpha.cos() * beta.cos(),
+            speed * beta.sin(),
+            speed * alpha.sin() * beta.cos(),
+            range(-2.0, 2.0),
+            range(-2.0, 2.0),
+            range(-2.0, 2.0),
+            range(-1.5, 1.5),
+            range(-1.5, 1.5),
+            range(-3.1, 3.1),
+            range(-1e4, 1e4),
+            range(-1e4, 1e4),
+            -range(-1_000.0, 20_000.0),
+        ],
+        u: vec![
+            range(-0.1, 1.1),
+            range(-45.0, 45.0).to_radians(),
+            range(-45.0, 45.0).to_radians(),
+            range(-45.0, 45.0).to_radians(),
+        ],
+        p: vec![range(10.0, 50.0), nesc_f16_reference::mass_kg(), 9.80665],
+    }
 }
 
 /// One F-16 point: 100–250 m/s, α −5…30° (beyond the tables' 45° never, below
@@ -268,7 +353,7 @@ fn bench_kernel(
             Family::RigidBody | Family::Aircraft => {
                 function.check(3, kernel.outputs.len(), &workspace)
             }
-            Family::F16 => {
+            Family::F16 | Family::NescF16 => {
                 function.check_slots::<{ casadi_c::WIDE_ARGS }>(3, kernel.outputs.len(), &workspace)
             }
         }
@@ -362,10 +447,12 @@ fn call_c(
     b: &mut Buffer,
     w: &mut casadi_c::Workspace,
 ) {
-    // Eight slots for the kernels that call nothing, as before the F-16.
+    // Eight slots for the kernels that call nothing, as before the F-16s.
     match kernel.family {
         Family::RigidBody | Family::Aircraft => call_c_with::<8>(function, kernel, s, b, w),
-        Family::F16 => call_c_with::<{ casadi_c::WIDE_ARGS }>(function, kernel, s, b, w),
+        Family::F16 | Family::NescF16 => {
+            call_c_with::<{ casadi_c::WIDE_ARGS }>(function, kernel, s, b, w)
+        }
     }
 }
 
@@ -395,27 +482,30 @@ fn call_c_with<const A: usize>(
 mod tests {
     use super::*;
 
-    fn f16_points(samples: &Samples) -> Vec<Sample> {
+    fn points(samples: &Samples, family: Family) -> Vec<Sample> {
         samples
-            .of(Family::F16)
+            .of(family)
             .iter()
-            .chain(samples.extra_checks(Family::F16))
+            .chain(samples.extra_checks(family))
             .cloned()
             .collect()
     }
 
-    #[test]
-    fn the_f16_kernel_agrees_with_the_reference_on_every_checked_point() {
+    /// The generated ẋ of `name` against its hand-written reference at every
+    /// timed and checked point of its family.
+    fn agrees_with_the_reference(name: &str, family: Family) {
         let samples = Samples::draw(&[0.0; 44], &mut fastrand::Rng::with_seed(7));
-        let kernel = KERNELS.iter().find(|k| k.name == "f16_xdot").unwrap();
-        let points = f16_points(&samples);
+        let kernel = KERNELS.iter().find(|k| k.name == name).unwrap();
+        let n = kernel.total_outputs();
+        let points = points(&samples, family);
+        assert!(points.len() > 1000);
         let outputs = |f: &dyn Fn(&Sample, &mut Buffer)| -> Vec<Vec<f64>> {
             points
                 .iter()
                 .map(|s| {
                     let mut b = [f64::NAN; 128];
                     f(s, &mut b);
-                    b[..13].to_vec()
+                    b[..n].to_vec()
                 })
                 .collect()
         };
@@ -424,6 +514,35 @@ mod tests {
             assert!(cases::reference(kernel, s, b));
         });
         assert!(agree("the reference", kernel, &generated, &reference) <= TOL);
+    }
+
+    #[test]
+    fn the_f16_kernel_agrees_with_the_reference_on_every_checked_point() {
+        agrees_with_the_reference("f16_xdot", Family::F16);
+    }
+
+    #[test]
+    fn the_nesc_f16_kernel_agrees_with_the_reference_on_every_checked_point() {
+        agrees_with_the_reference("nesc_f16_xdot", Family::NescF16);
+    }
+
+    #[test]
+    fn the_nesc_f16_points_reach_beyond_every_clamped_edge() {
+        let samples = Samples::draw(&[0.0; 44], &mut fastrand::Rng::with_seed(7));
+        let alpha_deg = |s: &Sample| s.x[2].atan2(s.x[0]).to_degrees();
+        let timed = samples.of(Family::NescF16);
+        assert!(timed.iter().all(|s| (-10.0..=45.0).contains(&alpha_deg(s))));
+        assert!(
+            timed.iter().any(|s| -s.x[11] < 11_000.0) && timed.iter().any(|s| -s.x[11] > 11_000.0)
+        );
+        assert!(timed.iter().any(|s| s.u[0] < 0.5) && timed.iter().any(|s| s.u[0] > 0.5));
+        let wide = samples.extra_checks(Family::NescF16);
+        assert!(wide.iter().any(|s| alpha_deg(s) < -10.0));
+        assert!(wide.iter().any(|s| alpha_deg(s) > 45.0));
+        // Beyond the thrust tables' 50,000 ft and 0 ft, and PLA 0–100 %.
+        assert!(wide.iter().any(|s| -s.x[11] > 50_000.0 * 0.3048));
+        assert!(wide.iter().any(|s| -s.x[11] < 0.0));
+        assert!(wide.iter().any(|s| s.u[0] < 0.0) && wide.iter().any(|s| s.u[0] > 1.0));
     }
 
     #[test]
