@@ -110,39 +110,72 @@ impl Linearization {
 /// The (x, z) component pairs that rotate through α0: velocity and rate.
 const ROTATED_PAIRS: [(usize, usize); 2] = [(s::U, s::W), (s::P, s::R)];
 
+/// The entries of `H` (or `H⁻¹`) that differ from the identity: for each of
+/// [`TRANSFORMED_PAIRS`] `(i, k)`, the 2×2 block `[[h_ii, h_ik], [h_ki, h_kk]]`.
+/// Everything else of the 12×12 matrix is the identity's, so the products
+/// with it are done on these blocks alone ([`left_multiply`],
+/// [`right_multiply`]) and the dense matrix is built only when asked for.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct PairBlocks([[[f64; 2]; 2]; 3]);
+
+impl PairBlocks {
+    /// `H = ∂x_s/∂x`'s blocks.
+    fn forward(alpha0: f64, gamma: f64) -> Self {
+        let (sin, cos) = alpha0.sin_cos();
+        let theta0 = alpha0 + gamma;
+        let rotation = [[cos, sin], [-sin, cos]];
+        // Rows and columns (φ, ψ): Δφ_s = Δφ cos θ0 / cos γ, Δψ_s = Δψ − Δφ sin α0 / cos γ.
+        let attitude = [[theta0.cos() / gamma.cos(), 0.0], [-sin / gamma.cos(), 1.0]];
+        PairBlocks([rotation, rotation, attitude])
+    }
+
+    /// `H⁻¹`'s blocks, written out rather than inverted numerically.
+    fn inverse(alpha0: f64, gamma: f64) -> Self {
+        let (sin, cos) = alpha0.sin_cos();
+        let theta0 = alpha0 + gamma;
+        let rotation = [[cos, -sin], [sin, cos]];
+        // Δφ = Δφ_s cos γ / cos θ0;  Δψ = Δψ_s + Δφ sin α0 / cos γ.
+        let attitude = [[gamma.cos() / theta0.cos(), 0.0], [sin / theta0.cos(), 1.0]];
+        PairBlocks([rotation, rotation, attitude])
+    }
+
+    /// The dense 12×12 matrix.
+    fn dense(&self) -> SMatrix<f64, STATE_LEN, STATE_LEN> {
+        let mut h = SMatrix::<f64, STATE_LEN, STATE_LEN>::identity();
+        for ((i, k), block) in TRANSFORMED_PAIRS.into_iter().zip(&self.0) {
+            h[(i, i)] = block[0][0];
+            h[(i, k)] = block[0][1];
+            h[(k, i)] = block[1][0];
+            h[(k, k)] = block[1][1];
+        }
+        h
+    }
+}
+
 /// `H = ∂x_s/∂x` at a trim with angle of attack `alpha0` and flight-path
 /// angle `gamma` (rad).
 pub fn stability_transform(alpha0: f64, gamma: f64) -> SMatrix<f64, STATE_LEN, STATE_LEN> {
-    let (sin, cos) = alpha0.sin_cos();
-    let theta0 = alpha0 + gamma;
-    let mut h = SMatrix::<f64, STATE_LEN, STATE_LEN>::identity();
-    for (x, z) in ROTATED_PAIRS {
-        h[(x, x)] = cos;
-        h[(x, z)] = sin;
-        h[(z, x)] = -sin;
-        h[(z, z)] = cos;
-    }
-    h[(s::PHI, s::PHI)] = theta0.cos() / gamma.cos();
-    h[(s::PSI, s::PHI)] = -sin / gamma.cos();
-    h
+    PairBlocks::forward(alpha0, gamma).dense()
 }
 
 /// Inverse of [`stability_transform`], written out rather than inverted
 /// numerically.
 pub fn stability_transform_inverse(alpha0: f64, gamma: f64) -> SMatrix<f64, STATE_LEN, STATE_LEN> {
-    let (sin, cos) = alpha0.sin_cos();
-    let theta0 = alpha0 + gamma;
-    let mut h = SMatrix::<f64, STATE_LEN, STATE_LEN>::identity();
-    for (x, z) in ROTATED_PAIRS {
-        h[(x, x)] = cos;
-        h[(x, z)] = -sin;
-        h[(z, x)] = sin;
-        h[(z, z)] = cos;
-    }
-    // Δφ = Δφ_s cos γ / cos θ0;  Δψ = Δψ_s + Δφ sin α0 / cos γ.
-    h[(s::PHI, s::PHI)] = gamma.cos() / theta0.cos();
-    h[(s::PSI, s::PHI)] = sin / theta0.cos();
-    h
+    PairBlocks::inverse(alpha0, gamma).dense()
+}
+
+/// Turns the body-axis `(a, b)` into the stability-axis model
+/// `(H A H⁻¹, H B)`, in place.
+pub(crate) fn to_stability_axes(
+    a: &mut SMatrix<f64, STATE_LEN, STATE_LEN>,
+    b: &mut SMatrix<f64, STATE_LEN, CONTROL_LEN>,
+    alpha0: f64,
+    gamma: f64,
+) {
+    let h = PairBlocks::forward(alpha0, gamma);
+    right_multiply(a, &PairBlocks::inverse(alpha0, gamma));
+    left_multiply(&h, a);
+    left_multiply(&h, b);
 }
 
 /// ẋ, ∂ẋ/∂x and ∂ẋ/∂u of the aircraft kernel at one point, the Jacobians
@@ -258,57 +291,41 @@ pub fn try_linearize(
 const TRANSFORMED_PAIRS: [(usize, usize); 3] =
     [ROTATED_PAIRS[0], ROTATED_PAIRS[1], (s::PHI, s::PSI)];
 
-/// `h · m` for `h` of [`stability_transform`]'s shape (or its inverse): the
-/// identity outside [`TRANSFORMED_PAIRS`], so only those row pairs are mixed.
-/// A dense 12×12 product would spend ~1,700 multiplications on ten entries.
-fn left_multiply<const C: usize>(
-    h: &SMatrix<f64, STATE_LEN, STATE_LEN>,
-    m: &SMatrix<f64, STATE_LEN, C>,
-) -> SMatrix<f64, STATE_LEN, C> {
-    let mut out = *m;
-    for (i, k) in TRANSFORMED_PAIRS {
+/// `m ← h · m` for `h` of [`stability_transform`]'s shape (or its inverse):
+/// the identity outside [`TRANSFORMED_PAIRS`], so only those row pairs are
+/// mixed. A dense 12×12 product would spend ~1,700 multiplications on ten
+/// entries.
+fn left_multiply<const C: usize>(h: &PairBlocks, m: &mut SMatrix<f64, STATE_LEN, C>) {
+    for ((i, k), block) in TRANSFORMED_PAIRS.into_iter().zip(&h.0) {
         for j in 0..C {
-            out[(i, j)] = h[(i, i)] * m[(i, j)] + h[(i, k)] * m[(k, j)];
-            out[(k, j)] = h[(k, i)] * m[(i, j)] + h[(k, k)] * m[(k, j)];
+            let (mi, mk) = (m[(i, j)], m[(k, j)]);
+            m[(i, j)] = block[0][0] * mi + block[0][1] * mk;
+            m[(k, j)] = block[1][0] * mi + block[1][1] * mk;
         }
     }
-    out
 }
 
-/// `m · h` for `h` of [`stability_transform`]'s shape: only the column pairs
-/// of [`TRANSFORMED_PAIRS`] are mixed.
-fn right_multiply(
-    m: &SMatrix<f64, STATE_LEN, STATE_LEN>,
-    h: &SMatrix<f64, STATE_LEN, STATE_LEN>,
-) -> SMatrix<f64, STATE_LEN, STATE_LEN> {
-    let mut out = *m;
-    for (i, k) in TRANSFORMED_PAIRS {
+/// `m ← m · h` for `h` of [`stability_transform`]'s shape: only the column
+/// pairs of [`TRANSFORMED_PAIRS`] are mixed.
+fn right_multiply(m: &mut SMatrix<f64, STATE_LEN, STATE_LEN>, h: &PairBlocks) {
+    for ((i, k), block) in TRANSFORMED_PAIRS.into_iter().zip(&h.0) {
         for row in 0..STATE_LEN {
-            out[(row, i)] = m[(row, i)] * h[(i, i)] + m[(row, k)] * h[(k, i)];
-            out[(row, k)] = m[(row, i)] * h[(i, k)] + m[(row, k)] * h[(k, k)];
+            let (mi, mk) = (m[(row, i)], m[(row, k)]);
+            m[(row, i)] = mi * block[0][0] + mk * block[1][0];
+            m[(row, k)] = mi * block[0][1] + mk * block[1][1];
         }
     }
-    out
 }
 
 /// The exact linear model of `aircraft` at `trim` in the chosen axes. Like
 /// the kernels it is built on, it never panics, and a NaN in the inputs gives
 /// NaN entries; use [`try_linearize`] to get an error instead.
 pub fn linearize(aircraft: &Aircraft, trim: &TrimPoint, axes: Axes) -> Linearization {
-    let (_, a, b) = evaluate_jacobians(aircraft, &trim.state, &trim.controls);
-    match axes {
-        Axes::Body => Linearization { axes, a, b },
-        Axes::Stability => {
-            let gamma = trim.request.gamma;
-            let h = stability_transform(trim.alpha, gamma);
-            let h_inv = stability_transform_inverse(trim.alpha, gamma);
-            Linearization {
-                axes,
-                a: left_multiply(&h, &right_multiply(&a, &h_inv)),
-                b: left_multiply(&h, &b),
-            }
-        }
+    let (_, mut a, mut b) = evaluate_jacobians(aircraft, &trim.state, &trim.controls);
+    if axes == Axes::Stability {
+        to_stability_axes(&mut a, &mut b, trim.alpha, trim.request.gamma);
     }
+    Linearization { axes, a, b }
 }
 
 #[cfg(test)]
@@ -338,9 +355,22 @@ mod tests {
                     }
                 }
             }
-            assert!((left_multiply(&h, &m) - h * m).amax() <= 1e-14 * m.amax());
-            assert!((left_multiply(&h, &b) - h * b).amax() <= 1e-14 * b.amax());
-            assert!((right_multiply(&m, &h_inv) - m * h_inv).amax() <= 1e-13 * m.amax());
+            let (blocks, blocks_inv) = (
+                PairBlocks::forward(alpha, gamma),
+                PairBlocks::inverse(alpha, gamma),
+            );
+            let product = |f: &dyn Fn(&mut SMatrix<f64, STATE_LEN, STATE_LEN>)| {
+                let mut out = m;
+                f(&mut out);
+                out
+            };
+            let hm = product(&|m| left_multiply(&blocks, m));
+            assert!((hm - h * m).amax() <= 1e-14 * m.amax());
+            let mut hb = b;
+            left_multiply(&blocks, &mut hb);
+            assert!((hb - h * b).amax() <= 1e-14 * b.amax());
+            let mh = product(&|m| right_multiply(m, &blocks_inv));
+            assert!((mh - m * h_inv).amax() <= 1e-13 * m.amax());
         }
     }
 }

@@ -229,8 +229,8 @@ pub fn eigenvalues(a: &Matrix4<f64>) -> [Complex<f64>; 4] {
 /// For a simple eigenvalue, M = A − λI has rank 3, and since
 /// `M · adj(M) = det(M) I = 0` every column of the adjugate lies in its null
 /// space. The column with the largest norm is taken: it is the one least
-/// spoiled by rounding in λ. Sixteen 3×3 complex determinants, no iteration;
-/// only a repeated eigenvalue falls back to an SVD.
+/// spoiled by rounding in λ. Sixteen cofactors from twelve 2×2 minors, no
+/// iteration; only a repeated eigenvalue falls back to an SVD.
 ///
 /// A non-finite `a` or `lambda` gives a shape of NaNs.
 pub fn mode_shape(a: &Matrix4<f64>, lambda: Complex<f64>) -> ModeShape {
@@ -242,8 +242,10 @@ pub fn mode_shape(a: &Matrix4<f64>, lambda: Complex<f64>) -> ModeShape {
             phase_deg: [f64::NAN; 4],
         };
     }
-    let shifted: Matrix4<Complex<f64>> =
-        a.map(|entry| Complex::new(entry, 0.0)) - Matrix4::<Complex<f64>>::identity() * lambda;
+    let mut shifted: Matrix4<Complex<f64>> = a.map(|entry| Complex::new(entry, 0.0));
+    for i in 0..4 {
+        shifted[(i, i)] -= lambda;
+    }
     let mut raw = largest_adjugate_column(&shifted);
     // A repeated eigenvalue leaves M with rank 2 or less and the adjugate
     // (nearly) zero; the null space is then taken from the SVD instead.
@@ -257,7 +259,7 @@ pub fn mode_shape(a: &Matrix4<f64>, lambda: Complex<f64>) -> ModeShape {
         raw = v_t.row(smallest).transpose().map(|c| c.conj());
     }
     let largest = (0..4).fold(0, |best, i| {
-        if raw[i].norm() > raw[best].norm() {
+        if raw[i].norm_sqr() > raw[best].norm_sqr() {
             i
         } else {
             best
@@ -279,35 +281,62 @@ pub fn mode_shape(a: &Matrix4<f64>, lambda: Complex<f64>) -> ModeShape {
 
 /// The column of adj(m) with the largest norm. Column j of the adjugate holds
 /// the cofactors of row j of m.
+///
+/// The sixteen 3×3 cofactors are expanded along the twelve 2×2 minors of
+/// rows (0, 1) and rows (2, 3) (Laplace), each minor computed once: 72
+/// complex products instead of the 144 of sixteen separate 3×3 determinants.
 fn largest_adjugate_column(m: &Matrix4<Complex<f64>>) -> Vector4<Complex<f64>> {
-    let others = |skip: usize| -> [usize; 3] {
-        let mut rest = [0; 3];
-        for (n, k) in (0..4).filter(|&k| k != skip).enumerate() {
-            rest[n] = k;
-        }
-        rest
-    };
-    let minor = |row: usize, col: usize| {
-        let (r, c) = (others(row), others(col));
-        let e = |i: usize, j: usize| m[(r[i], c[j])];
-        e(0, 0) * (e(1, 1) * e(2, 2) - e(1, 2) * e(2, 1))
-            - e(0, 1) * (e(1, 0) * e(2, 2) - e(1, 2) * e(2, 0))
-            + e(0, 2) * (e(1, 0) * e(2, 1) - e(1, 1) * e(2, 0))
-    };
-    let mut best = Vector4::zeros();
-    let mut best_norm = -1.0;
-    for row in 0..4 {
-        let column = Vector4::from_fn(|col, _| {
-            let sign = if (row + col) % 2 == 0 { 1.0 } else { -1.0 };
-            minor(row, col) * sign
-        });
+    let columns = adjugate_columns(m);
+    let mut best = columns[0];
+    let mut best_norm = best.norm_squared();
+    for column in &columns[1..] {
         let norm = column.norm_squared();
         if norm > best_norm {
             best_norm = norm;
-            best = column;
+            best = *column;
         }
     }
     best
+}
+
+/// The four columns of adj(m), column j the cofactors of row j.
+fn adjugate_columns(m: &Matrix4<Complex<f64>>) -> [Vector4<Complex<f64>>; 4] {
+    let e = |i: usize, j: usize| m[(i, j)];
+    let minor =
+        |r0: usize, r1: usize, c0: usize, c1: usize| e(r0, c0) * e(r1, c1) - e(r1, c0) * e(r0, c1);
+    // s_ab: rows (0, 1), columns (a, b); c_ab: rows (2, 3), columns (a, b).
+    let (s01, s02, s03) = (minor(0, 1, 0, 1), minor(0, 1, 0, 2), minor(0, 1, 0, 3));
+    let (s12, s13, s23) = (minor(0, 1, 1, 2), minor(0, 1, 1, 3), minor(0, 1, 2, 3));
+    let (c01, c02, c03) = (minor(2, 3, 0, 1), minor(2, 3, 0, 2), minor(2, 3, 0, 3));
+    let (c12, c13, c23) = (minor(2, 3, 1, 2), minor(2, 3, 1, 3), minor(2, 3, 2, 3));
+    // Cofactors of rows 0 and 1 from the minors of rows (2, 3), of rows 2
+    // and 3 from those of rows (0, 1).
+    [
+        Vector4::new(
+            e(1, 1) * c23 - e(1, 2) * c13 + e(1, 3) * c12,
+            -(e(1, 0) * c23 - e(1, 2) * c03 + e(1, 3) * c02),
+            e(1, 0) * c13 - e(1, 1) * c03 + e(1, 3) * c01,
+            -(e(1, 0) * c12 - e(1, 1) * c02 + e(1, 2) * c01),
+        ),
+        Vector4::new(
+            -(e(0, 1) * c23 - e(0, 2) * c13 + e(0, 3) * c12),
+            e(0, 0) * c23 - e(0, 2) * c03 + e(0, 3) * c02,
+            -(e(0, 0) * c13 - e(0, 1) * c03 + e(0, 3) * c01),
+            e(0, 0) * c12 - e(0, 1) * c02 + e(0, 2) * c01,
+        ),
+        Vector4::new(
+            e(3, 1) * s23 - e(3, 2) * s13 + e(3, 3) * s12,
+            -(e(3, 0) * s23 - e(3, 2) * s03 + e(3, 3) * s02),
+            e(3, 0) * s13 - e(3, 1) * s03 + e(3, 3) * s01,
+            -(e(3, 0) * s12 - e(3, 1) * s02 + e(3, 2) * s01),
+        ),
+        Vector4::new(
+            -(e(2, 1) * s23 - e(2, 2) * s13 + e(2, 3) * s12),
+            e(2, 0) * s23 - e(2, 2) * s03 + e(2, 3) * s02,
+            -(e(2, 0) * s13 - e(2, 1) * s03 + e(2, 3) * s01),
+            e(2, 0) * s12 - e(2, 1) * s02 + e(2, 2) * s01,
+        ),
+    ]
 }
 
 fn is_finite(a: &Matrix4<f64>) -> bool {
@@ -342,19 +371,39 @@ pub fn describe_mode(kind: ModeKind, a: &Matrix4<f64>, lambda: Complex<f64>) -> 
     }
 }
 
+/// Up to four roots, in a fixed array (no allocation per call).
+struct Roots {
+    roots: [Complex<f64>; 4],
+    len: usize,
+}
+
+impl Roots {
+    fn as_slice(&self) -> &[Complex<f64>] {
+        &self.roots[..self.len]
+    }
+}
+
 /// The roots split into complex pairs (one root each, Im > 0) and real roots,
-/// each list sorted by |λ|, largest first.
-fn pairs_and_reals(roots: &[Complex<f64>; 4]) -> (Vec<Complex<f64>>, Vec<Complex<f64>>) {
-    let by_size_descending = |a: &Complex<f64>, b: &Complex<f64>| b.norm().total_cmp(&a.norm());
-    let mut pairs: Vec<Complex<f64>> = roots.iter().copied().filter(|root| root.im > 0.0).collect();
-    let mut reals: Vec<Complex<f64>> = roots
-        .iter()
-        .copied()
-        .filter(|root| root.im == 0.0)
-        .collect();
-    pairs.sort_by(by_size_descending);
-    reals.sort_by(by_size_descending);
-    (pairs, reals)
+/// each list sorted by |λ|, largest first (a stable sort: equal sizes keep
+/// their order).
+fn pairs_and_reals(roots: &[Complex<f64>; 4]) -> (Roots, Roots) {
+    let size = roots.map(|root| root.norm());
+    let select = |keep: fn(&Complex<f64>) -> bool| {
+        let mut order = [0usize; 4];
+        let mut len = 0;
+        for (i, root) in roots.iter().enumerate() {
+            if keep(root) {
+                order[len] = i;
+                len += 1;
+            }
+        }
+        order[..len].sort_by(|&a, &b| size[b].total_cmp(&size[a]));
+        Roots {
+            roots: core::array::from_fn(|k| roots[order[k]]),
+            len,
+        }
+    };
+    (select(|root| root.im > 0.0), select(|root| root.im == 0.0))
 }
 
 fn aperiodic(
@@ -429,5 +478,35 @@ pub fn lateral_modes(a: &Matrix4<f64>) -> Result<LateralModes, ModesError> {
         }),
         ([_, _], []) => Err(ModesError::CoupledRollSpiral { eigenvalues: roots }),
         _ => Err(ModesError::Unclassifiable { eigenvalues: roots }),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_adjugate_times_the_matrix_is_its_determinant() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut uniform = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for _ in 0..200 {
+            let m = Matrix4::from_fn(|_, _| Complex::new(uniform(), uniform()));
+            let columns = adjugate_columns(&m);
+            let adjugate = Matrix4::from_columns(&columns);
+            let det = m.determinant();
+            let product = m * adjugate;
+            let expected = Matrix4::<Complex<f64>>::identity() * det;
+            assert!(
+                (product - expected).norm() <= 1e-13,
+                "{m}: M adj(M) = {product}, det = {det}"
+            );
+            // And on the other side: adj(M) M = det(M) I.
+            assert!((adjugate * m - expected).norm() <= 1e-13);
+        }
     }
 }

@@ -136,9 +136,17 @@ pub fn scatter_ccs<T, const R: usize, const C: usize>(
         sparsity.nnz(),
         "nonzero count differs from the pattern"
     );
-    dense.fill(T::zero());
-    for ((row, col), value) in sparsity.positions().zip(nonzeros) {
-        dense[(row, col)] = value.clone();
+    // Column by column on the column-major storage: nalgebra's `fill`, a
+    // flat_map over `positions()` and 2-D indexing cost several times the
+    // stores.
+    let out = dense.as_mut_slice();
+    out.fill(T::zero());
+    for (col, bounds) in sparsity.colind.windows(2).enumerate() {
+        let (start, end) = (bounds[0], bounds[1]);
+        let column = &mut out[col * R..(col + 1) * R];
+        for (&row, value) in sparsity.row[start..end].iter().zip(&nonzeros[start..end]) {
+            column[row] = value.clone();
+        }
     }
 }
 

@@ -7,7 +7,7 @@
 
 use nalgebra::SMatrix;
 
-use super::{left_multiply, right_multiply, stability_transform, stability_transform_inverse};
+use super::to_stability_axes;
 use super::{Axes, Linearization};
 use crate::generated::aircraft_fused;
 use crate::layout::{AIRCRAFT_PARAM_LEN, CONTROL_LEN, STATE_LEN};
@@ -79,22 +79,13 @@ pub fn linearize_lanes(
 /// The body-axis model `a`, `b` at `point`, in `axes`: the same change of
 /// coordinates as [`super::linearize`].
 fn in_axes(
-    a: SMatrix<f64, STATE_LEN, STATE_LEN>,
-    b: SMatrix<f64, STATE_LEN, CONTROL_LEN>,
+    mut a: SMatrix<f64, STATE_LEN, STATE_LEN>,
+    mut b: SMatrix<f64, STATE_LEN, CONTROL_LEN>,
     point: &TrimPoint,
     axes: Axes,
 ) -> Linearization {
-    match axes {
-        Axes::Body => Linearization { axes, a, b },
-        Axes::Stability => {
-            let gamma = point.request.gamma;
-            let h = stability_transform(point.alpha, gamma);
-            let h_inv = stability_transform_inverse(point.alpha, gamma);
-            Linearization {
-                axes,
-                a: left_multiply(&h, &right_multiply(&a, &h_inv)),
-                b: left_multiply(&h, &b),
-            }
-        }
+    if axes == Axes::Stability {
+        to_stability_axes(&mut a, &mut b, point.alpha, point.request.gamma);
     }
+    Linearization { axes, a, b }
 }
