@@ -246,7 +246,7 @@ pub fn mode_shape(a: &Matrix4<f64>, lambda: Complex<f64>) -> ModeShape {
     for i in 0..4 {
         shifted[(i, i)] -= lambda;
     }
-    let mut raw = largest_adjugate_column(&shifted);
+    let mut raw = largest_adjugate_column(a, lambda);
     // A repeated eigenvalue leaves M with rank 2 or less and the adjugate
     // (nearly) zero; the null space is then taken from the SVD instead.
     let scale = shifted.norm().max(f64::MIN_POSITIVE);
@@ -279,14 +279,10 @@ pub fn mode_shape(a: &Matrix4<f64>, lambda: Complex<f64>) -> ModeShape {
     }
 }
 
-/// The column of adj(m) with the largest norm. Column j of the adjugate holds
-/// the cofactors of row j of m.
-///
-/// The sixteen 3×3 cofactors are expanded along the twelve 2×2 minors of
-/// rows (0, 1) and rows (2, 3) (Laplace), each minor computed once: 72
-/// complex products instead of the 144 of sixteen separate 3×3 determinants.
-fn largest_adjugate_column(m: &Matrix4<Complex<f64>>) -> Vector4<Complex<f64>> {
-    let columns = adjugate_columns(m);
+/// The column of adj(A − λI) with the largest norm. Column j of the
+/// adjugate holds the cofactors of row j of A − λI.
+fn largest_adjugate_column(a: &Matrix4<f64>, lambda: Complex<f64>) -> Vector4<Complex<f64>> {
+    let columns = shifted_adjugate_columns(a, lambda);
     let mut best = columns[0];
     let mut best_norm = best.norm_squared();
     for column in &columns[1..] {
@@ -299,42 +295,57 @@ fn largest_adjugate_column(m: &Matrix4<Complex<f64>>) -> Vector4<Complex<f64>> {
     best
 }
 
-/// The four columns of adj(m), column j the cofactors of row j.
-fn adjugate_columns(m: &Matrix4<Complex<f64>>) -> [Vector4<Complex<f64>>; 4] {
-    let e = |i: usize, j: usize| m[(i, j)];
-    let minor =
-        |r0: usize, r1: usize, c0: usize, c1: usize| e(r0, c0) * e(r1, c1) - e(r1, c0) * e(r0, c1);
-    // s_ab: rows (0, 1), columns (a, b); c_ab: rows (2, 3), columns (a, b).
-    let (s01, s02, s03) = (minor(0, 1, 0, 1), minor(0, 1, 0, 2), minor(0, 1, 0, 3));
-    let (s12, s13, s23) = (minor(0, 1, 1, 2), minor(0, 1, 1, 3), minor(0, 1, 2, 3));
-    let (c01, c02, c03) = (minor(2, 3, 0, 1), minor(2, 3, 0, 2), minor(2, 3, 0, 3));
-    let (c12, c13, c23) = (minor(2, 3, 1, 2), minor(2, 3, 1, 3), minor(2, 3, 2, 3));
+/// The four columns of adj(A − λI), column j the cofactors of row j.
+///
+/// The sixteen 3×3 cofactors are expanded along the twelve 2×2 minors of
+/// rows (0, 1) and rows (2, 3) (Laplace), each minor computed once; and
+/// since A is real, only the diagonal of A − λI is complex, so a product
+/// with an off-diagonal entry is a real scaling (two multiplications, not a
+/// complex product's four and two additions), and two of the minors are real.
+fn shifted_adjugate_columns(a: &Matrix4<f64>, lambda: Complex<f64>) -> [Vector4<Complex<f64>>; 4] {
+    let r = |i: usize, j: usize| a[(i, j)];
+    let d = |i: usize| Complex::new(a[(i, i)], 0.0) - lambda;
+    let (d0, d1, d2, d3) = (d(0), d(1), d(2), d(3));
+    // s_ab: rows (0, 1), columns (a, b): m_0a m_1b − m_1a m_0b.
+    let s01 = d0 * d1 - r(1, 0) * r(0, 1);
+    let s02 = d0 * r(1, 2) - r(1, 0) * r(0, 2);
+    let s03 = d0 * r(1, 3) - r(1, 0) * r(0, 3);
+    let s12 = r(0, 1) * r(1, 2) - d1 * r(0, 2);
+    let s13 = r(0, 1) * r(1, 3) - d1 * r(0, 3);
+    let s23 = r(0, 2) * r(1, 3) - r(1, 2) * r(0, 3);
+    // c_ab: rows (2, 3), columns (a, b): m_2a m_3b − m_3a m_2b.
+    let c01 = r(2, 0) * r(3, 1) - r(3, 0) * r(2, 1);
+    let c02 = r(2, 0) * r(3, 2) - r(3, 0) * d2;
+    let c03 = r(2, 0) * d3 - r(3, 0) * r(2, 3);
+    let c12 = r(2, 1) * r(3, 2) - r(3, 1) * d2;
+    let c13 = r(2, 1) * d3 - r(3, 1) * r(2, 3);
+    let c23 = d2 * d3 - r(3, 2) * r(2, 3);
     // Cofactors of rows 0 and 1 from the minors of rows (2, 3), of rows 2
     // and 3 from those of rows (0, 1).
     [
         Vector4::new(
-            e(1, 1) * c23 - e(1, 2) * c13 + e(1, 3) * c12,
-            -(e(1, 0) * c23 - e(1, 2) * c03 + e(1, 3) * c02),
-            e(1, 0) * c13 - e(1, 1) * c03 + e(1, 3) * c01,
-            -(e(1, 0) * c12 - e(1, 1) * c02 + e(1, 2) * c01),
+            d1 * c23 - r(1, 2) * c13 + r(1, 3) * c12,
+            -(r(1, 0) * c23 - r(1, 2) * c03 + r(1, 3) * c02),
+            r(1, 0) * c13 - d1 * c03 + r(1, 3) * c01,
+            -(r(1, 0) * c12 - d1 * c02 + r(1, 2) * c01),
         ),
         Vector4::new(
-            -(e(0, 1) * c23 - e(0, 2) * c13 + e(0, 3) * c12),
-            e(0, 0) * c23 - e(0, 2) * c03 + e(0, 3) * c02,
-            -(e(0, 0) * c13 - e(0, 1) * c03 + e(0, 3) * c01),
-            e(0, 0) * c12 - e(0, 1) * c02 + e(0, 2) * c01,
+            -(r(0, 1) * c23 - r(0, 2) * c13 + r(0, 3) * c12),
+            d0 * c23 - r(0, 2) * c03 + r(0, 3) * c02,
+            -(d0 * c13 - r(0, 1) * c03 + r(0, 3) * c01),
+            d0 * c12 - r(0, 1) * c02 + r(0, 2) * c01,
         ),
         Vector4::new(
-            e(3, 1) * s23 - e(3, 2) * s13 + e(3, 3) * s12,
-            -(e(3, 0) * s23 - e(3, 2) * s03 + e(3, 3) * s02),
-            e(3, 0) * s13 - e(3, 1) * s03 + e(3, 3) * s01,
-            -(e(3, 0) * s12 - e(3, 1) * s02 + e(3, 2) * s01),
+            r(3, 1) * s23 - r(3, 2) * s13 + d3 * s12,
+            -(r(3, 0) * s23 - r(3, 2) * s03 + d3 * s02),
+            r(3, 0) * s13 - r(3, 1) * s03 + d3 * s01,
+            -(r(3, 0) * s12 - r(3, 1) * s02 + r(3, 2) * s01),
         ),
         Vector4::new(
-            -(e(2, 1) * s23 - e(2, 2) * s13 + e(2, 3) * s12),
-            e(2, 0) * s23 - e(2, 2) * s03 + e(2, 3) * s02,
-            -(e(2, 0) * s13 - e(2, 1) * s03 + e(2, 3) * s01),
-            e(2, 0) * s12 - e(2, 1) * s02 + e(2, 2) * s01,
+            -(r(2, 1) * s23 - d2 * s13 + r(2, 3) * s12),
+            r(2, 0) * s23 - d2 * s03 + r(2, 3) * s02,
+            -(r(2, 0) * s13 - r(2, 1) * s03 + r(2, 3) * s01),
+            r(2, 0) * s12 - r(2, 1) * s02 + d2 * s01,
         ),
     ]
 }
@@ -486,7 +497,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_adjugate_times_the_matrix_is_its_determinant() {
+    fn the_adjugate_of_a_minus_lambda_times_it_is_its_determinant() {
         let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
         let mut uniform = move || {
             seed ^= seed << 13;
@@ -495,8 +506,10 @@ mod tests {
             (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
         };
         for _ in 0..200 {
-            let m = Matrix4::from_fn(|_, _| Complex::new(uniform(), uniform()));
-            let columns = adjugate_columns(&m);
+            let a = Matrix4::from_fn(|_, _| uniform());
+            let lambda = Complex::new(uniform(), uniform());
+            let m = a.map(|entry| Complex::new(entry, 0.0)) - Matrix4::identity() * lambda;
+            let columns = shifted_adjugate_columns(&a, lambda);
             let adjugate = Matrix4::from_columns(&columns);
             let det = m.determinant();
             let product = m * adjugate;

@@ -424,6 +424,13 @@ fn check_params_and_limits(
 /// the solution the linear model overshoots into meaningless states.
 const MAX_STEP: [f64; 3] = [0.1, 0.2, 0.5];
 
+/// The Newton step δ with J δ = −r, by J⁻¹'s closed form (3×3 cofactors
+/// over the determinant; `None` if J is singular): an LU's pivoting and
+/// bookkeeping cost more than the whole solve at this size.
+pub(crate) fn newton_step(jacobian: &Matrix3<f64>, r: &Vector3<f64>) -> Option<Vector3<f64>> {
+    jacobian.try_inverse().map(|inverse| inverse * -r)
+}
+
 /// Newton's method on r(z) = 0 from `z`, without bounds: the root, its
 /// residual and the iterations taken, or the iterations and the smallest
 /// residual reached.
@@ -447,7 +454,7 @@ fn newton(
         if iteration == MAX_ITERATIONS {
             break;
         }
-        let Some(step) = jacobian.lu().solve(&-r) else {
+        let Some(step) = newton_step(&jacobian, &r) else {
             break;
         };
         let shrink = (0..3)

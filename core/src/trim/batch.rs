@@ -140,7 +140,7 @@ impl Lane {
             self.phase = failed(self);
             return;
         }
-        let Some(step) = self.jacobian.lu().solve(&-self.r) else {
+        let Some(step) = super::newton_step(&self.jacobian, &self.r) else {
             self.phase = failed(self);
             return;
         };
