@@ -229,8 +229,8 @@ pub fn eigenvalues(a: &Matrix4<f64>) -> [Complex<f64>; 4] {
 /// For a simple eigenvalue, M = A − λI has rank 3, and since
 /// `M · adj(M) = det(M) I = 0` every column of the adjugate lies in its null
 /// space. The column with the largest norm is taken: it is the one least
-/// spoiled by rounding in λ. Sixteen 3×3 complex determinants, no iteration;
-/// only a repeated eigenvalue falls back to an SVD.
+/// spoiled by rounding in λ. Sixteen cofactors from twelve 2×2 minors, no
+/// iteration; only a repeated eigenvalue falls back to an SVD.
 ///
 /// A non-finite `a` or `lambda` gives a shape of NaNs.
 pub fn mode_shape(a: &Matrix4<f64>, lambda: Complex<f64>) -> ModeShape {
@@ -242,9 +242,11 @@ pub fn mode_shape(a: &Matrix4<f64>, lambda: Complex<f64>) -> ModeShape {
             phase_deg: [f64::NAN; 4],
         };
     }
-    let shifted: Matrix4<Complex<f64>> =
-        a.map(|entry| Complex::new(entry, 0.0)) - Matrix4::<Complex<f64>>::identity() * lambda;
-    let mut raw = largest_adjugate_column(&shifted);
+    let mut shifted: Matrix4<Complex<f64>> = a.map(|entry| Complex::new(entry, 0.0));
+    for i in 0..4 {
+        shifted[(i, i)] -= lambda;
+    }
+    let mut raw = largest_adjugate_column(a, lambda);
     // A repeated eigenvalue leaves M with rank 2 or less and the adjugate
     // (nearly) zero; the null space is then taken from the SVD instead.
     let scale = shifted.norm().max(f64::MIN_POSITIVE);
@@ -257,7 +259,7 @@ pub fn mode_shape(a: &Matrix4<f64>, lambda: Complex<f64>) -> ModeShape {
         raw = v_t.row(smallest).transpose().map(|c| c.conj());
     }
     let largest = (0..4).fold(0, |best, i| {
-        if raw[i].norm() > raw[best].norm() {
+        if raw[i].norm_sqr() > raw[best].norm_sqr() {
             i
         } else {
             best
@@ -277,37 +279,75 @@ pub fn mode_shape(a: &Matrix4<f64>, lambda: Complex<f64>) -> ModeShape {
     }
 }
 
-/// The column of adj(m) with the largest norm. Column j of the adjugate holds
-/// the cofactors of row j of m.
-fn largest_adjugate_column(m: &Matrix4<Complex<f64>>) -> Vector4<Complex<f64>> {
-    let others = |skip: usize| -> [usize; 3] {
-        let mut rest = [0; 3];
-        for (n, k) in (0..4).filter(|&k| k != skip).enumerate() {
-            rest[n] = k;
-        }
-        rest
-    };
-    let minor = |row: usize, col: usize| {
-        let (r, c) = (others(row), others(col));
-        let e = |i: usize, j: usize| m[(r[i], c[j])];
-        e(0, 0) * (e(1, 1) * e(2, 2) - e(1, 2) * e(2, 1))
-            - e(0, 1) * (e(1, 0) * e(2, 2) - e(1, 2) * e(2, 0))
-            + e(0, 2) * (e(1, 0) * e(2, 1) - e(1, 1) * e(2, 0))
-    };
-    let mut best = Vector4::zeros();
-    let mut best_norm = -1.0;
-    for row in 0..4 {
-        let column = Vector4::from_fn(|col, _| {
-            let sign = if (row + col) % 2 == 0 { 1.0 } else { -1.0 };
-            minor(row, col) * sign
-        });
+/// The column of adj(A − λI) with the largest norm. Column j of the
+/// adjugate holds the cofactors of row j of A − λI.
+fn largest_adjugate_column(a: &Matrix4<f64>, lambda: Complex<f64>) -> Vector4<Complex<f64>> {
+    let columns = shifted_adjugate_columns(a, lambda);
+    let mut best = columns[0];
+    let mut best_norm = best.norm_squared();
+    for column in &columns[1..] {
         let norm = column.norm_squared();
         if norm > best_norm {
             best_norm = norm;
-            best = column;
+            best = *column;
         }
     }
     best
+}
+
+/// The four columns of adj(A − λI), column j the cofactors of row j.
+///
+/// The sixteen 3×3 cofactors are expanded along the twelve 2×2 minors of
+/// rows (0, 1) and rows (2, 3) (Laplace), each minor computed once; and
+/// since A is real, only the diagonal of A − λI is complex, so a product
+/// with an off-diagonal entry is a real scaling (two multiplications, not a
+/// complex product's four and two additions), and two of the minors are real.
+fn shifted_adjugate_columns(a: &Matrix4<f64>, lambda: Complex<f64>) -> [Vector4<Complex<f64>>; 4] {
+    let r = |i: usize, j: usize| a[(i, j)];
+    let d = |i: usize| Complex::new(a[(i, i)], 0.0) - lambda;
+    let (d0, d1, d2, d3) = (d(0), d(1), d(2), d(3));
+    // s_ab: rows (0, 1), columns (a, b): m_0a m_1b − m_1a m_0b.
+    let s01 = d0 * d1 - r(1, 0) * r(0, 1);
+    let s02 = d0 * r(1, 2) - r(1, 0) * r(0, 2);
+    let s03 = d0 * r(1, 3) - r(1, 0) * r(0, 3);
+    let s12 = r(0, 1) * r(1, 2) - d1 * r(0, 2);
+    let s13 = r(0, 1) * r(1, 3) - d1 * r(0, 3);
+    let s23 = r(0, 2) * r(1, 3) - r(1, 2) * r(0, 3);
+    // c_ab: rows (2, 3), columns (a, b): m_2a m_3b − m_3a m_2b.
+    let c01 = r(2, 0) * r(3, 1) - r(3, 0) * r(2, 1);
+    let c02 = r(2, 0) * r(3, 2) - r(3, 0) * d2;
+    let c03 = r(2, 0) * d3 - r(3, 0) * r(2, 3);
+    let c12 = r(2, 1) * r(3, 2) - r(3, 1) * d2;
+    let c13 = r(2, 1) * d3 - r(3, 1) * r(2, 3);
+    let c23 = d2 * d3 - r(3, 2) * r(2, 3);
+    // Cofactors of rows 0 and 1 from the minors of rows (2, 3), of rows 2
+    // and 3 from those of rows (0, 1).
+    [
+        Vector4::new(
+            d1 * c23 - r(1, 2) * c13 + r(1, 3) * c12,
+            -(r(1, 0) * c23 - r(1, 2) * c03 + r(1, 3) * c02),
+            r(1, 0) * c13 - d1 * c03 + r(1, 3) * c01,
+            -(r(1, 0) * c12 - d1 * c02 + r(1, 2) * c01),
+        ),
+        Vector4::new(
+            -(r(0, 1) * c23 - r(0, 2) * c13 + r(0, 3) * c12),
+            d0 * c23 - r(0, 2) * c03 + r(0, 3) * c02,
+            -(d0 * c13 - r(0, 1) * c03 + r(0, 3) * c01),
+            d0 * c12 - r(0, 1) * c02 + r(0, 2) * c01,
+        ),
+        Vector4::new(
+            r(3, 1) * s23 - r(3, 2) * s13 + d3 * s12,
+            -(r(3, 0) * s23 - r(3, 2) * s03 + d3 * s02),
+            r(3, 0) * s13 - r(3, 1) * s03 + d3 * s01,
+            -(r(3, 0) * s12 - r(3, 1) * s02 + r(3, 2) * s01),
+        ),
+        Vector4::new(
+            -(r(2, 1) * s23 - d2 * s13 + r(2, 3) * s12),
+            r(2, 0) * s23 - d2 * s03 + r(2, 3) * s02,
+            -(r(2, 0) * s13 - r(2, 1) * s03 + r(2, 3) * s01),
+            r(2, 0) * s12 - r(2, 1) * s02 + d2 * s01,
+        ),
+    ]
 }
 
 fn is_finite(a: &Matrix4<f64>) -> bool {
@@ -342,19 +382,39 @@ pub fn describe_mode(kind: ModeKind, a: &Matrix4<f64>, lambda: Complex<f64>) -> 
     }
 }
 
+/// Up to four roots, in a fixed array (no allocation per call).
+struct Roots {
+    roots: [Complex<f64>; 4],
+    len: usize,
+}
+
+impl Roots {
+    fn as_slice(&self) -> &[Complex<f64>] {
+        &self.roots[..self.len]
+    }
+}
+
 /// The roots split into complex pairs (one root each, Im > 0) and real roots,
-/// each list sorted by |λ|, largest first.
-fn pairs_and_reals(roots: &[Complex<f64>; 4]) -> (Vec<Complex<f64>>, Vec<Complex<f64>>) {
-    let by_size_descending = |a: &Complex<f64>, b: &Complex<f64>| b.norm().total_cmp(&a.norm());
-    let mut pairs: Vec<Complex<f64>> = roots.iter().copied().filter(|root| root.im > 0.0).collect();
-    let mut reals: Vec<Complex<f64>> = roots
-        .iter()
-        .copied()
-        .filter(|root| root.im == 0.0)
-        .collect();
-    pairs.sort_by(by_size_descending);
-    reals.sort_by(by_size_descending);
-    (pairs, reals)
+/// each list sorted by |λ|, largest first (a stable sort: equal sizes keep
+/// their order).
+fn pairs_and_reals(roots: &[Complex<f64>; 4]) -> (Roots, Roots) {
+    let size = roots.map(|root| root.norm());
+    let select = |keep: fn(&Complex<f64>) -> bool| {
+        let mut order = [0usize; 4];
+        let mut len = 0;
+        for (i, root) in roots.iter().enumerate() {
+            if keep(root) {
+                order[len] = i;
+                len += 1;
+            }
+        }
+        order[..len].sort_by(|&a, &b| size[b].total_cmp(&size[a]));
+        Roots {
+            roots: core::array::from_fn(|k| roots[order[k]]),
+            len,
+        }
+    };
+    (select(|root| root.im > 0.0), select(|root| root.im == 0.0))
 }
 
 fn aperiodic(
@@ -429,5 +489,37 @@ pub fn lateral_modes(a: &Matrix4<f64>) -> Result<LateralModes, ModesError> {
         }),
         ([_, _], []) => Err(ModesError::CoupledRollSpiral { eigenvalues: roots }),
         _ => Err(ModesError::Unclassifiable { eigenvalues: roots }),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_adjugate_of_a_minus_lambda_times_it_is_its_determinant() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut uniform = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for _ in 0..200 {
+            let a = Matrix4::from_fn(|_, _| uniform());
+            let lambda = Complex::new(uniform(), uniform());
+            let m = a.map(|entry| Complex::new(entry, 0.0)) - Matrix4::identity() * lambda;
+            let columns = shifted_adjugate_columns(&a, lambda);
+            let adjugate = Matrix4::from_columns(&columns);
+            let det = m.determinant();
+            let product = m * adjugate;
+            let expected = Matrix4::<Complex<f64>>::identity() * det;
+            assert!(
+                (product - expected).norm() <= 1e-13,
+                "{m}: M adj(M) = {product}, det = {det}"
+            );
+            // And on the other side: adj(M) M = det(M) I.
+            assert!((adjugate * m - expected).norm() <= 1e-13);
+        }
     }
 }
