@@ -198,7 +198,9 @@ fn at_the_wings_level_trim_the_jacobian_is_the_slope_on_both_sides_of_zero_sides
             vehicle.xdot(&x, &trim.controls)
         };
         let (plus, minus) = (shifted(step), shifted(-step));
-        let scale = (0..12).map(|row| a[(row, column)].abs()).fold(1e-9, f64::max);
+        let scale = (0..12)
+            .map(|row| a[(row, column)].abs())
+            .fold(1e-9, f64::max);
         for row in 0..12 {
             let difference = (plus[row] - minus[row]) / (2.0 * step);
             assert!(

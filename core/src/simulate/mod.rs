@@ -44,7 +44,10 @@ use core::fmt;
 
 pub use control_limits::{clamp_controls, clamp_to_travel, control_ranges, control_rates};
 pub use earth::{
-    daveml_model, daveml_models, earth_output, simulate_earth, trim_wings_level, Aerodynamics, Body, DavemlAerodynamics, DavemlModel, Earth, EarthOutputs, EarthSample, EarthSimulation, EarthState, Environment, ForceMomentKernel, Wind, WingsLevelRequest, WingsLevelTrim, WingsLevelTrimError,
+    daveml_model, daveml_models, earth_output, simulate_earth, trim_wings_level, Aerodynamics,
+    Body, DavemlAerodynamics, DavemlModel, Earth, EarthOutputs, EarthSample, EarthSimulation,
+    EarthState, Environment, ForceMomentKernel, Wind, WingsLevelRequest, WingsLevelTrim,
+    WingsLevelTrimError,
 };
 pub use inputs::{inputs_at, InputShape, InputSignal};
 pub use integrate::{Integrator, IntegratorStats};
