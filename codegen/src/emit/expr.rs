@@ -79,7 +79,8 @@ pub(crate) enum Math {
     Std,
     /// flightgen's own `sin_cos`, `atan2`, `asin`
     /// (`flightgen::batch::Elementary`), the same bits in the scalar and the
-    /// batched kernels, which evaluate them in vector registers: the
+    /// batched kernels, which evaluate them in vector registers, and `pow`
+    /// as `exp(y ln x)` (`flightgen::Real::exp_log_pow`): the
     /// `polynomial_elementary` rewrite (`passes/mod.rs`).
     Own,
 }
@@ -184,6 +185,7 @@ pub(crate) fn binary(op: BinaryOp, a: &Operand, b: &Operand, math: Math) -> Toke
         BinaryOp::Sub => quote!(#a - #b),
         BinaryOp::Mul => quote!(#a * #b),
         BinaryOp::Div => quote!(#a / #b),
+        BinaryOp::Pow | BinaryOp::ConstPow if math == Math::Own => quote!(#a.exp_log_pow(#b)),
         BinaryOp::Pow | BinaryOp::ConstPow => quote!(#a.powf(#b)),
         BinaryOp::Atan2 if math == Math::Own => quote!(#a.poly_atan2(#b)),
         BinaryOp::Atan2 => quote!(#a.atan2(#b)),

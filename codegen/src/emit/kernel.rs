@@ -56,6 +56,19 @@ pub(crate) fn kernel_source(
         }
     };
 
+    // The cells found so far: (axis key, argument) → the local that holds
+    // the cell and the block it was found in (usable there and in the
+    // branches nested in it, which come later in the text).
+    let mut cells: BTreeMap<((Vec<u64>, &'static str), ValueId), (Ident, Block)> = BTreeMap::new();
+    let in_scope = |defined: Block, mut at: Block| loop {
+        if at == defined {
+            return true;
+        }
+        match at {
+            Block::Top => return false,
+            Block::Branch(owner) => at = schedule.block(owner),
+        }
+    };
     let mut statements = layout.statements(Block::Top, &mut |value, inner| {
         let name = ident(names.get(value).unwrap_or("_"));
         let statement = match *graph.node(value) {
@@ -90,9 +103,34 @@ pub(crate) fn kernel_source(
                         .get(part)
                         .map_or_else(|| Ident::new("_", Span::call_site()), ident)
                 });
-                let function = super::table::function_path(&graph.tables[table]);
-                let args = args.as_slice().iter().map(|&a| local(a).value());
-                quote!(let (#value_name, [#(#slope_names),*]) = #function(#(#args),*);)
+                // Each axis' cell once per argument: a lookup along an axis
+                // another lookup in scope already located reuses its cell.
+                let table_spec = &graph.tables[table];
+                let block = schedule.block(value);
+                let mut finds = Vec::new();
+                let mut arguments = Vec::new();
+                for (i, &arg) in args.as_slice().iter().enumerate() {
+                    let key = (super::table::axis_key(table_spec, i), arg);
+                    let reuse = cells
+                        .get(&key)
+                        .filter(|(_, defined)| in_scope(*defined, block))
+                        .map(|(name, _)| name.clone());
+                    let cell = reuse.unwrap_or_else(|| {
+                        let cell = format_ident!("cell{}_{}", value.0, i);
+                        let path = super::table::cell_path(table_spec, i);
+                        let x = local(arg).value();
+                        finds.push(quote!(let #cell = #path(#x);));
+                        cells.insert(key, (cell.clone(), block));
+                        cell
+                    });
+                    let x = local(arg).value();
+                    arguments.push(quote!(#x, #cell));
+                }
+                let function = super::table::lookup_at_path(table_spec);
+                quote! {
+                    #(#finds)*
+                    let (#value_name, [#(#slope_names),*]) = #function(#(#arguments),*);
+                }
             }
             Node::Const(_) | Node::SinCosPart(..) | Node::TablePart(..) => return None,
         };

@@ -24,6 +24,28 @@ pub(super) fn function_path(table: &Table) -> TokenStream {
     quote!(tables::#name::lookup)
 }
 
+/// The path of `table`'s lookup from cells already found (`lookup_at`).
+pub(super) fn lookup_at_path(table: &Table) -> TokenStream {
+    let name = Ident::new(&table.name, Span::call_site());
+    quote!(tables::#name::lookup_at)
+}
+
+/// The path of the function that finds the cell along `table`'s axis `i`.
+pub(super) fn cell_path(table: &Table, i: usize) -> TokenStream {
+    let name = Ident::new(&table.name, Span::call_site());
+    let cell = format_ident!("cell{}", i);
+    quote!(tables::#name::#cell)
+}
+
+/// What the cell along `table`'s axis `i` depends on besides the argument:
+/// its breakpoints (their bits) and the edge rule. Two axes with the same
+/// key find the same cell for the same argument, so a kernel finds it once
+/// (the F-16's coefficients share their α axis).
+pub(super) fn axis_key(table: &Table, i: usize) -> (Vec<u64>, &'static str) {
+    let bits = table.axes[i].points().map(f64::to_bits).collect();
+    (bits, table.edge.name())
+}
+
 /// The names the parts of `lookup` bind: the value, then each slope, or `_`
 /// for a part no one reads.
 pub(super) fn part_names(
@@ -137,10 +159,53 @@ fn table_module(table: &Table, runtime: &syn::Path) -> TokenStream {
         pub const VALUES: [f64; #total] = [#(#values),*];
     });
 
-    let mut body = Vec::new();
+    // `cell<i>`: the cell along axis i, (k, a, r, outside), shared by every
+    // lookup of the kernel along an axis with the same breakpoints and the
+    // same argument; `lookup_at` takes them (the cell index clamped again, so
+    // no index it is given can leave the arrays).
+    let mut cells = Vec::new();
+    let mut unpack = Vec::new();
     for (i, axis) in table.axes.iter().enumerate() {
-        body.extend(axis_cell(i, axis, table.edge));
+        let statements = axis_cell(i, axis, table.edge);
+        let (x, k, a, r, outside) = (
+            format_ident!("x{}", i),
+            format_ident!("k{}", i),
+            format_ident!("a{}", i),
+            format_ident!("r{}", i),
+            format_ident!("outside{}", i),
+        );
+        let cell = format_ident!("cell{}", i);
+        let outside_value = match table.edge {
+            Edge::Clamp => quote!(#outside),
+            Edge::Linear => quote!(false),
+        };
+        let cell_doc = format!(
+            " The cell of axis {i} holding `x{i}`: (index, fraction of the cell, width, outside the grid)."
+        );
+        cells.push(quote! {
+            #[doc = #cell_doc]
+            #[inline(always)]
+            pub fn #cell<T: #runtime::Real>(#x: T) -> (usize, T, T, bool) {
+                #(#statements)*
+                (#k, #a, #r, #outside_value)
+            }
+        });
+        let r_name = if axis.exact_step().is_some() {
+            quote!(_)
+        } else {
+            quote!(#r)
+        };
+        let outside_name = match table.edge {
+            Edge::Clamp => quote!(#outside),
+            Edge::Linear => quote!(_),
+        };
+        let last_cell = usize_literal(axis.breakpoints.len() - 2);
+        unpack.push(quote! {
+            let (#k, #a, #r_name, #outside_name) = #cell;
+            let #k = #k.min(#last_cell);
+        });
     }
+    let mut body = unpack;
     // What the slope along each axis is divided by: the cell width as CasADi
     // divides, or, where every cell has exactly the same width, a
     // multiplication by its inverse (within an ulp of CasADi's slope, and a
@@ -198,9 +263,19 @@ fn table_module(table: &Table, runtime: &syn::Path) -> TokenStream {
         };
         body.push(statement);
     }
-    let parameters = (0..dims).map(|i| {
-        let x = format_ident!("x{}", i);
-        quote!(#x: T)
+    let parameters: Vec<TokenStream> = (0..dims)
+        .map(|i| {
+            let x = format_ident!("x{}", i);
+            quote!(#x: T)
+        })
+        .collect();
+    let at_parameters = (0..dims).map(|i| {
+        let (x, cell) = (format_ident!("x{}", i), format_ident!("cell{}", i));
+        quote!(#x: T, #cell: (usize, T, T, bool))
+    });
+    let at_arguments = (0..dims).map(|i| {
+        let (x, cell) = (format_ident!("x{}", i), format_ident!("cell{}", i));
+        quote!(#x, #cell(#x))
     });
     let slope_names = (0..dims).map(|i| format_ident!("slope{}", i));
     let dims_literal = usize_literal(dims);
@@ -220,6 +295,12 @@ fn table_module(table: &Table, runtime: &syn::Path) -> TokenStream {
             #[doc = #function_doc]
             #[inline(always)]
             pub fn lookup<T: #runtime::Real>(#(#parameters),*) -> (T, [T; #dims_literal]) {
+                lookup_at(#(#at_arguments),*)
+            }
+            #(#cells)*
+            /// [`lookup`] from the cells `cell<i>` found.
+            #[inline(always)]
+            pub fn lookup_at<T: #runtime::Real>(#(#at_parameters),*) -> (T, [T; #dims_literal]) {
                 #(#body)*
                 (#value, [#(#slope_names),*])
             }

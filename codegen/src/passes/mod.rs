@@ -84,7 +84,8 @@ const INEXACT: &[Pass] = &[
     Pass {
         // Last, so that the divisions the others make share reciprocals too.
         name: "reciprocal_division",
-        summary: "`a / d` as `a * r`, one `r = 1/d` per non-constant denominator",
+        summary: "`a / d` as `a * r`, one `r = 1/d` per non-constant denominator; \
+                  `a / c` as `a * (1/c)` for a constant `c` whose reciprocal is normal",
         run: reciprocal_division::run,
     },
 ];
@@ -96,7 +97,9 @@ const POLYNOMIAL_ELEMENTARY: (&str, &str) = (
     "polynomial_elementary",
     "`atan2`, `asin` as flightgen's own fdlibm polynomials (core/src/batch/elementary.rs, \
      within 2 ulp of the standard library's), the same bits in the scalar and the batched \
-     kernels, which evaluate them in vector registers",
+     kernels, which evaluate them in vector registers; `pow(x, y)` as `exp(y ln x)` for a \
+     positive finite `x` with `|y ln x| < 8` (`Real::exp_log_pow`, core/src/real.rs: within \
+     about 8 ulp of `powf`, at half its cost), `powf` elsewhere",
 );
 
 /// Runs every pass of [`PIPELINE`]: the result computes the same bits as

@@ -401,7 +401,7 @@ pub const DXDOT_DX_COL_LABELS: [&str; 12] = [
 /// Reads `x` (state), `u` (controls: elevator, aileron, rudder, throttle) and `p` (mass, inertia, geometry, propulsion and aerodynamic derivatives); writes `dxdot_dx` (Jacobian of the state derivative with respect to the state).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 1161 — 747 mul, 176 add, 148 sub, 20 neg, 15 if_else_zero, 15 inv, 9 twice, 7 sq, 4 constpow, 4 div, 4 sqrt, 3 sin_cos, 2 lt, 2 not, 2 pow, 1 asin, 1 atan2, 1 exp.
+/// Operations: 1161 — 751 mul, 176 add, 148 sub, 20 neg, 15 if_else_zero, 15 inv, 9 twice, 7 sq, 4 constpow, 4 sqrt, 3 sin_cos, 2 lt, 2 not, 2 pow, 1 asin, 1 atan2, 1 exp.
 ///
 /// IR instructions before optimization: 1336.
 ///
@@ -479,9 +479,9 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     let w5 = w4 < T::literal(11000.0f64);
     let w6 = w3 * T::literal(-0.0065f64);
     let w7 = T::literal(288.15f64) - w6;
-    let w8 = w7 / T::literal(288.15f64);
+    let w8 = w7 * T::literal(0.00347041471455839f64);
     let w9 = if w5 {
-        let w10 = w8.powf(T::literal(5.255879812716677f64));
+        let w10 = w8.exp_log_pow(T::literal(5.255879812716677f64));
         let w11 = w10 * T::literal(101325.0f64);
         w11
     } else {
@@ -491,19 +491,19 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     let w13 = w4 < T::literal(20000.0f64);
     let w14 = w3 + T::literal(11000.0f64);
     let w15 = w14 * T::literal(-9.80665f64);
-    let w16 = w15 / T::literal(62190.00428549999f64);
+    let w16 = w15 * T::literal(0.000016079754479662522f64);
     let w17 = -w16;
     let w18 = w17.exp();
     let w19 = !w13;
     let w20 = w3 + T::literal(20000.0f64);
     let w21 = w20 * T::literal(0.001f64);
     let w22 = T::literal(216.64999999999998f64) - w21;
-    let w23 = w22 / T::literal(216.64999999999998f64);
+    let w23 = w22 * T::literal(0.004615739672282484f64);
     let w24 = if w12 {
         let w25 = w18 * T::literal(22632.040095007793f64);
         let w26 = if w13 { w25 } else { T::zero() };
         let w27 = if w19 {
-            let w28 = w23.powf(T::literal(-34.1632187826584f64));
+            let w28 = w23.exp_log_pow(T::literal(-34.1632187826584f64));
             let w29 = w28 * T::literal(5474.877424281044f64);
             w29
         } else {
@@ -567,8 +567,8 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     let w81 = w73 - w80;
     let w82 = w48 * w81;
     let w83 = u_dt * p_thrust_max;
-    let w84 = w40 / T::literal(1.225000018124288f64);
-    let w85 = w84.powf(p_thrust_density_exponent);
+    let w84 = w40 * T::literal(0.8163265185344188f64);
+    let w85 = w84.exp_log_pow(p_thrust_density_exponent);
     let w86 = w83 * w85;
     let w87 = w82 + w86;
     let w88 = T::one() / p_mass;
@@ -1512,7 +1512,7 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     let w1029 = w2 * w3;
     let w1030 = w1028 + w1029;
     let w1031 = if w5 {
-        let w1032 = w8.powf(T::literal(4.255879812716677f64));
+        let w1032 = w8.exp_log_pow(T::literal(4.255879812716677f64));
         let w1033 = w1032 * T::literal(5.255879812716677f64);
         let w1034 = w1030 * T::literal(-0.000022557695644629534f64);
         let w1035 = w1033 * w1034;
@@ -1529,7 +1529,7 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
         let w1042 = -w1041;
         let w1043 = if w13 { w1042 } else { T::zero() };
         let w1044 = if w19 {
-            let w1045 = w23.powf(T::literal(-35.1632187826584f64));
+            let w1045 = w23.exp_log_pow(T::literal(-35.1632187826584f64));
             let w1046 = w1045 * T::literal(-34.1632187826584f64);
             let w1047 = w1030 * T::literal(4.615739672282484e-6f64);
             let w1048 = w1046 * w1047;
@@ -1582,7 +1582,7 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     let w1087 = w48 * w1086;
     let w1088 = w1072 + w1087;
     let w1089 = p_thrust_density_exponent - T::one();
-    let w1090 = w84.powf(w1089);
+    let w1090 = w84.exp_log_pow(w1089);
     let w1091 = p_thrust_density_exponent * w1090;
     let w1092 = w1065 * T::literal(0.8163265185344188f64);
     let w1093 = w1091 * w1092;
@@ -1896,12 +1896,12 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w5 = L::less(w4, L::splat(T::literal(11000.0f64)));
     let w6 = w3 * L::splat(T::literal(-0.0065f64));
     let w7 = L::splat(T::literal(288.15f64)) - w6;
-    let w8 = w7 / L::splat(T::literal(288.15f64));
+    let w8 = w7 * L::splat(T::literal(0.00347041471455839f64));
     let w9 = if L::any(w5) {
         let w10 = L::zip(
             w8,
             L::splat(T::literal(5.255879812716677f64)),
-            |a, b| a.powf(b),
+            |a, b| a.exp_log_pow(b),
         );
         let w11 = w10 * L::splat(T::literal(101325.0f64));
         L::select(w5, w11, L::splat(T::zero()))
@@ -1912,14 +1912,14 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w13 = L::less(w4, L::splat(T::literal(20000.0f64)));
     let w14 = w3 + L::splat(T::literal(11000.0f64));
     let w15 = w14 * L::splat(T::literal(-9.80665f64));
-    let w16 = w15 / L::splat(T::literal(62190.00428549999f64));
+    let w16 = w15 * L::splat(T::literal(0.000016079754479662522f64));
     let w17 = -w16;
     let w18 = L::map(w17, |a| a.exp());
     let w19 = L::not(w13);
     let w20 = w3 + L::splat(T::literal(20000.0f64));
     let w21 = w20 * L::splat(T::literal(0.001f64));
     let w22 = L::splat(T::literal(216.64999999999998f64)) - w21;
-    let w23 = w22 / L::splat(T::literal(216.64999999999998f64));
+    let w23 = w22 * L::splat(T::literal(0.004615739672282484f64));
     let w24 = if L::any(w12) {
         let w25 = w18 * L::splat(T::literal(22632.040095007793f64));
         let w26 = L::select(w13, w25, L::splat(T::zero()));
@@ -1927,7 +1927,7 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
             let w28 = L::zip(
                 w23,
                 L::splat(T::literal(-34.1632187826584f64)),
-                |a, b| a.powf(b),
+                |a, b| a.exp_log_pow(b),
             );
             let w29 = w28 * L::splat(T::literal(5474.877424281044f64));
             L::select(w19, w29, L::splat(T::zero()))
@@ -1996,8 +1996,8 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w81 = w73 - w80;
     let w82 = w48 * w81;
     let w83 = u_dt * p_thrust_max;
-    let w84 = w40 / L::splat(T::literal(1.225000018124288f64));
-    let w85 = L::zip(w84, p_thrust_density_exponent, |a, b| a.powf(b));
+    let w84 = w40 * L::splat(T::literal(0.8163265185344188f64));
+    let w85 = L::zip(w84, p_thrust_density_exponent, |a, b| a.exp_log_pow(b));
     let w86 = w83 * w85;
     let w87 = w82 + w86;
     let w88 = L::splat(T::one()) / p_mass;
@@ -2944,7 +2944,7 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
         let w1032 = L::zip(
             w8,
             L::splat(T::literal(4.255879812716677f64)),
-            |a, b| a.powf(b),
+            |a, b| a.exp_log_pow(b),
         );
         let w1033 = w1032 * L::splat(T::literal(5.255879812716677f64));
         let w1034 = w1030 * L::splat(T::literal(-0.000022557695644629534f64));
@@ -2965,7 +2965,7 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
             let w1045 = L::zip(
                 w23,
                 L::splat(T::literal(-35.1632187826584f64)),
-                |a, b| a.powf(b),
+                |a, b| a.exp_log_pow(b),
             );
             let w1046 = w1045 * L::splat(T::literal(-34.1632187826584f64));
             let w1047 = w1030 * L::splat(T::literal(4.615739672282484e-6f64));
@@ -3019,7 +3019,7 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w1087 = w48 * w1086;
     let w1088 = w1072 + w1087;
     let w1089 = p_thrust_density_exponent - L::splat(T::one());
-    let w1090 = L::zip(w84, w1089, |a, b| a.powf(b));
+    let w1090 = L::zip(w84, w1089, |a, b| a.exp_log_pow(b));
     let w1091 = p_thrust_density_exponent * w1090;
     let w1092 = w1065 * L::splat(T::literal(0.8163265185344188f64));
     let w1093 = w1091 * w1092;

@@ -508,7 +508,7 @@ pub const DXDOT_DU_COL_LABELS: [&str; 4] = ["de", "da", "dr", "dt"];
 /// Reads `x` (state), `u` (controls: elevator, aileron, rudder, throttle) and `p` (mass, inertia, geometry, propulsion and aerodynamic derivatives); writes `xdot` (state derivative), `dxdot_dx` (Jacobian of the state derivative with respect to the state) and `dxdot_du` (Jacobian of the state derivative with respect to the input).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 1278 — 834 mul, 191 add, 163 sub, 20 neg, 15 if_else_zero, 15 inv, 9 twice, 7 sq, 4 constpow, 4 div, 4 sqrt, 3 sin_cos, 2 lt, 2 not, 2 pow, 1 asin, 1 atan2, 1 exp.
+/// Operations: 1278 — 838 mul, 191 add, 163 sub, 20 neg, 15 if_else_zero, 15 inv, 9 twice, 7 sq, 4 constpow, 4 sqrt, 3 sin_cos, 2 lt, 2 not, 2 pow, 1 asin, 1 atan2, 1 exp.
 ///
 /// IR instructions before optimization: 1486.
 ///
@@ -588,9 +588,9 @@ pub fn aircraft_fused<T: crate::Real>(
     let w5 = w4 < T::literal(11000.0f64);
     let w6 = w3 * T::literal(-0.0065f64);
     let w7 = T::literal(288.15f64) - w6;
-    let w8 = w7 / T::literal(288.15f64);
+    let w8 = w7 * T::literal(0.00347041471455839f64);
     let w9 = if w5 {
-        let w10 = w8.powf(T::literal(5.255879812716677f64));
+        let w10 = w8.exp_log_pow(T::literal(5.255879812716677f64));
         let w11 = w10 * T::literal(101325.0f64);
         w11
     } else {
@@ -600,19 +600,19 @@ pub fn aircraft_fused<T: crate::Real>(
     let w13 = w4 < T::literal(20000.0f64);
     let w14 = w3 + T::literal(11000.0f64);
     let w15 = w14 * T::literal(-9.80665f64);
-    let w16 = w15 / T::literal(62190.00428549999f64);
+    let w16 = w15 * T::literal(0.000016079754479662522f64);
     let w17 = -w16;
     let w18 = w17.exp();
     let w19 = !w13;
     let w20 = w3 + T::literal(20000.0f64);
     let w21 = w20 * T::literal(0.001f64);
     let w22 = T::literal(216.64999999999998f64) - w21;
-    let w23 = w22 / T::literal(216.64999999999998f64);
+    let w23 = w22 * T::literal(0.004615739672282484f64);
     let w24 = if w12 {
         let w25 = w18 * T::literal(22632.040095007793f64);
         let w26 = if w13 { w25 } else { T::zero() };
         let w27 = if w19 {
-            let w28 = w23.powf(T::literal(-34.1632187826584f64));
+            let w28 = w23.exp_log_pow(T::literal(-34.1632187826584f64));
             let w29 = w28 * T::literal(5474.877424281044f64);
             w29
         } else {
@@ -685,8 +685,8 @@ pub fn aircraft_fused<T: crate::Real>(
     let w90 = w82 - w89;
     let w91 = w48 * w90;
     let w92 = u_dt * p_thrust_max;
-    let w93 = w40 / T::literal(1.225000018124288f64);
-    let w94 = w93.powf(p_thrust_density_exponent);
+    let w93 = w40 * T::literal(0.8163265185344188f64);
+    let w94 = w93.exp_log_pow(p_thrust_density_exponent);
     let w95 = w92 * w94;
     let w96 = w91 + w95;
     let w97 = w65 * w96;
@@ -1663,7 +1663,7 @@ pub fn aircraft_fused<T: crate::Real>(
     let w1071 = w2 * w3;
     let w1072 = w1070 + w1071;
     let w1073 = if w5 {
-        let w1074 = w8.powf(T::literal(4.255879812716677f64));
+        let w1074 = w8.exp_log_pow(T::literal(4.255879812716677f64));
         let w1075 = w1074 * T::literal(5.255879812716677f64);
         let w1076 = w1072 * T::literal(-0.000022557695644629534f64);
         let w1077 = w1075 * w1076;
@@ -1680,7 +1680,7 @@ pub fn aircraft_fused<T: crate::Real>(
         let w1084 = -w1083;
         let w1085 = if w13 { w1084 } else { T::zero() };
         let w1086 = if w19 {
-            let w1087 = w23.powf(T::literal(-35.1632187826584f64));
+            let w1087 = w23.exp_log_pow(T::literal(-35.1632187826584f64));
             let w1088 = w1087 * T::literal(-34.1632187826584f64);
             let w1089 = w1072 * T::literal(4.615739672282484e-6f64);
             let w1090 = w1088 * w1089;
@@ -1733,7 +1733,7 @@ pub fn aircraft_fused<T: crate::Real>(
     let w1129 = w48 * w1128;
     let w1130 = w1114 + w1129;
     let w1131 = p_thrust_density_exponent - T::one();
-    let w1132 = w93.powf(w1131);
+    let w1132 = w93.exp_log_pow(w1131);
     let w1133 = p_thrust_density_exponent * w1132;
     let w1134 = w1107 * T::literal(0.8163265185344188f64);
     let w1135 = w1133 * w1134;
@@ -2178,12 +2178,12 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w5 = L::less(w4, L::splat(T::literal(11000.0f64)));
     let w6 = w3 * L::splat(T::literal(-0.0065f64));
     let w7 = L::splat(T::literal(288.15f64)) - w6;
-    let w8 = w7 / L::splat(T::literal(288.15f64));
+    let w8 = w7 * L::splat(T::literal(0.00347041471455839f64));
     let w9 = if L::any(w5) {
         let w10 = L::zip(
             w8,
             L::splat(T::literal(5.255879812716677f64)),
-            |a, b| a.powf(b),
+            |a, b| a.exp_log_pow(b),
         );
         let w11 = w10 * L::splat(T::literal(101325.0f64));
         L::select(w5, w11, L::splat(T::zero()))
@@ -2194,14 +2194,14 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w13 = L::less(w4, L::splat(T::literal(20000.0f64)));
     let w14 = w3 + L::splat(T::literal(11000.0f64));
     let w15 = w14 * L::splat(T::literal(-9.80665f64));
-    let w16 = w15 / L::splat(T::literal(62190.00428549999f64));
+    let w16 = w15 * L::splat(T::literal(0.000016079754479662522f64));
     let w17 = -w16;
     let w18 = L::map(w17, |a| a.exp());
     let w19 = L::not(w13);
     let w20 = w3 + L::splat(T::literal(20000.0f64));
     let w21 = w20 * L::splat(T::literal(0.001f64));
     let w22 = L::splat(T::literal(216.64999999999998f64)) - w21;
-    let w23 = w22 / L::splat(T::literal(216.64999999999998f64));
+    let w23 = w22 * L::splat(T::literal(0.004615739672282484f64));
     let w24 = if L::any(w12) {
         let w25 = w18 * L::splat(T::literal(22632.040095007793f64));
         let w26 = L::select(w13, w25, L::splat(T::zero()));
@@ -2209,7 +2209,7 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
             let w28 = L::zip(
                 w23,
                 L::splat(T::literal(-34.1632187826584f64)),
-                |a, b| a.powf(b),
+                |a, b| a.exp_log_pow(b),
             );
             let w29 = w28 * L::splat(T::literal(5474.877424281044f64));
             L::select(w19, w29, L::splat(T::zero()))
@@ -2287,8 +2287,8 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w90 = w82 - w89;
     let w91 = w48 * w90;
     let w92 = u_dt * p_thrust_max;
-    let w93 = w40 / L::splat(T::literal(1.225000018124288f64));
-    let w94 = L::zip(w93, p_thrust_density_exponent, |a, b| a.powf(b));
+    let w93 = w40 * L::splat(T::literal(0.8163265185344188f64));
+    let w94 = L::zip(w93, p_thrust_density_exponent, |a, b| a.exp_log_pow(b));
     let w95 = w92 * w94;
     let w96 = w91 + w95;
     let w97 = w65 * w96;
@@ -3268,7 +3268,7 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
         let w1074 = L::zip(
             w8,
             L::splat(T::literal(4.255879812716677f64)),
-            |a, b| a.powf(b),
+            |a, b| a.exp_log_pow(b),
         );
         let w1075 = w1074 * L::splat(T::literal(5.255879812716677f64));
         let w1076 = w1072 * L::splat(T::literal(-0.000022557695644629534f64));
@@ -3289,7 +3289,7 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
             let w1087 = L::zip(
                 w23,
                 L::splat(T::literal(-35.1632187826584f64)),
-                |a, b| a.powf(b),
+                |a, b| a.exp_log_pow(b),
             );
             let w1088 = w1087 * L::splat(T::literal(-34.1632187826584f64));
             let w1089 = w1072 * L::splat(T::literal(4.615739672282484e-6f64));
@@ -3343,7 +3343,7 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w1129 = w48 * w1128;
     let w1130 = w1114 + w1129;
     let w1131 = p_thrust_density_exponent - L::splat(T::one());
-    let w1132 = L::zip(w93, w1131, |a, b| a.powf(b));
+    let w1132 = L::zip(w93, w1131, |a, b| a.exp_log_pow(b));
     let w1133 = p_thrust_density_exponent * w1132;
     let w1134 = w1107 * L::splat(T::literal(0.8163265185344188f64));
     let w1135 = w1133 * w1134;

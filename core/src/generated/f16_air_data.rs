@@ -264,6 +264,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(0f64)) * T::literal(0.0001f64))
                 .max(T::zero())
@@ -277,6 +282,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(0f64)) * T::literal(5f64))
                 .max(T::zero())
@@ -290,6 +300,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, _) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -355,6 +379,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(0f64)) * T::literal(0.0001f64))
                 .max(T::zero())
@@ -368,6 +397,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(0f64)) * T::literal(5f64))
                 .max(T::zero())
@@ -381,6 +415,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, _) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -446,6 +494,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(0f64)) * T::literal(0.0001f64))
                 .max(T::zero())
@@ -459,6 +512,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(0f64)) * T::literal(5f64))
                 .max(T::zero())
@@ -472,6 +530,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, _) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -521,7 +593,7 @@ pub mod tables {
 /// Reads `x` (body-axis state and engine power), `u` (controls: throttle, elevator, aileron, rudder (Stevens & Lewis signs)) and `p` (mass, gravity, inertia, geometry, moment references, engine angular momentum); writes `y` (the book's air data (ADC), engine thrust and commanded power).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 55 — 15 mul, 8 add, 6 if_else_zero, 4 sub, 3 not, 3 sq, 3 table, 2 inv, 2 le, 2 neg, 2 sqrt, 1 asin, 1 atan2, 1 constpow, 1 div, 1 lt.
+/// Operations: 55 — 16 mul, 8 add, 6 if_else_zero, 4 sub, 3 not, 3 sq, 3 table, 2 inv, 2 le, 2 neg, 2 sqrt, 1 asin, 1 atan2, 1 constpow, 1 lt.
 ///
 /// IR instructions before optimization: 83.
 ///
@@ -562,16 +634,23 @@ pub fn f16_air_data<T: crate::Real>(
     let w20 = w19.sqrt();
     let w21 = T::one() / w20;
     let w22 = w5 * w21;
-    let w23 = w15.powf(T::literal(4.14f64));
+    let w23 = w15.exp_log_pow(T::literal(4.14f64));
     let w24 = w23 * T::literal(0.6125277256603135f64);
     let w25 = w5 * w24;
     let w26 = w5 * w25;
     let w27 = x_power < T::literal(50.0f64);
-    let w28 = x_z_d / T::literal(0.3048f64);
+    let w28 = x_z_d * T::literal(3.280839895013123f64);
     let w29 = -w28;
-    let (w30, [_, _]) = tables::f16_thrust_mil::lookup(w29, w22);
+    let cell49_0 = tables::f16_thrust_mil::cell0(w29);
+    let cell49_1 = tables::f16_thrust_mil::cell1(w22);
+    let (w30, [_, _]) = tables::f16_thrust_mil::lookup_at(w29, cell49_0, w22, cell49_1);
     let w31 = if w27 {
-        let (w32, [_, _]) = tables::f16_thrust_idle::lookup(w29, w22);
+        let (w32, [_, _]) = tables::f16_thrust_idle::lookup_at(
+            w29,
+            cell49_0,
+            w22,
+            cell49_1,
+        );
         let w33 = w30 - w32;
         let w34 = x_power * w33;
         let w35 = w34 * T::literal(0.02f64);
@@ -582,7 +661,12 @@ pub fn f16_air_data<T: crate::Real>(
     };
     let w37 = !w27;
     let w38 = if w37 {
-        let (w39, [_, _]) = tables::f16_thrust_max::lookup(w29, w22);
+        let (w39, [_, _]) = tables::f16_thrust_max::lookup_at(
+            w29,
+            cell49_0,
+            w22,
+            cell49_1,
+        );
         let w40 = w39 - w30;
         let w41 = x_power - T::literal(50.0f64);
         let w42 = w40 * w41;
@@ -739,12 +823,12 @@ fn f16_air_data_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>
     let w20 = L::sqrt(w19);
     let w21 = L::splat(T::one()) / w20;
     let w22 = w5 * w21;
-    let w23 = L::zip(w15, L::splat(T::literal(4.14f64)), |a, b| a.powf(b));
+    let w23 = L::zip(w15, L::splat(T::literal(4.14f64)), |a, b| a.exp_log_pow(b));
     let w24 = w23 * L::splat(T::literal(0.6125277256603135f64));
     let w25 = w5 * w24;
     let w26 = w5 * w25;
     let w27 = L::less(x_power, L::splat(T::literal(50.0f64)));
-    let w28 = x_z_d / L::splat(T::literal(0.3048f64));
+    let w28 = x_z_d * L::splat(T::literal(3.280839895013123f64));
     let w29 = -w28;
     let (w30, [_, _]) = L::lookup(
         [w29, w22],

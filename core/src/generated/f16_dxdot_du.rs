@@ -305,6 +305,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -318,6 +323,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-24f64)) * T::literal(0.08333333333333333f64))
                 .max(T::zero())
@@ -331,6 +341,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(3);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -411,6 +435,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -424,6 +453,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -493,6 +532,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(0f64)) * T::literal(0.0001f64))
                 .max(T::zero())
@@ -506,6 +550,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(0f64)) * T::literal(5f64))
                 .max(T::zero())
@@ -519,6 +568,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, _) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -584,6 +647,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(0f64)) * T::literal(0.0001f64))
                 .max(T::zero())
@@ -597,6 +665,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(0f64)) * T::literal(5f64))
                 .max(T::zero())
@@ -610,6 +683,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, _) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -675,6 +762,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(0f64)) * T::literal(0.0001f64))
                 .max(T::zero())
@@ -688,6 +780,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(0f64)) * T::literal(5f64))
                 .max(T::zero())
@@ -701,6 +798,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, _) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -781,6 +892,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -794,6 +910,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -847,6 +973,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -860,6 +991,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -964,6 +1105,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -977,6 +1123,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-24f64)) * T::literal(0.08333333333333333f64))
                 .max(T::zero())
@@ -990,6 +1141,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(3);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1070,6 +1235,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1083,6 +1253,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1136,6 +1316,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1149,6 +1334,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1202,6 +1397,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1215,6 +1415,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1429,6 +1639,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1442,6 +1657,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1455,6 +1675,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(11);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1610,6 +1844,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1623,6 +1862,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
                 .max(T::zero())
@@ -1636,6 +1880,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1791,6 +2049,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1804,6 +2067,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
                 .max(T::zero())
@@ -1817,6 +2085,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1897,6 +2179,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1910,6 +2197,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1963,6 +2260,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1976,6 +2278,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2190,6 +2502,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2203,6 +2520,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2216,6 +2538,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(11);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2371,6 +2707,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2384,6 +2725,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
                 .max(T::zero())
@@ -2397,6 +2743,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2552,6 +2912,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2565,6 +2930,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
                 .max(T::zero())
@@ -2578,6 +2948,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2658,6 +3042,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2671,6 +3060,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2724,6 +3123,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2737,6 +3141,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2759,7 +3173,7 @@ pub mod tables {
 /// Reads `x` (body-axis state and engine power), `u` (controls: throttle, elevator, aileron, rudder (Stevens & Lewis signs)) and `p` (mass, gravity, inertia, geometry, moment references, engine angular momentum); writes `dxdot_du` (Jacobian of the state derivative with respect to the controls).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 273 — 118 mul, 59 add, 27 if_else_zero, 21 table, 11 sub, 7 not, 6 inv, 6 le, 5 sq, 4 div, 3 neg, 2 sqrt, 1 asin, 1 atan2, 1 constpow, 1 lt.
+/// Operations: 273 — 122 mul, 59 add, 27 if_else_zero, 21 table, 11 sub, 7 not, 6 inv, 6 le, 5 sq, 3 neg, 2 sqrt, 1 asin, 1 atan2, 1 constpow, 1 lt.
 ///
 /// IR instructions before optimization: 348.
 ///
@@ -2852,7 +3266,7 @@ pub fn f16_dxdot_du<T: crate::Real>(
     let w52 = w39 + w51;
     let w53 = x_z_d * T::literal(0.000023064304461942255f64);
     let w54 = w53 + T::one();
-    let w55 = w54.powf(T::literal(4.14f64));
+    let w55 = w54.exp_log_pow(T::literal(4.14f64));
     let w56 = w55 * T::literal(0.6125277256603135f64);
     let w57 = x_u * x_u;
     let w58 = x_v * x_v;
@@ -2866,7 +3280,9 @@ pub fn f16_dxdot_du<T: crate::Real>(
     let w66 = x_w.poly_atan2(x_u);
     let w67 = w66 * T::literal(57.29577951308232f64);
     let w68 = u_elevator * T::literal(57.29577951308232f64);
-    let (_, [w69, w71]) = tables::f16_cx::lookup(w67, w68);
+    let cell95_0 = tables::f16_cx::cell0(w67);
+    let cell95_1 = tables::f16_cx::cell1(w68);
+    let (_, [w69, w71]) = tables::f16_cx::lookup_at(w67, cell95_0, w68, cell95_1);
     let w70 = w69 * T::zero();
     let w72 = w71 * T::literal(57.29577951308232f64);
     let w73 = w70 + w72;
@@ -2874,13 +3290,13 @@ pub fn f16_dxdot_du<T: crate::Real>(
     let w75 = T::one() / w62;
     let w76 = w75 * T::literal(0.5f64);
     let w77 = w74 * w76;
-    let (_, [w78]) = tables::f16_cxq::lookup(w67);
+    let (_, [w78]) = tables::f16_cxq::lookup_at(w67, cell95_0);
     let w79 = w78 * T::zero();
     let w80 = w77 * w79;
     let w81 = w73 + w80;
     let w82 = w65 * w81;
     let w83 = x_power < T::literal(50.0f64);
-    let w84 = x_z_d / T::literal(0.3048f64);
+    let w84 = x_z_d * T::literal(3.280839895013123f64);
     let w85 = -w84;
     let w86 = -x_z_d;
     let w87 = T::literal(10668.0f64) <= w86;
@@ -2893,12 +3309,24 @@ pub fn f16_dxdot_du<T: crate::Real>(
     let w94 = w93.sqrt();
     let w95 = T::one() / w94;
     let w96 = w62 * w95;
-    let (_, [w97, w99]) = tables::f16_thrust_mil::lookup(w85, w96);
+    let cell141_0 = tables::f16_thrust_mil::cell0(w85);
+    let cell141_1 = tables::f16_thrust_mil::cell1(w96);
+    let (_, [w97, w99]) = tables::f16_thrust_mil::lookup_at(
+        w85,
+        cell141_0,
+        w96,
+        cell141_1,
+    );
     let w98 = w97 * T::zero();
     let w100 = w99 * T::zero();
     let w101 = w98 + w100;
     let w102 = if w83 {
-        let (_, [w103, w105]) = tables::f16_thrust_idle::lookup(w85, w96);
+        let (_, [w103, w105]) = tables::f16_thrust_idle::lookup_at(
+            w85,
+            cell141_0,
+            w96,
+            cell141_1,
+        );
         let w104 = w103 * T::zero();
         let w106 = w105 * T::zero();
         let w107 = w104 + w106;
@@ -2913,7 +3341,12 @@ pub fn f16_dxdot_du<T: crate::Real>(
     let w112 = !w83;
     let w113 = if w112 {
         let w114 = x_power - T::literal(50.0f64);
-        let (_, [w115, w117]) = tables::f16_thrust_max::lookup(w85, w96);
+        let (_, [w115, w117]) = tables::f16_thrust_max::lookup_at(
+            w85,
+            cell141_0,
+            w96,
+            cell141_1,
+        );
         let w116 = w115 * T::zero();
         let w118 = w117 * T::zero();
         let w119 = w116 + w118;
@@ -2933,25 +3366,25 @@ pub fn f16_dxdot_du<T: crate::Real>(
     let w129 = x_v * w75;
     let w130 = w129.poly_asin();
     let w131 = w130 * T::literal(57.29577951308232f64);
-    let w132 = w131 / T::literal(57.3f64);
+    let w132 = w131 * T::literal(0.017452006980802792f64);
     let w133 = w132 * w132;
     let w134 = T::one() - w133;
-    let (_, [w135]) = tables::f16_cz0::lookup(w67);
+    let (_, [w135]) = tables::f16_cz0::lookup_at(w67, cell95_0);
     let w136 = w135 * T::zero();
     let w137 = w134 * w136;
     let w138 = w137 + T::literal(-0.43544792429942564f64);
-    let (_, [w139]) = tables::f16_czq::lookup(w67);
+    let (_, [w139]) = tables::f16_czq::lookup_at(w67, cell95_0);
     let w140 = w139 * T::zero();
     let w141 = w77 * w140;
     let w142 = w138 + w141;
     let w143 = w65 * w142;
     let w144 = w127 * w143;
     let w145 = w65 * p_c_bar;
-    let (_, [w146, w148]) = tables::f16_cm::lookup(w67, w68);
+    let (_, [w146, w148]) = tables::f16_cm::lookup_at(w67, cell95_0, w68, cell95_1);
     let w147 = w146 * T::zero();
     let w149 = w148 * T::literal(57.29577951308232f64);
     let w150 = w147 + w149;
-    let (_, [w151]) = tables::f16_cmq::lookup(w67);
+    let (_, [w151]) = tables::f16_cmq::lookup_at(w67, cell95_0);
     let w152 = w151 * T::zero();
     let w153 = w77 * w152;
     let w154 = w150 + w153;
@@ -2962,10 +3395,10 @@ pub fn f16_dxdot_du<T: crate::Real>(
     let w159 = T::one() / p_iy;
     let w160 = w158 * w159;
     let w161 = w76 * p_b_span;
-    let (_, [w162]) = tables::f16_cyr::lookup(w67);
+    let (_, [w162]) = tables::f16_cyr::lookup_at(w67, cell95_0);
     let w163 = w162 * T::zero();
     let w164 = x_r * w163;
-    let (_, [w165]) = tables::f16_cyp::lookup(w67);
+    let (_, [w165]) = tables::f16_cyp::lookup_at(w67, cell95_0);
     let w166 = w165 * T::zero();
     let w167 = x_p * w166;
     let w168 = w164 + w167;
@@ -2974,13 +3407,20 @@ pub fn f16_dxdot_du<T: crate::Real>(
     let w171 = w65 * w170;
     let w172 = w127 * w171;
     let w173 = w65 * p_b_span;
-    let (_, [w174, w176]) = tables::f16_cl::lookup(w67, w131);
+    let cell232_1 = tables::f16_cl::cell1(w131);
+    let (_, [w174, w176]) = tables::f16_cl::lookup_at(w67, cell95_0, w131, cell232_1);
     let w175 = w174 * T::zero();
     let w177 = w176 * T::zero();
     let w178 = w175 + w177;
     let w179 = u_aileron * T::literal(57.29577951308232f64);
-    let w180 = w179 / T::literal(20.0f64);
-    let (w187, [w181, w183]) = tables::f16_dlda::lookup(w67, w131);
+    let w180 = w179 * T::literal(0.05f64);
+    let cell242_1 = tables::f16_dlda::cell1(w131);
+    let (w187, [w181, w183]) = tables::f16_dlda::lookup_at(
+        w67,
+        cell95_0,
+        w131,
+        cell242_1,
+    );
     let w182 = w181 * T::zero();
     let w184 = w183 * T::zero();
     let w185 = w182 + w184;
@@ -2989,17 +3429,22 @@ pub fn f16_dxdot_du<T: crate::Real>(
     let w189 = w186 + w188;
     let w190 = w178 + w189;
     let w191 = u_rudder * T::literal(57.29577951308232f64);
-    let w192 = w191 / T::literal(30.0f64);
-    let (w263, [w193, w195]) = tables::f16_dldr::lookup(w67, w131);
+    let w192 = w191 * T::literal(0.03333333333333333f64);
+    let (w263, [w193, w195]) = tables::f16_dldr::lookup_at(
+        w67,
+        cell95_0,
+        w131,
+        cell242_1,
+    );
     let w194 = w193 * T::zero();
     let w196 = w195 * T::zero();
     let w197 = w194 + w196;
     let w198 = w192 * w197;
     let w199 = w190 + w198;
-    let (_, [w200]) = tables::f16_clr::lookup(w67);
+    let (_, [w200]) = tables::f16_clr::lookup_at(w67, cell95_0);
     let w201 = w200 * T::zero();
     let w202 = x_r * w201;
-    let (_, [w203]) = tables::f16_clp::lookup(w67);
+    let (_, [w203]) = tables::f16_clp::lookup_at(w67, cell95_0);
     let w204 = w203 * T::zero();
     let w205 = x_p * w204;
     let w206 = w202 + w205;
@@ -3007,11 +3452,16 @@ pub fn f16_dxdot_du<T: crate::Real>(
     let w208 = w199 + w207;
     let w209 = w173 * w208;
     let w210 = p_iz * w209;
-    let (_, [w211, w213]) = tables::f16_cn::lookup(w67, w131);
+    let (_, [w211, w213]) = tables::f16_cn::lookup_at(w67, cell95_0, w131, cell232_1);
     let w212 = w211 * T::zero();
     let w214 = w213 * T::zero();
     let w215 = w212 + w214;
-    let (w222, [w216, w218]) = tables::f16_dnda::lookup(w67, w131);
+    let (w222, [w216, w218]) = tables::f16_dnda::lookup_at(
+        w67,
+        cell95_0,
+        w131,
+        cell242_1,
+    );
     let w217 = w216 * T::zero();
     let w219 = w218 * T::zero();
     let w220 = w217 + w219;
@@ -3019,16 +3469,21 @@ pub fn f16_dxdot_du<T: crate::Real>(
     let w223 = w222 * T::literal(2.8647889756541165f64);
     let w224 = w221 + w223;
     let w225 = w215 + w224;
-    let (w271, [w226, w228]) = tables::f16_dndr::lookup(w67, w131);
+    let (w271, [w226, w228]) = tables::f16_dndr::lookup_at(
+        w67,
+        cell95_0,
+        w131,
+        cell242_1,
+    );
     let w227 = w226 * T::zero();
     let w229 = w228 * T::zero();
     let w230 = w227 + w229;
     let w231 = w192 * w230;
     let w232 = w225 + w231;
-    let (_, [w233]) = tables::f16_cnr::lookup(w67);
+    let (_, [w233]) = tables::f16_cnr::lookup_at(w67, cell95_0);
     let w234 = w233 * T::zero();
     let w235 = x_r * w234;
-    let (_, [w236]) = tables::f16_cnp::lookup(w67);
+    let (_, [w236]) = tables::f16_cnp::lookup_at(w67, cell95_0);
     let w237 = w236 * T::zero();
     let w238 = x_p * w237;
     let w239 = w235 + w238;
@@ -3265,7 +3720,7 @@ fn f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>
     let w52 = w39 + w51;
     let w53 = x_z_d * L::splat(T::literal(0.000023064304461942255f64));
     let w54 = w53 + L::splat(T::one());
-    let w55 = L::zip(w54, L::splat(T::literal(4.14f64)), |a, b| a.powf(b));
+    let w55 = L::zip(w54, L::splat(T::literal(4.14f64)), |a, b| a.exp_log_pow(b));
     let w56 = w55 * L::splat(T::literal(0.6125277256603135f64));
     let w57 = x_u * x_u;
     let w58 = x_v * x_v;
@@ -3296,7 +3751,7 @@ fn f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>
     let w81 = w73 + w80;
     let w82 = w65 * w81;
     let w83 = L::less(x_power, L::splat(T::literal(50.0f64)));
-    let w84 = x_z_d / L::splat(T::literal(0.3048f64));
+    let w84 = x_z_d * L::splat(T::literal(3.280839895013123f64));
     let w85 = -w84;
     let w86 = -x_z_d;
     let w87 = L::less_eq(L::splat(T::literal(10668.0f64)), w86);
@@ -3362,7 +3817,7 @@ fn f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>
     let w129 = x_v * w75;
     let w130 = L::poly_asin(w129);
     let w131 = w130 * L::splat(T::literal(57.29577951308232f64));
-    let w132 = w131 / L::splat(T::literal(57.3f64));
+    let w132 = w131 * L::splat(T::literal(0.017452006980802792f64));
     let w133 = w132 * w132;
     let w134 = L::splat(T::one()) - w133;
     let (_, [w135]) = L::lookup([w67], |[a0]| tables::f16_cz0::lookup(a0));
@@ -3414,7 +3869,7 @@ fn f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>
     let w177 = w176 * L::splat(T::zero());
     let w178 = w175 + w177;
     let w179 = u_aileron * L::splat(T::literal(57.29577951308232f64));
-    let w180 = w179 / L::splat(T::literal(20.0f64));
+    let w180 = w179 * L::splat(T::literal(0.05f64));
     let (w187, [w181, w183]) = L::lookup(
         [w67, w131],
         |[a0, a1]| tables::f16_dlda::lookup(a0, a1),
@@ -3427,7 +3882,7 @@ fn f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>
     let w189 = w186 + w188;
     let w190 = w178 + w189;
     let w191 = u_rudder * L::splat(T::literal(57.29577951308232f64));
-    let w192 = w191 / L::splat(T::literal(30.0f64));
+    let w192 = w191 * L::splat(T::literal(0.03333333333333333f64));
     let (w263, [w193, w195]) = L::lookup(
         [w67, w131],
         |[a0, a1]| tables::f16_dldr::lookup(a0, a1),

@@ -390,6 +390,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -403,6 +408,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-24f64)) * T::literal(0.08333333333333333f64))
                 .max(T::zero())
@@ -416,6 +426,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(3);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -496,6 +520,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -509,6 +538,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -578,6 +617,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(0f64)) * T::literal(0.0001f64))
                 .max(T::zero())
@@ -591,6 +635,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(0f64)) * T::literal(5f64))
                 .max(T::zero())
@@ -604,6 +653,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, _) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -669,6 +732,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(0f64)) * T::literal(0.0001f64))
                 .max(T::zero())
@@ -682,6 +750,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(0f64)) * T::literal(5f64))
                 .max(T::zero())
@@ -695,6 +768,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, _) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -760,6 +847,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(0f64)) * T::literal(0.0001f64))
                 .max(T::zero())
@@ -773,6 +865,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(0f64)) * T::literal(5f64))
                 .max(T::zero())
@@ -786,6 +883,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, _) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -866,6 +977,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -879,6 +995,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -932,6 +1058,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -945,6 +1076,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -998,6 +1139,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1011,6 +1157,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1064,6 +1220,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1077,6 +1238,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1291,6 +1462,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1304,6 +1480,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1317,6 +1498,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(11);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1472,6 +1667,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1485,6 +1685,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
                 .max(T::zero())
@@ -1498,6 +1703,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1653,6 +1872,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1666,6 +1890,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
                 .max(T::zero())
@@ -1679,6 +1908,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1759,6 +2002,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1772,6 +2020,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1825,6 +2083,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1838,6 +2101,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2052,6 +2325,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2065,6 +2343,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2078,6 +2361,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(11);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2233,6 +2530,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2246,6 +2548,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
                 .max(T::zero())
@@ -2259,6 +2566,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2414,6 +2735,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2427,6 +2753,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
                 .max(T::zero())
@@ -2440,6 +2771,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2520,6 +2865,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2533,6 +2883,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2586,6 +2946,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2599,6 +2964,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2703,6 +3078,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2716,6 +3096,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-24f64)) * T::literal(0.08333333333333333f64))
                 .max(T::zero())
@@ -2729,6 +3114,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(3);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2809,6 +3208,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2822,6 +3226,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2844,7 +3258,7 @@ pub mod tables {
 /// Reads `x` (body-axis state and engine power), `u` (controls: throttle, elevator, aileron, rudder (Stevens & Lewis signs)) and `p` (mass, gravity, inertia, geometry, moment references, engine angular momentum); writes `dxdot_dx` (Jacobian of the state derivative with respect to the state).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 988 — 551 mul, 236 add, 89 sub, 32 if_else_zero, 21 table, 11 inv, 10 neg, 7 not, 7 sq, 6 le, 5 div, 3 sin_cos, 3 sqrt, 2 constpow, 2 twice, 1 asin, 1 atan2, 1 lt.
+/// Operations: 988 — 556 mul, 236 add, 89 sub, 32 if_else_zero, 21 table, 11 inv, 10 neg, 7 not, 7 sq, 6 le, 3 sin_cos, 3 sqrt, 2 constpow, 2 twice, 1 asin, 1 atan2, 1 lt.
 ///
 /// IR instructions before optimization: 1281.
 ///
@@ -2886,7 +3300,9 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w0 = x_w.poly_atan2(x_u);
     let w1 = w0 * T::literal(57.29577951308232f64);
     let w2 = u_elevator * T::literal(57.29577951308232f64);
-    let (w3, [w36, w38]) = tables::f16_cx::lookup(w1, w2);
+    let cell7_0 = tables::f16_cx::cell0(w1);
+    let cell7_1 = tables::f16_cx::cell1(w2);
+    let (w3, [w36, w38]) = tables::f16_cx::lookup_at(w1, cell7_0, w2, cell7_1);
     let w4 = p_c_bar * x_q;
     let w5 = x_u * x_u;
     let w6 = x_v * x_v;
@@ -2897,12 +3313,12 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w11 = T::one() / w10;
     let w12 = w11 * T::literal(0.5f64);
     let w13 = w4 * w12;
-    let (w14, [w41]) = tables::f16_cxq::lookup(w1);
+    let (w14, [w41]) = tables::f16_cxq::lookup_at(w1, cell7_0);
     let w15 = w13 * w14;
     let w16 = w3 + w15;
     let w17 = x_z_d * T::literal(0.000023064304461942255f64);
     let w18 = w17 + T::one();
-    let w19 = w18.powf(T::literal(4.14f64));
+    let w19 = w18.exp_log_pow(T::literal(4.14f64));
     let w20 = w19 * T::literal(0.6125277256603135f64);
     let w21 = x_u * w11;
     let w22 = w20 * w21;
@@ -2933,7 +3349,7 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w50 = w30 * w49;
     let w51 = w28 + w50;
     let w52 = x_power < T::literal(50.0f64);
-    let w53 = x_z_d / T::literal(0.3048f64);
+    let w53 = x_z_d * T::literal(3.280839895013123f64);
     let w54 = -w53;
     let w55 = -x_z_d;
     let w56 = T::literal(10668.0f64) <= w55;
@@ -2947,11 +3363,23 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w64 = T::one() / w63;
     let w65 = w10 * w64;
     let w66 = w21 * w64;
-    let (w966, [w67, w69]) = tables::f16_thrust_idle::lookup(w54, w65);
+    let cell92_0 = tables::f16_thrust_idle::cell0(w54);
+    let cell92_1 = tables::f16_thrust_idle::cell1(w65);
+    let (w966, [w67, w69]) = tables::f16_thrust_idle::lookup_at(
+        w54,
+        cell92_0,
+        w65,
+        cell92_1,
+    );
     let w68 = w67 * T::zero();
     let w70 = w66 * w69;
     let w71 = w68 + w70;
-    let (w965, [w72, w74]) = tables::f16_thrust_mil::lookup(w54, w65);
+    let (w965, [w72, w74]) = tables::f16_thrust_mil::lookup_at(
+        w54,
+        cell92_0,
+        w65,
+        cell92_1,
+    );
     let w73 = w72 * T::zero();
     let w75 = w66 * w74;
     let w76 = w73 + w75;
@@ -2962,7 +3390,12 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w81 = if w52 { w80 } else { T::zero() };
     let w82 = !w52;
     let w83 = x_power - T::literal(50.0f64);
-    let (w972, [w84, w86]) = tables::f16_thrust_max::lookup(w54, w65);
+    let (w972, [w84, w86]) = tables::f16_thrust_max::lookup_at(
+        w54,
+        cell92_0,
+        w65,
+        cell92_1,
+    );
     let w85 = w84 * T::zero();
     let w87 = w66 * w86;
     let w88 = w85 + w87;
@@ -2980,17 +3413,17 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w100 = w99.poly_asin();
     let w101 = w100 * T::literal(-1.1459155902616465f64);
     let w102 = u_aileron * T::literal(57.29577951308232f64);
-    let w103 = w102 / T::literal(20.0f64);
+    let w103 = w102 * T::literal(0.05f64);
     let w104 = w103 * T::literal(0.021f64);
     let w105 = w101 + w104;
     let w106 = u_rudder * T::literal(57.29577951308232f64);
-    let w107 = w106 / T::literal(30.0f64);
+    let w107 = w106 * T::literal(0.03333333333333333f64);
     let w108 = w107 * T::literal(0.086f64);
     let w109 = w105 + w108;
     let w110 = w12 * p_b_span;
-    let (w111, [w119]) = tables::f16_cyr::lookup(w1);
+    let (w111, [w119]) = tables::f16_cyr::lookup_at(w1, cell7_0);
     let w112 = w111 * x_r;
-    let (w113, [w122]) = tables::f16_cyp::lookup(w1);
+    let (w113, [w122]) = tables::f16_cyp::lookup_at(w1, cell7_0);
     let w114 = w113 * x_p;
     let w115 = w112 + w114;
     let w116 = w110 * w115;
@@ -3018,16 +3451,16 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w140 = w118 + w139;
     let w141 = w97 * w140;
     let w142 = w141 - x_r;
-    let (w143, [w156]) = tables::f16_cz0::lookup(w1);
+    let (w143, [w156]) = tables::f16_cz0::lookup_at(w1, cell7_0);
     let w144 = w100 * T::literal(57.29577951308232f64);
-    let w145 = w144 / T::literal(57.3f64);
+    let w145 = w144 * T::literal(0.017452006980802792f64);
     let w146 = w145 * w145;
     let w147 = T::one() - w146;
     let w148 = w143 * w147;
-    let w149 = w2 / T::literal(25.0f64);
+    let w149 = w2 * T::literal(0.04f64);
     let w150 = w149 * T::literal(0.19f64);
     let w151 = w148 - w150;
-    let (w152, [w164]) = tables::f16_czq::lookup(w1);
+    let (w152, [w164]) = tables::f16_czq::lookup_at(w1, cell7_0);
     let w153 = w13 * w152;
     let w154 = w151 + w153;
     let w155 = w27 * w154;
@@ -3047,16 +3480,18 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w171 = w155 + w170;
     let w172 = w97 * w171;
     let w173 = x_q + w172;
-    let (w174, [w193, w195]) = tables::f16_cl::lookup(w1, w144);
-    let (w175, [w198, w200]) = tables::f16_dlda::lookup(w1, w144);
+    let cell224_1 = tables::f16_cl::cell1(w144);
+    let (w174, [w193, w195]) = tables::f16_cl::lookup_at(w1, cell7_0, w144, cell224_1);
+    let cell226_1 = tables::f16_dlda::cell1(w144);
+    let (w175, [w198, w200]) = tables::f16_dlda::lookup_at(w1, cell7_0, w144, cell226_1);
     let w176 = w103 * w175;
     let w177 = w174 + w176;
-    let (w178, [w205, w207]) = tables::f16_dldr::lookup(w1, w144);
+    let (w178, [w205, w207]) = tables::f16_dldr::lookup_at(w1, cell7_0, w144, cell226_1);
     let w179 = w107 * w178;
     let w180 = w177 + w179;
-    let (w181, [w212]) = tables::f16_clr::lookup(w1);
+    let (w181, [w212]) = tables::f16_clr::lookup_at(w1, cell7_0);
     let w182 = x_r * w181;
-    let (w183, [w215]) = tables::f16_clp::lookup(w1);
+    let (w183, [w215]) = tables::f16_clp::lookup_at(w1, cell7_0);
     let w184 = x_p * w183;
     let w185 = w182 + w184;
     let w186 = w110 * w185;
@@ -3091,16 +3526,16 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w223 = w190 * w222;
     let w224 = w189 + w223;
     let w225 = p_iz * w224;
-    let (w226, [w247, w249]) = tables::f16_cn::lookup(w1, w144);
-    let (w227, [w252, w254]) = tables::f16_dnda::lookup(w1, w144);
+    let (w226, [w247, w249]) = tables::f16_cn::lookup_at(w1, cell7_0, w144, cell224_1);
+    let (w227, [w252, w254]) = tables::f16_dnda::lookup_at(w1, cell7_0, w144, cell226_1);
     let w228 = w103 * w227;
     let w229 = w226 + w228;
-    let (w230, [w259, w261]) = tables::f16_dndr::lookup(w1, w144);
+    let (w230, [w259, w261]) = tables::f16_dndr::lookup_at(w1, cell7_0, w144, cell226_1);
     let w231 = w107 * w230;
     let w232 = w229 + w231;
-    let (w233, [w266]) = tables::f16_cnr::lookup(w1);
+    let (w233, [w266]) = tables::f16_cnr::lookup_at(w1, cell7_0);
     let w234 = x_r * w233;
-    let (w235, [w269]) = tables::f16_cnp::lookup(w1);
+    let (w235, [w269]) = tables::f16_cnp::lookup_at(w1, cell7_0);
     let w236 = x_p * w235;
     let w237 = w234 + w236;
     let w238 = w110 * w237;
@@ -3147,8 +3582,8 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w287 = w285 - w286;
     let w288 = T::one() / w287;
     let w289 = w284 * w288;
-    let (w290, [w299, w301]) = tables::f16_cm::lookup(w1, w2);
-    let (w291, [w304]) = tables::f16_cmq::lookup(w1);
+    let (w290, [w299, w301]) = tables::f16_cm::lookup_at(w1, cell7_0, w2, cell7_1);
+    let (w291, [w304]) = tables::f16_cmq::lookup_at(w1, cell7_0);
     let w292 = w13 * w291;
     let w293 = w290 + w292;
     let w294 = w154 * w240;
@@ -3756,7 +4191,7 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w902 = w900 + w901;
     let w903 = x_w * w645;
     let w904 = w902 + w903;
-    let w905 = w18.powf(T::literal(3.1399999999999997f64));
+    let w905 = w18.exp_log_pow(T::literal(3.1399999999999997f64));
     let w906 = w905 * T::literal(0.00005848795745788351f64);
     let w907 = w10 * w906;
     let w908 = w10 * w907;
@@ -4095,7 +4530,7 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>
     let w16 = w3 + w15;
     let w17 = x_z_d * L::splat(T::literal(0.000023064304461942255f64));
     let w18 = w17 + L::splat(T::one());
-    let w19 = L::zip(w18, L::splat(T::literal(4.14f64)), |a, b| a.powf(b));
+    let w19 = L::zip(w18, L::splat(T::literal(4.14f64)), |a, b| a.exp_log_pow(b));
     let w20 = w19 * L::splat(T::literal(0.6125277256603135f64));
     let w21 = x_u * w11;
     let w22 = w20 * w21;
@@ -4126,7 +4561,7 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>
     let w50 = w30 * w49;
     let w51 = w28 + w50;
     let w52 = L::less(x_power, L::splat(T::literal(50.0f64)));
-    let w53 = x_z_d / L::splat(T::literal(0.3048f64));
+    let w53 = x_z_d * L::splat(T::literal(3.280839895013123f64));
     let w54 = -w53;
     let w55 = -x_z_d;
     let w56 = L::less_eq(L::splat(T::literal(10668.0f64)), w55);
@@ -4186,11 +4621,11 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>
     let w100 = L::poly_asin(w99);
     let w101 = w100 * L::splat(T::literal(-1.1459155902616465f64));
     let w102 = u_aileron * L::splat(T::literal(57.29577951308232f64));
-    let w103 = w102 / L::splat(T::literal(20.0f64));
+    let w103 = w102 * L::splat(T::literal(0.05f64));
     let w104 = w103 * L::splat(T::literal(0.021f64));
     let w105 = w101 + w104;
     let w106 = u_rudder * L::splat(T::literal(57.29577951308232f64));
-    let w107 = w106 / L::splat(T::literal(30.0f64));
+    let w107 = w106 * L::splat(T::literal(0.03333333333333333f64));
     let w108 = w107 * L::splat(T::literal(0.086f64));
     let w109 = w105 + w108;
     let w110 = w12 * p_b_span;
@@ -4226,11 +4661,11 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>
     let w142 = w141 - x_r;
     let (w143, [w156]) = L::lookup([w1], |[a0]| tables::f16_cz0::lookup(a0));
     let w144 = w100 * L::splat(T::literal(57.29577951308232f64));
-    let w145 = w144 / L::splat(T::literal(57.3f64));
+    let w145 = w144 * L::splat(T::literal(0.017452006980802792f64));
     let w146 = w145 * w145;
     let w147 = L::splat(T::one()) - w146;
     let w148 = w143 * w147;
-    let w149 = w2 / L::splat(T::literal(25.0f64));
+    let w149 = w2 * L::splat(T::literal(0.04f64));
     let w150 = w149 * L::splat(T::literal(0.19f64));
     let w151 = w148 - w150;
     let (w152, [w164]) = L::lookup([w1], |[a0]| tables::f16_czq::lookup(a0));
@@ -4986,7 +5421,7 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>
     let w905 = L::zip(
         w18,
         L::splat(T::literal(3.1399999999999997f64)),
-        |a, b| a.powf(b),
+        |a, b| a.exp_log_pow(b),
     );
     let w906 = w905 * L::splat(T::literal(0.00005848795745788351f64));
     let w907 = w10 * w906;

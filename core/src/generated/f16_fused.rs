@@ -499,6 +499,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -512,6 +517,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-24f64)) * T::literal(0.08333333333333333f64))
                 .max(T::zero())
@@ -525,6 +535,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(3);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -605,6 +629,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -618,6 +647,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -687,6 +726,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(0f64)) * T::literal(0.0001f64))
                 .max(T::zero())
@@ -700,6 +744,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(0f64)) * T::literal(5f64))
                 .max(T::zero())
@@ -713,6 +762,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, _) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -778,6 +841,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(0f64)) * T::literal(0.0001f64))
                 .max(T::zero())
@@ -791,6 +859,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(0f64)) * T::literal(5f64))
                 .max(T::zero())
@@ -804,6 +877,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, _) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -869,6 +956,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(0f64)) * T::literal(0.0001f64))
                 .max(T::zero())
@@ -882,6 +974,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(0f64)) * T::literal(5f64))
                 .max(T::zero())
@@ -895,6 +992,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, _) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -975,6 +1086,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -988,6 +1104,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1041,6 +1167,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1054,6 +1185,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1107,6 +1248,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1120,6 +1266,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1173,6 +1329,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1186,6 +1347,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1400,6 +1571,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1413,6 +1589,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1426,6 +1607,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(11);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1581,6 +1776,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1594,6 +1794,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
                 .max(T::zero())
@@ -1607,6 +1812,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1762,6 +1981,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1775,6 +1999,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
                 .max(T::zero())
@@ -1788,6 +2017,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1868,6 +2111,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1881,6 +2129,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1934,6 +2192,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1947,6 +2210,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2161,6 +2434,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2174,6 +2452,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2187,6 +2470,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(11);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2342,6 +2639,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2355,6 +2657,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
                 .max(T::zero())
@@ -2368,6 +2675,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2523,6 +2844,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2536,6 +2862,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
                 .max(T::zero())
@@ -2549,6 +2880,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2629,6 +2974,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2642,6 +2992,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2695,6 +3055,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2708,6 +3073,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2812,6 +3187,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2825,6 +3205,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-24f64)) * T::literal(0.08333333333333333f64))
                 .max(T::zero())
@@ -2838,6 +3223,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(3);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2918,6 +3317,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2931,6 +3335,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2953,7 +3367,7 @@ pub mod tables {
 /// Reads `x` (body-axis state and engine power), `u` (controls: throttle, elevator, aileron, rudder (Stevens & Lewis signs)) and `p` (mass, gravity, inertia, geometry, moment references, engine angular momentum); writes `xdot` (state derivative), `dxdot_dx` (Jacobian of the state derivative with respect to the state) and `dxdot_du` (Jacobian of the state derivative with respect to the controls).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 1144 — 635 mul, 279 add, 106 sub, 43 if_else_zero, 21 table, 11 inv, 11 neg, 7 not, 7 sq, 6 le, 5 div, 3 sin_cos, 3 sqrt, 2 constpow, 2 twice, 1 asin, 1 atan2, 1 lt.
+/// Operations: 1144 — 640 mul, 279 add, 106 sub, 43 if_else_zero, 21 table, 11 inv, 11 neg, 7 not, 7 sq, 6 le, 3 sin_cos, 3 sqrt, 2 constpow, 2 twice, 1 asin, 1 atan2, 1 lt.
 ///
 /// IR instructions before optimization: 1481.
 ///
@@ -2996,7 +3410,7 @@ pub fn f16_fused<T: crate::Real>(
     let p_engine_momentum = p[11];
     let w0 = x_z_d * T::literal(0.000023064304461942255f64);
     let w1 = w0 + T::one();
-    let w2 = w1.powf(T::literal(4.14f64));
+    let w2 = w1.exp_log_pow(T::literal(4.14f64));
     let w3 = w2 * T::literal(0.6125277256603135f64);
     let w4 = x_u * x_u;
     let w5 = x_v * x_v;
@@ -3010,17 +3424,19 @@ pub fn f16_fused<T: crate::Real>(
     let w13 = x_w.poly_atan2(x_u);
     let w14 = w13 * T::literal(57.29577951308232f64);
     let w15 = u_elevator * T::literal(57.29577951308232f64);
-    let (w16, [w294, w296]) = tables::f16_cx::lookup(w14, w15);
+    let cell27_0 = tables::f16_cx::cell0(w14);
+    let cell27_1 = tables::f16_cx::cell1(w15);
+    let (w16, [w294, w296]) = tables::f16_cx::lookup_at(w14, cell27_0, w15, cell27_1);
     let w17 = p_c_bar * x_q;
     let w18 = T::one() / w9;
     let w19 = w18 * T::literal(0.5f64);
     let w20 = w17 * w19;
-    let (w21, [w299]) = tables::f16_cxq::lookup(w14);
+    let (w21, [w299]) = tables::f16_cxq::lookup_at(w14, cell27_0);
     let w22 = w20 * w21;
     let w23 = w16 + w22;
     let w24 = w12 * w23;
     let w25 = x_power < T::literal(50.0f64);
-    let w26 = x_z_d / T::literal(0.3048f64);
+    let w26 = x_z_d * T::literal(3.280839895013123f64);
     let w27 = -w26;
     let w28 = -x_z_d;
     let w29 = T::literal(10668.0f64) <= w28;
@@ -3033,15 +3449,32 @@ pub fn f16_fused<T: crate::Real>(
     let w36 = w35.sqrt();
     let w37 = T::one() / w36;
     let w38 = w9 * w37;
-    let (w39, [w311, w313]) = tables::f16_thrust_idle::lookup(w27, w38);
-    let (w40, [w316, w318]) = tables::f16_thrust_mil::lookup(w27, w38);
+    let cell63_0 = tables::f16_thrust_idle::cell0(w27);
+    let cell63_1 = tables::f16_thrust_idle::cell1(w38);
+    let (w39, [w311, w313]) = tables::f16_thrust_idle::lookup_at(
+        w27,
+        cell63_0,
+        w38,
+        cell63_1,
+    );
+    let (w40, [w316, w318]) = tables::f16_thrust_mil::lookup_at(
+        w27,
+        cell63_0,
+        w38,
+        cell63_1,
+    );
     let w41 = w40 - w39;
     let w42 = x_power * w41;
     let w43 = w42 * T::literal(0.02f64);
     let w44 = w39 + w43;
     let w45 = if w25 { w44 } else { T::zero() };
     let w46 = !w25;
-    let (w47, [w326, w328]) = tables::f16_thrust_max::lookup(w27, w38);
+    let (w47, [w326, w328]) = tables::f16_thrust_max::lookup_at(
+        w27,
+        cell63_0,
+        w38,
+        cell63_1,
+    );
     let w48 = w47 - w40;
     let w49 = x_power - T::literal(50.0f64);
     let w50 = w48 * w49;
@@ -3064,17 +3497,17 @@ pub fn f16_fused<T: crate::Real>(
     let w68 = w67.poly_asin();
     let w69 = w68 * T::literal(-1.1459155902616465f64);
     let w70 = u_aileron * T::literal(57.29577951308232f64);
-    let w71 = w70 / T::literal(20.0f64);
+    let w71 = w70 * T::literal(0.05f64);
     let w72 = w71 * T::literal(0.021f64);
     let w73 = w69 + w72;
     let w74 = u_rudder * T::literal(57.29577951308232f64);
-    let w75 = w74 / T::literal(30.0f64);
+    let w75 = w74 * T::literal(0.03333333333333333f64);
     let w76 = w75 * T::literal(0.086f64);
     let w77 = w73 + w76;
     let w78 = w19 * p_b_span;
-    let (w79, [w341]) = tables::f16_cyr::lookup(w14);
+    let (w79, [w341]) = tables::f16_cyr::lookup_at(w14, cell27_0);
     let w80 = x_r * w79;
-    let (w81, [w344]) = tables::f16_cyp::lookup(w14);
+    let (w81, [w344]) = tables::f16_cyp::lookup_at(w14, cell27_0);
     let w82 = w81 * x_p;
     let w83 = w80 + w82;
     let w84 = w78 * w83;
@@ -3089,16 +3522,16 @@ pub fn f16_fused<T: crate::Real>(
     let w94 = x_w * x_p;
     let w95 = w93 - w94;
     let w96 = w92 - w95;
-    let (w97, [w366]) = tables::f16_cz0::lookup(w14);
+    let (w97, [w366]) = tables::f16_cz0::lookup_at(w14, cell27_0);
     let w98 = w68 * T::literal(57.29577951308232f64);
-    let w99 = w98 / T::literal(57.3f64);
+    let w99 = w98 * T::literal(0.017452006980802792f64);
     let w100 = w99 * w99;
     let w101 = T::one() - w100;
     let w102 = w97 * w101;
-    let w103 = w15 / T::literal(25.0f64);
+    let w103 = w15 * T::literal(0.04f64);
     let w104 = w103 * T::literal(0.19f64);
     let w105 = w102 - w104;
-    let (w106, [w374]) = tables::f16_czq::lookup(w14);
+    let (w106, [w374]) = tables::f16_czq::lookup_at(w14, cell27_0);
     let w107 = w20 * w106;
     let w108 = w105 + w107;
     let w109 = w12 * w108;
@@ -3111,16 +3544,28 @@ pub fn f16_fused<T: crate::Real>(
     let w116 = w114 - w115;
     let w117 = w113 - w116;
     let w118 = w12 * p_b_span;
-    let (w119, [w388, w390]) = tables::f16_cl::lookup(w14, w98);
-    let (w120, [w393, w395]) = tables::f16_dlda::lookup(w14, w98);
+    let cell172_1 = tables::f16_cl::cell1(w98);
+    let (w119, [w388, w390]) = tables::f16_cl::lookup_at(w14, cell27_0, w98, cell172_1);
+    let cell174_1 = tables::f16_dlda::cell1(w98);
+    let (w120, [w393, w395]) = tables::f16_dlda::lookup_at(
+        w14,
+        cell27_0,
+        w98,
+        cell174_1,
+    );
     let w121 = w71 * w120;
     let w122 = w119 + w121;
-    let (w123, [w400, w402]) = tables::f16_dldr::lookup(w14, w98);
+    let (w123, [w400, w402]) = tables::f16_dldr::lookup_at(
+        w14,
+        cell27_0,
+        w98,
+        cell174_1,
+    );
     let w124 = w75 * w123;
     let w125 = w122 + w124;
-    let (w126, [w407]) = tables::f16_clr::lookup(w14);
+    let (w126, [w407]) = tables::f16_clr::lookup_at(w14, cell27_0);
     let w127 = x_r * w126;
-    let (w128, [w410]) = tables::f16_clp::lookup(w14);
+    let (w128, [w410]) = tables::f16_clp::lookup_at(w14, cell27_0);
     let w129 = x_p * w128;
     let w130 = w127 + w129;
     let w131 = w78 * w130;
@@ -3135,16 +3580,26 @@ pub fn f16_fused<T: crate::Real>(
     let w140 = w137 - w139;
     let w141 = w133 - w140;
     let w142 = p_iz * w141;
-    let (w143, [w422, w424]) = tables::f16_cn::lookup(w14, w98);
-    let (w144, [w427, w429]) = tables::f16_dnda::lookup(w14, w98);
+    let (w143, [w422, w424]) = tables::f16_cn::lookup_at(w14, cell27_0, w98, cell172_1);
+    let (w144, [w427, w429]) = tables::f16_dnda::lookup_at(
+        w14,
+        cell27_0,
+        w98,
+        cell174_1,
+    );
     let w145 = w71 * w144;
     let w146 = w143 + w145;
-    let (w147, [w434, w436]) = tables::f16_dndr::lookup(w14, w98);
+    let (w147, [w434, w436]) = tables::f16_dndr::lookup_at(
+        w14,
+        cell27_0,
+        w98,
+        cell174_1,
+    );
     let w148 = w75 * w147;
     let w149 = w146 + w148;
-    let (w150, [w441]) = tables::f16_cnr::lookup(w14);
+    let (w150, [w441]) = tables::f16_cnr::lookup_at(w14, cell27_0);
     let w151 = x_r * w150;
-    let (w152, [w444]) = tables::f16_cnp::lookup(w14);
+    let (w152, [w444]) = tables::f16_cnp::lookup_at(w14, cell27_0);
     let w153 = x_p * w152;
     let w154 = w151 + w153;
     let w155 = w78 * w154;
@@ -3173,8 +3628,8 @@ pub fn f16_fused<T: crate::Real>(
     let w178 = T::one() / w177;
     let w179 = w174 * w178;
     let w180 = w12 * p_c_bar;
-    let (w181, [w463, w465]) = tables::f16_cm::lookup(w14, w15);
-    let (w182, [w468]) = tables::f16_cmq::lookup(w14);
+    let (w181, [w463, w465]) = tables::f16_cm::lookup_at(w14, cell27_0, w15, cell27_1);
+    let (w182, [w468]) = tables::f16_cmq::lookup_at(w14, cell27_0);
     let w183 = w20 * w182;
     let w184 = w181 + w183;
     let w185 = w108 * w157;
@@ -3977,7 +4432,7 @@ pub fn f16_fused<T: crate::Real>(
     let w1015 = w235 - w234;
     let w1016 = x_w * w1015;
     let w1017 = w1016 - w233;
-    let w1018 = w1.powf(T::literal(3.1399999999999997f64));
+    let w1018 = w1.exp_log_pow(T::literal(3.1399999999999997f64));
     let w1019 = w1018 * T::literal(0.00005848795745788351f64);
     let w1020 = w9 * w1019;
     let w1021 = w9 * w1020;
@@ -4389,7 +4844,7 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     let p_engine_momentum = L::load(&p[11]);
     let w0 = x_z_d * L::splat(T::literal(0.000023064304461942255f64));
     let w1 = w0 + L::splat(T::one());
-    let w2 = L::zip(w1, L::splat(T::literal(4.14f64)), |a, b| a.powf(b));
+    let w2 = L::zip(w1, L::splat(T::literal(4.14f64)), |a, b| a.exp_log_pow(b));
     let w3 = w2 * L::splat(T::literal(0.6125277256603135f64));
     let w4 = x_u * x_u;
     let w5 = x_v * x_v;
@@ -4416,7 +4871,7 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     let w23 = w16 + w22;
     let w24 = w12 * w23;
     let w25 = L::less(x_power, L::splat(T::literal(50.0f64)));
-    let w26 = x_z_d / L::splat(T::literal(0.3048f64));
+    let w26 = x_z_d * L::splat(T::literal(3.280839895013123f64));
     let w27 = -w26;
     let w28 = -x_z_d;
     let w29 = L::less_eq(L::splat(T::literal(10668.0f64)), w28);
@@ -4473,11 +4928,11 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     let w68 = L::poly_asin(w67);
     let w69 = w68 * L::splat(T::literal(-1.1459155902616465f64));
     let w70 = u_aileron * L::splat(T::literal(57.29577951308232f64));
-    let w71 = w70 / L::splat(T::literal(20.0f64));
+    let w71 = w70 * L::splat(T::literal(0.05f64));
     let w72 = w71 * L::splat(T::literal(0.021f64));
     let w73 = w69 + w72;
     let w74 = u_rudder * L::splat(T::literal(57.29577951308232f64));
-    let w75 = w74 / L::splat(T::literal(30.0f64));
+    let w75 = w74 * L::splat(T::literal(0.03333333333333333f64));
     let w76 = w75 * L::splat(T::literal(0.086f64));
     let w77 = w73 + w76;
     let w78 = w19 * p_b_span;
@@ -4500,11 +4955,11 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     let w96 = w92 - w95;
     let (w97, [w366]) = L::lookup([w14], |[a0]| tables::f16_cz0::lookup(a0));
     let w98 = w68 * L::splat(T::literal(57.29577951308232f64));
-    let w99 = w98 / L::splat(T::literal(57.3f64));
+    let w99 = w98 * L::splat(T::literal(0.017452006980802792f64));
     let w100 = w99 * w99;
     let w101 = L::splat(T::one()) - w100;
     let w102 = w97 * w101;
-    let w103 = w15 / L::splat(T::literal(25.0f64));
+    let w103 = w15 * L::splat(T::literal(0.04f64));
     let w104 = w103 * L::splat(T::literal(0.19f64));
     let w105 = w102 - w104;
     let (w106, [w374]) = L::lookup([w14], |[a0]| tables::f16_czq::lookup(a0));
@@ -5410,7 +5865,7 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     let w1018 = L::zip(
         w1,
         L::splat(T::literal(3.1399999999999997f64)),
-        |a, b| a.powf(b),
+        |a, b| a.exp_log_pow(b),
     );
     let w1019 = w1018 * L::splat(T::literal(0.00005848795745788351f64));
     let w1020 = w9 * w1019;

@@ -406,6 +406,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -419,6 +424,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-24f64)) * T::literal(0.08333333333333333f64))
                 .max(T::zero())
@@ -432,6 +442,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(3);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -512,6 +536,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -525,6 +554,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -594,6 +633,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(0f64)) * T::literal(0.0001f64))
                 .max(T::zero())
@@ -607,6 +651,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(0f64)) * T::literal(5f64))
                 .max(T::zero())
@@ -620,6 +669,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, _) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -685,6 +748,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(0f64)) * T::literal(0.0001f64))
                 .max(T::zero())
@@ -698,6 +766,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(0f64)) * T::literal(5f64))
                 .max(T::zero())
@@ -711,6 +784,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, _) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -776,6 +863,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(0f64)) * T::literal(0.0001f64))
                 .max(T::zero())
@@ -789,6 +881,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(0f64)) * T::literal(5f64))
                 .max(T::zero())
@@ -802,6 +899,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, _) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -882,6 +993,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -895,6 +1011,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -948,6 +1074,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -961,6 +1092,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1014,6 +1155,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1027,6 +1173,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1080,6 +1236,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1093,6 +1254,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1307,6 +1478,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1320,6 +1496,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1333,6 +1514,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(11);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1488,6 +1683,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1501,6 +1701,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
                 .max(T::zero())
@@ -1514,6 +1719,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1669,6 +1888,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1682,6 +1906,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
                 .max(T::zero())
@@ -1695,6 +1924,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1775,6 +2018,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1788,6 +2036,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1841,6 +2099,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1854,6 +2117,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2068,6 +2341,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2081,6 +2359,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2094,6 +2377,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(11);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2249,6 +2546,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2262,6 +2564,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
                 .max(T::zero())
@@ -2275,6 +2582,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2430,6 +2751,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2443,6 +2769,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
                 .max(T::zero())
@@ -2456,6 +2787,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2536,6 +2881,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2549,6 +2899,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2602,6 +2962,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2615,6 +2980,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2719,6 +3094,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2732,6 +3112,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-24f64)) * T::literal(0.08333333333333333f64))
                 .max(T::zero())
@@ -2745,6 +3130,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(3);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2825,6 +3224,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2838,6 +3242,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2860,7 +3274,7 @@ pub mod tables {
 /// Reads `z` (trim unknowns: angle of attack, sideslip, throttle, elevator, aileron, rudder, engine power), `c` (flight condition: true airspeed, altitude, flight-path angle, turn rate, pull-up pitch rate) and `p` (mass, gravity, inertia, geometry, moment references, engine angular momentum); writes `r` (steady-flight residual), `dr_dz` (Jacobian of the residual with respect to the unknowns) and `x_trim` (the state the residual was evaluated at (position and heading zero)).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 1130 — 629 mul, 227 add, 124 sub, 38 if_else_zero, 21 table, 20 sq, 19 inv, 14 twice, 7 not, 7 sqrt, 6 le, 5 div, 4 neg, 3 atan2, 2 sin_cos, 1 asin, 1 constpow, 1 lt, 1 sin.
+/// Operations: 1130 — 634 mul, 227 add, 124 sub, 38 if_else_zero, 21 table, 20 sq, 19 inv, 14 twice, 7 not, 7 sqrt, 6 le, 4 neg, 3 atan2, 2 sin_cos, 1 asin, 1 constpow, 1 lt, 1 sin.
 ///
 /// IR instructions before optimization: 1330.
 #[inline]
@@ -2898,7 +3312,7 @@ pub fn f16_trim_steady<T: crate::Real>(
     let p_engine_momentum = p[11];
     let w0 = c_h * T::literal(0.000023064304461942255f64);
     let w1 = T::one() - w0;
-    let w2 = w1.powf(T::literal(4.14f64));
+    let w2 = w1.exp_log_pow(T::literal(4.14f64));
     let w3 = w2 * T::literal(0.6125277256603135f64);
     let (w4, w5) = z_alpha.sin_cos();
     let w6 = c_v * w5;
@@ -2919,7 +3333,9 @@ pub fn f16_trim_steady<T: crate::Real>(
     let w22 = w15.poly_atan2(w9);
     let w23 = w22 * T::literal(57.29577951308232f64);
     let w24 = z_elevator * T::literal(57.29577951308232f64);
-    let (w25, [w334, w336]) = tables::f16_cx::lookup(w23, w24);
+    let cell38_0 = tables::f16_cx::cell0(w23);
+    let cell38_1 = tables::f16_cx::cell1(w24);
+    let (w25, [w334, w336]) = tables::f16_cx::lookup_at(w23, cell38_0, w24, cell38_1);
     let w26 = c_v * c_psi_dot;
     let w27 = T::one() / p_g;
     let w28 = w26 * w27;
@@ -2992,12 +3408,12 @@ pub fn f16_trim_steady<T: crate::Real>(
     let w95 = T::one() / w18;
     let w96 = w95 * T::literal(0.5f64);
     let w97 = w94 * w96;
-    let (w98, [w405]) = tables::f16_cxq::lookup(w23);
+    let (w98, [w405]) = tables::f16_cxq::lookup_at(w23, cell38_0);
     let w99 = w97 * w98;
     let w100 = w25 + w99;
     let w101 = w21 * w100;
     let w102 = z_power < T::literal(50.0f64);
-    let w103 = c_h / T::literal(0.3048f64);
+    let w103 = c_h * T::literal(3.280839895013123f64);
     let w104 = T::literal(10668.0f64) <= c_h;
     let w105 = if w104 { T::literal(216.66666666666669f64) } else { T::zero() };
     let w106 = !w104;
@@ -3008,15 +3424,32 @@ pub fn f16_trim_steady<T: crate::Real>(
     let w111 = w110.sqrt();
     let w112 = T::one() / w111;
     let w113 = w18 * w112;
-    let (w114, [w413, w415]) = tables::f16_thrust_idle::lookup(w103, w113);
-    let (w115, [w418, w420]) = tables::f16_thrust_mil::lookup(w103, w113);
+    let cell143_0 = tables::f16_thrust_idle::cell0(w103);
+    let cell143_1 = tables::f16_thrust_idle::cell1(w113);
+    let (w114, [w413, w415]) = tables::f16_thrust_idle::lookup_at(
+        w103,
+        cell143_0,
+        w113,
+        cell143_1,
+    );
+    let (w115, [w418, w420]) = tables::f16_thrust_mil::lookup_at(
+        w103,
+        cell143_0,
+        w113,
+        cell143_1,
+    );
     let w116 = w115 - w114;
     let w117 = z_power * w116;
     let w118 = w117 * T::literal(0.02f64);
     let w119 = w114 + w118;
     let w120 = if w102 { w119 } else { T::zero() };
     let w121 = !w102;
-    let (w122, [w428, w430]) = tables::f16_thrust_max::lookup(w103, w113);
+    let (w122, [w428, w430]) = tables::f16_thrust_max::lookup_at(
+        w103,
+        cell143_0,
+        w113,
+        cell143_1,
+    );
     let w123 = w122 - w115;
     let w124 = z_power - T::literal(50.0f64);
     let w125 = w123 * w124;
@@ -3040,17 +3473,17 @@ pub fn f16_trim_steady<T: crate::Real>(
     let w143 = w142.poly_asin();
     let w144 = w143 * T::literal(-1.1459155902616465f64);
     let w145 = z_aileron * T::literal(57.29577951308232f64);
-    let w146 = w145 / T::literal(20.0f64);
+    let w146 = w145 * T::literal(0.05f64);
     let w147 = w146 * T::literal(0.021f64);
     let w148 = w144 + w147;
     let w149 = z_rudder * T::literal(57.29577951308232f64);
-    let w150 = w149 / T::literal(30.0f64);
+    let w150 = w149 * T::literal(0.03333333333333333f64);
     let w151 = w150 * T::literal(0.086f64);
     let w152 = w148 + w151;
     let w153 = w96 * p_b_span;
-    let (w154, [w455]) = tables::f16_cyr::lookup(w23);
+    let (w154, [w455]) = tables::f16_cyr::lookup_at(w23, cell38_0);
     let w155 = w138 * w154;
-    let (w156, [w460]) = tables::f16_cyp::lookup(w23);
+    let (w156, [w460]) = tables::f16_cyp::lookup_at(w23, cell38_0);
     let w157 = c_psi_dot * w90;
     let w158 = w156 * w157;
     let w159 = w155 - w158;
@@ -3065,16 +3498,16 @@ pub fn f16_trim_steady<T: crate::Real>(
     let w168 = w15 * w157;
     let w169 = w167 + w168;
     let w170 = w166 - w169;
-    let (w171, [w497]) = tables::f16_cz0::lookup(w23);
+    let (w171, [w497]) = tables::f16_cz0::lookup_at(w23, cell38_0);
     let w172 = w143 * T::literal(57.29577951308232f64);
-    let w173 = w172 / T::literal(57.3f64);
+    let w173 = w172 * T::literal(0.017452006980802792f64);
     let w174 = w173 * w173;
     let w175 = T::one() - w174;
     let w176 = w171 * w175;
-    let w177 = w24 / T::literal(25.0f64);
+    let w177 = w24 * T::literal(0.04f64);
     let w178 = w177 * T::literal(0.19f64);
     let w179 = w176 - w178;
-    let (w180, [w506]) = tables::f16_czq::lookup(w23);
+    let (w180, [w506]) = tables::f16_czq::lookup_at(w23, cell38_0);
     let w181 = w97 * w180;
     let w182 = w179 + w181;
     let w183 = w21 * w182;
@@ -3087,16 +3520,28 @@ pub fn f16_trim_steady<T: crate::Real>(
     let w190 = w188 + w189;
     let w191 = w187 + w190;
     let w192 = w21 * p_b_span;
-    let (w193, [w528, w530]) = tables::f16_cl::lookup(w23, w172);
-    let (w194, [w533, w535]) = tables::f16_dlda::lookup(w23, w172);
+    let cell244_1 = tables::f16_cl::cell1(w172);
+    let (w193, [w528, w530]) = tables::f16_cl::lookup_at(w23, cell38_0, w172, cell244_1);
+    let cell246_1 = tables::f16_dlda::cell1(w172);
+    let (w194, [w533, w535]) = tables::f16_dlda::lookup_at(
+        w23,
+        cell38_0,
+        w172,
+        cell246_1,
+    );
     let w195 = w146 * w194;
     let w196 = w193 + w195;
-    let (w197, [w540, w542]) = tables::f16_dldr::lookup(w23, w172);
+    let (w197, [w540, w542]) = tables::f16_dldr::lookup_at(
+        w23,
+        cell38_0,
+        w172,
+        cell246_1,
+    );
     let w198 = w150 * w197;
     let w199 = w196 + w198;
-    let (w200, [w547]) = tables::f16_clr::lookup(w23);
+    let (w200, [w547]) = tables::f16_clr::lookup_at(w23, cell38_0);
     let w201 = w138 * w200;
-    let (w202, [w552]) = tables::f16_clp::lookup(w23);
+    let (w202, [w552]) = tables::f16_clp::lookup_at(w23, cell38_0);
     let w203 = w157 * w202;
     let w204 = w201 - w203;
     let w205 = w153 * w204;
@@ -3111,16 +3556,26 @@ pub fn f16_trim_steady<T: crate::Real>(
     let w214 = w211 - w213;
     let w215 = w207 - w214;
     let w216 = p_iz * w215;
-    let (w217, [w578, w580]) = tables::f16_cn::lookup(w23, w172);
-    let (w218, [w583, w585]) = tables::f16_dnda::lookup(w23, w172);
+    let (w217, [w578, w580]) = tables::f16_cn::lookup_at(w23, cell38_0, w172, cell244_1);
+    let (w218, [w583, w585]) = tables::f16_dnda::lookup_at(
+        w23,
+        cell38_0,
+        w172,
+        cell246_1,
+    );
     let w219 = w146 * w218;
     let w220 = w217 + w219;
-    let (w221, [w590, w592]) = tables::f16_dndr::lookup(w23, w172);
+    let (w221, [w590, w592]) = tables::f16_dndr::lookup_at(
+        w23,
+        cell38_0,
+        w172,
+        cell246_1,
+    );
     let w222 = w150 * w221;
     let w223 = w220 + w222;
-    let (w224, [w597]) = tables::f16_cnr::lookup(w23);
+    let (w224, [w597]) = tables::f16_cnr::lookup_at(w23, cell38_0);
     let w225 = w138 * w224;
-    let (w226, [w602]) = tables::f16_cnp::lookup(w23);
+    let (w226, [w602]) = tables::f16_cnp::lookup_at(w23, cell38_0);
     let w227 = w157 * w226;
     let w228 = w225 - w227;
     let w229 = w153 * w228;
@@ -3149,8 +3604,8 @@ pub fn f16_trim_steady<T: crate::Real>(
     let w252 = T::one() / w251;
     let w253 = w248 * w252;
     let w254 = w21 * p_c_bar;
-    let (w255, [w636, w638]) = tables::f16_cm::lookup(w23, w24);
-    let (w256, [w642]) = tables::f16_cmq::lookup(w23);
+    let (w255, [w636, w638]) = tables::f16_cm::lookup_at(w23, cell38_0, w24, cell38_1);
+    let (w256, [w642]) = tables::f16_cmq::lookup_at(w23, cell38_0);
     let w257 = w97 * w256;
     let w258 = w255 + w257;
     let w259 = w182 * w231;
@@ -4216,7 +4671,7 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T,
     let p_engine_momentum = L::load(&p[11]);
     let w0 = c_h * L::splat(T::literal(0.000023064304461942255f64));
     let w1 = L::splat(T::one()) - w0;
-    let w2 = L::zip(w1, L::splat(T::literal(4.14f64)), |a, b| a.powf(b));
+    let w2 = L::zip(w1, L::splat(T::literal(4.14f64)), |a, b| a.exp_log_pow(b));
     let w3 = w2 * L::splat(T::literal(0.6125277256603135f64));
     let (w4, w5) = L::sin_cos(z_alpha);
     let w6 = c_v * w5;
@@ -4318,7 +4773,7 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T,
     let w100 = w25 + w99;
     let w101 = w21 * w100;
     let w102 = L::less(z_power, L::splat(T::literal(50.0f64)));
-    let w103 = c_h / L::splat(T::literal(0.3048f64));
+    let w103 = c_h * L::splat(T::literal(3.280839895013123f64));
     let w104 = L::less_eq(L::splat(T::literal(10668.0f64)), c_h);
     let w105 = L::select(
         w104,
@@ -4374,11 +4829,11 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T,
     let w143 = L::poly_asin(w142);
     let w144 = w143 * L::splat(T::literal(-1.1459155902616465f64));
     let w145 = z_aileron * L::splat(T::literal(57.29577951308232f64));
-    let w146 = w145 / L::splat(T::literal(20.0f64));
+    let w146 = w145 * L::splat(T::literal(0.05f64));
     let w147 = w146 * L::splat(T::literal(0.021f64));
     let w148 = w144 + w147;
     let w149 = z_rudder * L::splat(T::literal(57.29577951308232f64));
-    let w150 = w149 / L::splat(T::literal(30.0f64));
+    let w150 = w149 * L::splat(T::literal(0.03333333333333333f64));
     let w151 = w150 * L::splat(T::literal(0.086f64));
     let w152 = w148 + w151;
     let w153 = w96 * p_b_span;
@@ -4401,11 +4856,11 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T,
     let w170 = w166 - w169;
     let (w171, [w497]) = L::lookup([w23], |[a0]| tables::f16_cz0::lookup(a0));
     let w172 = w143 * L::splat(T::literal(57.29577951308232f64));
-    let w173 = w172 / L::splat(T::literal(57.3f64));
+    let w173 = w172 * L::splat(T::literal(0.017452006980802792f64));
     let w174 = w173 * w173;
     let w175 = L::splat(T::one()) - w174;
     let w176 = w171 * w175;
-    let w177 = w24 / L::splat(T::literal(25.0f64));
+    let w177 = w24 * L::splat(T::literal(0.04f64));
     let w178 = w177 * L::splat(T::literal(0.19f64));
     let w179 = w176 - w178;
     let (w180, [w506]) = L::lookup([w23], |[a0]| tables::f16_czq::lookup(a0));

@@ -322,6 +322,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -335,6 +340,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-24f64)) * T::literal(0.08333333333333333f64))
                 .max(T::zero())
@@ -348,6 +358,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(3);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -428,6 +452,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -441,6 +470,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -510,6 +549,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(0f64)) * T::literal(0.0001f64))
                 .max(T::zero())
@@ -523,6 +567,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(0f64)) * T::literal(5f64))
                 .max(T::zero())
@@ -536,6 +585,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, _) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -601,6 +664,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(0f64)) * T::literal(0.0001f64))
                 .max(T::zero())
@@ -614,6 +682,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(0f64)) * T::literal(5f64))
                 .max(T::zero())
@@ -627,6 +700,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, _) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -692,6 +779,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(0f64)) * T::literal(0.0001f64))
                 .max(T::zero())
@@ -705,6 +797,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(0f64)) * T::literal(5f64))
                 .max(T::zero())
@@ -718,6 +815,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, _) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -798,6 +909,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -811,6 +927,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -864,6 +990,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -877,6 +1008,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -930,6 +1071,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -943,6 +1089,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -996,6 +1152,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1009,6 +1170,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1223,6 +1394,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1236,6 +1412,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1249,6 +1430,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(11);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1404,6 +1599,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1417,6 +1617,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
                 .max(T::zero())
@@ -1430,6 +1635,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1585,6 +1804,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1598,6 +1822,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
                 .max(T::zero())
@@ -1611,6 +1840,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1691,6 +1934,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1704,6 +1952,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1757,6 +2015,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1770,6 +2033,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1984,6 +2257,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -1997,6 +2275,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2010,6 +2293,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(11);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2165,6 +2462,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2178,6 +2480,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
                 .max(T::zero())
@@ -2191,6 +2498,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2346,6 +2667,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2359,6 +2685,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
                 .max(T::zero())
@@ -2372,6 +2703,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2452,6 +2797,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2465,6 +2815,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2518,6 +2878,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2531,6 +2896,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2635,6 +3010,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2648,6 +3028,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-24f64)) * T::literal(0.08333333333333333f64))
                 .max(T::zero())
@@ -2661,6 +3046,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(3);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2741,6 +3140,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [1/rad] and [1/rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -2754,6 +3158,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2776,7 +3190,7 @@ pub mod tables {
 /// Reads `x` (body-axis state and engine power), `u` (controls: throttle, elevator, aileron, rudder (Stevens & Lewis signs)) and `p` (mass, gravity, inertia, geometry, moment references, engine angular momentum); writes `xdot` (state derivative).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 279 — 123 mul, 45 add, 31 sub, 21 table, 18 if_else_zero, 7 inv, 7 not, 6 le, 5 div, 5 sq, 3 sin_cos, 2 neg, 2 sqrt, 1 asin, 1 atan2, 1 constpow, 1 lt.
+/// Operations: 279 — 128 mul, 45 add, 31 sub, 21 table, 18 if_else_zero, 7 inv, 7 not, 6 le, 5 sq, 3 sin_cos, 2 neg, 2 sqrt, 1 asin, 1 atan2, 1 constpow, 1 lt.
 ///
 /// IR instructions before optimization: 347.
 ///
@@ -2817,7 +3231,7 @@ pub fn f16_xdot<T: crate::Real>(
     let p_engine_momentum = p[11];
     let w0 = x_z_d * T::literal(0.000023064304461942255f64);
     let w1 = w0 + T::one();
-    let w2 = w1.powf(T::literal(4.14f64));
+    let w2 = w1.exp_log_pow(T::literal(4.14f64));
     let w3 = w2 * T::literal(0.6125277256603135f64);
     let w4 = x_u * x_u;
     let w5 = x_v * x_v;
@@ -2831,17 +3245,19 @@ pub fn f16_xdot<T: crate::Real>(
     let w13 = x_w.poly_atan2(x_u);
     let w14 = w13 * T::literal(57.29577951308232f64);
     let w15 = u_elevator * T::literal(57.29577951308232f64);
-    let (w16, [_, _]) = tables::f16_cx::lookup(w14, w15);
+    let cell27_0 = tables::f16_cx::cell0(w14);
+    let cell27_1 = tables::f16_cx::cell1(w15);
+    let (w16, [_, _]) = tables::f16_cx::lookup_at(w14, cell27_0, w15, cell27_1);
     let w17 = p_c_bar * x_q;
     let w18 = T::one() / w9;
     let w19 = w18 * T::literal(0.5f64);
     let w20 = w17 * w19;
-    let (w21, [_]) = tables::f16_cxq::lookup(w14);
+    let (w21, [_]) = tables::f16_cxq::lookup_at(w14, cell27_0);
     let w22 = w20 * w21;
     let w23 = w16 + w22;
     let w24 = w12 * w23;
     let w25 = x_power < T::literal(50.0f64);
-    let w26 = x_z_d / T::literal(0.3048f64);
+    let w26 = x_z_d * T::literal(3.280839895013123f64);
     let w27 = -w26;
     let w28 = -x_z_d;
     let w29 = T::literal(10668.0f64) <= w28;
@@ -2854,9 +3270,16 @@ pub fn f16_xdot<T: crate::Real>(
     let w36 = w35.sqrt();
     let w37 = T::one() / w36;
     let w38 = w9 * w37;
-    let (w39, [_, _]) = tables::f16_thrust_mil::lookup(w27, w38);
+    let cell66_0 = tables::f16_thrust_mil::cell0(w27);
+    let cell66_1 = tables::f16_thrust_mil::cell1(w38);
+    let (w39, [_, _]) = tables::f16_thrust_mil::lookup_at(w27, cell66_0, w38, cell66_1);
     let w40 = if w25 {
-        let (w41, [_, _]) = tables::f16_thrust_idle::lookup(w27, w38);
+        let (w41, [_, _]) = tables::f16_thrust_idle::lookup_at(
+            w27,
+            cell66_0,
+            w38,
+            cell66_1,
+        );
         let w42 = w39 - w41;
         let w43 = x_power * w42;
         let w44 = w43 * T::literal(0.02f64);
@@ -2867,7 +3290,12 @@ pub fn f16_xdot<T: crate::Real>(
     };
     let w46 = !w25;
     let w47 = if w46 {
-        let (w48, [_, _]) = tables::f16_thrust_max::lookup(w27, w38);
+        let (w48, [_, _]) = tables::f16_thrust_max::lookup_at(
+            w27,
+            cell66_0,
+            w38,
+            cell66_1,
+        );
         let w49 = w48 - w39;
         let w50 = x_power - T::literal(50.0f64);
         let w51 = w49 * w50;
@@ -2893,17 +3321,17 @@ pub fn f16_xdot<T: crate::Real>(
     let w68 = w67.poly_asin();
     let w69 = w68 * T::literal(-1.1459155902616465f64);
     let w70 = u_aileron * T::literal(57.29577951308232f64);
-    let w71 = w70 / T::literal(20.0f64);
+    let w71 = w70 * T::literal(0.05f64);
     let w72 = w71 * T::literal(0.021f64);
     let w73 = w69 + w72;
     let w74 = u_rudder * T::literal(57.29577951308232f64);
-    let w75 = w74 / T::literal(30.0f64);
+    let w75 = w74 * T::literal(0.03333333333333333f64);
     let w76 = w75 * T::literal(0.086f64);
     let w77 = w73 + w76;
     let w78 = w19 * p_b_span;
-    let (w79, [_]) = tables::f16_cyr::lookup(w14);
+    let (w79, [_]) = tables::f16_cyr::lookup_at(w14, cell27_0);
     let w80 = x_r * w79;
-    let (w81, [_]) = tables::f16_cyp::lookup(w14);
+    let (w81, [_]) = tables::f16_cyp::lookup_at(w14, cell27_0);
     let w82 = w81 * x_p;
     let w83 = w80 + w82;
     let w84 = w78 * w83;
@@ -2918,16 +3346,16 @@ pub fn f16_xdot<T: crate::Real>(
     let w94 = x_w * x_p;
     let w95 = w93 - w94;
     let w96 = w92 - w95;
-    let (w97, [_]) = tables::f16_cz0::lookup(w14);
+    let (w97, [_]) = tables::f16_cz0::lookup_at(w14, cell27_0);
     let w98 = w68 * T::literal(57.29577951308232f64);
-    let w99 = w98 / T::literal(57.3f64);
+    let w99 = w98 * T::literal(0.017452006980802792f64);
     let w100 = w99 * w99;
     let w101 = T::one() - w100;
     let w102 = w97 * w101;
-    let w103 = w15 / T::literal(25.0f64);
+    let w103 = w15 * T::literal(0.04f64);
     let w104 = w103 * T::literal(0.19f64);
     let w105 = w102 - w104;
-    let (w106, [_]) = tables::f16_czq::lookup(w14);
+    let (w106, [_]) = tables::f16_czq::lookup_at(w14, cell27_0);
     let w107 = w20 * w106;
     let w108 = w105 + w107;
     let w109 = w12 * w108;
@@ -2940,16 +3368,18 @@ pub fn f16_xdot<T: crate::Real>(
     let w116 = w114 - w115;
     let w117 = w113 - w116;
     let w118 = w12 * p_b_span;
-    let (w119, [_, _]) = tables::f16_cl::lookup(w14, w98);
-    let (w120, [_, _]) = tables::f16_dlda::lookup(w14, w98);
+    let cell172_1 = tables::f16_cl::cell1(w98);
+    let (w119, [_, _]) = tables::f16_cl::lookup_at(w14, cell27_0, w98, cell172_1);
+    let cell174_1 = tables::f16_dlda::cell1(w98);
+    let (w120, [_, _]) = tables::f16_dlda::lookup_at(w14, cell27_0, w98, cell174_1);
     let w121 = w71 * w120;
     let w122 = w119 + w121;
-    let (w123, [_, _]) = tables::f16_dldr::lookup(w14, w98);
+    let (w123, [_, _]) = tables::f16_dldr::lookup_at(w14, cell27_0, w98, cell174_1);
     let w124 = w75 * w123;
     let w125 = w122 + w124;
-    let (w126, [_]) = tables::f16_clr::lookup(w14);
+    let (w126, [_]) = tables::f16_clr::lookup_at(w14, cell27_0);
     let w127 = x_r * w126;
-    let (w128, [_]) = tables::f16_clp::lookup(w14);
+    let (w128, [_]) = tables::f16_clp::lookup_at(w14, cell27_0);
     let w129 = x_p * w128;
     let w130 = w127 + w129;
     let w131 = w78 * w130;
@@ -2964,16 +3394,16 @@ pub fn f16_xdot<T: crate::Real>(
     let w140 = w137 - w139;
     let w141 = w133 - w140;
     let w142 = p_iz * w141;
-    let (w143, [_, _]) = tables::f16_cn::lookup(w14, w98);
-    let (w144, [_, _]) = tables::f16_dnda::lookup(w14, w98);
+    let (w143, [_, _]) = tables::f16_cn::lookup_at(w14, cell27_0, w98, cell172_1);
+    let (w144, [_, _]) = tables::f16_dnda::lookup_at(w14, cell27_0, w98, cell174_1);
     let w145 = w71 * w144;
     let w146 = w143 + w145;
-    let (w147, [_, _]) = tables::f16_dndr::lookup(w14, w98);
+    let (w147, [_, _]) = tables::f16_dndr::lookup_at(w14, cell27_0, w98, cell174_1);
     let w148 = w75 * w147;
     let w149 = w146 + w148;
-    let (w150, [_]) = tables::f16_cnr::lookup(w14);
+    let (w150, [_]) = tables::f16_cnr::lookup_at(w14, cell27_0);
     let w151 = x_r * w150;
-    let (w152, [_]) = tables::f16_cnp::lookup(w14);
+    let (w152, [_]) = tables::f16_cnp::lookup_at(w14, cell27_0);
     let w153 = x_p * w152;
     let w154 = w151 + w153;
     let w155 = w78 * w154;
@@ -3002,8 +3432,8 @@ pub fn f16_xdot<T: crate::Real>(
     let w178 = T::one() / w177;
     let w179 = w174 * w178;
     let w180 = w12 * p_c_bar;
-    let (w181, [_, _]) = tables::f16_cm::lookup(w14, w15);
-    let (w182, [_]) = tables::f16_cmq::lookup(w14);
+    let (w181, [_, _]) = tables::f16_cm::lookup_at(w14, cell27_0, w15, cell27_1);
+    let (w182, [_]) = tables::f16_cmq::lookup_at(w14, cell27_0);
     let w183 = w20 * w182;
     let w184 = w181 + w183;
     let w185 = w108 * w157;
@@ -3244,7 +3674,7 @@ fn f16_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     let p_engine_momentum = L::load(&p[11]);
     let w0 = x_z_d * L::splat(T::literal(0.000023064304461942255f64));
     let w1 = w0 + L::splat(T::one());
-    let w2 = L::zip(w1, L::splat(T::literal(4.14f64)), |a, b| a.powf(b));
+    let w2 = L::zip(w1, L::splat(T::literal(4.14f64)), |a, b| a.exp_log_pow(b));
     let w3 = w2 * L::splat(T::literal(0.6125277256603135f64));
     let w4 = x_u * x_u;
     let w5 = x_v * x_v;
@@ -3268,7 +3698,7 @@ fn f16_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     let w23 = w16 + w22;
     let w24 = w12 * w23;
     let w25 = L::less(x_power, L::splat(T::literal(50.0f64)));
-    let w26 = x_z_d / L::splat(T::literal(0.3048f64));
+    let w26 = x_z_d * L::splat(T::literal(3.280839895013123f64));
     let w27 = -w26;
     let w28 = -x_z_d;
     let w29 = L::less_eq(L::splat(T::literal(10668.0f64)), w28);
@@ -3333,11 +3763,11 @@ fn f16_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     let w68 = L::poly_asin(w67);
     let w69 = w68 * L::splat(T::literal(-1.1459155902616465f64));
     let w70 = u_aileron * L::splat(T::literal(57.29577951308232f64));
-    let w71 = w70 / L::splat(T::literal(20.0f64));
+    let w71 = w70 * L::splat(T::literal(0.05f64));
     let w72 = w71 * L::splat(T::literal(0.021f64));
     let w73 = w69 + w72;
     let w74 = u_rudder * L::splat(T::literal(57.29577951308232f64));
-    let w75 = w74 / L::splat(T::literal(30.0f64));
+    let w75 = w74 * L::splat(T::literal(0.03333333333333333f64));
     let w76 = w75 * L::splat(T::literal(0.086f64));
     let w77 = w73 + w76;
     let w78 = w19 * p_b_span;
@@ -3360,11 +3790,11 @@ fn f16_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     let w96 = w92 - w95;
     let (w97, [_]) = L::lookup([w14], |[a0]| tables::f16_cz0::lookup(a0));
     let w98 = w68 * L::splat(T::literal(57.29577951308232f64));
-    let w99 = w98 / L::splat(T::literal(57.3f64));
+    let w99 = w98 * L::splat(T::literal(0.017452006980802792f64));
     let w100 = w99 * w99;
     let w101 = L::splat(T::one()) - w100;
     let w102 = w97 * w101;
-    let w103 = w15 / L::splat(T::literal(25.0f64));
+    let w103 = w15 * L::splat(T::literal(0.04f64));
     let w104 = w103 * L::splat(T::literal(0.19f64));
     let w105 = w102 - w104;
     let (w106, [_]) = L::lookup([w14], |[a0]| tables::f16_czq::lookup(a0));

@@ -212,6 +212,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -227,6 +232,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[4]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -242,6 +252,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(3);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -334,6 +358,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -349,6 +378,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -408,6 +447,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -423,6 +467,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -482,6 +536,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -497,6 +556,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -556,6 +625,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -571,6 +645,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -630,6 +714,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -645,6 +734,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -779,6 +878,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -794,6 +898,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -809,6 +918,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -976,6 +1099,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [_deg] and [_deg] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -991,6 +1119,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -1006,6 +1139,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1173,6 +1320,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [_deg] and [_deg] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1188,6 +1340,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -1203,6 +1360,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1295,6 +1466,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1310,6 +1486,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1369,6 +1555,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1384,6 +1575,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1494,6 +1695,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1509,6 +1715,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[4]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -1524,6 +1735,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(3);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1616,6 +1841,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1631,6 +1861,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1765,6 +2005,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1780,6 +2025,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -1795,6 +2045,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1962,6 +2226,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [_deg] and [_deg] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1977,6 +2246,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -1992,6 +2266,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2159,6 +2447,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [_deg] and [_deg] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2174,6 +2467,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -2189,6 +2487,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2281,6 +2593,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2296,6 +2613,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2355,6 +2682,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2370,6 +2702,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2398,7 +2740,7 @@ pub mod tables {
 /// Reads `x` (inputs of aero.dml in SI (DAVE-ML varIDs: vt, alpha, beta, p, q, r, el, ail, rdr)); writes `y` (outputs of aero.dml in SI (varIDs: cbar, bspan, sref, cx, cy, cz, cl, cm, cn)).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 129 — 27 add, 24 mul, 23 if_else_zero, 18 table, 10 div, 10 lt, 10 not, 3 neg, 1 inv, 1 sq, 1 sub, 1 twice.
+/// Operations: 129 — 34 mul, 27 add, 23 if_else_zero, 18 table, 10 lt, 10 not, 3 neg, 1 inv, 1 sq, 1 sub, 1 twice.
 ///
 /// IR instructions before optimization: 168.
 #[inline]
@@ -2412,7 +2754,7 @@ pub fn nesc_f16_aero<T: crate::Real>(x: &[T; 9], y: &mut [T; 9]) {
     let x_elevatordeflection = x[6];
     let x_ailerondeflection = x[7];
     let x_rudderdeflection = x[8];
-    let w0 = x_angleofattack / T::literal(0.017453292519943295f64);
+    let w0 = x_angleofattack * T::literal(57.29577951308232f64);
     let w1 = w0 < T::literal(-10.0f64);
     let w2 = if w1 { T::literal(-10.0f64) } else { T::zero() };
     let w3 = !w1;
@@ -2423,7 +2765,7 @@ pub fn nesc_f16_aero<T: crate::Real>(x: &[T; 9], y: &mut [T; 9]) {
     let w8 = w5 + w7;
     let w9 = if w3 { w8 } else { T::zero() };
     let w10 = w2 + w9;
-    let w11 = x_elevatordeflection / T::literal(0.017453292519943295f64);
+    let w11 = x_elevatordeflection * T::literal(57.29577951308232f64);
     let w12 = w11 < T::literal(-24.0f64);
     let w13 = if w12 { T::literal(-24.0f64) } else { T::zero() };
     let w14 = !w12;
@@ -2434,8 +2776,15 @@ pub fn nesc_f16_aero<T: crate::Real>(x: &[T; 9], y: &mut [T; 9]) {
     let w19 = w16 + w18;
     let w20 = if w14 { w19 } else { T::zero() };
     let w21 = w13 + w20;
-    let (w22, [_, _]) = tables::nesc_f16_aero_cx_table_def::lookup(w10, w21);
-    let w23 = x_trueairspeed / T::literal(0.3048f64);
+    let cell32_0 = tables::nesc_f16_aero_cx_table_def::cell0(w10);
+    let cell32_1 = tables::nesc_f16_aero_cx_table_def::cell1(w21);
+    let (w22, [_, _]) = tables::nesc_f16_aero_cx_table_def::lookup_at(
+        w10,
+        cell32_0,
+        w21,
+        cell32_1,
+    );
+    let w23 = x_trueairspeed * T::literal(3.280839895013123f64);
     let w24 = w23 < T::literal(0.1f64);
     let w25 = if w24 { T::literal(0.1f64) } else { T::zero() };
     let w26 = !w24;
@@ -2445,36 +2794,36 @@ pub fn nesc_f16_aero<T: crate::Real>(x: &[T; 9], y: &mut [T; 9]) {
     let w30 = T::one() / w29;
     let w31 = x_bodyangularrate_pitch * w30;
     let w32 = w31 * T::literal(11.32f64);
-    let (w33, [_]) = tables::nesc_f16_aero_cxq_table_def::lookup(w10);
+    let (w33, [_]) = tables::nesc_f16_aero_cxq_table_def::lookup_at(w10, cell32_0);
     let w34 = w32 * w33;
     let w35 = w22 + w34;
-    let w36 = x_angleofsideslip / T::literal(0.017453292519943295f64);
+    let w36 = x_angleofsideslip * T::literal(57.29577951308232f64);
     let w37 = w36 * T::literal(-0.02f64);
-    let w38 = x_ailerondeflection / T::literal(0.017453292519943295f64);
-    let w39 = w38 / T::literal(20.0f64);
+    let w38 = x_ailerondeflection * T::literal(57.29577951308232f64);
+    let w39 = w38 * T::literal(0.05f64);
     let w40 = w39 * T::literal(0.021f64);
     let w41 = w37 + w40;
-    let w42 = x_rudderdeflection / T::literal(0.017453292519943295f64);
-    let w43 = w42 / T::literal(30.0f64);
+    let w42 = x_rudderdeflection * T::literal(57.29577951308232f64);
+    let w43 = w42 * T::literal(0.03333333333333333f64);
     let w44 = w43 * T::literal(0.086f64);
     let w45 = w41 + w44;
     let w46 = w30 * T::literal(30.0f64);
-    let (w47, [_]) = tables::nesc_f16_aero_cyp_table_def::lookup(w10);
+    let (w47, [_]) = tables::nesc_f16_aero_cyp_table_def::lookup_at(w10, cell32_0);
     let w48 = w47 * x_bodyangularrate_roll;
-    let (w49, [_]) = tables::nesc_f16_aero_cyr_table_def::lookup(w10);
+    let (w49, [_]) = tables::nesc_f16_aero_cyr_table_def::lookup_at(w10, cell32_0);
     let w50 = w49 * x_bodyangularrate_yaw;
     let w51 = w48 + w50;
     let w52 = w46 * w51;
     let w53 = w45 + w52;
-    let (w54, [_]) = tables::nesc_f16_aero_cz0_table_def::lookup(w10);
-    let w55 = w36 / T::literal(57.29577957855229f64);
+    let (w54, [_]) = tables::nesc_f16_aero_cz0_table_def::lookup_at(w10, cell32_0);
+    let w55 = w36 * T::literal(0.017453292500000002f64);
     let w56 = w55 * w55;
     let w57 = T::one() - w56;
     let w58 = w54 * w57;
-    let w59 = w11 / T::literal(25.0f64);
+    let w59 = w11 * T::literal(0.04f64);
     let w60 = w59 * T::literal(-0.19f64);
     let w61 = w58 + w60;
-    let (w62, [_]) = tables::nesc_f16_aero_czq_table_def::lookup(w10);
+    let (w62, [_]) = tables::nesc_f16_aero_czq_table_def::lookup_at(w10, cell32_0);
     let w63 = w32 * w62;
     let w64 = w61 + w63;
     let w65 = w36 < T::zero();
@@ -2491,7 +2840,13 @@ pub fn nesc_f16_aero<T: crate::Real>(x: &[T; 9], y: &mut [T; 9]) {
     let w76 = if w75 { w70 } else { T::zero() };
     let w77 = w74 + w76;
     let w78 = if w72 { w77 } else { T::zero() };
-    let (w79, [_, _]) = tables::nesc_f16_aero_cl0_table_def::lookup(w10, w78);
+    let cell116_1 = tables::nesc_f16_aero_cl0_table_def::cell1(w78);
+    let (w79, [_, _]) = tables::nesc_f16_aero_cl0_table_def::lookup_at(
+        w10,
+        cell32_0,
+        w78,
+        cell116_1,
+    );
     let w80 = -w79;
     let w81 = if w65 { w80 } else { T::zero() };
     let w82 = if w68 { w79 } else { T::zero() };
@@ -2506,37 +2861,68 @@ pub fn nesc_f16_aero<T: crate::Real>(x: &[T; 9], y: &mut [T; 9]) {
     let w91 = w88 + w90;
     let w92 = if w86 { w91 } else { T::zero() };
     let w93 = w85 + w92;
-    let (w94, [_, _]) = tables::nesc_f16_aero_dlda_table_def::lookup(w10, w93);
+    let cell133_1 = tables::nesc_f16_aero_dlda_table_def::cell1(w93);
+    let (w94, [_, _]) = tables::nesc_f16_aero_dlda_table_def::lookup_at(
+        w10,
+        cell32_0,
+        w93,
+        cell133_1,
+    );
     let w95 = w39 * w94;
     let w96 = w83 + w95;
-    let (w97, [_, _]) = tables::nesc_f16_aero_dldr_table_def::lookup(w10, w93);
+    let (w97, [_, _]) = tables::nesc_f16_aero_dldr_table_def::lookup_at(
+        w10,
+        cell32_0,
+        w93,
+        cell133_1,
+    );
     let w98 = w43 * w97;
     let w99 = w96 + w98;
-    let (w100, [_]) = tables::nesc_f16_aero_clp_table_def::lookup(w10);
+    let (w100, [_]) = tables::nesc_f16_aero_clp_table_def::lookup_at(w10, cell32_0);
     let w101 = x_bodyangularrate_roll * w100;
-    let (w102, [_]) = tables::nesc_f16_aero_clr_table_def::lookup(w10);
+    let (w102, [_]) = tables::nesc_f16_aero_clr_table_def::lookup_at(w10, cell32_0);
     let w103 = x_bodyangularrate_yaw * w102;
     let w104 = w101 + w103;
     let w105 = w46 * w104;
     let w106 = w99 + w105;
-    let (w107, [_, _]) = tables::nesc_f16_aero_cm0_table_def::lookup(w10, w21);
-    let (w108, [_]) = tables::nesc_f16_aero_cmq_table_def::lookup(w10);
+    let (w107, [_, _]) = tables::nesc_f16_aero_cm0_table_def::lookup_at(
+        w10,
+        cell32_0,
+        w21,
+        cell32_1,
+    );
+    let (w108, [_]) = tables::nesc_f16_aero_cmq_table_def::lookup_at(w10, cell32_0);
     let w109 = w32 * w108;
     let w110 = w107 + w109;
-    let (w111, [_, _]) = tables::nesc_f16_aero_cn0_table_def::lookup(w10, w78);
+    let (w111, [_, _]) = tables::nesc_f16_aero_cn0_table_def::lookup_at(
+        w10,
+        cell32_0,
+        w78,
+        cell116_1,
+    );
     let w112 = -w111;
     let w113 = if w65 { w112 } else { T::zero() };
     let w114 = if w68 { w111 } else { T::zero() };
     let w115 = w113 + w114;
-    let (w116, [_, _]) = tables::nesc_f16_aero_dnda_table_def::lookup(w10, w93);
+    let (w116, [_, _]) = tables::nesc_f16_aero_dnda_table_def::lookup_at(
+        w10,
+        cell32_0,
+        w93,
+        cell133_1,
+    );
     let w117 = w39 * w116;
     let w118 = w115 + w117;
-    let (w119, [_, _]) = tables::nesc_f16_aero_dndr_table_def::lookup(w10, w93);
+    let (w119, [_, _]) = tables::nesc_f16_aero_dndr_table_def::lookup_at(
+        w10,
+        cell32_0,
+        w93,
+        cell133_1,
+    );
     let w120 = w43 * w119;
     let w121 = w118 + w120;
-    let (w122, [_]) = tables::nesc_f16_aero_cnp_table_def::lookup(w10);
+    let (w122, [_]) = tables::nesc_f16_aero_cnp_table_def::lookup_at(w10, cell32_0);
     let w123 = x_bodyangularrate_roll * w122;
-    let (w124, [_]) = tables::nesc_f16_aero_cnr_table_def::lookup(w10);
+    let (w124, [_]) = tables::nesc_f16_aero_cnr_table_def::lookup_at(w10, cell32_0);
     let w125 = x_bodyangularrate_yaw * w124;
     let w126 = w123 + w125;
     let w127 = w46 * w126;
@@ -2633,7 +3019,7 @@ fn nesc_f16_aero_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
     let x_elevatordeflection = L::load(&x[6]);
     let x_ailerondeflection = L::load(&x[7]);
     let x_rudderdeflection = L::load(&x[8]);
-    let w0 = x_angleofattack / L::splat(T::literal(0.017453292519943295f64));
+    let w0 = x_angleofattack * L::splat(T::literal(57.29577951308232f64));
     let w1 = L::less(w0, L::splat(T::literal(-10.0f64)));
     let w2 = L::select(w1, L::splat(T::literal(-10.0f64)), L::splat(T::zero()));
     let w3 = L::not(w1);
@@ -2644,7 +3030,7 @@ fn nesc_f16_aero_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
     let w8 = w5 + w7;
     let w9 = L::select(w3, w8, L::splat(T::zero()));
     let w10 = w2 + w9;
-    let w11 = x_elevatordeflection / L::splat(T::literal(0.017453292519943295f64));
+    let w11 = x_elevatordeflection * L::splat(T::literal(57.29577951308232f64));
     let w12 = L::less(w11, L::splat(T::literal(-24.0f64)));
     let w13 = L::select(w12, L::splat(T::literal(-24.0f64)), L::splat(T::zero()));
     let w14 = L::not(w12);
@@ -2659,7 +3045,7 @@ fn nesc_f16_aero_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
         [w10, w21],
         |[a0, a1]| tables::nesc_f16_aero_cx_table_def::lookup(a0, a1),
     );
-    let w23 = x_trueairspeed / L::splat(T::literal(0.3048f64));
+    let w23 = x_trueairspeed * L::splat(T::literal(3.280839895013123f64));
     let w24 = L::less(w23, L::splat(T::literal(0.1f64)));
     let w25 = L::select(w24, L::splat(T::literal(0.1f64)), L::splat(T::zero()));
     let w26 = L::not(w24);
@@ -2675,14 +3061,14 @@ fn nesc_f16_aero_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
     );
     let w34 = w32 * w33;
     let w35 = w22 + w34;
-    let w36 = x_angleofsideslip / L::splat(T::literal(0.017453292519943295f64));
+    let w36 = x_angleofsideslip * L::splat(T::literal(57.29577951308232f64));
     let w37 = w36 * L::splat(T::literal(-0.02f64));
-    let w38 = x_ailerondeflection / L::splat(T::literal(0.017453292519943295f64));
-    let w39 = w38 / L::splat(T::literal(20.0f64));
+    let w38 = x_ailerondeflection * L::splat(T::literal(57.29577951308232f64));
+    let w39 = w38 * L::splat(T::literal(0.05f64));
     let w40 = w39 * L::splat(T::literal(0.021f64));
     let w41 = w37 + w40;
-    let w42 = x_rudderdeflection / L::splat(T::literal(0.017453292519943295f64));
-    let w43 = w42 / L::splat(T::literal(30.0f64));
+    let w42 = x_rudderdeflection * L::splat(T::literal(57.29577951308232f64));
+    let w43 = w42 * L::splat(T::literal(0.03333333333333333f64));
     let w44 = w43 * L::splat(T::literal(0.086f64));
     let w45 = w41 + w44;
     let w46 = w30 * L::splat(T::literal(30.0f64));
@@ -2703,11 +3089,11 @@ fn nesc_f16_aero_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
         [w10],
         |[a0]| tables::nesc_f16_aero_cz0_table_def::lookup(a0),
     );
-    let w55 = w36 / L::splat(T::literal(57.29577957855229f64));
+    let w55 = w36 * L::splat(T::literal(0.017453292500000002f64));
     let w56 = w55 * w55;
     let w57 = L::splat(T::one()) - w56;
     let w58 = w54 * w57;
-    let w59 = w11 / L::splat(T::literal(25.0f64));
+    let w59 = w11 * L::splat(T::literal(0.04f64));
     let w60 = w59 * L::splat(T::literal(-0.19f64));
     let w61 = w58 + w60;
     let (w62, [_]) = L::lookup(

@@ -240,6 +240,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -255,6 +260,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[4]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -270,6 +280,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(3);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -362,6 +386,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -377,6 +406,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -436,6 +475,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -451,6 +495,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -510,6 +564,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -525,6 +584,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -584,6 +653,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -599,6 +673,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -658,6 +742,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -673,6 +762,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -807,6 +906,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -822,6 +926,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -837,6 +946,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1004,6 +1127,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [_deg] and [_deg] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1019,6 +1147,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -1034,6 +1167,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1201,6 +1348,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [_deg] and [_deg] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1216,6 +1368,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -1231,6 +1388,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1323,6 +1494,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1338,6 +1514,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1397,6 +1583,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1412,6 +1603,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1522,6 +1723,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1537,6 +1743,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[4]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -1552,6 +1763,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(3);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1644,6 +1869,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1659,6 +1889,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1793,6 +2033,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1808,6 +2053,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -1823,6 +2073,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1990,6 +2254,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [_deg] and [_deg] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2005,6 +2274,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -2020,6 +2294,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2187,6 +2475,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [_deg] and [_deg] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2202,6 +2495,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -2217,6 +2515,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2309,6 +2621,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2324,6 +2641,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2383,6 +2710,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2398,6 +2730,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2426,7 +2768,7 @@ pub mod tables {
 /// Reads `x` (inputs of aero.dml in SI (DAVE-ML varIDs: vt, alpha, beta, p, q, r, el, ail, rdr)); writes `dy_dx` (Jacobian of the outputs with respect to the inputs (SI)).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 360 — 125 mul, 123 add, 47 if_else_zero, 18 table, 13 neg, 10 lt, 10 not, 9 div, 2 sub, 1 inv, 1 sq, 1 twice.
+/// Operations: 360 — 134 mul, 123 add, 47 if_else_zero, 18 table, 13 neg, 10 lt, 10 not, 2 sub, 1 inv, 1 sq, 1 twice.
 ///
 /// IR instructions before optimization: 507.
 #[inline]
@@ -2440,7 +2782,7 @@ pub fn nesc_f16_aero_jacobian<T: crate::Real>(x: &[T; 9], dy_dx: &mut [T; 34]) {
     let x_elevatordeflection = x[6];
     let x_ailerondeflection = x[7];
     let x_rudderdeflection = x[8];
-    let w0 = x_angleofattack / T::literal(0.017453292519943295f64);
+    let w0 = x_angleofattack * T::literal(57.29577951308232f64);
     let w1 = w0 < T::literal(-10.0f64);
     let w2 = if w1 { T::literal(-10.0f64) } else { T::zero() };
     let w3 = !w1;
@@ -2451,7 +2793,7 @@ pub fn nesc_f16_aero_jacobian<T: crate::Real>(x: &[T; 9], dy_dx: &mut [T; 34]) {
     let w8 = w5 + w7;
     let w9 = if w3 { w8 } else { T::zero() };
     let w10 = w2 + w9;
-    let w11 = x_elevatordeflection / T::literal(0.017453292519943295f64);
+    let w11 = x_elevatordeflection * T::literal(57.29577951308232f64);
     let w12 = w11 < T::literal(-24.0f64);
     let w13 = if w12 { T::literal(-24.0f64) } else { T::zero() };
     let w14 = !w12;
@@ -2462,14 +2804,21 @@ pub fn nesc_f16_aero_jacobian<T: crate::Real>(x: &[T; 9], dy_dx: &mut [T; 34]) {
     let w19 = w16 + w18;
     let w20 = if w14 { w19 } else { T::zero() };
     let w21 = w13 + w20;
-    let (_, [w22, w24]) = tables::nesc_f16_aero_cx_table_def::lookup(w10, w21);
+    let cell30_0 = tables::nesc_f16_aero_cx_table_def::cell0(w10);
+    let cell30_1 = tables::nesc_f16_aero_cx_table_def::cell1(w21);
+    let (_, [w22, w24]) = tables::nesc_f16_aero_cx_table_def::lookup_at(
+        w10,
+        cell30_0,
+        w21,
+        cell30_1,
+    );
     let w23 = w22 * T::zero();
     let w25 = w24 * T::zero();
     let w26 = w23 + w25;
-    let w27 = x_trueairspeed / T::literal(0.3048f64);
+    let w27 = x_trueairspeed * T::literal(3.280839895013123f64);
     let w28 = w27 < T::literal(0.1f64);
     let w29 = !w28;
-    let (w30, [w43]) = tables::nesc_f16_aero_cxq_table_def::lookup(w10);
+    let (w30, [w43]) = tables::nesc_f16_aero_cxq_table_def::lookup_at(w10, cell30_0);
     let w31 = if w28 { T::literal(0.1f64) } else { T::zero() };
     let w32 = if w29 { w27 } else { T::zero() };
     let w33 = w31 + w32;
@@ -2486,9 +2835,9 @@ pub fn nesc_f16_aero_jacobian<T: crate::Real>(x: &[T; 9], dy_dx: &mut [T; 34]) {
     let w45 = w42 * w44;
     let w46 = w41 + w45;
     let w47 = w26 + w46;
-    let (w48, [w59]) = tables::nesc_f16_aero_cyp_table_def::lookup(w10);
+    let (w48, [w59]) = tables::nesc_f16_aero_cyp_table_def::lookup_at(w10, cell30_0);
     let w49 = w48 * x_bodyangularrate_roll;
-    let (w50, [w62]) = tables::nesc_f16_aero_cyr_table_def::lookup(w10);
+    let (w50, [w62]) = tables::nesc_f16_aero_cyr_table_def::lookup_at(w10, cell30_0);
     let w51 = w50 * x_bodyangularrate_yaw;
     let w52 = w49 + w51;
     let w53 = w35 * T::literal(30.0f64);
@@ -2504,14 +2853,14 @@ pub fn nesc_f16_aero_jacobian<T: crate::Real>(x: &[T; 9], dy_dx: &mut [T; 34]) {
     let w65 = w61 + w64;
     let w66 = w53 * w65;
     let w67 = w58 + w66;
-    let w68 = x_angleofsideslip / T::literal(0.017453292519943295f64);
-    let w69 = w68 / T::literal(57.29577957855229f64);
+    let w68 = x_angleofsideslip * T::literal(57.29577951308232f64);
+    let w69 = w68 * T::literal(0.017453292500000002f64);
     let w70 = w69 * w69;
     let w71 = T::one() - w70;
-    let (w274, [w72]) = tables::nesc_f16_aero_cz0_table_def::lookup(w10);
+    let (w274, [w72]) = tables::nesc_f16_aero_cz0_table_def::lookup_at(w10, cell30_0);
     let w73 = w72 * T::zero();
     let w74 = w71 * w73;
-    let (w75, [w79]) = tables::nesc_f16_aero_czq_table_def::lookup(w10);
+    let (w75, [w79]) = tables::nesc_f16_aero_czq_table_def::lookup_at(w10, cell30_0);
     let w76 = w38 * w75;
     let w77 = -w76;
     let w78 = if w29 { w77 } else { T::zero() };
@@ -2533,7 +2882,13 @@ pub fn nesc_f16_aero_jacobian<T: crate::Real>(x: &[T; 9], dy_dx: &mut [T; 34]) {
     let w95 = if w94 { w89 } else { T::zero() };
     let w96 = w93 + w95;
     let w97 = if w91 { w96 } else { T::zero() };
-    let (_, [w98, w100]) = tables::nesc_f16_aero_cl0_table_def::lookup(w10, w97);
+    let cell125_1 = tables::nesc_f16_aero_cl0_table_def::cell1(w97);
+    let (_, [w98, w100]) = tables::nesc_f16_aero_cl0_table_def::lookup_at(
+        w10,
+        cell30_0,
+        w97,
+        cell125_1,
+    );
     let w99 = w98 * T::zero();
     let w101 = w100 * T::zero();
     let w102 = w99 + w101;
@@ -2541,8 +2896,8 @@ pub fn nesc_f16_aero_jacobian<T: crate::Real>(x: &[T; 9], dy_dx: &mut [T; 34]) {
     let w104 = if w84 { w103 } else { T::zero() };
     let w105 = if w87 { w102 } else { T::zero() };
     let w106 = w104 + w105;
-    let w107 = x_ailerondeflection / T::literal(0.017453292519943295f64);
-    let w108 = w107 / T::literal(20.0f64);
+    let w107 = x_ailerondeflection * T::literal(57.29577951308232f64);
+    let w108 = w107 * T::literal(0.05f64);
     let w109 = w68 < T::literal(-30.0f64);
     let w110 = if w109 { T::literal(-30.0f64) } else { T::zero() };
     let w111 = !w109;
@@ -2553,23 +2908,34 @@ pub fn nesc_f16_aero_jacobian<T: crate::Real>(x: &[T; 9], dy_dx: &mut [T; 34]) {
     let w116 = w113 + w115;
     let w117 = if w111 { w116 } else { T::zero() };
     let w118 = w110 + w117;
-    let (w359, [w119, w121]) = tables::nesc_f16_aero_dlda_table_def::lookup(w10, w118);
+    let cell150_1 = tables::nesc_f16_aero_dlda_table_def::cell1(w118);
+    let (w359, [w119, w121]) = tables::nesc_f16_aero_dlda_table_def::lookup_at(
+        w10,
+        cell30_0,
+        w118,
+        cell150_1,
+    );
     let w120 = w119 * T::zero();
     let w122 = w121 * T::zero();
     let w123 = w120 + w122;
     let w124 = w108 * w123;
     let w125 = w106 + w124;
-    let w126 = x_rudderdeflection / T::literal(0.017453292519943295f64);
-    let w127 = w126 / T::literal(30.0f64);
-    let (w372, [w128, w130]) = tables::nesc_f16_aero_dldr_table_def::lookup(w10, w118);
+    let w126 = x_rudderdeflection * T::literal(57.29577951308232f64);
+    let w127 = w126 * T::literal(0.03333333333333333f64);
+    let (w372, [w128, w130]) = tables::nesc_f16_aero_dldr_table_def::lookup_at(
+        w10,
+        cell30_0,
+        w118,
+        cell150_1,
+    );
     let w129 = w128 * T::zero();
     let w131 = w130 * T::zero();
     let w132 = w129 + w131;
     let w133 = w127 * w132;
     let w134 = w125 + w133;
-    let (w135, [w143]) = tables::nesc_f16_aero_clp_table_def::lookup(w10);
+    let (w135, [w143]) = tables::nesc_f16_aero_clp_table_def::lookup_at(w10, cell30_0);
     let w136 = x_bodyangularrate_roll * w135;
-    let (w137, [w146]) = tables::nesc_f16_aero_clr_table_def::lookup(w10);
+    let (w137, [w146]) = tables::nesc_f16_aero_clr_table_def::lookup_at(w10, cell30_0);
     let w138 = x_bodyangularrate_yaw * w137;
     let w139 = w136 + w138;
     let w140 = w55 * w139;
@@ -2583,11 +2949,16 @@ pub fn nesc_f16_aero_jacobian<T: crate::Real>(x: &[T; 9], dy_dx: &mut [T; 34]) {
     let w150 = w53 * w149;
     let w151 = w142 + w150;
     let w152 = w134 + w151;
-    let (_, [w153, w155]) = tables::nesc_f16_aero_cm0_table_def::lookup(w10, w21);
+    let (_, [w153, w155]) = tables::nesc_f16_aero_cm0_table_def::lookup_at(
+        w10,
+        cell30_0,
+        w21,
+        cell30_1,
+    );
     let w154 = w153 * T::zero();
     let w156 = w155 * T::zero();
     let w157 = w154 + w156;
-    let (w158, [w162]) = tables::nesc_f16_aero_cmq_table_def::lookup(w10);
+    let (w158, [w162]) = tables::nesc_f16_aero_cmq_table_def::lookup_at(w10, cell30_0);
     let w159 = w38 * w158;
     let w160 = -w159;
     let w161 = if w29 { w160 } else { T::zero() };
@@ -2595,7 +2966,12 @@ pub fn nesc_f16_aero_jacobian<T: crate::Real>(x: &[T; 9], dy_dx: &mut [T; 34]) {
     let w164 = w42 * w163;
     let w165 = w161 + w164;
     let w166 = w157 + w165;
-    let (_, [w167, w169]) = tables::nesc_f16_aero_cn0_table_def::lookup(w10, w97);
+    let (_, [w167, w169]) = tables::nesc_f16_aero_cn0_table_def::lookup_at(
+        w10,
+        cell30_0,
+        w97,
+        cell125_1,
+    );
     let w168 = w167 * T::zero();
     let w170 = w169 * T::zero();
     let w171 = w168 + w170;
@@ -2603,21 +2979,31 @@ pub fn nesc_f16_aero_jacobian<T: crate::Real>(x: &[T; 9], dy_dx: &mut [T; 34]) {
     let w173 = if w84 { w172 } else { T::zero() };
     let w174 = if w87 { w171 } else { T::zero() };
     let w175 = w173 + w174;
-    let (w365, [w176, w178]) = tables::nesc_f16_aero_dnda_table_def::lookup(w10, w118);
+    let (w365, [w176, w178]) = tables::nesc_f16_aero_dnda_table_def::lookup_at(
+        w10,
+        cell30_0,
+        w118,
+        cell150_1,
+    );
     let w177 = w176 * T::zero();
     let w179 = w178 * T::zero();
     let w180 = w177 + w179;
     let w181 = w108 * w180;
     let w182 = w175 + w181;
-    let (w377, [w183, w185]) = tables::nesc_f16_aero_dndr_table_def::lookup(w10, w118);
+    let (w377, [w183, w185]) = tables::nesc_f16_aero_dndr_table_def::lookup_at(
+        w10,
+        cell30_0,
+        w118,
+        cell150_1,
+    );
     let w184 = w183 * T::zero();
     let w186 = w185 * T::zero();
     let w187 = w184 + w186;
     let w188 = w127 * w187;
     let w189 = w182 + w188;
-    let (w190, [w198]) = tables::nesc_f16_aero_cnp_table_def::lookup(w10);
+    let (w190, [w198]) = tables::nesc_f16_aero_cnp_table_def::lookup_at(w10, cell30_0);
     let w191 = x_bodyangularrate_roll * w190;
-    let (w192, [w201]) = tables::nesc_f16_aero_cnr_table_def::lookup(w10);
+    let (w192, [w201]) = tables::nesc_f16_aero_cnr_table_def::lookup_at(w10, cell30_0);
     let w193 = x_bodyangularrate_yaw * w192;
     let w194 = w191 + w193;
     let w195 = w55 * w194;
@@ -2918,7 +3304,7 @@ fn nesc_f16_aero_jacobian_batch_lanes<
     let x_elevatordeflection = L::load(&x[6]);
     let x_ailerondeflection = L::load(&x[7]);
     let x_rudderdeflection = L::load(&x[8]);
-    let w0 = x_angleofattack / L::splat(T::literal(0.017453292519943295f64));
+    let w0 = x_angleofattack * L::splat(T::literal(57.29577951308232f64));
     let w1 = L::less(w0, L::splat(T::literal(-10.0f64)));
     let w2 = L::select(w1, L::splat(T::literal(-10.0f64)), L::splat(T::zero()));
     let w3 = L::not(w1);
@@ -2929,7 +3315,7 @@ fn nesc_f16_aero_jacobian_batch_lanes<
     let w8 = w5 + w7;
     let w9 = L::select(w3, w8, L::splat(T::zero()));
     let w10 = w2 + w9;
-    let w11 = x_elevatordeflection / L::splat(T::literal(0.017453292519943295f64));
+    let w11 = x_elevatordeflection * L::splat(T::literal(57.29577951308232f64));
     let w12 = L::less(w11, L::splat(T::literal(-24.0f64)));
     let w13 = L::select(w12, L::splat(T::literal(-24.0f64)), L::splat(T::zero()));
     let w14 = L::not(w12);
@@ -2947,7 +3333,7 @@ fn nesc_f16_aero_jacobian_batch_lanes<
     let w23 = w22 * L::splat(T::zero());
     let w25 = w24 * L::splat(T::zero());
     let w26 = w23 + w25;
-    let w27 = x_trueairspeed / L::splat(T::literal(0.3048f64));
+    let w27 = x_trueairspeed * L::splat(T::literal(3.280839895013123f64));
     let w28 = L::less(w27, L::splat(T::literal(0.1f64)));
     let w29 = L::not(w28);
     let (w30, [w43]) = L::lookup(
@@ -2994,8 +3380,8 @@ fn nesc_f16_aero_jacobian_batch_lanes<
     let w65 = w61 + w64;
     let w66 = w53 * w65;
     let w67 = w58 + w66;
-    let w68 = x_angleofsideslip / L::splat(T::literal(0.017453292519943295f64));
-    let w69 = w68 / L::splat(T::literal(57.29577957855229f64));
+    let w68 = x_angleofsideslip * L::splat(T::literal(57.29577951308232f64));
+    let w69 = w68 * L::splat(T::literal(0.017453292500000002f64));
     let w70 = w69 * w69;
     let w71 = L::splat(T::one()) - w70;
     let (w274, [w72]) = L::lookup(
@@ -3040,8 +3426,8 @@ fn nesc_f16_aero_jacobian_batch_lanes<
     let w104 = L::select(w84, w103, L::splat(T::zero()));
     let w105 = L::select(w87, w102, L::splat(T::zero()));
     let w106 = w104 + w105;
-    let w107 = x_ailerondeflection / L::splat(T::literal(0.017453292519943295f64));
-    let w108 = w107 / L::splat(T::literal(20.0f64));
+    let w107 = x_ailerondeflection * L::splat(T::literal(57.29577951308232f64));
+    let w108 = w107 * L::splat(T::literal(0.05f64));
     let w109 = L::less(w68, L::splat(T::literal(-30.0f64)));
     let w110 = L::select(w109, L::splat(T::literal(-30.0f64)), L::splat(T::zero()));
     let w111 = L::not(w109);
@@ -3061,8 +3447,8 @@ fn nesc_f16_aero_jacobian_batch_lanes<
     let w123 = w120 + w122;
     let w124 = w108 * w123;
     let w125 = w106 + w124;
-    let w126 = x_rudderdeflection / L::splat(T::literal(0.017453292519943295f64));
-    let w127 = w126 / L::splat(T::literal(30.0f64));
+    let w126 = x_rudderdeflection * L::splat(T::literal(57.29577951308232f64));
+    let w127 = w126 * L::splat(T::literal(0.03333333333333333f64));
     let (w372, [w128, w130]) = L::lookup(
         [w10, w118],
         |[a0, a1]| tables::nesc_f16_aero_dldr_table_def::lookup(a0, a1),

@@ -266,6 +266,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -281,6 +286,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[4]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -296,6 +306,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(3);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -388,6 +412,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -403,6 +432,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -478,6 +517,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lb] and [lb] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -493,6 +537,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[5]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -508,6 +557,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, outside1) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -585,6 +648,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lb] and [lb] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -600,6 +668,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[5]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -615,6 +688,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, outside1) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -723,6 +810,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lb] and [lb] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -738,6 +830,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[5]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -753,6 +850,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, outside1) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -845,6 +956,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -860,6 +976,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -919,6 +1045,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -934,6 +1065,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1044,6 +1185,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1059,6 +1205,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[4]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -1074,6 +1225,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(3);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1166,6 +1331,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1181,6 +1351,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1240,6 +1420,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1255,6 +1440,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1314,6 +1509,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1329,6 +1529,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1463,6 +1673,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1478,6 +1693,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -1493,6 +1713,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1660,6 +1894,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [_deg] and [_deg] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1675,6 +1914,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -1690,6 +1934,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1857,6 +2115,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [_deg] and [_deg] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1872,6 +2135,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -1887,6 +2155,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1979,6 +2261,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1994,6 +2281,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2053,6 +2350,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2068,6 +2370,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2202,6 +2514,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2217,6 +2534,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -2232,6 +2554,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2399,6 +2735,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [_deg] and [_deg] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2414,6 +2755,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -2429,6 +2775,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2596,6 +2956,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [_deg] and [_deg] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2611,6 +2976,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -2626,6 +2996,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2718,6 +3102,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2733,6 +3122,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2792,6 +3191,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2807,6 +3211,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2835,7 +3249,7 @@ pub mod tables {
 /// Reads `x` (state), `u` (controls: throttle (PLA/100 %), elevator (TED +), aileron (+ left roll), rudder (TEL +)) and `p` (centre of mass (% MAC; moments transferred from 35 %), mass, gravity); writes `dxdot_du` (Jacobian of the state derivative with respect to the input).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 343 — 122 mul, 70 add, 43 if_else_zero, 21 table, 17 lt, 17 not, 16 sub, 13 div, 6 inv, 6 neg, 4 sq, 2 constpow, 2 sqrt, 1 asin, 1 atan2, 1 exp, 1 twice.
+/// Operations: 343 — 135 mul, 70 add, 43 if_else_zero, 21 table, 17 lt, 17 not, 16 sub, 6 inv, 6 neg, 4 sq, 2 constpow, 2 sqrt, 1 asin, 1 atan2, 1 exp, 1 twice.
 ///
 /// IR instructions before optimization: 433.
 ///
@@ -2869,8 +3283,8 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w6 = w3 * T::literal(-0.0065f64);
     let w7 = T::literal(288.15f64) - w6;
     let w8 = if w5 {
-        let w9 = w7 / T::literal(288.15f64);
-        let w10 = w9.powf(T::literal(5.255879812716677f64));
+        let w9 = w7 * T::literal(0.00347041471455839f64);
+        let w10 = w9.exp_log_pow(T::literal(5.255879812716677f64));
         let w11 = w10 * T::literal(101325.0f64);
         w11
     } else {
@@ -2886,7 +3300,7 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
         let w19 = if w13 {
             let w20 = w3 + T::literal(11000.0f64);
             let w21 = w20 * T::literal(-9.80665f64);
-            let w22 = w21 / T::literal(62190.00428549999f64);
+            let w22 = w21 * T::literal(0.000016079754479662522f64);
             let w23 = -w22;
             let w24 = w23.exp();
             let w25 = w24 * T::literal(22632.040095007793f64);
@@ -2895,8 +3309,8 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
             T::zero()
         };
         let w26 = if w14 {
-            let w27 = w17 / T::literal(216.64999999999998f64);
-            let w28 = w27.powf(T::literal(-34.1632187826584f64));
+            let w27 = w17 * T::literal(0.004615739672282484f64);
+            let w28 = w27.exp_log_pow(T::literal(-34.1632187826584f64));
             let w29 = w28 * T::literal(5474.877424281044f64);
             w29
         } else {
@@ -2928,7 +3342,7 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w49 = w47 * w48;
     let w50 = w49 * T::literal(27.870912f64);
     let w51 = x_w.poly_atan2(x_u);
-    let w52 = w51 / T::literal(0.017453292519943295f64);
+    let w52 = w51 * T::literal(57.29577951308232f64);
     let w53 = w52 < T::literal(-10.0f64);
     let w54 = if w53 { T::literal(-10.0f64) } else { T::zero() };
     let w55 = !w53;
@@ -2939,7 +3353,7 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w60 = w57 + w59;
     let w61 = if w55 { w60 } else { T::zero() };
     let w62 = w54 + w61;
-    let w63 = u_elevator / T::literal(0.017453292519943295f64);
+    let w63 = u_elevator * T::literal(57.29577951308232f64);
     let w64 = w63 < T::literal(-24.0f64);
     let w65 = if w64 { T::literal(-24.0f64) } else { T::zero() };
     let w66 = !w64;
@@ -2950,11 +3364,18 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w71 = w68 + w70;
     let w72 = if w66 { w71 } else { T::zero() };
     let w73 = w65 + w72;
-    let (_, [w74, w76]) = tables::nesc_f16_aero_cx_table_def::lookup(w62, w73);
+    let cell104_0 = tables::nesc_f16_aero_cx_table_def::cell0(w62);
+    let cell104_1 = tables::nesc_f16_aero_cx_table_def::cell1(w73);
+    let (_, [w74, w76]) = tables::nesc_f16_aero_cx_table_def::lookup_at(
+        w62,
+        cell104_0,
+        w73,
+        cell104_1,
+    );
     let w75 = w74 * T::zero();
     let w77 = w76 * T::zero();
     let w78 = w75 + w77;
-    let w79 = w47 / T::literal(0.3048f64);
+    let w79 = w47 * T::literal(3.280839895013123f64);
     let w80 = w79 < T::literal(0.1f64);
     let w81 = if w80 { T::literal(0.1f64) } else { T::zero() };
     let w82 = !w80;
@@ -2964,14 +3385,14 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w86 = T::one() / w85;
     let w87 = x_q * w86;
     let w88 = w87 * T::literal(11.32f64);
-    let (_, [w89]) = tables::nesc_f16_aero_cxq_table_def::lookup(w62);
+    let (_, [w89]) = tables::nesc_f16_aero_cxq_table_def::lookup_at(w62, cell104_0);
     let w90 = w89 * T::zero();
     let w91 = w88 * w90;
     let w92 = w78 + w91;
     let w93 = w50 * w92;
     let w94 = u_throttle * T::literal(100.0f64);
     let w95 = w94 < T::literal(50.0f64);
-    let w96 = x_z_d / T::literal(0.3048f64);
+    let w96 = x_z_d * T::literal(3.280839895013123f64);
     let w97 = -w96;
     let w98 = w97 < T::zero();
     let w99 = !w98;
@@ -2993,11 +3414,23 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w115 = if w114 { w109 } else { T::zero() };
     let w116 = w113 + w115;
     let w117 = if w111 { w116 } else { T::zero() };
-    let (w124, [w118, w120]) = tables::nesc_f16_prop_t_idle_table::lookup(w105, w117);
+    let cell161_0 = tables::nesc_f16_prop_t_idle_table::cell0(w105);
+    let cell161_1 = tables::nesc_f16_prop_t_idle_table::cell1(w117);
+    let (w124, [w118, w120]) = tables::nesc_f16_prop_t_idle_table::lookup_at(
+        w105,
+        cell161_0,
+        w117,
+        cell161_1,
+    );
     let w119 = w118 * T::zero();
     let w121 = w120 * T::zero();
     let w122 = w119 + w121;
-    let (w123, [w127, w129]) = tables::nesc_f16_prop_t_mil_table::lookup(w105, w117);
+    let (w123, [w127, w129]) = tables::nesc_f16_prop_t_mil_table::lookup_at(
+        w105,
+        cell161_0,
+        w117,
+        cell161_1,
+    );
     let w125 = w123 - w124;
     let w126 = w125 * T::literal(100.0f64);
     let w128 = w127 * T::zero();
@@ -3010,7 +3443,12 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w136 = w122 + w135;
     let w137 = if w95 { w136 } else { T::zero() };
     let w138 = !w95;
-    let (w139, [w143, w145]) = tables::nesc_f16_prop_t_max_table::lookup(w105, w117);
+    let (w139, [w143, w145]) = tables::nesc_f16_prop_t_max_table::lookup_at(
+        w105,
+        cell161_0,
+        w117,
+        cell161_1,
+    );
     let w140 = w139 - w123;
     let w141 = w140 * T::literal(100.0f64);
     let w142 = w94 - T::literal(50.0f64);
@@ -3047,25 +3485,30 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w175 = T::one() / w47;
     let w176 = x_v * w175;
     let w177 = w176.poly_asin();
-    let w178 = w177 / T::literal(0.017453292519943295f64);
-    let w179 = w178 / T::literal(57.29577957855229f64);
+    let w178 = w177 * T::literal(57.29577951308232f64);
+    let w179 = w178 * T::literal(0.017453292500000002f64);
     let w180 = w179 * w179;
     let w181 = T::one() - w180;
-    let (_, [w182]) = tables::nesc_f16_aero_cz0_table_def::lookup(w62);
+    let (_, [w182]) = tables::nesc_f16_aero_cz0_table_def::lookup_at(w62, cell104_0);
     let w183 = w182 * T::zero();
     let w184 = w181 * w183;
     let w185 = w184 + T::literal(-0.43544792429942564f64);
-    let (_, [w186]) = tables::nesc_f16_aero_czq_table_def::lookup(w62);
+    let (_, [w186]) = tables::nesc_f16_aero_czq_table_def::lookup_at(w62, cell104_0);
     let w187 = w186 * T::zero();
     let w188 = w88 * w187;
     let w189 = w185 + w188;
     let w190 = w50 * w189;
     let w191 = w157 * w190;
-    let (_, [w192, w194]) = tables::nesc_f16_aero_cm0_table_def::lookup(w62, w73);
+    let (_, [w192, w194]) = tables::nesc_f16_aero_cm0_table_def::lookup_at(
+        w62,
+        cell104_0,
+        w73,
+        cell104_1,
+    );
     let w193 = w192 * T::zero();
     let w195 = w160 * w194;
     let w196 = w193 + w195;
-    let (_, [w197]) = tables::nesc_f16_aero_cmq_table_def::lookup(w62);
+    let (_, [w197]) = tables::nesc_f16_aero_cmq_table_def::lookup_at(w62, cell104_0);
     let w198 = w197 * T::zero();
     let w199 = w88 * w198;
     let w200 = w196 + w199;
@@ -3077,10 +3520,10 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w206 = w202 + w205;
     let w207 = w206 * T::literal(0.000013214644162347536f64);
     let w208 = w86 * T::literal(30.0f64);
-    let (_, [w209]) = tables::nesc_f16_aero_cyp_table_def::lookup(w62);
+    let (_, [w209]) = tables::nesc_f16_aero_cyp_table_def::lookup_at(w62, cell104_0);
     let w210 = w209 * T::zero();
     let w211 = x_p * w210;
-    let (_, [w212]) = tables::nesc_f16_aero_cyr_table_def::lookup(w62);
+    let (_, [w212]) = tables::nesc_f16_aero_cyr_table_def::lookup_at(w62, cell104_0);
     let w213 = w212 * T::zero();
     let w214 = x_r * w213;
     let w215 = w211 + w214;
@@ -3102,7 +3545,13 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w231 = if w230 { w225 } else { T::zero() };
     let w232 = w229 + w231;
     let w233 = if w227 { w232 } else { T::zero() };
-    let (_, [w234, w236]) = tables::nesc_f16_aero_cl0_table_def::lookup(w62, w233);
+    let cell302_1 = tables::nesc_f16_aero_cl0_table_def::cell1(w233);
+    let (_, [w234, w236]) = tables::nesc_f16_aero_cl0_table_def::lookup_at(
+        w62,
+        cell104_0,
+        w233,
+        cell302_1,
+    );
     let w235 = w234 * T::zero();
     let w237 = w236 * T::zero();
     let w238 = w235 + w237;
@@ -3110,8 +3559,8 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w240 = if w220 { w239 } else { T::zero() };
     let w241 = if w223 { w238 } else { T::zero() };
     let w242 = w240 + w241;
-    let w243 = u_aileron / T::literal(0.017453292519943295f64);
-    let w244 = w243 / T::literal(20.0f64);
+    let w243 = u_aileron * T::literal(57.29577951308232f64);
+    let w244 = w243 * T::literal(0.05f64);
     let w245 = w178 < T::literal(-30.0f64);
     let w246 = if w245 { T::literal(-30.0f64) } else { T::zero() };
     let w247 = !w245;
@@ -3122,7 +3571,13 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w252 = w249 + w251;
     let w253 = if w247 { w252 } else { T::zero() };
     let w254 = w246 + w253;
-    let (w261, [w255, w257]) = tables::nesc_f16_aero_dlda_table_def::lookup(w62, w254);
+    let cell327_1 = tables::nesc_f16_aero_dlda_table_def::cell1(w254);
+    let (w261, [w255, w257]) = tables::nesc_f16_aero_dlda_table_def::lookup_at(
+        w62,
+        cell104_0,
+        w254,
+        cell327_1,
+    );
     let w256 = w255 * T::zero();
     let w258 = w257 * T::zero();
     let w259 = w256 + w258;
@@ -3130,18 +3585,23 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w262 = w261 * T::literal(2.8647889756541165f64);
     let w263 = w260 + w262;
     let w264 = w242 + w263;
-    let w265 = u_rudder / T::literal(0.017453292519943295f64);
-    let w266 = w265 / T::literal(30.0f64);
-    let (w336, [w267, w269]) = tables::nesc_f16_aero_dldr_table_def::lookup(w62, w254);
+    let w265 = u_rudder * T::literal(57.29577951308232f64);
+    let w266 = w265 * T::literal(0.03333333333333333f64);
+    let (w336, [w267, w269]) = tables::nesc_f16_aero_dldr_table_def::lookup_at(
+        w62,
+        cell104_0,
+        w254,
+        cell327_1,
+    );
     let w268 = w267 * T::zero();
     let w270 = w269 * T::zero();
     let w271 = w268 + w270;
     let w272 = w266 * w271;
     let w273 = w264 + w272;
-    let (_, [w274]) = tables::nesc_f16_aero_clp_table_def::lookup(w62);
+    let (_, [w274]) = tables::nesc_f16_aero_clp_table_def::lookup_at(w62, cell104_0);
     let w275 = w274 * T::zero();
     let w276 = x_p * w275;
-    let (_, [w277]) = tables::nesc_f16_aero_clr_table_def::lookup(w62);
+    let (_, [w277]) = tables::nesc_f16_aero_clr_table_def::lookup_at(w62, cell104_0);
     let w278 = w277 * T::zero();
     let w279 = x_r * w278;
     let w280 = w276 + w279;
@@ -3150,7 +3610,12 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w283 = w282 * T::literal(9.144f64);
     let w284 = w50 * w283;
     let w285 = w284 * T::literal(85552.11253971136f64);
-    let (_, [w286, w288]) = tables::nesc_f16_aero_cn0_table_def::lookup(w62, w233);
+    let (_, [w286, w288]) = tables::nesc_f16_aero_cn0_table_def::lookup_at(
+        w62,
+        cell104_0,
+        w233,
+        cell302_1,
+    );
     let w287 = w286 * T::zero();
     let w289 = w288 * T::zero();
     let w290 = w287 + w289;
@@ -3158,7 +3623,12 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w292 = if w220 { w291 } else { T::zero() };
     let w293 = if w223 { w290 } else { T::zero() };
     let w294 = w292 + w293;
-    let (w301, [w295, w297]) = tables::nesc_f16_aero_dnda_table_def::lookup(w62, w254);
+    let (w301, [w295, w297]) = tables::nesc_f16_aero_dnda_table_def::lookup_at(
+        w62,
+        cell104_0,
+        w254,
+        cell327_1,
+    );
     let w296 = w295 * T::zero();
     let w298 = w297 * T::zero();
     let w299 = w296 + w298;
@@ -3166,16 +3636,21 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w302 = w301 * T::literal(2.8647889756541165f64);
     let w303 = w300 + w302;
     let w304 = w294 + w303;
-    let (w345, [w305, w307]) = tables::nesc_f16_aero_dndr_table_def::lookup(w62, w254);
+    let (w345, [w305, w307]) = tables::nesc_f16_aero_dndr_table_def::lookup_at(
+        w62,
+        cell104_0,
+        w254,
+        cell327_1,
+    );
     let w306 = w305 * T::zero();
     let w308 = w307 * T::zero();
     let w309 = w306 + w308;
     let w310 = w266 * w309;
     let w311 = w304 + w310;
-    let (_, [w312]) = tables::nesc_f16_aero_cnp_table_def::lookup(w62);
+    let (_, [w312]) = tables::nesc_f16_aero_cnp_table_def::lookup_at(w62, cell104_0);
     let w313 = w312 * T::zero();
     let w314 = x_p * w313;
-    let (_, [w315]) = tables::nesc_f16_aero_cnr_table_def::lookup(w62);
+    let (_, [w315]) = tables::nesc_f16_aero_cnr_table_def::lookup_at(w62, cell104_0);
     let w316 = w315 * T::zero();
     let w317 = x_r * w316;
     let w318 = w314 + w317;
@@ -3347,11 +3822,11 @@ fn nesc_f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w6 = w3 * L::splat(T::literal(-0.0065f64));
     let w7 = L::splat(T::literal(288.15f64)) - w6;
     let w8 = if L::any(w5) {
-        let w9 = w7 / L::splat(T::literal(288.15f64));
+        let w9 = w7 * L::splat(T::literal(0.00347041471455839f64));
         let w10 = L::zip(
             w9,
             L::splat(T::literal(5.255879812716677f64)),
-            |a, b| a.powf(b),
+            |a, b| a.exp_log_pow(b),
         );
         let w11 = w10 * L::splat(T::literal(101325.0f64));
         L::select(w5, w11, L::splat(T::zero()))
@@ -3368,7 +3843,7 @@ fn nesc_f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
         let w19 = if L::any(w13) {
             let w20 = w3 + L::splat(T::literal(11000.0f64));
             let w21 = w20 * L::splat(T::literal(-9.80665f64));
-            let w22 = w21 / L::splat(T::literal(62190.00428549999f64));
+            let w22 = w21 * L::splat(T::literal(0.000016079754479662522f64));
             let w23 = -w22;
             let w24 = L::map(w23, |a| a.exp());
             let w25 = w24 * L::splat(T::literal(22632.040095007793f64));
@@ -3377,11 +3852,11 @@ fn nesc_f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
             L::splat(T::zero())
         };
         let w26 = if L::any(w14) {
-            let w27 = w17 / L::splat(T::literal(216.64999999999998f64));
+            let w27 = w17 * L::splat(T::literal(0.004615739672282484f64));
             let w28 = L::zip(
                 w27,
                 L::splat(T::literal(-34.1632187826584f64)),
-                |a, b| a.powf(b),
+                |a, b| a.exp_log_pow(b),
             );
             let w29 = w28 * L::splat(T::literal(5474.877424281044f64));
             L::select(w14, w29, L::splat(T::zero()))
@@ -3418,7 +3893,7 @@ fn nesc_f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w49 = w47 * w48;
     let w50 = w49 * L::splat(T::literal(27.870912f64));
     let w51 = L::poly_atan2(x_w, x_u);
-    let w52 = w51 / L::splat(T::literal(0.017453292519943295f64));
+    let w52 = w51 * L::splat(T::literal(57.29577951308232f64));
     let w53 = L::less(w52, L::splat(T::literal(-10.0f64)));
     let w54 = L::select(w53, L::splat(T::literal(-10.0f64)), L::splat(T::zero()));
     let w55 = L::not(w53);
@@ -3429,7 +3904,7 @@ fn nesc_f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w60 = w57 + w59;
     let w61 = L::select(w55, w60, L::splat(T::zero()));
     let w62 = w54 + w61;
-    let w63 = u_elevator / L::splat(T::literal(0.017453292519943295f64));
+    let w63 = u_elevator * L::splat(T::literal(57.29577951308232f64));
     let w64 = L::less(w63, L::splat(T::literal(-24.0f64)));
     let w65 = L::select(w64, L::splat(T::literal(-24.0f64)), L::splat(T::zero()));
     let w66 = L::not(w64);
@@ -3447,7 +3922,7 @@ fn nesc_f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w75 = w74 * L::splat(T::zero());
     let w77 = w76 * L::splat(T::zero());
     let w78 = w75 + w77;
-    let w79 = w47 / L::splat(T::literal(0.3048f64));
+    let w79 = w47 * L::splat(T::literal(3.280839895013123f64));
     let w80 = L::less(w79, L::splat(T::literal(0.1f64)));
     let w81 = L::select(w80, L::splat(T::literal(0.1f64)), L::splat(T::zero()));
     let w82 = L::not(w80);
@@ -3467,7 +3942,7 @@ fn nesc_f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w93 = w50 * w92;
     let w94 = u_throttle * L::splat(T::literal(100.0f64));
     let w95 = L::less(w94, L::splat(T::literal(50.0f64)));
-    let w96 = x_z_d / L::splat(T::literal(0.3048f64));
+    let w96 = x_z_d * L::splat(T::literal(3.280839895013123f64));
     let w97 = -w96;
     let w98 = L::less(w97, L::splat(T::zero()));
     let w99 = L::not(w98);
@@ -3556,8 +4031,8 @@ fn nesc_f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w175 = L::splat(T::one()) / w47;
     let w176 = x_v * w175;
     let w177 = L::poly_asin(w176);
-    let w178 = w177 / L::splat(T::literal(0.017453292519943295f64));
-    let w179 = w178 / L::splat(T::literal(57.29577957855229f64));
+    let w178 = w177 * L::splat(T::literal(57.29577951308232f64));
+    let w179 = w178 * L::splat(T::literal(0.017453292500000002f64));
     let w180 = w179 * w179;
     let w181 = L::splat(T::one()) - w180;
     let (_, [w182]) = L::lookup(
@@ -3640,8 +4115,8 @@ fn nesc_f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w240 = L::select(w220, w239, L::splat(T::zero()));
     let w241 = L::select(w223, w238, L::splat(T::zero()));
     let w242 = w240 + w241;
-    let w243 = u_aileron / L::splat(T::literal(0.017453292519943295f64));
-    let w244 = w243 / L::splat(T::literal(20.0f64));
+    let w243 = u_aileron * L::splat(T::literal(57.29577951308232f64));
+    let w244 = w243 * L::splat(T::literal(0.05f64));
     let w245 = L::less(w178, L::splat(T::literal(-30.0f64)));
     let w246 = L::select(w245, L::splat(T::literal(-30.0f64)), L::splat(T::zero()));
     let w247 = L::not(w245);
@@ -3663,8 +4138,8 @@ fn nesc_f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w262 = w261 * L::splat(T::literal(2.8647889756541165f64));
     let w263 = w260 + w262;
     let w264 = w242 + w263;
-    let w265 = u_rudder / L::splat(T::literal(0.017453292519943295f64));
-    let w266 = w265 / L::splat(T::literal(30.0f64));
+    let w265 = u_rudder * L::splat(T::literal(57.29577951308232f64));
+    let w266 = w265 * L::splat(T::literal(0.03333333333333333f64));
     let (w336, [w267, w269]) = L::lookup(
         [w62, w254],
         |[a0, a1]| tables::nesc_f16_aero_dldr_table_def::lookup(a0, a1),

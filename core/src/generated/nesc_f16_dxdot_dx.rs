@@ -348,6 +348,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -363,6 +368,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[4]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -378,6 +388,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(3);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -470,6 +494,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -485,6 +514,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -560,6 +599,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lb] and [lb] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -575,6 +619,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[5]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -590,6 +639,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, outside1) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -667,6 +730,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lb] and [lb] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -682,6 +750,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[5]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -697,6 +770,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, outside1) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -805,6 +892,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lb] and [lb] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -820,6 +912,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[5]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -835,6 +932,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, outside1) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -927,6 +1038,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -942,6 +1058,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1001,6 +1127,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1016,6 +1147,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1075,6 +1216,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1090,6 +1236,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1149,6 +1305,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1164,6 +1325,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1298,6 +1469,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1313,6 +1489,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -1328,6 +1509,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1495,6 +1690,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [_deg] and [_deg] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1510,6 +1710,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -1525,6 +1730,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1692,6 +1911,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [_deg] and [_deg] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1707,6 +1931,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -1722,6 +1951,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1814,6 +2057,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1829,6 +2077,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1888,6 +2146,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1903,6 +2166,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2037,6 +2310,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2052,6 +2330,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -2067,6 +2350,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2234,6 +2531,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [_deg] and [_deg] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2249,6 +2551,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -2264,6 +2571,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2431,6 +2752,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [_deg] and [_deg] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2446,6 +2772,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -2461,6 +2792,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2553,6 +2898,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2568,6 +2918,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2627,6 +2987,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2642,6 +3007,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2752,6 +3127,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2767,6 +3147,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[4]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -2782,6 +3167,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(3);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2874,6 +3273,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2889,6 +3293,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2917,7 +3331,7 @@ pub mod tables {
 /// Reads `x` (state), `u` (controls: throttle (PLA/100 %), elevator (TED +), aileron (+ left roll), rudder (TEL +)) and `p` (centre of mass (% MAC; moments transferred from 35 %), mass, gravity); writes `dxdot_dx` (Jacobian of the state derivative with respect to the state).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 1174 — 567 mul, 263 add, 120 if_else_zero, 76 sub, 46 neg, 21 table, 17 lt, 17 not, 14 div, 11 inv, 6 sq, 4 constpow, 3 sin_cos, 3 sqrt, 3 twice, 1 asin, 1 atan2, 1 exp.
+/// Operations: 1174 — 581 mul, 263 add, 120 if_else_zero, 76 sub, 46 neg, 21 table, 17 lt, 17 not, 11 inv, 6 sq, 4 constpow, 3 sin_cos, 3 sqrt, 3 twice, 1 asin, 1 atan2, 1 exp.
 ///
 /// IR instructions before optimization: 1474.
 ///
@@ -2947,7 +3361,7 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let p_mass = p[1];
     let p_g = p[2];
     let w0 = x_w.poly_atan2(x_u);
-    let w1 = w0 / T::literal(0.017453292519943295f64);
+    let w1 = w0 * T::literal(57.29577951308232f64);
     let w2 = w1 < T::literal(-10.0f64);
     let w3 = if w2 { T::literal(-10.0f64) } else { T::zero() };
     let w4 = !w2;
@@ -2958,7 +3372,7 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let w9 = w6 + w8;
     let w10 = if w4 { w9 } else { T::zero() };
     let w11 = w3 + w10;
-    let w12 = u_elevator / T::literal(0.017453292519943295f64);
+    let w12 = u_elevator * T::literal(57.29577951308232f64);
     let w13 = w12 < T::literal(-24.0f64);
     let w14 = if w13 { T::literal(-24.0f64) } else { T::zero() };
     let w15 = !w13;
@@ -2969,14 +3383,21 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let w20 = w17 + w19;
     let w21 = if w15 { w20 } else { T::zero() };
     let w22 = w14 + w21;
-    let (w23, [w103, w105]) = tables::nesc_f16_aero_cx_table_def::lookup(w11, w22);
+    let cell31_0 = tables::nesc_f16_aero_cx_table_def::cell0(w11);
+    let cell31_1 = tables::nesc_f16_aero_cx_table_def::cell1(w22);
+    let (w23, [w103, w105]) = tables::nesc_f16_aero_cx_table_def::lookup_at(
+        w11,
+        cell31_0,
+        w22,
+        cell31_1,
+    );
     let w24 = x_u * x_u;
     let w25 = x_v * x_v;
     let w26 = w24 + w25;
     let w27 = x_w * x_w;
     let w28 = w26 + w27;
     let w29 = w28.sqrt();
-    let w30 = w29 / T::literal(0.3048f64);
+    let w30 = w29 * T::literal(3.280839895013123f64);
     let w31 = w30 < T::literal(0.1f64);
     let w32 = if w31 { T::literal(0.1f64) } else { T::zero() };
     let w33 = !w31;
@@ -2986,7 +3407,7 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let w37 = T::one() / w36;
     let w38 = x_q * w37;
     let w39 = w38 * T::literal(11.32f64);
-    let (w40, [w115]) = tables::nesc_f16_aero_cxq_table_def::lookup(w11);
+    let (w40, [w115]) = tables::nesc_f16_aero_cxq_table_def::lookup_at(w11, cell31_0);
     let w41 = w39 * w40;
     let w42 = w23 + w41;
     let w43 = x_z_d * T::literal(6356766.0f64);
@@ -2997,9 +3418,9 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let w48 = w47 < T::literal(11000.0f64);
     let w49 = w46 * T::literal(-0.0065f64);
     let w50 = T::literal(288.15f64) - w49;
-    let w51 = w50 / T::literal(288.15f64);
+    let w51 = w50 * T::literal(0.00347041471455839f64);
     let w52 = if w48 {
-        let w53 = w51.powf(T::literal(5.255879812716677f64));
+        let w53 = w51.exp_log_pow(T::literal(5.255879812716677f64));
         let w54 = w53 * T::literal(101325.0f64);
         w54
     } else {
@@ -3009,19 +3430,19 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let w56 = w47 < T::literal(20000.0f64);
     let w57 = w46 + T::literal(11000.0f64);
     let w58 = w57 * T::literal(-9.80665f64);
-    let w59 = w58 / T::literal(62190.00428549999f64);
+    let w59 = w58 * T::literal(0.000016079754479662522f64);
     let w60 = -w59;
     let w61 = w60.exp();
     let w62 = !w56;
     let w63 = w46 + T::literal(20000.0f64);
     let w64 = w63 * T::literal(0.001f64);
     let w65 = T::literal(216.64999999999998f64) - w64;
-    let w66 = w65 / T::literal(216.64999999999998f64);
+    let w66 = w65 * T::literal(0.004615739672282484f64);
     let w67 = if w55 {
         let w68 = w61 * T::literal(22632.040095007793f64);
         let w69 = if w56 { w68 } else { T::zero() };
         let w70 = if w62 {
-            let w71 = w66.powf(T::literal(-34.1632187826584f64));
+            let w71 = w66.exp_log_pow(T::literal(-34.1632187826584f64));
             let w72 = w71 * T::literal(5474.877424281044f64);
             w72
         } else {
@@ -3079,7 +3500,7 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let w121 = w93 + w120;
     let w122 = u_throttle * T::literal(100.0f64);
     let w123 = w122 < T::literal(50.0f64);
-    let w124 = x_z_d / T::literal(0.3048f64);
+    let w124 = x_z_d * T::literal(3.280839895013123f64);
     let w125 = -w124;
     let w126 = w125 < T::zero();
     let w127 = !w126;
@@ -3104,11 +3525,23 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let w146 = w86 * w136;
     let w147 = if w142 { w146 } else { T::zero() };
     let w148 = if w139 { w147 } else { T::zero() };
-    let (_, [w149, w151]) = tables::nesc_f16_prop_t_idle_table::lookup(w133, w145);
+    let cell193_0 = tables::nesc_f16_prop_t_idle_table::cell0(w133);
+    let cell193_1 = tables::nesc_f16_prop_t_idle_table::cell1(w145);
+    let (_, [w149, w151]) = tables::nesc_f16_prop_t_idle_table::lookup_at(
+        w133,
+        cell193_0,
+        w145,
+        cell193_1,
+    );
     let w150 = w149 * T::zero();
     let w152 = w148 * w151;
     let w153 = w150 + w152;
-    let (_, [w154, w156]) = tables::nesc_f16_prop_t_mil_table::lookup(w133, w145);
+    let (_, [w154, w156]) = tables::nesc_f16_prop_t_mil_table::lookup_at(
+        w133,
+        cell193_0,
+        w145,
+        cell193_1,
+    );
     let w155 = w154 * T::zero();
     let w157 = w148 * w156;
     let w158 = w155 + w157;
@@ -3119,7 +3552,12 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let w163 = if w123 { w162 } else { T::zero() };
     let w164 = !w123;
     let w165 = w122 - T::literal(50.0f64);
-    let (_, [w166, w168]) = tables::nesc_f16_prop_t_max_table::lookup(w133, w145);
+    let (_, [w166, w168]) = tables::nesc_f16_prop_t_max_table::lookup_at(
+        w133,
+        cell193_0,
+        w145,
+        cell193_1,
+    );
     let w167 = w166 * T::zero();
     let w169 = w148 * w168;
     let w170 = w167 + w169;
@@ -3135,20 +3573,20 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let w180 = w178 * w179;
     let w181 = x_v * w85;
     let w182 = w181.poly_asin();
-    let w183 = w182 / T::literal(0.017453292519943295f64);
+    let w183 = w182 * T::literal(57.29577951308232f64);
     let w184 = w183 * T::literal(-0.02f64);
-    let w185 = u_aileron / T::literal(0.017453292519943295f64);
-    let w186 = w185 / T::literal(20.0f64);
+    let w185 = u_aileron * T::literal(57.29577951308232f64);
+    let w186 = w185 * T::literal(0.05f64);
     let w187 = w186 * T::literal(0.021f64);
     let w188 = w184 + w187;
-    let w189 = u_rudder / T::literal(0.017453292519943295f64);
-    let w190 = w189 / T::literal(30.0f64);
+    let w189 = u_rudder * T::literal(57.29577951308232f64);
+    let w190 = w189 * T::literal(0.03333333333333333f64);
     let w191 = w190 * T::literal(0.086f64);
     let w192 = w188 + w191;
     let w193 = w37 * T::literal(30.0f64);
-    let (w194, [w207]) = tables::nesc_f16_aero_cyp_table_def::lookup(w11);
+    let (w194, [w207]) = tables::nesc_f16_aero_cyp_table_def::lookup_at(w11, cell31_0);
     let w195 = w194 * x_p;
-    let (w196, [w210]) = tables::nesc_f16_aero_cyr_table_def::lookup(w11);
+    let (w196, [w210]) = tables::nesc_f16_aero_cyr_table_def::lookup_at(w11, cell31_0);
     let w197 = w196 * x_r;
     let w198 = w195 + w197;
     let w199 = w193 * w198;
@@ -3179,15 +3617,15 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let w226 = w201 + w225;
     let w227 = w179 * w226;
     let w228 = w227 - x_r;
-    let (w229, [w241]) = tables::nesc_f16_aero_cz0_table_def::lookup(w11);
-    let w230 = w183 / T::literal(57.29577957855229f64);
+    let (w229, [w241]) = tables::nesc_f16_aero_cz0_table_def::lookup_at(w11, cell31_0);
+    let w230 = w183 * T::literal(0.017453292500000002f64);
     let w231 = w230 * w230;
     let w232 = T::one() - w231;
     let w233 = w229 * w232;
-    let w234 = w12 / T::literal(25.0f64);
+    let w234 = w12 * T::literal(0.04f64);
     let w235 = w234 * T::literal(-0.19f64);
     let w236 = w233 + w235;
-    let (w237, [w252]) = tables::nesc_f16_aero_czq_table_def::lookup(w11);
+    let (w237, [w252]) = tables::nesc_f16_aero_czq_table_def::lookup_at(w11, cell31_0);
     let w238 = w39 * w237;
     let w239 = w236 + w238;
     let w240 = w92 * w239;
@@ -3223,7 +3661,13 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let w272 = if w271 { w266 } else { T::zero() };
     let w273 = w270 + w272;
     let w274 = if w268 { w273 } else { T::zero() };
-    let (w275, [w312, w314]) = tables::nesc_f16_aero_cl0_table_def::lookup(w11, w274);
+    let cell346_1 = tables::nesc_f16_aero_cl0_table_def::cell1(w274);
+    let (w275, [w312, w314]) = tables::nesc_f16_aero_cl0_table_def::lookup_at(
+        w11,
+        cell31_0,
+        w274,
+        cell346_1,
+    );
     let w276 = -w275;
     let w277 = if w261 { w276 } else { T::zero() };
     let w278 = if w264 { w275 } else { T::zero() };
@@ -3238,15 +3682,26 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let w287 = w284 + w286;
     let w288 = if w282 { w287 } else { T::zero() };
     let w289 = w281 + w288;
-    let (w290, [w323, w325]) = tables::nesc_f16_aero_dlda_table_def::lookup(w11, w289);
+    let cell363_1 = tables::nesc_f16_aero_dlda_table_def::cell1(w289);
+    let (w290, [w323, w325]) = tables::nesc_f16_aero_dlda_table_def::lookup_at(
+        w11,
+        cell31_0,
+        w289,
+        cell363_1,
+    );
     let w291 = w186 * w290;
     let w292 = w279 + w291;
-    let (w293, [w330, w332]) = tables::nesc_f16_aero_dldr_table_def::lookup(w11, w289);
+    let (w293, [w330, w332]) = tables::nesc_f16_aero_dldr_table_def::lookup_at(
+        w11,
+        cell31_0,
+        w289,
+        cell363_1,
+    );
     let w294 = w190 * w293;
     let w295 = w292 + w294;
-    let (w296, [w340]) = tables::nesc_f16_aero_clp_table_def::lookup(w11);
+    let (w296, [w340]) = tables::nesc_f16_aero_clp_table_def::lookup_at(w11, cell31_0);
     let w297 = x_p * w296;
-    let (w298, [w343]) = tables::nesc_f16_aero_clr_table_def::lookup(w11);
+    let (w298, [w343]) = tables::nesc_f16_aero_clr_table_def::lookup_at(w11, cell31_0);
     let w299 = x_r * w298;
     let w300 = w297 + w299;
     let w301 = w193 * w300;
@@ -3294,20 +3749,35 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let w351 = w95 * w350;
     let w352 = w304 + w351;
     let w353 = w352 * T::literal(85552.11253971136f64);
-    let (w354, [w374, w376]) = tables::nesc_f16_aero_cn0_table_def::lookup(w11, w274);
+    let (w354, [w374, w376]) = tables::nesc_f16_aero_cn0_table_def::lookup_at(
+        w11,
+        cell31_0,
+        w274,
+        cell346_1,
+    );
     let w355 = -w354;
     let w356 = if w261 { w355 } else { T::zero() };
     let w357 = if w264 { w354 } else { T::zero() };
     let w358 = w356 + w357;
-    let (w359, [w383, w385]) = tables::nesc_f16_aero_dnda_table_def::lookup(w11, w289);
+    let (w359, [w383, w385]) = tables::nesc_f16_aero_dnda_table_def::lookup_at(
+        w11,
+        cell31_0,
+        w289,
+        cell363_1,
+    );
     let w360 = w186 * w359;
     let w361 = w358 + w360;
-    let (w362, [w390, w392]) = tables::nesc_f16_aero_dndr_table_def::lookup(w11, w289);
+    let (w362, [w390, w392]) = tables::nesc_f16_aero_dndr_table_def::lookup_at(
+        w11,
+        cell31_0,
+        w289,
+        cell363_1,
+    );
     let w363 = w190 * w362;
     let w364 = w361 + w363;
-    let (w365, [w400]) = tables::nesc_f16_aero_cnp_table_def::lookup(w11);
+    let (w365, [w400]) = tables::nesc_f16_aero_cnp_table_def::lookup_at(w11, cell31_0);
     let w366 = x_p * w365;
-    let (w367, [w403]) = tables::nesc_f16_aero_cnr_table_def::lookup(w11);
+    let (w367, [w403]) = tables::nesc_f16_aero_cnr_table_def::lookup_at(w11, cell31_0);
     let w368 = x_r * w367;
     let w369 = w366 + w368;
     let w370 = w193 * w369;
@@ -3352,8 +3822,13 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let w417 = w416 * T::literal(-1331.4132252614352f64);
     let w418 = w353 - w417;
     let w419 = w418 * T::literal(9.093407970948429e-10f64);
-    let (w420, [w426, w428]) = tables::nesc_f16_aero_cm0_table_def::lookup(w11, w22);
-    let (w421, [w434]) = tables::nesc_f16_aero_cmq_table_def::lookup(w11);
+    let (w420, [w426, w428]) = tables::nesc_f16_aero_cm0_table_def::lookup_at(
+        w11,
+        cell31_0,
+        w22,
+        cell31_1,
+    );
+    let (w421, [w434]) = tables::nesc_f16_aero_cmq_table_def::lookup_at(w11, cell31_0);
     let w422 = w39 * w421;
     let w423 = w420 + w422;
     let w424 = w423 * T::literal(3.450336f64);
@@ -4033,7 +4508,7 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let w1104 = w45 * w46;
     let w1105 = w1103 + w1104;
     let w1106 = if w48 {
-        let w1107 = w51.powf(T::literal(4.255879812716677f64));
+        let w1107 = w51.exp_log_pow(T::literal(4.255879812716677f64));
         let w1108 = w1107 * T::literal(5.255879812716677f64);
         let w1109 = w1105 * T::literal(-0.000022557695644629534f64);
         let w1110 = w1108 * w1109;
@@ -4050,7 +4525,7 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
         let w1117 = -w1116;
         let w1118 = if w56 { w1117 } else { T::zero() };
         let w1119 = if w62 {
-            let w1120 = w66.powf(T::literal(-35.1632187826584f64));
+            let w1120 = w66.exp_log_pow(T::literal(-35.1632187826584f64));
             let w1121 = w1120 * T::literal(-34.1632187826584f64);
             let w1122 = w1105 * T::literal(4.615739672282484e-6f64);
             let w1123 = w1121 * w1122;
@@ -4339,7 +4814,7 @@ fn nesc_f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let p_mass = L::load(&p[1]);
     let p_g = L::load(&p[2]);
     let w0 = L::poly_atan2(x_w, x_u);
-    let w1 = w0 / L::splat(T::literal(0.017453292519943295f64));
+    let w1 = w0 * L::splat(T::literal(57.29577951308232f64));
     let w2 = L::less(w1, L::splat(T::literal(-10.0f64)));
     let w3 = L::select(w2, L::splat(T::literal(-10.0f64)), L::splat(T::zero()));
     let w4 = L::not(w2);
@@ -4350,7 +4825,7 @@ fn nesc_f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w9 = w6 + w8;
     let w10 = L::select(w4, w9, L::splat(T::zero()));
     let w11 = w3 + w10;
-    let w12 = u_elevator / L::splat(T::literal(0.017453292519943295f64));
+    let w12 = u_elevator * L::splat(T::literal(57.29577951308232f64));
     let w13 = L::less(w12, L::splat(T::literal(-24.0f64)));
     let w14 = L::select(w13, L::splat(T::literal(-24.0f64)), L::splat(T::zero()));
     let w15 = L::not(w13);
@@ -4371,7 +4846,7 @@ fn nesc_f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w27 = x_w * x_w;
     let w28 = w26 + w27;
     let w29 = L::sqrt(w28);
-    let w30 = w29 / L::splat(T::literal(0.3048f64));
+    let w30 = w29 * L::splat(T::literal(3.280839895013123f64));
     let w31 = L::less(w30, L::splat(T::literal(0.1f64)));
     let w32 = L::select(w31, L::splat(T::literal(0.1f64)), L::splat(T::zero()));
     let w33 = L::not(w31);
@@ -4395,12 +4870,12 @@ fn nesc_f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w48 = L::less(w47, L::splat(T::literal(11000.0f64)));
     let w49 = w46 * L::splat(T::literal(-0.0065f64));
     let w50 = L::splat(T::literal(288.15f64)) - w49;
-    let w51 = w50 / L::splat(T::literal(288.15f64));
+    let w51 = w50 * L::splat(T::literal(0.00347041471455839f64));
     let w52 = if L::any(w48) {
         let w53 = L::zip(
             w51,
             L::splat(T::literal(5.255879812716677f64)),
-            |a, b| a.powf(b),
+            |a, b| a.exp_log_pow(b),
         );
         let w54 = w53 * L::splat(T::literal(101325.0f64));
         L::select(w48, w54, L::splat(T::zero()))
@@ -4411,14 +4886,14 @@ fn nesc_f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w56 = L::less(w47, L::splat(T::literal(20000.0f64)));
     let w57 = w46 + L::splat(T::literal(11000.0f64));
     let w58 = w57 * L::splat(T::literal(-9.80665f64));
-    let w59 = w58 / L::splat(T::literal(62190.00428549999f64));
+    let w59 = w58 * L::splat(T::literal(0.000016079754479662522f64));
     let w60 = -w59;
     let w61 = L::map(w60, |a| a.exp());
     let w62 = L::not(w56);
     let w63 = w46 + L::splat(T::literal(20000.0f64));
     let w64 = w63 * L::splat(T::literal(0.001f64));
     let w65 = L::splat(T::literal(216.64999999999998f64)) - w64;
-    let w66 = w65 / L::splat(T::literal(216.64999999999998f64));
+    let w66 = w65 * L::splat(T::literal(0.004615739672282484f64));
     let w67 = if L::any(w55) {
         let w68 = w61 * L::splat(T::literal(22632.040095007793f64));
         let w69 = L::select(w56, w68, L::splat(T::zero()));
@@ -4426,7 +4901,7 @@ fn nesc_f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
             let w71 = L::zip(
                 w66,
                 L::splat(T::literal(-34.1632187826584f64)),
-                |a, b| a.powf(b),
+                |a, b| a.exp_log_pow(b),
             );
             let w72 = w71 * L::splat(T::literal(5474.877424281044f64));
             L::select(w62, w72, L::splat(T::zero()))
@@ -4489,7 +4964,7 @@ fn nesc_f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w121 = w93 + w120;
     let w122 = u_throttle * L::splat(T::literal(100.0f64));
     let w123 = L::less(w122, L::splat(T::literal(50.0f64)));
-    let w124 = x_z_d / L::splat(T::literal(0.3048f64));
+    let w124 = x_z_d * L::splat(T::literal(3.280839895013123f64));
     let w125 = -w124;
     let w126 = L::less(w125, L::splat(T::zero()));
     let w127 = L::not(w126);
@@ -4554,14 +5029,14 @@ fn nesc_f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w180 = w178 * w179;
     let w181 = x_v * w85;
     let w182 = L::poly_asin(w181);
-    let w183 = w182 / L::splat(T::literal(0.017453292519943295f64));
+    let w183 = w182 * L::splat(T::literal(57.29577951308232f64));
     let w184 = w183 * L::splat(T::literal(-0.02f64));
-    let w185 = u_aileron / L::splat(T::literal(0.017453292519943295f64));
-    let w186 = w185 / L::splat(T::literal(20.0f64));
+    let w185 = u_aileron * L::splat(T::literal(57.29577951308232f64));
+    let w186 = w185 * L::splat(T::literal(0.05f64));
     let w187 = w186 * L::splat(T::literal(0.021f64));
     let w188 = w184 + w187;
-    let w189 = u_rudder / L::splat(T::literal(0.017453292519943295f64));
-    let w190 = w189 / L::splat(T::literal(30.0f64));
+    let w189 = u_rudder * L::splat(T::literal(57.29577951308232f64));
+    let w190 = w189 * L::splat(T::literal(0.03333333333333333f64));
     let w191 = w190 * L::splat(T::literal(0.086f64));
     let w192 = w188 + w191;
     let w193 = w37 * L::splat(T::literal(30.0f64));
@@ -4608,11 +5083,11 @@ fn nesc_f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
         [w11],
         |[a0]| tables::nesc_f16_aero_cz0_table_def::lookup(a0),
     );
-    let w230 = w183 / L::splat(T::literal(57.29577957855229f64));
+    let w230 = w183 * L::splat(T::literal(0.017453292500000002f64));
     let w231 = w230 * w230;
     let w232 = L::splat(T::one()) - w231;
     let w233 = w229 * w232;
-    let w234 = w12 / L::splat(T::literal(25.0f64));
+    let w234 = w12 * L::splat(T::literal(0.04f64));
     let w235 = w234 * L::splat(T::literal(-0.19f64));
     let w236 = w233 + w235;
     let (w237, [w252]) = L::lookup(
@@ -5503,7 +5978,7 @@ fn nesc_f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
         let w1107 = L::zip(
             w51,
             L::splat(T::literal(4.255879812716677f64)),
-            |a, b| a.powf(b),
+            |a, b| a.exp_log_pow(b),
         );
         let w1108 = w1107 * L::splat(T::literal(5.255879812716677f64));
         let w1109 = w1105 * L::splat(T::literal(-0.000022557695644629534f64));
@@ -5524,7 +5999,7 @@ fn nesc_f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
             let w1120 = L::zip(
                 w66,
                 L::splat(T::literal(-35.1632187826584f64)),
-                |a, b| a.powf(b),
+                |a, b| a.exp_log_pow(b),
             );
             let w1121 = w1120 * L::splat(T::literal(-34.1632187826584f64));
             let w1122 = w1105 * L::splat(T::literal(4.615739672282484e-6f64));

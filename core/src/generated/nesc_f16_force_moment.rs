@@ -238,6 +238,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -253,6 +258,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[4]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -268,6 +278,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(3);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -360,6 +384,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -375,6 +404,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -450,6 +489,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lb] and [lb] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -465,6 +509,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[5]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -480,6 +529,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, outside1) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -557,6 +620,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lb] and [lb] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -572,6 +640,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[5]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -587,6 +660,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, outside1) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -695,6 +782,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lb] and [lb] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -710,6 +802,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[5]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -725,6 +822,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, outside1) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -817,6 +928,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -832,6 +948,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -891,6 +1017,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -906,6 +1037,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -965,6 +1106,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -980,6 +1126,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1039,6 +1195,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1054,6 +1215,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1188,6 +1359,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1203,6 +1379,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -1218,6 +1399,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1385,6 +1580,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [_deg] and [_deg] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1400,6 +1600,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -1415,6 +1620,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1582,6 +1801,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [_deg] and [_deg] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1597,6 +1821,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -1612,6 +1841,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1704,6 +1947,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1719,6 +1967,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1778,6 +2036,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1793,6 +2056,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1903,6 +2176,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1918,6 +2196,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[4]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -1933,6 +2216,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(3);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2025,6 +2322,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2040,6 +2342,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2174,6 +2486,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2189,6 +2506,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -2204,6 +2526,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2371,6 +2707,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [_deg] and [_deg] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2386,6 +2727,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -2401,6 +2747,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2568,6 +2928,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [_deg] and [_deg] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2583,6 +2948,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -2598,6 +2968,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2690,6 +3074,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2705,6 +3094,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2764,6 +3163,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2779,6 +3183,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2807,7 +3221,7 @@ pub mod tables {
 /// Reads `x` (air-relative body velocity, body rates relative to the air, altitude, density, speed of sound), `u` (controls: throttle (PLA/100 %), elevator (TED +), aileron (+ left roll), rudder (TEL +)) and `p` (centre of mass (% MAC)); writes `y` (body-axis aerodynamic plus propulsive force and moment about the centre of mass).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 197 — 46 mul, 36 add, 31 if_else_zero, 21 table, 15 lt, 15 not, 13 div, 6 sub, 4 sq, 3 inv, 3 neg, 1 asin, 1 atan2, 1 sqrt, 1 twice.
+/// Operations: 197 — 59 mul, 36 add, 31 if_else_zero, 21 table, 15 lt, 15 not, 6 sub, 4 sq, 3 inv, 3 neg, 1 asin, 1 atan2, 1 sqrt, 1 twice.
 ///
 /// IR instructions before optimization: 243.
 ///
@@ -2844,7 +3258,7 @@ pub fn nesc_f16_force_moment<T: crate::Real>(
     let w8 = w6 * w7;
     let w9 = w8 * T::literal(27.870912f64);
     let w10 = x_w_a.poly_atan2(x_u_a);
-    let w11 = w10 / T::literal(0.017453292519943295f64);
+    let w11 = w10 * T::literal(57.29577951308232f64);
     let w12 = w11 < T::literal(-10.0f64);
     let w13 = if w12 { T::literal(-10.0f64) } else { T::zero() };
     let w14 = !w12;
@@ -2855,7 +3269,7 @@ pub fn nesc_f16_force_moment<T: crate::Real>(
     let w19 = w16 + w18;
     let w20 = if w14 { w19 } else { T::zero() };
     let w21 = w13 + w20;
-    let w22 = u_elevator / T::literal(0.017453292519943295f64);
+    let w22 = u_elevator * T::literal(57.29577951308232f64);
     let w23 = w22 < T::literal(-24.0f64);
     let w24 = if w23 { T::literal(-24.0f64) } else { T::zero() };
     let w25 = !w23;
@@ -2866,8 +3280,15 @@ pub fn nesc_f16_force_moment<T: crate::Real>(
     let w30 = w27 + w29;
     let w31 = if w25 { w30 } else { T::zero() };
     let w32 = w24 + w31;
-    let (w33, [_, _]) = tables::nesc_f16_aero_cx_table_def::lookup(w21, w32);
-    let w34 = w6 / T::literal(0.3048f64);
+    let cell45_0 = tables::nesc_f16_aero_cx_table_def::cell0(w21);
+    let cell45_1 = tables::nesc_f16_aero_cx_table_def::cell1(w32);
+    let (w33, [_, _]) = tables::nesc_f16_aero_cx_table_def::lookup_at(
+        w21,
+        cell45_0,
+        w32,
+        cell45_1,
+    );
+    let w34 = w6 * T::literal(3.280839895013123f64);
     let w35 = w34 < T::literal(0.1f64);
     let w36 = if w35 { T::literal(0.1f64) } else { T::zero() };
     let w37 = !w35;
@@ -2877,13 +3298,13 @@ pub fn nesc_f16_force_moment<T: crate::Real>(
     let w41 = T::one() / w40;
     let w42 = x_q * w41;
     let w43 = w42 * T::literal(11.32f64);
-    let (w44, [_]) = tables::nesc_f16_aero_cxq_table_def::lookup(w21);
+    let (w44, [_]) = tables::nesc_f16_aero_cxq_table_def::lookup_at(w21, cell45_0);
     let w45 = w43 * w44;
     let w46 = w33 + w45;
     let w47 = w9 * w46;
     let w48 = u_throttle * T::literal(100.0f64);
     let w49 = w48 < T::literal(50.0f64);
-    let w50 = x_h / T::literal(0.3048f64);
+    let w50 = x_h * T::literal(3.280839895013123f64);
     let w51 = w50 < T::zero();
     let w52 = !w51;
     let w53 = T::literal(50000.0f64) < w50;
@@ -2902,12 +3323,24 @@ pub fn nesc_f16_force_moment<T: crate::Real>(
     let w66 = if w65 { w60 } else { T::zero() };
     let w67 = w64 + w66;
     let w68 = if w62 { w67 } else { T::zero() };
-    let (w69, [_, _]) = tables::nesc_f16_prop_t_mil_table::lookup(w58, w68);
+    let cell98_0 = tables::nesc_f16_prop_t_mil_table::cell0(w58);
+    let cell98_1 = tables::nesc_f16_prop_t_mil_table::cell1(w68);
+    let (w69, [_, _]) = tables::nesc_f16_prop_t_mil_table::lookup_at(
+        w58,
+        cell98_0,
+        w68,
+        cell98_1,
+    );
     let w70 = if w49 {
-        let (w71, [_, _]) = tables::nesc_f16_prop_t_idle_table::lookup(w58, w68);
+        let (w71, [_, _]) = tables::nesc_f16_prop_t_idle_table::lookup_at(
+            w58,
+            cell98_0,
+            w68,
+            cell98_1,
+        );
         let w72 = w69 - w71;
         let w73 = w48 * w72;
-        let w74 = w73 / T::literal(50.0f64);
+        let w74 = w73 * T::literal(0.02f64);
         let w75 = w71 + w74;
         w75
     } else {
@@ -2916,10 +3349,15 @@ pub fn nesc_f16_force_moment<T: crate::Real>(
     let w76 = !w49;
     let w77 = if w76 {
         let w78 = w48 - T::literal(50.0f64);
-        let (w79, [_, _]) = tables::nesc_f16_prop_t_max_table::lookup(w58, w68);
+        let (w79, [_, _]) = tables::nesc_f16_prop_t_max_table::lookup_at(
+            w58,
+            cell98_0,
+            w68,
+            cell98_1,
+        );
         let w80 = w79 - w69;
         let w81 = w78 * w80;
-        let w82 = w81 / T::literal(50.0f64);
+        let w82 = w81 * T::literal(0.02f64);
         let w83 = w69 + w82;
         w83
     } else {
@@ -2931,34 +3369,34 @@ pub fn nesc_f16_force_moment<T: crate::Real>(
     let w87 = T::one() / w6;
     let w88 = x_v_a * w87;
     let w89 = w88.poly_asin();
-    let w90 = w89 / T::literal(0.017453292519943295f64);
+    let w90 = w89 * T::literal(57.29577951308232f64);
     let w91 = w90 * T::literal(-0.02f64);
-    let w92 = u_aileron / T::literal(0.017453292519943295f64);
-    let w93 = w92 / T::literal(20.0f64);
+    let w92 = u_aileron * T::literal(57.29577951308232f64);
+    let w93 = w92 * T::literal(0.05f64);
     let w94 = w93 * T::literal(0.021f64);
     let w95 = w91 + w94;
-    let w96 = u_rudder / T::literal(0.017453292519943295f64);
-    let w97 = w96 / T::literal(30.0f64);
+    let w96 = u_rudder * T::literal(57.29577951308232f64);
+    let w97 = w96 * T::literal(0.03333333333333333f64);
     let w98 = w97 * T::literal(0.086f64);
     let w99 = w95 + w98;
     let w100 = w41 * T::literal(30.0f64);
-    let (w101, [_]) = tables::nesc_f16_aero_cyp_table_def::lookup(w21);
+    let (w101, [_]) = tables::nesc_f16_aero_cyp_table_def::lookup_at(w21, cell45_0);
     let w102 = w101 * x_p;
-    let (w103, [_]) = tables::nesc_f16_aero_cyr_table_def::lookup(w21);
+    let (w103, [_]) = tables::nesc_f16_aero_cyr_table_def::lookup_at(w21, cell45_0);
     let w104 = w103 * x_r;
     let w105 = w102 + w104;
     let w106 = w100 * w105;
     let w107 = w99 + w106;
     let w108 = w9 * w107;
-    let (w109, [_]) = tables::nesc_f16_aero_cz0_table_def::lookup(w21);
-    let w110 = w90 / T::literal(57.29577957855229f64);
+    let (w109, [_]) = tables::nesc_f16_aero_cz0_table_def::lookup_at(w21, cell45_0);
+    let w110 = w90 * T::literal(0.017453292500000002f64);
     let w111 = w110 * w110;
     let w112 = T::one() - w111;
     let w113 = w109 * w112;
-    let w114 = w22 / T::literal(25.0f64);
+    let w114 = w22 * T::literal(0.04f64);
     let w115 = w114 * T::literal(-0.19f64);
     let w116 = w113 + w115;
-    let (w117, [_]) = tables::nesc_f16_aero_czq_table_def::lookup(w21);
+    let (w117, [_]) = tables::nesc_f16_aero_czq_table_def::lookup_at(w21, cell45_0);
     let w118 = w43 * w117;
     let w119 = w116 + w118;
     let w120 = w9 * w119;
@@ -2976,7 +3414,13 @@ pub fn nesc_f16_force_moment<T: crate::Real>(
     let w132 = if w131 { w126 } else { T::zero() };
     let w133 = w130 + w132;
     let w134 = if w128 { w133 } else { T::zero() };
-    let (w135, [_, _]) = tables::nesc_f16_aero_cl0_table_def::lookup(w21, w134);
+    let cell184_1 = tables::nesc_f16_aero_cl0_table_def::cell1(w134);
+    let (w135, [_, _]) = tables::nesc_f16_aero_cl0_table_def::lookup_at(
+        w21,
+        cell45_0,
+        w134,
+        cell184_1,
+    );
     let w136 = -w135;
     let w137 = if w121 { w136 } else { T::zero() };
     let w138 = if w124 { w135 } else { T::zero() };
@@ -2991,23 +3435,39 @@ pub fn nesc_f16_force_moment<T: crate::Real>(
     let w147 = w144 + w146;
     let w148 = if w142 { w147 } else { T::zero() };
     let w149 = w141 + w148;
-    let (w150, [_, _]) = tables::nesc_f16_aero_dlda_table_def::lookup(w21, w149);
+    let cell201_1 = tables::nesc_f16_aero_dlda_table_def::cell1(w149);
+    let (w150, [_, _]) = tables::nesc_f16_aero_dlda_table_def::lookup_at(
+        w21,
+        cell45_0,
+        w149,
+        cell201_1,
+    );
     let w151 = w93 * w150;
     let w152 = w139 + w151;
-    let (w153, [_, _]) = tables::nesc_f16_aero_dldr_table_def::lookup(w21, w149);
+    let (w153, [_, _]) = tables::nesc_f16_aero_dldr_table_def::lookup_at(
+        w21,
+        cell45_0,
+        w149,
+        cell201_1,
+    );
     let w154 = w97 * w153;
     let w155 = w152 + w154;
-    let (w156, [_]) = tables::nesc_f16_aero_clp_table_def::lookup(w21);
+    let (w156, [_]) = tables::nesc_f16_aero_clp_table_def::lookup_at(w21, cell45_0);
     let w157 = x_p * w156;
-    let (w158, [_]) = tables::nesc_f16_aero_clr_table_def::lookup(w21);
+    let (w158, [_]) = tables::nesc_f16_aero_clr_table_def::lookup_at(w21, cell45_0);
     let w159 = x_r * w158;
     let w160 = w157 + w159;
     let w161 = w100 * w160;
     let w162 = w155 + w161;
     let w163 = w162 * T::literal(9.144f64);
     let w164 = w9 * w163;
-    let (w165, [_, _]) = tables::nesc_f16_aero_cm0_table_def::lookup(w21, w32);
-    let (w166, [_]) = tables::nesc_f16_aero_cmq_table_def::lookup(w21);
+    let (w165, [_, _]) = tables::nesc_f16_aero_cm0_table_def::lookup_at(
+        w21,
+        cell45_0,
+        w32,
+        cell45_1,
+    );
+    let (w166, [_]) = tables::nesc_f16_aero_cmq_table_def::lookup_at(w21, cell45_0);
     let w167 = w43 * w166;
     let w168 = w165 + w167;
     let w169 = w168 * T::literal(3.450336f64);
@@ -3016,20 +3476,35 @@ pub fn nesc_f16_force_moment<T: crate::Real>(
     let w172 = w171 * T::literal(0.034503360000000004f64);
     let w173 = w120 * w172;
     let w174 = w170 + w173;
-    let (w175, [_, _]) = tables::nesc_f16_aero_cn0_table_def::lookup(w21, w134);
+    let (w175, [_, _]) = tables::nesc_f16_aero_cn0_table_def::lookup_at(
+        w21,
+        cell45_0,
+        w134,
+        cell184_1,
+    );
     let w176 = -w175;
     let w177 = if w121 { w176 } else { T::zero() };
     let w178 = if w124 { w175 } else { T::zero() };
     let w179 = w177 + w178;
-    let (w180, [_, _]) = tables::nesc_f16_aero_dnda_table_def::lookup(w21, w149);
+    let (w180, [_, _]) = tables::nesc_f16_aero_dnda_table_def::lookup_at(
+        w21,
+        cell45_0,
+        w149,
+        cell201_1,
+    );
     let w181 = w93 * w180;
     let w182 = w179 + w181;
-    let (w183, [_, _]) = tables::nesc_f16_aero_dndr_table_def::lookup(w21, w149);
+    let (w183, [_, _]) = tables::nesc_f16_aero_dndr_table_def::lookup_at(
+        w21,
+        cell45_0,
+        w149,
+        cell201_1,
+    );
     let w184 = w97 * w183;
     let w185 = w182 + w184;
-    let (w186, [_]) = tables::nesc_f16_aero_cnp_table_def::lookup(w21);
+    let (w186, [_]) = tables::nesc_f16_aero_cnp_table_def::lookup_at(w21, cell45_0);
     let w187 = x_p * w186;
-    let (w188, [_]) = tables::nesc_f16_aero_cnr_table_def::lookup(w21);
+    let (w188, [_]) = tables::nesc_f16_aero_cnr_table_def::lookup_at(w21, cell45_0);
     let w189 = x_r * w188;
     let w190 = w187 + w189;
     let w191 = w100 * w190;
@@ -3164,7 +3639,7 @@ fn nesc_f16_force_moment_batch_lanes<
     let w8 = w6 * w7;
     let w9 = w8 * L::splat(T::literal(27.870912f64));
     let w10 = L::poly_atan2(x_w_a, x_u_a);
-    let w11 = w10 / L::splat(T::literal(0.017453292519943295f64));
+    let w11 = w10 * L::splat(T::literal(57.29577951308232f64));
     let w12 = L::less(w11, L::splat(T::literal(-10.0f64)));
     let w13 = L::select(w12, L::splat(T::literal(-10.0f64)), L::splat(T::zero()));
     let w14 = L::not(w12);
@@ -3175,7 +3650,7 @@ fn nesc_f16_force_moment_batch_lanes<
     let w19 = w16 + w18;
     let w20 = L::select(w14, w19, L::splat(T::zero()));
     let w21 = w13 + w20;
-    let w22 = u_elevator / L::splat(T::literal(0.017453292519943295f64));
+    let w22 = u_elevator * L::splat(T::literal(57.29577951308232f64));
     let w23 = L::less(w22, L::splat(T::literal(-24.0f64)));
     let w24 = L::select(w23, L::splat(T::literal(-24.0f64)), L::splat(T::zero()));
     let w25 = L::not(w23);
@@ -3190,7 +3665,7 @@ fn nesc_f16_force_moment_batch_lanes<
         [w21, w32],
         |[a0, a1]| tables::nesc_f16_aero_cx_table_def::lookup(a0, a1),
     );
-    let w34 = w6 / L::splat(T::literal(0.3048f64));
+    let w34 = w6 * L::splat(T::literal(3.280839895013123f64));
     let w35 = L::less(w34, L::splat(T::literal(0.1f64)));
     let w36 = L::select(w35, L::splat(T::literal(0.1f64)), L::splat(T::zero()));
     let w37 = L::not(w35);
@@ -3209,7 +3684,7 @@ fn nesc_f16_force_moment_batch_lanes<
     let w47 = w9 * w46;
     let w48 = u_throttle * L::splat(T::literal(100.0f64));
     let w49 = L::less(w48, L::splat(T::literal(50.0f64)));
-    let w50 = x_h / L::splat(T::literal(0.3048f64));
+    let w50 = x_h * L::splat(T::literal(3.280839895013123f64));
     let w51 = L::less(w50, L::splat(T::zero()));
     let w52 = L::not(w51);
     let w53 = L::less(L::splat(T::literal(50000.0f64)), w50);
@@ -3239,7 +3714,7 @@ fn nesc_f16_force_moment_batch_lanes<
         );
         let w72 = w69 - w71;
         let w73 = w48 * w72;
-        let w74 = w73 / L::splat(T::literal(50.0f64));
+        let w74 = w73 * L::splat(T::literal(0.02f64));
         let w75 = w71 + w74;
         L::select(w49, w75, L::splat(T::zero()))
     } else {
@@ -3254,7 +3729,7 @@ fn nesc_f16_force_moment_batch_lanes<
         );
         let w80 = w79 - w69;
         let w81 = w78 * w80;
-        let w82 = w81 / L::splat(T::literal(50.0f64));
+        let w82 = w81 * L::splat(T::literal(0.02f64));
         let w83 = w69 + w82;
         L::select(w76, w83, L::splat(T::zero()))
     } else {
@@ -3266,14 +3741,14 @@ fn nesc_f16_force_moment_batch_lanes<
     let w87 = L::splat(T::one()) / w6;
     let w88 = x_v_a * w87;
     let w89 = L::poly_asin(w88);
-    let w90 = w89 / L::splat(T::literal(0.017453292519943295f64));
+    let w90 = w89 * L::splat(T::literal(57.29577951308232f64));
     let w91 = w90 * L::splat(T::literal(-0.02f64));
-    let w92 = u_aileron / L::splat(T::literal(0.017453292519943295f64));
-    let w93 = w92 / L::splat(T::literal(20.0f64));
+    let w92 = u_aileron * L::splat(T::literal(57.29577951308232f64));
+    let w93 = w92 * L::splat(T::literal(0.05f64));
     let w94 = w93 * L::splat(T::literal(0.021f64));
     let w95 = w91 + w94;
-    let w96 = u_rudder / L::splat(T::literal(0.017453292519943295f64));
-    let w97 = w96 / L::splat(T::literal(30.0f64));
+    let w96 = u_rudder * L::splat(T::literal(57.29577951308232f64));
+    let w97 = w96 * L::splat(T::literal(0.03333333333333333f64));
     let w98 = w97 * L::splat(T::literal(0.086f64));
     let w99 = w95 + w98;
     let w100 = w41 * L::splat(T::literal(30.0f64));
@@ -3295,11 +3770,11 @@ fn nesc_f16_force_moment_batch_lanes<
         [w21],
         |[a0]| tables::nesc_f16_aero_cz0_table_def::lookup(a0),
     );
-    let w110 = w90 / L::splat(T::literal(57.29577957855229f64));
+    let w110 = w90 * L::splat(T::literal(0.017453292500000002f64));
     let w111 = w110 * w110;
     let w112 = L::splat(T::one()) - w111;
     let w113 = w109 * w112;
-    let w114 = w22 / L::splat(T::literal(25.0f64));
+    let w114 = w22 * L::splat(T::literal(0.04f64));
     let w115 = w114 * L::splat(T::literal(-0.19f64));
     let w116 = w113 + w115;
     let (w117, [_]) = L::lookup(

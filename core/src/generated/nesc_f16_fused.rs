@@ -453,6 +453,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -468,6 +473,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[4]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -483,6 +493,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(3);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -575,6 +599,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -590,6 +619,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -665,6 +704,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lb] and [lb] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -680,6 +724,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[5]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -695,6 +744,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, outside1) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -772,6 +835,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lb] and [lb] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -787,6 +855,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[5]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -802,6 +875,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, outside1) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -910,6 +997,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lb] and [lb] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -925,6 +1017,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[5]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -940,6 +1037,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, outside1) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1032,6 +1143,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1047,6 +1163,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1106,6 +1232,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1121,6 +1252,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1180,6 +1321,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1195,6 +1341,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1254,6 +1410,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1269,6 +1430,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1403,6 +1574,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1418,6 +1594,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -1433,6 +1614,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1600,6 +1795,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [_deg] and [_deg] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1615,6 +1815,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -1630,6 +1835,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1797,6 +2016,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [_deg] and [_deg] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1812,6 +2036,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -1827,6 +2056,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1919,6 +2162,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1934,6 +2182,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1993,6 +2251,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2008,6 +2271,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2142,6 +2415,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2157,6 +2435,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -2172,6 +2455,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2339,6 +2636,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [_deg] and [_deg] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2354,6 +2656,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -2369,6 +2676,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2536,6 +2857,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [_deg] and [_deg] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2551,6 +2877,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -2566,6 +2897,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2658,6 +3003,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2673,6 +3023,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2732,6 +3092,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2747,6 +3112,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2857,6 +3232,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2872,6 +3252,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[4]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -2887,6 +3272,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(3);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2979,6 +3378,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2994,6 +3398,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -3022,11 +3436,11 @@ pub mod tables {
 /// Reads `x` (state), `u` (controls: throttle (PLA/100 %), elevator (TED +), aileron (+ left roll), rudder (TEL +)) and `p` (centre of mass (% MAC; moments transferred from 35 %), mass, gravity); writes `xdot` (state derivative), `dxdot_dx` (Jacobian of the state derivative with respect to the state) and `dxdot_du` (Jacobian of the state derivative with respect to the input).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 1332 — 649 mul, 303 add, 126 if_else_zero, 101 sub, 46 neg, 21 table, 19 div, 17 lt, 17 not, 11 inv, 6 sq, 4 constpow, 3 sin_cos, 3 sqrt, 3 twice, 1 asin, 1 atan2, 1 exp.
+/// Operations: 1332 — 668 mul, 303 add, 126 if_else_zero, 101 sub, 46 neg, 21 table, 17 lt, 17 not, 11 inv, 6 sq, 4 constpow, 3 sin_cos, 3 sqrt, 3 twice, 1 asin, 1 atan2, 1 exp.
 ///
 /// IR instructions before optimization: 1679.
 ///
-/// Branches: 10 `if_else_zero` emitted as real branches, 41 operations sunk into them (computed only when taken).
+/// Branches: 8 `if_else_zero` emitted as real branches, 35 operations sunk into them (computed only when taken).
 #[inline]
 pub fn nesc_f16_fused<T: crate::Real>(
     x: &[T; 12],
@@ -3061,9 +3475,9 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w5 = w4 < T::literal(11000.0f64);
     let w6 = w3 * T::literal(-0.0065f64);
     let w7 = T::literal(288.15f64) - w6;
-    let w8 = w7 / T::literal(288.15f64);
+    let w8 = w7 * T::literal(0.00347041471455839f64);
     let w9 = if w5 {
-        let w10 = w8.powf(T::literal(5.255879812716677f64));
+        let w10 = w8.exp_log_pow(T::literal(5.255879812716677f64));
         let w11 = w10 * T::literal(101325.0f64);
         w11
     } else {
@@ -3073,19 +3487,19 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w13 = w4 < T::literal(20000.0f64);
     let w14 = w3 + T::literal(11000.0f64);
     let w15 = w14 * T::literal(-9.80665f64);
-    let w16 = w15 / T::literal(62190.00428549999f64);
+    let w16 = w15 * T::literal(0.000016079754479662522f64);
     let w17 = -w16;
     let w18 = w17.exp();
     let w19 = !w13;
     let w20 = w3 + T::literal(20000.0f64);
     let w21 = w20 * T::literal(0.001f64);
     let w22 = T::literal(216.64999999999998f64) - w21;
-    let w23 = w22 / T::literal(216.64999999999998f64);
+    let w23 = w22 * T::literal(0.004615739672282484f64);
     let w24 = if w12 {
         let w25 = w18 * T::literal(22632.040095007793f64);
         let w26 = if w13 { w25 } else { T::zero() };
         let w27 = if w19 {
-            let w28 = w23.powf(T::literal(-34.1632187826584f64));
+            let w28 = w23.exp_log_pow(T::literal(-34.1632187826584f64));
             let w29 = w28 * T::literal(5474.877424281044f64);
             w29
         } else {
@@ -3117,7 +3531,7 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w49 = w47 * w48;
     let w50 = w49 * T::literal(27.870912f64);
     let w51 = x_w.poly_atan2(x_u);
-    let w52 = w51 / T::literal(0.017453292519943295f64);
+    let w52 = w51 * T::literal(57.29577951308232f64);
     let w53 = w52 < T::literal(-10.0f64);
     let w54 = if w53 { T::literal(-10.0f64) } else { T::zero() };
     let w55 = !w53;
@@ -3128,7 +3542,7 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w60 = w57 + w59;
     let w61 = if w55 { w60 } else { T::zero() };
     let w62 = w54 + w61;
-    let w63 = u_elevator / T::literal(0.017453292519943295f64);
+    let w63 = u_elevator * T::literal(57.29577951308232f64);
     let w64 = w63 < T::literal(-24.0f64);
     let w65 = if w64 { T::literal(-24.0f64) } else { T::zero() };
     let w66 = !w64;
@@ -3139,8 +3553,15 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w71 = w68 + w70;
     let w72 = if w66 { w71 } else { T::zero() };
     let w73 = w65 + w72;
-    let (w74, [w355, w357]) = tables::nesc_f16_aero_cx_table_def::lookup(w62, w73);
-    let w75 = w47 / T::literal(0.3048f64);
+    let cell103_0 = tables::nesc_f16_aero_cx_table_def::cell0(w62);
+    let cell103_1 = tables::nesc_f16_aero_cx_table_def::cell1(w73);
+    let (w74, [w355, w357]) = tables::nesc_f16_aero_cx_table_def::lookup_at(
+        w62,
+        cell103_0,
+        w73,
+        cell103_1,
+    );
+    let w75 = w47 * T::literal(3.280839895013123f64);
     let w76 = w75 < T::literal(0.1f64);
     let w77 = if w76 { T::literal(0.1f64) } else { T::zero() };
     let w78 = !w76;
@@ -3150,13 +3571,13 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w82 = T::one() / w81;
     let w83 = x_q * w82;
     let w84 = w83 * T::literal(11.32f64);
-    let (w85, [w367]) = tables::nesc_f16_aero_cxq_table_def::lookup(w62);
+    let (w85, [w367]) = tables::nesc_f16_aero_cxq_table_def::lookup_at(w62, cell103_0);
     let w86 = w84 * w85;
     let w87 = w74 + w86;
     let w88 = w50 * w87;
     let w89 = u_throttle * T::literal(100.0f64);
     let w90 = w89 < T::literal(50.0f64);
-    let w91 = x_z_d / T::literal(0.3048f64);
+    let w91 = x_z_d * T::literal(3.280839895013123f64);
     let w92 = -w91;
     let w93 = w92 < T::zero();
     let w94 = !w93;
@@ -3178,30 +3599,39 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w110 = if w109 { w104 } else { T::zero() };
     let w111 = w108 + w110;
     let w112 = if w106 { w111 } else { T::zero() };
-    let (w113, [w377, w379]) = tables::nesc_f16_prop_t_idle_table::lookup(w100, w112);
-    let (w114, [w382, w384]) = tables::nesc_f16_prop_t_mil_table::lookup(w100, w112);
+    let cell156_0 = tables::nesc_f16_prop_t_idle_table::cell0(w100);
+    let cell156_1 = tables::nesc_f16_prop_t_idle_table::cell1(w112);
+    let (w113, [w377, w379]) = tables::nesc_f16_prop_t_idle_table::lookup_at(
+        w100,
+        cell156_0,
+        w112,
+        cell156_1,
+    );
+    let (w114, [w382, w384]) = tables::nesc_f16_prop_t_mil_table::lookup_at(
+        w100,
+        cell156_0,
+        w112,
+        cell156_1,
+    );
     let w115 = w114 - w113;
-    let w116 = if w90 {
-        let w117 = w89 * w115;
-        let w118 = w117 / T::literal(50.0f64);
-        let w119 = w113 + w118;
-        w119
-    } else {
-        T::zero()
-    };
+    let w116 = w89 * w115;
+    let w117 = w116 * T::literal(0.02f64);
+    let w118 = w113 + w117;
+    let w119 = if w90 { w118 } else { T::zero() };
     let w120 = !w90;
     let w121 = w89 - T::literal(50.0f64);
-    let (w122, [w392, w394]) = tables::nesc_f16_prop_t_max_table::lookup(w100, w112);
+    let (w122, [w392, w394]) = tables::nesc_f16_prop_t_max_table::lookup_at(
+        w100,
+        cell156_0,
+        w112,
+        cell156_1,
+    );
     let w123 = w122 - w114;
-    let w124 = if w120 {
-        let w125 = w121 * w123;
-        let w126 = w125 / T::literal(50.0f64);
-        let w127 = w114 + w126;
-        w127
-    } else {
-        T::zero()
-    };
-    let w128 = w116 + w124;
+    let w124 = w121 * w123;
+    let w125 = w124 * T::literal(0.02f64);
+    let w126 = w114 + w125;
+    let w127 = if w120 { w126 } else { T::zero() };
+    let w128 = w119 + w127;
     let w129 = w128 * T::literal(4.4482216152605f64);
     let w130 = w88 + w129;
     let w131 = T::one() / p_mass;
@@ -3216,20 +3646,20 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w141 = T::one() / w47;
     let w142 = x_v * w141;
     let w143 = w142.poly_asin();
-    let w144 = w143 / T::literal(0.017453292519943295f64);
+    let w144 = w143 * T::literal(57.29577951308232f64);
     let w145 = w144 * T::literal(-0.02f64);
-    let w146 = u_aileron / T::literal(0.017453292519943295f64);
-    let w147 = w146 / T::literal(20.0f64);
+    let w146 = u_aileron * T::literal(57.29577951308232f64);
+    let w147 = w146 * T::literal(0.05f64);
     let w148 = w147 * T::literal(0.021f64);
     let w149 = w145 + w148;
-    let w150 = u_rudder / T::literal(0.017453292519943295f64);
-    let w151 = w150 / T::literal(30.0f64);
+    let w150 = u_rudder * T::literal(57.29577951308232f64);
+    let w151 = w150 * T::literal(0.03333333333333333f64);
     let w152 = w151 * T::literal(0.086f64);
     let w153 = w149 + w152;
     let w154 = w82 * T::literal(30.0f64);
-    let (w155, [w412]) = tables::nesc_f16_aero_cyp_table_def::lookup(w62);
+    let (w155, [w412]) = tables::nesc_f16_aero_cyp_table_def::lookup_at(w62, cell103_0);
     let w156 = w155 * x_p;
-    let (w157, [w415]) = tables::nesc_f16_aero_cyr_table_def::lookup(w62);
+    let (w157, [w415]) = tables::nesc_f16_aero_cyr_table_def::lookup_at(w62, cell103_0);
     let w158 = x_r * w157;
     let w159 = w156 + w158;
     let w160 = w154 * w159;
@@ -3244,15 +3674,15 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w170 = x_w * x_p;
     let w171 = w169 - w170;
     let w172 = w168 - w171;
-    let (w173, [w435]) = tables::nesc_f16_aero_cz0_table_def::lookup(w62);
-    let w174 = w144 / T::literal(57.29577957855229f64);
+    let (w173, [w435]) = tables::nesc_f16_aero_cz0_table_def::lookup_at(w62, cell103_0);
+    let w174 = w144 * T::literal(0.017453292500000002f64);
     let w175 = w174 * w174;
     let w176 = T::one() - w175;
     let w177 = w173 * w176;
-    let w178 = w63 / T::literal(25.0f64);
+    let w178 = w63 * T::literal(0.04f64);
     let w179 = w178 * T::literal(-0.19f64);
     let w180 = w177 + w179;
-    let (w181, [w446]) = tables::nesc_f16_aero_czq_table_def::lookup(w62);
+    let (w181, [w446]) = tables::nesc_f16_aero_czq_table_def::lookup_at(w62, cell103_0);
     let w182 = w84 * w181;
     let w183 = w180 + w182;
     let w184 = w50 * w183;
@@ -3278,7 +3708,13 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w204 = if w203 { w198 } else { T::zero() };
     let w205 = w202 + w204;
     let w206 = if w200 { w205 } else { T::zero() };
-    let (w207, [w463, w465]) = tables::nesc_f16_aero_cl0_table_def::lookup(w62, w206);
+    let cell279_1 = tables::nesc_f16_aero_cl0_table_def::cell1(w206);
+    let (w207, [w463, w465]) = tables::nesc_f16_aero_cl0_table_def::lookup_at(
+        w62,
+        cell103_0,
+        w206,
+        cell279_1,
+    );
     let w208 = -w207;
     let w209 = if w193 { w208 } else { T::zero() };
     let w210 = if w196 { w207 } else { T::zero() };
@@ -3293,15 +3729,26 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w219 = w216 + w218;
     let w220 = if w214 { w219 } else { T::zero() };
     let w221 = w213 + w220;
-    let (w222, [w474, w476]) = tables::nesc_f16_aero_dlda_table_def::lookup(w62, w221);
+    let cell296_1 = tables::nesc_f16_aero_dlda_table_def::cell1(w221);
+    let (w222, [w474, w476]) = tables::nesc_f16_aero_dlda_table_def::lookup_at(
+        w62,
+        cell103_0,
+        w221,
+        cell296_1,
+    );
     let w223 = w147 * w222;
     let w224 = w211 + w223;
-    let (w225, [w481, w483]) = tables::nesc_f16_aero_dldr_table_def::lookup(w62, w221);
+    let (w225, [w481, w483]) = tables::nesc_f16_aero_dldr_table_def::lookup_at(
+        w62,
+        cell103_0,
+        w221,
+        cell296_1,
+    );
     let w226 = w151 * w225;
     let w227 = w224 + w226;
-    let (w228, [w491]) = tables::nesc_f16_aero_clp_table_def::lookup(w62);
+    let (w228, [w491]) = tables::nesc_f16_aero_clp_table_def::lookup_at(w62, cell103_0);
     let w229 = x_p * w228;
-    let (w230, [w494]) = tables::nesc_f16_aero_clr_table_def::lookup(w62);
+    let (w230, [w494]) = tables::nesc_f16_aero_clr_table_def::lookup_at(w62, cell103_0);
     let w231 = x_r * w230;
     let w232 = w229 + w231;
     let w233 = w154 * w232;
@@ -3317,20 +3764,35 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w243 = w240 - w242;
     let w244 = w236 - w243;
     let w245 = w244 * T::literal(85552.11253971136f64);
-    let (w246, [w506, w508]) = tables::nesc_f16_aero_cn0_table_def::lookup(w62, w206);
+    let (w246, [w506, w508]) = tables::nesc_f16_aero_cn0_table_def::lookup_at(
+        w62,
+        cell103_0,
+        w206,
+        cell279_1,
+    );
     let w247 = -w246;
     let w248 = if w193 { w247 } else { T::zero() };
     let w249 = if w196 { w246 } else { T::zero() };
     let w250 = w248 + w249;
-    let (w251, [w515, w517]) = tables::nesc_f16_aero_dnda_table_def::lookup(w62, w221);
+    let (w251, [w515, w517]) = tables::nesc_f16_aero_dnda_table_def::lookup_at(
+        w62,
+        cell103_0,
+        w221,
+        cell296_1,
+    );
     let w252 = w147 * w251;
     let w253 = w250 + w252;
-    let (w254, [w522, w524]) = tables::nesc_f16_aero_dndr_table_def::lookup(w62, w221);
+    let (w254, [w522, w524]) = tables::nesc_f16_aero_dndr_table_def::lookup_at(
+        w62,
+        cell103_0,
+        w221,
+        cell296_1,
+    );
     let w255 = w151 * w254;
     let w256 = w253 + w255;
-    let (w257, [w532]) = tables::nesc_f16_aero_cnp_table_def::lookup(w62);
+    let (w257, [w532]) = tables::nesc_f16_aero_cnp_table_def::lookup_at(w62, cell103_0);
     let w258 = x_p * w257;
-    let (w259, [w535]) = tables::nesc_f16_aero_cnr_table_def::lookup(w62);
+    let (w259, [w535]) = tables::nesc_f16_aero_cnr_table_def::lookup_at(w62, cell103_0);
     let w260 = x_r * w259;
     let w261 = w258 + w260;
     let w262 = w154 * w261;
@@ -3350,9 +3812,14 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w276 = w269 - w275;
     let w277 = w276 * T::literal(-1331.4132252614352f64);
     let w278 = w245 - w277;
-    let w279 = w278 / T::literal(1099697718.6053839f64);
-    let (w280, [w551, w553]) = tables::nesc_f16_aero_cm0_table_def::lookup(w62, w73);
-    let (w281, [w559]) = tables::nesc_f16_aero_cmq_table_def::lookup(w62);
+    let w279 = w278 * T::literal(9.093407970948429e-10f64);
+    let (w280, [w551, w553]) = tables::nesc_f16_aero_cm0_table_def::lookup_at(
+        w62,
+        cell103_0,
+        w73,
+        cell103_1,
+    );
+    let (w281, [w559]) = tables::nesc_f16_aero_cmq_table_def::lookup_at(w62, cell103_0);
     let w282 = w84 * w281;
     let w283 = w280 + w282;
     let w284 = w283 * T::literal(3.450336f64);
@@ -3363,11 +3830,11 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w289 = x_p * w239;
     let w290 = w288 - w289;
     let w291 = w287 - w290;
-    let w292 = w291 / T::literal(75673.62296816878f64);
+    let w292 = w291 * T::literal(0.000013214644162347536f64);
     let w293 = w276 * T::literal(12874.847237354978f64);
     let w294 = w244 * T::literal(-1331.4132252614352f64);
     let w295 = w293 - w294;
-    let w296 = w295 / T::literal(1099697718.6053839f64);
+    let w296 = w295 * T::literal(9.093407970948429e-10f64);
     let w297 = x_q * w164;
     let w298 = x_r * w165;
     let w299 = w297 + w298;
@@ -4220,7 +4687,7 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w1179 = w2 * w3;
     let w1180 = w1178 + w1179;
     let w1181 = if w5 {
-        let w1182 = w8.powf(T::literal(4.255879812716677f64));
+        let w1182 = w8.exp_log_pow(T::literal(4.255879812716677f64));
         let w1183 = w1182 * T::literal(5.255879812716677f64);
         let w1184 = w1180 * T::literal(-0.000022557695644629534f64);
         let w1185 = w1183 * w1184;
@@ -4237,7 +4704,7 @@ pub fn nesc_f16_fused<T: crate::Real>(
         let w1192 = -w1191;
         let w1193 = if w13 { w1192 } else { T::zero() };
         let w1194 = if w19 {
-            let w1195 = w23.powf(T::literal(-35.1632187826584f64));
+            let w1195 = w23.exp_log_pow(T::literal(-35.1632187826584f64));
             let w1196 = w1195 * T::literal(-34.1632187826584f64);
             let w1197 = w1180 * T::literal(4.615739672282484e-6f64);
             let w1198 = w1196 * w1197;
@@ -4673,12 +5140,12 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w5 = L::less(w4, L::splat(T::literal(11000.0f64)));
     let w6 = w3 * L::splat(T::literal(-0.0065f64));
     let w7 = L::splat(T::literal(288.15f64)) - w6;
-    let w8 = w7 / L::splat(T::literal(288.15f64));
+    let w8 = w7 * L::splat(T::literal(0.00347041471455839f64));
     let w9 = if L::any(w5) {
         let w10 = L::zip(
             w8,
             L::splat(T::literal(5.255879812716677f64)),
-            |a, b| a.powf(b),
+            |a, b| a.exp_log_pow(b),
         );
         let w11 = w10 * L::splat(T::literal(101325.0f64));
         L::select(w5, w11, L::splat(T::zero()))
@@ -4689,14 +5156,14 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w13 = L::less(w4, L::splat(T::literal(20000.0f64)));
     let w14 = w3 + L::splat(T::literal(11000.0f64));
     let w15 = w14 * L::splat(T::literal(-9.80665f64));
-    let w16 = w15 / L::splat(T::literal(62190.00428549999f64));
+    let w16 = w15 * L::splat(T::literal(0.000016079754479662522f64));
     let w17 = -w16;
     let w18 = L::map(w17, |a| a.exp());
     let w19 = L::not(w13);
     let w20 = w3 + L::splat(T::literal(20000.0f64));
     let w21 = w20 * L::splat(T::literal(0.001f64));
     let w22 = L::splat(T::literal(216.64999999999998f64)) - w21;
-    let w23 = w22 / L::splat(T::literal(216.64999999999998f64));
+    let w23 = w22 * L::splat(T::literal(0.004615739672282484f64));
     let w24 = if L::any(w12) {
         let w25 = w18 * L::splat(T::literal(22632.040095007793f64));
         let w26 = L::select(w13, w25, L::splat(T::zero()));
@@ -4704,7 +5171,7 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
             let w28 = L::zip(
                 w23,
                 L::splat(T::literal(-34.1632187826584f64)),
-                |a, b| a.powf(b),
+                |a, b| a.exp_log_pow(b),
             );
             let w29 = w28 * L::splat(T::literal(5474.877424281044f64));
             L::select(w19, w29, L::splat(T::zero()))
@@ -4741,7 +5208,7 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w49 = w47 * w48;
     let w50 = w49 * L::splat(T::literal(27.870912f64));
     let w51 = L::poly_atan2(x_w, x_u);
-    let w52 = w51 / L::splat(T::literal(0.017453292519943295f64));
+    let w52 = w51 * L::splat(T::literal(57.29577951308232f64));
     let w53 = L::less(w52, L::splat(T::literal(-10.0f64)));
     let w54 = L::select(w53, L::splat(T::literal(-10.0f64)), L::splat(T::zero()));
     let w55 = L::not(w53);
@@ -4752,7 +5219,7 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w60 = w57 + w59;
     let w61 = L::select(w55, w60, L::splat(T::zero()));
     let w62 = w54 + w61;
-    let w63 = u_elevator / L::splat(T::literal(0.017453292519943295f64));
+    let w63 = u_elevator * L::splat(T::literal(57.29577951308232f64));
     let w64 = L::less(w63, L::splat(T::literal(-24.0f64)));
     let w65 = L::select(w64, L::splat(T::literal(-24.0f64)), L::splat(T::zero()));
     let w66 = L::not(w64);
@@ -4767,7 +5234,7 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
         [w62, w73],
         |[a0, a1]| tables::nesc_f16_aero_cx_table_def::lookup(a0, a1),
     );
-    let w75 = w47 / L::splat(T::literal(0.3048f64));
+    let w75 = w47 * L::splat(T::literal(3.280839895013123f64));
     let w76 = L::less(w75, L::splat(T::literal(0.1f64)));
     let w77 = L::select(w76, L::splat(T::literal(0.1f64)), L::splat(T::zero()));
     let w78 = L::not(w76);
@@ -4786,7 +5253,7 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w88 = w50 * w87;
     let w89 = u_throttle * L::splat(T::literal(100.0f64));
     let w90 = L::less(w89, L::splat(T::literal(50.0f64)));
-    let w91 = x_z_d / L::splat(T::literal(0.3048f64));
+    let w91 = x_z_d * L::splat(T::literal(3.280839895013123f64));
     let w92 = -w91;
     let w93 = L::less(w92, L::splat(T::zero()));
     let w94 = L::not(w93);
@@ -4817,14 +5284,10 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
         |[a0, a1]| tables::nesc_f16_prop_t_mil_table::lookup(a0, a1),
     );
     let w115 = w114 - w113;
-    let w116 = if L::any(w90) {
-        let w117 = w89 * w115;
-        let w118 = w117 / L::splat(T::literal(50.0f64));
-        let w119 = w113 + w118;
-        L::select(w90, w119, L::splat(T::zero()))
-    } else {
-        L::splat(T::zero())
-    };
+    let w116 = w89 * w115;
+    let w117 = w116 * L::splat(T::literal(0.02f64));
+    let w118 = w113 + w117;
+    let w119 = L::select(w90, w118, L::splat(T::zero()));
     let w120 = L::not(w90);
     let w121 = w89 - L::splat(T::literal(50.0f64));
     let (w122, [w392, w394]) = L::lookup(
@@ -4832,15 +5295,11 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
         |[a0, a1]| tables::nesc_f16_prop_t_max_table::lookup(a0, a1),
     );
     let w123 = w122 - w114;
-    let w124 = if L::any(w120) {
-        let w125 = w121 * w123;
-        let w126 = w125 / L::splat(T::literal(50.0f64));
-        let w127 = w114 + w126;
-        L::select(w120, w127, L::splat(T::zero()))
-    } else {
-        L::splat(T::zero())
-    };
-    let w128 = w116 + w124;
+    let w124 = w121 * w123;
+    let w125 = w124 * L::splat(T::literal(0.02f64));
+    let w126 = w114 + w125;
+    let w127 = L::select(w120, w126, L::splat(T::zero()));
+    let w128 = w119 + w127;
     let w129 = w128 * L::splat(T::literal(4.4482216152605f64));
     let w130 = w88 + w129;
     let w131 = L::splat(T::one()) / p_mass;
@@ -4855,14 +5314,14 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w141 = L::splat(T::one()) / w47;
     let w142 = x_v * w141;
     let w143 = L::poly_asin(w142);
-    let w144 = w143 / L::splat(T::literal(0.017453292519943295f64));
+    let w144 = w143 * L::splat(T::literal(57.29577951308232f64));
     let w145 = w144 * L::splat(T::literal(-0.02f64));
-    let w146 = u_aileron / L::splat(T::literal(0.017453292519943295f64));
-    let w147 = w146 / L::splat(T::literal(20.0f64));
+    let w146 = u_aileron * L::splat(T::literal(57.29577951308232f64));
+    let w147 = w146 * L::splat(T::literal(0.05f64));
     let w148 = w147 * L::splat(T::literal(0.021f64));
     let w149 = w145 + w148;
-    let w150 = u_rudder / L::splat(T::literal(0.017453292519943295f64));
-    let w151 = w150 / L::splat(T::literal(30.0f64));
+    let w150 = u_rudder * L::splat(T::literal(57.29577951308232f64));
+    let w151 = w150 * L::splat(T::literal(0.03333333333333333f64));
     let w152 = w151 * L::splat(T::literal(0.086f64));
     let w153 = w149 + w152;
     let w154 = w82 * L::splat(T::literal(30.0f64));
@@ -4893,11 +5352,11 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
         [w62],
         |[a0]| tables::nesc_f16_aero_cz0_table_def::lookup(a0),
     );
-    let w174 = w144 / L::splat(T::literal(57.29577957855229f64));
+    let w174 = w144 * L::splat(T::literal(0.017453292500000002f64));
     let w175 = w174 * w174;
     let w176 = L::splat(T::one()) - w175;
     let w177 = w173 * w176;
-    let w178 = w63 / L::splat(T::literal(25.0f64));
+    let w178 = w63 * L::splat(T::literal(0.04f64));
     let w179 = w178 * L::splat(T::literal(-0.19f64));
     let w180 = w177 + w179;
     let (w181, [w446]) = L::lookup(
@@ -5031,7 +5490,7 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w276 = w269 - w275;
     let w277 = w276 * L::splat(T::literal(-1331.4132252614352f64));
     let w278 = w245 - w277;
-    let w279 = w278 / L::splat(T::literal(1099697718.6053839f64));
+    let w279 = w278 * L::splat(T::literal(9.093407970948429e-10f64));
     let (w280, [w551, w553]) = L::lookup(
         [w62, w73],
         |[a0, a1]| tables::nesc_f16_aero_cm0_table_def::lookup(a0, a1),
@@ -5050,11 +5509,11 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w289 = x_p * w239;
     let w290 = w288 - w289;
     let w291 = w287 - w290;
-    let w292 = w291 / L::splat(T::literal(75673.62296816878f64));
+    let w292 = w291 * L::splat(T::literal(0.000013214644162347536f64));
     let w293 = w276 * L::splat(T::literal(12874.847237354978f64));
     let w294 = w244 * L::splat(T::literal(-1331.4132252614352f64));
     let w295 = w293 - w294;
-    let w296 = w295 / L::splat(T::literal(1099697718.6053839f64));
+    let w296 = w295 * L::splat(T::literal(9.093407970948429e-10f64));
     let w297 = x_q * w164;
     let w298 = x_r * w165;
     let w299 = w297 + w298;
@@ -5910,7 +6369,7 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
         let w1182 = L::zip(
             w8,
             L::splat(T::literal(4.255879812716677f64)),
-            |a, b| a.powf(b),
+            |a, b| a.exp_log_pow(b),
         );
         let w1183 = w1182 * L::splat(T::literal(5.255879812716677f64));
         let w1184 = w1180 * L::splat(T::literal(-0.000022557695644629534f64));
@@ -5931,7 +6390,7 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
             let w1195 = L::zip(
                 w23,
                 L::splat(T::literal(-35.1632187826584f64)),
-                |a, b| a.powf(b),
+                |a, b| a.exp_log_pow(b),
             );
             let w1196 = w1195 * L::splat(T::literal(-34.1632187826584f64));
             let w1197 = w1180 * L::splat(T::literal(4.615739672282484e-6f64));

@@ -135,6 +135,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lb] and [lb] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -150,6 +155,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[5]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -165,6 +175,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, outside1) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -242,6 +266,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lb] and [lb] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -257,6 +286,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[5]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -272,6 +306,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, outside1) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -380,6 +428,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lb] and [lb] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -395,6 +448,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[5]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -410,6 +468,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, outside1) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -471,7 +543,7 @@ pub mod tables {
 /// Reads `x` (inputs of prop.dml in SI (DAVE-ML varIDs: PWR, ALT, RMACH)); writes `y` (outputs of prop.dml in SI (varIDs: FEX, FEY, FEZ, TEL, TEM, TEN)).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 35 — 8 if_else_zero, 5 add, 5 lt, 5 not, 3 div, 3 mul, 3 sub, 3 table.
+/// Operations: 35 — 8 if_else_zero, 6 mul, 5 add, 5 lt, 5 not, 3 sub, 3 table.
 ///
 /// IR instructions before optimization: 50.
 ///
@@ -482,7 +554,7 @@ pub fn nesc_f16_prop<T: crate::Real>(x: &[T; 3], y: &mut [T; 6]) {
     let x_altitudemsl = x[1];
     let x_mach = x[2];
     let w0 = x_powerleverangle < T::literal(50.0f64);
-    let w1 = x_altitudemsl / T::literal(0.3048f64);
+    let w1 = x_altitudemsl * T::literal(3.280839895013123f64);
     let w2 = w1 < T::zero();
     let w3 = !w2;
     let w4 = T::literal(50000.0f64) < w1;
@@ -499,12 +571,24 @@ pub fn nesc_f16_prop<T: crate::Real>(x: &[T; 3], y: &mut [T; 6]) {
     let w15 = if w14 { x_mach } else { T::zero() };
     let w16 = w13 + w15;
     let w17 = if w11 { w16 } else { T::zero() };
-    let (w18, [_, _]) = tables::nesc_f16_prop_t_mil_table::lookup(w9, w17);
+    let cell29_0 = tables::nesc_f16_prop_t_mil_table::cell0(w9);
+    let cell29_1 = tables::nesc_f16_prop_t_mil_table::cell1(w17);
+    let (w18, [_, _]) = tables::nesc_f16_prop_t_mil_table::lookup_at(
+        w9,
+        cell29_0,
+        w17,
+        cell29_1,
+    );
     let w19 = if w0 {
-        let (w20, [_, _]) = tables::nesc_f16_prop_t_idle_table::lookup(w9, w17);
+        let (w20, [_, _]) = tables::nesc_f16_prop_t_idle_table::lookup_at(
+            w9,
+            cell29_0,
+            w17,
+            cell29_1,
+        );
         let w21 = w18 - w20;
         let w22 = x_powerleverangle * w21;
-        let w23 = w22 / T::literal(50.0f64);
+        let w23 = w22 * T::literal(0.02f64);
         let w24 = w20 + w23;
         w24
     } else {
@@ -513,10 +597,15 @@ pub fn nesc_f16_prop<T: crate::Real>(x: &[T; 3], y: &mut [T; 6]) {
     let w25 = !w0;
     let w26 = if w25 {
         let w27 = x_powerleverangle - T::literal(50.0f64);
-        let (w28, [_, _]) = tables::nesc_f16_prop_t_max_table::lookup(w9, w17);
+        let (w28, [_, _]) = tables::nesc_f16_prop_t_max_table::lookup_at(
+            w9,
+            cell29_0,
+            w17,
+            cell29_1,
+        );
         let w29 = w28 - w18;
         let w30 = w27 * w29;
-        let w31 = w30 / T::literal(50.0f64);
+        let w31 = w30 * T::literal(0.02f64);
         let w32 = w18 + w31;
         w32
     } else {
@@ -608,7 +697,7 @@ fn nesc_f16_prop_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
     let x_altitudemsl = L::load(&x[1]);
     let x_mach = L::load(&x[2]);
     let w0 = L::less(x_powerleverangle, L::splat(T::literal(50.0f64)));
-    let w1 = x_altitudemsl / L::splat(T::literal(0.3048f64));
+    let w1 = x_altitudemsl * L::splat(T::literal(3.280839895013123f64));
     let w2 = L::less(w1, L::splat(T::zero()));
     let w3 = L::not(w2);
     let w4 = L::less(L::splat(T::literal(50000.0f64)), w1);
@@ -636,7 +725,7 @@ fn nesc_f16_prop_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
         );
         let w21 = w18 - w20;
         let w22 = x_powerleverangle * w21;
-        let w23 = w22 / L::splat(T::literal(50.0f64));
+        let w23 = w22 * L::splat(T::literal(0.02f64));
         let w24 = w20 + w23;
         L::select(w0, w24, L::splat(T::zero()))
     } else {
@@ -651,7 +740,7 @@ fn nesc_f16_prop_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
         );
         let w29 = w28 - w18;
         let w30 = w27 * w29;
-        let w31 = w30 / L::splat(T::literal(50.0f64));
+        let w31 = w30 * L::splat(T::literal(0.02f64));
         let w32 = w18 + w31;
         L::select(w25, w32, L::splat(T::zero()))
     } else {

@@ -132,6 +132,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lb] and [lb] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -147,6 +152,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[5]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -162,6 +172,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, outside1) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -239,6 +263,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lb] and [lb] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -254,6 +283,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[5]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -269,6 +303,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, outside1) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -377,6 +425,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lb] and [lb] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -392,6 +445,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[5]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -407,6 +465,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, outside1) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -468,7 +540,7 @@ pub mod tables {
 /// Reads `x` (inputs of prop.dml in SI (DAVE-ML varIDs: PWR, ALT, RMACH)); writes `dy_dx` (Jacobian of the outputs with respect to the inputs (SI)).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 54 — 16 if_else_zero, 11 mul, 8 add, 5 lt, 5 not, 5 sub, 3 table, 1 div.
+/// Operations: 54 — 16 if_else_zero, 12 mul, 8 add, 5 lt, 5 not, 5 sub, 3 table.
 ///
 /// IR instructions before optimization: 74.
 #[inline]
@@ -478,7 +550,7 @@ pub fn nesc_f16_prop_jacobian<T: crate::Real>(x: &[T; 3], dy_dx: &mut [T; 3]) {
     let x_mach = x[2];
     let w0 = x_powerleverangle < T::literal(50.0f64);
     let w1 = !w0;
-    let w2 = x_altitudemsl / T::literal(0.3048f64);
+    let w2 = x_altitudemsl * T::literal(3.280839895013123f64);
     let w3 = w2 < T::zero();
     let w4 = !w3;
     let w5 = T::literal(50000.0f64) < w2;
@@ -495,12 +567,29 @@ pub fn nesc_f16_prop_jacobian<T: crate::Real>(x: &[T; 3], dy_dx: &mut [T; 3]) {
     let w16 = if w15 { x_mach } else { T::zero() };
     let w17 = w14 + w16;
     let w18 = if w12 { w17 } else { T::zero() };
-    let (w19, [w32, w34]) = tables::nesc_f16_prop_t_max_table::lookup(w10, w18);
-    let (w20, [w41, w43]) = tables::nesc_f16_prop_t_mil_table::lookup(w10, w18);
+    let cell28_0 = tables::nesc_f16_prop_t_max_table::cell0(w10);
+    let cell28_1 = tables::nesc_f16_prop_t_max_table::cell1(w18);
+    let (w19, [w32, w34]) = tables::nesc_f16_prop_t_max_table::lookup_at(
+        w10,
+        cell28_0,
+        w18,
+        cell28_1,
+    );
+    let (w20, [w41, w43]) = tables::nesc_f16_prop_t_mil_table::lookup_at(
+        w10,
+        cell28_0,
+        w18,
+        cell28_1,
+    );
     let w21 = w19 - w20;
     let w22 = w21 * T::literal(0.08896443230520999f64);
     let w23 = if w1 { w22 } else { T::zero() };
-    let (w24, [w48, w50]) = tables::nesc_f16_prop_t_idle_table::lookup(w10, w18);
+    let (w24, [w48, w50]) = tables::nesc_f16_prop_t_idle_table::lookup_at(
+        w10,
+        cell28_0,
+        w18,
+        cell28_1,
+    );
     let w25 = w20 - w24;
     let w26 = w25 * T::literal(0.08896443230520999f64);
     let w27 = if w0 { w26 } else { T::zero() };
@@ -613,7 +702,7 @@ fn nesc_f16_prop_jacobian_batch_lanes<
     let x_mach = L::load(&x[2]);
     let w0 = L::less(x_powerleverangle, L::splat(T::literal(50.0f64)));
     let w1 = L::not(w0);
-    let w2 = x_altitudemsl / L::splat(T::literal(0.3048f64));
+    let w2 = x_altitudemsl * L::splat(T::literal(3.280839895013123f64));
     let w3 = L::less(w2, L::splat(T::zero()));
     let w4 = L::not(w3);
     let w5 = L::less(L::splat(T::literal(50000.0f64)), w2);

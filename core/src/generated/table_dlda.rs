@@ -183,6 +183,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -196,6 +201,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
                 .max(T::zero())
@@ -209,6 +219,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -265,7 +289,9 @@ pub mod tables {
 pub fn table_dlda<T: crate::Real>(x: &[T; 2], y: &mut [T; 3]) {
     let x_alpha = x[0];
     let x_beta = x[1];
-    let (w0, [w1, w3]) = tables::dlda::lookup(x_alpha, x_beta);
+    let cell2_0 = tables::dlda::cell0(x_alpha);
+    let cell2_1 = tables::dlda::cell1(x_beta);
+    let (w0, [w1, w3]) = tables::dlda::lookup_at(x_alpha, cell2_0, x_beta, cell2_1);
     let w2 = w1 * T::one();
     let w4 = w3 * T::zero();
     let w5 = w2 + w4;

@@ -122,6 +122,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -135,6 +140,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -263,6 +278,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -276,6 +296,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
                 .max(T::zero())
@@ -289,6 +314,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -530,6 +569,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -543,6 +587,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -556,6 +605,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(11);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -610,6 +673,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [K] and [K] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = 0usize;
             let k0 = if p0 >= T::literal(GRID_0[k0 + 1]) { k0 + 1 } else { k0 };
@@ -618,6 +686,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, r0, _) = cell0;
+            let k0 = k0.min(2);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -762,6 +840,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1, x2), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T, x2: T) -> (T, [T; 3]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1), x2, cell2(x2))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -777,6 +860,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[5]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -792,6 +880,11 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// The cell of axis 2 holding `x2`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell2<T: crate::Real>(x2: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_2[0]), T::literal(GRID_2[2]));
             let outside2 = x2 < low || x2 > high;
             let p2 = if x2 < low { low } else if x2 > high { high } else { x2 };
@@ -807,6 +900,24 @@ pub mod tables {
             let lower2 = T::literal(GRID_2[k2]);
             let r2 = T::literal(GRID_2[k2 + 1]) - lower2;
             let a2 = (p2 - lower2) / r2;
+            (k2, a2, r2, outside2)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+            x2: T,
+            cell2: (usize, T, T, bool),
+        ) -> (T, [T; 3]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, outside1) = cell1;
+            let k1 = k1.min(4);
+            let (k2, a2, _, outside2) = cell2;
+            let k2 = k2.min(1);
             let base = k0 * 1 + k1 * 6 + k2 * 36;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -941,7 +1052,7 @@ pub mod tables {
 /// Reads `x` (angle of attack, sideslip, aileron, geopotential altitude, Mach number, engine power); writes `y` (table lookups: CZ0(α), DLDA(α, β), CL(α, β), T(h), thrust(h, M, power), Cl + DLDA·δa/20°).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 37 — 9 if_else_zero, 6 lt, 6 not, 5 mul, 5 table, 4 add, 2 div.
+/// Operations: 37 — 9 if_else_zero, 7 mul, 6 lt, 6 not, 5 table, 4 add.
 ///
 /// IR instructions before optimization: 57.
 #[inline]
@@ -953,12 +1064,16 @@ pub fn table_example<T: crate::Real>(x: &[T; 6], y: &mut [T; 6]) {
     let x_mach = x[4];
     let x_power = x[5];
     let w0 = x_alpha * T::literal(57.29577951308232f64);
-    let (w1, [_]) = tables::cz0::lookup(w0);
+    let cell3_0 = tables::cz0::cell0(w0);
+    let (w1, [_]) = tables::cz0::lookup_at(w0, cell3_0);
     let w2 = x_beta * T::literal(57.29577951308232f64);
-    let (w3, [_, _]) = tables::dlda::lookup(w0, w2);
-    let (w4, [_, _]) = tables::cl::lookup(w0, w2);
-    let (w5, [_]) = tables::temperature::lookup(x_h);
-    let w6 = x_h / T::literal(0.3048f64);
+    let cell7_1 = tables::dlda::cell1(w2);
+    let (w3, [_, _]) = tables::dlda::lookup_at(w0, cell3_0, w2, cell7_1);
+    let cell9_1 = tables::cl::cell1(w2);
+    let (w4, [_, _]) = tables::cl::lookup_at(w0, cell3_0, w2, cell9_1);
+    let cell12_0 = tables::temperature::cell0(x_h);
+    let (w5, [_]) = tables::temperature::lookup_at(x_h, cell12_0);
+    let w6 = x_h * T::literal(3.280839895013123f64);
     let w7 = w6 < T::zero();
     let w8 = !w7;
     let w9 = T::literal(50000.0f64) < w6;
@@ -983,10 +1098,20 @@ pub fn table_example<T: crate::Real>(x: &[T; 6], y: &mut [T; 6]) {
     let w28 = if w27 { x_power } else { T::zero() };
     let w29 = w26 + w28;
     let w30 = if w24 { w29 } else { T::zero() };
-    let (w31, [_, _, _]) = tables::thrust::lookup(w14, w22, w30);
+    let cell47_0 = tables::thrust::cell0(w14);
+    let cell47_1 = tables::thrust::cell1(w22);
+    let cell47_2 = tables::thrust::cell2(w30);
+    let (w31, [_, _, _]) = tables::thrust::lookup_at(
+        w14,
+        cell47_0,
+        w22,
+        cell47_1,
+        w30,
+        cell47_2,
+    );
     let w32 = w31 * T::literal(4.4482216152605f64);
     let w33 = x_da * T::literal(57.29577951308232f64);
-    let w34 = w33 / T::literal(20.0f64);
+    let w34 = w33 * T::literal(0.05f64);
     let w35 = w3 * w34;
     let w36 = w4 + w35;
     y[0] = w1;
@@ -1081,7 +1206,7 @@ fn table_example_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
     let (w3, [_, _]) = L::lookup([w0, w2], |[a0, a1]| tables::dlda::lookup(a0, a1));
     let (w4, [_, _]) = L::lookup([w0, w2], |[a0, a1]| tables::cl::lookup(a0, a1));
     let (w5, [_]) = L::lookup([x_h], |[a0]| tables::temperature::lookup(a0));
-    let w6 = x_h / L::splat(T::literal(0.3048f64));
+    let w6 = x_h * L::splat(T::literal(3.280839895013123f64));
     let w7 = L::less(w6, L::splat(T::zero()));
     let w8 = L::not(w7);
     let w9 = L::less(L::splat(T::literal(50000.0f64)), w6);
@@ -1112,7 +1237,7 @@ fn table_example_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
     );
     let w32 = w31 * L::splat(T::literal(4.4482216152605f64));
     let w33 = x_da * L::splat(T::literal(57.29577951308232f64));
-    let w34 = w33 / L::splat(T::literal(20.0f64));
+    let w34 = w33 * L::splat(T::literal(0.05f64));
     let w35 = w3 * w34;
     let w36 = w4 + w35;
     y[0] = L::to_array(w1);

@@ -195,6 +195,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -208,6 +213,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
                 .max(T::zero())
@@ -221,6 +231,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -462,6 +486,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -475,6 +504,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -488,6 +522,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(11);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -537,7 +585,7 @@ pub mod tables {
 /// Reads `x` (angle of attack, sideslip, aileron, geopotential altitude, Mach number, engine power); writes `dcroll_dx` (gradient of the rolling-moment coefficient Cl + DLDA·δa/20° (reverse mode)).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 15 — 10 mul, 2 add, 2 table, 1 div.
+/// Operations: 15 — 11 mul, 2 add, 2 table.
 ///
 /// IR instructions before optimization: 32.
 #[inline]
@@ -548,11 +596,14 @@ pub fn table_example_gradient<T: crate::Real>(x: &[T; 6], dcroll_dx: &mut [T; 6]
     let w0 = x_alpha * T::literal(57.29577951308232f64);
     let w1 = x_beta * T::literal(57.29577951308232f64);
     let w2 = x_da * T::literal(57.29577951308232f64);
-    let w3 = w2 / T::literal(20.0f64);
-    let (w16, [w4, w6]) = tables::dlda::lookup(w0, w1);
+    let w3 = w2 * T::literal(0.05f64);
+    let cell9_0 = tables::dlda::cell0(w0);
+    let cell9_1 = tables::dlda::cell1(w1);
+    let (w16, [w4, w6]) = tables::dlda::lookup_at(w0, cell9_0, w1, cell9_1);
     let w5 = w3 * w4;
     let w7 = w3 * w6;
-    let (_, [w8, w10]) = tables::cl::lookup(w0, w1);
+    let cell15_1 = tables::cl::cell1(w1);
+    let (_, [w8, w10]) = tables::cl::lookup_at(w0, cell9_0, w1, cell15_1);
     let w9 = w8 * T::one();
     let w11 = w10 * T::one();
     let w12 = w5 + w9;
@@ -647,7 +698,7 @@ fn table_example_gradient_batch_lanes<
     let w0 = x_alpha * L::splat(T::literal(57.29577951308232f64));
     let w1 = x_beta * L::splat(T::literal(57.29577951308232f64));
     let w2 = x_da * L::splat(T::literal(57.29577951308232f64));
-    let w3 = w2 / L::splat(T::literal(20.0f64));
+    let w3 = w2 * L::splat(T::literal(0.05f64));
     let (w16, [w4, w6]) = L::lookup([w0, w1], |[a0, a1]| tables::dlda::lookup(a0, a1));
     let w5 = w3 * w4;
     let w7 = w3 * w6;

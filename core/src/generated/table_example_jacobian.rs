@@ -128,6 +128,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -141,6 +146,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -269,6 +284,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -282,6 +302,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.1f64))
                 .max(T::zero())
@@ -295,6 +320,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -536,6 +575,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [–] and [–] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = ((p0 - T::literal(-10f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -549,6 +593,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let p1 = x1;
             let k1 = ((p1 - T::literal(-30f64)) * T::literal(0.2f64))
                 .max(T::zero())
@@ -562,6 +611,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, _) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, _) = cell1;
+            let k1 = k1.min(11);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -616,6 +679,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [K] and [K] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = 0usize;
             let k0 = if p0 >= T::literal(GRID_0[k0 + 1]) { k0 + 1 } else { k0 };
@@ -624,6 +692,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, r0, _) = cell0;
+            let k0 = k0.min(2);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -768,6 +846,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1, x2), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T, x2: T) -> (T, [T; 3]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1), x2, cell2(x2))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -783,6 +866,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[5]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -798,6 +886,11 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// The cell of axis 2 holding `x2`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell2<T: crate::Real>(x2: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_2[0]), T::literal(GRID_2[2]));
             let outside2 = x2 < low || x2 > high;
             let p2 = if x2 < low { low } else if x2 > high { high } else { x2 };
@@ -813,6 +906,24 @@ pub mod tables {
             let lower2 = T::literal(GRID_2[k2]);
             let r2 = T::literal(GRID_2[k2 + 1]) - lower2;
             let a2 = (p2 - lower2) / r2;
+            (k2, a2, r2, outside2)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+            x2: T,
+            cell2: (usize, T, T, bool),
+        ) -> (T, [T; 3]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, outside1) = cell1;
+            let k1 = k1.min(4);
+            let (k2, a2, _, outside2) = cell2;
+            let k2 = k2.min(1);
             let base = k0 * 1 + k1 * 6 + k2 * 36;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -947,7 +1058,7 @@ pub mod tables {
 /// Reads `x` (angle of attack, sideslip, aileron, geopotential altitude, Mach number, engine power); writes `dy_dx` (Jacobian of the table lookups with respect to x).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 79 — 26 mul, 19 add, 15 if_else_zero, 6 lt, 6 not, 5 table, 2 div.
+/// Operations: 79 — 28 mul, 19 add, 15 if_else_zero, 6 lt, 6 not, 5 table.
 ///
 /// IR instructions before optimization: 133.
 #[inline]
@@ -959,19 +1070,22 @@ pub fn table_example_jacobian<T: crate::Real>(x: &[T; 6], dy_dx: &mut [T; 12]) {
     let x_mach = x[4];
     let x_power = x[5];
     let w0 = x_alpha * T::literal(57.29577951308232f64);
-    let (_, [w1]) = tables::cz0::lookup(w0);
+    let cell3_0 = tables::cz0::cell0(w0);
+    let (_, [w1]) = tables::cz0::lookup_at(w0, cell3_0);
     let w2 = w1 * T::literal(57.29577951308232f64);
     let w3 = x_beta * T::literal(57.29577951308232f64);
-    let (w29, [w4, w6]) = tables::dlda::lookup(w0, w3);
+    let cell9_1 = tables::dlda::cell1(w3);
+    let (w29, [w4, w6]) = tables::dlda::lookup_at(w0, cell3_0, w3, cell9_1);
     let w5 = w4 * T::literal(57.29577951308232f64);
     let w7 = w6 * T::zero();
     let w8 = w5 + w7;
-    let (_, [w9, w11]) = tables::cl::lookup(w0, w3);
+    let cell15_1 = tables::cl::cell1(w3);
+    let (_, [w9, w11]) = tables::cl::lookup_at(w0, cell3_0, w3, cell15_1);
     let w10 = w9 * T::literal(57.29577951308232f64);
     let w12 = w11 * T::zero();
     let w13 = w10 + w12;
     let w14 = x_da * T::literal(57.29577951308232f64);
-    let w15 = w14 / T::literal(20.0f64);
+    let w15 = w14 * T::literal(0.05f64);
     let w16 = w8 * w15;
     let w17 = w13 + w16;
     let w18 = w4 * T::zero();
@@ -988,9 +1102,10 @@ pub fn table_example_jacobian<T: crate::Real>(x: &[T; 6], dy_dx: &mut [T; 12]) {
     let w30 = w29 * T::literal(2.8647889756541165f64);
     let w31 = w28 + w30;
     let w32 = w26 + w31;
-    let (_, [w33]) = tables::temperature::lookup(x_h);
+    let cell45_0 = tables::temperature::cell0(x_h);
+    let (_, [w33]) = tables::temperature::lookup_at(x_h, cell45_0);
     let w34 = w33 * T::one();
-    let w35 = x_h / T::literal(0.3048f64);
+    let w35 = x_h * T::literal(3.280839895013123f64);
     let w36 = w35 < T::zero();
     let w37 = !w36;
     let w38 = T::literal(50000.0f64) < w35;
@@ -1017,7 +1132,17 @@ pub fn table_example_jacobian<T: crate::Real>(x: &[T; 6], dy_dx: &mut [T; 12]) {
     let w59 = if w53 { w58 } else { T::zero() };
     let w60 = if w40 { T::literal(3.280839895013123f64) } else { T::zero() };
     let w61 = if w37 { w60 } else { T::zero() };
-    let (_, [w62, w64, w67]) = tables::thrust::lookup(w43, w51, w59);
+    let cell81_0 = tables::thrust::cell0(w43);
+    let cell81_1 = tables::thrust::cell1(w51);
+    let cell81_2 = tables::thrust::cell2(w59);
+    let (_, [w62, w64, w67]) = tables::thrust::lookup_at(
+        w43,
+        cell81_0,
+        w51,
+        cell81_1,
+        w59,
+        cell81_2,
+    );
     let w63 = w61 * w62;
     let w65 = w64 * T::zero();
     let w66 = w63 + w65;
@@ -1143,7 +1268,7 @@ fn table_example_jacobian_batch_lanes<
     let w12 = w11 * L::splat(T::zero());
     let w13 = w10 + w12;
     let w14 = x_da * L::splat(T::literal(57.29577951308232f64));
-    let w15 = w14 / L::splat(T::literal(20.0f64));
+    let w15 = w14 * L::splat(T::literal(0.05f64));
     let w16 = w8 * w15;
     let w17 = w13 + w16;
     let w18 = w4 * L::splat(T::zero());
@@ -1162,7 +1287,7 @@ fn table_example_jacobian_batch_lanes<
     let w32 = w26 + w31;
     let (_, [w33]) = L::lookup([x_h], |[a0]| tables::temperature::lookup(a0));
     let w34 = w33 * L::splat(T::one());
-    let w35 = x_h / L::splat(T::literal(0.3048f64));
+    let w35 = x_h * L::splat(T::literal(3.280839895013123f64));
     let w36 = L::less(w35, L::splat(T::zero()));
     let w37 = L::not(w36);
     let w38 = L::less(L::splat(T::literal(50000.0f64)), w35);

@@ -80,6 +80,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [K] and [K] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let p0 = x0;
             let k0 = 0usize;
             let k0 = if p0 >= T::literal(GRID_0[k0 + 1]) { k0 + 1 } else { k0 };
@@ -88,6 +93,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, false)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, r0, _) = cell0;
+            let k0 = k0.min(2);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -116,7 +131,8 @@ pub mod tables {
 #[inline]
 pub fn table_temperature<T: crate::Real>(x: &[T; 1], y: &mut [T; 2]) {
     let x_altitude = x[0];
-    let (w0, [w1]) = tables::temperature::lookup(x_altitude);
+    let cell1_0 = tables::temperature::cell0(x_altitude);
+    let (w0, [w1]) = tables::temperature::lookup_at(x_altitude, cell1_0);
     let w2 = w1 * T::one();
     y[0] = w0;
     y[1] = w2;

@@ -206,6 +206,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1, x2), in [lbf] and [lbf] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T, x2: T) -> (T, [T; 3]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1), x2, cell2(x2))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -221,6 +226,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[5]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -236,6 +246,11 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// The cell of axis 2 holding `x2`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell2<T: crate::Real>(x2: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_2[0]), T::literal(GRID_2[2]));
             let outside2 = x2 < low || x2 > high;
             let p2 = if x2 < low { low } else if x2 > high { high } else { x2 };
@@ -251,6 +266,24 @@ pub mod tables {
             let lower2 = T::literal(GRID_2[k2]);
             let r2 = T::literal(GRID_2[k2 + 1]) - lower2;
             let a2 = (p2 - lower2) / r2;
+            (k2, a2, r2, outside2)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+            x2: T,
+            cell2: (usize, T, T, bool),
+        ) -> (T, [T; 3]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, outside1) = cell1;
+            let k1 = k1.min(4);
+            let (k2, a2, _, outside2) = cell2;
+            let k2 = k2.min(1);
             let base = k0 * 1 + k1 * 6 + k2 * 36;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -417,7 +450,17 @@ pub fn table_thrust<T: crate::Real>(x: &[T; 3], y: &mut [T; 4]) {
     let w21 = if w20 { x_power } else { T::zero() };
     let w22 = w19 + w21;
     let w23 = if w17 { w22 } else { T::zero() };
-    let (w24, [w25, w27, w29]) = tables::thrust::lookup(w7, w15, w23);
+    let cell31_0 = tables::thrust::cell0(w7);
+    let cell31_1 = tables::thrust::cell1(w15);
+    let cell31_2 = tables::thrust::cell2(w23);
+    let (w24, [w25, w27, w29]) = tables::thrust::lookup_at(
+        w7,
+        cell31_0,
+        w15,
+        cell31_1,
+        w23,
+        cell31_2,
+    );
     let w26 = w25 * T::one();
     let w28 = w27 * T::one();
     let w30 = w29 * T::one();
