@@ -346,12 +346,12 @@ pub fn floor(kernel: &Kernel, s: &Sample, all_layers: bool) -> f64 {
             sum += speed + black_box(w).atan2(black_box(u)) + black_box(v / speed).asin();
             // The ADC: ρ ∝ (1 − k h)^4.14 and the speed of sound.
             let tfac = 1.0 + 2.3e-5 * x[11];
-            sum += black_box(tfac).powf(F16_DENSITY_EXPONENT)
+            sum += pow(black_box(tfac), F16_DENSITY_EXPONENT, all_layers)
                 + black_box(1.4 * 287.0 * 288.0 * tfac).sqrt();
             // ∂/∂x: (1 − k h)^3.14 and asin′ = 1/√(1 − (v/V)²).
             let state_derivative = matches!(kernel.which, Which::DxdotDx | Which::Fused);
             if state_derivative {
-                sum += black_box(tfac).powf(F16_DENSITY_EXPONENT - 1.0);
+                sum += pow(black_box(tfac), F16_DENSITY_EXPONENT - 1.0, all_layers);
             }
             if kernel.which != Which::DxdotDu {
                 if state_derivative {
@@ -382,9 +382,13 @@ pub fn floor(kernel: &Kernel, s: &Sample, all_layers: bool) -> f64 {
             let theta_ratio = 1.0 - 2.2557e-5 * h;
             let derivative = kernel.which != Which::Xdot;
             sum += atmosphere_floor(h, pressure_laws_per_layer(kernel.which), all_layers);
-            sum += black_box(0.3 * theta_ratio).powf(black_box(s.p[10]));
+            sum += pow(black_box(0.3 * theta_ratio), black_box(s.p[10]), all_layers);
             if derivative && kernel.which != Which::DxdotDu {
-                sum += black_box(0.3 * theta_ratio).powf(black_box(s.p[10] - 1.0));
+                sum += pow(
+                    black_box(0.3 * theta_ratio),
+                    black_box(s.p[10] - 1.0),
+                    all_layers,
+                );
                 sum += black_box(speed2 + 1.0).sqrt();
             }
             if kernel.which != Which::DxdotDu {
@@ -430,6 +434,17 @@ fn pressure_laws_per_layer(which: Which) -> u32 {
     }
 }
 
+/// `x^y` as the kernels take it (`Real::exp_log_pow`, codegen's default)
+/// or, for the all-layers floor, as CasADi's C calls it (`pow`).
+#[inline(always)]
+fn pow(x: f64, y: f64, casadi: bool) -> f64 {
+    if casadi {
+        x.powf(y)
+    } else {
+        flightgen::Real::exp_log_pow(x, y)
+    }
+}
+
 /// The three-layer standard atmosphere's `pow`/`exp` calls at altitude `h`
 /// (m): the layer's own, or every layer's with `all_layers` (CasADi's
 /// `if_else` evaluates both sides).
@@ -451,10 +466,18 @@ fn atmosphere_floor(h: f64, per_layer: u32, all_layers: bool) -> f64 {
         for k in 0..per_layer {
             let k = f64::from(k);
             sum += match candidate {
-                0 => black_box(theta_ratio).powf(5.255_879_812_716_677 - k),
+                0 => pow(
+                    black_box(theta_ratio),
+                    5.255_879_812_716_677 - k,
+                    all_layers,
+                ),
                 1 if k == 0.0 => black_box(-1.577e-4 * (h - 11_000.0)).exp(),
                 1 => 0.0,
-                _ => black_box(theta_ratio).powf(-34.163_218_782_658_4 - k),
+                _ => pow(
+                    black_box(theta_ratio),
+                    -34.163_218_782_658_4 - k,
+                    all_layers,
+                ),
             };
         }
     }

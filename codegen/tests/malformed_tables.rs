@@ -33,9 +33,18 @@ fn assert_rejected(change: impl FnOnce(&mut Value), expected: &str) {
 fn the_fixture_generates_one_lookup_per_table() {
     let kernel = generate_kernel(FIXTURE, FILE, &Options::default()).unwrap();
     // Value and both slopes of `t` come from one call, as do those of `u`:
-    // one in the scalar kernel, one in the batched body (per lane).
-    assert_eq!(kernel.source.matches("tables::t::lookup(").count(), 2);
-    assert_eq!(kernel.source.matches("tables::u::lookup(").count(), 2);
+    // one in the scalar kernel (from the cells it found), one in the
+    // batched body (per lane).
+    for table in ["t", "u"] {
+        let calls = |name: &str| {
+            kernel
+                .source
+                .matches(&format!("tables::{table}::{name}("))
+                .count()
+        };
+        assert_eq!(calls("lookup_at"), 1, "{table}");
+        assert_eq!(calls("lookup"), 1, "{table}");
+    }
     assert_eq!(kernel.source.matches("const VALUES").count(), 2);
     assert_eq!(kernel.stats.op_counts.get("table"), Some(&2));
 }

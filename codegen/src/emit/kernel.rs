@@ -21,6 +21,9 @@ use crate::op::BinaryOp;
 use crate::stats::KernelStats;
 use crate::{CodegenError, Options};
 
+/// What a table axis's cell depends on besides its argument ([`super::table::axis_key`]).
+type AxisKey = (Vec<u64>, &'static str);
+
 /// The complete source of the kernel module of `ir` (displayed as `ir_file`).
 pub(crate) fn kernel_source(
     ir: &Ir,
@@ -59,7 +62,7 @@ pub(crate) fn kernel_source(
     // The cells found so far: (axis key, argument) → the local that holds
     // the cell and the block it was found in (usable there and in the
     // branches nested in it, which come later in the text).
-    let mut cells: BTreeMap<((Vec<u64>, &'static str), ValueId), (Ident, Block)> = BTreeMap::new();
+    let mut cells: BTreeMap<(AxisKey, ValueId), (Ident, Block)> = BTreeMap::new();
     let in_scope = |defined: Block, mut at: Block| loop {
         if at == defined {
             return true;

@@ -84,8 +84,7 @@ const INEXACT: &[Pass] = &[
     Pass {
         // Last, so that the divisions the others make share reciprocals too.
         name: "reciprocal_division",
-        summary: "`a / d` as `a * r`, one `r = 1/d` per non-constant denominator; \
-                  `a / c` as `a * (1/c)` for a constant `c` whose reciprocal is normal",
+        summary: "`a / d` as `a * r`, one `r = 1/d` per non-constant denominator",
         run: reciprocal_division::run,
     },
 ];

@@ -361,7 +361,7 @@ pub const Y_ROW_UNITS: [&str; 22] = [
 /// Reads `x` (state), `u` (controls: elevator, aileron, rudder, throttle) and `p` (mass, inertia, geometry, propulsion and aerodynamic derivatives); writes `y` (air data, coefficients, thrust, α̇ and body-axis total force and moment (including thrust)).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 223 — 120 mul, 45 add, 17 sub, 9 inv, 8 if_else_zero, 4 neg, 4 sq, 3 sqrt, 2 constpow, 2 lt, 2 not, 1 asin, 1 atan2, 1 cos, 1 exp, 1 pow, 1 sin_cos, 1 twice.
+/// Operations: 223 — 116 mul, 45 add, 17 sub, 9 inv, 8 if_else_zero, 4 div, 4 neg, 4 sq, 3 sqrt, 2 constpow, 2 lt, 2 not, 1 asin, 1 atan2, 1 cos, 1 exp, 1 pow, 1 sin_cos, 1 twice.
 ///
 /// IR instructions before optimization: 308.
 ///
@@ -462,7 +462,7 @@ pub fn aircraft_air_data<T: crate::Real>(
     let w33 = T::one() / w32;
     let w34 = w5 * w33;
     let w35 = if w16 {
-        let w36 = w18 * T::literal(0.00347041471455839f64);
+        let w36 = w18 / T::literal(288.15f64);
         let w37 = w36.exp_log_pow(T::literal(5.255879812716677f64));
         let w38 = w37 * T::literal(101325.0f64);
         w38
@@ -473,7 +473,7 @@ pub fn aircraft_air_data<T: crate::Real>(
         let w40 = if w21 {
             let w41 = w14 + T::literal(11000.0f64);
             let w42 = w41 * T::literal(-9.80665f64);
-            let w43 = w42 * T::literal(0.000016079754479662522f64);
+            let w43 = w42 / T::literal(62190.00428549999f64);
             let w44 = -w43;
             let w45 = w44.exp();
             let w46 = w45 * T::literal(22632.040095007793f64);
@@ -482,7 +482,7 @@ pub fn aircraft_air_data<T: crate::Real>(
             T::zero()
         };
         let w47 = if w23 {
-            let w48 = w26 * T::literal(0.004615739672282484f64);
+            let w48 = w26 / T::literal(216.64999999999998f64);
             let w49 = w48.exp_log_pow(T::literal(-34.1632187826584f64));
             let w50 = w49 * T::literal(5474.877424281044f64);
             w50
@@ -557,7 +557,7 @@ pub fn aircraft_air_data<T: crate::Real>(
     let w113 = w111 - w112;
     let w114 = w69 * w113;
     let w115 = u_dt * p_thrust_max;
-    let w116 = w55 * T::literal(0.8163265185344188f64);
+    let w116 = w55 / T::literal(1.225000018124288f64);
     let w117 = w116.exp_log_pow(p_thrust_density_exponent);
     let w118 = w115 * w117;
     let w119 = w114 + w118;
@@ -876,7 +876,7 @@ fn aircraft_air_data_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w33 = L::splat(T::one()) / w32;
     let w34 = w5 * w33;
     let w35 = if L::any(w16) {
-        let w36 = w18 * L::splat(T::literal(0.00347041471455839f64));
+        let w36 = w18 / L::splat(T::literal(288.15f64));
         let w37 = L::zip(
             w36,
             L::splat(T::literal(5.255879812716677f64)),
@@ -891,7 +891,7 @@ fn aircraft_air_data_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
         let w40 = if L::any(w21) {
             let w41 = w14 + L::splat(T::literal(11000.0f64));
             let w42 = w41 * L::splat(T::literal(-9.80665f64));
-            let w43 = w42 * L::splat(T::literal(0.000016079754479662522f64));
+            let w43 = w42 / L::splat(T::literal(62190.00428549999f64));
             let w44 = -w43;
             let w45 = L::map(w44, |a| a.exp());
             let w46 = w45 * L::splat(T::literal(22632.040095007793f64));
@@ -900,7 +900,7 @@ fn aircraft_air_data_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
             L::splat(T::zero())
         };
         let w47 = if L::any(w23) {
-            let w48 = w26 * L::splat(T::literal(0.004615739672282484f64));
+            let w48 = w26 / L::splat(T::literal(216.64999999999998f64));
             let w49 = L::zip(
                 w48,
                 L::splat(T::literal(-34.1632187826584f64)),
@@ -979,7 +979,7 @@ fn aircraft_air_data_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w113 = w111 - w112;
     let w114 = w69 * w113;
     let w115 = u_dt * p_thrust_max;
-    let w116 = w55 * L::splat(T::literal(0.8163265185344188f64));
+    let w116 = w55 / L::splat(T::literal(1.225000018124288f64));
     let w117 = L::zip(w116, p_thrust_density_exponent, |a, b| a.exp_log_pow(b));
     let w118 = w115 * w117;
     let w119 = w114 + w118;

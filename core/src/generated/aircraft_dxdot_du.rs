@@ -317,7 +317,7 @@ pub const DXDOT_DU_COL_LABELS: [&str; 4] = ["de", "da", "dr", "dt"];
 /// Reads `x` (state), `u` (controls: elevator, aileron, rudder, throttle) and `p` (mass, inertia, geometry, propulsion and aerodynamic derivatives); writes `dxdot_du` (Jacobian of the state derivative with respect to the input).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 168 — 104 mul, 19 add, 11 sub, 9 inv, 8 if_else_zero, 4 sq, 2 constpow, 2 lt, 2 neg, 2 not, 2 sqrt, 1 exp, 1 pow, 1 twice.
+/// Operations: 168 — 100 mul, 19 add, 11 sub, 9 inv, 8 if_else_zero, 4 div, 4 sq, 2 constpow, 2 lt, 2 neg, 2 not, 2 sqrt, 1 exp, 1 pow, 1 twice.
 ///
 /// IR instructions before optimization: 214.
 ///
@@ -363,7 +363,7 @@ pub fn aircraft_dxdot_du<T: crate::Real>(
     let w6 = w3 * T::literal(-0.0065f64);
     let w7 = T::literal(288.15f64) - w6;
     let w8 = if w5 {
-        let w9 = w7 * T::literal(0.00347041471455839f64);
+        let w9 = w7 / T::literal(288.15f64);
         let w10 = w9.exp_log_pow(T::literal(5.255879812716677f64));
         let w11 = w10 * T::literal(101325.0f64);
         w11
@@ -380,7 +380,7 @@ pub fn aircraft_dxdot_du<T: crate::Real>(
         let w19 = if w13 {
             let w20 = w3 + T::literal(11000.0f64);
             let w21 = w20 * T::literal(-9.80665f64);
-            let w22 = w21 * T::literal(0.000016079754479662522f64);
+            let w22 = w21 / T::literal(62190.00428549999f64);
             let w23 = -w22;
             let w24 = w23.exp();
             let w25 = w24 * T::literal(22632.040095007793f64);
@@ -389,7 +389,7 @@ pub fn aircraft_dxdot_du<T: crate::Real>(
             T::zero()
         };
         let w26 = if w14 {
-            let w27 = w17 * T::literal(0.004615739672282484f64);
+            let w27 = w17 / T::literal(216.64999999999998f64);
             let w28 = w27.exp_log_pow(T::literal(-34.1632187826584f64));
             let w29 = w28 * T::literal(5474.877424281044f64);
             w29
@@ -520,7 +520,7 @@ pub fn aircraft_dxdot_du<T: crate::Real>(
     let w147 = p_ixz * w137;
     let w148 = w146 + w147;
     let w149 = w126 * w148;
-    let w150 = w40 * T::literal(0.8163265185344188f64);
+    let w150 = w40 / T::literal(1.225000018124288f64);
     let w151 = w150.exp_log_pow(p_thrust_density_exponent);
     let w152 = w151 * p_thrust_max;
     let w153 = w64 * w152;
@@ -680,7 +680,7 @@ fn aircraft_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w6 = w3 * L::splat(T::literal(-0.0065f64));
     let w7 = L::splat(T::literal(288.15f64)) - w6;
     let w8 = if L::any(w5) {
-        let w9 = w7 * L::splat(T::literal(0.00347041471455839f64));
+        let w9 = w7 / L::splat(T::literal(288.15f64));
         let w10 = L::zip(
             w9,
             L::splat(T::literal(5.255879812716677f64)),
@@ -701,7 +701,7 @@ fn aircraft_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
         let w19 = if L::any(w13) {
             let w20 = w3 + L::splat(T::literal(11000.0f64));
             let w21 = w20 * L::splat(T::literal(-9.80665f64));
-            let w22 = w21 * L::splat(T::literal(0.000016079754479662522f64));
+            let w22 = w21 / L::splat(T::literal(62190.00428549999f64));
             let w23 = -w22;
             let w24 = L::map(w23, |a| a.exp());
             let w25 = w24 * L::splat(T::literal(22632.040095007793f64));
@@ -710,7 +710,7 @@ fn aircraft_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
             L::splat(T::zero())
         };
         let w26 = if L::any(w14) {
-            let w27 = w17 * L::splat(T::literal(0.004615739672282484f64));
+            let w27 = w17 / L::splat(T::literal(216.64999999999998f64));
             let w28 = L::zip(
                 w27,
                 L::splat(T::literal(-34.1632187826584f64)),
@@ -849,7 +849,7 @@ fn aircraft_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w147 = p_ixz * w137;
     let w148 = w146 + w147;
     let w149 = w126 * w148;
-    let w150 = w40 * L::splat(T::literal(0.8163265185344188f64));
+    let w150 = w40 / L::splat(T::literal(1.225000018124288f64));
     let w151 = L::zip(w150, p_thrust_density_exponent, |a, b| a.exp_log_pow(b));
     let w152 = w151 * p_thrust_max;
     let w153 = w64 * w152;

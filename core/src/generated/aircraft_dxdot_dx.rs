@@ -401,7 +401,7 @@ pub const DXDOT_DX_COL_LABELS: [&str; 12] = [
 /// Reads `x` (state), `u` (controls: elevator, aileron, rudder, throttle) and `p` (mass, inertia, geometry, propulsion and aerodynamic derivatives); writes `dxdot_dx` (Jacobian of the state derivative with respect to the state).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 1161 — 751 mul, 176 add, 148 sub, 20 neg, 15 if_else_zero, 15 inv, 9 twice, 7 sq, 4 constpow, 4 sqrt, 3 sin_cos, 2 lt, 2 not, 2 pow, 1 asin, 1 atan2, 1 exp.
+/// Operations: 1161 — 747 mul, 176 add, 148 sub, 20 neg, 15 if_else_zero, 15 inv, 9 twice, 7 sq, 4 constpow, 4 div, 4 sqrt, 3 sin_cos, 2 lt, 2 not, 2 pow, 1 asin, 1 atan2, 1 exp.
 ///
 /// IR instructions before optimization: 1336.
 ///
@@ -479,7 +479,7 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     let w5 = w4 < T::literal(11000.0f64);
     let w6 = w3 * T::literal(-0.0065f64);
     let w7 = T::literal(288.15f64) - w6;
-    let w8 = w7 * T::literal(0.00347041471455839f64);
+    let w8 = w7 / T::literal(288.15f64);
     let w9 = if w5 {
         let w10 = w8.exp_log_pow(T::literal(5.255879812716677f64));
         let w11 = w10 * T::literal(101325.0f64);
@@ -491,14 +491,14 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     let w13 = w4 < T::literal(20000.0f64);
     let w14 = w3 + T::literal(11000.0f64);
     let w15 = w14 * T::literal(-9.80665f64);
-    let w16 = w15 * T::literal(0.000016079754479662522f64);
+    let w16 = w15 / T::literal(62190.00428549999f64);
     let w17 = -w16;
     let w18 = w17.exp();
     let w19 = !w13;
     let w20 = w3 + T::literal(20000.0f64);
     let w21 = w20 * T::literal(0.001f64);
     let w22 = T::literal(216.64999999999998f64) - w21;
-    let w23 = w22 * T::literal(0.004615739672282484f64);
+    let w23 = w22 / T::literal(216.64999999999998f64);
     let w24 = if w12 {
         let w25 = w18 * T::literal(22632.040095007793f64);
         let w26 = if w13 { w25 } else { T::zero() };
@@ -567,7 +567,7 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     let w81 = w73 - w80;
     let w82 = w48 * w81;
     let w83 = u_dt * p_thrust_max;
-    let w84 = w40 * T::literal(0.8163265185344188f64);
+    let w84 = w40 / T::literal(1.225000018124288f64);
     let w85 = w84.exp_log_pow(p_thrust_density_exponent);
     let w86 = w83 * w85;
     let w87 = w82 + w86;
@@ -1896,7 +1896,7 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w5 = L::less(w4, L::splat(T::literal(11000.0f64)));
     let w6 = w3 * L::splat(T::literal(-0.0065f64));
     let w7 = L::splat(T::literal(288.15f64)) - w6;
-    let w8 = w7 * L::splat(T::literal(0.00347041471455839f64));
+    let w8 = w7 / L::splat(T::literal(288.15f64));
     let w9 = if L::any(w5) {
         let w10 = L::zip(
             w8,
@@ -1912,14 +1912,14 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w13 = L::less(w4, L::splat(T::literal(20000.0f64)));
     let w14 = w3 + L::splat(T::literal(11000.0f64));
     let w15 = w14 * L::splat(T::literal(-9.80665f64));
-    let w16 = w15 * L::splat(T::literal(0.000016079754479662522f64));
+    let w16 = w15 / L::splat(T::literal(62190.00428549999f64));
     let w17 = -w16;
     let w18 = L::map(w17, |a| a.exp());
     let w19 = L::not(w13);
     let w20 = w3 + L::splat(T::literal(20000.0f64));
     let w21 = w20 * L::splat(T::literal(0.001f64));
     let w22 = L::splat(T::literal(216.64999999999998f64)) - w21;
-    let w23 = w22 * L::splat(T::literal(0.004615739672282484f64));
+    let w23 = w22 / L::splat(T::literal(216.64999999999998f64));
     let w24 = if L::any(w12) {
         let w25 = w18 * L::splat(T::literal(22632.040095007793f64));
         let w26 = L::select(w13, w25, L::splat(T::zero()));
@@ -1996,7 +1996,7 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w81 = w73 - w80;
     let w82 = w48 * w81;
     let w83 = u_dt * p_thrust_max;
-    let w84 = w40 * L::splat(T::literal(0.8163265185344188f64));
+    let w84 = w40 / L::splat(T::literal(1.225000018124288f64));
     let w85 = L::zip(w84, p_thrust_density_exponent, |a, b| a.exp_log_pow(b));
     let w86 = w83 * w85;
     let w87 = w82 + w86;

@@ -508,7 +508,7 @@ pub const DXDOT_DU_COL_LABELS: [&str; 4] = ["de", "da", "dr", "dt"];
 /// Reads `x` (state), `u` (controls: elevator, aileron, rudder, throttle) and `p` (mass, inertia, geometry, propulsion and aerodynamic derivatives); writes `xdot` (state derivative), `dxdot_dx` (Jacobian of the state derivative with respect to the state) and `dxdot_du` (Jacobian of the state derivative with respect to the input).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 1278 — 838 mul, 191 add, 163 sub, 20 neg, 15 if_else_zero, 15 inv, 9 twice, 7 sq, 4 constpow, 4 sqrt, 3 sin_cos, 2 lt, 2 not, 2 pow, 1 asin, 1 atan2, 1 exp.
+/// Operations: 1278 — 834 mul, 191 add, 163 sub, 20 neg, 15 if_else_zero, 15 inv, 9 twice, 7 sq, 4 constpow, 4 div, 4 sqrt, 3 sin_cos, 2 lt, 2 not, 2 pow, 1 asin, 1 atan2, 1 exp.
 ///
 /// IR instructions before optimization: 1486.
 ///
@@ -588,7 +588,7 @@ pub fn aircraft_fused<T: crate::Real>(
     let w5 = w4 < T::literal(11000.0f64);
     let w6 = w3 * T::literal(-0.0065f64);
     let w7 = T::literal(288.15f64) - w6;
-    let w8 = w7 * T::literal(0.00347041471455839f64);
+    let w8 = w7 / T::literal(288.15f64);
     let w9 = if w5 {
         let w10 = w8.exp_log_pow(T::literal(5.255879812716677f64));
         let w11 = w10 * T::literal(101325.0f64);
@@ -600,14 +600,14 @@ pub fn aircraft_fused<T: crate::Real>(
     let w13 = w4 < T::literal(20000.0f64);
     let w14 = w3 + T::literal(11000.0f64);
     let w15 = w14 * T::literal(-9.80665f64);
-    let w16 = w15 * T::literal(0.000016079754479662522f64);
+    let w16 = w15 / T::literal(62190.00428549999f64);
     let w17 = -w16;
     let w18 = w17.exp();
     let w19 = !w13;
     let w20 = w3 + T::literal(20000.0f64);
     let w21 = w20 * T::literal(0.001f64);
     let w22 = T::literal(216.64999999999998f64) - w21;
-    let w23 = w22 * T::literal(0.004615739672282484f64);
+    let w23 = w22 / T::literal(216.64999999999998f64);
     let w24 = if w12 {
         let w25 = w18 * T::literal(22632.040095007793f64);
         let w26 = if w13 { w25 } else { T::zero() };
@@ -685,7 +685,7 @@ pub fn aircraft_fused<T: crate::Real>(
     let w90 = w82 - w89;
     let w91 = w48 * w90;
     let w92 = u_dt * p_thrust_max;
-    let w93 = w40 * T::literal(0.8163265185344188f64);
+    let w93 = w40 / T::literal(1.225000018124288f64);
     let w94 = w93.exp_log_pow(p_thrust_density_exponent);
     let w95 = w92 * w94;
     let w96 = w91 + w95;
@@ -2178,7 +2178,7 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w5 = L::less(w4, L::splat(T::literal(11000.0f64)));
     let w6 = w3 * L::splat(T::literal(-0.0065f64));
     let w7 = L::splat(T::literal(288.15f64)) - w6;
-    let w8 = w7 * L::splat(T::literal(0.00347041471455839f64));
+    let w8 = w7 / L::splat(T::literal(288.15f64));
     let w9 = if L::any(w5) {
         let w10 = L::zip(
             w8,
@@ -2194,14 +2194,14 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w13 = L::less(w4, L::splat(T::literal(20000.0f64)));
     let w14 = w3 + L::splat(T::literal(11000.0f64));
     let w15 = w14 * L::splat(T::literal(-9.80665f64));
-    let w16 = w15 * L::splat(T::literal(0.000016079754479662522f64));
+    let w16 = w15 / L::splat(T::literal(62190.00428549999f64));
     let w17 = -w16;
     let w18 = L::map(w17, |a| a.exp());
     let w19 = L::not(w13);
     let w20 = w3 + L::splat(T::literal(20000.0f64));
     let w21 = w20 * L::splat(T::literal(0.001f64));
     let w22 = L::splat(T::literal(216.64999999999998f64)) - w21;
-    let w23 = w22 * L::splat(T::literal(0.004615739672282484f64));
+    let w23 = w22 / L::splat(T::literal(216.64999999999998f64));
     let w24 = if L::any(w12) {
         let w25 = w18 * L::splat(T::literal(22632.040095007793f64));
         let w26 = L::select(w13, w25, L::splat(T::zero()));
@@ -2287,7 +2287,7 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w90 = w82 - w89;
     let w91 = w48 * w90;
     let w92 = u_dt * p_thrust_max;
-    let w93 = w40 * L::splat(T::literal(0.8163265185344188f64));
+    let w93 = w40 / L::splat(T::literal(1.225000018124288f64));
     let w94 = L::zip(w93, p_thrust_density_exponent, |a, b| a.exp_log_pow(b));
     let w95 = w92 * w94;
     let w96 = w91 + w95;

@@ -289,7 +289,7 @@ pub const DR_DZ_COL_LABELS: [&str; 3] = ["alpha", "de", "dt"];
 /// Reads `z` (trim unknowns: angle of attack, elevator, throttle), `c` (flight condition: true airspeed, altitude, flight-path angle) and `p` (mass, inertia, geometry, propulsion and aerodynamic derivatives); writes `r` (trim residual (u̇, ẇ, q̇)) and `dr_dz` (Jacobian of the trim residual with respect to the unknowns).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 330 — 207 mul, 53 add, 32 sub, 9 inv, 8 if_else_zero, 5 twice, 3 sq, 2 constpow, 2 lt, 2 not, 2 sin_cos, 2 sqrt, 1 atan2, 1 exp, 1 pow.
+/// Operations: 330 — 203 mul, 53 add, 32 sub, 9 inv, 8 if_else_zero, 5 twice, 4 div, 3 sq, 2 constpow, 2 lt, 2 not, 2 sin_cos, 2 sqrt, 1 atan2, 1 exp, 1 pow.
 ///
 /// IR instructions before optimization: 388.
 ///
@@ -339,7 +339,7 @@ pub fn aircraft_trim<T: crate::Real>(
     let w5 = w3 * T::literal(-0.0065f64);
     let w6 = w5 + T::literal(288.15f64);
     let w7 = if w4 {
-        let w8 = w6 * T::literal(0.00347041471455839f64);
+        let w8 = w6 / T::literal(288.15f64);
         let w9 = w8.exp_log_pow(T::literal(5.255879812716677f64));
         let w10 = w9 * T::literal(101325.0f64);
         w10
@@ -356,7 +356,7 @@ pub fn aircraft_trim<T: crate::Real>(
         let w18 = if w12 {
             let w19 = w3 - T::literal(11000.0f64);
             let w20 = w19 * T::literal(-9.80665f64);
-            let w21 = w20 * T::literal(0.000016079754479662522f64);
+            let w21 = w20 / T::literal(62190.00428549999f64);
             let w22 = w21.exp();
             let w23 = w22 * T::literal(22632.040095007793f64);
             w23
@@ -364,7 +364,7 @@ pub fn aircraft_trim<T: crate::Real>(
             T::zero()
         };
         let w24 = if w13 {
-            let w25 = w16 * T::literal(0.004615739672282484f64);
+            let w25 = w16 / T::literal(216.64999999999998f64);
             let w26 = w25.exp_log_pow(T::literal(-34.1632187826584f64));
             let w27 = w26 * T::literal(5474.877424281044f64);
             w27
@@ -434,7 +434,7 @@ pub fn aircraft_trim<T: crate::Real>(
     let w85 = w77 - w84;
     let w86 = w48 * w85;
     let w87 = z_dt * p_thrust_max;
-    let w88 = w38 * T::literal(0.8163265185344188f64);
+    let w88 = w38 / T::literal(1.225000018124288f64);
     let w89 = w88.exp_log_pow(p_thrust_density_exponent);
     let w90 = w87 * w89;
     let w91 = w86 + w90;
@@ -830,7 +830,7 @@ fn aircraft_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
     let w5 = w3 * L::splat(T::literal(-0.0065f64));
     let w6 = w5 + L::splat(T::literal(288.15f64));
     let w7 = if L::any(w4) {
-        let w8 = w6 * L::splat(T::literal(0.00347041471455839f64));
+        let w8 = w6 / L::splat(T::literal(288.15f64));
         let w9 = L::zip(
             w8,
             L::splat(T::literal(5.255879812716677f64)),
@@ -851,7 +851,7 @@ fn aircraft_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
         let w18 = if L::any(w12) {
             let w19 = w3 - L::splat(T::literal(11000.0f64));
             let w20 = w19 * L::splat(T::literal(-9.80665f64));
-            let w21 = w20 * L::splat(T::literal(0.000016079754479662522f64));
+            let w21 = w20 / L::splat(T::literal(62190.00428549999f64));
             let w22 = L::map(w21, |a| a.exp());
             let w23 = w22 * L::splat(T::literal(22632.040095007793f64));
             L::select(w12, w23, L::splat(T::zero()))
@@ -859,7 +859,7 @@ fn aircraft_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
             L::splat(T::zero())
         };
         let w24 = if L::any(w13) {
-            let w25 = w16 * L::splat(T::literal(0.004615739672282484f64));
+            let w25 = w16 / L::splat(T::literal(216.64999999999998f64));
             let w26 = L::zip(
                 w25,
                 L::splat(T::literal(-34.1632187826584f64)),
@@ -937,7 +937,7 @@ fn aircraft_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
     let w85 = w77 - w84;
     let w86 = w48 * w85;
     let w87 = z_dt * p_thrust_max;
-    let w88 = w38 * L::splat(T::literal(0.8163265185344188f64));
+    let w88 = w38 / L::splat(T::literal(1.225000018124288f64));
     let w89 = L::zip(w88, p_thrust_density_exponent, |a, b| a.exp_log_pow(b));
     let w90 = w87 * w89;
     let w91 = w86 + w90;

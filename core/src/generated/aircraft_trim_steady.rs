@@ -395,7 +395,7 @@ pub const X_TRIM_ROW_UNITS: [&str; 12] = [
 /// Reads `z` (trim unknowns: angle of attack, sideslip, elevator, aileron, rudder, throttle), `c` (flight condition: true airspeed, altitude, flight-path angle, turn rate, pull-up pitch rate) and `p` (mass, inertia, geometry, propulsion and aerodynamic derivatives); writes `r` (steady-flight residual), `dr_dz` (Jacobian of the residual with respect to the unknowns) and `x_trim` (the state the residual was evaluated at (position and heading zero)).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 1116 — 689 mul, 193 add, 143 sub, 22 inv, 20 sq, 16 twice, 8 if_else_zero, 8 sqrt, 3 atan2, 2 constpow, 2 lt, 2 neg, 2 not, 2 sin_cos, 1 asin, 1 exp, 1 pow, 1 sin.
+/// Operations: 1116 — 685 mul, 193 add, 143 sub, 22 inv, 20 sq, 16 twice, 8 if_else_zero, 8 sqrt, 4 div, 3 atan2, 2 constpow, 2 lt, 2 neg, 2 not, 2 sin_cos, 1 asin, 1 exp, 1 pow, 1 sin.
 ///
 /// IR instructions before optimization: 1219.
 ///
@@ -472,7 +472,7 @@ pub fn aircraft_trim_steady<T: crate::Real>(
     let w5 = w3 * T::literal(-0.0065f64);
     let w6 = w5 + T::literal(288.15f64);
     let w7 = if w4 {
-        let w8 = w6 * T::literal(0.00347041471455839f64);
+        let w8 = w6 / T::literal(288.15f64);
         let w9 = w8.exp_log_pow(T::literal(5.255879812716677f64));
         let w10 = w9 * T::literal(101325.0f64);
         w10
@@ -489,7 +489,7 @@ pub fn aircraft_trim_steady<T: crate::Real>(
         let w18 = if w12 {
             let w19 = w3 - T::literal(11000.0f64);
             let w20 = w19 * T::literal(-9.80665f64);
-            let w21 = w20 * T::literal(0.000016079754479662522f64);
+            let w21 = w20 / T::literal(62190.00428549999f64);
             let w22 = w21.exp();
             let w23 = w22 * T::literal(22632.040095007793f64);
             w23
@@ -497,7 +497,7 @@ pub fn aircraft_trim_steady<T: crate::Real>(
             T::zero()
         };
         let w24 = if w13 {
-            let w25 = w16 * T::literal(0.004615739672282484f64);
+            let w25 = w16 / T::literal(216.64999999999998f64);
             let w26 = w25.exp_log_pow(T::literal(-34.1632187826584f64));
             let w27 = w26 * T::literal(5474.877424281044f64);
             w27
@@ -646,7 +646,7 @@ pub fn aircraft_trim_steady<T: crate::Real>(
     let w165 = w157 - w164;
     let w166 = w55 * w165;
     let w167 = z_dt * p_thrust_max;
-    let w168 = w38 * T::literal(0.8163265185344188f64);
+    let w168 = w38 / T::literal(1.225000018124288f64);
     let w169 = w168.exp_log_pow(p_thrust_density_exponent);
     let w170 = w167 * w169;
     let w171 = w166 + w170;
@@ -1833,7 +1833,7 @@ fn aircraft_trim_steady_batch_lanes<
     let w5 = w3 * L::splat(T::literal(-0.0065f64));
     let w6 = w5 + L::splat(T::literal(288.15f64));
     let w7 = if L::any(w4) {
-        let w8 = w6 * L::splat(T::literal(0.00347041471455839f64));
+        let w8 = w6 / L::splat(T::literal(288.15f64));
         let w9 = L::zip(
             w8,
             L::splat(T::literal(5.255879812716677f64)),
@@ -1854,7 +1854,7 @@ fn aircraft_trim_steady_batch_lanes<
         let w18 = if L::any(w12) {
             let w19 = w3 - L::splat(T::literal(11000.0f64));
             let w20 = w19 * L::splat(T::literal(-9.80665f64));
-            let w21 = w20 * L::splat(T::literal(0.000016079754479662522f64));
+            let w21 = w20 / L::splat(T::literal(62190.00428549999f64));
             let w22 = L::map(w21, |a| a.exp());
             let w23 = w22 * L::splat(T::literal(22632.040095007793f64));
             L::select(w12, w23, L::splat(T::zero()))
@@ -1862,7 +1862,7 @@ fn aircraft_trim_steady_batch_lanes<
             L::splat(T::zero())
         };
         let w24 = if L::any(w13) {
-            let w25 = w16 * L::splat(T::literal(0.004615739672282484f64));
+            let w25 = w16 / L::splat(T::literal(216.64999999999998f64));
             let w26 = L::zip(
                 w25,
                 L::splat(T::literal(-34.1632187826584f64)),
@@ -2019,7 +2019,7 @@ fn aircraft_trim_steady_batch_lanes<
     let w165 = w157 - w164;
     let w166 = w55 * w165;
     let w167 = z_dt * p_thrust_max;
-    let w168 = w38 * L::splat(T::literal(0.8163265185344188f64));
+    let w168 = w38 / L::splat(T::literal(1.225000018124288f64));
     let w169 = L::zip(w168, p_thrust_density_exponent, |a, b| a.exp_log_pow(b));
     let w170 = w167 * w169;
     let w171 = w166 + w170;

@@ -329,7 +329,7 @@ pub const XDOT_ROW_UNITS: [&str; 12] = [
 /// Reads `x` (state), `u` (controls: elevator, aileron, rudder, throttle) and `p` (mass, inertia, geometry, propulsion and aerodynamic derivatives); writes `xdot` (state derivative).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 295 — 167 mul, 53 add, 31 sub, 12 inv, 8 if_else_zero, 5 sq, 3 sin_cos, 3 sqrt, 2 constpow, 2 lt, 2 neg, 2 not, 1 asin, 1 atan2, 1 exp, 1 pow, 1 twice.
+/// Operations: 295 — 163 mul, 53 add, 31 sub, 12 inv, 8 if_else_zero, 5 sq, 4 div, 3 sin_cos, 3 sqrt, 2 constpow, 2 lt, 2 neg, 2 not, 1 asin, 1 atan2, 1 exp, 1 pow, 1 twice.
 ///
 /// IR instructions before optimization: 374.
 ///
@@ -408,7 +408,7 @@ pub fn aircraft_xdot<T: crate::Real>(
     let w6 = w3 * T::literal(-0.0065f64);
     let w7 = T::literal(288.15f64) - w6;
     let w8 = if w5 {
-        let w9 = w7 * T::literal(0.00347041471455839f64);
+        let w9 = w7 / T::literal(288.15f64);
         let w10 = w9.exp_log_pow(T::literal(5.255879812716677f64));
         let w11 = w10 * T::literal(101325.0f64);
         w11
@@ -425,7 +425,7 @@ pub fn aircraft_xdot<T: crate::Real>(
         let w19 = if w13 {
             let w20 = w3 + T::literal(11000.0f64);
             let w21 = w20 * T::literal(-9.80665f64);
-            let w22 = w21 * T::literal(0.000016079754479662522f64);
+            let w22 = w21 / T::literal(62190.00428549999f64);
             let w23 = -w22;
             let w24 = w23.exp();
             let w25 = w24 * T::literal(22632.040095007793f64);
@@ -434,7 +434,7 @@ pub fn aircraft_xdot<T: crate::Real>(
             T::zero()
         };
         let w26 = if w14 {
-            let w27 = w17 * T::literal(0.004615739672282484f64);
+            let w27 = w17 / T::literal(216.64999999999998f64);
             let w28 = w27.exp_log_pow(T::literal(-34.1632187826584f64));
             let w29 = w28 * T::literal(5474.877424281044f64);
             w29
@@ -508,7 +508,7 @@ pub fn aircraft_xdot<T: crate::Real>(
     let w90 = w82 - w89;
     let w91 = w48 * w90;
     let w92 = u_dt * p_thrust_max;
-    let w93 = w40 * T::literal(0.8163265185344188f64);
+    let w93 = w40 / T::literal(1.225000018124288f64);
     let w94 = w93.exp_log_pow(p_thrust_density_exponent);
     let w95 = w92 * w94;
     let w96 = w91 + w95;
@@ -885,7 +885,7 @@ fn aircraft_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
     let w6 = w3 * L::splat(T::literal(-0.0065f64));
     let w7 = L::splat(T::literal(288.15f64)) - w6;
     let w8 = if L::any(w5) {
-        let w9 = w7 * L::splat(T::literal(0.00347041471455839f64));
+        let w9 = w7 / L::splat(T::literal(288.15f64));
         let w10 = L::zip(
             w9,
             L::splat(T::literal(5.255879812716677f64)),
@@ -906,7 +906,7 @@ fn aircraft_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
         let w19 = if L::any(w13) {
             let w20 = w3 + L::splat(T::literal(11000.0f64));
             let w21 = w20 * L::splat(T::literal(-9.80665f64));
-            let w22 = w21 * L::splat(T::literal(0.000016079754479662522f64));
+            let w22 = w21 / L::splat(T::literal(62190.00428549999f64));
             let w23 = -w22;
             let w24 = L::map(w23, |a| a.exp());
             let w25 = w24 * L::splat(T::literal(22632.040095007793f64));
@@ -915,7 +915,7 @@ fn aircraft_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
             L::splat(T::zero())
         };
         let w26 = if L::any(w14) {
-            let w27 = w17 * L::splat(T::literal(0.004615739672282484f64));
+            let w27 = w17 / L::splat(T::literal(216.64999999999998f64));
             let w28 = L::zip(
                 w27,
                 L::splat(T::literal(-34.1632187826584f64)),
@@ -997,7 +997,7 @@ fn aircraft_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
     let w90 = w82 - w89;
     let w91 = w48 * w90;
     let w92 = u_dt * p_thrust_max;
-    let w93 = w40 * L::splat(T::literal(0.8163265185344188f64));
+    let w93 = w40 / L::splat(T::literal(1.225000018124288f64));
     let w94 = L::zip(w93, p_thrust_density_exponent, |a, b| a.exp_log_pow(b));
     let w95 = w92 * w94;
     let w96 = w91 + w95;

@@ -106,7 +106,7 @@ pub const Y_ROW_UNITS: [&str; 9] = [
 /// Reads `x` (inputs of aero.dml in SI (DAVE-ML varIDs: VRW, PB, QB, RB)); writes `y` (outputs of aero.dml in SI (varIDs: SWING, BSPAN, CBAR, CL, CD, CY, Cl, Cm, Cn)).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 17 — 7 mul, 3 neg, 2 if_else_zero, 1 add, 1 inv, 1 lt, 1 not, 1 twice.
+/// Operations: 17 — 6 mul, 3 neg, 2 if_else_zero, 1 add, 1 div, 1 inv, 1 lt, 1 not, 1 twice.
 ///
 /// IR instructions before optimization: 38.
 #[inline]
@@ -116,7 +116,7 @@ pub fn brick_aero<T: crate::Real>(x: &[T; 4], y: &mut [T; 9]) {
     let x_bodyangularrate_pitch = x[2];
     let x_bodyangularrate_yaw = x[3];
     let w0 = x_bodyangularrate_roll * T::literal(0.33333f64);
-    let w1 = x_trueairspeed * T::literal(3.280839895013123f64);
+    let w1 = x_trueairspeed / T::literal(0.3048f64);
     let w2 = w1 < T::literal(0.5f64);
     let w3 = if w2 { T::literal(0.5f64) } else { T::zero() };
     let w4 = !w2;
@@ -220,7 +220,7 @@ fn brick_aero_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     let x_bodyangularrate_pitch = L::load(&x[2]);
     let x_bodyangularrate_yaw = L::load(&x[3]);
     let w0 = x_bodyangularrate_roll * L::splat(T::literal(0.33333f64));
-    let w1 = x_trueairspeed * L::splat(T::literal(3.280839895013123f64));
+    let w1 = x_trueairspeed / L::splat(T::literal(0.3048f64));
     let w2 = L::less(w1, L::splat(T::literal(0.5f64)));
     let w3 = L::select(w2, L::splat(T::literal(0.5f64)), L::splat(T::zero()));
     let w4 = L::not(w2);

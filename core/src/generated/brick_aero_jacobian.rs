@@ -98,7 +98,7 @@ pub const DY_DX_COL_LABELS: [&str; 4] = [
 /// Reads `x` (inputs of aero.dml in SI (DAVE-ML varIDs: VRW, PB, QB, RB)); writes `dy_dx` (Jacobian of the outputs with respect to the inputs (SI)).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 27 — 15 mul, 5 if_else_zero, 2 neg, 1 add, 1 inv, 1 lt, 1 not, 1 twice.
+/// Operations: 27 — 14 mul, 5 if_else_zero, 2 neg, 1 add, 1 div, 1 inv, 1 lt, 1 not, 1 twice.
 ///
 /// IR instructions before optimization: 41.
 #[inline]
@@ -107,7 +107,7 @@ pub fn brick_aero_jacobian<T: crate::Real>(x: &[T; 4], dy_dx: &mut [T; 6]) {
     let x_bodyangularrate_roll = x[1];
     let x_bodyangularrate_pitch = x[2];
     let x_bodyangularrate_yaw = x[3];
-    let w0 = x_trueairspeed * T::literal(3.280839895013123f64);
+    let w0 = x_trueairspeed / T::literal(0.3048f64);
     let w1 = w0 < T::literal(0.5f64);
     let w2 = !w1;
     let w3 = x_bodyangularrate_roll * T::literal(0.33333f64);
@@ -218,7 +218,7 @@ fn brick_aero_jacobian_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
     let x_bodyangularrate_roll = L::load(&x[1]);
     let x_bodyangularrate_pitch = L::load(&x[2]);
     let x_bodyangularrate_yaw = L::load(&x[3]);
-    let w0 = x_trueairspeed * L::splat(T::literal(3.280839895013123f64));
+    let w0 = x_trueairspeed / L::splat(T::literal(0.3048f64));
     let w1 = L::less(w0, L::splat(T::literal(0.5f64)));
     let w2 = L::not(w1);
     let w3 = x_bodyangularrate_roll * L::splat(T::literal(0.33333f64));

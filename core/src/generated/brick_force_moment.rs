@@ -152,7 +152,7 @@ pub const Y_ROW_UNITS: [&str; 6] = ["N", "N", "N", "N·m", "N·m", "N·m"];
 /// Reads `x` (air-relative body velocity, body rates relative to the air, altitude, density, speed of sound), `u` (controls: the inputs of aero.dml that are not air data, in SI (DAVE-ML varIDs: none)) and `p` (constants and limits of aero.dml a vehicle file may set, in SI (model.toml vehicle.parameters)); writes `y` (body-axis aerodynamic plus propulsive force and moment about the centre of mass).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 40 — 24 mul, 3 add, 3 neg, 3 sq, 2 if_else_zero, 1 inv, 1 lt, 1 not, 1 sqrt, 1 twice.
+/// Operations: 40 — 22 mul, 3 add, 3 neg, 3 sq, 2 div, 2 if_else_zero, 1 inv, 1 lt, 1 not, 1 sqrt, 1 twice.
 ///
 /// IR instructions before optimization: 63.
 #[inline]
@@ -191,8 +191,8 @@ pub fn brick_force_moment<T: crate::Real>(
     let w14 = -w13;
     let w15 = w6 * w7;
     let w16 = x_p * T::literal(0.33333f64);
-    let w17 = w6 * T::literal(3.280839895013123f64);
-    let w18 = p_vrw_minvalue * T::literal(3.280839895013123f64);
+    let w17 = w6 / T::literal(0.3048f64);
+    let w18 = p_vrw_minvalue / T::literal(0.3048f64);
     let w19 = w17 < w18;
     let w20 = if w19 { w18 } else { T::zero() };
     let w21 = !w19;
@@ -345,8 +345,8 @@ fn brick_force_moment_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane
     let w14 = -w13;
     let w15 = w6 * w7;
     let w16 = x_p * L::splat(T::literal(0.33333f64));
-    let w17 = w6 * L::splat(T::literal(3.280839895013123f64));
-    let w18 = p_vrw_minvalue * L::splat(T::literal(3.280839895013123f64));
+    let w17 = w6 / L::splat(T::literal(0.3048f64));
+    let w18 = p_vrw_minvalue / L::splat(T::literal(0.3048f64));
     let w19 = L::less(w17, w18);
     let w20 = L::select(w19, w18, L::splat(T::zero()));
     let w21 = L::not(w19);

@@ -185,7 +185,7 @@ pub const DY_DX_COL_LABELS: [&str; 9] = [
 /// Reads `x` (air-relative body velocity, body rates relative to the air, altitude, density, speed of sound), `u` (controls: the inputs of aero.dml that are not air data, in SI (DAVE-ML varIDs: none)) and `p` (constants and limits of aero.dml a vehicle file may set, in SI (model.toml vehicle.parameters)); writes `dy_dx` (Jacobian of the force and moment with respect to the air data).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 172 — 113 mul, 21 neg, 18 add, 11 if_else_zero, 3 sq, 2 inv, 1 lt, 1 not, 1 sqrt, 1 twice.
+/// Operations: 172 — 111 mul, 21 neg, 18 add, 11 if_else_zero, 3 sq, 2 div, 2 inv, 1 lt, 1 not, 1 sqrt, 1 twice.
 ///
 /// IR instructions before optimization: 216.
 #[inline]
@@ -228,8 +228,8 @@ pub fn brick_force_moment_jacobian<T: crate::Real>(
     let w18 = x_w_a * w10;
     let w19 = -w18;
     let w20 = x_p * T::literal(0.33333f64);
-    let w21 = w6 * T::literal(3.280839895013123f64);
-    let w22 = p_vrw_minvalue * T::literal(3.280839895013123f64);
+    let w21 = w6 / T::literal(0.3048f64);
+    let w22 = p_vrw_minvalue / T::literal(0.3048f64);
     let w23 = w21 < w22;
     let w24 = if w23 { w22 } else { T::zero() };
     let w25 = !w23;
@@ -542,8 +542,8 @@ fn brick_force_moment_jacobian_batch_lanes<
     let w18 = x_w_a * w10;
     let w19 = -w18;
     let w20 = x_p * L::splat(T::literal(0.33333f64));
-    let w21 = w6 * L::splat(T::literal(3.280839895013123f64));
-    let w22 = p_vrw_minvalue * L::splat(T::literal(3.280839895013123f64));
+    let w21 = w6 / L::splat(T::literal(0.3048f64));
+    let w22 = p_vrw_minvalue / L::splat(T::literal(0.3048f64));
     let w23 = L::less(w21, w22);
     let w24 = L::select(w23, w22, L::splat(T::zero()));
     let w25 = L::not(w23);

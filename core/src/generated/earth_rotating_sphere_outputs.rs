@@ -210,7 +210,7 @@ pub const Y_ROW_UNITS: [&str; 24] = [
 /// Reads `x` (state: ECEF position, Earth-relative velocity (ECEF axes), q_BE, inertial body rates) and `w` (wind: the air mass's velocity with respect to the Earth, NED axes); writes `y` (geodetic position, NED velocity, Euler angles, Earth-relative body rates, air data, gravitation, |q|).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 209 — 87 mul, 41 add, 23 sub, 15 sq, 8 if_else_zero, 7 inv, 7 sqrt, 6 twice, 5 atan2, 3 neg, 2 constpow, 2 lt, 2 not, 1 exp.
+/// Operations: 209 — 84 mul, 41 add, 23 sub, 15 sq, 8 if_else_zero, 7 inv, 7 sqrt, 6 twice, 5 atan2, 3 div, 3 neg, 2 constpow, 2 lt, 2 not, 1 exp.
 ///
 /// IR instructions before optimization: 262.
 ///
@@ -408,7 +408,7 @@ pub fn earth_rotating_sphere_outputs<T: crate::Real>(
     let w168 = if w159 { w167 } else { T::zero() };
     let w169 = w158 + w168;
     let w170 = if w155 {
-        let w171 = w157 * T::literal(0.00347041471455839f64);
+        let w171 = w157 / T::literal(288.15f64);
         let w172 = w171.exp_log_pow(T::literal(5.255879812716677f64));
         let w173 = w172 * T::literal(101325.0f64);
         w173
@@ -419,7 +419,7 @@ pub fn earth_rotating_sphere_outputs<T: crate::Real>(
         let w175 = if w160 {
             let w176 = w154 - T::literal(11000.0f64);
             let w177 = w176 * T::literal(-9.80665f64);
-            let w178 = w177 * T::literal(0.000016079754479662522f64);
+            let w178 = w177 / T::literal(62190.00428549999f64);
             let w179 = w178.exp();
             let w180 = w179 * T::literal(22632.040095007793f64);
             w180
@@ -427,7 +427,7 @@ pub fn earth_rotating_sphere_outputs<T: crate::Real>(
             T::zero()
         };
         let w181 = if w162 {
-            let w182 = w165 * T::literal(0.004615739672282484f64);
+            let w182 = w165 / T::literal(216.64999999999998f64);
             let w183 = w182.exp_log_pow(T::literal(-34.1632187826584f64));
             let w184 = w183 * T::literal(5474.877424281044f64);
             w184
@@ -765,7 +765,7 @@ fn earth_rotating_sphere_outputs_batch_lanes<
     let w168 = L::select(w159, w167, L::splat(T::zero()));
     let w169 = w158 + w168;
     let w170 = if L::any(w155) {
-        let w171 = w157 * L::splat(T::literal(0.00347041471455839f64));
+        let w171 = w157 / L::splat(T::literal(288.15f64));
         let w172 = L::zip(
             w171,
             L::splat(T::literal(5.255879812716677f64)),
@@ -780,7 +780,7 @@ fn earth_rotating_sphere_outputs_batch_lanes<
         let w175 = if L::any(w160) {
             let w176 = w154 - L::splat(T::literal(11000.0f64));
             let w177 = w176 * L::splat(T::literal(-9.80665f64));
-            let w178 = w177 * L::splat(T::literal(0.000016079754479662522f64));
+            let w178 = w177 / L::splat(T::literal(62190.00428549999f64));
             let w179 = L::map(w178, |a| a.exp());
             let w180 = w179 * L::splat(T::literal(22632.040095007793f64));
             L::select(w160, w180, L::splat(T::zero()))
@@ -788,7 +788,7 @@ fn earth_rotating_sphere_outputs_batch_lanes<
             L::splat(T::zero())
         };
         let w181 = if L::any(w162) {
-            let w182 = w165 * L::splat(T::literal(0.004615739672282484f64));
+            let w182 = w165 / L::splat(T::literal(216.64999999999998f64));
             let w183 = L::zip(
                 w182,
                 L::splat(T::literal(-34.1632187826584f64)),

@@ -210,7 +210,7 @@ pub const Y_ROW_UNITS: [&str; 24] = [
 /// Reads `x` (state: ECEF position, Earth-relative velocity (ECEF axes), q_BE, inertial body rates) and `w` (wind: the air mass's velocity with respect to the Earth, NED axes); writes `y` (geodetic position, NED velocity, Euler angles, Earth-relative body rates, air data, gravitation, |q|).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 203 — 84 mul, 41 add, 20 sub, 15 sq, 8 if_else_zero, 7 inv, 7 sqrt, 6 twice, 5 atan2, 3 neg, 2 constpow, 2 lt, 2 not, 1 exp.
+/// Operations: 203 — 81 mul, 41 add, 20 sub, 15 sq, 8 if_else_zero, 7 inv, 7 sqrt, 6 twice, 5 atan2, 3 div, 3 neg, 2 constpow, 2 lt, 2 not, 1 exp.
 ///
 /// IR instructions before optimization: 255.
 ///
@@ -398,7 +398,7 @@ pub fn earth_sphere_outputs<T: crate::Real>(x: &[T; 13], w: &[T; 3], y: &mut [T;
     let w162 = if w153 { w161 } else { T::zero() };
     let w163 = w152 + w162;
     let w164 = if w149 {
-        let w165 = w151 * T::literal(0.00347041471455839f64);
+        let w165 = w151 / T::literal(288.15f64);
         let w166 = w165.exp_log_pow(T::literal(5.255879812716677f64));
         let w167 = w166 * T::literal(101325.0f64);
         w167
@@ -409,7 +409,7 @@ pub fn earth_sphere_outputs<T: crate::Real>(x: &[T; 13], w: &[T; 3], y: &mut [T;
         let w169 = if w154 {
             let w170 = w148 - T::literal(11000.0f64);
             let w171 = w170 * T::literal(-9.80665f64);
-            let w172 = w171 * T::literal(0.000016079754479662522f64);
+            let w172 = w171 / T::literal(62190.00428549999f64);
             let w173 = w172.exp();
             let w174 = w173 * T::literal(22632.040095007793f64);
             w174
@@ -417,7 +417,7 @@ pub fn earth_sphere_outputs<T: crate::Real>(x: &[T; 13], w: &[T; 3], y: &mut [T;
             T::zero()
         };
         let w175 = if w156 {
-            let w176 = w159 * T::literal(0.004615739672282484f64);
+            let w176 = w159 / T::literal(216.64999999999998f64);
             let w177 = w176.exp_log_pow(T::literal(-34.1632187826584f64));
             let w178 = w177 * T::literal(5474.877424281044f64);
             w178
@@ -749,7 +749,7 @@ fn earth_sphere_outputs_batch_lanes<
     let w162 = L::select(w153, w161, L::splat(T::zero()));
     let w163 = w152 + w162;
     let w164 = if L::any(w149) {
-        let w165 = w151 * L::splat(T::literal(0.00347041471455839f64));
+        let w165 = w151 / L::splat(T::literal(288.15f64));
         let w166 = L::zip(
             w165,
             L::splat(T::literal(5.255879812716677f64)),
@@ -764,7 +764,7 @@ fn earth_sphere_outputs_batch_lanes<
         let w169 = if L::any(w154) {
             let w170 = w148 - L::splat(T::literal(11000.0f64));
             let w171 = w170 * L::splat(T::literal(-9.80665f64));
-            let w172 = w171 * L::splat(T::literal(0.000016079754479662522f64));
+            let w172 = w171 / L::splat(T::literal(62190.00428549999f64));
             let w173 = L::map(w172, |a| a.exp());
             let w174 = w173 * L::splat(T::literal(22632.040095007793f64));
             L::select(w154, w174, L::splat(T::zero()))
@@ -772,7 +772,7 @@ fn earth_sphere_outputs_batch_lanes<
             L::splat(T::zero())
         };
         let w175 = if L::any(w156) {
-            let w176 = w159 * L::splat(T::literal(0.004615739672282484f64));
+            let w176 = w159 / L::splat(T::literal(216.64999999999998f64));
             let w177 = L::zip(
                 w176,
                 L::splat(T::literal(-34.1632187826584f64)),

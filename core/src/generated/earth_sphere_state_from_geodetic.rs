@@ -147,7 +147,7 @@ pub const X_ROW_UNITS: [&str; 13] = [
 /// Reads `g` (geodetic initial condition: position, NED velocity, Euler angles w.r.t. NED, inertial body rates); writes `x` (state).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 86 — 53 mul, 13 add, 10 sub, 6 sin_cos, 2 neg, 1 cos, 1 sin.
+/// Operations: 86 — 48 mul, 13 add, 10 sub, 6 sin_cos, 5 div, 2 neg, 1 cos, 1 sin.
 ///
 /// IR instructions before optimization: 120.
 #[inline]
@@ -189,17 +189,17 @@ pub fn earth_sphere_state_from_geodetic<T: crate::Real>(g: &[T; 12], x: &mut [T;
     let w24 = w2 * g_v_n;
     let w25 = w1 * g_v_d;
     let w26 = w24 - w25;
-    let w27 = g_lon * T::literal(0.5f64);
+    let w27 = g_lon / T::literal(2.0f64);
     let (w28, w29) = w27.sin_cos();
     let w30 = g_lat + T::literal(1.5707963267948966f64);
-    let w31 = w30 * T::literal(0.5f64);
+    let w31 = w30 / T::literal(2.0f64);
     let w32 = w31.cos();
     let w33 = w29 * w32;
-    let w34 = g_psi * T::literal(0.5f64);
+    let w34 = g_psi / T::literal(2.0f64);
     let (w35, w36) = w34.sin_cos();
-    let w37 = g_theta * T::literal(0.5f64);
+    let w37 = g_theta / T::literal(2.0f64);
     let (w38, w39) = w37.sin_cos();
-    let w40 = g_phi * T::literal(0.5f64);
+    let w40 = g_phi / T::literal(2.0f64);
     let (w41, w42) = w40.sin_cos();
     let w43 = w39 * w42;
     let w44 = w36 * w43;
@@ -381,17 +381,17 @@ fn earth_sphere_state_from_geodetic_batch_lanes<
     let w24 = w2 * g_v_n;
     let w25 = w1 * g_v_d;
     let w26 = w24 - w25;
-    let w27 = g_lon * L::splat(T::literal(0.5f64));
+    let w27 = g_lon / L::splat(T::literal(2.0f64));
     let (w28, w29) = L::sin_cos(w27);
     let w30 = g_lat + L::splat(T::literal(1.5707963267948966f64));
-    let w31 = w30 * L::splat(T::literal(0.5f64));
+    let w31 = w30 / L::splat(T::literal(2.0f64));
     let w32 = L::map(w31, |a| a.cos());
     let w33 = w29 * w32;
-    let w34 = g_psi * L::splat(T::literal(0.5f64));
+    let w34 = g_psi / L::splat(T::literal(2.0f64));
     let (w35, w36) = L::sin_cos(w34);
-    let w37 = g_theta * L::splat(T::literal(0.5f64));
+    let w37 = g_theta / L::splat(T::literal(2.0f64));
     let (w38, w39) = L::sin_cos(w37);
-    let w40 = g_phi * L::splat(T::literal(0.5f64));
+    let w40 = g_phi / L::splat(T::literal(2.0f64));
     let (w41, w42) = L::sin_cos(w40);
     let w43 = w39 * w42;
     let w44 = w36 * w43;

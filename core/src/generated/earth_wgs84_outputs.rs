@@ -210,7 +210,7 @@ pub const Y_ROW_UNITS: [&str; 24] = [
 /// Reads `x` (state: ECEF position, Earth-relative velocity (ECEF axes), q_BE, inertial body rates) and `w` (wind: the air mass's velocity with respect to the Earth, NED axes); writes `y` (geodetic position, NED velocity, Euler angles, Earth-relative body rates, air data, gravitation, |q|).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 270 — 114 mul, 54 add, 28 sub, 19 sq, 13 inv, 11 sqrt, 8 if_else_zero, 7 twice, 5 atan2, 3 constpow, 3 neg, 2 lt, 2 not, 1 exp.
+/// Operations: 270 — 108 mul, 54 add, 28 sub, 19 sq, 13 inv, 11 sqrt, 8 if_else_zero, 7 twice, 6 div, 5 atan2, 3 constpow, 3 neg, 2 lt, 2 not, 1 exp.
 ///
 /// IR instructions before optimization: 329.
 ///
@@ -236,13 +236,13 @@ pub fn earth_wgs84_outputs<T: crate::Real>(x: &[T; 13], w: &[T; 3], y: &mut [T; 
     let w0 = x_x * x_x;
     let w1 = x_y * x_y;
     let w2 = w0 + w1;
-    let w3 = w2 * T::literal(2.458172257647332e-14f64);
+    let w3 = w2 / T::literal(40680631590769.0f64);
     let w4 = x_z * T::literal(0.9933056200098587f64);
     let w5 = x_z * w4;
-    let w6 = w5 * T::literal(2.458172257647332e-14f64);
+    let w6 = w5 / T::literal(40680631590769.0f64);
     let w7 = w3 + w6;
     let w8 = w7 - T::literal(0.00004481472345240445f64);
-    let w9 = w8 * T::literal(0.16666666666666666f64);
+    let w9 = w8 / T::literal(6.0f64);
     let w10 = w3 * T::literal(0.00004481472345240445f64);
     let w11 = w6 * w10;
     let w12 = w9 * w9;
@@ -450,7 +450,7 @@ pub fn earth_wgs84_outputs<T: crate::Real>(x: &[T; 13], w: &[T; 3], y: &mut [T; 
     let w214 = if w205 { w213 } else { T::zero() };
     let w215 = w204 + w214;
     let w216 = if w201 {
-        let w217 = w203 * T::literal(0.00347041471455839f64);
+        let w217 = w203 / T::literal(288.15f64);
         let w218 = w217.exp_log_pow(T::literal(5.255879812716677f64));
         let w219 = w218 * T::literal(101325.0f64);
         w219
@@ -461,7 +461,7 @@ pub fn earth_wgs84_outputs<T: crate::Real>(x: &[T; 13], w: &[T; 3], y: &mut [T; 
         let w221 = if w206 {
             let w222 = w200 - T::literal(11000.0f64);
             let w223 = w222 * T::literal(-9.80665f64);
-            let w224 = w223 * T::literal(0.000016079754479662522f64);
+            let w224 = w223 / T::literal(62190.00428549999f64);
             let w225 = w224.exp();
             let w226 = w225 * T::literal(22632.040095007793f64);
             w226
@@ -469,7 +469,7 @@ pub fn earth_wgs84_outputs<T: crate::Real>(x: &[T; 13], w: &[T; 3], y: &mut [T; 
             T::zero()
         };
         let w227 = if w208 {
-            let w228 = w211 * T::literal(0.004615739672282484f64);
+            let w228 = w211 / T::literal(216.64999999999998f64);
             let w229 = w228.exp_log_pow(T::literal(-34.1632187826584f64));
             let w230 = w229 * T::literal(5474.877424281044f64);
             w230
@@ -650,13 +650,13 @@ fn earth_wgs84_outputs_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
     let w0 = x_x * x_x;
     let w1 = x_y * x_y;
     let w2 = w0 + w1;
-    let w3 = w2 * L::splat(T::literal(2.458172257647332e-14f64));
+    let w3 = w2 / L::splat(T::literal(40680631590769.0f64));
     let w4 = x_z * L::splat(T::literal(0.9933056200098587f64));
     let w5 = x_z * w4;
-    let w6 = w5 * L::splat(T::literal(2.458172257647332e-14f64));
+    let w6 = w5 / L::splat(T::literal(40680631590769.0f64));
     let w7 = w3 + w6;
     let w8 = w7 - L::splat(T::literal(0.00004481472345240445f64));
-    let w9 = w8 * L::splat(T::literal(0.16666666666666666f64));
+    let w9 = w8 / L::splat(T::literal(6.0f64));
     let w10 = w3 * L::splat(T::literal(0.00004481472345240445f64));
     let w11 = w6 * w10;
     let w12 = w9 * w9;
@@ -872,7 +872,7 @@ fn earth_wgs84_outputs_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
     let w214 = L::select(w205, w213, L::splat(T::zero()));
     let w215 = w204 + w214;
     let w216 = if L::any(w201) {
-        let w217 = w203 * L::splat(T::literal(0.00347041471455839f64));
+        let w217 = w203 / L::splat(T::literal(288.15f64));
         let w218 = L::zip(
             w217,
             L::splat(T::literal(5.255879812716677f64)),
@@ -887,7 +887,7 @@ fn earth_wgs84_outputs_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
         let w221 = if L::any(w206) {
             let w222 = w200 - L::splat(T::literal(11000.0f64));
             let w223 = w222 * L::splat(T::literal(-9.80665f64));
-            let w224 = w223 * L::splat(T::literal(0.000016079754479662522f64));
+            let w224 = w223 / L::splat(T::literal(62190.00428549999f64));
             let w225 = L::map(w224, |a| a.exp());
             let w226 = w225 * L::splat(T::literal(22632.040095007793f64));
             L::select(w206, w226, L::splat(T::zero()))
@@ -895,7 +895,7 @@ fn earth_wgs84_outputs_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
             L::splat(T::zero())
         };
         let w227 = if L::any(w208) {
-            let w228 = w211 * L::splat(T::literal(0.004615739672282484f64));
+            let w228 = w211 / L::splat(T::literal(216.64999999999998f64));
             let w229 = L::zip(
                 w228,
                 L::splat(T::literal(-34.1632187826584f64)),

@@ -147,7 +147,7 @@ pub const X_ROW_UNITS: [&str; 13] = [
 /// Reads `g` (geodetic initial condition: position, NED velocity, Euler angles w.r.t. NED, inertial body rates); writes `x` (state).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 94 — 56 mul, 14 add, 11 sub, 6 sin_cos, 2 neg, 1 cos, 1 inv, 1 sin, 1 sq, 1 sqrt.
+/// Operations: 94 — 51 mul, 14 add, 11 sub, 6 sin_cos, 5 div, 2 neg, 1 cos, 1 inv, 1 sin, 1 sq, 1 sqrt.
 ///
 /// IR instructions before optimization: 130.
 #[inline]
@@ -197,17 +197,17 @@ pub fn earth_wgs84_state_from_geodetic<T: crate::Real>(g: &[T; 12], x: &mut [T; 
     let w32 = w1 * g_v_n;
     let w33 = w0 * g_v_d;
     let w34 = w32 - w33;
-    let w35 = g_lon * T::literal(0.5f64);
+    let w35 = g_lon / T::literal(2.0f64);
     let (w36, w37) = w35.sin_cos();
     let w38 = g_lat + T::literal(1.5707963267948966f64);
-    let w39 = w38 * T::literal(0.5f64);
+    let w39 = w38 / T::literal(2.0f64);
     let w40 = w39.cos();
     let w41 = w37 * w40;
-    let w42 = g_psi * T::literal(0.5f64);
+    let w42 = g_psi / T::literal(2.0f64);
     let (w43, w44) = w42.sin_cos();
-    let w45 = g_theta * T::literal(0.5f64);
+    let w45 = g_theta / T::literal(2.0f64);
     let (w46, w47) = w45.sin_cos();
-    let w48 = g_phi * T::literal(0.5f64);
+    let w48 = g_phi / T::literal(2.0f64);
     let (w49, w50) = w48.sin_cos();
     let w51 = w47 * w50;
     let w52 = w44 * w51;
@@ -397,17 +397,17 @@ fn earth_wgs84_state_from_geodetic_batch_lanes<
     let w32 = w1 * g_v_n;
     let w33 = w0 * g_v_d;
     let w34 = w32 - w33;
-    let w35 = g_lon * L::splat(T::literal(0.5f64));
+    let w35 = g_lon / L::splat(T::literal(2.0f64));
     let (w36, w37) = L::sin_cos(w35);
     let w38 = g_lat + L::splat(T::literal(1.5707963267948966f64));
-    let w39 = w38 * L::splat(T::literal(0.5f64));
+    let w39 = w38 / L::splat(T::literal(2.0f64));
     let w40 = L::map(w39, |a| a.cos());
     let w41 = w37 * w40;
-    let w42 = g_psi * L::splat(T::literal(0.5f64));
+    let w42 = g_psi / L::splat(T::literal(2.0f64));
     let (w43, w44) = L::sin_cos(w42);
-    let w45 = g_theta * L::splat(T::literal(0.5f64));
+    let w45 = g_theta / L::splat(T::literal(2.0f64));
     let (w46, w47) = L::sin_cos(w45);
-    let w48 = g_phi * L::splat(T::literal(0.5f64));
+    let w48 = g_phi / L::splat(T::literal(2.0f64));
     let (w49, w50) = L::sin_cos(w48);
     let w51 = w47 * w50;
     let w52 = w44 * w51;

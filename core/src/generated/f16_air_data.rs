@@ -593,7 +593,7 @@ pub mod tables {
 /// Reads `x` (body-axis state and engine power), `u` (controls: throttle, elevator, aileron, rudder (Stevens & Lewis signs)) and `p` (mass, gravity, inertia, geometry, moment references, engine angular momentum); writes `y` (the book's air data (ADC), engine thrust and commanded power).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 55 — 16 mul, 8 add, 6 if_else_zero, 4 sub, 3 not, 3 sq, 3 table, 2 inv, 2 le, 2 neg, 2 sqrt, 1 asin, 1 atan2, 1 constpow, 1 lt.
+/// Operations: 55 — 15 mul, 8 add, 6 if_else_zero, 4 sub, 3 not, 3 sq, 3 table, 2 inv, 2 le, 2 neg, 2 sqrt, 1 asin, 1 atan2, 1 constpow, 1 div, 1 lt.
 ///
 /// IR instructions before optimization: 83.
 ///
@@ -639,7 +639,7 @@ pub fn f16_air_data<T: crate::Real>(
     let w25 = w5 * w24;
     let w26 = w5 * w25;
     let w27 = x_power < T::literal(50.0f64);
-    let w28 = x_z_d * T::literal(3.280839895013123f64);
+    let w28 = x_z_d / T::literal(0.3048f64);
     let w29 = -w28;
     let cell49_0 = tables::f16_thrust_mil::cell0(w29);
     let cell49_1 = tables::f16_thrust_mil::cell1(w22);
@@ -828,7 +828,7 @@ fn f16_air_data_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>
     let w25 = w5 * w24;
     let w26 = w5 * w25;
     let w27 = L::less(x_power, L::splat(T::literal(50.0f64)));
-    let w28 = x_z_d * L::splat(T::literal(3.280839895013123f64));
+    let w28 = x_z_d / L::splat(T::literal(0.3048f64));
     let w29 = -w28;
     let (w30, [_, _]) = L::lookup(
         [w29, w22],

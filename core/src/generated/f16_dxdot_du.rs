@@ -3173,7 +3173,7 @@ pub mod tables {
 /// Reads `x` (body-axis state and engine power), `u` (controls: throttle, elevator, aileron, rudder (Stevens & Lewis signs)) and `p` (mass, gravity, inertia, geometry, moment references, engine angular momentum); writes `dxdot_du` (Jacobian of the state derivative with respect to the controls).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 273 — 122 mul, 59 add, 27 if_else_zero, 21 table, 11 sub, 7 not, 6 inv, 6 le, 5 sq, 3 neg, 2 sqrt, 1 asin, 1 atan2, 1 constpow, 1 lt.
+/// Operations: 273 — 118 mul, 59 add, 27 if_else_zero, 21 table, 11 sub, 7 not, 6 inv, 6 le, 5 sq, 4 div, 3 neg, 2 sqrt, 1 asin, 1 atan2, 1 constpow, 1 lt.
 ///
 /// IR instructions before optimization: 348.
 ///
@@ -3296,7 +3296,7 @@ pub fn f16_dxdot_du<T: crate::Real>(
     let w81 = w73 + w80;
     let w82 = w65 * w81;
     let w83 = x_power < T::literal(50.0f64);
-    let w84 = x_z_d * T::literal(3.280839895013123f64);
+    let w84 = x_z_d / T::literal(0.3048f64);
     let w85 = -w84;
     let w86 = -x_z_d;
     let w87 = T::literal(10668.0f64) <= w86;
@@ -3366,7 +3366,7 @@ pub fn f16_dxdot_du<T: crate::Real>(
     let w129 = x_v * w75;
     let w130 = w129.poly_asin();
     let w131 = w130 * T::literal(57.29577951308232f64);
-    let w132 = w131 * T::literal(0.017452006980802792f64);
+    let w132 = w131 / T::literal(57.3f64);
     let w133 = w132 * w132;
     let w134 = T::one() - w133;
     let (_, [w135]) = tables::f16_cz0::lookup_at(w67, cell95_0);
@@ -3413,7 +3413,7 @@ pub fn f16_dxdot_du<T: crate::Real>(
     let w177 = w176 * T::zero();
     let w178 = w175 + w177;
     let w179 = u_aileron * T::literal(57.29577951308232f64);
-    let w180 = w179 * T::literal(0.05f64);
+    let w180 = w179 / T::literal(20.0f64);
     let cell242_1 = tables::f16_dlda::cell1(w131);
     let (w187, [w181, w183]) = tables::f16_dlda::lookup_at(
         w67,
@@ -3429,7 +3429,7 @@ pub fn f16_dxdot_du<T: crate::Real>(
     let w189 = w186 + w188;
     let w190 = w178 + w189;
     let w191 = u_rudder * T::literal(57.29577951308232f64);
-    let w192 = w191 * T::literal(0.03333333333333333f64);
+    let w192 = w191 / T::literal(30.0f64);
     let (w263, [w193, w195]) = tables::f16_dldr::lookup_at(
         w67,
         cell95_0,
@@ -3751,7 +3751,7 @@ fn f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>
     let w81 = w73 + w80;
     let w82 = w65 * w81;
     let w83 = L::less(x_power, L::splat(T::literal(50.0f64)));
-    let w84 = x_z_d * L::splat(T::literal(3.280839895013123f64));
+    let w84 = x_z_d / L::splat(T::literal(0.3048f64));
     let w85 = -w84;
     let w86 = -x_z_d;
     let w87 = L::less_eq(L::splat(T::literal(10668.0f64)), w86);
@@ -3817,7 +3817,7 @@ fn f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>
     let w129 = x_v * w75;
     let w130 = L::poly_asin(w129);
     let w131 = w130 * L::splat(T::literal(57.29577951308232f64));
-    let w132 = w131 * L::splat(T::literal(0.017452006980802792f64));
+    let w132 = w131 / L::splat(T::literal(57.3f64));
     let w133 = w132 * w132;
     let w134 = L::splat(T::one()) - w133;
     let (_, [w135]) = L::lookup([w67], |[a0]| tables::f16_cz0::lookup(a0));
@@ -3869,7 +3869,7 @@ fn f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>
     let w177 = w176 * L::splat(T::zero());
     let w178 = w175 + w177;
     let w179 = u_aileron * L::splat(T::literal(57.29577951308232f64));
-    let w180 = w179 * L::splat(T::literal(0.05f64));
+    let w180 = w179 / L::splat(T::literal(20.0f64));
     let (w187, [w181, w183]) = L::lookup(
         [w67, w131],
         |[a0, a1]| tables::f16_dlda::lookup(a0, a1),
@@ -3882,7 +3882,7 @@ fn f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>
     let w189 = w186 + w188;
     let w190 = w178 + w189;
     let w191 = u_rudder * L::splat(T::literal(57.29577951308232f64));
-    let w192 = w191 * L::splat(T::literal(0.03333333333333333f64));
+    let w192 = w191 / L::splat(T::literal(30.0f64));
     let (w263, [w193, w195]) = L::lookup(
         [w67, w131],
         |[a0, a1]| tables::f16_dldr::lookup(a0, a1),

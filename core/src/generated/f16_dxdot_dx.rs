@@ -3258,7 +3258,7 @@ pub mod tables {
 /// Reads `x` (body-axis state and engine power), `u` (controls: throttle, elevator, aileron, rudder (Stevens & Lewis signs)) and `p` (mass, gravity, inertia, geometry, moment references, engine angular momentum); writes `dxdot_dx` (Jacobian of the state derivative with respect to the state).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 988 — 556 mul, 236 add, 89 sub, 32 if_else_zero, 21 table, 11 inv, 10 neg, 7 not, 7 sq, 6 le, 3 sin_cos, 3 sqrt, 2 constpow, 2 twice, 1 asin, 1 atan2, 1 lt.
+/// Operations: 988 — 551 mul, 236 add, 89 sub, 32 if_else_zero, 21 table, 11 inv, 10 neg, 7 not, 7 sq, 6 le, 5 div, 3 sin_cos, 3 sqrt, 2 constpow, 2 twice, 1 asin, 1 atan2, 1 lt.
 ///
 /// IR instructions before optimization: 1281.
 ///
@@ -3349,7 +3349,7 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w50 = w30 * w49;
     let w51 = w28 + w50;
     let w52 = x_power < T::literal(50.0f64);
-    let w53 = x_z_d * T::literal(3.280839895013123f64);
+    let w53 = x_z_d / T::literal(0.3048f64);
     let w54 = -w53;
     let w55 = -x_z_d;
     let w56 = T::literal(10668.0f64) <= w55;
@@ -3413,11 +3413,11 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w100 = w99.poly_asin();
     let w101 = w100 * T::literal(-1.1459155902616465f64);
     let w102 = u_aileron * T::literal(57.29577951308232f64);
-    let w103 = w102 * T::literal(0.05f64);
+    let w103 = w102 / T::literal(20.0f64);
     let w104 = w103 * T::literal(0.021f64);
     let w105 = w101 + w104;
     let w106 = u_rudder * T::literal(57.29577951308232f64);
-    let w107 = w106 * T::literal(0.03333333333333333f64);
+    let w107 = w106 / T::literal(30.0f64);
     let w108 = w107 * T::literal(0.086f64);
     let w109 = w105 + w108;
     let w110 = w12 * p_b_span;
@@ -3453,11 +3453,11 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w142 = w141 - x_r;
     let (w143, [w156]) = tables::f16_cz0::lookup_at(w1, cell7_0);
     let w144 = w100 * T::literal(57.29577951308232f64);
-    let w145 = w144 * T::literal(0.017452006980802792f64);
+    let w145 = w144 / T::literal(57.3f64);
     let w146 = w145 * w145;
     let w147 = T::one() - w146;
     let w148 = w143 * w147;
-    let w149 = w2 * T::literal(0.04f64);
+    let w149 = w2 / T::literal(25.0f64);
     let w150 = w149 * T::literal(0.19f64);
     let w151 = w148 - w150;
     let (w152, [w164]) = tables::f16_czq::lookup_at(w1, cell7_0);
@@ -3480,13 +3480,13 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w171 = w155 + w170;
     let w172 = w97 * w171;
     let w173 = x_q + w172;
-    let cell224_1 = tables::f16_cl::cell1(w144);
-    let (w174, [w193, w195]) = tables::f16_cl::lookup_at(w1, cell7_0, w144, cell224_1);
-    let cell226_1 = tables::f16_dlda::cell1(w144);
-    let (w175, [w198, w200]) = tables::f16_dlda::lookup_at(w1, cell7_0, w144, cell226_1);
+    let cell223_1 = tables::f16_cl::cell1(w144);
+    let (w174, [w193, w195]) = tables::f16_cl::lookup_at(w1, cell7_0, w144, cell223_1);
+    let cell225_1 = tables::f16_dlda::cell1(w144);
+    let (w175, [w198, w200]) = tables::f16_dlda::lookup_at(w1, cell7_0, w144, cell225_1);
     let w176 = w103 * w175;
     let w177 = w174 + w176;
-    let (w178, [w205, w207]) = tables::f16_dldr::lookup_at(w1, cell7_0, w144, cell226_1);
+    let (w178, [w205, w207]) = tables::f16_dldr::lookup_at(w1, cell7_0, w144, cell225_1);
     let w179 = w107 * w178;
     let w180 = w177 + w179;
     let (w181, [w212]) = tables::f16_clr::lookup_at(w1, cell7_0);
@@ -3526,11 +3526,11 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w223 = w190 * w222;
     let w224 = w189 + w223;
     let w225 = p_iz * w224;
-    let (w226, [w247, w249]) = tables::f16_cn::lookup_at(w1, cell7_0, w144, cell224_1);
-    let (w227, [w252, w254]) = tables::f16_dnda::lookup_at(w1, cell7_0, w144, cell226_1);
+    let (w226, [w247, w249]) = tables::f16_cn::lookup_at(w1, cell7_0, w144, cell223_1);
+    let (w227, [w252, w254]) = tables::f16_dnda::lookup_at(w1, cell7_0, w144, cell225_1);
     let w228 = w103 * w227;
     let w229 = w226 + w228;
-    let (w230, [w259, w261]) = tables::f16_dndr::lookup_at(w1, cell7_0, w144, cell226_1);
+    let (w230, [w259, w261]) = tables::f16_dndr::lookup_at(w1, cell7_0, w144, cell225_1);
     let w231 = w107 * w230;
     let w232 = w229 + w231;
     let (w233, [w266]) = tables::f16_cnr::lookup_at(w1, cell7_0);
@@ -4561,7 +4561,7 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>
     let w50 = w30 * w49;
     let w51 = w28 + w50;
     let w52 = L::less(x_power, L::splat(T::literal(50.0f64)));
-    let w53 = x_z_d * L::splat(T::literal(3.280839895013123f64));
+    let w53 = x_z_d / L::splat(T::literal(0.3048f64));
     let w54 = -w53;
     let w55 = -x_z_d;
     let w56 = L::less_eq(L::splat(T::literal(10668.0f64)), w55);
@@ -4621,11 +4621,11 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>
     let w100 = L::poly_asin(w99);
     let w101 = w100 * L::splat(T::literal(-1.1459155902616465f64));
     let w102 = u_aileron * L::splat(T::literal(57.29577951308232f64));
-    let w103 = w102 * L::splat(T::literal(0.05f64));
+    let w103 = w102 / L::splat(T::literal(20.0f64));
     let w104 = w103 * L::splat(T::literal(0.021f64));
     let w105 = w101 + w104;
     let w106 = u_rudder * L::splat(T::literal(57.29577951308232f64));
-    let w107 = w106 * L::splat(T::literal(0.03333333333333333f64));
+    let w107 = w106 / L::splat(T::literal(30.0f64));
     let w108 = w107 * L::splat(T::literal(0.086f64));
     let w109 = w105 + w108;
     let w110 = w12 * p_b_span;
@@ -4661,11 +4661,11 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>
     let w142 = w141 - x_r;
     let (w143, [w156]) = L::lookup([w1], |[a0]| tables::f16_cz0::lookup(a0));
     let w144 = w100 * L::splat(T::literal(57.29577951308232f64));
-    let w145 = w144 * L::splat(T::literal(0.017452006980802792f64));
+    let w145 = w144 / L::splat(T::literal(57.3f64));
     let w146 = w145 * w145;
     let w147 = L::splat(T::one()) - w146;
     let w148 = w143 * w147;
-    let w149 = w2 * L::splat(T::literal(0.04f64));
+    let w149 = w2 / L::splat(T::literal(25.0f64));
     let w150 = w149 * L::splat(T::literal(0.19f64));
     let w151 = w148 - w150;
     let (w152, [w164]) = L::lookup([w1], |[a0]| tables::f16_czq::lookup(a0));

@@ -3274,7 +3274,7 @@ pub mod tables {
 /// Reads `z` (trim unknowns: angle of attack, sideslip, throttle, elevator, aileron, rudder, engine power), `c` (flight condition: true airspeed, altitude, flight-path angle, turn rate, pull-up pitch rate) and `p` (mass, gravity, inertia, geometry, moment references, engine angular momentum); writes `r` (steady-flight residual), `dr_dz` (Jacobian of the residual with respect to the unknowns) and `x_trim` (the state the residual was evaluated at (position and heading zero)).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 1130 — 634 mul, 227 add, 124 sub, 38 if_else_zero, 21 table, 20 sq, 19 inv, 14 twice, 7 not, 7 sqrt, 6 le, 4 neg, 3 atan2, 2 sin_cos, 1 asin, 1 constpow, 1 lt, 1 sin.
+/// Operations: 1130 — 629 mul, 227 add, 124 sub, 38 if_else_zero, 21 table, 20 sq, 19 inv, 14 twice, 7 not, 7 sqrt, 6 le, 5 div, 4 neg, 3 atan2, 2 sin_cos, 1 asin, 1 constpow, 1 lt, 1 sin.
 ///
 /// IR instructions before optimization: 1330.
 #[inline]
@@ -3413,7 +3413,7 @@ pub fn f16_trim_steady<T: crate::Real>(
     let w100 = w25 + w99;
     let w101 = w21 * w100;
     let w102 = z_power < T::literal(50.0f64);
-    let w103 = c_h * T::literal(3.280839895013123f64);
+    let w103 = c_h / T::literal(0.3048f64);
     let w104 = T::literal(10668.0f64) <= c_h;
     let w105 = if w104 { T::literal(216.66666666666669f64) } else { T::zero() };
     let w106 = !w104;
@@ -3473,11 +3473,11 @@ pub fn f16_trim_steady<T: crate::Real>(
     let w143 = w142.poly_asin();
     let w144 = w143 * T::literal(-1.1459155902616465f64);
     let w145 = z_aileron * T::literal(57.29577951308232f64);
-    let w146 = w145 * T::literal(0.05f64);
+    let w146 = w145 / T::literal(20.0f64);
     let w147 = w146 * T::literal(0.021f64);
     let w148 = w144 + w147;
     let w149 = z_rudder * T::literal(57.29577951308232f64);
-    let w150 = w149 * T::literal(0.03333333333333333f64);
+    let w150 = w149 / T::literal(30.0f64);
     let w151 = w150 * T::literal(0.086f64);
     let w152 = w148 + w151;
     let w153 = w96 * p_b_span;
@@ -3500,11 +3500,11 @@ pub fn f16_trim_steady<T: crate::Real>(
     let w170 = w166 - w169;
     let (w171, [w497]) = tables::f16_cz0::lookup_at(w23, cell38_0);
     let w172 = w143 * T::literal(57.29577951308232f64);
-    let w173 = w172 * T::literal(0.017452006980802792f64);
+    let w173 = w172 / T::literal(57.3f64);
     let w174 = w173 * w173;
     let w175 = T::one() - w174;
     let w176 = w171 * w175;
-    let w177 = w24 * T::literal(0.04f64);
+    let w177 = w24 / T::literal(25.0f64);
     let w178 = w177 * T::literal(0.19f64);
     let w179 = w176 - w178;
     let (w180, [w506]) = tables::f16_czq::lookup_at(w23, cell38_0);
@@ -3520,14 +3520,14 @@ pub fn f16_trim_steady<T: crate::Real>(
     let w190 = w188 + w189;
     let w191 = w187 + w190;
     let w192 = w21 * p_b_span;
-    let cell244_1 = tables::f16_cl::cell1(w172);
-    let (w193, [w528, w530]) = tables::f16_cl::lookup_at(w23, cell38_0, w172, cell244_1);
-    let cell246_1 = tables::f16_dlda::cell1(w172);
+    let cell243_1 = tables::f16_cl::cell1(w172);
+    let (w193, [w528, w530]) = tables::f16_cl::lookup_at(w23, cell38_0, w172, cell243_1);
+    let cell245_1 = tables::f16_dlda::cell1(w172);
     let (w194, [w533, w535]) = tables::f16_dlda::lookup_at(
         w23,
         cell38_0,
         w172,
-        cell246_1,
+        cell245_1,
     );
     let w195 = w146 * w194;
     let w196 = w193 + w195;
@@ -3535,7 +3535,7 @@ pub fn f16_trim_steady<T: crate::Real>(
         w23,
         cell38_0,
         w172,
-        cell246_1,
+        cell245_1,
     );
     let w198 = w150 * w197;
     let w199 = w196 + w198;
@@ -3556,12 +3556,12 @@ pub fn f16_trim_steady<T: crate::Real>(
     let w214 = w211 - w213;
     let w215 = w207 - w214;
     let w216 = p_iz * w215;
-    let (w217, [w578, w580]) = tables::f16_cn::lookup_at(w23, cell38_0, w172, cell244_1);
+    let (w217, [w578, w580]) = tables::f16_cn::lookup_at(w23, cell38_0, w172, cell243_1);
     let (w218, [w583, w585]) = tables::f16_dnda::lookup_at(
         w23,
         cell38_0,
         w172,
-        cell246_1,
+        cell245_1,
     );
     let w219 = w146 * w218;
     let w220 = w217 + w219;
@@ -3569,7 +3569,7 @@ pub fn f16_trim_steady<T: crate::Real>(
         w23,
         cell38_0,
         w172,
-        cell246_1,
+        cell245_1,
     );
     let w222 = w150 * w221;
     let w223 = w220 + w222;
@@ -4773,7 +4773,7 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T,
     let w100 = w25 + w99;
     let w101 = w21 * w100;
     let w102 = L::less(z_power, L::splat(T::literal(50.0f64)));
-    let w103 = c_h * L::splat(T::literal(3.280839895013123f64));
+    let w103 = c_h / L::splat(T::literal(0.3048f64));
     let w104 = L::less_eq(L::splat(T::literal(10668.0f64)), c_h);
     let w105 = L::select(
         w104,
@@ -4829,11 +4829,11 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T,
     let w143 = L::poly_asin(w142);
     let w144 = w143 * L::splat(T::literal(-1.1459155902616465f64));
     let w145 = z_aileron * L::splat(T::literal(57.29577951308232f64));
-    let w146 = w145 * L::splat(T::literal(0.05f64));
+    let w146 = w145 / L::splat(T::literal(20.0f64));
     let w147 = w146 * L::splat(T::literal(0.021f64));
     let w148 = w144 + w147;
     let w149 = z_rudder * L::splat(T::literal(57.29577951308232f64));
-    let w150 = w149 * L::splat(T::literal(0.03333333333333333f64));
+    let w150 = w149 / L::splat(T::literal(30.0f64));
     let w151 = w150 * L::splat(T::literal(0.086f64));
     let w152 = w148 + w151;
     let w153 = w96 * p_b_span;
@@ -4856,11 +4856,11 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T,
     let w170 = w166 - w169;
     let (w171, [w497]) = L::lookup([w23], |[a0]| tables::f16_cz0::lookup(a0));
     let w172 = w143 * L::splat(T::literal(57.29577951308232f64));
-    let w173 = w172 * L::splat(T::literal(0.017452006980802792f64));
+    let w173 = w172 / L::splat(T::literal(57.3f64));
     let w174 = w173 * w173;
     let w175 = L::splat(T::one()) - w174;
     let w176 = w171 * w175;
-    let w177 = w24 * L::splat(T::literal(0.04f64));
+    let w177 = w24 / L::splat(T::literal(25.0f64));
     let w178 = w177 * L::splat(T::literal(0.19f64));
     let w179 = w176 - w178;
     let (w180, [w506]) = L::lookup([w23], |[a0]| tables::f16_czq::lookup(a0));

@@ -3190,7 +3190,7 @@ pub mod tables {
 /// Reads `x` (body-axis state and engine power), `u` (controls: throttle, elevator, aileron, rudder (Stevens & Lewis signs)) and `p` (mass, gravity, inertia, geometry, moment references, engine angular momentum); writes `xdot` (state derivative).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 279 — 128 mul, 45 add, 31 sub, 21 table, 18 if_else_zero, 7 inv, 7 not, 6 le, 5 sq, 3 sin_cos, 2 neg, 2 sqrt, 1 asin, 1 atan2, 1 constpow, 1 lt.
+/// Operations: 279 — 123 mul, 45 add, 31 sub, 21 table, 18 if_else_zero, 7 inv, 7 not, 6 le, 5 div, 5 sq, 3 sin_cos, 2 neg, 2 sqrt, 1 asin, 1 atan2, 1 constpow, 1 lt.
 ///
 /// IR instructions before optimization: 347.
 ///
@@ -3257,7 +3257,7 @@ pub fn f16_xdot<T: crate::Real>(
     let w23 = w16 + w22;
     let w24 = w12 * w23;
     let w25 = x_power < T::literal(50.0f64);
-    let w26 = x_z_d * T::literal(3.280839895013123f64);
+    let w26 = x_z_d / T::literal(0.3048f64);
     let w27 = -w26;
     let w28 = -x_z_d;
     let w29 = T::literal(10668.0f64) <= w28;
@@ -3321,11 +3321,11 @@ pub fn f16_xdot<T: crate::Real>(
     let w68 = w67.poly_asin();
     let w69 = w68 * T::literal(-1.1459155902616465f64);
     let w70 = u_aileron * T::literal(57.29577951308232f64);
-    let w71 = w70 * T::literal(0.05f64);
+    let w71 = w70 / T::literal(20.0f64);
     let w72 = w71 * T::literal(0.021f64);
     let w73 = w69 + w72;
     let w74 = u_rudder * T::literal(57.29577951308232f64);
-    let w75 = w74 * T::literal(0.03333333333333333f64);
+    let w75 = w74 / T::literal(30.0f64);
     let w76 = w75 * T::literal(0.086f64);
     let w77 = w73 + w76;
     let w78 = w19 * p_b_span;
@@ -3348,11 +3348,11 @@ pub fn f16_xdot<T: crate::Real>(
     let w96 = w92 - w95;
     let (w97, [_]) = tables::f16_cz0::lookup_at(w14, cell27_0);
     let w98 = w68 * T::literal(57.29577951308232f64);
-    let w99 = w98 * T::literal(0.017452006980802792f64);
+    let w99 = w98 / T::literal(57.3f64);
     let w100 = w99 * w99;
     let w101 = T::one() - w100;
     let w102 = w97 * w101;
-    let w103 = w15 * T::literal(0.04f64);
+    let w103 = w15 / T::literal(25.0f64);
     let w104 = w103 * T::literal(0.19f64);
     let w105 = w102 - w104;
     let (w106, [_]) = tables::f16_czq::lookup_at(w14, cell27_0);
@@ -3368,13 +3368,13 @@ pub fn f16_xdot<T: crate::Real>(
     let w116 = w114 - w115;
     let w117 = w113 - w116;
     let w118 = w12 * p_b_span;
-    let cell172_1 = tables::f16_cl::cell1(w98);
-    let (w119, [_, _]) = tables::f16_cl::lookup_at(w14, cell27_0, w98, cell172_1);
-    let cell174_1 = tables::f16_dlda::cell1(w98);
-    let (w120, [_, _]) = tables::f16_dlda::lookup_at(w14, cell27_0, w98, cell174_1);
+    let cell171_1 = tables::f16_cl::cell1(w98);
+    let (w119, [_, _]) = tables::f16_cl::lookup_at(w14, cell27_0, w98, cell171_1);
+    let cell173_1 = tables::f16_dlda::cell1(w98);
+    let (w120, [_, _]) = tables::f16_dlda::lookup_at(w14, cell27_0, w98, cell173_1);
     let w121 = w71 * w120;
     let w122 = w119 + w121;
-    let (w123, [_, _]) = tables::f16_dldr::lookup_at(w14, cell27_0, w98, cell174_1);
+    let (w123, [_, _]) = tables::f16_dldr::lookup_at(w14, cell27_0, w98, cell173_1);
     let w124 = w75 * w123;
     let w125 = w122 + w124;
     let (w126, [_]) = tables::f16_clr::lookup_at(w14, cell27_0);
@@ -3394,11 +3394,11 @@ pub fn f16_xdot<T: crate::Real>(
     let w140 = w137 - w139;
     let w141 = w133 - w140;
     let w142 = p_iz * w141;
-    let (w143, [_, _]) = tables::f16_cn::lookup_at(w14, cell27_0, w98, cell172_1);
-    let (w144, [_, _]) = tables::f16_dnda::lookup_at(w14, cell27_0, w98, cell174_1);
+    let (w143, [_, _]) = tables::f16_cn::lookup_at(w14, cell27_0, w98, cell171_1);
+    let (w144, [_, _]) = tables::f16_dnda::lookup_at(w14, cell27_0, w98, cell173_1);
     let w145 = w71 * w144;
     let w146 = w143 + w145;
-    let (w147, [_, _]) = tables::f16_dndr::lookup_at(w14, cell27_0, w98, cell174_1);
+    let (w147, [_, _]) = tables::f16_dndr::lookup_at(w14, cell27_0, w98, cell173_1);
     let w148 = w75 * w147;
     let w149 = w146 + w148;
     let (w150, [_]) = tables::f16_cnr::lookup_at(w14, cell27_0);
@@ -3698,7 +3698,7 @@ fn f16_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     let w23 = w16 + w22;
     let w24 = w12 * w23;
     let w25 = L::less(x_power, L::splat(T::literal(50.0f64)));
-    let w26 = x_z_d * L::splat(T::literal(3.280839895013123f64));
+    let w26 = x_z_d / L::splat(T::literal(0.3048f64));
     let w27 = -w26;
     let w28 = -x_z_d;
     let w29 = L::less_eq(L::splat(T::literal(10668.0f64)), w28);
@@ -3763,11 +3763,11 @@ fn f16_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     let w68 = L::poly_asin(w67);
     let w69 = w68 * L::splat(T::literal(-1.1459155902616465f64));
     let w70 = u_aileron * L::splat(T::literal(57.29577951308232f64));
-    let w71 = w70 * L::splat(T::literal(0.05f64));
+    let w71 = w70 / L::splat(T::literal(20.0f64));
     let w72 = w71 * L::splat(T::literal(0.021f64));
     let w73 = w69 + w72;
     let w74 = u_rudder * L::splat(T::literal(57.29577951308232f64));
-    let w75 = w74 * L::splat(T::literal(0.03333333333333333f64));
+    let w75 = w74 / L::splat(T::literal(30.0f64));
     let w76 = w75 * L::splat(T::literal(0.086f64));
     let w77 = w73 + w76;
     let w78 = w19 * p_b_span;
@@ -3790,11 +3790,11 @@ fn f16_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     let w96 = w92 - w95;
     let (w97, [_]) = L::lookup([w14], |[a0]| tables::f16_cz0::lookup(a0));
     let w98 = w68 * L::splat(T::literal(57.29577951308232f64));
-    let w99 = w98 * L::splat(T::literal(0.017452006980802792f64));
+    let w99 = w98 / L::splat(T::literal(57.3f64));
     let w100 = w99 * w99;
     let w101 = L::splat(T::one()) - w100;
     let w102 = w97 * w101;
-    let w103 = w15 * L::splat(T::literal(0.04f64));
+    let w103 = w15 / L::splat(T::literal(25.0f64));
     let w104 = w103 * L::splat(T::literal(0.19f64));
     let w105 = w102 - w104;
     let (w106, [_]) = L::lookup([w14], |[a0]| tables::f16_czq::lookup(a0));

@@ -2740,7 +2740,7 @@ pub mod tables {
 /// Reads `x` (inputs of aero.dml in SI (DAVE-ML varIDs: vt, alpha, beta, p, q, r, el, ail, rdr)); writes `y` (outputs of aero.dml in SI (varIDs: cbar, bspan, sref, cx, cy, cz, cl, cm, cn)).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 129 — 34 mul, 27 add, 23 if_else_zero, 18 table, 10 lt, 10 not, 3 neg, 1 inv, 1 sq, 1 sub, 1 twice.
+/// Operations: 129 — 27 add, 24 mul, 23 if_else_zero, 18 table, 10 div, 10 lt, 10 not, 3 neg, 1 inv, 1 sq, 1 sub, 1 twice.
 ///
 /// IR instructions before optimization: 168.
 #[inline]
@@ -2754,7 +2754,7 @@ pub fn nesc_f16_aero<T: crate::Real>(x: &[T; 9], y: &mut [T; 9]) {
     let x_elevatordeflection = x[6];
     let x_ailerondeflection = x[7];
     let x_rudderdeflection = x[8];
-    let w0 = x_angleofattack * T::literal(57.29577951308232f64);
+    let w0 = x_angleofattack / T::literal(0.017453292519943295f64);
     let w1 = w0 < T::literal(-10.0f64);
     let w2 = if w1 { T::literal(-10.0f64) } else { T::zero() };
     let w3 = !w1;
@@ -2765,7 +2765,7 @@ pub fn nesc_f16_aero<T: crate::Real>(x: &[T; 9], y: &mut [T; 9]) {
     let w8 = w5 + w7;
     let w9 = if w3 { w8 } else { T::zero() };
     let w10 = w2 + w9;
-    let w11 = x_elevatordeflection * T::literal(57.29577951308232f64);
+    let w11 = x_elevatordeflection / T::literal(0.017453292519943295f64);
     let w12 = w11 < T::literal(-24.0f64);
     let w13 = if w12 { T::literal(-24.0f64) } else { T::zero() };
     let w14 = !w12;
@@ -2784,7 +2784,7 @@ pub fn nesc_f16_aero<T: crate::Real>(x: &[T; 9], y: &mut [T; 9]) {
         w21,
         cell32_1,
     );
-    let w23 = x_trueairspeed * T::literal(3.280839895013123f64);
+    let w23 = x_trueairspeed / T::literal(0.3048f64);
     let w24 = w23 < T::literal(0.1f64);
     let w25 = if w24 { T::literal(0.1f64) } else { T::zero() };
     let w26 = !w24;
@@ -2797,14 +2797,14 @@ pub fn nesc_f16_aero<T: crate::Real>(x: &[T; 9], y: &mut [T; 9]) {
     let (w33, [_]) = tables::nesc_f16_aero_cxq_table_def::lookup_at(w10, cell32_0);
     let w34 = w32 * w33;
     let w35 = w22 + w34;
-    let w36 = x_angleofsideslip * T::literal(57.29577951308232f64);
+    let w36 = x_angleofsideslip / T::literal(0.017453292519943295f64);
     let w37 = w36 * T::literal(-0.02f64);
-    let w38 = x_ailerondeflection * T::literal(57.29577951308232f64);
-    let w39 = w38 * T::literal(0.05f64);
+    let w38 = x_ailerondeflection / T::literal(0.017453292519943295f64);
+    let w39 = w38 / T::literal(20.0f64);
     let w40 = w39 * T::literal(0.021f64);
     let w41 = w37 + w40;
-    let w42 = x_rudderdeflection * T::literal(57.29577951308232f64);
-    let w43 = w42 * T::literal(0.03333333333333333f64);
+    let w42 = x_rudderdeflection / T::literal(0.017453292519943295f64);
+    let w43 = w42 / T::literal(30.0f64);
     let w44 = w43 * T::literal(0.086f64);
     let w45 = w41 + w44;
     let w46 = w30 * T::literal(30.0f64);
@@ -2816,11 +2816,11 @@ pub fn nesc_f16_aero<T: crate::Real>(x: &[T; 9], y: &mut [T; 9]) {
     let w52 = w46 * w51;
     let w53 = w45 + w52;
     let (w54, [_]) = tables::nesc_f16_aero_cz0_table_def::lookup_at(w10, cell32_0);
-    let w55 = w36 * T::literal(0.017453292500000002f64);
+    let w55 = w36 / T::literal(57.29577957855229f64);
     let w56 = w55 * w55;
     let w57 = T::one() - w56;
     let w58 = w54 * w57;
-    let w59 = w11 * T::literal(0.04f64);
+    let w59 = w11 / T::literal(25.0f64);
     let w60 = w59 * T::literal(-0.19f64);
     let w61 = w58 + w60;
     let (w62, [_]) = tables::nesc_f16_aero_czq_table_def::lookup_at(w10, cell32_0);
@@ -2840,12 +2840,12 @@ pub fn nesc_f16_aero<T: crate::Real>(x: &[T; 9], y: &mut [T; 9]) {
     let w76 = if w75 { w70 } else { T::zero() };
     let w77 = w74 + w76;
     let w78 = if w72 { w77 } else { T::zero() };
-    let cell116_1 = tables::nesc_f16_aero_cl0_table_def::cell1(w78);
+    let cell115_1 = tables::nesc_f16_aero_cl0_table_def::cell1(w78);
     let (w79, [_, _]) = tables::nesc_f16_aero_cl0_table_def::lookup_at(
         w10,
         cell32_0,
         w78,
-        cell116_1,
+        cell115_1,
     );
     let w80 = -w79;
     let w81 = if w65 { w80 } else { T::zero() };
@@ -2861,12 +2861,12 @@ pub fn nesc_f16_aero<T: crate::Real>(x: &[T; 9], y: &mut [T; 9]) {
     let w91 = w88 + w90;
     let w92 = if w86 { w91 } else { T::zero() };
     let w93 = w85 + w92;
-    let cell133_1 = tables::nesc_f16_aero_dlda_table_def::cell1(w93);
+    let cell132_1 = tables::nesc_f16_aero_dlda_table_def::cell1(w93);
     let (w94, [_, _]) = tables::nesc_f16_aero_dlda_table_def::lookup_at(
         w10,
         cell32_0,
         w93,
-        cell133_1,
+        cell132_1,
     );
     let w95 = w39 * w94;
     let w96 = w83 + w95;
@@ -2874,7 +2874,7 @@ pub fn nesc_f16_aero<T: crate::Real>(x: &[T; 9], y: &mut [T; 9]) {
         w10,
         cell32_0,
         w93,
-        cell133_1,
+        cell132_1,
     );
     let w98 = w43 * w97;
     let w99 = w96 + w98;
@@ -2898,7 +2898,7 @@ pub fn nesc_f16_aero<T: crate::Real>(x: &[T; 9], y: &mut [T; 9]) {
         w10,
         cell32_0,
         w78,
-        cell116_1,
+        cell115_1,
     );
     let w112 = -w111;
     let w113 = if w65 { w112 } else { T::zero() };
@@ -2908,7 +2908,7 @@ pub fn nesc_f16_aero<T: crate::Real>(x: &[T; 9], y: &mut [T; 9]) {
         w10,
         cell32_0,
         w93,
-        cell133_1,
+        cell132_1,
     );
     let w117 = w39 * w116;
     let w118 = w115 + w117;
@@ -2916,7 +2916,7 @@ pub fn nesc_f16_aero<T: crate::Real>(x: &[T; 9], y: &mut [T; 9]) {
         w10,
         cell32_0,
         w93,
-        cell133_1,
+        cell132_1,
     );
     let w120 = w43 * w119;
     let w121 = w118 + w120;
@@ -3019,7 +3019,7 @@ fn nesc_f16_aero_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
     let x_elevatordeflection = L::load(&x[6]);
     let x_ailerondeflection = L::load(&x[7]);
     let x_rudderdeflection = L::load(&x[8]);
-    let w0 = x_angleofattack * L::splat(T::literal(57.29577951308232f64));
+    let w0 = x_angleofattack / L::splat(T::literal(0.017453292519943295f64));
     let w1 = L::less(w0, L::splat(T::literal(-10.0f64)));
     let w2 = L::select(w1, L::splat(T::literal(-10.0f64)), L::splat(T::zero()));
     let w3 = L::not(w1);
@@ -3030,7 +3030,7 @@ fn nesc_f16_aero_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
     let w8 = w5 + w7;
     let w9 = L::select(w3, w8, L::splat(T::zero()));
     let w10 = w2 + w9;
-    let w11 = x_elevatordeflection * L::splat(T::literal(57.29577951308232f64));
+    let w11 = x_elevatordeflection / L::splat(T::literal(0.017453292519943295f64));
     let w12 = L::less(w11, L::splat(T::literal(-24.0f64)));
     let w13 = L::select(w12, L::splat(T::literal(-24.0f64)), L::splat(T::zero()));
     let w14 = L::not(w12);
@@ -3045,7 +3045,7 @@ fn nesc_f16_aero_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
         [w10, w21],
         |[a0, a1]| tables::nesc_f16_aero_cx_table_def::lookup(a0, a1),
     );
-    let w23 = x_trueairspeed * L::splat(T::literal(3.280839895013123f64));
+    let w23 = x_trueairspeed / L::splat(T::literal(0.3048f64));
     let w24 = L::less(w23, L::splat(T::literal(0.1f64)));
     let w25 = L::select(w24, L::splat(T::literal(0.1f64)), L::splat(T::zero()));
     let w26 = L::not(w24);
@@ -3061,14 +3061,14 @@ fn nesc_f16_aero_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
     );
     let w34 = w32 * w33;
     let w35 = w22 + w34;
-    let w36 = x_angleofsideslip * L::splat(T::literal(57.29577951308232f64));
+    let w36 = x_angleofsideslip / L::splat(T::literal(0.017453292519943295f64));
     let w37 = w36 * L::splat(T::literal(-0.02f64));
-    let w38 = x_ailerondeflection * L::splat(T::literal(57.29577951308232f64));
-    let w39 = w38 * L::splat(T::literal(0.05f64));
+    let w38 = x_ailerondeflection / L::splat(T::literal(0.017453292519943295f64));
+    let w39 = w38 / L::splat(T::literal(20.0f64));
     let w40 = w39 * L::splat(T::literal(0.021f64));
     let w41 = w37 + w40;
-    let w42 = x_rudderdeflection * L::splat(T::literal(57.29577951308232f64));
-    let w43 = w42 * L::splat(T::literal(0.03333333333333333f64));
+    let w42 = x_rudderdeflection / L::splat(T::literal(0.017453292519943295f64));
+    let w43 = w42 / L::splat(T::literal(30.0f64));
     let w44 = w43 * L::splat(T::literal(0.086f64));
     let w45 = w41 + w44;
     let w46 = w30 * L::splat(T::literal(30.0f64));
@@ -3089,11 +3089,11 @@ fn nesc_f16_aero_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
         [w10],
         |[a0]| tables::nesc_f16_aero_cz0_table_def::lookup(a0),
     );
-    let w55 = w36 * L::splat(T::literal(0.017453292500000002f64));
+    let w55 = w36 / L::splat(T::literal(57.29577957855229f64));
     let w56 = w55 * w55;
     let w57 = L::splat(T::one()) - w56;
     let w58 = w54 * w57;
-    let w59 = w11 * L::splat(T::literal(0.04f64));
+    let w59 = w11 / L::splat(T::literal(25.0f64));
     let w60 = w59 * L::splat(T::literal(-0.19f64));
     let w61 = w58 + w60;
     let (w62, [_]) = L::lookup(

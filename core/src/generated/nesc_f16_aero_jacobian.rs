@@ -2768,7 +2768,7 @@ pub mod tables {
 /// Reads `x` (inputs of aero.dml in SI (DAVE-ML varIDs: vt, alpha, beta, p, q, r, el, ail, rdr)); writes `dy_dx` (Jacobian of the outputs with respect to the inputs (SI)).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 360 — 134 mul, 123 add, 47 if_else_zero, 18 table, 13 neg, 10 lt, 10 not, 2 sub, 1 inv, 1 sq, 1 twice.
+/// Operations: 360 — 125 mul, 123 add, 47 if_else_zero, 18 table, 13 neg, 10 lt, 10 not, 9 div, 2 sub, 1 inv, 1 sq, 1 twice.
 ///
 /// IR instructions before optimization: 507.
 #[inline]
@@ -2782,7 +2782,7 @@ pub fn nesc_f16_aero_jacobian<T: crate::Real>(x: &[T; 9], dy_dx: &mut [T; 34]) {
     let x_elevatordeflection = x[6];
     let x_ailerondeflection = x[7];
     let x_rudderdeflection = x[8];
-    let w0 = x_angleofattack * T::literal(57.29577951308232f64);
+    let w0 = x_angleofattack / T::literal(0.017453292519943295f64);
     let w1 = w0 < T::literal(-10.0f64);
     let w2 = if w1 { T::literal(-10.0f64) } else { T::zero() };
     let w3 = !w1;
@@ -2793,7 +2793,7 @@ pub fn nesc_f16_aero_jacobian<T: crate::Real>(x: &[T; 9], dy_dx: &mut [T; 34]) {
     let w8 = w5 + w7;
     let w9 = if w3 { w8 } else { T::zero() };
     let w10 = w2 + w9;
-    let w11 = x_elevatordeflection * T::literal(57.29577951308232f64);
+    let w11 = x_elevatordeflection / T::literal(0.017453292519943295f64);
     let w12 = w11 < T::literal(-24.0f64);
     let w13 = if w12 { T::literal(-24.0f64) } else { T::zero() };
     let w14 = !w12;
@@ -2815,7 +2815,7 @@ pub fn nesc_f16_aero_jacobian<T: crate::Real>(x: &[T; 9], dy_dx: &mut [T; 34]) {
     let w23 = w22 * T::zero();
     let w25 = w24 * T::zero();
     let w26 = w23 + w25;
-    let w27 = x_trueairspeed * T::literal(3.280839895013123f64);
+    let w27 = x_trueairspeed / T::literal(0.3048f64);
     let w28 = w27 < T::literal(0.1f64);
     let w29 = !w28;
     let (w30, [w43]) = tables::nesc_f16_aero_cxq_table_def::lookup_at(w10, cell30_0);
@@ -2853,8 +2853,8 @@ pub fn nesc_f16_aero_jacobian<T: crate::Real>(x: &[T; 9], dy_dx: &mut [T; 34]) {
     let w65 = w61 + w64;
     let w66 = w53 * w65;
     let w67 = w58 + w66;
-    let w68 = x_angleofsideslip * T::literal(57.29577951308232f64);
-    let w69 = w68 * T::literal(0.017453292500000002f64);
+    let w68 = x_angleofsideslip / T::literal(0.017453292519943295f64);
+    let w69 = w68 / T::literal(57.29577957855229f64);
     let w70 = w69 * w69;
     let w71 = T::one() - w70;
     let (w274, [w72]) = tables::nesc_f16_aero_cz0_table_def::lookup_at(w10, cell30_0);
@@ -2896,8 +2896,8 @@ pub fn nesc_f16_aero_jacobian<T: crate::Real>(x: &[T; 9], dy_dx: &mut [T; 34]) {
     let w104 = if w84 { w103 } else { T::zero() };
     let w105 = if w87 { w102 } else { T::zero() };
     let w106 = w104 + w105;
-    let w107 = x_ailerondeflection * T::literal(57.29577951308232f64);
-    let w108 = w107 * T::literal(0.05f64);
+    let w107 = x_ailerondeflection / T::literal(0.017453292519943295f64);
+    let w108 = w107 / T::literal(20.0f64);
     let w109 = w68 < T::literal(-30.0f64);
     let w110 = if w109 { T::literal(-30.0f64) } else { T::zero() };
     let w111 = !w109;
@@ -2920,8 +2920,8 @@ pub fn nesc_f16_aero_jacobian<T: crate::Real>(x: &[T; 9], dy_dx: &mut [T; 34]) {
     let w123 = w120 + w122;
     let w124 = w108 * w123;
     let w125 = w106 + w124;
-    let w126 = x_rudderdeflection * T::literal(57.29577951308232f64);
-    let w127 = w126 * T::literal(0.03333333333333333f64);
+    let w126 = x_rudderdeflection / T::literal(0.017453292519943295f64);
+    let w127 = w126 / T::literal(30.0f64);
     let (w372, [w128, w130]) = tables::nesc_f16_aero_dldr_table_def::lookup_at(
         w10,
         cell30_0,
@@ -3304,7 +3304,7 @@ fn nesc_f16_aero_jacobian_batch_lanes<
     let x_elevatordeflection = L::load(&x[6]);
     let x_ailerondeflection = L::load(&x[7]);
     let x_rudderdeflection = L::load(&x[8]);
-    let w0 = x_angleofattack * L::splat(T::literal(57.29577951308232f64));
+    let w0 = x_angleofattack / L::splat(T::literal(0.017453292519943295f64));
     let w1 = L::less(w0, L::splat(T::literal(-10.0f64)));
     let w2 = L::select(w1, L::splat(T::literal(-10.0f64)), L::splat(T::zero()));
     let w3 = L::not(w1);
@@ -3315,7 +3315,7 @@ fn nesc_f16_aero_jacobian_batch_lanes<
     let w8 = w5 + w7;
     let w9 = L::select(w3, w8, L::splat(T::zero()));
     let w10 = w2 + w9;
-    let w11 = x_elevatordeflection * L::splat(T::literal(57.29577951308232f64));
+    let w11 = x_elevatordeflection / L::splat(T::literal(0.017453292519943295f64));
     let w12 = L::less(w11, L::splat(T::literal(-24.0f64)));
     let w13 = L::select(w12, L::splat(T::literal(-24.0f64)), L::splat(T::zero()));
     let w14 = L::not(w12);
@@ -3333,7 +3333,7 @@ fn nesc_f16_aero_jacobian_batch_lanes<
     let w23 = w22 * L::splat(T::zero());
     let w25 = w24 * L::splat(T::zero());
     let w26 = w23 + w25;
-    let w27 = x_trueairspeed * L::splat(T::literal(3.280839895013123f64));
+    let w27 = x_trueairspeed / L::splat(T::literal(0.3048f64));
     let w28 = L::less(w27, L::splat(T::literal(0.1f64)));
     let w29 = L::not(w28);
     let (w30, [w43]) = L::lookup(
@@ -3380,8 +3380,8 @@ fn nesc_f16_aero_jacobian_batch_lanes<
     let w65 = w61 + w64;
     let w66 = w53 * w65;
     let w67 = w58 + w66;
-    let w68 = x_angleofsideslip * L::splat(T::literal(57.29577951308232f64));
-    let w69 = w68 * L::splat(T::literal(0.017453292500000002f64));
+    let w68 = x_angleofsideslip / L::splat(T::literal(0.017453292519943295f64));
+    let w69 = w68 / L::splat(T::literal(57.29577957855229f64));
     let w70 = w69 * w69;
     let w71 = L::splat(T::one()) - w70;
     let (w274, [w72]) = L::lookup(
@@ -3426,8 +3426,8 @@ fn nesc_f16_aero_jacobian_batch_lanes<
     let w104 = L::select(w84, w103, L::splat(T::zero()));
     let w105 = L::select(w87, w102, L::splat(T::zero()));
     let w106 = w104 + w105;
-    let w107 = x_ailerondeflection * L::splat(T::literal(57.29577951308232f64));
-    let w108 = w107 * L::splat(T::literal(0.05f64));
+    let w107 = x_ailerondeflection / L::splat(T::literal(0.017453292519943295f64));
+    let w108 = w107 / L::splat(T::literal(20.0f64));
     let w109 = L::less(w68, L::splat(T::literal(-30.0f64)));
     let w110 = L::select(w109, L::splat(T::literal(-30.0f64)), L::splat(T::zero()));
     let w111 = L::not(w109);
@@ -3447,8 +3447,8 @@ fn nesc_f16_aero_jacobian_batch_lanes<
     let w123 = w120 + w122;
     let w124 = w108 * w123;
     let w125 = w106 + w124;
-    let w126 = x_rudderdeflection * L::splat(T::literal(57.29577951308232f64));
-    let w127 = w126 * L::splat(T::literal(0.03333333333333333f64));
+    let w126 = x_rudderdeflection / L::splat(T::literal(0.017453292519943295f64));
+    let w127 = w126 / L::splat(T::literal(30.0f64));
     let (w372, [w128, w130]) = L::lookup(
         [w10, w118],
         |[a0, a1]| tables::nesc_f16_aero_dldr_table_def::lookup(a0, a1),

@@ -3249,7 +3249,7 @@ pub mod tables {
 /// Reads `x` (state), `u` (controls: throttle (PLA/100 %), elevator (TED +), aileron (+ left roll), rudder (TEL +)) and `p` (centre of mass (% MAC; moments transferred from 35 %), mass, gravity); writes `dxdot_du` (Jacobian of the state derivative with respect to the input).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 343 — 135 mul, 70 add, 43 if_else_zero, 21 table, 17 lt, 17 not, 16 sub, 6 inv, 6 neg, 4 sq, 2 constpow, 2 sqrt, 1 asin, 1 atan2, 1 exp, 1 twice.
+/// Operations: 343 — 122 mul, 70 add, 43 if_else_zero, 21 table, 17 lt, 17 not, 16 sub, 13 div, 6 inv, 6 neg, 4 sq, 2 constpow, 2 sqrt, 1 asin, 1 atan2, 1 exp, 1 twice.
 ///
 /// IR instructions before optimization: 433.
 ///
@@ -3283,7 +3283,7 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w6 = w3 * T::literal(-0.0065f64);
     let w7 = T::literal(288.15f64) - w6;
     let w8 = if w5 {
-        let w9 = w7 * T::literal(0.00347041471455839f64);
+        let w9 = w7 / T::literal(288.15f64);
         let w10 = w9.exp_log_pow(T::literal(5.255879812716677f64));
         let w11 = w10 * T::literal(101325.0f64);
         w11
@@ -3300,7 +3300,7 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
         let w19 = if w13 {
             let w20 = w3 + T::literal(11000.0f64);
             let w21 = w20 * T::literal(-9.80665f64);
-            let w22 = w21 * T::literal(0.000016079754479662522f64);
+            let w22 = w21 / T::literal(62190.00428549999f64);
             let w23 = -w22;
             let w24 = w23.exp();
             let w25 = w24 * T::literal(22632.040095007793f64);
@@ -3309,7 +3309,7 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
             T::zero()
         };
         let w26 = if w14 {
-            let w27 = w17 * T::literal(0.004615739672282484f64);
+            let w27 = w17 / T::literal(216.64999999999998f64);
             let w28 = w27.exp_log_pow(T::literal(-34.1632187826584f64));
             let w29 = w28 * T::literal(5474.877424281044f64);
             w29
@@ -3342,7 +3342,7 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w49 = w47 * w48;
     let w50 = w49 * T::literal(27.870912f64);
     let w51 = x_w.poly_atan2(x_u);
-    let w52 = w51 * T::literal(57.29577951308232f64);
+    let w52 = w51 / T::literal(0.017453292519943295f64);
     let w53 = w52 < T::literal(-10.0f64);
     let w54 = if w53 { T::literal(-10.0f64) } else { T::zero() };
     let w55 = !w53;
@@ -3353,7 +3353,7 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w60 = w57 + w59;
     let w61 = if w55 { w60 } else { T::zero() };
     let w62 = w54 + w61;
-    let w63 = u_elevator * T::literal(57.29577951308232f64);
+    let w63 = u_elevator / T::literal(0.017453292519943295f64);
     let w64 = w63 < T::literal(-24.0f64);
     let w65 = if w64 { T::literal(-24.0f64) } else { T::zero() };
     let w66 = !w64;
@@ -3364,18 +3364,18 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w71 = w68 + w70;
     let w72 = if w66 { w71 } else { T::zero() };
     let w73 = w65 + w72;
-    let cell104_0 = tables::nesc_f16_aero_cx_table_def::cell0(w62);
-    let cell104_1 = tables::nesc_f16_aero_cx_table_def::cell1(w73);
+    let cell102_0 = tables::nesc_f16_aero_cx_table_def::cell0(w62);
+    let cell102_1 = tables::nesc_f16_aero_cx_table_def::cell1(w73);
     let (_, [w74, w76]) = tables::nesc_f16_aero_cx_table_def::lookup_at(
         w62,
-        cell104_0,
+        cell102_0,
         w73,
-        cell104_1,
+        cell102_1,
     );
     let w75 = w74 * T::zero();
     let w77 = w76 * T::zero();
     let w78 = w75 + w77;
-    let w79 = w47 * T::literal(3.280839895013123f64);
+    let w79 = w47 / T::literal(0.3048f64);
     let w80 = w79 < T::literal(0.1f64);
     let w81 = if w80 { T::literal(0.1f64) } else { T::zero() };
     let w82 = !w80;
@@ -3385,14 +3385,14 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w86 = T::one() / w85;
     let w87 = x_q * w86;
     let w88 = w87 * T::literal(11.32f64);
-    let (_, [w89]) = tables::nesc_f16_aero_cxq_table_def::lookup_at(w62, cell104_0);
+    let (_, [w89]) = tables::nesc_f16_aero_cxq_table_def::lookup_at(w62, cell102_0);
     let w90 = w89 * T::zero();
     let w91 = w88 * w90;
     let w92 = w78 + w91;
     let w93 = w50 * w92;
     let w94 = u_throttle * T::literal(100.0f64);
     let w95 = w94 < T::literal(50.0f64);
-    let w96 = x_z_d * T::literal(3.280839895013123f64);
+    let w96 = x_z_d / T::literal(0.3048f64);
     let w97 = -w96;
     let w98 = w97 < T::zero();
     let w99 = !w98;
@@ -3414,22 +3414,22 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w115 = if w114 { w109 } else { T::zero() };
     let w116 = w113 + w115;
     let w117 = if w111 { w116 } else { T::zero() };
-    let cell161_0 = tables::nesc_f16_prop_t_idle_table::cell0(w105);
-    let cell161_1 = tables::nesc_f16_prop_t_idle_table::cell1(w117);
+    let cell159_0 = tables::nesc_f16_prop_t_idle_table::cell0(w105);
+    let cell159_1 = tables::nesc_f16_prop_t_idle_table::cell1(w117);
     let (w124, [w118, w120]) = tables::nesc_f16_prop_t_idle_table::lookup_at(
         w105,
-        cell161_0,
+        cell159_0,
         w117,
-        cell161_1,
+        cell159_1,
     );
     let w119 = w118 * T::zero();
     let w121 = w120 * T::zero();
     let w122 = w119 + w121;
     let (w123, [w127, w129]) = tables::nesc_f16_prop_t_mil_table::lookup_at(
         w105,
-        cell161_0,
+        cell159_0,
         w117,
-        cell161_1,
+        cell159_1,
     );
     let w125 = w123 - w124;
     let w126 = w125 * T::literal(100.0f64);
@@ -3445,9 +3445,9 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w138 = !w95;
     let (w139, [w143, w145]) = tables::nesc_f16_prop_t_max_table::lookup_at(
         w105,
-        cell161_0,
+        cell159_0,
         w117,
-        cell161_1,
+        cell159_1,
     );
     let w140 = w139 - w123;
     let w141 = w140 * T::literal(100.0f64);
@@ -3485,15 +3485,15 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w175 = T::one() / w47;
     let w176 = x_v * w175;
     let w177 = w176.poly_asin();
-    let w178 = w177 * T::literal(57.29577951308232f64);
-    let w179 = w178 * T::literal(0.017453292500000002f64);
+    let w178 = w177 / T::literal(0.017453292519943295f64);
+    let w179 = w178 / T::literal(57.29577957855229f64);
     let w180 = w179 * w179;
     let w181 = T::one() - w180;
-    let (_, [w182]) = tables::nesc_f16_aero_cz0_table_def::lookup_at(w62, cell104_0);
+    let (_, [w182]) = tables::nesc_f16_aero_cz0_table_def::lookup_at(w62, cell102_0);
     let w183 = w182 * T::zero();
     let w184 = w181 * w183;
     let w185 = w184 + T::literal(-0.43544792429942564f64);
-    let (_, [w186]) = tables::nesc_f16_aero_czq_table_def::lookup_at(w62, cell104_0);
+    let (_, [w186]) = tables::nesc_f16_aero_czq_table_def::lookup_at(w62, cell102_0);
     let w187 = w186 * T::zero();
     let w188 = w88 * w187;
     let w189 = w185 + w188;
@@ -3501,14 +3501,14 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w191 = w157 * w190;
     let (_, [w192, w194]) = tables::nesc_f16_aero_cm0_table_def::lookup_at(
         w62,
-        cell104_0,
+        cell102_0,
         w73,
-        cell104_1,
+        cell102_1,
     );
     let w193 = w192 * T::zero();
     let w195 = w160 * w194;
     let w196 = w193 + w195;
-    let (_, [w197]) = tables::nesc_f16_aero_cmq_table_def::lookup_at(w62, cell104_0);
+    let (_, [w197]) = tables::nesc_f16_aero_cmq_table_def::lookup_at(w62, cell102_0);
     let w198 = w197 * T::zero();
     let w199 = w88 * w198;
     let w200 = w196 + w199;
@@ -3520,10 +3520,10 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w206 = w202 + w205;
     let w207 = w206 * T::literal(0.000013214644162347536f64);
     let w208 = w86 * T::literal(30.0f64);
-    let (_, [w209]) = tables::nesc_f16_aero_cyp_table_def::lookup_at(w62, cell104_0);
+    let (_, [w209]) = tables::nesc_f16_aero_cyp_table_def::lookup_at(w62, cell102_0);
     let w210 = w209 * T::zero();
     let w211 = x_p * w210;
-    let (_, [w212]) = tables::nesc_f16_aero_cyr_table_def::lookup_at(w62, cell104_0);
+    let (_, [w212]) = tables::nesc_f16_aero_cyr_table_def::lookup_at(w62, cell102_0);
     let w213 = w212 * T::zero();
     let w214 = x_r * w213;
     let w215 = w211 + w214;
@@ -3545,12 +3545,12 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w231 = if w230 { w225 } else { T::zero() };
     let w232 = w229 + w231;
     let w233 = if w227 { w232 } else { T::zero() };
-    let cell302_1 = tables::nesc_f16_aero_cl0_table_def::cell1(w233);
+    let cell301_1 = tables::nesc_f16_aero_cl0_table_def::cell1(w233);
     let (_, [w234, w236]) = tables::nesc_f16_aero_cl0_table_def::lookup_at(
         w62,
-        cell104_0,
+        cell102_0,
         w233,
-        cell302_1,
+        cell301_1,
     );
     let w235 = w234 * T::zero();
     let w237 = w236 * T::zero();
@@ -3559,8 +3559,8 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w240 = if w220 { w239 } else { T::zero() };
     let w241 = if w223 { w238 } else { T::zero() };
     let w242 = w240 + w241;
-    let w243 = u_aileron * T::literal(57.29577951308232f64);
-    let w244 = w243 * T::literal(0.05f64);
+    let w243 = u_aileron / T::literal(0.017453292519943295f64);
+    let w244 = w243 / T::literal(20.0f64);
     let w245 = w178 < T::literal(-30.0f64);
     let w246 = if w245 { T::literal(-30.0f64) } else { T::zero() };
     let w247 = !w245;
@@ -3571,12 +3571,12 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w252 = w249 + w251;
     let w253 = if w247 { w252 } else { T::zero() };
     let w254 = w246 + w253;
-    let cell327_1 = tables::nesc_f16_aero_dlda_table_def::cell1(w254);
+    let cell326_1 = tables::nesc_f16_aero_dlda_table_def::cell1(w254);
     let (w261, [w255, w257]) = tables::nesc_f16_aero_dlda_table_def::lookup_at(
         w62,
-        cell104_0,
+        cell102_0,
         w254,
-        cell327_1,
+        cell326_1,
     );
     let w256 = w255 * T::zero();
     let w258 = w257 * T::zero();
@@ -3585,23 +3585,23 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w262 = w261 * T::literal(2.8647889756541165f64);
     let w263 = w260 + w262;
     let w264 = w242 + w263;
-    let w265 = u_rudder * T::literal(57.29577951308232f64);
-    let w266 = w265 * T::literal(0.03333333333333333f64);
+    let w265 = u_rudder / T::literal(0.017453292519943295f64);
+    let w266 = w265 / T::literal(30.0f64);
     let (w336, [w267, w269]) = tables::nesc_f16_aero_dldr_table_def::lookup_at(
         w62,
-        cell104_0,
+        cell102_0,
         w254,
-        cell327_1,
+        cell326_1,
     );
     let w268 = w267 * T::zero();
     let w270 = w269 * T::zero();
     let w271 = w268 + w270;
     let w272 = w266 * w271;
     let w273 = w264 + w272;
-    let (_, [w274]) = tables::nesc_f16_aero_clp_table_def::lookup_at(w62, cell104_0);
+    let (_, [w274]) = tables::nesc_f16_aero_clp_table_def::lookup_at(w62, cell102_0);
     let w275 = w274 * T::zero();
     let w276 = x_p * w275;
-    let (_, [w277]) = tables::nesc_f16_aero_clr_table_def::lookup_at(w62, cell104_0);
+    let (_, [w277]) = tables::nesc_f16_aero_clr_table_def::lookup_at(w62, cell102_0);
     let w278 = w277 * T::zero();
     let w279 = x_r * w278;
     let w280 = w276 + w279;
@@ -3612,9 +3612,9 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w285 = w284 * T::literal(85552.11253971136f64);
     let (_, [w286, w288]) = tables::nesc_f16_aero_cn0_table_def::lookup_at(
         w62,
-        cell104_0,
+        cell102_0,
         w233,
-        cell302_1,
+        cell301_1,
     );
     let w287 = w286 * T::zero();
     let w289 = w288 * T::zero();
@@ -3625,9 +3625,9 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w294 = w292 + w293;
     let (w301, [w295, w297]) = tables::nesc_f16_aero_dnda_table_def::lookup_at(
         w62,
-        cell104_0,
+        cell102_0,
         w254,
-        cell327_1,
+        cell326_1,
     );
     let w296 = w295 * T::zero();
     let w298 = w297 * T::zero();
@@ -3638,19 +3638,19 @@ pub fn nesc_f16_dxdot_du<T: crate::Real>(
     let w304 = w294 + w303;
     let (w345, [w305, w307]) = tables::nesc_f16_aero_dndr_table_def::lookup_at(
         w62,
-        cell104_0,
+        cell102_0,
         w254,
-        cell327_1,
+        cell326_1,
     );
     let w306 = w305 * T::zero();
     let w308 = w307 * T::zero();
     let w309 = w306 + w308;
     let w310 = w266 * w309;
     let w311 = w304 + w310;
-    let (_, [w312]) = tables::nesc_f16_aero_cnp_table_def::lookup_at(w62, cell104_0);
+    let (_, [w312]) = tables::nesc_f16_aero_cnp_table_def::lookup_at(w62, cell102_0);
     let w313 = w312 * T::zero();
     let w314 = x_p * w313;
-    let (_, [w315]) = tables::nesc_f16_aero_cnr_table_def::lookup_at(w62, cell104_0);
+    let (_, [w315]) = tables::nesc_f16_aero_cnr_table_def::lookup_at(w62, cell102_0);
     let w316 = w315 * T::zero();
     let w317 = x_r * w316;
     let w318 = w314 + w317;
@@ -3822,7 +3822,7 @@ fn nesc_f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w6 = w3 * L::splat(T::literal(-0.0065f64));
     let w7 = L::splat(T::literal(288.15f64)) - w6;
     let w8 = if L::any(w5) {
-        let w9 = w7 * L::splat(T::literal(0.00347041471455839f64));
+        let w9 = w7 / L::splat(T::literal(288.15f64));
         let w10 = L::zip(
             w9,
             L::splat(T::literal(5.255879812716677f64)),
@@ -3843,7 +3843,7 @@ fn nesc_f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
         let w19 = if L::any(w13) {
             let w20 = w3 + L::splat(T::literal(11000.0f64));
             let w21 = w20 * L::splat(T::literal(-9.80665f64));
-            let w22 = w21 * L::splat(T::literal(0.000016079754479662522f64));
+            let w22 = w21 / L::splat(T::literal(62190.00428549999f64));
             let w23 = -w22;
             let w24 = L::map(w23, |a| a.exp());
             let w25 = w24 * L::splat(T::literal(22632.040095007793f64));
@@ -3852,7 +3852,7 @@ fn nesc_f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
             L::splat(T::zero())
         };
         let w26 = if L::any(w14) {
-            let w27 = w17 * L::splat(T::literal(0.004615739672282484f64));
+            let w27 = w17 / L::splat(T::literal(216.64999999999998f64));
             let w28 = L::zip(
                 w27,
                 L::splat(T::literal(-34.1632187826584f64)),
@@ -3893,7 +3893,7 @@ fn nesc_f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w49 = w47 * w48;
     let w50 = w49 * L::splat(T::literal(27.870912f64));
     let w51 = L::poly_atan2(x_w, x_u);
-    let w52 = w51 * L::splat(T::literal(57.29577951308232f64));
+    let w52 = w51 / L::splat(T::literal(0.017453292519943295f64));
     let w53 = L::less(w52, L::splat(T::literal(-10.0f64)));
     let w54 = L::select(w53, L::splat(T::literal(-10.0f64)), L::splat(T::zero()));
     let w55 = L::not(w53);
@@ -3904,7 +3904,7 @@ fn nesc_f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w60 = w57 + w59;
     let w61 = L::select(w55, w60, L::splat(T::zero()));
     let w62 = w54 + w61;
-    let w63 = u_elevator * L::splat(T::literal(57.29577951308232f64));
+    let w63 = u_elevator / L::splat(T::literal(0.017453292519943295f64));
     let w64 = L::less(w63, L::splat(T::literal(-24.0f64)));
     let w65 = L::select(w64, L::splat(T::literal(-24.0f64)), L::splat(T::zero()));
     let w66 = L::not(w64);
@@ -3922,7 +3922,7 @@ fn nesc_f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w75 = w74 * L::splat(T::zero());
     let w77 = w76 * L::splat(T::zero());
     let w78 = w75 + w77;
-    let w79 = w47 * L::splat(T::literal(3.280839895013123f64));
+    let w79 = w47 / L::splat(T::literal(0.3048f64));
     let w80 = L::less(w79, L::splat(T::literal(0.1f64)));
     let w81 = L::select(w80, L::splat(T::literal(0.1f64)), L::splat(T::zero()));
     let w82 = L::not(w80);
@@ -3942,7 +3942,7 @@ fn nesc_f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w93 = w50 * w92;
     let w94 = u_throttle * L::splat(T::literal(100.0f64));
     let w95 = L::less(w94, L::splat(T::literal(50.0f64)));
-    let w96 = x_z_d * L::splat(T::literal(3.280839895013123f64));
+    let w96 = x_z_d / L::splat(T::literal(0.3048f64));
     let w97 = -w96;
     let w98 = L::less(w97, L::splat(T::zero()));
     let w99 = L::not(w98);
@@ -4031,8 +4031,8 @@ fn nesc_f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w175 = L::splat(T::one()) / w47;
     let w176 = x_v * w175;
     let w177 = L::poly_asin(w176);
-    let w178 = w177 * L::splat(T::literal(57.29577951308232f64));
-    let w179 = w178 * L::splat(T::literal(0.017453292500000002f64));
+    let w178 = w177 / L::splat(T::literal(0.017453292519943295f64));
+    let w179 = w178 / L::splat(T::literal(57.29577957855229f64));
     let w180 = w179 * w179;
     let w181 = L::splat(T::one()) - w180;
     let (_, [w182]) = L::lookup(
@@ -4115,8 +4115,8 @@ fn nesc_f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w240 = L::select(w220, w239, L::splat(T::zero()));
     let w241 = L::select(w223, w238, L::splat(T::zero()));
     let w242 = w240 + w241;
-    let w243 = u_aileron * L::splat(T::literal(57.29577951308232f64));
-    let w244 = w243 * L::splat(T::literal(0.05f64));
+    let w243 = u_aileron / L::splat(T::literal(0.017453292519943295f64));
+    let w244 = w243 / L::splat(T::literal(20.0f64));
     let w245 = L::less(w178, L::splat(T::literal(-30.0f64)));
     let w246 = L::select(w245, L::splat(T::literal(-30.0f64)), L::splat(T::zero()));
     let w247 = L::not(w245);
@@ -4138,8 +4138,8 @@ fn nesc_f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w262 = w261 * L::splat(T::literal(2.8647889756541165f64));
     let w263 = w260 + w262;
     let w264 = w242 + w263;
-    let w265 = u_rudder * L::splat(T::literal(57.29577951308232f64));
-    let w266 = w265 * L::splat(T::literal(0.03333333333333333f64));
+    let w265 = u_rudder / L::splat(T::literal(0.017453292519943295f64));
+    let w266 = w265 / L::splat(T::literal(30.0f64));
     let (w336, [w267, w269]) = L::lookup(
         [w62, w254],
         |[a0, a1]| tables::nesc_f16_aero_dldr_table_def::lookup(a0, a1),

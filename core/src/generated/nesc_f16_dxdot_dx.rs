@@ -3331,7 +3331,7 @@ pub mod tables {
 /// Reads `x` (state), `u` (controls: throttle (PLA/100 %), elevator (TED +), aileron (+ left roll), rudder (TEL +)) and `p` (centre of mass (% MAC; moments transferred from 35 %), mass, gravity); writes `dxdot_dx` (Jacobian of the state derivative with respect to the state).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 1174 — 581 mul, 263 add, 120 if_else_zero, 76 sub, 46 neg, 21 table, 17 lt, 17 not, 11 inv, 6 sq, 4 constpow, 3 sin_cos, 3 sqrt, 3 twice, 1 asin, 1 atan2, 1 exp.
+/// Operations: 1174 — 567 mul, 263 add, 120 if_else_zero, 76 sub, 46 neg, 21 table, 17 lt, 17 not, 14 div, 11 inv, 6 sq, 4 constpow, 3 sin_cos, 3 sqrt, 3 twice, 1 asin, 1 atan2, 1 exp.
 ///
 /// IR instructions before optimization: 1474.
 ///
@@ -3361,7 +3361,7 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let p_mass = p[1];
     let p_g = p[2];
     let w0 = x_w.poly_atan2(x_u);
-    let w1 = w0 * T::literal(57.29577951308232f64);
+    let w1 = w0 / T::literal(0.017453292519943295f64);
     let w2 = w1 < T::literal(-10.0f64);
     let w3 = if w2 { T::literal(-10.0f64) } else { T::zero() };
     let w4 = !w2;
@@ -3372,7 +3372,7 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let w9 = w6 + w8;
     let w10 = if w4 { w9 } else { T::zero() };
     let w11 = w3 + w10;
-    let w12 = u_elevator * T::literal(57.29577951308232f64);
+    let w12 = u_elevator / T::literal(0.017453292519943295f64);
     let w13 = w12 < T::literal(-24.0f64);
     let w14 = if w13 { T::literal(-24.0f64) } else { T::zero() };
     let w15 = !w13;
@@ -3397,7 +3397,7 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let w27 = x_w * x_w;
     let w28 = w26 + w27;
     let w29 = w28.sqrt();
-    let w30 = w29 * T::literal(3.280839895013123f64);
+    let w30 = w29 / T::literal(0.3048f64);
     let w31 = w30 < T::literal(0.1f64);
     let w32 = if w31 { T::literal(0.1f64) } else { T::zero() };
     let w33 = !w31;
@@ -3418,7 +3418,7 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let w48 = w47 < T::literal(11000.0f64);
     let w49 = w46 * T::literal(-0.0065f64);
     let w50 = T::literal(288.15f64) - w49;
-    let w51 = w50 * T::literal(0.00347041471455839f64);
+    let w51 = w50 / T::literal(288.15f64);
     let w52 = if w48 {
         let w53 = w51.exp_log_pow(T::literal(5.255879812716677f64));
         let w54 = w53 * T::literal(101325.0f64);
@@ -3430,14 +3430,14 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let w56 = w47 < T::literal(20000.0f64);
     let w57 = w46 + T::literal(11000.0f64);
     let w58 = w57 * T::literal(-9.80665f64);
-    let w59 = w58 * T::literal(0.000016079754479662522f64);
+    let w59 = w58 / T::literal(62190.00428549999f64);
     let w60 = -w59;
     let w61 = w60.exp();
     let w62 = !w56;
     let w63 = w46 + T::literal(20000.0f64);
     let w64 = w63 * T::literal(0.001f64);
     let w65 = T::literal(216.64999999999998f64) - w64;
-    let w66 = w65 * T::literal(0.004615739672282484f64);
+    let w66 = w65 / T::literal(216.64999999999998f64);
     let w67 = if w55 {
         let w68 = w61 * T::literal(22632.040095007793f64);
         let w69 = if w56 { w68 } else { T::zero() };
@@ -3500,7 +3500,7 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let w121 = w93 + w120;
     let w122 = u_throttle * T::literal(100.0f64);
     let w123 = w122 < T::literal(50.0f64);
-    let w124 = x_z_d * T::literal(3.280839895013123f64);
+    let w124 = x_z_d / T::literal(0.3048f64);
     let w125 = -w124;
     let w126 = w125 < T::zero();
     let w127 = !w126;
@@ -3525,22 +3525,22 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let w146 = w86 * w136;
     let w147 = if w142 { w146 } else { T::zero() };
     let w148 = if w139 { w147 } else { T::zero() };
-    let cell193_0 = tables::nesc_f16_prop_t_idle_table::cell0(w133);
-    let cell193_1 = tables::nesc_f16_prop_t_idle_table::cell1(w145);
+    let cell192_0 = tables::nesc_f16_prop_t_idle_table::cell0(w133);
+    let cell192_1 = tables::nesc_f16_prop_t_idle_table::cell1(w145);
     let (_, [w149, w151]) = tables::nesc_f16_prop_t_idle_table::lookup_at(
         w133,
-        cell193_0,
+        cell192_0,
         w145,
-        cell193_1,
+        cell192_1,
     );
     let w150 = w149 * T::zero();
     let w152 = w148 * w151;
     let w153 = w150 + w152;
     let (_, [w154, w156]) = tables::nesc_f16_prop_t_mil_table::lookup_at(
         w133,
-        cell193_0,
+        cell192_0,
         w145,
-        cell193_1,
+        cell192_1,
     );
     let w155 = w154 * T::zero();
     let w157 = w148 * w156;
@@ -3554,9 +3554,9 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let w165 = w122 - T::literal(50.0f64);
     let (_, [w166, w168]) = tables::nesc_f16_prop_t_max_table::lookup_at(
         w133,
-        cell193_0,
+        cell192_0,
         w145,
-        cell193_1,
+        cell192_1,
     );
     let w167 = w166 * T::zero();
     let w169 = w148 * w168;
@@ -3573,14 +3573,14 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let w180 = w178 * w179;
     let w181 = x_v * w85;
     let w182 = w181.poly_asin();
-    let w183 = w182 * T::literal(57.29577951308232f64);
+    let w183 = w182 / T::literal(0.017453292519943295f64);
     let w184 = w183 * T::literal(-0.02f64);
-    let w185 = u_aileron * T::literal(57.29577951308232f64);
-    let w186 = w185 * T::literal(0.05f64);
+    let w185 = u_aileron / T::literal(0.017453292519943295f64);
+    let w186 = w185 / T::literal(20.0f64);
     let w187 = w186 * T::literal(0.021f64);
     let w188 = w184 + w187;
-    let w189 = u_rudder * T::literal(57.29577951308232f64);
-    let w190 = w189 * T::literal(0.03333333333333333f64);
+    let w189 = u_rudder / T::literal(0.017453292519943295f64);
+    let w190 = w189 / T::literal(30.0f64);
     let w191 = w190 * T::literal(0.086f64);
     let w192 = w188 + w191;
     let w193 = w37 * T::literal(30.0f64);
@@ -3618,11 +3618,11 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let w227 = w179 * w226;
     let w228 = w227 - x_r;
     let (w229, [w241]) = tables::nesc_f16_aero_cz0_table_def::lookup_at(w11, cell31_0);
-    let w230 = w183 * T::literal(0.017453292500000002f64);
+    let w230 = w183 / T::literal(57.29577957855229f64);
     let w231 = w230 * w230;
     let w232 = T::one() - w231;
     let w233 = w229 * w232;
-    let w234 = w12 * T::literal(0.04f64);
+    let w234 = w12 / T::literal(25.0f64);
     let w235 = w234 * T::literal(-0.19f64);
     let w236 = w233 + w235;
     let (w237, [w252]) = tables::nesc_f16_aero_czq_table_def::lookup_at(w11, cell31_0);
@@ -3661,12 +3661,12 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let w272 = if w271 { w266 } else { T::zero() };
     let w273 = w270 + w272;
     let w274 = if w268 { w273 } else { T::zero() };
-    let cell346_1 = tables::nesc_f16_aero_cl0_table_def::cell1(w274);
+    let cell344_1 = tables::nesc_f16_aero_cl0_table_def::cell1(w274);
     let (w275, [w312, w314]) = tables::nesc_f16_aero_cl0_table_def::lookup_at(
         w11,
         cell31_0,
         w274,
-        cell346_1,
+        cell344_1,
     );
     let w276 = -w275;
     let w277 = if w261 { w276 } else { T::zero() };
@@ -3682,12 +3682,12 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let w287 = w284 + w286;
     let w288 = if w282 { w287 } else { T::zero() };
     let w289 = w281 + w288;
-    let cell363_1 = tables::nesc_f16_aero_dlda_table_def::cell1(w289);
+    let cell361_1 = tables::nesc_f16_aero_dlda_table_def::cell1(w289);
     let (w290, [w323, w325]) = tables::nesc_f16_aero_dlda_table_def::lookup_at(
         w11,
         cell31_0,
         w289,
-        cell363_1,
+        cell361_1,
     );
     let w291 = w186 * w290;
     let w292 = w279 + w291;
@@ -3695,7 +3695,7 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
         w11,
         cell31_0,
         w289,
-        cell363_1,
+        cell361_1,
     );
     let w294 = w190 * w293;
     let w295 = w292 + w294;
@@ -3753,7 +3753,7 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
         w11,
         cell31_0,
         w274,
-        cell346_1,
+        cell344_1,
     );
     let w355 = -w354;
     let w356 = if w261 { w355 } else { T::zero() };
@@ -3763,7 +3763,7 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
         w11,
         cell31_0,
         w289,
-        cell363_1,
+        cell361_1,
     );
     let w360 = w186 * w359;
     let w361 = w358 + w360;
@@ -3771,7 +3771,7 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
         w11,
         cell31_0,
         w289,
-        cell363_1,
+        cell361_1,
     );
     let w363 = w190 * w362;
     let w364 = w361 + w363;
@@ -4814,7 +4814,7 @@ fn nesc_f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let p_mass = L::load(&p[1]);
     let p_g = L::load(&p[2]);
     let w0 = L::poly_atan2(x_w, x_u);
-    let w1 = w0 * L::splat(T::literal(57.29577951308232f64));
+    let w1 = w0 / L::splat(T::literal(0.017453292519943295f64));
     let w2 = L::less(w1, L::splat(T::literal(-10.0f64)));
     let w3 = L::select(w2, L::splat(T::literal(-10.0f64)), L::splat(T::zero()));
     let w4 = L::not(w2);
@@ -4825,7 +4825,7 @@ fn nesc_f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w9 = w6 + w8;
     let w10 = L::select(w4, w9, L::splat(T::zero()));
     let w11 = w3 + w10;
-    let w12 = u_elevator * L::splat(T::literal(57.29577951308232f64));
+    let w12 = u_elevator / L::splat(T::literal(0.017453292519943295f64));
     let w13 = L::less(w12, L::splat(T::literal(-24.0f64)));
     let w14 = L::select(w13, L::splat(T::literal(-24.0f64)), L::splat(T::zero()));
     let w15 = L::not(w13);
@@ -4846,7 +4846,7 @@ fn nesc_f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w27 = x_w * x_w;
     let w28 = w26 + w27;
     let w29 = L::sqrt(w28);
-    let w30 = w29 * L::splat(T::literal(3.280839895013123f64));
+    let w30 = w29 / L::splat(T::literal(0.3048f64));
     let w31 = L::less(w30, L::splat(T::literal(0.1f64)));
     let w32 = L::select(w31, L::splat(T::literal(0.1f64)), L::splat(T::zero()));
     let w33 = L::not(w31);
@@ -4870,7 +4870,7 @@ fn nesc_f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w48 = L::less(w47, L::splat(T::literal(11000.0f64)));
     let w49 = w46 * L::splat(T::literal(-0.0065f64));
     let w50 = L::splat(T::literal(288.15f64)) - w49;
-    let w51 = w50 * L::splat(T::literal(0.00347041471455839f64));
+    let w51 = w50 / L::splat(T::literal(288.15f64));
     let w52 = if L::any(w48) {
         let w53 = L::zip(
             w51,
@@ -4886,14 +4886,14 @@ fn nesc_f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w56 = L::less(w47, L::splat(T::literal(20000.0f64)));
     let w57 = w46 + L::splat(T::literal(11000.0f64));
     let w58 = w57 * L::splat(T::literal(-9.80665f64));
-    let w59 = w58 * L::splat(T::literal(0.000016079754479662522f64));
+    let w59 = w58 / L::splat(T::literal(62190.00428549999f64));
     let w60 = -w59;
     let w61 = L::map(w60, |a| a.exp());
     let w62 = L::not(w56);
     let w63 = w46 + L::splat(T::literal(20000.0f64));
     let w64 = w63 * L::splat(T::literal(0.001f64));
     let w65 = L::splat(T::literal(216.64999999999998f64)) - w64;
-    let w66 = w65 * L::splat(T::literal(0.004615739672282484f64));
+    let w66 = w65 / L::splat(T::literal(216.64999999999998f64));
     let w67 = if L::any(w55) {
         let w68 = w61 * L::splat(T::literal(22632.040095007793f64));
         let w69 = L::select(w56, w68, L::splat(T::zero()));
@@ -4964,7 +4964,7 @@ fn nesc_f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w121 = w93 + w120;
     let w122 = u_throttle * L::splat(T::literal(100.0f64));
     let w123 = L::less(w122, L::splat(T::literal(50.0f64)));
-    let w124 = x_z_d * L::splat(T::literal(3.280839895013123f64));
+    let w124 = x_z_d / L::splat(T::literal(0.3048f64));
     let w125 = -w124;
     let w126 = L::less(w125, L::splat(T::zero()));
     let w127 = L::not(w126);
@@ -5029,14 +5029,14 @@ fn nesc_f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w180 = w178 * w179;
     let w181 = x_v * w85;
     let w182 = L::poly_asin(w181);
-    let w183 = w182 * L::splat(T::literal(57.29577951308232f64));
+    let w183 = w182 / L::splat(T::literal(0.017453292519943295f64));
     let w184 = w183 * L::splat(T::literal(-0.02f64));
-    let w185 = u_aileron * L::splat(T::literal(57.29577951308232f64));
-    let w186 = w185 * L::splat(T::literal(0.05f64));
+    let w185 = u_aileron / L::splat(T::literal(0.017453292519943295f64));
+    let w186 = w185 / L::splat(T::literal(20.0f64));
     let w187 = w186 * L::splat(T::literal(0.021f64));
     let w188 = w184 + w187;
-    let w189 = u_rudder * L::splat(T::literal(57.29577951308232f64));
-    let w190 = w189 * L::splat(T::literal(0.03333333333333333f64));
+    let w189 = u_rudder / L::splat(T::literal(0.017453292519943295f64));
+    let w190 = w189 / L::splat(T::literal(30.0f64));
     let w191 = w190 * L::splat(T::literal(0.086f64));
     let w192 = w188 + w191;
     let w193 = w37 * L::splat(T::literal(30.0f64));
@@ -5083,11 +5083,11 @@ fn nesc_f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
         [w11],
         |[a0]| tables::nesc_f16_aero_cz0_table_def::lookup(a0),
     );
-    let w230 = w183 * L::splat(T::literal(0.017453292500000002f64));
+    let w230 = w183 / L::splat(T::literal(57.29577957855229f64));
     let w231 = w230 * w230;
     let w232 = L::splat(T::one()) - w231;
     let w233 = w229 * w232;
-    let w234 = w12 * L::splat(T::literal(0.04f64));
+    let w234 = w12 / L::splat(T::literal(25.0f64));
     let w235 = w234 * L::splat(T::literal(-0.19f64));
     let w236 = w233 + w235;
     let (w237, [w252]) = L::lookup(

@@ -3221,7 +3221,7 @@ pub mod tables {
 /// Reads `x` (air-relative body velocity, body rates relative to the air, altitude, density, speed of sound), `u` (controls: throttle (PLA/100 %), elevator (TED +), aileron (+ left roll), rudder (TEL +)) and `p` (centre of mass (% MAC)); writes `y` (body-axis aerodynamic plus propulsive force and moment about the centre of mass).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 197 — 59 mul, 36 add, 31 if_else_zero, 21 table, 15 lt, 15 not, 6 sub, 4 sq, 3 inv, 3 neg, 1 asin, 1 atan2, 1 sqrt, 1 twice.
+/// Operations: 197 — 46 mul, 36 add, 31 if_else_zero, 21 table, 15 lt, 15 not, 13 div, 6 sub, 4 sq, 3 inv, 3 neg, 1 asin, 1 atan2, 1 sqrt, 1 twice.
 ///
 /// IR instructions before optimization: 243.
 ///
@@ -3258,7 +3258,7 @@ pub fn nesc_f16_force_moment<T: crate::Real>(
     let w8 = w6 * w7;
     let w9 = w8 * T::literal(27.870912f64);
     let w10 = x_w_a.poly_atan2(x_u_a);
-    let w11 = w10 * T::literal(57.29577951308232f64);
+    let w11 = w10 / T::literal(0.017453292519943295f64);
     let w12 = w11 < T::literal(-10.0f64);
     let w13 = if w12 { T::literal(-10.0f64) } else { T::zero() };
     let w14 = !w12;
@@ -3269,7 +3269,7 @@ pub fn nesc_f16_force_moment<T: crate::Real>(
     let w19 = w16 + w18;
     let w20 = if w14 { w19 } else { T::zero() };
     let w21 = w13 + w20;
-    let w22 = u_elevator * T::literal(57.29577951308232f64);
+    let w22 = u_elevator / T::literal(0.017453292519943295f64);
     let w23 = w22 < T::literal(-24.0f64);
     let w24 = if w23 { T::literal(-24.0f64) } else { T::zero() };
     let w25 = !w23;
@@ -3288,7 +3288,7 @@ pub fn nesc_f16_force_moment<T: crate::Real>(
         w32,
         cell45_1,
     );
-    let w34 = w6 * T::literal(3.280839895013123f64);
+    let w34 = w6 / T::literal(0.3048f64);
     let w35 = w34 < T::literal(0.1f64);
     let w36 = if w35 { T::literal(0.1f64) } else { T::zero() };
     let w37 = !w35;
@@ -3304,7 +3304,7 @@ pub fn nesc_f16_force_moment<T: crate::Real>(
     let w47 = w9 * w46;
     let w48 = u_throttle * T::literal(100.0f64);
     let w49 = w48 < T::literal(50.0f64);
-    let w50 = x_h * T::literal(3.280839895013123f64);
+    let w50 = x_h / T::literal(0.3048f64);
     let w51 = w50 < T::zero();
     let w52 = !w51;
     let w53 = T::literal(50000.0f64) < w50;
@@ -3340,7 +3340,7 @@ pub fn nesc_f16_force_moment<T: crate::Real>(
         );
         let w72 = w69 - w71;
         let w73 = w48 * w72;
-        let w74 = w73 * T::literal(0.02f64);
+        let w74 = w73 / T::literal(50.0f64);
         let w75 = w71 + w74;
         w75
     } else {
@@ -3357,7 +3357,7 @@ pub fn nesc_f16_force_moment<T: crate::Real>(
         );
         let w80 = w79 - w69;
         let w81 = w78 * w80;
-        let w82 = w81 * T::literal(0.02f64);
+        let w82 = w81 / T::literal(50.0f64);
         let w83 = w69 + w82;
         w83
     } else {
@@ -3369,14 +3369,14 @@ pub fn nesc_f16_force_moment<T: crate::Real>(
     let w87 = T::one() / w6;
     let w88 = x_v_a * w87;
     let w89 = w88.poly_asin();
-    let w90 = w89 * T::literal(57.29577951308232f64);
+    let w90 = w89 / T::literal(0.017453292519943295f64);
     let w91 = w90 * T::literal(-0.02f64);
-    let w92 = u_aileron * T::literal(57.29577951308232f64);
-    let w93 = w92 * T::literal(0.05f64);
+    let w92 = u_aileron / T::literal(0.017453292519943295f64);
+    let w93 = w92 / T::literal(20.0f64);
     let w94 = w93 * T::literal(0.021f64);
     let w95 = w91 + w94;
-    let w96 = u_rudder * T::literal(57.29577951308232f64);
-    let w97 = w96 * T::literal(0.03333333333333333f64);
+    let w96 = u_rudder / T::literal(0.017453292519943295f64);
+    let w97 = w96 / T::literal(30.0f64);
     let w98 = w97 * T::literal(0.086f64);
     let w99 = w95 + w98;
     let w100 = w41 * T::literal(30.0f64);
@@ -3389,11 +3389,11 @@ pub fn nesc_f16_force_moment<T: crate::Real>(
     let w107 = w99 + w106;
     let w108 = w9 * w107;
     let (w109, [_]) = tables::nesc_f16_aero_cz0_table_def::lookup_at(w21, cell45_0);
-    let w110 = w90 * T::literal(0.017453292500000002f64);
+    let w110 = w90 / T::literal(57.29577957855229f64);
     let w111 = w110 * w110;
     let w112 = T::one() - w111;
     let w113 = w109 * w112;
-    let w114 = w22 * T::literal(0.04f64);
+    let w114 = w22 / T::literal(25.0f64);
     let w115 = w114 * T::literal(-0.19f64);
     let w116 = w113 + w115;
     let (w117, [_]) = tables::nesc_f16_aero_czq_table_def::lookup_at(w21, cell45_0);
@@ -3414,12 +3414,12 @@ pub fn nesc_f16_force_moment<T: crate::Real>(
     let w132 = if w131 { w126 } else { T::zero() };
     let w133 = w130 + w132;
     let w134 = if w128 { w133 } else { T::zero() };
-    let cell184_1 = tables::nesc_f16_aero_cl0_table_def::cell1(w134);
+    let cell182_1 = tables::nesc_f16_aero_cl0_table_def::cell1(w134);
     let (w135, [_, _]) = tables::nesc_f16_aero_cl0_table_def::lookup_at(
         w21,
         cell45_0,
         w134,
-        cell184_1,
+        cell182_1,
     );
     let w136 = -w135;
     let w137 = if w121 { w136 } else { T::zero() };
@@ -3435,12 +3435,12 @@ pub fn nesc_f16_force_moment<T: crate::Real>(
     let w147 = w144 + w146;
     let w148 = if w142 { w147 } else { T::zero() };
     let w149 = w141 + w148;
-    let cell201_1 = tables::nesc_f16_aero_dlda_table_def::cell1(w149);
+    let cell199_1 = tables::nesc_f16_aero_dlda_table_def::cell1(w149);
     let (w150, [_, _]) = tables::nesc_f16_aero_dlda_table_def::lookup_at(
         w21,
         cell45_0,
         w149,
-        cell201_1,
+        cell199_1,
     );
     let w151 = w93 * w150;
     let w152 = w139 + w151;
@@ -3448,7 +3448,7 @@ pub fn nesc_f16_force_moment<T: crate::Real>(
         w21,
         cell45_0,
         w149,
-        cell201_1,
+        cell199_1,
     );
     let w154 = w97 * w153;
     let w155 = w152 + w154;
@@ -3480,7 +3480,7 @@ pub fn nesc_f16_force_moment<T: crate::Real>(
         w21,
         cell45_0,
         w134,
-        cell184_1,
+        cell182_1,
     );
     let w176 = -w175;
     let w177 = if w121 { w176 } else { T::zero() };
@@ -3490,7 +3490,7 @@ pub fn nesc_f16_force_moment<T: crate::Real>(
         w21,
         cell45_0,
         w149,
-        cell201_1,
+        cell199_1,
     );
     let w181 = w93 * w180;
     let w182 = w179 + w181;
@@ -3498,7 +3498,7 @@ pub fn nesc_f16_force_moment<T: crate::Real>(
         w21,
         cell45_0,
         w149,
-        cell201_1,
+        cell199_1,
     );
     let w184 = w97 * w183;
     let w185 = w182 + w184;
@@ -3639,7 +3639,7 @@ fn nesc_f16_force_moment_batch_lanes<
     let w8 = w6 * w7;
     let w9 = w8 * L::splat(T::literal(27.870912f64));
     let w10 = L::poly_atan2(x_w_a, x_u_a);
-    let w11 = w10 * L::splat(T::literal(57.29577951308232f64));
+    let w11 = w10 / L::splat(T::literal(0.017453292519943295f64));
     let w12 = L::less(w11, L::splat(T::literal(-10.0f64)));
     let w13 = L::select(w12, L::splat(T::literal(-10.0f64)), L::splat(T::zero()));
     let w14 = L::not(w12);
@@ -3650,7 +3650,7 @@ fn nesc_f16_force_moment_batch_lanes<
     let w19 = w16 + w18;
     let w20 = L::select(w14, w19, L::splat(T::zero()));
     let w21 = w13 + w20;
-    let w22 = u_elevator * L::splat(T::literal(57.29577951308232f64));
+    let w22 = u_elevator / L::splat(T::literal(0.017453292519943295f64));
     let w23 = L::less(w22, L::splat(T::literal(-24.0f64)));
     let w24 = L::select(w23, L::splat(T::literal(-24.0f64)), L::splat(T::zero()));
     let w25 = L::not(w23);
@@ -3665,7 +3665,7 @@ fn nesc_f16_force_moment_batch_lanes<
         [w21, w32],
         |[a0, a1]| tables::nesc_f16_aero_cx_table_def::lookup(a0, a1),
     );
-    let w34 = w6 * L::splat(T::literal(3.280839895013123f64));
+    let w34 = w6 / L::splat(T::literal(0.3048f64));
     let w35 = L::less(w34, L::splat(T::literal(0.1f64)));
     let w36 = L::select(w35, L::splat(T::literal(0.1f64)), L::splat(T::zero()));
     let w37 = L::not(w35);
@@ -3684,7 +3684,7 @@ fn nesc_f16_force_moment_batch_lanes<
     let w47 = w9 * w46;
     let w48 = u_throttle * L::splat(T::literal(100.0f64));
     let w49 = L::less(w48, L::splat(T::literal(50.0f64)));
-    let w50 = x_h * L::splat(T::literal(3.280839895013123f64));
+    let w50 = x_h / L::splat(T::literal(0.3048f64));
     let w51 = L::less(w50, L::splat(T::zero()));
     let w52 = L::not(w51);
     let w53 = L::less(L::splat(T::literal(50000.0f64)), w50);
@@ -3714,7 +3714,7 @@ fn nesc_f16_force_moment_batch_lanes<
         );
         let w72 = w69 - w71;
         let w73 = w48 * w72;
-        let w74 = w73 * L::splat(T::literal(0.02f64));
+        let w74 = w73 / L::splat(T::literal(50.0f64));
         let w75 = w71 + w74;
         L::select(w49, w75, L::splat(T::zero()))
     } else {
@@ -3729,7 +3729,7 @@ fn nesc_f16_force_moment_batch_lanes<
         );
         let w80 = w79 - w69;
         let w81 = w78 * w80;
-        let w82 = w81 * L::splat(T::literal(0.02f64));
+        let w82 = w81 / L::splat(T::literal(50.0f64));
         let w83 = w69 + w82;
         L::select(w76, w83, L::splat(T::zero()))
     } else {
@@ -3741,14 +3741,14 @@ fn nesc_f16_force_moment_batch_lanes<
     let w87 = L::splat(T::one()) / w6;
     let w88 = x_v_a * w87;
     let w89 = L::poly_asin(w88);
-    let w90 = w89 * L::splat(T::literal(57.29577951308232f64));
+    let w90 = w89 / L::splat(T::literal(0.017453292519943295f64));
     let w91 = w90 * L::splat(T::literal(-0.02f64));
-    let w92 = u_aileron * L::splat(T::literal(57.29577951308232f64));
-    let w93 = w92 * L::splat(T::literal(0.05f64));
+    let w92 = u_aileron / L::splat(T::literal(0.017453292519943295f64));
+    let w93 = w92 / L::splat(T::literal(20.0f64));
     let w94 = w93 * L::splat(T::literal(0.021f64));
     let w95 = w91 + w94;
-    let w96 = u_rudder * L::splat(T::literal(57.29577951308232f64));
-    let w97 = w96 * L::splat(T::literal(0.03333333333333333f64));
+    let w96 = u_rudder / L::splat(T::literal(0.017453292519943295f64));
+    let w97 = w96 / L::splat(T::literal(30.0f64));
     let w98 = w97 * L::splat(T::literal(0.086f64));
     let w99 = w95 + w98;
     let w100 = w41 * L::splat(T::literal(30.0f64));
@@ -3770,11 +3770,11 @@ fn nesc_f16_force_moment_batch_lanes<
         [w21],
         |[a0]| tables::nesc_f16_aero_cz0_table_def::lookup(a0),
     );
-    let w110 = w90 * L::splat(T::literal(0.017453292500000002f64));
+    let w110 = w90 / L::splat(T::literal(57.29577957855229f64));
     let w111 = w110 * w110;
     let w112 = L::splat(T::one()) - w111;
     let w113 = w109 * w112;
-    let w114 = w22 * L::splat(T::literal(0.04f64));
+    let w114 = w22 / L::splat(T::literal(25.0f64));
     let w115 = w114 * L::splat(T::literal(-0.19f64));
     let w116 = w113 + w115;
     let (w117, [_]) = L::lookup(

@@ -3436,11 +3436,11 @@ pub mod tables {
 /// Reads `x` (state), `u` (controls: throttle (PLA/100 %), elevator (TED +), aileron (+ left roll), rudder (TEL +)) and `p` (centre of mass (% MAC; moments transferred from 35 %), mass, gravity); writes `xdot` (state derivative), `dxdot_dx` (Jacobian of the state derivative with respect to the state) and `dxdot_du` (Jacobian of the state derivative with respect to the input).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 1332 — 668 mul, 303 add, 126 if_else_zero, 101 sub, 46 neg, 21 table, 17 lt, 17 not, 11 inv, 6 sq, 4 constpow, 3 sin_cos, 3 sqrt, 3 twice, 1 asin, 1 atan2, 1 exp.
+/// Operations: 1332 — 649 mul, 303 add, 126 if_else_zero, 101 sub, 46 neg, 21 table, 19 div, 17 lt, 17 not, 11 inv, 6 sq, 4 constpow, 3 sin_cos, 3 sqrt, 3 twice, 1 asin, 1 atan2, 1 exp.
 ///
 /// IR instructions before optimization: 1679.
 ///
-/// Branches: 8 `if_else_zero` emitted as real branches, 35 operations sunk into them (computed only when taken).
+/// Branches: 10 `if_else_zero` emitted as real branches, 41 operations sunk into them (computed only when taken).
 #[inline]
 pub fn nesc_f16_fused<T: crate::Real>(
     x: &[T; 12],
@@ -3475,7 +3475,7 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w5 = w4 < T::literal(11000.0f64);
     let w6 = w3 * T::literal(-0.0065f64);
     let w7 = T::literal(288.15f64) - w6;
-    let w8 = w7 * T::literal(0.00347041471455839f64);
+    let w8 = w7 / T::literal(288.15f64);
     let w9 = if w5 {
         let w10 = w8.exp_log_pow(T::literal(5.255879812716677f64));
         let w11 = w10 * T::literal(101325.0f64);
@@ -3487,14 +3487,14 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w13 = w4 < T::literal(20000.0f64);
     let w14 = w3 + T::literal(11000.0f64);
     let w15 = w14 * T::literal(-9.80665f64);
-    let w16 = w15 * T::literal(0.000016079754479662522f64);
+    let w16 = w15 / T::literal(62190.00428549999f64);
     let w17 = -w16;
     let w18 = w17.exp();
     let w19 = !w13;
     let w20 = w3 + T::literal(20000.0f64);
     let w21 = w20 * T::literal(0.001f64);
     let w22 = T::literal(216.64999999999998f64) - w21;
-    let w23 = w22 * T::literal(0.004615739672282484f64);
+    let w23 = w22 / T::literal(216.64999999999998f64);
     let w24 = if w12 {
         let w25 = w18 * T::literal(22632.040095007793f64);
         let w26 = if w13 { w25 } else { T::zero() };
@@ -3531,7 +3531,7 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w49 = w47 * w48;
     let w50 = w49 * T::literal(27.870912f64);
     let w51 = x_w.poly_atan2(x_u);
-    let w52 = w51 * T::literal(57.29577951308232f64);
+    let w52 = w51 / T::literal(0.017453292519943295f64);
     let w53 = w52 < T::literal(-10.0f64);
     let w54 = if w53 { T::literal(-10.0f64) } else { T::zero() };
     let w55 = !w53;
@@ -3542,7 +3542,7 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w60 = w57 + w59;
     let w61 = if w55 { w60 } else { T::zero() };
     let w62 = w54 + w61;
-    let w63 = u_elevator * T::literal(57.29577951308232f64);
+    let w63 = u_elevator / T::literal(0.017453292519943295f64);
     let w64 = w63 < T::literal(-24.0f64);
     let w65 = if w64 { T::literal(-24.0f64) } else { T::zero() };
     let w66 = !w64;
@@ -3553,15 +3553,15 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w71 = w68 + w70;
     let w72 = if w66 { w71 } else { T::zero() };
     let w73 = w65 + w72;
-    let cell103_0 = tables::nesc_f16_aero_cx_table_def::cell0(w62);
-    let cell103_1 = tables::nesc_f16_aero_cx_table_def::cell1(w73);
+    let cell101_0 = tables::nesc_f16_aero_cx_table_def::cell0(w62);
+    let cell101_1 = tables::nesc_f16_aero_cx_table_def::cell1(w73);
     let (w74, [w355, w357]) = tables::nesc_f16_aero_cx_table_def::lookup_at(
         w62,
-        cell103_0,
+        cell101_0,
         w73,
-        cell103_1,
+        cell101_1,
     );
-    let w75 = w47 * T::literal(3.280839895013123f64);
+    let w75 = w47 / T::literal(0.3048f64);
     let w76 = w75 < T::literal(0.1f64);
     let w77 = if w76 { T::literal(0.1f64) } else { T::zero() };
     let w78 = !w76;
@@ -3571,13 +3571,13 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w82 = T::one() / w81;
     let w83 = x_q * w82;
     let w84 = w83 * T::literal(11.32f64);
-    let (w85, [w367]) = tables::nesc_f16_aero_cxq_table_def::lookup_at(w62, cell103_0);
+    let (w85, [w367]) = tables::nesc_f16_aero_cxq_table_def::lookup_at(w62, cell101_0);
     let w86 = w84 * w85;
     let w87 = w74 + w86;
     let w88 = w50 * w87;
     let w89 = u_throttle * T::literal(100.0f64);
     let w90 = w89 < T::literal(50.0f64);
-    let w91 = x_z_d * T::literal(3.280839895013123f64);
+    let w91 = x_z_d / T::literal(0.3048f64);
     let w92 = -w91;
     let w93 = w92 < T::zero();
     let w94 = !w93;
@@ -3599,39 +3599,47 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w110 = if w109 { w104 } else { T::zero() };
     let w111 = w108 + w110;
     let w112 = if w106 { w111 } else { T::zero() };
-    let cell156_0 = tables::nesc_f16_prop_t_idle_table::cell0(w100);
-    let cell156_1 = tables::nesc_f16_prop_t_idle_table::cell1(w112);
+    let cell154_0 = tables::nesc_f16_prop_t_idle_table::cell0(w100);
+    let cell154_1 = tables::nesc_f16_prop_t_idle_table::cell1(w112);
     let (w113, [w377, w379]) = tables::nesc_f16_prop_t_idle_table::lookup_at(
         w100,
-        cell156_0,
+        cell154_0,
         w112,
-        cell156_1,
+        cell154_1,
     );
     let (w114, [w382, w384]) = tables::nesc_f16_prop_t_mil_table::lookup_at(
         w100,
-        cell156_0,
+        cell154_0,
         w112,
-        cell156_1,
+        cell154_1,
     );
     let w115 = w114 - w113;
-    let w116 = w89 * w115;
-    let w117 = w116 * T::literal(0.02f64);
-    let w118 = w113 + w117;
-    let w119 = if w90 { w118 } else { T::zero() };
+    let w116 = if w90 {
+        let w117 = w89 * w115;
+        let w118 = w117 / T::literal(50.0f64);
+        let w119 = w113 + w118;
+        w119
+    } else {
+        T::zero()
+    };
     let w120 = !w90;
     let w121 = w89 - T::literal(50.0f64);
     let (w122, [w392, w394]) = tables::nesc_f16_prop_t_max_table::lookup_at(
         w100,
-        cell156_0,
+        cell154_0,
         w112,
-        cell156_1,
+        cell154_1,
     );
     let w123 = w122 - w114;
-    let w124 = w121 * w123;
-    let w125 = w124 * T::literal(0.02f64);
-    let w126 = w114 + w125;
-    let w127 = if w120 { w126 } else { T::zero() };
-    let w128 = w119 + w127;
+    let w124 = if w120 {
+        let w125 = w121 * w123;
+        let w126 = w125 / T::literal(50.0f64);
+        let w127 = w114 + w126;
+        w127
+    } else {
+        T::zero()
+    };
+    let w128 = w116 + w124;
     let w129 = w128 * T::literal(4.4482216152605f64);
     let w130 = w88 + w129;
     let w131 = T::one() / p_mass;
@@ -3646,20 +3654,20 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w141 = T::one() / w47;
     let w142 = x_v * w141;
     let w143 = w142.poly_asin();
-    let w144 = w143 * T::literal(57.29577951308232f64);
+    let w144 = w143 / T::literal(0.017453292519943295f64);
     let w145 = w144 * T::literal(-0.02f64);
-    let w146 = u_aileron * T::literal(57.29577951308232f64);
-    let w147 = w146 * T::literal(0.05f64);
+    let w146 = u_aileron / T::literal(0.017453292519943295f64);
+    let w147 = w146 / T::literal(20.0f64);
     let w148 = w147 * T::literal(0.021f64);
     let w149 = w145 + w148;
-    let w150 = u_rudder * T::literal(57.29577951308232f64);
-    let w151 = w150 * T::literal(0.03333333333333333f64);
+    let w150 = u_rudder / T::literal(0.017453292519943295f64);
+    let w151 = w150 / T::literal(30.0f64);
     let w152 = w151 * T::literal(0.086f64);
     let w153 = w149 + w152;
     let w154 = w82 * T::literal(30.0f64);
-    let (w155, [w412]) = tables::nesc_f16_aero_cyp_table_def::lookup_at(w62, cell103_0);
+    let (w155, [w412]) = tables::nesc_f16_aero_cyp_table_def::lookup_at(w62, cell101_0);
     let w156 = w155 * x_p;
-    let (w157, [w415]) = tables::nesc_f16_aero_cyr_table_def::lookup_at(w62, cell103_0);
+    let (w157, [w415]) = tables::nesc_f16_aero_cyr_table_def::lookup_at(w62, cell101_0);
     let w158 = x_r * w157;
     let w159 = w156 + w158;
     let w160 = w154 * w159;
@@ -3674,15 +3682,15 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w170 = x_w * x_p;
     let w171 = w169 - w170;
     let w172 = w168 - w171;
-    let (w173, [w435]) = tables::nesc_f16_aero_cz0_table_def::lookup_at(w62, cell103_0);
-    let w174 = w144 * T::literal(0.017453292500000002f64);
+    let (w173, [w435]) = tables::nesc_f16_aero_cz0_table_def::lookup_at(w62, cell101_0);
+    let w174 = w144 / T::literal(57.29577957855229f64);
     let w175 = w174 * w174;
     let w176 = T::one() - w175;
     let w177 = w173 * w176;
-    let w178 = w63 * T::literal(0.04f64);
+    let w178 = w63 / T::literal(25.0f64);
     let w179 = w178 * T::literal(-0.19f64);
     let w180 = w177 + w179;
-    let (w181, [w446]) = tables::nesc_f16_aero_czq_table_def::lookup_at(w62, cell103_0);
+    let (w181, [w446]) = tables::nesc_f16_aero_czq_table_def::lookup_at(w62, cell101_0);
     let w182 = w84 * w181;
     let w183 = w180 + w182;
     let w184 = w50 * w183;
@@ -3708,12 +3716,12 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w204 = if w203 { w198 } else { T::zero() };
     let w205 = w202 + w204;
     let w206 = if w200 { w205 } else { T::zero() };
-    let cell279_1 = tables::nesc_f16_aero_cl0_table_def::cell1(w206);
+    let cell275_1 = tables::nesc_f16_aero_cl0_table_def::cell1(w206);
     let (w207, [w463, w465]) = tables::nesc_f16_aero_cl0_table_def::lookup_at(
         w62,
-        cell103_0,
+        cell101_0,
         w206,
-        cell279_1,
+        cell275_1,
     );
     let w208 = -w207;
     let w209 = if w193 { w208 } else { T::zero() };
@@ -3729,26 +3737,26 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w219 = w216 + w218;
     let w220 = if w214 { w219 } else { T::zero() };
     let w221 = w213 + w220;
-    let cell296_1 = tables::nesc_f16_aero_dlda_table_def::cell1(w221);
+    let cell292_1 = tables::nesc_f16_aero_dlda_table_def::cell1(w221);
     let (w222, [w474, w476]) = tables::nesc_f16_aero_dlda_table_def::lookup_at(
         w62,
-        cell103_0,
+        cell101_0,
         w221,
-        cell296_1,
+        cell292_1,
     );
     let w223 = w147 * w222;
     let w224 = w211 + w223;
     let (w225, [w481, w483]) = tables::nesc_f16_aero_dldr_table_def::lookup_at(
         w62,
-        cell103_0,
+        cell101_0,
         w221,
-        cell296_1,
+        cell292_1,
     );
     let w226 = w151 * w225;
     let w227 = w224 + w226;
-    let (w228, [w491]) = tables::nesc_f16_aero_clp_table_def::lookup_at(w62, cell103_0);
+    let (w228, [w491]) = tables::nesc_f16_aero_clp_table_def::lookup_at(w62, cell101_0);
     let w229 = x_p * w228;
-    let (w230, [w494]) = tables::nesc_f16_aero_clr_table_def::lookup_at(w62, cell103_0);
+    let (w230, [w494]) = tables::nesc_f16_aero_clr_table_def::lookup_at(w62, cell101_0);
     let w231 = x_r * w230;
     let w232 = w229 + w231;
     let w233 = w154 * w232;
@@ -3766,9 +3774,9 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w245 = w244 * T::literal(85552.11253971136f64);
     let (w246, [w506, w508]) = tables::nesc_f16_aero_cn0_table_def::lookup_at(
         w62,
-        cell103_0,
+        cell101_0,
         w206,
-        cell279_1,
+        cell275_1,
     );
     let w247 = -w246;
     let w248 = if w193 { w247 } else { T::zero() };
@@ -3776,23 +3784,23 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w250 = w248 + w249;
     let (w251, [w515, w517]) = tables::nesc_f16_aero_dnda_table_def::lookup_at(
         w62,
-        cell103_0,
+        cell101_0,
         w221,
-        cell296_1,
+        cell292_1,
     );
     let w252 = w147 * w251;
     let w253 = w250 + w252;
     let (w254, [w522, w524]) = tables::nesc_f16_aero_dndr_table_def::lookup_at(
         w62,
-        cell103_0,
+        cell101_0,
         w221,
-        cell296_1,
+        cell292_1,
     );
     let w255 = w151 * w254;
     let w256 = w253 + w255;
-    let (w257, [w532]) = tables::nesc_f16_aero_cnp_table_def::lookup_at(w62, cell103_0);
+    let (w257, [w532]) = tables::nesc_f16_aero_cnp_table_def::lookup_at(w62, cell101_0);
     let w258 = x_p * w257;
-    let (w259, [w535]) = tables::nesc_f16_aero_cnr_table_def::lookup_at(w62, cell103_0);
+    let (w259, [w535]) = tables::nesc_f16_aero_cnr_table_def::lookup_at(w62, cell101_0);
     let w260 = x_r * w259;
     let w261 = w258 + w260;
     let w262 = w154 * w261;
@@ -3812,14 +3820,14 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w276 = w269 - w275;
     let w277 = w276 * T::literal(-1331.4132252614352f64);
     let w278 = w245 - w277;
-    let w279 = w278 * T::literal(9.093407970948429e-10f64);
+    let w279 = w278 / T::literal(1099697718.6053839f64);
     let (w280, [w551, w553]) = tables::nesc_f16_aero_cm0_table_def::lookup_at(
         w62,
-        cell103_0,
+        cell101_0,
         w73,
-        cell103_1,
+        cell101_1,
     );
-    let (w281, [w559]) = tables::nesc_f16_aero_cmq_table_def::lookup_at(w62, cell103_0);
+    let (w281, [w559]) = tables::nesc_f16_aero_cmq_table_def::lookup_at(w62, cell101_0);
     let w282 = w84 * w281;
     let w283 = w280 + w282;
     let w284 = w283 * T::literal(3.450336f64);
@@ -3830,11 +3838,11 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w289 = x_p * w239;
     let w290 = w288 - w289;
     let w291 = w287 - w290;
-    let w292 = w291 * T::literal(0.000013214644162347536f64);
+    let w292 = w291 / T::literal(75673.62296816878f64);
     let w293 = w276 * T::literal(12874.847237354978f64);
     let w294 = w244 * T::literal(-1331.4132252614352f64);
     let w295 = w293 - w294;
-    let w296 = w295 * T::literal(9.093407970948429e-10f64);
+    let w296 = w295 / T::literal(1099697718.6053839f64);
     let w297 = x_q * w164;
     let w298 = x_r * w165;
     let w299 = w297 + w298;
@@ -5140,7 +5148,7 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w5 = L::less(w4, L::splat(T::literal(11000.0f64)));
     let w6 = w3 * L::splat(T::literal(-0.0065f64));
     let w7 = L::splat(T::literal(288.15f64)) - w6;
-    let w8 = w7 * L::splat(T::literal(0.00347041471455839f64));
+    let w8 = w7 / L::splat(T::literal(288.15f64));
     let w9 = if L::any(w5) {
         let w10 = L::zip(
             w8,
@@ -5156,14 +5164,14 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w13 = L::less(w4, L::splat(T::literal(20000.0f64)));
     let w14 = w3 + L::splat(T::literal(11000.0f64));
     let w15 = w14 * L::splat(T::literal(-9.80665f64));
-    let w16 = w15 * L::splat(T::literal(0.000016079754479662522f64));
+    let w16 = w15 / L::splat(T::literal(62190.00428549999f64));
     let w17 = -w16;
     let w18 = L::map(w17, |a| a.exp());
     let w19 = L::not(w13);
     let w20 = w3 + L::splat(T::literal(20000.0f64));
     let w21 = w20 * L::splat(T::literal(0.001f64));
     let w22 = L::splat(T::literal(216.64999999999998f64)) - w21;
-    let w23 = w22 * L::splat(T::literal(0.004615739672282484f64));
+    let w23 = w22 / L::splat(T::literal(216.64999999999998f64));
     let w24 = if L::any(w12) {
         let w25 = w18 * L::splat(T::literal(22632.040095007793f64));
         let w26 = L::select(w13, w25, L::splat(T::zero()));
@@ -5208,7 +5216,7 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w49 = w47 * w48;
     let w50 = w49 * L::splat(T::literal(27.870912f64));
     let w51 = L::poly_atan2(x_w, x_u);
-    let w52 = w51 * L::splat(T::literal(57.29577951308232f64));
+    let w52 = w51 / L::splat(T::literal(0.017453292519943295f64));
     let w53 = L::less(w52, L::splat(T::literal(-10.0f64)));
     let w54 = L::select(w53, L::splat(T::literal(-10.0f64)), L::splat(T::zero()));
     let w55 = L::not(w53);
@@ -5219,7 +5227,7 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w60 = w57 + w59;
     let w61 = L::select(w55, w60, L::splat(T::zero()));
     let w62 = w54 + w61;
-    let w63 = u_elevator * L::splat(T::literal(57.29577951308232f64));
+    let w63 = u_elevator / L::splat(T::literal(0.017453292519943295f64));
     let w64 = L::less(w63, L::splat(T::literal(-24.0f64)));
     let w65 = L::select(w64, L::splat(T::literal(-24.0f64)), L::splat(T::zero()));
     let w66 = L::not(w64);
@@ -5234,7 +5242,7 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
         [w62, w73],
         |[a0, a1]| tables::nesc_f16_aero_cx_table_def::lookup(a0, a1),
     );
-    let w75 = w47 * L::splat(T::literal(3.280839895013123f64));
+    let w75 = w47 / L::splat(T::literal(0.3048f64));
     let w76 = L::less(w75, L::splat(T::literal(0.1f64)));
     let w77 = L::select(w76, L::splat(T::literal(0.1f64)), L::splat(T::zero()));
     let w78 = L::not(w76);
@@ -5253,7 +5261,7 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w88 = w50 * w87;
     let w89 = u_throttle * L::splat(T::literal(100.0f64));
     let w90 = L::less(w89, L::splat(T::literal(50.0f64)));
-    let w91 = x_z_d * L::splat(T::literal(3.280839895013123f64));
+    let w91 = x_z_d / L::splat(T::literal(0.3048f64));
     let w92 = -w91;
     let w93 = L::less(w92, L::splat(T::zero()));
     let w94 = L::not(w93);
@@ -5284,10 +5292,14 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
         |[a0, a1]| tables::nesc_f16_prop_t_mil_table::lookup(a0, a1),
     );
     let w115 = w114 - w113;
-    let w116 = w89 * w115;
-    let w117 = w116 * L::splat(T::literal(0.02f64));
-    let w118 = w113 + w117;
-    let w119 = L::select(w90, w118, L::splat(T::zero()));
+    let w116 = if L::any(w90) {
+        let w117 = w89 * w115;
+        let w118 = w117 / L::splat(T::literal(50.0f64));
+        let w119 = w113 + w118;
+        L::select(w90, w119, L::splat(T::zero()))
+    } else {
+        L::splat(T::zero())
+    };
     let w120 = L::not(w90);
     let w121 = w89 - L::splat(T::literal(50.0f64));
     let (w122, [w392, w394]) = L::lookup(
@@ -5295,11 +5307,15 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
         |[a0, a1]| tables::nesc_f16_prop_t_max_table::lookup(a0, a1),
     );
     let w123 = w122 - w114;
-    let w124 = w121 * w123;
-    let w125 = w124 * L::splat(T::literal(0.02f64));
-    let w126 = w114 + w125;
-    let w127 = L::select(w120, w126, L::splat(T::zero()));
-    let w128 = w119 + w127;
+    let w124 = if L::any(w120) {
+        let w125 = w121 * w123;
+        let w126 = w125 / L::splat(T::literal(50.0f64));
+        let w127 = w114 + w126;
+        L::select(w120, w127, L::splat(T::zero()))
+    } else {
+        L::splat(T::zero())
+    };
+    let w128 = w116 + w124;
     let w129 = w128 * L::splat(T::literal(4.4482216152605f64));
     let w130 = w88 + w129;
     let w131 = L::splat(T::one()) / p_mass;
@@ -5314,14 +5330,14 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w141 = L::splat(T::one()) / w47;
     let w142 = x_v * w141;
     let w143 = L::poly_asin(w142);
-    let w144 = w143 * L::splat(T::literal(57.29577951308232f64));
+    let w144 = w143 / L::splat(T::literal(0.017453292519943295f64));
     let w145 = w144 * L::splat(T::literal(-0.02f64));
-    let w146 = u_aileron * L::splat(T::literal(57.29577951308232f64));
-    let w147 = w146 * L::splat(T::literal(0.05f64));
+    let w146 = u_aileron / L::splat(T::literal(0.017453292519943295f64));
+    let w147 = w146 / L::splat(T::literal(20.0f64));
     let w148 = w147 * L::splat(T::literal(0.021f64));
     let w149 = w145 + w148;
-    let w150 = u_rudder * L::splat(T::literal(57.29577951308232f64));
-    let w151 = w150 * L::splat(T::literal(0.03333333333333333f64));
+    let w150 = u_rudder / L::splat(T::literal(0.017453292519943295f64));
+    let w151 = w150 / L::splat(T::literal(30.0f64));
     let w152 = w151 * L::splat(T::literal(0.086f64));
     let w153 = w149 + w152;
     let w154 = w82 * L::splat(T::literal(30.0f64));
@@ -5352,11 +5368,11 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
         [w62],
         |[a0]| tables::nesc_f16_aero_cz0_table_def::lookup(a0),
     );
-    let w174 = w144 * L::splat(T::literal(0.017453292500000002f64));
+    let w174 = w144 / L::splat(T::literal(57.29577957855229f64));
     let w175 = w174 * w174;
     let w176 = L::splat(T::one()) - w175;
     let w177 = w173 * w176;
-    let w178 = w63 * L::splat(T::literal(0.04f64));
+    let w178 = w63 / L::splat(T::literal(25.0f64));
     let w179 = w178 * L::splat(T::literal(-0.19f64));
     let w180 = w177 + w179;
     let (w181, [w446]) = L::lookup(
@@ -5490,7 +5506,7 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w276 = w269 - w275;
     let w277 = w276 * L::splat(T::literal(-1331.4132252614352f64));
     let w278 = w245 - w277;
-    let w279 = w278 * L::splat(T::literal(9.093407970948429e-10f64));
+    let w279 = w278 / L::splat(T::literal(1099697718.6053839f64));
     let (w280, [w551, w553]) = L::lookup(
         [w62, w73],
         |[a0, a1]| tables::nesc_f16_aero_cm0_table_def::lookup(a0, a1),
@@ -5509,11 +5525,11 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w289 = x_p * w239;
     let w290 = w288 - w289;
     let w291 = w287 - w290;
-    let w292 = w291 * L::splat(T::literal(0.000013214644162347536f64));
+    let w292 = w291 / L::splat(T::literal(75673.62296816878f64));
     let w293 = w276 * L::splat(T::literal(12874.847237354978f64));
     let w294 = w244 * L::splat(T::literal(-1331.4132252614352f64));
     let w295 = w293 - w294;
-    let w296 = w295 * L::splat(T::literal(9.093407970948429e-10f64));
+    let w296 = w295 / L::splat(T::literal(1099697718.6053839f64));
     let w297 = x_q * w164;
     let w298 = x_r * w165;
     let w299 = w297 + w298;

@@ -543,7 +543,7 @@ pub mod tables {
 /// Reads `x` (inputs of prop.dml in SI (DAVE-ML varIDs: PWR, ALT, RMACH)); writes `y` (outputs of prop.dml in SI (varIDs: FEX, FEY, FEZ, TEL, TEM, TEN)).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 35 — 8 if_else_zero, 6 mul, 5 add, 5 lt, 5 not, 3 sub, 3 table.
+/// Operations: 35 — 8 if_else_zero, 5 add, 5 lt, 5 not, 3 div, 3 mul, 3 sub, 3 table.
 ///
 /// IR instructions before optimization: 50.
 ///
@@ -554,7 +554,7 @@ pub fn nesc_f16_prop<T: crate::Real>(x: &[T; 3], y: &mut [T; 6]) {
     let x_altitudemsl = x[1];
     let x_mach = x[2];
     let w0 = x_powerleverangle < T::literal(50.0f64);
-    let w1 = x_altitudemsl * T::literal(3.280839895013123f64);
+    let w1 = x_altitudemsl / T::literal(0.3048f64);
     let w2 = w1 < T::zero();
     let w3 = !w2;
     let w4 = T::literal(50000.0f64) < w1;
@@ -588,7 +588,7 @@ pub fn nesc_f16_prop<T: crate::Real>(x: &[T; 3], y: &mut [T; 6]) {
         );
         let w21 = w18 - w20;
         let w22 = x_powerleverangle * w21;
-        let w23 = w22 * T::literal(0.02f64);
+        let w23 = w22 / T::literal(50.0f64);
         let w24 = w20 + w23;
         w24
     } else {
@@ -605,7 +605,7 @@ pub fn nesc_f16_prop<T: crate::Real>(x: &[T; 3], y: &mut [T; 6]) {
         );
         let w29 = w28 - w18;
         let w30 = w27 * w29;
-        let w31 = w30 * T::literal(0.02f64);
+        let w31 = w30 / T::literal(50.0f64);
         let w32 = w18 + w31;
         w32
     } else {
@@ -697,7 +697,7 @@ fn nesc_f16_prop_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
     let x_altitudemsl = L::load(&x[1]);
     let x_mach = L::load(&x[2]);
     let w0 = L::less(x_powerleverangle, L::splat(T::literal(50.0f64)));
-    let w1 = x_altitudemsl * L::splat(T::literal(3.280839895013123f64));
+    let w1 = x_altitudemsl / L::splat(T::literal(0.3048f64));
     let w2 = L::less(w1, L::splat(T::zero()));
     let w3 = L::not(w2);
     let w4 = L::less(L::splat(T::literal(50000.0f64)), w1);
@@ -725,7 +725,7 @@ fn nesc_f16_prop_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
         );
         let w21 = w18 - w20;
         let w22 = x_powerleverangle * w21;
-        let w23 = w22 * L::splat(T::literal(0.02f64));
+        let w23 = w22 / L::splat(T::literal(50.0f64));
         let w24 = w20 + w23;
         L::select(w0, w24, L::splat(T::zero()))
     } else {
@@ -740,7 +740,7 @@ fn nesc_f16_prop_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
         );
         let w29 = w28 - w18;
         let w30 = w27 * w29;
-        let w31 = w30 * L::splat(T::literal(0.02f64));
+        let w31 = w30 / L::splat(T::literal(50.0f64));
         let w32 = w18 + w31;
         L::select(w25, w32, L::splat(T::zero()))
     } else {

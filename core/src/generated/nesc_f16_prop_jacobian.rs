@@ -540,7 +540,7 @@ pub mod tables {
 /// Reads `x` (inputs of prop.dml in SI (DAVE-ML varIDs: PWR, ALT, RMACH)); writes `dy_dx` (Jacobian of the outputs with respect to the inputs (SI)).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 54 — 16 if_else_zero, 12 mul, 8 add, 5 lt, 5 not, 5 sub, 3 table.
+/// Operations: 54 — 16 if_else_zero, 11 mul, 8 add, 5 lt, 5 not, 5 sub, 3 table, 1 div.
 ///
 /// IR instructions before optimization: 74.
 #[inline]
@@ -550,7 +550,7 @@ pub fn nesc_f16_prop_jacobian<T: crate::Real>(x: &[T; 3], dy_dx: &mut [T; 3]) {
     let x_mach = x[2];
     let w0 = x_powerleverangle < T::literal(50.0f64);
     let w1 = !w0;
-    let w2 = x_altitudemsl * T::literal(3.280839895013123f64);
+    let w2 = x_altitudemsl / T::literal(0.3048f64);
     let w3 = w2 < T::zero();
     let w4 = !w3;
     let w5 = T::literal(50000.0f64) < w2;
@@ -702,7 +702,7 @@ fn nesc_f16_prop_jacobian_batch_lanes<
     let x_mach = L::load(&x[2]);
     let w0 = L::less(x_powerleverangle, L::splat(T::literal(50.0f64)));
     let w1 = L::not(w0);
-    let w2 = x_altitudemsl * L::splat(T::literal(3.280839895013123f64));
+    let w2 = x_altitudemsl / L::splat(T::literal(0.3048f64));
     let w3 = L::less(w2, L::splat(T::zero()));
     let w4 = L::not(w3);
     let w5 = L::less(L::splat(T::literal(50000.0f64)), w2);

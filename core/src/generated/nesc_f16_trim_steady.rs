@@ -3342,11 +3342,11 @@ pub mod tables {
 /// Reads `z` (trim unknowns: angle of attack, sideslip, throttle, elevator, aileron, rudder), `c` (flight condition: true airspeed, altitude, flight-path angle, turn rate, pull-up pitch rate) and `p` (centre of mass (% MAC; moments transferred from 35 %), mass, gravity); writes `r` (steady-flight residual), `dr_dz` (Jacobian of the residual with respect to the unknowns) and `x_trim` (the state the residual was evaluated at (position and heading zero)).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 1227 — 634 mul, 243 add, 115 sub, 89 if_else_zero, 21 neg, 21 table, 19 inv, 19 sq, 17 lt, 17 not, 15 twice, 7 sqrt, 3 atan2, 2 constpow, 2 sin_cos, 1 asin, 1 exp, 1 sin.
+/// Operations: 1227 — 615 mul, 243 add, 115 sub, 89 if_else_zero, 21 neg, 21 table, 19 div, 19 inv, 19 sq, 17 lt, 17 not, 15 twice, 7 sqrt, 3 atan2, 2 constpow, 2 sin_cos, 1 asin, 1 exp, 1 sin.
 ///
 /// IR instructions before optimization: 1436.
 ///
-/// Branches: 4 `if_else_zero` emitted as real branches, 14 operations sunk into them (computed only when taken).
+/// Branches: 6 `if_else_zero` emitted as real branches, 20 operations sunk into them (computed only when taken).
 #[inline]
 pub fn nesc_f16_trim_steady<T: crate::Real>(
     z: &[T; 6],
@@ -3378,7 +3378,7 @@ pub fn nesc_f16_trim_steady<T: crate::Real>(
     let w5 = w3 * T::literal(-0.0065f64);
     let w6 = w5 + T::literal(288.15f64);
     let w7 = if w4 {
-        let w8 = w6 * T::literal(0.00347041471455839f64);
+        let w8 = w6 / T::literal(288.15f64);
         let w9 = w8.exp_log_pow(T::literal(5.255879812716677f64));
         let w10 = w9 * T::literal(101325.0f64);
         w10
@@ -3395,7 +3395,7 @@ pub fn nesc_f16_trim_steady<T: crate::Real>(
         let w18 = if w12 {
             let w19 = w3 - T::literal(11000.0f64);
             let w20 = w19 * T::literal(-9.80665f64);
-            let w21 = w20 * T::literal(0.000016079754479662522f64);
+            let w21 = w20 / T::literal(62190.00428549999f64);
             let w22 = w21.exp();
             let w23 = w22 * T::literal(22632.040095007793f64);
             w23
@@ -3403,7 +3403,7 @@ pub fn nesc_f16_trim_steady<T: crate::Real>(
             T::zero()
         };
         let w24 = if w13 {
-            let w25 = w16 * T::literal(0.004615739672282484f64);
+            let w25 = w16 / T::literal(216.64999999999998f64);
             let w26 = w25.exp_log_pow(T::literal(-34.1632187826584f64));
             let w27 = w26 * T::literal(5474.877424281044f64);
             w27
@@ -3443,7 +3443,7 @@ pub fn nesc_f16_trim_steady<T: crate::Real>(
     let w56 = w54 * w55;
     let w57 = w56 * T::literal(27.870912f64);
     let w58 = w51.poly_atan2(w45);
-    let w59 = w58 * T::literal(57.29577951308232f64);
+    let w59 = w58 / T::literal(0.017453292519943295f64);
     let w60 = w59 < T::literal(-10.0f64);
     let w61 = if w60 { T::literal(-10.0f64) } else { T::zero() };
     let w62 = !w60;
@@ -3454,7 +3454,7 @@ pub fn nesc_f16_trim_steady<T: crate::Real>(
     let w67 = w64 + w66;
     let w68 = if w62 { w67 } else { T::zero() };
     let w69 = w61 + w68;
-    let w70 = z_elevator * T::literal(57.29577951308232f64);
+    let w70 = z_elevator / T::literal(0.017453292519943295f64);
     let w71 = w70 < T::literal(-24.0f64);
     let w72 = if w71 { T::literal(-24.0f64) } else { T::zero() };
     let w73 = !w71;
@@ -3465,13 +3465,13 @@ pub fn nesc_f16_trim_steady<T: crate::Real>(
     let w78 = w75 + w77;
     let w79 = if w73 { w78 } else { T::zero() };
     let w80 = w72 + w79;
-    let cell112_0 = tables::nesc_f16_aero_cx_table_def::cell0(w69);
-    let cell112_1 = tables::nesc_f16_aero_cx_table_def::cell1(w80);
+    let cell110_0 = tables::nesc_f16_aero_cx_table_def::cell0(w69);
+    let cell110_1 = tables::nesc_f16_aero_cx_table_def::cell1(w80);
     let (w81, [w394, w396]) = tables::nesc_f16_aero_cx_table_def::lookup_at(
         w69,
-        cell112_0,
+        cell110_0,
         w80,
-        cell112_1,
+        cell110_1,
     );
     let w82 = c_v * c_psi_dot;
     let w83 = T::one() / p_g;
@@ -3541,7 +3541,7 @@ pub fn nesc_f16_trim_steady<T: crate::Real>(
     let w147 = w134 * w145;
     let w148 = w125 * w147;
     let w149 = w148 + c_q_pull;
-    let w150 = w54 * T::literal(3.280839895013123f64);
+    let w150 = w54 / T::literal(0.3048f64);
     let w151 = w150 < T::literal(0.1f64);
     let w152 = if w151 { T::literal(0.1f64) } else { T::zero() };
     let w153 = !w151;
@@ -3551,13 +3551,13 @@ pub fn nesc_f16_trim_steady<T: crate::Real>(
     let w157 = T::one() / w156;
     let w158 = w149 * w157;
     let w159 = w158 * T::literal(11.32f64);
-    let (w160, [w467]) = tables::nesc_f16_aero_cxq_table_def::lookup_at(w69, cell112_0);
+    let (w160, [w467]) = tables::nesc_f16_aero_cxq_table_def::lookup_at(w69, cell110_0);
     let w161 = w159 * w160;
     let w162 = w81 + w161;
     let w163 = w57 * w162;
     let w164 = z_throttle * T::literal(100.0f64);
     let w165 = w164 < T::literal(50.0f64);
-    let w166 = c_h * T::literal(3.280839895013123f64);
+    let w166 = c_h / T::literal(0.3048f64);
     let w167 = w166 < T::zero();
     let w168 = !w167;
     let w169 = T::literal(50000.0f64) < w166;
@@ -3578,39 +3578,47 @@ pub fn nesc_f16_trim_steady<T: crate::Real>(
     let w184 = if w183 { w178 } else { T::zero() };
     let w185 = w182 + w184;
     let w186 = if w180 { w185 } else { T::zero() };
-    let cell235_0 = tables::nesc_f16_prop_t_idle_table::cell0(w174);
-    let cell235_1 = tables::nesc_f16_prop_t_idle_table::cell1(w186);
+    let cell233_0 = tables::nesc_f16_prop_t_idle_table::cell0(w174);
+    let cell233_1 = tables::nesc_f16_prop_t_idle_table::cell1(w186);
     let (w187, [w477, w479]) = tables::nesc_f16_prop_t_idle_table::lookup_at(
         w174,
-        cell235_0,
+        cell233_0,
         w186,
-        cell235_1,
+        cell233_1,
     );
     let (w188, [w482, w484]) = tables::nesc_f16_prop_t_mil_table::lookup_at(
         w174,
-        cell235_0,
+        cell233_0,
         w186,
-        cell235_1,
+        cell233_1,
     );
     let w189 = w188 - w187;
-    let w190 = w164 * w189;
-    let w191 = w190 * T::literal(0.02f64);
-    let w192 = w187 + w191;
-    let w193 = if w165 { w192 } else { T::zero() };
+    let w190 = if w165 {
+        let w191 = w164 * w189;
+        let w192 = w191 / T::literal(50.0f64);
+        let w193 = w187 + w192;
+        w193
+    } else {
+        T::zero()
+    };
     let w194 = !w165;
     let w195 = w164 - T::literal(50.0f64);
     let (w196, [w492, w494]) = tables::nesc_f16_prop_t_max_table::lookup_at(
         w174,
-        cell235_0,
+        cell233_0,
         w186,
-        cell235_1,
+        cell233_1,
     );
     let w197 = w196 - w188;
-    let w198 = w195 * w197;
-    let w199 = w198 * T::literal(0.02f64);
-    let w200 = w188 + w199;
-    let w201 = if w194 { w200 } else { T::zero() };
-    let w202 = w193 + w201;
+    let w198 = if w194 {
+        let w199 = w195 * w197;
+        let w200 = w199 / T::literal(50.0f64);
+        let w201 = w188 + w200;
+        w201
+    } else {
+        T::zero()
+    };
+    let w202 = w190 + w198;
     let w203 = w202 * T::literal(4.4482216152605f64);
     let w204 = w163 + w203;
     let w205 = T::one() / p_mass;
@@ -3626,20 +3634,20 @@ pub fn nesc_f16_trim_steady<T: crate::Real>(
     let w215 = T::one() / w54;
     let w216 = w47 * w215;
     let w217 = w216.poly_asin();
-    let w218 = w217 * T::literal(57.29577951308232f64);
+    let w218 = w217 / T::literal(0.017453292519943295f64);
     let w219 = w218 * T::literal(-0.02f64);
-    let w220 = z_aileron * T::literal(57.29577951308232f64);
-    let w221 = w220 * T::literal(0.05f64);
+    let w220 = z_aileron / T::literal(0.017453292519943295f64);
+    let w221 = w220 / T::literal(20.0f64);
     let w222 = w221 * T::literal(0.021f64);
     let w223 = w219 + w222;
-    let w224 = z_rudder * T::literal(57.29577951308232f64);
-    let w225 = w224 * T::literal(0.03333333333333333f64);
+    let w224 = z_rudder / T::literal(0.017453292519943295f64);
+    let w225 = w224 / T::literal(30.0f64);
     let w226 = w225 * T::literal(0.086f64);
     let w227 = w223 + w226;
     let w228 = w157 * T::literal(30.0f64);
-    let (w229, [w524]) = tables::nesc_f16_aero_cyr_table_def::lookup_at(w69, cell112_0);
+    let (w229, [w524]) = tables::nesc_f16_aero_cyr_table_def::lookup_at(w69, cell110_0);
     let w230 = w211 * w229;
-    let (w231, [w529]) = tables::nesc_f16_aero_cyp_table_def::lookup_at(w69, cell112_0);
+    let (w231, [w529]) = tables::nesc_f16_aero_cyp_table_def::lookup_at(w69, cell110_0);
     let w232 = c_psi_dot * w146;
     let w233 = w231 * w232;
     let w234 = w230 - w233;
@@ -3654,15 +3662,15 @@ pub fn nesc_f16_trim_steady<T: crate::Real>(
     let w243 = w51 * w232;
     let w244 = w242 + w243;
     let w245 = w241 - w244;
-    let (w246, [w564]) = tables::nesc_f16_aero_cz0_table_def::lookup_at(w69, cell112_0);
-    let w247 = w218 * T::literal(0.017453292500000002f64);
+    let (w246, [w564]) = tables::nesc_f16_aero_cz0_table_def::lookup_at(w69, cell110_0);
+    let w247 = w218 / T::literal(57.29577957855229f64);
     let w248 = w247 * w247;
     let w249 = T::one() - w248;
     let w250 = w246 * w249;
-    let w251 = w70 * T::literal(0.04f64);
+    let w251 = w70 / T::literal(25.0f64);
     let w252 = w251 * T::literal(-0.19f64);
     let w253 = w250 + w252;
-    let (w254, [w573]) = tables::nesc_f16_aero_czq_table_def::lookup_at(w69, cell112_0);
+    let (w254, [w573]) = tables::nesc_f16_aero_czq_table_def::lookup_at(w69, cell110_0);
     let w255 = w159 * w254;
     let w256 = w253 + w255;
     let w257 = w57 * w256;
@@ -3688,12 +3696,12 @@ pub fn nesc_f16_trim_steady<T: crate::Real>(
     let w277 = if w276 { w271 } else { T::zero() };
     let w278 = w275 + w277;
     let w279 = if w273 { w278 } else { T::zero() };
-    let cell350_1 = tables::nesc_f16_aero_cl0_table_def::cell1(w279);
+    let cell346_1 = tables::nesc_f16_aero_cl0_table_def::cell1(w279);
     let (w280, [w599, w601]) = tables::nesc_f16_aero_cl0_table_def::lookup_at(
         w69,
-        cell112_0,
+        cell110_0,
         w279,
-        cell350_1,
+        cell346_1,
     );
     let w281 = -w280;
     let w282 = if w266 { w281 } else { T::zero() };
@@ -3709,26 +3717,26 @@ pub fn nesc_f16_trim_steady<T: crate::Real>(
     let w292 = w289 + w291;
     let w293 = if w287 { w292 } else { T::zero() };
     let w294 = w286 + w293;
-    let cell367_1 = tables::nesc_f16_aero_dlda_table_def::cell1(w294);
+    let cell363_1 = tables::nesc_f16_aero_dlda_table_def::cell1(w294);
     let (w295, [w610, w612]) = tables::nesc_f16_aero_dlda_table_def::lookup_at(
         w69,
-        cell112_0,
+        cell110_0,
         w294,
-        cell367_1,
+        cell363_1,
     );
     let w296 = w221 * w295;
     let w297 = w284 + w296;
     let (w298, [w617, w619]) = tables::nesc_f16_aero_dldr_table_def::lookup_at(
         w69,
-        cell112_0,
+        cell110_0,
         w294,
-        cell367_1,
+        cell363_1,
     );
     let w299 = w225 * w298;
     let w300 = w297 + w299;
-    let (w301, [w627]) = tables::nesc_f16_aero_clr_table_def::lookup_at(w69, cell112_0);
+    let (w301, [w627]) = tables::nesc_f16_aero_clr_table_def::lookup_at(w69, cell110_0);
     let w302 = w211 * w301;
-    let (w303, [w632]) = tables::nesc_f16_aero_clp_table_def::lookup_at(w69, cell112_0);
+    let (w303, [w632]) = tables::nesc_f16_aero_clp_table_def::lookup_at(w69, cell110_0);
     let w304 = w232 * w303;
     let w305 = w302 - w304;
     let w306 = w228 * w305;
@@ -3746,9 +3754,9 @@ pub fn nesc_f16_trim_steady<T: crate::Real>(
     let w318 = w317 * T::literal(85552.11253971136f64);
     let (w319, [w658, w660]) = tables::nesc_f16_aero_cn0_table_def::lookup_at(
         w69,
-        cell112_0,
+        cell110_0,
         w279,
-        cell350_1,
+        cell346_1,
     );
     let w320 = -w319;
     let w321 = if w266 { w320 } else { T::zero() };
@@ -3756,23 +3764,23 @@ pub fn nesc_f16_trim_steady<T: crate::Real>(
     let w323 = w321 + w322;
     let (w324, [w667, w669]) = tables::nesc_f16_aero_dnda_table_def::lookup_at(
         w69,
-        cell112_0,
+        cell110_0,
         w294,
-        cell367_1,
+        cell363_1,
     );
     let w325 = w221 * w324;
     let w326 = w323 + w325;
     let (w327, [w674, w676]) = tables::nesc_f16_aero_dndr_table_def::lookup_at(
         w69,
-        cell112_0,
+        cell110_0,
         w294,
-        cell367_1,
+        cell363_1,
     );
     let w328 = w225 * w327;
     let w329 = w326 + w328;
-    let (w330, [w684]) = tables::nesc_f16_aero_cnr_table_def::lookup_at(w69, cell112_0);
+    let (w330, [w684]) = tables::nesc_f16_aero_cnr_table_def::lookup_at(w69, cell110_0);
     let w331 = w211 * w330;
-    let (w332, [w689]) = tables::nesc_f16_aero_cnp_table_def::lookup_at(w69, cell112_0);
+    let (w332, [w689]) = tables::nesc_f16_aero_cnp_table_def::lookup_at(w69, cell110_0);
     let w333 = w232 * w332;
     let w334 = w331 - w333;
     let w335 = w228 * w334;
@@ -3792,14 +3800,14 @@ pub fn nesc_f16_trim_steady<T: crate::Real>(
     let w349 = w342 + w348;
     let w350 = w349 * T::literal(-1331.4132252614352f64);
     let w351 = w318 - w350;
-    let w352 = w351 * T::literal(9.093407970948429e-10f64);
+    let w352 = w351 / T::literal(1099697718.6053839f64);
     let (w353, [w718, w720]) = tables::nesc_f16_aero_cm0_table_def::lookup_at(
         w69,
-        cell112_0,
+        cell110_0,
         w80,
-        cell112_1,
+        cell110_1,
     );
-    let (w354, [w724]) = tables::nesc_f16_aero_cmq_table_def::lookup_at(w69, cell112_0);
+    let (w354, [w724]) = tables::nesc_f16_aero_cmq_table_def::lookup_at(w69, cell110_0);
     let w355 = w159 * w354;
     let w356 = w353 + w355;
     let w357 = w356 * T::literal(3.450336f64);
@@ -3810,11 +3818,11 @@ pub fn nesc_f16_trim_steady<T: crate::Real>(
     let w362 = w232 * w312;
     let w363 = w361 + w362;
     let w364 = w360 - w363;
-    let w365 = w364 * T::literal(0.000013214644162347536f64);
+    let w365 = w364 / T::literal(75673.62296816878f64);
     let w366 = w349 * T::literal(12874.847237354978f64);
     let w367 = w317 * T::literal(-1331.4132252614352f64);
     let w368 = w366 - w367;
-    let w369 = w368 * T::literal(9.093407970948429e-10f64);
+    let w369 = w368 / T::literal(1099697718.6053839f64);
     let w370 = w51 + w51;
     let w371 = w45 * w370;
     let w372 = w45 + w45;
@@ -4868,7 +4876,7 @@ fn nesc_f16_trim_steady_batch_lanes<
     let w5 = w3 * L::splat(T::literal(-0.0065f64));
     let w6 = w5 + L::splat(T::literal(288.15f64));
     let w7 = if L::any(w4) {
-        let w8 = w6 * L::splat(T::literal(0.00347041471455839f64));
+        let w8 = w6 / L::splat(T::literal(288.15f64));
         let w9 = L::zip(
             w8,
             L::splat(T::literal(5.255879812716677f64)),
@@ -4889,7 +4897,7 @@ fn nesc_f16_trim_steady_batch_lanes<
         let w18 = if L::any(w12) {
             let w19 = w3 - L::splat(T::literal(11000.0f64));
             let w20 = w19 * L::splat(T::literal(-9.80665f64));
-            let w21 = w20 * L::splat(T::literal(0.000016079754479662522f64));
+            let w21 = w20 / L::splat(T::literal(62190.00428549999f64));
             let w22 = L::map(w21, |a| a.exp());
             let w23 = w22 * L::splat(T::literal(22632.040095007793f64));
             L::select(w12, w23, L::splat(T::zero()))
@@ -4897,7 +4905,7 @@ fn nesc_f16_trim_steady_batch_lanes<
             L::splat(T::zero())
         };
         let w24 = if L::any(w13) {
-            let w25 = w16 * L::splat(T::literal(0.004615739672282484f64));
+            let w25 = w16 / L::splat(T::literal(216.64999999999998f64));
             let w26 = L::zip(
                 w25,
                 L::splat(T::literal(-34.1632187826584f64)),
@@ -4945,7 +4953,7 @@ fn nesc_f16_trim_steady_batch_lanes<
     let w56 = w54 * w55;
     let w57 = w56 * L::splat(T::literal(27.870912f64));
     let w58 = L::poly_atan2(w51, w45);
-    let w59 = w58 * L::splat(T::literal(57.29577951308232f64));
+    let w59 = w58 / L::splat(T::literal(0.017453292519943295f64));
     let w60 = L::less(w59, L::splat(T::literal(-10.0f64)));
     let w61 = L::select(w60, L::splat(T::literal(-10.0f64)), L::splat(T::zero()));
     let w62 = L::not(w60);
@@ -4956,7 +4964,7 @@ fn nesc_f16_trim_steady_batch_lanes<
     let w67 = w64 + w66;
     let w68 = L::select(w62, w67, L::splat(T::zero()));
     let w69 = w61 + w68;
-    let w70 = z_elevator * L::splat(T::literal(57.29577951308232f64));
+    let w70 = z_elevator / L::splat(T::literal(0.017453292519943295f64));
     let w71 = L::less(w70, L::splat(T::literal(-24.0f64)));
     let w72 = L::select(w71, L::splat(T::literal(-24.0f64)), L::splat(T::zero()));
     let w73 = L::not(w71);
@@ -5039,7 +5047,7 @@ fn nesc_f16_trim_steady_batch_lanes<
     let w147 = w134 * w145;
     let w148 = w125 * w147;
     let w149 = w148 + c_q_pull;
-    let w150 = w54 * L::splat(T::literal(3.280839895013123f64));
+    let w150 = w54 / L::splat(T::literal(0.3048f64));
     let w151 = L::less(w150, L::splat(T::literal(0.1f64)));
     let w152 = L::select(w151, L::splat(T::literal(0.1f64)), L::splat(T::zero()));
     let w153 = L::not(w151);
@@ -5058,7 +5066,7 @@ fn nesc_f16_trim_steady_batch_lanes<
     let w163 = w57 * w162;
     let w164 = z_throttle * L::splat(T::literal(100.0f64));
     let w165 = L::less(w164, L::splat(T::literal(50.0f64)));
-    let w166 = c_h * L::splat(T::literal(3.280839895013123f64));
+    let w166 = c_h / L::splat(T::literal(0.3048f64));
     let w167 = L::less(w166, L::splat(T::zero()));
     let w168 = L::not(w167);
     let w169 = L::less(L::splat(T::literal(50000.0f64)), w166);
@@ -5088,10 +5096,14 @@ fn nesc_f16_trim_steady_batch_lanes<
         |[a0, a1]| tables::nesc_f16_prop_t_mil_table::lookup(a0, a1),
     );
     let w189 = w188 - w187;
-    let w190 = w164 * w189;
-    let w191 = w190 * L::splat(T::literal(0.02f64));
-    let w192 = w187 + w191;
-    let w193 = L::select(w165, w192, L::splat(T::zero()));
+    let w190 = if L::any(w165) {
+        let w191 = w164 * w189;
+        let w192 = w191 / L::splat(T::literal(50.0f64));
+        let w193 = w187 + w192;
+        L::select(w165, w193, L::splat(T::zero()))
+    } else {
+        L::splat(T::zero())
+    };
     let w194 = L::not(w165);
     let w195 = w164 - L::splat(T::literal(50.0f64));
     let (w196, [w492, w494]) = L::lookup(
@@ -5099,11 +5111,15 @@ fn nesc_f16_trim_steady_batch_lanes<
         |[a0, a1]| tables::nesc_f16_prop_t_max_table::lookup(a0, a1),
     );
     let w197 = w196 - w188;
-    let w198 = w195 * w197;
-    let w199 = w198 * L::splat(T::literal(0.02f64));
-    let w200 = w188 + w199;
-    let w201 = L::select(w194, w200, L::splat(T::zero()));
-    let w202 = w193 + w201;
+    let w198 = if L::any(w194) {
+        let w199 = w195 * w197;
+        let w200 = w199 / L::splat(T::literal(50.0f64));
+        let w201 = w188 + w200;
+        L::select(w194, w201, L::splat(T::zero()))
+    } else {
+        L::splat(T::zero())
+    };
+    let w202 = w190 + w198;
     let w203 = w202 * L::splat(T::literal(4.4482216152605f64));
     let w204 = w163 + w203;
     let w205 = L::splat(T::one()) / p_mass;
@@ -5119,14 +5135,14 @@ fn nesc_f16_trim_steady_batch_lanes<
     let w215 = L::splat(T::one()) / w54;
     let w216 = w47 * w215;
     let w217 = L::poly_asin(w216);
-    let w218 = w217 * L::splat(T::literal(57.29577951308232f64));
+    let w218 = w217 / L::splat(T::literal(0.017453292519943295f64));
     let w219 = w218 * L::splat(T::literal(-0.02f64));
-    let w220 = z_aileron * L::splat(T::literal(57.29577951308232f64));
-    let w221 = w220 * L::splat(T::literal(0.05f64));
+    let w220 = z_aileron / L::splat(T::literal(0.017453292519943295f64));
+    let w221 = w220 / L::splat(T::literal(20.0f64));
     let w222 = w221 * L::splat(T::literal(0.021f64));
     let w223 = w219 + w222;
-    let w224 = z_rudder * L::splat(T::literal(57.29577951308232f64));
-    let w225 = w224 * L::splat(T::literal(0.03333333333333333f64));
+    let w224 = z_rudder / L::splat(T::literal(0.017453292519943295f64));
+    let w225 = w224 / L::splat(T::literal(30.0f64));
     let w226 = w225 * L::splat(T::literal(0.086f64));
     let w227 = w223 + w226;
     let w228 = w157 * L::splat(T::literal(30.0f64));
@@ -5157,11 +5173,11 @@ fn nesc_f16_trim_steady_batch_lanes<
         [w69],
         |[a0]| tables::nesc_f16_aero_cz0_table_def::lookup(a0),
     );
-    let w247 = w218 * L::splat(T::literal(0.017453292500000002f64));
+    let w247 = w218 / L::splat(T::literal(57.29577957855229f64));
     let w248 = w247 * w247;
     let w249 = L::splat(T::one()) - w248;
     let w250 = w246 * w249;
-    let w251 = w70 * L::splat(T::literal(0.04f64));
+    let w251 = w70 / L::splat(T::literal(25.0f64));
     let w252 = w251 * L::splat(T::literal(-0.19f64));
     let w253 = w250 + w252;
     let (w254, [w573]) = L::lookup(
@@ -5295,7 +5311,7 @@ fn nesc_f16_trim_steady_batch_lanes<
     let w349 = w342 + w348;
     let w350 = w349 * L::splat(T::literal(-1331.4132252614352f64));
     let w351 = w318 - w350;
-    let w352 = w351 * L::splat(T::literal(9.093407970948429e-10f64));
+    let w352 = w351 / L::splat(T::literal(1099697718.6053839f64));
     let (w353, [w718, w720]) = L::lookup(
         [w69, w80],
         |[a0, a1]| tables::nesc_f16_aero_cm0_table_def::lookup(a0, a1),
@@ -5314,11 +5330,11 @@ fn nesc_f16_trim_steady_batch_lanes<
     let w362 = w232 * w312;
     let w363 = w361 + w362;
     let w364 = w360 - w363;
-    let w365 = w364 * L::splat(T::literal(0.000013214644162347536f64));
+    let w365 = w364 / L::splat(T::literal(75673.62296816878f64));
     let w366 = w349 * L::splat(T::literal(12874.847237354978f64));
     let w367 = w317 * L::splat(T::literal(-1331.4132252614352f64));
     let w368 = w366 - w367;
-    let w369 = w368 * L::splat(T::literal(9.093407970948429e-10f64));
+    let w369 = w368 / L::splat(T::literal(1099697718.6053839f64));
     let w370 = w51 + w51;
     let w371 = w45 * w370;
     let w372 = w45 + w45;

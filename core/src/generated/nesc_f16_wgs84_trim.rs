@@ -1607,11 +1607,11 @@ pub mod tables {
 /// Reads `z` (trim unknowns: pitch angle, throttle, elevator), `c` (flight condition: geodetic position, Earth-relative NED velocity, heading) and `p` (centre of mass (% MAC), mass); writes `r` (steady-flight residual (dV/dt, dv_D/dt, q̇)), `dr_dz` (Jacobian of the residual with respect to the unknowns) and `x_trim` (the 13-state the residual was evaluated at).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 1678 — 867 mul, 355 add, 217 sub, 73 twice, 40 if_else_zero, 29 inv, 21 sq, 17 neg, 12 lt, 12 not, 11 table, 10 sqrt, 5 sin_cos, 4 constpow, 1 asin, 1 atan2, 1 cos, 1 exp, 1 sin.
+/// Operations: 1678 — 847 mul, 355 add, 217 sub, 73 twice, 40 if_else_zero, 29 inv, 21 sq, 20 div, 17 neg, 12 lt, 12 not, 11 table, 10 sqrt, 5 sin_cos, 4 constpow, 1 asin, 1 atan2, 1 cos, 1 exp, 1 sin.
 ///
 /// IR instructions before optimization: 1802.
 ///
-/// Branches: 6 `if_else_zero` emitted as real branches, 23 operations sunk into them (computed only when taken).
+/// Branches: 8 `if_else_zero` emitted as real branches, 29 operations sunk into them (computed only when taken).
 #[inline]
 pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     z: &[T; 3],
@@ -1633,16 +1633,16 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     let c_psi = c[6];
     let p_cg = p[0];
     let p_mass = p[1];
-    let w0 = c_lon * T::literal(0.5f64);
+    let w0 = c_lon / T::literal(2.0f64);
     let (w1, w2) = w0.sin_cos();
     let w3 = c_lat + T::literal(1.5707963267948966f64);
-    let w4 = w3 * T::literal(0.5f64);
+    let w4 = w3 / T::literal(2.0f64);
     let w5 = -w4;
     let w6 = w5.sin();
     let w7 = w2 * w6;
-    let w8 = z_theta * T::literal(0.5f64);
+    let w8 = z_theta / T::literal(2.0f64);
     let (w9, w10) = w8.sin_cos();
-    let w11 = c_psi * T::literal(0.5f64);
+    let w11 = c_psi / T::literal(2.0f64);
     let (w12, w13) = w11.sin_cos();
     let w14 = w10 * w12;
     let w15 = w7 * w14;
@@ -1739,16 +1739,16 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     let w108 = w63 * w105;
     let w109 = w108 * w108;
     let w110 = w107 + w109;
-    let w111 = w110 * T::literal(2.458172257647332e-14f64);
+    let w111 = w110 / T::literal(40680631590769.0f64);
     let w112 = w103 * T::literal(0.9933056200098587f64);
     let w113 = c_h + w112;
     let w114 = w66 * w113;
     let w115 = w114 * T::literal(0.9933056200098587f64);
     let w116 = w114 * w115;
-    let w117 = w116 * T::literal(2.458172257647332e-14f64);
+    let w117 = w116 / T::literal(40680631590769.0f64);
     let w118 = w111 + w117;
     let w119 = w118 - T::literal(0.00004481472345240445f64);
-    let w120 = w119 * T::literal(0.16666666666666666f64);
+    let w120 = w119 / T::literal(6.0f64);
     let w121 = w111 * T::literal(0.00004481472345240445f64);
     let w122 = w117 * w121;
     let w123 = w120 * w120;
@@ -1801,7 +1801,7 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     let w170 = w168 * T::literal(-0.0065f64);
     let w171 = w170 + T::literal(288.15f64);
     let w172 = if w169 {
-        let w173 = w171 * T::literal(0.00347041471455839f64);
+        let w173 = w171 / T::literal(288.15f64);
         let w174 = w173.exp_log_pow(T::literal(5.255879812716677f64));
         let w175 = w174 * T::literal(101325.0f64);
         w175
@@ -1818,7 +1818,7 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
         let w183 = if w177 {
             let w184 = w168 - T::literal(11000.0f64);
             let w185 = w184 * T::literal(-9.80665f64);
-            let w186 = w185 * T::literal(0.000016079754479662522f64);
+            let w186 = w185 / T::literal(62190.00428549999f64);
             let w187 = w186.exp();
             let w188 = w187 * T::literal(22632.040095007793f64);
             w188
@@ -1826,7 +1826,7 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
             T::zero()
         };
         let w189 = if w178 {
-            let w190 = w181 * T::literal(0.004615739672282484f64);
+            let w190 = w181 / T::literal(216.64999999999998f64);
             let w191 = w190.exp_log_pow(T::literal(-34.1632187826584f64));
             let w192 = w191 * T::literal(5474.877424281044f64);
             w192
@@ -1890,7 +1890,7 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     let w243 = w241 * w242;
     let w244 = w243 * T::literal(27.870912f64);
     let w245 = w238.poly_atan2(w96);
-    let w246 = w245 * T::literal(57.29577951308232f64);
+    let w246 = w245 / T::literal(0.017453292519943295f64);
     let w247 = w246 < T::literal(-10.0f64);
     let w248 = if w247 { T::literal(-10.0f64) } else { T::zero() };
     let w249 = !w247;
@@ -1901,7 +1901,7 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     let w254 = w251 + w253;
     let w255 = if w249 { w254 } else { T::zero() };
     let w256 = w248 + w255;
-    let w257 = z_elevator * T::literal(57.29577951308232f64);
+    let w257 = z_elevator / T::literal(0.017453292519943295f64);
     let w258 = w257 < T::literal(-24.0f64);
     let w259 = if w258 { T::literal(-24.0f64) } else { T::zero() };
     let w260 = !w258;
@@ -1912,13 +1912,13 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     let w265 = w262 + w264;
     let w266 = if w260 { w265 } else { T::zero() };
     let w267 = w259 + w266;
-    let cell317_0 = tables::nesc_f16_aero_cx_table_def::cell0(w256);
-    let cell317_1 = tables::nesc_f16_aero_cx_table_def::cell1(w267);
+    let cell315_0 = tables::nesc_f16_aero_cx_table_def::cell0(w256);
+    let cell315_1 = tables::nesc_f16_aero_cx_table_def::cell1(w267);
     let (w268, [w934, w936]) = tables::nesc_f16_aero_cx_table_def::lookup_at(
         w256,
-        cell317_0,
+        cell315_0,
         w267,
-        cell317_1,
+        cell315_1,
     );
     let w269 = w18 * w22;
     let w270 = w14 * w24;
@@ -1965,7 +1965,7 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     let w311 = w298 + w310;
     let w312 = w220 * T::literal(0.00007292115f64);
     let w313 = w311 - w312;
-    let w314 = w241 * T::literal(3.280839895013123f64);
+    let w314 = w241 / T::literal(0.3048f64);
     let w315 = w314 < T::literal(0.1f64);
     let w316 = if w315 { T::literal(0.1f64) } else { T::zero() };
     let w317 = !w315;
@@ -1975,13 +1975,13 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     let w321 = T::one() / w320;
     let w322 = w313 * w321;
     let w323 = w322 * T::literal(11.32f64);
-    let (w324, [w998]) = tables::nesc_f16_aero_cxq_table_def::lookup_at(w256, cell317_0);
+    let (w324, [w998]) = tables::nesc_f16_aero_cxq_table_def::lookup_at(w256, cell315_0);
     let w325 = w323 * w324;
     let w326 = w268 + w325;
     let w327 = w244 * w326;
     let w328 = z_throttle * T::literal(100.0f64);
     let w329 = w328 < T::literal(50.0f64);
-    let w330 = w164 * T::literal(3.280839895013123f64);
+    let w330 = w164 / T::literal(0.3048f64);
     let w331 = w330 < T::zero();
     let w332 = !w331;
     let w333 = T::literal(50000.0f64) < w330;
@@ -2002,51 +2002,59 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     let w348 = if w347 { w342 } else { T::zero() };
     let w349 = w346 + w348;
     let w350 = if w344 { w349 } else { T::zero() };
-    let cell414_0 = tables::nesc_f16_prop_t_idle_table::cell0(w338);
-    let cell414_1 = tables::nesc_f16_prop_t_idle_table::cell1(w350);
+    let cell412_0 = tables::nesc_f16_prop_t_idle_table::cell0(w338);
+    let cell412_1 = tables::nesc_f16_prop_t_idle_table::cell1(w350);
     let (w351, [w1008, w1010]) = tables::nesc_f16_prop_t_idle_table::lookup_at(
         w338,
-        cell414_0,
+        cell412_0,
         w350,
-        cell414_1,
+        cell412_1,
     );
     let (w352, [w1013, w1015]) = tables::nesc_f16_prop_t_mil_table::lookup_at(
         w338,
-        cell414_0,
+        cell412_0,
         w350,
-        cell414_1,
+        cell412_1,
     );
     let w353 = w352 - w351;
-    let w354 = w328 * w353;
-    let w355 = w354 * T::literal(0.02f64);
-    let w356 = w351 + w355;
-    let w357 = if w329 { w356 } else { T::zero() };
+    let w354 = if w329 {
+        let w355 = w328 * w353;
+        let w356 = w355 / T::literal(50.0f64);
+        let w357 = w351 + w356;
+        w357
+    } else {
+        T::zero()
+    };
     let w358 = !w329;
     let w359 = w328 - T::literal(50.0f64);
     let (w360, [w1023, w1025]) = tables::nesc_f16_prop_t_max_table::lookup_at(
         w338,
-        cell414_0,
+        cell412_0,
         w350,
-        cell414_1,
+        cell412_1,
     );
     let w361 = w360 - w352;
-    let w362 = w359 * w361;
-    let w363 = w362 * T::literal(0.02f64);
-    let w364 = w352 + w363;
-    let w365 = if w358 { w364 } else { T::zero() };
-    let w366 = w357 + w365;
+    let w362 = if w358 {
+        let w363 = w359 * w361;
+        let w364 = w363 / T::literal(50.0f64);
+        let w365 = w352 + w364;
+        w365
+    } else {
+        T::zero()
+    };
+    let w366 = w354 + w362;
     let w367 = w366 * T::literal(4.4482216152605f64);
     let w368 = w327 + w367;
     let w369 = w77 * w368;
     let w370 = T::one() / w241;
     let w371 = w222 * w370;
     let w372 = w371.poly_asin();
-    let w373 = w372 * T::literal(57.29577951308232f64);
+    let w373 = w372 / T::literal(0.017453292519943295f64);
     let w374 = w373 * T::literal(-0.02f64);
     let w375 = w321 * T::literal(30.0f64);
     let (w376, [w1056]) = tables::nesc_f16_aero_cyp_table_def::lookup_at(
         w256,
-        cell317_0,
+        cell315_0,
     );
     let w377 = w276 - w277;
     let w378 = w377 - w279;
@@ -2070,7 +2078,7 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     let w396 = w376 * w395;
     let (w397, [w1094]) = tables::nesc_f16_aero_cyr_table_def::lookup_at(
         w256,
-        cell317_0,
+        cell315_0,
     );
     let w398 = w387 - w386;
     let w399 = w398 + w398;
@@ -2097,18 +2105,18 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     let w420 = w369 + w419;
     let (w421, [w1135]) = tables::nesc_f16_aero_cz0_table_def::lookup_at(
         w256,
-        cell317_0,
+        cell315_0,
     );
-    let w422 = w373 * T::literal(0.017453292500000002f64);
+    let w422 = w373 / T::literal(57.29577957855229f64);
     let w423 = w422 * w422;
     let w424 = T::one() - w423;
     let w425 = w421 * w424;
-    let w426 = w257 * T::literal(0.04f64);
+    let w426 = w257 / T::literal(25.0f64);
     let w427 = w426 * T::literal(-0.19f64);
     let w428 = w425 + w427;
     let (w429, [w1144]) = tables::nesc_f16_aero_czq_table_def::lookup_at(
         w256,
-        cell317_0,
+        cell315_0,
     );
     let w430 = w323 * w429;
     let w431 = w428 + w430;
@@ -2451,13 +2459,13 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     let w768 = -w767;
     let (w769, [w1509, w1511]) = tables::nesc_f16_aero_cm0_table_def::lookup_at(
         w256,
-        cell317_0,
+        cell315_0,
         w267,
-        cell317_1,
+        cell315_1,
     );
     let (w770, [w1515]) = tables::nesc_f16_aero_cmq_table_def::lookup_at(
         w256,
-        cell317_0,
+        cell315_0,
     );
     let w771 = w323 * w770;
     let w772 = w769 + w771;
@@ -2477,7 +2485,7 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     let w786 = w393 * w785;
     let w787 = w782 - w786;
     let w788 = w778 - w787;
-    let w789 = w788 * T::literal(0.000013214644162347536f64);
+    let w789 = w788 / T::literal(75673.62296816878f64);
     let w790 = w10 * T::literal(0.5f64);
     let w791 = w13 * w790;
     let w792 = w21 * w791;
@@ -3543,16 +3551,16 @@ fn nesc_f16_wgs84_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
     let c_psi = L::load(&c[6]);
     let p_cg = L::load(&p[0]);
     let p_mass = L::load(&p[1]);
-    let w0 = c_lon * L::splat(T::literal(0.5f64));
+    let w0 = c_lon / L::splat(T::literal(2.0f64));
     let (w1, w2) = L::sin_cos(w0);
     let w3 = c_lat + L::splat(T::literal(1.5707963267948966f64));
-    let w4 = w3 * L::splat(T::literal(0.5f64));
+    let w4 = w3 / L::splat(T::literal(2.0f64));
     let w5 = -w4;
     let w6 = L::map(w5, |a| a.sin());
     let w7 = w2 * w6;
-    let w8 = z_theta * L::splat(T::literal(0.5f64));
+    let w8 = z_theta / L::splat(T::literal(2.0f64));
     let (w9, w10) = L::sin_cos(w8);
-    let w11 = c_psi * L::splat(T::literal(0.5f64));
+    let w11 = c_psi / L::splat(T::literal(2.0f64));
     let (w12, w13) = L::sin_cos(w11);
     let w14 = w10 * w12;
     let w15 = w7 * w14;
@@ -3649,16 +3657,16 @@ fn nesc_f16_wgs84_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
     let w108 = w63 * w105;
     let w109 = w108 * w108;
     let w110 = w107 + w109;
-    let w111 = w110 * L::splat(T::literal(2.458172257647332e-14f64));
+    let w111 = w110 / L::splat(T::literal(40680631590769.0f64));
     let w112 = w103 * L::splat(T::literal(0.9933056200098587f64));
     let w113 = c_h + w112;
     let w114 = w66 * w113;
     let w115 = w114 * L::splat(T::literal(0.9933056200098587f64));
     let w116 = w114 * w115;
-    let w117 = w116 * L::splat(T::literal(2.458172257647332e-14f64));
+    let w117 = w116 / L::splat(T::literal(40680631590769.0f64));
     let w118 = w111 + w117;
     let w119 = w118 - L::splat(T::literal(0.00004481472345240445f64));
-    let w120 = w119 * L::splat(T::literal(0.16666666666666666f64));
+    let w120 = w119 / L::splat(T::literal(6.0f64));
     let w121 = w111 * L::splat(T::literal(0.00004481472345240445f64));
     let w122 = w117 * w121;
     let w123 = w120 * w120;
@@ -3715,7 +3723,7 @@ fn nesc_f16_wgs84_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
     let w170 = w168 * L::splat(T::literal(-0.0065f64));
     let w171 = w170 + L::splat(T::literal(288.15f64));
     let w172 = if L::any(w169) {
-        let w173 = w171 * L::splat(T::literal(0.00347041471455839f64));
+        let w173 = w171 / L::splat(T::literal(288.15f64));
         let w174 = L::zip(
             w173,
             L::splat(T::literal(5.255879812716677f64)),
@@ -3736,7 +3744,7 @@ fn nesc_f16_wgs84_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
         let w183 = if L::any(w177) {
             let w184 = w168 - L::splat(T::literal(11000.0f64));
             let w185 = w184 * L::splat(T::literal(-9.80665f64));
-            let w186 = w185 * L::splat(T::literal(0.000016079754479662522f64));
+            let w186 = w185 / L::splat(T::literal(62190.00428549999f64));
             let w187 = L::map(w186, |a| a.exp());
             let w188 = w187 * L::splat(T::literal(22632.040095007793f64));
             L::select(w177, w188, L::splat(T::zero()))
@@ -3744,7 +3752,7 @@ fn nesc_f16_wgs84_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
             L::splat(T::zero())
         };
         let w189 = if L::any(w178) {
-            let w190 = w181 * L::splat(T::literal(0.004615739672282484f64));
+            let w190 = w181 / L::splat(T::literal(216.64999999999998f64));
             let w191 = L::zip(
                 w190,
                 L::splat(T::literal(-34.1632187826584f64)),
@@ -3816,7 +3824,7 @@ fn nesc_f16_wgs84_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
     let w243 = w241 * w242;
     let w244 = w243 * L::splat(T::literal(27.870912f64));
     let w245 = L::poly_atan2(w238, w96);
-    let w246 = w245 * L::splat(T::literal(57.29577951308232f64));
+    let w246 = w245 / L::splat(T::literal(0.017453292519943295f64));
     let w247 = L::less(w246, L::splat(T::literal(-10.0f64)));
     let w248 = L::select(w247, L::splat(T::literal(-10.0f64)), L::splat(T::zero()));
     let w249 = L::not(w247);
@@ -3827,7 +3835,7 @@ fn nesc_f16_wgs84_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
     let w254 = w251 + w253;
     let w255 = L::select(w249, w254, L::splat(T::zero()));
     let w256 = w248 + w255;
-    let w257 = z_elevator * L::splat(T::literal(57.29577951308232f64));
+    let w257 = z_elevator / L::splat(T::literal(0.017453292519943295f64));
     let w258 = L::less(w257, L::splat(T::literal(-24.0f64)));
     let w259 = L::select(w258, L::splat(T::literal(-24.0f64)), L::splat(T::zero()));
     let w260 = L::not(w258);
@@ -3887,7 +3895,7 @@ fn nesc_f16_wgs84_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
     let w311 = w298 + w310;
     let w312 = w220 * L::splat(T::literal(0.00007292115f64));
     let w313 = w311 - w312;
-    let w314 = w241 * L::splat(T::literal(3.280839895013123f64));
+    let w314 = w241 / L::splat(T::literal(0.3048f64));
     let w315 = L::less(w314, L::splat(T::literal(0.1f64)));
     let w316 = L::select(w315, L::splat(T::literal(0.1f64)), L::splat(T::zero()));
     let w317 = L::not(w315);
@@ -3906,7 +3914,7 @@ fn nesc_f16_wgs84_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
     let w327 = w244 * w326;
     let w328 = z_throttle * L::splat(T::literal(100.0f64));
     let w329 = L::less(w328, L::splat(T::literal(50.0f64)));
-    let w330 = w164 * L::splat(T::literal(3.280839895013123f64));
+    let w330 = w164 / L::splat(T::literal(0.3048f64));
     let w331 = L::less(w330, L::splat(T::zero()));
     let w332 = L::not(w331);
     let w333 = L::less(L::splat(T::literal(50000.0f64)), w330);
@@ -3936,10 +3944,14 @@ fn nesc_f16_wgs84_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
         |[a0, a1]| tables::nesc_f16_prop_t_mil_table::lookup(a0, a1),
     );
     let w353 = w352 - w351;
-    let w354 = w328 * w353;
-    let w355 = w354 * L::splat(T::literal(0.02f64));
-    let w356 = w351 + w355;
-    let w357 = L::select(w329, w356, L::splat(T::zero()));
+    let w354 = if L::any(w329) {
+        let w355 = w328 * w353;
+        let w356 = w355 / L::splat(T::literal(50.0f64));
+        let w357 = w351 + w356;
+        L::select(w329, w357, L::splat(T::zero()))
+    } else {
+        L::splat(T::zero())
+    };
     let w358 = L::not(w329);
     let w359 = w328 - L::splat(T::literal(50.0f64));
     let (w360, [w1023, w1025]) = L::lookup(
@@ -3947,18 +3959,22 @@ fn nesc_f16_wgs84_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
         |[a0, a1]| tables::nesc_f16_prop_t_max_table::lookup(a0, a1),
     );
     let w361 = w360 - w352;
-    let w362 = w359 * w361;
-    let w363 = w362 * L::splat(T::literal(0.02f64));
-    let w364 = w352 + w363;
-    let w365 = L::select(w358, w364, L::splat(T::zero()));
-    let w366 = w357 + w365;
+    let w362 = if L::any(w358) {
+        let w363 = w359 * w361;
+        let w364 = w363 / L::splat(T::literal(50.0f64));
+        let w365 = w352 + w364;
+        L::select(w358, w365, L::splat(T::zero()))
+    } else {
+        L::splat(T::zero())
+    };
+    let w366 = w354 + w362;
     let w367 = w366 * L::splat(T::literal(4.4482216152605f64));
     let w368 = w327 + w367;
     let w369 = w77 * w368;
     let w370 = L::splat(T::one()) / w241;
     let w371 = w222 * w370;
     let w372 = L::poly_asin(w371);
-    let w373 = w372 * L::splat(T::literal(57.29577951308232f64));
+    let w373 = w372 / L::splat(T::literal(0.017453292519943295f64));
     let w374 = w373 * L::splat(T::literal(-0.02f64));
     let w375 = w321 * L::splat(T::literal(30.0f64));
     let (w376, [w1056]) = L::lookup(
@@ -4016,11 +4032,11 @@ fn nesc_f16_wgs84_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
         [w256],
         |[a0]| tables::nesc_f16_aero_cz0_table_def::lookup(a0),
     );
-    let w422 = w373 * L::splat(T::literal(0.017453292500000002f64));
+    let w422 = w373 / L::splat(T::literal(57.29577957855229f64));
     let w423 = w422 * w422;
     let w424 = L::splat(T::one()) - w423;
     let w425 = w421 * w424;
-    let w426 = w257 * L::splat(T::literal(0.04f64));
+    let w426 = w257 / L::splat(T::literal(25.0f64));
     let w427 = w426 * L::splat(T::literal(-0.19f64));
     let w428 = w425 + w427;
     let (w429, [w1144]) = L::lookup(
@@ -4396,7 +4412,7 @@ fn nesc_f16_wgs84_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
     let w786 = w393 * w785;
     let w787 = w782 - w786;
     let w788 = w778 - w787;
-    let w789 = w788 * L::splat(T::literal(0.000013214644162347536f64));
+    let w789 = w788 / L::splat(T::literal(75673.62296816878f64));
     let w790 = w10 * L::splat(T::literal(0.5f64));
     let w791 = w13 * w790;
     let w792 = w21 * w791;

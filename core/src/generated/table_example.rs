@@ -1052,7 +1052,7 @@ pub mod tables {
 /// Reads `x` (angle of attack, sideslip, aileron, geopotential altitude, Mach number, engine power); writes `y` (table lookups: CZ0(α), DLDA(α, β), CL(α, β), T(h), thrust(h, M, power), Cl + DLDA·δa/20°).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 37 — 9 if_else_zero, 7 mul, 6 lt, 6 not, 5 table, 4 add.
+/// Operations: 37 — 9 if_else_zero, 6 lt, 6 not, 5 mul, 5 table, 4 add, 2 div.
 ///
 /// IR instructions before optimization: 57.
 #[inline]
@@ -1073,7 +1073,7 @@ pub fn table_example<T: crate::Real>(x: &[T; 6], y: &mut [T; 6]) {
     let (w4, [_, _]) = tables::cl::lookup_at(w0, cell3_0, w2, cell9_1);
     let cell12_0 = tables::temperature::cell0(x_h);
     let (w5, [_]) = tables::temperature::lookup_at(x_h, cell12_0);
-    let w6 = x_h * T::literal(3.280839895013123f64);
+    let w6 = x_h / T::literal(0.3048f64);
     let w7 = w6 < T::zero();
     let w8 = !w7;
     let w9 = T::literal(50000.0f64) < w6;
@@ -1111,7 +1111,7 @@ pub fn table_example<T: crate::Real>(x: &[T; 6], y: &mut [T; 6]) {
     );
     let w32 = w31 * T::literal(4.4482216152605f64);
     let w33 = x_da * T::literal(57.29577951308232f64);
-    let w34 = w33 * T::literal(0.05f64);
+    let w34 = w33 / T::literal(20.0f64);
     let w35 = w3 * w34;
     let w36 = w4 + w35;
     y[0] = w1;
@@ -1206,7 +1206,7 @@ fn table_example_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
     let (w3, [_, _]) = L::lookup([w0, w2], |[a0, a1]| tables::dlda::lookup(a0, a1));
     let (w4, [_, _]) = L::lookup([w0, w2], |[a0, a1]| tables::cl::lookup(a0, a1));
     let (w5, [_]) = L::lookup([x_h], |[a0]| tables::temperature::lookup(a0));
-    let w6 = x_h * L::splat(T::literal(3.280839895013123f64));
+    let w6 = x_h / L::splat(T::literal(0.3048f64));
     let w7 = L::less(w6, L::splat(T::zero()));
     let w8 = L::not(w7);
     let w9 = L::less(L::splat(T::literal(50000.0f64)), w6);
@@ -1237,7 +1237,7 @@ fn table_example_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
     );
     let w32 = w31 * L::splat(T::literal(4.4482216152605f64));
     let w33 = x_da * L::splat(T::literal(57.29577951308232f64));
-    let w34 = w33 * L::splat(T::literal(0.05f64));
+    let w34 = w33 / L::splat(T::literal(20.0f64));
     let w35 = w3 * w34;
     let w36 = w4 + w35;
     y[0] = L::to_array(w1);

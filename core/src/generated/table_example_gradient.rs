@@ -585,7 +585,7 @@ pub mod tables {
 /// Reads `x` (angle of attack, sideslip, aileron, geopotential altitude, Mach number, engine power); writes `dcroll_dx` (gradient of the rolling-moment coefficient Cl + DLDA·δa/20° (reverse mode)).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 15 — 11 mul, 2 add, 2 table.
+/// Operations: 15 — 10 mul, 2 add, 2 table, 1 div.
 ///
 /// IR instructions before optimization: 32.
 #[inline]
@@ -596,7 +596,7 @@ pub fn table_example_gradient<T: crate::Real>(x: &[T; 6], dcroll_dx: &mut [T; 6]
     let w0 = x_alpha * T::literal(57.29577951308232f64);
     let w1 = x_beta * T::literal(57.29577951308232f64);
     let w2 = x_da * T::literal(57.29577951308232f64);
-    let w3 = w2 * T::literal(0.05f64);
+    let w3 = w2 / T::literal(20.0f64);
     let cell9_0 = tables::dlda::cell0(w0);
     let cell9_1 = tables::dlda::cell1(w1);
     let (w16, [w4, w6]) = tables::dlda::lookup_at(w0, cell9_0, w1, cell9_1);
@@ -698,7 +698,7 @@ fn table_example_gradient_batch_lanes<
     let w0 = x_alpha * L::splat(T::literal(57.29577951308232f64));
     let w1 = x_beta * L::splat(T::literal(57.29577951308232f64));
     let w2 = x_da * L::splat(T::literal(57.29577951308232f64));
-    let w3 = w2 * L::splat(T::literal(0.05f64));
+    let w3 = w2 / L::splat(T::literal(20.0f64));
     let (w16, [w4, w6]) = L::lookup([w0, w1], |[a0, a1]| tables::dlda::lookup(a0, a1));
     let w5 = w3 * w4;
     let w7 = w3 * w6;

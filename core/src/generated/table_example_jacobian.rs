@@ -1058,7 +1058,7 @@ pub mod tables {
 /// Reads `x` (angle of attack, sideslip, aileron, geopotential altitude, Mach number, engine power); writes `dy_dx` (Jacobian of the table lookups with respect to x).
 /// Each array holds the nonzeros of its argument in compressed-column order (see the module docs).
 ///
-/// Operations: 79 — 28 mul, 19 add, 15 if_else_zero, 6 lt, 6 not, 5 table.
+/// Operations: 79 — 26 mul, 19 add, 15 if_else_zero, 6 lt, 6 not, 5 table, 2 div.
 ///
 /// IR instructions before optimization: 133.
 #[inline]
@@ -1085,7 +1085,7 @@ pub fn table_example_jacobian<T: crate::Real>(x: &[T; 6], dy_dx: &mut [T; 12]) {
     let w12 = w11 * T::zero();
     let w13 = w10 + w12;
     let w14 = x_da * T::literal(57.29577951308232f64);
-    let w15 = w14 * T::literal(0.05f64);
+    let w15 = w14 / T::literal(20.0f64);
     let w16 = w8 * w15;
     let w17 = w13 + w16;
     let w18 = w4 * T::zero();
@@ -1105,7 +1105,7 @@ pub fn table_example_jacobian<T: crate::Real>(x: &[T; 6], dy_dx: &mut [T; 12]) {
     let cell45_0 = tables::temperature::cell0(x_h);
     let (_, [w33]) = tables::temperature::lookup_at(x_h, cell45_0);
     let w34 = w33 * T::one();
-    let w35 = x_h * T::literal(3.280839895013123f64);
+    let w35 = x_h / T::literal(0.3048f64);
     let w36 = w35 < T::zero();
     let w37 = !w36;
     let w38 = T::literal(50000.0f64) < w35;
@@ -1132,16 +1132,16 @@ pub fn table_example_jacobian<T: crate::Real>(x: &[T; 6], dy_dx: &mut [T; 12]) {
     let w59 = if w53 { w58 } else { T::zero() };
     let w60 = if w40 { T::literal(3.280839895013123f64) } else { T::zero() };
     let w61 = if w37 { w60 } else { T::zero() };
-    let cell81_0 = tables::thrust::cell0(w43);
-    let cell81_1 = tables::thrust::cell1(w51);
-    let cell81_2 = tables::thrust::cell2(w59);
+    let cell82_0 = tables::thrust::cell0(w43);
+    let cell82_1 = tables::thrust::cell1(w51);
+    let cell82_2 = tables::thrust::cell2(w59);
     let (_, [w62, w64, w67]) = tables::thrust::lookup_at(
         w43,
-        cell81_0,
+        cell82_0,
         w51,
-        cell81_1,
+        cell82_1,
         w59,
-        cell81_2,
+        cell82_2,
     );
     let w63 = w61 * w62;
     let w65 = w64 * T::zero();
@@ -1268,7 +1268,7 @@ fn table_example_jacobian_batch_lanes<
     let w12 = w11 * L::splat(T::zero());
     let w13 = w10 + w12;
     let w14 = x_da * L::splat(T::literal(57.29577951308232f64));
-    let w15 = w14 * L::splat(T::literal(0.05f64));
+    let w15 = w14 / L::splat(T::literal(20.0f64));
     let w16 = w8 * w15;
     let w17 = w13 + w16;
     let w18 = w4 * L::splat(T::zero());
@@ -1287,7 +1287,7 @@ fn table_example_jacobian_batch_lanes<
     let w32 = w26 + w31;
     let (_, [w33]) = L::lookup([x_h], |[a0]| tables::temperature::lookup(a0));
     let w34 = w33 * L::splat(T::one());
-    let w35 = x_h * L::splat(T::literal(3.280839895013123f64));
+    let w35 = x_h / L::splat(T::literal(0.3048f64));
     let w36 = L::less(w35, L::splat(T::zero()));
     let w37 = L::not(w36);
     let w38 = L::less(L::splat(T::literal(50000.0f64)), w35);
