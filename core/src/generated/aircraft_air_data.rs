@@ -463,7 +463,7 @@ pub fn aircraft_air_data<T: crate::Real>(
     let w34 = w5 * w33;
     let w35 = if w16 {
         let w36 = w18 / T::literal(288.15f64);
-        let w37 = w36.powf(T::literal(5.255879812716677f64));
+        let w37 = w36.exp_log_pow(T::literal(5.255879812716677f64));
         let w38 = w37 * T::literal(101325.0f64);
         w38
     } else {
@@ -483,7 +483,7 @@ pub fn aircraft_air_data<T: crate::Real>(
         };
         let w47 = if w23 {
             let w48 = w26 / T::literal(216.64999999999998f64);
-            let w49 = w48.powf(T::literal(-34.1632187826584f64));
+            let w49 = w48.exp_log_pow(T::literal(-34.1632187826584f64));
             let w50 = w49 * T::literal(5474.877424281044f64);
             w50
         } else {
@@ -558,7 +558,7 @@ pub fn aircraft_air_data<T: crate::Real>(
     let w114 = w69 * w113;
     let w115 = u_dt * p_thrust_max;
     let w116 = w55 / T::literal(1.225000018124288f64);
-    let w117 = w116.powf(p_thrust_density_exponent);
+    let w117 = w116.exp_log_pow(p_thrust_density_exponent);
     let w118 = w115 * w117;
     let w119 = w114 + w118;
     let w120 = w81 * w119;
@@ -880,7 +880,7 @@ fn aircraft_air_data_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
         let w37 = L::zip(
             w36,
             L::splat(T::literal(5.255879812716677f64)),
-            |a, b| a.powf(b),
+            |a, b| a.exp_log_pow(b),
         );
         let w38 = w37 * L::splat(T::literal(101325.0f64));
         L::select(w16, w38, L::splat(T::zero()))
@@ -904,7 +904,7 @@ fn aircraft_air_data_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
             let w49 = L::zip(
                 w48,
                 L::splat(T::literal(-34.1632187826584f64)),
-                |a, b| a.powf(b),
+                |a, b| a.exp_log_pow(b),
             );
             let w50 = w49 * L::splat(T::literal(5474.877424281044f64));
             L::select(w23, w50, L::splat(T::zero()))
@@ -980,7 +980,7 @@ fn aircraft_air_data_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w114 = w69 * w113;
     let w115 = u_dt * p_thrust_max;
     let w116 = w55 / L::splat(T::literal(1.225000018124288f64));
-    let w117 = L::zip(w116, p_thrust_density_exponent, |a, b| a.powf(b));
+    let w117 = L::zip(w116, p_thrust_density_exponent, |a, b| a.exp_log_pow(b));
     let w118 = w115 * w117;
     let w119 = w114 + w118;
     let w120 = w81 * w119;

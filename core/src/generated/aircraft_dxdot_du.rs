@@ -364,7 +364,7 @@ pub fn aircraft_dxdot_du<T: crate::Real>(
     let w7 = T::literal(288.15f64) - w6;
     let w8 = if w5 {
         let w9 = w7 / T::literal(288.15f64);
-        let w10 = w9.powf(T::literal(5.255879812716677f64));
+        let w10 = w9.exp_log_pow(T::literal(5.255879812716677f64));
         let w11 = w10 * T::literal(101325.0f64);
         w11
     } else {
@@ -390,7 +390,7 @@ pub fn aircraft_dxdot_du<T: crate::Real>(
         };
         let w26 = if w14 {
             let w27 = w17 / T::literal(216.64999999999998f64);
-            let w28 = w27.powf(T::literal(-34.1632187826584f64));
+            let w28 = w27.exp_log_pow(T::literal(-34.1632187826584f64));
             let w29 = w28 * T::literal(5474.877424281044f64);
             w29
         } else {
@@ -521,7 +521,7 @@ pub fn aircraft_dxdot_du<T: crate::Real>(
     let w148 = w146 + w147;
     let w149 = w126 * w148;
     let w150 = w40 / T::literal(1.225000018124288f64);
-    let w151 = w150.powf(p_thrust_density_exponent);
+    let w151 = w150.exp_log_pow(p_thrust_density_exponent);
     let w152 = w151 * p_thrust_max;
     let w153 = w64 * w152;
     let w154 = w66 * w153;
@@ -684,7 +684,7 @@ fn aircraft_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
         let w10 = L::zip(
             w9,
             L::splat(T::literal(5.255879812716677f64)),
-            |a, b| a.powf(b),
+            |a, b| a.exp_log_pow(b),
         );
         let w11 = w10 * L::splat(T::literal(101325.0f64));
         L::select(w5, w11, L::splat(T::zero()))
@@ -714,7 +714,7 @@ fn aircraft_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
             let w28 = L::zip(
                 w27,
                 L::splat(T::literal(-34.1632187826584f64)),
-                |a, b| a.powf(b),
+                |a, b| a.exp_log_pow(b),
             );
             let w29 = w28 * L::splat(T::literal(5474.877424281044f64));
             L::select(w14, w29, L::splat(T::zero()))
@@ -850,7 +850,7 @@ fn aircraft_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w148 = w146 + w147;
     let w149 = w126 * w148;
     let w150 = w40 / L::splat(T::literal(1.225000018124288f64));
-    let w151 = L::zip(w150, p_thrust_density_exponent, |a, b| a.powf(b));
+    let w151 = L::zip(w150, p_thrust_density_exponent, |a, b| a.exp_log_pow(b));
     let w152 = w151 * p_thrust_max;
     let w153 = w64 * w152;
     let w154 = w66 * w153;

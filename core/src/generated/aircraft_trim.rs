@@ -340,7 +340,7 @@ pub fn aircraft_trim<T: crate::Real>(
     let w6 = w5 + T::literal(288.15f64);
     let w7 = if w4 {
         let w8 = w6 / T::literal(288.15f64);
-        let w9 = w8.powf(T::literal(5.255879812716677f64));
+        let w9 = w8.exp_log_pow(T::literal(5.255879812716677f64));
         let w10 = w9 * T::literal(101325.0f64);
         w10
     } else {
@@ -365,7 +365,7 @@ pub fn aircraft_trim<T: crate::Real>(
         };
         let w24 = if w13 {
             let w25 = w16 / T::literal(216.64999999999998f64);
-            let w26 = w25.powf(T::literal(-34.1632187826584f64));
+            let w26 = w25.exp_log_pow(T::literal(-34.1632187826584f64));
             let w27 = w26 * T::literal(5474.877424281044f64);
             w27
         } else {
@@ -435,7 +435,7 @@ pub fn aircraft_trim<T: crate::Real>(
     let w86 = w48 * w85;
     let w87 = z_dt * p_thrust_max;
     let w88 = w38 / T::literal(1.225000018124288f64);
-    let w89 = w88.powf(p_thrust_density_exponent);
+    let w89 = w88.exp_log_pow(p_thrust_density_exponent);
     let w90 = w87 * w89;
     let w91 = w86 + w90;
     let w92 = w63 * w91;
@@ -834,7 +834,7 @@ fn aircraft_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
         let w9 = L::zip(
             w8,
             L::splat(T::literal(5.255879812716677f64)),
-            |a, b| a.powf(b),
+            |a, b| a.exp_log_pow(b),
         );
         let w10 = w9 * L::splat(T::literal(101325.0f64));
         L::select(w4, w10, L::splat(T::zero()))
@@ -863,7 +863,7 @@ fn aircraft_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
             let w26 = L::zip(
                 w25,
                 L::splat(T::literal(-34.1632187826584f64)),
-                |a, b| a.powf(b),
+                |a, b| a.exp_log_pow(b),
             );
             let w27 = w26 * L::splat(T::literal(5474.877424281044f64));
             L::select(w13, w27, L::splat(T::zero()))
@@ -938,7 +938,7 @@ fn aircraft_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
     let w86 = w48 * w85;
     let w87 = z_dt * p_thrust_max;
     let w88 = w38 / L::splat(T::literal(1.225000018124288f64));
-    let w89 = L::zip(w88, p_thrust_density_exponent, |a, b| a.powf(b));
+    let w89 = L::zip(w88, p_thrust_density_exponent, |a, b| a.exp_log_pow(b));
     let w90 = w87 * w89;
     let w91 = w86 + w90;
     let w92 = w63 * w91;

@@ -473,7 +473,7 @@ pub fn aircraft_trim_steady<T: crate::Real>(
     let w6 = w5 + T::literal(288.15f64);
     let w7 = if w4 {
         let w8 = w6 / T::literal(288.15f64);
-        let w9 = w8.powf(T::literal(5.255879812716677f64));
+        let w9 = w8.exp_log_pow(T::literal(5.255879812716677f64));
         let w10 = w9 * T::literal(101325.0f64);
         w10
     } else {
@@ -498,7 +498,7 @@ pub fn aircraft_trim_steady<T: crate::Real>(
         };
         let w24 = if w13 {
             let w25 = w16 / T::literal(216.64999999999998f64);
-            let w26 = w25.powf(T::literal(-34.1632187826584f64));
+            let w26 = w25.exp_log_pow(T::literal(-34.1632187826584f64));
             let w27 = w26 * T::literal(5474.877424281044f64);
             w27
         } else {
@@ -647,7 +647,7 @@ pub fn aircraft_trim_steady<T: crate::Real>(
     let w166 = w55 * w165;
     let w167 = z_dt * p_thrust_max;
     let w168 = w38 / T::literal(1.225000018124288f64);
-    let w169 = w168.powf(p_thrust_density_exponent);
+    let w169 = w168.exp_log_pow(p_thrust_density_exponent);
     let w170 = w167 * w169;
     let w171 = w166 + w170;
     let w172 = w72 * w171;
@@ -1837,7 +1837,7 @@ fn aircraft_trim_steady_batch_lanes<
         let w9 = L::zip(
             w8,
             L::splat(T::literal(5.255879812716677f64)),
-            |a, b| a.powf(b),
+            |a, b| a.exp_log_pow(b),
         );
         let w10 = w9 * L::splat(T::literal(101325.0f64));
         L::select(w4, w10, L::splat(T::zero()))
@@ -1866,7 +1866,7 @@ fn aircraft_trim_steady_batch_lanes<
             let w26 = L::zip(
                 w25,
                 L::splat(T::literal(-34.1632187826584f64)),
-                |a, b| a.powf(b),
+                |a, b| a.exp_log_pow(b),
             );
             let w27 = w26 * L::splat(T::literal(5474.877424281044f64));
             L::select(w13, w27, L::splat(T::zero()))
@@ -2020,7 +2020,7 @@ fn aircraft_trim_steady_batch_lanes<
     let w166 = w55 * w165;
     let w167 = z_dt * p_thrust_max;
     let w168 = w38 / L::splat(T::literal(1.225000018124288f64));
-    let w169 = L::zip(w168, p_thrust_density_exponent, |a, b| a.powf(b));
+    let w169 = L::zip(w168, p_thrust_density_exponent, |a, b| a.exp_log_pow(b));
     let w170 = w167 * w169;
     let w171 = w166 + w170;
     let w172 = w72 * w171;

@@ -409,7 +409,7 @@ pub fn aircraft_xdot<T: crate::Real>(
     let w7 = T::literal(288.15f64) - w6;
     let w8 = if w5 {
         let w9 = w7 / T::literal(288.15f64);
-        let w10 = w9.powf(T::literal(5.255879812716677f64));
+        let w10 = w9.exp_log_pow(T::literal(5.255879812716677f64));
         let w11 = w10 * T::literal(101325.0f64);
         w11
     } else {
@@ -435,7 +435,7 @@ pub fn aircraft_xdot<T: crate::Real>(
         };
         let w26 = if w14 {
             let w27 = w17 / T::literal(216.64999999999998f64);
-            let w28 = w27.powf(T::literal(-34.1632187826584f64));
+            let w28 = w27.exp_log_pow(T::literal(-34.1632187826584f64));
             let w29 = w28 * T::literal(5474.877424281044f64);
             w29
         } else {
@@ -509,7 +509,7 @@ pub fn aircraft_xdot<T: crate::Real>(
     let w91 = w48 * w90;
     let w92 = u_dt * p_thrust_max;
     let w93 = w40 / T::literal(1.225000018124288f64);
-    let w94 = w93.powf(p_thrust_density_exponent);
+    let w94 = w93.exp_log_pow(p_thrust_density_exponent);
     let w95 = w92 * w94;
     let w96 = w91 + w95;
     let w97 = w65 * w96;
@@ -889,7 +889,7 @@ fn aircraft_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
         let w10 = L::zip(
             w9,
             L::splat(T::literal(5.255879812716677f64)),
-            |a, b| a.powf(b),
+            |a, b| a.exp_log_pow(b),
         );
         let w11 = w10 * L::splat(T::literal(101325.0f64));
         L::select(w5, w11, L::splat(T::zero()))
@@ -919,7 +919,7 @@ fn aircraft_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
             let w28 = L::zip(
                 w27,
                 L::splat(T::literal(-34.1632187826584f64)),
-                |a, b| a.powf(b),
+                |a, b| a.exp_log_pow(b),
             );
             let w29 = w28 * L::splat(T::literal(5474.877424281044f64));
             L::select(w14, w29, L::splat(T::zero()))
@@ -998,7 +998,7 @@ fn aircraft_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
     let w91 = w48 * w90;
     let w92 = u_dt * p_thrust_max;
     let w93 = w40 / L::splat(T::literal(1.225000018124288f64));
-    let w94 = L::zip(w93, p_thrust_density_exponent, |a, b| a.powf(b));
+    let w94 = L::zip(w93, p_thrust_density_exponent, |a, b| a.exp_log_pow(b));
     let w95 = w92 * w94;
     let w96 = w91 + w95;
     let w97 = w65 * w96;

@@ -409,7 +409,7 @@ pub fn earth_rotating_sphere_outputs<T: crate::Real>(
     let w169 = w158 + w168;
     let w170 = if w155 {
         let w171 = w157 / T::literal(288.15f64);
-        let w172 = w171.powf(T::literal(5.255879812716677f64));
+        let w172 = w171.exp_log_pow(T::literal(5.255879812716677f64));
         let w173 = w172 * T::literal(101325.0f64);
         w173
     } else {
@@ -428,7 +428,7 @@ pub fn earth_rotating_sphere_outputs<T: crate::Real>(
         };
         let w181 = if w162 {
             let w182 = w165 / T::literal(216.64999999999998f64);
-            let w183 = w182.powf(T::literal(-34.1632187826584f64));
+            let w183 = w182.exp_log_pow(T::literal(-34.1632187826584f64));
             let w184 = w183 * T::literal(5474.877424281044f64);
             w184
         } else {
@@ -769,7 +769,7 @@ fn earth_rotating_sphere_outputs_batch_lanes<
         let w172 = L::zip(
             w171,
             L::splat(T::literal(5.255879812716677f64)),
-            |a, b| a.powf(b),
+            |a, b| a.exp_log_pow(b),
         );
         let w173 = w172 * L::splat(T::literal(101325.0f64));
         L::select(w155, w173, L::splat(T::zero()))
@@ -792,7 +792,7 @@ fn earth_rotating_sphere_outputs_batch_lanes<
             let w183 = L::zip(
                 w182,
                 L::splat(T::literal(-34.1632187826584f64)),
-                |a, b| a.powf(b),
+                |a, b| a.exp_log_pow(b),
             );
             let w184 = w183 * L::splat(T::literal(5474.877424281044f64));
             L::select(w162, w184, L::splat(T::zero()))

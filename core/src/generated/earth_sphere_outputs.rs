@@ -399,7 +399,7 @@ pub fn earth_sphere_outputs<T: crate::Real>(x: &[T; 13], w: &[T; 3], y: &mut [T;
     let w163 = w152 + w162;
     let w164 = if w149 {
         let w165 = w151 / T::literal(288.15f64);
-        let w166 = w165.powf(T::literal(5.255879812716677f64));
+        let w166 = w165.exp_log_pow(T::literal(5.255879812716677f64));
         let w167 = w166 * T::literal(101325.0f64);
         w167
     } else {
@@ -418,7 +418,7 @@ pub fn earth_sphere_outputs<T: crate::Real>(x: &[T; 13], w: &[T; 3], y: &mut [T;
         };
         let w175 = if w156 {
             let w176 = w159 / T::literal(216.64999999999998f64);
-            let w177 = w176.powf(T::literal(-34.1632187826584f64));
+            let w177 = w176.exp_log_pow(T::literal(-34.1632187826584f64));
             let w178 = w177 * T::literal(5474.877424281044f64);
             w178
         } else {
@@ -753,7 +753,7 @@ fn earth_sphere_outputs_batch_lanes<
         let w166 = L::zip(
             w165,
             L::splat(T::literal(5.255879812716677f64)),
-            |a, b| a.powf(b),
+            |a, b| a.exp_log_pow(b),
         );
         let w167 = w166 * L::splat(T::literal(101325.0f64));
         L::select(w149, w167, L::splat(T::zero()))
@@ -776,7 +776,7 @@ fn earth_sphere_outputs_batch_lanes<
             let w177 = L::zip(
                 w176,
                 L::splat(T::literal(-34.1632187826584f64)),
-                |a, b| a.powf(b),
+                |a, b| a.exp_log_pow(b),
             );
             let w178 = w177 * L::splat(T::literal(5474.877424281044f64));
             L::select(w156, w178, L::splat(T::zero()))

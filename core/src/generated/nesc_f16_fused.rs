@@ -453,6 +453,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -468,6 +473,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[4]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -483,6 +493,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(3);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -575,6 +599,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -590,6 +619,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -665,6 +704,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lb] and [lb] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -680,6 +724,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[5]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -695,6 +744,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, outside1) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -772,6 +835,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lb] and [lb] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -787,6 +855,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[5]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -802,6 +875,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, outside1) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -910,6 +997,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lb] and [lb] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -925,6 +1017,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[5]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -940,6 +1037,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, outside1) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1032,6 +1143,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1047,6 +1163,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1106,6 +1232,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1121,6 +1252,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1180,6 +1321,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1195,6 +1341,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1254,6 +1410,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1269,6 +1430,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1403,6 +1574,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1418,6 +1594,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -1433,6 +1614,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1600,6 +1795,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [_deg] and [_deg] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1615,6 +1815,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -1630,6 +1835,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1797,6 +2016,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [_deg] and [_deg] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1812,6 +2036,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -1827,6 +2056,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1919,6 +2162,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1934,6 +2182,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1993,6 +2251,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2008,6 +2271,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2142,6 +2415,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2157,6 +2435,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -2172,6 +2455,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2339,6 +2636,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [_deg] and [_deg] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2354,6 +2656,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -2369,6 +2676,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2536,6 +2857,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [_deg] and [_deg] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2551,6 +2877,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -2566,6 +2897,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2658,6 +3003,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2673,6 +3023,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2732,6 +3092,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2747,6 +3112,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2857,6 +3232,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2872,6 +3252,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[4]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -2887,6 +3272,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(3);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2979,6 +3378,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2994,6 +3398,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -3063,7 +3477,7 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w7 = T::literal(288.15f64) - w6;
     let w8 = w7 / T::literal(288.15f64);
     let w9 = if w5 {
-        let w10 = w8.powf(T::literal(5.255879812716677f64));
+        let w10 = w8.exp_log_pow(T::literal(5.255879812716677f64));
         let w11 = w10 * T::literal(101325.0f64);
         w11
     } else {
@@ -3085,7 +3499,7 @@ pub fn nesc_f16_fused<T: crate::Real>(
         let w25 = w18 * T::literal(22632.040095007793f64);
         let w26 = if w13 { w25 } else { T::zero() };
         let w27 = if w19 {
-            let w28 = w23.powf(T::literal(-34.1632187826584f64));
+            let w28 = w23.exp_log_pow(T::literal(-34.1632187826584f64));
             let w29 = w28 * T::literal(5474.877424281044f64);
             w29
         } else {
@@ -3139,7 +3553,14 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w71 = w68 + w70;
     let w72 = if w66 { w71 } else { T::zero() };
     let w73 = w65 + w72;
-    let (w74, [w355, w357]) = tables::nesc_f16_aero_cx_table_def::lookup(w62, w73);
+    let cell101_0 = tables::nesc_f16_aero_cx_table_def::cell0(w62);
+    let cell101_1 = tables::nesc_f16_aero_cx_table_def::cell1(w73);
+    let (w74, [w355, w357]) = tables::nesc_f16_aero_cx_table_def::lookup_at(
+        w62,
+        cell101_0,
+        w73,
+        cell101_1,
+    );
     let w75 = w47 / T::literal(0.3048f64);
     let w76 = w75 < T::literal(0.1f64);
     let w77 = if w76 { T::literal(0.1f64) } else { T::zero() };
@@ -3150,7 +3571,7 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w82 = T::one() / w81;
     let w83 = x_q * w82;
     let w84 = w83 * T::literal(11.32f64);
-    let (w85, [w367]) = tables::nesc_f16_aero_cxq_table_def::lookup(w62);
+    let (w85, [w367]) = tables::nesc_f16_aero_cxq_table_def::lookup_at(w62, cell101_0);
     let w86 = w84 * w85;
     let w87 = w74 + w86;
     let w88 = w50 * w87;
@@ -3178,8 +3599,20 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w110 = if w109 { w104 } else { T::zero() };
     let w111 = w108 + w110;
     let w112 = if w106 { w111 } else { T::zero() };
-    let (w113, [w377, w379]) = tables::nesc_f16_prop_t_idle_table::lookup(w100, w112);
-    let (w114, [w382, w384]) = tables::nesc_f16_prop_t_mil_table::lookup(w100, w112);
+    let cell154_0 = tables::nesc_f16_prop_t_idle_table::cell0(w100);
+    let cell154_1 = tables::nesc_f16_prop_t_idle_table::cell1(w112);
+    let (w113, [w377, w379]) = tables::nesc_f16_prop_t_idle_table::lookup_at(
+        w100,
+        cell154_0,
+        w112,
+        cell154_1,
+    );
+    let (w114, [w382, w384]) = tables::nesc_f16_prop_t_mil_table::lookup_at(
+        w100,
+        cell154_0,
+        w112,
+        cell154_1,
+    );
     let w115 = w114 - w113;
     let w116 = if w90 {
         let w117 = w89 * w115;
@@ -3191,7 +3624,12 @@ pub fn nesc_f16_fused<T: crate::Real>(
     };
     let w120 = !w90;
     let w121 = w89 - T::literal(50.0f64);
-    let (w122, [w392, w394]) = tables::nesc_f16_prop_t_max_table::lookup(w100, w112);
+    let (w122, [w392, w394]) = tables::nesc_f16_prop_t_max_table::lookup_at(
+        w100,
+        cell154_0,
+        w112,
+        cell154_1,
+    );
     let w123 = w122 - w114;
     let w124 = if w120 {
         let w125 = w121 * w123;
@@ -3227,9 +3665,9 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w152 = w151 * T::literal(0.086f64);
     let w153 = w149 + w152;
     let w154 = w82 * T::literal(30.0f64);
-    let (w155, [w412]) = tables::nesc_f16_aero_cyp_table_def::lookup(w62);
+    let (w155, [w412]) = tables::nesc_f16_aero_cyp_table_def::lookup_at(w62, cell101_0);
     let w156 = w155 * x_p;
-    let (w157, [w415]) = tables::nesc_f16_aero_cyr_table_def::lookup(w62);
+    let (w157, [w415]) = tables::nesc_f16_aero_cyr_table_def::lookup_at(w62, cell101_0);
     let w158 = x_r * w157;
     let w159 = w156 + w158;
     let w160 = w154 * w159;
@@ -3244,7 +3682,7 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w170 = x_w * x_p;
     let w171 = w169 - w170;
     let w172 = w168 - w171;
-    let (w173, [w435]) = tables::nesc_f16_aero_cz0_table_def::lookup(w62);
+    let (w173, [w435]) = tables::nesc_f16_aero_cz0_table_def::lookup_at(w62, cell101_0);
     let w174 = w144 / T::literal(57.29577957855229f64);
     let w175 = w174 * w174;
     let w176 = T::one() - w175;
@@ -3252,7 +3690,7 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w178 = w63 / T::literal(25.0f64);
     let w179 = w178 * T::literal(-0.19f64);
     let w180 = w177 + w179;
-    let (w181, [w446]) = tables::nesc_f16_aero_czq_table_def::lookup(w62);
+    let (w181, [w446]) = tables::nesc_f16_aero_czq_table_def::lookup_at(w62, cell101_0);
     let w182 = w84 * w181;
     let w183 = w180 + w182;
     let w184 = w50 * w183;
@@ -3278,7 +3716,13 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w204 = if w203 { w198 } else { T::zero() };
     let w205 = w202 + w204;
     let w206 = if w200 { w205 } else { T::zero() };
-    let (w207, [w463, w465]) = tables::nesc_f16_aero_cl0_table_def::lookup(w62, w206);
+    let cell275_1 = tables::nesc_f16_aero_cl0_table_def::cell1(w206);
+    let (w207, [w463, w465]) = tables::nesc_f16_aero_cl0_table_def::lookup_at(
+        w62,
+        cell101_0,
+        w206,
+        cell275_1,
+    );
     let w208 = -w207;
     let w209 = if w193 { w208 } else { T::zero() };
     let w210 = if w196 { w207 } else { T::zero() };
@@ -3293,15 +3737,26 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w219 = w216 + w218;
     let w220 = if w214 { w219 } else { T::zero() };
     let w221 = w213 + w220;
-    let (w222, [w474, w476]) = tables::nesc_f16_aero_dlda_table_def::lookup(w62, w221);
+    let cell292_1 = tables::nesc_f16_aero_dlda_table_def::cell1(w221);
+    let (w222, [w474, w476]) = tables::nesc_f16_aero_dlda_table_def::lookup_at(
+        w62,
+        cell101_0,
+        w221,
+        cell292_1,
+    );
     let w223 = w147 * w222;
     let w224 = w211 + w223;
-    let (w225, [w481, w483]) = tables::nesc_f16_aero_dldr_table_def::lookup(w62, w221);
+    let (w225, [w481, w483]) = tables::nesc_f16_aero_dldr_table_def::lookup_at(
+        w62,
+        cell101_0,
+        w221,
+        cell292_1,
+    );
     let w226 = w151 * w225;
     let w227 = w224 + w226;
-    let (w228, [w491]) = tables::nesc_f16_aero_clp_table_def::lookup(w62);
+    let (w228, [w491]) = tables::nesc_f16_aero_clp_table_def::lookup_at(w62, cell101_0);
     let w229 = x_p * w228;
-    let (w230, [w494]) = tables::nesc_f16_aero_clr_table_def::lookup(w62);
+    let (w230, [w494]) = tables::nesc_f16_aero_clr_table_def::lookup_at(w62, cell101_0);
     let w231 = x_r * w230;
     let w232 = w229 + w231;
     let w233 = w154 * w232;
@@ -3317,20 +3772,35 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w243 = w240 - w242;
     let w244 = w236 - w243;
     let w245 = w244 * T::literal(85552.11253971136f64);
-    let (w246, [w506, w508]) = tables::nesc_f16_aero_cn0_table_def::lookup(w62, w206);
+    let (w246, [w506, w508]) = tables::nesc_f16_aero_cn0_table_def::lookup_at(
+        w62,
+        cell101_0,
+        w206,
+        cell275_1,
+    );
     let w247 = -w246;
     let w248 = if w193 { w247 } else { T::zero() };
     let w249 = if w196 { w246 } else { T::zero() };
     let w250 = w248 + w249;
-    let (w251, [w515, w517]) = tables::nesc_f16_aero_dnda_table_def::lookup(w62, w221);
+    let (w251, [w515, w517]) = tables::nesc_f16_aero_dnda_table_def::lookup_at(
+        w62,
+        cell101_0,
+        w221,
+        cell292_1,
+    );
     let w252 = w147 * w251;
     let w253 = w250 + w252;
-    let (w254, [w522, w524]) = tables::nesc_f16_aero_dndr_table_def::lookup(w62, w221);
+    let (w254, [w522, w524]) = tables::nesc_f16_aero_dndr_table_def::lookup_at(
+        w62,
+        cell101_0,
+        w221,
+        cell292_1,
+    );
     let w255 = w151 * w254;
     let w256 = w253 + w255;
-    let (w257, [w532]) = tables::nesc_f16_aero_cnp_table_def::lookup(w62);
+    let (w257, [w532]) = tables::nesc_f16_aero_cnp_table_def::lookup_at(w62, cell101_0);
     let w258 = x_p * w257;
-    let (w259, [w535]) = tables::nesc_f16_aero_cnr_table_def::lookup(w62);
+    let (w259, [w535]) = tables::nesc_f16_aero_cnr_table_def::lookup_at(w62, cell101_0);
     let w260 = x_r * w259;
     let w261 = w258 + w260;
     let w262 = w154 * w261;
@@ -3351,8 +3821,13 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w277 = w276 * T::literal(-1331.4132252614352f64);
     let w278 = w245 - w277;
     let w279 = w278 / T::literal(1099697718.6053839f64);
-    let (w280, [w551, w553]) = tables::nesc_f16_aero_cm0_table_def::lookup(w62, w73);
-    let (w281, [w559]) = tables::nesc_f16_aero_cmq_table_def::lookup(w62);
+    let (w280, [w551, w553]) = tables::nesc_f16_aero_cm0_table_def::lookup_at(
+        w62,
+        cell101_0,
+        w73,
+        cell101_1,
+    );
+    let (w281, [w559]) = tables::nesc_f16_aero_cmq_table_def::lookup_at(w62, cell101_0);
     let w282 = w84 * w281;
     let w283 = w280 + w282;
     let w284 = w283 * T::literal(3.450336f64);
@@ -4220,7 +4695,7 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w1179 = w2 * w3;
     let w1180 = w1178 + w1179;
     let w1181 = if w5 {
-        let w1182 = w8.powf(T::literal(4.255879812716677f64));
+        let w1182 = w8.exp_log_pow(T::literal(4.255879812716677f64));
         let w1183 = w1182 * T::literal(5.255879812716677f64);
         let w1184 = w1180 * T::literal(-0.000022557695644629534f64);
         let w1185 = w1183 * w1184;
@@ -4237,7 +4712,7 @@ pub fn nesc_f16_fused<T: crate::Real>(
         let w1192 = -w1191;
         let w1193 = if w13 { w1192 } else { T::zero() };
         let w1194 = if w19 {
-            let w1195 = w23.powf(T::literal(-35.1632187826584f64));
+            let w1195 = w23.exp_log_pow(T::literal(-35.1632187826584f64));
             let w1196 = w1195 * T::literal(-34.1632187826584f64);
             let w1197 = w1180 * T::literal(4.615739672282484e-6f64);
             let w1198 = w1196 * w1197;
@@ -4678,7 +5153,7 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
         let w10 = L::zip(
             w8,
             L::splat(T::literal(5.255879812716677f64)),
-            |a, b| a.powf(b),
+            |a, b| a.exp_log_pow(b),
         );
         let w11 = w10 * L::splat(T::literal(101325.0f64));
         L::select(w5, w11, L::splat(T::zero()))
@@ -4704,7 +5179,7 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
             let w28 = L::zip(
                 w23,
                 L::splat(T::literal(-34.1632187826584f64)),
-                |a, b| a.powf(b),
+                |a, b| a.exp_log_pow(b),
             );
             let w29 = w28 * L::splat(T::literal(5474.877424281044f64));
             L::select(w19, w29, L::splat(T::zero()))
@@ -5910,7 +6385,7 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
         let w1182 = L::zip(
             w8,
             L::splat(T::literal(4.255879812716677f64)),
-            |a, b| a.powf(b),
+            |a, b| a.exp_log_pow(b),
         );
         let w1183 = w1182 * L::splat(T::literal(5.255879812716677f64));
         let w1184 = w1180 * L::splat(T::literal(-0.000022557695644629534f64));
@@ -5931,7 +6406,7 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
             let w1195 = L::zip(
                 w23,
                 L::splat(T::literal(-35.1632187826584f64)),
-                |a, b| a.powf(b),
+                |a, b| a.exp_log_pow(b),
             );
             let w1196 = w1195 * L::splat(T::literal(-34.1632187826584f64));
             let w1197 = w1180 * L::splat(T::literal(4.615739672282484e-6f64));

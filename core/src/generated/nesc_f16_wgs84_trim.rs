@@ -306,6 +306,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -321,6 +326,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[4]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -336,6 +346,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(3);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -428,6 +452,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -443,6 +472,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -518,6 +557,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lb] and [lb] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -533,6 +577,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[5]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -548,6 +597,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, outside1) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -625,6 +688,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lb] and [lb] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -640,6 +708,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[5]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -655,6 +728,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, outside1) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -763,6 +850,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lb] and [lb] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -778,6 +870,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[5]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -793,6 +890,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, outside1) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -885,6 +996,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -900,6 +1016,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -959,6 +1085,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -974,6 +1105,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1033,6 +1174,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1048,6 +1194,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1107,6 +1263,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1122,6 +1283,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1232,6 +1403,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1247,6 +1423,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[4]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -1262,6 +1443,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(3);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1354,6 +1549,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1369,6 +1569,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1551,7 +1761,7 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     let w130 = w127 * w129;
     let w131 = w130.sqrt();
     let w132 = w128 + w131;
-    let w133 = w132.powf(T::literal(0.3333333333333333f64));
+    let w133 = w132.exp_log_pow(T::literal(0.3333333333333333f64));
     let w134 = w133 + T::one();
     let w135 = T::one() / w133;
     let w136 = w134 + w135;
@@ -1592,7 +1802,7 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     let w171 = w170 + T::literal(288.15f64);
     let w172 = if w169 {
         let w173 = w171 / T::literal(288.15f64);
-        let w174 = w173.powf(T::literal(5.255879812716677f64));
+        let w174 = w173.exp_log_pow(T::literal(5.255879812716677f64));
         let w175 = w174 * T::literal(101325.0f64);
         w175
     } else {
@@ -1617,7 +1827,7 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
         };
         let w189 = if w178 {
             let w190 = w181 / T::literal(216.64999999999998f64);
-            let w191 = w190.powf(T::literal(-34.1632187826584f64));
+            let w191 = w190.exp_log_pow(T::literal(-34.1632187826584f64));
             let w192 = w191 * T::literal(5474.877424281044f64);
             w192
         } else {
@@ -1702,7 +1912,14 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     let w265 = w262 + w264;
     let w266 = if w260 { w265 } else { T::zero() };
     let w267 = w259 + w266;
-    let (w268, [w934, w936]) = tables::nesc_f16_aero_cx_table_def::lookup(w256, w267);
+    let cell315_0 = tables::nesc_f16_aero_cx_table_def::cell0(w256);
+    let cell315_1 = tables::nesc_f16_aero_cx_table_def::cell1(w267);
+    let (w268, [w934, w936]) = tables::nesc_f16_aero_cx_table_def::lookup_at(
+        w256,
+        cell315_0,
+        w267,
+        cell315_1,
+    );
     let w269 = w18 * w22;
     let w270 = w14 * w24;
     let w271 = w269 + w270;
@@ -1758,7 +1975,7 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     let w321 = T::one() / w320;
     let w322 = w313 * w321;
     let w323 = w322 * T::literal(11.32f64);
-    let (w324, [w998]) = tables::nesc_f16_aero_cxq_table_def::lookup(w256);
+    let (w324, [w998]) = tables::nesc_f16_aero_cxq_table_def::lookup_at(w256, cell315_0);
     let w325 = w323 * w324;
     let w326 = w268 + w325;
     let w327 = w244 * w326;
@@ -1785,8 +2002,20 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     let w348 = if w347 { w342 } else { T::zero() };
     let w349 = w346 + w348;
     let w350 = if w344 { w349 } else { T::zero() };
-    let (w351, [w1008, w1010]) = tables::nesc_f16_prop_t_idle_table::lookup(w338, w350);
-    let (w352, [w1013, w1015]) = tables::nesc_f16_prop_t_mil_table::lookup(w338, w350);
+    let cell412_0 = tables::nesc_f16_prop_t_idle_table::cell0(w338);
+    let cell412_1 = tables::nesc_f16_prop_t_idle_table::cell1(w350);
+    let (w351, [w1008, w1010]) = tables::nesc_f16_prop_t_idle_table::lookup_at(
+        w338,
+        cell412_0,
+        w350,
+        cell412_1,
+    );
+    let (w352, [w1013, w1015]) = tables::nesc_f16_prop_t_mil_table::lookup_at(
+        w338,
+        cell412_0,
+        w350,
+        cell412_1,
+    );
     let w353 = w352 - w351;
     let w354 = if w329 {
         let w355 = w328 * w353;
@@ -1798,7 +2027,12 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     };
     let w358 = !w329;
     let w359 = w328 - T::literal(50.0f64);
-    let (w360, [w1023, w1025]) = tables::nesc_f16_prop_t_max_table::lookup(w338, w350);
+    let (w360, [w1023, w1025]) = tables::nesc_f16_prop_t_max_table::lookup_at(
+        w338,
+        cell412_0,
+        w350,
+        cell412_1,
+    );
     let w361 = w360 - w352;
     let w362 = if w358 {
         let w363 = w359 * w361;
@@ -1818,7 +2052,10 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     let w373 = w372 / T::literal(0.017453292519943295f64);
     let w374 = w373 * T::literal(-0.02f64);
     let w375 = w321 * T::literal(30.0f64);
-    let (w376, [w1056]) = tables::nesc_f16_aero_cyp_table_def::lookup(w256);
+    let (w376, [w1056]) = tables::nesc_f16_aero_cyp_table_def::lookup_at(
+        w256,
+        cell315_0,
+    );
     let w377 = w276 - w277;
     let w378 = w377 - w279;
     let w379 = w281 * w378;
@@ -1839,7 +2076,10 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     let w394 = w91 * T::literal(0.00007292115f64);
     let w395 = w393 - w394;
     let w396 = w376 * w395;
-    let (w397, [w1094]) = tables::nesc_f16_aero_cyr_table_def::lookup(w256);
+    let (w397, [w1094]) = tables::nesc_f16_aero_cyr_table_def::lookup_at(
+        w256,
+        cell315_0,
+    );
     let w398 = w387 - w386;
     let w399 = w398 + w398;
     let w400 = w281 * w399;
@@ -1863,7 +2103,10 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     let w418 = w244 * w417;
     let w419 = w213 * w418;
     let w420 = w369 + w419;
-    let (w421, [w1135]) = tables::nesc_f16_aero_cz0_table_def::lookup(w256);
+    let (w421, [w1135]) = tables::nesc_f16_aero_cz0_table_def::lookup_at(
+        w256,
+        cell315_0,
+    );
     let w422 = w373 / T::literal(57.29577957855229f64);
     let w423 = w422 * w422;
     let w424 = T::one() - w423;
@@ -1871,7 +2114,10 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     let w426 = w257 / T::literal(25.0f64);
     let w427 = w426 * T::literal(-0.19f64);
     let w428 = w425 + w427;
-    let (w429, [w1144]) = tables::nesc_f16_aero_czq_table_def::lookup(w256);
+    let (w429, [w1144]) = tables::nesc_f16_aero_czq_table_def::lookup_at(
+        w256,
+        cell315_0,
+    );
     let w430 = w323 * w429;
     let w431 = w428 + w430;
     let w432 = w244 * w431;
@@ -2108,7 +2354,7 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     let w663 = w657 + w662;
     let w664 = w663 * T::literal(0.16666666666666666f64);
     let w665 = w136 * w664;
-    let w666 = w132.powf(T::literal(-0.6666666666666667f64));
+    let w666 = w132.exp_log_pow(T::literal(-0.6666666666666667f64));
     let w667 = w666 * T::literal(0.3333333333333333f64);
     let w668 = w656 * T::literal(1.1016230992483788e-18f64);
     let w669 = w117 * w668;
@@ -2211,8 +2457,16 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     let w766 = w764 + w765;
     let w767 = w758 + w766;
     let w768 = -w767;
-    let (w769, [w1509, w1511]) = tables::nesc_f16_aero_cm0_table_def::lookup(w256, w267);
-    let (w770, [w1515]) = tables::nesc_f16_aero_cmq_table_def::lookup(w256);
+    let (w769, [w1509, w1511]) = tables::nesc_f16_aero_cm0_table_def::lookup_at(
+        w256,
+        cell315_0,
+        w267,
+        cell315_1,
+    );
+    let (w770, [w1515]) = tables::nesc_f16_aero_cmq_table_def::lookup_at(
+        w256,
+        cell315_0,
+    );
     let w771 = w323 * w770;
     let w772 = w769 + w771;
     let w773 = w772 * T::literal(3.450336f64);
@@ -3428,7 +3682,7 @@ fn nesc_f16_wgs84_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
     let w133 = L::zip(
         w132,
         L::splat(T::literal(0.3333333333333333f64)),
-        |a, b| a.powf(b),
+        |a, b| a.exp_log_pow(b),
     );
     let w134 = w133 + L::splat(T::one());
     let w135 = L::splat(T::one()) / w133;
@@ -3473,7 +3727,7 @@ fn nesc_f16_wgs84_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
         let w174 = L::zip(
             w173,
             L::splat(T::literal(5.255879812716677f64)),
-            |a, b| a.powf(b),
+            |a, b| a.exp_log_pow(b),
         );
         let w175 = w174 * L::splat(T::literal(101325.0f64));
         L::select(w169, w175, L::splat(T::zero()))
@@ -3502,7 +3756,7 @@ fn nesc_f16_wgs84_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
             let w191 = L::zip(
                 w190,
                 L::splat(T::literal(-34.1632187826584f64)),
-                |a, b| a.powf(b),
+                |a, b| a.exp_log_pow(b),
             );
             let w192 = w191 * L::splat(T::literal(5474.877424281044f64));
             L::select(w178, w192, L::splat(T::zero()))
@@ -4028,7 +4282,7 @@ fn nesc_f16_wgs84_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
     let w666 = L::zip(
         w132,
         L::splat(T::literal(-0.6666666666666667f64)),
-        |a, b| a.powf(b),
+        |a, b| a.exp_log_pow(b),
     );
     let w667 = w666 * L::splat(T::literal(0.3333333333333333f64));
     let w668 = w656 * L::splat(T::literal(1.1016230992483788e-18f64));

@@ -281,6 +281,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -296,6 +301,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[4]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -311,6 +321,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(3);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -403,6 +427,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -418,6 +447,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -493,6 +532,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lb] and [lb] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -508,6 +552,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[5]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -523,6 +572,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, outside1) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -600,6 +663,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lb] and [lb] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -615,6 +683,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[5]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -630,6 +703,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, outside1) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -738,6 +825,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [lb] and [lb] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[5]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -753,6 +845,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[5]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -768,6 +865,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(4);
+            let (k1, a1, r1, outside1) = cell1;
+            let k1 = k1.min(4);
             let base = k0 * 1 + k1 * 6;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -860,6 +971,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -875,6 +991,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -934,6 +1060,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -949,6 +1080,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1008,6 +1149,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1023,6 +1169,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1082,6 +1238,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1097,6 +1258,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1231,6 +1402,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1246,6 +1422,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -1261,6 +1442,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1428,6 +1623,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [_deg] and [_deg] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1443,6 +1643,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -1458,6 +1663,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1625,6 +1844,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [_deg] and [_deg] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1640,6 +1864,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -1655,6 +1884,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1747,6 +1990,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1762,6 +2010,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1821,6 +2079,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [_rad] and [_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1836,6 +2099,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -1970,6 +2243,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -1985,6 +2263,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -2000,6 +2283,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2167,6 +2464,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [_deg] and [_deg] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2182,6 +2484,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -2197,6 +2504,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2364,6 +2685,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [_deg] and [_deg] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2379,6 +2705,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[6]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -2394,6 +2725,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(5);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2486,6 +2831,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2501,6 +2851,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2560,6 +2920,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2575,6 +2940,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2685,6 +3060,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0, x1), in [nd] and [nd] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T, x1: T) -> (T, [T; 2]) {
+            lookup_at(x0, cell0(x0), x1, cell1(x1))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2700,6 +3080,11 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// The cell of axis 1 holding `x1`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell1<T: crate::Real>(x1: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_1[0]), T::literal(GRID_1[4]));
             let outside1 = x1 < low || x1 > high;
             let p1 = if x1 < low { low } else if x1 > high { high } else { x1 };
@@ -2715,6 +3100,20 @@ pub mod tables {
             let lower1 = T::literal(GRID_1[k1]);
             let r1 = T::literal(GRID_1[k1 + 1]) - lower1;
             let a1 = (p1 - lower1) / r1;
+            (k1, a1, r1, outside1)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+            x1: T,
+            cell1: (usize, T, T, bool),
+        ) -> (T, [T; 2]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
+            let (k1, a1, _, outside1) = cell1;
+            let k1 = k1.min(3);
             let base = k0 * 1 + k1 * 12;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2807,6 +3206,11 @@ pub mod tables {
         /// The value and the slope along each axis at (x0), in [s_rad] and [s_rad] per unit of each axis.
         #[inline(always)]
         pub fn lookup<T: crate::Real>(x0: T) -> (T, [T; 1]) {
+            lookup_at(x0, cell0(x0))
+        }
+        /// The cell of axis 0 holding `x0`: (index, fraction of the cell, width, outside the grid).
+        #[inline(always)]
+        pub fn cell0<T: crate::Real>(x0: T) -> (usize, T, T, bool) {
             let (low, high) = (T::literal(GRID_0[0]), T::literal(GRID_0[11]));
             let outside0 = x0 < low || x0 > high;
             let p0 = if x0 < low { low } else if x0 > high { high } else { x0 };
@@ -2822,6 +3226,16 @@ pub mod tables {
             let lower0 = T::literal(GRID_0[k0]);
             let r0 = T::literal(GRID_0[k0 + 1]) - lower0;
             let a0 = (p0 - lower0) / r0;
+            (k0, a0, r0, outside0)
+        }
+        /// [`lookup`] from the cells `cell<i>` found.
+        #[inline(always)]
+        pub fn lookup_at<T: crate::Real>(
+            x0: T,
+            cell0: (usize, T, T, bool),
+        ) -> (T, [T; 1]) {
+            let (k0, a0, _, outside0) = cell0;
+            let k0 = k0.min(10);
             let base = k0 * 1;
             let c0 = T::literal(VALUES[base + 0]);
             let c1 = T::literal(VALUES[base + 1]);
@@ -2889,7 +3303,7 @@ pub fn nesc_f16_xdot<T: crate::Real>(
     let w7 = T::literal(288.15f64) - w6;
     let w8 = if w5 {
         let w9 = w7 / T::literal(288.15f64);
-        let w10 = w9.powf(T::literal(5.255879812716677f64));
+        let w10 = w9.exp_log_pow(T::literal(5.255879812716677f64));
         let w11 = w10 * T::literal(101325.0f64);
         w11
     } else {
@@ -2915,7 +3329,7 @@ pub fn nesc_f16_xdot<T: crate::Real>(
         };
         let w26 = if w14 {
             let w27 = w17 / T::literal(216.64999999999998f64);
-            let w28 = w27.powf(T::literal(-34.1632187826584f64));
+            let w28 = w27.exp_log_pow(T::literal(-34.1632187826584f64));
             let w29 = w28 * T::literal(5474.877424281044f64);
             w29
         } else {
@@ -2969,7 +3383,14 @@ pub fn nesc_f16_xdot<T: crate::Real>(
     let w71 = w68 + w70;
     let w72 = if w66 { w71 } else { T::zero() };
     let w73 = w65 + w72;
-    let (w74, [_, _]) = tables::nesc_f16_aero_cx_table_def::lookup(w62, w73);
+    let cell101_0 = tables::nesc_f16_aero_cx_table_def::cell0(w62);
+    let cell101_1 = tables::nesc_f16_aero_cx_table_def::cell1(w73);
+    let (w74, [_, _]) = tables::nesc_f16_aero_cx_table_def::lookup_at(
+        w62,
+        cell101_0,
+        w73,
+        cell101_1,
+    );
     let w75 = w47 / T::literal(0.3048f64);
     let w76 = w75 < T::literal(0.1f64);
     let w77 = if w76 { T::literal(0.1f64) } else { T::zero() };
@@ -2980,7 +3401,7 @@ pub fn nesc_f16_xdot<T: crate::Real>(
     let w82 = T::one() / w81;
     let w83 = x_q * w82;
     let w84 = w83 * T::literal(11.32f64);
-    let (w85, [_]) = tables::nesc_f16_aero_cxq_table_def::lookup(w62);
+    let (w85, [_]) = tables::nesc_f16_aero_cxq_table_def::lookup_at(w62, cell101_0);
     let w86 = w84 * w85;
     let w87 = w74 + w86;
     let w88 = w50 * w87;
@@ -3008,9 +3429,21 @@ pub fn nesc_f16_xdot<T: crate::Real>(
     let w110 = if w109 { w104 } else { T::zero() };
     let w111 = w108 + w110;
     let w112 = if w106 { w111 } else { T::zero() };
-    let (w113, [_, _]) = tables::nesc_f16_prop_t_mil_table::lookup(w100, w112);
+    let cell156_0 = tables::nesc_f16_prop_t_mil_table::cell0(w100);
+    let cell156_1 = tables::nesc_f16_prop_t_mil_table::cell1(w112);
+    let (w113, [_, _]) = tables::nesc_f16_prop_t_mil_table::lookup_at(
+        w100,
+        cell156_0,
+        w112,
+        cell156_1,
+    );
     let w114 = if w90 {
-        let (w115, [_, _]) = tables::nesc_f16_prop_t_idle_table::lookup(w100, w112);
+        let (w115, [_, _]) = tables::nesc_f16_prop_t_idle_table::lookup_at(
+            w100,
+            cell156_0,
+            w112,
+            cell156_1,
+        );
         let w116 = w113 - w115;
         let w117 = w89 * w116;
         let w118 = w117 / T::literal(50.0f64);
@@ -3022,7 +3455,12 @@ pub fn nesc_f16_xdot<T: crate::Real>(
     let w120 = !w90;
     let w121 = if w120 {
         let w122 = w89 - T::literal(50.0f64);
-        let (w123, [_, _]) = tables::nesc_f16_prop_t_max_table::lookup(w100, w112);
+        let (w123, [_, _]) = tables::nesc_f16_prop_t_max_table::lookup_at(
+            w100,
+            cell156_0,
+            w112,
+            cell156_1,
+        );
         let w124 = w123 - w113;
         let w125 = w122 * w124;
         let w126 = w125 / T::literal(50.0f64);
@@ -3057,9 +3495,9 @@ pub fn nesc_f16_xdot<T: crate::Real>(
     let w152 = w151 * T::literal(0.086f64);
     let w153 = w149 + w152;
     let w154 = w82 * T::literal(30.0f64);
-    let (w155, [_]) = tables::nesc_f16_aero_cyp_table_def::lookup(w62);
+    let (w155, [_]) = tables::nesc_f16_aero_cyp_table_def::lookup_at(w62, cell101_0);
     let w156 = w155 * x_p;
-    let (w157, [_]) = tables::nesc_f16_aero_cyr_table_def::lookup(w62);
+    let (w157, [_]) = tables::nesc_f16_aero_cyr_table_def::lookup_at(w62, cell101_0);
     let w158 = x_r * w157;
     let w159 = w156 + w158;
     let w160 = w154 * w159;
@@ -3074,7 +3512,7 @@ pub fn nesc_f16_xdot<T: crate::Real>(
     let w170 = x_w * x_p;
     let w171 = w169 - w170;
     let w172 = w168 - w171;
-    let (w173, [_]) = tables::nesc_f16_aero_cz0_table_def::lookup(w62);
+    let (w173, [_]) = tables::nesc_f16_aero_cz0_table_def::lookup_at(w62, cell101_0);
     let w174 = w144 / T::literal(57.29577957855229f64);
     let w175 = w174 * w174;
     let w176 = T::one() - w175;
@@ -3082,7 +3520,7 @@ pub fn nesc_f16_xdot<T: crate::Real>(
     let w178 = w63 / T::literal(25.0f64);
     let w179 = w178 * T::literal(-0.19f64);
     let w180 = w177 + w179;
-    let (w181, [_]) = tables::nesc_f16_aero_czq_table_def::lookup(w62);
+    let (w181, [_]) = tables::nesc_f16_aero_czq_table_def::lookup_at(w62, cell101_0);
     let w182 = w84 * w181;
     let w183 = w180 + w182;
     let w184 = w50 * w183;
@@ -3108,7 +3546,13 @@ pub fn nesc_f16_xdot<T: crate::Real>(
     let w204 = if w203 { w198 } else { T::zero() };
     let w205 = w202 + w204;
     let w206 = if w200 { w205 } else { T::zero() };
-    let (w207, [_, _]) = tables::nesc_f16_aero_cl0_table_def::lookup(w62, w206);
+    let cell275_1 = tables::nesc_f16_aero_cl0_table_def::cell1(w206);
+    let (w207, [_, _]) = tables::nesc_f16_aero_cl0_table_def::lookup_at(
+        w62,
+        cell101_0,
+        w206,
+        cell275_1,
+    );
     let w208 = -w207;
     let w209 = if w193 { w208 } else { T::zero() };
     let w210 = if w196 { w207 } else { T::zero() };
@@ -3123,15 +3567,26 @@ pub fn nesc_f16_xdot<T: crate::Real>(
     let w219 = w216 + w218;
     let w220 = if w214 { w219 } else { T::zero() };
     let w221 = w213 + w220;
-    let (w222, [_, _]) = tables::nesc_f16_aero_dlda_table_def::lookup(w62, w221);
+    let cell292_1 = tables::nesc_f16_aero_dlda_table_def::cell1(w221);
+    let (w222, [_, _]) = tables::nesc_f16_aero_dlda_table_def::lookup_at(
+        w62,
+        cell101_0,
+        w221,
+        cell292_1,
+    );
     let w223 = w147 * w222;
     let w224 = w211 + w223;
-    let (w225, [_, _]) = tables::nesc_f16_aero_dldr_table_def::lookup(w62, w221);
+    let (w225, [_, _]) = tables::nesc_f16_aero_dldr_table_def::lookup_at(
+        w62,
+        cell101_0,
+        w221,
+        cell292_1,
+    );
     let w226 = w151 * w225;
     let w227 = w224 + w226;
-    let (w228, [_]) = tables::nesc_f16_aero_clp_table_def::lookup(w62);
+    let (w228, [_]) = tables::nesc_f16_aero_clp_table_def::lookup_at(w62, cell101_0);
     let w229 = x_p * w228;
-    let (w230, [_]) = tables::nesc_f16_aero_clr_table_def::lookup(w62);
+    let (w230, [_]) = tables::nesc_f16_aero_clr_table_def::lookup_at(w62, cell101_0);
     let w231 = x_r * w230;
     let w232 = w229 + w231;
     let w233 = w154 * w232;
@@ -3147,20 +3602,35 @@ pub fn nesc_f16_xdot<T: crate::Real>(
     let w243 = w240 - w242;
     let w244 = w236 - w243;
     let w245 = w244 * T::literal(85552.11253971136f64);
-    let (w246, [_, _]) = tables::nesc_f16_aero_cn0_table_def::lookup(w62, w206);
+    let (w246, [_, _]) = tables::nesc_f16_aero_cn0_table_def::lookup_at(
+        w62,
+        cell101_0,
+        w206,
+        cell275_1,
+    );
     let w247 = -w246;
     let w248 = if w193 { w247 } else { T::zero() };
     let w249 = if w196 { w246 } else { T::zero() };
     let w250 = w248 + w249;
-    let (w251, [_, _]) = tables::nesc_f16_aero_dnda_table_def::lookup(w62, w221);
+    let (w251, [_, _]) = tables::nesc_f16_aero_dnda_table_def::lookup_at(
+        w62,
+        cell101_0,
+        w221,
+        cell292_1,
+    );
     let w252 = w147 * w251;
     let w253 = w250 + w252;
-    let (w254, [_, _]) = tables::nesc_f16_aero_dndr_table_def::lookup(w62, w221);
+    let (w254, [_, _]) = tables::nesc_f16_aero_dndr_table_def::lookup_at(
+        w62,
+        cell101_0,
+        w221,
+        cell292_1,
+    );
     let w255 = w151 * w254;
     let w256 = w253 + w255;
-    let (w257, [_]) = tables::nesc_f16_aero_cnp_table_def::lookup(w62);
+    let (w257, [_]) = tables::nesc_f16_aero_cnp_table_def::lookup_at(w62, cell101_0);
     let w258 = x_p * w257;
-    let (w259, [_]) = tables::nesc_f16_aero_cnr_table_def::lookup(w62);
+    let (w259, [_]) = tables::nesc_f16_aero_cnr_table_def::lookup_at(w62, cell101_0);
     let w260 = x_r * w259;
     let w261 = w258 + w260;
     let w262 = w154 * w261;
@@ -3181,8 +3651,13 @@ pub fn nesc_f16_xdot<T: crate::Real>(
     let w277 = w276 * T::literal(-1331.4132252614352f64);
     let w278 = w245 - w277;
     let w279 = w278 / T::literal(1099697718.6053839f64);
-    let (w280, [_, _]) = tables::nesc_f16_aero_cm0_table_def::lookup(w62, w73);
-    let (w281, [_]) = tables::nesc_f16_aero_cmq_table_def::lookup(w62);
+    let (w280, [_, _]) = tables::nesc_f16_aero_cm0_table_def::lookup_at(
+        w62,
+        cell101_0,
+        w73,
+        cell101_1,
+    );
+    let (w281, [_]) = tables::nesc_f16_aero_cmq_table_def::lookup_at(w62, cell101_0);
     let w282 = w84 * w281;
     let w283 = w280 + w282;
     let w284 = w283 * T::literal(3.450336f64);
@@ -3379,7 +3854,7 @@ fn nesc_f16_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
         let w10 = L::zip(
             w9,
             L::splat(T::literal(5.255879812716677f64)),
-            |a, b| a.powf(b),
+            |a, b| a.exp_log_pow(b),
         );
         let w11 = w10 * L::splat(T::literal(101325.0f64));
         L::select(w5, w11, L::splat(T::zero()))
@@ -3409,7 +3884,7 @@ fn nesc_f16_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
             let w28 = L::zip(
                 w27,
                 L::splat(T::literal(-34.1632187826584f64)),
-                |a, b| a.powf(b),
+                |a, b| a.exp_log_pow(b),
             );
             let w29 = w28 * L::splat(T::literal(5474.877424281044f64));
             L::select(w14, w29, L::splat(T::zero()))
