@@ -78,6 +78,14 @@ pub fn reference_directory(n: u32) -> String {
     text(sub(sub(&cases(), "case"), &n.to_string()), "name").to_owned()
 }
 
+/// Case `n`'s published reference tables (every simulator's file).
+pub fn reference_tables(n: u32) -> Vec<flightgen::nesc::Table> {
+    let directory = crate::repo_root()
+        .join("tests/data/nesc")
+        .join(reference_directory(n));
+    flightgen::nesc::Table::read_directory(&directory).expect("the reference files")
+}
+
 /// The scenario text of case `n`.
 pub fn scenario(cases: &Table, n: u32) -> String {
     let case = sub(sub(cases, "case"), &n.to_string());

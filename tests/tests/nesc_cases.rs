@@ -13,15 +13,8 @@ use flightgen::simulate::{
     simulate_earth, trim_wings_level, Aerodynamics, Earth, EarthSimulation, InitialState, Options,
     Scenario, Vehicle, WingsLevelTrim,
 };
-use flightgen_tests::nesc_scenarios::{reference_directory, scenario_path};
+use flightgen_tests::nesc_scenarios::{reference_tables as references, scenario_path};
 use flightgen_tests::repo_root;
-
-fn references(n: u32) -> Vec<Table> {
-    let directory = repo_root()
-        .join("tests/data/nesc")
-        .join(reference_directory(n));
-    Table::read_directory(&directory).expect("the reference files")
-}
 
 /// Every checked column inside, each at all `seconds` whole seconds.
 fn assert_inside(what: &str, results: &[ColumnCheck], references: &[Table], seconds: usize) {

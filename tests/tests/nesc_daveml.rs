@@ -15,13 +15,13 @@ use flightgen::generated::{
     brick_force_moment, brick_force_moment_jacobian as brick_jacobian, cannonball_force_moment,
     cannonball_force_moment_jacobian as cannonball_jacobian,
 };
-use flightgen::nesc::{check_run, Table};
+use flightgen::nesc::check_run;
 use flightgen::simulate::{
     daveml_model, daveml_models, simulate_earth, EarthSimulation, Options, Scenario,
 };
 use flightgen_tests::compare::{assert_close, scale_columns};
 use flightgen_tests::daveml_vehicle_reference::{self as reference, NescBody};
-use flightgen_tests::nesc_scenarios::{reference_directory, scenario_path};
+use flightgen_tests::nesc_scenarios::{reference_tables, scenario_path};
 use flightgen_tests::{dense_from_ccs, finite_difference, repo_root};
 use nalgebra::SMatrix;
 
@@ -258,10 +258,7 @@ const RUN_TOLERANCE: f64 = 1e-12;
 fn case(n: u32) {
     let daveml = run(&daveml_path(n));
     let hand = run(&scenario_path(n));
-    let directory = repo_root()
-        .join("tests/data/nesc")
-        .join(reference_directory(n));
-    let references = Table::read_directory(&directory).expect("the reference files");
+    let references = reference_tables(n);
     let results = check_run(&daveml, &references);
     let outside: Vec<String> = results
         .iter()
