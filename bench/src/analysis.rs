@@ -1,4 +1,6 @@
-//! One trim + linearization + modes, and a sweep of many conditions.
+//! One trim + linearization + modes, a sweep of many conditions (scalar, and
+//! batched as `flightgen sweep` runs it), and a Monte Carlo ensemble as
+//! `flightgen montecarlo` flies it.
 
 use flightgen::aircraft::Aircraft;
 use flightgen::linearize::{linearize, Axes};
@@ -76,5 +78,36 @@ pub fn sweep_grid(n: usize) -> Vec<TrimRequest> {
 pub fn sweep(aircraft: &Aircraft, grid: &[TrimRequest]) -> usize {
     grid.par_iter()
         .filter(|request| trim_linearize_modes(aircraft, request))
+        .count()
+}
+
+/// The sweep as `flightgen sweep` runs it: `flightgen::sweep::sweep_map`,
+/// batches of lanes on the batched trim and fused kernels, modes per lane,
+/// on rayon's pool; returns how many conditions trimmed.
+pub fn sweep_batched(aircraft: &Aircraft, grid: &[TrimRequest]) -> usize {
+    flightgen::sweep::sweep_map(aircraft, grid, Axes::Stability, |_, point| point.is_ok())
+        .into_iter()
+        .filter(|&trimmed| trimmed)
+        .count()
+}
+
+/// The Monte Carlo scenario of the targets: the 747 elevator doublet with
+/// its dispersions.
+pub const MONTECARLO_SCENARIO: &str = "core/scenarios/b747-elevator-doublet-dispersed.toml";
+
+/// `runs` dispersed runs of `mc` under seed 1, as `flightgen montecarlo`
+/// flies them (batches on the batched ẋ, rayon's pool, percentile bands);
+/// returns how many runs completed.
+pub fn montecarlo(mc: &flightgen::simulate::montecarlo::MonteCarlo, runs: u64) -> usize {
+    let ensemble = mc.fly(1, runs, false, &|_| {});
+    ensemble
+        .runs
+        .iter()
+        .filter(|run| {
+            matches!(
+                run.outcome,
+                flightgen::simulate::montecarlo::Outcome::Completed
+            )
+        })
         .count()
 }

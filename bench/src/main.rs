@@ -37,6 +37,9 @@ use harness::Plan;
 use std::hint::black_box;
 use std::path::{Path, PathBuf};
 
+/// Runs of the Monte Carlo ensemble.
+const MONTECARLO_RUNS: u64 = 1_000;
+
 /// Conditions in the sweep.
 const SWEEP: usize = 10_000;
 /// The condition of the single trim + linearization + modes.
@@ -126,7 +129,27 @@ fn run_once(args: &Args) -> serde_json::Value {
         threads: rayon::current_num_threads(),
         ns: sweep_ns,
     };
-    eprintln!("  timed trim, linearization, modes and the sweep");
+    let (batched_ns, batched_trimmed) = harness::once(if args.quick { 3 } else { 7 }, || {
+        analysis::sweep_batched(&aircraft, &grid)
+    });
+    let sweep_batched = report::SweepTimes {
+        conditions: SWEEP,
+        trimmed: batched_trimmed,
+        threads: rayon::current_num_threads(),
+        ns: batched_ns,
+    };
+    eprintln!("  timed trim, linearization, modes and the sweeps");
+    let mc =
+        flightgen::simulate::montecarlo::MonteCarlo::load(root.join(analysis::MONTECARLO_SCENARIO))
+            .expect("the shipped Monte Carlo scenario loads");
+    let (montecarlo_ns, completed) = harness::once(if args.quick { 1 } else { 3 }, || {
+        analysis::montecarlo(&mc, MONTECARLO_RUNS)
+    });
+    assert_eq!(
+        completed as u64, MONTECARLO_RUNS,
+        "every Monte Carlo run completes"
+    );
+    eprintln!("  timed {MONTECARLO_RUNS} Monte Carlo runs");
 
     let python = args.python.as_ref().map(|python| {
         let result = python::run_python(python, &root, args.quick, &samples, &params, &grid);
@@ -144,5 +167,12 @@ fn run_once(args: &Args) -> serde_json::Value {
     report["round_earth"] = round_earth;
     report["table_lookup"] = table;
     report["batch"] = batch;
+    report["sweep_batched"] = report::sweep_json(&sweep_batched);
+    report["montecarlo"] = serde_json::json!({
+        "scenario": analysis::MONTECARLO_SCENARIO,
+        "runs": MONTECARLO_RUNS,
+        "threads": rayon::current_num_threads(),
+        "seconds": montecarlo_ns * 1e-9,
+    });
     report
 }

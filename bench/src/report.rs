@@ -19,6 +19,16 @@ pub struct SweepTimes {
     pub ns: f64,
 }
 
+/// A sweep's figures as JSON.
+pub fn sweep_json(sweep: &SweepTimes) -> Value {
+    json!({
+        "conditions": sweep.conditions,
+        "trimmed": sweep.trimmed,
+        "threads": sweep.threads,
+        "seconds": sweep.ns * 1e-9,
+    })
+}
+
 /// The whole report as JSON (`scripts/bench --json` prints it as is).
 pub fn to_json(
     rows: &[KernelRow],
@@ -47,12 +57,7 @@ pub fn to_json(
         })).collect::<Vec<_>>(),
         "tolerance": TOL,
         "trim_linearize_modes_ns": trim_linearize_modes_ns,
-        "sweep": {
-            "conditions": sweep.conditions,
-            "trimmed": sweep.trimmed,
-            "threads": sweep.threads,
-            "seconds": sweep.ns * 1e-9,
-        },
+        "sweep": sweep_json(sweep),
         "casadi_python_analysis": python.map(|p| json!({
             "trim_linearize_eig_ns": p.figures["trim_linearize_eig_ns"],
             // CasADi from Python's time over flightgen's, in this run.
@@ -134,7 +139,6 @@ pub fn print_table(report: &Value, spread: &Value) {
         );
     }
     println!();
-    let sweep = &report["sweep"];
     let micro = |v: &Value| Value::from(v.as_f64().map(|x| x / 1e3));
     let micro_spread = |v: &Value| {
         Value::from(
@@ -150,12 +154,29 @@ pub fn print_table(report: &Value, spread: &Value) {
             2
         )
     );
+    for (key, how) in [
+        ("sweep", "scalar trim + linearize + modes per condition"),
+        (
+            "sweep_batched",
+            "batched, as `flightgen sweep`; target ≤ 0.010 s",
+        ),
+    ] {
+        let sweep = &report[key];
+        println!(
+            "sweep of {} conditions ({} trimmed) on {} threads, {how}: {} s",
+            sweep["conditions"],
+            sweep["trimmed"],
+            sweep["threads"],
+            with_spread(&sweep["seconds"], &spread[key]["seconds"], 4)
+        );
+    }
+    let mc = &report["montecarlo"];
     println!(
-        "sweep of {} conditions ({} trimmed) on {} threads: {} s",
-        sweep["conditions"],
-        sweep["trimmed"],
-        sweep["threads"],
-        with_spread(&sweep["seconds"], &spread["sweep"]["seconds"], 4)
+        "Monte Carlo: {} runs of {} on {} threads, as `flightgen montecarlo` flies them: {} s (target ≤ 1 s)",
+        mc["runs"],
+        mc["scenario"].as_str().unwrap_or("?"),
+        mc["threads"],
+        with_spread(&mc["seconds"], &spread["montecarlo"]["seconds"], 3)
     );
     if let Some(python) = report["casadi_python_analysis"].as_object() {
         let s = &spread["casadi_python_analysis"];

@@ -54,7 +54,7 @@
 //! #[inline]
 //! pub fn rigid_body_xdot<T: crate::Real>(x: &[T; 12], u: &[T; 6], p: &[T; 6], xdot: &mut [T; 12]) {
 //!     let x_u = x[0];                       // loads, named after row labels
-//!     let (w0, w1) = x_phi.sin_cos();       // one let per operation
+//!     let (w0, w1) = x_phi.poly_sin_cos();  // one let per operation
 //!     let w2 = w0 * T::literal(1.5f64);     // constants inline, exact; 1 and 0 as T::one(), T::zero()
 //!     let w3 = x_z_d < T::zero();           // conditions are bool
 //!     xdot[0] = w2;                         // stores, in CCS order

@@ -121,6 +121,24 @@ fn pow_within_the_error_of_y_ln_x() {
     }
 }
 
+/// Just above and just below 1 (where `ln` takes its first and its last
+/// cell), `ln x` is tiny and a large `y` scales its error: the table's
+/// exact cells keep `pow` within the same bound there.
+#[test]
+fn pow_keeps_its_bound_next_to_one() {
+    let mut rng = fastrand::Rng::with_seed(7);
+    for _ in 0..POINTS {
+        let x = 1.0 + (rng.f64() * 2.0 - 1.0) * 10f64.powf(-12.0 + 10.0 * rng.f64());
+        let y = (rng.f64() * 2.0 - 1.0) * 10f64.powf(12.0 * rng.f64());
+        let (got, want) = (e::pow(x, y), x.powf(y));
+        let t = (y * x.ln()).abs();
+        assert!(
+            eps(got, want) <= 4.0 + 8.0 * t,
+            "pow({x:e}, {y:e}): {got:e} vs {want:e}"
+        );
+    }
+}
+
 #[test]
 fn atan2_within_two_eps() {
     let mut rng = fastrand::Rng::with_seed(4);

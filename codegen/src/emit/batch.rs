@@ -3,8 +3,9 @@
 //! of a `T` (ARCHITECTURE.md, "Batched kernels").
 //!
 //! Each op computes the scalar kernel's bits in every lane: `+ - * /`,
-//! `sqrt` and flightgen's own `atan2` and `asin` (`L::poly_atan2`, the same
-//! code as the scalar kernel's `poly_atan2`) as lane operations, every other
+//! `sqrt` and flightgen's own `sin_cos`, `exp`, `pow`, `atan2` and `asin`
+//! (`L::poly_atan2`, the same code as the scalar kernel's `poly_atan2`) as
+//! lane operations, every other
 //! op the scalar expression of `expr.rs` applied lane by lane (`L::map`,
 //! `L::zip`). Relational and logical ops yield a mask; `if_else_zero` is a
 //! blend (`L::select`). Where
@@ -106,6 +107,7 @@ impl Spelling {
             UnaryOp::Sqrt => quote!(L::sqrt(#a)),
             // flightgen's own functions, in vector registers where `L` is one.
             UnaryOp::Asin if self.math == Math::Own => quote!(L::poly_asin(#a)),
+            UnaryOp::Exp if self.math == Math::Own => quote!(L::poly_exp(#a)),
             _ => {
                 let scalar = expr::unary(op, &Operand::number(quote!(a)), self.math);
                 quote!(L::map(#a, |a| #scalar))
@@ -144,6 +146,9 @@ impl Spelling {
             BinaryOp::Eq => quote!(L::equal(#a, #b)),
             BinaryOp::Ne => quote!(L::not_equal(#a, #b)),
             BinaryOp::Atan2 if self.math == Math::Own => quote!(L::poly_atan2(#a, #b)),
+            BinaryOp::Pow | BinaryOp::ConstPow if self.math == Math::Own => {
+                quote!(L::poly_pow(#a, #b))
+            }
             _ => {
                 let scalar = expr::binary(
                     op,
@@ -221,7 +226,11 @@ pub(super) fn batched_functions(
             Node::SinCos(a) => {
                 let (sin, cos) = super::kernel::pair_names(graph, names, value);
                 let a = spelling.value(&local(a));
-                quote!(let (#sin, #cos) = L::sin_cos(#a);)
+                if math == Math::Own {
+                    quote!(let (#sin, #cos) = L::poly_sin_cos(#a);)
+                } else {
+                    quote!(let (#sin, #cos) = L::sin_cos(#a);)
+                }
             }
             Node::Lookup(table, args) => {
                 let (value_name, slope_names) = super::table::part_names(graph, value, |part| {

@@ -77,10 +77,9 @@ impl Operand {
 pub(crate) enum Math {
     /// The standard library's (`libm` without `std`): CasADi's bits.
     Std,
-    /// flightgen's own `sin_cos`, `atan2`, `asin`
+    /// flightgen's own `sin_cos`, `exp`, `pow`, `atan2`, `asin`
     /// (`flightgen::batch::Elementary`), the same bits in the scalar and the
-    /// batched kernels, which evaluate them in vector registers, and `pow`
-    /// as `exp(y ln x)` (`flightgen::Real::exp_log_pow`): the
+    /// batched kernels, which evaluate them in vector registers: the
     /// `polynomial_elementary` rewrite (`passes/mod.rs`).
     Own,
 }
@@ -131,6 +130,7 @@ pub(crate) fn unary(op: UnaryOp, a: &Operand, math: Math) -> TokenStream {
         UnaryOp::Sq => quote!(#a * #a),
         UnaryOp::Inv => quote!(#one / #a),
         UnaryOp::Sqrt => method("sqrt"),
+        UnaryOp::Exp if math == Math::Own => method("poly_exp"),
         UnaryOp::Exp => method("exp"),
         UnaryOp::Log => method("ln"),
         UnaryOp::Log1p => method("ln_1p"),
@@ -185,7 +185,7 @@ pub(crate) fn binary(op: BinaryOp, a: &Operand, b: &Operand, math: Math) -> Toke
         BinaryOp::Sub => quote!(#a - #b),
         BinaryOp::Mul => quote!(#a * #b),
         BinaryOp::Div => quote!(#a / #b),
-        BinaryOp::Pow | BinaryOp::ConstPow if math == Math::Own => quote!(#a.exp_log_pow(#b)),
+        BinaryOp::Pow | BinaryOp::ConstPow if math == Math::Own => quote!(#a.poly_pow(#b)),
         BinaryOp::Pow | BinaryOp::ConstPow => quote!(#a.powf(#b)),
         BinaryOp::Atan2 if math == Math::Own => quote!(#a.poly_atan2(#b)),
         BinaryOp::Atan2 => quote!(#a.atan2(#b)),

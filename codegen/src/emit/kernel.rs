@@ -98,7 +98,11 @@ pub(crate) fn kernel_source(
             Node::SinCos(a) => {
                 let (sin, cos) = pair_names(graph, &names, value);
                 let a = local(a).value();
-                quote!(let (#sin, #cos) = #a.sin_cos();)
+                if math == expr::Math::Own {
+                    quote!(let (#sin, #cos) = #a.poly_sin_cos();)
+                } else {
+                    quote!(let (#sin, #cos) = #a.sin_cos();)
+                }
             }
             Node::Lookup(table, args) => {
                 let (value_name, slope_names) = super::table::part_names(graph, value, |part| {

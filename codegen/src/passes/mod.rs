@@ -94,11 +94,11 @@ const INEXACT: &[Pass] = &[
 /// bound measured by `tests/tests/elementary.rs`.
 const POLYNOMIAL_ELEMENTARY: (&str, &str) = (
     "polynomial_elementary",
-    "`atan2`, `asin` as flightgen's own fdlibm polynomials (core/src/batch/elementary.rs, \
-     within 2 ulp of the standard library's), the same bits in the scalar and the batched \
-     kernels, which evaluate them in vector registers; `pow(x, y)` as `exp(y ln x)` for a \
-     positive finite `x` with `|y ln x| < 8` (`Real::exp_log_pow`, core/src/real.rs: within \
-     about 8 ulp of `powf`, at half its cost), `powf` elsewhere",
+    "`sin_cos`, `exp`, `atan2`, `asin` as flightgen's own fdlibm polynomials \
+     (core/src/batch/elementary.rs, within 2 ulp of the standard library's) and `pow(x, y)` \
+     as their `exp(y ln x)` for a positive normal `x`, finite `y` and `|y ln x| < 8` (within \
+     about 8 ulp of `powf`), `powf` elsewhere: the same bits in the scalar and the batched \
+     kernels, which evaluate them in vector registers",
 );
 
 /// Runs every pass of [`PIPELINE`]: the result computes the same bits as

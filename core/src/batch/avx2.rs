@@ -9,7 +9,9 @@
 //! these types anywhere else, on a CPU without AVX, is undefined behaviour:
 //! they are for generated code.
 
-use super::elementary::{self, Wide, MAGIC};
+use super::elementary::{
+    self, outside, outside2, Wide, CELL_HALF, CELL_SHIFT, MAGIC, MANTISSA, ONE, SCALE32_BIAS,
+};
 use super::{Elementary, Lane};
 use core::arch::x86_64::*;
 use core::ops::{Add, Div, Mul, Neg, Sub};
@@ -224,7 +226,7 @@ impl Wide for F64x4 {
         }
     }
     #[inline(always)]
-    fn split(x: Self) -> (Self, Self) {
+    fn log_parts(x: Self) -> (Self, Self, Self, __m256i) {
         unsafe {
             let bits = _mm256_castpd_si256(x.0);
             // The biased exponent as a double: 2^52 + e_biased, less 2^52.
@@ -234,26 +236,57 @@ impl Wide for F64x4 {
                 _mm256_castsi256_pd(biased),
                 _mm256_set1_pd(4_503_599_627_370_496.0 + 1023.0),
             );
+            let one = _mm256_set1_epi64x(ONE as i64);
             let m = _mm256_or_si256(
-                _mm256_and_si256(bits, _mm256_set1_epi64x(0x000F_FFFF_FFFF_FFFF)),
-                _mm256_set1_epi64x(0x3FF0_0000_0000_0000),
+                _mm256_and_si256(bits, _mm256_set1_epi64x(MANTISSA as i64)),
+                one,
             );
-            let m = F64x4(_mm256_castsi256_pd(m));
-            let e = F64x4(e);
-            let high = Self::lt(Self::c(core::f64::consts::SQRT_2), m);
+            let cell = _mm256_andnot_si256(
+                _mm256_set1_epi64x((2 * CELL_HALF - 1) as i64),
+                _mm256_add_epi64(m, _mm256_set1_epi64x(CELL_HALF as i64)),
+            );
+            let j = _mm256_srli_epi64::<{ CELL_SHIFT as i32 }>(_mm256_sub_epi64(cell, one));
             (
-                Self::sel(high, m * Self::c(0.5), m),
-                Self::sel(high, e + Self::c(1.0), e),
+                F64x4(_mm256_castsi256_pd(m)),
+                F64x4(_mm256_castsi256_pd(cell)),
+                F64x4(e),
+                j,
             )
+        }
+    }
+    type Index = __m256i;
+    #[inline(always)]
+    fn index(q: Self) -> __m256i {
+        unsafe {
+            let bits = _mm256_castpd_si256(_mm256_add_pd(q.0, _mm256_set1_pd(MAGIC)));
+            _mm256_sub_epi64(bits, _mm256_set1_epi64x(MAGIC.to_bits() as i64))
+        }
+    }
+    #[inline(always)]
+    fn gather<const L: usize>(table: &[f64; L], i: __m256i) -> Self {
+        const { assert!(L.is_power_of_two()) };
+        // SAFETY: every index is masked into 0..L, inside `table`.
+        unsafe {
+            let i = _mm256_and_si256(i, _mm256_set1_epi64x(L as i64 - 1));
+            F64x4(_mm256_i64gather_pd::<8>(table.as_ptr(), i))
+        }
+    }
+    #[inline(always)]
+    fn scale32(i: __m256i) -> Self {
+        unsafe {
+            let biased = _mm256_add_epi64(i, _mm256_set1_epi64x(SCALE32_BIAS as i64));
+            F64x4(_mm256_castsi256_pd(_mm256_slli_epi64::<52>(
+                _mm256_srli_epi64::<5>(biased),
+            )))
         }
     }
     #[inline(always)]
     fn each(self, f: fn(f64) -> f64) -> Self {
-        <Self as Lane<f64, 4>>::map(self, f)
+        <Self as Lane<f64, 4>>::map(self, |x| outside(x, f))
     }
     #[inline(always)]
     fn each2(self, other: Self, f: fn(f64, f64) -> f64) -> Self {
-        <Self as Lane<f64, 4>>::zip(self, other, f)
+        <Self as Lane<f64, 4>>::zip(self, other, |x, y| outside2(x, y, f))
     }
 }
 
@@ -294,6 +327,14 @@ impl Elementary for F64x4 {
     fn poly_asin(self) -> Self {
         elementary::asin(self)
     }
+    #[inline(always)]
+    fn poly_exp(self) -> Self {
+        elementary::exp(self)
+    }
+    #[inline(always)]
+    fn poly_pow(self, y: Self) -> Self {
+        elementary::pow(self, y)
+    }
 }
 
 impl Elementary for F32x8 {
@@ -312,5 +353,15 @@ impl Elementary for F32x8 {
     fn poly_asin(self) -> Self {
         let (low, high) = self.widen();
         Self::narrow(elementary::asin(low), elementary::asin(high))
+    }
+    #[inline(always)]
+    fn poly_exp(self) -> Self {
+        let (low, high) = self.widen();
+        Self::narrow(elementary::exp(low), elementary::exp(high))
+    }
+    #[inline(always)]
+    fn poly_pow(self, y: Self) -> Self {
+        let ((x0, x1), (y0, y1)) = (self.widen(), y.widen());
+        Self::narrow(elementary::pow(x0, y0), elementary::pow(x1, y1))
     }
 }

@@ -9,8 +9,8 @@
 //! blends, exact bit moves), so a lane computes what the scalar code
 //! computes. Arguments outside each function's fast range (`sin_cos`
 //! beyond |x| ≤ 1e5, `exp` beyond |x| ≤ 708, `asin` beyond |x| < 0.5, `pow`
-//! of a non-positive, subnormal or non-finite base or a result beyond
-//! `exp`'s range, `atan2` with a zero or non-finite argument, NaN anywhere)
+//! of a non-positive, subnormal or non-finite base, a non-finite exponent
+//! or `|y ln x| ≥ 8`, `atan2` with a zero or non-finite argument, NaN anywhere)
 //! go to the standard library (`num_traits::Float`, `libm` without `std`),
 //! lane by lane in the batched code, so those lanes too agree with the
 //! scalar kernel. `f32` kernels evaluate these in `f64` and round once.
@@ -28,6 +28,9 @@
 // checked against the source (some are π/2, π/4, π: the nearest doubles).
 #![allow(clippy::excessive_precision, clippy::approx_constant)]
 
+use super::elementary_tables::{
+    EXP2_HI, EXP2_LO, EXP_CELLS, LN2_HI, LN2_LO, LN_EPS, LN_HI, LN_INV, LN_LO, LN_SCALE,
+};
 use core::ops::{Add, Div, Mul, Neg, Sub};
 use num_traits::Float;
 
@@ -63,15 +66,41 @@ pub trait Wide:
     fn bit(q: Self, bit: u32) -> Self::Truth;
     /// `2^k` for integral `k` in [−1022, 1023].
     fn pow2(k: Self) -> Self;
-    /// `x = m·2^e` with `m` in [√½, √2) and integral `e`, for positive
-    /// normal finite `x`.
-    fn split(x: Self) -> (Self, Self);
+    /// For positive normal finite `x = 2^e·m`, m ∈ [1, 2): `m`, the nearest
+    /// cell `F = 1 + j/LN_SCALE` to it (ties up), `e` and `j`.
+    fn log_parts(x: Self) -> (Self, Self, Self, Self::Index);
+    /// An integer per lane, for table lookups.
+    type Index: Copy;
+    /// Integral `q` (|q| < 2^51) as an integer.
+    fn index(q: Self) -> Self::Index;
+    /// `table[i mod L]` per lane; `L` is a power of two, so no lookup can
+    /// leave the table.
+    fn gather<const L: usize>(table: &[f64; L], i: Self::Index) -> Self;
+    /// `2^⌊i/32⌋` for `i` in [−32736, 32767] (`exp`'s scale).
+    fn scale32(i: Self::Index) -> Self;
     /// `f` of each lane (the standard library's function, for the lanes
     /// outside the fast range).
     fn each(self, f: fn(f64) -> f64) -> Self;
     /// `f` of each pair of lanes.
     fn each2(self, other: Self, f: fn(f64, f64) -> f64) -> Self;
 }
+
+/// 1023·32: `(i + SCALE32_BIAS) >> 5` is `⌊i/32⌋ + 1023`, the biased
+/// exponent of `2^⌊i/32⌋`, for every `i` ≥ −32736.
+pub(super) const SCALE32_BIAS: u64 = 1023 * 32;
+const _: () = assert!(
+    EXP_CELLS == 32,
+    "scale32 and SCALE32_BIAS are written for 32 cells"
+);
+
+/// The mantissa bits of an `f64`.
+pub(super) const MANTISSA: u64 = (1 << 52) - 1;
+/// The bits of 1.0.
+pub(super) const ONE: u64 = 0x3FF0_0000_0000_0000;
+/// `ln`'s cell index is the mantissa's top bits: 52 − log2(LN_SCALE).
+pub(super) const CELL_SHIFT: u32 = 52 - LN_SCALE.trailing_zeros();
+/// Half a cell of `ln`, in mantissa units: adding it rounds to the nearest.
+pub(super) const CELL_HALF: u64 = 1 << (CELL_SHIFT - 1);
 
 /// 1.5·2^52: `(x + MAGIC) − MAGIC` rounds |x| < 2^51 to the nearest
 /// integer, ties to even; its low mantissa bits then hold that integer.
@@ -96,6 +125,14 @@ pub fn sin_cos<W: Wide>(x: W) -> (W, W) {
     const PIO2_1: f64 = 1.57079632673412561417e+00;
     const PIO2_2: f64 = 6.07710050630396597660e-11;
     const PIO2_2T: f64 = 2.02226624879595063154e-21;
+    // Where every lane has q = 0 the reduction below is the identity
+    // (t = r = y0 = x, y1 = +0, no sign flips), so skipping it gives the
+    // same bits at half the latency: most kernel angles (pitch, bank, α)
+    // are there.
+    if !W::any(W::not(W::lt(x.abs(), W::c(0.78)))) {
+        let zero = W::c(0.0);
+        return (kernel_sin(x, zero), kernel_cos(x, zero));
+    }
     let ok = W::le(x.abs(), W::c(1e5));
     let x0 = safe(ok, x, 0.0);
     // x = q·π/2 + (y0 + y1): __rem_pio2's two-step Cody–Waite reduction
@@ -156,26 +193,28 @@ fn kernel_cos<W: Wide>(x: W, y: W) -> W {
     w + (((W::c(1.0) - w) - hz) + (z * r - x * y))
 }
 
-const LN2_HI: f64 = 6.93147180369123816490e-01;
-const LN2_LO: f64 = 1.90821492927058770002e-10;
-
 /// `e^x` for |x| ≤ 708, where the fast range applies (no check).
+///
+/// `x = k·ln2/32 + r`, |r| ≤ ln2/64, and `e^x = 2^⌊k/32⌋ · 2^((k mod 32)/32)
+/// · e^r`: the table's `hi + lo` times a degree-6 Taylor polynomial of
+/// `e^r − 1` (truncation below 4e-18), no division. Within 0.52 ulp in
+/// exact arithmetic of each step; `tests/tests/elementary.rs` measures it.
 #[inline(always)]
 fn exp_fast<W: Wide>(x: W) -> W {
+    const CELLS: f64 = EXP_CELLS as f64;
     const INV_LN2: f64 = 1.44269504088896338700e+00;
-    const P1: f64 = 1.66666666666666019037e-01;
-    const P2: f64 = -2.77777777770155933842e-03;
-    const P3: f64 = 6.61375632143793436117e-05;
-    const P4: f64 = -1.65339022054652515390e-06;
-    const P5: f64 = 4.13813679705723846039e-08;
-    let k = round(x * W::c(INV_LN2));
-    let hi = x - k * W::c(LN2_HI);
-    let lo = k * W::c(LN2_LO);
-    let r = hi - lo;
-    let z = r * r;
-    let c = r - z * (W::c(P1) + z * (W::c(P2) + z * (W::c(P3) + z * (W::c(P4) + z * W::c(P5)))));
-    let y = W::c(1.0) + (r * c / (W::c(2.0) - c) - lo + hi);
-    y * W::pow2(k)
+    let k = round(x * W::c(INV_LN2 * CELLS));
+    // k·LN2_HI/32 is exact (|k| < 2^21 and LN2_HI has 32 bits), and so is
+    // the difference (Sterbenz).
+    let hi = x - k * W::c(LN2_HI / CELLS);
+    let r = hi - k * W::c(LN2_LO / CELLS);
+    let i = W::index(k);
+    let (t_hi, t_lo) = (W::gather(&EXP2_HI, i), W::gather(&EXP2_LO, i));
+    let r2 = r * r;
+    let p = r + r2
+        * ((W::c(0.5) + r * W::c(1.0 / 6.0))
+            + r2 * ((W::c(1.0 / 24.0) + r * W::c(1.0 / 120.0)) + r2 * W::c(1.0 / 720.0)));
+    W::scale32(i) * (t_hi + (t_lo + t_hi * p))
 }
 
 /// `e^x`; fast for |x| ≤ 708.
@@ -190,29 +229,31 @@ pub fn exp<W: Wide>(x: W) -> W {
 }
 
 /// `ln x` for positive normal finite `x` (no check).
+///
+/// `x = 2^e·m`, m ∈ [1, 2), F = 1 + j/128 the nearest cell to m (from the
+/// bits) and f = m − F (exact): `ln x = e·ln2 − ln c + log1p(eps + f·c)`,
+/// c ≈ 1/F and `eps = F·c − 1` from the table, log1p as its degree-7 Taylor
+/// polynomial (|u| < 0.004, truncation below 2e-17 relative), no division.
+/// Near 1 the relative accuracy is kept: above 1 the cell is F = 1, c = 1,
+/// u = m − 1 exactly; below, F = 2 and the table's −ln ½ is the exponent's
+/// own split of ln 2, so `e·LN2_HI + LN2_HI` is exactly 0.
 #[inline(always)]
 fn ln_fast<W: Wide>(x: W) -> W {
-    const LG1: f64 = 6.666666666666735130e-01;
-    const LG2: f64 = 3.999999999940941908e-01;
-    const LG3: f64 = 2.857142874366239149e-01;
-    const LG4: f64 = 2.222219843214978396e-01;
-    const LG5: f64 = 1.818357216161805012e-01;
-    const LG6: f64 = 1.531383769920937332e-01;
-    const LG7: f64 = 1.479819860511658591e-01;
-    let (m, e) = W::split(x);
-    let f = m - W::c(1.0);
-    let s = f / (W::c(2.0) + f);
-    let z = s * s;
-    let w = z * z;
-    let t1 = w * (W::c(LG2) + w * (W::c(LG4) + w * W::c(LG6)));
-    let t2 = z * (W::c(LG1) + w * (W::c(LG3) + w * (W::c(LG5) + w * W::c(LG7))));
-    let r = t2 + t1;
-    let hfsq = W::c(0.5) * f * f;
-    s * (hfsq + r) + e * W::c(LN2_LO) - hfsq + f + e * W::c(LN2_HI)
+    let (m, cell, e, j) = W::log_parts(x);
+    let f = m - cell;
+    let c = W::gather(&LN_INV, j);
+    let u = W::gather(&LN_EPS, j) + f * c;
+    let u2 = u * u;
+    let tail = (W::c(-0.5) + u * W::c(1.0 / 3.0))
+        + u2 * ((W::c(-0.25) + u * W::c(0.2)) + u2 * (W::c(-1.0 / 6.0) + u * W::c(1.0 / 7.0)));
+    let hi = e * W::c(LN2_HI) + W::gather(&LN_HI, j);
+    let lo = e * W::c(LN2_LO) + W::gather(&LN_LO, j) + u2 * tail;
+    hi + (u + lo)
 }
 
 /// `x^y` as `e^(y·ln x)`; fast for a positive normal finite `x`, finite `y`
-/// and |y·ln x| ≤ 708.
+/// and |y·ln x| < 8: beyond, the rounding of `y·ln x` (scaled by it in the
+/// result) would cost more than 8 ulp, and `powf` is called.
 #[inline(always)]
 pub fn pow<W: Wide>(x: W, y: W) -> W {
     let normal = W::both(
@@ -222,7 +263,7 @@ pub fn pow<W: Wide>(x: W, y: W) -> W {
     let finite = W::lt(y.abs(), W::c(f64::INFINITY));
     let ok = W::both(normal, finite);
     let t = safe(ok, y, 0.0) * ln_fast(safe(ok, x, 1.0));
-    let ok = W::both(ok, W::le(t.abs(), W::c(708.0)));
+    let ok = W::both(ok, W::lt(t.abs(), W::c(8.0)));
     let result = exp_fast(safe(ok, t, 0.0));
     if W::any(W::not(ok)) {
         return W::sel(ok, result, x.each2(y, Float::powf));
@@ -412,19 +453,51 @@ impl Wide for f64 {
         f64::from_bits(k.wrapping_add(1023) << 52)
     }
     #[inline(always)]
-    fn split(x: Self) -> (Self, Self) {
+    fn log_parts(x: Self) -> (Self, Self, Self, u64) {
         let bits = x.to_bits();
-        let e = ((bits >> 52) as i32 - 1023) as f64;
-        let m = f64::from_bits((bits & 0x000F_FFFF_FFFF_FFFF) | 0x3FF0_0000_0000_0000);
-        let high = m > core::f64::consts::SQRT_2;
-        (Self::sel(high, m * 0.5, m), Self::sel(high, e + 1.0, e))
+        let e = (bits >> 52) as i64 - 1023;
+        let m = (bits & MANTISSA) | ONE;
+        let cell = (m + CELL_HALF) & !(2 * CELL_HALF - 1);
+        let j = (cell - ONE) >> CELL_SHIFT;
+        (f64::from_bits(m), f64::from_bits(cell), e as f64, j)
+    }
+    type Index = u64;
+    #[inline(always)]
+    fn index(q: Self) -> u64 {
+        (q + MAGIC).to_bits().wrapping_sub(MAGIC.to_bits())
+    }
+    #[inline(always)]
+    fn gather<const L: usize>(table: &[f64; L], i: u64) -> Self {
+        const { assert!(L.is_power_of_two()) };
+        table[i as usize & (L - 1)]
+    }
+    #[inline(always)]
+    fn scale32(i: u64) -> Self {
+        f64::from_bits((i.wrapping_add(SCALE32_BIAS) >> 5) << 52)
     }
     #[inline(always)]
     fn each(self, f: fn(f64) -> f64) -> Self {
-        f(self)
+        outside(self, f)
     }
     #[inline(always)]
     fn each2(self, other: Self, f: fn(f64, f64) -> f64) -> Self {
-        f(self, other)
+        outside2(self, other, f)
     }
+}
+
+/// `f(x)` for an argument outside a function's fast range, behind a call
+/// the optimizer cannot hoist: the standard library's functions are LLVM
+/// intrinsics it may evaluate speculatively, which turned the rare branch
+/// to them into a call on every evaluation.
+#[cold]
+#[inline(never)]
+pub(super) fn outside(x: f64, f: fn(f64) -> f64) -> f64 {
+    f(x)
+}
+
+/// `f(x, y)` as [`outside`].
+#[cold]
+#[inline(never)]
+pub(super) fn outside2(x: f64, y: f64, f: fn(f64, f64) -> f64) -> f64 {
+    f(x, y)
 }

@@ -27,6 +27,7 @@
 #[cfg(target_arch = "x86_64")]
 mod avx2;
 pub mod elementary;
+mod elementary_tables;
 mod portable;
 
 #[cfg(target_arch = "x86_64")]
@@ -47,6 +48,13 @@ pub trait Elementary: Sized {
     fn poly_atan2(self, x: Self) -> Self;
     /// `asin self`.
     fn poly_asin(self) -> Self;
+    /// `e^self`.
+    fn poly_exp(self) -> Self;
+    /// `self^y`, as `e^(y·ln self)` where `self` is positive, normal and
+    /// finite, `y` finite and `|y·ln self| < 8` (the rounding of `y·ln self`
+    /// is scaled by it: within about 8 ulp of `powf` there), `powf`'s own
+    /// value everywhere else.
+    fn poly_pow(self, y: Self) -> Self;
 }
 
 impl Elementary for f64 {
@@ -61,6 +69,14 @@ impl Elementary for f64 {
     #[inline(always)]
     fn poly_asin(self) -> Self {
         elementary::asin(self)
+    }
+    #[inline(always)]
+    fn poly_exp(self) -> Self {
+        elementary::exp(self)
+    }
+    #[inline(always)]
+    fn poly_pow(self, y: Self) -> Self {
+        elementary::pow(self, y)
     }
 }
 
@@ -77,6 +93,16 @@ impl Elementary for f32 {
     #[inline(always)]
     fn poly_asin(self) -> Self {
         elementary::asin(f64::from(self)) as f32
+    }
+    #[inline(always)]
+    fn poly_exp(self) -> Self {
+        elementary::exp(f64::from(self)) as f32
+    }
+    /// In `f64`, rounded once: `f32`'s own `ln` and product would lose
+    /// `|y · ln x|` ulp of `f32`.
+    #[inline(always)]
+    fn poly_pow(self, y: Self) -> Self {
+        elementary::pow(f64::from(self), f64::from(y)) as f32
     }
 }
 

@@ -145,4 +145,12 @@ impl<T: Real, const N: usize> Elementary for Lanes<T, N> {
     fn poly_asin(self) -> Self {
         self.each(T::poly_asin)
     }
+    #[inline(always)]
+    fn poly_exp(self) -> Self {
+        self.each(T::poly_exp)
+    }
+    #[inline(always)]
+    fn poly_pow(self, y: Self) -> Self {
+        self.pairs(y, T::poly_pow)
+    }
 }

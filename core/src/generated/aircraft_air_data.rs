@@ -463,7 +463,7 @@ pub fn aircraft_air_data<T: crate::Real>(
     let w34 = w5 * w33;
     let w35 = if w16 {
         let w36 = w18 / T::literal(288.15f64);
-        let w37 = w36.exp_log_pow(T::literal(5.255879812716677f64));
+        let w37 = w36.poly_pow(T::literal(5.255879812716677f64));
         let w38 = w37 * T::literal(101325.0f64);
         w38
     } else {
@@ -475,7 +475,7 @@ pub fn aircraft_air_data<T: crate::Real>(
             let w42 = w41 * T::literal(-9.80665f64);
             let w43 = w42 / T::literal(62190.00428549999f64);
             let w44 = -w43;
-            let w45 = w44.exp();
+            let w45 = w44.poly_exp();
             let w46 = w45 * T::literal(22632.040095007793f64);
             w46
         } else {
@@ -483,7 +483,7 @@ pub fn aircraft_air_data<T: crate::Real>(
         };
         let w47 = if w23 {
             let w48 = w26 / T::literal(216.64999999999998f64);
-            let w49 = w48.exp_log_pow(T::literal(-34.1632187826584f64));
+            let w49 = w48.poly_pow(T::literal(-34.1632187826584f64));
             let w50 = w49 * T::literal(5474.877424281044f64);
             w50
         } else {
@@ -527,7 +527,7 @@ pub fn aircraft_air_data<T: crate::Real>(
     let w82 = w80 * w81;
     let w83 = w82 + T::one();
     let w84 = x_phi.cos();
-    let (w85, w86) = x_theta.sin_cos();
+    let (w85, w86) = x_theta.poly_sin_cos();
     let w87 = w84 * w86;
     let w88 = w87 * p_g;
     let w89 = p_c_lift_de * u_de;
@@ -558,7 +558,7 @@ pub fn aircraft_air_data<T: crate::Real>(
     let w114 = w69 * w113;
     let w115 = u_dt * p_thrust_max;
     let w116 = w55 / T::literal(1.225000018124288f64);
-    let w117 = w116.exp_log_pow(p_thrust_density_exponent);
+    let w117 = w116.poly_pow(p_thrust_density_exponent);
     let w118 = w115 * w117;
     let w119 = w114 + w118;
     let w120 = w81 * w119;
@@ -877,11 +877,7 @@ fn aircraft_air_data_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w34 = w5 * w33;
     let w35 = if L::any(w16) {
         let w36 = w18 / L::splat(T::literal(288.15f64));
-        let w37 = L::zip(
-            w36,
-            L::splat(T::literal(5.255879812716677f64)),
-            |a, b| a.exp_log_pow(b),
-        );
+        let w37 = L::poly_pow(w36, L::splat(T::literal(5.255879812716677f64)));
         let w38 = w37 * L::splat(T::literal(101325.0f64));
         L::select(w16, w38, L::splat(T::zero()))
     } else {
@@ -893,7 +889,7 @@ fn aircraft_air_data_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
             let w42 = w41 * L::splat(T::literal(-9.80665f64));
             let w43 = w42 / L::splat(T::literal(62190.00428549999f64));
             let w44 = -w43;
-            let w45 = L::map(w44, |a| a.exp());
+            let w45 = L::poly_exp(w44);
             let w46 = w45 * L::splat(T::literal(22632.040095007793f64));
             L::select(w21, w46, L::splat(T::zero()))
         } else {
@@ -901,11 +897,7 @@ fn aircraft_air_data_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
         };
         let w47 = if L::any(w23) {
             let w48 = w26 / L::splat(T::literal(216.64999999999998f64));
-            let w49 = L::zip(
-                w48,
-                L::splat(T::literal(-34.1632187826584f64)),
-                |a, b| a.exp_log_pow(b),
-            );
+            let w49 = L::poly_pow(w48, L::splat(T::literal(-34.1632187826584f64)));
             let w50 = w49 * L::splat(T::literal(5474.877424281044f64));
             L::select(w23, w50, L::splat(T::zero()))
         } else {
@@ -949,7 +941,7 @@ fn aircraft_air_data_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w82 = w80 * w81;
     let w83 = w82 + L::splat(T::one());
     let w84 = L::map(x_phi, |a| a.cos());
-    let (w85, w86) = L::sin_cos(x_theta);
+    let (w85, w86) = L::poly_sin_cos(x_theta);
     let w87 = w84 * w86;
     let w88 = w87 * p_g;
     let w89 = p_c_lift_de * u_de;
@@ -980,7 +972,7 @@ fn aircraft_air_data_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w114 = w69 * w113;
     let w115 = u_dt * p_thrust_max;
     let w116 = w55 / L::splat(T::literal(1.225000018124288f64));
-    let w117 = L::zip(w116, p_thrust_density_exponent, |a, b| a.exp_log_pow(b));
+    let w117 = L::poly_pow(w116, p_thrust_density_exponent);
     let w118 = w115 * w117;
     let w119 = w114 + w118;
     let w120 = w81 * w119;

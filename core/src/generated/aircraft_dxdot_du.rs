@@ -364,7 +364,7 @@ pub fn aircraft_dxdot_du<T: crate::Real>(
     let w7 = T::literal(288.15f64) - w6;
     let w8 = if w5 {
         let w9 = w7 / T::literal(288.15f64);
-        let w10 = w9.exp_log_pow(T::literal(5.255879812716677f64));
+        let w10 = w9.poly_pow(T::literal(5.255879812716677f64));
         let w11 = w10 * T::literal(101325.0f64);
         w11
     } else {
@@ -382,7 +382,7 @@ pub fn aircraft_dxdot_du<T: crate::Real>(
             let w21 = w20 * T::literal(-9.80665f64);
             let w22 = w21 / T::literal(62190.00428549999f64);
             let w23 = -w22;
-            let w24 = w23.exp();
+            let w24 = w23.poly_exp();
             let w25 = w24 * T::literal(22632.040095007793f64);
             w25
         } else {
@@ -390,7 +390,7 @@ pub fn aircraft_dxdot_du<T: crate::Real>(
         };
         let w26 = if w14 {
             let w27 = w17 / T::literal(216.64999999999998f64);
-            let w28 = w27.exp_log_pow(T::literal(-34.1632187826584f64));
+            let w28 = w27.poly_pow(T::literal(-34.1632187826584f64));
             let w29 = w28 * T::literal(5474.877424281044f64);
             w29
         } else {
@@ -521,7 +521,7 @@ pub fn aircraft_dxdot_du<T: crate::Real>(
     let w148 = w146 + w147;
     let w149 = w126 * w148;
     let w150 = w40 / T::literal(1.225000018124288f64);
-    let w151 = w150.exp_log_pow(p_thrust_density_exponent);
+    let w151 = w150.poly_pow(p_thrust_density_exponent);
     let w152 = w151 * p_thrust_max;
     let w153 = w64 * w152;
     let w154 = w66 * w153;
@@ -681,11 +681,7 @@ fn aircraft_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w7 = L::splat(T::literal(288.15f64)) - w6;
     let w8 = if L::any(w5) {
         let w9 = w7 / L::splat(T::literal(288.15f64));
-        let w10 = L::zip(
-            w9,
-            L::splat(T::literal(5.255879812716677f64)),
-            |a, b| a.exp_log_pow(b),
-        );
+        let w10 = L::poly_pow(w9, L::splat(T::literal(5.255879812716677f64)));
         let w11 = w10 * L::splat(T::literal(101325.0f64));
         L::select(w5, w11, L::splat(T::zero()))
     } else {
@@ -703,7 +699,7 @@ fn aircraft_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
             let w21 = w20 * L::splat(T::literal(-9.80665f64));
             let w22 = w21 / L::splat(T::literal(62190.00428549999f64));
             let w23 = -w22;
-            let w24 = L::map(w23, |a| a.exp());
+            let w24 = L::poly_exp(w23);
             let w25 = w24 * L::splat(T::literal(22632.040095007793f64));
             L::select(w13, w25, L::splat(T::zero()))
         } else {
@@ -711,11 +707,7 @@ fn aircraft_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
         };
         let w26 = if L::any(w14) {
             let w27 = w17 / L::splat(T::literal(216.64999999999998f64));
-            let w28 = L::zip(
-                w27,
-                L::splat(T::literal(-34.1632187826584f64)),
-                |a, b| a.exp_log_pow(b),
-            );
+            let w28 = L::poly_pow(w27, L::splat(T::literal(-34.1632187826584f64)));
             let w29 = w28 * L::splat(T::literal(5474.877424281044f64));
             L::select(w14, w29, L::splat(T::zero()))
         } else {
@@ -850,7 +842,7 @@ fn aircraft_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w148 = w146 + w147;
     let w149 = w126 * w148;
     let w150 = w40 / L::splat(T::literal(1.225000018124288f64));
-    let w151 = L::zip(w150, p_thrust_density_exponent, |a, b| a.exp_log_pow(b));
+    let w151 = L::poly_pow(w150, p_thrust_density_exponent);
     let w152 = w151 * p_thrust_max;
     let w153 = w64 * w152;
     let w154 = w66 * w153;

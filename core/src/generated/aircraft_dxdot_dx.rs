@@ -481,7 +481,7 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     let w7 = T::literal(288.15f64) - w6;
     let w8 = w7 / T::literal(288.15f64);
     let w9 = if w5 {
-        let w10 = w8.exp_log_pow(T::literal(5.255879812716677f64));
+        let w10 = w8.poly_pow(T::literal(5.255879812716677f64));
         let w11 = w10 * T::literal(101325.0f64);
         w11
     } else {
@@ -493,7 +493,7 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     let w15 = w14 * T::literal(-9.80665f64);
     let w16 = w15 / T::literal(62190.00428549999f64);
     let w17 = -w16;
-    let w18 = w17.exp();
+    let w18 = w17.poly_exp();
     let w19 = !w13;
     let w20 = w3 + T::literal(20000.0f64);
     let w21 = w20 * T::literal(0.001f64);
@@ -503,7 +503,7 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
         let w25 = w18 * T::literal(22632.040095007793f64);
         let w26 = if w13 { w25 } else { T::zero() };
         let w27 = if w19 {
-            let w28 = w23.exp_log_pow(T::literal(-34.1632187826584f64));
+            let w28 = w23.poly_pow(T::literal(-34.1632187826584f64));
             let w29 = w28 * T::literal(5474.877424281044f64);
             w29
         } else {
@@ -568,12 +568,12 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     let w82 = w48 * w81;
     let w83 = u_dt * p_thrust_max;
     let w84 = w40 / T::literal(1.225000018124288f64);
-    let w85 = w84.exp_log_pow(p_thrust_density_exponent);
+    let w85 = w84.poly_pow(p_thrust_density_exponent);
     let w86 = w83 * w85;
     let w87 = w82 + w86;
     let w88 = T::one() / p_mass;
     let w89 = w87 * w88;
-    let (w90, w91) = x_theta.sin_cos();
+    let (w90, w91) = x_theta.poly_sin_cos();
     let w92 = w90 * p_g;
     let w93 = w89 - w92;
     let w94 = x_w * x_q;
@@ -639,7 +639,7 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     let w154 = w88 * w153;
     let w155 = w130 * w154;
     let w156 = w127 + w155;
-    let (w157, w158) = x_phi.sin_cos();
+    let (w157, w158) = x_phi.poly_sin_cos();
     let w159 = w91 * w158;
     let w160 = p_g * w159;
     let w161 = w67 * w72;
@@ -900,7 +900,7 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     let w416 = w353 * p_ixz;
     let w417 = w415 + w416;
     let w418 = w373 * w417;
-    let (w419, w420) = x_psi.sin_cos();
+    let (w419, w420) = x_psi.poly_sin_cos();
     let w421 = w91 * w420;
     let w422 = w91 * w419;
     let w423 = -w90;
@@ -1512,7 +1512,7 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     let w1029 = w2 * w3;
     let w1030 = w1028 + w1029;
     let w1031 = if w5 {
-        let w1032 = w8.exp_log_pow(T::literal(4.255879812716677f64));
+        let w1032 = w8.poly_pow(T::literal(4.255879812716677f64));
         let w1033 = w1032 * T::literal(5.255879812716677f64);
         let w1034 = w1030 * T::literal(-0.000022557695644629534f64);
         let w1035 = w1033 * w1034;
@@ -1529,7 +1529,7 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
         let w1042 = -w1041;
         let w1043 = if w13 { w1042 } else { T::zero() };
         let w1044 = if w19 {
-            let w1045 = w23.exp_log_pow(T::literal(-35.1632187826584f64));
+            let w1045 = w23.poly_pow(T::literal(-35.1632187826584f64));
             let w1046 = w1045 * T::literal(-34.1632187826584f64);
             let w1047 = w1030 * T::literal(4.615739672282484e-6f64);
             let w1048 = w1046 * w1047;
@@ -1582,7 +1582,7 @@ pub fn aircraft_dxdot_dx<T: crate::Real>(
     let w1087 = w48 * w1086;
     let w1088 = w1072 + w1087;
     let w1089 = p_thrust_density_exponent - T::one();
-    let w1090 = w84.exp_log_pow(w1089);
+    let w1090 = w84.poly_pow(w1089);
     let w1091 = p_thrust_density_exponent * w1090;
     let w1092 = w1065 * T::literal(0.8163265185344188f64);
     let w1093 = w1091 * w1092;
@@ -1898,11 +1898,7 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w7 = L::splat(T::literal(288.15f64)) - w6;
     let w8 = w7 / L::splat(T::literal(288.15f64));
     let w9 = if L::any(w5) {
-        let w10 = L::zip(
-            w8,
-            L::splat(T::literal(5.255879812716677f64)),
-            |a, b| a.exp_log_pow(b),
-        );
+        let w10 = L::poly_pow(w8, L::splat(T::literal(5.255879812716677f64)));
         let w11 = w10 * L::splat(T::literal(101325.0f64));
         L::select(w5, w11, L::splat(T::zero()))
     } else {
@@ -1914,7 +1910,7 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w15 = w14 * L::splat(T::literal(-9.80665f64));
     let w16 = w15 / L::splat(T::literal(62190.00428549999f64));
     let w17 = -w16;
-    let w18 = L::map(w17, |a| a.exp());
+    let w18 = L::poly_exp(w17);
     let w19 = L::not(w13);
     let w20 = w3 + L::splat(T::literal(20000.0f64));
     let w21 = w20 * L::splat(T::literal(0.001f64));
@@ -1924,11 +1920,7 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
         let w25 = w18 * L::splat(T::literal(22632.040095007793f64));
         let w26 = L::select(w13, w25, L::splat(T::zero()));
         let w27 = if L::any(w19) {
-            let w28 = L::zip(
-                w23,
-                L::splat(T::literal(-34.1632187826584f64)),
-                |a, b| a.exp_log_pow(b),
-            );
+            let w28 = L::poly_pow(w23, L::splat(T::literal(-34.1632187826584f64)));
             let w29 = w28 * L::splat(T::literal(5474.877424281044f64));
             L::select(w19, w29, L::splat(T::zero()))
         } else {
@@ -1997,12 +1989,12 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w82 = w48 * w81;
     let w83 = u_dt * p_thrust_max;
     let w84 = w40 / L::splat(T::literal(1.225000018124288f64));
-    let w85 = L::zip(w84, p_thrust_density_exponent, |a, b| a.exp_log_pow(b));
+    let w85 = L::poly_pow(w84, p_thrust_density_exponent);
     let w86 = w83 * w85;
     let w87 = w82 + w86;
     let w88 = L::splat(T::one()) / p_mass;
     let w89 = w87 * w88;
-    let (w90, w91) = L::sin_cos(x_theta);
+    let (w90, w91) = L::poly_sin_cos(x_theta);
     let w92 = w90 * p_g;
     let w93 = w89 - w92;
     let w94 = x_w * x_q;
@@ -2068,7 +2060,7 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w154 = w88 * w153;
     let w155 = w130 * w154;
     let w156 = w127 + w155;
-    let (w157, w158) = L::sin_cos(x_phi);
+    let (w157, w158) = L::poly_sin_cos(x_phi);
     let w159 = w91 * w158;
     let w160 = p_g * w159;
     let w161 = w67 * w72;
@@ -2329,7 +2321,7 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w416 = w353 * p_ixz;
     let w417 = w415 + w416;
     let w418 = w373 * w417;
-    let (w419, w420) = L::sin_cos(x_psi);
+    let (w419, w420) = L::poly_sin_cos(x_psi);
     let w421 = w91 * w420;
     let w422 = w91 * w419;
     let w423 = -w90;
@@ -2941,11 +2933,7 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w1029 = w2 * w3;
     let w1030 = w1028 + w1029;
     let w1031 = if L::any(w5) {
-        let w1032 = L::zip(
-            w8,
-            L::splat(T::literal(4.255879812716677f64)),
-            |a, b| a.exp_log_pow(b),
-        );
+        let w1032 = L::poly_pow(w8, L::splat(T::literal(4.255879812716677f64)));
         let w1033 = w1032 * L::splat(T::literal(5.255879812716677f64));
         let w1034 = w1030 * L::splat(T::literal(-0.000022557695644629534f64));
         let w1035 = w1033 * w1034;
@@ -2962,11 +2950,7 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
         let w1042 = -w1041;
         let w1043 = L::select(w13, w1042, L::splat(T::zero()));
         let w1044 = if L::any(w19) {
-            let w1045 = L::zip(
-                w23,
-                L::splat(T::literal(-35.1632187826584f64)),
-                |a, b| a.exp_log_pow(b),
-            );
+            let w1045 = L::poly_pow(w23, L::splat(T::literal(-35.1632187826584f64)));
             let w1046 = w1045 * L::splat(T::literal(-34.1632187826584f64));
             let w1047 = w1030 * L::splat(T::literal(4.615739672282484e-6f64));
             let w1048 = w1046 * w1047;
@@ -3019,7 +3003,7 @@ fn aircraft_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w1087 = w48 * w1086;
     let w1088 = w1072 + w1087;
     let w1089 = p_thrust_density_exponent - L::splat(T::one());
-    let w1090 = L::zip(w84, w1089, |a, b| a.exp_log_pow(b));
+    let w1090 = L::poly_pow(w84, w1089);
     let w1091 = p_thrust_density_exponent * w1090;
     let w1092 = w1065 * L::splat(T::literal(0.8163265185344188f64));
     let w1093 = w1091 * w1092;

@@ -590,7 +590,7 @@ pub fn aircraft_fused<T: crate::Real>(
     let w7 = T::literal(288.15f64) - w6;
     let w8 = w7 / T::literal(288.15f64);
     let w9 = if w5 {
-        let w10 = w8.exp_log_pow(T::literal(5.255879812716677f64));
+        let w10 = w8.poly_pow(T::literal(5.255879812716677f64));
         let w11 = w10 * T::literal(101325.0f64);
         w11
     } else {
@@ -602,7 +602,7 @@ pub fn aircraft_fused<T: crate::Real>(
     let w15 = w14 * T::literal(-9.80665f64);
     let w16 = w15 / T::literal(62190.00428549999f64);
     let w17 = -w16;
-    let w18 = w17.exp();
+    let w18 = w17.poly_exp();
     let w19 = !w13;
     let w20 = w3 + T::literal(20000.0f64);
     let w21 = w20 * T::literal(0.001f64);
@@ -612,7 +612,7 @@ pub fn aircraft_fused<T: crate::Real>(
         let w25 = w18 * T::literal(22632.040095007793f64);
         let w26 = if w13 { w25 } else { T::zero() };
         let w27 = if w19 {
-            let w28 = w23.exp_log_pow(T::literal(-34.1632187826584f64));
+            let w28 = w23.poly_pow(T::literal(-34.1632187826584f64));
             let w29 = w28 * T::literal(5474.877424281044f64);
             w29
         } else {
@@ -686,11 +686,11 @@ pub fn aircraft_fused<T: crate::Real>(
     let w91 = w48 * w90;
     let w92 = u_dt * p_thrust_max;
     let w93 = w40 / T::literal(1.225000018124288f64);
-    let w94 = w93.exp_log_pow(p_thrust_density_exponent);
+    let w94 = w93.poly_pow(p_thrust_density_exponent);
     let w95 = w92 * w94;
     let w96 = w91 + w95;
     let w97 = w65 * w96;
-    let (w98, w99) = x_theta.sin_cos();
+    let (w98, w99) = x_theta.poly_sin_cos();
     let w100 = w98 * p_g;
     let w101 = w97 - w100;
     let w102 = x_w * x_q;
@@ -701,7 +701,7 @@ pub fn aircraft_fused<T: crate::Real>(
     let w107 = w53 * w62;
     let w108 = w48 * w107;
     let w109 = w65 * w108;
-    let (w110, w111) = x_phi.sin_cos();
+    let (w110, w111) = x_phi.poly_sin_cos();
     let w112 = w99 * w111;
     let w113 = p_g * w112;
     let w114 = w54 * w81;
@@ -855,7 +855,7 @@ pub fn aircraft_fused<T: crate::Real>(
     let w262 = x_r * w110;
     let w263 = w261 - w262;
     let w264 = w256 * w257;
-    let (w265, w266) = x_psi.sin_cos();
+    let (w265, w266) = x_psi.poly_sin_cos();
     let w267 = w99 * w266;
     let w268 = x_u * w267;
     let w269 = w98 * w266;
@@ -1663,7 +1663,7 @@ pub fn aircraft_fused<T: crate::Real>(
     let w1071 = w2 * w3;
     let w1072 = w1070 + w1071;
     let w1073 = if w5 {
-        let w1074 = w8.exp_log_pow(T::literal(4.255879812716677f64));
+        let w1074 = w8.poly_pow(T::literal(4.255879812716677f64));
         let w1075 = w1074 * T::literal(5.255879812716677f64);
         let w1076 = w1072 * T::literal(-0.000022557695644629534f64);
         let w1077 = w1075 * w1076;
@@ -1680,7 +1680,7 @@ pub fn aircraft_fused<T: crate::Real>(
         let w1084 = -w1083;
         let w1085 = if w13 { w1084 } else { T::zero() };
         let w1086 = if w19 {
-            let w1087 = w23.exp_log_pow(T::literal(-35.1632187826584f64));
+            let w1087 = w23.poly_pow(T::literal(-35.1632187826584f64));
             let w1088 = w1087 * T::literal(-34.1632187826584f64);
             let w1089 = w1072 * T::literal(4.615739672282484e-6f64);
             let w1090 = w1088 * w1089;
@@ -1733,7 +1733,7 @@ pub fn aircraft_fused<T: crate::Real>(
     let w1129 = w48 * w1128;
     let w1130 = w1114 + w1129;
     let w1131 = p_thrust_density_exponent - T::one();
-    let w1132 = w93.exp_log_pow(w1131);
+    let w1132 = w93.poly_pow(w1131);
     let w1133 = p_thrust_density_exponent * w1132;
     let w1134 = w1107 * T::literal(0.8163265185344188f64);
     let w1135 = w1133 * w1134;
@@ -2180,11 +2180,7 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w7 = L::splat(T::literal(288.15f64)) - w6;
     let w8 = w7 / L::splat(T::literal(288.15f64));
     let w9 = if L::any(w5) {
-        let w10 = L::zip(
-            w8,
-            L::splat(T::literal(5.255879812716677f64)),
-            |a, b| a.exp_log_pow(b),
-        );
+        let w10 = L::poly_pow(w8, L::splat(T::literal(5.255879812716677f64)));
         let w11 = w10 * L::splat(T::literal(101325.0f64));
         L::select(w5, w11, L::splat(T::zero()))
     } else {
@@ -2196,7 +2192,7 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w15 = w14 * L::splat(T::literal(-9.80665f64));
     let w16 = w15 / L::splat(T::literal(62190.00428549999f64));
     let w17 = -w16;
-    let w18 = L::map(w17, |a| a.exp());
+    let w18 = L::poly_exp(w17);
     let w19 = L::not(w13);
     let w20 = w3 + L::splat(T::literal(20000.0f64));
     let w21 = w20 * L::splat(T::literal(0.001f64));
@@ -2206,11 +2202,7 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
         let w25 = w18 * L::splat(T::literal(22632.040095007793f64));
         let w26 = L::select(w13, w25, L::splat(T::zero()));
         let w27 = if L::any(w19) {
-            let w28 = L::zip(
-                w23,
-                L::splat(T::literal(-34.1632187826584f64)),
-                |a, b| a.exp_log_pow(b),
-            );
+            let w28 = L::poly_pow(w23, L::splat(T::literal(-34.1632187826584f64)));
             let w29 = w28 * L::splat(T::literal(5474.877424281044f64));
             L::select(w19, w29, L::splat(T::zero()))
         } else {
@@ -2288,11 +2280,11 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w91 = w48 * w90;
     let w92 = u_dt * p_thrust_max;
     let w93 = w40 / L::splat(T::literal(1.225000018124288f64));
-    let w94 = L::zip(w93, p_thrust_density_exponent, |a, b| a.exp_log_pow(b));
+    let w94 = L::poly_pow(w93, p_thrust_density_exponent);
     let w95 = w92 * w94;
     let w96 = w91 + w95;
     let w97 = w65 * w96;
-    let (w98, w99) = L::sin_cos(x_theta);
+    let (w98, w99) = L::poly_sin_cos(x_theta);
     let w100 = w98 * p_g;
     let w101 = w97 - w100;
     let w102 = x_w * x_q;
@@ -2303,7 +2295,7 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w107 = w53 * w62;
     let w108 = w48 * w107;
     let w109 = w65 * w108;
-    let (w110, w111) = L::sin_cos(x_phi);
+    let (w110, w111) = L::poly_sin_cos(x_phi);
     let w112 = w99 * w111;
     let w113 = p_g * w112;
     let w114 = w54 * w81;
@@ -2457,7 +2449,7 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w262 = x_r * w110;
     let w263 = w261 - w262;
     let w264 = w256 * w257;
-    let (w265, w266) = L::sin_cos(x_psi);
+    let (w265, w266) = L::poly_sin_cos(x_psi);
     let w267 = w99 * w266;
     let w268 = x_u * w267;
     let w269 = w98 * w266;
@@ -3265,11 +3257,7 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w1071 = w2 * w3;
     let w1072 = w1070 + w1071;
     let w1073 = if L::any(w5) {
-        let w1074 = L::zip(
-            w8,
-            L::splat(T::literal(4.255879812716677f64)),
-            |a, b| a.exp_log_pow(b),
-        );
+        let w1074 = L::poly_pow(w8, L::splat(T::literal(4.255879812716677f64)));
         let w1075 = w1074 * L::splat(T::literal(5.255879812716677f64));
         let w1076 = w1072 * L::splat(T::literal(-0.000022557695644629534f64));
         let w1077 = w1075 * w1076;
@@ -3286,11 +3274,7 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
         let w1084 = -w1083;
         let w1085 = L::select(w13, w1084, L::splat(T::zero()));
         let w1086 = if L::any(w19) {
-            let w1087 = L::zip(
-                w23,
-                L::splat(T::literal(-35.1632187826584f64)),
-                |a, b| a.exp_log_pow(b),
-            );
+            let w1087 = L::poly_pow(w23, L::splat(T::literal(-35.1632187826584f64)));
             let w1088 = w1087 * L::splat(T::literal(-34.1632187826584f64));
             let w1089 = w1072 * L::splat(T::literal(4.615739672282484e-6f64));
             let w1090 = w1088 * w1089;
@@ -3343,7 +3327,7 @@ fn aircraft_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w1129 = w48 * w1128;
     let w1130 = w1114 + w1129;
     let w1131 = p_thrust_density_exponent - L::splat(T::one());
-    let w1132 = L::zip(w93, w1131, |a, b| a.exp_log_pow(b));
+    let w1132 = L::poly_pow(w93, w1131);
     let w1133 = p_thrust_density_exponent * w1132;
     let w1134 = w1107 * L::splat(T::literal(0.8163265185344188f64));
     let w1135 = w1133 * w1134;

@@ -340,7 +340,7 @@ pub fn aircraft_trim<T: crate::Real>(
     let w6 = w5 + T::literal(288.15f64);
     let w7 = if w4 {
         let w8 = w6 / T::literal(288.15f64);
-        let w9 = w8.exp_log_pow(T::literal(5.255879812716677f64));
+        let w9 = w8.poly_pow(T::literal(5.255879812716677f64));
         let w10 = w9 * T::literal(101325.0f64);
         w10
     } else {
@@ -357,7 +357,7 @@ pub fn aircraft_trim<T: crate::Real>(
             let w19 = w3 - T::literal(11000.0f64);
             let w20 = w19 * T::literal(-9.80665f64);
             let w21 = w20 / T::literal(62190.00428549999f64);
-            let w22 = w21.exp();
+            let w22 = w21.poly_exp();
             let w23 = w22 * T::literal(22632.040095007793f64);
             w23
         } else {
@@ -365,7 +365,7 @@ pub fn aircraft_trim<T: crate::Real>(
         };
         let w24 = if w13 {
             let w25 = w16 / T::literal(216.64999999999998f64);
-            let w26 = w25.exp_log_pow(T::literal(-34.1632187826584f64));
+            let w26 = w25.poly_pow(T::literal(-34.1632187826584f64));
             let w27 = w26 * T::literal(5474.877424281044f64);
             w27
         } else {
@@ -387,7 +387,7 @@ pub fn aircraft_trim<T: crate::Real>(
     let w37 = T::one() / w36;
     let w38 = w29 * w37;
     let w39 = w38 * T::literal(0.5f64);
-    let (w40, w41) = z_alpha.sin_cos();
+    let (w40, w41) = z_alpha.poly_sin_cos();
     let w42 = c_v * w41;
     let w43 = w42 * w42;
     let w44 = c_v * w40;
@@ -435,12 +435,12 @@ pub fn aircraft_trim<T: crate::Real>(
     let w86 = w48 * w85;
     let w87 = z_dt * p_thrust_max;
     let w88 = w38 / T::literal(1.225000018124288f64);
-    let w89 = w88.exp_log_pow(p_thrust_density_exponent);
+    let w89 = w88.poly_pow(p_thrust_density_exponent);
     let w90 = w87 * w89;
     let w91 = w86 + w90;
     let w92 = w63 * w91;
     let w93 = z_alpha + c_gamma;
-    let (w94, w95) = w93.sin_cos();
+    let (w94, w95) = w93.poly_sin_cos();
     let w96 = w94 * p_g;
     let w97 = w92 - w96;
     let w98 = w65 * w97;
@@ -831,11 +831,7 @@ fn aircraft_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
     let w6 = w5 + L::splat(T::literal(288.15f64));
     let w7 = if L::any(w4) {
         let w8 = w6 / L::splat(T::literal(288.15f64));
-        let w9 = L::zip(
-            w8,
-            L::splat(T::literal(5.255879812716677f64)),
-            |a, b| a.exp_log_pow(b),
-        );
+        let w9 = L::poly_pow(w8, L::splat(T::literal(5.255879812716677f64)));
         let w10 = w9 * L::splat(T::literal(101325.0f64));
         L::select(w4, w10, L::splat(T::zero()))
     } else {
@@ -852,7 +848,7 @@ fn aircraft_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
             let w19 = w3 - L::splat(T::literal(11000.0f64));
             let w20 = w19 * L::splat(T::literal(-9.80665f64));
             let w21 = w20 / L::splat(T::literal(62190.00428549999f64));
-            let w22 = L::map(w21, |a| a.exp());
+            let w22 = L::poly_exp(w21);
             let w23 = w22 * L::splat(T::literal(22632.040095007793f64));
             L::select(w12, w23, L::splat(T::zero()))
         } else {
@@ -860,11 +856,7 @@ fn aircraft_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
         };
         let w24 = if L::any(w13) {
             let w25 = w16 / L::splat(T::literal(216.64999999999998f64));
-            let w26 = L::zip(
-                w25,
-                L::splat(T::literal(-34.1632187826584f64)),
-                |a, b| a.exp_log_pow(b),
-            );
+            let w26 = L::poly_pow(w25, L::splat(T::literal(-34.1632187826584f64)));
             let w27 = w26 * L::splat(T::literal(5474.877424281044f64));
             L::select(w13, w27, L::splat(T::zero()))
         } else {
@@ -890,7 +882,7 @@ fn aircraft_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
     let w37 = L::splat(T::one()) / w36;
     let w38 = w29 * w37;
     let w39 = w38 * L::splat(T::literal(0.5f64));
-    let (w40, w41) = L::sin_cos(z_alpha);
+    let (w40, w41) = L::poly_sin_cos(z_alpha);
     let w42 = c_v * w41;
     let w43 = w42 * w42;
     let w44 = c_v * w40;
@@ -938,12 +930,12 @@ fn aircraft_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
     let w86 = w48 * w85;
     let w87 = z_dt * p_thrust_max;
     let w88 = w38 / L::splat(T::literal(1.225000018124288f64));
-    let w89 = L::zip(w88, p_thrust_density_exponent, |a, b| a.exp_log_pow(b));
+    let w89 = L::poly_pow(w88, p_thrust_density_exponent);
     let w90 = w87 * w89;
     let w91 = w86 + w90;
     let w92 = w63 * w91;
     let w93 = z_alpha + c_gamma;
-    let (w94, w95) = L::sin_cos(w93);
+    let (w94, w95) = L::poly_sin_cos(w93);
     let w96 = w94 * p_g;
     let w97 = w92 - w96;
     let w98 = w65 * w97;

@@ -473,7 +473,7 @@ pub fn aircraft_trim_steady<T: crate::Real>(
     let w6 = w5 + T::literal(288.15f64);
     let w7 = if w4 {
         let w8 = w6 / T::literal(288.15f64);
-        let w9 = w8.exp_log_pow(T::literal(5.255879812716677f64));
+        let w9 = w8.poly_pow(T::literal(5.255879812716677f64));
         let w10 = w9 * T::literal(101325.0f64);
         w10
     } else {
@@ -490,7 +490,7 @@ pub fn aircraft_trim_steady<T: crate::Real>(
             let w19 = w3 - T::literal(11000.0f64);
             let w20 = w19 * T::literal(-9.80665f64);
             let w21 = w20 / T::literal(62190.00428549999f64);
-            let w22 = w21.exp();
+            let w22 = w21.poly_exp();
             let w23 = w22 * T::literal(22632.040095007793f64);
             w23
         } else {
@@ -498,7 +498,7 @@ pub fn aircraft_trim_steady<T: crate::Real>(
         };
         let w24 = if w13 {
             let w25 = w16 / T::literal(216.64999999999998f64);
-            let w26 = w25.exp_log_pow(T::literal(-34.1632187826584f64));
+            let w26 = w25.poly_pow(T::literal(-34.1632187826584f64));
             let w27 = w26 * T::literal(5474.877424281044f64);
             w27
         } else {
@@ -520,9 +520,9 @@ pub fn aircraft_trim_steady<T: crate::Real>(
     let w37 = T::one() / w36;
     let w38 = w29 * w37;
     let w39 = w38 * T::literal(0.5f64);
-    let (w40, w41) = z_alpha.sin_cos();
+    let (w40, w41) = z_alpha.poly_sin_cos();
     let w42 = c_v * w41;
-    let (w43, w44) = z_beta.sin_cos();
+    let (w43, w44) = z_beta.poly_sin_cos();
     let w45 = w42 * w44;
     let w46 = w45 * w45;
     let w47 = c_v * w43;
@@ -647,7 +647,7 @@ pub fn aircraft_trim_steady<T: crate::Real>(
     let w166 = w55 * w165;
     let w167 = z_dt * p_thrust_max;
     let w168 = w38 / T::literal(1.225000018124288f64);
-    let w169 = w168.exp_log_pow(p_thrust_density_exponent);
+    let w169 = w168.poly_pow(p_thrust_density_exponent);
     let w170 = w167 * w169;
     let w171 = w166 + w170;
     let w172 = w72 * w171;
@@ -1834,11 +1834,7 @@ fn aircraft_trim_steady_batch_lanes<
     let w6 = w5 + L::splat(T::literal(288.15f64));
     let w7 = if L::any(w4) {
         let w8 = w6 / L::splat(T::literal(288.15f64));
-        let w9 = L::zip(
-            w8,
-            L::splat(T::literal(5.255879812716677f64)),
-            |a, b| a.exp_log_pow(b),
-        );
+        let w9 = L::poly_pow(w8, L::splat(T::literal(5.255879812716677f64)));
         let w10 = w9 * L::splat(T::literal(101325.0f64));
         L::select(w4, w10, L::splat(T::zero()))
     } else {
@@ -1855,7 +1851,7 @@ fn aircraft_trim_steady_batch_lanes<
             let w19 = w3 - L::splat(T::literal(11000.0f64));
             let w20 = w19 * L::splat(T::literal(-9.80665f64));
             let w21 = w20 / L::splat(T::literal(62190.00428549999f64));
-            let w22 = L::map(w21, |a| a.exp());
+            let w22 = L::poly_exp(w21);
             let w23 = w22 * L::splat(T::literal(22632.040095007793f64));
             L::select(w12, w23, L::splat(T::zero()))
         } else {
@@ -1863,11 +1859,7 @@ fn aircraft_trim_steady_batch_lanes<
         };
         let w24 = if L::any(w13) {
             let w25 = w16 / L::splat(T::literal(216.64999999999998f64));
-            let w26 = L::zip(
-                w25,
-                L::splat(T::literal(-34.1632187826584f64)),
-                |a, b| a.exp_log_pow(b),
-            );
+            let w26 = L::poly_pow(w25, L::splat(T::literal(-34.1632187826584f64)));
             let w27 = w26 * L::splat(T::literal(5474.877424281044f64));
             L::select(w13, w27, L::splat(T::zero()))
         } else {
@@ -1893,9 +1885,9 @@ fn aircraft_trim_steady_batch_lanes<
     let w37 = L::splat(T::one()) / w36;
     let w38 = w29 * w37;
     let w39 = w38 * L::splat(T::literal(0.5f64));
-    let (w40, w41) = L::sin_cos(z_alpha);
+    let (w40, w41) = L::poly_sin_cos(z_alpha);
     let w42 = c_v * w41;
-    let (w43, w44) = L::sin_cos(z_beta);
+    let (w43, w44) = L::poly_sin_cos(z_beta);
     let w45 = w42 * w44;
     let w46 = w45 * w45;
     let w47 = c_v * w43;
@@ -2020,7 +2012,7 @@ fn aircraft_trim_steady_batch_lanes<
     let w166 = w55 * w165;
     let w167 = z_dt * p_thrust_max;
     let w168 = w38 / L::splat(T::literal(1.225000018124288f64));
-    let w169 = L::zip(w168, p_thrust_density_exponent, |a, b| a.exp_log_pow(b));
+    let w169 = L::poly_pow(w168, p_thrust_density_exponent);
     let w170 = w167 * w169;
     let w171 = w166 + w170;
     let w172 = w72 * w171;

@@ -409,7 +409,7 @@ pub fn aircraft_xdot<T: crate::Real>(
     let w7 = T::literal(288.15f64) - w6;
     let w8 = if w5 {
         let w9 = w7 / T::literal(288.15f64);
-        let w10 = w9.exp_log_pow(T::literal(5.255879812716677f64));
+        let w10 = w9.poly_pow(T::literal(5.255879812716677f64));
         let w11 = w10 * T::literal(101325.0f64);
         w11
     } else {
@@ -427,7 +427,7 @@ pub fn aircraft_xdot<T: crate::Real>(
             let w21 = w20 * T::literal(-9.80665f64);
             let w22 = w21 / T::literal(62190.00428549999f64);
             let w23 = -w22;
-            let w24 = w23.exp();
+            let w24 = w23.poly_exp();
             let w25 = w24 * T::literal(22632.040095007793f64);
             w25
         } else {
@@ -435,7 +435,7 @@ pub fn aircraft_xdot<T: crate::Real>(
         };
         let w26 = if w14 {
             let w27 = w17 / T::literal(216.64999999999998f64);
-            let w28 = w27.exp_log_pow(T::literal(-34.1632187826584f64));
+            let w28 = w27.poly_pow(T::literal(-34.1632187826584f64));
             let w29 = w28 * T::literal(5474.877424281044f64);
             w29
         } else {
@@ -509,11 +509,11 @@ pub fn aircraft_xdot<T: crate::Real>(
     let w91 = w48 * w90;
     let w92 = u_dt * p_thrust_max;
     let w93 = w40 / T::literal(1.225000018124288f64);
-    let w94 = w93.exp_log_pow(p_thrust_density_exponent);
+    let w94 = w93.poly_pow(p_thrust_density_exponent);
     let w95 = w92 * w94;
     let w96 = w91 + w95;
     let w97 = w65 * w96;
-    let (w98, w99) = x_theta.sin_cos();
+    let (w98, w99) = x_theta.poly_sin_cos();
     let w100 = w98 * p_g;
     let w101 = w97 - w100;
     let w102 = x_w * x_q;
@@ -524,7 +524,7 @@ pub fn aircraft_xdot<T: crate::Real>(
     let w107 = w53 * w62;
     let w108 = w48 * w107;
     let w109 = w65 * w108;
-    let (w110, w111) = x_phi.sin_cos();
+    let (w110, w111) = x_phi.poly_sin_cos();
     let w112 = w99 * w111;
     let w113 = p_g * w112;
     let w114 = w54 * w81;
@@ -678,7 +678,7 @@ pub fn aircraft_xdot<T: crate::Real>(
     let w262 = x_r * w110;
     let w263 = w261 - w262;
     let w264 = w256 * w257;
-    let (w265, w266) = x_psi.sin_cos();
+    let (w265, w266) = x_psi.poly_sin_cos();
     let w267 = w99 * w266;
     let w268 = x_u * w267;
     let w269 = w98 * w266;
@@ -886,11 +886,7 @@ fn aircraft_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
     let w7 = L::splat(T::literal(288.15f64)) - w6;
     let w8 = if L::any(w5) {
         let w9 = w7 / L::splat(T::literal(288.15f64));
-        let w10 = L::zip(
-            w9,
-            L::splat(T::literal(5.255879812716677f64)),
-            |a, b| a.exp_log_pow(b),
-        );
+        let w10 = L::poly_pow(w9, L::splat(T::literal(5.255879812716677f64)));
         let w11 = w10 * L::splat(T::literal(101325.0f64));
         L::select(w5, w11, L::splat(T::zero()))
     } else {
@@ -908,7 +904,7 @@ fn aircraft_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
             let w21 = w20 * L::splat(T::literal(-9.80665f64));
             let w22 = w21 / L::splat(T::literal(62190.00428549999f64));
             let w23 = -w22;
-            let w24 = L::map(w23, |a| a.exp());
+            let w24 = L::poly_exp(w23);
             let w25 = w24 * L::splat(T::literal(22632.040095007793f64));
             L::select(w13, w25, L::splat(T::zero()))
         } else {
@@ -916,11 +912,7 @@ fn aircraft_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
         };
         let w26 = if L::any(w14) {
             let w27 = w17 / L::splat(T::literal(216.64999999999998f64));
-            let w28 = L::zip(
-                w27,
-                L::splat(T::literal(-34.1632187826584f64)),
-                |a, b| a.exp_log_pow(b),
-            );
+            let w28 = L::poly_pow(w27, L::splat(T::literal(-34.1632187826584f64)));
             let w29 = w28 * L::splat(T::literal(5474.877424281044f64));
             L::select(w14, w29, L::splat(T::zero()))
         } else {
@@ -998,11 +990,11 @@ fn aircraft_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
     let w91 = w48 * w90;
     let w92 = u_dt * p_thrust_max;
     let w93 = w40 / L::splat(T::literal(1.225000018124288f64));
-    let w94 = L::zip(w93, p_thrust_density_exponent, |a, b| a.exp_log_pow(b));
+    let w94 = L::poly_pow(w93, p_thrust_density_exponent);
     let w95 = w92 * w94;
     let w96 = w91 + w95;
     let w97 = w65 * w96;
-    let (w98, w99) = L::sin_cos(x_theta);
+    let (w98, w99) = L::poly_sin_cos(x_theta);
     let w100 = w98 * p_g;
     let w101 = w97 - w100;
     let w102 = x_w * x_q;
@@ -1013,7 +1005,7 @@ fn aircraft_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
     let w107 = w53 * w62;
     let w108 = w48 * w107;
     let w109 = w65 * w108;
-    let (w110, w111) = L::sin_cos(x_phi);
+    let (w110, w111) = L::poly_sin_cos(x_phi);
     let w112 = w99 * w111;
     let w113 = p_g * w112;
     let w114 = w54 * w81;
@@ -1167,7 +1159,7 @@ fn aircraft_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
     let w262 = x_r * w110;
     let w263 = w261 - w262;
     let w264 = w256 * w257;
-    let (w265, w266) = L::sin_cos(x_psi);
+    let (w265, w266) = L::poly_sin_cos(x_psi);
     let w267 = w99 * w266;
     let w268 = x_u * w267;
     let w269 = w98 * w266;

@@ -409,7 +409,7 @@ pub fn earth_rotating_sphere_outputs<T: crate::Real>(
     let w169 = w158 + w168;
     let w170 = if w155 {
         let w171 = w157 / T::literal(288.15f64);
-        let w172 = w171.exp_log_pow(T::literal(5.255879812716677f64));
+        let w172 = w171.poly_pow(T::literal(5.255879812716677f64));
         let w173 = w172 * T::literal(101325.0f64);
         w173
     } else {
@@ -420,7 +420,7 @@ pub fn earth_rotating_sphere_outputs<T: crate::Real>(
             let w176 = w154 - T::literal(11000.0f64);
             let w177 = w176 * T::literal(-9.80665f64);
             let w178 = w177 / T::literal(62190.00428549999f64);
-            let w179 = w178.exp();
+            let w179 = w178.poly_exp();
             let w180 = w179 * T::literal(22632.040095007793f64);
             w180
         } else {
@@ -428,7 +428,7 @@ pub fn earth_rotating_sphere_outputs<T: crate::Real>(
         };
         let w181 = if w162 {
             let w182 = w165 / T::literal(216.64999999999998f64);
-            let w183 = w182.exp_log_pow(T::literal(-34.1632187826584f64));
+            let w183 = w182.poly_pow(T::literal(-34.1632187826584f64));
             let w184 = w183 * T::literal(5474.877424281044f64);
             w184
         } else {
@@ -766,11 +766,7 @@ fn earth_rotating_sphere_outputs_batch_lanes<
     let w169 = w158 + w168;
     let w170 = if L::any(w155) {
         let w171 = w157 / L::splat(T::literal(288.15f64));
-        let w172 = L::zip(
-            w171,
-            L::splat(T::literal(5.255879812716677f64)),
-            |a, b| a.exp_log_pow(b),
-        );
+        let w172 = L::poly_pow(w171, L::splat(T::literal(5.255879812716677f64)));
         let w173 = w172 * L::splat(T::literal(101325.0f64));
         L::select(w155, w173, L::splat(T::zero()))
     } else {
@@ -781,7 +777,7 @@ fn earth_rotating_sphere_outputs_batch_lanes<
             let w176 = w154 - L::splat(T::literal(11000.0f64));
             let w177 = w176 * L::splat(T::literal(-9.80665f64));
             let w178 = w177 / L::splat(T::literal(62190.00428549999f64));
-            let w179 = L::map(w178, |a| a.exp());
+            let w179 = L::poly_exp(w178);
             let w180 = w179 * L::splat(T::literal(22632.040095007793f64));
             L::select(w160, w180, L::splat(T::zero()))
         } else {
@@ -789,11 +785,7 @@ fn earth_rotating_sphere_outputs_batch_lanes<
         };
         let w181 = if L::any(w162) {
             let w182 = w165 / L::splat(T::literal(216.64999999999998f64));
-            let w183 = L::zip(
-                w182,
-                L::splat(T::literal(-34.1632187826584f64)),
-                |a, b| a.exp_log_pow(b),
-            );
+            let w183 = L::poly_pow(w182, L::splat(T::literal(-34.1632187826584f64)));
             let w184 = w183 * L::splat(T::literal(5474.877424281044f64));
             L::select(w162, w184, L::splat(T::zero()))
         } else {

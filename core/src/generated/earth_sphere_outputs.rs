@@ -399,7 +399,7 @@ pub fn earth_sphere_outputs<T: crate::Real>(x: &[T; 13], w: &[T; 3], y: &mut [T;
     let w163 = w152 + w162;
     let w164 = if w149 {
         let w165 = w151 / T::literal(288.15f64);
-        let w166 = w165.exp_log_pow(T::literal(5.255879812716677f64));
+        let w166 = w165.poly_pow(T::literal(5.255879812716677f64));
         let w167 = w166 * T::literal(101325.0f64);
         w167
     } else {
@@ -410,7 +410,7 @@ pub fn earth_sphere_outputs<T: crate::Real>(x: &[T; 13], w: &[T; 3], y: &mut [T;
             let w170 = w148 - T::literal(11000.0f64);
             let w171 = w170 * T::literal(-9.80665f64);
             let w172 = w171 / T::literal(62190.00428549999f64);
-            let w173 = w172.exp();
+            let w173 = w172.poly_exp();
             let w174 = w173 * T::literal(22632.040095007793f64);
             w174
         } else {
@@ -418,7 +418,7 @@ pub fn earth_sphere_outputs<T: crate::Real>(x: &[T; 13], w: &[T; 3], y: &mut [T;
         };
         let w175 = if w156 {
             let w176 = w159 / T::literal(216.64999999999998f64);
-            let w177 = w176.exp_log_pow(T::literal(-34.1632187826584f64));
+            let w177 = w176.poly_pow(T::literal(-34.1632187826584f64));
             let w178 = w177 * T::literal(5474.877424281044f64);
             w178
         } else {
@@ -750,11 +750,7 @@ fn earth_sphere_outputs_batch_lanes<
     let w163 = w152 + w162;
     let w164 = if L::any(w149) {
         let w165 = w151 / L::splat(T::literal(288.15f64));
-        let w166 = L::zip(
-            w165,
-            L::splat(T::literal(5.255879812716677f64)),
-            |a, b| a.exp_log_pow(b),
-        );
+        let w166 = L::poly_pow(w165, L::splat(T::literal(5.255879812716677f64)));
         let w167 = w166 * L::splat(T::literal(101325.0f64));
         L::select(w149, w167, L::splat(T::zero()))
     } else {
@@ -765,7 +761,7 @@ fn earth_sphere_outputs_batch_lanes<
             let w170 = w148 - L::splat(T::literal(11000.0f64));
             let w171 = w170 * L::splat(T::literal(-9.80665f64));
             let w172 = w171 / L::splat(T::literal(62190.00428549999f64));
-            let w173 = L::map(w172, |a| a.exp());
+            let w173 = L::poly_exp(w172);
             let w174 = w173 * L::splat(T::literal(22632.040095007793f64));
             L::select(w154, w174, L::splat(T::zero()))
         } else {
@@ -773,11 +769,7 @@ fn earth_sphere_outputs_batch_lanes<
         };
         let w175 = if L::any(w156) {
             let w176 = w159 / L::splat(T::literal(216.64999999999998f64));
-            let w177 = L::zip(
-                w176,
-                L::splat(T::literal(-34.1632187826584f64)),
-                |a, b| a.exp_log_pow(b),
-            );
+            let w177 = L::poly_pow(w176, L::splat(T::literal(-34.1632187826584f64)));
             let w178 = w177 * L::splat(T::literal(5474.877424281044f64));
             L::select(w156, w178, L::splat(T::zero()))
         } else {

@@ -255,7 +255,7 @@ pub fn earth_wgs84_outputs<T: crate::Real>(x: &[T; 13], w: &[T; 3], y: &mut [T; 
     let w19 = w16 * w18;
     let w20 = w19.sqrt();
     let w21 = w17 + w20;
-    let w22 = w21.exp_log_pow(T::literal(0.3333333333333333f64));
+    let w22 = w21.poly_pow(T::literal(0.3333333333333333f64));
     let w23 = w22 + T::one();
     let w24 = T::one() / w22;
     let w25 = w23 + w24;
@@ -451,7 +451,7 @@ pub fn earth_wgs84_outputs<T: crate::Real>(x: &[T; 13], w: &[T; 3], y: &mut [T; 
     let w215 = w204 + w214;
     let w216 = if w201 {
         let w217 = w203 / T::literal(288.15f64);
-        let w218 = w217.exp_log_pow(T::literal(5.255879812716677f64));
+        let w218 = w217.poly_pow(T::literal(5.255879812716677f64));
         let w219 = w218 * T::literal(101325.0f64);
         w219
     } else {
@@ -462,7 +462,7 @@ pub fn earth_wgs84_outputs<T: crate::Real>(x: &[T; 13], w: &[T; 3], y: &mut [T; 
             let w222 = w200 - T::literal(11000.0f64);
             let w223 = w222 * T::literal(-9.80665f64);
             let w224 = w223 / T::literal(62190.00428549999f64);
-            let w225 = w224.exp();
+            let w225 = w224.poly_exp();
             let w226 = w225 * T::literal(22632.040095007793f64);
             w226
         } else {
@@ -470,7 +470,7 @@ pub fn earth_wgs84_outputs<T: crate::Real>(x: &[T; 13], w: &[T; 3], y: &mut [T; 
         };
         let w227 = if w208 {
             let w228 = w211 / T::literal(216.64999999999998f64);
-            let w229 = w228.exp_log_pow(T::literal(-34.1632187826584f64));
+            let w229 = w228.poly_pow(T::literal(-34.1632187826584f64));
             let w230 = w229 * T::literal(5474.877424281044f64);
             w230
         } else {
@@ -669,11 +669,7 @@ fn earth_wgs84_outputs_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
     let w19 = w16 * w18;
     let w20 = L::sqrt(w19);
     let w21 = w17 + w20;
-    let w22 = L::zip(
-        w21,
-        L::splat(T::literal(0.3333333333333333f64)),
-        |a, b| a.exp_log_pow(b),
-    );
+    let w22 = L::poly_pow(w21, L::splat(T::literal(0.3333333333333333f64)));
     let w23 = w22 + L::splat(T::one());
     let w24 = L::splat(T::one()) / w22;
     let w25 = w23 + w24;
@@ -873,11 +869,7 @@ fn earth_wgs84_outputs_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
     let w215 = w204 + w214;
     let w216 = if L::any(w201) {
         let w217 = w203 / L::splat(T::literal(288.15f64));
-        let w218 = L::zip(
-            w217,
-            L::splat(T::literal(5.255879812716677f64)),
-            |a, b| a.exp_log_pow(b),
-        );
+        let w218 = L::poly_pow(w217, L::splat(T::literal(5.255879812716677f64)));
         let w219 = w218 * L::splat(T::literal(101325.0f64));
         L::select(w201, w219, L::splat(T::zero()))
     } else {
@@ -888,7 +880,7 @@ fn earth_wgs84_outputs_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
             let w222 = w200 - L::splat(T::literal(11000.0f64));
             let w223 = w222 * L::splat(T::literal(-9.80665f64));
             let w224 = w223 / L::splat(T::literal(62190.00428549999f64));
-            let w225 = L::map(w224, |a| a.exp());
+            let w225 = L::poly_exp(w224);
             let w226 = w225 * L::splat(T::literal(22632.040095007793f64));
             L::select(w206, w226, L::splat(T::zero()))
         } else {
@@ -896,11 +888,7 @@ fn earth_wgs84_outputs_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
         };
         let w227 = if L::any(w208) {
             let w228 = w211 / L::splat(T::literal(216.64999999999998f64));
-            let w229 = L::zip(
-                w228,
-                L::splat(T::literal(-34.1632187826584f64)),
-                |a, b| a.exp_log_pow(b),
-            );
+            let w229 = L::poly_pow(w228, L::splat(T::literal(-34.1632187826584f64)));
             let w230 = w229 * L::splat(T::literal(5474.877424281044f64));
             L::select(w208, w230, L::splat(T::zero()))
         } else {

@@ -634,7 +634,7 @@ pub fn f16_air_data<T: crate::Real>(
     let w20 = w19.sqrt();
     let w21 = T::one() / w20;
     let w22 = w5 * w21;
-    let w23 = w15.exp_log_pow(T::literal(4.14f64));
+    let w23 = w15.poly_pow(T::literal(4.14f64));
     let w24 = w23 * T::literal(0.6125277256603135f64);
     let w25 = w5 * w24;
     let w26 = w5 * w25;
@@ -823,7 +823,7 @@ fn f16_air_data_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>
     let w20 = L::sqrt(w19);
     let w21 = L::splat(T::one()) / w20;
     let w22 = w5 * w21;
-    let w23 = L::zip(w15, L::splat(T::literal(4.14f64)), |a, b| a.exp_log_pow(b));
+    let w23 = L::poly_pow(w15, L::splat(T::literal(4.14f64)));
     let w24 = w23 * L::splat(T::literal(0.6125277256603135f64));
     let w25 = w5 * w24;
     let w26 = w5 * w25;

@@ -3266,7 +3266,7 @@ pub fn f16_dxdot_du<T: crate::Real>(
     let w52 = w39 + w51;
     let w53 = x_z_d * T::literal(0.000023064304461942255f64);
     let w54 = w53 + T::one();
-    let w55 = w54.exp_log_pow(T::literal(4.14f64));
+    let w55 = w54.poly_pow(T::literal(4.14f64));
     let w56 = w55 * T::literal(0.6125277256603135f64);
     let w57 = x_u * x_u;
     let w58 = x_v * x_v;
@@ -3720,7 +3720,7 @@ fn f16_dxdot_du_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>
     let w52 = w39 + w51;
     let w53 = x_z_d * L::splat(T::literal(0.000023064304461942255f64));
     let w54 = w53 + L::splat(T::one());
-    let w55 = L::zip(w54, L::splat(T::literal(4.14f64)), |a, b| a.exp_log_pow(b));
+    let w55 = L::poly_pow(w54, L::splat(T::literal(4.14f64)));
     let w56 = w55 * L::splat(T::literal(0.6125277256603135f64));
     let w57 = x_u * x_u;
     let w58 = x_v * x_v;

@@ -3318,7 +3318,7 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w16 = w3 + w15;
     let w17 = x_z_d * T::literal(0.000023064304461942255f64);
     let w18 = w17 + T::one();
-    let w19 = w18.exp_log_pow(T::literal(4.14f64));
+    let w19 = w18.poly_pow(T::literal(4.14f64));
     let w20 = w19 * T::literal(0.6125277256603135f64);
     let w21 = x_u * w11;
     let w22 = w20 * w21;
@@ -3609,8 +3609,8 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w317 = w224 * p_ixz;
     let w318 = w316 + w317;
     let w319 = w288 * w318;
-    let (w320, w321) = x_theta.sin_cos();
-    let (w322, w323) = x_psi.sin_cos();
+    let (w320, w321) = x_theta.poly_sin_cos();
+    let (w322, w323) = x_psi.poly_sin_cos();
     let w324 = w321 * w323;
     let w325 = w321 * w322;
     let w326 = -w320;
@@ -3765,7 +3765,7 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w475 = p_ixz * w426;
     let w476 = w474 + w475;
     let w477 = w288 * w476;
-    let (w478, w479) = x_phi.sin_cos();
+    let (w478, w479) = x_phi.poly_sin_cos();
     let w480 = w320 * w323;
     let w481 = w478 * w480;
     let w482 = w322 * w479;
@@ -4191,7 +4191,7 @@ pub fn f16_dxdot_dx<T: crate::Real>(
     let w902 = w900 + w901;
     let w903 = x_w * w645;
     let w904 = w902 + w903;
-    let w905 = w18.exp_log_pow(T::literal(3.1399999999999997f64));
+    let w905 = w18.poly_pow(T::literal(3.1399999999999997f64));
     let w906 = w905 * T::literal(0.00005848795745788351f64);
     let w907 = w10 * w906;
     let w908 = w10 * w907;
@@ -4530,7 +4530,7 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>
     let w16 = w3 + w15;
     let w17 = x_z_d * L::splat(T::literal(0.000023064304461942255f64));
     let w18 = w17 + L::splat(T::one());
-    let w19 = L::zip(w18, L::splat(T::literal(4.14f64)), |a, b| a.exp_log_pow(b));
+    let w19 = L::poly_pow(w18, L::splat(T::literal(4.14f64)));
     let w20 = w19 * L::splat(T::literal(0.6125277256603135f64));
     let w21 = x_u * w11;
     let w22 = w20 * w21;
@@ -4836,8 +4836,8 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>
     let w317 = w224 * p_ixz;
     let w318 = w316 + w317;
     let w319 = w288 * w318;
-    let (w320, w321) = L::sin_cos(x_theta);
-    let (w322, w323) = L::sin_cos(x_psi);
+    let (w320, w321) = L::poly_sin_cos(x_theta);
+    let (w322, w323) = L::poly_sin_cos(x_psi);
     let w324 = w321 * w323;
     let w325 = w321 * w322;
     let w326 = -w320;
@@ -4992,7 +4992,7 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>
     let w475 = p_ixz * w426;
     let w476 = w474 + w475;
     let w477 = w288 * w476;
-    let (w478, w479) = L::sin_cos(x_phi);
+    let (w478, w479) = L::poly_sin_cos(x_phi);
     let w480 = w320 * w323;
     let w481 = w478 * w480;
     let w482 = w322 * w479;
@@ -5418,11 +5418,7 @@ fn f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>
     let w902 = w900 + w901;
     let w903 = x_w * w645;
     let w904 = w902 + w903;
-    let w905 = L::zip(
-        w18,
-        L::splat(T::literal(3.1399999999999997f64)),
-        |a, b| a.exp_log_pow(b),
-    );
+    let w905 = L::poly_pow(w18, L::splat(T::literal(3.1399999999999997f64)));
     let w906 = w905 * L::splat(T::literal(0.00005848795745788351f64));
     let w907 = w10 * w906;
     let w908 = w10 * w907;

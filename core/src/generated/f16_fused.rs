@@ -3410,7 +3410,7 @@ pub fn f16_fused<T: crate::Real>(
     let p_engine_momentum = p[11];
     let w0 = x_z_d * T::literal(0.000023064304461942255f64);
     let w1 = w0 + T::one();
-    let w2 = w1.exp_log_pow(T::literal(4.14f64));
+    let w2 = w1.poly_pow(T::literal(4.14f64));
     let w3 = w2 * T::literal(0.6125277256603135f64);
     let w4 = x_u * x_u;
     let w5 = x_v * x_v;
@@ -3486,7 +3486,7 @@ pub fn f16_fused<T: crate::Real>(
     let w56 = w24 + w55;
     let w57 = T::one() / p_mass;
     let w58 = w56 * w57;
-    let (w59, w60) = x_theta.sin_cos();
+    let (w59, w60) = x_theta.poly_sin_cos();
     let w61 = w59 * p_g;
     let w62 = w58 - w61;
     let w63 = x_w * x_q;
@@ -3514,7 +3514,7 @@ pub fn f16_fused<T: crate::Real>(
     let w85 = w77 + w84;
     let w86 = w12 * w85;
     let w87 = w57 * w86;
-    let (w88, w89) = x_phi.sin_cos();
+    let (w88, w89) = x_phi.poly_sin_cos();
     let w90 = w60 * w88;
     let w91 = p_g * w90;
     let w92 = w87 + w91;
@@ -3658,7 +3658,7 @@ pub fn f16_fused<T: crate::Real>(
     let w208 = x_r * w88;
     let w209 = w207 - w208;
     let w210 = w202 * w203;
-    let (w211, w212) = x_psi.sin_cos();
+    let (w211, w212) = x_psi.poly_sin_cos();
     let w213 = w60 * w212;
     let w214 = x_u * w213;
     let w215 = w59 * w212;
@@ -4432,7 +4432,7 @@ pub fn f16_fused<T: crate::Real>(
     let w1015 = w235 - w234;
     let w1016 = x_w * w1015;
     let w1017 = w1016 - w233;
-    let w1018 = w1.exp_log_pow(T::literal(3.1399999999999997f64));
+    let w1018 = w1.poly_pow(T::literal(3.1399999999999997f64));
     let w1019 = w1018 * T::literal(0.00005848795745788351f64);
     let w1020 = w9 * w1019;
     let w1021 = w9 * w1020;
@@ -4844,7 +4844,7 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     let p_engine_momentum = L::load(&p[11]);
     let w0 = x_z_d * L::splat(T::literal(0.000023064304461942255f64));
     let w1 = w0 + L::splat(T::one());
-    let w2 = L::zip(w1, L::splat(T::literal(4.14f64)), |a, b| a.exp_log_pow(b));
+    let w2 = L::poly_pow(w1, L::splat(T::literal(4.14f64)));
     let w3 = w2 * L::splat(T::literal(0.6125277256603135f64));
     let w4 = x_u * x_u;
     let w5 = x_v * x_v;
@@ -4917,7 +4917,7 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     let w56 = w24 + w55;
     let w57 = L::splat(T::one()) / p_mass;
     let w58 = w56 * w57;
-    let (w59, w60) = L::sin_cos(x_theta);
+    let (w59, w60) = L::poly_sin_cos(x_theta);
     let w61 = w59 * p_g;
     let w62 = w58 - w61;
     let w63 = x_w * x_q;
@@ -4945,7 +4945,7 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     let w85 = w77 + w84;
     let w86 = w12 * w85;
     let w87 = w57 * w86;
-    let (w88, w89) = L::sin_cos(x_phi);
+    let (w88, w89) = L::poly_sin_cos(x_phi);
     let w90 = w60 * w88;
     let w91 = p_g * w90;
     let w92 = w87 + w91;
@@ -5088,7 +5088,7 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     let w208 = x_r * w88;
     let w209 = w207 - w208;
     let w210 = w202 * w203;
-    let (w211, w212) = L::sin_cos(x_psi);
+    let (w211, w212) = L::poly_sin_cos(x_psi);
     let w213 = w60 * w212;
     let w214 = x_u * w213;
     let w215 = w59 * w212;
@@ -5862,11 +5862,7 @@ fn f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     let w1015 = w235 - w234;
     let w1016 = x_w * w1015;
     let w1017 = w1016 - w233;
-    let w1018 = L::zip(
-        w1,
-        L::splat(T::literal(3.1399999999999997f64)),
-        |a, b| a.exp_log_pow(b),
-    );
+    let w1018 = L::poly_pow(w1, L::splat(T::literal(3.1399999999999997f64)));
     let w1019 = w1018 * L::splat(T::literal(0.00005848795745788351f64));
     let w1020 = w9 * w1019;
     let w1021 = w9 * w1020;

@@ -3231,7 +3231,7 @@ pub fn f16_xdot<T: crate::Real>(
     let p_engine_momentum = p[11];
     let w0 = x_z_d * T::literal(0.000023064304461942255f64);
     let w1 = w0 + T::one();
-    let w2 = w1.exp_log_pow(T::literal(4.14f64));
+    let w2 = w1.poly_pow(T::literal(4.14f64));
     let w3 = w2 * T::literal(0.6125277256603135f64);
     let w4 = x_u * x_u;
     let w5 = x_v * x_v;
@@ -3310,7 +3310,7 @@ pub fn f16_xdot<T: crate::Real>(
     let w56 = w24 + w55;
     let w57 = T::one() / p_mass;
     let w58 = w56 * w57;
-    let (w59, w60) = x_theta.sin_cos();
+    let (w59, w60) = x_theta.poly_sin_cos();
     let w61 = w59 * p_g;
     let w62 = w58 - w61;
     let w63 = x_w * x_q;
@@ -3338,7 +3338,7 @@ pub fn f16_xdot<T: crate::Real>(
     let w85 = w77 + w84;
     let w86 = w12 * w85;
     let w87 = w57 * w86;
-    let (w88, w89) = x_phi.sin_cos();
+    let (w88, w89) = x_phi.poly_sin_cos();
     let w90 = w60 * w88;
     let w91 = p_g * w90;
     let w92 = w87 + w91;
@@ -3462,7 +3462,7 @@ pub fn f16_xdot<T: crate::Real>(
     let w208 = x_r * w88;
     let w209 = w207 - w208;
     let w210 = w202 * w203;
-    let (w211, w212) = x_psi.sin_cos();
+    let (w211, w212) = x_psi.poly_sin_cos();
     let w213 = w60 * w212;
     let w214 = x_u * w213;
     let w215 = w59 * w212;
@@ -3674,7 +3674,7 @@ fn f16_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     let p_engine_momentum = L::load(&p[11]);
     let w0 = x_z_d * L::splat(T::literal(0.000023064304461942255f64));
     let w1 = w0 + L::splat(T::one());
-    let w2 = L::zip(w1, L::splat(T::literal(4.14f64)), |a, b| a.exp_log_pow(b));
+    let w2 = L::poly_pow(w1, L::splat(T::literal(4.14f64)));
     let w3 = w2 * L::splat(T::literal(0.6125277256603135f64));
     let w4 = x_u * x_u;
     let w5 = x_v * x_v;
@@ -3752,7 +3752,7 @@ fn f16_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     let w56 = w24 + w55;
     let w57 = L::splat(T::one()) / p_mass;
     let w58 = w56 * w57;
-    let (w59, w60) = L::sin_cos(x_theta);
+    let (w59, w60) = L::poly_sin_cos(x_theta);
     let w61 = w59 * p_g;
     let w62 = w58 - w61;
     let w63 = x_w * x_q;
@@ -3780,7 +3780,7 @@ fn f16_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     let w85 = w77 + w84;
     let w86 = w12 * w85;
     let w87 = w57 * w86;
-    let (w88, w89) = L::sin_cos(x_phi);
+    let (w88, w89) = L::poly_sin_cos(x_phi);
     let w90 = w60 * w88;
     let w91 = p_g * w90;
     let w92 = w87 + w91;
@@ -3923,7 +3923,7 @@ fn f16_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N>>(
     let w208 = x_r * w88;
     let w209 = w207 - w208;
     let w210 = w202 * w203;
-    let (w211, w212) = L::sin_cos(x_psi);
+    let (w211, w212) = L::poly_sin_cos(x_psi);
     let w213 = w60 * w212;
     let w214 = x_u * w213;
     let w215 = w59 * w212;

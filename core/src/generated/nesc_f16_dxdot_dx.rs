@@ -3420,7 +3420,7 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let w50 = T::literal(288.15f64) - w49;
     let w51 = w50 / T::literal(288.15f64);
     let w52 = if w48 {
-        let w53 = w51.exp_log_pow(T::literal(5.255879812716677f64));
+        let w53 = w51.poly_pow(T::literal(5.255879812716677f64));
         let w54 = w53 * T::literal(101325.0f64);
         w54
     } else {
@@ -3432,7 +3432,7 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let w58 = w57 * T::literal(-9.80665f64);
     let w59 = w58 / T::literal(62190.00428549999f64);
     let w60 = -w59;
-    let w61 = w60.exp();
+    let w61 = w60.poly_exp();
     let w62 = !w56;
     let w63 = w46 + T::literal(20000.0f64);
     let w64 = w63 * T::literal(0.001f64);
@@ -3442,7 +3442,7 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
         let w68 = w61 * T::literal(22632.040095007793f64);
         let w69 = if w56 { w68 } else { T::zero() };
         let w70 = if w62 {
-            let w71 = w66.exp_log_pow(T::literal(-34.1632187826584f64));
+            let w71 = w66.poly_pow(T::literal(-34.1632187826584f64));
             let w72 = w71 * T::literal(5474.877424281044f64);
             w72
         } else {
@@ -3853,8 +3853,8 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let w446 = w352 * T::literal(-1331.4132252614352f64);
     let w447 = w445 - w446;
     let w448 = w447 * T::literal(9.093407970948429e-10f64);
-    let (w449, w450) = x_theta.sin_cos();
-    let (w451, w452) = x_psi.sin_cos();
+    let (w449, w450) = x_theta.poly_sin_cos();
+    let (w451, w452) = x_psi.poly_sin_cos();
     let w453 = w450 * w452;
     let w454 = w450 * w451;
     let w455 = -w449;
@@ -4039,7 +4039,7 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let w634 = w578 * T::literal(-1331.4132252614352f64);
     let w635 = w633 - w634;
     let w636 = w635 * T::literal(9.093407970948429e-10f64);
-    let (w637, w638) = x_phi.sin_cos();
+    let (w637, w638) = x_phi.poly_sin_cos();
     let w639 = w449 * w452;
     let w640 = w637 * w639;
     let w641 = w451 * w638;
@@ -4508,7 +4508,7 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
     let w1104 = w45 * w46;
     let w1105 = w1103 + w1104;
     let w1106 = if w48 {
-        let w1107 = w51.exp_log_pow(T::literal(4.255879812716677f64));
+        let w1107 = w51.poly_pow(T::literal(4.255879812716677f64));
         let w1108 = w1107 * T::literal(5.255879812716677f64);
         let w1109 = w1105 * T::literal(-0.000022557695644629534f64);
         let w1110 = w1108 * w1109;
@@ -4525,7 +4525,7 @@ pub fn nesc_f16_dxdot_dx<T: crate::Real>(
         let w1117 = -w1116;
         let w1118 = if w56 { w1117 } else { T::zero() };
         let w1119 = if w62 {
-            let w1120 = w66.exp_log_pow(T::literal(-35.1632187826584f64));
+            let w1120 = w66.poly_pow(T::literal(-35.1632187826584f64));
             let w1121 = w1120 * T::literal(-34.1632187826584f64);
             let w1122 = w1105 * T::literal(4.615739672282484e-6f64);
             let w1123 = w1121 * w1122;
@@ -4872,11 +4872,7 @@ fn nesc_f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w50 = L::splat(T::literal(288.15f64)) - w49;
     let w51 = w50 / L::splat(T::literal(288.15f64));
     let w52 = if L::any(w48) {
-        let w53 = L::zip(
-            w51,
-            L::splat(T::literal(5.255879812716677f64)),
-            |a, b| a.exp_log_pow(b),
-        );
+        let w53 = L::poly_pow(w51, L::splat(T::literal(5.255879812716677f64)));
         let w54 = w53 * L::splat(T::literal(101325.0f64));
         L::select(w48, w54, L::splat(T::zero()))
     } else {
@@ -4888,7 +4884,7 @@ fn nesc_f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w58 = w57 * L::splat(T::literal(-9.80665f64));
     let w59 = w58 / L::splat(T::literal(62190.00428549999f64));
     let w60 = -w59;
-    let w61 = L::map(w60, |a| a.exp());
+    let w61 = L::poly_exp(w60);
     let w62 = L::not(w56);
     let w63 = w46 + L::splat(T::literal(20000.0f64));
     let w64 = w63 * L::splat(T::literal(0.001f64));
@@ -4898,11 +4894,7 @@ fn nesc_f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
         let w68 = w61 * L::splat(T::literal(22632.040095007793f64));
         let w69 = L::select(w56, w68, L::splat(T::zero()));
         let w70 = if L::any(w62) {
-            let w71 = L::zip(
-                w66,
-                L::splat(T::literal(-34.1632187826584f64)),
-                |a, b| a.exp_log_pow(b),
-            );
+            let w71 = L::poly_pow(w66, L::splat(T::literal(-34.1632187826584f64)));
             let w72 = w71 * L::splat(T::literal(5474.877424281044f64));
             L::select(w62, w72, L::splat(T::zero()))
         } else {
@@ -5320,8 +5312,8 @@ fn nesc_f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w446 = w352 * L::splat(T::literal(-1331.4132252614352f64));
     let w447 = w445 - w446;
     let w448 = w447 * L::splat(T::literal(9.093407970948429e-10f64));
-    let (w449, w450) = L::sin_cos(x_theta);
-    let (w451, w452) = L::sin_cos(x_psi);
+    let (w449, w450) = L::poly_sin_cos(x_theta);
+    let (w451, w452) = L::poly_sin_cos(x_psi);
     let w453 = w450 * w452;
     let w454 = w450 * w451;
     let w455 = -w449;
@@ -5506,7 +5498,7 @@ fn nesc_f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w634 = w578 * L::splat(T::literal(-1331.4132252614352f64));
     let w635 = w633 - w634;
     let w636 = w635 * L::splat(T::literal(9.093407970948429e-10f64));
-    let (w637, w638) = L::sin_cos(x_phi);
+    let (w637, w638) = L::poly_sin_cos(x_phi);
     let w639 = w449 * w452;
     let w640 = w637 * w639;
     let w641 = w451 * w638;
@@ -5975,11 +5967,7 @@ fn nesc_f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w1104 = w45 * w46;
     let w1105 = w1103 + w1104;
     let w1106 = if L::any(w48) {
-        let w1107 = L::zip(
-            w51,
-            L::splat(T::literal(4.255879812716677f64)),
-            |a, b| a.exp_log_pow(b),
-        );
+        let w1107 = L::poly_pow(w51, L::splat(T::literal(4.255879812716677f64)));
         let w1108 = w1107 * L::splat(T::literal(5.255879812716677f64));
         let w1109 = w1105 * L::splat(T::literal(-0.000022557695644629534f64));
         let w1110 = w1108 * w1109;
@@ -5996,11 +5984,7 @@ fn nesc_f16_dxdot_dx_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
         let w1117 = -w1116;
         let w1118 = L::select(w56, w1117, L::splat(T::zero()));
         let w1119 = if L::any(w62) {
-            let w1120 = L::zip(
-                w66,
-                L::splat(T::literal(-35.1632187826584f64)),
-                |a, b| a.exp_log_pow(b),
-            );
+            let w1120 = L::poly_pow(w66, L::splat(T::literal(-35.1632187826584f64)));
             let w1121 = w1120 * L::splat(T::literal(-34.1632187826584f64));
             let w1122 = w1105 * L::splat(T::literal(4.615739672282484e-6f64));
             let w1123 = w1121 * w1122;

@@ -3477,7 +3477,7 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w7 = T::literal(288.15f64) - w6;
     let w8 = w7 / T::literal(288.15f64);
     let w9 = if w5 {
-        let w10 = w8.exp_log_pow(T::literal(5.255879812716677f64));
+        let w10 = w8.poly_pow(T::literal(5.255879812716677f64));
         let w11 = w10 * T::literal(101325.0f64);
         w11
     } else {
@@ -3489,7 +3489,7 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w15 = w14 * T::literal(-9.80665f64);
     let w16 = w15 / T::literal(62190.00428549999f64);
     let w17 = -w16;
-    let w18 = w17.exp();
+    let w18 = w17.poly_exp();
     let w19 = !w13;
     let w20 = w3 + T::literal(20000.0f64);
     let w21 = w20 * T::literal(0.001f64);
@@ -3499,7 +3499,7 @@ pub fn nesc_f16_fused<T: crate::Real>(
         let w25 = w18 * T::literal(22632.040095007793f64);
         let w26 = if w13 { w25 } else { T::zero() };
         let w27 = if w19 {
-            let w28 = w23.exp_log_pow(T::literal(-34.1632187826584f64));
+            let w28 = w23.poly_pow(T::literal(-34.1632187826584f64));
             let w29 = w28 * T::literal(5474.877424281044f64);
             w29
         } else {
@@ -3644,7 +3644,7 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w130 = w88 + w129;
     let w131 = T::one() / p_mass;
     let w132 = w130 * w131;
-    let (w133, w134) = x_theta.sin_cos();
+    let (w133, w134) = x_theta.poly_sin_cos();
     let w135 = w133 * p_g;
     let w136 = w132 - w135;
     let w137 = x_w * x_q;
@@ -3674,7 +3674,7 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w161 = w153 + w160;
     let w162 = w50 * w161;
     let w163 = w131 * w162;
-    let (w164, w165) = x_phi.sin_cos();
+    let (w164, w165) = x_phi.poly_sin_cos();
     let w166 = w134 * w164;
     let w167 = p_g * w166;
     let w168 = w163 + w167;
@@ -3854,7 +3854,7 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w305 = x_r * w164;
     let w306 = w304 - w305;
     let w307 = w299 * w300;
-    let (w308, w309) = x_psi.sin_cos();
+    let (w308, w309) = x_psi.poly_sin_cos();
     let w310 = w134 * w309;
     let w311 = x_u * w310;
     let w312 = w133 * w309;
@@ -4695,7 +4695,7 @@ pub fn nesc_f16_fused<T: crate::Real>(
     let w1179 = w2 * w3;
     let w1180 = w1178 + w1179;
     let w1181 = if w5 {
-        let w1182 = w8.exp_log_pow(T::literal(4.255879812716677f64));
+        let w1182 = w8.poly_pow(T::literal(4.255879812716677f64));
         let w1183 = w1182 * T::literal(5.255879812716677f64);
         let w1184 = w1180 * T::literal(-0.000022557695644629534f64);
         let w1185 = w1183 * w1184;
@@ -4712,7 +4712,7 @@ pub fn nesc_f16_fused<T: crate::Real>(
         let w1192 = -w1191;
         let w1193 = if w13 { w1192 } else { T::zero() };
         let w1194 = if w19 {
-            let w1195 = w23.exp_log_pow(T::literal(-35.1632187826584f64));
+            let w1195 = w23.poly_pow(T::literal(-35.1632187826584f64));
             let w1196 = w1195 * T::literal(-34.1632187826584f64);
             let w1197 = w1180 * T::literal(4.615739672282484e-6f64);
             let w1198 = w1196 * w1197;
@@ -5150,11 +5150,7 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w7 = L::splat(T::literal(288.15f64)) - w6;
     let w8 = w7 / L::splat(T::literal(288.15f64));
     let w9 = if L::any(w5) {
-        let w10 = L::zip(
-            w8,
-            L::splat(T::literal(5.255879812716677f64)),
-            |a, b| a.exp_log_pow(b),
-        );
+        let w10 = L::poly_pow(w8, L::splat(T::literal(5.255879812716677f64)));
         let w11 = w10 * L::splat(T::literal(101325.0f64));
         L::select(w5, w11, L::splat(T::zero()))
     } else {
@@ -5166,7 +5162,7 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w15 = w14 * L::splat(T::literal(-9.80665f64));
     let w16 = w15 / L::splat(T::literal(62190.00428549999f64));
     let w17 = -w16;
-    let w18 = L::map(w17, |a| a.exp());
+    let w18 = L::poly_exp(w17);
     let w19 = L::not(w13);
     let w20 = w3 + L::splat(T::literal(20000.0f64));
     let w21 = w20 * L::splat(T::literal(0.001f64));
@@ -5176,11 +5172,7 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
         let w25 = w18 * L::splat(T::literal(22632.040095007793f64));
         let w26 = L::select(w13, w25, L::splat(T::zero()));
         let w27 = if L::any(w19) {
-            let w28 = L::zip(
-                w23,
-                L::splat(T::literal(-34.1632187826584f64)),
-                |a, b| a.exp_log_pow(b),
-            );
+            let w28 = L::poly_pow(w23, L::splat(T::literal(-34.1632187826584f64)));
             let w29 = w28 * L::splat(T::literal(5474.877424281044f64));
             L::select(w19, w29, L::splat(T::zero()))
         } else {
@@ -5320,7 +5312,7 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w130 = w88 + w129;
     let w131 = L::splat(T::one()) / p_mass;
     let w132 = w130 * w131;
-    let (w133, w134) = L::sin_cos(x_theta);
+    let (w133, w134) = L::poly_sin_cos(x_theta);
     let w135 = w133 * p_g;
     let w136 = w132 - w135;
     let w137 = x_w * x_q;
@@ -5356,7 +5348,7 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w161 = w153 + w160;
     let w162 = w50 * w161;
     let w163 = w131 * w162;
-    let (w164, w165) = L::sin_cos(x_phi);
+    let (w164, w165) = L::poly_sin_cos(x_phi);
     let w166 = w134 * w164;
     let w167 = p_g * w166;
     let w168 = w163 + w167;
@@ -5541,7 +5533,7 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w305 = x_r * w164;
     let w306 = w304 - w305;
     let w307 = w299 * w300;
-    let (w308, w309) = L::sin_cos(x_psi);
+    let (w308, w309) = L::poly_sin_cos(x_psi);
     let w310 = w134 * w309;
     let w311 = x_u * w310;
     let w312 = w133 * w309;
@@ -6382,11 +6374,7 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
     let w1179 = w2 * w3;
     let w1180 = w1178 + w1179;
     let w1181 = if L::any(w5) {
-        let w1182 = L::zip(
-            w8,
-            L::splat(T::literal(4.255879812716677f64)),
-            |a, b| a.exp_log_pow(b),
-        );
+        let w1182 = L::poly_pow(w8, L::splat(T::literal(4.255879812716677f64)));
         let w1183 = w1182 * L::splat(T::literal(5.255879812716677f64));
         let w1184 = w1180 * L::splat(T::literal(-0.000022557695644629534f64));
         let w1185 = w1183 * w1184;
@@ -6403,11 +6391,7 @@ fn nesc_f16_fused_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, 
         let w1192 = -w1191;
         let w1193 = L::select(w13, w1192, L::splat(T::zero()));
         let w1194 = if L::any(w19) {
-            let w1195 = L::zip(
-                w23,
-                L::splat(T::literal(-35.1632187826584f64)),
-                |a, b| a.exp_log_pow(b),
-            );
+            let w1195 = L::poly_pow(w23, L::splat(T::literal(-35.1632187826584f64)));
             let w1196 = w1195 * L::splat(T::literal(-34.1632187826584f64));
             let w1197 = w1180 * L::splat(T::literal(4.615739672282484e-6f64));
             let w1198 = w1196 * w1197;

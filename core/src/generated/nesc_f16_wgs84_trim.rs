@@ -1634,16 +1634,16 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     let p_cg = p[0];
     let p_mass = p[1];
     let w0 = c_lon / T::literal(2.0f64);
-    let (w1, w2) = w0.sin_cos();
+    let (w1, w2) = w0.poly_sin_cos();
     let w3 = c_lat + T::literal(1.5707963267948966f64);
     let w4 = w3 / T::literal(2.0f64);
     let w5 = -w4;
     let w6 = w5.sin();
     let w7 = w2 * w6;
     let w8 = z_theta / T::literal(2.0f64);
-    let (w9, w10) = w8.sin_cos();
+    let (w9, w10) = w8.poly_sin_cos();
     let w11 = c_psi / T::literal(2.0f64);
-    let (w12, w13) = w11.sin_cos();
+    let (w12, w13) = w11.poly_sin_cos();
     let w14 = w10 * w12;
     let w15 = w7 * w14;
     let w16 = w4.cos();
@@ -1693,9 +1693,9 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     let w60 = w58 + w59;
     let w61 = T::one() / w60;
     let w62 = w53 * w61;
-    let (w63, w64) = c_lon.sin_cos();
+    let (w63, w64) = c_lon.poly_sin_cos();
     let w65 = w64 * c_v_e;
-    let (w66, w67) = c_lat.sin_cos();
+    let (w66, w67) = c_lat.poly_sin_cos();
     let w68 = w63 * w66;
     let w69 = w68 * c_v_n;
     let w70 = w65 - w69;
@@ -1761,7 +1761,7 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     let w130 = w127 * w129;
     let w131 = w130.sqrt();
     let w132 = w128 + w131;
-    let w133 = w132.exp_log_pow(T::literal(0.3333333333333333f64));
+    let w133 = w132.poly_pow(T::literal(0.3333333333333333f64));
     let w134 = w133 + T::one();
     let w135 = T::one() / w133;
     let w136 = w134 + w135;
@@ -1802,7 +1802,7 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     let w171 = w170 + T::literal(288.15f64);
     let w172 = if w169 {
         let w173 = w171 / T::literal(288.15f64);
-        let w174 = w173.exp_log_pow(T::literal(5.255879812716677f64));
+        let w174 = w173.poly_pow(T::literal(5.255879812716677f64));
         let w175 = w174 * T::literal(101325.0f64);
         w175
     } else {
@@ -1819,7 +1819,7 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
             let w184 = w168 - T::literal(11000.0f64);
             let w185 = w184 * T::literal(-9.80665f64);
             let w186 = w185 / T::literal(62190.00428549999f64);
-            let w187 = w186.exp();
+            let w187 = w186.poly_exp();
             let w188 = w187 * T::literal(22632.040095007793f64);
             w188
         } else {
@@ -1827,7 +1827,7 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
         };
         let w189 = if w178 {
             let w190 = w181 / T::literal(216.64999999999998f64);
-            let w191 = w190.exp_log_pow(T::literal(-34.1632187826584f64));
+            let w191 = w190.poly_pow(T::literal(-34.1632187826584f64));
             let w192 = w191 * T::literal(5474.877424281044f64);
             w192
         } else {
@@ -2354,7 +2354,7 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     let w663 = w657 + w662;
     let w664 = w663 * T::literal(0.16666666666666666f64);
     let w665 = w136 * w664;
-    let w666 = w132.exp_log_pow(T::literal(-0.6666666666666667f64));
+    let w666 = w132.poly_pow(T::literal(-0.6666666666666667f64));
     let w667 = w666 * T::literal(0.3333333333333333f64);
     let w668 = w656 * T::literal(1.1016230992483788e-18f64);
     let w669 = w117 * w668;
@@ -3552,16 +3552,16 @@ fn nesc_f16_wgs84_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
     let p_cg = L::load(&p[0]);
     let p_mass = L::load(&p[1]);
     let w0 = c_lon / L::splat(T::literal(2.0f64));
-    let (w1, w2) = L::sin_cos(w0);
+    let (w1, w2) = L::poly_sin_cos(w0);
     let w3 = c_lat + L::splat(T::literal(1.5707963267948966f64));
     let w4 = w3 / L::splat(T::literal(2.0f64));
     let w5 = -w4;
     let w6 = L::map(w5, |a| a.sin());
     let w7 = w2 * w6;
     let w8 = z_theta / L::splat(T::literal(2.0f64));
-    let (w9, w10) = L::sin_cos(w8);
+    let (w9, w10) = L::poly_sin_cos(w8);
     let w11 = c_psi / L::splat(T::literal(2.0f64));
-    let (w12, w13) = L::sin_cos(w11);
+    let (w12, w13) = L::poly_sin_cos(w11);
     let w14 = w10 * w12;
     let w15 = w7 * w14;
     let w16 = L::map(w4, |a| a.cos());
@@ -3611,9 +3611,9 @@ fn nesc_f16_wgs84_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
     let w60 = w58 + w59;
     let w61 = L::splat(T::one()) / w60;
     let w62 = w53 * w61;
-    let (w63, w64) = L::sin_cos(c_lon);
+    let (w63, w64) = L::poly_sin_cos(c_lon);
     let w65 = w64 * c_v_e;
-    let (w66, w67) = L::sin_cos(c_lat);
+    let (w66, w67) = L::poly_sin_cos(c_lat);
     let w68 = w63 * w66;
     let w69 = w68 * c_v_n;
     let w70 = w65 - w69;
@@ -3679,11 +3679,7 @@ fn nesc_f16_wgs84_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
     let w130 = w127 * w129;
     let w131 = L::sqrt(w130);
     let w132 = w128 + w131;
-    let w133 = L::zip(
-        w132,
-        L::splat(T::literal(0.3333333333333333f64)),
-        |a, b| a.exp_log_pow(b),
-    );
+    let w133 = L::poly_pow(w132, L::splat(T::literal(0.3333333333333333f64)));
     let w134 = w133 + L::splat(T::one());
     let w135 = L::splat(T::one()) / w133;
     let w136 = w134 + w135;
@@ -3724,11 +3720,7 @@ fn nesc_f16_wgs84_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
     let w171 = w170 + L::splat(T::literal(288.15f64));
     let w172 = if L::any(w169) {
         let w173 = w171 / L::splat(T::literal(288.15f64));
-        let w174 = L::zip(
-            w173,
-            L::splat(T::literal(5.255879812716677f64)),
-            |a, b| a.exp_log_pow(b),
-        );
+        let w174 = L::poly_pow(w173, L::splat(T::literal(5.255879812716677f64)));
         let w175 = w174 * L::splat(T::literal(101325.0f64));
         L::select(w169, w175, L::splat(T::zero()))
     } else {
@@ -3745,7 +3737,7 @@ fn nesc_f16_wgs84_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
             let w184 = w168 - L::splat(T::literal(11000.0f64));
             let w185 = w184 * L::splat(T::literal(-9.80665f64));
             let w186 = w185 / L::splat(T::literal(62190.00428549999f64));
-            let w187 = L::map(w186, |a| a.exp());
+            let w187 = L::poly_exp(w186);
             let w188 = w187 * L::splat(T::literal(22632.040095007793f64));
             L::select(w177, w188, L::splat(T::zero()))
         } else {
@@ -3753,11 +3745,7 @@ fn nesc_f16_wgs84_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
         };
         let w189 = if L::any(w178) {
             let w190 = w181 / L::splat(T::literal(216.64999999999998f64));
-            let w191 = L::zip(
-                w190,
-                L::splat(T::literal(-34.1632187826584f64)),
-                |a, b| a.exp_log_pow(b),
-            );
+            let w191 = L::poly_pow(w190, L::splat(T::literal(-34.1632187826584f64)));
             let w192 = w191 * L::splat(T::literal(5474.877424281044f64));
             L::select(w178, w192, L::splat(T::zero()))
         } else {
@@ -4279,11 +4267,7 @@ fn nesc_f16_wgs84_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
     let w663 = w657 + w662;
     let w664 = w663 * L::splat(T::literal(0.16666666666666666f64));
     let w665 = w136 * w664;
-    let w666 = L::zip(
-        w132,
-        L::splat(T::literal(-0.6666666666666667f64)),
-        |a, b| a.exp_log_pow(b),
-    );
+    let w666 = L::poly_pow(w132, L::splat(T::literal(-0.6666666666666667f64)));
     let w667 = w666 * L::splat(T::literal(0.3333333333333333f64));
     let w668 = w656 * L::splat(T::literal(1.1016230992483788e-18f64));
     let w669 = w117 * w668;

@@ -3303,7 +3303,7 @@ pub fn nesc_f16_xdot<T: crate::Real>(
     let w7 = T::literal(288.15f64) - w6;
     let w8 = if w5 {
         let w9 = w7 / T::literal(288.15f64);
-        let w10 = w9.exp_log_pow(T::literal(5.255879812716677f64));
+        let w10 = w9.poly_pow(T::literal(5.255879812716677f64));
         let w11 = w10 * T::literal(101325.0f64);
         w11
     } else {
@@ -3321,7 +3321,7 @@ pub fn nesc_f16_xdot<T: crate::Real>(
             let w21 = w20 * T::literal(-9.80665f64);
             let w22 = w21 / T::literal(62190.00428549999f64);
             let w23 = -w22;
-            let w24 = w23.exp();
+            let w24 = w23.poly_exp();
             let w25 = w24 * T::literal(22632.040095007793f64);
             w25
         } else {
@@ -3329,7 +3329,7 @@ pub fn nesc_f16_xdot<T: crate::Real>(
         };
         let w26 = if w14 {
             let w27 = w17 / T::literal(216.64999999999998f64);
-            let w28 = w27.exp_log_pow(T::literal(-34.1632187826584f64));
+            let w28 = w27.poly_pow(T::literal(-34.1632187826584f64));
             let w29 = w28 * T::literal(5474.877424281044f64);
             w29
         } else {
@@ -3474,7 +3474,7 @@ pub fn nesc_f16_xdot<T: crate::Real>(
     let w130 = w88 + w129;
     let w131 = T::one() / p_mass;
     let w132 = w130 * w131;
-    let (w133, w134) = x_theta.sin_cos();
+    let (w133, w134) = x_theta.poly_sin_cos();
     let w135 = w133 * p_g;
     let w136 = w132 - w135;
     let w137 = x_w * x_q;
@@ -3504,7 +3504,7 @@ pub fn nesc_f16_xdot<T: crate::Real>(
     let w161 = w153 + w160;
     let w162 = w50 * w161;
     let w163 = w131 * w162;
-    let (w164, w165) = x_phi.sin_cos();
+    let (w164, w165) = x_phi.poly_sin_cos();
     let w166 = w134 * w164;
     let w167 = p_g * w166;
     let w168 = w163 + w167;
@@ -3684,7 +3684,7 @@ pub fn nesc_f16_xdot<T: crate::Real>(
     let w305 = x_r * w164;
     let w306 = w304 - w305;
     let w307 = w299 * w300;
-    let (w308, w309) = x_psi.sin_cos();
+    let (w308, w309) = x_psi.poly_sin_cos();
     let w310 = w134 * w309;
     let w311 = x_u * w310;
     let w312 = w133 * w309;
@@ -3851,11 +3851,7 @@ fn nesc_f16_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
     let w7 = L::splat(T::literal(288.15f64)) - w6;
     let w8 = if L::any(w5) {
         let w9 = w7 / L::splat(T::literal(288.15f64));
-        let w10 = L::zip(
-            w9,
-            L::splat(T::literal(5.255879812716677f64)),
-            |a, b| a.exp_log_pow(b),
-        );
+        let w10 = L::poly_pow(w9, L::splat(T::literal(5.255879812716677f64)));
         let w11 = w10 * L::splat(T::literal(101325.0f64));
         L::select(w5, w11, L::splat(T::zero()))
     } else {
@@ -3873,7 +3869,7 @@ fn nesc_f16_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
             let w21 = w20 * L::splat(T::literal(-9.80665f64));
             let w22 = w21 / L::splat(T::literal(62190.00428549999f64));
             let w23 = -w22;
-            let w24 = L::map(w23, |a| a.exp());
+            let w24 = L::poly_exp(w23);
             let w25 = w24 * L::splat(T::literal(22632.040095007793f64));
             L::select(w13, w25, L::splat(T::zero()))
         } else {
@@ -3881,11 +3877,7 @@ fn nesc_f16_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
         };
         let w26 = if L::any(w14) {
             let w27 = w17 / L::splat(T::literal(216.64999999999998f64));
-            let w28 = L::zip(
-                w27,
-                L::splat(T::literal(-34.1632187826584f64)),
-                |a, b| a.exp_log_pow(b),
-            );
+            let w28 = L::poly_pow(w27, L::splat(T::literal(-34.1632187826584f64)));
             let w29 = w28 * L::splat(T::literal(5474.877424281044f64));
             L::select(w14, w29, L::splat(T::zero()))
         } else {
@@ -4025,7 +4017,7 @@ fn nesc_f16_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
     let w130 = w88 + w129;
     let w131 = L::splat(T::one()) / p_mass;
     let w132 = w130 * w131;
-    let (w133, w134) = L::sin_cos(x_theta);
+    let (w133, w134) = L::poly_sin_cos(x_theta);
     let w135 = w133 * p_g;
     let w136 = w132 - w135;
     let w137 = x_w * x_q;
@@ -4061,7 +4053,7 @@ fn nesc_f16_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
     let w161 = w153 + w160;
     let w162 = w50 * w161;
     let w163 = w131 * w162;
-    let (w164, w165) = L::sin_cos(x_phi);
+    let (w164, w165) = L::poly_sin_cos(x_phi);
     let w166 = w134 * w164;
     let w167 = p_g * w166;
     let w168 = w163 + w167;
@@ -4246,7 +4238,7 @@ fn nesc_f16_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T, N
     let w305 = x_r * w164;
     let w306 = w304 - w305;
     let w307 = w299 * w300;
-    let (w308, w309) = L::sin_cos(x_psi);
+    let (w308, w309) = L::poly_sin_cos(x_psi);
     let w310 = w134 * w309;
     let w311 = x_u * w310;
     let w312 = w133 * w309;

@@ -404,7 +404,7 @@ pub fn rigid_body_full_tensor_fused<T: crate::Real>(
     let p_ixz = p[7];
     let w0 = T::one() / p_m;
     let w1 = u_x * w0;
-    let (w2, w3) = x_theta.sin_cos();
+    let (w2, w3) = x_theta.poly_sin_cos();
     let w4 = w2 * p_g;
     let w5 = w1 - w4;
     let w6 = x_q * x_w;
@@ -412,7 +412,7 @@ pub fn rigid_body_full_tensor_fused<T: crate::Real>(
     let w8 = w6 - w7;
     let w9 = w5 - w8;
     let w10 = w0 * u_y;
-    let (w11, w12) = x_phi.sin_cos();
+    let (w11, w12) = x_phi.poly_sin_cos();
     let w13 = w3 * w11;
     let w14 = p_g * w13;
     let w15 = w10 + w14;
@@ -499,7 +499,7 @@ pub fn rigid_body_full_tensor_fused<T: crate::Real>(
     let w96 = x_r * w11;
     let w97 = w95 - w96;
     let w98 = w90 * w91;
-    let (w99, w100) = x_psi.sin_cos();
+    let (w99, w100) = x_psi.poly_sin_cos();
     let w101 = w3 * w100;
     let w102 = x_u * w101;
     let w103 = w2 * w100;
@@ -954,7 +954,7 @@ fn rigid_body_full_tensor_fused_batch_lanes<
     let p_ixz = L::load(&p[7]);
     let w0 = L::splat(T::one()) / p_m;
     let w1 = u_x * w0;
-    let (w2, w3) = L::sin_cos(x_theta);
+    let (w2, w3) = L::poly_sin_cos(x_theta);
     let w4 = w2 * p_g;
     let w5 = w1 - w4;
     let w6 = x_q * x_w;
@@ -962,7 +962,7 @@ fn rigid_body_full_tensor_fused_batch_lanes<
     let w8 = w6 - w7;
     let w9 = w5 - w8;
     let w10 = w0 * u_y;
-    let (w11, w12) = L::sin_cos(x_phi);
+    let (w11, w12) = L::poly_sin_cos(x_phi);
     let w13 = w3 * w11;
     let w14 = p_g * w13;
     let w15 = w10 + w14;
@@ -1049,7 +1049,7 @@ fn rigid_body_full_tensor_fused_batch_lanes<
     let w96 = x_r * w11;
     let w97 = w95 - w96;
     let w98 = w90 * w91;
-    let (w99, w100) = L::sin_cos(x_psi);
+    let (w99, w100) = L::poly_sin_cos(x_psi);
     let w101 = w3 * w100;
     let w102 = x_u * w101;
     let w103 = w2 * w100;

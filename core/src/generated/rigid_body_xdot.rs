@@ -240,7 +240,7 @@ pub fn rigid_body_xdot<T: crate::Real>(
     let p_ixz = p[5];
     let w0 = T::one() / p_m;
     let w1 = u_x * w0;
-    let (w2, w3) = x_theta.sin_cos();
+    let (w2, w3) = x_theta.poly_sin_cos();
     let w4 = w2 * p_g;
     let w5 = w1 - w4;
     let w6 = x_q * x_w;
@@ -248,7 +248,7 @@ pub fn rigid_body_xdot<T: crate::Real>(
     let w8 = w6 - w7;
     let w9 = w5 - w8;
     let w10 = w0 * u_y;
-    let (w11, w12) = x_phi.sin_cos();
+    let (w11, w12) = x_phi.poly_sin_cos();
     let w13 = w3 * w11;
     let w14 = p_g * w13;
     let w15 = w10 + w14;
@@ -308,7 +308,7 @@ pub fn rigid_body_xdot<T: crate::Real>(
     let w69 = x_r * w11;
     let w70 = w68 - w69;
     let w71 = w63 * w64;
-    let (w72, w73) = x_psi.sin_cos();
+    let (w72, w73) = x_psi.poly_sin_cos();
     let w74 = w3 * w73;
     let w75 = x_u * w74;
     let w76 = w2 * w73;
@@ -471,7 +471,7 @@ fn rigid_body_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T,
     let p_ixz = L::load(&p[5]);
     let w0 = L::splat(T::one()) / p_m;
     let w1 = u_x * w0;
-    let (w2, w3) = L::sin_cos(x_theta);
+    let (w2, w3) = L::poly_sin_cos(x_theta);
     let w4 = w2 * p_g;
     let w5 = w1 - w4;
     let w6 = x_q * x_w;
@@ -479,7 +479,7 @@ fn rigid_body_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T,
     let w8 = w6 - w7;
     let w9 = w5 - w8;
     let w10 = w0 * u_y;
-    let (w11, w12) = L::sin_cos(x_phi);
+    let (w11, w12) = L::poly_sin_cos(x_phi);
     let w13 = w3 * w11;
     let w14 = p_g * w13;
     let w15 = w10 + w14;
@@ -539,7 +539,7 @@ fn rigid_body_xdot_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T,
     let w69 = x_r * w11;
     let w70 = w68 - w69;
     let w71 = w63 * w64;
-    let (w72, w73) = L::sin_cos(x_psi);
+    let (w72, w73) = L::poly_sin_cos(x_psi);
     let w74 = w3 * w73;
     let w75 = x_u * w74;
     let w76 = w2 * w73;
