@@ -1,6 +1,7 @@
 //! The benchmarked kernels, their inputs, and the four implementations (plus
 //! the floor) of each, as functions of one sample writing one flat buffer.
 
+use flightgen::batch::Elementary;
 use flightgen::generated as g;
 use flightgen_tests::nesc_f16_reference::NescF16Reference;
 use flightgen_tests::{f16_reference, reference};
@@ -329,9 +330,9 @@ pub fn floor(kernel: &Kernel, s: &Sample, all_layers: bool) -> f64 {
     let x = &s.x;
     let mut sum = 0.0;
     let attitude = |sum: &mut f64| {
-        let (a, b) = black_box(x[6]).sin_cos();
-        let (c, d) = black_box(x[7]).sin_cos();
-        let (e, f) = black_box(x[8]).sin_cos();
+        let (a, b) = sin_cos(black_box(x[6]), all_layers);
+        let (c, d) = sin_cos(black_box(x[7]), all_layers);
+        let (e, f) = sin_cos(black_box(x[8]), all_layers);
         *sum += a + b + c + d + e + f + black_box(x[7]).tan();
     };
     match kernel.family {
@@ -343,7 +344,9 @@ pub fn floor(kernel: &Kernel, s: &Sample, all_layers: bool) -> f64 {
         Family::F16 => {
             let (u, v, w) = (x[0], x[1], x[2]);
             let speed = black_box(u * u + v * v + w * w).sqrt();
-            sum += speed + black_box(w).atan2(black_box(u)) + black_box(v / speed).asin();
+            sum += speed
+                + atan2(black_box(w), black_box(u), all_layers)
+                + asin(black_box(v / speed), all_layers);
             // The ADC: ρ ∝ (1 − k h)^4.14 and the speed of sound.
             let tfac = 1.0 + 2.3e-5 * x[11];
             sum += pow(black_box(tfac), F16_DENSITY_EXPONENT, all_layers)
@@ -357,9 +360,9 @@ pub fn floor(kernel: &Kernel, s: &Sample, all_layers: bool) -> f64 {
                 if state_derivative {
                     sum += black_box(1.0 - (v / speed) * (v / speed)).sqrt();
                 }
-                let (a, b) = black_box(x[6]).sin_cos();
-                let (c, d) = black_box(x[7]).sin_cos();
-                let (e, f) = black_box(x[8]).sin_cos();
+                let (a, b) = sin_cos(black_box(x[6]), all_layers);
+                let (c, d) = sin_cos(black_box(x[7]), all_layers);
+                let (e, f) = sin_cos(black_box(x[8]), all_layers);
                 sum += a + b + c + d + e + f;
                 if all_layers {
                     sum += black_box(x[7]).tan();
@@ -369,13 +372,13 @@ pub fn floor(kernel: &Kernel, s: &Sample, all_layers: bool) -> f64 {
         Family::Aircraft => {
             let (u, v, w) = (x[0], x[1], x[2]);
             let speed2 = u * u + v * v + w * w;
-            let alpha = black_box(w).atan2(black_box(u));
+            let alpha = atan2(black_box(w), black_box(u), all_layers);
             let speed = black_box(speed2).sqrt();
             sum += alpha + speed;
             // sin α, cos α: CasADi's C calls them; the generated kernel takes
             // them as w/√(u²+w²), u/√(u²+w²) (codegen's trig_of_atan2).
             if all_layers {
-                let (sa, ca) = alpha.sin_cos();
+                let (sa, ca) = sin_cos(alpha, all_layers);
                 sum += sa + ca;
             }
             let h = -x[11];
@@ -392,7 +395,8 @@ pub fn floor(kernel: &Kernel, s: &Sample, all_layers: bool) -> f64 {
                 sum += black_box(speed2 + 1.0).sqrt();
             }
             if kernel.which != Which::DxdotDu {
-                sum += black_box(v / speed).asin() + black_box(288.0 * theta_ratio).sqrt();
+                sum +=
+                    asin(black_box(v / speed), all_layers) + black_box(288.0 * theta_ratio).sqrt();
                 attitude(&mut sum);
             }
         }
@@ -403,7 +407,9 @@ pub fn floor(kernel: &Kernel, s: &Sample, all_layers: bool) -> f64 {
             // sound, and (but in ∂ẋ/∂u) the attitude, asin′'s root in ∂ẋ/∂x.
             let (u, v, w) = (x[0], x[1], x[2]);
             let speed = black_box(u * u + v * v + w * w).sqrt();
-            sum += speed + black_box(w).atan2(black_box(u)) + black_box(v / speed).asin();
+            sum += speed
+                + atan2(black_box(w), black_box(u), all_layers)
+                + asin(black_box(v / speed), all_layers);
             let h = -x[11];
             sum += atmosphere_floor(h, pressure_laws_per_layer(kernel.which), all_layers);
             sum += black_box(288.15 - 0.0065 * h.min(11_000.0)).sqrt();
@@ -411,9 +417,9 @@ pub fn floor(kernel: &Kernel, s: &Sample, all_layers: bool) -> f64 {
                 sum += black_box(1.0 - (v / speed) * (v / speed)).sqrt();
             }
             if kernel.which != Which::DxdotDu {
-                let (a, b) = black_box(x[6]).sin_cos();
-                let (c, d) = black_box(x[7]).sin_cos();
-                let (e, f) = black_box(x[8]).sin_cos();
+                let (a, b) = sin_cos(black_box(x[6]), all_layers);
+                let (c, d) = sin_cos(black_box(x[7]), all_layers);
+                let (e, f) = sin_cos(black_box(x[8]), all_layers);
                 sum += a + b + c + d + e + f;
                 if all_layers {
                     sum += black_box(x[7]).tan();
@@ -434,14 +440,51 @@ fn pressure_laws_per_layer(which: Which) -> u32 {
     }
 }
 
-/// `x^y` as the kernels take it (`Real::exp_log_pow`, codegen's default)
-/// or, for the all-layers floor, as CasADi's C calls it (`pow`).
+/// `x^y` as the kernels take it (flightgen's own, `Elementary::poly_pow`,
+/// codegen's default) or, for the all-layers floor, as CasADi's C calls it
+/// (`pow`); the functions below likewise.
 #[inline(always)]
 fn pow(x: f64, y: f64, casadi: bool) -> f64 {
     if casadi {
         x.powf(y)
     } else {
-        flightgen::Real::exp_log_pow(x, y)
+        x.poly_pow(y)
+    }
+}
+
+#[inline(always)]
+fn exp(x: f64, casadi: bool) -> f64 {
+    if casadi {
+        x.exp()
+    } else {
+        x.poly_exp()
+    }
+}
+
+#[inline(always)]
+fn sin_cos(x: f64, casadi: bool) -> (f64, f64) {
+    if casadi {
+        x.sin_cos()
+    } else {
+        x.poly_sin_cos()
+    }
+}
+
+#[inline(always)]
+fn atan2(y: f64, x: f64, casadi: bool) -> f64 {
+    if casadi {
+        y.atan2(x)
+    } else {
+        y.poly_atan2(x)
+    }
+}
+
+#[inline(always)]
+fn asin(x: f64, casadi: bool) -> f64 {
+    if casadi {
+        x.asin()
+    } else {
+        x.poly_asin()
     }
 }
 
@@ -471,7 +514,7 @@ fn atmosphere_floor(h: f64, per_layer: u32, all_layers: bool) -> f64 {
                     5.255_879_812_716_677 - k,
                     all_layers,
                 ),
-                1 if k == 0.0 => black_box(-1.577e-4 * (h - 11_000.0)).exp(),
+                1 if k == 0.0 => exp(black_box(-1.577e-4 * (h - 11_000.0)), all_layers),
                 1 => 0.0,
                 _ => pow(
                     black_box(theta_ratio),

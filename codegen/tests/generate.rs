@@ -193,7 +193,7 @@ fn sin_cos_pairing_and_common_subexpressions() {
             "let x_x0 = x[0];",
             "let x_x1 = x[1];",
             "let (w0, w1) = x_x0.poly_sin_cos();",
-            "let w2 = x_x1.sin();",
+            "let w2 = x_x1.poly_sin_cos().0;",
             "let w3 = x_x0 * x_x1;",
             "let (w4, w5) = w3.poly_sin_cos();",
             "let w6 = w0 * w1;",
@@ -251,7 +251,7 @@ fn constants_fold_exactly_and_transcendentals_do_not() {
         [
             "let x_x0 = x[0];",
             "let w0 = x_x0 * T::literal(6.0f64);",
-            "let w1 = T::literal(2.0f64).sin();",
+            "let w1 = T::literal(2.0f64).poly_sin_cos().0;",
             "y[0] = w0;",
             "y[1] = w0;",
             "y[2] = w1;",

@@ -108,6 +108,8 @@ impl Spelling {
             // flightgen's own functions, in vector registers where `L` is one.
             UnaryOp::Asin if self.math == Math::Own => quote!(L::poly_asin(#a)),
             UnaryOp::Exp if self.math == Math::Own => quote!(L::poly_exp(#a)),
+            UnaryOp::Sin if self.math == Math::Own => quote!(L::poly_sin_cos(#a).0),
+            UnaryOp::Cos if self.math == Math::Own => quote!(L::poly_sin_cos(#a).1),
             _ => {
                 let scalar = expr::unary(op, &Operand::number(quote!(a)), self.math);
                 quote!(L::map(#a, |a| #scalar))

@@ -135,6 +135,10 @@ pub(crate) fn unary(op: UnaryOp, a: &Operand, math: Math) -> TokenStream {
         UnaryOp::Log => method("ln"),
         UnaryOp::Log1p => method("ln_1p"),
         UnaryOp::Expm1 => method("exp_m1"),
+        // A lone sine or cosine (its partner unused): half of flightgen's
+        // pair, so that the batched kernels evaluate it in vector registers.
+        UnaryOp::Sin if math == Math::Own => quote!(#a.poly_sin_cos().0),
+        UnaryOp::Cos if math == Math::Own => quote!(#a.poly_sin_cos().1),
         UnaryOp::Sin => method("sin"),
         UnaryOp::Cos => method("cos"),
         UnaryOp::Tan => method("tan"),

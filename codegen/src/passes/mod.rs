@@ -94,7 +94,7 @@ const INEXACT: &[Pass] = &[
 /// bound measured by `tests/tests/elementary.rs`.
 const POLYNOMIAL_ELEMENTARY: (&str, &str) = (
     "polynomial_elementary",
-    "`sin_cos`, `exp`, `atan2`, `asin` as flightgen's own fdlibm polynomials \
+    "`sin_cos` (and a lone `sin` or `cos`), `exp`, `atan2`, `asin` as flightgen's own fdlibm polynomials \
      (core/src/batch/elementary.rs, within 2 ulp of the standard library's) and `pow(x, y)` \
      as their `exp(y ln x)` for a positive normal `x`, finite `y` and `|y ln x| < 8` (within \
      about 8 ulp of `powf`), `powf` elsewhere: the same bits in the scalar and the batched \

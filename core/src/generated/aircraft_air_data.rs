@@ -526,7 +526,7 @@ pub fn aircraft_air_data<T: crate::Real>(
     let w81 = T::one() / p_mass;
     let w82 = w80 * w81;
     let w83 = w82 + T::one();
-    let w84 = x_phi.cos();
+    let w84 = x_phi.poly_sin_cos().1;
     let (w85, w86) = x_theta.poly_sin_cos();
     let w87 = w84 * w86;
     let w88 = w87 * p_g;
@@ -940,7 +940,7 @@ fn aircraft_air_data_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<
     let w81 = L::splat(T::one()) / p_mass;
     let w82 = w80 * w81;
     let w83 = w82 + L::splat(T::one());
-    let w84 = L::map(x_phi, |a| a.cos());
+    let w84 = L::poly_sin_cos(x_phi).1;
     let (w85, w86) = L::poly_sin_cos(x_theta);
     let w87 = w84 * w86;
     let w88 = w87 * p_g;

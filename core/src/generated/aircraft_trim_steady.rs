@@ -572,7 +572,7 @@ pub fn aircraft_trim_steady<T: crate::Real>(
     let w91 = w86 * w90;
     let w92 = w43 * w91;
     let w93 = T::one() - w92;
-    let w94 = c_gamma.sin();
+    let w94 = c_gamma.poly_sin_cos().0;
     let w95 = T::one() / w44;
     let w96 = w94 * w95;
     let w97 = w96 * w96;
@@ -1937,7 +1937,7 @@ fn aircraft_trim_steady_batch_lanes<
     let w91 = w86 * w90;
     let w92 = w43 * w91;
     let w93 = L::splat(T::one()) - w92;
-    let w94 = L::map(c_gamma, |a| a.sin());
+    let w94 = L::poly_sin_cos(c_gamma).0;
     let w95 = L::splat(T::one()) / w44;
     let w96 = w94 * w95;
     let w97 = w96 * w96;

@@ -3346,7 +3346,7 @@ pub fn f16_trim_steady<T: crate::Real>(
     let w33 = w28 * w32;
     let w34 = w7 * w33;
     let w35 = T::one() - w34;
-    let w36 = c_gamma.sin();
+    let w36 = c_gamma.poly_sin_cos().0;
     let w37 = T::one() / w8;
     let w38 = w36 * w37;
     let w39 = w38 * w38;
@@ -4706,7 +4706,7 @@ fn f16_trim_steady_batch_lanes<T: crate::Real, const N: usize, L: crate::Lane<T,
     let w33 = w28 * w32;
     let w34 = w7 * w33;
     let w35 = L::splat(T::one()) - w34;
-    let w36 = L::map(c_gamma, |a| a.sin());
+    let w36 = L::poly_sin_cos(c_gamma).0;
     let w37 = L::splat(T::one()) / w8;
     let w38 = w36 * w37;
     let w39 = w38 * w38;

@@ -3483,7 +3483,7 @@ pub fn nesc_f16_trim_steady<T: crate::Real>(
     let w89 = w84 * w88;
     let w90 = w43 * w89;
     let w91 = T::one() - w90;
-    let w92 = c_gamma.sin();
+    let w92 = c_gamma.poly_sin_cos().0;
     let w93 = T::one() / w44;
     let w94 = w92 * w93;
     let w95 = w94 * w94;
@@ -4981,7 +4981,7 @@ fn nesc_f16_trim_steady_batch_lanes<
     let w89 = w84 * w88;
     let w90 = w43 * w89;
     let w91 = L::splat(T::one()) - w90;
-    let w92 = L::map(c_gamma, |a| a.sin());
+    let w92 = L::poly_sin_cos(c_gamma).0;
     let w93 = L::splat(T::one()) / w44;
     let w94 = w92 * w93;
     let w95 = w94 * w94;

@@ -1638,7 +1638,7 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     let w3 = c_lat + T::literal(1.5707963267948966f64);
     let w4 = w3 / T::literal(2.0f64);
     let w5 = -w4;
-    let w6 = w5.sin();
+    let w6 = w5.poly_sin_cos().0;
     let w7 = w2 * w6;
     let w8 = z_theta / T::literal(2.0f64);
     let (w9, w10) = w8.poly_sin_cos();
@@ -1646,7 +1646,7 @@ pub fn nesc_f16_wgs84_trim<T: crate::Real>(
     let (w12, w13) = w11.poly_sin_cos();
     let w14 = w10 * w12;
     let w15 = w7 * w14;
-    let w16 = w4.cos();
+    let w16 = w4.poly_sin_cos().1;
     let w17 = w1 * w16;
     let w18 = w9 * w13;
     let w19 = w17 * w18;
@@ -3556,7 +3556,7 @@ fn nesc_f16_wgs84_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
     let w3 = c_lat + L::splat(T::literal(1.5707963267948966f64));
     let w4 = w3 / L::splat(T::literal(2.0f64));
     let w5 = -w4;
-    let w6 = L::map(w5, |a| a.sin());
+    let w6 = L::poly_sin_cos(w5).0;
     let w7 = w2 * w6;
     let w8 = z_theta / L::splat(T::literal(2.0f64));
     let (w9, w10) = L::poly_sin_cos(w8);
@@ -3564,7 +3564,7 @@ fn nesc_f16_wgs84_trim_batch_lanes<T: crate::Real, const N: usize, L: crate::Lan
     let (w12, w13) = L::poly_sin_cos(w11);
     let w14 = w10 * w12;
     let w15 = w7 * w14;
-    let w16 = L::map(w4, |a| a.cos());
+    let w16 = L::poly_sin_cos(w4).1;
     let w17 = w1 * w16;
     let w18 = w9 * w13;
     let w19 = w17 * w18;
