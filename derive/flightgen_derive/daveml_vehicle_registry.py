@@ -12,13 +12,10 @@ nothing and exits 1 if the file would change. Never edited by hand.
 
 from __future__ import annotations
 
-import argparse
 import sys
-from pathlib import Path
 from typing import Sequence
 
-from . import daveml_vehicle
-from .__main__ import read_or_none, write_atomically
+from . import daveml_vehicle, generated_file
 from .daveml.manifest import manifests
 from .daveml.samples import rustfmt
 
@@ -94,21 +91,8 @@ def registry_text() -> str:
 
 
 def main(argv: Sequence[str]) -> int:
-    parser = argparse.ArgumentParser(prog="python -m flightgen_derive.daveml_vehicle_registry",
-                                     description=__doc__.splitlines()[0])
-    parser.add_argument("--out", metavar="FILE", required=True, help="core/src/simulate/earth/daveml_models.rs")
-    parser.add_argument("--check", action="store_true", help="write nothing; exit 1 if the file would change")
-    arguments = parser.parse_args(argv)
-    path = Path(arguments.out)
-    text = registry_text()
-    if read_or_none(path) == text:
-        return 0
-    if arguments.check:
-        print(f"out of date: {path}")
-        return 1
-    write_atomically(path, text)
-    print(f"updated {path}")
-    return 0
+    return generated_file.main(argv, "python -m flightgen_derive.daveml_vehicle_registry", __doc__.splitlines()[0],
+                               "core/src/simulate/earth/daveml_models.rs", registry_text)
 
 
 if __name__ == "__main__":

@@ -3,8 +3,8 @@
 
     python -m flightgen_derive.elementary_tables --out core/src/batch/elementary_tables.rs [--check]
 
-- `exp`: 2^(j/32), j = 0…31, as `hi + lo`: `hi` the nearest double, `lo` the
-  nearest double to the rest. `e^x = 2^⌊k/32⌋ · 2^((k mod 32)/32) · e^r`.
+- `exp`: 2^(j/256), j = 0…255, as `hi + lo`: `hi` the nearest double, `lo`
+  the nearest double to the rest. `e^x = 2^⌊k/256⌋ · 2^((k mod 256)/256) · e^r`.
 - `ln`: for the cells F = 1 + j/128 of m ∈ [1, 2), j = 0…128: `c` the
   nearest double to 1/F, `eps` = F·c − 1 exactly (a double: F has 9 bits),
   and −ln c as `hi + lo`. `ln m = −ln c + log1p(eps + f·c)` with f = m − F
@@ -13,22 +13,20 @@
   the two cancel exactly. The rows are padded to 256 (index masked by 255)
   so that a lookup can never leave its array.
 
-Pure Python (decimal, fractions): no CasADi. `scripts/regen` writes the file;
+Exact arithmetic from the standard library (decimal, fractions). `scripts/regen` writes the file;
 --check writes nothing and exits 1 if it would change. Never edited by hand.
 """
 
 from __future__ import annotations
 
-import argparse
 import sys
 from decimal import Decimal, localcontext
 from fractions import Fraction
-from pathlib import Path
 from typing import Sequence
 
-from .__main__ import read_or_none, write_atomically
+from . import generated_file
 
-EXP_CELLS = 32
+EXP_CELLS = 256
 LN_SCALE = 128
 LN_CELLS = LN_SCALE + 1
 LN_ROWS = 256
@@ -96,8 +94,8 @@ def tables_text() -> str:
         f"/// fdlibm's ln 2 = LN2_HI + LN2_LO, LN2_HI with 32 significant bits.\n"
         f"pub(super) const LN2_HI: f64 = {_double(LN2_HI)};\n"
         f"/// The rest of ln 2.\npub(super) const LN2_LO: f64 = {_double(LN2_LO)};\n",
-        _array("EXP2_HI", "2^(j/32), the nearest double.", [hi for hi, _ in exp]),
-        _array("EXP2_LO", "2^(j/32) − EXP2_HI[j], the nearest double.", [lo for _, lo in exp]),
+        _array("EXP2_HI", "2^(j/EXP_CELLS), the nearest double.", [hi for hi, _ in exp]),
+        _array("EXP2_LO", "2^(j/EXP_CELLS) − EXP2_HI[j], the nearest double.", [lo for _, lo in exp]),
         _array("LN_INV", "The nearest double to 1/F (1 in the padding).", column(0)),
         _array("LN_EPS", "F·LN_INV − 1, exactly.", column(1)),
         _array("LN_HI", "−ln LN_INV, the nearest double.", column(2)),
@@ -107,21 +105,8 @@ def tables_text() -> str:
 
 
 def main(argv: Sequence[str]) -> int:
-    parser = argparse.ArgumentParser(prog="python -m flightgen_derive.elementary_tables",
-                                     description=__doc__.splitlines()[0])
-    parser.add_argument("--out", metavar="FILE", required=True, help="core/src/batch/elementary_tables.rs")
-    parser.add_argument("--check", action="store_true", help="write nothing; exit 1 if the file would change")
-    arguments = parser.parse_args(argv)
-    path = Path(arguments.out)
-    text = tables_text()
-    if read_or_none(path) == text:
-        return 0
-    if arguments.check:
-        print(f"out of date: {path}")
-        return 1
-    write_atomically(path, text)
-    print(f"updated {path}")
-    return 0
+    return generated_file.main(argv, "python -m flightgen_derive.elementary_tables", __doc__.splitlines()[0],
+                               "core/src/batch/elementary_tables.rs", tables_text)
 
 
 if __name__ == "__main__":

@@ -11,12 +11,14 @@ from flightgen_derive import elementary_tables as tables
 
 
 class ExpTable(unittest.TestCase):
-    def test_each_cell_is_two_to_the_j_over_32_to_the_last_bit_of_lo(self) -> None:
+    def test_each_cell_is_two_to_the_j_over_the_cells_to_the_last_bit_of_lo(self) -> None:
+        cells = tables.EXP_CELLS
+        self.assertEqual(cells & (cells - 1), 0)
         for j, (hi, lo) in enumerate(tables.exp_rows()):
-            # (hi + lo)^32 = 2^j to ~2^-100 relative: exact rational arithmetic.
+            # (hi + lo)^cells = 2^j to ~2^-100 relative: exact rational arithmetic.
             value = Fraction(hi) + Fraction(lo)
-            error = abs(value ** 32 / 2 ** j - 1)
-            self.assertLess(error, Fraction(1, 2 ** 95), f"cell {j}")
+            error = abs(value ** cells / 2 ** j - 1)
+            self.assertLess(error, Fraction(cells, 2 ** 100), f"cell {j}")
             self.assertLessEqual(abs(lo), math.ulp(hi) / 2, f"cell {j}: lo is not the rest")
 
 

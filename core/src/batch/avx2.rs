@@ -10,7 +10,7 @@
 //! they are for generated code.
 
 use super::elementary::{
-    self, outside, outside2, Wide, CELL_HALF, CELL_SHIFT, MAGIC, MANTISSA, ONE, SCALE32_BIAS,
+    self, outside, outside2, Wide, CELL_HALF, CELL_SHIFT, EXP_BIAS, EXP_SHIFT, MAGIC, MANTISSA, ONE,
 };
 use super::{Elementary, Lane};
 use core::arch::x86_64::*;
@@ -217,15 +217,6 @@ impl Wide for F64x4 {
         }
     }
     #[inline(always)]
-    fn pow2(k: Self) -> Self {
-        unsafe {
-            let bits = _mm256_castpd_si256(_mm256_add_pd(k.0, _mm256_set1_pd(MAGIC)));
-            let k = _mm256_sub_epi64(bits, _mm256_set1_epi64x(MAGIC.to_bits() as i64));
-            let biased = _mm256_add_epi64(k, _mm256_set1_epi64x(1023));
-            F64x4(_mm256_castsi256_pd(_mm256_slli_epi64::<52>(biased)))
-        }
-    }
-    #[inline(always)]
     fn log_parts(x: Self) -> (Self, Self, Self, __m256i) {
         unsafe {
             let bits = _mm256_castpd_si256(x.0);
@@ -272,11 +263,11 @@ impl Wide for F64x4 {
         }
     }
     #[inline(always)]
-    fn scale32(i: __m256i) -> Self {
+    fn exp_scale(i: __m256i) -> Self {
         unsafe {
-            let biased = _mm256_add_epi64(i, _mm256_set1_epi64x(SCALE32_BIAS as i64));
+            let biased = _mm256_add_epi64(i, _mm256_set1_epi64x(EXP_BIAS as i64));
             F64x4(_mm256_castsi256_pd(_mm256_slli_epi64::<52>(
-                _mm256_srli_epi64::<5>(biased),
+                _mm256_srli_epi64::<{ EXP_SHIFT as i32 }>(biased),
             )))
         }
     }

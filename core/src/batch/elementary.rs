@@ -1,7 +1,7 @@
-//! flightgen's own elementary functions: `sin_cos`, `exp`, `pow`, `atan2`
-//! and `asin` as fdlibm's (musl's) polynomials, written once over [`Wide`]
-//! (`f64` lanes) so that the scalar kernels (`f64`) and the batched ones
-//! (`F64x4`, four lanes per instruction) compute the same bits.
+//! flightgen's own elementary functions: `sin_cos`, `atan2` and `asin` as
+//! fdlibm's (musl's) polynomials, `exp` and `pow` table-driven, written once
+//! over [`Wide`] (`f64` lanes) so that the scalar kernels (`f64`) and the
+//! batched ones (`F64x4`, four lanes per instruction) compute the same bits.
 //!
 //! Why: the standard library's functions are one call per value and cannot
 //! be vectorized; the batched kernels would spend most of their time in
@@ -21,8 +21,9 @@
 //! emits the standard library's functions instead.
 //!
 //! Constants: fdlibm 5.3 (Sun Microsystems, 1993), as in musl's
-//! `__sin.c`, `__cos.c`, `__rem_pio2.c`, `exp.c`, `log.c`, `atan.c`,
-//! `atan2.c`, `asin.c`.
+//! `__sin.c`, `__cos.c`, `__rem_pio2.c`, `atan.c`, `atan2.c`, `asin.c`, and
+//! its split of ln 2 (`log.c`); the tables of `exp` and `ln` are
+//! `elementary_tables.rs`, computed by derive/flightgen_derive/elementary_tables.py.
 
 // The constants are fdlibm's, digit for digit as published, so they can be
 // checked against the source (some are π/2, π/4, π: the nearest doubles).
@@ -64,8 +65,6 @@ pub trait Wide:
     fn sel(truth: Self::Truth, yes: Self, no: Self) -> Self;
     /// Bit `bit` of the integer `q` (integral, |q| < 2^51, two's complement).
     fn bit(q: Self, bit: u32) -> Self::Truth;
-    /// `2^k` for integral `k` in [−1022, 1023].
-    fn pow2(k: Self) -> Self;
     /// For positive normal finite `x = 2^e·m`, m ∈ [1, 2): `m`, the nearest
     /// cell `F = 1 + j/LN_SCALE` to it (ties up), `e` and `j`.
     fn log_parts(x: Self) -> (Self, Self, Self, Self::Index);
@@ -76,8 +75,9 @@ pub trait Wide:
     /// `table[i mod L]` per lane; `L` is a power of two, so no lookup can
     /// leave the table.
     fn gather<const L: usize>(table: &[f64; L], i: Self::Index) -> Self;
-    /// `2^⌊i/32⌋` for `i` in [−32736, 32767] (`exp`'s scale).
-    fn scale32(i: Self::Index) -> Self;
+    /// `2^⌊i/EXP_CELLS⌋` for `i` ≥ −1023·EXP_CELLS and below
+    /// 1024·EXP_CELLS (`exp`'s scale).
+    fn exp_scale(i: Self::Index) -> Self;
     /// `f` of each lane (the standard library's function, for the lanes
     /// outside the fast range).
     fn each(self, f: fn(f64) -> f64) -> Self;
@@ -85,12 +85,14 @@ pub trait Wide:
     fn each2(self, other: Self, f: fn(f64, f64) -> f64) -> Self;
 }
 
-/// 1023·32: `(i + SCALE32_BIAS) >> 5` is `⌊i/32⌋ + 1023`, the biased
-/// exponent of `2^⌊i/32⌋`, for every `i` ≥ −32736.
-pub(super) const SCALE32_BIAS: u64 = 1023 * 32;
+/// `(i + EXP_BIAS) >> EXP_SHIFT` is `⌊i/EXP_CELLS⌋ + 1023`, the biased
+/// exponent of `2^⌊i/EXP_CELLS⌋`, for every `i` ≥ −1023·EXP_CELLS.
+pub(super) const EXP_BIAS: u64 = 1023 * EXP_CELLS as u64;
+/// log2(EXP_CELLS).
+pub(super) const EXP_SHIFT: u32 = EXP_CELLS.trailing_zeros();
 const _: () = assert!(
-    EXP_CELLS == 32,
-    "scale32 and SCALE32_BIAS are written for 32 cells"
+    EXP_CELLS == 256,
+    "exp_fast's polynomial degree is chosen for 256 cells"
 );
 
 /// The mantissa bits of an `f64`.
@@ -195,26 +197,32 @@ fn kernel_cos<W: Wide>(x: W, y: W) -> W {
 
 /// `e^x` for |x| ≤ 708, where the fast range applies (no check).
 ///
-/// `x = k·ln2/32 + r`, |r| ≤ ln2/64, and `e^x = 2^⌊k/32⌋ · 2^((k mod 32)/32)
-/// · e^r`: the table's `hi + lo` times a degree-6 Taylor polynomial of
-/// `e^r − 1` (truncation below 4e-18), no division. Within 0.52 ulp in
-/// exact arithmetic of each step; `tests/tests/elementary.rs` measures it.
+/// With N = EXP_CELLS = 256: `x = k·ln2/N + r`, |r| ≤ ln2/2N, and `e^x =
+/// 2^⌊k/N⌋ · 2^((k mod N)/N) · e^r`: the table's `hi + lo` times a degree-4 Taylor
+/// polynomial of `e^r − 1` (truncation below 4e-17), no division. One
+/// rounding of consequence, the last sum (`hi + lo` is exact to 2^-106), so
+/// about half an ulp; `tests/tests/elementary.rs` measures it. The scale is
+/// applied to the table's value first, off the polynomial's critical path
+/// (exact: a power of two, and at |x| ≤ 708 nothing overflows; only `lo`'s
+/// share can become subnormal near −708, a few 1e-17 of the result).
 #[inline(always)]
 fn exp_fast<W: Wide>(x: W) -> W {
     const CELLS: f64 = EXP_CELLS as f64;
     const INV_LN2: f64 = 1.44269504088896338700e+00;
     let k = round(x * W::c(INV_LN2 * CELLS));
-    // k·LN2_HI/32 is exact (|k| < 2^21 and LN2_HI has 32 bits), and so is
+    // k·LN2_HI/N is exact (|k| < 2^21 and LN2_HI has 32 bits), and so is
     // the difference (Sterbenz).
     let hi = x - k * W::c(LN2_HI / CELLS);
     let r = hi - k * W::c(LN2_LO / CELLS);
     let i = W::index(k);
-    let (t_hi, t_lo) = (W::gather(&EXP2_HI, i), W::gather(&EXP2_LO, i));
+    let scale = W::exp_scale(i);
+    let (t_hi, t_lo) = (
+        scale * W::gather(&EXP2_HI, i),
+        scale * W::gather(&EXP2_LO, i),
+    );
     let r2 = r * r;
-    let p = r + r2
-        * ((W::c(0.5) + r * W::c(1.0 / 6.0))
-            + r2 * ((W::c(1.0 / 24.0) + r * W::c(1.0 / 120.0)) + r2 * W::c(1.0 / 720.0)));
-    W::scale32(i) * (t_hi + (t_lo + t_hi * p))
+    let p = r + r2 * ((W::c(0.5) + r * W::c(1.0 / 6.0)) + r2 * W::c(1.0 / 24.0));
+    t_hi + (t_lo + t_hi * p)
 }
 
 /// `e^x`; fast for |x| ≤ 708.
@@ -244,8 +252,10 @@ fn ln_fast<W: Wide>(x: W) -> W {
     let c = W::gather(&LN_INV, j);
     let u = W::gather(&LN_EPS, j) + f * c;
     let u2 = u * u;
-    let tail = (W::c(-0.5) + u * W::c(1.0 / 3.0))
-        + u2 * ((W::c(-0.25) + u * W::c(0.2)) + u2 * (W::c(-1.0 / 6.0) + u * W::c(1.0 / 7.0)));
+    // Estrin's scheme: the three pairs and u⁴ in parallel, a short chain.
+    let u4 = u2 * u2;
+    let tail = ((W::c(-0.5) + u * W::c(1.0 / 3.0)) + u2 * (W::c(-0.25) + u * W::c(0.2)))
+        + u4 * (W::c(-1.0 / 6.0) + u * W::c(1.0 / 7.0));
     let hi = e * W::c(LN2_HI) + W::gather(&LN_HI, j);
     let lo = e * W::c(LN2_LO) + W::gather(&LN_LO, j) + u2 * tail;
     hi + (u + lo)
@@ -448,11 +458,6 @@ impl Wide for f64 {
         ((q + MAGIC).to_bits() >> bit) & 1 == 1
     }
     #[inline(always)]
-    fn pow2(k: Self) -> Self {
-        let k = (k + MAGIC).to_bits().wrapping_sub(MAGIC.to_bits());
-        f64::from_bits(k.wrapping_add(1023) << 52)
-    }
-    #[inline(always)]
     fn log_parts(x: Self) -> (Self, Self, Self, u64) {
         let bits = x.to_bits();
         let e = (bits >> 52) as i64 - 1023;
@@ -472,8 +477,8 @@ impl Wide for f64 {
         table[i as usize & (L - 1)]
     }
     #[inline(always)]
-    fn scale32(i: u64) -> Self {
-        f64::from_bits((i.wrapping_add(SCALE32_BIAS) >> 5) << 52)
+    fn exp_scale(i: u64) -> Self {
+        f64::from_bits((i.wrapping_add(EXP_BIAS) >> EXP_SHIFT) << 52)
     }
     #[inline(always)]
     fn each(self, f: fn(f64) -> f64) -> Self {
