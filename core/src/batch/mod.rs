@@ -14,7 +14,9 @@
 //! Lanes never interact: `+ − × ÷` and `sqrt` are IEEE operations, exact in
 //! each lane whichever instruction computes them, so every lane computes the
 //! scalar kernel's bits; a condition is a mask and `if_else_zero` a blend;
-//! the other math functions (`sin`, `pow`, …) and table lookups are the
+//! flightgen's own functions ([`Elementary`]: `sin_cos`, `exp`, `pow`,
+//! `atan2`, `asin`) are written once over lanes and run in the registers;
+//! the other math functions (`tan`, `ln`, …) and table lookups are the
 //! scalar ones called once per lane ([`Lane::map`], [`Lane::lookup`]). Rust
 //! never contracts `a * b + c` into a fused multiply-add and the AVX types
 //! use no FMA instruction, so every copy computes the same bits.
