@@ -94,9 +94,10 @@ const INEXACT: &[Pass] = &[
 /// bound measured by `tests/tests/elementary.rs`.
 const POLYNOMIAL_ELEMENTARY: (&str, &str) = (
     "polynomial_elementary",
-    "`sin_cos` (and a lone `sin` or `cos`), `exp`, `atan2`, `asin` as flightgen's own fdlibm polynomials \
-     (core/src/batch/elementary.rs, within 2 ulp of the standard library's) and `pow(x, y)` \
-     as their `exp(y ln x)` for a positive normal `x`, finite `y` and `|y ln x| < 8` (within \
+    "`sin_cos` (and a lone `sin` or `cos`), `atan2`, `asin` as flightgen's own fdlibm \
+     polynomials, `exp` as its own table-driven one (core/src/batch/elementary.rs, each within \
+     2 ulp of the standard library's), and `pow(x, y)` as its `exp(y ln x)` with a \
+     table-driven `ln` for a positive normal `x`, finite `y` and `|y ln x| < 8` (within \
      about 8 ulp of `powf`), `powf` elsewhere: the same bits in the scalar and the batched \
      kernels, which evaluate them in vector registers",
 );
