@@ -15,9 +15,9 @@ mod output;
 mod plot;
 mod report;
 mod simulate;
-mod steady_report;
 mod sweep;
 mod typeset;
+mod vehicle_report;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -144,7 +144,7 @@ pub enum IntegratorArg {
 /// `flightgen sweep`.
 #[derive(Args)]
 pub struct SweepArgs {
-    /// Aircraft file (TOML, coefficient form).
+    /// Model file (TOML) of any vehicle kind.
     aircraft: PathBuf,
     /// True airspeeds, m/s: FIRST:LAST:COUNT, evenly spaced, inclusive.
     #[arg(long, value_name = "A:B:N", value_parser = sweep::parse_range, allow_hyphen_values = true)]
@@ -171,8 +171,9 @@ pub struct SweepArgs {
 /// default condition.
 #[derive(Args)]
 struct ConditionArgs {
-    /// Aircraft file (TOML): coefficient form, the F-16 (kind = "f16"), the
-    /// NESC F-16 (kind = "nesc-f16"), or a derivative table for `modes`.
+    /// Model file (TOML): any vehicle kind of derive/vehicles.toml
+    /// (coefficients, f16, nesc-f16), or a derivative table for `modes` and
+    /// `linearize`.
     aircraft: PathBuf,
     /// True airspeed, m/s. Default: the file's flight condition (a Mach
     /// condition keeps its Mach number at a new --altitude).
@@ -202,15 +203,8 @@ struct ConditionArgs {
     json: bool,
 }
 
-impl ConditionArgs {
-    /// True when the request is more than straight flight.
-    fn manoeuvre(&self) -> bool {
-        self.turn_rate.is_some_and(|r| r != 0.0) || self.pitch_rate.is_some_and(|r| r != 0.0)
-    }
-}
-
 #[derive(Clone, Copy, ValueEnum)]
-enum AxesArg {
+pub enum AxesArg {
     Body,
     Stability,
 }

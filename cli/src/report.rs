@@ -1,23 +1,20 @@
 //! Each subcommand's output, as a table for people or JSON for programs.
 //! Every answer names the aircraft, the flight condition and the trim point
-//! it was computed at.
+//! it was computed at. A vehicle of any kind goes through
+//! [`crate::vehicle_report`]; a derivative table, which is its own linear
+//! model, is reported here.
 
 use std::fmt::Write;
 
-use flightgen::aircraft::Aircraft;
-use flightgen::derivatives::StateSpace;
-use flightgen::layout::{control_index, state_index, CONTROL_NAMES, STATE_NAMES};
-use flightgen::linearize::Axes;
+use flightgen::derivatives::{DerivativeTable, StateSpace};
 use flightgen::modes::{
     lateral_modes, longitudinal_modes, AmplitudeTime, LateralModes, LongitudinalModes, Mode,
     ModeKind, LATERAL_STATE_NAMES, LONGITUDINAL_STATE_NAMES,
 };
-use flightgen::trim::TrimPoint;
+use flightgen::vehicle::{Holds, Kind, Model, Vehicle, VehicleVisitor};
 use serde_json::{json, Value};
 
-use crate::analysis::{
-    coefficient_aircraft, envelope, linearized, load, mach, subsystems, trimmed, Origin,
-};
+use crate::analysis::load;
 use crate::numbers::{fixed, matrix_entry, significant};
 use crate::{AxesArg, ConditionArgs, Failure};
 
@@ -25,207 +22,79 @@ fn json_text(value: &Value) -> String {
     format!("{value:#}\n")
 }
 
-/// The options of the condition that came from the command line; the rest
-/// are the file's.
-fn given(args: &ConditionArgs) -> Vec<&'static str> {
-    [
-        ("speed", args.speed.is_some()),
-        ("altitude", args.altitude.is_some()),
-        ("gamma", args.gamma.is_some()),
-    ]
-    .into_iter()
-    .filter_map(|(name, given)| given.then_some(name))
-    .collect()
+/// Which of `trim`, `linearize` and `modes` to run on a vehicle.
+#[derive(Clone, Copy)]
+enum Task {
+    Trim,
+    Linearize(AxesArg),
+    Modes,
 }
 
-/// The condition a trim point was computed at, in words, and where each
-/// value came from.
-fn condition_text(aircraft: &Aircraft, args: &ConditionArgs, point: &TrimPoint) -> String {
-    let request = point.request;
-    let given = given(args);
-    let source = match given.len() {
-        0 => "the file's flight condition".to_owned(),
-        3 => "all from the command line".to_owned(),
-        _ => format!(
-            "{} from the command line, the rest from the file",
-            given.join(", ")
-        ),
-    };
-    format!(
-        "V {} m/s, h {} m, M {}, γ {}°  ({source})",
-        fixed(request.speed, 3),
-        fixed(request.altitude, 1),
-        fixed(mach(aircraft, point), 4),
-        fixed(request.gamma.to_degrees(), 3),
-    )
+/// A [`Task`] with its command line, run on the loaded vehicle's own type.
+struct Report<'a> {
+    task: Task,
+    args: &'a ConditionArgs,
 }
 
-fn trim_text(point: &TrimPoint) -> String {
-    let deg = |v: f64| fixed(v.to_degrees(), 4);
-    format!(
-        "α {}°, θ {}°, δe {}°, δT {}",
-        deg(point.alpha),
-        deg(point.theta),
-        deg(point.elevator),
-        fixed(point.throttle, 4)
-    )
-}
-
-/// The header of a table computed at a trim: the aircraft, the condition
-/// and (`with_trim`) the trim point.
-fn trim_header(
-    title: &str,
-    aircraft: &Aircraft,
-    args: &ConditionArgs,
-    point: &TrimPoint,
-    with_trim: bool,
-) -> String {
-    // The file's name for the aircraft may mention the condition its data
-    // came from; the condition line is the one computed here.
-    let mut text = format!("{title} {}\n", args.aircraft.display());
-    let _ = writeln!(text, "  {:<20} {}", "aircraft", aircraft.name);
-    let _ = writeln!(
-        text,
-        "  {:<20} {}",
-        "condition",
-        condition_text(aircraft, args, point)
-    );
-    if with_trim {
-        let _ = writeln!(text, "  {:<20} {}", "trim", trim_text(point));
-    }
-    text
-}
-
-/// The warnings of a trimmed request (outside an envelope the file allows
-/// to be left), for the JSON; stderr has them already.
-fn warnings(aircraft: &Aircraft, args: &ConditionArgs, point: &TrimPoint) -> Vec<String> {
-    envelope(aircraft, &args.aircraft, &point.request).unwrap_or_default()
-}
-
-/// The condition and trim point as JSON, for `linearize` and `modes`.
-fn trim_context_json(aircraft: &Aircraft, args: &ConditionArgs, point: &TrimPoint) -> Value {
-    json!({
-        "warnings": warnings(aircraft, args, point),
-        "aircraft": aircraft.name,
-        "file": args.aircraft.display().to_string(),
-        "condition": {
-            "speed_m_s": point.request.speed,
-            "altitude_m": point.request.altitude,
-            "mach": mach(aircraft, point),
-            "gamma_rad": point.request.gamma,
-            "from_command_line": given(args),
-        },
-        "trim": {
-            "alpha_rad": point.alpha,
-            "theta_rad": point.theta,
-            "elevator_rad": point.elevator,
-            "throttle": point.throttle,
-            "residual": point.residual,
-            "iterations": point.iterations,
-        },
-    })
-}
-
-/// Both F-16s always, and a coefficient-form aircraft in a turn or pull-up,
-/// go through the general trim ([`crate::steady_report`]).
-enum Route {
-    Wingslevel(Box<Aircraft>),
-    Steady(flightgen::vehicle::LoadedVehicle),
-    /// A derivative table: `modes` only.
-    Table,
-}
-
-fn route(args: &ConditionArgs) -> Result<Route, Failure> {
-    use flightgen::aircraft::ModelFile;
-    use flightgen::vehicle::{CoefficientVehicle, F16Vehicle, LoadedVehicle, NescF16Vehicle};
-    match load(args)? {
-        ModelFile::F16(aircraft) => Ok(Route::Steady(LoadedVehicle::F16(Box::new(
-            F16Vehicle::new(aircraft),
-        )))),
-        ModelFile::NescF16(aircraft) => Ok(Route::Steady(LoadedVehicle::NescF16(Box::new(
-            NescF16Vehicle::new(aircraft),
-        )))),
-        ModelFile::Coefficients(aircraft) if args.manoeuvre() => Ok(Route::Steady(
-            LoadedVehicle::Coefficients(Box::new(CoefficientVehicle::new(aircraft))),
-        )),
-        ModelFile::Coefficients(aircraft) => Ok(Route::Wingslevel(Box::new(aircraft))),
-        ModelFile::Derivatives(_) => Ok(Route::Table),
-    }
-}
-
-/// Runs `$f` (a generic function of `steady_report`) on the loaded vehicle.
-macro_rules! on_vehicle {
-    ($vehicle:expr, $f:path, $args:expr) => {
-        match &$vehicle {
-            flightgen::vehicle::LoadedVehicle::F16(v) => {
-                $f(v.as_ref(), &v.aircraft.flight_condition, $args)
-            }
-            flightgen::vehicle::LoadedVehicle::NescF16(v) => {
-                $f(v.as_ref(), &v.aircraft.flight_condition, $args)
-            }
-            flightgen::vehicle::LoadedVehicle::Coefficients(v) => {
-                $f(v.as_ref(), &v.aircraft.flight_condition, $args)
-            }
+impl VehicleVisitor for Report<'_> {
+    type Output = Result<String, Failure>;
+    fn visit<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
+        self,
+        vehicle: &V,
+    ) -> Self::Output {
+        use crate::vehicle_report as report;
+        match self.task {
+            Task::Trim => report::trim(vehicle, self.args),
+            Task::Linearize(axes) => report::linearize(vehicle, self.args, axes),
+            Task::Modes => report::modes(vehicle, self.args),
         }
-    };
+    }
 }
 
-/// `flightgen trim`.
+/// `flightgen trim`: any vehicle; a derivative table has no trim to find.
 pub fn trim(args: &ConditionArgs) -> Result<String, Failure> {
-    let aircraft = match route(args)? {
-        Route::Wingslevel(aircraft) => *aircraft,
-        Route::Steady(vehicle) => return on_vehicle!(vehicle, crate::steady_report::trim, args),
-        Route::Table => coefficient_aircraft(args)?,
-    };
-    let t = trimmed(&aircraft, args)?;
-    if args.json {
-        return Ok(json_text(&json!({
-            "aircraft": aircraft.name,
-            "file": args.aircraft.display().to_string(),
-            "speed_m_s": t.request.speed,
-            "altitude_m": t.request.altitude,
-            "mach": mach(&aircraft, &t),
-            "gamma_rad": t.request.gamma,
-            "from_command_line": given(args),
-            "set": args.set,
-            "turn_rate_rad_s": 0.0,
-            "pitch_rate_rad_s": 0.0,
-            "alpha_rad": t.alpha,
-            "beta_rad": 0.0,
-            "theta_rad": t.theta,
-            "phi_rad": t.state[state_index::PHI],
-            "p_rad_s": t.state[state_index::P],
-            "q_rad_s": t.state[state_index::Q],
-            "r_rad_s": t.state[state_index::R],
-            "elevator_rad": t.elevator,
-            "aileron_rad": t.controls[control_index::AILERON],
-            "rudder_rad": t.controls[control_index::RUDDER],
-            "throttle": t.throttle,
-            "residual": t.residual,
-            "iterations": t.iterations,
-            "warnings": warnings(&aircraft, args, &t),
-        })));
+    match load(args)? {
+        Model::Vehicle(vehicle) => vehicle.visit(Report { task: Task::Trim, args }),
+        Model::Linear(_) => Err(Failure::Input(format!(
+            "{} is a derivative table, a linear model at its own flight condition, which has no trim to find. \
+             `flightgen linearize` and `modes` take it; `trim` takes {}",
+            args.aircraft.display(),
+            Kind::list(&[Holds::Vehicle])
+        ))),
     }
-    let mut text = trim_header("Trim of", &aircraft, args, &t, false);
-    let deg = |v: f64| format!("{}°", fixed(v.to_degrees(), 4));
-    let rows = [
-        ("angle of attack α", deg(t.alpha)),
-        ("pitch θ", deg(t.theta)),
-        ("elevator δe", deg(t.elevator)),
-        ("throttle δT", fixed(t.throttle, 4)),
-        (
-            "residual",
-            format!(
-                "{:.2e} (largest of |u̇|, |ẇ| in m/s², |q̇| in rad/s²)",
-                t.residual
-            ),
-        ),
-        ("iterations", t.iterations.to_string()),
-    ];
-    for (name, value) in rows {
-        let _ = writeln!(text, "  {name:<20} {value}");
+}
+
+/// `flightgen linearize`: any vehicle at its trim; a derivative table is
+/// its own A and B.
+pub fn linearize(args: &ConditionArgs, axes: AxesArg) -> Result<String, Failure> {
+    match load(args)? {
+        Model::Vehicle(vehicle) => vehicle.visit(Report {
+            task: Task::Linearize(axes),
+            args,
+        }),
+        Model::Linear(table) => table_linearization(&table, args, axes),
     }
-    Ok(text)
+}
+
+/// `flightgen modes`: any vehicle at its trim, or a derivative table.
+pub fn modes(args: &ConditionArgs) -> Result<String, Failure> {
+    match load(args)? {
+        Model::Vehicle(vehicle) => vehicle.visit(Report {
+            task: Task::Modes,
+            args,
+        }),
+        Model::Linear(table) => table_modes(&table, args),
+    }
+}
+
+/// The `layout` entry of a linearization's JSON.
+pub(crate) fn layout_json() -> Value {
+    json!({
+        "order": "row-major",
+        "A": {"rows": "states (row i is the derivative of state i)", "columns": "states"},
+        "B": {"rows": "states (row i is the derivative of state i)", "columns": "inputs"},
+        "meaning": "A[i][j] = ∂ẋ_i/∂x_j, B[i][j] = ∂ẋ_i/∂u_j, in the units of states and inputs",
+    })
 }
 
 /// A matrix as JSON rows.
@@ -258,58 +127,6 @@ pub(crate) fn matrix_table<const R: usize, const C: usize>(
         text.push('\n');
     }
     text
-}
-
-/// `flightgen linearize`.
-pub fn linearize(args: &ConditionArgs, axes: AxesArg) -> Result<String, Failure> {
-    let aircraft = match route(args)? {
-        Route::Wingslevel(aircraft) => *aircraft,
-        Route::Steady(vehicle) => {
-            if matches!(axes, AxesArg::Stability) {
-                return Err(Failure::Input(format!(
-                    "--axes stability is defined for wings-level trims of a coefficient-form aircraft; \
-                     {} at this condition linearizes in body axes: use --axes body",
-                    args.aircraft.display()
-                )));
-            }
-            return on_vehicle!(vehicle, crate::steady_report::linearize, args);
-        }
-        Route::Table => coefficient_aircraft(args)?,
-    };
-    let axes = match axes {
-        AxesArg::Body => Axes::Body,
-        AxesArg::Stability => Axes::Stability,
-    };
-    let (point, model) = linearized(&aircraft, args, axes)?;
-    let axes_name = match axes {
-        Axes::Body => "body",
-        Axes::Stability => "stability",
-    };
-    if args.json {
-        use flightgen::generated::aircraft_xdot::{U_ROW_UNITS, X_ROW_UNITS};
-        let mut value = trim_context_json(&aircraft, args, &point);
-        value["axes"] = json!(axes_name);
-        value["states"] = json!(STATE_NAMES);
-        value["state_units"] = json!(X_ROW_UNITS);
-        value["inputs"] = json!(CONTROL_NAMES);
-        value["input_units"] = json!(U_ROW_UNITS);
-        value["layout"] = json!({
-            "order": "row-major",
-            "A": {"rows": "states (row i is the derivative of state i)", "columns": "states"},
-            "B": {"rows": "states (row i is the derivative of state i)", "columns": "inputs"},
-            "meaning": "A[i][j] = ∂ẋ_i/∂x_j, B[i][j] = ∂ẋ_i/∂u_j, in the units of states and inputs",
-        });
-        value["A"] = json!(matrix_rows(&model.a));
-        value["B"] = json!(matrix_rows(&model.b));
-        return Ok(json_text(&value));
-    }
-    Ok(format!(
-        "{}  {:<20} {axes_name}; SI units, angles in rad; rows ẋ_i, columns x_j or u_j\n\n{}\n{}",
-        trim_header("Linear model of", &aircraft, args, &point, true),
-        "axes",
-        matrix_table("A = ∂ẋ/∂x", &model.a, &STATE_NAMES, &STATE_NAMES),
-        matrix_table("B = ∂ẋ/∂u", &model.b, &STATE_NAMES, &CONTROL_NAMES),
-    ))
 }
 
 pub(crate) fn mode_name(kind: ModeKind) -> &'static str {
@@ -426,10 +243,10 @@ pub(crate) fn fields(value: Value) -> serde_json::Map<String, Value> {
     }
 }
 
-/// Modes a model cannot give, and why.
-fn missing_modes(origin: &Origin, file: &str) -> Vec<(&'static str, String)> {
-    match origin {
-        Origin::Table(table) if table.lateral.is_none() => [
+/// Modes a table cannot give, and why.
+fn missing_modes(table: &DerivativeTable, file: &str) -> Vec<(&'static str, String)> {
+    match table {
+        table if table.lateral.is_none() => [
             ModeKind::RollSubsidence,
             ModeKind::Spiral,
             ModeKind::DutchRoll,
@@ -447,76 +264,35 @@ fn missing_modes(origin: &Origin, file: &str) -> Vec<(&'static str, String)> {
     }
 }
 
-/// `flightgen modes`.
-pub fn modes(args: &ConditionArgs) -> Result<String, Failure> {
-    if let Route::Steady(vehicle) = route(args)? {
-        return on_vehicle!(vehicle, crate::steady_report::modes, args);
-    }
-    let (longitudinal, lateral, origin) = subsystems(args)?;
-    let modes = all_modes(&longitudinal, lateral.as_ref())?;
-    let file = args.aircraft.display().to_string();
-    let missing = missing_modes(&origin, &file);
-    if args.json {
-        let list: Vec<Value> = modes
-            .iter()
-            .map(|(m, states)| {
-                let mut entry = Figures::of(m).json();
-                entry.insert("name".to_owned(), json!(mode_name(m.kind)));
-                entry.insert(
-                    "shape".to_owned(),
-                    json!({
-                        "states": states,
-                        "magnitude": m.shape.magnitude,
-                        "phase_deg": m.shape.phase_deg,
-                    }),
-                );
-                Value::Object(entry)
-            })
-            .collect();
-        let mut value = match &origin {
-            Origin::Trim { aircraft, point } => trim_context_json(aircraft, args, point),
-            Origin::Table(table) => json!({
-                "aircraft": table.name,
-                "file": file,
-                "condition": {
-                    "reference": "the derivative table's own (stability axes)",
-                    "speed_m_s": table.condition.u0,
-                    "density_kg_m3": table.condition.rho,
-                    "theta0_rad": table.condition.theta0,
-                },
-                "trim": Value::Null,
-                "warnings": [],
-            }),
-        };
-        value["modes"] = json!(list);
-        value["missing"] = missing
-            .iter()
-            .map(|(name, reason)| json!({"name": name, "reason": reason}))
-            .collect();
-        return Ok(json_text(&value));
-    }
-    let mut text = match &origin {
-        Origin::Trim { aircraft, point } => {
-            trim_header("Modes of", aircraft, args, point, true)
-                + "  stability axes at the trim\n"
-        }
-        Origin::Table(table) => format!(
-            "Modes of {file}\n  {:<20} {}\n  {:<20} its reference condition: u0 {} m/s, ρ {} kg/m³, θ0 {}° (stability axes)\n",
-            "aircraft",
-            table.name,
-            "condition",
-            fixed(table.condition.u0, 3),
-            significant(table.condition.rho),
-            fixed(table.condition.theta0.to_degrees(), 3),
-        ),
-    };
+/// The modes as JSON entries: the figures, the name and the shape.
+pub(crate) fn modes_json(modes: &[(Mode, [&'static str; 4])]) -> Vec<Value> {
+    modes
+        .iter()
+        .map(|(m, states)| {
+            let mut entry = Figures::of(m).json();
+            entry.insert("name".to_owned(), json!(mode_name(m.kind)));
+            entry.insert(
+                "shape".to_owned(),
+                json!({
+                    "states": states,
+                    "magnitude": m.shape.magnitude,
+                    "phase_deg": m.shape.phase_deg,
+                }),
+            );
+            Value::Object(entry)
+        })
+        .collect()
+}
+
+/// The modes table: its heading and one row per mode.
+pub(crate) fn mode_rows(text: &mut String, modes: &[(Mode, [&'static str; 4])]) {
     let _ = writeln!(
         text,
         "  {:<13} {:>24} {:>10} {:>7} {:>10} {:>7} {:>16}",
         "mode", "eigenvalue λ (1/s)", "ωn (rad/s)", "ζ", "period (s)", "τ (s)", "t½ or t2 (s)"
     );
     let dash = || "–".to_owned();
-    for (m, _) in &modes {
+    for (m, _) in modes {
         let f = Figures::of(m);
         let eigenvalue = if f.wn.is_some() {
             format!("{} ±{}i", fixed(f.re, 5), fixed(f.im, 5))
@@ -540,6 +316,145 @@ pub fn modes(args: &ConditionArgs) -> Result<String, Failure> {
             amplitude
         );
     }
+}
+
+/// A derivative table is valid at its own condition only: every option
+/// that would change the condition or the model is refused.
+fn table_only_at_its_condition(args: &ConditionArgs) -> Result<(), Failure> {
+    let changed: Vec<&str> = [
+        ("--speed", args.speed.is_some()),
+        ("--altitude", args.altitude.is_some()),
+        ("--gamma", args.gamma.is_some()),
+        ("--turn-rate", args.turn_rate.is_some()),
+        ("--pitch-rate", args.pitch_rate.is_some()),
+        ("--set", !args.set.is_empty()),
+    ]
+    .into_iter()
+    .filter_map(|(name, given)| given.then_some(name))
+    .collect();
+    if changed.is_empty() {
+        return Ok(());
+    }
+    Err(Failure::Input(format!(
+        "{} is a derivative table, valid only at its own flight condition; drop {}",
+        args.aircraft.display(),
+        changed.join(", ")
+    )))
+}
+
+/// The table's reference condition, as JSON.
+fn table_context_json(table: &DerivativeTable, args: &ConditionArgs) -> Value {
+    json!({
+        "aircraft": table.name,
+        "file": args.aircraft.display().to_string(),
+        "condition": {
+            "reference": "the derivative table's own (stability axes)",
+            "speed_m_s": table.condition.u0,
+            "density_kg_m3": table.condition.rho,
+            "theta0_rad": table.condition.theta0,
+        },
+        "trim": Value::Null,
+        "warnings": [],
+    })
+}
+
+/// The table's header: its name and reference condition.
+fn table_header(title: &str, table: &DerivativeTable, args: &ConditionArgs) -> String {
+    format!(
+        "{title} {}\n  {:<20} {}\n  {:<20} its reference condition: u0 {} m/s, ρ {} kg/m³, θ0 {}° (stability axes)\n",
+        args.aircraft.display(),
+        "aircraft",
+        table.name,
+        "condition",
+        fixed(table.condition.u0, 3),
+        significant(table.condition.rho),
+        fixed(table.condition.theta0.to_degrees(), 3),
+    )
+}
+
+/// The table's states and inputs, as named in its JSON: longitudinal, then
+/// lateral where it has a lateral part.
+fn table_parts(table: &DerivativeTable) -> Vec<(StateSpace, [&'static str; 4], [&'static str; 2])> {
+    let mut parts = vec![(
+        table.longitudinal_model(),
+        LONGITUDINAL_STATE_NAMES,
+        ["de", "dt"],
+    )];
+    if let Some(lateral) = table.lateral_model() {
+        parts.push((lateral, LATERAL_STATE_NAMES, ["da", "dr"]));
+    }
+    parts
+}
+
+/// `flightgen linearize` of a derivative table: its own A and B, the
+/// longitudinal and lateral blocks on the diagonal (stability axes).
+fn table_linearization(
+    table: &DerivativeTable,
+    args: &ConditionArgs,
+    axes: AxesArg,
+) -> Result<String, Failure> {
+    table_only_at_its_condition(args)?;
+    if matches!(axes, AxesArg::Body) {
+        return Err(Failure::Input(format!(
+            "{} is a derivative table in stability axes, and a table alone cannot be turned into body axes; use --axes stability",
+            args.aircraft.display()
+        )));
+    }
+    let parts = table_parts(table);
+    let (n, m) = (4 * parts.len(), 2 * parts.len());
+    let (mut a, mut b) = (vec![vec![0.0; n]; n], vec![vec![0.0; m]; n]);
+    let (mut states, mut inputs): (Vec<&str>, Vec<&str>) = (Vec::new(), Vec::new());
+    for (k, (model, names, controls)) in parts.iter().enumerate() {
+        states.extend(names);
+        inputs.extend(controls);
+        for i in 0..4 {
+            for j in 0..4 {
+                a[4 * k + i][4 * k + j] = model.a[(i, j)];
+            }
+            for j in 0..2 {
+                b[4 * k + i][2 * k + j] = model.b.map_or(0.0, |b| b[(i, j)]);
+            }
+        }
+    }
+    let mut value = table_context_json(table, args);
+    value["axes"] = json!("stability");
+    value["states"] = json!(states);
+    value["inputs"] = json!(inputs);
+    value["layout"] = layout_json();
+    value["A"] = json!(a);
+    value["B"] = json!(b);
+    if args.json {
+        return Ok(json_text(&value));
+    }
+    let mut text = table_header("Linear model of", table, args);
+    for (model, names, controls) in &parts {
+        let _ = writeln!(text);
+        text += &matrix_table("A = ∂ẋ/∂x", &model.a, names, names);
+        if let Some(b) = &model.b {
+            text += &matrix_table("B = ∂ẋ/∂u", b, names, controls);
+        }
+    }
+    Ok(text)
+}
+
+/// `flightgen modes` of a derivative table, at its own condition.
+fn table_modes(table: &DerivativeTable, args: &ConditionArgs) -> Result<String, Failure> {
+    table_only_at_its_condition(args)?;
+    let lateral = table.lateral_model();
+    let modes = all_modes(&table.longitudinal_model(), lateral.as_ref())?;
+    let file = args.aircraft.display().to_string();
+    let missing = missing_modes(table, &file);
+    if args.json {
+        let mut value = table_context_json(table, args);
+        value["modes"] = json!(modes_json(&modes));
+        value["missing"] = missing
+            .iter()
+            .map(|(name, reason)| json!({"name": name, "reason": reason}))
+            .collect();
+        return Ok(json_text(&value));
+    }
+    let mut text = table_header("Modes of", table, args);
+    mode_rows(&mut text, &modes);
     // One line per reason: the modes it leaves out, then why.
     let mut reasons: Vec<&String> = missing.iter().map(|(_, reason)| reason).collect();
     reasons.dedup();

@@ -6,9 +6,9 @@ use std::fmt::Write;
 use std::io::IsTerminal;
 use std::path::Path;
 
-use flightgen::linearize::Axes;
-use flightgen::sweep::SweepPoint;
-use flightgen::trim::{TrimError, TrimRequest};
+use flightgen::sweep::{sweep_vehicle, Outcome};
+use flightgen::trim::TrimRequest;
+use flightgen::vehicle::{Holds, Kind, Model, Vehicle, VehicleVisitor};
 use serde_json::{json, Value};
 
 use crate::numbers::{count, fixed};
@@ -97,11 +97,7 @@ pub struct Row {
 
 /// The rows of one grid point, or the invalid request it makes (outside the
 /// model's validity: the same rule as `flightgen trim`, exit 2).
-fn point(
-    speed: f64,
-    altitude: f64,
-    analysis: Result<SweepPoint, TrimError>,
-) -> Result<Vec<Row>, TrimError> {
+fn point(speed: f64, altitude: f64, outcome: Outcome) -> Result<Vec<Row>, String> {
     let failed = |status, reason: String| {
         vec![Row {
             speed,
@@ -112,14 +108,14 @@ fn point(
             reason,
         }]
     };
-    let point = match analysis {
-        Ok(point) => point,
-        Err(error) if error.is_invalid_input() => return Err(error),
-        Err(error) => return Ok(failed("no_trim", error.to_string())),
-    };
-    let modes = match (&point.longitudinal, &point.lateral) {
-        (Ok(long), Ok(lat)) => mode_list(long, Some(lat)),
-        (Err(error), _) | (_, Err(error)) => return Ok(failed("no_modes", error.to_string())),
+    let modes = match outcome {
+        Outcome::Modes {
+            longitudinal,
+            lateral,
+        } => mode_list(&longitudinal, Some(&lateral)),
+        Outcome::NoModes(error) => return Ok(failed("no_modes", error.to_string())),
+        Outcome::NoTrim(reason) => return Ok(failed("no_trim", reason)),
+        Outcome::Invalid(reason) => return Err(reason),
     };
     Ok(modes
         .iter()
@@ -200,25 +196,47 @@ pub fn run(args: &SweepArgs) -> Result<String, Failure> {
             "the grid has {points} points, more than the {MAX_GRID_POINTS} allowed; use fewer"
         )));
     }
-    let aircraft = match flightgen::aircraft::ModelFile::load(&args.aircraft) {
-        Ok(flightgen::aircraft::ModelFile::Coefficients(aircraft)) => aircraft,
-        Ok(flightgen::aircraft::ModelFile::Derivatives(_)) => {
-            return Err(Failure::Input(format!(
-                "{} is a derivative table, valid only at its own flight condition; a sweep needs a coefficient-form aircraft (kind = \"coefficients\")",
-                args.aircraft.display()
-            )))
-        }
-        Ok(flightgen::aircraft::ModelFile::F16(_) | flightgen::aircraft::ModelFile::NescF16(_)) => {
-            return Err(Failure::Input(format!(
-                "{} is an F-16 table model (kind = \"f16\" or \"nesc-f16\"); a sweep needs a coefficient-form aircraft (kind = \"coefficients\")",
-                args.aircraft.display()
-            )))
-        }
-        Err(error) => return Err(Failure::Input(error.to_string())),
-    };
-    let gamma = args
-        .gamma
-        .map_or(aircraft.flight_condition.gamma, f64::to_radians);
+    match Model::load(&args.aircraft).map_err(|error| Failure::Input(error.to_string()))? {
+        Model::Vehicle(vehicle) => vehicle.visit(Sweep { args }),
+        Model::Linear(_) => Err(Failure::Input(format!(
+            "{} is a derivative table, valid only at its own flight condition; a sweep takes {}",
+            args.aircraft.display(),
+            Kind::list(&[Holds::Vehicle])
+        ))),
+    }
+}
+
+/// `flightgen sweep` on the loaded vehicle's own type.
+struct Sweep<'a> {
+    args: &'a SweepArgs,
+}
+
+impl VehicleVisitor for Sweep<'_> {
+    type Output = Result<String, Failure>;
+    fn visit<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
+        self,
+        vehicle: &V,
+    ) -> Self::Output {
+        let rows = analyse(vehicle, self.args)?;
+        report(vehicle.name(), self.args, rows)
+    }
+}
+
+/// The grid's rows and warnings, and the γ it was flown at.
+struct Rows {
+    rows: Vec<Row>,
+    points: usize,
+    gamma: f64,
+    warnings: Vec<String>,
+}
+
+/// Trims, linearizes and labels the modes at every grid point.
+fn analyse<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
+    vehicle: &V,
+    args: &SweepArgs,
+) -> Result<Rows, Failure> {
+    let condition = vehicle.flight_condition();
+    let gamma = args.gamma.map_or(condition.gamma, f64::to_radians);
     let grid: Vec<(f64, f64)> = args
         .altitude
         .values()
@@ -229,12 +247,7 @@ pub fn run(args: &SweepArgs) -> Result<String, Failure> {
     // or warns (once per speed), as the file says.
     let mut warnings: Vec<String> = Vec::new();
     for speed in args.speed.values() {
-        let request = TrimRequest {
-            speed,
-            altitude: aircraft.flight_condition.altitude,
-            gamma,
-        };
-        for warning in crate::analysis::envelope(&aircraft, &args.aircraft, &request)? {
+        for warning in crate::analysis::limits_envelope(vehicle.limits(), &args.aircraft, speed)? {
             eprintln!("warning: {warning}");
             warnings.push(warning);
         }
@@ -256,14 +269,14 @@ pub fn run(args: &SweepArgs) -> Result<String, Failure> {
     } else {
         indicatif::ProgressBar::hidden()
     };
-    let mut results: Vec<Result<Vec<Row>, TrimError>> = Vec::with_capacity(grid.len());
+    let mut results: Vec<Result<Vec<Row>, String>> = Vec::with_capacity(grid.len());
     for part in requests.chunks(chunk) {
-        results.extend(flightgen::sweep::sweep_map(
-            &aircraft,
-            part,
-            Axes::Stability,
-            |request, analysis| point(request.speed, request.altitude, analysis),
-        ));
+        let outcomes = sweep_vehicle(vehicle, part);
+        results.extend(
+            part.iter()
+                .zip(outcomes)
+                .map(|(request, outcome)| point(request.speed, request.altitude, outcome)),
+        );
         progress.inc(part.len() as u64);
     }
     progress.finish_and_clear();
@@ -282,7 +295,23 @@ pub fn run(args: &SweepArgs) -> Result<String, Failure> {
         }
     }
 
-    let trimmed = grid.len() - rows.iter().filter(|r| r.status != "ok").count();
+    Ok(Rows {
+        rows,
+        points: grid.len(),
+        gamma,
+        warnings,
+    })
+}
+
+/// The sweep's CSV, plot, JSON or table.
+fn report(name: &str, args: &SweepArgs, rows: Rows) -> Result<String, Failure> {
+    let Rows {
+        rows,
+        points,
+        gamma,
+        warnings,
+    } = rows;
+    let trimmed = points - rows.iter().filter(|r| r.status != "ok").count();
     if rows.iter().all(|r| r.status != "ok") {
         let first = rows.first().map(|r| r.reason.as_str()).unwrap_or("");
         return Err(Failure::Analysis(format!(
@@ -294,9 +323,7 @@ pub fn run(args: &SweepArgs) -> Result<String, Failure> {
         write_atomically(path, csv(&rows).as_bytes())?;
     }
     if let Some(path) = &args.plot {
-        write_png_atomically(path, |temporary| {
-            plot(temporary, &aircraft.name, gamma, args, &rows)
-        })?;
+        write_png_atomically(path, |temporary| plot(temporary, name, gamma, args, &rows))?;
     }
     if csv_to_stdout {
         return Ok(csv(&rows));
@@ -315,16 +342,16 @@ pub fn run(args: &SweepArgs) -> Result<String, Failure> {
             .collect();
         return Ok(format!(
             "{:#}\n",
-            json!({"aircraft": aircraft.name, "gamma_rad": gamma, "points": grid.len(), "warnings": warnings, "rows": list})
+            json!({"aircraft": name, "gamma_rad": gamma, "points": points, "warnings": warnings, "rows": list})
         ));
     }
-    let failed = grid.len() - trimmed;
+    let failed = points - trimmed;
     let mut text = format!(
         "Sweep of {} ({}) at γ = {}°: {}, {} trimmed",
-        aircraft.name,
+        name,
         args.aircraft.display(),
         fixed(gamma.to_degrees(), 3),
-        count(grid.len(), "point", "points"),
+        count(points, "point", "points"),
         trimmed,
     );
     if failed > 0 {

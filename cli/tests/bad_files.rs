@@ -4,7 +4,8 @@
 //! library's message (file, line, field, problem, fix) after `error: `, and
 //! nothing panics.
 
-use flightgen::aircraft::{shipped, ModelFile};
+use flightgen::aircraft::shipped;
+use flightgen::vehicle::Model;
 use flightgen_tests::bad_model_files::{
     apply, BadFile, BAD_AIRCRAFT_FILES, BAD_DERIVATIVE_FILES, BAD_F16_FILES, BAD_NESC_F16_FILES,
 };
@@ -27,7 +28,7 @@ fn run_cases(base: &str, cases: &[BadFile], subcommand: &str, dir_name: &str) ->
     for case in cases {
         let path = dir.join(format!("{}.toml", case.name.replace([' ', '(', ')'], "-")));
         std::fs::write(&path, apply(base, case.edits)).unwrap();
-        let expected = match ModelFile::load(&path) {
+        let expected = match Model::load(&path) {
             Err(error) => format!("error: {error}\n"),
             Ok(_) => panic!("{}: the library accepts the file", case.name),
         };

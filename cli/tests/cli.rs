@@ -40,9 +40,13 @@ fn trim_json_reports_a_converged_condition_9_trim() {
     assert!(value["residual"].as_f64().unwrap() <= 1e-10);
     let alpha = value["alpha_rad"].as_f64().unwrap();
     assert!(alpha > 0.0 && alpha < 0.2, "alpha {alpha}");
-    assert_eq!(
-        value["theta_rad"], value["alpha_rad"],
-        "level flight: θ = α"
+    // Level flight: θ = α. The steady trim's rate-of-climb constraint
+    // gives θ as atan2 of sines and cosines of α, exact but for their
+    // rounding: a few ulps of α (4 ε |α| bounds sin, cos and atan2 together).
+    let theta = value["theta_rad"].as_f64().unwrap();
+    assert!(
+        (theta - alpha).abs() <= 4.0 * f64::EPSILON * alpha.abs(),
+        "level flight: θ = α, {theta} against {alpha}"
     );
     let throttle = value["throttle"].as_f64().unwrap();
     assert!((0.0..=1.0).contains(&throttle));
@@ -453,10 +457,31 @@ fn tables_for_people_hide_round_off() {
         !text.contains("-0.0000e0") && !text.contains("e-15"),
         "{text}"
     );
+    // JSON keeps every digit: its A is the library's, entry for entry, to
+    // the ulp by which serde_json's default (fast) float parser may round.
     let json = stdout_json(&flightgen(&["linearize", B747, "--json"]));
-    // JSON keeps every bit: the round-off is still there.
-    let theta = 7;
-    assert_ne!(json["A"][9][theta].as_f64().unwrap(), 0.0);
+    let vehicle = flightgen::vehicle::CoefficientVehicle::new(
+        flightgen::aircraft::Aircraft::load(repo_root().join(B747)).unwrap(),
+    );
+    let condition = vehicle.file.flight_condition;
+    let request = flightgen::trim::steady::SteadyRequest::straight(
+        condition.true_airspeed(),
+        condition.altitude,
+        condition.gamma,
+    );
+    let trim = flightgen::trim::steady::trim_steady(&vehicle, &request).unwrap();
+    let model =
+        flightgen::linearize::linearize_vehicle(&vehicle, &trim, flightgen::linearize::Axes::Body)
+            .unwrap();
+    for i in 0..12 {
+        for j in 0..12 {
+            let (printed, exact) = (json["A"][i][j].as_f64().unwrap(), model.a[(i, j)]);
+            assert!(
+                (printed - exact).abs() <= f64::EPSILON * exact.abs(),
+                "A[{i}][{j}]: {printed} against {exact}"
+            );
+        }
+    }
 }
 
 #[test]

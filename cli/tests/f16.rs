@@ -175,8 +175,36 @@ fn the_f16_linearizes_with_13_named_states() {
         serde_json::json!(["throttle", "elevator", "aileron", "rudder"])
     );
     assert_eq!(value["A"].as_array().unwrap().len(), 13);
-    let output = flightgen(&["linearize", F16, "--axes", "stability"]);
-    assert_eq!(output.status.code(), Some(2));
+    // Stability axes rotate the velocity and rate states only: the engine's
+    // power row and column are the body-axis model's, and the (u, w) block
+    // turns through the trim α (u_s = u cos α + w sin α).
+    let stability = stdout_json(&flightgen(&[
+        "linearize",
+        F16,
+        "--axes",
+        "stability",
+        "--json",
+    ]));
+    assert_eq!(stability["axes"], "stability");
+    let entry = |v: &serde_json::Value, i: usize, j: usize| v["A"][i][j].as_f64().unwrap();
+    for j in 0..13 {
+        assert_eq!(
+            entry(&stability, 12, j) == 0.0,
+            entry(&value, 12, j) == 0.0,
+            "power row {j}"
+        );
+    }
+    assert_eq!(entry(&stability, 12, 12), entry(&value, 12, 12));
+    let alpha = value["trim"]["alpha_rad"].as_f64().unwrap();
+    let (u_power, w_power) = (entry(&value, 0, 12), entry(&value, 2, 12));
+    let rotated = u_power * alpha.cos() + w_power * alpha.sin();
+    assert!((entry(&stability, 0, 12) - rotated).abs() <= 1e-12 * u_power.abs().max(w_power.abs()));
+    let turning = flightgen(&["linearize", F16, "--axes", "stability", "--turn-rate", "5"]);
+    assert_eq!(
+        turning.status.code(),
+        Some(2),
+        "a banked trim has no stability axes here"
+    );
 }
 
 #[test]

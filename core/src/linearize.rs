@@ -32,6 +32,9 @@ use crate::sparse::{scatter_ccs, Sparsity};
 use crate::trim::TrimPoint;
 
 pub mod batch;
+mod model;
+
+pub use model::{linearize_vehicle, LinearModel};
 
 /// Which axes the velocity, rate and attitude states are expressed in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -165,10 +168,12 @@ pub fn stability_transform_inverse(alpha0: f64, gamma: f64) -> SMatrix<f64, STAT
 }
 
 /// Turns the body-axis `(a, b)` into the stability-axis model
-/// `(H A H⁻¹, H B)`, in place.
-pub(crate) fn to_stability_axes(
-    a: &mut SMatrix<f64, STATE_LEN, STATE_LEN>,
-    b: &mut SMatrix<f64, STATE_LEN, CONTROL_LEN>,
+/// `(H A H⁻¹, H B)`, in place. The first 12 states are the shared ones;
+/// a vehicle's extra states (the F-16's engine power) are not rotated, so
+/// `H` is the identity on them.
+pub(crate) fn to_stability_axes<const NX: usize, const NU: usize>(
+    a: &mut SMatrix<f64, NX, NX>,
+    b: &mut SMatrix<f64, NX, NU>,
     alpha0: f64,
     gamma: f64,
 ) {
@@ -239,6 +244,12 @@ pub enum LinearizeError {
     /// The inputs are finite but the model is not (an overflow, or a
     /// singular stability-axis transform at θ0 = ±90°).
     NonFiniteModel,
+    /// Stability axes were asked for at a banked (turning) trim, where the
+    /// transform's attitude rows, written for φ0 = 0, do not hold.
+    StabilityAxesInTurn {
+        /// The trim's bank angle φ0 (rad).
+        phi: f64,
+    },
 }
 
 impl core::fmt::Display for LinearizeError {
@@ -251,6 +262,11 @@ impl core::fmt::Display for LinearizeError {
             LinearizeError::NonFiniteModel => write!(
                 f,
                 "cannot linearize: the linear model has a NaN or infinite entry (the trim point is outside the model's range)"
+            ),
+            LinearizeError::StabilityAxesInTurn { phi } => write!(
+                f,
+                "stability axes are defined here for wings-level trims (straight flight or a pull-up), and this turn banks φ = {:.3}°: use --axes body",
+                phi.to_degrees()
             ),
         }
     }
@@ -295,7 +311,7 @@ const TRANSFORMED_PAIRS: [(usize, usize); 3] =
 /// the identity outside [`TRANSFORMED_PAIRS`], so only those row pairs are
 /// mixed. A dense 12×12 product would spend ~1,700 multiplications on ten
 /// entries.
-fn left_multiply<const C: usize>(h: &PairBlocks, m: &mut SMatrix<f64, STATE_LEN, C>) {
+fn left_multiply<const R: usize, const C: usize>(h: &PairBlocks, m: &mut SMatrix<f64, R, C>) {
     for ((i, k), block) in TRANSFORMED_PAIRS.into_iter().zip(&h.0) {
         for j in 0..C {
             let (mi, mk) = (m[(i, j)], m[(k, j)]);
@@ -307,9 +323,9 @@ fn left_multiply<const C: usize>(h: &PairBlocks, m: &mut SMatrix<f64, STATE_LEN,
 
 /// `m ← m · h` for `h` of [`stability_transform`]'s shape: only the column
 /// pairs of [`TRANSFORMED_PAIRS`] are mixed.
-fn right_multiply(m: &mut SMatrix<f64, STATE_LEN, STATE_LEN>, h: &PairBlocks) {
+fn right_multiply<const R: usize, const C: usize>(m: &mut SMatrix<f64, R, C>, h: &PairBlocks) {
     for ((i, k), block) in TRANSFORMED_PAIRS.into_iter().zip(&h.0) {
-        for row in 0..STATE_LEN {
+        for row in 0..R {
             let (mi, mk) = (m[(row, i)], m[(row, k)]);
             m[(row, i)] = mi * block[0][0] + mk * block[1][0];
             m[(row, k)] = mi * block[0][1] + mk * block[1][1];

@@ -33,12 +33,14 @@ use rayon::prelude::*;
 
 use crate::aircraft::Aircraft;
 use crate::linearize::batch::linearize_lanes;
-use crate::linearize::{Axes, Linearization};
+use crate::linearize::{linearize_vehicle, Axes, Linearization};
 use crate::modes::{
     lateral_modes, longitudinal_modes, LateralModes, LongitudinalModes, ModesError,
 };
 use crate::trim::batch::{file_limits, trim_lanes};
+use crate::trim::steady::{trim_steady, SteadyRequest};
 use crate::trim::{TrimError, TrimPoint, TrimRequest};
+use crate::vehicle::Vehicle;
 
 pub use crate::trim::batch::LANES;
 
@@ -132,4 +134,88 @@ pub fn sweep_batch(
             })
         })
         .collect()
+}
+
+/// What one condition of a sweep gave, for a vehicle of any kind: its
+/// modes, or why there are none.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Outcome {
+    /// It trimmed, and both blocks' modes were labelled.
+    Modes {
+        /// The longitudinal modes (stability axes).
+        longitudinal: LongitudinalModes,
+        /// The lateral-directional modes.
+        lateral: LateralModes,
+    },
+    /// It trimmed, but a block's modes could not be labelled.
+    NoModes(ModesError),
+    /// It did not trim; the reason.
+    NoTrim(String),
+    /// The request itself is invalid (outside the model's range).
+    Invalid(String),
+}
+
+impl Outcome {
+    /// The outcome of one point of [`sweep`] on the batched kernels.
+    fn of_batched(point: Result<SweepPoint, TrimError>) -> Self {
+        match point {
+            Ok(point) => Outcome::of_modes(point.longitudinal, point.lateral),
+            Err(error) if error.is_invalid_input() => Outcome::Invalid(error.to_string()),
+            Err(error) => Outcome::NoTrim(error.to_string()),
+        }
+    }
+
+    fn of_modes(
+        longitudinal: Result<LongitudinalModes, ModesError>,
+        lateral: Result<LateralModes, ModesError>,
+    ) -> Self {
+        match (longitudinal, lateral) {
+            (Ok(longitudinal), Ok(lateral)) => Outcome::Modes {
+                longitudinal,
+                lateral,
+            },
+            (Err(error), _) | (_, Err(error)) => Outcome::NoModes(error),
+        }
+    }
+}
+
+/// The coefficient-form aircraft's sweep of straight-flight requests on
+/// its batched kernels (the registry's `batched_sweep` for that kind).
+pub(crate) fn coefficient_sweep(aircraft: &Aircraft, requests: &[TrimRequest]) -> Vec<Outcome> {
+    sweep_map(aircraft, requests, Axes::Stability, |_, point| {
+        Outcome::of_batched(point)
+    })
+}
+
+/// Trims `vehicle` in straight flight at every request, linearizes in
+/// stability axes and labels the modes: on the vehicle's batched kernels
+/// where it has them ([`Vehicle::batched_sweep`]), else point by point
+/// through [`trim_steady`], in parallel with the `parallel` feature. One
+/// outcome per request, in order.
+pub fn sweep_vehicle<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
+    vehicle: &V,
+    requests: &[TrimRequest],
+) -> Vec<Outcome> {
+    if let Some(outcomes) = vehicle.batched_sweep(requests) {
+        return outcomes;
+    }
+    let one = |request: &TrimRequest| {
+        let request = SteadyRequest::straight(request.speed, request.altitude, request.gamma);
+        let trim = match trim_steady(vehicle, &request) {
+            Ok(trim) => trim,
+            Err(error) if error.is_invalid_input() => return Outcome::Invalid(error.to_string()),
+            Err(error) => return Outcome::NoTrim(error.to_string()),
+        };
+        match linearize_vehicle(vehicle, &trim, Axes::Stability) {
+            Ok(model) => Outcome::of_modes(
+                longitudinal_modes(&model.longitudinal().a),
+                lateral_modes(&model.lateral().a),
+            ),
+            Err(error) => Outcome::NoTrim(error.to_string()),
+        }
+    };
+    #[cfg(feature = "parallel")]
+    return requests.par_iter().map(one).collect();
+    #[cfg(not(feature = "parallel"))]
+    return requests.iter().map(one).collect();
 }

@@ -29,7 +29,7 @@ use crate::layout::{
 };
 
 pub mod batch;
-mod diagnosis;
+pub(crate) mod diagnosis;
 pub mod steady;
 
 /// Largest `|u̇|`, `|ẇ|` (m/s²) or `|q̇|` (rad/s²) accepted as trimmed.

@@ -3,13 +3,12 @@
 //! field path, line, problem, fix).
 
 use flightgen::aircraft::shipped;
-use flightgen::aircraft::{
-    Aircraft, AircraftFileError, F16Aircraft, ModelFile, NescF16Aircraft, Reason,
-};
+use flightgen::aircraft::{Aircraft, AircraftFileError, F16Aircraft, NescF16Aircraft, Reason};
 use flightgen::derivatives::DerivativeTable;
 use flightgen::layout::AIRCRAFT_PARAM_NAMES;
 use flightgen::rigid_body::{ParamsError, RigidBodyParams};
 use flightgen::simulate::Scenario;
+use flightgen::vehicle::{AnyVehicle, Model};
 use flightgen_tests::bad_scenario_files::BODY;
 use flightgen_tests::reference::aircraft::aero_coefficients;
 use std::path::{Path, PathBuf};
@@ -134,8 +133,8 @@ fn fixture_with_true_airspeed_loads() {
     assert_eq!(aircraft.flight_condition.true_airspeed(), 55.0);
     assert_eq!(aircraft.limits.speed_min, None);
     assert!(matches!(
-        ModelFile::load(fixture("light-aircraft.toml")).unwrap(),
-        ModelFile::Coefficients(_)
+        Model::load(fixture("light-aircraft.toml")).unwrap(),
+        Model::Vehicle(AnyVehicle::Coefficients(_))
     ));
 }
 
@@ -381,7 +380,7 @@ fn errors_from_files_on_disk_name_the_path() {
     assert_eq!(error.file, path.display().to_string());
 
     let path = fixture("bad-syntax.toml");
-    let error = ModelFile::load(&path).unwrap_err();
+    let error = Model::load(&path).unwrap_err();
     assert_eq!(error.reason, Reason::Syntax);
     assert_eq!(error.line, Some(4));
     assert!(
@@ -408,7 +407,7 @@ fn errors_caused_by_other_errors_return_them_as_source() {
         .expect("an unreadable file's error has the io::Error as its source");
     assert_eq!(io.kind(), std::io::ErrorKind::NotFound);
 
-    let error = ModelFile::load(fixture("bad-syntax.toml")).unwrap_err();
+    let error = Model::load(fixture("bad-syntax.toml")).unwrap_err();
     let toml = error
         .source()
         .expect("a syntax error has the toml error as its source")

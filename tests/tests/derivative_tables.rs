@@ -5,8 +5,8 @@
 
 use flightgen::aircraft::english_units::METRES_PER_FOOT;
 use flightgen::aircraft::shipped;
-use flightgen::aircraft::{FileKind, ModelFile};
 use flightgen::derivatives::{DerivativeTable, StateSpace};
+use flightgen::vehicle::{AnyVehicle, Holds, Kind, Model};
 use nalgebra::Matrix4;
 
 fn si_table() -> DerivativeTable {
@@ -338,20 +338,21 @@ fn english_file_is_converted_to_si_on_load() {
 
 #[test]
 fn one_loader_tells_the_kinds_apart() {
-    match ModelFile::from_toml_str(shipped::B747_ETKIN_M08_40KFT, "etkin").unwrap() {
-        ModelFile::Derivatives(table) => assert_eq!(table, si_table()),
+    match Model::from_toml_str(shipped::B747_ETKIN_M08_40KFT, "etkin").unwrap() {
+        Model::Linear(table) => assert_eq!(*table, si_table()),
         _ => panic!("a derivative table loaded as another kind"),
     }
-    match ModelFile::from_toml_str(shipped::B747, "b747").unwrap() {
-        ModelFile::Coefficients(aircraft) => assert!(aircraft.name.contains("747")),
+    match Model::from_toml_str(shipped::B747, "b747").unwrap() {
+        Model::Vehicle(AnyVehicle::Coefficients(v)) => assert!(v.file.name.contains("747")),
         _ => panic!("an aircraft loaded as another kind"),
     }
-    match ModelFile::from_toml_str(shipped::F16, "f16").unwrap() {
-        ModelFile::F16(aircraft) => assert!(aircraft.name.contains("F-16")),
+    match Model::from_toml_str(shipped::F16, "f16").unwrap() {
+        Model::Vehicle(vehicle) => assert_eq!(vehicle.kind().name, "f16"),
         _ => panic!("the F-16 loaded as another kind"),
     }
-    assert_eq!(FileKind::Derivatives.as_str(), "derivatives");
-    assert_eq!(FileKind::F16.as_str(), "f16");
+    assert_eq!(Kind::named("derivatives").unwrap().holds, Holds::Linear);
+    assert_eq!(Kind::named("f16").unwrap().holds, Holds::Vehicle);
+    assert!(Kind::named("no-such-kind").is_none());
 }
 
 #[test]

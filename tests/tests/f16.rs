@@ -274,7 +274,7 @@ fn book_trim_vehicle() -> F16Vehicle {
         F16Aircraft::from_toml_str(shipped::F16, "f16.toml").expect("the shipped F-16 file loads"),
     );
     assert_eq!(vehicle.param_array()[f16_param_index::XCG], TRIM_XCG);
-    vehicle.aircraft.limits.alpha_max = 50f64.to_radians();
+    vehicle.file.limits.alpha_max = 50f64.to_radians();
     vehicle
 }
 

@@ -52,12 +52,12 @@ fn round_earth_lift_share(speed: f64, east_speed: f64, g: f64) -> f64 {
 /// Check case 11: 10 013 ft MSL, 565.6854 ft/s true airspeed (V_N = V_E =
 /// 400 ft/s), level, CG 25 % MAC: the file's default condition.
 fn case_11(vehicle: &NescF16Vehicle) -> Trim {
-    let condition = vehicle.aircraft.flight_condition;
+    let condition = vehicle.file.flight_condition;
     let (speed, altitude) = (565.6854 * FOOT, 10_013.0 * FOOT);
     // The file's default condition is case 11, in m to the last digit it prints.
     assert!((condition.altitude / altitude - 1.0).abs() < 1e-15);
     assert!((condition.speed.unwrap() / speed - 1.0).abs() < 1e-15);
-    assert_eq!(vehicle.aircraft.mass.cg_pct_mac, 25.0);
+    assert_eq!(vehicle.file.mass.cg_pct_mac, 25.0);
     level(vehicle, speed, altitude)
 }
 

@@ -406,7 +406,7 @@ fn b747_coordinated_turn_and_pull_up() {
 fn b747_level_trim_equals_the_wings_level_trim() {
     let vehicle = b747();
     let old = flightgen::trim::trim(
-        &vehicle.aircraft,
+        &vehicle.file,
         &flightgen::trim::TrimRequest {
             speed: 236.0,
             altitude: 12_192.0,

@@ -4,7 +4,7 @@
 
 use super::english_units::Dimension::{self, *};
 use super::error::{AircraftFileError, Reason};
-use super::load::{expect_kind, read, FileKind};
+use super::load::{expect_kind, read};
 use super::model::Geometry;
 use super::toml_file::TomlFile;
 use super::validate::{self, positive, radians};
@@ -30,7 +30,7 @@ pub enum UnitSystem {
 #[serde(deny_unknown_fields)]
 struct DerivativeFile {
     #[allow(dead_code)] // Checked by `expect_kind`; here for deny_unknown_fields.
-    kind: FileKind,
+    kind: serde::de::IgnoredAny,
     name: String,
     #[serde(default)]
     units: UnitSystem,
@@ -124,8 +124,8 @@ impl DerivativeTable {
         Self::from_file(&TomlFile::parse(text, file_label)?)
     }
 
-    pub(super) fn from_file(file: &TomlFile<'_>) -> Result<Self, AircraftFileError> {
-        expect_kind(file, FileKind::Derivatives)?;
+    pub(crate) fn from_file(file: &TomlFile<'_>) -> Result<Self, AircraftFileError> {
+        expect_kind(file, "derivatives")?;
         let raw: DerivativeFile = file.deserialize()?;
         validate_in_file_units(&raw, file)?;
         let table = to_si(&raw);

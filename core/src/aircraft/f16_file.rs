@@ -5,7 +5,7 @@
 use serde::Deserialize;
 
 use super::error::AircraftFileError;
-use super::load::{expect_kind, FileKind};
+use super::load::expect_kind;
 use super::model::{FlightCondition, Geometry, Limits, MassProperties};
 use super::toml_file::TomlFile;
 use super::validate;
@@ -54,7 +54,7 @@ pub struct Engine {
 #[serde(deny_unknown_fields)]
 struct RawFile {
     #[allow(dead_code)] // Read (and checked) by `file_kind`; here for deny_unknown_fields.
-    kind: FileKind,
+    kind: serde::de::IgnoredAny,
     name: String,
     g: f64,
     mass: MassProperties,
@@ -79,7 +79,7 @@ impl F16Aircraft {
     }
 
     pub(crate) fn from_file(file: &TomlFile<'_>) -> Result<Self, AircraftFileError> {
-        expect_kind(file, FileKind::F16)?;
+        expect_kind(file, "f16")?;
         let raw: RawFile = file.deserialize()?;
         let aircraft = F16Aircraft {
             name: raw.name,

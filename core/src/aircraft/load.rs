@@ -1,90 +1,28 @@
-//! Reading model files: the `kind` line that tells the formats apart, the
-//! coefficient-file loader, and [`ModelFile`], which loads every kind.
+//! Reading model files: the `kind` line that tells the formats apart and
+//! the coefficient-file loader. [`Model::load`](crate::vehicle::Model::load)
+//! loads every kind.
 //!
-//! Every model file starts with `kind = "coefficients"`, `kind = "f16"`,
-//! `kind = "nesc-f16"` or `kind = "derivatives"`. The kind is read first,
-//! from the raw TOML, so a file of the wrong kind gets one clear error instead of a list of "unknown field"
+//! Every model file starts with a `kind` line, one of the registry's
+//! [`KINDS`]. The kind is read first, from the raw TOML, so a file of the
+//! wrong kind gets one clear error instead of a list of "unknown field"
 //! complaints about the other format's sections.
 
 use super::error::{AircraftFileError, Reason};
-use super::f16_file::F16Aircraft;
 use super::model::{
     Aerodynamics, Aircraft, FlightCondition, Geometry, Limits, MassProperties, Thrust,
 };
-use super::nesc_f16_file::NescF16Aircraft;
 use super::toml_file::TomlFile;
 use super::validate;
-use crate::derivatives::DerivativeTable;
+use crate::vehicle::{Kind, KINDS};
 use serde::Deserialize;
 use std::path::Path;
-
-/// What a model file holds, from its top-level `kind` field.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum FileKind {
-    /// `kind = "coefficients"`: a nonlinear aircraft ([`Aircraft`]).
-    Coefficients,
-    /// `kind = "derivatives"`: a linear model as dimensional stability
-    /// derivatives ([`DerivativeTable`]).
-    Derivatives,
-    /// `kind = "f16"`: the Stevens & Lewis F-16 ([`F16Aircraft`]).
-    F16,
-    /// `kind = "nesc-f16"`: the NESC F-16 DAVE-ML model ([`NescF16Aircraft`]).
-    #[serde(rename = "nesc-f16")]
-    NescF16,
-}
-
-impl FileKind {
-    /// The value of `kind` in the file.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            FileKind::Coefficients => "coefficients",
-            FileKind::Derivatives => "derivatives",
-            FileKind::F16 => "f16",
-            FileKind::NescF16 => "nesc-f16",
-        }
-    }
-}
-
-/// Either kind of model file, as loaded.
-#[derive(Clone, Debug, PartialEq)]
-pub enum ModelFile {
-    /// A coefficient-form aircraft.
-    Coefficients(Aircraft),
-    /// A dimensional derivative table.
-    Derivatives(DerivativeTable),
-    /// The Stevens & Lewis F-16.
-    F16(F16Aircraft),
-    /// The NESC F-16.
-    NescF16(NescF16Aircraft),
-}
-
-impl ModelFile {
-    /// Parses and validates a model file of either kind; `file_label` names it
-    /// in errors.
-    pub fn from_toml_str(text: &str, file_label: &str) -> Result<Self, AircraftFileError> {
-        let file = TomlFile::parse(text, file_label)?;
-        match file_kind(&file)? {
-            FileKind::Coefficients => Aircraft::from_file(&file).map(ModelFile::Coefficients),
-            FileKind::Derivatives => DerivativeTable::from_file(&file).map(ModelFile::Derivatives),
-            FileKind::F16 => F16Aircraft::from_file(&file).map(ModelFile::F16),
-            FileKind::NescF16 => NescF16Aircraft::from_file(&file).map(ModelFile::NescF16),
-        }
-    }
-
-    /// Reads, parses and validates a model file of either kind.
-    pub fn load(path: impl AsRef<Path>) -> Result<Self, AircraftFileError> {
-        let (text, label) = read(path.as_ref())?;
-        Self::from_toml_str(&text, &label)
-    }
-}
 
 /// The raw coefficient file; `kind` is checked before this is deserialized.
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct CoefficientFile {
     #[allow(dead_code)] // Read (and checked) by `file_kind`; here for deny_unknown_fields.
-    kind: FileKind,
+    kind: serde::de::IgnoredAny,
     name: String,
     g: f64,
     mass: MassProperties,
@@ -102,8 +40,8 @@ impl Aircraft {
         Self::from_file(&TomlFile::parse(text, file_label)?)
     }
 
-    fn from_file(file: &TomlFile<'_>) -> Result<Self, AircraftFileError> {
-        expect_kind(file, FileKind::Coefficients)?;
+    pub(crate) fn from_file(file: &TomlFile<'_>) -> Result<Self, AircraftFileError> {
+        expect_kind(file, "coefficients")?;
         let raw: CoefficientFile = file.deserialize()?;
         let aircraft = Aircraft {
             name: raw.name,
@@ -152,62 +90,57 @@ fn io_problem(cause: std::io::ErrorKind) -> String {
     }
 }
 
-/// The file's `kind`, read from the TOML tree before anything else.
-pub(crate) fn file_kind(file: &TomlFile<'_>) -> Result<FileKind, AircraftFileError> {
+/// `kind = "…"` for every kind the registry knows, in words, for the fixes.
+fn every_kind() -> String {
+    let names: Vec<String> = KINDS
+        .iter()
+        .map(|kind| format!("`kind = \"{}\"` ({})", kind.name, kind.what))
+        .collect();
+    names.join(", ")
+}
+
+/// The file's `kind`, read from the TOML tree before anything else and
+/// looked up in the registry.
+pub(crate) fn file_kind(file: &TomlFile<'_>) -> Result<&'static Kind, AircraftFileError> {
     let Some(kind) = file.top_level("kind") else {
         return Err(file.field_error(
             "kind",
             Reason::MissingField,
             "the file does not say what it holds: required top-level field `kind` is missing",
-            "add `kind = \"coefficients\"` (an aircraft), `kind = \"f16\"` (the Stevens & Lewis F-16), `kind = \"nesc-f16\"` (the NESC F-16) or `kind = \"derivatives\"` (a derivative table) as the first line",
+            format!("add one of {} as the first line", every_kind()),
         ));
     };
     match kind.as_str() {
-        Some("coefficients") => Ok(FileKind::Coefficients),
-        Some("derivatives") => Ok(FileKind::Derivatives),
-        Some("f16") => Ok(FileKind::F16),
-        Some("nesc-f16") => Ok(FileKind::NescF16),
-        Some("scenario") => Err(file.field_error(
-            "kind",
-            Reason::WrongFileKind,
-            "this is a scenario file (`kind = \"scenario\"`: a simulation to run), not an aircraft or derivative-table file",
-            "run it with `flightgen simulate` (in Rust, `simulate::Scenario::load`); this command takes the aircraft file the scenario names in `vehicle.aircraft`",
-        )),
-        Some(other) => Err(file.field_error(
-            "kind",
-            Reason::InvalidValue,
-            format!("`{other}` is not a kind of model file"),
-            "write `kind = \"coefficients\"`, `kind = \"f16\"`, `kind = \"nesc-f16\"` or `kind = \"derivatives\"`",
-        )),
+        Some(name) => Kind::named(name).ok_or_else(|| {
+            file.field_error(
+                "kind",
+                Reason::InvalidValue,
+                format!("`{name}` is not a kind of model file"),
+                format!("write one of {}", every_kind()),
+            )
+        }),
         None => Err(file.field_error(
             "kind",
             Reason::WrongType,
             format!("`kind` must be a string, but is a {}", kind.type_str()),
-            "write `kind = \"coefficients\"`, `kind = \"f16\"`, `kind = \"nesc-f16\"` or `kind = \"derivatives\"` (with quotes)",
+            format!("write one of {} (with quotes)", every_kind()),
         )),
     }
 }
 
-/// Fails unless the file is of kind `wanted`.
-pub(crate) fn expect_kind(file: &TomlFile<'_>, wanted: FileKind) -> Result<(), AircraftFileError> {
+/// Fails unless the file is of the kind called `wanted`.
+pub(crate) fn expect_kind(file: &TomlFile<'_>, wanted: &str) -> Result<(), AircraftFileError> {
     let found = file_kind(file)?;
-    if found == wanted {
+    if found.name == wanted {
         return Ok(());
     }
-    let loader = match found {
-        FileKind::Coefficients => "Aircraft::load",
-        FileKind::Derivatives => "DerivativeTable::load",
-        FileKind::F16 => "F16Aircraft::load",
-        FileKind::NescF16 => "NescF16Aircraft::load",
-    };
     Err(file.field_error(
         "kind",
         Reason::WrongFileKind,
         format!(
-            "this is a `{}` file, but a `{}` file was expected",
-            found.as_str(),
-            wanted.as_str()
+            "this is {} (`kind = \"{}\"`), but a `{wanted}` file was expected",
+            found.what, found.name
         ),
-        format!("load it with {loader}, or with ModelFile::load, which accepts every kind"),
+        "load it with flightgen::vehicle::Model::load, which reads every kind of model file",
     ))
 }

@@ -1,7 +1,9 @@
 //! Aircraft files: loading, validation and the kernel parameter array.
 //!
-//! Four kinds of model file, all TOML in SI units (documented field by field in
-//! `docs/aircraft-files.md`), told apart by their first line:
+//! The file readers of the kinds of model file that the registry
+//! ([`crate::vehicle::registry`]) lists, all TOML in SI units (documented
+//! field by field in `docs/aircraft-files.md`), told apart by their first
+//! line:
 //!
 //! - `kind = "coefficients"`: a nonlinear [`Aircraft`] (mass, geometry, thrust,
 //!   the aerodynamic coefficients of `docs/conventions.md`, limits, a default
@@ -34,7 +36,6 @@ pub(crate) mod validate;
 pub use derivative_file::UnitSystem;
 pub use error::{AircraftFileError, Reason};
 pub use f16_file::{Engine, F16Aircraft, MomentReference};
-pub use load::{FileKind, ModelFile};
 pub use model::{
     Aerodynamics, Aircraft, FlightCondition, Geometry, Limits, MassProperties, Outside, Thrust,
 };

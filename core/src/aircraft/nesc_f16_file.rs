@@ -6,7 +6,7 @@
 use serde::Deserialize;
 
 use super::error::{AircraftFileError, Reason};
-use super::load::{expect_kind, FileKind};
+use super::load::expect_kind;
 use super::model::{FlightCondition, Limits};
 use super::toml_file::TomlFile;
 use super::validate;
@@ -47,7 +47,7 @@ pub struct NescF16Mass {
 #[serde(deny_unknown_fields)]
 struct RawFile {
     #[allow(dead_code)] // Read (and checked) by `file_kind`; here for deny_unknown_fields.
-    kind: FileKind,
+    kind: serde::de::IgnoredAny,
     name: String,
     model: String,
     g: f64,
@@ -74,7 +74,7 @@ impl NescF16Aircraft {
     }
 
     pub(crate) fn from_file(file: &TomlFile<'_>) -> Result<Self, AircraftFileError> {
-        expect_kind(file, FileKind::NescF16)?;
+        expect_kind(file, "nesc-f16")?;
         let raw: RawFile = file.deserialize()?;
         // The model is compiled into the kernels: a file cannot point them elsewhere.
         if raw.model.trim_end_matches('/') != NESC_F16_MODEL {

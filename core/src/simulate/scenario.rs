@@ -14,9 +14,10 @@ use super::inputs::{InputShape, InputSignal};
 use super::integrate::Integrator;
 use crate::aircraft::toml_file::TomlFile;
 use crate::aircraft::validate::{self, finite, positive, radians, Broken};
-use crate::aircraft::{shipped, Aircraft, AircraftFileError, F16Aircraft, ModelFile, Reason};
+use crate::aircraft::{shipped, Aircraft, AircraftFileError, F16Aircraft, Reason};
 use crate::layout::F16_CONTROL_NAMES;
 use crate::trim::steady::SteadyRequest;
+use crate::vehicle::{AnyVehicle, Model};
 // The state names are also the field names of `initial.state` and
 // `initial.perturbation`; the input channels are the kernels' input names.
 use crate::layout::{CONTROL_NAMES, FORCE_MOMENT_NAMES, STATE_NAMES};
@@ -521,10 +522,10 @@ fn aircraft_vehicle(
     directory: &Path,
 ) -> Result<Vehicle, AircraftFileError> {
     let (model, path) = match shipped::named(name) {
-        Some(text) => (ModelFile::from_toml_str(text, name)?, PathBuf::from(name)),
+        Some(text) => (Model::from_toml_str(text, name)?, PathBuf::from(name)),
         None => {
             let path = directory.join(name);
-            let model = ModelFile::load(&path).map_err(|error| {
+            let model = Model::load(&path).map_err(|error| {
                 if error.reason != Reason::Unreadable {
                     return error;
                 }
@@ -548,12 +549,29 @@ fn aircraft_vehicle(
             (model, path)
         }
     };
+    // The flat-Earth simulator flies these two kinds of vehicle so far
+    // (ARCHITECTURE.md "Vehicles" lists what is left).
     match model {
-        ModelFile::Coefficients(aircraft) => Ok(Vehicle::Aircraft {
+        Model::Vehicle(AnyVehicle::Coefficients(vehicle)) => Ok(Vehicle::Aircraft {
             path,
-            aircraft: Box::new(aircraft),
+            aircraft: Box::new(vehicle.file),
         }),
-        ModelFile::Derivatives(_) => Err(file.field_error(
+        Model::Vehicle(AnyVehicle::F16(vehicle)) => Ok(Vehicle::F16 {
+            path,
+            aircraft: Box::new(vehicle.file),
+        }),
+        Model::Vehicle(other) => Err(file.field_error(
+            "vehicle.aircraft",
+            Reason::WrongFileKind,
+            format!(
+                "{} is {} (`kind = \"{}\"`), which trims, linearizes and gives its modes but is not yet a vehicle the flat-Earth simulator flies",
+                path.display(),
+                other.kind().what,
+                other.kind().name
+            ),
+            "name a coefficient-form aircraft (kind = \"coefficients\") or the Stevens & Lewis F-16 (kind = \"f16\"); trim it with `flightgen trim`",
+        )),
+        Model::Linear(_) => Err(file.field_error(
             "vehicle.aircraft",
             Reason::WrongFileKind,
             format!(
@@ -561,19 +579,6 @@ fn aircraft_vehicle(
                 path.display()
             ),
             "name a coefficient-form aircraft file (kind = \"coefficients\")",
-        )),
-        ModelFile::F16(aircraft) => Ok(Vehicle::F16 {
-            path,
-            aircraft: Box::new(aircraft),
-        }),
-        ModelFile::NescF16(_) => Err(file.field_error(
-            "vehicle.aircraft",
-            Reason::WrongFileKind,
-            format!(
-                "{} is the NESC F-16 (kind = \"nesc-f16\"), which trims, linearizes and gives its modes but is not yet a vehicle the simulator flies",
-                path.display()
-            ),
-            "name a coefficient-form aircraft (kind = \"coefficients\") or the Stevens & Lewis F-16 (kind = \"f16\"); trim it with `flightgen trim`",
         )),
     }
 }

@@ -222,3 +222,26 @@ fn speed_way_out(
     }
     None
 }
+
+/// Why the coefficient-form aircraft has no straight-flight trim at
+/// `request`, in flight terms (the lift or thrust needed against what is
+/// available): the registry's `no_trim_diagnosis` of that kind, which the
+/// general trim's failures are explained by. `None` for a turn or pull-up,
+/// or where the wings-level diagnosis finds no limit to name.
+pub(crate) fn explain_no_trim(
+    aircraft: &crate::aircraft::Aircraft,
+    request: &super::steady::SteadyRequest,
+) -> Option<String> {
+    if request.turn_rate != 0.0 || request.pitch_rate != 0.0 {
+        return None;
+    }
+    let straight = TrimRequest {
+        speed: request.speed,
+        altitude: request.altitude,
+        gamma: request.gamma,
+    };
+    match super::trim(aircraft, &straight) {
+        Err(error) if !matches!(error, TrimError::DidNotConverge { .. }) => Some(error.to_string()),
+        _ => None,
+    }
+}

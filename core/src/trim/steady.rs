@@ -179,7 +179,7 @@ impl fmt::Display for SteadyTrimError {
                 deg(alpha),
                 deg(range.0),
                 deg(range.1),
-                if alpha > range.1 { "too slow, or too tight a turn" } else { "too fast: negative lift needed" }
+                if alpha > range.1 { "beyond stall: too slow, or too tight a turn or pull-up" } else { "too fast: negative lift needed" }
             ),
             SteadyTrimError::ControlOutOfRange { control, unit, value, range } => {
                 if unit == "rad" {

@@ -1,21 +1,19 @@
-//! `trim`, `linearize` and `modes` through the general steady-flight trim,
-//! for any [`Vehicle`]: the F-16 always, a coefficient-form aircraft when a
-//! turn or pull-up is asked for. Body axes; the first 12 states are the
-//! shared ones, the F-16's engine power follows.
+//! `trim`, `linearize` and `modes` of any [`Vehicle`], through the one
+//! steady-flight trim (straight, climbing, turning or pulling up). The first
+//! 12 states are the shared ones; a vehicle's extra states (the F-16's
+//! engine power) follow.
 
 use std::fmt::Write;
 
-use flightgen::derivatives::StateSpace;
-use flightgen::linearize::{LATERAL_STATES, LONGITUDINAL_STATES};
+use flightgen::linearize::{linearize_vehicle, Axes, LinearModel};
 use flightgen::trim::steady::{trim_steady, SteadyRequest, SteadyTrim};
 use flightgen::vehicle::{ControlRole, Vehicle};
-use nalgebra::SMatrix;
 use serde_json::{json, Map, Value};
 
 use crate::analysis::{condition_request, limits_envelope, print_warnings};
 use crate::numbers::fixed;
-use crate::report::{all_modes, matrix_rows, matrix_table, mode_name, Figures};
-use crate::{ConditionArgs, Failure};
+use crate::report::{all_modes, matrix_rows, matrix_table, mode_rows, modes_json};
+use crate::{AxesArg, ConditionArgs, Failure};
 
 /// The request of the command line: the file's default condition with the
 /// overrides, and the turn or pitch rate (deg/s on the command line).
@@ -33,10 +31,9 @@ fn request(default: &flightgen::aircraft::FlightCondition, args: &ConditionArgs)
 /// The trim of the command line's request, or the failure with its exit code.
 pub fn trimmed<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
     vehicle: &V,
-    default: &flightgen::aircraft::FlightCondition,
     args: &ConditionArgs,
 ) -> Result<(SteadyTrim<NX, NU>, Vec<String>), Failure> {
-    let request = request(default, args);
+    let request = request(vehicle.flight_condition(), args);
     let result = trim_steady(vehicle, &request);
     if let Err(error) = &result {
         if error.is_invalid_input() {
@@ -45,8 +42,41 @@ pub fn trimmed<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
     }
     let warnings = limits_envelope(vehicle.limits(), &args.aircraft, request.speed)?;
     print_warnings(&warnings);
-    let point = result.map_err(|error| Failure::Analysis(error.to_string()))?;
+    let point = result.map_err(|error| {
+        Failure::Analysis(
+            vehicle
+                .explain_no_trim(&request)
+                .unwrap_or_else(|| error.to_string()),
+        )
+    })?;
     Ok((point, warnings))
+}
+
+/// The options of the condition that came from the command line; the rest
+/// are the file's.
+fn given(args: &ConditionArgs) -> Vec<&'static str> {
+    [
+        ("speed", args.speed.is_some()),
+        ("altitude", args.altitude.is_some()),
+        ("gamma", args.gamma.is_some()),
+        ("turn_rate", args.turn_rate.is_some()),
+        ("pitch_rate", args.pitch_rate.is_some()),
+    ]
+    .into_iter()
+    .filter_map(|(name, given)| given.then_some(name))
+    .collect()
+}
+
+/// Where the condition's values came from, in words.
+fn condition_source(args: &ConditionArgs) -> String {
+    let given = given(args);
+    match given.len() {
+        0 => "the file's flight condition".to_owned(),
+        _ => format!(
+            "{} from the command line, the rest from the file",
+            given.join(", ")
+        ),
+    }
 }
 
 /// A JSON key for a quantity `name` in `unit`: `elevator_rad`, `throttle`, `power_percent`.
@@ -116,7 +146,7 @@ fn header<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
     let _ = writeln!(text, "  {:<20} {}", "aircraft", vehicle.name());
     let _ = writeln!(
         text,
-        "  {:<20} V {} m/s, h {} m, M {}, γ {}°, ψ̇ {}°/s, q_pull {}°/s",
+        "  {:<20} V {} m/s, h {} m, M {}, γ {}°, ψ̇ {}°/s, q_pull {}°/s  ({})",
         "condition",
         fixed(r.speed, 3),
         fixed(r.altitude, 1),
@@ -124,11 +154,25 @@ fn header<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
         fixed(r.gamma.to_degrees(), 3),
         fixed(r.turn_rate.to_degrees(), 3),
         fixed(r.pitch_rate.to_degrees(), 3),
+        condition_source(args),
     );
     if !args.set.is_empty() {
         let _ = writeln!(text, "  {:<20} {}", "overridden", args.set.join(", "));
     }
     text
+}
+
+/// The name a control goes by in the output: the role it plays (one name
+/// per role for every vehicle), with the vehicle's own label beside it.
+fn control_label<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(i: usize) -> String {
+    match ControlRole::ALL
+        .into_iter()
+        .find(|&role| V::control(role) == i)
+    {
+        Some(role) if role.name() == V::CONTROL_NAMES[i] => role.name().to_owned(),
+        Some(role) => format!("{} ({})", role.name(), V::CONTROL_NAMES[i]),
+        None => V::CONTROL_NAMES[i].to_owned(),
+    }
 }
 
 /// The trim's rows for the text output.
@@ -154,7 +198,7 @@ fn trim_rows<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
         } else {
             fixed(point.controls[i], 5)
         };
-        rows.push((V::CONTROL_NAMES[i].to_owned(), value));
+        rows.push((control_label::<V, NX, NU>(i), value));
     }
     for i in 12..NX {
         rows.push((
@@ -173,27 +217,37 @@ fn context_json<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
     point: &SteadyTrim<NX, NU>,
     warnings: &[String],
 ) -> Value {
+    let r = point.request;
     json!({
         "aircraft": vehicle.name(),
         "file": args.aircraft.display().to_string(),
         "set": args.set,
         "warnings": warnings,
+        "condition": {
+            "speed_m_s": r.speed,
+            "altitude_m": r.altitude,
+            "mach": vehicle.mach(&point.state, &point.controls),
+            "gamma_rad": r.gamma,
+            "turn_rate_rad_s": r.turn_rate,
+            "pitch_rate_rad_s": r.pitch_rate,
+            "from_command_line": given(args),
+        },
         "trim": Value::Object(trim_fields(vehicle, point)),
     })
 }
 
-/// `flightgen trim` through the general trim.
+/// `flightgen trim`.
 pub fn trim<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
     vehicle: &V,
-    default: &flightgen::aircraft::FlightCondition,
     args: &ConditionArgs,
 ) -> Result<String, Failure> {
-    let (point, warnings) = trimmed(vehicle, default, args)?;
+    let (point, warnings) = trimmed(vehicle, args)?;
     if args.json {
         let mut map = Map::new();
         map.insert("aircraft".into(), json!(vehicle.name()));
         map.insert("file".into(), json!(args.aircraft.display().to_string()));
         map.insert("set".into(), json!(args.set));
+        map.insert("from_command_line".into(), json!(given(args)));
         map.extend(trim_fields(vehicle, &point));
         map.insert("warnings".into(), json!(warnings));
         return Ok(format!("{:#}\n", Value::Object(map)));
@@ -205,182 +259,181 @@ pub fn trim<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
     Ok(text)
 }
 
-/// `flightgen linearize` through the general trim (body axes).
+/// The linear model at the trim, or the failure with its exit code (a
+/// refused choice of axes is bad input).
+fn linear_model<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
+    vehicle: &V,
+    point: &SteadyTrim<NX, NU>,
+    axes: Axes,
+) -> Result<LinearModel<NX, NU>, Failure> {
+    linearize_vehicle(vehicle, point, axes).map_err(|error| match error {
+        flightgen::linearize::LinearizeError::StabilityAxesInTurn { .. } => {
+            Failure::Input(error.to_string())
+        }
+        _ => Failure::Analysis(error.to_string()),
+    })
+}
+
+fn axes_name(axes: Axes) -> &'static str {
+    match axes {
+        Axes::Body => "body",
+        Axes::Stability => "stability",
+    }
+}
+
+/// The trim row of `linearize` and `modes`: α, β, θ, φ and each control.
+fn trim_line<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
+    point: &SteadyTrim<NX, NU>,
+) -> String {
+    let deg = |v: f64| fixed(v.to_degrees(), 4);
+    let mut line = format!(
+        "α {}°, β {}°, θ {}°, φ {}°",
+        deg(point.alpha),
+        deg(point.beta),
+        deg(point.theta()),
+        deg(point.phi())
+    );
+    for (i, value) in point.controls.iter().enumerate() {
+        let value = if V::CONTROL_UNITS[i] == "rad" {
+            format!("{}°", deg(*value))
+        } else {
+            fixed(*value, 4)
+        };
+        let _ = write!(line, ", {} {value}", control_label::<V, NX, NU>(i));
+    }
+    line
+}
+
+/// `flightgen linearize`.
 pub fn linearize<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
     vehicle: &V,
-    default: &flightgen::aircraft::FlightCondition,
     args: &ConditionArgs,
+    axes: AxesArg,
 ) -> Result<String, Failure> {
-    let (point, warnings) = trimmed(vehicle, default, args)?;
-    let (_, a, b) = vehicle.jacobians(&point.state, &point.controls);
-    if a.iter().chain(b.iter()).any(|v| !v.is_finite()) {
-        return Err(Failure::Analysis(
-            "the linear model has a non-finite entry".to_owned(),
-        ));
-    }
+    let axes = match axes {
+        AxesArg::Body => Axes::Body,
+        AxesArg::Stability => Axes::Stability,
+    };
+    let (point, warnings) = trimmed(vehicle, args)?;
+    let model = linear_model(vehicle, &point, axes)?;
     if args.json {
         let mut value = context_json(vehicle, args, &point, &warnings);
-        value["axes"] = json!("body");
+        value["axes"] = json!(axes_name(axes));
         value["states"] = json!(V::STATE_NAMES.to_vec());
         value["state_units"] = json!(V::STATE_UNITS.to_vec());
         value["inputs"] = json!(V::CONTROL_NAMES.to_vec());
         value["input_units"] = json!(V::CONTROL_UNITS.to_vec());
-        value["layout"] = json!({
-            "order": "row-major",
-            "A": {"rows": "states (row i is the derivative of state i)", "columns": "states"},
-            "B": {"rows": "states (row i is the derivative of state i)", "columns": "inputs"},
-            "meaning": "A[i][j] = ∂ẋ_i/∂x_j, B[i][j] = ∂ẋ_i/∂u_j, in the units of states and inputs",
-        });
-        value["A"] = json!(matrix_rows(&a));
-        value["B"] = json!(matrix_rows(&b));
+        value["layout"] = crate::report::layout_json();
+        value["A"] = json!(matrix_rows(&model.a));
+        value["B"] = json!(matrix_rows(&model.b));
         return Ok(format!("{value:#}\n"));
     }
     Ok(format!(
-        "{}  {:<20} body; SI units, angles in rad; rows ẋ_i, columns x_j or u_j\n\n{}\n{}",
+        "{}  {:<20} {}\n  {:<20} {}; SI units, angles in rad; rows ẋ_i, columns x_j or u_j\n\n{}\n{}",
         header("Linear model of", vehicle, args, &point),
+        "trim",
+        trim_line::<V, NX, NU>(&point),
         "axes",
-        matrix_table("A = ∂ẋ/∂x", &a, &V::STATE_NAMES, &V::STATE_NAMES),
-        matrix_table("B = ∂ẋ/∂u", &b, &V::STATE_NAMES, &V::CONTROL_NAMES),
+        axes_name(axes),
+        matrix_table("A = ∂ẋ/∂x", &model.a, &V::STATE_NAMES, &V::STATE_NAMES),
+        matrix_table("B = ∂ẋ/∂u", &model.b, &V::STATE_NAMES, &V::CONTROL_NAMES),
     ))
 }
 
-/// The 4×4 block of `a` on `states`.
-fn block<const NX: usize>(a: &SMatrix<f64, NX, NX>, states: &[usize; 4]) -> StateSpace {
-    StateSpace {
-        a: SMatrix::from_fn(|i, j| a[(states[i], states[j])]),
-        b: None,
-    }
+/// Each extra state's own root, where its row of A depends on it alone
+/// (the F-16's power: A is then block-triangular and ∂ṗower/∂power is an
+/// eigenvalue, the engine lag).
+fn extra_roots<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
+    model: &LinearModel<NX, NU>,
+) -> Vec<(&'static str, f64)> {
+    (12..NX)
+        .filter(|&i| (0..NX).all(|j| j == i || model.a[(i, j)] == 0.0))
+        .map(|i| (V::STATE_NAMES[i], model.a[(i, i)]))
+        .collect()
 }
 
-/// Largest entry of `a` coupling the longitudinal and lateral blocks.
-fn coupling<const NX: usize>(a: &SMatrix<f64, NX, NX>) -> f64 {
-    let mut largest = 0.0_f64;
-    for &i in &LONGITUDINAL_STATES {
-        for &j in &LATERAL_STATES {
-            largest = largest.max(a[(i, j)].abs()).max(a[(j, i)].abs());
-        }
-    }
-    largest
-}
-
-/// `flightgen modes` through the general trim: the five modes of the
-/// (u, w, q, θ) and (v, p, r, φ) blocks of the body-axis A (their eigenvalues
-/// are those of the stability-axis blocks: the change of axes is a similarity
-/// within each block), and each extra state's own root. The F-16's power row
-/// of A depends on the power alone (PDOT), so A is block-triangular and
-/// ∂ṗower/∂power is an eigenvalue: the engine lag.
+/// `flightgen modes`: the five modes of the longitudinal (u, w, q, θ) and
+/// lateral (v, p, r, φ) blocks of A, in stability axes at a wings-level
+/// trim and in body axes in a turn (the eigenvalues of each block are the
+/// same in both: the change of axes is a similarity within it), and each
+/// extra state's own root.
 pub fn modes<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
     vehicle: &V,
-    default: &flightgen::aircraft::FlightCondition,
     args: &ConditionArgs,
 ) -> Result<String, Failure> {
-    let (point, warnings) = trimmed(vehicle, default, args)?;
-    let (_, a, _) = vehicle.jacobians(&point.state, &point.controls);
-    let modes = all_modes(
-        &block(&a, &LONGITUDINAL_STATES),
-        Some(&block(&a, &LATERAL_STATES)),
-    )?;
-    let extra: Vec<(&str, f64)> = (12..NX)
-        .filter(|&i| (0..NX).all(|j| j == i || a[(i, j)] == 0.0))
-        .map(|i| (V::STATE_NAMES[i], a[(i, i)]))
-        .collect();
-    let coupled = coupling(&a);
+    let (point, warnings) = trimmed(vehicle, args)?;
+    let axes = if point.request.turn_rate == 0.0 && point.phi() == 0.0 {
+        Axes::Stability
+    } else {
+        Axes::Body
+    };
+    let model = linear_model(vehicle, &point, axes)?;
+    let modes = all_modes(&model.longitudinal(), Some(&model.lateral()))?;
+    let extra = extra_roots::<V, NX, NU>(&model);
     if args.json {
-        let mut list: Vec<Value> = modes
-            .iter()
-            .map(|(m, states)| {
-                let mut entry = Figures::of(m).json();
-                entry.insert("name".to_owned(), json!(mode_name(m.kind)));
-                entry.insert(
-                    "shape".to_owned(),
-                    json!({"states": states, "magnitude": m.shape.magnitude, "phase_deg": m.shape.phase_deg}),
-                );
-                Value::Object(entry)
-            })
-            .collect();
+        let mut list = modes_json(&modes);
         for (state, root) in &extra {
             list.push(json!({
-                "name": if *state == "power" { "engine".to_owned() } else { state.to_string() },
+                "name": extra_mode_name(state),
                 "re": root, "im": 0.0, "oscillatory": false,
                 "time_constant": (*root != 0.0).then(|| 1.0 / root.abs()),
                 "state": state,
             }));
         }
         let mut value = context_json(vehicle, args, &point, &warnings);
-        value["axes"] = json!("body-axis blocks (eigenvalues equal the stability-axis blocks')");
-        value["block_coupling"] = json!(coupled);
+        value["axes"] = json!(axes_name(axes));
+        value["block_coupling"] = json!(model.coupling());
         value["modes"] = json!(list);
         value["missing"] = json!([]);
         return Ok(format!("{value:#}\n"));
     }
     let mut text = header("Modes of", vehicle, args, &point);
+    let _ = writeln!(text, "  {:<20} {}", "trim", trim_line::<V, NX, NU>(&point));
     let _ = writeln!(
         text,
-        "  {:<20} α {}°, β {}°, φ {}°",
-        "trim",
-        fixed(point.alpha.to_degrees(), 4),
-        fixed(point.beta.to_degrees(), 4),
-        fixed(point.phi().to_degrees(), 4)
-    );
-    let _ = writeln!(
-        text,
-        "  {:<20} the (u, w, q, θ) and (v, p, r, φ) blocks; largest entry coupling them {}",
+        "  {:<20} the (u, w, q, θ) and (v, p, r, φ) blocks in {} axes; largest entry coupling them {}",
         "from",
-        crate::numbers::significant(coupled)
+        axes_name(axes),
+        crate::numbers::significant(model.coupling())
     );
+    mode_rows(&mut text, &modes);
+    for (state, root) in &extra {
+        extra_row(&mut text, extra_mode_name(state), *root);
+    }
+    Ok(text)
+}
+
+/// The name of an extra state's mode: the F-16's power is its engine.
+fn extra_mode_name(state: &str) -> &str {
+    if state == "power" {
+        "engine"
+    } else {
+        state
+    }
+}
+
+/// One row of the modes table for a real root that is not a flight mode.
+fn extra_row(text: &mut String, name: &str, root: f64) {
+    let dash = || "–".to_owned();
+    let tau = if root != 0.0 {
+        fixed(1.0 / root.abs(), 2)
+    } else {
+        dash()
+    };
+    let amplitude = if root < 0.0 {
+        format!("half in {:.2}", std::f64::consts::LN_2 / -root)
+    } else {
+        "neutral".to_owned()
+    };
     let _ = writeln!(
         text,
         "  {:<13} {:>24} {:>10} {:>7} {:>10} {:>7} {:>16}",
-        "mode", "eigenvalue λ (1/s)", "ωn (rad/s)", "ζ", "period (s)", "τ (s)", "t½ or t2 (s)"
+        name,
+        fixed(root, 5),
+        dash(),
+        dash(),
+        dash(),
+        tau,
+        amplitude
     );
-    let dash = || "–".to_owned();
-    for (m, _) in &modes {
-        let f = Figures::of(m);
-        let eigenvalue = if f.wn.is_some() {
-            format!("{} ±{}i", fixed(f.re, 5), fixed(f.im, 5))
-        } else {
-            fixed(f.re, 5)
-        };
-        let amplitude = match m.amplitude_time {
-            flightgen::modes::AmplitudeTime::Half(t) => format!("half in {t:.2}"),
-            flightgen::modes::AmplitudeTime::Double(t) => format!("double in {t:.2}"),
-            flightgen::modes::AmplitudeTime::Neutral => "neutral".to_string(),
-        };
-        let _ = writeln!(
-            text,
-            "  {:<13} {:>24} {:>10} {:>7} {:>10} {:>7} {:>16}",
-            mode_name(m.kind),
-            eigenvalue,
-            f.wn.map_or_else(dash, |v| fixed(v, 5)),
-            f.zeta.map_or_else(dash, |v| fixed(v, 4)),
-            f.period.map_or_else(dash, |v| fixed(v, 2)),
-            f.time_constant.map_or_else(dash, |v| fixed(v, 2)),
-            amplitude
-        );
-    }
-    for (state, root) in &extra {
-        let name = if *state == "power" { "engine" } else { state };
-        let tau = if *root != 0.0 {
-            fixed(1.0 / root.abs(), 2)
-        } else {
-            dash()
-        };
-        let amplitude = if *root < 0.0 {
-            format!("half in {:.2}", std::f64::consts::LN_2 / -root)
-        } else {
-            "neutral".to_owned()
-        };
-        let _ = writeln!(
-            text,
-            "  {:<13} {:>24} {:>10} {:>7} {:>10} {:>7} {:>16}",
-            name,
-            fixed(*root, 5),
-            dash(),
-            dash(),
-            dash(),
-            tau,
-            amplitude
-        );
-    }
-    Ok(text)
 }

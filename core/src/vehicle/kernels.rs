@@ -1,0 +1,180 @@
+//! The bodies the generated registry ([`super::registry`]) gives each kind:
+//! [`super::VehicleFile`] for its file type, and [`super::Vehicle`] for its
+//! [`super::FileVehicle`] from its kernel modules. Written once here, so a
+//! kind's entry in the registry is data: a file type, a kernel prefix and
+//! the control of each role.
+
+use nalgebra::DMatrix;
+
+/// Dense `nrow × ncol` matrix of a kernel's CCS nonzeros.
+pub(super) fn dense_ccs(
+    nrow: usize,
+    ncol: usize,
+    colind: &[usize],
+    row: &[usize],
+    nz: &[f64],
+) -> DMatrix<f64> {
+    let mut out = DMatrix::zeros(nrow, ncol);
+    for col in 0..ncol {
+        for k in colind[col]..colind[col + 1] {
+            out[(row[k], col)] = nz[k];
+        }
+    }
+    out
+}
+
+/// `impl VehicleFile for $file` from the file's own fields and methods and
+/// the parameter labels of kernel module `$fused`.
+macro_rules! vehicle_file {
+    ($file:ty, $fused:ident) => {
+        impl crate::vehicle::VehicleFile for $file {
+            type Params = [f64; crate::generated::$fused::P_NROW];
+            const PARAM_NAMES: &'static [&'static str] = &crate::generated::$fused::P_ROW_LABELS;
+            const PARAM_UNITS: &'static [&'static str] = &crate::generated::$fused::P_ROW_UNITS;
+            fn name(&self) -> &str {
+                &self.name
+            }
+            fn limits(&self) -> &crate::aircraft::Limits {
+                &self.limits
+            }
+            fn flight_condition(&self) -> &crate::aircraft::FlightCondition {
+                &self.flight_condition
+            }
+            fn params(&self) -> Self::Params {
+                <$file>::params(self)
+            }
+            fn set_param(&mut self, name: &str, value: f64) -> Option<()> {
+                <$file>::set_param(self, name, value)
+            }
+        }
+    };
+}
+pub(crate) use vehicle_file;
+
+/// `impl Vehicle for FileVehicle<$file>` from its kernel modules (`$xdot`,
+/// `$fused`, `$steady`), the Mach number's source (`air_data $module` with
+/// a `mach` output, or `atmosphere`: the standard one at h = −z_d) and the
+/// kernel label of each role's control, in the order of
+/// [`ControlRole::ALL`](super::ControlRole::ALL); and, where the kind has
+/// one, its batched sweep (`batched_sweep path`) and its diagnosis of a
+/// failed trim (`no_trim_diagnosis path`).
+macro_rules! file_vehicle {
+    ($file:ty, $xdot:ident, $fused:ident, $steady:ident, $mach:ident $($air:ident)?, [$($role:literal),*] $(, batched_sweep $sweep:path)? $(, no_trim_diagnosis $diagnosis:path)?) => {
+        impl crate::vehicle::Vehicle<{ crate::generated::$fused::X_NROW }, { crate::generated::$fused::U_NROW }>
+            for crate::vehicle::FileVehicle<$file>
+        {
+            const STATE_NAMES: [&'static str; crate::generated::$fused::X_NROW] = crate::generated::$fused::X_ROW_LABELS;
+            const STATE_UNITS: [&'static str; crate::generated::$fused::X_NROW] = crate::generated::$fused::X_ROW_UNITS;
+            const CONTROL_NAMES: [&'static str; crate::generated::$fused::U_NROW] = crate::generated::$fused::U_ROW_LABELS;
+            const CONTROL_UNITS: [&'static str; crate::generated::$fused::U_NROW] = crate::generated::$fused::U_ROW_UNITS;
+            const ROLE_INDEX: [usize; 4] = [$(crate::layout::index_of(&crate::generated::$fused::U_ROW_LABELS, $role)),*];
+
+            fn name(&self) -> &str {
+                crate::vehicle::VehicleFile::name(&self.file)
+            }
+            fn params(&self) -> &[f64] {
+                self.param_array()
+            }
+            fn param_names(&self) -> &'static [&'static str] {
+                <$file as crate::vehicle::VehicleFile>::PARAM_NAMES
+            }
+            fn param_units(&self) -> &'static [&'static str] {
+                <$file as crate::vehicle::VehicleFile>::PARAM_UNITS
+            }
+            fn set_param(&mut self, name: &str, value: f64) -> Option<()> {
+                crate::vehicle::VehicleFile::set_param(&mut self.file, name, value)?;
+                *self = Self::new(self.file.clone());
+                Some(())
+            }
+            fn limits(&self) -> &crate::aircraft::Limits {
+                crate::vehicle::VehicleFile::limits(&self.file)
+            }
+            fn flight_condition(&self) -> &crate::aircraft::FlightCondition {
+                crate::vehicle::VehicleFile::flight_condition(&self.file)
+            }
+            fn gravity(&self) -> f64 {
+                self.param_array()[crate::layout::index_of(&crate::generated::$fused::P_ROW_LABELS, "g")]
+            }
+            #[allow(unused_variables)] // `u` is unused where the atmosphere gives the Mach number.
+            fn mach(&self, x: &[f64; crate::generated::$fused::X_NROW], u: &[f64; crate::generated::$fused::U_NROW]) -> f64 {
+                crate::vehicle::kernels::mach!($mach $($air)?, x, u, self.param_array())
+            }
+            fn xdot(&self, x: &[f64; crate::generated::$fused::X_NROW], u: &[f64; crate::generated::$fused::U_NROW]) -> [f64; crate::generated::$fused::X_NROW] {
+                let mut xdot = [0.0; crate::generated::$fused::X_NROW];
+                crate::generated::$xdot::$xdot(x, u, self.param_array(), &mut xdot);
+                xdot
+            }
+            fn jacobians(
+                &self,
+                x: &[f64; crate::generated::$fused::X_NROW],
+                u: &[f64; crate::generated::$fused::U_NROW],
+            ) -> (
+                [f64; crate::generated::$fused::X_NROW],
+                nalgebra::SMatrix<f64, { crate::generated::$fused::X_NROW }, { crate::generated::$fused::X_NROW }>,
+                nalgebra::SMatrix<f64, { crate::generated::$fused::X_NROW }, { crate::generated::$fused::U_NROW }>,
+            ) {
+                use crate::generated::$fused as k;
+                use crate::sparse::{scatter_ccs, Sparsity};
+                const DX: Sparsity = Sparsity::new(k::DXDOT_DX_NROW, k::DXDOT_DX_NCOL, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW);
+                const DU: Sparsity = Sparsity::new(k::DXDOT_DU_NROW, k::DXDOT_DU_NCOL, &k::DXDOT_DU_COLIND, &k::DXDOT_DU_ROW);
+                let mut xdot = [0.0; k::X_NROW];
+                let (mut dx, mut du) = ([0.0; k::DXDOT_DX_NNZ], [0.0; k::DXDOT_DU_NNZ]);
+                k::$fused(x, u, self.param_array(), &mut xdot, &mut dx, &mut du);
+                let (mut a, mut b) = (nalgebra::SMatrix::zeros(), nalgebra::SMatrix::zeros());
+                scatter_ccs(&DX, &dx, &mut a);
+                scatter_ccs(&DU, &du, &mut b);
+                (xdot, a, b)
+            }
+            fn steady_residual(
+                &self,
+                z: &nalgebra::DVector<f64>,
+                c: &[f64; 5],
+            ) -> (nalgebra::DVector<f64>, nalgebra::DMatrix<f64>, [f64; crate::generated::$fused::X_NROW]) {
+                use crate::generated::$steady as k;
+                let mut zz = [0.0; k::Z_NROW];
+                zz.copy_from_slice(z.as_slice());
+                let (mut r, mut dr, mut x) = ([0.0; k::R_NROW], [0.0; k::DR_DZ_NNZ], [0.0; k::X_TRIM_NNZ]);
+                k::$steady(&zz, c, self.param_array(), &mut r, &mut dr, &mut x);
+                let jac = crate::vehicle::kernels::dense_ccs(k::DR_DZ_NROW, k::DR_DZ_NCOL, &k::DR_DZ_COLIND, &k::DR_DZ_ROW, &dr);
+                (nalgebra::DVector::from_row_slice(&r), jac, x)
+            }
+            fn unknown_units(&self) -> &'static [&'static str] {
+                &crate::generated::$steady::Z_ROW_UNITS
+            }
+            $(
+            fn batched_sweep(&self, requests: &[crate::trim::TrimRequest]) -> Option<Vec<crate::sweep::Outcome>> {
+                Some($sweep(&self.file, requests))
+            }
+            )?
+            $(
+            fn explain_no_trim(&self, request: &crate::trim::steady::SteadyRequest) -> Option<String> {
+                $diagnosis(&self.file, request)
+            }
+            )?
+        }
+    };
+}
+pub(crate) use file_vehicle;
+
+/// The Mach number of a vehicle at (x, u): its air-data kernel's `mach`
+/// output, or the standard atmosphere's speed of sound at h = −z_d.
+macro_rules! mach {
+    (air_data $air:ident, $x:expr, $u:expr, $p:expr) => {{
+        use crate::generated::$air as k;
+        const MACH: usize = crate::layout::index_of(&k::Y_ROW_LABELS, "mach");
+        let mut y = [0.0; k::Y_NNZ];
+        k::$air($x, $u, $p, &mut y);
+        y[MACH]
+    }};
+    (atmosphere, $x:expr, $u:expr, $p:expr) => {{
+        crate::vehicle::kernels::atmosphere_mach($x)
+    }};
+}
+pub(crate) use mach;
+
+/// |v| over the standard atmosphere's speed of sound at h = −z_d.
+pub(crate) fn atmosphere_mach(x: &[f64]) -> f64 {
+    use crate::layout::state_index as s;
+    let speed = (x[s::U] * x[s::U] + x[s::V] * x[s::V] + x[s::W] * x[s::W]).sqrt();
+    speed / crate::atmosphere::standard_atmosphere(-x[s::Z_D]).speed_of_sound_m_s
+}
