@@ -136,6 +136,46 @@ pub struct GeneratedKernel {
     pub doc: String,
     /// Operation counts.
     pub stats: KernelStats,
+    /// The inputs, in argument order, as the module index's registry lists them.
+    pub inputs: Vec<ArgumentSummary>,
+    /// The outputs, in argument order.
+    pub outputs: Vec<ArgumentSummary>,
+}
+
+/// One argument of a generated kernel: what the registry of the generated
+/// `mod.rs` (`KERNELS`, `for_each_kernel!`) says of it. Its pattern and
+/// labels are the kernel module's `<NAME>_COLIND`, `<NAME>_ROW`,
+/// `<NAME>_ROW_LABELS`, … constants, which exist when the IR has them.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct ArgumentSummary {
+    /// The argument name (the IR's).
+    pub name: String,
+    /// Rows of its pattern.
+    pub nrow: u64,
+    /// Columns of its pattern.
+    pub ncol: u64,
+    /// Structural nonzeros: the length of its array.
+    pub nnz: usize,
+    /// Whether the IR labels its rows (`<NAME>_ROW_LABELS` exists).
+    pub row_labels: bool,
+    /// Whether the IR gives its rows' units (`<NAME>_ROW_UNITS` exists).
+    pub row_units: bool,
+    /// Whether the IR labels its columns (`<NAME>_COL_LABELS` exists).
+    pub col_labels: bool,
+}
+
+impl ArgumentSummary {
+    fn of(argument: &ir::Argument) -> Self {
+        ArgumentSummary {
+            name: argument.name.clone(),
+            nrow: argument.sparsity.nrow,
+            ncol: argument.sparsity.ncol,
+            nnz: argument.sparsity.nnz(),
+            row_labels: !argument.row_labels.is_empty(),
+            row_units: !argument.row_units.is_empty(),
+            col_labels: !argument.col_labels.is_empty(),
+        }
+    }
 }
 
 /// A file to put in the output directory.
@@ -170,6 +210,8 @@ pub fn generate_kernel(
     )?;
     Ok(GeneratedKernel {
         file_name: format!("{}.rs", ir.name),
+        inputs: ir.inputs.iter().map(ArgumentSummary::of).collect(),
+        outputs: ir.outputs.iter().map(ArgumentSummary::of).collect(),
         module_name: ir.name,
         source,
         doc: ir.doc,

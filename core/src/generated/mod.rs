@@ -189,3 +189,549 @@ pub use table_example_gradient::table_example_gradient;
 pub use table_example_jacobian::table_example_jacobian;
 pub use table_temperature::table_temperature;
 pub use table_thrust::table_thrust;
+
+/// One argument of a kernel in [`KERNELS`]: its name, pattern and labels, which are
+/// the kernel module's constants (`<NAME>_COLIND`, `<NAME>_ROW`, `<NAME>_ROW_LABELS`,
+/// `<NAME>_ROW_UNITS`, `<NAME>_COL_LABELS`; empty when the IR has none).
+#[derive(Clone, Copy, Debug)]
+pub struct ArgumentInfo {
+    /// The parameter name in the kernel's signature.
+    pub name: &'static str,
+    /// Rows of the pattern.
+    pub nrow: usize,
+    /// Columns of the pattern.
+    pub ncol: usize,
+    /// Column pointers (CCS): column `j` holds nonzeros `colind[j]..colind[j + 1]`.
+    pub colind: &'static [usize],
+    /// Row of each nonzero (CCS); its length is the array's.
+    pub row: &'static [usize],
+    /// Label of each row.
+    pub row_labels: &'static [&'static str],
+    /// Unit of each row.
+    pub row_units: &'static [&'static str],
+    /// Label of each column.
+    pub col_labels: &'static [&'static str],
+}
+impl ArgumentInfo {
+    /// The number of structural nonzeros: the length of the kernel's array.
+    pub const fn nnz(&self) -> usize {
+        self.row.len()
+    }
+}
+/// [`ArgumentInfo`] in the order of its fields, for the one-line entries of [`KERNELS`].
+#[allow(clippy::too_many_arguments)]
+const fn argument(
+    name: &'static str,
+    nrow: usize,
+    ncol: usize,
+    colind: &'static [usize],
+    row: &'static [usize],
+    row_labels: &'static [&'static str],
+    row_units: &'static [&'static str],
+    col_labels: &'static [&'static str],
+) -> ArgumentInfo {
+    ArgumentInfo {
+        name,
+        nrow,
+        ncol,
+        colind,
+        row,
+        row_labels,
+        row_units,
+        col_labels,
+    }
+}
+/// One kernel in [`KERNELS`]: its module and function name, and its arguments in
+/// signature order (inputs, then outputs).
+#[derive(Clone, Copy, Debug)]
+pub struct KernelInfo {
+    /// The module and function name; `<name>_batch` and `<name>_batch_portable` are
+    /// its batched twins.
+    pub name: &'static str,
+    /// The inputs, `&[T; nnz]` each.
+    pub inputs: &'static [ArgumentInfo],
+    /// The outputs, `&mut [T; nnz]` each.
+    pub outputs: &'static [ArgumentInfo],
+}
+
+/// Every generated kernel (60), sorted by name: the registry that tests and tools
+/// iterate instead of keeping lists of their own. Each argument's pattern and labels
+/// are its module's constants. [`for_each_kernel!`](crate::for_each_kernel) lists the
+/// same kernels in the same order, for code that calls them.
+pub const KERNELS: &[KernelInfo] = &[
+    { use aircraft_air_data as k; KernelInfo { name: "aircraft_air_data", inputs: &[
+        argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("y", 22, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
+    ] } },
+    { use aircraft_dxdot_du as k; KernelInfo { name: "aircraft_dxdot_du", inputs: &[
+        argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("dxdot_du", 12, 4, &k::DXDOT_DU_COLIND, &k::DXDOT_DU_ROW, &k::DXDOT_DU_ROW_LABELS, &[], &k::DXDOT_DU_COL_LABELS),
+    ] } },
+    { use aircraft_dxdot_dx as k; KernelInfo { name: "aircraft_dxdot_dx", inputs: &[
+        argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("dxdot_dx", 12, 12, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
+    ] } },
+    { use aircraft_fused as k; KernelInfo { name: "aircraft_fused", inputs: &[
+        argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("xdot", 12, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
+        argument("dxdot_dx", 12, 12, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
+        argument("dxdot_du", 12, 4, &k::DXDOT_DU_COLIND, &k::DXDOT_DU_ROW, &k::DXDOT_DU_ROW_LABELS, &[], &k::DXDOT_DU_COL_LABELS),
+    ] } },
+    { use aircraft_trim as k; KernelInfo { name: "aircraft_trim", inputs: &[
+        argument("z", 3, 1, &k::Z_COLIND, &k::Z_ROW, &k::Z_ROW_LABELS, &k::Z_ROW_UNITS, &[]),
+        argument("c", 3, 1, &k::C_COLIND, &k::C_ROW, &k::C_ROW_LABELS, &k::C_ROW_UNITS, &[]),
+        argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("r", 3, 1, &k::R_COLIND, &k::R_ROW, &k::R_ROW_LABELS, &k::R_ROW_UNITS, &[]),
+        argument("dr_dz", 3, 3, &k::DR_DZ_COLIND, &k::DR_DZ_ROW, &k::DR_DZ_ROW_LABELS, &[], &k::DR_DZ_COL_LABELS),
+    ] } },
+    { use aircraft_trim_steady as k; KernelInfo { name: "aircraft_trim_steady", inputs: &[
+        argument("z", 6, 1, &k::Z_COLIND, &k::Z_ROW, &k::Z_ROW_LABELS, &k::Z_ROW_UNITS, &[]),
+        argument("c", 5, 1, &k::C_COLIND, &k::C_ROW, &k::C_ROW_LABELS, &k::C_ROW_UNITS, &[]),
+        argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("r", 6, 1, &k::R_COLIND, &k::R_ROW, &k::R_ROW_LABELS, &k::R_ROW_UNITS, &[]),
+        argument("dr_dz", 6, 6, &k::DR_DZ_COLIND, &k::DR_DZ_ROW, &k::DR_DZ_ROW_LABELS, &[], &k::DR_DZ_COL_LABELS),
+        argument("x_trim", 12, 1, &k::X_TRIM_COLIND, &k::X_TRIM_ROW, &k::X_TRIM_ROW_LABELS, &k::X_TRIM_ROW_UNITS, &[]),
+    ] } },
+    { use aircraft_xdot as k; KernelInfo { name: "aircraft_xdot", inputs: &[
+        argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("xdot", 12, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
+    ] } },
+    { use brick_aero as k; KernelInfo { name: "brick_aero", inputs: &[
+        argument("x", 4, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("y", 9, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
+    ] } },
+    { use brick_aero_jacobian as k; KernelInfo { name: "brick_aero_jacobian", inputs: &[
+        argument("x", 4, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("dy_dx", 9, 4, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
+    ] } },
+    { use brick_force_moment as k; KernelInfo { name: "brick_force_moment", inputs: &[
+        argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 0, 1, &k::U_COLIND, &k::U_ROW, &[], &[], &[]),
+        argument("p", 5, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("y", 6, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
+    ] } },
+    { use brick_force_moment_jacobian as k; KernelInfo { name: "brick_force_moment_jacobian", inputs: &[
+        argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 0, 1, &k::U_COLIND, &k::U_ROW, &[], &[], &[]),
+        argument("p", 5, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("dy_dx", 6, 9, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
+    ] } },
+    { use brick_inertia as k; KernelInfo { name: "brick_inertia", inputs: &[
+        argument("x", 0, 1, &k::X_COLIND, &k::X_ROW, &[], &[], &[]),
+    ], outputs: &[
+        argument("y", 10, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
+    ] } },
+    { use cannonball_aero as k; KernelInfo { name: "cannonball_aero", inputs: &[
+        argument("x", 0, 1, &k::X_COLIND, &k::X_ROW, &[], &[], &[]),
+    ], outputs: &[
+        argument("y", 7, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
+    ] } },
+    { use cannonball_force_moment as k; KernelInfo { name: "cannonball_force_moment", inputs: &[
+        argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 0, 1, &k::U_COLIND, &k::U_ROW, &[], &[], &[]),
+        argument("p", 1, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("y", 6, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
+    ] } },
+    { use cannonball_force_moment_jacobian as k; KernelInfo { name: "cannonball_force_moment_jacobian", inputs: &[
+        argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 0, 1, &k::U_COLIND, &k::U_ROW, &[], &[], &[]),
+        argument("p", 1, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("dy_dx", 6, 9, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
+    ] } },
+    { use cannonball_inertia as k; KernelInfo { name: "cannonball_inertia", inputs: &[
+        argument("x", 0, 1, &k::X_COLIND, &k::X_ROW, &[], &[], &[]),
+    ], outputs: &[
+        argument("y", 10, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
+    ] } },
+    { use earth_rotating_sphere_fused as k; KernelInfo { name: "earth_rotating_sphere_fused", inputs: &[
+        argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 6, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 7, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("xdot", 13, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
+        argument("dxdot_dx", 13, 13, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
+        argument("dxdot_du", 13, 6, &k::DXDOT_DU_COLIND, &k::DXDOT_DU_ROW, &k::DXDOT_DU_ROW_LABELS, &[], &k::DXDOT_DU_COL_LABELS),
+    ] } },
+    { use earth_rotating_sphere_outputs as k; KernelInfo { name: "earth_rotating_sphere_outputs", inputs: &[
+        argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("w", 3, 1, &k::W_COLIND, &k::W_ROW, &k::W_ROW_LABELS, &k::W_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("y", 24, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
+    ] } },
+    { use earth_rotating_sphere_xdot as k; KernelInfo { name: "earth_rotating_sphere_xdot", inputs: &[
+        argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 6, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 7, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("xdot", 13, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
+    ] } },
+    { use earth_sphere_fused as k; KernelInfo { name: "earth_sphere_fused", inputs: &[
+        argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 6, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 7, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("xdot", 13, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
+        argument("dxdot_dx", 13, 13, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
+        argument("dxdot_du", 13, 6, &k::DXDOT_DU_COLIND, &k::DXDOT_DU_ROW, &k::DXDOT_DU_ROW_LABELS, &[], &k::DXDOT_DU_COL_LABELS),
+    ] } },
+    { use earth_sphere_outputs as k; KernelInfo { name: "earth_sphere_outputs", inputs: &[
+        argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("w", 3, 1, &k::W_COLIND, &k::W_ROW, &k::W_ROW_LABELS, &k::W_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("y", 24, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
+    ] } },
+    { use earth_sphere_state_from_geodetic as k; KernelInfo { name: "earth_sphere_state_from_geodetic", inputs: &[
+        argument("g", 12, 1, &k::G_COLIND, &k::G_ROW, &k::G_ROW_LABELS, &k::G_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+    ] } },
+    { use earth_sphere_xdot as k; KernelInfo { name: "earth_sphere_xdot", inputs: &[
+        argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 6, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 7, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("xdot", 13, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
+    ] } },
+    { use earth_wgs84_fused as k; KernelInfo { name: "earth_wgs84_fused", inputs: &[
+        argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 6, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 7, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("xdot", 13, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
+        argument("dxdot_dx", 13, 13, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
+        argument("dxdot_du", 13, 6, &k::DXDOT_DU_COLIND, &k::DXDOT_DU_ROW, &k::DXDOT_DU_ROW_LABELS, &[], &k::DXDOT_DU_COL_LABELS),
+    ] } },
+    { use earth_wgs84_outputs as k; KernelInfo { name: "earth_wgs84_outputs", inputs: &[
+        argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("w", 3, 1, &k::W_COLIND, &k::W_ROW, &k::W_ROW_LABELS, &k::W_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("y", 24, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
+    ] } },
+    { use earth_wgs84_state_from_geodetic as k; KernelInfo { name: "earth_wgs84_state_from_geodetic", inputs: &[
+        argument("g", 12, 1, &k::G_COLIND, &k::G_ROW, &k::G_ROW_LABELS, &k::G_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+    ] } },
+    { use earth_wgs84_xdot as k; KernelInfo { name: "earth_wgs84_xdot", inputs: &[
+        argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 6, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 7, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("xdot", 13, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
+    ] } },
+    { use f16_air_data as k; KernelInfo { name: "f16_air_data", inputs: &[
+        argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 12, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("y", 8, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
+    ] } },
+    { use f16_dxdot_du as k; KernelInfo { name: "f16_dxdot_du", inputs: &[
+        argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 12, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("dxdot_du", 13, 4, &k::DXDOT_DU_COLIND, &k::DXDOT_DU_ROW, &k::DXDOT_DU_ROW_LABELS, &[], &k::DXDOT_DU_COL_LABELS),
+    ] } },
+    { use f16_dxdot_dx as k; KernelInfo { name: "f16_dxdot_dx", inputs: &[
+        argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 12, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("dxdot_dx", 13, 13, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
+    ] } },
+    { use f16_fused as k; KernelInfo { name: "f16_fused", inputs: &[
+        argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 12, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("xdot", 13, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
+        argument("dxdot_dx", 13, 13, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
+        argument("dxdot_du", 13, 4, &k::DXDOT_DU_COLIND, &k::DXDOT_DU_ROW, &k::DXDOT_DU_ROW_LABELS, &[], &k::DXDOT_DU_COL_LABELS),
+    ] } },
+    { use f16_trim_steady as k; KernelInfo { name: "f16_trim_steady", inputs: &[
+        argument("z", 7, 1, &k::Z_COLIND, &k::Z_ROW, &k::Z_ROW_LABELS, &k::Z_ROW_UNITS, &[]),
+        argument("c", 5, 1, &k::C_COLIND, &k::C_ROW, &k::C_ROW_LABELS, &k::C_ROW_UNITS, &[]),
+        argument("p", 12, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("r", 7, 1, &k::R_COLIND, &k::R_ROW, &k::R_ROW_LABELS, &k::R_ROW_UNITS, &[]),
+        argument("dr_dz", 7, 7, &k::DR_DZ_COLIND, &k::DR_DZ_ROW, &k::DR_DZ_ROW_LABELS, &[], &k::DR_DZ_COL_LABELS),
+        argument("x_trim", 13, 1, &k::X_TRIM_COLIND, &k::X_TRIM_ROW, &k::X_TRIM_ROW_LABELS, &k::X_TRIM_ROW_UNITS, &[]),
+    ] } },
+    { use f16_xdot as k; KernelInfo { name: "f16_xdot", inputs: &[
+        argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 12, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("xdot", 13, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
+    ] } },
+    { use nesc_f16_aero as k; KernelInfo { name: "nesc_f16_aero", inputs: &[
+        argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("y", 9, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
+    ] } },
+    { use nesc_f16_aero_jacobian as k; KernelInfo { name: "nesc_f16_aero_jacobian", inputs: &[
+        argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("dy_dx", 9, 9, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
+    ] } },
+    { use nesc_f16_dxdot_du as k; KernelInfo { name: "nesc_f16_dxdot_du", inputs: &[
+        argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 3, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("dxdot_du", 12, 4, &k::DXDOT_DU_COLIND, &k::DXDOT_DU_ROW, &k::DXDOT_DU_ROW_LABELS, &[], &k::DXDOT_DU_COL_LABELS),
+    ] } },
+    { use nesc_f16_dxdot_dx as k; KernelInfo { name: "nesc_f16_dxdot_dx", inputs: &[
+        argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 3, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("dxdot_dx", 12, 12, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
+    ] } },
+    { use nesc_f16_force_moment as k; KernelInfo { name: "nesc_f16_force_moment", inputs: &[
+        argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 1, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("y", 6, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
+    ] } },
+    { use nesc_f16_fused as k; KernelInfo { name: "nesc_f16_fused", inputs: &[
+        argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 3, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("xdot", 12, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
+        argument("dxdot_dx", 12, 12, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
+        argument("dxdot_du", 12, 4, &k::DXDOT_DU_COLIND, &k::DXDOT_DU_ROW, &k::DXDOT_DU_ROW_LABELS, &[], &k::DXDOT_DU_COL_LABELS),
+    ] } },
+    { use nesc_f16_inertia as k; KernelInfo { name: "nesc_f16_inertia", inputs: &[
+        argument("x", 1, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("y", 10, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
+    ] } },
+    { use nesc_f16_inertia_jacobian as k; KernelInfo { name: "nesc_f16_inertia_jacobian", inputs: &[
+        argument("x", 1, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("dy_dx", 10, 1, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
+    ] } },
+    { use nesc_f16_prop as k; KernelInfo { name: "nesc_f16_prop", inputs: &[
+        argument("x", 3, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("y", 6, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
+    ] } },
+    { use nesc_f16_prop_jacobian as k; KernelInfo { name: "nesc_f16_prop_jacobian", inputs: &[
+        argument("x", 3, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("dy_dx", 6, 3, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
+    ] } },
+    { use nesc_f16_trim_steady as k; KernelInfo { name: "nesc_f16_trim_steady", inputs: &[
+        argument("z", 6, 1, &k::Z_COLIND, &k::Z_ROW, &k::Z_ROW_LABELS, &k::Z_ROW_UNITS, &[]),
+        argument("c", 5, 1, &k::C_COLIND, &k::C_ROW, &k::C_ROW_LABELS, &k::C_ROW_UNITS, &[]),
+        argument("p", 3, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("r", 6, 1, &k::R_COLIND, &k::R_ROW, &k::R_ROW_LABELS, &k::R_ROW_UNITS, &[]),
+        argument("dr_dz", 6, 6, &k::DR_DZ_COLIND, &k::DR_DZ_ROW, &k::DR_DZ_ROW_LABELS, &[], &k::DR_DZ_COL_LABELS),
+        argument("x_trim", 12, 1, &k::X_TRIM_COLIND, &k::X_TRIM_ROW, &k::X_TRIM_ROW_LABELS, &k::X_TRIM_ROW_UNITS, &[]),
+    ] } },
+    { use nesc_f16_wgs84_trim as k; KernelInfo { name: "nesc_f16_wgs84_trim", inputs: &[
+        argument("z", 3, 1, &k::Z_COLIND, &k::Z_ROW, &k::Z_ROW_LABELS, &k::Z_ROW_UNITS, &[]),
+        argument("c", 7, 1, &k::C_COLIND, &k::C_ROW, &k::C_ROW_LABELS, &k::C_ROW_UNITS, &[]),
+        argument("p", 2, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("r", 3, 1, &k::R_COLIND, &k::R_ROW, &k::R_ROW_LABELS, &k::R_ROW_UNITS, &[]),
+        argument("dr_dz", 3, 3, &k::DR_DZ_COLIND, &k::DR_DZ_ROW, &k::DR_DZ_ROW_LABELS, &[], &k::DR_DZ_COL_LABELS),
+        argument("x_trim", 13, 1, &k::X_TRIM_COLIND, &k::X_TRIM_ROW, &k::X_TRIM_ROW_LABELS, &k::X_TRIM_ROW_UNITS, &[]),
+    ] } },
+    { use nesc_f16_xdot as k; KernelInfo { name: "nesc_f16_xdot", inputs: &[
+        argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 3, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("xdot", 12, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
+    ] } },
+    { use rigid_body_dxdot_du as k; KernelInfo { name: "rigid_body_dxdot_du", inputs: &[
+        argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 6, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 6, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("dxdot_du", 12, 6, &k::DXDOT_DU_COLIND, &k::DXDOT_DU_ROW, &k::DXDOT_DU_ROW_LABELS, &[], &k::DXDOT_DU_COL_LABELS),
+    ] } },
+    { use rigid_body_dxdot_dx as k; KernelInfo { name: "rigid_body_dxdot_dx", inputs: &[
+        argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 6, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 6, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("dxdot_dx", 12, 12, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
+    ] } },
+    { use rigid_body_full_tensor_fused as k; KernelInfo { name: "rigid_body_full_tensor_fused", inputs: &[
+        argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 6, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 8, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("xdot", 12, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
+        argument("dxdot_dx", 12, 12, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
+        argument("dxdot_du", 12, 6, &k::DXDOT_DU_COLIND, &k::DXDOT_DU_ROW, &k::DXDOT_DU_ROW_LABELS, &[], &k::DXDOT_DU_COL_LABELS),
+    ] } },
+    { use rigid_body_full_tensor_xdot as k; KernelInfo { name: "rigid_body_full_tensor_xdot", inputs: &[
+        argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 6, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 8, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("xdot", 12, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
+    ] } },
+    { use rigid_body_fused as k; KernelInfo { name: "rigid_body_fused", inputs: &[
+        argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 6, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 6, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("xdot", 12, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
+        argument("dxdot_dx", 12, 12, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
+        argument("dxdot_du", 12, 6, &k::DXDOT_DU_COLIND, &k::DXDOT_DU_ROW, &k::DXDOT_DU_ROW_LABELS, &[], &k::DXDOT_DU_COL_LABELS),
+    ] } },
+    { use rigid_body_xdot as k; KernelInfo { name: "rigid_body_xdot", inputs: &[
+        argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 6, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 6, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("xdot", 12, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
+    ] } },
+    { use table_cl as k; KernelInfo { name: "table_cl", inputs: &[
+        argument("x", 2, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("y", 3, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
+    ] } },
+    { use table_cz0 as k; KernelInfo { name: "table_cz0", inputs: &[
+        argument("x", 1, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("y", 2, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
+    ] } },
+    { use table_dlda as k; KernelInfo { name: "table_dlda", inputs: &[
+        argument("x", 2, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("y", 3, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
+    ] } },
+    { use table_example as k; KernelInfo { name: "table_example", inputs: &[
+        argument("x", 6, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("y", 6, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
+    ] } },
+    { use table_example_gradient as k; KernelInfo { name: "table_example_gradient", inputs: &[
+        argument("x", 6, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("dcroll_dx", 6, 1, &k::DCROLL_DX_COLIND, &k::DCROLL_DX_ROW, &k::DCROLL_DX_ROW_LABELS, &[], &[]),
+    ] } },
+    { use table_example_jacobian as k; KernelInfo { name: "table_example_jacobian", inputs: &[
+        argument("x", 6, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("dy_dx", 6, 6, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
+    ] } },
+    { use table_temperature as k; KernelInfo { name: "table_temperature", inputs: &[
+        argument("x", 1, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("y", 2, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
+    ] } },
+    { use table_thrust as k; KernelInfo { name: "table_thrust", inputs: &[
+        argument("x", 3, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("y", 4, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
+    ] } },
+];
+
+/// Calls `$callback! { … }` once with every kernel of [`KERNELS`], in its order, as
+/// `name, name_batch, name_batch_portable, (inputs), (outputs);` with the names of the
+/// kernel's parameters: `rigid_body_xdot, rigid_body_xdot_batch,
+/// rigid_body_xdot_batch_portable, (x, u, p), (xdot);`. The functions are in the module
+/// `generated::name`, with its constants (`X_NNZ`, …). A callback matching
+/// `$($k:ident, $b:ident, $p:ident, ($($i:ident),*), ($($o:ident),*);)*` receives every
+/// kernel.
+#[macro_export]
+macro_rules! for_each_kernel {
+    ($callback:ident) => {
+        $callback! {
+            aircraft_air_data, aircraft_air_data_batch, aircraft_air_data_batch_portable, (x, u, p), (y);
+            aircraft_dxdot_du, aircraft_dxdot_du_batch, aircraft_dxdot_du_batch_portable, (x, u, p), (dxdot_du);
+            aircraft_dxdot_dx, aircraft_dxdot_dx_batch, aircraft_dxdot_dx_batch_portable, (x, u, p), (dxdot_dx);
+            aircraft_fused, aircraft_fused_batch, aircraft_fused_batch_portable, (x, u, p), (xdot, dxdot_dx, dxdot_du);
+            aircraft_trim, aircraft_trim_batch, aircraft_trim_batch_portable, (z, c, p), (r, dr_dz);
+            aircraft_trim_steady, aircraft_trim_steady_batch, aircraft_trim_steady_batch_portable, (z, c, p), (r, dr_dz, x_trim);
+            aircraft_xdot, aircraft_xdot_batch, aircraft_xdot_batch_portable, (x, u, p), (xdot);
+            brick_aero, brick_aero_batch, brick_aero_batch_portable, (x), (y);
+            brick_aero_jacobian, brick_aero_jacobian_batch, brick_aero_jacobian_batch_portable, (x), (dy_dx);
+            brick_force_moment, brick_force_moment_batch, brick_force_moment_batch_portable, (x, u, p), (y);
+            brick_force_moment_jacobian, brick_force_moment_jacobian_batch, brick_force_moment_jacobian_batch_portable, (x, u, p), (dy_dx);
+            brick_inertia, brick_inertia_batch, brick_inertia_batch_portable, (x), (y);
+            cannonball_aero, cannonball_aero_batch, cannonball_aero_batch_portable, (x), (y);
+            cannonball_force_moment, cannonball_force_moment_batch, cannonball_force_moment_batch_portable, (x, u, p), (y);
+            cannonball_force_moment_jacobian, cannonball_force_moment_jacobian_batch, cannonball_force_moment_jacobian_batch_portable, (x, u, p), (dy_dx);
+            cannonball_inertia, cannonball_inertia_batch, cannonball_inertia_batch_portable, (x), (y);
+            earth_rotating_sphere_fused, earth_rotating_sphere_fused_batch, earth_rotating_sphere_fused_batch_portable, (x, u, p), (xdot, dxdot_dx, dxdot_du);
+            earth_rotating_sphere_outputs, earth_rotating_sphere_outputs_batch, earth_rotating_sphere_outputs_batch_portable, (x, w), (y);
+            earth_rotating_sphere_xdot, earth_rotating_sphere_xdot_batch, earth_rotating_sphere_xdot_batch_portable, (x, u, p), (xdot);
+            earth_sphere_fused, earth_sphere_fused_batch, earth_sphere_fused_batch_portable, (x, u, p), (xdot, dxdot_dx, dxdot_du);
+            earth_sphere_outputs, earth_sphere_outputs_batch, earth_sphere_outputs_batch_portable, (x, w), (y);
+            earth_sphere_state_from_geodetic, earth_sphere_state_from_geodetic_batch, earth_sphere_state_from_geodetic_batch_portable, (g), (x);
+            earth_sphere_xdot, earth_sphere_xdot_batch, earth_sphere_xdot_batch_portable, (x, u, p), (xdot);
+            earth_wgs84_fused, earth_wgs84_fused_batch, earth_wgs84_fused_batch_portable, (x, u, p), (xdot, dxdot_dx, dxdot_du);
+            earth_wgs84_outputs, earth_wgs84_outputs_batch, earth_wgs84_outputs_batch_portable, (x, w), (y);
+            earth_wgs84_state_from_geodetic, earth_wgs84_state_from_geodetic_batch, earth_wgs84_state_from_geodetic_batch_portable, (g), (x);
+            earth_wgs84_xdot, earth_wgs84_xdot_batch, earth_wgs84_xdot_batch_portable, (x, u, p), (xdot);
+            f16_air_data, f16_air_data_batch, f16_air_data_batch_portable, (x, u, p), (y);
+            f16_dxdot_du, f16_dxdot_du_batch, f16_dxdot_du_batch_portable, (x, u, p), (dxdot_du);
+            f16_dxdot_dx, f16_dxdot_dx_batch, f16_dxdot_dx_batch_portable, (x, u, p), (dxdot_dx);
+            f16_fused, f16_fused_batch, f16_fused_batch_portable, (x, u, p), (xdot, dxdot_dx, dxdot_du);
+            f16_trim_steady, f16_trim_steady_batch, f16_trim_steady_batch_portable, (z, c, p), (r, dr_dz, x_trim);
+            f16_xdot, f16_xdot_batch, f16_xdot_batch_portable, (x, u, p), (xdot);
+            nesc_f16_aero, nesc_f16_aero_batch, nesc_f16_aero_batch_portable, (x), (y);
+            nesc_f16_aero_jacobian, nesc_f16_aero_jacobian_batch, nesc_f16_aero_jacobian_batch_portable, (x), (dy_dx);
+            nesc_f16_dxdot_du, nesc_f16_dxdot_du_batch, nesc_f16_dxdot_du_batch_portable, (x, u, p), (dxdot_du);
+            nesc_f16_dxdot_dx, nesc_f16_dxdot_dx_batch, nesc_f16_dxdot_dx_batch_portable, (x, u, p), (dxdot_dx);
+            nesc_f16_force_moment, nesc_f16_force_moment_batch, nesc_f16_force_moment_batch_portable, (x, u, p), (y);
+            nesc_f16_fused, nesc_f16_fused_batch, nesc_f16_fused_batch_portable, (x, u, p), (xdot, dxdot_dx, dxdot_du);
+            nesc_f16_inertia, nesc_f16_inertia_batch, nesc_f16_inertia_batch_portable, (x), (y);
+            nesc_f16_inertia_jacobian, nesc_f16_inertia_jacobian_batch, nesc_f16_inertia_jacobian_batch_portable, (x), (dy_dx);
+            nesc_f16_prop, nesc_f16_prop_batch, nesc_f16_prop_batch_portable, (x), (y);
+            nesc_f16_prop_jacobian, nesc_f16_prop_jacobian_batch, nesc_f16_prop_jacobian_batch_portable, (x), (dy_dx);
+            nesc_f16_trim_steady, nesc_f16_trim_steady_batch, nesc_f16_trim_steady_batch_portable, (z, c, p), (r, dr_dz, x_trim);
+            nesc_f16_wgs84_trim, nesc_f16_wgs84_trim_batch, nesc_f16_wgs84_trim_batch_portable, (z, c, p), (r, dr_dz, x_trim);
+            nesc_f16_xdot, nesc_f16_xdot_batch, nesc_f16_xdot_batch_portable, (x, u, p), (xdot);
+            rigid_body_dxdot_du, rigid_body_dxdot_du_batch, rigid_body_dxdot_du_batch_portable, (x, u, p), (dxdot_du);
+            rigid_body_dxdot_dx, rigid_body_dxdot_dx_batch, rigid_body_dxdot_dx_batch_portable, (x, u, p), (dxdot_dx);
+            rigid_body_full_tensor_fused, rigid_body_full_tensor_fused_batch, rigid_body_full_tensor_fused_batch_portable, (x, u, p), (xdot, dxdot_dx, dxdot_du);
+            rigid_body_full_tensor_xdot, rigid_body_full_tensor_xdot_batch, rigid_body_full_tensor_xdot_batch_portable, (x, u, p), (xdot);
+            rigid_body_fused, rigid_body_fused_batch, rigid_body_fused_batch_portable, (x, u, p), (xdot, dxdot_dx, dxdot_du);
+            rigid_body_xdot, rigid_body_xdot_batch, rigid_body_xdot_batch_portable, (x, u, p), (xdot);
+            table_cl, table_cl_batch, table_cl_batch_portable, (x), (y);
+            table_cz0, table_cz0_batch, table_cz0_batch_portable, (x), (y);
+            table_dlda, table_dlda_batch, table_dlda_batch_portable, (x), (y);
+            table_example, table_example_batch, table_example_batch_portable, (x), (y);
+            table_example_gradient, table_example_gradient_batch, table_example_gradient_batch_portable, (x), (dcroll_dx);
+            table_example_jacobian, table_example_jacobian_batch, table_example_jacobian_batch_portable, (x), (dy_dx);
+            table_temperature, table_temperature_batch, table_temperature_batch_portable, (x), (y);
+            table_thrust, table_thrust_batch, table_thrust_batch_portable, (x), (y);
+        }
+    };
+}
