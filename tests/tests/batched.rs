@@ -5,21 +5,30 @@
 //! `asin` the same code in both, the other functions per lane),
 //! so each lane must equal the scalar kernel at that point bit for bit (any
 //! NaN equals any NaN: packed and scalar instructions may propagate
-//! different NaN payloads). Checked for every kernel, in f64 × 4 lanes and
-//! f32 × 8 lanes, at 10,000 random points each, in both copies: `k_batch`
-//! (on this machine's AVX registers, `F64x4` and `F32x8`, when it has AVX2)
-//! and `k_batch_portable` (arrays, as on a CPU without). Lanes are drawn
-//! independently, so a batch mixes atmosphere layers (every aircraft kernel
-//! has their branches; the test asserts such mixed batches occur), table
-//! cells and the regions beyond both table edges; one batch in five has a
-//! NaN in one input of one lane, and the other lanes must still equal their
-//! scalar values.
+//! different NaN payloads). Checked for every kernel of the generated
+//! registry (`flightgen::generated::KERNELS`, called through
+//! `flightgen::for_each_kernel!`, so no kernel can be left out), in f64 × 4
+//! lanes and f32 × 8 lanes, at 10,000 random points each, in both copies:
+//! `k_batch` (on this machine's AVX registers, `F64x4` and `F32x8`, when it
+//! has AVX2) and `k_batch_portable` (arrays, as on a CPU without). Lanes are
+//! drawn independently, so a batch mixes atmosphere layers (every aircraft
+//! kernel has their branches; the test asserts such mixed batches occur),
+//! table cells and the regions beyond both table edges; one batch in five
+//! has a NaN in one input of one lane, and the other lanes must still equal
+//! their scalar values.
+//!
+//! Each kernel is monomorphized once per float type and lane count, behind
+//! a function pointer that takes its arrays as slices; one driver,
+//! [`check`], runs every kernel.
 
 use core::array::from_fn;
 
 use flightgen::aircraft::Aircraft;
-use flightgen::generated as g;
-use flightgen::layout::AIRCRAFT_PARAM_LEN;
+use flightgen::generated::{ArgumentInfo, KernelInfo, KERNELS};
+use flightgen::layout::{
+    state_index, AIRCRAFT_PARAM_LEN, AIRCRAFT_PARAM_NAMES, CONTROL_NAMES, STATE_NAMES,
+};
+use flightgen::Real;
 use flightgen_tests::repo_root;
 use flightgen_tests::sample::{aircraft_point, perturbed_aircraft};
 
@@ -28,6 +37,56 @@ const POINTS: usize = 10_000;
 
 /// Every input of one point, in argument order.
 type Point = Vec<Vec<f64>>;
+
+/// A scalar kernel with its arrays as slices (each of its array's length).
+type Scalar<T> = fn(&[&[T]], &mut [&mut [T]]);
+/// A batched kernel with its arrays as slices.
+type Batched<T, const N: usize> = fn(&[&[[T; N]]], &mut [&mut [[T; N]]]);
+
+/// One kernel and its two batched copies.
+struct Twins<T, const N: usize> {
+    name: &'static str,
+    scalar: Scalar<T>,
+    batch: Batched<T, N>,
+    portable: Batched<T, N>,
+}
+
+/// `twins::<T, N>()`: every kernel of `for_each_kernel!`, in its order.
+macro_rules! twins {
+    ($($kernel:ident, $batch:ident, $portable:ident, ($($input:ident),*), ($($output:ident),*);)*) => {
+        fn twins<T: Real, const N: usize>() -> Vec<Twins<T, N>> {
+            vec![$(Twins {
+                name: stringify!($kernel),
+                scalar: |inputs, outputs| {
+                    let [$($input),*] = inputs else { panic!("{} inputs", inputs.len()) };
+                    let [$($output),*] = outputs else { panic!("{} outputs", outputs.len()) };
+                    flightgen::generated::$kernel::$kernel(
+                        $((*$input).try_into().expect("input length")),*,
+                        $((&mut **$output).try_into().expect("output length")),*
+                    );
+                },
+                batch: |inputs, outputs| {
+                    let [$($input),*] = inputs else { panic!("{} inputs", inputs.len()) };
+                    let [$($output),*] = outputs else { panic!("{} outputs", outputs.len()) };
+                    flightgen::generated::$kernel::$batch(
+                        $((*$input).try_into().expect("input length")),*,
+                        $((&mut **$output).try_into().expect("output length")),*
+                    );
+                },
+                portable: |inputs, outputs| {
+                    let [$($input),*] = inputs else { panic!("{} inputs", inputs.len()) };
+                    let [$($output),*] = outputs else { panic!("{} outputs", outputs.len()) };
+                    flightgen::generated::$kernel::$portable(
+                        $((*$input).try_into().expect("input length")),*,
+                        $((&mut **$output).try_into().expect("output length")),*
+                    );
+                },
+            }),*]
+        }
+    };
+}
+
+flightgen::for_each_kernel!(twins);
 
 fn b747() -> [f64; AIRCRAFT_PARAM_LEN] {
     Aircraft::load(repo_root().join("core/aircraft/b747.toml"))
@@ -61,11 +120,11 @@ fn trim(rng: &mut fastrand::Rng, base: &[f64; AIRCRAFT_PARAM_LEN]) -> Point {
 /// magnitude and both signs, or, one time in four, a small integer (table
 /// breakpoints are often integers: points exactly on a breakpoint). Values
 /// are not physical; the property checked does not need them to be.
-fn generic(rng: &mut fastrand::Rng, sizes: &[usize]) -> Point {
-    sizes
+fn generic(rng: &mut fastrand::Rng, inputs: &[ArgumentInfo]) -> Point {
+    inputs
         .iter()
-        .map(|&n| {
-            (0..n)
+        .map(|input| {
+            (0..input.nnz())
                 .map(|_| {
                     if rng.u8(0..4) == 0 {
                         f64::from(rng.i32(-40..=60))
@@ -79,7 +138,7 @@ fn generic(rng: &mut fastrand::Rng, sizes: &[usize]) -> Point {
 }
 
 /// Whether a scalar and a lane agree: the same bits, or both NaN.
-fn same<T: flightgen::Real>(lane: T, scalar: T) -> bool {
+fn same<T: Real>(lane: T, scalar: T) -> bool {
     (lane.is_nan() && scalar.is_nan())
         || lane.to_f64() == scalar.to_f64() && lane.is_sign_negative() == scalar.is_sign_negative()
 }
@@ -95,148 +154,211 @@ fn layer(h: f64) -> u8 {
     }
 }
 
-/// Checks `$kernel_batch::<$t, $n>` against `$kernel::<$t>` at [`POINTS`]
-/// points from `$sample`; returns the number of batches whose lanes took
-/// different atmosphere layers (per `$layer_of`, a function of a point).
-macro_rules! check {
-    ($t:ty, $n:literal, $kernel:ident, $batch:ident, $portable:ident, $sample:expr, $layer_of:expr,
-     ($($input:ident),+), ($($output:ident),+)) => {{
-        use g::$kernel as k;
-        let mut rng = fastrand::Rng::with_seed(0xBA7C4 ^ stringify!($kernel).len() as u64);
-        let sample = $sample;
-        let layer_of = $layer_of;
-        let mut mixed = 0;
-        for batch in 0..POINTS / $n {
-            let mut points: [Point; $n] = from_fn(|_| sample(&mut rng));
-            let layers: Vec<Option<u8>> = points.iter().map(|p| layer_of(p)).collect();
-            if layers[0].is_some() && layers.iter().any(|l| *l != layers[0]) {
-                mixed += 1;
+/// Whether `kernel`'s inputs are exactly `names`, each labelled `labels`
+/// (`None`: any labels).
+fn inputs_are(kernel: &KernelInfo, inputs: &[(&str, Option<&[&str]>)]) -> bool {
+    kernel.inputs.len() == inputs.len()
+        && kernel
+            .inputs
+            .iter()
+            .zip(inputs)
+            .all(|(input, (name, labels))| {
+                input.name == *name && labels.is_none_or(|labels| input.row_labels == labels)
+            })
+}
+
+/// Which generator a kernel's points come from, chosen by its inputs'
+/// names and labels.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Generator {
+    /// [`aircraft`]: inputs `x`, `u`, `p` labelled as the aircraft's state,
+    /// controls and parameters.
+    Aircraft,
+    /// [`trim`]: inputs `z` = (α, δe, δT), `c` = (V, h, γ), and the aircraft's `p`.
+    Trim,
+    /// [`generic`]: every other kernel.
+    Generic,
+}
+
+fn generator(kernel: &KernelInfo) -> Generator {
+    let aircraft_params = Some(&AIRCRAFT_PARAM_NAMES[..]);
+    if inputs_are(
+        kernel,
+        &[
+            ("x", Some(&STATE_NAMES)),
+            ("u", Some(&CONTROL_NAMES)),
+            ("p", aircraft_params),
+        ],
+    ) {
+        Generator::Aircraft
+    } else if inputs_are(
+        kernel,
+        &[
+            ("z", Some(&["alpha", "de", "dt"])),
+            ("c", Some(&["V", "h", "gamma"])),
+            ("p", aircraft_params),
+        ],
+    ) {
+        Generator::Trim
+    } else {
+        Generator::Generic
+    }
+}
+
+/// Checks `twins` (the kernel `info`) at [`POINTS`] points from `sample`;
+/// returns the number of batches whose lanes took different atmosphere
+/// layers (per `layer_of`, a function of a point).
+fn check<T: Real, const N: usize>(
+    twins: &Twins<T, N>,
+    info: &KernelInfo,
+    sample: &dyn Fn(&mut fastrand::Rng) -> Point,
+    layer_of: &dyn Fn(&Point) -> Option<u8>,
+) -> usize {
+    let name = twins.name;
+    let what = format!("{name} ({}×{N})", core::any::type_name::<T>());
+    let mut rng = fastrand::Rng::with_seed(0xBA7C4 ^ name.len() as u64);
+    let mut mixed = 0;
+    let zero_lanes = |outputs: &[ArgumentInfo]| -> Vec<Vec<[T; N]>> {
+        outputs
+            .iter()
+            .map(|output| vec![[T::zero(); N]; output.nnz()])
+            .collect()
+    };
+    let (mut batched, mut portable) = (zero_lanes(info.outputs), zero_lanes(info.outputs));
+    let mut scalar: Vec<Vec<T>> = info
+        .outputs
+        .iter()
+        .map(|output| vec![T::zero(); output.nnz()])
+        .collect();
+    for batch in 0..POINTS / N {
+        let mut points: [Point; N] = from_fn(|_| sample(&mut rng));
+        let layers: Vec<Option<u8>> = points.iter().map(layer_of).collect();
+        if layers[0].is_some() && layers.iter().any(|l| *l != layers[0]) {
+            mixed += 1;
+        }
+        if batch % 5 == 4 {
+            let lane = rng.usize(0..N);
+            let arg = rng.usize(0..points[lane].len());
+            if !points[lane][arg].is_empty() {
+                let nz = rng.usize(0..points[lane][arg].len());
+                points[lane][arg][nz] = f64::NAN;
             }
-            if batch % 5 == 4 {
-                let lane = rng.usize(0..$n);
-                let arg = rng.usize(0..points[lane].len());
-                if !points[lane][arg].is_empty() {
-                    let nz = rng.usize(0..points[lane][arg].len());
-                    points[lane][arg][nz] = f64::NAN;
-                }
-            }
-            let mut arg = 0;
-            $(
-                let a = arg;
-                let $input: [[$t; $n]; _] =
-                    from_fn(|i| from_fn(|lane| points[lane][a][i] as $t));
-                arg += 1;
-            )+
-            let _ = arg;
-            $(let mut $output: [[$t; $n]; _] = from_fn(|_| [0.0; $n]);)+
-            k::$batch($(&$input),+, $(&mut $output),+);
-            let batched: Vec<Vec<[$t; $n]>> = vec![$($output.to_vec()),+];
-            k::$portable($(&$input),+, $(&mut $output),+);
-            let portable: Vec<Vec<[$t; $n]>> = vec![$($output.to_vec()),+];
-            for lane in 0..$n {
-                $(let $input: [$t; _] = from_fn(|i| $input[i][lane]);)+
-                $(let mut $output: [$t; _] = from_fn(|_| 0.0);)+
-                k::$kernel($(&$input),+, $(&mut $output),+);
-                let scalar: Vec<Vec<$t>> = vec![$($output.to_vec()),+];
-                for (o, ((lanes, portable), values)) in batched.iter().zip(&portable).zip(&scalar).enumerate() {
-                    for (i, ((lanes, portable), &value)) in lanes.iter().zip(portable).zip(values).enumerate() {
-                        assert!(
-                            same(lanes[lane], portable[lane]),
-                            "{} ({}×{}): output {o}[{i}] lane {lane}: dispatched {:e}, portable {:e}, point {:?}",
-                            stringify!($kernel), stringify!($t), $n, lanes[lane], portable[lane], points[lane]
-                        );
-                        assert!(
-                            same(lanes[lane], value),
-                            "{} ({}×{}): output {o}[{i}] lane {lane}: batched {:e}, scalar {:e}, point {:?}",
-                            stringify!($kernel), stringify!($t), $n, lanes[lane], value, points[lane]
-                        );
-                    }
+        }
+        let inputs: Vec<Vec<[T; N]>> = (0..info.inputs.len())
+            .map(|a| {
+                (0..info.inputs[a].nnz())
+                    .map(|i| from_fn(|lane| T::literal(points[lane][a][i])))
+                    .collect()
+            })
+            .collect();
+        let input_slices: Vec<&[[T; N]]> = inputs.iter().map(Vec::as_slice).collect();
+        for (outputs, kernel) in [(&mut batched, twins.batch), (&mut portable, twins.portable)] {
+            let mut output_slices: Vec<&mut [[T; N]]> =
+                outputs.iter_mut().map(Vec::as_mut_slice).collect();
+            kernel(&input_slices, &mut output_slices);
+        }
+        for lane in 0..N {
+            let lane_inputs: Vec<Vec<T>> = inputs
+                .iter()
+                .map(|input| input.iter().map(|lanes| lanes[lane]).collect())
+                .collect();
+            let lane_slices: Vec<&[T]> = lane_inputs.iter().map(Vec::as_slice).collect();
+            let mut output_slices: Vec<&mut [T]> =
+                scalar.iter_mut().map(Vec::as_mut_slice).collect();
+            (twins.scalar)(&lane_slices, &mut output_slices);
+            for (o, ((lanes, portable), values)) in
+                batched.iter().zip(&portable).zip(&scalar).enumerate()
+            {
+                let output = info.outputs[o].name;
+                for (i, ((lanes, portable), &value)) in
+                    lanes.iter().zip(portable).zip(values).enumerate()
+                {
+                    assert!(
+                        same(lanes[lane], portable[lane]),
+                        "{what}: {output}[{i}] lane {lane}: dispatched {:e}, portable {:e}, point {:?}",
+                        lanes[lane].to_f64().unwrap_or(f64::NAN),
+                        portable[lane].to_f64().unwrap_or(f64::NAN),
+                        points[lane]
+                    );
+                    assert!(
+                        same(lanes[lane], value),
+                        "{what}: {output}[{i}] lane {lane}: batched {:e}, scalar {:e}, point {:?}",
+                        lanes[lane].to_f64().unwrap_or(f64::NAN),
+                        value.to_f64().unwrap_or(f64::NAN),
+                        points[lane]
+                    );
                 }
             }
         }
-        mixed
-    }};
-}
-
-/// The kernels checked at [`generic`] points, each with its inputs' sizes.
-macro_rules! generic_kernels {
-    ($t:ty, $n:literal, $none:ident; $($kernel:ident, $batch:ident, $portable:ident, ($($input:ident: $size:ident),+), ($($output:ident),+);)+) => {
-        $(
-            {
-                use g::$kernel as k;
-                let sizes = [$(k::$size),+];
-                check!($t, $n, $kernel, $batch, $portable, |rng: &mut fastrand::Rng| generic(rng, &sizes),
-                    $none, ($($input),+), ($($output),+));
-            }
-        )+
-    };
+    }
+    mixed
 }
 
 /// Every kernel in one float type and lane count; returns the number of
-/// batches of aircraft kernels that mixed atmosphere layers.
-macro_rules! every_kernel {
-    ($t:ty, $n:literal) => {{
-        let base = b747();
-        let air = |rng: &mut fastrand::Rng| aircraft(rng, &base);
-        let altitude = |p: &Point| Some(layer(-p[0][11]));
-        let none = |_: &Point| None;
-        let mut mixed = 0;
-        mixed += check!($t, $n, aircraft_xdot, aircraft_xdot_batch, aircraft_xdot_batch_portable, air, altitude, (x, u, p), (xdot));
-        mixed += check!($t, $n, aircraft_dxdot_dx, aircraft_dxdot_dx_batch, aircraft_dxdot_dx_batch_portable, air, altitude, (x, u, p), (dxdot_dx));
-        mixed += check!($t, $n, aircraft_dxdot_du, aircraft_dxdot_du_batch, aircraft_dxdot_du_batch_portable, air, altitude, (x, u, p), (dxdot_du));
-        mixed += check!($t, $n, aircraft_fused, aircraft_fused_batch, aircraft_fused_batch_portable, air, altitude, (x, u, p), (xdot, dxdot_dx, dxdot_du));
-        mixed += check!($t, $n, aircraft_air_data, aircraft_air_data_batch, aircraft_air_data_batch_portable, air, altitude, (x, u, p), (y));
-        mixed += check!($t, $n, aircraft_trim, aircraft_trim_batch, aircraft_trim_batch_portable,
-            |rng: &mut fastrand::Rng| trim(rng, &base), |p: &Point| Some(layer(p[1][1])),
-            (z, c, p), (r, dr_dz));
-        generic_kernels! { $t, $n, none;
-            rigid_body_xdot, rigid_body_xdot_batch, rigid_body_xdot_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot);
-            rigid_body_dxdot_dx, rigid_body_dxdot_dx_batch, rigid_body_dxdot_dx_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (dxdot_dx);
-            rigid_body_dxdot_du, rigid_body_dxdot_du_batch, rigid_body_dxdot_du_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (dxdot_du);
-            rigid_body_fused, rigid_body_fused_batch, rigid_body_fused_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot, dxdot_dx, dxdot_du);
-            rigid_body_full_tensor_xdot, rigid_body_full_tensor_xdot_batch, rigid_body_full_tensor_xdot_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot);
-            rigid_body_full_tensor_fused, rigid_body_full_tensor_fused_batch, rigid_body_full_tensor_fused_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot, dxdot_dx, dxdot_du);
-            earth_sphere_xdot, earth_sphere_xdot_batch, earth_sphere_xdot_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot);
-            earth_sphere_fused, earth_sphere_fused_batch, earth_sphere_fused_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot, dxdot_dx, dxdot_du);
-            earth_rotating_sphere_xdot, earth_rotating_sphere_xdot_batch, earth_rotating_sphere_xdot_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot);
-            earth_rotating_sphere_fused, earth_rotating_sphere_fused_batch, earth_rotating_sphere_fused_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot, dxdot_dx, dxdot_du);
-            earth_wgs84_xdot, earth_wgs84_xdot_batch, earth_wgs84_xdot_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot);
-            earth_wgs84_fused, earth_wgs84_fused_batch, earth_wgs84_fused_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot, dxdot_dx, dxdot_du);
-            earth_sphere_outputs, earth_sphere_outputs_batch, earth_sphere_outputs_batch_portable, (x: X_NNZ, w: W_NNZ), (y);
-            earth_rotating_sphere_outputs, earth_rotating_sphere_outputs_batch, earth_rotating_sphere_outputs_batch_portable, (x: X_NNZ, w: W_NNZ), (y);
-            earth_wgs84_outputs, earth_wgs84_outputs_batch, earth_wgs84_outputs_batch_portable, (x: X_NNZ, w: W_NNZ), (y);
-            earth_sphere_state_from_geodetic, earth_sphere_state_from_geodetic_batch, earth_sphere_state_from_geodetic_batch_portable, (g: G_NNZ), (x);
-            earth_wgs84_state_from_geodetic, earth_wgs84_state_from_geodetic_batch, earth_wgs84_state_from_geodetic_batch_portable, (g: G_NNZ), (x);
-            f16_xdot, f16_xdot_batch, f16_xdot_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot);
-            f16_dxdot_dx, f16_dxdot_dx_batch, f16_dxdot_dx_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (dxdot_dx);
-            f16_dxdot_du, f16_dxdot_du_batch, f16_dxdot_du_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (dxdot_du);
-            f16_fused, f16_fused_batch, f16_fused_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot, dxdot_dx, dxdot_du);
-            f16_air_data, f16_air_data_batch, f16_air_data_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (y);
-            nesc_f16_xdot, nesc_f16_xdot_batch, nesc_f16_xdot_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot);
-            nesc_f16_dxdot_dx, nesc_f16_dxdot_dx_batch, nesc_f16_dxdot_dx_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (dxdot_dx);
-            nesc_f16_dxdot_du, nesc_f16_dxdot_du_batch, nesc_f16_dxdot_du_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (dxdot_du);
-            nesc_f16_fused, nesc_f16_fused_batch, nesc_f16_fused_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (xdot, dxdot_dx, dxdot_du);
-            nesc_f16_force_moment, nesc_f16_force_moment_batch, nesc_f16_force_moment_batch_portable, (x: X_NNZ, u: U_NNZ, p: P_NNZ), (y);
-            aircraft_trim_steady, aircraft_trim_steady_batch, aircraft_trim_steady_batch_portable, (z: Z_NNZ, c: C_NNZ, p: P_NNZ), (r, dr_dz, x_trim);
-            f16_trim_steady, f16_trim_steady_batch, f16_trim_steady_batch_portable, (z: Z_NNZ, c: C_NNZ, p: P_NNZ), (r, dr_dz, x_trim);
-            nesc_f16_trim_steady, nesc_f16_trim_steady_batch, nesc_f16_trim_steady_batch_portable, (z: Z_NNZ, c: C_NNZ, p: P_NNZ), (r, dr_dz, x_trim);
-            nesc_f16_wgs84_trim, nesc_f16_wgs84_trim_batch, nesc_f16_wgs84_trim_batch_portable, (z: Z_NNZ, c: C_NNZ, p: P_NNZ), (r, dr_dz, x_trim);
-            table_cz0, table_cz0_batch, table_cz0_batch_portable, (x: X_NNZ), (y);
-            table_dlda, table_dlda_batch, table_dlda_batch_portable, (x: X_NNZ), (y);
-            table_cl, table_cl_batch, table_cl_batch_portable, (x: X_NNZ), (y);
-            table_temperature, table_temperature_batch, table_temperature_batch_portable, (x: X_NNZ), (y);
-            table_thrust, table_thrust_batch, table_thrust_batch_portable, (x: X_NNZ), (y);
-            table_example, table_example_batch, table_example_batch_portable, (x: X_NNZ), (y);
-            table_example_jacobian, table_example_jacobian_batch, table_example_jacobian_batch_portable, (x: X_NNZ), (dy_dx);
-            table_example_gradient, table_example_gradient_batch, table_example_gradient_batch_portable, (x: X_NNZ), (dcroll_dx);
-        }
-        mixed
-    }};
+/// batches of aircraft kernels that mixed atmosphere layers, and the
+/// kernels checked with each generator.
+fn every_kernel<T: Real, const N: usize>() -> (usize, Vec<(&'static str, Generator)>) {
+    let twins = twins::<T, N>();
+    let names: Vec<&str> = twins.iter().map(|twins| twins.name).collect();
+    let registry: Vec<&str> = KERNELS.iter().map(|kernel| kernel.name).collect();
+    assert_eq!(
+        names, registry,
+        "for_each_kernel! and KERNELS list different kernels"
+    );
+    let base = b747();
+    let mut mixed = 0;
+    let mut checked = Vec::new();
+    for (twins, info) in twins.iter().zip(KERNELS) {
+        let generator = generator(info);
+        mixed += match generator {
+            Generator::Aircraft => check(twins, info, &|rng| aircraft(rng, &base), &|p| {
+                Some(layer(-p[0][state_index::Z_D]))
+            }),
+            Generator::Trim => check(twins, info, &|rng| trim(rng, &base), &|p| {
+                Some(layer(p[1][1]))
+            }),
+            Generator::Generic => check(twins, info, &|rng| generic(rng, info.inputs), &|_| None),
+        };
+        checked.push((info.name, generator));
+    }
+    (mixed, checked)
+}
+
+/// The aircraft generators are used where the hand list used them before
+/// (the five aircraft kernels and the trim), and every kernel is checked.
+fn assert_coverage(checked: &[(&str, Generator)]) {
+    assert_eq!(checked.len(), KERNELS.len());
+    let with = |generator| -> Vec<&str> {
+        checked
+            .iter()
+            .filter(|(_, g)| *g == generator)
+            .map(|(name, _)| *name)
+            .collect()
+    };
+    assert_eq!(
+        with(Generator::Aircraft),
+        [
+            "aircraft_air_data",
+            "aircraft_dxdot_du",
+            "aircraft_dxdot_dx",
+            "aircraft_fused",
+            "aircraft_xdot"
+        ]
+    );
+    assert_eq!(with(Generator::Trim), ["aircraft_trim"]);
+    println!(
+        "{} kernels checked against their batched twins ({} at aircraft points, {} at trim points, {} at generic points)",
+        checked.len(),
+        with(Generator::Aircraft).len(),
+        with(Generator::Trim).len(),
+        with(Generator::Generic).len()
+    );
 }
 
 #[test]
 fn every_lane_is_the_scalar_kernel_f64() {
-    let mixed = every_kernel!(f64, 4);
+    let (mixed, checked) = every_kernel::<f64, 4>();
+    assert_coverage(&checked);
     assert!(
         mixed > 1_000,
         "only {mixed} batches mixed atmosphere layers"
@@ -245,7 +367,8 @@ fn every_lane_is_the_scalar_kernel_f64() {
 
 #[test]
 fn every_lane_is_the_scalar_kernel_f32() {
-    let mixed = every_kernel!(f32, 8);
+    let (mixed, checked) = every_kernel::<f32, 8>();
+    assert_coverage(&checked);
     assert!(
         mixed > 1_000,
         "only {mixed} batches mixed atmosphere layers"
