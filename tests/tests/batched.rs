@@ -154,17 +154,14 @@ fn layer(h: f64) -> u8 {
     }
 }
 
-/// Whether `kernel`'s inputs are exactly `names`, each labelled `labels`
-/// (`None`: any labels).
-fn inputs_are(kernel: &KernelInfo, inputs: &[(&str, Option<&[&str]>)]) -> bool {
+/// Whether `kernel`'s inputs are exactly `inputs`: names and row labels.
+fn inputs_are(kernel: &KernelInfo, inputs: &[(&str, &[&str])]) -> bool {
     kernel.inputs.len() == inputs.len()
         && kernel
             .inputs
             .iter()
             .zip(inputs)
-            .all(|(input, (name, labels))| {
-                input.name == *name && labels.is_none_or(|labels| input.row_labels == labels)
-            })
+            .all(|(input, (name, labels))| input.name == *name && input.row_labels == *labels)
 }
 
 /// Which generator a kernel's points come from, chosen by its inputs'
@@ -181,12 +178,12 @@ enum Generator {
 }
 
 fn generator(kernel: &KernelInfo) -> Generator {
-    let aircraft_params = Some(&AIRCRAFT_PARAM_NAMES[..]);
+    let aircraft_params = &AIRCRAFT_PARAM_NAMES[..];
     if inputs_are(
         kernel,
         &[
-            ("x", Some(&STATE_NAMES)),
-            ("u", Some(&CONTROL_NAMES)),
+            ("x", &STATE_NAMES),
+            ("u", &CONTROL_NAMES),
             ("p", aircraft_params),
         ],
     ) {
@@ -194,8 +191,8 @@ fn generator(kernel: &KernelInfo) -> Generator {
     } else if inputs_are(
         kernel,
         &[
-            ("z", Some(&["alpha", "de", "dt"])),
-            ("c", Some(&["V", "h", "gamma"])),
+            ("z", &["alpha", "de", "dt"]),
+            ("c", &["V", "h", "gamma"]),
             ("p", aircraft_params),
         ],
     ) {
