@@ -230,7 +230,8 @@ pub fn eigenvalues(a: &Matrix4<f64>) -> [Complex<f64>; 4] {
 /// `M · adj(M) = det(M) I = 0` every column of the adjugate lies in its null
 /// space. The column with the largest norm is taken: it is the one least
 /// spoiled by rounding in λ. Sixteen cofactors from twelve 2×2 minors, no
-/// iteration; only a repeated eigenvalue falls back to an SVD.
+/// iteration, in real arithmetic for a real λ (a quarter of the work of the
+/// complex products); only a repeated eigenvalue falls back to an SVD.
 ///
 /// A non-finite `a` or `lambda` gives a shape of NaNs.
 pub fn mode_shape(a: &Matrix4<f64>, lambda: Complex<f64>) -> ModeShape {
@@ -242,22 +243,56 @@ pub fn mode_shape(a: &Matrix4<f64>, lambda: Complex<f64>) -> ModeShape {
             phase_deg: [f64::NAN; 4],
         };
     }
+    let raw = if lambda.im == 0.0 {
+        let d = core::array::from_fn(|i| a[(i, i)] - lambda.re);
+        largest_column(real_adjugate_columns(a, d)).map(|x| Complex::new(x, 0.0))
+    } else {
+        let d = core::array::from_fn(|i| Complex::new(a[(i, i)], 0.0) - lambda);
+        largest_column(complex_adjugate_columns(a, d))
+    };
+    // A repeated eigenvalue leaves M with rank 2 or less and the adjugate
+    // (nearly) zero; the null space is then taken from the SVD instead.
+    let scale = shifted_norm(a, lambda).max(f64::MIN_POSITIVE);
+    let raw_norm = raw.iter().map(|c| c.norm_sqr()).sum::<f64>().sqrt();
+    if raw_norm > 1e-12 * scale.powi(3) {
+        normalised_shape(raw, lambda.im == 0.0)
+    } else {
+        normalised_shape(smallest_singular_vector(a, lambda), false)
+    }
+}
+
+/// ‖A − λI‖ (Frobenius), without forming the complex matrix.
+fn shifted_norm(a: &Matrix4<f64>, lambda: Complex<f64>) -> f64 {
+    let mut sum = 0.0;
+    for j in 0..4 {
+        for i in 0..4 {
+            sum += if i == j {
+                (Complex::new(a[(i, i)], 0.0) - lambda).norm_sqr()
+            } else {
+                a[(i, j)] * a[(i, j)]
+            };
+        }
+    }
+    sum.sqrt()
+}
+
+/// The right singular vector of A − λI for its smallest singular value.
+fn smallest_singular_vector(a: &Matrix4<f64>, lambda: Complex<f64>) -> [Complex<f64>; 4] {
     let mut shifted: Matrix4<Complex<f64>> = a.map(|entry| Complex::new(entry, 0.0));
     for i in 0..4 {
         shifted[(i, i)] -= lambda;
     }
-    let mut raw = largest_adjugate_column(a, lambda);
-    // A repeated eigenvalue leaves M with rank 2 or less and the adjugate
-    // (nearly) zero; the null space is then taken from the SVD instead.
-    let scale = shifted.norm().max(f64::MIN_POSITIVE);
-    let adjugate_is_usable = raw.norm() > 1e-12 * scale.powi(3);
-    if !adjugate_is_usable {
-        let svd = shifted.svd(false, true);
-        let smallest = svd.singular_values.imin();
-        // Rows of Vᴴ are the conjugated right singular vectors.
-        let v_t = svd.v_t.unwrap_or_else(Matrix4::identity);
-        raw = v_t.row(smallest).transpose().map(|c| c.conj());
-    }
+    let svd = shifted.svd(false, true);
+    let smallest = svd.singular_values.imin();
+    // Rows of Vᴴ are the conjugated right singular vectors.
+    let v_t = svd.v_t.unwrap_or_else(Matrix4::identity);
+    core::array::from_fn(|i| v_t[(smallest, i)].conj())
+}
+
+/// The shape of eigenvector `raw`: divided by its largest component (which
+/// becomes exactly 1), with magnitudes and phases. For a `real` vector the
+/// phases are 0° or 180° without an `atan2`.
+fn normalised_shape(raw: [Complex<f64>; 4], real: bool) -> ModeShape {
     let largest = (0..4).fold(0, |best, i| {
         if raw[i].norm_sqr() > raw[best].norm_sqr() {
             i
@@ -265,13 +300,29 @@ pub fn mode_shape(a: &Matrix4<f64>, lambda: Complex<f64>) -> ModeShape {
             best
         }
     });
-    let vector = raw / raw[largest];
+    let inverse = raw[largest].inv();
+    let vector: [Complex<f64>; 4] = core::array::from_fn(|i| {
+        if i == largest {
+            Complex::new(1.0, 0.0)
+        } else if real {
+            Complex::new(raw[i].re / raw[largest].re, 0.0)
+        } else {
+            raw[i] * inverse
+        }
+    });
     ModeShape {
-        vector,
-        magnitude: core::array::from_fn(|i| vector[i].norm()),
+        vector: Vector4::from(vector),
+        // No overflow to fear: every component is at most 1 in magnitude.
+        magnitude: core::array::from_fn(|i| vector[i].norm_sqr().sqrt()),
         phase_deg: core::array::from_fn(|i| {
             if i == largest {
                 0.0
+            } else if real {
+                if vector[i].re < 0.0 {
+                    180.0
+                } else {
+                    0.0
+                }
             } else {
                 vector[i].arg().to_degrees()
             }
@@ -279,76 +330,104 @@ pub fn mode_shape(a: &Matrix4<f64>, lambda: Complex<f64>) -> ModeShape {
     }
 }
 
-/// The column of adj(A − λI) with the largest norm. Column j of the
-/// adjugate holds the cofactors of row j of A − λI.
-fn largest_adjugate_column(a: &Matrix4<f64>, lambda: Complex<f64>) -> Vector4<Complex<f64>> {
-    let columns = shifted_adjugate_columns(a, lambda);
+/// The column of adj(A − λI) with the largest norm.
+fn largest_column<T: Entry>(columns: [[T; 4]; 4]) -> [T; 4] {
+    let norm = |column: &[T; 4]| column.iter().map(|&x| x.magnitude_squared()).sum::<f64>();
     let mut best = columns[0];
-    let mut best_norm = best.norm_squared();
+    let mut best_norm = norm(&best);
     for column in &columns[1..] {
-        let norm = column.norm_squared();
-        if norm > best_norm {
-            best_norm = norm;
+        let column_norm = norm(column);
+        if column_norm > best_norm {
+            best_norm = column_norm;
             best = *column;
         }
     }
     best
 }
 
-/// The four columns of adj(A − λI), column j the cofactors of row j.
-///
-/// The sixteen 3×3 cofactors are expanded along the twelve 2×2 minors of
-/// rows (0, 1) and rows (2, 3) (Laplace), each minor computed once; and
-/// since A is real, only the diagonal of A − λI is complex, so a product
-/// with an off-diagonal entry is a real scaling (two multiplications, not a
-/// complex product's four and two additions), and two of the minors are real.
-fn shifted_adjugate_columns(a: &Matrix4<f64>, lambda: Complex<f64>) -> [Vector4<Complex<f64>>; 4] {
-    let r = |i: usize, j: usize| a[(i, j)];
-    let d = |i: usize| Complex::new(a[(i, i)], 0.0) - lambda;
-    let (d0, d1, d2, d3) = (d(0), d(1), d(2), d(3));
-    // s_ab: rows (0, 1), columns (a, b): m_0a m_1b − m_1a m_0b.
-    let s01 = d0 * d1 - r(1, 0) * r(0, 1);
-    let s02 = d0 * r(1, 2) - r(1, 0) * r(0, 2);
-    let s03 = d0 * r(1, 3) - r(1, 0) * r(0, 3);
-    let s12 = r(0, 1) * r(1, 2) - d1 * r(0, 2);
-    let s13 = r(0, 1) * r(1, 3) - d1 * r(0, 3);
-    let s23 = r(0, 2) * r(1, 3) - r(1, 2) * r(0, 3);
-    // c_ab: rows (2, 3), columns (a, b): m_2a m_3b − m_3a m_2b.
-    let c01 = r(2, 0) * r(3, 1) - r(3, 0) * r(2, 1);
-    let c02 = r(2, 0) * r(3, 2) - r(3, 0) * d2;
-    let c03 = r(2, 0) * d3 - r(3, 0) * r(2, 3);
-    let c12 = r(2, 1) * r(3, 2) - r(3, 1) * d2;
-    let c13 = r(2, 1) * d3 - r(3, 1) * r(2, 3);
-    let c23 = d2 * d3 - r(3, 2) * r(2, 3);
-    // Cofactors of rows 0 and 1 from the minors of rows (2, 3), of rows 2
-    // and 3 from those of rows (0, 1).
-    [
-        Vector4::new(
-            d1 * c23 - r(1, 2) * c13 + r(1, 3) * c12,
-            -(r(1, 0) * c23 - r(1, 2) * c03 + r(1, 3) * c02),
-            r(1, 0) * c13 - d1 * c03 + r(1, 3) * c01,
-            -(r(1, 0) * c12 - d1 * c02 + r(1, 2) * c01),
-        ),
-        Vector4::new(
-            -(r(0, 1) * c23 - r(0, 2) * c13 + r(0, 3) * c12),
-            d0 * c23 - r(0, 2) * c03 + r(0, 3) * c02,
-            -(d0 * c13 - r(0, 1) * c03 + r(0, 3) * c01),
-            d0 * c12 - r(0, 1) * c02 + r(0, 2) * c01,
-        ),
-        Vector4::new(
-            r(3, 1) * s23 - r(3, 2) * s13 + d3 * s12,
-            -(r(3, 0) * s23 - r(3, 2) * s03 + d3 * s02),
-            r(3, 0) * s13 - r(3, 1) * s03 + d3 * s01,
-            -(r(3, 0) * s12 - r(3, 1) * s02 + r(3, 2) * s01),
-        ),
-        Vector4::new(
-            -(r(2, 1) * s23 - d2 * s13 + r(2, 3) * s12),
-            r(2, 0) * s23 - d2 * s03 + r(2, 3) * s02,
-            -(r(2, 0) * s13 - r(2, 1) * s03 + r(2, 3) * s01),
-            r(2, 0) * s12 - r(2, 1) * s02 + d2 * s01,
-        ),
-    ]
+/// An entry of A − λI: real (λ real) or complex.
+trait Entry: Copy {
+    /// |x|².
+    fn magnitude_squared(self) -> f64;
 }
+
+impl Entry for f64 {
+    fn magnitude_squared(self) -> f64 {
+        self * self
+    }
+}
+
+impl Entry for Complex<f64> {
+    fn magnitude_squared(self) -> f64 {
+        self.norm_sqr()
+    }
+}
+
+/// Defines `$name`, the adjugate below for entries of type `$entry`: one
+/// body for the real and the complex λ (a generic function would need
+/// `f64: Mul<T>` bounds, which stop `f64 * f64` from resolving).
+macro_rules! shifted_adjugate_columns {
+    ($name:ident, $entry:ty) => {
+        /// The four columns of adj(A − λI), column j the cofactors of row j, given
+        /// the diagonal `d` of A − λI.
+        ///
+        /// The sixteen 3×3 cofactors are expanded along the twelve 2×2 minors of
+        /// rows (0, 1) and rows (2, 3) (Laplace), each minor computed once; and
+        /// since A is real, only the diagonal of A − λI is complex, so a product
+        /// with an off-diagonal entry is a real scaling (two multiplications, not a
+        /// complex product's four and two additions), and two of the minors are
+        /// real. For a real λ the entries are `f64` and all of it is real.
+        fn $name(a: &Matrix4<f64>, d: [$entry; 4]) -> [[$entry; 4]; 4] {
+            let r = |i: usize, j: usize| a[(i, j)];
+            let [d0, d1, d2, d3] = d;
+            // s_ab: rows (0, 1), columns (a, b): m_0a m_1b − m_1a m_0b.
+            let s01 = d0 * d1 - r(1, 0) * r(0, 1);
+            let s02 = d0 * r(1, 2) - r(1, 0) * r(0, 2);
+            let s03 = d0 * r(1, 3) - r(1, 0) * r(0, 3);
+            let s12 = r(0, 1) * r(1, 2) - d1 * r(0, 2);
+            let s13 = r(0, 1) * r(1, 3) - d1 * r(0, 3);
+            let s23 = r(0, 2) * r(1, 3) - r(1, 2) * r(0, 3);
+            // c_ab: rows (2, 3), columns (a, b): m_2a m_3b − m_3a m_2b.
+            let c01 = r(2, 0) * r(3, 1) - r(3, 0) * r(2, 1);
+            let c02 = r(2, 0) * r(3, 2) - r(3, 0) * d2;
+            let c03 = r(2, 0) * d3 - r(3, 0) * r(2, 3);
+            let c12 = r(2, 1) * r(3, 2) - r(3, 1) * d2;
+            let c13 = r(2, 1) * d3 - r(3, 1) * r(2, 3);
+            let c23 = d2 * d3 - r(3, 2) * r(2, 3);
+            // Cofactors of rows 0 and 1 from the minors of rows (2, 3), of rows 2
+            // and 3 from those of rows (0, 1).
+            [
+                [
+                    d1 * c23 - r(1, 2) * c13 + r(1, 3) * c12,
+                    -(r(1, 0) * c23 - r(1, 2) * c03 + r(1, 3) * c02),
+                    r(1, 0) * c13 - d1 * c03 + r(1, 3) * c01,
+                    -(r(1, 0) * c12 - d1 * c02 + r(1, 2) * c01),
+                ],
+                [
+                    -(r(0, 1) * c23 - r(0, 2) * c13 + r(0, 3) * c12),
+                    d0 * c23 - r(0, 2) * c03 + r(0, 3) * c02,
+                    -(d0 * c13 - r(0, 1) * c03 + r(0, 3) * c01),
+                    d0 * c12 - r(0, 1) * c02 + r(0, 2) * c01,
+                ],
+                [
+                    r(3, 1) * s23 - r(3, 2) * s13 + d3 * s12,
+                    -(r(3, 0) * s23 - r(3, 2) * s03 + d3 * s02),
+                    r(3, 0) * s13 - r(3, 1) * s03 + d3 * s01,
+                    -(r(3, 0) * s12 - r(3, 1) * s02 + r(3, 2) * s01),
+                ],
+                [
+                    -(r(2, 1) * s23 - d2 * s13 + r(2, 3) * s12),
+                    r(2, 0) * s23 - d2 * s03 + r(2, 3) * s02,
+                    -(r(2, 0) * s13 - r(2, 1) * s03 + r(2, 3) * s01),
+                    r(2, 0) * s12 - r(2, 1) * s02 + d2 * s01,
+                ],
+            ]
+        }
+    };
+}
+
+shifted_adjugate_columns!(real_adjugate_columns, f64);
+shifted_adjugate_columns!(complex_adjugate_columns, Complex<f64>);
 
 fn is_finite(a: &Matrix4<f64>) -> bool {
     a.iter().all(|entry| entry.is_finite())
@@ -509,7 +588,8 @@ mod tests {
             let a = Matrix4::from_fn(|_, _| uniform());
             let lambda = Complex::new(uniform(), uniform());
             let m = a.map(|entry| Complex::new(entry, 0.0)) - Matrix4::identity() * lambda;
-            let columns = shifted_adjugate_columns(&a, lambda);
+            let d = core::array::from_fn(|i| Complex::new(a[(i, i)], 0.0) - lambda);
+            let columns = complex_adjugate_columns(&a, d).map(Vector4::from);
             let adjugate = Matrix4::from_columns(&columns);
             let det = m.determinant();
             let product = m * adjugate;
