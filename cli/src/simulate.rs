@@ -42,9 +42,7 @@ pub fn csv(simulation: &Simulation) -> String {
     if first.linear.is_some() {
         header.extend(STATE_NAMES.iter().map(|s| format!("lin_{s}")));
     }
-    if first.engine_power.is_some() {
-        header.push(flightgen::layout::F16_STATE_NAMES[flightgen::layout::F16_POWER].to_owned());
-    }
+    header.extend(simulation.extra_state_names.iter().map(|s| s.to_string()));
     let mut text = header.join(",");
     text.push('\n');
     for sample in &simulation.samples {
@@ -56,9 +54,7 @@ pub fn csv(simulation: &Simulation) -> String {
         if let Some(linear) = sample.linear {
             row.extend(linear.iter().map(|v| number(*v)));
         }
-        if let Some(power) = sample.engine_power {
-            row.push(number(power));
-        }
+        row.extend(sample.extra_states.iter().map(|v| number(*v)));
         text.push_str(&row.join(","));
         text.push('\n');
     }
@@ -186,9 +182,8 @@ pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
     }
     let last = simulation.samples.last().expect("at least two samples");
     if args.json {
-        let vehicle = match scenario.vehicle {
-            Vehicle::Aircraft { .. } => "aircraft",
-            Vehicle::F16 { .. } => "f16",
+        let vehicle = match &scenario.vehicle {
+            Vehicle::Model { vehicle, .. } => vehicle.kind().name,
             Vehicle::RigidBody(_) => "rigid_body",
             Vehicle::Body(_) => "body",
         };
@@ -223,27 +218,34 @@ pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
                 })
             })
             .collect();
-        if let Some(trim) = simulation.trim {
-            summary["trim"] = json!({
+        if let Some(trim) = &simulation.start {
+            let mut fields = json!({
                 "speed_m_s": trim.request.speed, "altitude_m": trim.request.altitude,
-                "gamma_rad": trim.request.gamma, "alpha_rad": trim.alpha,
-                "elevator_rad": trim.elevator, "throttle": trim.throttle,
+                "gamma_rad": trim.request.gamma, "turn_rate_rad_s": trim.request.turn_rate,
+                "pitch_rate_rad_s": trim.request.pitch_rate, "alpha_rad": trim.alpha,
+                "beta_rad": trim.beta, "theta_rad": trim.theta(),
             });
+            let roles = flightgen::vehicle::ControlRole::ALL;
+            for (role, index) in roles
+                .iter()
+                .zip(simulation.role_controls.unwrap_or_default())
+            {
+                let key = match simulation.control_units[index] {
+                    "rad" => format!("{}_rad", role.name()),
+                    _ => role.name().to_owned(),
+                };
+                fields[key] = json!(trim.controls[index]);
+            }
+            summary["trim"] = fields;
         }
         return Ok(format!("{summary:#}\n"));
     }
     let mut text = format!("Simulated {} ({})\n", scenario.name, scenario.file);
-    if let Some(trim) = &simulation.trim {
-        let request = trim.request;
+    if let Some(trim) = &simulation.start {
         let _ = writeln!(
             text,
-            "  start                trim at V {} m/s, h {} m, γ {}°: α {}°, δe {}°, δT {}",
-            fixed(request.speed, 3),
-            fixed(request.altitude, 1),
-            fixed(request.gamma.to_degrees(), 3),
-            fixed(trim.alpha.to_degrees(), 4),
-            fixed(trim.elevator.to_degrees(), 4),
-            fixed(trim.throttle, 4)
+            "  start                {}",
+            start_text(trim, &simulation)
         );
     }
     run_lines(
@@ -392,7 +394,7 @@ fn plot(path: &Path, scenario: &Scenario, simulation: &Simulation) -> Result<(),
         line.points = break_at_wraps(&line.points);
     }
     let mut panels = match scenario.vehicle {
-        Vehicle::Aircraft { .. } | Vehicle::F16 { .. } => {
+        Vehicle::Model { .. } => {
             let air = |i: usize, scale: f64| -> Value<'_> {
                 Box::new(move |s: &Sample| s.air_data.unwrap()[i] * scale)
             };
@@ -452,8 +454,12 @@ fn plot(path: &Path, scenario: &Scenario, simulation: &Simulation) -> Result<(),
             ]
         }
     };
-    // The F-16's turn: its ground track as a map, north up, east right (m).
-    if matches!(scenario.vehicle, Vehicle::F16 { .. }) {
+    // A turn: its ground track as a map, north up, east right (m).
+    let turning = simulation
+        .start
+        .as_ref()
+        .is_some_and(|trim| trim.request.turn_rate != 0.0);
+    if turning {
         use flightgen::layout::state_index as si;
         panels.push(Panel {
             title: "Ground track".to_owned(),
@@ -484,22 +490,51 @@ fn plot(path: &Path, scenario: &Scenario, simulation: &Simulation) -> Result<(),
     draw_grid(path, &title, &panels, 2, (640, 300), wide_first)
 }
 
+/// The trim a run started from, in words: the condition, α, θ and each
+/// control.
+fn start_text(trim: &flightgen::simulate::StartTrim, simulation: &Simulation) -> String {
+    let request = trim.request;
+    let mut text = format!(
+        "trim at V {} m/s, h {} m, γ {}°, ψ̇ {}°/s, q_pull {}°/s: α {}°, θ {}°",
+        fixed(request.speed, 3),
+        fixed(request.altitude, 1),
+        fixed(request.gamma.to_degrees(), 3),
+        fixed(request.turn_rate.to_degrees(), 3),
+        fixed(request.pitch_rate.to_degrees(), 3),
+        fixed(trim.alpha.to_degrees(), 4),
+        fixed(trim.theta().to_degrees(), 4),
+    );
+    let controls = simulation
+        .control_names
+        .iter()
+        .zip(simulation.control_units);
+    for ((name, unit), value) in controls.zip(&trim.controls) {
+        let value = if *unit == "rad" {
+            format!("{}°", fixed(value.to_degrees(), 4))
+        } else {
+            fixed(*value, 4)
+        };
+        let _ = write!(text, ", {name} {value}");
+    }
+    text
+}
+
 /// How each input channel is plotted: label, and the factor from its SI
 /// unit to the plotted one.
-fn channel_label(vehicle: &Vehicle, channel: usize) -> (&'static str, &'static str, f64) {
+fn channel_label(
+    vehicle: &Vehicle,
+    simulation: &Simulation,
+    channel: usize,
+) -> (&'static str, &'static str, f64) {
     match vehicle {
-        Vehicle::Aircraft { .. } => [
-            ("δe elevator", "control (deg)", 180.0 / std::f64::consts::PI),
-            ("δa aileron", "control (deg)", 180.0 / std::f64::consts::PI),
-            ("δr rudder", "control (deg)", 180.0 / std::f64::consts::PI),
-            ("δT throttle", "throttle δT (–)", 1.0),
-        ][channel],
-        Vehicle::F16 { .. } => [
-            ("throttle", "throttle (–)", 1.0),
-            ("elevator", "control (deg)", 180.0 / std::f64::consts::PI),
-            ("aileron", "control (deg)", 180.0 / std::f64::consts::PI),
-            ("rudder", "control (deg)", 180.0 / std::f64::consts::PI),
-        ][channel],
+        Vehicle::Model { .. } => match simulation.control_units[channel] {
+            "rad" => (
+                simulation.control_names[channel],
+                "control (deg)",
+                180.0 / std::f64::consts::PI,
+            ),
+            _ => (simulation.control_names[channel], "throttle (–)", 1.0),
+        },
         // A round-Earth body never reaches the flat-Earth plot.
         Vehicle::RigidBody(_) | Vehicle::Body(_) => [
             ("X", "force (N)", 1.0),
@@ -515,12 +550,9 @@ fn channel_label(vehicle: &Vehicle, channel: usize) -> (&'static str, &'static s
 /// One panel per unit of the driven input channels (total value: trim plus
 /// the scenario's inputs), drawn as exact steps at the switch times.
 fn input_panels(scenario: &Scenario, simulation: &Simulation) -> Vec<Panel> {
-    let base: Vec<f64> = match (&scenario.vehicle, &simulation.trim) {
-        (Vehicle::Aircraft { .. }, Some(trim)) => trim.controls.to_vec(),
-        (Vehicle::Aircraft { .. }, None) => vec![0.0; 4],
-        (Vehicle::F16 { .. }, _) => simulation
-            .steady_trim
-            .map_or(vec![0.0; 4], |trim| trim.controls.to_vec()),
+    let base: Vec<f64> = match (&scenario.vehicle, &simulation.start) {
+        (Vehicle::Model { .. }, Some(trim)) => trim.controls.clone(),
+        (Vehicle::Model { .. }, None) => vec![0.0; simulation.control_names.len()],
         (Vehicle::RigidBody(_) | Vehicle::Body(_), _) => vec![0.0; 6],
     };
     let mut channels: Vec<usize> = scenario.inputs.iter().map(|s| s.channel).collect();
@@ -529,7 +561,7 @@ fn input_panels(scenario: &Scenario, simulation: &Simulation) -> Vec<Panel> {
     let end = simulation.samples.last().map_or(0.0, |s| s.t);
     let mut panels: Vec<Panel> = Vec::new();
     for (i, &channel) in channels.iter().enumerate() {
-        let (label, y_label, scale) = channel_label(&scenario.vehicle, channel);
+        let (label, y_label, scale) = channel_label(&scenario.vehicle, simulation, channel);
         let value = |t: f64| {
             let total: f64 = base[channel]
                 + scenario

@@ -1,9 +1,10 @@
 //! The capability matrix: every shipped model file through every
-//! subcommand that takes a model file, through the binary. Each cell is
+//! subcommand, through the binary: the ones that take a model file, and
+//! `simulate` (flat, `--linear`, over WGS-84) and `montecarlo` of a
+//! scenario written here that flies the file from a trim. Each cell is
 //! what the file's kind holds (`derive/vehicles.toml`, through the
-//! registry) allows: a vehicle takes every one, a derivative table only
-//! `linearize --axes stability` and `modes`, and every other kind is
-//! refused with exit 2 and a message that says what the file is. The same
+//! registry) allows, or a documented refusal: exit 2 and one line naming
+//! the file (or the scenario's vehicle field) and what takes it. The same
 //! cells are the table in docs/cli.md ("Capabilities"), which this test
 //! checks; `FLIGHTGEN_BLESS=1` rewrites it.
 
@@ -19,8 +20,9 @@ fn repo_root() -> PathBuf {
         .to_path_buf()
 }
 
-/// Each subcommand and option set of the matrix: its column name and words.
-const COMMANDS: [(&str, &[&str]); 9] = [
+/// Each subcommand and option set of the matrix: its column name and words
+/// (`SCENARIO` is a scenario flying the file from a trim).
+const COMMANDS: [(&str, &[&str]); 13] = [
     ("trim", &["trim"]),
     ("trim, climb", &["trim", "--gamma", "1"]),
     ("trim, turn", &["trim", "--turn-rate", "1"]),
@@ -39,12 +41,29 @@ const COMMANDS: [(&str, &[&str]); 9] = [
         "sweep",
         &["sweep", "--speed", "+0:+0:1", "--altitude", "+0:+0:1"],
     ),
+    ("simulate", &["simulate", "SCENARIO"]),
+    ("simulate --linear", &["simulate", "SCENARIO", "--linear"]),
+    (
+        "simulate, WGS-84",
+        &["simulate", "SCENARIO", "--earth", "wgs84"],
+    ),
+    ("montecarlo", &["montecarlo", "SCENARIO", "--runs", "4"]),
 ];
 
-/// Whether a file that holds `holds` is taken by the command `column`.
-fn taken(holds: Holds, column: &str) -> bool {
-    match holds {
-        Holds::Vehicle => true,
+/// Why a cell is refused, for the commands a vehicle does not yet take
+/// (docs/cli.md states each): `None` where the vehicle takes it.
+fn vehicle_refusal(kind: &Kind, column: &str) -> Option<&'static str> {
+    match column {
+        "simulate, WGS-84" => Some("aircraft files fly over the flat Earth only"),
+        "montecarlo" if kind.name != "coefficients" => Some("montecarlo flies its runs in lanes"),
+        _ => None,
+    }
+}
+
+/// Whether a file of `kind` is taken by the command `column`.
+fn taken(kind: &Kind, column: &str) -> bool {
+    match kind.holds {
+        Holds::Vehicle => vehicle_refusal(kind, column).is_none(),
         Holds::Linear => matches!(column, "linearize, stability" | "modes"),
         Holds::Body | Holds::Scenario => false,
     }
@@ -73,11 +92,33 @@ fn shipped_files() -> Vec<(String, &'static Kind)> {
     files
 }
 
+/// A scenario flying `file` for 5 s from its trim at its own condition,
+/// written under target/ (`SCENARIO` in [`COMMANDS`]).
+fn scenario(file: &str) -> String {
+    let dir = repo_root().join("target/capabilities");
+    std::fs::create_dir_all(&dir).unwrap();
+    let name = file.replace('/', "_");
+    let path = dir.join(name);
+    let text = format!(
+        "kind = \"scenario\"\nname = \"capability matrix: {file}\"\nsource = \"cli/tests/capabilities.rs\"\n\
+         duration = 5.0\noutput_interval = 0.5\n\n[vehicle]\naircraft = \"{}\"\n\n\
+         [initial]\ntrim = {{}}\n\n[integrator]\nmethod = \"rk4\"\nstep = 0.01\n",
+        repo_root().join(file).display()
+    );
+    std::fs::write(&path, text).unwrap();
+    path.display().to_string()
+}
+
 /// The command's words for `file`, with a sweep over the file's own
 /// condition (its speed and altitude, from `trim --json`).
 fn words(file: &str, command: &[&str], condition: Option<(f64, f64)>) -> Vec<String> {
-    let mut words: Vec<String> = vec![command[0].to_owned(), file.to_owned()];
-    for word in &command[1..] {
+    let subject = if command.contains(&"SCENARIO") {
+        scenario(file)
+    } else {
+        file.to_owned()
+    };
+    let mut words: Vec<String> = vec![command[0].to_owned(), subject];
+    for word in command[1..].iter().filter(|w| **w != "SCENARIO") {
         words.push(match (*word, condition) {
             ("+0:+0:1", Some((v, _))) if words.last().unwrap() == "--speed" => {
                 format!("{v}:{}:2", v + 10.0)
@@ -134,7 +175,7 @@ fn every_shipped_file_through_every_command_does_what_its_kind_allows() {
             let words = words(&file, command, condition);
             let output = run(&words);
             let stderr = String::from_utf8_lossy(&output.stderr);
-            if taken(kind.holds, column) {
+            if taken(kind, column) {
                 assert!(output.status.success(), "{words:?} failed: {stderr}");
             } else {
                 assert_eq!(
@@ -142,12 +183,17 @@ fn every_shipped_file_through_every_command_does_what_its_kind_allows() {
                     Some(2),
                     "{words:?} was not refused: {stderr}"
                 );
+                let named = stderr.contains(&file) || stderr.contains("capabilities/");
                 assert!(
-                    stderr.contains(&file) && stderr.lines().count() == 1,
+                    named && stderr.lines().count() == 1,
                     "{words:?}: the refusal is one line naming the file: {stderr}"
                 );
+                let why = (kind.holds == Holds::Vehicle).then(|| vehicle_refusal(kind, column));
+                if let Some(why) = why.flatten() {
+                    assert!(stderr.contains(why), "{words:?}: {why:?} in {stderr}");
+                }
             }
-            row.push(taken(kind.holds, column));
+            row.push(taken(kind, column));
         }
         cells.push((file, kind, row));
     }

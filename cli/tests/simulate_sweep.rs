@@ -109,7 +109,7 @@ fn simulate_json_summarises_the_run_and_takes_the_integrator_override() {
         let value = stdout_json(&flightgen(&args));
         assert_eq!(value["integrator"]["method"], expected);
         assert_eq!(value["samples"], 601);
-        assert_eq!(value["vehicle"], "aircraft");
+        assert_eq!(value["vehicle"], "coefficients");
         assert!(value["steps"].as_u64().unwrap() >= 600);
         assert_eq!(value["final"]["t"], 60.0);
         assert!(value["final"]["state"]["theta"]

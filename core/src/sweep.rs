@@ -143,9 +143,9 @@ pub enum Outcome {
     /// It trimmed, and both blocks' modes were labelled.
     Modes {
         /// The longitudinal modes (stability axes).
-        longitudinal: LongitudinalModes,
+        longitudinal: Box<LongitudinalModes>,
         /// The lateral-directional modes.
-        lateral: LateralModes,
+        lateral: Box<LateralModes>,
     },
     /// It trimmed, but a block's modes could not be labelled.
     NoModes(ModesError),
@@ -171,8 +171,8 @@ impl Outcome {
     ) -> Self {
         match (longitudinal, lateral) {
             (Ok(longitudinal), Ok(lateral)) => Outcome::Modes {
-                longitudinal,
-                lateral,
+                longitudinal: Box::new(longitudinal),
+                lateral: Box::new(lateral),
             },
             (Err(error), _) | (_, Err(error)) => Outcome::NoModes(error),
         }

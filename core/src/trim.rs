@@ -549,3 +549,31 @@ pub fn trim(aircraft: &Aircraft, request: &TrimRequest) -> Result<TrimPoint, Tri
     };
     trim_with_limits(aircraft, &trim_limits, request)
 }
+
+/// A run's start for the coefficient-form aircraft (the registry's
+/// `straight_trim` of that kind): in straight flight its wings-level trim,
+/// which the batched Monte Carlo lanes share, so that a run and its
+/// Monte Carlo copy start from the same bits; otherwise the steady trim.
+pub(crate) fn straight_start(
+    vehicle: &crate::vehicle::CoefficientVehicle,
+    request: &steady::SteadyRequest,
+) -> Result<steady::SteadyTrim<STATE_LEN, CONTROL_LEN>, steady::SteadyTrimError> {
+    if request.turn_rate != 0.0 || request.pitch_rate != 0.0 {
+        return steady::trim_steady(vehicle, request);
+    }
+    let straight = TrimRequest {
+        speed: request.speed,
+        altitude: request.altitude,
+        gamma: request.gamma,
+    };
+    let point = trim(&vehicle.file, &straight).map_err(steady::SteadyTrimError::Request)?;
+    Ok(steady::SteadyTrim {
+        request: *request,
+        alpha: point.alpha,
+        beta: 0.0,
+        state: point.state,
+        controls: point.controls,
+        residual: point.residual,
+        iterations: point.iterations,
+    })
+}

@@ -71,7 +71,12 @@ fn rk4_and_dopri5_agree() {
 /// Largest |nonlinear − linear| relative to the largest |nonlinear − trim|,
 /// over the run, for each longitudinal state.
 fn linear_mismatch(simulation: &Simulation) -> Vec<(&'static str, f64)> {
-    let trim = simulation.trim.expect("a trim start").state;
+    let trim = simulation
+        .start
+        .as_ref()
+        .expect("a trim start")
+        .state
+        .clone();
     LONGITUDINAL
         .iter()
         .map(|&(i, name)| {
@@ -143,7 +148,7 @@ fn linear_columns_start_at_the_same_state() {
     let first = &simulation.samples[0];
     assert_eq!(Some(first.state), first.linear);
     // Air data at t = 0 is the trim: V and h as requested, α as trimmed, β 0.
-    let trim = simulation.trim.unwrap();
+    let trim = simulation.start.as_ref().unwrap();
     let [v, alpha, beta, h] = first.air_data.unwrap();
     assert!((v - trim.request.speed).abs() < 1e-9);
     assert!((alpha - trim.alpha).abs() < 1e-12);
@@ -163,7 +168,8 @@ fn a_doublet_beyond_the_elevator_travel_is_clamped_and_reported() {
     let aircraft =
         flightgen::aircraft::Aircraft::load(scenarios().join("../aircraft/b747.toml")).unwrap();
     let limit = aircraft.limits.elevator_max;
-    let trim_elevator = run.trim.unwrap().elevator;
+    let trim_elevator =
+        run.start.as_ref().unwrap().controls[flightgen::layout::control_index::ELEVATOR];
     assert!(
         trim_elevator + 30f64.to_radians() > limit,
         "the doublet must exceed the travel"

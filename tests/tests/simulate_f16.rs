@@ -24,7 +24,7 @@ fn scenario() -> Scenario {
 fn the_turn_starts_trimmed_heading_north_and_follows_its_circle() {
     let run = simulate(&scenario(), &Options::default()).unwrap();
     assert_eq!(run.samples.len(), 1801);
-    let trim = run.steady_trim.expect("a trim start");
+    let trim = run.start.clone().expect("a trim start");
     assert!(trim.residual <= 1e-10, "trim residual {:e}", trim.residual);
     assert_eq!(
         (trim.request.speed, trim.request.turn_rate),
@@ -45,8 +45,10 @@ fn the_turn_starts_trimmed_heading_north_and_follows_its_circle() {
     // printed digits (5e-8 rad) plus the trim's agreement with the book's.
     let mut x = [0.0; 13];
     x[..12].copy_from_slice(&first.state);
-    x[12] = first.engine_power.unwrap();
-    let xdot = reference_xdot(&Tables::load(), &x, &trim.controls, 0.35);
+    x[12] = first.extra_states[0];
+    assert_eq!(run.extra_state_names, ["power"]);
+    let controls: [f64; 4] = trim.controls.clone().try_into().unwrap();
+    let xdot = reference_xdot(&Tables::load(), &x, &controls, 0.35);
     let track = xdot[s::Y_E].atan2(xdot[s::X_N]);
     assert!(track.abs() <= 1e-6, "initial track {track} rad");
     assert!((xdot[s::X_N].hypot(xdot[s::Y_E]) - SPEED).abs() <= 1e-9);
@@ -148,13 +150,13 @@ fn an_elevator_step_moves_at_the_files_rate_limit_and_is_reported() {
         .position(|&n| n == "elevator")
         .unwrap();
     let run = simulate(&stepped_turn(), &Options::default()).unwrap();
-    let trim = run.steady_trim.unwrap().controls[elevator];
+    let trim = run.start.as_ref().unwrap().controls[elevator];
 
     // The position as flown: the trim until 1 s, then a ramp at the rate
     // limit until it reaches the command (after step/rate s), then held.
     for sample in &run.samples {
         let expected = trim + step.min(rate * (sample.t - 1.0).max(0.0));
-        let flown = sample.controls.unwrap()[elevator];
+        let flown = sample.controls.as_ref().unwrap()[elevator];
         assert!(
             (flown - expected).abs() <= 1e-12,
             "t = {} s: elevator {flown} rad, expected {expected} rad",
@@ -183,10 +185,13 @@ fn without_a_rate_limit_the_same_step_is_flown_at_once() {
     // command, so the states differ from the rate-limited run by the ramp.
     let limited = simulate(&stepped_turn(), &Options::default()).unwrap();
     let mut scenario = stepped_turn();
-    let flightgen::simulate::Vehicle::F16 { aircraft, .. } = &mut scenario.vehicle else {
+    let flightgen::simulate::Vehicle::Model { vehicle, .. } = &mut scenario.vehicle else {
         panic!("an F-16 scenario");
     };
-    aircraft.limits.elevator_rate_max = None;
+    let flightgen::vehicle::AnyVehicle::F16(f16) = vehicle.as_mut() else {
+        panic!("an F-16 scenario");
+    };
+    f16.file.limits.elevator_rate_max = None;
     let free = simulate(&scenario, &Options::default()).unwrap();
     assert!(free.saturations.is_empty(), "{:?}", free.saturations);
     let at = |run: &flightgen::simulate::Simulation, t: f64| {

@@ -35,6 +35,7 @@
 
 mod control_limits;
 mod earth;
+mod flat;
 mod inputs;
 mod integrate;
 pub mod montecarlo;
@@ -54,15 +55,12 @@ pub use integrate::{Integrator, IntegratorStats};
 pub use scenario::{InitialState, Method, Scenario, Vehicle, MAX_SAMPLES, THETA_LIMIT_RAD};
 
 use crate::aircraft::AircraftFileError;
-use crate::generated::{aircraft_air_data, aircraft_xdot, rigid_body_xdot};
+use crate::generated::rigid_body_xdot;
 use crate::layout::{
-    state_index, AIR_DATA_LEN, AIR_DATA_NAMES, AIR_DATA_UNITS, CONTROL_LEN, CONTROL_NAMES,
-    FORCE_MOMENT_LEN, STATE_LEN, STATE_NAMES,
+    state_index, AIR_DATA_NAMES, AIR_DATA_UNITS, FORCE_MOMENT_LEN, STATE_LEN, STATE_NAMES,
 };
-use crate::layout::{F16_CONTROL_LEN, F16_STATE_LEN};
-use crate::linearize::{linearize, Axes};
 use crate::trim::steady::{SteadyTrim, SteadyTrimError};
-use crate::trim::{trim, TrimError, TrimPoint};
+use crate::trim::TrimError;
 use integrate::{StepFailure, Stepper};
 
 /// Names of [`Sample::air_data`]'s entries: the first four outputs of
@@ -94,7 +92,7 @@ pub struct Options {
 }
 
 /// One output sample.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Sample {
     /// Time, s.
     pub t: f64,
@@ -105,11 +103,13 @@ pub struct Sample {
     pub air_data: Option<[f64; SAMPLE_AIR_DATA_NAMES.len()]>,
     /// The linear model's state, as `state` (with [`Options::linear`]).
     pub linear: Option<[f64; STATE_LEN]>,
-    /// The F-16's engine power state, % (the 13th state); `None` otherwise.
-    pub engine_power: Option<f64>,
+    /// The vehicle's states after the 12 shared ones (the F-16's engine
+    /// power, %), named by [`Simulation::extra_state_names`].
+    pub extra_states: Vec<f64>,
     /// The controls' positions as flown, after the file's position and rate
-    /// limits (the vehicle's control order and units); aircraft only.
-    pub controls: Option<[f64; CONTROL_LEN]>,
+    /// limits (the vehicle's control order and units, named by
+    /// [`Simulation::control_names`]); aircraft only.
+    pub controls: Option<Vec<f64>>,
 }
 
 /// A control held at a limit of the aircraft file during a run: the command
@@ -163,13 +163,60 @@ pub struct Simulation {
     pub stats: IntegratorStats,
     /// Work done on the linear model (with [`Options::linear`]).
     pub linear_stats: Option<IntegratorStats>,
-    /// The trim the run started from (trim starts only).
-    pub trim: Option<TrimPoint>,
-    /// The F-16's steady trim the run started from (its state with ψ = 0).
-    pub steady_trim: Option<SteadyTrim<F16_STATE_LEN, F16_CONTROL_LEN>>,
+    /// The trim the run started from (trim starts only; its state at ψ = 0).
+    pub start: Option<StartTrim>,
+    /// Names of [`Sample::extra_states`] (the vehicle's own states).
+    pub extra_state_names: &'static [&'static str],
+    /// Units of [`Sample::extra_states`].
+    pub extra_state_units: &'static [&'static str],
+    /// Names of [`Sample::controls`], in the vehicle's order.
+    pub control_names: &'static [&'static str],
+    /// Units of [`Sample::controls`].
+    pub control_units: &'static [&'static str],
+    /// The control playing each role, in the order of
+    /// [`ControlRole::ALL`](crate::vehicle::ControlRole::ALL) (aircraft only).
+    pub role_controls: Option<[usize; 4]>,
     /// Each control that reached a position limit of the aircraft file, in
     /// the order of the controls (aircraft only; never silently exceeded).
     pub saturations: Vec<Saturation>,
+}
+
+/// A vehicle's trim that a run started from, whatever its sizes.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StartTrim {
+    /// The condition trimmed at.
+    pub request: crate::trim::steady::SteadyRequest,
+    /// Angle of attack α (rad).
+    pub alpha: f64,
+    /// Sideslip β (rad).
+    pub beta: f64,
+    /// The full state (ψ and position zero), the vehicle's order.
+    pub state: Vec<f64>,
+    /// The controls, the vehicle's order.
+    pub controls: Vec<f64>,
+    /// Largest |residual| at the solution.
+    pub residual: f64,
+    /// Newton iterations taken.
+    pub iterations: usize,
+}
+
+impl StartTrim {
+    fn of<const NX: usize, const NU: usize>(trim: &SteadyTrim<NX, NU>) -> Self {
+        StartTrim {
+            request: trim.request,
+            alpha: trim.alpha,
+            beta: trim.beta,
+            state: trim.state.to_vec(),
+            controls: trim.controls.to_vec(),
+            residual: trim.residual,
+            iterations: trim.iterations,
+        }
+    }
+
+    /// Pitch angle θ (rad).
+    pub fn theta(&self) -> f64 {
+        self.state[state_index::THETA]
+    }
 }
 
 /// Why a run stopped early.
@@ -634,204 +681,28 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
                         state: output_state(x),
                         air_data: None,
                         linear: None,
-                        engine_power: None,
+                        extra_states: Vec::new(),
                         controls: None,
                     })
                     .collect(),
                 integrator,
                 stats,
                 linear_stats: None,
-                trim: None,
-                steady_trim: None,
+                start: None,
+                extra_state_names: &[],
+                extra_state_units: &[],
+                control_names: &[],
+                control_units: &[],
+                role_controls: None,
                 saturations: Vec::new(),
             })
         }
-        Vehicle::F16 { aircraft, .. } => simulate_f16(scenario, options, integrator, aircraft),
-        Vehicle::Aircraft { aircraft, .. } => {
-            let params = aircraft.params();
-            let (x0, base, trim_point) = match scenario.initial {
-                InitialState::State(x0) => (x0, [0.0; CONTROL_LEN], None),
-                InitialState::Geodetic(_)
-                | InitialState::WingsLevelTrim(_)
-                | InitialState::SteadyTrim { .. } => return Err(geodetic_on_flat(scenario)),
-                InitialState::Trim {
-                    request,
-                    perturbation,
-                } => {
-                    let point = trim(aircraft, &request).map_err(SimulationError::Trim)?;
-                    let x0: [f64; STATE_LEN] =
-                        core::array::from_fn(|i| point.state[i] + perturbation[i]);
-                    (x0, point.controls, Some(point))
-                }
-            };
-            let travel = control_ranges(aircraft);
-            let rates = control_limits::control_rates(aircraft);
-            let mut saturations = Vec::new();
-            let (states, stats) = trajectory(
-                scenario,
-                integrator,
-                "nonlinear",
-                &base,
-                x0,
-                true,
-                Some(ControlLimits {
-                    travel: &travel,
-                    rates: &rates,
-                    names: &CONTROL_NAMES,
-                }),
-                &mut saturations,
-                |x, u, xdot| aircraft_xdot(x, u, &params, xdot),
-            )?;
-            let linear = match (options.linear, &trim_point) {
-                (false, _) => None,
-                (true, None) => {
-                    return Err(linear_refusal(
-                        "the linear model is taken at a trim, but this scenario starts from an explicit `initial.state`",
-                        "start from `initial.trim` with a `perturbation`, or drop --linear",
-                    ))
-                }
-                (true, Some(point)) => {
-                    let model = linearize(aircraft, point, Axes::Body);
-                    let mut xdot_trim = [0.0; STATE_LEN];
-                    aircraft_xdot(&point.state, &point.controls, &params, &mut xdot_trim);
-                    let delta0: [f64; STATE_LEN] = core::array::from_fn(|i| x0[i] - point.state[i]);
-                    let (deltas, linear_stats) = trajectory(
-                        scenario,
-                        integrator,
-                        "linear",
-                        &[0.0; CONTROL_LEN],
-                        delta0,
-                        false,
-                        None,
-                        &mut Vec::new(),
-                        |dx, du, dxdot| {
-                            let dx = nalgebra::SVector::<f64, STATE_LEN>::from_column_slice(dx);
-                            let du = nalgebra::SVector::<f64, CONTROL_LEN>::from_column_slice(du);
-                            let rate = model.a * dx + model.b * du;
-                            dxdot.copy_from_slice(rate.as_slice());
-                        },
-                    )?;
-                    let states: Vec<[f64; STATE_LEN]> = deltas
-                        .iter()
-                        .map(|(t, dx, _)| core::array::from_fn(|i| point.state[i] + xdot_trim[i] * t + dx[i]))
-                        .collect();
-                    Some((states, linear_stats))
-                }
-            };
-            let samples = states
-                .iter()
-                .enumerate()
-                .map(|(k, (t, x, u))| {
-                    let mut y = [0.0; AIR_DATA_LEN];
-                    aircraft_air_data(x, u, &params, &mut y);
-                    Sample {
-                        t: *t,
-                        state: output_state(x),
-                        air_data: Some(core::array::from_fn(|i| y[i])),
-                        linear: linear.as_ref().map(|(states, _)| output_state(&states[k])),
-                        engine_power: None,
-                        controls: Some(*u),
-                    }
-                })
-                .collect();
-            Ok(Simulation {
-                samples,
-                integrator,
-                stats,
-                linear_stats: linear.map(|(_, stats)| stats),
-                trim: trim_point,
-                steady_trim: None,
-                saturations,
-            })
-        }
-    }
-}
-
-/// The F-16 over the flat Earth: from its steady trim (computed here, never
-/// from rounded numbers) turned to the scenario's heading, under the
-/// scenario's inputs, its controls held within the file's travel.
-fn simulate_f16(
-    scenario: &Scenario,
-    options: &Options,
-    integrator: Integrator,
-    aircraft: &crate::aircraft::F16Aircraft,
-) -> Result<Simulation, SimulationError> {
-    use crate::generated::{f16_air_data, f16_xdot::f16_xdot};
-    use crate::layout::{F16_CONTROL_NAMES, F16_POWER, F16_STATE_LEN};
-    use crate::vehicle::{F16Vehicle, Vehicle as _};
-    if options.linear {
-        return Err(refusal(
+        Vehicle::Model { vehicle, .. } => vehicle.visit(flat::Fly {
             scenario,
-            "initial",
-            "the linear model runs beside the coefficient aircraft only, so far",
-            "drop --linear",
-        ));
-    }
-    let vehicle = F16Vehicle::new(aircraft.clone());
-    let (x0, base, point) = match scenario.initial {
-        InitialState::SteadyTrim { request, psi } => {
-            let point = crate::trim::steady::trim_steady(&vehicle, &request)
-                .map_err(SimulationError::SteadyTrim)?;
-            let mut x0 = point.state;
-            x0[state_index::PSI] = psi;
-            (x0, point.controls, Some(point))
-        }
-        InitialState::State(_) => {
-            return Err(refusal(
-                scenario,
-                "initial.state",
-                "the F-16 starts from its trim (it has a 13th state, the engine power)",
-                "use `initial.trim = { … }`",
-            ))
-        }
-        _ => return Err(geodetic_on_flat(scenario)),
-    };
-    let params = *vehicle.param_array();
-    let travel = vehicle.control_limits();
-    let rates = vehicle.control_rate_limits();
-    let mut saturations = Vec::new();
-    let (states, stats) = trajectory(
-        scenario,
-        integrator,
-        "nonlinear",
-        &base,
-        x0,
-        true,
-        Some(ControlLimits {
-            travel: &travel,
-            rates: &rates,
-            names: &F16_CONTROL_NAMES,
+            options,
+            integrator,
         }),
-        &mut saturations,
-        |x, u, xdot| f16_xdot(x, u, &params, xdot),
-    )?;
-    let samples = states
-        .iter()
-        .map(|(t, x, u)| {
-            let mut y = [0.0; f16_air_data::Y_NNZ];
-            f16_air_data::f16_air_data(x, u, &params, &mut y);
-            let shared: [f64; STATE_LEN] = core::array::from_fn(|i| x[i]);
-            Sample {
-                t: *t,
-                state: output_state(&shared),
-                air_data: Some(core::array::from_fn(|i| y[i])),
-                linear: None,
-                engine_power: Some(x[F16_POWER]),
-                controls: Some(*u),
-            }
-        })
-        .collect();
-    const _: () = assert!(F16_STATE_LEN == STATE_LEN + 1);
-    const _: () = assert!(crate::layout::F16_CONTROL_LEN == CONTROL_LEN);
-    Ok(Simulation {
-        samples,
-        integrator,
-        stats,
-        linear_stats: None,
-        trim: None,
-        steady_trim: point,
-        saturations,
-    })
+    }
 }
 
 #[cfg(test)]

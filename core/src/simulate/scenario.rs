@@ -14,15 +14,13 @@ use super::inputs::{InputShape, InputSignal};
 use super::integrate::Integrator;
 use crate::aircraft::toml_file::TomlFile;
 use crate::aircraft::validate::{self, finite, positive, radians, Broken};
-use crate::aircraft::{shipped, Aircraft, AircraftFileError, F16Aircraft, Reason};
-use crate::layout::F16_CONTROL_NAMES;
+use crate::aircraft::{shipped, AircraftFileError, Reason};
 use crate::trim::steady::SteadyRequest;
-use crate::vehicle::{AnyVehicle, Model};
+use crate::vehicle::{AnyVehicle, Holds, Kind, Model, VehicleVisitor};
 // The state names are also the field names of `initial.state` and
 // `initial.perturbation`; the input channels are the kernels' input names.
 use crate::layout::{CONTROL_NAMES, FORCE_MOMENT_NAMES, STATE_NAMES};
 use crate::rigid_body::RigidBodyParams;
-use crate::trim::TrimRequest;
 
 /// Largest |θ| (rad) the simulation accepts: 89.9°. The Euler kinematics
 /// divide by cos θ, so nearer ±90° the attitude is meaningless.
@@ -34,21 +32,14 @@ pub const MAX_SAMPLES: usize = 10_000_000;
 /// What is simulated.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Vehicle {
-    /// A coefficient-form aircraft file.
-    Aircraft {
+    /// A vehicle of any kind (`vehicle.aircraft`), with the overrides of
+    /// `initial.trim.set` applied.
+    Model {
         /// The file's path (resolved against the scenario file's directory),
         /// or the name of the shipped aircraft.
         path: PathBuf,
-        /// The loaded aircraft.
-        aircraft: Box<Aircraft>,
-    },
-    /// The Stevens & Lewis F-16 (`kind = "f16"`), with the overrides of
-    /// `initial.trim.set` applied.
-    F16 {
-        /// The file's path, or the shipped name.
-        path: PathBuf,
-        /// The loaded aircraft.
-        aircraft: Box<F16Aircraft>,
+        /// The loaded vehicle.
+        vehicle: Box<AnyVehicle>,
     },
     /// A rigid body with left/right symmetry and no aerodynamics: the
     /// `rigid_body_xdot` kernel's parameters.
@@ -63,21 +54,17 @@ pub enum Vehicle {
 pub enum InitialState {
     /// An explicit state (kernel order, SI, rad).
     State([f64; 12]),
-    /// The aircraft's trim at `request`, plus `perturbation` (added to the
-    /// trim state, kernel order).
+    /// The vehicle's steady trim at `request` (straight, climbing, turning
+    /// or pulling up; [`crate::vehicle::Vehicle::start_trim`]), turned to
+    /// the heading `psi` (rad), plus `perturbation` (added to the shared
+    /// 12 states, kernel order).
     Trim {
-        /// The flight condition to trim at.
-        request: TrimRequest,
-        /// Added to the trim state.
-        perturbation: [f64; 12],
-    },
-    /// The F-16's steady trim at `request` (straight, turning or pulling up,
-    /// [`crate::trim::steady`]), turned to the heading `psi` (rad).
-    SteadyTrim {
         /// The steady flight to trim in.
         request: SteadyRequest,
         /// Initial heading ψ, rad.
         psi: f64,
+        /// Added to the trim state.
+        perturbation: [f64; 12],
     },
     /// A round-Earth start, the `earth_*_state_from_geodetic` kernels' input
     /// (lat, lon, h, v_n, v_e, v_d, φ, θ, ψ, inertial p, q, r; SI, rad).
@@ -397,9 +384,8 @@ fn build(
     let environment = earth::environment(raw.environment.as_ref(), file)?;
     let mut vehicle = vehicle(&raw.vehicle, file, directory)?;
     let initial = initial_state(&raw.initial, &mut vehicle, file)?;
-    let channels: &[&str] = match vehicle {
-        Vehicle::Aircraft { .. } => &CONTROL_NAMES,
-        Vehicle::F16 { .. } => &F16_CONTROL_NAMES,
+    let channels: &[&str] = match &vehicle {
+        Vehicle::Model { vehicle, .. } => vehicle.visit(ControlNames),
         Vehicle::RigidBody(_) | Vehicle::Body(_) => &FORCE_MOMENT_NAMES,
     };
     let inputs = raw
@@ -549,28 +535,11 @@ fn aircraft_vehicle(
             (model, path)
         }
     };
-    // The flat-Earth simulator flies these two kinds of vehicle so far
-    // (ARCHITECTURE.md "Vehicles" lists what is left).
     match model {
-        Model::Vehicle(AnyVehicle::Coefficients(vehicle)) => Ok(Vehicle::Aircraft {
+        Model::Vehicle(vehicle) => Ok(Vehicle::Model {
             path,
-            aircraft: Box::new(vehicle.file),
+            vehicle: Box::new(vehicle),
         }),
-        Model::Vehicle(AnyVehicle::F16(vehicle)) => Ok(Vehicle::F16 {
-            path,
-            aircraft: Box::new(vehicle.file),
-        }),
-        Model::Vehicle(other) => Err(file.field_error(
-            "vehicle.aircraft",
-            Reason::WrongFileKind,
-            format!(
-                "{} is {} (`kind = \"{}\"`), which trims, linearizes and gives its modes but is not yet a vehicle the flat-Earth simulator flies",
-                path.display(),
-                other.kind().what,
-                other.kind().name
-            ),
-            "name a coefficient-form aircraft (kind = \"coefficients\") or the Stevens & Lewis F-16 (kind = \"f16\"); trim it with `flightgen trim`",
-        )),
         Model::Linear(_) => Err(file.field_error(
             "vehicle.aircraft",
             Reason::WrongFileKind,
@@ -578,8 +547,21 @@ fn aircraft_vehicle(
                 "{} is a derivative table (a linear model), which cannot be simulated nonlinearly",
                 path.display()
             ),
-            "name a coefficient-form aircraft file (kind = \"coefficients\")",
+            format!("name a vehicle: {}", Kind::list(&[Holds::Vehicle])),
         )),
+    }
+}
+
+/// The control names of a vehicle, which a scenario's inputs drive.
+struct ControlNames;
+
+impl VehicleVisitor for ControlNames {
+    type Output = &'static [&'static str];
+    fn visit<V: crate::vehicle::Vehicle<NX, NU>, const NX: usize, const NU: usize>(
+        self,
+        _vehicle: &V,
+    ) -> Self::Output {
+        &V::CONTROL_NAMES
     }
 }
 
@@ -665,31 +647,16 @@ fn explicit_state(
     Ok(InitialState::State(state))
 }
 
-/// `initial.trim` (an aircraft only) and its optional perturbation.
+/// `initial.trim` of a vehicle and its optional perturbation: a steady
+/// trim (speed, altitude, γ, turn or pitch rate), the heading, and `set`
+/// overrides applied to the vehicle.
 fn trim_start(
     trim: &TrimSection,
     perturbation: Option<&PartialState>,
     vehicle: &mut Vehicle,
     file: &TomlFile<'_>,
 ) -> Result<InitialState, AircraftFileError> {
-    if let Vehicle::F16 { aircraft, .. } = vehicle {
-        return f16_trim_start(trim, perturbation.is_some(), aircraft, file);
-    }
-    let steady_only = [
-        ("turn_rate", trim.turn_rate.is_some()),
-        ("pitch_rate", trim.pitch_rate.is_some()),
-        ("psi", trim.psi.is_some()),
-        ("set", trim.set.is_some()),
-    ];
-    if let Some((name, _)) = steady_only.iter().find(|(_, given)| *given) {
-        return Err(file.field_error(
-            &format!("initial.trim.{name}"),
-            Reason::InvalidValue,
-            format!("`{name}` is taken for the F-16's steady trim only, so far; this scenario flies a coefficient-form aircraft from its wings-level trim"),
-            "drop it (for a coefficient aircraft's turn, use `flightgen trim --turn-rate`), or fly the F-16",
-        ));
-    }
-    let Vehicle::Aircraft { aircraft, .. } = vehicle else {
+    let Vehicle::Model { vehicle, .. } = vehicle else {
         return Err(file.field_error(
             "initial.trim",
             Reason::InvalidValue,
@@ -697,47 +664,36 @@ fn trim_start(
             "start a rigid body from an explicit `initial.state = { u = …, …, z_d = … }`",
         ));
     };
-    for (name, value) in [
-        ("speed", trim.speed),
-        ("altitude", trim.altitude),
-        ("gamma", trim.gamma),
-    ] {
-        if let Some(value) = value {
-            file.check(&format!("initial.trim.{name}"), finite(value))?;
-        }
-    }
-    if let Some(speed) = trim.speed {
-        file.check("initial.trim.speed", positive(speed, "m/s"))?;
-    }
-    if let Some(gamma) = trim.gamma {
-        file.check("initial.trim.gamma", radians(gamma))?;
-    }
+    check_trim_values(trim, file)?;
     let perturbation = perturbation.map(PartialState::array).unwrap_or_default();
     for (name, value) in STATE_NAMES.iter().zip(perturbation) {
         file.check(&format!("initial.perturbation.{name}"), finite(value))?;
     }
+    vehicle.visit_mut(TrimOverrides { trim, file })?;
+    let default = vehicle.visit(DefaultCondition);
+    let altitude = trim.altitude.unwrap_or(default.altitude);
+    let speed = trim.speed.unwrap_or_else(|| {
+        crate::aircraft::FlightCondition {
+            altitude,
+            ..default
+        }
+        .true_airspeed()
+    });
     Ok(InitialState::Trim {
-        request: trim_request(aircraft, trim),
+        request: SteadyRequest {
+            speed,
+            altitude,
+            gamma: trim.gamma.unwrap_or(default.gamma),
+            turn_rate: trim.turn_rate.unwrap_or(0.0),
+            pitch_rate: trim.pitch_rate.unwrap_or(0.0),
+        },
+        psi: trim.psi.unwrap_or(0.0),
         perturbation,
     })
 }
 
-/// `initial.trim` of the F-16: a steady trim (speed, altitude, γ, turn or
-/// pitch rate), the heading, and `set` overrides applied to the aircraft.
-fn f16_trim_start(
-    trim: &TrimSection,
-    perturbed: bool,
-    aircraft: &mut F16Aircraft,
-    file: &TomlFile<'_>,
-) -> Result<InitialState, AircraftFileError> {
-    if perturbed {
-        return Err(file.field_error(
-            "initial.perturbation",
-            Reason::InvalidValue,
-            "the F-16's trim start takes no perturbation yet",
-            "drop `initial.perturbation`",
-        ));
-    }
+/// The values of `initial.trim`: finite, a positive speed, γ in range.
+fn check_trim_values(trim: &TrimSection, file: &TomlFile<'_>) -> Result<(), AircraftFileError> {
     for (name, value) in [
         ("speed", trim.speed),
         ("altitude", trim.altitude),
@@ -756,40 +712,49 @@ fn f16_trim_start(
     if let Some(gamma) = trim.gamma {
         file.check("initial.trim.gamma", radians(gamma))?;
     }
-    for (name, value) in trim.set.iter().flatten() {
-        let path = format!("initial.trim.set.{name}");
-        file.check(&path, finite(*value))?;
-        if aircraft.set_param(name, *value).is_none() {
-            return Err(file.field_error(
-                &path,
-                Reason::UnknownField,
-                format!("`{name}` is not a parameter of the F-16"),
-                format!(
-                    "use one of {} (SI units)",
-                    crate::layout::F16_PARAM_NAMES.join(", ")
-                ),
-            ));
-        }
+    Ok(())
+}
+
+/// The vehicle file's default flight condition.
+struct DefaultCondition;
+
+impl VehicleVisitor for DefaultCondition {
+    type Output = crate::aircraft::FlightCondition;
+    fn visit<V: crate::vehicle::Vehicle<NX, NU>, const NX: usize, const NU: usize>(
+        self,
+        vehicle: &V,
+    ) -> Self::Output {
+        *vehicle.flight_condition()
     }
-    let default = aircraft.flight_condition;
-    let altitude = trim.altitude.unwrap_or(default.altitude);
-    let speed = trim.speed.unwrap_or_else(|| {
-        crate::aircraft::FlightCondition {
-            altitude,
-            ..default
+}
+
+/// `initial.trim.set`: each override applied to the vehicle by its
+/// parameter name.
+struct TrimOverrides<'a> {
+    trim: &'a TrimSection,
+    file: &'a TomlFile<'a>,
+}
+
+impl crate::vehicle::VehicleVisitorMut for TrimOverrides<'_> {
+    type Output = Result<(), AircraftFileError>;
+    fn visit<V: crate::vehicle::Vehicle<NX, NU>, const NX: usize, const NU: usize>(
+        self,
+        vehicle: &mut V,
+    ) -> Self::Output {
+        for (name, value) in self.trim.set.iter().flatten() {
+            let path = format!("initial.trim.set.{name}");
+            self.file.check(&path, finite(*value))?;
+            if vehicle.set_param(name, *value).is_none() {
+                return Err(self.file.field_error(
+                    &path,
+                    Reason::UnknownField,
+                    format!("`{name}` is not a parameter of {}", vehicle.name()),
+                    format!("use one of {} (SI units)", vehicle.param_names().join(", ")),
+                ));
+            }
         }
-        .true_airspeed()
-    });
-    Ok(InitialState::SteadyTrim {
-        request: SteadyRequest {
-            speed,
-            altitude,
-            gamma: trim.gamma.unwrap_or(default.gamma),
-            turn_rate: trim.turn_rate.unwrap_or(0.0),
-            pitch_rate: trim.pitch_rate.unwrap_or(0.0),
-        },
-        psi: trim.psi.unwrap_or(0.0),
-    })
+        Ok(())
+    }
 }
 
 /// An integrator a scenario can run with, or why not (the field it lacks).
@@ -887,27 +852,6 @@ fn theta_in_range(theta: f64) -> Result<(), Broken> {
         ),
         fix: "give θ in radians, within ±1.5691 rad (±89.9°)".to_owned(),
     })
-}
-
-/// The file's trim section over the aircraft's default condition. As on the
-/// command line, a Mach-specified default keeps its Mach number at a new
-/// altitude.
-fn trim_request(aircraft: &Aircraft, trim: &TrimSection) -> TrimRequest {
-    let default = aircraft.flight_condition;
-    let altitude = trim.altitude.unwrap_or(default.altitude);
-    let speed = match trim.speed {
-        Some(speed) => speed,
-        None => crate::aircraft::FlightCondition {
-            altitude,
-            ..default
-        }
-        .true_airspeed(),
-    };
-    TrimRequest {
-        speed,
-        altitude,
-        gamma: trim.gamma.unwrap_or(default.gamma),
-    }
 }
 
 /// One `[[input]]` entry: a channel of the vehicle, a finite amplitude, and

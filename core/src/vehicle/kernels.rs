@@ -56,10 +56,11 @@ pub(crate) use vehicle_file;
 /// a `mach` output, or `atmosphere`: the standard one at h = −z_d) and the
 /// kernel label of each role's control, in the order of
 /// [`ControlRole::ALL`](super::ControlRole::ALL); and, where the kind has
-/// one, its batched sweep (`batched_sweep path`) and its diagnosis of a
-/// failed trim (`no_trim_diagnosis path`).
+/// one, its batched sweep (`batched_sweep path`), its diagnosis of a
+/// failed trim (`no_trim_diagnosis path`) and its own straight-flight trim
+/// for a run's start (`straight_trim path`).
 macro_rules! file_vehicle {
-    ($file:ty, $xdot:ident, $fused:ident, $steady:ident, $mach:ident $($air:ident)?, [$($role:literal),*] $(, batched_sweep $sweep:path)? $(, no_trim_diagnosis $diagnosis:path)?) => {
+    ($file:ty, $xdot:ident, $fused:ident, $steady:ident, $mach:ident $($air:ident)?, [$($role:literal),*] $(, batched_sweep $sweep:path)? $(, no_trim_diagnosis $diagnosis:path)? $(, straight_trim $straight:path)?) => {
         impl crate::vehicle::Vehicle<{ crate::generated::$fused::X_NROW }, { crate::generated::$fused::U_NROW }>
             for crate::vehicle::FileVehicle<$file>
         {
@@ -146,6 +147,18 @@ macro_rules! file_vehicle {
                 Some($sweep(&self.file, requests))
             }
             )?
+            #[allow(unused_variables)] // `u` is unused where the state gives the air data.
+            fn sample_air_data(&self, x: &[f64; crate::generated::$fused::X_NROW], u: &[f64; crate::generated::$fused::U_NROW]) -> [f64; 4] {
+                crate::vehicle::kernels::sample_air_data!($mach $($air)?, x, u, self.param_array())
+            }
+            $(
+            fn start_trim(
+                &self,
+                request: &crate::trim::steady::SteadyRequest,
+            ) -> Result<crate::trim::steady::SteadyTrim<{ crate::generated::$fused::X_NROW }, { crate::generated::$fused::U_NROW }>, crate::trim::steady::SteadyTrimError> {
+                $straight(self, request)
+            }
+            )?
             $(
             fn explain_no_trim(&self, request: &crate::trim::steady::SteadyRequest) -> Option<String> {
                 $diagnosis(&self.file, request)
@@ -171,6 +184,30 @@ macro_rules! mach {
     }};
 }
 pub(crate) use mach;
+
+/// V, α, β, h of a vehicle at (x, u) in still air: the first four outputs
+/// of its air-data kernel (which are those, by name: a test checks), or
+/// from the state.
+macro_rules! sample_air_data {
+    (air_data $air:ident, $x:expr, $u:expr, $p:expr) => {{
+        use crate::generated::$air as k;
+        let mut y = [0.0; k::Y_NNZ];
+        k::$air($x, $u, $p, &mut y);
+        [y[0], y[1], y[2], y[3]]
+    }};
+    (atmosphere, $x:expr, $u:expr, $p:expr) => {{
+        crate::vehicle::kernels::air_data_of_state($x)
+    }};
+}
+pub(crate) use sample_air_data;
+
+/// V, α, β, h from the body velocity and z_d, in still air.
+pub(crate) fn air_data_of_state(x: &[f64]) -> [f64; 4] {
+    use crate::layout::state_index as s;
+    let (u, v, w) = (x[s::U], x[s::V], x[s::W]);
+    let speed = (u * u + v * v + w * w).sqrt();
+    [speed, w.atan2(u), (v / speed).asin(), -x[s::Z_D]]
+}
 
 /// |v| over the standard atmosphere's speed of sound at h = −z_d.
 pub(crate) fn atmosphere_mach(x: &[f64]) -> f64 {

@@ -262,6 +262,23 @@ pub trait Vehicle<const NX: usize, const NU: usize>: Sync {
     ) -> Option<Vec<crate::sweep::Outcome>> {
         None
     }
+    /// V (m/s), α, β (rad) and h (m) at (x, u), in still air: the first
+    /// outputs of the vehicle's air-data kernel, or from the state where it
+    /// has none ([`crate::simulate::SAMPLE_AIR_DATA_NAMES`]).
+    fn sample_air_data(&self, x: &[f64; NX], u: &[f64; NU]) -> [f64; 4];
+    /// The trim a run starts from at `request`: the steady trim, or the
+    /// kind's own straight-flight trim where the registry names one
+    /// (`straight_trim`; the coefficient aircraft's, which its batched
+    /// Monte Carlo shares).
+    fn start_trim(
+        &self,
+        request: &crate::trim::steady::SteadyRequest,
+    ) -> Result<crate::trim::steady::SteadyTrim<NX, NU>, crate::trim::steady::SteadyTrimError>
+    where
+        Self: Sized,
+    {
+        crate::trim::steady::trim_steady(self, request)
+    }
     /// Why there is no steady trim at `request`, in flight terms (the lift
     /// or thrust needed against what is available), where the vehicle's
     /// kind has such a diagnosis (the registry's `no_trim_diagnosis`);

@@ -34,7 +34,7 @@ pub(crate) fn mass_and_air(scenario: &Scenario) -> Result<([f64; 7], Aerodynamic
             ],
             Aerodynamics::None,
         )),
-        Vehicle::Aircraft { .. } | Vehicle::F16 { .. } => Err(Refusal::new(
+        Vehicle::Model { .. } => Err(Refusal::new(
             "vehicle.aircraft",
             "aircraft files fly over the flat Earth only",
             "set `earth = \"flat\"` under [environment] (or drop --earth)",
@@ -64,7 +64,7 @@ pub(crate) fn geodetic_start(scenario: &Scenario) -> Result<[f64; 12], Refusal> 
             "the wings-level trim gives no geodetic start of its own",
             "give `[vehicle.nesc_f16]` with it (the run trims the NESC F-16)",
         )),
-        InitialState::Trim { .. } | InitialState::SteadyTrim { .. } => Err(Refusal::new(
+        InitialState::Trim { .. } => Err(Refusal::new(
             "initial.trim",
             "trim is on the flat Earth only",
             "give `initial.geodetic` (lat, lon, h, v_n, v_e, v_d, phi, theta, psi, p, q, r)",

@@ -22,7 +22,7 @@ use crate::aircraft::toml_file::TomlFile;
 use crate::aircraft::validate::finite;
 use crate::aircraft::{AircraftFileError, Reason};
 use crate::layout::{AIRCRAFT_PARAM_NAMES, AIRCRAFT_PARAM_UNITS, STATE_NAMES, STATE_UNITS};
-use crate::simulate::{InitialState, Scenario, Vehicle};
+use crate::simulate::{InitialState, Scenario};
 
 /// The fields of `[dispersions.initial]` beyond the state names: the trim
 /// request (trim starts only) and the angle of attack.
@@ -171,14 +171,15 @@ fn build(
     file: &TomlFile<'_>,
     scenario: &Scenario,
 ) -> Result<Dispersions, AircraftFileError> {
-    let Vehicle::Aircraft { aircraft, .. } = &scenario.vehicle else {
+    let Some(aircraft) = super::lanes_aircraft(scenario) else {
         return Err(file.field_error(
             "dispersions",
             Reason::InvalidValue,
-            "dispersions apply to an aircraft scenario, but this one flies a body without an aircraft file",
-            "remove [dispersions], or fly an aircraft (`[vehicle] aircraft = \"...\"`)",
+            "dispersions apply to a coefficient-form aircraft's scenario (the Monte Carlo lanes' batched kernels), but this one flies another vehicle",
+            "remove [dispersions], or fly a coefficient-form aircraft (`[vehicle] aircraft = \"...\"`)",
         ));
     };
+    let aircraft = &aircraft;
     let trim_start = matches!(scenario.initial, InitialState::Trim { .. });
     let mut entries = Vec::new();
     for name in section.initial.keys() {

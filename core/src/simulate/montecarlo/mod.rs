@@ -256,15 +256,27 @@ impl MonteCarlo {
     /// an aircraft over the flat Earth, from a trim or an explicit state,
     /// with an `integrator.step` for RK4.
     pub fn new(scenario: Scenario, dispersions: Dispersions) -> Result<Self, AircraftFileError> {
-        let Vehicle::Aircraft { aircraft, .. } = &scenario.vehicle else {
+        let Some(aircraft) = lanes_aircraft(&scenario) else {
             return Err(refusal(
                 &scenario,
                 "vehicle",
-                "montecarlo flies coefficient-form aircraft (`kind = \"coefficients\"`), and this scenario flies another vehicle",
+                &format!(
+                    "montecarlo flies its runs in lanes on the coefficient-form aircraft's batched kernels so far, and this scenario flies {}",
+                    flown(&scenario)
+                ),
                 "use `flightgen simulate` for it, or fly a coefficient-form aircraft (`[vehicle] aircraft = \"...\"`)",
             ));
         };
-        let aircraft = (**aircraft).clone();
+        if let InitialState::Trim { request, psi, .. } = scenario.initial {
+            if request.turn_rate != 0.0 || request.pitch_rate != 0.0 || psi != 0.0 {
+                return Err(refusal(
+                    &scenario,
+                    "initial.trim",
+                    "montecarlo's runs start from the wings-level trim at heading 0, and this one turns, pulls up or gives `psi`",
+                    "drop `turn_rate`, `pitch_rate` and `psi` from `initial.trim`, or fly it with `flightgen simulate`",
+                ));
+            }
+        }
         if let Some(control) = control_rates(&aircraft)
             .iter()
             .zip(crate::layout::CONTROL_NAMES)
@@ -405,12 +417,11 @@ impl MonteCarlo {
             InitialState::Trim {
                 request,
                 perturbation,
-            } => (Some(request), perturbation),
+                ..
+            } => (Some(wings_level(&request)), perturbation),
             InitialState::State(state) => (None, state),
-            // Refused by `new` (round Earth; the F-16's vehicle).
-            InitialState::Geodetic(_)
-            | InitialState::WingsLevelTrim(_)
-            | InitialState::SteadyTrim { .. } => (None, [0.0; STATE_LEN]),
+            // Refused by `new` (round Earth).
+            InitialState::Geodetic(_) | InitialState::WingsLevelTrim(_) => (None, [0.0; STATE_LEN]),
         };
         for (entry, &value) in self.dispersions.entries.iter().zip(values) {
             match entry.target {
@@ -455,6 +466,7 @@ impl MonteCarlo {
         let mut base = [[0.0; CONTROL_LEN]; LANES];
         match scenario.initial {
             InitialState::Trim { request, .. } => {
+                let request = wings_level(&request);
                 let requests: [TrimRequest; LANES] =
                     core::array::from_fn(|k| setups[k].request.unwrap_or(request));
                 let trims = trim_lanes(&params, &file_limits(&self.aircraft), &requests);
@@ -471,8 +483,7 @@ impl MonteCarlo {
             }
             InitialState::State(_)
             | InitialState::Geodetic(_)
-            | InitialState::WingsLevelTrim(_)
-            | InitialState::SteadyTrim { .. } => {
+            | InitialState::WingsLevelTrim(_) => {
                 for k in 0..LANES {
                     x0[k] = setups[k].start;
                 }
@@ -650,4 +661,36 @@ struct Setup {
     offsets: [Option<f64>; STATE_LEN],
     /// Steady wind, NED, m/s.
     wind: [f64; 3],
+}
+
+/// The wings-level request of a straight steady one (`new` refuses the rest).
+fn wings_level(request: &crate::trim::steady::SteadyRequest) -> TrimRequest {
+    TrimRequest {
+        speed: request.speed,
+        altitude: request.altitude,
+        gamma: request.gamma,
+    }
+}
+
+/// The coefficient-form aircraft whose batched kernels the lanes fly, if
+/// the scenario flies one (its vehicle's file is an [`Aircraft`]).
+pub(crate) fn lanes_aircraft(scenario: &Scenario) -> Option<Aircraft> {
+    match &scenario.vehicle {
+        Vehicle::Model { vehicle, .. } => vehicle.file_any().downcast_ref::<Aircraft>().cloned(),
+        _ => None,
+    }
+}
+
+/// What a scenario flies, in words.
+fn flown(scenario: &Scenario) -> String {
+    match &scenario.vehicle {
+        Vehicle::Model { vehicle, .. } => {
+            format!(
+                "{} (`kind = \"{}\"`)",
+                vehicle.kind().what,
+                vehicle.kind().name
+            )
+        }
+        _ => "a body without an aircraft file".to_owned(),
+    }
 }
