@@ -92,11 +92,16 @@ pub fn condition_request(default: &FlightCondition, args: &ConditionArgs) -> Tri
 /// file's declared envelope carries when the file allows it
 /// (`limits.outside = "warn"`); with `"error"`, the default, such a request
 /// is bad input.
-pub fn limits_envelope(limits: &Limits, file: &Path, speed: f64) -> Result<Vec<String>, Failure> {
+pub fn limits_envelope(
+    limits: &Limits,
+    policy: Outside,
+    file: &Path,
+    speed: f64,
+) -> Result<Vec<String>, Failure> {
     let Some(why) = limits.speed_outside(speed) else {
         return Ok(Vec::new());
     };
-    match limits.outside {
+    match policy {
         Outside::Error => Err(Failure::Input(format!(
             "{}: {why}, and the file refuses requests outside it (`limits.outside = \"error\"`, the default). \
              Fix: ask for a speed inside the envelope, or set `outside = \"warn\"` in the file's [limits] to compute it with a warning",

@@ -198,9 +198,23 @@ struct ConditionArgs {
     /// kernel parameter name in SI (e.g. --set xcg=0.30); repeatable.
     #[arg(long = "set", value_name = "NAME=VALUE")]
     set: Vec<String>,
+    /// What a trim beyond the file's limits gets for this run: `error`
+    /// (the default: refused, naming the value needed) or `warn` (computed
+    /// and printed, every exceeded limit flagged; also the speed envelope,
+    /// as the file's `[limits] outside = "warn"` would).
+    #[arg(long, value_enum, value_name = "POLICY")]
+    limits: Option<LimitsArg>,
     /// Print JSON instead of a table.
     #[arg(long)]
     json: bool,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum LimitsArg {
+    /// Refuse a trim beyond the file's limits.
+    Error,
+    /// Compute it, and flag every exceeded limit.
+    Warn,
 }
 
 #[derive(Clone, Copy, ValueEnum)]

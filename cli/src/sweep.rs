@@ -247,7 +247,10 @@ fn analyse<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
     // or warns (once per speed), as the file says.
     let mut warnings: Vec<String> = Vec::new();
     for speed in args.speed.values() {
-        for warning in crate::analysis::limits_envelope(vehicle.limits(), &args.aircraft, speed)? {
+        let limits = vehicle.limits();
+        for warning in
+            crate::analysis::limits_envelope(limits, limits.outside, &args.aircraft, speed)?
+        {
             eprintln!("warning: {warning}");
             warnings.push(warning);
         }

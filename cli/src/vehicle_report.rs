@@ -5,15 +5,18 @@
 
 use std::fmt::Write;
 
+use flightgen::aircraft::Outside;
 use flightgen::linearize::{linearize_vehicle, Axes, LinearModel};
-use flightgen::trim::steady::{trim_steady, SteadyRequest, SteadyTrim};
+use flightgen::trim::steady::{
+    trim_steady_beyond_limits, SteadyRequest, SteadyTrim, SteadyTrimError,
+};
 use flightgen::vehicle::{ControlRole, Vehicle};
 use serde_json::{json, Map, Value};
 
 use crate::analysis::{condition_request, limits_envelope, print_warnings};
 use crate::numbers::fixed;
 use crate::report::{all_modes, matrix_rows, matrix_table, mode_rows, modes_json};
-use crate::{AxesArg, ConditionArgs, Failure};
+use crate::{AxesArg, ConditionArgs, Failure, LimitsArg};
 
 /// The request of the command line: the file's default condition with the
 /// overrides, and the turn or pitch rate (deg/s on the command line).
@@ -28,27 +31,47 @@ fn request(default: &flightgen::aircraft::FlightCondition, args: &ConditionArgs)
     }
 }
 
-/// The trim of the command line's request, or the failure with its exit code.
+/// The trim of the command line's request with its warnings, or the
+/// failure with its exit code. With `--limits warn` a trim beyond the
+/// file's limits is returned, each exceeded limit a warning.
 pub fn trimmed<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
     vehicle: &V,
     args: &ConditionArgs,
 ) -> Result<(SteadyTrim<NX, NU>, Vec<String>), Failure> {
     let request = request(vehicle.flight_condition(), args);
-    let result = trim_steady(vehicle, &request);
+    let warn = args.limits == Some(LimitsArg::Warn);
+    let result = trim_steady_beyond_limits(vehicle, &request);
     if let Err(error) = &result {
         if error.is_invalid_input() {
             return Err(Failure::Input(error.to_string()));
         }
     }
-    let warnings = limits_envelope(vehicle.limits(), &args.aircraft, request.speed)?;
-    print_warnings(&warnings);
-    let point = result.map_err(|error| {
-        Failure::Analysis(
-            vehicle
-                .explain_no_trim(&request)
-                .unwrap_or_else(|| error.to_string()),
+    let policy = if warn {
+        Outside::Warn
+    } else {
+        vehicle.limits().outside
+    };
+    let mut warnings = limits_envelope(vehicle.limits(), policy, &args.aircraft, request.speed)?;
+    let no_trim = |error: SteadyTrimError| {
+        let explained = vehicle.explain_no_trim(&request);
+        Failure::Analysis(explained.unwrap_or_else(|| error.to_string()))
+    };
+    let (point, mut exceeded) = result.map_err(no_trim)?;
+    if !warn && !exceeded.is_empty() {
+        return Err(no_trim(exceeded.swap_remove(0)));
+    }
+    warnings.extend(
+        exceeded
+            .iter()
+            .filter_map(SteadyTrimError::beyond_limit)
+            .map(|limit| {
+                format!(
+            "{}: {limit}; computed anyway (`--limits warn`), but the model may not hold there",
+            args.aircraft.display()
         )
-    })?;
+            }),
+    );
+    print_warnings(&warnings);
     Ok((point, warnings))
 }
 
@@ -140,6 +163,7 @@ fn header<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
     vehicle: &V,
     args: &ConditionArgs,
     point: &SteadyTrim<NX, NU>,
+    warnings: &[String],
 ) -> String {
     let r = point.request;
     let mut text = format!("{title} {}\n", args.aircraft.display());
@@ -158,6 +182,9 @@ fn header<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
     );
     if !args.set.is_empty() {
         let _ = writeln!(text, "  {:<20} {}", "overridden", args.set.join(", "));
+    }
+    for warning in warnings {
+        let _ = writeln!(text, "  {:<20} {warning}", "warning");
     }
     text
 }
@@ -252,7 +279,7 @@ pub fn trim<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
         map.insert("warnings".into(), json!(warnings));
         return Ok(format!("{:#}\n", Value::Object(map)));
     }
-    let mut text = header("Trim of", vehicle, args, &point);
+    let mut text = header("Trim of", vehicle, args, &point, &warnings);
     for (name, value) in trim_rows::<V, NX, NU>(&point) {
         let _ = writeln!(text, "  {name:<20} {value}");
     }
@@ -330,7 +357,7 @@ pub fn linearize<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
     }
     Ok(format!(
         "{}  {:<20} {}\n  {:<20} {}; SI units, angles in rad; rows ẋ_i, columns x_j or u_j\n\n{}\n{}",
-        header("Linear model of", vehicle, args, &point),
+        header("Linear model of", vehicle, args, &point, &warnings),
         "trim",
         trim_line::<V, NX, NU>(&point),
         "axes",
@@ -387,7 +414,7 @@ pub fn modes<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
         value["missing"] = json!([]);
         return Ok(format!("{value:#}\n"));
     }
-    let mut text = header("Modes of", vehicle, args, &point);
+    let mut text = header("Modes of", vehicle, args, &point, &warnings);
     let _ = writeln!(text, "  {:<20} {}", "trim", trim_line::<V, NX, NU>(&point));
     let _ = writeln!(
         text,

@@ -260,3 +260,43 @@ fn a_reader_that_closes_the_pipe_early_is_no_failure() {
     assert!(output.status.success(), "{stderr}");
     assert!(stderr.is_empty(), "nothing to report: {stderr}");
 }
+
+/// Table 3.6-2's 130 ft/s trim (3rd ed., p. 193) lies at α = 45.6°, past the
+/// tables' 45°: refused by default, naming the α needed; with `--limits
+/// warn` computed, equal to the book to half its last printed digit, and
+/// flagged in the JSON's warnings.
+#[test]
+fn limits_warn_gives_the_books_trim_beyond_the_tables() {
+    let speed = format!("{}", 130.0 * 0.3048);
+    let refused = flightgen(&["trim", F16, "--speed", &speed]);
+    assert_eq!(refused.status.code(), Some(1));
+    let message = String::from_utf8_lossy(&refused.stderr).into_owned();
+    assert!(
+        message.contains("α = 45.59°") && message.contains("45.00°"),
+        "{message}"
+    );
+    let value = stdout_json(&flightgen(&[
+        "trim", F16, "--speed", &speed, "--limits", "warn", "--json",
+    ]));
+    for (key, book, half) in [
+        ("alpha_rad", 45.6_f64.to_radians(), 0.05_f64.to_radians()),
+        ("elevator_rad", 20.1_f64.to_radians(), 0.05_f64.to_radians()),
+        ("throttle", 0.816, 0.0005),
+    ] {
+        let got = number(&value, key);
+        assert!(
+            (got - book).abs() <= half,
+            "{key}: {got} against the book's {book}"
+        );
+    }
+    let warnings = value["warnings"].as_array().unwrap();
+    assert_eq!(warnings.len(), 1, "{warnings:?}");
+    let warning = warnings[0].as_str().unwrap();
+    assert!(
+        warning.contains("α = 45.59° is beyond") && warning.contains("--limits warn"),
+        "{warning}"
+    );
+    // Inside the limits the option changes nothing.
+    let inside = stdout_json(&flightgen(&["trim", F16, "--limits", "warn", "--json"]));
+    assert_eq!(inside, stdout_json(&flightgen(&["trim", F16, "--json"])));
+}

@@ -126,6 +126,8 @@ pub enum SteadyTrimError {
         alpha: f64,
         /// The model's range (rad).
         range: (f64, f64),
+        /// Whether the request is a pull-up (what "too tight" means).
+        pull_up: bool,
     },
     /// The trim needs a control beyond its travel.
     ControlOutOfRange {
@@ -141,6 +143,44 @@ pub enum SteadyTrimError {
 }
 
 impl SteadyTrimError {
+    /// For a limit the trim lies beyond, the limit and the value, as a
+    /// warning says it ("α = 45.62° is beyond the model's −10.00°…45.00°");
+    /// `None` for every other error.
+    pub fn beyond_limit(&self) -> Option<String> {
+        let deg = f64::to_degrees;
+        match *self {
+            SteadyTrimError::AlphaOutOfRange { alpha, range, .. } => Some(format!(
+                "α = {}° is beyond the model's {}°…{}°",
+                apart(
+                    deg(alpha),
+                    deg(if alpha > range.1 { range.1 } else { range.0 })
+                ),
+                apart(deg(range.0), deg(alpha)),
+                apart(deg(range.1), deg(alpha))
+            )),
+            SteadyTrimError::ControlOutOfRange {
+                control,
+                unit,
+                value,
+                range,
+            } => {
+                let (scale, suffix) = if unit == "rad" {
+                    (deg(1.0), "°")
+                } else {
+                    (1.0, "")
+                };
+                let bound = if value > range.1 { range.1 } else { range.0 };
+                Some(format!(
+                    "{control} {}{suffix} is beyond its travel {}{suffix}…{}{suffix}",
+                    apart(value * scale, bound * scale),
+                    apart(range.0 * scale, value * scale),
+                    apart(range.1 * scale, value * scale)
+                ))
+            }
+            _ => None,
+        }
+    }
+
     /// True for a request that is itself invalid (exit code 2 on the command line).
     pub fn is_invalid_input(&self) -> bool {
         match self {
@@ -172,14 +212,18 @@ impl fmt::Display for SteadyTrimError {
                  (needs {RESIDUAL_TOLERANCE:e}); the condition may be outside what the aircraft can fly \
                  (try a lower turn rate, another speed or altitude)"
             ),
-            SteadyTrimError::AlphaOutOfRange { alpha, range } => write!(
+            SteadyTrimError::AlphaOutOfRange { alpha, range, pull_up } => write!(
                 f,
-                "no trim within the aerodynamic model: it needs α = {:.2}°, outside the model's {:.2}°…{:.2}° \
+                "no trim within the aerodynamic model: it needs α = {}°, outside the model's {}°…{}° \
                  ({})",
-                deg(alpha),
-                deg(range.0),
-                deg(range.1),
-                if alpha > range.1 { "beyond stall: too slow, or too tight a turn or pull-up" } else { "too fast: negative lift needed" }
+                apart(deg(alpha), deg(range.1)),
+                apart(deg(range.0), deg(alpha)),
+                apart(deg(range.1), deg(alpha)),
+                match (alpha > range.1, pull_up) {
+                    (true, false) => "beyond stall: too slow, or too tight a turn",
+                    (true, true) => "beyond stall: too slow, or too hard a pull-up",
+                    (false, _) => "too fast: negative lift needed",
+                }
             ),
             SteadyTrimError::ControlOutOfRange { control, unit, value, range } => {
                 if unit == "rad" {
@@ -203,6 +247,15 @@ impl fmt::Display for SteadyTrimError {
 }
 
 impl std::error::Error for SteadyTrimError {}
+
+/// `value` with two decimals, or with as many more as it takes to tell it
+/// from `other` (so that a message never says "needs 20.00° but ends at 20.00°").
+fn apart(value: f64, other: f64) -> String {
+    (2..=12)
+        .map(|digits| (format!("{value:.digits$}"), format!("{other:.digits$}")))
+        .find(|(a, b)| a != b)
+        .map_or_else(|| format!("{value:.2}"), |(a, _)| a)
+}
 
 /// The largest Newton step (before the line search) for an unknown of `unit`.
 fn max_step(unit: &str) -> f64 {
@@ -304,12 +357,27 @@ fn check(request: &SteadyRequest) -> Result<(), SteadyTrimError> {
 }
 
 /// Trims `vehicle` in steady flight at `request`, within the limits of its
-/// file (α range, control travel); `guess`, if given, is a starting point
-/// for the unknowns z (e.g. a nearby trim).
+/// file (α range, control travel): a trim beyond them is an error that
+/// names the limit and the value needed.
 pub fn trim_steady<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
     vehicle: &V,
     request: &SteadyRequest,
 ) -> Result<SteadyTrim<NX, NU>, SteadyTrimError> {
+    let (trim, mut exceeded) = trim_steady_beyond_limits(vehicle, request)?;
+    match exceeded.is_empty() {
+        true => Ok(trim),
+        false => Err(exceeded.swap_remove(0)),
+    }
+}
+
+/// [`trim_steady`] that returns a trim beyond the file's limits too, with
+/// every limit it exceeds (in the order α, then the controls): for a user
+/// reproducing a book's trim past a model's range, or exploring an
+/// envelope (`--limits warn`).
+pub fn trim_steady_beyond_limits<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
+    vehicle: &V,
+    request: &SteadyRequest,
+) -> Result<(SteadyTrim<NX, NU>, Vec<SteadyTrimError>), SteadyTrimError> {
     check(request)?;
     let target = request.condition();
     let level = SteadyRequest::straight(request.speed, request.altitude, request.gamma).condition();
@@ -385,37 +453,45 @@ fn finish<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
     request: &SteadyRequest,
     z: &DVector<f64>,
     iterations: usize,
-) -> Result<SteadyTrim<NX, NU>, SteadyTrimError> {
+) -> Result<(SteadyTrim<NX, NU>, Vec<SteadyTrimError>), SteadyTrimError> {
     let (r, _, state) = vehicle.steady_residual(z, &request.condition());
-    let limits = vehicle.limits();
-    let alpha = z[0];
-    if !(limits.alpha_min..=limits.alpha_max).contains(&alpha) {
-        return Err(SteadyTrimError::AlphaOutOfRange {
-            alpha,
-            range: (limits.alpha_min, limits.alpha_max),
-        });
-    }
-    let mut controls = [0.0; NU];
-    let travel = vehicle.control_limits();
-    for i in 0..NU {
-        controls[i] = z[2 + i];
-        let (low, high) = travel[i];
-        if !(low..=high).contains(&controls[i]) {
-            return Err(SteadyTrimError::ControlOutOfRange {
-                control: V::CONTROL_NAMES[i],
-                unit: V::CONTROL_UNITS[i],
-                value: controls[i],
-                range: travel[i],
-            });
-        }
-    }
-    Ok(SteadyTrim {
+    let controls: [f64; NU] = core::array::from_fn(|i| z[2 + i]);
+    let trim = SteadyTrim {
         request: *request,
-        alpha,
+        alpha: z[0],
         beta: z[1],
         state,
         controls,
         residual: r.amax(),
         iterations,
-    })
+    };
+    let exceeded = exceeded_limits(vehicle, &trim);
+    Ok((trim, exceeded))
+}
+
+/// Every limit of the vehicle's file that `trim` lies beyond.
+fn exceeded_limits<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
+    vehicle: &V,
+    trim: &SteadyTrim<NX, NU>,
+) -> Vec<SteadyTrimError> {
+    let limits = vehicle.limits();
+    let mut exceeded = Vec::new();
+    if !(limits.alpha_min..=limits.alpha_max).contains(&trim.alpha) {
+        exceeded.push(SteadyTrimError::AlphaOutOfRange {
+            alpha: trim.alpha,
+            range: (limits.alpha_min, limits.alpha_max),
+            pull_up: trim.request.pitch_rate != 0.0,
+        });
+    }
+    for (i, (low, high)) in vehicle.control_limits().into_iter().enumerate() {
+        if !(low..=high).contains(&trim.controls[i]) {
+            exceeded.push(SteadyTrimError::ControlOutOfRange {
+                control: V::CONTROL_NAMES[i],
+                unit: V::CONTROL_UNITS[i],
+                value: trim.controls[i],
+                range: (low, high),
+            });
+        }
+    }
+    exceeded
 }
