@@ -209,11 +209,11 @@ struct ConditionArgs {
     json: bool,
 }
 
+// No doc comments on the values: clap would then print every option's help
+// on a line of its own (the long layout), for `--limits` alone.
 #[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum LimitsArg {
-    /// Refuse a trim beyond the file's limits.
     Error,
-    /// Compute it, and flag every exceeded limit.
     Warn,
 }
 
