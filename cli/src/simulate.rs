@@ -138,6 +138,12 @@ pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
             )));
         }
     }
+    if args.format != FormatArg::Si && args.csv.is_none() {
+        return Err(Failure::Input(format!(
+            "--format {} sets the columns of --csv, and no --csv is given. Fix: add --csv PATH (or --csv - for stdout), or drop --format",
+            args.format.name()
+        )));
+    }
     let scenario =
         Scenario::load(&args.scenario).map_err(|error| Failure::Input(error.to_string()))?;
     let options = Options {
@@ -158,6 +164,11 @@ pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
         .unwrap_or(scenario.environment.earth)
         .is_round()
     {
+        if args.linear {
+            return Err(Failure::Input(
+                "--linear integrates the linear model at a flat-Earth trim, and this run flies over a round Earth. Fix: drop --linear, or fly over the flat Earth (--earth flat)".to_owned(),
+            ));
+        }
         return crate::earth_run::run(args, &scenario, &options);
     }
     if args.format == FormatArg::Nesc {
@@ -309,12 +320,46 @@ pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
         let line = format!("    {name:<6} {shown:>14} {unit:<6} {degrees}");
         let _ = writeln!(text, "{}", line.trim_end());
     }
+    if let (Some(linear), Some(stats)) = (last.linear, &simulation.linear_stats) {
+        linear_lines(&mut text, &last.state, &linear, stats);
+    }
     for (what, path) in [("CSV", &args.csv), ("plot", &args.plot)] {
         if let Some(path) = path {
             let _ = writeln!(text, "  {what:<20} {}", path.display());
         }
     }
     Ok(text)
+}
+
+/// The linear model's run beside the nonlinear one: its work, and where at
+/// the end it stands apart from the nonlinear state the most (by unit).
+fn linear_lines(text: &mut String, state: &[f64; 12], linear: &[f64; 12], stats: &IntegratorStats) {
+    let _ = writeln!(
+        text,
+        "  linear model         {} accepted steps, {}; at the end, nonlinear − linear:",
+        stats.steps,
+        count(stats.evaluations, "evaluation", "evaluations")
+    );
+    let mut units: Vec<&str> = STATE_UNITS.to_vec();
+    units.dedup();
+    for unit in units {
+        let (name, gap) = STATE_NAMES
+            .iter()
+            .zip(STATE_UNITS)
+            .enumerate()
+            .filter(|(_, (_, u))| *u == unit)
+            .map(|(i, (name, _))| (*name, state[i] - linear[i]))
+            .fold(("", 0.0_f64), |best, (name, gap)| {
+                if gap.abs() > best.1.abs() {
+                    (name, gap)
+                } else {
+                    best
+                }
+            });
+        if !name.is_empty() {
+            let _ = writeln!(text, "    largest in {unit:<6} {name} {}", significant(gap));
+        }
+    }
 }
 
 /// The time histories a flight-test engineer looks at first: airspeed,

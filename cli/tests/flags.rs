@@ -1,0 +1,98 @@
+//! No flag is ignored: every option of `simulate`, given a value other than
+//! the scenario's own, either changes what the run prints or is refused
+//! (exit 2), for each kind of scenario: an aircraft from a trim on the flat
+//! Earth, a rigid body from an explicit state, a body over WGS-84.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn repo_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .unwrap()
+        .to_path_buf()
+}
+
+fn flightgen(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_flightgen"))
+        .args(args)
+        .current_dir(repo_root())
+        .output()
+        .unwrap()
+}
+
+/// One of each kind of scenario.
+const SCENARIOS: [&str; 3] = [
+    "core/scenarios/b747-elevator-doublet.toml",
+    "core/scenarios/nesc-case2-tumbling-brick.toml",
+    "core/scenarios/nesc/atmos-02.toml",
+];
+
+/// Every value-changing option of `simulate` (the output paths are checked
+/// by the tests of what they write).
+const FLAGS: [&[&str]; 9] = [
+    &["--json"],
+    &["--linear"],
+    &["--integrator", "rk4"],
+    &["--integrator", "dopri5"],
+    &["--format", "nesc"],
+    &["--earth", "flat"],
+    &["--earth", "sphere"],
+    &["--earth", "rotating-sphere"],
+    &["--earth", "wgs84"],
+];
+
+/// The scenario's own integrator method and Earth, from its JSON summary.
+fn own_settings(scenario: &str) -> (String, String) {
+    let output = flightgen(&["simulate", scenario, "--json"]);
+    assert!(
+        output.status.success(),
+        "{scenario}: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let value: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    let method = value["integrator"]["method"].as_str().unwrap().to_owned();
+    let earth = value["earth"].as_str().unwrap_or("flat").to_owned();
+    (method, earth)
+}
+
+#[test]
+fn every_simulate_flag_changes_the_run_or_is_refused() {
+    for scenario in SCENARIOS {
+        let baseline = flightgen(&["simulate", scenario]);
+        assert!(baseline.status.success(), "{scenario}");
+        let (method, earth) = own_settings(scenario);
+        for flag in FLAGS {
+            // A flag that only repeats the file's own choice changes nothing by design.
+            let repeats = match flag {
+                ["--integrator", m] => *m == method,
+                ["--earth", e] => *e == earth,
+                _ => false,
+            };
+            if repeats {
+                continue;
+            }
+            let mut args = vec!["simulate", scenario];
+            args.extend(flag.iter().copied());
+            let output = flightgen(&args);
+            let stderr = String::from_utf8_lossy(&output.stderr);
+            if output.status.success() {
+                assert!(
+                    output.stdout != baseline.stdout,
+                    "{scenario} {flag:?}: exit 0 with the output of a run without it:\n{}",
+                    String::from_utf8_lossy(&output.stdout)
+                );
+            } else {
+                assert_eq!(
+                    output.status.code(),
+                    Some(2),
+                    "{scenario} {flag:?}: {stderr}"
+                );
+                assert!(
+                    stderr.contains("Fix:") || stderr.contains("fix"),
+                    "{scenario} {flag:?}: {stderr}"
+                );
+            }
+        }
+    }
+}
