@@ -42,15 +42,95 @@ fn report(results: &[ColumnCheck], candidate: &str, references: &[Table]) -> Str
     text
 }
 
-/// Runs `flightgen check-case`.
-pub fn run(args: &CheckCaseArgs) -> Result<String, Failure> {
+/// The NESC case number a text names (`Atmos_06…`), if it names one.
+fn case_number(text: &str) -> Option<u32> {
+    let at = text.find("Atmos_")? + "Atmos_".len();
+    let digits: String = text[at..]
+        .chars()
+        .take_while(char::is_ascii_digit)
+        .collect();
+    digits.parse().ok()
+}
+
+/// The per-column results as JSON: the verdict and the worst excursion.
+fn report_json(
+    results: &[ColumnCheck],
+    candidate: &str,
+    references: &[Table],
+) -> serde_json::Value {
+    let columns: Vec<serde_json::Value> = results
+        .iter()
+        .map(|result| {
+            let worst = result.worst.as_ref();
+            serde_json::json!({
+                "column": result.name,
+                "published": worst.is_some(),
+                "times_checked": result.checked,
+                "passes": result.passes(),
+                "worst_t_s": worst.map(|w| w.t),
+                "worst_value": worst.map(|w| w.value),
+                "range": worst.map(|w| [w.low, w.high]),
+                "outside": worst.map(|w| w.outside),
+                "margin": worst.map(|w| w.margin),
+                "worst_excess": worst.map(|w| w.outside - w.margin),
+            })
+        })
+        .collect();
+    serde_json::json!({
+        "candidate": candidate,
+        "references": references.iter().map(|t| t.file.clone()).collect::<Vec<_>>(),
+        "passes": results.iter().all(ColumnCheck::passes),
+        "failing": results.iter().filter(|c| !c.passes()).count(),
+        "checked": results.iter().filter(|c| c.checked > 0).count(),
+        "columns": columns,
+    })
+}
+
+/// The scenario, refused unless it flies over a round Earth (the NESC
+/// simulators' runs are round-Earth runs).
+fn round_earth_scenario(args: &CheckCaseArgs) -> Result<Scenario, Failure> {
     let scenario =
         Scenario::load(&args.scenario).map_err(|error| Failure::Input(error.to_string()))?;
+    if !scenario.environment.earth.is_round() {
+        return Err(Failure::Input(format!(
+            "{} flies over the flat Earth, and the NESC check cases are round-Earth runs. Fix: give a scenario of core/scenarios/nesc/, or set `earth = \"wgs84\"` under its [environment]",
+            scenario.file
+        )));
+    }
+    Ok(scenario)
+}
+
+/// Refuses references of another NESC case than the scenario's, where
+/// both name their case.
+fn same_case(
+    scenario: &Scenario,
+    args: &CheckCaseArgs,
+    references: &[Table],
+) -> Result<(), Failure> {
+    let own =
+        case_number(&scenario.name).or_else(|| scenario.source.as_deref().and_then(case_number));
+    let theirs = references.iter().find_map(|table| case_number(&table.file));
+    match (own, theirs) {
+        (Some(own), Some(theirs)) if own != theirs => Err(Failure::Input(format!(
+            "{} is NESC case {own:02}, and {} holds the simulators' files of case {theirs:02}. Fix: give the reference directory of case {own:02} (tests/data/nesc/Atmos_{own:02}_…)",
+            scenario.file,
+            args.reference_dir.display()
+        ))),
+        _ => Ok(()),
+    }
+}
+
+/// Runs `flightgen check-case`.
+pub fn run(args: &CheckCaseArgs) -> Result<String, Failure> {
+    let scenario = round_earth_scenario(args)?;
     let references = Table::read_directory(&args.reference_dir).map_err(|e| {
         Failure::Input(format!(
             "{e}. Fix: name a directory of the simulators' Atmos_NN_sim_MM.csv files"
         ))
     })?;
+    if args.candidate.is_none() {
+        same_case(&scenario, args, &references)?;
+    }
     let run = crate::earth_run::simulation(&scenario, &Options::default())?;
     let (candidate, label) = match &args.candidate {
         Some(path) => (
@@ -66,7 +146,10 @@ pub fn run(args: &CheckCaseArgs) -> Result<String, Failure> {
     // The margins' air-force share comes from the scenario's own run.
     let along = AirEffect::along(&run);
     let results = nesc::check(&candidate, &references, |t| nesc::air_effect_at(&along, t));
-    let text = report(&results, &label, &references);
+    let text = match args.json {
+        true => format!("{:#}\n", report_json(&results, &label, &references)),
+        false => report(&results, &label, &references),
+    };
     let failing = results.iter().filter(|c| !c.passes()).count();
     let checked = results.iter().filter(|c| c.checked > 0).count();
     if checked == 0 {

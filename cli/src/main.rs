@@ -73,6 +73,10 @@ pub struct CheckCaseArgs {
     /// scenario's own run; the scenario still sets the margins' air share.
     #[arg(long, value_name = "FILE")]
     candidate: Option<PathBuf>,
+    /// Print JSON instead of a table: per column, pass or fail, the worst
+    /// excursion and its margin.
+    #[arg(long)]
+    json: bool,
 }
 
 /// `flightgen simulate`.

@@ -200,3 +200,55 @@ fn si_csv_and_json_of_a_round_earth_run_name_the_kernels_labels() {
     // Case 6 falls from 9,144 m to about 4,964 m in 30 s (sim_01: 16,284.7 ft).
     assert!((4_900.0..5_000.0).contains(&h), "h = {h}");
 }
+
+#[test]
+fn check_case_json_gives_each_columns_verdict_and_worst_excess() {
+    let output = flightgen(&[
+        "check-case",
+        "core/scenarios/nesc/atmos-06.toml",
+        "tests/data/nesc/Atmos_06_DroppedSphereEllipsoidalNoWind",
+        "--json",
+    ]);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let value: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    let columns = value["columns"].as_array().unwrap();
+    assert_eq!(value["checked"].as_u64().unwrap() as usize, columns.len());
+    assert_eq!(value["passes"], true);
+    for column in columns {
+        // A published column passes exactly when its worst excess is within the margin.
+        let excess = column["worst_excess"].as_f64().unwrap();
+        assert_eq!(column["passes"], excess <= 0.0, "{column}");
+        let [low, high] = [0, 1].map(|i| column["range"][i].as_f64().unwrap());
+        assert!(low <= high, "{column}");
+    }
+}
+
+#[test]
+fn check_case_refuses_another_cases_references_and_flat_scenarios() {
+    let other = flightgen(&[
+        "check-case",
+        "core/scenarios/nesc/atmos-02.toml",
+        "tests/data/nesc/Atmos_06_DroppedSphereEllipsoidalNoWind",
+    ]);
+    assert_eq!(other.status.code(), Some(2));
+    let message = String::from_utf8_lossy(&other.stderr);
+    assert!(
+        message.contains("case 02") && message.contains("case 06"),
+        "{message}"
+    );
+    let flat = flightgen(&[
+        "check-case",
+        "core/scenarios/b747-elevator-doublet.toml",
+        "tests/data/nesc/Atmos_06_DroppedSphereEllipsoidalNoWind",
+    ]);
+    assert_eq!(flat.status.code(), Some(2));
+    let message = String::from_utf8_lossy(&flat.stderr);
+    assert!(
+        message.contains("flat Earth") && !message.contains("flightgen::"),
+        "{message}"
+    );
+}
