@@ -21,6 +21,10 @@ use std::process::{Command, Output};
 
 const FIXTURE: &str = include_str!("fixtures/ir/small_kernel.json");
 
+/// The file-size limit, KiB: above `mod.rs` (4.1 KB with the kernel
+/// registry) and below the kernel (7.8 KB).
+const LIMIT_KIB: u32 = 6;
+
 /// An IR dir with the fixture and an out dir generated from it; then the
 /// fixture's doc is changed so the next run must rewrite the kernel file.
 fn setup(dir: &Path) -> (String, String) {
@@ -30,7 +34,9 @@ fn setup(dir: &Path) -> (String, String) {
     assert!(first.status.success(), "{}", stderr(&first));
     let old_kernel = fs::read_to_string(dir.join("out/small_kernel.rs")).unwrap();
     let old_index = fs::read_to_string(dir.join("out/mod.rs")).unwrap();
-    assert!(old_kernel.len() > 2048, "the kernel must exceed the limit");
+    let limit = LIMIT_KIB as usize * 1024;
+    assert!(old_kernel.len() > limit, "the kernel must exceed the limit");
+    assert!(old_index.len() < limit, "mod.rs must be under the limit");
     let changed = FIXTURE.replace("A small hand-written kernel", "A changed kernel");
     assert_ne!(changed, FIXTURE);
     fs::write(dir.join("ir/small_kernel.json"), changed).unwrap();
@@ -72,7 +78,7 @@ fn killed_mid_write_leaves_the_previous_file_intact() {
     let dir = tempfile::tempdir().unwrap();
     let (old_kernel, old_index) = setup(dir.path());
 
-    let killed = codegen(dir.path(), Some(1), false);
+    let killed = codegen(dir.path(), Some(LIMIT_KIB), false);
     assert_eq!(
         killed.status.signal(),
         Some(25), // SIGXFSZ on Linux
@@ -113,7 +119,7 @@ fn a_failing_write_is_reported_and_leaves_the_previous_file_intact() {
     let dir = tempfile::tempdir().unwrap();
     let (old_kernel, old_index) = setup(dir.path());
 
-    let failed = codegen(dir.path(), Some(1), true);
+    let failed = codegen(dir.path(), Some(LIMIT_KIB), true);
     let message = stderr(&failed);
     assert_eq!(failed.status.code(), Some(1), "{message}");
     assert!(
