@@ -12,10 +12,12 @@
 //! `f` fails the test unless it is in [`EXCLUDED`], and every entry there
 //! must be such an output.
 //!
-//! The points: the test's own generators for the vehicles that have one
-//! (the aircraft, the F-16, the rigid body, the round Earth, the aircraft
-//! trim), otherwise each input from a range chosen by its row label and unit
-//! ([`RANGES`]); an input whose label has no range fails the test, naming it.
+//! The points: the generators of the other tests for the vehicles that
+//! have one (the aircraft's `aircraft_point`, the F-16's `random_point`, the
+//! rigid body's and the round Earth's samplers), the 747's and the F-16's
+//! parameter arrays, and otherwise each input from a range chosen by its
+//! row label and unit ([`RANGES`]); an input whose label has no range fails
+//! the test, naming it.
 //!
 //! The comparison (stated norm, relative): with `s_j = max(1, |x_j|)` the
 //! scale of variable j and the step `h_j = ε^(1/3)·s_j`
@@ -25,8 +27,10 @@
 //! change over the scale of each variable. For a smooth f the central
 //! difference errs by O(ε^(2/3)) ≈ 4e-11 of that size (truncation and
 //! rounding balanced by the step); [`TOLERANCE`] = 1e-6 is the tolerance of
-//! every other finite-difference test of tests/, and leaves room for
-//! variables whose f changes on scales a few hundred times shorter than `s_j`.
+//! every other finite-difference test of tests/, and leaves room (the
+//! truncation error grows with the square) for an f that changes on scales
+//! up to ~150 times shorter than `s_j`. The worst seen is 2.4e-9 of `R_i`
+//! (printed for each output with `--nocapture`).
 //!
 //! Kinks (table breakpoints, atmosphere layers, clamps, engine thresholds):
 //! a central difference across one is neither one-sided slope. A point is
