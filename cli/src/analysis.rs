@@ -11,8 +11,7 @@ use crate::{ConditionArgs, Failure};
 
 /// The model file named on the command line, with its `--set` overrides.
 pub fn load(args: &ConditionArgs) -> Result<Model, Failure> {
-    let mut model =
-        Model::load(&args.aircraft).map_err(|error| Failure::Input(error.to_string()))?;
+    let mut model = load_model(&args.aircraft)?;
     for assignment in &args.set {
         let Model::Vehicle(vehicle) = &mut model else {
             return Err(Failure::Input(format!(
@@ -28,6 +27,31 @@ pub fn load(args: &ConditionArgs) -> Result<Model, Failure> {
         })?;
     }
     Ok(model)
+}
+
+/// A model file, its reader's notes (what it took where the file is
+/// silent) printed on stderr.
+pub fn load_model(path: &Path) -> Result<Model, Failure> {
+    let model = Model::load(path).map_err(|error| Failure::Input(error.to_string()))?;
+    if let Model::Vehicle(vehicle) = &model {
+        for note in vehicle.visit(Notes) {
+            eprintln!("note: {note}");
+        }
+    }
+    Ok(model)
+}
+
+/// A vehicle's file notes.
+struct Notes;
+
+impl flightgen::vehicle::VehicleVisitor for Notes {
+    type Output = Vec<String>;
+    fn visit<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
+        self,
+        vehicle: &V,
+    ) -> Self::Output {
+        vehicle.notes().to_vec()
+    }
 }
 
 /// One `--set NAME=VALUE`, applied to a vehicle of any kind.

@@ -196,7 +196,7 @@ pub fn run(args: &SweepArgs) -> Result<String, Failure> {
             "the grid has {points} points, more than the {MAX_GRID_POINTS} allowed; use fewer"
         )));
     }
-    match Model::load(&args.aircraft).map_err(|error| Failure::Input(error.to_string()))? {
+    match crate::analysis::load_model(&args.aircraft)? {
         Model::Vehicle(vehicle) => vehicle.visit(Sweep { args }),
         Model::Linear(_) => Err(Failure::Input(format!(
             "{} is a derivative table, valid only at its own flight condition; a sweep takes {}",

@@ -471,3 +471,45 @@ fn every_loader_applies_the_same_inertia_triangle_rule() {
         Err(ParamsError::TriangleInequality)
     );
 }
+
+/// The shipped 747's text without the lines of the given `[aero]` keys.
+fn b747_without(keys: &[&str]) -> String {
+    shipped::B747
+        .lines()
+        .filter(|line| {
+            !keys
+                .iter()
+                .any(|key| line.split('=').next().map(str::trim) == Some(key))
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+#[test]
+fn a_file_without_mach_terms_is_one_with_zero_mach_terms_and_says_so() {
+    const MACH: [&str; 4] = ["mach_ref", "c_lift_mach", "c_drag_mach", "c_m_mach"];
+    let low_speed = Aircraft::from_toml_str(&b747_without(&MACH), "low.toml").unwrap();
+    let mut zeroed = Aircraft::from_toml_str(shipped::B747, "b747").unwrap();
+    for name in MACH {
+        zeroed.set_param(name, 0.0).unwrap();
+    }
+    assert_eq!(low_speed.params(), zeroed.params());
+    let [note] = low_speed.notes() else {
+        panic!("one note expected: {:?}", low_speed.notes());
+    };
+    assert!(
+        note.contains("low.toml") && MACH.iter().all(|name| note.contains(name)),
+        "{note}"
+    );
+    assert!(zeroed.notes().is_empty());
+}
+
+#[test]
+fn a_mach_derivative_without_its_reference_mach_is_refused() {
+    let error = Aircraft::from_toml_str(&b747_without(&["mach_ref"]), "no-ref.toml").unwrap_err();
+    assert_eq!(error.field.as_deref(), Some("aero.mach_ref"));
+    assert_eq!(error.reason, Reason::MissingField);
+    // Every other coefficient stays required.
+    let error = Aircraft::from_toml_str(&b747_without(&["c_lift_0"]), "no-cl0.toml").unwrap_err();
+    assert_eq!(error.field.as_deref(), Some("aero.c_lift_0"));
+}

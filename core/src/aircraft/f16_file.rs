@@ -114,6 +114,12 @@ impl F16Aircraft {
         params
     }
 
+    /// What the reader took where the file is silent: nothing, since
+    /// every field is required.
+    pub fn notes(&self) -> &[String] {
+        &[]
+    }
+
     /// Sets the parameter called `name` (as in
     /// [`F16_PARAM_NAMES`](crate::layout::F16_PARAM_NAMES), e.g. `xcg`) to
     /// `value`; `None` when there is no such parameter.

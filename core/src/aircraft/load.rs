@@ -52,9 +52,19 @@ impl Aircraft {
             aero: raw.aero,
             limits: raw.limits,
             flight_condition: raw.flight_condition,
+            notes: Vec::new(),
+        };
+        let aircraft = Aircraft {
+            notes: mach_notes(&aircraft, file)?,
+            ..aircraft
         };
         validate::aircraft(&aircraft, file)?;
         Ok(aircraft)
+    }
+
+    /// What the reader took where the file is silent ([`Aircraft::notes`]).
+    pub fn notes(&self) -> &[String] {
+        &self.notes
     }
 
     /// Reads, parses and validates a coefficient-form aircraft file.
@@ -62,6 +72,48 @@ impl Aircraft {
         let (text, label) = read(path.as_ref())?;
         Self::from_toml_str(&text, &label)
     }
+}
+
+/// The Mach terms of `[aero]` the file leaves out, taken as zero, each as a
+/// note; a Mach derivative without the `mach_ref` it is taken about is an
+/// error.
+fn mach_notes(aircraft: &Aircraft, file: &TomlFile<'_>) -> Result<Vec<String>, AircraftFileError> {
+    let aero = &aircraft.aero;
+    let derivatives = [
+        ("c_lift_mach", aero.c_lift_mach),
+        ("c_drag_mach", aero.c_drag_mach),
+        ("c_m_mach", aero.c_m_mach),
+    ];
+    let given = |name: &str| file.has(&format!("aero.{name}"));
+    if !given("mach_ref") {
+        if let Some((name, _)) = derivatives
+            .iter()
+            .find(|(name, value)| given(name) && *value != 0.0)
+        {
+            return Err(file.field_error(
+                "aero.mach_ref",
+                Reason::MissingField,
+                format!("`aero.{name}` is given, but not the Mach number `mach_ref` it is taken about"),
+                "add `mach_ref = <Mach number>` to [aero], or leave every Mach term out for a model without Mach effects",
+            ));
+        }
+    }
+    let missing: Vec<&str> = ["mach_ref", "c_lift_mach", "c_drag_mach", "c_m_mach"]
+        .into_iter()
+        .filter(|name| !given(name))
+        .collect();
+    Ok(match missing.is_empty() {
+        true => Vec::new(),
+        false => vec![format!(
+            "{}: [aero] leaves out {}: taken as 0 (no Mach effect on CL, CD, Cm)",
+            file.label,
+            missing
+                .iter()
+                .map(|name| format!("`{name}`"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        )],
+    })
 }
 
 /// Reads a file to a string; the label is its path as given.

@@ -25,6 +25,9 @@ pub struct Aircraft {
     pub limits: Limits,
     /// Default flight condition (e.g. the condition the data was taken at).
     pub flight_condition: FlightCondition,
+    /// What the loader took where the file is silent (a missing Mach term
+    /// is zero), in words, for the command line to show.
+    pub notes: Vec<String>,
 }
 
 /// `[mass]`: mass and inertia about body axes through the centre of mass.
@@ -70,17 +73,20 @@ pub struct Thrust {
 /// `[aero]`: the coefficients of `docs/conventions.md` ("Coefficients"),
 /// named as in the parameter array (entries 12–43). Derivatives are per
 /// radian; Mach derivatives per unit Mach; Cl and Cn are stability-axis
-/// moments.
+/// moments. The Mach terms may be left out (zero: a low-speed aircraft);
+/// every other coefficient is required.
 #[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Aerodynamics {
     /// Mach number about which the Mach derivatives are taken, –.
+    #[serde(default)]
     pub mach_ref: f64,
     /// CL at α = 0, M = M_ref, –.
     pub c_lift_0: f64,
     /// ∂CL/∂α, 1/rad.
     pub c_lift_alpha: f64,
     /// ∂CL/∂M, –.
+    #[serde(default)]
     pub c_lift_mach: f64,
     /// ∂CL/∂q̂ with q̂ = q c̄/(2V), 1/rad.
     pub c_lift_q: f64,
@@ -95,12 +101,14 @@ pub struct Aerodynamics {
     /// CL at minimum drag, –.
     pub c_lift_min_drag: f64,
     /// ∂CD/∂M, –.
+    #[serde(default)]
     pub c_drag_mach: f64,
     /// Cm at α = 0, M = M_ref, δe = 0, –.
     pub c_m_0: f64,
     /// ∂Cm/∂α, 1/rad.
     pub c_m_alpha: f64,
     /// ∂Cm/∂M, –.
+    #[serde(default)]
     pub c_m_mach: f64,
     /// ∂Cm/∂q̂, 1/rad.
     pub c_m_q: f64,

@@ -111,6 +111,12 @@ impl NescF16Aircraft {
         params
     }
 
+    /// What the reader took where the file is silent: nothing, since
+    /// every field is required.
+    pub fn notes(&self) -> &[String] {
+        &[]
+    }
+
     /// Sets the parameter called `name` (as in
     /// [`NESC_F16_PARAM_NAMES`](crate::layout::NESC_F16_PARAM_NAMES): `cg`,
     /// `mass`, `g`) to `value`; `None` when there is no such parameter.

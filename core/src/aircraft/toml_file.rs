@@ -52,6 +52,24 @@ impl<'a> TomlFile<'a> {
         self.root.get_ref().get(key).map(Spanned::get_ref)
     }
 
+    /// Whether the file gives a value at the dotted `path` of tables
+    /// (`aero.c_lift_mach`).
+    pub fn has(&self, path: &str) -> bool {
+        let mut table: &DeTable<'_> = self.root.get_ref();
+        let mut keys = path.split('.').peekable();
+        while let Some(key) = keys.next() {
+            let Some(value) = table.get(key) else {
+                return false;
+            };
+            match (value.get_ref(), keys.peek()) {
+                (_, None) => return true,
+                (DeValue::Table(inner), Some(_)) => table = inner,
+                _ => return false,
+            }
+        }
+        false
+    }
+
     /// Line of the value at `path` (`mass.ixz`, `input[2].width`). When the
     /// value itself is absent, the line of the deepest table on the path that
     /// exists, so a missing field points at its section header; `None` when

@@ -46,6 +46,9 @@ macro_rules! vehicle_file {
             fn set_param(&mut self, name: &str, value: f64) -> Option<()> {
                 <$file>::set_param(self, name, value)
             }
+            fn notes(&self) -> &[String] {
+                <$file>::notes(self)
+            }
         }
     };
 }
@@ -92,6 +95,9 @@ macro_rules! file_vehicle {
             }
             fn flight_condition(&self) -> &crate::aircraft::FlightCondition {
                 crate::vehicle::VehicleFile::flight_condition(&self.file)
+            }
+            fn notes(&self) -> &[String] {
+                crate::vehicle::VehicleFile::notes(&self.file)
             }
             fn gravity(&self) -> f64 {
                 self.param_array()[crate::layout::index_of(&crate::generated::$fused::P_ROW_LABELS, "g")]

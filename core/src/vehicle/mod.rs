@@ -141,6 +141,8 @@ pub trait VehicleFile: Clone + core::fmt::Debug + PartialEq + Send + Sync {
     fn params(&self) -> Self::Params;
     /// Sets the parameter called `name`; `None` when there is none.
     fn set_param(&mut self, name: &str, value: f64) -> Option<()>;
+    /// What the reader took where the file is silent, in words.
+    fn notes(&self) -> &[String];
 }
 
 /// A vehicle file with its generated kernels: the [`Vehicle`] of every
@@ -228,6 +230,9 @@ pub trait Vehicle<const NX: usize, const NU: usize>: Sync {
     fn limits(&self) -> &Limits;
     /// The file's default flight condition.
     fn flight_condition(&self) -> &FlightCondition;
+    /// What the file's reader took where the file is silent, in words
+    /// ([`VehicleFile::notes`]).
+    fn notes(&self) -> &[String];
     /// Gravitational acceleration, m/s² (the model's own g).
     fn gravity(&self) -> f64;
 
