@@ -199,8 +199,9 @@ impl fmt::Display for ModesError {
 impl std::error::Error for ModesError {}
 
 /// The four eigenvalues of `a` (balanced Hessenberg QR, falling back to a
-/// Schur decomposition should it not converge). Complex roots come in
-/// exact conjugate pairs; roots whose imaginary part is rounding are made real.
+/// Schur decomposition should it not converge, and to NaN should neither).
+/// Complex roots come in exact conjugate pairs; roots whose imaginary part
+/// is rounding are made real.
 ///
 /// A matrix with a NaN or infinite entry gives four NaN roots (the
 /// decomposition would otherwise drop the NaN or never converge);
@@ -210,8 +211,7 @@ pub fn eigenvalues(a: &Matrix4<f64>) -> [Complex<f64>; 4] {
     if !is_finite(a) {
         return [Complex::new(f64::NAN, f64::NAN); 4];
     }
-    let roots = crate::eigenvalues::eigenvalues_4x4(a)
-        .unwrap_or_else(|| core::array::from_fn(|i| a.complex_eigenvalues()[i]));
+    let roots = crate::eigenvalues::eigenvalues_4x4(a).unwrap_or_else(|| schur_eigenvalues(a));
     let scale = roots.iter().map(|root| root.norm()).fold(0.0, f64::max);
     core::array::from_fn(|i| {
         let root = roots[i];
@@ -221,6 +221,19 @@ pub fn eigenvalues(a: &Matrix4<f64>) -> [Complex<f64>; 4] {
             root
         }
     })
+}
+
+/// The eigenvalues from nalgebra's Schur decomposition, with an iteration
+/// limit (its `complex_eigenvalues` has none and cycles forever on some
+/// matrices with roots ±λ); NaN if that does not converge either.
+fn schur_eigenvalues(a: &Matrix4<f64>) -> [Complex<f64>; 4] {
+    match nalgebra::linalg::Schur::try_new(*a, f64::EPSILON, 10_000) {
+        Some(schur) => {
+            let roots = schur.complex_eigenvalues();
+            core::array::from_fn(|i| roots[i])
+        }
+        None => [Complex::new(f64::NAN, f64::NAN); 4],
+    }
 }
 
 /// The eigenvector of `a` for eigenvalue `lambda`, normalised so that its
@@ -243,6 +256,15 @@ pub fn mode_shape(a: &Matrix4<f64>, lambda: Complex<f64>) -> ModeShape {
             phase_deg: [f64::NAN; 4],
         };
     }
+    // Cofactors are cubes of the entries: keep those within range.
+    let scaled;
+    let (a, lambda) = match cofactor_scale(a, lambda) {
+        Some(factor) => {
+            scaled = a * factor;
+            (&scaled, lambda * factor)
+        }
+        None => (a, lambda),
+    };
     let raw = if lambda.im == 0.0 {
         let d = core::array::from_fn(|i| a[(i, i)] - lambda.re);
         largest_column(real_adjugate_columns(a, d)).map(|x| Complex::new(x, 0.0))
@@ -259,6 +281,22 @@ pub fn mode_shape(a: &Matrix4<f64>, lambda: Complex<f64>) -> ModeShape {
     } else {
         normalised_shape(smallest_singular_vector(a, lambda), false)
     }
+}
+
+/// A power of two that brings the largest of |A| and |λ| near 1 when it is
+/// so large or small that the cubes in the cofactors would overflow or
+/// underflow (an eigenvector of A for λ is one of cA for cλ); `None` for
+/// the usual, moderate case.
+fn cofactor_scale(a: &Matrix4<f64>, lambda: Complex<f64>) -> Option<f64> {
+    let largest = a
+        .iter()
+        .fold(lambda.re.abs().max(lambda.im.abs()), |m, x| m.max(x.abs()));
+    if largest == 0.0 || (1e-60..=1e60).contains(&largest) {
+        return None;
+    }
+    // 2^−e with e the exponent of `largest`, clamped to stay normal.
+    let e = (((largest.to_bits() >> 52) & 0x7ff) as i64 - 1023).clamp(-1000, 1000);
+    Some(f64::from_bits(((1023 - e) as u64) << 52))
 }
 
 /// ‖A − λI‖ (Frobenius), without forming the complex matrix.
