@@ -441,5 +441,7 @@ fn double_shift_sweep<const L: usize, const M: usize>(a: &mut Square, x: f64, y:
     }
 }
 
+pub(crate) mod lanes;
+
 #[cfg(test)]
 mod tests;
