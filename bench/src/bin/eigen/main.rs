@@ -13,7 +13,9 @@
 //! - `flightgen::modes::eigenvalues`, what `longitudinal_modes` and
 //!   `lateral_modes` call;
 //! - the five mode shapes (`flightgen::modes::mode_shape`);
-//! - `longitudinal_modes` + `lateral_modes`, the whole modes step.
+//! - `longitudinal_modes` + `lateral_modes`, the whole modes step;
+//! - trim + linearization + modes at the analysis bench's condition, the
+//!   figure of issue 13's "≥ 100× CasADi from Python" target.
 //!
 //! Before anything is timed, flightgen's eigenvalues are checked against the
 //! Schur decomposition's (matched as sets, to 1e-12 of the largest |λ|).
@@ -122,6 +124,24 @@ fn simd_features() -> String {
     }
 }
 
+/// The analysis bench's figure (`bench/src/analysis.rs`,
+/// `trim_linearize_modes`): trim, stability-axis linearization and both sets
+/// of modes at the bench condition.
+fn analysis(aircraft: &Aircraft) -> bool {
+    let request = TrimRequest {
+        speed: 236.0,
+        altitude: 12_192.0,
+        gamma: 0.0,
+    };
+    let Ok(point) = trim(aircraft, black_box(&request)) else {
+        return false;
+    };
+    let model = linearize(aircraft, &point, Axes::Stability);
+    let longitudinal = longitudinal_modes(&model.longitudinal().a);
+    let lateral = lateral_modes(&model.lateral().a);
+    longitudinal.is_ok() && lateral.is_ok()
+}
+
 /// A candidate that runs `f` on the samples in turn, `calls` times.
 fn candidate<'a>(
     label: &'static str,
@@ -141,6 +161,7 @@ fn candidate<'a>(
 fn main() {
     let quick = std::env::args().any(|arg| arg == "--quick");
     let samples = samples();
+    let aircraft = Aircraft::from_toml_str(shipped::B747, "b747").expect("the 747 loads");
     check(&samples);
     println!("CPU: {}; SIMD: {}", cpu_model(), simd_features());
     let mut candidates = [
@@ -180,6 +201,13 @@ fn main() {
             black_box(longitudinal_modes(&s.longitudinal).is_ok());
             black_box(lateral_modes(&s.lateral).is_ok());
         }),
+        candidate(
+            "trim + linearization + modes at 236 m/s, 12,192 m",
+            &samples,
+            |_| {
+                black_box(analysis(&aircraft));
+            },
+        ),
     ];
     let ns = measure(Plan::new(quick), &mut candidates);
     println!("| work, per flight condition | ns (median of interleaved rounds) |");
