@@ -72,3 +72,28 @@ fn finds_known_roots_of_structured_matrices() {
     assert_same_spectrum(&Matrix4::zeros());
     assert_same_spectrum(&Matrix4::identity());
 }
+
+#[test]
+fn the_characteristic_polynomial_vanishes_at_the_schur_roots() {
+    let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+    let mut uniform = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    };
+    for _ in 0..500 {
+        let a = Matrix4::from_fn(|_, _| uniform());
+        let rows: Square = core::array::from_fn(|i| core::array::from_fn(|j| a[(i, j)]));
+        let [c0, c1, c2, c3] = characteristic_polynomial(&rows);
+        // nalgebra's own QR has no iteration limit in complex_eigenvalues.
+        let Some(schur) = nalgebra::linalg::Schur::try_new(a, f64::EPSILON, 10_000) else {
+            continue;
+        };
+        for s in schur.complex_eigenvalues().iter() {
+            let p = (((s + c3) * s + c2) * s + c1) * s + c0;
+            // Each term is at most about ‖A‖⁴ ≤ 16 here; rounding is ~ε of that.
+            assert!(p.norm() <= 1e-13, "{a}: p({s}) = {p}");
+        }
+    }
+}
