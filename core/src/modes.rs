@@ -291,7 +291,9 @@ fn cofactor_scale(a: &Matrix4<f64>, lambda: Complex<f64>) -> Option<f64> {
     let largest = a
         .iter()
         .fold(lambda.re.abs().max(lambda.im.abs()), |m, x| m.max(x.abs()));
-    if largest == 0.0 || (1e-60..=1e60).contains(&largest) {
+    // The norm of a cofactor column squares the cubes: sixth powers of
+    // entries up to 1e40 stay far inside the exponent range.
+    if largest == 0.0 || (1e-40..=1e40).contains(&largest) {
         return None;
     }
     // 2^−e with e the exponent of `largest`, clamped to stay normal.

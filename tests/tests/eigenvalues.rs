@@ -147,7 +147,7 @@ fn b747_blocks() -> (Matrix4<f64>, Matrix4<f64>) {
 }
 
 /// The 10,000 matrices: 2,000 uniform, 2,000 graded over six decades, 1,000
-/// scaled by 10^±8, 10^±30 or 10^±100, and 2,500 each of the 747's
+/// scaled by 10^±8, 10^±30, 10^±55 or 10^±100, and 2,500 each of the 747's
 /// longitudinal and lateral blocks with every entry perturbed by up to ±20 %
 /// (which sometimes splits a pair into reals) and zeros kept.
 fn random_matrices() -> Vec<(&'static str, Matrix4<f64>)> {
@@ -163,7 +163,7 @@ fn random_matrices() -> Vec<(&'static str, Matrix4<f64>)> {
             Matrix4::from_fn(|i, j| u() * 10f64.powi(if (i + j) % 2 == 0 { decades } else { 0 }));
         matrices.push(("graded", a));
     }
-    let scales = [1e-100, 1e-30, 1e-8, 1e8, 1e30, 1e100];
+    let scales = [1e-100, 1e-55, 1e-30, 1e-8, 1e8, 1e30, 1e55, 1e100];
     for case in 0..1_000 {
         let a = Matrix4::from_fn(|_, _| u()) * scales[case % scales.len()];
         matrices.push(("scaled", a));
