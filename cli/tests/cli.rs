@@ -605,14 +605,14 @@ fn the_wrong_file_for_the_subcommand_gets_the_right_hint_both_ways() {
     assert_eq!(aircraft.status.code(), Some(2));
     let message = stderr(&aircraft);
     for phrase in [
-        "this is an aircraft file",
+        "this is a coefficient-form aircraft",
         "`flightgen trim`, `linearize`, `modes` and `sweep` take it",
     ] {
         assert!(message.contains(phrase), "{phrase:?} in {message}");
     }
     let table = flightgen(&["simulate", "core/aircraft/b747-etkin-m08-40kft.toml"]);
     assert!(
-        stderr(&table).contains("`flightgen modes` takes it"),
+        stderr(&table).contains("`flightgen linearize` and `modes` take it"),
         "{}",
         stderr(&table)
     );

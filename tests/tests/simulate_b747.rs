@@ -177,7 +177,7 @@ fn a_doublet_beyond_the_elevator_travel_is_clamped_and_reported() {
     let [saturation] = run.saturations.as_slice() else {
         panic!("one saturated control expected: {:?}", run.saturations)
     };
-    assert_eq!(saturation.control, "de");
+    assert_eq!(saturation.control, "elevator");
     // The doublet's first half runs from 1 s to 2 s, the second to 3 s;
     // both are beyond the ±25° travel.
     assert!((saturation.first_time - 1.0).abs() < 1e-9, "{saturation:?}");

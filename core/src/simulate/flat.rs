@@ -101,10 +101,11 @@ pub(super) fn fly<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
     let travel = vehicle.control_limits();
     let rates = vehicle.control_rate_limits();
     let mut saturations = Vec::new();
+    let names: [&'static str; NU] = core::array::from_fn(V::control_name);
     let limits = ControlLimits {
         travel: &travel,
         rates: &rates,
-        names: &V::CONTROL_NAMES,
+        names: &names,
     };
     let (states, stats) = trajectory(
         scenario,

@@ -116,7 +116,8 @@ pub struct Sample {
 /// asked for more travel, or a faster move, than the file allows.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Saturation {
-    /// The control's name (the kernel's input name, e.g. `de`).
+    /// The control's name: the role it plays (`elevator`,
+    /// [`crate::vehicle::Vehicle::control_name`]).
     pub control: &'static str,
     /// Which limit held it.
     pub kind: LimitKind,

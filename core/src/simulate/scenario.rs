@@ -351,26 +351,39 @@ fn check_kind(file: &TomlFile<'_>) -> Result<(), AircraftFileError> {
             "add `kind = \"scenario\"` as the first line",
         ));
     };
-    match kind.as_str() {
-        Some("scenario") => Ok(()),
-        Some("coefficients") => Err(file.field_error(
-            "kind",
-            Reason::WrongFileKind,
-            "this is an aircraft file (`kind = \"coefficients\"`), not a scenario file",
-            "`flightgen trim`, `linearize`, `modes` and `sweep` take it; to simulate it, write a scenario file (`kind = \"scenario\"`) that names it in `[vehicle] aircraft = \"...\"`",
-        )),
-        Some("derivatives") => Err(file.field_error(
-            "kind",
-            Reason::WrongFileKind,
-            "this is a derivative table (`kind = \"derivatives\"`, a linear model), not a scenario file",
-            "`flightgen modes` takes it; a scenario simulates a coefficient-form aircraft (`kind = \"coefficients\"`), named in `[vehicle] aircraft = \"...\"`",
-        )),
-        _ => Err(file.field_error(
+    let found = kind.as_str().and_then(Kind::named);
+    match found.map(|kind| kind.holds) {
+        Some(Holds::Scenario) => Ok(()),
+        Some(holds) => {
+            let kind = found.expect("a kind");
+            Err(file.field_error(
+                "kind",
+                Reason::WrongFileKind,
+                format!(
+                    "this is {} (`kind = \"{}\"`), not a scenario file",
+                    kind.what, kind.name
+                ),
+                simulate_it(holds, kind),
+            ))
+        }
+        None => Err(file.field_error(
             "kind",
             Reason::InvalidValue,
             "`kind` must be \"scenario\"",
             "write `kind = \"scenario\"` (with quotes) as the first line",
         )),
+    }
+}
+
+/// How a file of `kind` is simulated, for the fix of a message.
+fn simulate_it(holds: Holds, kind: &Kind) -> String {
+    match holds {
+        Holds::Vehicle => "`flightgen trim`, `linearize`, `modes` and `sweep` take it; to simulate it, write a scenario file (`kind = \"scenario\"`) that names it in `[vehicle] aircraft = \"...\"`".to_owned(),
+        Holds::Linear => format!(
+            "`flightgen linearize` and `modes` take it; a scenario simulates a vehicle ({}), named in `[vehicle] aircraft = \"...\"`",
+            Kind::list(&[Holds::Vehicle])
+        ),
+        Holds::Body | Holds::Scenario => format!("run it with {}", kind.takes),
     }
 }
 

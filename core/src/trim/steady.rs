@@ -131,7 +131,7 @@ pub enum SteadyTrimError {
     },
     /// The trim needs a control beyond its travel.
     ControlOutOfRange {
-        /// The control's name (vehicle's own).
+        /// The control's name: the role it plays ([`Vehicle::control_name`]).
         control: &'static str,
         /// Its unit.
         unit: &'static str,
@@ -486,7 +486,7 @@ fn exceeded_limits<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
     for (i, (low, high)) in vehicle.control_limits().into_iter().enumerate() {
         if !(low..=high).contains(&trim.controls[i]) {
             exceeded.push(SteadyTrimError::ControlOutOfRange {
-                control: V::CONTROL_NAMES[i],
+                control: V::control_name(i),
                 unit: V::CONTROL_UNITS[i],
                 value: trim.controls[i],
                 range: (low, high),

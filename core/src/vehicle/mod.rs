@@ -297,6 +297,15 @@ pub trait Vehicle<const NX: usize, const NU: usize>: Sync {
         Self::ROLE_INDEX[role as usize]
     }
 
+    /// The name control `i` goes by in messages and reports: the role it
+    /// plays (one name per role for every vehicle), else its own label.
+    fn control_name(i: usize) -> &'static str {
+        ControlRole::ALL
+            .into_iter()
+            .find(|&role| Self::control(role) == i)
+            .map_or(Self::CONTROL_NAMES[i], ControlRole::name)
+    }
+
     /// Position limits of each control, in array order.
     fn control_limits(&self) -> [(f64, f64); NU] {
         let l = self.limits();
