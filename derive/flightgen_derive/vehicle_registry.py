@@ -94,7 +94,8 @@ def _rust_str(text: str) -> str:
 
 def _kind_entry(kind: Kind) -> str:
     return (f"Kind {{ name: {_rust_str(kind.name)}, what: {_rust_str(kind.what)}, "
-            f"holds: Holds::{HOLDS[kind.holds]}, takes: {_rust_str(kind.takes)} }},")
+            f"holds: Holds::{HOLDS[kind.holds]}, takes: {_rust_str(kind.takes)}, "
+            f"reader: {_rust_str(kind.file or '')} }},")
 
 
 def _vehicle_items(kind: Kind) -> str:

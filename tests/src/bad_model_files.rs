@@ -166,7 +166,7 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
         reason: Reason::WrongFileKind,
         field: Some("kind"),
         line: Line::At("kind = "),
-        problem: "this is a `derivatives` file, but a `coefficients` file was expected",
+        problem: "(`kind = \"derivatives\"`), but a `coefficients` file was expected",
         fix: "DerivativeTable::load",
     },
     BadFile {

@@ -186,6 +186,10 @@ pub(crate) fn expect_kind(file: &TomlFile<'_>, wanted: &str) -> Result<(), Aircr
     if found.name == wanted {
         return Ok(());
     }
+    let loader = match found.reader {
+        "" => String::new(),
+        reader => format!("load it with {reader}::load, or "),
+    };
     Err(file.field_error(
         "kind",
         Reason::WrongFileKind,
@@ -193,6 +197,8 @@ pub(crate) fn expect_kind(file: &TomlFile<'_>, wanted: &str) -> Result<(), Aircr
             "this is {} (`kind = \"{}\"`), but a `{wanted}` file was expected",
             found.what, found.name
         ),
-        "load it with flightgen::vehicle::Model::load, which reads every kind of model file",
+        format!(
+            "{loader}with flightgen::vehicle::Model::load, which reads every kind of model file"
+        ),
     ))
 }

@@ -50,6 +50,9 @@ pub struct Kind {
     pub holds: Holds,
     /// For a body or a scenario: what runs it, in words.
     pub takes: &'static str,
+    /// The Rust type whose `load` reads such a file alone (`Aircraft`);
+    /// empty for a kind the analysis does not load.
+    pub reader: &'static str,
 }
 
 impl Kind {

@@ -11,12 +11,12 @@ use crate::derivatives::DerivativeTable;
 
 /// Every kind of model file, in the order of derive/vehicles.toml.
 pub const KINDS: &[Kind] = &[
-    Kind { name: "coefficients", what: "a coefficient-form aircraft", holds: Holds::Vehicle, takes: "" },
-    Kind { name: "f16", what: "the Stevens & Lewis F-16", holds: Holds::Vehicle, takes: "" },
-    Kind { name: "nesc-f16", what: "the NESC F-16, a DAVE-ML model", holds: Holds::Vehicle, takes: "" },
-    Kind { name: "derivatives", what: "a derivative table: a linear model at its own flight condition", holds: Holds::Linear, takes: "" },
-    Kind { name: "daveml", what: "a DAVE-ML vehicle file: a body flown by round-Earth scenarios", holds: Holds::Body, takes: "`flightgen simulate` with a round-Earth scenario that names it in `[vehicle.daveml]` (docs/daveml.md)" },
-    Kind { name: "scenario", what: "a scenario file: a simulation to run", holds: Holds::Scenario, takes: "`flightgen simulate`, `montecarlo` or `check-case` (in Rust, `simulate::Scenario::load`)" },
+    Kind { name: "coefficients", what: "a coefficient-form aircraft", holds: Holds::Vehicle, takes: "", reader: "Aircraft" },
+    Kind { name: "f16", what: "the Stevens & Lewis F-16", holds: Holds::Vehicle, takes: "", reader: "F16Aircraft" },
+    Kind { name: "nesc-f16", what: "the NESC F-16, a DAVE-ML model", holds: Holds::Vehicle, takes: "", reader: "NescF16Aircraft" },
+    Kind { name: "derivatives", what: "a derivative table: a linear model at its own flight condition", holds: Holds::Linear, takes: "", reader: "DerivativeTable" },
+    Kind { name: "daveml", what: "a DAVE-ML vehicle file: a body flown by round-Earth scenarios", holds: Holds::Body, takes: "`flightgen simulate` with a round-Earth scenario that names it in `[vehicle.daveml]` (docs/daveml.md)", reader: "" },
+    Kind { name: "scenario", what: "a scenario file: a simulation to run", holds: Holds::Scenario, takes: "`flightgen simulate`, `montecarlo` or `check-case` (in Rust, `simulate::Scenario::load`)", reader: "" },
 ];
 
 /// `kind = "coefficients"`: a coefficient-form aircraft, on the `aircraft_*` kernels.
