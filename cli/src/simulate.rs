@@ -30,8 +30,10 @@ pub fn number(value: f64) -> String {
     }
 }
 
-/// The CSV text: header, then one row per sample.
-pub fn csv(simulation: &Simulation) -> String {
+/// The CSV text: header, then one row per sample; the last column is each
+/// row's status, `ok`, or `stopped` on the last row of a run that stopped
+/// after it.
+pub fn csv(simulation: &Simulation, stopped: bool) -> String {
     let first = &simulation.samples[0];
     let mut header: Vec<String> = std::iter::once("t".to_owned())
         .chain(STATE_NAMES.iter().map(|s| s.to_string()))
@@ -43,6 +45,7 @@ pub fn csv(simulation: &Simulation) -> String {
         header.extend(STATE_NAMES.iter().map(|s| format!("lin_{s}")));
     }
     header.extend(simulation.extra_state_names.iter().map(|s| s.to_string()));
+    header.push("status".to_owned());
     let mut text = header.join(",");
     text.push('\n');
     for sample in &simulation.samples {
@@ -55,6 +58,8 @@ pub fn csv(simulation: &Simulation) -> String {
             row.extend(linear.iter().map(|v| number(*v)));
         }
         row.extend(sample.extra_states.iter().map(|v| number(*v)));
+        let last = std::ptr::eq(sample, simulation.samples.last().expect("a sample"));
+        row.push(if stopped && last { "stopped" } else { "ok" }.to_owned());
         text.push_str(&row.join(","));
         text.push('\n');
     }
@@ -176,20 +181,49 @@ pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
             "--format nesc writes round-Earth runs, and this scenario flies over the flat Earth. Fix: set `earth = \"wgs84\"` under [environment] (or --earth wgs84), or drop --format".to_owned(),
         ));
     }
-    let simulation = simulate(&scenario, &options).map_err(|error| match error {
-        SimulationError::Scenario(e) => Failure::Input(e.to_string()),
-        other => Failure::Analysis(other.to_string()),
-    })?;
+    let (simulation, stopped) = match simulate(&scenario, &options) {
+        Ok(simulation) => (simulation, None),
+        Err(SimulationError::Scenario(e)) => return Err(Failure::Input(e.to_string())),
+        Err(error) => {
+            let message = error.to_string();
+            match error {
+                SimulationError::Stopped {
+                    flown: Some(flown), ..
+                } => (*flown, Some(message)),
+                _ => return Err(Failure::Analysis(message)),
+            }
+        }
+    };
+    let text = outputs(args, &scenario, &simulation, stopped.as_deref())?;
+    let Some(message) = stopped else {
+        return Ok(text);
+    };
+    // A run that stops still writes what it flew: that is when it is needed.
+    crate::output::print_stdout(&text);
+    let end = simulation.samples.last().map_or(0.0, |s| s.t);
+    Err(Failure::Analysis(format!(
+        "{message} The output up to its last sample before the stop (t = {} s) is written.",
+        significant(end)
+    )))
+}
 
+/// The run's CSV, plot and summary (JSON or text); `stopped` is why it
+/// ended early, if it did.
+fn outputs(
+    args: &SimulateArgs,
+    scenario: &Scenario,
+    simulation: &Simulation,
+    stopped: Option<&str>,
+) -> Result<String, Failure> {
     let csv_to_stdout = args.csv.as_deref() == Some(Path::new("-"));
     if let Some(path) = args.csv.as_deref().filter(|_| !csv_to_stdout) {
-        write_atomically(path, csv(&simulation).as_bytes())?;
+        write_atomically(path, csv(simulation, stopped.is_some()).as_bytes())?;
     }
     if let Some(path) = &args.plot {
-        write_png_atomically(path, |temporary| plot(temporary, &scenario, &simulation))?;
+        write_png_atomically(path, |temporary| plot(temporary, scenario, simulation))?;
     }
     if csv_to_stdout {
-        return Ok(csv(&simulation));
+        return Ok(csv(simulation, stopped.is_some()));
     }
     let last = simulation.samples.last().expect("at least two samples");
     if args.json {
@@ -211,6 +245,7 @@ pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
             "final": {"t": last.t, "state": state_json(&last.state)},
             "csv": args.csv.as_ref().map(|p| p.display().to_string()),
             "plot": args.plot.as_ref().map(|p| p.display().to_string()),
+            "stopped": stopped,
         });
         if let Some(air) = last.air_data {
             summary["final"]["air_data"] =
@@ -252,6 +287,9 @@ pub fn run(args: &SimulateArgs) -> Result<String, Failure> {
         return Ok(format!("{summary:#}\n"));
     }
     let mut text = format!("Simulated {} ({})\n", scenario.name, scenario.file);
+    if let Some(why) = stopped {
+        let _ = writeln!(text, "  {:<20} {why}", "STOPPED");
+    }
     if let Some(trim) = &simulation.start {
         let _ = writeln!(
             text,

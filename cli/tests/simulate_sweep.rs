@@ -41,18 +41,40 @@ const DOUBLET: &str = "core/scenarios/b747-elevator-doublet.toml";
 const B747: &str = "core/aircraft/b747.toml";
 const STATES: &str = "t,u,v,w,p,q,r,phi,theta,psi,x_n,y_e,z_d";
 
+/// The header and numeric rows of a simulation CSV, its last column (the
+/// row's status) checked to be `ok` on every row and left out.
 fn parse_csv(text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
+    let (header, rows, statuses) = parse_csv_with_status(text);
+    assert!(statuses.iter().all(|s| s == "ok"), "{statuses:?}");
+    (header, rows)
+}
+
+/// The header and numeric rows of a simulation CSV, and each row's status.
+fn parse_csv_with_status(text: &str) -> (Vec<String>, Vec<Vec<f64>>, Vec<String>) {
     let mut lines = text.lines();
-    let header = lines
+    let mut header: Vec<String> = lines
         .next()
         .unwrap()
         .split(',')
         .map(str::to_owned)
         .collect();
-    let rows = lines
-        .map(|l| l.split(',').map(|v| v.parse::<f64>().unwrap()).collect())
-        .collect();
-    (header, rows)
+    assert_eq!(
+        header.pop().as_deref(),
+        Some("status"),
+        "the last column is the status"
+    );
+    let (mut rows, mut statuses) = (Vec::new(), Vec::new());
+    for line in lines {
+        let (values, status) = line.rsplit_once(',').unwrap();
+        rows.push(
+            values
+                .split(',')
+                .map(|v| v.parse::<f64>().unwrap())
+                .collect(),
+        );
+        statuses.push(status.to_owned());
+    }
+    (header, rows, statuses)
 }
 
 #[test]
@@ -227,7 +249,7 @@ step = 0.01
 "#;
 
 #[test]
-fn simulate_stops_at_vertical_pitch_and_leaves_existing_outputs_intact() {
+fn a_run_that_stops_at_vertical_pitch_still_writes_what_it_flew() {
     let dir = scratch("vertical");
     let scenario = dir.join("looping.toml");
     std::fs::write(&scenario, LOOPING_BODY).unwrap();
@@ -250,8 +272,20 @@ fn simulate_stops_at_vertical_pitch_and_leaves_existing_outputs_intact() {
     );
     // Stopped on the first RK4 step past 89.9° (1.5691 rad at q = 1 rad/s).
     assert!(message.contains("t = 1.570000 s"), "{message}");
-    assert_eq!(std::fs::read_to_string(&csv).unwrap(), "previous results\n");
-    assert_eq!(std::fs::read_to_string(&png).unwrap(), "previous plot\n");
+    // Every sample up to the stop is written, the last marked `stopped`.
+    let (_, rows, statuses) = parse_csv_with_status(&std::fs::read_to_string(&csv).unwrap());
+    let last = rows.last().unwrap()[0];
+    assert!(
+        last < 1.57 && last > 1.4,
+        "the last sample before the stop: t = {last}"
+    );
+    assert_eq!(statuses.last().map(String::as_str), Some("stopped"));
+    assert!(statuses[..statuses.len() - 1].iter().all(|s| s == "ok"));
+    assert!(
+        std::fs::read(&png).unwrap().starts_with(b"\x89PNG"),
+        "the plot is written"
+    );
+    assert!(String::from_utf8_lossy(&output.stdout).contains("STOPPED"));
     // No temporary file is left behind.
     let leftovers: Vec<_> = std::fs::read_dir(&dir)
         .unwrap()

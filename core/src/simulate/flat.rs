@@ -107,7 +107,7 @@ pub(super) fn fly<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
         rates: &rates,
         names: &names,
     };
-    let (states, stats) = trajectory(
+    let flown = trajectory(
         scenario,
         integrator,
         "nonlinear",
@@ -117,7 +117,22 @@ pub(super) fn fly<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
         Some(limits),
         &mut saturations,
         |x, u, xdot| *xdot = vehicle.xdot(x, u),
-    )?;
+    );
+    let start = trim.as_ref().map(|(point, _)| StartTrim::of(point));
+    let (states, stats) = match flown {
+        Ok(flown) => flown,
+        Err(halted) => {
+            let run = Run {
+                states: &halted.flown,
+                stats: halted.stats,
+                start,
+                saturations,
+            };
+            return Err(halted
+                .error
+                .with_flown(run.simulation(vehicle, integrator, None)));
+        }
+    };
     let linear = match options.linear {
         true => Some(linear_run(
             scenario,
@@ -128,33 +143,61 @@ pub(super) fn fly<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
         )?),
         false => None,
     };
-    let samples = states
-        .iter()
-        .enumerate()
-        .map(|(k, (t, x, u))| Sample {
-            t: *t,
-            state: output_state(&core::array::from_fn(|i| x[i])),
-            air_data: Some(vehicle.sample_air_data(x, u)),
-            linear: linear
-                .as_ref()
-                .map(|(states, _)| output_state(&core::array::from_fn(|i| states[k][i]))),
-            extra_states: x[STATE_LEN..].to_vec(),
-            controls: Some(u.to_vec()),
-        })
-        .collect();
-    Ok(Simulation {
-        samples,
-        integrator,
+    let run = Run {
+        states: &states,
         stats,
-        linear_stats: linear.map(|(_, stats)| stats),
-        start: trim.map(|(point, _)| StartTrim::of(&point)),
-        extra_state_names: &V::STATE_NAMES[STATE_LEN..],
-        extra_state_units: &V::STATE_UNITS[STATE_LEN..],
-        control_names: &V::CONTROL_NAMES,
-        control_units: &V::CONTROL_UNITS,
-        role_controls: Some(V::ROLE_INDEX),
+        start,
         saturations,
-    })
+    };
+    Ok(run.simulation(vehicle, integrator, linear))
+}
+
+/// What a run flew, to be made into its [`Simulation`].
+struct Run<'a, const NX: usize, const NU: usize> {
+    states: &'a [super::TimedState<NX, NU>],
+    stats: super::IntegratorStats,
+    start: Option<StartTrim>,
+    saturations: Vec<super::Saturation>,
+}
+
+impl<const NX: usize, const NU: usize> Run<'_, NX, NU> {
+    /// The samples and the names of what they hold, with the linear model's
+    /// states beside them where it ran.
+    fn simulation<V: Vehicle<NX, NU>>(
+        self,
+        vehicle: &V,
+        integrator: Integrator,
+        linear: Option<(Vec<[f64; NX]>, super::IntegratorStats)>,
+    ) -> Simulation {
+        let samples = self
+            .states
+            .iter()
+            .enumerate()
+            .map(|(k, (t, x, u))| Sample {
+                t: *t,
+                state: output_state(&core::array::from_fn(|i| x[i])),
+                air_data: Some(vehicle.sample_air_data(x, u)),
+                linear: linear
+                    .as_ref()
+                    .map(|(states, _)| output_state(&core::array::from_fn(|i| states[k][i]))),
+                extra_states: x[STATE_LEN..].to_vec(),
+                controls: Some(u.to_vec()),
+            })
+            .collect();
+        Simulation {
+            samples,
+            integrator,
+            stats: self.stats,
+            linear_stats: linear.map(|(_, stats)| stats),
+            start: self.start,
+            extra_state_names: &V::STATE_NAMES[STATE_LEN..],
+            extra_state_units: &V::STATE_UNITS[STATE_LEN..],
+            control_names: &V::CONTROL_NAMES,
+            control_units: &V::CONTROL_UNITS,
+            role_controls: Some(V::ROLE_INDEX),
+            saturations: self.saturations,
+        }
+    }
 }
 
 /// The linear model at the trim, integrated from the same perturbation
@@ -201,7 +244,8 @@ fn linear_run<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
             let rate = model.a * dx + model.b * du;
             dxdot.copy_from_slice(rate.as_slice());
         },
-    )?;
+    )
+    .map_err(|halted| halted.error)?;
     let states = deltas
         .iter()
         .map(|(t, dx, _)| core::array::from_fn(|i| trim_state[i] + xdot_trim[i] * t + dx[i]))

@@ -254,6 +254,9 @@ pub enum SimulationError {
         state: [f64; STATE_LEN],
         /// Why.
         reason: StopReason,
+        /// The run up to its last output time before the stop (the
+        /// nonlinear model's, without the linear one), for its output.
+        flown: Option<Box<Simulation>>,
     },
     /// A round-Earth run stopped early.
     EarthStopped {
@@ -280,6 +283,7 @@ impl fmt::Display for SimulationError {
                 t,
                 state,
                 reason,
+                ..
             } => {
                 let why = match reason {
                     StopReason::PitchNearVertical => format!(
@@ -397,6 +401,14 @@ fn segment_ends(scenario: &Scenario) -> (Vec<f64>, Vec<bool>) {
 /// A state and its time (s), with the controls' positions as flown.
 type TimedState<const N: usize, const U: usize> = (f64, [f64; N], [f64; U]);
 
+/// A trajectory that stopped before its end: why, and what was flown up to
+/// its last output time, so that the run's output can still be written.
+struct Halted<const N: usize, const U: usize> {
+    error: SimulationError,
+    flown: Vec<TimedState<N, U>>,
+    stats: IntegratorStats,
+}
+
 /// Each control's position limits, rate limit (where the file gives one)
 /// and name, in control order.
 #[derive(Clone, Copy)]
@@ -440,7 +452,7 @@ fn trajectory<const N: usize, const U: usize>(
     limits: Option<ControlLimits<'_, U>>,
     saturations: &mut Vec<Saturation>,
     mut rhs: impl FnMut(&[f64; N], &[f64; U], &mut [f64; N]),
-) -> Result<(Vec<TimedState<N, U>>, IntegratorStats), SimulationError> {
+) -> Result<(Vec<TimedState<N, U>>, IntegratorStats), Halted<N, U>> {
     let (ends, is_output) = segment_ends(scenario);
     let mut held: [Option<Saturation>; U] = [None; U];
     let mut ramped: [Option<Saturation>; U] = [None; U];
@@ -480,7 +492,16 @@ fn trajectory<const N: usize, const U: usize>(
             let mut f = |t: f64, x: &[f64; N], xdot: &mut [f64; N]| {
                 rhs(x, &position_at(&u, &ramps, t), xdot)
             };
-            advance(&mut stepper, &mut f, &mut accept, start, end, &mut x, model)?;
+            if let Err(error) =
+                advance(&mut stepper, &mut f, &mut accept, start, end, &mut x, model)
+            {
+                saturations.extend(held.into_iter().chain(ramped).flatten());
+                return Err(Halted {
+                    error,
+                    flown: out,
+                    stats: stepper.stats,
+                });
+            }
             start = end;
         }
         position = position_at(&u, &ramps, t1);
@@ -516,6 +537,7 @@ fn advance<const N: usize>(
                 } else {
                     StopReason::NonFinite
                 },
+                flown: None,
             },
             StepFailure::StepSizeUnderflow {
                 t,
@@ -530,8 +552,32 @@ fn advance<const N: usize>(
                 } else {
                     StopReason::StepSizeUnderflow
                 },
+                flown: None,
             },
         })
+}
+
+impl SimulationError {
+    /// The error of a run that stopped, with what it flew before (a
+    /// [`SimulationError::Stopped`] gets `flown`; any other is as it was).
+    fn with_flown(self, simulation: Simulation) -> Self {
+        match self {
+            SimulationError::Stopped {
+                model,
+                t,
+                state,
+                reason,
+                ..
+            } => SimulationError::Stopped {
+                model,
+                t,
+                state,
+                reason,
+                flown: Some(Box::new(simulation)),
+            },
+            other => other,
+        }
+    }
 }
 
 /// The rate-limited controls' moves toward the segment's command `u` from
@@ -623,6 +669,37 @@ fn geodetic_on_flat(scenario: &Scenario) -> SimulationError {
     )
 }
 
+/// A rigid body's run from its states.
+fn rigid_body_run(
+    states: &[TimedState<STATE_LEN, FORCE_MOMENT_LEN>],
+    integrator: Integrator,
+    stats: IntegratorStats,
+) -> Simulation {
+    Simulation {
+        samples: states
+            .iter()
+            .map(|(t, x, _)| Sample {
+                t: *t,
+                state: output_state(x),
+                air_data: None,
+                linear: None,
+                extra_states: Vec::new(),
+                controls: None,
+            })
+            .collect(),
+        integrator,
+        stats,
+        linear_stats: None,
+        start: None,
+        extra_state_names: &[],
+        extra_state_units: &[],
+        control_names: &[],
+        control_units: &[],
+        role_controls: None,
+        saturations: Vec::new(),
+    }
+}
+
 /// Runs a scenario over the flat Earth (a round one runs by
 /// [`simulate_earth`]).
 pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, SimulationError> {
@@ -663,7 +740,7 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
                 _ => return Err(geodetic_on_flat(scenario)),
             };
             let params = body.to_array();
-            let (states, stats) = trajectory(
+            let flown = trajectory(
                 scenario,
                 integrator,
                 "nonlinear",
@@ -673,30 +750,15 @@ pub fn simulate(scenario: &Scenario, options: &Options) -> Result<Simulation, Si
                 None,
                 &mut Vec::new(),
                 |x, u, xdot| rigid_body_xdot(x, u, &params, xdot),
-            )?;
-            Ok(Simulation {
-                samples: states
-                    .iter()
-                    .map(|(t, x, _)| Sample {
-                        t: *t,
-                        state: output_state(x),
-                        air_data: None,
-                        linear: None,
-                        extra_states: Vec::new(),
-                        controls: None,
-                    })
-                    .collect(),
-                integrator,
-                stats,
-                linear_stats: None,
-                start: None,
-                extra_state_names: &[],
-                extra_state_units: &[],
-                control_names: &[],
-                control_units: &[],
-                role_controls: None,
-                saturations: Vec::new(),
-            })
+            );
+            match flown {
+                Ok((states, stats)) => Ok(rigid_body_run(&states, integrator, stats)),
+                Err(halted) => Err(halted.error.with_flown(rigid_body_run(
+                    &halted.flown,
+                    integrator,
+                    halted.stats,
+                ))),
+            }
         }
         Vehicle::Model { vehicle, .. } => vehicle.visit(flat::Fly {
             scenario,
