@@ -148,6 +148,14 @@ class ImportWorkflowTest(unittest.TestCase):
             self.assertEqual(code, 1, output)
             self.assertIn("Cl = -0.0033333", output)
             self.assertIn("the file says -0.0033334", output)
+            # A file without check data: refused, as regen's tests would refuse it.
+            unchecked = Path(scratch) / "unchecked.dml"
+            start, end = text.index("<checkData>"), text.index("</checkData>") + len("</checkData>")
+            unchecked.write_text(text[:start] + text[end:], encoding="utf-8")
+            code, output = run_importer("u", str(unchecked), "--models-dir", str(models), "--no-regen")
+            self.assertEqual(code, 2, output)
+            self.assertIn("unchecked.dml: no <checkData> static shots", output)
+            self.assertIn("nothing written", output)
             # A name that is taken, an output that does not exist, a bad name.
             code, output = run_importer("brick", str(MODEL_DIRECTORY / "brick" / "aero.dml"), "--no-regen")
             self.assertEqual(code, 2)

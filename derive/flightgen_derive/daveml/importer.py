@@ -159,6 +159,13 @@ def main(argv: Sequence[str]) -> int:
         items = read(manifest)
     except DavemlError as error:
         fail(str(error))
+    unchecked = [item for item in items if not item.model.shots]
+    if unchecked:
+        names = ", ".join(str(item.model.path.name) for item in unchecked)
+        fail(f"{names}: no <checkData> static shots; flightgen checks every imported kernel against its file's own "
+             "check data (the import here, scripts/regen's tests after it), so a file without any is not imported. "
+             "Fix: add <checkData> with at least one <staticShot> of inputs and expected outputs "
+             "(docs/daveml.md, \"Check data as tests\")")
     failed = [(item, r) for item in items for r in run_shots(item) if not r.passed]
     checked = sum(len(item.model.shots) for item in items)
     if failed:
