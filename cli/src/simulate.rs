@@ -434,6 +434,13 @@ fn plot(path: &Path, scenario: &Scenario, simulation: &Simulation) -> Result<(),
         if lines.iter().filter(|l| !l.label.is_empty()).count() == 1 {
             lines.iter_mut().for_each(|l| l.label.clear());
         }
+        // Lines that stay at zero lie on top of each other: the legend says
+        // which are there.
+        for line in lines.iter_mut().filter(|l| !l.label.is_empty()) {
+            if line.points.iter().all(|&(_, v)| v == 0.0) {
+                line.label.push_str(" (0 throughout)");
+            }
+        }
         lines
     };
     let degrees = |i: usize| -> Value<'_> { Box::new(move |s: &Sample| s.state[i].to_degrees()) };
@@ -609,14 +616,16 @@ fn channel_label(
     simulation: &Simulation,
     channel: usize,
 ) -> (&'static str, &'static str, f64) {
+    // A control goes by the role it plays, as everywhere else.
+    let role = simulation.role_controls.and_then(|roles| {
+        let at = roles.iter().position(|&c| c == channel)?;
+        Some(flightgen::vehicle::ControlRole::ALL[at].name())
+    });
+    let name = role.unwrap_or_else(|| simulation.control_names.get(channel).copied().unwrap_or(""));
     match vehicle {
         Vehicle::Model { .. } => match simulation.control_units[channel] {
-            "rad" => (
-                simulation.control_names[channel],
-                "control (deg)",
-                180.0 / std::f64::consts::PI,
-            ),
-            _ => (simulation.control_names[channel], "throttle (–)", 1.0),
+            "rad" => (name, "control (deg)", 180.0 / std::f64::consts::PI),
+            _ => (name, "throttle (–)", 1.0),
         },
         // A round-Earth body never reaches the flat-Earth plot.
         Vehicle::RigidBody(_) | Vehicle::Body(_) => [
@@ -641,6 +650,9 @@ fn input_panels(scenario: &Scenario, simulation: &Simulation) -> Vec<Panel> {
     let mut channels: Vec<usize> = scenario.inputs.iter().map(|s| s.channel).collect();
     channels.sort_unstable();
     channels.dedup();
+    if channels.is_empty() {
+        return flown_controls(scenario, simulation);
+    }
     let end = simulation.samples.last().map_or(0.0, |s| s.t);
     let mut panels: Vec<Panel> = Vec::new();
     for (i, &channel) in channels.iter().enumerate() {
@@ -680,6 +692,37 @@ fn input_panels(scenario: &Scenario, simulation: &Simulation) -> Vec<Panel> {
             Some(panel) => panel.lines.push(line),
             None => panels.push(Panel {
                 title: "Inputs".to_owned(),
+                x_label: "time t (s)".to_owned(),
+                y_label: y_label.to_owned(),
+                lines: vec![line],
+                equal_scale: false,
+            }),
+        }
+    }
+    panels
+}
+
+/// The controls as flown, one panel per unit, where the scenario drives
+/// none (they hold their trim, or move only by their limits).
+fn flown_controls(scenario: &Scenario, simulation: &Simulation) -> Vec<Panel> {
+    let mut panels: Vec<Panel> = Vec::new();
+    for (i, _) in simulation.control_names.iter().enumerate() {
+        let (label, y_label, scale) = channel_label(&scenario.vehicle, simulation, i);
+        let points: Vec<(f64, f64)> = simulation
+            .samples
+            .iter()
+            .filter_map(|s| Some((s.t, s.controls.as_ref()?[i] * scale)))
+            .collect();
+        let line = Line {
+            label: label.to_owned(),
+            colour: PALETTE[i % PALETTE.len()],
+            stroke: Stroke::Solid,
+            points,
+        };
+        match panels.iter_mut().find(|p| p.y_label == y_label) {
+            Some(panel) => panel.lines.push(line),
+            None => panels.push(Panel {
+                title: "Controls (as flown)".to_owned(),
                 x_label: "time t (s)".to_owned(),
                 y_label: y_label.to_owned(),
                 lines: vec![line],
