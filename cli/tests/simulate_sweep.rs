@@ -655,7 +655,8 @@ fn png_size(path: &Path) -> (u32, u32) {
 #[test]
 fn the_doublet_plot_shows_the_input_that_drives_it() {
     let dir = scratch("input-panel");
-    // The same run without its doublet: no input, no input panel.
+    // The same run without its doublet: no input, so its controls as flown
+    // take the inputs' row (two panels: angles and throttle).
     let text = std::fs::read_to_string(repo_root().join(DOUBLET)).unwrap();
     let without = text.split("[[input]]").next().unwrap().to_owned()
         + &text[text.find("[integrator]").unwrap()..];
@@ -672,11 +673,13 @@ fn the_doublet_plot_shows_the_input_that_drives_it() {
         assert!(output.status.success(), "{}", stderr(&output));
     }
     let (with, without) = (png_size(&with_png), png_size(&without_png));
-    assert_eq!(with.0, without.0);
-    assert!(
-        with.1 > without.1,
-        "an input panel adds a row: {with:?} vs {without:?}"
-    );
+    assert_eq!(with, without, "a row of controls in either plot");
+    // Without any controls row the plot would be one row shorter: the
+    // rigid body's plot (rates, attitude, velocity, altitude) has two rows.
+    let brick_png = dir.join("brick.png");
+    let output = flightgen(&["simulate", BRICK, "--plot", brick_png.to_str().unwrap()]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    assert!(png_size(&brick_png).1 < without.1);
     std::fs::remove_dir_all(&dir).ok();
 }
 
