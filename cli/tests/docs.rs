@@ -1,0 +1,187 @@
+//! The docs say what holds: every repository path that README.md,
+//! ARCHITECTURE.md and docs/*.md name exists, and every `flightgen …`
+//! command in their ```sh blocks runs and exits 0. Transcripts (```text
+//! blocks) and synopses with placeholders (FILE, PATH, […]) are not run.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn repo_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .unwrap()
+        .to_path_buf()
+}
+
+/// README.md, ARCHITECTURE.md and every docs/*.md, with their text.
+fn documents() -> Vec<(String, String)> {
+    let root = repo_root();
+    let mut names = vec!["README.md".to_owned(), "ARCHITECTURE.md".to_owned()];
+    let mut docs: Vec<String> = std::fs::read_dir(root.join("docs"))
+        .unwrap()
+        .filter_map(|e| e.ok()?.file_name().into_string().ok())
+        .filter(|name| name.ends_with(".md"))
+        .map(|name| format!("docs/{name}"))
+        .collect();
+    docs.sort();
+    names.extend(docs);
+    names
+        .into_iter()
+        .map(|name| {
+            let text = std::fs::read_to_string(root.join(&name)).unwrap();
+            (name, text)
+        })
+        .collect()
+}
+
+/// Each line of `text` with the language of the fenced block it is in
+/// (`None` outside blocks).
+fn lines_by_block(text: &str) -> Vec<(usize, Option<&str>, &str)> {
+    let mut fence: Option<&str> = None;
+    let mut out = Vec::new();
+    for (n, line) in text.lines().enumerate() {
+        if let Some(language) = line.strip_prefix("```") {
+            fence = if fence.is_some() {
+                None
+            } else {
+                Some(language.trim())
+            };
+            continue;
+        }
+        out.push((n + 1, fence, line));
+    }
+    out
+}
+
+/// An all-capitals word (`NAME`, `NN`): a placeholder for the reader's own.
+fn is_placeholder(part: &str) -> bool {
+    part.len() > 1 && part.chars().all(|c| c.is_ascii_uppercase())
+}
+
+/// The directories whose paths the docs name.
+const TOP: [&str; 12] = [
+    "core/",
+    "cli/",
+    "tests/",
+    "derive/",
+    "codegen/",
+    "docs/",
+    "scripts/",
+    "bench/",
+    "ir/",
+    "embed-example/",
+    "fuzz/",
+    ".ci/",
+];
+
+/// A path-like word of a line: starts with a top directory, and is no
+/// placeholder or pattern (`NAME`, `<kernel>`, `*`, a prefix ending `_`).
+fn named_paths(line: &str) -> Vec<String> {
+    line.split(|c: char| c.is_whitespace() || "`'\"()[],;:|".contains(c))
+        .map(|word| word.trim_end_matches(['.', ')']))
+        .filter(|word| TOP.iter().any(|top| word.starts_with(top)))
+        .filter(|word| !word.contains(['<', '*', '…', '{', '$']))
+        .filter(|word| !word.ends_with(['_', '-']))
+        .filter(|word| !word.split(['/', '.', '-', '_']).any(is_placeholder))
+        .map(str::to_owned)
+        .collect()
+}
+
+/// The anchors of a Markdown file's headings, as GitHub makes them:
+/// lower case, punctuation dropped, spaces as hyphens.
+fn anchors(file: &Path) -> Vec<String> {
+    let text = std::fs::read_to_string(file).unwrap_or_default();
+    lines_by_block(&text)
+        .into_iter()
+        .filter(|(_, block, line)| block.is_none() && line.starts_with('#'))
+        .map(|(_, _, line)| {
+            line.trim_start_matches('#')
+                .trim()
+                .to_lowercase()
+                .chars()
+                .filter(|c| c.is_alphanumeric() || *c == ' ' || *c == '-' || *c == '_')
+                .map(|c| if c == ' ' { '-' } else { c })
+                .collect()
+        })
+        .collect()
+}
+
+#[test]
+fn every_path_the_docs_name_exists() {
+    let root = repo_root();
+    let mut missing = Vec::new();
+    let mut checked = 0;
+    for (doc, text) in documents() {
+        for (n, block, line) in lines_by_block(&text) {
+            // Transcripts show what a run printed, paths of scratch files
+            // included; a shell comment may name what a command writes.
+            if block == Some("text") {
+                continue;
+            }
+            let line = match block {
+                Some("sh") if line.trim_start().starts_with('#') => continue,
+                Some("sh") => line.split(" #").next().unwrap_or(line),
+                _ => line,
+            };
+            for named in named_paths(line) {
+                checked += 1;
+                let (path, anchor) = named.split_once('#').unwrap_or((&named, ""));
+                let file = root.join(path);
+                if !file.exists() {
+                    missing.push(format!("{doc}:{n}: {named}"));
+                } else if !anchor.is_empty() && !anchors(&file).contains(&anchor.to_owned()) {
+                    missing.push(format!("{doc}:{n}: {named} (no such heading)"));
+                }
+            }
+        }
+    }
+    assert!(checked > 200, "the paths were found ({checked})");
+    assert!(
+        missing.is_empty(),
+        "paths the docs name that do not exist:\n{}",
+        missing.join("\n")
+    );
+}
+
+/// A documented command's words after `flightgen`, if the line is one and
+/// has no placeholder.
+fn documented_command(line: &str) -> Option<Vec<String>> {
+    let line = line.trim();
+    let rest = ["cargo run -p flightgen-cli -- ", "flightgen "]
+        .iter()
+        .find_map(|prefix| line.strip_prefix(prefix))?;
+    let command = rest.split(" #").next().unwrap_or(rest).trim();
+    let placeholder = [
+        "FILE", "SCENARIO", "PATH", "AIRCRAFT", "NAME", "[", "...", "…", "|", "<",
+    ];
+    if placeholder.iter().any(|p| command.contains(p)) {
+        return None;
+    }
+    Some(command.split_whitespace().map(str::to_owned).collect())
+}
+
+#[test]
+fn every_documented_command_runs() {
+    let mut ran = 0;
+    for (doc, text) in documents() {
+        for (n, block, line) in lines_by_block(&text) {
+            let Some(words) = documented_command(line).filter(|_| block == Some("sh")) else {
+                continue;
+            };
+            let output = Command::new(env!("CARGO_BIN_EXE_flightgen"))
+                .args(&words)
+                .current_dir(repo_root())
+                .output()
+                .unwrap();
+            assert!(
+                output.status.success(),
+                "{doc}:{n}: `flightgen {}` exits {:?}: {}",
+                words.join(" "),
+                output.status.code(),
+                String::from_utf8_lossy(&output.stderr)
+            );
+            ran += 1;
+        }
+    }
+    assert!(ran >= 20, "the commands were found ({ran})");
+}
