@@ -294,7 +294,7 @@ fn outputs(
         let _ = writeln!(
             text,
             "  start                {}",
-            start_text(trim, &simulation)
+            start_text(trim, simulation)
         );
     }
     run_lines(
@@ -302,7 +302,7 @@ fn outputs(
         &simulation.integrator,
         &simulation.stats,
         simulation.samples.len(),
-        &scenario,
+        scenario,
     );
     for s in &simulation.saturations {
         let held = match s.kind {

@@ -251,7 +251,7 @@ pub enum SimulationError {
         /// Time at which the bad state was reached, s.
         t: f64,
         /// The refused state (kernel order, ψ not wrapped).
-        state: [f64; STATE_LEN],
+        state: Box<[f64; STATE_LEN]>,
         /// Why.
         reason: StopReason,
         /// The run up to its last output time before the stop (the
@@ -294,7 +294,7 @@ impl fmt::Display for SimulationError {
                     StopReason::NonFinite => {
                         let bad: Vec<&str> = STATE_NAMES
                             .iter()
-                            .zip(state)
+                            .zip(state.iter())
                             .filter(|(_, v)| !v.is_finite())
                             .map(|(n, _)| *n)
                             .collect();
@@ -310,7 +310,7 @@ impl fmt::Display for SimulationError {
                     f,
                     "the {model} simulation stopped at t = {t:.6} s: {why}. State: "
                 )?;
-                for (i, (name, value)) in STATE_NAMES.iter().zip(state).enumerate() {
+                for (i, (name, value)) in STATE_NAMES.iter().zip(state.iter()).enumerate() {
                     let separator = if i == 0 { "" } else { ", " };
                     write!(f, "{separator}{name} = {value:.6e}")?;
                 }
@@ -403,6 +403,7 @@ type TimedState<const N: usize, const U: usize> = (f64, [f64; N], [f64; U]);
 
 /// A trajectory that stopped before its end: why, and what was flown up to
 /// its last output time, so that the run's output can still be written.
+/// (Boxed where returned: it is the rare outcome.)
 struct Halted<const N: usize, const U: usize> {
     error: SimulationError,
     flown: Vec<TimedState<N, U>>,
@@ -452,7 +453,7 @@ fn trajectory<const N: usize, const U: usize>(
     limits: Option<ControlLimits<'_, U>>,
     saturations: &mut Vec<Saturation>,
     mut rhs: impl FnMut(&[f64; N], &[f64; U], &mut [f64; N]),
-) -> Result<(Vec<TimedState<N, U>>, IntegratorStats), Halted<N, U>> {
+) -> Result<(Vec<TimedState<N, U>>, IntegratorStats), Box<Halted<N, U>>> {
     let (ends, is_output) = segment_ends(scenario);
     let mut held: [Option<Saturation>; U] = [None; U];
     let mut ramped: [Option<Saturation>; U] = [None; U];
@@ -496,11 +497,11 @@ fn trajectory<const N: usize, const U: usize>(
                 advance(&mut stepper, &mut f, &mut accept, start, end, &mut x, model)
             {
                 saturations.extend(held.into_iter().chain(ramped).flatten());
-                return Err(Halted {
+                return Err(Box::new(Halted {
                     error,
                     flown: out,
                     stats: stepper.stats,
-                });
+                }));
             }
             start = end;
         }
@@ -524,7 +525,8 @@ fn advance<const N: usize>(
     model: &'static str,
 ) -> Result<(), SimulationError> {
     // The shared 12 states, for the error (an F-16's engine power follows them).
-    let shared = |state: [f64; N]| -> [f64; STATE_LEN] { core::array::from_fn(|i| state[i]) };
+    let shared =
+        |state: [f64; N]| -> Box<[f64; STATE_LEN]> { Box::new(core::array::from_fn(|i| state[i])) };
     stepper
         .segment_timed(f, accept, t0, t1, x)
         .map_err(|failure| match failure {
