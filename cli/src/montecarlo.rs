@@ -7,7 +7,6 @@ use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
 use clap::Args;
-use flightgen::layout::CONTROL_NAMES;
 use flightgen::simulate::montecarlo::{
     channel, quantiles, Ensemble, MonteCarlo, Outcome, Run, CHANNEL_NAMES, CHANNEL_UNITS,
     PERCENTILES,
@@ -72,11 +71,13 @@ fn figure_values(run: &Run) -> [f64; 5] {
     ]
 }
 
-/// The controls a run saturated, joined by `+` (empty when none).
-fn saturated(run: &Run) -> String {
-    let names: Vec<&str> = CONTROL_NAMES
+/// The controls a run flags in `which` (its `saturated` or `rate_limited`),
+/// by the vehicle's names joined by `+` (empty when none).
+fn controls(mc: &MonteCarlo, which: &[bool]) -> String {
+    let names: Vec<&str> = mc
+        .control_names()
         .iter()
-        .zip(run.saturated)
+        .zip(which)
         .filter_map(|(name, hit)| hit.then_some(*name))
         .collect();
     names.join("+")
@@ -96,7 +97,7 @@ pub fn runs_csv(mc: &MonteCarlo, ensemble: &Ensemble) -> String {
     let mut header = vec!["run".to_owned()];
     header.extend(mc.dispersions.entries.iter().map(|e| e.path.clone()));
     header.extend(FIGURE_COLUMNS.iter().map(|c| c.to_string()));
-    header.extend(["saturated", "status", "reason"].map(str::to_owned));
+    header.extend(["saturated", "rate_limited", "status", "reason"].map(str::to_owned));
     let mut text = header.join(",");
     text.push('\n');
     for run in &ensemble.runs {
@@ -109,7 +110,8 @@ pub fn runs_csv(mc: &MonteCarlo, ensemble: &Ensemble) -> String {
                 v.to_string()
             }
         }));
-        row.push(saturated(run));
+        row.push(controls(mc, &run.saturated));
+        row.push(controls(mc, &run.rate_limited));
         row.push(run.outcome.status().to_owned());
         row.push(field(&run.outcome.reason()));
         text.push_str(&row.join(","));
@@ -243,7 +245,7 @@ fn figure_percentiles(ensemble: &Ensemble) -> Vec<(&'static str, [f64; 3])> {
         .collect()
 }
 
-fn status_counts(ensemble: &Ensemble) -> [(&'static str, usize); 4] {
+fn status_counts(ensemble: &Ensemble) -> [(&'static str, usize); 5] {
     let count = |status: &str| {
         ensemble
             .runs
@@ -263,6 +265,14 @@ fn status_counts(ensemble: &Ensemble) -> [(&'static str, usize); 4] {
                 .filter(|r| r.saturated.contains(&true))
                 .count(),
         ),
+        (
+            "rate_limited",
+            ensemble
+                .runs
+                .iter()
+                .filter(|r| r.rate_limited.contains(&true))
+                .count(),
+        ),
     ]
 }
 
@@ -273,7 +283,12 @@ fn integrator_note(mc: &MonteCarlo) -> String {
     } else {
         " (the file's `dopri5` is adaptive per run; montecarlo flies fixed-step RK4)".to_owned()
     };
-    format!("RK4 at integrator.step = {} s{note}", mc.step)
+    let path = if mc.batched() {
+        "in lanes of the batched kernels"
+    } else {
+        "one run at a time on the vehicle's kernels"
+    };
+    format!("RK4 at integrator.step = {} s, {path}{note}", mc.step)
 }
 
 fn summary_json(args: &MonteCarloArgs, mc: &MonteCarlo, ensemble: &Ensemble) -> Value {
@@ -336,8 +351,8 @@ fn summary_text(
     let counts = status_counts(ensemble);
     let _ = writeln!(
         text,
-        "  {completed} completed, {} without a trim, {} stopped early, {} saturated a control",
-        counts[1].1, counts[2].1, counts[3].1
+        "  {completed} completed, {} without a trim, {} stopped early, {} saturated a control, {} rate-limited one",
+        counts[1].1, counts[2].1, counts[3].1, counts[4].1
     );
     if mc.dispersions.entries.is_empty() {
         text.push_str("  no [dispersions]: every run is the nominal scenario\n");

@@ -438,8 +438,40 @@ fn trajectory<const N: usize, const U: usize>(
     check_pitch: bool,
     limits: Option<ControlLimits<'_, U>>,
     saturations: &mut Vec<Saturation>,
-    mut rhs: impl FnMut(&[f64; N], &[f64; U], &mut [f64; N]),
+    rhs: impl FnMut(&[f64; N], &[f64; U], &mut [f64; N]),
 ) -> Result<(Vec<TimedState<N, U>>, IntegratorStats), SimulationError> {
+    let mut out = Vec::with_capacity(scenario.sample_count());
+    let stats = trajectory_into(
+        scenario,
+        integrator,
+        model,
+        base_inputs,
+        x0,
+        check_pitch,
+        limits,
+        saturations,
+        &mut out,
+        rhs,
+    )?;
+    Ok((out, stats))
+}
+
+/// [`trajectory`] into `out`, which keeps the samples reached when the run
+/// stops (Monte Carlo reports a stopped run up to its stop); the
+/// saturations are recorded either way.
+#[allow(clippy::too_many_arguments)] // As `trajectory`, plus where the samples go.
+fn trajectory_into<const N: usize, const U: usize>(
+    scenario: &Scenario,
+    integrator: Integrator,
+    model: &'static str,
+    base_inputs: &[f64; U],
+    x0: [f64; N],
+    check_pitch: bool,
+    limits: Option<ControlLimits<'_, U>>,
+    saturations: &mut Vec<Saturation>,
+    out: &mut Vec<TimedState<N, U>>,
+    mut rhs: impl FnMut(&[f64; N], &[f64; U], &mut [f64; N]),
+) -> Result<IntegratorStats, SimulationError> {
     let (ends, is_output) = segment_ends(scenario);
     let mut held: [Option<Saturation>; U] = [None; U];
     let mut ramped: [Option<Saturation>; U] = [None; U];
@@ -451,12 +483,12 @@ fn trajectory<const N: usize, const U: usize>(
     if let Some(limits) = limits {
         clamp_to_travel(&mut position, limits.travel);
     }
-    let mut out = Vec::with_capacity(scenario.sample_count());
     out.push((0.0, x, position));
     let mut accept = |x: &[f64; N]| {
         x.iter().all(|v| v.is_finite()) && (!check_pitch || x[7].abs() <= THETA_LIMIT_RAD)
     };
-    for (i, pair) in ends.windows(2).enumerate() {
+    let mut stop = None;
+    'segments: for (i, pair) in ends.windows(2).enumerate() {
         let (t0, t1) = (pair[0], pair[1]);
         // Inputs are piecewise constant: their value mid-segment holds over it.
         let mut u = inputs_at(base_inputs, &scenario.inputs, 0.5 * (t0 + t1));
@@ -479,7 +511,12 @@ fn trajectory<const N: usize, const U: usize>(
             let mut f = |t: f64, x: &[f64; N], xdot: &mut [f64; N]| {
                 rhs(x, &position_at(&u, &ramps, t), xdot)
             };
-            advance(&mut stepper, &mut f, &mut accept, start, end, &mut x, model)?;
+            if let Err(error) =
+                advance(&mut stepper, &mut f, &mut accept, start, end, &mut x, model)
+            {
+                stop = Some(error);
+                break 'segments;
+            }
             start = end;
         }
         position = position_at(&u, &ramps, t1);
@@ -488,7 +525,10 @@ fn trajectory<const N: usize, const U: usize>(
         }
     }
     saturations.extend(held.into_iter().chain(ramped).flatten());
-    Ok((out, stepper.stats))
+    match stop {
+        Some(error) => Err(error),
+        None => Ok(stepper.stats),
+    }
 }
 
 /// One smooth piece of a segment, with the failure in the simulation's terms.

@@ -18,10 +18,11 @@ use std::collections::BTreeMap;
 use serde::Deserialize;
 
 use super::random::{Distribution, SplitMix64};
+use super::Shape;
 use crate::aircraft::toml_file::TomlFile;
 use crate::aircraft::validate::finite;
 use crate::aircraft::{AircraftFileError, Reason};
-use crate::layout::{AIRCRAFT_PARAM_NAMES, AIRCRAFT_PARAM_UNITS, STATE_NAMES, STATE_UNITS};
+use crate::layout::{STATE_NAMES, STATE_UNITS};
 use crate::simulate::{InitialState, Scenario};
 
 /// The fields of `[dispersions.initial]` beyond the state names: the trim
@@ -44,9 +45,9 @@ pub enum Target {
     Alpha,
     /// Added to the start state's entry of this index (kernel order).
     State(usize),
-    /// The aircraft kernel parameter of this index
-    /// ([`AIRCRAFT_PARAM_NAMES`]): `p (1 + x)` when `relative`, `p + x`
-    /// otherwise.
+    /// The vehicle's kernel parameter of this index (in the order of
+    /// [`Vehicle::param_names`](crate::vehicle::Vehicle::param_names)):
+    /// `p (1 + x)` when `relative`, `p + x` otherwise.
     Parameter {
         /// Index in the parameter array.
         index: usize,
@@ -72,7 +73,8 @@ pub struct Dispersion {
 }
 
 /// Every dispersion of a scenario, in a fixed order: initial (the extra
-/// names, then the states in kernel order), parameters (kernel order), wind.
+/// names, then the states in kernel order), parameters (the vehicle's
+/// kernel order), wind.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Dispersions {
     /// The dispersions.
@@ -171,15 +173,14 @@ fn build(
     file: &TomlFile<'_>,
     scenario: &Scenario,
 ) -> Result<Dispersions, AircraftFileError> {
-    let Some(aircraft) = super::lanes_aircraft(scenario) else {
+    let Some(vehicle) = Shape::of(scenario) else {
         return Err(file.field_error(
             "dispersions",
             Reason::InvalidValue,
-            "dispersions apply to a coefficient-form aircraft's scenario (the Monte Carlo lanes' batched kernels), but this one flies another vehicle",
-            "remove [dispersions], or fly a coefficient-form aircraft (`[vehicle] aircraft = \"...\"`)",
+            "dispersions apply to a scenario of a vehicle's model file, but this one flies a body without one",
+            "remove [dispersions], or fly a model file (`[vehicle] aircraft = \"...\"`)",
         ));
     };
-    let aircraft = &aircraft;
     let trim_start = matches!(scenario.initial, InitialState::Trim { .. });
     let mut entries = Vec::new();
     for name in section.initial.keys() {
@@ -234,38 +235,38 @@ fn build(
         }
     }
     for name in section.parameters.keys() {
-        if !AIRCRAFT_PARAM_NAMES.contains(&name.as_str()) {
-            return Err(unknown(
-                file,
-                "parameters",
-                name,
-                AIRCRAFT_PARAM_NAMES.iter(),
+        if !vehicle.params.contains(&name.as_str()) {
+            let allowed: Vec<String> = vehicle.params.iter().map(|n| format!("`{n}`")).collect();
+            return Err(file.field_error(
+                &format!("dispersions.parameters.{name}"),
+                Reason::UnknownField,
+                format!("`{name}` is not a parameter of {}", vehicle.name),
+                format!(
+                    "check the spelling; its parameters are {}",
+                    allowed.join(", ")
+                ),
             ));
         }
     }
-    let nominal = aircraft.params();
-    for (index, name) in AIRCRAFT_PARAM_NAMES.iter().enumerate() {
+    for (index, name) in vehicle.params.iter().enumerate() {
         let Some(entry) = section.parameters.get(*name) else {
             continue;
         };
         let path = format!("dispersions.parameters.{name}");
         let relative = entry.relative.unwrap_or(false);
-        if relative && nominal[index] == 0.0 {
+        let param_unit = vehicle.param_units[index];
+        if relative && vehicle.nominal[index] == 0.0 {
             return Err(file.field_error(
                 &format!("{path}.relative"),
                 Reason::InvalidValue,
-                format!("`{name}` is 0 in the aircraft, so a relative dispersion would leave it 0"),
                 format!(
-                    "disperse it absolutely (drop `relative`; values in {})",
-                    AIRCRAFT_PARAM_UNITS[index]
+                    "`{name}` is 0 in {}, so a relative dispersion would leave it 0",
+                    vehicle.name
                 ),
+                format!("disperse it absolutely (drop `relative`; values in {param_unit})"),
             ));
         }
-        let unit = if relative {
-            "–"
-        } else {
-            AIRCRAFT_PARAM_UNITS[index]
-        };
+        let unit = if relative { "–" } else { param_unit };
         let target = Target::Parameter { index, relative };
         entries.push(dispersion(file, &path, entry, unit, target, true)?);
     }
@@ -320,7 +321,7 @@ fn dispersion(
         return Err(file.field_error(
             &format!("{path}.relative"),
             Reason::InvalidValue,
-            "`relative` applies to aircraft parameters only",
+            "`relative` applies to vehicle parameters only",
             format!("remove it: this value is in {unit}, added to the nominal"),
         ));
     }

@@ -1,37 +1,46 @@
-//! Monte Carlo: many dispersed copies of an aircraft scenario, flown in
-//! lanes on the batched kernels.
+//! Monte Carlo: many dispersed copies of a scenario of any vehicle.
 //!
 //! - **What varies** is declared in the scenario's `[dispersions]` section
-//!   ([`Dispersions`]): the trim request and start state, the aircraft's
-//!   kernel parameters, and a steady wind, each Gaussian or uniform.
+//!   ([`Dispersions`]): the trim request and start state, the vehicle's
+//!   kernel parameters (by [`Vehicle::param_names`](crate::vehicle::Vehicle::param_names)),
+//!   and a steady wind, each Gaussian or uniform.
 //! - **Each run** is drawn from its own random streams (module `random`), so
 //!   the runs are the same for a given seed whatever the thread count.
-//! - **Each run starts** from the trim of its own (dispersed) aircraft at its
-//!   own (dispersed) condition, found by the batched trim
-//!   ([`crate::trim::batch::trim_lanes`], the scalar trim's answer in every
-//!   lane), plus the file's `initial.perturbation` and the dispersed state
-//!   offsets; an explicit `initial.state` start takes the offsets only.
+//! - **Each run starts** from the trim of its own (dispersed) vehicle at its
+//!   own (dispersed) condition, plus the file's `initial.perturbation` and
+//!   the dispersed state offsets; an explicit `initial.state` start takes
+//!   the offsets only.
 //! - **The flight** is fixed-step RK4 at the scenario's `integrator.step`
 //!   (the same integrator and segments as [`super::simulate`] with
 //!   `--integrator rk4`; a file that names `dopri5` is still flown by RK4),
-//!   [`LANES`] runs at a time through `aircraft_xdot_batch`, batches spread
-//!   over threads by rayon with the `parallel` feature (on the calling
-//!   thread without it: the same runs either way). The controls (trim plus the file's inputs) are
-//!   clamped to the aircraft file's position limits ([`clamp_to_travel`]),
-//!   and a run that was clamped is reported as saturated.
+//!   by one of two paths:
+//!   - the coefficient-form aircraft: [`LANES`] runs at a time through
+//!     `aircraft_xdot_batch` (module `lanes`), trimmed by the batched trim
+//!     ([`crate::trim::batch::trim_lanes`], the scalar trim's answer in
+//!     every lane), its controls clamped to the file's position limits;
+//!     a file with a rate limit is refused, since the lanes do not ramp;
+//!   - every other vehicle: one run at a time through `simulate`'s own
+//!     trajectory (module `scalar`, generic over the vehicle), so its start
+//!     trim (straight, turning or pulling up, at the scenario's heading),
+//!     position clamps and rate-limited ramps are `simulate`'s.
+//!
+//!   Batches or runs are spread over threads by rayon with the `parallel`
+//!   feature (on the calling thread without it: the same runs either way).
 //! - **Wind** is steady and uniform: the state's u, v, w are then the
 //!   velocity through the air (the kernel's aerodynamics see them, and a
 //!   steady wind adds no inertial acceleration), and the wind is added to
 //!   the position rates (ẋ_N, ẏ_E, ż_D).
 //! - A run stops, as [`super::simulate`] does, when |θ| passes 89.9° or a
-//!   state is not finite; its lane is then frozen and no longer sampled.
+//!   state is not finite; it is then no longer sampled.
 //!
 //! With no dispersion every run is the nominal scenario and equals
-//! `simulate` with RK4 bit for bit (`tests/tests/montecarlo.rs`).
+//! `simulate` with RK4 bit for bit, on either path (`tests/tests/montecarlo.rs`).
 
 mod dispersions;
+mod lanes;
 mod percentiles;
 mod random;
+mod scalar;
 
 use std::path::Path;
 
@@ -42,21 +51,17 @@ pub use dispersions::{Dispersion, Dispersions, Target, INITIAL_EXTRA_NAMES, WIND
 pub use percentiles::quantiles;
 pub use random::{Distribution, SplitMix64};
 
-use super::integrate::Stepper;
 use super::{
-    clamp_to_travel, control_ranges, control_rates, inputs_at, output_state, segment_ends,
-    InitialState, Integrator, Method, Scenario, StopReason, Vehicle, SAMPLE_AIR_DATA_NAMES,
-    SAMPLE_AIR_DATA_UNITS, THETA_LIMIT_RAD,
+    segment_ends, InitialState, Integrator, Method, Scenario, StopReason, Vehicle,
+    SAMPLE_AIR_DATA_NAMES, SAMPLE_AIR_DATA_UNITS,
 };
 use crate::aircraft::{Aircraft, AircraftFileError, Reason};
-use crate::generated::{aircraft_air_data, aircraft_xdot};
-use crate::layout::{
-    state_index, AIRCRAFT_PARAM_LEN, AIR_DATA_LEN, CONTROL_LEN, STATE_LEN, STATE_NAMES, STATE_UNITS,
-};
-use crate::trim::batch::{file_limits, trim_lanes};
-use crate::trim::{TrimError, TrimRequest};
+use crate::layout::{state_index, STATE_LEN, STATE_NAMES, STATE_UNITS};
+use crate::trim::steady::{SteadyRequest, SteadyTrimError};
+use crate::vehicle::{AnyVehicle, VehicleVisitor};
 
-/// Runs flown together in one batch (f64 × 4 fills an AVX2 register).
+/// Runs flown together in one batch of the coefficient aircraft's lanes
+/// (f64 × 4 fills an AVX2 register).
 pub const LANES: usize = crate::trim::batch::LANES;
 /// Entries of one output sample: the state, then the air data V, α, β, h.
 pub const CHANNEL_LEN: usize = STATE_LEN + SAMPLE_AIR_DATA_NAMES.len();
@@ -84,10 +89,6 @@ const fn concat(
     out
 }
 
-/// The state of a whole batch, lane-minor: entry `i` of lane `k` is
-/// `[i * LANES + k]`, so that RK4 updates every lane's states in one loop.
-const BATCH_LEN: usize = STATE_LEN * LANES;
-
 /// A scenario ready to be flown dispersed.
 #[derive(Clone, Debug)]
 pub struct MonteCarlo {
@@ -97,7 +98,13 @@ pub struct MonteCarlo {
     pub dispersions: Dispersions,
     /// The RK4 step every run is flown with, s (`integrator.step`).
     pub step: f64,
-    aircraft: Aircraft,
+    /// The scenario's vehicle, as its runs start from it.
+    vehicle: AnyVehicle,
+    /// The coefficient-form aircraft whose batched kernels fly the runs in
+    /// lanes; `None` flies each run alone on the vehicle's own kernels.
+    lanes: Option<Aircraft>,
+    /// The vehicle's control names, in its order.
+    controls: &'static [&'static str],
 }
 
 /// How one run ended.
@@ -105,12 +112,15 @@ pub struct MonteCarlo {
 pub enum Outcome {
     /// Flew the whole duration.
     Completed,
-    /// Its dispersed aircraft has no trim at its dispersed condition.
-    NoTrim(TrimError),
+    /// Its dispersed vehicle has no trim at its dispersed condition (the
+    /// lanes' straight trim's error comes as [`SteadyTrimError::Request`]).
+    NoTrim(SteadyTrimError),
     /// Stopped early, as [`super::simulate`] stops.
     Stopped {
-        /// End of the integration segment in which the state was refused, s
-        /// (segments end at every output time and input switch).
+        /// In the lanes, the end of the integration segment in which the
+        /// state was refused (segments end at every output time and input
+        /// switch); on the other vehicles' path, the time of the refused
+        /// step, as `simulate` reports it. s.
         t: f64,
         /// Why.
         reason: StopReason,
@@ -157,12 +167,31 @@ pub struct Run {
     /// One sample per output time reached (all of them when completed),
     /// entries as [`CHANNEL_NAMES`]; ψ wrapped to (−π, π].
     pub samples: Vec<[f64; CHANNEL_LEN]>,
-    /// Which controls (as [`CONTROL_NAMES`](crate::layout::CONTROL_NAMES))
-    /// were commanded beyond the aircraft's position limits and clamped.
-    pub saturated: [bool; CONTROL_LEN],
+    /// Which controls (in the vehicle's order, named by
+    /// [`MonteCarlo::control_names`]) were commanded beyond the vehicle's
+    /// position limits and clamped.
+    pub saturated: Vec<bool>,
+    /// Which controls moved toward a command at the rate limit of the
+    /// vehicle's file (never, in the lanes: they refuse rate limits).
+    pub rate_limited: Vec<bool>,
     /// Outcome figures, from every sample (also when the samples are not
     /// kept).
     pub figures: Figures,
+}
+
+impl Run {
+    /// A run with no samples yet, of a vehicle with `controls` controls.
+    fn empty(outcome: Outcome, controls: usize) -> Self {
+        Run {
+            index: 0,
+            values: Vec::new(),
+            outcome,
+            samples: Vec::new(),
+            saturated: vec![false; controls],
+            rate_limited: vec![false; controls],
+            figures: figures(&[]),
+        }
+    }
 }
 
 /// Outcome figures of one run, from its samples (NaN for a run without
@@ -232,6 +261,144 @@ fn refusal(scenario: &Scenario, field: &str, problem: &str, fix: &str) -> Aircra
     )
 }
 
+/// What one run's sampled values change, for either path.
+#[derive(Clone, Debug)]
+struct Draw {
+    /// The trim request, its speed, altitude and γ dispersed (trim starts
+    /// only; a turn or pull-up rate stays the file's).
+    request: Option<SteadyRequest>,
+    /// Added to the trim state (the file's perturbation), or the explicit
+    /// start state.
+    start: [f64; STATE_LEN],
+    /// Added to the angle of attack, rad.
+    alpha: f64,
+    /// Added to each state entry (only where dispersed).
+    offsets: [Option<f64>; STATE_LEN],
+    /// Steady wind, NED, m/s.
+    wind: [f64; 3],
+    /// Each dispersed parameter: its index in the vehicle's parameter
+    /// array, whether relative, and the sampled value.
+    parameters: Vec<(usize, bool, f64)>,
+}
+
+impl Draw {
+    /// The draw of `values` (one per entry of `dispersions`) in `scenario`.
+    fn of(scenario: &Scenario, dispersions: &Dispersions, values: &[f64]) -> Self {
+        let (mut request, start) = match scenario.initial {
+            InitialState::Trim {
+                request,
+                perturbation,
+                ..
+            } => (Some(request), perturbation),
+            InitialState::State(state) => (None, state),
+            // Refused by `MonteCarlo::new` (round Earth).
+            InitialState::Geodetic(_) | InitialState::WingsLevelTrim(_) => (None, [0.0; STATE_LEN]),
+        };
+        let mut draw = Draw {
+            request: None,
+            start,
+            alpha: 0.0,
+            offsets: [None; STATE_LEN],
+            wind: [0.0; 3],
+            parameters: Vec::new(),
+        };
+        for (entry, &value) in dispersions.entries.iter().zip(values) {
+            match entry.target {
+                Target::Trim(field) => {
+                    if let Some(request) = &mut request {
+                        match field {
+                            0 => request.speed += value,
+                            1 => request.altitude += value,
+                            _ => request.gamma += value,
+                        }
+                    }
+                }
+                Target::Alpha => draw.alpha += value,
+                Target::State(index) => {
+                    *draw.offsets[index].get_or_insert(0.0) += value;
+                }
+                Target::Parameter { index, relative } => {
+                    draw.parameters.push((index, relative, value));
+                }
+                Target::Wind(index) => draw.wind[index] += value,
+            }
+        }
+        draw.request = request;
+        draw
+    }
+
+    /// Turns the start state's (u, w) by the dispersed α at constant speed
+    /// and adds the dispersed state offsets (the 12 shared states).
+    fn disperse_start(&self, x: &mut [f64]) {
+        use state_index as s;
+        // Skipped at zero, so that an undispersed run keeps its bits.
+        if self.alpha != 0.0 {
+            let speed = x[s::U].hypot(x[s::W]);
+            let (sin, cos) = (x[s::W].atan2(x[s::U]) + self.alpha).sin_cos();
+            (x[s::U], x[s::W]) = (speed * cos, speed * sin);
+        }
+        for (value, offset) in x.iter_mut().zip(self.offsets) {
+            if let Some(offset) = offset {
+                *value += offset;
+            }
+        }
+    }
+}
+
+/// A dispersed parameter's value: `nominal (1 + value)` when relative,
+/// `nominal + value` otherwise.
+fn dispersed(nominal: f64, relative: bool, value: f64) -> f64 {
+    if relative {
+        nominal * (1.0 + value)
+    } else {
+        nominal + value
+    }
+}
+
+/// What the reader and the checks need of a vehicle, whatever its sizes.
+pub(super) struct Shape {
+    /// Its name.
+    name: String,
+    /// Its parameters' names, units and values, in array order.
+    params: &'static [&'static str],
+    param_units: &'static [&'static str],
+    nominal: Vec<f64>,
+    /// Its controls' names.
+    controls: &'static [&'static str],
+    /// Its states' names (the 12 shared ones first).
+    states: &'static [&'static str],
+}
+
+/// [`Shape`] of a vehicle, as a visitor.
+struct ShapeOf;
+
+impl VehicleVisitor for ShapeOf {
+    type Output = Shape;
+    fn visit<V: crate::vehicle::Vehicle<NX, NU>, const NX: usize, const NU: usize>(
+        self,
+        vehicle: &V,
+    ) -> Shape {
+        Shape {
+            name: vehicle.name().to_owned(),
+            params: vehicle.param_names(),
+            param_units: vehicle.param_units(),
+            nominal: vehicle.params().to_vec(),
+            controls: &V::CONTROL_NAMES,
+            states: &V::STATE_NAMES,
+        }
+    }
+}
+
+impl Shape {
+    /// The shape of the scenario's vehicle, if it flies a model file's.
+    fn of(scenario: &Scenario) -> Option<Shape> {
+        match &scenario.vehicle {
+            Vehicle::Model { vehicle, .. } => Some(vehicle.visit(ShapeOf)),
+            _ => None,
+        }
+    }
+}
+
 impl MonteCarlo {
     /// Reads a scenario file and its `[dispersions]`.
     pub fn load(path: impl AsRef<Path>) -> Result<Self, AircraftFileError> {
@@ -253,42 +420,22 @@ impl MonteCarlo {
     }
 
     /// A scenario and its dispersions, checked for what Monte Carlo flies:
-    /// an aircraft over the flat Earth, from a trim or an explicit state,
-    /// with an `integrator.step` for RK4.
+    /// a vehicle of a model file over the flat Earth, from a trim or an
+    /// explicit state, with an `integrator.step` for RK4; in the
+    /// coefficient aircraft's lanes, from a wings-level trim at heading 0
+    /// and without rate limits.
     pub fn new(scenario: Scenario, dispersions: Dispersions) -> Result<Self, AircraftFileError> {
-        let Some(aircraft) = lanes_aircraft(&scenario) else {
+        let (Vehicle::Model { vehicle, .. }, Some(shape)) =
+            (&scenario.vehicle, Shape::of(&scenario))
+        else {
             return Err(refusal(
                 &scenario,
                 "vehicle",
-                &format!(
-                    "montecarlo flies its runs in lanes on the coefficient-form aircraft's batched kernels so far, and this scenario flies {}",
-                    flown(&scenario)
-                ),
-                "use `flightgen simulate` for it, or fly a coefficient-form aircraft (`[vehicle] aircraft = \"...\"`)",
+                "montecarlo flies a vehicle of a model file, and this scenario flies a body without one",
+                "use `flightgen simulate` for it, or fly a model file (`[vehicle] aircraft = \"...\"`)",
             ));
         };
-        if let InitialState::Trim { request, psi, .. } = scenario.initial {
-            if request.turn_rate != 0.0 || request.pitch_rate != 0.0 || psi != 0.0 {
-                return Err(refusal(
-                    &scenario,
-                    "initial.trim",
-                    "montecarlo's runs start from the wings-level trim at heading 0, and this one turns, pulls up or gives `psi`",
-                    "drop `turn_rate`, `pitch_rate` and `psi` from `initial.trim`, or fly it with `flightgen simulate`",
-                ));
-            }
-        }
-        if let Some(control) = control_rates(&aircraft)
-            .iter()
-            .zip(crate::layout::CONTROL_NAMES)
-            .find_map(|(rate, name)| rate.map(|_| name))
-        {
-            return Err(refusal(
-                &scenario,
-                "vehicle.aircraft",
-                &format!("its aircraft file gives `{control}` a rate limit, which `simulate` models and montecarlo does not yet"),
-                "remove the file's `*_rate_max` limits for the dispersed runs, or fly the scenario with `flightgen simulate`",
-            ));
-        }
+        let vehicle = (**vehicle).clone();
         if scenario.environment.earth.is_round()
             || matches!(
                 scenario.initial,
@@ -302,6 +449,24 @@ impl MonteCarlo {
                 "use `flightgen simulate` for round-Earth scenarios",
             ));
         }
+        if matches!(scenario.initial, InitialState::State(_)) && shape.states.len() > STATE_LEN {
+            let extra = &shape.states[STATE_LEN..];
+            return Err(refusal(
+                &scenario,
+                "initial.state",
+                &format!(
+                    "{} has {} states beyond the 12 of `initial.state` ({}), so it starts from its trim",
+                    shape.name,
+                    extra.len(),
+                    extra.join(", ")
+                ),
+                "use `initial.trim = { … }`",
+            ));
+        }
+        let lanes = lanes_aircraft(&scenario);
+        if let Some(aircraft) = &lanes {
+            lanes::check(&scenario, aircraft)?;
+        }
         let Integrator::Rk4 { step } = scenario.integrator(Method::Rk4)? else {
             unreachable!("the RK4 integrator of a scenario is RK4")
         };
@@ -309,13 +474,27 @@ impl MonteCarlo {
             scenario,
             dispersions,
             step,
-            aircraft,
+            vehicle,
+            lanes,
+            controls: shape.controls,
         })
     }
 
     /// The integrator every run is flown with.
     pub fn integrator(&self) -> Integrator {
         Integrator::Rk4 { step: self.step }
+    }
+
+    /// The names of the vehicle's controls, in the order of
+    /// [`Run::saturated`] and [`Run::rate_limited`].
+    pub fn control_names(&self) -> &'static [&'static str] {
+        self.controls
+    }
+
+    /// Whether the runs fly [`LANES`] at a time on the coefficient
+    /// aircraft's batched kernels (else one at a time on the vehicle's own).
+    pub fn batched(&self) -> bool {
+        self.lanes.is_some()
     }
 
     /// The output times, s: those of [`super::simulate`].
@@ -327,36 +506,39 @@ impl MonteCarlo {
             .collect()
     }
 
-    /// Flies runs `first .. first + count` (`count` ≤ [`LANES`]) as one
-    /// batch under `seed`.
-    pub fn fly_batch(&self, seed: u64, first: u64, count: usize) -> Vec<Run> {
-        assert!(count <= LANES, "at most LANES runs per batch");
-        if count == 0 {
-            return Vec::new();
-        }
-        // Padding lanes fly copies of the first run; they are dropped.
-        let indices: [u64; LANES] = core::array::from_fn(|k| first + (k.min(count - 1)) as u64);
-        let values = indices.map(|run| self.dispersions.sample(seed, run));
-        let setups: [Setup; LANES] = core::array::from_fn(|k| self.setup(&values[k]));
-        let mut runs = self.fly_lanes(&setups);
-        runs.truncate(count);
-        for (run, (index, values)) in runs.iter_mut().zip(indices.into_iter().zip(values)) {
-            run.index = index;
-            run.values = values;
-        }
-        runs
+    /// The values and the draw of run `run` under `seed`.
+    fn draw(&self, seed: u64, run: u64) -> (Vec<f64>, Draw) {
+        let values = self.dispersions.sample(seed, run);
+        let draw = Draw::of(&self.scenario, &self.dispersions, &values);
+        (values, draw)
     }
 
-    /// Flies `runs` runs under `seed`, batches on rayon's threads; keeps
-    /// each run's samples only when `keep_samples`. `progress(n)` is called
-    /// as each batch of `n` runs finishes (from any thread).
-    pub fn fly(
-        &self,
-        seed: u64,
-        runs: u64,
-        keep_samples: bool,
-        progress: &(dyn Fn(usize) + Sync),
-    ) -> Ensemble {
+    /// Flies runs `first .. first + count` (`count` ≤ [`LANES`]) as one
+    /// batch under `seed`: one batch of lanes, or each run alone.
+    pub fn fly_batch(&self, seed: u64, first: u64, count: usize) -> Vec<Run> {
+        assert!(count <= LANES, "at most LANES runs per batch");
+        match &self.lanes {
+            Some(aircraft) => lanes::fly_batch(self, aircraft, seed, first, count),
+            None => (first..first + count as u64)
+                .map(|index| scalar::fly_run(self, seed, index))
+                .collect(),
+        }
+    }
+
+    /// Every run, `0 .. runs`, in index order: batches of lanes or single
+    /// runs, on rayon's threads with the `parallel` feature.
+    fn fly_runs(&self, seed: u64, runs: u64, progress: &(dyn Fn(usize) + Sync)) -> Vec<Run> {
+        if self.lanes.is_none() {
+            let one = |index: u64| {
+                let run = scalar::fly_run(self, seed, index);
+                progress(1);
+                run
+            };
+            #[cfg(feature = "parallel")]
+            return (0..runs).into_par_iter().map(one).collect();
+            #[cfg(not(feature = "parallel"))]
+            return (0..runs).map(one).collect();
+        }
         let batches = runs.div_ceil(LANES as u64);
         let batch = |batch: u64| {
             let first = batch * LANES as u64;
@@ -366,9 +548,22 @@ impl MonteCarlo {
             flown
         };
         #[cfg(feature = "parallel")]
-        let mut flown: Vec<Run> = (0..batches).into_par_iter().flat_map_iter(batch).collect();
+        return (0..batches).into_par_iter().flat_map_iter(batch).collect();
         #[cfg(not(feature = "parallel"))]
-        let mut flown: Vec<Run> = (0..batches).flat_map(batch).collect();
+        return (0..batches).flat_map(batch).collect();
+    }
+
+    /// Flies `runs` runs under `seed`, on rayon's threads; keeps each run's
+    /// samples only when `keep_samples`. `progress(n)` is called as each
+    /// batch or run of `n` runs finishes (from any thread).
+    pub fn fly(
+        &self,
+        seed: u64,
+        runs: u64,
+        keep_samples: bool,
+        progress: &(dyn Fn(usize) + Sync),
+    ) -> Ensemble {
+        let mut flown = self.fly_runs(seed, runs, progress);
         let times = self.times();
         let band = |sample: usize| {
             let mut column = Vec::with_capacity(flown.len());
@@ -402,295 +597,15 @@ impl MonteCarlo {
             counts,
         }
     }
-
-    /// Where one run starts, from its sampled values.
-    fn setup(&self, values: &[f64]) -> Setup {
-        let mut setup = Setup {
-            params: self.aircraft.params(),
-            request: None,
-            start: [0.0; STATE_LEN],
-            alpha: 0.0,
-            offsets: [None; STATE_LEN],
-            wind: [0.0; 3],
-        };
-        let (mut request, perturbation) = match self.scenario.initial {
-            InitialState::Trim {
-                request,
-                perturbation,
-                ..
-            } => (Some(wings_level(&request)), perturbation),
-            InitialState::State(state) => (None, state),
-            // Refused by `new` (round Earth).
-            InitialState::Geodetic(_) | InitialState::WingsLevelTrim(_) => (None, [0.0; STATE_LEN]),
-        };
-        for (entry, &value) in self.dispersions.entries.iter().zip(values) {
-            match entry.target {
-                Target::Trim(field) => {
-                    if let Some(request) = &mut request {
-                        match field {
-                            0 => request.speed += value,
-                            1 => request.altitude += value,
-                            _ => request.gamma += value,
-                        }
-                    }
-                }
-                Target::Alpha => setup.alpha += value,
-                Target::State(index) => {
-                    *setup.offsets[index].get_or_insert(0.0) += value;
-                }
-                Target::Parameter { index, relative } => {
-                    let nominal = setup.params[index];
-                    setup.params[index] = if relative {
-                        nominal * (1.0 + value)
-                    } else {
-                        nominal + value
-                    };
-                }
-                Target::Wind(index) => setup.wind[index] += value,
-            }
-        }
-        setup.request = request;
-        setup.start = perturbation;
-        setup
-    }
-
-    /// Flies one batch of runs from their setups.
-    fn fly_lanes(&self, setups: &[Setup; LANES]) -> Vec<Run> {
-        use state_index as s;
-        let scenario = &self.scenario;
-        let travel = control_ranges(&self.aircraft);
-        let mut params: [[f64; AIRCRAFT_PARAM_LEN]; LANES] =
-            core::array::from_fn(|k| setups[k].params);
-        let mut outcome: [Option<Outcome>; LANES] = Default::default();
-        let mut x0 = [[0.0; STATE_LEN]; LANES];
-        let mut base = [[0.0; CONTROL_LEN]; LANES];
-        match scenario.initial {
-            InitialState::Trim { request, .. } => {
-                let request = wings_level(&request);
-                let requests: [TrimRequest; LANES] =
-                    core::array::from_fn(|k| setups[k].request.unwrap_or(request));
-                let trims = trim_lanes(&params, &file_limits(&self.aircraft), &requests);
-                for (k, trim) in trims.into_iter().enumerate() {
-                    match trim {
-                        // As `simulate`: the trim state plus the perturbation.
-                        Ok(point) => {
-                            x0[k] = core::array::from_fn(|i| point.state[i] + setups[k].start[i]);
-                            base[k] = point.controls;
-                        }
-                        Err(error) => outcome[k] = Some(Outcome::NoTrim(error)),
-                    }
-                }
-            }
-            InitialState::State(_)
-            | InitialState::Geodetic(_)
-            | InitialState::WingsLevelTrim(_) => {
-                for k in 0..LANES {
-                    x0[k] = setups[k].start;
-                }
-            }
-        }
-        for (x, setup) in x0.iter_mut().zip(setups) {
-            // Skipped at zero, so that an undispersed run keeps its bits.
-            if setup.alpha != 0.0 {
-                let speed = x[s::U].hypot(x[s::W]);
-                let (sin, cos) = (x[s::W].atan2(x[s::U]) + setup.alpha).sin_cos();
-                (x[s::U], x[s::W]) = (speed * cos, speed * sin);
-            }
-            for (value, offset) in x.iter_mut().zip(setup.offsets) {
-                if let Some(offset) = offset {
-                    *value += offset;
-                }
-            }
-        }
-        let mut runs: Vec<Run> = (0..LANES)
-            .map(|_| Run {
-                index: 0,
-                values: Vec::new(),
-                outcome: Outcome::Completed,
-                samples: Vec::new(),
-                saturated: [false; CONTROL_LEN],
-                figures: figures(&[]),
-            })
-            .collect();
-        // Lanes without a start fly a copy of one that has one (and are
-        // not sampled); if none has, nothing flies.
-        let Some(donor) = (0..LANES).find(|&k| outcome[k].is_none()) else {
-            for (run, outcome) in runs.iter_mut().zip(outcome) {
-                run.outcome = outcome.unwrap_or(Outcome::Completed);
-            }
-            return runs;
-        };
-        for k in 0..LANES {
-            if outcome[k].is_some() {
-                (x0[k], base[k], params[k]) = (x0[donor], base[donor], params[donor]);
-            }
-        }
-        let p: [[f64; LANES]; AIRCRAFT_PARAM_LEN] =
-            core::array::from_fn(|i| core::array::from_fn(|k| params[k][i]));
-        let wind: [[f64; 3]; LANES] = core::array::from_fn(|k| setups[k].wind);
-        let windy: [bool; LANES] = core::array::from_fn(|k| wind[k] != [0.0; 3]);
-        let mut x = [0.0; BATCH_LEN];
-        for k in 0..LANES {
-            for i in 0..STATE_LEN {
-                x[i * LANES + k] = x0[k][i];
-            }
-        }
-        // The controls at `t`, clamped, and which were clamped in each lane.
-        let controls_at = |t: f64| {
-            let mut u = [[0.0; LANES]; CONTROL_LEN];
-            let mut clamped = [[false; CONTROL_LEN]; LANES];
-            for k in 0..LANES {
-                let mut c = inputs_at(&base[k], &scenario.inputs, t);
-                clamped[k] = clamp_to_travel(&mut c, &travel);
-                for j in 0..CONTROL_LEN {
-                    u[j][k] = c[j];
-                }
-            }
-            (u, clamped)
-        };
-        let mut samples: [Vec<[f64; CHANNEL_LEN]>; LANES] = Default::default();
-        let mut saturated = [[false; CONTROL_LEN]; LANES];
-        let mut record = |x: &[f64; BATCH_LEN], t: f64, outcome: &[Option<Outcome>; LANES]| {
-            let (u, _) = controls_at(t);
-            let xs: [[f64; LANES]; STATE_LEN] =
-                core::array::from_fn(|i| core::array::from_fn(|k| x[i * LANES + k]));
-            let mut y = [[0.0; LANES]; AIR_DATA_LEN];
-            aircraft_air_data::aircraft_air_data_batch(&xs, &u, &p, &mut y);
-            for k in (0..LANES).filter(|&k| outcome[k].is_none()) {
-                let state = output_state(&core::array::from_fn(|i| xs[i][k]));
-                samples[k].push(core::array::from_fn(|c| {
-                    if c < STATE_LEN {
-                        state[c]
-                    } else {
-                        y[c - STATE_LEN][k]
-                    }
-                }));
-            }
-        };
-        record(&x, 0.0, &outcome);
-        let (ends, is_output) = segment_ends(scenario);
-        let mut stepper = Stepper::new(self.integrator());
-        for (i, pair) in ends.windows(2).enumerate() {
-            let (t0, t1) = (pair[0], pair[1]);
-            // Held over the segment, as `simulate` holds them.
-            let (u, clamped) = controls_at(0.5 * (t0 + t1));
-            for k in (0..LANES).filter(|&k| outcome[k].is_none()) {
-                for j in 0..CONTROL_LEN {
-                    saturated[k][j] |= clamped[k][j];
-                }
-            }
-            let mut f = |x: &[f64; BATCH_LEN], xdot: &mut [f64; BATCH_LEN]| {
-                let xs: [[f64; LANES]; STATE_LEN] =
-                    core::array::from_fn(|i| core::array::from_fn(|k| x[i * LANES + k]));
-                let mut rates = [[0.0; LANES]; STATE_LEN];
-                aircraft_xdot::aircraft_xdot_batch(&xs, &u, &p, &mut rates);
-                for k in (0..LANES).filter(|&k| windy[k]) {
-                    rates[s::X_N][k] += wind[k][0];
-                    rates[s::Y_E][k] += wind[k][1];
-                    rates[s::Z_D][k] += wind[k][2];
-                }
-                for i in 0..STATE_LEN {
-                    for k in 0..LANES {
-                        xdot[i * LANES + k] = rates[i][k];
-                    }
-                }
-            };
-            // Whether each lane's state was refused in this segment, and
-            // whether it was finite then.
-            let mut refused: [Option<bool>; LANES] = [None; LANES];
-            let mut accept = |next: &[f64; BATCH_LEN]| {
-                for k in 0..LANES {
-                    if outcome[k].is_some() || refused[k].is_some() {
-                        continue;
-                    }
-                    let finite = (0..STATE_LEN).all(|i| next[i * LANES + k].is_finite());
-                    if !finite || next[s::THETA * LANES + k].abs() > THETA_LIMIT_RAD {
-                        refused[k] = Some(finite);
-                    }
-                }
-                // The batch goes on; a refused lane is stopped below.
-                true
-            };
-            let start = x;
-            // Never fails: `accept` refuses nothing.
-            let _ = stepper.segment(&mut f, &mut accept, t0, t1, &mut x);
-            for (k, refused) in refused.iter().enumerate() {
-                if let Some(finite) = refused {
-                    let reason = if *finite {
-                        StopReason::PitchNearVertical
-                    } else {
-                        StopReason::NonFinite
-                    };
-                    outcome[k] = Some(Outcome::Stopped { t: t1, reason });
-                    // Frozen at its last good output so it stays finite.
-                    for i in 0..STATE_LEN {
-                        x[i * LANES + k] = start[i * LANES + k];
-                    }
-                }
-            }
-            if is_output[i + 1] {
-                record(&x, t1, &outcome);
-            }
-            if outcome.iter().all(Option::is_some) {
-                break;
-            }
-        }
-        for (k, run) in runs.iter_mut().enumerate() {
-            run.outcome = outcome[k].take().unwrap_or(Outcome::Completed);
-            run.samples = core::mem::take(&mut samples[k]);
-            run.saturated = saturated[k];
-            run.figures = figures(&run.samples);
-        }
-        runs
-    }
-}
-
-/// Where one run starts and what it flies, from its sampled values.
-#[derive(Clone, Copy, Debug)]
-struct Setup {
-    /// The aircraft's kernel parameters.
-    params: [f64; AIRCRAFT_PARAM_LEN],
-    /// The trim request (trim starts only).
-    request: Option<TrimRequest>,
-    /// Added to the trim state (the file's perturbation), or the explicit
-    /// start state.
-    start: [f64; STATE_LEN],
-    /// Added to the angle of attack, rad.
-    alpha: f64,
-    /// Added to each state entry (only where dispersed).
-    offsets: [Option<f64>; STATE_LEN],
-    /// Steady wind, NED, m/s.
-    wind: [f64; 3],
-}
-
-/// The wings-level request of a straight steady one (`new` refuses the rest).
-fn wings_level(request: &crate::trim::steady::SteadyRequest) -> TrimRequest {
-    TrimRequest {
-        speed: request.speed,
-        altitude: request.altitude,
-        gamma: request.gamma,
-    }
 }
 
 /// The coefficient-form aircraft whose batched kernels the lanes fly, if
-/// the scenario flies one (its vehicle's file is an [`Aircraft`]).
+/// the scenario flies one (its vehicle's file is an [`Aircraft`]): the one
+/// place Monte Carlo tells a vehicle's kind, by the file type the batched
+/// kernels take.
 pub(crate) fn lanes_aircraft(scenario: &Scenario) -> Option<Aircraft> {
     match &scenario.vehicle {
         Vehicle::Model { vehicle, .. } => vehicle.file_any().downcast_ref::<Aircraft>().cloned(),
         _ => None,
-    }
-}
-
-/// What a scenario flies, in words.
-fn flown(scenario: &Scenario) -> String {
-    match &scenario.vehicle {
-        Vehicle::Model { vehicle, .. } => {
-            format!(
-                "{} (`kind = \"{}\"`)",
-                vehicle.kind().what,
-                vehicle.kind().name
-            )
-        }
-        _ => "a body without an aircraft file".to_owned(),
     }
 }
