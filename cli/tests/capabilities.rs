@@ -51,11 +51,12 @@ const COMMANDS: [(&str, &[&str]); 13] = [
 ];
 
 /// Why a cell is refused, for the commands a vehicle does not yet take
-/// (docs/cli.md states each): `None` where the vehicle takes it.
-fn vehicle_refusal(kind: &Kind, column: &str) -> Option<&'static str> {
+/// (docs/cli.md states each): `None` where the vehicle takes it. Every
+/// vehicle kind takes the same commands now; the kind stays an argument for
+/// a command that one kind does not take.
+fn vehicle_refusal(_kind: &Kind, column: &str) -> Option<&'static str> {
     match column {
         "simulate, WGS-84" => Some("aircraft files fly over the flat Earth only"),
-        "montecarlo" if kind.name != "coefficients" => Some("montecarlo flies its runs in lanes"),
         _ => None,
     }
 }

@@ -1,6 +1,6 @@
 //! `flightgen montecarlo` as a user runs it: the real binary on the shipped
-//! dispersed scenario and on the bad-dispersion table of
-//! `tests/src/bad_scenario_files.rs`.
+//! dispersed scenarios (the 747 in lanes, the F-16 one run at a time) and
+//! on the bad-dispersion table of `tests/src/bad_scenario_files.rs`.
 
 use std::ffi::OsStr;
 use std::path::{Path, PathBuf};
@@ -76,12 +76,12 @@ fn montecarlo_writes_runs_bands_plot_and_json() {
         lines[0]
     );
     assert!(lines[0].ends_with(
-        "max_abs_alpha,max_abs_q,min_altitude,final_speed,final_altitude,saturated,status,reason"
+        "max_abs_alpha,max_abs_q,min_altitude,final_speed,final_altitude,saturated,rate_limited,status,reason"
     ));
     let columns = lines[0].split(',').count();
     for (i, line) in lines[1..].iter().enumerate() {
         assert!(line.starts_with(&format!("{i},")), "{line}");
-        assert!(line.ends_with(",completed,"), "{line}");
+        assert!(line.ends_with(",,completed,"), "{line}");
         assert_eq!(line.split(',').count(), columns, "{line}");
     }
     let bands = std::fs::read_to_string(&bands).unwrap();
@@ -97,6 +97,59 @@ fn montecarlo_writes_runs_bands_plot_and_json() {
     assert!(lines[601].starts_with("60,6,"));
     let png = std::fs::read(&plot).unwrap();
     assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+}
+
+#[test]
+fn montecarlo_flies_the_dispersed_f16_and_writes_its_runs_and_bands() {
+    let dir = scratch("montecarlo-f16");
+    let (csv, bands) = (dir.join("runs.csv"), dir.join("bands.csv"));
+    let scenario = repo().join("core/scenarios/f16-elevator-doublet-dispersed.toml");
+    let output = flightgen(&[
+        &scenario, &"--runs", &"5", &"--seed", &"2", &"--csv", &csv, &"--bands", &bands, &"--json",
+    ]);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let json: serde_json::Value = serde_json::from_slice(&output.stdout).expect("JSON");
+    assert_eq!(json["counts"]["completed"], 5);
+    // The 2° doublet ramps the elevator at its 60°/s limit in every run.
+    assert_eq!(json["counts"]["rate_limited"], 5);
+    assert_eq!(json["counts"]["saturated"], 0);
+    let paths: Vec<&str> = json["dispersions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|d| d["path"].as_str().unwrap())
+        .collect();
+    assert!(paths.contains(&"parameters.xcg"), "{paths:?}");
+
+    let runs = std::fs::read_to_string(&csv).unwrap();
+    let lines: Vec<&str> = runs.lines().collect();
+    assert_eq!(lines.len(), 6);
+    assert!(lines[0].contains(",parameters.xcg,"), "{}", lines[0]);
+    let columns = lines[0].split(',').count();
+    for (i, line) in lines[1..].iter().enumerate() {
+        assert!(line.starts_with(&format!("{i},")), "{line}");
+        // Nothing clamped, the elevator (by the F-16's name) rate-limited.
+        assert!(line.ends_with(",,elevator,completed,"), "{line}");
+        assert_eq!(line.split(',').count(), columns, "{line}");
+    }
+    let bands = std::fs::read_to_string(&bands).unwrap();
+    let lines: Vec<&str> = bands.lines().collect();
+    // 20 s at 0.1 s: 201 samples and a header, every run at every time.
+    assert_eq!(lines.len(), 202);
+    assert!(lines[1].starts_with("0,5,"), "{}", lines[1]);
+    assert!(lines[201].starts_with("20,5,"), "{}", lines[201]);
+    // The median altitude at the start is the trim's, 3000 m give or take
+    // the dispersed ±300 m; every band is a number.
+    let header: Vec<&str> = lines[0].split(',').collect();
+    let h = header.iter().position(|c| *c == "h_p50").unwrap();
+    let first: Vec<&str> = lines[1].split(',').collect();
+    let median: f64 = first[h].parse().unwrap();
+    assert!((median - 3000.0).abs() <= 300.0, "h_p50 {median}");
+    assert!(lines[1..].iter().all(|l| !l.contains(",,")));
 }
 
 #[test]

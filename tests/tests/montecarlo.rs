@@ -1,16 +1,22 @@
 //! `flightgen::simulate::montecarlo`: undispersed runs against `simulate`
-//! with RK4, seed and thread-count reproducibility, percentile bands against
-//! a direct sort, the sampled values against their declared distributions,
-//! runs that do not trim, control saturation, the steady wind, and the
-//! `[dispersions]` reader's errors.
+//! with RK4 (the 747 in lanes; the F-16 and the NESC F-16 one run at a
+//! time, turning and rate-limited), seed and thread-count reproducibility,
+//! a dispersed F-16 parameter against the scalar trim, percentile bands
+//! against a direct sort, the sampled values against their declared
+//! distributions, runs that do not trim, control saturation, the steady
+//! wind, and the `[dispersions]` reader's errors.
 
 use std::path::{Path, PathBuf};
 
-use flightgen::layout::{control_index, state_index, CONTROL_LEN};
+use flightgen::layout::{control_index, state_index, CONTROL_LEN, STATE_LEN};
 use flightgen::simulate::montecarlo::{
     Distribution, MonteCarlo, Outcome, Run, CHANNEL_LEN, PERCENTILES,
 };
-use flightgen::simulate::{clamp_controls, simulate, Method, Options, Scenario};
+use flightgen::simulate::{
+    clamp_controls, simulate, wrap_angle, LimitKind, Method, Options, Scenario, Vehicle,
+};
+use flightgen::trim::steady::{trim_steady, SteadyRequest};
+use flightgen::vehicle::{AnyVehicle, Vehicle as _};
 use flightgen_tests::bad_scenario_files::{DISPERSED, DISPERSION_CASES};
 use flightgen_tests::repo_root;
 
@@ -38,9 +44,30 @@ fn assert_runs_equal_simulate(mc: &MonteCarlo, scenario: &Scenario, runs: u64) {
         ensemble.times,
         reference.samples.iter().map(|s| s.t).collect::<Vec<_>>()
     );
+    // Each control held by a limit in `simulate` is flagged in every run,
+    // by the same kind of limit, and no other.
+    let held = |kind: LimitKind| -> Vec<bool> {
+        reference
+            .control_names
+            .iter()
+            .map(|name| {
+                reference
+                    .saturations
+                    .iter()
+                    .any(|s| s.control == *name && s.kind == kind)
+            })
+            .collect()
+    };
+    assert_eq!(mc.control_names(), reference.control_names);
     for run in &ensemble.runs {
         assert_eq!(run.outcome, Outcome::Completed, "run {}", run.index);
-        assert_eq!(run.saturated, [false; CONTROL_LEN]);
+        assert_eq!(
+            run.saturated,
+            held(LimitKind::Position),
+            "run {}",
+            run.index
+        );
+        assert_eq!(run.rate_limited, held(LimitKind::Rate), "run {}", run.index);
         assert_eq!(run.samples.len(), reference.samples.len());
         for (got, want) in run.samples.iter().zip(&reference.samples) {
             let air = want.air_data.expect("an aircraft has air data");
@@ -56,21 +83,14 @@ fn assert_runs_equal_simulate(mc: &MonteCarlo, scenario: &Scenario, runs: u64) {
     }
 }
 
-#[test]
-fn without_dispersions_every_run_is_the_rk4_simulation_bit_for_bit() {
-    let path = scenarios().join("b747-elevator-doublet.toml");
-    let mc = MonteCarlo::load(&path).unwrap();
-    assert!(mc.dispersions.entries.is_empty());
-    // Six runs: a full batch and a partial one.
-    assert_runs_equal_simulate(&mc, &Scenario::load(&path).unwrap(), 6);
+/// A shipped scenario's text.
+fn scenario_text(name: &str) -> String {
+    std::fs::read_to_string(scenarios().join(name)).unwrap()
 }
 
-#[test]
-fn zero_width_dispersions_leave_every_run_the_rk4_simulation_bit_for_bit() {
-    let path = scenarios().join("b747-elevator-doublet-dispersed.toml");
-    let text = std::fs::read_to_string(&path).unwrap();
-    // Every σ to 0 and every uniform range to [0, 0]: each dispersion then
-    // adds 0 or scales by 1 + 0.
+/// `text` with every σ set to 0 and every uniform range to [0, 0]: each
+/// dispersion then adds 0 or scales by 1 + 0.
+fn zero_width(text: &str) -> String {
     let mut zero = String::new();
     for line in text.lines() {
         let mut line = line.to_owned();
@@ -87,6 +107,78 @@ fn zero_width_dispersions_leave_every_run_the_rk4_simulation_bit_for_bit() {
         zero.push('\n');
     }
     assert!(zero.contains("sigma = 0.0") && zero.contains("min = 0.0, max = 0.0"));
+    zero
+}
+
+/// `text` with its `duration = …` line set to `seconds`.
+fn shortened(text: &str, seconds: f64) -> String {
+    let line = text
+        .lines()
+        .find(|line| line.starts_with("duration = "))
+        .expect("a duration line");
+    text.replacen(line, &format!("duration = {seconds:?}"), 1)
+}
+
+/// The F-16's coordinated turn (a turning trim at the book's heading, the
+/// controls held), shortened to `seconds`.
+fn f16_turn(seconds: f64) -> String {
+    shortened(&scenario_text("f16-coordinated-turn.toml"), seconds)
+}
+
+/// The shipped dispersed F-16 doublet, shortened to `seconds`.
+fn f16_doublet(seconds: f64) -> String {
+    shortened(
+        &scenario_text("f16-elevator-doublet-dispersed.toml"),
+        seconds,
+    )
+}
+
+/// `text` without its `[dispersions…]` tables (they come last).
+fn nominal(text: &str) -> String {
+    text.split("[dispersions").next().unwrap().to_owned()
+}
+
+fn scenario_of(text: &str) -> Scenario {
+    Scenario::from_toml_str(text, "test.toml", &scenarios()).expect("the scenario loads")
+}
+
+/// The NESC F-16 from its file's trim, perturbed, with an aileron doublet.
+const NESC_F16: &str = r#"kind = "scenario"
+name = "NESC F-16, aileron doublet"
+duration = 4.0
+output_interval = 0.1
+
+[vehicle]
+aircraft = "../aircraft/nesc-f16.toml"
+
+[initial]
+trim = {}
+perturbation = { q = 0.01 }
+
+[[input]]
+channel = "aileron"
+shape = "doublet"
+start = 1.0
+width = 0.5
+amplitude = 0.02
+
+[integrator]
+method = "rk4"
+step = 0.01
+"#;
+
+#[test]
+fn without_dispersions_every_run_is_the_rk4_simulation_bit_for_bit() {
+    let path = scenarios().join("b747-elevator-doublet.toml");
+    let mc = MonteCarlo::load(&path).unwrap();
+    assert!(mc.dispersions.entries.is_empty());
+    // Six runs: a full batch and a partial one.
+    assert_runs_equal_simulate(&mc, &Scenario::load(&path).unwrap(), 6);
+}
+
+#[test]
+fn zero_width_dispersions_leave_every_run_the_rk4_simulation_bit_for_bit() {
+    let zero = zero_width(&scenario_text("b747-elevator-doublet-dispersed.toml"));
     let mc = MonteCarlo::from_toml_str(&zero, "zero.toml", &scenarios()).unwrap();
     assert_eq!(mc.dispersions.entries.len(), 10);
     let scenario = Scenario::load(scenarios().join("b747-elevator-doublet.toml")).unwrap();
@@ -294,40 +386,79 @@ fn an_elevator_command_beyond_its_travel_is_clamped_and_reported() {
 
 #[test]
 fn a_steady_horizontal_wind_moves_the_ground_track_and_nothing_else() {
-    // No dispersion but a fixed 7 m/s north and −3 m/s east wind.
-    let calm_text = DISPERSED
-        .split("[dispersions.initial]")
-        .next()
-        .unwrap()
-        .to_owned();
-    let windy_text = format!(
-        "{calm_text}[dispersions.wind]\nnorth = {{ distribution = \"uniform\", min = 7.0, max = 7.0 }}\n\
-         east = {{ distribution = \"gaussian\", mean = -3.0, sigma = 0.0 }}\n"
-    );
-    let calm = from_text(&calm_text).fly(0, 1, true, &no_progress);
-    let windy = from_text(&windy_text).fly(0, 1, true, &no_progress);
-    let (calm, windy) = (&calm.runs[0], &windy.runs[0]);
-    for ((t, a), b) in from_text(&calm_text)
-        .times()
-        .iter()
-        .zip(&calm.samples)
-        .zip(&windy.samples)
-    {
-        for c in 0..CHANNEL_LEN {
-            match c {
-                state_index::X_N => {
-                    assert!(
-                        (b[c] - a[c] - 7.0 * t).abs() <= 1e-9 * a[c].abs().max(1.0),
-                        "t = {t}"
-                    )
+    // The 747 in lanes and the F-16 alone: no dispersion but a fixed 7 m/s
+    // north and −3 m/s east wind.
+    for calm_text in [nominal(DISPERSED), nominal(&f16_doublet(4.0))] {
+        let windy_text = format!(
+            "{calm_text}[dispersions.wind]\nnorth = {{ distribution = \"uniform\", min = 7.0, max = 7.0 }}\n\
+             east = {{ distribution = \"gaussian\", mean = -3.0, sigma = 0.0 }}\n"
+        );
+        let calm = from_text(&calm_text).fly(0, 1, true, &no_progress);
+        let windy = from_text(&windy_text).fly(0, 1, true, &no_progress);
+        let (calm, windy) = (&calm.runs[0], &windy.runs[0]);
+        assert_eq!(windy.outcome, Outcome::Completed);
+        assert_eq!(calm.samples.len(), windy.samples.len());
+        for ((t, a), b) in from_text(&calm_text)
+            .times()
+            .iter()
+            .zip(&calm.samples)
+            .zip(&windy.samples)
+        {
+            for c in 0..CHANNEL_LEN {
+                match c {
+                    // 1e-9: the rounding of x_N + 7 t at a few km.
+                    state_index::X_N => {
+                        assert!(
+                            (b[c] - a[c] - 7.0 * t).abs() <= 1e-9 * a[c].abs().max(1.0),
+                            "t = {t}"
+                        )
+                    }
+                    state_index::Y_E => {
+                        assert!((b[c] - a[c] + 3.0 * t).abs() <= 1e-9, "t = {t}")
+                    }
+                    // The air-relative motion, attitude, altitude and air
+                    // data do not depend on the horizontal position.
+                    _ => assert_eq!(a[c], b[c], "channel {c} at t = {t}"),
                 }
-                state_index::Y_E => assert!((b[c] - a[c] + 3.0 * t).abs() <= 1e-9, "t = {t}"),
-                // The air-relative motion, attitude, altitude and air data
-                // do not depend on the horizontal position.
-                _ => assert_eq!(a[c], b[c], "channel {c} at t = {t}"),
             }
         }
     }
+}
+
+#[test]
+fn a_run_of_another_vehicle_stops_where_simulate_stops_with_its_samples_until_then() {
+    // Pitched up to 84° and rising: |θ| passes 89.9° after the doublet's
+    // ramps, in a segment between two output times.
+    let text = nominal(&f16_doublet(10.0)).replace(
+        "set = { xcg = 0.30 } }",
+        "set = { xcg = 0.30 } }\nperturbation = { theta = 1.4, q = 0.1 }",
+    );
+    let rk4 = Options {
+        method: Some(Method::Rk4),
+        ..Options::default()
+    };
+    let Err(flightgen::simulate::SimulationError::Stopped { t, reason, .. }) =
+        simulate(&scenario_of(&text), &rk4)
+    else {
+        panic!("simulate flies through")
+    };
+    let mc = from_text(&text);
+    let run = &mc.fly(0, 1, true, &no_progress).runs[0];
+    assert_eq!(run.outcome, Outcome::Stopped { t, reason });
+    // The samples are those before the stop, `simulate`'s bit for bit.
+    let before = mc.times().into_iter().filter(|&time| time < t).count();
+    assert!(before > 1 && before < mc.times().len());
+    let last = mc.times()[before - 1];
+    let until = simulate(&scenario_of(&shortened(&text, last)), &rk4)
+        .expect("the run before the stop flies");
+    assert_eq!(run.samples.len(), until.samples.len());
+    for (got, want) in run.samples.iter().zip(&until.samples) {
+        assert_eq!(got[..STATE_LEN], want.state, "t = {}", want.t);
+    }
+    assert_eq!(
+        run.figures.final_altitude,
+        run.samples[before - 1][flightgen::simulate::montecarlo::channel("h")]
+    );
 }
 
 #[test]
@@ -380,5 +511,185 @@ fn montecarlo_refuses_what_it_cannot_fly_and_names_the_field() {
     let error = MonteCarlo::from_toml_str(&text, "test.toml", &directory).unwrap_err();
     std::fs::remove_dir_all(&directory).unwrap();
     assert_eq!(error.field.as_deref(), Some("vehicle.aircraft"));
-    assert!(error.to_string().contains("`de` a rate limit"), "{error}");
+    // Why: the lanes clamp but do not ramp, and which limit is in the way.
+    let message = error.to_string();
+    assert!(
+        message.contains("do not ramp")
+            && message.contains("`de` a rate limit (`limits.elevator_rate_max`)"),
+        "{message}"
+    );
+    // The F-16 has a 13th state (its engine power), so it starts from its
+    // trim only.
+    let text = f16_turn(1.0).replace(
+        "trim = { speed = 153.0096, altitude = 0.0, gamma = 0.0, turn_rate = 0.3, psi = 0.2340769, set = { xcg = 0.35 } }",
+        "state = { u = 150.0, v = 0.0, w = 0.0, p = 0.0, q = 0.0, r = 0.0, phi = 0.0, theta = 0.0, psi = 0.0, x_n = 0.0, y_e = 0.0, z_d = -1000.0 }",
+    );
+    let error = MonteCarlo::from_toml_str(&text, "f16.toml", &scenarios()).unwrap_err();
+    assert_eq!(error.field.as_deref(), Some("initial.state"), "{error}");
+    assert!(error.to_string().contains("power"), "{error}");
+}
+
+#[test]
+fn every_run_of_another_vehicle_without_dispersions_is_its_rk4_simulation_bit_for_bit() {
+    // The F-16 in its coordinated turn: a turning trim at a heading, which
+    // the lanes refuse.
+    let turn = f16_turn(10.0);
+    let mc = from_text(&turn);
+    assert!(!mc.batched() && mc.dispersions.entries.is_empty());
+    assert_runs_equal_simulate(&mc, &scenario_of(&turn), 3);
+
+    // The F-16's doublet: `simulate` ramps the elevator at its file's rate
+    // limit, and so does every run.
+    let doublet = nominal(&f16_doublet(4.0));
+    let scenario = scenario_of(&doublet);
+    let rk4 = Options {
+        method: Some(Method::Rk4),
+        ..Options::default()
+    };
+    let reference = simulate(&scenario, &rk4).unwrap();
+    assert!(
+        reference
+            .saturations
+            .iter()
+            .any(|s| s.control == "elevator" && s.kind == LimitKind::Rate),
+        "{:?}",
+        reference.saturations
+    );
+    assert_runs_equal_simulate(&from_text(&doublet), &scenario, 2);
+    // Zero-width dispersions of every kind (trim request, α, state,
+    // parameters by name, relative and absolute, wind) change no bit.
+    let zero = from_text(&zero_width(&f16_doublet(4.0)));
+    assert_eq!(zero.dispersions.entries.len(), 9);
+    assert_runs_equal_simulate(&zero, &scenario, 2);
+
+    // The NESC F-16, from its straight trim, perturbed.
+    let mc = from_text(NESC_F16);
+    assert!(!mc.batched());
+    assert_runs_equal_simulate(&mc, &scenario_of(NESC_F16), 2);
+}
+
+#[test]
+fn dispersed_f16_runs_are_the_same_for_a_seed_on_any_number_of_threads() {
+    let mc = from_text(&f16_doublet(3.0));
+    let fly = |threads: usize, seed: u64| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(|| mc.fly(seed, 7, true, &no_progress))
+    };
+    let one = fly(1, 8);
+    assert_eq!(one, fly(2, 8));
+    assert_eq!(one, fly(3, 8));
+    assert_ne!(one.runs[0].values, fly(1, 9).runs[0].values);
+    let elevator: Vec<bool> = mc
+        .control_names()
+        .iter()
+        .map(|n| *n == "elevator")
+        .collect();
+    for run in &one.runs {
+        assert_eq!(run.outcome, Outcome::Completed, "run {}", run.index);
+        // The 2° doublet moves at the elevator's rate limit in every run,
+        // and reaches no position limit.
+        assert_eq!(run.rate_limited, elevator, "run {}", run.index);
+        assert!(!run.saturated.contains(&true), "run {}", run.index);
+    }
+    // The runs differ from each other, in what was drawn and how they flew.
+    assert_ne!(one.runs[0].values, one.runs[1].values);
+    assert_ne!(one.runs[0].samples, one.runs[1].samples);
+    // A run flown alone is the same run.
+    for index in [0_u64, 4, 6] {
+        assert_eq!(mc.fly_batch(8, index, 1)[0], one.runs[index as usize]);
+    }
+}
+
+#[test]
+fn a_dispersed_f16_parameter_starts_each_run_from_the_scalar_trim_of_that_vehicle() {
+    let text = format!(
+        "{}\n[dispersions.initial]\nspeed = {{ distribution = \"gaussian\", mean = 0.0, sigma = 2.0 }}\n\n\
+         [dispersions.parameters]\nxcg = {{ distribution = \"uniform\", min = -0.03, max = 0.03 }}\n\
+         mass = {{ distribution = \"gaussian\", mean = 0.0, sigma = 0.05, relative = true }}\n",
+        f16_turn(0.5)
+    );
+    let mc = from_text(&text);
+    let paths: Vec<&str> = mc
+        .dispersions
+        .entries
+        .iter()
+        .map(|e| e.path.as_str())
+        .collect();
+    // Parameters in the vehicle's kernel order: mass before xcg.
+    assert_eq!(
+        paths,
+        ["initial.speed", "parameters.mass", "parameters.xcg"]
+    );
+    let Vehicle::Model { vehicle, .. } = &mc.scenario.vehicle else {
+        panic!("a model")
+    };
+    let AnyVehicle::F16(nominal) = vehicle.as_ref() else {
+        panic!("the F-16")
+    };
+    let flightgen::simulate::InitialState::Trim { request, psi, .. } = mc.scenario.initial else {
+        panic!("a trim start")
+    };
+    let param = |name: &str| {
+        nominal.params()[nominal
+            .param_names()
+            .iter()
+            .position(|n| *n == name)
+            .unwrap()]
+    };
+    // The scenario's `set = { xcg = 0.35 }`.
+    assert_eq!(param("xcg"), 0.35);
+    let nominal_trim = trim_steady(nominal.as_ref(), &request).unwrap();
+    for run in mc.fly(2, 5, true, &no_progress).runs {
+        let [speed, mass, xcg] = run.values[..] else {
+            panic!("three values")
+        };
+        let mut dispersed = nominal.as_ref().clone();
+        dispersed.set_param("xcg", param("xcg") + xcg).unwrap();
+        dispersed
+            .set_param("mass", param("mass") * (1.0 + mass))
+            .unwrap();
+        let request = SteadyRequest {
+            speed: request.speed + speed,
+            ..request
+        };
+        let trim = trim_steady(&dispersed, &request).expect("the dispersed F-16 trims");
+        let mut expected: [f64; STATE_LEN] = core::array::from_fn(|i| trim.state[i]);
+        expected[state_index::PSI] = wrap_angle(psi);
+        // Exactly the scalar trim of the vehicle with those parameters.
+        assert_eq!(run.samples[0][..STATE_LEN], expected, "run {}", run.index);
+        // And not the nominal one: the dispersion reached the trim.
+        assert!(trim.alpha != nominal_trim.alpha, "run {}", run.index);
+    }
+}
+
+#[test]
+fn a_parameter_the_vehicle_lacks_is_refused_with_the_vehicles_own_names() {
+    let line =
+        "c_m_alpha = { distribution = \"gaussian\", mean = 0.0, sigma = 0.1, relative = true }";
+    let text = format!("{}\n[dispersions.parameters]\n{line}\n", f16_turn(1.0));
+    let error = MonteCarlo::from_toml_str(&text, "f16.toml", &scenarios()).unwrap_err();
+    assert_eq!(
+        error.field.as_deref(),
+        Some("dispersions.parameters.c_m_alpha")
+    );
+    assert_eq!(error.reason, flightgen::aircraft::Reason::UnknownField);
+    let number = text.lines().position(|l| l == line).unwrap() + 1;
+    assert_eq!(error.line, Some(number as u32), "{error}");
+    let message = error.to_string();
+    assert!(message.contains("F-16"), "{message}");
+    for name in flightgen::layout::F16_PARAM_NAMES {
+        assert!(message.contains(&format!("`{name}`")), "{name}: {message}");
+    }
+    // The 747 refuses the F-16's `xcg` and lists its own parameters.
+    let text = DISPERSED.replace("mass = {", "xcg = {");
+    let error = MonteCarlo::from_toml_str(&text, "b747.toml", &scenarios()).unwrap_err();
+    assert_eq!(error.field.as_deref(), Some("dispersions.parameters.xcg"));
+    let message = error.to_string();
+    assert!(
+        message.contains("`c_m_alpha`") && !message.contains("`xcg_ref`"),
+        "{message}"
+    );
 }
