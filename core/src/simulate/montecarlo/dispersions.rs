@@ -182,8 +182,31 @@ fn build(
         ));
     };
     let trim_start = matches!(scenario.initial, InitialState::Trim { .. });
-    let mut entries = Vec::new();
-    for name in section.initial.keys() {
+    let mut entries = initial(&section.initial, file, trim_start)?;
+    entries.extend(parameters(&section.parameters, file, &vehicle)?);
+    if let Some(wind) = &section.wind {
+        for (index, entry) in [&wind.north, &wind.east, &wind.down]
+            .into_iter()
+            .enumerate()
+        {
+            if let Some(entry) = entry {
+                let path = format!("dispersions.wind.{}", WIND_NAMES[index]);
+                let target = Target::Wind(index);
+                entries.push(dispersion(file, &path, entry, "m/s", target, false)?);
+            }
+        }
+    }
+    Ok(Dispersions { entries })
+}
+
+/// `[dispersions.initial]`: the trim request's fields (trim starts only)
+/// and α, then the states, in that order.
+fn initial(
+    table: &BTreeMap<String, Entry>,
+    file: &TomlFile<'_>,
+    trim_start: bool,
+) -> Result<Vec<Dispersion>, AircraftFileError> {
+    for name in table.keys() {
         if !INITIAL_EXTRA_NAMES.contains(&name.as_str()) && !STATE_NAMES.contains(&name.as_str()) {
             return Err(unknown(
                 file,
@@ -193,8 +216,9 @@ fn build(
             ));
         }
     }
+    let mut entries = Vec::new();
     for (k, name) in INITIAL_EXTRA_NAMES.iter().enumerate() {
-        let Some(entry) = section.initial.get(*name) else {
+        let Some(entry) = table.get(*name) else {
             continue;
         };
         let path = format!("dispersions.initial.{name}");
@@ -211,30 +235,28 @@ fn build(
         } else {
             Target::Alpha
         };
-        entries.push(dispersion(
-            file,
-            &path,
-            entry,
-            INITIAL_EXTRA_UNITS[k],
-            target,
-            false,
-        )?);
+        let unit = INITIAL_EXTRA_UNITS[k];
+        entries.push(dispersion(file, &path, entry, unit, target, false)?);
     }
     for (index, name) in STATE_NAMES.iter().enumerate() {
-        if let Some(entry) = section.initial.get(*name) {
+        if let Some(entry) = table.get(*name) {
             let path = format!("dispersions.initial.{name}");
             let target = Target::State(index);
-            entries.push(dispersion(
-                file,
-                &path,
-                entry,
-                STATE_UNITS[index],
-                target,
-                false,
-            )?);
+            let unit = STATE_UNITS[index];
+            entries.push(dispersion(file, &path, entry, unit, target, false)?);
         }
     }
-    for name in section.parameters.keys() {
+    Ok(entries)
+}
+
+/// `[dispersions.parameters]`: the vehicle's own parameters, by name, in
+/// its kernel order.
+fn parameters(
+    table: &BTreeMap<String, Entry>,
+    file: &TomlFile<'_>,
+    vehicle: &Shape,
+) -> Result<Vec<Dispersion>, AircraftFileError> {
+    for name in table.keys() {
         if !vehicle.params.contains(&name.as_str()) {
             let allowed: Vec<String> = vehicle.params.iter().map(|n| format!("`{n}`")).collect();
             return Err(file.field_error(
@@ -248,8 +270,9 @@ fn build(
             ));
         }
     }
+    let mut entries = Vec::new();
     for (index, name) in vehicle.params.iter().enumerate() {
-        let Some(entry) = section.parameters.get(*name) else {
+        let Some(entry) = table.get(*name) else {
             continue;
         };
         let path = format!("dispersions.parameters.{name}");
@@ -270,25 +293,43 @@ fn build(
         let target = Target::Parameter { index, relative };
         entries.push(dispersion(file, &path, entry, unit, target, true)?);
     }
-    if let Some(wind) = &section.wind {
-        for (index, entry) in [&wind.north, &wind.east, &wind.down]
-            .into_iter()
-            .enumerate()
-        {
-            if let Some(entry) = entry {
-                let path = format!("dispersions.wind.{}", WIND_NAMES[index]);
-                entries.push(dispersion(
-                    file,
-                    &path,
-                    entry,
-                    "m/s",
-                    Target::Wind(index),
-                    false,
-                )?);
+    Ok(entries)
+}
+
+/// The distribution of an entry from its two numbers (mean and σ, or min
+/// and max), checked: σ ≥ 0, min ≤ max.
+fn distribution(
+    file: &TomlFile<'_>,
+    path: &str,
+    name: DistributionName,
+    numbers: [f64; 2],
+) -> Result<Distribution, AircraftFileError> {
+    match name {
+        DistributionName::Gaussian => {
+            let [mean, sigma] = numbers;
+            if sigma < 0.0 {
+                return Err(file.field_error(
+                    &format!("{path}.sigma"),
+                    Reason::Negative,
+                    format!("sigma = {sigma} is negative"),
+                    "give the standard deviation, zero or positive",
+                ));
             }
+            Ok(Distribution::Gaussian { mean, sigma })
+        }
+        DistributionName::Uniform => {
+            let [min, max] = numbers;
+            if min > max {
+                return Err(file.field_error(
+                    &format!("{path}.max"),
+                    Reason::LimitsInverted,
+                    format!("max = {max} is below min = {min}"),
+                    "give min ≤ max",
+                ));
+            }
+            Ok(Distribution::Uniform { min, max })
         }
     }
-    Ok(Dispersions { entries })
 }
 
 /// An unknown name under `[dispersions.<table>]`.
@@ -364,32 +405,7 @@ fn dispersion(
         file.check(&format!("{path}.{field}"), finite(given))?;
         *number = given;
     }
-    let distribution = match entry.distribution {
-        DistributionName::Gaussian => {
-            let [mean, sigma] = numbers;
-            if sigma < 0.0 {
-                return Err(file.field_error(
-                    &format!("{path}.sigma"),
-                    Reason::Negative,
-                    format!("sigma = {sigma} is negative"),
-                    "give the standard deviation, zero or positive",
-                ));
-            }
-            Distribution::Gaussian { mean, sigma }
-        }
-        DistributionName::Uniform => {
-            let [min, max] = numbers;
-            if min > max {
-                return Err(file.field_error(
-                    &format!("{path}.max"),
-                    Reason::LimitsInverted,
-                    format!("max = {max} is below min = {min}"),
-                    "give min ≤ max",
-                ));
-            }
-            Distribution::Uniform { min, max }
-        }
-    };
+    let distribution = distribution(file, path, entry.distribution, numbers)?;
     Ok(Dispersion {
         path: path.trim_start_matches("dispersions.").to_owned(),
         unit,

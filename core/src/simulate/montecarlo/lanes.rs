@@ -144,8 +144,8 @@ fn starts(mc: &MonteCarlo, aircraft: &Aircraft, setups: &[Setup; LANES]) -> Star
             }
         }
         InitialState::State(_) | InitialState::Geodetic(_) | InitialState::WingsLevelTrim(_) => {
-            for k in 0..LANES {
-                starts.x0[k] = setups[k].draw.start;
+            for (x0, setup) in starts.x0.iter_mut().zip(setups) {
+                *x0 = setup.draw.start;
             }
         }
     }

@@ -356,7 +356,7 @@ fn dispersed(nominal: f64, relative: bool, value: f64) -> f64 {
 }
 
 /// What the reader and the checks need of a vehicle, whatever its sizes.
-pub(super) struct Shape {
+struct Shape {
     /// Its name.
     name: String,
     /// Its parameters' names, units and values, in array order.
@@ -535,9 +535,10 @@ impl MonteCarlo {
                 run
             };
             #[cfg(feature = "parallel")]
-            return (0..runs).into_par_iter().map(one).collect();
+            let flown = (0..runs).into_par_iter().map(one).collect();
             #[cfg(not(feature = "parallel"))]
-            return (0..runs).map(one).collect();
+            let flown = (0..runs).map(one).collect();
+            return flown;
         }
         let batches = runs.div_ceil(LANES as u64);
         let batch = |batch: u64| {
@@ -548,9 +549,10 @@ impl MonteCarlo {
             flown
         };
         #[cfg(feature = "parallel")]
-        return (0..batches).into_par_iter().flat_map_iter(batch).collect();
+        let flown = (0..batches).into_par_iter().flat_map_iter(batch).collect();
         #[cfg(not(feature = "parallel"))]
-        return (0..batches).flat_map(batch).collect();
+        let flown = (0..batches).flat_map(batch).collect();
+        flown
     }
 
     /// Flies `runs` runs under `seed`, on rayon's threads; keeps each run's
