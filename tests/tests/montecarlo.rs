@@ -489,9 +489,11 @@ fn montecarlo_refuses_what_it_cannot_fly_and_names_the_field() {
     let with_dispersions = format!(
         "{body}\n[dispersions.initial]\nq = {{ distribution = \"gaussian\", mean = 0.0, sigma = 1.0 }}\n"
     );
+    // With dispersions, the reason is still the vehicle.
     let error =
         MonteCarlo::from_toml_str(&with_dispersions, "body.toml", Path::new(".")).unwrap_err();
-    assert_eq!(error.field.as_deref(), Some("dispersions"));
+    assert_eq!(error.field.as_deref(), Some("vehicle"));
+    assert!(error.to_string().contains("a body without one"), "{error}");
     // A dopri5 file without an RK4 step: montecarlo needs the step.
     let text = DISPERSED.replace(
         "method = \"rk4\"\nstep = 0.05",

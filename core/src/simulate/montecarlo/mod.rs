@@ -415,8 +415,11 @@ impl MonteCarlo {
         directory: &Path,
     ) -> Result<Self, AircraftFileError> {
         let scenario = Scenario::from_toml_str(text, file_label, directory)?;
+        // What Monte Carlo cannot fly is refused for that reason before the
+        // dispersions are read against the vehicle.
+        let flyable = Flyable::of(&scenario)?;
         let dispersions = Dispersions::from_toml_str(text, file_label, &scenario)?;
-        Self::new(scenario, dispersions)
+        Ok(flyable.with(scenario, dispersions))
     }
 
     /// A scenario and its dispersions, checked for what Monte Carlo flies:
@@ -425,59 +428,7 @@ impl MonteCarlo {
     /// coefficient aircraft's lanes, from a wings-level trim at heading 0
     /// and without rate limits.
     pub fn new(scenario: Scenario, dispersions: Dispersions) -> Result<Self, AircraftFileError> {
-        let (Vehicle::Model { vehicle, .. }, Some(shape)) =
-            (&scenario.vehicle, Shape::of(&scenario))
-        else {
-            return Err(refusal(
-                &scenario,
-                "vehicle",
-                "montecarlo flies a vehicle of a model file, and this scenario flies a body without one",
-                "use `flightgen simulate` for it, or fly a model file (`[vehicle] aircraft = \"...\"`)",
-            ));
-        };
-        let vehicle = (**vehicle).clone();
-        if scenario.environment.earth.is_round()
-            || matches!(
-                scenario.initial,
-                InitialState::Geodetic(_) | InitialState::WingsLevelTrim(_)
-            )
-        {
-            return Err(refusal(
-                &scenario,
-                "environment.earth",
-                "montecarlo flies over the flat Earth, and this scenario flies over a round one",
-                "use `flightgen simulate` for round-Earth scenarios",
-            ));
-        }
-        if matches!(scenario.initial, InitialState::State(_)) && shape.states.len() > STATE_LEN {
-            let extra = &shape.states[STATE_LEN..];
-            return Err(refusal(
-                &scenario,
-                "initial.state",
-                &format!(
-                    "{} has {} states beyond the 12 of `initial.state` ({}), so it starts from its trim",
-                    shape.name,
-                    extra.len(),
-                    extra.join(", ")
-                ),
-                "use `initial.trim = { … }`",
-            ));
-        }
-        let lanes = lanes_aircraft(&scenario);
-        if let Some(aircraft) = &lanes {
-            lanes::check(&scenario, aircraft)?;
-        }
-        let Integrator::Rk4 { step } = scenario.integrator(Method::Rk4)? else {
-            unreachable!("the RK4 integrator of a scenario is RK4")
-        };
-        Ok(MonteCarlo {
-            scenario,
-            dispersions,
-            step,
-            vehicle,
-            lanes,
-            controls: shape.controls,
-        })
+        Ok(Flyable::of(&scenario)?.with(scenario, dispersions))
     }
 
     /// The integrator every run is flown with.
@@ -597,6 +548,81 @@ impl MonteCarlo {
             times,
             bands,
             counts,
+        }
+    }
+}
+
+/// A scenario's vehicle as Monte Carlo flies it, once checked.
+struct Flyable {
+    vehicle: AnyVehicle,
+    lanes: Option<Aircraft>,
+    controls: &'static [&'static str],
+    step: f64,
+}
+
+impl Flyable {
+    /// The checks of [`MonteCarlo::new`].
+    fn of(scenario: &Scenario) -> Result<Self, AircraftFileError> {
+        let (Vehicle::Model { vehicle, .. }, Some(shape)) =
+            (&scenario.vehicle, Shape::of(scenario))
+        else {
+            return Err(refusal(
+                scenario,
+                "vehicle",
+                "montecarlo flies a vehicle of a model file, and this scenario flies a body without one",
+                "use `flightgen simulate` for it, or fly a model file (`[vehicle] aircraft = \"...\"`)",
+            ));
+        };
+        if scenario.environment.earth.is_round()
+            || matches!(
+                scenario.initial,
+                InitialState::Geodetic(_) | InitialState::WingsLevelTrim(_)
+            )
+        {
+            return Err(refusal(
+                scenario,
+                "environment.earth",
+                "montecarlo flies over the flat Earth, and this scenario flies over a round one",
+                "use `flightgen simulate` for round-Earth scenarios",
+            ));
+        }
+        if matches!(scenario.initial, InitialState::State(_)) && shape.states.len() > STATE_LEN {
+            let extra = &shape.states[STATE_LEN..];
+            return Err(refusal(
+                scenario,
+                "initial.state",
+                &format!(
+                    "{} has {} states beyond the 12 of `initial.state` ({}), so it starts from its trim",
+                    shape.name,
+                    extra.len(),
+                    extra.join(", ")
+                ),
+                "use `initial.trim = { … }`",
+            ));
+        }
+        let lanes = lanes_aircraft(scenario);
+        if let Some(aircraft) = &lanes {
+            lanes::check(scenario, aircraft)?;
+        }
+        let Integrator::Rk4 { step } = scenario.integrator(Method::Rk4)? else {
+            unreachable!("the RK4 integrator of a scenario is RK4")
+        };
+        Ok(Flyable {
+            vehicle: (**vehicle).clone(),
+            lanes,
+            controls: shape.controls,
+            step,
+        })
+    }
+
+    fn with(self, scenario: Scenario, dispersions: Dispersions) -> MonteCarlo {
+        MonteCarlo {
+            scenario,
+            dispersions,
+            step: self.step,
+            vehicle: self.vehicle,
+            lanes: self.lanes,
+            controls: self.controls,
         }
     }
 }
