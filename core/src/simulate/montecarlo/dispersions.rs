@@ -18,10 +18,11 @@ use std::collections::BTreeMap;
 use serde::Deserialize;
 
 use super::random::{Distribution, SplitMix64};
+use super::Shape;
 use crate::aircraft::toml_file::TomlFile;
 use crate::aircraft::validate::finite;
 use crate::aircraft::{AircraftFileError, Reason};
-use crate::layout::{AIRCRAFT_PARAM_NAMES, AIRCRAFT_PARAM_UNITS, STATE_NAMES, STATE_UNITS};
+use crate::layout::{STATE_NAMES, STATE_UNITS};
 use crate::simulate::{InitialState, Scenario};
 
 /// The fields of `[dispersions.initial]` beyond the state names: the trim
@@ -44,9 +45,9 @@ pub enum Target {
     Alpha,
     /// Added to the start state's entry of this index (kernel order).
     State(usize),
-    /// The aircraft kernel parameter of this index
-    /// ([`AIRCRAFT_PARAM_NAMES`]): `p (1 + x)` when `relative`, `p + x`
-    /// otherwise.
+    /// The vehicle's kernel parameter of this index (in the order of
+    /// [`Vehicle::param_names`](crate::vehicle::Vehicle::param_names)):
+    /// `p (1 + x)` when `relative`, `p + x` otherwise.
     Parameter {
         /// Index in the parameter array.
         index: usize,
@@ -72,7 +73,8 @@ pub struct Dispersion {
 }
 
 /// Every dispersion of a scenario, in a fixed order: initial (the extra
-/// names, then the states in kernel order), parameters (kernel order), wind.
+/// names, then the states in kernel order), parameters (the vehicle's
+/// kernel order), wind.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Dispersions {
     /// The dispersions.
@@ -171,18 +173,40 @@ fn build(
     file: &TomlFile<'_>,
     scenario: &Scenario,
 ) -> Result<Dispersions, AircraftFileError> {
-    let Some(aircraft) = super::lanes_aircraft(scenario) else {
+    let Some(vehicle) = Shape::of(scenario) else {
         return Err(file.field_error(
             "dispersions",
             Reason::InvalidValue,
-            "dispersions apply to a coefficient-form aircraft's scenario (the Monte Carlo lanes' batched kernels), but this one flies another vehicle",
-            "remove [dispersions], or fly a coefficient-form aircraft (`[vehicle] aircraft = \"...\"`)",
+            "dispersions apply to a scenario of a vehicle's model file, but this one flies a body without one",
+            "remove [dispersions], or fly a model file (`[vehicle] aircraft = \"...\"`)",
         ));
     };
-    let aircraft = &aircraft;
     let trim_start = matches!(scenario.initial, InitialState::Trim { .. });
-    let mut entries = Vec::new();
-    for name in section.initial.keys() {
+    let mut entries = initial(&section.initial, file, trim_start)?;
+    entries.extend(parameters(&section.parameters, file, &vehicle)?);
+    if let Some(wind) = &section.wind {
+        for (index, entry) in [&wind.north, &wind.east, &wind.down]
+            .into_iter()
+            .enumerate()
+        {
+            if let Some(entry) = entry {
+                let path = format!("dispersions.wind.{}", WIND_NAMES[index]);
+                let target = Target::Wind(index);
+                entries.push(dispersion(file, &path, entry, "m/s", target, false)?);
+            }
+        }
+    }
+    Ok(Dispersions { entries })
+}
+
+/// `[dispersions.initial]`: the trim request's fields (trim starts only)
+/// and α, then the states, in that order.
+fn initial(
+    table: &BTreeMap<String, Entry>,
+    file: &TomlFile<'_>,
+    trim_start: bool,
+) -> Result<Vec<Dispersion>, AircraftFileError> {
+    for name in table.keys() {
         if !INITIAL_EXTRA_NAMES.contains(&name.as_str()) && !STATE_NAMES.contains(&name.as_str()) {
             return Err(unknown(
                 file,
@@ -192,8 +216,9 @@ fn build(
             ));
         }
     }
+    let mut entries = Vec::new();
     for (k, name) in INITIAL_EXTRA_NAMES.iter().enumerate() {
-        let Some(entry) = section.initial.get(*name) else {
+        let Some(entry) = table.get(*name) else {
             continue;
         };
         let path = format!("dispersions.initial.{name}");
@@ -210,84 +235,101 @@ fn build(
         } else {
             Target::Alpha
         };
-        entries.push(dispersion(
-            file,
-            &path,
-            entry,
-            INITIAL_EXTRA_UNITS[k],
-            target,
-            false,
-        )?);
+        let unit = INITIAL_EXTRA_UNITS[k];
+        entries.push(dispersion(file, &path, entry, unit, target, false)?);
     }
     for (index, name) in STATE_NAMES.iter().enumerate() {
-        if let Some(entry) = section.initial.get(*name) {
+        if let Some(entry) = table.get(*name) {
             let path = format!("dispersions.initial.{name}");
             let target = Target::State(index);
-            entries.push(dispersion(
-                file,
-                &path,
-                entry,
-                STATE_UNITS[index],
-                target,
-                false,
-            )?);
+            let unit = STATE_UNITS[index];
+            entries.push(dispersion(file, &path, entry, unit, target, false)?);
         }
     }
-    for name in section.parameters.keys() {
-        if !AIRCRAFT_PARAM_NAMES.contains(&name.as_str()) {
-            return Err(unknown(
-                file,
-                "parameters",
-                name,
-                AIRCRAFT_PARAM_NAMES.iter(),
+    Ok(entries)
+}
+
+/// `[dispersions.parameters]`: the vehicle's own parameters, by name, in
+/// its kernel order.
+fn parameters(
+    table: &BTreeMap<String, Entry>,
+    file: &TomlFile<'_>,
+    vehicle: &Shape,
+) -> Result<Vec<Dispersion>, AircraftFileError> {
+    for name in table.keys() {
+        if !vehicle.params.contains(&name.as_str()) {
+            let allowed: Vec<String> = vehicle.params.iter().map(|n| format!("`{n}`")).collect();
+            return Err(file.field_error(
+                &format!("dispersions.parameters.{name}"),
+                Reason::UnknownField,
+                format!("`{name}` is not a parameter of {}", vehicle.name),
+                format!(
+                    "check the spelling; its parameters are {}",
+                    allowed.join(", ")
+                ),
             ));
         }
     }
-    let nominal = aircraft.params();
-    for (index, name) in AIRCRAFT_PARAM_NAMES.iter().enumerate() {
-        let Some(entry) = section.parameters.get(*name) else {
+    let mut entries = Vec::new();
+    for (index, name) in vehicle.params.iter().enumerate() {
+        let Some(entry) = table.get(*name) else {
             continue;
         };
         let path = format!("dispersions.parameters.{name}");
         let relative = entry.relative.unwrap_or(false);
-        if relative && nominal[index] == 0.0 {
+        let param_unit = vehicle.param_units[index];
+        if relative && vehicle.nominal[index] == 0.0 {
             return Err(file.field_error(
                 &format!("{path}.relative"),
                 Reason::InvalidValue,
-                format!("`{name}` is 0 in the aircraft, so a relative dispersion would leave it 0"),
                 format!(
-                    "disperse it absolutely (drop `relative`; values in {})",
-                    AIRCRAFT_PARAM_UNITS[index]
+                    "`{name}` is 0 in {}, so a relative dispersion would leave it 0",
+                    vehicle.name
                 ),
+                format!("disperse it absolutely (drop `relative`; values in {param_unit})"),
             ));
         }
-        let unit = if relative {
-            "–"
-        } else {
-            AIRCRAFT_PARAM_UNITS[index]
-        };
+        let unit = if relative { "–" } else { param_unit };
         let target = Target::Parameter { index, relative };
         entries.push(dispersion(file, &path, entry, unit, target, true)?);
     }
-    if let Some(wind) = &section.wind {
-        for (index, entry) in [&wind.north, &wind.east, &wind.down]
-            .into_iter()
-            .enumerate()
-        {
-            if let Some(entry) = entry {
-                let path = format!("dispersions.wind.{}", WIND_NAMES[index]);
-                entries.push(dispersion(
-                    file,
-                    &path,
-                    entry,
-                    "m/s",
-                    Target::Wind(index),
-                    false,
-                )?);
+    Ok(entries)
+}
+
+/// The distribution of an entry from its two numbers (mean and σ, or min
+/// and max), checked: σ ≥ 0, min ≤ max.
+fn distribution(
+    file: &TomlFile<'_>,
+    path: &str,
+    name: DistributionName,
+    numbers: [f64; 2],
+) -> Result<Distribution, AircraftFileError> {
+    match name {
+        DistributionName::Gaussian => {
+            let [mean, sigma] = numbers;
+            if sigma < 0.0 {
+                return Err(file.field_error(
+                    &format!("{path}.sigma"),
+                    Reason::Negative,
+                    format!("sigma = {sigma} is negative"),
+                    "give the standard deviation, zero or positive",
+                ));
             }
+            Ok(Distribution::Gaussian { mean, sigma })
+        }
+        DistributionName::Uniform => {
+            let [min, max] = numbers;
+            if min > max {
+                return Err(file.field_error(
+                    &format!("{path}.max"),
+                    Reason::LimitsInverted,
+                    format!("max = {max} is below min = {min}"),
+                    "give min ≤ max",
+                ));
+            }
+            Ok(Distribution::Uniform { min, max })
         }
     }
-    Ok(Dispersions { entries })
 }
 
 /// An unknown name under `[dispersions.<table>]`.
@@ -320,7 +362,7 @@ fn dispersion(
         return Err(file.field_error(
             &format!("{path}.relative"),
             Reason::InvalidValue,
-            "`relative` applies to aircraft parameters only",
+            "`relative` applies to vehicle parameters only",
             format!("remove it: this value is in {unit}, added to the nominal"),
         ));
     }
@@ -363,32 +405,7 @@ fn dispersion(
         file.check(&format!("{path}.{field}"), finite(given))?;
         *number = given;
     }
-    let distribution = match entry.distribution {
-        DistributionName::Gaussian => {
-            let [mean, sigma] = numbers;
-            if sigma < 0.0 {
-                return Err(file.field_error(
-                    &format!("{path}.sigma"),
-                    Reason::Negative,
-                    format!("sigma = {sigma} is negative"),
-                    "give the standard deviation, zero or positive",
-                ));
-            }
-            Distribution::Gaussian { mean, sigma }
-        }
-        DistributionName::Uniform => {
-            let [min, max] = numbers;
-            if min > max {
-                return Err(file.field_error(
-                    &format!("{path}.max"),
-                    Reason::LimitsInverted,
-                    format!("max = {max} is below min = {min}"),
-                    "give min ≤ max",
-                ));
-            }
-            Distribution::Uniform { min, max }
-        }
-    };
+    let distribution = distribution(file, path, entry.distribution, numbers)?;
     Ok(Dispersion {
         path: path.trim_start_matches("dispersions.").to_owned(),
         unit,
