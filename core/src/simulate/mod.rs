@@ -1,5 +1,5 @@
-//! Time simulation with the generated kernels: an aircraft file
-//! (`aircraft_xdot`) or a plain rigid body (`rigid_body_xdot`), from an
+//! Time simulation with the generated kernels: a vehicle of any kind
+//! (its `<kind>_xdot`) or a plain rigid body (`rigid_body_xdot`), from an
 //! explicit state or a perturbed trim, under constant, step and doublet
 //! inputs, integrated by fixed-step RK4 or adaptive Dormand–Prince 5(4).
 //! Over a round Earth (`[environment] earth`), [`simulate_earth`] flies the
@@ -20,13 +20,15 @@
 //!   output time and on every input switch time.
 //! - ψ is wrapped to (−π, π] in the samples only; the integration carries the
 //!   continuous angle.
-//! - The run stops with [`SimulationError::Stopped`] (time, state, reason) as
-//!   soon as |θ| exceeds 89.9° ([`THETA_LIMIT_RAD`]) or a state is not finite.
-//!   No sample is ever NaN.
+//! - The run stops with [`SimulationError::Stopped`] (time, state, reason,
+//!   and the run flown up to its last output before the stop) as soon as |θ|
+//!   exceeds 89.9° ([`THETA_LIMIT_RAD`]) or a state is not finite. No sample
+//!   is ever NaN.
 //! - Every control of an aircraft is held within the position limits of its
-//!   file: a command beyond them is clamped, and [`Simulation::saturations`]
-//!   says which control, from when and for how long. (The linear model is
-//!   integrated unclamped, as a linear model.) Rate limits are not modelled.
+//!   file: a command beyond them is clamped, and where the file gives a rate
+//!   limit the control ramps toward its command at that rate;
+//!   [`Simulation::saturations`] says which control, from when and for how
+//!   long. (The linear model is integrated unclamped, as a linear model.)
 //! - With [`Options::linear`], the linearized model (body axes, at the trim,
 //!   [`crate::linearize::linearize`]) is integrated from the same
 //!   perturbation under the same inputs: `x_lin(t) = x_trim + ẋ_trim t + Δx(t)`
