@@ -682,24 +682,35 @@ fn input_panels(scenario: &Scenario, simulation: &Simulation) -> Vec<Panel> {
             points.push((t, value(t)));
         }
         points.push((end, value(end)));
-        let line = Line {
-            label: label.to_owned(),
-            colour: PALETTE[i % PALETTE.len()],
-            stroke: Stroke::Solid,
-            points,
-        };
-        match panels.iter_mut().find(|p| p.y_label == y_label) {
-            Some(panel) => panel.lines.push(line),
-            None => panels.push(Panel {
-                title: "Inputs".to_owned(),
-                x_label: "time t (s)".to_owned(),
-                y_label: y_label.to_owned(),
-                lines: vec![line],
-                equal_scale: false,
-            }),
-        }
+        add_control_line(&mut panels, "Inputs", y_label, (label, i, points));
     }
     panels
+}
+
+/// Adds a control's line to the panel of its unit (`y_label`), or to a new
+/// one titled `title`; the line is (label, colour index, points).
+fn add_control_line(
+    panels: &mut Vec<Panel>,
+    title: &str,
+    y_label: &str,
+    (label, colour, points): (&str, usize, Vec<(f64, f64)>),
+) {
+    let line = Line {
+        label: label.to_owned(),
+        colour: PALETTE[colour % PALETTE.len()],
+        stroke: Stroke::Solid,
+        points,
+    };
+    match panels.iter_mut().find(|p| p.y_label == y_label) {
+        Some(panel) => panel.lines.push(line),
+        None => panels.push(Panel {
+            title: title.to_owned(),
+            x_label: "time t (s)".to_owned(),
+            y_label: y_label.to_owned(),
+            lines: vec![line],
+            equal_scale: false,
+        }),
+    }
 }
 
 /// The controls as flown, one panel per unit, where the scenario drives
@@ -713,22 +724,12 @@ fn flown_controls(scenario: &Scenario, simulation: &Simulation) -> Vec<Panel> {
             .iter()
             .filter_map(|s| Some((s.t, s.controls.as_ref()?[i] * scale)))
             .collect();
-        let line = Line {
-            label: label.to_owned(),
-            colour: PALETTE[i % PALETTE.len()],
-            stroke: Stroke::Solid,
-            points,
-        };
-        match panels.iter_mut().find(|p| p.y_label == y_label) {
-            Some(panel) => panel.lines.push(line),
-            None => panels.push(Panel {
-                title: "Controls (as flown)".to_owned(),
-                x_label: "time t (s)".to_owned(),
-                y_label: y_label.to_owned(),
-                lines: vec![line],
-                equal_scale: false,
-            }),
-        }
+        add_control_line(
+            &mut panels,
+            "Controls (as flown)",
+            y_label,
+            (label, i, points),
+        );
     }
     panels
 }

@@ -78,10 +78,7 @@ impl Linearization {
     }
 
     fn subsystem(&self, states: &[usize; 4], controls: &[usize; 2]) -> StateSpace {
-        StateSpace {
-            a: SMatrix::from_fn(|i, j| self.a[(states[i], states[j])]),
-            b: Some(SMatrix::from_fn(|i, j| self.b[(states[i], controls[j])])),
-        }
+        subsystem(&self.a, &self.b, states, controls)
     }
 
     /// Largest magnitude among the entries coupling the longitudinal and
@@ -107,6 +104,19 @@ impl Linearization {
             }
         }
         largest
+    }
+}
+
+/// The 4×4 block of `a` on `states`, with the columns of `b` on `controls`.
+pub(crate) fn subsystem<const NX: usize, const NU: usize>(
+    a: &SMatrix<f64, NX, NX>,
+    b: &SMatrix<f64, NX, NU>,
+    states: &[usize; 4],
+    controls: &[usize; 2],
+) -> StateSpace {
+    StateSpace {
+        a: SMatrix::from_fn(|i, j| a[(states[i], states[j])]),
+        b: Some(SMatrix::from_fn(|i, j| b[(states[i], controls[j])])),
     }
 }
 

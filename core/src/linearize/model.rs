@@ -36,10 +36,7 @@ impl<const NX: usize, const NU: usize> LinearModel<NX, NU> {
     }
 
     fn subsystem(&self, states: &[usize; 4], controls: &[usize; 2]) -> StateSpace {
-        StateSpace {
-            a: SMatrix::from_fn(|i, j| self.a[(states[i], states[j])]),
-            b: Some(SMatrix::from_fn(|i, j| self.b[(states[i], controls[j])])),
-        }
+        super::subsystem(&self.a, &self.b, states, controls)
     }
 
     /// Largest entry of A coupling the longitudinal and lateral blocks
