@@ -88,10 +88,14 @@ class AirData:
 
 def air_data(velocity: ca.SX, z_down: ca.SX) -> AirData:
     """V, α, β from the body-axis velocity (still air); atmosphere at h = −z_d."""
+    altitude = -z_down
+    return air_data_in(velocity, altitude, standard_atmosphere(altitude))
+
+
+def air_data_in(velocity: ca.SX, altitude: ca.SX, atmosphere: AtmosphereState) -> AirData:
+    """V, α, β from the air-relative body-axis velocity, in `atmosphere`."""
     u, v, w = velocity[0], velocity[1], velocity[2]
     airspeed = ca.sqrt(u ** 2 + v ** 2 + w ** 2)
-    altitude = -z_down
-    atmosphere = standard_atmosphere(altitude)
     return AirData(
         airspeed=airspeed,
         alpha=ca.atan2(w, u),

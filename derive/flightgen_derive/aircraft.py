@@ -14,12 +14,13 @@ from typing import TypeVar
 
 import casadi as ca
 
-from . import rigid_body
+from . import earth_vehicle, rigid_body
 from .aerodynamics import (
     AirData, CoefficientDerivatives, Coefficients, Controls, Geometry, Propulsion,
-    aerodynamic_force_moment, air_data, coefficients, nondimensional_rates,
+    aerodynamic_force_moment, air_data, air_data_in, coefficients, nondimensional_rates,
     propulsive_force_moment, thrust,
 )
+from .atmosphere import AtmosphereState
 
 CONTROL_NAMES: tuple[str, ...] = ("de", "da", "dr", "dt")
 CONTROL_UNITS: tuple[str, ...] = ("rad", "rad", "rad", "0…1")
@@ -118,12 +119,22 @@ def total_force_moment(
     """Aerodynamic plus propulsive force and moment for a given α̇."""
     state = rigid_body.RigidBodyState.from_vector(x)
     air = air_data(state.velocity, state.position[2])
-    rates = nondimensional_rates(state.angular_rate, alpha_dot, air, params.geometry)
+    force, moment, c, thrust_force = force_moment_in(air, state.angular_rate, controls, params, alpha_dot)
+    return force, moment, air, c, thrust_force
+
+
+def force_moment_in(
+    air: AirData, angular_rate: ca.SX, controls: Controls, params: AircraftParameters, alpha_dot: ca.SX,
+) -> tuple[ca.SX, ca.SX, Coefficients, ca.SX]:
+    """Aerodynamic plus propulsive force and moment in the air `air` at the
+    body rates relative to it, for a given α̇: the one builder of the flat
+    and the round Earth."""
+    rates = nondimensional_rates(angular_rate, alpha_dot, air, params.geometry)
     c = coefficients(params.derivatives, air, rates, controls)
     aero_force, aero_moment = aerodynamic_force_moment(c, air, params.geometry)
     thrust_force = thrust(params.propulsion, controls, air)
     thrust_vector, thrust_moment = propulsive_force_moment(thrust_force, params.propulsion)
-    return aero_force + thrust_vector, aero_moment + thrust_moment, air, c, thrust_force
+    return aero_force + thrust_vector, aero_moment + thrust_moment, c, thrust_force
 
 
 def solve_2x2(matrix: ca.SX, rhs: ca.SX) -> ca.SX:
@@ -170,3 +181,44 @@ def aircraft_model(x: ca.SX, u: ca.SX, p: ca.SX) -> AircraftModel:
         force=explicit(force),
         moment=explicit(moment),
     )
+
+
+def round_earth_force_moment(air: earth_vehicle.RoundEarthAir, u: ca.SX, p: ca.SX) -> tuple[ca.SX, ca.SX, ca.SX]:
+    """Force and moment over a round Earth, α̇ exact: the force is affine in
+    α̇, and α̇ = (u_a ẇ_a − w_a u̇_a)/(u_a² + w_a²) with (u̇_a, ẇ_a) = (X, Z)/m
+    + a₀ is affine in the force, so α̇ solves one linear equation, read off
+    by differentiation and solved in closed form (as aircraft_model solves
+    the flat Earth's 2×2 system). The atmosphere is the air data's (the US
+    1976 of the flat Earth's model), which gives density and speed of sound
+    only: the model reads no more (derive fails if it ever does)."""
+    params, controls = AircraftParameters.from_vector(p), Controls.from_vector(u)
+    atmosphere = AtmosphereState(temperature=None, pressure=None, density=air.density,
+                                 speed_of_sound=air.speed_of_sound)
+    data = air_data_in(air.air_velocity, air.altitude, atmosphere)
+    unknown = ca.SX.sym("implicit_alpha_dot")
+    force, moment, _, _ = force_moment_in(data, air.rates, controls, params, unknown)
+    a0 = air.air_acceleration
+    u_dot, w_dot = force[0] / params.mass + a0[0], force[2] / params.mass + a0[2]
+    residual = unknown - alpha_rate(air.air_velocity, u_dot, w_dot)
+    slope = ca.jacobian(residual, unknown)
+    if ca.depends_on(slope, unknown):
+        raise AssertionError("the round-Earth force must be affine in α̇")
+    alpha_dot = -ca.substitute(residual, unknown, ca.SX(0)) / slope
+    return (ca.substitute(force, unknown, alpha_dot), ca.substitute(moment, unknown, alpha_dot),
+            ca.SX(0, 1))
+
+
+def round_earth_mass_inertia(p: ca.SX) -> tuple[ca.SX, rigid_body.InertiaTensor]:
+    params = AircraftParameters.from_vector(p)
+    return params.mass, params.inertia
+
+
+ROUND_EARTH = earth_vehicle.Adaptor(
+    prefix="aircraft", title="coefficient-form aircraft", source="derive/flightgen_derive/aircraft.py",
+    control_names=CONTROL_NAMES, control_units=CONTROL_UNITS,
+    parameter_names=PARAMETER_NAMES, parameter_units=PARAMETER_UNITS,
+    force_moment_parameters=len(PARAMETERS), trim_parameters=len(PARAMETERS),
+    own_state_names=(), own_state_units=(), own_rate_units=(),
+    reads_air_acceleration=True, reads_motion=True,
+    force_moment=round_earth_force_moment, mass_inertia=round_earth_mass_inertia,
+)

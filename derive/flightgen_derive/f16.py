@@ -22,7 +22,7 @@ from pathlib import Path
 
 import casadi as ca
 
-from . import rigid_body, tables
+from . import earth_vehicle, rigid_body, tables
 
 # --- units -------------------------------------------------------------------
 
@@ -315,22 +315,60 @@ def air_data_vector(x: ca.SX, u: ca.SX, data: Tables) -> ca.SX:
 # --- subroutine F ------------------------------------------------------------
 
 
+def force_moment_in(velocity: ca.SX, altitude: ca.SX, aero_rate: ca.SX, inertial_rate: ca.SX, power: ca.SX,
+                    u: ca.SX, p: Parameters, data: Tables) -> tuple[ca.SX, ca.SX]:
+    """Body-axis aerodynamic plus propulsive force (N) and moment (N·m) of
+    subroutine F, with the engine's gyroscopic moment: the one builder of the
+    flat and the round Earth. `velocity` is relative to the air and
+    `aero_rate` the body's rate relative to it (the damping's); the rotor's
+    angular momentum turns with the body's inertial rate `inertial_rate`.
+    The air data are the book's ADC at the geometric altitude."""
+    elevator, aileron, rudder = u[1], u[2], u[3]
+    air = air_data(velocity, altitude)
+    to_deg = BookUnits.DEGREE_PER_RADIAN
+    alpha_deg = air.alpha * to_deg
+    static = static_coefficients(data, alpha_deg, air.beta * to_deg,
+                                 elevator * to_deg, aileron * to_deg, rudder * to_deg)
+    coefficients = damped_coefficients(data, static, alpha_deg, air.speed, aero_rate, p)
+    thrust = engine_thrust(data, power, air.altitude, air.mach)
+    force, moment = force_moment(coefficients, air.qbar, thrust, p)
+    return force, moment + engine_gyroscopic_moment(inertial_rate, p.engine_momentum)
+
+
 def state_derivative(x: ca.SX, u: ca.SX, p_vector: ca.SX, data: Tables) -> ca.SX:
     """ẋ (13) of the F-16 at state x (STATE_NAMES), controls u (CONTROL_NAMES)
     and parameters p (PARAMETERS)."""
     p = Parameters.from_vector(p_vector)
     body = rigid_body.RigidBodyState.from_vector(x[0:12])
     power = x[12]
-    throttle, elevator, aileron, rudder = u[0], u[1], u[2], u[3]
-    air = air_data(body.velocity, -body.position[2])
-
-    to_deg = BookUnits.DEGREE_PER_RADIAN
-    alpha_deg = air.alpha * to_deg
-    static = static_coefficients(data, alpha_deg, air.beta * to_deg,
-                                 elevator * to_deg, aileron * to_deg, rudder * to_deg)
-    coefficients = damped_coefficients(data, static, alpha_deg, air.speed, body.angular_rate, p)
-    thrust = engine_thrust(data, power, air.altitude, air.mach)
-    force, moment = force_moment(coefficients, air.qbar, thrust, p)
-    moment = moment + engine_gyroscopic_moment(body.angular_rate, p.engine_momentum)
+    force, moment = force_moment_in(body.velocity, -body.position[2], body.angular_rate, body.angular_rate,
+                                    power, u, p, data)
     xdot_body = rigid_body.state_derivative(x[0:12], force, moment, p.mass, p.g, p.inertia)
-    return ca.vertcat(xdot_body, power_rate(power, throttle_gearing(throttle)))
+    return ca.vertcat(xdot_body, power_rate(power, throttle_gearing(u[0])))
+
+
+def round_earth_force_moment(air: earth_vehicle.RoundEarthAir, u: ca.SX, p_vector: ca.SX) -> tuple[ca.SX, ca.SX, ca.SX]:
+    """Force, moment and power rate over a round Earth. The air data are the
+    book's ADC at the geometric altitude (its tables, thrust deck and checks
+    were computed in that atmosphere, not in US 1976), so the F-16 is the
+    same model over every Earth; the power is the vehicle's own state."""
+    p, power = Parameters.from_vector(p_vector), air.own_states[0]
+    force, moment = force_moment_in(air.air_velocity, air.altitude, air.rates, air.inertial_rate, power, u, p,
+                                    Tables.load())
+    return force, moment, power_rate(power, throttle_gearing(u[0]))
+
+
+def round_earth_mass_inertia(p_vector: ca.SX) -> tuple[ca.SX, rigid_body.InertiaTensor]:
+    p = Parameters.from_vector(p_vector)
+    return p.mass, p.inertia
+
+
+ROUND_EARTH = earth_vehicle.Adaptor(
+    prefix="f16", title="Stevens & Lewis F-16", source="derive/flightgen_derive/f16.py",
+    control_names=CONTROL_NAMES, control_units=CONTROL_UNITS,
+    parameter_names=PARAMETER_NAMES, parameter_units=PARAMETER_UNITS,
+    force_moment_parameters=len(PARAMETERS), trim_parameters=len(PARAMETERS),
+    own_state_names=("power",), own_state_units=("%",), own_rate_units=("%/s",),
+    reads_air_acceleration=False, reads_motion=True,
+    force_moment=round_earth_force_moment, mass_inertia=round_earth_mass_inertia,
+)

@@ -12,7 +12,7 @@ from typing import Callable
 
 import casadi as ca
 
-from . import aircraft, daveml_vehicle, earth, earth_trim, f16, nesc_f16, rigid_body, table_example, tables, trim
+from . import aircraft, daveml_vehicle, earth, earth_trim, earth_vehicle, f16, nesc_f16, rigid_body, table_example, tables, trim
 from .daveml import manifest as daveml_manifest
 from .ir_export import ArgumentInfo
 
@@ -443,9 +443,6 @@ def nesc_f16_model() -> Model:
     return with_jacobians(x, u, p, nesc_f16.state_derivative(x, u, p))
 
 
-def nesc_f16_force_moment_model() -> Model:
-    x, u, p = ca.SX.sym("x", len(nesc_f16.AIR_NAMES)), ca.SX.sym("u", 4), ca.SX.sym("p", 1)
-    return Model(x, u, p, {"y": nesc_f16.earth_force_moment(x, u, p)})
 
 
 NESC_F16_STEADY_UNKNOWNS, NESC_F16_STEADY_RESIDUAL, NESC_F16_STEADY_JACOBIAN, NESC_F16_STEADY_STATE = (
@@ -481,11 +478,39 @@ NESC_F16_TRIM_STATE = ArgumentInfo("x_trim", "the 13-state the residual was eval
                                    earth.STATE_NAMES, earth.STATE_UNITS)
 
 
-def nesc_f16_wgs84_trim_model() -> Model:
-    z, c = ca.SX.sym("z", 3), ca.SX.sym("c", len(earth_trim.CONDITION_NAMES))
-    p = ca.SX.sym("p", len(nesc_f16.TRIM_PARAMETERS))
-    r, x = nesc_f16.wgs84_trim(z, c, p)
-    return Model(z, c, p, {"r": r, "dr_dz": ca.jacobian(r, z), "x_trim": x}, {"z": z, "c": c})
+# --- every vehicle kind over a round Earth (earth_vehicle.py) ----------------
+
+def round_earth_force_moment_model(vehicle: earth_vehicle.Adaptor) -> Callable[[], Model]:
+    def model() -> Model:
+        x = ca.SX.sym("x", len(earth_vehicle.AIR_NAMES))
+        u = ca.SX.sym("u", len(vehicle.control_names))
+        p = ca.SX.sym("p", vehicle.force_moment_parameters)
+        if vehicle.reads_motion:
+            s = ca.SX.sym("s", len(earth_vehicle.MOTION_NAMES) + vehicle.own_states)
+            air = earth_vehicle.RoundEarthAir.from_vectors(x, s[0:6], s[6:])
+        else:
+            s, air = None, earth_vehicle.RoundEarthAir(x[0:3], x[3:6], x[6], x[7], x[8], None, None, ca.SX(0, 1))
+        force, moment, own_rates = vehicle.force_moment(air, u, p)
+        y = ca.vertcat(force, moment, own_rates)
+        outputs = {"y": y, "dy_dx": ca.jacobian(y, x), "dy_du": ca.jacobian(y, u)}
+        if s is None:
+            return Model(x, u, p, outputs)
+        return Model(x, u, p, {**outputs, "dy_ds": ca.jacobian(y, s)}, {"s": s})
+    return model
+
+
+def round_earth_trim_model(vehicle: earth_vehicle.Adaptor) -> Callable[[], Model]:
+    def model() -> Model:
+        roles = earth_vehicle.roles()[vehicle.prefix]
+        z = ca.SX.sym("z", 3 + vehicle.own_states)
+        c, p = ca.SX.sym("c", len(earth_trim.CONDITION_NAMES)), ca.SX.sym("p", vehicle.trim_parameters)
+        r, x = earth_vehicle.wgs84_trim(vehicle, roles, z, c, p)
+        return Model(z, c, p, {"r": r, "dr_dz": ca.jacobian(r, z), "x_trim": x}, {"z": z, "c": c})
+    return model
+
+
+nesc_f16_force_moment_model = round_earth_force_moment_model(nesc_f16.ROUND_EARTH)
+nesc_f16_wgs84_trim_model = round_earth_trim_model(nesc_f16.ROUND_EARTH)
 
 
 NESC_F16_KERNELS: tuple[Kernel, ...] = (
@@ -514,6 +539,124 @@ NESC_F16_KERNELS: tuple[Kernel, ...] = (
            NESC_F16_SOURCE, (NESC_F16_TRIM_UNKNOWNS, NESC_F16_TRIM_CONDITION, NESC_F16_TRIM_PARAMETERS),
            (NESC_F16_TRIM_RESIDUAL, NESC_F16_TRIM_JACOBIAN, NESC_F16_TRIM_STATE), nesc_f16_wgs84_trim_model),
 )
+
+
+ROUND_EARTH_SOURCE = "derive/flightgen_derive/earth_vehicle.py"
+ROUND_EARTH_AIR = ArgumentInfo(
+    "x", "round-Earth air data: air-relative body velocity, body rates relative to the air, geodetic altitude, "
+         "density, speed of sound", earth_vehicle.AIR_NAMES, earth_vehicle.AIR_UNITS,
+)
+
+
+def round_earth_arguments(vehicle: earth_vehicle.Adaptor, controls: ArgumentInfo,
+                          parameters: ArgumentInfo) -> dict[str, ArgumentInfo]:
+    """The arguments of a vehicle's round-Earth kernels, by name."""
+    own = vehicle.own_state_names
+    own_rates = tuple(f"{name}_dot" for name in own)
+    y_names = (*rigid_body.FORCE_MOMENT_NAMES, *own_rates)
+    s_names = (*earth_vehicle.MOTION_NAMES, *own)
+    roles = earth_vehicle.roles()[vehicle.prefix]
+    unknowns = ("theta", roles["throttle"], roles["elevator"], *own)
+    arguments = {
+        "s": ArgumentInfo("s", "free air acceleration (the body-frame rate of the air-relative velocity without "
+                               "aerodynamic or propulsive force), inertial body rates"
+                               + (", the vehicle's own states" if own else ""),
+                          s_names, (*earth_vehicle.MOTION_UNITS, *vehicle.own_state_units)),
+        "u": controls,
+        "p": parameters,
+        "y": ArgumentInfo("y", "body-axis aerodynamic plus propulsive force and moment about the centre of mass"
+                               + (", the rates of the vehicle's own states" if own else ""),
+                          y_names, (*rigid_body.FORCE_MOMENT_UNITS, *vehicle.own_rate_units)),
+        "dy_dx": ArgumentInfo("dy_dx", "Jacobian of y with respect to the air data", y_names, (),
+                              earth_vehicle.AIR_NAMES),
+        "dy_ds": ArgumentInfo("dy_ds", "Jacobian of y with respect to s", y_names, (), s_names),
+        "dy_du": ArgumentInfo("dy_du", "Jacobian of y with respect to the controls", y_names, (),
+                              controls.row_labels),
+        "z": ArgumentInfo("z", "trim unknowns: pitch angle, throttle, elevator" + (", own states" if own else ""),
+                          unknowns, ("rad", *(controls.row_units[controls.row_labels.index(n)] for n in unknowns[1:3]),
+                                     *vehicle.own_state_units)),
+        "r": ArgumentInfo("r", "steady-flight residual (dV/dt, dv_D/dt, q̇" + (", own states' rates)" if own else ")"),
+                          (*earth_trim.RESIDUAL_NAMES, *own_rates), (*earth_trim.RESIDUAL_UNITS, *vehicle.own_rate_units)),
+        "x_trim": ArgumentInfo("x_trim", "the state the residual was evaluated at (the 13 round-Earth states"
+                                         + (", then the vehicle's own)" if own else ")"),
+                               (*earth.STATE_NAMES, *own), (*earth.STATE_UNITS, *vehicle.own_state_units)),
+    }
+    arguments["dr_dz"] = ArgumentInfo("dr_dz", "Jacobian of the residual with respect to the unknowns",
+                                      arguments["r"].row_labels, (), unknowns)
+    return arguments
+
+
+
+def round_earth_vehicle_kernels(vehicle: earth_vehicle.Adaptor, controls: ArgumentInfo,
+                                parameters: ArgumentInfo) -> tuple[Kernel, ...]:
+    """`<prefix>_force_moment`, `_force_moment_jacobian` and `_wgs84_trim` of a
+    vehicle kind that reads more than the air data (the NESC F-16's keep
+    their own argument texts, NESC_F16_KERNELS)."""
+    a = round_earth_arguments(vehicle, controls, parameters)
+    inputs = (ROUND_EARTH_AIR, a["s"], a["u"], a["p"])
+    force_moment = round_earth_force_moment_model(vehicle)
+    name, title = vehicle.prefix, vehicle.title
+    own = " and the rates of its own states" if vehicle.own_states else ""
+    rates, states = (", own states' rates", ", own states") if vehicle.own_states else ("", "")
+    return (
+        Kernel(f"{name}_force_moment",
+               f"{title}: body-axis force and moment about the centre of mass{own} over a round Earth, from the "
+               "air data, the free air acceleration and the inertial rates (docs/conventions.md, \"Round-Earth "
+               "vehicles\").", vehicle.source, inputs, (a["y"],), force_moment),
+        Kernel(f"{name}_force_moment_jacobian",
+               f"Jacobians of the {title}'s round-Earth force and moment{own} with respect to the air data, s and "
+               "the controls.", vehicle.source, inputs, (a["dy_dx"], a["dy_ds"], a["dy_du"]), force_moment),
+        Kernel(f"{name}_wgs84_trim",
+               f"Residual (dV/dt, dv_D/dt, q̇{rates}) of the {title} in wings-level steady flight over WGS-84, its "
+               f"Jacobian with respect to (θ, throttle, elevator{states}), and the state "
+               "(derive/flightgen_derive/earth_trim.py).",
+               ROUND_EARTH_SOURCE, (a["z"], NESC_F16_TRIM_CONDITION, a["p"]), (a["r"], a["dr_dz"], a["x_trim"]),
+               round_earth_trim_model(vehicle)),
+    )
+
+
+def earth_air_acceleration_model(planet: earth.Planet) -> Callable[[], Model]:
+    def model() -> Model:
+        x, w = ca.SX.sym("x", 13), ca.SX.sym("w", 3)
+        return Model(x, w, ca.SX(0, 1), {"a": earth_vehicle.air_acceleration(planet, x, w)}, {"w": w})
+    return model
+
+
+EARTH_AIR_ACCELERATION = ArgumentInfo(
+    "a", "free air acceleration: the body-frame rate of change of the air-relative velocity with no aerodynamic "
+         "or propulsive force, in a steady wind", earth_vehicle.ACCELERATION_NAMES, earth_vehicle.ACCELERATION_UNITS,
+)
+EARTH_AIR_ACCELERATION_KERNELS: tuple[Kernel, ...] = tuple(
+    Kernel(f"earth_{planet.name}_air_acceleration",
+           f"Free air acceleration a₀ over a {EARTH_TITLES[planet.name]}: d/dt (u_a, v_a, w_a) = F/m + a₀ "
+           "(derive/flightgen_derive/earth_vehicle.py).", ROUND_EARTH_SOURCE, (EARTH_STATE, EARTH_WIND),
+           (EARTH_AIR_ACCELERATION,), earth_air_acceleration_model(planet))
+    for planet in earth.PLANETS
+)
+NESC_F16_FORCE_MOMENT_JACOBIAN = Kernel(
+    "nesc_f16_force_moment_jacobian",
+    "Jacobians of the NESC F-16's force and moment from air data with respect to the air data and the controls.",
+    NESC_F16_SOURCE, (NESC_F16_AIR, NESC_F16_CONTROLS, NESC_F16_FORCE_MOMENT_PARAMETERS),
+    (ArgumentInfo("dy_dx", "Jacobian of the force and moment with respect to the air data",
+                  rigid_body.FORCE_MOMENT_NAMES, (), nesc_f16.AIR_NAMES),
+     ArgumentInfo("dy_du", "Jacobian of the force and moment with respect to the controls",
+                  rigid_body.FORCE_MOMENT_NAMES, (), nesc_f16.CONTROL_NAMES)),
+    nesc_f16_force_moment_model,
+)
+
+
+def round_earth_kernels() -> tuple[Kernel, ...]:
+    """The round-Earth kernels of every vehicle kind of derive/vehicles.toml."""
+    infos = {"aircraft": (AIRCRAFT_CONTROLS, AIRCRAFT_PARAMETERS), "f16": (F16_CONTROLS, F16_PARAMETERS)}
+    adaptors = earth_vehicle.adaptors()
+    kernels: list[Kernel] = [*EARTH_AIR_ACCELERATION_KERNELS, NESC_F16_FORCE_MOMENT_JACOBIAN]
+    for prefix in earth_vehicle.roles():
+        if prefix not in adaptors:
+            raise AssertionError(f"derive/vehicles.toml: kind with kernels {prefix!r} has no round-Earth adaptor "
+                                 "(earth_vehicle.adaptors)")
+        if prefix != "nesc_f16":
+            kernels.extend(round_earth_vehicle_kernels(adaptors[prefix], *infos[prefix]))
+    return tuple(kernels)
 
 
 # --- registry ----------------------------------------------------------------
@@ -648,6 +791,7 @@ KERNELS: tuple[Kernel, ...] = (
     *daveml_kernels(),
     *NESC_F16_KERNELS,
     *daveml_vehicle_kernels(),
+    *round_earth_kernels(),
 )
 
 KERNELS_BY_NAME: dict[str, Kernel] = {kernel.name: kernel for kernel in KERNELS}

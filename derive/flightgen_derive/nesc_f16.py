@@ -33,7 +33,7 @@ from functools import lru_cache
 
 import casadi as ca
 
-from . import atmosphere, earth, earth_trim, rigid_body
+from . import atmosphere, earth_vehicle, rigid_body
 from .daveml import manifest as daveml_manifest
 
 CONTROL_NAMES: tuple[str, ...] = ("throttle", "elevator", "aileron", "rudder")
@@ -42,8 +42,8 @@ PARAMETERS: tuple[tuple[str, str], ...] = (("cg", "% MAC"), ("mass", "kg"), ("g"
 PARAMETER_NAMES: tuple[str, ...] = tuple(name for name, _ in PARAMETERS)
 PARAMETER_UNITS: tuple[str, ...] = tuple(unit for _, unit in PARAMETERS)
 # The force-and-moment kernel's air data, as the round-Earth outputs give them.
-AIR_NAMES: tuple[str, ...] = ("u_a", "v_a", "w_a", "p", "q", "r", "h", "density", "speed_of_sound")
-AIR_UNITS: tuple[str, ...] = ("m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s", "m", "kg/m³", "m/s")
+AIR_NAMES: tuple[str, ...] = earth_vehicle.AIR_NAMES
+AIR_UNITS: tuple[str, ...] = earth_vehicle.AIR_UNITS
 FORCE_MOMENT_PARAMETER_NAMES: tuple[str, ...] = ("cg",)
 FORCE_MOMENT_PARAMETER_UNITS: tuple[str, ...] = ("% MAC",)
 MASS_PROPERTY_NAMES: tuple[str, ...] = ("ix", "iy", "iz", "ixz", "ixy", "iyz", "mass", "dy_cg", "dz_cg", "dx_cg")
@@ -117,12 +117,6 @@ def state_derivative(x: ca.SX, u: ca.SX, p: ca.SX) -> ca.SX:
     return rigid_body.state_derivative(x, force, moment, mass, g, mass_properties(cg).inertia)
 
 
-def earth_force_moment(air: ca.SX, u: ca.SX, p: ca.SX) -> ca.SX:
-    """(X, Y, Z, L, M, N) from the round-Earth air data `air` (AIR_NAMES)."""
-    force, moment = force_moment(air[0:3], air[3:6], air[6], air[7], air[8], u, p[0])
-    return ca.vertcat(force, moment)
-
-
 def steady_residual(z: ca.SX, c: ca.SX, p: ca.SX, steady_body_state) -> tuple[ca.SX, ca.SX]:
     """z = (α, β, throttle, elevator, aileron, rudder); the residual
     r = (u̇ … ṙ) and the state, with `steady_body_state(α, β, c, g)` the
@@ -137,23 +131,24 @@ TRIM_UNKNOWN_UNITS: tuple[str, ...] = ("rad", "0…1", "rad")
 TRIM_PARAMETERS: tuple[tuple[str, str], ...] = (("cg", "% MAC"), ("mass", "kg"))
 
 
-def earth_state_derivative(planet: earth.Planet, x: ca.SX, u: ca.SX, cg: ca.SX, mass: ca.SX) -> ca.SX:
-    """ẋ (13, earth.STATE_NAMES) over `planet` in still air: the force and
-    moment from the output kernel's air data (the Earth-relative rates are
-    the air-relative ones), as the round-Earth vehicle `nesc_f16` flies."""
-    y = earth.outputs(planet, x, ca.SX.zeros(3))
-    names = [name for name, _ in earth.OUTPUTS]
-    air = ca.vertcat(*(y[names.index(name)] for name in
-                       ("u_a", "v_a", "w_a", "p_e", "q_e", "r_e", "h", "density", "speed_of_sound")))
-    force, moment = force_moment(air[0:3], air[3:6], air[6], air[7], air[8], u, cg)
-    return earth.state_derivative(planet, x, force, moment, mass, mass_properties(cg).inertia)
+def round_earth_force_moment(air: earth_vehicle.RoundEarthAir, u: ca.SX, p: ca.SX) -> tuple[ca.SX, ca.SX, ca.SX]:
+    """Over a round Earth: the air data alone, p = (cg % MAC)."""
+    force, moment = force_moment(air.air_velocity, air.rates, air.altitude, air.density, air.speed_of_sound,
+                                 u, p[0])
+    return force, moment, ca.SX(0, 1)
 
 
-def wgs84_trim(z: ca.SX, c: ca.SX, p: ca.SX) -> tuple[ca.SX, ca.SX]:
-    """Wings-level steady flight over WGS-84 (earth_trim.py): z = (θ,
-    throttle, elevator), aileron = rudder = 0; c = earth_trim.CONDITION_NAMES;
-    p = (cg % MAC, mass kg). The residual (dV/dt, dv_D/dt, q̇) and x."""
-    planet = earth.WGS84
-    x = earth_trim.level_state(planet, c, z[0])
-    u = ca.vertcat(z[1], z[2], 0, 0)
-    return earth_trim.residual(planet, x, earth_state_derivative(planet, x, u, p[0], p[1])), x
+def round_earth_mass_inertia(p: ca.SX) -> tuple[ca.SX, rigid_body.InertiaTensor]:
+    """p = (cg % MAC, mass kg): the mass given, F16_inertia.dml's inertia."""
+    return p[1], mass_properties(p[0]).inertia
+
+
+ROUND_EARTH = earth_vehicle.Adaptor(
+    prefix="nesc_f16", title="NESC F-16", source="derive/flightgen_derive/nesc_f16.py",
+    control_names=CONTROL_NAMES, control_units=CONTROL_UNITS,
+    parameter_names=PARAMETER_NAMES, parameter_units=PARAMETER_UNITS,
+    force_moment_parameters=len(FORCE_MOMENT_PARAMETER_NAMES), trim_parameters=len(TRIM_PARAMETERS),
+    own_state_names=(), own_state_units=(), own_rate_units=(),
+    reads_air_acceleration=False, reads_motion=False,
+    force_moment=round_earth_force_moment, mass_inertia=round_earth_mass_inertia,
+)

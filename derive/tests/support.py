@@ -200,7 +200,7 @@ def nesc_f16_point(kernel_name: str, rng: random.Random) -> list[list[float]]:
     u = [rng.uniform(0.0, 1.0), math.radians(inside(12.0, -2, 1)),
          *(math.radians(d) for d in uniform(rng, [(-20, 20), (-28, 28)]))]
     cg = rng.uniform(20.0, 40.0)
-    if kernel_name == "nesc_f16_force_moment":
+    if kernel_name.startswith("nesc_f16_force_moment"):
         return [[*velocity, *rates, altitude, float(air.density), speed_of_sound], u, [cg]]
     mass = 637.1595 * 14.593902937206362 * rng.uniform(0.9, 1.1)
     if kernel_name == "nesc_f16_wgs84_trim":
@@ -215,3 +215,31 @@ def nesc_f16_point(kernel_name: str, rng: random.Random) -> list[list[float]]:
     x = [*velocity, *rates, *uniform(rng, [(-1.5, 1.5), (-1.2, 1.2), (-3, 3), (-1e4, 1e4), (-1e4, 1e4)]), -altitude]
     assert nesc_f16.PARAMETER_NAMES == ("cg", "mass", "g")
     return [x, u, [cg, mass, rng.uniform(9.7, 9.9)]]
+
+
+def round_earth_vehicle_point(kernel, rng: random.Random) -> list[list[float]]:
+    """Inputs of the coefficient aircraft's and the S&L F-16's round-Earth
+    kernels (earth_vehicle.py): air data of a sensible flight, the free air
+    acceleration and inertial rates, the own states (the F-16's power); or,
+    for a trim, (θ, throttle, elevator, own states), a condition anywhere on
+    the globe and the parameters."""
+    from flightgen_derive import atmosphere
+
+    f16_kernel = kernel.name.startswith("f16_")
+    if f16_kernel:
+        x, u, p = f16_point(rng)
+        altitude, own = -x[11], [x[12]]
+    else:
+        x, u, p = aircraft_state(rng), aircraft_controls(rng), aircraft_parameters(rng)
+        altitude, own = rng.uniform(0.0, 10_000.0), []
+    if kernel.name.endswith("_wgs84_trim"):
+        speed = math.sqrt(sum(v * v for v in x[0:3]))
+        psi, course = rng.uniform(-3.1, 3.1), rng.uniform(-3.1, 3.1)
+        c = [rng.uniform(-1.4, 1.4), rng.uniform(-3.1, 3.1), altitude,
+             speed * math.cos(course), speed * math.sin(course), rng.uniform(-5.0, 5.0), psi]
+        throttle, elevator = (u[0], u[1]) if f16_kernel else (u[3], u[0])
+        return [[rng.uniform(-0.1, 0.3), throttle, elevator, *own], c, p]
+    air = atmosphere.standard_atmosphere(altitude)
+    data = [*x[0:6], altitude, float(air.density), float(air.speed_of_sound)]
+    motion = [*uniform(rng, [(-15, 15)] * 3), *uniform(rng, [(-1, 1)] * 3), *own]
+    return [data, motion, u, p]

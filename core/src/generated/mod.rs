@@ -10,9 +10,12 @@
 //! | [`aircraft_air_data`](mod@aircraft_air_data) | 223 | Aircraft air data, aerodynamic coefficients, thrust, alpha-dot and total body-axis force and moment. |
 //! | [`aircraft_dxdot_du`](mod@aircraft_dxdot_du) | 168 | Jacobian of the aircraft state derivative with respect to the controls. |
 //! | [`aircraft_dxdot_dx`](mod@aircraft_dxdot_dx) | 1161 | Jacobian of the aircraft state derivative with respect to the state. |
+//! | [`aircraft_force_moment`](mod@aircraft_force_moment) | 148 | coefficient-form aircraft: body-axis force and moment about the centre of mass over a round Earth, from the air data, the free air acceleration and the inertial rates (docs/conventions.md, "Round-Earth vehicles"). |
+//! | [`aircraft_force_moment_jacobian`](mod@aircraft_force_moment_jacobian) | 803 | Jacobians of the coefficient-form aircraft's round-Earth force and moment with respect to the air data, s and the controls. |
 //! | [`aircraft_fused`](mod@aircraft_fused) | 1278 | Aircraft state derivative and both Jacobians in one pass. |
 //! | [`aircraft_trim`](mod@aircraft_trim) | 330 | Trim residual (u̇, ẇ, q̇) of steady wings-level flight and its Jacobian with respect to (α, δe, δT). |
 //! | [`aircraft_trim_steady`](mod@aircraft_trim_steady) | 1116 | Steady-flight residual (u̇, v̇, ẇ, ṗ, q̇, ṙ) of a climbing, turning or pulling-up aircraft (Stevens & Lewis 3.6 constraints) and its Jacobian with respect to (α, β, δe, δa, δr, δT). |
+//! | [`aircraft_wgs84_trim`](mod@aircraft_wgs84_trim) | 1706 | Residual (dV/dt, dv_D/dt, q̇) of the coefficient-form aircraft in wings-level steady flight over WGS-84, its Jacobian with respect to (θ, throttle, elevator), and the state (derive/flightgen_derive/earth_trim.py). |
 //! | [`aircraft_xdot`](mod@aircraft_xdot) | 295 | State derivative of the aircraft: aerodynamics, thrust and the rigid-body equations, exact alpha-dot. |
 //! | [`brick_aero`](mod@brick_aero) | 17 | DAVE-ML model NESC brick aerodynamics (the NESC brick of check cases 2 and 3): outputs in SI. |
 //! | [`brick_aero_jacobian`](mod@brick_aero_jacobian) | 27 | Jacobian of the DAVE-ML model NESC brick aerodynamics (the NESC brick of check cases 2 and 3). |
@@ -23,13 +26,16 @@
 //! | [`cannonball_force_moment`](mod@cannonball_force_moment) | 15 | DAVE-ML model cannonball: body-axis force and moment about the centre of mass from air data (the round Earth's `vehicle.daveml`). |
 //! | [`cannonball_force_moment_jacobian`](mod@cannonball_force_moment_jacobian) | 48 | Jacobian of the DAVE-ML model cannonball's force and moment with respect to the air data. |
 //! | [`cannonball_inertia`](mod@cannonball_inertia) | 0 | DAVE-ML model NESC cannonball mass properties (the NESC sphere of check cases 4-10): outputs in SI. |
+//! | [`earth_rotating_sphere_air_acceleration`](mod@earth_rotating_sphere_air_acceleration) | 306 | Free air acceleration a₀ over a rotating sphere, 1/R² gravitation: d/dt (u_a, v_a, w_a) = F/m + a₀ (derive/flightgen_derive/earth_vehicle.py). |
 //! | [`earth_rotating_sphere_fused`](mod@earth_rotating_sphere_fused) | 671 | State derivative and both Jacobians over a rotating sphere, 1/R² gravitation, in one pass. |
 //! | [`earth_rotating_sphere_outputs`](mod@earth_rotating_sphere_outputs) | 209 | Geodetic position, Euler angles and air data over a rotating sphere, 1/R² gravitation. |
 //! | [`earth_rotating_sphere_xdot`](mod@earth_rotating_sphere_xdot) | 186 | State derivative of the 6-DOF equations over a rotating sphere, 1/R² gravitation. |
+//! | [`earth_sphere_air_acceleration`](mod@earth_sphere_air_acceleration) | 290 | Free air acceleration a₀ over a non-rotating sphere, 1/R² gravitation: d/dt (u_a, v_a, w_a) = F/m + a₀ (derive/flightgen_derive/earth_vehicle.py). |
 //! | [`earth_sphere_fused`](mod@earth_sphere_fused) | 535 | State derivative and both Jacobians over a non-rotating sphere, 1/R² gravitation, in one pass. |
 //! | [`earth_sphere_outputs`](mod@earth_sphere_outputs) | 203 | Geodetic position, Euler angles and air data over a non-rotating sphere, 1/R² gravitation. |
 //! | [`earth_sphere_state_from_geodetic`](mod@earth_sphere_state_from_geodetic) | 86 | State of a geodetic initial condition over a sphere. |
 //! | [`earth_sphere_xdot`](mod@earth_sphere_xdot) | 170 | State derivative of the 6-DOF equations over a non-rotating sphere, 1/R² gravitation. |
+//! | [`earth_wgs84_air_acceleration`](mod@earth_wgs84_air_acceleration) | 431 | Free air acceleration a₀ over a rotating WGS-84 ellipsoid, J2 gravitation: d/dt (u_a, v_a, w_a) = F/m + a₀ (derive/flightgen_derive/earth_vehicle.py). |
 //! | [`earth_wgs84_fused`](mod@earth_wgs84_fused) | 743 | State derivative and both Jacobians over a rotating WGS-84 ellipsoid, J2 gravitation, in one pass. |
 //! | [`earth_wgs84_outputs`](mod@earth_wgs84_outputs) | 270 | Geodetic position, Euler angles and air data over a rotating WGS-84 ellipsoid, J2 gravitation. |
 //! | [`earth_wgs84_state_from_geodetic`](mod@earth_wgs84_state_from_geodetic) | 94 | State of a geodetic initial condition over a WGS-84 ellipsoid. |
@@ -37,14 +43,18 @@
 //! | [`f16_air_data`](mod@f16_air_data) | 55 | F-16 air data by the book's ADC (V, α, β, h, Mach, q̄), engine thrust and commanded power. |
 //! | [`f16_dxdot_du`](mod@f16_dxdot_du) | 273 | Jacobian of the F-16 state derivative with respect to the controls. |
 //! | [`f16_dxdot_dx`](mod@f16_dxdot_dx) | 988 | Jacobian of the F-16 state derivative with respect to the state. |
+//! | [`f16_force_moment`](mod@f16_force_moment) | 175 | Stevens & Lewis F-16: body-axis force and moment about the centre of mass and the rates of its own states over a round Earth, from the air data, the free air acceleration and the inertial rates (docs/conventions.md, "Round-Earth vehicles"). |
+//! | [`f16_force_moment_jacobian`](mod@f16_force_moment_jacobian) | 821 | Jacobians of the Stevens & Lewis F-16's round-Earth force and moment and the rates of its own states with respect to the air data, s and the controls. |
 //! | [`f16_fused`](mod@f16_fused) | 1144 | F-16 state derivative and both Jacobians in one pass. |
 //! | [`f16_trim_steady`](mod@f16_trim_steady) | 1130 | Steady-flight residual (u̇, v̇, ẇ, ṗ, q̇, ṙ, power rate) of the F-16 climbing, turning or pulling up (Stevens & Lewis 3.6 constraints) and its Jacobian with respect to (α, β, controls, power). |
+//! | [`f16_wgs84_trim`](mod@f16_wgs84_trim) | 1652 | Residual (dV/dt, dv_D/dt, q̇, own states' rates) of the Stevens & Lewis F-16 in wings-level steady flight over WGS-84, its Jacobian with respect to (θ, throttle, elevator, own states), and the state (derive/flightgen_derive/earth_trim.py). |
 //! | [`f16_xdot`](mod@f16_xdot) | 279 | State derivative of the Stevens & Lewis F-16 (subroutine F): tables, engine lag, rigid body. |
 //! | [`nesc_f16_aero`](mod@nesc_f16_aero) | 129 | DAVE-ML model NESC F-16 aerodynamics (the NESC F-16 of check cases 11-16): outputs in SI. |
 //! | [`nesc_f16_aero_jacobian`](mod@nesc_f16_aero_jacobian) | 360 | Jacobian of the DAVE-ML model NESC F-16 aerodynamics (the NESC F-16 of check cases 11-16). |
 //! | [`nesc_f16_dxdot_du`](mod@nesc_f16_dxdot_du) | 343 | Jacobian of the NESC F-16 state derivative with respect to the controls. |
 //! | [`nesc_f16_dxdot_dx`](mod@nesc_f16_dxdot_dx) | 1174 | Jacobian of the NESC F-16 state derivative with respect to the state. |
 //! | [`nesc_f16_force_moment`](mod@nesc_f16_force_moment) | 197 | NESC F-16 body-axis force and moment about the centre of mass from air data (the round Earth's vehicle). |
+//! | [`nesc_f16_force_moment_jacobian`](mod@nesc_f16_force_moment_jacobian) | 942 | Jacobians of the NESC F-16's force and moment from air data with respect to the air data and the controls. |
 //! | [`nesc_f16_fused`](mod@nesc_f16_fused) | 1332 | NESC F-16 state derivative and both Jacobians in one pass. |
 //! | [`nesc_f16_inertia`](mod@nesc_f16_inertia) | 2 | DAVE-ML model NESC F-16 mass properties (the NESC F-16 of check cases 11-16): outputs in SI. |
 //! | [`nesc_f16_inertia_jacobian`](mod@nesc_f16_inertia_jacobian) | 0 | Jacobian of the DAVE-ML model NESC F-16 mass properties (the NESC F-16 of check cases 11-16). |
@@ -71,9 +81,12 @@
 pub mod aircraft_air_data;
 pub mod aircraft_dxdot_du;
 pub mod aircraft_dxdot_dx;
+pub mod aircraft_force_moment;
+pub mod aircraft_force_moment_jacobian;
 pub mod aircraft_fused;
 pub mod aircraft_trim;
 pub mod aircraft_trim_steady;
+pub mod aircraft_wgs84_trim;
 pub mod aircraft_xdot;
 pub mod brick_aero;
 pub mod brick_aero_jacobian;
@@ -84,13 +97,16 @@ pub mod cannonball_aero;
 pub mod cannonball_force_moment;
 pub mod cannonball_force_moment_jacobian;
 pub mod cannonball_inertia;
+pub mod earth_rotating_sphere_air_acceleration;
 pub mod earth_rotating_sphere_fused;
 pub mod earth_rotating_sphere_outputs;
 pub mod earth_rotating_sphere_xdot;
+pub mod earth_sphere_air_acceleration;
 pub mod earth_sphere_fused;
 pub mod earth_sphere_outputs;
 pub mod earth_sphere_state_from_geodetic;
 pub mod earth_sphere_xdot;
+pub mod earth_wgs84_air_acceleration;
 pub mod earth_wgs84_fused;
 pub mod earth_wgs84_outputs;
 pub mod earth_wgs84_state_from_geodetic;
@@ -98,14 +114,18 @@ pub mod earth_wgs84_xdot;
 pub mod f16_air_data;
 pub mod f16_dxdot_du;
 pub mod f16_dxdot_dx;
+pub mod f16_force_moment;
+pub mod f16_force_moment_jacobian;
 pub mod f16_fused;
 pub mod f16_trim_steady;
+pub mod f16_wgs84_trim;
 pub mod f16_xdot;
 pub mod nesc_f16_aero;
 pub mod nesc_f16_aero_jacobian;
 pub mod nesc_f16_dxdot_du;
 pub mod nesc_f16_dxdot_dx;
 pub mod nesc_f16_force_moment;
+pub mod nesc_f16_force_moment_jacobian;
 pub mod nesc_f16_fused;
 pub mod nesc_f16_inertia;
 pub mod nesc_f16_inertia_jacobian;
@@ -132,9 +152,12 @@ pub mod table_thrust;
 pub use aircraft_air_data::aircraft_air_data;
 pub use aircraft_dxdot_du::aircraft_dxdot_du;
 pub use aircraft_dxdot_dx::aircraft_dxdot_dx;
+pub use aircraft_force_moment::aircraft_force_moment;
+pub use aircraft_force_moment_jacobian::aircraft_force_moment_jacobian;
 pub use aircraft_fused::aircraft_fused;
 pub use aircraft_trim::aircraft_trim;
 pub use aircraft_trim_steady::aircraft_trim_steady;
+pub use aircraft_wgs84_trim::aircraft_wgs84_trim;
 pub use aircraft_xdot::aircraft_xdot;
 pub use brick_aero::brick_aero;
 pub use brick_aero_jacobian::brick_aero_jacobian;
@@ -145,13 +168,16 @@ pub use cannonball_aero::cannonball_aero;
 pub use cannonball_force_moment::cannonball_force_moment;
 pub use cannonball_force_moment_jacobian::cannonball_force_moment_jacobian;
 pub use cannonball_inertia::cannonball_inertia;
+pub use earth_rotating_sphere_air_acceleration::earth_rotating_sphere_air_acceleration;
 pub use earth_rotating_sphere_fused::earth_rotating_sphere_fused;
 pub use earth_rotating_sphere_outputs::earth_rotating_sphere_outputs;
 pub use earth_rotating_sphere_xdot::earth_rotating_sphere_xdot;
+pub use earth_sphere_air_acceleration::earth_sphere_air_acceleration;
 pub use earth_sphere_fused::earth_sphere_fused;
 pub use earth_sphere_outputs::earth_sphere_outputs;
 pub use earth_sphere_state_from_geodetic::earth_sphere_state_from_geodetic;
 pub use earth_sphere_xdot::earth_sphere_xdot;
+pub use earth_wgs84_air_acceleration::earth_wgs84_air_acceleration;
 pub use earth_wgs84_fused::earth_wgs84_fused;
 pub use earth_wgs84_outputs::earth_wgs84_outputs;
 pub use earth_wgs84_state_from_geodetic::earth_wgs84_state_from_geodetic;
@@ -159,14 +185,18 @@ pub use earth_wgs84_xdot::earth_wgs84_xdot;
 pub use f16_air_data::f16_air_data;
 pub use f16_dxdot_du::f16_dxdot_du;
 pub use f16_dxdot_dx::f16_dxdot_dx;
+pub use f16_force_moment::f16_force_moment;
+pub use f16_force_moment_jacobian::f16_force_moment_jacobian;
 pub use f16_fused::f16_fused;
 pub use f16_trim_steady::f16_trim_steady;
+pub use f16_wgs84_trim::f16_wgs84_trim;
 pub use f16_xdot::f16_xdot;
 pub use nesc_f16_aero::nesc_f16_aero;
 pub use nesc_f16_aero_jacobian::nesc_f16_aero_jacobian;
 pub use nesc_f16_dxdot_du::nesc_f16_dxdot_du;
 pub use nesc_f16_dxdot_dx::nesc_f16_dxdot_dx;
 pub use nesc_f16_force_moment::nesc_f16_force_moment;
+pub use nesc_f16_force_moment_jacobian::nesc_f16_force_moment_jacobian;
 pub use nesc_f16_fused::nesc_f16_fused;
 pub use nesc_f16_inertia::nesc_f16_inertia;
 pub use nesc_f16_inertia_jacobian::nesc_f16_inertia_jacobian;
@@ -254,7 +284,7 @@ pub struct KernelInfo {
     pub outputs: &'static [ArgumentInfo],
 }
 
-/// Every generated kernel (60), sorted by name: the registry that tests and tools
+/// Every generated kernel (70), sorted by name: the registry that tests and tools
 /// iterate instead of keeping lists of their own. Each argument's pattern and labels
 /// are its module's constants. [`for_each_kernel!`](crate::for_each_kernel) lists the
 /// same kernels in the same order, for code that calls them.
@@ -279,6 +309,24 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("dxdot_dx", 12, 12, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
+    ] } },
+    { use aircraft_force_moment as k; KernelInfo { name: "aircraft_force_moment", inputs: &[
+        argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("s", 6, 1, &k::S_COLIND, &k::S_ROW, &k::S_ROW_LABELS, &k::S_ROW_UNITS, &[]),
+        argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("y", 6, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
+    ] } },
+    { use aircraft_force_moment_jacobian as k; KernelInfo { name: "aircraft_force_moment_jacobian", inputs: &[
+        argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("s", 6, 1, &k::S_COLIND, &k::S_ROW, &k::S_ROW_LABELS, &k::S_ROW_UNITS, &[]),
+        argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("dy_dx", 6, 9, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
+        argument("dy_ds", 6, 6, &k::DY_DS_COLIND, &k::DY_DS_ROW, &k::DY_DS_ROW_LABELS, &[], &k::DY_DS_COL_LABELS),
+        argument("dy_du", 6, 4, &k::DY_DU_COLIND, &k::DY_DU_ROW, &k::DY_DU_ROW_LABELS, &[], &k::DY_DU_COL_LABELS),
     ] } },
     { use aircraft_fused as k; KernelInfo { name: "aircraft_fused", inputs: &[
         argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
@@ -305,6 +353,15 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("r", 6, 1, &k::R_COLIND, &k::R_ROW, &k::R_ROW_LABELS, &k::R_ROW_UNITS, &[]),
         argument("dr_dz", 6, 6, &k::DR_DZ_COLIND, &k::DR_DZ_ROW, &k::DR_DZ_ROW_LABELS, &[], &k::DR_DZ_COL_LABELS),
         argument("x_trim", 12, 1, &k::X_TRIM_COLIND, &k::X_TRIM_ROW, &k::X_TRIM_ROW_LABELS, &k::X_TRIM_ROW_UNITS, &[]),
+    ] } },
+    { use aircraft_wgs84_trim as k; KernelInfo { name: "aircraft_wgs84_trim", inputs: &[
+        argument("z", 3, 1, &k::Z_COLIND, &k::Z_ROW, &k::Z_ROW_LABELS, &k::Z_ROW_UNITS, &[]),
+        argument("c", 7, 1, &k::C_COLIND, &k::C_ROW, &k::C_ROW_LABELS, &k::C_ROW_UNITS, &[]),
+        argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("r", 3, 1, &k::R_COLIND, &k::R_ROW, &k::R_ROW_LABELS, &k::R_ROW_UNITS, &[]),
+        argument("dr_dz", 3, 3, &k::DR_DZ_COLIND, &k::DR_DZ_ROW, &k::DR_DZ_ROW_LABELS, &[], &k::DR_DZ_COL_LABELS),
+        argument("x_trim", 13, 1, &k::X_TRIM_COLIND, &k::X_TRIM_ROW, &k::X_TRIM_ROW_LABELS, &k::X_TRIM_ROW_UNITS, &[]),
     ] } },
     { use aircraft_xdot as k; KernelInfo { name: "aircraft_xdot", inputs: &[
         argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
@@ -366,6 +423,12 @@ pub const KERNELS: &[KernelInfo] = &[
     ], outputs: &[
         argument("y", 10, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
+    { use earth_rotating_sphere_air_acceleration as k; KernelInfo { name: "earth_rotating_sphere_air_acceleration", inputs: &[
+        argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("w", 3, 1, &k::W_COLIND, &k::W_ROW, &k::W_ROW_LABELS, &k::W_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("a", 3, 1, &k::A_COLIND, &k::A_ROW, &k::A_ROW_LABELS, &k::A_ROW_UNITS, &[]),
+    ] } },
     { use earth_rotating_sphere_fused as k; KernelInfo { name: "earth_rotating_sphere_fused", inputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 6, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
@@ -387,6 +450,12 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("p", 7, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("xdot", 13, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
+    ] } },
+    { use earth_sphere_air_acceleration as k; KernelInfo { name: "earth_sphere_air_acceleration", inputs: &[
+        argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("w", 3, 1, &k::W_COLIND, &k::W_ROW, &k::W_ROW_LABELS, &k::W_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("a", 3, 1, &k::A_COLIND, &k::A_ROW, &k::A_ROW_LABELS, &k::A_ROW_UNITS, &[]),
     ] } },
     { use earth_sphere_fused as k; KernelInfo { name: "earth_sphere_fused", inputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
@@ -414,6 +483,12 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("p", 7, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("xdot", 13, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
+    ] } },
+    { use earth_wgs84_air_acceleration as k; KernelInfo { name: "earth_wgs84_air_acceleration", inputs: &[
+        argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("w", 3, 1, &k::W_COLIND, &k::W_ROW, &k::W_ROW_LABELS, &k::W_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("a", 3, 1, &k::A_COLIND, &k::A_ROW, &k::A_ROW_LABELS, &k::A_ROW_UNITS, &[]),
     ] } },
     { use earth_wgs84_fused as k; KernelInfo { name: "earth_wgs84_fused", inputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
@@ -463,6 +538,24 @@ pub const KERNELS: &[KernelInfo] = &[
     ], outputs: &[
         argument("dxdot_dx", 13, 13, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
     ] } },
+    { use f16_force_moment as k; KernelInfo { name: "f16_force_moment", inputs: &[
+        argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("s", 7, 1, &k::S_COLIND, &k::S_ROW, &k::S_ROW_LABELS, &k::S_ROW_UNITS, &[]),
+        argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 12, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("y", 7, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
+    ] } },
+    { use f16_force_moment_jacobian as k; KernelInfo { name: "f16_force_moment_jacobian", inputs: &[
+        argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("s", 7, 1, &k::S_COLIND, &k::S_ROW, &k::S_ROW_LABELS, &k::S_ROW_UNITS, &[]),
+        argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 12, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("dy_dx", 7, 9, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
+        argument("dy_ds", 7, 7, &k::DY_DS_COLIND, &k::DY_DS_ROW, &k::DY_DS_ROW_LABELS, &[], &k::DY_DS_COL_LABELS),
+        argument("dy_du", 7, 4, &k::DY_DU_COLIND, &k::DY_DU_ROW, &k::DY_DU_ROW_LABELS, &[], &k::DY_DU_COL_LABELS),
+    ] } },
     { use f16_fused as k; KernelInfo { name: "f16_fused", inputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
@@ -480,6 +573,15 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("r", 7, 1, &k::R_COLIND, &k::R_ROW, &k::R_ROW_LABELS, &k::R_ROW_UNITS, &[]),
         argument("dr_dz", 7, 7, &k::DR_DZ_COLIND, &k::DR_DZ_ROW, &k::DR_DZ_ROW_LABELS, &[], &k::DR_DZ_COL_LABELS),
         argument("x_trim", 13, 1, &k::X_TRIM_COLIND, &k::X_TRIM_ROW, &k::X_TRIM_ROW_LABELS, &k::X_TRIM_ROW_UNITS, &[]),
+    ] } },
+    { use f16_wgs84_trim as k; KernelInfo { name: "f16_wgs84_trim", inputs: &[
+        argument("z", 4, 1, &k::Z_COLIND, &k::Z_ROW, &k::Z_ROW_LABELS, &k::Z_ROW_UNITS, &[]),
+        argument("c", 7, 1, &k::C_COLIND, &k::C_ROW, &k::C_ROW_LABELS, &k::C_ROW_UNITS, &[]),
+        argument("p", 12, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("r", 4, 1, &k::R_COLIND, &k::R_ROW, &k::R_ROW_LABELS, &k::R_ROW_UNITS, &[]),
+        argument("dr_dz", 4, 4, &k::DR_DZ_COLIND, &k::DR_DZ_ROW, &k::DR_DZ_ROW_LABELS, &[], &k::DR_DZ_COL_LABELS),
+        argument("x_trim", 14, 1, &k::X_TRIM_COLIND, &k::X_TRIM_ROW, &k::X_TRIM_ROW_LABELS, &k::X_TRIM_ROW_UNITS, &[]),
     ] } },
     { use f16_xdot as k; KernelInfo { name: "f16_xdot", inputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
@@ -518,6 +620,14 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("p", 1, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("y", 6, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
+    ] } },
+    { use nesc_f16_force_moment_jacobian as k; KernelInfo { name: "nesc_f16_force_moment_jacobian", inputs: &[
+        argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 1, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("dy_dx", 6, 9, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
+        argument("dy_du", 6, 4, &k::DY_DU_COLIND, &k::DY_DU_ROW, &k::DY_DU_ROW_LABELS, &[], &k::DY_DU_COL_LABELS),
     ] } },
     { use nesc_f16_fused as k; KernelInfo { name: "nesc_f16_fused", inputs: &[
         argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
@@ -675,9 +785,12 @@ macro_rules! for_each_kernel {
             aircraft_air_data, aircraft_air_data_batch, aircraft_air_data_batch_portable, (x, u, p), (y);
             aircraft_dxdot_du, aircraft_dxdot_du_batch, aircraft_dxdot_du_batch_portable, (x, u, p), (dxdot_du);
             aircraft_dxdot_dx, aircraft_dxdot_dx_batch, aircraft_dxdot_dx_batch_portable, (x, u, p), (dxdot_dx);
+            aircraft_force_moment, aircraft_force_moment_batch, aircraft_force_moment_batch_portable, (x, s, u, p), (y);
+            aircraft_force_moment_jacobian, aircraft_force_moment_jacobian_batch, aircraft_force_moment_jacobian_batch_portable, (x, s, u, p), (dy_dx, dy_ds, dy_du);
             aircraft_fused, aircraft_fused_batch, aircraft_fused_batch_portable, (x, u, p), (xdot, dxdot_dx, dxdot_du);
             aircraft_trim, aircraft_trim_batch, aircraft_trim_batch_portable, (z, c, p), (r, dr_dz);
             aircraft_trim_steady, aircraft_trim_steady_batch, aircraft_trim_steady_batch_portable, (z, c, p), (r, dr_dz, x_trim);
+            aircraft_wgs84_trim, aircraft_wgs84_trim_batch, aircraft_wgs84_trim_batch_portable, (z, c, p), (r, dr_dz, x_trim);
             aircraft_xdot, aircraft_xdot_batch, aircraft_xdot_batch_portable, (x, u, p), (xdot);
             brick_aero, brick_aero_batch, brick_aero_batch_portable, (x), (y);
             brick_aero_jacobian, brick_aero_jacobian_batch, brick_aero_jacobian_batch_portable, (x), (dy_dx);
@@ -688,13 +801,16 @@ macro_rules! for_each_kernel {
             cannonball_force_moment, cannonball_force_moment_batch, cannonball_force_moment_batch_portable, (x, u, p), (y);
             cannonball_force_moment_jacobian, cannonball_force_moment_jacobian_batch, cannonball_force_moment_jacobian_batch_portable, (x, u, p), (dy_dx);
             cannonball_inertia, cannonball_inertia_batch, cannonball_inertia_batch_portable, (x), (y);
+            earth_rotating_sphere_air_acceleration, earth_rotating_sphere_air_acceleration_batch, earth_rotating_sphere_air_acceleration_batch_portable, (x, w), (a);
             earth_rotating_sphere_fused, earth_rotating_sphere_fused_batch, earth_rotating_sphere_fused_batch_portable, (x, u, p), (xdot, dxdot_dx, dxdot_du);
             earth_rotating_sphere_outputs, earth_rotating_sphere_outputs_batch, earth_rotating_sphere_outputs_batch_portable, (x, w), (y);
             earth_rotating_sphere_xdot, earth_rotating_sphere_xdot_batch, earth_rotating_sphere_xdot_batch_portable, (x, u, p), (xdot);
+            earth_sphere_air_acceleration, earth_sphere_air_acceleration_batch, earth_sphere_air_acceleration_batch_portable, (x, w), (a);
             earth_sphere_fused, earth_sphere_fused_batch, earth_sphere_fused_batch_portable, (x, u, p), (xdot, dxdot_dx, dxdot_du);
             earth_sphere_outputs, earth_sphere_outputs_batch, earth_sphere_outputs_batch_portable, (x, w), (y);
             earth_sphere_state_from_geodetic, earth_sphere_state_from_geodetic_batch, earth_sphere_state_from_geodetic_batch_portable, (g), (x);
             earth_sphere_xdot, earth_sphere_xdot_batch, earth_sphere_xdot_batch_portable, (x, u, p), (xdot);
+            earth_wgs84_air_acceleration, earth_wgs84_air_acceleration_batch, earth_wgs84_air_acceleration_batch_portable, (x, w), (a);
             earth_wgs84_fused, earth_wgs84_fused_batch, earth_wgs84_fused_batch_portable, (x, u, p), (xdot, dxdot_dx, dxdot_du);
             earth_wgs84_outputs, earth_wgs84_outputs_batch, earth_wgs84_outputs_batch_portable, (x, w), (y);
             earth_wgs84_state_from_geodetic, earth_wgs84_state_from_geodetic_batch, earth_wgs84_state_from_geodetic_batch_portable, (g), (x);
@@ -702,14 +818,18 @@ macro_rules! for_each_kernel {
             f16_air_data, f16_air_data_batch, f16_air_data_batch_portable, (x, u, p), (y);
             f16_dxdot_du, f16_dxdot_du_batch, f16_dxdot_du_batch_portable, (x, u, p), (dxdot_du);
             f16_dxdot_dx, f16_dxdot_dx_batch, f16_dxdot_dx_batch_portable, (x, u, p), (dxdot_dx);
+            f16_force_moment, f16_force_moment_batch, f16_force_moment_batch_portable, (x, s, u, p), (y);
+            f16_force_moment_jacobian, f16_force_moment_jacobian_batch, f16_force_moment_jacobian_batch_portable, (x, s, u, p), (dy_dx, dy_ds, dy_du);
             f16_fused, f16_fused_batch, f16_fused_batch_portable, (x, u, p), (xdot, dxdot_dx, dxdot_du);
             f16_trim_steady, f16_trim_steady_batch, f16_trim_steady_batch_portable, (z, c, p), (r, dr_dz, x_trim);
+            f16_wgs84_trim, f16_wgs84_trim_batch, f16_wgs84_trim_batch_portable, (z, c, p), (r, dr_dz, x_trim);
             f16_xdot, f16_xdot_batch, f16_xdot_batch_portable, (x, u, p), (xdot);
             nesc_f16_aero, nesc_f16_aero_batch, nesc_f16_aero_batch_portable, (x), (y);
             nesc_f16_aero_jacobian, nesc_f16_aero_jacobian_batch, nesc_f16_aero_jacobian_batch_portable, (x), (dy_dx);
             nesc_f16_dxdot_du, nesc_f16_dxdot_du_batch, nesc_f16_dxdot_du_batch_portable, (x, u, p), (dxdot_du);
             nesc_f16_dxdot_dx, nesc_f16_dxdot_dx_batch, nesc_f16_dxdot_dx_batch_portable, (x, u, p), (dxdot_dx);
             nesc_f16_force_moment, nesc_f16_force_moment_batch, nesc_f16_force_moment_batch_portable, (x, u, p), (y);
+            nesc_f16_force_moment_jacobian, nesc_f16_force_moment_jacobian_batch, nesc_f16_force_moment_jacobian_batch_portable, (x, u, p), (dy_dx, dy_du);
             nesc_f16_fused, nesc_f16_fused_batch, nesc_f16_fused_batch_portable, (x, u, p), (xdot, dxdot_dx, dxdot_du);
             nesc_f16_inertia, nesc_f16_inertia_batch, nesc_f16_inertia_batch_portable, (x), (y);
             nesc_f16_inertia_jacobian, nesc_f16_inertia_jacobian_batch, nesc_f16_inertia_jacobian_batch_portable, (x), (dy_dx);
