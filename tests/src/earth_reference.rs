@@ -415,3 +415,42 @@ pub mod sample {
         [force, force, force, moment, moment, moment]
     }
 }
+
+/// The free air acceleration a₀ (`earth_*_air_acceleration`): the body-frame
+/// rate of change of the air-relative velocity v_a = C_BE (v − C_EN w) with no
+/// force applied, in a wind w steady in NED,
+/// d/dt v_a = −ω_BE × v_a + C_BE (v̇ − C_EN (ω_EN × w)), v̇ = g − 2Ω × v −
+/// Ω × (Ω × r), the NED frame turning over the Earth at the transport rate
+/// ω_EN = (λ̇ cos φ, −φ̇, −λ̇ sin φ), φ̇ = v_N/(R_M + h), λ̇ = v_E/((R_N + h) cos φ),
+/// R_N = a/W, R_M = a (1 − e²)/W³, W = √(1 − e² sin² φ).
+pub fn air_acceleration(planet: &Planet, x: &[f64; 13], wind_ned: &[f64; 3]) -> V3 {
+    let (r, v) = ([x[0], x[1], x[2]], [x[3], x[4], x[5]]);
+    let earth = [0.0, 0.0, planet.rotation_rate_rad_s];
+    let v_dot = sub(
+        sub(gravitation(planet, r), scale(cross(earth, v), 2.0)),
+        cross(earth, cross(earth, r)),
+    );
+    let (lat, lon, h) = geodetic_from_ecef(planet, r);
+    let c_ne = ned_from_ecef(lat, lon);
+    let c_en = transpose(&c_ne);
+    let [vn, ve, _] = mul(&c_ne, v);
+    let e2 = planet.flattening * (2.0 - planet.flattening);
+    let w = (1.0 - e2 * lat.sin().powi(2)).sqrt();
+    let prime_vertical = planet.equatorial_radius_m / w;
+    let meridian = planet.equatorial_radius_m * (1.0 - e2) / (w * w * w);
+    let (lat_rate, lon_rate) = (vn / (meridian + h), ve / ((prime_vertical + h) * lat.cos()));
+    let transport = [lon_rate * lat.cos(), -lat_rate, -lon_rate * lat.sin()];
+    let c_be = transpose(&ecef_from_body(&[x[6], x[7], x[8], x[9]]));
+    let v_air = mul(&c_be, sub(v, mul(&c_en, *wind_ned)));
+    let wind_rate = mul(&c_en, cross(transport, *wind_ned));
+    sub(
+        mul(&c_be, sub(v_dot, wind_rate)),
+        cross(earth_relative_rate(planet, x), v_air),
+    )
+}
+
+/// The air data a force-and-moment kernel reads, from the outputs `y`:
+/// (u_a, v_a, w_a, ω_BE, h, ρ, a).
+pub fn air_of(y: &[f64; 24]) -> [f64; 9] {
+    [y[12], y[13], y[14], y[9], y[10], y[11], y[2], y[18], y[19]]
+}

@@ -409,21 +409,18 @@ pub struct Derivative {
     pub body_acceleration: [f64; 3],
 }
 
-/// Subroutine F at the book's state `x` = (VT, α, β, φ, θ, ψ, P, Q, R, N, E,
-/// h, POW), controls `u` = (throttle, el, ail, rdr in degrees) and moment
-/// reference `xcg` (fraction of c̄).
-pub fn subroutine_f(t: &Tables, x: &[f64; 13], u: &[f64; 4], xcg: f64) -> Derivative {
+/// CXT, CYT, CZT, CLT, CMT, CNT of subroutine F at α, β (deg), the surfaces
+/// (el, ail, rdr, deg), VT (ft/s), the damping's rates (P, Q, R rad/s) and the
+/// moment reference xcg (fraction of c̄).
+pub fn coefficients(
+    t: &Tables,
+    [alpha, beta]: [f64; 2],
+    [el, ail, rdr]: [f64; 3],
+    vt: f64,
+    [p, q, r]: [f64; 3],
+    xcg: f64,
+) -> [f64; 6] {
     use book::*;
-    let rtod = 180.0 / std::f64::consts::PI;
-    let [vt, alpha_rad, beta_rad, phi, theta, psi, p, q, r, _, _, alt, pow] = *x;
-    let [thtl, el, ail, rdr] = *u;
-    let (alpha, beta) = (alpha_rad * rtod, beta_rad * rtod);
-
-    let (mach, qbar) = adc(vt, alt);
-    let cpow = tgear(thtl);
-    let pow_dot = pdot(pow, cpow);
-    let thrust = thrust(t, pow, alt, mach);
-
     let mut cxt = cx(t, alpha, el);
     let mut cyt = cy(beta, ail, rdr);
     let mut czt = cz(t, alpha, beta, el);
@@ -443,6 +440,26 @@ pub fn subroutine_f(t: &Tables, x: &[f64; 13], u: &[f64; 4], xcg: f64) -> Deriva
     clt += b2v * (d[4] * r + d[5] * p);
     cmt += cq * d[6] + czt * (XCG_REF - xcg);
     cnt += b2v * (d[7] * r + d[8] * p) - cyt * (XCG_REF - xcg) * CBAR / B;
+    [cxt, cyt, czt, clt, cmt, cnt]
+}
+
+/// Subroutine F at the book's state `x` = (VT, α, β, φ, θ, ψ, P, Q, R, N, E,
+/// h, POW), controls `u` = (throttle, el, ail, rdr in degrees) and moment
+/// reference `xcg` (fraction of c̄).
+pub fn subroutine_f(t: &Tables, x: &[f64; 13], u: &[f64; 4], xcg: f64) -> Derivative {
+    use book::*;
+    let rtod = 180.0 / std::f64::consts::PI;
+    let [vt, alpha_rad, beta_rad, phi, theta, psi, p, q, r, _, _, alt, pow] = *x;
+    let [thtl, el, ail, rdr] = *u;
+    let (alpha, beta) = (alpha_rad * rtod, beta_rad * rtod);
+
+    let (mach, qbar) = adc(vt, alt);
+    let cpow = tgear(thtl);
+    let pow_dot = pdot(pow, cpow);
+    let thrust = thrust(t, pow, alt, mach);
+
+    let [cxt, cyt, czt, clt, cmt, cnt] =
+        coefficients(t, [alpha, beta], [el, ail, rdr], vt, [p, q, r], xcg);
 
     let cbta = beta_rad.cos();
     let uu = vt * alpha_rad.cos() * cbta;
@@ -654,4 +671,55 @@ pub fn near_a_kink(x: &[f64; 13], u: &[f64; 4]) -> bool {
         || (commanded - 50.0).abs() < 0.1
         || (change - 25.0).abs() < 0.01
         || (change - 50.0).abs() < 0.01
+}
+
+/// The F-16 over a round Earth (`f16_force_moment`), in SI: force (N),
+/// moment about the centre of mass (N·m) and the power rate (%/s) from the
+/// air data `air` = (u_a, v_a, w_a m/s, p, q, r rad/s relative to the air,
+/// h m, ρ, a: unread, the book's ADC gives them), `s` = (free air
+/// acceleration: unread, inertial p, q, r rad/s, power %), the kernel's
+/// controls (throttle, surfaces in rad) and xcg. The engine's angular
+/// momentum HX along x turns with the inertial rates: M −= R HX, N += Q HX,
+/// as subroutine F's Q̇ and Ṙ have it.
+pub fn round_earth_force_moment(
+    t: &Tables,
+    air: &[f64; 9],
+    s: &[f64; 7],
+    u: &[f64; 4],
+    xcg: f64,
+) -> [f64; 7] {
+    use book::*;
+    use units::{METRES_PER_FOOT, NEWTONS_PER_POUND_FORCE};
+    let [ua, va, wa, p, q, r, h, ..] = *air;
+    let vt = (ua * ua + va * va + wa * wa).sqrt() / METRES_PER_FOOT;
+    let rtod = 180.0 / std::f64::consts::PI;
+    let (alpha, beta) = (
+        wa.atan2(ua) * rtod,
+        (va / (vt * METRES_PER_FOOT)).asin() * rtod,
+    );
+    let alt = h / METRES_PER_FOOT;
+    let [thtl, el, ail, rdr] = book_controls(u);
+    let power = s[6];
+    let (mach, qbar) = adc(vt, alt);
+    let thrust = thrust(t, power, alt, mach);
+    let c = coefficients(t, [alpha, beta], [el, ail, rdr], vt, [p, q, r], xcg);
+    let qs = qbar * S;
+    let (q_i, r_i) = (s[4], s[5]);
+    let newton_metre = NEWTONS_PER_POUND_FORCE * METRES_PER_FOOT;
+    let lbf = [qs * c[0] + thrust, qs * c[1], qs * c[2]].map(|f| f * NEWTONS_PER_POUND_FORCE);
+    let ft_lbf = [
+        qs * B * c[3],
+        qs * CBAR * c[4] - r_i * HX,
+        qs * B * c[5] + q_i * HX,
+    ]
+    .map(|m| m * newton_metre);
+    [
+        lbf[0],
+        lbf[1],
+        lbf[2],
+        ft_lbf[0],
+        ft_lbf[1],
+        ft_lbf[2],
+        pdot(power, tgear(thtl)),
+    ]
 }

@@ -27,6 +27,7 @@ pub mod earth_reference;
 pub mod nesc_f16_aero_reference;
 pub mod nesc_f16_reference;
 pub mod nesc_scenarios;
+pub mod round_earth_reference;
 pub mod table_samples;
 
 /// Random vehicles, states and inputs for the rigid-body tests.

@@ -137,8 +137,8 @@ pub fn mass_kg() -> f64 {
 pub mod wgs84_trim {
     use super::{NescF16Reference, INERTIA_SLUG_FT2, SLUG_FT2_KG_M2};
     use crate::earth_reference::{
-        body_from_ned, ecef_from_body, outputs, state_derivative, state_from_geodetic, Planet, M3,
-        WGS84,
+        air_of, body_from_ned, ecef_from_body, outputs, state_derivative, state_from_geodetic,
+        Planet, M3, WGS84,
     };
 
     /// (R_N, R_M): the prime-vertical and meridian radii of curvature at
@@ -220,10 +220,7 @@ pub mod wgs84_trim {
     }
 
     /// The residual (dV/dt, dv_D/dt, q̇) at state x with controls
-    /// (throttle, elevator, 0, 0), still air. dV/dt = v·v̇/|v| (the airspeed
-    /// is |v| in still air); dv_D/dt = d/dt(−n̂·v) = −n̂·v̇ − ṅ̂·v, with n̂ the
-    /// ellipsoid's upward normal turning at φ̇ north and λ̇ cos φ east as the
-    /// aircraft moves: ṅ̂·v = v_N²/(R_M + h) + v_E²/(R_N + h).
+    /// (throttle, elevator, 0, 0), still air.
     pub fn residual_at(
         f16: &NescF16Reference,
         x: &[f64; 13],
@@ -232,11 +229,18 @@ pub mod wgs84_trim {
         p: &[f64; 2],
     ) -> [f64; 3] {
         let y = outputs(&WGS84, x, &[0.0; 3]);
-        // Output order: lat lon h, v_NED, φ θ ψ, ω_BE, air velocity, V, T, p, ρ, a, …
-        let air = [y[12], y[13], y[14], y[9], y[10], y[11], y[2], y[18], y[19]];
-        let fm = f16.force_moment(&air, &[throttle, elevator, 0.0, 0.0], p[0]);
+        let fm = f16.force_moment(&air_of(&y), &[throttle, elevator, 0.0, 0.0], p[0]);
         let [ix, iy, iz, ixz] = INERTIA_SLUG_FT2.map(|i| i * SLUG_FT2_KG_M2);
         let xdot = state_derivative(&WGS84, x, &fm, &[p[1], ix, iy, iz, 0.0, 0.0, ixz]);
+        level_flight_residual(x, &xdot, &y)
+    }
+
+    /// (dV/dt, dv_D/dt, q̇) at state x, still air, of ẋ with outputs y.
+    /// dV/dt = v·v̇/|v| (the airspeed is |v| in still air); dv_D/dt =
+    /// d/dt(−n̂·v) = −n̂·v̇ − ṅ̂·v, with n̂ the ellipsoid's upward normal
+    /// turning at φ̇ north and λ̇ cos φ east as the aircraft moves:
+    /// ṅ̂·v = v_N²/(R_M + h) + v_E²/(R_N + h).
+    pub fn level_flight_residual(x: &[f64; 13], xdot: &[f64; 13], y: &[f64; 24]) -> [f64; 3] {
         let v = [x[3], x[4], x[5]];
         let v_dot = [xdot[3], xdot[4], xdot[5]];
         let speed = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();

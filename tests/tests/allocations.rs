@@ -105,6 +105,68 @@ macro_rules! calls {
     (@nnz $k:ident dxdot_dx) => { $k::DXDOT_DX_NNZ };
     (@nnz $k:ident dxdot_du) => { $k::DXDOT_DU_NNZ };
     (@nnz $k:ident y) => { $k::Y_NNZ };
+    (@nnz $k:ident dy_dx) => { $k::DY_DX_NNZ };
+    (@nnz $k:ident dy_ds) => { $k::DY_DS_NNZ };
+    (@nnz $k:ident dy_du) => { $k::DY_DU_NNZ };
+}
+
+/// The round-Earth force-and-moment kernels take (x, s, u, p); the free air
+/// acceleration kernels (x, w).
+macro_rules! round_earth_vehicle_kernels {
+    ($t:ty, $n:expr, $($kernel:ident => ($($out:ident),+)),+; $($acceleration:ident),+) => {{
+        let mut total = 0;
+        $(
+            {
+                use g::$kernel as k;
+                let xs: Vec<[$t; k::X_NNZ]> = (0..$n).map(|i| input(i, 0)).collect();
+                let ss: Vec<[$t; k::S_NNZ]> = (0..$n).map(|i| input(i, 1)).collect();
+                let us: Vec<[$t; k::U_NNZ]> = (0..$n).map(|i| input(i, 1)).collect();
+                let ps: Vec<[$t; k::P_NNZ]> = (0..$n).map(|i| input(i, 2)).collect();
+                $(let mut $out = [<$t>::default(); calls!(@nnz k $out)];)+
+                let mut checksum: $t = 0.0;
+                let n = allocations_during(|| {
+                    for i in 0..$n {
+                        k::$kernel(&xs[i], &ss[i], &us[i], &ps[i], $(&mut $out),+);
+                        $(checksum += $out[0];)+
+                    }
+                });
+                std::hint::black_box(checksum);
+                assert_eq!(n, 0, "{} ({}) allocated {n} times", stringify!($kernel), stringify!($t));
+                total += n;
+            }
+        )+
+        $(
+            {
+                use g::$acceleration as k;
+                let xs: Vec<[$t; k::X_NNZ]> = (0..$n).map(|i| input(i, 0)).collect();
+                let ws: Vec<[$t; k::W_NNZ]> = (0..$n).map(|i| input(i, 1)).collect();
+                let mut a = [<$t>::default(); k::A_NNZ];
+                let mut checksum: $t = 0.0;
+                let n = allocations_during(|| {
+                    for i in 0..$n {
+                        k::$acceleration(&xs[i], &ws[i], &mut a);
+                        checksum += a[0];
+                    }
+                });
+                std::hint::black_box(checksum);
+                assert_eq!(n, 0, "{} ({}) allocated {n} times", stringify!($acceleration), stringify!($t));
+                total += n;
+            }
+        )+
+        total
+    }};
+}
+
+macro_rules! every_round_earth_vehicle_kernel {
+    ($t:ty, $n:expr) => {
+        round_earth_vehicle_kernels!($t, $n,
+            aircraft_force_moment => (y),
+            aircraft_force_moment_jacobian => (dy_dx, dy_ds, dy_du),
+            f16_force_moment => (y),
+            f16_force_moment_jacobian => (dy_dx, dy_ds, dy_du);
+            earth_sphere_air_acceleration, earth_rotating_sphere_air_acceleration,
+            earth_wgs84_air_acceleration)
+    };
 }
 
 macro_rules! every_kernel {
@@ -137,6 +199,7 @@ macro_rules! every_kernel {
             nesc_f16_dxdot_du => (dxdot_du),
             nesc_f16_fused => (xdot, dxdot_dx, dxdot_du),
             nesc_f16_force_moment => (y),
+            nesc_f16_force_moment_jacobian => (dy_dx, dy_du),
         )
     };
 }
@@ -279,6 +342,8 @@ macro_rules! every_trim_kernel {
             f16_trim_steady => (r, dr_dz, x_trim),
             nesc_f16_trim_steady => (r, dr_dz, x_trim),
             nesc_f16_wgs84_trim => (r, dr_dz, x_trim),
+            aircraft_wgs84_trim => (r, dr_dz, x_trim),
+            f16_wgs84_trim => (r, dr_dz, x_trim),
         )
     };
 }
@@ -288,6 +353,7 @@ fn every_generated_kernel_is_allocation_free_in_f64() {
     assert_eq!(every_kernel!(f64, 2_000), 0);
     assert_eq!(every_earth_kernel!(f64, 2_000), 0);
     assert_eq!(every_trim_kernel!(f64, 2_000), 0);
+    assert_eq!(every_round_earth_vehicle_kernel!(f64, 2_000), 0);
 }
 
 #[test]
@@ -295,6 +361,7 @@ fn every_generated_kernel_is_allocation_free_in_f32() {
     assert_eq!(every_kernel!(f32, 2_000), 0);
     assert_eq!(every_earth_kernel!(f32, 2_000), 0);
     assert_eq!(every_trim_kernel!(f32, 2_000), 0);
+    assert_eq!(every_round_earth_vehicle_kernel!(f32, 2_000), 0);
 }
 
 /// The kernels the tests above call; a new kernel must be added to them.
@@ -302,17 +369,23 @@ const COVERED: &[&str] = &[
     "aircraft_air_data",
     "aircraft_dxdot_du",
     "aircraft_dxdot_dx",
+    "aircraft_force_moment",
+    "aircraft_force_moment_jacobian",
     "aircraft_fused",
     "aircraft_trim",
     "aircraft_trim_steady",
+    "aircraft_wgs84_trim",
     "aircraft_xdot",
+    "earth_rotating_sphere_air_acceleration",
     "earth_rotating_sphere_fused",
     "earth_rotating_sphere_outputs",
     "earth_rotating_sphere_xdot",
+    "earth_sphere_air_acceleration",
     "earth_sphere_fused",
     "earth_sphere_outputs",
     "earth_sphere_state_from_geodetic",
     "earth_sphere_xdot",
+    "earth_wgs84_air_acceleration",
     "earth_wgs84_fused",
     "earth_wgs84_outputs",
     "earth_wgs84_state_from_geodetic",
@@ -320,12 +393,16 @@ const COVERED: &[&str] = &[
     "f16_air_data",
     "f16_dxdot_du",
     "f16_dxdot_dx",
+    "f16_force_moment",
+    "f16_force_moment_jacobian",
     "f16_fused",
     "f16_trim_steady",
+    "f16_wgs84_trim",
     "f16_xdot",
     "nesc_f16_dxdot_du",
     "nesc_f16_dxdot_dx",
     "nesc_f16_force_moment",
+    "nesc_f16_force_moment_jacobian",
     "nesc_f16_fused",
     "nesc_f16_trim_steady",
     "nesc_f16_wgs84_trim",

@@ -168,6 +168,49 @@ fn jacobians_equal_central_differences_and_the_fused_kernel_agrees() {
     }
 }
 
+/// `nesc_f16_force_moment_jacobian` against central differences of the
+/// reference's force and moment, both divided by the largest of them (forces
+/// are 1e5 N) and scaled by the air data's typical sizes.
+#[test]
+fn force_moment_jacobians_equal_central_differences() {
+    use flightgen::generated::nesc_f16_force_moment_jacobian as j;
+    let reference = NescF16Reference::load();
+    let mut rng = fastrand::Rng::with_seed(0x4E5C_F0D1);
+    let air_scale = [100.0, 100.0, 100.0, 1.0, 1.0, 1.0, 1000.0, 0.1, 100.0];
+    for _ in 0..POINTS {
+        let (x, u, p) = point(&mut rng);
+        let a = air(&x);
+        let (mut dx_nz, mut du_nz) = ([0.0; j::DY_DX_NNZ], [0.0; j::DY_DU_NNZ]);
+        j::nesc_f16_force_moment_jacobian(&a, &u, &[p[0]], &mut dx_nz, &mut du_nz);
+        let dx: SMatrix<f64, 6, 9> = dense(&j::DY_DX_COLIND, &j::DY_DX_ROW, &dx_nz);
+        let du: SMatrix<f64, 6, 4> = dense(&j::DY_DU_COLIND, &j::DY_DU_ROW, &du_nz);
+        let scale = reference
+            .force_moment(&a, &u, p[0])
+            .iter()
+            .fold(1.0_f64, |m, v| m.max(v.abs()));
+        let fd_x =
+            finite_difference::jacobian(|a| reference.force_moment(a, &u, p[0]), &a, &air_scale);
+        let fd_u =
+            finite_difference::jacobian(|u| reference.force_moment(&a, u, p[0]), &u, &[1.0; 4]);
+        let relative = |m: Vec<f64>| m.iter().map(|v| v / scale).collect::<Vec<_>>();
+        let label = |i: usize| format!("[{}, col {}]", i % 6, i / 6);
+        assert_close(
+            &format!("∂y/∂x at {a:?}, u = {u:?}"),
+            &relative(scale_columns(dx.as_slice(), &air_scale)),
+            &relative(scale_columns(&fd_x, &air_scale)),
+            FINITE_DIFFERENCE_TOLERANCE,
+            label,
+        );
+        assert_close(
+            &format!("∂y/∂u at {a:?}, u = {u:?}"),
+            &relative(du.as_slice().to_vec()),
+            &relative(fd_u),
+            FINITE_DIFFERENCE_TOLERANCE,
+            label,
+        );
+    }
+}
+
 mod wgs84_trim {
     //! `nesc_f16_wgs84_trim` against `nesc_f16_reference::wgs84_trim` and
     //! central differences of it.

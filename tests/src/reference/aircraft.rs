@@ -176,9 +176,27 @@ pub fn aero_coefficients(
     params: &[f64; AIRCRAFT_PARAM_LEN],
     alpha_dot_rad_s: f64,
 ) -> AeroCoefficients {
+    aero_coefficients_in(
+        &air_data(x),
+        &[x[3], x[4], x[5]],
+        u,
+        params,
+        alpha_dot_rad_s,
+    )
+}
+
+/// Aerodynamic coefficients in the air `air` at the body rates relative to
+/// it `rates` (rad/s), controls `u` and a given α̇ (rad/s): the flat and the
+/// round Earth alike.
+pub fn aero_coefficients_in(
+    air: &AirData,
+    rates: &[f64; 3],
+    u: &[f64; CONTROL_LEN],
+    params: &[f64; AIRCRAFT_PARAM_LEN],
+    alpha_dot_rad_s: f64,
+) -> AeroCoefficients {
     let p = Params::new(params);
-    let air = air_data(x);
-    let (roll_rate, pitch_rate, yaw_rate) = (x[3], x[4], x[5]);
+    let [roll_rate, pitch_rate, yaw_rate] = *rates;
     let (elevator, aileron, rudder) = (u[0], u[1], u[2]);
     let (alpha, beta, speed) = (air.alpha_rad, air.beta_rad, air.speed_m_s);
     let delta_mach = air.mach - p.mach_ref;
@@ -246,9 +264,26 @@ pub fn forces_and_moments(
     params: &[f64; AIRCRAFT_PARAM_LEN],
     alpha_dot_rad_s: f64,
 ) -> [f64; 6] {
+    forces_and_moments_in(
+        &air_data(x),
+        &[x[3], x[4], x[5]],
+        u,
+        params,
+        alpha_dot_rad_s,
+    )
+}
+
+/// Net force and moment in the air `air` at the body rates `rates` relative
+/// to it, at a given α̇: [`forces_and_moments`] over any Earth.
+pub fn forces_and_moments_in(
+    air: &AirData,
+    rates: &[f64; 3],
+    u: &[f64; CONTROL_LEN],
+    params: &[f64; AIRCRAFT_PARAM_LEN],
+    alpha_dot_rad_s: f64,
+) -> [f64; 6] {
     let p = Params::new(params);
-    let air = air_data(x);
-    let c = aero_coefficients(x, u, params, alpha_dot_rad_s);
+    let c = aero_coefficients_in(air, rates, u, params, alpha_dot_rad_s);
     let thrust = thrust_n(u[3], air.density_kg_m3, params);
     let (sin_alpha, cos_alpha) = air.alpha_rad.sin_cos();
     let qs = air.dynamic_pressure_pa * p.s_ref;
@@ -406,4 +441,50 @@ pub fn stability_axis_state_derivative(
         xdot[10],
         xdot[11],
     ]
+}
+
+/// The air data of a round-Earth force-and-moment kernel's `x` = (u_a, v_a,
+/// w_a m/s, p, q, r rad/s, h m, ρ kg/m³, a m/s): the atmosphere is the one
+/// given, not the standard atmosphere at h (which the aircraft never reads).
+pub fn air_data_of(air: &[f64; 9]) -> AirData {
+    let [u, v, w, .., density, speed_of_sound] = *air;
+    let speed = (u * u + v * v + w * w).sqrt();
+    AirData {
+        speed_m_s: speed,
+        alpha_rad: w.atan2(u),
+        beta_rad: (v / speed).asin(),
+        mach: speed / speed_of_sound,
+        dynamic_pressure_pa: 0.5 * density * speed * speed,
+        density_kg_m3: density,
+        speed_of_sound_m_s: speed_of_sound,
+    }
+}
+
+/// Force and moment over a round Earth (`aircraft_force_moment`): air data
+/// `air`, `s` = (a_u, a_v, a_w m/s², inertial p, q, r rad/s), with the
+/// body-frame rate of the air-relative velocity (u̇_a, ẇ_a) = (X, Z)/m +
+/// (a_u, a_w). The forces are affine in α̇, F = F₀ + F′ α̇, with F′ from CL's
+/// α̇ term alone; α̇ = (u_a ẇ_a − w_a u̇_a)/(u_a² + w_a²) is then one linear
+/// equation: α̇ (1 − (u_a Z′ − w_a X′)/(m d)) = (u_a ẇ₀ − w_a u̇₀)/d.
+pub fn round_earth_forces_and_moments(
+    air: &[f64; 9],
+    s: &[f64; 6],
+    u: &[f64; CONTROL_LEN],
+    params: &[f64; AIRCRAFT_PARAM_LEN],
+) -> [f64; 6] {
+    let p = Params::new(params);
+    let data = air_data_of(air);
+    let rates = [air[3], air[4], air[5]];
+    let (ua, wa) = (air[0], air[2]);
+    let without = forces_and_moments_in(&data, &rates, u, params, 0.0);
+    let qs = data.dynamic_pressure_pa * p.s_ref;
+    let d_c_lift = p.c_lift_alpha_dot * p.c_bar / (2.0 * data.speed_m_s);
+    let (sin_alpha, cos_alpha) = data.alpha_rad.sin_cos();
+    let (x_slope, z_slope) = (qs * d_c_lift * sin_alpha, -qs * d_c_lift * cos_alpha);
+    let u_dot = without[0] / p.mass + s[0];
+    let w_dot = without[2] / p.mass + s[2];
+    let d = ua * ua + wa * wa;
+    let alpha_dot =
+        (ua * w_dot - wa * u_dot) / d / (1.0 - (ua * z_slope - wa * x_slope) / (p.mass * d));
+    forces_and_moments_in(&data, &rates, u, params, alpha_dot)
 }
