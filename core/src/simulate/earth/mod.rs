@@ -35,7 +35,10 @@ mod wind;
 pub use daveml::{daveml_model, daveml_models, DavemlAerodynamics, DavemlModel, ForceMomentKernel};
 pub use model::{earth_output, Earth, EarthOutputs, EarthState};
 pub use run::simulate_earth;
-pub use trim::{trim_wings_level, WingsLevelRequest, WingsLevelTrim, WingsLevelTrimError};
+pub use trim::{
+    solve_wings_level, trim_wings_level, WingsLevelEvaluation, WingsLevelNewton, WingsLevelRequest,
+    WingsLevelSolution, WingsLevelTrim, WingsLevelTrimError,
+};
 pub use vehicle::{Aerodynamics, Body};
 pub use wind::Wind;
 

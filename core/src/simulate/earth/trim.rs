@@ -2,7 +2,7 @@
 //! cases 11 and 12; docs/conventions.md, "Round-Earth trim"): Newton on the
 //! generated `nesc_f16_wgs84_trim` kernel's residual and exact Jacobian.
 
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::{Const, DimMin, Matrix3, SMatrix, SVector, Vector3};
 
 use super::model::EarthState;
 use crate::generated::nesc_f16_wgs84_trim as kernel;
@@ -115,7 +115,7 @@ impl core::fmt::Display for WingsLevelTrimError {
             Self::NoConvergence { best } => write!(
                 f,
                 "Newton did not bring the residual below {:e} (best {best:e}): \
-                 the F-16 cannot fly steadily, wings level, at this condition",
+                 the aircraft cannot fly steadily, wings level, at this condition",
                 WingsLevelTrim::RESIDUAL_TOLERANCE
             ),
             Self::OutsideTravel {
@@ -126,7 +126,7 @@ impl core::fmt::Display for WingsLevelTrimError {
             } => write!(
                 f,
                 "the only steady flight found needs {control} = {value}, beyond its travel \
-                 {low}…{high}: the F-16 cannot fly steadily, wings level, at this condition"
+                 {low}…{high}: the aircraft cannot fly steadily, wings level, at this condition"
             ),
         }
     }
@@ -134,18 +134,119 @@ impl core::fmt::Display for WingsLevelTrimError {
 
 impl std::error::Error for WingsLevelTrimError {}
 
-struct Evaluation {
-    r: Vector3<f64>,
-    jacobian: Matrix3<f64>,
-    state: EarthState,
+/// A wings-level trim kernel's answer at z: the residual, its exact
+/// Jacobian ∂r/∂z and the state (13 + the vehicle's own states).
+pub struct WingsLevelEvaluation<const N: usize, const NS: usize> {
+    /// r = (dV/dt, dv_D/dt, q̇, the own states' rates).
+    pub r: SVector<f64, N>,
+    /// ∂r/∂z, dense.
+    pub jacobian: SMatrix<f64, N, N>,
+    /// The state the residual was evaluated at.
+    pub state: [f64; NS],
 }
 
-fn evaluate(z: &Vector3<f64>, c: &[f64; 7], p: &[f64; 2]) -> Evaluation {
+/// How Newton walks a wings-level trim of unknowns z = (θ, throttle,
+/// elevator, own states…): where it starts, the largest step per unknown,
+/// and the travel the throttle and the elevator (z[1], z[2]) must end in.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WingsLevelNewton<const N: usize> {
+    /// The starting guess.
+    pub start: [f64; N],
+    /// Largest step per unknown: a longer Newton step is shortened.
+    pub max_step: [f64; N],
+    /// (low, high) of z[1] and z[2].
+    pub travel: [(f64, f64); 2],
+    /// The unknowns' names (the kernel's `Z_ROW_LABELS`), for messages.
+    pub names: [&'static str; N],
+}
+
+/// A converged wings-level trim of any vehicle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WingsLevelSolution<const N: usize, const NS: usize> {
+    /// The unknowns at the answer.
+    pub z: [f64; N],
+    /// The state the run starts from.
+    pub state: [f64; NS],
+    /// Largest residual component left.
+    pub residual: f64,
+    /// Newton steps taken.
+    pub iterations: usize,
+}
+
+/// Newton on an exact Jacobian, each step limited to `newton.max_step` and
+/// halved until |r| falls, to max |rᵢ| ≤ [`WingsLevelTrim::RESIDUAL_TOLERANCE`];
+/// an answer with the throttle or elevator outside its travel is refused.
+pub fn solve_wings_level<const N: usize, const NS: usize>(
+    newton: &WingsLevelNewton<N>,
+    evaluate: impl Fn(&SVector<f64, N>) -> WingsLevelEvaluation<N, NS>,
+) -> Result<WingsLevelSolution<N, NS>, WingsLevelTrimError>
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+{
+    let mut z = SVector::from(newton.start);
+    let mut now = evaluate(&z);
+    let mut best = f64::INFINITY;
+    for iteration in 0..=WingsLevelTrim::MAX_ITERATIONS {
+        let size = now.r.amax();
+        if !size.is_finite() {
+            break;
+        }
+        best = best.min(size);
+        if size <= WingsLevelTrim::RESIDUAL_TOLERANCE {
+            for (k, &(low, high)) in newton.travel.iter().enumerate() {
+                let (control, value) = (newton.names[1 + k], z[1 + k]);
+                if !(low..=high).contains(&value) {
+                    return Err(WingsLevelTrimError::OutsideTravel {
+                        control,
+                        value,
+                        low,
+                        high,
+                    });
+                }
+            }
+            return Ok(WingsLevelSolution {
+                z: z.into(),
+                state: now.state,
+                residual: size,
+                iterations: iteration,
+            });
+        }
+        let Some(step) = now.jacobian.lu().solve(&-now.r) else {
+            break;
+        };
+        let shrink = (0..N)
+            .map(|i| (step[i].abs() / newton.max_step[i]).max(1.0))
+            .fold(1.0, f64::max);
+        let mut step = step / shrink;
+        // Halve the step until the residual falls (or give up halving).
+        let mut next = evaluate(&(z + step));
+        for _ in 0..30 {
+            if next.r.amax().is_finite() && next.r.norm() < now.r.norm() {
+                break;
+            }
+            step *= 0.5;
+            next = evaluate(&(z + step));
+        }
+        z += step;
+        now = next;
+    }
+    Err(WingsLevelTrimError::NoConvergence { best })
+}
+
+/// The NESC F-16's kernel as Newton sees it.
+const NESC_F16: WingsLevelNewton<3> = WingsLevelNewton {
+    start: START,
+    max_step: MAX_STEP,
+    travel: TRAVEL,
+    names: kernel::Z_ROW_LABELS,
+};
+
+fn evaluate(z: &Vector3<f64>, c: &[f64; 7], p: &[f64; 2]) -> WingsLevelEvaluation<3, 13> {
     let (mut r, mut nonzeros, mut state) = ([0.0; 3], [0.0; kernel::DR_DZ_NNZ], [0.0; 13]);
     kernel::nesc_f16_wgs84_trim(&[z[0], z[1], z[2]], c, p, &mut r, &mut nonzeros, &mut state);
     let mut jacobian = Matrix3::zeros();
     scatter_ccs(&JACOBIAN, &nonzeros, &mut jacobian);
-    Evaluation {
+    WingsLevelEvaluation {
         r: Vector3::from(r),
         jacobian,
         state,
@@ -164,55 +265,14 @@ pub fn trim_wings_level(
     if !c.iter().chain(&p).all(|v| v.is_finite()) {
         return Err(WingsLevelTrimError::NonFinite);
     }
-    let mut z = Vector3::from(START);
-    let mut now = evaluate(&z, &c, &p);
-    let mut best = f64::INFINITY;
-    for iteration in 0..=WingsLevelTrim::MAX_ITERATIONS {
-        let size = now.r.amax();
-        if !size.is_finite() {
-            break;
-        }
-        best = best.min(size);
-        if size <= WingsLevelTrim::RESIDUAL_TOLERANCE {
-            for (k, &(low, high)) in TRAVEL.iter().enumerate() {
-                let (control, value) = (kernel::Z_ROW_LABELS[1 + k], z[1 + k]);
-                if !(low..=high).contains(&value) {
-                    return Err(WingsLevelTrimError::OutsideTravel {
-                        control,
-                        value,
-                        low,
-                        high,
-                    });
-                }
-            }
-            return Ok(WingsLevelTrim {
-                theta: z[0],
-                controls: [z[1], z[2], 0.0, 0.0],
-                state: now.state,
-                residual: size,
-                iterations: iteration,
-            });
-        }
-        let Some(step) = now.jacobian.lu().solve(&-now.r) else {
-            break;
-        };
-        let shrink = (0..3)
-            .map(|i| (step[i].abs() / MAX_STEP[i]).max(1.0))
-            .fold(1.0, f64::max);
-        let mut step = step / shrink;
-        // Halve the step until the residual falls (or give up halving).
-        let mut next = evaluate(&(z + step), &c, &p);
-        for _ in 0..30 {
-            if next.r.amax().is_finite() && next.r.norm() < now.r.norm() {
-                break;
-            }
-            step *= 0.5;
-            next = evaluate(&(z + step), &c, &p);
-        }
-        z += step;
-        now = next;
-    }
-    Err(WingsLevelTrimError::NoConvergence { best })
+    let solved = solve_wings_level(&NESC_F16, |z| evaluate(z, &c, &p))?;
+    Ok(WingsLevelTrim {
+        theta: solved.z[0],
+        controls: [solved.z[1], solved.z[2], 0.0, 0.0],
+        state: solved.state,
+        residual: solved.residual,
+        iterations: solved.iterations,
+    })
 }
 
 #[cfg(test)]
