@@ -645,6 +645,28 @@ NESC_F16_FORCE_MOMENT_JACOBIAN = Kernel(
 )
 
 
+def earth_parameters_kernel(vehicle: earth_vehicle.Adaptor) -> Kernel:
+    """`<prefix>_earth_parameters`: the round-Earth kernels' mass properties
+    from the kind's trim parameters (a leading slice of its parameters), so
+    a runner needs no kind's own arithmetic."""
+    count = vehicle.trim_parameters
+
+    def model() -> Model:
+        p = ca.SX.sym("p", count)
+        mass, inertia = vehicle.mass_inertia(p)
+        i = inertia
+        return Model(ca.SX(0, 1), ca.SX(0, 1), p,
+                     {"p_earth": ca.vertcat(mass, i.ix, i.iy, i.iz, i.ixy, i.iyz, i.ixz)})
+
+    inputs = ArgumentInfo("p", "the vehicle's parameters the round Earth reads (the first of its `_xdot` p)",
+                          vehicle.parameter_names[:count], vehicle.parameter_units[:count])
+    output = ArgumentInfo("p_earth", "mass and full inertia tensor: the earth_*_xdot kernels' p",
+                          earth.PARAMETER_NAMES, earth.PARAMETER_UNITS)
+    return Kernel(f"{vehicle.prefix}_earth_parameters",
+                  f"The {vehicle.title}'s mass and inertia for the round-Earth equations (earth_*_xdot's p).",
+                  ROUND_EARTH_SOURCE, (inputs,), (output,), model)
+
+
 def round_earth_kernels() -> tuple[Kernel, ...]:
     """The round-Earth kernels of every vehicle kind of derive/vehicles.toml."""
     infos = {"aircraft": (AIRCRAFT_CONTROLS, AIRCRAFT_PARAMETERS), "f16": (F16_CONTROLS, F16_PARAMETERS)}
@@ -656,6 +678,7 @@ def round_earth_kernels() -> tuple[Kernel, ...]:
                                  "(earth_vehicle.adaptors)")
         if prefix != "nesc_f16":
             kernels.extend(round_earth_vehicle_kernels(adaptors[prefix], *infos[prefix]))
+        kernels.append(earth_parameters_kernel(adaptors[prefix]))
     return tuple(kernels)
 
 

@@ -20,6 +20,8 @@ def random_inputs(kernel: Kernel, rng: random.Random) -> list[list[float]]:
         return daveml_point(kernel, rng)
     if kernel.name.endswith("_trim_steady"):
         return support.steady_trim_point(kernel, rng)
+    if kernel.name.endswith("_earth_parameters"):
+        return [support.earth_parameters_point(kernel, rng)]
     if kernel.name.startswith(("aircraft_", "f16_")) and kernel.name.endswith(
             ("_force_moment", "_force_moment_jacobian", "_wgs84_trim")):
         return support.round_earth_vehicle_point(kernel, rng)

@@ -243,3 +243,13 @@ def round_earth_vehicle_point(kernel, rng: random.Random) -> list[list[float]]:
     data = [*x[0:6], altitude, float(air.density), float(air.speed_of_sound)]
     motion = [*uniform(rng, [(-15, 15)] * 3), *uniform(rng, [(-1, 1)] * 3), *own]
     return [data, motion, u, p]
+
+
+def earth_parameters_point(kernel, rng: random.Random) -> list[float]:
+    """The p of a `<prefix>_earth_parameters` kernel: the kind's parameters."""
+    from flightgen_derive import f16
+    if kernel.name.startswith("nesc_f16_"):
+        return [rng.uniform(20.0, 40.0), 637.1595 * 14.593902937206362 * rng.uniform(0.9, 1.1)]
+    if kernel.name.startswith("f16_"):
+        return f16.BOOK.parameters(rng.uniform(0.25, 0.45))
+    return aircraft_parameters(rng)

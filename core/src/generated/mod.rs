@@ -10,6 +10,7 @@
 //! | [`aircraft_air_data`](mod@aircraft_air_data) | 223 | Aircraft air data, aerodynamic coefficients, thrust, alpha-dot and total body-axis force and moment. |
 //! | [`aircraft_dxdot_du`](mod@aircraft_dxdot_du) | 168 | Jacobian of the aircraft state derivative with respect to the controls. |
 //! | [`aircraft_dxdot_dx`](mod@aircraft_dxdot_dx) | 1161 | Jacobian of the aircraft state derivative with respect to the state. |
+//! | [`aircraft_earth_parameters`](mod@aircraft_earth_parameters) | 0 | The coefficient-form aircraft's mass and inertia for the round-Earth equations (earth_*_xdot's p). |
 //! | [`aircraft_force_moment`](mod@aircraft_force_moment) | 148 | coefficient-form aircraft: body-axis force and moment about the centre of mass over a round Earth, from the air data, the free air acceleration and the inertial rates (docs/conventions.md, "Round-Earth vehicles"). |
 //! | [`aircraft_force_moment_jacobian`](mod@aircraft_force_moment_jacobian) | 803 | Jacobians of the coefficient-form aircraft's round-Earth force and moment with respect to the air data, s and the controls. |
 //! | [`aircraft_fused`](mod@aircraft_fused) | 1278 | Aircraft state derivative and both Jacobians in one pass. |
@@ -43,6 +44,7 @@
 //! | [`f16_air_data`](mod@f16_air_data) | 55 | F-16 air data by the book's ADC (V, α, β, h, Mach, q̄), engine thrust and commanded power. |
 //! | [`f16_dxdot_du`](mod@f16_dxdot_du) | 273 | Jacobian of the F-16 state derivative with respect to the controls. |
 //! | [`f16_dxdot_dx`](mod@f16_dxdot_dx) | 988 | Jacobian of the F-16 state derivative with respect to the state. |
+//! | [`f16_earth_parameters`](mod@f16_earth_parameters) | 0 | The Stevens & Lewis F-16's mass and inertia for the round-Earth equations (earth_*_xdot's p). |
 //! | [`f16_force_moment`](mod@f16_force_moment) | 175 | Stevens & Lewis F-16: body-axis force and moment about the centre of mass and the rates of its own states over a round Earth, from the air data, the free air acceleration and the inertial rates (docs/conventions.md, "Round-Earth vehicles"). |
 //! | [`f16_force_moment_jacobian`](mod@f16_force_moment_jacobian) | 821 | Jacobians of the Stevens & Lewis F-16's round-Earth force and moment and the rates of its own states with respect to the air data, s and the controls. |
 //! | [`f16_fused`](mod@f16_fused) | 1144 | F-16 state derivative and both Jacobians in one pass. |
@@ -53,6 +55,7 @@
 //! | [`nesc_f16_aero_jacobian`](mod@nesc_f16_aero_jacobian) | 360 | Jacobian of the DAVE-ML model NESC F-16 aerodynamics (the NESC F-16 of check cases 11-16). |
 //! | [`nesc_f16_dxdot_du`](mod@nesc_f16_dxdot_du) | 343 | Jacobian of the NESC F-16 state derivative with respect to the controls. |
 //! | [`nesc_f16_dxdot_dx`](mod@nesc_f16_dxdot_dx) | 1174 | Jacobian of the NESC F-16 state derivative with respect to the state. |
+//! | [`nesc_f16_earth_parameters`](mod@nesc_f16_earth_parameters) | 0 | The NESC F-16's mass and inertia for the round-Earth equations (earth_*_xdot's p). |
 //! | [`nesc_f16_force_moment`](mod@nesc_f16_force_moment) | 197 | NESC F-16 body-axis force and moment about the centre of mass from air data (the round Earth's vehicle). |
 //! | [`nesc_f16_force_moment_jacobian`](mod@nesc_f16_force_moment_jacobian) | 942 | Jacobians of the NESC F-16's force and moment from air data with respect to the air data and the controls. |
 //! | [`nesc_f16_fused`](mod@nesc_f16_fused) | 1332 | NESC F-16 state derivative and both Jacobians in one pass. |
@@ -81,6 +84,7 @@
 pub mod aircraft_air_data;
 pub mod aircraft_dxdot_du;
 pub mod aircraft_dxdot_dx;
+pub mod aircraft_earth_parameters;
 pub mod aircraft_force_moment;
 pub mod aircraft_force_moment_jacobian;
 pub mod aircraft_fused;
@@ -114,6 +118,7 @@ pub mod earth_wgs84_xdot;
 pub mod f16_air_data;
 pub mod f16_dxdot_du;
 pub mod f16_dxdot_dx;
+pub mod f16_earth_parameters;
 pub mod f16_force_moment;
 pub mod f16_force_moment_jacobian;
 pub mod f16_fused;
@@ -124,6 +129,7 @@ pub mod nesc_f16_aero;
 pub mod nesc_f16_aero_jacobian;
 pub mod nesc_f16_dxdot_du;
 pub mod nesc_f16_dxdot_dx;
+pub mod nesc_f16_earth_parameters;
 pub mod nesc_f16_force_moment;
 pub mod nesc_f16_force_moment_jacobian;
 pub mod nesc_f16_fused;
@@ -152,6 +158,7 @@ pub mod table_thrust;
 pub use aircraft_air_data::aircraft_air_data;
 pub use aircraft_dxdot_du::aircraft_dxdot_du;
 pub use aircraft_dxdot_dx::aircraft_dxdot_dx;
+pub use aircraft_earth_parameters::aircraft_earth_parameters;
 pub use aircraft_force_moment::aircraft_force_moment;
 pub use aircraft_force_moment_jacobian::aircraft_force_moment_jacobian;
 pub use aircraft_fused::aircraft_fused;
@@ -185,6 +192,7 @@ pub use earth_wgs84_xdot::earth_wgs84_xdot;
 pub use f16_air_data::f16_air_data;
 pub use f16_dxdot_du::f16_dxdot_du;
 pub use f16_dxdot_dx::f16_dxdot_dx;
+pub use f16_earth_parameters::f16_earth_parameters;
 pub use f16_force_moment::f16_force_moment;
 pub use f16_force_moment_jacobian::f16_force_moment_jacobian;
 pub use f16_fused::f16_fused;
@@ -195,6 +203,7 @@ pub use nesc_f16_aero::nesc_f16_aero;
 pub use nesc_f16_aero_jacobian::nesc_f16_aero_jacobian;
 pub use nesc_f16_dxdot_du::nesc_f16_dxdot_du;
 pub use nesc_f16_dxdot_dx::nesc_f16_dxdot_dx;
+pub use nesc_f16_earth_parameters::nesc_f16_earth_parameters;
 pub use nesc_f16_force_moment::nesc_f16_force_moment;
 pub use nesc_f16_force_moment_jacobian::nesc_f16_force_moment_jacobian;
 pub use nesc_f16_fused::nesc_f16_fused;
@@ -284,7 +293,7 @@ pub struct KernelInfo {
     pub outputs: &'static [ArgumentInfo],
 }
 
-/// Every generated kernel (70), sorted by name: the registry that tests and tools
+/// Every generated kernel (73), sorted by name: the registry that tests and tools
 /// iterate instead of keeping lists of their own. Each argument's pattern and labels
 /// are its module's constants. [`for_each_kernel!`](crate::for_each_kernel) lists the
 /// same kernels in the same order, for code that calls them.
@@ -309,6 +318,11 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("dxdot_dx", 12, 12, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
+    ] } },
+    { use aircraft_earth_parameters as k; KernelInfo { name: "aircraft_earth_parameters", inputs: &[
+        argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("p_earth", 7, 1, &k::P_EARTH_COLIND, &k::P_EARTH_ROW, &k::P_EARTH_ROW_LABELS, &k::P_EARTH_ROW_UNITS, &[]),
     ] } },
     { use aircraft_force_moment as k; KernelInfo { name: "aircraft_force_moment", inputs: &[
         argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
@@ -538,6 +552,11 @@ pub const KERNELS: &[KernelInfo] = &[
     ], outputs: &[
         argument("dxdot_dx", 13, 13, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
     ] } },
+    { use f16_earth_parameters as k; KernelInfo { name: "f16_earth_parameters", inputs: &[
+        argument("p", 12, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("p_earth", 7, 1, &k::P_EARTH_COLIND, &k::P_EARTH_ROW, &k::P_EARTH_ROW_LABELS, &k::P_EARTH_ROW_UNITS, &[]),
+    ] } },
     { use f16_force_moment as k; KernelInfo { name: "f16_force_moment", inputs: &[
         argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("s", 7, 1, &k::S_COLIND, &k::S_ROW, &k::S_ROW_LABELS, &k::S_ROW_UNITS, &[]),
@@ -613,6 +632,11 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("p", 3, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("dxdot_dx", 12, 12, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
+    ] } },
+    { use nesc_f16_earth_parameters as k; KernelInfo { name: "nesc_f16_earth_parameters", inputs: &[
+        argument("p", 2, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("p_earth", 7, 1, &k::P_EARTH_COLIND, &k::P_EARTH_ROW, &k::P_EARTH_ROW_LABELS, &k::P_EARTH_ROW_UNITS, &[]),
     ] } },
     { use nesc_f16_force_moment as k; KernelInfo { name: "nesc_f16_force_moment", inputs: &[
         argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
@@ -785,6 +809,7 @@ macro_rules! for_each_kernel {
             aircraft_air_data, aircraft_air_data_batch, aircraft_air_data_batch_portable, (x, u, p), (y);
             aircraft_dxdot_du, aircraft_dxdot_du_batch, aircraft_dxdot_du_batch_portable, (x, u, p), (dxdot_du);
             aircraft_dxdot_dx, aircraft_dxdot_dx_batch, aircraft_dxdot_dx_batch_portable, (x, u, p), (dxdot_dx);
+            aircraft_earth_parameters, aircraft_earth_parameters_batch, aircraft_earth_parameters_batch_portable, (p), (p_earth);
             aircraft_force_moment, aircraft_force_moment_batch, aircraft_force_moment_batch_portable, (x, s, u, p), (y);
             aircraft_force_moment_jacobian, aircraft_force_moment_jacobian_batch, aircraft_force_moment_jacobian_batch_portable, (x, s, u, p), (dy_dx, dy_ds, dy_du);
             aircraft_fused, aircraft_fused_batch, aircraft_fused_batch_portable, (x, u, p), (xdot, dxdot_dx, dxdot_du);
@@ -818,6 +843,7 @@ macro_rules! for_each_kernel {
             f16_air_data, f16_air_data_batch, f16_air_data_batch_portable, (x, u, p), (y);
             f16_dxdot_du, f16_dxdot_du_batch, f16_dxdot_du_batch_portable, (x, u, p), (dxdot_du);
             f16_dxdot_dx, f16_dxdot_dx_batch, f16_dxdot_dx_batch_portable, (x, u, p), (dxdot_dx);
+            f16_earth_parameters, f16_earth_parameters_batch, f16_earth_parameters_batch_portable, (p), (p_earth);
             f16_force_moment, f16_force_moment_batch, f16_force_moment_batch_portable, (x, s, u, p), (y);
             f16_force_moment_jacobian, f16_force_moment_jacobian_batch, f16_force_moment_jacobian_batch_portable, (x, s, u, p), (dy_dx, dy_ds, dy_du);
             f16_fused, f16_fused_batch, f16_fused_batch_portable, (x, u, p), (xdot, dxdot_dx, dxdot_du);
@@ -828,6 +854,7 @@ macro_rules! for_each_kernel {
             nesc_f16_aero_jacobian, nesc_f16_aero_jacobian_batch, nesc_f16_aero_jacobian_batch_portable, (x), (dy_dx);
             nesc_f16_dxdot_du, nesc_f16_dxdot_du_batch, nesc_f16_dxdot_du_batch_portable, (x, u, p), (dxdot_du);
             nesc_f16_dxdot_dx, nesc_f16_dxdot_dx_batch, nesc_f16_dxdot_dx_batch_portable, (x, u, p), (dxdot_dx);
+            nesc_f16_earth_parameters, nesc_f16_earth_parameters_batch, nesc_f16_earth_parameters_batch_portable, (p), (p_earth);
             nesc_f16_force_moment, nesc_f16_force_moment_batch, nesc_f16_force_moment_batch_portable, (x, u, p), (y);
             nesc_f16_force_moment_jacobian, nesc_f16_force_moment_jacobian_batch, nesc_f16_force_moment_jacobian_batch_portable, (x, u, p), (dy_dx, dy_du);
             nesc_f16_fused, nesc_f16_fused_batch, nesc_f16_fused_batch_portable, (x, u, p), (xdot, dxdot_dx, dxdot_du);

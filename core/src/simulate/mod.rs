@@ -50,7 +50,9 @@ pub use earth::{
     EarthState, Environment, ForceMomentKernel, Wind, WingsLevelRequest, WingsLevelTrim,
     WingsLevelTrimError,
 };
-pub use earth::{solve_wings_level, WingsLevelEvaluation, WingsLevelNewton, WingsLevelSolution};
+pub use earth::{
+    solve_wings_level, VehicleTrim, WingsLevelEvaluation, WingsLevelNewton, WingsLevelSolution,
+};
 pub use inputs::{inputs_at, InputShape, InputSignal};
 pub use integrate::{Integrator, IntegratorStats};
 pub use scenario::{InitialState, Method, Scenario, Vehicle, MAX_SAMPLES, THETA_LIMIT_RAD};

@@ -215,3 +215,134 @@ pub(crate) fn atmosphere_mach(x: &[f64]) -> f64 {
     let speed = (x[s::U] * x[s::U] + x[s::V] * x[s::V] + x[s::W] * x[s::W]).sqrt();
     speed / crate::atmosphere::standard_atmosphere(-x[s::Z_D]).speed_of_sound_m_s
 }
+
+/// `impl RoundEarthVehicle for FileVehicle<$file>` from its round-Earth
+/// kernel modules: the force and moment `$force` (reading `air`, the air
+/// data alone, or `motion`, also s = the free air acceleration, the
+/// inertial rates and the own states), the wings-level trim `$trim` and the
+/// mass properties `$earth`. Each takes a leading slice of the vehicle's
+/// parameters (its `P_NNZ` first), as derive composes them.
+macro_rules! round_earth_vehicle {
+    ($file:ty, $force:ident, $trim:ident, $earth:ident, $reads:ident) => {
+        impl
+            crate::vehicle::RoundEarthVehicle<
+                { crate::generated::$trim::X_TRIM_NNZ },
+                { crate::generated::$force::U_NNZ },
+                { crate::generated::$trim::Z_NNZ },
+            > for crate::vehicle::FileVehicle<$file>
+        {
+            const UNKNOWN_NAMES: [&'static str; crate::generated::$trim::Z_NNZ] =
+                crate::generated::$trim::Z_ROW_LABELS;
+            const STATE_NAMES: [&'static str; crate::generated::$trim::X_TRIM_NNZ] =
+                crate::generated::$trim::X_TRIM_ROW_LABELS;
+            const CONTROL_NAMES: [&'static str; crate::generated::$force::U_NNZ] =
+                crate::generated::$force::U_ROW_LABELS;
+
+            fn vehicle_name(&self) -> &str {
+                crate::vehicle::VehicleFile::name(&self.file)
+            }
+            fn earth_parameters(&self) -> [f64; 7] {
+                use crate::generated::$earth as k;
+                let p = self.param_array().as_ref();
+                let mut out = [0.0; 7];
+                k::$earth(&core::array::from_fn(|i| p[i]), &mut out);
+                out
+            }
+            fn wings_level(
+                &self,
+                z: &nalgebra::SVector<f64, { crate::generated::$trim::Z_NNZ }>,
+                c: &[f64; 7],
+            ) -> crate::simulate::WingsLevelEvaluation<
+                { crate::generated::$trim::Z_NNZ },
+                { crate::generated::$trim::X_TRIM_NNZ },
+            > {
+                use crate::generated::$trim as k;
+                use crate::sparse::{scatter_ccs, Sparsity};
+                const DR: Sparsity = Sparsity::new(
+                    k::DR_DZ_NROW,
+                    k::DR_DZ_NCOL,
+                    &k::DR_DZ_COLIND,
+                    &k::DR_DZ_ROW,
+                );
+                let p = self.param_array().as_ref();
+                let (mut r, mut dr, mut x) =
+                    ([0.0; k::R_NNZ], [0.0; k::DR_DZ_NNZ], [0.0; k::X_TRIM_NNZ]);
+                k::$trim(
+                    &(*z).into(),
+                    c,
+                    &core::array::from_fn(|i| p[i]),
+                    &mut r,
+                    &mut dr,
+                    &mut x,
+                );
+                let mut jacobian = nalgebra::SMatrix::zeros();
+                scatter_ccs(&DR, &dr, &mut jacobian);
+                crate::simulate::WingsLevelEvaluation {
+                    r: r.into(),
+                    jacobian,
+                    state: x,
+                }
+            }
+            fn trim_controls(
+                &self,
+                z: &[f64; crate::generated::$trim::Z_NNZ],
+            ) -> [f64; crate::generated::$force::U_NNZ] {
+                use crate::generated::{$force as f, $trim as k};
+                const THROTTLE: usize =
+                    crate::layout::index_of(&f::U_ROW_LABELS, k::Z_ROW_LABELS[1]);
+                const ELEVATOR: usize =
+                    crate::layout::index_of(&f::U_ROW_LABELS, k::Z_ROW_LABELS[2]);
+                let mut u = [0.0; f::U_NNZ];
+                u[THROTTLE] = z[1];
+                u[ELEVATOR] = z[2];
+                u
+            }
+            fn trim_travel(&self) -> [(f64, f64); 2] {
+                let l = crate::vehicle::VehicleFile::limits(&self.file);
+                [
+                    (l.throttle_min, l.throttle_max),
+                    (l.elevator_min, l.elevator_max),
+                ]
+            }
+            fn force_moment(
+                &self,
+                air: &[f64; 9],
+                a0: &[f64; 3],
+                x: &[f64; crate::generated::$trim::X_TRIM_NNZ],
+                u: &[f64; crate::generated::$force::U_NNZ],
+                xdot: &mut [f64; crate::generated::$trim::X_TRIM_NNZ],
+            ) -> [f64; 6] {
+                use crate::generated::$force as k;
+                let p = self.param_array().as_ref();
+                let p: [f64; k::P_NNZ] = core::array::from_fn(|i| p[i]);
+                let mut y = [0.0; k::Y_NNZ];
+                crate::vehicle::kernels::round_earth_call!(
+                    $reads, $force, air, a0, x, u, &p, &mut y
+                );
+                for (rate, value) in xdot[13..].iter_mut().zip(&y[6..]) {
+                    *rate = *value;
+                }
+                [y[0], y[1], y[2], y[3], y[4], y[5]]
+            }
+        }
+    };
+}
+pub(crate) use round_earth_vehicle;
+
+/// One call of a force-and-moment kernel: with s = (a₀, the inertial
+/// rates x[10..13], the own states x[13..]) where it reads them (`motion`),
+/// the air data alone (`air`).
+macro_rules! round_earth_call {
+    (motion, $force:ident, $air:expr, $a0:expr, $x:expr, $u:expr, $p:expr, $y:expr) => {{
+        use crate::generated::$force as k;
+        let (a0, x) = ($a0, $x);
+        let s: [f64; k::S_NNZ] =
+            core::array::from_fn(|i| if i < 3 { a0[i] } else { x[10 + i - 3] });
+        k::$force($air, &s, $u, $p, $y);
+    }};
+    (air, $force:ident, $air:expr, $a0:expr, $x:expr, $u:expr, $p:expr, $y:expr) => {{
+        let _ = ($a0, $x);
+        crate::generated::$force::$force($air, $u, $p, $y);
+    }};
+}
+pub(crate) use round_earth_call;

@@ -22,6 +22,9 @@ use crate::derivatives::DerivativeTable;
 
 mod kernels;
 pub mod registry;
+mod round_earth;
+
+pub use round_earth::{RoundEarthVehicle, RoundEarthVisitor};
 
 pub use registry::{AnyVehicle, CoefficientVehicle, F16Vehicle, NescF16Vehicle, KINDS};
 

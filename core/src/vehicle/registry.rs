@@ -2,8 +2,10 @@
 //! The kinds of model file and the vehicle of each (derive/vehicles.toml):
 //! what [`Model::load`](super::Model::load) looks a file's `kind` up in.
 
-use super::kernels::{file_vehicle, vehicle_file};
-use super::{FileVehicle, Holds, Kind, Model, VehicleVisitor, VehicleVisitorMut};
+use super::kernels::{file_vehicle, round_earth_vehicle, vehicle_file};
+use super::{
+    FileVehicle, Holds, Kind, Model, RoundEarthVisitor, VehicleVisitor, VehicleVisitorMut,
+};
 use crate::aircraft::toml_file::TomlFile;
 use crate::aircraft::AircraftFileError;
 use crate::aircraft::{Aircraft, F16Aircraft, NescF16Aircraft};
@@ -23,11 +25,25 @@ pub const KINDS: &[Kind] = &[
 pub type CoefficientVehicle = FileVehicle<Aircraft>;
 vehicle_file!(Aircraft, aircraft_fused);
 file_vehicle!(Aircraft, aircraft_xdot, aircraft_fused, aircraft_trim_steady, air_data aircraft_air_data, ["de", "da", "dr", "dt"], batched_sweep crate::sweep::coefficient_sweep, no_trim_diagnosis crate::trim::diagnosis::explain_no_trim, straight_trim crate::trim::straight_start);
+round_earth_vehicle!(
+    Aircraft,
+    aircraft_force_moment,
+    aircraft_wgs84_trim,
+    aircraft_earth_parameters,
+    motion
+);
 
 /// `kind = "f16"`: the Stevens & Lewis F-16, on the `f16_*` kernels.
 pub type F16Vehicle = FileVehicle<F16Aircraft>;
 vehicle_file!(F16Aircraft, f16_fused);
 file_vehicle!(F16Aircraft, f16_xdot, f16_fused, f16_trim_steady, air_data f16_air_data, ["elevator", "aileron", "rudder", "throttle"]);
+round_earth_vehicle!(
+    F16Aircraft,
+    f16_force_moment,
+    f16_wgs84_trim,
+    f16_earth_parameters,
+    motion
+);
 
 /// `kind = "nesc-f16"`: the NESC F-16, a DAVE-ML model, on the `nesc_f16_*` kernels.
 pub type NescF16Vehicle = FileVehicle<NescF16Aircraft>;
@@ -39,6 +55,13 @@ file_vehicle!(
     nesc_f16_trim_steady,
     atmosphere,
     ["elevator", "aileron", "rudder", "throttle"]
+);
+round_earth_vehicle!(
+    NescF16Aircraft,
+    nesc_f16_force_moment,
+    nesc_f16_wgs84_trim,
+    nesc_f16_earth_parameters,
+    air
 );
 
 /// A vehicle of any kind, as loaded.
@@ -78,6 +101,15 @@ impl AnyVehicle {
             AnyVehicle::Coefficients(vehicle) => &vehicle.file,
             AnyVehicle::F16(vehicle) => &vehicle.file,
             AnyVehicle::NescF16(vehicle) => &vehicle.file,
+        }
+    }
+
+    /// Does `work` on the vehicle over a round Earth, with its round-Earth sizes.
+    pub fn visit_round_earth<W: RoundEarthVisitor>(&self, work: W) -> W::Output {
+        match self {
+            AnyVehicle::Coefficients(vehicle) => work.visit(vehicle.as_ref()),
+            AnyVehicle::F16(vehicle) => work.visit(vehicle.as_ref()),
+            AnyVehicle::NescF16(vehicle) => work.visit(vehicle.as_ref()),
         }
     }
 

@@ -30,6 +30,7 @@ mod run;
 mod section;
 mod trim;
 mod vehicle;
+mod vehicle_run;
 mod wind;
 
 pub use daveml::{daveml_model, daveml_models, DavemlAerodynamics, DavemlModel, ForceMomentKernel};
@@ -90,8 +91,30 @@ pub struct EarthSimulation {
     /// The vehicle's mass properties, the kernels' `p`.
     pub mass_properties: [f64; 7],
     /// The vehicle's aerodynamics (what the air did, for margins that scale
-    /// with it).
+    /// with it); [`Aerodynamics::None`] for a model file, whose own kernels
+    /// fly it.
     pub aerodynamics: Aerodynamics,
+    /// A model file's wings-level trim and its own states (`vehicle.aircraft`
+    /// runs only).
+    pub vehicle_trim: Option<VehicleTrim>,
+}
+
+/// The wings-level trim a model file's round-Earth run started from, and its
+/// own states (after the Earth's 13) at every sample.
+#[derive(Clone, Debug, PartialEq)]
+pub struct VehicleTrim {
+    /// The file's name of the vehicle.
+    pub vehicle: String,
+    /// Pitch angle θ with respect to NED, rad.
+    pub theta: f64,
+    /// Largest residual component left (m/s², rad/s², own rates).
+    pub residual: f64,
+    /// The controls held, by the kernels' labels.
+    pub controls: Vec<(&'static str, f64)>,
+    /// The own states' names (the F-16's `power`).
+    pub own_states: Vec<&'static str>,
+    /// The own states at each sample, in the samples' order.
+    pub own_samples: Vec<Vec<f64>>,
 }
 
 /// A scenario that cannot fly as asked: the field at fault, what is wrong,

@@ -3,9 +3,10 @@
 use serde::Deserialize;
 
 use crate::generated::{
-    earth_rotating_sphere_outputs, earth_rotating_sphere_xdot, earth_sphere_outputs,
-    earth_sphere_state_from_geodetic, earth_sphere_xdot, earth_wgs84_outputs,
-    earth_wgs84_state_from_geodetic, earth_wgs84_xdot,
+    earth_rotating_sphere_air_acceleration, earth_rotating_sphere_outputs,
+    earth_rotating_sphere_xdot, earth_sphere_air_acceleration, earth_sphere_outputs,
+    earth_sphere_state_from_geodetic, earth_sphere_xdot, earth_wgs84_air_acceleration,
+    earth_wgs84_outputs, earth_wgs84_state_from_geodetic, earth_wgs84_xdot,
 };
 
 /// `environment.earth`: the planet under the vehicle (docs/conventions.md,
@@ -37,6 +38,9 @@ pub(crate) struct Kernels {
     pub xdot: fn(&EarthState, &[f64; 6], &[f64; 7], &mut EarthState),
     pub outputs: fn(&EarthState, &[f64; 3], &mut EarthOutputs),
     pub state_from_geodetic: fn(&[f64; 12], &mut EarthState),
+    /// The free air acceleration a₀ in a steady wind (docs/conventions.md,
+    /// "Round-Earth vehicles").
+    pub air_acceleration: fn(&EarthState, &[f64; 3], &mut [f64; 3]),
 }
 
 impl Earth {
@@ -63,6 +67,7 @@ impl Earth {
                 xdot: earth_sphere_xdot,
                 outputs: earth_sphere_outputs,
                 state_from_geodetic: earth_sphere_state_from_geodetic,
+                air_acceleration: earth_sphere_air_acceleration,
             }),
             Earth::RotatingSphere => Some(Kernels {
                 xdot: earth_rotating_sphere_xdot,
@@ -70,11 +75,13 @@ impl Earth {
                 // Position, velocity and attitude of a geodetic point do not
                 // depend on the rotation.
                 state_from_geodetic: earth_sphere_state_from_geodetic,
+                air_acceleration: earth_rotating_sphere_air_acceleration,
             }),
             Earth::Wgs84 => Some(Kernels {
                 xdot: earth_wgs84_xdot,
                 outputs: earth_wgs84_outputs,
                 state_from_geodetic: earth_wgs84_state_from_geodetic,
+                air_acceleration: earth_wgs84_air_acceleration,
             }),
         }
     }

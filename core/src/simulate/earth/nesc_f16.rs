@@ -150,6 +150,8 @@ pub(crate) fn mismatch(
         })
     );
     let trims = matches!(initial, InitialState::WingsLevelTrim(_));
+    // A model file (`vehicle.aircraft`) trims by its own kernels (vehicle_run.rs).
+    let is_model = matches!(vehicle, Vehicle::Model { .. });
     if is_f16 && !trims {
         return Some((
             "initial",
@@ -157,17 +159,17 @@ pub(crate) fn mismatch(
             "give `[initial.wings_level_trim]` (lat, lon, h, v_n, v_e, v_d, psi)",
         ));
     }
-    if trims && !is_f16 {
+    if trims && !is_f16 && !is_model {
         return Some((
             START,
-            "the wings-level round-Earth trim is the NESC F-16's, and the vehicle is another",
-            "give `[vehicle.nesc_f16]` (source, cg_pct_mac, mass), or another start",
+            "the wings-level round-Earth trim is an aircraft's, and the vehicle is a body",
+            "give `[vehicle.nesc_f16]` or `[vehicle] aircraft = …`, or another start",
         ));
     }
     if trims && earth != Earth::Wgs84 {
         return Some((
             "environment.earth",
-            "the NESC F-16's trim is over WGS-84 only (the `nesc_f16_wgs84_trim` kernel)",
+            "the wings-level trim is over WGS-84 only (the `<kernels>_wgs84_trim` kernels)",
             "set `earth = \"wgs84\"` under [environment] (or drop --earth)",
         ));
     }

@@ -35,6 +35,9 @@ pub fn simulate_earth(
     let integrator = scenario
         .integrator(options.method.unwrap_or(scenario.method))
         .map_err(SimulationError::Scenario)?;
+    if let Some(flight) = super::vehicle_run::of(scenario, earth, kernels, integrator) {
+        return flight;
+    }
     let (parameters, aerodynamics) =
         super::initial::mass_and_air(scenario).map_err(|r| r.at_run(scenario))?;
     let (mut x, aerodynamics) =
@@ -67,11 +70,13 @@ pub fn simulate_earth(
         stats: stepper.stats,
         mass_properties: parameters,
         aerodynamics,
+        vehicle_trim: None,
     })
 }
 
-/// The error of a step that went non-finite or could not meet its tolerance.
-fn stopped(failure: StepFailure<13>) -> SimulationError {
+/// The error of a step that went non-finite or could not meet its tolerance
+/// (the state reported is the Earth's 13).
+pub(crate) fn stopped<const N: usize>(failure: StepFailure<N>) -> SimulationError {
     let (t, state, reason) = match failure {
         StepFailure::Refused { t, state, .. } => (t, state, StopReason::NonFinite),
         StepFailure::StepSizeUnderflow {
@@ -88,5 +93,6 @@ fn stopped(failure: StepFailure<13>) -> SimulationError {
             },
         ),
     };
+    let state = core::array::from_fn(|i| state[i]);
     SimulationError::EarthStopped { t, state, reason }
 }

@@ -381,6 +381,11 @@ pub(crate) fn check(scenario: &Scenario, file: &TomlFile<'_>) -> Result<(), Airc
         return Err(Refusal::new(field, problem, fix).in_file(file));
     }
     if environment.earth.is_round() {
+        if matches!(scenario.vehicle, Vehicle::Model { .. }) {
+            return super::vehicle_run::start(scenario, environment.earth)
+                .map(|_| ())
+                .map_err(|r| r.in_file(file));
+        }
         mass_and_air(scenario).map_err(|r| r.in_file(file))?;
         if !matches!(scenario.initial, InitialState::WingsLevelTrim(_)) {
             geodetic_start(scenario).map_err(|r| r.in_file(file))?;

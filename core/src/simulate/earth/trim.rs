@@ -233,8 +233,9 @@ where
     Err(WingsLevelTrimError::NoConvergence { best })
 }
 
-/// The NESC F-16's kernel as Newton sees it.
-const NESC_F16: WingsLevelNewton<3> = WingsLevelNewton {
+/// The NESC F-16's kernel as Newton sees it; its start and steps are every
+/// vehicle's for θ, throttle and elevator (`vehicle_run.rs`).
+pub(crate) const NESC_F16_START: WingsLevelNewton<3> = WingsLevelNewton {
     start: START,
     max_step: MAX_STEP,
     travel: TRAVEL,
@@ -265,7 +266,7 @@ pub fn trim_wings_level(
     if !c.iter().chain(&p).all(|v| v.is_finite()) {
         return Err(WingsLevelTrimError::NonFinite);
     }
-    let solved = solve_wings_level(&NESC_F16, |z| evaluate(z, &c, &p))?;
+    let solved = solve_wings_level(&NESC_F16_START, |z| evaluate(z, &c, &p))?;
     Ok(WingsLevelTrim {
         theta: solved.z[0],
         controls: [solved.z[1], solved.z[2], 0.0, 0.0],

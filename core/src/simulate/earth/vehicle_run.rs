@@ -1,0 +1,195 @@
+//! Any vehicle kind over a round Earth (`[vehicle] aircraft = …` with a
+//! round `environment.earth`): trimmed wings level over WGS-84 in the run
+//! (`<prefix>_wgs84_trim`, [`super::trim::solve_wings_level`]), its
+//! controls held there, and flown on the Earth's kernels with the force,
+//! moment and own-state rates of `<prefix>_force_moment` (docs/conventions.md,
+//! "Round-Earth vehicles"). Reached through the registry
+//! ([`AnyVehicle::visit_round_earth`](crate::vehicle::AnyVehicle::visit_round_earth)),
+//! so it names no kind.
+
+use nalgebra::{Const, DimMin};
+
+use super::model::{earth_output as y, EarthState, Kernels};
+use super::run::{outputs_in_wind, stopped};
+use super::trim::{solve_wings_level, WingsLevelNewton, WingsLevelRequest, WingsLevelTrimError};
+use super::vehicle::Aerodynamics;
+use super::{Earth, EarthSample, EarthSimulation, Refusal, VehicleTrim};
+use crate::simulate::integrate::Stepper;
+use crate::simulate::{segment_ends, InitialState, Integrator, Scenario, SimulationError, Vehicle};
+use crate::vehicle::{RoundEarthVehicle, RoundEarthVisitor};
+
+/// The outputs a force-and-moment kernel reads, in the order of its `x`
+/// (u_a, v_a, w_a, ω_BE, h, ρ, a).
+const AIR: [usize; 9] = [
+    y::U_A,
+    y::U_A + 1,
+    y::U_A + 2,
+    y::P_E,
+    y::P_E + 1,
+    y::P_E + 2,
+    y::H,
+    y::DENSITY,
+    y::SPEED_OF_SOUND,
+];
+
+/// [`fly`] as a visitor of the scenario's vehicle.
+pub(crate) struct FlyOverEarth<'a> {
+    pub scenario: &'a Scenario,
+    pub earth: Earth,
+    pub kernels: Kernels,
+    pub integrator: Integrator,
+    pub request: WingsLevelRequest,
+}
+
+impl RoundEarthVisitor for FlyOverEarth<'_> {
+    type Output = Result<EarthSimulation, SimulationError>;
+    fn visit<V: RoundEarthVehicle<NS, NU, NZ>, const NS: usize, const NU: usize, const NZ: usize>(
+        self,
+        vehicle: &V,
+    ) -> Self::Output
+    where
+        Const<NZ>: DimMin<Const<NZ>, Output = Const<NZ>>,
+    {
+        fly(&self, vehicle)
+    }
+}
+
+/// Newton's start and steps for any vehicle: the NESC F-16's for θ,
+/// throttle and elevator ([`super::trim`]), the own states from zero with
+/// unlimited steps (their rates are the engine's lag, linear in them).
+fn newton<V: RoundEarthVehicle<NS, NU, NZ>, const NS: usize, const NU: usize, const NZ: usize>(
+    vehicle: &V,
+) -> WingsLevelNewton<NZ> {
+    let base = super::trim::NESC_F16_START;
+    WingsLevelNewton {
+        start: core::array::from_fn(|i| if i < 3 { base.start[i] } else { 0.0 }),
+        max_step: core::array::from_fn(|i| {
+            if i < 3 {
+                base.max_step[i]
+            } else {
+                f64::INFINITY
+            }
+        }),
+        travel: vehicle.trim_travel(),
+        names: V::UNKNOWN_NAMES,
+    }
+}
+
+/// Trims `vehicle` wings level at `request` over WGS-84 and flies it.
+fn fly<V: RoundEarthVehicle<NS, NU, NZ>, const NS: usize, const NU: usize, const NZ: usize>(
+    run: &FlyOverEarth<'_>,
+    vehicle: &V,
+) -> Result<EarthSimulation, SimulationError>
+where
+    Const<NZ>: DimMin<Const<NZ>, Output = Const<NZ>>,
+{
+    let c = run.request.condition();
+    if !c.iter().all(|v| v.is_finite()) {
+        return Err(SimulationError::WingsLevelTrim(
+            WingsLevelTrimError::NonFinite,
+        ));
+    }
+    let trim = solve_wings_level(&newton(vehicle), |z| vehicle.wings_level(z, &c))
+        .map_err(SimulationError::WingsLevelTrim)?;
+    let controls = vehicle.trim_controls(&trim.z);
+    let p_earth = vehicle.earth_parameters();
+    let (kernels, wind) = (run.kernels, run.scenario.environment.wind);
+    let earth_part = |x: &[f64; NS]| -> EarthState { core::array::from_fn(|i| x[i]) };
+    let mut rhs = |x: &[f64; NS], xdot: &mut [f64; NS]| {
+        let x13 = earth_part(x);
+        let outputs = outputs_in_wind(&kernels, &wind, &x13);
+        let mut a0 = [0.0; 3];
+        (kernels.air_acceleration)(&x13, &wind.at(outputs[y::H]), &mut a0);
+        let fm = vehicle.force_moment(&AIR.map(|i| outputs[i]), &a0, x, &controls, xdot);
+        let mut earth_rate = [0.0; 13];
+        (kernels.xdot)(&x13, &fm, &p_earth, &mut earth_rate);
+        xdot[..13].copy_from_slice(&earth_rate);
+    };
+    let mut accept = |x: &[f64; NS]| x.iter().all(|v| v.is_finite());
+    let (ends, _) = segment_ends(run.scenario);
+    let mut stepper = Stepper::new(run.integrator);
+    let mut x = trim.state;
+    let mut samples = Vec::with_capacity(ends.len());
+    let mut own = Vec::with_capacity(ends.len());
+    let mut sample = |t: f64, x: &[f64; NS]| {
+        let state = earth_part(x);
+        let outputs = outputs_in_wind(&kernels, &wind, &state);
+        samples.push(EarthSample { t, state, outputs });
+        own.push(x[13..].to_vec());
+    };
+    sample(0.0, &x);
+    for pair in ends.windows(2) {
+        stepper
+            .segment(&mut rhs, &mut accept, pair[0], pair[1], &mut x)
+            .map_err(stopped)?;
+        sample(pair[1], &x);
+    }
+    Ok(EarthSimulation {
+        earth: run.earth,
+        samples,
+        integrator: run.integrator,
+        stats: stepper.stats,
+        mass_properties: p_earth,
+        aerodynamics: Aerodynamics::None,
+        vehicle_trim: Some(VehicleTrim {
+            vehicle: vehicle.vehicle_name().to_owned(),
+            theta: trim.z[0],
+            residual: trim.residual,
+            controls: V::CONTROL_NAMES.iter().copied().zip(controls).collect(),
+            own_states: V::STATE_NAMES[13..].to_vec(),
+            own_samples: own,
+        }),
+    })
+}
+
+/// The run of a scenario whose vehicle is a model file (`vehicle.aircraft`)
+/// over a round Earth; `None` for the other vehicles (the bodies of
+/// [`super::run`]).
+pub(crate) fn of(
+    scenario: &Scenario,
+    earth: Earth,
+    kernels: Kernels,
+    integrator: Integrator,
+) -> Option<Result<EarthSimulation, SimulationError>> {
+    let Vehicle::Model { vehicle, .. } = &scenario.vehicle else {
+        return None;
+    };
+    let flight = start(scenario, earth)
+        .map_err(|r| r.at_run(scenario))
+        .and_then(|request| {
+            vehicle.visit_round_earth(FlyOverEarth {
+                scenario,
+                earth,
+                kernels,
+                integrator,
+                request,
+            })
+        });
+    Some(flight)
+}
+
+/// The condition a model file's round-Earth run trims at: its
+/// `initial.wings_level_trim`, over WGS-84 (the trim kernels' Earth), with
+/// no `[[input]]` (the controls hold the trim's); else why not.
+pub(crate) fn start(scenario: &Scenario, earth: Earth) -> Result<WingsLevelRequest, Refusal> {
+    if !scenario.inputs.is_empty() {
+        return Err(Refusal::new(
+            "input",
+            "a round-Earth run holds the controls of its trim and takes no [[input]] entries",
+            "remove the [[input]] entries, or fly over the flat Earth",
+        ));
+    }
+    match scenario.initial {
+        InitialState::WingsLevelTrim(request) if earth == Earth::Wgs84 => Ok(request),
+        InitialState::WingsLevelTrim(_) => Err(Refusal::new(
+            "environment.earth",
+            "the wings-level trim is over WGS-84 only (the `<kernels>_wgs84_trim` kernels)",
+            "set `earth = \"wgs84\"` under [environment] (or drop --earth)",
+        )),
+        _ => Err(Refusal::new(
+            "initial",
+            "an aircraft file flies over a round Earth from its wings-level trim, computed in the run",
+            "give `[initial.wings_level_trim]` (lat, lon, h, v_n, v_e, v_d, psi), or fly over the flat Earth",
+        )),
+    }
+}
