@@ -29,15 +29,20 @@ pub fn simulation(scenario: &Scenario, options: &Options) -> Result<EarthSimulat
 /// The SI CSV of a round-Earth run: t, the 13 states, the 24 outputs,
 /// named by the generated kernels' labels.
 fn si_csv(run: &EarthSimulation) -> String {
+    let own = run.vehicle_trim.as_ref();
+    let own_names = own.map_or(&[][..], |t| &t.own_states[..]);
     let header: Vec<&str> = std::iter::once("t")
         .chain(X_ROW_LABELS)
+        .chain(own_names.iter().copied())
         .chain(Y_ROW_LABELS)
         .collect();
     let mut text = header.join(",");
     text.push('\n');
-    for sample in &run.samples {
+    for (k, sample) in run.samples.iter().enumerate() {
+        let own_values = own.map_or(&[][..], |t| &t.own_samples[k][..]);
         let row: Vec<String> = std::iter::once(sample.t)
             .chain(sample.state)
+            .chain(own_values.iter().copied())
             .chain(sample.outputs)
             .map(number)
             .collect();
@@ -66,6 +71,21 @@ fn trim_of(run: &EarthSimulation) -> Option<(f64, [f64; 4])> {
 }
 
 fn trim_json(run: &EarthSimulation) -> Value {
+    if let Some(trim) = &run.vehicle_trim {
+        let controls: Map<String, Value> = trim
+            .controls
+            .iter()
+            .map(|(n, v)| (n.to_string(), json!(v)))
+            .collect();
+        let own: Map<String, Value> = trim
+            .own_states
+            .iter()
+            .zip(&trim.own_samples[0])
+            .map(|(n, v)| (n.to_string(), json!(v)))
+            .collect();
+        return json!({ "vehicle": trim.vehicle, "theta_rad": trim.theta, "controls": controls,
+                       "own_states": own, "residual": trim.residual });
+    }
     trim_of(run).map_or(
         Value::Null,
         |(theta, controls)| json!({ "theta_rad": theta, "controls": named_controls(&controls) }),
@@ -144,6 +164,27 @@ pub fn run(args: &SimulateArgs, scenario: &Scenario, options: &Options) -> Resul
             significant(theta.to_degrees()),
             significant(throttle),
             significant(elevator.to_degrees())
+        );
+    }
+    if let Some(trim) = &run.vehicle_trim {
+        let held: Vec<String> = trim
+            .controls
+            .iter()
+            .map(|(n, v)| format!("{n} {}", significant(*v)))
+            .collect();
+        let own: Vec<String> = trim
+            .own_states
+            .iter()
+            .zip(&trim.own_samples[0])
+            .map(|(n, v)| format!(", {n} {}", significant(*v)))
+            .collect();
+        let _ = writeln!(
+            text,
+            "  trim                 {}: θ {}°{} (wings level over WGS-84; controls held: {})",
+            trim.vehicle,
+            significant(trim.theta.to_degrees()),
+            own.concat(),
+            held.join(", ")
         );
     }
     let _ = writeln!(text, "  final outputs at t = {} s:", significant(last.t));

@@ -54,7 +54,8 @@ const COMMANDS: [(&str, &[&str]); 13] = [
 /// (docs/cli.md states each): `None` where the vehicle takes it.
 fn vehicle_refusal(kind: &Kind, column: &str) -> Option<&'static str> {
     match column {
-        "simulate, WGS-84" => Some("aircraft files fly over the flat Earth only"),
+        // The scenario starts from the flat trim; a round Earth needs a place.
+        "simulate, WGS-84" => Some("from its wings-level trim, computed in the run"),
         "montecarlo" if kind.name != "coefficients" => Some("montecarlo flies its runs in lanes"),
         _ => None,
     }

@@ -124,6 +124,11 @@ impl NescF16Reference {
     }
 }
 
+/// F16_inertia.dml's Ix, Iy, Iz, Ixz in kg·m² (Ixy = Iyz = 0).
+pub fn inertia_kg_m2() -> [f64; 4] {
+    INERTIA_SLUG_FT2.map(|i| i * SLUG_FT2_KG_M2)
+}
+
 /// F16_inertia.dml's mass in kg.
 pub fn mass_kg() -> f64 {
     MASS_SLUG * SLUG_KG

@@ -289,6 +289,53 @@ macro_rules! table_kernels {
     (@call $k:ident $kernel:ident $x:ident $out:ident) => { $k::$kernel($x, &mut $out) };
 }
 
+/// The mass-property kernels take only `p` and write `p_earth`.
+macro_rules! earth_parameter_kernels {
+    ($t:ty, $n:expr, $($kernel:ident),+) => {{
+        let mut total = 0;
+        $(
+            {
+                use g::$kernel as k;
+                let ps: Vec<[$t; k::P_NNZ]> = (0..$n).map(|i| input(i, 2)).collect();
+                let mut out = [<$t>::default(); k::P_EARTH_NNZ];
+                let mut checksum: $t = 0.0;
+                let n = allocations_during(|| {
+                    for p in &ps {
+                        k::$kernel(p, &mut out);
+                        checksum += out[0];
+                    }
+                });
+                std::hint::black_box(checksum);
+                assert_eq!(n, 0, "{} ({}) allocated {n} times", stringify!($kernel), stringify!($t));
+                total += n;
+            }
+        )+
+        total
+    }};
+}
+
+#[test]
+fn earth_parameter_kernels_are_allocation_free() {
+    for total in [
+        earth_parameter_kernels!(
+            f64,
+            2_000,
+            aircraft_earth_parameters,
+            f16_earth_parameters,
+            nesc_f16_earth_parameters
+        ),
+        earth_parameter_kernels!(
+            f32,
+            2_000,
+            aircraft_earth_parameters,
+            f16_earth_parameters,
+            nesc_f16_earth_parameters
+        ),
+    ] {
+        assert_eq!(total, 0);
+    }
+}
+
 #[test]
 fn table_kernels_are_allocation_free() {
     assert_eq!(table_kernels!(f64, 2_000), 0);
@@ -369,6 +416,7 @@ const COVERED: &[&str] = &[
     "aircraft_air_data",
     "aircraft_dxdot_du",
     "aircraft_dxdot_dx",
+    "aircraft_earth_parameters",
     "aircraft_force_moment",
     "aircraft_force_moment_jacobian",
     "aircraft_fused",
@@ -393,6 +441,7 @@ const COVERED: &[&str] = &[
     "f16_air_data",
     "f16_dxdot_du",
     "f16_dxdot_dx",
+    "f16_earth_parameters",
     "f16_force_moment",
     "f16_force_moment_jacobian",
     "f16_fused",
@@ -401,6 +450,7 @@ const COVERED: &[&str] = &[
     "f16_xdot",
     "nesc_f16_dxdot_du",
     "nesc_f16_dxdot_dx",
+    "nesc_f16_earth_parameters",
     "nesc_f16_force_moment",
     "nesc_f16_force_moment_jacobian",
     "nesc_f16_fused",

@@ -698,3 +698,35 @@ mod wgs84_trim {
         }
     }
 }
+
+/// `<prefix>_earth_parameters`: the Earth's (m, Ix, Iy, Iz, Ixy, Iyz, Ixz)
+/// from each kind's parameters: the 747's and the F-16's own entries (the
+/// conventions' order m, g, Ix, Iy, Iz, Ixz), the NESC F-16's mass given
+/// and F16_inertia.dml's inertia. Exact: they are copies.
+#[test]
+fn earth_parameters_are_each_kinds_mass_and_inertia() {
+    use flightgen::generated::{
+        aircraft_earth_parameters, f16_earth_parameters, nesc_f16_earth_parameters,
+    };
+    let mut rng = fastrand::Rng::with_seed(0xEA27);
+    for _ in 0..100 {
+        let p = perturbed_aircraft(&mut rng, &b747());
+        let mut out = [0.0; 7];
+        aircraft_earth_parameters::aircraft_earth_parameters(&p, &mut out);
+        assert_eq!(out, [p[0], p[2], p[3], p[4], 0.0, 0.0, p[5]]);
+        let p = kernel_parameters(0.25 + 0.2 * rng.f64());
+        f16_earth_parameters::f16_earth_parameters(&p, &mut out);
+        assert_eq!(out, [p[0], p[2], p[3], p[4], 0.0, 0.0, p[5]]);
+    }
+    let mass = flightgen_tests::nesc_f16_reference::mass_kg();
+    let mut out = [0.0; 7];
+    nesc_f16_earth_parameters::nesc_f16_earth_parameters(&[25.0, mass], &mut out);
+    let [ix, iy, iz, ixz] = flightgen_tests::nesc_f16_reference::inertia_kg_m2();
+    assert_close(
+        "NESC F-16 mass properties",
+        &out,
+        &[mass, ix, iy, iz, 0.0, 0.0, ixz],
+        VALUE_TOLERANCE,
+        |i| format!("[{}]", nesc_f16_earth_parameters::P_EARTH_ROW_LABELS[i]),
+    );
+}

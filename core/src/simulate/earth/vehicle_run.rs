@@ -180,12 +180,12 @@ pub(crate) fn start(scenario: &Scenario, earth: Earth) -> Result<WingsLevelReque
         ));
     }
     match scenario.initial {
-        InitialState::WingsLevelTrim(request) if earth == Earth::Wgs84 => Ok(request),
-        InitialState::WingsLevelTrim(_) => Err(Refusal::new(
+        InitialState::WingsLevelTrim(_) if earth != Earth::Wgs84 => Err(Refusal::new(
             "environment.earth",
             "the wings-level trim is over WGS-84 only (the `<kernels>_wgs84_trim` kernels)",
             "set `earth = \"wgs84\"` under [environment] (or drop --earth)",
         )),
+        InitialState::WingsLevelTrim(request) => Ok(request),
         _ => Err(Refusal::new(
             "initial",
             "an aircraft file flies over a round Earth from its wings-level trim, computed in the run",
