@@ -114,6 +114,14 @@ const RANGES: &[(&str, &str, f64, f64)] = &[
     ("r", "rad/s", -1.0, 1.0),
     ("density", "kg/m³", 0.3, 1.3),
     ("speed_of_sound", "m/s", 290.0, 340.0),
+    // The round-Earth force and moment's s (earth_vehicle.py): a free air
+    // acceleration of about g, inertial rates.
+    ("a_u", "m/s²", -15.0, 15.0),
+    ("a_v", "m/s²", -15.0, 15.0),
+    ("a_w", "m/s²", -15.0, 15.0),
+    ("p_i", "rad/s", -1.0, 1.0),
+    ("q_i", "rad/s", -1.0, 1.0),
+    ("r_i", "rad/s", -1.0, 1.0),
     ("CD", "–", 0.2, 2.0),
     ("CLP_DAMPING", "1/rad", -1.0, 1.0),
     ("CMQ_DAMPING", "1/rad", -1.0, 1.0),
