@@ -53,6 +53,9 @@ pub struct Kind {
     pub holds: Holds,
     /// For a body or a scenario: what runs it, in words.
     pub takes: &'static str,
+    /// The Rust type whose `load` reads such a file alone (`Aircraft`);
+    /// empty for a kind the analysis does not load.
+    pub reader: &'static str,
 }
 
 impl Kind {
@@ -298,6 +301,15 @@ pub trait Vehicle<const NX: usize, const NU: usize>: Sync {
     /// Index of the control playing `role`.
     fn control(role: ControlRole) -> usize {
         Self::ROLE_INDEX[role as usize]
+    }
+
+    /// The name control `i` goes by in messages and reports: the role it
+    /// plays (one name per role for every vehicle), else its own label.
+    fn control_name(i: usize) -> &'static str {
+        ControlRole::ALL
+            .into_iter()
+            .find(|&role| Self::control(role) == i)
+            .map_or(Self::CONTROL_NAMES[i], ControlRole::name)
     }
 
     /// Position limits of each control, in array order.
