@@ -22,7 +22,7 @@ fn repo_root() -> PathBuf {
 
 /// Each subcommand and option set of the matrix: its column name and words
 /// (`SCENARIO` is a scenario flying the file from a trim).
-const COMMANDS: [(&str, &[&str]); 13] = [
+const COMMANDS: [(&str, &[&str]); 14] = [
     ("trim", &["trim"]),
     ("trim, climb", &["trim", "--gamma", "1"]),
     ("trim, turn", &["trim", "--turn-rate", "1"]),
@@ -44,9 +44,10 @@ const COMMANDS: [(&str, &[&str]); 13] = [
     ("simulate", &["simulate", "SCENARIO"]),
     ("simulate --linear", &["simulate", "SCENARIO", "--linear"]),
     (
-        "simulate, WGS-84",
+        "--earth wgs84, flat start",
         &["simulate", "SCENARIO", "--earth", "wgs84"],
     ),
+    ("simulate, WGS-84", &["simulate", "WGS84_SCENARIO"]),
     ("montecarlo", &["montecarlo", "SCENARIO", "--runs", "4"]),
 ];
 
@@ -56,7 +57,8 @@ const COMMANDS: [(&str, &[&str]); 13] = [
 /// a command that one kind does not take.
 fn vehicle_refusal(_kind: &Kind, column: &str) -> Option<&'static str> {
     match column {
-        "simulate, WGS-84" => Some("aircraft files fly over the flat Earth only"),
+        // The scenario starts from the flat trim; a round Earth needs a place.
+        "--earth wgs84, flat start" => Some("from its wings-level trim, computed in the run"),
         _ => None,
     }
 }
@@ -94,16 +96,29 @@ fn shipped_files() -> Vec<(String, &'static Kind)> {
 }
 
 /// A scenario flying `file` for 5 s from its trim at its own condition,
-/// written under target/ (`SCENARIO` in [`COMMANDS`]).
-fn scenario(file: &str) -> String {
+/// written under target/: on the flat Earth (`SCENARIO` in [`COMMANDS`]),
+/// or over WGS-84 from its wings-level trim flying north at the file's
+/// speed and altitude (`WGS84_SCENARIO`).
+fn scenario(file: &str, wgs84: Option<(f64, f64)>) -> String {
     let dir = repo_root().join("target/capabilities");
     std::fs::create_dir_all(&dir).unwrap();
     let name = file.replace('/', "_");
-    let path = dir.join(name);
+    let path = dir.join(if wgs84.is_some() {
+        format!("wgs84-{name}")
+    } else {
+        name
+    });
+    let (environment, start) = match wgs84 {
+        Some((speed, altitude)) => (
+            "[environment]\nearth = \"wgs84\"\n\n".to_owned(),
+            format!("[initial.wings_level_trim]\nlat = 0.6\nlon = -1.3\nh = {altitude}\nv_n = {speed}\nv_e = 0.0\nv_d = 0.0\npsi = 0.0\n"),
+        ),
+        None => (String::new(), "[initial]\ntrim = {}\n".to_owned()),
+    };
     let text = format!(
         "kind = \"scenario\"\nname = \"capability matrix: {file}\"\nsource = \"cli/tests/capabilities.rs\"\n\
-         duration = 5.0\noutput_interval = 0.5\n\n[vehicle]\naircraft = \"{}\"\n\n\
-         [initial]\ntrim = {{}}\n\n[integrator]\nmethod = \"rk4\"\nstep = 0.01\n",
+         duration = 5.0\noutput_interval = 0.5\n\n{environment}[vehicle]\naircraft = \"{}\"\n\n\
+         {start}\n[integrator]\nmethod = \"rk4\"\nstep = 0.01\n",
         repo_root().join(file).display()
     );
     std::fs::write(&path, text).unwrap();
@@ -114,12 +129,14 @@ fn scenario(file: &str) -> String {
 /// condition (its speed and altitude, from `trim --json`).
 fn words(file: &str, command: &[&str], condition: Option<(f64, f64)>) -> Vec<String> {
     let subject = if command.contains(&"SCENARIO") {
-        scenario(file)
+        scenario(file, None)
+    } else if command.contains(&"WGS84_SCENARIO") {
+        scenario(file, Some(condition.unwrap_or((100.0, 1000.0))))
     } else {
         file.to_owned()
     };
     let mut words: Vec<String> = vec![command[0].to_owned(), subject];
-    for word in command[1..].iter().filter(|w| **w != "SCENARIO") {
+    for word in command[1..].iter().filter(|w| !w.ends_with("SCENARIO")) {
         words.push(match (*word, condition) {
             ("+0:+0:1", Some((v, _))) if words.last().unwrap() == "--speed" => {
                 format!("{v}:{}:2", v + 10.0)
