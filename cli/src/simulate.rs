@@ -222,70 +222,96 @@ fn outputs(
     if let Some(path) = &args.plot {
         write_png_atomically(path, |temporary| plot(temporary, scenario, simulation))?;
     }
-    if csv_to_stdout {
-        return Ok(csv(simulation, stopped.is_some()));
-    }
+    Ok(match (csv_to_stdout, args.json) {
+        (true, _) => csv(simulation, stopped.is_some()),
+        (false, true) => format!("{:#}\n", summary_json(args, scenario, simulation, stopped)),
+        (false, false) => summary_text(args, scenario, simulation, stopped),
+    })
+}
+
+/// The JSON summary of a run (docs/cli.md, "JSON summary").
+fn summary_json(
+    args: &SimulateArgs,
+    scenario: &Scenario,
+    simulation: &Simulation,
+    stopped: Option<&str>,
+) -> Value {
     let last = simulation.samples.last().expect("at least two samples");
-    if args.json {
-        let vehicle = match &scenario.vehicle {
-            Vehicle::Model { vehicle, .. } => vehicle.kind().name,
-            Vehicle::RigidBody(_) => "rigid_body",
-            Vehicle::Body(_) => "body",
-        };
-        let mut summary = json!({
-            "scenario": scenario.name,
-            "file": scenario.file,
-            "vehicle": vehicle,
-            "integrator": integrator_json(&simulation.integrator),
-            "steps": simulation.stats.steps,
-            "rejected_steps": simulation.stats.rejected,
-            "evaluations": simulation.stats.evaluations,
-            "samples": simulation.samples.len(),
-            "duration_s": scenario.duration,
-            "final": {"t": last.t, "state": state_json(&last.state)},
-            "csv": args.csv.as_ref().map(|p| p.display().to_string()),
-            "plot": args.plot.as_ref().map(|p| p.display().to_string()),
-            "stopped": stopped,
-        });
-        if let Some(air) = last.air_data {
-            summary["final"]["air_data"] =
-                json!({"V": air[0], "alpha": air[1], "beta": air[2], "h": air[3]});
-        }
-        if let Some(linear) = last.linear {
-            summary["final"]["linear_state"] = state_json(&linear);
-        }
-        summary["saturations"] = simulation
-            .saturations
-            .iter()
-            .map(|s| {
-                json!({
-                    "control": s.control, "limit_kind": s.kind.name(), "first_time_s": s.first_time,
-                    "duration_s": s.duration, "worst_command": s.worst_command, "limit": s.limit,
-                })
-            })
-            .collect();
-        if let Some(trim) = &simulation.start {
-            let mut fields = json!({
-                "speed_m_s": trim.request.speed, "altitude_m": trim.request.altitude,
-                "gamma_rad": trim.request.gamma, "turn_rate_rad_s": trim.request.turn_rate,
-                "pitch_rate_rad_s": trim.request.pitch_rate, "alpha_rad": trim.alpha,
-                "beta_rad": trim.beta, "theta_rad": trim.theta(),
-            });
-            let roles = flightgen::vehicle::ControlRole::ALL;
-            for (role, index) in roles
-                .iter()
-                .zip(simulation.role_controls.unwrap_or_default())
-            {
-                let key = match simulation.control_units[index] {
-                    "rad" => format!("{}_rad", role.name()),
-                    _ => role.name().to_owned(),
-                };
-                fields[key] = json!(trim.controls[index]);
-            }
-            summary["trim"] = fields;
-        }
-        return Ok(format!("{summary:#}\n"));
+    let vehicle = match &scenario.vehicle {
+        Vehicle::Model { vehicle, .. } => vehicle.kind().name,
+        Vehicle::RigidBody(_) => "rigid_body",
+        Vehicle::Body(_) => "body",
+    };
+    let mut summary = json!({
+        "scenario": scenario.name,
+        "file": scenario.file,
+        "vehicle": vehicle,
+        "integrator": integrator_json(&simulation.integrator),
+        "steps": simulation.stats.steps,
+        "rejected_steps": simulation.stats.rejected,
+        "evaluations": simulation.stats.evaluations,
+        "samples": simulation.samples.len(),
+        "duration_s": scenario.duration,
+        "final": {"t": last.t, "state": state_json(&last.state)},
+        "csv": args.csv.as_ref().map(|p| p.display().to_string()),
+        "plot": args.plot.as_ref().map(|p| p.display().to_string()),
+        "stopped": stopped,
+    });
+    if let Some(air) = last.air_data {
+        summary["final"]["air_data"] =
+            json!({"V": air[0], "alpha": air[1], "beta": air[2], "h": air[3]});
     }
+    if let Some(linear) = last.linear {
+        summary["final"]["linear_state"] = state_json(&linear);
+    }
+    summary["saturations"] = simulation
+        .saturations
+        .iter()
+        .map(|s| {
+            json!({
+                "control": s.control, "limit_kind": s.kind.name(), "first_time_s": s.first_time,
+                "duration_s": s.duration, "worst_command": s.worst_command, "limit": s.limit,
+            })
+        })
+        .collect();
+    if let Some(trim) = &simulation.start {
+        summary["trim"] = start_json(trim, simulation);
+    }
+    summary
+}
+
+/// The trim a run started from, as JSON: the condition, α, β, θ and each
+/// control keyed by its role and unit.
+fn start_json(trim: &flightgen::simulate::StartTrim, simulation: &Simulation) -> Value {
+    let mut fields = json!({
+        "speed_m_s": trim.request.speed, "altitude_m": trim.request.altitude,
+        "gamma_rad": trim.request.gamma, "turn_rate_rad_s": trim.request.turn_rate,
+        "pitch_rate_rad_s": trim.request.pitch_rate, "alpha_rad": trim.alpha,
+        "beta_rad": trim.beta, "theta_rad": trim.theta(),
+    });
+    let roles = flightgen::vehicle::ControlRole::ALL;
+    for (role, index) in roles
+        .iter()
+        .zip(simulation.role_controls.unwrap_or_default())
+    {
+        let key = match simulation.control_units[index] {
+            "rad" => format!("{}_rad", role.name()),
+            _ => role.name().to_owned(),
+        };
+        fields[key] = json!(trim.controls[index]);
+    }
+    fields
+}
+
+/// The text summary of a run: what it started from, the work, the
+/// saturations, the final state and where the files went.
+fn summary_text(
+    args: &SimulateArgs,
+    scenario: &Scenario,
+    simulation: &Simulation,
+    stopped: Option<&str>,
+) -> String {
+    let last = simulation.samples.last().expect("at least two samples");
     let mut text = format!("Simulated {} ({})\n", scenario.name, scenario.file);
     if let Some(why) = stopped {
         let _ = writeln!(text, "  {:<20} {why}", "STOPPED");
@@ -304,7 +330,22 @@ fn outputs(
         simulation.samples.len(),
         scenario,
     );
-    for s in &simulation.saturations {
+    saturation_lines(&mut text, &simulation.saturations);
+    final_state_lines(&mut text, last);
+    if let (Some(linear), Some(stats)) = (last.linear, &simulation.linear_stats) {
+        linear_lines(&mut text, &last.state, &linear, stats);
+    }
+    for (what, path) in [("CSV", &args.csv), ("plot", &args.plot)] {
+        if let Some(path) = path {
+            let _ = writeln!(text, "  {what:<20} {}", path.display());
+        }
+    }
+    text
+}
+
+/// One line per control held at a limit of its file.
+fn saturation_lines(text: &mut String, saturations: &[flightgen::simulate::Saturation]) {
+    for s in saturations {
         let held = match s.kind {
             LimitKind::Position => format!("held at its limit {}", significant(s.limit)),
             LimitKind::Rate => format!("moved at its rate limit {}/s", significant(s.limit)),
@@ -318,6 +359,11 @@ fn outputs(
             significant(s.worst_command)
         );
     }
+}
+
+/// The final state and air data, each in its unit (angles and rates in
+/// degrees too), round-off of a zero judged against the same unit.
+fn final_state_lines(text: &mut String, last: &Sample) {
     let _ = writeln!(text, "  final state at t = {} s:", significant(last.t));
     let units = STATE_UNITS.iter().copied();
     let mut rows: Vec<(&str, f64, &str)> = STATE_NAMES
@@ -337,36 +383,22 @@ fn outputs(
                 .map(|((name, value), unit)| (name, value, unit)),
         );
     }
-    // The round-off of a zero, judged against the states of the same unit.
     let scale = |unit: &str| {
         rows.iter()
             .filter(|(_, _, u)| *u == unit)
             .fold(0.0, |m: f64, (_, v, _)| m.max(v.abs()))
     };
-    let rows: Vec<(&str, f64, &str, String)> = rows
-        .iter()
-        .map(|&(name, value, unit)| (name, value, unit, significant_among(value, scale(unit))))
-        .collect();
-    for (name, value, unit, shown) in rows {
+    for &(name, value, unit) in &rows {
+        let shown = significant_among(value, scale(unit));
         // Angles and rates also in degrees: the unit a pilot reads.
         let degrees = match unit {
-            "rad" => format!("({}°)", significant(value.to_degrees())),
-            "rad/s" => format!("({}°/s)", significant(value.to_degrees())),
+            "rad" if shown != "0" => format!("({}°)", significant(value.to_degrees())),
+            "rad/s" if shown != "0" => format!("({}°/s)", significant(value.to_degrees())),
             _ => String::new(),
         };
-        let degrees = if shown == "0" { String::new() } else { degrees };
         let line = format!("    {name:<6} {shown:>14} {unit:<6} {degrees}");
         let _ = writeln!(text, "{}", line.trim_end());
     }
-    if let (Some(linear), Some(stats)) = (last.linear, &simulation.linear_stats) {
-        linear_lines(&mut text, &last.state, &linear, stats);
-    }
-    for (what, path) in [("CSV", &args.csv), ("plot", &args.plot)] {
-        if let Some(path) = path {
-            let _ = writeln!(text, "  {what:<20} {}", path.display());
-        }
-    }
-    Ok(text)
 }
 
 /// The linear model's run beside the nonlinear one: its work, and where at
