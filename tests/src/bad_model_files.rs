@@ -112,8 +112,8 @@ pub const BAD_AIRCRAFT_FILES: &[BadFile] = &[
         reason: Reason::MissingField,
         field: Some("thrust"),
         line: Line::None,
-        problem: "required field `thrust` is missing from the top level",
-        fix: "add `thrust",
+        problem: "required section `[thrust]` is missing",
+        fix: "add a `[thrust]` table",
     },
     BadFile {
         name: "unknown field (misspelt)",
@@ -588,8 +588,8 @@ pub const BAD_F16_FILES: &[BadFile] = &[
         reason: Reason::MissingField,
         field: Some("moments"),
         line: Line::None,
-        problem: "required field `moments` is missing from the top level",
-        fix: "add `moments",
+        problem: "required section `[moments]` is missing",
+        fix: "add a `[moments]` table",
     },
     BadFile {
         name: "f16 misspelt centre of mass",

@@ -130,10 +130,38 @@ impl<'a> TomlFile<'a> {
             content: Content::Table(self.root.get_ref()),
             path: String::new(),
         };
-        T::deserialize(root).map_err(|error| self.deserialize_error(error))
+        T::deserialize(root).map_err(|error| {
+            let table = match &error.problem {
+                Problem::Missing(name) if error.path.as_deref().unwrap_or("").is_empty() => {
+                    self.is_section::<T>(name)
+                }
+                _ => false,
+            };
+            self.deserialize_error(error, table)
+        })
     }
 
-    fn deserialize_error(&self, error: DeError) -> AircraftFileError {
+    /// Whether the missing top-level field `name` of `T` is a section: with
+    /// an empty `[name]` added, the file is no longer short of `name` itself.
+    fn is_section<T: DeserializeOwned>(&self, name: &str) -> bool {
+        let text = format!("{}\n[{name}]\n", self.text);
+        let Ok(probe) = TomlFile::parse(&text, self.label) else {
+            return false;
+        };
+        let root = Node {
+            content: Content::Table(probe.root.get_ref()),
+            path: String::new(),
+        };
+        match T::deserialize(root) {
+            Ok(_) => true,
+            Err(error) => {
+                let path = error.path.unwrap_or_default();
+                !matches!(error.problem, Problem::WrongType { .. }) || path != name
+            }
+        }
+    }
+
+    fn deserialize_error(&self, error: DeError, section_wanted: bool) -> AircraftFileError {
         let at = error.path.unwrap_or_default();
         let section = if at.is_empty() {
             "the top level".to_owned()
@@ -141,6 +169,12 @@ impl<'a> TomlFile<'a> {
             format!("[{at}]")
         };
         match error.problem {
+            Problem::Missing(name) if section_wanted => self.field_error(
+                name,
+                Reason::MissingField,
+                format!("required section `[{name}]` is missing"),
+                format!("add a `[{name}]` table (docs/aircraft-files.md and docs/cli.md list its fields)"),
+            ),
             Problem::Missing(name) => self.field_error(
                 &join(&at, name),
                 Reason::MissingField,
