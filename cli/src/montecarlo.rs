@@ -421,6 +421,12 @@ fn plot(path: &Path, mc: &MonteCarlo, ensemble: &Ensemble) -> Result<(), String>
         .enumerate()
         .map(|(n, (name, label))| {
             let c = channel(name);
+            // Angles and rates in degrees, the unit docs/cli.md promises.
+            let (scale, unit) = match CHANNEL_UNITS[c] {
+                "rad" => (180.0 / std::f64::consts::PI, "deg"),
+                "rad/s" => (180.0 / std::f64::consts::PI, "deg/s"),
+                unit => (1.0, unit),
+            };
             let lines = PERCENTILES
                 .iter()
                 .enumerate()
@@ -440,14 +446,14 @@ fn plot(path: &Path, mc: &MonteCarlo, ensemble: &Ensemble) -> Result<(), String>
                         .times
                         .iter()
                         .zip(&ensemble.bands)
-                        .map(|(t, b)| (*t, b[c][j]))
+                        .map(|(t, b)| (*t, b[c][j] * scale))
                         .collect(),
                 })
                 .collect();
             Panel {
                 title: format!("{name}: 5 / 50 / 95 %"),
                 x_label: "time t (s)".to_owned(),
-                y_label: format!("{label} ({})", CHANNEL_UNITS[c]),
+                y_label: format!("{label} ({unit})"),
                 lines,
                 equal_scale: false,
             }
