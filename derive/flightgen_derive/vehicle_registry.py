@@ -13,6 +13,8 @@ analysis loads. `scripts/regen` writes it; --check writes nothing and exits
 
 from __future__ import annotations
 
+import json
+import re
 import sys
 import tomllib
 from dataclasses import dataclass
@@ -103,6 +105,58 @@ def _kind_entry(kind: Kind) -> str:
     return (f"Kind {{ name: {_rust_str(kind.name)}, what: {_rust_str(kind.what)}, "
             f"holds: Holds::{HOLDS[kind.holds]}, takes: {_rust_str(kind.takes)}, "
             f"reader: {_rust_str(kind.file or '')} }},")
+
+
+IR_DIRECTORY = Path(__file__).resolve().parent.parent.parent / "ir"
+# The typed struct of each kernel argument: (argument, struct suffix, what it is).
+TYPED = (("x", "State", "state"), ("u", "Controls", "controls"), ("p", "Params", "kernel parameters"))
+RUST_IDENTIFIER = re.compile(r"[a-z_][a-z0-9_]*")
+
+
+def _typed_struct(kind: Kind, argument: dict, suffix: str, what: str) -> str:
+    """A struct with one field per row of a kernel argument, named and
+    documented by its label and unit, with the conversions to and from the
+    kernel's array."""
+    base = kind.vehicle.removesuffix("Vehicle")
+    name, fused = f"{base}{suffix}", f"{kind.kernels}_fused"
+    labels, units = argument["row_labels"], argument["row_units"]
+    for label in labels:
+        if not RUST_IDENTIFIER.fullmatch(label):
+            raise RegistryError(f"ir/{fused}.json: the label {label!r} of `{argument['name']}` is no Rust field name")
+    fields = "".join(f"    /// `{label}`, {unit or '–'}.\n    pub {label}: f64,\n" for label, unit in zip(labels, units))
+    const = f"generated::{fused}::{argument['name'].upper()}_NROW"
+    from_items = "".join(f"{label}: a[{i}], " for i, label in enumerate(labels))
+    to_items = ", ".join(f"s.{label}" for label in labels)
+    return f"""
+/// The {what} of `kind = "{kind.name}"` by name, in the units of its `{kind.kernels}_*` kernels;
+/// `From` converts to and from the kernels' array, in its order.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct {name} {{
+{fields}}}
+
+impl {name} {{
+    /// The fields' names, the kernels' labels, in array order.
+    pub const NAMES: [&'static str; {const}] = generated::{fused}::{argument['name'].upper()}_ROW_LABELS;
+}}
+
+impl From<[f64; {const}]> for {name} {{
+    fn from(a: [f64; {const}]) -> Self {{
+        {name} {{ {from_items} }}
+    }}
+}}
+
+impl From<{name}> for [f64; {const}] {{
+    fn from(s: {name}) -> Self {{
+        [{to_items}]
+    }}
+}}
+"""
+
+
+def _typed_structs(kind: Kind, ir_directory: Path) -> str:
+    fused = json.loads((ir_directory / f"{kind.kernels}_fused.json").read_text(encoding="utf-8"))
+    arguments = {argument["name"]: argument for argument in fused["inputs"]}
+    return "".join(_typed_struct(kind, arguments[name], suffix, what) for name, suffix, what in TYPED)
 
 
 def _vehicle_items(kind: Kind) -> str:
@@ -201,12 +255,13 @@ use crate::aircraft::toml_file::TomlFile;
 use crate::aircraft::AircraftFileError;
 use crate::aircraft::{{{", ".join(f for f in files if f != "DerivativeTable")}}};
 use crate::derivatives::DerivativeTable;
+use crate::generated;
 
 /// Every kind of model file, in the order of derive/vehicles.toml.
 pub const KINDS: &[Kind] = &[
 {entries}
 ];
-{"".join(_vehicle_items(kind) for kind in vehicles)}{_any_vehicle(vehicles, all_kinds)}
+{"".join(_vehicle_items(kind) + _typed_structs(kind, IR_DIRECTORY) for kind in vehicles)}{_any_vehicle(vehicles, all_kinds)}
 /// Reads a file of `kind` (its `kind` line already read) with that kind's
 /// reader and validation; a kind that is not a model is refused with what
 /// it is and what runs it.

@@ -354,3 +354,45 @@ fn not_a_model(
         ),
     )
 }
+
+#[cfg(test)]
+mod tests {
+    use super::registry::{
+        CoefficientParams, CoefficientState, F16Controls, F16State, NescF16Params,
+    };
+    use super::*;
+
+    #[test]
+    fn typed_structs_are_the_kernels_arrays_by_name() {
+        let state: [f64; 13] = core::array::from_fn(|i| i as f64 + 0.5);
+        let typed = F16State::from(state);
+        assert_eq!(<[f64; 13]>::from(typed), state);
+        assert_eq!(F16State::NAMES, <F16Vehicle as Vehicle<13, 4>>::STATE_NAMES);
+        assert_eq!(
+            typed.power,
+            state[crate::layout::index_of(&F16State::NAMES, "power")]
+        );
+        assert_eq!(typed.theta, state[crate::layout::state_index::THETA]);
+        let controls = F16Controls::from([0.1, 0.2, 0.3, 0.4]);
+        assert_eq!(controls.elevator, 0.2);
+        assert_eq!(
+            F16Controls::NAMES,
+            <F16Vehicle as Vehicle<13, 4>>::CONTROL_NAMES
+        );
+        assert_eq!(
+            CoefficientState::NAMES,
+            <CoefficientVehicle as Vehicle<12, 4>>::STATE_NAMES
+        );
+        let aircraft =
+            crate::aircraft::Aircraft::from_toml_str(crate::aircraft::shipped::B747, "b747")
+                .expect("the shipped 747 loads");
+        let params = CoefficientParams::from(aircraft.params());
+        assert_eq!(
+            (params.mass, params.ixz),
+            (aircraft.mass.mass, aircraft.mass.ixz)
+        );
+        assert_eq!(params.c_m_alpha, aircraft.aero.c_m_alpha);
+        let nesc = NescF16Params::from([25.0, 9295.0, 9.80665]);
+        assert_eq!((nesc.cg, nesc.mass, nesc.g), (25.0, 9295.0, 9.80665));
+    }
+}

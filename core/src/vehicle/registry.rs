@@ -10,6 +10,7 @@ use crate::aircraft::toml_file::TomlFile;
 use crate::aircraft::AircraftFileError;
 use crate::aircraft::{Aircraft, F16Aircraft, NescF16Aircraft};
 use crate::derivatives::DerivativeTable;
+use crate::generated;
 
 /// Every kind of model file, in the order of derive/vehicles.toml.
 pub const KINDS: &[Kind] = &[
@@ -33,6 +34,308 @@ round_earth_vehicle!(
     motion
 );
 
+/// The state of `kind = "coefficients"` by name, in the units of its `aircraft_*` kernels;
+/// `From` converts to and from the kernels' array, in its order.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CoefficientState {
+    /// `u`, m/s.
+    pub u: f64,
+    /// `v`, m/s.
+    pub v: f64,
+    /// `w`, m/s.
+    pub w: f64,
+    /// `p`, rad/s.
+    pub p: f64,
+    /// `q`, rad/s.
+    pub q: f64,
+    /// `r`, rad/s.
+    pub r: f64,
+    /// `phi`, rad.
+    pub phi: f64,
+    /// `theta`, rad.
+    pub theta: f64,
+    /// `psi`, rad.
+    pub psi: f64,
+    /// `x_n`, m.
+    pub x_n: f64,
+    /// `y_e`, m.
+    pub y_e: f64,
+    /// `z_d`, m.
+    pub z_d: f64,
+}
+
+impl CoefficientState {
+    /// The fields' names, the kernels' labels, in array order.
+    pub const NAMES: [&'static str; generated::aircraft_fused::X_NROW] =
+        generated::aircraft_fused::X_ROW_LABELS;
+}
+
+impl From<[f64; generated::aircraft_fused::X_NROW]> for CoefficientState {
+    fn from(a: [f64; generated::aircraft_fused::X_NROW]) -> Self {
+        CoefficientState {
+            u: a[0],
+            v: a[1],
+            w: a[2],
+            p: a[3],
+            q: a[4],
+            r: a[5],
+            phi: a[6],
+            theta: a[7],
+            psi: a[8],
+            x_n: a[9],
+            y_e: a[10],
+            z_d: a[11],
+        }
+    }
+}
+
+impl From<CoefficientState> for [f64; generated::aircraft_fused::X_NROW] {
+    fn from(s: CoefficientState) -> Self {
+        [
+            s.u, s.v, s.w, s.p, s.q, s.r, s.phi, s.theta, s.psi, s.x_n, s.y_e, s.z_d,
+        ]
+    }
+}
+
+/// The controls of `kind = "coefficients"` by name, in the units of its `aircraft_*` kernels;
+/// `From` converts to and from the kernels' array, in its order.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CoefficientControls {
+    /// `de`, rad.
+    pub de: f64,
+    /// `da`, rad.
+    pub da: f64,
+    /// `dr`, rad.
+    pub dr: f64,
+    /// `dt`, 0…1.
+    pub dt: f64,
+}
+
+impl CoefficientControls {
+    /// The fields' names, the kernels' labels, in array order.
+    pub const NAMES: [&'static str; generated::aircraft_fused::U_NROW] =
+        generated::aircraft_fused::U_ROW_LABELS;
+}
+
+impl From<[f64; generated::aircraft_fused::U_NROW]> for CoefficientControls {
+    fn from(a: [f64; generated::aircraft_fused::U_NROW]) -> Self {
+        CoefficientControls {
+            de: a[0],
+            da: a[1],
+            dr: a[2],
+            dt: a[3],
+        }
+    }
+}
+
+impl From<CoefficientControls> for [f64; generated::aircraft_fused::U_NROW] {
+    fn from(s: CoefficientControls) -> Self {
+        [s.de, s.da, s.dr, s.dt]
+    }
+}
+
+/// The kernel parameters of `kind = "coefficients"` by name, in the units of its `aircraft_*` kernels;
+/// `From` converts to and from the kernels' array, in its order.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CoefficientParams {
+    /// `mass`, kg.
+    pub mass: f64,
+    /// `g`, m/s².
+    pub g: f64,
+    /// `ix`, kg·m².
+    pub ix: f64,
+    /// `iy`, kg·m².
+    pub iy: f64,
+    /// `iz`, kg·m².
+    pub iz: f64,
+    /// `ixz`, kg·m².
+    pub ixz: f64,
+    /// `s_ref`, m².
+    pub s_ref: f64,
+    /// `c_bar`, m.
+    pub c_bar: f64,
+    /// `b_span`, m.
+    pub b_span: f64,
+    /// `thrust_max`, N.
+    pub thrust_max: f64,
+    /// `thrust_density_exponent`, –.
+    pub thrust_density_exponent: f64,
+    /// `thrust_z_offset`, m.
+    pub thrust_z_offset: f64,
+    /// `mach_ref`, –.
+    pub mach_ref: f64,
+    /// `c_lift_0`, –.
+    pub c_lift_0: f64,
+    /// `c_lift_alpha`, 1/rad.
+    pub c_lift_alpha: f64,
+    /// `c_lift_mach`, –.
+    pub c_lift_mach: f64,
+    /// `c_lift_q`, 1/rad.
+    pub c_lift_q: f64,
+    /// `c_lift_alpha_dot`, 1/rad.
+    pub c_lift_alpha_dot: f64,
+    /// `c_lift_de`, 1/rad.
+    pub c_lift_de: f64,
+    /// `c_drag_0`, –.
+    pub c_drag_0: f64,
+    /// `c_drag_k`, –.
+    pub c_drag_k: f64,
+    /// `c_lift_min_drag`, –.
+    pub c_lift_min_drag: f64,
+    /// `c_drag_mach`, –.
+    pub c_drag_mach: f64,
+    /// `c_m_0`, –.
+    pub c_m_0: f64,
+    /// `c_m_alpha`, 1/rad.
+    pub c_m_alpha: f64,
+    /// `c_m_mach`, –.
+    pub c_m_mach: f64,
+    /// `c_m_q`, 1/rad.
+    pub c_m_q: f64,
+    /// `c_m_alpha_dot`, 1/rad.
+    pub c_m_alpha_dot: f64,
+    /// `c_m_de`, 1/rad.
+    pub c_m_de: f64,
+    /// `c_y_beta`, 1/rad.
+    pub c_y_beta: f64,
+    /// `c_y_p`, 1/rad.
+    pub c_y_p: f64,
+    /// `c_y_r`, 1/rad.
+    pub c_y_r: f64,
+    /// `c_y_da`, 1/rad.
+    pub c_y_da: f64,
+    /// `c_y_dr`, 1/rad.
+    pub c_y_dr: f64,
+    /// `c_roll_beta`, 1/rad.
+    pub c_roll_beta: f64,
+    /// `c_roll_p`, 1/rad.
+    pub c_roll_p: f64,
+    /// `c_roll_r`, 1/rad.
+    pub c_roll_r: f64,
+    /// `c_roll_da`, 1/rad.
+    pub c_roll_da: f64,
+    /// `c_roll_dr`, 1/rad.
+    pub c_roll_dr: f64,
+    /// `c_n_beta`, 1/rad.
+    pub c_n_beta: f64,
+    /// `c_n_p`, 1/rad.
+    pub c_n_p: f64,
+    /// `c_n_r`, 1/rad.
+    pub c_n_r: f64,
+    /// `c_n_da`, 1/rad.
+    pub c_n_da: f64,
+    /// `c_n_dr`, 1/rad.
+    pub c_n_dr: f64,
+}
+
+impl CoefficientParams {
+    /// The fields' names, the kernels' labels, in array order.
+    pub const NAMES: [&'static str; generated::aircraft_fused::P_NROW] =
+        generated::aircraft_fused::P_ROW_LABELS;
+}
+
+impl From<[f64; generated::aircraft_fused::P_NROW]> for CoefficientParams {
+    fn from(a: [f64; generated::aircraft_fused::P_NROW]) -> Self {
+        CoefficientParams {
+            mass: a[0],
+            g: a[1],
+            ix: a[2],
+            iy: a[3],
+            iz: a[4],
+            ixz: a[5],
+            s_ref: a[6],
+            c_bar: a[7],
+            b_span: a[8],
+            thrust_max: a[9],
+            thrust_density_exponent: a[10],
+            thrust_z_offset: a[11],
+            mach_ref: a[12],
+            c_lift_0: a[13],
+            c_lift_alpha: a[14],
+            c_lift_mach: a[15],
+            c_lift_q: a[16],
+            c_lift_alpha_dot: a[17],
+            c_lift_de: a[18],
+            c_drag_0: a[19],
+            c_drag_k: a[20],
+            c_lift_min_drag: a[21],
+            c_drag_mach: a[22],
+            c_m_0: a[23],
+            c_m_alpha: a[24],
+            c_m_mach: a[25],
+            c_m_q: a[26],
+            c_m_alpha_dot: a[27],
+            c_m_de: a[28],
+            c_y_beta: a[29],
+            c_y_p: a[30],
+            c_y_r: a[31],
+            c_y_da: a[32],
+            c_y_dr: a[33],
+            c_roll_beta: a[34],
+            c_roll_p: a[35],
+            c_roll_r: a[36],
+            c_roll_da: a[37],
+            c_roll_dr: a[38],
+            c_n_beta: a[39],
+            c_n_p: a[40],
+            c_n_r: a[41],
+            c_n_da: a[42],
+            c_n_dr: a[43],
+        }
+    }
+}
+
+impl From<CoefficientParams> for [f64; generated::aircraft_fused::P_NROW] {
+    fn from(s: CoefficientParams) -> Self {
+        [
+            s.mass,
+            s.g,
+            s.ix,
+            s.iy,
+            s.iz,
+            s.ixz,
+            s.s_ref,
+            s.c_bar,
+            s.b_span,
+            s.thrust_max,
+            s.thrust_density_exponent,
+            s.thrust_z_offset,
+            s.mach_ref,
+            s.c_lift_0,
+            s.c_lift_alpha,
+            s.c_lift_mach,
+            s.c_lift_q,
+            s.c_lift_alpha_dot,
+            s.c_lift_de,
+            s.c_drag_0,
+            s.c_drag_k,
+            s.c_lift_min_drag,
+            s.c_drag_mach,
+            s.c_m_0,
+            s.c_m_alpha,
+            s.c_m_mach,
+            s.c_m_q,
+            s.c_m_alpha_dot,
+            s.c_m_de,
+            s.c_y_beta,
+            s.c_y_p,
+            s.c_y_r,
+            s.c_y_da,
+            s.c_y_dr,
+            s.c_roll_beta,
+            s.c_roll_p,
+            s.c_roll_r,
+            s.c_roll_da,
+            s.c_roll_dr,
+            s.c_n_beta,
+            s.c_n_p,
+            s.c_n_r,
+            s.c_n_da,
+            s.c_n_dr,
+        ]
+    }
+}
+
 /// `kind = "f16"`: the Stevens & Lewis F-16, on the `f16_*` kernels.
 pub type F16Vehicle = FileVehicle<F16Aircraft>;
 vehicle_file!(F16Aircraft, f16_fused);
@@ -44,6 +347,183 @@ round_earth_vehicle!(
     f16_earth_parameters,
     motion
 );
+
+/// The state of `kind = "f16"` by name, in the units of its `f16_*` kernels;
+/// `From` converts to and from the kernels' array, in its order.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct F16State {
+    /// `u`, m/s.
+    pub u: f64,
+    /// `v`, m/s.
+    pub v: f64,
+    /// `w`, m/s.
+    pub w: f64,
+    /// `p`, rad/s.
+    pub p: f64,
+    /// `q`, rad/s.
+    pub q: f64,
+    /// `r`, rad/s.
+    pub r: f64,
+    /// `phi`, rad.
+    pub phi: f64,
+    /// `theta`, rad.
+    pub theta: f64,
+    /// `psi`, rad.
+    pub psi: f64,
+    /// `x_n`, m.
+    pub x_n: f64,
+    /// `y_e`, m.
+    pub y_e: f64,
+    /// `z_d`, m.
+    pub z_d: f64,
+    /// `power`, %.
+    pub power: f64,
+}
+
+impl F16State {
+    /// The fields' names, the kernels' labels, in array order.
+    pub const NAMES: [&'static str; generated::f16_fused::X_NROW] =
+        generated::f16_fused::X_ROW_LABELS;
+}
+
+impl From<[f64; generated::f16_fused::X_NROW]> for F16State {
+    fn from(a: [f64; generated::f16_fused::X_NROW]) -> Self {
+        F16State {
+            u: a[0],
+            v: a[1],
+            w: a[2],
+            p: a[3],
+            q: a[4],
+            r: a[5],
+            phi: a[6],
+            theta: a[7],
+            psi: a[8],
+            x_n: a[9],
+            y_e: a[10],
+            z_d: a[11],
+            power: a[12],
+        }
+    }
+}
+
+impl From<F16State> for [f64; generated::f16_fused::X_NROW] {
+    fn from(s: F16State) -> Self {
+        [
+            s.u, s.v, s.w, s.p, s.q, s.r, s.phi, s.theta, s.psi, s.x_n, s.y_e, s.z_d, s.power,
+        ]
+    }
+}
+
+/// The controls of `kind = "f16"` by name, in the units of its `f16_*` kernels;
+/// `From` converts to and from the kernels' array, in its order.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct F16Controls {
+    /// `throttle`, 0…1.
+    pub throttle: f64,
+    /// `elevator`, rad.
+    pub elevator: f64,
+    /// `aileron`, rad.
+    pub aileron: f64,
+    /// `rudder`, rad.
+    pub rudder: f64,
+}
+
+impl F16Controls {
+    /// The fields' names, the kernels' labels, in array order.
+    pub const NAMES: [&'static str; generated::f16_fused::U_NROW] =
+        generated::f16_fused::U_ROW_LABELS;
+}
+
+impl From<[f64; generated::f16_fused::U_NROW]> for F16Controls {
+    fn from(a: [f64; generated::f16_fused::U_NROW]) -> Self {
+        F16Controls {
+            throttle: a[0],
+            elevator: a[1],
+            aileron: a[2],
+            rudder: a[3],
+        }
+    }
+}
+
+impl From<F16Controls> for [f64; generated::f16_fused::U_NROW] {
+    fn from(s: F16Controls) -> Self {
+        [s.throttle, s.elevator, s.aileron, s.rudder]
+    }
+}
+
+/// The kernel parameters of `kind = "f16"` by name, in the units of its `f16_*` kernels;
+/// `From` converts to and from the kernels' array, in its order.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct F16Params {
+    /// `mass`, kg.
+    pub mass: f64,
+    /// `g`, m/s².
+    pub g: f64,
+    /// `ix`, kg·m².
+    pub ix: f64,
+    /// `iy`, kg·m².
+    pub iy: f64,
+    /// `iz`, kg·m².
+    pub iz: f64,
+    /// `ixz`, kg·m².
+    pub ixz: f64,
+    /// `s_ref`, m².
+    pub s_ref: f64,
+    /// `b_span`, m.
+    pub b_span: f64,
+    /// `c_bar`, m.
+    pub c_bar: f64,
+    /// `xcg_ref`, –.
+    pub xcg_ref: f64,
+    /// `xcg`, –.
+    pub xcg: f64,
+    /// `engine_momentum`, kg·m²/s.
+    pub engine_momentum: f64,
+}
+
+impl F16Params {
+    /// The fields' names, the kernels' labels, in array order.
+    pub const NAMES: [&'static str; generated::f16_fused::P_NROW] =
+        generated::f16_fused::P_ROW_LABELS;
+}
+
+impl From<[f64; generated::f16_fused::P_NROW]> for F16Params {
+    fn from(a: [f64; generated::f16_fused::P_NROW]) -> Self {
+        F16Params {
+            mass: a[0],
+            g: a[1],
+            ix: a[2],
+            iy: a[3],
+            iz: a[4],
+            ixz: a[5],
+            s_ref: a[6],
+            b_span: a[7],
+            c_bar: a[8],
+            xcg_ref: a[9],
+            xcg: a[10],
+            engine_momentum: a[11],
+        }
+    }
+}
+
+impl From<F16Params> for [f64; generated::f16_fused::P_NROW] {
+    fn from(s: F16Params) -> Self {
+        [
+            s.mass,
+            s.g,
+            s.ix,
+            s.iy,
+            s.iz,
+            s.ixz,
+            s.s_ref,
+            s.b_span,
+            s.c_bar,
+            s.xcg_ref,
+            s.xcg,
+            s.engine_momentum,
+        ]
+    }
+}
 
 /// `kind = "nesc-f16"`: the NESC F-16, a DAVE-ML model, on the `nesc_f16_*` kernels.
 pub type NescF16Vehicle = FileVehicle<NescF16Aircraft>;
@@ -63,6 +543,140 @@ round_earth_vehicle!(
     nesc_f16_earth_parameters,
     air
 );
+
+/// The state of `kind = "nesc-f16"` by name, in the units of its `nesc_f16_*` kernels;
+/// `From` converts to and from the kernels' array, in its order.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct NescF16State {
+    /// `u`, m/s.
+    pub u: f64,
+    /// `v`, m/s.
+    pub v: f64,
+    /// `w`, m/s.
+    pub w: f64,
+    /// `p`, rad/s.
+    pub p: f64,
+    /// `q`, rad/s.
+    pub q: f64,
+    /// `r`, rad/s.
+    pub r: f64,
+    /// `phi`, rad.
+    pub phi: f64,
+    /// `theta`, rad.
+    pub theta: f64,
+    /// `psi`, rad.
+    pub psi: f64,
+    /// `x_n`, m.
+    pub x_n: f64,
+    /// `y_e`, m.
+    pub y_e: f64,
+    /// `z_d`, m.
+    pub z_d: f64,
+}
+
+impl NescF16State {
+    /// The fields' names, the kernels' labels, in array order.
+    pub const NAMES: [&'static str; generated::nesc_f16_fused::X_NROW] =
+        generated::nesc_f16_fused::X_ROW_LABELS;
+}
+
+impl From<[f64; generated::nesc_f16_fused::X_NROW]> for NescF16State {
+    fn from(a: [f64; generated::nesc_f16_fused::X_NROW]) -> Self {
+        NescF16State {
+            u: a[0],
+            v: a[1],
+            w: a[2],
+            p: a[3],
+            q: a[4],
+            r: a[5],
+            phi: a[6],
+            theta: a[7],
+            psi: a[8],
+            x_n: a[9],
+            y_e: a[10],
+            z_d: a[11],
+        }
+    }
+}
+
+impl From<NescF16State> for [f64; generated::nesc_f16_fused::X_NROW] {
+    fn from(s: NescF16State) -> Self {
+        [
+            s.u, s.v, s.w, s.p, s.q, s.r, s.phi, s.theta, s.psi, s.x_n, s.y_e, s.z_d,
+        ]
+    }
+}
+
+/// The controls of `kind = "nesc-f16"` by name, in the units of its `nesc_f16_*` kernels;
+/// `From` converts to and from the kernels' array, in its order.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct NescF16Controls {
+    /// `throttle`, 0…1.
+    pub throttle: f64,
+    /// `elevator`, rad.
+    pub elevator: f64,
+    /// `aileron`, rad.
+    pub aileron: f64,
+    /// `rudder`, rad.
+    pub rudder: f64,
+}
+
+impl NescF16Controls {
+    /// The fields' names, the kernels' labels, in array order.
+    pub const NAMES: [&'static str; generated::nesc_f16_fused::U_NROW] =
+        generated::nesc_f16_fused::U_ROW_LABELS;
+}
+
+impl From<[f64; generated::nesc_f16_fused::U_NROW]> for NescF16Controls {
+    fn from(a: [f64; generated::nesc_f16_fused::U_NROW]) -> Self {
+        NescF16Controls {
+            throttle: a[0],
+            elevator: a[1],
+            aileron: a[2],
+            rudder: a[3],
+        }
+    }
+}
+
+impl From<NescF16Controls> for [f64; generated::nesc_f16_fused::U_NROW] {
+    fn from(s: NescF16Controls) -> Self {
+        [s.throttle, s.elevator, s.aileron, s.rudder]
+    }
+}
+
+/// The kernel parameters of `kind = "nesc-f16"` by name, in the units of its `nesc_f16_*` kernels;
+/// `From` converts to and from the kernels' array, in its order.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct NescF16Params {
+    /// `cg`, % MAC.
+    pub cg: f64,
+    /// `mass`, kg.
+    pub mass: f64,
+    /// `g`, m/s².
+    pub g: f64,
+}
+
+impl NescF16Params {
+    /// The fields' names, the kernels' labels, in array order.
+    pub const NAMES: [&'static str; generated::nesc_f16_fused::P_NROW] =
+        generated::nesc_f16_fused::P_ROW_LABELS;
+}
+
+impl From<[f64; generated::nesc_f16_fused::P_NROW]> for NescF16Params {
+    fn from(a: [f64; generated::nesc_f16_fused::P_NROW]) -> Self {
+        NescF16Params {
+            cg: a[0],
+            mass: a[1],
+            g: a[2],
+        }
+    }
+}
+
+impl From<NescF16Params> for [f64; generated::nesc_f16_fused::P_NROW] {
+    fn from(s: NescF16Params) -> Self {
+        [s.cg, s.mass, s.g]
+    }
+}
 
 /// A vehicle of any kind, as loaded.
 #[derive(Clone, Debug, PartialEq)]
