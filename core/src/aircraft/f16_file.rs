@@ -9,7 +9,7 @@ use super::load::expect_kind;
 use super::model::{FlightCondition, Geometry, Limits, MassProperties};
 use super::toml_file::TomlFile;
 use super::validate;
-use crate::layout::{f16_param_index as p, F16_PARAM_LEN, F16_PARAM_NAMES};
+use crate::layout::{F16_PARAM_LEN, F16_PARAM_NAMES};
 
 /// The F-16 of Stevens & Lewis, Appendix A, as its file gives it (SI).
 #[derive(Clone, Debug, PartialEq)]
@@ -95,71 +95,24 @@ impl F16Aircraft {
         Ok(aircraft)
     }
 
-    /// The parameter array of the `f16_*` kernels, SI, in the order of
-    /// [`F16_PARAM_NAMES`](crate::layout::F16_PARAM_NAMES).
-    pub fn params(&self) -> [f64; F16_PARAM_LEN] {
-        let mut params = [0.0; F16_PARAM_LEN];
-        params[p::MASS] = self.mass.mass;
-        params[p::G] = self.g;
-        params[p::IX] = self.mass.ix;
-        params[p::IY] = self.mass.iy;
-        params[p::IZ] = self.mass.iz;
-        params[p::IXZ] = self.mass.ixz;
-        params[p::S_REF] = self.geometry.s_ref;
-        params[p::B_SPAN] = self.geometry.b_span;
-        params[p::C_BAR] = self.geometry.c_bar;
-        params[p::XCG_REF] = self.moments.xcg_ref;
-        params[p::XCG] = self.moments.xcg;
-        params[p::ENGINE_MOMENTUM] = self.engine.angular_momentum;
-        params
-    }
-
     /// What the reader took where the file is silent: nothing, since
     /// every field is required.
     pub fn notes(&self) -> &[String] {
         &[]
     }
-
-    /// Sets the parameter called `name` (as in
-    /// [`F16_PARAM_NAMES`](crate::layout::F16_PARAM_NAMES), e.g. `xcg`) to
-    /// `value`; `None` when there is no such parameter.
-    pub fn set_param(&mut self, name: &str, value: f64) -> Option<()> {
-        let index = F16_PARAM_NAMES.iter().position(|n| *n == name)?;
-        let field = match index {
-            p::MASS => &mut self.mass.mass,
-            p::G => &mut self.g,
-            p::IX => &mut self.mass.ix,
-            p::IY => &mut self.mass.iy,
-            p::IZ => &mut self.mass.iz,
-            p::IXZ => &mut self.mass.ixz,
-            p::S_REF => &mut self.geometry.s_ref,
-            p::B_SPAN => &mut self.geometry.b_span,
-            p::C_BAR => &mut self.geometry.c_bar,
-            p::XCG_REF => &mut self.moments.xcg_ref,
-            p::XCG => &mut self.moments.xcg,
-            p::ENGINE_MOMENTUM => &mut self.engine.angular_momentum,
-            _ => return None,
-        };
-        *field = value;
-        Some(())
-    }
-
-    /// The file path of each parameter-array entry (e.g. `mass.ixz`,
-    /// `moments.xcg`), in array order.
-    pub fn param_file_paths() -> [&'static str; F16_PARAM_LEN] {
-        let mut paths = [""; F16_PARAM_LEN];
-        paths[p::MASS] = "mass.mass";
-        paths[p::G] = "g";
-        paths[p::IX] = "mass.ix";
-        paths[p::IY] = "mass.iy";
-        paths[p::IZ] = "mass.iz";
-        paths[p::IXZ] = "mass.ixz";
-        paths[p::S_REF] = "geometry.s_ref";
-        paths[p::B_SPAN] = "geometry.b_span";
-        paths[p::C_BAR] = "geometry.c_bar";
-        paths[p::XCG_REF] = "moments.xcg_ref";
-        paths[p::XCG] = "moments.xcg";
-        paths[p::ENGINE_MOMENTUM] = "engine.angular_momentum";
-        paths
-    }
 }
+
+super::params::kernel_parameters!(F16Aircraft, F16_PARAM_NAMES, F16_PARAM_LEN, {
+    mass => mass.mass,
+    g => g,
+    ix => mass.ix,
+    iy => mass.iy,
+    iz => mass.iz,
+    ixz => mass.ixz,
+    s_ref => geometry.s_ref,
+    b_span => geometry.b_span,
+    c_bar => geometry.c_bar,
+    xcg_ref => moments.xcg_ref,
+    xcg => moments.xcg,
+    engine_momentum => engine.angular_momentum,
+});

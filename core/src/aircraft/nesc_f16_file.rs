@@ -10,7 +10,7 @@ use super::load::expect_kind;
 use super::model::{FlightCondition, Limits};
 use super::toml_file::TomlFile;
 use super::validate;
-use crate::layout::{index_of, NESC_F16_PARAM_LEN, NESC_F16_PARAM_NAMES};
+use crate::layout::{NESC_F16_PARAM_LEN, NESC_F16_PARAM_NAMES};
 
 /// The DAVE-ML model the `nesc_f16_*` kernels were generated from, as the
 /// file's `model` field must name it (relative to the repository).
@@ -56,10 +56,6 @@ struct RawFile {
     flight_condition: FlightCondition,
 }
 
-const CG: usize = index_of(&NESC_F16_PARAM_NAMES, "cg");
-const MASS: usize = index_of(&NESC_F16_PARAM_NAMES, "mass");
-const G: usize = index_of(&NESC_F16_PARAM_NAMES, "g");
-
 impl NescF16Aircraft {
     /// Parses and validates a NESC F-16 file (`kind = "nesc-f16"`);
     /// `file_label` names the file in errors.
@@ -101,42 +97,15 @@ impl NescF16Aircraft {
         Ok(aircraft)
     }
 
-    /// The parameter array of the `nesc_f16_*` kernels, in the order of
-    /// [`NESC_F16_PARAM_NAMES`](crate::layout::NESC_F16_PARAM_NAMES).
-    pub fn params(&self) -> [f64; NESC_F16_PARAM_LEN] {
-        let mut params = [0.0; NESC_F16_PARAM_LEN];
-        params[CG] = self.mass.cg_pct_mac;
-        params[MASS] = self.mass.mass;
-        params[G] = self.g;
-        params
-    }
-
     /// What the reader took where the file is silent: nothing, since
     /// every field is required.
     pub fn notes(&self) -> &[String] {
         &[]
     }
-
-    /// Sets the parameter called `name` (as in
-    /// [`NESC_F16_PARAM_NAMES`](crate::layout::NESC_F16_PARAM_NAMES): `cg`,
-    /// `mass`, `g`) to `value`; `None` when there is no such parameter.
-    pub fn set_param(&mut self, name: &str, value: f64) -> Option<()> {
-        let field = match NESC_F16_PARAM_NAMES.iter().position(|n| *n == name)? {
-            CG => &mut self.mass.cg_pct_mac,
-            MASS => &mut self.mass.mass,
-            G => &mut self.g,
-            _ => return None,
-        };
-        *field = value;
-        Some(())
-    }
-
-    /// The file path of each parameter-array entry, in array order.
-    pub fn param_file_paths() -> [&'static str; NESC_F16_PARAM_LEN] {
-        let mut paths = [""; NESC_F16_PARAM_LEN];
-        paths[CG] = "mass.cg_pct_mac";
-        paths[MASS] = "mass.mass";
-        paths[G] = "g";
-        paths
-    }
 }
+
+super::params::kernel_parameters!(NescF16Aircraft, NESC_F16_PARAM_NAMES, NESC_F16_PARAM_LEN, {
+    cg => mass.cg_pct_mac,
+    mass => mass.mass,
+    g => g,
+});

@@ -1,134 +1,118 @@
-//! The aircraft kernels' parameter array: the contract with the generated
-//! aircraft kernels, whose names and order are
-//! [`AIRCRAFT_PARAM_NAMES`](crate::layout::AIRCRAFT_PARAM_NAMES).
+//! The kernels' parameter arrays of the aircraft files, each written once:
+//! [`kernel_parameters!`] takes a file type's one table of kernel labels and
+//! the file fields they are, and gives `params()` (the array in the kernels'
+//! order, the order checked against their labels when the crate builds),
+//! `set_param()` and `param_file_paths()`. The coefficient-form aircraft's
+//! table is here; the F-16s' are beside their readers.
 
 use super::model::Aircraft;
 use crate::layout::{AIRCRAFT_PARAM_LEN, AIRCRAFT_PARAM_NAMES};
 
-impl Aircraft {
-    /// The parameter array, SI units, in the order of [`AIRCRAFT_PARAM_NAMES`].
-    pub fn params(&self) -> [f64; AIRCRAFT_PARAM_LEN] {
-        let (m, geo, t, a) = (&self.mass, &self.geometry, &self.thrust, &self.aero);
-        [
-            m.mass,
-            self.g,
-            m.ix,
-            m.iy,
-            m.iz,
-            m.ixz,
-            geo.s_ref,
-            geo.c_bar,
-            geo.b_span,
-            t.max_sea_level,
-            t.density_exponent,
-            t.z_offset,
-            a.mach_ref,
-            a.c_lift_0,
-            a.c_lift_alpha,
-            a.c_lift_mach,
-            a.c_lift_q,
-            a.c_lift_alpha_dot,
-            a.c_lift_de,
-            a.c_drag_0,
-            a.c_drag_k,
-            a.c_lift_min_drag,
-            a.c_drag_mach,
-            a.c_m_0,
-            a.c_m_alpha,
-            a.c_m_mach,
-            a.c_m_q,
-            a.c_m_alpha_dot,
-            a.c_m_de,
-            a.c_y_beta,
-            a.c_y_p,
-            a.c_y_r,
-            a.c_y_da,
-            a.c_y_dr,
-            a.c_roll_beta,
-            a.c_roll_p,
-            a.c_roll_r,
-            a.c_roll_da,
-            a.c_roll_dr,
-            a.c_n_beta,
-            a.c_n_p,
-            a.c_n_r,
-            a.c_n_da,
-            a.c_n_dr,
-        ]
+/// Whether `table` lists exactly the kernel labels `labels`, in their order.
+pub(crate) const fn same_labels(labels: &[&str], table: &[&str]) -> bool {
+    if labels.len() != table.len() {
+        return false;
     }
-
-    /// Sets the parameter called `name` (as in [`AIRCRAFT_PARAM_NAMES`]) to
-    /// `value`, for a run with one value of the file overridden; `None` when
-    /// there is no such parameter. The value is not validated: the trim and
-    /// the kernels take any finite number.
-    pub fn set_param(&mut self, name: &str, value: f64) -> Option<()> {
-        let index = AIRCRAFT_PARAM_NAMES.iter().position(|n| *n == name)?;
-        let field = match index {
-            0 => &mut self.mass.mass,
-            1 => &mut self.g,
-            2 => &mut self.mass.ix,
-            3 => &mut self.mass.iy,
-            4 => &mut self.mass.iz,
-            5 => &mut self.mass.ixz,
-            6 => &mut self.geometry.s_ref,
-            7 => &mut self.geometry.c_bar,
-            8 => &mut self.geometry.b_span,
-            9 => &mut self.thrust.max_sea_level,
-            10 => &mut self.thrust.density_exponent,
-            11 => &mut self.thrust.z_offset,
-            12 => &mut self.aero.mach_ref,
-            13 => &mut self.aero.c_lift_0,
-            14 => &mut self.aero.c_lift_alpha,
-            15 => &mut self.aero.c_lift_mach,
-            16 => &mut self.aero.c_lift_q,
-            17 => &mut self.aero.c_lift_alpha_dot,
-            18 => &mut self.aero.c_lift_de,
-            19 => &mut self.aero.c_drag_0,
-            20 => &mut self.aero.c_drag_k,
-            21 => &mut self.aero.c_lift_min_drag,
-            22 => &mut self.aero.c_drag_mach,
-            23 => &mut self.aero.c_m_0,
-            24 => &mut self.aero.c_m_alpha,
-            25 => &mut self.aero.c_m_mach,
-            26 => &mut self.aero.c_m_q,
-            27 => &mut self.aero.c_m_alpha_dot,
-            28 => &mut self.aero.c_m_de,
-            29 => &mut self.aero.c_y_beta,
-            30 => &mut self.aero.c_y_p,
-            31 => &mut self.aero.c_y_r,
-            32 => &mut self.aero.c_y_da,
-            33 => &mut self.aero.c_y_dr,
-            34 => &mut self.aero.c_roll_beta,
-            35 => &mut self.aero.c_roll_p,
-            36 => &mut self.aero.c_roll_r,
-            37 => &mut self.aero.c_roll_da,
-            38 => &mut self.aero.c_roll_dr,
-            39 => &mut self.aero.c_n_beta,
-            40 => &mut self.aero.c_n_p,
-            41 => &mut self.aero.c_n_r,
-            42 => &mut self.aero.c_n_da,
-            43 => &mut self.aero.c_n_dr,
-            _ => return None,
-        };
-        *field = value;
-        Some(())
-    }
-
-    /// The file path (e.g. `mass.ixz`, `aero.c_m_q`) of each parameter-array
-    /// entry, in array order; `g` is top-level.
-    pub fn param_file_paths() -> [String; AIRCRAFT_PARAM_LEN] {
-        core::array::from_fn(|index| {
-            let name = AIRCRAFT_PARAM_NAMES[index];
-            match index {
-                0 => "mass.mass".to_owned(),
-                1 => "g".to_owned(),
-                2..=5 => format!("mass.{name}"),
-                6..=8 => format!("geometry.{name}"),
-                9 => "thrust.max_sea_level".to_owned(),
-                10 => "thrust.density_exponent".to_owned(),
-                11 => "thrust.z_offset".to_owned(),
-                _ => format!("aero.{name}"),
+    let mut i = 0;
+    while i < labels.len() {
+        let (a, b) = (labels[i].as_bytes(), table[i].as_bytes());
+        if a.len() != b.len() {
+            return false;
+        }
+        let mut j = 0;
+        while j < a.len() {
+            if a[j] != b[j] {
+                return false;
             }
-        })
+            j += 1;
+        }
+        i += 1;
     }
+    true
 }
+
+/// `params()`, `set_param()` and `param_file_paths()` of file type `$file`
+/// from one table `label => field.path`, in the order of the kernels'
+/// labels `$names` (a build error otherwise).
+macro_rules! kernel_parameters {
+    ($file:ty, $names:path, $len:path, { $($label:ident => $($field:ident).+,)* }) => {
+        const _: () = assert!(
+            crate::aircraft::params::same_labels(&$names, &[$(stringify!($label)),*]),
+            concat!("the parameter table of ", stringify!($file), " is not the kernels' labels in order")
+        );
+
+        impl $file {
+            /// The kernels' parameter array, SI, in the order of their labels.
+            pub fn params(&self) -> [f64; $len] {
+                [$(self.$($field).+),*]
+            }
+
+            /// Sets the parameter called `name` (a kernel label, e.g. `xcg`)
+            /// to `value`, for a run with one value of the file overridden;
+            /// `None` when there is no such parameter. The value is not
+            /// validated: the trim and the kernels take any finite number.
+            pub fn set_param(&mut self, name: &str, value: f64) -> Option<()> {
+                let field = match name {
+                    $(stringify!($label) => &mut self.$($field).+,)*
+                    _ => return None,
+                };
+                *field = value;
+                Some(())
+            }
+
+            /// The file path of each parameter-array entry (e.g. `mass.ixz`),
+            /// in array order.
+            pub fn param_file_paths() -> [&'static str; $len] {
+                [$(stringify!($($field).+)),*]
+            }
+        }
+    };
+}
+pub(crate) use kernel_parameters;
+
+kernel_parameters!(Aircraft, AIRCRAFT_PARAM_NAMES, AIRCRAFT_PARAM_LEN, {
+    mass => mass.mass,
+    g => g,
+    ix => mass.ix,
+    iy => mass.iy,
+    iz => mass.iz,
+    ixz => mass.ixz,
+    s_ref => geometry.s_ref,
+    c_bar => geometry.c_bar,
+    b_span => geometry.b_span,
+    thrust_max => thrust.max_sea_level,
+    thrust_density_exponent => thrust.density_exponent,
+    thrust_z_offset => thrust.z_offset,
+    mach_ref => aero.mach_ref,
+    c_lift_0 => aero.c_lift_0,
+    c_lift_alpha => aero.c_lift_alpha,
+    c_lift_mach => aero.c_lift_mach,
+    c_lift_q => aero.c_lift_q,
+    c_lift_alpha_dot => aero.c_lift_alpha_dot,
+    c_lift_de => aero.c_lift_de,
+    c_drag_0 => aero.c_drag_0,
+    c_drag_k => aero.c_drag_k,
+    c_lift_min_drag => aero.c_lift_min_drag,
+    c_drag_mach => aero.c_drag_mach,
+    c_m_0 => aero.c_m_0,
+    c_m_alpha => aero.c_m_alpha,
+    c_m_mach => aero.c_m_mach,
+    c_m_q => aero.c_m_q,
+    c_m_alpha_dot => aero.c_m_alpha_dot,
+    c_m_de => aero.c_m_de,
+    c_y_beta => aero.c_y_beta,
+    c_y_p => aero.c_y_p,
+    c_y_r => aero.c_y_r,
+    c_y_da => aero.c_y_da,
+    c_y_dr => aero.c_y_dr,
+    c_roll_beta => aero.c_roll_beta,
+    c_roll_p => aero.c_roll_p,
+    c_roll_r => aero.c_roll_r,
+    c_roll_da => aero.c_roll_da,
+    c_roll_dr => aero.c_roll_dr,
+    c_n_beta => aero.c_n_beta,
+    c_n_p => aero.c_n_p,
+    c_n_r => aero.c_n_r,
+    c_n_da => aero.c_n_da,
+    c_n_dr => aero.c_n_dr,
+});

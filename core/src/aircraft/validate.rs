@@ -287,13 +287,7 @@ pub(crate) fn exactly_one_of<T>(
 /// All the physical rules of a coefficient-form aircraft file.
 pub(crate) fn aircraft(aircraft: &Aircraft, file: &TomlFile<'_>) -> Result<(), AircraftFileError> {
     let param_paths = Aircraft::param_file_paths();
-    all_finite(
-        file,
-        param_paths
-            .iter()
-            .map(String::as_str)
-            .zip(aircraft.params()),
-    )?;
+    all_finite(file, param_paths.into_iter().zip(aircraft.params()))?;
     limits_and_condition_finite(&aircraft.limits, &aircraft.flight_condition, file)?;
 
     let m = &aircraft.mass;
