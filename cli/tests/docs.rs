@@ -185,3 +185,41 @@ fn every_documented_command_runs() {
     }
     assert!(ran >= 20, "the commands were found ({ran})");
 }
+
+/// The subcommands `flightgen --help` lists (all but `help` itself).
+fn subcommands() -> Vec<String> {
+    let output = Command::new(env!("CARGO_BIN_EXE_flightgen"))
+        .arg("--help")
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&output.stdout).into_owned();
+    text.lines()
+        .skip_while(|line| !line.starts_with("Commands:"))
+        .skip(1)
+        .take_while(|line| line.starts_with("  "))
+        .filter_map(|line| line.split_whitespace().next())
+        .filter(|name| *name != "help")
+        .map(str::to_owned)
+        .collect()
+}
+
+/// README.md: "Each subcommand has `--help` and `--json`."
+#[test]
+fn every_subcommand_has_help_and_json_as_the_readme_says() {
+    let readme = std::fs::read_to_string(repo_root().join("README.md")).unwrap();
+    assert!(readme.contains("Each subcommand has `--help` and `--json`."));
+    let names = subcommands();
+    assert!(names.len() >= 7, "{names:?}");
+    for name in names {
+        let output = Command::new(env!("CARGO_BIN_EXE_flightgen"))
+            .args([name.as_str(), "--help"])
+            .output()
+            .unwrap();
+        assert!(output.status.success(), "{name} --help");
+        let help = String::from_utf8_lossy(&output.stdout);
+        assert!(
+            help.contains("--json"),
+            "{name} --help lists no --json:\n{help}"
+        );
+    }
+}
