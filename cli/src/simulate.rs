@@ -432,61 +432,168 @@ fn linear_lines(text: &mut String, state: &[f64; 12], linear: &[f64; 12], stats:
     }
 }
 
+/// A sample's value for a plot line.
+type SampleValue<'a> = Box<dyn Fn(&Sample) -> f64 + 'a>;
+
+/// A panel of time histories.
+fn time_panel(title: &str, y_label: &str, lines: Vec<Line>) -> Panel {
+    Panel {
+        title: title.to_owned(),
+        x_label: "time t (s)".to_owned(),
+        y_label: y_label.to_owned(),
+        lines,
+        equal_scale: false,
+    }
+}
+
+/// The lines of a panel, one colour per quantity: (label, nonlinear value,
+/// linear value, dashed where the linear model ran).
+fn line_set(
+    samples: &[Sample],
+    entries: Vec<(&str, SampleValue<'_>, Option<SampleValue<'_>>)>,
+) -> Vec<Line> {
+    let series = |value: &dyn Fn(&Sample) -> f64| -> Vec<(f64, f64)> {
+        samples.iter().map(|s| (s.t, value(s))).collect()
+    };
+    let mut lines = Vec::new();
+    for (i, (label, nonlinear, linear)) in entries.into_iter().enumerate() {
+        lines.push(Line {
+            label: label.to_owned(),
+            colour: PALETTE[i % PALETTE.len()],
+            stroke: Stroke::Solid,
+            points: series(&*nonlinear),
+        });
+        if let Some(linear) = linear {
+            lines.push(Line {
+                // The title says dashed is linear; the legend names quantities.
+                label: String::new(),
+                colour: PALETTE[i % PALETTE.len()],
+                stroke: Stroke::Dashed,
+                points: series(&*linear),
+            });
+        }
+    }
+    // A panel of one quantity is named by its title: no legend.
+    if lines.iter().filter(|l| !l.label.is_empty()).count() == 1 {
+        lines.iter_mut().for_each(|l| l.label.clear());
+    }
+    // Lines that stay at zero lie on top of each other: the legend says
+    // which are there.
+    for line in lines.iter_mut().filter(|l| !l.label.is_empty()) {
+        if line.points.iter().all(|&(_, v)| v == 0.0) {
+            line.label.push_str(" (0 throughout)");
+        }
+    }
+    lines
+}
+
+/// A turn's ground track as a map, north up, east right (m); none for a
+/// run that does not start from a turn.
+fn ground_track(simulation: &Simulation) -> Option<Panel> {
+    use flightgen::layout::state_index as si;
+    let turning = simulation.start.as_ref()?.request.turn_rate != 0.0;
+    turning.then(|| Panel {
+        title: "Ground track".to_owned(),
+        x_label: "y_E east (m)".to_owned(),
+        y_label: "x_N north (m)".to_owned(),
+        equal_scale: true,
+        lines: vec![Line {
+            label: "track".to_owned(),
+            colour: PALETTE[0],
+            stroke: Stroke::Solid,
+            points: simulation
+                .samples
+                .iter()
+                .map(|s| (s.state[si::Y_E], s.state[si::X_N]))
+                .collect(),
+        }],
+    })
+}
+
+/// A vehicle's panels: airspeed, α, β, the attitude and rates, altitude,
+/// the linear model dashed where it ran.
+fn air_data_panels(samples: &[Sample], attitude: Panel, rates: Panel) -> Vec<Panel> {
+    let has_linear = samples[0].linear.is_some();
+    let line_set = |entries| line_set(samples, entries);
+    let panel = time_panel;
+    let air = |i: usize, scale: f64| -> SampleValue<'_> {
+        Box::new(move |s: &Sample| s.air_data.unwrap()[i] * scale)
+    };
+    let linear_air = |i: usize, scale: f64| -> Option<SampleValue<'_>> {
+        has_linear.then(|| {
+            Box::new(move |s: &Sample| air_data_of(&s.linear.unwrap())[i] * scale)
+                as SampleValue<'_>
+        })
+    };
+    let degree = 180.0 / std::f64::consts::PI;
+    vec![
+        panel(
+            "Airspeed V",
+            "V (m/s)",
+            line_set(vec![("V", air(0, 1.0), linear_air(0, 1.0))]),
+        ),
+        panel(
+            "Angle of attack α",
+            "α (deg)",
+            line_set(vec![("α", air(1, degree), linear_air(1, degree))]),
+        ),
+        panel(
+            "Sideslip β",
+            "β (deg)",
+            line_set(vec![("β", air(2, degree), linear_air(2, degree))]),
+        ),
+        attitude,
+        rates,
+        panel(
+            "Altitude h",
+            "h (m)",
+            line_set(vec![("h", air(3, 1.0), linear_air(3, 1.0))]),
+        ),
+    ]
+}
+
+/// A body's panels: the rates and attitude, the body velocity, altitude.
+fn body_panels(samples: &[Sample], attitude: Panel, rates: Panel) -> Vec<Panel> {
+    let line_set = |entries| line_set(samples, entries);
+    let panel = time_panel;
+    let value = |i: usize, scale: f64| -> SampleValue<'_> {
+        Box::new(move |s: &Sample| s.state[i] * scale)
+    };
+    vec![
+        rates,
+        attitude,
+        panel(
+            "Body velocity",
+            "velocity (m/s)",
+            line_set(vec![
+                ("u", value(0, 1.0), None),
+                ("v", value(1, 1.0), None),
+                ("w", value(2, 1.0), None),
+            ]),
+        ),
+        panel(
+            "Altitude h = −z_d",
+            "h (m)",
+            line_set(vec![("h", value(11, -1.0), None)]),
+        ),
+    ]
+}
+
 /// The time histories a flight-test engineer looks at first: airspeed,
 /// angle of attack, sideslip, attitude, body rates, altitude (angles in
 /// degrees); the linear model dashed on top when present.
 fn plot(path: &Path, scenario: &Scenario, simulation: &Simulation) -> Result<(), String> {
     let samples = &simulation.samples;
     let has_linear = samples[0].linear.is_some();
-    let series = |value: &dyn Fn(&Sample) -> f64| -> Vec<(f64, f64)> {
-        samples.iter().map(|s| (s.t, value(s))).collect()
+    let line_set = |entries| line_set(samples, entries);
+    let degrees =
+        |i: usize| -> SampleValue<'_> { Box::new(move |s: &Sample| s.state[i].to_degrees()) };
+    let linear_degrees = |i: usize| -> Option<SampleValue<'_>> {
+        has_linear.then(|| {
+            Box::new(move |s: &Sample| s.linear.unwrap()[i].to_degrees()) as SampleValue<'_>
+        })
     };
-    // Lines: (label, colour index, nonlinear value, linear value).
-    type Value<'a> = Box<dyn Fn(&Sample) -> f64 + 'a>;
-    let line_set = |entries: Vec<(&str, Value<'_>, Option<Value<'_>>)>| -> Vec<Line> {
-        let mut lines = Vec::new();
-        for (i, (label, nonlinear, linear)) in entries.into_iter().enumerate() {
-            lines.push(Line {
-                label: label.to_owned(),
-                colour: PALETTE[i % PALETTE.len()],
-                stroke: Stroke::Solid,
-                points: series(&*nonlinear),
-            });
-            if let Some(linear) = linear {
-                lines.push(Line {
-                    // The title says dashed is linear; the legend names quantities.
-                    label: String::new(),
-                    colour: PALETTE[i % PALETTE.len()],
-                    stroke: Stroke::Dashed,
-                    points: series(&*linear),
-                });
-            }
-        }
-        // A panel of one quantity is named by its title: no legend.
-        if lines.iter().filter(|l| !l.label.is_empty()).count() == 1 {
-            lines.iter_mut().for_each(|l| l.label.clear());
-        }
-        // Lines that stay at zero lie on top of each other: the legend says
-        // which are there.
-        for line in lines.iter_mut().filter(|l| !l.label.is_empty()) {
-            if line.points.iter().all(|&(_, v)| v == 0.0) {
-                line.label.push_str(" (0 throughout)");
-            }
-        }
-        lines
-    };
-    let degrees = |i: usize| -> Value<'_> { Box::new(move |s: &Sample| s.state[i].to_degrees()) };
-    let linear_degrees = |i: usize| -> Option<Value<'_>> {
-        has_linear
-            .then(|| Box::new(move |s: &Sample| s.linear.unwrap()[i].to_degrees()) as Value<'_>)
-    };
-    let panel = |title: &str, y_label: &str, lines: Vec<Line>| Panel {
-        title: title.to_owned(),
-        x_label: "time t (s)".to_owned(),
-        y_label: y_label.to_owned(),
-        lines,
-        equal_scale: false,
-    };
+    let panel = time_panel;
     let attitude = panel(
         "Attitude",
         "angle (deg)",
@@ -516,90 +623,10 @@ fn plot(path: &Path, scenario: &Scenario, simulation: &Simulation) -> Result<(),
         line.points = break_at_wraps(&line.points);
     }
     let mut panels = match scenario.vehicle {
-        Vehicle::Model { .. } => {
-            let air = |i: usize, scale: f64| -> Value<'_> {
-                Box::new(move |s: &Sample| s.air_data.unwrap()[i] * scale)
-            };
-            let linear_air = |i: usize, scale: f64| -> Option<Value<'_>> {
-                has_linear.then(|| {
-                    Box::new(move |s: &Sample| air_data_of(&s.linear.unwrap())[i] * scale)
-                        as Value<'_>
-                })
-            };
-            let degree = 180.0 / std::f64::consts::PI;
-            vec![
-                panel(
-                    "Airspeed V",
-                    "V (m/s)",
-                    line_set(vec![("V", air(0, 1.0), linear_air(0, 1.0))]),
-                ),
-                panel(
-                    "Angle of attack α",
-                    "α (deg)",
-                    line_set(vec![("α", air(1, degree), linear_air(1, degree))]),
-                ),
-                panel(
-                    "Sideslip β",
-                    "β (deg)",
-                    line_set(vec![("β", air(2, degree), linear_air(2, degree))]),
-                ),
-                attitude,
-                rates,
-                panel(
-                    "Altitude h",
-                    "h (m)",
-                    line_set(vec![("h", air(3, 1.0), linear_air(3, 1.0))]),
-                ),
-            ]
-        }
-        Vehicle::RigidBody(_) | Vehicle::Body(_) => {
-            let value = |i: usize, scale: f64| -> Value<'_> {
-                Box::new(move |s: &Sample| s.state[i] * scale)
-            };
-            vec![
-                rates,
-                attitude,
-                panel(
-                    "Body velocity",
-                    "velocity (m/s)",
-                    line_set(vec![
-                        ("u", value(0, 1.0), None),
-                        ("v", value(1, 1.0), None),
-                        ("w", value(2, 1.0), None),
-                    ]),
-                ),
-                panel(
-                    "Altitude h = −z_d",
-                    "h (m)",
-                    line_set(vec![("h", value(11, -1.0), None)]),
-                ),
-            ]
-        }
+        Vehicle::Model { .. } => air_data_panels(samples, attitude, rates),
+        Vehicle::RigidBody(_) | Vehicle::Body(_) => body_panels(samples, attitude, rates),
     };
-    // A turn: its ground track as a map, north up, east right (m).
-    let turning = simulation
-        .start
-        .as_ref()
-        .is_some_and(|trim| trim.request.turn_rate != 0.0);
-    if turning {
-        use flightgen::layout::state_index as si;
-        panels.push(Panel {
-            title: "Ground track".to_owned(),
-            x_label: "y_E east (m)".to_owned(),
-            y_label: "x_N north (m)".to_owned(),
-            equal_scale: true,
-            lines: vec![Line {
-                label: "track".to_owned(),
-                colour: PALETTE[0],
-                stroke: Stroke::Solid,
-                points: simulation
-                    .samples
-                    .iter()
-                    .map(|s| (s.state[si::Y_E], s.state[si::X_N]))
-                    .collect(),
-            }],
-        });
-    }
+    panels.extend(ground_track(simulation));
     // The inputs that drive the run, first: the cause above its effects.
     let inputs = input_panels(scenario, simulation);
     let wide_first = inputs.len() == 1;
