@@ -7,26 +7,30 @@ use flightgen::aircraft::{FlightCondition, Limits, Outside};
 use flightgen::trim::TrimRequest;
 use flightgen::vehicle::{Holds, Kind, Model, Vehicle, VehicleVisitorMut};
 
+use crate::vehicle_report::Query;
 use crate::{ConditionArgs, Failure};
 
 /// The model file named on the command line, with its `--set` overrides.
-pub fn load(args: &ConditionArgs) -> Result<Model, Failure> {
+pub(crate) fn load(args: &ConditionArgs) -> Result<Model, Failure> {
     let mut model = load_model(&args.aircraft)?;
     for assignment in &args.set {
-        let Model::Vehicle(vehicle) = &mut model else {
-            return Err(Failure::Input(format!(
-                "--set {assignment}: {} is a derivative table, whose values cannot be overridden; \
-                 edit the file, or give {}",
-                args.aircraft.display(),
-                Kind::list(&[Holds::Vehicle])
-            )));
-        };
-        vehicle.visit_mut(SetParam {
-            assignment,
-            file: &args.aircraft,
-        })?;
+        set_parameter(&mut model, &args.aircraft, assignment)?;
     }
     Ok(model)
+}
+
+/// Applies one `NAME=VALUE` override (SI units) to `model`, read from
+/// `file`: bad input names the parameters there are.
+pub fn set_parameter(model: &mut Model, file: &Path, assignment: &str) -> Result<(), Failure> {
+    let Model::Vehicle(vehicle) = model else {
+        return Err(Failure::Input(format!(
+            "--set {assignment}: {} is a derivative table, whose values cannot be overridden; \
+             edit the file, or give {}",
+            file.display(),
+            Kind::list(&[Holds::Vehicle])
+        )));
+    };
+    vehicle.visit_mut(SetParam { assignment, file })
 }
 
 /// A model file, its reader's notes (what it took where the file is
@@ -91,11 +95,11 @@ impl VehicleVisitorMut for SetParam<'_> {
     }
 }
 
-/// A file's default condition `default` with the command line's overrides.
-pub fn condition_request(default: &FlightCondition, args: &ConditionArgs) -> TrimRequest {
+/// A file's default condition `default` with the query's overrides.
+pub fn condition_request(default: &FlightCondition, query: &Query) -> TrimRequest {
     let default = *default;
-    let altitude = args.altitude.unwrap_or(default.altitude);
-    let speed = match (args.speed, args.altitude) {
+    let altitude = query.altitude.unwrap_or(default.altitude);
+    let speed = match (query.speed, query.altitude) {
         (Some(speed), _) => speed,
         // A Mach-specified default keeps its Mach number at a new altitude.
         (None, Some(_)) if default.mach.is_some() && default.speed.is_none() => FlightCondition {
@@ -108,7 +112,7 @@ pub fn condition_request(default: &FlightCondition, args: &ConditionArgs) -> Tri
     TrimRequest {
         speed,
         altitude,
-        gamma: args.gamma.map_or(default.gamma, f64::to_radians),
+        gamma: query.gamma.unwrap_or(default.gamma),
     }
 }
 

@@ -4,9 +4,11 @@
 //! engine power) follow.
 
 use std::fmt::Write;
+use std::path::Path;
 
 use flightgen::aircraft::Outside;
 use flightgen::linearize::{linearize_vehicle, Axes, LinearModel};
+use flightgen::modes::Mode;
 use flightgen::trim::steady::{
     trim_steady_beyond_limits, SteadyRequest, SteadyTrim, SteadyTrimError,
 };
@@ -18,46 +20,85 @@ use crate::numbers::fixed;
 use crate::report::{all_modes, matrix_rows, matrix_table, mode_rows, modes_json};
 use crate::{AxesArg, ConditionArgs, Failure, LimitsArg};
 
-/// The request of the command line: the file's default condition with the
-/// overrides, and the turn or pitch rate (deg/s on the command line).
-fn request(default: &flightgen::aircraft::FlightCondition, args: &ConditionArgs) -> SteadyRequest {
-    let base = condition_request(default, args);
+/// What a front end asks of a loaded vehicle file: the flight condition's
+/// overrides of the file's own (SI units; `None` keeps the file's value),
+/// and how the answer names its source.
+#[derive(Clone, Copy, Debug)]
+pub struct Query<'a> {
+    /// The model file, as named to the user.
+    pub file: &'a Path,
+    /// The `NAME=VALUE` parameter overrides already applied to the vehicle.
+    pub set: &'a [String],
+    /// True airspeed, m/s.
+    pub speed: Option<f64>,
+    /// Altitude, m.
+    pub altitude: Option<f64>,
+    /// Flight-path angle, rad, climb positive.
+    pub gamma: Option<f64>,
+    /// Turn rate ψ̇, rad/s, right positive.
+    pub turn_rate: Option<f64>,
+    /// Wings-level pull-up pitch rate, rad/s.
+    pub pitch_rate: Option<f64>,
+    /// A trim beyond the file's limits is computed with a warning instead
+    /// of refused (`--limits warn`).
+    pub limits_warn: bool,
+}
+
+impl ConditionArgs {
+    /// The command line's query: its options in SI (degrees to radians).
+    pub fn query(&self) -> Query<'_> {
+        Query {
+            file: &self.aircraft,
+            set: &self.set,
+            speed: self.speed,
+            altitude: self.altitude,
+            gamma: self.gamma.map(f64::to_radians),
+            turn_rate: self.turn_rate.map(f64::to_radians),
+            pitch_rate: self.pitch_rate.map(f64::to_radians),
+            limits_warn: self.limits == Some(LimitsArg::Warn),
+        }
+    }
+}
+
+/// The query's request: the file's default condition with the overrides,
+/// straight flight unless a turn or pitch rate is given.
+fn request(default: &flightgen::aircraft::FlightCondition, query: &Query) -> SteadyRequest {
+    let base = condition_request(default, query);
     SteadyRequest {
         speed: base.speed,
         altitude: base.altitude,
         gamma: base.gamma,
-        turn_rate: args.turn_rate.map_or(0.0, f64::to_radians),
-        pitch_rate: args.pitch_rate.map_or(0.0, f64::to_radians),
+        turn_rate: query.turn_rate.unwrap_or(0.0),
+        pitch_rate: query.pitch_rate.unwrap_or(0.0),
     }
 }
 
-/// The trim of the command line's request with its warnings, or the
-/// failure with its exit code. With `--limits warn` a trim beyond the
-/// file's limits is returned, each exceeded limit a warning.
+/// The trim of the query's request with its warnings, or the failure with
+/// its exit code. With `limits_warn` a trim beyond the file's limits is
+/// returned, each exceeded limit a warning.
 pub fn trimmed<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
     vehicle: &V,
-    args: &ConditionArgs,
+    query: &Query,
 ) -> Result<(SteadyTrim<NX, NU>, Vec<String>), Failure> {
-    let request = request(vehicle.flight_condition(), args);
-    let warn = args.limits == Some(LimitsArg::Warn);
+    let request = request(vehicle.flight_condition(), query);
     let result = trim_steady_beyond_limits(vehicle, &request);
     if let Err(error) = &result {
         if error.is_invalid_input() {
             return Err(Failure::Input(error.to_string()));
         }
     }
-    let policy = if warn {
+    let policy = if query.limits_warn {
         Outside::Warn
     } else {
         vehicle.limits().outside
     };
-    let mut warnings = limits_envelope(vehicle.limits(), policy, &args.aircraft, request.speed)?;
+    let mut warnings = limits_envelope(vehicle.limits(), policy, query.file, request.speed)?;
     let no_trim = |error: SteadyTrimError| {
         let explained = vehicle.explain_no_trim(&request);
         Failure::Analysis(explained.unwrap_or_else(|| error.to_string()))
     };
     let (point, mut exceeded) = result.map_err(no_trim)?;
-    if !warn && !exceeded.is_empty() {
+    if !query.limits_warn && !exceeded.is_empty() {
         return Err(no_trim(exceeded.swap_remove(0)));
     }
     warnings.extend(
@@ -66,24 +107,33 @@ pub fn trimmed<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
             .filter_map(SteadyTrimError::beyond_limit)
             .map(|limit| {
                 format!(
-            "{}: {limit}; computed anyway (`--limits warn`), but the model may not hold there",
-            args.aircraft.display()
-        )
+                    "{}: {limit}; computed anyway (`--limits warn`), but the model may not hold there",
+                    query.file.display()
+                )
             }),
     );
+    Ok((point, warnings))
+}
+
+/// [`trimmed`] for the command line, its warnings printed on stderr.
+fn trimmed_for_cli<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
+    vehicle: &V,
+    query: &Query,
+) -> Result<(SteadyTrim<NX, NU>, Vec<String>), Failure> {
+    let (point, warnings) = trimmed(vehicle, query)?;
     print_warnings(&warnings);
     Ok((point, warnings))
 }
 
-/// The options of the condition that came from the command line; the rest
-/// are the file's.
-fn given(args: &ConditionArgs) -> Vec<&'static str> {
+/// The options of the condition that the query gave; the rest are the
+/// file's.
+fn given(query: &Query) -> Vec<&'static str> {
     [
-        ("speed", args.speed.is_some()),
-        ("altitude", args.altitude.is_some()),
-        ("gamma", args.gamma.is_some()),
-        ("turn_rate", args.turn_rate.is_some()),
-        ("pitch_rate", args.pitch_rate.is_some()),
+        ("speed", query.speed.is_some()),
+        ("altitude", query.altitude.is_some()),
+        ("gamma", query.gamma.is_some()),
+        ("turn_rate", query.turn_rate.is_some()),
+        ("pitch_rate", query.pitch_rate.is_some()),
     ]
     .into_iter()
     .filter_map(|(name, given)| given.then_some(name))
@@ -91,8 +141,8 @@ fn given(args: &ConditionArgs) -> Vec<&'static str> {
 }
 
 /// Where the condition's values came from, in words.
-fn condition_source(args: &ConditionArgs) -> String {
-    let given = given(args);
+fn condition_source(query: &Query) -> String {
+    let given = given(query);
     match given.len() {
         0 => "the file's flight condition".to_owned(),
         _ => format!(
@@ -161,12 +211,12 @@ pub fn trim_fields<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
 fn header<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
     title: &str,
     vehicle: &V,
-    args: &ConditionArgs,
+    query: &Query,
     point: &SteadyTrim<NX, NU>,
     warnings: &[String],
 ) -> String {
     let r = point.request;
-    let mut text = format!("{title} {}\n", args.aircraft.display());
+    let mut text = format!("{title} {}\n", query.file.display());
     let _ = writeln!(text, "  {:<20} {}", "aircraft", vehicle.name());
     let _ = writeln!(
         text,
@@ -178,10 +228,10 @@ fn header<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
         fixed(r.gamma.to_degrees(), 3),
         fixed(r.turn_rate.to_degrees(), 3),
         fixed(r.pitch_rate.to_degrees(), 3),
-        condition_source(args),
+        condition_source(query),
     );
-    if !args.set.is_empty() {
-        let _ = writeln!(text, "  {:<20} {}", "overridden", args.set.join(", "));
+    if !query.set.is_empty() {
+        let _ = writeln!(text, "  {:<20} {}", "overridden", query.set.join(", "));
     }
     for warning in warnings {
         let _ = writeln!(text, "  {:<20} {warning}", "warning");
@@ -240,15 +290,15 @@ fn trim_rows<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
 
 fn context_json<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
     vehicle: &V,
-    args: &ConditionArgs,
+    query: &Query,
     point: &SteadyTrim<NX, NU>,
     warnings: &[String],
 ) -> Value {
     let r = point.request;
     json!({
         "aircraft": vehicle.name(),
-        "file": args.aircraft.display().to_string(),
-        "set": args.set,
+        "file": query.file.display().to_string(),
+        "set": query.set,
         "warnings": warnings,
         "condition": {
             "speed_m_s": r.speed,
@@ -257,29 +307,43 @@ fn context_json<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
             "gamma_rad": r.gamma,
             "turn_rate_rad_s": r.turn_rate,
             "pitch_rate_rad_s": r.pitch_rate,
-            "from_command_line": given(args),
+            "from_command_line": given(query),
         },
         "trim": Value::Object(trim_fields(vehicle, point)),
     })
 }
 
+/// The JSON of `flightgen trim --json` (docs/cli.md "trim").
+pub fn trim_json<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
+    vehicle: &V,
+    query: &Query,
+    point: &SteadyTrim<NX, NU>,
+    warnings: &[String],
+) -> Value {
+    let mut map = Map::new();
+    map.insert("aircraft".into(), json!(vehicle.name()));
+    map.insert("file".into(), json!(query.file.display().to_string()));
+    map.insert("set".into(), json!(query.set));
+    map.insert("from_command_line".into(), json!(given(query)));
+    map.extend(trim_fields(vehicle, point));
+    map.insert("warnings".into(), json!(warnings));
+    Value::Object(map)
+}
+
 /// `flightgen trim`.
-pub fn trim<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
+pub(crate) fn trim<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
     vehicle: &V,
     args: &ConditionArgs,
 ) -> Result<String, Failure> {
-    let (point, warnings) = trimmed(vehicle, args)?;
+    let query = args.query();
+    let (point, warnings) = trimmed_for_cli(vehicle, &query)?;
     if args.json {
-        let mut map = Map::new();
-        map.insert("aircraft".into(), json!(vehicle.name()));
-        map.insert("file".into(), json!(args.aircraft.display().to_string()));
-        map.insert("set".into(), json!(args.set));
-        map.insert("from_command_line".into(), json!(given(args)));
-        map.extend(trim_fields(vehicle, &point));
-        map.insert("warnings".into(), json!(warnings));
-        return Ok(format!("{:#}\n", Value::Object(map)));
+        return Ok(format!(
+            "{:#}\n",
+            trim_json(vehicle, &query, &point, &warnings)
+        ));
     }
-    let mut text = header("Trim of", vehicle, args, &point, &warnings);
+    let mut text = header("Trim of", vehicle, &query, &point, &warnings);
     for (name, value) in trim_rows::<V, NX, NU>(&point) {
         let _ = writeln!(text, "  {name:<20} {value}");
     }
@@ -288,7 +352,7 @@ pub fn trim<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
 
 /// The linear model at the trim, or the failure with its exit code (a
 /// refused choice of axes is bad input).
-fn linear_model<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
+pub fn linear_model<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
     vehicle: &V,
     point: &SteadyTrim<NX, NU>,
     axes: Axes,
@@ -301,7 +365,8 @@ fn linear_model<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
     })
 }
 
-fn axes_name(axes: Axes) -> &'static str {
+/// The axes' name in the JSON: `body` or `stability`.
+pub fn axes_name(axes: Axes) -> &'static str {
     match axes {
         Axes::Body => "body",
         Axes::Stability => "stability",
@@ -331,33 +396,52 @@ fn trim_line<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
     line
 }
 
+/// The JSON of `flightgen linearize --json` at `point`, with `model` its
+/// linear model in `axes`.
+pub fn linearize_json<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
+    vehicle: &V,
+    query: &Query,
+    (point, warnings): (&SteadyTrim<NX, NU>, &[String]),
+    axes: Axes,
+    model: &LinearModel<NX, NU>,
+) -> Value {
+    let mut value = context_json(vehicle, query, point, warnings);
+    value["axes"] = json!(axes_name(axes));
+    value["states"] = json!(V::STATE_NAMES.to_vec());
+    value["state_units"] = json!(V::STATE_UNITS.to_vec());
+    value["inputs"] = json!(V::CONTROL_NAMES.to_vec());
+    value["input_units"] = json!(V::CONTROL_UNITS.to_vec());
+    value["layout"] = crate::report::layout_json();
+    value["A"] = json!(matrix_rows(&model.a));
+    value["B"] = json!(matrix_rows(&model.b));
+    value
+}
+
+/// The axes of `linearize --axes`.
+pub fn axes_of(axes: AxesArg) -> Axes {
+    match axes {
+        AxesArg::Body => Axes::Body,
+        AxesArg::Stability => Axes::Stability,
+    }
+}
+
 /// `flightgen linearize`.
-pub fn linearize<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
+pub(crate) fn linearize<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
     vehicle: &V,
     args: &ConditionArgs,
     axes: AxesArg,
 ) -> Result<String, Failure> {
-    let axes = match axes {
-        AxesArg::Body => Axes::Body,
-        AxesArg::Stability => Axes::Stability,
-    };
-    let (point, warnings) = trimmed(vehicle, args)?;
+    let axes = axes_of(axes);
+    let query = args.query();
+    let (point, warnings) = trimmed_for_cli(vehicle, &query)?;
     let model = linear_model(vehicle, &point, axes)?;
     if args.json {
-        let mut value = context_json(vehicle, args, &point, &warnings);
-        value["axes"] = json!(axes_name(axes));
-        value["states"] = json!(V::STATE_NAMES.to_vec());
-        value["state_units"] = json!(V::STATE_UNITS.to_vec());
-        value["inputs"] = json!(V::CONTROL_NAMES.to_vec());
-        value["input_units"] = json!(V::CONTROL_UNITS.to_vec());
-        value["layout"] = crate::report::layout_json();
-        value["A"] = json!(matrix_rows(&model.a));
-        value["B"] = json!(matrix_rows(&model.b));
+        let value = linearize_json(vehicle, &query, (&point, &warnings), axes, &model);
         return Ok(format!("{value:#}\n"));
     }
     Ok(format!(
         "{}  {:<20} {}\n  {:<20} {}; SI units, angles in rad; rows ẋ_i, columns x_j or u_j\n\n{}\n{}",
-        header("Linear model of", vehicle, args, &point, &warnings),
+        header("Linear model of", vehicle, &query, &point, &warnings),
         "trim",
         trim_line::<V, NX, NU>(&point),
         "axes",
@@ -379,52 +463,96 @@ fn extra_roots<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
         .collect()
 }
 
-/// `flightgen modes`: the five modes of the longitudinal (u, w, q, θ) and
-/// lateral (v, p, r, φ) blocks of A, in stability axes at a wings-level
-/// trim and in body axes in a turn (the eigenvalues of each block are the
-/// same in both: the change of axes is a similarity within it), and each
-/// extra state's own root.
-pub fn modes<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
+/// The modes at a trim: the five flight modes of the longitudinal (u, w,
+/// q, θ) and lateral (v, p, r, φ) blocks of A, and each extra state's own
+/// root.
+pub struct ModesAt<const NX: usize, const NU: usize> {
+    /// Stability axes at a wings-level trim, body axes in a turn (the
+    /// eigenvalues of each block are the same in both: the change of axes
+    /// is a similarity within it).
+    pub axes: Axes,
+    /// The linear model the modes are of.
+    pub model: LinearModel<NX, NU>,
+    /// The five flight modes, each with the four states of its block.
+    pub modes: Vec<(Mode, [&'static str; 4])>,
+    /// Each extra state with its own root (1/s).
+    pub extra: Vec<(&'static str, f64)>,
+}
+
+/// The modes of `vehicle` at `point`.
+pub fn modes_at<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
     vehicle: &V,
-    args: &ConditionArgs,
-) -> Result<String, Failure> {
-    let (point, warnings) = trimmed(vehicle, args)?;
+    point: &SteadyTrim<NX, NU>,
+) -> Result<ModesAt<NX, NU>, Failure> {
     let axes = if point.request.turn_rate == 0.0 && point.phi() == 0.0 {
         Axes::Stability
     } else {
         Axes::Body
     };
-    let model = linear_model(vehicle, &point, axes)?;
+    let model = linear_model(vehicle, point, axes)?;
     let modes = all_modes(&model.longitudinal(), Some(&model.lateral()))?;
     let extra = extra_roots::<V, NX, NU>(&model);
+    Ok(ModesAt {
+        axes,
+        model,
+        modes,
+        extra,
+    })
+}
+
+/// The `modes` list of `flightgen modes --json`: the flight modes, then
+/// each extra state's root.
+pub fn modes_list<const NX: usize, const NU: usize>(at: &ModesAt<NX, NU>) -> Vec<Value> {
+    let mut list = modes_json(&at.modes);
+    for (state, root) in &at.extra {
+        list.push(json!({
+            "name": extra_mode_name(state),
+            "re": root, "im": 0.0, "oscillatory": false,
+            "time_constant": (*root != 0.0).then(|| 1.0 / root.abs()),
+            "state": state,
+        }));
+    }
+    list
+}
+
+/// The JSON of `flightgen modes --json`.
+pub fn modes_json_of<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
+    vehicle: &V,
+    query: &Query,
+    (point, warnings): (&SteadyTrim<NX, NU>, &[String]),
+    at: &ModesAt<NX, NU>,
+) -> Value {
+    let mut value = context_json(vehicle, query, point, warnings);
+    value["axes"] = json!(axes_name(at.axes));
+    value["block_coupling"] = json!(at.model.coupling());
+    value["modes"] = json!(modes_list(at));
+    value["missing"] = json!([]);
+    value
+}
+
+/// `flightgen modes`.
+pub(crate) fn modes<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
+    vehicle: &V,
+    args: &ConditionArgs,
+) -> Result<String, Failure> {
+    let query = args.query();
+    let (point, warnings) = trimmed_for_cli(vehicle, &query)?;
+    let at = modes_at(vehicle, &point)?;
     if args.json {
-        let mut list = modes_json(&modes);
-        for (state, root) in &extra {
-            list.push(json!({
-                "name": extra_mode_name(state),
-                "re": root, "im": 0.0, "oscillatory": false,
-                "time_constant": (*root != 0.0).then(|| 1.0 / root.abs()),
-                "state": state,
-            }));
-        }
-        let mut value = context_json(vehicle, args, &point, &warnings);
-        value["axes"] = json!(axes_name(axes));
-        value["block_coupling"] = json!(model.coupling());
-        value["modes"] = json!(list);
-        value["missing"] = json!([]);
+        let value = modes_json_of(vehicle, &query, (&point, &warnings), &at);
         return Ok(format!("{value:#}\n"));
     }
-    let mut text = header("Modes of", vehicle, args, &point, &warnings);
+    let mut text = header("Modes of", vehicle, &query, &point, &warnings);
     let _ = writeln!(text, "  {:<20} {}", "trim", trim_line::<V, NX, NU>(&point));
     let _ = writeln!(
         text,
         "  {:<20} the (u, w, q, θ) and (v, p, r, φ) blocks in {} axes; largest entry coupling them {}",
         "from",
-        axes_name(axes),
-        crate::numbers::significant(model.coupling())
+        axes_name(at.axes),
+        crate::numbers::significant(at.model.coupling())
     );
-    mode_rows(&mut text, &modes);
-    for (state, root) in &extra {
+    mode_rows(&mut text, &at.modes);
+    for (state, root) in &at.extra {
         extra_row(&mut text, extra_mode_name(state), *root);
     }
     Ok(text)
