@@ -58,3 +58,24 @@ ensure_venv() {
         "CasADi $casadi_found is installed in .venv, but derive/ is pinned to $pinned_casadi (derive/requirements.txt)" \
         ".venv/bin/python -m pip install -r derive/requirements.txt   (or: rm -rf .venv and rerun)"
 }
+
+# Builds the Python package (python/, crate flightgen-python) into .venv with
+# maturin, editable, after installing its build and test tools
+# (python/requirements.txt) when they are missing. By default in the
+# workspace's dev profile, so that it reuses the build of scripts/regen;
+# `ensure_python_package --release` for scripts/bench.
+ensure_python_package() {
+    local requirements="$repo_root/python/requirements.txt"
+    if ! "$VENV_PYTHON" -c 'import maturin, pytest, pandas, dask.distributed' >/dev/null 2>&1; then
+        echo "==> installing the Python package's tools into .venv (python/requirements.txt)"
+        "$VENV_PYTHON" -m pip install --quiet --disable-pip-version-check -r "$requirements" ||
+            venv_fail "pip could not install python/requirements.txt into .venv (pip's message is above)" \
+                "check network access to PyPI and rerun, or: .venv/bin/python -m pip install -r python/requirements.txt"
+    fi
+    local log
+    if ! log=$("$VENV_DIR/bin/maturin" develop --quiet "$@" --manifest-path "$repo_root/python/Cargo.toml" 2>&1); then
+        printf '%s\n' "$log" >&2
+        venv_fail "maturin could not build the flightgen Python package (its message is above)" \
+            "fix what it names, then rerun; by hand: .venv/bin/maturin develop -m python/Cargo.toml"
+    fi
+}

@@ -154,11 +154,49 @@ def analysis_results(spec: dict, quick: bool) -> dict:
         return sorted([[float(v.real), float(v.imag)] for v in values])
 
     return {
+        "flightgen_python": flightgen_python_results(spec, quick, one, float(z[0])),
         "trim": [float(v) for v in z],
         "eigenvalues": eig_list(longitudinal) + eig_list(lateral),
         "trim_linearize_eig_ns": one * 1e9,
         "sweep_seconds": sweep_seconds,
         "sweep_timed_conditions": count,
+    }
+
+
+def flightgen_python_results(spec: dict, quick: bool, casadi_seconds: float, casadi_alpha: float):
+    """The flightgen Python package in this same process, where .venv has it
+    (scripts/bench builds it, release): trim + linearize + modes at the
+    benchmark's condition beside CasADi's, and aircraft_xdot over 10,000
+    points through its batched kernels from numpy."""
+    try:
+        import flightgen
+    except ImportError:
+        return None
+    aircraft = flightgen.Aircraft.shipped("b747")
+    assert list(aircraft.parameters.values()) == list(spec["params"]), "the bench's 747 is b747.toml"
+    speed, altitude, gamma = spec["trim"]
+
+    def analyse():
+        trim = aircraft.trim(speed=speed, altitude=altitude, gamma=gamma)
+        aircraft.linearize(trim)
+        aircraft.modes(trim)
+        return trim
+
+    alpha = analyse().alpha_rad
+    assert abs(alpha - casadi_alpha) < 1e-8, f"trim α {alpha} differs from CasADi's {casadi_alpha}"
+    one = timed(100 if quick else 1000, 5 if quick else 9, analyse)
+    trim = analyse()
+    rng = np.random.default_rng(7)
+    points = 10_000
+    x = trim.state * (1 + rng.uniform(-0.05, 0.05, (points, trim.state.size)))
+    u = np.tile(trim.controls, (points, 1))
+    p = np.tile(np.array(spec["params"]), (points, 1))
+    batch = timed(3 if quick else 10, 5 if quick else 9, lambda: flightgen.kernels.aircraft_xdot(x, u, p))
+    return {
+        "trim_linearize_modes_ns": one * 1e9,
+        "speedup_over_casadi_python": casadi_seconds / one,
+        "xdot_batch_points": points,
+        "xdot_batch_ns_per_point": batch / points * 1e9,
     }
 
 

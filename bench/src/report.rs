@@ -64,6 +64,7 @@ pub fn to_json(
             "speedup": p.figures["trim_linearize_eig_ns"].as_f64().map(|ns| ns / trim_linearize_modes_ns),
             "sweep_seconds": p.figures["sweep_seconds"],
             "sweep_timed_conditions": p.figures["sweep_timed_conditions"],
+            "flightgen_python": p.figures["flightgen_python"],
             "trim_difference": p.trim_difference,
             "eigenvalue_difference": p.eigenvalue_difference,
         })),
@@ -199,6 +200,7 @@ pub fn print_table(report: &Value, spread: &Value) {
             python["trim_difference"].as_f64().unwrap(),
             python["eigenvalue_difference"].as_f64().unwrap()
         );
+        print_python_package(&python["flightgen_python"], &report["batch"]);
     }
     println!();
     let codegen = &report["codegen"];
@@ -232,4 +234,33 @@ pub fn print_table(report: &Value, spread: &Value) {
             )
         );
     }
+}
+
+/// The flightgen Python package's figures beside CasADi from Python (the
+/// same process) and the Rust batched kernel (this run).
+fn print_python_package(package: &Value, batch: &Value) {
+    let Some(package) = package.as_object() else {
+        println!(
+            "flightgen from Python: not in .venv (scripts/bench builds it; see docs/python.md)"
+        );
+        return;
+    };
+    println!(
+        "flightgen from Python (python/, release): trim + linearize + modes {:.2} µs, {:.1}× faster than CasADi from Python (target ≥ 30×)",
+        package["trim_linearize_modes_ns"].as_f64().unwrap_or(f64::NAN) / 1e3,
+        package["speedup_over_casadi_python"].as_f64().unwrap_or(f64::NAN),
+    );
+    let rust = batch
+        .as_array()
+        .and_then(|rows| rows.iter().find(|row| row["name"] == "aircraft_xdot"))
+        .and_then(|row| row["ns_per_point"]["batched"].as_f64());
+    let python = package["xdot_batch_ns_per_point"]
+        .as_f64()
+        .unwrap_or(f64::NAN);
+    println!(
+        "  aircraft_xdot on {} points from numpy: {python:.1} ns per point; Rust's batched f64 {} ns: {:.2}× (target ≤ 2×)",
+        package["xdot_batch_points"],
+        rust.map_or("?".to_owned(), |ns| format!("{ns:.1}")),
+        rust.map_or(f64::NAN, |ns| python / ns),
+    );
 }

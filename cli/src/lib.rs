@@ -17,7 +17,7 @@ pub mod analysis;
 mod check_case;
 mod earth_plot;
 mod earth_run;
-mod montecarlo;
+pub mod montecarlo;
 mod numbers;
 mod output;
 mod plot;

@@ -154,6 +154,45 @@ pub fn bands_csv(ensemble: &Ensemble) -> String {
     text
 }
 
+/// Whether `runs` runs of `mc` are allowed: from 1 to [`MAX_RUNS`], and
+/// at most [`MAX_SAMPLES`] samples in all.
+pub fn check_runs(mc: &MonteCarlo, runs: u64) -> Result<(), Failure> {
+    if runs == 0 || runs > MAX_RUNS {
+        return Err(Failure::Input(format!(
+            "--runs {runs} must be from 1 to {MAX_RUNS}"
+        )));
+    }
+    let per_run = mc.scenario.sample_count() as u64;
+    if runs.saturating_mul(per_run) > MAX_SAMPLES {
+        return Err(Failure::Input(format!(
+            "--runs {runs} × {per_run} samples per run is more than the {MAX_SAMPLES} samples allowed; \
+             use at most {} runs, or a longer output_interval",
+            MAX_SAMPLES / per_run
+        )));
+    }
+    Ok(())
+}
+
+/// A failed analysis when no run of the scenario file `file` started.
+pub fn check_started(file: &Path, ensemble: &Ensemble) -> Result<(), Failure> {
+    if !ensemble
+        .runs
+        .iter()
+        .all(|r| matches!(r.outcome, Outcome::NoTrim(_)))
+    {
+        return Ok(());
+    }
+    let first = ensemble
+        .runs
+        .first()
+        .map(|r| r.outcome.reason())
+        .unwrap_or_default();
+    Err(Failure::Analysis(format!(
+        "no run of {} started (first reason: {first})",
+        file.display()
+    )))
+}
+
 /// Runs `flightgen montecarlo`.
 pub fn run(args: &MonteCarloArgs) -> Result<String, Failure> {
     if let Some(plot) = &args.plot {
@@ -164,22 +203,8 @@ pub fn run(args: &MonteCarloArgs) -> Result<String, Failure> {
             )));
         }
     }
-    if args.runs == 0 || args.runs > MAX_RUNS {
-        return Err(Failure::Input(format!(
-            "--runs {} must be from 1 to {MAX_RUNS}",
-            args.runs
-        )));
-    }
     let mc = MonteCarlo::load(&args.scenario).map_err(|e| Failure::Input(e.to_string()))?;
-    let per_run = mc.scenario.sample_count() as u64;
-    if args.runs.saturating_mul(per_run) > MAX_SAMPLES {
-        return Err(Failure::Input(format!(
-            "--runs {} × {per_run} samples per run is more than the {MAX_SAMPLES} samples allowed; \
-             use at most {} runs, or a longer output_interval",
-            args.runs,
-            MAX_SAMPLES / per_run
-        )));
-    }
+    check_runs(&mc, args.runs)?;
     let progress = if std::io::stderr().is_terminal() {
         indicatif::ProgressBar::new(args.runs)
     } else {
@@ -192,21 +217,7 @@ pub fn run(args: &MonteCarloArgs) -> Result<String, Failure> {
         .iter()
         .filter(|r| r.outcome.status() == "completed")
         .count();
-    if ensemble
-        .runs
-        .iter()
-        .all(|r| matches!(r.outcome, Outcome::NoTrim(_)))
-    {
-        let first = ensemble
-            .runs
-            .first()
-            .map(|r| r.outcome.reason())
-            .unwrap_or_default();
-        return Err(Failure::Analysis(format!(
-            "no run of {} started (first reason: {first})",
-            args.scenario.display()
-        )));
-    }
+    check_started(&args.scenario, &ensemble)?;
     if let Some(path) = &args.csv {
         write_atomically(path, runs_csv(&mc, &ensemble).as_bytes())?;
     }
@@ -219,7 +230,10 @@ pub fn run(args: &MonteCarloArgs) -> Result<String, Failure> {
         })?;
     }
     if args.json {
-        return Ok(format!("{:#}\n", summary_json(args, &mc, &ensemble)));
+        return Ok(format!(
+            "{:#}\n",
+            summary_json((&args.scenario, args.runs, args.seed), &mc, &ensemble)
+        ));
     }
     Ok(summary_text(args, &mc, &ensemble, completed))
 }
@@ -297,7 +311,13 @@ fn integrator_note(mc: &MonteCarlo) -> String {
     format!("RK4 at integrator.step = {} s, {path}{note}", mc.step)
 }
 
-fn summary_json(args: &MonteCarloArgs, mc: &MonteCarlo, ensemble: &Ensemble) -> Value {
+/// The JSON summary of `flightgen montecarlo --json` of `runs` runs of the
+/// scenario file `file` under `seed` (docs/cli.md).
+pub fn summary_json(
+    (file, runs, seed): (&Path, u64, u64),
+    mc: &MonteCarlo,
+    ensemble: &Ensemble,
+) -> Value {
     let dispersions: Vec<Value> = mc
         .dispersions
         .entries
@@ -327,9 +347,9 @@ fn summary_json(args: &MonteCarloArgs, mc: &MonteCarlo, ensemble: &Ensemble) -> 
         .collect();
     json!({
         "scenario": mc.scenario.name,
-        "file": args.scenario.display().to_string(),
-        "runs": args.runs,
-        "seed": args.seed,
+        "file": file.display().to_string(),
+        "runs": runs,
+        "seed": seed,
         "integrator": {"method": "rk4", "step": mc.step, "file_method": match mc.scenario.method {
             flightgen::simulate::Method::Rk4 => "rk4",
             flightgen::simulate::Method::Dopri5 => "dopri5",

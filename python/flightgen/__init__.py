@@ -15,7 +15,7 @@ message (docs/python.md).
 from ._native import AnalysisError, BATCH_LANES
 from ._aircraft import Aircraft, LinearModel, Trim
 from ._runs import MonteCarlo, Simulation, Sweep, montecarlo, simulate, sweep
-from . import kernels
+from . import _dask, kernels
 
 __all__ = [
     "AnalysisError",

@@ -5,6 +5,7 @@ and its CSV columns as numpy arrays (docs/cli.md names every column)."""
 from __future__ import annotations
 
 import csv
+import io
 import json
 import os
 import tempfile
@@ -23,10 +24,15 @@ Columns = Dict[str, np.ndarray]
 
 
 def _columns(path: str) -> Columns:
-    """A CSV file's columns: numbers as float arrays (an empty field is
-    NaN), any other column as an array of strings."""
+    """A CSV file's columns (`_columns_of`)."""
     with open(path, newline="") as file:
-        rows = list(csv.reader(file))
+        return _columns_of(file.read())
+
+
+def _columns_of(text: str) -> Columns:
+    """A CSV text's columns: numbers as float arrays (an empty field is
+    NaN), any other column as an array of strings."""
+    rows = list(csv.reader(io.StringIO(text)))
     header, body = rows[0], rows[1:]
     columns: Columns = {}
     for index, name in enumerate(header):
@@ -182,12 +188,25 @@ def montecarlo(
     runs: int = 100,
     seed: int = 0,
     *,
+    client: Any = None,
+    shard_runs: Optional[int] = None,
     base_dir: Optional[PathLike] = None,
 ) -> MonteCarlo:
     """Flies `runs` dispersed copies of a scenario with a `[dispersions]`
-    section (docs/cli.md), run i's draws from (seed, i) alone."""
+    section (docs/cli.md), run i's draws from (seed, i) alone: on this
+    machine's cores, or on a Dask cluster when `client` is a
+    `dask.distributed.Client` (`pip install flightgen[dask]`), in shards of
+    about `shard_runs` runs (default: four shards per worker). Both give
+    the same result, bit for bit."""
     with tempfile.TemporaryDirectory(prefix="flightgen-") as folder:
         path = _scenario_file(scenario, folder, base_dir)
+        if client is not None:
+            from . import _dask
+
+            # The workers read the file by the path the client gives them.
+            path = os.path.abspath(path)
+            summary, runs_text, bands_text = _dask.run(client, path, int(runs), int(seed), shard_runs)
+            return MonteCarlo(_columns_of(runs_text), _columns_of(bands_text), json.loads(summary))
         runs_csv, bands_csv = os.path.join(folder, "runs.csv"), os.path.join(folder, "bands.csv")
         args = ["montecarlo", path, f"--runs={int(runs)}", f"--seed={int(seed)}", "--json"]
         args += ["--csv", runs_csv, "--bands", bands_csv]

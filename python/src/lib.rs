@@ -9,7 +9,9 @@
 //! - [`kernels`]: every generated kernel on numpy arrays, batched over a
 //!   leading axis on the kernels' batched twins;
 //! - [`commands`]: the command line's subcommands run in the process
-//!   (`simulate`, `sweep`, `montecarlo`), with the GIL released.
+//!   (`simulate`, `sweep`, `montecarlo`), with the GIL released;
+//! - [`montecarlo`]: Monte Carlo in shards for a Dask cluster, put
+//!   together into the command line's outputs.
 //!
 //! Errors are the CLI's messages: bad input is `ValueError` (a missing file
 //! `FileNotFoundError`), a failed analysis `flightgen.AnalysisError`.
@@ -19,6 +21,7 @@ use pyo3::prelude::*;
 mod commands;
 mod errors;
 mod kernels;
+mod montecarlo;
 mod vehicle;
 
 #[pymodule]
@@ -27,6 +30,7 @@ fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add("AnalysisError", py.get_type::<errors::AnalysisError>())?;
     module.add_class::<vehicle::Aircraft>()?;
     module.add_class::<vehicle::Trim>()?;
+    module.add_class::<montecarlo::MonteCarloPlan>()?;
     module.add_function(wrap_pyfunction!(commands::execute, module)?)?;
     module.add_function(wrap_pyfunction!(commands::toml_text, module)?)?;
     module.add_function(wrap_pyfunction!(kernels::kernel_names, module)?)?;

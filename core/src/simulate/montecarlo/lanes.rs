@@ -159,7 +159,8 @@ fn starts(mc: &MonteCarlo, aircraft: &Aircraft, setups: &[Setup; LANES]) -> Star
                         starts.base[k] = point.controls;
                     }
                     Err(error) => {
-                        starts.outcome[k] = Some(Outcome::NoTrim(SteadyTrimError::Request(error)))
+                        starts.outcome[k] =
+                            Some(Outcome::NoTrim(SteadyTrimError::Request(error).to_string()))
                     }
                 }
             }

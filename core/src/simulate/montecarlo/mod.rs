@@ -57,7 +57,7 @@ use super::{
 };
 use crate::aircraft::{Aircraft, AircraftFileError, Reason};
 use crate::layout::{state_index, STATE_LEN, STATE_NAMES, STATE_UNITS};
-use crate::trim::steady::{SteadyRequest, SteadyTrimError};
+use crate::trim::steady::SteadyRequest;
 use crate::vehicle::{AnyVehicle, VehicleVisitor};
 
 /// Runs flown together in one batch of the coefficient aircraft's lanes
@@ -112,9 +112,11 @@ pub struct MonteCarlo {
 pub enum Outcome {
     /// Flew the whole duration.
     Completed,
-    /// Its dispersed vehicle has no trim at its dispersed condition (the
-    /// lanes' straight trim's error comes as [`SteadyTrimError::Request`]).
-    NoTrim(SteadyTrimError),
+    /// Its dispersed vehicle has no trim at its dispersed condition: the
+    /// trim's error, in words (the message of
+    /// [`SteadyTrimError`](crate::trim::steady::SteadyTrimError)), as a sweep's
+    /// `no_trim` carries it.
+    NoTrim(String),
     /// Stopped early, as [`super::simulate`] stops.
     Stopped {
         /// In the lanes, the end of the integration segment in which the
@@ -141,7 +143,7 @@ impl Outcome {
     pub fn reason(&self) -> String {
         match self {
             Outcome::Completed => String::new(),
-            Outcome::NoTrim(error) => error.to_string(),
+            Outcome::NoTrim(error) => error.clone(),
             Outcome::Stopped { t, reason } => {
                 let why = match reason {
                     StopReason::NonFinite => "the state became non-finite",
@@ -479,9 +481,21 @@ impl MonteCarlo {
         }
     }
 
-    /// Every run, `0 .. runs`, in index order: batches of lanes or single
-    /// runs, on rayon's threads with the `parallel` feature.
-    fn fly_runs(&self, seed: u64, runs: u64, progress: &(dyn Fn(usize) + Sync)) -> Vec<Run> {
+    /// Flies runs `first .. first + runs` under `seed`, in index order,
+    /// with their samples: batches of lanes from `first` or single runs, on
+    /// rayon's threads with the `parallel` feature. Each run's draws depend
+    /// on (seed, index) alone, and a shard whose `first` is a multiple of
+    /// [`LANES`] flies each run in the lane it has in [`MonteCarlo::fly`],
+    /// so shards of `0 .. N` put together by [`MonteCarlo::ensemble`] are
+    /// that run bit for bit: a Monte Carlo spread over processes or
+    /// machines.
+    pub fn fly_shard(
+        &self,
+        seed: u64,
+        first: u64,
+        runs: u64,
+        progress: &(dyn Fn(usize) + Sync),
+    ) -> Vec<Run> {
         if self.lanes.is_none() {
             let one = |index: u64| {
                 let run = scalar::fly_run(self, seed, index);
@@ -489,16 +503,16 @@ impl MonteCarlo {
                 run
             };
             #[cfg(feature = "parallel")]
-            let flown = (0..runs).into_par_iter().map(one).collect();
+            let flown = (first..first + runs).into_par_iter().map(one).collect();
             #[cfg(not(feature = "parallel"))]
-            let flown = (0..runs).map(one).collect();
+            let flown = (first..first + runs).map(one).collect();
             return flown;
         }
         let batches = runs.div_ceil(LANES as u64);
         let batch = |batch: u64| {
-            let first = batch * LANES as u64;
-            let count = (runs - first).min(LANES as u64) as usize;
-            let flown = self.fly_batch(seed, first, count);
+            let start = first + batch * LANES as u64;
+            let count = (first + runs - start).min(LANES as u64) as usize;
+            let flown = self.fly_batch(seed, start, count);
             progress(count);
             flown
         };
@@ -519,7 +533,13 @@ impl MonteCarlo {
         keep_samples: bool,
         progress: &(dyn Fn(usize) + Sync),
     ) -> Ensemble {
-        let mut flown = self.fly_runs(seed, runs, progress);
+        self.ensemble(seed, self.fly_shard(seed, 0, runs, progress), keep_samples)
+    }
+
+    /// The ensemble of runs `flown` (with their samples, in index order)
+    /// under `seed`: their percentile bands; each run's samples kept only
+    /// when `keep_samples`.
+    pub fn ensemble(&self, seed: u64, mut flown: Vec<Run>, keep_samples: bool) -> Ensemble {
         let times = self.times();
         // The percentiles at output `sample` of each run's value, less its
         // start's where `from_start`.

@@ -94,7 +94,7 @@ fn fly<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
 ) -> Run {
     let (x0, controls) = match start(mc, vehicle, draw) {
         Ok(start) => start,
-        Err(error) => return Run::empty(Outcome::NoTrim(error), NU),
+        Err(error) => return Run::empty(Outcome::NoTrim(error.to_string()), NU),
     };
     let travel = vehicle.control_limits();
     let rates = vehicle.control_rate_limits();
