@@ -13,8 +13,9 @@ use numpy::{IntoPyArray, PyArray3, PyReadonlyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
-/// Points per call of a batched twin: a whole AVX-512 register of f64.
-pub const LANES: usize = 8;
+/// Points per call of a batched twin: the lanes the sweeps use (f64 × 4,
+/// the batched kernels' own register shape on AVX2).
+pub const LANES: usize = flightgen::sweep::LANES;
 
 /// A kernel on slices of its arguments; `None` when a length is wrong.
 type Scalar = fn(&[&[f64]], &mut [&mut [f64]]) -> Option<()>;

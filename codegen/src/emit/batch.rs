@@ -175,46 +175,63 @@ pub(super) fn batched_functions(
     runtime: &syn::Path,
     math: Math,
 ) -> TokenStream {
-    let spelling = Spelling { math };
-    let local = |value: ValueId| -> Batched {
-        let atom = || ident(names.get(value).unwrap_or("_")).into_token_stream();
-        match *graph.node(value) {
-            Node::Const(constant) => Batched {
-                atom: spelling.splat(literal::constant(constant)),
-                is_mask: false,
-            },
-            Node::Unary(op, _) if expr::unary_is_bool(op) => Batched {
-                atom: atom(),
-                is_mask: true,
-            },
-            Node::Binary(op, ..) if expr::binary_is_bool(op) => Batched {
-                atom: atom(),
-                is_mask: true,
-            },
-            _ => Batched {
-                atom: atom(),
-                is_mask: false,
-            },
-        }
+    let body = Body {
+        ir,
+        graph,
+        schedule,
+        names,
+        spelling: Spelling { math },
     };
+    let mut statements =
+        layout.statements(Block::Top, &mut |value, inner| body.statement(value, inner));
+    statements.extend(body.output_stores());
+    copies(ir, runtime, &statements)
+}
 
-    let mut statements = layout.statements(Block::Top, &mut |value, inner| {
-        let name = ident(names.get(value).unwrap_or("_"));
+/// The batched body's statements, from the scalar kernel's graph, schedule
+/// and names.
+struct Body<'a> {
+    ir: &'a Ir,
+    graph: &'a Graph,
+    schedule: &'a Schedule,
+    names: &'a LocalNames,
+    spelling: Spelling,
+}
+
+impl Body<'_> {
+    /// A value as an operand: a splatted constant, or its local (a mask for
+    /// relational and logical ops).
+    fn local(&self, value: ValueId) -> Batched {
+        let atom = || ident(self.names.get(value).unwrap_or("_")).into_token_stream();
+        let (atom, is_mask) = match *self.graph.node(value) {
+            Node::Const(constant) => (self.spelling.splat(literal::constant(constant)), false),
+            Node::Unary(op, _) if expr::unary_is_bool(op) => (atom(), true),
+            Node::Binary(op, ..) if expr::binary_is_bool(op) => (atom(), true),
+            _ => (atom(), false),
+        };
+        Batched { atom, is_mask }
+    }
+
+    /// The statement that computes `value` (`inner`: the statements of the
+    /// branch it owns), or `None` for a value without a statement.
+    fn statement(&self, value: ValueId, inner: Option<Vec<TokenStream>>) -> Option<TokenStream> {
+        let (graph, spelling) = (self.graph, &self.spelling);
+        let name = ident(self.names.get(value).unwrap_or("_"));
         let statement = match *graph.node(value) {
             Node::Input { arg, nz } => {
-                let input = ident(&ir.inputs[arg].name);
+                let input = ident(&self.ir.inputs[arg].name);
                 let nz = Literal::usize_unsuffixed(nz);
                 quote!(let #name = L::load(&#input[#nz]);)
             }
             Node::Unary(op, a) => {
-                let expression = spelling.unary(op, &local(a));
+                let expression = spelling.unary(op, &self.local(a));
                 quote!(let #name = #expression;)
             }
-            Node::Binary(BinaryOp::IfElseZero, c, y) if schedule.owns_branch(value) => {
+            Node::Binary(BinaryOp::IfElseZero, c, y) if self.schedule.owns_branch(value) => {
                 // The branch is computed for every lane when some lane
                 // takes it; the select keeps it only in those lanes.
-                let c = spelling.condition(&local(c));
-                let y = spelling.value(&local(y));
+                let c = spelling.condition(&self.local(c));
+                let y = spelling.value(&self.local(y));
                 let zero = spelling.splat(literal::zero());
                 let inner = inner.unwrap_or_default();
                 quote! {
@@ -222,122 +239,110 @@ pub(super) fn batched_functions(
                 }
             }
             Node::Binary(op, a, b) => {
-                let expression = spelling.binary(op, &local(a), &local(b));
+                let expression = spelling.binary(op, &self.local(a), &self.local(b));
                 quote!(let #name = #expression;)
             }
-            Node::SinCos(a) => {
-                let (sin, cos) = super::kernel::pair_names(graph, names, value);
-                let a = spelling.value(&local(a));
-                if math == Math::Own {
-                    quote!(let (#sin, #cos) = L::poly_sin_cos(#a);)
-                } else {
-                    quote!(let (#sin, #cos) = L::sin_cos(#a);)
-                }
-            }
-            Node::Lookup(table, args) => {
-                let (value_name, slope_names) = super::table::part_names(graph, value, |part| {
-                    names
-                        .get(part)
-                        .map_or_else(|| Ident::new("_", Span::call_site()), ident)
-                });
-                let function = super::table::function_path(&graph.tables[table]);
-                let args: Vec<TokenStream> = args
-                    .as_slice()
-                    .iter()
-                    .map(|&a| spelling.value(&local(a)))
-                    .collect();
-                let params: Vec<Ident> = (0..args.len()).map(|i| format_ident!("a{}", i)).collect();
-                quote! {
-                    let (#value_name, [#(#slope_names),*]) =
-                        L::lookup([#(#args),*], |[#(#params),*]| #function(#(#params),*));
-                }
-            }
+            Node::SinCos(a) => self.sin_cos(value, a),
+            Node::Lookup(table, ref args) => self.lookup(value, table, args.as_slice()),
             Node::Const(_) | Node::SinCosPart(..) | Node::TablePart(..) => return None,
         };
         Some(statement)
-    });
-    for (output, values) in ir.outputs.iter().zip(&graph.outputs) {
-        let output_name = ident(&output.name);
-        for (nz, &value) in values.iter().enumerate() {
-            let nz = Literal::usize_unsuffixed(nz);
-            let value = spelling.number_atom(&local(value));
-            statements.push(quote!(#output_name[#nz] = L::to_array(#value);));
+    }
+
+    fn sin_cos(&self, value: ValueId, a: ValueId) -> TokenStream {
+        let (sin, cos) = super::kernel::pair_names(self.graph, self.names, value);
+        let a = self.spelling.value(&self.local(a));
+        if self.spelling.math == Math::Own {
+            quote!(let (#sin, #cos) = L::poly_sin_cos(#a);)
+        } else {
+            quote!(let (#sin, #cos) = L::sin_cos(#a);)
         }
     }
 
-    let parameters: Vec<TokenStream> = ir
-        .inputs
+    /// A table lookup: the scalar lookup once per lane.
+    fn lookup(&self, value: ValueId, table: usize, args: &[ValueId]) -> TokenStream {
+        let (value_name, slope_names) = super::table::part_names(self.graph, value, |part| {
+            self.names
+                .get(part)
+                .map_or_else(|| Ident::new("_", Span::call_site()), ident)
+        });
+        let function = super::table::function_path(&self.graph.tables[table]);
+        let args: Vec<TokenStream> = args
+            .iter()
+            .map(|&a| self.spelling.value(&self.local(a)))
+            .collect();
+        let params: Vec<Ident> = (0..args.len()).map(|i| format_ident!("a{}", i)).collect();
+        quote! {
+            let (#value_name, [#(#slope_names),*]) =
+                L::lookup([#(#args),*], |[#(#params),*]| #function(#(#params),*));
+        }
+    }
+
+    /// Each output nonzero stored from its value.
+    fn output_stores(&self) -> Vec<TokenStream> {
+        let mut stores = Vec::new();
+        for (output, values) in self.ir.outputs.iter().zip(&self.graph.outputs) {
+            let output_name = ident(&output.name);
+            for (nz, &value) in values.iter().enumerate() {
+                let nz = Literal::usize_unsuffixed(nz);
+                let value = self.spelling.number_atom(&self.local(value));
+                stores.push(quote!(#output_name[#nz] = L::to_array(#value);));
+            }
+        }
+        stores
+    }
+}
+
+/// Every argument of `ir` (inputs, then outputs) with whether it is an output.
+fn arguments_of(ir: &Ir) -> impl Iterator<Item = (&crate::ir::Argument, bool)> {
+    ir.inputs
         .iter()
-        .map(|input| {
+        .map(|input| (input, false))
+        .chain(ir.outputs.iter().map(|output| (output, true)))
+}
+
+/// The parameters at lane shape `[[t; n]; NNZ]`: the generic `[[T; N]; NNZ]`,
+/// or one register's, `&[[f64; 4]; NNZ]`.
+fn parameters_at(ir: &Ir, t: TokenStream, n: TokenStream) -> Vec<TokenStream> {
+    arguments_of(ir)
+        .map(|(argument, output)| {
             let (name, nnz) = (
-                ident(&input.name),
-                Literal::usize_unsuffixed(input.sparsity.nnz()),
+                ident(&argument.name),
+                Literal::usize_unsuffixed(argument.sparsity.nnz()),
             );
-            quote!(#name: &[[T; N]; #nnz])
+            let reference = if output { quote!(&mut) } else { quote!(&) };
+            quote!(#name: #reference [[#t; #n]; #nnz])
         })
-        .chain(ir.outputs.iter().map(|output| {
+        .collect()
+}
+
+/// [`parameters_at`] the generic shape.
+fn generic_parameters(ir: &Ir) -> Vec<TokenStream> {
+    parameters_at(ir, quote!(T), quote!(N))
+}
+
+/// Each argument reinterpreted at that shape, once the caller has checked
+/// that `[T; N]` is `[t; n]`.
+fn recast_arguments(ir: &Ir, t: TokenStream, n: usize) -> Vec<TokenStream> {
+    let n = Literal::usize_unsuffixed(n);
+    arguments_of(ir)
+        .map(|(argument, output)| {
             let (name, nnz) = (
-                ident(&output.name),
-                Literal::usize_unsuffixed(output.sparsity.nnz()),
+                ident(&argument.name),
+                Literal::usize_unsuffixed(argument.sparsity.nnz()),
             );
-            quote!(#name: &mut [[T; N]; #nnz])
-        }))
-        .collect();
-    let arguments: Vec<Ident> = ir
-        .inputs
-        .iter()
-        .chain(&ir.outputs)
-        .map(|argument| ident(&argument.name))
-        .collect();
+            if output {
+                quote!(&mut *(#name as *mut [[T; N]; #nnz] as *mut [[#t; #n]; #nnz]))
+            } else {
+                quote!(&*(#name as *const [[T; N]; #nnz] as *const [[#t; #n]; #nnz]))
+            }
+        })
+        .collect()
+}
 
-    // The same parameters at one register shape: `&[[f64; 4]; NNZ]`.
-    let shaped = |t: TokenStream, n: usize| -> Vec<TokenStream> {
-        let n = Literal::usize_unsuffixed(n);
-        ir.inputs
-            .iter()
-            .map(|input| (input, quote!(&)))
-            .chain(ir.outputs.iter().map(|output| (output, quote!(&mut))))
-            .map(|(argument, reference)| {
-                let (name, nnz) = (
-                    ident(&argument.name),
-                    Literal::usize_unsuffixed(argument.sparsity.nnz()),
-                );
-                quote!(#name: #reference [[#t; #n]; #nnz])
-            })
-            .collect()
-    };
-    // Each argument reinterpreted at that shape, once the caller has checked
-    // that `[T; N]` is `[t; n]`.
-    let recast = |t: TokenStream, n: usize| -> Vec<TokenStream> {
-        let n = Literal::usize_unsuffixed(n);
-        ir.inputs
-            .iter()
-            .map(|input| (input, false))
-            .chain(ir.outputs.iter().map(|output| (output, true)))
-            .map(|(argument, output)| {
-                let (name, nnz) = (
-                    ident(&argument.name),
-                    Literal::usize_unsuffixed(argument.sparsity.nnz()),
-                );
-                if output {
-                    quote!(&mut *(#name as *mut [[T; N]; #nnz] as *mut [[#t; #n]; #nnz]))
-                } else {
-                    quote!(&*(#name as *const [[T; N]; #nnz] as *const [[#t; #n]; #nnz]))
-                }
-            })
-            .collect()
-    };
-
-    let scalar = &ir.name;
-    let public = format_ident!("{}_batch", scalar);
-    let portable = format_ident!("{}_batch_portable", scalar);
-    let avx2 = format_ident!("{}_batch_avx2", scalar);
-    let f64x4 = format_ident!("{}_batch_f64x4", scalar);
-    let f32x8 = format_ident!("{}_batch_f32x8", scalar);
-    let body = format_ident!("{}_batch_lanes", scalar);
-    let (f64x4_parameters, f32x8_parameters) = (shaped(quote!(f64), 4), shaped(quote!(f32), 8));
-    let (f64x4_arguments, f32x8_arguments) = (recast(quote!(f64), 4), recast(quote!(f32), 8));
-    let doc = [
+/// The public kernel's documentation.
+fn public_doc(scalar: &str, portable: &Ident) -> [String; 7] {
+    [
         format!(
             " [`{scalar}`] at `N` independent points at once (N = 4 for `f64`, 8 for `f32` fill an AVX2 register)."
         ),
@@ -347,16 +352,49 @@ pub(super) fn batched_functions(
         " interact (conditions are per-lane masks, lookups fetch per lane, a NaN stays in its lane).".to_owned(),
         " Runs in AVX registers when the CPU has AVX2 (detected at run time with `std`),".to_owned(),
         format!(" portable code ([`{portable}`]) otherwise."),
-    ];
+    ]
+}
+
+/// The names of a batched kernel's copies.
+struct Copies {
+    public: Ident,
+    portable: Ident,
+    avx2: Ident,
+    f64x4: Ident,
+    f32x8: Ident,
+    body: Ident,
+}
+
+impl Copies {
+    fn of(scalar: &str) -> Self {
+        Copies {
+            public: format_ident!("{}_batch", scalar),
+            portable: format_ident!("{}_batch_portable", scalar),
+            avx2: format_ident!("{}_batch_avx2", scalar),
+            f64x4: format_ident!("{}_batch_f64x4", scalar),
+            f32x8: format_ident!("{}_batch_f32x8", scalar),
+            body: format_ident!("{}_batch_lanes", scalar),
+        }
+    }
+}
+
+/// The public kernel: on x86-64 with AVX2 and FMA the copy for the lane
+/// shape, else the portable copy.
+fn dispatcher(ir: &Ir, runtime: &syn::Path, copies: &Copies) -> TokenStream {
+    let parameters = generic_parameters(ir);
+    let arguments: Vec<Ident> = arguments_of(ir).map(|(a, _)| ident(&a.name)).collect();
+    let Copies {
+        public,
+        portable,
+        avx2,
+        f64x4,
+        f32x8,
+        ..
+    } = copies;
+    let f64x4_arguments = recast_arguments(ir, quote!(f64), 4);
+    let f32x8_arguments = recast_arguments(ir, quote!(f32), 8);
+    let doc = public_doc(&ir.name, portable);
     let doc = doc.iter().map(|line| quote!(#[doc = #line]));
-    let portable_doc = format!(
-        " [`{public}`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`)."
-    );
-    let avx2_doc =
-        " The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.";
-    let f64x4_doc = " The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.";
-    let f32x8_doc = " The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.";
-    let body_doc = " The body of the batched kernel, inlined into each copy with its lane type.";
     quote! {
         #(#doc)*
         #[inline]
@@ -380,6 +418,36 @@ pub(super) fn batched_functions(
             }
             #portable(#(#arguments),*);
         }
+    }
+}
+
+/// The copies of the body `statements`: the public dispatcher, the portable
+/// copy, and the AVX2 copies (arrays, `F64x4`, `F32x8`).
+fn copies(ir: &Ir, runtime: &syn::Path, statements: &[TokenStream]) -> TokenStream {
+    let parameters = generic_parameters(ir);
+    let arguments: Vec<Ident> = arguments_of(ir).map(|(a, _)| ident(&a.name)).collect();
+    let copies = Copies::of(&ir.name);
+    let dispatcher = dispatcher(ir, runtime, &copies);
+    let Copies {
+        public,
+        portable,
+        avx2,
+        f64x4,
+        f32x8,
+        body,
+    } = &copies;
+    let f64x4_parameters = parameters_at(ir, quote!(f64), quote!(4));
+    let f32x8_parameters = parameters_at(ir, quote!(f32), quote!(8));
+    let portable_doc = format!(
+        " [`{public}`] in its portable copy, on any CPU: the lanes as arrays (`Lanes<T, N>`)."
+    );
+    let avx2_doc =
+        " The portable body compiled with AVX2 and FMA enabled, for shapes without a register type.";
+    let f64x4_doc = " The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.";
+    let f32x8_doc = " The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.";
+    let body_doc = " The body of the batched kernel, inlined into each copy with its lane type.";
+    quote! {
+        #dispatcher
 
         #[doc = #portable_doc]
         #[inline]
