@@ -111,158 +111,13 @@ fn usize_literal(n: usize) -> Literal {
 fn table_module(table: &Table, runtime: &syn::Path) -> TokenStream {
     let name = Ident::new(&table.name, Span::call_site());
     let dims = table.axes.len();
-    let shape: Vec<usize> = table.axes.iter().map(|a| a.breakpoints.len()).collect();
-
-    let mut doc = vec![format!(
-        " `{}`: {} [{}]. Source: {}.",
-        table.name, table.doc, table.unit, table.source
-    )];
-    doc.push(String::new());
-    for (i, axis) in table.axes.iter().enumerate() {
-        doc.push(format!(
-            " Axis {i}: `{}` [{}], {} breakpoints, {}.",
-            axis.name,
-            axis.unit,
-            axis.breakpoints.len(),
-            if axis.uniform().is_some() {
-                "uniform (O(1) index)"
-            } else {
-                "non-uniform (branch-free binary search)"
-            }
-        ));
-    }
-    doc.push(format!(
-        " Edge rule: {} (ARCHITECTURE.md, \"Tables\").",
-        table.edge.name()
-    ));
+    let doc = module_doc(table);
     let doc = doc.iter().map(|line| quote!(#[doc = #line]));
-
-    let mut items = Vec::new();
-    for (i, axis) in table.axes.iter().enumerate() {
-        let grid = format_ident!("GRID_{}", i);
-        let n = usize_literal(axis.breakpoints.len());
-        let points = axis.points().map(number);
-        let grid_doc = format!(" Breakpoints of axis {i}, `{}` [{}].", axis.name, axis.unit);
-        items.push(quote! {
-            #[doc = #grid_doc]
-            pub const #grid: [f64; #n] = [#(#points),*];
-        });
-    }
-    let total = usize_literal(table.values.len());
-    let values = table.values.iter().map(|v| number(v.value()));
-    let values_doc = format!(
-        " Values [{}], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.",
-        table.unit
-    );
-    items.push(quote! {
-        #[doc = #values_doc]
-        pub const VALUES: [f64; #total] = [#(#values),*];
-    });
-
-    // `cell<i>`: the cell along axis i, (k, a, r, outside), shared by every
-    // lookup of the kernel along an axis with the same breakpoints and the
-    // same argument; `lookup_at` takes them (the cell index clamped again, so
-    // no index it is given can leave the arrays).
-    let mut cells = Vec::new();
-    let mut unpack = Vec::new();
-    for (i, axis) in table.axes.iter().enumerate() {
-        let statements = axis_cell(i, axis, table.edge);
-        let (x, k, a, r, outside) = (
-            format_ident!("x{}", i),
-            format_ident!("k{}", i),
-            format_ident!("a{}", i),
-            format_ident!("r{}", i),
-            format_ident!("outside{}", i),
-        );
-        let cell = format_ident!("cell{}", i);
-        let outside_value = match table.edge {
-            Edge::Clamp => quote!(#outside),
-            Edge::Linear => quote!(false),
-        };
-        let cell_doc = format!(
-            " The cell of axis {i} holding `x{i}`: (index, fraction of the cell, width, outside the grid)."
-        );
-        cells.push(quote! {
-            #[doc = #cell_doc]
-            #[inline(always)]
-            pub fn #cell<T: #runtime::Real>(#x: T) -> (usize, T, T, bool) {
-                #(#statements)*
-                (#k, #a, #r, #outside_value)
-            }
-        });
-        let r_name = if axis.exact_step().is_some() {
-            quote!(_)
-        } else {
-            quote!(#r)
-        };
-        let outside_name = match table.edge {
-            Edge::Clamp => quote!(#outside),
-            Edge::Linear => quote!(_),
-        };
-        let last_cell = usize_literal(axis.breakpoints.len() - 2);
-        unpack.push(quote! {
-            let (#k, #a, #r_name, #outside_name) = #cell;
-            let #k = #k.min(#last_cell);
-        });
-    }
+    let items = data_items(table);
+    let (cells, unpack) = cell_functions(table, runtime);
     let mut body = unpack;
-    // What the slope along each axis is divided by: the cell width as CasADi
-    // divides, or, where every cell has exactly the same width, a
-    // multiplication by its inverse (within an ulp of CasADi's slope, and a
-    // division fewer: the lookup's most expensive instruction).
-    let scales: Vec<TokenStream> = table
-        .axes
-        .iter()
-        .enumerate()
-        .map(|(i, axis)| {
-            let r = format_ident!("r{}", i);
-            match axis.exact_step() {
-                Some(step) => {
-                    let inverse = number(1.0 / step);
-                    quote!(* T::literal(#inverse))
-                }
-                None => quote!(/ #r),
-            }
-        })
-        .collect();
-    // The cell's first corner, then the other corners by their offsets.
-    let mut stride = 1;
-    let mut base_terms = Vec::new();
-    let mut strides = Vec::new();
-    for (i, &n) in shape.iter().enumerate() {
-        let k = format_ident!("k{}", i);
-        let s = usize_literal(stride);
-        base_terms.push(quote!(#k * #s));
-        strides.push(stride);
-        stride *= n;
-    }
-    body.push(quote!(let base = #(#base_terms)+*;));
-    for corner in 0..(1usize << dims) {
-        let offset: usize = (0..dims)
-            .filter(|&i| corner >> i & 1 == 1)
-            .map(|i| strides[i])
-            .sum();
-        let c = format_ident!("c{}", corner);
-        let offset = usize_literal(offset);
-        body.push(quote!(let #c = T::literal(VALUES[base + #offset]);));
-    }
-    let (value, slopes) = interpolate(dims, &scales, &mut body);
-    for (i, slope) in slopes.iter().enumerate() {
-        let x = format_ident!("x{}", i);
-        let s = format_ident!("slope{}", i);
-        let statement = match table.edge {
-            Edge::Linear => quote! {
-                let #s = if #x.is_nan() { #x } else { #slope };
-            },
-            Edge::Clamp => {
-                let outside = format_ident!("outside{}", i);
-                quote! {
-                    let #s = if #x.is_nan() { #x } else if #outside { T::zero() } else { #slope };
-                }
-            }
-        };
-        body.push(statement);
-    }
+    let (value, slopes) = lookup_body(table, &mut body);
+    body.extend(edge_slopes(table, &slopes));
     let parameters: Vec<TokenStream> = (0..dims)
         .map(|i| {
             let x = format_ident!("x{}", i);
@@ -306,6 +161,180 @@ fn table_module(table: &Table, runtime: &syn::Path) -> TokenStream {
             }
         }
     }
+}
+
+/// The table module's documentation: what it holds, its axes, its edge rule.
+fn module_doc(table: &Table) -> Vec<String> {
+    let mut doc = vec![format!(
+        " `{}`: {} [{}]. Source: {}.",
+        table.name, table.doc, table.unit, table.source
+    )];
+    doc.push(String::new());
+    for (i, axis) in table.axes.iter().enumerate() {
+        doc.push(format!(
+            " Axis {i}: `{}` [{}], {} breakpoints, {}.",
+            axis.name,
+            axis.unit,
+            axis.breakpoints.len(),
+            if axis.uniform().is_some() {
+                "uniform (O(1) index)"
+            } else {
+                "non-uniform (branch-free binary search)"
+            }
+        ));
+    }
+    doc.push(format!(
+        " Edge rule: {} (ARCHITECTURE.md, \"Tables\").",
+        table.edge.name()
+    ));
+    doc
+}
+
+/// The breakpoints of each axis and the values, as constants.
+fn data_items(table: &Table) -> Vec<TokenStream> {
+    let mut items = Vec::new();
+    for (i, axis) in table.axes.iter().enumerate() {
+        let grid = format_ident!("GRID_{}", i);
+        let n = usize_literal(axis.breakpoints.len());
+        let points = axis.points().map(number);
+        let grid_doc = format!(" Breakpoints of axis {i}, `{}` [{}].", axis.name, axis.unit);
+        items.push(quote! {
+            #[doc = #grid_doc]
+            pub const #grid: [f64; #n] = [#(#points),*];
+        });
+    }
+    let total = usize_literal(table.values.len());
+    let values = table.values.iter().map(|v| number(v.value()));
+    let values_doc = format!(
+        " Values [{}], the first axis fastest: `VALUES[i0 + n0·(i1 + n1·i2)]`.",
+        table.unit
+    );
+    items.push(quote! {
+        #[doc = #values_doc]
+        pub const VALUES: [f64; #total] = [#(#values),*];
+    });
+    items
+}
+
+/// `cell<i>`: the cell along axis i, (k, a, r, outside), shared by every
+/// lookup of the kernel along an axis with the same breakpoints and the
+/// same argument; and the statements by which `lookup_at` takes them (the
+/// cell index clamped again, so no index it is given can leave the arrays).
+fn cell_functions(table: &Table, runtime: &syn::Path) -> (Vec<TokenStream>, Vec<TokenStream>) {
+    let mut cells = Vec::new();
+    let mut unpack = Vec::new();
+    for (i, axis) in table.axes.iter().enumerate() {
+        let statements = axis_cell(i, axis, table.edge);
+        let (x, k, a, r, outside) = (
+            format_ident!("x{}", i),
+            format_ident!("k{}", i),
+            format_ident!("a{}", i),
+            format_ident!("r{}", i),
+            format_ident!("outside{}", i),
+        );
+        let cell = format_ident!("cell{}", i);
+        let outside_value = match table.edge {
+            Edge::Clamp => quote!(#outside),
+            Edge::Linear => quote!(false),
+        };
+        let cell_doc = format!(
+            " The cell of axis {i} holding `x{i}`: (index, fraction of the cell, width, outside the grid)."
+        );
+        cells.push(quote! {
+            #[doc = #cell_doc]
+            #[inline(always)]
+            pub fn #cell<T: #runtime::Real>(#x: T) -> (usize, T, T, bool) {
+                #(#statements)*
+                (#k, #a, #r, #outside_value)
+            }
+        });
+        let r_name = if axis.exact_step().is_some() {
+            quote!(_)
+        } else {
+            quote!(#r)
+        };
+        let outside_name = match table.edge {
+            Edge::Clamp => quote!(#outside),
+            Edge::Linear => quote!(_),
+        };
+        let last_cell = usize_literal(axis.breakpoints.len() - 2);
+        unpack.push(quote! {
+            let (#k, #a, #r_name, #outside_name) = #cell;
+            let #k = #k.min(#last_cell);
+        });
+    }
+    (cells, unpack)
+}
+
+/// The cell's corners and their interpolation, pushed onto `body`: the
+/// value and the slope along each axis, as expressions.
+fn lookup_body(table: &Table, body: &mut Vec<TokenStream>) -> (Ident, Vec<Ident>) {
+    let dims = table.axes.len();
+    // What the slope along each axis is divided by: the cell width as CasADi
+    // divides, or, where every cell has exactly the same width, a
+    // multiplication by its inverse (within an ulp of CasADi's slope, and a
+    // division fewer: the lookup's most expensive instruction).
+    let scales: Vec<TokenStream> = table
+        .axes
+        .iter()
+        .enumerate()
+        .map(|(i, axis)| {
+            let r = format_ident!("r{}", i);
+            match axis.exact_step() {
+                Some(step) => {
+                    let inverse = number(1.0 / step);
+                    quote!(* T::literal(#inverse))
+                }
+                None => quote!(/ #r),
+            }
+        })
+        .collect();
+    // The cell's first corner, then the other corners by their offsets.
+    let mut stride = 1;
+    let mut base_terms = Vec::new();
+    let mut strides = Vec::new();
+    for (i, axis) in table.axes.iter().enumerate() {
+        let k = format_ident!("k{}", i);
+        let s = usize_literal(stride);
+        base_terms.push(quote!(#k * #s));
+        strides.push(stride);
+        stride *= axis.breakpoints.len();
+    }
+    body.push(quote!(let base = #(#base_terms)+*;));
+    for corner in 0..(1usize << dims) {
+        let offset: usize = (0..dims)
+            .filter(|&i| corner >> i & 1 == 1)
+            .map(|i| strides[i])
+            .sum();
+        let c = format_ident!("c{}", corner);
+        let offset = usize_literal(offset);
+        body.push(quote!(let #c = T::literal(VALUES[base + #offset]);));
+    }
+    interpolate(dims, &scales, body)
+}
+
+/// `slope<i>`: a NaN argument's NaN, a clamped table's zero outside its
+/// grid, else the interpolated slope.
+fn edge_slopes(table: &Table, slopes: &[Ident]) -> Vec<TokenStream> {
+    slopes
+        .iter()
+        .enumerate()
+        .map(|(i, slope)| {
+            let x = format_ident!("x{}", i);
+            let s = format_ident!("slope{}", i);
+            match table.edge {
+                Edge::Linear => quote! {
+                    let #s = if #x.is_nan() { #x } else { #slope };
+                },
+                Edge::Clamp => {
+                    let outside = format_ident!("outside{}", i);
+                    quote! {
+                        let #s = if #x.is_nan() { #x } else if #outside { T::zero() } else { #slope };
+                    }
+                }
+            }
+        })
+        .collect()
 }
 
 /// `k<i>` (the cell), `a<i>` (the fraction of it) and `r<i>` (its width)
@@ -397,13 +426,6 @@ fn interpolate(
     scales: &[TokenStream],
     body: &mut Vec<TokenStream>,
 ) -> (Ident, Vec<Ident>) {
-    let weight = |i: usize, upper: bool| {
-        if upper {
-            format_ident!("a{}", i)
-        } else {
-            format_ident!("b{}", i)
-        }
-    };
     for i in 0..dims {
         let (a, b) = (format_ident!("a{}", i), format_ident!("b{}", i));
         body.push(quote!(let #b = T::one() - #a;));
@@ -411,59 +433,17 @@ fn interpolate(
     let mut value: Option<Ident> = None;
     let mut grad: Vec<Option<Ident>> = vec![None; dims];
     for corner in 0..(1usize << dims) {
-        let upper = |i: usize| corner >> i & 1 == 1;
         let c = format_ident!("c{}", corner);
-        // prefix[i]: the product of the weights along axes below i (None: 1).
-        let mut prefix: Vec<Option<Ident>> = Vec::with_capacity(dims);
-        let mut product: Option<Ident> = None;
-        for i in 0..dims {
-            prefix.push(product.clone());
-            let w = weight(i, upper(i));
-            product = Some(match product {
-                None => w,
-                Some(p) => {
-                    let next = format_ident!("w{}_{}", corner, i);
-                    body.push(quote!(let #next = #p * #w;));
-                    next
-                }
-            });
-        }
+        let (prefix, product) = corner_weight(corner, dims, body);
         let term = format_ident!("t{}", corner);
         let total = format_ident!("value{}", corner);
-        let product = product.expect("at least one axis");
         body.push(quote!(let #term = #product * #c;));
         body.push(match &value {
             None => quote!(let #total = #term;),
             Some(previous) => quote!(let #total = #previous + #term;),
         });
         value = Some(total);
-        // The gradient terms: v starts at the corner value and takes each
-        // axis' weight after that axis' term, from the last axis down.
-        let mut v = c.clone();
-        for i in (0..dims).rev() {
-            let term = match &prefix[i] {
-                None => v.clone(),
-                Some(p) => {
-                    let term = format_ident!("g{}_{}", corner, i);
-                    body.push(quote!(let #term = #v * #p;));
-                    term
-                }
-            };
-            let next = format_ident!("grad{}_{}", corner, i);
-            body.push(match (&grad[i], upper(i)) {
-                (None, true) => quote!(let #next = #term;),
-                (None, false) => quote!(let #next = -#term;),
-                (Some(previous), true) => quote!(let #next = #previous + #term;),
-                (Some(previous), false) => quote!(let #next = #previous - #term;),
-            });
-            grad[i] = Some(next);
-            if i > 0 {
-                let w = weight(i, upper(i));
-                let scaled = format_ident!("v{}_{}", corner, i);
-                body.push(quote!(let #scaled = #v * #w;));
-                v = scaled;
-            }
-        }
+        corner_gradient(corner, &prefix, &mut grad, body);
     }
     let slopes = grad
         .into_iter()
@@ -476,4 +456,75 @@ fn interpolate(
         })
         .collect();
     (value.expect("at least one corner"), slopes)
+}
+
+/// Weight `a<i>` (the upper breakpoint along axis `i`) or `b<i>` (the lower).
+fn weight(i: usize, upper: bool) -> Ident {
+    if upper {
+        format_ident!("a{}", i)
+    } else {
+        format_ident!("b{}", i)
+    }
+}
+
+/// A corner's weight, the product of its weights along the axes in order
+/// (pushed onto `body`), with `prefix[i]`, the product along the axes
+/// below `i` (`None`: 1).
+fn corner_weight(
+    corner: usize,
+    dims: usize,
+    body: &mut Vec<TokenStream>,
+) -> (Vec<Option<Ident>>, Ident) {
+    let mut prefix: Vec<Option<Ident>> = Vec::with_capacity(dims);
+    let mut product: Option<Ident> = None;
+    for i in 0..dims {
+        prefix.push(product.clone());
+        let w = weight(i, corner >> i & 1 == 1);
+        product = Some(match product {
+            None => w,
+            Some(p) => {
+                let next = format_ident!("w{}_{}", corner, i);
+                body.push(quote!(let #next = #p * #w;));
+                next
+            }
+        });
+    }
+    (prefix, product.expect("at least one axis"))
+}
+
+/// A corner's terms of the gradient, added to `grad`: v starts at the
+/// corner value and takes each axis' weight after that axis' term, from the
+/// last axis down.
+fn corner_gradient(
+    corner: usize,
+    prefix: &[Option<Ident>],
+    grad: &mut [Option<Ident>],
+    body: &mut Vec<TokenStream>,
+) {
+    let upper = |i: usize| corner >> i & 1 == 1;
+    let mut v = format_ident!("c{}", corner);
+    for i in (0..prefix.len()).rev() {
+        let term = match &prefix[i] {
+            None => v.clone(),
+            Some(p) => {
+                let term = format_ident!("g{}_{}", corner, i);
+                body.push(quote!(let #term = #v * #p;));
+                term
+            }
+        };
+        let next = format_ident!("grad{}_{}", corner, i);
+        body.push(match (&grad[i], upper(i)) {
+            (None, true) => quote!(let #next = #term;),
+            (None, false) => quote!(let #next = -#term;),
+            (Some(previous), true) => quote!(let #next = #previous + #term;),
+            (Some(previous), false) => quote!(let #next = #previous - #term;),
+        });
+        grad[i] = Some(next);
+        if i > 0 {
+            let w = weight(i, upper(i));
+            let scaled = format_ident!("v{}_{}", corner, i);
+            body.push(quote!(let #scaled = #v * #w;));
+            v = scaled;
+        }
+    }
 }
