@@ -33,7 +33,41 @@ pub(crate) fn kernel_source(
     ir_file: &str,
     ir_sha256: &str,
 ) -> Result<String, CodegenError> {
-    let runtime: syn::Path = syn::parse_str(&options.runtime_path).map_err(|_| {
+    let runtime = runtime_path(options)?;
+    let math = expr::Math::new(options.exact);
+    let schedule = schedule::build(graph);
+    let layout = Layout::new(graph, &schedule);
+    let order = layout.order();
+    let names = LocalNames::assign(ir, graph, &order);
+    let mut body = ScalarBody {
+        ir,
+        graph,
+        schedule: &schedule,
+        names: &names,
+        math,
+        cells: BTreeMap::new(),
+    };
+    let mut statements =
+        layout.statements(Block::Top, &mut |value, inner| body.statement(value, inner));
+    statements.extend(body.output_stores());
+
+    let mut sections = vec![module_head(ir, graph, ir_file, options)];
+    sections.extend(ir.inputs.iter().chain(&ir.outputs).map(pattern_constants));
+    if !graph.tables.is_empty() {
+        sections.push(super::table::tables_module(graph, &runtime));
+    }
+    sections.push(kernel_function(ir, stats, &schedule, &runtime, &statements));
+    sections.push(super::batch::batched_functions(
+        ir, graph, &schedule, &layout, &names, &runtime, math,
+    ));
+    let header = kernel_header(ir_file, ir_sha256, &options.regen_command);
+    let source = label_jacobian_stores(ir, &format_sections(&sections, ir_file)?, ir_file)?;
+    Ok(header + &source)
+}
+
+/// The runtime path of the options (`crate`, `flightgen`) as a Rust path.
+fn runtime_path(options: &Options) -> Result<syn::Path, CodegenError> {
+    syn::parse_str(&options.runtime_path).map_err(|_| {
         CodegenError::invalid(
             "",
             None,
@@ -42,132 +76,11 @@ pub(crate) fn kernel_source(
                 options.runtime_path
             ),
         )
-    })?;
+    })
+}
 
-    let math = expr::Math::new(options.exact);
-    let schedule = schedule::build(graph);
-    let layout = Layout::new(graph, &schedule);
-    let order = layout.order();
-    let names = LocalNames::assign(ir, graph, &order);
-    let local = |value: ValueId| -> Operand {
-        let atom = || ident(names.get(value).unwrap_or("_")).into_token_stream();
-        match *graph.node(value) {
-            Node::Const(constant) => Operand::number(literal::constant(constant)),
-            Node::Unary(op, _) if expr::unary_is_bool(op) => Operand::truth(atom()),
-            Node::Binary(op, ..) if expr::binary_is_bool(op) => Operand::truth(atom()),
-            _ => Operand::number(atom()),
-        }
-    };
-
-    // The cells found so far: (axis key, argument) → the local that holds
-    // the cell and the block it was found in (usable there and in the
-    // branches nested in it, which come later in the text).
-    let mut cells: BTreeMap<(AxisKey, ValueId), (Ident, Block)> = BTreeMap::new();
-    let in_scope = |defined: Block, mut at: Block| loop {
-        if at == defined {
-            return true;
-        }
-        match at {
-            Block::Top => return false,
-            Block::Branch(owner) => at = schedule.block(owner),
-        }
-    };
-    let mut statements = layout.statements(Block::Top, &mut |value, inner| {
-        let name = ident(names.get(value).unwrap_or("_"));
-        let statement = match *graph.node(value) {
-            Node::Input { arg, nz } => {
-                let input = ident(&ir.inputs[arg].name);
-                let nz = Literal::usize_unsuffixed(nz);
-                quote!(let #name = #input[#nz];)
-            }
-            Node::Unary(op, a) => {
-                let expression = expr::unary(op, &local(a), math);
-                quote!(let #name = #expression;)
-            }
-            Node::Binary(BinaryOp::IfElseZero, c, y) if schedule.owns_branch(value) => {
-                // A real branch: `y` and everything only it needs are
-                // computed only when `c != 0` (emit/schedule.rs).
-                let (c, y, zero) = (local(c).condition(), local(y).value(), literal::zero());
-                let inner = inner.unwrap_or_default();
-                quote!(let #name = if #c { #(#inner)* #y } else { #zero };)
-            }
-            Node::Binary(op, a, b) => {
-                let expression = expr::binary(op, &local(a), &local(b), math);
-                quote!(let #name = #expression;)
-            }
-            Node::SinCos(a) => {
-                let (sin, cos) = pair_names(graph, &names, value);
-                let a = local(a).value();
-                if math == expr::Math::Own {
-                    quote!(let (#sin, #cos) = #a.poly_sin_cos();)
-                } else {
-                    quote!(let (#sin, #cos) = #a.sin_cos();)
-                }
-            }
-            Node::Lookup(table, args) => {
-                let (value_name, slope_names) = super::table::part_names(graph, value, |part| {
-                    names
-                        .get(part)
-                        .map_or_else(|| Ident::new("_", Span::call_site()), ident)
-                });
-                // Each axis' cell once per argument: a lookup along an axis
-                // another lookup in scope already located reuses its cell.
-                let table_spec = &graph.tables[table];
-                let block = schedule.block(value);
-                let mut finds = Vec::new();
-                let mut arguments = Vec::new();
-                for (i, &arg) in args.as_slice().iter().enumerate() {
-                    let key = (super::table::axis_key(table_spec, i), arg);
-                    let reuse = cells
-                        .get(&key)
-                        .filter(|(_, defined)| in_scope(*defined, block))
-                        .map(|(name, _)| name.clone());
-                    let cell = reuse.unwrap_or_else(|| {
-                        let cell = format_ident!("cell{}_{}", value.0, i);
-                        let path = super::table::cell_path(table_spec, i);
-                        let x = local(arg).value();
-                        finds.push(quote!(let #cell = #path(#x);));
-                        cells.insert(key, (cell.clone(), block));
-                        cell
-                    });
-                    let x = local(arg).value();
-                    arguments.push(quote!(#x, #cell));
-                }
-                let function = super::table::lookup_at_path(table_spec);
-                quote! {
-                    #(#finds)*
-                    let (#value_name, [#(#slope_names),*]) = #function(#(#arguments),*);
-                }
-            }
-            Node::Const(_) | Node::SinCosPart(..) | Node::TablePart(..) => return None,
-        };
-        Some(statement)
-    });
-    for (output, values) in ir.outputs.iter().zip(&graph.outputs) {
-        let output_name = ident(&output.name);
-        for (nz, &value) in values.iter().enumerate() {
-            let nz = Literal::usize_unsuffixed(nz);
-            let value = local(value).value();
-            statements.push(quote!(#output_name[#nz] = #value;));
-        }
-    }
-
-    let parameters = ir.inputs.iter().map(|input| {
-        let (name, nnz) = (
-            ident(&input.name),
-            Literal::usize_unsuffixed(input.sparsity.nnz()),
-        );
-        quote!(#name: &[T; #nnz])
-    });
-    let results = ir.outputs.iter().map(|output| {
-        let (name, nnz) = (
-            ident(&output.name),
-            Literal::usize_unsuffixed(output.sparsity.nnz()),
-        );
-        quote!(#name: &mut [T; #nnz])
-    });
-    let constants = ir.inputs.iter().chain(&ir.outputs).map(pattern_constants);
-
+/// The module's documentation and the lints it allows.
+fn module_head(ir: &Ir, graph: &Graph, ir_file: &str, options: &Options) -> TokenStream {
     // Generated code trips lints written for hand-written code: long
     // functions, many similar names, exact float comparisons (CasADi's
     // relational ops), `x - x` when the IR has it, float literals that look
@@ -183,8 +96,35 @@ pub(crate) fn kernel_source(
     if has_unused_argument(ir, graph) {
         allowed.extend(quote!(unused_variables,));
     }
-
     let module_doc = docs::attributes(&docs::module(ir, ir_file, &options.regen_command), true);
+    quote! {
+        #module_doc
+        #![allow(#allowed)]
+    }
+}
+
+/// The scalar kernel: its documentation, signature and `statements`.
+fn kernel_function(
+    ir: &Ir,
+    stats: &KernelStats,
+    schedule: &Schedule,
+    runtime: &syn::Path,
+    statements: &[TokenStream],
+) -> TokenStream {
+    let parameters = ir.inputs.iter().map(|input| {
+        let (name, nnz) = (
+            ident(&input.name),
+            Literal::usize_unsuffixed(input.sparsity.nnz()),
+        );
+        quote!(#name: &[T; #nnz])
+    });
+    let results = ir.outputs.iter().map(|output| {
+        let (name, nnz) = (
+            ident(&output.name),
+            Literal::usize_unsuffixed(output.sparsity.nnz()),
+        );
+        quote!(#name: &mut [T; #nnz])
+    });
     let mut function_lines = docs::function(ir, stats);
     if schedule.branch_count() > 0 {
         function_lines.push(String::new());
@@ -196,27 +136,150 @@ pub(crate) fn kernel_source(
     }
     let function_doc = docs::attributes(&function_lines, false);
     let kernel = ident(&ir.name);
-    let mut sections = vec![quote! {
-        #module_doc
-        #![allow(#allowed)]
-    }];
-    sections.extend(constants);
-    if !graph.tables.is_empty() {
-        sections.push(super::table::tables_module(graph, &runtime));
-    }
-    sections.push(quote! {
+    quote! {
         #function_doc
         #[inline]
         pub fn #kernel<T: #runtime::Real>(#(#parameters,)* #(#results),*) {
             #(#statements)*
         }
-    });
-    sections.push(super::batch::batched_functions(
-        ir, graph, &schedule, &layout, &names, &runtime, math,
-    ));
-    let header = kernel_header(ir_file, ir_sha256, &options.regen_command);
-    let source = label_jacobian_stores(ir, &format_sections(&sections, ir_file)?, ir_file)?;
-    Ok(header + &source)
+    }
+}
+
+/// The scalar kernel's statements, from the graph, its schedule and the
+/// locals' names.
+struct ScalarBody<'a> {
+    ir: &'a Ir,
+    graph: &'a Graph,
+    schedule: &'a Schedule,
+    names: &'a LocalNames,
+    math: expr::Math,
+    /// The cells found so far: (axis key, argument) → the local that holds
+    /// the cell and the block it was found in (usable there and in the
+    /// branches nested in it, which come later in the text).
+    cells: BTreeMap<(AxisKey, ValueId), (Ident, Block)>,
+}
+
+impl ScalarBody<'_> {
+    /// A value as an operand: a constant, or its local (a truth value for
+    /// relational and logical ops).
+    fn local(&self, value: ValueId) -> Operand {
+        let atom = || ident(self.names.get(value).unwrap_or("_")).into_token_stream();
+        match *self.graph.node(value) {
+            Node::Const(constant) => Operand::number(literal::constant(constant)),
+            Node::Unary(op, _) if expr::unary_is_bool(op) => Operand::truth(atom()),
+            Node::Binary(op, ..) if expr::binary_is_bool(op) => Operand::truth(atom()),
+            _ => Operand::number(atom()),
+        }
+    }
+
+    /// Whether a local defined in block `defined` is in scope in block `at`.
+    fn in_scope(&self, defined: Block, mut at: Block) -> bool {
+        loop {
+            if at == defined {
+                return true;
+            }
+            match at {
+                Block::Top => return false,
+                Block::Branch(owner) => at = self.schedule.block(owner),
+            }
+        }
+    }
+
+    /// The statement that computes `value` (`inner`: the statements of the
+    /// branch it owns), or `None` for a value without a statement.
+    fn statement(
+        &mut self,
+        value: ValueId,
+        inner: Option<Vec<TokenStream>>,
+    ) -> Option<TokenStream> {
+        let math = self.math;
+        let name = ident(self.names.get(value).unwrap_or("_"));
+        let statement = match *self.graph.node(value) {
+            Node::Input { arg, nz } => {
+                let input = ident(&self.ir.inputs[arg].name);
+                let nz = Literal::usize_unsuffixed(nz);
+                quote!(let #name = #input[#nz];)
+            }
+            Node::Unary(op, a) => {
+                let expression = expr::unary(op, &self.local(a), math);
+                quote!(let #name = #expression;)
+            }
+            Node::Binary(BinaryOp::IfElseZero, c, y) if self.schedule.owns_branch(value) => {
+                // A real branch: `y` and everything only it needs are
+                // computed only when `c != 0` (emit/schedule.rs).
+                let (c, y) = (self.local(c).condition(), self.local(y).value());
+                let (zero, inner) = (literal::zero(), inner.unwrap_or_default());
+                quote!(let #name = if #c { #(#inner)* #y } else { #zero };)
+            }
+            Node::Binary(op, a, b) => {
+                let expression = expr::binary(op, &self.local(a), &self.local(b), math);
+                quote!(let #name = #expression;)
+            }
+            Node::SinCos(a) => {
+                let (sin, cos) = pair_names(self.graph, self.names, value);
+                let a = self.local(a).value();
+                if math == expr::Math::Own {
+                    quote!(let (#sin, #cos) = #a.poly_sin_cos();)
+                } else {
+                    quote!(let (#sin, #cos) = #a.sin_cos();)
+                }
+            }
+            Node::Lookup(table, ref args) => self.lookup(value, table, args.as_slice()),
+            Node::Const(_) | Node::SinCosPart(..) | Node::TablePart(..) => return None,
+        };
+        Some(statement)
+    }
+
+    /// A table lookup. Each axis' cell once per argument: a lookup along an
+    /// axis another lookup in scope already located reuses its cell.
+    fn lookup(&mut self, value: ValueId, table: usize, args: &[ValueId]) -> TokenStream {
+        let names = self.names;
+        let (value_name, slope_names) = super::table::part_names(self.graph, value, |part| {
+            names
+                .get(part)
+                .map_or_else(|| Ident::new("_", Span::call_site()), ident)
+        });
+        let table_spec = &self.graph.tables[table];
+        let block = self.schedule.block(value);
+        let mut finds = Vec::new();
+        let mut arguments = Vec::new();
+        for (i, &arg) in args.iter().enumerate() {
+            let key = (super::table::axis_key(table_spec, i), arg);
+            let reuse = self
+                .cells
+                .get(&key)
+                .filter(|(_, defined)| self.in_scope(*defined, block))
+                .map(|(name, _)| name.clone());
+            let x = self.local(arg).value();
+            let cell = reuse.unwrap_or_else(|| {
+                let cell = format_ident!("cell{}_{}", value.0, i);
+                let path = super::table::cell_path(table_spec, i);
+                finds.push(quote!(let #cell = #path(#x);));
+                self.cells.insert(key, (cell.clone(), block));
+                cell
+            });
+            arguments.push(quote!(#x, #cell));
+        }
+        let function = super::table::lookup_at_path(table_spec);
+        quote! {
+            #(#finds)*
+            let (#value_name, [#(#slope_names),*]) = #function(#(#arguments),*);
+        }
+    }
+
+    /// Each output nonzero stored from its value.
+    fn output_stores(&self) -> Vec<TokenStream> {
+        let mut stores = Vec::new();
+        for (output, values) in self.ir.outputs.iter().zip(&self.graph.outputs) {
+            let output_name = ident(&output.name);
+            for (nz, &value) in values.iter().enumerate() {
+                let nz = Literal::usize_unsuffixed(nz);
+                let value = self.local(value).value();
+                stores.push(quote!(#output_name[#nz] = #value;));
+            }
+        }
+        stores
+    }
 }
 
 /// What an entry of `output` is, for the comment on its store, when
