@@ -132,14 +132,28 @@ pub fn call_kernel<'py>(
     let entry = entry(name)?;
     let views: Vec<ArrayView2<f64>> = inputs.iter().map(|input| input.as_array()).collect();
     let batch = check_inputs(entry.info, &views)?;
-    let columns: Vec<Vec<f64>> = views.iter().map(|v| v.iter().copied().collect()).collect();
-    let outputs = py.detach(|| evaluate(entry, &columns, batch));
-    Ok(entry
+    let slices = views
+        .iter()
+        .map(|view| {
+            view.as_slice().ok_or_else(|| {
+                PyValueError::new_err(format!("{name}: inputs must be C-contiguous"))
+            })
+        })
+        .collect::<PyResult<Vec<&[f64]>>>()?;
+    let mut outputs: Vec<Array3<f64>> = entry
         .info
         .outputs
         .iter()
-        .zip(outputs)
-        .map(|(argument, values)| dense(argument, &values, batch).into_pyarray(py))
+        .map(|argument| Array3::zeros((batch, argument.nrow, argument.ncol)))
+        .collect();
+    let mut dense: Vec<&mut [f64]> = outputs
+        .iter_mut()
+        .map(|output| output.as_slice_mut().unwrap_or_default())
+        .collect();
+    py.detach(|| evaluate(entry, &slices, batch, &mut dense));
+    Ok(outputs
+        .into_iter()
+        .map(|output| output.into_pyarray(py))
         .collect())
 }
 
@@ -173,21 +187,36 @@ fn check_inputs(info: &KernelInfo, views: &[ArrayView2<f64>]) -> PyResult<usize>
     Ok(batch)
 }
 
-/// Each output's values, `batch × nnz`, point after point.
-fn evaluate(entry: &Entry, inputs: &[Vec<f64>], batch: usize) -> Vec<Vec<f64>> {
+/// Where each stored value of `argument` goes in its dense row-major
+/// `nrow × ncol` block (structural zeros stay 0).
+fn dense_positions(argument: &ArgumentInfo) -> Vec<usize> {
+    (0..argument.ncol)
+        .flat_map(|column| {
+            (argument.colind[column]..argument.colind[column + 1])
+                .map(move |k| argument.row[k] * argument.ncol + column)
+        })
+        .collect()
+}
+
+/// The kernel at each of `batch` points of `inputs` (point after point,
+/// each argument's values together), into the dense `outputs`: groups of
+/// [`LANES`] points through the batched twin, the remainder one by one.
+fn evaluate(entry: &Entry, inputs: &[&[f64]], batch: usize, outputs: &mut [&mut [f64]]) {
     let info = entry.info;
     let in_len: Vec<usize> = info.inputs.iter().map(ArgumentInfo::nnz).collect();
-    let out_len: Vec<usize> = info.outputs.iter().map(ArgumentInfo::nnz).collect();
-    let mut outputs: Vec<Vec<f64>> = out_len.iter().map(|n| vec![0.0; n * batch]).collect();
-    let whole = batch / LANES * LANES;
+    let positions: Vec<Vec<usize>> = info.outputs.iter().map(dense_positions).collect();
+    let block: Vec<usize> = info.outputs.iter().map(|a| a.nrow * a.ncol).collect();
     // One set of lane buffers, refilled for each group of LANES points.
     let mut lanes_in: Vec<Vec<[f64; LANES]>> =
         in_len.iter().map(|&n| vec![[0.0; LANES]; n]).collect();
-    let mut lanes_out: Vec<Vec<[f64; LANES]>> =
-        out_len.iter().map(|&n| vec![[0.0; LANES]; n]).collect();
+    let mut lanes_out: Vec<Vec<[f64; LANES]>> = positions
+        .iter()
+        .map(|p| vec![[0.0; LANES]; p.len()])
+        .collect();
+    let whole = batch / LANES * LANES;
     for first in (0..whole).step_by(LANES) {
         for (a, lanes) in lanes_in.iter_mut().enumerate() {
-            to_lanes(&inputs[a], lanes, first);
+            to_lanes(inputs[a], lanes, first);
         }
         let ins: Vec<&[[f64; LANES]]> = lanes_in.iter().map(Vec::as_slice).collect();
         let mut outs: Vec<&mut [[f64; LANES]]> =
@@ -195,21 +224,26 @@ fn evaluate(entry: &Entry, inputs: &[Vec<f64>], batch: usize) -> Vec<Vec<f64>> {
         // The lengths were checked against the kernel's own: this is Some.
         let _ = (entry.batched)(&ins, &mut outs);
         for (o, lanes) in lanes_out.iter().enumerate() {
-            from_lanes(lanes, &mut outputs[o], first);
+            for (lane_values, &at) in lanes.iter().zip(&positions[o]) {
+                for (lane, value) in lane_values.iter().enumerate() {
+                    outputs[o][(first + lane) * block[o] + at] = *value;
+                }
+            }
         }
     }
+    let mut scratch: Vec<Vec<f64>> = positions.iter().map(|p| vec![0.0; p.len()]).collect();
     for point in whole..batch {
         let ins: Vec<&[f64]> = (0..inputs.len())
             .map(|a| &inputs[a][point * in_len[a]..(point + 1) * in_len[a]])
             .collect();
-        let mut outs: Vec<&mut [f64]> = outputs
-            .iter_mut()
-            .zip(&out_len)
-            .map(|(values, &n)| &mut values[point * n..(point + 1) * n])
-            .collect();
+        let mut outs: Vec<&mut [f64]> = scratch.iter_mut().map(Vec::as_mut_slice).collect();
         let _ = (entry.scalar)(&ins, &mut outs);
+        for (o, values) in scratch.iter().enumerate() {
+            for (value, &at) in values.iter().zip(&positions[o]) {
+                outputs[o][point * block[o] + at] = *value;
+            }
+        }
     }
-    outputs
 }
 
 /// Points `first..first + LANES` of an argument (`lanes.len()` values per
@@ -221,29 +255,4 @@ fn to_lanes(values: &[f64], lanes: &mut [[f64; LANES]], first: usize) {
             *value = values[(first + lane) * len + i];
         }
     }
-}
-
-/// The inverse of [`to_lanes`], into `values`.
-fn from_lanes(lanes: &[[f64; LANES]], values: &mut [f64], first: usize) {
-    let len = lanes.len();
-    for (i, lane_values) in lanes.iter().enumerate() {
-        for (lane, value) in lane_values.iter().enumerate() {
-            values[(first + lane) * len + i] = *value;
-        }
-    }
-}
-
-/// An output's compressed-column values, `batch × nnz`, as dense
-/// `(batch, nrow, ncol)` (structural zeros are 0).
-fn dense(argument: &ArgumentInfo, values: &[f64], batch: usize) -> Array3<f64> {
-    let nnz = argument.nnz();
-    let mut out = Array3::zeros((batch, argument.nrow, argument.ncol));
-    for point in 0..batch {
-        for column in 0..argument.ncol {
-            for k in argument.colind[column]..argument.colind[column + 1] {
-                out[(point, argument.row[k], column)] = values[point * nnz + k];
-            }
-        }
-    }
-    out
 }
