@@ -130,51 +130,91 @@ pub(crate) fn decode_tables(file: &str, tables: &[Value]) -> Result<Vec<Table>, 
 }
 
 fn decode_table(file: &str, index: usize, value: &Value) -> Result<Table, CodegenError> {
-    let path = format!("tables[{index}]");
-    let at = |field: &str, message: String| {
-        let location = if field.is_empty() {
-            path.clone()
-        } else {
-            format!("{path}.{field}")
-        };
-        CodegenError::invalid(file, Some(Location::Field(location)), message)
+    let mut decoder = TableDecoder {
+        file,
+        path: format!("tables[{index}]"),
+        fields: &serde_json::Map::new(),
+        name: String::new(),
     };
     let Value::Object(fields) = value else {
-        return Err(at("", "expected a JSON object".to_owned()));
+        return Err(decoder.at("", "expected a JSON object".to_owned()));
     };
-    let text = |key: &str, required: bool| -> Result<String, CodegenError> {
-        match fields.get(key) {
-            Some(Value::String(text)) => Ok(text.clone()),
-            None if !required => Ok(String::new()),
-            None => Err(at(key, "missing field".to_owned())),
-            Some(_) => Err(at(key, "expected a string".to_owned())),
-        }
-    };
-    let name = text("name", true)?;
+    decoder.fields = fields;
+    let name = decoder.text("name", true)?;
     if !is_rust_identifier(&name) {
-        return Err(at(
+        return Err(decoder.at(
             "name",
             format!("table name {name:?} is not a Rust identifier"),
         ));
     }
-    let table = |message: String| format!("table {name:?}: {message}");
-    let edge = match text("edge", true)?.as_str() {
-        "linear" => Edge::Linear,
-        "clamp" => Edge::Clamp,
-        other => {
-            return Err(at(
+    decoder.name = name;
+    let edge = decoder.edge()?;
+    let axes = decoder.axes()?;
+    let values = decoder.values(&axes)?;
+    Ok(Table {
+        doc: decoder.text("doc", false)?,
+        source: decoder.text("source", false)?,
+        unit: decoder.text("unit", false)?,
+        name: decoder.name,
+        edge,
+        axes,
+        values,
+    })
+}
+
+/// One table's JSON object as it is decoded, for errors that name the
+/// file, the field (`tables[3].axes[0].breakpoints`) and the table.
+struct TableDecoder<'a> {
+    file: &'a str,
+    path: String,
+    fields: &'a serde_json::Map<String, Value>,
+    /// The table's name, once read (empty before).
+    name: String,
+}
+
+impl TableDecoder<'_> {
+    fn at(&self, field: &str, message: String) -> CodegenError {
+        let location = if field.is_empty() {
+            self.path.clone()
+        } else {
+            format!("{}.{field}", self.path)
+        };
+        CodegenError::invalid(self.file, Some(Location::Field(location)), message)
+    }
+
+    /// `message` about this table, by name.
+    fn table(&self, message: String) -> String {
+        format!("table {:?}: {message}", self.name)
+    }
+
+    fn text(&self, key: &str, required: bool) -> Result<String, CodegenError> {
+        match self.fields.get(key) {
+            Some(Value::String(text)) => Ok(text.clone()),
+            None if !required => Ok(String::new()),
+            None => Err(self.at(key, "missing field".to_owned())),
+            Some(_) => Err(self.at(key, "expected a string".to_owned())),
+        }
+    }
+
+    fn edge(&self) -> Result<Edge, CodegenError> {
+        match self.text("edge", true)?.as_str() {
+            "linear" => Ok(Edge::Linear),
+            "clamp" => Ok(Edge::Clamp),
+            other => Err(self.at(
                 "edge",
-                table(format!(
+                self.table(format!(
                     "unknown edge rule {other:?} (expected \"linear\" or \"clamp\")"
                 )),
-            ))
+            )),
         }
-    };
-    let numbers = |value: Option<&Value>, field: &str| -> Result<Vec<Constant>, CodegenError> {
+    }
+
+    /// An array of finite numbers, each as its bit pattern.
+    fn numbers(&self, value: Option<&Value>, field: &str) -> Result<Vec<Constant>, CodegenError> {
         let Some(Value::Array(items)) = value else {
-            return Err(at(
+            return Err(self.at(
                 field,
-                table("expected an array of bit patterns".to_owned()),
+                self.table("expected an array of bit patterns".to_owned()),
             ));
         };
         items
@@ -183,15 +223,15 @@ fn decode_table(file: &str, index: usize, value: &Value) -> Result<Table, Codege
             .map(|(k, item)| {
                 let parsed = item.as_str().and_then(Constant::parse_bits);
                 let Some(constant) = parsed else {
-                    return Err(at(
+                    return Err(self.at(
                         field,
-                        table(format!("entry {k} is not \"0x\" followed by 16 hex digits")),
+                        self.table(format!("entry {k} is not \"0x\" followed by 16 hex digits")),
                     ));
                 };
                 if !constant.value().is_finite() {
-                    return Err(at(
+                    return Err(self.at(
                         field,
-                        table(format!(
+                        self.table(format!(
                             "entry {k} is {}; every number of a table must be finite",
                             constant.value()
                         )),
@@ -200,37 +240,46 @@ fn decode_table(file: &str, index: usize, value: &Value) -> Result<Table, Codege
                 Ok(constant)
             })
             .collect()
-    };
-    let Some(Value::Array(raw_axes)) = fields.get("axes") else {
-        return Err(at("axes", table("expected an array of axes".to_owned())));
-    };
-    if raw_axes.is_empty() || raw_axes.len() > MAX_DIMENSIONS {
-        return Err(at(
-            "axes",
-            table(format!(
-                "has {} axes, expected 1 to {MAX_DIMENSIONS}",
-                raw_axes.len()
-            )),
-        ));
     }
-    let mut axes = Vec::with_capacity(raw_axes.len());
-    for (a, raw) in raw_axes.iter().enumerate() {
+
+    fn axes(&self) -> Result<Vec<Axis>, CodegenError> {
+        let Some(Value::Array(raw_axes)) = self.fields.get("axes") else {
+            return Err(self.at("axes", self.table("expected an array of axes".to_owned())));
+        };
+        if raw_axes.is_empty() || raw_axes.len() > MAX_DIMENSIONS {
+            return Err(self.at(
+                "axes",
+                self.table(format!(
+                    "has {} axes, expected 1 to {MAX_DIMENSIONS}",
+                    raw_axes.len()
+                )),
+            ));
+        }
+        raw_axes
+            .iter()
+            .enumerate()
+            .map(|(a, raw)| self.axis(a, raw))
+            .collect()
+    }
+
+    /// Axis `a`: at least two strictly increasing breakpoints.
+    fn axis(&self, a: usize, raw: &Value) -> Result<Axis, CodegenError> {
         let field = format!("axes[{a}].breakpoints");
         let Value::Object(axis) = raw else {
-            return Err(at(
+            return Err(self.at(
                 &format!("axes[{a}]"),
-                table("expected a JSON object".to_owned()),
+                self.table("expected a JSON object".to_owned()),
             ));
         };
         let label = |key: &str| match axis.get(key) {
             Some(Value::String(text)) => text.clone(),
             _ => String::new(),
         };
-        let breakpoints = numbers(axis.get("breakpoints"), &field)?;
+        let breakpoints = self.numbers(axis.get("breakpoints"), &field)?;
         if breakpoints.len() < 2 {
-            return Err(at(
+            return Err(self.at(
                 &field,
-                table(format!(
+                self.table(format!(
                     "axis {a} has {} breakpoints, at least 2 are needed",
                     breakpoints.len()
                 )),
@@ -240,9 +289,9 @@ fn decode_table(file: &str, index: usize, value: &Value) -> Result<Table, Codege
             .windows(2)
             .position(|pair| pair[0].value() >= pair[1].value())
         {
-            return Err(at(
+            return Err(self.at(
                 &field,
-                table(format!(
+                self.table(format!(
                     "breakpoints of axis {a} are not strictly increasing: entry {k} is {}, entry {} is {}",
                     breakpoints[k].value(),
                     k + 1,
@@ -250,40 +299,37 @@ fn decode_table(file: &str, index: usize, value: &Value) -> Result<Table, Codege
                 )),
             ));
         }
-        axes.push(Axis {
+        Ok(Axis {
             name: label("name"),
             unit: label("unit"),
             breakpoints,
+        })
+    }
+
+    /// The values, as many as the axes' breakpoints need.
+    fn values(&self, axes: &[Axis]) -> Result<Vec<Constant>, CodegenError> {
+        let values = self.numbers(self.fields.get("values"), "values")?;
+        let expected = axes.iter().try_fold(1usize, |product, axis| {
+            product.checked_mul(axis.breakpoints.len())
         });
+        let shape = axes
+            .iter()
+            .map(|axis| axis.breakpoints.len().to_string())
+            .collect::<Vec<_>>()
+            .join(" × ");
+        if expected != Some(values.len()) {
+            return Err(self.at(
+                "values",
+                self.table(format!(
+                    "has {} values, but its axes ({shape}) need {}",
+                    values.len(),
+                    expected
+                        .map_or_else(|| "more than fit in memory".to_owned(), |n| n.to_string())
+                )),
+            ));
+        }
+        Ok(values)
     }
-    let values = numbers(fields.get("values"), "values")?;
-    let expected = axes.iter().try_fold(1usize, |product, axis| {
-        product.checked_mul(axis.breakpoints.len())
-    });
-    let shape = axes
-        .iter()
-        .map(|axis| axis.breakpoints.len().to_string())
-        .collect::<Vec<_>>()
-        .join(" × ");
-    if expected != Some(values.len()) {
-        return Err(at(
-            "values",
-            table(format!(
-                "has {} values, but its axes ({shape}) need {}",
-                values.len(),
-                expected.map_or_else(|| "more than fit in memory".to_owned(), |n| n.to_string())
-            )),
-        ));
-    }
-    Ok(Table {
-        doc: text("doc", false)?,
-        source: text("source", false)?,
-        unit: text("unit", false)?,
-        name,
-        edge,
-        axes,
-        values,
-    })
 }
 
 #[cfg(test)]
