@@ -18,110 +18,113 @@ use crate::ir::{Instruction, Ir, Slot};
 
 /// Builds the graph of `ir`; `file` is the name used in errors.
 pub(crate) fn build(ir: &Ir, file: &str) -> Result<Graph, CodegenError> {
-    let mut graph = Graph::with_tables(ir.tables.clone());
-    let mut slots: BTreeMap<Slot, ValueId> = BTreeMap::new();
-    // For each output nonzero: its value and the instruction that stored it.
-    let mut stored: Vec<Vec<Option<(ValueId, usize)>>> = ir
-        .outputs
-        .iter()
-        .map(|output| vec![None; output.sparsity.nnz()])
-        .collect();
-
+    let mut builder = Builder {
+        ir,
+        file,
+        graph: Graph::with_tables(ir.tables.clone()),
+        slots: BTreeMap::new(),
+        stored: ir
+            .outputs
+            .iter()
+            .map(|output| vec![None; output.sparsity.nnz()])
+            .collect(),
+    };
     for (index, instruction) in ir.instructions.iter().enumerate() {
-        let error = |message: String| {
-            CodegenError::invalid(
-                file,
-                Some(Location::Instruction {
-                    index,
-                    op: Some(instruction.op_name().to_owned()),
-                }),
-                message,
-            )
-        };
-        let read = |slot: Slot| -> Result<ValueId, CodegenError> {
-            if slot >= ir.n_slots {
-                return Err(error(format!(
-                    "reads slot {slot}, but n_slots is {}",
-                    ir.n_slots
-                )));
-            }
-            slots
-                .get(&slot)
-                .copied()
-                .ok_or_else(|| error(format!("reads slot {slot} before it is written")))
-        };
-        let check_write = |slot: Slot| -> Result<Slot, CodegenError> {
-            if slot >= ir.n_slots {
-                return Err(error(format!(
-                    "writes slot {slot}, but n_slots is {}",
-                    ir.n_slots
-                )));
-            }
-            Ok(slot)
-        };
+        builder.instruction(index, instruction)?;
+    }
+    builder.finish()
+}
 
+/// The graph as the instructions are read into it.
+struct Builder<'a> {
+    ir: &'a Ir,
+    file: &'a str,
+    graph: Graph,
+    /// The value each slot holds now.
+    slots: BTreeMap<Slot, ValueId>,
+    /// For each output nonzero: its value and the instruction that stored it.
+    stored: Vec<Vec<Option<(ValueId, usize)>>>,
+}
+
+/// The instruction being read, for its errors.
+struct At<'a> {
+    file: &'a str,
+    index: usize,
+    instruction: &'a Instruction,
+}
+
+impl At<'_> {
+    fn error(&self, message: String) -> CodegenError {
+        CodegenError::invalid(
+            self.file,
+            Some(Location::Instruction {
+                index: self.index,
+                op: Some(self.instruction.op_name().to_owned()),
+            }),
+            message,
+        )
+    }
+}
+
+impl Builder<'_> {
+    /// The value in `slot`, which must have been written.
+    fn read(&self, at: &At, slot: Slot) -> Result<ValueId, CodegenError> {
+        if slot >= self.ir.n_slots {
+            return Err(at.error(format!(
+                "reads slot {slot}, but n_slots is {}",
+                self.ir.n_slots
+            )));
+        }
+        self.slots
+            .get(&slot)
+            .copied()
+            .ok_or_else(|| at.error(format!("reads slot {slot} before it is written")))
+    }
+
+    /// `slot`, if the kernel has it.
+    fn check_write(&self, at: &At, slot: Slot) -> Result<Slot, CodegenError> {
+        if slot >= self.ir.n_slots {
+            return Err(at.error(format!(
+                "writes slot {slot}, but n_slots is {}",
+                self.ir.n_slots
+            )));
+        }
+        Ok(slot)
+    }
+
+    /// Reads instruction `index` into the graph.
+    fn instruction(&mut self, index: usize, instruction: &Instruction) -> Result<(), CodegenError> {
+        let at = At {
+            file: self.file,
+            index,
+            instruction,
+        };
         let (out, value) = match *instruction {
             Instruction::Input { arg, nz, out } => {
-                let Some(input) = ir.inputs.get(to_index(arg)) else {
-                    return Err(error(format!(
-                        "arg {arg} is out of range: the kernel has {} inputs",
-                        ir.inputs.len()
-                    )));
-                };
-                let nnz = input.sparsity.nnz();
-                if to_index(nz) >= nnz {
-                    return Err(error(format!(
-                        "nz {nz} is out of range: input {arg} ({}) has {nnz} nonzeros",
-                        input.name
-                    )));
-                }
-                let out = check_write(out)?;
-                (
-                    out,
-                    graph.push(Node::Input {
-                        arg: to_index(arg),
-                        nz: to_index(nz),
-                    }),
-                )
+                let node = self.input(&at, arg, nz)?;
+                (self.check_write(&at, out)?, self.graph.push(node))
             }
             Instruction::Output { slot, res, nz } => {
-                let value = read(slot)?;
-                let Some(output) = ir.outputs.get(to_index(res)) else {
-                    return Err(error(format!(
-                        "res {res} is out of range: the kernel has {} outputs",
-                        ir.outputs.len()
-                    )));
-                };
-                let Some(cell) = stored[to_index(res)].get_mut(to_index(nz)) else {
-                    return Err(error(format!(
-                        "nz {nz} is out of range: output {res} ({}) has {} nonzeros",
-                        output.name,
-                        output.sparsity.nnz()
-                    )));
-                };
-                if let Some((_, first)) = cell {
-                    return Err(error(format!(
-                        "writes nonzero {nz} of output {res} ({}) a second time (first by instruction {first})",
-                        output.name
-                    )));
-                }
-                *cell = Some((value, index));
-                continue;
+                let value = self.read(&at, slot)?;
+                return self.output(&at, value, res, nz);
             }
-            Instruction::Const { value, out } => {
-                (check_write(out)?, graph.push(Node::Const(value)))
-            }
+            Instruction::Const { value, out } => (
+                self.check_write(&at, out)?,
+                self.graph.push(Node::Const(value)),
+            ),
             Instruction::Assign { slot, out } => {
-                let value = read(slot)?;
-                (check_write(out)?, value)
+                let value = self.read(&at, slot)?;
+                (self.check_write(&at, out)?, value)
             }
             Instruction::Unary { op, operand, out } => {
-                let operand = read(operand)?;
-                (check_write(out)?, graph.push(Node::Unary(op, operand)))
+                let operand = self.read(&at, operand)?;
+                let out = self.check_write(&at, out)?;
+                (out, self.graph.push(Node::Unary(op, operand)))
             }
             Instruction::Binary { op, lhs, rhs, out } => {
-                let (lhs, rhs) = (read(lhs)?, read(rhs)?);
-                (check_write(out)?, graph.push(Node::Binary(op, lhs, rhs)))
+                let (lhs, rhs) = (self.read(&at, lhs)?, self.read(&at, rhs)?);
+                let out = self.check_write(&at, out)?;
+                (out, self.graph.push(Node::Binary(op, lhs, rhs)))
             }
             Instruction::Table {
                 table,
@@ -131,38 +134,89 @@ pub(crate) fn build(ir: &Ir, file: &str) -> Result<Graph, CodegenError> {
             } => {
                 let args = args
                     .iter()
-                    .map(|&slot| read(slot))
+                    .map(|&slot| self.read(&at, slot))
                     .collect::<Result<Vec<_>, _>>()?;
-                let out = check_write(out)?;
+                let out = self.check_write(&at, out)?;
                 // One lookup per instruction here; value numbering merges
                 // the lookups of one table at the same arguments.
-                let lookup = graph.push(Node::Lookup(table, Args::new(&args)));
-                (out, graph.push(Node::TablePart(lookup, part)))
+                let lookup = self.graph.push(Node::Lookup(table, Args::new(&args)));
+                (out, self.graph.push(Node::TablePart(lookup, part)))
             }
         };
-        slots.insert(out, value);
+        self.slots.insert(out, value);
+        Ok(())
     }
 
-    for (res, (output, cells)) in ir.outputs.iter().zip(&stored).enumerate() {
-        let entries = output.sparsity.entries();
-        for (nz, (cell, (row, column))) in cells.iter().zip(entries).enumerate() {
-            if cell.is_none() {
-                return Err(CodegenError::invalid(
-                    file,
-                    Some(Location::Field(format!("outputs[{res}]"))),
-                    format!(
-                        "nonzero {nz} (row {row}, column {column}) of {} is never written",
-                        output.name
-                    ),
-                ));
+    /// The node of nonzero `nz` of input `arg`, if the kernel has it.
+    fn input(&self, at: &At, arg: u64, nz: u64) -> Result<Node, CodegenError> {
+        let Some(input) = self.ir.inputs.get(to_index(arg)) else {
+            return Err(at.error(format!(
+                "arg {arg} is out of range: the kernel has {} inputs",
+                self.ir.inputs.len()
+            )));
+        };
+        let nnz = input.sparsity.nnz();
+        if to_index(nz) >= nnz {
+            return Err(at.error(format!(
+                "nz {nz} is out of range: input {arg} ({}) has {nnz} nonzeros",
+                input.name
+            )));
+        }
+        Ok(Node::Input {
+            arg: to_index(arg),
+            nz: to_index(nz),
+        })
+    }
+
+    /// Stores `value` as nonzero `nz` of output `res`, once.
+    fn output(&mut self, at: &At, value: ValueId, res: u64, nz: u64) -> Result<(), CodegenError> {
+        let Some(output) = self.ir.outputs.get(to_index(res)) else {
+            return Err(at.error(format!(
+                "res {res} is out of range: the kernel has {} outputs",
+                self.ir.outputs.len()
+            )));
+        };
+        let Some(cell) = self.stored[to_index(res)].get_mut(to_index(nz)) else {
+            return Err(at.error(format!(
+                "nz {nz} is out of range: output {res} ({}) has {} nonzeros",
+                output.name,
+                output.sparsity.nnz()
+            )));
+        };
+        if let Some((_, first)) = cell {
+            return Err(at.error(format!(
+                "writes nonzero {nz} of output {res} ({}) a second time (first by instruction {first})",
+                output.name
+            )));
+        }
+        *cell = Some((value, at.index));
+        Ok(())
+    }
+
+    /// The graph, once every output nonzero is written.
+    fn finish(mut self) -> Result<Graph, CodegenError> {
+        for (res, (output, cells)) in self.ir.outputs.iter().zip(&self.stored).enumerate() {
+            let entries = output.sparsity.entries();
+            for (nz, (cell, (row, column))) in cells.iter().zip(entries).enumerate() {
+                if cell.is_none() {
+                    return Err(CodegenError::invalid(
+                        self.file,
+                        Some(Location::Field(format!("outputs[{res}]"))),
+                        format!(
+                            "nonzero {nz} (row {row}, column {column}) of {} is never written",
+                            output.name
+                        ),
+                    ));
+                }
             }
         }
+        self.graph.outputs = self
+            .stored
+            .iter()
+            .map(|cells| cells.iter().flatten().map(|(value, _)| *value).collect())
+            .collect();
+        Ok(self.graph)
     }
-    graph.outputs = stored
-        .iter()
-        .map(|cells| cells.iter().flatten().map(|(value, _)| *value).collect())
-        .collect();
-    Ok(graph)
 }
 
 /// An index from the file as `usize`; one that does not fit is out of range
