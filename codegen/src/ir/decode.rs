@@ -227,22 +227,7 @@ fn decode_instruction(
     };
     let unnamed = Fields::new(file, fields, Place::Instruction { index, op: None });
     let op_name: String = unnamed.required("op")?;
-    let is_table = op_name == "table" || op_name == "table_slope";
-    let op = if is_table {
-        None
-    } else {
-        Some(IrOp::from_name(&op_name).map_err(|error| match error {
-            OpNameError::Unknown => unnamed.error(format!("unknown op {op_name:?}")),
-            OpNameError::Unsupported => CodegenError::invalid(
-                file,
-                Some(Location::Instruction {
-                    index,
-                    op: Some(op_name.clone()),
-                }),
-                "op is known to CasADi but not supported by the flightgen IR",
-            ),
-        })?)
-    };
+    let op = instruction_op(&unnamed, index, &op_name)?;
     let fields = Fields::new(
         file,
         fields,
@@ -251,10 +236,40 @@ fn decode_instruction(
             op: Some(op_name),
         },
     );
-    let Some(op) = op else {
-        return decode_table_instruction(&fields, tables);
-    };
+    match op {
+        None => decode_table_instruction(&fields, tables),
+        Some(op) => decode_op_instruction(&fields, op),
+    }
+}
 
+/// The op called `op_name`; `None` for a table lookup (`table`,
+/// `table_slope`), decoded on its own.
+fn instruction_op(
+    unnamed: &Fields<'_>,
+    index: usize,
+    op_name: &str,
+) -> Result<Option<IrOp>, CodegenError> {
+    if op_name == "table" || op_name == "table_slope" {
+        return Ok(None);
+    }
+    IrOp::from_name(op_name)
+        .map(Some)
+        .map_err(|error| match error {
+            OpNameError::Unknown => unnamed.error(format!("unknown op {op_name:?}")),
+            OpNameError::Unsupported => CodegenError::invalid(
+                unnamed.file,
+                Some(Location::Instruction {
+                    index,
+                    op: Some(op_name.to_owned()),
+                }),
+                "op is known to CasADi but not supported by the flightgen IR",
+            ),
+        })
+}
+
+/// An instruction of any op but a table lookup: its `in` slots, as many
+/// as the op takes, and its other fields.
+fn decode_op_instruction(fields: &Fields<'_>, op: IrOp) -> Result<Instruction, CodegenError> {
     let operands: Vec<u64> = if op.arity() == 0 {
         fields.optional("in")?.unwrap_or_default()
     } else {
@@ -271,7 +286,7 @@ fn decode_instruction(
             operands.len()
         )));
     }
-    let instruction = match op {
+    Ok(match op {
         IrOp::Input => Instruction::Input {
             arg: fields.required("arg")?,
             nz: fields.required("nz")?,
@@ -282,22 +297,7 @@ fn decode_instruction(
             res: fields.required("res")?,
             nz: fields.required("nz")?,
         },
-        IrOp::Const => {
-            let bits: String = fields.required("bits")?;
-            let shown: String = fields.required("value")?;
-            let Some(value) = Constant::parse_bits(&bits) else {
-                return Err(fields.error(format!(
-                    "bits {bits:?} is not \"0x\" followed by 16 hex digits"
-                )));
-            };
-            if !value.agrees_with(&shown) {
-                return Err(fields.error(format!("value {shown:?} disagrees with bits {value}")));
-            }
-            Instruction::Const {
-                value,
-                out: fields.required("out")?,
-            }
-        }
+        IrOp::Const => decode_const(fields)?,
         IrOp::Assign => Instruction::Assign {
             slot: operands[0],
             out: fields.required("out")?,
@@ -313,8 +313,25 @@ fn decode_instruction(
             rhs: operands[1],
             out: fields.required("out")?,
         },
+    })
+}
+
+/// A constant: its bit pattern, which the shown value must agree with.
+fn decode_const(fields: &Fields<'_>) -> Result<Instruction, CodegenError> {
+    let bits: String = fields.required("bits")?;
+    let shown: String = fields.required("value")?;
+    let Some(value) = Constant::parse_bits(&bits) else {
+        return Err(fields.error(format!(
+            "bits {bits:?} is not \"0x\" followed by 16 hex digits"
+        )));
     };
-    Ok(instruction)
+    if !value.agrees_with(&shown) {
+        return Err(fields.error(format!("value {shown:?} disagrees with bits {value}")));
+    }
+    Ok(Instruction::Const {
+        value,
+        out: fields.required("out")?,
+    })
 }
 
 /// A `table` or `table_slope` instruction: the table must be declared in
