@@ -284,6 +284,36 @@ pub fn pow<W: Wide>(x: W, y: W) -> W {
 /// `atan2(y, x)`; fast where both are finite and non-zero.
 #[inline(always)]
 pub fn atan2<W: Wide>(y: W, x: W) -> W {
+    const PI: f64 = 3.1415926535897931160e+00;
+    const PI_LO: f64 = 1.2246467991473531772e-16;
+    let inf = W::c(f64::INFINITY);
+    let (ax, ay) = (x.abs(), y.abs());
+    let ok = W::both(
+        W::both(W::lt(ax, inf), W::lt(ay, inf)),
+        W::both(W::lt(W::c(0.0), ax), W::lt(W::c(0.0), ay)),
+    );
+    let (x0, y0) = (safe(ok, x, 1.0), safe(ok, y, 1.0));
+    let a = atan_nonnegative(y0.abs() / x0.abs());
+    // The quadrant of (x, y), as musl's atan2.
+    let negative_x = W::lt(x0, W::c(0.0));
+    let negative_y = W::lt(y0, W::c(0.0));
+    let left = W::sel(
+        negative_y,
+        (a - W::c(PI_LO)) - W::c(PI),
+        W::c(PI) - (a - W::c(PI_LO)),
+    );
+    let right = W::sel(negative_y, -a, a);
+    let result = W::sel(negative_x, left, right);
+    if W::any(W::not(ok)) {
+        return W::sel(ok, result, y.each2(x, Float::atan2));
+    }
+    result
+}
+
+/// `atan t` for finite t ≥ 0, as musl's `atan` computes it (the first
+/// step of [`atan2`]).
+#[inline(always)]
+fn atan_nonnegative<W: Wide>(t: W) -> W {
     const ATAN_HI: [f64; 4] = [
         4.63647609000806093515e-01,
         7.85398163397448278999e-01,
@@ -309,16 +339,6 @@ pub fn atan2<W: Wide>(y: W, x: W) -> W {
         -3.65315727442169155270e-02,
         1.62858201153657823623e-02,
     ];
-    const PI: f64 = 3.1415926535897931160e+00;
-    const PI_LO: f64 = 1.2246467991473531772e-16;
-    let inf = W::c(f64::INFINITY);
-    let (ax, ay) = (x.abs(), y.abs());
-    let ok = W::both(
-        W::both(W::lt(ax, inf), W::lt(ay, inf)),
-        W::both(W::lt(W::c(0.0), ax), W::lt(W::c(0.0), ay)),
-    );
-    let (x0, y0) = (safe(ok, x, 1.0), safe(ok, y, 1.0));
-    let t = y0.abs() / x0.abs();
     // atan(t), t ≥ 0: musl's reduction to |t'| ≤ 7/16 around 0, ½, 1, 3/2, ∞.
     let (r0, r1, r2, r3) = (
         W::lt(t, W::c(0.4375)),
@@ -366,21 +386,7 @@ pub fn atan2<W: Wide>(y: W, x: W) -> W {
     let hi = pick(0.0, ATAN_HI[0], ATAN_HI[1], ATAN_HI[2], W::c(ATAN_HI[3]));
     let lo = pick(0.0, ATAN_LO[0], ATAN_LO[1], ATAN_LO[2], W::c(ATAN_LO[3]));
     let reduced = hi - ((u * (s1 + s2) - lo) - u);
-    let a = W::sel(r0, near_zero, reduced);
-    // The quadrant of (x, y), as musl's atan2.
-    let negative_x = W::lt(x0, W::c(0.0));
-    let negative_y = W::lt(y0, W::c(0.0));
-    let left = W::sel(
-        negative_y,
-        (a - W::c(PI_LO)) - W::c(PI),
-        W::c(PI) - (a - W::c(PI_LO)),
-    );
-    let right = W::sel(negative_y, -a, a);
-    let result = W::sel(negative_x, left, right);
-    if W::any(W::not(ok)) {
-        return W::sel(ok, result, y.each2(x, Float::atan2));
-    }
-    result
+    W::sel(r0, near_zero, reduced)
 }
 
 /// `asin x`; fast for |x| < ½.
