@@ -133,85 +133,185 @@ impl DerivativeTable {
 
 /// Every number in the file with its path, in file units.
 fn fields(file: &DerivativeFile) -> Vec<(String, f64)> {
-    let mut out: Vec<(String, f64)> = Vec::new();
-    let mut push =
-        |section: &str, name: &str, value: f64| out.push((format!("{section}.{name}"), value));
     let c = &file.flight_condition;
-    push("flight_condition", "u0", c.u0);
-    push("flight_condition", "rho", c.rho);
-    push("flight_condition", "theta0", c.theta0);
-    push("flight_condition", "g", c.g);
-    if let Some(mass) = c.mass {
-        push("flight_condition", "mass", mass);
-    }
-    if let Some(weight) = c.weight {
-        push("flight_condition", "weight", weight);
-    }
     let geo = &file.geometry;
-    push("geometry", "s_ref", geo.s_ref);
-    push("geometry", "c_bar", geo.c_bar);
-    push("geometry", "b_span", geo.b_span);
-    let l = &file.longitudinal;
-    for (name, value) in [
-        ("iy", l.iy),
-        ("x_u", l.x_u),
-        ("x_w", l.x_w),
-        ("x_q", l.x_q),
-        ("x_w_dot", l.x_w_dot),
-        ("z_u", l.z_u),
-        ("z_w", l.z_w),
-        ("z_q", l.z_q),
-        ("z_w_dot", l.z_w_dot),
-        ("m_u", l.m_u),
-        ("m_w", l.m_w),
-        ("m_q", l.m_q),
-        ("m_w_dot", l.m_w_dot),
-    ] {
-        push("longitudinal", name, value);
+    let condition = [
+        ("u0", c.u0),
+        ("rho", c.rho),
+        ("theta0", c.theta0),
+        ("g", c.g),
+    ]
+    .into_iter()
+    .chain(c.mass.map(|mass| ("mass", mass)))
+    .chain(c.weight.map(|weight| ("weight", weight)));
+    let geometry = [
+        ("s_ref", geo.s_ref),
+        ("c_bar", geo.c_bar),
+        ("b_span", geo.b_span),
+    ];
+    let sections: [(&str, Vec<(&str, f64)>); 6] = [
+        ("flight_condition", condition.collect()),
+        ("geometry", geometry.to_vec()),
+        ("longitudinal", file.longitudinal.named().to_vec()),
+        (
+            "longitudinal_controls",
+            file.longitudinal_controls
+                .as_ref()
+                .map_or_else(Vec::new, |k| k.named().to_vec()),
+        ),
+        (
+            "lateral",
+            file.lateral
+                .as_ref()
+                .map_or_else(Vec::new, |l| l.named().to_vec()),
+        ),
+        (
+            "lateral_controls",
+            file.lateral_controls
+                .as_ref()
+                .map_or_else(Vec::new, |k| k.named().to_vec()),
+        ),
+    ];
+    sections
+        .into_iter()
+        .flat_map(|(section, values)| {
+            values
+                .into_iter()
+                .map(move |(name, value)| (format!("{section}.{name}"), value))
+        })
+        .collect()
+}
+
+impl LongitudinalSection {
+    /// Each number with its name, in file order.
+    fn named(&self) -> [(&'static str, f64); 13] {
+        [
+            ("iy", self.iy),
+            ("x_u", self.x_u),
+            ("x_w", self.x_w),
+            ("x_q", self.x_q),
+            ("x_w_dot", self.x_w_dot),
+            ("z_u", self.z_u),
+            ("z_w", self.z_w),
+            ("z_q", self.z_q),
+            ("z_w_dot", self.z_w_dot),
+            ("m_u", self.m_u),
+            ("m_w", self.m_w),
+            ("m_q", self.m_q),
+            ("m_w_dot", self.m_w_dot),
+        ]
     }
-    if let Some(k) = &file.longitudinal_controls {
-        for (name, value) in [
-            ("x_de", k.x_de),
-            ("z_de", k.z_de),
-            ("m_de", k.m_de),
-            ("x_dt", k.x_dt),
-            ("z_dt", k.z_dt),
-            ("m_dt", k.m_dt),
-        ] {
-            push("longitudinal_controls", name, value);
+
+    /// The section in SI, with its control derivatives.
+    fn to_si(
+        &self,
+        f: &Factors,
+        controls: Option<&LongitudinalControlsSection>,
+    ) -> LongitudinalTable {
+        LongitudinalTable {
+            iy: self.iy * f.inertia,
+            derivatives: LongitudinalDerivatives {
+                x_u: self.x_u * f.force_per_velocity,
+                x_w: self.x_w * f.force_per_velocity,
+                x_q: self.x_q * f.force_per_rate,
+                x_w_dot: self.x_w_dot * f.force_per_acceleration,
+                z_u: self.z_u * f.force_per_velocity,
+                z_w: self.z_w * f.force_per_velocity,
+                z_q: self.z_q * f.force_per_rate,
+                z_w_dot: self.z_w_dot * f.force_per_acceleration,
+                m_u: self.m_u * f.moment_per_velocity,
+                m_w: self.m_w * f.moment_per_velocity,
+                m_q: self.m_q * f.moment_per_rate,
+                m_w_dot: self.m_w_dot * f.moment_per_acceleration,
+            },
+            controls: controls.map(|k| LongitudinalControlDerivatives {
+                x_de: k.x_de * f.force,
+                z_de: k.z_de * f.force,
+                m_de: k.m_de * f.moment,
+                x_dt: k.x_dt * f.force,
+                z_dt: k.z_dt * f.force,
+                m_dt: k.m_dt * f.moment,
+            }),
         }
     }
-    if let Some(l) = &file.lateral {
-        for (name, value) in [
-            ("ix", l.ix),
-            ("iz", l.iz),
-            ("ixz", l.ixz),
-            ("y_v", l.y_v),
-            ("y_p", l.y_p),
-            ("y_r", l.y_r),
-            ("l_v", l.l_v),
-            ("l_p", l.l_p),
-            ("l_r", l.l_r),
-            ("n_v", l.n_v),
-            ("n_p", l.n_p),
-            ("n_r", l.n_r),
-        ] {
-            push("lateral", name, value);
+}
+
+impl LongitudinalControlsSection {
+    /// Each number with its name, in file order.
+    fn named(&self) -> [(&'static str, f64); 6] {
+        [
+            ("x_de", self.x_de),
+            ("z_de", self.z_de),
+            ("m_de", self.m_de),
+            ("x_dt", self.x_dt),
+            ("z_dt", self.z_dt),
+            ("m_dt", self.m_dt),
+        ]
+    }
+}
+
+impl LateralSection {
+    /// Each number with its name, in file order.
+    fn named(&self) -> [(&'static str, f64); 12] {
+        [
+            ("ix", self.ix),
+            ("iz", self.iz),
+            ("ixz", self.ixz),
+            ("y_v", self.y_v),
+            ("y_p", self.y_p),
+            ("y_r", self.y_r),
+            ("l_v", self.l_v),
+            ("l_p", self.l_p),
+            ("l_r", self.l_r),
+            ("n_v", self.n_v),
+            ("n_p", self.n_p),
+            ("n_r", self.n_r),
+        ]
+    }
+
+    /// The section in SI, with its control derivatives.
+    fn to_si(&self, f: &Factors, controls: Option<&LateralControlsSection>) -> LateralTable {
+        LateralTable {
+            inertia: LateralInertia {
+                ix: self.ix * f.inertia,
+                iz: self.iz * f.inertia,
+                ixz: self.ixz * f.inertia,
+            },
+            derivatives: LateralDerivatives {
+                y_v: self.y_v * f.force_per_velocity,
+                y_p: self.y_p * f.force_per_rate,
+                y_r: self.y_r * f.force_per_rate,
+                l_v: self.l_v * f.moment_per_velocity,
+                l_p: self.l_p * f.moment_per_rate,
+                l_r: self.l_r * f.moment_per_rate,
+                n_v: self.n_v * f.moment_per_velocity,
+                n_p: self.n_p * f.moment_per_rate,
+                n_r: self.n_r * f.moment_per_rate,
+            },
+            controls: controls.map(|k| LateralControlDerivatives {
+                y_da: k.y_da * f.force,
+                y_dr: k.y_dr * f.force,
+                l_da: k.l_da * f.moment,
+                l_dr: k.l_dr * f.moment,
+                n_da: k.n_da * f.moment,
+                n_dr: k.n_dr * f.moment,
+            }),
         }
     }
-    if let Some(k) = &file.lateral_controls {
-        for (name, value) in [
-            ("y_da", k.y_da),
-            ("y_dr", k.y_dr),
-            ("l_da", k.l_da),
-            ("l_dr", k.l_dr),
-            ("n_da", k.n_da),
-            ("n_dr", k.n_dr),
-        ] {
-            push("lateral_controls", name, value);
-        }
+}
+
+impl LateralControlsSection {
+    /// Each number with its name, in file order.
+    fn named(&self) -> [(&'static str, f64); 6] {
+        [
+            ("y_da", self.y_da),
+            ("y_dr", self.y_dr),
+            ("l_da", self.l_da),
+            ("l_dr", self.l_dr),
+            ("n_da", self.n_da),
+            ("n_dr", self.n_dr),
+        ]
     }
-    out
 }
 
 /// Rules that do not depend on the unit system.
@@ -299,6 +399,20 @@ fn validate_in_si(table: &DerivativeTable, file: &TomlFile<'_>) -> Result<(), Ai
     Ok(())
 }
 
+/// SI per file unit of each dimension a derivative table's numbers have:
+/// 1 for an SI file.
+struct Factors {
+    force_per_velocity: f64,
+    force_per_rate: f64,
+    force_per_acceleration: f64,
+    moment_per_velocity: f64,
+    moment_per_rate: f64,
+    moment_per_acceleration: f64,
+    force: f64,
+    moment: f64,
+    inertia: f64,
+}
+
 /// The table in SI units.
 fn to_si(file: &DerivativeFile) -> DerivativeTable {
     let factor = |dimension: Dimension| match file.units {
@@ -322,76 +436,26 @@ fn to_si(file: &DerivativeFile) -> DerivativeTable {
         c_bar: file.geometry.c_bar * factor(Length),
         b_span: file.geometry.b_span * factor(Length),
     };
-    let l = &file.longitudinal;
-    let fv = factor(ForcePerVelocity);
-    let fr = factor(ForcePerRate);
-    let fa = factor(ForcePerAcceleration);
-    let mv = factor(MomentPerVelocity);
-    let mr = factor(MomentPerRate);
-    let ma = factor(MomentPerAcceleration);
-    let force = factor(Force);
-    let moment = factor(Moment);
-    let longitudinal = LongitudinalTable {
-        iy: l.iy * factor(Inertia),
-        derivatives: LongitudinalDerivatives {
-            x_u: l.x_u * fv,
-            x_w: l.x_w * fv,
-            x_q: l.x_q * fr,
-            x_w_dot: l.x_w_dot * fa,
-            z_u: l.z_u * fv,
-            z_w: l.z_w * fv,
-            z_q: l.z_q * fr,
-            z_w_dot: l.z_w_dot * fa,
-            m_u: l.m_u * mv,
-            m_w: l.m_w * mv,
-            m_q: l.m_q * mr,
-            m_w_dot: l.m_w_dot * ma,
-        },
-        controls: file
-            .longitudinal_controls
-            .as_ref()
-            .map(|k| LongitudinalControlDerivatives {
-                x_de: k.x_de * force,
-                z_de: k.z_de * force,
-                m_de: k.m_de * moment,
-                x_dt: k.x_dt * force,
-                z_dt: k.z_dt * force,
-                m_dt: k.m_dt * moment,
-            }),
+    let f = Factors {
+        force_per_velocity: factor(ForcePerVelocity),
+        force_per_rate: factor(ForcePerRate),
+        force_per_acceleration: factor(ForcePerAcceleration),
+        moment_per_velocity: factor(MomentPerVelocity),
+        moment_per_rate: factor(MomentPerRate),
+        moment_per_acceleration: factor(MomentPerAcceleration),
+        force: factor(Force),
+        moment: factor(Moment),
+        inertia: factor(Inertia),
     };
-    let lateral = file.lateral.as_ref().map(|l| LateralTable {
-        inertia: LateralInertia {
-            ix: l.ix * factor(Inertia),
-            iz: l.iz * factor(Inertia),
-            ixz: l.ixz * factor(Inertia),
-        },
-        derivatives: LateralDerivatives {
-            y_v: l.y_v * fv,
-            y_p: l.y_p * fr,
-            y_r: l.y_r * fr,
-            l_v: l.l_v * mv,
-            l_p: l.l_p * mr,
-            l_r: l.l_r * mr,
-            n_v: l.n_v * mv,
-            n_p: l.n_p * mr,
-            n_r: l.n_r * mr,
-        },
-        controls: file
-            .lateral_controls
-            .as_ref()
-            .map(|k| LateralControlDerivatives {
-                y_da: k.y_da * force,
-                y_dr: k.y_dr * force,
-                l_da: k.l_da * moment,
-                l_dr: k.l_dr * moment,
-                n_da: k.n_da * moment,
-                n_dr: k.n_dr * moment,
-            }),
-    });
     DerivativeTable {
         name: file.name.clone(),
         condition,
-        longitudinal,
-        lateral,
+        longitudinal: file
+            .longitudinal
+            .to_si(&f, file.longitudinal_controls.as_ref()),
+        lateral: file
+            .lateral
+            .as_ref()
+            .map(|l| l.to_si(&f, file.lateral_controls.as_ref())),
     }
 }
