@@ -724,45 +724,9 @@ const fn argument_violation(
 ) -> Option<&'static str> {
     let kernel = &kernels[k];
     let argument = argument_at(kernel, a);
-    let is_output = a >= kernel.inputs.len();
-    if is_output {
+    if a >= kernel.inputs.len() {
         if let Some(x) = jacobian_input(kernel, argument) {
-            let input = &kernel.inputs[x];
-            if !argument.col_labels.is_empty() && !same(argument.col_labels, input.row_labels) {
-                return Some("its columns are not labelled as the input it is the Jacobian by");
-            }
-            // The rows: the kernel's own f, else the array the rules say f is.
-            let mut f = 0;
-            while f < kernel.inputs.len() + kernel.outputs.len() {
-                let candidate = argument_at(kernel, f);
-                if is_jacobian_name(argument.name, candidate.name, input.name) {
-                    return if same(argument.row_labels, candidate.row_labels) {
-                        None
-                    } else {
-                        Some("its rows are not labelled as the kernel's function it is the Jacobian of")
-                    };
-                }
-                f += 1;
-            }
-            let mut r = 0;
-            while r < rules.len() {
-                let candidate = &rules[r];
-                if is_jacobian_name(argument.name, candidate.argument, input.name) {
-                    if let Some(array) = rule(rules, kernel.name, candidate.argument) {
-                        return match resolve(kernels, &array.array) {
-                            Resolved::Labels(names, _) if same(argument.row_labels, names) => None,
-                            Resolved::Missing => Some("its rule in SHARED names an argument no kernel has"),
-                            _ => Some("its rows are not labelled as the shared array it is the Jacobian of"),
-                        };
-                    }
-                }
-                r += 1;
-            }
-            return if argument.ncol == 1 && same(argument.row_labels, input.row_labels) {
-                None
-            } else {
-                Some("a Jacobian whose function is neither the kernel's nor a shared array")
-            };
+            return jacobian_violation(kernels, rules, kernel, argument, &kernel.inputs[x]);
         }
     }
     if let Some(array) = rule(rules, kernel.name, argument.name) {
@@ -783,7 +747,65 @@ const fn argument_violation(
     if argument.row_labels.is_empty() {
         return None;
     }
-    // No rule: no other kernel's argument (but Jacobians) may look the same.
+    lookalike_violation(kernels, k, argument)
+}
+
+/// What is wrong with `argument`, the Jacobian of `kernel` by `input`: its
+/// columns must be labelled as the input, its rows as the function, the
+/// kernel's own or the shared array the rules say it is.
+const fn jacobian_violation(
+    kernels: &[KernelInfo],
+    rules: &[Shared],
+    kernel: &KernelInfo,
+    argument: &ArgumentInfo,
+    input: &ArgumentInfo,
+) -> Option<&'static str> {
+    if !argument.col_labels.is_empty() && !same(argument.col_labels, input.row_labels) {
+        return Some("its columns are not labelled as the input it is the Jacobian by");
+    }
+    // The rows: the kernel's own f, else the array the rules say f is.
+    let mut f = 0;
+    while f < kernel.inputs.len() + kernel.outputs.len() {
+        let candidate = argument_at(kernel, f);
+        if is_jacobian_name(argument.name, candidate.name, input.name) {
+            return if same(argument.row_labels, candidate.row_labels) {
+                None
+            } else {
+                Some("its rows are not labelled as the kernel's function it is the Jacobian of")
+            };
+        }
+        f += 1;
+    }
+    let mut r = 0;
+    while r < rules.len() {
+        let candidate = &rules[r];
+        if is_jacobian_name(argument.name, candidate.argument, input.name) {
+            if let Some(array) = rule(rules, kernel.name, candidate.argument) {
+                return match resolve(kernels, &array.array) {
+                    Resolved::Labels(names, _) if same(argument.row_labels, names) => None,
+                    Resolved::Missing => Some("its rule in SHARED names an argument no kernel has"),
+                    _ => {
+                        Some("its rows are not labelled as the shared array it is the Jacobian of")
+                    }
+                };
+            }
+        }
+        r += 1;
+    }
+    if argument.ncol == 1 && same(argument.row_labels, input.row_labels) {
+        None
+    } else {
+        Some("a Jacobian whose function is neither the kernel's nor a shared array")
+    }
+}
+
+/// With no rule, no other kernel's argument (but Jacobians) may have the
+/// labels of `argument`, of kernel `k`.
+const fn lookalike_violation(
+    kernels: &[KernelInfo],
+    k: usize,
+    argument: &ArgumentInfo,
+) -> Option<&'static str> {
     let mut other = 0;
     while other < kernels.len() {
         if other != k {
