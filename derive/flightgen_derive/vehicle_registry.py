@@ -309,7 +309,7 @@ def text(source: Path = SOURCE) -> str:
 use super::kernels::{{file_vehicle, round_earth_vehicle, vehicle_file}};
 use super::{{FileVehicle, Holds, Kind, Model, RoundEarthVisitor, VehicleVisitor, VehicleVisitorMut}};
 use crate::aircraft::toml_file::TomlFile;
-use crate::aircraft::AircraftFileError;
+use crate::aircraft::FileError;
 use crate::aircraft::{{{", ".join(f for f in files if f != "DerivativeTable")}}};
 use crate::derivatives::DerivativeTable;
 use crate::generated;
@@ -322,7 +322,7 @@ pub const KINDS: &[Kind] = &[
 /// Reads a file of `kind` (its `kind` line already read) with that kind's
 /// reader and validation; a kind that is not a model is refused with what
 /// it is and what runs it.
-pub(crate) fn read(kind: &'static Kind, file: &TomlFile<'_>) -> Result<Model, AircraftFileError> {{
+pub(crate) fn read(kind: &'static Kind, file: &TomlFile<'_>) -> Result<Model, FileError> {{
     match kind.name {{
 {arms}        _ => Err(super::not_a_model(kind, file)),
     }}

@@ -3,7 +3,7 @@
 //! field path, line, problem, fix).
 
 use flightgen::aircraft::shipped;
-use flightgen::aircraft::{Aircraft, AircraftFileError, F16Aircraft, NescF16Aircraft, Reason};
+use flightgen::aircraft::{Aircraft, F16Aircraft, FileError, NescF16Aircraft, Reason};
 use flightgen::derivatives::DerivativeTable;
 use flightgen::layout::AIRCRAFT_PARAM_NAMES;
 use flightgen::rigid_body::{ParamsError, RigidBodyParams};
@@ -145,7 +145,7 @@ use flightgen_tests::bad_model_files::{
     BAD_F16_FILES, BAD_NESC_F16_FILES,
 };
 
-fn check(case: &BadFile, text: &str, error: &AircraftFileError, label: &str) {
+fn check(case: &BadFile, text: &str, error: &FileError, label: &str) {
     let name = case.name;
     assert_eq!(error.reason, case.reason, "{name}: {error}");
     assert_eq!(error.file, label, "{name}");

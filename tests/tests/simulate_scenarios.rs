@@ -11,7 +11,7 @@ fn scenarios() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../core/scenarios")
 }
 
-fn load(text: &str) -> Result<Scenario, flightgen::aircraft::AircraftFileError> {
+fn load(text: &str) -> Result<Scenario, flightgen::aircraft::FileError> {
     Scenario::from_toml_str(text, "test.toml", &scenarios())
 }
 

@@ -10,7 +10,7 @@ use std::marker::PhantomData;
 
 use serde::Deserialize;
 
-use super::error::{AircraftFileError, Reason};
+use super::error::{FileError, Reason};
 use super::load::expect_kind;
 use super::model::{FlightCondition, Limits};
 use super::toml_file::TomlFile;
@@ -67,7 +67,7 @@ struct RawFile {
 impl<M: DavemlModel> DavemlAircraft<M> {
     super::load::file_loaders!("a DAVE-ML aircraft file (of the kind `M::KIND`)");
 
-    pub(crate) fn from_file(file: &TomlFile<'_>) -> Result<Self, AircraftFileError> {
+    pub(crate) fn from_file(file: &TomlFile<'_>) -> Result<Self, FileError> {
         expect_kind(file, M::KIND)?;
         let raw: RawFile = file.deserialize()?;
         let mut aircraft = DavemlAircraft {
@@ -133,7 +133,7 @@ impl<M: DavemlModel> DavemlAircraft<M> {
     }
 }
 
-fn unknown_parameter<M: DavemlModel>(file: &TomlFile<'_>, name: &str) -> AircraftFileError {
+fn unknown_parameter<M: DavemlModel>(file: &TomlFile<'_>, name: &str) -> FileError {
     file.field_error(
         &format!("parameters.{name}"),
         Reason::UnknownField,

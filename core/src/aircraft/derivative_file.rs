@@ -3,7 +3,7 @@
 //! [`DerivativeTable`] in SI units; see `docs/aircraft-files.md` for the format.
 
 use super::english_units::Dimension::{self, *};
-use super::error::{AircraftFileError, Reason};
+use super::error::{FileError, Reason};
 use super::load::expect_kind;
 use super::model::Geometry;
 use super::toml_file::TomlFile;
@@ -121,7 +121,7 @@ impl DerivativeTable {
         "a derivative-table file (`kind = \"derivatives\"`), converted to SI"
     );
 
-    pub(crate) fn from_file(file: &TomlFile<'_>) -> Result<Self, AircraftFileError> {
+    pub(crate) fn from_file(file: &TomlFile<'_>) -> Result<Self, FileError> {
         expect_kind(file, "derivatives")?;
         let raw: DerivativeFile = file.deserialize()?;
         validate_in_file_units(&raw, file)?;
@@ -315,10 +315,7 @@ impl LateralControlsSection {
 }
 
 /// Rules that do not depend on the unit system.
-fn validate_in_file_units(
-    raw: &DerivativeFile,
-    file: &TomlFile<'_>,
-) -> Result<(), AircraftFileError> {
+fn validate_in_file_units(raw: &DerivativeFile, file: &TomlFile<'_>) -> Result<(), FileError> {
     let numbers = fields(raw);
     validate::all_finite(
         file,
@@ -383,7 +380,7 @@ fn validate_in_file_units(
 }
 
 /// Rules on the converted table.
-fn validate_in_si(table: &DerivativeTable, file: &TomlFile<'_>) -> Result<(), AircraftFileError> {
+fn validate_in_si(table: &DerivativeTable, file: &TomlFile<'_>) -> Result<(), FileError> {
     let z_w_dot = table.longitudinal.derivatives.z_w_dot;
     if table.condition.mass - z_w_dot <= 0.0 {
         return Err(file.field_error(

@@ -60,7 +60,7 @@ pub enum Reason {
 /// caused by another one (an I/O or TOML syntax error) returns it from
 /// [`Error::source`].
 #[derive(Clone, Debug)]
-pub struct AircraftFileError {
+pub struct FileError {
     /// The file's label: its path when loaded from disk, else the label passed
     /// to `from_toml_str`.
     pub file: String,
@@ -88,10 +88,10 @@ type Cause = Box<dyn Error + Send + Sync>;
 #[derive(Debug)]
 struct Extra {
     cause: Option<Cause>,
-    further: Vec<AircraftFileError>,
+    further: Vec<FileError>,
 }
 
-impl AircraftFileError {
+impl FileError {
     /// An error about `field` of `file` (no line known, no underlying cause).
     pub fn new(
         file: impl Into<String>,
@@ -114,7 +114,7 @@ impl AircraftFileError {
     /// The file's other broken rules, found with this one: a file with
     /// several mistakes reports them all at once (the physical rules of
     /// model files; a field that does not parse stops the reading there).
-    pub fn further(&self) -> &[AircraftFileError] {
+    pub fn further(&self) -> &[FileError] {
         self.extra
             .as_deref()
             .map_or(&[], |extra| extra.further.as_slice())
@@ -166,7 +166,7 @@ impl AircraftFileError {
 
 /// Equal when they say the same thing; causes compare by their message (an
 /// `io::Error` has no equality of its own).
-impl PartialEq for AircraftFileError {
+impl PartialEq for FileError {
     fn eq(&self, other: &Self) -> bool {
         let cause = |e: &Self| e.cause().map(ToString::to_string);
         (
@@ -188,9 +188,9 @@ impl PartialEq for AircraftFileError {
     }
 }
 
-impl Eq for AircraftFileError {}
+impl Eq for FileError {}
 
-impl fmt::Display for AircraftFileError {
+impl fmt::Display for FileError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{}", self.file)?;
         if let Some(line) = self.line {
@@ -208,7 +208,7 @@ impl fmt::Display for AircraftFileError {
     }
 }
 
-impl Error for AircraftFileError {
+impl Error for FileError {
     fn source(&self) -> Option<&(dyn Error + 'static)> {
         self.cause().map(|cause| &**cause as &(dyn Error + 'static))
     }

@@ -4,7 +4,7 @@
 
 use serde::Deserialize;
 
-use super::error::AircraftFileError;
+use super::error::FileError;
 use super::load::expect_kind;
 use super::model::{FlightCondition, Geometry, Limits, MassProperties};
 use super::toml_file::TomlFile;
@@ -68,7 +68,7 @@ struct RawFile {
 impl F16Aircraft {
     super::load::file_loaders!("an F-16 file (`kind = \"f16\"`)");
 
-    pub(crate) fn from_file(file: &TomlFile<'_>) -> Result<Self, AircraftFileError> {
+    pub(crate) fn from_file(file: &TomlFile<'_>) -> Result<Self, FileError> {
         expect_kind(file, "f16")?;
         let raw: RawFile = file.deserialize()?;
         let aircraft = F16Aircraft {

@@ -7,7 +7,7 @@
 //! wrong kind gets one clear error instead of a list of "unknown field"
 //! complaints about the other format's sections.
 
-use super::error::{AircraftFileError, Reason};
+use super::error::{FileError, Reason};
 use super::model::{
     Aerodynamics, Aircraft, FlightCondition, Geometry, Limits, MassProperties, Thrust,
 };
@@ -43,16 +43,14 @@ macro_rules! file_loaders {
         pub fn from_toml_str(
             text: &str,
             file_label: &str,
-        ) -> Result<Self, crate::aircraft::AircraftFileError> {
+        ) -> Result<Self, crate::aircraft::FileError> {
             Self::from_file(&crate::aircraft::toml_file::TomlFile::parse(
                 text, file_label,
             )?)
         }
 
         #[doc = concat!("Reads, parses and validates ", $what, ".")]
-        pub fn load(
-            path: impl AsRef<std::path::Path>,
-        ) -> Result<Self, crate::aircraft::AircraftFileError> {
+        pub fn load(path: impl AsRef<std::path::Path>) -> Result<Self, crate::aircraft::FileError> {
             let (text, label) = crate::aircraft::load::read(path.as_ref())?;
             Self::from_toml_str(&text, &label)
         }
@@ -63,7 +61,7 @@ pub(crate) use file_loaders;
 impl Aircraft {
     file_loaders!("a coefficient-form aircraft file (`kind = \"coefficients\"`)");
 
-    pub(crate) fn from_file(file: &TomlFile<'_>) -> Result<Self, AircraftFileError> {
+    pub(crate) fn from_file(file: &TomlFile<'_>) -> Result<Self, FileError> {
         expect_kind(file, "coefficients")?;
         let raw: CoefficientFile = file.deserialize()?;
         let aircraft = Aircraft {
@@ -94,7 +92,7 @@ impl Aircraft {
 /// The Mach terms of `[aero]` the file leaves out, taken as zero, each as a
 /// note; a Mach derivative without the `mach_ref` it is taken about is an
 /// error.
-fn mach_notes(aircraft: &Aircraft, file: &TomlFile<'_>) -> Result<Vec<String>, AircraftFileError> {
+fn mach_notes(aircraft: &Aircraft, file: &TomlFile<'_>) -> Result<Vec<String>, FileError> {
     let aero = &aircraft.aero;
     let derivatives = [
         ("c_lift_mach", aero.c_lift_mach),
@@ -134,11 +132,11 @@ fn mach_notes(aircraft: &Aircraft, file: &TomlFile<'_>) -> Result<Vec<String>, A
 }
 
 /// Reads a file to a string; the label is its path as given.
-pub(crate) fn read(path: &Path) -> Result<(String, String), AircraftFileError> {
+pub(crate) fn read(path: &Path) -> Result<(String, String), FileError> {
     let label = path.display().to_string();
     match std::fs::read_to_string(path) {
         Ok(text) => Ok((text, label)),
-        Err(error) => Err(AircraftFileError::new(
+        Err(error) => Err(FileError::new(
             label,
             None,
             Reason::Unreadable,
@@ -170,7 +168,7 @@ fn every_kind() -> String {
 
 /// The file's `kind`, read from the TOML tree before anything else and
 /// looked up in the registry.
-pub(crate) fn file_kind(file: &TomlFile<'_>) -> Result<&'static Kind, AircraftFileError> {
+pub(crate) fn file_kind(file: &TomlFile<'_>) -> Result<&'static Kind, FileError> {
     let Some(kind) = file.top_level("kind") else {
         return Err(file.field_error(
             "kind",
@@ -198,7 +196,7 @@ pub(crate) fn file_kind(file: &TomlFile<'_>) -> Result<&'static Kind, AircraftFi
 }
 
 /// Fails unless the file is of the kind called `wanted`.
-pub(crate) fn expect_kind(file: &TomlFile<'_>, wanted: &str) -> Result<(), AircraftFileError> {
+pub(crate) fn expect_kind(file: &TomlFile<'_>, wanted: &str) -> Result<(), FileError> {
     let found = file_kind(file)?;
     if found.name == wanted {
         return Ok(());

@@ -21,7 +21,7 @@
 //!   [`DerivativeTable`](crate::derivatives::DerivativeTable) of dimensional
 //!   stability derivatives, optionally written in English units.
 //!
-//! Every rejected file gets an [`AircraftFileError`] naming the file, the field
+//! Every rejected file gets an [`FileError`] naming the file, the field
 //! path (e.g. `mass.ixz`), the line, what is wrong and how to fix it.
 
 mod daveml_file;
@@ -39,7 +39,7 @@ pub(crate) mod validate;
 
 pub use daveml_file::{DavemlAircraft, DavemlModel};
 pub use derivative_file::UnitSystem;
-pub use error::{AircraftFileError, Reason};
+pub use error::{FileError, Reason};
 pub use f16_file::{Engine, F16Aircraft, MomentReference};
 pub use model::{
     Aerodynamics, Aircraft, FlightCondition, Geometry, Limits, MassProperties, Outside, Thrust,

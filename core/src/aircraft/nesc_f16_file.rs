@@ -5,7 +5,7 @@
 
 use serde::Deserialize;
 
-use super::error::{AircraftFileError, Reason};
+use super::error::{FileError, Reason};
 use super::load::expect_kind;
 use super::model::{FlightCondition, Limits};
 use super::toml_file::TomlFile;
@@ -59,7 +59,7 @@ struct RawFile {
 impl NescF16Aircraft {
     super::load::file_loaders!("a NESC F-16 file (`kind = \"nesc-f16\"`)");
 
-    pub(crate) fn from_file(file: &TomlFile<'_>) -> Result<Self, AircraftFileError> {
+    pub(crate) fn from_file(file: &TomlFile<'_>) -> Result<Self, FileError> {
         expect_kind(file, "nesc-f16")?;
         let raw: RawFile = file.deserialize()?;
         // The model is compiled into the kernels: a file cannot point them elsewhere.

@@ -1,7 +1,7 @@
 //! The one way every input file (aircraft, derivative table, scenario) is
 //! read and located: parse the text once into the `toml` crate's span-carrying
 //! tree ([`DeTable`]), deserialize the file's structs from that tree, and turn
-//! every problem into an [`AircraftFileError`] naming the field path and line.
+//! every problem into an [`FileError`] naming the field path and line.
 //!
 //! Deserialization runs through [`Node`], a serde deserializer over the tree
 //! with an error type of its own ([`DeError`]). serde reports each problem
@@ -11,7 +11,7 @@
 //! message text is parsed, so a new `toml` release cannot change what is
 //! reported.
 
-use super::error::{AircraftFileError, Reason};
+use super::error::{FileError, Reason};
 use super::validate::Broken;
 use serde::de::{self, DeserializeOwned, IntoDeserializer, Unexpected, Visitor};
 use std::fmt;
@@ -29,12 +29,12 @@ pub(crate) struct TomlFile<'a> {
 impl<'a> TomlFile<'a> {
     /// Parses `text`; a syntax error names the line and keeps the `toml`
     /// crate's error as its source.
-    pub fn parse(text: &'a str, label: &'a str) -> Result<Self, AircraftFileError> {
+    pub fn parse(text: &'a str, label: &'a str) -> Result<Self, FileError> {
         match DeTable::parse(text) {
             Ok(root) => Ok(Self { text, label, root }),
             Err(error) => {
                 let line = error.span().map(|span| line_of_offset(text, span.start));
-                Err(AircraftFileError::new(
+                Err(FileError::new(
                     label,
                     None,
                     Reason::Syntax,
@@ -109,23 +109,23 @@ impl<'a> TomlFile<'a> {
         reason: Reason,
         problem: impl Into<String>,
         fix: impl Into<String>,
-    ) -> AircraftFileError {
-        AircraftFileError::new(self.label, Some(path.to_owned()), reason, problem, fix)
+    ) -> FileError {
+        FileError::new(self.label, Some(path.to_owned()), reason, problem, fix)
             .at_line(self.line_of(path))
     }
 
     /// The outcome of a rule of [`super::validate`] for the value at `path`.
-    pub fn check(&self, path: &str, rule: Result<(), Broken>) -> Result<(), AircraftFileError> {
+    pub fn check(&self, path: &str, rule: Result<(), Broken>) -> Result<(), FileError> {
         rule.map_err(|broken| self.rule_error(path, broken))
     }
 
     /// A broken rule of [`super::validate`], tied to the value at `path`.
-    pub fn rule_error(&self, path: &str, broken: Broken) -> AircraftFileError {
+    pub fn rule_error(&self, path: &str, broken: Broken) -> FileError {
         self.field_error(path, broken.reason, broken.problem, broken.fix)
     }
 
     /// Deserializes the whole file into `T`.
-    pub fn deserialize<T: DeserializeOwned>(&self) -> Result<T, AircraftFileError> {
+    pub fn deserialize<T: DeserializeOwned>(&self) -> Result<T, FileError> {
         let root = Node {
             content: Content::Table(self.root.get_ref()),
             path: String::new(),
@@ -161,7 +161,7 @@ impl<'a> TomlFile<'a> {
         }
     }
 
-    fn deserialize_error(&self, error: DeError, section_wanted: bool) -> AircraftFileError {
+    fn deserialize_error(&self, error: DeError, section_wanted: bool) -> FileError {
         let at = error.path.unwrap_or_default();
         let section = if at.is_empty() {
             "the top level".to_owned()
@@ -667,7 +667,7 @@ mod tests {
         y: f64,
     }
 
-    fn read(text: &str) -> Result<Doc, AircraftFileError> {
+    fn read(text: &str) -> Result<Doc, FileError> {
         TomlFile::parse(text, "t.toml")?.deserialize()
     }
 

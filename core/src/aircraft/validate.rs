@@ -6,7 +6,7 @@
 //! validation.
 
 use super::daveml_file::{DavemlAircraft, DavemlModel};
-use super::error::{AircraftFileError, Reason};
+use super::error::{FileError, Reason};
 use super::f16_file::F16Aircraft;
 use super::model::{Aircraft, FlightCondition, Limits};
 use super::nesc_f16_file::NescF16Aircraft;
@@ -31,10 +31,10 @@ pub(crate) struct Broken {
 pub(crate) type Rule = Result<(), Broken>;
 
 /// Every broken rule of one file, collected so that the file reports them
-/// all at once ([`AircraftFileError::further`]).
+/// all at once ([`FileError::further`]).
 struct Findings<'f, 'a> {
     file: &'f TomlFile<'a>,
-    errors: Vec<AircraftFileError>,
+    errors: Vec<FileError>,
 }
 
 impl<'f, 'a> Findings<'f, 'a> {
@@ -51,15 +51,15 @@ impl<'f, 'a> Findings<'f, 'a> {
     }
 
     /// A check that ties its own field.
-    fn take(&mut self, result: Result<(), AircraftFileError>) {
+    fn take(&mut self, result: Result<(), FileError>) {
         if let Err(error) = result {
             self.errors.push(error);
         }
     }
 
     /// Every finding, the first with the rest behind it.
-    fn done(self) -> Result<(), AircraftFileError> {
-        AircraftFileError::all(self.errors).map_or(Ok(()), Err)
+    fn done(self) -> Result<(), FileError> {
+        FileError::all(self.errors).map_or(Ok(()), Err)
     }
 }
 
@@ -266,7 +266,7 @@ pub(crate) fn inertia(
     paths: [&str; 4],
     [ix, iy, iz, ixz]: [f64; 4],
     unit: &str,
-) -> Result<(), AircraftFileError> {
+) -> Result<(), FileError> {
     principal_moments([ix, iy, iz], unit)
         .map_err(|(index, broken)| file.rule_error(paths[index], broken))?;
     file.check(paths[3], inertia_product_xz(ix, iz, ixz))
@@ -276,7 +276,7 @@ pub(crate) fn inertia(
 pub(crate) fn all_finite<'p>(
     file: &TomlFile<'_>,
     fields: impl IntoIterator<Item = (&'p str, f64)>,
-) -> Result<(), AircraftFileError> {
+) -> Result<(), FileError> {
     fields
         .into_iter()
         .try_for_each(|(path, value)| file.check(path, finite(value)))
@@ -292,7 +292,7 @@ pub(crate) fn exactly_one_of<T>(
     (b, b_value): (&'static str, Option<T>),
     keep: &str,
     add: &str,
-) -> Result<(), AircraftFileError> {
+) -> Result<(), FileError> {
     let name = |path: &'static str| path.rsplit('.').next().unwrap_or(path);
     let (path, problem, fix) = match (&a_value, &b_value) {
         (Some(_), None) | (None, Some(_)) => return Ok(()),
@@ -321,7 +321,7 @@ pub(crate) fn exactly_one_of<T>(
 /// All the physical rules of a coefficient-form aircraft file. A value
 /// that is not finite stops the reading (every rule after it would only
 /// repeat it); the other rules are all checked, and all reported.
-pub(crate) fn aircraft(aircraft: &Aircraft, file: &TomlFile<'_>) -> Result<(), AircraftFileError> {
+pub(crate) fn aircraft(aircraft: &Aircraft, file: &TomlFile<'_>) -> Result<(), FileError> {
     let param_paths = Aircraft::param_file_paths();
     all_finite(file, param_paths.into_iter().zip(aircraft.params()))?;
     limits_and_condition_finite(&aircraft.limits, &aircraft.flight_condition, file)?;
@@ -367,7 +367,7 @@ fn limits_and_condition_finite(
     l: &Limits,
     fc: &FlightCondition,
     file: &TomlFile<'_>,
-) -> Result<(), AircraftFileError> {
+) -> Result<(), FileError> {
     let optional = |value: Option<f64>| value.unwrap_or(0.0);
     all_finite(
         file,
@@ -396,7 +396,7 @@ fn limits_and_condition_finite(
 }
 
 /// All the physical rules of an F-16 file (`kind = "f16"`).
-pub(crate) fn f16(aircraft: &F16Aircraft, file: &TomlFile<'_>) -> Result<(), AircraftFileError> {
+pub(crate) fn f16(aircraft: &F16Aircraft, file: &TomlFile<'_>) -> Result<(), FileError> {
     all_finite(
         file,
         F16Aircraft::param_file_paths()
@@ -423,10 +423,7 @@ pub(crate) fn f16(aircraft: &F16Aircraft, file: &TomlFile<'_>) -> Result<(), Air
 }
 
 /// All the physical rules of a NESC F-16 file (`kind = "nesc-f16"`).
-pub(crate) fn nesc_f16(
-    aircraft: &NescF16Aircraft,
-    file: &TomlFile<'_>,
-) -> Result<(), AircraftFileError> {
+pub(crate) fn nesc_f16(aircraft: &NescF16Aircraft, file: &TomlFile<'_>) -> Result<(), FileError> {
     all_finite(
         file,
         NescF16Aircraft::param_file_paths()
@@ -450,7 +447,7 @@ pub(crate) fn nesc_f16(
 pub(crate) fn daveml_aircraft<M: DavemlModel>(
     aircraft: &DavemlAircraft<M>,
     file: &TomlFile<'_>,
-) -> Result<(), AircraftFileError> {
+) -> Result<(), FileError> {
     let paths = DavemlAircraft::<M>::param_file_paths();
     let values = aircraft.params.as_ref();
     all_finite(
@@ -525,7 +522,7 @@ fn flight_condition(
     fc: &FlightCondition,
     l: &Limits,
     file: &TomlFile<'_>,
-) -> Result<(), AircraftFileError> {
+) -> Result<(), FileError> {
     exactly_one_of(
         file,
         "the flight condition",

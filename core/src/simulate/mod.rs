@@ -60,7 +60,7 @@ pub use inputs::{inputs_at, InputShape, InputSignal};
 pub use integrate::{Integrator, IntegratorStats};
 pub use scenario::{InitialState, Method, Scenario, Vehicle, MAX_SAMPLES};
 
-use crate::aircraft::AircraftFileError;
+use crate::aircraft::FileError;
 use crate::generated::rigid_body_xdot;
 use crate::layout::{
     state_index, AIR_DATA_NAMES, AIR_DATA_UNITS, FORCE_MOMENT_LEN, STATE_LEN, STATE_NAMES,
@@ -241,7 +241,7 @@ pub enum StopReason {
 pub enum SimulationError {
     /// The scenario cannot be run as asked (bad option combination, missing
     /// integrator fields): bad input.
-    Scenario(AircraftFileError),
+    Scenario(FileError),
     /// The trim the scenario starts from does not exist.
     Trim(TrimError),
     /// The F-16's steady trim the scenario starts from does not exist.
@@ -720,7 +720,7 @@ fn hold_within_travel<const U: usize>(
 
 /// The scenario cannot run as asked: the field at fault, what is wrong, the fix.
 fn refusal(scenario: &Scenario, field: &str, problem: &str, fix: &str) -> SimulationError {
-    SimulationError::Scenario(AircraftFileError::new(
+    SimulationError::Scenario(FileError::new(
         scenario.file.clone(),
         Some(field.to_owned()),
         crate::aircraft::Reason::InvalidValue,

@@ -2,7 +2,7 @@
 //! long, and how. TOML, SI units, angles in radians; documented field by
 //! field in `docs/cli.md`.
 //!
-//! Errors use the model files' [`AircraftFileError`]: file, dotted field path
+//! Errors use the model files' [`FileError`]: file, dotted field path
 //! (array entries as `input[2].width`), line, what is wrong and the fix.
 
 use std::path::{Path, PathBuf};
@@ -14,7 +14,7 @@ use super::inputs::{InputShape, InputSignal};
 use super::integrate::Integrator;
 use crate::aircraft::toml_file::TomlFile;
 use crate::aircraft::validate::{self, finite, positive, radians, Broken};
-use crate::aircraft::{shipped, AircraftFileError, Reason};
+use crate::aircraft::{shipped, FileError, Reason};
 use crate::trim::steady::SteadyRequest;
 use crate::vehicle::{AnyVehicle, Holds, Kind, Model, VehicleVisitor};
 // The state names are also the field names of `initial.state` and
@@ -112,7 +112,7 @@ pub struct Scenario {
 impl Scenario {
     /// Reads, parses and validates a scenario file. A vehicle's aircraft file
     /// is found relative to the scenario file's directory.
-    pub fn load(path: impl AsRef<Path>) -> Result<Self, AircraftFileError> {
+    pub fn load(path: impl AsRef<Path>) -> Result<Self, FileError> {
         let path = path.as_ref();
         let (text, label) = crate::aircraft::load::read(path)?;
         let directory = path.parent().unwrap_or(Path::new(""));
@@ -125,7 +125,7 @@ impl Scenario {
         text: &str,
         file_label: &str,
         directory: &Path,
-    ) -> Result<Self, AircraftFileError> {
+    ) -> Result<Self, FileError> {
         let file = TomlFile::parse(text, file_label)?;
         check_kind(&file)?;
         let raw: ScenarioFile = file.deserialize()?;
@@ -134,7 +134,7 @@ impl Scenario {
 
     /// The integrator for `method` (the file's own, or a command-line
     /// override), or an error naming the field the file lacks for it.
-    pub fn integrator(&self, method: Method) -> Result<Integrator, AircraftFileError> {
+    pub fn integrator(&self, method: Method) -> Result<Integrator, FileError> {
         match method {
             Method::Rk4 => self.rk4.clone(),
             Method::Dopri5 => self.dopri5.clone(),
@@ -337,7 +337,7 @@ struct InputSection {
 // ---------------------------------------------------------------------------
 // Validation.
 
-fn check_kind(file: &TomlFile<'_>) -> Result<(), AircraftFileError> {
+fn check_kind(file: &TomlFile<'_>) -> Result<(), FileError> {
     let Some(kind) = file.top_level("kind") else {
         return Err(file.field_error(
             "kind",
@@ -383,11 +383,7 @@ fn simulate_it(holds: Holds, kind: &Kind) -> String {
 }
 
 /// The scenario from its checked parts.
-fn build(
-    raw: ScenarioFile,
-    file: &TomlFile<'_>,
-    directory: &Path,
-) -> Result<Scenario, AircraftFileError> {
+fn build(raw: ScenarioFile, file: &TomlFile<'_>, directory: &Path) -> Result<Scenario, FileError> {
     check_times(raw.duration, raw.output_interval, file)?;
     let environment = earth::environment(raw.environment.as_ref(), file)?;
     let mut vehicle = vehicle(&raw.vehicle, file, directory)?;
@@ -423,11 +419,7 @@ fn build(
 
 /// `duration` and `output_interval`: positive, a whole number of intervals,
 /// not too many samples.
-fn check_times(
-    duration: f64,
-    output_interval: f64,
-    file: &TomlFile<'_>,
-) -> Result<(), AircraftFileError> {
+fn check_times(duration: f64, output_interval: f64, file: &TomlFile<'_>) -> Result<(), FileError> {
     for (path, value) in [("duration", duration), ("output_interval", output_interval)] {
         file.check(path, finite(value))?;
         file.check(path, positive(value, "s"))?;
@@ -462,7 +454,7 @@ fn vehicle(
     section: &VehicleSection,
     file: &TomlFile<'_>,
     directory: &Path,
-) -> Result<Vehicle, AircraftFileError> {
+) -> Result<Vehicle, FileError> {
     let others = section.aircraft.is_some() || section.rigid_body.is_some();
     let bodies = section.inert_body.is_some()
         || section.damped_body.is_some()
@@ -514,7 +506,7 @@ fn aircraft_vehicle(
     name: &str,
     file: &TomlFile<'_>,
     directory: &Path,
-) -> Result<Vehicle, AircraftFileError> {
+) -> Result<Vehicle, FileError> {
     let (model, path) = match shipped::named(name) {
         Some(text) => (Model::from_toml_str(text, name)?, PathBuf::from(name)),
         None => {
@@ -574,10 +566,7 @@ impl VehicleVisitor for ControlNames {
 }
 
 /// `vehicle.rigid_body`, checked by the rules of [`RigidBodyParams`].
-fn rigid_body(
-    body: &RigidBodySection,
-    file: &TomlFile<'_>,
-) -> Result<RigidBodyParams, AircraftFileError> {
+fn rigid_body(body: &RigidBodySection, file: &TomlFile<'_>) -> Result<RigidBodyParams, FileError> {
     let params = body.params();
     let field_error =
         |path: &str, broken| file.rule_error(&format!("vehicle.rigid_body.{path}"), broken);
@@ -600,7 +589,7 @@ fn initial_state(
     section: &InitialSection,
     vehicle: &mut Vehicle,
     file: &TomlFile<'_>,
-) -> Result<InitialState, AircraftFileError> {
+) -> Result<InitialState, FileError> {
     if let Some(trim) = &section.wings_level_trim {
         let others = section.state.is_some()
             || section.trim.is_some()
@@ -639,7 +628,7 @@ fn explicit_state(
     state: &FullState,
     perturbed: bool,
     file: &TomlFile<'_>,
-) -> Result<InitialState, AircraftFileError> {
+) -> Result<InitialState, FileError> {
     if perturbed {
         return Err(file.field_error(
             "initial.perturbation",
@@ -664,7 +653,7 @@ fn trim_start(
     perturbation: Option<&PartialState>,
     vehicle: &mut Vehicle,
     file: &TomlFile<'_>,
-) -> Result<InitialState, AircraftFileError> {
+) -> Result<InitialState, FileError> {
     let Vehicle::Model { vehicle, .. } = vehicle else {
         return Err(file.field_error(
             "initial.trim",
@@ -702,7 +691,7 @@ fn trim_start(
 }
 
 /// The values of `initial.trim`: finite, a positive speed, γ in range.
-fn check_trim_values(trim: &TrimSection, file: &TomlFile<'_>) -> Result<(), AircraftFileError> {
+fn check_trim_values(trim: &TrimSection, file: &TomlFile<'_>) -> Result<(), FileError> {
     for (name, value) in [
         ("speed", trim.speed),
         ("altitude", trim.altitude),
@@ -745,7 +734,7 @@ struct TrimOverrides<'a> {
 }
 
 impl crate::vehicle::VehicleVisitorMut for TrimOverrides<'_> {
-    type Output = Result<(), AircraftFileError>;
+    type Output = Result<(), FileError>;
     fn visit<V: crate::vehicle::Vehicle<NX, NU>, const NX: usize, const NU: usize>(
         self,
         vehicle: &mut V,
@@ -767,7 +756,7 @@ impl crate::vehicle::VehicleVisitorMut for TrimOverrides<'_> {
 }
 
 /// An integrator a scenario can run with, or why not (the field it lacks).
-type MaybeIntegrator = Result<Integrator, AircraftFileError>;
+type MaybeIntegrator = Result<Integrator, FileError>;
 
 /// The RK4 and Dormand–Prince integrators the file's `[integrator]` section
 /// makes possible, after checking the method it names has what it needs.
@@ -775,7 +764,7 @@ fn integrators(
     section: &IntegratorSection,
     output_interval: f64,
     file: &TomlFile<'_>,
-) -> Result<(MaybeIntegrator, MaybeIntegrator), AircraftFileError> {
+) -> Result<(MaybeIntegrator, MaybeIntegrator), FileError> {
     check_integrator_values(section, output_interval, file)?;
     let missing = |field: &str, method: &str, fix: &str| {
         file.field_error(
@@ -816,7 +805,7 @@ fn check_integrator_values(
     section: &IntegratorSection,
     output_interval: f64,
     file: &TomlFile<'_>,
-) -> Result<(), AircraftFileError> {
+) -> Result<(), FileError> {
     for (path, value) in [
         ("integrator.step", section.step),
         ("integrator.rtol", section.rtol),
@@ -874,7 +863,7 @@ fn input_signal(
     input: &InputSection,
     channels: &[&str],
     duration: f64,
-) -> Result<InputSignal, AircraftFileError> {
+) -> Result<InputSignal, FileError> {
     let path = format!("input[{index}]");
     let channel = input_channel(file, &path, &input.channel, channels)?;
     file.check(&format!("{path}.amplitude"), finite(input.amplitude))?;
@@ -891,7 +880,7 @@ fn input_channel(
     entry: &str,
     name: &str,
     channels: &[&str],
-) -> Result<usize, AircraftFileError> {
+) -> Result<usize, FileError> {
     channels.iter().position(|c| *c == name).ok_or_else(|| {
         let vehicle = if channels.len() == CONTROL_NAMES.len() {
             "an aircraft"
@@ -915,7 +904,7 @@ fn input_shape(
     entry: &str,
     input: &InputSection,
     duration: f64,
-) -> Result<InputShape, AircraftFileError> {
+) -> Result<InputShape, FileError> {
     let path = |field: &str| format!("{entry}.{field}");
     let needs = |field: &str, value: Option<f64>, shape: &str| {
         value.ok_or_else(|| {

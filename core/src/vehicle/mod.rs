@@ -17,7 +17,7 @@ use std::path::Path;
 
 use nalgebra::{DMatrix, DVector, SMatrix};
 
-use crate::aircraft::{AircraftFileError, FlightCondition, Limits};
+use crate::aircraft::{FileError, FlightCondition, Limits};
 use crate::derivatives::DerivativeTable;
 
 pub(crate) mod kernels;
@@ -89,14 +89,14 @@ impl Model {
     /// Parses and validates a model file of any kind; `file_label` names it
     /// in errors. A file of a kind that is not a model (a DAVE-ML body, a
     /// scenario) is an error that says what it is and what runs it.
-    pub fn from_toml_str(text: &str, file_label: &str) -> Result<Self, AircraftFileError> {
+    pub fn from_toml_str(text: &str, file_label: &str) -> Result<Self, FileError> {
         let file = crate::aircraft::toml_file::TomlFile::parse(text, file_label)?;
         let kind = crate::aircraft::load::file_kind(&file)?;
         registry::read(kind, &file)
     }
 
     /// Reads, parses and validates a model file of any kind.
-    pub fn load(path: impl AsRef<Path>) -> Result<Self, AircraftFileError> {
+    pub fn load(path: impl AsRef<Path>) -> Result<Self, FileError> {
         let (text, label) = crate::aircraft::load::read(path.as_ref())?;
         Self::from_toml_str(&text, &label)
     }
@@ -342,10 +342,7 @@ pub trait Vehicle<const NX: usize, const NU: usize>: Sync {
 
 /// The error for a file whose kind is not a model the analysis loads: what
 /// it is, and what runs it.
-fn not_a_model(
-    kind: &'static Kind,
-    file: &crate::aircraft::toml_file::TomlFile<'_>,
-) -> AircraftFileError {
+fn not_a_model(kind: &'static Kind, file: &crate::aircraft::toml_file::TomlFile<'_>) -> FileError {
     file.field_error(
         "kind",
         crate::aircraft::Reason::WrongFileKind,

@@ -7,7 +7,7 @@ use super::{
     FileVehicle, Holds, Kind, Model, RoundEarthVisitor, VehicleVisitor, VehicleVisitorMut,
 };
 use crate::aircraft::toml_file::TomlFile;
-use crate::aircraft::AircraftFileError;
+use crate::aircraft::FileError;
 use crate::aircraft::{Aircraft, DavemlAircraft, F16Aircraft, NescF16Aircraft};
 use crate::derivatives::DerivativeTable;
 use crate::generated;
@@ -919,7 +919,7 @@ impl AnyVehicle {
 /// Reads a file of `kind` (its `kind` line already read) with that kind's
 /// reader and validation; a kind that is not a model is refused with what
 /// it is and what runs it.
-pub(crate) fn read(kind: &'static Kind, file: &TomlFile<'_>) -> Result<Model, AircraftFileError> {
+pub(crate) fn read(kind: &'static Kind, file: &TomlFile<'_>) -> Result<Model, FileError> {
     match kind.name {
         "coefficients" => Aircraft::from_file(file)
             .map(|file| Model::Vehicle(AnyVehicle::Coefficients(Box::new(FileVehicle::new(file))))),

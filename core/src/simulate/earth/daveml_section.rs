@@ -11,7 +11,7 @@ use super::section::{positive_definite, InertiaSection};
 use super::vehicle::{Aerodynamics, Body};
 use crate::aircraft::toml_file::TomlFile;
 use crate::aircraft::validate::{finite, positive, principal_moments};
-use crate::aircraft::{AircraftFileError, Reason};
+use crate::aircraft::{FileError, Reason};
 use crate::simulate::Vehicle;
 
 /// `[vehicle.daveml]`: the vehicle file, and values that replace its own.
@@ -49,7 +49,7 @@ pub(crate) fn daveml_vehicle(
     section: &DavemlSection,
     scenario: &TomlFile<'_>,
     directory: &Path,
-) -> Result<Vehicle, AircraftFileError> {
+) -> Result<Vehicle, FileError> {
     let path = directory.join(&section.file);
     let label = path.display().to_string();
     let text = std::fs::read_to_string(&path).map_err(|error| {
@@ -127,7 +127,7 @@ fn values(
     defaults: Option<&[f64]>,
     sources: [(&BTreeMap<String, f64>, &TomlFile<'_>); 2],
     model: &DavemlModel,
-) -> Result<Vec<f64>, AircraftFileError> {
+) -> Result<Vec<f64>, FileError> {
     let known = || {
         if labels.is_empty() {
             "it has none".to_owned()
@@ -191,7 +191,7 @@ fn mass_properties(
     vehicle: &VehicleFile,
     model: &DavemlModel,
     file: &TomlFile<'_>,
-) -> Result<[f64; 7], AircraftFileError> {
+) -> Result<[f64; 7], FileError> {
     let (p, where_) = match (vehicle.mass, &vehicle.inertia) {
         (Some(mass), Some(i)) => ([mass, i.ix, i.iy, i.iz, i.ixy, i.iyz, i.ixz], "mass"),
         (None, None) => ((model.mass_properties)(), "model"),

@@ -54,7 +54,7 @@ pub(crate) use section::{
 
 use super::{IntegratorStats, Scenario, SimulationError};
 use crate::aircraft::toml_file::TomlFile;
-use crate::aircraft::{AircraftFileError, Reason};
+use crate::aircraft::{FileError, Reason};
 
 /// A scenario's `[environment]`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -135,7 +135,7 @@ impl Refusal {
         }
     }
 
-    pub(crate) fn in_file(self, file: &TomlFile<'_>) -> AircraftFileError {
+    pub(crate) fn in_file(self, file: &TomlFile<'_>) -> FileError {
         file.field_error(self.field, Reason::InvalidValue, self.problem, self.fix)
     }
 

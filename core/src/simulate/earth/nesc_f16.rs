@@ -9,7 +9,7 @@ use super::trim::WingsLevelRequest;
 use super::vehicle::{Aerodynamics, Body};
 use crate::aircraft::toml_file::TomlFile;
 use crate::aircraft::validate::{finite, positive, radians, Broken};
-use crate::aircraft::{AircraftFileError, Reason};
+use crate::aircraft::{FileError, Reason};
 use crate::generated::{nesc_f16_inertia, nesc_f16_wgs84_trim};
 use crate::simulate::{InitialState, Vehicle};
 
@@ -51,7 +51,7 @@ pub(crate) fn vehicle(
     section: Option<&NescF16Section>,
     others: bool,
     file: &TomlFile<'_>,
-) -> Result<Option<Vehicle>, AircraftFileError> {
+) -> Result<Option<Vehicle>, FileError> {
     let Some(s) = section else {
         return Ok(None);
     };
@@ -99,7 +99,7 @@ pub(crate) fn initial(
     s: &WingsLevelSection,
     others: bool,
     file: &TomlFile<'_>,
-) -> Result<InitialState, AircraftFileError> {
+) -> Result<InitialState, FileError> {
     if others {
         return Err(file.field_error(
             START,

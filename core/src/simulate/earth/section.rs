@@ -11,7 +11,7 @@ use super::wind::Wind;
 use super::{Environment, Refusal};
 use crate::aircraft::toml_file::TomlFile;
 use crate::aircraft::validate::{finite, positive, principal_moments, radians, Broken};
-use crate::aircraft::{AircraftFileError, Reason};
+use crate::aircraft::{FileError, Reason};
 use crate::simulate::{InitialState, Scenario, Vehicle};
 
 #[derive(Deserialize, Default)]
@@ -134,7 +134,7 @@ pub(crate) struct GeodeticSection {
 pub(crate) fn environment(
     section: Option<&EnvironmentSection>,
     file: &TomlFile<'_>,
-) -> Result<Environment, AircraftFileError> {
+) -> Result<Environment, FileError> {
     let Some(section) = section else {
         return Ok(Environment::default());
     };
@@ -148,7 +148,7 @@ pub(crate) fn environment(
     })
 }
 
-fn wind_of(wind: &WindSection, file: &TomlFile<'_>) -> Result<Wind, AircraftFileError> {
+fn wind_of(wind: &WindSection, file: &TomlFile<'_>) -> Result<Wind, FileError> {
     let unexpected = |field: &str, kind: &str| {
         file.field_error(
             &format!("environment.wind.{field}"),
@@ -210,8 +210,8 @@ fn linear_wind(
     points: &[WindPoint],
     example: &str,
     file: &TomlFile<'_>,
-    finite_all: impl Fn(&str, &[f64]) -> Result<(), AircraftFileError>,
-) -> Result<Wind, AircraftFileError> {
+    finite_all: impl Fn(&str, &[f64]) -> Result<(), FileError>,
+) -> Result<Wind, FileError> {
     let [low, high] = points else {
         return Err(file.field_error(
             "environment.wind.at",
@@ -249,7 +249,7 @@ pub(crate) fn body_vehicle(
     drag: Option<&DragBodySection>,
     others: bool,
     file: &TomlFile<'_>,
-) -> Result<Option<Vehicle>, AircraftFileError> {
+) -> Result<Option<Vehicle>, FileError> {
     let given = [inert.is_some(), damped.is_some(), drag.is_some()];
     let count = given.iter().filter(|g| **g).count() + usize::from(others);
     if given.iter().all(|g| !g) {
@@ -304,7 +304,7 @@ fn body(
     aerodynamics: Aerodynamics,
     aero_fields: &[(&str, f64)],
     file: &TomlFile<'_>,
-) -> Result<Body, AircraftFileError> {
+) -> Result<Body, FileError> {
     let path = |field: &str| format!("vehicle.{kind}.{field}");
     let (source, mass, i) = section.mass_properties();
     let tensor = [
@@ -360,7 +360,7 @@ pub(crate) fn geodetic_initial(
     g: &GeodeticSection,
     others: bool,
     file: &TomlFile<'_>,
-) -> Result<InitialState, AircraftFileError> {
+) -> Result<InitialState, FileError> {
     if others {
         return Err(file.field_error(
             "initial.geodetic",
@@ -384,7 +384,7 @@ pub(crate) fn geodetic_initial(
 /// The environment, vehicle, start and inputs fit together: the round-Earth
 /// vehicle kinds, `initial.geodetic` and a wind need a round Earth; over one,
 /// the checks of the run itself.
-pub(crate) fn check(scenario: &Scenario, file: &TomlFile<'_>) -> Result<(), AircraftFileError> {
+pub(crate) fn check(scenario: &Scenario, file: &TomlFile<'_>) -> Result<(), FileError> {
     let environment = scenario.environment;
     if let Some((field, problem, fix)) =
         super::nesc_f16::mismatch(&scenario.vehicle, &scenario.initial, environment.earth)

@@ -21,7 +21,7 @@ use super::random::{Distribution, SplitMix64};
 use super::Shape;
 use crate::aircraft::toml_file::TomlFile;
 use crate::aircraft::validate::finite;
-use crate::aircraft::{AircraftFileError, Reason};
+use crate::aircraft::{FileError, Reason};
 use crate::layout::{STATE_NAMES, STATE_UNITS};
 use crate::simulate::{InitialState, Scenario};
 
@@ -99,7 +99,7 @@ impl Dispersions {
         text: &str,
         file_label: &str,
         scenario: &Scenario,
-    ) -> Result<Self, AircraftFileError> {
+    ) -> Result<Self, FileError> {
         let file = TomlFile::parse(text, file_label)?;
         let raw: Root = file.deserialize()?;
         let Some(section) = raw.dispersions else {
@@ -172,7 +172,7 @@ fn build(
     section: &Section,
     file: &TomlFile<'_>,
     scenario: &Scenario,
-) -> Result<Dispersions, AircraftFileError> {
+) -> Result<Dispersions, FileError> {
     let Some(vehicle) = Shape::of(scenario) else {
         return Err(file.field_error(
             "dispersions",
@@ -205,7 +205,7 @@ fn initial(
     table: &BTreeMap<String, Entry>,
     file: &TomlFile<'_>,
     trim_start: bool,
-) -> Result<Vec<Dispersion>, AircraftFileError> {
+) -> Result<Vec<Dispersion>, FileError> {
     for name in table.keys() {
         if !INITIAL_EXTRA_NAMES.contains(&name.as_str()) && !STATE_NAMES.contains(&name.as_str()) {
             return Err(unknown(
@@ -255,7 +255,7 @@ fn parameters(
     table: &BTreeMap<String, Entry>,
     file: &TomlFile<'_>,
     vehicle: &Shape,
-) -> Result<Vec<Dispersion>, AircraftFileError> {
+) -> Result<Vec<Dispersion>, FileError> {
     for name in table.keys() {
         if !vehicle.params.contains(&name.as_str()) {
             let allowed: Vec<String> = vehicle.params.iter().map(|n| format!("`{n}`")).collect();
@@ -303,7 +303,7 @@ fn distribution(
     path: &str,
     name: DistributionName,
     numbers: [f64; 2],
-) -> Result<Distribution, AircraftFileError> {
+) -> Result<Distribution, FileError> {
     match name {
         DistributionName::Gaussian => {
             let [mean, sigma] = numbers;
@@ -338,7 +338,7 @@ fn unknown<'n>(
     table: &str,
     name: &str,
     allowed: impl Iterator<Item = &'n &'n str>,
-) -> AircraftFileError {
+) -> FileError {
     let allowed: Vec<String> = allowed.map(|name| format!("`{name}`")).collect();
     file.field_error(
         &format!("dispersions.{table}.{name}"),
@@ -357,7 +357,7 @@ fn dispersion(
     unit: &'static str,
     target: Target,
     parameter: bool,
-) -> Result<Dispersion, AircraftFileError> {
+) -> Result<Dispersion, FileError> {
     if entry.relative.is_some() && !parameter {
         return Err(file.field_error(
             &format!("{path}.relative"),

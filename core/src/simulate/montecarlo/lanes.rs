@@ -4,7 +4,7 @@
 //! scalar path's bits (so each run equals `simulate`'s).
 
 use super::{dispersed, figures, refusal, Draw, MonteCarlo, Outcome, Run, CHANNEL_LEN, LANES};
-use crate::aircraft::{Aircraft, AircraftFileError};
+use crate::aircraft::{Aircraft, FileError};
 use crate::generated::{aircraft_air_data, aircraft_xdot};
 use crate::layout::{state_index, AIRCRAFT_PARAM_LEN, AIR_DATA_LEN, CONTROL_LEN, STATE_LEN};
 use crate::simulate::attitude::{euler_of_quaternion, quaternion_of_euler, quaternion_rate};
@@ -45,7 +45,7 @@ pub(crate) fn aircraft_of(file: &Aircraft) -> Aircraft {
 /// turns, pulls up or has a heading (the batched trim is the wings-level
 /// one), and a control with a rate limit (the lanes hold each control at
 /// its command, clamped, and do not ramp it).
-pub(super) fn check(scenario: &Scenario, aircraft: &Aircraft) -> Result<(), AircraftFileError> {
+pub(super) fn check(scenario: &Scenario, aircraft: &Aircraft) -> Result<(), FileError> {
     if let InitialState::Trim { request, psi, .. } = scenario.initial {
         if request.turn_rate != 0.0 || request.pitch_rate != 0.0 || psi != 0.0 {
             return Err(refusal(

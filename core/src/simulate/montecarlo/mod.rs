@@ -55,7 +55,7 @@ use super::{
     segment_ends, InitialState, Integrator, Method, Scenario, StopReason, Vehicle,
     SAMPLE_AIR_DATA_NAMES, SAMPLE_AIR_DATA_UNITS,
 };
-use crate::aircraft::{Aircraft, AircraftFileError, Reason};
+use crate::aircraft::{Aircraft, FileError, Reason};
 use crate::layout::{state_index, STATE_LEN, STATE_NAMES, STATE_UNITS};
 use crate::trim::steady::SteadyRequest;
 use crate::vehicle::{AnyVehicle, VehicleVisitor};
@@ -256,8 +256,8 @@ pub struct Ensemble {
     pub counts: Vec<usize>,
 }
 
-fn refusal(scenario: &Scenario, field: &str, problem: &str, fix: &str) -> AircraftFileError {
-    AircraftFileError::new(
+fn refusal(scenario: &Scenario, field: &str, problem: &str, fix: &str) -> FileError {
+    FileError::new(
         scenario.file.clone(),
         Some(field.to_owned()),
         Reason::InvalidValue,
@@ -406,7 +406,7 @@ impl Shape {
 
 impl MonteCarlo {
     /// Reads a scenario file and its `[dispersions]`.
-    pub fn load(path: impl AsRef<Path>) -> Result<Self, AircraftFileError> {
+    pub fn load(path: impl AsRef<Path>) -> Result<Self, FileError> {
         let path = path.as_ref();
         let (text, label) = crate::aircraft::load::read(path)?;
         let directory = path.parent().unwrap_or(Path::new(""));
@@ -418,7 +418,7 @@ impl MonteCarlo {
         text: &str,
         file_label: &str,
         directory: &Path,
-    ) -> Result<Self, AircraftFileError> {
+    ) -> Result<Self, FileError> {
         let scenario = Scenario::from_toml_str(text, file_label, directory)?;
         // What Monte Carlo cannot fly is refused for that reason before the
         // dispersions are read against the vehicle.
@@ -432,7 +432,7 @@ impl MonteCarlo {
     /// explicit state, with an `integrator.step` for RK4; in the
     /// coefficient aircraft's lanes, from a wings-level trim at heading 0
     /// and without rate limits.
-    pub fn new(scenario: Scenario, dispersions: Dispersions) -> Result<Self, AircraftFileError> {
+    pub fn new(scenario: Scenario, dispersions: Dispersions) -> Result<Self, FileError> {
         Ok(Flyable::of(&scenario)?.with(scenario, dispersions))
     }
 
@@ -594,7 +594,7 @@ struct Flyable {
 
 impl Flyable {
     /// The checks of [`MonteCarlo::new`].
-    fn of(scenario: &Scenario) -> Result<Self, AircraftFileError> {
+    fn of(scenario: &Scenario) -> Result<Self, FileError> {
         let (Vehicle::Model { vehicle, .. }, Some(shape)) =
             (&scenario.vehicle, Shape::of(scenario))
         else {
