@@ -12,9 +12,9 @@
 
 use std::sync::Arc;
 
+use crate::ir::table::{Table, TablePart, MAX_DIMENSIONS};
 use crate::ir::Constant;
 use crate::op::{BinaryOp, UnaryOp};
-use crate::table::{Table, TablePart, MAX_DIMENSIONS};
 
 /// A value: the index of the node that defines it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]

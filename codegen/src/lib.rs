@@ -73,7 +73,6 @@ mod passes;
 mod ssa;
 mod stats;
 pub mod sync;
-mod table;
 
 use std::path::Path;
 

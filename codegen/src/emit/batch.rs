@@ -25,7 +25,8 @@ use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote, ToTokens};
 
 use super::expr::{self, Math, Operand};
-use super::kernel::Layout;
+use super::ident;
+use super::layout::{pair_names, Layout};
 use super::literal;
 use super::names::LocalNames;
 use super::schedule::{Block, Schedule};
@@ -250,7 +251,7 @@ impl Body<'_> {
     }
 
     fn sin_cos(&self, value: ValueId, a: ValueId) -> TokenStream {
-        let (sin, cos) = super::kernel::pair_names(self.graph, self.names, value);
+        let (sin, cos) = pair_names(self.graph, self.names, value);
         let a = self.spelling.value(&self.local(a));
         if self.spelling.math == Math::Own {
             quote!(let (#sin, #cos) = L::poly_sin_cos(#a);)
@@ -482,9 +483,4 @@ fn copies(ir: &Ir, runtime: &syn::Path, statements: &[TokenStream]) -> TokenStre
             #(#statements)*
         }
     }
-}
-
-/// An identifier that codegen has made sure is valid.
-fn ident(name: &str) -> Ident {
-    Ident::new(name, Span::call_site())
 }

@@ -9,6 +9,7 @@ mod batch;
 mod docs;
 mod expr;
 mod kernel;
+mod layout;
 mod literal;
 mod module_index;
 mod names;
@@ -17,6 +18,11 @@ mod table;
 
 pub(crate) use kernel::kernel_source;
 pub(crate) use module_index::module_index_source;
+
+/// An identifier that codegen has made sure is valid.
+fn ident(name: &str) -> proc_macro2::Ident {
+    proc_macro2::Ident::new(name, proc_macro2::Span::call_site())
+}
 
 /// Every generated file starts with this; it is how stale generated files are
 /// recognised (and told apart from hand-written ones) in the output directory.

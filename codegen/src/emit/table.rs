@@ -16,7 +16,7 @@ use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
 use crate::graph::{Graph, Node, ValueId};
-use crate::table::{Axis, Edge, Table, TablePart};
+use crate::ir::table::{Axis, Edge, Table, TablePart};
 
 /// The path the kernel calls for `table`'s lookup.
 pub(super) fn function_path(table: &Table) -> TokenStream {

@@ -15,8 +15,8 @@ use serde_json::{Map, Value};
 use super::{Argument, Constant, Instruction, Ir, Sparsity, FORMAT, FORMAT_VERSION};
 use crate::error::{CodegenError, Location};
 use crate::ir::is_rust_identifier;
+use crate::ir::table::{Table, TablePart};
 use crate::op::{IrOp, OpNameError};
-use crate::table::{Table, TablePart};
 
 /// Parses and checks the IR text of `file` (the name used in errors).
 pub(crate) fn decode(json: &str, file: &str) -> Result<Ir, CodegenError> {
@@ -62,7 +62,7 @@ pub(crate) fn decode(json: &str, file: &str) -> Result<Ir, CodegenError> {
     // Absent means no tables (derive always writes the field).
     let tables = match top.map.get("tables") {
         None => Vec::new(),
-        Some(_) => crate::table::decode_tables(file, top.array("tables")?)?,
+        Some(_) => crate::ir::table::decode_tables(file, top.array("tables")?)?,
     };
     let instructions = top
         .array("instructions")?

@@ -11,6 +11,7 @@ mod constant;
 mod decode;
 mod identifier;
 mod sparsity;
+pub(crate) mod table;
 
 pub(crate) use constant::Constant;
 pub(crate) use decode::decode;
@@ -18,7 +19,7 @@ pub(crate) use identifier::is_rust_identifier;
 pub(crate) use sparsity::Sparsity;
 
 use crate::op::{BinaryOp, UnaryOp};
-use crate::table::{Table, TablePart};
+use table::{Table, TablePart};
 
 /// The `format` field every IR file carries.
 pub(crate) const FORMAT: &str = "flightgen-ir";
