@@ -13,9 +13,10 @@ use flightgen::simulate::{
 };
 use serde_json::{json, Map, Value};
 
+use crate::numbers::number;
 use crate::numbers::significant;
 use crate::output::{write_atomically, write_png_atomically};
-use crate::simulate::{integrator_json, number, run_lines};
+use crate::run_summary::{integrator_json, run_lines};
 use crate::{Failure, FormatArg, SimulateArgs};
 
 /// Runs a scenario over its round Earth, mapping its errors to exit codes.

@@ -22,6 +22,7 @@ mod numbers;
 mod output;
 mod plot;
 mod report;
+mod run_summary;
 mod simulate;
 mod sweep;
 mod typeset;

@@ -1,6 +1,6 @@
 //! Numbers in tables meant for people: round-off hidden (no `-0.0000`, no
-//! `1.0000000000000002`). JSON and CSV keep every digit; these are only for
-//! the text output.
+//! `1.0000000000000002`). JSON and CSV keep every digit: [`number`] is the
+//! CSV's form.
 
 /// `value` with `decimals` decimals; a value that rounds to zero prints
 /// without a sign.
@@ -78,6 +78,20 @@ where
         plural
     };
     format!("{count} {noun}")
+}
+
+/// A number for the CSV: shortest round-trip text, in exponent form only
+/// when plain digits would be long. Zero is `0` whatever its sign: a −0
+/// (z_d = −h at sea level) carries no information a reader should see.
+pub fn number(value: f64) -> String {
+    let magnitude = value.abs();
+    if value == 0.0 {
+        "0".to_owned()
+    } else if (1e-5..1e15).contains(&magnitude) {
+        format!("{value}")
+    } else {
+        format!("{value:e}")
+    }
 }
 
 #[cfg(test)]

@@ -6,29 +6,16 @@ use std::path::Path;
 
 use flightgen::layout::{STATE_NAMES, STATE_UNITS};
 use flightgen::simulate::{
-    simulate, Earth, Integrator, IntegratorStats, LimitKind, Method, Options, Sample, Scenario,
-    Simulation, SimulationError, Vehicle, SAMPLE_AIR_DATA_NAMES, SAMPLE_AIR_DATA_UNITS,
+    simulate, Earth, IntegratorStats, LimitKind, Method, Options, Sample, Scenario, Simulation,
+    SimulationError, Vehicle, SAMPLE_AIR_DATA_NAMES, SAMPLE_AIR_DATA_UNITS,
 };
 use serde_json::{json, Map, Value};
 
-use crate::numbers::{count, fixed, significant, significant_among};
+use crate::numbers::{count, fixed, number, significant, significant_among};
 use crate::output::{write_atomically, write_png_atomically};
 use crate::plot::{draw_grid, time_panel, Line, Panel, Stroke, PALETTE};
+use crate::run_summary::{integrator_json, run_lines};
 use crate::{EarthArg, Failure, FormatArg, IntegratorArg, SimulateArgs};
-
-/// A number for the CSV: shortest round-trip text, in exponent form only
-/// when plain digits would be long. Zero is `0` whatever its sign: a −0
-/// (z_d = −h at sea level) carries no information a reader should see.
-pub fn number(value: f64) -> String {
-    let magnitude = value.abs();
-    if value == 0.0 {
-        "0".to_owned()
-    } else if (1e-5..1e15).contains(&magnitude) {
-        format!("{value}")
-    } else {
-        format!("{value:e}")
-    }
-}
 
 /// The CSV text: header, then one row per sample; the last column is each
 /// row's status, `ok`, or `stopped` on the last row of a run that stopped
@@ -66,15 +53,6 @@ pub fn csv(simulation: &Simulation, stopped: bool) -> String {
     text
 }
 
-pub fn integrator_json(integrator: &Integrator) -> Value {
-    match integrator {
-        Integrator::Rk4 { step } => json!({"method": "rk4", "step_s": step}),
-        Integrator::Dopri5 { rtol, atol } => {
-            json!({"method": "dopri5", "rtol": rtol, "atol": atol})
-        }
-    }
-}
-
 fn state_json(state: &[f64; 12]) -> Value {
     let map: Map<String, Value> = STATE_NAMES
         .iter()
@@ -90,47 +68,6 @@ fn air_data_of(state: &[f64; 12]) -> [f64; 4] {
     let (u, v, w) = (state[0], state[1], state[2]);
     let speed = (u * u + v * v + w * w).sqrt();
     [speed, w.atan2(u), (v / speed).asin(), -state[11]]
-}
-
-/// The integrator, in words.
-pub fn integrator_text(integrator: &Integrator) -> String {
-    match *integrator {
-        Integrator::Rk4 { step } => format!("rk4, step {} s", significant(step)),
-        Integrator::Dopri5 { rtol, atol } => format!(
-            "dopri5, rtol {}, atol {} (state units)",
-            significant(rtol),
-            significant(atol)
-        ),
-    }
-}
-
-/// The summary's integrator, steps and samples lines, flat or round Earth.
-pub fn run_lines(
-    text: &mut String,
-    integrator: &Integrator,
-    stats: &IntegratorStats,
-    samples: usize,
-    scenario: &Scenario,
-) {
-    let _ = writeln!(
-        text,
-        "  integrator           {}",
-        integrator_text(integrator)
-    );
-    let _ = writeln!(
-        text,
-        "  steps                {} accepted, {} rejected, {}",
-        stats.steps,
-        stats.rejected,
-        count(stats.evaluations, "kernel call", "kernel calls")
-    );
-    let _ = writeln!(
-        text,
-        "  samples              {} (every {} s from 0 to {} s)",
-        samples,
-        significant(scenario.output_interval),
-        significant(scenario.duration)
-    );
 }
 
 /// Runs `flightgen simulate`.
