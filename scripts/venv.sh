@@ -66,7 +66,7 @@ ensure_venv() {
 # `ensure_python_package --release` for scripts/bench.
 ensure_python_package() {
     local requirements="$repo_root/python/requirements.txt"
-    if ! "$VENV_PYTHON" -c 'import maturin, pytest, pandas, dask.distributed' >/dev/null 2>&1; then
+    if ! "$VENV_PYTHON" -c 'import maturin, pytest, pandas, dask.distributed, control' >/dev/null 2>&1; then
         echo "==> installing the Python package's tools into .venv (python/requirements.txt)"
         "$VENV_PYTHON" -m pip install --quiet --disable-pip-version-check -r "$requirements" ||
             venv_fail "pip could not install python/requirements.txt into .venv (pip's message is above)" \

@@ -92,3 +92,26 @@ def test_beyond_limits_warns_with_limits_warn():
     with pytest.warns(UserWarning):
         trim = aircraft.trim(speed=90, altitude=12192, limits="warn")
     assert trim.warnings
+
+
+def test_statespace_is_the_linear_model():
+    control = pytest.importorskip("control")
+    aircraft = flightgen.Aircraft.shipped("b747")
+    trim = aircraft.trim()
+    model = aircraft.linearize(trim, axes="stability")
+    system = model.to_statespace()
+    np.testing.assert_array_equal(system.A, model.A)
+    np.testing.assert_array_equal(system.B, model.B)
+    assert system.state_labels == model.states and system.input_labels == model.inputs
+    # The modes are the eigenvalues of the (u, w, q, θ) and (v, p, r, φ)
+    # blocks of the same A (docs/cli.md), here from python-control's side.
+    blocks = [["u", "w", "q", "theta"], ["v", "p", "r", "phi"]]
+    roots = np.concatenate(
+        [
+            control.poles(control.ss(system.A[np.ix_(i, i)], np.zeros((4, 1)), np.eye(4), 0))
+            for i in ([model.states.index(s) for s in block] for block in blocks)
+        ]
+    )
+    for mode in aircraft.modes(trim):
+        root = complex(mode["re"], mode["im"])
+        assert min(abs(roots - root)) <= 1e-9 * max(1.0, abs(root)), mode["name"]
