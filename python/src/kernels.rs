@@ -2,6 +2,7 @@
 //! argument, outputs dense `(batch, nrow, ncol)`. Batches of [`LANES`] go
 //! through the kernel's batched twin (the SIMD code the sweeps use, bit for
 //! bit the scalar kernel's results); the remainder through the scalar one.
+//! A large batch is spread over rayon's threads, the GIL released.
 //! The table comes from `flightgen::for_each_kernel!`, so a kernel that
 //! derive adds is here with no edit.
 
@@ -12,6 +13,7 @@ use numpy::ndarray::{Array3, ArrayView2};
 use numpy::{IntoPyArray, PyArray3, PyReadonlyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+use rayon::prelude::*;
 
 /// Points per call of a batched twin: the lanes the sweeps use (f64 × 4,
 /// the batched kernels' own register shape on AVX2).
@@ -150,7 +152,7 @@ pub fn call_kernel<'py>(
         .iter_mut()
         .map(|output| output.as_slice_mut().unwrap_or_default())
         .collect();
-    py.detach(|| evaluate(entry, &slices, batch, &mut dense));
+    py.detach(|| evaluate_parallel(entry, &slices, batch, &mut dense));
     Ok(outputs
         .into_iter()
         .map(|output| output.into_pyarray(py))
@@ -196,6 +198,44 @@ fn dense_positions(argument: &ArgumentInfo) -> Vec<usize> {
                 .map(move |k| argument.row[k] * argument.ncol + column)
         })
         .collect()
+}
+
+/// Points per task when a call is spread over rayon's threads: a whole
+/// number of lanes, large enough that a task outweighs its scheduling.
+const CHUNK: usize = 256 * LANES;
+
+/// [`evaluate`] on chunks of [`CHUNK`] points, on rayon's threads (each
+/// point's outputs are the same whichever thread computes them).
+fn evaluate_parallel(entry: &Entry, inputs: &[&[f64]], batch: usize, outputs: &mut [&mut [f64]]) {
+    let info = entry.info;
+    let in_len: Vec<usize> = info.inputs.iter().map(ArgumentInfo::nnz).collect();
+    let block: Vec<usize> = info.outputs.iter().map(|a| a.nrow * a.ncol).collect();
+    // Chunk c of every output, together.
+    let mut chunks: Vec<Vec<&mut [f64]>> = (0..batch.div_ceil(CHUNK)).map(|_| Vec::new()).collect();
+    for (output, &size) in outputs.iter_mut().zip(&block) {
+        if size == 0 {
+            chunks
+                .iter_mut()
+                .for_each(|parts| parts.push(Default::default()));
+            continue;
+        }
+        for (c, part) in output.chunks_mut(CHUNK * size).enumerate() {
+            chunks[c].push(part);
+        }
+    }
+    chunks
+        .into_par_iter()
+        .enumerate()
+        .for_each(|(c, mut parts)| {
+            let first = c * CHUNK;
+            let count = CHUNK.min(batch - first);
+            let ins: Vec<&[f64]> = inputs
+                .iter()
+                .zip(&in_len)
+                .map(|(values, &n)| &values[first * n..(first + count) * n])
+                .collect();
+            evaluate(entry, &ins, count, &mut parts);
+        });
 }
 
 /// The kernel at each of `batch` points of `inputs` (point after point,

@@ -19,7 +19,9 @@ def point():
 def test_batch_is_bit_for_bit_each_point(point):
     _, trim, p = point
     rng = np.random.default_rng(1)
-    n = 3 * flightgen.BATCH_LANES + 5  # whole groups of lanes and a remainder
+    # Groups of lanes over several threads' chunks (1,024 points each) and
+    # a remainder flown point by point.
+    n = 2 * 1024 + 3 * flightgen.BATCH_LANES + 1
     x = trim.state + rng.normal(0, 0.05, (n, trim.state.size)) * np.abs(trim.state + 1)
     u = np.tile(trim.controls, (n, 1))
     batch = kernels.aircraft_xdot(x, u, np.tile(p, (n, 1)))
