@@ -502,9 +502,12 @@ pub fn modes_at<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
 
 /// The `modes` list of `flightgen modes --json`: the flight modes, then
 /// each extra state's root.
-pub fn modes_list<const NX: usize, const NU: usize>(at: &ModesAt<NX, NU>) -> Vec<Value> {
-    let mut list = modes_json(&at.modes);
-    for (state, root) in &at.extra {
+pub fn modes_list(
+    modes: &[(Mode, [&'static str; 4])],
+    extra: &[(&'static str, f64)],
+) -> Vec<Value> {
+    let mut list = modes_json(modes);
+    for (state, root) in extra {
         list.push(json!({
             "name": extra_mode_name(state),
             "re": root, "im": 0.0, "oscillatory": false,
@@ -525,7 +528,7 @@ pub fn modes_json_of<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
     let mut value = context_json(vehicle, query, point, warnings);
     value["axes"] = json!(axes_name(at.axes));
     value["block_coupling"] = json!(at.model.coupling());
-    value["modes"] = json!(modes_list(at));
+    value["modes"] = json!(modes_list(&at.modes, &at.extra));
     value["missing"] = json!([]);
     value
 }

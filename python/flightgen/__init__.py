@@ -13,7 +13,7 @@ message (docs/python.md).
 """
 
 from ._native import AnalysisError, BATCH_LANES
-from ._aircraft import Aircraft, LinearModel, Trim
+from ._aircraft import Aircraft, LinearModel, Modes, Trim
 from ._runs import MonteCarlo, Simulation, Sweep, montecarlo, simulate, sweep
 from . import _dask, kernels
 
@@ -22,6 +22,7 @@ __all__ = [
     "Aircraft",
     "BATCH_LANES",
     "LinearModel",
+    "Modes",
     "MonteCarlo",
     "Simulation",
     "Sweep",

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import warnings
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any, Dict, List, Optional
 
@@ -87,6 +88,31 @@ class LinearModel:
             inputs=self.inputs,
             outputs=self.states,
         )
+
+
+class Modes(Sequence):
+    """The modes at a trim: the `modes` list of `flightgen modes --json`,
+    each a dict with `name`, `re`, `im`, `wn`, `zeta`, … (built when first
+    read; a list compares equal to it)."""
+
+    __slots__ = ("_native",)
+
+    def __init__(self, native: _native.Modes) -> None:
+        self._native = native
+
+    def __getitem__(self, index: Any) -> Any:
+        return self._native.as_list()[index]
+
+    def __len__(self) -> int:
+        return len(self._native.as_list())
+
+    def __eq__(self, other: object) -> bool:
+        if isinstance(other, Modes):
+            other = other._native.as_list()
+        return self._native.as_list() == other
+
+    def __repr__(self) -> str:
+        return f"Modes({[mode['name'] for mode in self]})"
 
 
 class Aircraft:
@@ -191,12 +217,12 @@ class Aircraft:
         trim = trim if trim is not None else self.trim()
         return LinearModel(**self._native.linearize(trim._native, axes == "stability"))
 
-    def modes(self, trim: Optional[Trim] = None) -> List[Dict[str, Any]]:
+    def modes(self, trim: Optional[Trim] = None) -> Modes:
         """The five flight modes (and an extra state's own root, such as the
         F-16's engine) at `trim`: the `modes` list of `flightgen modes
         --json`, each with `name`, `re`, `im`, `wn`, `zeta`, …"""
         trim = trim if trim is not None else self.trim()
-        return self._native.modes(trim._native)
+        return Modes(self._native.modes(trim._native))
 
     def __repr__(self) -> str:
         return f"Aircraft({self.name!r}, file={self.file!r})"

@@ -30,6 +30,7 @@ fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add("AnalysisError", py.get_type::<errors::AnalysisError>())?;
     module.add_class::<vehicle::Aircraft>()?;
     module.add_class::<vehicle::Trim>()?;
+    module.add_class::<vehicle::Modes>()?;
     module.add_class::<montecarlo::MonteCarloPlan>()?;
     module.add_function(wrap_pyfunction!(commands::execute, module)?)?;
     module.add_function(wrap_pyfunction!(commands::toml_text, module)?)?;

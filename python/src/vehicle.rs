@@ -4,7 +4,9 @@
 //! ([`flightgen_cli::vehicle_report`]).
 
 use std::path::PathBuf;
+use std::sync::Arc;
 
+use flightgen::modes::Mode;
 use flightgen::trim::steady::{SteadyRequest, SteadyTrim};
 use flightgen::vehicle::{AnyVehicle, Holds, Kind, Model, Vehicle, VehicleVisitor};
 use flightgen_cli::vehicle_report::{self as report, Query};
@@ -13,6 +15,7 @@ use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+use pyo3::sync::PyOnceLock;
 use pyo3::types::PyDict;
 use serde_json::Value;
 
@@ -22,25 +25,39 @@ use crate::errors::to_py;
 /// overrides applied to it.
 #[pyclass(module = "flightgen._native", frozen)]
 pub struct Aircraft {
-    vehicle: AnyVehicle,
+    vehicle: Arc<AnyVehicle>,
     /// The file as named to the user (a path, or `shipped:<name>`).
     file: PathBuf,
     /// The `NAME=VALUE` overrides, in the order applied.
     set: Vec<String>,
 }
 
-/// A trim: the command line's trim JSON as a dict, and the point itself
-/// for the linear model and the modes.
+/// A trim: the point itself, for the linear model and the modes, and the
+/// command line's trim JSON as a dict, built when first read.
 #[pyclass(module = "flightgen._native", frozen)]
 pub struct Trim {
-    /// The keys of `flightgen trim --json`.
-    #[pyo3(get)]
-    fields: Py<PyDict>,
+    /// The vehicle trimmed, for the JSON's air data and names.
+    vehicle: Arc<AnyVehicle>,
+    file: PathBuf,
+    set: Vec<String>,
+    condition: Condition,
+    limits_warn: bool,
     request: SteadyRequest,
     point: Point,
     warnings: Vec<String>,
     /// The vehicle's name, to refuse a trim of another one.
-    vehicle: String,
+    name: String,
+    /// The keys of `flightgen trim --json`.
+    fields: PyOnceLock<Py<PyDict>>,
+}
+
+/// The modes at a trim: the `modes` list of `flightgen modes --json`,
+/// built when first read.
+#[pyclass(module = "flightgen._native", frozen)]
+pub struct Modes {
+    modes: Vec<(Mode, [&'static str; 4])>,
+    extra: Vec<(&'static str, f64)>,
+    list: PyOnceLock<Py<PyAny>>,
 }
 
 /// A [`SteadyTrim`] without its sizes.
@@ -84,24 +101,30 @@ impl Point {
     }
 }
 
-impl Aircraft {
-    fn query<'a>(&'a self, condition: &Condition, limits_warn: bool) -> Query<'a> {
-        Query {
-            file: &self.file,
-            set: &self.set,
-            speed: condition.speed,
-            altitude: condition.altitude,
-            gamma: condition.gamma,
-            turn_rate: condition.turn_rate,
-            pitch_rate: condition.pitch_rate,
-            limits_warn,
-        }
+/// The query of a file's condition overrides.
+fn query<'a>(
+    file: &'a PathBuf,
+    set: &'a [String],
+    condition: &Condition,
+    limits_warn: bool,
+) -> Query<'a> {
+    Query {
+        file,
+        set,
+        speed: condition.speed,
+        altitude: condition.altitude,
+        gamma: condition.gamma,
+        turn_rate: condition.turn_rate,
+        pitch_rate: condition.pitch_rate,
+        limits_warn,
     }
+}
 
+impl Aircraft {
     fn from_model(model: Model, file: PathBuf) -> PyResult<Self> {
         match model {
             Model::Vehicle(vehicle) => Ok(Aircraft {
-                vehicle,
+                vehicle: Arc::new(vehicle),
                 file,
                 set: Vec::new(),
             }),
@@ -122,11 +145,11 @@ impl Aircraft {
     ) -> Result<SteadyTrim<NX, NU>, Failure> {
         trim.point
             .sized(trim.request)
-            .filter(|_| trim.vehicle == self.vehicle.visit(Name))
+            .filter(|_| trim.name == self.vehicle.visit(Name))
             .ok_or_else(|| {
                 Failure::Input(format!(
                     "this trim is of {}, not of {} ({}): trim this aircraft first",
-                    trim.vehicle,
+                    trim.name,
                     self.vehicle.visit(Name),
                     self.file.display()
                 ))
@@ -135,6 +158,7 @@ impl Aircraft {
 }
 
 /// A flight condition's overrides, SI (`None`: the file's).
+#[derive(Clone, Copy)]
 struct Condition {
     speed: Option<f64>,
     altitude: Option<f64>,
@@ -185,7 +209,7 @@ impl Aircraft {
 
     /// The copy with `NAME=VALUE` overrides, as `flightgen … --set` applies them.
     fn with_set(&self, assignments: Vec<String>) -> PyResult<Self> {
-        let mut model = Model::Vehicle(self.vehicle.clone());
+        let mut model = Model::Vehicle(AnyVehicle::clone(&self.vehicle));
         for assignment in &assignments {
             flightgen_cli::analysis::set_parameter(&mut model, &self.file, assignment)
                 .map_err(to_py)?;
@@ -249,18 +273,21 @@ impl Aircraft {
             turn_rate,
             pitch_rate,
         };
-        let query = self.query(&condition, limits_warn);
-        let (json, request, point, warnings) =
-            self.vehicle.visit(TrimOf { query }).map_err(to_py)?;
-        let fields = pythonize::pythonize(py, &json)?
-            .cast_into::<PyDict>()?
-            .unbind();
+        let query = query(&self.file, &self.set, &condition, limits_warn);
+        let (request, point, warnings) = py
+            .detach(|| self.vehicle.visit(TrimOf { query }))
+            .map_err(to_py)?;
         Ok(Trim {
-            fields,
+            vehicle: Arc::clone(&self.vehicle),
+            file: self.file.clone(),
+            set: self.set.clone(),
+            condition,
+            limits_warn,
             request,
             point,
             warnings,
-            vehicle: self.name(),
+            name: self.name(),
+            fields: PyOnceLock::new(),
         })
     }
 
@@ -279,21 +306,55 @@ impl Aircraft {
         })
     }
 
-    /// The `modes` list of `flightgen modes --json` at `trim`.
-    fn modes<'py>(&self, py: Python<'py>, trim: &Trim) -> PyResult<Bound<'py, PyAny>> {
-        let list = self
+    /// The modes at `trim`.
+    fn modes(&self, trim: &Trim) -> PyResult<Modes> {
+        let (modes, extra) = self
             .vehicle
             .visit(ModesAt {
                 aircraft: self,
                 trim,
             })
             .map_err(to_py)?;
-        Ok(pythonize::pythonize(py, &list)?)
+        Ok(Modes {
+            modes,
+            extra,
+            list: PyOnceLock::new(),
+        })
+    }
+}
+
+#[pymethods]
+impl Modes {
+    /// The `modes` list of `flightgen modes --json`.
+    fn as_list<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let list = self.list.get_or_try_init(py, || {
+            let value = report::modes_list(&self.modes, &self.extra);
+            pythonize::pythonize(py, &value).map(Bound::unbind)
+        })?;
+        Ok(list.bind(py).clone())
     }
 }
 
 #[pymethods]
 impl Trim {
+    /// The keys of `flightgen trim --json`.
+    #[getter]
+    fn fields<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let fields = self.fields.get_or_try_init(py, || {
+            let query = query(&self.file, &self.set, &self.condition, self.limits_warn);
+            let json = self
+                .vehicle
+                .visit(TrimJson { query, trim: self })
+                .map_err(to_py)?;
+            Ok::<_, PyErr>(
+                pythonize::pythonize(py, &json)?
+                    .cast_into::<PyDict>()?
+                    .unbind(),
+            )
+        })?;
+        Ok(fields.bind(py).clone())
+    }
+
     /// The full state at the trim (heading and position zero), vehicle order.
     #[getter]
     fn state<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
@@ -355,11 +416,32 @@ struct TrimOf<'a> {
     query: Query<'a>,
 }
 impl VehicleVisitor for TrimOf<'_> {
-    type Output = Result<(Value, SteadyRequest, Point, Vec<String>), Failure>;
+    type Output = Result<(SteadyRequest, Point, Vec<String>), Failure>;
     fn visit<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(self, v: &V) -> Self::Output {
         let (point, warnings) = report::trimmed(v, &self.query)?;
-        let json = report::trim_json(v, &self.query, &point, &warnings);
-        Ok((json, point.request, Point::of(&point), warnings))
+        Ok((point.request, Point::of(&point), warnings))
+    }
+}
+
+/// The trim JSON of a [`Trim`], on its vehicle.
+struct TrimJson<'a> {
+    query: Query<'a>,
+    trim: &'a Trim,
+}
+impl VehicleVisitor for TrimJson<'_> {
+    type Output = Result<Value, Failure>;
+    fn visit<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(self, v: &V) -> Self::Output {
+        let point = self
+            .trim
+            .point
+            .sized::<NX, NU>(self.trim.request)
+            .ok_or_else(|| Failure::Input("a trim of another vehicle".to_owned()))?;
+        Ok(report::trim_json(
+            v,
+            &self.query,
+            &point,
+            &self.trim.warnings,
+        ))
     }
 }
 
@@ -403,10 +485,13 @@ struct ModesAt<'a> {
     aircraft: &'a Aircraft,
     trim: &'a Trim,
 }
+type Roots = (Vec<(Mode, [&'static str; 4])>, Vec<(&'static str, f64)>);
+
 impl VehicleVisitor for ModesAt<'_> {
-    type Output = Result<Vec<Value>, Failure>;
+    type Output = Result<Roots, Failure>;
     fn visit<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(self, v: &V) -> Self::Output {
         let point = self.aircraft.point_of::<NX, NU>(self.trim)?;
-        Ok(report::modes_list(&report::modes_at(v, &point)?))
+        let at = report::modes_at(v, &point)?;
+        Ok((at.modes, at.extra))
     }
 }
