@@ -489,3 +489,50 @@ fn generate_all_stops_at_the_first_error() {
         "ir/broken.json: invalid JSON: EOF while parsing an object at line 1 column 1"
     );
 }
+
+/// A body longer than 2048 top-level statements is emitted in chunks that
+/// bind, as a tuple, what later chunks and the stores read
+/// (ARCHITECTURE.md, "Generated kernels"); a short one is not.
+#[test]
+fn long_bodies_are_emitted_in_chunks_binding_what_later_code_reads() {
+    let n = 3000;
+    let mut instructions = vec![
+        r#"{"op": "input", "arg": 0, "nz": 0, "out": 0}"#.to_owned(),
+        r#"{"op": "input", "arg": 0, "nz": 1, "out": 1}"#.to_owned(),
+    ];
+    for i in 2..n {
+        let op = if i % 2 == 0 { "mul" } else { "add" };
+        instructions.push(format!(
+            r#"{{"op": "{op}", "in": [{}, {}], "out": {i}}}"#,
+            i - 1,
+            i - 2
+        ));
+    }
+    // The last value, and one of the first chunk's read only by a store.
+    instructions.push(format!(
+        r#"{{"op": "output", "in": [{}], "res": 0, "nz": 0}}"#,
+        n - 1
+    ));
+    instructions.push(r#"{"op": "output", "in": [5], "res": 0, "nz": 1}"#.to_owned());
+    let refs: Vec<&str> = instructions.iter().map(String::as_str).collect();
+    let text = ir(2, 2, &refs).replace("\"n_slots\": 1000", &format!("\"n_slots\": {n}"));
+    let kernel = generate(&text);
+    let lines = body(&kernel.source);
+    let chunks: Vec<&&str> = lines
+        .iter()
+        .filter(|line| line.starts_with("let (") && line.ends_with("= {"))
+        .collect();
+    assert_eq!(chunks.len(), 3, "3000 values in chunks of 1024: {chunks:?}");
+    let stored = lines
+        .iter()
+        .find(|line| line.starts_with("y[1] = "))
+        .expect("the store of y[1]");
+    let name = stored.trim_start_matches("y[1] = ").trim_end_matches(';');
+    assert!(
+        chunks[0].contains(&format!("{name},")),
+        "the first chunk binds {name}, which the store reads: {}",
+        chunks[0]
+    );
+    let short = generate_kernel(FIXTURE, "small_kernel.json", &Options::default()).unwrap();
+    assert!(!body(&short.source).iter().any(|line| line.ends_with("= {")));
+}

@@ -28,7 +28,7 @@ use super::expr::{self, Math, Operand};
 use super::kernel::Layout;
 use super::literal;
 use super::names::LocalNames;
-use super::schedule::{Block, Schedule};
+use super::schedule::Schedule;
 use crate::graph::{Graph, Node, ValueId};
 use crate::ir::Ir;
 use crate::op::{BinaryOp, UnaryOp};
@@ -198,7 +198,7 @@ pub(super) fn batched_functions(
         }
     };
 
-    let mut statements = layout.statements(Block::Top, &mut |value, inner| {
+    let mut statements = layout.top_statements(graph, names, &mut |value, inner| {
         let name = ident(names.get(value).unwrap_or("_"));
         let statement = match *graph.node(value) {
             Node::Input { arg, nz } => {

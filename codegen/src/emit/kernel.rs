@@ -62,7 +62,7 @@ pub(crate) fn kernel_source(
     // The cells found so far: (axis key, argument) → the local that holds
     // the cell and the block it was found in (usable there and in the
     // branches nested in it, which come later in the text).
-    let mut cells: BTreeMap<(AxisKey, ValueId), (Ident, Block)> = BTreeMap::new();
+    let mut cells: BTreeMap<(AxisKey, ValueId), (Ident, Block, usize)> = BTreeMap::new();
     let in_scope = |defined: Block, mut at: Block| loop {
         if at == defined {
             return true;
@@ -72,7 +72,7 @@ pub(crate) fn kernel_source(
             Block::Branch(owner) => at = schedule.block(owner),
         }
     };
-    let mut statements = layout.statements(Block::Top, &mut |value, inner| {
+    let mut statements = layout.top_statements(graph, &names, &mut |value, inner| {
         let name = ident(names.get(value).unwrap_or("_"));
         let statement = match *graph.node(value) {
             Node::Input { arg, nz } => {
@@ -113,21 +113,21 @@ pub(crate) fn kernel_source(
                 // Each axis' cell once per argument: a lookup along an axis
                 // another lookup in scope already located reuses its cell.
                 let table_spec = &graph.tables[table];
-                let block = schedule.block(value);
+                let (block, chunk) = (schedule.block(value), layout.chunk_of(value));
                 let mut finds = Vec::new();
                 let mut arguments = Vec::new();
                 for (i, &arg) in args.as_slice().iter().enumerate() {
                     let key = (super::table::axis_key(table_spec, i), arg);
                     let reuse = cells
                         .get(&key)
-                        .filter(|(_, defined)| in_scope(*defined, block))
-                        .map(|(name, _)| name.clone());
+                        .filter(|(_, defined, c)| *c == chunk && in_scope(*defined, block))
+                        .map(|(name, ..)| name.clone());
                     let cell = reuse.unwrap_or_else(|| {
                         let cell = format_ident!("cell{}_{}", value.0, i);
                         let path = super::table::cell_path(table_spec, i);
                         let x = local(arg).value();
                         finds.push(quote!(let #cell = #path(#x);));
-                        cells.insert(key, (cell.clone(), block));
+                        cells.insert(key, (cell.clone(), block, chunk));
                         cell
                     });
                     let x = local(arg).value();
@@ -324,7 +324,20 @@ pub(super) struct Layout {
     /// The values of each block (constants and `sin_cos` parts are listed
     /// where they stand, for naming, but have no statement of their own).
     contents: BTreeMap<Block, Vec<ValueId>>,
+    /// The chunk each value's statement is in ([`CHUNKED_ABOVE`]); all 0
+    /// when the body is not chunked.
+    chunk: BTreeMap<ValueId, usize>,
 }
+
+/// Top-level values above which the body is emitted in chunks of
+/// [`CHUNK`]: `let (a, b, …) = { …; (a, b, …) };`, each chunk binding what
+/// the later ones read. rustc nests a scope per `let`, and with debug
+/// information (even line tables) LLVM's verifier walks that nesting
+/// recursively: about 3000 `let`s in a row overflow its stack. No kernel
+/// below this size is chunked, so their text is as before.
+const CHUNKED_ABOVE: usize = 2048;
+/// Top-level values per chunk.
+const CHUNK: usize = 1024;
 
 impl Layout {
     fn new(graph: &Graph, schedule: &Schedule) -> Self {
@@ -349,7 +362,95 @@ impl Layout {
                     .push(value);
             }
         }
-        Layout { contents }
+        let mut layout = Layout {
+            contents,
+            chunk: BTreeMap::new(),
+        };
+        layout.chunk = layout.chunks(graph);
+        layout
+    }
+
+    /// The chunk of every value: of its top-level ancestor (a branch's
+    /// values are its owner's), and a pair's or a lookup's parts that of
+    /// the statement that binds them.
+    fn chunks(&self, graph: &Graph) -> BTreeMap<ValueId, usize> {
+        let top = self.block(Block::Top);
+        let size = if top.len() > CHUNKED_ABOVE {
+            CHUNK
+        } else {
+            usize::MAX
+        };
+        let mut chunk = BTreeMap::new();
+        for (position, &value) in top.iter().enumerate() {
+            let mut stack = vec![value];
+            while let Some(v) = stack.pop() {
+                chunk.insert(v, position / size);
+                stack.extend(self.block(Block::Branch(v)));
+            }
+        }
+        for (value, node) in graph.nodes() {
+            if let Node::SinCosPart(parent, _) | Node::TablePart(parent, _) = *node {
+                let c = chunk.get(&parent).copied().unwrap_or(0);
+                chunk.insert(value, c);
+            }
+        }
+        chunk
+    }
+
+    /// The chunk of `value`'s statement.
+    pub(super) fn chunk_of(&self, value: ValueId) -> usize {
+        self.chunk.get(&value).copied().unwrap_or(0)
+    }
+
+    /// For each chunk, the names it binds that a later chunk or an output
+    /// reads.
+    fn live_out(&self, graph: &Graph, names: &LocalNames, chunks: usize) -> Vec<Vec<Ident>> {
+        let mut live = vec![std::collections::BTreeSet::new(); chunks];
+        let mut mark = |used: ValueId, at: usize| {
+            let c = self.chunk_of(used);
+            if c < at && names.get(used).is_some() {
+                live[c].insert(used);
+            }
+        };
+        for (value, node) in graph.nodes() {
+            node.operands()
+                .for_each(|used| mark(used, self.chunk_of(value)));
+        }
+        graph
+            .outputs
+            .iter()
+            .flatten()
+            .for_each(|&used| mark(used, chunks));
+        live.into_iter()
+            .map(|set| {
+                set.into_iter()
+                    .filter_map(|v| names.get(v).map(ident))
+                    .collect()
+            })
+            .collect()
+    }
+
+    /// The top-level statements, in chunks when the body is long
+    /// ([`CHUNKED_ABOVE`]); `statement` as for [`Layout::statements`].
+    pub(super) fn top_statements(
+        &self,
+        graph: &Graph,
+        names: &LocalNames,
+        statement: &mut dyn FnMut(ValueId, Option<Vec<TokenStream>>) -> Option<TokenStream>,
+    ) -> Vec<TokenStream> {
+        let top = self.block(Block::Top);
+        if top.len() <= CHUNKED_ABOVE {
+            return self.statements(Block::Top, statement);
+        }
+        let chunks = top.len().div_ceil(CHUNK);
+        let live = self.live_out(graph, names, chunks);
+        top.chunks(CHUNK)
+            .zip(live)
+            .map(|(values, bound)| {
+                let body = self.walk(values, statement);
+                quote!(let (#(#bound,)*) = { #(#body)* (#(#bound,)*) };)
+            })
+            .collect()
     }
 
     /// Every value with a statement, in the order the statements appear in
@@ -382,6 +483,16 @@ impl Layout {
         block: Block,
         statement: &mut dyn FnMut(ValueId, Option<Vec<TokenStream>>) -> Option<TokenStream>,
     ) -> Vec<TokenStream> {
+        self.walk(self.block(block), statement)
+    }
+
+    /// The statements of `values` (a block or a run of the top level) and
+    /// of the branches they own.
+    fn walk(
+        &self,
+        values: &[ValueId],
+        statement: &mut dyn FnMut(ValueId, Option<Vec<TokenStream>>) -> Option<TokenStream>,
+    ) -> Vec<TokenStream> {
         // Each frame: the values of a block still to emit, what has been
         // emitted so far, and the owner waiting for this block.
         struct Frame<'a> {
@@ -390,7 +501,7 @@ impl Layout {
             owner: Option<ValueId>,
         }
         let mut stack = vec![Frame {
-            values: self.block(block).iter(),
+            values: values.iter(),
             done: Vec::new(),
             owner: None,
         }];
