@@ -12,7 +12,7 @@ from typing import Callable
 
 import casadi as ca
 
-from . import aircraft, daveml_aircraft, daveml_vehicle, earth, earth_trim, earth_vehicle, f16, nesc_f16, rigid_body, table_example, tables, trim
+from . import aircraft, daveml_aircraft, daveml_vehicle, earth, earth_trim, earth_vehicle, f16, nesc_f16, rigid_body, solver, table_example, tables, trim
 from .daveml import manifest as daveml_manifest
 from .ir_export import ArgumentInfo
 
@@ -726,6 +726,118 @@ def round_earth_kernels() -> tuple[Kernel, ...]:
     return tuple(kernels)
 
 
+# --- kernels for solvers (solver.py, docs/mpc.md) ----------------------------
+
+SOLVER_SOURCE = "derive/flightgen_derive/solver.py"
+STEP = ArgumentInfo("h", "integration step", ("h",), ("s",))
+
+
+@dataclass(frozen=True)
+class SolverArguments:
+    """The arguments of a vehicle's kernels for solvers, from its (x, u, p)
+    and the labels and units of its state derivative."""
+
+    x: ArgumentInfo
+    u: ArgumentInfo
+    p: ArgumentInfo
+    xdot_units: tuple[str, ...]
+
+    def direction(self, of: ArgumentInfo) -> ArgumentInfo:
+        return ArgumentInfo(f"d{of.name}", f"direction in the {of.doc.split(':')[0]} (its units)",
+                            of.row_labels, of.row_units)
+
+    def multiplier(self, of: str) -> ArgumentInfo:
+        return ArgumentInfo("lam", f"multiplier (adjoint) of each entry of {of}", self.x.row_labels)
+
+    def gradients(self, of: str) -> tuple[ArgumentInfo, ArgumentInfo]:
+        return (ArgumentInfo("vjp_x", f"(∂{of}/∂x)ᵀλ: the gradient of λᵀ{of} with respect to the state",
+                             self.x.row_labels),
+                ArgumentInfo("vjp_u", f"(∂{of}/∂u)ᵀλ: the gradient of λᵀ{of} with respect to the controls",
+                             self.u.row_labels))
+
+    def x_next(self) -> ArgumentInfo:
+        return ArgumentInfo("x_next", "state after one RK4 step of h", self.x.row_labels, self.x.row_units)
+
+    def step_jacobian(self, wrt: ArgumentInfo) -> ArgumentInfo:
+        return ArgumentInfo(f"dx_next_d{wrt.name}", f"Jacobian of the RK4 step with respect to {wrt.name}",
+                            self.x.row_labels, (), wrt.row_labels)
+
+    def hessian(self) -> ArgumentInfo:
+        z = (*self.x.row_labels, *self.u.row_labels)
+        return ArgumentInfo("hessian", "∇²(λᵀẋ) over z = (x, u), the full symmetric matrix (structural zeros "
+                                       "absent)", z, (), z)
+
+
+def solver_models(dynamics: Callable[[ca.SX, ca.SX, ca.SX], ca.SX], nx: int, nu: int,
+                  np_: int) -> tuple[Callable[[], Model], Callable[[], Model]]:
+    """The models of one vehicle's kernels for solvers, from its ẋ: of ẋ
+    (products, Hessian) and of one RK4 step (the step, its Jacobians, its
+    reverse product)."""
+    def symbols() -> tuple[ca.SX, ca.SX, ca.SX, ca.SX, dict[str, ca.SX]]:
+        x, u, p = ca.SX.sym("x", nx), ca.SX.sym("u", nu), ca.SX.sym("p", np_)
+        others = {"dx": ca.SX.sym("dx", nx), "du": ca.SX.sym("du", nu), "lam": ca.SX.sym("lam", nx),
+                  "h": ca.SX.sym("h")}
+        return x, u, p, dynamics(x, u, p), others
+
+    def of_xdot() -> Model:
+        x, u, p, xdot, others = symbols()
+        adjoint = solver.transpose_jacobian_times(xdot, x, u, others["lam"])
+        return Model(x, u, p, {
+            "jvp": solver.jacobian_times(xdot, x, u, others["dx"], others["du"]),
+            "vjp_x": adjoint.x, "vjp_u": adjoint.u,
+            "hessian": solver.lagrangian_hessian(xdot, x, u, others["lam"]),
+        }, others)
+
+    def of_step() -> Model:
+        x, u, p, xdot, others = symbols()
+        f = ca.Function("f", [x, u, p], [xdot])
+        step = solver.rk4_step(lambda xs, us: f(xs, us, p), x, u, others["h"])
+        adjoint = solver.transpose_jacobian_times(step, x, u, others["lam"])
+        return Model(x, u, p, {
+            "x_next": step, "dx_next_dx": ca.jacobian(step, x), "dx_next_du": ca.jacobian(step, u),
+            "vjp_x": adjoint.x, "vjp_u": adjoint.u,
+        }, others)
+
+    return of_xdot, of_step
+
+
+def solver_kernels(prefix: str, title: str, a: SolverArguments,
+                   models: tuple[Callable[[], Model], Callable[[], Model]]) -> tuple[Kernel, ...]:
+    """`<prefix>_xdot_jvp`, `_xdot_vjp`, `_lagrangian_hessian`, `_rk4_step`,
+    `_rk4_step_jacobians` and `_rk4_step_vjp`: a vehicle's kernels for solvers."""
+    xdot_gradients, step_gradients = a.gradients("ẋ"), a.gradients("x_next")
+    jvp = ArgumentInfo("jvp", "∂ẋ/∂x·dx + ∂ẋ/∂u·du", a.x.row_labels, a.xdot_units)
+    step_inputs = (a.x, a.u, a.p, STEP)
+    of_xdot, of_step = models
+    return (
+        Kernel(f"{prefix}_xdot_jvp", f"Forward product of {title}'s state derivative: ∂ẋ/∂x·dx + ∂ẋ/∂u·du, "
+               "by one forward sweep, without forming the Jacobian.", SOLVER_SOURCE,
+               (a.x, a.u, a.p, a.direction(a.x), a.direction(a.u)), (jvp,), of_xdot),
+        Kernel(f"{prefix}_xdot_vjp", f"Reverse product of {title}'s state derivative: (∂ẋ/∂x)ᵀλ and (∂ẋ/∂u)ᵀλ, "
+               "by one reverse sweep, without forming the Jacobian.", SOLVER_SOURCE,
+               (a.x, a.u, a.p, a.multiplier("ẋ")), xdot_gradients, of_xdot),
+        Kernel(f"{prefix}_lagrangian_hessian", f"Hessian of the Lagrangian λᵀẋ of {title} over (x, u), "
+               "with its sparsity pattern as constants.", SOLVER_SOURCE,
+               (a.x, a.u, a.p, a.multiplier("ẋ")), (a.hessian(),), of_xdot),
+        Kernel(f"{prefix}_rk4_step", f"One classical Runge–Kutta step of {title} over h, the controls held.",
+               SOLVER_SOURCE, step_inputs, (a.x_next(),), of_step),
+        Kernel(f"{prefix}_rk4_step_jacobians", f"One RK4 step of {title} over h and its Jacobians with respect "
+               "to the state and the controls.", SOLVER_SOURCE, step_inputs,
+               (a.x_next(), a.step_jacobian(a.x), a.step_jacobian(a.u)), of_step),
+        Kernel(f"{prefix}_rk4_step_vjp", f"Reverse product of one RK4 step of {title}: (∂x_next/∂x)ᵀλ and "
+               "(∂x_next/∂u)ᵀλ, by one reverse sweep.", SOLVER_SOURCE,
+               (*step_inputs, a.multiplier("x_next")), step_gradients, of_step),
+    )
+
+
+AIRCRAFT_SOLVER_ARGUMENTS = SolverArguments(STATE, AIRCRAFT_CONTROLS, AIRCRAFT_PARAMETERS,
+                                            rigid_body.STATE_DERIVATIVE_UNITS)
+AIRCRAFT_SOLVER_KERNELS = solver_kernels(
+    "aircraft", "the coefficient aircraft", AIRCRAFT_SOLVER_ARGUMENTS,
+    solver_models(lambda x, u, p: aircraft.aircraft_model(x, u, p).xdot, 12, 4, len(aircraft.PARAMETERS)),
+)
+
+
 # --- registry ----------------------------------------------------------------
 
 RIGID_BODY_SOURCE = "derive/flightgen_derive/rigid_body.py"
@@ -854,6 +966,7 @@ KERNELS: tuple[Kernel, ...] = (
     *daveml_vehicle_kernels(),
     *(k for a in daveml_aircraft.aircraft() for k in daveml_aircraft_kernels(a)),
     *round_earth_kernels(),
+    *AIRCRAFT_SOLVER_KERNELS,
 )
 
 KERNELS_BY_NAME: dict[str, Kernel] = {kernel.name: kernel for kernel in KERNELS}

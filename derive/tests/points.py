@@ -46,6 +46,11 @@ def random_inputs(kernel: Kernel, rng: random.Random) -> list[list[float]]:
             arguments.append(support.geodetic_state(rng))
         elif info.name == "x":
             arguments.append(support.aircraft_state(rng) if aircraft else support.rigid_body_state(rng))
+        elif info.name in ("dx", "lam"):
+            # A direction or a multiplier of the kernels for solvers (solver.py).
+            arguments.append(support.uniform(rng, [(-1, 1)] * len(labels)))
+        elif info.name == "h":
+            arguments.append([rng.uniform(0.01, 0.2)])
         elif labels == ("de", "da", "dr", "dt"):
             arguments.append(support.aircraft_controls(rng))
         elif len(labels) == 44:

@@ -101,6 +101,8 @@ const RANGES: &[(&str, &str, f64, f64)] = &[
     ("v_e", "m/s", -50.0, 50.0),
     ("v_d", "m/s", -20.0, 20.0),
     ("psi", "rad", -3.1, 3.1),
+    // The step of the RK4-step kernels (derive/flightgen_derive/solver.py).
+    ("h", "s", 0.01, 0.1),
     // The NESC F-16's parameters.
     ("cg", "% MAC", 20.0, 40.0),
     ("mass", "kg", 7_000.0, 12_000.0),

@@ -14,9 +14,15 @@
 //! | [`aircraft_force_moment`](mod@aircraft_force_moment) | 148 | coefficient-form aircraft: body-axis force and moment about the centre of mass over a round Earth, from the air data, the free air acceleration and the inertial rates (docs/conventions.md, "Round-Earth vehicles"). |
 //! | [`aircraft_force_moment_jacobian`](mod@aircraft_force_moment_jacobian) | 803 | Jacobians of the coefficient-form aircraft's round-Earth force and moment with respect to the air data, s and the controls. |
 //! | [`aircraft_fused`](mod@aircraft_fused) | 1278 | Aircraft state derivative and both Jacobians in one pass. |
+//! | [`aircraft_lagrangian_hessian`](mod@aircraft_lagrangian_hessian) | 3268 | Hessian of the Lagrangian λᵀẋ of the coefficient aircraft over (x, u), with its sparsity pattern as constants. |
+//! | [`aircraft_rk4_step`](mod@aircraft_rk4_step) | 1281 | One classical Runge–Kutta step of the coefficient aircraft over h, the controls held. |
+//! | [`aircraft_rk4_step_jacobians`](mod@aircraft_rk4_step_jacobians) | 18989 | One RK4 step of the coefficient aircraft over h and its Jacobians with respect to the state and the controls. |
+//! | [`aircraft_rk4_step_vjp`](mod@aircraft_rk4_step_vjp) | 3198 | Reverse product of one RK4 step of the coefficient aircraft: (∂x_next/∂x)ᵀλ and (∂x_next/∂u)ᵀλ, by one reverse sweep. |
 //! | [`aircraft_trim_steady`](mod@aircraft_trim_steady) | 1116 | Steady-flight residual (u̇, v̇, ẇ, ṗ, q̇, ṙ) of a climbing, turning or pulling-up aircraft (Stevens & Lewis 3.6 constraints) and its Jacobian with respect to (α, β, δe, δa, δr, δT). |
 //! | [`aircraft_wgs84_trim`](mod@aircraft_wgs84_trim) | 1706 | Residual (dV/dt, dv_D/dt, q̇) of the coefficient-form aircraft in wings-level steady flight over WGS-84, its Jacobian with respect to (θ, throttle, elevator), and the state (derive/flightgen_derive/earth_trim.py). |
 //! | [`aircraft_xdot`](mod@aircraft_xdot) | 295 | State derivative of the aircraft: aerodynamics, thrust and the rigid-body equations, exact alpha-dot. |
+//! | [`aircraft_xdot_jvp`](mod@aircraft_xdot_jvp) | 724 | Forward product of the coefficient aircraft's state derivative: ∂ẋ/∂x·dx + ∂ẋ/∂u·du, by one forward sweep, without forming the Jacobian. |
+//! | [`aircraft_xdot_vjp`](mod@aircraft_xdot_vjp) | 738 | Reverse product of the coefficient aircraft's state derivative: (∂ẋ/∂x)ᵀλ and (∂ẋ/∂u)ᵀλ, by one reverse sweep, without forming the Jacobian. |
 //! | [`brick_aero`](mod@brick_aero) | 17 | DAVE-ML model NESC brick aerodynamics (the NESC brick of check cases 2 and 3): outputs in SI. |
 //! | [`brick_aero_jacobian`](mod@brick_aero_jacobian) | 27 | Jacobian of the DAVE-ML model NESC brick aerodynamics (the NESC brick of check cases 2 and 3). |
 //! | [`brick_force_moment`](mod@brick_force_moment) | 40 | DAVE-ML model brick: body-axis force and moment about the centre of mass from air data (the round Earth's `vehicle.daveml`). |
@@ -99,9 +105,15 @@ pub mod aircraft_earth_parameters;
 pub mod aircraft_force_moment;
 pub mod aircraft_force_moment_jacobian;
 pub mod aircraft_fused;
+pub mod aircraft_lagrangian_hessian;
+pub mod aircraft_rk4_step;
+pub mod aircraft_rk4_step_jacobians;
+pub mod aircraft_rk4_step_vjp;
 pub mod aircraft_trim_steady;
 pub mod aircraft_wgs84_trim;
 pub mod aircraft_xdot;
+pub mod aircraft_xdot_jvp;
+pub mod aircraft_xdot_vjp;
 pub mod brick_aero;
 pub mod brick_aero_jacobian;
 pub mod brick_force_moment;
@@ -184,9 +196,15 @@ pub use aircraft_earth_parameters::aircraft_earth_parameters;
 pub use aircraft_force_moment::aircraft_force_moment;
 pub use aircraft_force_moment_jacobian::aircraft_force_moment_jacobian;
 pub use aircraft_fused::aircraft_fused;
+pub use aircraft_lagrangian_hessian::aircraft_lagrangian_hessian;
+pub use aircraft_rk4_step::aircraft_rk4_step;
+pub use aircraft_rk4_step_jacobians::aircraft_rk4_step_jacobians;
+pub use aircraft_rk4_step_vjp::aircraft_rk4_step_vjp;
 pub use aircraft_trim_steady::aircraft_trim_steady;
 pub use aircraft_wgs84_trim::aircraft_wgs84_trim;
 pub use aircraft_xdot::aircraft_xdot;
+pub use aircraft_xdot_jvp::aircraft_xdot_jvp;
+pub use aircraft_xdot_vjp::aircraft_xdot_vjp;
 pub use brick_aero::brick_aero;
 pub use brick_aero_jacobian::brick_aero_jacobian;
 pub use brick_force_moment::brick_force_moment;
@@ -326,7 +344,7 @@ pub struct KernelInfo {
     pub outputs: &'static [ArgumentInfo],
 }
 
-/// Every generated kernel (84), sorted by name: the registry that tests and tools
+/// Every generated kernel (90), sorted by name: the registry that tests and tools
 /// iterate instead of keeping lists of their own. Each argument's pattern and labels
 /// are its module's constants. [`for_each_kernel!`](crate::for_each_kernel) lists the
 /// same kernels in the same order, for code that calls them.
@@ -384,6 +402,42 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("dxdot_dx", 12, 12, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
         argument("dxdot_du", 12, 4, &k::DXDOT_DU_COLIND, &k::DXDOT_DU_ROW, &k::DXDOT_DU_ROW_LABELS, &[], &k::DXDOT_DU_COL_LABELS),
     ] } },
+    { use aircraft_lagrangian_hessian as k; KernelInfo { name: "aircraft_lagrangian_hessian", inputs: &[
+        argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+        argument("lam", 12, 1, &k::LAM_COLIND, &k::LAM_ROW, &k::LAM_ROW_LABELS, &[], &[]),
+    ], outputs: &[
+        argument("hessian", 16, 16, &k::HESSIAN_COLIND, &k::HESSIAN_ROW, &k::HESSIAN_ROW_LABELS, &[], &k::HESSIAN_COL_LABELS),
+    ] } },
+    { use aircraft_rk4_step as k; KernelInfo { name: "aircraft_rk4_step", inputs: &[
+        argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+        argument("h", 1, 1, &k::H_COLIND, &k::H_ROW, &k::H_ROW_LABELS, &k::H_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("x_next", 12, 1, &k::X_NEXT_COLIND, &k::X_NEXT_ROW, &k::X_NEXT_ROW_LABELS, &k::X_NEXT_ROW_UNITS, &[]),
+    ] } },
+    { use aircraft_rk4_step_jacobians as k; KernelInfo { name: "aircraft_rk4_step_jacobians", inputs: &[
+        argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+        argument("h", 1, 1, &k::H_COLIND, &k::H_ROW, &k::H_ROW_LABELS, &k::H_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("x_next", 12, 1, &k::X_NEXT_COLIND, &k::X_NEXT_ROW, &k::X_NEXT_ROW_LABELS, &k::X_NEXT_ROW_UNITS, &[]),
+        argument("dx_next_dx", 12, 12, &k::DX_NEXT_DX_COLIND, &k::DX_NEXT_DX_ROW, &k::DX_NEXT_DX_ROW_LABELS, &[], &k::DX_NEXT_DX_COL_LABELS),
+        argument("dx_next_du", 12, 4, &k::DX_NEXT_DU_COLIND, &k::DX_NEXT_DU_ROW, &k::DX_NEXT_DU_ROW_LABELS, &[], &k::DX_NEXT_DU_COL_LABELS),
+    ] } },
+    { use aircraft_rk4_step_vjp as k; KernelInfo { name: "aircraft_rk4_step_vjp", inputs: &[
+        argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+        argument("h", 1, 1, &k::H_COLIND, &k::H_ROW, &k::H_ROW_LABELS, &k::H_ROW_UNITS, &[]),
+        argument("lam", 12, 1, &k::LAM_COLIND, &k::LAM_ROW, &k::LAM_ROW_LABELS, &[], &[]),
+    ], outputs: &[
+        argument("vjp_x", 12, 1, &k::VJP_X_COLIND, &k::VJP_X_ROW, &k::VJP_X_ROW_LABELS, &[], &[]),
+        argument("vjp_u", 4, 1, &k::VJP_U_COLIND, &k::VJP_U_ROW, &k::VJP_U_ROW_LABELS, &[], &[]),
+    ] } },
     { use aircraft_trim_steady as k; KernelInfo { name: "aircraft_trim_steady", inputs: &[
         argument("z", 6, 1, &k::Z_COLIND, &k::Z_ROW, &k::Z_ROW_LABELS, &k::Z_ROW_UNITS, &[]),
         argument("c", 5, 1, &k::C_COLIND, &k::C_ROW, &k::C_ROW_LABELS, &k::C_ROW_UNITS, &[]),
@@ -408,6 +462,24 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("xdot", 12, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
+    ] } },
+    { use aircraft_xdot_jvp as k; KernelInfo { name: "aircraft_xdot_jvp", inputs: &[
+        argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+        argument("dx", 12, 1, &k::DX_COLIND, &k::DX_ROW, &k::DX_ROW_LABELS, &k::DX_ROW_UNITS, &[]),
+        argument("du", 4, 1, &k::DU_COLIND, &k::DU_ROW, &k::DU_ROW_LABELS, &k::DU_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("jvp", 12, 1, &k::JVP_COLIND, &k::JVP_ROW, &k::JVP_ROW_LABELS, &k::JVP_ROW_UNITS, &[]),
+    ] } },
+    { use aircraft_xdot_vjp as k; KernelInfo { name: "aircraft_xdot_vjp", inputs: &[
+        argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+        argument("lam", 12, 1, &k::LAM_COLIND, &k::LAM_ROW, &k::LAM_ROW_LABELS, &[], &[]),
+    ], outputs: &[
+        argument("vjp_x", 12, 1, &k::VJP_X_COLIND, &k::VJP_X_ROW, &k::VJP_X_ROW_LABELS, &[], &[]),
+        argument("vjp_u", 4, 1, &k::VJP_U_COLIND, &k::VJP_U_ROW, &k::VJP_U_ROW_LABELS, &[], &[]),
     ] } },
     { use brick_aero as k; KernelInfo { name: "brick_aero", inputs: &[
         argument("x", 4, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
@@ -916,9 +988,15 @@ macro_rules! for_each_kernel {
             aircraft_force_moment, aircraft_force_moment_batch, aircraft_force_moment_batch_portable, (x, s, u, p), (y);
             aircraft_force_moment_jacobian, aircraft_force_moment_jacobian_batch, aircraft_force_moment_jacobian_batch_portable, (x, s, u, p), (dy_dx, dy_ds, dy_du);
             aircraft_fused, aircraft_fused_batch, aircraft_fused_batch_portable, (x, u, p), (xdot, dxdot_dx, dxdot_du);
+            aircraft_lagrangian_hessian, aircraft_lagrangian_hessian_batch, aircraft_lagrangian_hessian_batch_portable, (x, u, p, lam), (hessian);
+            aircraft_rk4_step, aircraft_rk4_step_batch, aircraft_rk4_step_batch_portable, (x, u, p, h), (x_next);
+            aircraft_rk4_step_jacobians, aircraft_rk4_step_jacobians_batch, aircraft_rk4_step_jacobians_batch_portable, (x, u, p, h), (x_next, dx_next_dx, dx_next_du);
+            aircraft_rk4_step_vjp, aircraft_rk4_step_vjp_batch, aircraft_rk4_step_vjp_batch_portable, (x, u, p, h, lam), (vjp_x, vjp_u);
             aircraft_trim_steady, aircraft_trim_steady_batch, aircraft_trim_steady_batch_portable, (z, c, p), (r, dr_dz, x_trim);
             aircraft_wgs84_trim, aircraft_wgs84_trim_batch, aircraft_wgs84_trim_batch_portable, (z, c, p), (r, dr_dz, x_trim);
             aircraft_xdot, aircraft_xdot_batch, aircraft_xdot_batch_portable, (x, u, p), (xdot);
+            aircraft_xdot_jvp, aircraft_xdot_jvp_batch, aircraft_xdot_jvp_batch_portable, (x, u, p, dx, du), (jvp);
+            aircraft_xdot_vjp, aircraft_xdot_vjp_batch, aircraft_xdot_vjp_batch_portable, (x, u, p, lam), (vjp_x, vjp_u);
             brick_aero, brick_aero_batch, brick_aero_batch_portable, (x), (y);
             brick_aero_jacobian, brick_aero_jacobian_batch, brick_aero_jacobian_batch_portable, (x), (dy_dx);
             brick_force_moment, brick_force_moment_batch, brick_force_moment_batch_portable, (x, u, p), (y);

@@ -656,6 +656,7 @@ fn checked_by(kernel: &str) -> Option<&'static str> {
         "derive/flightgen_derive/daveml_aircraft.py" => Some("daveml_aircraft"),
         "derive/flightgen_derive/nesc_f16.py" => Some("nesc_f16"),
         "derive/flightgen_derive/trim.py" => Some("steady_trim"),
+        "derive/flightgen_derive/solver.py" => Some("solver_kernels"),
         "derive/flightgen_derive/earth_vehicle.py"
         | "derive/flightgen_derive/aircraft.py"
         | "derive/flightgen_derive/f16.py" => Some("round_earth_veh."),
@@ -720,7 +721,7 @@ fn main() -> ExitCode {
     );
     println!("table_*: every output against CasADi's own evaluation at the samples of tests/data/tables/");
     println!("check data: an imported DAVE-ML kernel, tested against its file's check data (tests/tests/daveml_check_*.rs)");
-    println!("daveml_aircraft, round_earth_veh., nesc_f16, steady_trim: checked against their references by tests/tests/<that>.rs (daveml_aircraft.rs: the composition, on its fixture)");
+    println!("daveml_aircraft, round_earth_veh., nesc_f16, steady_trim, solver_kernels: checked against their references by tests/tests/<that>.rs (daveml_aircraft.rs: the composition, on its fixture)");
     if all_ok {
         ExitCode::SUCCESS
     } else {
