@@ -59,7 +59,7 @@ fn is_placeholder(part: &str) -> bool {
 }
 
 /// The directories whose paths the docs name.
-const TOP: [&str; 12] = [
+const TOP: [&str; 13] = [
     "core/",
     "cli/",
     "tests/",
@@ -70,6 +70,7 @@ const TOP: [&str; 12] = [
     "bench/",
     "ir/",
     "embed-example/",
+    "mpc-example/",
     "fuzz/",
     ".ci/",
 ];
