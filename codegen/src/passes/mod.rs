@@ -214,12 +214,20 @@ pub(crate) mod testing {
         ir.inputs
             .iter()
             .map(|input| {
+                // An integration step (an RK4-step kernel's `h`, s) a
+                // hundred times shorter: 0.1…2.1 s of a model whose other
+                // inputs are just as arbitrary diverges within the step.
+                let scale = if input.row_labels == ["h"] && input.row_units == ["s"] {
+                    0.01
+                } else {
+                    1.0
+                };
                 (0..input.sparsity.nnz())
                     .map(|_| {
                         *state = state
                             .wrapping_mul(6_364_136_223_846_793_005)
                             .wrapping_add(1);
-                        0.1 + 2.0 * (*state >> 11) as f64 / (1u64 << 53) as f64
+                        scale * (0.1 + 2.0 * (*state >> 11) as f64 / (1u64 << 53) as f64)
                     })
                     .collect()
             })
