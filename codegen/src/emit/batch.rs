@@ -29,7 +29,7 @@ use super::ident;
 use super::layout::{pair_names, Layout};
 use super::literal;
 use super::names::LocalNames;
-use super::schedule::{Block, Schedule};
+use super::schedule::Schedule;
 use crate::graph::{Graph, Node, ValueId};
 use crate::ir::Ir;
 use crate::op::{BinaryOp, UnaryOp};
@@ -183,8 +183,9 @@ pub(super) fn batched_functions(
         names,
         spelling: Spelling { math },
     };
-    let mut statements =
-        layout.statements(Block::Top, &mut |value, inner| body.statement(value, inner));
+    let mut statements = layout.top_statements(graph, names, &mut |value, inner| {
+        body.statement(value, inner)
+    });
     statements.extend(body.output_stores());
     copies(ir, runtime, &statements)
 }

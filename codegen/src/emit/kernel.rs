@@ -45,12 +45,14 @@ pub(crate) fn kernel_source(
         ir,
         graph,
         schedule: &schedule,
+        layout: &layout,
         names: &names,
         math,
         cells: BTreeMap::new(),
     };
-    let mut statements =
-        layout.statements(Block::Top, &mut |value, inner| body.statement(value, inner));
+    let mut statements = layout.top_statements(graph, &names, &mut |value, inner| {
+        body.statement(value, inner)
+    });
     statements.extend(body.output_stores());
 
     let mut sections = vec![module_head(ir, graph, ir_file, options)];
@@ -153,12 +155,14 @@ struct ScalarBody<'a> {
     ir: &'a Ir,
     graph: &'a Graph,
     schedule: &'a Schedule,
+    layout: &'a Layout,
     names: &'a LocalNames,
     math: expr::Math,
     /// The cells found so far: (axis key, argument) → the local that holds
-    /// the cell and the block it was found in (usable there and in the
-    /// branches nested in it, which come later in the text).
-    cells: BTreeMap<(AxisKey, ValueId), (Ident, Block)>,
+    /// the cell, the block it was found in (usable there and in the
+    /// branches nested in it, which come later in the text) and its chunk
+    /// ([`Layout::top_statements`]: a cell is not reused across chunks).
+    cells: BTreeMap<(AxisKey, ValueId), (Ident, Block, usize)>,
 }
 
 impl ScalarBody<'_> {
@@ -242,7 +246,7 @@ impl ScalarBody<'_> {
                 .map_or_else(|| Ident::new("_", Span::call_site()), ident)
         });
         let table_spec = &self.graph.tables[table];
-        let block = self.schedule.block(value);
+        let (block, chunk) = (self.schedule.block(value), self.layout.chunk_of(value));
         let mut finds = Vec::new();
         let mut arguments = Vec::new();
         for (i, &arg) in args.iter().enumerate() {
@@ -250,14 +254,14 @@ impl ScalarBody<'_> {
             let reuse = self
                 .cells
                 .get(&key)
-                .filter(|(_, defined)| self.in_scope(*defined, block))
-                .map(|(name, _)| name.clone());
+                .filter(|(_, defined, c)| *c == chunk && self.in_scope(*defined, block))
+                .map(|(name, ..)| name.clone());
             let x = self.local(arg).value();
             let cell = reuse.unwrap_or_else(|| {
                 let cell = format_ident!("cell{}_{}", value.0, i);
                 let path = super::table::cell_path(table_spec, i);
                 finds.push(quote!(let #cell = #path(#x);));
-                self.cells.insert(key, (cell.clone(), block));
+                self.cells.insert(key, (cell.clone(), block, chunk));
                 cell
             });
             arguments.push(quote!(#x, #cell));
