@@ -59,7 +59,7 @@ fn is_placeholder(part: &str) -> bool {
 }
 
 /// The directories whose paths the docs name.
-const TOP: [&str; 13] = [
+const TOP: [&str; 14] = [
     "core/",
     "cli/",
     "tests/",
@@ -71,6 +71,7 @@ const TOP: [&str; 13] = [
     "ir/",
     "embed-example/",
     "mpc-example/",
+    "python/",
     "fuzz/",
     ".ci/",
 ];
