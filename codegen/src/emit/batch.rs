@@ -26,7 +26,7 @@ use quote::{format_ident, quote, ToTokens};
 
 use super::expr::{self, Math, Operand};
 use super::ident;
-use super::layout::{pair_names, Layout};
+use super::layout::{output_stores, pair_names, Layout};
 use super::literal;
 use super::names::LocalNames;
 use super::schedule::Schedule;
@@ -282,16 +282,10 @@ impl Body<'_> {
 
     /// Each output nonzero stored from its value.
     fn output_stores(&self) -> Vec<TokenStream> {
-        let mut stores = Vec::new();
-        for (output, values) in self.ir.outputs.iter().zip(&self.graph.outputs) {
-            let output_name = ident(&output.name);
-            for (nz, &value) in values.iter().enumerate() {
-                let nz = Literal::usize_unsuffixed(nz);
-                let value = self.spelling.number_atom(&self.local(value));
-                stores.push(quote!(#output_name[#nz] = L::to_array(#value);));
-            }
-        }
-        stores
+        output_stores(self.ir, self.graph, |output, nz, value| {
+            let value = self.spelling.number_atom(&self.local(value));
+            quote!(#output[#nz] = L::to_array(#value);)
+        })
     }
 }
 

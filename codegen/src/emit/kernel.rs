@@ -11,7 +11,7 @@ use quote::{format_ident, quote, ToTokens};
 
 use super::expr::Operand;
 use super::ident;
-use super::layout::{pair_names, Layout};
+use super::layout::{output_stores, pair_names, Layout};
 use super::names::LocalNames;
 use super::{docs, expr, format_sections, kernel_header, literal};
 use std::collections::BTreeMap;
@@ -275,16 +275,10 @@ impl ScalarBody<'_> {
 
     /// Each output nonzero stored from its value.
     fn output_stores(&self) -> Vec<TokenStream> {
-        let mut stores = Vec::new();
-        for (output, values) in self.ir.outputs.iter().zip(&self.graph.outputs) {
-            let output_name = ident(&output.name);
-            for (nz, &value) in values.iter().enumerate() {
-                let nz = Literal::usize_unsuffixed(nz);
-                let value = self.local(value).value();
-                stores.push(quote!(#output_name[#nz] = #value;));
-            }
-        }
-        stores
+        output_stores(self.ir, self.graph, |output, nz, value| {
+            let value = self.local(value).value();
+            quote!(#output[#nz] = #value;)
+        })
     }
 }
 

@@ -4,13 +4,14 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 
-use proc_macro2::{Ident, Span, TokenStream};
+use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::quote;
 
 use super::ident;
 use super::names::LocalNames;
 use super::schedule::{Block, Schedule};
 use crate::graph::{Graph, Node, Part, ValueId};
+use crate::ir::Ir;
 
 /// The blocks of the kernel body and what each holds, in emission order:
 /// at the top level, loads first (by argument, then nonzero; they depend on
@@ -241,4 +242,21 @@ pub(super) fn pair_names(graph: &Graph, names: &LocalNames, pair: ValueId) -> (I
             .map_or_else(|| Ident::new("_", Span::call_site()), ident)
     };
     (part_name(Part::Sin), part_name(Part::Cos))
+}
+
+/// Each output nonzero's store, in output and nonzero order:
+/// `store(output, nonzero, value)`.
+pub(super) fn output_stores(
+    ir: &Ir,
+    graph: &Graph,
+    store: impl Fn(&Ident, Literal, ValueId) -> TokenStream,
+) -> Vec<TokenStream> {
+    let mut stores = Vec::new();
+    for (output, values) in ir.outputs.iter().zip(&graph.outputs) {
+        let output_name = ident(&output.name);
+        for (nz, &value) in values.iter().enumerate() {
+            stores.push(store(&output_name, Literal::usize_unsuffixed(nz), value));
+        }
+    }
+    stores
 }
