@@ -15,7 +15,7 @@ message (docs/python.md).
 from ._native import AnalysisError, BATCH_LANES
 from ._aircraft import Aircraft, LinearModel, Modes, Trim
 from ._runs import MonteCarlo, Simulation, Sweep, montecarlo, simulate, sweep
-from . import _dask, kernels
+from . import _dask, kernels  # noqa: F401 (_dask: Monte Carlo on a cluster, flightgen._dask)
 
 __all__ = [
     "AnalysisError",
