@@ -97,6 +97,13 @@ pub fn print_table(report: &Value, spread: &Value) {
         "{:<22} {:>w$} {:>w$} {:>w$} {:>w$} {:>w$} {:>w$} {:>w$}",
         "kernel", "generated", "casadi_c", "reference", "python", "floor", "floor(all)", "gen/C"
     );
+    print_kernels(report, spread, w);
+    print_analysis(report, spread);
+    print_codegen(report, spread);
+}
+
+/// Each kernel's timings beside its peers', then their agreement.
+fn print_kernels(report: &Value, spread: &Value, w: usize) {
     let kernels = report["kernels"].as_array().unwrap();
     for (k, kernel) in kernels.iter().enumerate() {
         let s = &spread["kernels"][k];
@@ -140,6 +147,10 @@ pub fn print_table(report: &Value, spread: &Value) {
         );
     }
     println!();
+}
+
+/// Trim, linearization and modes, the sweeps, Monte Carlo and the Python figures.
+fn print_analysis(report: &Value, spread: &Value) {
     let micro = |v: &Value| Value::from(v.as_f64().map(|x| x / 1e3));
     let micro_spread = |v: &Value| {
         Value::from(
@@ -203,6 +214,10 @@ pub fn print_table(report: &Value, spread: &Value) {
         print_python_package(&python["flightgen_python"], &report["batch"]);
     }
     println!();
+}
+
+/// Codegen's own time, for the real kernels and the synthetic ones.
+fn print_codegen(report: &Value, spread: &Value) {
     let codegen = &report["codegen"];
     let codegen_spread = &spread["codegen"];
     println!(
