@@ -146,7 +146,13 @@ pub fn run<R: Registry>(args: &CheckCaseArgs) -> Result<String, Failure> {
     };
     // The margins' air-force share comes from the scenario's own run.
     let along = AirEffect::along(&run);
-    let results = nesc::check(&candidate, &references, |t| nesc::air_effect_at(&along, t));
+    let flight = nesc::flight_of(&run);
+    let results = nesc::check(
+        &candidate,
+        &references,
+        |t| nesc::air_effect_at(&along, t),
+        flight,
+    );
     let text = match args.json {
         true => format!("{:#}\n", report_json(&results, &label, &references)),
         false => report(&results, &label, &references),

@@ -71,6 +71,34 @@ fn case_11_f16_trim_passes_check_case() {
     );
 }
 
+/// Cases 13.1–13.3, 15 and 16, the NESC F-16 with its control law in the
+/// loop: `check-case` trims, flies with the law and passes every column.
+#[test]
+fn closed_loop_cases_pass_check_case() {
+    for (scenario, data) in [
+        ("atmos-13p1", "Atmos_13p1_SubsonicAltitudeChangeF16"),
+        ("atmos-13p2", "Atmos_13p2_SubsonicAirspeedChangeF16"),
+        ("atmos-13p3", "Atmos_13p3_SubsonicHeadingChangeF16"),
+        ("atmos-15", "Atmos_15_CircleNorthPole"),
+        ("atmos-16", "Atmos_16_CircleEquatorDateLine"),
+    ] {
+        let scenario = format!("core/scenarios/nesc/{scenario}.toml");
+        let data = format!("tests/data/nesc/{data}");
+        let check = flightgen(&["check-case", &scenario, &data]);
+        let report = text(&check.stdout);
+        assert!(
+            check.status.success(),
+            "{scenario}: {report}{}",
+            text(&check.stderr)
+        );
+        assert_eq!(
+            report.lines().filter(|l| l.ends_with(" pass")).count(),
+            24,
+            "{report}"
+        );
+    }
+}
+
 #[test]
 fn case_6_written_in_nesc_format_passes_check_case() {
     let (written, check) = simulate_and_check("case6", &[CASE_6], CASE_6, CASE_6_DATA);

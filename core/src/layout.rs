@@ -559,6 +559,7 @@ const SHARED: &[Shared] = {
         shared("earth_", "y", Of("earth_sphere_outputs", "y")),
         shared("earth_", "g", Of("earth_sphere_state_from_geodetic", "g")),
         shared("earth_", "a", Of("earth_sphere_air_acceleration", "a")),
+        shared("earth_", "s", Of("earth_sphere_sensed", "s")),
         shared("brick_aero", "x", Of("brick_aero", "x")),
         shared("brick_aero", "y", Of("brick_aero", "y")),
         shared("brick_force_moment", "x", AIR_DATA_INPUT),

@@ -47,6 +47,8 @@ pub mod aircraft;
 #[cfg(feature = "std")]
 pub mod atmosphere;
 #[cfg(feature = "std")]
+pub mod control;
+#[cfg(feature = "std")]
 pub mod derivatives;
 #[cfg(feature = "std")]
 mod eigenvalues;

@@ -218,6 +218,25 @@ class Geodetic:
     cos_latitude: ca.SX
 
 
+# Below this s of Vermeille's form, (t + 1/t)/2 by its series in s.
+VERMEILLE_SERIES_BELOW = 1e-8
+
+
+def _half_t_plus_inverse(s: ca.SX) -> ca.SX:
+    """(t + 1/t)/2 of Vermeille's t = (1 + s + √(s (2 + s)))^(1/3): with
+    cosh A = 1 + s it is c = cosh(A/3), the root near 1 of 4c³ − 3c = 1 + s,
+    an analytic function of s. The closed form's √ has an infinite slope at
+    s = 0 (the equator, z = 0), where its derivative is 0·∞ = NaN; below
+    VERMEILLE_SERIES_BELOW the series c = 1 + s/9 − 4 s²/243 + O(s³)
+    (error below 1e-24) takes its place, so the Jacobians are finite there."""
+    t = (1 + s + ca.sqrt(s * (2 + s))) ** (1.0 / 3.0)
+    series = 1 + s / 9 - 4 * s * s / 243
+    # s < 0 lies within 43 km of the Earth's centre, where no geodetic
+    # position exists: the closed form's NaN stays.
+    near_the_equator = ca.logic_and(s >= 0, s < VERMEILLE_SERIES_BELOW)
+    return ca.if_else(near_the_equator, series, (t + 1 / t) / 2)
+
+
 def geodetic_from_ecef(planet: Planet, r: ca.SX) -> Geodetic:
     """Geodetic latitude, longitude and altitude of the ECEF point r.
 
@@ -240,8 +259,7 @@ def geodetic_from_ecef(planet: Planet, r: ca.SX) -> Geodetic:
     q = (1 - e2) * z * z / (a * a)
     r_ = (p + q - e4) / 6
     s = e4 * p * q / (4 * r_ ** 3)
-    t = (1 + s + ca.sqrt(s * (2 + s))) ** (1.0 / 3.0)
-    u = r_ * (1 + t + 1 / t)
+    u = r_ * (1 + 2 * _half_t_plus_inverse(s))
     v = ca.sqrt(u * u + e4 * q)
     w = e2 * (u + v - q) / (2 * v)
     k = ca.sqrt(u + v + w * w) - w

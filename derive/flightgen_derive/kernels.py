@@ -14,7 +14,7 @@ from typing import Callable
 
 import casadi as ca
 
-from . import aircraft, daveml_aircraft, daveml_vehicle, earth, earth_trim, earth_vehicle, f16, nesc_f16, project, rigid_body, solver, table_example, tables, trim
+from . import aircraft, daveml_aircraft, daveml_vehicle, earth, earth_trim, earth_vehicle, f16, nesc_f16, project, rigid_body, sensed, solver, table_example, tables, trim
 from .daveml import manifest as daveml_manifest
 from .jsbsim import registration as jsbsim_registration
 from .ir_export import ArgumentInfo
@@ -122,6 +122,10 @@ EARTH_OUTPUTS = ArgumentInfo(
     "y", "geodetic position, NED velocity, Euler angles, Earth-relative body rates, air data, gravitation, |q|",
     tuple(name for name, _ in earth.OUTPUTS), tuple(unit for _, unit in earth.OUTPUTS),
 )
+EARTH_SENSED = ArgumentInfo(
+    "s", "angle of attack, sideslip, equivalent airspeed, body rates relative to NED, ground track and speed",
+    tuple(name for name, _ in sensed.SENSED), tuple(unit for _, unit in sensed.SENSED),
+)
 EARTH_GEODETIC = ArgumentInfo(
     "g", "geodetic initial condition: position, NED velocity, Euler angles w.r.t. NED, inertial body rates",
     earth.GEODETIC_STATE_NAMES, earth.GEODETIC_STATE_UNITS,
@@ -142,6 +146,13 @@ def earth_outputs(planet: earth.Planet) -> Callable[[], Model]:
     def model() -> Model:
         x, w = ca.SX.sym("x", 13), ca.SX.sym("w", 3)
         return Model(x, w, ca.SX(0, 1), {"y": earth.outputs(planet, x, w)}, {"w": w})
+    return model
+
+
+def earth_sensed(planet: earth.Planet) -> Callable[[], Model]:
+    def model() -> Model:
+        x, w = ca.SX.sym("x", 13), ca.SX.sym("w", 3)
+        return Model(x, w, ca.SX(0, 1), {"s": sensed.sensed(planet, x, w)}, {"w": w})
     return model
 
 
@@ -168,6 +179,9 @@ def earth_kernels(planet: earth.Planet) -> tuple[Kernel, ...]:
                EARTH_SOURCE, EARTH_INPUTS, (EARTH_XDOT, EARTH_DXDOT_DX, EARTH_DXDOT_DU), earth_dynamics(planet)),
         Kernel(f"{name}_outputs", f"Geodetic position, Euler angles and air data over a {title}.",
                EARTH_SOURCE, (EARTH_STATE, EARTH_WIND), (EARTH_OUTPUTS,), earth_outputs(planet)),
+        Kernel(f"{name}_sensed", f"What a control law senses over a {title}, beside the outputs "
+               "(derive/flightgen_derive/sensed.py).",
+               "derive/flightgen_derive/sensed.py", (EARTH_STATE, EARTH_WIND), (EARTH_SENSED,), earth_sensed(planet)),
     ]
     # The initial state does not depend on the rotation rate.
     if planet.rotation_rate == 0.0 or not planet.is_sphere:

@@ -1,6 +1,7 @@
 """The layout rules of the kinds of derive/vehicles.toml that name a DAVE-ML
 model (`daveml = "<folder>"`) or an imported JSBSim aircraft (`jsbsim =
-"<name>"`), from their kernels' IR:
+"<name>"`), and of the control laws (DAVE-ML files flagged `law = true`),
+from their kernels' IR:
 
     python -m flightgen_derive.layout_rules --out core/src/layout_rules.rs [--check]
 
@@ -18,6 +19,7 @@ from pathlib import Path
 from typing import Sequence
 
 from . import generated_file
+from .daveml import manifest
 from .daveml.samples import rustfmt
 from .vehicle_registry import IR_DIRECTORY, SOURCE, Kind, _rust_str, kinds
 
@@ -70,14 +72,29 @@ def _layout_rules(kind: Kind, ir_directory: Path) -> list[str]:
     return rules
 
 
+def _law_rules(ir_directory: Path) -> list[str]:
+    """The control laws' kernels (derive/daveml/*/model.toml, `law = true`):
+    each argument its own array, its Jacobian kernel's the same (a rule
+    names a prefix)."""
+    rules = []
+    for kernel in manifest.laws():
+        ir = json.loads((ir_directory / f"{kernel}.json").read_text(encoding="utf-8"))
+        for argument in (*ir["inputs"], *ir["outputs"]):
+            if argument["row_labels"]:
+                name = _rust_str(argument["name"])
+                rules.append(f"shared({_rust_str(kernel)}, {name}, Of({_rust_str(kernel)}, {name})),")
+    return rules
+
+
 def text(source: Path = SOURCE, ir_directory: Path = IR_DIRECTORY) -> str:
     """The rules' Rust source."""
     daveml = [kind for kind in kinds(source) if kind.daveml or kind.jsbsim]
-    rules = "\n".join(f"    {rule}" for kind in daveml for rule in _layout_rules(kind, ir_directory))
+    rules = [rule for kind in daveml for rule in _layout_rules(kind, ir_directory)] + _law_rules(ir_directory)
+    rules = "\n".join(f"    {rule}" for rule in rules)
     return rustfmt(f"""{GENERATED_MARK} from derive/vehicles.toml and ir/ (scripts/regen) — do not edit.
-//! The layout rules (crate::layout) of the kinds of DAVE-ML files alone:
-//! which array each argument of their kernels is, so that such a kind needs
-//! no line of Rust. Compiled with every feature, as the layout's checks are.
+//! The layout rules (crate::layout) of the kinds of DAVE-ML files alone and
+//! of the control laws: which array each argument of their kernels is, so
+//! that such a kind or law needs no line of Rust. Compiled with every feature, as the layout's checks are.
 
 /// The rules, by kernel-name prefix and argument.
 #[allow(unused_imports)] // A registry without such a kind uses none.

@@ -30,6 +30,7 @@ ORIGINALS = {
     "nesc-f16/inertia.dml": "F16_inertia.dml", "brick/aero.dml": "brick_aero.dml",
     "brick/inertia.dml": "brick_inertia.dml", "cannonball/aero.dml": "cannonball_aero.dml",
     "cannonball/inertia.dml": "cannonball_inertia.dml",
+    "nesc-f16-autopilot/control.dml": "F16_control.dml", "nesc-f16-autopilot/gnc.dml": "F16_gnc.dml",
 }
 
 
@@ -195,8 +196,8 @@ class ImportWorkflowTest(unittest.TestCase):
 
 @unittest.skipUnless(os.environ.get(NESC_DIRECTORY_VARIABLE),
                      f"{NESC_DIRECTORY_VARIABLE} is not set: NASA's original NESC DAVE-ML files are not here "
-                     "(set it to a directory holding F16_aero.dml, F16_prop.dml, F16_inertia.dml, brick_*.dml "
-                     "and cannonball_*.dml from nasa/simupy-flight NESC_data/All_models/ to run this test)")
+                     "(set it to a directory holding F16_aero.dml, F16_prop.dml, F16_inertia.dml, F16_control.dml, "
+                     "F16_gnc.dml, brick_*.dml and cannonball_*.dml from nasa/simupy-flight NESC_data/All_models/ to run this test)")
 class NescOriginalsTest(unittest.TestCase):
     def test_the_projects_files_give_nasas_values_at_every_check_data_point(self) -> None:
         directory = Path(os.environ[NESC_DIRECTORY_VARIABLE])
@@ -225,7 +226,7 @@ class NescOriginalsTest(unittest.TestCase):
                     a, b = (ca.DM(f(x)).nonzeros() for f in functions)
                     self.assertEqual(a, b, f"{ours_name}: shot {shot.name!r}")
                     points += 1
-        self.assertEqual(points, 16 + 9 + 8)
+        self.assertEqual(points, 16 + 9 + 8 + 7 + 4)
         print(f"\n{NESC_DIRECTORY_VARIABLE}: the project's files equal NASA's bit for bit at {points} check-data points")
 
 

@@ -121,6 +121,30 @@ class GeodeticTest(unittest.TestCase):
                 wrapped = math.remainder(lon_k - lon, 2 * math.pi)
                 self.assertLessEqual(abs(wrapped) * math.hypot(position[0], position[1]), 2 * allowed)
 
+    def test_series_and_closed_form_meet_at_the_switch(self) -> None:
+        # (t + 1/t)/2 both ways at the switch and a decade either side: the
+        # series' O(s³) error is 1e-24 there, so they agree to rounding.
+        s = ca.SX.sym("s")
+        t = (1 + s + ca.sqrt(s * (2 + s))) ** (1.0 / 3.0)
+        closed = ca.Function("closed", [s], [(t + 1 / t) / 2])
+        used = ca.Function("used", [s], [earth._half_t_plus_inverse(s)])
+        for value in (earth.VERMEILLE_SERIES_BELOW * k for k in (0.1, 0.999999, 1.0, 10.0)):
+            self.assertAlmostEqual(float(used(value)), float(closed(value)), delta=4e-16)
+
+    def test_the_jacobians_are_finite_on_the_equator(self) -> None:
+        # z = 0 exactly: the closed form's √ has an infinite slope there and
+        # gave NaN derivatives of latitude and altitude (so no trim on it).
+        x = ca.SX.sym("x", 3)
+        g = earth.geodetic_from_ecef(earth.WGS84, x)
+        jacobian = ca.Function("j", [x], [ca.jacobian(ca.vertcat(g.latitude, g.altitude), x)])
+        for lon in (0.0, 1.0, -3.1):
+            point = [6378137.0 * math.cos(lon), 6378137.0 * math.sin(lon), 0.0]
+            values = jacobian(point).full().ravel()
+            self.assertTrue(all(math.isfinite(v) for v in values), values)
+            # ∂φ/∂z = 1/(M + h) on the equator, M = a (1 − e²).
+            meridian = earth.WGS84.equatorial_radius * (1 - earth.WGS84.eccentricity_squared)
+            self.assertAlmostEqual(values[2] * meridian, 1.0, delta=1e-9)
+
     def test_sphere(self) -> None:
         rng = random.Random(3)
         for _ in range(POINTS):

@@ -401,8 +401,170 @@ pub const F16_CASES: &[Edit] = &[
     ),
 ];
 
+/// A valid scenario with a control law in the loop: the NESC F-16 aircraft
+/// file over WGS-84, its autopilot stepping the altitude command.
+pub const CONTROLLED: &str = r#"kind = "scenario"
+name = "test controlled aircraft"
+duration = 2.0
+output_interval = 1.0
+
+[environment]
+earth = "wgs84"
+
+[vehicle]
+aircraft = "nesc-f16"
+
+[initial.wings_level_trim]
+lat = 0.6287
+lon = -1.3208
+h = 3052.0
+v_n = 121.92
+v_e = 121.92
+v_d = 0.0
+psi = 0.7854
+
+[controller]
+law = "nesc_f16_autopilot_control"
+sample_period = 0.0
+
+[controller.inputs]
+pilotControl_throttle = { value = 0.0 }
+pilotControl_long = { value = 0.0 }
+pilotControl_lat = { value = 0.0 }
+pilotControl_yaw = { value = 0.0 }
+stabilityAugmentationOn_disc = { value = 1.0 }
+autopilotOn_disc = { value = 1.0 }
+equivalentAirspeedCommand = { at_start = "equivalent_airspeed" }
+altitudeMslCommand = { at_start = "h", steps = [[1.0, 30.48]] }
+lateralDeviationError = { value = 0.0 }
+trueBaseCourseCommand = { at_start = "psi" }
+altitudeMsl = { sensed = "h" }
+equivalentAirspeed = { sensed = "equivalent_airspeed" }
+angleOfAttack = { sensed = "alpha" }
+angleOfSideslip = { sensed = "beta" }
+eulerAngle_Roll = { sensed = "phi" }
+eulerAngle_Pitch = { sensed = "theta" }
+eulerAngle_Yaw = { sensed = "psi" }
+bodyAngularRate_Roll = { sensed = "p_e" }
+bodyAngularRate_Pitch = { sensed = "q_e" }
+bodyAngularRate_Yaw = { sensed = "r_e" }
+trimmedPilotControl_throttle = { balance = "throttle", start = 0.14 }
+trimmedPilotControl_long = { balance = "elevator", start = 0.13 }
+
+[controller.outputs]
+elevator = { output = "elevatorDeflection" }
+aileron = { output = "aileronDeflection" }
+rudder = { output = "rudderDeflection" }
+throttle = { output = "powerLeverAngle", scale = 0.01 }
+
+[integrator]
+method = "rk4"
+step = 0.01
+"#;
+
+/// Edits of [`CONTROLLED`], as [`CASES`] of [`BODY`]: each breaks the
+/// `[controller]` section once.
+pub const CONTROLLED_CASES: &[Edit] = &[
+    (
+        "law = \"nesc_f16_autopilot_control\"",
+        "law = \"no_such_law\"",
+        "controller.law",
+        Reason::InvalidValue,
+        Some(22),
+    ),
+    (
+        "pilotControl_yaw = { value = 0.0 }\n",
+        "",
+        "controller.inputs",
+        Reason::MissingField,
+        Some(25),
+    ),
+    (
+        "pilotControl_yaw = { value = 0.0 }",
+        "pilotControl_yaw = { value = 0.0 }\nflaps = { value = 0.0 }",
+        "controller.inputs.flaps",
+        Reason::UnknownField,
+        Some(30),
+    ),
+    (
+        "altitudeMsl = { sensed = \"h\" }",
+        "altitudeMsl = { sensed = \"altitude\" }",
+        "controller.inputs.altitudeMsl",
+        Reason::InvalidValue,
+        Some(36),
+    ),
+    (
+        "pilotControl_lat = { value = 0.0 }",
+        "pilotControl_lat = { trim = \"flaps\" }",
+        "controller.inputs.pilotControl_lat",
+        Reason::InvalidValue,
+        Some(28),
+    ),
+    (
+        "pilotControl_lat = { value = 0.0 }",
+        "pilotControl_lat = { value = 0.0, sensed = \"phi\" }",
+        "controller.inputs.pilotControl_lat",
+        Reason::InvalidValue,
+        Some(28),
+    ),
+    (
+        "pilotControl_lat = { value = 0.0 }",
+        "pilotControl_lat = { value = nan }",
+        "controller.inputs.pilotControl_lat",
+        Reason::NotFinite,
+        Some(28),
+    ),
+    (
+        "steps = [[1.0, 30.48]]",
+        "steps = [[9.0, 30.48]]",
+        "controller.inputs.altitudeMslCommand",
+        Reason::InvalidValue,
+        Some(33),
+    ),
+    (
+        "sample_period = 0.0",
+        "sample_period = -0.01",
+        "controller.sample_period",
+        Reason::Negative,
+        Some(23),
+    ),
+    (
+        "rudder = { output = \"rudderDeflection\" }",
+        "flaps = { output = \"rudderDeflection\" }",
+        "controller.outputs.flaps",
+        Reason::UnknownField,
+        Some(52),
+    ),
+    (
+        "elevator = { output = \"elevatorDeflection\" }",
+        "elevator = { output = \"elevator\" }",
+        "controller.outputs.elevator.output",
+        Reason::InvalidValue,
+        Some(50),
+    ),
+    (
+        "throttle = { output = \"powerLeverAngle\", scale = 0.01 }\n",
+        "",
+        "controller.inputs.trimmedPilotControl_throttle.balance",
+        Reason::InvalidValue,
+        Some(46),
+    ),
+    (
+        "earth = \"wgs84\"",
+        "earth = \"flat\"",
+        "controller",
+        Reason::InvalidValue,
+        Some(21),
+    ),
+];
+
 /// Each base file with its edits.
-pub const BASES: &[(&str, &[Edit])] = &[(BODY, CASES), (ROUND, ROUND_CASES), (F16, F16_CASES)];
+pub const BASES: &[(&str, &[Edit])] = &[
+    (BODY, CASES),
+    (ROUND, ROUND_CASES),
+    (F16, F16_CASES),
+    (CONTROLLED, CONTROLLED_CASES),
+];
 
 /// A valid scenario with dispersions: the shipped 747 from trim, a doublet,
 /// RK4. Its `[dispersions]` is read by `flightgen montecarlo` only.

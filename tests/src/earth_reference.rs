@@ -454,3 +454,36 @@ pub fn air_acceleration(planet: &Planet, x: &[f64; 13], wind_ned: &[f64; 3]) -> 
 pub fn air_of(y: &[f64; 24]) -> [f64; 9] {
     [y[12], y[13], y[14], y[9], y[10], y[11], y[2], y[18], y[19]]
 }
+
+/// What a control law senses (`earth_*_sensed`): α, β, the equivalent
+/// airspeed V √(ρ/ρ₀) (ρ₀ this reference atmosphere's at sea level), the
+/// body's rates relative to NED, ω_BN = ω_BI − C_BN ω_NI^N with the NED
+/// frame's inertial rate ω_NI^N = ((ω_E + λ̇) cos φ, −φ̇, −(ω_E + λ̇) sin φ),
+/// φ̇ = v_N/(R_M + h), λ̇ = v_E/((R_N + h) cos φ), and the ground track
+/// atan2(v_E, v_N) and speed.
+pub fn sensed(planet: &Planet, x: &[f64; 13], wind_ned: &[f64; 3]) -> [f64; 8] {
+    let y = outputs(planet, x, wind_ned);
+    let [lat, lon, h, vn, ve] = [y[0], y[1], y[2], y[3], y[4]];
+    let [u, v, w, airspeed, density] = [y[12], y[13], y[14], y[15], y[18]];
+    let e2 = planet.flattening * (2.0 - planet.flattening);
+    let root = (1.0 - e2 * lat.sin().powi(2)).sqrt();
+    let prime_vertical = planet.equatorial_radius_m / root;
+    let meridian = planet.equatorial_radius_m * (1.0 - e2) / (root * root * root);
+    let lon_rate = ve / ((prime_vertical + h) * lat.cos());
+    let turn = planet.rotation_rate_rad_s + lon_rate;
+    let frame = [turn * lat.cos(), -vn / (meridian + h), -turn * lat.sin()];
+    let c_be = transpose(&ecef_from_body(&[x[6], x[7], x[8], x[9]]));
+    let c_bn = matmul(&c_be, &transpose(&ned_from_ecef(lat, lon)));
+    let relative = sub([x[10], x[11], x[12]], mul(&c_bn, frame));
+    let sea_level = standard_atmosphere(0.0).density_kg_m3;
+    [
+        w.atan2(u),
+        (v / airspeed).asin(),
+        airspeed * (density / sea_level).sqrt(),
+        relative[0],
+        relative[1],
+        relative[2],
+        ve.atan2(vn),
+        vn.hypot(ve),
+    ]
+}

@@ -34,6 +34,7 @@ use flightgen::generated::{
     earth_sphere_fused, earth_sphere_outputs, earth_sphere_state_from_geodetic, earth_sphere_xdot,
     earth_wgs84_fused, earth_wgs84_outputs, earth_wgs84_state_from_geodetic, earth_wgs84_xdot,
 };
+use flightgen::generated::{earth_rotating_sphere_sensed, earth_sphere_sensed, earth_wgs84_sensed};
 use flightgen::nesc::{self, AirEffect};
 use flightgen::simulate::{
     Aerodynamics, Earth, EarthSample, InitialState, Scenario, Vehicle, Wind,
@@ -198,6 +199,45 @@ fn outputs_match_reference() {
         }
     }
 }
+
+/// `earth_*_sensed` against the reference's `sensed` (angles modulo 2π).
+#[test]
+fn sensed_quantities_match_reference() {
+    let kernels: [Sensed; 3] = [
+        earth_sphere_sensed,
+        earth_rotating_sphere_sensed,
+        earth_wgs84_sensed,
+    ];
+    for (index, (model, sensed)) in MODELS.iter().zip(kernels).enumerate() {
+        let mut s = sampler(0xea47_0300 + index as u64);
+        for _ in 0..CASES {
+            let x = random_state(&mut s, &model.planet);
+            let wind = [
+                s.range(-40.0, 40.0),
+                s.range(-40.0, 40.0),
+                s.range(-10.0, 10.0),
+            ];
+            let mut actual = [0.0; 8];
+            sensed(&x, &wind, &mut actual);
+            let expected = reference::sensed(&model.planet, &x, &wind);
+            let course = earth_wgs84_sensed::S_ROW_LABELS
+                .iter()
+                .position(|&l| l == "course");
+            if let Some(i) = course {
+                actual[i] = expected[i] + (actual[i] - expected[i] + PI).rem_euclid(2.0 * PI) - PI;
+            }
+            assert_close(
+                &format!("earth_{}_sensed at {x:?}", model.name),
+                &actual,
+                &expected,
+                TOLERANCE,
+                label(&earth_wgs84_sensed::S_ROW_LABELS),
+            );
+        }
+    }
+}
+
+type Sensed = fn(&[f64; 13], &[f64; 3], &mut [f64; 8]);
 
 #[test]
 fn initial_state_matches_reference() {
@@ -425,7 +465,7 @@ fn case(n: u32) -> Case {
         Earth::Flat => panic!("{}: a round Earth", path.display()),
     };
     Case {
-        directory: reference_directory(n),
+        directory: reference_directory(&n.to_string()),
         model,
         parameters: body.mass_properties,
         aerodynamics: body.aerodynamics.clone(),

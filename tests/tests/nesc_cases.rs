@@ -1,4 +1,4 @@
-//! NESC atmospheric check cases 1–12 (NASA/TM-2015-218675) through the
+//! NESC atmospheric check cases 1–13.3, 15 and 16 (NASA/TM-2015-218675) through the
 //! library: each `core/scenarios/nesc/atmos-NN.toml`, run by
 //! `simulate_earth`, lies at every second inside the range the published
 //! simulators span (tests/data/nesc/), widened by the per-quantity margins of
@@ -9,11 +9,14 @@
 //! over WGS-84 by the override.
 
 use flightgen::nesc::{check_run, ColumnCheck, Table, AIR_DATA_RELATIVE, COLUMNS};
+use flightgen::simulate::earth_output;
 use flightgen::simulate::{
     simulate_earth, trim_wings_level, Aerodynamics, Earth, EarthSimulation, InitialState, Options,
     Scenario, Vehicle, WingsLevelTrim,
 };
-use flightgen_tests::nesc_scenarios::{reference_tables as references, scenario_path};
+use flightgen_tests::nesc_scenarios::{
+    case_reference_tables, case_scenario_path, reference_tables as references, scenario_path,
+};
 use flightgen_tests::repo_root;
 
 /// Every checked column inside, each at all `seconds` whole seconds.
@@ -291,5 +294,130 @@ fn the_f16_case_refuses_another_earth() {
             }
             other => panic!("{earth:?}: {:?}", other.map(|run| run.samples.len())),
         }
+    }
+}
+
+/// A closed-loop case (13.1–13.3, 15, 16): the NESC F-16 as an aircraft file
+/// with its control law in the loop, every published column inside the
+/// simulators' range widened by the margins and their spread in flight
+/// (`flightgen::nesc::Flight::ClosedLoop`), at every second.
+fn closed_loop_case(key: &str, seconds: usize) -> EarthSimulation {
+    let path = case_scenario_path(key);
+    let scenario = Scenario::load(repo_root().join(&path)).expect("the scenario");
+    assert!(scenario.controller.is_some(), "{path}: no [controller]");
+    let run = simulate_earth(&scenario, &Options::default()).expect("the run");
+    assert_eq!(run.samples.len(), seconds, "{path}: samples every second");
+    let references = case_reference_tables(key);
+    assert_inside(&path, &check_run(&run, &references), &references, seconds);
+    run
+}
+
+#[test]
+fn case_13p1_f16_altitude_change() {
+    closed_loop_case("13p1", 21);
+}
+#[test]
+fn case_13p2_f16_airspeed_change() {
+    closed_loop_case("13p2", 21);
+}
+#[test]
+fn case_13p3_f16_heading_change() {
+    closed_loop_case("13p3", 31);
+}
+
+/// Case 15 circles the North Pole: it passes within 0.05° of 90° N (the
+/// circle is 0.05° of latitude in radius) and its longitude sweeps through
+/// every sign, with no singularity in the run.
+#[test]
+fn case_15_f16_circles_the_north_pole() {
+    let run = closed_loop_case("15", 181);
+    let lat = |s: &flightgen::simulate::EarthSample| s.outputs[earth_output::LAT].to_degrees();
+    let nearest = run
+        .samples
+        .iter()
+        .map(|s| 90.0 - lat(s))
+        .fold(f64::INFINITY, f64::min);
+    assert!(nearest <= 0.05 + 1e-3, "nearest the pole: {nearest}°");
+    let lons: Vec<f64> = run
+        .samples
+        .iter()
+        .map(|s| s.outputs[earth_output::LON].to_degrees())
+        .collect();
+    assert!(
+        lons.iter().any(|&l| l > 90.0) && lons.iter().any(|&l| l < -90.0),
+        "{lons:?}"
+    );
+}
+
+/// Case 16 circles the intersection of the equator and the date line: the
+/// longitude crosses ±180° (reported within (−180°, 180°], as the
+/// references write it) and the latitude changes sign.
+#[test]
+fn case_16_f16_circles_across_the_date_line() {
+    let run = closed_loop_case("16", 181);
+    let lons: Vec<f64> = run
+        .samples
+        .iter()
+        .map(|s| s.outputs[earth_output::LON].to_degrees())
+        .collect();
+    assert!(lons.iter().all(|l| (-180.0..=180.0).contains(l)));
+    let crossings = lons
+        .windows(2)
+        .filter(|w| (w[0] - w[1]).abs() > 180.0)
+        .count();
+    assert!(crossings >= 1, "no crossing of ±180°: {lons:?}");
+    let lats: Vec<f64> = run
+        .samples
+        .iter()
+        .map(|s| s.outputs[earth_output::LAT])
+        .collect();
+    assert!(lats.iter().any(|&l| l > 0.0) && lats.iter().any(|&l| l < 0.0));
+}
+
+/// The closed-loop check has teeth: case 13.1 flown without its altitude
+/// command (the step removed) lands outside the range (altitude, pitch).
+#[test]
+fn case_13p1_without_its_altitude_command_fails() {
+    let mut scenario =
+        Scenario::load(repo_root().join(case_scenario_path("13p1"))).expect("the scenario");
+    let controller = scenario.controller.as_mut().expect("a controller");
+    let command = controller
+        .law
+        .input("altitudeMslCommand")
+        .expect("the input");
+    assert!(
+        !controller.inputs[command].steps.is_empty(),
+        "13.1 steps its altitude command"
+    );
+    controller.inputs[command].steps.clear();
+    let run = simulate_earth(&scenario, &Options::default()).expect("the run");
+    let failing: Vec<String> = check_run(&run, &case_reference_tables("13p1"))
+        .into_iter()
+        .filter(|c| !c.passes())
+        .map(|c| c.name)
+        .collect();
+    for name in ["altitudeMsl_ft", "eulerAngle_deg_Pitch"] {
+        assert!(
+            failing.iter().any(|f| f == name),
+            "{name} passes without the command: {failing:?}"
+        );
+    }
+}
+
+/// Case 15 cannot be flown over a sphere: its start is the wings-level trim,
+/// over WGS-84 only, so the override is refused naming the field.
+#[test]
+fn case_15_refuses_a_sphere() {
+    let scenario =
+        Scenario::load(repo_root().join(case_scenario_path("15"))).expect("the scenario");
+    let options = Options {
+        earth: Some(Earth::Sphere),
+        ..Options::default()
+    };
+    match simulate_earth(&scenario, &options) {
+        Err(flightgen::simulate::SimulationError::Scenario(error)) => {
+            assert_eq!(error.field.as_deref(), Some("environment.earth"), "{error}");
+        }
+        other => panic!("{:?}", other.map(|run| run.samples.len())),
     }
 }

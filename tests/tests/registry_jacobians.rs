@@ -146,6 +146,33 @@ const RANGES: &[(&str, &str, f64, f64)] = &[
     ("altitudeMSL", "m", 0.0, 15_000.0),
     ("mach", "–", 0.1, 0.9),
     ("vrsPositionOfCM", "%", 20.0, 40.0),
+    // The NESC F-16's control laws (derive/daveml/nesc-f16-autopilot/), near
+    // their design point of 10,013 ft and 287.8 KEAS, the flags on.
+    ("pilotControl_throttle", "–", 0.0, 0.3),
+    ("pilotControl_long", "–", -0.1, 0.1),
+    ("pilotControl_lat", "–", -0.1, 0.1),
+    ("pilotControl_yaw", "–", -0.1, 0.1),
+    ("stabilityAugmentationOn_disc", "–", 0.6, 1.0),
+    ("autopilotOn_disc", "–", 0.6, 1.0),
+    ("selectCircumnavigator_disc", "–", 0.6, 1.0),
+    ("equivalentAirspeedCommand", "m/s", 145.0, 151.0),
+    ("equivalentAirspeed", "m/s", 145.0, 151.0),
+    ("altitudeMslCommand", "m", 3040.0, 3060.0),
+    ("altitudeMsl", "m", 3040.0, 3060.0),
+    ("lateralDeviationError", "m", -10.0, 10.0),
+    ("trueBaseCourseCommand", "rad", 0.7, 0.9),
+    ("eulerAngle_Roll", "rad", -0.5, 0.5),
+    ("eulerAngle_Pitch", "rad", -0.2, 0.3),
+    ("eulerAngle_Yaw", "rad", -3.0, 3.0),
+    ("geLatitude", "rad", -1.5, 1.5),
+    ("geLongitude", "rad", -3.1, 3.1),
+    ("trimmedPilotControl_throttle", "–", 0.1, 0.2),
+    ("trimmedPilotControl_long", "–", 0.1, 0.15),
+    // The pitch-attitude hold (derive/daveml/pitch-hold/).
+    ("pitchAngle", "rad", -0.2, 0.3),
+    ("pitchRate", "rad/s", -0.1, 0.1),
+    ("pitchAngleCommand", "rad", -0.2, 0.3),
+    ("elevatorTrim", "rad", -0.1, 0.1),
 ];
 
 /// A scalar f64 kernel with its arrays as slices.

@@ -117,3 +117,46 @@ fn a_wings_level_trim_over_a_sphere_is_refused() {
         "{error}"
     );
 }
+
+/// A control law of one's own in the loop: the pitch-attitude hold of
+/// derive/daveml/pitch-hold/ flies the 747 (core/scenarios/b747-pitch-hold.toml).
+/// Before the command's step at 5 s it holds the trim (θ within 1e-6 rad of
+/// its start: its pitch-rate feedback is relative to NED, zero in the trim);
+/// 10 s after the +2° step θ has risen by at least 1.5° and never passes the
+/// command by more than 0.1°. A proportional hold at fixed throttle, it
+/// then sags as the climb bleeds the speed (1.4° at 60 s). With the elevator
+/// held at its trim instead, θ stays within 0.01° of its start: the law flew.
+#[test]
+fn a_pitch_attitude_hold_of_ones_own_flies_the_747() {
+    let (scenario, run) = run("b747-pitch-hold.toml");
+    let controller = scenario.controller.as_ref().expect("a [controller]");
+    assert_eq!(controller.law.name, "pitch_hold_law");
+    let theta = |s: &flightgen::simulate::EarthSample| s.outputs[y::THETA];
+    let start = theta(&run.samples[0]);
+    let rise = |s: &flightgen::simulate::EarthSample| (theta(s) - start).to_degrees();
+    for s in run.samples.iter().filter(|s| s.t <= 5.0) {
+        assert!(
+            rise(s).to_radians().abs() < 1e-6,
+            "t = {}: θ moved {}° before the step",
+            s.t,
+            rise(s)
+        );
+    }
+    let at_15 = run.samples.iter().find(|s| s.t == 15.0).expect("t = 15 s");
+    assert!(rise(at_15) >= 1.5, "θ rose {}° by 15 s", rise(at_15));
+    let highest = run
+        .samples
+        .iter()
+        .map(rise)
+        .fold(f64::NEG_INFINITY, f64::max);
+    assert!(highest <= 2.1, "θ rose {highest}°, past its 2° command");
+    let mut held = scenario.clone();
+    held.controller = None;
+    let open = simulate_earth(&held, &Options::default()).expect("the run");
+    let drift = open
+        .samples
+        .iter()
+        .map(|s| (theta(s) - start).to_degrees().abs())
+        .fold(0.0, f64::max);
+    assert!(drift < 0.01, "θ drifts {drift}° with the elevator held");
+}

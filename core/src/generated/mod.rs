@@ -19,7 +19,7 @@
 //! | [`aircraft_rk4_step_jacobians`](mod@aircraft_rk4_step_jacobians) | 18989 | One RK4 step of the coefficient aircraft over h and its Jacobians with respect to the state and the controls. |
 //! | [`aircraft_rk4_step_vjp`](mod@aircraft_rk4_step_vjp) | 3198 | Reverse product of one RK4 step of the coefficient aircraft: (∂x_next/∂x)ᵀλ and (∂x_next/∂u)ᵀλ, by one reverse sweep. |
 //! | [`aircraft_trim_steady`](mod@aircraft_trim_steady) | 1116 | Steady-flight residual (u̇, v̇, ẇ, ṗ, q̇, ṙ) of a climbing, turning or pulling-up aircraft (Stevens & Lewis 3.6 constraints) and its Jacobian with respect to (α, β, δe, δa, δr, δT). |
-//! | [`aircraft_wgs84_trim`](mod@aircraft_wgs84_trim) | 1706 | Residual (dV/dt, dv_D/dt, q̇) of the coefficient-form aircraft in wings-level steady flight over WGS-84, its Jacobian with respect to (θ, throttle, elevator), and the state (derive/flightgen_derive/earth_trim.py). |
+//! | [`aircraft_wgs84_trim`](mod@aircraft_wgs84_trim) | 1733 | Residual (dV/dt, dv_D/dt, q̇) of the coefficient-form aircraft in wings-level steady flight over WGS-84, its Jacobian with respect to (θ, throttle, elevator), and the state (derive/flightgen_derive/earth_trim.py). |
 //! | [`aircraft_xdot`](mod@aircraft_xdot) | 295 | State derivative of the aircraft: aerodynamics, thrust and the rigid-body equations, exact alpha-dot. |
 //! | [`aircraft_xdot_jvp`](mod@aircraft_xdot_jvp) | 724 | Forward product of the coefficient aircraft's state derivative: ∂ẋ/∂x·dx + ∂ẋ/∂u·du, by one forward sweep, without forming the Jacobian. |
 //! | [`aircraft_xdot_vjp`](mod@aircraft_xdot_vjp) | 738 | Reverse product of the coefficient aircraft's state derivative: (∂ẋ/∂x)ᵀλ and (∂ẋ/∂u)ᵀλ, by one reverse sweep, without forming the Jacobian. |
@@ -35,15 +35,18 @@
 //! | [`earth_rotating_sphere_air_acceleration`](mod@earth_rotating_sphere_air_acceleration) | 306 | Free air acceleration a₀ over a rotating sphere, 1/R² gravitation: d/dt (u_a, v_a, w_a) = F/m + a₀ (derive/flightgen_derive/earth_vehicle.py). |
 //! | [`earth_rotating_sphere_fused`](mod@earth_rotating_sphere_fused) | 671 | State derivative and both Jacobians over a rotating sphere, 1/R² gravitation, in one pass. |
 //! | [`earth_rotating_sphere_outputs`](mod@earth_rotating_sphere_outputs) | 209 | Geodetic position, Euler angles and air data over a rotating sphere, 1/R² gravitation. |
+//! | [`earth_rotating_sphere_sensed`](mod@earth_rotating_sphere_sensed) | 229 | What a control law senses over a rotating sphere, 1/R² gravitation, beside the outputs (derive/flightgen_derive/sensed.py). |
 //! | [`earth_rotating_sphere_xdot`](mod@earth_rotating_sphere_xdot) | 186 | State derivative of the 6-DOF equations over a rotating sphere, 1/R² gravitation. |
 //! | [`earth_sphere_air_acceleration`](mod@earth_sphere_air_acceleration) | 290 | Free air acceleration a₀ over a non-rotating sphere, 1/R² gravitation: d/dt (u_a, v_a, w_a) = F/m + a₀ (derive/flightgen_derive/earth_vehicle.py). |
 //! | [`earth_sphere_fused`](mod@earth_sphere_fused) | 535 | State derivative and both Jacobians over a non-rotating sphere, 1/R² gravitation, in one pass. |
 //! | [`earth_sphere_outputs`](mod@earth_sphere_outputs) | 203 | Geodetic position, Euler angles and air data over a non-rotating sphere, 1/R² gravitation. |
+//! | [`earth_sphere_sensed`](mod@earth_sphere_sensed) | 219 | What a control law senses over a non-rotating sphere, 1/R² gravitation, beside the outputs (derive/flightgen_derive/sensed.py). |
 //! | [`earth_sphere_state_from_geodetic`](mod@earth_sphere_state_from_geodetic) | 86 | State of a geodetic initial condition over a sphere. |
 //! | [`earth_sphere_xdot`](mod@earth_sphere_xdot) | 170 | State derivative of the 6-DOF equations over a non-rotating sphere, 1/R² gravitation. |
-//! | [`earth_wgs84_air_acceleration`](mod@earth_wgs84_air_acceleration) | 431 | Free air acceleration a₀ over a rotating WGS-84 ellipsoid, J2 gravitation: d/dt (u_a, v_a, w_a) = F/m + a₀ (derive/flightgen_derive/earth_vehicle.py). |
+//! | [`earth_wgs84_air_acceleration`](mod@earth_wgs84_air_acceleration) | 458 | Free air acceleration a₀ over a rotating WGS-84 ellipsoid, J2 gravitation: d/dt (u_a, v_a, w_a) = F/m + a₀ (derive/flightgen_derive/earth_vehicle.py). |
 //! | [`earth_wgs84_fused`](mod@earth_wgs84_fused) | 743 | State derivative and both Jacobians over a rotating WGS-84 ellipsoid, J2 gravitation, in one pass. |
-//! | [`earth_wgs84_outputs`](mod@earth_wgs84_outputs) | 270 | Geodetic position, Euler angles and air data over a rotating WGS-84 ellipsoid, J2 gravitation. |
+//! | [`earth_wgs84_outputs`](mod@earth_wgs84_outputs) | 285 | Geodetic position, Euler angles and air data over a rotating WGS-84 ellipsoid, J2 gravitation. |
+//! | [`earth_wgs84_sensed`](mod@earth_wgs84_sensed) | 297 | What a control law senses over a rotating WGS-84 ellipsoid, J2 gravitation, beside the outputs (derive/flightgen_derive/sensed.py). |
 //! | [`earth_wgs84_state_from_geodetic`](mod@earth_wgs84_state_from_geodetic) | 94 | State of a geodetic initial condition over a WGS-84 ellipsoid. |
 //! | [`earth_wgs84_xdot`](mod@earth_wgs84_xdot) | 199 | State derivative of the 6-DOF equations over a rotating WGS-84 ellipsoid, J2 gravitation. |
 //! | [`f16_air_data`](mod@f16_air_data) | 55 | F-16 air data by the book's ADC (V, α, β, h, Mach, q̄), engine thrust and commanded power. |
@@ -54,10 +57,14 @@
 //! | [`f16_force_moment_jacobian`](mod@f16_force_moment_jacobian) | 821 | Jacobians of the Stevens & Lewis F-16's round-Earth force and moment and the rates of its own states with respect to the air data, s and the controls. |
 //! | [`f16_fused`](mod@f16_fused) | 1144 | F-16 state derivative and both Jacobians in one pass. |
 //! | [`f16_trim_steady`](mod@f16_trim_steady) | 1130 | Steady-flight residual (u̇, v̇, ẇ, ṗ, q̇, ṙ, power rate) of the F-16 climbing, turning or pulling up (Stevens & Lewis 3.6 constraints) and its Jacobian with respect to (α, β, controls, power). |
-//! | [`f16_wgs84_trim`](mod@f16_wgs84_trim) | 1652 | Residual (dV/dt, dv_D/dt, q̇, own states' rates) of the Stevens & Lewis F-16 in wings-level steady flight over WGS-84, its Jacobian with respect to (θ, throttle, elevator, own states), and the state (derive/flightgen_derive/earth_trim.py). |
+//! | [`f16_wgs84_trim`](mod@f16_wgs84_trim) | 1679 | Residual (dV/dt, dv_D/dt, q̇, own states' rates) of the Stevens & Lewis F-16 in wings-level steady flight over WGS-84, its Jacobian with respect to (θ, throttle, elevator, own states), and the state (derive/flightgen_derive/earth_trim.py). |
 //! | [`f16_xdot`](mod@f16_xdot) | 279 | State derivative of the Stevens & Lewis F-16 (subroutine F): tables, engine lag, rigid body. |
 //! | [`nesc_f16_aero`](mod@nesc_f16_aero) | 129 | DAVE-ML model NESC F-16 aerodynamics (the NESC F-16 of check cases 11-16): outputs in SI. |
 //! | [`nesc_f16_aero_jacobian`](mod@nesc_f16_aero_jacobian) | 360 | Jacobian of the DAVE-ML model NESC F-16 aerodynamics (the NESC F-16 of check cases 11-16). |
+//! | [`nesc_f16_autopilot_control`](mod@nesc_f16_autopilot_control) | 212 | DAVE-ML model NESC F-16 autopilot (the NESC F-16's autopilot and circling guidance, check cases 13-16): outputs in SI. |
+//! | [`nesc_f16_autopilot_control_jacobian`](mod@nesc_f16_autopilot_control_jacobian) | 351 | Jacobian of the DAVE-ML model NESC F-16 autopilot (the NESC F-16's autopilot and circling guidance, check cases 13-16). |
+//! | [`nesc_f16_autopilot_gnc`](mod@nesc_f16_autopilot_gnc) | 243 | DAVE-ML model NESC F-16 circling guidance (the NESC F-16's autopilot and circling guidance, check cases 13-16): outputs in SI. |
+//! | [`nesc_f16_autopilot_gnc_jacobian`](mod@nesc_f16_autopilot_gnc_jacobian) | 449 | Jacobian of the DAVE-ML model NESC F-16 circling guidance (the NESC F-16's autopilot and circling guidance, check cases 13-16). |
 //! | [`nesc_f16_dxdot_du`](mod@nesc_f16_dxdot_du) | 343 | Jacobian of the NESC F-16 state derivative with respect to the controls. |
 //! | [`nesc_f16_dxdot_dx`](mod@nesc_f16_dxdot_dx) | 1174 | Jacobian of the NESC F-16 state derivative with respect to the state. |
 //! | [`nesc_f16_earth_parameters`](mod@nesc_f16_earth_parameters) | 0 | The NESC F-16's mass and inertia for the round-Earth equations (earth_*_xdot's p). |
@@ -69,8 +76,10 @@
 //! | [`nesc_f16_prop`](mod@nesc_f16_prop) | 35 | DAVE-ML model NESC F-16 propulsion (the NESC F-16 of check cases 11-16): outputs in SI. |
 //! | [`nesc_f16_prop_jacobian`](mod@nesc_f16_prop_jacobian) | 54 | Jacobian of the DAVE-ML model NESC F-16 propulsion (the NESC F-16 of check cases 11-16). |
 //! | [`nesc_f16_trim_steady`](mod@nesc_f16_trim_steady) | 1227 | Steady-flight residual (u̇, v̇, ẇ, ṗ, q̇, ṙ) of the NESC F-16 climbing, turning or pulling up (Stevens & Lewis 3.6 constraints) and its Jacobian with respect to (α, β, throttle, elevator, aileron, rudder). |
-//! | [`nesc_f16_wgs84_trim`](mod@nesc_f16_wgs84_trim) | 1678 | Residual (dV/dt, dv_D/dt, q̇) of the NESC F-16 in wings-level steady flight over WGS-84, its Jacobian with respect to (θ, throttle, elevator), and the 13-state (derive/flightgen_derive/earth_trim.py). |
+//! | [`nesc_f16_wgs84_trim`](mod@nesc_f16_wgs84_trim) | 1705 | Residual (dV/dt, dv_D/dt, q̇) of the NESC F-16 in wings-level steady flight over WGS-84, its Jacobian with respect to (θ, throttle, elevator), and the 13-state (derive/flightgen_derive/earth_trim.py). |
 //! | [`nesc_f16_xdot`](mod@nesc_f16_xdot) | 338 | State derivative of the NESC F-16 (DAVE-ML aero, prop, inertia) on a flat Earth, US 1976 air. |
+//! | [`pitch_hold_law`](mod@pitch_hold_law) | 19 | DAVE-ML model Pitch-attitude hold (a pitch-attitude hold, the example of a control law of one's own): outputs in SI. |
+//! | [`pitch_hold_law_jacobian`](mod@pitch_hold_law_jacobian) | 21 | Jacobian of the DAVE-ML model Pitch-attitude hold (a pitch-attitude hold, the example of a control law of one's own). |
 //! | [`rigid_body_dxdot_du`](mod@rigid_body_dxdot_du) | 9 | Jacobian of the rigid-body state derivative with respect to force and moment (section 4.1). |
 //! | [`rigid_body_dxdot_dx`](mod@rigid_body_dxdot_dx) | 160 | Jacobian of the rigid-body state derivative with respect to the state (section 4.1). |
 //! | [`rigid_body_full_tensor_fused`](mod@rigid_body_full_tensor_fused) | 307 | Rigid-body state derivative and both Jacobians with a full inertia tensor, in one pass (section 4.1). |
@@ -95,7 +104,7 @@
 //! | [`trainer_prop`](mod@trainer_prop) | 4 | DAVE-ML model Trainer propulsion (a small four-seat trainer after the Navion (Nelson, Appendix B); rounded; a test fixture, not a validated model): outputs in SI. |
 //! | [`trainer_prop_jacobian`](mod@trainer_prop_jacobian) | 3 | Jacobian of the DAVE-ML model Trainer propulsion (a small four-seat trainer after the Navion (Nelson, Appendix B); rounded; a test fixture, not a validated model). |
 //! | [`trainer_trim_steady`](mod@trainer_trim_steady) | 749 | Steady-flight residual (u̇, v̇, ẇ, ṗ, q̇, ṙ) of the DAVE-ML aircraft trainer (derive/daveml/trainer/model.toml) climbing, turning or pulling up (Stevens & Lewis 3.6 constraints) and its Jacobian with respect to (α, β, the controls). |
-//! | [`trainer_wgs84_trim`](mod@trainer_wgs84_trim) | 1489 | Residual (dV/dt, dv_D/dt, q̇) of the DAVE-ML model trainer in wings-level steady flight over WGS-84, its Jacobian with respect to (θ, throttle, elevator), and the state (derive/flightgen_derive/earth_trim.py). |
+//! | [`trainer_wgs84_trim`](mod@trainer_wgs84_trim) | 1516 | Residual (dV/dt, dv_D/dt, q̇) of the DAVE-ML model trainer in wings-level steady flight over WGS-84, its Jacobian with respect to (θ, throttle, elevator), and the state (derive/flightgen_derive/earth_trim.py). |
 //! | [`trainer_xdot`](mod@trainer_xdot) | 217 | State derivative of the DAVE-ML aircraft trainer (derive/daveml/trainer/model.toml) on a flat Earth, US 1976 air. |
 
 pub mod aircraft_air_data;
@@ -126,15 +135,18 @@ pub mod cannonball_inertia;
 pub mod earth_rotating_sphere_air_acceleration;
 pub mod earth_rotating_sphere_fused;
 pub mod earth_rotating_sphere_outputs;
+pub mod earth_rotating_sphere_sensed;
 pub mod earth_rotating_sphere_xdot;
 pub mod earth_sphere_air_acceleration;
 pub mod earth_sphere_fused;
 pub mod earth_sphere_outputs;
+pub mod earth_sphere_sensed;
 pub mod earth_sphere_state_from_geodetic;
 pub mod earth_sphere_xdot;
 pub mod earth_wgs84_air_acceleration;
 pub mod earth_wgs84_fused;
 pub mod earth_wgs84_outputs;
+pub mod earth_wgs84_sensed;
 pub mod earth_wgs84_state_from_geodetic;
 pub mod earth_wgs84_xdot;
 pub mod f16_air_data;
@@ -149,6 +161,10 @@ pub mod f16_wgs84_trim;
 pub mod f16_xdot;
 pub mod nesc_f16_aero;
 pub mod nesc_f16_aero_jacobian;
+pub mod nesc_f16_autopilot_control;
+pub mod nesc_f16_autopilot_control_jacobian;
+pub mod nesc_f16_autopilot_gnc;
+pub mod nesc_f16_autopilot_gnc_jacobian;
 pub mod nesc_f16_dxdot_du;
 pub mod nesc_f16_dxdot_dx;
 pub mod nesc_f16_earth_parameters;
@@ -162,6 +178,8 @@ pub mod nesc_f16_prop_jacobian;
 pub mod nesc_f16_trim_steady;
 pub mod nesc_f16_wgs84_trim;
 pub mod nesc_f16_xdot;
+pub mod pitch_hold_law;
+pub mod pitch_hold_law_jacobian;
 pub mod rigid_body_dxdot_du;
 pub mod rigid_body_dxdot_dx;
 pub mod rigid_body_full_tensor_fused;
@@ -217,15 +235,18 @@ pub use cannonball_inertia::cannonball_inertia;
 pub use earth_rotating_sphere_air_acceleration::earth_rotating_sphere_air_acceleration;
 pub use earth_rotating_sphere_fused::earth_rotating_sphere_fused;
 pub use earth_rotating_sphere_outputs::earth_rotating_sphere_outputs;
+pub use earth_rotating_sphere_sensed::earth_rotating_sphere_sensed;
 pub use earth_rotating_sphere_xdot::earth_rotating_sphere_xdot;
 pub use earth_sphere_air_acceleration::earth_sphere_air_acceleration;
 pub use earth_sphere_fused::earth_sphere_fused;
 pub use earth_sphere_outputs::earth_sphere_outputs;
+pub use earth_sphere_sensed::earth_sphere_sensed;
 pub use earth_sphere_state_from_geodetic::earth_sphere_state_from_geodetic;
 pub use earth_sphere_xdot::earth_sphere_xdot;
 pub use earth_wgs84_air_acceleration::earth_wgs84_air_acceleration;
 pub use earth_wgs84_fused::earth_wgs84_fused;
 pub use earth_wgs84_outputs::earth_wgs84_outputs;
+pub use earth_wgs84_sensed::earth_wgs84_sensed;
 pub use earth_wgs84_state_from_geodetic::earth_wgs84_state_from_geodetic;
 pub use earth_wgs84_xdot::earth_wgs84_xdot;
 pub use f16_air_data::f16_air_data;
@@ -240,6 +261,10 @@ pub use f16_wgs84_trim::f16_wgs84_trim;
 pub use f16_xdot::f16_xdot;
 pub use nesc_f16_aero::nesc_f16_aero;
 pub use nesc_f16_aero_jacobian::nesc_f16_aero_jacobian;
+pub use nesc_f16_autopilot_control::nesc_f16_autopilot_control;
+pub use nesc_f16_autopilot_control_jacobian::nesc_f16_autopilot_control_jacobian;
+pub use nesc_f16_autopilot_gnc::nesc_f16_autopilot_gnc;
+pub use nesc_f16_autopilot_gnc_jacobian::nesc_f16_autopilot_gnc_jacobian;
 pub use nesc_f16_dxdot_du::nesc_f16_dxdot_du;
 pub use nesc_f16_dxdot_dx::nesc_f16_dxdot_dx;
 pub use nesc_f16_earth_parameters::nesc_f16_earth_parameters;
@@ -253,6 +278,8 @@ pub use nesc_f16_prop_jacobian::nesc_f16_prop_jacobian;
 pub use nesc_f16_trim_steady::nesc_f16_trim_steady;
 pub use nesc_f16_wgs84_trim::nesc_f16_wgs84_trim;
 pub use nesc_f16_xdot::nesc_f16_xdot;
+pub use pitch_hold_law::pitch_hold_law;
+pub use pitch_hold_law_jacobian::pitch_hold_law_jacobian;
 pub use rigid_body_dxdot_du::rigid_body_dxdot_du;
 pub use rigid_body_dxdot_dx::rigid_body_dxdot_dx;
 pub use rigid_body_full_tensor_fused::rigid_body_full_tensor_fused;
@@ -344,7 +371,7 @@ pub struct KernelInfo {
     pub outputs: &'static [ArgumentInfo],
 }
 
-/// Every generated kernel (90), sorted by name: the registry that tests and tools
+/// Every generated kernel (99), sorted by name: the registry that tests and tools
 /// iterate instead of keeping lists of their own. Each argument's pattern and labels
 /// are its module's constants. [`for_each_kernel!`](crate::for_each_kernel) lists the
 /// same kernels in the same order, for code that calls them.
@@ -555,6 +582,12 @@ pub const KERNELS: &[KernelInfo] = &[
     ], outputs: &[
         argument("y", 24, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
+    { use earth_rotating_sphere_sensed as k; KernelInfo { name: "earth_rotating_sphere_sensed", inputs: &[
+        argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("w", 3, 1, &k::W_COLIND, &k::W_ROW, &k::W_ROW_LABELS, &k::W_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("s", 8, 1, &k::S_COLIND, &k::S_ROW, &k::S_ROW_LABELS, &k::S_ROW_UNITS, &[]),
+    ] } },
     { use earth_rotating_sphere_xdot as k; KernelInfo { name: "earth_rotating_sphere_xdot", inputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 6, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
@@ -582,6 +615,12 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("w", 3, 1, &k::W_COLIND, &k::W_ROW, &k::W_ROW_LABELS, &k::W_ROW_UNITS, &[]),
     ], outputs: &[
         argument("y", 24, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
+    ] } },
+    { use earth_sphere_sensed as k; KernelInfo { name: "earth_sphere_sensed", inputs: &[
+        argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("w", 3, 1, &k::W_COLIND, &k::W_ROW, &k::W_ROW_LABELS, &k::W_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("s", 8, 1, &k::S_COLIND, &k::S_ROW, &k::S_ROW_LABELS, &k::S_ROW_UNITS, &[]),
     ] } },
     { use earth_sphere_state_from_geodetic as k; KernelInfo { name: "earth_sphere_state_from_geodetic", inputs: &[
         argument("g", 12, 1, &k::G_COLIND, &k::G_ROW, &k::G_ROW_LABELS, &k::G_ROW_UNITS, &[]),
@@ -615,6 +654,12 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("w", 3, 1, &k::W_COLIND, &k::W_ROW, &k::W_ROW_LABELS, &k::W_ROW_UNITS, &[]),
     ], outputs: &[
         argument("y", 24, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
+    ] } },
+    { use earth_wgs84_sensed as k; KernelInfo { name: "earth_wgs84_sensed", inputs: &[
+        argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("w", 3, 1, &k::W_COLIND, &k::W_ROW, &k::W_ROW_LABELS, &k::W_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("s", 8, 1, &k::S_COLIND, &k::S_ROW, &k::S_ROW_LABELS, &k::S_ROW_UNITS, &[]),
     ] } },
     { use earth_wgs84_state_from_geodetic as k; KernelInfo { name: "earth_wgs84_state_from_geodetic", inputs: &[
         argument("g", 12, 1, &k::G_COLIND, &k::G_ROW, &k::G_ROW_LABELS, &k::G_ROW_UNITS, &[]),
@@ -716,6 +761,26 @@ pub const KERNELS: &[KernelInfo] = &[
     ], outputs: &[
         argument("dy_dx", 9, 9, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
     ] } },
+    { use nesc_f16_autopilot_control as k; KernelInfo { name: "nesc_f16_autopilot_control", inputs: &[
+        argument("x", 22, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("y", 4, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
+    ] } },
+    { use nesc_f16_autopilot_control_jacobian as k; KernelInfo { name: "nesc_f16_autopilot_control_jacobian", inputs: &[
+        argument("x", 22, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("dy_dx", 4, 22, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
+    ] } },
+    { use nesc_f16_autopilot_gnc as k; KernelInfo { name: "nesc_f16_autopilot_gnc", inputs: &[
+        argument("x", 23, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("y", 4, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
+    ] } },
+    { use nesc_f16_autopilot_gnc_jacobian as k; KernelInfo { name: "nesc_f16_autopilot_gnc_jacobian", inputs: &[
+        argument("x", 23, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("dy_dx", 4, 23, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
+    ] } },
     { use nesc_f16_dxdot_du as k; KernelInfo { name: "nesc_f16_dxdot_du", inputs: &[
         argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
@@ -803,6 +868,16 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("p", 3, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("xdot", 12, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
+    ] } },
+    { use pitch_hold_law as k; KernelInfo { name: "pitch_hold_law", inputs: &[
+        argument("x", 4, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("y", 1, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
+    ] } },
+    { use pitch_hold_law_jacobian as k; KernelInfo { name: "pitch_hold_law_jacobian", inputs: &[
+        argument("x", 4, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("dy_dx", 1, 4, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
     ] } },
     { use rigid_body_dxdot_du as k; KernelInfo { name: "rigid_body_dxdot_du", inputs: &[
         argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
@@ -1009,15 +1084,18 @@ macro_rules! for_each_kernel {
             earth_rotating_sphere_air_acceleration, earth_rotating_sphere_air_acceleration_batch, earth_rotating_sphere_air_acceleration_batch_portable, (x, w), (a);
             earth_rotating_sphere_fused, earth_rotating_sphere_fused_batch, earth_rotating_sphere_fused_batch_portable, (x, u, p), (xdot, dxdot_dx, dxdot_du);
             earth_rotating_sphere_outputs, earth_rotating_sphere_outputs_batch, earth_rotating_sphere_outputs_batch_portable, (x, w), (y);
+            earth_rotating_sphere_sensed, earth_rotating_sphere_sensed_batch, earth_rotating_sphere_sensed_batch_portable, (x, w), (s);
             earth_rotating_sphere_xdot, earth_rotating_sphere_xdot_batch, earth_rotating_sphere_xdot_batch_portable, (x, u, p), (xdot);
             earth_sphere_air_acceleration, earth_sphere_air_acceleration_batch, earth_sphere_air_acceleration_batch_portable, (x, w), (a);
             earth_sphere_fused, earth_sphere_fused_batch, earth_sphere_fused_batch_portable, (x, u, p), (xdot, dxdot_dx, dxdot_du);
             earth_sphere_outputs, earth_sphere_outputs_batch, earth_sphere_outputs_batch_portable, (x, w), (y);
+            earth_sphere_sensed, earth_sphere_sensed_batch, earth_sphere_sensed_batch_portable, (x, w), (s);
             earth_sphere_state_from_geodetic, earth_sphere_state_from_geodetic_batch, earth_sphere_state_from_geodetic_batch_portable, (g), (x);
             earth_sphere_xdot, earth_sphere_xdot_batch, earth_sphere_xdot_batch_portable, (x, u, p), (xdot);
             earth_wgs84_air_acceleration, earth_wgs84_air_acceleration_batch, earth_wgs84_air_acceleration_batch_portable, (x, w), (a);
             earth_wgs84_fused, earth_wgs84_fused_batch, earth_wgs84_fused_batch_portable, (x, u, p), (xdot, dxdot_dx, dxdot_du);
             earth_wgs84_outputs, earth_wgs84_outputs_batch, earth_wgs84_outputs_batch_portable, (x, w), (y);
+            earth_wgs84_sensed, earth_wgs84_sensed_batch, earth_wgs84_sensed_batch_portable, (x, w), (s);
             earth_wgs84_state_from_geodetic, earth_wgs84_state_from_geodetic_batch, earth_wgs84_state_from_geodetic_batch_portable, (g), (x);
             earth_wgs84_xdot, earth_wgs84_xdot_batch, earth_wgs84_xdot_batch_portable, (x, u, p), (xdot);
             f16_air_data, f16_air_data_batch, f16_air_data_batch_portable, (x, u, p), (y);
@@ -1032,6 +1110,10 @@ macro_rules! for_each_kernel {
             f16_xdot, f16_xdot_batch, f16_xdot_batch_portable, (x, u, p), (xdot);
             nesc_f16_aero, nesc_f16_aero_batch, nesc_f16_aero_batch_portable, (x), (y);
             nesc_f16_aero_jacobian, nesc_f16_aero_jacobian_batch, nesc_f16_aero_jacobian_batch_portable, (x), (dy_dx);
+            nesc_f16_autopilot_control, nesc_f16_autopilot_control_batch, nesc_f16_autopilot_control_batch_portable, (x), (y);
+            nesc_f16_autopilot_control_jacobian, nesc_f16_autopilot_control_jacobian_batch, nesc_f16_autopilot_control_jacobian_batch_portable, (x), (dy_dx);
+            nesc_f16_autopilot_gnc, nesc_f16_autopilot_gnc_batch, nesc_f16_autopilot_gnc_batch_portable, (x), (y);
+            nesc_f16_autopilot_gnc_jacobian, nesc_f16_autopilot_gnc_jacobian_batch, nesc_f16_autopilot_gnc_jacobian_batch_portable, (x), (dy_dx);
             nesc_f16_dxdot_du, nesc_f16_dxdot_du_batch, nesc_f16_dxdot_du_batch_portable, (x, u, p), (dxdot_du);
             nesc_f16_dxdot_dx, nesc_f16_dxdot_dx_batch, nesc_f16_dxdot_dx_batch_portable, (x, u, p), (dxdot_dx);
             nesc_f16_earth_parameters, nesc_f16_earth_parameters_batch, nesc_f16_earth_parameters_batch_portable, (p), (p_earth);
@@ -1045,6 +1127,8 @@ macro_rules! for_each_kernel {
             nesc_f16_trim_steady, nesc_f16_trim_steady_batch, nesc_f16_trim_steady_batch_portable, (z, c, p), (r, dr_dz, x_trim);
             nesc_f16_wgs84_trim, nesc_f16_wgs84_trim_batch, nesc_f16_wgs84_trim_batch_portable, (z, c, p), (r, dr_dz, x_trim);
             nesc_f16_xdot, nesc_f16_xdot_batch, nesc_f16_xdot_batch_portable, (x, u, p), (xdot);
+            pitch_hold_law, pitch_hold_law_batch, pitch_hold_law_batch_portable, (x), (y);
+            pitch_hold_law_jacobian, pitch_hold_law_jacobian_batch, pitch_hold_law_jacobian_batch_portable, (x), (dy_dx);
             rigid_body_dxdot_du, rigid_body_dxdot_du_batch, rigid_body_dxdot_du_batch_portable, (x, u, p), (dxdot_du);
             rigid_body_dxdot_dx, rigid_body_dxdot_dx_batch, rigid_body_dxdot_dx_batch_portable, (x, u, p), (dxdot_dx);
             rigid_body_full_tensor_fused, rigid_body_full_tensor_fused_batch, rigid_body_full_tensor_fused_batch_portable, (x, u, p), (xdot, dxdot_dx, dxdot_du);

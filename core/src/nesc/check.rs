@@ -1,6 +1,7 @@
 //! A trajectory against the range the NESC simulators span.
 
 use super::columns::ANGLE_COLUMNS;
+use super::kin::kin_value;
 use super::margins::{margin, margin_of, AirEffect, Margin};
 use super::table::Table;
 
@@ -84,27 +85,70 @@ pub fn start_spread(candidate: &Table, references: &[Table], name: &str) -> f64 
     let Some(t0) = candidate.times().next() else {
         return 0.0;
     };
-    let own = |column: &str| {
-        let row = candidate.row_at(t0)?;
-        Some(row[candidate.column(column)?])
+    let Some(value) = candidate
+        .row_at(t0)
+        .and_then(|row| Some(row[candidate.column(name)?]))
+    else {
+        return 0.0;
+    };
+    let alike: Vec<&Table> = references
+        .iter()
+        .filter(|r| starts_alike(candidate, r))
+        .collect();
+    spread(&published_at(alike, name, t0, value))
+}
+
+/// Whether `reference` starts as `candidate` does: the same bank angle at
+/// the first time within its margin, or no bank angle published.
+fn starts_alike(candidate: &Table, reference: &Table) -> bool {
+    let Some(t0) = candidate.times().next() else {
+        return true;
     };
     let bank_margin = match margin_of(START_ATTITUDE) {
         Some(Margin::Absolute(fixed, _)) => fixed,
         _ => 0.0,
     };
-    let starts_alike = |table: &&Table| match (own(START_ATTITUDE), table.column(START_ATTITUDE)) {
-        (Some(bank), Some(i)) => table
+    let own = candidate
+        .row_at(t0)
+        .and_then(|row| Some(row[candidate.column(START_ATTITUDE)?]));
+    match (own, reference.column(START_ATTITUDE)) {
+        (Some(bank), Some(i)) => reference
             .row_at(t0)
             .is_some_and(|row| (row[i] - bank).abs() <= bank_margin),
         _ => true,
-    };
-    let Some(value) = own(name) else {
-        return 0.0;
-    };
-    let published = published_at(references.iter().filter(starts_alike), name, t0, value);
-    let low = published.iter().copied().fold(f64::INFINITY, f64::min);
-    let high = published.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    if published.is_empty() {
+    }
+}
+
+/// How the candidate was flown, which sets what its margins include.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Flight {
+    /// From its start with given or held controls (cases 1–12).
+    OpenLoop,
+    /// With a control law in the loop (cases 13.1–13.4, 15, 16). The cases
+    /// leave to each simulator how its law is sampled and when a command's
+    /// step takes effect, and the law's limits (±5° of pitch command, ±30°
+    /// of bank command, the stick's ±1) turn those timings into differences
+    /// of the motion as large as the simulators' own: every margin is
+    /// widened, at each time, by the references' spread there
+    /// ([`flown_spread`]).
+    ClosedLoop,
+}
+
+/// How far apart, at time `t`, the references are in column `name`: the
+/// simulators' own spread in flight, the NESC report's measure of agreement.
+/// A reference without the column counts by its [`kin_value`].
+pub fn flown_spread(references: &[Table], name: &str, t: f64, value: f64) -> f64 {
+    let (direct, kin): (Vec<&Table>, Vec<&Table>) =
+        references.iter().partition(|r| r.column(name).is_some());
+    let mut values = published_at(direct, name, t, value);
+    values.extend(kin.into_iter().filter_map(|r| kin_value(r, name, t)));
+    spread(&values)
+}
+
+fn spread(values: &[f64]) -> f64 {
+    let low = values.iter().copied().fold(f64::INFINITY, f64::min);
+    let high = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    if values.is_empty() {
         0.0
     } else {
         high - low
@@ -114,11 +158,13 @@ pub fn start_spread(candidate: &Table, references: &[Table], name: &str) -> f64 
 /// Every column of `candidate` that has a margin, at every time at which at
 /// least one reference has a row, against the references' range there;
 /// `air(t)` is the air effect accumulated by time t. An absolute margin is
-/// widened by the column's [`start_spread`].
+/// widened by the column's [`start_spread`]; every margin of a
+/// [`Flight::ClosedLoop`] candidate by the [`flown_spread`] at that time.
 pub fn check(
     candidate: &Table,
     references: &[Table],
     air: impl Fn(f64) -> AirEffect,
+    flight: Flight,
 ) -> Vec<ColumnCheck> {
     let mut results: Vec<ColumnCheck> = candidate
         .names
@@ -153,6 +199,9 @@ pub fn check(
             };
             if let Some(Margin::Absolute(..)) = margin_of(&result.name) {
                 margin += spread;
+            }
+            if flight == Flight::ClosedLoop {
+                margin += flown_spread(references, &result.name, t, value);
             }
             let low = published.iter().copied().fold(f64::INFINITY, f64::min);
             let high = published.iter().copied().fold(f64::NEG_INFINITY, f64::max);

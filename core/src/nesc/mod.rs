@@ -5,12 +5,14 @@
 
 mod check;
 mod columns;
+mod kin;
 mod margins;
 mod table;
 pub mod units;
 
-pub use check::{check, start_spread, ColumnCheck, Worst};
+pub use check::{check, flown_spread, start_spread, ColumnCheck, Flight, Worst};
 pub use columns::{row, ANGLE_COLUMNS, COLUMNS};
+pub use kin::kin_value;
 pub use margins::{margin, margin_of, AirEffect, Effect, Margin, AIR_DATA_RELATIVE, MARGINS};
 pub use table::{Table, TIME_MATCH_S};
 
@@ -40,10 +42,22 @@ pub fn air_effect_at(along: &[(f64, AirEffect)], t: f64) -> AirEffect {
     along[k.saturating_sub(1)].1
 }
 
+/// How `run` was flown: with a control law in the loop or not.
+pub fn flight_of(run: &EarthSimulation) -> Flight {
+    if run.controlled {
+        Flight::ClosedLoop
+    } else {
+        Flight::OpenLoop
+    }
+}
+
 /// A run checked against the reference tables.
 pub fn check_run(run: &EarthSimulation, references: &[Table]) -> Vec<ColumnCheck> {
     let along = AirEffect::along(run);
-    check(&table_of(run, "run"), references, |t| {
-        air_effect_at(&along, t)
-    })
+    check(
+        &table_of(run, "run"),
+        references,
+        |t| air_effect_at(&along, t),
+        flight_of(run),
+    )
 }

@@ -386,6 +386,14 @@ fn segment_ends<R: Registry>(scenario: &Scenario<R>) -> (Vec<f64>, Vec<bool>) {
             }
         }
     }
+    if let Some(controller) = &scenario.controller {
+        ends.extend(
+            controller
+                .switch_times(scenario.duration)
+                .into_iter()
+                .map(|t| (t, false)),
+        );
+    }
     ends.sort_by(|a, b| a.0.total_cmp(&b.0));
     // A switch within rounding of an output time merges into it.
     let mut merged: Vec<(f64, bool)> = Vec::with_capacity(ends.len());
@@ -720,7 +728,7 @@ fn hold_within_travel<const U: usize>(
 }
 
 /// The scenario cannot run as asked: the field at fault, what is wrong, the fix.
-fn refusal<R: Registry>(
+pub(crate) fn refusal<R: Registry>(
     scenario: &Scenario<R>,
     field: &str,
     problem: &str,
@@ -797,6 +805,14 @@ pub fn simulate<R: Registry>(
                 earth.name()
             ),
             "call flightgen::simulate::simulate_earth (the command line does so itself)",
+        ));
+    }
+    if scenario.controller.is_some() {
+        return Err(refusal(
+            scenario,
+            "controller",
+            "a control law flies an aircraft file over a round Earth only",
+            "fly it over a round Earth (drop --earth flat), or drop [controller]",
         ));
     }
     match &scenario.vehicle {

@@ -99,6 +99,9 @@ pub struct Scenario<R: Registry = AnyVehicle> {
     /// Control (aircraft) or force/moment (rigid body) inputs, added on top of
     /// the trim controls (trim start) or on zero (explicit start).
     pub inputs: Vec<InputSignal>,
+    /// A control law in the loop (`[controller]`), setting some of the
+    /// vehicle's controls.
+    pub controller: Option<crate::control::Controller>,
     /// Length of the run, s.
     pub duration: f64,
     /// Time between output samples, s; `duration` is a whole number of them.
@@ -181,6 +184,8 @@ struct ScenarioFile {
     integrator: IntegratorSection,
     #[serde(default)]
     input: Vec<InputSection>,
+    #[serde(default)]
+    controller: Option<crate::control::ControllerSection>,
     /// Read by `flightgen montecarlo` only (`super::montecarlo::dispersions`);
     /// a plain simulation flies the nominal scenario.
     #[serde(default)]
@@ -421,6 +426,20 @@ fn build<R: Registry>(
         .enumerate()
         .map(|(index, input)| input_signal(file, index, input, channels, raw.duration))
         .collect::<Result<_, _>>()?;
+    let controller = raw
+        .controller
+        .as_ref()
+        .map(|section| {
+            controller_of(
+                section,
+                &vehicle,
+                &environment,
+                channels,
+                raw.duration,
+                file,
+            )
+        })
+        .transpose()?;
     let (rk4, dopri5) = integrators(&raw.integrator, raw.output_interval, file)?;
     let scenario = Scenario {
         file: file.label.to_owned(),
@@ -430,6 +449,7 @@ fn build<R: Registry>(
         vehicle,
         initial,
         inputs,
+        controller,
         duration: raw.duration,
         output_interval: raw.output_interval,
         method: raw.integrator.method,
@@ -438,6 +458,27 @@ fn build<R: Registry>(
     };
     earth::check(&scenario, file)?;
     Ok(scenario)
+}
+
+/// `[controller]`: a model file's vehicle over a round Earth (the runs that
+/// trim in the run and fly its controls, earth/vehicle_run.rs).
+fn controller_of<R: Registry>(
+    section: &crate::control::ControllerSection,
+    vehicle: &Vehicle<R>,
+    environment: &earth::Environment,
+    controls: &[&str],
+    duration: f64,
+    file: &TomlFile<'_>,
+) -> Result<crate::control::Controller, FileError> {
+    if !matches!(vehicle, Vehicle::Model { .. }) || !environment.earth.is_round() {
+        return Err(file.field_error(
+            "controller",
+            Reason::InvalidValue,
+            "a control law flies an aircraft file (`[vehicle] aircraft = …`) over a round Earth only",
+            "fly the aircraft file over a round Earth (`[environment] earth = \"wgs84\"`), or drop [controller]",
+        ));
+    }
+    crate::control::controller(section, controls, duration, file)
 }
 
 /// `duration` and `output_interval`: positive, a whole number of intervals,

@@ -84,6 +84,8 @@ def manifest_text(manifest: Manifest, items: Sequence[Imported]) -> str:
         lines += ["", "[[files]]", f"file = {_toml(entry.path.name)}"]
         if entry.outputs:
             lines.append("outputs = [" + ", ".join(_toml(o) for o in entry.outputs) + "]")
+        if entry.law:
+            lines.append("law = true")
     if manifest.vehicle is not None:
         v = manifest.vehicle
         lines += ["", "# Composed into the kernel " + f"{manifest.name}_force_moment (docs/daveml.md, \"Flying a model\").",

@@ -6,6 +6,7 @@
     [[files]]
     file = "aero.dml"                 # beside model.toml
     outputs = ["cx", "cy"]            # optional: varIDs or names; default the <isOutput/> ones
+    law = true                        # optional: a control law a scenario's [controller] flies
     [vehicle]                         # optional: compose a 6-DOF force and moment (daveml_vehicle.py)
     aero = "aero.dml"                 # the coefficients
     inertia = "inertia.dml"           # the mass properties (a file without inputs)
@@ -41,6 +42,7 @@ NAME_PATTERN = re.compile(r"[a-z][a-z0-9_]*\Z")
 class ModelFile:
     path: Path
     outputs: tuple[str, ...]
+    law: bool = False
 
 
 @dataclass(frozen=True)
@@ -103,12 +105,15 @@ def parse_manifest(path: Path) -> Manifest:
         raise fail(f"name {data['name']!r} must be a lower-case identifier (kernel names start with it)")
     files = []
     for k, entry in enumerate(data.get("files", [])):
-        if not isinstance(entry, dict) or not isinstance(entry.get("file"), str) or set(entry) - {"file", "outputs"}:
-            raise fail(f"files[{k}] must be a table with 'file' (a string) and optionally 'outputs'")
+        if not isinstance(entry, dict) or not isinstance(entry.get("file"), str) or \
+                set(entry) - {"file", "outputs", "law"}:
+            raise fail(f"files[{k}] must be a table with 'file' (a string) and optionally 'outputs' and 'law'")
         outputs = entry.get("outputs", [])
         if not isinstance(outputs, list) or not all(isinstance(o, str) for o in outputs):
             raise fail(f"files[{k}].outputs must be a list of strings")
-        files.append(ModelFile(path.parent / entry["file"], tuple(outputs)))
+        if not isinstance(entry.get("law", False), bool):
+            raise fail(f"files[{k}].law must be true or false")
+        files.append(ModelFile(path.parent / entry["file"], tuple(outputs), entry.get("law", False)))
     if not files:
         raise fail("lists no [[files]]")
     vehicle = _vehicle(data["vehicle"], path, files, fail) if "vehicle" in data else None
@@ -151,6 +156,11 @@ def read(manifest: Manifest) -> list[Imported]:
             si_unit(variable)
         imported.append(Imported(name, model, outputs, entry.path.name))
     return imported
+
+
+def laws(directory: Path = MODEL_DIRECTORY) -> list[str]:
+    """The kernels of the files flagged `law = true`, in manifest order."""
+    return [kernel_name(m.name, f.path) for m in manifests(directory) for f in m.files if f.law]
 
 
 def manifests(directory: Path = MODEL_DIRECTORY) -> list[Manifest]:

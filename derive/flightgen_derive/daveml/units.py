@@ -33,6 +33,7 @@ class Unit:
 UNITS: dict[str, Unit] = {
     "nd": Unit("–", 1.0),
     "pct": Unit("%", 1.0),
+    "frac": Unit("–", 1.0),
     "s": Unit("s", 1.0),
     "m": Unit("m", 1.0),
     "m2": Unit("m²", 1.0),
@@ -53,6 +54,7 @@ UNITS: dict[str, Unit] = {
     "ft_s": Unit("m/s", FOOT_M),
     "ft_s2": Unit("m/s²", FOOT_M),
     "kt": Unit("m/s", 1852.0 / 3600.0),
+    "nmi_h": Unit("m/s", 1852.0 / 3600.0),
     "lbf": Unit("N", POUND_FORCE_N),
     "lb": Unit("N", POUND_FORCE_N),        # S-119 files use lb for thrust (a force)
     "ftlbf": Unit("N·m", POUND_FORCE_N * FOOT_M),

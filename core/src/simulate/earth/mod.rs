@@ -98,6 +98,8 @@ pub struct EarthSimulation {
     /// A model file's wings-level trim and its own states (`vehicle.aircraft`
     /// runs only).
     pub vehicle_trim: Option<VehicleTrim>,
+    /// Whether a control law (`[controller]`) flew the vehicle.
+    pub controlled: bool,
 }
 
 /// The wings-level trim a model file's round-Earth run started from, and its

@@ -8,6 +8,7 @@ use crate::generated::{
     earth_sphere_state_from_geodetic, earth_sphere_xdot, earth_wgs84_air_acceleration,
     earth_wgs84_outputs, earth_wgs84_state_from_geodetic, earth_wgs84_xdot,
 };
+use crate::generated::{earth_rotating_sphere_sensed, earth_sphere_sensed, earth_wgs84_sensed};
 
 /// `environment.earth`: the planet under the vehicle (docs/conventions.md,
 /// "Round Earths").
@@ -41,6 +42,8 @@ pub(crate) struct Kernels {
     /// The free air acceleration a₀ in a steady wind (docs/conventions.md,
     /// "Round-Earth vehicles").
     pub air_acceleration: fn(&EarthState, &[f64; 3], &mut [f64; 3]),
+    /// What a control law senses beside the outputs (crate::control).
+    pub sensed: fn(&EarthState, &[f64; 3], &mut [f64; earth_wgs84_sensed::S_NNZ]),
 }
 
 impl Earth {
@@ -68,6 +71,7 @@ impl Earth {
                 outputs: earth_sphere_outputs,
                 state_from_geodetic: earth_sphere_state_from_geodetic,
                 air_acceleration: earth_sphere_air_acceleration,
+                sensed: earth_sphere_sensed,
             }),
             Earth::RotatingSphere => Some(Kernels {
                 xdot: earth_rotating_sphere_xdot,
@@ -76,12 +80,14 @@ impl Earth {
                 // depend on the rotation.
                 state_from_geodetic: earth_sphere_state_from_geodetic,
                 air_acceleration: earth_rotating_sphere_air_acceleration,
+                sensed: earth_rotating_sphere_sensed,
             }),
             Earth::Wgs84 => Some(Kernels {
                 xdot: earth_wgs84_xdot,
                 outputs: earth_wgs84_outputs,
                 state_from_geodetic: earth_wgs84_state_from_geodetic,
                 air_acceleration: earth_wgs84_air_acceleration,
+                sensed: earth_wgs84_sensed,
             }),
         }
     }

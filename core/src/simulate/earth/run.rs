@@ -72,6 +72,7 @@ pub fn simulate_earth<R: Registry>(
         mass_properties: parameters,
         aerodynamics,
         vehicle_trim: None,
+        controlled: false,
     })
 }
 

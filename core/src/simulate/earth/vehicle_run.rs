@@ -14,7 +14,9 @@ use super::model::{earth_output as y, EarthState, Kernels};
 use super::run::{outputs_in_wind, stopped};
 use super::trim::{solve_wings_level, WingsLevelNewton, WingsLevelRequest, WingsLevelTrimError};
 use super::vehicle::Aerodynamics;
+use super::wind::Wind;
 use super::{Earth, EarthSample, EarthSimulation, Refusal, VehicleTrim};
+use crate::control::{Controller, Scratch, Senses};
 use crate::simulate::integrate::Stepper;
 use crate::simulate::{segment_ends, InitialState, Integrator, Scenario, SimulationError, Vehicle};
 use crate::vehicle::{RoundEarthVehicle, RoundEarthVisitor};
@@ -76,7 +78,8 @@ fn newton<V: RoundEarthVehicle<NS, NU, NZ>, const NS: usize, const NU: usize, co
     }
 }
 
-/// Trims `vehicle` wings level at `request` over WGS-84 and flies it.
+/// Trims `vehicle` wings level at `request` over WGS-84 and flies it, its
+/// controls held at the trim or set by the scenario's controller.
 fn fly<
     V: RoundEarthVehicle<NS, NU, NZ>,
     const NS: usize,
@@ -99,44 +102,35 @@ where
     let trim = solve_wings_level(&newton(vehicle), |z| vehicle.wings_level(z, &c))
         .map_err(SimulationError::WingsLevelTrim)?;
     let controls = vehicle.trim_controls(&trim.z);
-    let p_earth = vehicle.earth_parameters();
-    let (kernels, wind) = (run.kernels, run.scenario.environment.wind);
-    let earth_part = |x: &[f64; NS]| -> EarthState { core::array::from_fn(|i| x[i]) };
-    let mut rhs = |x: &[f64; NS], xdot: &mut [f64; NS]| {
-        let x13 = earth_part(x);
-        let outputs = outputs_in_wind(&kernels, &wind, &x13);
-        let mut a0 = [0.0; 3];
-        (kernels.air_acceleration)(&x13, &wind.at(outputs[y::H]), &mut a0);
-        let fm = vehicle.force_moment(&AIR.map(|i| outputs[i]), &a0, x, &controls, xdot);
-        let mut earth_rate = [0.0; 13];
-        (kernels.xdot)(&x13, &fm, &p_earth, &mut earth_rate);
-        xdot[..13].copy_from_slice(&earth_rate);
+    let air = Air {
+        kernels: run.kernels,
+        wind: run.scenario.environment.wind,
     };
-    let mut accept = |x: &[f64; NS]| x.iter().all(|v| v.is_finite());
-    let (ends, _) = segment_ends(run.scenario);
-    let mut stepper = Stepper::new(run.integrator);
-    let mut x = trim.state;
-    let mut samples = Vec::with_capacity(ends.len());
-    let mut own = Vec::with_capacity(ends.len());
-    let mut sample = |t: f64, x: &[f64; NS]| {
-        let state = earth_part(x);
-        let outputs = outputs_in_wind(&kernels, &wind, &state);
-        samples.push(EarthSample { t, state, outputs });
-        own.push(x[13..].to_vec());
+    let balanced = match &run.scenario.controller {
+        Some(law) => {
+            let start = air.senses(&earth_part(&trim.state));
+            let balanced = law.balanced(&start, &controls).map_err(|problem| {
+                crate::simulate::refusal(
+                    run.scenario,
+                    "controller.inputs",
+                    &format!("the law cannot hold the trim it starts from: {problem}"),
+                    "balance each trim input of the law against a control it sets, or wire it to a value",
+                )
+            })?;
+            Some((balanced, start))
+        }
+        None => None,
     };
-    sample(0.0, &x);
-    for pair in ends.windows(2) {
-        stepper
-            .segment(&mut rhs, &mut accept, pair[0], pair[1], &mut x)
-            .map_err(stopped)?;
-        sample(pair[1], &x);
-    }
+    let loop_ = balanced
+        .as_ref()
+        .map(|(law, start)| InTheLoop::new(law, *start));
+    let (samples, own, stats) = integrate(run, vehicle, &air, &trim.state, &controls, loop_)?;
     Ok(EarthSimulation {
         earth: run.earth,
         samples,
         integrator: run.integrator,
-        stats: stepper.stats,
-        mass_properties: p_earth,
+        stats,
+        mass_properties: vehicle.earth_parameters(),
         aerodynamics: Aerodynamics::None,
         vehicle_trim: Some(VehicleTrim {
             vehicle: vehicle.vehicle_name().to_owned(),
@@ -146,7 +140,140 @@ where
             own_states: V::STATE_NAMES[13..].to_vec(),
             own_samples: own,
         }),
+        controlled: run.scenario.controller.is_some(),
     })
+}
+
+/// The Earth's 13 of a vehicle's state.
+fn earth_part<const NS: usize>(x: &[f64; NS]) -> EarthState {
+    core::array::from_fn(|i| x[i])
+}
+
+/// The Earth's kernels in the scenario's wind.
+struct Air {
+    kernels: Kernels,
+    wind: Wind,
+}
+
+impl Air {
+    /// What a control law senses at `x`.
+    fn senses(&self, x: &EarthState) -> Senses {
+        let outputs = outputs_in_wind(&self.kernels, &self.wind, x);
+        let mut sensed = [0.0; crate::generated::earth_wgs84_sensed::S_NNZ];
+        (self.kernels.sensed)(x, &self.wind.at(outputs[y::H]), &mut sensed);
+        Senses { outputs, sensed }
+    }
+}
+
+/// A controller flying the vehicle: its law, what it sensed at the start
+/// (its `at_start` inputs) and its buffers.
+struct InTheLoop<'a> {
+    law: &'a Controller,
+    start: Senses,
+    scratch: Scratch,
+}
+
+impl<'a> InTheLoop<'a> {
+    fn new(law: &'a Controller, start: Senses) -> Self {
+        InTheLoop {
+            law,
+            start,
+            scratch: law.scratch(),
+        }
+    }
+}
+
+/// Samples and own states at the output times, and the integrator's work.
+type Flown = (
+    Vec<EarthSample>,
+    Vec<Vec<f64>>,
+    crate::simulate::IntegratorStats,
+);
+
+/// Integrates from `x0` over the scenario's segments. Within a segment the
+/// commands are constant; a continuous law sets the controls at every
+/// evaluation, a sampled one at the segment's start, held through it.
+fn integrate<
+    V: RoundEarthVehicle<NS, NU, NZ>,
+    const NS: usize,
+    const NU: usize,
+    const NZ: usize,
+    R: Registry,
+>(
+    run: &FlyOverEarth<'_, R>,
+    vehicle: &V,
+    air: &Air,
+    x0: &[f64; NS],
+    trim: &[f64; NU],
+    mut loop_: Option<InTheLoop<'_>>,
+) -> Result<Flown, SimulationError> {
+    let p_earth = vehicle.earth_parameters();
+    let (ends, is_output) = segment_ends(run.scenario);
+    let mut stepper = Stepper::new(run.integrator);
+    let mut x = *x0;
+    let mut samples = Vec::with_capacity(ends.len());
+    let mut own = Vec::with_capacity(ends.len());
+    let mut sample = |t: f64, x: &[f64; NS]| {
+        let state = earth_part(x);
+        let outputs = outputs_in_wind(&air.kernels, &air.wind, &state);
+        samples.push(EarthSample { t, state, outputs });
+        own.push(x[13..].to_vec());
+    };
+    sample(0.0, &x);
+    let mut next_sample = 0.0;
+    for (pair, &output) in ends.windows(2).zip(&is_output[1..]) {
+        let t0 = pair[0];
+        let mut held = *trim;
+        let continuous = match loop_.as_mut() {
+            Some(l) if l.law.sample_period > 0.0 => {
+                if t0 >= next_sample - 1e-9 * l.law.sample_period {
+                    let now = air.senses(&earth_part(&x));
+                    l.law
+                        .controls(t0, &now, &l.start, trim, &mut l.scratch, &mut held);
+                    next_sample = ((t0 / l.law.sample_period).round() + 1.0) * l.law.sample_period;
+                }
+                None
+            }
+            other => other,
+        };
+        let mut continuous = continuous;
+        let mut rhs = |x: &[f64; NS], xdot: &mut [f64; NS]| {
+            let mut controls = held;
+            if let Some(l) = continuous.as_mut() {
+                let now = air.senses(&earth_part(x));
+                l.law
+                    .controls(t0, &now, &l.start, trim, &mut l.scratch, &mut controls);
+            }
+            rates(air, vehicle, &p_earth, x, &controls, xdot);
+        };
+        let mut accept = |x: &[f64; NS]| x.iter().all(|v| v.is_finite());
+        stepper
+            .segment(&mut rhs, &mut accept, pair[0], pair[1], &mut x)
+            .map_err(stopped)?;
+        if output {
+            sample(pair[1], &x);
+        }
+    }
+    Ok((samples, own, stepper.stats))
+}
+
+/// The vehicle's state rates at `x` with `controls`.
+fn rates<V: RoundEarthVehicle<NS, NU, NZ>, const NS: usize, const NU: usize, const NZ: usize>(
+    air: &Air,
+    vehicle: &V,
+    p_earth: &[f64; 7],
+    x: &[f64; NS],
+    controls: &[f64; NU],
+    xdot: &mut [f64; NS],
+) {
+    let x13 = earth_part(x);
+    let outputs = outputs_in_wind(&air.kernels, &air.wind, &x13);
+    let mut a0 = [0.0; 3];
+    (air.kernels.air_acceleration)(&x13, &air.wind.at(outputs[y::H]), &mut a0);
+    let fm = vehicle.force_moment(&AIR.map(|i| outputs[i]), &a0, x, controls, xdot);
+    let mut earth_rate = [0.0; 13];
+    (air.kernels.xdot)(&x13, &fm, p_earth, &mut earth_rate);
+    xdot[..13].copy_from_slice(&earth_rate);
 }
 
 /// The run of a scenario whose vehicle is a model file (`vehicle.aircraft`)
