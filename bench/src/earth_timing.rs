@@ -1,6 +1,8 @@
 //! The round Earth: the WGS-84 ẋ kernel beside CasADi's own C for the same SX
 //! function, and each NESC check case (`core/scenarios/nesc/atmos-NN.toml`)
-//! simulated end to end at its output step with the integrator it states.
+//! simulated end to end at its output step with the integrator it states:
+//! cases 1–10, and the F-16 with its control law in the loop (13.1–13.3,
+//! 15, 16: trim, law and flight, their whole durations).
 
 #[cfg(casadi_c)]
 use crate::casadi_c;
@@ -16,6 +18,11 @@ use std::path::Path;
 
 /// The figure each 30-second case is held to (issue 12): ms of simulation.
 pub const CASE_TARGET_MS: f64 = 50.0;
+/// The figure each closed-loop case is held to, its whole duration (issue
+/// 24): ms of simulation.
+pub const CLOSED_LOOP_TARGET_MS: f64 = 100.0;
+/// The closed-loop cases' scenarios (`atmos-<key>.toml`).
+const CLOSED_LOOP: [&str; 5] = ["13p1", "13p2", "13p3", "15", "16"];
 const SAMPLES: usize = 64;
 
 /// A state, force and moment, and mass properties.
@@ -119,23 +126,26 @@ fn time_xdot(plan: Plan, rng: &mut fastrand::Rng) -> Value {
     })
 }
 
-/// Each NESC case's simulation time, median of repeated runs.
-fn time_cases(root: &Path, quick: bool) -> Vec<Value> {
-    (1..=10)
-        .map(|n| {
-            let path = root.join(format!("core/scenarios/nesc/atmos-{n:02}.toml"));
-            let scenario = Scenario::load(&path).unwrap_or_else(|e| panic!("{e}"));
+/// Each NESC case's simulation time, median of repeated runs, by its key
+/// in the scenarios' names (`atmos-<key>.toml`).
+fn time_cases(root: &Path, quick: bool, keys: &[String]) -> Vec<Value> {
+    keys.iter()
+        .map(|key| {
+            let scenario_path = format!("core/scenarios/nesc/atmos-{key}.toml");
+            let scenario =
+                Scenario::load(root.join(&scenario_path)).unwrap_or_else(|e| panic!("{e}"));
             let (ns, run) = harness::once(if quick { 3 } else { 21 }, || {
                 simulate_earth(black_box(&scenario), &Options::default()).expect("the case runs")
             });
-            eprintln!("  timed NESC case {n}");
+            eprintln!("  timed NESC case {key}");
             json!({
-                "case": n,
-                "scenario": format!("core/scenarios/nesc/atmos-{n:02}.toml"),
+                "case": key.replace('p', "."),
+                "scenario": scenario_path,
                 "earth": run.earth.name(),
                 "integrator": run.integrator.name(),
                 "steps": run.stats.steps,
                 "samples": run.samples.len(),
+                "duration_s": scenario.duration,
                 "ms": ns * 1e-6,
             })
         })
@@ -146,10 +156,14 @@ fn time_cases(root: &Path, quick: bool) -> Vec<Value> {
 pub fn time_all(plan: Plan, root: &Path, quick: bool, rng: &mut fastrand::Rng) -> Value {
     let xdot = time_xdot(plan, rng);
     eprintln!("  timed earth_wgs84_xdot");
+    let open: Vec<String> = (1..=10).map(|n| format!("{n:02}")).collect();
+    let closed: Vec<String> = CLOSED_LOOP.map(str::to_owned).to_vec();
     json!({
         "xdot": xdot,
-        "nesc_cases": time_cases(root, quick),
+        "nesc_cases": time_cases(root, quick, &open),
         "case_target_ms": CASE_TARGET_MS,
+        "closed_loop_cases": time_cases(root, quick, &closed),
+        "closed_loop_target_ms": CLOSED_LOOP_TARGET_MS,
     })
 }
 
@@ -167,20 +181,27 @@ pub fn print(entry: &Value, spread: &Value) {
             .map_or_else(|| "n/a".to_owned(), |x| format!("{x:.1e}"))
     );
     println!("NESC check cases, 30 s each at a 0.1 s output step (target ≤ {CASE_TARGET_MS} ms):");
-    for (k, case) in entry["nesc_cases"].as_array().unwrap().iter().enumerate() {
+    print_cases(&entry["nesc_cases"], &spread["nesc_cases"], CASE_TARGET_MS);
+    println!("NESC closed-loop cases, the F-16 with its control law, whole runs (target ≤ {CLOSED_LOOP_TARGET_MS} ms):");
+    print_cases(
+        &entry["closed_loop_cases"],
+        &spread["closed_loop_cases"],
+        CLOSED_LOOP_TARGET_MS,
+    );
+}
+
+/// One line per case: its Earth, integrator, steps and time against `target`.
+fn print_cases(cases: &Value, spread: &Value, target: f64) {
+    for (k, case) in cases.as_array().unwrap().iter().enumerate() {
         let ms = case["ms"].as_f64().unwrap();
         let line = format!(
-            "  case {:>2} {:<16} {} {:>5} steps: {:>7} ms {}",
-            case["case"].as_u64().unwrap(),
+            "  case {:>4} {:<16} {} {:>6} steps: {:>7} ms {}",
+            case["case"].as_str().unwrap(),
             case["earth"].as_str().unwrap(),
             case["integrator"].as_str().unwrap(),
             case["steps"],
-            with_spread(&case["ms"], &spread["nesc_cases"][k]["ms"], 2),
-            if ms <= CASE_TARGET_MS {
-                ""
-            } else {
-                "ABOVE TARGET"
-            }
+            with_spread(&case["ms"], &spread[k]["ms"], 2),
+            if ms <= target { "" } else { "ABOVE TARGET" }
         );
         println!("{}", line.trim_end());
     }

@@ -205,9 +205,14 @@ fn summary_text<R: Registry>(
             .zip(&trim.own_samples[0])
             .map(|(n, v)| format!(", {n} {}", significant(*v)))
             .collect();
+        // A control law takes the controls from the trim on.
+        let controls = match run.controlled {
+            true => "controls at the start, then the control law's",
+            false => "controls held",
+        };
         let _ = writeln!(
             text,
-            "  trim                 {}: θ {}°{} (wings level over WGS-84; controls held: {})",
+            "  trim                 {}: θ {}°{} (wings level over WGS-84; {controls}: {})",
             trim.vehicle,
             significant(trim.theta.to_degrees()),
             own.concat(),
