@@ -160,3 +160,35 @@ fn a_pitch_attitude_hold_of_ones_own_flies_the_747() {
         .fold(0.0, f64::max);
     assert!(drift < 0.01, "θ drifts {drift}° with the elevator held");
 }
+
+/// A sampled law holds its output from one sample to the next, whatever
+/// else ends the integrator's segments: the pitch hold sampled every 0.3 s
+/// (a period no output time falls on but every third second) flies the same
+/// with samples every 0.1 s as every 1 s, to rounding.
+#[test]
+fn a_sampled_law_holds_its_output_between_samples_across_output_times() {
+    let (mut scenario, _) = run("b747-pitch-hold.toml");
+    scenario
+        .controller
+        .as_mut()
+        .expect("a controller")
+        .sample_period = 0.3;
+    let coarse = simulate_earth(&scenario, &Options::default()).expect("the run");
+    scenario.output_interval = 0.1;
+    let fine = simulate_earth(&scenario, &Options::default()).expect("the run");
+    assert_eq!(fine.samples.len(), 10 * (coarse.samples.len() - 1) + 1);
+    for sample in &coarse.samples {
+        let twin = fine
+            .samples
+            .iter()
+            .find(|s| (s.t - sample.t).abs() < 1e-9)
+            .expect("the same time");
+        for (a, b) in sample.outputs.iter().zip(&twin.outputs) {
+            assert!(
+                (a - b).abs() <= 1e-9 * b.abs().max(1.0),
+                "t = {}: {a} vs {b}",
+                sample.t
+            );
+        }
+    }
+}

@@ -192,7 +192,7 @@ type Flown = (
 
 /// Integrates from `x0` over the scenario's segments. Within a segment the
 /// commands are constant; a continuous law sets the controls at every
-/// evaluation, a sampled one at the segment's start, held through it.
+/// evaluation, a sampled one at its sample times, held until the next.
 fn integrate<
     V: RoundEarthVehicle<NS, NU, NZ>,
     const NS: usize,
@@ -220,10 +220,11 @@ fn integrate<
         own.push(x[13..].to_vec());
     };
     sample(0.0, &x);
-    let mut next_sample = 0.0;
+    // A sampled law's controls, held from one sample to the next across
+    // every segment between them.
+    let (mut held, mut next_sample) = (*trim, 0.0);
     for (pair, &output) in ends.windows(2).zip(&is_output[1..]) {
         let t0 = pair[0];
-        let mut held = *trim;
         let continuous = match loop_.as_mut() {
             Some(l) if l.law.sample_period > 0.0 => {
                 if t0 >= next_sample - 1e-9 * l.law.sample_period {
