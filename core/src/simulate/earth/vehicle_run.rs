@@ -10,7 +10,7 @@
 use crate::vehicle::Registry;
 use nalgebra::{Const, DimMin};
 
-use super::model::{earth_output as y, EarthState, Kernels};
+use super::model::{earth_output as y, EarthOutputs, EarthState, Kernels};
 use super::run::{outputs_in_wind, stopped};
 use super::trim::{solve_wings_level, WingsLevelNewton, WingsLevelRequest, WingsLevelTrimError};
 use super::vehicle::Aerodynamics;
@@ -158,7 +158,11 @@ struct Air {
 impl Air {
     /// What a control law senses at `x`.
     fn senses(&self, x: &EarthState) -> Senses {
-        let outputs = outputs_in_wind(&self.kernels, &self.wind, x);
+        self.senses_beside(x, outputs_in_wind(&self.kernels, &self.wind, x))
+    }
+
+    /// What a control law senses at `x`, whose outputs are `outputs`.
+    fn senses_beside(&self, x: &EarthState, outputs: EarthOutputs) -> Senses {
         let mut sensed = [0.0; crate::generated::earth_wgs84_sensed::S_NNZ];
         (self.kernels.sensed)(x, &self.wind.at(outputs[y::H]), &mut sensed);
         Senses { outputs, sensed }
@@ -225,7 +229,7 @@ fn integrate<
     let (mut held, mut next_sample) = (*trim, 0.0);
     for (pair, &output) in ends.windows(2).zip(&is_output[1..]) {
         let t0 = pair[0];
-        let continuous = match loop_.as_mut() {
+        let mut continuous = match loop_.as_mut() {
             Some(l) if l.law.sample_period > 0.0 => {
                 if t0 >= next_sample - 1e-9 * l.law.sample_period {
                     let now = air.senses(&earth_part(&x));
@@ -237,15 +241,16 @@ fn integrate<
             }
             other => other,
         };
-        let mut continuous = continuous;
         let mut rhs = |x: &[f64; NS], xdot: &mut [f64; NS]| {
+            let x13 = earth_part(x);
+            let outputs = outputs_in_wind(&air.kernels, &air.wind, &x13);
             let mut controls = held;
             if let Some(l) = continuous.as_mut() {
-                let now = air.senses(&earth_part(x));
+                let now = air.senses_beside(&x13, outputs);
                 l.law
                     .controls(t0, &now, &l.start, trim, &mut l.scratch, &mut controls);
             }
-            rates(air, vehicle, &p_earth, x, &controls, xdot);
+            rates(air, vehicle, &p_earth, x, &outputs, &controls, xdot);
         };
         let mut accept = |x: &[f64; NS]| x.iter().all(|v| v.is_finite());
         stepper
@@ -258,17 +263,18 @@ fn integrate<
     Ok((samples, own, stepper.stats))
 }
 
-/// The vehicle's state rates at `x` with `controls`.
+/// The vehicle's state rates at `x`, whose outputs are `outputs`, with
+/// `controls`.
 fn rates<V: RoundEarthVehicle<NS, NU, NZ>, const NS: usize, const NU: usize, const NZ: usize>(
     air: &Air,
     vehicle: &V,
     p_earth: &[f64; 7],
     x: &[f64; NS],
+    outputs: &EarthOutputs,
     controls: &[f64; NU],
     xdot: &mut [f64; NS],
 ) {
     let x13 = earth_part(x);
-    let outputs = outputs_in_wind(&air.kernels, &air.wind, &x13);
     let mut a0 = [0.0; 3];
     (air.kernels.air_acceleration)(&x13, &air.wind.at(outputs[y::H]), &mut a0);
     let fm = vehicle.force_moment(&AIR.map(|i| outputs[i]), &a0, x, controls, xdot);
