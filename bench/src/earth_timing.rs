@@ -12,6 +12,7 @@ use crate::kernel_timing::{worst_error, TOL};
 use crate::repeat::with_spread;
 use flightgen::generated::{earth_wgs84_state_from_geodetic, earth_wgs84_xdot};
 use flightgen::simulate::{simulate_earth, Options, Scenario};
+use flightgen_tests::nesc_scenarios::closed_loop_cases;
 use serde_json::{json, Value};
 use std::hint::black_box;
 use std::path::Path;
@@ -21,8 +22,6 @@ pub const CASE_TARGET_MS: f64 = 50.0;
 /// The figure each closed-loop case is held to, its whole duration (issue
 /// 24): ms of simulation.
 pub const CLOSED_LOOP_TARGET_MS: f64 = 100.0;
-/// The closed-loop cases' scenarios (`atmos-<key>.toml`).
-const CLOSED_LOOP: [&str; 5] = ["13p1", "13p2", "13p3", "15", "16"];
 const SAMPLES: usize = 64;
 
 /// A state, force and moment, and mass properties.
@@ -157,7 +156,7 @@ pub fn time_all(plan: Plan, root: &Path, quick: bool, rng: &mut fastrand::Rng) -
     let xdot = time_xdot(plan, rng);
     eprintln!("  timed earth_wgs84_xdot");
     let open: Vec<String> = (1..=10).map(|n| format!("{n:02}")).collect();
-    let closed: Vec<String> = CLOSED_LOOP.map(str::to_owned).to_vec();
+    let closed = closed_loop_cases();
     json!({
         "xdot": xdot,
         "nesc_cases": time_cases(root, quick, &open),

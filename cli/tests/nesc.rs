@@ -75,15 +75,14 @@ fn case_11_f16_trim_passes_check_case() {
 /// loop: `check-case` trims, flies with the law and passes every column.
 #[test]
 fn closed_loop_cases_pass_check_case() {
-    for (scenario, data) in [
-        ("atmos-13p1", "Atmos_13p1_SubsonicAltitudeChangeF16"),
-        ("atmos-13p2", "Atmos_13p2_SubsonicAirspeedChangeF16"),
-        ("atmos-13p3", "Atmos_13p3_SubsonicHeadingChangeF16"),
-        ("atmos-15", "Atmos_15_CircleNorthPole"),
-        ("atmos-16", "Atmos_16_CircleEquatorDateLine"),
-    ] {
-        let scenario = format!("core/scenarios/nesc/{scenario}.toml");
-        let data = format!("tests/data/nesc/{data}");
+    let keys = flightgen_tests::nesc_scenarios::closed_loop_cases();
+    assert_eq!(keys, ["13p1", "13p2", "13p3", "15", "16"]);
+    for key in keys {
+        let scenario = flightgen_tests::nesc_scenarios::case_scenario_path(&key);
+        let data = format!(
+            "tests/data/nesc/{}",
+            flightgen_tests::nesc_scenarios::reference_directory(&key)
+        );
         let check = flightgen(&["check-case", &scenario, &data]);
         let report = text(&check.stdout);
         assert!(

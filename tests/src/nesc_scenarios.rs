@@ -14,14 +14,22 @@ use toml::{Table, Value};
 pub const CASES: std::ops::RangeInclusive<u32> = 1..=12;
 
 /// The closed-loop cases, by their keys in cases.toml (their directories'
-/// numbers): a control law in the loop.
-pub const CLOSED_LOOP: [&str; 5] = ["13p1", "13p2", "13p3", "15", "16"];
+/// numbers): those that fly the F-16's aircraft file with a control law.
+pub fn closed_loop_cases() -> Vec<String> {
+    sub(&cases(), "case")
+        .iter()
+        .filter(|(_, case)| {
+            case.get("vehicle").and_then(Value::as_str) == Some("nesc_f16_aircraft")
+        })
+        .map(|(key, _)| key.clone())
+        .collect()
+}
 
 /// Every case's key in cases.toml.
 pub fn every_case() -> Vec<String> {
     CASES
         .map(|n| n.to_string())
-        .chain(CLOSED_LOOP.map(str::to_owned))
+        .chain(closed_loop_cases())
         .collect()
 }
 

@@ -217,7 +217,7 @@ fn sensed_quantities_match_reference() {
                 s.range(-40.0, 40.0),
                 s.range(-10.0, 10.0),
             ];
-            let mut actual = [0.0; 8];
+            let mut actual = [0.0; earth_wgs84_sensed::S_NNZ];
             sensed(&x, &wind, &mut actual);
             let expected = reference::sensed(&model.planet, &x, &wind);
             let course = earth_wgs84_sensed::S_ROW_LABELS
@@ -237,7 +237,7 @@ fn sensed_quantities_match_reference() {
     }
 }
 
-type Sensed = fn(&[f64; 13], &[f64; 3], &mut [f64; 8]);
+type Sensed = fn(&[f64; 13], &[f64; 3], &mut [f64; earth_wgs84_sensed::S_NNZ]);
 
 #[test]
 fn initial_state_matches_reference() {
