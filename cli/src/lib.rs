@@ -15,6 +15,7 @@
 
 pub mod analysis;
 mod check_case;
+mod closed_loop;
 mod earth_plot;
 mod earth_run;
 pub mod montecarlo;

@@ -10,7 +10,7 @@ use std::fmt::Write;
 use flightgen::derivatives::{DerivativeTable, StateSpace};
 use flightgen::modes::{
     lateral_modes, longitudinal_modes, AmplitudeTime, LateralModes, LongitudinalModes, Mode,
-    ModeKind, LATERAL_STATE_NAMES, LONGITUDINAL_STATE_NAMES,
+    ModeKind, Root, LATERAL_STATE_NAMES, LONGITUDINAL_STATE_NAMES,
 };
 use flightgen::vehicle::{Holds, Model, Vehicle, VehicleVisitor};
 use serde_json::{json, Value};
@@ -66,8 +66,11 @@ pub fn trim<R: Registry>(args: &ConditionArgs) -> Result<String, Failure> {
 }
 
 /// `flightgen linearize`: any vehicle at its trim; a derivative table is
-/// its own A and B.
+/// its own A and B; a scenario with a control law, its closed loop.
 pub fn linearize<R: Registry>(args: &ConditionArgs, axes: AxesArg) -> Result<String, Failure> {
+    if crate::closed_loop::is_scenario(args) {
+        return crate::closed_loop::linearize::<R>(args, axes);
+    }
     match load::<R>(args)? {
         Model::Vehicle(vehicle) => vehicle.visit(Report {
             task: Task::Linearize(axes),
@@ -77,8 +80,12 @@ pub fn linearize<R: Registry>(args: &ConditionArgs, axes: AxesArg) -> Result<Str
     }
 }
 
-/// `flightgen modes`: any vehicle at its trim, or a derivative table.
+/// `flightgen modes`: any vehicle at its trim, a derivative table, or a
+/// scenario's closed loop.
 pub fn modes<R: Registry>(args: &ConditionArgs) -> Result<String, Failure> {
+    if crate::closed_loop::is_scenario(args) {
+        return crate::closed_loop::modes::<R>(args);
+    }
     match load::<R>(args)? {
         Model::Vehicle(vehicle) => vehicle.visit(Report {
             task: Task::Modes,
@@ -108,9 +115,9 @@ pub(crate) fn matrix_rows<const R: usize, const C: usize>(
 }
 
 /// A matrix as a text table, rows named `<state>dot`, columns by `cols`.
-pub(crate) fn matrix_table<const R: usize, const C: usize>(
+pub(crate) fn matrix_table<R: nalgebra::Dim, C: nalgebra::Dim, S: nalgebra::Storage<f64, R, C>>(
     title: &str,
-    m: &nalgebra::SMatrix<f64, R, C>,
+    m: &nalgebra::Matrix<f64, R, C, S>,
     rows: &[&str],
     cols: &[&str],
 ) -> String {
@@ -122,7 +129,7 @@ pub(crate) fn matrix_table<const R: usize, const C: usize>(
     let scale = m.amax();
     for (i, row) in rows.iter().enumerate() {
         let _ = write!(text, "{:>8}", format!("{row}dot"));
-        for j in 0..C {
+        for j in 0..m.ncols() {
             let _ = write!(text, "{:>12}", matrix_entry(m[(i, j)], scale));
         }
         text.push('\n');
@@ -201,7 +208,11 @@ pub(crate) struct Figures {
 
 impl Figures {
     pub(crate) fn of(mode: &Mode) -> Self {
-        let oscillatory = mode.is_oscillatory();
+        Figures::of_root(&mode.root())
+    }
+
+    pub(crate) fn of_root(mode: &Root) -> Self {
+        let oscillatory = mode.period.is_some();
         let (time_to_half, time_to_double) = match mode.amplitude_time {
             AmplitudeTime::Half(t) => (Some(t), None),
             AmplitudeTime::Double(t) => (None, Some(t)),
@@ -287,14 +298,22 @@ pub(crate) fn modes_json(modes: &[(Mode, [&'static str; 4])]) -> Vec<Value> {
 
 /// The modes table: its heading and one row per mode.
 pub(crate) fn mode_rows(text: &mut String, modes: &[(Mode, [&'static str; 4])]) {
+    let rows: Vec<(&str, Root)> = (modes.iter())
+        .map(|(m, _)| (mode_name(m.kind), m.root()))
+        .collect();
+    root_rows(text, &rows);
+}
+
+/// A table of roots: its heading and one row per named root.
+pub(crate) fn root_rows<S: AsRef<str>>(text: &mut String, roots: &[(S, Root)]) {
     let _ = writeln!(
         text,
         "  {:<13} {:>24} {:>10} {:>7} {:>10} {:>7} {:>16}",
         "mode", "eigenvalue λ (1/s)", "ωn (rad/s)", "ζ", "period (s)", "τ (s)", "t½ or t2 (s)"
     );
     let dash = || "–".to_owned();
-    for (m, _) in modes {
-        let f = Figures::of(m);
+    for (name, m) in roots {
+        let f = Figures::of_root(m);
         let eigenvalue = if f.wn.is_some() {
             format!("{} ±{}i", fixed(f.re, 5), fixed(f.im, 5))
         } else {
@@ -308,7 +327,7 @@ pub(crate) fn mode_rows(text: &mut String, modes: &[(Mode, [&'static str; 4])]) 
         let _ = writeln!(
             text,
             "  {:<13} {:>24} {:>10} {:>7} {:>10} {:>7} {:>16}",
-            mode_name(m.kind),
+            name.as_ref(),
             eigenvalue,
             f.wn.map_or_else(dash, |v| fixed(v, 5)),
             f.zeta.map_or_else(dash, |v| fixed(v, 4)),
@@ -319,10 +338,9 @@ pub(crate) fn mode_rows(text: &mut String, modes: &[(Mode, [&'static str; 4])]) 
     }
 }
 
-/// A derivative table is valid at its own condition only: every option
-/// that would change the condition or the model is refused.
-fn table_only_at_its_condition(args: &ConditionArgs) -> Result<(), Failure> {
-    let changed: Vec<&str> = [
+/// The options given that would change the flight condition or the model.
+pub(crate) fn condition_options(args: &ConditionArgs) -> Vec<&'static str> {
+    [
         ("--speed", args.speed.is_some()),
         ("--altitude", args.altitude.is_some()),
         ("--gamma", args.gamma.is_some()),
@@ -332,7 +350,13 @@ fn table_only_at_its_condition(args: &ConditionArgs) -> Result<(), Failure> {
     ]
     .into_iter()
     .filter_map(|(name, given)| given.then_some(name))
-    .collect();
+    .collect()
+}
+
+/// A derivative table is valid at its own condition only: every option
+/// that would change the condition or the model is refused.
+fn table_only_at_its_condition(args: &ConditionArgs) -> Result<(), Failure> {
+    let changed = condition_options(args);
     if changed.is_empty() {
         return Ok(());
     }

@@ -574,6 +574,8 @@ fn a_failed_trim_says_which_physical_limit_and_the_numbers() {
     assert!(row.contains("no_trim") && row.contains("too slow"), "{row}");
 }
 
+/// `linearize` and `modes` take a scenario with a `[controller]`
+/// (tests/nesc.rs); without one, the hint names `simulate` as `trim`'s does.
 #[test]
 fn the_wrong_file_for_the_subcommand_gets_the_right_hint_both_ways() {
     let scenario = "core/scenarios/b747-elevator-doublet.toml";

@@ -279,3 +279,75 @@ fn check_case_refuses_another_cases_references_and_flat_scenarios() {
         "{message}"
     );
 }
+
+/// `linearize` and `modes` on a scenario with a law: the closed loop of
+/// case 13.1 at the case-11 trim, its JSON the library's matrices (A + B K
+/// of the JSON's A, B and K is its `closed`), every closed-loop root stable
+/// or neutral; bad input exits 2 naming what to change.
+#[test]
+fn linearize_and_modes_of_a_scenario_give_its_closed_loop() {
+    const CASE_13: &str = "core/scenarios/nesc/atmos-13p1.toml";
+    let json = |args: &[&str]| -> serde_json::Value {
+        let out = flightgen(args);
+        assert!(out.status.success(), "{args:?}: {}", text(&out.stderr));
+        serde_json::from_slice(&out.stdout).expect("JSON")
+    };
+    let linear = json(&["linearize", CASE_13, "--json"]);
+    let matrix = |value: &serde_json::Value| -> Vec<Vec<f64>> {
+        serde_json::from_value(value.clone()).expect("a matrix")
+    };
+    let (a, b, k) = (
+        matrix(&linear["A"]),
+        matrix(&linear["B"]),
+        matrix(&linear["K"]),
+    );
+    let closed = matrix(&linear["closed"]["matrix"]);
+    assert_eq!(linear["states"].as_array().map(Vec::len), Some(13));
+    assert_eq!(linear["law"], "nesc_f16_autopilot_control");
+    for i in 0..13 {
+        for j in 0..13 {
+            let bk: f64 = (0..4).map(|c| b[i][c] * k[c][j]).sum();
+            let expected = a[i][j] + bk;
+            assert!(
+                (closed[i][j] - expected).abs() <= 1e-9 * expected.abs().max(1.0),
+                "[{i}][{j}]"
+            );
+        }
+    }
+    let modes = json(&["modes", CASE_13, "--json"]);
+    for loop_ in ["closed_loop", "open_loop"] {
+        let roots = modes[loop_].as_array().expect("roots");
+        assert!(!roots.is_empty(), "{loop_}");
+        let largest = roots
+            .iter()
+            .map(|r| r["re"].as_f64().unwrap())
+            .fold(f64::NEG_INFINITY, f64::max);
+        assert!(largest < 1e-4, "{loop_}: largest real part {largest}");
+    }
+    let text_modes = flightgen(&["modes", CASE_13]);
+    assert!(
+        text(&text_modes.stdout).contains("closed loop, the law in it"),
+        "{}",
+        text(&text_modes.stdout)
+    );
+    for (args, names) in [
+        (vec!["modes", CASE_13, "--speed", "200"], "--speed"),
+        (vec!["linearize", CASE_13, "--axes", "stability"], "--axes"),
+        (
+            vec!["modes", "core/scenarios/f16-wgs84-level.toml"],
+            "[controller]",
+        ),
+        (
+            vec!["modes", "core/scenarios/b747-elevator-doublet.toml"],
+            "controller",
+        ),
+    ] {
+        let out = flightgen(&args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        assert!(
+            text(&out.stderr).contains(names),
+            "{args:?}: {}",
+            text(&out.stderr)
+        );
+    }
+}

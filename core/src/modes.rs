@@ -100,6 +100,17 @@ impl Mode {
     pub fn is_oscillatory(&self) -> bool {
         self.period.is_some()
     }
+
+    /// Its eigenvalue's figures.
+    pub fn root(&self) -> Root {
+        Root {
+            eigenvalue: self.eigenvalue,
+            natural_frequency: self.natural_frequency,
+            damping_ratio: self.damping_ratio,
+            period: self.period,
+            amplitude_time: self.amplitude_time,
+        }
+    }
 }
 
 /// A mode that is normally one complex pair, but may have split into two real
@@ -473,30 +484,58 @@ fn is_finite(a: &Matrix4<f64>) -> bool {
     a.iter().all(|entry| entry.is_finite())
 }
 
+/// What an eigenvalue alone says of its motion.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Root {
+    /// λ, 1/s.
+    pub eigenvalue: Complex<f64>,
+    /// ωn = |λ|, rad/s.
+    pub natural_frequency: f64,
+    /// ζ = −Re λ / |λ|, –; 0 for λ = 0.
+    pub damping_ratio: f64,
+    /// 2π/|Im λ|, s; `None` for a real root.
+    pub period: Option<f64>,
+    /// Time to half or double amplitude.
+    pub amplitude_time: AmplitudeTime,
+}
+
+impl Root {
+    /// The figures of `lambda`.
+    pub fn of(lambda: Complex<f64>) -> Root {
+        let natural_frequency = lambda.norm();
+        let damping_ratio = if natural_frequency > 0.0 {
+            -lambda.re / natural_frequency
+        } else {
+            0.0
+        };
+        let amplitude_time = if lambda.re < 0.0 {
+            AmplitudeTime::Half(LN_2 / -lambda.re)
+        } else if lambda.re > 0.0 {
+            AmplitudeTime::Double(LN_2 / lambda.re)
+        } else {
+            AmplitudeTime::Neutral
+        };
+        Root {
+            eigenvalue: lambda,
+            natural_frequency,
+            damping_ratio,
+            period: (lambda.im != 0.0).then(|| 2.0 * PI / lambda.im.abs()),
+            amplitude_time,
+        }
+    }
+}
+
 /// Frequency, damping, period, amplitude time and shape of the mode with
 /// eigenvalue `lambda` of `a`.
 pub fn describe_mode(kind: ModeKind, a: &Matrix4<f64>, lambda: Complex<f64>) -> Mode {
-    let natural_frequency = lambda.norm();
-    let damping_ratio = if natural_frequency > 0.0 {
-        -lambda.re / natural_frequency
-    } else {
-        0.0
-    };
-    let period = (lambda.im != 0.0).then(|| 2.0 * PI / lambda.im.abs());
-    let amplitude_time = if lambda.re < 0.0 {
-        AmplitudeTime::Half(LN_2 / -lambda.re)
-    } else if lambda.re > 0.0 {
-        AmplitudeTime::Double(LN_2 / lambda.re)
-    } else {
-        AmplitudeTime::Neutral
-    };
+    let root = Root::of(lambda);
     Mode {
         kind,
         eigenvalue: lambda,
-        natural_frequency,
-        damping_ratio,
-        period,
-        amplitude_time,
+        natural_frequency: root.natural_frequency,
+        damping_ratio: root.damping_ratio,
+        period: root.period,
+        amplitude_time: root.amplitude_time,
         shape: mode_shape(a, lambda),
     }
 }

@@ -126,6 +126,10 @@ EARTH_SENSED = ArgumentInfo(
     "s", "angle of attack, sideslip, equivalent airspeed, body rates relative to NED, ground track and speed",
     tuple(name for name, _ in sensed.SENSED), tuple(unit for _, unit in sensed.SENSED),
 )
+EARTH_AIR_ACCELERATION = ArgumentInfo(
+    "a", "free air acceleration: the body-frame rate of change of the air-relative velocity with no aerodynamic "
+         "or propulsive force, in a steady wind", earth_vehicle.ACCELERATION_NAMES, earth_vehicle.ACCELERATION_UNITS,
+)
 EARTH_GEODETIC = ArgumentInfo(
     "g", "geodetic initial condition: position, NED velocity, Euler angles w.r.t. NED, inertial body rates",
     earth.GEODETIC_STATE_NAMES, earth.GEODETIC_STATE_UNITS,
@@ -156,6 +160,29 @@ def earth_sensed(planet: earth.Planet) -> Callable[[], Model]:
     return model
 
 
+def earth_output_jacobians(planet: earth.Planet) -> Callable[[], Model]:
+    """The outputs', the sensed values' and the free air acceleration's
+    Jacobians with respect to the state and the wind: what a closed loop's
+    linearization chains through (docs/cli.md, "Closed-loop linearization")."""
+    def model() -> Model:
+        x, w = ca.SX.sym("x", 13), ca.SX.sym("w", 3)
+        values = {"y": earth.outputs(planet, x, w), "s": sensed.sensed(planet, x, w),
+                  "a": earth_vehicle.air_acceleration(planet, x, w)}
+        jacobians = {f"d{name}_d{by}": ca.jacobian(value, symbol)
+                     for name, value in values.items() for by, symbol in (("x", x), ("w", w))}
+        return Model(x, w, ca.SX(0, 1), jacobians, {"w": w})
+    return model
+
+
+def _jacobians_of(value: ArgumentInfo, kernel: str) -> tuple[ArgumentInfo, ...]:
+    """∂value/∂x and ∂value/∂w of `value`, the output of the round-Earth
+    kernel `earth_*_<kernel>(x, w)`."""
+    return tuple(ArgumentInfo(f"d{value.name}_d{by.name}",
+                              f"Jacobian of earth_*_{kernel}'s `{value.name}` with respect to the {what}",
+                              value.row_labels, (), by.row_labels)
+                 for by, what in ((EARTH_STATE, "state"), (EARTH_WIND, "wind")))
+
+
 def earth_initial_state(planet: earth.Planet) -> Callable[[], Model]:
     def model() -> Model:
         g = ca.SX.sym("g", 12)
@@ -182,6 +209,12 @@ def earth_kernels(planet: earth.Planet) -> tuple[Kernel, ...]:
         Kernel(f"{name}_sensed", f"What a control law senses over a {title}, beside the outputs "
                "(derive/flightgen_derive/sensed.py).",
                "derive/flightgen_derive/sensed.py", (EARTH_STATE, EARTH_WIND), (EARTH_SENSED,), earth_sensed(planet)),
+        Kernel(f"{name}_output_jacobians", f"Jacobians of the outputs, the sensed values and the free air "
+               f"acceleration over a {title} with respect to the state and the wind.", EARTH_SOURCE,
+               (EARTH_STATE, EARTH_WIND),
+               (*_jacobians_of(EARTH_OUTPUTS, "outputs"), *_jacobians_of(EARTH_SENSED, "sensed"),
+                *_jacobians_of(EARTH_AIR_ACCELERATION, "air_acceleration")),
+               earth_output_jacobians(planet)),
     ]
     # The initial state does not depend on the rotation rate.
     if planet.rotation_rate == 0.0 or not planet.is_sphere:
@@ -318,7 +351,9 @@ def daveml_vehicle_kernels() -> tuple[Kernel, ...]:
                       (NESC_F16_AIR, controls, parameters), (NESC_F16_FORCE_MOMENT,), model)
 
     def with_jacobian(c: daveml_vehicle.Composition) -> tuple[Kernel, Kernel]:
-        force = flown.get(c.kernel) or kernel(c)
+        if c.kernel in flown:
+            return flown[c.kernel], flown[f"{c.kernel}_jacobian"]
+        force = kernel(c)
         return force, Kernel(f"{c.kernel}_jacobian", f"Jacobian of the DAVE-ML model {c.model}'s force and moment "
                              "with respect to the air data.", c.source, force.inputs,
                              (DAVEML_FORCE_MOMENT_JACOBIAN,), force.model)
@@ -473,10 +508,6 @@ def earth_air_acceleration_model(planet: earth.Planet) -> Callable[[], Model]:
     return model
 
 
-EARTH_AIR_ACCELERATION = ArgumentInfo(
-    "a", "free air acceleration: the body-frame rate of change of the air-relative velocity with no aerodynamic "
-         "or propulsive force, in a steady wind", earth_vehicle.ACCELERATION_NAMES, earth_vehicle.ACCELERATION_UNITS,
-)
 EARTH_AIR_ACCELERATION_KERNELS: tuple[Kernel, ...] = tuple(
     Kernel(f"earth_{planet.name}_air_acceleration",
            f"Free air acceleration a₀ over a {EARTH_TITLES[planet.name]}: d/dt (u_a, v_a, w_a) = F/m + a₀ "
@@ -505,7 +536,7 @@ def round_earth_kernels() -> tuple[Kernel, ...]:
     jsbsim = {v.prefix for v in jsbsim_registration.vehicles()}
     for prefix in earth_vehicle.roles():
         if prefix in jsbsim:
-            continue  # its six kernels are project.vehicle_kernels', listed with the JSBSim kinds
+            continue  # its kernels are project.vehicle_kernels', listed with the JSBSim kinds
         if prefix not in adaptors:
             raise AssertionError(f"derive/vehicles.toml: kind with kernels {prefix!r} has no round-Earth adaptor "
                                  "(earth_vehicle.adaptors)")

@@ -489,6 +489,18 @@ def force_moment_kernel(vehicle: Vehicle, naming: Naming, adaptor: earth_vehicle
                   (kernel.FORCE_MOMENT_OUTPUT,), kernel.round_earth_force_moment_model(adaptor))
 
 
+def force_moment_jacobian_kernel(vehicle: Vehicle, naming: Naming, adaptor: earth_vehicle.Adaptor) -> Kernel:
+    """`<prefix>_force_moment_jacobian(x, u, p) → (dy_dx, dy_du)`: the
+    force and moment's Jacobians, which a closed loop's linearization
+    chains through (docs/cli.md, "Closed-loop linearization")."""
+    force = force_moment_kernel(vehicle, naming, adaptor)
+    controls = force.inputs[1]
+    a = kernel.round_earth_arguments(adaptor, controls, force.inputs[2])
+    return Kernel(f"{naming.prefix}_force_moment_jacobian",
+                  f"Jacobians of the force and moment of {vehicle.what} with respect to the air data and the controls.",
+                  naming.force_moment_source, force.inputs, (a["dy_dx"], a["dy_du"]), force.model)
+
+
 def vehicle_kernels(vehicle: Vehicle, naming: Naming | None = None) -> tuple[Kernel, ...]:
     """The kernels flightgen flies a vehicle with, in this order:
 
@@ -498,7 +510,9 @@ def vehicle_kernels(vehicle: Vehicle, naming: Naming | None = None) -> tuple[Ker
       (level, climbing, turning, pulling up), unknowns (α, β, the controls),
       c = (V, h, γ, ψ̇, q_pull);
     - over a round Earth: `<prefix>_force_moment(x = air data, u, p) → y`
-      (p: the parameters before mass and g), `<prefix>_wgs84_trim(z, c, p)`
+      (p: the parameters before mass and g), its Jacobians
+      `<prefix>_force_moment_jacobian(x, u, p) → (dy_dx, dy_du)`,
+      `<prefix>_wgs84_trim(z, c, p)`
       (wings-level, z = (θ, throttle, elevator)) and
       `<prefix>_earth_parameters(p) → p_earth` (mass and inertia)."""
     n = naming or Naming.of(vehicle)
@@ -508,6 +522,7 @@ def vehicle_kernels(vehicle: Vehicle, naming: Naming | None = None) -> tuple[Ker
     return (
         *_flat_earth_kernels(vehicle, n, controls, parameters),
         force_moment_kernel(vehicle, n, adaptor),
+        force_moment_jacobian_kernel(vehicle, n, adaptor),
         kernel.wgs84_trim_kernel(adaptor, controls, parameters, n.source),
         kernel.earth_parameters_kernel(adaptor, n.source),
     )
@@ -601,7 +616,8 @@ def function_kernel(name: str, doc: str, function: ca.Function, inputs: Sequence
 
 # --- the registry of the crate's vehicle kinds --------------------------------
 
-REGISTRY_KERNELS: tuple[str, ...] = ("xdot", "fused", "trim_steady", "force_moment", "wgs84_trim", "earth_parameters")
+REGISTRY_KERNELS: tuple[str, ...] = ("xdot", "fused", "trim_steady", "force_moment", "force_moment_jacobian",
+                                     "wgs84_trim", "earth_parameters")
 
 
 def rust_string(text: str) -> str:

@@ -218,7 +218,7 @@ def _vehicle_items(kind: Kind) -> str:
 /// `kind = "{kind.name}"`: {kind.what}, on the `{k}_*` kernels.
 pub type {kind.vehicle} = FileVehicle<{kind.file}>;
 {file_impl}file_vehicle!({kind.file}, {k}_xdot, {k}_fused, {k}_trim_steady, {mach}, [{roles}]{sweep});
-round_earth_vehicle!({kind.file}, {k}_force_moment, {k}_wgs84_trim, {k}_earth_parameters, {kind.earth_force_moment});
+round_earth_vehicle!({kind.file}, {k}_force_moment, {k}_force_moment_jacobian, {k}_wgs84_trim, {k}_earth_parameters, {kind.earth_force_moment});
 """
 
 

@@ -140,7 +140,7 @@ def _central_differences(f: ca.Function, x: np.ndarray, u: np.ndarray, p: np.nda
 
 @unittest.skipUnless(HAVE_JSBSIM, SKIP)
 class VehicleKernels(unittest.TestCase):
-    """The six kernels of project.vehicle_kernels, and their exact Jacobians."""
+    """The kernels of project.vehicle_kernels, and their exact Jacobians."""
 
     def test_jacobians_against_central_differences(self) -> None:
         rng = np.random.default_rng(5)
@@ -148,7 +148,7 @@ class VehicleKernels(unittest.TestCase):
             with self.subTest(aircraft=name):
                 v = vehicle.vehicle_of(model_of(name))
                 kernels = {k.name: k for k in project.vehicle_kernels(v)}
-                self.assertEqual(len(kernels), 6)
+                self.assertEqual(len(kernels), len(project.REGISTRY_KERNELS))
                 xdot = kernels[f"{v.prefix}_xdot"].build()
                 fused = kernels[f"{v.prefix}_fused"].build()
                 p = np.array([q.default for q in v.parameters])

@@ -30,7 +30,7 @@ from flightgen_derive.kernels import KERNELS_BY_NAME
 DERIVE = Path(__file__).resolve().parent.parent
 REPOSITORY = DERIVE.parent
 TEMPLATE = REPOSITORY / "cli" / "template" / "derive" / "model.py"
-SUFFIXES = ("xdot", "fused", "trim_steady", "force_moment", "wgs84_trim", "earth_parameters")
+SUFFIXES = ("xdot", "fused", "trim_steady", "force_moment", "force_moment_jacobian", "wgs84_trim", "earth_parameters")
 
 
 def force_moment(air: project.Air, u: ca.SX, p) -> tuple[ca.SX, ca.SX]:
@@ -82,7 +82,7 @@ class TemporaryDirectory(unittest.TestCase):
 
 
 class VehicleKernelsTest(unittest.TestCase):
-    def test_a_small_vehicle_has_the_six_kernels_in_the_trainers_form(self) -> None:
+    def test_a_small_vehicle_has_the_kernels_in_the_trainers_form(self) -> None:
         """The same arguments, labels and units as the trainer's kernels, but
         for the names of the controls (the parameters are the same three)."""
         kernels = project.vehicle_kernels(small())
@@ -404,7 +404,7 @@ class TemplateTest(TemporaryDirectory):
         model = template_module()
         code, out, err = run(*self.argv(), vehicles=(model.VEHICLE,))
         self.assertEqual(code, 0, err)
-        self.assertEqual(len(list((self.directory / "ir").glob("glider_*.json"))), 6)
+        self.assertEqual(len(list((self.directory / "ir").glob("glider_*.json"))), len(SUFFIXES))
         (block,) = parse_registry((self.directory / "src" / "registry.rs").read_text(encoding="utf-8"))
         self.assertEqual(block["variant"], "Glider")
         self.assertEqual([rust_string_value(r) for r in rust_list(block["roles"])],
@@ -463,7 +463,7 @@ class PackageTest(TemporaryDirectory):
              str(self.directory / "site"), str(model), "--out", "ir", "--registry", "src/registry.rs"],
             cwd=self.directory / "project", capture_output=True, text=True)
         self.assertEqual(child.returncode, 0, child.stderr)
-        self.assertEqual(len(list((self.directory / "project" / "ir").glob("glider_*.json"))), 6)
+        self.assertEqual(len(list((self.directory / "project" / "ir").glob("glider_*.json"))), len(SUFFIXES))
         self.assertTrue((self.directory / "project" / "src" / "registry.rs").is_file())
 
 

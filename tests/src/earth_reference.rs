@@ -407,6 +407,19 @@ pub mod sample {
         1e6, 1e6, 1e6, 100.0, 100.0, 100.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0,
     ];
 
+    /// Difference steps of the state variables: `cbrt(ε)` times 10⁵ m
+    /// (0.6 m) for the position, not times its 6·10⁶ m, whose step of 38 m
+    /// would leave a truncation error of (h/H)²/6 ≈ 4·10⁻⁶ in the pressure
+    /// and density (H ≈ 8 km, the atmosphere's scale height); at 0.6 m it
+    /// is 10⁻⁹, and the rounding of a 200 m/s airspeed 10⁻¹⁴ m/s per 1.2 m.
+    /// The others as `finite_difference::step` takes them.
+    pub fn state_steps(x: &[f64; 13]) -> [f64; 13] {
+        core::array::from_fn(|j| match j {
+            0..=2 => f64::EPSILON.cbrt() * 1e5,
+            _ => crate::finite_difference::step(x[j], STATE_SCALES[j]),
+        })
+    }
+
     /// Typical sizes of the inputs: the weight m · 10 m/s² for forces, the
     /// largest inertia · 1 rad/s² for moments.
     pub fn input_scales(p: &[f64; 7]) -> [f64; 6] {

@@ -9,6 +9,7 @@ use std::path::{Path, PathBuf};
 
 pub mod bad_model_files;
 pub mod bad_scenario_files;
+pub mod closed_loop_check;
 pub mod reference;
 pub mod steady_flight;
 
@@ -328,9 +329,22 @@ pub mod finite_difference {
         at: &[f64; N],
         typical: &[f64; N],
     ) -> Vec<f64> {
+        let steps = core::array::from_fn(|j| step(at[j], typical[j]));
+        jacobian_with_steps(f, at, &steps)
+    }
+
+    /// [`jacobian`] with the step `steps[j]` of each variable: for a
+    /// function whose curvature, or whose linear range, is set by a length
+    /// far below the variable's magnitude (the atmosphere's scale height
+    /// beside an ECEF position of 6·10⁶ m, a controller's limiter).
+    pub fn jacobian_with_steps<const N: usize, const M: usize>(
+        f: impl Fn(&[f64; N]) -> [f64; M],
+        at: &[f64; N],
+        steps: &[f64; N],
+    ) -> Vec<f64> {
         let mut jacobian = Vec::with_capacity(N * M);
         for j in 0..N {
-            let h = step(at[j], typical[j]);
+            let h = steps[j];
             let (mut plus, mut minus) = (*at, *at);
             plus[j] += h;
             minus[j] -= h;

@@ -376,6 +376,7 @@ mod registered {
                 fused: trainer_fused,
                 trim_steady: trainer_trim_steady,
                 force_moment: trainer_force_moment,
+                force_moment_jacobian: trainer_force_moment_jacobian,
                 wgs84_trim: trainer_wgs84_trim,
                 earth_parameters: trainer_earth_parameters,
             },

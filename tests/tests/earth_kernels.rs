@@ -39,7 +39,7 @@ use flightgen::nesc::{self, AirEffect};
 use flightgen::simulate::{
     Aerodynamics, Earth, EarthSample, InitialState, Scenario, Vehicle, Wind,
 };
-use flightgen_tests::compare::{assert_close, scale_columns};
+use flightgen_tests::compare::{assert_close, matrix_label, scale_columns};
 use flightgen_tests::earth_reference::{self as reference, Planet};
 use flightgen_tests::finite_difference;
 use flightgen_tests::nesc_scenarios::{reference_directory, scenario_path};
@@ -124,7 +124,7 @@ fn sampler(seed: u64) -> Sampler<impl FnMut() -> f64> {
 
 use flightgen_tests::earth_reference::sample::{
     input as random_input, input_scales, parameters as random_parameters, state as random_state,
-    STATE_SCALES,
+    state_steps, STATE_SCALES,
 };
 
 fn label(names: &'static [&'static str]) -> impl Fn(usize) -> String {
@@ -238,6 +238,185 @@ fn sensed_quantities_match_reference() {
 }
 
 type Sensed = fn(&[f64; 13], &[f64; 3], &mut [f64; earth_wgs84_sensed::S_NNZ]);
+
+/// What `earth_*_output_jacobians` differentiates, stacked: the 24 outputs,
+/// the 8 sensed values and the 3 components of a₀.
+const STACKED: usize = 24 + earth_wgs84_sensed::S_NNZ + 3;
+
+/// An output-Jacobians kernel's ∂/∂x and ∂/∂w of the stacked values, dense
+/// column-major.
+type OutputJacobians = fn(&[f64; 13], &[f64; 3]) -> (Vec<f64>, Vec<f64>);
+
+macro_rules! output_jacobians {
+    ($kernel:ident) => {{
+        fn dense(x: &[f64; 13], w: &[f64; 3]) -> (Vec<f64>, Vec<f64>) {
+            use flightgen::generated::$kernel as k;
+            let (mut yx, mut yw) = ([0.0; k::DY_DX_NNZ], [0.0; k::DY_DW_NNZ]);
+            let (mut sx, mut sw) = ([0.0; k::DS_DX_NNZ], [0.0; k::DS_DW_NNZ]);
+            let (mut ax, mut aw) = ([0.0; k::DA_DX_NNZ], [0.0; k::DA_DW_NNZ]);
+            k::$kernel(x, w, &mut yx, &mut yw, &mut sx, &mut sw, &mut ax, &mut aw);
+            let stack = |columns: usize, parts: [(&[usize], &[usize], &[f64], usize); 3]| {
+                let mut dense = vec![0.0; STACKED * columns];
+                let mut first = 0;
+                for (colind, row, values, rows) in parts {
+                    for column in 0..columns {
+                        for n in colind[column]..colind[column + 1] {
+                            dense[column * STACKED + first + row[n]] = values[n];
+                        }
+                    }
+                    first += rows;
+                }
+                dense
+            };
+            (
+                stack(
+                    13,
+                    [
+                        (&k::DY_DX_COLIND, &k::DY_DX_ROW, &yx, k::DY_DX_NROW),
+                        (&k::DS_DX_COLIND, &k::DS_DX_ROW, &sx, k::DS_DX_NROW),
+                        (&k::DA_DX_COLIND, &k::DA_DX_ROW, &ax, k::DA_DX_NROW),
+                    ],
+                ),
+                stack(
+                    3,
+                    [
+                        (&k::DY_DW_COLIND, &k::DY_DW_ROW, &yw, k::DY_DW_NROW),
+                        (&k::DS_DW_COLIND, &k::DS_DW_ROW, &sw, k::DS_DW_NROW),
+                        (&k::DA_DW_COLIND, &k::DA_DW_ROW, &aw, k::DA_DW_NROW),
+                    ],
+                ),
+            )
+        }
+        dense as OutputJacobians
+    }};
+}
+
+/// The reference's stacked values; each angle's difference taken modulo 2π
+/// by [`unwrapped`].
+fn stacked(planet: &Planet, x: &[f64; 13], w: &[f64; 3]) -> [f64; STACKED] {
+    let (y, s, a) = (
+        reference::outputs(planet, x, w),
+        reference::sensed(planet, x, w),
+        reference::air_acceleration(planet, x, w),
+    );
+    core::array::from_fn(|i| match i {
+        0..=23 => y[i],
+        _ if i < 24 + s.len() => s[i - 24],
+        _ => a[i - 24 - s.len()],
+    })
+}
+
+/// Whether row `i` of the stacked values is an angle (rad), which may wrap.
+fn is_angle(i: usize) -> bool {
+    let units = earth_wgs84_outputs::Y_ROW_UNITS
+        .iter()
+        .chain(&earth_wgs84_sensed::S_ROW_UNITS);
+    units.clone().nth(i) == Some(&"rad")
+}
+
+/// A central difference of angle rows brought back from a wrap of 2π.
+fn unwrapped(differences: Vec<f64>, widths: &[f64]) -> Vec<f64> {
+    (differences.iter().enumerate())
+        .map(|(n, &d)| {
+            let (row, width) = (n % STACKED, widths[n / STACKED]);
+            if is_angle(row) {
+                ((d * width + PI).rem_euclid(2.0 * PI) - PI) / width
+            } else {
+                d
+            }
+        })
+        .collect()
+}
+
+/// The widths of central differences of steps `steps` at `at`, as rounded.
+fn widths<const N: usize>(at: &[f64; N], steps: &[f64; N]) -> Vec<f64> {
+    (0..N)
+        .map(|j| (at[j] + steps[j]) - (at[j] - steps[j]))
+        .collect()
+}
+
+/// `earth_*_output_jacobians` against central differences of the
+/// reference's outputs, sensed values and free air acceleration, with
+/// respect to the state and the wind (typical wind 10 m/s), each entry
+/// times its column's typical size and over its row's value.
+#[test]
+fn output_jacobians_match_central_differences_of_the_reference() {
+    const WIND_SCALES: [f64; 3] = [10.0; 3];
+    let kernels = [
+        output_jacobians!(earth_sphere_output_jacobians),
+        output_jacobians!(earth_rotating_sphere_output_jacobians),
+        output_jacobians!(earth_wgs84_output_jacobians),
+    ];
+    let names: Vec<String> = (earth_wgs84_outputs::Y_ROW_LABELS.iter())
+        .chain(&earth_wgs84_sensed::S_ROW_LABELS)
+        .map(|l| l.to_string())
+        .chain(["a_u", "a_v", "a_w"].map(String::from))
+        .collect();
+    let rows: Vec<&str> = names.iter().map(String::as_str).collect();
+    for (index, (model, kernel)) in MODELS.iter().zip(kernels).enumerate() {
+        let mut s = sampler(0xea47_0500 + index as u64);
+        for _ in 0..CASES / 10 {
+            let x = random_state(&mut s, &model.planet);
+            let w = [
+                s.range(-40.0, 40.0),
+                s.range(-40.0, 40.0),
+                s.range(-10.0, 10.0),
+            ];
+            let (by_x, by_w) = kernel(&x, &w);
+            let of_x = |x: &[f64; 13]| stacked(&model.planet, x, &w);
+            let of_w = |w: &[f64; 3]| stacked(&model.planet, &x, w);
+            let steps = state_steps(&x);
+            let diff_x = unwrapped(
+                finite_difference::jacobian_with_steps(of_x, &x, &steps),
+                &widths(&x, &steps),
+            );
+            let wind_steps =
+                core::array::from_fn(|j| finite_difference::step(w[j], WIND_SCALES[j]));
+            let diff_w = unwrapped(
+                finite_difference::jacobian_with_steps(of_w, &w, &wind_steps),
+                &widths(&w, &wind_steps),
+            );
+            let what = format!(
+                "earth_{}_output_jacobians at x = {x:?}, w = {w:?}",
+                model.name
+            );
+            // Each row relative to its value's size: the rounding of a
+            // 5·10⁴ Pa dynamic pressure is 10⁻¹¹ Pa, whose differences are
+            // 10⁻⁶ Pa per unit, far above an absolute 10⁻⁶ for a zero entry.
+            let sizes = stacked(&model.planet, &x, &w).map(|v| v.abs().max(1.0));
+            let relative = |m: Vec<f64>| -> Vec<f64> {
+                m.iter()
+                    .enumerate()
+                    .map(|(n, v)| v / sizes[n % STACKED])
+                    .collect()
+            };
+            for (by, exact, differences, scales, columns) in [
+                (
+                    "state",
+                    by_x,
+                    diff_x,
+                    &STATE_SCALES[..],
+                    &earth_wgs84_outputs::X_ROW_LABELS[..],
+                ),
+                (
+                    "wind",
+                    by_w,
+                    diff_w,
+                    &WIND_SCALES[..],
+                    &earth_wgs84_outputs::W_ROW_LABELS[..],
+                ),
+            ] {
+                assert_close(
+                    &format!("{what}: by the {by}"),
+                    &relative(scale_columns(&exact, scales)),
+                    &relative(scale_columns(&differences, scales)),
+                    DIFFERENCE_TOLERANCE,
+                    matrix_label(&rows, columns),
+                );
+            }
+        }
+    }
+}
 
 #[test]
 fn initial_state_matches_reference() {

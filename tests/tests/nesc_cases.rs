@@ -449,3 +449,43 @@ fn case_15_over_a_sphere_fails() {
         );
     }
 }
+
+/// Case 13's LQR (13.1's wiring) at the case-11 trim: the closed loop's
+/// A + B K is the derivative of the run's rates (central differences), and
+/// the law makes the loop fast and stable where the open loop is slow.
+/// With the law, every root of the airframe (|λ| ≥ 1e-3 1/s) halves its
+/// amplitude in under 2 s; two roots stay within 1e-4 1/s of zero: the
+/// position along and across the track, which no input of the law senses.
+/// The controls held, the open loop has roots that take over a minute to
+/// halve (the phugoid, the spiral, the altitude-and-density mode).
+#[test]
+fn case_13_closes_a_stable_loop_at_the_case_11_trim() {
+    use flightgen_tests::closed_loop_check::assert_matches_differences;
+    let path = case_scenario_path("13p1");
+    let scenario = Scenario::load(repo_root().join(&path)).expect("the scenario");
+    let closed_loop = assert_matches_differences(&scenario);
+    let (closed, open) = (
+        closed_loop.closed_eigenvalues(),
+        closed_loop.open_eigenvalues(),
+    );
+    let airframe = |roots: &[nalgebra::Complex<f64>]| -> Vec<nalgebra::Complex<f64>> {
+        roots.iter().copied().filter(|λ| λ.norm() >= 1e-3).collect()
+    };
+    let half_time = |λ: &nalgebra::Complex<f64>| std::f64::consts::LN_2 / -λ.re;
+    let slow: Vec<_> = airframe(&closed)
+        .into_iter()
+        .filter(|λ| half_time(λ) >= 2.0)
+        .collect();
+    assert!(
+        slow.is_empty(),
+        "{path}: closed-loop roots slower than 2 s to half: {slow:?}\nall: {closed:?}"
+    );
+    let neutral: Vec<_> = closed.iter().filter(|λ| λ.norm() < 1e-3).collect();
+    assert_eq!(neutral.len(), 2, "{path}: the neutral roots {neutral:?}");
+    assert!(neutral.iter().all(|λ| λ.norm() < 1e-4), "{neutral:?}");
+    let slowest_open = airframe(&open).iter().map(half_time).fold(0.0, f64::max);
+    assert!(
+        slowest_open > 60.0,
+        "{path}: open loop's slowest airframe root halves in {slowest_open} s: {open:?}"
+    );
+}

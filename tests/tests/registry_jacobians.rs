@@ -14,14 +14,15 @@
 //!
 //! The points: the generators of the other tests for the vehicles that
 //! have one (the aircraft's `aircraft_point`, the F-16's `random_point`, the
-//! rigid body's and the round Earth's samplers), the 747's and the F-16's
+//! rigid body's and the round Earth's samplers, with a wind of up to 40 m/s
+//! for its outputs), the 747's and the F-16's
 //! parameter arrays, and otherwise each input from a range chosen by its
 //! row label and unit ([`RANGES`]); an input whose label has no range fails
 //! the test, naming it.
 //!
 //! The comparison (stated norm, relative): with `s_j = max(1, |x_j|)` the
-//! scale of variable j and the step `h_j = ε^(1/3)·s_j`
-//! (`flightgen_tests::finite_difference::step`), each entry must satisfy
+//! scale of variable j (10⁴ m for a round Earth's ECEF position, [`scale`])
+//! and the step `h_j = ε^(1/3)·s_j`, each entry must satisfy
 //! `|J_ij − D_ij|·s_j ≤ TOLERANCE·R_i`, where `D` is the central difference
 //! and `R_i = max(|f_i|, max_j |J_ij|·s_j)` the size of output i and of its
 //! change over the scale of each variable. For a smooth f the central
@@ -29,8 +30,13 @@
 //! rounding balanced by the step); [`TOLERANCE`] = 1e-6 is the tolerance of
 //! every other finite-difference test of tests/, and leaves room (the
 //! truncation error grows with the square) for an f that changes on scales
-//! up to ~150 times shorter than `s_j`. The worst seen is 2.4e-9 of `R_i`
-//! (printed for each output with `--nocapture`).
+//! up to ~150 times shorter than `s_j`. The worst seen is 3.2e-8 of `R_i`
+//! (`earth_wgs84_output_jacobians`' dy_dx: the atmosphere over 10⁴ m of
+//! position), the others' below 3.1e-9 (printed for each output with
+//! `--nocapture`).
+//!
+//! An angle output's change (unit rad) is taken modulo 2π: α, the Euler
+//! angles and the longitude wrap at ±π, where no derivative jumps.
 //!
 //! Kinks (table breakpoints, atmosphere layers, clamps, engine thresholds):
 //! a central difference across one is neither one-sided slope. A point is
@@ -41,6 +47,8 @@
 //! central difference by at most half of it, `KINK/2`, within
 //! [`TOLERANCE`]). At most [`MAX_REDRAWN`] of the draws may be redrawn.
 
+use std::f64::consts::PI;
+
 use flightgen::aircraft::Aircraft;
 use flightgen::generated::{ArgumentInfo, KernelInfo, KERNELS};
 use flightgen::layout::{
@@ -50,7 +58,6 @@ use flightgen::layout::{
 };
 use flightgen_tests::earth_reference::{sample as earth_sample, WGS84};
 use flightgen_tests::f16_reference;
-use flightgen_tests::finite_difference::step;
 use flightgen_tests::repo_root;
 use flightgen_tests::sample::{aircraft_point, perturbed_aircraft, Sampler};
 
@@ -272,15 +279,28 @@ fn pair(k: usize, o: usize, f: &str, wrt: usize) -> Option<Pairing> {
             && (jacobian.row_labels.is_empty() || candidate.row_labels == jacobian.row_labels)
     };
     let own = KERNELS[k].outputs.iter().position(fits).map(|fo| (k, fo));
-    // Of the kernels with the same inputs, the one with the fewest outputs:
-    // the function itself (`aircraft_xdot`) rather than a fused kernel.
+    // Of the kernels with the same inputs, the one whose name shares the
+    // longest start with this one's (`earth_sphere_outputs` for
+    // `earth_sphere_output_jacobians`, not another Earth's), then the one
+    // with the fewest outputs: the function itself (`aircraft_xdot`) rather
+    // than a fused kernel.
+    let shared = |name: &str| {
+        (name.bytes().zip(KERNELS[k].name.bytes()))
+            .take_while(|(a, b)| a == b)
+            .count()
+    };
     let sibling = || {
         KERNELS
             .iter()
             .enumerate()
             .filter(|&(s, kernel)| s != k && same_inputs(kernel, &KERNELS[k]))
             .filter_map(|(s, kernel)| kernel.outputs.iter().position(fits).map(|fo| (s, fo)))
-            .min_by_key(|&(s, _)| KERNELS[s].outputs.len())
+            .min_by_key(|&(s, _)| {
+                (
+                    usize::MAX - shared(KERNELS[s].name),
+                    KERNELS[s].outputs.len(),
+                )
+            })
     };
     own.or_else(sibling).map(|function| Pairing {
         jacobian: (k, o),
@@ -354,9 +374,7 @@ impl Generators {
             let u = s.input(p[0], p[1], largest);
             vec![x.to_vec(), u.to_vec(), p]
         } else if inputs.len() == 3
-            && inputs[0].name == "x"
-            && inputs[0].row_labels.len() == 13
-            && inputs[0].row_labels[6] == "q0"
+            && is_round_earth_state(&inputs[0])
             && inputs[1].row_labels == FORCE_MOMENT_NAMES
         {
             let mut s = Sampler::new(|| rng.f64());
@@ -364,6 +382,15 @@ impl Generators {
             let p = earth_sample::parameters(&mut s);
             let u = earth_sample::input(&mut s, &p);
             vec![x.to_vec(), u.to_vec(), p.to_vec()]
+        } else if inputs.len() == 2 && is_round_earth_state(&inputs[0]) && inputs[1].name == "w" {
+            let mut s = Sampler::new(|| rng.f64());
+            let x = earth_sample::state(&mut s, &WGS84);
+            let w = [
+                s.range(-40.0, 40.0),
+                s.range(-40.0, 40.0),
+                s.range(-10.0, 10.0),
+            ];
+            vec![x.to_vec(), w.to_vec()]
         } else {
             inputs
                 .iter()
@@ -414,6 +441,24 @@ impl Generators {
             })
             .collect()
     }
+}
+
+/// The scale of entry `j` of `input` at `value` (module docs): max(1,
+/// |value|), but 10⁴ m for a round-Earth state's ECEF position, whose
+/// magnitude (6·10⁶ m) says nothing of the lengths its functions change
+/// over: the atmosphere's pressure and density change on its scale height
+/// of 8 km, 800 times shorter.
+fn scale(input: &ArgumentInfo, j: usize, value: f64) -> f64 {
+    if is_round_earth_state(input) && j < 3 {
+        1e4
+    } else {
+        value.abs().max(1.0)
+    }
+}
+
+/// Whether `input` is a round Earth's 13-state (ECEF position first).
+fn is_round_earth_state(input: &ArgumentInfo) -> bool {
+    input.name == "x" && input.row_labels.len() == 13 && input.row_labels[6] == "q0"
 }
 
 /// What checking one pairing found.
@@ -467,6 +512,17 @@ impl Check<'_> {
         evaluate(&KERNELS[k], self.scalars[k].1, point).swap_remove(o)
     }
 
+    /// A change `d` of output `i` of the function: modulo 2π for an angle
+    /// (rad), which wraps at ±π (α, Euler angles, longitude), as no
+    /// derivative does.
+    fn change(&self, i: usize, d: f64) -> f64 {
+        let (k, o) = self.pairing.function;
+        match KERNELS[k].outputs[o].row_units.get(i) {
+            Some(&"rad") => (d + PI).rem_euclid(2.0 * PI) - PI,
+            _ => d,
+        }
+    }
+
     fn jacobian(&self, point: &[Vec<f64>]) -> Vec<Vec<f64>> {
         let (k, o) = self.pairing.jacobian;
         let mut matrix = dense(
@@ -497,7 +553,10 @@ impl Check<'_> {
         if f0.iter().chain(j0.iter().flatten()).any(|v| !v.is_finite()) {
             return Err(Verdict::NotFinite);
         }
-        let scales: Vec<f64> = point[wrt].iter().map(|x| x.abs().max(1.0)).collect();
+        let input = &jacobian_kernel.inputs[wrt];
+        let scales: Vec<f64> = (point[wrt].iter().enumerate())
+            .map(|(j, &x)| scale(input, j, x))
+            .collect();
         let size: Vec<f64> = (0..output.nrow)
             .map(|i| {
                 (0..n)
@@ -508,7 +567,7 @@ impl Check<'_> {
             .collect();
         let mut differences = vec![vec![0.0; n]; output.nrow];
         for j in 0..n {
-            let h = step(point[wrt][j], 1.0);
+            let h = f64::EPSILON.cbrt() * scales[j];
             let (mut plus, mut minus) = (point.to_vec(), point.to_vec());
             plus[wrt][j] += h;
             minus[wrt][j] -= h;
@@ -523,7 +582,7 @@ impl Check<'_> {
                 if second.abs() > KINK * size[i] {
                     return Err(Verdict::Kink(j));
                 }
-                differences[i][j] = (f_plus[i] - f_minus[i]) / width;
+                differences[i][j] = self.change(i, f_plus[i] - f_minus[i]) / width;
             }
         }
         let mut worst: f64 = 0.0;

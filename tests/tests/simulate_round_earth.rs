@@ -392,3 +392,56 @@ fn a_casadi_bank_hold_flies_the_747_to_its_command() {
         bank.to_degrees()
     );
 }
+
+/// The 747's sampled pitch-attitude hold (a kind whose force and moment
+/// read the free air acceleration) linearized at its trim: A + B K is the
+/// derivative of the run's rates (central differences); sampled ever
+/// faster, the loop's roots `ln z / T` tend to those of the continuous law,
+/// each within 1 % at T = 1 ms (a hold over T delays the law by about T/2,
+/// which moves a root λ by about λ² T/2, under 0.2 % here); and the law
+/// moves the short period (its fastest pair, −0.37 ± 0.88i 1/s open loop)
+/// to a faster one.
+#[test]
+fn a_sampled_pitch_hold_linearizes_to_the_continuous_law_as_its_period_shrinks() {
+    use flightgen_tests::closed_loop_check::assert_matches_differences;
+    let path = repo_root().join("core/scenarios/b747-pitch-hold.toml");
+    let mut scenario = Scenario::load(&path).expect("the scenario");
+    let sampled = assert_matches_differences(&scenario);
+    assert_eq!(sampled.sample_period, 0.02);
+    let roots = |scenario: &Scenario, period: f64| {
+        let mut scenario = scenario.clone();
+        scenario.controller.as_mut().expect("a law").sample_period = period;
+        flightgen::simulate::linearize_closed_loop(&scenario)
+            .expect("the loop")
+            .closed_eigenvalues()
+    };
+    let continuous = roots(&scenario, 0.0);
+    for λ in roots(&scenario, 1e-3) {
+        let nearest = continuous
+            .iter()
+            .map(|c| (c - λ).norm())
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            nearest <= 0.01 * λ.norm() + 1e-6,
+            "{λ} is {nearest} from the continuous roots {continuous:?}"
+        );
+    }
+    let fastest_pair = |roots: &[nalgebra::Complex<f64>]| {
+        roots
+            .iter()
+            .filter(|λ| λ.im > 0.0)
+            .map(|λ| -λ.re)
+            .fold(0.0, f64::max)
+    };
+    let open = sampled.open_eigenvalues();
+    assert!(
+        fastest_pair(&sampled.closed_eigenvalues()) > 2.0 * fastest_pair(&open),
+        "closed {:?} open {open:?}",
+        sampled.closed_eigenvalues()
+    );
+    scenario.controller = None;
+    assert!(
+        flightgen::simulate::linearize_closed_loop(&scenario).is_err(),
+        "no law, no loop"
+    );
+}

@@ -99,7 +99,7 @@ pub struct Controller {
 }
 
 impl Input {
-    fn at(&self, r: &Reading<'_>) -> f64 {
+    pub(super) fn at(&self, r: &Reading<'_>) -> f64 {
         let base = match self.base {
             InputBase::Value(v) => v,
             InputBase::Sensed(q) => q.of(r.now),
@@ -152,7 +152,7 @@ impl Controller {
 
     /// The input, by index, that is the course line's course, and when
     /// the deviation from it starts to be integrated, s.
-    fn course_line(&self) -> Option<(usize, f64)> {
+    pub(super) fn course_line(&self) -> Option<(usize, f64)> {
         self.inputs.iter().find_map(|i| match i.base {
             InputBase::CrossTrack { line, since } => Some((line, since)),
             _ => None,

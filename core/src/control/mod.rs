@@ -17,6 +17,7 @@
 mod controller;
 mod law;
 mod laws;
+mod linear;
 mod section;
 mod sensed;
 
@@ -24,6 +25,7 @@ pub(crate) use controller::Scratch;
 pub use controller::{Controller, Input, InputBase, Output, Reading, Step};
 pub use law::{dense_jacobian, Law};
 pub use laws::LAWS;
+pub use linear::SensedGradient;
 pub(crate) use section::{controller, ControllerSection};
 pub use sensed::{Quantity, Senses, QUANTITIES};
 

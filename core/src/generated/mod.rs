@@ -36,17 +36,20 @@
 //! | [`cannonball_inertia`](mod@cannonball_inertia) | 0 | DAVE-ML model NESC cannonball mass properties (the NESC sphere of check cases 4-10): outputs in SI. |
 //! | [`earth_rotating_sphere_air_acceleration`](mod@earth_rotating_sphere_air_acceleration) | 306 | Free air acceleration a₀ over a rotating sphere, 1/R² gravitation: d/dt (u_a, v_a, w_a) = F/m + a₀ (derive/flightgen_derive/earth_vehicle.py). |
 //! | [`earth_rotating_sphere_fused`](mod@earth_rotating_sphere_fused) | 671 | State derivative and both Jacobians over a rotating sphere, 1/R² gravitation, in one pass. |
+//! | [`earth_rotating_sphere_output_jacobians`](mod@earth_rotating_sphere_output_jacobians) | 3323 | Jacobians of the outputs, the sensed values and the free air acceleration over a rotating sphere, 1/R² gravitation with respect to the state and the wind. |
 //! | [`earth_rotating_sphere_outputs`](mod@earth_rotating_sphere_outputs) | 209 | Geodetic position, Euler angles and air data over a rotating sphere, 1/R² gravitation. |
 //! | [`earth_rotating_sphere_sensed`](mod@earth_rotating_sphere_sensed) | 229 | What a control law senses over a rotating sphere, 1/R² gravitation, beside the outputs (derive/flightgen_derive/sensed.py). |
 //! | [`earth_rotating_sphere_xdot`](mod@earth_rotating_sphere_xdot) | 186 | State derivative of the 6-DOF equations over a rotating sphere, 1/R² gravitation. |
 //! | [`earth_sphere_air_acceleration`](mod@earth_sphere_air_acceleration) | 290 | Free air acceleration a₀ over a non-rotating sphere, 1/R² gravitation: d/dt (u_a, v_a, w_a) = F/m + a₀ (derive/flightgen_derive/earth_vehicle.py). |
 //! | [`earth_sphere_fused`](mod@earth_sphere_fused) | 535 | State derivative and both Jacobians over a non-rotating sphere, 1/R² gravitation, in one pass. |
+//! | [`earth_sphere_output_jacobians`](mod@earth_sphere_output_jacobians) | 3100 | Jacobians of the outputs, the sensed values and the free air acceleration over a non-rotating sphere, 1/R² gravitation with respect to the state and the wind. |
 //! | [`earth_sphere_outputs`](mod@earth_sphere_outputs) | 203 | Geodetic position, Euler angles and air data over a non-rotating sphere, 1/R² gravitation. |
 //! | [`earth_sphere_sensed`](mod@earth_sphere_sensed) | 219 | What a control law senses over a non-rotating sphere, 1/R² gravitation, beside the outputs (derive/flightgen_derive/sensed.py). |
 //! | [`earth_sphere_state_from_geodetic`](mod@earth_sphere_state_from_geodetic) | 86 | State of a geodetic initial condition over a sphere. |
 //! | [`earth_sphere_xdot`](mod@earth_sphere_xdot) | 170 | State derivative of the 6-DOF equations over a non-rotating sphere, 1/R² gravitation. |
 //! | [`earth_wgs84_air_acceleration`](mod@earth_wgs84_air_acceleration) | 458 | Free air acceleration a₀ over a rotating WGS-84 ellipsoid, J2 gravitation: d/dt (u_a, v_a, w_a) = F/m + a₀ (derive/flightgen_derive/earth_vehicle.py). |
 //! | [`earth_wgs84_fused`](mod@earth_wgs84_fused) | 743 | State derivative and both Jacobians over a rotating WGS-84 ellipsoid, J2 gravitation, in one pass. |
+//! | [`earth_wgs84_output_jacobians`](mod@earth_wgs84_output_jacobians) | 4522 | Jacobians of the outputs, the sensed values and the free air acceleration over a rotating WGS-84 ellipsoid, J2 gravitation with respect to the state and the wind. |
 //! | [`earth_wgs84_outputs`](mod@earth_wgs84_outputs) | 285 | Geodetic position, Euler angles and air data over a rotating WGS-84 ellipsoid, J2 gravitation. |
 //! | [`earth_wgs84_sensed`](mod@earth_wgs84_sensed) | 297 | What a control law senses over a rotating WGS-84 ellipsoid, J2 gravitation, beside the outputs (derive/flightgen_derive/sensed.py). |
 //! | [`earth_wgs84_state_from_geodetic`](mod@earth_wgs84_state_from_geodetic) | 94 | State of a geodetic initial condition over a WGS-84 ellipsoid. |
@@ -100,7 +103,7 @@
 //! | [`trainer_aero_jacobian`](mod@trainer_aero_jacobian) | 55 | Jacobian of the DAVE-ML model Trainer aerodynamics (a small four-seat trainer after the Navion (Nelson, Appendix B); rounded; a test fixture, not a validated model). |
 //! | [`trainer_earth_parameters`](mod@trainer_earth_parameters) | 0 | The DAVE-ML model trainer's mass and inertia for the round-Earth equations (earth_*_xdot's p). |
 //! | [`trainer_force_moment`](mod@trainer_force_moment) | 88 | DAVE-ML model trainer: body-axis force and moment about the centre of mass from air data (the round Earth's `vehicle.daveml`). |
-//! | [`trainer_force_moment_jacobian`](mod@trainer_force_moment_jacobian) | 351 | Jacobian of the DAVE-ML model trainer's force and moment with respect to the air data. |
+//! | [`trainer_force_moment_jacobian`](mod@trainer_force_moment_jacobian) | 371 | Jacobians of the force and moment of the DAVE-ML trainer, a small aircraft of DAVE-ML files alone with respect to the air data and the controls. |
 //! | [`trainer_fused`](mod@trainer_fused) | 681 | State derivative and both Jacobians of the DAVE-ML aircraft trainer (derive/daveml/trainer/model.toml) in one pass. |
 //! | [`trainer_inertia`](mod@trainer_inertia) | 0 | DAVE-ML model Trainer mass properties (a small four-seat trainer after the Navion (Nelson, Appendix B); rounded; a test fixture, not a validated model): outputs in SI. |
 //! | [`trainer_prop`](mod@trainer_prop) | 4 | DAVE-ML model Trainer propulsion (a small four-seat trainer after the Navion (Nelson, Appendix B); rounded; a test fixture, not a validated model): outputs in SI. |
@@ -138,17 +141,20 @@ pub mod cannonball_force_moment_jacobian;
 pub mod cannonball_inertia;
 pub mod earth_rotating_sphere_air_acceleration;
 pub mod earth_rotating_sphere_fused;
+pub mod earth_rotating_sphere_output_jacobians;
 pub mod earth_rotating_sphere_outputs;
 pub mod earth_rotating_sphere_sensed;
 pub mod earth_rotating_sphere_xdot;
 pub mod earth_sphere_air_acceleration;
 pub mod earth_sphere_fused;
+pub mod earth_sphere_output_jacobians;
 pub mod earth_sphere_outputs;
 pub mod earth_sphere_sensed;
 pub mod earth_sphere_state_from_geodetic;
 pub mod earth_sphere_xdot;
 pub mod earth_wgs84_air_acceleration;
 pub mod earth_wgs84_fused;
+pub mod earth_wgs84_output_jacobians;
 pub mod earth_wgs84_outputs;
 pub mod earth_wgs84_sensed;
 pub mod earth_wgs84_state_from_geodetic;
@@ -240,17 +246,20 @@ pub use cannonball_force_moment_jacobian::cannonball_force_moment_jacobian;
 pub use cannonball_inertia::cannonball_inertia;
 pub use earth_rotating_sphere_air_acceleration::earth_rotating_sphere_air_acceleration;
 pub use earth_rotating_sphere_fused::earth_rotating_sphere_fused;
+pub use earth_rotating_sphere_output_jacobians::earth_rotating_sphere_output_jacobians;
 pub use earth_rotating_sphere_outputs::earth_rotating_sphere_outputs;
 pub use earth_rotating_sphere_sensed::earth_rotating_sphere_sensed;
 pub use earth_rotating_sphere_xdot::earth_rotating_sphere_xdot;
 pub use earth_sphere_air_acceleration::earth_sphere_air_acceleration;
 pub use earth_sphere_fused::earth_sphere_fused;
+pub use earth_sphere_output_jacobians::earth_sphere_output_jacobians;
 pub use earth_sphere_outputs::earth_sphere_outputs;
 pub use earth_sphere_sensed::earth_sphere_sensed;
 pub use earth_sphere_state_from_geodetic::earth_sphere_state_from_geodetic;
 pub use earth_sphere_xdot::earth_sphere_xdot;
 pub use earth_wgs84_air_acceleration::earth_wgs84_air_acceleration;
 pub use earth_wgs84_fused::earth_wgs84_fused;
+pub use earth_wgs84_output_jacobians::earth_wgs84_output_jacobians;
 pub use earth_wgs84_outputs::earth_wgs84_outputs;
 pub use earth_wgs84_sensed::earth_wgs84_sensed;
 pub use earth_wgs84_state_from_geodetic::earth_wgs84_state_from_geodetic;
@@ -377,7 +386,7 @@ pub struct KernelInfo {
     pub outputs: &'static [ArgumentInfo],
 }
 
-/// Every generated kernel (101), sorted by name: the registry that tests and tools
+/// Every generated kernel (104), sorted by name: the registry that tests and tools
 /// iterate instead of keeping lists of their own. Each argument's pattern and labels
 /// are its module's constants. [`for_each_kernel!`](crate::for_each_kernel) lists the
 /// same kernels in the same order, for code that calls them.
@@ -592,6 +601,17 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("dxdot_dx", 13, 13, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
         argument("dxdot_du", 13, 6, &k::DXDOT_DU_COLIND, &k::DXDOT_DU_ROW, &k::DXDOT_DU_ROW_LABELS, &[], &k::DXDOT_DU_COL_LABELS),
     ] } },
+    { use earth_rotating_sphere_output_jacobians as k; KernelInfo { name: "earth_rotating_sphere_output_jacobians", inputs: &[
+        argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("w", 3, 1, &k::W_COLIND, &k::W_ROW, &k::W_ROW_LABELS, &k::W_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("dy_dx", 24, 13, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
+        argument("dy_dw", 24, 3, &k::DY_DW_COLIND, &k::DY_DW_ROW, &k::DY_DW_ROW_LABELS, &[], &k::DY_DW_COL_LABELS),
+        argument("ds_dx", 8, 13, &k::DS_DX_COLIND, &k::DS_DX_ROW, &k::DS_DX_ROW_LABELS, &[], &k::DS_DX_COL_LABELS),
+        argument("ds_dw", 8, 3, &k::DS_DW_COLIND, &k::DS_DW_ROW, &k::DS_DW_ROW_LABELS, &[], &k::DS_DW_COL_LABELS),
+        argument("da_dx", 3, 13, &k::DA_DX_COLIND, &k::DA_DX_ROW, &k::DA_DX_ROW_LABELS, &[], &k::DA_DX_COL_LABELS),
+        argument("da_dw", 3, 3, &k::DA_DW_COLIND, &k::DA_DW_ROW, &k::DA_DW_ROW_LABELS, &[], &k::DA_DW_COL_LABELS),
+    ] } },
     { use earth_rotating_sphere_outputs as k; KernelInfo { name: "earth_rotating_sphere_outputs", inputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("w", 3, 1, &k::W_COLIND, &k::W_ROW, &k::W_ROW_LABELS, &k::W_ROW_UNITS, &[]),
@@ -625,6 +645,17 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("xdot", 13, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
         argument("dxdot_dx", 13, 13, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
         argument("dxdot_du", 13, 6, &k::DXDOT_DU_COLIND, &k::DXDOT_DU_ROW, &k::DXDOT_DU_ROW_LABELS, &[], &k::DXDOT_DU_COL_LABELS),
+    ] } },
+    { use earth_sphere_output_jacobians as k; KernelInfo { name: "earth_sphere_output_jacobians", inputs: &[
+        argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("w", 3, 1, &k::W_COLIND, &k::W_ROW, &k::W_ROW_LABELS, &k::W_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("dy_dx", 24, 13, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
+        argument("dy_dw", 24, 3, &k::DY_DW_COLIND, &k::DY_DW_ROW, &k::DY_DW_ROW_LABELS, &[], &k::DY_DW_COL_LABELS),
+        argument("ds_dx", 8, 13, &k::DS_DX_COLIND, &k::DS_DX_ROW, &k::DS_DX_ROW_LABELS, &[], &k::DS_DX_COL_LABELS),
+        argument("ds_dw", 8, 3, &k::DS_DW_COLIND, &k::DS_DW_ROW, &k::DS_DW_ROW_LABELS, &[], &k::DS_DW_COL_LABELS),
+        argument("da_dx", 3, 13, &k::DA_DX_COLIND, &k::DA_DX_ROW, &k::DA_DX_ROW_LABELS, &[], &k::DA_DX_COL_LABELS),
+        argument("da_dw", 3, 3, &k::DA_DW_COLIND, &k::DA_DW_ROW, &k::DA_DW_ROW_LABELS, &[], &k::DA_DW_COL_LABELS),
     ] } },
     { use earth_sphere_outputs as k; KernelInfo { name: "earth_sphere_outputs", inputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
@@ -664,6 +695,17 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("xdot", 13, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
         argument("dxdot_dx", 13, 13, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
         argument("dxdot_du", 13, 6, &k::DXDOT_DU_COLIND, &k::DXDOT_DU_ROW, &k::DXDOT_DU_ROW_LABELS, &[], &k::DXDOT_DU_COL_LABELS),
+    ] } },
+    { use earth_wgs84_output_jacobians as k; KernelInfo { name: "earth_wgs84_output_jacobians", inputs: &[
+        argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("w", 3, 1, &k::W_COLIND, &k::W_ROW, &k::W_ROW_LABELS, &k::W_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("dy_dx", 24, 13, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
+        argument("dy_dw", 24, 3, &k::DY_DW_COLIND, &k::DY_DW_ROW, &k::DY_DW_ROW_LABELS, &[], &k::DY_DW_COL_LABELS),
+        argument("ds_dx", 8, 13, &k::DS_DX_COLIND, &k::DS_DX_ROW, &k::DS_DX_ROW_LABELS, &[], &k::DS_DX_COL_LABELS),
+        argument("ds_dw", 8, 3, &k::DS_DW_COLIND, &k::DS_DW_ROW, &k::DS_DW_ROW_LABELS, &[], &k::DS_DW_COL_LABELS),
+        argument("da_dx", 3, 13, &k::DA_DX_COLIND, &k::DA_DX_ROW, &k::DA_DX_ROW_LABELS, &[], &k::DA_DX_COL_LABELS),
+        argument("da_dw", 3, 3, &k::DA_DW_COLIND, &k::DA_DW_ROW, &k::DA_DW_ROW_LABELS, &[], &k::DA_DW_COL_LABELS),
     ] } },
     { use earth_wgs84_outputs as k; KernelInfo { name: "earth_wgs84_outputs", inputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
@@ -1009,6 +1051,7 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("p", 1, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("dy_dx", 6, 9, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
+        argument("dy_du", 6, 4, &k::DY_DU_COLIND, &k::DY_DU_ROW, &k::DY_DU_ROW_LABELS, &[], &k::DY_DU_COL_LABELS),
     ] } },
     { use trainer_fused as k; KernelInfo { name: "trainer_fused", inputs: &[
         argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
@@ -1101,17 +1144,20 @@ macro_rules! for_each_kernel {
             cannonball_inertia, cannonball_inertia_batch, cannonball_inertia_batch_portable, (x), (y);
             earth_rotating_sphere_air_acceleration, earth_rotating_sphere_air_acceleration_batch, earth_rotating_sphere_air_acceleration_batch_portable, (x, w), (a);
             earth_rotating_sphere_fused, earth_rotating_sphere_fused_batch, earth_rotating_sphere_fused_batch_portable, (x, u, p), (xdot, dxdot_dx, dxdot_du);
+            earth_rotating_sphere_output_jacobians, earth_rotating_sphere_output_jacobians_batch, earth_rotating_sphere_output_jacobians_batch_portable, (x, w), (dy_dx, dy_dw, ds_dx, ds_dw, da_dx, da_dw);
             earth_rotating_sphere_outputs, earth_rotating_sphere_outputs_batch, earth_rotating_sphere_outputs_batch_portable, (x, w), (y);
             earth_rotating_sphere_sensed, earth_rotating_sphere_sensed_batch, earth_rotating_sphere_sensed_batch_portable, (x, w), (s);
             earth_rotating_sphere_xdot, earth_rotating_sphere_xdot_batch, earth_rotating_sphere_xdot_batch_portable, (x, u, p), (xdot);
             earth_sphere_air_acceleration, earth_sphere_air_acceleration_batch, earth_sphere_air_acceleration_batch_portable, (x, w), (a);
             earth_sphere_fused, earth_sphere_fused_batch, earth_sphere_fused_batch_portable, (x, u, p), (xdot, dxdot_dx, dxdot_du);
+            earth_sphere_output_jacobians, earth_sphere_output_jacobians_batch, earth_sphere_output_jacobians_batch_portable, (x, w), (dy_dx, dy_dw, ds_dx, ds_dw, da_dx, da_dw);
             earth_sphere_outputs, earth_sphere_outputs_batch, earth_sphere_outputs_batch_portable, (x, w), (y);
             earth_sphere_sensed, earth_sphere_sensed_batch, earth_sphere_sensed_batch_portable, (x, w), (s);
             earth_sphere_state_from_geodetic, earth_sphere_state_from_geodetic_batch, earth_sphere_state_from_geodetic_batch_portable, (g), (x);
             earth_sphere_xdot, earth_sphere_xdot_batch, earth_sphere_xdot_batch_portable, (x, u, p), (xdot);
             earth_wgs84_air_acceleration, earth_wgs84_air_acceleration_batch, earth_wgs84_air_acceleration_batch_portable, (x, w), (a);
             earth_wgs84_fused, earth_wgs84_fused_batch, earth_wgs84_fused_batch_portable, (x, u, p), (xdot, dxdot_dx, dxdot_du);
+            earth_wgs84_output_jacobians, earth_wgs84_output_jacobians_batch, earth_wgs84_output_jacobians_batch_portable, (x, w), (dy_dx, dy_dw, ds_dx, ds_dw, da_dx, da_dw);
             earth_wgs84_outputs, earth_wgs84_outputs_batch, earth_wgs84_outputs_batch_portable, (x, w), (y);
             earth_wgs84_sensed, earth_wgs84_sensed_batch, earth_wgs84_sensed_batch_portable, (x, w), (s);
             earth_wgs84_state_from_geodetic, earth_wgs84_state_from_geodetic_batch, earth_wgs84_state_from_geodetic_batch_portable, (g), (x);
@@ -1165,7 +1211,7 @@ macro_rules! for_each_kernel {
             trainer_aero_jacobian, trainer_aero_jacobian_batch, trainer_aero_jacobian_batch_portable, (x), (dy_dx);
             trainer_earth_parameters, trainer_earth_parameters_batch, trainer_earth_parameters_batch_portable, (p), (p_earth);
             trainer_force_moment, trainer_force_moment_batch, trainer_force_moment_batch_portable, (x, u, p), (y);
-            trainer_force_moment_jacobian, trainer_force_moment_jacobian_batch, trainer_force_moment_jacobian_batch_portable, (x, u, p), (dy_dx);
+            trainer_force_moment_jacobian, trainer_force_moment_jacobian_batch, trainer_force_moment_jacobian_batch_portable, (x, u, p), (dy_dx, dy_du);
             trainer_fused, trainer_fused_batch, trainer_fused_batch_portable, (x, u, p), (xdot, dxdot_dx, dxdot_du);
             trainer_inertia, trainer_inertia_batch, trainer_inertia_batch_portable, (x), (y);
             trainer_prop, trainer_prop_batch, trainer_prop_batch_portable, (x), (y);

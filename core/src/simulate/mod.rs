@@ -49,17 +49,17 @@ use core::fmt;
 
 pub use control_limits::{clamp_controls, clamp_to_travel, control_ranges, control_rates};
 pub use earth::{
-    daveml_model, daveml_models, earth_output, simulate_earth, trim_wings_level, Aerodynamics,
-    Body, DavemlAerodynamics, DavemlModel, Earth, EarthOutputs, EarthSample, EarthSimulation,
-    EarthState, Environment, ForceMomentKernel, Wind, WingsLevelRequest, WingsLevelTrim,
-    WingsLevelTrimError,
+    closed_loop_rates, daveml_model, daveml_models, earth_output, linearize_closed_loop,
+    simulate_earth, trim_wings_level, Aerodynamics, Body, ClosedLoop, DavemlAerodynamics,
+    DavemlModel, Earth, EarthOutputs, EarthSample, EarthSimulation, EarthState, Environment,
+    ForceMomentKernel, Wind, WingsLevelRequest, WingsLevelTrim, WingsLevelTrimError, CROSS_TRACK,
 };
 pub use earth::{
     solve_wings_level, VehicleTrim, WingsLevelEvaluation, WingsLevelNewton, WingsLevelSolution,
 };
 pub use inputs::{inputs_at, InputShape, InputSignal};
 pub use integrate::{Integrator, IntegratorStats};
-pub use scenario::{InitialState, Method, Scenario, Vehicle, MAX_SAMPLES};
+pub use scenario::{is_scenario_file, InitialState, Method, Scenario, Vehicle, MAX_SAMPLES};
 
 use crate::aircraft::FileError;
 use crate::generated::rigid_body_xdot;

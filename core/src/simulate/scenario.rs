@@ -113,6 +113,17 @@ pub struct Scenario<R: Registry = AnyVehicle> {
 }
 
 // The default registry's shorthands, so that `Scenario::load` needs no type.
+/// Whether the file at `path` says it is a scenario (`kind = "scenario"`);
+/// false for a file that cannot be read or parsed, whose reader then says
+/// why.
+pub fn is_scenario_file(path: impl AsRef<Path>) -> bool {
+    let Ok((text, label)) = crate::aircraft::load::read(path.as_ref()) else {
+        return false;
+    };
+    TomlFile::parse(&text, &label)
+        .is_ok_and(|file| file.top_level("kind").and_then(|kind| kind.as_str()) == Some("scenario"))
+}
+
 impl Scenario {
     /// Reads, parses and validates a scenario file of this crate's vehicles
     /// ([`Scenario::read`] for another registry's).

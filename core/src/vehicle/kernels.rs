@@ -263,7 +263,7 @@ pub fn atmosphere_mach(x: &[f64]) -> f64 {
 #[allow(clippy::crate_in_macro_def)]
 #[macro_export]
 macro_rules! round_earth_kernels {
-    ($vehicle:ty, $force:ident, $trim:ident, $earth:ident, $reads:ident) => {
+    ($vehicle:ty, $force:ident, $force_jacobian:ident, $trim:ident, $earth:ident, $reads:ident) => {
         impl
             $crate::vehicle::RoundEarthVehicle<
                 { crate::generated::$trim::X_TRIM_NNZ },
@@ -362,6 +362,16 @@ macro_rules! round_earth_kernels {
                 }
                 [y[0], y[1], y[2], y[3], y[4], y[5]]
             }
+            fn force_moment_jacobian(
+                &self,
+                air: &[f64; 9],
+                a0: &[f64; 3],
+                x: &[f64; crate::generated::$trim::X_TRIM_NNZ],
+                u: &[f64; crate::generated::$force::U_NNZ],
+            ) -> $crate::vehicle::ForceMomentJacobian {
+                let p = self.param_array().as_ref();
+                $crate::round_earth_jacobian_call!($reads, $force_jacobian, air, a0, x, u, p)
+            }
         }
     };
 }
@@ -374,6 +384,73 @@ macro_rules! round_earth_vehicle {
     };
 }
 pub(crate) use round_earth_vehicle;
+
+/// One call of a force-and-moment Jacobian kernel, as
+/// [`round_earth_call!`](crate::round_earth_call) calls its kernel: its
+/// Jacobians dense.
+#[doc(hidden)]
+// `crate::generated` is the calling crate's kernels, on purpose.
+#[allow(clippy::crate_in_macro_def)]
+#[macro_export]
+macro_rules! round_earth_jacobian_call {
+    (motion, $jacobian:ident, $air:expr, $a0:expr, $x:expr, $u:expr, $p:expr) => {{
+        use crate::generated::$jacobian as k;
+        let (a0, x, p) = ($a0, $x, $p);
+        let s: [f64; k::S_NNZ] =
+            core::array::from_fn(|i| if i < 3 { a0[i] } else { x[10 + i - 3] });
+        let p: [f64; k::P_NNZ] = core::array::from_fn(|i| p[i]);
+        let (mut dx, mut ds, mut du) = (
+            [0.0; k::DY_DX_NNZ],
+            [0.0; k::DY_DS_NNZ],
+            [0.0; k::DY_DU_NNZ],
+        );
+        k::$jacobian($air, &s, $u, &p, &mut dx, &mut ds, &mut du);
+        let motion = $crate::vehicle::kernels::dense_ccs(
+            k::DY_DS_NROW,
+            k::DY_DS_NCOL,
+            &k::DY_DS_COLIND,
+            &k::DY_DS_ROW,
+            &ds,
+        );
+        $crate::force_moment_jacobian_of!(k, dx, du, motion)
+    }};
+    (air, $jacobian:ident, $air:expr, $a0:expr, $x:expr, $u:expr, $p:expr) => {{
+        use crate::generated::$jacobian as k;
+        let (_, x, p) = ($a0, $x, $p);
+        let p: [f64; k::P_NNZ] = core::array::from_fn(|i| p[i]);
+        let (mut dx, mut du) = ([0.0; k::DY_DX_NNZ], [0.0; k::DY_DU_NNZ]);
+        k::$jacobian($air, $u, &p, &mut dx, &mut du);
+        let motion = $crate::nalgebra::DMatrix::zeros(k::DY_DX_NROW, 6 + x.len() - 13);
+        $crate::force_moment_jacobian_of!(k, dx, du, motion)
+    }};
+}
+
+/// The [`ForceMomentJacobian`](crate::vehicle::ForceMomentJacobian) of the
+/// Jacobian kernel module `$k`'s nonzeros `$dx` (air data), `$du`
+/// (controls) and the dense `$motion`.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! force_moment_jacobian_of {
+    ($k:ident, $dx:ident, $du:ident, $motion:ident) => {
+        $crate::vehicle::ForceMomentJacobian {
+            air: $crate::vehicle::kernels::dense_ccs(
+                $k::DY_DX_NROW,
+                $k::DY_DX_NCOL,
+                &$k::DY_DX_COLIND,
+                &$k::DY_DX_ROW,
+                &$dx,
+            ),
+            motion: $motion,
+            controls: $crate::vehicle::kernels::dense_ccs(
+                $k::DY_DU_NROW,
+                $k::DY_DU_NCOL,
+                &$k::DY_DU_COLIND,
+                &$k::DY_DU_ROW,
+                &$du,
+            ),
+        }
+    };
+}
 
 /// One call of a force-and-moment kernel: with s = (a₀, the inertial
 /// rates x[10..13], the own states x[13..]) where it reads them (`motion`),

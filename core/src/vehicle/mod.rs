@@ -30,7 +30,7 @@ mod round_earth;
 
 pub use registry_trait::Registry;
 
-pub use round_earth::{RoundEarthVehicle, RoundEarthVisitor};
+pub use round_earth::{ForceMomentJacobian, RoundEarthVehicle, RoundEarthVisitor};
 
 pub use registry::{AnyVehicle, CoefficientVehicle, F16Vehicle, NescF16Vehicle, KINDS};
 

@@ -30,6 +30,7 @@ file_vehicle!(Aircraft, aircraft_xdot, aircraft_fused, aircraft_trim_steady, air
 round_earth_vehicle!(
     Aircraft,
     aircraft_force_moment,
+    aircraft_force_moment_jacobian,
     aircraft_wgs84_trim,
     aircraft_earth_parameters,
     motion
@@ -344,6 +345,7 @@ file_vehicle!(F16Aircraft, f16_xdot, f16_fused, f16_trim_steady, air_data f16_ai
 round_earth_vehicle!(
     F16Aircraft,
     f16_force_moment,
+    f16_force_moment_jacobian,
     f16_wgs84_trim,
     f16_earth_parameters,
     motion
@@ -540,6 +542,7 @@ file_vehicle!(
 round_earth_vehicle!(
     NescF16Aircraft,
     nesc_f16_force_moment,
+    nesc_f16_force_moment_jacobian,
     nesc_f16_wgs84_trim,
     nesc_f16_earth_parameters,
     air
@@ -716,6 +719,7 @@ file_vehicle!(
 round_earth_vehicle!(
     DavemlAircraft<TrainerModel>,
     trainer_force_moment,
+    trainer_force_moment_jacobian,
     trainer_wgs84_trim,
     trainer_earth_parameters,
     air

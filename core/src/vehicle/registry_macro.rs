@@ -7,8 +7,8 @@
 //! of the kind's [`DavemlModel`](crate::aircraft::DavemlModel), and the
 //! kernels `crate::generated::{…}` are those `flightgen_derive.project`
 //! exports for it (ẋ, the fused Jacobians, the steady trim, and over a
-//! round Earth the force and moment of the air data, the wings-level trim
-//! and the mass properties). The macro writes, per kind, the model, the
+//! round Earth the force and moment of the air data and their Jacobians,
+//! the wings-level trim and the mass properties). The macro writes, per kind, the model, the
 //! vehicle type and its [`Vehicle`](crate::vehicle::Vehicle) and
 //! [`RoundEarthVehicle`](crate::vehicle::RoundEarthVehicle) impls; then the
 //! enum `Vehicles` of them all, which implements
@@ -34,6 +34,7 @@ macro_rules! registry {
                 fused: $fused:ident,
                 trim_steady: $steady:ident,
                 force_moment: $force:ident,
+                force_moment_jacobian: $force_jacobian:ident,
                 wgs84_trim: $trim:ident,
                 earth_parameters: $earth:ident $(,)?
             },
@@ -51,7 +52,7 @@ macro_rules! registry {
                 $vehicle, $crate::aircraft::DavemlAircraft<$model>,
                 $xdot, $fused, $steady, atmosphere, [$($role),*]
             );
-            $crate::round_earth_kernels!($vehicle, $force, $trim, $earth, air);
+            $crate::round_earth_kernels!($vehicle, $force, $force_jacobian, $trim, $earth, air);
         )+
 
         /// Every kind of model file of this crate, in the registry file's order.

@@ -5,7 +5,7 @@
 //! `<prefix>_earth_parameters` (`round_earth_vehicle!` in `kernels.rs`),
 //! and reached through [`AnyVehicle::visit_round_earth`](super::AnyVehicle::visit_round_earth).
 
-use nalgebra::{Const, DimMin, SVector};
+use nalgebra::{Const, DMatrix, DimMin, SVector};
 
 use crate::simulate::WingsLevelEvaluation;
 
@@ -45,6 +45,30 @@ pub trait RoundEarthVehicle<const NS: usize, const NU: usize, const NZ: usize>: 
         u: &[f64; NU],
         xdot: &mut [f64; NS],
     ) -> [f64; 6];
+    /// The Jacobians of [`force_moment`](Self::force_moment)'s force,
+    /// moment and own-state rates at the same arguments
+    /// (`<prefix>_force_moment_jacobian`).
+    fn force_moment_jacobian(
+        &self,
+        air: &[f64; 9],
+        a0: &[f64; 3],
+        x: &[f64; NS],
+        u: &[f64; NU],
+    ) -> ForceMomentJacobian;
+}
+
+/// A force-and-moment kernel's Jacobians at one point, dense. Rows: the
+/// force (N), the moment (N·m), then the rates of the vehicle's own states.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ForceMomentJacobian {
+    /// With respect to the air data (u_a, v_a, w_a, p_e, q_e, r_e, h, ρ, a).
+    pub air: DMatrix<f64>,
+    /// With respect to s: the free air acceleration a₀, the inertial rates
+    /// (x[10..13]) and the own states (x[13..]); zero for a kernel that
+    /// reads the air data alone.
+    pub motion: DMatrix<f64>,
+    /// With respect to the controls.
+    pub controls: DMatrix<f64>,
 }
 
 /// Work on a vehicle over a round Earth, compiled for its sizes.

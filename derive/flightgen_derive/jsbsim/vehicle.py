@@ -1,5 +1,5 @@
 """An imported JSBSim aircraft as a project.Vehicle, so that
-project.vehicle_kernels gives it the six kernels of every vehicle.
+project.vehicle_kernels gives it the kernels of every vehicle.
 
 - controls: the positions of the elevator (fcs/elevator-pos-rad), the
   aileron (fcs/left-aileron-pos-rad) and the rudder (fcs/rudder-pos-rad), in

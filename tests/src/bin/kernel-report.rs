@@ -648,9 +648,13 @@ fn measure_daveml_vehicles(report: &mut Report) {
 /// (its files by their check data); a vehicle's round-Earth kernels by
 /// tests/tests/round_earth_vehicles.rs; the NESC F-16's by tests/tests/nesc_f16.rs
 /// and its steady trim by tests/tests/steady_trim.rs; what a control law
-/// senses by tests/tests/earth_kernels.rs; the bank-angle hold written in
-/// CasADi by tests/tests/simulate_round_earth.rs. `None`: no reference.
+/// senses, and the Jacobians of that and of the outputs, by
+/// tests/tests/earth_kernels.rs; the bank-angle hold written in CasADi by
+/// tests/tests/simulate_round_earth.rs. `None`: no reference.
 fn checked_by(kernel: &str) -> Option<&'static str> {
+    if kernel.starts_with("earth_") && kernel.ends_with("_output_jacobians") {
+        return Some("earth_kernels");
+    }
     let ir = std::fs::read_to_string(repo_root().join(format!("ir/{kernel}.json"))).ok()?;
     let source = ir.split("\"source\": \"").nth(1)?.split('"').next()?;
     match source {

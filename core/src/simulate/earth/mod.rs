@@ -20,6 +20,7 @@
 //! `nesc_f16_wgs84_trim` for the start and `nesc_f16_force_moment` for the
 //! air's force and moment.
 
+mod closed_loop;
 mod daveml;
 mod daveml_models;
 mod daveml_section;
@@ -33,6 +34,7 @@ mod vehicle;
 mod vehicle_run;
 mod wind;
 
+pub use closed_loop::{closed_loop_rates, linearize_closed_loop, ClosedLoop, CROSS_TRACK};
 pub use daveml::{daveml_model, daveml_models, DavemlAerodynamics, DavemlModel, ForceMomentKernel};
 pub use model::{earth_output, Earth, EarthOutputs, EarthState};
 pub use run::simulate_earth;

@@ -1,6 +1,9 @@
 //! The Earth models a scenario can choose, and the generated kernels of each.
 
+use nalgebra::DMatrix;
 use serde::Deserialize;
+
+use crate::vehicle::kernels::dense_ccs;
 
 use crate::generated::{
     earth_rotating_sphere_air_acceleration, earth_rotating_sphere_outputs,
@@ -44,6 +47,95 @@ pub(crate) struct Kernels {
     pub air_acceleration: fn(&EarthState, &[f64; 3], &mut [f64; 3]),
     /// What a control law senses beside the outputs (crate::control).
     pub sensed: fn(&EarthState, &[f64; 3], &mut [f64; earth_wgs84_sensed::S_NNZ]),
+    /// `earth_*_fused`'s Jacobians, dense.
+    pub jacobians: fn(&EarthState, &[f64; 6], &[f64; 7]) -> StateJacobians,
+    /// `earth_*_output_jacobians`, dense.
+    pub output_jacobians: fn(&EarthState, &[f64; 3]) -> OutputJacobians,
+}
+
+/// An Earth's ∂ẋ/∂x and ∂ẋ/∂(force, moment) at one point.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct StateJacobians {
+    /// 13 × 13.
+    pub state: DMatrix<f64>,
+    /// 13 × 6.
+    pub force_moment: DMatrix<f64>,
+}
+
+/// A function's Jacobians with respect to the state and the wind.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct ByStateAndWind {
+    /// Rows × 13.
+    pub state: DMatrix<f64>,
+    /// Rows × 3.
+    pub wind: DMatrix<f64>,
+}
+
+/// What a closed loop's linearization chains through: the Jacobians of the
+/// outputs, the sensed values and the free air acceleration.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct OutputJacobians {
+    pub outputs: ByStateAndWind,
+    pub sensed: ByStateAndWind,
+    pub air_acceleration: ByStateAndWind,
+}
+
+/// A function of `(x, u, p)` giving `earth_*_fused`'s Jacobians of the
+/// kernel module `$fused` dense (each Earth's sparsity is its own).
+macro_rules! state_jacobians {
+    ($fused:ident) => {{
+        fn dense(x: &EarthState, u: &[f64; 6], p: &[f64; 7]) -> StateJacobians {
+            use crate::generated::$fused as k;
+            let mut xdot = [0.0; 13];
+            let (mut dx, mut du) = ([0.0; k::DXDOT_DX_NNZ], [0.0; k::DXDOT_DU_NNZ]);
+            k::$fused(x, u, p, &mut xdot, &mut dx, &mut du);
+            StateJacobians {
+                state: dense_ccs(13, 13, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &dx),
+                force_moment: dense_ccs(13, 6, &k::DXDOT_DU_COLIND, &k::DXDOT_DU_ROW, &du),
+            }
+        }
+        dense
+    }};
+}
+
+/// A function of `(x, w)` giving the kernel `$kernel`'s six Jacobians
+/// dense.
+macro_rules! output_jacobians {
+    ($kernel:ident) => {{
+        fn dense(x: &EarthState, w: &[f64; 3]) -> OutputJacobians {
+            use crate::generated::$kernel as k;
+            let (mut yx, mut yw) = ([0.0; k::DY_DX_NNZ], [0.0; k::DY_DW_NNZ]);
+            let (mut sx, mut sw) = ([0.0; k::DS_DX_NNZ], [0.0; k::DS_DW_NNZ]);
+            let (mut ax, mut aw) = ([0.0; k::DA_DX_NNZ], [0.0; k::DA_DW_NNZ]);
+            k::$kernel(x, w, &mut yx, &mut yw, &mut sx, &mut sw, &mut ax, &mut aw);
+            let pair = |n,
+                        (cx, rx, vx): (&[usize], &[usize], &[f64]),
+                        (cw, rw, vw): (&[usize], &[usize], &[f64])| {
+                ByStateAndWind {
+                    state: dense_ccs(n, 13, cx, rx, vx),
+                    wind: dense_ccs(n, 3, cw, rw, vw),
+                }
+            };
+            OutputJacobians {
+                outputs: pair(
+                    k::DY_DX_NROW,
+                    (&k::DY_DX_COLIND, &k::DY_DX_ROW, &yx),
+                    (&k::DY_DW_COLIND, &k::DY_DW_ROW, &yw),
+                ),
+                sensed: pair(
+                    k::DS_DX_NROW,
+                    (&k::DS_DX_COLIND, &k::DS_DX_ROW, &sx),
+                    (&k::DS_DW_COLIND, &k::DS_DW_ROW, &sw),
+                ),
+                air_acceleration: pair(
+                    k::DA_DX_NROW,
+                    (&k::DA_DX_COLIND, &k::DA_DX_ROW, &ax),
+                    (&k::DA_DW_COLIND, &k::DA_DW_ROW, &aw),
+                ),
+            }
+        }
+        dense
+    }};
 }
 
 impl Earth {
@@ -72,6 +164,8 @@ impl Earth {
                 state_from_geodetic: earth_sphere_state_from_geodetic,
                 air_acceleration: earth_sphere_air_acceleration,
                 sensed: earth_sphere_sensed,
+                jacobians: state_jacobians!(earth_sphere_fused),
+                output_jacobians: output_jacobians!(earth_sphere_output_jacobians),
             }),
             Earth::RotatingSphere => Some(Kernels {
                 xdot: earth_rotating_sphere_xdot,
@@ -81,6 +175,8 @@ impl Earth {
                 state_from_geodetic: earth_sphere_state_from_geodetic,
                 air_acceleration: earth_rotating_sphere_air_acceleration,
                 sensed: earth_rotating_sphere_sensed,
+                jacobians: state_jacobians!(earth_rotating_sphere_fused),
+                output_jacobians: output_jacobians!(earth_rotating_sphere_output_jacobians),
             }),
             Earth::Wgs84 => Some(Kernels {
                 xdot: earth_wgs84_xdot,
@@ -88,6 +184,8 @@ impl Earth {
                 state_from_geodetic: earth_wgs84_state_from_geodetic,
                 air_acceleration: earth_wgs84_air_acceleration,
                 sensed: earth_wgs84_sensed,
+                jacobians: state_jacobians!(earth_wgs84_fused),
+                output_jacobians: output_jacobians!(earth_wgs84_output_jacobians),
             }),
         }
     }

@@ -12,7 +12,9 @@ use nalgebra::{Const, DimMin};
 
 use super::model::{earth_output as y, EarthOutputs, EarthState, Kernels};
 use super::run::{outputs_in_wind, stopped};
-use super::trim::{solve_wings_level, WingsLevelNewton, WingsLevelRequest, WingsLevelTrimError};
+use super::trim::{
+    solve_wings_level, WingsLevelNewton, WingsLevelRequest, WingsLevelSolution, WingsLevelTrimError,
+};
 use super::vehicle::Aerodynamics;
 use super::wind::Wind;
 use super::{Earth, EarthSample, EarthSimulation, Refusal, VehicleTrim};
@@ -23,7 +25,7 @@ use crate::vehicle::{RoundEarthVehicle, RoundEarthVisitor};
 
 /// The outputs a force-and-moment kernel reads, in the order of its `x`
 /// (u_a, v_a, w_a, ω_BE, h, ρ, a).
-const AIR: [usize; 9] = [
+pub(super) const AIR: [usize; 9] = [
     y::U_A,
     y::U_A + 1,
     y::U_A + 2,
@@ -78,6 +80,68 @@ fn newton<V: RoundEarthVehicle<NS, NU, NZ>, const NS: usize, const NU: usize, co
     }
 }
 
+/// Where a run starts: its wings-level trim over WGS-84, the trim's
+/// controls, the state on the run's Earth, and the law (if any) balanced
+/// there with what it senses at the start.
+pub(super) struct Started<const NS: usize, const NU: usize, const NZ: usize> {
+    pub trim: WingsLevelSolution<NZ, NS>,
+    pub controls: [f64; NU],
+    pub x0: [f64; NS],
+    pub law: Option<(Controller, Senses)>,
+}
+
+/// Trims `vehicle` wings level at `request` over WGS-84 and balances the
+/// scenario's law there.
+pub(super) fn started<
+    V: RoundEarthVehicle<NS, NU, NZ>,
+    const NS: usize,
+    const NU: usize,
+    const NZ: usize,
+    R: Registry,
+>(
+    run: &FlyOverEarth<'_, R>,
+    vehicle: &V,
+    air: &Air,
+) -> Result<Started<NS, NU, NZ>, SimulationError>
+where
+    Const<NZ>: DimMin<Const<NZ>, Output = Const<NZ>>,
+{
+    let c = run.request.condition();
+    if !c.iter().all(|v| v.is_finite()) {
+        return Err(SimulationError::WingsLevelTrim(
+            WingsLevelTrimError::NonFinite,
+        ));
+    }
+    let trim = solve_wings_level(&newton(vehicle), |z| vehicle.wings_level(z, &c))
+        .map_err(SimulationError::WingsLevelTrim)?;
+    let controls = vehicle.trim_controls(&trim.z);
+    let x0 = match run.earth {
+        Earth::Wgs84 => trim.state,
+        _ => carried_over(&trim.state, &run.kernels),
+    };
+    let law = match &run.scenario.controller {
+        Some(law) => {
+            let start = air.senses(&earth_part(&x0));
+            let balanced = law.balanced(&start, &controls).map_err(|problem| {
+                crate::simulate::refusal(
+                    run.scenario,
+                    "controller.inputs",
+                    &format!("the law cannot hold the trim it starts from: {problem}"),
+                    "balance each trim input of the law against a control it sets, or wire it to a value",
+                )
+            })?;
+            Some((balanced, start))
+        }
+        None => None,
+    };
+    Ok(Started {
+        trim,
+        controls,
+        x0,
+        law,
+    })
+}
+
 /// Trims `vehicle` wings level at `request` over WGS-84 and flies it, its
 /// controls held at the trim or set by the scenario's controller.
 fn fly<
@@ -93,41 +157,17 @@ fn fly<
 where
     Const<NZ>: DimMin<Const<NZ>, Output = Const<NZ>>,
 {
-    let c = run.request.condition();
-    if !c.iter().all(|v| v.is_finite()) {
-        return Err(SimulationError::WingsLevelTrim(
-            WingsLevelTrimError::NonFinite,
-        ));
-    }
-    let trim = solve_wings_level(&newton(vehicle), |z| vehicle.wings_level(z, &c))
-        .map_err(SimulationError::WingsLevelTrim)?;
-    let controls = vehicle.trim_controls(&trim.z);
     let air = Air {
         kernels: run.kernels,
         wind: run.scenario.environment.wind,
     };
-    let x0 = match run.earth {
-        Earth::Wgs84 => trim.state,
-        _ => carried_over(&trim.state, &run.kernels),
-    };
-    let balanced = match &run.scenario.controller {
-        Some(law) => {
-            let start = air.senses(&earth_part(&x0));
-            let balanced = law.balanced(&start, &controls).map_err(|problem| {
-                crate::simulate::refusal(
-                    run.scenario,
-                    "controller.inputs",
-                    &format!("the law cannot hold the trim it starts from: {problem}"),
-                    "balance each trim input of the law against a control it sets, or wire it to a value",
-                )
-            })?;
-            Some((balanced, start))
-        }
-        None => None,
-    };
-    let loop_ = balanced
-        .as_ref()
-        .map(|(law, start)| InTheLoop::new(law, *start));
+    let Started {
+        trim,
+        controls,
+        x0,
+        law,
+    } = started(run, vehicle, &air)?;
+    let loop_ = law.as_ref().map(|(law, start)| InTheLoop::new(law, *start));
     let tracked = loop_.as_ref().is_some_and(|l| l.law.tracks_a_course_line());
     let (samples, own, stats) = if tracked {
         integrate::<V, NS, NU, NZ, R, 1>(run, vehicle, &air, &x0, &controls, loop_)?
@@ -176,24 +216,24 @@ fn carried_over<const NS: usize>(x: &[f64; NS], kernels: &Kernels) -> [f64; NS] 
 }
 
 /// The Earth's 13 of a vehicle's state.
-fn earth_part<const NS: usize>(x: &[f64; NS]) -> EarthState {
+pub(super) fn earth_part<const NS: usize>(x: &[f64; NS]) -> EarthState {
     core::array::from_fn(|i| x[i])
 }
 
 /// The Earth's kernels in the scenario's wind.
-struct Air {
-    kernels: Kernels,
-    wind: Wind,
+pub(super) struct Air {
+    pub kernels: Kernels,
+    pub wind: Wind,
 }
 
 impl Air {
     /// What a control law senses at `x`.
-    fn senses(&self, x: &EarthState) -> Senses {
+    pub(super) fn senses(&self, x: &EarthState) -> Senses {
         self.senses_beside(x, outputs_in_wind(&self.kernels, &self.wind, x))
     }
 
     /// What a control law senses at `x`, whose outputs are `outputs`.
-    fn senses_beside(&self, x: &EarthState, outputs: EarthOutputs) -> Senses {
+    pub(super) fn senses_beside(&self, x: &EarthState, outputs: EarthOutputs) -> Senses {
         let mut sensed = [0.0; crate::generated::earth_wgs84_sensed::S_NNZ];
         (self.kernels.sensed)(x, &self.wind.at(outputs[y::H]), &mut sensed);
         Senses { outputs, sensed }
@@ -365,7 +405,12 @@ fn cross_track<const NT: usize>(integrals: &[f64; NT]) -> f64 {
 
 /// The vehicle's state rates at `x`, whose outputs are `outputs`, with
 /// `controls`.
-fn rates<V: RoundEarthVehicle<NS, NU, NZ>, const NS: usize, const NU: usize, const NZ: usize>(
+pub(super) fn rates<
+    V: RoundEarthVehicle<NS, NU, NZ>,
+    const NS: usize,
+    const NU: usize,
+    const NZ: usize,
+>(
     air: &Air,
     vehicle: &V,
     p_earth: &[f64; 7],

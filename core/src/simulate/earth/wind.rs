@@ -34,6 +34,16 @@ impl Wind {
         }
     }
 
+    /// d(wind)/dh, NED, 1/s: the same at every altitude.
+    pub fn gradient(&self) -> [f64; 3] {
+        match *self {
+            Wind::Still | Wind::Steady { .. } => [0.0; 3],
+            Wind::LinearInAltitude { altitude, ned } => {
+                core::array::from_fn(|i| (ned[1][i] - ned[0][i]) / (altitude[1] - altitude[0]))
+            }
+        }
+    }
+
     /// Whether the wind depends on the altitude (the outputs then take two
     /// kernel calls: one for h, one with the wind there).
     pub(crate) fn varies(&self) -> bool {
