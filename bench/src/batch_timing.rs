@@ -60,7 +60,7 @@ fn time_type<T: Real + Default, const N: usize>(
         })
         .collect();
 
-    // Every lane is the scalar kernel's bits (tests/tests/batched.rs checks
+    // Every lane is the scalar kernel's bits (tests/tests/batched/mod.rs checks
     // it at 10,000 points; this checks the timed inputs).
     for (b, (x, u, p)) in batched.iter().enumerate() {
         let mut out = [[T::zero(); N]; 12];

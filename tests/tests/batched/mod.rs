@@ -19,7 +19,9 @@
 //!
 //! Each kernel is monomorphized once per float type and lane count, behind
 //! a function pointer that takes its arrays as slices; one driver,
-//! [`check`], runs every kernel.
+//! [`check`], runs every kernel. Each float type is a test binary of its
+//! own (`batched_f64.rs`, `batched_f32.rs`), so that the two sets of
+//! copies compile side by side.
 
 use core::array::from_fn;
 
@@ -176,7 +178,7 @@ fn inputs_are(kernel: &KernelInfo, inputs: &[(&str, &[&str])]) -> bool {
 /// Which generator a kernel's points come from, chosen by its inputs'
 /// names and labels.
 #[derive(Clone, Copy, Debug, PartialEq)]
-enum Generator {
+pub enum Generator {
     /// [`aircraft`]: inputs `x`, `u`, `p` labelled as the aircraft's state,
     /// controls and parameters.
     Aircraft,
@@ -304,7 +306,7 @@ fn check<T: Real, const N: usize>(
 /// Every kernel in one float type and lane count; returns the number of
 /// batches of aircraft kernels that mixed atmosphere layers, and the
 /// kernels checked with each generator.
-fn every_kernel<T: Real, const N: usize>() -> (usize, Vec<(&'static str, Generator)>) {
+pub fn every_kernel<T: Real, const N: usize>() -> (usize, Vec<(&'static str, Generator)>) {
     let twins = twins::<T, N>();
     let names: Vec<&str> = twins.iter().map(|twins| twins.name).collect();
     let registry: Vec<&str> = KERNELS.iter().map(|kernel| kernel.name).collect();
@@ -333,7 +335,7 @@ fn every_kernel<T: Real, const N: usize>() -> (usize, Vec<(&'static str, Generat
 
 /// The aircraft generators are used where the hand list used them before
 /// (the five aircraft kernels and the trim), and every kernel is checked.
-fn assert_coverage(checked: &[(&str, Generator)]) {
+pub fn assert_coverage(checked: &[(&str, Generator)]) {
     assert_eq!(checked.len(), KERNELS.len());
     let with = |generator| -> Vec<&str> {
         checked
@@ -359,25 +361,5 @@ fn assert_coverage(checked: &[(&str, Generator)]) {
         with(Generator::Aircraft).len(),
         with(Generator::Trim).len(),
         with(Generator::Generic).len()
-    );
-}
-
-#[test]
-fn every_lane_is_the_scalar_kernel_f64() {
-    let (mixed, checked) = every_kernel::<f64, 4>();
-    assert_coverage(&checked);
-    assert!(
-        mixed > 1_000,
-        "only {mixed} batches mixed atmosphere layers"
-    );
-}
-
-#[test]
-fn every_lane_is_the_scalar_kernel_f32() {
-    let (mixed, checked) = every_kernel::<f32, 8>();
-    assert_coverage(&checked);
-    assert!(
-        mixed > 1_000,
-        "only {mixed} batches mixed atmosphere layers"
     );
 }
