@@ -489,3 +489,39 @@ fn case_13_closes_a_stable_loop_at_the_case_11_trim() {
         "{path}: open loop's slowest airframe root halves in {slowest_open} s: {open:?}"
     );
 }
+
+/// Case 13.4's law, its lateral deviation integrated from t = 0 rather
+/// than from 20 s: the loop gains the deviation as a state, and its A + B K
+/// (the deviation's rate by the velocity and the course line, the law's
+/// gain on the deviation) is still the derivative of the run's rates.
+#[test]
+fn a_course_line_adds_the_deviation_to_the_closed_loop() {
+    use flightgen::control::InputBase;
+    use flightgen_tests::closed_loop_check::assert_matches_differences;
+    let path = case_scenario_path("13p4");
+    let mut scenario = Scenario::load(repo_root().join(&path)).expect("the scenario");
+    let law = scenario.controller.as_mut().expect("a law");
+    let tracked = law
+        .inputs
+        .iter_mut()
+        .find_map(|input| match &mut input.base {
+            InputBase::CrossTrack { since, .. } => Some(since),
+            _ => None,
+        });
+    *tracked.expect("a lateral deviation") = 0.0;
+    let closed_loop = assert_matches_differences(&scenario);
+    assert_eq!(
+        closed_loop.states.last(),
+        Some(&flightgen::simulate::CROSS_TRACK)
+    );
+    let last = closed_loop.states.len() - 1;
+    let closed = &closed_loop.a + &closed_loop.b * &closed_loop.k;
+    assert!(
+        closed.row(last).iter().any(|&v| v != 0.0),
+        "{path}: the deviation's rate"
+    );
+    assert!(
+        closed.column(last).iter().any(|&v| v != 0.0),
+        "{path}: the law's gain on it"
+    );
+}
