@@ -76,7 +76,7 @@ pub mod sync;
 
 use std::path::Path;
 
-pub use emit::GENERATED_MARKER;
+pub use emit::{BATCHED_FEATURE, GENERATED_MARKER};
 pub use error::{CodegenError, ErrorKind, Location};
 pub use stats::KernelStats;
 
@@ -139,6 +139,8 @@ pub struct GeneratedKernel {
     pub inputs: Vec<ArgumentSummary>,
     /// The outputs, in argument order.
     pub outputs: Vec<ArgumentSummary>,
+    /// The cargo feature the kernel sits behind (the IR's `cargo_feature`), if any.
+    pub cargo_feature: Option<String>,
 }
 
 /// One argument of a generated kernel: what the registry of the generated
@@ -215,6 +217,7 @@ pub fn generate_kernel(
         source,
         doc: ir.doc,
         stats,
+        cargo_feature: ir.cargo_feature,
     })
 }
 

@@ -40,6 +40,7 @@ pub use real::Real;
 #[rustfmt::skip]
 pub mod generated;
 pub mod layout;
+#[cfg(feature = "all-kernels")]
 mod layout_rules;
 
 #[cfg(feature = "std")]

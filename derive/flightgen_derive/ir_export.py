@@ -267,6 +267,7 @@ def function_to_ir(
     inputs: Sequence[ArgumentInfo],
     outputs: Sequence[ArgumentInfo],
     registry: Registry = REGISTRY,
+    cargo_feature: str | None = None,
 ) -> dict[str, Any]:
     """The IR dict of an SX function, with keys in the order they are written.
     Calls of tables in `registry` become table instructions."""
@@ -295,6 +296,7 @@ def function_to_ir(
         "doc": doc,
         "casadi_version": ca.__version__,
         "source": source,
+        **({"cargo_feature": cargo_feature} if cargo_feature is not None else {}),
         "inputs": [_argument_ir(name, info, function.sparsity_in(i)) for i, info in enumerate(inputs)],
         "outputs": [_argument_ir(name, info, function.sparsity_out(i)) for i, info in enumerate(outputs)],
         "n_slots": n_slots,

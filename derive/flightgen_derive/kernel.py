@@ -46,6 +46,8 @@ class Kernel:
     inputs: tuple[ArgumentInfo, ...]
     outputs: tuple[ArgumentInfo, ...]
     model: Callable[[], Model]
+    # The flightgen crate's feature it sits behind (features.py); None: always compiled.
+    cargo_feature: str | None = None
 
     def build(self) -> ca.Function:
         model = self.model()

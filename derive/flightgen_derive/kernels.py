@@ -14,7 +14,7 @@ from typing import Callable
 
 import casadi as ca
 
-from . import aircraft, casadi_laws, daveml_aircraft, daveml_vehicle, earth, earth_trim, earth_vehicle, f16, nesc_f16, project, rigid_body, sensed, solver, table_example, tables, trim
+from . import aircraft, casadi_laws, features, daveml_aircraft, daveml_vehicle, earth, earth_trim, earth_vehicle, f16, nesc_f16, project, rigid_body, sensed, solver, table_example, tables, trim
 from .daveml import manifest as daveml_manifest
 from .jsbsim import registration as jsbsim_registration
 from .ir_export import ArgumentInfo
@@ -677,7 +677,7 @@ F16_INPUTS = (F16_STATE, F16_CONTROLS, F16_PARAMETERS)
 # The control laws written in CasADi (derive/laws/*.py; casadi_laws.py).
 CASADI_LAWS: tuple[casadi_laws.Law, ...] = tuple(casadi_laws.discover())
 
-KERNELS: tuple[Kernel, ...] = (
+KERNELS: tuple[Kernel, ...] = features.with_features((
     Kernel(
         "rigid_body_xdot",
         "State derivative of the rigid-body equations of motion (section 4.1).",
@@ -797,7 +797,7 @@ KERNELS: tuple[Kernel, ...] = (
     *(k for v in jsbsim_registration.vehicles() for k in project.vehicle_kernels(v)),
     *round_earth_kernels(),
     *AIRCRAFT_SOLVER_KERNELS,
-)
+), (*daveml_manifest.laws(), *(law.name for law in CASADI_LAWS)))
 
 casadi_laws.check_names(CASADI_LAWS, KERNELS)
 KERNELS_BY_NAME: dict[str, Kernel] = {kernel.name: kernel for kernel in KERNELS}

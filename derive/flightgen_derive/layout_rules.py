@@ -6,7 +6,7 @@ from their kernels' IR:
 
     python -m flightgen_derive.layout_rules --out core/src/layout_rules.rs [--check]
 
-`core/src/layout.rs` checks every kernel's arguments against its own rules
+`core/src/layout/checks.rs` checks every kernel's arguments against its own rules
 and these at compile time; a kind of data alone gets its rules here, with no
 line of Rust. `scripts/regen` writes the file; --check writes nothing and
 exits 1 if it would change. Never edited by hand.
@@ -43,7 +43,7 @@ DAVEML_ARRAYS = {
 
 
 def _layout_rules(kind: Kind, ir_directory: Path) -> list[str]:
-    """The layout rules (core/src/layout.rs) of a DAVE-ML kind's kernels, so
+    """The layout rules (core/src/layout/checks.rs) of a DAVE-ML kind's kernels, so
     that the kind needs no line of Rust; each Jacobian kernel is its
     function's (a rule names a prefix of kernel names)."""
     rules = []

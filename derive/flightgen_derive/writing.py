@@ -76,7 +76,7 @@ def export(kernel: Kernel) -> Exported:
     function = kernel.build()
     ir = function_to_ir(
         function, name=kernel.name, doc=kernel.doc, source=kernel.source,
-        inputs=kernel.inputs, outputs=kernel.outputs,
+        inputs=kernel.inputs, outputs=kernel.outputs, cargo_feature=kernel.cargo_feature,
     )
     nnz = tuple((output["name"], len(output["row"])) for output in ir["outputs"])
     return Exported(kernel, f"{kernel.name}.json", ir_to_json(ir), len(ir["instructions"]), nnz)

@@ -102,6 +102,7 @@ class VehicleKernelsTest(unittest.TestCase):
                 ir = function_to_ir(function, name=kernel.name, doc=kernel.doc, source=kernel.source,
                                     inputs=kernel.inputs, outputs=kernel.outputs)
                 self.assertEqual(ir["source"], "derive/model.py")
+                self.assertIsNone(kernel.cargo_feature)  # a user's crate declares no features
         xdot = project.vehicle_kernels(small())[0].build()
         x = [15.0, 0.0, 1.0, 0, 0, 0, 0, 0.05, 0, 0, 0, -100.0]
         value = np.array(xdot(x, [0.0, 0, 0, 0.5], [0.03, 1.5, 9.80665])).ravel()
@@ -128,7 +129,8 @@ class VehicleKernelsTest(unittest.TestCase):
 
 class TrainerTest(unittest.TestCase):
     """The trainer is a Vehicle too: vehicle_kernels of its description are
-    its kernels of ir/, byte for byte."""
+    its kernels of ir/, byte for byte, once given the cargo feature the
+    registry places them behind (features.py)."""
 
     def test_its_vehicle_kernels_are_its_ir(self) -> None:
         a = next(a for a in daveml_aircraft.aircraft() if a.kind == "trainer")
@@ -137,7 +139,8 @@ class TrainerTest(unittest.TestCase):
         for kernel in kernels:
             with self.subTest(kernel=kernel.name):
                 ir = function_to_ir(kernel.build(), name=kernel.name, doc=kernel.doc, source=kernel.source,
-                                    inputs=kernel.inputs, outputs=kernel.outputs)
+                                    inputs=kernel.inputs, outputs=kernel.outputs,
+                                    cargo_feature=KERNELS_BY_NAME[kernel.name].cargo_feature)
                 expected = (REPOSITORY / "ir" / f"{kernel.name}.json").read_text(encoding="utf-8")
                 self.assertEqual(ir_to_json(ir), expected)
 

@@ -101,3 +101,54 @@ fn a_stale_file_shows_as_a_unified_diff() {
         "--- k.rs (checked in)\n+++ k.rs (codegen)\n@@ -1,3 +1,3 @@\n a\n-b\n+B\n c\n"
     );
 }
+
+/// The features of `core/Cargo.toml`, by name, with what each turns on.
+fn crate_features() -> toml::Table {
+    let path = repo_root().join("core/Cargo.toml");
+    let text = fs::read_to_string(&path).expect("core/Cargo.toml is readable");
+    let manifest: toml::Table = text.parse().expect("core/Cargo.toml is TOML");
+    manifest["features"].as_table().expect("[features]").clone()
+}
+
+fn feature_list(features: &toml::Table, name: &str) -> BTreeSet<String> {
+    features[name]
+        .as_array()
+        .unwrap_or_else(|| panic!("core/Cargo.toml: feature {name} is not a list"))
+        .iter()
+        .map(|f| f.as_str().expect("a feature name").to_owned())
+        .collect()
+}
+
+/// Every cargo feature a kernel's IR puts it behind, and the batched twins',
+/// is a feature of the crate, declared as a family of `all-kernels`; and
+/// `all-kernels` lists nothing else, so that `std` (which turns it on)
+/// compiles every kernel the library's registry names.
+#[test]
+fn the_crate_declares_every_kernel_feature_and_all_kernels_lists_exactly_them() {
+    let kernels = flightgen_codegen::generate_kernels(&repo_root().join("ir"), &Options::default())
+        .expect("codegen of ir/");
+    let mut named: BTreeSet<String> = kernels
+        .iter()
+        .map(|k| {
+            let feature = k.cargo_feature.clone();
+            feature.unwrap_or_else(|| panic!("ir/{}.json names no cargo_feature", k.module_name))
+        })
+        .collect();
+    named.insert(flightgen_codegen::BATCHED_FEATURE.to_owned());
+    let features = crate_features();
+    for feature in &named {
+        assert!(
+            features.contains_key(feature),
+            "core/Cargo.toml: no feature {feature:?}, which ir/ names (derive/flightgen_derive/features.py)"
+        );
+    }
+    assert_eq!(
+        feature_list(&features, "all-kernels"),
+        named,
+        "core/Cargo.toml: all-kernels"
+    );
+    assert!(
+        feature_list(&features, "std").contains("all-kernels"),
+        "core/Cargo.toml: std turns on all-kernels"
+    );
+}

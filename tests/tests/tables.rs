@@ -228,18 +228,38 @@ fn extreme_arguments_neither_panic_nor_leave_the_edge_rule() {
     assert!((f64::from(y[0]) - y64[0]).abs() <= 1e-6);
 }
 
-/// The one kernel-source snapshot of a table kernel: the const arrays, the
-/// O(1) index with its breakpoint correction, one cell fetch for the value
-/// and both slopes.
+/// The code of a table kernel, by its structure rather than by a copy of
+/// it (the checked-in `core/src/generated/table_dlda.rs` is the reviewed
+/// copy, and `freshness.rs` holds it to codegen): the index is found in
+/// O(1), without a loop; the kernel finds each axis's cell once and makes
+/// one fetch of the cell's 2ⁿ corners for the value and both slopes.
 #[test]
-fn table_kernel_source() {
+fn a_table_kernel_indexes_in_constant_time_and_fetches_its_cell_once() {
     let path = repo_root().join("ir/table_dlda.json");
     let json = fs::read_to_string(&path).unwrap();
-    let kernel = flightgen_codegen::generate_kernel(
-        &json,
-        "table_dlda.json",
-        &flightgen_codegen::Options::default(),
-    )
-    .unwrap();
-    insta::assert_snapshot!("table_dlda_source", kernel.source);
+    let options = flightgen_codegen::Options::default();
+    let source = flightgen_codegen::generate_kernel(&json, "table_dlda.json", &options)
+        .unwrap()
+        .source;
+    let (tables, kernel) = source
+        .split_once("pub fn table_dlda<")
+        .expect("the kernel function");
+    let tables = &tables[tables.find("pub mod tables").expect("the tables module")..];
+    for looping in ["for ", "while ", "loop {"] {
+        assert!(
+            !tables.contains(looping),
+            "the lookup loops ({looping:?}):\n{tables}"
+        );
+    }
+    let count = |text: &str, what: &str| text.matches(what).count();
+    let axes = g::table_dlda::X_NNZ;
+    for axis in 0..axes {
+        assert_eq!(
+            count(kernel, &format!("tables::dlda::cell{axis}(")),
+            1,
+            "{kernel}"
+        );
+    }
+    assert_eq!(count(kernel, "tables::dlda::lookup_at("), 1, "{kernel}");
+    assert_eq!(count(tables, "VALUES[base + "), 1 << axes, "{tables}");
 }

@@ -30,6 +30,7 @@ use super::layout::{output_stores, pair_names, Layout};
 use super::literal;
 use super::names::LocalNames;
 use super::schedule::Schedule;
+use super::BATCHED_FEATURE;
 use crate::graph::{Graph, Node, ValueId};
 use crate::ir::Ir;
 use crate::op::{BinaryOp, UnaryOp};
@@ -374,6 +375,14 @@ impl Copies {
     }
 }
 
+/// `#[cfg(feature = "batched")]` for a kernel behind a feature, else nothing.
+fn feature_gate(ir: &Ir) -> TokenStream {
+    match ir.cargo_feature {
+        Some(_) => quote!(#[cfg(feature = #BATCHED_FEATURE)]),
+        None => TokenStream::new(),
+    }
+}
+
 /// The public kernel: on x86-64 with AVX2 and FMA the copy for the lane
 /// shape, else the portable copy.
 fn dispatcher(ir: &Ir, runtime: &syn::Path, copies: &Copies) -> TokenStream {
@@ -442,9 +451,12 @@ fn copies(ir: &Ir, runtime: &syn::Path, statements: &[TokenStream]) -> TokenStre
     let f64x4_doc = " The body on `F64x4` registers; called only when the CPU has AVX2 and FMA.";
     let f32x8_doc = " The body on `F32x8` registers; called only when the CPU has AVX2 and FMA.";
     let body_doc = " The body of the batched kernel, inlined into each copy with its lane type.";
+    let gate = feature_gate(ir);
     quote! {
+        #gate
         #dispatcher
 
+        #gate
         #[doc = #portable_doc]
         #[inline]
         pub fn #portable<T: #runtime::Real, const N: usize>(#(#parameters),*) {
@@ -452,6 +464,7 @@ fn copies(ir: &Ir, runtime: &syn::Path, statements: &[TokenStream]) -> TokenStre
         }
 
         #[doc = #avx2_doc]
+        #gate
         #[cfg(target_arch = "x86_64")]
         #[target_feature(enable = "avx2,fma")]
         fn #avx2<T: #runtime::Real, const N: usize>(#(#parameters),*) {
@@ -459,6 +472,7 @@ fn copies(ir: &Ir, runtime: &syn::Path, statements: &[TokenStream]) -> TokenStre
         }
 
         #[doc = #f64x4_doc]
+        #gate
         #[cfg(target_arch = "x86_64")]
         #[target_feature(enable = "avx2,fma")]
         fn #f64x4(#(#f64x4_parameters),*) {
@@ -466,12 +480,14 @@ fn copies(ir: &Ir, runtime: &syn::Path, statements: &[TokenStream]) -> TokenStre
         }
 
         #[doc = #f32x8_doc]
+        #gate
         #[cfg(target_arch = "x86_64")]
         #[target_feature(enable = "avx2,fma")]
         fn #f32x8(#(#f32x8_parameters),*) {
             #body::<f32, 8, #runtime::batch::F32x8>(#(#arguments),*);
         }
 
+        #gate
         #[doc = #body_doc]
         #[inline(always)]
         fn #body<T: #runtime::Real, const N: usize, L: #runtime::Lane<T, N>>(#(#parameters),*) {

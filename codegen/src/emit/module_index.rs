@@ -39,14 +39,14 @@ pub(crate) fn module_index_source(
         }
     }
     let doc = docs::attributes(&lines, true);
-    let modules = kernels
-        .iter()
-        .map(|kernel| quote::format_ident!("{}", kernel.module_name));
-    let reexports = modules.clone();
+    let module = |kernel: &&GeneratedKernel| quote::format_ident!("{}", kernel.module_name);
+    let modules = kernels.iter().map(module);
+    let reexports = kernels.iter().map(module);
+    let gates: Vec<TokenStream> = kernels.iter().map(|kernel| feature_gate(kernel)).collect();
     let sections = [
         doc,
-        quote!(#(pub mod #modules;)*),
-        quote!(#(pub use #reexports::#reexports;)*),
+        quote!(#(#gates pub mod #modules;)*),
+        quote!(#(#gates pub use #reexports::#reexports;)*),
         registry_types(),
     ];
     let header = format!(
@@ -58,6 +58,42 @@ pub(crate) fn module_index_source(
         CodegenError::internal("mod.rs", format!("generated code does not parse: {error}"))
     })?;
     Ok(source)
+}
+
+/// `#[cfg(feature = "…")]` for a kernel behind a cargo feature, else nothing.
+fn feature_gate(kernel: &GeneratedKernel) -> TokenStream {
+    match &kernel.cargo_feature {
+        Some(feature) => quote!(#[cfg(feature = #feature)]),
+        None => TokenStream::new(),
+    }
+}
+
+/// The same gate as text, for the registry's lines.
+fn feature_gate_text(kernel: &GeneratedKernel) -> String {
+    match &kernel.cargo_feature {
+        Some(feature) => format!("#[cfg(feature = \"{feature}\")] "),
+        None => String::new(),
+    }
+}
+
+/// `#[cfg(all(…))]` of every feature a kernel sits behind, and the batched
+/// twins' (`for_each_kernel!` names every kernel and twin, so it exists only
+/// when all of them do), or nothing when no kernel sits behind one.
+fn every_feature_gate(kernels: &[&GeneratedKernel]) -> String {
+    let features: std::collections::BTreeSet<&str> = kernels
+        .iter()
+        .filter_map(|kernel| kernel.cargo_feature.as_deref())
+        .collect();
+    if features.is_empty() {
+        return String::new();
+    }
+    let all = features
+        .iter()
+        .chain([&super::BATCHED_FEATURE])
+        .map(|feature| format!("feature = \"{feature}\""))
+        .collect::<Vec<_>>()
+        .join(", ");
+    format!("#[cfg(all({all}))]\n")
 }
 
 /// The two types `KERNELS` is made of.
@@ -93,8 +129,9 @@ fn registry_types() -> TokenStream {
             }
         }
 
-        /// [`ArgumentInfo`] in the order of its fields, for the one-line entries of [`KERNELS`].
-        #[allow(clippy::too_many_arguments)]
+        /// [`ArgumentInfo`] in the order of its fields, for the one-line entries of [`KERNELS`]
+        /// (none when every kernel's cargo feature is off).
+        #[allow(clippy::too_many_arguments, dead_code)]
         const fn argument(
             name: &'static str,
             nrow: usize,
@@ -162,23 +199,28 @@ fn registry_text(kernels: &[&GeneratedKernel]) -> String {
     for kernel in kernels {
         let name = &kernel.module_name;
         text.push_str(&format!(
-            "    {{ use {name} as k; KernelInfo {{ name: \"{name}\", inputs: &[\n"
+            "    {}{{ use {name} as k; KernelInfo {{ name: \"{name}\", inputs: &[\n",
+            feature_gate_text(kernel)
         ));
         arguments(&mut text, &kernel.inputs);
         text.push_str("    ], outputs: &[\n");
         arguments(&mut text, &kernel.outputs);
         text.push_str("    ] } },\n");
     }
+    text.push_str("];\n\n");
     text.push_str(
-        "];\n\n\
-         /// Calls `$callback! { … }` once with every kernel of [`KERNELS`], in its order, as\n\
+        "/// Calls `$callback! { … }` once with every kernel of [`KERNELS`], in its order, as\n\
          /// `name, name_batch, name_batch_portable, (inputs), (outputs);` with the names of the\n\
          /// kernel's parameters: `rigid_body_xdot, rigid_body_xdot_batch,\n\
          /// rigid_body_xdot_batch_portable, (x, u, p), (xdot);`. The functions are in the module\n\
          /// `generated::name`, with its constants (`X_NNZ`, …). A callback matching\n\
          /// `$($k:ident, $b:ident, $p:ident, ($($i:ident),*), ($($o:ident),*);)*` receives every\n\
-         /// kernel.\n\
-         #[macro_export]\n\
+         /// kernel. It exists when every kernel does: with every cargo feature a kernel sits\n\
+         /// behind.\n",
+    );
+    text.push_str(&every_feature_gate(kernels));
+    text.push_str(
+        "#[macro_export]\n\
          macro_rules! for_each_kernel {\n    ($callback:ident) => {\n        $callback! {\n",
     );
     let names = |arguments: &[ArgumentSummary]| -> String {
@@ -224,6 +266,7 @@ mod tests {
                 col_labels: true,
                 ..Default::default()
             }],
+            cargo_feature: None,
         }
     }
 
@@ -259,6 +302,26 @@ mod tests {
         );
         assert!(source.contains("/// Every generated kernel (2), sorted by name"));
         assert!(source.contains("#[macro_export]\nmacro_rules! for_each_kernel {"));
+    }
+
+    #[test]
+    fn a_kernel_behind_a_feature_is_gated_everywhere_it_is_named() {
+        let gated = GeneratedKernel {
+            cargo_feature: Some("wings".to_owned()),
+            ..kernel("alpha")
+        };
+        let source = module_index_source(&[gated, kernel("zeta")], &Options::default()).unwrap();
+        for item in [
+            "#[cfg(feature = \"wings\")]\npub mod alpha;\npub mod zeta;",
+            "#[cfg(feature = \"wings\")]\npub use alpha::alpha;\npub use zeta::zeta;",
+            "    #[cfg(feature = \"wings\")] { use alpha as k;",
+            "    { use zeta as k;",
+            "#[cfg(all(feature = \"wings\", feature = \"batched\"))]\n#[macro_export]",
+        ] {
+            assert!(source.contains(item), "{item:?} missing from\n{source}");
+        }
+        let ungated = module_index_source(&[kernel("zeta")], &Options::default()).unwrap();
+        assert!(!ungated.contains("#[cfg("), "{ungated}");
     }
 
     #[test]

@@ -14,8 +14,8 @@ use serde_json::{Map, Value};
 
 use super::{Argument, Constant, Instruction, Ir, Sparsity, FORMAT, FORMAT_VERSION};
 use crate::error::{CodegenError, Location};
-use crate::ir::is_rust_identifier;
 use crate::ir::table::{Table, TablePart};
+use crate::ir::{is_feature_name, is_rust_identifier};
 use crate::op::{IrOp, OpNameError};
 
 /// Parses and checks the IR text of `file` (the name used in errors).
@@ -53,6 +53,13 @@ pub(crate) fn decode(json: &str, file: &str) -> Result<Ir, CodegenError> {
     let doc: String = top.required("doc")?;
     let casadi_version: Option<String> = top.optional("casadi_version")?;
     let source: Option<String> = top.optional("source")?;
+    let cargo_feature: Option<String> = top.optional("cargo_feature")?;
+    if let Some(feature) = cargo_feature.as_deref().filter(|f| !is_feature_name(f)) {
+        return Err(top.error_at(
+            "cargo_feature",
+            format!("{feature:?} is not a cargo feature name (lowercase letters, digits and '-')"),
+        ));
+    }
 
     let inputs = decode_arguments(&top, "inputs")?;
     let outputs = decode_arguments(&top, "outputs")?;
@@ -76,6 +83,7 @@ pub(crate) fn decode(json: &str, file: &str) -> Result<Ir, CodegenError> {
         doc,
         casadi_version,
         source,
+        cargo_feature,
         inputs,
         outputs,
         n_slots,

@@ -28,9 +28,42 @@ pub(crate) fn is_rust_identifier(name: &str) -> bool {
         && !KEYWORDS.contains(&name)
 }
 
+/// Whether `name` can be a cargo feature that a generated `#[cfg(feature =
+/// …)]` names: lowercase ASCII letters and digits, words joined by single
+/// `-`, starting with a letter (the form of flightgen's own features; cargo
+/// allows more).
+pub(crate) fn is_feature_name(name: &str) -> bool {
+    name.split('-').all(|word| {
+        !word.is_empty()
+            && word
+                .chars()
+                .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit())
+    }) && name.starts_with(|c: char| c.is_ascii_lowercase())
+}
+
 #[cfg(test)]
 mod tests {
-    use super::is_rust_identifier;
+    use super::{is_feature_name, is_rust_identifier};
+
+    #[test]
+    fn feature_names_are_lowercase_words_joined_by_dashes() {
+        for name in ["aircraft", "rigid-body", "f16", "control-laws"] {
+            assert!(is_feature_name(name), "{name}");
+        }
+        for name in [
+            "",
+            "-a",
+            "a-",
+            "a--b",
+            "Aircraft",
+            "rigid_body",
+            "16f",
+            "a b",
+            "a\"b",
+        ] {
+            assert!(!is_feature_name(name), "{name}");
+        }
+    }
 
     #[test]
     fn accepts_identifiers() {

@@ -15,7 +15,7 @@ pub(crate) mod table;
 
 pub(crate) use constant::Constant;
 pub(crate) use decode::decode;
-pub(crate) use identifier::is_rust_identifier;
+pub(crate) use identifier::{is_feature_name, is_rust_identifier};
 pub(crate) use sparsity::Sparsity;
 
 use crate::op::{BinaryOp, UnaryOp};
@@ -38,6 +38,9 @@ pub(crate) struct Ir {
     pub casadi_version: Option<String>,
     /// The derivation source file, if recorded.
     pub source: Option<String>,
+    /// The cargo feature of the crate it is generated into that the kernel
+    /// sits behind (its batched twins also behind `batched`), if any.
+    pub cargo_feature: Option<String>,
     /// Inputs, in CasADi argument order.
     pub inputs: Vec<Argument>,
     /// Outputs, in CasADi result order.

@@ -112,214 +112,422 @@
 //! | [`trainer_wgs84_trim`](mod@trainer_wgs84_trim) | 1516 | Residual (dV/dt, dv_D/dt, q̇) of the DAVE-ML model trainer in wings-level steady flight over WGS-84, its Jacobian with respect to (θ, throttle, elevator), and the state (derive/flightgen_derive/earth_trim.py). |
 //! | [`trainer_xdot`](mod@trainer_xdot) | 217 | State derivative of the DAVE-ML aircraft trainer (derive/daveml/trainer/model.toml) on a flat Earth, US 1976 air. |
 
+#[cfg(feature = "aircraft")]
 pub mod aircraft_air_data;
+#[cfg(feature = "aircraft")]
 pub mod aircraft_dxdot_du;
+#[cfg(feature = "aircraft")]
 pub mod aircraft_dxdot_dx;
+#[cfg(feature = "aircraft")]
 pub mod aircraft_earth_parameters;
+#[cfg(feature = "aircraft")]
 pub mod aircraft_force_moment;
+#[cfg(feature = "aircraft")]
 pub mod aircraft_force_moment_jacobian;
+#[cfg(feature = "aircraft")]
 pub mod aircraft_fused;
+#[cfg(feature = "aircraft")]
 pub mod aircraft_lagrangian_hessian;
+#[cfg(feature = "aircraft")]
 pub mod aircraft_rk4_step;
+#[cfg(feature = "aircraft")]
 pub mod aircraft_rk4_step_jacobians;
+#[cfg(feature = "aircraft")]
 pub mod aircraft_rk4_step_vjp;
+#[cfg(feature = "aircraft")]
 pub mod aircraft_trim_steady;
+#[cfg(feature = "aircraft")]
 pub mod aircraft_wgs84_trim;
+#[cfg(feature = "aircraft")]
 pub mod aircraft_xdot;
+#[cfg(feature = "aircraft")]
 pub mod aircraft_xdot_jvp;
+#[cfg(feature = "aircraft")]
 pub mod aircraft_xdot_vjp;
+#[cfg(feature = "control-laws")]
 pub mod bank_hold;
+#[cfg(feature = "control-laws")]
 pub mod bank_hold_jacobian;
+#[cfg(feature = "daveml")]
 pub mod brick_aero;
+#[cfg(feature = "daveml")]
 pub mod brick_aero_jacobian;
+#[cfg(feature = "daveml")]
 pub mod brick_force_moment;
+#[cfg(feature = "daveml")]
 pub mod brick_force_moment_jacobian;
+#[cfg(feature = "daveml")]
 pub mod brick_inertia;
+#[cfg(feature = "daveml")]
 pub mod cannonball_aero;
+#[cfg(feature = "daveml")]
 pub mod cannonball_force_moment;
+#[cfg(feature = "daveml")]
 pub mod cannonball_force_moment_jacobian;
+#[cfg(feature = "daveml")]
 pub mod cannonball_inertia;
+#[cfg(feature = "earth")]
 pub mod earth_rotating_sphere_air_acceleration;
+#[cfg(feature = "earth")]
 pub mod earth_rotating_sphere_fused;
+#[cfg(feature = "earth")]
 pub mod earth_rotating_sphere_output_jacobians;
+#[cfg(feature = "earth")]
 pub mod earth_rotating_sphere_outputs;
+#[cfg(feature = "earth")]
 pub mod earth_rotating_sphere_sensed;
+#[cfg(feature = "earth")]
 pub mod earth_rotating_sphere_xdot;
+#[cfg(feature = "earth")]
 pub mod earth_sphere_air_acceleration;
+#[cfg(feature = "earth")]
 pub mod earth_sphere_fused;
+#[cfg(feature = "earth")]
 pub mod earth_sphere_output_jacobians;
+#[cfg(feature = "earth")]
 pub mod earth_sphere_outputs;
+#[cfg(feature = "earth")]
 pub mod earth_sphere_sensed;
+#[cfg(feature = "earth")]
 pub mod earth_sphere_state_from_geodetic;
+#[cfg(feature = "earth")]
 pub mod earth_sphere_xdot;
+#[cfg(feature = "earth")]
 pub mod earth_wgs84_air_acceleration;
+#[cfg(feature = "earth")]
 pub mod earth_wgs84_fused;
+#[cfg(feature = "earth")]
 pub mod earth_wgs84_output_jacobians;
+#[cfg(feature = "earth")]
 pub mod earth_wgs84_outputs;
+#[cfg(feature = "earth")]
 pub mod earth_wgs84_sensed;
+#[cfg(feature = "earth")]
 pub mod earth_wgs84_state_from_geodetic;
+#[cfg(feature = "earth")]
 pub mod earth_wgs84_xdot;
+#[cfg(feature = "f16")]
 pub mod f16_air_data;
+#[cfg(feature = "f16")]
 pub mod f16_dxdot_du;
+#[cfg(feature = "f16")]
 pub mod f16_dxdot_dx;
+#[cfg(feature = "f16")]
 pub mod f16_earth_parameters;
+#[cfg(feature = "f16")]
 pub mod f16_force_moment;
+#[cfg(feature = "f16")]
 pub mod f16_force_moment_jacobian;
+#[cfg(feature = "f16")]
 pub mod f16_fused;
+#[cfg(feature = "f16")]
 pub mod f16_trim_steady;
+#[cfg(feature = "f16")]
 pub mod f16_wgs84_trim;
+#[cfg(feature = "f16")]
 pub mod f16_xdot;
+#[cfg(feature = "daveml")]
 pub mod nesc_f16_aero;
+#[cfg(feature = "daveml")]
 pub mod nesc_f16_aero_jacobian;
+#[cfg(feature = "control-laws")]
 pub mod nesc_f16_autopilot_control;
+#[cfg(feature = "control-laws")]
 pub mod nesc_f16_autopilot_control_jacobian;
+#[cfg(feature = "control-laws")]
 pub mod nesc_f16_autopilot_gnc;
+#[cfg(feature = "control-laws")]
 pub mod nesc_f16_autopilot_gnc_jacobian;
+#[cfg(feature = "daveml")]
 pub mod nesc_f16_dxdot_du;
+#[cfg(feature = "daveml")]
 pub mod nesc_f16_dxdot_dx;
+#[cfg(feature = "daveml")]
 pub mod nesc_f16_earth_parameters;
+#[cfg(feature = "daveml")]
 pub mod nesc_f16_force_moment;
+#[cfg(feature = "daveml")]
 pub mod nesc_f16_force_moment_jacobian;
+#[cfg(feature = "daveml")]
 pub mod nesc_f16_fused;
+#[cfg(feature = "daveml")]
 pub mod nesc_f16_inertia;
+#[cfg(feature = "daveml")]
 pub mod nesc_f16_inertia_jacobian;
+#[cfg(feature = "daveml")]
 pub mod nesc_f16_prop;
+#[cfg(feature = "daveml")]
 pub mod nesc_f16_prop_jacobian;
+#[cfg(feature = "daveml")]
 pub mod nesc_f16_trim_steady;
+#[cfg(feature = "daveml")]
 pub mod nesc_f16_wgs84_trim;
+#[cfg(feature = "daveml")]
 pub mod nesc_f16_xdot;
+#[cfg(feature = "control-laws")]
 pub mod pitch_hold_law;
+#[cfg(feature = "control-laws")]
 pub mod pitch_hold_law_jacobian;
+#[cfg(feature = "rigid-body")]
 pub mod rigid_body_dxdot_du;
+#[cfg(feature = "rigid-body")]
 pub mod rigid_body_dxdot_dx;
+#[cfg(feature = "rigid-body")]
 pub mod rigid_body_full_tensor_fused;
+#[cfg(feature = "rigid-body")]
 pub mod rigid_body_full_tensor_xdot;
+#[cfg(feature = "rigid-body")]
 pub mod rigid_body_fused;
+#[cfg(feature = "rigid-body")]
 pub mod rigid_body_xdot;
+#[cfg(feature = "tables")]
 pub mod table_cl;
+#[cfg(feature = "tables")]
 pub mod table_cz0;
+#[cfg(feature = "tables")]
 pub mod table_dlda;
+#[cfg(feature = "tables")]
 pub mod table_example;
+#[cfg(feature = "tables")]
 pub mod table_example_gradient;
+#[cfg(feature = "tables")]
 pub mod table_example_jacobian;
+#[cfg(feature = "tables")]
 pub mod table_temperature;
+#[cfg(feature = "tables")]
 pub mod table_thrust;
+#[cfg(feature = "daveml")]
 pub mod trainer_aero;
+#[cfg(feature = "daveml")]
 pub mod trainer_aero_jacobian;
+#[cfg(feature = "daveml")]
 pub mod trainer_earth_parameters;
+#[cfg(feature = "daveml")]
 pub mod trainer_force_moment;
+#[cfg(feature = "daveml")]
 pub mod trainer_force_moment_jacobian;
+#[cfg(feature = "daveml")]
 pub mod trainer_fused;
+#[cfg(feature = "daveml")]
 pub mod trainer_inertia;
+#[cfg(feature = "daveml")]
 pub mod trainer_prop;
+#[cfg(feature = "daveml")]
 pub mod trainer_prop_jacobian;
+#[cfg(feature = "daveml")]
 pub mod trainer_trim_steady;
+#[cfg(feature = "daveml")]
 pub mod trainer_wgs84_trim;
+#[cfg(feature = "daveml")]
 pub mod trainer_xdot;
 
+#[cfg(feature = "aircraft")]
 pub use aircraft_air_data::aircraft_air_data;
+#[cfg(feature = "aircraft")]
 pub use aircraft_dxdot_du::aircraft_dxdot_du;
+#[cfg(feature = "aircraft")]
 pub use aircraft_dxdot_dx::aircraft_dxdot_dx;
+#[cfg(feature = "aircraft")]
 pub use aircraft_earth_parameters::aircraft_earth_parameters;
+#[cfg(feature = "aircraft")]
 pub use aircraft_force_moment::aircraft_force_moment;
+#[cfg(feature = "aircraft")]
 pub use aircraft_force_moment_jacobian::aircraft_force_moment_jacobian;
+#[cfg(feature = "aircraft")]
 pub use aircraft_fused::aircraft_fused;
+#[cfg(feature = "aircraft")]
 pub use aircraft_lagrangian_hessian::aircraft_lagrangian_hessian;
+#[cfg(feature = "aircraft")]
 pub use aircraft_rk4_step::aircraft_rk4_step;
+#[cfg(feature = "aircraft")]
 pub use aircraft_rk4_step_jacobians::aircraft_rk4_step_jacobians;
+#[cfg(feature = "aircraft")]
 pub use aircraft_rk4_step_vjp::aircraft_rk4_step_vjp;
+#[cfg(feature = "aircraft")]
 pub use aircraft_trim_steady::aircraft_trim_steady;
+#[cfg(feature = "aircraft")]
 pub use aircraft_wgs84_trim::aircraft_wgs84_trim;
+#[cfg(feature = "aircraft")]
 pub use aircraft_xdot::aircraft_xdot;
+#[cfg(feature = "aircraft")]
 pub use aircraft_xdot_jvp::aircraft_xdot_jvp;
+#[cfg(feature = "aircraft")]
 pub use aircraft_xdot_vjp::aircraft_xdot_vjp;
+#[cfg(feature = "control-laws")]
 pub use bank_hold::bank_hold;
+#[cfg(feature = "control-laws")]
 pub use bank_hold_jacobian::bank_hold_jacobian;
+#[cfg(feature = "daveml")]
 pub use brick_aero::brick_aero;
+#[cfg(feature = "daveml")]
 pub use brick_aero_jacobian::brick_aero_jacobian;
+#[cfg(feature = "daveml")]
 pub use brick_force_moment::brick_force_moment;
+#[cfg(feature = "daveml")]
 pub use brick_force_moment_jacobian::brick_force_moment_jacobian;
+#[cfg(feature = "daveml")]
 pub use brick_inertia::brick_inertia;
+#[cfg(feature = "daveml")]
 pub use cannonball_aero::cannonball_aero;
+#[cfg(feature = "daveml")]
 pub use cannonball_force_moment::cannonball_force_moment;
+#[cfg(feature = "daveml")]
 pub use cannonball_force_moment_jacobian::cannonball_force_moment_jacobian;
+#[cfg(feature = "daveml")]
 pub use cannonball_inertia::cannonball_inertia;
+#[cfg(feature = "earth")]
 pub use earth_rotating_sphere_air_acceleration::earth_rotating_sphere_air_acceleration;
+#[cfg(feature = "earth")]
 pub use earth_rotating_sphere_fused::earth_rotating_sphere_fused;
+#[cfg(feature = "earth")]
 pub use earth_rotating_sphere_output_jacobians::earth_rotating_sphere_output_jacobians;
+#[cfg(feature = "earth")]
 pub use earth_rotating_sphere_outputs::earth_rotating_sphere_outputs;
+#[cfg(feature = "earth")]
 pub use earth_rotating_sphere_sensed::earth_rotating_sphere_sensed;
+#[cfg(feature = "earth")]
 pub use earth_rotating_sphere_xdot::earth_rotating_sphere_xdot;
+#[cfg(feature = "earth")]
 pub use earth_sphere_air_acceleration::earth_sphere_air_acceleration;
+#[cfg(feature = "earth")]
 pub use earth_sphere_fused::earth_sphere_fused;
+#[cfg(feature = "earth")]
 pub use earth_sphere_output_jacobians::earth_sphere_output_jacobians;
+#[cfg(feature = "earth")]
 pub use earth_sphere_outputs::earth_sphere_outputs;
+#[cfg(feature = "earth")]
 pub use earth_sphere_sensed::earth_sphere_sensed;
+#[cfg(feature = "earth")]
 pub use earth_sphere_state_from_geodetic::earth_sphere_state_from_geodetic;
+#[cfg(feature = "earth")]
 pub use earth_sphere_xdot::earth_sphere_xdot;
+#[cfg(feature = "earth")]
 pub use earth_wgs84_air_acceleration::earth_wgs84_air_acceleration;
+#[cfg(feature = "earth")]
 pub use earth_wgs84_fused::earth_wgs84_fused;
+#[cfg(feature = "earth")]
 pub use earth_wgs84_output_jacobians::earth_wgs84_output_jacobians;
+#[cfg(feature = "earth")]
 pub use earth_wgs84_outputs::earth_wgs84_outputs;
+#[cfg(feature = "earth")]
 pub use earth_wgs84_sensed::earth_wgs84_sensed;
+#[cfg(feature = "earth")]
 pub use earth_wgs84_state_from_geodetic::earth_wgs84_state_from_geodetic;
+#[cfg(feature = "earth")]
 pub use earth_wgs84_xdot::earth_wgs84_xdot;
+#[cfg(feature = "f16")]
 pub use f16_air_data::f16_air_data;
+#[cfg(feature = "f16")]
 pub use f16_dxdot_du::f16_dxdot_du;
+#[cfg(feature = "f16")]
 pub use f16_dxdot_dx::f16_dxdot_dx;
+#[cfg(feature = "f16")]
 pub use f16_earth_parameters::f16_earth_parameters;
+#[cfg(feature = "f16")]
 pub use f16_force_moment::f16_force_moment;
+#[cfg(feature = "f16")]
 pub use f16_force_moment_jacobian::f16_force_moment_jacobian;
+#[cfg(feature = "f16")]
 pub use f16_fused::f16_fused;
+#[cfg(feature = "f16")]
 pub use f16_trim_steady::f16_trim_steady;
+#[cfg(feature = "f16")]
 pub use f16_wgs84_trim::f16_wgs84_trim;
+#[cfg(feature = "f16")]
 pub use f16_xdot::f16_xdot;
+#[cfg(feature = "daveml")]
 pub use nesc_f16_aero::nesc_f16_aero;
+#[cfg(feature = "daveml")]
 pub use nesc_f16_aero_jacobian::nesc_f16_aero_jacobian;
+#[cfg(feature = "control-laws")]
 pub use nesc_f16_autopilot_control::nesc_f16_autopilot_control;
+#[cfg(feature = "control-laws")]
 pub use nesc_f16_autopilot_control_jacobian::nesc_f16_autopilot_control_jacobian;
+#[cfg(feature = "control-laws")]
 pub use nesc_f16_autopilot_gnc::nesc_f16_autopilot_gnc;
+#[cfg(feature = "control-laws")]
 pub use nesc_f16_autopilot_gnc_jacobian::nesc_f16_autopilot_gnc_jacobian;
+#[cfg(feature = "daveml")]
 pub use nesc_f16_dxdot_du::nesc_f16_dxdot_du;
+#[cfg(feature = "daveml")]
 pub use nesc_f16_dxdot_dx::nesc_f16_dxdot_dx;
+#[cfg(feature = "daveml")]
 pub use nesc_f16_earth_parameters::nesc_f16_earth_parameters;
+#[cfg(feature = "daveml")]
 pub use nesc_f16_force_moment::nesc_f16_force_moment;
+#[cfg(feature = "daveml")]
 pub use nesc_f16_force_moment_jacobian::nesc_f16_force_moment_jacobian;
+#[cfg(feature = "daveml")]
 pub use nesc_f16_fused::nesc_f16_fused;
+#[cfg(feature = "daveml")]
 pub use nesc_f16_inertia::nesc_f16_inertia;
+#[cfg(feature = "daveml")]
 pub use nesc_f16_inertia_jacobian::nesc_f16_inertia_jacobian;
+#[cfg(feature = "daveml")]
 pub use nesc_f16_prop::nesc_f16_prop;
+#[cfg(feature = "daveml")]
 pub use nesc_f16_prop_jacobian::nesc_f16_prop_jacobian;
+#[cfg(feature = "daveml")]
 pub use nesc_f16_trim_steady::nesc_f16_trim_steady;
+#[cfg(feature = "daveml")]
 pub use nesc_f16_wgs84_trim::nesc_f16_wgs84_trim;
+#[cfg(feature = "daveml")]
 pub use nesc_f16_xdot::nesc_f16_xdot;
+#[cfg(feature = "control-laws")]
 pub use pitch_hold_law::pitch_hold_law;
+#[cfg(feature = "control-laws")]
 pub use pitch_hold_law_jacobian::pitch_hold_law_jacobian;
+#[cfg(feature = "rigid-body")]
 pub use rigid_body_dxdot_du::rigid_body_dxdot_du;
+#[cfg(feature = "rigid-body")]
 pub use rigid_body_dxdot_dx::rigid_body_dxdot_dx;
+#[cfg(feature = "rigid-body")]
 pub use rigid_body_full_tensor_fused::rigid_body_full_tensor_fused;
+#[cfg(feature = "rigid-body")]
 pub use rigid_body_full_tensor_xdot::rigid_body_full_tensor_xdot;
+#[cfg(feature = "rigid-body")]
 pub use rigid_body_fused::rigid_body_fused;
+#[cfg(feature = "rigid-body")]
 pub use rigid_body_xdot::rigid_body_xdot;
+#[cfg(feature = "tables")]
 pub use table_cl::table_cl;
+#[cfg(feature = "tables")]
 pub use table_cz0::table_cz0;
+#[cfg(feature = "tables")]
 pub use table_dlda::table_dlda;
+#[cfg(feature = "tables")]
 pub use table_example::table_example;
+#[cfg(feature = "tables")]
 pub use table_example_gradient::table_example_gradient;
+#[cfg(feature = "tables")]
 pub use table_example_jacobian::table_example_jacobian;
+#[cfg(feature = "tables")]
 pub use table_temperature::table_temperature;
+#[cfg(feature = "tables")]
 pub use table_thrust::table_thrust;
+#[cfg(feature = "daveml")]
 pub use trainer_aero::trainer_aero;
+#[cfg(feature = "daveml")]
 pub use trainer_aero_jacobian::trainer_aero_jacobian;
+#[cfg(feature = "daveml")]
 pub use trainer_earth_parameters::trainer_earth_parameters;
+#[cfg(feature = "daveml")]
 pub use trainer_force_moment::trainer_force_moment;
+#[cfg(feature = "daveml")]
 pub use trainer_force_moment_jacobian::trainer_force_moment_jacobian;
+#[cfg(feature = "daveml")]
 pub use trainer_fused::trainer_fused;
+#[cfg(feature = "daveml")]
 pub use trainer_inertia::trainer_inertia;
+#[cfg(feature = "daveml")]
 pub use trainer_prop::trainer_prop;
+#[cfg(feature = "daveml")]
 pub use trainer_prop_jacobian::trainer_prop_jacobian;
+#[cfg(feature = "daveml")]
 pub use trainer_trim_steady::trainer_trim_steady;
+#[cfg(feature = "daveml")]
 pub use trainer_wgs84_trim::trainer_wgs84_trim;
+#[cfg(feature = "daveml")]
 pub use trainer_xdot::trainer_xdot;
 
 /// One argument of a kernel in [`KERNELS`]: its name, pattern and labels, which are
@@ -350,8 +558,9 @@ impl ArgumentInfo {
         self.row.len()
     }
 }
-/// [`ArgumentInfo`] in the order of its fields, for the one-line entries of [`KERNELS`].
-#[allow(clippy::too_many_arguments)]
+/// [`ArgumentInfo`] in the order of its fields, for the one-line entries of [`KERNELS`]
+/// (none when every kernel's cargo feature is off).
+#[allow(clippy::too_many_arguments, dead_code)]
 const fn argument(
     name: &'static str,
     nrow: usize,
@@ -391,33 +600,33 @@ pub struct KernelInfo {
 /// are its module's constants. [`for_each_kernel!`](crate::for_each_kernel) lists the
 /// same kernels in the same order, for code that calls them.
 pub const KERNELS: &[KernelInfo] = &[
-    { use aircraft_air_data as k; KernelInfo { name: "aircraft_air_data", inputs: &[
+    #[cfg(feature = "aircraft")] { use aircraft_air_data as k; KernelInfo { name: "aircraft_air_data", inputs: &[
         argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("y", 22, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
-    { use aircraft_dxdot_du as k; KernelInfo { name: "aircraft_dxdot_du", inputs: &[
+    #[cfg(feature = "aircraft")] { use aircraft_dxdot_du as k; KernelInfo { name: "aircraft_dxdot_du", inputs: &[
         argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("dxdot_du", 12, 4, &k::DXDOT_DU_COLIND, &k::DXDOT_DU_ROW, &k::DXDOT_DU_ROW_LABELS, &[], &k::DXDOT_DU_COL_LABELS),
     ] } },
-    { use aircraft_dxdot_dx as k; KernelInfo { name: "aircraft_dxdot_dx", inputs: &[
+    #[cfg(feature = "aircraft")] { use aircraft_dxdot_dx as k; KernelInfo { name: "aircraft_dxdot_dx", inputs: &[
         argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("dxdot_dx", 12, 12, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
     ] } },
-    { use aircraft_earth_parameters as k; KernelInfo { name: "aircraft_earth_parameters", inputs: &[
+    #[cfg(feature = "aircraft")] { use aircraft_earth_parameters as k; KernelInfo { name: "aircraft_earth_parameters", inputs: &[
         argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("p_earth", 7, 1, &k::P_EARTH_COLIND, &k::P_EARTH_ROW, &k::P_EARTH_ROW_LABELS, &k::P_EARTH_ROW_UNITS, &[]),
     ] } },
-    { use aircraft_force_moment as k; KernelInfo { name: "aircraft_force_moment", inputs: &[
+    #[cfg(feature = "aircraft")] { use aircraft_force_moment as k; KernelInfo { name: "aircraft_force_moment", inputs: &[
         argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("s", 6, 1, &k::S_COLIND, &k::S_ROW, &k::S_ROW_LABELS, &k::S_ROW_UNITS, &[]),
         argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
@@ -425,7 +634,7 @@ pub const KERNELS: &[KernelInfo] = &[
     ], outputs: &[
         argument("y", 6, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
-    { use aircraft_force_moment_jacobian as k; KernelInfo { name: "aircraft_force_moment_jacobian", inputs: &[
+    #[cfg(feature = "aircraft")] { use aircraft_force_moment_jacobian as k; KernelInfo { name: "aircraft_force_moment_jacobian", inputs: &[
         argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("s", 6, 1, &k::S_COLIND, &k::S_ROW, &k::S_ROW_LABELS, &k::S_ROW_UNITS, &[]),
         argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
@@ -435,7 +644,7 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("dy_ds", 6, 6, &k::DY_DS_COLIND, &k::DY_DS_ROW, &k::DY_DS_ROW_LABELS, &[], &k::DY_DS_COL_LABELS),
         argument("dy_du", 6, 4, &k::DY_DU_COLIND, &k::DY_DU_ROW, &k::DY_DU_ROW_LABELS, &[], &k::DY_DU_COL_LABELS),
     ] } },
-    { use aircraft_fused as k; KernelInfo { name: "aircraft_fused", inputs: &[
+    #[cfg(feature = "aircraft")] { use aircraft_fused as k; KernelInfo { name: "aircraft_fused", inputs: &[
         argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
@@ -444,7 +653,7 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("dxdot_dx", 12, 12, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
         argument("dxdot_du", 12, 4, &k::DXDOT_DU_COLIND, &k::DXDOT_DU_ROW, &k::DXDOT_DU_ROW_LABELS, &[], &k::DXDOT_DU_COL_LABELS),
     ] } },
-    { use aircraft_lagrangian_hessian as k; KernelInfo { name: "aircraft_lagrangian_hessian", inputs: &[
+    #[cfg(feature = "aircraft")] { use aircraft_lagrangian_hessian as k; KernelInfo { name: "aircraft_lagrangian_hessian", inputs: &[
         argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
@@ -452,7 +661,7 @@ pub const KERNELS: &[KernelInfo] = &[
     ], outputs: &[
         argument("hessian", 16, 16, &k::HESSIAN_COLIND, &k::HESSIAN_ROW, &k::HESSIAN_ROW_LABELS, &[], &k::HESSIAN_COL_LABELS),
     ] } },
-    { use aircraft_rk4_step as k; KernelInfo { name: "aircraft_rk4_step", inputs: &[
+    #[cfg(feature = "aircraft")] { use aircraft_rk4_step as k; KernelInfo { name: "aircraft_rk4_step", inputs: &[
         argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
@@ -460,7 +669,7 @@ pub const KERNELS: &[KernelInfo] = &[
     ], outputs: &[
         argument("x_next", 12, 1, &k::X_NEXT_COLIND, &k::X_NEXT_ROW, &k::X_NEXT_ROW_LABELS, &k::X_NEXT_ROW_UNITS, &[]),
     ] } },
-    { use aircraft_rk4_step_jacobians as k; KernelInfo { name: "aircraft_rk4_step_jacobians", inputs: &[
+    #[cfg(feature = "aircraft")] { use aircraft_rk4_step_jacobians as k; KernelInfo { name: "aircraft_rk4_step_jacobians", inputs: &[
         argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
@@ -470,7 +679,7 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("dx_next_dx", 12, 12, &k::DX_NEXT_DX_COLIND, &k::DX_NEXT_DX_ROW, &k::DX_NEXT_DX_ROW_LABELS, &[], &k::DX_NEXT_DX_COL_LABELS),
         argument("dx_next_du", 12, 4, &k::DX_NEXT_DU_COLIND, &k::DX_NEXT_DU_ROW, &k::DX_NEXT_DU_ROW_LABELS, &[], &k::DX_NEXT_DU_COL_LABELS),
     ] } },
-    { use aircraft_rk4_step_vjp as k; KernelInfo { name: "aircraft_rk4_step_vjp", inputs: &[
+    #[cfg(feature = "aircraft")] { use aircraft_rk4_step_vjp as k; KernelInfo { name: "aircraft_rk4_step_vjp", inputs: &[
         argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
@@ -480,7 +689,7 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("vjp_x", 12, 1, &k::VJP_X_COLIND, &k::VJP_X_ROW, &k::VJP_X_ROW_LABELS, &[], &[]),
         argument("vjp_u", 4, 1, &k::VJP_U_COLIND, &k::VJP_U_ROW, &k::VJP_U_ROW_LABELS, &[], &[]),
     ] } },
-    { use aircraft_trim_steady as k; KernelInfo { name: "aircraft_trim_steady", inputs: &[
+    #[cfg(feature = "aircraft")] { use aircraft_trim_steady as k; KernelInfo { name: "aircraft_trim_steady", inputs: &[
         argument("z", 6, 1, &k::Z_COLIND, &k::Z_ROW, &k::Z_ROW_LABELS, &k::Z_ROW_UNITS, &[]),
         argument("c", 5, 1, &k::C_COLIND, &k::C_ROW, &k::C_ROW_LABELS, &k::C_ROW_UNITS, &[]),
         argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
@@ -489,7 +698,7 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("dr_dz", 6, 6, &k::DR_DZ_COLIND, &k::DR_DZ_ROW, &k::DR_DZ_ROW_LABELS, &[], &k::DR_DZ_COL_LABELS),
         argument("x_trim", 12, 1, &k::X_TRIM_COLIND, &k::X_TRIM_ROW, &k::X_TRIM_ROW_LABELS, &k::X_TRIM_ROW_UNITS, &[]),
     ] } },
-    { use aircraft_wgs84_trim as k; KernelInfo { name: "aircraft_wgs84_trim", inputs: &[
+    #[cfg(feature = "aircraft")] { use aircraft_wgs84_trim as k; KernelInfo { name: "aircraft_wgs84_trim", inputs: &[
         argument("z", 3, 1, &k::Z_COLIND, &k::Z_ROW, &k::Z_ROW_LABELS, &k::Z_ROW_UNITS, &[]),
         argument("c", 7, 1, &k::C_COLIND, &k::C_ROW, &k::C_ROW_LABELS, &k::C_ROW_UNITS, &[]),
         argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
@@ -498,14 +707,14 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("dr_dz", 3, 3, &k::DR_DZ_COLIND, &k::DR_DZ_ROW, &k::DR_DZ_ROW_LABELS, &[], &k::DR_DZ_COL_LABELS),
         argument("x_trim", 13, 1, &k::X_TRIM_COLIND, &k::X_TRIM_ROW, &k::X_TRIM_ROW_LABELS, &k::X_TRIM_ROW_UNITS, &[]),
     ] } },
-    { use aircraft_xdot as k; KernelInfo { name: "aircraft_xdot", inputs: &[
+    #[cfg(feature = "aircraft")] { use aircraft_xdot as k; KernelInfo { name: "aircraft_xdot", inputs: &[
         argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("xdot", 12, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
     ] } },
-    { use aircraft_xdot_jvp as k; KernelInfo { name: "aircraft_xdot_jvp", inputs: &[
+    #[cfg(feature = "aircraft")] { use aircraft_xdot_jvp as k; KernelInfo { name: "aircraft_xdot_jvp", inputs: &[
         argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
@@ -514,7 +723,7 @@ pub const KERNELS: &[KernelInfo] = &[
     ], outputs: &[
         argument("jvp", 12, 1, &k::JVP_COLIND, &k::JVP_ROW, &k::JVP_ROW_LABELS, &k::JVP_ROW_UNITS, &[]),
     ] } },
-    { use aircraft_xdot_vjp as k; KernelInfo { name: "aircraft_xdot_vjp", inputs: &[
+    #[cfg(feature = "aircraft")] { use aircraft_xdot_vjp as k; KernelInfo { name: "aircraft_xdot_vjp", inputs: &[
         argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 44, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
@@ -523,76 +732,76 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("vjp_x", 12, 1, &k::VJP_X_COLIND, &k::VJP_X_ROW, &k::VJP_X_ROW_LABELS, &[], &[]),
         argument("vjp_u", 4, 1, &k::VJP_U_COLIND, &k::VJP_U_ROW, &k::VJP_U_ROW_LABELS, &[], &[]),
     ] } },
-    { use bank_hold as k; KernelInfo { name: "bank_hold", inputs: &[
+    #[cfg(feature = "control-laws")] { use bank_hold as k; KernelInfo { name: "bank_hold", inputs: &[
         argument("x", 6, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
     ], outputs: &[
         argument("y", 2, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
-    { use bank_hold_jacobian as k; KernelInfo { name: "bank_hold_jacobian", inputs: &[
+    #[cfg(feature = "control-laws")] { use bank_hold_jacobian as k; KernelInfo { name: "bank_hold_jacobian", inputs: &[
         argument("x", 6, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
     ], outputs: &[
         argument("dy_dx", 2, 6, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
     ] } },
-    { use brick_aero as k; KernelInfo { name: "brick_aero", inputs: &[
+    #[cfg(feature = "daveml")] { use brick_aero as k; KernelInfo { name: "brick_aero", inputs: &[
         argument("x", 4, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
     ], outputs: &[
         argument("y", 9, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
-    { use brick_aero_jacobian as k; KernelInfo { name: "brick_aero_jacobian", inputs: &[
+    #[cfg(feature = "daveml")] { use brick_aero_jacobian as k; KernelInfo { name: "brick_aero_jacobian", inputs: &[
         argument("x", 4, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
     ], outputs: &[
         argument("dy_dx", 9, 4, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
     ] } },
-    { use brick_force_moment as k; KernelInfo { name: "brick_force_moment", inputs: &[
+    #[cfg(feature = "daveml")] { use brick_force_moment as k; KernelInfo { name: "brick_force_moment", inputs: &[
         argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 0, 1, &k::U_COLIND, &k::U_ROW, &[], &[], &[]),
         argument("p", 5, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("y", 6, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
-    { use brick_force_moment_jacobian as k; KernelInfo { name: "brick_force_moment_jacobian", inputs: &[
+    #[cfg(feature = "daveml")] { use brick_force_moment_jacobian as k; KernelInfo { name: "brick_force_moment_jacobian", inputs: &[
         argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 0, 1, &k::U_COLIND, &k::U_ROW, &[], &[], &[]),
         argument("p", 5, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("dy_dx", 6, 9, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
     ] } },
-    { use brick_inertia as k; KernelInfo { name: "brick_inertia", inputs: &[
+    #[cfg(feature = "daveml")] { use brick_inertia as k; KernelInfo { name: "brick_inertia", inputs: &[
         argument("x", 0, 1, &k::X_COLIND, &k::X_ROW, &[], &[], &[]),
     ], outputs: &[
         argument("y", 10, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
-    { use cannonball_aero as k; KernelInfo { name: "cannonball_aero", inputs: &[
+    #[cfg(feature = "daveml")] { use cannonball_aero as k; KernelInfo { name: "cannonball_aero", inputs: &[
         argument("x", 0, 1, &k::X_COLIND, &k::X_ROW, &[], &[], &[]),
     ], outputs: &[
         argument("y", 7, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
-    { use cannonball_force_moment as k; KernelInfo { name: "cannonball_force_moment", inputs: &[
+    #[cfg(feature = "daveml")] { use cannonball_force_moment as k; KernelInfo { name: "cannonball_force_moment", inputs: &[
         argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 0, 1, &k::U_COLIND, &k::U_ROW, &[], &[], &[]),
         argument("p", 1, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("y", 6, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
-    { use cannonball_force_moment_jacobian as k; KernelInfo { name: "cannonball_force_moment_jacobian", inputs: &[
+    #[cfg(feature = "daveml")] { use cannonball_force_moment_jacobian as k; KernelInfo { name: "cannonball_force_moment_jacobian", inputs: &[
         argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 0, 1, &k::U_COLIND, &k::U_ROW, &[], &[], &[]),
         argument("p", 1, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("dy_dx", 6, 9, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
     ] } },
-    { use cannonball_inertia as k; KernelInfo { name: "cannonball_inertia", inputs: &[
+    #[cfg(feature = "daveml")] { use cannonball_inertia as k; KernelInfo { name: "cannonball_inertia", inputs: &[
         argument("x", 0, 1, &k::X_COLIND, &k::X_ROW, &[], &[], &[]),
     ], outputs: &[
         argument("y", 10, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
-    { use earth_rotating_sphere_air_acceleration as k; KernelInfo { name: "earth_rotating_sphere_air_acceleration", inputs: &[
+    #[cfg(feature = "earth")] { use earth_rotating_sphere_air_acceleration as k; KernelInfo { name: "earth_rotating_sphere_air_acceleration", inputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("w", 3, 1, &k::W_COLIND, &k::W_ROW, &k::W_ROW_LABELS, &k::W_ROW_UNITS, &[]),
     ], outputs: &[
         argument("a", 3, 1, &k::A_COLIND, &k::A_ROW, &k::A_ROW_LABELS, &k::A_ROW_UNITS, &[]),
     ] } },
-    { use earth_rotating_sphere_fused as k; KernelInfo { name: "earth_rotating_sphere_fused", inputs: &[
+    #[cfg(feature = "earth")] { use earth_rotating_sphere_fused as k; KernelInfo { name: "earth_rotating_sphere_fused", inputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 6, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 7, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
@@ -601,7 +810,7 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("dxdot_dx", 13, 13, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
         argument("dxdot_du", 13, 6, &k::DXDOT_DU_COLIND, &k::DXDOT_DU_ROW, &k::DXDOT_DU_ROW_LABELS, &[], &k::DXDOT_DU_COL_LABELS),
     ] } },
-    { use earth_rotating_sphere_output_jacobians as k; KernelInfo { name: "earth_rotating_sphere_output_jacobians", inputs: &[
+    #[cfg(feature = "earth")] { use earth_rotating_sphere_output_jacobians as k; KernelInfo { name: "earth_rotating_sphere_output_jacobians", inputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("w", 3, 1, &k::W_COLIND, &k::W_ROW, &k::W_ROW_LABELS, &k::W_ROW_UNITS, &[]),
     ], outputs: &[
@@ -612,32 +821,32 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("da_dx", 3, 13, &k::DA_DX_COLIND, &k::DA_DX_ROW, &k::DA_DX_ROW_LABELS, &[], &k::DA_DX_COL_LABELS),
         argument("da_dw", 3, 3, &k::DA_DW_COLIND, &k::DA_DW_ROW, &k::DA_DW_ROW_LABELS, &[], &k::DA_DW_COL_LABELS),
     ] } },
-    { use earth_rotating_sphere_outputs as k; KernelInfo { name: "earth_rotating_sphere_outputs", inputs: &[
+    #[cfg(feature = "earth")] { use earth_rotating_sphere_outputs as k; KernelInfo { name: "earth_rotating_sphere_outputs", inputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("w", 3, 1, &k::W_COLIND, &k::W_ROW, &k::W_ROW_LABELS, &k::W_ROW_UNITS, &[]),
     ], outputs: &[
         argument("y", 24, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
-    { use earth_rotating_sphere_sensed as k; KernelInfo { name: "earth_rotating_sphere_sensed", inputs: &[
+    #[cfg(feature = "earth")] { use earth_rotating_sphere_sensed as k; KernelInfo { name: "earth_rotating_sphere_sensed", inputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("w", 3, 1, &k::W_COLIND, &k::W_ROW, &k::W_ROW_LABELS, &k::W_ROW_UNITS, &[]),
     ], outputs: &[
         argument("s", 8, 1, &k::S_COLIND, &k::S_ROW, &k::S_ROW_LABELS, &k::S_ROW_UNITS, &[]),
     ] } },
-    { use earth_rotating_sphere_xdot as k; KernelInfo { name: "earth_rotating_sphere_xdot", inputs: &[
+    #[cfg(feature = "earth")] { use earth_rotating_sphere_xdot as k; KernelInfo { name: "earth_rotating_sphere_xdot", inputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 6, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 7, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("xdot", 13, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
     ] } },
-    { use earth_sphere_air_acceleration as k; KernelInfo { name: "earth_sphere_air_acceleration", inputs: &[
+    #[cfg(feature = "earth")] { use earth_sphere_air_acceleration as k; KernelInfo { name: "earth_sphere_air_acceleration", inputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("w", 3, 1, &k::W_COLIND, &k::W_ROW, &k::W_ROW_LABELS, &k::W_ROW_UNITS, &[]),
     ], outputs: &[
         argument("a", 3, 1, &k::A_COLIND, &k::A_ROW, &k::A_ROW_LABELS, &k::A_ROW_UNITS, &[]),
     ] } },
-    { use earth_sphere_fused as k; KernelInfo { name: "earth_sphere_fused", inputs: &[
+    #[cfg(feature = "earth")] { use earth_sphere_fused as k; KernelInfo { name: "earth_sphere_fused", inputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 6, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 7, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
@@ -646,7 +855,7 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("dxdot_dx", 13, 13, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
         argument("dxdot_du", 13, 6, &k::DXDOT_DU_COLIND, &k::DXDOT_DU_ROW, &k::DXDOT_DU_ROW_LABELS, &[], &k::DXDOT_DU_COL_LABELS),
     ] } },
-    { use earth_sphere_output_jacobians as k; KernelInfo { name: "earth_sphere_output_jacobians", inputs: &[
+    #[cfg(feature = "earth")] { use earth_sphere_output_jacobians as k; KernelInfo { name: "earth_sphere_output_jacobians", inputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("w", 3, 1, &k::W_COLIND, &k::W_ROW, &k::W_ROW_LABELS, &k::W_ROW_UNITS, &[]),
     ], outputs: &[
@@ -657,37 +866,37 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("da_dx", 3, 13, &k::DA_DX_COLIND, &k::DA_DX_ROW, &k::DA_DX_ROW_LABELS, &[], &k::DA_DX_COL_LABELS),
         argument("da_dw", 3, 3, &k::DA_DW_COLIND, &k::DA_DW_ROW, &k::DA_DW_ROW_LABELS, &[], &k::DA_DW_COL_LABELS),
     ] } },
-    { use earth_sphere_outputs as k; KernelInfo { name: "earth_sphere_outputs", inputs: &[
+    #[cfg(feature = "earth")] { use earth_sphere_outputs as k; KernelInfo { name: "earth_sphere_outputs", inputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("w", 3, 1, &k::W_COLIND, &k::W_ROW, &k::W_ROW_LABELS, &k::W_ROW_UNITS, &[]),
     ], outputs: &[
         argument("y", 24, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
-    { use earth_sphere_sensed as k; KernelInfo { name: "earth_sphere_sensed", inputs: &[
+    #[cfg(feature = "earth")] { use earth_sphere_sensed as k; KernelInfo { name: "earth_sphere_sensed", inputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("w", 3, 1, &k::W_COLIND, &k::W_ROW, &k::W_ROW_LABELS, &k::W_ROW_UNITS, &[]),
     ], outputs: &[
         argument("s", 8, 1, &k::S_COLIND, &k::S_ROW, &k::S_ROW_LABELS, &k::S_ROW_UNITS, &[]),
     ] } },
-    { use earth_sphere_state_from_geodetic as k; KernelInfo { name: "earth_sphere_state_from_geodetic", inputs: &[
+    #[cfg(feature = "earth")] { use earth_sphere_state_from_geodetic as k; KernelInfo { name: "earth_sphere_state_from_geodetic", inputs: &[
         argument("g", 12, 1, &k::G_COLIND, &k::G_ROW, &k::G_ROW_LABELS, &k::G_ROW_UNITS, &[]),
     ], outputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
     ] } },
-    { use earth_sphere_xdot as k; KernelInfo { name: "earth_sphere_xdot", inputs: &[
+    #[cfg(feature = "earth")] { use earth_sphere_xdot as k; KernelInfo { name: "earth_sphere_xdot", inputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 6, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 7, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("xdot", 13, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
     ] } },
-    { use earth_wgs84_air_acceleration as k; KernelInfo { name: "earth_wgs84_air_acceleration", inputs: &[
+    #[cfg(feature = "earth")] { use earth_wgs84_air_acceleration as k; KernelInfo { name: "earth_wgs84_air_acceleration", inputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("w", 3, 1, &k::W_COLIND, &k::W_ROW, &k::W_ROW_LABELS, &k::W_ROW_UNITS, &[]),
     ], outputs: &[
         argument("a", 3, 1, &k::A_COLIND, &k::A_ROW, &k::A_ROW_LABELS, &k::A_ROW_UNITS, &[]),
     ] } },
-    { use earth_wgs84_fused as k; KernelInfo { name: "earth_wgs84_fused", inputs: &[
+    #[cfg(feature = "earth")] { use earth_wgs84_fused as k; KernelInfo { name: "earth_wgs84_fused", inputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 6, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 7, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
@@ -696,7 +905,7 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("dxdot_dx", 13, 13, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
         argument("dxdot_du", 13, 6, &k::DXDOT_DU_COLIND, &k::DXDOT_DU_ROW, &k::DXDOT_DU_ROW_LABELS, &[], &k::DXDOT_DU_COL_LABELS),
     ] } },
-    { use earth_wgs84_output_jacobians as k; KernelInfo { name: "earth_wgs84_output_jacobians", inputs: &[
+    #[cfg(feature = "earth")] { use earth_wgs84_output_jacobians as k; KernelInfo { name: "earth_wgs84_output_jacobians", inputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("w", 3, 1, &k::W_COLIND, &k::W_ROW, &k::W_ROW_LABELS, &k::W_ROW_UNITS, &[]),
     ], outputs: &[
@@ -707,57 +916,57 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("da_dx", 3, 13, &k::DA_DX_COLIND, &k::DA_DX_ROW, &k::DA_DX_ROW_LABELS, &[], &k::DA_DX_COL_LABELS),
         argument("da_dw", 3, 3, &k::DA_DW_COLIND, &k::DA_DW_ROW, &k::DA_DW_ROW_LABELS, &[], &k::DA_DW_COL_LABELS),
     ] } },
-    { use earth_wgs84_outputs as k; KernelInfo { name: "earth_wgs84_outputs", inputs: &[
+    #[cfg(feature = "earth")] { use earth_wgs84_outputs as k; KernelInfo { name: "earth_wgs84_outputs", inputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("w", 3, 1, &k::W_COLIND, &k::W_ROW, &k::W_ROW_LABELS, &k::W_ROW_UNITS, &[]),
     ], outputs: &[
         argument("y", 24, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
-    { use earth_wgs84_sensed as k; KernelInfo { name: "earth_wgs84_sensed", inputs: &[
+    #[cfg(feature = "earth")] { use earth_wgs84_sensed as k; KernelInfo { name: "earth_wgs84_sensed", inputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("w", 3, 1, &k::W_COLIND, &k::W_ROW, &k::W_ROW_LABELS, &k::W_ROW_UNITS, &[]),
     ], outputs: &[
         argument("s", 8, 1, &k::S_COLIND, &k::S_ROW, &k::S_ROW_LABELS, &k::S_ROW_UNITS, &[]),
     ] } },
-    { use earth_wgs84_state_from_geodetic as k; KernelInfo { name: "earth_wgs84_state_from_geodetic", inputs: &[
+    #[cfg(feature = "earth")] { use earth_wgs84_state_from_geodetic as k; KernelInfo { name: "earth_wgs84_state_from_geodetic", inputs: &[
         argument("g", 12, 1, &k::G_COLIND, &k::G_ROW, &k::G_ROW_LABELS, &k::G_ROW_UNITS, &[]),
     ], outputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
     ] } },
-    { use earth_wgs84_xdot as k; KernelInfo { name: "earth_wgs84_xdot", inputs: &[
+    #[cfg(feature = "earth")] { use earth_wgs84_xdot as k; KernelInfo { name: "earth_wgs84_xdot", inputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 6, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 7, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("xdot", 13, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
     ] } },
-    { use f16_air_data as k; KernelInfo { name: "f16_air_data", inputs: &[
+    #[cfg(feature = "f16")] { use f16_air_data as k; KernelInfo { name: "f16_air_data", inputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 12, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("y", 8, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
-    { use f16_dxdot_du as k; KernelInfo { name: "f16_dxdot_du", inputs: &[
+    #[cfg(feature = "f16")] { use f16_dxdot_du as k; KernelInfo { name: "f16_dxdot_du", inputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 12, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("dxdot_du", 13, 4, &k::DXDOT_DU_COLIND, &k::DXDOT_DU_ROW, &k::DXDOT_DU_ROW_LABELS, &[], &k::DXDOT_DU_COL_LABELS),
     ] } },
-    { use f16_dxdot_dx as k; KernelInfo { name: "f16_dxdot_dx", inputs: &[
+    #[cfg(feature = "f16")] { use f16_dxdot_dx as k; KernelInfo { name: "f16_dxdot_dx", inputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 12, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("dxdot_dx", 13, 13, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
     ] } },
-    { use f16_earth_parameters as k; KernelInfo { name: "f16_earth_parameters", inputs: &[
+    #[cfg(feature = "f16")] { use f16_earth_parameters as k; KernelInfo { name: "f16_earth_parameters", inputs: &[
         argument("p", 12, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("p_earth", 7, 1, &k::P_EARTH_COLIND, &k::P_EARTH_ROW, &k::P_EARTH_ROW_LABELS, &k::P_EARTH_ROW_UNITS, &[]),
     ] } },
-    { use f16_force_moment as k; KernelInfo { name: "f16_force_moment", inputs: &[
+    #[cfg(feature = "f16")] { use f16_force_moment as k; KernelInfo { name: "f16_force_moment", inputs: &[
         argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("s", 7, 1, &k::S_COLIND, &k::S_ROW, &k::S_ROW_LABELS, &k::S_ROW_UNITS, &[]),
         argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
@@ -765,7 +974,7 @@ pub const KERNELS: &[KernelInfo] = &[
     ], outputs: &[
         argument("y", 7, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
-    { use f16_force_moment_jacobian as k; KernelInfo { name: "f16_force_moment_jacobian", inputs: &[
+    #[cfg(feature = "f16")] { use f16_force_moment_jacobian as k; KernelInfo { name: "f16_force_moment_jacobian", inputs: &[
         argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("s", 7, 1, &k::S_COLIND, &k::S_ROW, &k::S_ROW_LABELS, &k::S_ROW_UNITS, &[]),
         argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
@@ -775,7 +984,7 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("dy_ds", 7, 7, &k::DY_DS_COLIND, &k::DY_DS_ROW, &k::DY_DS_ROW_LABELS, &[], &k::DY_DS_COL_LABELS),
         argument("dy_du", 7, 4, &k::DY_DU_COLIND, &k::DY_DU_ROW, &k::DY_DU_ROW_LABELS, &[], &k::DY_DU_COL_LABELS),
     ] } },
-    { use f16_fused as k; KernelInfo { name: "f16_fused", inputs: &[
+    #[cfg(feature = "f16")] { use f16_fused as k; KernelInfo { name: "f16_fused", inputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 12, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
@@ -784,7 +993,7 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("dxdot_dx", 13, 13, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
         argument("dxdot_du", 13, 4, &k::DXDOT_DU_COLIND, &k::DXDOT_DU_ROW, &k::DXDOT_DU_ROW_LABELS, &[], &k::DXDOT_DU_COL_LABELS),
     ] } },
-    { use f16_trim_steady as k; KernelInfo { name: "f16_trim_steady", inputs: &[
+    #[cfg(feature = "f16")] { use f16_trim_steady as k; KernelInfo { name: "f16_trim_steady", inputs: &[
         argument("z", 7, 1, &k::Z_COLIND, &k::Z_ROW, &k::Z_ROW_LABELS, &k::Z_ROW_UNITS, &[]),
         argument("c", 5, 1, &k::C_COLIND, &k::C_ROW, &k::C_ROW_LABELS, &k::C_ROW_UNITS, &[]),
         argument("p", 12, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
@@ -793,7 +1002,7 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("dr_dz", 7, 7, &k::DR_DZ_COLIND, &k::DR_DZ_ROW, &k::DR_DZ_ROW_LABELS, &[], &k::DR_DZ_COL_LABELS),
         argument("x_trim", 13, 1, &k::X_TRIM_COLIND, &k::X_TRIM_ROW, &k::X_TRIM_ROW_LABELS, &k::X_TRIM_ROW_UNITS, &[]),
     ] } },
-    { use f16_wgs84_trim as k; KernelInfo { name: "f16_wgs84_trim", inputs: &[
+    #[cfg(feature = "f16")] { use f16_wgs84_trim as k; KernelInfo { name: "f16_wgs84_trim", inputs: &[
         argument("z", 4, 1, &k::Z_COLIND, &k::Z_ROW, &k::Z_ROW_LABELS, &k::Z_ROW_UNITS, &[]),
         argument("c", 7, 1, &k::C_COLIND, &k::C_ROW, &k::C_ROW_LABELS, &k::C_ROW_UNITS, &[]),
         argument("p", 12, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
@@ -802,70 +1011,70 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("dr_dz", 4, 4, &k::DR_DZ_COLIND, &k::DR_DZ_ROW, &k::DR_DZ_ROW_LABELS, &[], &k::DR_DZ_COL_LABELS),
         argument("x_trim", 14, 1, &k::X_TRIM_COLIND, &k::X_TRIM_ROW, &k::X_TRIM_ROW_LABELS, &k::X_TRIM_ROW_UNITS, &[]),
     ] } },
-    { use f16_xdot as k; KernelInfo { name: "f16_xdot", inputs: &[
+    #[cfg(feature = "f16")] { use f16_xdot as k; KernelInfo { name: "f16_xdot", inputs: &[
         argument("x", 13, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 12, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("xdot", 13, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
     ] } },
-    { use nesc_f16_aero as k; KernelInfo { name: "nesc_f16_aero", inputs: &[
+    #[cfg(feature = "daveml")] { use nesc_f16_aero as k; KernelInfo { name: "nesc_f16_aero", inputs: &[
         argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
     ], outputs: &[
         argument("y", 9, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
-    { use nesc_f16_aero_jacobian as k; KernelInfo { name: "nesc_f16_aero_jacobian", inputs: &[
+    #[cfg(feature = "daveml")] { use nesc_f16_aero_jacobian as k; KernelInfo { name: "nesc_f16_aero_jacobian", inputs: &[
         argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
     ], outputs: &[
         argument("dy_dx", 9, 9, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
     ] } },
-    { use nesc_f16_autopilot_control as k; KernelInfo { name: "nesc_f16_autopilot_control", inputs: &[
+    #[cfg(feature = "control-laws")] { use nesc_f16_autopilot_control as k; KernelInfo { name: "nesc_f16_autopilot_control", inputs: &[
         argument("x", 22, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
     ], outputs: &[
         argument("y", 4, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
-    { use nesc_f16_autopilot_control_jacobian as k; KernelInfo { name: "nesc_f16_autopilot_control_jacobian", inputs: &[
+    #[cfg(feature = "control-laws")] { use nesc_f16_autopilot_control_jacobian as k; KernelInfo { name: "nesc_f16_autopilot_control_jacobian", inputs: &[
         argument("x", 22, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
     ], outputs: &[
         argument("dy_dx", 4, 22, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
     ] } },
-    { use nesc_f16_autopilot_gnc as k; KernelInfo { name: "nesc_f16_autopilot_gnc", inputs: &[
+    #[cfg(feature = "control-laws")] { use nesc_f16_autopilot_gnc as k; KernelInfo { name: "nesc_f16_autopilot_gnc", inputs: &[
         argument("x", 23, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
     ], outputs: &[
         argument("y", 4, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
-    { use nesc_f16_autopilot_gnc_jacobian as k; KernelInfo { name: "nesc_f16_autopilot_gnc_jacobian", inputs: &[
+    #[cfg(feature = "control-laws")] { use nesc_f16_autopilot_gnc_jacobian as k; KernelInfo { name: "nesc_f16_autopilot_gnc_jacobian", inputs: &[
         argument("x", 23, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
     ], outputs: &[
         argument("dy_dx", 4, 23, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
     ] } },
-    { use nesc_f16_dxdot_du as k; KernelInfo { name: "nesc_f16_dxdot_du", inputs: &[
+    #[cfg(feature = "daveml")] { use nesc_f16_dxdot_du as k; KernelInfo { name: "nesc_f16_dxdot_du", inputs: &[
         argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 3, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("dxdot_du", 12, 4, &k::DXDOT_DU_COLIND, &k::DXDOT_DU_ROW, &k::DXDOT_DU_ROW_LABELS, &[], &k::DXDOT_DU_COL_LABELS),
     ] } },
-    { use nesc_f16_dxdot_dx as k; KernelInfo { name: "nesc_f16_dxdot_dx", inputs: &[
+    #[cfg(feature = "daveml")] { use nesc_f16_dxdot_dx as k; KernelInfo { name: "nesc_f16_dxdot_dx", inputs: &[
         argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 3, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("dxdot_dx", 12, 12, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
     ] } },
-    { use nesc_f16_earth_parameters as k; KernelInfo { name: "nesc_f16_earth_parameters", inputs: &[
+    #[cfg(feature = "daveml")] { use nesc_f16_earth_parameters as k; KernelInfo { name: "nesc_f16_earth_parameters", inputs: &[
         argument("p", 2, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("p_earth", 7, 1, &k::P_EARTH_COLIND, &k::P_EARTH_ROW, &k::P_EARTH_ROW_LABELS, &k::P_EARTH_ROW_UNITS, &[]),
     ] } },
-    { use nesc_f16_force_moment as k; KernelInfo { name: "nesc_f16_force_moment", inputs: &[
+    #[cfg(feature = "daveml")] { use nesc_f16_force_moment as k; KernelInfo { name: "nesc_f16_force_moment", inputs: &[
         argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 1, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("y", 6, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
-    { use nesc_f16_force_moment_jacobian as k; KernelInfo { name: "nesc_f16_force_moment_jacobian", inputs: &[
+    #[cfg(feature = "daveml")] { use nesc_f16_force_moment_jacobian as k; KernelInfo { name: "nesc_f16_force_moment_jacobian", inputs: &[
         argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 1, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
@@ -873,7 +1082,7 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("dy_dx", 6, 9, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
         argument("dy_du", 6, 4, &k::DY_DU_COLIND, &k::DY_DU_ROW, &k::DY_DU_ROW_LABELS, &[], &k::DY_DU_COL_LABELS),
     ] } },
-    { use nesc_f16_fused as k; KernelInfo { name: "nesc_f16_fused", inputs: &[
+    #[cfg(feature = "daveml")] { use nesc_f16_fused as k; KernelInfo { name: "nesc_f16_fused", inputs: &[
         argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 3, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
@@ -882,27 +1091,27 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("dxdot_dx", 12, 12, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
         argument("dxdot_du", 12, 4, &k::DXDOT_DU_COLIND, &k::DXDOT_DU_ROW, &k::DXDOT_DU_ROW_LABELS, &[], &k::DXDOT_DU_COL_LABELS),
     ] } },
-    { use nesc_f16_inertia as k; KernelInfo { name: "nesc_f16_inertia", inputs: &[
+    #[cfg(feature = "daveml")] { use nesc_f16_inertia as k; KernelInfo { name: "nesc_f16_inertia", inputs: &[
         argument("x", 1, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
     ], outputs: &[
         argument("y", 10, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
-    { use nesc_f16_inertia_jacobian as k; KernelInfo { name: "nesc_f16_inertia_jacobian", inputs: &[
+    #[cfg(feature = "daveml")] { use nesc_f16_inertia_jacobian as k; KernelInfo { name: "nesc_f16_inertia_jacobian", inputs: &[
         argument("x", 1, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
     ], outputs: &[
         argument("dy_dx", 10, 1, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
     ] } },
-    { use nesc_f16_prop as k; KernelInfo { name: "nesc_f16_prop", inputs: &[
+    #[cfg(feature = "daveml")] { use nesc_f16_prop as k; KernelInfo { name: "nesc_f16_prop", inputs: &[
         argument("x", 3, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
     ], outputs: &[
         argument("y", 6, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
-    { use nesc_f16_prop_jacobian as k; KernelInfo { name: "nesc_f16_prop_jacobian", inputs: &[
+    #[cfg(feature = "daveml")] { use nesc_f16_prop_jacobian as k; KernelInfo { name: "nesc_f16_prop_jacobian", inputs: &[
         argument("x", 3, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
     ], outputs: &[
         argument("dy_dx", 6, 3, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
     ] } },
-    { use nesc_f16_trim_steady as k; KernelInfo { name: "nesc_f16_trim_steady", inputs: &[
+    #[cfg(feature = "daveml")] { use nesc_f16_trim_steady as k; KernelInfo { name: "nesc_f16_trim_steady", inputs: &[
         argument("z", 6, 1, &k::Z_COLIND, &k::Z_ROW, &k::Z_ROW_LABELS, &k::Z_ROW_UNITS, &[]),
         argument("c", 5, 1, &k::C_COLIND, &k::C_ROW, &k::C_ROW_LABELS, &k::C_ROW_UNITS, &[]),
         argument("p", 3, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
@@ -911,7 +1120,7 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("dr_dz", 6, 6, &k::DR_DZ_COLIND, &k::DR_DZ_ROW, &k::DR_DZ_ROW_LABELS, &[], &k::DR_DZ_COL_LABELS),
         argument("x_trim", 12, 1, &k::X_TRIM_COLIND, &k::X_TRIM_ROW, &k::X_TRIM_ROW_LABELS, &k::X_TRIM_ROW_UNITS, &[]),
     ] } },
-    { use nesc_f16_wgs84_trim as k; KernelInfo { name: "nesc_f16_wgs84_trim", inputs: &[
+    #[cfg(feature = "daveml")] { use nesc_f16_wgs84_trim as k; KernelInfo { name: "nesc_f16_wgs84_trim", inputs: &[
         argument("z", 3, 1, &k::Z_COLIND, &k::Z_ROW, &k::Z_ROW_LABELS, &k::Z_ROW_UNITS, &[]),
         argument("c", 7, 1, &k::C_COLIND, &k::C_ROW, &k::C_ROW_LABELS, &k::C_ROW_UNITS, &[]),
         argument("p", 2, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
@@ -920,38 +1129,38 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("dr_dz", 3, 3, &k::DR_DZ_COLIND, &k::DR_DZ_ROW, &k::DR_DZ_ROW_LABELS, &[], &k::DR_DZ_COL_LABELS),
         argument("x_trim", 13, 1, &k::X_TRIM_COLIND, &k::X_TRIM_ROW, &k::X_TRIM_ROW_LABELS, &k::X_TRIM_ROW_UNITS, &[]),
     ] } },
-    { use nesc_f16_xdot as k; KernelInfo { name: "nesc_f16_xdot", inputs: &[
+    #[cfg(feature = "daveml")] { use nesc_f16_xdot as k; KernelInfo { name: "nesc_f16_xdot", inputs: &[
         argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 3, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("xdot", 12, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
     ] } },
-    { use pitch_hold_law as k; KernelInfo { name: "pitch_hold_law", inputs: &[
+    #[cfg(feature = "control-laws")] { use pitch_hold_law as k; KernelInfo { name: "pitch_hold_law", inputs: &[
         argument("x", 4, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
     ], outputs: &[
         argument("y", 1, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
-    { use pitch_hold_law_jacobian as k; KernelInfo { name: "pitch_hold_law_jacobian", inputs: &[
+    #[cfg(feature = "control-laws")] { use pitch_hold_law_jacobian as k; KernelInfo { name: "pitch_hold_law_jacobian", inputs: &[
         argument("x", 4, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
     ], outputs: &[
         argument("dy_dx", 1, 4, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
     ] } },
-    { use rigid_body_dxdot_du as k; KernelInfo { name: "rigid_body_dxdot_du", inputs: &[
+    #[cfg(feature = "rigid-body")] { use rigid_body_dxdot_du as k; KernelInfo { name: "rigid_body_dxdot_du", inputs: &[
         argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 6, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 6, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("dxdot_du", 12, 6, &k::DXDOT_DU_COLIND, &k::DXDOT_DU_ROW, &k::DXDOT_DU_ROW_LABELS, &[], &k::DXDOT_DU_COL_LABELS),
     ] } },
-    { use rigid_body_dxdot_dx as k; KernelInfo { name: "rigid_body_dxdot_dx", inputs: &[
+    #[cfg(feature = "rigid-body")] { use rigid_body_dxdot_dx as k; KernelInfo { name: "rigid_body_dxdot_dx", inputs: &[
         argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 6, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 6, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("dxdot_dx", 12, 12, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
     ] } },
-    { use rigid_body_full_tensor_fused as k; KernelInfo { name: "rigid_body_full_tensor_fused", inputs: &[
+    #[cfg(feature = "rigid-body")] { use rigid_body_full_tensor_fused as k; KernelInfo { name: "rigid_body_full_tensor_fused", inputs: &[
         argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 6, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 8, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
@@ -960,14 +1169,14 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("dxdot_dx", 12, 12, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
         argument("dxdot_du", 12, 6, &k::DXDOT_DU_COLIND, &k::DXDOT_DU_ROW, &k::DXDOT_DU_ROW_LABELS, &[], &k::DXDOT_DU_COL_LABELS),
     ] } },
-    { use rigid_body_full_tensor_xdot as k; KernelInfo { name: "rigid_body_full_tensor_xdot", inputs: &[
+    #[cfg(feature = "rigid-body")] { use rigid_body_full_tensor_xdot as k; KernelInfo { name: "rigid_body_full_tensor_xdot", inputs: &[
         argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 6, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 8, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("xdot", 12, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
     ] } },
-    { use rigid_body_fused as k; KernelInfo { name: "rigid_body_fused", inputs: &[
+    #[cfg(feature = "rigid-body")] { use rigid_body_fused as k; KernelInfo { name: "rigid_body_fused", inputs: &[
         argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 6, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 6, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
@@ -976,76 +1185,76 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("dxdot_dx", 12, 12, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
         argument("dxdot_du", 12, 6, &k::DXDOT_DU_COLIND, &k::DXDOT_DU_ROW, &k::DXDOT_DU_ROW_LABELS, &[], &k::DXDOT_DU_COL_LABELS),
     ] } },
-    { use rigid_body_xdot as k; KernelInfo { name: "rigid_body_xdot", inputs: &[
+    #[cfg(feature = "rigid-body")] { use rigid_body_xdot as k; KernelInfo { name: "rigid_body_xdot", inputs: &[
         argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 6, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 6, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("xdot", 12, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
     ] } },
-    { use table_cl as k; KernelInfo { name: "table_cl", inputs: &[
+    #[cfg(feature = "tables")] { use table_cl as k; KernelInfo { name: "table_cl", inputs: &[
         argument("x", 2, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
     ], outputs: &[
         argument("y", 3, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
-    { use table_cz0 as k; KernelInfo { name: "table_cz0", inputs: &[
+    #[cfg(feature = "tables")] { use table_cz0 as k; KernelInfo { name: "table_cz0", inputs: &[
         argument("x", 1, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
     ], outputs: &[
         argument("y", 2, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
-    { use table_dlda as k; KernelInfo { name: "table_dlda", inputs: &[
+    #[cfg(feature = "tables")] { use table_dlda as k; KernelInfo { name: "table_dlda", inputs: &[
         argument("x", 2, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
     ], outputs: &[
         argument("y", 3, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
-    { use table_example as k; KernelInfo { name: "table_example", inputs: &[
+    #[cfg(feature = "tables")] { use table_example as k; KernelInfo { name: "table_example", inputs: &[
         argument("x", 6, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
     ], outputs: &[
         argument("y", 6, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
-    { use table_example_gradient as k; KernelInfo { name: "table_example_gradient", inputs: &[
+    #[cfg(feature = "tables")] { use table_example_gradient as k; KernelInfo { name: "table_example_gradient", inputs: &[
         argument("x", 6, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
     ], outputs: &[
         argument("dcroll_dx", 6, 1, &k::DCROLL_DX_COLIND, &k::DCROLL_DX_ROW, &k::DCROLL_DX_ROW_LABELS, &[], &[]),
     ] } },
-    { use table_example_jacobian as k; KernelInfo { name: "table_example_jacobian", inputs: &[
+    #[cfg(feature = "tables")] { use table_example_jacobian as k; KernelInfo { name: "table_example_jacobian", inputs: &[
         argument("x", 6, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
     ], outputs: &[
         argument("dy_dx", 6, 6, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
     ] } },
-    { use table_temperature as k; KernelInfo { name: "table_temperature", inputs: &[
+    #[cfg(feature = "tables")] { use table_temperature as k; KernelInfo { name: "table_temperature", inputs: &[
         argument("x", 1, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
     ], outputs: &[
         argument("y", 2, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
-    { use table_thrust as k; KernelInfo { name: "table_thrust", inputs: &[
+    #[cfg(feature = "tables")] { use table_thrust as k; KernelInfo { name: "table_thrust", inputs: &[
         argument("x", 3, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
     ], outputs: &[
         argument("y", 4, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
-    { use trainer_aero as k; KernelInfo { name: "trainer_aero", inputs: &[
+    #[cfg(feature = "daveml")] { use trainer_aero as k; KernelInfo { name: "trainer_aero", inputs: &[
         argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
     ], outputs: &[
         argument("y", 9, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
-    { use trainer_aero_jacobian as k; KernelInfo { name: "trainer_aero_jacobian", inputs: &[
+    #[cfg(feature = "daveml")] { use trainer_aero_jacobian as k; KernelInfo { name: "trainer_aero_jacobian", inputs: &[
         argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
     ], outputs: &[
         argument("dy_dx", 9, 9, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
     ] } },
-    { use trainer_earth_parameters as k; KernelInfo { name: "trainer_earth_parameters", inputs: &[
+    #[cfg(feature = "daveml")] { use trainer_earth_parameters as k; KernelInfo { name: "trainer_earth_parameters", inputs: &[
         argument("p", 3, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("p_earth", 7, 1, &k::P_EARTH_COLIND, &k::P_EARTH_ROW, &k::P_EARTH_ROW_LABELS, &k::P_EARTH_ROW_UNITS, &[]),
     ] } },
-    { use trainer_force_moment as k; KernelInfo { name: "trainer_force_moment", inputs: &[
+    #[cfg(feature = "daveml")] { use trainer_force_moment as k; KernelInfo { name: "trainer_force_moment", inputs: &[
         argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 1, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
     ], outputs: &[
         argument("y", 6, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
-    { use trainer_force_moment_jacobian as k; KernelInfo { name: "trainer_force_moment_jacobian", inputs: &[
+    #[cfg(feature = "daveml")] { use trainer_force_moment_jacobian as k; KernelInfo { name: "trainer_force_moment_jacobian", inputs: &[
         argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 1, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
@@ -1053,7 +1262,7 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("dy_dx", 6, 9, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
         argument("dy_du", 6, 4, &k::DY_DU_COLIND, &k::DY_DU_ROW, &k::DY_DU_ROW_LABELS, &[], &k::DY_DU_COL_LABELS),
     ] } },
-    { use trainer_fused as k; KernelInfo { name: "trainer_fused", inputs: &[
+    #[cfg(feature = "daveml")] { use trainer_fused as k; KernelInfo { name: "trainer_fused", inputs: &[
         argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 3, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
@@ -1062,22 +1271,22 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("dxdot_dx", 12, 12, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
         argument("dxdot_du", 12, 4, &k::DXDOT_DU_COLIND, &k::DXDOT_DU_ROW, &k::DXDOT_DU_ROW_LABELS, &[], &k::DXDOT_DU_COL_LABELS),
     ] } },
-    { use trainer_inertia as k; KernelInfo { name: "trainer_inertia", inputs: &[
+    #[cfg(feature = "daveml")] { use trainer_inertia as k; KernelInfo { name: "trainer_inertia", inputs: &[
         argument("x", 0, 1, &k::X_COLIND, &k::X_ROW, &[], &[], &[]),
     ], outputs: &[
         argument("y", 10, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
-    { use trainer_prop as k; KernelInfo { name: "trainer_prop", inputs: &[
+    #[cfg(feature = "daveml")] { use trainer_prop as k; KernelInfo { name: "trainer_prop", inputs: &[
         argument("x", 2, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
     ], outputs: &[
         argument("y", 6, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
     ] } },
-    { use trainer_prop_jacobian as k; KernelInfo { name: "trainer_prop_jacobian", inputs: &[
+    #[cfg(feature = "daveml")] { use trainer_prop_jacobian as k; KernelInfo { name: "trainer_prop_jacobian", inputs: &[
         argument("x", 2, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
     ], outputs: &[
         argument("dy_dx", 6, 2, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
     ] } },
-    { use trainer_trim_steady as k; KernelInfo { name: "trainer_trim_steady", inputs: &[
+    #[cfg(feature = "daveml")] { use trainer_trim_steady as k; KernelInfo { name: "trainer_trim_steady", inputs: &[
         argument("z", 6, 1, &k::Z_COLIND, &k::Z_ROW, &k::Z_ROW_LABELS, &k::Z_ROW_UNITS, &[]),
         argument("c", 5, 1, &k::C_COLIND, &k::C_ROW, &k::C_ROW_LABELS, &k::C_ROW_UNITS, &[]),
         argument("p", 3, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
@@ -1086,7 +1295,7 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("dr_dz", 6, 6, &k::DR_DZ_COLIND, &k::DR_DZ_ROW, &k::DR_DZ_ROW_LABELS, &[], &k::DR_DZ_COL_LABELS),
         argument("x_trim", 12, 1, &k::X_TRIM_COLIND, &k::X_TRIM_ROW, &k::X_TRIM_ROW_LABELS, &k::X_TRIM_ROW_UNITS, &[]),
     ] } },
-    { use trainer_wgs84_trim as k; KernelInfo { name: "trainer_wgs84_trim", inputs: &[
+    #[cfg(feature = "daveml")] { use trainer_wgs84_trim as k; KernelInfo { name: "trainer_wgs84_trim", inputs: &[
         argument("z", 3, 1, &k::Z_COLIND, &k::Z_ROW, &k::Z_ROW_LABELS, &k::Z_ROW_UNITS, &[]),
         argument("c", 7, 1, &k::C_COLIND, &k::C_ROW, &k::C_ROW_LABELS, &k::C_ROW_UNITS, &[]),
         argument("p", 3, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
@@ -1095,7 +1304,7 @@ pub const KERNELS: &[KernelInfo] = &[
         argument("dr_dz", 3, 3, &k::DR_DZ_COLIND, &k::DR_DZ_ROW, &k::DR_DZ_ROW_LABELS, &[], &k::DR_DZ_COL_LABELS),
         argument("x_trim", 13, 1, &k::X_TRIM_COLIND, &k::X_TRIM_ROW, &k::X_TRIM_ROW_LABELS, &k::X_TRIM_ROW_UNITS, &[]),
     ] } },
-    { use trainer_xdot as k; KernelInfo { name: "trainer_xdot", inputs: &[
+    #[cfg(feature = "daveml")] { use trainer_xdot as k; KernelInfo { name: "trainer_xdot", inputs: &[
         argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
         argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
         argument("p", 3, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
@@ -1110,7 +1319,9 @@ pub const KERNELS: &[KernelInfo] = &[
 /// rigid_body_xdot_batch_portable, (x, u, p), (xdot);`. The functions are in the module
 /// `generated::name`, with its constants (`X_NNZ`, …). A callback matching
 /// `$($k:ident, $b:ident, $p:ident, ($($i:ident),*), ($($o:ident),*);)*` receives every
-/// kernel.
+/// kernel. It exists when every kernel does: with every cargo feature a kernel sits
+/// behind.
+#[cfg(all(feature = "aircraft", feature = "control-laws", feature = "daveml", feature = "earth", feature = "f16", feature = "rigid-body", feature = "tables", feature = "batched"))]
 #[macro_export]
 macro_rules! for_each_kernel {
     ($callback:ident) => {
