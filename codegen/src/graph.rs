@@ -232,6 +232,16 @@ pub(crate) mod evaluate {
 
     /// Runs the graph on `inputs[arg][nz]`, giving `outputs[res][nz]`.
     pub(crate) fn evaluate(graph: &Graph, inputs: &[Vec<f64>]) -> Vec<Vec<f64>> {
+        evaluate_rounded(graph, inputs, &mut |value| value)
+    }
+
+    /// [`evaluate`] with each value an input or an operation gives passed
+    /// through `round` (to move it by a unit in the last place, say).
+    pub(crate) fn evaluate_rounded(
+        graph: &Graph,
+        inputs: &[Vec<f64>],
+        round: &mut dyn FnMut(f64) -> f64,
+    ) -> Vec<Vec<f64>> {
         let mut values: Vec<f64> = Vec::with_capacity(graph.len());
         for (_, node) in graph.nodes() {
             let value = match *node {
@@ -258,7 +268,9 @@ pub(crate) mod evaluate {
                     }
                 }
             };
-            values.push(value);
+            // A constant is exact, and a pair's or lookup's slot no number.
+            let computed = !matches!(node, Node::Const(_) | Node::SinCos(_) | Node::Lookup(..));
+            values.push(if computed { round(value) } else { value });
         }
         graph
             .outputs

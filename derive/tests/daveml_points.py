@@ -61,7 +61,7 @@ def daveml_aircraft_point(kernel: Kernel, rng: random.Random) -> list[list[float
     controls = [rng.uniform(0.0, 1.0) if c.unit == "–" else rng.uniform(-0.3, 0.3) for c in vehicle.controls]
     if kernel.name.endswith("_earth_parameters"):
         return [p]
-    if kernel.name.endswith("_force_moment"):
+    if kernel.name.endswith(("_force_moment", "_force_moment_jacobian")):
         # The round-Earth air data (u_a, v_a, w_a, p, q, r, h, ρ, a) and the
         # parameters before mass and g, which the force and moment take.
         air = [rng.uniform(30.0, 120.0), *support.uniform(rng, [(-5, 5)] * 2), *support.uniform(rng, [(-0.3, 0.3)] * 3),

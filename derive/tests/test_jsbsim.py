@@ -5,8 +5,6 @@ the data files in derive/jsbsim/. Skipped, saying so, without jsbsim."""
 
 from __future__ import annotations
 
-import contextlib
-import os
 import shutil
 import tempfile
 import unittest
@@ -25,6 +23,7 @@ from flightgen_derive import project
 from flightgen_derive.jsbsim import aircraft, data, oracle, reader, vehicle
 from flightgen_derive.jsbsim.errors import JsbsimError
 from flightgen_derive.jsbsim.importer import import_model
+from flightgen_derive.jsbsim.oracle import quiet
 
 SKIP = "jsbsim is not installed (pip install -r derive/requirements.txt): the JSBSim import's oracle is missing"
 # Speed range (ft/s) of each aircraft's random states.
@@ -32,22 +31,6 @@ AIRCRAFT = {"SGS": (50.0, 150.0), "737": (250.0, 800.0), "c172p": (80.0, 200.0),
             "f15": (300.0, 1500.0)}
 STATES = 1000
 TOLERANCE = 1e-9
-
-
-@contextlib.contextmanager
-def quiet():
-    """JSBSim prints its banner (and the 737's socket errors) on the process's own streams."""
-    saved = [os.dup(1), os.dup(2)]
-    with open(os.devnull, "w") as null:
-        os.dup2(null.fileno(), 1)
-        os.dup2(null.fileno(), 2)
-        try:
-            yield
-        finally:
-            os.dup2(saved[0], 1)
-            os.dup2(saved[1], 2)
-            os.close(saved[0])
-            os.close(saved[1])
 
 
 _MODELS: dict[str, dict] = {}

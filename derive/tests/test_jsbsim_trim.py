@@ -7,11 +7,12 @@ the measured numbers are in docs/jsbsim.md. Skipped without jsbsim."""
 
 from __future__ import annotations
 
+import tomllib
 import unittest
 
 import numpy as np
 
-from flightgen_derive.jsbsim import units
+from flightgen_derive.jsbsim import data, registration, trims, units
 
 try:
     from flightgen_derive.jsbsim import trim_check
@@ -128,6 +129,24 @@ class ModesAgainstJsbsim(unittest.TestCase):
         test_modes_as_jsbsim_linearizes puts them back and meets 2%."""
         for condition in self.POWERED:
             self.check_modes(condition, lambda r: np.array(r["ours"].fused(r["x"], r["z"][2:], r["p"])[1]))
+
+
+@unittest.skipUnless(HAVE_JSBSIM, SKIP)
+class TrimData(unittest.TestCase):
+    def test_each_registered_kinds_check_data_are_a_fresh_jsbsims_trims(self) -> None:
+        """tests/data/jsbsim/<slug>-trims.toml, the Rust test's JSBSim, is what
+        JSBSim trims now (to 1e-9: another CPU may round JSBSim's last bits otherwise)."""
+        self.assertTrue(registration.slugs())
+        for slug in registration.slugs():
+            with self.subTest(aircraft=slug):
+                model = data.load(slug)
+                with trims.path(model).open("rb") as handle:
+                    written = tomllib.load(handle)["trim"]
+                fresh = trims.trims(model)
+                self.assertEqual(len(written), len(fresh))
+                for old, new in zip(written, fresh):
+                    for key, value in new.items():
+                        self.assertAlmostEqual(old[key] / value, 1.0, delta=1e-9, msg=f"{slug}: {key}")
 
 
 if __name__ == "__main__":

@@ -110,6 +110,10 @@ const RANGES: &[(&str, &str, f64, f64)] = &[
     ("psi", "rad", -3.1, 3.1),
     // The step of the RK4-step kernels (derive/flightgen_derive/solver.py).
     ("h", "s", 0.01, 0.1),
+    // The imported JSBSim aircraft's thrust per engine (derive/jsbsim/):
+    // from a light aircraft's to a transport's.
+    ("thrust_max_0", "N", 1_000.0, 120_000.0),
+    ("thrust_max_1", "N", 1_000.0, 120_000.0),
     // The NESC F-16's parameters.
     ("cg", "% MAC", 20.0, 40.0),
     ("mass", "kg", 7_000.0, 12_000.0),

@@ -209,6 +209,14 @@ pub(crate) mod testing {
             .collect()
     }
 
+    /// The next draw in 0.1…2.1 from `state`.
+    pub(crate) fn draw(state: &mut u64) -> f64 {
+        *state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1);
+        0.1 + 2.0 * (*state >> 11) as f64 / (1u64 << 53) as f64
+    }
+
     /// Random inputs in [0.1, 2.1) for every nonzero of every input of `ir`.
     pub(crate) fn sample_inputs(ir: &crate::ir::Ir, state: &mut u64) -> Vec<Vec<f64>> {
         ir.inputs
@@ -223,12 +231,7 @@ pub(crate) mod testing {
                     1.0
                 };
                 (0..input.sparsity.nnz())
-                    .map(|_| {
-                        *state = state
-                            .wrapping_mul(6_364_136_223_846_793_005)
-                            .wrapping_add(1);
-                        scale * (0.1 + 2.0 * (*state >> 11) as f64 / (1u64 << 53) as f64)
-                    })
+                    .map(|_| scale * draw(state))
                     .collect()
             })
             .collect()
@@ -304,9 +307,10 @@ pub(crate) mod testing {
 
 #[cfg(test)]
 mod tests {
-    use super::testing::{repository_ir, sample_inputs};
+    use super::testing::{draw, repository_ir, sample_inputs};
     use super::*;
-    use crate::graph::{evaluate::evaluate, Node, ValueId};
+    use crate::graph::evaluate::{evaluate, evaluate_rounded};
+    use crate::graph::{Node, ValueId};
     use crate::ir::Constant;
     use crate::op::{BinaryOp, UnaryOp};
 
@@ -349,40 +353,32 @@ mod tests {
     fn inexact_rewrites_stay_within_rounding_of_the_exact_pipeline() {
         // Two roundings instead of one per rewritten division, a few more for
         // sin/cos of atan2: the kernels' outputs move by a few units in the
-        // last place. Held to the 1e-12
-        // (|a − b| ≤ 1e-12·max(1, |b|)) the kernels are held to against the
-        // hand-written references. That bound holds only where the kernel's
-        // function is well conditioned: the inputs here are drawn in 0.1…2.1
-        // whatever they stand for, and some land where the function itself
-        // amplifies rounding (the steady-trim kernels, whose rate-of-climb
-        // constraint divides by cos²α cos²β − sin²γ, near its zero), so that moving the exact
-        // pipeline's inputs by one unit in the last place moves its outputs
-        // by more than the bound. Such points prove nothing about the
-        // rewrites; they are replaced by the next draw.
+        // last place. Held to the 1e-12 (|a − b| ≤ 1e-12·max(1, |b|)) the
+        // kernels are held to against the hand-written references, or to
+        // twice what rounding alone moves that output at that point
+        // (`rounding_spread`), where that is more: the inputs here are drawn
+        // in 0.1…2.1 whatever they stand for, and some land where the
+        // function itself amplifies every rounding inside it (the steady-trim
+        // kernels' rate-of-climb constraint, which divides by
+        // cos²α cos²β − sin²γ near its zero; an imported 737 flown at 2 m/s),
+        // where any order of the same operations differs by as much.
         let mut rewritten_somewhere = false;
         for (path, ir, graph) in repository_ir() {
             let (exact, fast) = (optimize_with(&graph, true), optimize_with(&graph, false));
             rewritten_somewhere |= exact != fast;
             let mut state = 0x2545_f491_4f6c_dd1d_u64;
-            let (mut checked, mut replaced) = (0, 0);
-            while checked < 20 {
+            let mut rounding = 0x9e37_79b9_7f4a_7c15_u64;
+            for _ in 0..20 {
                 let inputs = sample_inputs(&ir, &mut state);
                 let expected = evaluate(&exact, &inputs);
-                if !well_conditioned(&exact, &inputs, &expected) {
-                    replaced += 1;
-                    assert!(
-                        replaced <= 20,
-                        "{}: most draws are ill-conditioned",
-                        path.display()
-                    );
-                    continue;
-                }
-                checked += 1;
                 let actual = evaluate(&fast, &inputs);
-                for (b, a) in expected.iter().flatten().zip(actual.iter().flatten()) {
+                let spread = rounding_spread(&exact, &inputs, &expected, &mut rounding);
+                let pairs = expected.iter().flatten().zip(actual.iter().flatten());
+                for ((b, a), spread) in pairs.zip(&spread) {
+                    let bound = (1e-12 * b.abs().max(1.0)).max(2.0 * spread);
                     assert!(
-                        (a - b).abs() <= 1e-12 * b.abs().max(1.0) || (a.is_nan() && b.is_nan()),
-                        "{}: {a} vs exact {b}",
+                        (a - b).abs() <= bound || (a.is_nan() && b.is_nan()),
+                        "{}: {a} vs exact {b}, rounding alone moves it by {spread:e}",
                         path.display()
                     );
                 }
@@ -391,26 +387,34 @@ mod tests {
         assert!(rewritten_somewhere);
     }
 
-    /// True when moving each input of `graph` up or down by one unit in the
-    /// last place keeps every output within a tenth of the rewrites' bound
-    /// of `at_inputs` (its outputs at `inputs`).
-    fn well_conditioned(graph: &Graph, inputs: &[Vec<f64>], at_inputs: &[Vec<f64>]) -> bool {
-        [1.0 + f64::EPSILON, 1.0 - f64::EPSILON / 2.0]
-            .iter()
-            .all(|&factor| {
-                let moved: Vec<Vec<f64>> = inputs
-                    .iter()
-                    .map(|input| input.iter().map(|v| v * factor).collect())
-                    .collect();
-                let outputs = evaluate(graph, &moved);
-                outputs
-                    .iter()
-                    .flatten()
-                    .zip(at_inputs.iter().flatten())
-                    .all(|(a, b)| {
-                        (a - b).abs() <= 1e-13 * b.abs().max(1.0) || (a.is_nan() && b.is_nan())
-                    })
-            })
+    /// How far rounding alone moves each output of `graph` from `at_inputs`
+    /// (its outputs at `inputs`, flattened): the largest change over eight
+    /// evaluations with every input and every operation's result moved up
+    /// or down by one unit in the last place at random (`state`), as any
+    /// other order of the same operations would round them.
+    fn rounding_spread(
+        graph: &Graph,
+        inputs: &[Vec<f64>],
+        at_inputs: &[Vec<f64>],
+        state: &mut u64,
+    ) -> Vec<f64> {
+        let exact: Vec<f64> = at_inputs.iter().flatten().copied().collect();
+        let mut spread = vec![0.0_f64; exact.len()];
+        for _ in 0..8 {
+            let mut round = |value: f64| {
+                value
+                    * if draw(state) < 1.1 {
+                        1.0 + f64::EPSILON
+                    } else {
+                        1.0 - f64::EPSILON / 2.0
+                    }
+            };
+            let moved = evaluate_rounded(graph, inputs, &mut round);
+            for ((s, a), b) in spread.iter_mut().zip(moved.iter().flatten()).zip(&exact) {
+                *s = s.max((a - b).abs());
+            }
+        }
+        spread
     }
 
     /// The passes keep the meaning of every IR file in the repository's

@@ -270,6 +270,7 @@ const SHARED: &[Shared] = {
             Of("nesc_f16_force_moment", "p"),
         ),
         shared("nesc_f16_force_moment", "y", FORCE_MOMENT),
+        shared("nesc_f16_wgs84_trim", "z", Own),
         shared("nesc_f16_wgs84_trim", "x_trim", EARTH_STATE),
         shared("nesc_f16_wgs84_trim", "p", Of("nesc_f16_wgs84_trim", "p")),
         shared("nesc_f16_wgs84_trim", "c", Of("nesc_f16_wgs84_trim", "c")),
@@ -519,7 +520,10 @@ const fn argument_violation(
                 return None;
             }
             Resolved::Missing => return Some("its rule in SHARED names an argument no kernel has"),
-            Resolved::Own => {}
+            // Declared its own: labels it happens to share with another
+            // kernel's (the wings-level trims' θ, throttle, elevator) are
+            // not a shared array.
+            Resolved::Own => return None,
         }
     }
     if argument.row_labels.is_empty() {
@@ -743,6 +747,20 @@ mod layout_rules {
         assert_eq!(
             violation(&[ONE, TWO]),
             Some("it has another kernel's argument's labels but no rule in SHARED")
+        );
+        // Declared each its own, the same labels are no shared array.
+        let own = |kernels| Shared {
+            kernels,
+            argument: "y",
+            array: Array::Own,
+        };
+        assert_eq!(
+            layout_violation(&[ONE, TWO], &[own("one"), own("two")]),
+            None
+        );
+        assert_eq!(
+            layout_violation(&[ONE, TWO], &[own("one")]).map(|(k, _, _)| k),
+            Some("two")
         );
     }
 }

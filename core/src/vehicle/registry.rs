@@ -21,6 +21,7 @@ pub const KINDS: &[Kind] = &[
     Kind { name: "derivatives", what: "a derivative table: a linear model at its own flight condition", holds: Holds::Linear, takes: "", reader: "DerivativeTable" },
     Kind { name: "daveml", what: "a DAVE-ML vehicle file: a body flown by round-Earth scenarios", holds: Holds::Body, takes: "`flightgen simulate` with a round-Earth scenario that names it in `[vehicle.daveml]` (docs/daveml.md)", reader: "" },
     Kind { name: "scenario", what: "a scenario file: a simulation to run", holds: Holds::Scenario, takes: "`flightgen simulate`, `montecarlo` or `check-case` (in Rust, `simulate::Scenario::load`)", reader: "" },
+    Kind { name: "jsbsim-737", what: "JSBSim's 737, imported (derive/jsbsim/737.json)", holds: Holds::Vehicle, takes: "", reader: "DavemlAircraft::<Jsbsim737Model>" },
 ];
 
 /// `kind = "coefficients"`: a coefficient-form aircraft, on the `aircraft_*` kernels.
@@ -864,6 +865,182 @@ impl From<TrainerParams> for [f64; generated::trainer_fused::P_NROW] {
     }
 }
 
+/// The imported JSBSim model of `kind = "jsbsim-737"` (derive/jsbsim/737.json): its
+/// kernels' parameters and the model's values of them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Jsbsim737Model;
+
+impl crate::aircraft::DavemlModel for Jsbsim737Model {
+    const KIND: &'static str = "jsbsim-737";
+    const FOLDER: &'static str = "derive/jsbsim/737.json";
+    type Params = [f64; generated::jsbsim_737_fused::P_NROW];
+    const PARAM_NAMES: &'static [&'static str] = &generated::jsbsim_737_fused::P_ROW_LABELS;
+    const PARAM_UNITS: &'static [&'static str] = &generated::jsbsim_737_fused::P_ROW_UNITS;
+    const DEFAULTS: Self::Params = [88964.43230521, 88964.43230521, 48534.38292087766, 9.80665];
+    const DEFAULT_SOURCES: &'static [&'static str] = &[
+        "engine/CFM56.xml (aircraft/737/737.xml, JSBSim 1.3.3)",
+        "engine/CFM56.xml (aircraft/737/737.xml, JSBSim 1.3.3)",
+        "aircraft/737/737.xml: weight after load",
+        "standard gravity g0",
+    ];
+}
+
+/// `kind = "jsbsim-737"`: JSBSim's 737, imported (derive/jsbsim/737.json), on the `jsbsim_737_*` kernels.
+pub type Jsbsim737Vehicle = FileVehicle<DavemlAircraft<Jsbsim737Model>>;
+file_vehicle!(
+    DavemlAircraft<Jsbsim737Model>,
+    jsbsim_737_xdot,
+    jsbsim_737_fused,
+    jsbsim_737_trim_steady,
+    atmosphere,
+    ["elevator", "aileron", "rudder", "throttle"]
+);
+round_earth_vehicle!(
+    DavemlAircraft<Jsbsim737Model>,
+    jsbsim_737_force_moment,
+    jsbsim_737_force_moment_jacobian,
+    jsbsim_737_wgs84_trim,
+    jsbsim_737_earth_parameters,
+    air
+);
+
+/// The state of `kind = "jsbsim-737"` by name, in the units of its `jsbsim_737_*` kernels;
+/// `From` converts to and from the kernels' array, in its order.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Jsbsim737State {
+    /// `u`, m/s.
+    pub u: f64,
+    /// `v`, m/s.
+    pub v: f64,
+    /// `w`, m/s.
+    pub w: f64,
+    /// `p`, rad/s.
+    pub p: f64,
+    /// `q`, rad/s.
+    pub q: f64,
+    /// `r`, rad/s.
+    pub r: f64,
+    /// `phi`, rad.
+    pub phi: f64,
+    /// `theta`, rad.
+    pub theta: f64,
+    /// `psi`, rad.
+    pub psi: f64,
+    /// `x_n`, m.
+    pub x_n: f64,
+    /// `y_e`, m.
+    pub y_e: f64,
+    /// `z_d`, m.
+    pub z_d: f64,
+}
+
+impl Jsbsim737State {
+    /// The fields' names, the kernels' labels, in array order.
+    pub const NAMES: [&'static str; generated::jsbsim_737_fused::X_NROW] =
+        generated::jsbsim_737_fused::X_ROW_LABELS;
+}
+
+impl From<[f64; generated::jsbsim_737_fused::X_NROW]> for Jsbsim737State {
+    fn from(a: [f64; generated::jsbsim_737_fused::X_NROW]) -> Self {
+        Jsbsim737State {
+            u: a[0],
+            v: a[1],
+            w: a[2],
+            p: a[3],
+            q: a[4],
+            r: a[5],
+            phi: a[6],
+            theta: a[7],
+            psi: a[8],
+            x_n: a[9],
+            y_e: a[10],
+            z_d: a[11],
+        }
+    }
+}
+
+impl From<Jsbsim737State> for [f64; generated::jsbsim_737_fused::X_NROW] {
+    fn from(s: Jsbsim737State) -> Self {
+        [
+            s.u, s.v, s.w, s.p, s.q, s.r, s.phi, s.theta, s.psi, s.x_n, s.y_e, s.z_d,
+        ]
+    }
+}
+
+/// The controls of `kind = "jsbsim-737"` by name, in the units of its `jsbsim_737_*` kernels;
+/// `From` converts to and from the kernels' array, in its order.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Jsbsim737Controls {
+    /// `elevator`, rad.
+    pub elevator: f64,
+    /// `aileron`, rad.
+    pub aileron: f64,
+    /// `rudder`, rad.
+    pub rudder: f64,
+    /// `throttle`, –.
+    pub throttle: f64,
+}
+
+impl Jsbsim737Controls {
+    /// The fields' names, the kernels' labels, in array order.
+    pub const NAMES: [&'static str; generated::jsbsim_737_fused::U_NROW] =
+        generated::jsbsim_737_fused::U_ROW_LABELS;
+}
+
+impl From<[f64; generated::jsbsim_737_fused::U_NROW]> for Jsbsim737Controls {
+    fn from(a: [f64; generated::jsbsim_737_fused::U_NROW]) -> Self {
+        Jsbsim737Controls {
+            elevator: a[0],
+            aileron: a[1],
+            rudder: a[2],
+            throttle: a[3],
+        }
+    }
+}
+
+impl From<Jsbsim737Controls> for [f64; generated::jsbsim_737_fused::U_NROW] {
+    fn from(s: Jsbsim737Controls) -> Self {
+        [s.elevator, s.aileron, s.rudder, s.throttle]
+    }
+}
+
+/// The kernel parameters of `kind = "jsbsim-737"` by name, in the units of its `jsbsim_737_*` kernels;
+/// `From` converts to and from the kernels' array, in its order.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Jsbsim737Params {
+    /// `thrust_max_0`, N.
+    pub thrust_max_0: f64,
+    /// `thrust_max_1`, N.
+    pub thrust_max_1: f64,
+    /// `mass`, kg.
+    pub mass: f64,
+    /// `g`, m/s².
+    pub g: f64,
+}
+
+impl Jsbsim737Params {
+    /// The fields' names, the kernels' labels, in array order.
+    pub const NAMES: [&'static str; generated::jsbsim_737_fused::P_NROW] =
+        generated::jsbsim_737_fused::P_ROW_LABELS;
+}
+
+impl From<[f64; generated::jsbsim_737_fused::P_NROW]> for Jsbsim737Params {
+    fn from(a: [f64; generated::jsbsim_737_fused::P_NROW]) -> Self {
+        Jsbsim737Params {
+            thrust_max_0: a[0],
+            thrust_max_1: a[1],
+            mass: a[2],
+            g: a[3],
+        }
+    }
+}
+
+impl From<Jsbsim737Params> for [f64; generated::jsbsim_737_fused::P_NROW] {
+    fn from(s: Jsbsim737Params) -> Self {
+        [s.thrust_max_0, s.thrust_max_1, s.mass, s.g]
+    }
+}
+
 /// A vehicle of any kind, as loaded.
 #[derive(Clone, Debug, PartialEq)]
 pub enum AnyVehicle {
@@ -875,6 +1052,8 @@ pub enum AnyVehicle {
     NescF16(Box<NescF16Vehicle>),
     /// `kind = "trainer"`: the DAVE-ML trainer, a small aircraft of DAVE-ML files alone.
     Trainer(Box<TrainerVehicle>),
+    /// `kind = "jsbsim-737"`: JSBSim's 737, imported (derive/jsbsim/737.json).
+    Jsbsim737(Box<Jsbsim737Vehicle>),
 }
 
 impl AnyVehicle {
@@ -885,6 +1064,7 @@ impl AnyVehicle {
             AnyVehicle::F16(_) => &KINDS[1],
             AnyVehicle::NescF16(_) => &KINDS[2],
             AnyVehicle::Trainer(_) => &KINDS[3],
+            AnyVehicle::Jsbsim737(_) => &KINDS[7],
         }
     }
 
@@ -895,6 +1075,7 @@ impl AnyVehicle {
             AnyVehicle::F16(vehicle) => work.visit(vehicle.as_ref()),
             AnyVehicle::NescF16(vehicle) => work.visit(vehicle.as_ref()),
             AnyVehicle::Trainer(vehicle) => work.visit(vehicle.as_ref()),
+            AnyVehicle::Jsbsim737(vehicle) => work.visit(vehicle.as_ref()),
         }
     }
 
@@ -905,6 +1086,7 @@ impl AnyVehicle {
             AnyVehicle::F16(vehicle) => work.visit(vehicle.as_ref()),
             AnyVehicle::NescF16(vehicle) => work.visit(vehicle.as_ref()),
             AnyVehicle::Trainer(vehicle) => work.visit(vehicle.as_ref()),
+            AnyVehicle::Jsbsim737(vehicle) => work.visit(vehicle.as_ref()),
         }
     }
 
@@ -915,6 +1097,7 @@ impl AnyVehicle {
             AnyVehicle::F16(vehicle) => work.visit(vehicle.as_mut()),
             AnyVehicle::NescF16(vehicle) => work.visit(vehicle.as_mut()),
             AnyVehicle::Trainer(vehicle) => work.visit(vehicle.as_mut()),
+            AnyVehicle::Jsbsim737(vehicle) => work.visit(vehicle.as_mut()),
         }
     }
 }
@@ -933,6 +1116,8 @@ pub(crate) fn read(kind: &'static Kind, file: &TomlFile<'_>) -> Result<Model, Fi
         "trainer" => DavemlAircraft::<TrainerModel>::from_file(file)
             .map(|file| Model::Vehicle(AnyVehicle::Trainer(Box::new(FileVehicle::new(file))))),
         "derivatives" => DerivativeTable::from_file(file).map(|file| Model::Linear(Box::new(file))),
+        "jsbsim-737" => DavemlAircraft::<Jsbsim737Model>::from_file(file)
+            .map(|file| Model::Vehicle(AnyVehicle::Jsbsim737(Box::new(FileVehicle::new(file))))),
         _ => Err(super::not_a_model(KINDS, kind, file)),
     }
 }

@@ -12,6 +12,9 @@ aerodynamics. Used by the tests and by `scripts/import-jsbsim --survey`.
 
 from __future__ import annotations
 
+import contextlib
+import os
+
 import numpy as np
 import casadi as ca
 
@@ -28,6 +31,20 @@ AIR_SCALE = (units.FOOT,) * 3 + (1.0,) * 3 + (units.FOOT, units.SLUG_PER_CUBIC_F
 OUTPUTS = ("forces/fbx-aero-lbs", "forces/fby-aero-lbs", "forces/fbz-aero-lbs",
            "moments/l-aero-lbsft", "moments/m-aero-lbsft", "moments/n-aero-lbsft")
 COMMANDS = ("fcs/elevator-cmd-norm", "fcs/aileron-cmd-norm", "fcs/rudder-cmd-norm")
+
+
+@contextlib.contextmanager
+def quiet():
+    """JSBSim writes its banner and the 737's socket errors to the process's
+    own stdout and stderr, below Python's streams: both go to /dev/null."""
+    saved = [os.dup(1), os.dup(2)]
+    with open(os.devnull, "w") as null:
+        os.dup2(null.fileno(), 1), os.dup2(null.fileno(), 2)
+        try:
+            yield
+        finally:
+            os.dup2(saved[0], 1), os.dup2(saved[1], 2)
+            os.close(saved[0]), os.close(saved[1])
 
 
 def new_fdm(name: str, root: str | None = None):

@@ -15,7 +15,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from . import data
+from . import data, trims
 from .errors import JsbsimError
 from .vehicle import ROLE_PROPERTIES
 
@@ -46,14 +46,19 @@ def why_not_a_kind(model: dict) -> str | None:
     return None
 
 
-def vehicles() -> tuple:
-    """The project.Vehicle of every kind of derive/vehicles.toml that names
-    an imported aircraft (`jsbsim = "<slug>"`), in file order."""
+def slugs() -> tuple[str, ...]:
+    """The imported aircraft (`jsbsim = "<slug>"`) of every kind of
+    derive/vehicles.toml that names one, in file order."""
     import tomllib
-    from .vehicle import vehicle
     with VEHICLES.open("rb") as handle:
         kinds = tomllib.load(handle).get("kind", [])
-    return tuple(vehicle(kind["jsbsim"]) for kind in kinds if "jsbsim" in kind)
+    return tuple(kind["jsbsim"] for kind in kinds if "jsbsim" in kind)
+
+
+def vehicles() -> tuple:
+    """The project.Vehicle of each of them."""
+    from .vehicle import vehicle
+    return tuple(vehicle(slug) for slug in slugs())
 
 
 def kind_name(model: dict) -> str:
@@ -170,14 +175,17 @@ def registered(model: dict, vehicles: str) -> bool:
 
 
 def register(model: dict) -> list[str]:
-    """Writes the aircraft file and adds the `[[kind]]` (once); what changed."""
+    """Writes the aircraft file and JSBSim's trims of it (trims.py), and
+    adds the `[[kind]]` (once); what changed."""
     from ..writing import write_atomically
     changed = []
-    target = AIRCRAFT / f"{kind_name(model)}.toml"
-    text = aircraft_file(model)
-    if not target.is_file() or target.read_text(encoding="utf-8") != text:
-        write_atomically(target, text)
-        changed.append(str(target.relative_to(REPOSITORY)))
+    files = ((AIRCRAFT / f"{kind_name(model)}.toml", aircraft_file(model)),
+             (trims.path(model), trims.trims_file(model, trims.trims(model))))
+    for target, text in files:
+        if not target.is_file() or target.read_text(encoding="utf-8") != text:
+            target.parent.mkdir(parents=True, exist_ok=True)
+            write_atomically(target, text)
+            changed.append(str(target.relative_to(REPOSITORY)))
     vehicles = VEHICLES.read_text(encoding="utf-8")
     if not registered(model, vehicles):
         write_atomically(VEHICLES, vehicles.rstrip("\n") + "\n" + kind_entry(model))

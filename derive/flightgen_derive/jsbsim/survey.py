@@ -5,8 +5,6 @@ docs/jsbsim.md (`scripts/import-jsbsim --survey`).
 
 from __future__ import annotations
 
-import contextlib
-import os
 from pathlib import Path
 
 import numpy as np
@@ -19,19 +17,6 @@ STATES = 200
 SPEED = (150.0, 500.0)   # ft/s: any aircraft's aerodynamics are a function there
 
 
-@contextlib.contextmanager
-def _quiet():
-    """JSBSim writes its banner and socket errors to the process's stdout/stderr."""
-    saved = [os.dup(1), os.dup(2)]
-    with open(os.devnull, "w") as null:
-        os.dup2(null.fileno(), 1), os.dup2(null.fileno(), 2)
-        try:
-            yield
-        finally:
-            os.dup2(saved[0], 1), os.dup2(saved[1], 2)
-            os.close(saved[0]), os.close(saved[1])
-
-
 def outcome(name: str, root: Path, version: str) -> tuple[str, str]:
     """(status, detail): "imported" with the worst relative error against
     JSBSim, "refused" with the importer's error, "jsbsim" if JSBSim itself
@@ -42,7 +27,7 @@ def outcome(name: str, root: Path, version: str) -> tuple[str, str]:
     except JsbsimError as problem:
         return "refused", str(problem)
     try:
-        with _quiet():
+        with oracle.quiet():
             fdm = oracle.new_fdm(name, str(root))
             aero = aerodynamics(model)
             samples = oracle.sample(fdm, aero, oracle.random_states(np.random.default_rng(7), STATES, SPEED))

@@ -650,7 +650,8 @@ fn measure_daveml_vehicles(report: &mut Report) {
 /// and its steady trim by tests/tests/steady_trim.rs; what a control law
 /// senses, and the Jacobians of that and of the outputs, by
 /// tests/tests/earth_kernels.rs; the bank-angle hold written in CasADi by
-/// tests/tests/simulate_round_earth.rs. `None`: no reference.
+/// tests/tests/simulate_round_earth.rs; an imported JSBSim aircraft's by
+/// JSBSim's own trims, tests/tests/jsbsim_aircraft.rs. `None`: no reference.
 fn checked_by(kernel: &str) -> Option<&'static str> {
     if kernel.starts_with("earth_") && kernel.ends_with("_output_jacobians") {
         return Some("earth_kernels");
@@ -659,6 +660,7 @@ fn checked_by(kernel: &str) -> Option<&'static str> {
     let source = ir.split("\"source\": \"").nth(1)?.split('"').next()?;
     match source {
         s if s.starts_with("derive/daveml/") => Some("check data"),
+        s if s.starts_with("derive/jsbsim/") => Some("jsbsim_aircraft"),
         "derive/flightgen_derive/daveml_aircraft.py" => Some("daveml_aircraft"),
         "derive/flightgen_derive/nesc_f16.py" => Some("nesc_f16"),
         "derive/flightgen_derive/trim.py" => Some("steady_trim"),
@@ -729,7 +731,7 @@ fn main() -> ExitCode {
     );
     println!("table_*: every output against CasADi's own evaluation at the samples of tests/data/tables/");
     println!("check data: an imported DAVE-ML kernel, tested against its file's check data (tests/tests/daveml_check_*.rs)");
-    println!("daveml_aircraft, round_earth_veh., nesc_f16, steady_trim, solver_kernels, earth_kernels, simulate_round_earth: checked against their references by tests/tests/<that>.rs (daveml_aircraft.rs: the composition, on its fixture)");
+    println!("daveml_aircraft, round_earth_veh., nesc_f16, steady_trim, solver_kernels, earth_kernels, simulate_round_earth, jsbsim_aircraft: checked against their references by tests/tests/<that>.rs (daveml_aircraft.rs: the composition, on its fixture)");
     if all_ok {
         ExitCode::SUCCESS
     } else {
