@@ -71,6 +71,13 @@
 //! | [`jsbsim_737_trim_steady`](mod@jsbsim_737_trim_steady) | 1300 | Steady-flight residual (u̇, v̇, ẇ, ṗ, q̇, ṙ) of JSBSim's 737 (737) (derive/jsbsim/737.json) climbing, turning or pulling up (Stevens & Lewis 3.6 constraints) and its Jacobian with respect to (α, β, the controls). |
 //! | [`jsbsim_737_wgs84_trim`](mod@jsbsim_737_wgs84_trim) | 1878 | Residual (dV/dt, dv_D/dt, q̇) of the jsbsim-737 vehicle in wings-level steady flight over WGS-84, its Jacobian with respect to (θ, throttle, elevator), and the state (derive/flightgen_derive/earth_trim.py). |
 //! | [`jsbsim_737_xdot`](mod@jsbsim_737_xdot) | 363 | State derivative of JSBSim's 737 (737) (derive/jsbsim/737.json) on a flat Earth, US 1976 air. |
+//! | [`jsbsim_f15_earth_parameters`](mod@jsbsim_f15_earth_parameters) | 0 | The jsbsim-f15 vehicle's mass and inertia for the round-Earth equations (earth_*_xdot's p). |
+//! | [`jsbsim_f15_force_moment`](mod@jsbsim_f15_force_moment) | 210 | Body-axis force and moment about the centre of mass of JSBSim's f15 (f15) from air data (the vehicle over a round Earth). |
+//! | [`jsbsim_f15_force_moment_jacobian`](mod@jsbsim_f15_force_moment_jacobian) | 1135 | Jacobians of the force and moment of JSBSim's f15 (f15) with respect to the air data and the controls. |
+//! | [`jsbsim_f15_fused`](mod@jsbsim_f15_fused) | 1521 | State derivative and both Jacobians of JSBSim's f15 (f15) (derive/jsbsim/f15.json) in one pass. |
+//! | [`jsbsim_f15_trim_steady`](mod@jsbsim_f15_trim_steady) | 1356 | Steady-flight residual (u̇, v̇, ẇ, ṗ, q̇, ṙ) of JSBSim's f15 (f15) (derive/jsbsim/f15.json) climbing, turning or pulling up (Stevens & Lewis 3.6 constraints) and its Jacobian with respect to (α, β, the controls). |
+//! | [`jsbsim_f15_wgs84_trim`](mod@jsbsim_f15_wgs84_trim) | 1807 | Residual (dV/dt, dv_D/dt, q̇) of the jsbsim-f15 vehicle in wings-level steady flight over WGS-84, its Jacobian with respect to (θ, throttle, elevator), and the state (derive/flightgen_derive/earth_trim.py). |
+//! | [`jsbsim_f15_xdot`](mod@jsbsim_f15_xdot) | 350 | State derivative of JSBSim's f15 (f15) (derive/jsbsim/f15.json) on a flat Earth, US 1976 air. |
 //! | [`nesc_f16_aero`](mod@nesc_f16_aero) | 129 | DAVE-ML model NESC F-16 aerodynamics (the NESC F-16 of check cases 11-16): outputs in SI. |
 //! | [`nesc_f16_aero_jacobian`](mod@nesc_f16_aero_jacobian) | 360 | Jacobian of the DAVE-ML model NESC F-16 aerodynamics (the NESC F-16 of check cases 11-16). |
 //! | [`nesc_f16_autopilot_control`](mod@nesc_f16_autopilot_control) | 212 | DAVE-ML model NESC F-16 autopilot (the NESC F-16's autopilot and circling guidance, check cases 13-16): outputs in SI. |
@@ -247,6 +254,20 @@ pub mod jsbsim_737_trim_steady;
 pub mod jsbsim_737_wgs84_trim;
 #[cfg(feature = "daveml")]
 pub mod jsbsim_737_xdot;
+#[cfg(feature = "daveml")]
+pub mod jsbsim_f15_earth_parameters;
+#[cfg(feature = "daveml")]
+pub mod jsbsim_f15_force_moment;
+#[cfg(feature = "daveml")]
+pub mod jsbsim_f15_force_moment_jacobian;
+#[cfg(feature = "daveml")]
+pub mod jsbsim_f15_fused;
+#[cfg(feature = "daveml")]
+pub mod jsbsim_f15_trim_steady;
+#[cfg(feature = "daveml")]
+pub mod jsbsim_f15_wgs84_trim;
+#[cfg(feature = "daveml")]
+pub mod jsbsim_f15_xdot;
 #[cfg(feature = "daveml")]
 pub mod nesc_f16_aero;
 #[cfg(feature = "daveml")]
@@ -471,6 +492,20 @@ pub use jsbsim_737_wgs84_trim::jsbsim_737_wgs84_trim;
 #[cfg(feature = "daveml")]
 pub use jsbsim_737_xdot::jsbsim_737_xdot;
 #[cfg(feature = "daveml")]
+pub use jsbsim_f15_earth_parameters::jsbsim_f15_earth_parameters;
+#[cfg(feature = "daveml")]
+pub use jsbsim_f15_force_moment::jsbsim_f15_force_moment;
+#[cfg(feature = "daveml")]
+pub use jsbsim_f15_force_moment_jacobian::jsbsim_f15_force_moment_jacobian;
+#[cfg(feature = "daveml")]
+pub use jsbsim_f15_fused::jsbsim_f15_fused;
+#[cfg(feature = "daveml")]
+pub use jsbsim_f15_trim_steady::jsbsim_f15_trim_steady;
+#[cfg(feature = "daveml")]
+pub use jsbsim_f15_wgs84_trim::jsbsim_f15_wgs84_trim;
+#[cfg(feature = "daveml")]
+pub use jsbsim_f15_xdot::jsbsim_f15_xdot;
+#[cfg(feature = "daveml")]
 pub use nesc_f16_aero::nesc_f16_aero;
 #[cfg(feature = "daveml")]
 pub use nesc_f16_aero_jacobian::nesc_f16_aero_jacobian;
@@ -630,7 +665,7 @@ pub struct KernelInfo {
     pub outputs: &'static [ArgumentInfo],
 }
 
-/// Every generated kernel (111), sorted by name: the registry that tests and tools
+/// Every generated kernel (118), sorted by name: the registry that tests and tools
 /// iterate instead of keeping lists of their own. Each argument's pattern and labels
 /// are its module's constants. [`for_each_kernel!`](crate::for_each_kernel) lists the
 /// same kernels in the same order, for code that calls them.
@@ -1107,6 +1142,60 @@ pub const KERNELS: &[KernelInfo] = &[
     ], outputs: &[
         argument("xdot", 12, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
     ] } },
+    #[cfg(feature = "daveml")] { use jsbsim_f15_earth_parameters as k; KernelInfo { name: "jsbsim_f15_earth_parameters", inputs: &[
+        argument("p", 4, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("p_earth", 7, 1, &k::P_EARTH_COLIND, &k::P_EARTH_ROW, &k::P_EARTH_ROW_LABELS, &k::P_EARTH_ROW_UNITS, &[]),
+    ] } },
+    #[cfg(feature = "daveml")] { use jsbsim_f15_force_moment as k; KernelInfo { name: "jsbsim_f15_force_moment", inputs: &[
+        argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 2, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("y", 6, 1, &k::Y_COLIND, &k::Y_ROW, &k::Y_ROW_LABELS, &k::Y_ROW_UNITS, &[]),
+    ] } },
+    #[cfg(feature = "daveml")] { use jsbsim_f15_force_moment_jacobian as k; KernelInfo { name: "jsbsim_f15_force_moment_jacobian", inputs: &[
+        argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 2, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("dy_dx", 6, 9, &k::DY_DX_COLIND, &k::DY_DX_ROW, &k::DY_DX_ROW_LABELS, &[], &k::DY_DX_COL_LABELS),
+        argument("dy_du", 6, 4, &k::DY_DU_COLIND, &k::DY_DU_ROW, &k::DY_DU_ROW_LABELS, &[], &k::DY_DU_COL_LABELS),
+    ] } },
+    #[cfg(feature = "daveml")] { use jsbsim_f15_fused as k; KernelInfo { name: "jsbsim_f15_fused", inputs: &[
+        argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 4, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("xdot", 12, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
+        argument("dxdot_dx", 12, 12, &k::DXDOT_DX_COLIND, &k::DXDOT_DX_ROW, &k::DXDOT_DX_ROW_LABELS, &[], &k::DXDOT_DX_COL_LABELS),
+        argument("dxdot_du", 12, 4, &k::DXDOT_DU_COLIND, &k::DXDOT_DU_ROW, &k::DXDOT_DU_ROW_LABELS, &[], &k::DXDOT_DU_COL_LABELS),
+    ] } },
+    #[cfg(feature = "daveml")] { use jsbsim_f15_trim_steady as k; KernelInfo { name: "jsbsim_f15_trim_steady", inputs: &[
+        argument("z", 6, 1, &k::Z_COLIND, &k::Z_ROW, &k::Z_ROW_LABELS, &k::Z_ROW_UNITS, &[]),
+        argument("c", 5, 1, &k::C_COLIND, &k::C_ROW, &k::C_ROW_LABELS, &k::C_ROW_UNITS, &[]),
+        argument("p", 4, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("r", 6, 1, &k::R_COLIND, &k::R_ROW, &k::R_ROW_LABELS, &k::R_ROW_UNITS, &[]),
+        argument("dr_dz", 6, 6, &k::DR_DZ_COLIND, &k::DR_DZ_ROW, &k::DR_DZ_ROW_LABELS, &[], &k::DR_DZ_COL_LABELS),
+        argument("x_trim", 12, 1, &k::X_TRIM_COLIND, &k::X_TRIM_ROW, &k::X_TRIM_ROW_LABELS, &k::X_TRIM_ROW_UNITS, &[]),
+    ] } },
+    #[cfg(feature = "daveml")] { use jsbsim_f15_wgs84_trim as k; KernelInfo { name: "jsbsim_f15_wgs84_trim", inputs: &[
+        argument("z", 3, 1, &k::Z_COLIND, &k::Z_ROW, &k::Z_ROW_LABELS, &k::Z_ROW_UNITS, &[]),
+        argument("c", 7, 1, &k::C_COLIND, &k::C_ROW, &k::C_ROW_LABELS, &k::C_ROW_UNITS, &[]),
+        argument("p", 4, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("r", 3, 1, &k::R_COLIND, &k::R_ROW, &k::R_ROW_LABELS, &k::R_ROW_UNITS, &[]),
+        argument("dr_dz", 3, 3, &k::DR_DZ_COLIND, &k::DR_DZ_ROW, &k::DR_DZ_ROW_LABELS, &[], &k::DR_DZ_COL_LABELS),
+        argument("x_trim", 13, 1, &k::X_TRIM_COLIND, &k::X_TRIM_ROW, &k::X_TRIM_ROW_LABELS, &k::X_TRIM_ROW_UNITS, &[]),
+    ] } },
+    #[cfg(feature = "daveml")] { use jsbsim_f15_xdot as k; KernelInfo { name: "jsbsim_f15_xdot", inputs: &[
+        argument("x", 12, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
+        argument("u", 4, 1, &k::U_COLIND, &k::U_ROW, &k::U_ROW_LABELS, &k::U_ROW_UNITS, &[]),
+        argument("p", 4, 1, &k::P_COLIND, &k::P_ROW, &k::P_ROW_LABELS, &k::P_ROW_UNITS, &[]),
+    ], outputs: &[
+        argument("xdot", 12, 1, &k::XDOT_COLIND, &k::XDOT_ROW, &k::XDOT_ROW_LABELS, &k::XDOT_ROW_UNITS, &[]),
+    ] } },
     #[cfg(feature = "daveml")] { use nesc_f16_aero as k; KernelInfo { name: "nesc_f16_aero", inputs: &[
         argument("x", 9, 1, &k::X_COLIND, &k::X_ROW, &k::X_ROW_LABELS, &k::X_ROW_UNITS, &[]),
     ], outputs: &[
@@ -1479,6 +1568,13 @@ macro_rules! for_each_kernel {
             jsbsim_737_trim_steady, jsbsim_737_trim_steady_batch, jsbsim_737_trim_steady_batch_portable, (z, c, p), (r, dr_dz, x_trim);
             jsbsim_737_wgs84_trim, jsbsim_737_wgs84_trim_batch, jsbsim_737_wgs84_trim_batch_portable, (z, c, p), (r, dr_dz, x_trim);
             jsbsim_737_xdot, jsbsim_737_xdot_batch, jsbsim_737_xdot_batch_portable, (x, u, p), (xdot);
+            jsbsim_f15_earth_parameters, jsbsim_f15_earth_parameters_batch, jsbsim_f15_earth_parameters_batch_portable, (p), (p_earth);
+            jsbsim_f15_force_moment, jsbsim_f15_force_moment_batch, jsbsim_f15_force_moment_batch_portable, (x, u, p), (y);
+            jsbsim_f15_force_moment_jacobian, jsbsim_f15_force_moment_jacobian_batch, jsbsim_f15_force_moment_jacobian_batch_portable, (x, u, p), (dy_dx, dy_du);
+            jsbsim_f15_fused, jsbsim_f15_fused_batch, jsbsim_f15_fused_batch_portable, (x, u, p), (xdot, dxdot_dx, dxdot_du);
+            jsbsim_f15_trim_steady, jsbsim_f15_trim_steady_batch, jsbsim_f15_trim_steady_batch_portable, (z, c, p), (r, dr_dz, x_trim);
+            jsbsim_f15_wgs84_trim, jsbsim_f15_wgs84_trim_batch, jsbsim_f15_wgs84_trim_batch_portable, (z, c, p), (r, dr_dz, x_trim);
+            jsbsim_f15_xdot, jsbsim_f15_xdot_batch, jsbsim_f15_xdot_batch_portable, (x, u, p), (xdot);
             nesc_f16_aero, nesc_f16_aero_batch, nesc_f16_aero_batch_portable, (x), (y);
             nesc_f16_aero_jacobian, nesc_f16_aero_jacobian_batch, nesc_f16_aero_jacobian_batch_portable, (x), (dy_dx);
             nesc_f16_autopilot_control, nesc_f16_autopilot_control_batch, nesc_f16_autopilot_control_batch_portable, (x), (y);

@@ -22,6 +22,7 @@ pub const KINDS: &[Kind] = &[
     Kind { name: "daveml", what: "a DAVE-ML vehicle file: a body flown by round-Earth scenarios", holds: Holds::Body, takes: "`flightgen simulate` with a round-Earth scenario that names it in `[vehicle.daveml]` (docs/daveml.md)", reader: "" },
     Kind { name: "scenario", what: "a scenario file: a simulation to run", holds: Holds::Scenario, takes: "`flightgen simulate`, `montecarlo` or `check-case` (in Rust, `simulate::Scenario::load`)", reader: "" },
     Kind { name: "jsbsim-737", what: "JSBSim's 737, imported (derive/jsbsim/737.json)", holds: Holds::Vehicle, takes: "", reader: "DavemlAircraft::<Jsbsim737Model>" },
+    Kind { name: "jsbsim-f15", what: "JSBSim's f15, imported (derive/jsbsim/f15.json)", holds: Holds::Vehicle, takes: "", reader: "DavemlAircraft::<JsbsimF15Model>" },
 ];
 
 /// `kind = "coefficients"`: a coefficient-form aircraft, on the `aircraft_*` kernels.
@@ -1041,6 +1042,187 @@ impl From<Jsbsim737Params> for [f64; generated::jsbsim_737_fused::P_NROW] {
     }
 }
 
+/// The imported JSBSim model of `kind = "jsbsim-f15"` (derive/jsbsim/f15.json): its
+/// kernels' parameters and the model's values of them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JsbsimF15Model;
+
+impl crate::aircraft::DavemlModel for JsbsimF15Model {
+    const KIND: &'static str = "jsbsim-f15";
+    const FOLDER: &'static str = "derive/jsbsim/f15.json";
+    type Params = [f64; generated::jsbsim_f15_fused::P_NROW];
+    const PARAM_NAMES: &'static [&'static str] = &generated::jsbsim_f15_fused::P_ROW_LABELS;
+    const PARAM_UNITS: &'static [&'static str] = &generated::jsbsim_f15_fused::P_ROW_UNITS;
+    const DEFAULTS: Self::Params = [
+        79178.34475163689,
+        79178.34475163689,
+        15072.874247296866,
+        9.80665,
+    ];
+    const DEFAULT_SOURCES: &'static [&'static str] = &[
+        "engine/F100-PW-229.xml (aircraft/f15/f15.xml, JSBSim 1.3.3)",
+        "engine/F100-PW-229.xml (aircraft/f15/f15.xml, JSBSim 1.3.3)",
+        "aircraft/f15/f15.xml: weight after load",
+        "standard gravity g0",
+    ];
+}
+
+/// `kind = "jsbsim-f15"`: JSBSim's f15, imported (derive/jsbsim/f15.json), on the `jsbsim_f15_*` kernels.
+pub type JsbsimF15Vehicle = FileVehicle<DavemlAircraft<JsbsimF15Model>>;
+file_vehicle!(
+    DavemlAircraft<JsbsimF15Model>,
+    jsbsim_f15_xdot,
+    jsbsim_f15_fused,
+    jsbsim_f15_trim_steady,
+    atmosphere,
+    ["elevator", "aileron", "rudder", "throttle"]
+);
+round_earth_vehicle!(
+    DavemlAircraft<JsbsimF15Model>,
+    jsbsim_f15_force_moment,
+    jsbsim_f15_force_moment_jacobian,
+    jsbsim_f15_wgs84_trim,
+    jsbsim_f15_earth_parameters,
+    air
+);
+
+/// The state of `kind = "jsbsim-f15"` by name, in the units of its `jsbsim_f15_*` kernels;
+/// `From` converts to and from the kernels' array, in its order.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct JsbsimF15State {
+    /// `u`, m/s.
+    pub u: f64,
+    /// `v`, m/s.
+    pub v: f64,
+    /// `w`, m/s.
+    pub w: f64,
+    /// `p`, rad/s.
+    pub p: f64,
+    /// `q`, rad/s.
+    pub q: f64,
+    /// `r`, rad/s.
+    pub r: f64,
+    /// `phi`, rad.
+    pub phi: f64,
+    /// `theta`, rad.
+    pub theta: f64,
+    /// `psi`, rad.
+    pub psi: f64,
+    /// `x_n`, m.
+    pub x_n: f64,
+    /// `y_e`, m.
+    pub y_e: f64,
+    /// `z_d`, m.
+    pub z_d: f64,
+}
+
+impl JsbsimF15State {
+    /// The fields' names, the kernels' labels, in array order.
+    pub const NAMES: [&'static str; generated::jsbsim_f15_fused::X_NROW] =
+        generated::jsbsim_f15_fused::X_ROW_LABELS;
+}
+
+impl From<[f64; generated::jsbsim_f15_fused::X_NROW]> for JsbsimF15State {
+    fn from(a: [f64; generated::jsbsim_f15_fused::X_NROW]) -> Self {
+        JsbsimF15State {
+            u: a[0],
+            v: a[1],
+            w: a[2],
+            p: a[3],
+            q: a[4],
+            r: a[5],
+            phi: a[6],
+            theta: a[7],
+            psi: a[8],
+            x_n: a[9],
+            y_e: a[10],
+            z_d: a[11],
+        }
+    }
+}
+
+impl From<JsbsimF15State> for [f64; generated::jsbsim_f15_fused::X_NROW] {
+    fn from(s: JsbsimF15State) -> Self {
+        [
+            s.u, s.v, s.w, s.p, s.q, s.r, s.phi, s.theta, s.psi, s.x_n, s.y_e, s.z_d,
+        ]
+    }
+}
+
+/// The controls of `kind = "jsbsim-f15"` by name, in the units of its `jsbsim_f15_*` kernels;
+/// `From` converts to and from the kernels' array, in its order.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct JsbsimF15Controls {
+    /// `elevator`, rad.
+    pub elevator: f64,
+    /// `aileron`, rad.
+    pub aileron: f64,
+    /// `rudder`, rad.
+    pub rudder: f64,
+    /// `throttle`, –.
+    pub throttle: f64,
+}
+
+impl JsbsimF15Controls {
+    /// The fields' names, the kernels' labels, in array order.
+    pub const NAMES: [&'static str; generated::jsbsim_f15_fused::U_NROW] =
+        generated::jsbsim_f15_fused::U_ROW_LABELS;
+}
+
+impl From<[f64; generated::jsbsim_f15_fused::U_NROW]> for JsbsimF15Controls {
+    fn from(a: [f64; generated::jsbsim_f15_fused::U_NROW]) -> Self {
+        JsbsimF15Controls {
+            elevator: a[0],
+            aileron: a[1],
+            rudder: a[2],
+            throttle: a[3],
+        }
+    }
+}
+
+impl From<JsbsimF15Controls> for [f64; generated::jsbsim_f15_fused::U_NROW] {
+    fn from(s: JsbsimF15Controls) -> Self {
+        [s.elevator, s.aileron, s.rudder, s.throttle]
+    }
+}
+
+/// The kernel parameters of `kind = "jsbsim-f15"` by name, in the units of its `jsbsim_f15_*` kernels;
+/// `From` converts to and from the kernels' array, in its order.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct JsbsimF15Params {
+    /// `thrust_max_0`, N.
+    pub thrust_max_0: f64,
+    /// `thrust_max_1`, N.
+    pub thrust_max_1: f64,
+    /// `mass`, kg.
+    pub mass: f64,
+    /// `g`, m/s².
+    pub g: f64,
+}
+
+impl JsbsimF15Params {
+    /// The fields' names, the kernels' labels, in array order.
+    pub const NAMES: [&'static str; generated::jsbsim_f15_fused::P_NROW] =
+        generated::jsbsim_f15_fused::P_ROW_LABELS;
+}
+
+impl From<[f64; generated::jsbsim_f15_fused::P_NROW]> for JsbsimF15Params {
+    fn from(a: [f64; generated::jsbsim_f15_fused::P_NROW]) -> Self {
+        JsbsimF15Params {
+            thrust_max_0: a[0],
+            thrust_max_1: a[1],
+            mass: a[2],
+            g: a[3],
+        }
+    }
+}
+
+impl From<JsbsimF15Params> for [f64; generated::jsbsim_f15_fused::P_NROW] {
+    fn from(s: JsbsimF15Params) -> Self {
+        [s.thrust_max_0, s.thrust_max_1, s.mass, s.g]
+    }
+}
+
 /// A vehicle of any kind, as loaded.
 #[derive(Clone, Debug, PartialEq)]
 pub enum AnyVehicle {
@@ -1054,6 +1236,8 @@ pub enum AnyVehicle {
     Trainer(Box<TrainerVehicle>),
     /// `kind = "jsbsim-737"`: JSBSim's 737, imported (derive/jsbsim/737.json).
     Jsbsim737(Box<Jsbsim737Vehicle>),
+    /// `kind = "jsbsim-f15"`: JSBSim's f15, imported (derive/jsbsim/f15.json).
+    JsbsimF15(Box<JsbsimF15Vehicle>),
 }
 
 impl AnyVehicle {
@@ -1065,6 +1249,7 @@ impl AnyVehicle {
             AnyVehicle::NescF16(_) => &KINDS[2],
             AnyVehicle::Trainer(_) => &KINDS[3],
             AnyVehicle::Jsbsim737(_) => &KINDS[7],
+            AnyVehicle::JsbsimF15(_) => &KINDS[8],
         }
     }
 
@@ -1076,6 +1261,7 @@ impl AnyVehicle {
             AnyVehicle::NescF16(vehicle) => work.visit(vehicle.as_ref()),
             AnyVehicle::Trainer(vehicle) => work.visit(vehicle.as_ref()),
             AnyVehicle::Jsbsim737(vehicle) => work.visit(vehicle.as_ref()),
+            AnyVehicle::JsbsimF15(vehicle) => work.visit(vehicle.as_ref()),
         }
     }
 
@@ -1087,6 +1273,7 @@ impl AnyVehicle {
             AnyVehicle::NescF16(vehicle) => work.visit(vehicle.as_ref()),
             AnyVehicle::Trainer(vehicle) => work.visit(vehicle.as_ref()),
             AnyVehicle::Jsbsim737(vehicle) => work.visit(vehicle.as_ref()),
+            AnyVehicle::JsbsimF15(vehicle) => work.visit(vehicle.as_ref()),
         }
     }
 
@@ -1098,6 +1285,7 @@ impl AnyVehicle {
             AnyVehicle::NescF16(vehicle) => work.visit(vehicle.as_mut()),
             AnyVehicle::Trainer(vehicle) => work.visit(vehicle.as_mut()),
             AnyVehicle::Jsbsim737(vehicle) => work.visit(vehicle.as_mut()),
+            AnyVehicle::JsbsimF15(vehicle) => work.visit(vehicle.as_mut()),
         }
     }
 }
@@ -1118,6 +1306,8 @@ pub(crate) fn read(kind: &'static Kind, file: &TomlFile<'_>) -> Result<Model, Fi
         "derivatives" => DerivativeTable::from_file(file).map(|file| Model::Linear(Box::new(file))),
         "jsbsim-737" => DavemlAircraft::<Jsbsim737Model>::from_file(file)
             .map(|file| Model::Vehicle(AnyVehicle::Jsbsim737(Box::new(FileVehicle::new(file))))),
+        "jsbsim-f15" => DavemlAircraft::<JsbsimF15Model>::from_file(file)
+            .map(|file| Model::Vehicle(AnyVehicle::JsbsimF15(Box::new(FileVehicle::new(file))))),
         _ => Err(super::not_a_model(KINDS, kind, file)),
     }
 }
