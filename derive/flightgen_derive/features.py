@@ -22,7 +22,8 @@ from typing import Iterable
 
 from .kernel import Kernel
 
-# Longest prefix first, so that no prefix hides a longer one.
+# The start of a kernel's name (no prefix starts another: `nesc_f16_xdot` is
+# not an `f16_` kernel).
 PREFIXES: tuple[tuple[str, str], ...] = (
     ("rigid_body_", "rigid-body"),
     ("aircraft_", "aircraft"),
