@@ -676,6 +676,9 @@ F16_INPUTS = (F16_STATE, F16_CONTROLS, F16_PARAMETERS)
 
 # The control laws written in CasADi (derive/laws/*.py; casadi_laws.py).
 CASADI_LAWS: tuple[casadi_laws.Law, ...] = tuple(casadi_laws.discover())
+# Every control law's kernel: the DAVE-ML ones in manifest order, then the
+# CasADi ones by file name (control_laws.py, features.py).
+LAW_NAMES: tuple[str, ...] = (*daveml_manifest.laws(), *(law.name for law in CASADI_LAWS))
 
 KERNELS: tuple[Kernel, ...] = features.with_features((
     Kernel(
@@ -797,7 +800,7 @@ KERNELS: tuple[Kernel, ...] = features.with_features((
     *(k for v in jsbsim_registration.vehicles() for k in project.vehicle_kernels(v)),
     *round_earth_kernels(),
     *AIRCRAFT_SOLVER_KERNELS,
-), (*daveml_manifest.laws(), *(law.name for law in CASADI_LAWS)))
+), LAW_NAMES)
 
 casadi_laws.check_names(CASADI_LAWS, KERNELS)
 KERNELS_BY_NAME: dict[str, Kernel] = {kernel.name: kernel for kernel in KERNELS}
