@@ -23,6 +23,7 @@ mod cases;
 mod codegen_timing;
 mod earth_timing;
 mod harness;
+mod jsbsim_timing;
 mod kernel_timing;
 mod machine;
 mod python;
@@ -103,6 +104,7 @@ fn main() {
         earth_timing::print(&report["round_earth"], &spread["round_earth"]);
         table_lookup::print(&report["table_lookup"], &spread["table_lookup"]);
         batch_timing::print(&report["batch"], &spread["batch"]);
+        jsbsim_timing::print(&report["jsbsim"], &spread["jsbsim"]);
     }
 }
 
@@ -159,6 +161,10 @@ fn run_once(args: &Args) -> serde_json::Value {
         let result = python::run_python(python, &root, args.quick, &samples, &params, &grid);
         python::compare(&result, &mut rows, &generated_outputs, &outcome)
     });
+    let jsbsim = args
+        .python
+        .as_ref()
+        .map(|python| jsbsim_timing::time(plan, &root, python, args.quick));
     let codegen = codegen_timing::time_codegen(&root, !args.no_compile);
 
     let round_earth = earth_timing::time_all(plan, &root, args.quick, &mut rng);
@@ -171,6 +177,7 @@ fn run_once(args: &Args) -> serde_json::Value {
     report["round_earth"] = round_earth;
     report["table_lookup"] = table;
     report["batch"] = batch;
+    report["jsbsim"] = jsbsim.into();
     report["sweep_batched"] = report::sweep_json(&sweep_batched);
     report["montecarlo"] = serde_json::json!({
         "scenario": analysis::MONTECARLO_SCENARIO,
