@@ -620,16 +620,19 @@ fn the_wrong_file_for_the_subcommand_gets_the_right_hint_both_ways() {
     );
 }
 
-/// The shipped 747 with `[limits] outside = "warn"` written into a scratch copy.
-fn b747_that_warns(test: &str) -> PathBuf {
+/// The shipped 747 with `[limits] outside = "warn"` written into a scratch
+/// copy, and the directory that holds it (removed when dropped).
+fn b747_that_warns(test: &str) -> (tempfile::TempDir, PathBuf) {
     let text = std::fs::read_to_string(repo_root().join(B747)).unwrap();
     let warn = text.replace("[limits]\n", "[limits]\noutside = \"warn\"\n");
     assert_ne!(warn, text);
-    let dir = std::env::temp_dir().join(format!("flightgen-cli-{test}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("b747-warn.toml");
+    let dir = tempfile::Builder::new()
+        .prefix(&format!("flightgen-cli-{test}-"))
+        .tempdir()
+        .unwrap();
+    let path = dir.path().join("b747-warn.toml");
     std::fs::write(&path, warn).unwrap();
-    path
+    (dir, path)
 }
 
 #[test]
@@ -660,7 +663,7 @@ fn the_files_envelope_is_enforced_or_warned_about_as_the_file_says() {
             );
         }
 
-        let warns = b747_that_warns(subcommand);
+        let (_scratch, warns) = b747_that_warns(subcommand);
         let mut args = vec![subcommand, warns.to_str().unwrap()];
         args.extend(request);
         args.push("--json");

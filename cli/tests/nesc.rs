@@ -2,7 +2,6 @@
 //! nesc` writes the cases' columns, which `check-case` passes against the
 //! simulators' files; a doctored file fails; bad input exits 2.
 
-use std::path::PathBuf;
 use std::process::{Command, Output};
 
 use flightgen_tests::repo_root;
@@ -19,11 +18,12 @@ fn text(bytes: &[u8]) -> String {
     String::from_utf8_lossy(bytes).into_owned()
 }
 
-fn scratch(test: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("flightgen-nesc-{test}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+/// A fresh directory for one test's files, removed when it is dropped.
+fn scratch(test: &str) -> tempfile::TempDir {
+    tempfile::Builder::new()
+        .prefix(&format!("flightgen-nesc-{test}-"))
+        .tempdir()
+        .unwrap()
 }
 
 const CASE_6: &str = "core/scenarios/nesc/atmos-06.toml";
@@ -36,7 +36,8 @@ fn simulate_and_check(
     scenario: &str,
     data: &str,
 ) -> (String, Output) {
-    let out = scratch(test).join("out.csv");
+    let temp = scratch(test);
+    let out = temp.path().join("out.csv");
     let out_text = out.to_str().unwrap();
     let mut args = vec!["simulate"];
     args.extend(simulate);
@@ -143,7 +144,8 @@ fn the_flat_case_2_scenario_over_wgs84_passes_case_2() {
 
 #[test]
 fn a_doctored_candidate_fails_with_exit_1_naming_the_column() {
-    let dir = scratch("doctored");
+    let temp = scratch("doctored");
+    let dir = temp.path();
     let (written, _) = simulate_and_check("doctored-run", &[CASE_6], CASE_6, CASE_6_DATA);
     let column = written
         .lines()

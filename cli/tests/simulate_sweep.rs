@@ -28,12 +28,12 @@ fn stdout_json(output: &Output) -> serde_json::Value {
     serde_json::from_slice(&output.stdout).expect("stdout is JSON")
 }
 
-/// A fresh directory for one test's files.
-fn scratch(test: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("flightgen-cli-{test}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+/// A fresh directory for one test's files, removed when it is dropped.
+fn scratch(test: &str) -> tempfile::TempDir {
+    tempfile::Builder::new()
+        .prefix(&format!("flightgen-cli-{test}-"))
+        .tempdir()
+        .unwrap()
 }
 
 const BRICK: &str = "core/scenarios/nesc-case2-tumbling-brick.toml";
@@ -79,7 +79,8 @@ fn parse_csv_with_status(text: &str) -> (Vec<String>, Vec<Vec<f64>>, Vec<String>
 
 #[test]
 fn simulate_rigid_body_csv_has_the_state_columns_and_every_sample() {
-    let dir = scratch("brick-csv");
+    let temp = scratch("brick-csv");
+    let dir = temp.path();
     let csv = dir.join("brick.csv");
     let output = flightgen(&["simulate", BRICK, "--csv", csv.to_str().unwrap()]);
     assert!(output.status.success(), "{}", stderr(&output));
@@ -95,7 +96,6 @@ fn simulate_rigid_body_csv_has_the_state_columns_and_every_sample() {
     }
     // p at t = 1 s, deg/s: the NESC reference value 4.2588 (to its digits).
     assert!((rows[10][4].to_degrees() - 4.2588).abs() <= 0.5e-4);
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]
@@ -144,7 +144,8 @@ fn simulate_json_summarises_the_run_and_takes_the_integrator_override() {
 
 #[test]
 fn simulate_and_sweep_plots_are_pngs() {
-    let dir = scratch("plots");
+    let temp = scratch("plots");
+    let dir = temp.path();
     let simulate_png = dir.join("doublet.png");
     let sweep_png = dir.join("sweep.png");
     let output = flightgen(&[
@@ -179,12 +180,12 @@ fn simulate_and_sweep_plots_are_pngs() {
     ]);
     assert_eq!(output.status.code(), Some(2));
     assert!(stderr(&output).contains(".png"), "{}", stderr(&output));
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]
 fn simulate_bad_input_exits_2_and_names_the_problem() {
-    let dir = scratch("bad-scenario");
+    let temp = scratch("bad-scenario");
+    let dir = temp.path();
     let missing = flightgen(&["simulate", "no/such/scenario.toml"]);
     assert_eq!(missing.status.code(), Some(2));
     assert!(
@@ -226,7 +227,6 @@ fn simulate_bad_input_exits_2_and_names_the_problem() {
 
     let bad_integrator = flightgen(&["simulate", BRICK, "--integrator", "euler"]);
     assert_eq!(bad_integrator.status.code(), Some(2));
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 /// A rigid body pitching up at 1 rad/s from level, which a pitching moment
@@ -257,7 +257,8 @@ step = 0.01
 
 #[test]
 fn a_run_that_stops_still_writes_what_it_flew() {
-    let dir = scratch("diverging");
+    let temp = scratch("diverging");
+    let dir = temp.path();
     let scenario = dir.join("diverging.toml");
     std::fs::write(&scenario, DIVERGING_BODY).unwrap();
     let (csv, png) = (dir.join("out.csv"), dir.join("out.png"));
@@ -296,12 +297,11 @@ fn a_run_that_stops_still_writes_what_it_flew() {
     );
     assert!(String::from_utf8_lossy(&output.stdout).contains("STOPPED"));
     // No temporary file is left behind.
-    let leftovers: Vec<_> = std::fs::read_dir(&dir)
+    let leftovers: Vec<_> = std::fs::read_dir(dir)
         .unwrap()
         .map(|e| e.unwrap().file_name())
         .collect();
     assert_eq!(leftovers.len(), 3, "{leftovers:?}");
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 /// `flightgen sweep` of the 747 over `speed` × `altitude`, the CSV into
@@ -323,10 +323,11 @@ fn sweep_to_csv(dir: &Path, speed: &str, altitude: &str) -> (Output, PathBuf) {
 
 #[test]
 fn sweep_csv_has_a_row_per_point_and_mode_and_a_reason_for_each_failure() {
-    let dir = scratch("sweep-csv");
+    let temp = scratch("sweep-csv");
+    let dir = temp.path();
     // 60 m/s is below the 747's stall at every altitude: those points fail
     // and the sweep carries on.
-    let (output, csv) = sweep_to_csv(&dir, "60:240:2", "8000:12000:2");
+    let (output, csv) = sweep_to_csv(dir, "60:240:2", "8000:12000:2");
     assert!(output.status.success(), "{}", stderr(&output));
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
@@ -350,7 +351,6 @@ fn sweep_csv_has_a_row_per_point_and_mode_and_a_reason_for_each_failure() {
         "five modes at each of the two 240 m/s points:\n{text}"
     );
     assert_eq!(rows.len(), ok + failed.len());
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]
@@ -429,7 +429,8 @@ fn sweep_bad_ranges_and_files_exit_2() {
 
 #[test]
 fn sweep_where_nothing_trims_fails_and_keeps_the_old_csv() {
-    let dir = scratch("sweep-none");
+    let temp = scratch("sweep-none");
+    let dir = temp.path();
     let csv = dir.join("sweep.csv");
     std::fs::write(&csv, "previous\n").unwrap();
     let output = flightgen(&[
@@ -445,7 +446,6 @@ fn sweep_where_nothing_trims_fails_and_keeps_the_old_csv() {
     assert_eq!(output.status.code(), Some(1));
     assert!(stderr(&output).contains("no point"), "{}", stderr(&output));
     assert_eq!(std::fs::read_to_string(&csv).unwrap(), "previous\n");
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]
@@ -480,8 +480,9 @@ fn every_new_subcommand_has_help() {
 fn sweep_and_trim_refuse_the_same_invalid_request_with_exit_2() {
     let trim = flightgen(&["trim", B747, "--speed", "200", "--altitude", "40000"]);
     assert_eq!(trim.status.code(), Some(2));
-    let dir = scratch("sweep-invalid");
-    let (sweep, csv) = sweep_to_csv(&dir, "200:220:2", "30000:40000:2");
+    let temp = scratch("sweep-invalid");
+    let dir = temp.path();
+    let (sweep, csv) = sweep_to_csv(dir, "200:220:2", "30000:40000:2");
     assert_eq!(sweep.status.code(), Some(2), "{}", stderr(&sweep));
     // The same reason as trim's, and the grid point it came from.
     let reason = stderr(&trim)
@@ -494,7 +495,6 @@ fn sweep_and_trim_refuse_the_same_invalid_request_with_exit_2() {
         stderr(&sweep)
     );
     assert!(!csv.exists(), "nothing written");
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]
@@ -548,8 +548,9 @@ fn sweep_rows_without_a_trim_have_empty_fields_and_the_summary_counts_right() {
 
 #[test]
 fn sweep_csv_to_a_file_keeps_the_rows_out_of_stdout() {
-    let dir = scratch("sweep-quiet");
-    let (output, csv) = sweep_to_csv(&dir, "200:240:3", "10000:12000:2");
+    let temp = scratch("sweep-quiet");
+    let dir = temp.path();
+    let (output, csv) = sweep_to_csv(dir, "200:240:3", "10000:12000:2");
     assert!(output.status.success(), "{}", stderr(&output));
     let text = String::from_utf8_lossy(&output.stdout);
     assert!(text.contains("6 points, 6 trimmed"), "{text}");
@@ -572,12 +573,12 @@ fn sweep_csv_to_a_file_keeps_the_rows_out_of_stdout() {
     let text = String::from_utf8_lossy(&stdout.stdout);
     assert!(text.starts_with("speed,altitude,mode,"), "{text}");
     assert_eq!(text.lines().count(), 1 + 6 * 5);
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]
 fn an_unwritable_output_names_the_destination_not_the_temporary_file() {
-    let dir = scratch("unwritable");
+    let temp = scratch("unwritable");
+    let dir = temp.path();
     let missing = dir.join("no-such-dir");
     for (option, file) in [("--csv", "out.csv"), ("--plot", "out.png")] {
         let target = missing.join(file);
@@ -602,9 +603,8 @@ fn an_unwritable_output_names_the_destination_not_the_temporary_file() {
         "{}",
         stderr(&output)
     );
-    let leftovers = std::fs::read_dir(&dir).unwrap().count();
+    let leftovers = std::fs::read_dir(dir).unwrap().count();
     assert_eq!(leftovers, 0, "no temporary file left behind");
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]
@@ -663,7 +663,8 @@ fn png_size(path: &Path) -> (u32, u32) {
 
 #[test]
 fn the_doublet_plot_shows_the_input_that_drives_it() {
-    let dir = scratch("input-panel");
+    let temp = scratch("input-panel");
+    let dir = temp.path();
     // The same run without its doublet: no input, so its controls as flown
     // take the inputs' row (two panels: angles and throttle).
     let text = std::fs::read_to_string(repo_root().join(DOUBLET)).unwrap();
@@ -689,12 +690,12 @@ fn the_doublet_plot_shows_the_input_that_drives_it() {
     let output = flightgen(&["simulate", BRICK, "--plot", brick_png.to_str().unwrap()]);
     assert!(output.status.success(), "{}", stderr(&output));
     assert!(png_size(&brick_png).1 < without.1);
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]
 fn a_moved_scenario_names_the_field_and_the_rule_and_may_name_a_shipped_aircraft() {
-    let dir = scratch("moved-scenario");
+    let temp = scratch("moved-scenario");
+    let dir = temp.path();
     let original =
         std::fs::read_to_string(repo_root().join("core/scenarios/b747-elevator-doublet.toml"))
             .unwrap();
@@ -736,7 +737,8 @@ fn a_moved_scenario_names_the_field_and_the_rule_and_may_name_a_shipped_aircraft
 /// 640 × 360 px under the 44 px title.
 #[test]
 fn a_round_earth_run_draws_its_ground_track_and_time_histories() {
-    let dir = scratch("round-earth-plot");
+    let temp = scratch("round-earth-plot");
+    let dir = temp.path();
     let png = dir.join("brick.png");
     let output = flightgen(&[
         "simulate",
@@ -750,5 +752,4 @@ fn a_round_earth_run_draws_its_ground_track_and_time_histories() {
     assert!(bytes.starts_with(b"\x89PNG"), "a PNG");
     let dimension = |at: usize| u32::from_be_bytes(bytes[at..at + 4].try_into().unwrap());
     assert_eq!((dimension(16), dimension(20)), (2 * 640, 4 * 360 + 44));
-    std::fs::remove_dir_all(&dir).ok();
 }
