@@ -2,15 +2,15 @@
 //! each registered kind's ẋ kernel at JSBSim's trim against one JSBSim
 //! `run()` step there, and 60 s of flight from that trim with the controls
 //! held, flightgen's RK4 at JSBSim's own step against JSBSim's run from
-//! Python. The registered kinds are those with check data,
-//! `tests/data/jsbsim/<slug>-trims.toml` (as tests/tests/jsbsim_aircraft.rs
-//! finds them).
+//! Python. The kinds are [`flightgen_tests::jsbsim_kinds::registered`]'s,
+//! as for tests/tests/jsbsim_aircraft.rs.
 
 use crate::harness::{self, Candidate, Plan};
 use crate::repeat::with_spread;
 use flightgen::simulate::{simulate, Options, Scenario};
 use flightgen::trim::steady::{trim_steady, SteadyRequest};
 use flightgen::vehicle::{Model, Vehicle, VehicleVisitor};
+use flightgen_tests::jsbsim_kinds::{registered, JsbsimKind};
 use serde_json::{json, Value};
 use std::hint::black_box;
 use std::path::Path;
@@ -24,20 +24,7 @@ pub const STEP_RATIO_TARGET: f64 = 100.0;
 /// moves the density by about 1e-5.
 const SAME_STATE_ALPHA_RAD: f64 = 1e-3;
 
-/// The slugs of the registered JSBSim kinds, sorted.
-fn registered(root: &Path) -> Vec<String> {
-    let mut slugs: Vec<String> = std::fs::read_dir(root.join("tests/data/jsbsim"))
-        .expect("tests/data/jsbsim/ exists")
-        .filter_map(|entry| {
-            let name = entry.ok()?.file_name().into_string().ok()?;
-            Some(name.strip_suffix("-trims.toml")?.to_owned())
-        })
-        .collect();
-    slugs.sort();
-    slugs
-}
-
-fn run_jsbsim(python: &Path, root: &Path, quick: bool, slugs: &[String]) -> Value {
+fn run_jsbsim(python: &Path, root: &Path, quick: bool, slugs: &[&str]) -> Value {
     let output = root.join("target/bench/jsbsim-results.json");
     std::fs::create_dir_all(output.parent().unwrap()).unwrap();
     eprintln!("  JSBSim from Python ({})", python.display());
@@ -63,7 +50,10 @@ struct TimeXdot {
 impl VehicleVisitor for TimeXdot {
     type Output = (f64, f64);
 
-    fn visit<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(self, vehicle: &V) -> (f64, f64) {
+    fn visit<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
+        self,
+        vehicle: &V,
+    ) -> (f64, f64) {
         let request = SteadyRequest::straight(self.speed, self.altitude, 0.0);
         let point =
             trim_steady(vehicle, &request).unwrap_or_else(|e| panic!("{}: {e}", vehicle.name()));
@@ -82,25 +72,40 @@ impl VehicleVisitor for TimeXdot {
 
 /// `seconds` (JSBSim's `run_seconds`) of flight from the trim, controls
 /// held, RK4 at JSBSim's step.
-fn hold_scenario(root: &Path, slug: &str, jsbsim: &Value, seconds: f64) -> Scenario {
+fn hold_scenario(aircraft: &Path, jsbsim: &Value, seconds: f64) -> Scenario {
     let text = format!(
         "kind = \"scenario\"\nname = \"controls held at the trim\"\nduration = {seconds:?}\n\
-         output_interval = 1.0\n[vehicle]\naircraft = \"jsbsim-{slug}.toml\"\n\
+         output_interval = 1.0\n[vehicle]\naircraft = {:?}\n\
          [initial]\ntrim = {{ speed = {:?}, altitude = {:?} }}\n\
          [integrator]\nmethod = \"rk4\"\nstep = {:?}\n",
+        aircraft.file_name().unwrap().to_str().unwrap(),
         jsbsim["speed_m_s"].as_f64().unwrap(),
         jsbsim["altitude_m"].as_f64().unwrap(),
         jsbsim["dt_s"].as_f64().unwrap(),
     );
-    Scenario::from_toml_str(&text, "the JSBSim bench's scenario", &root.join("core/aircraft"))
-        .unwrap_or_else(|e| panic!("{e}"))
+    Scenario::from_toml_str(
+        &text,
+        "the JSBSim bench's scenario",
+        aircraft.parent().unwrap(),
+    )
+    .unwrap_or_else(|e| panic!("{e}"))
 }
 
-fn time_aircraft(plan: Plan, root: &Path, quick: bool, jsbsim: &Value, seconds: f64) -> Value {
-    let slug = jsbsim["slug"].as_str().unwrap();
-    let file = root.join(format!("core/aircraft/jsbsim-{slug}.toml"));
-    let Ok(Model::Vehicle(vehicle)) = Model::load(&file) else {
-        panic!("{} is not a vehicle", file.display());
+fn time_aircraft(
+    plan: Plan,
+    kind: &JsbsimKind,
+    quick: bool,
+    jsbsim: &Value,
+    seconds: f64,
+) -> Value {
+    let slug = &kind.slug;
+    assert_eq!(
+        jsbsim["slug"],
+        slug.as_str(),
+        "JSBSim's results in the kinds' order"
+    );
+    let Ok(Model::Vehicle(vehicle)) = Model::load(&kind.aircraft) else {
+        panic!("{} is not a vehicle", kind.aircraft.display());
     };
     let (xdot_ns, alpha) = vehicle.visit(TimeXdot {
         plan,
@@ -112,7 +117,7 @@ fn time_aircraft(plan: Plan, root: &Path, quick: bool, jsbsim: &Value, seconds: 
         (alpha - jsbsim_alpha).abs() < SAME_STATE_ALPHA_RAD,
         "{slug}: flightgen's trim α {alpha} rad is not JSBSim's {jsbsim_alpha} rad"
     );
-    let scenario = hold_scenario(root, slug, jsbsim, seconds);
+    let scenario = hold_scenario(&kind.aircraft, jsbsim, seconds);
     let (run_ns, run) = harness::once(if quick { 1 } else { 5 }, || {
         simulate(black_box(&scenario), &Options::default()).expect("the held trim flies")
     });
@@ -136,14 +141,14 @@ fn time_aircraft(plan: Plan, root: &Path, quick: bool, jsbsim: &Value, seconds: 
 
 /// The report's `jsbsim` entry.
 pub fn time(plan: Plan, root: &Path, python: &Path, quick: bool) -> Value {
-    let slugs = registered(root);
+    let kinds = registered();
+    let slugs: Vec<&str> = kinds.iter().map(|kind| kind.slug.as_str()).collect();
     let result = run_jsbsim(python, root, quick, &slugs);
     let seconds = result["run_seconds"].as_f64().unwrap();
-    let aircraft: Vec<Value> = result["aircraft"]
-        .as_array()
-        .unwrap()
+    let aircraft: Vec<Value> = kinds
         .iter()
-        .map(|entry| time_aircraft(plan, root, quick, entry, seconds))
+        .zip(result["aircraft"].as_array().unwrap())
+        .map(|(kind, entry)| time_aircraft(plan, kind, quick, entry, seconds))
         .collect();
     json!({
         "run_seconds": seconds,

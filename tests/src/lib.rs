@@ -25,6 +25,7 @@ pub fn repo_root() -> PathBuf {
 pub mod daveml_check;
 pub mod daveml_vehicle_reference;
 pub mod earth_reference;
+pub mod jsbsim_kinds;
 pub mod nesc_f16_aero_reference;
 pub mod nesc_f16_reference;
 pub mod nesc_scenarios;

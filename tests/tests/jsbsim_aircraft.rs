@@ -15,12 +15,12 @@
 //! sum of the engines' `thrust_max_<i>` (docs/jsbsim.md, "approximated").
 
 use std::fs;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use flightgen::trim::steady::{trim_steady, SteadyRequest};
 use flightgen::vehicle::{ControlRole, Model, Vehicle, VehicleVisitor};
+use flightgen_tests::jsbsim_kinds::{registered, JsbsimKind};
 use flightgen_tests::reference::atmosphere::standard_atmosphere;
-use flightgen_tests::repo_root;
 
 const ANGLE_RAD: f64 = 2e-4;
 const ELEVATOR_RAD: f64 = 2e-3;
@@ -106,28 +106,16 @@ impl VehicleVisitor for Trimmed {
     }
 }
 
-/// Every `tests/data/jsbsim/<slug>-trims.toml` with its aircraft file.
-fn registered() -> Vec<(PathBuf, PathBuf)> {
-    let data = repo_root().join("tests/data/jsbsim");
-    let mut found: Vec<(PathBuf, PathBuf)> = fs::read_dir(&data)
-        .unwrap()
-        .map(|entry| entry.unwrap().path())
-        .filter_map(|path| {
-            let name = path.file_name()?.to_str()?;
-            let slug = name.strip_suffix("-trims.toml")?;
-            let aircraft = repo_root().join(format!("core/aircraft/jsbsim-{slug}.toml"));
-            Some((path, aircraft))
-        })
-        .collect();
-    found.sort();
-    found
-}
-
 #[test]
 fn every_registered_jsbsim_aircraft_trims_as_jsbsim_does() {
     let registered = registered();
     assert!(!registered.is_empty(), "no tests/data/jsbsim/*-trims.toml");
-    for (data, aircraft) in registered {
+    for JsbsimKind {
+        trims: data,
+        aircraft,
+        ..
+    } in registered
+    {
         let file = fs::read_to_string(&aircraft)
             .unwrap_or_else(|e| panic!("{}: {e} (its kind's aircraft file)", aircraft.display()));
         for jsbsim in trims(&data) {
