@@ -19,9 +19,10 @@ use std::process::Command;
 /// The issue's aim (29, item 7): ẋ this many times faster than JSBSim's step.
 pub const STEP_RATIO_TARGET: f64 = 100.0;
 /// How far flightgen's trim α may be from JSBSim's for the two to be "the
-/// same state", rad: the kinds' trim test holds them to 2e-4 at
-/// density-matched altitudes; here the altitude is JSBSim's own, which
-/// moves the density by about 1e-5.
+/// same state", rad. The kinds' trim test holds them to 2e-4 with JSBSim's
+/// density and effective gravity; here the altitude is JSBSim's own and g
+/// the aircraft file's, and gravitation alone moves α by about 1e-4
+/// (derive/flightgen_derive/jsbsim/trim_check.py).
 const SAME_STATE_ALPHA_RAD: f64 = 1e-3;
 
 fn run_jsbsim(python: &Path, root: &Path, quick: bool, slugs: &[&str]) -> Value {
