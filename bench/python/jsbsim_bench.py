@@ -38,14 +38,9 @@ RUN_SECONDS = 60.0
 def trimmed(slug: str):
     """A JSBSim of the aircraft trimmed at its kind's first condition."""
     model = data.load(slug)
-    engines = model["propulsion"]["engines"]
-    knots, feet = trims.CONDITIONS[engines[0]["type"]][0]
+    knots, feet = trims.CONDITIONS[model["propulsion"]["engines"][0]["type"]][0]
     with quiet():
-        fdm = new_fdm(model["name"])
-        trim_check._set_condition(fdm, knots, feet, 0.0)
-        trim_check.start_engines(fdm, any(e["type"] == "piston_engine" for e in engines))
-        fdm["simulation/do_simple_trim"] = 0
-    return fdm
+        return trim_check.trimmed_fdm(model["name"], knots, feet)
 
 
 def step_ns(fdm, rounds: int, steps: int) -> float:

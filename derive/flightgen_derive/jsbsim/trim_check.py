@@ -105,11 +105,9 @@ def _glide(fdm, gamma_deg: float) -> None:
     residual(x)
 
 
-def jsbsim_trim(name: str, knots: float, feet: float, glide: bool = False) -> tuple[Trim, dict]:
-    """JSBSim's longitudinal trim (or, for a glider, its glide) at 45° N
-    heading north, and its linearization there (FGLinearization A; not for
-    an aircraft without engine, on which it crashes)."""
-    import jsbsim
+def trimmed_fdm(name: str, knots: float, feet: float, glide: bool = False):
+    """A JSBSim of the aircraft in its longitudinal trim (or, for a glider,
+    its glide) at 45° N heading north."""
     fdm = new_fdm(name)
     _set_condition(fdm, knots, feet, -3.0 if glide else 0.0)
     if glide:
@@ -117,6 +115,16 @@ def jsbsim_trim(name: str, knots: float, feet: float, glide: bool = False) -> tu
     else:
         start_engines(fdm, any(e["type"] == "piston_engine" for e in data.load(name)["propulsion"]["engines"]))
         fdm["simulation/do_simple_trim"] = 0
+    return fdm
+
+
+def jsbsim_trim(name: str, knots: float, feet: float, glide: bool = False) -> tuple[Trim, dict]:
+    """JSBSim's longitudinal trim (or, for a glider, its glide) at 45° N
+    heading north (`trimmed_fdm`), and its linearization there
+    (FGLinearization A; not for an aircraft without engine, on which it
+    crashes)."""
+    import jsbsim
+    fdm = trimmed_fdm(name, knots, feet, glide)
     count = fdm.get_propulsion().get_num_engines()
     mass = fdm["inertia/mass-slugs"]
     condition = {k: fdm[k] for k in ("velocities/vt-fps", "position/h-sl-ft", "atmosphere/rho-slugs_ft3",
