@@ -30,7 +30,7 @@ ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "derive"))
 
 from flightgen_derive.jsbsim import data, trim_check, trims, units  # noqa: E402
-from flightgen_derive.jsbsim.oracle import new_fdm, quiet  # noqa: E402
+from flightgen_derive.jsbsim.oracle import quiet  # noqa: E402
 
 RUN_SECONDS = 60.0
 
