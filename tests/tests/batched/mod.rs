@@ -303,10 +303,28 @@ fn check<T: Real, const N: usize>(
     mixed
 }
 
+/// Stack for the thread [`every_kernel`] checks on (bytes). This package is
+/// compiled at opt-level 0 (the workspace's Cargo.toml), where the batched
+/// `aircraft_rk4_step_jacobians` overflows the 2 MiB of a test thread; it
+/// runs in 4 MiB, and this leaves it four times that.
+const STACK: usize = 16 << 20;
+
 /// Every kernel in one float type and lane count; returns the number of
 /// batches of aircraft kernels that mixed atmosphere layers, and the
 /// kernels checked with each generator.
 pub fn every_kernel<T: Real, const N: usize>() -> (usize, Vec<(&'static str, Generator)>) {
+    std::thread::scope(|scope| {
+        let checking = std::thread::Builder::new()
+            .stack_size(STACK)
+            .spawn_scoped(scope, every_kernel_here::<T, N>)
+            .expect("a thread to check on");
+        checking
+            .join()
+            .unwrap_or_else(|panic| std::panic::resume_unwind(panic))
+    })
+}
+
+fn every_kernel_here<T: Real, const N: usize>() -> (usize, Vec<(&'static str, Generator)>) {
     let twins = twins::<T, N>();
     let names: Vec<&str> = twins.iter().map(|twins| twins.name).collect();
     let registry: Vec<&str> = KERNELS.iter().map(|kernel| kernel.name).collect();
