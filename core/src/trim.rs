@@ -19,7 +19,7 @@
 
 use core::fmt;
 
-use nalgebra::{DMatrix, DVector, Vector3};
+use nalgebra::{Const, SMatrix, SVector, Vector3};
 
 use crate::aircraft::Aircraft;
 use crate::generated::aircraft_trim_steady as kernel;
@@ -408,14 +408,23 @@ const THROTTLE: usize = index_of(&kernel::Z_ROW_LABELS, "dt");
 
 /// The steady trim's unknowns of a wings-level z = (α, δe, δT): β and the
 /// lateral controls zero.
-pub(crate) fn steady_unknowns(z: &Vector3<f64>) -> DVector<f64> {
-    let mut steady = DVector::zeros(kernel::Z_NROW);
+pub(crate) fn steady_unknowns(z: &Vector3<f64>) -> SteadyUnknowns {
+    let mut steady = SteadyUnknowns::zeros();
     (steady[ALPHA], steady[ELEVATOR], steady[THROTTLE]) = (z[0], z[1], z[2]);
     steady
 }
 
+/// How many unknowns the aircraft's steady trim kernel has.
+pub(crate) type SteadyUnknownCount = Const<{ kernel::Z_NROW }>;
+/// Those unknowns.
+pub(crate) type SteadyUnknowns = SVector<f64, { kernel::Z_NROW }>;
+/// Its residual, one per unknown.
+pub(crate) type SteadyResidual = SVector<f64, { kernel::R_NROW }>;
+/// Its ∂r/∂z.
+pub(crate) type SteadyJacobian = SMatrix<f64, { kernel::DR_DZ_NROW }, { kernel::DR_DZ_NCOL }>;
+
 /// (α, δe, δT) of the steady trim's unknowns.
-pub(crate) fn wings_level_unknowns(z: &DVector<f64>) -> Vector3<f64> {
+pub(crate) fn wings_level_unknowns(z: &SteadyUnknowns) -> Vector3<f64> {
     Vector3::new(z[ALPHA], z[ELEVATOR], z[THROTTLE])
 }
 
@@ -428,8 +437,8 @@ pub(crate) fn straight_condition(request: &TrimRequest) -> [f64; 5] {
 fn residual_and_jacobian(
     params: &[f64; AIRCRAFT_PARAM_LEN],
     request: &TrimRequest,
-    z: &DVector<f64>,
-) -> (DVector<f64>, DMatrix<f64>) {
+    z: &SteadyUnknowns,
+) -> (SteadyResidual, SteadyJacobian) {
     let mut zz = [0.0; kernel::Z_NROW];
     zz.copy_from_slice(z.as_slice());
     let (mut r, mut dr, mut x) = (
@@ -446,14 +455,14 @@ fn residual_and_jacobian(
         &mut x,
     );
     let jacobian = steady_jacobian(&dr);
-    (DVector::from_row_slice(&r), jacobian)
+    (SteadyResidual::from(r), jacobian)
 }
 
 /// The dense ∂r/∂z of the kernel's nonzeros.
-pub(crate) fn steady_jacobian(nonzeros: &[f64; kernel::DR_DZ_NNZ]) -> DMatrix<f64> {
-    crate::vehicle::kernels::dense_ccs(
-        kernel::DR_DZ_NROW,
-        kernel::DR_DZ_NCOL,
+pub(crate) fn steady_jacobian(nonzeros: &[f64; kernel::DR_DZ_NNZ]) -> SteadyJacobian {
+    crate::vehicle::kernels::dense_ccs_sized(
+        Const,
+        Const,
         &kernel::DR_DZ_COLIND,
         &kernel::DR_DZ_ROW,
         nonzeros,

@@ -11,13 +11,14 @@
 //! trim's, and the limit checks and the diagnosis of a point that does not
 //! trim are the scalar code's own ([`super::finish`], `diagnosis`).
 
-use nalgebra::{DVector, Vector3};
+use nalgebra::Vector3;
 
 use super::newton::{Newton, Outcome};
 use super::{
     check_params_and_limits, check_request, diagnosis, finish, steady_jacobian, steady_unknowns,
     straight_condition, wings_level_unknowns, TrimError, TrimLimits, TrimPoint, TrimRequest, START,
 };
+use super::{SteadyResidual, SteadyUnknownCount};
 use crate::aircraft::Aircraft;
 use crate::generated::aircraft_trim_steady as kernel;
 use crate::layout::AIRCRAFT_PARAM_LEN;
@@ -46,12 +47,13 @@ fn newton_lanes(
     params: &[[f64; AIRCRAFT_PARAM_LEN]; LANES],
     requests: &[TrimRequest; LANES],
     active: [bool; LANES],
-) -> [Outcome; LANES] {
+) -> [Outcome<SteadyUnknownCount>; LANES] {
     let start = steady_unknowns(&Vector3::from(START));
-    let mut lanes: [Newton; LANES] = core::array::from_fn(|k| match active[k] {
-        true => Newton::new(start.clone(), &kernel::Z_ROW_UNITS),
-        false => Newton::finished(start.clone(), Err((0, f64::NAN))),
-    });
+    let mut lanes: [Newton<SteadyUnknownCount>; LANES] =
+        core::array::from_fn(|k| match active[k] {
+            true => Newton::new(start, &kernel::Z_ROW_UNITS),
+            false => Newton::finished(start, Err((0, f64::NAN))),
+        });
     let p = lanes_of::<AIRCRAFT_PARAM_LEN>(|i, k| params[k][i]);
     let c = lanes_of::<{ kernel::C_NROW }>(|i, k| straight_condition(&requests[k])[i]);
     let mut r = [[0.0; LANES]; kernel::R_NROW];
@@ -61,7 +63,7 @@ fn newton_lanes(
         let z = lanes_of::<{ kernel::Z_NROW }>(|i, k| lanes[k].point()[i]);
         kernel::aircraft_trim_steady_batch(&z, &c, &p, &mut r, &mut dr_dz, &mut x);
         for (k, lane) in lanes.iter_mut().enumerate() {
-            let residual = DVector::from_fn(kernel::R_NROW, |i, _| r[i][k]);
+            let residual = SteadyResidual::from_fn(|i, _| r[i][k]);
             lane.take(
                 residual,
                 steady_jacobian(&core::array::from_fn(|n| dr_dz[n][k])),
@@ -69,7 +71,7 @@ fn newton_lanes(
         }
     }
     lanes.map(|lane| match lane.outcome() {
-        Some(outcome) => outcome.clone(),
+        Some(outcome) => *outcome,
         // The loop above ends only when every lane is done.
         None => Err((0, f64::NAN)),
     })

@@ -264,7 +264,7 @@ fn newton<V: Vehicle<NX, NU>, const NX: usize, const NU: usize>(
     vehicle: &V,
     c: &[f64; 5],
     start: DVector<f64>,
-) -> super::newton::Outcome {
+) -> super::newton::Outcome<nalgebra::Dyn> {
     super::newton::solve(start, vehicle.unknown_units(), |z| {
         let (r, jacobian, _) = vehicle.steady_residual(z, c);
         (r, jacobian)

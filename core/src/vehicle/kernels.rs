@@ -4,7 +4,8 @@
 //! kind's entry in the registry is data: a file type, a kernel prefix and
 //! the control of each role.
 
-use nalgebra::DMatrix;
+use nalgebra::allocator::Allocator;
+use nalgebra::{DMatrix, DefaultAllocator, Dim, Dyn, OMatrix};
 
 /// Dense `nrow × ncol` matrix of a kernel's CCS nonzeros.
 #[doc(hidden)]
@@ -15,8 +16,23 @@ pub fn dense_ccs(
     row: &[usize],
     nz: &[f64],
 ) -> DMatrix<f64> {
-    let mut out = DMatrix::zeros(nrow, ncol);
-    for col in 0..ncol {
+    dense_ccs_sized(Dyn(nrow), Dyn(ncol), colind, row, nz)
+}
+
+/// [`dense_ccs`] in a matrix of nalgebra dimensions `R × C`: `Const` ones
+/// put it on the stack.
+pub(crate) fn dense_ccs_sized<R: Dim, C: Dim>(
+    nrow: R,
+    ncol: C,
+    colind: &[usize],
+    row: &[usize],
+    nz: &[f64],
+) -> OMatrix<f64, R, C>
+where
+    DefaultAllocator: Allocator<R, C>,
+{
+    let mut out = OMatrix::zeros_generic(nrow, ncol);
+    for col in 0..ncol.value() {
         for k in colind[col]..colind[col + 1] {
             out[(row[k], col)] = nz[k];
         }
